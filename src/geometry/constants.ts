@@ -1,0 +1,13 @@
+/** Named tolerances and caps for the geometry. Each says why it has its value. */
+
+/**
+ * Switch a segment to the straight form of eqs. (5)-(6) when |Δm| is below this.
+ * The paper's bound: relative error < 41/8 |Δm| for |kt| <= 10 d, so 2e-4 keeps it under 1e-3.
+ */
+export const STRAIGHT_DM = 2e-4;
+
+/** Two map points closer than this (relative to the control set's extent) count as coincident. */
+export const COINCIDENT_REL = 1e-12;
+
+/** Slack on the segment parameter s when the inverse decides which segment a point lies in. */
+export const SEGMENT_S_SLACK = 1e-9;

@@ -1,0 +1,78 @@
+import { COINCIDENT_REL } from "./constants";
+import { type Control, FitError } from "./types";
+
+/** Enabled controls sorted by S, each remembering its index in the caller's array. */
+export interface PreparedControls {
+  readonly S: Float64Array;
+  readonly t: Float64Array;
+  readonly X: Float64Array;
+  readonly Y: Float64Array;
+  readonly ids: readonly string[];
+  /** Index of each sorted control in the input array. */
+  readonly source: readonly number[];
+  readonly length: number;
+}
+
+const label = (c: Control, i: number) => (c.id === "" ? `control #${i + 1}` : `control ${c.id}`);
+
+/**
+ * Check and sort the enabled controls. Fails, naming the control, on non-finite numbers,
+ * duplicate S, coincident map points, or fewer than `min` enabled controls.
+ */
+export function prepareControls(controls: readonly Control[], min = 2): PreparedControls {
+  const order: number[] = [];
+  controls.forEach((c, i) => {
+    for (const key of ["S", "t", "X", "Y"] as const) {
+      if (!Number.isFinite(c[key])) throw new FitError(`${label(c, i)}: ${key} is not a finite number`, i);
+    }
+    if (c.enabled !== false) order.push(i);
+  });
+  if (order.length < min) {
+    throw new FitError(`need at least ${min} enabled controls, got ${order.length}`);
+  }
+  order.sort((a, b) => controls[a]!.S - controls[b]!.S);
+  const n = order.length;
+  const S = new Float64Array(n), t = new Float64Array(n), X = new Float64Array(n), Y = new Float64Array(n);
+  order.forEach((src, j) => {
+    const c = controls[src]!;
+    S[j] = c.S; t[j] = c.t; X[j] = c.X; Y[j] = c.Y;
+  });
+  let extent = 0;
+  for (let j = 0; j < n; j++) extent = Math.max(extent, Math.abs(X[j]! - X[0]!), Math.abs(Y[j]! - Y[0]!));
+  const tol = COINCIDENT_REL * Math.max(extent, 1e-300);
+  for (let j = 1; j < n; j++) {
+    const a = controls[order[j - 1]!]!, b = controls[order[j]!]!;
+    if (S[j] === S[j - 1]) {
+      throw new FitError(`${label(b, order[j]!)}: S = ${b.S} duplicates ${label(a, order[j - 1]!)}`, order[j]);
+    }
+  }
+  for (let j = 0; j < n; j++) {
+    for (let i = 0; i < j; i++) {
+      if (Math.hypot(X[j]! - X[i]!, Y[j]! - Y[i]!) <= tol) {
+        const a = controls[order[i]!]!, b = controls[order[j]!]!;
+        throw new FitError(`${label(b, order[j]!)}: map point coincides with ${label(a, order[i]!)}`, order[j]);
+      }
+    }
+  }
+  return { S, t, X, Y, ids: order.map((i) => controls[i]!.id), source: order, length: n };
+}
+
+/** Mean of a Float64Array. */
+export function mean(a: Float64Array): number {
+  let s = 0;
+  for (let i = 0; i < a.length; i++) s += a[i]!;
+  return s / a.length;
+}
+
+/**
+ * Index of the segment [S[i], S[i+1]] holding s: 0 below the first node, n-2 above the last.
+ */
+export function segmentIndex(nodes: Float64Array, s: number): number {
+  let lo = 0, hi = nodes.length - 2;
+  while (lo < hi) {
+    const mid = (lo + hi + 1) >> 1;
+    if (nodes[mid]! <= s) lo = mid;
+    else hi = mid - 1;
+  }
+  return lo;
+}

@@ -1,0 +1,7 @@
+/** The geometry's public face: pure functions and immutable fitted transforms. No DOM, no Leaflet. */
+export * from "./types";
+export * from "./constants";
+export { prepareControls, segmentIndex } from "./controls";
+export { nodeSlopes } from "./tangents";
+export { fitLing1978, type Ling1978Options, type Ling1978Segment } from "./ling1978";
+export { fitSimilarity2 } from "./similarity2";

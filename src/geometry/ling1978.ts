@@ -1,0 +1,207 @@
+import { SEGMENT_S_SLACK, STRAIGHT_DM } from "./constants";
+import { mean, prepareControls, segmentIndex } from "./controls";
+import { nodeSlopes } from "./tangents";
+import { type Control, type FitOptions, FitError, type MapPoint, type StripPoint, type Transform } from "./types";
+
+/** One quasi-circular (eqs. 2-4) or straight (eqs. 5-6) piece between two control nodes. */
+export interface Ling1978Segment {
+  readonly from: string;
+  readonly to: string;
+  readonly straight: boolean;
+  /** The paper's Δm for this segment: the straight-line switch compares it with 2e-4. */
+  readonly dm: number;
+  readonly centre?: readonly [number, number];
+  readonly rA?: number;
+  readonly rB?: number;
+  readonly alphaA: number;
+  readonly alphaB: number;
+}
+
+/** ling1978's options: k, and the straight-line switch (tests force one form or the other). */
+export interface Ling1978Options extends FitOptions {
+  /** |Δm| below which a segment is straight (eqs. 5-6). Default STRAIGHT_DM, the paper's 2e-4. */
+  readonly straightDm?: number;
+}
+
+/**
+ * Fit the published method of Ling, Rasmussen & Campbell (1978). Controls should lie on one line
+ * parallel to the flight (their mean t is taken as the control line); map x must increase
+ * strictly along them.
+ *
+ * @example
+ * const f = fitLing1978(controls, { k: 1 });
+ * f.toMap(40.7, 3.45); // { X: 55.26.., Y: 4.20.., extrapolated: false }
+ */
+export function fitLing1978(controls: readonly Control[], options: Ling1978Options = {}): Transform {
+  const k = options.k ?? 1;
+  const straightDm = options.straightDm ?? STRAIGHT_DM;
+  if (!Number.isFinite(k) || k <= 0) throw new FitError(`k must be a positive number, got ${k}`);
+  const c = prepareControls(controls);
+  const n = c.length;
+  for (let j = 1; j < n; j++) {
+    if (!(c.X[j]! > c.X[j - 1]!)) {
+      throw new FitError(
+        `control ${c.ids[j]}: map X (${c.X[j]}) does not increase from control ${c.ids[j - 1]} (${c.X[j - 1]}); ` +
+          "ling1978 needs y(x) to be a function along the flight: use the default model flightpath",
+        c.source[j],
+      );
+    }
+  }
+  const tLine = mean(c.t);
+  const m = nodeSlopes(c.X, c.Y);
+  const ns = n - 1;
+  // Struct of arrays: the evaluation loop reads numbers, not objects.
+  const straight = new Uint8Array(ns);
+  const X0 = new Float64Array(ns), Y0 = new Float64Array(ns);
+  const rA = new Float64Array(ns), rB = new Float64Array(ns);
+  const aA = new Float64Array(ns), aB = new Float64Array(ns), u = new Float64Array(ns);
+  const segments: Ling1978Segment[] = [];
+  for (let i = 0; i < ns; i++) {
+    const xa = c.X[i]!, ya = c.Y[i]!, xb = c.X[i + 1]!, yb = c.Y[i + 1]!;
+    const ma = m[i]!, mb = m[i + 1]!;
+    const dX = xb - xa, dY = yb - ya, d2 = dX * dX + dY * dY;
+    const dm = ((mb - ma) * d2) / ((dX + mb * dY) * (dX + ma * dY));
+    aA[i] = Math.atan(ma);
+    aB[i] = Math.atan(mb);
+    let seg: Ling1978Segment;
+    // Near-equal slopes put the centre far away and eq. (4) loses precision: eqs. (5)-(6).
+    // Eq. (2): the normals at A and B meet at the centre.
+    const x0 = (mb * (ma * ya + xa) - ma * (mb * yb + xb)) / (mb - ma);
+    const y0 = (mb * yb + xb - (ma * ya + xa)) / (mb - ma);
+    // Equal (or subnormally different) slopes have no usable centre, whatever the switch says.
+    if (!(Math.abs(dm) >= straightDm) || !Number.isFinite(x0) || !Number.isFinite(y0)) {
+      straight[i] = 1;
+      seg = { from: c.ids[i]!, to: c.ids[i + 1]!, straight: true, dm, alphaA: aA[i]!, alphaB: aB[i]! };
+    } else {
+      X0[i] = x0; Y0[i] = y0;
+      rA[i] = Math.hypot(xa - x0, ya - y0);
+      rB[i] = Math.hypot(xb - x0, yb - y0);
+      u[i] = aB[i]! > aA[i]! ? 1 : -1;
+      seg = {
+        from: c.ids[i]!, to: c.ids[i + 1]!, straight: false, dm,
+        centre: [x0, y0], rA: rA[i]!, rB: rB[i]!, alphaA: aA[i]!, alphaB: aB[i]!,
+      };
+    }
+    segments.push(seg);
+  }
+  const S = c.S, Xn = c.X, Yn = c.Y;
+  const S0 = S[0]!, S1 = S[n - 1]!;
+
+  /** Eq. (4) or eqs. (5)-(6) for segment i; writes into out[o], out[o+1]. */
+  function evalSegment(i: number, Sv: number, tv: number, out: Float64Array, o: number): void {
+    const s = (Sv - S[i]!) / (S[i + 1]! - S[i]!);
+    const kt = k * (tv - tLine);
+    if (straight[i] === 1) {
+      const dX = Xn[i + 1]! - Xn[i]!, dY = Yn[i + 1]! - Yn[i]!;
+      const v = kt / Math.hypot(dX, dY);
+      out[o] = Xn[i]! + s * dX - v * dY;
+      out[o + 1] = Yn[i]! + s * dY + v * dX;
+    } else {
+      const rs = (1 - s) * rA[i]! + s * rB[i]!;
+      const as = (1 - s) * aA[i]! + s * aB[i]!;
+      const w = u[i]! * rs - kt;
+      out[o] = X0[i]! + w * Math.sin(as);
+      out[o + 1] = Y0[i]! - w * Math.cos(as);
+    }
+  }
+
+  const scratch = new Float64Array(2);
+  function toMap(Sv: number, tv: number): MapPoint {
+    evalSegment(segmentIndex(S, Sv), Sv, tv, scratch, 0);
+    return { X: scratch[0]!, Y: scratch[1]!, extrapolated: Sv < S0 || Sv > S1 };
+  }
+  function toMapInto(Sa: Float64Array, ta: Float64Array, Xa: Float64Array, Ya: Float64Array, flags?: Uint8Array) {
+    for (let p = 0; p < Sa.length; p++) {
+      const Sv = Sa[p]!;
+      evalSegment(segmentIndex(S, Sv), Sv, ta[p]!, scratch, 0);
+      Xa[p] = scratch[0]!;
+      Ya[p] = scratch[1]!;
+      if (flags) flags[p] = Sv < S0 || Sv > S1 ? 1 : 0;
+    }
+  }
+
+  /**
+   * Closed-form inverse on segment i: writes s and k(t - t_line) for each admissible reading.
+   * Returns the best (s, kt) by the rule: s inside [0, 1] first, then the smallest |kt|.
+   */
+  function invertSegment(i: number, Xv: number, Yv: number, out: Float64Array): void {
+    if (straight[i] === 1) {
+      const dX = Xn[i + 1]! - Xn[i]!, dY = Yn[i + 1]! - Yn[i]!, d2 = dX * dX + dY * dY;
+      const px = Xv - Xn[i]!, py = Yv - Yn[i]!;
+      out[0] = (px * dX + py * dY) / d2;
+      out[1] = ((py * dX - px * dY) / d2) * Math.sqrt(d2);
+      return;
+    }
+    const dx = Xv - X0[i]!, dy = Yv - Y0[i]!;
+    const rho = Math.hypot(dx, dy);
+    const da = aB[i]! - aA[i]!;
+    let bestS = NaN, bestKt = NaN, bestScore = Infinity;
+    // sigma is the sign of (u r_s - kt): u on the near side of the centre, -u beyond it.
+    for (const sigma of [u[i]!, -u[i]!]) {
+      const as = Math.atan2(sigma * dx, -sigma * dy);
+      const s = (as - aA[i]!) / da;
+      const rs = (1 - s) * rA[i]! + s * rB[i]!;
+      const kt = u[i]! * rs - sigma * rho;
+      const outside = Math.max(0, -s, s - 1);
+      const score = outside * 1e6 + Math.abs(kt) / Math.max(rA[i]!, rB[i]!);
+      if (score < bestScore) { bestScore = score; bestS = s; bestKt = kt; }
+    }
+    out[0] = bestS;
+    out[1] = bestKt;
+  }
+
+  const inv = new Float64Array(2);
+  function toImageAt(Xv: number, Yv: number, out: Float64Array, o: number): boolean {
+    let bestI = 0, bestS = NaN, bestKt = NaN, bestOut = Infinity, bestAbs = Infinity;
+    for (let i = 0; i < ns; i++) {
+      invertSegment(i, Xv, Yv, inv);
+      const s = inv[0]!, kt = inv[1]!;
+      // End segments extend beyond the controls; interior ones only cover [0, 1].
+      const lo = i === 0 ? -Infinity : -SEGMENT_S_SLACK;
+      const hi = i === ns - 1 ? Infinity : 1 + SEGMENT_S_SLACK;
+      const outside = Math.max(0, lo - s, s - hi);
+      const abs = Math.abs(kt);
+      if (outside < bestOut || (outside === bestOut && abs < bestAbs)) {
+        bestI = i; bestS = s; bestKt = kt; bestOut = outside; bestAbs = abs;
+      }
+    }
+    const Sv = S[bestI]! + bestS * (S[bestI + 1]! - S[bestI]!);
+    out[o] = Sv;
+    out[o + 1] = bestKt / k + tLine;
+    return Sv < S0 || Sv > S1;
+  }
+  const back = new Float64Array(2);
+  function toImage(Xv: number, Yv: number): StripPoint {
+    const extrapolated = toImageAt(Xv, Yv, back, 0);
+    return { S: back[0]!, t: back[1]!, extrapolated };
+  }
+  function toImageInto(Xa: Float64Array, Ya: Float64Array, Sa: Float64Array, ta: Float64Array, flags?: Uint8Array) {
+    for (let p = 0; p < Xa.length; p++) {
+      const e = toImageAt(Xa[p]!, Ya[p]!, back, 0);
+      Sa[p] = back[0]!;
+      ta[p] = back[1]!;
+      if (flags) flags[p] = e ? 1 : 0;
+    }
+  }
+
+  const nStraight = straight.reduce((a, b) => a + b, 0);
+  return Object.freeze({
+    model: "ling1978",
+    range: [S0, S1] as const,
+    diagnostics: Object.freeze({
+      model: "ling1978",
+      k,
+      condition: 1,
+      warnings: Object.freeze(
+        [...new Set(c.t)].length > 1
+          ? [`controls are not on one line parallel to the flight (t from ${Math.min(...c.t)} to ${Math.max(...c.t)}); ling1978 uses their mean t = ${tLine}`]
+          : [],
+      ),
+      details: Object.freeze({ tLine, segments, straightSegments: nStraight, slopes: Array.from(m) }),
+    }),
+    toMap,
+    toMapInto,
+    toImage,
+    toImageInto,
+  });
+}

@@ -1,0 +1,73 @@
+/** A matched control: strip frame (S, t) and map frame (X, Y). */
+export interface Control {
+  readonly id: string;
+  readonly S: number;
+  readonly t: number;
+  readonly X: number;
+  readonly Y: number;
+  /** Disabled controls are kept but take no part in the fit. Default true. */
+  readonly enabled?: boolean;
+}
+
+/** A strip-frame point mapped to the map, flagged when it lies outside the controls' S range. */
+export interface MapPoint {
+  readonly X: number;
+  readonly Y: number;
+  readonly extrapolated: boolean;
+}
+
+/** A map point mapped back to the strip frame. */
+export interface StripPoint {
+  readonly S: number;
+  readonly t: number;
+  readonly extrapolated: boolean;
+}
+
+/** What a fit tells a person about itself. */
+export interface Diagnostics {
+  readonly model: string;
+  /** Map units per strip cross-track unit. */
+  readonly k: number;
+  /** Condition number of the system solved, where there is one (1 when nothing is solved). */
+  readonly condition: number;
+  /** Plain sentences: extrapolation, ill-conditioning, disagreeing controls. */
+  readonly warnings: readonly string[];
+  /** Free-form per-model details (segments, estimated parameters). */
+  readonly details: Readonly<Record<string, unknown>>;
+}
+
+/**
+ * A fitted mapping between the strip frame and the map frame. Immutable: fit once, evaluate
+ * cheaply. The batch forms write into caller-owned arrays and allocate nothing per point.
+ */
+export interface Transform {
+  readonly model: string;
+  readonly diagnostics: Diagnostics;
+  /** Strip (S, t) -> map (X, Y). */
+  toMap(S: number, t: number): MapPoint;
+  /** Batch strip -> map. `flags[i]` is set to 1 where point i is extrapolated, else 0. */
+  toMapInto(S: Float64Array, t: Float64Array, X: Float64Array, Y: Float64Array, flags?: Uint8Array): void;
+  /** Map (X, Y) -> strip (S, t). */
+  toImage(X: number, Y: number): StripPoint;
+  /** Batch map -> strip. */
+  toImageInto(X: Float64Array, Y: Float64Array, S: Float64Array, t: Float64Array, flags?: Uint8Array): void;
+  /** The S range covered by the enabled controls. */
+  readonly range: readonly [number, number];
+}
+
+/** Options every model accepts. */
+export interface FitOptions {
+  /** Cross-track scale: map units per strip unit. Models that estimate it treat this as fixed. */
+  readonly k?: number;
+}
+
+/** A control set the model cannot use. `index` is the control's position in the input array. */
+export class FitError extends Error {
+  override readonly name = "FitError";
+  constructor(
+    message: string,
+    readonly index?: number,
+  ) {
+    super(message);
+  }
+}

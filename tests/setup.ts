@@ -1,4 +1,5 @@
 import { expect } from "vitest";
+import fc from "fast-check";
 
 interface NearPoint {
   X: number;
@@ -20,7 +21,11 @@ expect.extend({
 });
 
 declare module "vitest" {
-  interface Matchers<T = unknown> {
+  // eslint-disable-next-line @typescript-eslint/no-explicit-any -- must match vitest's declaration
+  interface Matchers<T = any> {
     toBeNearPoint(expected: NearPoint, tol: number): T;
   }
 }
+
+// Property tests run on a fixed seed so CI is repeatable; FC_SEED=<n> explores other cases.
+fc.configureGlobal({ seed: Number(process.env.FC_SEED ?? 1978) });

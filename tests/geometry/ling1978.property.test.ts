@@ -14,10 +14,12 @@ describe("ling1978 properties over random smooth flights", () => {
         const fit = fitLing1978(cs, { k: 1 });
         const segs = fit.diagnostics.details.segments as { straight: boolean; dm: number }[];
         const kt = Math.abs(t - f.tLine);
-        // The paper's bound on D for a straight segment: d |Δm| (1/8 + |kt| / 2d).
+        // The paper's bound on D for a straight segment, d |Δm| (1/8 + |kt| / 2d), is first order
+        // in Δm: allow the second-order remainder d Δm^2 (1 + |kt| / d) beside it.
         const bound = (i: number) => {
           const d = Math.hypot(cs[i + 1]!.X - cs[i]!.X, cs[i + 1]!.Y - cs[i]!.Y);
-          return segs[i]!.straight ? d * Math.abs(segs[i]!.dm) * (1 / 8 + kt / (2 * d)) : 0;
+          const dm = Math.abs(segs[i]!.dm);
+          return segs[i]!.straight ? d * dm * (1 / 8 + kt / (2 * d)) + d * dm * dm * (1 + kt / d) : 0;
         };
         const scale = extentOf(cs) + Math.abs(t);
         for (let j = 1; j < cs.length - 1; j++) {

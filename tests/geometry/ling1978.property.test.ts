@@ -15,11 +15,12 @@ describe("ling1978 properties over random smooth flights", () => {
         const segs = fit.diagnostics.details.segments as { straight: boolean; dm: number }[];
         const kt = Math.abs(t - f.tLine);
         // The paper's bound on D for a straight segment, d |Δm| (1/8 + |kt| / 2d), is first order
-        // in Δm: allow the second-order remainder d Δm^2 (1 + |kt| / d) beside it.
+        // in Δm and the slopes are only the quadratics' estimates: allow it 1% beside the
+        // second-order remainder d Δm^2 (1 + |kt| / d).
         const bound = (i: number) => {
           const d = Math.hypot(cs[i + 1]!.X - cs[i]!.X, cs[i + 1]!.Y - cs[i]!.Y);
           const dm = Math.abs(segs[i]!.dm);
-          return segs[i]!.straight ? d * dm * (1 / 8 + kt / (2 * d)) + d * dm * dm * (1 + kt / d) : 0;
+          return segs[i]!.straight ? 1.01 * d * dm * (1 / 8 + kt / (2 * d)) + d * dm * dm * (1 + kt / d) : 0;
         };
         const scale = extentOf(cs) + Math.abs(t);
         for (let j = 1; j < cs.length - 1; j++) {

@@ -7,21 +7,14 @@ const extentOf = (cs: Control[]) =>
   Math.max(...cs.map((c) => Math.hypot(c.X - cs[0]!.X, c.Y - cs[0]!.Y)));
 
 describe("ling1978 properties over random smooth flights", () => {
-  it("is continuous to 1e-12 relative between circular segments, within the paper's bound at a straight one", () => {
+  it("is continuous to 1e-12 relative between circular segments; at a straight one, offsets turn by the chord's angle", () => {
     fc.assert(
       fc.property(smoothFlight(), fc.double({ min: -25, max: 25, noNaN: true }), (f, t) => {
         const cs = flightControls(f);
         const fit = fitLing1978(cs, { k: 1 });
-        const segs = fit.diagnostics.details.segments as { straight: boolean; dm: number }[];
+        const segs = fit.diagnostics.details.segments as { straight: boolean; alphaA: number; alphaB: number }[];
+        const chord = (i: number) => Math.atan2(cs[i + 1]!.Y - cs[i]!.Y, cs[i + 1]!.X - cs[i]!.X);
         const kt = Math.abs(t - f.tLine);
-        // The paper's bound on D for a straight segment, d |Δm| (1/8 + |kt| / 2d), is first order
-        // in Δm and the slopes are only the quadratics' estimates: allow it 1% beside the
-        // second-order remainder d Δm^2 (1 + |kt| / d).
-        const bound = (i: number) => {
-          const d = Math.hypot(cs[i + 1]!.X - cs[i]!.X, cs[i + 1]!.Y - cs[i]!.Y);
-          const dm = Math.abs(segs[i]!.dm);
-          return segs[i]!.straight ? 1.01 * d * dm * (1 / 8 + kt / (2 * d)) + d * dm * dm * (1 + kt / d) : 0;
-        };
         const scale = extentOf(cs) + Math.abs(t);
         for (let j = 1; j < cs.length - 1; j++) {
           const c = cs[j]!;
@@ -29,7 +22,12 @@ describe("ling1978 properties over random smooth flights", () => {
           const below = c.S - Math.max(Math.abs(c.S), 1) * 2 ** -52;
           const a = fit.toMap(below, t), b = fit.toMap(c.S, t);
           const jump = Math.hypot(a.X - b.X, a.Y - b.Y);
-          expect(jump).toBeLessThanOrEqual(1e-12 * scale + bound(j - 1) + bound(j));
+          // Both sides offset the node by kt along their normal: eq. (4) along the tangent alpha,
+          // eq. (6) along the chord's normal. The jump is the chord kt * 2 sin(angle / 2).
+          const left = segs[j - 1]!.straight ? chord(j - 1) : segs[j - 1]!.alphaB;
+          const right = segs[j]!.straight ? chord(j) : segs[j]!.alphaA;
+          const expected = kt * 2 * Math.abs(Math.sin((left - right) / 2));
+          expect(Math.abs(jump - expected)).toBeLessThanOrEqual(1e-12 * scale);
         }
       }),
       { numRuns: 300 },

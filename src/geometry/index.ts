@@ -5,3 +5,4 @@ export { prepareControls, segmentIndex } from "./controls";
 export { nodeSlopes } from "./tangents";
 export { fitLing1978, type Ling1978Options, type Ling1978Segment } from "./ling1978";
 export { fitSimilarity2 } from "./similarity2";
+export { MODELS, DEFAULT_MODEL, fitModel, type FitFunction } from "./models";

@@ -1,0 +1,9 @@
+#!/usr/bin/env node
+/** The unbend command line: `unbend transform|inverse --controls C.csv --points P.csv`. */
+import { readFileSync } from "node:fs";
+import { run } from "./run";
+
+const result = run(process.argv.slice(2), (path) => readFileSync(path, "utf8"));
+if (result.stdout) process.stdout.write(result.stdout);
+if (result.stderr) process.stderr.write(result.stderr);
+process.exitCode = result.code;

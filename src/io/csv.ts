@@ -1,0 +1,96 @@
+import Papa from "papaparse";
+import { InputError } from "./errors";
+
+/** One data row and the line of the file it starts on. */
+export interface CsvRow {
+  readonly line: number;
+  readonly fields: readonly string[];
+}
+
+/** A parsed CSV file: the header row and the data rows, blank and `#` comment lines dropped. */
+export interface CsvTable {
+  readonly file: string;
+  readonly header: readonly string[];
+  readonly headerLine: number;
+  readonly rows: readonly CsvRow[];
+}
+
+const BOM = "\ufeff";
+
+/** Offsets of every "\n" in text, for turning a character offset into a line number. */
+function newlineOffsets(text: string): number[] {
+  const out: number[] = [];
+  for (let i = text.indexOf("\n"); i !== -1; i = text.indexOf("\n", i + 1)) out.push(i);
+  return out;
+}
+
+/** Number of offsets below `pos`. */
+function countBelow(sorted: number[], pos: number): number {
+  let lo = 0, hi = sorted.length;
+  while (lo < hi) {
+    const mid = (lo + hi) >> 1;
+    if (sorted[mid]! < pos) lo = mid + 1;
+    else hi = mid;
+  }
+  return lo;
+}
+
+/**
+ * Parse comma-separated text (RFC 4180 quoting, BOM, CRLF or LF, `#` comment lines) into a
+ * header and rows that remember their line. Every row must have the header's field count.
+ * Throws InputError naming the line.
+ */
+export function parseCsv(text: string, file: string): CsvTable {
+  // One line break everywhere (CRLF, LF, old CR), so offsets turn into the lines an editor shows.
+  const body = (text.startsWith(BOM) ? text.slice(BOM.length) : text).replace(/\r\n?/g, "\n");
+  const nl = newlineOffsets(body);
+  const rows: CsvRow[] = [];
+  let failure: InputError | undefined;
+  let previous = 0;
+  Papa.parse<string[]>(body, {
+    delimiter: ",",
+    newline: "\n",
+    comments: "#",
+    skipEmptyLines: false,
+    step(result, p) {
+      const cursor = result.meta.cursor;
+      const embedded = result.data.reduce((n, f) => n + (f.split("\n").length - 1), 0);
+      const endsWithNewline = body[cursor - 1] === "\n";
+      const line = countBelow(nl, cursor) + (endsWithNewline ? 0 : 1) - embedded;
+      const err = result.errors[0];
+      if (err) {
+        // A broken row (an unclosed quote) may run to the end: name the line it starts on.
+        const start = countBelow(nl, previous) + 1;
+        failure ??= new InputError(file, start, `malformed CSV: ${err.message.toLowerCase()}`);
+        p.abort();
+        return;
+      }
+      previous = cursor;
+      const fields = result.data;
+      if (fields.length === 1 && fields[0]!.trim() === "") return; // a blank line
+      rows.push({ line, fields });
+    },
+  });
+  if (failure) throw failure;
+  const head = rows.shift();
+  if (!head) throw new InputError(file, 1, "no header row (the file is empty)");
+  const header = head.fields.map((h) => h.trim());
+  if (header.length === 1) {
+    const sep = [";", "\t", "|"].find((s) => header[0]!.includes(s));
+    if (sep) {
+      const name = sep === "\t" ? "tab" : `'${sep}'`;
+      throw new InputError(file, head.line, `the header is ${name}-separated; unbend reads comma-separated CSV`);
+    }
+  }
+  for (const r of rows) {
+    if (r.fields.length !== header.length) {
+      throw new InputError(file, r.line, `expected ${header.length} fields as in the header, got ${r.fields.length}`);
+    }
+  }
+  return { file, header, headerLine: head.line, rows };
+}
+
+/** Write rows as CSV (LF line ends), quoting only fields that need it. */
+export function formatCsv(header: readonly string[], rows: readonly (readonly string[])[]): string {
+  return Papa.unparse({ fields: [...header], data: rows.map((r) => [...r]) }, { newline: "\n", quotes: false }) + "\n";
+}

@@ -1,0 +1,118 @@
+import { spawnSync } from "node:child_process";
+import { mkdtempSync, writeFileSync } from "node:fs";
+import { tmpdir } from "node:os";
+import { join } from "node:path";
+import { describe, expect, it } from "vitest";
+import { table1Tests } from "../fixtures/ling1978";
+
+const root = new URL("../..", import.meta.url).pathname;
+const fixtures = join(root, "tests/fixtures/cli");
+const dir = mkdtempSync(join(tmpdir(), "unbend-cli-"));
+
+/** Spawn the command line exactly as users do. */
+function unbend(...args: string[]) {
+  const r = spawnSync("npm", ["run", "--silent", "unbend", "--", ...args], { cwd: root, encoding: "utf8" });
+  return { code: r.status, stdout: r.stdout, stderr: r.stderr };
+}
+
+function file(name: string, text: string): string {
+  const path = join(dir, name);
+  writeFileSync(path, text);
+  return path;
+}
+
+const C = join(fixtures, "table1-controls.csv");
+const P = join(fixtures, "table1-points.csv");
+
+function parse(stdout: string) {
+  const [head, ...rows] = stdout.trimEnd().split("\n");
+  const cols = head!.split(",");
+  return rows.map((r) => Object.fromEntries(r.split(",").map((v, i) => [cols[i]!, v])));
+}
+
+describe("unbend transform / inverse", () => {
+  it("reproduces Table 1 column (6) within 0.015 with --model ling1978", () => {
+    const r = unbend("transform", "--controls", C, "--points", P, "--model", "ling1978");
+    expect(r.stderr).toBe("");
+    expect(r.code).toBe(0);
+    const rows = parse(r.stdout);
+    expect(Object.keys(rows[0]!)).toEqual(["id", "S", "t", "X", "Y"]);
+    rows.forEach((row, i) => {
+      expect({ X: Number(row.X), Y: Number(row.Y) }).toBeNearPoint(table1Tests[i]!.calc, 0.015);
+      // Full precision: JavaScript's shortest round-trip form, not a rounded figure.
+      expect(String(Number(row.X))).toBe(row.X);
+      expect(row.X!.length).toBeGreaterThan(8);
+    });
+  });
+
+  it("reproduces Table 2 column (4) with --model similarity2", () => {
+    const rows = parse(unbend("transform", "--controls", C, "--points", P, "--model", "similarity2").stdout);
+    rows.forEach((row, i) => expect({ X: Number(row.X), Y: Number(row.Y) }).toBeNearPoint(table1Tests[i]!.lin, 0.01));
+  });
+
+  it("inverse takes the transform's output back to S, t", () => {
+    const fwd = parse(unbend("transform", "--controls", C, "--points", P, "--model", "ling1978").stdout);
+    const Q = file("q.csv", "id,X,Y\n" + fwd.map((r) => `${r.id},${r.X},${r.Y}`).join("\n") + "\n");
+    const r = unbend("inverse", "--controls", C, "--points", Q, "--model", "ling1978");
+    expect(r.code).toBe(0);
+    parse(r.stdout).forEach((row, i) => {
+      expect(Math.abs(Number(row.S) - table1Tests[i]!.S)).toBeLessThan(1e-9);
+      expect(Math.abs(Number(row.t) - table1Tests[i]!.t)).toBeLessThan(1e-9);
+    });
+  });
+
+  it("keeps the input's columns, in any order and case, and quoted fields", () => {
+    const c = file("c.csv", "\ufeffx,Y,ID,s,T,note,Enabled\r\n0,0.1,A,0,0,\"first, west\",1\r\n18.5,0,B,13.4,0,,true\r\n41.7,0.4,C,30.6,0,,1\r\n63.2,1.0,D,46.5,0,,1\r\n82.6,1.75,E,60.4,0,,yes\r\n999,999,Z,50,0,,0\r\n");
+    const p = file("p.csv", "t,label,id,S\n3.45,\"ice, floe\",2,40.7\n");
+    const r = unbend("transform", "--controls", c, "--points", p, "--model", "ling1978");
+    expect(r.stderr).toBe("");
+    const lines = r.stdout.trimEnd().split("\n");
+    expect(lines[0]).toBe("t,label,id,S,X,Y");
+    expect(lines[1]).toMatch(/^3\.45,"ice, floe",2,40\.7,55\.25\d+,4\.20\d+$/);
+  });
+
+  const bad: [string, string, string, RegExp][] = [
+    ["text in a number", "id,S,t,X,Y\nA,0,0,0,0\nB,ten,0,1,0\n", "c.csv:3: column S: 'ten' is not a number", /./],
+    ["a missing column", "id,S,X,Y\nA,0,0,0\n", "c.csv:1: missing column 't'", /./],
+    ["a semicolon file", "id;S;t;X;Y\nA;0;0;0;0\n", "c.csv:1: the header is ';'-separated", /./],
+    ["a short row", "id,S,t,X,Y\nA,0,0,0,0\nB,1,0,1\n", "c.csv:3: expected 5 fields as in the header, got 4", /./],
+    ["a duplicated id", "id,S,t,X,Y\nA,0,0,0,0\n\nA,1,0,1,0\n", "c.csv:4: id 'A' already used on line 2", /./],
+    ["duplicate S", "id,S,t,X,Y\nA,0,0,0,0\nB,5,0,1,0\nC,5,0,2,0\n", "c.csv:4: control C: S = 5 duplicates control B", /./],
+    ["map X going back", "id,S,t,X,Y\nA,0,0,0,0\nB,5,0,1,0\nC,9,0,0.5,1\n", "c.csv:4: control C: map X (0.5) does not increase", /flightpath/],
+    ["one control", "id,S,t,X,Y\n# only one\nA,0,0,0,0\n", "c.csv:1: need at least 2 enabled controls, got 1", /./],
+    ["an unclosed quote", 'id,S,t,X,Y\nA,0,0,0,0\n"B,1,0,1,0\n', "c.csv:3: malformed CSV", /./],
+    ["an empty file", "", "c.csv:1: no header row", /./],
+  ];
+  it.each(bad)("refuses %s: one line, exit 2, no output", (_name, text, message, extra) => {
+    const c = file("c.csv", text);
+    const r = unbend("transform", "--controls", c, "--points", P, "--model", "ling1978");
+    expect(r.code).toBe(2);
+    expect(r.stdout).toBe("");
+    expect(r.stderr.split("\n").filter(Boolean)).toHaveLength(1);
+    expect(r.stderr).toContain(`unbend: ${c.slice(0, -"c.csv".length)}${message}`);
+    expect(r.stderr).toMatch(extra);
+    expect(r.stderr).not.toMatch(/\bat .*\.ts:\d+/);
+  });
+
+  it("refuses a bad points file after a good fit, with no partial output", () => {
+    const p = file("p.csv", "id,S,t\n1,4.6,7.8\n2,x,1\n");
+    const r = unbend("transform", "--controls", C, "--points", p, "--model", "ling1978");
+    expect(r).toEqual({ code: 2, stdout: "", stderr: `unbend: ${p}:3: column S: 'x' is not a number\n` });
+  });
+
+  it("refuses a missing file, an unknown model and a bad --k", () => {
+    expect(unbend("transform", "--controls", join(dir, "none.csv"), "--points", P).stderr).toMatch(/none\.csv:1: no such file/);
+    const m = unbend("transform", "--controls", C, "--points", P, "--model", "magic");
+    expect(m.code).toBe(2);
+    expect(m.stderr).toMatch(/^unbend: unknown model 'magic'/);
+    expect(unbend("transform", "--controls", C, "--points", P, "--k", "-1").stderr).toMatch(/--k must be a positive number/);
+    expect(unbend("rotate").code).toBe(2);
+  });
+
+  it("--k scales the cross-track offset", () => {
+    const one = parse(unbend("transform", "--controls", C, "--points", P, "--model", "ling1978", "--k", "1").stdout);
+    const two = parse(unbend("transform", "--controls", C, "--points", P, "--model", "ling1978", "--k", "2").stdout);
+    // Point 2 lies 3.45 left of a path heading about +X: doubling k moves it about 3.45 further in Y.
+    expect(Number(two[1]!.Y) - Number(one[1]!.Y)).toBeCloseTo(3.45, 1);
+  });
+});

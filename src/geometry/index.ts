@@ -6,3 +6,5 @@ export { nodeSlopes } from "./tangents";
 export { fitLing1978, type Ling1978Options, type Ling1978Segment } from "./ling1978";
 export { fitSimilarity2 } from "./similarity2";
 export { MODELS, DEFAULT_MODEL, fitModel, type FitFunction } from "./models";
+export { envelope, samplePath, distanceToPolyline, PATH_SAMPLES_PER_SEGMENT, type Envelope, type EnvelopeCircle } from "./envelope";
+export { crossTrackScale, type MatchedLength, type ScaleEstimate } from "./scale";

@@ -1,0 +1,61 @@
+import type { PreparedControls } from "../controls";
+import type { Control, FitOptions, Transform } from "../types";
+import { type Affine, affineK, affineTransform } from "./affine-map";
+import { frameOf } from "./frame";
+import { prepareCompare, sRange } from "./prepare";
+import { type CheckedSolve, solveChecked } from "./solve";
+
+/** Why an affine (or any 2-D polynomial) design goes singular. */
+export const COLLINEAR_WHY = "the controls lie on one line in the strip (or nearly), so the fit cannot see across it";
+
+/**
+ * The least-squares affine of prepared controls, about their strip centroid: the full
+ * 6-parameter fit, and the start of Newton's iteration for the smoother methods.
+ */
+export function affineLeastSquares(method: string, c: PreparedControls): { map: Affine; solve: CheckedSolve } {
+  const n = c.length;
+  const f = frameOf(c.S, c.t);
+  const design = new Float64Array(3 * n), bx = new Float64Array(n), by = new Float64Array(n);
+  let mx = 0, my = 0;
+  for (let i = 0; i < n; i++) {
+    mx += c.X[i]! / n;
+    my += c.Y[i]! / n;
+  }
+  for (let i = 0; i < n; i++) {
+    design.set([1, (c.S[i]! - f.cx) / f.scale, (c.t[i]! - f.cy) / f.scale], 3 * i);
+    bx[i] = c.X[i]! - mx;
+    by[i] = c.Y[i]! - my;
+  }
+  const solve = solveChecked(method, design, n, 3, [bx, by], COLLINEAR_WHY);
+  const [x0, xs, xt] = solve.x[0]!, [y0, ys, yt] = solve.x[1]!;
+  const map: Affine = {
+    S0: f.cx, t0: f.cy, X0: mx + x0!, Y0: my + y0!,
+    a: xs! / f.scale, b: xt! / f.scale, c: ys! / f.scale, d: yt! / f.scale,
+  };
+  return { map, solve };
+}
+
+function fitAffineNamed(method: string, controls: readonly Control[]): Transform {
+  const c = prepareCompare(method, controls, 3, "its 6 parameters");
+  const { map, solve } = affineLeastSquares(method, c);
+  return affineTransform(method, map, sRange(c), Object.freeze({
+    model: method,
+    k: affineK(map),
+    condition: solve.condition,
+    warnings: Object.freeze(solve.warnings),
+    details: Object.freeze({ affine: Object.freeze(map) }),
+  }));
+}
+
+/**
+ * The 6-parameter affine X = X0 + a s + b u, Y = Y0 + c s + d u fitted by least squares.
+ * Needs three controls not on one line in the strip. Closed-form inverse. `k` is ignored.
+ */
+export function fitAffine(controls: readonly Control[], _options: FitOptions = {}): Transform {
+  return fitAffineNamed("affine", controls);
+}
+
+/** The affine under GDAL's name for it (`gdaltransform -order 1`). Same fit as `fitAffine`. */
+export function fitPolynomial1(controls: readonly Control[], _options: FitOptions = {}): Transform {
+  return fitAffineNamed("polynomial1", controls);
+}

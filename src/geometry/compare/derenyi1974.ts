@@ -1,0 +1,17 @@
+import type { Control, FitOptions, Transform } from "../types";
+import { fitEq7Correction } from "./eq7-correction";
+import { termSet } from "./terms";
+
+/** Eqs. (8a)-(8b): 1, X, Y, XY, X^2 (the same five terms for dX and dY). */
+export const TERMS_8 = termSet([0, 1, 0, 1, 2], [0, 0, 1, 1, 0]);
+
+/**
+ * Derenyi (1974) as the paper compares it (Table 2 column 2): the similarity of eqs. (7a)-(7b)
+ * through the first and last controls, plus the five-term corrections of eqs. (8a)-(8b)
+ * fitted to its residuals (see `fitEq7Correction`). Needs five controls whose map positions
+ * spread in 2-D; with Table 1's nearly collinear five it is solvable but ill-conditioned and
+ * wild away from the control line, which is the paper's point. `k` is ignored.
+ */
+export function fitDerenyi1974(controls: readonly Control[], _options: FitOptions = {}): Transform {
+  return fitEq7Correction("derenyi1974", controls, TERMS_8, TERMS_8);
+}

@@ -1,0 +1,74 @@
+import type { Control, FitOptions, Transform } from "../types";
+import type { Affine } from "./affine-map";
+import { affineLeastSquares, COLLINEAR_WHY } from "./affine";
+import { frameOf } from "./frame";
+import { prepareCompare, sRange } from "./prepare";
+import { smoothTransform } from "./smooth-map";
+import { solveChecked } from "./solve";
+import { fullPolynomial } from "./terms";
+
+/**
+ * The full 2-D polynomial of the given order in (S, t), X and Y each, fitted by least squares
+ * as `gdaltransform -order N` does (same terms; the fit does not depend on how the inputs are
+ * normalised, only the reported condition does). Needs as many controls as terms, spread in 2-D.
+ * The inverse is Newton's iteration from the least-squares affine. `k` is ignored.
+ */
+export function fitPolynomial(order: 1 | 2 | 3, controls: readonly Control[], method = `polynomial${order}`): Transform {
+  const terms = fullPolynomial(order);
+  const m = terms.size;
+  const c = prepareCompare(method, controls, m, `${m} terms each in X and Y`);
+  const n = c.length;
+  const f = frameOf(c.S, c.t);
+  const design = new Float64Array(n * m), bx = new Float64Array(n), by = new Float64Array(n);
+  for (let i = 0; i < n; i++) {
+    terms.row((c.S[i]! - f.cx) / f.scale, (c.t[i]! - f.cy) / f.scale, design, i * m);
+    bx[i] = c.X[i]!;
+    by[i] = c.Y[i]!;
+  }
+  const r = solveChecked(method, design, n, m, [bx, by], `${COLLINEAR_WHY}, or on too few lines for order ${order}`);
+  const coef = new Float64Array(2 * m);
+  coef.set(r.x[0]!, 0);
+  coef.set(r.x[1]!, m);
+  const g = new Float64Array(3);
+  const inv = 1 / f.scale;
+  const forward = (S: number, t: number, w: Float64Array, jac: boolean) => {
+    const s = (S - f.cx) * inv, u = (t - f.cy) * inv;
+    terms.evaluate(coef, 0, s, u, g, jac);
+    w[0] = g[0]!;
+    w[2] = g[1]! * inv;
+    w[3] = g[2]! * inv;
+    terms.evaluate(coef, m, s, u, g, jac);
+    w[1] = g[0]!;
+    w[4] = g[1]! * inv;
+    w[5] = g[2]! * inv;
+  };
+  // Rank is fine here, so the affine (a sub-model) is too; its inverse starts Newton.
+  const start: Affine = affineLeastSquares(method, c).map;
+  // k: the cross-track scale at the controls' centroid.
+  const w = new Float64Array(6);
+  forward(f.cx, f.cy, w, true);
+  return smoothTransform({
+    model: method,
+    forward,
+    start,
+    extent: f.scale,
+    range: sRange(c),
+    diagnostics: Object.freeze({
+      model: method,
+      k: Math.hypot(w[3]!, w[5]!),
+      condition: r.condition,
+      warnings: Object.freeze(r.warnings),
+      details: Object.freeze({ order, terms: m, frame: f }),
+    }),
+  });
+}
+
+/** The full quadratic (6 terms each for X and Y), as `gdaltransform -order 2`. */
+export function fitPolynomial2(controls: readonly Control[], _options: FitOptions = {}): Transform {
+  return fitPolynomial(2, controls);
+}
+
+/** The full cubic (10 terms each for X and Y), as `gdaltransform -order 3`. */
+export function fitPolynomial3(controls: readonly Control[], _options: FitOptions = {}): Transform {
+  return fitPolynomial(3, controls);
+}

@@ -1,0 +1,56 @@
+import type { Diagnostics, MapPoint, StripPoint, Transform } from "../types";
+import type { Affine } from "./affine-map";
+import { type Forward, newtonInverse } from "./newton";
+
+/** What a smooth (non-affine) comparison method hands to `smoothTransform`. */
+export interface SmoothSpec {
+  readonly model: string;
+  readonly forward: Forward;
+  /** An affine approximation whose closed-form inverse starts Newton's iteration. */
+  readonly start: Affine;
+  /** The controls' strip extent, the scale of Newton's step tolerance. */
+  readonly extent: number;
+  readonly range: readonly [number, number];
+  readonly diagnostics: Diagnostics;
+}
+
+/**
+ * A frozen `Transform` for a smooth forward map with its Jacobian. The inverse is Newton's
+ * iteration (`newtonInverse`); where it fails the point comes back as NaN, flagged extrapolated.
+ * Scratch arrays belong to the transform, so the batch forms allocate nothing per point.
+ */
+export function smoothTransform(spec: SmoothSpec): Transform {
+  const { model, forward, start, extent, range, diagnostics } = spec;
+  const [lo, hi] = range;
+  const w = new Float64Array(6), st = new Float64Array(2);
+  const outside = (S: number) => !(S >= lo && S <= hi);
+  return Object.freeze({
+    model,
+    range,
+    diagnostics,
+    toMap(S: number, t: number): MapPoint {
+      forward(S, t, w, false);
+      return { X: w[0]!, Y: w[1]!, extrapolated: outside(S) };
+    },
+    toImage(X: number, Y: number): StripPoint {
+      newtonInverse(forward, start, extent, X, Y, st, w);
+      return { S: st[0]!, t: st[1]!, extrapolated: outside(st[0]!) };
+    },
+    toMapInto(Sa: Float64Array, ta: Float64Array, Xa: Float64Array, Ya: Float64Array, flags?: Uint8Array) {
+      for (let p = 0; p < Sa.length; p++) {
+        forward(Sa[p]!, ta[p]!, w, false);
+        Xa[p] = w[0]!;
+        Ya[p] = w[1]!;
+        if (flags) flags[p] = outside(Sa[p]!) ? 1 : 0;
+      }
+    },
+    toImageInto(Xa: Float64Array, Ya: Float64Array, Sa: Float64Array, ta: Float64Array, flags?: Uint8Array) {
+      for (let p = 0; p < Xa.length; p++) {
+        newtonInverse(forward, start, extent, Xa[p]!, Ya[p]!, st, w);
+        Sa[p] = st[0]!;
+        ta[p] = st[1]!;
+        if (flags) flags[p] = outside(st[0]!) ? 1 : 0;
+      }
+    },
+  });
+}

@@ -1,12 +1,21 @@
 /** Named tolerances and caps for the comparison methods. Each says why it has its value. */
 
 /**
- * Warn above this 2-norm condition number (inputs centred and isotropically scaled). Map picks
- * are good to about 1e-3 of the control set's extent; beyond 1e3 that noise can grow to the
- * size of the fitted coefficients. Measured: 12 controls spread in 2-D give 1.6 (affine) to
- * ~90 (cubic); Table 1's derenyi1974 and leberl1972 give 3.9e3 and 2.1e4.
+ * Warn above this 2-norm condition number of a least-squares design (inputs centred and
+ * isotropically scaled). Map picks are good to about 1e-3 of the control set's extent; beyond
+ * 1e3 that noise can grow to the size of the fitted coefficients. Measured on 12 controls
+ * spread in 2-D: helmert 1, affine 2.2, quadratic 8.2, cubic 34-190, derenyi1974 5.5; on
+ * Table 1's five: derenyi1974 3.7e3, leberl1972 1.5e4.
  */
 export const ILL_CONDITIONED = 1e3;
+
+/**
+ * Warn above this condition number of the thin-plate spline's interpolation matrix. It grows
+ * with the number and closeness of controls however well they spread (measured: 2e2-2e3 for
+ * 12-16 controls, 1e4-2e5 for 30-100, 1e6 for 200), so the least-squares threshold does not
+ * apply; beyond 1e8 half of double precision's 16 digits are gone.
+ */
+export const TPS_ILL_CONDITIONED = 1e8;
 
 /**
  * Singular values below this fraction of the largest count as zero (rank-deficient, refused):

@@ -14,7 +14,7 @@ export const fmtCond = (c: number) => (Number.isFinite(c) ? c.toPrecision(2) : "
  * Solve the design (row-major m x n, built on centred and isotropically scaled inputs) for
  * each right-hand side. Refuses, naming the method, when there are fewer equations than
  * parameters or the design is rank-deficient (`why` says what that means for this method);
- * warns when the condition number exceeds ILL_CONDITIONED.
+ * warns when the condition number exceeds `threshold`.
  */
 export function solveChecked(
   method: string,
@@ -23,6 +23,7 @@ export function solveChecked(
   n: number,
   rhs: readonly Float64Array[],
   why: string,
+  threshold = ILL_CONDITIONED,
 ): CheckedSolve {
   if (m < n) throw new FitError(`${method}: ${n} parameters but only ${m} equations: the system is singular`);
   const r = lstsq(design, m, n, rhs);
@@ -32,9 +33,9 @@ export function solveChecked(
     );
   }
   const warnings =
-    r.condition > ILL_CONDITIONED
+    r.condition > threshold
       ? [
-          `${method}: the fit is ill-conditioned (condition ${fmtCond(r.condition)} > ${ILL_CONDITIONED}): ` +
+          `${method}: the fit is ill-conditioned (condition ${fmtCond(r.condition)} > ${fmtCond(threshold)}): ` +
             `small errors in the controls can move the result far, above all away from the controls`,
         ]
       : [];

@@ -1,6 +1,7 @@
 import type { Control, FitOptions, Transform } from "../types";
 import { FitError } from "../types";
 import { affineLeastSquares } from "./affine";
+import { TPS_ILL_CONDITIONED } from "./constants";
 import { frameOf } from "./frame";
 import { controlLabel, prepareCompare, sRange } from "./prepare";
 import { smoothTransform } from "./smooth-map";
@@ -46,7 +47,7 @@ export function fitTps(controls: readonly Control[], _options: FitOptions = {}):
     bx[i] = c.X[i]!;
     by[i] = c.Y[i]!;
   }
-  const r = solveChecked(method, A, N, N, [bx, by], "the controls lie on one line in the strip, so the spline's affine part is undetermined");
+  const r = solveChecked(method, A, N, N, [bx, by], "the controls lie on one line in the strip, so the spline's affine part is undetermined", TPS_ILL_CONDITIONED);
   const wx = r.x[0]!, wy = r.x[1]!;
   const forward = (S: number, t: number, w: Float64Array, jac: boolean) => {
     const x = (S - f.cx) * inv, y = (t - f.cy) * inv;

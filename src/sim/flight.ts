@@ -1,0 +1,296 @@
+import { seededRng } from "./random";
+
+/**
+ * A SLAR flight integrated from its manoeuvres. Units: km on the map, seconds of time, so
+ * airspeed and wind are in km/s (0.1 km/s = 360 km/h) and turn rates in rad/s. Angles are map
+ * angles from +X counterclockwise (positive turns are to the left).
+ */
+
+/** A map vector or point, km (or km/s for a velocity). */
+export interface Vec {
+  readonly X: number;
+  readonly Y: number;
+}
+
+/**
+ * One leg of the flight. A turn changes the heading by `angle` (rad, + left) at `rate` (rad/s,
+ * > 0); with `rollTime` (s) the turn rate ramps linearly from 0 to `rate` and back at its ends.
+ */
+export type Manoeuvre =
+  | { readonly kind: "straight"; readonly duration: number }
+  | { readonly kind: "turn"; readonly angle: number; readonly rate: number; readonly rollTime?: number };
+
+/**
+ * A smooth random wander added to the heading, 0 at take-off: `terms` (default 3) seeded
+ * sinusoids with periods (s) in `periods` whose amplitudes sum to `amplitude` (rad, the peak).
+ */
+export interface Wander {
+  readonly amplitude: number;
+  readonly periods: readonly [number, number];
+  readonly terms?: number;
+  readonly seed: number;
+}
+
+/** Everything that defines a flight. Optional fields say their default. */
+export interface FlightSpec {
+  /** Heading at take-off (rad). */
+  readonly heading: number;
+  /** True airspeed (km/s), > |wind|. */
+  readonly airspeed: number;
+  readonly manoeuvres: readonly Manoeuvre[];
+  /** Map position at take-off (km), default (0, 0). */
+  readonly start?: Vec;
+  /** Steady wind: the air's velocity over the ground (km/s, the way it blows to), default 0. */
+  readonly wind?: Vec;
+  readonly wander?: Wander;
+  /** Film S units per km over the ground, default 1. */
+  readonly filmScale?: number;
+  /** Fractional change of the film scale from take-off to landing, linear in time, default 0. */
+  readonly filmDrift?: number;
+  /** k: map km per image t unit, default 1. */
+  readonly crossScale?: number;
+  /** Largest integration step (s), default DEFAULT_STEP. */
+  readonly maxStep?: number;
+}
+
+/** An image point with the time `T` (s) at which it was imaged. */
+export interface ImagePoint {
+  readonly S: number;
+  readonly t: number;
+  readonly T: number;
+}
+
+/** An integrated flight: immutable, with exact forward (image -> map) and inverse truth. */
+export interface Flight {
+  readonly spec: FlightSpec;
+  /** Flight time (s), film S at take-off and landing, and the number of integration steps. */
+  readonly duration: number;
+  readonly sRange: readonly [number, number];
+  readonly steps: number;
+  headingAt(T: number): number;
+  /** d heading / dT (rad/s): manoeuvres plus wander. */
+  turnRateAt(T: number): number;
+  positionAt(T: number): Vec;
+  groundVelocityAt(T: number): Vec;
+  /** Track angle minus heading (rad): atan2(W . n, V + W . h) for heading h, left normal n. */
+  crabAt(T: number): number;
+  /** Distance flown over the ground since take-off (km). */
+  distanceAt(T: number): number;
+  sAt(T: number): number;
+  /** The time at which the film reads S; RangeError outside sRange. */
+  timeAt(S: number): number;
+  /** Image (S, t) -> map: position(T) + k t (-sin psi, cos psi), T the time at which the film reads S. */
+  toMap(S: number, t: number): Vec;
+  /** Map -> image: the abeam time (P - position) . heading = 0 with the shortest range; undefined if never abeam. */
+  toImage(X: number, Y: number): ImagePoint | undefined;
+}
+
+/** Default step (s). Gauss-Legendre panels of 1 s err ~h^7 psi'^6 V / 2e6: ~1e-17 km at 3 deg/s. */
+export const DEFAULT_STEP = 1;
+/** Root-finding stops when Newton's step is below this times the flight time (s): 1.5e-12 km at 0.1 km/s over 1500 s, above round-off in T. */
+const ROOT_TOL = 1e-14;
+/** Cap on safeguarded Newton iterations; bisection alone shrinks a 1 s bracket below 1e-18 s in 60. */
+const ROOT_MAX_ITER = 60;
+
+// Three-point Gauss-Legendre on [0, 1]: exact for polynomials of degree 5. The velocity depends on
+// time only, so integrating the flight is a quadrature (RK4 would reduce to Simpson's rule).
+const GL_X = [0.5 - Math.sqrt(0.15), 0.5, 0.5 + Math.sqrt(0.15)] as const;
+const GL_W = [5 / 18, 8 / 18, 5 / 18] as const;
+
+/** A piece of the manoeuvre heading: psi = psi0 + rate0 tau + accel tau^2 / 2, tau = T - t0. */
+type Phase = { readonly t0: number; readonly psi0: number; readonly rate0: number; readonly accel: number };
+
+function buildPhases(ms: readonly Manoeuvre[]): { phases: Phase[]; duration: number } {
+  const phases: Phase[] = [];
+  let t = 0, psi = 0;
+  const push = (dur: number, rate0: number, accel: number) => {
+    phases.push({ t0: t, psi0: psi, rate0, accel });
+    psi += rate0 * dur + 0.5 * accel * dur * dur;
+    t += dur;
+  };
+  ms.forEach((m, i) => {
+    const bad = (what: string) => new RangeError(`manoeuvre ${i} (${m.kind}): ${what}`);
+    if (m.kind === "straight") {
+      if (!(m.duration > 0)) throw bad(`duration must be > 0, got ${m.duration}`);
+      return push(m.duration, 0, 0);
+    }
+    const roll = m.rollTime ?? 0, r = Math.sign(m.angle) * m.rate;
+    if (!(m.rate > 0) || !(roll >= 0) || !(r !== 0)) throw bad(`needs angle != 0, rate > 0, rollTime >= 0; got ${m.angle}, ${m.rate}, ${roll}`);
+    // The two roll ramps turn rate * roll between them; the hold at full rate does the rest.
+    const hold = Math.abs(m.angle) / m.rate - roll;
+    if (hold < -1e-12 * roll) throw bad(`${m.angle} rad at ${m.rate} rad/s is too short for ${roll} s roll-in and roll-out`);
+    if (roll > 0) push(roll, 0, r / roll);
+    if (hold > 0) push(hold, r, 0);
+    if (roll > 0) push(roll, r, -r / roll);
+  });
+  if (phases.length === 0) throw new RangeError("a flight needs at least one manoeuvre");
+  return { phases, duration: t };
+}
+
+/** Largest i in [0, n - 1] with a[stride i + at] <= x (0 when none): the phase or table step holding x. */
+function floorIndex(a: ArrayLike<number>, x: number, n: number, stride = 1, at = 0): number {
+  let lo = 0, hi = n;
+  while (hi - lo > 1) {
+    const mid = (lo + hi) >> 1;
+    if (a[stride * mid + at]! <= x) lo = mid;
+    else hi = mid;
+  }
+  return lo;
+}
+
+/** Safeguarded Newton in [lo, hi], a bracket of a sign change of f; fd gives f and f'. */
+function solve(fd: (T: number) => readonly [number, number], lo: number, hi: number, T: number, rising: boolean, tol: number) {
+  for (let it = 0; it < ROOT_MAX_ITER; it++) {
+    const [v, dv] = fd(T);
+    if (v === 0) return T;
+    if (v > 0 === rising) hi = T;
+    else lo = T;
+    const next = T - v / dv;
+    // A converged step may land on the bracket's end, which is T itself: accept it before bisecting.
+    if (Math.abs(next - T) <= tol) return next;
+    T = next > lo && next < hi ? next : 0.5 * (lo + hi);
+  }
+  return T;
+}
+
+/**
+ * Integrate a flight. Ground velocity = V (cos psi, sin psi) + W; the film runs at
+ * filmScale (1 + filmDrift T / duration) |ground velocity|; the beam is perpendicular to the
+ * heading (the fuselage), not to the track. The step grid is aligned with every manoeuvre's
+ * phase boundaries, where the turn rate has a kink, so each panel integrates a smooth function.
+ *
+ * @example
+ * const f = simulateFlight({ heading: 0, airspeed: 0.1, wind: { X: 0, Y: 0.006 },
+ *   manoeuvres: [{ kind: "straight", duration: 1300 }] });
+ * f.crabAt(0);       // atan2(0.006, 0.1) ~ 3.4 deg
+ * f.toMap(50, 10);   // the map point imaged 10 km left of the flight at S = 50
+ */
+export function simulateFlight(spec: FlightSpec): Flight {
+  const { heading, airspeed: V } = spec;
+  const start = spec.start ?? { X: 0, Y: 0 };
+  const W = spec.wind ?? { X: 0, Y: 0 };
+  const filmScale = spec.filmScale ?? 1, drift = spec.filmDrift ?? 0, k = spec.crossScale ?? 1, maxStep = spec.maxStep ?? DEFAULT_STEP;
+  if (!(V > 0) || !(Math.hypot(W.X, W.Y) < V)) throw new RangeError(`need airspeed > |wind|, got ${V} and (${W.X}, ${W.Y})`);
+  if (!(filmScale > 0) || !(drift > -1) || !(k > 0) || !(maxStep > 0)) {
+    throw new RangeError(`need filmScale > 0, filmDrift > -1, crossScale > 0, maxStep > 0; got ${filmScale}, ${drift}, ${k}, ${maxStep}`);
+  }
+  const { phases, duration } = buildPhases(spec.manoeuvres);
+  const starts = phases.map((p) => p.t0);
+
+  // Wander terms a sin(w T + phi), taken relative to take-off; the amplitudes sum to the peak.
+  const wv = spec.wander, rng = seededRng(wv?.seed ?? 0);
+  const weights = Array.from({ length: wv ? (wv.terms ?? 3) : 0 }, () => rng.uniform(0.5, 1));
+  const total = weights.reduce((a, b) => a + b, 0);
+  const wander = weights.map((u) => {
+    const w = (2 * Math.PI) / rng.uniform(wv!.periods[0], wv!.periods[1]);
+    return { a: (wv!.amplitude * u) / total, w, phi: rng.uniform(0, 2 * Math.PI) };
+  });
+  const headingAt = (T: number): number => {
+    const p = phases[floorIndex(starts, T, phases.length)]!;
+    const tau = T - p.t0;
+    let psi = heading + p.psi0 + p.rate0 * tau + 0.5 * p.accel * tau * tau;
+    for (const { a, w, phi } of wander) psi += a * (Math.sin(w * T + phi) - Math.sin(phi));
+    return psi;
+  };
+  const turnRateAt = (T: number) => {
+    const p = phases[floorIndex(starts, T, phases.length)]!;
+    let rate = p.rate0 + p.accel * (T - p.t0);
+    for (const { a, w, phi } of wander) rate += a * w * Math.cos(w * T + phi);
+    return rate;
+  };
+  const filmRate = (T: number, speed: number) => filmScale * (1 + (drift * T) / duration) * speed;
+
+  // Integrate X, Y, distance and S over [a, b] (inside one step) and add them into acc.
+  const panel = (a: number, b: number, acc: Float64Array) => {
+    const h = b - a;
+    for (let j = 0; j < 3; j++) {
+      const T = a + GL_X[j]! * h, psi = headingAt(T), w = GL_W[j]! * h;
+      const vx = V * Math.cos(psi) + W.X, vy = V * Math.sin(psi) + W.Y, speed = Math.hypot(vx, vy);
+      acc[0]! += w * vx;
+      acc[1]! += w * vy;
+      acc[2]! += w * speed;
+      acc[3]! += w * filmRate(T, speed);
+    }
+  };
+  const times: number[] = [0];
+  phases.forEach((p, i) => {
+    const t1 = i + 1 < phases.length ? phases[i + 1]!.t0 : duration;
+    const n = Math.max(1, Math.ceil((t1 - p.t0) / maxStep));
+    for (let j = 1; j <= n; j++) times.push(j === n ? t1 : p.t0 + (j * (t1 - p.t0)) / n);
+  });
+  const N = times.length, tT = Float64Array.from(times);
+  // Node states, 4 per node: X, Y, ground distance, S. Headings at the nodes for the abeam scan.
+  const tab = new Float64Array(4 * N), tPsi = tT.map(headingAt), acc = new Float64Array(4);
+  tab.set([start.X, start.Y]);
+  for (let i = 0; i + 1 < N; i++) {
+    acc.set(tab.subarray(4 * i, 4 * i + 4));
+    panel(tT[i]!, tT[i + 1]!, acc);
+    tab.set(acc, 4 * i + 4);
+  }
+  const s0 = tab[3]!, s1 = tab[4 * N - 1]!, tol = ROOT_TOL * Math.max(1, duration);
+
+  // State (X, Y, distance, S) at time T: from the step's start node, one panel (no kink inside).
+  const stateAt = (T: number) => {
+    if (!(T >= 0 && T <= duration)) throw new RangeError(`T = ${T} s lies outside the flight [0, ${duration}]`);
+    const i = floorIndex(tT, T, N - 1);
+    acc.set(tab.subarray(4 * i, 4 * i + 4));
+    if (T > tT[i]!) panel(tT[i]!, T, acc);
+    return acc;
+  };
+  const groundVelocityAt = (T: number): Vec => {
+    const psi = headingAt(T);
+    return { X: V * Math.cos(psi) + W.X, Y: V * Math.sin(psi) + W.Y };
+  };
+  const positionAt = (T: number): Vec => {
+    const a = stateAt(T);
+    return { X: a[0]!, Y: a[1]! };
+  };
+  const sAt = (T: number) => stateAt(T)[3]!;
+  const timeAt = (S: number) => {
+    if (!(S >= s0 && S <= s1)) throw new RangeError(`S = ${S} lies outside the film [${s0}, ${s1}]`);
+    const i = floorIndex(tab, S, N - 1, 4, 3), lo = tT[i]!, hi = tT[i + 1]!;
+    const guess = lo + ((S - tab[4 * i + 3]!) / (tab[4 * i + 7]! - tab[4 * i + 3]!)) * (hi - lo);
+    const fd = (T: number) => {
+      const v = groundVelocityAt(T);
+      return [sAt(T) - S, filmRate(T, Math.hypot(v.X, v.Y))] as const;
+    };
+    return solve(fd, lo, hi, guess, true, tol);
+  };
+  const toMap = (S: number, t: number): Vec => {
+    const T = timeAt(S), psi = headingAt(T), a = stateAt(T);
+    return { X: a[0]! - k * t * Math.sin(psi), Y: a[1]! + k * t * Math.cos(psi) };
+  };
+  const toImage = (X: number, Y: number): ImagePoint | undefined => {
+    // Offsets of P from the aircraft at T: along the heading g (zero when abeam) and to the left r.
+    let r = 0;
+    const fd = (T: number) => {
+      const a = stateAt(T), psi = headingAt(T), c = Math.cos(psi), s = Math.sin(psi), dx = X - a[0]!, dy = Y - a[1]!;
+      r = dy * c - dx * s;
+      // g' = -(ground velocity . heading) + psi' r
+      return [dx * c + dy * s, -(V + W.X * c + W.Y * s) + turnRateAt(T) * r] as const;
+    };
+    let best: ImagePoint | undefined;
+    const gAt = (i: number) => (i < N ? (X - tab[4 * i]!) * Math.cos(tPsi[i]!) + (Y - tab[4 * i + 1]!) * Math.sin(tPsi[i]!) : NaN);
+    for (let i = 0, gPrev = gAt(0); i < N; i++) {
+      const gNext = gAt(i + 1), lo = tT[i]!, hi = tT[i + 1]!;
+      let T: number | undefined;
+      if (gPrev === 0) T = lo;
+      else if (gPrev * gNext < 0) T = solve(fd, lo, hi, lo + (gPrev / (gPrev - gNext)) * (hi - lo), gPrev < 0, tol);
+      gPrev = gNext;
+      if (T === undefined) continue;
+      fd(T);
+      if (best === undefined || Math.abs(r / k) < Math.abs(best.t)) best = { S: acc[3]!, t: r / k, T };
+    }
+    return best;
+  };
+
+  return {
+    spec, duration, sRange: [s0, s1], steps: N - 1,
+    headingAt, turnRateAt, positionAt, groundVelocityAt, sAt, timeAt, toMap, toImage,
+    crabAt: (T) => {
+      const psi = headingAt(T), c = Math.cos(psi), s = Math.sin(psi);
+      return Math.atan2(-W.X * s + W.Y * c, V + W.X * c + W.Y * s);
+    },
+    distanceAt: (T) => stateAt(T)[2]!,
+  };
+}

@@ -4,7 +4,7 @@
  * Warn above this 2-norm condition number of a least-squares design (inputs centred and
  * isotropically scaled). Map picks are good to about 1e-3 of the control set's extent; beyond
  * 1e3 that noise can grow to the size of the fitted coefficients. Measured on 12 controls
- * spread in 2-D: helmert 1, affine 2.2, quadratic 8.2, cubic 34-190, derenyi1974 5.5; on
+ * spread in 2-D: helmert 1, affine 2.2, quadratic 8.1, cubic 37-190, derenyi1974 5.5; on
  * Table 1's five: derenyi1974 3.7e3, leberl1972 1.5e4.
  */
 export const ILL_CONDITIONED = 1e3;

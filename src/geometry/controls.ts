@@ -17,9 +17,10 @@ const label = (c: Control, i: number) => (c.id === "" ? `control #${i + 1}` : `c
 
 /**
  * Check and sort the enabled controls. Fails, naming the control, on non-finite numbers,
- * duplicate S, coincident map points, or fewer than `min` enabled controls.
+ * duplicate S (unless `distinctS` is false), coincident map points, or fewer than `min` enabled
+ * controls.
  */
-export function prepareControls(controls: readonly Control[], min = 2): PreparedControls {
+export function prepareControls(controls: readonly Control[], min = 2, distinctS = true): PreparedControls {
   const order: number[] = [];
   controls.forEach((c, i) => {
     for (const key of ["S", "t", "X", "Y"] as const) {
@@ -42,7 +43,7 @@ export function prepareControls(controls: readonly Control[], min = 2): Prepared
   const tol = COINCIDENT_REL * Math.max(extent, 1e-300);
   for (let j = 1; j < n; j++) {
     const a = controls[order[j - 1]!]!, b = controls[order[j]!]!;
-    if (S[j] === S[j - 1]) {
+    if (distinctS && S[j] === S[j - 1]) {
       throw new FitError(`${label(b, order[j]!)}: S = ${b.S} duplicates ${label(a, order[j - 1]!)}`, order[j]);
     }
   }

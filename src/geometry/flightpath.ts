@@ -1,0 +1,264 @@
+import { prepareControls } from "./controls";
+import { flightpathTransform } from "./flightpath-map";
+import { type Solution, type System, solveSystem } from "./flightpath-system";
+import { roughnessMatrix, splineAt, splineSecondDerivatives } from "./spline";
+import { type Control, type FitOptions, FitError, type Transform } from "./types";
+
+/** Estimate k and crab only when the controls' t spans this fraction of their S range. */
+export const ESTIMATE_T_SPREAD = 0.05;
+/** Smoothing weights tried by generalised cross-validation (dimensionless, per unit knot spacing). */
+export const SMOOTHING_GRID = [1e-6, 1e-5, 1e-4, 1e-3, 1e-2, 1e-1, 1, 10] as const;
+/** Cross-validate the smoothing only up to this many knots: the hat trace costs O(knots^3). */
+export const GCV_MAX_KNOTS = 100;
+/** Leave-one-out refits only up to this many controls. */
+export const LOO_MAX_CONTROLS = 200;
+/** Fixed-point iterations on the path directions; they converge in a handful. */
+const MAX_DIRECTION_ITERATIONS = 30;
+const DIRECTION_TOLERANCE = 1e-14;
+/** A leave-one-out error this many times the others' RMS marks a control that disagrees. */
+const DISAGREEMENT_FACTOR = 4;
+/** Condition number above which the fit warns. */
+const ILL_CONDITIONED = 1e10;
+
+/** flightpath's options. */
+export interface FlightpathOptions extends FitOptions {
+  /** Fix the crab angle (radians, track minus heading) instead of estimating it. */
+  readonly crab?: number;
+  /** Fix the smoothing weight instead of choosing it by cross-validation. */
+  readonly smoothing?: number;
+  /** Skip the leave-one-out refits (used by the refits themselves). */
+  readonly skipLeaveOneOut?: boolean;
+}
+
+/** Per-control figures of a flightpath fit, in the caller's order. */
+export interface FlightpathControlFit {
+  readonly id: string;
+  readonly enabled: boolean;
+  /** Distance from the control's map position to where the fit puts it (map units). */
+  readonly residual: number;
+  /** The same with the control left out of the fit; NaN where it could not be refitted. */
+  readonly leaveOneOut: number;
+}
+
+type Mode = "both" | "k" | "crab" | "fixed";
+
+/**
+ * The default model: a smooth flight path P(S) (natural cubic splines, penalised least squares
+ * with the weight chosen by generalised cross-validation), and the beam square to the heading,
+ * so that a target lies at P(S) + k t (cos c n + sin c τ) with c the crab angle. k and c are
+ * estimated when the controls spread across the swath, else taken as given (k = 1, c = 0).
+ * Heading-invariant: any flight direction, U-turns included.
+ */
+export function fitFlightpath(controls: readonly Control[], options: FlightpathOptions = {}): Transform {
+  if (options.k !== undefined && !(Number.isFinite(options.k) && options.k > 0)) {
+    throw new FitError(`k must be a positive number, got ${options.k}`);
+  }
+  const c = prepareControls(controls, 2, false);
+  const n = c.length;
+  const knotList: number[] = [];
+  const knotOf = new Int32Array(n);
+  for (let i = 0; i < n; i++) {
+    if (i === 0 || c.S[i]! !== c.S[i - 1]!) knotList.push(c.S[i]!);
+    knotOf[i] = knotList.length - 1;
+  }
+  const m = knotList.length;
+  if (m < 2) throw new FitError(`flightpath needs controls at two or more different S; all ${n} are at S = ${c.S[0]}`);
+  const knots = Float64Array.from(knotList);
+  const spanS = knots[m - 1]! - knots[0]!;
+  const tMin = Math.min(...c.t), tMax = Math.max(...c.t);
+  const spread = tMax - tMin >= ESTIMATE_T_SPREAD * spanS;
+  const mode: Mode = spread ? (options.k === undefined ? (options.crab === undefined ? "both" : "k") : options.crab === undefined ? "crab" : "fixed") : "fixed";
+  const k0 = options.k ?? 1, c0 = options.crab ?? 0;
+
+  // Normalise: map about its centroid in units of its extent; S in units of the mean knot spacing.
+  let cx = 0, cy = 0;
+  for (let i = 0; i < n; i++) { cx += c.X[i]!; cy += c.Y[i]!; }
+  cx /= n; cy /= n;
+  let L = 0;
+  for (let i = 0; i < n; i++) L = Math.max(L, Math.hypot(c.X[i]! - cx, c.Y[i]! - cy));
+  const hS = spanS / (m - 1);
+  const xs = knots.map((s) => (s - knots[0]!) / hS);
+  const q = mode === "both" ? 2 : mode === "fixed" ? 0 : 1;
+  const sys: System = {
+    m, q, knotOf, t: c.t,
+    X: c.X.map((v) => (v - cx) / L), Y: c.Y.map((v) => (v - cy) / L),
+    dx: new Float64Array(q * n), dy: new Float64Array(q * n), fx: new Float64Array(n), fy: new Float64Array(n),
+    K: roughnessMatrix(xs),
+  };
+  // Offsets in normalised map units per unit t.
+  let a = (k0 * Math.cos(c0)) / L, b = (k0 * Math.sin(c0)) / L;
+  const theta = new Float64Array(n);
+  const scratch = new Float64Array(2);
+  // Start from the raw control positions' directions (offsets ignored).
+  const directionsFrom = (px: Float64Array, py: Float64Array): number => {
+    const gx = splineSecondDerivatives(xs, px), gy = splineSecondDerivatives(xs, py);
+    let change = 0;
+    for (let i = 0; i < n; i++) {
+      const j = Math.min(knotOf[i]!, m - 2);
+      splineAt(xs, px, gx, j, xs[knotOf[i]!]!, scratch, 0);
+      const vx = scratch[1]!;
+      splineAt(xs, py, gy, j, xs[knotOf[i]!]!, scratch, 0);
+      const th = Math.atan2(scratch[1]!, vx);
+      change = Math.max(change, Math.abs(Math.atan2(Math.sin(th - theta[i]!), Math.cos(th - theta[i]!))));
+      theta[i] = th;
+    }
+    return change;
+  };
+  const knotMeans = (v: Float64Array) => {
+    const s = new Float64Array(m), w = new Float64Array(m);
+    for (let i = 0; i < n; i++) { s[knotOf[i]!]! += v[i]!; w[knotOf[i]!]! += 1; }
+    return s.map((x, j) => x / w[j]!);
+  };
+  directionsFrom(knotMeans(sys.X), knotMeans(sys.Y));
+
+  const setDirections = () => {
+    for (let i = 0; i < n; i++) {
+      const tx = Math.cos(theta[i]!), ty = Math.sin(theta[i]!);
+      const nx = -ty, ny = tx;
+      if (mode === "both") {
+        sys.dx[i] = nx; sys.dy[i] = ny; sys.dx[n + i] = tx; sys.dy[n + i] = ty;
+      } else if (mode === "k") {
+        sys.dx[i] = Math.cos(c0) * nx + Math.sin(c0) * tx; sys.dy[i] = Math.cos(c0) * ny + Math.sin(c0) * ty;
+      } else if (mode === "crab") {
+        sys.dx[i] = tx; sys.dy[i] = ty;
+        sys.fx[i] = a * nx; sys.fy[i] = a * ny;
+      } else {
+        sys.fx[i] = a * nx + b * tx; sys.fy[i] = a * ny + b * ty;
+      }
+    }
+  };
+  const readOffsets = (u: Float64Array) => {
+    if (mode === "both") { a = u[2 * m]!; b = u[2 * m + 1]!; }
+    else if (mode === "k") { a = u[2 * m]! * Math.cos(c0); b = u[2 * m]! * Math.sin(c0); }
+    else if (mode === "crab") {
+      b = u[2 * m]!;
+      const kk = k0 / L;
+      a = Math.sqrt(Math.max(kk * kk - b * b, 0));
+    }
+  };
+  const iterate = (mu: number): Solution | undefined => {
+    let sol: Solution | undefined;
+    for (let it = 0; it < MAX_DIRECTION_ITERATIONS; it++) {
+      setDirections();
+      sol = solveSystem(sys, mu, false);
+      if (!sol) return undefined;
+      readOffsets(sol.u);
+      if (directionsFrom(sol.u.subarray(0, m), sol.u.subarray(m, 2 * m)) < DIRECTION_TOLERANCE) break;
+    }
+    return sol;
+  };
+
+  let mu = options.smoothing ?? SMOOTHING_GRID[0];
+  let sol = iterate(mu);
+  if (!sol) {
+    throw new FitError(
+      mode === "fixed"
+        ? "flightpath: the controls do not determine a path (singular system)"
+        : "flightpath: the controls do not determine k and the crab angle; give k (--k) or spread controls across the swath",
+    );
+  }
+  let gcv: { mu: number; score: number; edf: number }[] = [];
+  if (options.smoothing === undefined && m <= GCV_MAX_KNOTS) {
+    // Generalised cross-validation on the converged directions: 2n RSS / (2n - edf)^2.
+    setDirections();
+    gcv = SMOOTHING_GRID.flatMap((w) => {
+      const s = solveSystem(sys, w, true);
+      const dof = 2 * n - (s?.edf ?? 2 * n);
+      return s && dof > 0.5 ? [{ mu: w, score: (2 * n * s.rss) / (dof * dof), edf: s.edf! }] : [];
+    });
+    const best = gcv.reduce<(typeof gcv)[number] | undefined>((acc, g) => (acc === undefined || g.score < acc.score * (1 - 1e-9) ? g : acc), undefined);
+    if (best && best.mu !== mu) {
+      mu = best.mu;
+      sol = iterate(mu) ?? sol;
+    }
+  }
+  void gcv;
+  return finish(controls, options, { c, knots, sys, sol, mu, a: a * L, b: b * L, L, cx, cy, mode, n, m });
+}
+
+interface Fitted {
+  c: ReturnType<typeof prepareControls>;
+  knots: Float64Array;
+  sys: System;
+  sol: Solution;
+  mu: number;
+  a: number;
+  b: number;
+  L: number;
+  cx: number;
+  cy: number;
+  mode: Mode;
+  n: number;
+  m: number;
+}
+
+function finish(controls: readonly Control[], options: FlightpathOptions, f: Fitted): Transform {
+  const { knots, sol, L, cx, cy, m, n, mode } = f;
+  const px = Float64Array.from(sol.u.subarray(0, m), (v) => v * L + cx);
+  const py = Float64Array.from(sol.u.subarray(m, 2 * m), (v) => v * L + cy);
+  const k = Math.hypot(f.a, f.b), crab = Math.atan2(f.b, f.a);
+  const dof = 2 * n - 2 * m - (mode === "both" ? 2 : mode === "fixed" ? 0 : 1);
+  const warnings: string[] = [];
+  if (mode === "fixed" && options.k === undefined) {
+    warnings.push("k and the crab angle are not constrained: every control lies near one line along the flight. Using k = 1 and no crab; add controls far off the flight line to estimate them.");
+  }
+  if (sol.factor.condition > ILL_CONDITIONED) warnings.push(`the fit is ill-conditioned (condition number ${sol.factor.condition.toExponential(1)})`);
+  const placeholder = { model: "flightpath", k, condition: sol.factor.condition, warnings: [], details: {} };
+  const transform = flightpathTransform(knots, px, py, f.a, f.b, placeholder);
+  const perControl: FlightpathControlFit[] = controls.map((ctl, i) => {
+    const p = transform.toMap(ctl.S, ctl.t);
+    const residual = Math.hypot(p.X - ctl.X, p.Y - ctl.Y);
+    let leaveOneOut = NaN;
+    if (ctl.enabled === false) leaveOneOut = residual;
+    else if (!options.skipLeaveOneOut && n <= LOO_MAX_CONTROLS) {
+      try {
+        const rest = controls.map((d, j) => (j === i ? { ...d, enabled: false } : d));
+        const fixed: FlightpathOptions = { ...options, smoothing: f.mu, skipLeaveOneOut: true };
+        const q = fitFlightpath(rest, fixed).toMap(ctl.S, ctl.t);
+        leaveOneOut = Math.hypot(q.X - ctl.X, q.Y - ctl.Y);
+      } catch {
+        leaveOneOut = NaN;
+      }
+    }
+    return { id: ctl.id, enabled: ctl.enabled !== false, residual, leaveOneOut };
+  });
+  const loo = perControl.filter((p) => p.enabled && Number.isFinite(p.leaveOneOut));
+  for (const p of loo) {
+    const others = loo.filter((o) => o !== p);
+    if (others.length < 3) break;
+    const rms = Math.sqrt(others.reduce((s, o) => s + o.leaveOneOut ** 2, 0) / others.length);
+    if (p.leaveOneOut > DISAGREEMENT_FACTOR * rms && rms > 0) {
+      warnings.push(`control ${p.id} disagrees with the rest: left out, it is missed by ${p.leaveOneOut.toPrecision(3)} map units, ${(p.leaveOneOut / rms).toFixed(1)} times the others' typical miss`);
+    }
+  }
+  // Uncertainty of k and crab from the residual variance, where the fit has redundancy to spare.
+  let kSd = NaN, crabSd = NaN;
+  if (mode !== "fixed" && dof > 0) {
+    const d = 2 * m + f.sys.q;
+    const inv = sol.factor.inverse();
+    const sigma2 = sol.rss / dof;
+    if (mode === "both") {
+      const A = f.a / L, B = f.b / L, kk = Math.hypot(A, B);
+      const vaa = inv[(2 * m) * d + 2 * m]! * sigma2, vbb = inv[(2 * m + 1) * d + 2 * m + 1]! * sigma2, vab = inv[(2 * m) * d + 2 * m + 1]! * sigma2;
+      kSd = (Math.sqrt((A * A * vaa + 2 * A * B * vab + B * B * vbb) / (kk * kk)) * L);
+      crabSd = Math.sqrt((B * B * vaa - 2 * A * B * vab + A * A * vbb) / kk ** 4);
+    } else if (mode === "k") kSd = Math.sqrt(inv[(2 * m) * d + 2 * m]! * sigma2) * L;
+    else crabSd = Math.sqrt(inv[(2 * m) * d + 2 * m]! * sigma2) / (k / L);
+  }
+  const estimated = mode === "both" || mode === "k";
+  const diagnostics = Object.freeze({
+    model: "flightpath",
+    k,
+    condition: sol.factor.condition,
+    warnings: Object.freeze(warnings),
+    details: Object.freeze({
+      k: { value: k, sd: kSd, source: estimated ? "estimated" : options.k === undefined ? "assumed" : "given" },
+      crab: { radians: crab, degrees: (crab * 180) / Math.PI, sdDegrees: (crabSd * 180) / Math.PI, source: mode === "both" || mode === "crab" ? "estimated" : options.crab === undefined ? "assumed" : "given" },
+      smoothing: f.mu,
+      knots: m,
+      redundancy: dof,
+      controls: perControl,
+    }),
+  });
+  return flightpathTransform(knots, px, py, f.a, f.b, diagnostics);
+}

@@ -1,0 +1,85 @@
+/**
+ * Natural cubic splines on knots x[0] < ... < x[m-1], in the values-and-second-derivatives form
+ * of Green & Silverman (1994): R γ = Qᵀ p, roughness ∫ P''² = pᵀ Q R⁻¹ Qᵀ p. Linear beyond the ends.
+ */
+
+/** Solve the tridiagonal system R γ = rhs for the interior second derivatives (Thomas algorithm). */
+function solveR(x: Float64Array, rhs: Float64Array, gamma: Float64Array): void {
+  const m = x.length;
+  gamma[0] = 0;
+  gamma[m - 1] = 0;
+  if (m < 3) return;
+  const n = m - 2;
+  const c = new Float64Array(n), d = new Float64Array(n);
+  for (let i = 0; i < n; i++) {
+    const h0 = x[i + 1]! - x[i]!, h1 = x[i + 2]! - x[i + 1]!;
+    const diag = (h0 + h1) / 3, lower = h0 / 6, upper = h1 / 6;
+    const denom = diag - (i > 0 ? lower * c[i - 1]! : 0);
+    c[i] = upper / denom;
+    d[i] = (rhs[i]! - (i > 0 ? lower * d[i - 1]! : 0)) / denom;
+  }
+  for (let i = n - 1; i >= 0; i--) gamma[i + 1] = d[i]! - (i < n - 1 ? c[i]! * gamma[i + 2]! : 0);
+}
+
+/** (Qᵀ p)_i for interior knot i + 1: the divided second difference. */
+function qtp(x: Float64Array, p: Float64Array, out: Float64Array): void {
+  for (let i = 0; i + 2 < x.length; i++) {
+    const h0 = x[i + 1]! - x[i]!, h1 = x[i + 2]! - x[i + 1]!;
+    out[i] = (p[i + 2]! - p[i + 1]!) / h1 - (p[i + 1]! - p[i]!) / h0;
+  }
+}
+
+/** Second derivatives at the knots of the natural spline through values p. */
+export function splineSecondDerivatives(x: Float64Array, p: Float64Array): Float64Array {
+  const gamma = new Float64Array(x.length);
+  const rhs = new Float64Array(Math.max(0, x.length - 2));
+  qtp(x, p, rhs);
+  solveR(x, rhs, gamma);
+  return gamma;
+}
+
+/** The m x m roughness matrix K = Q R⁻¹ Qᵀ (row-major), so that ∫ P''² = pᵀ K p. */
+export function roughnessMatrix(x: Float64Array): Float64Array {
+  const m = x.length;
+  const K = new Float64Array(m * m);
+  const e = new Float64Array(m);
+  for (let j = 0; j < m; j++) {
+    // Column j of K is Q R⁻¹ Qᵀ e_j; and (Q γ)_r is the second difference of γ seen from knot r.
+    e.fill(0);
+    e[j] = 1;
+    const gamma = splineSecondDerivatives(x, e);
+    for (let r = 0; r < m; r++) {
+      let v = 0;
+      if (r >= 2) v += gamma[r - 1]! / (x[r]! - x[r - 1]!);
+      if (r >= 1 && r <= m - 2) v -= gamma[r]! * (1 / (x[r]! - x[r - 1]!) + 1 / (x[r + 1]! - x[r]!));
+      if (r <= m - 3) v += gamma[r + 1]! / (x[r + 1]! - x[r]!);
+      K[r * m + j] = v;
+    }
+  }
+  return K;
+}
+
+/**
+ * Value and first derivative at s of the natural spline (x, p, gamma), written to out[o], out[o+1].
+ * `j` is the interval index (0..m-2) holding s; beyond the ends the spline continues as a line.
+ */
+export function splineAt(x: Float64Array, p: Float64Array, gamma: Float64Array, j: number, s: number, out: Float64Array, o: number): void {
+  const x0 = x[j]!, x1 = x[j + 1]!, h = x1 - x0;
+  const p0 = p[j]!, p1 = p[j + 1]!, g0 = gamma[j]!, g1 = gamma[j + 1]!;
+  const slope = (p1 - p0) / h;
+  if (s < x0 && j === 0) {
+    const d = slope - (h * (2 * g0 + g1)) / 6;
+    out[o] = p0 + d * (s - x0);
+    out[o + 1] = d;
+    return;
+  }
+  if (s > x1 && j === x.length - 2) {
+    const d = slope + (h * (g0 + 2 * g1)) / 6;
+    out[o] = p1 + d * (s - x1);
+    out[o + 1] = d;
+    return;
+  }
+  const A = (x1 - s) / h, B = 1 - A;
+  out[o] = A * p0 + B * p1 + ((A * A * A - A) * g0 + (B * B * B - B) * g1) * ((h * h) / 6);
+  out[o + 1] = slope - ((3 * A * A - 1) / 6) * h * g0 + ((3 * B * B - 1) / 6) * h * g1;
+}

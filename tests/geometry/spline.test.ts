@@ -1,0 +1,51 @@
+import { describe, expect, it } from "vitest";
+import { roughnessMatrix, splineAt, splineSecondDerivatives } from "../../src/geometry/spline";
+
+const knots = Float64Array.from([0, 1, 2.5, 3, 5]);
+
+describe("natural cubic spline", () => {
+  it("reproduces a straight line exactly, with zero roughness", () => {
+    const p = knots.map((x) => 2 * x - 1);
+    const g = splineSecondDerivatives(knots, p);
+    expect([...g].every((v) => Math.abs(v) < 1e-14)).toBe(true);
+    const out = new Float64Array(2);
+    splineAt(knots, p, g, 2, 2.7, out, 0);
+    expect(out[0]).toBeCloseTo(4.4, 13);
+    expect(out[1]).toBeCloseTo(2, 13);
+  });
+
+  it("interpolates, is C2 at the knots and has zero curvature at the ends", () => {
+    const p = Float64Array.from([0, 1, -1, 0.5, 2]);
+    const g = splineSecondDerivatives(knots, p);
+    expect(g[0]).toBe(0);
+    expect(g[4]).toBe(0);
+    const out = new Float64Array(2);
+    for (let j = 0; j < 4; j++) {
+      splineAt(knots, p, g, j, knots[j]!, out, 0);
+      expect(out[0]).toBeCloseTo(p[j]!, 13);
+      if (j > 0) {
+        const left = new Float64Array(2);
+        splineAt(knots, p, g, j - 1, knots[j]!, left, 0);
+        expect(left[1]).toBeCloseTo(out[1]!, 12);
+      }
+    }
+  });
+
+  it("roughness pᵀKp equals ∫P''² by quadrature", () => {
+    const p = Float64Array.from([0, 1, -1, 0.5, 2]);
+    const K = roughnessMatrix(knots);
+    let quad = 0;
+    for (let i = 0; i < 5; i++) for (let j = 0; j < 5; j++) quad += p[i]! * K[i * 5 + j]! * p[j]!;
+    // P'' is linear on each interval between the knots' gammas: ∫ = h (g0² + g0 g1 + g1²) / 3.
+    const g = splineSecondDerivatives(knots, p);
+    let exact = 0;
+    for (let j = 0; j < 4; j++) {
+      const h = knots[j + 1]! - knots[j]!;
+      exact += (h * (g[j]! ** 2 + g[j]! * g[j + 1]! + g[j + 1]! ** 2)) / 3;
+    }
+    expect(quad).toBeCloseTo(exact, 10);
+    expect(exact).toBeGreaterThan(0);
+    // K is symmetric.
+    for (let i = 0; i < 5; i++) for (let j = 0; j < 5; j++) expect(K[i * 5 + j]).toBeCloseTo(K[j * 5 + i]!, 12);
+  });
+});

@@ -91,6 +91,8 @@ export const DEFAULT_STEP = 1;
 const ROOT_TOL = 1e-14;
 /** Cap on safeguarded Newton iterations; bisection alone shrinks a 1 s bracket below 1e-18 s in 60. */
 const ROOT_MAX_ITER = 60;
+/** Shorter roll-ins (s) count as instant: the path moves < V rate MIN_ROLL^2 ~ 1e-15 km, and rate / roll cannot overflow. */
+const MIN_ROLL = 1e-6;
 
 // Three-point Gauss-Legendre on [0, 1]: exact for polynomials of degree 5. The velocity depends on
 // time only, so integrating the flight is a quadrature (RK4 would reduce to Simpson's rule).
@@ -114,8 +116,9 @@ function buildPhases(ms: readonly Manoeuvre[]): { phases: Phase[]; duration: num
       if (!(m.duration > 0)) throw bad(`duration must be > 0, got ${m.duration}`);
       return push(m.duration, 0, 0);
     }
-    const roll = m.rollTime ?? 0, r = Math.sign(m.angle) * m.rate;
-    if (!(m.rate > 0) || !(roll >= 0) || !(r !== 0)) throw bad(`needs angle != 0, rate > 0, rollTime >= 0; got ${m.angle}, ${m.rate}, ${roll}`);
+    const r = Math.sign(m.angle) * m.rate;
+    if (!(m.rate > 0) || !((m.rollTime ?? 0) >= 0) || !(r !== 0)) throw bad(`needs angle != 0, rate > 0, rollTime >= 0; got ${m.angle}, ${m.rate}, ${m.rollTime}`);
+    const roll = (m.rollTime ?? 0) < MIN_ROLL ? 0 : m.rollTime!;
     // The two roll ramps turn rate * roll between them; the hold at full rate does the rest.
     const hold = Math.abs(m.angle) / m.rate - roll;
     if (hold < -1e-12 * roll) throw bad(`${m.angle} rad at ${m.rate} rad/s is too short for ${roll} s roll-in and roll-out`);

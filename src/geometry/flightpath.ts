@@ -157,22 +157,25 @@ export function fitFlightpath(controls: readonly Control[], options: FlightpathO
         : "flightpath: the controls do not determine k and the crab angle; give k (--k) or spread controls across the swath",
     );
   }
-  let gcv: { mu: number; score: number; edf: number }[] = [];
-  if (options.smoothing === undefined && m <= GCV_MAX_KNOTS) {
-    // Generalised cross-validation on the converged directions: 2n RSS / (2n - edf)^2.
+  // Exact interpolation unless the controls over-determine the path (several at one S, or more
+  // than the offsets need): then generalised cross-validation picks the smoothing. With fewer than
+  // that, GCV and leave-one-out choices were measured to be erratic (docs/accuracy.md).
+  const redundancy = 2 * n - 2 * m - q;
+  if (options.smoothing === undefined && redundancy > 0 && m <= GCV_MAX_KNOTS) {
     setDirections();
-    gcv = SMOOTHING_GRID.flatMap((w) => {
+    let best: { mu: number; score: number } | undefined;
+    for (const w of SMOOTHING_GRID) {
       const s = solveSystem(sys, w, true);
       const dof = 2 * n - (s?.edf ?? 2 * n);
-      return s && dof > 0.5 ? [{ mu: w, score: (2 * n * s.rss) / (dof * dof), edf: s.edf! }] : [];
-    });
-    const best = gcv.reduce<(typeof gcv)[number] | undefined>((acc, g) => (acc === undefined || g.score < acc.score * (1 - 1e-9) ? g : acc), undefined);
+      if (!s || !(dof > 0)) continue;
+      const score = (2 * n * s.rss) / (dof * dof);
+      if (best === undefined || score < best.score * (1 - 1e-9)) best = { mu: w, score };
+    }
     if (best && best.mu !== mu) {
       mu = best.mu;
       sol = iterate(mu) ?? sol;
     }
   }
-  void gcv;
   return finish(controls, options, { c, knots, sys, sol, mu, a: a * L, b: b * L, L, cx, cy, mode, n, m });
 }
 

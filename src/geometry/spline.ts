@@ -1,6 +1,8 @@
 /**
- * Natural cubic splines on knots x[0] < ... < x[m-1], in the values-and-second-derivatives form
- * of Green & Silverman (1994): R γ = Qᵀ p, roughness ∫ P''² = pᵀ Q R⁻¹ Qᵀ p. Linear beyond the ends.
+ * Cubic splines on knots x[0] < ... < x[m-1] in the values-and-second-derivatives form of
+ * Green & Silverman (1994), R γ = Qᵀ p, with parabolic runout (γ_0 = γ_1, γ_{m-1} = γ_{m-2})
+ * rather than the natural ends: a natural spline straightens its end intervals, which turns the
+ * heading there and throws far-range targets off on any curved flight. Linear beyond the ends.
  */
 
 /** Solve the tridiagonal system R γ = rhs for the interior second derivatives (Thomas algorithm). */
@@ -13,12 +15,16 @@ function solveR(x: Float64Array, rhs: Float64Array, gamma: Float64Array): void {
   const c = new Float64Array(n), d = new Float64Array(n);
   for (let i = 0; i < n; i++) {
     const h0 = x[i + 1]! - x[i]!, h1 = x[i + 2]! - x[i + 1]!;
-    const diag = (h0 + h1) / 3, lower = h0 / 6, upper = h1 / 6;
+    // Parabolic runout folds the end γ into its neighbour: the first and last rows gain h/6.
+    const diag = (h0 + h1) / 3 + (i === 0 ? h0 / 6 : 0) + (i === n - 1 ? h1 / 6 : 0);
+    const lower = i === 0 ? 0 : h0 / 6, upper = i === n - 1 ? 0 : h1 / 6;
     const denom = diag - (i > 0 ? lower * c[i - 1]! : 0);
     c[i] = upper / denom;
     d[i] = (rhs[i]! - (i > 0 ? lower * d[i - 1]! : 0)) / denom;
   }
   for (let i = n - 1; i >= 0; i--) gamma[i + 1] = d[i]! - (i < n - 1 ? c[i]! * gamma[i + 2]! : 0);
+  gamma[0] = gamma[1]!;
+  gamma[m - 1] = gamma[m - 2]!;
 }
 
 /** (Qᵀ p)_i for interior knot i + 1: the divided second difference. */
@@ -29,7 +35,7 @@ function qtp(x: Float64Array, p: Float64Array, out: Float64Array): void {
   }
 }
 
-/** Second derivatives at the knots of the natural spline through values p. */
+/** Second derivatives at the knots of the spline through values p. */
 export function splineSecondDerivatives(x: Float64Array, p: Float64Array): Float64Array {
   const gamma = new Float64Array(x.length);
   const rhs = new Float64Array(Math.max(0, x.length - 2));
@@ -38,22 +44,35 @@ export function splineSecondDerivatives(x: Float64Array, p: Float64Array): Float
   return gamma;
 }
 
-/** The m x m roughness matrix K = Q R⁻¹ Qᵀ (row-major), so that ∫ P''² = pᵀ K p. */
+/**
+ * The m x m roughness matrix K (row-major), so that ∫ P''² = pᵀ K p: with Γ the map p -> γ and
+ * W the Gram matrix of the piecewise-linear P'', K = Γᵀ W Γ.
+ */
 export function roughnessMatrix(x: Float64Array): Float64Array {
   const m = x.length;
-  const K = new Float64Array(m * m);
+  const cols: Float64Array[] = [];
   const e = new Float64Array(m);
   for (let j = 0; j < m; j++) {
-    // Column j of K is Q R⁻¹ Qᵀ e_j; and (Q γ)_r is the second difference of γ seen from knot r.
     e.fill(0);
     e[j] = 1;
-    const gamma = splineSecondDerivatives(x, e);
-    for (let r = 0; r < m; r++) {
+    cols.push(splineSecondDerivatives(x, e));
+  }
+  // W γ for each column: W_jj = (h_{j-1} + h_j) / 3, W_{j,j+1} = h_j / 6.
+  const Wg = cols.map((g) => {
+    const out = new Float64Array(m);
+    for (let r = 0; r < m - 1; r++) {
+      const h = x[r + 1]! - x[r]!;
+      out[r]! += (h / 3) * g[r]! + (h / 6) * g[r + 1]!;
+      out[r + 1]! += (h / 6) * g[r]! + (h / 3) * g[r + 1]!;
+    }
+    return out;
+  });
+  const K = new Float64Array(m * m);
+  for (let i = 0; i < m; i++) {
+    for (let j = 0; j < m; j++) {
       let v = 0;
-      if (r >= 2) v += gamma[r - 1]! / (x[r]! - x[r - 1]!);
-      if (r >= 1 && r <= m - 2) v -= gamma[r]! * (1 / (x[r]! - x[r - 1]!) + 1 / (x[r + 1]! - x[r]!));
-      if (r <= m - 3) v += gamma[r + 1]! / (x[r + 1]! - x[r]!);
-      K[r * m + j] = v;
+      for (let r = 0; r < m; r++) v += cols[i]![r]! * Wg[j]![r]!;
+      K[i * m + j] = v;
     }
   }
   return K;

@@ -3,7 +3,7 @@ import { roughnessMatrix, splineAt, splineSecondDerivatives } from "../../src/ge
 
 const knots = Float64Array.from([0, 1, 2.5, 3, 5]);
 
-describe("natural cubic spline", () => {
+describe("cubic spline with parabolic runout", () => {
   it("reproduces a straight line exactly, with zero roughness", () => {
     const p = knots.map((x) => 2 * x - 1);
     const g = splineSecondDerivatives(knots, p);
@@ -14,11 +14,21 @@ describe("natural cubic spline", () => {
     expect(out[1]).toBeCloseTo(2, 13);
   });
 
-  it("interpolates, is C2 at the knots and has zero curvature at the ends", () => {
+  it("reproduces a parabola exactly (the end intervals keep their curvature)", () => {
+    const p = knots.map((x) => 0.5 * x * x - x);
+    const g = splineSecondDerivatives(knots, p);
+    for (const v of g) expect(v).toBeCloseTo(1, 12);
+    const out = new Float64Array(2);
+    splineAt(knots, p, g, 0, 0.3, out, 0);
+    expect(out[0]).toBeCloseTo(0.045 - 0.3, 13);
+    expect(out[1]).toBeCloseTo(-0.7, 13);
+  });
+
+  it("interpolates and is C1 at the knots, with the end curvature carried from the neighbour", () => {
     const p = Float64Array.from([0, 1, -1, 0.5, 2]);
     const g = splineSecondDerivatives(knots, p);
-    expect(g[0]).toBe(0);
-    expect(g[4]).toBe(0);
+    expect(g[0]).toBe(g[1]);
+    expect(g[4]).toBe(g[3]);
     const out = new Float64Array(2);
     for (let j = 0; j < 4; j++) {
       splineAt(knots, p, g, j, knots[j]!, out, 0);

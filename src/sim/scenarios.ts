@@ -188,7 +188,7 @@ export const sCurve = (opts: ScenarioOptions = {}) => {
   return build("sCurve", { spec: { manoeuvres }, controlsAt: everyKm(15), swath: 25 }, opts);
 };
 
-/** A 90 deg left turn (radius 40 km) in a 12 m/s wind from the south-west: the crab changes sign. */
+/** A 90 deg left turn (radius 40 km) in a 12 m/s wind from the south-south-west: the crab changes sign. */
 export const turnInWind = (opts: ScenarioOptions = {}) => {
   const spec = { manoeuvres: [straightKm(30), turn(90, 40, 15), straightKm(30)], wind: rotate({ X: 0.012, Y: 0 }, 60 * DEG) };
   return build("turnInWind", { spec, controlsAt: everyKm(15), swath: 25 }, opts);

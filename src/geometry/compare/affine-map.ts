@@ -1,4 +1,5 @@
-import type { Diagnostics, MapPoint, StripPoint, Transform } from "../types";
+import { type Diagnostics, FitError, type MapPoint, type StripPoint, type Transform } from "../types";
+import { RANK_RCOND } from "./constants";
 
 /**
  * An affine map about an origin: X = X0 + a (S - S0) + b (t - t0), Y = Y0 + c (S - S0) + d (t - t0).
@@ -22,6 +23,21 @@ export function affineInverseInto(f: Affine, X: number, Y: number, out: Float64A
   out[0] = f.S0 + (f.d * x - f.b * y) / det;
   out[1] = f.t0 + (f.a * y - f.c * x) / det;
 }
+
+/**
+ * Fails, naming the method, when the affine map has no inverse to speak of: its determinant is
+ * rounding-sized next to its scale, so it flattens the strip onto a line or a point (what a
+ * fit linear in the map coordinates does when they all lie on one line). `why` ends the message.
+ */
+export function requireInvertible(method: string, f: Affine, why: string): void {
+  const det = f.a * f.d - f.b * f.c;
+  const size = (f.a * f.a + f.b * f.b + f.c * f.c + f.d * f.d) / 2;
+  if (!(Math.abs(det) > RANK_RCOND * size)) throw new FitError(`${method}: ${why}`);
+}
+
+/** Why an affine model has no inverse. */
+export const FLAT_WHY =
+  "the fitted map flattens the strip onto a line or a point, so it has no inverse: the controls' map positions do not spread in 2-D";
 
 /** Map units per strip cross-track unit: the length of the image of a unit step in t. */
 export const affineK = (f: Affine) => Math.hypot(f.b, f.d);

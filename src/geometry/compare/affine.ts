@@ -1,6 +1,6 @@
 import type { PreparedControls } from "../controls";
 import type { Control, FitOptions, Transform } from "../types";
-import { type Affine, affineK, affineTransform } from "./affine-map";
+import { type Affine, affineK, affineTransform, FLAT_WHY, requireInvertible } from "./affine-map";
 import { frameOf } from "./frame";
 import { prepareCompare, sRange } from "./prepare";
 import { type CheckedSolve, solveChecked } from "./solve";
@@ -10,11 +10,12 @@ export const COLLINEAR_WHY = "the controls lie on one line in the strip (or near
 
 /**
  * The least-squares affine of prepared controls, about their strip centroid: the full
- * 6-parameter fit, and the start of Newton's iteration for the smoother methods.
+ * 6-parameter fit, and the start of Newton's iteration for the smoother methods (the caller
+ * checks that it has an inverse, `requireInvertible`). Refuses a singular design.
  */
 export function affineLeastSquares(method: string, c: PreparedControls): { map: Affine; solve: CheckedSolve } {
   const n = c.length;
-  const f = frameOf(c.S, c.t);
+  const f = frameOf(method, "strip", c.S, c.t);
   const design = new Float64Array(3 * n), bx = new Float64Array(n), by = new Float64Array(n);
   let mx = 0, my = 0;
   for (let i = 0; i < n; i++) {
@@ -38,6 +39,7 @@ export function affineLeastSquares(method: string, c: PreparedControls): { map: 
 function fitAffineNamed(method: string, controls: readonly Control[]): Transform {
   const c = prepareCompare(method, controls, 3, "its 6 parameters");
   const { map, solve } = affineLeastSquares(method, c);
+  requireInvertible(method, map, FLAT_WHY);
   return affineTransform(method, map, sRange(c), Object.freeze({
     model: method,
     k: affineK(map),
@@ -58,4 +60,14 @@ export function fitAffine(controls: readonly Control[], _options: FitOptions = {
 /** The affine under GDAL's name for it (`gdaltransform -order 1`). Same fit as `fitAffine`. */
 export function fitPolynomial1(controls: readonly Control[], _options: FitOptions = {}): Transform {
   return fitAffineNamed("polynomial1", controls);
+}
+
+/** The least-squares affine as the start of a smooth method's Newton inverse, checked invertible. */
+export function newtonStart(method: string, c: PreparedControls): Affine {
+  const { map } = affineLeastSquares(method, c);
+  requireInvertible(
+    method, map,
+    "the least-squares affine of the controls has no inverse to start the inverse from: their map positions lie on one line, or the fit folds the strip over itself",
+  );
+  return map;
 }

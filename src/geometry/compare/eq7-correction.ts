@@ -18,7 +18,9 @@ const WHY =
  * The correction's variables are the controls' *measured* map positions (normalised), and a
  * point is corrected at its eq. (7) position. Fitted at the eq. (7) positions instead, it is
  * exactly singular for controls on one strip line (eq. 7 maps a line to a line), as in Table 1;
- * the measured reading is the one that reproduces Table 2's columns (2) and (3).
+ * the measured reading is the one that reproduces Table 2's columns (2) and (3). The price:
+ * a control off the eq. (7) pair is corrected at its eq. (7) position, not where the correction
+ * was fitted, so the fit misses it (Table 1: by up to 1.1 units, at C).
  */
 export function fitEq7Correction(
   method: string,
@@ -46,7 +48,7 @@ export function fitEq7Correction(
   const eq7: Affine = { S0: w0s, t0: w0t, X0: z0x, Y0: z0y, a: A, b: -B, c: B, d: A };
 
   // Residuals of eq. (7) at the controls, against the measured map positions.
-  const f = frameOf(c.X, c.Y);
+  const f = frameOf(method, "map", c.X, c.Y);
   const inv = 1 / f.scale;
   const rx = new Float64Array(n), ry = new Float64Array(n);
   for (let i = 0; i < n; i++) {
@@ -104,6 +106,7 @@ export function fitEq7Correction(
         correctionY: Object.freeze(Array.from(cy)),
         conditionX: solX.condition,
         conditionY: solY.condition,
+        variables: "measured map positions of the controls (fit); eq. (7) position (evaluation)",
         frame: f,
       }),
     }),

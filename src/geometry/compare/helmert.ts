@@ -1,5 +1,5 @@
 import type { Control, FitOptions, Transform } from "../types";
-import { type Affine, affineK, affineTransform } from "./affine-map";
+import { type Affine, affineK, affineTransform, FLAT_WHY, requireInvertible } from "./affine-map";
 import { frameOf } from "./frame";
 import { prepareCompare, sRange } from "./prepare";
 import { solveChecked } from "./solve";
@@ -17,7 +17,7 @@ export function fitHelmert(controls: readonly Control[], _options: FitOptions = 
   const method = "helmert";
   const c = prepareCompare(method, controls, 2, "its 4 parameters");
   const n = c.length;
-  const f = frameOf(c.S, c.t);
+  const f = frameOf(method, "strip", c.S, c.t);
   let mx = 0, my = 0;
   for (let i = 0; i < n; i++) {
     mx += c.X[i]! / n;
@@ -31,10 +31,11 @@ export function fitHelmert(controls: readonly Control[], _options: FitOptions = 
     rhs[2 * i] = c.X[i]! - mx;
     rhs[2 * i + 1] = c.Y[i]! - my;
   }
-  const r = solveChecked(method, design, 2 * n, 4, [rhs], "all controls share one strip point");
+  const r = solveChecked(method, design, 2 * n, 4, [rhs], "the controls do not fix a scale and rotation");
   const [pa, pb, p0, p1] = r.x[0]!;
   const A = pa! / f.scale, B = pb! / f.scale;
   const map: Affine = { S0: f.cx, t0: f.cy, X0: mx + p0!, Y0: my + p1!, a: A, b: -B, c: B, d: A };
+  requireInvertible(method, map, FLAT_WHY);
   const rotation = Math.atan2(B, A);
   return affineTransform(method, map, sRange(c), Object.freeze({
     model: method,

@@ -1,6 +1,6 @@
 import type { Control, FitOptions, Transform } from "../types";
 import type { Affine } from "./affine-map";
-import { affineLeastSquares, COLLINEAR_WHY } from "./affine";
+import { COLLINEAR_WHY, newtonStart } from "./affine";
 import { frameOf } from "./frame";
 import { prepareCompare, sRange } from "./prepare";
 import { smoothTransform } from "./smooth-map";
@@ -18,7 +18,7 @@ export function fitPolynomial(order: 1 | 2 | 3, controls: readonly Control[], me
   const m = terms.size;
   const c = prepareCompare(method, controls, m, `${m} terms each in X and Y`);
   const n = c.length;
-  const f = frameOf(c.S, c.t);
+  const f = frameOf(method, "strip", c.S, c.t);
   const design = new Float64Array(n * m), bx = new Float64Array(n), by = new Float64Array(n);
   for (let i = 0; i < n; i++) {
     terms.row((c.S[i]! - f.cx) / f.scale, (c.t[i]! - f.cy) / f.scale, design, i * m);
@@ -43,7 +43,7 @@ export function fitPolynomial(order: 1 | 2 | 3, controls: readonly Control[], me
     w[5] = g[2]! * inv;
   };
   // Rank is fine here, so the affine (a sub-model) is too; its inverse starts Newton.
-  const start: Affine = affineLeastSquares(method, c).map;
+  const start: Affine = newtonStart(method, c);
   // k: the cross-track scale at the controls' centroid.
   const w = new Float64Array(6);
   forward(f.cx, f.cy, w, true);

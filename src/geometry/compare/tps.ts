@@ -1,6 +1,6 @@
 import type { Control, FitOptions, Transform } from "../types";
 import { FitError } from "../types";
-import { affineLeastSquares } from "./affine";
+import { newtonStart } from "./affine";
 import { TPS_ILL_CONDITIONED } from "./constants";
 import { frameOf } from "./frame";
 import { controlLabel, prepareCompare, sRange } from "./prepare";
@@ -31,7 +31,7 @@ export function fitTps(controls: readonly Control[], _options: FitOptions = {}):
       }
     }
   }
-  const f = frameOf(c.S, c.t);
+  const f = frameOf(method, "strip", c.S, c.t);
   const inv = 1 / f.scale;
   const s = Float64Array.from(c.S, (v) => (v - f.cx) * inv), u = Float64Array.from(c.t, (v) => (v - f.cy) * inv);
   // [K P; P^T 0] [w; a] = [v; 0], P = [1 s u]: (n + 3) x (n + 3), symmetric.
@@ -75,7 +75,7 @@ export function fitTps(controls: readonly Control[], _options: FitOptions = {}):
     w[4] = Ys * inv;
     w[5] = Yt * inv;
   };
-  const start = affineLeastSquares(method, c).map;
+  const start = newtonStart(method, c);
   const w = new Float64Array(6);
   forward(f.cx, f.cy, w, true);
   return smoothTransform({

@@ -67,9 +67,33 @@ describe("refusal: rank-deficient control sets", () => {
     }
   });
 
-  it("helmert refuses controls that all share one strip point", () => {
-    const cs = [{ id: "a", S: 1, t: 2, X: 0, Y: 0 }, { id: "b", S: 1, t: 2, X: 5, Y: 5 }];
-    expect(thrown(() => compareMethods.helmert(cs)).message).toMatch(/^helmert: the system is singular.*one strip point/);
+  it("every method refuses controls that all share one strip point", () => {
+    const cs = Array.from({ length: 12 }, (_, i) => ({ id: `p${i}`, S: 1, t: 2, X: i, Y: i * i }));
+    for (const name of ["helmert", "affine", "polynomial1", "polynomial2", "polynomial3"] as const) {
+      expect(thrown(() => compareMethods[name](cs)).message).toBe(
+        `${name}: all enabled controls share one strip point (to rounding), so there is nothing to fit`,
+      );
+    }
+    // tps names the first pair; eq. (7) needs two S.
+    expect(thrown(() => compareMethods.tps(cs)).message).toMatch(/^tps: control p1 is at the same strip point as control p0/);
+    expect(thrown(() => compareMethods.derenyi1974(cs)).message).toMatch(/^derenyi1974: all controls share one S/);
+  });
+
+  it("derenyi1974 and leberl1972 refuse controls that all share one map point", () => {
+    const cs = spread12.controls.map((c) => ({ ...c, X: 7, Y: 8 }));
+    for (const name of ["derenyi1974", "leberl1972"] as const) {
+      expect(thrown(() => compareMethods[name](cs)).message).toMatch(new RegExp(`^${name}: .*coincide on the map`));
+    }
+  });
+
+  it("helmert and affine refuse a fit that flattens the strip (map positions on one line)", () => {
+    const cs = spread12.controls.map((c) => ({ ...c, X: c.S + 2 * c.t, Y: 3 * (c.S + 2 * c.t) + 1 }));
+    expect(thrown(() => compareMethods.affine(cs)).message).toMatch(/^affine: the fitted map flattens the strip onto a line/);
+    const same = spread12.controls.map((c) => ({ ...c, X: 5, Y: 6 }));
+    expect(thrown(() => compareMethods.helmert(same)).message).toMatch(/^helmert: the fitted map flattens the strip onto a line or a point/);
+    for (const name of ["polynomial2", "polynomial3", "tps"] as const) {
+      expect(thrown(() => compareMethods[name](cs)).message).toMatch(new RegExp(`^${name}: the least-squares affine .* has no inverse`));
+    }
   });
 
   it("tps refuses two controls at one strip point, naming both and pointing at the second", () => {

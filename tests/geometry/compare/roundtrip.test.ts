@@ -69,11 +69,12 @@ describe.each(names)("%s on 12 spread controls", (name) => {
 
 describe("toImage where the forward map has no inverse nearby", () => {
   it("returns NaN, flagged extrapolated, rather than a wrong point", () => {
-    // A quadratic through a parabola-shaped control set folds over: X = S^2 has no inverse at X < 0.
+    // X = S + 0.3 S^2 folds at S = -5/3, where X = -5/6: nothing maps to X < -5/6.
     const cs = [];
-    for (let S = -2; S <= 2; S++) for (let t = -1; t <= 1; t++) cs.push({ id: `${S},${t}`, S, t, X: S * S, Y: t });
+    for (let S = -2; S <= 2; S++) for (let t = -1; t <= 1; t++) cs.push({ id: `${S},${t}`, S, t, X: S + 0.3 * S * S, Y: t });
     const fit = compareMethods.polynomial2(cs);
-    const p = fit.toImage(-1, 0);
+    expect(fit.toImage(1.3, 0.5).S).toBeCloseTo(1, 12);
+    const p = fit.toImage(-2, 0);
     expect(p.S).toBeNaN();
     expect(p.t).toBeNaN();
     expect(p.extrapolated).toBe(true);

@@ -7,10 +7,7 @@ import { seededRng } from "./random";
  */
 
 /** A map vector or point, km (or km/s for a velocity). */
-export interface Vec {
-  readonly X: number;
-  readonly Y: number;
-}
+export interface Vec { readonly X: number; readonly Y: number }
 
 /**
  * One leg of the flight. A turn changes the heading by `angle` (rad, + left) at `rate` (rad/s,
@@ -21,8 +18,9 @@ export type Manoeuvre =
   | { readonly kind: "turn"; readonly angle: number; readonly rate: number; readonly rollTime?: number };
 
 /**
- * A smooth random wander added to the heading, 0 at take-off: `terms` (default 3) seeded
- * sinusoids with periods (s) in `periods` whose amplitudes sum to `amplitude` (rad, the peak).
+ * A smooth random wander added to the heading: `terms` (default 3) seeded sinusoids with periods
+ * (s) in `periods` and amplitudes summing to `amplitude` (rad), shifted to be 0 at take-off. The
+ * heading swings by at most +-amplitude about its mean, so by at most 2 amplitude in all.
  */
 export interface Wander {
   readonly amplitude: number;
@@ -54,11 +52,7 @@ export interface FlightSpec {
 }
 
 /** An image point with the time `T` (s) at which it was imaged. */
-export interface ImagePoint {
-  readonly S: number;
-  readonly t: number;
-  readonly T: number;
-}
+export interface ImagePoint { readonly S: number; readonly t: number; readonly T: number }
 
 /** An integrated flight: immutable, with exact forward (image -> map) and inverse truth. */
 export interface Flight {
@@ -74,7 +68,7 @@ export interface Flight {
   groundVelocityAt(T: number): Vec;
   /** Track angle minus heading (rad): atan2(W . n, V + W . h) for heading h, left normal n. */
   crabAt(T: number): number;
-  /** Distance flown over the ground since take-off (km). */
+  /** Distance flown over the ground since take-off (km), and the film S then. */
   distanceAt(T: number): number;
   sAt(T: number): number;
   /** The time at which the film reads S; RangeError outside sRange. */
@@ -87,13 +81,12 @@ export interface Flight {
 
 /** Default step (s). Gauss-Legendre panels of 1 s err ~h^7 psi'^6 V / 2e6: ~1e-17 km at 3 deg/s. */
 export const DEFAULT_STEP = 1;
-/** Root-finding stops when Newton's step is below this times the flight time (s): 1.5e-12 km at 0.1 km/s over 1500 s, above round-off in T. */
+/** Newton stops on a step below this times the flight time (s): 1.5e-12 km at 0.1 km/s over 1500 s, above round-off in T. */
 const ROOT_TOL = 1e-14;
 /** Cap on safeguarded Newton iterations; bisection alone shrinks a 1 s bracket below 1e-18 s in 60. */
 const ROOT_MAX_ITER = 60;
 /** Shorter roll-ins (s) count as instant: the path moves < V rate MIN_ROLL^2 ~ 1e-15 km, and rate / roll cannot overflow. */
 const MIN_ROLL = 1e-6;
-
 // Three-point Gauss-Legendre on [0, 1]: exact for polynomials of degree 5. The velocity depends on
 // time only, so integrating the flight is a quadrature (RK4 would reduce to Simpson's rule).
 const GL_X = [0.5 - Math.sqrt(0.15), 0.5, 0.5 + Math.sqrt(0.15)] as const;
@@ -117,11 +110,14 @@ function buildPhases(ms: readonly Manoeuvre[]): { phases: Phase[]; duration: num
       return push(m.duration, 0, 0);
     }
     const r = Math.sign(m.angle) * m.rate;
-    if (!(m.rate > 0) || !((m.rollTime ?? 0) >= 0) || !(r !== 0)) throw bad(`needs angle != 0, rate > 0, rollTime >= 0; got ${m.angle}, ${m.rate}, ${m.rollTime}`);
+    if (!(m.rate > 0) || !((m.rollTime ?? 0) >= 0) || !(r !== 0)) {
+      throw bad(`needs angle != 0, rate > 0, rollTime >= 0; got ${m.angle}, ${m.rate}, ${m.rollTime}`);
+    }
     const roll = (m.rollTime ?? 0) < MIN_ROLL ? 0 : m.rollTime!;
     // The two roll ramps turn rate * roll between them; the hold at full rate does the rest.
     const hold = Math.abs(m.angle) / m.rate - roll;
-    if (hold < -1e-12 * roll) throw bad(`${m.angle} rad at ${m.rate} rad/s is too short for ${roll} s roll-in and roll-out`);
+    // Tolerate rounding in angle / rate when the roll ramps take the whole turn.
+    if (hold < -1e-12 * roll) throw bad(`${m.angle} rad at ${m.rate} rad/s is too short for ${roll} s roll-in and out`);
     if (roll > 0) push(roll, 0, r / roll);
     if (hold > 0) push(hold, r, 0);
     if (roll > 0) push(roll, r, -r / roll);
@@ -170,8 +166,7 @@ function solve(fd: (T: number) => readonly [number, number], lo: number, hi: num
  */
 export function simulateFlight(spec: FlightSpec): Flight {
   const { heading, airspeed: V } = spec;
-  const start = spec.start ?? { X: 0, Y: 0 };
-  const W = spec.wind ?? { X: 0, Y: 0 };
+  const start = spec.start ?? { X: 0, Y: 0 }, W = spec.wind ?? { X: 0, Y: 0 };
   const filmScale = spec.filmScale ?? 1, drift = spec.filmDrift ?? 0, k = spec.crossScale ?? 1, maxStep = spec.maxStep ?? DEFAULT_STEP;
   if (!(V > 0) || !(Math.hypot(W.X, W.Y) < V)) throw new RangeError(`need airspeed > |wind|, got ${V} and (${W.X}, ${W.Y})`);
   if (!(filmScale > 0) || !(drift > -1) || !(k > 0) || !(maxStep > 0)) {
@@ -180,9 +175,12 @@ export function simulateFlight(spec: FlightSpec): Flight {
   const { phases, duration } = buildPhases(spec.manoeuvres);
   const starts = phases.map((p) => p.t0);
 
-  // Wander terms a sin(w T + phi), taken relative to take-off; the amplitudes sum to the peak.
-  const wv = spec.wander, rng = seededRng(wv?.seed ?? 0);
-  const weights = Array.from({ length: wv ? (wv.terms ?? 3) : 0 }, () => rng.uniform(0.5, 1));
+  // Wander terms a sin(w T + phi), taken relative to take-off; the amplitudes sum to `amplitude`.
+  const wv = spec.wander, terms = wv ? (wv.terms ?? 3) : 0, rng = seededRng(wv?.seed ?? 0);
+  if (wv && !(Number.isInteger(terms) && terms >= 1 && wv.periods[0] > 0 && wv.periods[1] >= wv.periods[0])) {
+    throw new RangeError(`wander needs terms >= 1 and 0 < periods[0] <= periods[1], got ${terms}, [${wv.periods}]`);
+  }
+  const weights = Array.from({ length: terms }, () => rng.uniform(0.5, 1));
   const total = weights.reduce((a, b) => a + b, 0);
   const wander = weights.map((u) => {
     const w = (2 * Math.PI) / rng.uniform(wv!.periods[0], wv!.periods[1]);
@@ -264,12 +262,11 @@ export function simulateFlight(spec: FlightSpec): Flight {
     return { X: a[0]! - k * t * Math.sin(psi), Y: a[1]! + k * t * Math.cos(psi) };
   };
   const toImage = (X: number, Y: number): ImagePoint | undefined => {
-    // Offsets of P from the aircraft at T: along the heading g (zero when abeam) and to the left r.
+    // Offsets of P from the aircraft at T: along the heading g (zero when abeam), to the left r.
     let r = 0;
     const fd = (T: number) => {
       const a = stateAt(T), psi = headingAt(T), c = Math.cos(psi), s = Math.sin(psi), dx = X - a[0]!, dy = Y - a[1]!;
-      r = dy * c - dx * s;
-      // g' = -(ground velocity . heading) + psi' r
+      r = dy * c - dx * s; // and g' = -(ground velocity . heading) + psi' r
       return [dx * c + dy * s, -(V + W.X * c + W.Y * s) + turnRateAt(T) * r] as const;
     };
     let best: ImagePoint | undefined;

@@ -200,10 +200,10 @@ export const uTurn = (opts: ScenarioOptions = {}) => {
   return build("uTurn", { spec: { manoeuvres }, controlsAt: everyKm(20), swath: 20 }, opts);
 };
 
-/** 130 km with a heading wandering by up to 8 deg, still air, no noise, 7 controls 20 km apart on the line. */
+/** 130 km, heading wandering +-3 deg (periods 500-1500 s), still air, no noise, 7 controls 20 km apart on the line. */
 export const wandering7 = (opts: ScenarioOptions = {}) => {
   const seed = opts.seed ?? 1;
-  const spec = { manoeuvres: [straightKm(132)], wander: { amplitude: 8 * DEG, periods: [500, 1500] as const, seed } };
+  const spec = { manoeuvres: [straightKm(132)], wander: { amplitude: 3 * DEG, periods: [500, 1500] as const, seed } };
   return build("wandering7", { spec, controlsAt: () => onLine(evenly(5, 125, 7)), swath: 25 }, opts);
 };
 
@@ -219,7 +219,7 @@ export interface RealisticOptions {
 }
 
 /**
- * The case the default model is built for: a 130 km strip, a heading wandering by up to 3 deg,
+ * The case the default model is built for: a 130 km strip, a heading wandering +-3 deg,
  * a steady crosswind that crabs the aircraft by `crabDeg` at take-off (the wind is square to the
  * initial heading, blowing to the left), 5 controls on the line 15-30 km apart (optionally 4
  * more at +-15 km), targets over the controls' span in a +-25 km swath, 0.1 km picking noise.

@@ -159,8 +159,9 @@ describe("the other cases", () => {
     expect(sc.controls).toEqual(sc.exact.controls);
     expect(sc.meta.wind).toEqual({ X: 0, Y: 0 });
     const h = Array.from({ length: 300 }, (_, i) => sc.flight.headingAt((sc.flight.duration * i) / 299) / DEG);
-    expect(Math.max(...h.map(Math.abs))).toBeGreaterThan(2);
-    expect(Math.max(...h.map(Math.abs))).toBeLessThanOrEqual(8);
+    // Sinusoids of total amplitude 3 deg, shifted to 0 at take-off: within +-6 deg of the start.
+    expect(Math.max(...h.map(Math.abs))).toBeGreaterThan(1);
+    expect(Math.max(...h.map(Math.abs))).toBeLessThanOrEqual(6);
   });
 
   it("lists every case by name", () => {

@@ -117,5 +117,9 @@ describe("exact truth: image <-> map", () => {
     expect(() => simulateFlight({ heading: 0, airspeed: V, manoeuvres: [{ kind: "straight", duration: 0 }] })).toThrow(/manoeuvre 0/);
     const short = { kind: "turn" as const, angle: 0.01, rate: 0.005, rollTime: 10 };
     expect(() => simulateFlight({ heading: 0, airspeed: V, manoeuvres: [...m, short] })).toThrow(/manoeuvre 1 \(turn\): .*too short/);
+    const wander = { amplitude: 0.05, periods: [300, 100] as const, seed: 1 };
+    expect(() => simulateFlight({ heading: 0, airspeed: V, wander, manoeuvres: m })).toThrow(/wander needs/);
+    expect(() => simulateFlight({ heading: 0, airspeed: V, crossScale: 0, manoeuvres: m })).toThrow(/crossScale > 0/);
+    expect(() => simulateFlight({ heading: 0, airspeed: V, filmDrift: -1, manoeuvres: m })).toThrow(/filmDrift > -1/);
   });
 });

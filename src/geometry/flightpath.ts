@@ -15,8 +15,6 @@ export const LOO_MAX_CONTROLS = 200;
 /** Fixed-point iterations on the path directions; they converge in a handful. */
 const MAX_DIRECTION_ITERATIONS = 30;
 const DIRECTION_TOLERANCE = 1e-14;
-/** A leave-one-out error this many times the others' RMS marks a control that disagrees. */
-const DISAGREEMENT_FACTOR = 4;
 /** Condition number above which the fit warns. */
 const ILL_CONDITIONED = 1e10;
 
@@ -89,7 +87,6 @@ export function fitFlightpath(controls: readonly Control[], options: FlightpathO
   let a = (k0 * Math.cos(c0)) / L, b = (k0 * Math.sin(c0)) / L;
   const theta = new Float64Array(n);
   const scratch = new Float64Array(2);
-  // Start from the raw control positions' directions (offsets ignored).
   const directionsFrom = (px: Float64Array, py: Float64Array): number => {
     const gx = splineSecondDerivatives(xs, px), gy = splineSecondDerivatives(xs, py);
     let change = 0;
@@ -110,6 +107,18 @@ export function fitFlightpath(controls: readonly Control[], options: FlightpathO
     return s.map((x, j) => x / w[j]!);
   };
   directionsFrom(knotMeans(sys.X), knotMeans(sys.Y));
+  // Prime the directions with k and crab held at their starting values: left free from the
+  // raw positions, controls far off the line can pull the iteration to a spurious crab.
+  const primed: System = { ...sys, q: 0, dx: new Float64Array(0), dy: new Float64Array(0), fx: new Float64Array(n), fy: new Float64Array(n) };
+  for (let it = 0; it < MAX_DIRECTION_ITERATIONS; it++) {
+    for (let i = 0; i < n; i++) {
+      const tx = Math.cos(theta[i]!), ty = Math.sin(theta[i]!);
+      primed.fx[i] = -a * ty + b * tx;
+      primed.fy[i] = a * tx + b * ty;
+    }
+    const s0 = solveSystem(primed, options.smoothing ?? SMOOTHING_GRID[0], false);
+    if (!s0 || directionsFrom(s0.u.subarray(0, m), s0.u.subarray(m, 2 * m)) < DIRECTION_TOLERANCE) break;
+  }
 
   const setDirections = () => {
     for (let i = 0; i < n; i++) {
@@ -225,15 +234,6 @@ function finish(controls: readonly Control[], options: FlightpathOptions, f: Fit
     }
     return { id: ctl.id, enabled: ctl.enabled !== false, residual, leaveOneOut };
   });
-  const loo = perControl.filter((p) => p.enabled && Number.isFinite(p.leaveOneOut));
-  for (const p of loo) {
-    const others = loo.filter((o) => o !== p);
-    if (others.length < 3) break;
-    const rms = Math.sqrt(others.reduce((s, o) => s + o.leaveOneOut ** 2, 0) / others.length);
-    if (p.leaveOneOut > DISAGREEMENT_FACTOR * rms && rms > 0) {
-      warnings.push(`control ${p.id} disagrees with the rest: left out, it is missed by ${p.leaveOneOut.toPrecision(3)} map units, ${(p.leaveOneOut / rms).toFixed(1)} times the others' typical miss`);
-    }
-  }
   // Uncertainty of k and crab from the residual variance, where the fit has redundancy to spare.
   let kSd = NaN, crabSd = NaN;
   if (mode !== "fixed" && dof > 0) {

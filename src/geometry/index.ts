@@ -8,3 +8,5 @@ export { fitSimilarity2 } from "./similarity2";
 export { MODELS, DEFAULT_MODEL, fitModel, type FitFunction } from "./models";
 export { envelope, samplePath, distanceToPolyline, PATH_SAMPLES_PER_SEGMENT, type Envelope, type EnvelopeCircle } from "./envelope";
 export { crossTrackScale, type MatchedLength, type ScaleEstimate } from "./scale";
+export { fitFlightpath, type FlightpathOptions, type FlightpathControlFit, ESTIMATE_T_SPREAD } from "./flightpath";
+export * from "./compare";

@@ -1,0 +1,187 @@
+import fc from "fast-check";
+import { describe, expect, it } from "vitest";
+import { FitError, fitFlightpath, fitLing1978, type Control, type Transform } from "../../src/geometry";
+import { circle, realistic130km, simulateFlight, wandering7, type Scenario } from "../../src/sim";
+import { table1Controls, table1Tests } from "../fixtures/ling1978";
+
+const DEG = Math.PI / 180;
+type Details = {
+  k: { value: number; sd: number; source: string };
+  crab: { degrees: number; sdDegrees: number; source: string };
+  controls: { id: string; residual: number; leaveOneOut: number }[];
+};
+const details = (f: Transform) => f.diagnostics.details as unknown as Details;
+
+/** Errors against the simulator's exact truth over a case's targets. */
+function errors(f: Transform, sc: Scenario) {
+  const e = sc.targets.map((p, i) => {
+    const q = f.toMap(p.S, p.t);
+    return Math.hypot(q.X - sc.truth[i]!.X, q.Y - sc.truth[i]!.Y);
+  });
+  return { max: Math.max(...e), rms: Math.sqrt(e.reduce((s, x) => s + x * x, 0) / e.length) };
+}
+
+/** A straight flight in a steady crosswind: exact controls on and off the line, exact targets. */
+function crabbedStraight(heading: number, crabDeg: number) {
+  const V = 0.1;
+  const wind = { X: -Math.sin(heading) * V * Math.tan(crabDeg * DEG), Y: Math.cos(heading) * V * Math.tan(crabDeg * DEG) };
+  const flight = simulateFlight({ heading, airspeed: V, wind, manoeuvres: [{ kind: "straight", duration: 1300 }] });
+  const at = [[5, 0], [30, 0], [55, 0], [80, 0], [110, 0], [20, 15], [45, -15], [70, 15], [95, -15]] as const;
+  const controls: Control[] = at.map(([S, t], i) => ({ id: `C${i}`, S, t, ...flight.toMap(S, t) }));
+  return { flight, controls };
+}
+
+describe("flightpath: exact cases", () => {
+  it("is exact (1e-9 relative) on a straight crabbed flight and recovers k and the crab", () => {
+    for (const heading of [0, 1, Math.PI / 2, 2.5, -2]) {
+      const { flight, controls } = crabbedStraight(heading, 3.4);
+      const f = fitFlightpath(controls);
+      const d = details(f);
+      expect(d.k.source).toBe("estimated");
+      expect(Math.abs(d.k.value - 1)).toBeLessThan(1e-9);
+      // The simulator's crab: track minus heading, atan(W/V) for a square crosswind.
+      expect(Math.abs(d.crab.degrees * DEG - flight.crabAt(0))).toBeLessThan(1e-9);
+      for (const [S, t] of [[10, 25], [60, -25], [100, 12]] as const) {
+        const q = f.toMap(S, t), truth = flight.toMap(S, t);
+        expect(Math.hypot(q.X - truth.X, q.Y - truth.Y) / 130).toBeLessThan(1e-9);
+      }
+    }
+  });
+
+  it("with controls on the line only, says k and crab are not constrained", () => {
+    const { controls } = crabbedStraight(0, 3.4);
+    const f = fitFlightpath(controls.filter((c) => c.t === 0));
+    expect(details(f).k.source).toBe("assumed");
+    expect(f.diagnostics.warnings.join(" ")).toMatch(/not constrained/);
+  });
+
+  it("on the paper's Table 1 stays within 0.1 units of ling1978", () => {
+    const f = fitFlightpath(table1Controls), g = fitLing1978(table1Controls);
+    for (const p of table1Tests) {
+      const a = f.toMap(p.S, p.t), b = g.toMap(p.S, p.t);
+      expect(Math.hypot(a.X - b.X, a.Y - b.Y)).toBeLessThan(0.1);
+    }
+  });
+
+  it("on the constant-bank circle errs far less than 1 km where ling1978 cannot fit at all", () => {
+    const sc = circle({ seed: 3 });
+    expect(() => fitLing1978(sc.controls)).toThrow(/does not increase/);
+    // Measured: max 0.085-0.089 km over seeds 1-4 (target swath +-25 km, radius 58 km).
+    expect(errors(fitFlightpath(sc.controls), sc).max).toBeLessThan(0.15);
+  });
+
+  it("beats ling1978 on wandering flights without wind or noise (7 controls)", () => {
+    // Measured over seeds 1-3 (development): max-error ratios 0.47, 0.73, 0.12. Here other seeds.
+    for (const seed of [5, 6, 7, 8]) {
+      const sc = wandering7({ seed });
+      const ours = errors(fitFlightpath(sc.controls), sc), theirs = errors(fitLing1978(sc.controls), sc);
+      expect(ours.max).toBeLessThan(theirs.max);
+    }
+  });
+
+  it("estimates the crab on a realistic 130 km strip with 4 controls off the line", () => {
+    for (const seed of [31, 32, 33]) {
+      const sc = realistic130km({ seed, heading: 0.7, controlsOffLine: true });
+      const f = fitFlightpath(sc.controls);
+      const d = details(f);
+      expect(d.crab.source).toBe("estimated");
+      expect(Math.abs(d.crab.degrees - 3.4)).toBeLessThan(1);
+      expect(Math.abs(d.k.value - 1)).toBeLessThan(0.03);
+      const online = sc.controls.filter((c) => Math.abs(c.t) < 1);
+      const rotated = online.map((c) => ({ ...c, X: c.X * Math.cos(0.7) + c.Y * Math.sin(0.7), Y: -c.X * Math.sin(0.7) + c.Y * Math.cos(0.7) }));
+      const ling = fitLing1978(rotated);
+      const lingErr = errors(
+        { ...ling, toMap: (S: number, t: number) => { const p = ling.toMap(S, t); return { X: p.X * Math.cos(0.7) - p.Y * Math.sin(0.7), Y: p.X * Math.sin(0.7) + p.Y * Math.cos(0.7), extrapolated: p.extrapolated }; } },
+        sc,
+      );
+      expect(errors(f, sc).rms).toBeLessThan(0.6 * lingErr.rms);
+    }
+  });
+});
+
+describe("flightpath: diagnostics and refusals", () => {
+  it("gives each control a leave-one-out error that carries its own blunder", () => {
+    const sc = realistic130km({ seed: 41, heading: 2, controlsOffLine: true });
+    const good = details(fitFlightpath(sc.controls)).controls;
+    const bad = details(fitFlightpath(sc.controls.map((c, i) => (i === 4 ? { ...c, Y: c.Y + 3 } : c)))).controls;
+    expect(good).toHaveLength(9);
+    for (const c of [...good, ...bad]) expect(Number.isFinite(c.leaveOneOut)).toBe(true);
+    // Left out, the control's own position plays no part in its prediction: the 3 km shows whole.
+    expect(Math.abs(bad[4]!.leaveOneOut - 3)).toBeLessThanOrEqual(good[4]!.leaveOneOut + 1e-9);
+  });
+
+  it("refuses all controls at one S and a bad k", () => {
+    const cs = [{ id: "a", S: 1, t: 0, X: 0, Y: 0 }, { id: "b", S: 1, t: 5, X: 0, Y: 5 }];
+    expect(() => fitFlightpath(cs)).toThrow(FitError);
+    expect(() => fitFlightpath(cs)).toThrow(/two or more different S/);
+    expect(() => fitFlightpath(table1Controls, { k: -1 })).toThrow(/k must be a positive number/);
+  });
+  it("accepts several controls at one S (a cross-track pair) and fits in least squares", () => {
+    const { controls } = crabbedStraight(0.3, 2);
+    const pair = [...controls, { ...controls[1]!, id: "P", t: 20, ...crabbedStraight(0.3, 2).flight.toMap(30, 20) }];
+    const f = fitFlightpath(pair);
+    expect(details(f).crab.source).toBe("estimated");
+    expect(Math.abs(details(f).k.value - 1)).toBeLessThan(1e-8);
+  });
+});
+
+describe("flightpath: properties", () => {
+  const caseArb = fc.record({
+    seed: fc.integer({ min: 1, max: 1000 }),
+    heading: fc.double({ min: -Math.PI, max: Math.PI, noNaN: true }),
+    off: fc.boolean(),
+  });
+
+  it("rotating and translating a whole case moves every answer with it (1e-9 of the case's scale)", () => {
+    fc.assert(
+      fc.property(caseArb, fc.double({ min: -3, max: 3, noNaN: true }), fc.double({ min: -500, max: 500, noNaN: true }), ({ seed, heading, off }, rot, shift) => {
+        const sc = realistic130km({ seed, heading, controlsOffLine: off, targets: 5 });
+        const move = (X: number, Y: number) => ({ X: X * Math.cos(rot) - Y * Math.sin(rot) + shift, Y: X * Math.sin(rot) + Y * Math.cos(rot) - shift });
+        const a = fitFlightpath(sc.controls, { skipLeaveOneOut: true });
+        const b = fitFlightpath(sc.controls.map((c) => ({ ...c, ...move(c.X, c.Y) })), { skipLeaveOneOut: true });
+        for (const p of sc.targets) {
+          const pa = a.toMap(p.S, p.t), pb = b.toMap(p.S, p.t), want = move(pa.X, pa.Y);
+          expect(Math.hypot(pb.X - want.X, pb.Y - want.Y) / 130).toBeLessThan(1e-9);
+        }
+      }),
+      { numRuns: 40 },
+    );
+  });
+
+  it("inverts to 1e-9 relative over the swath, any heading, U-turns included", () => {
+    fc.assert(
+      fc.property(caseArb, fc.double({ min: 0, max: 1, noNaN: true }), fc.double({ min: -25, max: 25, noNaN: true }), ({ seed, heading, off }, u, t) => {
+        const sc = realistic130km({ seed, heading, controlsOffLine: off, targets: 1 });
+        const f = fitFlightpath(sc.controls, { skipLeaveOneOut: true });
+        const S = f.range[0] + u * (f.range[1] - f.range[0]);
+        const p = f.toMap(S, t), q = f.toImage(p.X, p.Y);
+        expect(Math.abs(q.S - S) / 130).toBeLessThan(1e-9);
+        expect(Math.abs(q.t - t) / 130).toBeLessThan(1e-9);
+      }),
+      { numRuns: 60 },
+    );
+  });
+
+  it("never yields NaN for valid controls", () => {
+    fc.assert(
+      fc.property(
+        fc.array(fc.record({ S: fc.double({ min: -100, max: 100, noNaN: true }), t: fc.double({ min: -30, max: 30, noNaN: true }), X: fc.double({ min: -100, max: 100, noNaN: true }), Y: fc.double({ min: -100, max: 100, noNaN: true }) }), { minLength: 2, maxLength: 8 }),
+        fc.double({ min: -150, max: 150, noNaN: true }),
+        fc.double({ min: -30, max: 30, noNaN: true }),
+        (raw, S, t) => {
+          const cs = raw.map((c, i) => ({ ...c, id: `C${i}` }));
+          let f: Transform;
+          try {
+            f = fitFlightpath(cs, { skipLeaveOneOut: true });
+          } catch (e) {
+            expect(e).toBeInstanceOf(FitError);
+            return;
+          }
+          const p = f.toMap(S, t);
+          expect(Number.isFinite(p.X) && Number.isFinite(p.Y)).toBe(true);
+        },
+      ),
+      { numRuns: 300 },
+    );
+  });
+});

@@ -8,6 +8,8 @@ import { solveChecked } from "./solve";
  * The 4-parameter similarity (Helmert) X = a s - b u + X0, Y = b s + a u + Y0 fitted by least
  * squares to all enabled controls: one scale, one rotation, one shift. Needs two controls at
  * distinct strip points. Closed-form inverse. `k` is ignored: the similarity estimates its scale.
+ * On centred, RMS-scaled strip coordinates its design has orthogonal columns of equal length,
+ * so `diagnostics.condition` is 1 for every control set: it never warns.
  *
  * @example
  * const fit = fitHelmert(controls);

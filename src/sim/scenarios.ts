@@ -34,6 +34,7 @@ export const GRAVITY = 9.80665e-3;
 
 /** Turn rate (rad/s) of a coordinated turn at `bank` (rad) and true airspeed `airspeed` (km/s). */
 export const turnRateForBank = (bank: number, airspeed: number) => (GRAVITY * Math.tan(bank)) / airspeed;
+
 /** Airspeed of the cases (km/s): 360 km/h, a survey aircraft at low level. */
 export const CASE_AIRSPEED = 0.1;
 
@@ -117,7 +118,7 @@ export interface ScenarioOptions {
 
 interface CaseDef {
   readonly spec: Omit<FlightSpec, "heading" | "airspeed">;
-  /** Control positions, given the flight (east-bound, unrotated geometry is the same). */
+  /** Control positions in the strip frame, which the heading's rotation leaves unchanged. */
   readonly controlsAt: (flight: Flight, rng: Rng) => { S: number; t: number }[];
   readonly swath: number;
 }

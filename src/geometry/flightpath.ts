@@ -1,4 +1,4 @@
-import { prepareControls } from "./controls";
+import { prepareControls, segmentIndex } from "./controls";
 import { flightpathTransform } from "./flightpath-map";
 import { type Solution, type System, solveSystem } from "./flightpath-system";
 import { roughnessMatrix, splineAt, splineSecondDerivatives } from "./spline";
@@ -8,6 +8,8 @@ import { type Control, type FitOptions, FitError, type Transform } from "./types
 export const ESTIMATE_T_SPREAD = 0.05;
 /** Smoothing weights tried by generalised cross-validation (dimensionless, per unit knot spacing). */
 export const SMOOTHING_GRID = [1e-6, 1e-5, 1e-4, 1e-3, 1e-2, 1e-1, 1, 10] as const;
+/** Controls within this fraction of the farthest |t| count as on the flight line and carry knots. */
+export const LINE_BAND = 0.2;
 /** Cross-validate the smoothing only up to this many knots: the hat trace costs O(knots^3). */
 export const GCV_MAX_KNOTS = 100;
 /** Leave-one-out refits only up to this many controls. */
@@ -53,12 +55,13 @@ export function fitFlightpath(controls: readonly Control[], options: FlightpathO
   }
   const c = prepareControls(controls, 2, false);
   const n = c.length;
-  const knotList: number[] = [];
-  const knotOf = new Int32Array(n);
-  for (let i = 0; i < n; i++) {
-    if (i === 0 || c.S[i]! !== c.S[i - 1]!) knotList.push(c.S[i]!);
-    knotOf[i] = knotList.length - 1;
-  }
+  // Knots at the S of the controls near the flight line: controls far across the swath then
+  // inform the path in least squares instead of each pinning a noisy knot of its own.
+  const tFar = Math.max(...c.t.map(Math.abs));
+  const isLine = (i: number) => Math.abs(c.t[i]!) <= LINE_BAND * tFar;
+  let knotList = [...new Set(Array.from(c.S).filter((_, i) => isLine(i)))];
+  if (knotList.length < 2) knotList = [...new Set(c.S)];
+  knotList.sort((x, y) => x - y);
   const m = knotList.length;
   if (m < 2) throw new FitError(`flightpath needs controls at two or more different S; all ${n} are at S = ${c.S[0]}`);
   const knots = Float64Array.from(knotList);
@@ -78,7 +81,7 @@ export function fitFlightpath(controls: readonly Control[], options: FlightpathO
   const xs = knots.map((s) => (s - knots[0]!) / hS);
   const q = mode === "both" ? 2 : mode === "fixed" ? 0 : 1;
   const sys: System = {
-    m, q, knotOf, t: c.t,
+    m, q, W: basisWeights(xs, Float64Array.from(c.S, (v) => (v - knots[0]!) / hS)), t: c.t,
     X: c.X.map((v) => (v - cx) / L), Y: c.Y.map((v) => (v - cy) / L),
     dx: new Float64Array(q * n), dy: new Float64Array(q * n), fx: new Float64Array(n), fy: new Float64Array(n),
     K: roughnessMatrix(xs),
@@ -87,25 +90,29 @@ export function fitFlightpath(controls: readonly Control[], options: FlightpathO
   let a = (k0 * Math.cos(c0)) / L, b = (k0 * Math.sin(c0)) / L;
   const theta = new Float64Array(n);
   const scratch = new Float64Array(2);
+  const sNorm = Float64Array.from(c.S, (v) => (v - knots[0]!) / hS);
   const directionsFrom = (px: Float64Array, py: Float64Array): number => {
     const gx = splineSecondDerivatives(xs, px), gy = splineSecondDerivatives(xs, py);
     let change = 0;
     for (let i = 0; i < n; i++) {
-      const j = Math.min(knotOf[i]!, m - 2);
-      splineAt(xs, px, gx, j, xs[knotOf[i]!]!, scratch, 0);
+      const j = segmentIndex(xs, sNorm[i]!);
+      splineAt(xs, px, gx, j, sNorm[i]!, scratch, 0);
       const vx = scratch[1]!;
-      splineAt(xs, py, gy, j, xs[knotOf[i]!]!, scratch, 0);
+      splineAt(xs, py, gy, j, sNorm[i]!, scratch, 0);
       const th = Math.atan2(scratch[1]!, vx);
       change = Math.max(change, Math.abs(Math.atan2(Math.sin(th - theta[i]!), Math.cos(th - theta[i]!))));
       theta[i] = th;
     }
     return change;
   };
-  const knotMeans = (v: Float64Array) => {
-    const s = new Float64Array(m), w = new Float64Array(m);
-    for (let i = 0; i < n; i++) { s[knotOf[i]!]! += v[i]!; w[knotOf[i]!]! += 1; }
-    return s.map((x, j) => x / w[j]!);
-  };
+  /** Starting path values: the mean map position of the controls at each knot, else the nearest. */
+  const knotMeans = (v: Float64Array) =>
+    knots.map((k) => {
+      let best = Infinity, sum = 0, count = 0;
+      for (let i = 0; i < n; i++) best = Math.min(best, Math.abs(c.S[i]! - k));
+      for (let i = 0; i < n; i++) if (Math.abs(c.S[i]! - k) === best) { sum += v[i]!; count++; }
+      return sum / count;
+    });
   directionsFrom(knotMeans(sys.X), knotMeans(sys.Y));
   // Prime the directions with k and crab held at their starting values: left free from the
   // raw positions, controls far off the line can pull the iteration to a spurious crab.
@@ -186,6 +193,22 @@ export function fitFlightpath(controls: readonly Control[], options: FlightpathO
     }
   }
   return finish(controls, options, { c, knots, sys, sol, mu, a: a * L, b: b * L, L, cx, cy, mode, n, m });
+}
+
+/** The n x m cardinal basis of the spline on knots xs, evaluated at each s. */
+function basisWeights(xs: Float64Array, s: Float64Array): Float64Array {
+  const m = xs.length, n = s.length;
+  const W = new Float64Array(n * m), e = new Float64Array(m), out = new Float64Array(2);
+  for (let j = 0; j < m; j++) {
+    e.fill(0);
+    e[j] = 1;
+    const g = splineSecondDerivatives(xs, e);
+    for (let i = 0; i < n; i++) {
+      splineAt(xs, e, g, segmentIndex(xs, s[i]!), s[i]!, out, 0);
+      W[i * m + j] = out[0]!;
+    }
+  }
+  return W;
 }
 
 interface Fitted {

@@ -11,3 +11,6 @@ export const COINCIDENT_REL = 1e-12;
 
 /** Slack on the segment parameter s when the inverse decides which segment a point lies in. */
 export const SEGMENT_S_SLACK = 1e-9;
+
+/** Map distances below this are treated as zero (they sit near the subnormal range of doubles). */
+export const TINY_DISTANCE = 1e-280;

@@ -1,4 +1,4 @@
-import { COINCIDENT_REL } from "./constants";
+import { COINCIDENT_REL, TINY_DISTANCE } from "./constants";
 import { type Control, FitError } from "./types";
 
 /** Enabled controls sorted by S, each remembering its index in the caller's array. */
@@ -40,7 +40,8 @@ export function prepareControls(controls: readonly Control[], min = 2, distinctS
   });
   let extent = 0;
   for (let j = 0; j < n; j++) extent = Math.max(extent, Math.abs(X[j]! - X[0]!), Math.abs(Y[j]! - Y[0]!));
-  const tol = COINCIDENT_REL * Math.max(extent, 1e-300);
+  // Distances near the subnormal range carry no digits: such points coincide whatever the extent.
+  const tol = Math.max(COINCIDENT_REL * extent, TINY_DISTANCE);
   for (let j = 1; j < n; j++) {
     const a = controls[order[j - 1]!]!, b = controls[order[j]!]!;
     if (distinctS && S[j] === S[j - 1]) {

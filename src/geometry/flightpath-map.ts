@@ -27,15 +27,49 @@ export function flightpathTransform(
   const S0 = knots[0]!, S1 = knots[m - 1]!;
   const sx = new Float64Array(2), sy = new Float64Array(2);
 
+  // Per interval, P(S) = c0 + c1 u + c2 u^2 + c3 u^3 in u = S - knot, for x and y: the hot loop
+  // then needs a search, two Horner sums and one square root.
+  const cx = new Float64Array(4 * (m + 1)), cy = new Float64Array(4 * (m + 1));
+  const scratch = new Float64Array(2);
+  const fill = (coef: Float64Array, p: Float64Array, g: Float64Array) => {
+    for (let j = 0; j < m - 1; j++) {
+      const h = knots[j + 1]! - knots[j]!;
+      splineAt(knots, p, g, j, knots[j]!, scratch, 0);
+      coef[4 * (j + 1)] = p[j]!;
+      coef[4 * (j + 1) + 1] = scratch[1]!;
+      coef[4 * (j + 1) + 2] = g[j]! / 2;
+      coef[4 * (j + 1) + 3] = (g[j + 1]! - g[j]!) / (6 * h);
+    }
+    // Beyond the ends: straight lines along the end tangents (slots 0 and m).
+    splineAt(knots, p, g, 0, knots[0]!, scratch, 0);
+    coef[0] = p[0]!;
+    coef[1] = scratch[1]!;
+    splineAt(knots, p, g, m - 2, knots[m - 1]!, scratch, 0);
+    coef[4 * m] = p[m - 1]!;
+    coef[4 * m + 1] = scratch[1]!;
+  };
+  fill(cx, px, gx);
+  fill(cy, py, gy);
+
   /** P(S) and the offset direction a n + b τ at S into sx/sy: [Px, ox] and [Py, oy]. */
   function pathAt(S: number): void {
-    const j = segmentIndex(knots, S);
-    splineAt(knots, px, gx, j, S, sx, 0);
-    splineAt(knots, py, gy, j, S, sy, 0);
-    let vx = sx[1]!, vy = sy[1]!;
-    let v = Math.hypot(vx, vy);
+    // Slot 0 below the first knot, m above the last, j + 1 for interval j.
+    let slot: number, base: number;
+    if (S < S0) { slot = 0; base = S0; }
+    else if (S >= S1) { slot = m; base = S1; }
+    else { const j = segmentIndex(knots, S); slot = j + 1; base = knots[j]!; }
+    const u = S - base, o = 4 * slot;
+    const x0 = cx[o]!, x1 = cx[o + 1]!, x2 = cx[o + 2]!, x3 = cx[o + 3]!;
+    const y0 = cy[o]!, y1 = cy[o + 1]!, y2 = cy[o + 2]!, y3 = cy[o + 3]!;
+    sx[0] = x0 + u * (x1 + u * (x2 + u * x3));
+    sy[0] = y0 + u * (y1 + u * (y2 + u * y3));
+    let vx = x1 + u * (2 * x2 + 3 * u * x3), vy = y1 + u * (2 * y2 + 3 * u * y3);
+    let v = Math.sqrt(vx * vx + vy * vy);
+    // Squares underflow below ~1e-154: hypot (slow, so only here) keeps the direction.
+    if (!(v > 1e-150)) v = Math.hypot(vx, vy);
     if (!(v > 0)) {
       // A standing path (zero speed) has no direction: take the interval's chord instead.
+      const j = Math.min(Math.max(slot - 1, 0), m - 2);
       vx = px[j + 1]! - px[j]!;
       vy = py[j + 1]! - py[j]!;
       v = Math.hypot(vx, vy);

@@ -10,6 +10,10 @@ export const ESTIMATE_T_SPREAD = 0.05;
 export const SMOOTHING_GRID = [1e-6, 1e-5, 1e-4, 1e-3, 1e-2, 1e-1, 1, 10] as const;
 /** Controls within this fraction of the farthest |t| count as on the flight line and carry knots. */
 export const LINE_BAND = 0.2;
+/** Knots nearer than this fraction of the S span are merged. */
+export const KNOT_GAP_REL = 1e-9;
+/** The smallest S span between knots that the fit accepts. */
+const MIN_SPAN = 1e-100;
 /** Cross-validate the smoothing only up to this many knots: the hat trace costs O(knots^3). */
 export const GCV_MAX_KNOTS = 100;
 /** Leave-one-out refits only up to this many controls. */
@@ -62,6 +66,11 @@ export function fitFlightpath(controls: readonly Control[], options: FlightpathO
   let knotList = [...new Set(Array.from(c.S).filter((_, i) => isLine(i)))];
   if (knotList.length < 2) knotList = [...new Set(c.S)];
   knotList.sort((x, y) => x - y);
+  // Knots closer than this share one: a near-zero interval would make the spline's cubic blow up.
+  const minGap = KNOT_GAP_REL * (knotList[knotList.length - 1]! - knotList[0]!);
+  knotList = knotList.filter((x, i) => i === 0 || x - knotList[i - 1]! > minGap);
+  // A span this small is no strip, and its cubic coefficients (1/h^2) would overflow.
+  if (!(knotList[knotList.length - 1]! - knotList[0]! > MIN_SPAN)) knotList = knotList.slice(0, 1);
   const m = knotList.length;
   if (m < 2) throw new FitError(`flightpath needs controls at two or more different S; all ${n} are at S = ${c.S[0]}`);
   const knots = Float64Array.from(knotList);

@@ -109,6 +109,19 @@ describe("unbend transform / inverse", () => {
     expect(unbend("rotate").code).toBe(2);
   });
 
+  it("defaults to flightpath, and runs every comparison method by name", () => {
+    const r = unbend("transform", "--controls", C, "--points", P);
+    expect(r.code).toBe(0);
+    // flightpath stays within 0.1 units of the 1978 method on Table 1 (both exact at the controls).
+    parse(r.stdout).forEach((row, i) => expect({ X: Number(row.X), Y: Number(row.Y) }).toBeNearPoint(table1Tests[i]!.calc, 0.1));
+    expect(unbend("transform", "--controls", C, "--points", P, "--model", "helmert").code).toBe(0);
+    // Table 1's controls are collinear in the strip: GDAL says "Degenerate system"; so do we, naming the file.
+    const tps = unbend("transform", "--controls", C, "--points", P, "--model", "tps");
+    expect(tps.code).toBe(2);
+    expect(tps.stdout).toBe("");
+    expect(tps.stderr).toMatch(/^unbend: .*table1-controls\.csv:1: tps: the system is singular/);
+  });
+
   it("--k scales the cross-track offset", () => {
     const one = parse(unbend("transform", "--controls", C, "--points", P, "--model", "ling1978", "--k", "1").stdout);
     const two = parse(unbend("transform", "--controls", C, "--points", P, "--model", "ling1978", "--k", "2").stdout);

@@ -6,6 +6,8 @@ import type { Diagnostics, MapPoint, StripPoint, Transform } from "./types";
 const INVERSE_SAMPLES_PER_INTERVAL = 8;
 /** Inverse search: samples over each extension beyond the end knots (one S range each side). */
 const INVERSE_SAMPLES_BEYOND = 32;
+/** Lookup cells per knot interval for finding the interval of S in constant time. */
+const LOOKUP_CELLS_PER_INTERVAL = 8;
 /** Bisection steps: 2^-80 of a sample step is far below double precision of S. */
 const INVERSE_BISECTIONS = 80;
 
@@ -51,18 +53,33 @@ export function flightpathTransform(
   fill(cx, px, gx);
   fill(cy, py, gy);
 
+  // A uniform grid over [S0, S1] whose cells know the interval at their left edge: the interval
+  // of any S is then a lookup and at most a step or two, not a binary search.
+  const cells = LOOKUP_CELLS_PER_INTERVAL * (m - 1);
+  const perCell = cells / (S1 - S0);
+  const cellInterval = new Int32Array(cells + 1);
+  for (let c = 0; c <= cells; c++) cellInterval[c] = Math.min(segmentIndex(knots, S0 + c / perCell), m - 2);
+  /** Coefficient slot of S: 0 below the first knot, m above the last, j + 1 in interval j. */
+  const slotOf = (S: number): number => {
+    if (!(S >= S0)) return 0;
+    if (S >= S1) return m;
+    let j = cellInterval[Math.floor((S - S0) * perCell)]!;
+    while (j < m - 2 && S >= knots[j + 1]!) j++;
+    return j + 1;
+  };
+  const slotBase = new Float64Array(m + 1);
+  slotBase[0] = S0;
+  for (let j = 0; j < m - 1; j++) slotBase[j + 1] = knots[j]!;
+  slotBase[m] = S1;
+
   /** P(S) and the offset direction a n + b τ at S into sx/sy: [Px, ox] and [Py, oy]. */
   function pathAt(S: number): void {
-    // Slot 0 below the first knot, m above the last, j + 1 for interval j.
-    let slot: number, base: number;
-    if (S < S0) { slot = 0; base = S0; }
-    else if (S >= S1) { slot = m; base = S1; }
-    else { const j = segmentIndex(knots, S); slot = j + 1; base = knots[j]!; }
-    const u = S - base, o = 4 * slot;
-    const x0 = cx[o]!, x1 = cx[o + 1]!, x2 = cx[o + 2]!, x3 = cx[o + 3]!;
-    const y0 = cy[o]!, y1 = cy[o + 1]!, y2 = cy[o + 2]!, y3 = cy[o + 3]!;
-    sx[0] = x0 + u * (x1 + u * (x2 + u * x3));
-    sy[0] = y0 + u * (y1 + u * (y2 + u * y3));
+    const slot = slotOf(S);
+    const u = S - slotBase[slot]!, o = 4 * slot;
+    const x1 = cx[o + 1]!, x2 = cx[o + 2]!, x3 = cx[o + 3]!;
+    const y1 = cy[o + 1]!, y2 = cy[o + 2]!, y3 = cy[o + 3]!;
+    sx[0] = cx[o]! + u * (x1 + u * (x2 + u * x3));
+    sy[0] = cy[o]! + u * (y1 + u * (y2 + u * y3));
     let vx = x1 + u * (2 * x2 + 3 * u * x3), vy = y1 + u * (2 * y2 + 3 * u * y3);
     let v = Math.sqrt(vx * vx + vy * vy);
     // Squares underflow below ~1e-154: hypot (slow, so only here) keeps the direction.
@@ -84,12 +101,33 @@ export function flightpathTransform(
     return { X: sx[0]! + t * sx[1]!, Y: sy[0]! + t * sy[1]!, extrapolated: S < S0 || S > S1 };
   }
   function toMapInto(Sa: Float64Array, ta: Float64Array, Xa: Float64Array, Ya: Float64Array, flags?: Uint8Array): void {
-    for (let i = 0; i < Sa.length; i++) {
-      const S = Sa[i]!;
-      pathAt(S);
-      Xa[i] = sx[0]! + ta[i]! * sx[1]!;
-      Ya[i] = sy[0]! + ta[i]! * sy[1]!;
-      if (flags) flags[i] = S < S0 || S > S1 ? 1 : 0;
+    // The hot loop: pathAt inlined, locals only; the rare slow cases go through pathAt itself.
+    // Closure state in locals, so the optimiser keeps it in registers.
+    const n = Sa.length, last = m - 2, M = m, lo = S0, hi = S1, scale = perCell, A = a, B = b;
+    const cells = cellInterval, kn = knots, base = slotBase, X = cx, Y = cy;
+    for (let i = 0; i < n; i++) {
+      const S = Sa[i]!, t = ta[i]!;
+      let slot: number;
+      if (S >= lo && S < hi) {
+        let j = cells[((S - lo) * scale) | 0]!;
+        while (j < last && S >= kn[j + 1]!) j++;
+        slot = j + 1;
+      } else slot = S >= hi ? M : 0;
+      const u = S - base[slot]!, o = 4 * slot;
+      const x1 = X[o + 1]!, x2 = X[o + 2]!, x3 = X[o + 3]!;
+      const y1 = Y[o + 1]!, y2 = Y[o + 2]!, y3 = Y[o + 3]!;
+      const vx = x1 + u * (2 * x2 + 3 * u * x3), vy = y1 + u * (2 * y2 + 3 * u * y3);
+      const v2 = vx * vx + vy * vy;
+      if (v2 > 1e-300) {
+        const w = t / Math.sqrt(v2);
+        Xa[i] = X[o]! + u * (x1 + u * (x2 + u * x3)) + w * (B * vx - A * vy);
+        Ya[i] = Y[o]! + u * (y1 + u * (y2 + u * y3)) + w * (A * vx + B * vy);
+      } else {
+        pathAt(S);
+        Xa[i] = sx[0]! + t * sx[1]!;
+        Ya[i] = sy[0]! + t * sy[1]!;
+      }
+      if (flags) flags[i] = S < lo || S > hi ? 1 : 0;
     }
   }
 

@@ -12,10 +12,33 @@ const LOOKUP_CELLS_PER_INTERVAL = 8;
 const INVERSE_BISECTIONS = 80;
 
 /**
- * The fitted flight path as a Transform: P(S) a natural cubic spline in each map coordinate,
- * a target at P(S) + t (a n + b τ), τ the unit track direction, n its left normal.
- * a = k cos(crab), b = k sin(crab): the beam is square to the heading, not to the track.
+ * Coefficients of the spline through values p on the knots, by slot: slot j + 1 holds interval j
+ * as c0 + c1 u + c2 u^2 + c3 u^3 in u = S - knots[j]; slots 0 and m the straight lines beyond
+ * the first and last knots (u from the end knot).
  */
+export function splineCoefficients(knots: Float64Array, p: Float64Array): Float64Array {
+  const m = knots.length;
+  const g = splineSecondDerivatives(knots, p);
+  const coef = new Float64Array(4 * (m + 1));
+  const scratch = new Float64Array(2);
+  for (let j = 0; j < m - 1; j++) {
+    const h = knots[j + 1]! - knots[j]!;
+    splineAt(knots, p, g, j, knots[j]!, scratch, 0);
+    coef[4 * (j + 1)] = p[j]!;
+    coef[4 * (j + 1) + 1] = scratch[1]!;
+    coef[4 * (j + 1) + 2] = g[j]! / 2;
+    coef[4 * (j + 1) + 3] = (g[j + 1]! - g[j]!) / (6 * h);
+  }
+  splineAt(knots, p, g, 0, knots[0]!, scratch, 0);
+  coef[0] = p[0]!;
+  coef[1] = scratch[1]!;
+  splineAt(knots, p, g, m - 2, knots[m - 1]!, scratch, 0);
+  coef[4 * m] = p[m - 1]!;
+  coef[4 * m + 1] = scratch[1]!;
+  return coef;
+}
+
+/** The spline flight path through values px, py at the knots: see piecewiseCubicTransform. */
 export function flightpathTransform(
   knots: Float64Array,
   px: Float64Array,
@@ -24,34 +47,33 @@ export function flightpathTransform(
   b: number,
   diagnostics: Diagnostics,
 ): Transform {
+  return piecewiseCubicTransform(knots, splineCoefficients(knots, px), splineCoefficients(knots, py), a, b, diagnostics);
+}
+
+/**
+ * A flight path given as piecewise cubics (coefficients by slot, as splineCoefficients writes
+ * them) as a Transform: a target at P(S) + t (a n + b τ), τ the unit track direction, n its left
+ * normal. a = k cos(crab), b = k sin(crab): the beam is square to the heading, not to the track.
+ */
+export function piecewiseCubicTransform(
+  knots: Float64Array,
+  cx: Float64Array,
+  cy: Float64Array,
+  a: number,
+  b: number,
+  diagnostics: Diagnostics,
+): Transform {
   const m = knots.length;
-  const gx = splineSecondDerivatives(knots, px), gy = splineSecondDerivatives(knots, py);
   const S0 = knots[0]!, S1 = knots[m - 1]!;
   const sx = new Float64Array(2), sy = new Float64Array(2);
-
-  // Per interval, P(S) = c0 + c1 u + c2 u^2 + c3 u^3 in u = S - knot, for x and y: the hot loop
-  // then needs a search, two Horner sums and one square root.
-  const cx = new Float64Array(4 * (m + 1)), cy = new Float64Array(4 * (m + 1));
-  const scratch = new Float64Array(2);
-  const fill = (coef: Float64Array, p: Float64Array, g: Float64Array) => {
-    for (let j = 0; j < m - 1; j++) {
-      const h = knots[j + 1]! - knots[j]!;
-      splineAt(knots, p, g, j, knots[j]!, scratch, 0);
-      coef[4 * (j + 1)] = p[j]!;
-      coef[4 * (j + 1) + 1] = scratch[1]!;
-      coef[4 * (j + 1) + 2] = g[j]! / 2;
-      coef[4 * (j + 1) + 3] = (g[j + 1]! - g[j]!) / (6 * h);
-    }
-    // Beyond the ends: straight lines along the end tangents (slots 0 and m).
-    splineAt(knots, p, g, 0, knots[0]!, scratch, 0);
-    coef[0] = p[0]!;
-    coef[1] = scratch[1]!;
-    splineAt(knots, p, g, m - 2, knots[m - 1]!, scratch, 0);
-    coef[4 * m] = p[m - 1]!;
-    coef[4 * m + 1] = scratch[1]!;
-  };
-  fill(cx, px, gx);
-  fill(cy, py, gy);
+  // Knot values, for the chord of an interval where the path stands still.
+  const px = new Float64Array(m), py = new Float64Array(m);
+  for (let j = 0; j < m; j++) {
+    px[j] = cx[4 * (j + 1)] ?? cx[4 * m]!;
+    py[j] = cy[4 * (j + 1)] ?? cy[4 * m]!;
+  }
+  px[m - 1] = cx[4 * m]!;
+  py[m - 1] = cy[4 * m]!;
 
   // A uniform grid over [S0, S1] whose cells know the interval at their left edge: the interval
   // of any S is then a lookup and at most a step or two, not a binary search.

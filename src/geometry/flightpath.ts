@@ -1,5 +1,6 @@
 import { prepareControls, segmentIndex } from "./controls";
-import { flightpathTransform } from "./flightpath-map";
+import { arcFromSpline } from "./flightpath-arc";
+import { flightpathTransform, piecewiseCubicTransform } from "./flightpath-map";
 import { type Solution, type System, solveSystem } from "./flightpath-system";
 import { roughnessMatrix, splineAt, splineSecondDerivatives } from "./spline";
 import { type Control, type FitOptions, FitError, type Transform } from "./types";
@@ -30,6 +31,12 @@ export interface FlightpathOptions extends FitOptions {
   readonly crab?: number;
   /** Fix the smoothing weight instead of choosing it by cross-validation. */
   readonly smoothing?: number;
+  /**
+   * The path model: "spline" (cubic splines in map X and Y), "arc" (the heading as a spline and
+   * S as distance flown), or "auto" (default): the one whose leave-one-out error is smaller.
+   * Without leave-one-out refits, "auto" means "spline".
+   */
+  readonly path?: "auto" | "spline" | "arc";
   /** Skip the leave-one-out refits (used by the refits themselves). */
   readonly skipLeaveOneOut?: boolean;
 }
@@ -248,24 +255,39 @@ function finish(controls: readonly Control[], options: FlightpathOptions, f: Fit
   }
   if (sol.factor.condition > ILL_CONDITIONED) warnings.push(`the fit is ill-conditioned (condition number ${sol.factor.condition.toExponential(1)})`);
   const placeholder = { model: "flightpath", k, condition: sol.factor.condition, warnings: [], details: {} };
-  const transform = flightpathTransform(knots, px, py, f.a, f.b, placeholder);
-  const perControl: FlightpathControlFit[] = controls.map((ctl, i) => {
-    const p = transform.toMap(ctl.S, ctl.t);
-    const residual = Math.hypot(p.X - ctl.X, p.Y - ctl.Y);
-    let leaveOneOut = NaN;
-    if (ctl.enabled === false) leaveOneOut = residual;
-    else if (!options.skipLeaveOneOut && n <= LOO_MAX_CONTROLS) {
-      try {
-        const rest = controls.map((d, j) => (j === i ? { ...d, enabled: false } : d));
-        const fixed: FlightpathOptions = { ...options, smoothing: f.mu, skipLeaveOneOut: true };
-        const q = fitFlightpath(rest, fixed).toMap(ctl.S, ctl.t);
-        leaveOneOut = Math.hypot(q.X - ctl.X, q.Y - ctl.Y);
-      } catch {
-        leaveOneOut = NaN;
+  const spline = flightpathTransform(knots, px, py, f.a, f.b, placeholder);
+  const want = options.path ?? "auto";
+  const loo = !options.skipLeaveOneOut && n <= LOO_MAX_CONTROLS;
+  const arcFit = want === "arc" || (want === "auto" && loo)
+    ? arcFromSpline({ knots, px, py, k, crab, freeK: mode === "both" || mode === "k", freeCrab: mode === "both" || mode === "crab", S: f.c.S, t: f.c.t, X: f.c.X, Y: f.c.Y })
+    : undefined;
+  const arc = arcFit && piecewiseCubicTransform(arcFit.knots, arcFit.cx, arcFit.cy, arcFit.kappa * Math.cos(arcFit.crab), arcFit.kappa * Math.sin(arcFit.crab), placeholder);
+  const perControlOf = (t: Transform, path: "spline" | "arc"): FlightpathControlFit[] =>
+    controls.map((ctl, i) => {
+      const p = t.toMap(ctl.S, ctl.t);
+      const residual = Math.hypot(p.X - ctl.X, p.Y - ctl.Y);
+      let leaveOneOut = NaN;
+      if (ctl.enabled === false) leaveOneOut = residual;
+      else if (loo) {
+        try {
+          const rest = controls.map((d, j) => (j === i ? { ...d, enabled: false } : d));
+          const q = fitFlightpath(rest, { ...options, smoothing: f.mu, skipLeaveOneOut: true, path }).toMap(ctl.S, ctl.t);
+          leaveOneOut = Math.hypot(q.X - ctl.X, q.Y - ctl.Y);
+        } catch {
+          leaveOneOut = NaN;
+        }
       }
-    }
-    return { id: ctl.id, enabled: ctl.enabled !== false, residual, leaveOneOut };
-  });
+      return { id: ctl.id, enabled: ctl.enabled !== false, residual, leaveOneOut };
+    });
+  const rmsOf = (list: FlightpathControlFit[]) => {
+    const e = list.filter((p) => p.enabled).map((p) => p.leaveOneOut);
+    return e.some((x) => !Number.isFinite(x)) ? Infinity : Math.sqrt(e.reduce((sum, x) => sum + x * x, 0) / e.length);
+  };
+  const splineControls = perControlOf(spline, "spline");
+  const arcControls = arc ? perControlOf(arc, "arc") : undefined;
+  const useArc = arc !== undefined && arcControls !== undefined && (want === "arc" || rmsOf(arcControls) < rmsOf(splineControls));
+  const perControl = useArc ? arcControls : splineControls;
+  const looRms = { spline: rmsOf(splineControls), arc: arcControls ? rmsOf(arcControls) : NaN };
   // Uncertainty of k and crab from the residual variance, where the fit has redundancy to spare.
   let kSd = NaN, crabSd = NaN;
   if (mode !== "fixed" && dof > 0) {
@@ -280,20 +302,26 @@ function finish(controls: readonly Control[], options: FlightpathOptions, f: Fit
     } else if (mode === "k") kSd = Math.sqrt(inv[(2 * m) * d + 2 * m]! * sigma2) * L;
     else crabSd = Math.sqrt(inv[(2 * m) * d + 2 * m]! * sigma2) / (k / L);
   }
+  const kOut = useArc ? arcFit!.kappa : k, crabOut = useArc ? arcFit!.crab : crab;
   const estimated = mode === "both" || mode === "k";
   const diagnostics = Object.freeze({
     model: "flightpath",
-    k,
-    condition: sol.factor.condition,
+    k: kOut,
+    condition: useArc ? arcFit!.condition : sol.factor.condition,
     warnings: Object.freeze(warnings),
     details: Object.freeze({
-      k: { value: k, sd: kSd, source: estimated ? "estimated" : options.k === undefined ? "assumed" : "given" },
-      crab: { radians: crab, degrees: (crab * 180) / Math.PI, sdDegrees: (crabSd * 180) / Math.PI, source: mode === "both" || mode === "crab" ? "estimated" : options.crab === undefined ? "assumed" : "given" },
+      path: useArc ? "arc" : "spline",
+      looRms,
+      k: { value: kOut, sd: kSd, source: estimated ? "estimated" : options.k === undefined ? "assumed" : "given" },
+      crab: { radians: crabOut, degrees: (crabOut * 180) / Math.PI, sdDegrees: (crabSd * 180) / Math.PI, source: mode === "both" || mode === "crab" ? "estimated" : options.crab === undefined ? "assumed" : "given" },
       smoothing: f.mu,
       knots: m,
       redundancy: dof,
       controls: perControl,
     }),
   });
+  if (useArc) {
+    return piecewiseCubicTransform(arcFit!.knots, arcFit!.cx, arcFit!.cy, kOut * Math.cos(crabOut), kOut * Math.sin(crabOut), diagnostics);
+  }
   return flightpathTransform(knots, px, py, f.a, f.b, diagnostics);
 }

@@ -1,0 +1,299 @@
+import { cholesky } from "./spd";
+import { roughnessMatrix, splineAt, splineSecondDerivatives } from "./spline";
+import { segmentIndex } from "./controls";
+
+/**
+ * The arc-length refinement of a flight path. The film is driven by ground speed, so S is
+ * proportional to the distance flown: P(S) = P0 + λ ∫ (cos θ, sin θ) dS with θ(S) the track
+ * heading, a cubic spline on the knots. A target lies at P(S) + κ t n(θ - c): the beam is square
+ * to the aircraft's heading θ - c (c the crab angle), κ the cross-track scale. Gauss-Newton with
+ * Levenberg damping on θ at the knots, P0, λ, and whichever of κ, c are free.
+ */
+
+/** Sub-steps per knot interval for the quadrature and for the output's Hermite pieces. */
+export const ARC_SUBSTEPS = 8;
+/** Gauss-Legendre, 3 points on [0, 1]: exact for degree 5, and θ is nearly constant on a sub-step. */
+const GL_X = [0.5 - Math.sqrt(0.15), 0.5, 0.5 + Math.sqrt(0.15)];
+const GL_W = [5 / 18, 8 / 18, 5 / 18];
+/** Iteration cap and the relative step at which it stops. */
+const MAX_ITERATIONS = 60;
+const STEP_TOLERANCE = 1e-13;
+
+/** What the refinement starts from and which of κ, c it may change. */
+export interface ArcStart {
+  /** Knots of the heading spline (strip S), increasing. */
+  readonly knots: Float64Array;
+  readonly theta: Float64Array;
+  readonly P0: readonly [number, number];
+  readonly lambda: number;
+  readonly kappa: number;
+  readonly crab: number;
+  readonly freeKappa: boolean;
+  readonly freeCrab: boolean;
+  /** Roughness weight on θ (dimensionless, per unit knot spacing). */
+  readonly smoothing: number;
+}
+
+/** The controls, strip and map. */
+export interface ArcData {
+  readonly S: Float64Array;
+  readonly t: Float64Array;
+  readonly X: Float64Array;
+  readonly Y: Float64Array;
+}
+
+/** A refined path as piecewise cubics (see splineCoefficients' layout) and its offsets. */
+export interface ArcFit {
+  readonly knots: Float64Array;
+  readonly cx: Float64Array;
+  readonly cy: Float64Array;
+  readonly kappa: number;
+  readonly crab: number;
+  readonly rss: number;
+  readonly iterations: number;
+  readonly condition: number;
+  /** Effective number of parameters at the solution, tr((JᵀJ + μK)⁻¹ JᵀJ), for cross-validation. */
+  readonly edf: number;
+}
+
+/** The cardinal basis of the heading spline at s (m values into out). */
+function basisAt(knots: Float64Array, gammas: Float64Array[], s: number, out: Float64Array, o: number): void {
+  const m = knots.length;
+  const lo = knots[0]!, hi = knots[m - 1]!;
+  // Beyond the ends the heading holds its end value: the path runs straight there.
+  const sc = Math.min(Math.max(s, lo), hi);
+  const j = segmentIndex(knots, sc);
+  const e = new Float64Array(m), tmp = new Float64Array(2);
+  for (let r = 0; r < m; r++) {
+    e.fill(0);
+    e[r] = 1;
+    splineAt(knots, e, gammas[r]!, j, sc, tmp, 0);
+    out[o + r] = tmp[0]!;
+  }
+}
+
+/** Refine; undefined when a step cannot be solved (the caller keeps its own path). */
+export function refineArcLength(data: ArcData, start: ArcStart): ArcFit | undefined {
+  const { knots } = start;
+  const m = knots.length, n = data.S.length, Q = ARC_SUBSTEPS;
+  const K0 = knots[0]!, K1 = knots[m - 1]!;
+  const gammas = Array.from({ length: m }, (_, r) => {
+    const e = new Float64Array(m);
+    e[r] = 1;
+    return splineSecondDerivatives(knots, e);
+  });
+  // Sub-step boundaries and quadrature nodes with their basis values.
+  const nb = (m - 1) * Q + 1;
+  const bounds = new Float64Array(nb);
+  for (let j = 0; j < m - 1; j++) for (let q = 0; q < Q; q++) bounds[j * Q + q] = knots[j]! + ((knots[j + 1]! - knots[j]!) * q) / Q;
+  bounds[nb - 1] = K1;
+  const nodeB = new Float64Array((nb - 1) * 3 * m), nodeW = new Float64Array((nb - 1) * 3);
+  for (let k = 0; k < nb - 1; k++) {
+    const h = bounds[k + 1]! - bounds[k]!;
+    for (let g = 0; g < 3; g++) {
+      basisAt(knots, gammas, bounds[k]! + GL_X[g]! * h, nodeB, (3 * k + g) * m);
+      nodeW[3 * k + g] = GL_W[g]! * h;
+    }
+  }
+  // Per control: the sub-step it ends in, its partial-step nodes, and the basis at its S.
+  const ctlStep = new Int32Array(n), ctlB = new Float64Array(n * m), partB = new Float64Array(n * 3 * m), partW = new Float64Array(n * 3);
+  for (let i = 0; i < n; i++) {
+    const S = Math.min(Math.max(data.S[i]!, K0), K1);
+    const k = Math.min(segmentIndex(bounds, S), nb - 2);
+    ctlStep[i] = k;
+    basisAt(knots, gammas, data.S[i]!, ctlB, i * m);
+    const h = S - bounds[k]!;
+    for (let g = 0; g < 3; g++) {
+      basisAt(knots, gammas, bounds[k]! + GL_X[g]! * h, partB, (3 * i + g) * m);
+      partW[3 * i + g] = GL_W[g]! * h;
+    }
+  }
+  const span = K1 - K0, hMean = span / (m - 1);
+  const Kt = roughnessMatrix(Float64Array.from(knots, (x) => (x - K0) / hMean));
+  const freeK = start.freeKappa ? 1 : 0, freeC = start.freeCrab ? 1 : 0;
+  const np = m + 3 + freeK + freeC;
+  let theta = Float64Array.from(start.theta);
+  let P0x = start.P0[0], P0y = start.P0[1], lambda = start.lambda, kappa = start.kappa, crab = start.crab;
+
+  // Cumulative ∫(cos θ, sin θ) at the bounds, and its θ-Jacobian (m per coordinate).
+  const cumX = new Float64Array(nb), cumY = new Float64Array(nb);
+  const dcx = new Float64Array(nb * m), dcy = new Float64Array(nb * m);
+  const thetaAt = (B: Float64Array, o: number) => {
+    let v = 0;
+    for (let r = 0; r < m; r++) v += B[o + r]! * theta[r]!;
+    return v;
+  };
+  const integrate = () => {
+    for (let k = 0; k < nb - 1; k++) {
+      let sx = 0, sy = 0;
+      dcx.copyWithin((k + 1) * m, k * m, (k + 1) * m);
+      dcy.copyWithin((k + 1) * m, k * m, (k + 1) * m);
+      for (let g = 0; g < 3; g++) {
+        const o = (3 * k + g) * m, th = thetaAt(nodeB, o), w = nodeW[3 * k + g]!;
+        const cs = Math.cos(th), sn = Math.sin(th);
+        sx += w * cs;
+        sy += w * sn;
+        for (let r = 0; r < m; r++) {
+          dcx[(k + 1) * m + r]! -= w * sn * nodeB[o + r]!;
+          dcy[(k + 1) * m + r]! += w * cs * nodeB[o + r]!;
+        }
+      }
+      cumX[k + 1] = cumX[k]! + sx;
+      cumY[k + 1] = cumY[k]! + sy;
+    }
+  };
+  const r = new Float64Array(2 * n), J = new Float64Array(2 * n * np);
+  const ix = new Float64Array(m), iy = new Float64Array(m);
+  /** Residuals (and, with jac, the Jacobian) at the current parameters; returns the RSS. */
+  const evaluate = (jac: boolean): number => {
+    integrate();
+    let rss = 0;
+    for (let i = 0; i < n; i++) {
+      const S = data.S[i]!, k = ctlStep[i]!;
+      // ∫ to the control: whole sub-steps, its own partial step, then straight beyond the ends.
+      let Ix = cumX[k]!, Iy = cumY[k]!;
+      for (let q = 0; q < m; q++) { ix[q] = dcx[k * m + q]!; iy[q] = dcy[k * m + q]!; }
+      for (let g = 0; g < 3; g++) {
+        const o = (3 * i + g) * m, th = thetaAt(partB, o), w = partW[3 * i + g]!;
+        const cs = Math.cos(th), sn = Math.sin(th);
+        Ix += w * cs;
+        Iy += w * sn;
+        for (let q = 0; q < m; q++) { ix[q]! -= w * sn * partB[o + q]!; iy[q]! += w * cs * partB[o + q]!; }
+      }
+      const thS = thetaAt(ctlB, i * m);
+      const beyond = S > K1 ? S - K1 : S < K0 ? S - K0 : 0;
+      if (beyond !== 0) {
+        const cs = Math.cos(thS), sn = Math.sin(thS);
+        Ix += beyond * cs;
+        Iy += beyond * sn;
+        for (let q = 0; q < m; q++) { ix[q]! -= beyond * sn * ctlB[i * m + q]!; iy[q]! += beyond * cs * ctlB[i * m + q]!; }
+      }
+      const psi = thS - crab, ti = data.t[i]!;
+      const nx = -Math.sin(psi), ny = Math.cos(psi);
+      r[2 * i] = P0x + lambda * Ix + kappa * ti * nx - data.X[i]!;
+      r[2 * i + 1] = P0y + lambda * Iy + kappa * ti * ny - data.Y[i]!;
+      rss += r[2 * i]! ** 2 + r[2 * i + 1]! ** 2;
+      if (!jac) continue;
+      const rx = 2 * i * np, ry = (2 * i + 1) * np;
+      for (let q = 0; q < m; q++) {
+        // d n(psi) / d psi = (-cos psi, -sin psi) = (-ny, nx).
+        J[rx + q] = lambda * ix[q]! - kappa * ti * ny * ctlB[i * m + q]!;
+        J[ry + q] = lambda * iy[q]! + kappa * ti * nx * ctlB[i * m + q]!;
+      }
+      J[rx + m] = 1; J[ry + m] = 0;
+      J[rx + m + 1] = 0; J[ry + m + 1] = 1;
+      J[rx + m + 2] = Ix; J[ry + m + 2] = Iy;
+      let col = m + 3;
+      if (freeK) { J[rx + col] = ti * nx; J[ry + col] = ti * ny; col++; }
+      if (freeC) { J[rx + col] = kappa * ti * ny; J[ry + col] = -kappa * ti * nx; }
+    }
+    return rss;
+  };
+  const penalty = () => {
+    let p = 0;
+    for (let a = 0; a < m; a++) for (let b = 0; b < m; b++) p += theta[a]! * Kt[a * m + b]! * theta[b]!;
+    return start.smoothing * p;
+  };
+
+  let rss = evaluate(true);
+  let cost = rss + penalty();
+  let damping = 1e-6, it = 0, condition = 1;
+  for (; it < MAX_ITERATIONS; it++) {
+    const N = new Float64Array(np * np), g = new Float64Array(np);
+    for (let row = 0; row < 2 * n; row++) {
+      const o = row * np, rv = r[row]!;
+      for (let a = 0; a < np; a++) {
+        const ja = J[o + a]!;
+        if (ja === 0) continue;
+        g[a]! -= ja * rv;
+        for (let b = 0; b < np; b++) N[a * np + b]! += ja * J[o + b]!;
+      }
+    }
+    for (let a = 0; a < m; a++) {
+      for (let b = 0; b < m; b++) {
+        N[a * np + b]! += start.smoothing * Kt[a * m + b]!;
+        g[a]! -= start.smoothing * Kt[a * m + b]! * theta[b]!;
+      }
+    }
+    let accepted = false;
+    for (let tries = 0; tries < 12 && !accepted; tries++) {
+      const D = N.slice();
+      for (let a = 0; a < np; a++) D[a * np + a]! *= 1 + damping;
+      const f = cholesky(D, np);
+      if (!f) { damping *= 10; continue; }
+      condition = f.condition;
+      const step = f.solve(g);
+      const saved = { theta: theta.slice(), P0x, P0y, lambda, kappa, crab };
+      for (let a = 0; a < m; a++) theta[a]! += step[a]!;
+      P0x += step[m]!; P0y += step[m + 1]!; lambda += step[m + 2]!;
+      let col = m + 3;
+      if (freeK) kappa += step[col++]!;
+      if (freeC) crab += step[col]!;
+      const newRss = evaluate(false), newCost = newRss + penalty();
+      if (newCost <= cost) {
+        accepted = true;
+        // Angles in radians, P0 against the strip's span, λ and κ against themselves.
+        const scaleOf = (a: number) => (a < m || (freeC && a === np - 1) ? 1 : a <= m + 1 ? span * Math.abs(lambda) : a === m + 2 ? Math.abs(lambda) : Math.abs(kappa));
+        const small = step.every((v, a) => Math.abs(v) <= STEP_TOLERANCE * scaleOf(a));
+        rss = evaluate(true);
+        cost = newCost;
+        damping = Math.max(damping / 10, 1e-12);
+        if (small) return output();
+      } else {
+        ({ P0x, P0y, lambda, kappa, crab } = saved);
+        theta = saved.theta;
+        damping *= 10;
+      }
+    }
+    if (!accepted) break;
+  }
+  evaluate(false);
+  return output();
+
+  function effectiveParameters(): number {
+    evaluate(true);
+    const G = new Float64Array(np * np);
+    for (let row = 0; row < 2 * n; row++) {
+      const o = row * np;
+      for (let a = 0; a < np; a++) for (let b = 0; b < np; b++) G[a * np + b]! += J[o + a]! * J[o + b]!;
+    }
+    const N = G.slice();
+    for (let a = 0; a < m; a++) for (let b = 0; b < m; b++) N[a * np + b]! += start.smoothing * Kt[a * m + b]!;
+    const f = cholesky(N, np);
+    if (!f) return np;
+    const inv = f.inverse();
+    let tr = 0;
+    for (let a = 0; a < np; a++) for (let b = 0; b < np; b++) tr += inv[a * np + b]! * G[b * np + a]!;
+    return tr;
+  }
+
+  function output(): ArcFit {
+    integrate();
+    const cx = new Float64Array(4 * (nb + 1)), cy = new Float64Array(4 * (nb + 1));
+    const tmp = new Float64Array(m);
+    const dirAt = (s: number) => {
+      basisAt(knots, gammas, s, tmp, 0);
+      return thetaAt(tmp, 0);
+    };
+    const px = (k: number) => P0x + lambda * cumX[k]!, py = (k: number) => P0y + lambda * cumY[k]!;
+    // Hermite cubics between the bounds, from the exact P and P' = λ (cos θ, sin θ) at each.
+    for (let k = 0; k < nb - 1; k++) {
+      const h = bounds[k + 1]! - bounds[k]!;
+      const ta = dirAt(bounds[k]!), tb = dirAt(bounds[k + 1]!);
+      const fill = (c: Float64Array, p0: number, p1: number, d0: number, d1: number) => {
+        const slope = (p1 - p0) / h;
+        c[4 * (k + 1)] = p0;
+        c[4 * (k + 1) + 1] = d0;
+        c[4 * (k + 1) + 2] = (3 * slope - 2 * d0 - d1) / h;
+        c[4 * (k + 1) + 3] = (d0 + d1 - 2 * slope) / (h * h);
+      };
+      fill(cx, px(k), px(k + 1), lambda * Math.cos(ta), lambda * Math.cos(tb));
+      fill(cy, py(k), py(k + 1), lambda * Math.sin(ta), lambda * Math.sin(tb));
+    }
+    const t0 = dirAt(K0), t1 = dirAt(K1);
+    cx[0] = px(0); cx[1] = lambda * Math.cos(t0); cy[0] = py(0); cy[1] = lambda * Math.sin(t0);
+    cx[4 * nb] = px(nb - 1); cx[4 * nb + 1] = lambda * Math.cos(t1);
+    cy[4 * nb] = py(nb - 1); cy[4 * nb + 1] = lambda * Math.sin(t1);
+    return { knots: bounds, cx, cy, kappa, crab, rss, iterations: it, condition, edf: effectiveParameters() };
+  }
+}

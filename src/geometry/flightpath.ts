@@ -22,6 +22,12 @@ export const LOO_MAX_CONTROLS = 200;
 /** Fixed-point iterations on the path directions; they converge in a handful. */
 const MAX_DIRECTION_ITERATIONS = 30;
 const DIRECTION_TOLERANCE = 1e-14;
+/** "auto" takes the arc path only when its leave-one-out RMS is below this fraction of the spline's
+ * (measured on seeds 1-100: noisy controls gave ratios down to 0.68, exact ones mostly 0.04-0.6). */
+export const ARC_LOO_ADVANTAGE = 0.6;
+/** ... and its crab within this (radians) of the spline's, and its k within this fraction. */
+const ARC_MAX_CRAB_SHIFT = (2 * Math.PI) / 180;
+const ARC_MAX_K_SHIFT = 0.05;
 /** Condition number above which the fit warns. */
 const ILL_CONDITIONED = 1e10;
 
@@ -279,13 +285,21 @@ function finish(controls: readonly Control[], options: FlightpathOptions, f: Fit
       }
       return { id: ctl.id, enabled: ctl.enabled !== false, residual, leaveOneOut };
     });
+  // Judged on the interior controls: left out, an end control measures extrapolation instead.
+  const sLo = f.c.S[0]!, sHi = f.c.S[n - 1]!;
   const rmsOf = (list: FlightpathControlFit[]) => {
-    const e = list.filter((p) => p.enabled).map((p) => p.leaveOneOut);
+    const inner = list.filter((p, i) => p.enabled && controls[i]!.S > sLo && controls[i]!.S < sHi);
+    const e = (inner.length >= 2 ? inner : list.filter((p) => p.enabled)).map((p) => p.leaveOneOut);
     return e.some((x) => !Number.isFinite(x)) ? Infinity : Math.sqrt(e.reduce((sum, x) => sum + x * x, 0) / e.length);
   };
   const splineControls = perControlOf(spline, "spline");
   const arcControls = arc ? perControlOf(arc, "arc") : undefined;
-  const useArc = arc !== undefined && arcControls !== undefined && (want === "arc" || rmsOf(arcControls) < rmsOf(splineControls));
+  // The arc path must earn its place: a clearly smaller leave-one-out error, and k and crab near
+  // the spline's (on noisy controls it fits the noise, and its crab runs off first).
+  const plausible = arcFit !== undefined &&
+    Math.abs(arcFit.crab - crab) <= ARC_MAX_CRAB_SHIFT && Math.abs(arcFit.kappa / k - 1) <= ARC_MAX_K_SHIFT;
+  const useArc = arc !== undefined && arcControls !== undefined &&
+    (want === "arc" || (plausible && rmsOf(arcControls) < ARC_LOO_ADVANTAGE * rmsOf(splineControls)));
   const perControl = useArc ? arcControls : splineControls;
   const looRms = { spline: rmsOf(splineControls), arc: arcControls ? rmsOf(arcControls) : NaN };
   // Uncertainty of k and crab from the residual variance, where the fit has redundancy to spare.

@@ -50,6 +50,41 @@ export function flightpathTransform(
   return piecewiseCubicTransform(knots, splineCoefficients(knots, px), splineCoefficients(knots, py), a, b, diagnostics);
 }
 
+/** Numbers per slot in the evaluation table: slot start, slot end, x cubic, y cubic. */
+const STRIDE = 10;
+/** Below this squared speed the fast path hands the point to pathAt (underflow, standing path, NaN). */
+const FAST_MIN_SPEED2 = 1e-300;
+
+/**
+ * The hot loop of toMapInto, from point i until the end or the first point the fast path does
+ * not take (returned, for pathAt). Module-level, its state in arguments and its numbers in a
+ * Float64Array (lo, hi, perCell, above, a, b): nothing captured and nothing to unbox in the loop.
+ * co: the evaluation table; cell: per lookup cell over [lo, hi), the table offset of the slot at
+ * its left edge (the cell holds at most that slot's end) or of the NaN slot (more knots: pathAt).
+ */
+function mapRun(co: Float64Array, cell: Int32Array, num: Float64Array, Sa: Float64Array, ta: Float64Array, Xa: Float64Array, Ya: Float64Array, i: number): number {
+  const n = Sa.length, lo = num[0]!, hi = num[1]!, perCell = num[2]!, above = num[3]! | 0, a = num[4]!, b = num[5]!;
+  for (; i < n; i++) {
+    const S = Sa[i]!;
+    let o: number;
+    if (S >= lo && S < hi) {
+      o = cell[((S - lo) * perCell) | 0]!;
+      if (S >= co[o + 1]!) o += STRIDE;
+    } else o = S >= hi ? above : 0;
+    o &= 0x3fffffff; // Says the offset is small: no overflow checks on o + k below.
+    const u = S - co[o]!;
+    const x1 = co[o + 3]!, x2 = co[o + 4]!, x3 = co[o + 5]!;
+    const y1 = co[o + 7]!, y2 = co[o + 8]!, y3 = co[o + 9]!;
+    const vx = x1 + u * (2 * x2 + 3 * u * x3), vy = y1 + u * (2 * y2 + 3 * u * y3);
+    const v2 = vx * vx + vy * vy;
+    if (!(v2 > FAST_MIN_SPEED2)) return i;
+    const w = ta[i]! / Math.sqrt(v2);
+    Xa[i] = co[o + 2]! + u * (x1 + u * (x2 + u * x3)) + w * (b * vx - a * vy);
+    Ya[i] = co[o + 6]! + u * (y1 + u * (y2 + u * y3)) + w * (a * vx + b * vy);
+  }
+  return n;
+}
+
 /**
  * A flight path given as piecewise cubics (coefficients by slot, as splineCoefficients writes
  * them) as a Transform: a target at P(S) + t (a n + b τ), τ the unit track direction, n its left
@@ -75,40 +110,55 @@ export function piecewiseCubicTransform(
   px[m - 1] = cx[4 * m]!;
   py[m - 1] = cy[4 * m]!;
 
-  // A uniform grid over [S0, S1] whose cells know the interval at their left edge: the interval
-  // of any S is then a lookup and at most a step or two, not a binary search.
+  // The evaluation table, slot by slot (0 below the first knot, j + 1 interval j, m above the
+  // last), then a NaN slot: where the slot's u starts, where the slot ends (the next knot;
+  // Infinity for the last interval and beyond), the x and the y cubic.
+  const co = new Float64Array(STRIDE * (m + 2)).fill(NaN);
+  for (let s = 0; s <= m; s++) {
+    const o = STRIDE * s;
+    co[o] = s === 0 ? S0 : s === m ? S1 : knots[s - 1]!;
+    co[o + 1] = s === 0 || s >= m - 1 ? Infinity : knots[s]!;
+    for (let k = 0; k < 4; k++) {
+      co[o + 2 + k] = cx[4 * s + k]!;
+      co[o + 6 + k] = cy[4 * s + k]!;
+    }
+  }
+  // A uniform grid over [S0, S1] whose cells know the slot at their left edge: the slot of any
+  // S is then a lookup and one comparison, not a search. Cells are taken a hundredth of a cell
+  // wider each side, so rounding in the cell index never lands past the cell's knot.
+  const slotAt = (S: number) => 1 + Math.min(segmentIndex(knots, S), m - 2);
   const cells = LOOKUP_CELLS_PER_INTERVAL * (m - 1);
   const perCell = cells / (S1 - S0);
-  const cellInterval = new Int32Array(cells + 1);
-  for (let c = 0; c <= cells; c++) cellInterval[c] = Math.min(segmentIndex(knots, S0 + c / perCell), m - 2);
-  /** Coefficient slot of S: 0 below the first knot, m above the last, j + 1 in interval j. */
-  const slotOf = (S: number): number => {
+  const cell = new Int32Array(cells + 1);
+  for (let c = 0; c <= cells; c++) {
+    const s = slotAt(S0 + (c - 0.01) / perCell);
+    cell[c] = STRIDE * (slotAt(S0 + (c + 1.01) / perCell) - s > 1 ? m + 1 : s);
+  }
+  const num = Float64Array.of(S0, S1, perCell, STRIDE * m, a, b);
+  /** Table offset of the slot of S. */
+  const slotOffset = (S: number): number => {
     if (!(S >= S0)) return 0;
-    if (S >= S1) return m;
-    let j = cellInterval[Math.floor((S - S0) * perCell)]!;
-    while (j < m - 2 && S >= knots[j + 1]!) j++;
-    return j + 1;
+    if (S >= S1) return STRIDE * m;
+    const o = cell[((S - S0) * perCell) | 0]!;
+    if (o === STRIDE * (m + 1)) return STRIDE * slotAt(S);
+    return S >= co[o + 1]! ? o + STRIDE : o;
   };
-  const slotBase = new Float64Array(m + 1);
-  slotBase[0] = S0;
-  for (let j = 0; j < m - 1; j++) slotBase[j + 1] = knots[j]!;
-  slotBase[m] = S1;
 
   /** P(S) and the offset direction a n + b τ at S into sx/sy: [Px, ox] and [Py, oy]. */
   function pathAt(S: number): void {
-    const slot = slotOf(S);
-    const u = S - slotBase[slot]!, o = 4 * slot;
-    const x1 = cx[o + 1]!, x2 = cx[o + 2]!, x3 = cx[o + 3]!;
-    const y1 = cy[o + 1]!, y2 = cy[o + 2]!, y3 = cy[o + 3]!;
-    sx[0] = cx[o]! + u * (x1 + u * (x2 + u * x3));
-    sy[0] = cy[o]! + u * (y1 + u * (y2 + u * y3));
+    const o = slotOffset(S);
+    const u = S - co[o]!;
+    const x1 = co[o + 3]!, x2 = co[o + 4]!, x3 = co[o + 5]!;
+    const y1 = co[o + 7]!, y2 = co[o + 8]!, y3 = co[o + 9]!;
+    sx[0] = co[o + 2]! + u * (x1 + u * (x2 + u * x3));
+    sy[0] = co[o + 6]! + u * (y1 + u * (y2 + u * y3));
     let vx = x1 + u * (2 * x2 + 3 * u * x3), vy = y1 + u * (2 * y2 + 3 * u * y3);
     let v = Math.sqrt(vx * vx + vy * vy);
     // Squares underflow below ~1e-154: hypot (slow, so only here) keeps the direction.
     if (!(v > 1e-150)) v = Math.hypot(vx, vy);
     if (!(v > 0)) {
       // A standing path (zero speed) has no direction: take the interval's chord instead.
-      const j = Math.min(Math.max(slot - 1, 0), m - 2);
+      const j = Math.min(Math.max(o / STRIDE - 1, 0), m - 2);
       vx = px[j + 1]! - px[j]!;
       vy = py[j + 1]! - py[j]!;
       v = Math.hypot(vx, vy);
@@ -123,34 +173,13 @@ export function piecewiseCubicTransform(
     return { X: sx[0]! + t * sx[1]!, Y: sy[0]! + t * sy[1]!, extrapolated: S < S0 || S > S1 };
   }
   function toMapInto(Sa: Float64Array, ta: Float64Array, Xa: Float64Array, Ya: Float64Array, flags?: Uint8Array): void {
-    // The hot loop: pathAt inlined, locals only; the rare slow cases go through pathAt itself.
-    // Closure state in locals, so the optimiser keeps it in registers.
-    const n = Sa.length, last = m - 2, M = m, lo = S0, hi = S1, scale = perCell, A = a, B = b;
-    const cells = cellInterval, kn = knots, base = slotBase, X = cx, Y = cy;
-    for (let i = 0; i < n; i++) {
-      const S = Sa[i]!, t = ta[i]!;
-      let slot: number;
-      if (S >= lo && S < hi) {
-        let j = cells[((S - lo) * scale) | 0]!;
-        while (j < last && S >= kn[j + 1]!) j++;
-        slot = j + 1;
-      } else slot = S >= hi ? M : 0;
-      const u = S - base[slot]!, o = 4 * slot;
-      const x1 = X[o + 1]!, x2 = X[o + 2]!, x3 = X[o + 3]!;
-      const y1 = Y[o + 1]!, y2 = Y[o + 2]!, y3 = Y[o + 3]!;
-      const vx = x1 + u * (2 * x2 + 3 * u * x3), vy = y1 + u * (2 * y2 + 3 * u * y3);
-      const v2 = vx * vx + vy * vy;
-      if (v2 > 1e-300) {
-        const w = t / Math.sqrt(v2);
-        Xa[i] = X[o]! + u * (x1 + u * (x2 + u * x3)) + w * (B * vx - A * vy);
-        Ya[i] = Y[o]! + u * (y1 + u * (y2 + u * y3)) + w * (A * vx + B * vy);
-      } else {
-        pathAt(S);
-        Xa[i] = sx[0]! + t * sx[1]!;
-        Ya[i] = sy[0]! + t * sy[1]!;
-      }
-      if (flags) flags[i] = S < lo || S > hi ? 1 : 0;
+    const n = Sa.length;
+    for (let i = mapRun(co, cell, num, Sa, ta, Xa, Ya, 0); i < n; i = mapRun(co, cell, num, Sa, ta, Xa, Ya, i + 1)) {
+      pathAt(Sa[i]!);
+      Xa[i] = sx[0]! + ta[i]! * sx[1]!;
+      Ya[i] = sy[0]! + ta[i]! * sy[1]!;
     }
+    if (flags) for (let i = 0; i < n; i++) flags[i] = Sa[i]! < S0 || Sa[i]! > S1 ? 1 : 0;
   }
 
   const k2 = a * a + b * b;

@@ -1,4 +1,5 @@
 import { seededRng } from "./random";
+import { floorIndex, solve } from "./roots";
 
 /**
  * A SLAR flight integrated from its manoeuvres. Units: km on the map, seconds of time, so
@@ -83,8 +84,6 @@ export interface Flight {
 export const DEFAULT_STEP = 1;
 /** Newton stops on a step below this times the flight time (s): 1.5e-12 km at 0.1 km/s over 1500 s, above round-off in T. */
 const ROOT_TOL = 1e-14;
-/** Cap on safeguarded Newton iterations; bisection alone shrinks a 1 s bracket below 1e-18 s in 60. */
-const ROOT_MAX_ITER = 60;
 /** Shorter roll-ins (s) count as instant: the path moves < V rate MIN_ROLL^2 ~ 1e-15 km, and rate / roll cannot overflow. */
 const MIN_ROLL = 1e-6;
 // Three-point Gauss-Legendre on [0, 1]: exact for polynomials of degree 5. The velocity depends on
@@ -124,32 +123,6 @@ function buildPhases(ms: readonly Manoeuvre[]): { phases: Phase[]; duration: num
   });
   if (phases.length === 0) throw new RangeError("a flight needs at least one manoeuvre");
   return { phases, duration: t };
-}
-
-/** Largest i in [0, n - 1] with a[stride i + at] <= x (0 when none): the phase or table step holding x. */
-function floorIndex(a: ArrayLike<number>, x: number, n: number, stride = 1, at = 0): number {
-  let lo = 0, hi = n;
-  while (hi - lo > 1) {
-    const mid = (lo + hi) >> 1;
-    if (a[stride * mid + at]! <= x) lo = mid;
-    else hi = mid;
-  }
-  return lo;
-}
-
-/** Safeguarded Newton in [lo, hi], a bracket of a sign change of f; fd gives f and f'. */
-function solve(fd: (T: number) => readonly [number, number], lo: number, hi: number, T: number, rising: boolean, tol: number) {
-  for (let it = 0; it < ROOT_MAX_ITER; it++) {
-    const [v, dv] = fd(T);
-    if (v === 0) return T;
-    if (v > 0 === rising) hi = T;
-    else lo = T;
-    const next = T - v / dv;
-    // A converged step may land on the bracket's end, which is T itself: accept it before bisecting.
-    if (Math.abs(next - T) <= tol) return next;
-    T = next > lo && next < hi ? next : 0.5 * (lo + hi);
-  }
-  return T;
 }
 
 /**

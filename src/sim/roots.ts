@@ -17,17 +17,24 @@ export function floorIndex(a: ArrayLike<number>, x: number, n: number, stride = 
 /** f and f' at T. */
 export type ValueAndSlope = (T: number) => readonly [number, number];
 
-/** Safeguarded Newton in [lo, hi], a bracket of a sign change of f; fd gives f and f'. */
+/**
+ * Safeguarded Newton in [lo, hi], a bracket of a sign change of f (rising: f < 0 at lo); fd gives
+ * f and f'. Returns a T in [lo, hi] once a Newton step or the bracket is below `tol`. Throws when
+ * f is not finite, or when ROOT_MAX_ITER steps do not converge: a guess is never returned as a root.
+ */
 export function solve(fd: ValueAndSlope, lo: number, hi: number, T: number, rising: boolean, tol: number): number {
+  const lo0 = lo, hi0 = hi;
   for (let it = 0; it < ROOT_MAX_ITER; it++) {
     const [v, dv] = fd(T);
     if (v === 0) return T;
+    if (!Number.isFinite(v)) throw new RangeError(`root finder: f(${T}) = ${v} is not finite, in [${lo0}, ${hi0}]`);
     if (v > 0 === rising) hi = T;
     else lo = T;
     const next = T - v / dv;
-    // A converged step may land on the bracket's end, which is T itself: accept it before bisecting.
-    if (Math.abs(next - T) <= tol) return next;
+    // Rounding in f can put a converged step just past the bracket's end: clamp it back in.
+    if (Math.abs(next - T) <= tol) return Math.min(hi, Math.max(lo, next));
+    if (hi - lo <= tol) return 0.5 * (lo + hi);
     T = next > lo && next < hi ? next : 0.5 * (lo + hi);
   }
-  return T;
+  throw new RangeError(`root finder did not converge in ${ROOT_MAX_ITER} steps in [${lo0}, ${hi0}] (tolerance ${tol}): bracket left [${lo}, ${hi}]`);
 }

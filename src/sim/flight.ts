@@ -86,6 +86,8 @@ export const DEFAULT_STEP = 1;
 const ROOT_TOL = 1e-14;
 /** Shorter roll-ins (s) count as instant: the path moves < V rate MIN_ROLL^2 ~ 1e-15 km, and rate / roll cannot overflow. */
 const MIN_ROLL = 1e-6;
+/** g = (P - position) . heading at a node counts as 0 within this many ulps of |P| + |position|: its rounding. */
+const ABEAM_ULPS = 8;
 // Three-point Gauss-Legendre on [0, 1]: exact for polynomials of degree 5. The velocity depends on
 // time only, so integrating the flight is a quadrature (RK4 would reduce to Simpson's rule).
 const GL_X = [0.5 - Math.sqrt(0.15), 0.5, 0.5 + Math.sqrt(0.15)] as const;
@@ -201,6 +203,7 @@ export function simulateFlight(spec: FlightSpec): Flight {
     panel(tT[i]!, tT[i + 1]!, acc);
     tab.set(acc, 4 * i + 4);
   }
+  const tNorm = Float64Array.from({ length: N }, (_, i) => Math.hypot(tab[4 * i]!, tab[4 * i + 1]!));
   const s0 = tab[3]!, s1 = tab[4 * N - 1]!, tol = ROOT_TOL * Math.max(1, duration);
 
   // State (X, Y, distance, S) at time T: from the step's start node, one panel (no kink inside).
@@ -235,6 +238,7 @@ export function simulateFlight(spec: FlightSpec): Flight {
     return { X: a[0]! - k * t * Math.sin(psi), Y: a[1]! + k * t * Math.cos(psi) };
   };
   const toImage = (X: number, Y: number): ImagePoint | undefined => {
+    if (!(Number.isFinite(X) && Number.isFinite(Y))) return undefined;
     // Offsets of P from the aircraft at T: along the heading g (zero when abeam), to the left r.
     let r = 0;
     const fd = (T: number) => {
@@ -243,16 +247,23 @@ export function simulateFlight(spec: FlightSpec): Flight {
       return [dx * c + dy * s, -(V + W.X * c + W.Y * s) + turnRateAt(T) * r] as const;
     };
     let best: ImagePoint | undefined;
-    const gAt = (i: number) => (i < N ? (X - tab[4 * i]!) * Math.cos(tPsi[i]!) + (Y - tab[4 * i + 1]!) * Math.sin(tPsi[i]!) : NaN);
-    for (let i = 0, gPrev = gAt(0); i < N; i++) {
-      const gNext = gAt(i + 1), lo = tT[i]!, hi = tT[i + 1]!;
-      let T: number | undefined;
-      if (gPrev === 0) T = lo;
-      else if (gPrev * gNext < 0) T = solve(fd, lo, hi, lo + (gPrev / (gPrev - gNext)) * (hi - lo), gPrev < 0, tol);
-      gPrev = gNext;
-      if (T === undefined) continue;
+    const consider = (T: number) => {
       fd(T);
       if (best === undefined || Math.abs(r / k) < Math.abs(best.t)) best = { S: acc[3]!, t: r / k, T };
+    };
+    const gAt = (i: number) => (X - tab[4 * i]!) * Math.cos(tPsi[i]!) + (Y - tab[4 * i + 1]!) * Math.sin(tPsi[i]!);
+    // g at a node within rounding of 0 is a root there (at a film end it is ~1e-15, of either sign).
+    const pNorm = Math.hypot(X, Y);
+    const zeroAt = (i: number, g: number) => Math.abs(g) <= ABEAM_ULPS * Number.EPSILON * (pNorm + tNorm[i]!);
+    let gPrev = gAt(0), zPrev = zeroAt(0, gPrev);
+    for (let i = 0; i < N; i++) {
+      if (zPrev) consider(tT[i]!);
+      if (i + 1 === N) break;
+      const gNext = gAt(i + 1), zNext = zeroAt(i + 1, gNext), lo = tT[i]!, hi = tT[i + 1]!;
+      // A sign change between two nodes that are not roots themselves brackets a root inside.
+      if (!zPrev && !zNext && gPrev * gNext < 0) consider(solve(fd, lo, hi, lo + (gPrev / (gPrev - gNext)) * (hi - lo), gPrev < 0, tol));
+      gPrev = gNext;
+      zPrev = zNext;
     }
     return best;
   };

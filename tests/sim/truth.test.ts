@@ -51,6 +51,22 @@ describe("exact truth: image <-> map", () => {
     );
   });
 
+  it("points abeam at the film's first and last lines come back, at T = 0 and T = duration", () => {
+    // At an end node g is rounding (~1e-15 km), not 0: an exact-zero test dropped these points.
+    fc.assert(
+      fc.property(flightSpec(), fc.boolean(), fc.double({ min: -8, max: 8, noNaN: true }), (spec, last, t) => {
+        const f = simulateFlight(spec);
+        const S = f.sRange[last ? 1 : 0], p = f.toMap(S, t);
+        const back = f.toImage(p.X, p.Y);
+        expect(back).toBeDefined();
+        expect(Math.abs(back!.S - S)).toBeLessThan(TRUTH);
+        expect(Math.abs(back!.t - t)).toBeLessThan(TRUTH);
+        expect(Math.abs(back!.T - (last ? f.duration : 0))).toBeLessThan(TRUTH / V);
+      }),
+      { numRuns: 300 },
+    );
+  });
+
   it("map -> image -> map returns the point within 1e-9 km", () => {
     fc.assert(
       fc.property(
@@ -96,6 +112,7 @@ describe("exact truth: image <-> map", () => {
     expect(f.toImage(-3, 4)).toBeUndefined();
     expect(f.toImage(11, 4)).toBeUndefined();
     expect(f.toImage(0, 4)).toEqual({ S: 0, t: 4, T: 0 });
+    for (const [X, Y] of [[NaN, 4], [Infinity, 0], [5, -Infinity]] as const) expect(f.toImage(X, Y)).toBeUndefined();
     expect(() => f.timeAt(10.5)).toThrow(/S = 10.5 lies outside the film/);
     expect(() => f.positionAt(-1)).toThrow(/T = -1 s lies outside the flight/);
   });

@@ -195,8 +195,9 @@ export function simulateFlight(spec: FlightSpec): Flight {
     for (let j = 1; j <= n; j++) times.push(j === n ? t1 : p.t0 + (j * (t1 - p.t0)) / n);
   });
   const N = times.length, tT = Float64Array.from(times);
-  // Node states, 4 per node: X, Y, ground distance, S. Headings at the nodes for the abeam scan.
-  const tab = new Float64Array(4 * N), tPsi = tT.map(headingAt), acc = new Float64Array(4);
+  // Node states, 4 per node: X, Y, ground distance, S. cos and sin of the node headings, once, for the abeam scan.
+  const tab = new Float64Array(4 * N), acc = new Float64Array(4);
+  const tPsi = tT.map(headingAt), tCos = tPsi.map(Math.cos), tSin = tPsi.map(Math.sin);
   tab.set([start.X, start.Y]);
   for (let i = 0; i + 1 < N; i++) {
     acc.set(tab.subarray(4 * i, 4 * i + 4));
@@ -251,7 +252,7 @@ export function simulateFlight(spec: FlightSpec): Flight {
       fd(T);
       if (best === undefined || Math.abs(r / k) < Math.abs(best.t)) best = { S: acc[3]!, t: r / k, T };
     };
-    const gAt = (i: number) => (X - tab[4 * i]!) * Math.cos(tPsi[i]!) + (Y - tab[4 * i + 1]!) * Math.sin(tPsi[i]!);
+    const gAt = (i: number) => (X - tab[4 * i]!) * tCos[i]! + (Y - tab[4 * i + 1]!) * tSin[i]!;
     // g at a node within rounding of 0 is a root there (at a film end it is ~1e-15, of either sign).
     const pNorm = Math.hypot(X, Y);
     const zeroAt = (i: number, g: number) => Math.abs(g) <= ABEAM_ULPS * Number.EPSILON * (pNorm + tNorm[i]!);

@@ -80,7 +80,7 @@ export interface Flight {
   toImage(X: number, Y: number): ImagePoint | undefined;
 }
 
-/** Default step (s). Gauss-Legendre panels of 1 s err ~h^7 psi'^6 V / 2e6: ~1e-17 km at 3 deg/s. */
+/** Default step (s). Gauss-Legendre panels of 1 s err ~h^7 psi'^6 V / 2e6: ~1e-15 km at 3 deg/s. */
 export const DEFAULT_STEP = 1;
 /** Newton stops on a step below this times the flight time (s): 1.5e-12 km at 0.1 km/s over 1500 s, above round-off in T. */
 const ROOT_TOL = 1e-14;
@@ -88,6 +88,10 @@ const ROOT_TOL = 1e-14;
 const MIN_ROLL = 1e-6;
 /** g = (P - position) . heading at a node counts as 0 within this many ulps of |P| + |position|: its rounding. */
 const ABEAM_ULPS = 8;
+/** A turn's hold (angle / rate - roll) may round below 0 by this fraction of the roll when the ramps take it all. */
+const HOLD_SLACK = 1e-12;
+/** Wander weights are drawn from [WANDER_MIN_WEIGHT, 1) before scaling to the amplitude: no term is negligible. */
+const WANDER_MIN_WEIGHT = 0.5;
 // Three-point Gauss-Legendre on [0, 1]: exact for polynomials of degree 5. The velocity depends on
 // time only, so integrating the flight is a quadrature (RK4 would reduce to Simpson's rule).
 const GL_X = [0.5 - Math.sqrt(0.15), 0.5, 0.5 + Math.sqrt(0.15)] as const;
@@ -118,7 +122,7 @@ function buildPhases(ms: readonly Manoeuvre[]): { phases: Phase[]; duration: num
     // The two roll ramps turn rate * roll between them; the hold at full rate does the rest.
     const hold = Math.abs(m.angle) / m.rate - roll;
     // Tolerate rounding in angle / rate when the roll ramps take the whole turn.
-    if (hold < -1e-12 * roll) throw bad(`${m.angle} rad at ${m.rate} rad/s is too short for ${roll} s roll-in and out`);
+    if (hold < -HOLD_SLACK * roll) throw bad(`${m.angle} rad at ${m.rate} rad/s is too short for ${roll} s roll-in and out`);
     if (roll > 0) push(roll, 0, r / roll);
     if (hold > 0) push(hold, r, 0);
     if (roll > 0) push(roll, r, -r / roll);
@@ -155,7 +159,7 @@ export function simulateFlight(spec: FlightSpec): Flight {
   if (wv && !(Number.isInteger(terms) && terms >= 1 && wv.periods[0] > 0 && wv.periods[1] >= wv.periods[0])) {
     throw new RangeError(`wander needs terms >= 1 and 0 < periods[0] <= periods[1], got ${terms}, [${wv.periods}]`);
   }
-  const weights = Array.from({ length: terms }, () => rng.uniform(0.5, 1));
+  const weights = Array.from({ length: terms }, () => rng.uniform(WANDER_MIN_WEIGHT, 1));
   const total = weights.reduce((a, b) => a + b, 0);
   const wander = weights.map((u) => {
     const w = (2 * Math.PI) / rng.uniform(wv!.periods[0], wv!.periods[1]);

@@ -17,7 +17,8 @@ export interface Parabola {
 export function parabola(c = 0.1): Parabola {
   const a = 2 * c;
   const arcLength = (x: number) => 0.5 * (x * Math.sqrt(1 + a * a * x * x) + Math.asinh(a * x) / a);
-  // The paper's exact solution: X = x - t / sqrt(1 + 1/(a x)^2), Y = c x^2 + t / sqrt(1 + (a x)^2).
+  // The offset along the left normal (-a x, 1) / sqrt(1 + (a x)^2): X = x - t a x / sqrt(1 + (a x)^2),
+  // Y = c x^2 + t / sqrt(1 + (a x)^2). The paper writes X = x - t / sqrt(1 + 1/(a x)^2), true for x >= 0 only.
   const point = (x: number, t: number) => {
     const q = Math.sqrt(1 + a * a * x * x);
     return { X: x - (t * a * x) / q, Y: c * x * x + t / q };

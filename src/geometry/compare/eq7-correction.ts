@@ -51,11 +51,14 @@ export function fitEq7Correction(
   const f = frameOf(method, "map", c.X, c.Y);
   const inv = 1 / f.scale;
   const rx = new Float64Array(n), ry = new Float64Array(n);
+  // Differences from the first control before anything else: exact for nearby large coordinates.
   for (let i = 0; i < n; i++) {
     const ds = c.S[i]! - w0s, dt = c.t[i]! - w0t;
-    rx[i] = c.X[i]! - (z0x + A * ds - B * dt);
-    ry[i] = c.Y[i]! - (z0y + B * ds + A * dt);
+    rx[i] = c.X[i]! - z0x - (A * ds - B * dt);
+    ry[i] = c.Y[i]! - z0y - (B * ds + A * dt);
   }
+  // The eq. (7) point relative to the correction's frame, without passing through large X, Y.
+  const fx = (z0x - f.cx) * inv, fy = (z0y - f.cy) * inv;
   const design = (terms: TermSet) => {
     const d = new Float64Array(n * terms.size);
     for (let i = 0; i < n; i++) terms.row((c.X[i]! - f.cx) * inv, (c.Y[i]! - f.cy) * inv, d, i * terms.size);
@@ -72,13 +75,13 @@ export function fitEq7Correction(
   const g = new Float64Array(3);
   const forward = (S: number, t: number, w: Float64Array, jac: boolean) => {
     const ds = S - w0s, dt = t - w0t;
-    const X = z0x + A * ds - B * dt, Y = z0y + B * ds + A * dt;
-    const x = (X - f.cx) * inv, y = (Y - f.cy) * inv;
+    const dX = A * ds - B * dt, dY = B * ds + A * dt;
+    const x = fx + dX * inv, y = fy + dY * inv;
     termsX.evaluate(cx, 0, x, y, g, jac);
-    w[0] = X + g[0]!;
+    w[0] = z0x + (dX + g[0]!);
     const gxx = g[1]! * inv, gxy = g[2]! * inv;
     termsY.evaluate(cy, 0, x, y, g, jac);
-    w[1] = Y + g[0]!;
+    w[1] = z0y + (dY + g[0]!);
     const gyx = g[1]! * inv, gyy = g[2]! * inv;
     // Chain rule: J = (I + grad d) [[A, -B], [B, A]].
     w[2] = (1 + gxx) * A + gxy * B;

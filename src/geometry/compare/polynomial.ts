@@ -2,7 +2,7 @@ import type { Control, FitOptions, Transform } from "../types";
 import type { Affine } from "./affine-map";
 import { COLLINEAR_WHY, newtonStart } from "./affine";
 import { frameOf } from "./frame";
-import { prepareCompare, sRange } from "./prepare";
+import { centredMap, prepareCompare, sRange } from "./prepare";
 import { smoothTransform } from "./smooth-map";
 import { solveChecked } from "./solve";
 import { fullPolynomial } from "./terms";
@@ -19,12 +19,11 @@ export function fitPolynomial(order: 1 | 2 | 3, controls: readonly Control[], me
   const c = prepareCompare(method, controls, m, `${m} terms each in X and Y`);
   const n = c.length;
   const f = frameOf(method, "strip", c.S, c.t);
-  const design = new Float64Array(n * m), bx = new Float64Array(n), by = new Float64Array(n);
-  for (let i = 0; i < n; i++) {
-    terms.row((c.S[i]! - f.cx) / f.scale, (c.t[i]! - f.cy) / f.scale, design, i * m);
-    bx[i] = c.X[i]!;
-    by[i] = c.Y[i]!;
-  }
+  const design = new Float64Array(n * m);
+  // Fit X and Y about their mean, as helmert and affine do: at UTM-size coordinates the constant
+  // term would otherwise cost the solve the digits of the offset.
+  const { mx, my, dx: bx, dy: by } = centredMap(c);
+  for (let i = 0; i < n; i++) terms.row((c.S[i]! - f.cx) / f.scale, (c.t[i]! - f.cy) / f.scale, design, i * m);
   const r = solveChecked(method, design, n, m, [bx, by], `${COLLINEAR_WHY}, or on too few lines for order ${order}`);
   const coef = new Float64Array(2 * m);
   coef.set(r.x[0]!, 0);
@@ -34,11 +33,11 @@ export function fitPolynomial(order: 1 | 2 | 3, controls: readonly Control[], me
   const forward = (S: number, t: number, w: Float64Array, jac: boolean) => {
     const s = (S - f.cx) * inv, u = (t - f.cy) * inv;
     terms.evaluate(coef, 0, s, u, g, jac);
-    w[0] = g[0]!;
+    w[0] = mx + g[0]!;
     w[2] = g[1]! * inv;
     w[3] = g[2]! * inv;
     terms.evaluate(coef, m, s, u, g, jac);
-    w[1] = g[0]!;
+    w[1] = my + g[0]!;
     w[4] = g[1]! * inv;
     w[5] = g[2]! * inv;
   };

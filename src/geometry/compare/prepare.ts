@@ -41,3 +41,23 @@ export function sRange(c: PreparedControls): readonly [number, number] {
 export function controlLabel(c: PreparedControls, j: number): string {
   return c.ids[j] === "" ? `control #${c.source[j]! + 1}` : `control ${c.ids[j]}`;
 }
+
+/**
+ * The controls' map positions about their mean: X = mx + dx[i], Y = my + dy[i]. Fits work on
+ * dx, dy so that UTM-size coordinates keep their digits; the differences from the first control
+ * are taken first (exact for nearby large numbers), so a translated set gives the same dx, dy.
+ */
+export function centredMap(c: PreparedControls): { mx: number; my: number; dx: Float64Array; dy: Float64Array } {
+  const n = c.length, x0 = c.X[0]!, y0 = c.Y[0]!;
+  const dx = Float64Array.from(c.X, (v) => v - x0), dy = Float64Array.from(c.Y, (v) => v - y0);
+  let ax = 0, ay = 0;
+  for (let i = 0; i < n; i++) {
+    ax += dx[i]! / n;
+    ay += dy[i]! / n;
+  }
+  for (let i = 0; i < n; i++) {
+    dx[i]! -= ax;
+    dy[i]! -= ay;
+  }
+  return { mx: x0 + ax, my: y0 + ay, dx, dy };
+}

@@ -3,7 +3,7 @@ import { FitError } from "../types";
 import { newtonStart } from "./affine";
 import { TPS_ILL_CONDITIONED } from "./constants";
 import { frameOf } from "./frame";
-import { controlLabel, prepareCompare, sRange } from "./prepare";
+import { centredMap, controlLabel, prepareCompare, sRange } from "./prepare";
 import { smoothTransform } from "./smooth-map";
 import { solveChecked } from "./solve";
 
@@ -37,6 +37,8 @@ export function fitTps(controls: readonly Control[], _options: FitOptions = {}):
   // [K P; P^T 0] [w; a] = [v; 0], P = [1 s u]: (n + 3) x (n + 3), symmetric.
   const N = n + 3;
   const A = new Float64Array(N * N), bx = new Float64Array(N), by = new Float64Array(N);
+  // Interpolate X and Y about their mean, so that large map coordinates keep their digits.
+  const { mx, my, dx: vx, dy: vy } = centredMap(c);
   for (let i = 0; i < n; i++) {
     for (let j = 0; j < n; j++) A[i * N + j] = kernel((s[i]! - s[j]!) ** 2 + (u[i]! - u[j]!) ** 2);
     const p = [1, s[i]!, u[i]!];
@@ -44,8 +46,8 @@ export function fitTps(controls: readonly Control[], _options: FitOptions = {}):
       A[i * N + n + k] = p[k]!;
       A[(n + k) * N + i] = p[k]!;
     }
-    bx[i] = c.X[i]!;
-    by[i] = c.Y[i]!;
+    bx[i] = vx[i]!;
+    by[i] = vy[i]!;
   }
   const r = solveChecked(method, A, N, N, [bx, by], "the controls lie on one line in the strip, so the spline's affine part is undetermined", TPS_ILL_CONDITIONED);
   const wx = r.x[0]!, wy = r.x[1]!;
@@ -68,8 +70,8 @@ export function fitTps(controls: readonly Control[], _options: FitOptions = {}):
         Yt += wy[i]! * g * dy;
       }
     }
-    w[0] = X;
-    w[1] = Y;
+    w[0] = mx + X;
+    w[1] = my + Y;
     w[2] = Xs * inv;
     w[3] = Xt * inv;
     w[4] = Ys * inv;

@@ -52,32 +52,62 @@ export function flightpathTransform(
 
 /** Numbers per slot in the evaluation table: slot start, slot end, x cubic, y cubic. */
 const STRIDE = 10;
+/** Points per call of the hot loop: many calls, so it is compiled as a function, not entered mid-loop. */
+const BATCH_CHUNK = 4096;
 /** Below this squared speed the fast path hands the point to pathAt (underflow, standing path, NaN). */
 const FAST_MIN_SPEED2 = 1e-300;
 
+/** Table offset of the slot of S in the hot loop: a lookup cell and one comparison (see mapRun). */
+function offsetOf(co: Float64Array, cell: Int32Array, lo: number, hi: number, perCell: number, above: number, stride: number, S: number): number {
+  let o: number;
+  if (S >= lo && S < hi) {
+    o = cell[((S - lo) * perCell) | 0]!;
+    if (S >= co[o + 1]!) o += stride;
+  } else o = S >= hi ? above : 0;
+  return o & 0x3fffffff; // Says the offset is small: no overflow checks on o + k where it is used.
+}
+
 /**
- * The hot loop of toMapInto, from point i until the end or the first point the fast path does
- * not take (returned, for pathAt). Module-level, its state in arguments and its numbers in a
+ * The hot loop of toMapInto over points [i, n), until the first point the fast path does not
+ * take (returned, for pathAt). Module-level, its state in arguments and its numbers in a
  * Float64Array (lo, hi, perCell, above, a, b): nothing captured and nothing to unbox in the loop.
  * co: the evaluation table; cell: per lookup cell over [lo, hi), the table offset of the slot at
  * its left edge (the cell holds at most that slot's end) or of the NaN slot (more knots: pathAt).
+ * Two points a step, all loads before the stores: each array is checked once a step, not once a point.
  */
-function mapRun(co: Float64Array, cell: Int32Array, num: Float64Array, Sa: Float64Array, ta: Float64Array, Xa: Float64Array, Ya: Float64Array, i: number): number {
-  const n = Sa.length, lo = num[0]!, hi = num[1]!, perCell = num[2]!, above = num[3]! | 0, a = num[4]!, b = num[5]!;
+function mapRun(
+  co: Float64Array, cell: Int32Array, num: Float64Array, Sa: Float64Array, ta: Float64Array, Xa: Float64Array, Ya: Float64Array, i: number, n: number,
+): number {
+  const lo = num[0]!, hi = num[1]!, perCell = num[2]!, above = num[3]! | 0, a = num[4]!, b = num[5]!;
+  const stride = STRIDE, minSpeed2 = FAST_MIN_SPEED2;
+  for (; i + 1 < n; i += 2) {
+    const S = Sa[i]!, R = Sa[i + 1]!;
+    const o = offsetOf(co, cell, lo, hi, perCell, above, stride, S), p = offsetOf(co, cell, lo, hi, perCell, above, stride, R);
+    const u = S - co[o]!, r = R - co[p]!;
+    const x1 = co[o + 3]!, x2 = co[o + 4]!, x3 = co[o + 5]!, y1 = co[o + 7]!, y2 = co[o + 8]!, y3 = co[o + 9]!;
+    const X1 = co[p + 3]!, X2 = co[p + 4]!, X3 = co[p + 5]!, Y1 = co[p + 7]!, Y2 = co[p + 8]!, Y3 = co[p + 9]!;
+    const vx = x1 + u * (2 * x2 + 3 * u * x3), vy = y1 + u * (2 * y2 + 3 * u * y3);
+    const VX = X1 + r * (2 * X2 + 3 * r * X3), VY = Y1 + r * (2 * Y2 + 3 * r * Y3);
+    const v2 = vx * vx + vy * vy, V2 = VX * VX + VY * VY;
+    if (!(v2 > minSpeed2 && V2 > minSpeed2)) break;
+    const w = ta[i]! / Math.sqrt(v2), W = ta[i + 1]! / Math.sqrt(V2);
+    const xo = co[o + 2]! + u * (x1 + u * (x2 + u * x3)) + w * (b * vx - a * vy);
+    const xp = co[p + 2]! + r * (X1 + r * (X2 + r * X3)) + W * (b * VX - a * VY);
+    const yo = co[o + 6]! + u * (y1 + u * (y2 + u * y3)) + w * (a * vx + b * vy);
+    const yp = co[p + 6]! + r * (Y1 + r * (Y2 + r * Y3)) + W * (a * VX + b * VY);
+    Xa[i] = xo;
+    Xa[i + 1] = xp;
+    Ya[i] = yo;
+    Ya[i + 1] = yp;
+  }
+  // The odd point at the end, or a pair with a slow point: one at a time.
   for (; i < n; i++) {
-    const S = Sa[i]!;
-    let o: number;
-    if (S >= lo && S < hi) {
-      o = cell[((S - lo) * perCell) | 0]!;
-      if (S >= co[o + 1]!) o += STRIDE;
-    } else o = S >= hi ? above : 0;
-    o &= 0x3fffffff; // Says the offset is small: no overflow checks on o + k below.
+    const S = Sa[i]!, o = offsetOf(co, cell, lo, hi, perCell, above, stride, S);
     const u = S - co[o]!;
-    const x1 = co[o + 3]!, x2 = co[o + 4]!, x3 = co[o + 5]!;
-    const y1 = co[o + 7]!, y2 = co[o + 8]!, y3 = co[o + 9]!;
+    const x1 = co[o + 3]!, x2 = co[o + 4]!, x3 = co[o + 5]!, y1 = co[o + 7]!, y2 = co[o + 8]!, y3 = co[o + 9]!;
     const vx = x1 + u * (2 * x2 + 3 * u * x3), vy = y1 + u * (2 * y2 + 3 * u * y3);
     const v2 = vx * vx + vy * vy;
-    if (!(v2 > FAST_MIN_SPEED2)) return i;
+    if (!(v2 > minSpeed2)) return i;
     const w = ta[i]! / Math.sqrt(v2);
     Xa[i] = co[o + 2]! + u * (x1 + u * (x2 + u * x3)) + w * (b * vx - a * vy);
     Ya[i] = co[o + 6]! + u * (y1 + u * (y2 + u * y3)) + w * (a * vx + b * vy);
@@ -174,10 +204,14 @@ export function piecewiseCubicTransform(
   }
   function toMapInto(Sa: Float64Array, ta: Float64Array, Xa: Float64Array, Ya: Float64Array, flags?: Uint8Array): void {
     const n = Sa.length;
-    for (let i = mapRun(co, cell, num, Sa, ta, Xa, Ya, 0); i < n; i = mapRun(co, cell, num, Sa, ta, Xa, Ya, i + 1)) {
+    for (let i = 0; i < n; ) {
+      const end = Math.min(n, i + BATCH_CHUNK);
+      i = mapRun(co, cell, num, Sa, ta, Xa, Ya, i, end);
+      if (i === end) continue;
       pathAt(Sa[i]!);
       Xa[i] = sx[0]! + ta[i]! * sx[1]!;
       Ya[i] = sy[0]! + ta[i]! * sy[1]!;
+      i++;
     }
     if (flags) for (let i = 0; i < n; i++) flags[i] = Sa[i]! < S0 || Sa[i]! > S1 ? 1 : 0;
   }

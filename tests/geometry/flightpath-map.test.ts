@@ -83,7 +83,7 @@ describe("piecewiseCubicTransform: batch against a plain evaluation of the cubic
     const rng = seededRng(41, 1);
     for (let trial = 0; trial < 40; trial++) {
       const p = randomPath(rng, 2 + (trial % 12) + (trial > 30 ? 60 : 0));
-      const { S, t } = stripPoints(rng, p.knots, 2000);
+      const { S, t } = stripPoints(rng, p.knots, 2001);
       expect(worstAgainstReference(p, S, t)).toBeLessThan(1e-12);
     }
   });
@@ -114,7 +114,8 @@ describe("piecewiseCubicTransform: batch against the scalar toMap", () => {
       // batch form must still meet toMap there.
       const p = randomPath(rng, 2 + trial, trial % 4 === 3 ? 1e-9 : 0);
       const f = transformOf(p);
-      const { S, t } = stripPoints(rng, p.knots, 3000);
+      // Odd, and longer than the batch's chunk of points.
+      const { S, t } = stripPoints(rng, p.knots, 5001);
       for (let i = 0; i < 300; i++) S[2 + i] = p.knots[1]! + rng.uniform(-1e-8, 2e-8);
       S[0] = p.knots[0]!;
       S[1] = p.knots[p.knots.length - 1]!;

@@ -227,14 +227,27 @@ export function piecewiseCubicTransform(
     return ((X - sx[0]!) * sx[1]! + (Y - sy[0]!) * sy[1]!) / k2;
   };
 
+  // The bracketing samples do not depend on the target: their S, P(S) and beam direction, once
+  // (5 numbers a sample: S, Px, ox, Py, oy).
+  const span = S1 - S0, sampleS = [S0 - span];
+  for (let i = 1; i <= INVERSE_SAMPLES_BEYOND; i++) sampleS.push(S0 - span + (span * i) / INVERSE_SAMPLES_BEYOND);
+  for (let j = 0; j < m - 1; j++) {
+    for (let i = 1; i <= INVERSE_SAMPLES_PER_INTERVAL; i++) sampleS.push(knots[j]! + ((knots[j + 1]! - knots[j]!) * i) / INVERSE_SAMPLES_PER_INTERVAL);
+  }
+  for (let i = 1; i <= INVERSE_SAMPLES_BEYOND; i++) sampleS.push(S1 + (span * i) / INVERSE_SAMPLES_BEYOND);
+  const samples = new Float64Array(5 * sampleS.length);
+  sampleS.forEach((S, k) => {
+    pathAt(S);
+    samples.set([S, sx[0]!, sx[1]!, sy[0]!, sy[1]!], 5 * k);
+  });
+
   const out = new Float64Array(2);
-  /** Every root of the along-track condition, bracketed on samples then bisected; the smallest |t| wins. */
+  /** Every root of the along-track condition, bracketed on the samples then bisected; the smallest |t| wins. */
   function invert(X: number, Y: number): void {
-    const span = S1 - S0;
     let bestS = NaN, bestT = NaN;
-    let prevS = S0 - span, prevF = beamCross(X, Y, prevS);
-    const visit = (S: number) => {
-      const f = beamCross(X, Y, S);
+    let prevS = samples[0]!, prevF = (X - samples[1]!) * samples[4]! - (Y - samples[3]!) * samples[2]!;
+    for (let k = 5; k < samples.length; k += 5) {
+      const S = samples[k]!, f = (X - samples[k + 1]!) * samples[k + 4]! - (Y - samples[k + 3]!) * samples[k + 2]!;
       if (prevF === 0 || (prevF < 0) !== (f < 0)) {
         let lo = prevS, hi = S, flo = prevF;
         for (let it = 0; it < INVERSE_BISECTIONS && flo !== 0; it++) {
@@ -249,14 +262,7 @@ export function piecewiseCubicTransform(
       }
       prevS = S;
       prevF = f;
-    };
-    for (let i = 1; i <= INVERSE_SAMPLES_BEYOND; i++) visit(S0 - span + (span * i) / INVERSE_SAMPLES_BEYOND);
-    for (let j = 0; j < m - 1; j++) {
-      for (let i = 1; i <= INVERSE_SAMPLES_PER_INTERVAL; i++) {
-        visit(knots[j]! + ((knots[j + 1]! - knots[j]!) * i) / INVERSE_SAMPLES_PER_INTERVAL);
-      }
     }
-    for (let i = 1; i <= INVERSE_SAMPLES_BEYOND; i++) visit(S1 + (span * i) / INVERSE_SAMPLES_BEYOND);
     out[0] = bestS;
     out[1] = bestT;
   }

@@ -35,5 +35,11 @@ export const NEWTON_MAX_ITER = 50;
 /** Newton stops when the step is below this, relative to the control set's strip extent. */
 export const NEWTON_REL_TOL = 1e-12;
 
+/**
+ * Newton also stops when the residual is within this many ulps of max(|X|, |Y|): the forward map
+ * rounds its output to about one ulp, so at UTM-size coordinates (1e7) nothing closer exists.
+ */
+export const NEWTON_RESIDUAL_ULPS = 4;
+
 /** Step halvings per Newton step when the residual grows (the polynomial folds nearby). */
 export const NEWTON_MAX_HALVINGS = 30;

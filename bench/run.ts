@@ -15,6 +15,8 @@ const N = 1_000_000;
 /** Timed rounds per throughput loop, after WARMUP untimed runs. */
 const ROUNDS = 15;
 const WARMUP = 3;
+/** Time per fit size: fits run as often as fits in it (at most ROUNDS), so the bench stays near a minute. */
+const FIT_BUDGET_MS = 5000;
 const sc = realistic130km({ seed: 7, heading: 0.4, controlsOffLine: true, targets: 1 });
 const rng = seededRng(2026, 9);
 const S = new Float64Array(N), t = new Float64Array(N), X = new Float64Array(N), Y = new Float64Array(N);
@@ -34,10 +36,14 @@ const time = (fn: () => void) => {
   return performance.now() - a;
 };
 
-/** Timings of fn in ms: `warmup` untimed runs, then `runs` timed ones. */
-function timings(fn: () => void, runs: number, warmup: number): number[] {
-  for (let r = 0; r < warmup; r++) fn();
-  return Array.from({ length: runs }, () => time(fn));
+/**
+ * Timings of a slow fn in ms, within about budgetMs: one warm-up run, then up to maxRuns timed
+ * runs while they fit the budget. A run too slow for any after the warm-up is its own figure.
+ */
+function timeBoxed(fn: () => void, budgetMs: number, maxRuns: number): number[] {
+  const first = time(fn), ms: number[] = [];
+  for (let spent = first; ms.length < maxRuns && spent + (ms.at(-1) ?? first) <= budgetMs; spent += ms.at(-1)!) ms.push(time(fn));
+  return ms.length > 0 ? ms : [first];
 }
 
 type Loop = { name: string; count: number; fn: () => void; ms: number[] };
@@ -70,7 +76,7 @@ for (const type of ["helmert", "thinPlateSpline"] as const) {
   }, M);
 }
 
-for (const l of loops) timings(l.fn, 0, WARMUP);
+for (const l of loops) for (let w = 0; w < WARMUP; w++) l.fn();
 for (let r = 0; r < ROUNDS; r++) for (const l of loops) l.ms.push(time(l.fn));
 
 const fits: [number, number, number][] = [];
@@ -80,7 +86,7 @@ for (const n of [10, 100, 1000]) {
     const Sv = (span * (i + 0.5)) / n, tv = i % 3 === 0 ? 0 : i % 3 === 1 ? 15 : -15;
     return { id: `C${i}`, S: Sv, t: tv, X: Sv + 0.001 * Sv * Sv / span - 0.05 * tv, Y: tv + 0.02 * Sv };
   });
-  const ms = timings(() => fitFlightpath(controls, { skipLeaveOneOut: n > 100 }), n >= 1000 ? 3 : n >= 100 ? 5 : 15, 1);
+  const ms = timeBoxed(() => fitFlightpath(controls, { skipLeaveOneOut: n > 100 }), FIT_BUDGET_MS, ROUNDS);
   fits.push([n, median(ms), Math.min(...ms)]);
 }
 

@@ -25,6 +25,8 @@ const DIRECTION_TOLERANCE = 1e-14;
 /** "auto" takes the arc path only when its leave-one-out RMS is below this fraction of the spline's
  * (measured on seeds 1-100: noisy controls gave ratios down to 0.68, exact ones mostly 0.04-0.6). */
 export const ARC_LOO_ADVANTAGE = 0.6;
+/** "auto" weighs the arc path only up to this many controls: each costs two leave-one-out sweeps. */
+export const ARC_AUTO_MAX_CONTROLS = 30;
 /** ... and its crab within this (radians) of the spline's, and its k within this fraction. */
 const ARC_MAX_CRAB_SHIFT = (2 * Math.PI) / 180;
 const ARC_MAX_K_SHIFT = 0.05;
@@ -264,7 +266,7 @@ function finish(controls: readonly Control[], options: FlightpathOptions, f: Fit
   const spline = flightpathTransform(knots, px, py, f.a, f.b, placeholder);
   const want = options.path ?? "auto";
   const loo = !options.skipLeaveOneOut && n <= LOO_MAX_CONTROLS;
-  const arcFit = want === "arc" || (want === "auto" && loo)
+  const arcFit = want === "arc" || (want === "auto" && loo && n <= ARC_AUTO_MAX_CONTROLS)
     ? arcFromSpline({ knots, px, py, k, crab, freeK: mode === "both" || mode === "k", freeCrab: mode === "both" || mode === "crab", S: f.c.S, t: f.c.t, X: f.c.X, Y: f.c.Y })
     : undefined;
   const arc = arcFit && piecewiseCubicTransform(arcFit.knots, arcFit.cx, arcFit.cy, arcFit.kappa * Math.cos(arcFit.crab), arcFit.kappa * Math.sin(arcFit.crab), placeholder);

@@ -41,5 +41,33 @@ export const NEWTON_REL_TOL = 1e-12;
  */
 export const NEWTON_RESIDUAL_ULPS = 4;
 
+/**
+ * Cap on one Newton step from a search seed, in the controls' strip extents: it keeps the
+ * iteration in the seed's basin instead of jumping across a fold (and halves the search's cost
+ * on Table 1's eq. (7) corrections).
+ */
+export const NEWTON_MAX_STEP = 0.25;
+
+/**
+ * The inverse returns the preimage nearest the affine start, and none (NaN, flagged extrapolated)
+ * farther than this many strip extents from it: there it lies on another sheet of a folded
+ * polynomial, not where the point was meant. Table 1's leberl1972 sent points at S = 30-70,
+ * t = -10 to S = 455-483, 7 extents away.
+ */
+export const NEWTON_MAX_DRIFT = 2;
+
+/** A root within this many extents of the affine start is taken without searching for a nearer one. */
+export const NEWTON_TRUST = 1;
+
+/**
+ * Spacing (extents) of the seed grid searched when Newton from the affine start fails or lands
+ * far: 1257 points over the NEWTON_MAX_DRIFT disc. On Table 1, derenyi1974's near sheet at
+ * S = 60-80, t = -10 is a valley ~5 units wide across a 60-unit extent: a grid of 0.5 missed it.
+ */
+export const NEWTON_SEED_SPACING = 0.1;
+
+/** Newton runs from this many seeds of the grid, those with the smallest residual. */
+export const NEWTON_SEEDS = 4;
+
 /** Step halvings per Newton step when the residual grows (the polynomial folds nearby). */
 export const NEWTON_MAX_HALVINGS = 30;

@@ -46,8 +46,18 @@ export function flightpathTransform(
   a: number,
   b: number,
   diagnostics: Diagnostics,
+  wind?: Wind,
 ): Transform {
-  return piecewiseCubicTransform(knots, splineCoefficients(knots, px), splineCoefficients(knots, py), a, b, diagnostics);
+  return piecewiseCubicTransform(knots, splineCoefficients(knots, px), splineCoefficients(knots, py), a, b, diagnostics, wind);
+}
+
+/**
+ * A steady wind as a fraction of the airspeed: the crab then turns with the track τ,
+ * sin c = (wx, wy) · n(τ), and the beam is k (cos c n + sin c τ) with k = a (b unused).
+ */
+export interface Wind {
+  readonly wx: number;
+  readonly wy: number;
 }
 
 /** Numbers per slot in the evaluation table: slot start, slot end, x cubic, y cubic. */
@@ -127,6 +137,7 @@ export function piecewiseCubicTransform(
   a: number,
   b: number,
   diagnostics: Diagnostics,
+  wind?: Wind,
 ): Transform {
   const m = knots.length;
   const S0 = knots[0]!, S1 = knots[m - 1]!;
@@ -194,6 +205,14 @@ export function piecewiseCubicTransform(
       v = Math.hypot(vx, vy);
     }
     const tx = vx / v, ty = vy / v;
+    if (wind) {
+      // The crab of a steady wind at this track: sin c = w · n(τ), n = (-ty, tx).
+      const sc = Math.min(1, Math.max(-1, -wind.wx * ty + wind.wy * tx));
+      const A = a * Math.sqrt(1 - sc * sc), B = a * sc;
+      sx[1] = -A * ty + B * tx;
+      sy[1] = A * tx + B * ty;
+      return;
+    }
     sx[1] = -a * ty + b * tx;
     sy[1] = a * tx + b * ty;
   }
@@ -206,7 +225,8 @@ export function piecewiseCubicTransform(
     const n = Sa.length;
     for (let i = 0; i < n; ) {
       const end = Math.min(n, i + BATCH_CHUNK);
-      i = mapRun(co, cell, num, Sa, ta, Xa, Ya, i, end);
+      // The fast loop knows one fixed crab; a wind's crab turns with the track: point by point.
+      i = wind ? i : mapRun(co, cell, num, Sa, ta, Xa, Ya, i, end);
       if (i === end) continue;
       pathAt(Sa[i]!);
       Xa[i] = sx[0]! + ta[i]! * sx[1]!;

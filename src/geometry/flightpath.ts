@@ -30,6 +30,10 @@ export const ARC_AUTO_MAX_CONTROLS = 30;
 /** ... and its crab within this (radians) of the spline's, and its k within this fraction. */
 const ARC_MAX_CRAB_SHIFT = (2 * Math.PI) / 180;
 const ARC_MAX_K_SHIFT = 0.05;
+/** Turn of the flight line (radians) from which a steady wind, not one crab angle, is estimated. */
+export const WIND_MIN_TURN = (20 * Math.PI) / 180;
+/** ... and the controls off the flight line it then needs. */
+const WIND_MIN_OFF_LINE = 3;
 /** Condition number above which the fit warns. */
 const ILL_CONDITIONED = 1e10;
 
@@ -45,6 +49,11 @@ export interface FlightpathOptions extends FitOptions {
    * Without leave-one-out refits, "auto" means "spline".
    */
   readonly path?: "auto" | "spline" | "arc";
+  /**
+   * The crab: "constant", "wind" (a steady wind, so the crab turns with the track), or "auto"
+   * (default): a wind where the line controls turn by WIND_MIN_TURN and enough lie off the line.
+   */
+  readonly crabModel?: "auto" | "constant" | "wind";
   /** Skip the leave-one-out refits (used by the refits themselves). */
   readonly skipLeaveOneOut?: boolean;
 }
@@ -59,7 +68,7 @@ export interface FlightpathControlFit {
   readonly leaveOneOut: number;
 }
 
-type Mode = "both" | "k" | "crab" | "fixed";
+type Mode = "both" | "k" | "crab" | "fixed" | "wind";
 
 /**
  * The default model: a smooth flight path P(S) (natural cubic splines, penalised least squares
@@ -92,7 +101,12 @@ export function fitFlightpath(controls: readonly Control[], options: FlightpathO
   const spanS = knots[m - 1]! - knots[0]!;
   const tMin = Math.min(...c.t), tMax = Math.max(...c.t);
   const spread = tMax - tMin >= ESTIMATE_T_SPREAD * spanS;
-  const mode: Mode = spread ? (options.k === undefined ? (options.crab === undefined ? "both" : "k") : options.crab === undefined ? "crab" : "fixed") : "fixed";
+  let mode: Mode = spread ? (options.k === undefined ? (options.crab === undefined ? "both" : "k") : options.crab === undefined ? "crab" : "fixed") : "fixed";
+  // A turning flight in a steady wind crabs by an angle that turns with it: sin c = (W/V) · n(θ).
+  // Estimated as a wind when the line controls turn enough and enough controls lie off the line.
+  if (mode === "both" && (options.crabModel ?? "auto") !== "constant" && lineTurn(c, isLine) >= WIND_MIN_TURN && n - c.t.filter((_, i) => isLine(i)).length >= WIND_MIN_OFF_LINE) {
+    mode = "wind";
+  }
   const k0 = options.k ?? 1, c0 = options.crab ?? 0;
 
   // Normalise: map about its centroid in units of its extent; S in units of the mean knot spacing.
@@ -103,7 +117,10 @@ export function fitFlightpath(controls: readonly Control[], options: FlightpathO
   for (let i = 0; i < n; i++) L = Math.max(L, Math.hypot(c.X[i]! - cx, c.Y[i]! - cy));
   const hS = spanS / (m - 1);
   const xs = knots.map((s) => (s - knots[0]!) / hS);
-  const q = mode === "both" ? 2 : mode === "fixed" ? 0 : 1;
+  const q = mode === "wind" ? 3 : mode === "both" ? 2 : mode === "fixed" ? 0 : 1;
+  // Per control, the crab of the wind model at its current direction.
+  const crabAt = new Float64Array(n);
+  let wx = 0, wy = 0;
   const sys: System = {
     m, q, W: basisWeights(xs, Float64Array.from(c.S, (v) => (v - knots[0]!) / hS)), t: c.t,
     X: c.X.map((v) => (v - cx) / L), Y: c.Y.map((v) => (v - cy) / L),
@@ -155,7 +172,12 @@ export function fitFlightpath(controls: readonly Control[], options: FlightpathO
     for (let i = 0; i < n; i++) {
       const tx = Math.cos(theta[i]!), ty = Math.sin(theta[i]!);
       const nx = -ty, ny = tx;
-      if (mode === "both") {
+      if (mode === "wind") {
+        const cc = Math.cos(crabAt[i]!);
+        sys.dx[i] = cc * nx; sys.dy[i] = cc * ny;
+        sys.dx[n + i] = -ty * tx; sys.dy[n + i] = -ty * ty;
+        sys.dx[2 * n + i] = tx * tx; sys.dy[2 * n + i] = tx * ty;
+      } else if (mode === "both") {
         sys.dx[i] = nx; sys.dy[i] = ny; sys.dx[n + i] = tx; sys.dy[n + i] = ty;
       } else if (mode === "k") {
         sys.dx[i] = Math.cos(c0) * nx + Math.sin(c0) * tx; sys.dy[i] = Math.cos(c0) * ny + Math.sin(c0) * ty;
@@ -168,7 +190,16 @@ export function fitFlightpath(controls: readonly Control[], options: FlightpathO
     }
   };
   const readOffsets = (u: Float64Array) => {
-    if (mode === "both") { a = u[2 * m]!; b = u[2 * m + 1]!; }
+    if (mode === "wind") {
+      a = u[2 * m]!;
+      b = 0;
+      wx = u[2 * m + 1]! / a;
+      wy = u[2 * m + 2]! / a;
+      for (let i = 0; i < n; i++) {
+        const sc = -wx * Math.sin(theta[i]!) + wy * Math.cos(theta[i]!);
+        crabAt[i] = Math.asin(Math.min(1, Math.max(-1, sc)));
+      }
+    } else if (mode === "both") { a = u[2 * m]!; b = u[2 * m + 1]!; }
     else if (mode === "k") { a = u[2 * m]! * Math.cos(c0); b = u[2 * m]! * Math.sin(c0); }
     else if (mode === "crab") {
       b = u[2 * m]!;
@@ -190,6 +221,7 @@ export function fitFlightpath(controls: readonly Control[], options: FlightpathO
 
   let mu = options.smoothing ?? SMOOTHING_GRID[0];
   let sol = iterate(mu);
+  if (!sol && mode === "wind") return fitFlightpath(controls, { ...options, crabModel: "constant" });
   if (!sol) {
     throw new FitError(
       mode === "fixed"
@@ -216,7 +248,7 @@ export function fitFlightpath(controls: readonly Control[], options: FlightpathO
       sol = iterate(mu) ?? sol;
     }
   }
-  return finish(controls, options, { c, knots, sys, sol, mu, a: a * L, b: b * L, L, cx, cy, mode, n, m });
+  return finish(controls, { ...options, crabModel: mode === "wind" ? "wind" : "constant" }, { c, knots, sys, sol, mu, a: a * L, b: b * L, L, cx, cy, mode, n, m, wind: mode === "wind" ? { wx, wy, crabAt } : undefined });
 }
 
 /** The n x m cardinal basis of the spline on knots xs, evaluated at each s. */
@@ -249,6 +281,23 @@ interface Fitted {
   mode: Mode;
   n: number;
   m: number;
+  wind: { wx: number; wy: number; crabAt: Float64Array } | undefined;
+}
+
+/** The turn of the flight line seen by the line controls: the range of their chords' directions. */
+function lineTurn(c: ReturnType<typeof prepareControls>, isLine: (i: number) => boolean): number {
+  const idx = Array.from({ length: c.length }, (_, i) => i).filter(isLine);
+  let prev = NaN, lo = Infinity, hi = -Infinity;
+  for (let j = 1; j < idx.length; j++) {
+    const a = idx[j - 1]!, b = idx[j]!;
+    if (c.S[b] === c.S[a]) continue;
+    let th = Math.atan2(c.Y[b]! - c.Y[a]!, c.X[b]! - c.X[a]!);
+    if (!Number.isNaN(prev)) th += 2 * Math.PI * Math.round((prev - th) / (2 * Math.PI));
+    prev = th;
+    lo = Math.min(lo, th);
+    hi = Math.max(hi, th);
+  }
+  return hi > lo ? hi - lo : 0;
 }
 
 function finish(controls: readonly Control[], options: FlightpathOptions, f: Fitted): Transform {
@@ -256,17 +305,18 @@ function finish(controls: readonly Control[], options: FlightpathOptions, f: Fit
   const px = Float64Array.from(sol.u.subarray(0, m), (v) => v * L + cx);
   const py = Float64Array.from(sol.u.subarray(m, 2 * m), (v) => v * L + cy);
   const k = Math.hypot(f.a, f.b), crab = Math.atan2(f.b, f.a);
-  const dof = 2 * n - 2 * m - (mode === "both" ? 2 : mode === "fixed" ? 0 : 1);
+  const dof = 2 * n - 2 * m - f.sys.q;
   const warnings: string[] = [];
   if (mode === "fixed" && options.k === undefined) {
     warnings.push("k and the crab angle are not constrained: every control lies near one line along the flight. Using k = 1 and no crab; add controls far off the flight line to estimate them.");
   }
   if (sol.factor.condition > ILL_CONDITIONED) warnings.push(`the fit is ill-conditioned (condition number ${sol.factor.condition.toExponential(1)})`);
   const placeholder = { model: "flightpath", k, condition: sol.factor.condition, warnings: [], details: {} };
-  const spline = flightpathTransform(knots, px, py, f.a, f.b, placeholder);
+  const windOut = f.wind && { wx: f.wind.wx, wy: f.wind.wy };
+  const spline = flightpathTransform(knots, px, py, f.a, f.b, placeholder, windOut);
   const want = options.path ?? "auto";
   const loo = !options.skipLeaveOneOut && n <= LOO_MAX_CONTROLS;
-  const arcFit = want === "arc" || (want === "auto" && loo && n <= ARC_AUTO_MAX_CONTROLS)
+  const arcFit = !f.wind && (want === "arc" || (want === "auto" && loo && n <= ARC_AUTO_MAX_CONTROLS))
     ? arcFromSpline({ knots, px, py, k, crab, freeK: mode === "both" || mode === "k", freeCrab: mode === "both" || mode === "crab", S: f.c.S, t: f.c.t, X: f.c.X, Y: f.c.Y })
     : undefined;
   const arc = arcFit && piecewiseCubicTransform(arcFit.knots, arcFit.cx, arcFit.cy, arcFit.kappa * Math.cos(arcFit.crab), arcFit.kappa * Math.sin(arcFit.crab), placeholder);
@@ -306,7 +356,7 @@ function finish(controls: readonly Control[], options: FlightpathOptions, f: Fit
   const looRms = { spline: rmsOf(splineControls), arc: arcControls ? rmsOf(arcControls) : NaN };
   // Uncertainty of k and crab from the residual variance, where the fit has redundancy to spare.
   let kSd = NaN, crabSd = NaN;
-  if (mode !== "fixed" && dof > 0) {
+  if (mode !== "fixed" && mode !== "wind" && dof > 0) {
     const d = 2 * m + f.sys.q;
     const inv = sol.factor.inverse();
     const sigma2 = sol.rss / dof;
@@ -318,8 +368,9 @@ function finish(controls: readonly Control[], options: FlightpathOptions, f: Fit
     } else if (mode === "k") kSd = Math.sqrt(inv[(2 * m) * d + 2 * m]! * sigma2) * L;
     else crabSd = Math.sqrt(inv[(2 * m) * d + 2 * m]! * sigma2) / (k / L);
   }
-  const kOut = useArc ? arcFit!.kappa : k, crabOut = useArc ? arcFit!.crab : crab;
-  const estimated = mode === "both" || mode === "k";
+  const kOut = useArc ? arcFit!.kappa : k;
+  const crabOut = useArc ? arcFit!.crab : f.wind ? f.wind.crabAt.reduce((x, y) => x + y, 0) / n : crab;
+  const estimated = mode === "both" || mode === "k" || mode === "wind";
   const diagnostics = Object.freeze({
     model: "flightpath",
     k: kOut,
@@ -329,7 +380,8 @@ function finish(controls: readonly Control[], options: FlightpathOptions, f: Fit
       path: useArc ? "arc" : "spline",
       looRms,
       k: { value: kOut, sd: kSd, source: estimated ? "estimated" : options.k === undefined ? "assumed" : "given" },
-      crab: { radians: crabOut, degrees: (crabOut * 180) / Math.PI, sdDegrees: (crabSd * 180) / Math.PI, source: mode === "both" || mode === "crab" ? "estimated" : options.crab === undefined ? "assumed" : "given" },
+      crab: { radians: crabOut, degrees: (crabOut * 180) / Math.PI, sdDegrees: (crabSd * 180) / Math.PI, source: mode === "both" || mode === "crab" || mode === "wind" ? "estimated" : options.crab === undefined ? "assumed" : "given" },
+      wind: f.wind ? { ratio: Math.hypot(f.wind.wx, f.wind.wy), towardDegrees: (Math.atan2(f.wind.wy, f.wind.wx) * 180) / Math.PI, crabDegrees: [Math.min(...f.wind.crabAt), Math.max(...f.wind.crabAt)].map((x) => (x * 180) / Math.PI) } : undefined,
       smoothing: f.mu,
       knots: m,
       redundancy: dof,
@@ -339,5 +391,5 @@ function finish(controls: readonly Control[], options: FlightpathOptions, f: Fit
   if (useArc) {
     return piecewiseCubicTransform(arcFit!.knots, arcFit!.cx, arcFit!.cy, kOut * Math.cos(crabOut), kOut * Math.sin(crabOut), diagnostics);
   }
-  return flightpathTransform(knots, px, py, f.a, f.b, diagnostics);
+  return flightpathTransform(knots, px, py, f.a, f.b, diagnostics, windOut);
 }

@@ -1,7 +1,7 @@
 import fc from "fast-check";
 import { describe, expect, it } from "vitest";
 import { FitError, fitFlightpath, fitLing1978, type Control, type Transform } from "../../src/geometry";
-import { circle, realistic130km, simulateFlight, wandering7, type Scenario } from "../../src/sim";
+import { circle, makeControls, makeTargets, realistic130km, seededRng, simulateFlight, wandering7, type Scenario } from "../../src/sim";
 import { table1Controls, table1Tests } from "../fixtures/ling1978";
 
 const DEG = Math.PI / 180;
@@ -96,6 +96,59 @@ describe("flightpath: exact cases", () => {
       );
       expect(errors(f, sc).rms).toBeLessThan(0.6 * lingErr.rms);
     }
+  });
+});
+
+/** A 90 degree turn in a steady wind with controls on the line every 15 km and others at +-15 km. */
+function turnInWindOffLine(seed: number, noise: number, heading: number) {
+  const V = 0.1;
+  const rot = (x: number, y: number) => ({ X: x * Math.cos(heading) - y * Math.sin(heading), Y: x * Math.sin(heading) + y * Math.cos(heading) });
+  const wind = rot(0.012 * Math.cos(60 * DEG), 0.012 * Math.sin(60 * DEG));
+  const flight = simulateFlight({
+    heading, airspeed: V, wind,
+    manoeuvres: [{ kind: "straight", duration: 300 }, { kind: "turn", angle: Math.PI / 2, rate: V / 40, rollTime: 15 }, { kind: "straight", duration: 300 }],
+  });
+  const line: { S: number; t: number }[] = [];
+  for (let S = flight.sRange[0] + 5; S <= flight.sRange[1] - 5; S += 15) line.push({ S, t: 0 });
+  const off = line.slice(0, -1).map((p, i) => ({ S: p.S + 7.5, t: i % 2 ? -15 : 15 }));
+  const cs = makeControls(flight, [...line, ...off].sort((a, b) => a.S - b.S), { image: noise, map: noise }, seededRng(seed, 2));
+  const ts = makeTargets(flight, { count: 200, sRange: [line[0]!.S, line[line.length - 1]!.S], swath: 25, sigma: noise }, seededRng(seed, 3));
+  return { controls: cs.controls, targets: ts.targets, truth: ts.truth, wind: { X: wind.X / V, Y: wind.Y / V } } as unknown as Scenario & { wind: { X: number; Y: number } };
+}
+
+describe("flightpath: a crab that turns with the flight (steady wind)", () => {
+  it("estimates the wind on a turn and beats one crab angle several times over", () => {
+    // Measured on seeds 1-10 (development): RMS 0.21 km with the wind, 1.09 km with one crab; here others.
+    let windSq = 0, constSq = 0;
+    for (const seed of [301, 302, 303]) {
+      const sc = turnInWindOffLine(seed, 0, seed);
+      const f = fitFlightpath(sc.controls, { skipLeaveOneOut: true });
+      const w = (f.diagnostics.details as { wind?: { ratio: number; towardDegrees: number } }).wind!;
+      expect(w).toBeDefined();
+      expect(Math.abs(w.ratio - Math.hypot(sc.wind.X, sc.wind.Y))).toBeLessThan(0.02);
+      const toward = (Math.atan2(sc.wind.Y, sc.wind.X) * 180) / Math.PI;
+      expect(Math.abs(((w.towardDegrees - toward + 540) % 360) - 180)).toBeLessThan(10);
+      windSq += errors(f, sc).rms ** 2;
+      constSq += errors(fitFlightpath(sc.controls, { skipLeaveOneOut: true, crabModel: "constant" }), sc).rms ** 2;
+    }
+    expect(Math.sqrt(windSq)).toBeLessThan(0.4 * Math.sqrt(constSq));
+  });
+
+  it("keeps one crab angle on a straight flight, and the wind model inverts", () => {
+    const { controls } = crabbedStraight(0.4, 3);
+    expect((fitFlightpath(controls, { skipLeaveOneOut: true }).diagnostics.details as { wind?: unknown }).wind).toBeUndefined();
+    const sc = turnInWindOffLine(7, 0.1, 2);
+    const f = fitFlightpath(sc.controls, { skipLeaveOneOut: true });
+    for (const p of sc.targets.slice(0, 20)) {
+      const q = f.toMap(p.S, p.t), back = f.toImage(q.X, q.Y);
+      expect(Math.abs(back.S - p.S) / 130).toBeLessThan(1e-9);
+      expect(Math.abs(back.t - p.t) / 130).toBeLessThan(1e-9);
+    }
+    // The batch form takes the same wind.
+    const S = Float64Array.from(sc.targets, (p) => p.S), t = Float64Array.from(sc.targets, (p) => p.t);
+    const X = new Float64Array(S.length), Y = new Float64Array(S.length);
+    f.toMapInto(S, t, X, Y);
+    sc.targets.forEach((p, i) => expect({ X: X[i]!, Y: Y[i]! }).toBeNearPoint(f.toMap(p.S, p.t), 1e-12));
   });
 });
 

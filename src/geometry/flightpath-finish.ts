@@ -1,0 +1,139 @@
+import { arcFromSpline } from "./flightpath-arc";
+import { flightpathTransform, piecewiseCubicTransform } from "./flightpath-map";
+import type { FlightpathControlFit, FlightpathOptions, Mode } from "./flightpath";
+import type { Solution, System } from "./flightpath-system";
+import type { prepareControls } from "./controls";
+import type { Control, Transform } from "./types";
+
+/** Leave-one-out refits only up to this many controls. */
+export const LOO_MAX_CONTROLS = 200;
+/** "auto" takes the arc path only when its leave-one-out RMS is below this fraction of the spline's
+ * (measured on seeds 1-100: noisy controls gave ratios down to 0.68, exact ones mostly 0.04-0.6). */
+export const ARC_LOO_ADVANTAGE = 0.6;
+/** "auto" weighs the arc path only up to this many controls: each costs two leave-one-out sweeps. */
+export const ARC_AUTO_MAX_CONTROLS = 30;
+/** ... and its crab within this (radians) of the spline's, and its k within this fraction. */
+const ARC_MAX_CRAB_SHIFT = (2 * Math.PI) / 180;
+const ARC_MAX_K_SHIFT = 0.05;
+/** Condition number above which the fit warns. */
+const ILL_CONDITIONED = 1e10;
+
+/** Fits again, for the leave-one-out errors. */
+export type Refit = (controls: readonly Control[], options: FlightpathOptions) => Transform;
+
+/** A solved spline-path fit, in normalised units, handed to finish. */
+export interface Fitted {
+  c: ReturnType<typeof prepareControls>;
+  knots: Float64Array;
+  sys: System;
+  sol: Solution;
+  mu: number;
+  a: number;
+  b: number;
+  L: number;
+  cx: number;
+  cy: number;
+  mode: Mode;
+  n: number;
+  m: number;
+  wind: { wx: number; wy: number; crabAt: Float64Array } | undefined;
+}
+
+/**
+ * The fit's final form: the spline path, or the arc path where "auto" finds it better, with the
+ * diagnostics (k, crab or wind, residual and leave-one-out error per control, warnings).
+ * `refit` fits again for the leave-one-out errors.
+ */
+export function finish(controls: readonly Control[], options: FlightpathOptions, f: Fitted, refit: Refit): Transform {
+  const { knots, sol, L, cx, cy, m, n, mode } = f;
+  const px = Float64Array.from(sol.u.subarray(0, m), (v) => v * L + cx);
+  const py = Float64Array.from(sol.u.subarray(m, 2 * m), (v) => v * L + cy);
+  const k = Math.hypot(f.a, f.b), crab = Math.atan2(f.b, f.a);
+  const dof = 2 * n - 2 * m - f.sys.q;
+  const warnings: string[] = [];
+  if (mode === "fixed" && options.k === undefined) {
+    warnings.push("k and the crab angle are not constrained: every control lies near one line along the flight. Using k = 1 and no crab; add controls far off the flight line to estimate them.");
+  }
+  if (sol.factor.condition > ILL_CONDITIONED) warnings.push(`the fit is ill-conditioned (condition number ${sol.factor.condition.toExponential(1)})`);
+  const placeholder = { model: "flightpath", k, condition: sol.factor.condition, warnings: [], details: {} };
+  const windOut = f.wind && { wx: f.wind.wx, wy: f.wind.wy };
+  const spline = flightpathTransform(knots, px, py, f.a, f.b, placeholder, windOut);
+  const want = options.path ?? "auto";
+  const loo = !options.skipLeaveOneOut && n <= LOO_MAX_CONTROLS;
+  const arcFit = !f.wind && (want === "arc" || (want === "auto" && loo && n <= ARC_AUTO_MAX_CONTROLS))
+    ? arcFromSpline({ knots, px, py, k, crab, freeK: mode === "both" || mode === "k", freeCrab: mode === "both" || mode === "crab", S: f.c.S, t: f.c.t, X: f.c.X, Y: f.c.Y })
+    : undefined;
+  const arc = arcFit && piecewiseCubicTransform(arcFit.knots, arcFit.cx, arcFit.cy, arcFit.kappa * Math.cos(arcFit.crab), arcFit.kappa * Math.sin(arcFit.crab), placeholder);
+  const perControlOf = (t: Transform, path: "spline" | "arc"): FlightpathControlFit[] =>
+    controls.map((ctl, i) => {
+      const p = t.toMap(ctl.S, ctl.t);
+      const residual = Math.hypot(p.X - ctl.X, p.Y - ctl.Y);
+      let leaveOneOut = NaN;
+      if (ctl.enabled === false) leaveOneOut = residual;
+      else if (loo) {
+        try {
+          const rest = controls.map((d, j) => (j === i ? { ...d, enabled: false } : d));
+          const q = refit(rest, { ...options, smoothing: f.mu, skipLeaveOneOut: true, path }).toMap(ctl.S, ctl.t);
+          leaveOneOut = Math.hypot(q.X - ctl.X, q.Y - ctl.Y);
+        } catch {
+          leaveOneOut = NaN;
+        }
+      }
+      return { id: ctl.id, enabled: ctl.enabled !== false, residual, leaveOneOut };
+    });
+  // Judged on the interior controls: left out, an end control measures extrapolation instead.
+  const sLo = f.c.S[0]!, sHi = f.c.S[n - 1]!;
+  const rmsOf = (list: FlightpathControlFit[]) => {
+    const inner = list.filter((p, i) => p.enabled && controls[i]!.S > sLo && controls[i]!.S < sHi);
+    const e = (inner.length >= 2 ? inner : list.filter((p) => p.enabled)).map((p) => p.leaveOneOut);
+    return e.some((x) => !Number.isFinite(x)) ? Infinity : Math.sqrt(e.reduce((sum, x) => sum + x * x, 0) / e.length);
+  };
+  const splineControls = perControlOf(spline, "spline");
+  const arcControls = arc ? perControlOf(arc, "arc") : undefined;
+  // The arc path must earn its place: a clearly smaller leave-one-out error, and k and crab near
+  // the spline's (on noisy controls it fits the noise, and its crab runs off first).
+  const plausible = arcFit !== undefined &&
+    Math.abs(arcFit.crab - crab) <= ARC_MAX_CRAB_SHIFT && Math.abs(arcFit.kappa / k - 1) <= ARC_MAX_K_SHIFT;
+  const useArc = arc !== undefined && arcControls !== undefined &&
+    (want === "arc" || (plausible && rmsOf(arcControls) < ARC_LOO_ADVANTAGE * rmsOf(splineControls)));
+  const perControl = useArc ? arcControls : splineControls;
+  const looRms = { spline: rmsOf(splineControls), arc: arcControls ? rmsOf(arcControls) : NaN };
+  // Uncertainty of k and crab from the residual variance, where the fit has redundancy to spare.
+  let kSd = NaN, crabSd = NaN;
+  if (mode !== "fixed" && mode !== "wind" && dof > 0) {
+    const d = 2 * m + f.sys.q;
+    const inv = sol.factor.inverse();
+    const sigma2 = sol.rss / dof;
+    if (mode === "both") {
+      const A = f.a / L, B = f.b / L, kk = Math.hypot(A, B);
+      const vaa = inv[(2 * m) * d + 2 * m]! * sigma2, vbb = inv[(2 * m + 1) * d + 2 * m + 1]! * sigma2, vab = inv[(2 * m) * d + 2 * m + 1]! * sigma2;
+      kSd = (Math.sqrt((A * A * vaa + 2 * A * B * vab + B * B * vbb) / (kk * kk)) * L);
+      crabSd = Math.sqrt((B * B * vaa - 2 * A * B * vab + A * A * vbb) / kk ** 4);
+    } else if (mode === "k") kSd = Math.sqrt(inv[(2 * m) * d + 2 * m]! * sigma2) * L;
+    else crabSd = Math.sqrt(inv[(2 * m) * d + 2 * m]! * sigma2) / (k / L);
+  }
+  const kOut = useArc ? arcFit!.kappa : k;
+  const crabOut = useArc ? arcFit!.crab : f.wind ? f.wind.crabAt.reduce((x, y) => x + y, 0) / n : crab;
+  const estimated = mode === "both" || mode === "k" || mode === "wind";
+  const diagnostics = Object.freeze({
+    model: "flightpath",
+    k: kOut,
+    condition: useArc ? arcFit!.condition : sol.factor.condition,
+    warnings: Object.freeze(warnings),
+    details: Object.freeze({
+      path: useArc ? "arc" : "spline",
+      looRms,
+      k: { value: kOut, sd: kSd, source: estimated ? "estimated" : options.k === undefined ? "assumed" : "given" },
+      crab: { radians: crabOut, degrees: (crabOut * 180) / Math.PI, sdDegrees: (crabSd * 180) / Math.PI, source: mode === "both" || mode === "crab" || mode === "wind" ? "estimated" : options.crab === undefined ? "assumed" : "given" },
+      wind: f.wind ? { ratio: Math.hypot(f.wind.wx, f.wind.wy), towardDegrees: (Math.atan2(f.wind.wy, f.wind.wx) * 180) / Math.PI, crabDegrees: [Math.min(...f.wind.crabAt), Math.max(...f.wind.crabAt)].map((x) => (x * 180) / Math.PI) } : undefined,
+      smoothing: f.mu,
+      knots: m,
+      redundancy: dof,
+      controls: perControl,
+    }),
+  });
+  if (useArc) {
+    return piecewiseCubicTransform(arcFit!.knots, arcFit!.cx, arcFit!.cy, kOut * Math.cos(crabOut), kOut * Math.sin(crabOut), diagnostics);
+  }
+  return flightpathTransform(knots, px, py, f.a, f.b, diagnostics, windOut);
+}

@@ -1,7 +1,7 @@
 import type { Control, Transform } from "../types";
 import { FitError } from "../types";
 import type { Affine } from "./affine-map";
-import { frameOf } from "./frame";
+import { coincidentBelow, frameOf, spreadOf } from "./frame";
 import { controlLabel, prepareCompare, sRange } from "./prepare";
 import { smoothTransform } from "./smooth-map";
 import { type CheckedSolve, solveChecked } from "./solve";
@@ -37,14 +37,19 @@ export function fitEq7Correction(
     if (c.S[i]! < c.S[i0]!) i0 = i;
     if (c.S[i]! > c.S[i1]!) i1 = i;
   }
-  if (c.S[i0] === c.S[i1]) throw new FitError(`${method}: all controls share one S, so eq. (7) has no baseline`);
+  if (i0 === i1) throw new FitError(`${method}: all controls share one S, so eq. (7) has no baseline`);
   const w0s = c.S[i0]!, w0t = c.t[i0]!, z0x = c.X[i0]!, z0y = c.Y[i0]!;
   const dws = c.S[i1]! - w0s, dwt = c.t[i1]! - w0t, dzx = c.X[i1]! - z0x, dzy = c.Y[i1]! - z0y;
+  // The pair must stand apart, in the strip and on the map, by more than rounding of the set's extent.
+  const pair = `${controlLabel(c, i0)} and ${controlLabel(c, i1)}`;
+  if (!(Math.hypot(dws, dwt) > coincidentBelow(spreadOf(c.S, c.t)))) {
+    throw new FitError(`${method}: ${pair}, the first and last by S, coincide in the strip (to rounding): eq. (7) has no baseline`);
+  }
+  if (!(Math.hypot(dzx, dzy) > coincidentBelow(spreadOf(c.X, c.Y)))) {
+    throw new FitError(`${method}: ${pair} coincide on the map (to rounding): eq. (7) is singular`);
+  }
   const q = dws * dws + dwt * dwt;
   const A = (dzx * dws + dzy * dwt) / q, B = (dzy * dws - dzx * dwt) / q;
-  if (!(A * A + B * B > 0)) {
-    throw new FitError(`${method}: ${controlLabel(c, i0)} and ${controlLabel(c, i1)} coincide on the map: eq. (7) is singular`);
-  }
   const eq7: Affine = { S0: w0s, t0: w0t, X0: z0x, Y0: z0y, a: A, b: -B, c: B, d: A };
 
   // Residuals of eq. (7) at the controls, against the measured map positions.

@@ -86,6 +86,28 @@ describe("refusal: rank-deficient control sets", () => {
     }
   });
 
+  it("derenyi1974 and leberl1972 refuse an eq. (7) baseline of 1e-13 in the strip, not only an exact 0", () => {
+    // Every control at S = 50 but one at 50 + 1e-13 with the first one's t: the first and last by S
+    // are 1e-13 apart. Unrefused, k came out 4e14 and toMap(50, 0) at 1e42.
+    const cs = spread12.controls.map((c, i) => ({ ...c, S: i === 5 ? 50 + 1e-13 : 50, t: i === 5 ? spread12.controls[0]!.t : c.t }));
+    for (const name of ["derenyi1974", "leberl1972"] as const) {
+      expect(thrown(() => compareMethods[name](cs)).message).toBe(
+        `${name}: control G1 and control G6, the first and last by S, coincide in the strip (to rounding): eq. (7) has no baseline`,
+      );
+    }
+  });
+
+  it("derenyi1974 and leberl1972 refuse an eq. (7) pair 1e-13 apart on the map, not only at one point", () => {
+    // G12 (last by S) moved to 1e-13 from G1 (first): unrefused, k came out 1e-15.
+    const g1 = spread12.controls[0]!;
+    const cs = spread12.controls.map((c, i) => (i === 11 ? { ...c, X: g1.X + 1e-13, Y: g1.Y } : c));
+    for (const name of ["derenyi1974", "leberl1972"] as const) {
+      expect(thrown(() => compareMethods[name](cs)).message).toBe(
+        `${name}: control G1 and control G12 coincide on the map (to rounding): eq. (7) is singular`,
+      );
+    }
+  });
+
   it("helmert and affine refuse a fit that flattens the strip (map positions on one line)", () => {
     const cs = spread12.controls.map((c) => ({ ...c, X: c.S + 2 * c.t, Y: 3 * (c.S + 2 * c.t) + 1 }));
     expect(thrown(() => compareMethods.affine(cs)).message).toMatch(/^affine: the fitted map flattens the strip onto a line/);

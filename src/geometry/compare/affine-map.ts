@@ -1,4 +1,5 @@
 import { type Diagnostics, FitError, type MapPoint, type StripPoint, type Transform } from "../types";
+import { checkBatch } from "./batch";
 import { RANK_RCOND } from "./constants";
 
 /**
@@ -66,6 +67,7 @@ export function affineTransform(model: string, f: Affine, range: readonly [numbe
     toMap,
     toImage,
     toMapInto(Sa: Float64Array, ta: Float64Array, Xa: Float64Array, Ya: Float64Array, flags?: Uint8Array) {
+      checkBatch("toMapInto", ["S", "t", "X", "Y"], Sa, ta, Xa, Ya, flags);
       for (let p = 0; p < Sa.length; p++) {
         const S = Sa[p]!, s = S - S0, u = ta[p]! - t0;
         Xa[p] = X0 + a * s + b * u;
@@ -74,6 +76,7 @@ export function affineTransform(model: string, f: Affine, range: readonly [numbe
       }
     },
     toImageInto(Xa: Float64Array, Ya: Float64Array, Sa: Float64Array, ta: Float64Array, flags?: Uint8Array) {
+      checkBatch("toImageInto", ["X", "Y", "S", "t"], Xa, Ya, Sa, ta, flags);
       for (let p = 0; p < Xa.length; p++) {
         const x = Xa[p]! - X0, y = Ya[p]! - Y0;
         const S = S0 + (d * x - b * y) / det;

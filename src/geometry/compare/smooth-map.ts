@@ -1,5 +1,6 @@
 import type { Diagnostics, MapPoint, StripPoint, Transform } from "../types";
 import type { Affine } from "./affine-map";
+import { checkBatch } from "./batch";
 import { type Forward, newtonInverse } from "./newton";
 
 /** What a smooth (non-affine) comparison method hands to `smoothTransform`. */
@@ -16,7 +17,8 @@ export interface SmoothSpec {
 
 /**
  * A frozen `Transform` for a smooth forward map with its Jacobian. The inverse is Newton's
- * iteration (`newtonInverse`); where it fails the point comes back as NaN, flagged extrapolated.
+ * iteration (`newtonInverse`, the preimage nearest the start affine's); where there is none the
+ * point comes back as NaN, flagged extrapolated. The batch forms refuse short arrays (RangeError).
  * Scratch arrays belong to the transform, so the batch forms allocate nothing per point.
  */
 export function smoothTransform(spec: SmoothSpec): Transform {
@@ -37,6 +39,7 @@ export function smoothTransform(spec: SmoothSpec): Transform {
       return { S: st[0]!, t: st[1]!, extrapolated: outside(st[0]!) };
     },
     toMapInto(Sa: Float64Array, ta: Float64Array, Xa: Float64Array, Ya: Float64Array, flags?: Uint8Array) {
+      checkBatch("toMapInto", ["S", "t", "X", "Y"], Sa, ta, Xa, Ya, flags);
       for (let p = 0; p < Sa.length; p++) {
         forward(Sa[p]!, ta[p]!, w, false);
         Xa[p] = w[0]!;
@@ -45,6 +48,7 @@ export function smoothTransform(spec: SmoothSpec): Transform {
       }
     },
     toImageInto(Xa: Float64Array, Ya: Float64Array, Sa: Float64Array, ta: Float64Array, flags?: Uint8Array) {
+      checkBatch("toImageInto", ["X", "Y", "S", "t"], Xa, Ya, Sa, ta, flags);
       for (let p = 0; p < Xa.length; p++) {
         newtonInverse(forward, start, extent, Xa[p]!, Ya[p]!, st, w);
         Sa[p] = st[0]!;

@@ -60,6 +60,22 @@ describe.each(names)("%s on 12 spread controls", (name) => {
     });
   });
 
+  it("batch forms refuse an array shorter than the input, naming both lengths", () => {
+    const a = (n: number) => new Float64Array(n).fill(10);
+    expect(() => fit.toMapInto(a(4), a(4), a(3), a(4))).toThrow(new RangeError("toMapInto: X has length 3, shorter than S (length 4)"));
+    expect(() => fit.toMapInto(a(4), a(2), a(4), a(4))).toThrow(new RangeError("toMapInto: t has length 2, shorter than S (length 4)"));
+    expect(() => fit.toMapInto(a(4), a(4), a(4), a(4), new Uint8Array(1))).toThrow(/^toMapInto: flags has length 1, shorter than S \(length 4\)$/);
+    const q = fit.toMap(10, 10), X = a(4).fill(q.X), Y = a(4).fill(q.Y);
+    expect(() => fit.toImageInto(X, Y, a(4), a(0))).toThrow(new RangeError("toImageInto: t has length 0, shorter than X (length 4)"));
+    expect(() => fit.toImageInto(X, a(3), a(4), a(4))).toThrow(new RangeError("toImageInto: Y has length 3, shorter than X (length 4)"));
+    expect(() => fit.toMapInto(a(4), a(4), a(3), a(4))).toThrow(RangeError);
+    // Longer outputs are fine: only the first n are written.
+    const S = a(6).fill(-1);
+    fit.toImageInto(X, Y, S, a(6));
+    expect(S[3]).toBeCloseTo(10, 9);
+    expect(S[4]).toBe(-1);
+  });
+
   it("ignores disabled controls", () => {
     const extra = { id: "junk", S: 50, t: 0, X: -1e6, Y: 1e6, enabled: false };
     const a = compareMethods[name]([...controls, extra]);

@@ -12,14 +12,34 @@ const methods: GdalMethod[] = ["polynomial1", "polynomial2", "polynomial3", "tps
 // polynomial3 1.4e-11, tps 1.2e-11 (map units; the map spans ~110 x 70).
 const GDAL_TOL = 1e-10;
 
-describe("polynomial1..3 and tps against gdaltransform on 12 spread controls", () => {
-  it("records the GDAL version and the exact command lines", () => {
+// These check the recorded fixtures, not our code: that the runs say what the tests below rely on.
+describe("fixture sanity checks: the recorded gdaltransform runs", () => {
+  it("spread12.json records the GDAL version and the exact command lines", () => {
     expect(spread12.gdal).toMatch(/^GDAL 3\./);
     for (const m of methods) expect(spread12.results[m].command).toContain("| gdaltransform ");
     expect(spread12.results.tps.command).toContain(" -tps ");
     expect(spread12.results.polynomial3.command).toContain(" -order 3 ");
   });
 
+  // DESIGN.md: GDAL answers "Transform is not solvable" (order 1), "Not enough points
+  // available" (order 2) and "Degenerate system" (TPS). Order 3 is refused like order 2.
+  it("table1-refusals.json records GDAL refusing Table 1 for orders 1, 2, 3 and TPS, with no output", () => {
+    const expected: Record<GdalMethod, RegExp> = {
+      polynomial1: /Transform is not solvable/,
+      polynomial2: /Not enough points available/,
+      polynomial3: /Not enough points available/,
+      tps: /Degenerate system/,
+    };
+    for (const m of methods) {
+      const r = table1Gdal.results[m];
+      expect(r.status).not.toBe(0);
+      expect(r.stderr).toMatch(expected[m]);
+      expect(r.output).toEqual([]);
+    }
+  });
+});
+
+describe("polynomial1..3 and tps against gdaltransform on 12 spread controls", () => {
   it.each(methods)("%s matches GDAL within 1e-10 on every test point, inside and beyond the controls", (m) => {
     const fit = compareMethods[m](spread12.controls);
     expect(fit.diagnostics.warnings).toEqual([]);
@@ -46,24 +66,7 @@ describe("polynomial1..3 and tps against gdaltransform on 12 spread controls", (
 });
 
 describe("the paper's Table 1 controls (five, all t = 0)", () => {
-  // DESIGN.md: GDAL answers "Transform is not solvable" (order 1), "Not enough points
-  // available" (order 2) and "Degenerate system" (TPS). Order 3 is refused like order 2.
-  it("GDAL refuses them for orders 1, 2, 3 and TPS", () => {
-    const expected: Record<GdalMethod, RegExp> = {
-      polynomial1: /Transform is not solvable/,
-      polynomial2: /Not enough points available/,
-      polynomial3: /Not enough points available/,
-      tps: /Degenerate system/,
-    };
-    for (const m of methods) {
-      const r = table1Gdal.results[m];
-      expect(r.status).not.toBe(0);
-      expect(r.stderr).toMatch(expected[m]);
-      expect(r.output).toEqual([]);
-    }
-  });
-
-  it("we refuse them too, for the same four, with a FitError naming the method", () => {
+  it("we refuse them like GDAL (fixture above), for the same four, with a FitError naming the method", () => {
     const expected: Record<GdalMethod, RegExp> = {
       polynomial1: /^polynomial1: the system is singular \(rank 2 of 3.*one line/,
       polynomial2: /^polynomial2: needs at least 6 enabled controls.*got 5/,

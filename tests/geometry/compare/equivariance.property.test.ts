@@ -39,6 +39,12 @@ const query = fc.tuple(fc.double({ min: -10, max: 110, noNaN: true }), fc.double
 /** Queries over the controls' strip, where an inverse is expected. */
 const inside = fc.tuple(fc.double({ min: 0, max: 100, noNaN: true }), fc.double({ min: -25, max: 25, noNaN: true }));
 const angle = fc.double({ min: -Math.PI, max: Math.PI, noNaN: true });
+/**
+ * Floors of the translation tolerances. A small offset does not move back exactly, so the two fits
+ * see inputs an ulp (6e-14 at X ~ 300) apart, which an ill-conditioned fit amplifies: measured
+ * up to 9e-13 on the map (derenyi1974, FC_SEED=101).
+ */
+const SMALL_MAP = 1e-11, SMALL_STRIP = 1e-10;
 /** A round trip that comes back within this (strip units, the strip is 100 long) counts as found. */
 const ROUND_TRIP = 1e-9 * 100;
 
@@ -60,14 +66,14 @@ const relGap = (a: number, b: number) => Math.abs(a / b - 1);
 describe.each(names)("%s equivariance", (name) => {
   const fit = compareMethods[name], controls = controlSet(minimum[name]);
 
-  it("translating the map controls by up to 1e7 translates toMap's output, to 8 ulps of the offset", () => {
+  it("translating the map controls by up to 1e7 translates toMap's output, to 8 ulps of the offset (+ 1e-11)", () => {
     fc.assert(
       fc.property(controls, bigShift, bigShift, query, (cs, dx, dy, [S, t]) => {
         // Both fits see the same numbers: the moved controls, and those moved back (exact).
         const moved = cs.map((c) => ({ ...c, X: c.X + dx, Y: c.Y + dy }));
         const a = fitOrSkip(fit, moved.map((c) => ({ ...c, X: c.X - dx, Y: c.Y - dy })));
         const b = fitOrSkip(fit, moved);
-        const tol = 8 * Number.EPSILON * (500 + Math.abs(dx) + Math.abs(dy));
+        const tol = 8 * Number.EPSILON * (Math.abs(dx) + Math.abs(dy)) + SMALL_MAP;
         const qa = a.toMap(S, t);
         expect(b.toMap(S, t)).toBeNearPoint({ X: qa.X + dx, Y: qa.Y + dy }, tol);
         expect(relGap(b.diagnostics.condition, a.diagnostics.condition)).toBeLessThan(1e-6);
@@ -76,7 +82,7 @@ describe.each(names)("%s equivariance", (name) => {
     );
   });
 
-  it("... and toImage of the translated point finds the same strip point, to 64 ulps of the offset", () => {
+  it("... and toImage of the translated point finds the same strip point, to 64 ulps of the offset (+ 1e-10)", () => {
     fc.assert(
       fc.property(controls, bigShift, bigShift, inside, (cs, dx, dy, [S, t]) => {
         const moved = cs.map((c) => ({ ...c, X: c.X + dx, Y: c.Y + dy }));
@@ -86,7 +92,7 @@ describe.each(names)("%s equivariance", (name) => {
         // Where the untranslated fit round-trips (a fold may send Newton elsewhere), so must this one.
         if (!(gap(pa, S, t) <= ROUND_TRIP)) return;
         const pb = b.toImage(qa.X + dx, qa.Y + dy);
-        expect(gap(pb, pa.S, pa.t)).toBeLessThanOrEqual(64 * Number.EPSILON * (500 + Math.abs(dx) + Math.abs(dy)));
+        expect(gap(pb, pa.S, pa.t)).toBeLessThanOrEqual(64 * Number.EPSILON * (Math.abs(dx) + Math.abs(dy)) + SMALL_STRIP);
         // The flag agrees, except for S at a range end to rounding.
         if (Math.min(Math.abs(S - b.range[0]), Math.abs(S - b.range[1])) > 1e-6) expect(pb.extrapolated).toBe(pa.extrapolated);
       }),

@@ -5,7 +5,7 @@
  */
 import { writeFileSync } from "node:fs";
 import { MODELS, fitModel, type Control, type FitFunction, type Transform } from "../src/geometry";
-import { circle, parabola, realistic130km, sCurve, straight, turnInWind, uTurn, wandering7, type Scenario } from "../src/sim";
+import { circle, parabola, realistic130km, sCurve, straight, turnInWind, turnInWindOffLine, uTurn, wandering7, type Scenario } from "../src/sim";
 
 interface Case {
   name: string;
@@ -75,7 +75,9 @@ const families: { name: string; cases: Case[] }[] = [
   { name: "straight, exact", cases: SEEDS.map((s) => fromScenario("straight", straight({ seed: s }))) },
   { name: "circle (1 deg bank), exact", cases: SEEDS.map((s) => fromScenario("circle", circle({ seed: s }))) },
   { name: "S-curve, exact", cases: SEEDS.map((s) => fromScenario("sCurve", sCurve({ seed: s }))) },
-  { name: "turn in wind, exact", cases: SEEDS.map((s) => fromScenario("turnInWind", turnInWind({ seed: s }))) },
+  { name: "turn in wind, exact, controls on the line", cases: SEEDS.map((s) => fromScenario("turnInWind", turnInWind({ seed: s }))) },
+  { name: "turn in wind, exact, 4 more off the line", cases: SEEDS.map((s) => fromScenario("turnInWindOffLine", turnInWindOffLine({ seed: s }))) },
+  { name: "turn in wind, 0.1 km noise, 4 more off the line", cases: SEEDS.map((s) => fromScenario("turnInWindOffLine", turnInWindOffLine({ seed: s, noiseKm: 0.1 }))) },
   { name: "U-turn, exact", cases: SEEDS.map((s) => fromScenario("uTurn", uTurn({ seed: s }))) },
   { name: "wandering, 7 controls, exact", cases: SEEDS.map((s) => fromScenario("wandering7", wandering7({ seed: s }))) },
   ...HEADINGS.flatMap(([h, heading]) => [

@@ -18,6 +18,7 @@ export {
   circle,
   sCurve,
   turnInWind,
+  turnInWindOffLine,
   uTurn,
   wandering7,
   realistic130km,

@@ -192,7 +192,19 @@ export const sCurve = (opts: ScenarioOptions = {}) => {
 /** A 90 deg left turn (radius 40 km) in a 12 m/s wind from the south-south-west: the crab changes sign. */
 export const turnInWind = (opts: ScenarioOptions = {}) => {
   const spec = { manoeuvres: [straightKm(30), turn(90, 40, 15), straightKm(30)], wind: rotate({ X: 0.012, Y: 0 }, 60 * DEG) };
+
   return build("turnInWind", { spec, controlsAt: everyKm(15), swath: 25 }, opts);
+};
+
+/** The same turn in the same wind, plus a control 15 km off the line (alternately left and right) between each pair on it. */
+export const turnInWindOffLine = (opts: ScenarioOptions = {}) => {
+  const spec = { manoeuvres: [straightKm(30), turn(90, 40, 15), straightKm(30)], wind: rotate({ X: 0.012, Y: 0 }, 60 * DEG) };
+  const controlsAt = (f: Flight) => {
+    const line = everyKm(15)(f);
+    const off = line.slice(0, -1).map((p, i) => ({ S: (p.S + line[i + 1]!.S) / 2, t: i % 2 === 0 ? 15 : -15 }));
+    return [...line, ...off].sort((a, b) => a.S - b.S);
+  };
+  return build("turnInWindOffLine", { spec, controlsAt, swath: 25 }, opts);
 };
 
 /** Out 30 km, a 180 deg left turn at radius 30 km (20 s roll), back 30 km; swath +-20 km stays inside the radius. */
@@ -240,4 +252,4 @@ export function realistic130km(opts: RealisticOptions): Scenario {
 }
 
 /** Every named case, for samples and reports. */
-export const scenarios = { straight, circle, sCurve, turnInWind, uTurn, wandering7, realistic130km } as const;
+export const scenarios = { straight, circle, sCurve, turnInWind, turnInWindOffLine, uTurn, wandering7, realistic130km } as const;

@@ -1,7 +1,7 @@
 import fc from "fast-check";
 import { describe, expect, it } from "vitest";
 import { FitError, fitFlightpath, fitLing1978, type Control, type Transform } from "../../src/geometry";
-import { circle, makeControls, makeTargets, realistic130km, seededRng, simulateFlight, wandering7, type Scenario } from "../../src/sim";
+import { circle, realistic130km, simulateFlight, turnInWindOffLine, wandering7, type Scenario } from "../../src/sim";
 import { table1Controls, table1Tests } from "../fixtures/ling1978";
 
 const DEG = Math.PI / 180;
@@ -99,21 +99,10 @@ describe("flightpath: exact cases", () => {
   });
 });
 
-/** A 90 degree turn in a steady wind with controls on the line every 15 km and others at +-15 km. */
-function turnInWindOffLine(seed: number, noise: number, heading: number) {
-  const V = 0.1;
-  const rot = (x: number, y: number) => ({ X: x * Math.cos(heading) - y * Math.sin(heading), Y: x * Math.sin(heading) + y * Math.cos(heading) });
-  const wind = rot(0.012 * Math.cos(60 * DEG), 0.012 * Math.sin(60 * DEG));
-  const flight = simulateFlight({
-    heading, airspeed: V, wind,
-    manoeuvres: [{ kind: "straight", duration: 300 }, { kind: "turn", angle: Math.PI / 2, rate: V / 40, rollTime: 15 }, { kind: "straight", duration: 300 }],
-  });
-  const line: { S: number; t: number }[] = [];
-  for (let S = flight.sRange[0] + 5; S <= flight.sRange[1] - 5; S += 15) line.push({ S, t: 0 });
-  const off = line.slice(0, -1).map((p, i) => ({ S: p.S + 7.5, t: i % 2 ? -15 : 15 }));
-  const cs = makeControls(flight, [...line, ...off].sort((a, b) => a.S - b.S), { image: noise, map: noise }, seededRng(seed, 2));
-  const ts = makeTargets(flight, { count: 200, sRange: [line[0]!.S, line[line.length - 1]!.S], swath: 25, sigma: noise }, seededRng(seed, 3));
-  return { controls: cs.controls, targets: ts.targets, truth: ts.truth, wind: { X: wind.X / V, Y: wind.Y / V } } as unknown as Scenario & { wind: { X: number; Y: number } };
+/** The simulator's turn in wind with controls off the line, and its wind as a fraction of the airspeed. */
+function turnInWindOffLineCase(seed: number, noiseKm: number, heading: number) {
+  const sc = turnInWindOffLine({ seed, noiseKm, heading, targets: 200 });
+  return { ...sc, wind: { X: sc.meta.wind.X / sc.meta.airspeed, Y: sc.meta.wind.Y / sc.meta.airspeed } };
 }
 
 describe("flightpath: a crab that turns with the flight (steady wind)", () => {
@@ -121,7 +110,7 @@ describe("flightpath: a crab that turns with the flight (steady wind)", () => {
     // Measured on seeds 1-10 (development): RMS 0.21 km with the wind, 1.09 km with one crab; here others.
     let windSq = 0, constSq = 0;
     for (const seed of [301, 302, 303]) {
-      const sc = turnInWindOffLine(seed, 0, seed);
+      const sc = turnInWindOffLineCase(seed, 0, seed);
       const f = fitFlightpath(sc.controls, { skipLeaveOneOut: true });
       const w = (f.diagnostics.details as { wind?: { ratio: number; towardDegrees: number } }).wind!;
       expect(w).toBeDefined();
@@ -137,7 +126,7 @@ describe("flightpath: a crab that turns with the flight (steady wind)", () => {
   it("keeps one crab angle on a straight flight, and the wind model inverts", () => {
     const { controls } = crabbedStraight(0.4, 3);
     expect((fitFlightpath(controls, { skipLeaveOneOut: true }).diagnostics.details as { wind?: unknown }).wind).toBeUndefined();
-    const sc = turnInWindOffLine(7, 0.1, 2);
+    const sc = turnInWindOffLineCase(7, 0.1, 2);
     const f = fitFlightpath(sc.controls, { skipLeaveOneOut: true });
     for (const p of sc.targets.slice(0, 20)) {
       const q = f.toMap(p.S, p.t), back = f.toImage(q.X, q.Y);

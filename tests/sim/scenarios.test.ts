@@ -12,6 +12,7 @@ import {
   simulateFlight,
   straight,
   turnInWind,
+  turnInWindOffLine,
   uTurn,
   wandering7,
   type Scenario,
@@ -164,8 +165,17 @@ describe("the other cases", () => {
     expect(Math.max(...h.map(Math.abs))).toBeLessThanOrEqual(6);
   });
 
+  it("turnInWindOffLine is turnInWind with a control 15 km off the line between each pair on it", () => {
+    const on = turnInWind({ seed: 4 }), off = turnInWindOffLine({ seed: 4 });
+    const line = off.exact.controls.filter((c) => c.t === 0), across = off.exact.controls.filter((c) => c.t !== 0);
+    expect(line.map((c) => c.S)).toEqual(on.exact.controls.map((c) => c.S));
+    expect(across).toHaveLength(line.length - 1);
+    for (const c of across) expect(Math.abs(c.t)).toBe(15);
+    expect(off.meta.wind).toEqual(on.meta.wind);
+  });
+
   it("lists every case by name", () => {
-    expect(Object.keys(scenarios).sort()).toEqual(["circle", "realistic130km", "sCurve", "straight", "turnInWind", "uTurn", "wandering7"]);
+    expect(Object.keys(scenarios).sort()).toEqual(["circle", "realistic130km", "sCurve", "straight", "turnInWind", "turnInWindOffLine", "uTurn", "wandering7"]);
   });
 
   it("makeTargets: changing the noise does not move the targets", () => {

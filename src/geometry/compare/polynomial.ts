@@ -1,9 +1,8 @@
 import type { Control, FitOptions, Transform } from "../types";
-import type { Affine } from "./affine-map";
-import { COLLINEAR_WHY, newtonStart } from "./affine";
+import { COLLINEAR_WHY } from "./affine";
 import { frameOf } from "./frame";
-import { centredMap, prepareCompare, sRange } from "./prepare";
-import { smoothTransform } from "./smooth-map";
+import { centredMap, prepareCompare } from "./prepare";
+import { fittedSmooth } from "./smooth-map";
 import { solveChecked } from "./solve";
 import { fullPolynomial } from "./terms";
 
@@ -42,24 +41,7 @@ export function fitPolynomial(order: 1 | 2 | 3, controls: readonly Control[], me
     w[5] = g[2]! * inv;
   };
   // Rank is fine here, so the affine (a sub-model) is too; its inverse starts Newton.
-  const start: Affine = newtonStart(method, c);
-  // k: the cross-track scale at the controls' centroid.
-  const w = new Float64Array(6);
-  forward(f.cx, f.cy, w, true);
-  return smoothTransform({
-    model: method,
-    forward,
-    start,
-    extent: f.scale,
-    range: sRange(c),
-    diagnostics: Object.freeze({
-      model: method,
-      k: Math.hypot(w[3]!, w[5]!),
-      condition: r.condition,
-      warnings: Object.freeze(r.warnings),
-      details: Object.freeze({ order, terms: m, frame: f }),
-    }),
-  });
+  return fittedSmooth(method, forward, c, f, r, { order, terms: m });
 }
 
 /** The full quadratic (6 terms each for X and Y), as `gdaltransform -order 2`. */

@@ -2,6 +2,10 @@ import type { Diagnostics, MapPoint, StripPoint, Transform } from "../types";
 import type { Affine } from "./affine-map";
 import { checkBatch } from "./batch";
 import { type Forward, newtonInverse } from "./newton";
+import { newtonStart } from "./affine";
+import type { Frame } from "./frame";
+import type { PreparedControls } from "../controls";
+import { sRange } from "./prepare";
 
 /** What a smooth (non-affine) comparison method hands to `smoothTransform`. */
 export interface SmoothSpec {
@@ -56,5 +60,35 @@ export function smoothTransform(spec: SmoothSpec): Transform {
         if (flags) flags[p] = outside(st[0]!) ? 1 : 0;
       }
     },
+  });
+}
+
+/**
+ * The Transform of a fitted smooth method: Newton starts from the controls' affine, and k is the
+ * cross-track scale of the forward map at the controls' centroid.
+ */
+export function fittedSmooth(
+  method: string,
+  forward: Forward,
+  c: PreparedControls,
+  frame: Frame,
+  solved: { readonly condition: number; readonly warnings: readonly string[] },
+  details: Readonly<Record<string, unknown>>,
+): Transform {
+  const w = new Float64Array(6);
+  forward(frame.cx, frame.cy, w, true);
+  return smoothTransform({
+    model: method,
+    forward,
+    start: newtonStart(method, c),
+    extent: frame.scale,
+    range: sRange(c),
+    diagnostics: Object.freeze({
+      model: method,
+      k: Math.hypot(w[3]!, w[5]!),
+      condition: solved.condition,
+      warnings: Object.freeze([...solved.warnings]),
+      details: Object.freeze({ ...details, frame }),
+    }),
   });
 }

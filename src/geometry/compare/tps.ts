@@ -1,10 +1,9 @@
 import type { Control, FitOptions, Transform } from "../types";
 import { FitError } from "../types";
-import { newtonStart } from "./affine";
 import { TPS_ILL_CONDITIONED } from "./constants";
 import { frameOf } from "./frame";
-import { centredMap, controlLabel, prepareCompare, sRange } from "./prepare";
-import { smoothTransform } from "./smooth-map";
+import { centredMap, controlLabel, prepareCompare } from "./prepare";
+import { fittedSmooth } from "./smooth-map";
 import { solveChecked } from "./solve";
 
 /** The TPS kernel r^2 log r^2 (0 at r = 0), from r^2; GDAL's choice, same spline as r^2 log r. */
@@ -77,21 +76,5 @@ export function fitTps(controls: readonly Control[], _options: FitOptions = {}):
     w[4] = Ys * inv;
     w[5] = Yt * inv;
   };
-  const start = newtonStart(method, c);
-  const w = new Float64Array(6);
-  forward(f.cx, f.cy, w, true);
-  return smoothTransform({
-    model: method,
-    forward,
-    start,
-    extent: f.scale,
-    range: sRange(c),
-    diagnostics: Object.freeze({
-      model: method,
-      k: Math.hypot(w[3]!, w[5]!),
-      condition: r.condition,
-      warnings: Object.freeze(r.warnings),
-      details: Object.freeze({ controls: n, frame: f }),
-    }),
-  });
+  return fittedSmooth(method, forward, c, f, r, { controls: n });
 }

@@ -1,6 +1,7 @@
 import { arcFromSpline } from "./flightpath-arc";
 import { flightpathTransform, piecewiseCubicTransform } from "./flightpath-map";
 import type { FlightpathControlFit, FlightpathOptions, Mode } from "./flightpath";
+import { studentizedResiduals } from "./flightpath-outlier";
 import type { Solution, System } from "./flightpath-system";
 import type { prepareControls } from "./controls";
 import type { Control, Transform } from "./types";
@@ -15,6 +16,12 @@ export const ARC_AUTO_MAX_CONTROLS = 30;
 /** ... and its crab within this (radians) of the spline's, and its k within this fraction. */
 const ARC_MAX_CRAB_SHIFT = (2 * Math.PI) / 180;
 const ARC_MAX_K_SHIFT = 0.05;
+/**
+ * A studentized residual above this marks a control that disagrees with the rest (measured on
+ * seeds 1000-1079 of the realistic 5 + 4 strip: 2 false alarms in 80; a 5 km blunder found 70
+ * times in 80, a 2 km one 36; at 4 the alarms doubled).
+ */
+export const DISAGREEMENT_Z = 5;
 /** Condition number above which the fit warns. */
 const ILL_CONDITIONED = 1e10;
 
@@ -98,6 +105,14 @@ export function finish(controls: readonly Control[], options: FlightpathOptions,
     (want === "arc" || (plausible && rmsOf(arcControls) < ARC_LOO_ADVANTAGE * rmsOf(splineControls)));
   const perControl = useArc ? arcControls : splineControls;
   const looRms = { spline: rmsOf(splineControls), arc: arcControls ? rmsOf(arcControls) : NaN };
+  const z = studentizedResiduals(f.sys, sol);
+  if (z) {
+    let worst = -1;
+    z.forEach((v, i) => { if (v > (worst < 0 ? -Infinity : z[worst]!)) worst = i; });
+    if (worst >= 0 && z[worst]! > DISAGREEMENT_Z) {
+      warnings.push(`control ${f.c.ids[worst]} disagrees with the rest: its residual is ${z[worst]!.toFixed(1)} times the scatter the other controls show`);
+    }
+  }
   // Uncertainty of k and crab from the residual variance, where the fit has redundancy to spare.
   let kSd = NaN, crabSd = NaN;
   if (mode !== "fixed" && mode !== "wind" && dof > 0) {
@@ -126,6 +141,8 @@ export function finish(controls: readonly Control[], options: FlightpathOptions,
       k: { value: kOut, sd: kSd, source: estimated ? "estimated" : options.k === undefined ? "assumed" : "given" },
       crab: { radians: crabOut, degrees: (crabOut * 180) / Math.PI, sdDegrees: (crabSd * 180) / Math.PI, source: mode === "both" || mode === "crab" || mode === "wind" ? "estimated" : options.crab === undefined ? "assumed" : "given" },
       wind: f.wind ? { ratio: Math.hypot(f.wind.wx, f.wind.wy), towardDegrees: (Math.atan2(f.wind.wy, f.wind.wx) * 180) / Math.PI, crabDegrees: [Math.min(...f.wind.crabAt), Math.max(...f.wind.crabAt)].map((x) => (x * 180) / Math.PI) } : undefined,
+      /** Whether the controls had the redundancy to check each against the others. */
+      checked: z !== undefined,
       smoothing: f.mu,
       knots: m,
       redundancy: dof,

@@ -212,6 +212,26 @@ describe("flightpath: diagnostics and refusals", () => {
     expect(Math.abs(bad[4]!.leaveOneOut - 3)).toBeLessThanOrEqual(good[4]!.leaveOneOut + 1e-9);
   });
 
+  it("names a control that disagrees with the rest, where the controls have redundancy to tell", () => {
+    // Measured on seeds 1000-1079 (development): 2 false alarms in 80, 5 km blunders found 70 in 80.
+    let found = 0, alarms = 0;
+    const seeds = [401, 402, 403, 404, 405, 406, 407, 408, 409, 410];
+    for (const seed of seeds) {
+      const sc = realistic130km({ seed, heading: seed, controlsOffLine: true, targets: 1 });
+      const j = seed % sc.controls.length;
+      const bad = sc.controls.map((c, i) => (i === j ? { ...c, Y: c.Y + 5 } : c));
+      const said = (cs: readonly Control[]) => fitFlightpath(cs, { skipLeaveOneOut: true }).diagnostics.warnings.join(" ");
+      if (said(bad).includes(`control ${sc.controls[j]!.id} disagrees`)) found++;
+      if (said(sc.controls).includes("disagrees")) alarms++;
+      expect((fitFlightpath(sc.controls, { skipLeaveOneOut: true }).diagnostics.details as { checked: boolean }).checked).toBe(true);
+    }
+    expect(found).toBeGreaterThanOrEqual(7);
+    expect(alarms).toBeLessThanOrEqual(2);
+    // Controls on the line only interpolate: nothing to check one against the others.
+    const line = realistic130km({ seed: 411, heading: 1, controlsOffLine: false, targets: 1 });
+    expect((fitFlightpath(line.controls, { skipLeaveOneOut: true }).diagnostics.details as { checked: boolean }).checked).toBe(false);
+  });
+
   it("refuses all controls at one S and a bad k", () => {
     const cs = [{ id: "a", S: 1, t: 0, X: 0, Y: 0 }, { id: "b", S: 1, t: 5, X: 0, Y: 5 }];
     expect(() => fitFlightpath(cs)).toThrow(FitError);

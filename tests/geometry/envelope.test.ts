@@ -1,6 +1,6 @@
 import { describe, expect, it } from "vitest";
-import { crossTrackScale, envelope, fitLing1978 } from "../../src/geometry";
-import { parabola } from "../../src/sim";
+import { crossTrackScale, envelope, fitFlightpath, fitLing1978 } from "../../src/geometry";
+import { parabola, simulateFlight } from "../../src/sim";
 import { table1Controls } from "../fixtures/ling1978";
 
 describe("envelope of circles (Fig. 1)", () => {
@@ -48,5 +48,22 @@ describe("crossTrackScale", () => {
     expect(() => crossTrackScale([])).toThrow(/at least one/);
     expect(() => crossTrackScale([{ image: 0, map: 1 }])).toThrow(/segment 1: lengths must be positive/);
     expect(() => crossTrackScale([{ image: 1, map: NaN }])).toThrow(/segment 1/);
+  });
+});
+
+describe("envelope of circles for flightpath, controls anywhere in the swath", () => {
+  it("on a straight crabbed flight each circle misses tangency by exactly k |t| (1 - cos crab)", () => {
+    // The beam is square to the heading: a control at range t lies k |t| cos(crab) from the track.
+    const heading = 0.6, crab = (3 * Math.PI) / 180, V = 0.1;
+    const wind = { X: -Math.sin(heading) * V * Math.tan(crab), Y: Math.cos(heading) * V * Math.tan(crab) };
+    const flight = simulateFlight({ heading, airspeed: V, wind, manoeuvres: [{ kind: "straight", duration: 1300 }] });
+    const at = [[5, 0], [30, 0], [55, 0], [80, 0], [110, 0], [20, 15], [45, -15], [70, 15], [95, -20]] as const;
+    const controls = at.map(([S, t], i) => ({ id: `C${i}`, S, t, ...flight.toMap(S, t) }));
+    const env = envelope(fitFlightpath(controls, { skipLeaveOneOut: true }), controls);
+    env.circles.forEach((c, i) => {
+      const t = Math.abs(at[i]![1]);
+      expect(c.radius).toBeCloseTo(t, 9);
+      expect(Math.abs(c.tangencyError + t * (1 - Math.cos(flight.crabAt(0))))).toBeLessThan(1e-6);
+    });
   });
 });

@@ -1,0 +1,113 @@
+import { readFileSync } from "node:fs";
+import type { Page } from "@playwright/test";
+import { expect, test } from "./fixtures";
+
+/** The paper's column (6) for the five test points, from the bundled sample. */
+const paper = readFileSync(new URL("../public/samples/ling1978-table1.csv", import.meta.url), "utf8")
+  .split("\n")
+  .filter((l) => l.startsWith("test,"))
+  .map((l) => l.split(","))
+  .map((f) => ({ id: f[1]!, X: Number(f[6]), Y: Number(f[7]) }));
+
+/** The targets table as text, one array of cells per row. */
+const targetRows = (page: Page) =>
+  page.locator("#targets-table tbody tr").evaluateAll((rows) => rows.map((r) => Array.from(r.querySelectorAll("td"), (td) => td.textContent ?? "")));
+
+/** Drag an element by (dx, dy) screen pixels with the mouse, in small steps. */
+async function drag(page: Page, selector: ReturnType<Page["locator"]>, dx: number, dy: number): Promise<void> {
+  const box = (await selector.boundingBox())!;
+  const x = box.x + box.width / 2, y = box.y + box.height / 2;
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  await page.mouse.move(x + dx / 2, y + dy / 2, { steps: 5 });
+  await page.mouse.move(x + dx, y + dy, { steps: 5 });
+  await page.mouse.up();
+}
+
+test.beforeEach(async ({ page }) => {
+  await page.goto("/");
+  await expect(page.locator("#targets-table tbody tr")).toHaveCount(5);
+});
+
+test("the app opens with two panes, the controls on both, and the tables", async ({ page, watched }) => {
+  void watched;
+  await expect(page.locator("#strip-pane.leaflet-container")).toBeVisible();
+  await expect(page.locator("#map-pane.leaflet-container")).toBeVisible();
+  for (const id of ["A", "B", "C", "D", "E"]) {
+    await expect(page.getByRole("button", { name: `control ${id} on the strip` })).toBeVisible();
+    await expect(page.getByRole("button", { name: `control ${id} on the map` })).toBeVisible();
+  }
+  await expect(page.locator("#controls-table tbody tr")).toHaveCount(5);
+  await expect(page.locator("#model")).toHaveValue("flightpath");
+  await expect(page.locator("#diagnostics li").first()).toContainText("k and the crab angle are not constrained");
+  // The default model reports residual and leave-one-out per control.
+  const loo = await page.locator("#controls-table tbody tr").first().locator("td").nth(6).textContent();
+  expect(Number(loo)).toBeGreaterThan(0);
+  await page.screenshot({ path: "test-results/app-1280x800.png" });
+});
+
+test("ling1978 puts the targets where the paper's column (6) does", async ({ page, watched }) => {
+  void watched;
+  await page.locator("#model").selectOption("ling1978");
+  await expect(page.locator("#fit-status")).toContainText("ling1978");
+  const rows = await targetRows(page);
+  expect(rows).toHaveLength(5);
+  rows.forEach((cells, i) => {
+    expect(cells[0]).toBe(paper[i]!.id);
+    expect(Math.abs(Number(cells[3]) - paper[i]!.X)).toBeLessThanOrEqual(0.02);
+    expect(Math.abs(Number(cells[4]) - paper[i]!.Y)).toBeLessThanOrEqual(0.02);
+  });
+});
+
+for (const pane of ["map", "strip"]) {
+  test(`dragging a control on the ${pane} refits, and Ctrl+Z / Ctrl+Shift+Z undo and redo it exactly`, async ({ page, watched }) => {
+    void watched;
+    const before = await targetRows(page);
+    const controlsBefore = await page.locator("#controls-table tbody").textContent();
+    await drag(page, page.getByRole("button", { name: `control C on the ${pane}` }), 0, -40);
+    await expect.poll(() => targetRows(page)).not.toEqual(before);
+    const after = await targetRows(page);
+    // The dragged control moved in the table, in the pane's frame.
+    expect(await page.locator("#controls-table tbody").textContent()).not.toBe(controlsBefore);
+    await page.keyboard.press("Control+z");
+    await expect.poll(() => targetRows(page)).toEqual(before);
+    expect(await page.locator("#controls-table tbody").textContent()).toBe(controlsBefore);
+    await page.keyboard.press("Control+Shift+z");
+    await expect.poll(() => targetRows(page)).toEqual(after);
+  });
+}
+
+test("the envelope-of-circles layer comes and goes with its toggle", async ({ page, watched }) => {
+  void watched;
+  const layer = page.locator("#map-pane .leaflet-unbend-envelope-pane path.unbend-envelope");
+  await expect(layer).toHaveCount(0);
+  await page.getByLabel("envelope of circles").check();
+  await expect(layer).toHaveCount(6); // the path and one circle per control
+  await page.getByLabel("envelope of circles").uncheck();
+  await expect(layer).toHaveCount(0);
+});
+
+test("a model that refuses Table 1's controls says why and keeps the last good numbers", async ({ page, watched }) => {
+  void watched;
+  const before = await targetRows(page);
+  await page.locator("#model").selectOption("tps");
+  await expect(page.locator("#diagnostics [role=alert]")).toContainText("tps: the system is singular");
+  expect(await targetRows(page)).toEqual(before);
+  // Choosing a model that works again refits.
+  await page.locator("#model").selectOption("ling1978");
+  await expect(page.locator("#diagnostics [role=alert]")).toHaveCount(0);
+  await expect.poll(() => targetRows(page)).not.toEqual(before);
+});
+
+test("clicking a control's row centres both panes on it", async ({ page, watched }) => {
+  void watched;
+  for (const id of ["A", "E"]) {
+    await page.locator(`#controls-table tbody tr[data-id="${id}"] td`).first().click();
+    for (const pane of ["strip", "map"]) {
+      const paneBox = (await page.locator(`#${pane}-pane`).boundingBox())!;
+      const m = (await page.getByRole("button", { name: `control ${id} on the ${pane}` }).boundingBox())!;
+      expect(Math.abs(m.x + m.width / 2 - (paneBox.x + paneBox.width / 2))).toBeLessThan(3);
+      expect(Math.abs(m.y + m.height / 2 - (paneBox.y + paneBox.height / 2))).toBeLessThan(3);
+    }
+  }
+});

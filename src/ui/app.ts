@@ -1,0 +1,80 @@
+import { DiagnosticsPanel } from "./diagnostics-panel";
+import { el } from "./dom";
+import { solve, type Solution } from "./fitting";
+import { History } from "./history";
+import { MapPane } from "./map-pane";
+import { paperTables } from "./paper-tables";
+import { moveControl, setEnabled, setModel, type Project } from "./project";
+import type { Sample } from "./sample";
+import { StripPane } from "./strip-pane";
+import { ControlsTable, TargetsTable } from "./tables";
+import { Toolbar } from "./toolbar";
+
+/** The app on one sample: two panes, the toolbar, the tables, diagnostics and the paper's tables. */
+export class App {
+  readonly history: History<Project>;
+  private lastGood: Solution | undefined;
+  private readonly strip: StripPane;
+  private readonly mapPane: MapPane;
+  private readonly toolbar: Toolbar;
+  private readonly controlsTable: ControlsTable;
+  private readonly targetsTable = new TargetsTable();
+  private readonly diagnostics = new DiagnosticsPanel();
+
+  constructor(root: HTMLElement, sample: Sample, model: string) {
+    this.history = new History<Project>({ model, controls: sample.controls, targets: sample.targets, kmPerUnit: sample.kmPerUnit });
+    const h = this.history;
+    this.toolbar = new Toolbar({
+      onModel: (name) => h.run(`model ${name}`, setModel(name)),
+      onEnvelope: (on) => this.mapPane.setEnvelope(on),
+      onUndo: () => h.undo(),
+      onRedo: () => h.redo(),
+    });
+    this.controlsTable = new ControlsTable({
+      onSelect: (id) => {
+        this.strip.controls.centre(id);
+        this.mapPane.controls.centre(id);
+      },
+      onEnable: (id, on) => h.run(`${on ? "enable" : "disable"} ${id}`, setEnabled(id, on)),
+    });
+    const stripBox = el("div", { class: "unbend-pane", id: "strip-pane", "aria-label": "strip (S along track, t across, positive left of flight)" });
+    const mapBox = el("div", { class: "unbend-pane", id: "map-pane", "aria-label": "map (X east, Y north)" });
+    root.replaceChildren(
+      el("header", {}, el("h1", {}, "unbend"), el("p", {}, `${sample.name}: drag a control on either pane; Ctrl+Z undoes.`), this.toolbar.element),
+      el("div", { class: "unbend-panes" },
+        el("figure", {}, el("figcaption", {}, "Strip frame: S along track, t across (positive left of flight)"), stripBox),
+        el("figure", {}, el("figcaption", {}, "Map: X east, Y north, 1/4 inch units; 20 km = 12.6 units"), mapBox)),
+      el("div", { class: "unbend-panels" },
+        el("div", {}, this.controlsTable.element, this.targetsTable.element),
+        this.diagnostics.element),
+      paperTables(sample),
+    );
+    this.strip = new StripPane(stripBox, h.current, (id, S, t) => h.run(`move ${id} on the strip`, moveControl(id, "strip", S, t)));
+    this.mapPane = new MapPane(mapBox, h.current, (id, X, Y) => h.run(`move ${id} on the map`, moveControl(id, "map", X, Y)));
+    h.subscribe(() => this.update());
+    document.addEventListener("keydown", (e) => this.onKey(e));
+    this.update();
+  }
+
+  private onKey(e: KeyboardEvent): void {
+    if (!(e.ctrlKey || e.metaKey) || e.altKey) return;
+    const key = e.key.toLowerCase();
+    if (key === "z" && !e.shiftKey) this.history.undo();
+    else if ((key === "z" && e.shiftKey) || key === "y") this.history.redo();
+    else return;
+    e.preventDefault();
+  }
+
+  /** Refit and redraw; a refused fit shows its message and keeps the last good drawing. */
+  private update(): void {
+    const project = this.history.current;
+    const outcome = solve(project);
+    if (outcome.ok) this.lastGood = outcome.solution;
+    this.diagnostics.render(outcome);
+    this.toolbar.render(project.model, this.history.undoLabel, this.history.redoLabel);
+    this.strip.draw(project, this.lastGood);
+    this.mapPane.draw(project, this.lastGood);
+    this.controlsTable.render(project, outcome.ok ? outcome.solution : this.lastGood);
+    this.targetsTable.render(this.lastGood);
+  }
+}

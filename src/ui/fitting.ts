@@ -1,0 +1,62 @@
+import { envelope, fitModel, type Envelope, type Transform } from "../geometry";
+import type { Project } from "./project";
+
+/** A project's fit and everything drawn from it, computed once per change. */
+export interface Solution {
+  readonly project: Project;
+  readonly fit: Transform;
+  /** Each target's map position, interleaved X, Y, in project.targets order. */
+  readonly targets: Float64Array;
+  readonly flags: Uint8Array;
+  /** The fitted flight path (t = 0) and the envelope-of-circles construction. */
+  readonly envelope: Envelope;
+}
+
+export type Outcome = { readonly ok: true; readonly solution: Solution } | { readonly ok: false; readonly message: string };
+
+/** Fit the project's model and project its targets; a refused fit is a message, not a throw. */
+export function solve(project: Project): Outcome {
+  try {
+    const fit = fitModel(project.model, project.controls);
+    const n = project.targets.length;
+    const S = Float64Array.from(project.targets, (p) => p.S), t = Float64Array.from(project.targets, (p) => p.t);
+    const X = new Float64Array(n), Y = new Float64Array(n), flags = new Uint8Array(n);
+    fit.toMapInto(S, t, X, Y, flags);
+    const targets = new Float64Array(2 * n);
+    for (let i = 0; i < n; i++) {
+      targets[2 * i] = X[i]!;
+      targets[2 * i + 1] = Y[i]!;
+    }
+    return { ok: true, solution: { project, fit, targets, flags, envelope: envelope(fit, project.controls) } };
+  } catch (e) {
+    return { ok: false, message: e instanceof Error ? e.message : String(e) };
+  }
+}
+
+/** Per-control residual and leave-one-out error, where the model reports them. */
+export interface ControlQuality {
+  readonly residual: number;
+  readonly leaveOneOut: number;
+}
+
+/**
+ * The model's own per-control figures (diagnostics.details.controls) where it gives them;
+ * otherwise the residual measured through toMap and no leave-one-out (NaN).
+ */
+export function controlQuality(solution: Solution): Map<string, ControlQuality> {
+  const out = new Map<string, ControlQuality>();
+  const listed = solution.fit.diagnostics.details.controls;
+  if (Array.isArray(listed)) {
+    for (const c of listed as { id?: unknown; residual?: unknown; leaveOneOut?: unknown }[]) {
+      if (typeof c.id === "string" && typeof c.residual === "number") {
+        out.set(c.id, { residual: c.residual, leaveOneOut: typeof c.leaveOneOut === "number" ? c.leaveOneOut : NaN });
+      }
+    }
+  }
+  for (const c of solution.project.controls) {
+    if (out.has(c.id)) continue;
+    const q = solution.fit.toMap(c.S, c.t);
+    out.set(c.id, { residual: Math.hypot(q.X - c.X, q.Y - c.Y), leaveOneOut: NaN });
+  }
+  return out;
+}

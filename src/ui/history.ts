@@ -1,0 +1,75 @@
+/** One undoable step: the state before and after, and what a person would call it. */
+export interface Step<T> {
+  readonly label: string;
+  readonly before: T;
+  readonly after: T;
+}
+
+/**
+ * An undo/redo stack over immutable snapshots. A command is a pure function of the current
+ * state; undo puts back the exact earlier snapshot, so everything computed from it comes back
+ * bit for bit.
+ */
+export class History<T> {
+  private past: Step<T>[] = [];
+  private future: Step<T>[] = [];
+  private listeners: ((state: T, step: Step<T> | undefined) => void)[] = [];
+
+  constructor(private state: T) {}
+
+  get current(): T {
+    return this.state;
+  }
+  get canUndo(): boolean {
+    return this.past.length > 0;
+  }
+  get canRedo(): boolean {
+    return this.future.length > 0;
+  }
+  /** The label of the step undo would revert, if any. */
+  get undoLabel(): string | undefined {
+    return this.past.at(-1)?.label;
+  }
+  get redoLabel(): string | undefined {
+    return this.future.at(-1)?.label;
+  }
+
+  /** Apply a command; a command that returns the same state is not recorded. */
+  run(label: string, command: (state: T) => T): void {
+    const after = command(this.state);
+    if (after === this.state) return;
+    const step = { label, before: this.state, after };
+    this.past.push(step);
+    this.future = [];
+    this.state = after;
+    this.emit(step);
+  }
+
+  undo(): void {
+    const step = this.past.pop();
+    if (!step) return;
+    this.future.push(step);
+    this.state = step.before;
+    this.emit(step);
+  }
+
+  redo(): void {
+    const step = this.future.pop();
+    if (!step) return;
+    this.past.push(step);
+    this.state = step.after;
+    this.emit(step);
+  }
+
+  /** Called after every change; returns a function that unsubscribes. */
+  subscribe(listener: (state: T, step: Step<T> | undefined) => void): () => void {
+    this.listeners.push(listener);
+    return () => {
+      this.listeners = this.listeners.filter((l) => l !== listener);
+    };
+  }
+
+  private emit(step: Step<T>): void {
+    for (const l of this.listeners) l(this.state, step);
+  }
+}

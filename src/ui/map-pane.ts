@@ -1,0 +1,95 @@
+import L from "leaflet";
+import { samplePath } from "../geometry";
+import { ControlLayer } from "./control-layer";
+import { boxAround, type Box } from "./extent";
+import type { Solution } from "./fitting";
+import type { Project } from "./project";
+import { fitTo, gridLayer, gridStep, label, ll, simpleMap } from "./pane";
+
+/** The Leaflet pane that holds the envelope construction, drawn as SVG so it can be inspected. */
+export const ENVELOPE_PANE = "unbend-envelope";
+
+const polyline = (xy: Float64Array) => {
+  const pts: L.LatLng[] = [];
+  for (let i = 0; i + 1 < xy.length; i += 2) pts.push(ll(xy[i]!, xy[i + 1]!));
+  return pts;
+};
+
+/**
+ * The planar map: X east, Y north. Shows a grid with the map's scale in km, the controls
+ * (draggable), the fitted flight path (t = 0), the control line, each target's projection and
+ * its measured position where known, and on request the envelope-of-circles construction.
+ */
+export class MapPane {
+  readonly map: L.Map;
+  readonly controls: ControlLayer;
+  private readonly fitted = L.layerGroup();
+  private readonly envelopeLayer = L.layerGroup();
+  private readonly envelopeRenderer: L.Renderer;
+  readonly box: Box;
+  private showEnvelope = false;
+
+  constructor(container: HTMLElement, project: Project, onDrop: (id: string, X: number, Y: number) => void) {
+    this.map = simpleMap(container);
+    this.map.createPane(ENVELOPE_PANE);
+    this.envelopeRenderer = L.svg({ pane: ENVELOPE_PANE });
+    const measured = project.targets.flatMap((p) => (p.measured ? [[p.measured.X, p.measured.Y] as [number, number]] : []));
+    this.box = boxAround([...project.controls.map((c) => [c.X, c.Y] as [number, number]), ...measured]);
+    const { x0, x1, y0, y1 } = this.box;
+    // A view first: the renderers need one before the first layer.
+    fitTo(this.map, x0, x1, y0, y1);
+    gridLayer(x0, x1, y0, y1, gridStep(Math.max(x1 - x0, y1 - y0)), "X", "Y").addTo(this.map);
+    this.scaleBar(project.kmPerUnit).addTo(this.map);
+    this.fitted.addTo(this.map);
+    this.controls = new ControlLayer(this.map, "map", onDrop);
+  }
+
+  /** A 20 km bar in the lower left corner, labelled with the map's scale. */
+  private scaleBar(kmPerUnit: number): L.LayerGroup {
+    const { x0, y0 } = this.box;
+    const km = 20, units = km / kmPerUnit;
+    const a = ll(x0 + 1, y0 + 1), b = ll(x0 + 1 + units, y0 + 1);
+    return L.layerGroup([
+      L.polyline([a, b], { color: "#1b1f24", weight: 3, interactive: false }),
+      label(a, `${km} km = ${units.toFixed(1)} units`, "unbend-scale-label"),
+    ]);
+  }
+
+  setEnvelope(on: boolean): void {
+    this.showEnvelope = on;
+    if (on) this.envelopeLayer.addTo(this.map);
+    else this.envelopeLayer.remove();
+  }
+
+  /** Draw the controls from the project and everything fitted from the solution (the last good one). */
+  draw(project: Project, solution: Solution | undefined): void {
+    this.controls.sync(project.controls);
+    if (!solution) return;
+    this.fitted.clearLayers();
+    const { fit, envelope } = solution;
+    const enabled = solution.project.controls.filter((c) => c.enabled !== false);
+    const tLine = enabled.reduce((s, c) => s + c.t, 0) / Math.max(1, enabled.length);
+    const nodes = [...new Set([...enabled.map((c) => c.S), ...fit.range])];
+    this.fitted.addLayer(L.polyline(polyline(envelope.path), { color: "#0b6bcb", weight: 2, interactive: false }));
+    if (Math.abs(tLine) > 0) {
+      this.fitted.addLayer(L.polyline(polyline(samplePath(fit, nodes, tLine)), { color: "#6e7781", weight: 1.5, dashArray: "6 4", interactive: false }));
+    }
+    solution.project.targets.forEach((p, i) => {
+      const at = ll(solution.targets[2 * i]!, solution.targets[2 * i + 1]!);
+      if (p.measured) {
+        const m = ll(p.measured.X, p.measured.Y);
+        this.fitted.addLayer(L.polyline([m, at], { color: "#b3261e", weight: 1, interactive: false }));
+        this.fitted.addLayer(L.circleMarker(m, { radius: 4, color: "#57606a", weight: 1.5, fill: false, interactive: false }));
+      }
+      this.fitted.addLayer(L.circleMarker(at, { radius: 4, color: "#b3261e", weight: 1.5, fillOpacity: 0.6, interactive: false }));
+      this.fitted.addLayer(label(at, p.id, "unbend-target-label"));
+    });
+    this.envelopeLayer.clearLayers();
+    const style = { renderer: this.envelopeRenderer, color: "#8250df", weight: 1.5, fill: false, interactive: false, className: "unbend-envelope" };
+    this.envelopeLayer.addLayer(L.polyline(polyline(envelope.path), { ...style, weight: 3, opacity: 0.5 }));
+    for (const c of envelope.circles) {
+      this.envelopeLayer.addLayer(L.circle(ll(c.X, c.Y), { ...style, radius: c.radius }));
+    }
+    this.setEnvelope(this.showEnvelope);
+  }
+}

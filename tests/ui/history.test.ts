@@ -1,0 +1,41 @@
+import { describe, expect, it } from "vitest";
+import { History } from "../../src/ui/history";
+
+describe("History", () => {
+  it("undoes and redoes to the exact snapshots, and a new command clears redo", () => {
+    const h = new History({ n: 0 });
+    const s0 = h.current;
+    h.run("add 1", (s) => ({ n: s.n + 1 }));
+    const s1 = h.current;
+    h.run("add 2", (s) => ({ n: s.n + 2 }));
+    expect(h.current.n).toBe(3);
+    expect(h.undoLabel).toBe("add 2");
+    h.undo();
+    expect(h.current).toBe(s1);
+    h.undo();
+    expect(h.current).toBe(s0);
+    expect(h.canUndo).toBe(false);
+    h.undo(); // nothing to undo: no change, no throw
+    expect(h.current).toBe(s0);
+    h.redo();
+    expect(h.current).toBe(s1);
+    expect(h.redoLabel).toBe("add 2");
+    h.run("add 5", (s) => ({ n: s.n + 5 }));
+    expect(h.canRedo).toBe(false);
+    expect(h.current.n).toBe(6);
+  });
+
+  it("does not record a command that changes nothing, and tells listeners of every change", () => {
+    const h = new History({ n: 0 });
+    const seen: number[] = [];
+    const off = h.subscribe((s) => seen.push(s.n));
+    h.run("nothing", (s) => s);
+    expect(h.canUndo).toBe(false);
+    h.run("add", (s) => ({ n: s.n + 1 }));
+    h.undo();
+    h.redo();
+    off();
+    h.undo();
+    expect(seen).toEqual([1, 0, 1]);
+  });
+});

@@ -111,3 +111,45 @@ test("clicking a control's row centres both panes on it", async ({ page, watched
     }
   }
 });
+
+test("a drag refits live before the drop, and only the drop goes on the undo stack", async ({ page, watched }) => {
+  void watched;
+  const before = await targetRows(page);
+  const box = (await page.getByRole("button", { name: "control D on the map" }).boundingBox())!;
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+  await page.mouse.down();
+  await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2 - 30, { steps: 8 });
+  await expect.poll(() => targetRows(page)).not.toEqual(before);
+  await expect(page.locator("#undo")).toBeDisabled();
+  await page.mouse.up();
+  await expect(page.locator("#undo")).toBeEnabled();
+  await page.locator("#undo").click();
+  await expect.poll(() => targetRows(page)).toEqual(before);
+  await expect(page.locator("#undo")).toBeDisabled();
+});
+
+test("a drag that ling1978 refuses shows its message and keeps the last good fit; undo recovers", async ({ page, watched }) => {
+  void watched;
+  await page.locator("#model").selectOption("ling1978");
+  await expect(page.locator("#fit-status")).toContainText("ling1978");
+  const good = await targetRows(page);
+  // C dragged west of B: map x no longer increases along the controls.
+  await drag(page, page.getByRole("button", { name: "control C on the map" }), -220, 0);
+  await expect(page.locator("#diagnostics [role=alert]")).toContainText("control C: map X");
+  await expect(page.locator("#diagnostics [role=alert]")).toContainText("use the default model flightpath");
+  expect(await targetRows(page)).toEqual(good);
+  await page.keyboard.press("Control+z");
+  await expect(page.locator("#diagnostics [role=alert]")).toHaveCount(0);
+  expect(await targetRows(page)).toEqual(good);
+});
+
+test("disabling a control refits without it, as an undoable command", async ({ page, watched }) => {
+  void watched;
+  const before = await targetRows(page);
+  await page.getByLabel("use control C in the fit").uncheck();
+  await expect.poll(() => targetRows(page)).not.toEqual(before);
+  await expect(page.getByRole("button", { name: "control C on the map" })).toHaveClass(/unbend-disabled/);
+  await page.keyboard.press("Control+z");
+  await expect.poll(() => targetRows(page)).toEqual(before);
+  await expect(page.getByLabel("use control C in the fit")).toBeChecked();
+});

@@ -1,10 +1,10 @@
 import { DiagnosticsPanel } from "./diagnostics-panel";
 import { el } from "./dom";
-import { solve, type Solution } from "./fitting";
+import { solve, type Outcome, type Solution } from "./fitting";
 import { History } from "./history";
 import { MapPane } from "./map-pane";
 import { paperTables } from "./paper-tables";
-import { moveControl, setEnabled, setModel, type Project } from "./project";
+import { moveControl, setEnabled, setModel, type Frame, type Project } from "./project";
 import type { Sample } from "./sample";
 import { StripPane } from "./strip-pane";
 import { ControlsTable, TargetsTable } from "./tables";
@@ -20,6 +20,8 @@ export class App {
   private readonly controlsTable: ControlsTable;
   private readonly targetsTable = new TargetsTable();
   private readonly diagnostics = new DiagnosticsPanel();
+  /** The latest drag position not yet drawn; drawn once per animation frame. */
+  private pendingDrag: { id: string; frame: Frame; x: number; y: number } | undefined;
 
   constructor(root: HTMLElement, sample: Sample, model: string) {
     this.history = new History<Project>({ model, controls: sample.controls, targets: sample.targets, kmPerUnit: sample.kmPerUnit });
@@ -49,8 +51,10 @@ export class App {
         this.diagnostics.element),
       paperTables(sample),
     );
-    this.strip = new StripPane(stripBox, h.current, (id, S, t) => h.run(`move ${id} on the strip`, moveControl(id, "strip", S, t)));
-    this.mapPane = new MapPane(mapBox, h.current, (id, X, Y) => h.run(`move ${id} on the map`, moveControl(id, "map", X, Y)));
+    this.strip = new StripPane(stripBox, h.current,
+      (id, S, t) => this.drop(id, "strip", S, t), (id, S, t) => this.drag(id, "strip", S, t));
+    this.mapPane = new MapPane(mapBox, h.current,
+      (id, X, Y) => this.drop(id, "map", X, Y), (id, X, Y) => this.drag(id, "map", X, Y));
     h.subscribe(() => this.update());
     document.addEventListener("keydown", (e) => this.onKey(e));
     this.update();
@@ -65,16 +69,42 @@ export class App {
     e.preventDefault();
   }
 
+  /** A drop is a command: it goes on the undo stack, and the fit follows. */
+  private drop(id: string, frame: Frame, x: number, y: number): void {
+    this.pendingDrag = undefined;
+    this.history.run(`move ${id} on the ${frame}`, moveControl(id, frame, x, y));
+  }
+
+  /** While dragging, refit and redraw live (at most once a frame) without touching the history. */
+  private drag(id: string, frame: Frame, x: number, y: number): void {
+    const first = this.pendingDrag === undefined;
+    this.pendingDrag = { id, frame, x, y };
+    if (!first) return;
+    requestAnimationFrame(() => {
+      const d = this.pendingDrag;
+      if (!d) return; // dropped meanwhile: the command has drawn it
+      this.pendingDrag = undefined;
+      const project = moveControl(d.id, d.frame, d.x, d.y)(this.history.current);
+      this.show(project, solve(project));
+    });
+  }
+
   /** Refit and redraw; a refused fit shows its message and keeps the last good drawing. */
   private update(): void {
     const project = this.history.current;
     const outcome = solve(project);
     if (outcome.ok) this.lastGood = outcome.solution;
+    this.show(project, outcome);
+  }
+
+  /** Draw a project with its fit, or with the last good fit when this one was refused. */
+  private show(project: Project, outcome: Outcome): void {
+    const solution = outcome.ok ? outcome.solution : this.lastGood;
     this.diagnostics.render(outcome);
     this.toolbar.render(project.model, this.history.undoLabel, this.history.redoLabel);
-    this.strip.draw(project, this.lastGood);
-    this.mapPane.draw(project, this.lastGood);
-    this.controlsTable.render(project, outcome.ok ? outcome.solution : this.lastGood);
-    this.targetsTable.render(this.lastGood);
+    this.strip.draw(project, solution);
+    this.mapPane.draw(project, solution);
+    this.controlsTable.render(project, solution);
+    this.targetsTable.render(solution);
   }
 }

@@ -24,6 +24,12 @@ export class DiagnosticsPanel {
     const d = outcome.solution.fit.diagnostics;
     this.status.textContent = `Model ${d.model}: k = ${fixed(d.k, 4)}, condition ${d.condition.toPrecision(3)}.`;
     const warnings = d.warnings.length > 0 ? d.warnings : ["No warnings."];
-    this.list.replaceChildren(...warnings.map((w) => el("li", {}, w)));
+    const items = warnings.map((w) => el("li", {}, w));
+    const worst = outcome.solution.envelope.circles.reduce<{ id: string; e: number } | undefined>(
+      (w, c) => (w === undefined || Math.abs(c.tangencyError) > Math.abs(w.e) ? { id: c.id, e: c.tangencyError } : w), undefined);
+    if (worst) {
+      items.push(el("li", { id: "tangency" }, `Envelope of circles: the flight path is tangent to every control's circle within ${Math.abs(worst.e).toPrecision(2)} map units (worst: ${worst.id}).`));
+    }
+    this.list.replaceChildren(...items);
   }
 }

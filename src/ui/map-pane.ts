@@ -6,6 +6,9 @@ import type { Solution } from "./fitting";
 import type { Project } from "./project";
 import { fitTo, gridLayer, gridStep, label, ll, simpleMap } from "./pane";
 
+/** The scale bar's distance from the corner, as a fraction of the box height. */
+const SCALE_INSET = 0.06;
+
 /** The Leaflet pane that holds the envelope construction, drawn as SVG so it can be inspected. */
 export const ENVELOPE_PANE = "unbend-envelope";
 
@@ -29,7 +32,7 @@ export class MapPane {
   readonly box: Box;
   private showEnvelope = false;
 
-  constructor(container: HTMLElement, project: Project, onDrop: (id: string, X: number, Y: number) => void) {
+  constructor(container: HTMLElement, project: Project, onDrop: (id: string, X: number, Y: number) => void, onDrag?: (id: string, X: number, Y: number) => void) {
     this.map = simpleMap(container);
     this.map.createPane(ENVELOPE_PANE);
     this.envelopeRenderer = L.svg({ pane: ENVELOPE_PANE });
@@ -41,14 +44,14 @@ export class MapPane {
     gridLayer(x0, x1, y0, y1, gridStep(Math.max(x1 - x0, y1 - y0)), "X", "Y").addTo(this.map);
     this.scaleBar(project.kmPerUnit).addTo(this.map);
     this.fitted.addTo(this.map);
-    this.controls = new ControlLayer(this.map, "map", onDrop);
+    this.controls = new ControlLayer(this.map, "map", onDrop, onDrag);
   }
 
-  /** A 20 km bar in the lower left corner, labelled with the map's scale. */
+  /** A 20 km bar in the lower right corner, labelled with the map's scale. */
   private scaleBar(kmPerUnit: number): L.LayerGroup {
-    const { x0, y0 } = this.box;
-    const km = 20, units = km / kmPerUnit;
-    const a = ll(x0 + 1, y0 + 1), b = ll(x0 + 1 + units, y0 + 1);
+    const { x1, y0, y1 } = this.box;
+    const km = 20, units = km / kmPerUnit, inset = (y1 - y0) * SCALE_INSET;
+    const a = ll(x1 - inset - units, y0 + inset), b = ll(x1 - inset, y0 + inset);
     return L.layerGroup([
       L.polyline([a, b], { color: "#1b1f24", weight: 3, interactive: false }),
       label(a, `${km} km = ${units.toFixed(1)} units`, "unbend-scale-label"),

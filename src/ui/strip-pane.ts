@@ -16,7 +16,7 @@ export class StripPane {
   private readonly targets = L.layerGroup();
   readonly box: Box;
 
-  constructor(container: HTMLElement, project: Project, onDrop: (id: string, S: number, t: number) => void) {
+  constructor(container: HTMLElement, project: Project, onDrop: (id: string, S: number, t: number) => void, onDrag?: (id: string, S: number, t: number) => void) {
     this.map = simpleMap(container);
     this.box = boxAround([...project.controls, ...project.targets].map((p) => [p.S, p.t]));
     const { x0, x1, y0, y1 } = this.box;
@@ -26,7 +26,7 @@ export class StripPane {
     L.polyline([ll(x0, 0), ll(x1, 0)], { color: "#0b6bcb", weight: 2, interactive: false }).addTo(this.map);
     label(ll(x1, 0), "flight line t = 0 →", "unbend-line-label").addTo(this.map);
     this.targets.addTo(this.map);
-    this.controls = new ControlLayer(this.map, "strip", onDrop);
+    this.controls = new ControlLayer(this.map, "strip", onDrop, onDrag);
   }
 
   /** Draw the project's controls and targets (the strip needs no fit to draw them). */

@@ -153,3 +153,36 @@ test("disabling a control refits without it, as an undoable command", async ({ p
   await expect.poll(() => targetRows(page)).toEqual(before);
   await expect(page.getByLabel("use control C in the fit")).toBeChecked();
 });
+
+test("ling1978: dragging a control with 10,000 targets refits, reprojects and redraws within a 16 ms frame at p95", async ({ page, watched }) => {
+  void watched;
+  await page.locator("#model").selectOption("ling1978");
+  await page.evaluate(() => {
+    interface Target { id: string; S: number; t: number }
+    interface Project { targets: readonly Target[] }
+    const app = (window as unknown as { unbend: { history: { run(label: string, f: (p: Project) => Project): void } } }).unbend;
+    let seed = 12345;
+    const rand = () => ((seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648);
+    const targets = Array.from({ length: 10_000 }, (_, i) => ({ id: `p${i}`, S: 60 * rand(), t: 16 * rand() - 8 }));
+    app.history.run("10,000 targets", (p) => ({ ...p, targets }));
+  });
+  await expect(page.locator("#targets-table caption")).toContainText("the first 100 of 10000");
+  const start = await page.evaluate(() => (window as unknown as { unbend: { drawTimes: number[] } }).unbend.drawTimes.length);
+  const box = (await page.getByRole("button", { name: "control C on the map" }).boundingBox())!;
+  const x = box.x + box.width / 2, y = box.y + box.height / 2;
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  for (let i = 1; i <= 60; i++) {
+    await page.mouse.move(x + i, y - i);
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r(undefined))));
+  }
+  await page.mouse.up();
+  const times = await page.evaluate(() => (window as unknown as { unbend: { drawTimes: number[] } }).unbend.drawTimes);
+  // The first frames of a drag warm up the JIT; the budget is for the drag's steady state.
+  const WARM_UP = 5;
+  const drag = times.slice(start + WARM_UP).sort((a, b) => a - b);
+  expect(drag.length).toBeGreaterThanOrEqual(40);
+  const p95 = drag[Math.floor(0.95 * (drag.length - 1))]!;
+  console.log(`10,000 targets: ${drag.length} redraws, median ${drag[drag.length >> 1]!.toFixed(1)} ms, p95 ${p95.toFixed(1)} ms`);
+  expect(p95).toBeLessThan(16);
+});

@@ -10,6 +10,9 @@ import { StripPane } from "./strip-pane";
 import { ControlsTable, TargetsTable } from "./tables";
 import { Toolbar } from "./toolbar";
 
+/** Draw timings kept for inspection. */
+const DRAW_TIMES_KEPT = 256;
+
 /** The app on one sample: two panes, the toolbar, the tables, diagnostics and the paper's tables. */
 export class App {
   readonly history: History<Project>;
@@ -20,6 +23,8 @@ export class App {
   private readonly controlsTable: ControlsTable;
   private readonly targetsTable = new TargetsTable();
   private readonly diagnostics = new DiagnosticsPanel();
+  /** Milliseconds per refit-and-redraw, the latest last, at most DRAW_TIMES_KEPT (for the frame budget). */
+  readonly drawTimes: number[] = [];
   /** The latest drag position not yet drawn; drawn once per animation frame. */
   private pendingDrag: { id: string; frame: Frame; x: number; y: number } | undefined;
 
@@ -84,21 +89,29 @@ export class App {
       const d = this.pendingDrag;
       if (!d) return; // dropped meanwhile: the command has drawn it
       this.pendingDrag = undefined;
+      const started = performance.now();
       const project = moveControl(d.id, d.frame, d.x, d.y)(this.history.current);
-      this.show(project, solve(project));
+      this.show(project, solve(project), started);
     });
   }
 
   /** Refit and redraw; a refused fit shows its message and keeps the last good drawing. */
   private update(): void {
     const project = this.history.current;
+    const started = performance.now();
     const outcome = solve(project);
     if (outcome.ok) this.lastGood = outcome.solution;
-    this.show(project, outcome);
+    this.show(project, outcome, started);
   }
 
   /** Draw a project with its fit, or with the last good fit when this one was refused. */
-  private show(project: Project, outcome: Outcome): void {
+  private show(project: Project, outcome: Outcome, started = performance.now()): void {
+    this.draw(project, outcome);
+    this.drawTimes.push(performance.now() - started);
+    if (this.drawTimes.length > DRAW_TIMES_KEPT) this.drawTimes.shift();
+  }
+
+  private draw(project: Project, outcome: Outcome): void {
     const solution = outcome.ok ? outcome.solution : this.lastGood;
     this.diagnostics.render(outcome);
     this.toolbar.render(project.model, this.history.undoLabel, this.history.redoLabel);

@@ -4,7 +4,9 @@ import { ControlLayer } from "./control-layer";
 import { boxAround, type Box } from "./extent";
 import type { Solution } from "./fitting";
 import type { Project } from "./project";
+import { LABEL_LIMIT } from "./limits";
 import { fitTo, gridLayer, gridStep, label, ll, simpleMap } from "./pane";
+import { PointsLayer } from "./points-layer";
 
 /** The scale bar's distance from the corner, as a fraction of the box height. */
 const SCALE_INSET = 0.06;
@@ -27,6 +29,10 @@ export class MapPane {
   readonly map: L.Map;
   readonly controls: ControlLayer;
   private readonly fitted = L.layerGroup();
+  /** Each target's projection, with the segment from its beam's foot on the flight path. */
+  private readonly projected = new PointsLayer({ color: "#b3261e", radius: 4, segmentColor: "#e8a09a" });
+  /** Each target's measured position, joined to its projection (the error). */
+  private readonly measured = new PointsLayer({ color: "#57606a", radius: 4, ring: true, segmentColor: "#b3261e" });
   private readonly envelopeLayer = L.layerGroup();
   private readonly envelopeRenderer: L.Renderer;
   readonly box: Box;
@@ -44,6 +50,8 @@ export class MapPane {
     gridLayer(x0, x1, y0, y1, gridStep(Math.max(x1 - x0, y1 - y0)), "X", "Y").addTo(this.map);
     this.scaleBar(project.kmPerUnit).addTo(this.map);
     this.fitted.addTo(this.map);
+    this.measured.addTo(this.map);
+    this.projected.addTo(this.map);
     this.controls = new ControlLayer(this.map, "map", onDrop, onDrag);
   }
 
@@ -56,6 +64,24 @@ export class MapPane {
       L.polyline([a, b], { color: "#1b1f24", weight: 3, interactive: false }),
       label(a, `${km} km = ${units.toFixed(1)} units`, "unbend-scale-label"),
     ]);
+  }
+
+  /** The targets with a measured position, by index, for the targets last seen. */
+  private truth: { targets: Project["targets"]; index: number[] } | undefined;
+
+  /** Measured positions as rings, each joined to its projection. */
+  private drawMeasured(solution: Solution): void {
+    const targets = solution.project.targets;
+    if (this.truth?.targets !== targets) this.truth = { targets, index: targets.flatMap((p, i) => (p.measured ? [i] : [])) };
+    const withTruth = this.truth.index;
+    const at = new Float64Array(2 * withTruth.length), from = new Float64Array(2 * withTruth.length);
+    withTruth.forEach((i, j) => {
+      at[2 * j] = targets[i]!.measured!.X;
+      at[2 * j + 1] = targets[i]!.measured!.Y;
+      from[2 * j] = solution.targets[2 * i]!;
+      from[2 * j + 1] = solution.targets[2 * i + 1]!;
+    });
+    this.measured.setData(at, from);
   }
 
   setEnvelope(on: boolean): void {
@@ -77,16 +103,12 @@ export class MapPane {
     if (Math.abs(tLine) > 0) {
       this.fitted.addLayer(L.polyline(polyline(samplePath(fit, nodes, tLine)), { color: "#6e7781", weight: 1.5, dashArray: "6 4", interactive: false }));
     }
-    solution.project.targets.forEach((p, i) => {
-      const at = ll(solution.targets[2 * i]!, solution.targets[2 * i + 1]!);
-      if (p.measured) {
-        const m = ll(p.measured.X, p.measured.Y);
-        this.fitted.addLayer(L.polyline([m, at], { color: "#b3261e", weight: 1, interactive: false }));
-        this.fitted.addLayer(L.circleMarker(m, { radius: 4, color: "#57606a", weight: 1.5, fill: false, interactive: false }));
-      }
-      this.fitted.addLayer(L.circleMarker(at, { radius: 4, color: "#b3261e", weight: 1.5, fillOpacity: 0.6, interactive: false }));
-      this.fitted.addLayer(label(at, p.id, "unbend-target-label"));
-    });
+    this.projected.setData(solution.targets, solution.feet);
+    this.drawMeasured(solution);
+    const targets = solution.project.targets;
+    if (targets.length <= LABEL_LIMIT) {
+      targets.forEach((p, i) => this.fitted.addLayer(label(ll(solution.targets[2 * i]!, solution.targets[2 * i + 1]!), p.id, "unbend-target-label")));
+    }
     this.envelopeLayer.clearLayers();
     const style = { renderer: this.envelopeRenderer, color: "#8250df", weight: 1.5, fill: false, interactive: false, className: "unbend-envelope" };
     this.envelopeLayer.addLayer(L.polyline(polyline(envelope.path), { ...style, weight: 3, opacity: 0.5 }));

@@ -35,3 +35,6 @@ export const setEnabled = (id: string, enabled: boolean) => (p: Project): Projec
 /** Choose the model by its name in MODELS; an unknown name changes nothing. */
 export const setModel = (model: string) => (p: Project): Project =>
   p.model === model || !Object.hasOwn(MODELS, model) ? p : { ...p, model };
+
+/** Replace the targets (e.g. from a file of points to project). */
+export const setTargets = (targets: readonly Target[]) => (p: Project): Project => ({ ...p, targets });

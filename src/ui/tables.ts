@@ -1,5 +1,6 @@
 import { controlQuality, type Solution } from "./fitting";
 import { coord, fixed } from "./format";
+import { TARGET_ROWS } from "./limits";
 import { el } from "./dom";
 import type { Project } from "./project";
 
@@ -45,28 +46,53 @@ export class ControlsTable {
   }
 }
 
+const EXTRAPOLATED = "extrapolated: outside the controls' S range";
+
 /** The targets: strip coordinates, where the fit puts them, where they were measured, the error in km. */
 export class TargetsTable {
   readonly element: HTMLTableElement;
   private readonly body = el("tbody");
+  private readonly caption = el("caption", {}, "Targets projected onto the map");
 
   constructor() {
     this.element = el("table", { id: "targets-table" },
-      el("caption", {}, "Targets projected onto the map"),
+      this.caption,
       head(["id", "S", "t", "computed X", "computed Y", "measured X", "measured Y", "error (km)"]), this.body);
   }
+
+  /** The targets the rows were built for, and the cells that change with the fit. */
+  private built: Solution["project"]["targets"] | undefined;
+  private cells: HTMLTableCellElement[][] = [];
 
   /** Rows from the last good solution: a refused fit leaves the previous numbers standing. */
   render(solution: Solution | undefined): void {
     if (!solution) return;
     const { project, targets, flags } = solution;
-    this.body.replaceChildren(...project.targets.map((p, i) => {
+    if (project.targets === this.built) {
+      // Same targets, new fit (a drag): rewrite only the computed cells.
+      this.cells.forEach((row, i) => {
+        const p = project.targets[i]!;
+        const X = targets[2 * i]!, Y = targets[2 * i + 1]!;
+        row[0]!.textContent = coord(X);
+        row[1]!.textContent = coord(Y);
+        row[2]!.textContent = fixed(p.measured ? Math.hypot(X - p.measured.X, Y - p.measured.Y) * project.kmPerUnit : undefined, 2);
+        row[0]!.parentElement!.title = flags[i] ? EXTRAPOLATED : "";
+      });
+      return;
+    }
+    this.built = project.targets;
+    this.cells = [];
+    const n = project.targets.length;
+    this.caption.textContent = n > TARGET_ROWS ? `Targets projected onto the map (the first ${TARGET_ROWS} of ${n})` : "Targets projected onto the map";
+    this.body.replaceChildren(...project.targets.slice(0, TARGET_ROWS).map((p, i) => {
       const X = targets[2 * i]!, Y = targets[2 * i + 1]!;
       const err = p.measured ? Math.hypot(X - p.measured.X, Y - p.measured.Y) * project.kmPerUnit : undefined;
       const row = el("tr", { "data-id": p.id },
         el("td", {}, p.id), el("td", {}, coord(p.S)), el("td", {}, coord(p.t)), el("td", {}, coord(X)), el("td", {}, coord(Y)),
         el("td", {}, coord(p.measured?.X)), el("td", {}, coord(p.measured?.Y)), el("td", {}, fixed(err, 2)));
-      if (flags[i]) row.title = "extrapolated: outside the controls' S range";
+      if (flags[i]) row.title = EXTRAPOLATED;
+      const td = row.querySelectorAll("td");
+      this.cells.push([td[3]!, td[4]!, td[7]!]);
       return row;
     }));
   }

@@ -186,3 +186,23 @@ test("ling1978: dragging a control with 10,000 targets refits, reprojects and re
   console.log(`10,000 targets: ${drag.length} redraws, median ${drag[drag.length >> 1]!.toFixed(1)} ms, p95 ${p95.toFixed(1)} ms`);
   expect(p95).toBeLessThan(16);
 });
+
+test("arrow keys on a focused control marker move it, one undoable step per press", async ({ page, watched }) => {
+  void watched;
+  const before = await page.locator('#controls-table tbody tr[data-id="D"]').textContent();
+  const targetsBefore = await targetRows(page);
+  const marker = page.getByRole("button", { name: "control D on the map" });
+  await marker.focus();
+  await page.keyboard.press("Shift+ArrowUp");
+  await page.keyboard.press("Shift+ArrowUp");
+  await expect(page.locator('#controls-table tbody tr[data-id="D"]')).not.toHaveText(before!);
+  // Moved north on the map: Y grew, X stayed.
+  const cells = await page.locator('#controls-table tbody tr[data-id="D"] td').allTextContents();
+  expect(Number(cells[3])).toBeCloseTo(63.2, 2);
+  expect(Number(cells[4])).toBeGreaterThan(1);
+  expect(await targetRows(page)).not.toEqual(targetsBefore);
+  await page.keyboard.press("Control+z");
+  await page.keyboard.press("Control+z");
+  await expect(page.locator('#controls-table tbody tr[data-id="D"]')).toHaveText(before!);
+  expect(await targetRows(page)).toEqual(targetsBefore);
+});

@@ -3,6 +3,11 @@ import type { Control } from "../geometry";
 import type { Frame } from "./project";
 import { controlMarker, ll } from "./pane";
 
+/** Screen pixels an arrow key moves a focused control marker, and with Shift. */
+const KEY_STEP_PX = 1;
+const KEY_STEP_PX_LARGE = 10;
+const ARROWS: Readonly<Record<string, readonly [number, number]>> = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, -1], ArrowDown: [0, 1] };
+
 /** Where a control sits in a frame: (S, t) on the strip, (X, Y) on the map. */
 const position = (c: Control, frame: Frame): [number, number] => (frame === "strip" ? [c.S, c.t] : [c.X, c.Y]);
 
@@ -36,6 +41,7 @@ export class ControlLayer {
           this.onDrag ? (nx, ny) => this.onDrag!(c.id, nx, ny) : undefined);
         this.markers.set(c.id, m);
         this.group.addLayer(m);
+        this.keyboard(c.id, m);
       } else {
         m.setLatLng(ll(x, y));
       }
@@ -47,6 +53,21 @@ export class ControlLayer {
         this.markers.delete(id);
       }
     }
+  }
+
+  /** Arrow keys on a focused marker move it by a pixel (ten with Shift), each press a drop. */
+  private keyboard(id: string, m: L.Marker): void {
+    m.getElement()?.addEventListener("keydown", (e) => {
+      const step = e.shiftKey ? KEY_STEP_PX_LARGE : KEY_STEP_PX;
+      const d = ARROWS[e.key];
+      if (!d || e.ctrlKey || e.metaKey || e.altKey) return;
+      e.preventDefault();
+      e.stopPropagation();
+      // project/unproject, not latLngToContainerPoint: that rounds to whole pixels.
+      const z = this.map.getZoom();
+      const q = this.map.unproject(this.map.project(m.getLatLng(), z).add(L.point(d[0] * step, d[1] * step)), z);
+      this.onDrop(id, q.lng, q.lat);
+    });
   }
 
   /** Centre the pane on control `id`, keeping the zoom. */

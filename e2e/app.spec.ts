@@ -206,3 +206,30 @@ test("arrow keys on a focused control marker move it, one undoable step per pres
   await expect(page.locator('#controls-table tbody tr[data-id="D"]')).toHaveText(before!);
   expect(await targetRows(page)).toEqual(targetsBefore);
 });
+
+test("edits are autosaved: a reload reopens them, Reset to sample (undoable) puts the sample back", async ({ page, watched }) => {
+  void watched;
+  const sample = await targetRows(page);
+  await page.locator("#model").selectOption("ling1978");
+  await drag(page, page.getByRole("button", { name: "control D on the map" }), 0, -30);
+  await expect.poll(() => targetRows(page)).not.toEqual(sample);
+  const edited = await targetRows(page);
+  await page.reload();
+  await expect(page.locator("#notice")).toContainText("Reopened your autosaved project");
+  await expect(page.locator("#model")).toHaveValue("ling1978");
+  await expect.poll(() => targetRows(page)).toEqual(edited);
+  await page.locator("#reset").click();
+  await expect(page.locator("#model")).toHaveValue("flightpath");
+  await expect.poll(() => targetRows(page)).toEqual(sample);
+  await page.keyboard.press("Control+z");
+  await expect.poll(() => targetRows(page)).toEqual(edited);
+});
+
+test("a corrupt autosave is reported and the sample opens", async ({ page, watched }) => {
+  void watched;
+  await page.evaluate(() => localStorage.setItem("unbend:project:Ling 1978, Alaska", '{"version":1,"project":{"model":"flightpath"}}'));
+  await page.reload();
+  await expect(page.locator("#notice")).toContainText("could not be used");
+  await expect(page.locator("#targets-table tbody tr")).toHaveCount(5);
+  await expect(page.locator("#model")).toHaveValue("flightpath");
+});

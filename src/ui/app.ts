@@ -1,3 +1,4 @@
+import { autosaveKey, loadSaved, save } from "./autosave";
 import { DiagnosticsPanel } from "./diagnostics-panel";
 import { el } from "./dom";
 import { solve, type Outcome, type Solution } from "./fitting";
@@ -28,14 +29,22 @@ export class App {
   /** The latest drag position not yet drawn; drawn once per animation frame. */
   private pendingDrag: { id: string; frame: Frame; x: number; y: number } | undefined;
 
-  constructor(root: HTMLElement, sample: Sample, model: string) {
-    this.history = new History<Project>({ model, controls: sample.controls, targets: sample.targets, kmPerUnit: sample.kmPerUnit });
+  /**
+   * Opens the sample, or the project autosaved for it in `storage` (a saved project that cannot
+   * be used is reported, and the sample opens instead).
+   */
+  constructor(root: HTMLElement, sample: Sample, model: string, storage?: Storage) {
+    const fresh: Project = { model, controls: sample.controls, targets: sample.targets, kmPerUnit: sample.kmPerUnit };
+    const key = autosaveKey(sample.name);
+    const saved = storage ? loadSaved(storage, key) : undefined;
+    this.history = new History<Project>(saved instanceof Error || saved === undefined ? fresh : saved);
     const h = this.history;
     this.toolbar = new Toolbar({
       onModel: (name) => h.run(`model ${name}`, setModel(name)),
       onEnvelope: (on) => this.mapPane.setEnvelope(on),
       onUndo: () => h.undo(),
       onRedo: () => h.redo(),
+      onReset: () => h.run("reset to the sample", (p) => (p === fresh ? p : fresh)),
     });
     this.controlsTable = new ControlsTable({
       onSelect: (id) => {
@@ -61,6 +70,9 @@ export class App {
     this.mapPane = new MapPane(mapBox, h.current,
       (id, X, Y) => this.drop(id, "map", X, Y), (id, X, Y) => this.drag(id, "map", X, Y));
     h.subscribe(() => this.update());
+    if (storage) h.subscribe((p) => save(storage, key, p));
+    if (saved instanceof Error) this.diagnostics.setNotice(`The autosaved project could not be used (${saved.message}); opened the sample instead.`);
+    else if (saved) this.diagnostics.setNotice("Reopened your autosaved project; Reset to sample puts the sample back.");
     document.addEventListener("keydown", (e) => this.onKey(e));
     this.update();
   }

@@ -10,9 +10,15 @@ export class DiagnosticsPanel {
   readonly element: HTMLElement;
   private readonly list = el("ul");
   private readonly status = el("p", { id: "fit-status" });
+  private readonly notice = el("p", { id: "notice" });
 
   constructor() {
-    this.element = el("section", { id: "diagnostics", "aria-live": "polite" }, el("h2", {}, "Diagnostics"), this.status, this.list);
+    this.element = el("section", { id: "diagnostics", "aria-live": "polite" }, el("h2", {}, "Diagnostics"), this.status, this.list, this.notice);
+  }
+
+  /** A line about the project rather than the fit (e.g. a saved project that could not be used). */
+  setNotice(text: string): void {
+    this.notice.textContent = text;
   }
 
   render(outcome: Outcome): void {

@@ -12,7 +12,7 @@ async function start(): Promise<void> {
   try {
     const res = await fetch(SAMPLE);
     if (!res.ok) throw new Error(`${SAMPLE}: HTTP ${res.status}`);
-    const app = new App(root, readLing1978(await res.text()), DEFAULT_MODEL);
+    const app = new App(root, readLing1978(await res.text()), DEFAULT_MODEL, window.localStorage);
     // For the browser tests and the console: the project history, read-only by convention.
     (window as unknown as { unbend?: App }).unbend = app;
   } catch (e) {

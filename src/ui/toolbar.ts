@@ -7,6 +7,7 @@ export interface ToolbarHandlers {
   onEnvelope(on: boolean): void;
   onUndo(): void;
   onRedo(): void;
+  onReset(): void;
 }
 
 /** The model selector (every name in MODELS), the envelope toggle, undo and redo. */
@@ -25,10 +26,12 @@ export class Toolbar {
     envelope.addEventListener("change", () => handlers.onEnvelope(envelope.checked));
     this.undoButton.addEventListener("click", handlers.onUndo);
     this.redoButton.addEventListener("click", handlers.onRedo);
+    const reset = el("button", { type: "button", id: "reset", title: "put the sample's controls and model back (undoable)" }, "Reset to sample");
+    reset.addEventListener("click", handlers.onReset);
     this.element = el("div", { class: "unbend-toolbar", role: "toolbar", "aria-label": "fit" },
       el("label", { for: "model" }, "Model "), this.select,
       el("label", {}, envelope, " envelope of circles"),
-      this.undoButton, this.redoButton);
+      this.undoButton, this.redoButton, reset);
   }
 
   /** Show the project's model and what undo and redo would do. */

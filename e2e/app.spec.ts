@@ -233,3 +233,14 @@ test("a corrupt autosave is reported and the sample opens", async ({ page, watch
   await expect(page.locator("#targets-table tbody tr")).toHaveCount(5);
   await expect(page.locator("#model")).toHaveValue("flightpath");
 });
+
+test("the enable box keeps the keyboard focus across the refit, and Space toggles it back", async ({ page, watched }) => {
+  void watched;
+  const box = page.getByLabel("use control B in the fit");
+  await box.focus();
+  await page.keyboard.press("Space");
+  await expect(box).not.toBeChecked();
+  await expect(box).toBeFocused();
+  await page.keyboard.press("Space");
+  await expect(box).toBeChecked();
+});

@@ -28,6 +28,10 @@ export class ControlsTable {
 
   render(project: Project, solution: Solution | undefined): void {
     const quality = solution ? controlQuality(solution) : new Map();
+    // Rows are rebuilt: keep the keyboard focus on the same row or checkbox.
+    const focused = this.body.contains(document.activeElement) ? document.activeElement : null;
+    const focusId = focused?.closest("tr")?.getAttribute("data-id") ?? undefined;
+    const focusBox = focused instanceof HTMLInputElement;
     this.body.replaceChildren(...project.controls.map((c) => {
       const q = quality.get(c.id);
       const box = el("input", { type: "checkbox", "aria-label": `use control ${c.id} in the fit` });
@@ -43,6 +47,10 @@ export class ControlsTable {
       });
       return row;
     }));
+    if (focusId !== undefined) {
+      const row = Array.from(this.body.rows).find((r) => r.dataset.id === focusId);
+      (focusBox ? row?.querySelector("input") : row)?.focus();
+    }
   }
 }
 

@@ -103,7 +103,7 @@ export class App {
       this.pendingDrag = undefined;
       const started = performance.now();
       const project = moveControl(d.id, d.frame, d.x, d.y)(this.history.current);
-      this.show(project, solve(project), started);
+      this.show(project, solve(project, true), started);
     });
   }
 

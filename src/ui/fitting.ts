@@ -1,4 +1,4 @@
-import { envelope, fitModel, type Envelope, type Transform } from "../geometry";
+import { envelope, fitModel, type Envelope, type FlightpathOptions, type Transform } from "../geometry";
 import { FAST_POINTS } from "./limits";
 import type { Project } from "./project";
 import type { Target } from "./sample";
@@ -30,10 +30,15 @@ function targetArrays(targets: readonly Target[]) {
   return a;
 }
 
-/** Fit the project's model and project its targets; a refused fit is a message, not a throw. */
-export function solve(project: Project): Outcome {
+/**
+ * Fit the project's model and project its targets; a refused fit is a message, not a throw.
+ * `live` (while a control is dragged) skips the leave-one-out refits: one fit a frame, the
+ * leave-one-out figures come with the drop.
+ */
+export function solve(project: Project, live = false): Outcome {
   try {
-    const fit = fitModel(project.model, project.controls);
+    const options: FlightpathOptions = live ? { skipLeaveOneOut: true } : {};
+    const fit = fitModel(project.model, project.controls, options);
     const n = project.targets.length;
     const { S, t, zero } = targetArrays(project.targets);
     const X = new Float64Array(n), Y = new Float64Array(n), flags = new Uint8Array(n);

@@ -246,3 +246,21 @@ test("the enable box keeps the keyboard focus across the refit, and Space toggle
   await page.keyboard.press("Space");
   await expect(box).toBeChecked();
 });
+
+test("the comparison panel lines up every model on the controls, as the paper's Table 2", async ({ page, watched }) => {
+  void watched;
+  await page.goto("/");
+  const rows = page.locator("#comparison-table tbody tr");
+  await expect(rows).toHaveCount(11);
+  // Collinear controls: tps refuses, and says so instead of showing numbers.
+  await expect(page.locator('#comparison-table tr[data-model="tps"] td').nth(2)).toHaveText("refused");
+  await expect(page.locator('#comparison-table tr[data-model="tps"] td').nth(3)).toContainText("singular");
+  // ling1978 on the measured test points: RMS / max in km; the paper's column (6) misses by 0.50 units = 0.79 km at most.
+  const ling = await page.locator('#comparison-table tr[data-model="ling1978"] td').nth(2).textContent();
+  const [, max] = ling!.split(" / ").map(Number);
+  expect(Math.abs(max! - 0.79)).toBeLessThan(0.03);
+  // Disabling a control refits the comparison too.
+  const before = await page.locator('#comparison-table tr[data-model="flightpath"]').textContent();
+  await page.getByLabel("use control C in the fit").uncheck();
+  await expect(page.locator('#comparison-table tr[data-model="flightpath"]')).not.toHaveText(before!);
+});

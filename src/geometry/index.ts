@@ -11,3 +11,4 @@ export { crossTrackScale, type MatchedLength, type ScaleEstimate } from "./scale
 export { fitFlightpath, type FlightpathOptions, type FlightpathControlFit, ESTIMATE_T_SPREAD } from "./flightpath";
 export { LOO_MAX_CONTROLS, ARC_LOO_ADVANTAGE } from "./flightpath-finish";
 export * from "./compare";
+export { compareModels, type ModelReport, type ErrorSummary, type KnownPoint } from "./compare-models";

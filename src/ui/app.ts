@@ -4,6 +4,7 @@ import { el } from "./dom";
 import { solve, type Outcome, type Solution } from "./fitting";
 import { History } from "./history";
 import { MapPane } from "./map-pane";
+import { ComparisonPanel } from "./comparison-panel";
 import { paperTables } from "./paper-tables";
 import { moveControl, setEnabled, setModel, type Frame, type Project } from "./project";
 import type { Sample } from "./sample";
@@ -24,6 +25,7 @@ export class App {
   private readonly controlsTable: ControlsTable;
   private readonly targetsTable = new TargetsTable();
   private readonly diagnostics = new DiagnosticsPanel();
+  private readonly comparison: ComparisonPanel;
   /** Milliseconds per refit-and-redraw, the latest last, at most DRAW_TIMES_KEPT (for the frame budget). */
   readonly drawTimes: number[] = [];
   /** The latest drag position not yet drawn; drawn once per animation frame. */
@@ -53,6 +55,7 @@ export class App {
       },
       onEnable: (id, on) => h.run(`${on ? "enable" : "disable"} ${id}`, setEnabled(id, on)),
     });
+    this.comparison = new ComparisonPanel(sample.kmPerUnit);
     const stripBox = el("div", { class: "unbend-pane", id: "strip-pane", "aria-label": "strip (S along track, t across, positive left of flight)" });
     const mapBox = el("div", { class: "unbend-pane", id: "map-pane", "aria-label": "map (X east, Y north)" });
     root.replaceChildren(
@@ -63,6 +66,7 @@ export class App {
       el("div", { class: "unbend-panels" },
         el("div", {}, this.controlsTable.element, this.targetsTable.element),
         this.diagnostics.element),
+      this.comparison.element,
       paperTables(sample),
     );
     this.strip = new StripPane(stripBox, h.current,
@@ -114,6 +118,8 @@ export class App {
     const outcome = solve(project);
     if (outcome.ok) this.lastGood = outcome.solution;
     this.show(project, outcome, started);
+    // Every model refitted, and each again without each control: after an edit, not every frame.
+    this.comparison.render(project);
   }
 
   /** Draw a project with its fit, or with the last good fit when this one was refused. */

@@ -1,0 +1,79 @@
+import type { FlightpathOptions } from "./flightpath";
+import { MODELS, fitModel } from "./models";
+import type { Control, Transform } from "./types";
+
+/** Errors summarised: root mean square, largest, and how many went in. */
+export interface ErrorSummary {
+  readonly rms: number;
+  readonly max: number;
+  readonly n: number;
+}
+
+/** One model's line in a comparison like the paper's Table 2. */
+export interface ModelReport {
+  readonly model: string;
+  /** Why the model refused the controls, when it did. */
+  readonly refused?: string;
+  readonly warnings: readonly string[];
+  readonly condition: number;
+  /** Each enabled control predicted by a fit without it. */
+  readonly leaveOneOut?: ErrorSummary;
+  /** Targets whose map position is known, against it. */
+  readonly targets?: ErrorSummary;
+}
+
+/** A strip point with its known map position. */
+export interface KnownPoint {
+  readonly S: number;
+  readonly t: number;
+  readonly X: number;
+  readonly Y: number;
+}
+
+/** Options for the fits inside a comparison: no leave-one-out sweeps of their own. */
+const QUICK: FlightpathOptions = { skipLeaveOneOut: true };
+
+function summary(errors: readonly number[]): ErrorSummary | undefined {
+  if (errors.length === 0) return undefined;
+  return { rms: Math.sqrt(errors.reduce((s, e) => s + e * e, 0) / errors.length), max: Math.max(...errors), n: errors.length };
+}
+
+const miss = (f: Transform, p: KnownPoint) => {
+  const q = f.toMap(p.S, p.t);
+  return Math.hypot(q.X - p.X, q.Y - p.Y);
+};
+
+/**
+ * Every model on the same controls: refused or fitted, its warnings, its leave-one-out errors
+ * over the enabled controls and its errors on the known points. The fits inside the
+ * leave-one-out skip their own leave-one-out sweeps.
+ */
+export function compareModels(controls: readonly Control[], known: readonly KnownPoint[], models: readonly string[] = Object.keys(MODELS)): ModelReport[] {
+  return models.map((model) => {
+    let fit: Transform;
+    try {
+      fit = fitModel(model, controls, QUICK);
+    } catch (e) {
+      return { model, refused: e instanceof Error ? e.message : String(e), warnings: [], condition: NaN };
+    }
+    const loo: number[] = [];
+    controls.forEach((c, i) => {
+      if (c.enabled === false) return;
+      try {
+        const rest = controls.map((d, j) => (j === i ? { ...d, enabled: false } : d));
+        const e = miss(fitModel(model, rest, QUICK), c);
+        if (Number.isFinite(e)) loo.push(e);
+      } catch {
+        // Refused without this control: it has no leave-one-out error.
+      }
+    });
+    const onTargets = known.map((p) => miss(fit, p)).filter(Number.isFinite);
+    return {
+      model,
+      warnings: fit.diagnostics.warnings,
+      condition: fit.diagnostics.condition,
+      leaveOneOut: summary(loo),
+      targets: summary(onTargets),
+    };
+  });
+}

@@ -264,3 +264,19 @@ test("the comparison panel lines up every model on the controls, as the paper's 
   await page.getByLabel("use control C in the fit").uncheck();
   await expect(page.locator('#comparison-table tr[data-model="flightpath"]')).not.toHaveText(before!);
 });
+
+test("hovering shows the pointer's coordinates in each pane's own frame", async ({ page, watched }) => {
+  void watched;
+  // Over control C: on the strip S 30.6, t 0; on the map X 41.7, Y 0.4 (Table 1), to a few pixels.
+  const cases = [["strip", "control C on the strip", "S", "t", 30.6, 0], ["map", "control C on the map", "X", "Y", 41.7, 0.4]] as const;
+  for (const [pane, name, xName, yName, x, y] of cases) {
+    const box = (await page.getByRole("button", { name }).boundingBox())!;
+    await page.mouse.move(box.x + box.width / 2 + 12, box.y + box.height / 2 + 12);
+    await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+    const readout = page.locator(`#${pane}-pane .unbend-readout`);
+    await expect(readout).toHaveText(new RegExp(`^${xName} -?\\d+\\.\\d{3}, ${yName} -?\\d+\\.\\d{3}$`));
+    const [rx, ry] = (await readout.textContent())!.split(", ").map((part) => Number(part.split(" ")[1]));
+    expect(Math.abs(rx! - x)).toBeLessThan(1);
+    expect(Math.abs(ry! - y)).toBeLessThan(1);
+  }
+});

@@ -5,7 +5,7 @@ import { boxAround, type Box } from "./extent";
 import type { Solution } from "./fitting";
 import type { Project } from "./project";
 import { LABEL_LIMIT } from "./limits";
-import { fitTo, gridLayer, gridStep, label, ll, simpleMap } from "./pane";
+import { coordinateReadout, fitTo, gridLayer, gridStep, label, ll, simpleMap } from "./pane";
 import { PointsLayer } from "./points-layer";
 
 /** The scale bar's distance from the corner, as a fraction of the box height. */
@@ -40,6 +40,7 @@ export class MapPane {
 
   constructor(container: HTMLElement, project: Project, onDrop: (id: string, X: number, Y: number) => void, onDrag?: (id: string, X: number, Y: number) => void) {
     this.map = simpleMap(container);
+    coordinateReadout(this.map, "X", "Y");
     this.map.createPane(ENVELOPE_PANE);
     this.envelopeRenderer = L.svg({ pane: ENVELOPE_PANE });
     const measured = project.targets.flatMap((p) => (p.measured ? [[p.measured.X, p.measured.Y] as [number, number]] : []));

@@ -17,6 +17,26 @@ export function simpleMap(container: HTMLElement): L.Map {
   return map;
 }
 
+/**
+ * Where the pointer is, in the pane's own frame ("S 12.345, t -3.210"), bottom left; blank when
+ * the pointer leaves. Text through textContent.
+ */
+export function coordinateReadout(map: L.Map, xName: string, yName: string): HTMLElement {
+  const box = document.createElement("div");
+  box.className = "unbend-readout";
+  box.setAttribute("aria-live", "off");
+  const control = new L.Control({ position: "bottomleft" });
+  control.onAdd = () => box;
+  control.addTo(map);
+  map.on("mousemove", (e: L.LeafletMouseEvent) => {
+    box.textContent = `${xName} ${e.latlng.lng.toFixed(3)}, ${yName} ${e.latlng.lat.toFixed(3)}`;
+  });
+  map.on("mouseout", () => {
+    box.textContent = "";
+  });
+  return box;
+}
+
 /** The planar point (x, y) as a Leaflet LatLng on a CRS.Simple map. */
 export const ll = (x: number, y: number): L.LatLng => L.latLng(y, x);
 

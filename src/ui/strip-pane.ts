@@ -5,7 +5,7 @@ import type { Solution } from "./fitting";
 import type { Project } from "./project";
 import { PointsLayer } from "./points-layer";
 import { LABEL_LIMIT } from "./limits";
-import { fitTo, gridLayer, gridStep, label, ll, simpleMap } from "./pane";
+import { coordinateReadout, fitTo, gridLayer, gridStep, label, ll, simpleMap } from "./pane";
 
 /**
  * The strip in its own frame: x = S along track, y = t across track, t positive to the left
@@ -23,6 +23,7 @@ export class StripPane {
 
   constructor(container: HTMLElement, project: Project, onDrop: (id: string, S: number, t: number) => void, onDrag?: (id: string, S: number, t: number) => void) {
     this.map = simpleMap(container);
+    coordinateReadout(this.map, "S", "t");
     this.box = boxAround([...project.controls, ...project.targets].map((p) => [p.S, p.t]));
     const { x0, x1, y0, y1 } = this.box;
     // A view first: the renderers need one before the first layer.

@@ -13,7 +13,8 @@ export interface PreparedControls {
   readonly length: number;
 }
 
-const label = (c: Control, i: number) => (c.id === "" ? `control #${i + 1}` : `control ${c.id}`);
+/** Name a control in a message: its id, or its position in the caller's array. */
+export const controlName = (c: Control, i: number): string => (c.id === "" ? `control #${i + 1}` : `control ${c.id}`);
 
 /**
  * Check and sort the enabled controls. Fails, naming the control, on non-finite numbers,
@@ -24,7 +25,7 @@ export function prepareControls(controls: readonly Control[], min = 2, distinctS
   const order: number[] = [];
   controls.forEach((c, i) => {
     for (const key of ["S", "t", "X", "Y"] as const) {
-      if (!Number.isFinite(c[key])) throw new FitError(`${label(c, i)}: ${key} is not a finite number`, i);
+      if (!Number.isFinite(c[key])) throw new FitError(`${controlName(c, i)}: ${key} is not a finite number`, i);
     }
     if (c.enabled !== false) order.push(i);
   });
@@ -45,14 +46,14 @@ export function prepareControls(controls: readonly Control[], min = 2, distinctS
   for (let j = 1; j < n; j++) {
     const a = controls[order[j - 1]!]!, b = controls[order[j]!]!;
     if (distinctS && S[j] === S[j - 1]) {
-      throw new FitError(`${label(b, order[j]!)}: S = ${b.S} duplicates ${label(a, order[j - 1]!)}`, order[j]);
+      throw new FitError(`${controlName(b, order[j]!)}: S = ${b.S} duplicates ${controlName(a, order[j - 1]!)}`, order[j]);
     }
   }
   for (let j = 0; j < n; j++) {
     for (let i = 0; i < j; i++) {
       if (Math.hypot(X[j]! - X[i]!, Y[j]! - Y[i]!) <= tol) {
         const a = controls[order[i]!]!, b = controls[order[j]!]!;
-        throw new FitError(`${label(b, order[j]!)}: map point coincides with ${label(a, order[i]!)}`, order[j]);
+        throw new FitError(`${controlName(b, order[j]!)}: map point coincides with ${controlName(a, order[i]!)}`, order[j]);
       }
     }
   }

@@ -1,7 +1,5 @@
-import type { PreparedControls } from "../controls";
+import { controlName as label, type PreparedControls } from "../controls";
 import { type Control, FitError } from "../types";
-
-const label = (c: Control, i: number) => (c.id === "" ? `control #${i + 1}` : `control ${c.id}`);
 
 /**
  * The enabled controls for a 2-D comparison method, in input order. Unlike `prepareControls`

@@ -144,12 +144,11 @@ export function piecewiseCubicTransform(
   const sx = new Float64Array(2), sy = new Float64Array(2);
   // Knot values, for the chord of an interval where the path stands still.
   const px = new Float64Array(m), py = new Float64Array(m);
+  // Slot j + 1 starts at knot j (slot m, the line beyond the last knot, at knot m - 1).
   for (let j = 0; j < m; j++) {
-    px[j] = cx[4 * (j + 1)] ?? cx[4 * m]!;
-    py[j] = cy[4 * (j + 1)] ?? cy[4 * m]!;
+    px[j] = cx[4 * (j + 1)]!;
+    py[j] = cy[4 * (j + 1)]!;
   }
-  px[m - 1] = cx[4 * m]!;
-  py[m - 1] = cy[4 * m]!;
 
   // The evaluation table, slot by slot (0 below the first knot, j + 1 interval j, m above the
   // last), then a NaN slot: where the slot's u starts, where the slot ends (the next knot;

@@ -20,7 +20,8 @@ function chromiumPath(): string | undefined {
 }
 
 const executablePath = chromiumPath();
-const PORT = 4173;
+/** UNBEND_PORT lets two checkouts run their browser tests side by side. */
+const PORT = Number(process.env.UNBEND_PORT ?? 4173);
 
 export default defineConfig({
   testDir: "e2e",

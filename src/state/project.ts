@@ -1,0 +1,133 @@
+import type { Control } from "../geometry";
+import { centreOf, localAeqd, planarFrame, projectedFrame, resolveCrs, type MapCoord, type MapFrame } from "../crs";
+import { stripFrame, type FlightLine, type Pixel, type StripFrame } from "../strip";
+
+/**
+ * What a person edits, immutable (see History): the strip and its apparent flight line, the
+ * map and its frame, the control pairs, the targets, the model. Strip positions are image
+ * pixels [col, row]; map positions are the map's own coordinates ([X, Y] on a planar map,
+ * [lon, lat] on a geographic one). S, t and the planar X, Y the geometry needs are derived.
+ */
+export interface Project {
+  readonly name: string;
+  readonly model: string;
+  /** A measured cross-track scale (map units per strip unit), fixed in the fit; none: the model's own. */
+  readonly k?: number;
+  readonly strip: StripSetup;
+  readonly map: MapSetup;
+  readonly controls: readonly ControlPair[];
+  readonly targets: readonly Target[];
+}
+
+/** An image shown in a pane: where to fetch it (a bundled sample) or a stored blob's key. */
+export interface ImageRef {
+  readonly name: string;
+  readonly width: number;
+  readonly height: number;
+  /** A URL relative to the page, for bundled samples. */
+  readonly src?: string;
+  /** The key of a user's image kept in the browser's storage. */
+  readonly key?: string;
+}
+
+export interface StripSetup {
+  /** No image: the pane shows the strip frame only (the Ling sample). */
+  readonly image?: ImageRef;
+  readonly line: FlightLine;
+}
+
+/** A scanned map placed in map units: pixel (col, row) -> (X, Y) by a world file's six numbers. */
+export interface PlacedImage extends ImageRef {
+  /** World file order: A (X per col), D (Y per col), B (X per row), E (Y per row), C, F (X, Y of pixel 0,0's centre). */
+  readonly world: readonly [number, number, number, number, number, number];
+}
+
+export type MapSetup =
+  | {
+      readonly kind: "planar";
+      /** km per map unit (the paper's map: 20 km = 12.6 quarter inches). */
+      readonly kmPerUnit: number;
+      /** What one unit is called ("1/4 inch", "m"). */
+      readonly units: string;
+      readonly image?: PlacedImage;
+    }
+  | {
+      readonly kind: "geographic";
+      /** The projected CRS as the user wrote it; empty: local azimuthal equidistant about the controls. */
+      readonly crs: string;
+      /** An XYZ tile layer ({z}/{x}/{y}); empty url: no tiles. */
+      readonly tiles: { readonly url: string; readonly attribution: string };
+      /** A raster with known lon/lat bounds [west, south, east, north], shown instead of or over the tiles. */
+      readonly raster?: ImageRef & { readonly bounds: readonly [number, number, number, number] };
+    };
+
+export interface ControlPair {
+  readonly id: string;
+  readonly strip: Pixel;
+  readonly map: MapCoord;
+  readonly enabled: boolean;
+}
+
+export interface Target {
+  readonly id: string;
+  readonly label?: string;
+  /** When it was seen, as written (ISO 8601 or whatever the film says). */
+  readonly time?: string;
+  readonly strip: Pixel;
+  /** Its true (or independently measured) map position, in map coordinates, where known. */
+  readonly truth?: MapCoord;
+}
+
+/** OpenStreetMap's standard tiles and the attribution its tile policy asks for. */
+export const OSM_TILES = {
+  url: "https://tile.openstreetmap.org/{z}/{x}/{y}.png",
+  attribution: "© OpenStreetMap contributors",
+} as const;
+
+/** Which pane a point is placed in. */
+export type Frame = "strip" | "map";
+
+/** The strip frame of a project. Throws with the reason when the flight line is unusable. */
+export const stripFrameOf = (p: Project): StripFrame => stripFrame(p.strip.line);
+
+/**
+ * The map frame of a project. A geographic map with no CRS named projects about the mean of
+ * its controls (about the origin of lon/lat with none yet).
+ */
+export function mapFrameOf(p: Project): MapFrame {
+  const m = p.map;
+  if (m.kind === "planar") return planarFrame(m.kmPerUnit);
+  if (m.crs.trim() !== "") {
+    const def = resolveCrs(m.crs);
+    if (def instanceof Error) throw def;
+    return projectedFrame(def);
+  }
+  const [lon, lat] = centreOf(p.controls.map((c) => c.map)) ?? [0, 0];
+  return projectedFrame(localAeqd(lon, lat));
+}
+
+/** The frames of a project and its controls as the geometry takes them (S, t; planar X, Y). */
+export interface Derived {
+  readonly strip: StripFrame;
+  readonly map: MapFrame;
+  readonly controls: readonly Control[];
+  /** Targets' S and t, in project order. */
+  readonly targetS: Float64Array;
+  readonly targetT: Float64Array;
+}
+
+export function derive(p: Project): Derived {
+  const strip = stripFrameOf(p), map = mapFrameOf(p);
+  const controls = p.controls.map((c): Control => {
+    const [S, t] = strip.toST(c.strip[0], c.strip[1]);
+    const [X, Y] = map.toPlanar(c.map);
+    return { id: c.id, S, t, X, Y, enabled: c.enabled };
+  });
+  const n = p.targets.length, targetS = new Float64Array(n), targetT = new Float64Array(n);
+  p.targets.forEach((q, i) => {
+    const [S, t] = strip.toST(q.strip[0], q.strip[1]);
+    targetS[i] = S;
+    targetT[i] = t;
+  });
+  return { strip, map, controls, targetS, targetT };
+}

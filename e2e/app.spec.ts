@@ -41,7 +41,7 @@ test("the app opens with two panes, the controls on both, and the tables", async
   await expect(page.locator("#model")).toHaveValue("flightpath");
   await expect(page.locator("#diagnostics li").first()).toContainText("k and the crab angle are not constrained");
   // The default model reports residual and leave-one-out per control.
-  const loo = await page.locator("#controls-table tbody tr").first().locator("td").nth(6).textContent();
+  const loo = await page.locator("#controls-table tbody tr").first().locator("td").nth(8).textContent();
   expect(Number(loo)).toBeGreaterThan(0);
   await page.screenshot({ path: "test-results/app-1280x800.png" });
 });
@@ -54,8 +54,8 @@ test("ling1978 puts the targets where the paper's column (6) does", async ({ pag
   expect(rows).toHaveLength(5);
   rows.forEach((cells, i) => {
     expect(cells[0]).toBe(paper[i]!.id);
-    expect(Math.abs(Number(cells[3]) - paper[i]!.X)).toBeLessThanOrEqual(0.02);
-    expect(Math.abs(Number(cells[4]) - paper[i]!.Y)).toBeLessThanOrEqual(0.02);
+    expect(Math.abs(Number(cells[7]) - paper[i]!.X)).toBeLessThanOrEqual(0.02);
+    expect(Math.abs(Number(cells[8]) - paper[i]!.Y)).toBeLessThanOrEqual(0.02);
   });
 });
 
@@ -157,12 +157,12 @@ test("disabling a control refits without it, as an undoable command", async ({ p
 test("dragging a control with 10,000 targets refits, reprojects and redraws every frame (timings logged, not asserted)", async ({ page, watched }) => {
   void watched;
   await page.evaluate(() => {
-    interface Target { id: string; S: number; t: number }
+    interface Target { id: string; strip: [number, number] }
     interface Project { targets: readonly Target[] }
     const app = (window as unknown as { unbend: { history: { run(label: string, f: (p: Project) => Project): void } } }).unbend;
     let seed = 12345;
     const rand = () => ((seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648);
-    const targets = Array.from({ length: 10_000 }, (_, i) => ({ id: `p${i}`, S: 60 * rand(), t: 16 * rand() - 8 }));
+    const targets = Array.from({ length: 10_000 }, (_, i) => ({ id: `p${i}`, strip: [60 * rand(), 8 - 16 * rand()] as [number, number] }));
     app.history.run("10,000 targets", (p) => ({ ...p, targets }));
   });
   await expect(page.locator("#targets-table caption")).toContainText("the first 100 of 10000");
@@ -200,8 +200,8 @@ test("arrow keys on a focused control marker move it, one undoable step per pres
   await expect(page.locator('#controls-table tbody tr[data-id="D"]')).not.toHaveText(before!);
   // Moved north on the map: Y grew, X stayed.
   const cells = await page.locator('#controls-table tbody tr[data-id="D"] td').allTextContents();
-  expect(Number(cells[3])).toBeCloseTo(63.2, 2);
-  expect(Number(cells[4])).toBeGreaterThan(1);
+  expect(Number(cells[5])).toBeCloseTo(63.2, 2);
+  expect(Number(cells[6])).toBeGreaterThan(1);
   expect(await targetRows(page)).not.toEqual(targetsBefore);
   await page.keyboard.press("Control+z");
   await page.keyboard.press("Control+z");
@@ -268,14 +268,14 @@ test("the comparison panel lines up every model on the controls, as the paper's 
 test("hovering shows the pointer's coordinates in each pane's own frame", async ({ page, watched }) => {
   void watched;
   // Over control C: on the strip S 30.6, t 0; on the map X 41.7, Y 0.4 (Table 1), to a few pixels.
-  const cases = [["strip", "control C on the strip", "S", "t", 30.6, 0], ["map", "control C on the map", "X", "Y", 41.7, 0.4]] as const;
-  for (const [pane, name, xName, yName, x, y] of cases) {
+  const cases = [["strip", "control C on the strip", /S (-?\d+\.\d{3}), t (-?\d+\.\d{3})$/, 30.6, 0], ["map", "control C on the map", /^X (-?\d+\.\d{3}), Y (-?\d+\.\d{3})/, 41.7, 0.4]] as const;
+  for (const [pane, name, pattern, x, y] of cases) {
     const box = (await page.getByRole("button", { name }).boundingBox())!;
     await page.mouse.move(box.x + box.width / 2 + 12, box.y + box.height / 2 + 12);
     await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
     const readout = page.locator(`#${pane}-pane .unbend-readout`);
-    await expect(readout).toHaveText(new RegExp(`^${xName} -?\\d+\\.\\d{3}, ${yName} -?\\d+\\.\\d{3}$`));
-    const [rx, ry] = (await readout.textContent())!.split(", ").map((part) => Number(part.split(" ")[1]));
+    await expect(readout).toHaveText(pattern);
+    const [, rx, ry] = pattern.exec((await readout.textContent())!)!.map(Number);
     expect(Math.abs(rx! - x)).toBeLessThan(1);
     expect(Math.abs(ry! - y)).toBeLessThan(1);
   }

@@ -1,1 +1,5 @@
 export * from "./project";
+export * from "./commands";
+export * from "./history";
+export * from "./project-file";
+export * from "./autosave";

@@ -1,112 +1,269 @@
-import { autosaveKey, loadSaved, save } from "./autosave";
+import { autosaveKey, stripFrameOf, History, loadSaved, moveControl, remove, renameControl, renameProblem, save, setEnabled, setFlightLine, setK, setModel, describeTarget, type Command, type Frame, type Project } from "../state";
+import type { MapCoord } from "../crs";
+import type { Pixel } from "../strip";
+import { ComparisonPanel } from "./comparison-panel";
 import { DiagnosticsPanel } from "./diagnostics-panel";
 import { el } from "./dom";
 import { solve, type Outcome, type Solution } from "./fitting";
-import { History } from "./history";
 import { MapPane } from "./map-pane";
-import { ComparisonPanel } from "./comparison-panel";
 import { paperTables } from "./paper-tables";
-import { moveControl, setEnabled, setModel, type Frame, type Project } from "./project";
 import type { Sample } from "./sample";
+import { StripSetup } from "./setup-panel";
+import { shortcutsDialog } from "./shortcuts";
 import { StripPane } from "./strip-pane";
 import { ControlsTable, TargetsTable } from "./tables";
 import { Toolbar } from "./toolbar";
+import { TOOLS, Tools, type ToolName } from "./tools";
 
 /** Draw timings kept for inspection. */
 const DRAW_TIMES_KEPT = 256;
+/** A click on the strip within this many screen pixels of a target selects it. */
+const PICK_RADIUS_PX = 8;
 
-/** The app on one sample: two panes, the toolbar, the tables, diagnostics and the paper's tables. */
+/** A bundled sample the app can open, for the picker. */
+export interface SampleChoice {
+  readonly id: string;
+  readonly name: string;
+}
+
+/** Is the keyboard focus in a field that takes text (where letters are typing, not shortcuts)? */
+const typing = (t: EventTarget | null) =>
+  t instanceof HTMLElement && (t.isContentEditable || ["INPUT", "SELECT", "TEXTAREA"].includes(t.tagName)) &&
+  !(t instanceof HTMLInputElement && ["checkbox", "radio", "button"].includes(t.type));
+
+/** The app on one project: two panes, the tools, the tables, diagnostics, comparison. */
 export class App {
   readonly history: History<Project>;
   private lastGood: Solution | undefined;
-  private readonly strip: StripPane;
-  private readonly mapPane: MapPane;
+  readonly strip: StripPane;
+  readonly mapPane: MapPane;
+  readonly tools: Tools;
   private readonly toolbar: Toolbar;
+  private readonly stripSetup: StripSetup;
   private readonly controlsTable: ControlsTable;
-  private readonly targetsTable = new TargetsTable();
+  private readonly targetsTable: TargetsTable;
   private readonly diagnostics = new DiagnosticsPanel();
-  private readonly comparison: ComparisonPanel;
+  private readonly comparison = new ComparisonPanel();
+  private readonly status = el("p", { id: "tool-status", "aria-live": "polite" });
+  private readonly shortcuts = shortcutsDialog();
+  /** The selected controls and targets, by id. */
+  private selected = new Set<string>();
   /** Milliseconds per refit-and-redraw, the latest last, at most DRAW_TIMES_KEPT (for the frame budget). */
   readonly drawTimes: number[] = [];
   /** The latest drag position not yet drawn; drawn once per animation frame. */
-  private pendingDrag: { id: string; frame: Frame; x: number; y: number } | undefined;
+  private pendingDrag: { id: string; frame: Frame; at: Pixel | MapCoord } | undefined;
+  private readonly onKeyDown = (e: KeyboardEvent) => this.onKey(e);
 
   /**
    * Opens the sample, or the project autosaved for it in `storage` (a saved project that cannot
    * be used is reported, and the sample opens instead).
    */
-  constructor(root: HTMLElement, sample: Sample, model: string, storage?: Storage) {
-    const fresh: Project = { model, controls: sample.controls, targets: sample.targets, kmPerUnit: sample.kmPerUnit };
+  constructor(root: HTMLElement, sample: Sample, storage?: Storage, samples: { choices: readonly SampleChoice[]; current: string; onChoose(id: string): void } | undefined = undefined) {
+    const fresh = sample.project;
     const key = autosaveKey(sample.name);
     const saved = storage ? loadSaved(storage, key) : undefined;
     this.history = new History<Project>(saved instanceof Error || saved === undefined ? fresh : saved);
     const h = this.history;
+    const start = h.current;
     this.toolbar = new Toolbar({
       onModel: (name) => h.run(`model ${name}`, setModel(name)),
-      onEnvelope: (on) => this.mapPane.setEnvelope(on),
+      onTool: (tool) => this.tools.use(tool),
+      onLayer: (name, on) => (name === "strip-frame" ? this.strip.setFrameShown(on) : this.mapPane.setLayer(name, on)),
       onUndo: () => h.undo(),
       onRedo: () => h.redo(),
       onReset: () => h.run("reset to the sample", (p) => (p === fresh ? p : fresh)),
+      onHelp: () => this.toggleHelp(),
+    });
+    this.stripSetup = new StripSetup({
+      onMirrored: (on) => h.run(on ? "mirror the film" : "unmirror the film", setFlightLine({ mirrored: on })),
+      onPixelSizes: (along, across) => h.run("set the pixel sizes", setFlightLine({ pixelAlong: along, pixelAcross: across })),
+      onClearK: () => h.run("let the model estimate k", setK(undefined)),
     });
     this.controlsTable = new ControlsTable({
-      onSelect: (id) => {
+      onSelect: (id, additive) => {
+        this.select(id, additive);
         this.strip.controls.centre(id);
         this.mapPane.controls.centre(id);
       },
       onEnable: (id, on) => h.run(`${on ? "enable" : "disable"} ${id}`, setEnabled(id, on)),
+      onRename: (id, name) => {
+        const why = renameProblem(h.current, id, name);
+        if (why) return why;
+        this.run(`rename ${id} to ${name.trim()}`, renameControl(id, name));
+        if (this.selected.delete(id)) this.selected.add(name.trim());
+        return undefined;
+      },
     });
-    this.comparison = new ComparisonPanel(sample.kmPerUnit);
-    const stripBox = el("div", { class: "unbend-pane", id: "strip-pane", "aria-label": "strip (S along track, t across, positive left of flight)" });
+    this.targetsTable = new TargetsTable({
+      onSelect: (id, additive) => this.select(id, additive),
+      onDescribe: (id, label, time) => this.run(`describe target ${id}`, describeTarget(id, label, time)),
+    });
+    const stripBox = el("div", { class: "unbend-pane", id: "strip-pane", "aria-label": "strip (image pixels; S along track, t across, positive left of flight)" });
     const mapBox = el("div", { class: "unbend-pane", id: "map-pane", "aria-label": "map (X east, Y north)" });
+    const picker = samples ? this.samplePicker(samples) : "";
+    const mapCaption = start.map.kind === "planar" ? `Map: X east, Y north, in ${start.map.units} (1 unit = ${Number(start.map.kmPerUnit.toPrecision(4))} km)` : "Map: lon/lat";
     root.replaceChildren(
-      el("header", {}, el("h1", {}, "unbend"), el("p", {}, `${sample.name}: drag a control on either pane; Ctrl+Z undoes.`), this.toolbar.element),
+      el("header", {}, el("h1", {}, "unbend"), picker, this.toolbar.element),
+      this.status,
       el("div", { class: "unbend-panes" },
-        el("figure", {}, el("figcaption", {}, "Strip frame: S along track, t across (positive left of flight)"), stripBox),
-        el("figure", {}, el("figcaption", {}, "Map: X east, Y north, 1/4 inch units; 20 km = 12.6 units"), mapBox)),
+        el("figure", {}, el("figcaption", {}, "Strip: image pixels; S along the flight line, t across (positive left of flight)"), stripBox, this.stripSetup.element),
+        el("figure", {}, el("figcaption", {}, mapCaption), mapBox)),
+      this.toolbar.layers,
       el("div", { class: "unbend-panels" },
         el("div", {}, this.controlsTable.element, this.targetsTable.element),
         this.diagnostics.element),
       this.comparison.element,
-      paperTables(sample),
+      ...(sample.paper ? [paperTables(sample.paper)] : []),
+      this.shortcuts,
     );
-    this.strip = new StripPane(stripBox, h.current,
-      (id, S, t) => this.drop(id, "strip", S, t), (id, S, t) => this.drag(id, "strip", S, t));
-    this.mapPane = new MapPane(mapBox, h.current,
-      (id, X, Y) => this.drop(id, "map", X, Y), (id, X, Y) => this.drag(id, "map", X, Y));
+    this.strip = new StripPane(stripBox, start, () => stripFrameOf(h.current),
+      (id, at) => this.drop(id, "strip", at), (id, at) => this.drag(id, "strip", at), (id, additive) => this.select(id, additive));
+    this.mapPane = new MapPane(mapBox, start,
+      (id, at) => this.drop(id, "map", at), (id, at) => this.drag(id, "map", at), (id, additive) => this.select(id, additive));
+    this.tools = new Tools({
+      project: () => h.current,
+      solution: () => this.lastGood,
+      run: (label, command) => this.run(label, command),
+      say: (text, problem) => this.say(text, problem),
+      toolChanged: (tool) => this.toolChanged(tool),
+      added: (_kind, id) => {
+        this.selected = new Set([id]);
+        this.draw(h.current, this.lastOutcome ?? { ok: false, message: "" });
+      },
+    }, this.strip, this.mapPane);
+    this.strip.map.on("click", (e) => {
+      if (this.tools.tool === "select") this.pickTarget(e.latlng);
+    });
     h.subscribe(() => this.update());
     if (storage) h.subscribe((p) => save(storage, key, p));
     if (saved instanceof Error) this.diagnostics.setNotice(`The autosaved project could not be used (${saved.message}); opened the sample instead.`);
     else if (saved) this.diagnostics.setNotice("Reopened your autosaved project; Reset to sample puts the sample back.");
-    document.addEventListener("keydown", (e) => this.onKey(e));
+    document.addEventListener("keydown", this.onKeyDown);
+    this.toolChanged("select");
+    this.say(TOOLS.select.hint);
     this.update();
   }
 
+  /** Remove the panes and listeners (before another project opens in the same page). */
+  destroy(): void {
+    document.removeEventListener("keydown", this.onKeyDown);
+    this.strip.map.remove();
+    this.mapPane.map.remove();
+  }
+
+  private samplePicker(samples: { choices: readonly SampleChoice[]; current: string; onChoose(id: string): void }): HTMLElement {
+    const select = el("select", { id: "sample", "aria-label": "sample" });
+    for (const c of samples.choices) select.append(el("option", { value: c.id }, c.name));
+    select.value = samples.current;
+    select.addEventListener("change", () => samples.onChoose(select.value));
+    return el("label", { class: "unbend-sample" }, "Sample ", select);
+  }
+
+  private lastOutcome: Outcome | undefined;
+
+  /** Run a command through the history (undoable, autosaved). */
+  run(label: string, command: Command): void {
+    this.history.run(label, command);
+  }
+
+  private say(text: string, problem = false): void {
+    this.status.textContent = text;
+    this.status.classList.toggle("unbend-error", problem);
+  }
+
+  private toolChanged(tool: ToolName): void {
+    for (const pane of [this.strip.map.getContainer(), this.mapPane.map.getContainer()]) {
+      for (const t of Object.keys(TOOLS)) pane.classList.toggle(`unbend-tool-${t}`, t === tool);
+    }
+    this.toolbar.render(this.history.current.model, tool, this.history.undoLabel, this.history.redoLabel);
+  }
+
+  private toggleHelp(): void {
+    if (this.shortcuts.open) this.shortcuts.close();
+    else this.shortcuts.showModal();
+  }
+
+  private select(id: string, additive: boolean): void {
+    if (additive) {
+      if (!this.selected.delete(id)) this.selected.add(id);
+    } else this.selected = new Set([id]);
+    if (this.lastOutcome) this.draw(this.history.current, this.lastOutcome);
+  }
+
+  /** In select mode a click on the strip selects the nearest target within reach, or clears the selection. */
+  private pickTarget(at: L.LatLng): void {
+    const m = this.strip.map, p = m.latLngToContainerPoint(at);
+    let best: string | undefined, bestD = PICK_RADIUS_PX;
+    for (const q of this.history.current.targets) {
+      const s = m.latLngToContainerPoint([-q.strip[1], q.strip[0]]);
+      const d = Math.hypot(s.x - p.x, s.y - p.y);
+      if (d <= bestD) {
+        bestD = d;
+        best = q.id;
+      }
+    }
+    if (best) this.select(best, false);
+    else if (this.selected.size) {
+      this.selected = new Set();
+      if (this.lastOutcome) this.draw(this.history.current, this.lastOutcome);
+    }
+  }
+
   private onKey(e: KeyboardEvent): void {
-    if (!(e.ctrlKey || e.metaKey) || e.altKey) return;
+    if (typing(e.target)) return;
     const key = e.key.toLowerCase();
-    if (key === "z" && !e.shiftKey) this.history.undo();
-    else if ((key === "z" && e.shiftKey) || key === "y") this.history.redo();
-    else return;
+    if (e.ctrlKey || e.metaKey) {
+      if (e.altKey) return;
+      if (key === "z" && !e.shiftKey) this.history.undo();
+      else if ((key === "z" && e.shiftKey) || key === "y") this.history.redo();
+      else return;
+      e.preventDefault();
+      return;
+    }
+    if (e.altKey) return;
+    if (e.key === "?") {
+      this.toggleHelp();
+    } else if (e.key === "Escape") {
+      if (this.shortcuts.open) return; // the dialog closes itself
+      if (!this.tools.cancel() && this.selected.size) {
+        this.selected = new Set();
+        if (this.lastOutcome) this.draw(this.history.current, this.lastOutcome);
+      }
+    } else if (e.key === "Enter" && this.tools.acceptPrediction()) {
+      // placed
+    } else if (e.key === "Delete" || e.key === "Backspace") {
+      if (!this.selected.size) return;
+      const ids = [...this.selected], p = this.history.current;
+      const controls = ids.filter((id) => p.controls.some((c) => c.id === id));
+      const targets = ids.filter((id) => p.targets.some((t) => t.id === id));
+      this.selected = new Set();
+      this.run(`delete ${ids.join(", ")}`, remove(controls, targets));
+      this.say(`Deleted ${ids.join(", ")}; Ctrl+Z brings ${ids.length > 1 ? "them" : "it"} back.`);
+    } else {
+      const tool = (Object.keys(TOOLS) as ToolName[]).find((t) => TOOLS[t].key === key);
+      if (!tool || e.shiftKey) return;
+      this.tools.use(tool);
+    }
     e.preventDefault();
   }
 
   /** A drop is a command: it goes on the undo stack, and the fit follows. */
-  private drop(id: string, frame: Frame, x: number, y: number): void {
+  private drop(id: string, frame: Frame, at: Pixel | MapCoord): void {
     this.pendingDrag = undefined;
-    this.history.run(`move ${id} on the ${frame}`, moveControl(id, frame, x, y));
+    this.run(`move ${id} on the ${frame}`, moveControl(id, frame, at));
   }
 
   /** While dragging, refit and redraw live (at most once a frame) without touching the history. */
-  private drag(id: string, frame: Frame, x: number, y: number): void {
+  private drag(id: string, frame: Frame, at: Pixel | MapCoord): void {
     const first = this.pendingDrag === undefined;
-    this.pendingDrag = { id, frame, x, y };
+    this.pendingDrag = { id, frame, at };
     if (!first) return;
     requestAnimationFrame(() => {
       const d = this.pendingDrag;
       if (!d) return; // dropped meanwhile: the command has drawn it
       this.pendingDrag = undefined;
       const started = performance.now();
-      const project = moveControl(d.id, d.frame, d.x, d.y)(this.history.current);
+      const project = moveControl(d.id, d.frame, d.at)(this.history.current);
       this.show(project, solve(project, true), started);
     });
   }
@@ -119,7 +276,7 @@ export class App {
     if (outcome.ok) this.lastGood = outcome.solution;
     this.show(project, outcome, started);
     // Every model refitted, and each again without each control: after an edit, not every frame.
-    this.comparison.render(project);
+    if (outcome.ok) this.comparison.render(outcome.solution);
   }
 
   /** Draw a project with its fit, or with the last good fit when this one was refused. */
@@ -130,12 +287,14 @@ export class App {
   }
 
   private draw(project: Project, outcome: Outcome): void {
+    this.lastOutcome = outcome;
     const solution = outcome.ok ? outcome.solution : this.lastGood;
     this.diagnostics.render(outcome);
-    this.toolbar.render(project.model, this.history.undoLabel, this.history.redoLabel);
-    this.strip.draw(project, solution);
-    this.mapPane.draw(project, solution);
-    this.controlsTable.render(project, solution);
-    this.targetsTable.render(solution);
+    this.toolbar.render(project.model, this.tools?.tool ?? "select", this.history.undoLabel, this.history.redoLabel);
+    this.stripSetup.render(project);
+    this.strip.draw(project, solution, this.selected);
+    this.mapPane.draw(project, solution, this.selected);
+    this.controlsTable.render(project, solution, this.selected);
+    this.targetsTable.render(solution, this.selected);
   }
 }

@@ -1,7 +1,7 @@
 import { compareModels, type ErrorSummary } from "../geometry";
 import { el } from "./dom";
 import { fixed } from "./format";
-import type { Project } from "./project";
+import type { Solution } from "./fitting";
 
 const km = (e: ErrorSummary | undefined, kmPerUnit: number) => (e ? `${fixed(e.rms * kmPerUnit, 2)} / ${fixed(e.max * kmPerUnit, 2)}` : "–");
 
@@ -14,7 +14,7 @@ export class ComparisonPanel {
   readonly element: HTMLElement;
   private readonly body = el("tbody");
 
-  constructor(private readonly kmPerUnit: number) {
+  constructor() {
     this.element = el(
       "section",
       { id: "comparison" },
@@ -29,15 +29,19 @@ export class ComparisonPanel {
     );
   }
 
-  render(project: Project): void {
-    const known = project.targets.flatMap((p) => (p.measured ? [{ S: p.S, t: p.t, X: p.measured.X, Y: p.measured.Y }] : []));
-    const rows = compareModels(project.controls, known).map((r) =>
+  /** Every model on the solution's controls and its targets with a truth. */
+  render(solution: Solution): void {
+    const { derived, truth } = solution;
+    const known = derived.controls.length === 0 ? [] : Array.from(derived.targetS, (S, i) => ({ S, t: derived.targetT[i]!, X: truth[2 * i]!, Y: truth[2 * i + 1]! }))
+      .filter((p) => Number.isFinite(p.X));
+    const kmPerUnit = derived.map.kmPerUnit;
+    const rows = compareModels(derived.controls, known).map((r) =>
       el(
         "tr",
         { "data-model": r.model },
         el("td", {}, r.model),
-        el("td", {}, r.refused ? "refused" : km(r.leaveOneOut, this.kmPerUnit)),
-        el("td", {}, r.refused ? "refused" : km(r.targets, this.kmPerUnit)),
+        el("td", {}, r.refused ? "refused" : km(r.leaveOneOut, kmPerUnit)),
+        el("td", {}, r.refused ? "refused" : km(r.targets, kmPerUnit)),
         el("td", {}, r.refused ?? r.warnings.join(" ")),
       ),
     );

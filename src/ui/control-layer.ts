@@ -1,15 +1,18 @@
 import L from "leaflet";
-import type { Control } from "../geometry";
-import type { Frame } from "./project";
-import { controlMarker, ll } from "./pane";
+import type { ControlPair } from "../state";
+import { controlMarker } from "./pane";
 
 /** Screen pixels an arrow key moves a focused control marker, and with Shift. */
 const KEY_STEP_PX = 1;
 const KEY_STEP_PX_LARGE = 10;
 const ARROWS: Readonly<Record<string, readonly [number, number]>> = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, -1], ArrowDown: [0, 1] };
 
-/** Where a control sits in a frame: (S, t) on the strip, (X, Y) on the map. */
-const position = (c: Control, frame: Frame): [number, number] => (frame === "strip" ? [c.S, c.t] : [c.X, c.Y]);
+/** How a pane places a control, and what it calls itself in a marker's name. */
+export interface Placement {
+  /** "strip" or "map", for the markers' accessible names. */
+  readonly where: string;
+  at(c: ControlPair): L.LatLng;
+}
 
 /**
  * The draggable control markers of one pane, kept by id. sync() moves existing markers rather
@@ -18,34 +21,38 @@ const position = (c: Control, frame: Frame): [number, number] => (frame === "str
 export class ControlLayer {
   private readonly markers = new Map<string, L.Marker>();
   private readonly group = L.layerGroup();
+  private selected = new Set<string>();
 
   constructor(
     private readonly map: L.Map,
-    private readonly frame: Frame,
-    private readonly onDrop: (id: string, x: number, y: number) => void,
-    private readonly onDrag?: (id: string, x: number, y: number) => void,
+    private readonly place: Placement,
+    private readonly onDrop: (id: string, at: L.LatLng) => void,
+    private readonly onDrag?: (id: string, at: L.LatLng) => void,
+    private readonly onClick?: (id: string, additive: boolean) => void,
   ) {
     this.group.addTo(map);
   }
 
-  sync(controls: readonly Control[]): void {
+  sync(controls: readonly ControlPair[], selected: ReadonlySet<string> = this.selected): void {
+    this.selected = new Set(selected);
     const seen = new Set<string>();
     for (const c of controls) {
       seen.add(c.id);
-      const [x, y] = position(c, this.frame);
       let m = this.markers.get(c.id);
       if (!m) {
-        const where = this.frame === "strip" ? "strip" : "map";
-        m = controlMarker(ll(x, y), `control ${c.id} on the ${where}`, c.id,
-          (nx, ny) => this.onDrop(c.id, nx, ny),
-          this.onDrag ? (nx, ny) => this.onDrag!(c.id, nx, ny) : undefined);
+        m = controlMarker(this.place.at(c), `control ${c.id} on the ${this.place.where}`, c.id,
+          (at) => this.onDrop(c.id, at),
+          this.onDrag ? (at) => this.onDrag!(c.id, at) : undefined);
+        m.on("click", (e: L.LeafletMouseEvent) => this.onClick?.(c.id, e.originalEvent.shiftKey));
         this.markers.set(c.id, m);
         this.group.addLayer(m);
         this.keyboard(c.id, m);
       } else {
-        m.setLatLng(ll(x, y));
+        m.setLatLng(this.place.at(c));
       }
-      m.getElement()?.classList.toggle("unbend-disabled", c.enabled === false);
+      const node = m.getElement();
+      node?.classList.toggle("unbend-disabled", !c.enabled);
+      node?.classList.toggle("unbend-selected", this.selected.has(c.id));
     }
     for (const [id, m] of this.markers) {
       if (!seen.has(id)) {
@@ -55,7 +62,7 @@ export class ControlLayer {
     }
   }
 
-  /** Arrow keys on a focused marker move it by a pixel (ten with Shift), each press a drop. */
+  /** Arrow keys on a focused marker move it by a screen pixel (ten with Shift), each press a drop. */
   private keyboard(id: string, m: L.Marker): void {
     m.getElement()?.addEventListener("keydown", (e) => {
       const step = e.shiftKey ? KEY_STEP_PX_LARGE : KEY_STEP_PX;
@@ -65,8 +72,7 @@ export class ControlLayer {
       e.stopPropagation();
       // project/unproject, not latLngToContainerPoint: that rounds to whole pixels.
       const z = this.map.getZoom();
-      const q = this.map.unproject(this.map.project(m.getLatLng(), z).add(L.point(d[0] * step, d[1] * step)), z);
-      this.onDrop(id, q.lng, q.lat);
+      this.onDrop(id, this.map.unproject(this.map.project(m.getLatLng(), z).add(L.point(d[0] * step, d[1] * step)), z));
     });
   }
 

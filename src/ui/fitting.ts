@@ -1,15 +1,18 @@
 import { envelope, fitModel, type Envelope, type FlightpathOptions, type Transform } from "../geometry";
+import { derive, type Derived, type Project } from "../state";
 import { FAST_POINTS } from "./limits";
-import type { Project } from "./project";
-import type { Target } from "./sample";
 
 /** A project's fit and everything drawn from it, computed once per change. */
 export interface Solution {
   readonly project: Project;
+  /** The project's frames and its controls in S, t and planar X, Y. */
+  readonly derived: Derived;
   readonly fit: Transform;
-  /** Each target's map position, interleaved X, Y, in project.targets order. */
+  /** Each target's planar map position, interleaved X, Y, in project.targets order. */
   readonly targets: Float64Array;
   readonly flags: Uint8Array;
+  /** Each target's true position in the planar frame, interleaved (NaN where it has none). */
+  readonly truth: Float64Array;
   /** The flight path point (t = 0) at each target's S, interleaved: the foot of its beam. Left out above FAST_POINTS targets, where they are not drawn. */
   readonly feet: Float64Array | undefined;
   /** The fitted flight path (t = 0) and the envelope-of-circles construction. */
@@ -18,16 +21,33 @@ export interface Solution {
 
 export type Outcome = { readonly ok: true; readonly solution: Solution } | { readonly ok: false; readonly message: string };
 
-/** The targets' S and t as flat arrays, built once per targets array (a drag moves controls, not targets). */
-const stripArrays = new WeakMap<readonly Target[], { S: Float64Array; t: Float64Array; zero: Float64Array }>();
+/**
+ * What does not change while a control is dragged, kept per targets array: the targets' S, t
+ * and truth. Keyed by the targets and checked against the frames' inputs.
+ */
+interface Cached {
+  readonly line: Project["strip"]["line"];
+  readonly map: Project["map"];
+  readonly controls: Project["controls"] | undefined;
+  readonly derivedTargets: { S: Float64Array; t: Float64Array; zero: Float64Array; truth: Float64Array };
+}
+const cache = new WeakMap<Project["targets"], Cached>();
 
-function targetArrays(targets: readonly Target[]) {
-  let a = stripArrays.get(targets);
-  if (!a) {
-    a = { S: Float64Array.from(targets, (p) => p.S), t: Float64Array.from(targets, (p) => p.t), zero: new Float64Array(targets.length) };
-    stripArrays.set(targets, a);
-  }
-  return a;
+function targetsOf(project: Project, derived: Derived): Cached["derivedTargets"] {
+  const c = cache.get(project.targets);
+  // A geographic map without a named CRS projects about the controls: truth moves with them.
+  const local = project.map.kind === "geographic" && project.map.crs.trim() === "";
+  if (c && c.line === project.strip.line && c.map === project.map && (!local || c.controls === project.controls)) return c.derivedTargets;
+  const n = project.targets.length, truth = new Float64Array(2 * n).fill(NaN);
+  project.targets.forEach((q, i) => {
+    if (!q.truth) return;
+    const [X, Y] = derived.map.toPlanar(q.truth);
+    truth[2 * i] = X;
+    truth[2 * i + 1] = Y;
+  });
+  const d = { S: derived.targetS, t: derived.targetT, zero: new Float64Array(n), truth };
+  cache.set(project.targets, { line: project.strip.line, map: project.map, controls: project.controls, derivedTargets: d });
+  return d;
 }
 
 /**
@@ -37,10 +57,11 @@ function targetArrays(targets: readonly Target[]) {
  */
 export function solve(project: Project, live = false): Outcome {
   try {
-    const options: FlightpathOptions = live ? { skipLeaveOneOut: true } : {};
-    const fit = fitModel(project.model, project.controls, options);
+    const derived = derive(project);
+    const options: FlightpathOptions = { ...(live ? { skipLeaveOneOut: true } : {}), ...(project.k !== undefined ? { k: project.k } : {}) };
+    const fit = fitModel(project.model, derived.controls, options);
     const n = project.targets.length;
-    const { S, t, zero } = targetArrays(project.targets);
+    const { S, t, zero, truth } = targetsOf(project, derived);
     const X = new Float64Array(n), Y = new Float64Array(n), flags = new Uint8Array(n);
     fit.toMapInto(S, t, X, Y, flags);
     const targets = interleave(X, Y);
@@ -49,7 +70,7 @@ export function solve(project: Project, live = false): Outcome {
       fit.toMapInto(S, zero, X, Y);
       feet = interleave(X, Y);
     }
-    return { ok: true, solution: { project, fit, targets, flags, feet, envelope: envelope(fit, project.controls) } };
+    return { ok: true, solution: { project, derived, fit, targets, flags, truth, feet, envelope: envelope(fit, derived.controls) } };
   } catch (e) {
     return { ok: false, message: e instanceof Error ? e.message : String(e) };
   }
@@ -64,7 +85,7 @@ function interleave(X: Float64Array, Y: Float64Array): Float64Array {
   return out;
 }
 
-/** Per-control residual and leave-one-out error, where the model reports them. */
+/** Per-control residual and leave-one-out error (planar map units), where the model reports them. */
 export interface ControlQuality {
   readonly residual: number;
   readonly leaveOneOut: number;
@@ -84,7 +105,7 @@ export function controlQuality(solution: Solution): Map<string, ControlQuality> 
       }
     }
   }
-  for (const c of solution.project.controls) {
+  for (const c of solution.derived.controls) {
     if (out.has(c.id)) continue;
     const q = solution.fit.toMap(c.S, c.t);
     out.set(c.id, { residual: Math.hypot(q.X - c.X, q.Y - c.Y), leaveOneOut: NaN });

@@ -1,22 +1,36 @@
 import "./style.css";
-import { DEFAULT_MODEL } from "../geometry";
-import { App } from "./app";
+import { App, type SampleChoice } from "./app";
 import { el } from "./dom";
-import { readLing1978 } from "./sample";
+import { readLing1978, readSampleProject, type Sample } from "./sample";
 
-const SAMPLE = "samples/ling1978-table1.csv";
+/** The bundled samples: where each is and how it is read. */
+const SAMPLES: readonly (SampleChoice & { url: string; read(text: string): Sample })[] = [
+  { id: "ling1978", name: "Ling 1978, Alaska", url: "samples/ling1978-table1.csv", read: (t) => readLing1978(t) },
+  { id: "chukchi", name: "Synthetic Chukchi strip", url: "samples/chukchi/project.json", read: (t) => readSampleProject(t) },
+];
 
 async function start(): Promise<void> {
   const root = document.getElementById("app")!;
-  root.textContent = "Loading the Ling 1978 sample…";
+  const wanted = new URLSearchParams(window.location.search).get("sample");
+  const choice = SAMPLES.find((s) => s.id === wanted) ?? SAMPLES[0]!;
+  root.textContent = `Loading the sample "${choice.name}"…`;
   try {
-    const res = await fetch(SAMPLE);
-    if (!res.ok) throw new Error(`${SAMPLE}: HTTP ${res.status}`);
-    const app = new App(root, readLing1978(await res.text()), DEFAULT_MODEL, window.localStorage);
+    const res = await fetch(choice.url);
+    if (!res.ok) throw new Error(`${choice.url}: HTTP ${res.status}`);
+    const sample = choice.read(await res.text());
+    const app = new App(root, sample, window.localStorage, {
+      choices: SAMPLES,
+      current: choice.id,
+      onChoose: (id) => {
+        const url = new URL(window.location.href);
+        url.searchParams.set("sample", id);
+        window.location.assign(url);
+      },
+    });
     // For the browser tests and the console: the project history, read-only by convention.
     (window as unknown as { unbend?: App }).unbend = app;
   } catch (e) {
-    root.replaceChildren(el("p", { role: "alert" }, `Could not open the sample: ${e instanceof Error ? e.message : String(e)}`));
+    root.replaceChildren(el("p", { role: "alert" }, `Could not open the sample "${choice.name}": ${e instanceof Error ? e.message : String(e)}`));
   }
 }
 

@@ -18,10 +18,10 @@ export function simpleMap(container: HTMLElement): L.Map {
 }
 
 /**
- * Where the pointer is, in the pane's own frame ("S 12.345, t -3.210"), bottom left; blank when
- * the pointer leaves. Text through textContent.
+ * Where the pointer is, in the pane's own frame (as `format` writes it), bottom left; blank
+ * when the pointer leaves. Text through textContent.
  */
-export function coordinateReadout(map: L.Map, xName: string, yName: string): HTMLElement {
+export function coordinateReadout(map: L.Map, format: (at: L.LatLng) => string): HTMLElement {
   const box = document.createElement("div");
   box.className = "unbend-readout";
   box.setAttribute("aria-live", "off");
@@ -29,7 +29,7 @@ export function coordinateReadout(map: L.Map, xName: string, yName: string): HTM
   control.onAdd = () => box;
   control.addTo(map);
   map.on("mousemove", (e: L.LeafletMouseEvent) => {
-    box.textContent = `${xName} ${e.latlng.lng.toFixed(3)}, ${yName} ${e.latlng.lat.toFixed(3)}`;
+    box.textContent = format(e.latlng);
   });
   map.on("mouseout", () => {
     box.textContent = "";
@@ -87,9 +87,9 @@ export function label(at: L.LatLng, text: string, className: string): L.Marker {
 
 /**
  * A draggable control marker with an accessible name (title, role=button). `onDrop` gets the
- * new planar position when the drag ends.
+ * new position when the drag ends, `onDrag` while it moves.
  */
-export function controlMarker(at: L.LatLng, title: string, text: string, onDrop: (x: number, y: number) => void, onDrag?: (x: number, y: number) => void): L.Marker {
+export function controlMarker(at: L.LatLng, title: string, text: string, onDrop: (at: L.LatLng) => void, onDrag?: (at: L.LatLng) => void): L.Marker {
   const span = document.createElement("span");
   span.textContent = text;
   // The title names the button; the letter inside is only what the eye reads.
@@ -100,15 +100,7 @@ export function controlMarker(at: L.LatLng, title: string, text: string, onDrop:
     draggable: true,
     autoPan: false,
   });
-  m.on("dragend", () => {
-    const p = m.getLatLng();
-    onDrop(p.lng, p.lat);
-  });
-  if (onDrag) {
-    m.on("drag", () => {
-      const p = m.getLatLng();
-      onDrag(p.lng, p.lat);
-    });
-  }
+  m.on("dragend", () => onDrop(m.getLatLng()));
+  if (onDrag) m.on("drag", () => onDrag(m.getLatLng()));
   return m;
 }

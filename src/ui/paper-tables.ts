@@ -6,8 +6,8 @@ const f2 = (x: number) => x.toFixed(2);
 const pair = (x: number, y: number) => `(${f2(x)}, ${f2(y)})`;
 
 /** The paper's Table 1 and Table 2, computed from the sample's controls as published (k = 1). */
-export function paperTables(sample: Sample, k = 1): HTMLElement {
-  const { controls, paper, kmPerUnit } = sample;
+export function paperTables(paperData: NonNullable<Sample["paper"]>, k = 1): HTMLElement {
+  const { controls, rows: paper, kmPerUnit } = paperData;
   const ling = fitLing1978(controls, { k });
   const sim = fitSimilarity2(controls);
   const t1 = paper.map((p) => {

@@ -1,13 +1,7 @@
 import type { Control } from "../geometry";
 import { parseCsv, parseNumber } from "../io";
-
-/** A strip point to project, with its measured map position where the sample has one. */
-export interface Target {
-  readonly id: string;
-  readonly S: number;
-  readonly t: number;
-  readonly measured?: { readonly X: number; readonly Y: number };
-}
+import { readProject, type Project } from "../state";
+import { IDENTITY_LINE } from "../strip";
 
 /** One test row of the paper's Table 1 with its published columns (6) and Table 2 (4). */
 export interface PaperRow {
@@ -20,19 +14,24 @@ export interface PaperRow {
   readonly lin: readonly [number, number];
 }
 
-/** A bundled sample: controls, targets, the map's km per unit, and the paper's columns. */
+/** A bundled sample: the project it opens, and for the paper's sample its published columns. */
 export interface Sample {
   readonly name: string;
-  readonly controls: readonly Control[];
-  readonly targets: readonly Target[];
-  readonly kmPerUnit: number;
-  readonly paper: readonly PaperRow[];
+  readonly project: Project;
+  /** The paper's controls and test rows as published (the Ling sample only). */
+  readonly paper?: { readonly controls: readonly Control[]; readonly rows: readonly PaperRow[]; readonly kmPerUnit: number };
 }
 
 /** km per map unit on the paper's map: 20 km = 12.6 units (Table 1 note). */
 export const LING1978_KM_PER_UNIT = 20 / 12.6;
 
-/** Parse public/samples/ling1978-table1.csv (role,id,S,t,X,Y,calcX,calcY,linX,linY). */
+export const LING1978_NAME = "Ling 1978, Alaska";
+
+/**
+ * Parse public/samples/ling1978-table1.csv (role,id,S,t,X,Y,calcX,calcY,linX,linY) into a
+ * project with no strip image: the strip's "pixels" are the paper's S and t (col = S, row = -t,
+ * so t is up as the paper draws it), the map planar in quarter inches.
+ */
 export function readLing1978(text: string, file = "ling1978-table1.csv"): Sample {
   const csv = parseCsv(text, file);
   const col = (name: string) => csv.header.indexOf(name);
@@ -48,11 +47,25 @@ export function readLing1978(text: string, file = "ling1978-table1.csv"): Sample
     };
   });
   const tests = rows.filter((r) => r.role === "test");
-  return {
-    name: "Ling 1978, Alaska",
-    controls: rows.filter((r) => r.role === "control").map(({ id, S, t, X, Y }) => ({ id, S, t, X, Y, enabled: true })),
-    targets: tests.map(({ id, S, t, X, Y }) => ({ id, S, t, measured: { X, Y } })),
-    kmPerUnit: LING1978_KM_PER_UNIT,
-    paper: tests.map(({ id, S, t, X, Y, paper, lin }) => ({ id, S, t, X, Y, paper, lin })),
+  const controls = rows.filter((r) => r.role === "control").map(({ id, S, t, X, Y }): Control => ({ id, S, t, X, Y, enabled: true }));
+  const project: Project = {
+    name: LING1978_NAME,
+    model: "flightpath",
+    strip: { line: IDENTITY_LINE },
+    map: { kind: "planar", kmPerUnit: LING1978_KM_PER_UNIT, units: "1/4 inch" },
+    // 0 - t, not -t: a row of -0 would print as "-0".
+    controls: controls.map((c) => ({ id: c.id, strip: [c.S, 0 - c.t], map: [c.X, c.Y], enabled: true })),
+    targets: tests.map(({ id, S, t, X, Y }) => ({ id, label: `test point ${id}`, strip: [S, 0 - t], truth: [X, Y] })),
   };
+  return {
+    name: LING1978_NAME,
+    project,
+    paper: { controls, rows: tests.map(({ id, S, t, X, Y, paper, lin }) => ({ id, S, t, X, Y, paper, lin })), kmPerUnit: LING1978_KM_PER_UNIT },
+  };
+}
+
+/** A sample shipped as a project file (the Chukchi strip). */
+export function readSampleProject(text: string): Sample {
+  const project = readProject(text);
+  return { name: project.name, project };
 }

@@ -1,47 +1,49 @@
 import { readFileSync } from "node:fs";
 import { describe, expect, it } from "vitest";
-import { DEFAULT_MODEL } from "../../src/geometry";
 import { controlQuality, solve } from "../../src/ui/fitting";
-import { History } from "../../src/ui/history";
-import { moveControl, setEnabled, setModel, type Project } from "../../src/ui/project";
+import { History, moveControl, setEnabled, setModel } from "../../src/state";
 import { readLing1978 } from "../../src/ui/sample";
+import { errorEstimates } from "../../src/ui/tables";
 
 const sample = readLing1978(readFileSync(new URL("../../public/samples/ling1978-table1.csv", import.meta.url), "utf8"));
-const project: Project = { model: DEFAULT_MODEL, controls: sample.controls, targets: sample.targets, kmPerUnit: sample.kmPerUnit };
+const project = sample.project;
+const paper = sample.paper!;
 
 describe("the Ling 1978 sample", () => {
-  it("has controls A-E and five test points with the paper's column (6)", () => {
-    expect(sample.controls.map((c) => c.id)).toEqual(["A", "B", "C", "D", "E"]);
-    expect(sample.targets).toHaveLength(5);
-    expect(sample.paper[0]!.paper).toEqual([6.42, 7.81]);
-    expect(sample.kmPerUnit).toBeCloseTo(20 / 12.6, 12);
+  it("has controls A-E and five test points with the paper's column (6), the strip's rows = -t", () => {
+    expect(project.controls.map((c) => c.id)).toEqual(["A", "B", "C", "D", "E"]);
+    expect(project.targets).toHaveLength(5);
+    expect(paper.rows[0]!.paper).toEqual([6.42, 7.81]);
+    expect(paper.kmPerUnit).toBeCloseTo(20 / 12.6, 12);
+    // Test point 1 is at S = 4.6, t = 7.8 in Table 1: pixel col 4.6, row -7.8.
+    expect(project.targets[0]!.strip).toEqual([4.6, -7.8]);
   });
 });
 
 describe("project commands", () => {
   it("move a control in the strip or the map frame only", () => {
-    const p = moveControl("C", "strip", 31, 0.5)(project);
-    expect(p.controls[2]).toMatchObject({ id: "C", S: 31, t: 0.5, X: 41.7, Y: 0.4 });
-    const q = moveControl("C", "map", 42, 1)(project);
-    expect(q.controls[2]).toMatchObject({ S: 30.6, t: 0, X: 42, Y: 1 });
-    expect(project.controls[2]).toMatchObject({ S: 30.6, X: 41.7 }); // the original is untouched
-    expect(moveControl("Z", "map", 0, 0)(project)).toBe(project);
+    const p = moveControl("C", "strip", [31, -0.5])(project);
+    expect(p.controls[2]).toMatchObject({ id: "C", strip: [31, -0.5], map: [41.7, 0.4] });
+    const q = moveControl("C", "map", [42, 1])(project);
+    expect(q.controls[2]).toMatchObject({ strip: [30.6, 0], map: [42, 1] });
+    expect(project.controls[2]).toMatchObject({ strip: [30.6, 0], map: [41.7, 0.4] }); // the original is untouched
+    expect(moveControl("Z", "map", [0, 0])(project)).toBe(project);
   });
 
   it("enable, disable and choose a model; no-ops return the same project", () => {
     expect(setEnabled("B", true)(project)).toBe(project);
     expect(setEnabled("B", false)(project).controls[1]!.enabled).toBe(false);
     expect(setModel("ling1978")(project).model).toBe("ling1978");
-    expect(setModel(DEFAULT_MODEL)(project)).toBe(project);
+    expect(setModel("flightpath")(project)).toBe(project);
     expect(setModel("no-such-model")(project)).toBe(project);
   });
 });
 
 describe("solve", () => {
-  it("ling1978 reproduces the paper's column (6) within 0.014", () => {
+  it("ling1978 reproduces the paper's column (6) within 0.014 through the pixel frame", () => {
     const out = solve(setModel("ling1978")(project));
     if (!out.ok) throw new Error(out.message);
-    sample.paper.forEach((p, i) => {
+    paper.rows.forEach((p, i) => {
       expect({ X: out.solution.targets[2 * i]!, Y: out.solution.targets[2 * i + 1]! }).toBeNearPoint({ X: p.paper[0], Y: p.paper[1] }, 0.014);
     });
   });
@@ -55,7 +57,7 @@ describe("solve", () => {
   it("undo after a move gives back bit-identical projections", () => {
     const h = new History(project);
     const before = solve(h.current);
-    h.run("move", moveControl("C", "map", 41.7, 2));
+    h.run("move", moveControl("C", "map", [41.7, 2]));
     const moved = solve(h.current);
     h.undo();
     const after = solve(h.current);
@@ -75,5 +77,24 @@ describe("solve", () => {
     expect(r.get("A")!.residual).toBeLessThan(1e-9); // similarity2 passes through the first and last
     expect(r.get("C")!.residual).toBeGreaterThan(0.01);
     expect(Number.isNaN(r.get("C")!.leaveOneOut)).toBe(true);
+  });
+
+  it("estimates each target's error from the neighbouring controls' leave-one-out errors", () => {
+    const fp = solve(project);
+    if (!fp.ok) throw new Error(fp.message);
+    const q = controlQuality(fp.solution);
+    const est = errorEstimates(fp.solution);
+    const c = fp.solution.derived.controls;
+    // Test point 1 (S = 4.6) lies between A (S = 0) and B (S = 13.4).
+    const a = q.get("A")!.leaveOneOut, b = q.get("B")!.leaveOneOut;
+    const u = (4.6 - c[0]!.S) / (c[1]!.S - c[0]!.S);
+    expect(est[0]).toBeCloseTo(a + u * (b - a), 12);
+  });
+
+  it("measures truth errors against the targets' measured positions (Table 1) in km", () => {
+    const out = solve(setModel("ling1978")(project));
+    if (!out.ok) throw new Error(out.message);
+    // Table 1's measured position of test point 1 is (6.8, 7.7).
+    expect([out.solution.truth[0], out.solution.truth[1]]).toEqual([6.8, 7.7]);
   });
 });

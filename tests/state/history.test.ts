@@ -1,5 +1,5 @@
 import { describe, expect, it } from "vitest";
-import { History } from "../../src/ui/history";
+import { History } from "../../src/state/history";
 
 describe("History", () => {
   it("undoes and redoes to the exact snapshots, and a new command clears redo", () => {

@@ -116,18 +116,28 @@ export interface Derived {
   readonly targetT: Float64Array;
 }
 
-export function derive(p: Project): Derived {
+/** The frames and the controls, without the targets (cheap: what a drag recomputes). */
+export function deriveFrames(p: Project): Omit<Derived, "targetS" | "targetT"> {
   const strip = stripFrameOf(p), map = mapFrameOf(p);
   const controls = p.controls.map((c): Control => {
     const [S, t] = strip.toST(c.strip[0], c.strip[1]);
     const [X, Y] = map.toPlanar(c.map);
     return { id: c.id, S, t, X, Y, enabled: c.enabled };
   });
-  const n = p.targets.length, targetS = new Float64Array(n), targetT = new Float64Array(n);
-  p.targets.forEach((q, i) => {
-    const [S, t] = strip.toST(q.strip[0], q.strip[1]);
-    targetS[i] = S;
-    targetT[i] = t;
+  return { strip, map, controls };
+}
+
+/** The targets' S and t through a strip frame. */
+export function targetsST(targets: readonly Target[], strip: StripFrame): { S: Float64Array; t: Float64Array } {
+  const n = targets.length, S = new Float64Array(n), t = new Float64Array(n);
+  targets.forEach((q, i) => {
+    [S[i], t[i]] = strip.toST(q.strip[0], q.strip[1]);
   });
-  return { strip, map, controls, targetS, targetT };
+  return { S, t };
+}
+
+export function derive(p: Project): Derived {
+  const frames = deriveFrames(p);
+  const { S, t } = targetsST(p.targets, frames.strip);
+  return { ...frames, targetS: S, targetT: t };
 }

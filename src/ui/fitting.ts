@@ -1,5 +1,5 @@
 import { envelope, fitModel, type Envelope, type FlightpathOptions, type Transform } from "../geometry";
-import { derive, type Derived, type Project } from "../state";
+import { deriveFrames, targetsST, type Derived, type Project } from "../state";
 import { FAST_POINTS } from "./limits";
 
 /** A project's fit and everything drawn from it, computed once per change. */
@@ -33,7 +33,7 @@ interface Cached {
 }
 const cache = new WeakMap<Project["targets"], Cached>();
 
-function targetsOf(project: Project, derived: Derived): Cached["derivedTargets"] {
+function targetsOf(project: Project, derived: Omit<Derived, "targetS" | "targetT">): Cached["derivedTargets"] {
   const c = cache.get(project.targets);
   // A geographic map without a named CRS projects about the controls: truth moves with them.
   const local = project.map.kind === "geographic" && project.map.crs.trim() === "";
@@ -45,7 +45,8 @@ function targetsOf(project: Project, derived: Derived): Cached["derivedTargets"]
     truth[2 * i] = X;
     truth[2 * i + 1] = Y;
   });
-  const d = { S: derived.targetS, t: derived.targetT, zero: new Float64Array(n), truth };
+  const { S, t } = targetsST(project.targets, derived.strip);
+  const d = { S, t, zero: new Float64Array(n), truth };
   cache.set(project.targets, { line: project.strip.line, map: project.map, controls: project.controls, derivedTargets: d });
   return d;
 }
@@ -57,11 +58,12 @@ function targetsOf(project: Project, derived: Derived): Cached["derivedTargets"]
  */
 export function solve(project: Project, live = false): Outcome {
   try {
-    const derived = derive(project);
+    const frames = deriveFrames(project);
     const options: FlightpathOptions = { ...(live ? { skipLeaveOneOut: true } : {}), ...(project.k !== undefined ? { k: project.k } : {}) };
-    const fit = fitModel(project.model, derived.controls, options);
+    const fit = fitModel(project.model, frames.controls, options);
     const n = project.targets.length;
-    const { S, t, zero, truth } = targetsOf(project, derived);
+    const { S, t, zero, truth } = targetsOf(project, frames);
+    const derived: Derived = { ...frames, targetS: S, targetT: t };
     const X = new Float64Array(n), Y = new Float64Array(n), flags = new Uint8Array(n);
     fit.toMapInto(S, t, X, Y, flags);
     const targets = interleave(X, Y);

@@ -49,6 +49,8 @@ export class MapPane {
   private readonly envelopeLayer = L.layerGroup();
   private readonly residualLayer = L.layerGroup();
   private readonly envelopeRenderer: L.Renderer;
+  /** The few lines drawn for checking (path, control line, residuals) as SVG, so they can be inspected. */
+  private readonly checkRenderer = L.svg();
   /** Layers a tool draws while it works (a predicted counterpart, a pending control). */
   readonly overlay = L.layerGroup();
   readonly box: Box;
@@ -154,9 +156,9 @@ export class MapPane {
     if (this.shown.path) {
       const tLine = enabled.reduce((s, c) => s + c.t, 0) / Math.max(1, enabled.length);
       const nodes = [...new Set([...enabled.map((c) => c.S), ...fit.range])];
-      this.fitted.addLayer(L.polyline(line(envelope.path), { color: "#0b6bcb", weight: 2, interactive: false, className: "unbend-path" }));
+      this.fitted.addLayer(L.polyline(line(envelope.path), { renderer: this.checkRenderer, color: "#0b6bcb", weight: 2, interactive: false, className: "unbend-path" }));
       if (Math.abs(tLine) > 0) {
-        this.fitted.addLayer(L.polyline(line(samplePath(fit, nodes, tLine)), { color: "#6e7781", weight: 1.5, dashArray: "6 4", interactive: false }));
+        this.fitted.addLayer(L.polyline(line(samplePath(fit, nodes, tLine)), { renderer: this.checkRenderer, color: "#6e7781", weight: 1.5, dashArray: "6 4", interactive: false, className: "unbend-control-line" }));
       }
     }
     const showNormals = this.shown.normals && solution.feet !== undefined;
@@ -192,7 +194,7 @@ export class MapPane {
     const width = Math.abs(b.getEast() - b.getWest());
     const raw = (RESIDUAL_SHARE * width) / largest;
     const scale = 10 ** Math.floor(Math.log10(raw));
-    const style = { color: "#cf222e", weight: 2, interactive: false, className: "unbend-residual" };
+    const style = { renderer: this.checkRenderer, color: "#cf222e", weight: 2, interactive: false, className: "unbend-residual" };
     for (const { c, dx, dy } of vectors) {
       this.residualLayer.addLayer(L.polyline([this.toLatLng(c.X, c.Y), this.toLatLng(c.X + dx * scale, c.Y + dy * scale)], style));
     }

@@ -135,15 +135,15 @@ export interface TargetsTableHandlers {
  * A rough error for each target from the controls' leave-one-out errors: interpolated in S
  * between the neighbouring enabled controls, the end control's beyond the ends. Planar units.
  */
-export function errorEstimates(solution: Solution): Float64Array {
+export function errorEstimates(solution: Solution, limit = Infinity): Float64Array {
   const quality = controlQuality(solution);
   const nodes = solution.derived.controls
     .filter((c) => c.enabled !== false && Number.isFinite(quality.get(c.id)?.leaveOneOut))
     .map((c) => ({ S: c.S, e: quality.get(c.id)!.leaveOneOut }))
     .sort((a, b) => a.S - b.S);
-  const S = solution.derived.targetS, out = new Float64Array(S.length).fill(NaN);
+  const S = solution.derived.targetS, out = new Float64Array(Math.min(S.length, limit)).fill(NaN);
   if (nodes.length === 0) return out;
-  for (let i = 0; i < S.length; i++) {
+  for (let i = 0; i < out.length; i++) {
     const s = S[i]!;
     let j = 0;
     while (j < nodes.length && nodes[j]!.S < s) j++;
@@ -175,7 +175,7 @@ export class TargetsTable {
   }
 
   /** The targets the rows were built for, and the cells that change with the fit. */
-  private built: { targets: Project["targets"]; geo: boolean } | undefined;
+  private built: { targets: Project["targets"]; geo: boolean; line: Project["strip"]["line"] } | undefined;
   private cells: HTMLTableCellElement[][] = [];
 
   private header(geo: boolean): void {
@@ -192,7 +192,7 @@ export class TargetsTable {
     const geo = geographic(project);
     this.header(geo);
     const km = derived.map.kmPerUnit;
-    const estimate = errorEstimates(solution);
+    const estimate = errorEstimates(solution, TARGET_ROWS);
     const computed = (i: number): string[] => {
       const X = targets[2 * i]!, Y = targets[2 * i + 1]!;
       const tx = truth[2 * i]!, ty = truth[2 * i + 1]!;
@@ -200,7 +200,7 @@ export class TargetsTable {
       return [coord(X), coord(Y), ...(lonlat ? [degrees(lonlat[0]), degrees(lonlat[1])] : []), fixed(estimate[i]! * km, 2),
         fixed(Math.hypot(X - tx, Y - ty) * km, 2)];
     };
-    if (this.built?.targets === project.targets && this.built.geo === geo) {
+    if (this.built?.targets === project.targets && this.built.geo === geo && this.built.line === project.strip.line) {
       // Same targets, new fit (a drag): rewrite only the computed cells.
       this.cells.forEach((row, i) => {
         computed(i).forEach((v, j) => (row[j]!.textContent = v));
@@ -209,7 +209,7 @@ export class TargetsTable {
       });
       return;
     }
-    this.built = { targets: project.targets, geo };
+    this.built = { targets: project.targets, geo, line: project.strip.line };
     this.cells = [];
     const n = project.targets.length;
     this.caption.textContent = n > TARGET_ROWS ? `Targets projected onto the map (the first ${TARGET_ROWS} of ${n})` : "Targets projected onto the map";

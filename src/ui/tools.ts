@@ -33,8 +33,18 @@ export interface ToolHost {
   added(kind: "control" | "target", id: string): void;
 }
 
-const dot = (at: L.LatLng, className: string, title: string) =>
-  L.circleMarker(at, { radius: 7, weight: 2, color: "#0b6bcb", fillOpacity: 0.15, className, interactive: false }).bindTooltip(title);
+/** A marker for a tool's half-done point (a DOM element, so it can be named and inspected). */
+function dot(at: L.LatLng, className: string, title: string, text = ""): L.Marker {
+  const span = document.createElement("span");
+  span.textContent = text;
+  return L.marker(at, {
+    icon: L.divIcon({ className, html: span, iconSize: [18, 18], iconAnchor: [9, 9] }),
+    interactive: false,
+    keyboard: false,
+    title,
+    alt: title,
+  });
+}
 
 /**
  * The tool in use and its half-done work (the first point of a flight line, one end of a
@@ -194,8 +204,7 @@ export class Tools {
       return;
     }
     const at = on === "map" ? this.map.latLngOf(q as MapCoord) : px(q[0], q[1]);
-    const marker = L.circleMarker(at, { radius: 9, weight: 2, color: "#8250df", dashArray: "3 3", fill: false, className: "unbend-predicted", interactive: false })
-      .bindTooltip("predicted", { permanent: true, direction: "right", className: "unbend-predicted-label" });
+    const marker = dot(at, "unbend-predicted", "predicted counterpart", "predicted");
     (on === "map" ? this.map.overlay : this.strip.overlay).addLayer(marker);
     (on === "map" ? this.map.map : this.strip.map).panTo(at, { animate: false });
     this.host.say(`Now click the same point on the ${on}: the dashed ring is where the fit predicts it (Enter puts it there).`);

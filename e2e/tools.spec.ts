@@ -1,0 +1,211 @@
+import { execFileSync } from "node:child_process";
+import { mkdtempSync, readFileSync, writeFileSync } from "node:fs";
+import { tmpdir } from "node:os";
+import { join } from "node:path";
+import type { Page } from "@playwright/test";
+import { expect, test } from "./fixtures";
+
+/** The project in the page (read-only), through the history the app exposes for tests. */
+interface PageProject {
+  controls: { id: string; strip: [number, number]; map: [number, number]; enabled: boolean }[];
+  targets: { id: string; strip: [number, number] }[];
+  strip: { line: { p0: [number, number]; p1: [number, number]; mirrored: boolean } };
+  k?: number;
+}
+const project = (page: Page) => page.evaluate(() => (window as unknown as { unbend: { history: { current: PageProject } } }).unbend.history.current);
+
+/** Click a pane at a fraction of its width and height. */
+async function clickPane(page: Page, pane: "strip" | "map", fx: number, fy: number): Promise<void> {
+  const box = (await page.locator(`#${pane}-pane`).boundingBox())!;
+  await page.mouse.click(box.x + fx * box.width, box.y + fy * box.height);
+}
+
+const rows = (page: Page, table: string) => page.locator(`#${table}-table tbody tr`);
+
+test.beforeEach(async ({ page }) => {
+  await page.goto("/");
+  await expect(rows(page, "targets")).toHaveCount(5);
+});
+
+test("a control pair by clicking the strip then the map: the map end is predicted first", async ({ page, watched }) => {
+  void watched;
+  await page.keyboard.press("p");
+  await expect(page.locator("#tool-pair")).toHaveAttribute("aria-pressed", "true");
+  await expect(page.locator("#strip-pane")).toHaveClass(/unbend-tool-pair/);
+  await clickPane(page, "strip", 0.55, 0.3);
+  await expect(page.locator("#map-pane .unbend-predicted")).toHaveCount(1);
+  await expect(page.locator("#tool-status")).toContainText("predicts");
+  await clickPane(page, "map", 0.5, 0.45);
+  await expect(rows(page, "controls")).toHaveCount(6);
+  await expect(page.locator("#map-pane .unbend-predicted")).toHaveCount(0);
+  const added = (await project(page)).controls.at(-1)!;
+  expect(added.id).toBe("C1");
+  await expect(page.getByRole("button", { name: "control C1 on the map" })).toBeVisible();
+  await page.keyboard.press("Control+z");
+  await expect(rows(page, "controls")).toHaveCount(5);
+});
+
+test("a control pair from the map first; Enter puts the strip end where the fit predicts it", async ({ page, watched }) => {
+  void watched;
+  await page.locator("#tool-pair").click();
+  await clickPane(page, "map", 0.4, 0.4);
+  await expect(page.locator("#strip-pane .unbend-predicted")).toHaveCount(1);
+  await page.keyboard.press("Enter");
+  await expect(rows(page, "controls")).toHaveCount(6);
+  // The strip end went exactly where the fit maps the map end back: its residual is ~0.
+  const cells = await rows(page, "controls").last().locator("td").allTextContents();
+  expect(Math.abs(Number(cells[7]))).toBeLessThan(0.05);
+});
+
+test("Esc drops a half-placed pair, then leaves the tool", async ({ page, watched }) => {
+  void watched;
+  await page.keyboard.press("p");
+  await clickPane(page, "strip", 0.5, 0.3);
+  await expect(page.locator("#strip-pane .unbend-pending")).toHaveCount(1);
+  await page.keyboard.press("Escape");
+  await expect(page.locator("#strip-pane .unbend-pending")).toHaveCount(0);
+  await expect(page.locator("#tool-pair")).toHaveAttribute("aria-pressed", "true");
+  await page.keyboard.press("Escape");
+  await expect(page.locator("#tool-select")).toHaveAttribute("aria-pressed", "true");
+  await expect(rows(page, "controls")).toHaveCount(5);
+});
+
+test("a target added on the strip is projected at once, where the command line puts it", async ({ page, watched }) => {
+  void watched;
+  await page.keyboard.press("t");
+  await clickPane(page, "strip", 0.35, 0.25);
+  await expect(rows(page, "targets")).toHaveCount(6);
+  const target = (await project(page)).targets.at(-1)!;
+  expect(target.id).toBe("T1");
+  const cells = await rows(page, "targets").last().locator("td").allTextContents();
+  const X = Number(cells[7]), Y = Number(cells[8]);
+  // The same inputs through the command line: Table 1's controls and the target's S, t
+  // (the Ling sample's strip pixels are col = S, row = -t).
+  const dir = mkdtempSync(join(tmpdir(), "unbend-e2e-"));
+  const table1 = readFileSync("public/samples/ling1978-table1.csv", "utf8").split("\n").filter((l) => l.startsWith("control,"));
+  writeFileSync(join(dir, "controls.csv"), ["role,id,S,t,X,Y", ...table1.map((l) => l.split(",").slice(0, 6).join(","))].join("\n"));
+  writeFileSync(join(dir, "points.csv"), `id,S,t\nT1,${target.strip[0]},${0 - target.strip[1]}\n`);
+  const out = execFileSync("npm", ["run", "--silent", "unbend", "--", "transform", "--controls", join(dir, "controls.csv"), "--points", join(dir, "points.csv")], { encoding: "utf8" });
+  const [header, line] = out.trim().split("\n");
+  const f = line!.split(","), h = header!.split(",");
+  expect(Math.abs(Number(f[h.indexOf("X")]) - X)).toBeLessThan(6e-4);
+  expect(Math.abs(Number(f[h.indexOf("Y")]) - Y)).toBeLessThan(6e-4);
+  // Label and time are the target's own, kept as typed.
+  await page.getByLabel("label of target T1").fill("ship <b>1</b>");
+  await page.getByLabel("label of target T1").press("Enter");
+  await expect.poll(async () => ((await project(page)).targets.at(-1) as { label?: string }).label).toBe("ship <b>1</b>");
+  await expect(page.locator("#targets-table b")).toHaveCount(0);
+});
+
+test("drawing the flight line lays a new S, t frame; undo puts the old one back", async ({ page, watched }) => {
+  void watched;
+  const before = await rows(page, "controls").first().locator("td").allTextContents();
+  await page.keyboard.press("l");
+  await clickPane(page, "strip", 0.1, 0.75);
+  await clickPane(page, "strip", 0.9, 0.7);
+  await expect(page.locator("#tool-select")).toHaveAttribute("aria-pressed", "true");
+  const line = (await project(page)).strip.line;
+  expect(line.p0).not.toEqual([0, 0]);
+  await expect.poll(async () => (await rows(page, "controls").first().locator("td").allTextContents())[4]).not.toBe(before[4]);
+  await page.keyboard.press("Control+z");
+  await expect.poll(async () => (await rows(page, "controls").first().locator("td").allTextContents())).toEqual(before);
+});
+
+test("mirrored film flips t; a bad pixel size is refused with a message", async ({ page, watched }) => {
+  void watched;
+  const t = async () => Number((await rows(page, "targets").first().locator("td").allTextContents())[6]);
+  expect(await t()).toBeCloseTo(7.8, 3);
+  await page.getByLabel("mirrored film (t flips sign)").check();
+  await expect.poll(t).toBeCloseTo(-7.8, 3);
+  await page.locator("#pixel-across").fill("-2");
+  await page.locator("#pixel-across").press("Enter");
+  await expect(page.locator("#strip-setup-problem")).toContainText("positive number");
+  expect((await project(page)).strip.line).toMatchObject({ mirrored: true, pixelAcross: 1 });
+});
+
+test("measuring a segment on both panes fixes k, and the fit uses it", async ({ page, watched }) => {
+  void watched;
+  await page.keyboard.press("k");
+  await clickPane(page, "strip", 0.5, 0.3);
+  await clickPane(page, "strip", 0.5, 0.6);
+  await clickPane(page, "map", 0.3, 0.2);
+  await clickPane(page, "map", 0.3, 0.35);
+  await expect(page.locator("#measured-k")).toContainText("measured k =");
+  const k = (await project(page)).k!;
+  expect(k).toBeGreaterThan(0);
+  await expect(page.locator("#fit-status")).toContainText(`k = ${k.toFixed(4)}`);
+  await page.locator("#clear-k").click();
+  expect((await project(page)).k).toBeUndefined();
+});
+
+test("selecting a control and pressing Delete removes it; Ctrl+Z brings it back", async ({ page, watched }) => {
+  void watched;
+  await page.getByRole("button", { name: "control B on the strip" }).click();
+  await expect(page.getByRole("button", { name: "control B on the map" })).toHaveClass(/unbend-selected/);
+  await page.keyboard.press("Delete");
+  await expect(rows(page, "controls")).toHaveCount(4);
+  await expect(page.getByRole("button", { name: "control B on the map" })).toHaveCount(0);
+  await page.keyboard.press("Control+z");
+  await expect(rows(page, "controls")).toHaveCount(5);
+});
+
+test("F2 renames a control; a name in use is refused in place", async ({ page, watched }) => {
+  void watched;
+  const row = page.locator('#controls-table tbody tr[data-id="B"]');
+  await row.focus();
+  await page.keyboard.press("F2");
+  const input = page.getByLabel("new name for control B");
+  await input.fill("A");
+  await input.press("Enter");
+  await expect(page.locator("#controls-table [role=alert]")).toContainText("already a control called A");
+  await input.fill("Barrow");
+  await input.press("Enter");
+  await expect(page.getByRole("button", { name: "control Barrow on the map" })).toBeVisible();
+  await page.keyboard.press("Control+z");
+  await expect(page.getByRole("button", { name: "control B on the map" })).toBeVisible();
+});
+
+test("? lists the shortcuts; tool keys switch tools and cursors", async ({ page, watched }) => {
+  void watched;
+  await page.keyboard.press("?");
+  await expect(page.locator("#shortcuts")).toBeVisible();
+  await expect(page.locator("#shortcuts")).toContainText("Delete / Backspace");
+  await page.keyboard.press("Escape");
+  await expect(page.locator("#shortcuts")).toBeHidden();
+  for (const [key, tool] of [["l", "line"], ["t", "target"], ["k", "measure"], ["v", "select"]] as const) {
+    await page.keyboard.press(key);
+    await expect(page.locator(`#tool-${tool}`)).toHaveAttribute("aria-pressed", "true");
+    await expect(page.locator("#map-pane")).toHaveClass(new RegExp(`unbend-tool-${tool}`));
+  }
+  const cursor = await page.locator("#strip-pane").evaluate((e) => getComputedStyle(e).cursor);
+  await page.keyboard.press("t");
+  expect(await page.locator("#strip-pane").evaluate((e) => getComputedStyle(e).cursor)).toBe("crosshair");
+  expect(cursor).not.toBe("crosshair");
+});
+
+test("the checking layers come and go: residual vectors, normals", async ({ page, watched }) => {
+  void watched;
+  await expect(page.locator("#map-pane .unbend-residual-scale")).toHaveCount(1);
+  await page.getByLabel("residual vectors").uncheck();
+  await expect(page.locator("#map-pane .unbend-residual-scale")).toHaveCount(0);
+  await page.getByLabel("flight path and control line").uncheck();
+  await expect(page.locator("#map-pane path.unbend-path")).toHaveCount(0);
+  await page.getByLabel("flight path and control line").check();
+  await expect(page.locator("#map-pane path.unbend-path")).toHaveCount(1);
+  await page.getByLabel("envelope of circles").check();
+  await expect(page.locator("#map-pane .unbend-tangency-label")).toHaveCount(5);
+});
+
+test("the Synthetic Chukchi sample opens with its controls, floes and their errors against the truth", async ({ page, watched }) => {
+  void watched;
+  await page.locator("#sample").selectOption("chukchi");
+  await expect(rows(page, "controls")).toHaveCount(9);
+  await expect(rows(page, "targets")).toHaveCount(36);
+  // Every floe has a truth, so an error in km; the default model keeps them well under 1 km.
+  const errors = await rows(page, "targets").evaluateAll((rs) => rs.map((r) => Number(r.querySelectorAll("td")[12]!.textContent)));
+  expect(errors.every((e) => Number.isFinite(e))).toBe(true);
+  const rms = Math.sqrt(errors.reduce((s, e) => s + e * e, 0) / errors.length);
+  expect(rms).toBeLessThan(0.5);
+  await page.locator("#sample").selectOption("ling1978");
+  await expect(rows(page, "targets")).toHaveCount(5);
+});

@@ -1,4 +1,5 @@
-import { compareModels, type ErrorSummary } from "../geometry";
+import { compareModels, type Control, type ErrorSummary, type KnownPoint, type ModelReport } from "../geometry";
+import type { CompareReply, CompareRequest } from "./compare-worker";
 import { el } from "./dom";
 import { fixed } from "./format";
 import type { Solution } from "./fitting";
@@ -13,12 +14,20 @@ const km = (e: ErrorSummary | undefined, kmPerUnit: number) => (e ? `${fixed(e.r
 export class ComparisonPanel {
   readonly element: HTMLElement;
   private readonly body = el("tbody");
+  private readonly state = el("p", { id: "comparison-state", "aria-live": "polite" });
+  /** undefined: not started yet; null: none to be had, compute on this thread. */
+  private worker: Worker | null | undefined;
+  /** The latest request; replies to older ones are dropped. */
+  private seq = 0;
+  private kmPerUnit = 1;
+  private last: { controls: readonly Control[]; known: readonly KnownPoint[] } | undefined;
 
   constructor() {
     this.element = el(
       "section",
       { id: "comparison" },
       el("h2", {}, "Every model on these controls"),
+      this.state,
       el(
         "table",
         { id: "comparison-table" },
@@ -34,8 +43,45 @@ export class ComparisonPanel {
     const { derived, truth } = solution;
     const known = derived.controls.length === 0 ? [] : Array.from(derived.targetS, (S, i) => ({ S, t: derived.targetT[i]!, X: truth[2 * i]!, Y: truth[2 * i + 1]! }))
       .filter((p) => Number.isFinite(p.X));
-    const kmPerUnit = derived.map.kmPerUnit;
-    const rows = compareModels(derived.controls, known).map((r) =>
+    this.kmPerUnit = derived.map.kmPerUnit;
+    this.request(derived.controls, known);
+  }
+
+  /** Ask the worker (or, where there is none, a later task on this thread) for the comparison. */
+  private request(controls: readonly Control[], known: readonly KnownPoint[]): void {
+    const seq = ++this.seq;
+    this.last = { controls, known };
+    this.state.textContent = "Refitting every model…";
+    this.element.setAttribute("aria-busy", "true");
+    if (this.worker === undefined && typeof Worker !== "undefined") {
+      try {
+        this.worker = new Worker(new URL("./compare-worker.ts", import.meta.url), { type: "module" });
+        this.worker.onmessage = (e: MessageEvent<CompareReply>) => this.show(e.data);
+        // A worker that cannot start (blocked, or an old browser): compute here instead.
+        this.worker.onerror = () => {
+          this.worker?.terminate();
+          this.worker = null;
+          if (this.last) this.request(this.last.controls, this.last.known);
+        };
+      } catch {
+        this.worker = null;
+      }
+    }
+    const request: CompareRequest = { seq, controls, known };
+    if (this.worker) this.worker.postMessage(request);
+    else setTimeout(() => this.show({ seq, reports: compareModels(controls, known) }), 0);
+  }
+
+  private show(reply: CompareReply): void {
+    if (reply.seq !== this.seq) return; // a newer edit is on its way
+    this.state.textContent = "";
+    this.element.removeAttribute("aria-busy");
+    this.rows(reply.reports);
+  }
+
+  private rows(reports: readonly ModelReport[]): void {
+    const kmPerUnit = this.kmPerUnit;
+    const rows = reports.map((r) =>
       el(
         "tr",
         { "data-model": r.model },

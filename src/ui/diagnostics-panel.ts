@@ -29,6 +29,8 @@ export class DiagnosticsPanel {
     }
     const d = outcome.solution.fit.diagnostics;
     this.status.textContent = `Model ${d.model}: k = ${fixed(d.k, 4)}, condition ${d.condition.toPrecision(3)}.`;
+    const said = describeEstimates(d.details);
+    if (said) this.status.textContent += ` ${said}`;
     const warnings = d.warnings.length > 0 ? d.warnings : ["No warnings."];
     const items = warnings.map((w) => el("li", {}, w));
     const worst = outcome.solution.envelope.circles.reduce<{ id: string; e: number } | undefined>(
@@ -38,4 +40,26 @@ export class DiagnosticsPanel {
     }
     this.list.replaceChildren(...items);
   }
+}
+
+type Estimate = { value?: unknown; sd?: unknown; degrees?: unknown; sdDegrees?: unknown; source?: unknown };
+const num = (v: unknown): number | undefined => (typeof v === "number" && Number.isFinite(v) ? v : undefined);
+
+/** k and the crab angle with their uncertainty and where they came from, and the path model, in words. */
+export function describeEstimates(details: Readonly<Record<string, unknown>>): string {
+  const parts: string[] = [];
+  const k = details.k as Estimate | undefined, crab = details.crab as Estimate | undefined;
+  const how = (e: Estimate | undefined) => (e?.source === "estimated" ? "estimated" : e?.source === "given" ? "as given" : "assumed");
+  const kv = num(k?.value), ksd = num(k?.sd);
+  if (kv !== undefined) parts.push(`k ${how(k)}: ${kv.toFixed(4)}${ksd !== undefined ? ` ± ${ksd.toPrecision(2)}` : ""}`);
+  const cd = num(crab?.degrees), csd = num(crab?.sdDegrees);
+  if (cd !== undefined) parts.push(`crab ${how(crab)}: ${cd.toFixed(2)}°${csd !== undefined ? ` ± ${csd.toPrecision(2)}°` : ""}`);
+  const wind = details.wind as { crabDegrees?: unknown } | undefined;
+  if (Array.isArray(wind?.crabDegrees) && wind.crabDegrees.length === 2) {
+    const [a, b] = wind.crabDegrees.map(num);
+    if (a !== undefined && b !== undefined) parts.push(`the crab follows a steady wind (${a.toFixed(2)}° to ${b.toFixed(2)}° along the strip)`);
+  }
+  if (details.path === "arc") parts.push("path: heading spline along the distance flown");
+  else if (details.path === "spline") parts.push("path: smoothing spline in S");
+  return parts.length ? `${parts.join("; ")}.` : "";
 }

@@ -98,3 +98,13 @@ describe("solve", () => {
     expect([out.solution.truth[0], out.solution.truth[1]]).toEqual([6.8, 7.7]);
   });
 });
+
+describe("diagnostics in words", () => {
+  it("says k and the crab with their uncertainty, and where they came from", async () => {
+    const { describeEstimates } = await import("../../src/ui/diagnostics-panel");
+    expect(describeEstimates({ k: { value: 0.99779, sd: 0.0041, source: "estimated" }, crab: { degrees: 3.541, sdDegrees: 0.21, source: "estimated" }, path: "spline" }))
+      .toBe("k estimated: 0.9978 ± 0.0041; crab estimated: 3.54° ± 0.21°; path: smoothing spline in S.");
+    expect(describeEstimates({ k: { value: 1, sd: NaN, source: "assumed" } })).toBe("k assumed: 1.0000.");
+    expect(describeEstimates({})).toBe("");
+  });
+});

@@ -133,7 +133,7 @@ test("measuring a segment on both panes fixes k, and the fit uses it", async ({ 
   await expect(page.locator("#measured-k")).toContainText("measured k =");
   const k = (await project(page)).k!;
   expect(k).toBeGreaterThan(0);
-  await expect(page.locator("#fit-status")).toContainText(`k = ${k.toFixed(4)}`);
+  await expect(page.locator("#fit-status")).toContainText(`k as given: ${k.toFixed(4)}`);
   await page.locator("#clear-k").click();
   expect((await project(page)).k).toBeUndefined();
 });

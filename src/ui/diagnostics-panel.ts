@@ -28,9 +28,10 @@ export class DiagnosticsPanel {
       return;
     }
     const d = outcome.solution.fit.diagnostics;
-    this.status.textContent = `Model ${d.model}: k = ${fixed(d.k, 4)}, condition ${d.condition.toPrecision(3)}.`;
     const said = describeEstimates(d.details);
-    if (said) this.status.textContent += ` ${said}`;
+    this.status.textContent = said
+      ? `Model ${d.model}, condition ${d.condition.toPrecision(3)}. ${said}`
+      : `Model ${d.model}: k = ${fixed(d.k, 4)}, condition ${d.condition.toPrecision(3)}.`;
     const warnings = d.warnings.length > 0 ? d.warnings : ["No warnings."];
     const items = warnings.map((w) => el("li", {}, w));
     const worst = outcome.solution.envelope.circles.reduce<{ id: string; e: number } | undefined>(

@@ -198,7 +198,8 @@ export class MapPane {
     for (const { c, dx, dy } of vectors) {
       this.residualLayer.addLayer(L.polyline([this.toLatLng(c.X, c.Y), this.toLatLng(c.X + dx * scale, c.Y + dy * scale)], style));
     }
-    const corner = this.toLatLng(this.box.x0 + (this.box.x1 - this.box.x0) * SCALE_INSET, this.box.y0 + (this.box.y1 - this.box.y0) * SCALE_INSET);
+    // Top left: the km scale bar has the bottom right.
+    const corner = this.toLatLng(this.box.x0 + (this.box.x1 - this.box.x0) * SCALE_INSET, this.box.y1 - (this.box.y1 - this.box.y0) * SCALE_INSET);
     this.residualLayer.addLayer(label(corner, `residuals drawn ${scale.toLocaleString("en")}× (largest ${Number(largest.toPrecision(2))} units)`, "unbend-scale-label unbend-residual-scale"));
   }
 

@@ -1,5 +1,6 @@
 import { MODELS } from "../geometry";
 import { flightLineProblem, type FlightLine } from "../strip";
+import { tileUrlProblem } from "./map-setup";
 import type { ControlPair, ImageRef, MapSetup, Project, Target } from "./project";
 
 /** The project file's format name and version: bump the version when Project changes shape. */
@@ -88,6 +89,9 @@ function map(v: unknown, path: string): MapSetup {
   }
   if (o.kind === "geographic") {
     const tiles = obj(o.tiles, `${path}.tiles`);
+    // The browser fetches this URL for every tile: a javascript: or data: template is refused here too.
+    const urlProblem = tileUrlProblem(str(tiles.url, `${path}.tiles.url`));
+    if (urlProblem) throw new ProjectError(`${path}.tiles.url`, urlProblem);
     const setup: MapSetup = {
       kind: "geographic",
       crs: str(o.crs, `${path}.crs`, 2000),

@@ -1,0 +1,107 @@
+import { centreOf, resolveCrs } from "../crs";
+import type { Command } from "./commands";
+import type { MapSetup, Project } from "./project";
+
+/**
+ * Checks for a map setup as a person types it (DESIGN, "Map frame"): the tile URL, km per unit,
+ * the CRS; and the rule for switching between a planar and a geographic map, whose map
+ * coordinates mean different things ([X, Y] in map units against [lon, lat]).
+ */
+
+/** Longest tile URL or attribution accepted (a URL template is short; this stops pasted junk). */
+const TEXT_MAX = 2000;
+
+/**
+ * Why an XYZ tile URL template cannot be used, or undefined when it can (the empty string is
+ * "no tiles"). It must be http(s) and name {z}, {x} and {y}; anything else (javascript:, data:,
+ * a file path) is refused, since the browser fetches it for every tile.
+ *
+ * @example tileUrlProblem("https://tile.openstreetmap.org/{z}/{x}/{y}.png") // undefined
+ */
+export function tileUrlProblem(url: string): string | undefined {
+  const u = url.trim();
+  if (u === "") return undefined;
+  if (u.length > TEXT_MAX) return `a tile URL of at most ${TEXT_MAX} characters, please`;
+  const missing = ["{z}", "{x}", "{y}"].filter((p) => !u.includes(p));
+  if (missing.length) return `the tile URL must contain ${missing.join(", ")} (an XYZ template such as https://tile.openstreetmap.org/{z}/{x}/{y}.png)`;
+  let parsed: URL;
+  try {
+    // The placeholders (and {s}, {r}) are not valid in a host name: parse with them filled in.
+    parsed = new URL(u.replace(/\{[a-z]+\}/g, "0"));
+  } catch {
+    return `'${u}' is not a URL`;
+  }
+  if (parsed.protocol !== "https:" && parsed.protocol !== "http:") return `the tile URL must start with https:// or http://, not ${parsed.protocol}`;
+  if (parsed.username || parsed.password) return "the tile URL must not carry a user name or password";
+  return undefined;
+}
+
+/** Why a planar map's km per unit cannot be used (it must be a positive finite number). */
+export function kmPerUnitProblem(raw: string): string | undefined {
+  const v = Number(raw);
+  if (raw.trim() === "" || !Number.isFinite(v) || !(v > 0)) return `km per map unit must be a positive number, not '${raw}'`;
+  return undefined;
+}
+
+/** Why a CRS as written cannot be used (empty is fine: the local projection about the controls). */
+export function crsProblem(text: string): string | undefined {
+  if (text.trim() === "") return undefined;
+  const r = resolveCrs(text);
+  return r instanceof Error ? r.message : undefined;
+}
+
+/** How many map positions a change of map kind would strand: controls, and targets' true positions. */
+export function strandedByKind(p: Project, next: MapSetup): { controls: number; truths: number } {
+  if (p.map.kind === next.kind) return { controls: 0, truths: 0 };
+  return { controls: p.controls.length, truths: p.targets.filter((t) => t.truth).length };
+}
+
+/**
+ * Why the map setup cannot become `next`, or undefined when it can: a bad tile URL, CRS or km
+ * per unit; or a change of kind while controls or true positions hold coordinates of the old
+ * kind (a planar X, Y read as lon/lat, or the reverse, is a wrong point, not a converted one).
+ */
+export function mapSetupProblem(p: Project, next: MapSetup): string | undefined {
+  if (next.kind === "planar") {
+    if (!(next.kmPerUnit > 0) || !Number.isFinite(next.kmPerUnit)) return "km per map unit must be a positive number";
+    if (next.units.length > 64) return "a unit name of at most 64 characters, please";
+  } else {
+    const why = tileUrlProblem(next.tiles.url) ?? crsProblem(next.crs);
+    if (why) return why;
+    if (next.tiles.attribution.length > TEXT_MAX) return `an attribution of at most ${TEXT_MAX} characters, please`;
+  }
+  const { controls, truths } = strandedByKind(p, next);
+  if (controls || truths) {
+    const what = [controls ? `${controls} control${controls > 1 ? "s" : ""}` : "", truths ? `${truths} true position${truths > 1 ? "s" : ""}` : ""].filter(Boolean).join(" and ");
+    const from = p.map.kind === "planar" ? `in ${p.map.units || "map units"}` : "in lon/lat";
+    return `The project has ${what} ${from}: on a ${next.kind} map they would be wrong points, not converted ones. ` +
+      "Remove them first, or use \"switch and remove them\" (Ctrl+Z brings them back).";
+  }
+  return undefined;
+}
+
+/**
+ * Switch to `next`, removing the controls and clearing the targets' true positions when the kind
+ * changes (the targets stay: their strip pixels still hold). Undoable like any command; the
+ * person asks for it explicitly after mapSetupProblem has said what would go.
+ */
+export const switchMapClearing = (next: MapSetup): Command => (p) => {
+  if (p.map === next) return p;
+  if (p.map.kind === next.kind) return { ...p, map: next };
+  const targets = p.targets.some((t) => t.truth) ? p.targets.map(({ truth: _t, ...rest }) => rest) : p.targets;
+  return { ...p, map: next, controls: [], targets };
+};
+
+/** Which projection the geometry runs in, in words, for the setup panel and the diagnostics. */
+export function projectionInUse(p: Project): string {
+  const m = p.map;
+  if (m.kind === "planar") return `planar: ${m.units || "map units"}, 1 unit = ${Number(m.kmPerUnit.toPrecision(6))} km`;
+  if (m.crs.trim() !== "") {
+    const def = resolveCrs(m.crs);
+    return def instanceof Error ? `${m.crs.trim()}: ${def.message}` : `${m.crs.trim()} (${def})`;
+  }
+  const c = centreOf(p.controls.map((x) => x.map));
+  return c
+    ? `local azimuthal equidistant centred on the controls' mean, lon ${c[0].toFixed(4)}, lat ${c[1].toFixed(4)} (metres)`
+    : "local azimuthal equidistant, centred on the controls once there are some (metres)";
+}

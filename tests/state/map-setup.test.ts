@@ -1,0 +1,105 @@
+import { readFileSync } from "node:fs";
+import { describe, expect, it } from "vitest";
+import {
+  derive, History, mapSetupProblem, OSM_TILES, projectionInUse, readProject, setMap, switchMapClearing, tileUrlProblem,
+  kmPerUnitProblem, crsProblem, writeProject, type MapSetup, type Project,
+} from "../../src/state";
+import { readLing1978 } from "../../src/ui/sample";
+import { IDENTITY_LINE } from "../../src/strip";
+
+const ling = readLing1978(readFileSync(new URL("../../public/samples/ling1978-table1.csv", import.meta.url), "utf8")).project;
+const geo = (crs: string, url: string = OSM_TILES.url): MapSetup => ({ kind: "geographic", crs, tiles: { url, attribution: OSM_TILES.attribution } });
+
+describe("tile URL templates", () => {
+  it("accept http(s) XYZ templates and no tiles", () => {
+    expect(tileUrlProblem(OSM_TILES.url)).toBeUndefined();
+    expect(tileUrlProblem("http://127.0.0.1:8080/tiles/{z}/{x}/{y}.png")).toBeUndefined();
+    expect(tileUrlProblem("https://{s}.tile.example.org/{z}/{x}/{y}{r}.png")).toBeUndefined();
+    expect(tileUrlProblem("")).toBeUndefined();
+  });
+
+  it("refuse other schemes, missing placeholders, credentials", () => {
+    expect(tileUrlProblem("javascript:alert(1)//{z}/{x}/{y}")).toMatch(/https:\/\/ or http:\/\//);
+    expect(tileUrlProblem("data:image/png;base64,{z}{x}{y}")).toMatch(/https:\/\/ or http:\/\//);
+    expect(tileUrlProblem("file:///tiles/{z}/{x}/{y}.png")).toMatch(/https:\/\/ or http:\/\//);
+    expect(tileUrlProblem("https://tile.openstreetmap.org/{z}/{x}.png")).toMatch(/\{y\}/);
+    expect(tileUrlProblem("tile.openstreetmap.org/{z}/{x}/{y}.png")).toMatch(/not a URL/);
+    expect(tileUrlProblem("https://me:secret@example.org/{z}/{x}/{y}.png")).toMatch(/password/);
+  });
+
+  it("a project file with a javascript: tile URL is refused, naming the field", () => {
+    const p: Project = { ...ling, controls: [], targets: [], map: geo("", "javascript:x/{z}/{x}/{y}") };
+    expect(() => readProject(writeProject(p))).toThrow(/project\.map\.tiles\.url/);
+    const ok: Project = { ...p, map: geo("EPSG:3413") };
+    expect(readProject(writeProject(ok)).map).toEqual(ok.map);
+  });
+});
+
+describe("map setup rules", () => {
+  it("km per unit and the CRS are checked as typed", () => {
+    expect(kmPerUnitProblem("1.5")).toBeUndefined();
+    for (const bad of ["0", "-2", "", "abc", "Infinity"]) expect(kmPerUnitProblem(bad)).toMatch(/positive/);
+    expect(crsProblem("")).toBeUndefined();
+    expect(crsProblem("EPSG:3413")).toBeUndefined();
+    expect(crsProblem("EPSG:4326")).toMatch(/lon\/lat, not a projected CRS/);
+  });
+
+  it("switching planar -> geographic with controls or truths is refused; an empty project may switch", () => {
+    expect(mapSetupProblem(ling, geo("EPSG:3413"))).toMatch(/5 controls and 5 true positions in 1\/4 inch/);
+    const empty: Project = { ...ling, controls: [], targets: ling.targets.map(({ truth: _t, ...t }) => t) };
+    expect(mapSetupProblem(empty, geo("EPSG:3413"))).toBeUndefined();
+    expect(mapSetupProblem(empty, geo("EPSG:4326"))).toMatch(/not a projected CRS/);
+    expect(mapSetupProblem(empty, geo("", "ftp://x/{z}/{x}/{y}"))).toMatch(/https/);
+    // Same kind: a new km per unit is no change of meaning, the controls stay.
+    expect(mapSetupProblem(ling, { ...ling.map, kind: "planar", kmPerUnit: 2, units: "1/4 inch" })).toBeUndefined();
+    expect(mapSetupProblem(ling, { kind: "planar", kmPerUnit: 0, units: "m" })).toMatch(/positive/);
+  });
+
+  it("switch and remove them is one undoable step that keeps the targets' pixels", () => {
+    const h = new History<Project>(ling);
+    h.run("geographic", switchMapClearing(geo("EPSG:3413")));
+    expect(h.current.controls).toEqual([]);
+    expect(h.current.targets.map((t) => t.strip)).toEqual(ling.targets.map((t) => t.strip));
+    expect(h.current.targets.every((t) => t.truth === undefined)).toBe(true);
+    h.undo();
+    expect(h.current).toBe(ling);
+    // Within a kind nothing is removed.
+    expect(switchMapClearing({ kind: "planar", kmPerUnit: 2, units: "u" })(ling).controls).toBe(ling.controls);
+  });
+
+  it("says which projection is in use", () => {
+    expect(projectionInUse(ling)).toMatch(/planar: 1\/4 inch, 1 unit = 1.5873\d* km/);
+    const p: Project = { ...ling, map: geo("EPSG:3413") };
+    expect(projectionInUse(p)).toMatch(/^EPSG:3413 \(\+proj=stere .*\+lat_ts=70 .*\+lon_0=-45/);
+    const local: Project = { ...ling, map: geo(""), controls: [{ id: "A", strip: [0, 0], map: [-160, 70], enabled: true }, { id: "B", strip: [1, 0], map: [-150, 72], enabled: true }] };
+    expect(projectionInUse(local)).toMatch(/local azimuthal equidistant .*lon -155\.0000, lat 71\.0000/);
+  });
+});
+
+describe("a geographic project in EPSG:3413", () => {
+  // cs2cs (PROJ 9.1.1), EPSG:4326 takes lat, lon:
+  //   printf -- "70.2 -163.5\n71.1 -160.25\n70.6 -157\n" | cs2cs -f %.4f EPSG:4326 EPSG:3413
+  const reference = [
+    { lon: -163.5, lat: 70.2, X: -1903185.5226, Y: 1033345.4270 },
+    { lon: -160.25, lat: 71.1, X: -1868066.5045, Y: 881037.3614 },
+    { lon: -157, lat: 70.6, X: -1966602.6332, Y: 794559.0396 },
+  ];
+  const project: Project = {
+    name: "geo", model: "flightpath", strip: { line: IDENTITY_LINE }, map: geo("EPSG:3413"), targets: [],
+    controls: reference.map((r, i) => ({ id: `C${i + 1}`, strip: [i * 100, 0], map: [r.lon, r.lat], enabled: true })),
+  };
+
+  it("derives the controls' planar X, Y as PROJ does, to a millimetre", () => {
+    const d = derive(project);
+    expect(d.map.kmPerUnit).toBe(0.001);
+    d.controls.forEach((c, i) => expect(c).toBeNearPoint(reference[i]!, 1e-3));
+  });
+
+  it("an undone map switch gives back the planar frame exactly", () => {
+    const h = new History<Project>({ ...ling, controls: [], targets: [] });
+    h.run("geo", setMap(geo("EPSG:3413")));
+    expect(derive(h.current).map.definition).toMatch(/stere/);
+    h.undo();
+    expect(derive(h.current).map.definition).toBe("planar");
+  });
+});

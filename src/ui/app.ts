@@ -1,11 +1,12 @@
-import { autosaveKey, stripFrameOf, History, loadSaved, moveControl, remove, renameControl, renameProblem, save, setEnabled, setFlightLine, setK, setModel, describeTarget, type Command, type Frame, type Project } from "../state";
+import { autosaveKey, mapSetupProblem, setMap, switchMapClearing, stripFrameOf, History, loadSaved, moveControl, remove, renameControl, renameProblem, save, setEnabled, setFlightLine, setK, setModel, describeTarget, type Command, type Frame, type Project } from "../state";
 import type { MapCoord } from "../crs";
 import type { Pixel } from "../strip";
 import { ComparisonPanel } from "./comparison-panel";
 import { DiagnosticsPanel } from "./diagnostics-panel";
 import { el } from "./dom";
 import { solve, type Outcome, type Solution } from "./fitting";
-import { MapPane } from "./map-pane";
+import { MapPane, type MapLayerName } from "./map-pane";
+import { MapSetupPanel } from "./map-setup";
 import { paperTables } from "./paper-tables";
 import type { Sample } from "./sample";
 import { StripSetup } from "./setup-panel";
@@ -36,7 +37,11 @@ export class App {
   readonly history: History<Project>;
   private lastGood: Solution | undefined;
   readonly strip: StripPane;
-  readonly mapPane: MapPane;
+  /** Rebuilt when the map setup changes (a planar and a geographic map differ in their Leaflet CRS). */
+  mapPane: MapPane;
+  private readonly mapSetup: MapSetupPanel;
+  private readonly mapBox: HTMLElement;
+  private readonly mapCaption = el("figcaption");
   readonly tools: Tools;
   private readonly toolbar: Toolbar;
   private readonly stripSetup: StripSetup;
@@ -99,15 +104,27 @@ export class App {
       onDescribe: (id, label, time) => this.run(`describe target ${id}`, describeTarget(id, label, time)),
     });
     const stripBox = el("div", { class: "unbend-pane", id: "strip-pane", "aria-label": "strip (image pixels; S along track, t across, positive left of flight)" });
-    const mapBox = el("div", { class: "unbend-pane", id: "map-pane", "aria-label": "map (X east, Y north)" });
+    const mapBox = (this.mapBox = el("div", { class: "unbend-pane", id: "map-pane" }));
+    this.mapSetup = new MapSetupPanel({
+      onMap: (next, label) => {
+        const why = mapSetupProblem(h.current, next);
+        if (why) this.say(why, true);
+        else this.run(label, setMap(next));
+        return why;
+      },
+      onSwitchClearing: (next, label) => {
+        const n = h.current.controls.length;
+        this.run(label, switchMapClearing(next));
+        this.say(`Now a ${next.kind} map; removed ${n} control${n === 1 ? "" : "s"} and the true positions. Ctrl+Z brings them back.`);
+      },
+    });
     const picker = samples ? this.samplePicker(samples) : "";
-    const mapCaption = start.map.kind === "planar" ? `Map: X east, Y north, in ${start.map.units} (1 unit = ${Number(start.map.kmPerUnit.toPrecision(4))} km)` : "Map: lon/lat";
     root.replaceChildren(
       el("header", {}, el("h1", {}, "unbend"), picker, this.toolbar.element),
       this.status,
       el("div", { class: "unbend-panes" },
         el("figure", {}, el("figcaption", {}, "Strip: image pixels; S along the flight line, t across (positive left of flight)"), stripBox, this.stripSetup.element),
-        el("figure", {}, el("figcaption", {}, mapCaption), mapBox)),
+        el("figure", {}, this.mapCaption, mapBox, this.mapSetup.element)),
       this.toolbar.layers,
       el("div", { class: "unbend-panels" },
         el("div", {}, this.controlsTable.element, this.targetsTable.element),
@@ -118,8 +135,7 @@ export class App {
     );
     this.strip = new StripPane(stripBox, start, () => stripFrameOf(h.current),
       (id, at) => this.drop(id, "strip", at), (id, at) => this.drag(id, "strip", at), (id, additive) => this.select(id, additive));
-    this.mapPane = new MapPane(mapBox, start,
-      (id, at) => this.drop(id, "map", at), (id, at) => this.drag(id, "map", at), (id, additive) => this.select(id, additive));
+    this.mapPane = this.makeMapPane(start);
     this.tools = new Tools({
       project: () => h.current,
       solution: () => this.lastGood,
@@ -142,6 +158,34 @@ export class App {
     this.toolChanged("select");
     this.say(TOOLS.select.hint);
     this.update();
+  }
+
+  /** The map pane for a project's map setup, and its caption. */
+  private makeMapPane(project: Project): MapPane {
+    const m = project.map;
+    this.mapCaption.textContent = m.kind === "planar"
+      ? `Map: X east, Y north, in ${m.units} (1 unit = ${Number(m.kmPerUnit.toPrecision(4))} km)`
+      : "Map: lon/lat (the geometry runs in the projected CRS below)";
+    this.mapBox.setAttribute("aria-label", m.kind === "planar" ? "map (X east, Y north)" : "map (lon/lat)");
+    this.mapPaneFor = m;
+    return new MapPane(this.mapBox, project,
+      (id, at) => this.drop(id, "map", at), (id, at) => this.drag(id, "map", at), (id, additive) => this.select(id, additive));
+  }
+
+  /** The map setup the map pane was built for. */
+  private mapPaneFor: Project["map"] | undefined;
+
+  /** A new map setup: a new pane (keeping the view and layer toggles within a kind), and no fit of the old one. */
+  private rebuildMapPane(project: Project): void {
+    const old = this.mapPane;
+    const view = old.geographic === (project.map.kind === "geographic") ? { centre: old.map.getCenter(), zoom: old.map.getZoom() } : undefined;
+    const layers = (["path", "envelope", "normals", "residuals"] as const satisfies readonly MapLayerName[]).map((n) => [n, old.isShown(n)] as const);
+    old.map.remove();
+    this.mapPane = this.makeMapPane(project);
+    if (view) this.mapPane.map.setView(view.centre, view.zoom, { animate: false });
+    for (const [n, on] of layers) this.mapPane.setLayer(n, on);
+    this.tools.setMapPane(this.mapPane);
+    this.toolChanged(this.tools.tool);
   }
 
   /** Remove the panes and listeners (before another project opens in the same page). */
@@ -271,6 +315,11 @@ export class App {
   /** Refit and redraw; a refused fit shows its message and keeps the last good drawing. */
   private update(): void {
     const project = this.history.current;
+    if (project.map !== this.mapPaneFor) {
+      // A fit in another map setup's coordinates must not stand in for this one's.
+      if (this.lastGood?.project.map !== project.map) this.lastGood = undefined;
+      this.rebuildMapPane(project);
+    }
     const started = performance.now();
     const outcome = solve(project);
     if (outcome.ok) this.lastGood = outcome.solution;
@@ -292,6 +341,7 @@ export class App {
     this.diagnostics.render(outcome);
     this.toolbar.render(project.model, this.tools?.tool ?? "select", this.history.undoLabel, this.history.redoLabel);
     this.stripSetup.render(project);
+    this.mapSetup.render(project);
     this.strip.draw(project, solution, this.selected);
     this.mapPane.draw(project, solution, this.selected);
     this.controlsTable.render(project, solution, this.selected);

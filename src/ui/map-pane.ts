@@ -1,16 +1,23 @@
 import L from "leaflet";
 import { samplePath } from "../geometry";
-import type { MapCoord } from "../crs";
+import { circleRing, lonLatInto, wrapNear, type MapCoord, type MapFrame } from "../crs";
 import type { ControlPair, Project } from "../state";
 import { ControlLayer } from "./control-layer";
 import { boxAround, type Box } from "./extent";
 import { controlQuality, type Solution } from "./fitting";
+import { GeoBackdrop, geoMap, metresPerPixel } from "./geo-view";
 import { LABEL_LIMIT } from "./limits";
 import { coordinateReadout, fitTo, gridLayer, gridStep, label, ll, simpleMap } from "./pane";
 import { PointsLayer } from "./points-layer";
 
 /** The scale bar's distance from the corner, as a fraction of the box height. */
 const SCALE_INSET = 0.06;
+/** Points drawn on a geographic map may be this share of a screen pixel off their exact lon/lat (see lonLatInto). */
+const DRAW_TOLERANCE_PX = 0.25;
+/** The view of an empty geographic map: the whole world but the poles' stretched tiles. */
+const WORLD_BOX = { x0: -180, x1: 180, y0: -60, y1: 80 } as const;
+/** Web Mercator stops here: a box is clamped to it. */
+const MAX_LAT = 85;
 /** Residual vectors are drawn this fraction of the view's width long for the largest residual (rounded to a nice scale). */
 const RESIDUAL_SHARE = 0.08;
 
@@ -32,7 +39,8 @@ export type MapLayerName = "path" | "envelope" | "normals" | "residuals";
 
 /**
  * The map: X east, Y north. On a planar map the pane's coordinates are the map's (L.CRS.Simple,
- * x = X, y = Y). Shows a grid with the map's scale in km, the controls (draggable), the fitted
+ * x = X, y = Y). On a geographic map the pane is lon/lat (web Mercator, with tiles or a raster)
+ * and everything fitted is drawn through the map frame's fromPlanar. Shows a grid with the map's scale in km, the controls (draggable), the fitted
  * flight path and control line, each target's projection with the normal from the path (Fig.
  * 1b), its true position where known, residual vectors at the controls, and on request the
  * envelope-of-circles construction with each circle's tangency error.
@@ -54,24 +62,39 @@ export class MapPane {
   readonly box: Box;
   private readonly shown: Record<MapLayerName, boolean> = { path: true, envelope: false, normals: true, residuals: true };
   private last: Solution | undefined;
+  /** A geographic map (lon/lat, EPSG:3857) rather than a planar one (L.CRS.Simple). */
+  readonly geographic: boolean;
+  /** The frame the fitted layers were last drawn in (planar X, Y -> map coordinates). */
+  private frame: MapFrame | undefined;
 
   constructor(container: HTMLElement, project: Project,
     onDrop: (id: string, at: MapCoord) => void, onDrag?: (id: string, at: MapCoord) => void,
     onSelect?: (id: string, additive: boolean) => void) {
-    this.map = simpleMap(container);
+    this.geographic = project.map.kind === "geographic";
+    this.map = this.geographic ? geoMap(container) : simpleMap(container);
     const units = project.map.kind === "planar" ? project.map.units : "";
-    coordinateReadout(this.map, (at) => `X ${at.lng.toFixed(3)}, Y ${at.lat.toFixed(3)}${units ? ` (${units})` : ""}`);
+    coordinateReadout(this.map, (at) => (this.geographic ? this.geoReadout(at) : `X ${at.lng.toFixed(3)}, Y ${at.lat.toFixed(3)}${units ? ` (${units})` : ""}`));
     this.map.createPane(ENVELOPE_PANE);
     this.envelopeRenderer = L.svg({ pane: ENVELOPE_PANE });
     const truth = project.targets.flatMap((p) => (p.truth ? [p.truth] : []));
     const img = project.map.kind === "planar" ? project.map.image : undefined;
     const corners = img ? imageCorners(img.world, img.width, img.height) : [];
-    this.box = boxAround([...project.controls.map((c) => c.map), ...truth, ...corners]);
+    const raster = project.map.kind === "geographic" ? project.map.raster : undefined;
+    if (raster) corners.push([raster.bounds[0], raster.bounds[1]], [raster.bounds[2], raster.bounds[3]]);
+    const content = [...project.controls.map((c) => c.map), ...truth, ...corners];
+    this.box = this.geographic ? geoBox(content) : boxAround(content);
     const { x0, x1, y0, y1 } = this.box;
     // A view first: the renderers need one before the first layer.
     fitTo(this.map, x0, x1, y0, y1);
-    gridLayer(x0, x1, y0, y1, gridStep(Math.max(x1 - x0, y1 - y0)), "X", "Y").addTo(this.map);
-    if (project.map.kind === "planar") this.scaleBar(project.map.kmPerUnit).addTo(this.map);
+    if (project.map.kind === "planar") {
+      gridLayer(x0, x1, y0, y1, gridStep(Math.max(x1 - x0, y1 - y0)), "X", "Y").addTo(this.map);
+      this.scaleBar(project.map.kmPerUnit).addTo(this.map);
+    } else if (new GeoBackdrop(this.map, project.map).empty) {
+      // No tiles and no raster: a lon/lat graticule, so the pane is not blank.
+      gridLayer(x0, x1, y0, y1, gridStep(Math.max(x1 - x0, y1 - y0)), "lon", "lat").addTo(this.map);
+    }
+    // Drawing tolerances follow the zoom: redraw at the new scale.
+    if (this.geographic) this.map.on("zoomend", () => this.last && this.drawFitted(this.last));
     this.fitted.addTo(this.map);
     this.measured.addTo(this.map);
     this.residualLayer.addTo(this.map);
@@ -80,9 +103,33 @@ export class MapPane {
     this.controls = new ControlLayer(this.map, place, (id, at) => onDrop(id, this.coordAt(at)), onDrag ? (id, at) => onDrag(id, this.coordAt(at)) : undefined, onSelect);
   }
 
-  /** A planar map point as a pane position. */
+  /** A planar map point as a pane position (through the map frame on a geographic map). */
   toLatLng(X: number, Y: number): L.LatLng {
-    return ll(X, Y);
+    if (!this.geographic || !this.frame) return ll(X, Y);
+    const [lon, lat] = this.frame.fromPlanar(X, Y);
+    return L.latLng(lat, wrapNear(lon, this.map.getCenter().lng));
+  }
+
+  /** Interleaved planar X, Y as interleaved pane (lng, lat) positions, for the points layers. */
+  private paneXY(xy: Float64Array): Float64Array {
+    if (!this.geographic || !this.frame) return xy;
+    const tolerance = DRAW_TOLERANCE_PX * metresPerPixel(this.map);
+    return lonLatInto(this.frame, xy, new Float64Array(xy.length), this.map.getCenter().lng, tolerance);
+  }
+
+  /** The pointer in lon/lat, and in the projected frame once one is drawn. */
+  private geoReadout(at: L.LatLng): string {
+    const w = at.wrap();
+    const text = `lon ${w.lng.toFixed(5)}, lat ${w.lat.toFixed(5)}`;
+    if (!this.frame) return text;
+    const [X, Y] = this.frame.toPlanar([w.lng, w.lat]);
+    return Number.isFinite(X) && Number.isFinite(Y) ? `${text}  ·  X ${X.toFixed(0)}, Y ${Y.toFixed(0)}` : text;
+  }
+
+  /** What a planar unit is called on this map, for labels. */
+  private unitName(kmPerUnit: number): string {
+    if (!this.geographic) return "units";
+    return kmPerUnit === 0.001 ? "m" : kmPerUnit === 1 ? "km" : `units of ${kmPerUnit} km`;
   }
 
   /** Map coordinates ([X, Y] planar, [lon, lat] geographic) as a pane position. */
@@ -90,9 +137,11 @@ export class MapPane {
     return ll(c[0], c[1]);
   }
 
-  /** The map coordinates under a pane position. */
+  /** The map coordinates under a pane position (lon wrapped to [-180, 180] on a geographic map). */
   coordAt(at: L.LatLng): [number, number] {
-    return [at.lng, at.lat];
+    if (!this.geographic) return [at.lng, at.lat];
+    const w = at.wrap();
+    return [w.lng, w.lat];
   }
 
   /** A 20 km bar in the lower right corner, labelled with the map's scale. */
@@ -121,7 +170,7 @@ export class MapPane {
       from[2 * j] = solution.targets[2 * i]!;
       from[2 * j + 1] = solution.targets[2 * i + 1]!;
     });
-    this.measured.setData(at, from);
+    this.measured.setData(this.paneXY(at), this.paneXY(from));
   }
 
   /** Show or hide one of the layers drawn for checking. */
@@ -137,7 +186,8 @@ export class MapPane {
   /** Draw the controls from the project and everything fitted from the solution (the last good one). */
   draw(project: Project, solution: Solution | undefined, selected?: ReadonlySet<string>): void {
     this.controls.sync(project.controls, selected);
-    if (!solution) return;
+    // A fit for another map setup (before a switch of kind) is not drawn here.
+    if (!solution || solution.project.map !== project.map) return;
     this.last = solution;
     this.drawFitted(solution);
   }
@@ -145,6 +195,7 @@ export class MapPane {
   private drawFitted(solution: Solution): void {
     this.fitted.clearLayers();
     const { fit, envelope, derived } = solution;
+    this.frame = derived.map;
     const line = (xy: Float64Array) => {
       const pts: L.LatLng[] = [];
       for (let i = 0; i + 1 < xy.length; i += 2) pts.push(this.toLatLng(xy[i]!, xy[i + 1]!));
@@ -162,10 +213,10 @@ export class MapPane {
     const showNormals = this.shown.normals && solution.feet !== undefined;
     if (showNormals) {
       this.projectedBare.remove();
-      this.projected.addTo(this.map).setData(solution.targets, solution.feet);
+      this.projected.addTo(this.map).setData(this.paneXY(solution.targets), this.paneXY(solution.feet!));
     } else {
       this.projected.remove();
-      this.projectedBare.addTo(this.map).setData(solution.targets);
+      this.projectedBare.addTo(this.map).setData(this.paneXY(solution.targets));
     }
     this.drawTruth(solution);
     const targets = solution.project.targets;
@@ -189,15 +240,20 @@ export class MapPane {
     const largest = Math.max(...vectors.map((v) => Math.hypot(v.dx, v.dy)), 0);
     if (!(largest > 0) || !quality.size) return;
     const b = this.map.getBounds();
-    const width = Math.abs(b.getEast() - b.getWest());
+    const km = solution.derived.map.kmPerUnit;
+    // The view's width in planar units: on a geographic map its ground width over the unit's length.
+    const width = this.geographic
+      ? this.map.distance(L.latLng(b.getCenter().lat, b.getWest()), L.latLng(b.getCenter().lat, b.getEast())) / (km * 1000)
+      : Math.abs(b.getEast() - b.getWest());
     const raw = (RESIDUAL_SHARE * width) / largest;
     const scale = 10 ** Math.floor(Math.log10(raw));
     const style = { color: "#cf222e", weight: 2, interactive: false, className: "unbend-residual" };
     for (const { c, dx, dy } of vectors) {
       this.residualLayer.addLayer(L.polyline([this.toLatLng(c.X, c.Y), this.toLatLng(c.X + dx * scale, c.Y + dy * scale)], style));
     }
-    const corner = this.toLatLng(this.box.x0 + (this.box.x1 - this.box.x0) * SCALE_INSET, this.box.y0 + (this.box.y1 - this.box.y0) * SCALE_INSET);
-    this.residualLayer.addLayer(label(corner, `residuals drawn ${scale.toLocaleString("en")}× (largest ${Number(largest.toPrecision(2))} units)`, "unbend-scale-label unbend-residual-scale"));
+    // The box is in map coordinates (X, Y or lon, lat): placed with latLngOf.
+    const corner = this.latLngOf([this.box.x0 + (this.box.x1 - this.box.x0) * SCALE_INSET, this.box.y0 + (this.box.y1 - this.box.y0) * SCALE_INSET]);
+    this.residualLayer.addLayer(label(corner, `residuals drawn ${scale.toLocaleString("en")}× (largest ${Number(largest.toPrecision(2))} ${this.unitName(km)})`, "unbend-scale-label unbend-residual-scale"));
   }
 
   /** The envelope of circles (Fig. 1b): each control's circle of radius k l_i and its tangency error. */
@@ -210,10 +266,20 @@ export class MapPane {
     const style = { renderer: this.envelopeRenderer, color: "#8250df", weight: 1.5, fill: false, interactive: false, className: "unbend-envelope" };
     this.envelopeLayer.addLayer(L.polyline(line(solution.envelope.path), { ...style, weight: 3, opacity: 0.5 }));
     for (const c of solution.envelope.circles) {
-      this.envelopeLayer.addLayer(L.circle(this.toLatLng(c.X, c.Y), { ...style, radius: c.radius }));
+      // On a geographic map the circle is the planar one, drawn as a lon/lat ring (circleRing says why not L.circle).
+      this.envelopeLayer.addLayer(this.geographic && this.frame
+        ? L.polygon(circleRing(this.frame, c.X, c.Y, c.radius, this.map.getCenter().lng).map(([lon, lat]) => L.latLng(lat, lon)), style)
+        : L.circle(this.toLatLng(c.X, c.Y), { ...style, radius: c.radius }));
       const text = `${c.id}: ${c.tangencyError >= 0 ? "+" : ""}${Number(c.tangencyError.toPrecision(2))}`;
       this.envelopeLayer.addLayer(label(this.toLatLng(c.X + c.radius, c.Y), text, "unbend-tangency-label"));
     }
     this.envelopeLayer.addTo(this.map);
   }
+}
+
+/** The box around lon/lat content (the world when there is none), kept within web Mercator's latitudes. */
+function geoBox(points: readonly (readonly [number, number])[]): Box {
+  if (!points.some(([x, y]) => Number.isFinite(x) && Number.isFinite(y))) return WORLD_BOX;
+  const b = boxAround(points);
+  return { x0: b.x0, x1: b.x1, y0: Math.max(-MAX_LAT, b.y0), y1: Math.min(MAX_LAT, b.y1) };
 }

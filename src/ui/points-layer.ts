@@ -1,6 +1,10 @@
 import L from "leaflet";
 import { FAST_POINTS } from "./limits";
 
+/** Leaflet's SphericalMercator.MAX_LATITUDE: beyond it the projection is clamped. */
+const MERCATOR_MAX_LAT = 85.0511287798;
+const DEG = Math.PI / 180;
+
 /** How a PointsLayer draws its points and the segments leading to them. */
 export interface PointsStyle {
   readonly color: string;
@@ -12,8 +16,9 @@ export interface PointsStyle {
 }
 
 /**
- * Many points on one canvas, for L.CRS.Simple maps only (y up: pixel = (x, -y) * scale). The
- * data are flat interleaved x, y arrays, projected in one loop without an object per point, so
+ * Many points on one canvas. The data are flat interleaved (lng, lat) arrays: x, y on an
+ * L.CRS.Simple map (y up: pixel = (x, -y) * scale), lon, lat on a web Mercator (EPSG:3857) map,
+ * projected in one loop without an object per point, so
  * that thousands of targets redraw within a frame while a control is dragged. Optional segments
  * (from[i] -> point i) draw the normal from each target to the flight path.
  */
@@ -71,7 +76,17 @@ export class PointsLayer extends L.Layer {
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     const s = map.options.crs!.scale(map.getZoom());
     const o = map.getPixelBounds().min!;
-    const px = (x: number) => x * s - o.x, py = (y: number) => -y * s - o.y;
+    let px = (x: number) => x * s - o.x, py = (y: number) => -y * s - o.y;
+    if (map.options.crs === L.CRS.EPSG3857) {
+      // Leaflet's spherical Mercator and its transformation (0.5 / pi R), in closed form.
+      px = (lon: number) => (lon / 360 + 0.5) * s - o.x;
+      py = (lat: number) => {
+        const phi = Math.max(-MERCATOR_MAX_LAT, Math.min(MERCATOR_MAX_LAT, lat)) * DEG;
+        return (0.5 - Math.log(Math.tan(Math.PI / 4 + phi / 2)) / (2 * Math.PI)) * s - o.y;
+      };
+    } else if (map.options.crs !== L.CRS.Simple) {
+      throw new Error("PointsLayer draws on L.CRS.Simple or L.CRS.EPSG3857 maps only");
+    }
     const n = this.xy.length >> 1, from = this.from, xy = this.xy;
     const many = n > FAST_POINTS;
     if (from && !many) {

@@ -45,8 +45,15 @@ export class Tools {
   private stripPoints: Pixel[] = [];
   private mapPoints: MapCoord[] = [];
 
-  constructor(private readonly host: ToolHost, private readonly strip: StripPane, private readonly map: MapPane) {
+  constructor(private readonly host: ToolHost, private readonly strip: StripPane, private map: MapPane) {
     strip.map.on("click", (e: L.LeafletMouseEvent) => this.stripClick(e.latlng));
+    this.setMapPane(map);
+  }
+
+  /** Work on a new map pane (rebuilt after a change of map setup); half-done work is dropped. */
+  setMapPane(map: MapPane): void {
+    this.clear();
+    this.map = map;
     map.map.on("click", (e: L.LeafletMouseEvent) => this.mapClick(e.latlng));
   }
 

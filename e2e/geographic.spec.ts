@@ -106,6 +106,7 @@ test("on a geographic map: the CRS field takes EPSG:3413 and refuses EPSG:4326; 
   // The fitted layers draw on the geographic map: the envelope circles as SVG rings.
   await page.locator("#show-envelope").check();
   await expect(page.locator("#map-pane path.unbend-envelope").first()).toBeAttached();
+  await page.screenshot({ path: "test-results/geographic-1280x800.png", fullPage: true });
 });
 
 test("a geographic project in EPSG:3413 without tiles: PROJ's X, Y in the table, a graticule, no tile requests", async ({ page, watched }) => {

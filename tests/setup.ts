@@ -1,5 +1,9 @@
 import { expect } from "vitest";
 import fc from "fast-check";
+import { loadProjections } from "../src/crs";
+
+// The app loads proj4 on demand; the tests have it from the start, as the command line does.
+await loadProjections();
 
 interface NearPoint {
   X: number;

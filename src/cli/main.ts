@@ -1,8 +1,10 @@
 #!/usr/bin/env node
 /** The unbend command line: `unbend transform|inverse --controls C.csv --points P.csv`. */
 import { readFileSync } from "node:fs";
+import { loadProjections } from "../crs";
 import { run } from "./run";
 
+await loadProjections();
 const result = run(process.argv.slice(2), (path) => readFileSync(path, "utf8"));
 if (result.stdout) process.stdout.write(result.stdout);
 if (result.stderr) process.stderr.write(result.stderr);

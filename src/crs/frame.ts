@@ -1,4 +1,23 @@
-import proj4 from "proj4";
+import type proj4Module from "proj4";
+
+/**
+ * proj4 is a third of the app's JavaScript and only geographic maps need it, so it is loaded on
+ * demand: `loadProjections()` before the first projected frame (the command line and the tests
+ * load it at start; the app when a geographic map is opened or chosen).
+ */
+let proj4: typeof proj4Module | undefined;
+
+export async function loadProjections(): Promise<void> {
+  proj4 ??= (await import("proj4")).default;
+}
+
+/** Whether projected frames can be made now. */
+export const projectionsLoaded = (): boolean => proj4 !== undefined;
+
+function projections(): typeof proj4Module {
+  if (!proj4) throw new Error("the projection library is not loaded yet (loadProjections)");
+  return proj4;
+}
 
 /**
  * Map frames (DESIGN, "Frames and conventions"). A planar map is used as it is: X east, Y north
@@ -64,7 +83,7 @@ export function resolveCrs(text: string): string | Error {
   }
   if (s.startsWith("+proj=")) {
     try {
-      proj4(s); // parses, or throws
+      projections()(s); // parses, or throws
     } catch (e) {
       return new Error(`the proj string could not be read: ${e instanceof Error ? e.message : String(e)}`);
     }
@@ -91,7 +110,7 @@ function kmPerUnitOf(definition: string): number {
 
 /** The projected frame of a geographic map: lon/lat <-> X, Y through proj4. */
 export function projectedFrame(definition: string): MapFrame {
-  const converter = proj4("+proj=longlat +datum=WGS84 +no_defs", definition);
+  const converter = projections()("+proj=longlat +datum=WGS84 +no_defs", definition);
   return {
     definition,
     kmPerUnit: kmPerUnitOf(definition),

@@ -1,5 +1,5 @@
 import { autosaveKey, mapSetupProblem, setMap, switchMapClearing, stripFrameOf, History, loadSaved, moveControl, remove, renameControl, renameProblem, save, setEnabled, setFlightLine, setK, setModel, describeTarget, type Command, type Frame, type Project } from "../state";
-import type { MapCoord } from "../crs";
+import { loadProjections, projectionsLoaded, type MapCoord } from "../crs";
 import type { Pixel } from "../strip";
 import { ComparisonPanel } from "./comparison-panel";
 import { DiagnosticsPanel } from "./diagnostics-panel";
@@ -105,19 +105,20 @@ export class App {
     });
     const stripBox = el("div", { class: "unbend-pane", id: "strip-pane", "aria-label": "strip (image pixels; S along track, t across, positive left of flight)" });
     const mapBox = (this.mapBox = el("div", { class: "unbend-pane", id: "map-pane" }));
-    this.mapSetup = new MapSetupPanel({
-      onMap: (next, label) => {
-        const why = mapSetupProblem(h.current, next);
-        if (why) this.say(why, true);
-        else this.run(label, setMap(next));
-        return why;
-      },
-      onSwitchClearing: (next, label) => {
-        const n = h.current.controls.length;
-        this.run(label, switchMapClearing(next));
-        this.say(`Now a ${next.kind} map; removed ${n} control${n === 1 ? "" : "s"} and the true positions. Ctrl+Z brings them back.`);
-      },
-    });
+    const onMap = (next: Project["map"], label: string): string | undefined => {
+      if (this.needsProjections(next, () => this.mapSetup.retry())) return undefined;
+      const why = mapSetupProblem(h.current, next);
+      if (why) this.say(why, true);
+      else this.run(label, setMap(next));
+      return why;
+    };
+    const onSwitchClearing = (next: Project["map"], label: string): void => {
+      if (this.needsProjections(next, () => onSwitchClearing(next, label))) return;
+      const n = h.current.controls.length;
+      this.run(label, switchMapClearing(next));
+      this.say(`Now a ${next.kind} map; removed ${n} control${n === 1 ? "" : "s"} and the true positions. Ctrl+Z brings them back.`);
+    };
+    this.mapSetup = new MapSetupPanel({ onMap, onSwitchClearing });
     const picker = samples ? this.samplePicker(samples) : "";
     root.replaceChildren(
       el("header", {}, el("h1", {}, "unbend"), picker, this.toolbar.element),
@@ -155,6 +156,8 @@ export class App {
     if (saved instanceof Error) this.diagnostics.setNotice(`The autosaved project could not be used (${saved.message}); opened the sample instead.`);
     else if (saved) this.diagnostics.setNotice("Reopened your autosaved project; Reset to sample puts the sample back.");
     document.addEventListener("keydown", this.onKeyDown);
+    // Fetch proj4 now, so a switch to a geographic map does not wait for it.
+    void loadProjections().catch(() => undefined);
     this.toolChanged("select");
     this.say(TOOLS.select.hint);
     this.update();
@@ -186,6 +189,17 @@ export class App {
     for (const [n, on] of layers) this.mapPane.setLayer(n, on);
     this.tools.setMapPane(this.mapPane);
     this.toolChanged(this.tools.tool);
+  }
+
+  /**
+   * A geographic map needs proj4, which loads on demand: true when it is not there yet, in which
+   * case it is fetched and `then` runs once it is (or the failure is said).
+   */
+  private needsProjections(next: Project["map"], then: () => void): boolean {
+    if (next.kind !== "geographic" || projectionsLoaded()) return false;
+    this.say("Loading the projection library…");
+    loadProjections().then(then, (e: unknown) => this.say(`The projection library could not be loaded (${e instanceof Error ? e.message : String(e)}); the map is unchanged.`, true));
+    return true;
   }
 
   /** Remove the panes and listeners (before another project opens in the same page). */
@@ -315,6 +329,11 @@ export class App {
   /** Refit and redraw; a refused fit shows its message and keeps the last good drawing. */
   private update(): void {
     const project = this.history.current;
+    if (project.map.kind === "geographic" && !projectionsLoaded()) {
+      // However the project became geographic (a file, undo, the console), draw it once proj4 is here.
+      this.needsProjections(project.map, () => this.update());
+      return;
+    }
     if (project.map !== this.mapPaneFor) {
       // A fit in another map setup's coordinates must not stand in for this one's.
       if (this.lastGood?.project.map !== project.map) this.lastGood = undefined;

@@ -1,4 +1,6 @@
 import "./style.css";
+import { loadProjections } from "../crs";
+import { autosaveKey, loadSaved } from "../state";
 import { App, type SampleChoice } from "./app";
 import { el } from "./dom";
 import { readLing1978, readSampleProject, type Sample } from "./sample";
@@ -18,6 +20,9 @@ async function start(): Promise<void> {
     const res = await fetch(choice.url);
     if (!res.ok) throw new Error(`${choice.url}: HTTP ${res.status}`);
     const sample = choice.read(await res.text());
+    // proj4 loads on demand: before the app when the sample or the project saved for it is geographic.
+    const saved = loadSaved(window.localStorage, autosaveKey(sample.name));
+    if (sample.project.map.kind === "geographic" || (saved && !(saved instanceof Error) && saved.map.kind === "geographic")) await loadProjections();
     const app = new App(root, sample, window.localStorage, {
       choices: SAMPLES,
       current: choice.id,

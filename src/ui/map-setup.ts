@@ -113,7 +113,15 @@ export class MapSetupPanel {
     };
   }
 
+  /** Submit the last change again (after the projection library arrived). */
+  retry(): void {
+    if (this.lastSubmit) this.submit(...this.lastSubmit);
+  }
+
+  private lastSubmit: [MapSetup | undefined, string] | undefined;
+
   private submit(next: MapSetup | undefined, label: string): void {
+    this.lastSubmit = [next, label];
     this.refused = undefined;
     this.clearing.hidden = true;
     const kind = this.project?.map.kind ?? "planar";

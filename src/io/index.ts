@@ -2,3 +2,4 @@
 export { InputError } from "./errors";
 export { parseCsv, formatCsv, type CsvTable, type CsvRow } from "./csv";
 export { readControls, readPairs, parseNumber, columnIndex } from "./table";
+export { parseWorldFile, parseWorldNumbers, formatWorldFile, isWorldFileName, WORLD_FILE_EXTENSIONS, type WorldNumbers } from "./world-file";

@@ -3,3 +3,4 @@ export * from "./commands";
 export * from "./history";
 export * from "./project-file";
 export * from "./autosave";
+export * from "./image-commands";

@@ -6,6 +6,7 @@ import { DiagnosticsPanel } from "./diagnostics-panel";
 import { el } from "./dom";
 import { solve, type Outcome, type Solution } from "./fitting";
 import { MapPane } from "./map-pane";
+import { ImageUi } from "./open-image";
 import { paperTables } from "./paper-tables";
 import type { Sample } from "./sample";
 import { StripSetup } from "./setup-panel";
@@ -38,6 +39,8 @@ export class App {
   readonly strip: StripPane;
   readonly mapPane: MapPane;
   readonly tools: Tools;
+  /** The strip and map images: shown, opened, placed. */
+  readonly images: ImageUi;
   private readonly toolbar: Toolbar;
   private readonly stripSetup: StripSetup;
   private readonly controlsTable: ControlsTable;
@@ -120,6 +123,16 @@ export class App {
       (id, at) => this.drop(id, "strip", at), (id, at) => this.drag(id, "strip", at), (id, additive) => this.select(id, additive));
     this.mapPane = new MapPane(mapBox, start,
       (id, at) => this.drop(id, "map", at), (id, at) => this.drag(id, "map", at), (id, additive) => this.select(id, additive));
+    this.images = new ImageUi({
+      project: () => h.current,
+      run: (label, command) => this.run(label, command),
+      say: (text, problem) => this.say(text, problem),
+      beforePick: () => this.tools.use("select"),
+    }, this.strip.map, this.mapPane.map);
+    stripBox.after(this.images.stripBar);
+    mapBox.after(this.images.mapBar);
+    // Start fetching and decoding the images now, in the worker, while the first fit runs.
+    this.images.sync(start);
     this.tools = new Tools({
       project: () => h.current,
       solution: () => this.lastGood,
@@ -172,6 +185,7 @@ export class App {
   }
 
   private toolChanged(tool: ToolName): void {
+    this.images?.cancelPick();
     for (const pane of [this.strip.map.getContainer(), this.mapPane.map.getContainer()]) {
       for (const t of Object.keys(TOOLS)) pane.classList.toggle(`unbend-tool-${t}`, t === tool);
     }
@@ -225,6 +239,7 @@ export class App {
       this.toggleHelp();
     } else if (e.key === "Escape") {
       if (this.shortcuts.open) return; // the dialog closes itself
+      this.images.cancelPick();
       if (!this.tools.cancel() && this.selected.size) {
         this.selected = new Set();
         if (this.lastOutcome) this.draw(this.history.current, this.lastOutcome);
@@ -292,6 +307,7 @@ export class App {
     this.diagnostics.render(outcome);
     this.toolbar.render(project.model, this.tools?.tool ?? "select", this.history.undoLabel, this.history.redoLabel);
     this.stripSetup.render(project);
+    this.images.sync(project);
     this.strip.draw(project, solution, this.selected);
     this.mapPane.draw(project, solution, this.selected);
     this.controlsTable.render(project, solution, this.selected);

@@ -28,7 +28,7 @@ export class StripPane {
   readonly overlay = L.layerGroup();
   readonly readout: HTMLElement;
   /** What the S/t grid was last drawn for. */
-  private gridFor: { line: Project["strip"]["line"]; targets: Project["targets"]; n: number } | undefined;
+  private gridFor: { line: Project["strip"]["line"]; targets: Project["targets"]; n: number; image: Project["strip"]["image"] } | undefined;
   /** The targets last drawn: they change only by command, not while a control is dragged. */
   private drawn: { targets: Project["targets"]; line: Project["strip"]["line"] } | undefined;
 
@@ -64,8 +64,8 @@ export class StripPane {
     const frame = solution?.derived.strip;
     if (!frame) return;
     const n = project.controls.length;
-    if (this.gridFor?.line === project.strip.line && this.gridFor.targets === project.targets && this.gridFor.n === n) return;
-    this.gridFor = { line: project.strip.line, targets: project.targets, n };
+    if (this.gridFor?.line === project.strip.line && this.gridFor.targets === project.targets && this.gridFor.n === n && this.gridFor.image === project.strip.image) return;
+    this.gridFor = { line: project.strip.line, targets: project.targets, n, image: project.strip.image };
     this.frameLayer.clearLayers();
     // The grid covers the image (or the points) in S, t.
     const b = this.pixelBox(project, frame);

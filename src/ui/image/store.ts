@@ -1,0 +1,105 @@
+import type { ImageRef } from "../../state";
+import { ImageRefused, type DecodeReply, type Pyramid } from "./messages";
+
+/** Where an image stands in the store. */
+export type Entry =
+  | { readonly status: "loading"; readonly name: string; readonly fraction: number; readonly stage: string }
+  | { readonly status: "ready"; readonly name: string; readonly pyramid: Pyramid }
+  | { readonly status: "failed"; readonly name: string; readonly message: string };
+
+/** The store's key for an image: its own key, or its URL for a bundled sample. */
+export const storeKey = (ref: ImageRef): string => ref.key ?? `src:${ref.src ?? ""}`;
+
+/** A new key for an image a person opens (kept in the project, ImageRef.key). */
+export const newImageKey = (): string => `img-${crypto.randomUUID()}`;
+
+/**
+ * The images open in this page, decoded into pyramids by one worker and held in memory by key
+ * (IndexedDB later). Listeners hear of every change (progress, done, failed).
+ */
+export class ImageStore {
+  private worker: Worker | undefined;
+  private readonly entries = new Map<string, Entry>();
+  private readonly pending = new Map<number, { key: string; resolve(p: Pyramid): void; reject(e: Error): void }>();
+  private readonly listeners = new Set<(key: string) => void>();
+  private nextId = 1;
+
+  get(key: string): Entry | undefined {
+    return this.entries.get(key);
+  }
+
+  subscribe(listener: (key: string) => void): () => void {
+    this.listeners.add(listener);
+    return () => this.listeners.delete(listener);
+  }
+
+  /** Decode `blob` under `key`; resolves with the pyramid, or rejects with a message naming the file. */
+  open(key: string, name: string, blob: Blob): Promise<Pyramid> {
+    const id = this.nextId++;
+    this.set(key, { status: "loading", name, fraction: 0, stage: `reading ${name}` });
+    return new Promise<Pyramid>((resolve, reject) => {
+      this.pending.set(id, { key, resolve, reject });
+      this.ensureWorker().postMessage({ id, name, blob });
+    });
+  }
+
+  /** Fetch a bundled image and decode it; a failure is kept in the entry (and reported to listeners). */
+  openUrl(key: string, name: string, url: string): void {
+    this.set(key, { status: "loading", name, fraction: 0, stage: `fetching ${name}` });
+    void fetch(new URL(url, document.baseURI))
+      .then((res) => {
+        if (!res.ok) throw new ImageRefused(`'${name}' could not be fetched from ${url}: HTTP ${res.status}`);
+        return res.blob();
+      })
+      .then((blob) => this.open(key, name, blob))
+      .catch((e: unknown) => this.set(key, { status: "failed", name, message: e instanceof Error ? e.message : String(e) }));
+  }
+
+  private set(key: string, entry: Entry): void {
+    const old = this.entries.get(key);
+    if (old?.status === "ready" && entry.status !== "ready") for (const l of old.pyramid.levels) for (const c of l.chunks) c.bitmap.close();
+    this.entries.set(key, entry);
+    for (const l of this.listeners) l(key);
+  }
+
+  private ensureWorker(): Worker {
+    if (this.worker) return this.worker;
+    const worker = new Worker(new URL("./decode-worker.ts", import.meta.url), { type: "module" });
+    worker.onmessage = (e: MessageEvent<DecodeReply>) => this.reply(e.data);
+    worker.onerror = (e) => {
+      e.preventDefault();
+      // The worker itself failed (it could not start): every open file fails with it.
+      for (const [id, p] of this.pending) this.fail(id, p.key, `the image decoder stopped: ${e.message || "unknown error"}`);
+      this.worker = undefined;
+    };
+    this.worker = worker;
+    return worker;
+  }
+
+  private reply(r: DecodeReply): void {
+    const p = this.pending.get(r.id);
+    if (!p) return;
+    const name = this.entries.get(p.key)?.name ?? "";
+    if (r.type === "progress") this.set(p.key, { status: "loading", name, fraction: r.fraction, stage: r.stage });
+    else if (r.type === "error") this.fail(r.id, p.key, r.message);
+    else {
+      this.pending.delete(r.id);
+      this.set(p.key, { status: "ready", name, pyramid: r.pyramid });
+      p.resolve(r.pyramid);
+    }
+  }
+
+  private fail(id: number, key: string, message: string): void {
+    const p = this.pending.get(id);
+    this.pending.delete(id);
+    this.set(key, { status: "failed", name: this.entries.get(key)?.name ?? "", message });
+    p?.reject(new ImageRefused(message));
+  }
+
+  /** Forget an image (one that failed, or was never used). */
+  drop(key: string): void {
+    const old = this.entries.get(key);
+    if (old?.status === "ready") for (const l of old.pyramid.levels) for (const c of l.chunks) c.bitmap.close();
+    this.entries.delete(key);
+  }
+}

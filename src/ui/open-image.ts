@@ -1,0 +1,210 @@
+import L from "leaflet";
+import { fitWorld, imageToMap, type World } from "../crs";
+import { isWorldFileName, parseWorldFile } from "../io";
+import { lineFits, openStripImage, setMap, type Command, type Project } from "../state";
+import { el } from "./dom";
+import { PaneImage } from "./image/pane-image";
+import { PlacementPanel } from "./image/placement-panel";
+import type { Affine } from "./image/pyramid";
+import { ImageStore, newImageKey } from "./image/store";
+import { fitTo } from "./pane";
+
+/** What the image controls ask of the app. */
+export interface ImageHost {
+  project(): Project;
+  run(label: string, command: Command): void;
+  say(text: string, problem?: boolean): void;
+  /** A map point is about to be picked: put the tools in select mode so the click is only a pick. */
+  beforePick(): void;
+}
+
+/** The strip pane: lng = col, lat = -row. */
+const STRIP_PLACE: Affine = [1, 0, 0, 0, -1, 0];
+const ACCEPT_IMAGES = "image/png,image/jpeg,image/webp,image/tiff,.tif,.tiff";
+
+/** A planar map's image placement as pane coordinates (lng = X, lat = Y) of image positions. */
+export function worldPlace(w: World): Affine {
+  const [A, D, B, E, C, F] = w;
+  return [A, B, C - 0.5 * (A + B), D, E, F - 0.5 * (D + E)];
+}
+
+const message = (e: unknown) => (e instanceof Error ? e.message : String(e));
+
+/**
+ * The images in both panes: showing the project's strip and map images, opening a person's own
+ * (a button and drag-and-drop on each pane), and placing a map image (PlacementPanel). Every
+ * change to the project is a command; a file that cannot be used changes nothing and says why.
+ */
+export class ImageUi {
+  readonly store = new ImageStore();
+  readonly strip: PaneImage;
+  readonly map: PaneImage;
+  readonly stripBar: HTMLElement;
+  readonly mapBar: HTMLElement;
+  private readonly placement: PlacementPanel;
+  private picking: ((X: number, Y: number) => void) | undefined;
+
+  constructor(private readonly host: ImageHost, stripMap: L.Map, mapMap: L.Map) {
+    this.strip = new PaneImage(stripMap, this.store, "strip");
+    this.map = new PaneImage(mapMap, this.store, "map");
+    this.placement = new PlacementPanel({
+      current: () => {
+        const m = host.project().map;
+        return m.kind === "planar" && m.image ? { world: m.image.world, width: m.image.width, height: m.image.height } : undefined;
+      },
+      place: (world, how) => this.place(world, how),
+      pick: (n, done) => {
+        host.beforePick();
+        this.picking = done;
+        mapMap.getContainer().classList.add("unbend-picking");
+        host.say(`Click point ${n} on the map image (Esc or another tool cancels).`);
+      },
+      worldFile: (f) => void this.openWorldFile(f),
+    });
+    mapMap.on("click", (e: L.LeafletMouseEvent) => {
+      const done = this.picking;
+      if (!done) return;
+      this.picking = undefined;
+      mapMap.getContainer().classList.remove("unbend-picking");
+      done(e.latlng.lng, e.latlng.lat);
+    });
+    this.stripBar = el("div", { class: "unbend-setup unbend-image-bar" }, this.fileButton("open-strip-image", "open strip image…", ACCEPT_IMAGES, (fs) => void this.openStrip(fs)), el("span", { class: "unbend-hint" }, "or drop a PNG, JPEG, WebP or TIFF on the strip"));
+    this.mapBar = el("div", {},
+      el("div", { class: "unbend-setup unbend-image-bar" }, this.fileButton("open-map-image", "open map image…", `${ACCEPT_IMAGES},.tfw,.tifw,.jgw,.pgw,.wld`, (fs) => void this.openMap(fs)), el("span", { class: "unbend-hint" }, "or drop an image (and its world file) on the map")),
+      this.placement.element);
+    this.dropTarget(stripMap.getContainer(), (fs) => void this.openStrip(fs));
+    this.dropTarget(mapMap.getContainer(), (fs) => void this.openMap(fs));
+  }
+
+  /** Stop picking a map point (the tool changed, or Esc). */
+  cancelPick(): void {
+    this.picking = undefined;
+    this.map.map.getContainer().classList.remove("unbend-picking");
+  }
+
+  /** Show the project's images (cheap when nothing changed). */
+  sync(p: Project): void {
+    this.strip.show(p.strip.image, p.strip.image ? STRIP_PLACE : undefined);
+    const img = p.map.kind === "planar" ? p.map.image : undefined;
+    this.map.show(img, img ? worldPlace(img.world) : undefined);
+    this.placement.render();
+  }
+
+  private fileButton(id: string, text: string, accept: string, open: (files: File[]) => void): HTMLElement {
+    const input = el("input", { type: "file", id, accept, class: "unbend-file-input", multiple: "" });
+    input.addEventListener("change", () => {
+      const files = [...(input.files ?? [])];
+      input.value = "";
+      if (files.length) open(files);
+    });
+    return el("label", { for: id, class: "unbend-file-label" }, text, input);
+  }
+
+  private dropTarget(box: HTMLElement, open: (files: File[]) => void): void {
+    const has = (e: DragEvent) => e.dataTransfer?.types.includes("Files") ?? false;
+    box.addEventListener("dragover", (e) => {
+      if (!has(e)) return;
+      e.preventDefault();
+      e.dataTransfer!.dropEffect = "copy";
+      box.classList.add("unbend-drop");
+    });
+    box.addEventListener("dragleave", () => box.classList.remove("unbend-drop"));
+    box.addEventListener("drop", (e) => {
+      box.classList.remove("unbend-drop");
+      if (!has(e)) return;
+      e.preventDefault();
+      const files = [...(e.dataTransfer?.files ?? [])];
+      if (files.length) open(files);
+    });
+  }
+
+  /** Open a strip image: a command once it has decoded; the flight line reset only if it does not fit. */
+  async openStrip(files: File[]): Promise<void> {
+    const file = files.find((f) => !isWorldFileName(f.name));
+    if (!file) return this.refuse(this.strip, `'${files[0]?.name ?? ""}' is a world file: it places a map image, so drop it on the map.`);
+    const key = newImageKey();
+    this.strip.follow(key);
+    try {
+      const pyr = await this.store.open(key, file.name, file);
+      const before = this.host.project();
+      const ref = { name: file.name, width: pyr.width, height: pyr.height, key };
+      const fits = lineFits(before.strip.line, ref);
+      this.host.run(`open strip image ${file.name}`, openStripImage(ref));
+      this.strip.follow(undefined);
+      fitTo(this.strip.map, 0, pyr.width, -pyr.height, 0);
+      this.host.say(`Opened ${file.name} (${pyr.width} x ${pyr.height} pixels) on the strip${pyr.note ? `; ${pyr.note}` : ""}. ` +
+        (fits ? "The flight line fits it and stays." : "The flight line did not fit it, so it is now the middle row, left to right: draw the real one with the Flight line tool."));
+    } catch (e) {
+      this.store.drop(key);
+      this.refuse(this.strip, `${message(e)} The project is unchanged.`);
+    }
+  }
+
+  /** Open a map image (placed to fit the view until it is placed properly), a world file, or both. */
+  async openMap(files: File[]): Promise<void> {
+    const p = this.host.project();
+    if (p.map.kind !== "planar") return this.refuse(this.map, "This map is geographic: a scanned map image goes on a planar map. The project is unchanged.");
+    const worldFile = files.find((f) => isWorldFileName(f.name)), file = files.find((f) => !isWorldFileName(f.name));
+    if (!file) {
+      if (worldFile) await this.openWorldFile(worldFile);
+      return;
+    }
+    let world: World | undefined;
+    if (worldFile) {
+      try {
+        world = parseWorldFile(await worldFile.text(), worldFile.name);
+      } catch (e) {
+        return this.refuse(this.map, `${message(e)}; the project is unchanged.`);
+      }
+    }
+    const key = newImageKey();
+    this.map.follow(key);
+    try {
+      const pyr = await this.store.open(key, file.name, file);
+      const now = this.host.project().map;
+      if (now.kind !== "planar") throw new Error("the map became geographic meanwhile");
+      const b = this.map.map.getBounds();
+      const placed = world ?? fitWorld(pyr.width, pyr.height, b.getWest(), b.getEast(), b.getSouth(), b.getNorth());
+      this.host.run(`open map image ${file.name}`, setMap({ ...now, image: { name: file.name, width: pyr.width, height: pyr.height, key, world: placed } }));
+      this.map.follow(undefined);
+      this.fitMap(placed, pyr.width, pyr.height);
+      this.host.say(`Opened ${file.name} (${pyr.width} x ${pyr.height} pixels) on the map${pyr.note ? `; ${pyr.note}` : ""}. ` +
+        (world ? `Placed by ${worldFile!.name}.` : "It is only laid over the view for now: place it by a world file or two known points (Place the map image, below the map)."));
+      if (!world) (this.placement.element as HTMLDetailsElement).open = true;
+    } catch (e) {
+      this.store.drop(key);
+      this.refuse(this.map, `${message(e)} The project is unchanged.`);
+    }
+  }
+
+  private async openWorldFile(f: File): Promise<void> {
+    try {
+      this.place(parseWorldFile(await f.text(), f.name), `world file ${f.name}`);
+    } catch (e) {
+      this.placement.say(`${message(e)}; nothing changed.`);
+      this.host.say(`${message(e)}; nothing changed.`, true);
+    }
+  }
+
+  private place(world: World, how: string): void {
+    const m = this.host.project().map;
+    if (m.kind !== "planar" || !m.image) {
+      this.host.say("Open a map image first: there is nothing to place.", true);
+      return;
+    }
+    this.host.run(`place the map image by ${how}`, setMap({ ...m, image: { ...m.image, world } }));
+    this.fitMap(world, m.image.width, m.image.height);
+    this.host.say(`Placed the map image by ${how}.`);
+  }
+
+  private fitMap(world: World, width: number, height: number): void {
+    const c = [[0, 0], [width, 0], [0, height], [width, height]].map(([u, v]) => imageToMap(world, u!, v!));
+    const xs = c.map((q) => q[0]), ys = c.map((q) => q[1]);
+    fitTo(this.map.map, Math.min(...xs), Math.max(...xs), Math.min(...ys), Math.max(...ys));
+  }
+
+  private refuse(pane: PaneImage, text: string): void {
+    pane.refuse(text);
+    this.host.say(text, true);
+  }
+}

@@ -203,17 +203,20 @@ test("a 20,000 x 4,000 strip opens with progress shown while the page keeps draw
   await expect(status.locator("progress")).toBeVisible();
   await expect(page.locator("#tool-status")).toContainText("Opened long.png (20000 x 4000 pixels)", { timeout: 90_000 });
   await expect.poll(async () => (await renderedAt(page, "strip", -2000, 10000))?.[3]).toBe(255);
+  const firstView = await page.evaluate(() => performance.now() - (window as unknown as { picked: number }).picked);
+  // The coarse levels came first; the status says so until the full resolution is there.
+  await expect(status).toBeHidden({ timeout: 90_000 });
   const m = await page.evaluate(() => {
     const w = window as unknown as { frames: number[]; longTasks: [number, number][]; t0: number; picked: number };
     // From the moment the page has the file (the change event): before it, the test harness is handing the file over.
     const after = w.frames.filter((t) => t >= w.picked);
     const gaps = after.slice(1).map((t, i) => t - after[i]!);
     return {
-      handOver: w.picked - w.t0, firstView: performance.now() - w.picked, frames: after.length, maxGap: Math.max(...gaps),
+      handOver: w.picked - w.t0, full: performance.now() - w.picked, frames: after.length, maxGap: Math.max(...gaps),
       longTasks: w.longTasks.map(([t, d]) => `${Math.round(d)} ms at ${Math.round(t - w.picked)}`),
     };
   });
-  console.log(`20000 x 4000 strip (${(buf.length / 1e6).toFixed(1)} MB PNG): handed over in ${m.handOver.toFixed(0)} ms; then first view after ${m.firstView.toFixed(0)} ms, ${m.frames} frames, longest frame gap ${m.maxGap.toFixed(0)} ms; long tasks (ms from the change event) ${m.longTasks.join(", ")}`);
+  console.log(`20000 x 4000 strip (${(buf.length / 1e6).toFixed(1)} MB PNG): handed over in ${m.handOver.toFixed(0)} ms; then first view after ${firstView.toFixed(0)} ms, full resolution after ${m.full.toFixed(0)} ms, ${m.frames} frames, longest frame gap ${m.maxGap.toFixed(0)} ms; long tasks (ms from the change event) ${m.longTasks.join(", ")}`);
   // Frames kept coming while it loaded (no timing asserted: the machine varies).
   expect(m.frames).toBeGreaterThan(10);
 });

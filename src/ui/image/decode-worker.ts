@@ -10,6 +10,8 @@ import { FORMAT_NAMES, sniffFormat } from "./sniff";
 
 /** The largest image opened, in pixels: Chromium's canvas area limit (16384^2). */
 const MAX_PIXELS = 16384 * 16384;
+/** The levels from this one up go to the page before the finer ones: a 1/16-size first view. */
+const FIRST_VIEW_LEVEL = 2;
 /** Share of the progress bar for decoding; the rest is building the levels. */
 const DECODE_SHARE = 0.6;
 
@@ -54,25 +56,40 @@ async function open({ id, name, blob }: DecodeRequest): Promise<void> {
   const width = full.width, height = full.height;
   const sizes = levelSizes(width, height);
   const total = sizes.reduce((s, z) => s + z.width * z.height, 0);
-  const levels: Level[] = [], transfer: Transferable[] = [];
-  let done = 0, source = full;
-  for (const [k, size] of sizes.entries()) {
-    say(DECODE_SHARE + (1 - DECODE_SHARE) * (done / total), `building level ${k + 1} of ${sizes.length}`);
-    if (k > 0) {
-      const smaller = await createImageBitmap(source, { resizeWidth: size.width, resizeHeight: size.height, resizeQuality: "medium" });
-      source.close();
-      source = smaller;
-    }
+  // The levels' pixels first: each drawn from the one before at half size (bilinear at exactly
+  // 1:2 averages 2 x 2 pixels), far quicker than resizing with createImageBitmap.
+  const sources: (ImageBitmap | OffscreenCanvas)[] = [full];
+  for (const size of sizes.slice(1)) {
+    const smaller = new OffscreenCanvas(size.width, size.height);
+    const ctx = smaller.getContext("2d")!;
+    ctx.imageSmoothingQuality = "low";
+    ctx.drawImage(sources.at(-1)!, 0, 0, size.width, size.height);
+    sources.push(smaller);
+  }
+  // Then cut them into chunks, coarsest first: the coarse levels go to the page as a first view
+  // while the fine ones (most of the work) are still being cut.
+  const empty = (k: number): Level => ({ factor: 2 ** k, width: sizes[k]!.width, height: sizes[k]!.height, chunks: [] });
+  let levels = sizes.map((_, k) => empty(k)), transfer: Transferable[] = [], done = 0;
+  const post = (complete: boolean) => {
+    scope.postMessage({ id, type: "levels", pyramid: { width, height, levels, complete, ...(note ? { note } : {}) } }, transfer);
+    levels = sizes.map((_, k) => empty(k));
+    transfer = [];
+  };
+  for (let k = sizes.length - 1; k >= 0; k--) {
+    const size = sizes[k]!, source = sources[k]!;
+    say(DECODE_SHARE + (1 - DECODE_SHARE) * (done / total), `cutting level ${sizes.length - k} of ${sizes.length}`);
     const chunks: Chunk[] = [];
     for (const r of chunkGrid(size.width, size.height)) {
-      const bitmap = await createImageBitmap(source, r.x, r.y, r.w, r.h);
+      const piece = new OffscreenCanvas(r.w, r.h);
+      piece.getContext("2d")!.drawImage(source, -r.x, -r.y);
+      const bitmap = piece.transferToImageBitmap();
       chunks.push({ ...r, bitmap });
       transfer.push(bitmap);
     }
-    levels.push({ factor: 2 ** k, width: size.width, height: size.height, chunks });
+    levels[k] = { ...empty(k), chunks };
     done += size.width * size.height;
+    if (k === FIRST_VIEW_LEVEL && k > 0) post(false);
   }
-  source.close();
-  say(1, "done");
-  scope.postMessage({ id, type: "done", pyramid: { width, height, levels, ...(note ? { note } : {}) } }, transfer);
+  full.close();
+  post(true);
 }

@@ -1,6 +1,6 @@
 import L from "leaflet";
 import type { Pyramid } from "./messages";
-import { chooseLevel, imageBoxOf, rectsTouching, type Affine } from "./pyramid";
+import { builtLevel, chooseLevel, imageBoxOf, rectsTouching, type Affine } from "./pyramid";
 
 /** Tile side in screen pixels. */
 const TILE = 256;
@@ -28,8 +28,10 @@ export class PyramidLayer extends L.GridLayer {
     const s = 2 ** coords.z, x0 = coords.x * TILE, y0 = coords.y * TILE;
     const [a, b, c, d, e, f] = this.place;
     const screenPerPixel = s * Math.sqrt(Math.abs(a * e - b * d));
-    const k = chooseLevel(screenPerPixel, this.pyramid.levels.length);
-    const level = this.pyramid.levels[k]!, g = level.factor;
+    const levels = this.pyramid.levels;
+    const k = builtLevel(chooseLevel(screenPerPixel, levels.length), levels.map((l) => l.chunks.length > 0));
+    if (k === undefined) return canvas;
+    const level = levels[k]!, g = level.factor;
     ctx.imageSmoothingEnabled = screenPerPixel * g < CRISP_ABOVE;
     ctx.imageSmoothingQuality = "medium";
     // The tile's box in image positions, then in level pixels, to skip the chunks it misses.

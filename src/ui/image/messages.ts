@@ -27,14 +27,18 @@ export interface Level {
 export interface Pyramid {
   readonly width: number;
   readonly height: number;
+  /** Every level, finest first; a level not built yet has no chunks. */
   readonly levels: readonly Level[];
+  /** All levels are built (the full resolution is there). */
+  readonly complete: boolean;
   /** How the pixels were brought to 8 bits, when they were (16-bit TIFF). */
   readonly note?: string;
 }
 
 export type DecodeReply =
   | { readonly id: number; readonly type: "progress"; readonly fraction: number; readonly stage: string }
-  | { readonly id: number; readonly type: "done"; readonly pyramid: Pyramid }
+  /** Some levels are built: the coarse ones first (a first view), then the rest with `pyramid.complete`. */
+  | { readonly id: number; readonly type: "levels"; readonly pyramid: Pyramid }
   | { readonly id: number; readonly type: "error"; readonly message: string };
 
 /** An image refused for a reason that the message already says in full (naming the file). */

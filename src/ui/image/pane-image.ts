@@ -2,6 +2,7 @@ import L from "leaflet";
 import type { ImageRef } from "../../state";
 import { el } from "../dom";
 import { PyramidLayer } from "./image-layer";
+import type { Pyramid } from "./messages";
 import type { Affine } from "./pyramid";
 import { storeKey, type ImageStore } from "./store";
 
@@ -12,7 +13,7 @@ import { storeKey, type ImageStore } from "./store";
  */
 export class PaneImage {
   private layer: PyramidLayer | undefined;
-  private shown: { key: string; place: Affine } | undefined;
+  private shown: { key: string; place: Affine; pyramid: Pyramid } | undefined;
   private wanted: { ref: ImageRef; place: Affine } | undefined;
   /** A file being opened that the project does not name yet, by store key. */
   private opening: string | undefined;
@@ -61,11 +62,11 @@ export class PaneImage {
     const entry = key ? this.store.get(key) : undefined;
     // The layer: the wanted image once it is ready.
     if (entry?.status === "ready" && want) {
-      if (!this.shown || this.shown.key !== key || this.shown.place !== want.place) {
+      if (!this.shown || this.shown.key !== key || this.shown.place !== want.place || this.shown.pyramid !== entry.pyramid) {
         this.layer?.remove();
         this.layer = new PyramidLayer(entry.pyramid, want.place);
         this.layer.addTo(this.map);
-        this.shown = { key: key!, place: want.place };
+        this.shown = { key: key!, place: want.place, pyramid: entry.pyramid };
       }
     } else if (this.layer) {
       this.layer.remove();
@@ -81,6 +82,7 @@ export class PaneImage {
     else if (want && !entry && want.ref.key) [text, problem] = [`The ${pane} image '${want.ref.name}' is not in this browser any more: open it again.`, true];
     else if (entry?.status === "loading") [text, fraction] = [`Loading ${entry.name}: ${entry.stage}…`, entry.fraction];
     else if (entry?.status === "failed") [text, problem] = [entry.message, true];
+    else if (entry?.status === "ready" && entry.refining) [text, fraction] = [`Sharpening ${entry.name}: ${entry.refining.stage}…`, entry.refining.fraction];
     this.text.textContent = text;
     this.status.hidden = text === "";
     this.status.classList.toggle("unbend-error", problem);

@@ -53,6 +53,16 @@ export function chooseLevel(screenPerPixel: number, levels: number): number {
 }
 
 /**
+ * The level to draw instead of `wanted` while some are not built yet: the nearest coarser one
+ * that is built, else the nearest finer one; undefined when none is.
+ */
+export function builtLevel(wanted: number, built: readonly boolean[]): number | undefined {
+  for (let k = wanted; k < built.length; k++) if (built[k]) return k;
+  for (let k = wanted - 1; k >= 0; k--) if (built[k]) return k;
+  return undefined;
+}
+
+/**
  * An affine map from image positions (u, v) to pane coordinates (lng, lat):
  * lng = a u + b v + c, lat = d u + e v + f.
  */

@@ -4,7 +4,8 @@ import { ImageRefused, type DecodeReply, type Pyramid } from "./messages";
 /** Where an image stands in the store. */
 export type Entry =
   | { readonly status: "loading"; readonly name: string; readonly fraction: number; readonly stage: string }
-  | { readonly status: "ready"; readonly name: string; readonly pyramid: Pyramid }
+  /** Showable; while `refining`, the finer levels are still being built. */
+  | { readonly status: "ready"; readonly name: string; readonly pyramid: Pyramid; readonly refining?: { readonly fraction: number; readonly stage: string } }
   | { readonly status: "failed"; readonly name: string; readonly message: string };
 
 /** The store's key for an image: its own key, or its URL for a bundled sample. */
@@ -79,14 +80,20 @@ export class ImageStore {
   private reply(r: DecodeReply): void {
     const p = this.pending.get(r.id);
     if (!p) return;
-    const name = this.entries.get(p.key)?.name ?? "";
-    if (r.type === "progress") this.set(p.key, { status: "loading", name, fraction: r.fraction, stage: r.stage });
-    else if (r.type === "error") this.fail(r.id, p.key, r.message);
-    else {
-      this.pending.delete(r.id);
-      this.set(p.key, { status: "ready", name, pyramid: r.pyramid });
-      p.resolve(r.pyramid);
+    const entry = this.entries.get(p.key), name = entry?.name ?? "";
+    if (r.type === "error") return this.fail(r.id, p.key, r.message);
+    if (r.type === "progress") {
+      if (entry?.status === "ready") this.set(p.key, { ...entry, refining: { fraction: r.fraction, stage: r.stage } });
+      else this.set(p.key, { status: "loading", name, fraction: r.fraction, stage: r.stage });
+      return;
     }
+    // Levels: merged into what came before (the coarse ones first).
+    const before = entry?.status === "ready" ? entry.pyramid : undefined;
+    const pyramid = before ? { ...r.pyramid, levels: r.pyramid.levels.map((l, k) => (l.chunks.length ? l : before.levels[k]!)) } : r.pyramid;
+    if (pyramid.complete) this.pending.delete(r.id);
+    this.entries.set(p.key, { status: "ready", name, pyramid }); // no close: the chunks live on
+    for (const l of this.listeners) l(p.key);
+    if (!before) p.resolve(pyramid);
   }
 
   private fail(id: number, key: string, message: string): void {

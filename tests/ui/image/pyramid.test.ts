@@ -1,5 +1,5 @@
 import { describe, expect, it } from "vitest";
-import { chooseLevel, chunkGrid, imageBoxOf, levelSizes, rectsTouching } from "../../../src/ui/image/pyramid";
+import { builtLevel, chooseLevel, chunkGrid, imageBoxOf, levelSizes, rectsTouching } from "../../../src/ui/image/pyramid";
 import { displayRange, toGrey8 } from "../../../src/ui/image/scale";
 import { sniffFormat } from "../../../src/ui/image/sniff";
 
@@ -23,6 +23,13 @@ describe("pyramid plan", () => {
     expect(chooseLevel(0.25, 7)).toBe(2);
     expect(chooseLevel(1 / 1000, 7)).toBe(6);
     expect(chooseLevel(0.01, 1)).toBe(0);
+  });
+  it("while the fine levels are still being built, draws the nearest coarser one that is there", () => {
+    const built = [false, false, true, true];
+    expect(builtLevel(0, built)).toBe(2);
+    expect(builtLevel(3, built)).toBe(3);
+    expect(builtLevel(3, [true, false, false, false])).toBe(0);
+    expect(builtLevel(1, [false, false])).toBeUndefined();
   });
   it("finds the chunks a tile touches through an affine placement", () => {
     // Strip pane: lng = u, lat = -v.

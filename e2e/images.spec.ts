@@ -72,6 +72,19 @@ test.describe("opening images", () => {
     }).toBe(true);
   });
 
+  test("a PNG dropped on the strip pane opens like a picked one", async ({ page, watched }) => {
+    void watched;
+    const bytes = [...png(40, 20, () => [0, 200, 90])];
+    await page.evaluate((bytes) => {
+      const dt = new DataTransfer();
+      dt.items.add(new File([new Uint8Array(bytes)], "dropped.png", { type: "image/png" }));
+      const pane = document.getElementById("strip-pane")!;
+      for (const type of ["dragover", "drop"]) pane.dispatchEvent(new DragEvent(type, { dataTransfer: dt, bubbles: true, cancelable: true }));
+    }, bytes);
+    await expect(page.locator("#tool-status")).toContainText("Opened dropped.png (40 x 20 pixels)");
+    await expect.poll(() => renderedAt(page, "strip", -10, 20)).toEqual([0, 200, 90, 255]);
+  });
+
   test("a 16-bit TIFF strip is scaled to 8 bits by its percentiles", async ({ page, watched }) => {
     void watched;
     // 300 x 100: a ramp 1000..4000 across, one hot pixel that the percentiles ignore.

@@ -72,6 +72,12 @@ export class ImageUi {
     this.mapBar = el("div", {},
       el("div", { class: "unbend-setup unbend-image-bar" }, this.fileButton("open-map-image", "open map image…", `${ACCEPT_IMAGES},.tfw,.tifw,.jgw,.pgw,.wld`, (fs) => void this.openMap(fs)), el("span", { class: "unbend-hint" }, "or drop an image (and its world file) on the map")),
       this.placement.element);
+    // A file dropped beside the panes would make the browser leave the app to show it.
+    for (const type of ["dragover", "drop"] as const) {
+      window.addEventListener(type, (e) => {
+        if (e.dataTransfer?.types.includes("Files")) e.preventDefault();
+      });
+    }
     this.dropTarget(stripMap.getContainer(), (fs) => void this.openStrip(fs));
     this.dropTarget(mapMap.getContainer(), (fs) => void this.openMap(fs));
   }

@@ -1,2 +1,3 @@
 export * from "./frame";
 export * from "./lonlat-grid";
+export * from "./placement";

@@ -4,3 +4,4 @@ export * from "./history";
 export * from "./project-file";
 export * from "./autosave";
 export * from "./map-setup";
+export * from "./image-commands";

@@ -7,6 +7,7 @@ import { el } from "./dom";
 import { solve, type Outcome, type Solution } from "./fitting";
 import { MapPane, type MapLayerName } from "./map-pane";
 import { MapSetupPanel } from "./map-setup";
+import { ImageUi } from "./open-image";
 import { paperTables } from "./paper-tables";
 import type { Sample } from "./sample";
 import { StripSetup } from "./setup-panel";
@@ -43,6 +44,8 @@ export class App {
   private readonly mapBox: HTMLElement;
   private readonly mapCaption = el("figcaption");
   readonly tools: Tools;
+  /** The strip and map images: shown, opened, placed. */
+  readonly images: ImageUi;
   private readonly toolbar: Toolbar;
   private readonly stripSetup: StripSetup;
   private readonly controlsTable: ControlsTable;
@@ -137,6 +140,16 @@ export class App {
     this.strip = new StripPane(stripBox, start, () => stripFrameOf(h.current),
       (id, at) => this.drop(id, "strip", at), (id, at) => this.drag(id, "strip", at), (id, additive) => this.select(id, additive));
     this.mapPane = this.makeMapPane(start);
+    this.images = new ImageUi({
+      project: () => h.current,
+      run: (label, command) => this.run(label, command),
+      say: (text, problem) => this.say(text, problem),
+      beforePick: () => this.tools.use("select"),
+    }, this.strip.map, this.mapPane.map);
+    stripBox.after(this.images.stripBar);
+    mapBox.after(this.images.mapBar);
+    // Start fetching and decoding the images now, in the worker, while the first fit runs.
+    this.images.sync(start);
     this.tools = new Tools({
       project: () => h.current,
       solution: () => this.lastGood,
@@ -188,6 +201,7 @@ export class App {
     if (view) this.mapPane.map.setView(view.centre, view.zoom, { animate: false });
     for (const [n, on] of layers) this.mapPane.setLayer(n, on);
     this.tools.setMapPane(this.mapPane);
+    this.images.attachMap(this.mapPane.map, project);
     this.toolChanged(this.tools.tool);
   }
 
@@ -230,6 +244,7 @@ export class App {
   }
 
   private toolChanged(tool: ToolName): void {
+    this.images?.cancelPick();
     for (const pane of [this.strip.map.getContainer(), this.mapPane.map.getContainer()]) {
       for (const t of Object.keys(TOOLS)) pane.classList.toggle(`unbend-tool-${t}`, t === tool);
     }
@@ -283,6 +298,7 @@ export class App {
       this.toggleHelp();
     } else if (e.key === "Escape") {
       if (this.shortcuts.open) return; // the dialog closes itself
+      this.images.cancelPick();
       if (!this.tools.cancel() && this.selected.size) {
         this.selected = new Set();
         if (this.lastOutcome) this.draw(this.history.current, this.lastOutcome);
@@ -361,6 +377,7 @@ export class App {
     this.toolbar.render(project.model, this.tools?.tool ?? "select", this.history.undoLabel, this.history.redoLabel);
     this.stripSetup.render(project);
     this.mapSetup.render(project);
+    this.images.sync(project);
     this.strip.draw(project, solution, this.selected);
     this.mapPane.draw(project, solution, this.selected);
     this.controlsTable.render(project, solution, this.selected);

@@ -18,6 +18,13 @@ const GL_W = [5 / 18, 8 / 18, 5 / 18];
 /** Iteration cap and the relative step at which it stops. */
 const MAX_ITERATIONS = 60;
 const STEP_TOLERANCE = 1e-13;
+/**
+ * A step that leaves the cost unchanged within this fraction still counts as a descent: in the
+ * flat valleys of a lightly penalised fit round-off (the misfit is ~1e-4 of positions ~100 km
+ * across) hides the decrease, and refusing such steps stopped the iteration wherever rounding
+ * fell: translated cases differed by up to 9e-9 of the strip (wandering7, seeds 1-60); now 6e-14.
+ */
+const COST_ROUNDING = 1e-9;
 
 /** What the refinement starts from and which of κ, c it may change. */
 export interface ArcStart {
@@ -54,6 +61,9 @@ export interface ArcFit {
   readonly condition: number;
   /** Effective number of parameters at the solution, tr((JᵀJ + μK)⁻¹ JᵀJ), for cross-validation. */
   readonly edf: number;
+  /** log det(JᵀJ + μK) at the solution, and the roughness θᵀKθ, for a marginal-likelihood choice of μ. */
+  readonly logDet: number;
+  readonly roughness: number;
 }
 
 /** The cardinal basis of the heading spline at s (m values into out). */
@@ -195,6 +205,7 @@ export function refineArcLength(data: ArcData, start: ArcStart): ArcFit | undefi
     return start.smoothing * p;
   };
 
+  let logDet = NaN;
   let rss = evaluate(true);
   let cost = rss + penalty();
   let damping = 1e-6, it = 0, condition = 1;
@@ -230,7 +241,7 @@ export function refineArcLength(data: ArcData, start: ArcStart): ArcFit | undefi
       if (freeK) kappa += step[col++]!;
       if (freeC) crab += step[col]!;
       const newRss = evaluate(false), newCost = newRss + penalty();
-      if (newCost <= cost) {
+      if (newCost <= cost * (1 + COST_ROUNDING)) {
         accepted = true;
         // Angles in radians, P0 against the strip's span, λ and κ against themselves.
         const scaleOf = (a: number) => (a < m || (freeC && a === np - 1) ? 1 : a <= m + 1 ? span * Math.abs(lambda) : a === m + 2 ? Math.abs(lambda) : Math.abs(kappa));
@@ -261,6 +272,7 @@ export function refineArcLength(data: ArcData, start: ArcStart): ArcFit | undefi
     for (let a = 0; a < m; a++) for (let b = 0; b < m; b++) N[a * np + b]! += start.smoothing * Kt[a * m + b]!;
     const f = cholesky(N, np);
     if (!f) return np;
+    logDet = f.logDet;
     const inv = f.inverse();
     let tr = 0;
     for (let a = 0; a < np; a++) for (let b = 0; b < np; b++) tr += inv[a * np + b]! * G[b * np + a]!;
@@ -294,6 +306,7 @@ export function refineArcLength(data: ArcData, start: ArcStart): ArcFit | undefi
     cx[0] = px(0); cx[1] = lambda * Math.cos(t0); cy[0] = py(0); cy[1] = lambda * Math.sin(t0);
     cx[4 * nb] = px(nb - 1); cx[4 * nb + 1] = lambda * Math.cos(t1);
     cy[4 * nb] = py(nb - 1); cy[4 * nb + 1] = lambda * Math.sin(t1);
-    return { knots: bounds, cx, cy, kappa, crab, rss, iterations: it, condition, edf: effectiveParameters() };
+    const edf = effectiveParameters();
+    return { knots: bounds, cx, cy, kappa, crab, rss, iterations: it, condition, edf, logDet, roughness: penalty() / start.smoothing };
   }
 }

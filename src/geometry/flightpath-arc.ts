@@ -4,8 +4,14 @@ import { splineAt, splineSecondDerivatives } from "./spline";
 
 /** Heading knots per interval between the knots of the spline path. */
 export const ARC_KNOT_SUBDIVISION = 2;
-/** Roughness weight on the heading (per unit knot spacing): small, it only steadies free knots. */
-export const ARC_SMOOTHING = 1e-3;
+/**
+ * Roughness weights on the heading tried by restricted likelihood: per unit knot spacing, the
+ * misfit in units of the strip's length. Measured on the realistic 5 + 4 strip (seeds 2001-2030,
+ * exact targets): 0.217 km RMS chosen from this grid (often its top, 0.1: the wander between
+ * controls is not resolved, and a stiff heading does best); 0.218 with the grid run on to 10;
+ * GCV chose badly (1.5 km). Below 1e-8 the fit's flat valleys make it depend on round-off.
+ */
+export const ARC_SMOOTHING_GRID = Array.from({ length: 15 }, (_, i) => 10 ** (-8 + i / 2));
 
 /** The spline path a refinement starts from, and what the refinement may change. */
 export interface ArcSeed {
@@ -24,9 +30,10 @@ export interface ArcSeed {
 
 /**
  * The arc-length path seeded from a spline path: heading knots at the spline's knots and between
- * them, headings, start point and speed read off the spline. Undefined when it does not converge.
+ * them, headings, start point and speed read off the spline; the heading's roughness weight
+ * `smoothing` as given, else chosen by restricted likelihood. Undefined when it does not converge.
  */
-export function arcFromSpline(seed: ArcSeed): ArcFit | undefined {
+export function arcFromSpline(seed: ArcSeed, smoothing?: number): (ArcFit & { readonly smoothing: number }) | undefined {
   const { knots, px, py } = seed;
   const m = knots.length;
   const hk: number[] = [];
@@ -49,11 +56,29 @@ export function arcFromSpline(seed: ArcSeed): ArcFit | undefined {
     theta[i] = th;
     speed += Math.hypot(vx, out[1]!) / hk.length;
   });
-  return refineArcLength(
+  // The roughness weight in map units: the dimensionless grid times the strip's length squared.
+  const length2 = (speed * (knots[m - 1]! - knots[0]!)) ** 2;
+  const run = (mu: number) => refineArcLength(
     { S: seed.S, t: seed.t, X: seed.X, Y: seed.Y },
     {
       knots: Float64Array.from(hk), theta, P0: [px[0]!, py[0]!], lambda: speed,
-      kappa: seed.k, crab: seed.crab, freeKappa: seed.freeK, freeCrab: seed.freeCrab, smoothing: ARC_SMOOTHING,
+      kappa: seed.k, crab: seed.crab, freeKappa: seed.freeK, freeCrab: seed.freeCrab, smoothing: mu * length2,
     },
   );
+  if (smoothing !== undefined) return withSmoothing(run(smoothing), smoothing);
+  // Restricted (marginal) likelihood with the noise variance profiled out (Wood 2011):
+  // (N - p0) log(rss + μ θᵀKθ) + log det(JᵀJ + μK) - rank(K) log μ, p0 the unpenalised count.
+  const n = seed.S.length, mh = hk.length, rank = mh - 2;
+  const p0 = mh + 3 + (seed.freeK ? 1 : 0) + (seed.freeCrab ? 1 : 0) - rank;
+  let best: (ArcFit & { smoothing: number }) | undefined, bestScore = Infinity;
+  for (const mu of ARC_SMOOTHING_GRID) {
+    const f = run(mu);
+    if (!f || !Number.isFinite(f.logDet)) continue;
+    const w = mu * length2;
+    const score = (2 * n - p0) * Math.log(f.rss + w * f.roughness) + f.logDet - rank * Math.log(w);
+    if (score < bestScore) { bestScore = score; best = withSmoothing(f, mu); }
+  }
+  return best;
 }
+
+const withSmoothing = (f: ArcFit | undefined, smoothing: number) => f && { ...f, smoothing };

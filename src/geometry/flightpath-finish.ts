@@ -8,9 +8,14 @@ import type { Control, Transform } from "./types";
 
 /** Leave-one-out refits only up to this many controls. */
 export const LOO_MAX_CONTROLS = 200;
-/** "auto" takes the arc path only when its leave-one-out RMS is below this fraction of the spline's
- * (measured on seeds 1-100: noisy controls gave ratios down to 0.68, exact ones mostly 0.04-0.6). */
-export const ARC_LOO_ADVANTAGE = 0.6;
+/**
+ * "auto" takes the arc path unless its leave-one-out RMS exceeds the spline's by more than this
+ * factor. With its heading roughness chosen by restricted likelihood the arc path was measured
+ * better than the spline on every simulated family (seeds 2011-2030; realistic 5 + 4 strip:
+ * exact-target RMS 0.218 vs 0.272 km): the guard only catches a flight the arc cannot follow.
+ * (With a fixed small roughness weight it fitted the noise, and this was 0.6 the other way.)
+ */
+export const ARC_LOO_ADVANTAGE = 1.5;
 /** "auto" weighs the arc path only up to this many controls: each costs two leave-one-out sweeps. */
 export const ARC_AUTO_MAX_CONTROLS = 30;
 /** ... and its crab within this (radians) of the spline's, and its k within this fraction. */
@@ -68,7 +73,7 @@ export function finish(controls: readonly Control[], options: FlightpathOptions,
   const want = options.path ?? "auto";
   const loo = !options.skipLeaveOneOut && n <= LOO_MAX_CONTROLS;
   const arcFit = !f.wind && (want === "arc" || (want === "auto" && loo && n <= ARC_AUTO_MAX_CONTROLS))
-    ? arcFromSpline({ knots, px, py, k, crab, freeK: mode === "both" || mode === "k", freeCrab: mode === "both" || mode === "crab", S: f.c.S, t: f.c.t, X: f.c.X, Y: f.c.Y })
+    ? arcFromSpline({ knots, px, py, k, crab, freeK: mode === "both" || mode === "k", freeCrab: mode === "both" || mode === "crab", S: f.c.S, t: f.c.t, X: f.c.X, Y: f.c.Y }, options.arcSmoothing)
     : undefined;
   const arc = arcFit && piecewiseCubicTransform(arcFit.knots, arcFit.cx, arcFit.cy, arcFit.kappa * Math.cos(arcFit.crab), arcFit.kappa * Math.sin(arcFit.crab), placeholder);
   const perControlOf = (t: Transform, path: "spline" | "arc"): FlightpathControlFit[] =>
@@ -80,7 +85,7 @@ export function finish(controls: readonly Control[], options: FlightpathOptions,
       else if (loo) {
         try {
           const rest = controls.map((d, j) => (j === i ? { ...d, enabled: false } : d));
-          const q = refit(rest, { ...options, smoothing: f.mu, skipLeaveOneOut: true, path }).toMap(ctl.S, ctl.t);
+          const q = refit(rest, { ...options, smoothing: f.mu, arcSmoothing: arcFit?.smoothing, skipLeaveOneOut: true, path }).toMap(ctl.S, ctl.t);
           leaveOneOut = Math.hypot(q.X - ctl.X, q.Y - ctl.Y);
         } catch {
           leaveOneOut = NaN;
@@ -97,12 +102,12 @@ export function finish(controls: readonly Control[], options: FlightpathOptions,
   };
   const splineControls = perControlOf(spline, "spline");
   const arcControls = arc ? perControlOf(arc, "arc") : undefined;
-  // The arc path must earn its place: a clearly smaller leave-one-out error, and k and crab near
-  // the spline's (on noisy controls it fits the noise, and its crab runs off first).
+  // The arc path keeps its place unless its leave-one-out error is clearly larger, or its k and
+  // crab stray from the spline's (where it cannot follow the flight its crab runs off first).
   const plausible = arcFit !== undefined &&
     Math.abs(arcFit.crab - crab) <= ARC_MAX_CRAB_SHIFT && Math.abs(arcFit.kappa / k - 1) <= ARC_MAX_K_SHIFT;
   const useArc = arc !== undefined && arcControls !== undefined &&
-    (want === "arc" || (plausible && rmsOf(arcControls) < ARC_LOO_ADVANTAGE * rmsOf(splineControls)));
+    (want === "arc" || (plausible && rmsOf(arcControls) <= ARC_LOO_ADVANTAGE * rmsOf(splineControls)));
   const perControl = useArc ? arcControls : splineControls;
   const looRms = { spline: rmsOf(splineControls), arc: arcControls ? rmsOf(arcControls) : NaN };
   const z = studentizedResiduals(f.sys, sol);
@@ -144,6 +149,7 @@ export function finish(controls: readonly Control[], options: FlightpathOptions,
       /** Whether the controls had the redundancy to check each against the others. */
       checked: z !== undefined,
       smoothing: f.mu,
+      arcSmoothing: useArc ? arcFit!.smoothing : undefined,
       knots: m,
       redundancy: dof,
       controls: perControl,

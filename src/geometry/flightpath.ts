@@ -32,7 +32,8 @@ export interface FlightpathOptions extends FitOptions {
   readonly smoothing?: number;
   /**
    * The path model: "spline" (cubic splines in map X and Y), "arc" (the heading as a spline and
-   * S as distance flown), or "auto" (default): the one whose leave-one-out error is smaller.
+   * S as distance flown), or "auto" (default): the arc unless its leave-one-out error is clearly
+   * larger (ARC_LOO_ADVANTAGE) or its k and crab stray from the spline's.
    * Without leave-one-out refits, "auto" means "spline".
    */
   readonly path?: "auto" | "spline" | "arc";
@@ -41,6 +42,8 @@ export interface FlightpathOptions extends FitOptions {
    * (default): a wind where the line controls turn by WIND_MIN_TURN and enough lie off the line.
    */
   readonly crabModel?: "auto" | "constant" | "wind";
+  /** Fix the arc path's heading roughness weight instead of choosing it by restricted likelihood. */
+  readonly arcSmoothing?: number;
   /** Skip the leave-one-out refits (used by the refits themselves). */
   readonly skipLeaveOneOut?: boolean;
 }

@@ -10,6 +10,8 @@ export interface SpdFactor {
   inverse(): Float64Array;
   /** (max/min pivot)^2 of the scaled factor: a cheap estimate of the 2-norm condition number. */
   readonly condition: number;
+  /** log det A, from the pivots (for marginal-likelihood criteria). */
+  readonly logDet: number;
 }
 
 /** Factor the n x n row-major SPD matrix A; undefined when it is not positive definite. */
@@ -21,7 +23,8 @@ export function cholesky(A: Float64Array, n: number): SpdFactor | undefined {
     scale[i] = 1 / Math.sqrt(d);
   }
   const L = new Float64Array(n * n);
-  let maxPivot = 0, minPivot = Infinity;
+  let maxPivot = 0, minPivot = Infinity, logDet = 0;
+  for (let i = 0; i < n; i++) logDet -= 2 * Math.log(scale[i]!);
   for (let j = 0; j < n; j++) {
     let sum = A[j * n + j]! * scale[j]! * scale[j]!;
     for (let k = 0; k < j; k++) sum -= L[j * n + k]! ** 2;
@@ -31,6 +34,7 @@ export function cholesky(A: Float64Array, n: number): SpdFactor | undefined {
     L[j * n + j] = d;
     maxPivot = Math.max(maxPivot, d);
     minPivot = Math.min(minPivot, d);
+    logDet += 2 * Math.log(d);
     for (let i = j + 1; i < n; i++) {
       let v = A[i * n + j]! * scale[i]! * scale[j]!;
       for (let k = 0; k < j; k++) v -= L[i * n + k]! * L[j * n + k]!;
@@ -67,5 +71,6 @@ export function cholesky(A: Float64Array, n: number): SpdFactor | undefined {
       return inv;
     },
     condition: (maxPivot / minPivot) ** 2,
+    logDet,
   };
 }

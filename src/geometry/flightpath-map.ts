@@ -4,7 +4,8 @@ import type { Diagnostics, MapPoint, StripPoint, Transform } from "./types";
 
 /** Inverse search: samples per knot interval when bracketing the along-track root. */
 const INVERSE_SAMPLES_PER_INTERVAL = 8;
-/** Inverse search: samples over each extension beyond the end knots (one S range each side). */
+/** Inverse search: samples over each extension beyond the end knots (one S range each side; past
+ * that the path is straight and the root is solved for directly). */
 const INVERSE_SAMPLES_BEYOND = 32;
 /** Lookup cells per knot interval for finding the interval of S in constant time. */
 const LOOKUP_CELLS_PER_INTERVAL = 8;
@@ -281,6 +282,18 @@ export function piecewiseCubicTransform(
       }
       prevS = S;
       prevF = f;
+    }
+    // Beyond the outermost samples the path runs straight, so the along-track condition is linear
+    // in S there: its root, from the two end samples of each side, where it lies past them.
+    for (const [a, b] of [[0, 5], [samples.length - 5, samples.length - 10]] as const) {
+      const Sa = samples[a]!, Sb = samples[b]!;
+      const fa = (X - samples[a + 1]!) * samples[a + 4]! - (Y - samples[a + 3]!) * samples[a + 2]!;
+      const fb = (X - samples[b + 1]!) * samples[b + 4]! - (Y - samples[b + 3]!) * samples[b + 2]!;
+      if (!(fa !== fb)) continue;
+      const root = Sa - (fa * (Sb - Sa)) / (fb - fa);
+      if (!(a === 0 ? root < Sa : root > Sa)) continue;
+      const t = beamT(X, Y, root);
+      if (Number.isNaN(bestT) || Math.abs(t) < Math.abs(bestT)) { bestS = root; bestT = t; }
     }
     out[0] = bestS;
     out[1] = bestT;

@@ -326,3 +326,34 @@ describe("flightpath: the arc path on noisy strips", () => {
     expect(Math.sqrt(autoSq / 6)).toBeLessThan(0.9 * Math.sqrt(splineSq / 6));
   });
 });
+
+describe("flightpath: inverse beyond the fitted path", () => {
+  it("inverts map points many S-spans past either end (extrapolated, flagged), spline, arc and wind", () => {
+    const sc = realistic130km({ seed: 42, heading: 2.5, controlsOffLine: true, targets: 1 });
+    const wind = turnInWindOffLine({ seed: 42, heading: 1, targets: 1 });
+    const fits = [
+      fitFlightpath(sc.controls, { path: "spline", skipLeaveOneOut: true }),
+      fitFlightpath(sc.controls, { path: "arc", skipLeaveOneOut: true }),
+      fitFlightpath(wind.controls, { skipLeaveOneOut: true }),
+    ];
+    expect((fits[2]!.diagnostics.details as { wind?: unknown }).wind).toBeDefined();
+    for (const f of fits) {
+      const [S0, S1] = f.range, span = S1 - S0;
+      for (const S of [S0 - 5 * span, S0 - 1.5 * span, S1 + 1.2 * span, S1 + 10 * span]) {
+        for (const t of [-25, 0, 25]) {
+          const p = f.toMap(S, t), q = f.toImage(p.X, p.Y);
+          expect(q.extrapolated).toBe(true);
+          // Relative to the distance from the path's middle: the extension is a straight line.
+          const scale = Math.abs(S - 0.5 * (S0 + S1)) + span;
+          expect(Math.abs(q.S - S) / scale).toBeLessThan(1e-9);
+          expect(Math.abs(q.t - t) / scale).toBeLessThan(1e-9);
+        }
+      }
+      const X = Float64Array.of(f.toMap(S1 + 3 * span, 10).X), Y = Float64Array.of(f.toMap(S1 + 3 * span, 10).Y);
+      const Sb = new Float64Array(1), tb = new Float64Array(1), flags = new Uint8Array(1);
+      f.toImageInto(X, Y, Sb, tb, flags);
+      expect(flags[0]).toBe(1);
+      expect(Math.abs(Sb[0]! - (S1 + 3 * span)) / (4 * span)).toBeLessThan(1e-9);
+    }
+  });
+});

@@ -10,11 +10,18 @@ import { circle, parabola, realistic130km, sCurve, straight, turnInWind, turnInW
 interface Case {
   name: string;
   controls: Control[];
+  /** Targets as picked (with the case's picking noise), and at their exact strip positions. */
   targets: { S: number; t: number }[];
+  exactTargets: { S: number; t: number }[];
   truth: { X: number; Y: number }[];
+  /** The flight's own mapping, where there is one: a perfect model, fed the picks. */
+  perfect?: (S: number, t: number) => { X: number; Y: number };
 }
 
-const fromScenario = (name: string, sc: Scenario): Case => ({ name, controls: sc.controls, targets: sc.targets, truth: sc.truth });
+const fromScenario = (name: string, sc: Scenario): Case => ({
+  name, controls: sc.controls, targets: sc.targets, exactTargets: sc.exact.targets, truth: sc.truth,
+  perfect: (S, t) => sc.flight.toMap(Math.min(Math.max(S, sc.flight.sRange[0]), sc.flight.sRange[1]), t),
+});
 
 function paperParabola(): Case {
   const p = parabola(0.1);
@@ -23,7 +30,7 @@ function paperParabola(): Case {
     targets.push({ S: p.arcLength(i / 10), t: (2 * j) / 10 });
     truth.push(p.point(i / 10, (2 * j) / 10));
   }
-  return { name: "paper's parabola (units)", controls: p.controls([0, 0.5, 1]), targets, truth };
+  return { name: "paper's parabola (units)", controls: p.controls([0, 0.5, 1]), targets, exactTargets: targets, truth };
 }
 
 /**
@@ -47,25 +54,42 @@ function ling1978Best(controls: readonly Control[]): Transform {
 
 const models: [string, FitFunction][] = Object.entries(MODELS).map(([n, f]) => [n, n === "ling1978" ? ling1978Best : f]);
 
-interface Cell { rms: number; max: number; loo?: number; failed?: string }
+interface Cell { rms: number; max: number; exactRms: number; exactMax: number; maxes: number[]; loo?: number; failed?: string }
 
-function evaluate(fit: FitFunction, c: Case): Cell {
-  let f: Transform;
-  try {
-    f = fit(c.controls);
-  } catch (e) {
-    return { rms: NaN, max: NaN, failed: e instanceof Error ? e.message : String(e) };
-  }
+/** RMS and max distance from the truth over points mapped by `map`. */
+function errorsOf(map: (S: number, t: number) => { X: number; Y: number }, pts: readonly { S: number; t: number }[], truth: Case["truth"]) {
   let ss = 0, max = 0;
-  c.targets.forEach((p, i) => {
-    const q = f.toMap(p.S, p.t);
-    const e = Math.hypot(q.X - c.truth[i]!.X, q.Y - c.truth[i]!.Y);
+  pts.forEach((p, i) => {
+    const q = map(p.S, p.t);
+    const e = Math.hypot(q.X - truth[i]!.X, q.Y - truth[i]!.Y);
     ss += e * e;
     max = Math.max(max, e);
   });
+  return { rms: Math.sqrt(ss / pts.length), max };
+}
+
+function evaluate(fit: FitFunction, c: Case, options?: object): Cell {
+  let f: Transform;
+  try {
+    f = fit(c.controls, options);
+  } catch (e) {
+    return { rms: NaN, max: NaN, exactRms: NaN, exactMax: NaN, maxes: [], failed: e instanceof Error ? e.message : String(e) };
+  }
+  const map = (S: number, t: number) => f.toMap(S, t);
+  const picked = errorsOf(map, c.targets, c.truth), exact = errorsOf(map, c.exactTargets, c.truth);
   const per = f.model === "flightpath" ? (f.diagnostics.details as { controls: { leaveOneOut: number }[] }).controls : undefined;
   const loo = per ? Math.sqrt(per.reduce((s, x) => s + x.leaveOneOut ** 2, 0) / per.length) : undefined;
-  return { rms: Math.sqrt(ss / c.targets.length), max, loo };
+  return { rms: picked.rms, max: picked.max, exactRms: exact.rms, exactMax: exact.max, maxes: [exact.max], loo };
+}
+
+/** Cells of several cases pooled: RMS over all their targets (equal counts), the largest max. */
+function pool(rs: Cell[]): Cell {
+  const q = (f: (r: Cell) => number) => Math.sqrt(rs.reduce((s, r) => s + f(r) ** 2, 0) / rs.length);
+  return {
+    rms: q((r) => r.rms), max: Math.max(...rs.map((r) => r.max)), exactRms: q((r) => r.exactRms), exactMax: Math.max(...rs.map((r) => r.exactMax)),
+    maxes: rs.flatMap((r) => r.maxes), loo: rs[0]!.loo === undefined ? undefined : q((r) => r.loo ?? 0),
+    failed: rs.find((r) => r.failed)?.failed,
+  };
 }
 
 const SEEDS = [101, 102, 103, 104, 105];
@@ -86,7 +110,11 @@ const families: { name: string; cases: Case[] }[] = [
   ]),
 ];
 
-const fmt = (x: number) => (Number.isNaN(x) ? "fails" : x < 1e-6 ? x.toExponential(0) : x < 0.01 ? x.toExponential(1) : x.toFixed(2));
+/** Seeds of the wider check: used by no test and in no development measurement. */
+const WIDE_SEEDS = Array.from({ length: 30 }, (_, i) => 5001 + i);
+
+const fmt = (x: number) => (Number.isNaN(x) ? "fails" : x === 0 ? "0" : x < 1e-6 ? x.toExponential(0) : x < 0.01 ? x.toExponential(1) : x.toFixed(2));
+const pair = (rms: number, max: number) => (Number.isNaN(rms) ? "fails" : `${fmt(rms)} / ${fmt(max)}`);
 const lines: string[] = [
   "# Accuracy",
   "",
@@ -99,18 +127,27 @@ const lines: string[] = [
   "and a frame turned so that the flight runs along +X, as the method requires. \"fails\": the",
   "model refused the controls (singular, or the method's own limits) in at least one seed.",
   "",
+  "Two figures for flightpath. **End to end** (the model columns): the targets as picked, with the",
+  "case's picking noise; this is what a user gets. **Exact targets**: the same fit, evaluated at the",
+  "targets' exact strip positions; this is the model's own error, since no model can undo the noise",
+  "of a target's pick. **Noise floor**: the flight's exact mapping fed the picked targets, the error",
+  "every model has even with a perfect fit (0.1 km on S and t: about 0.14 km).",
+  "",
 ];
 const names = models.map(([n]) => n);
-lines.push(`| case | ${names.join(" | ")} | flightpath LOO RMS |`, `| --- | ${names.map(() => "---").join(" | ")} | --- |`);
+lines.push(
+  `| case | ${names.join(" | ")} | flightpath, exact targets | noise floor | flightpath LOO RMS |`,
+  `| --- | ${names.map(() => "---").join(" | ")} | --- | --- | --- |`,
+);
+const floorOf = (cases: Case[]) => {
+  if (cases.some((c) => !c.perfect)) return NaN;
+  return Math.sqrt(cases.reduce((s, c) => s + errorsOf(c.perfect!, c.targets, c.truth).rms ** 2, 0) / cases.length);
+};
 for (const fam of families) {
-  const cells = models.map(([, fit]) => {
-    const rs = fam.cases.map((c) => evaluate(fit, c));
-    if (rs.some((r) => r.failed)) return { text: "fails", loo: NaN };
-    const rms = Math.sqrt(rs.reduce((s, r) => s + r.rms ** 2, 0) / rs.length), max = Math.max(...rs.map((r) => r.max));
-    const loo = rs[0]!.loo === undefined ? NaN : Math.sqrt(rs.reduce((s, r) => s + (r.loo ?? 0) ** 2, 0) / rs.length);
-    return { text: `${fmt(rms)} / ${fmt(max)}`, loo };
-  });
-  lines.push(`| ${fam.name} | ${cells.map((c) => c.text).join(" | ")} | ${fmt(cells[0]!.loo)} |`);
+  const cells = models.map(([, fit]) => pool(fam.cases.map((c) => evaluate(fit, c))));
+  const fp = cells[0]!;
+  const floor = floorOf(fam.cases);
+  lines.push(`| ${fam.name} | ${cells.map((c) => (c.failed ? "fails" : pair(c.rms, c.max))).join(" | ")} | ${pair(fp.exactRms, fp.exactMax)} | ${Number.isNaN(floor) ? "-" : fmt(floor)} | ${fmt(fp.loo ?? NaN)} |`);
   process.stderr.write(".");
 }
 lines.push(
@@ -120,5 +157,42 @@ lines.push(
   "compare it with the true RMS in the flightpath column.",
   "",
 );
+
+// The wider check: the realistic strips and the wandering flight over 30 further seeds.
+const fitOf = (name: string) => models.find(([n]) => n === name)![1];
+const wideFamilies = (seeds: readonly number[]): { name: string; cases: Case[] }[] => [
+  ...[false, true].map((off) => ({
+    name: off ? "130 km realistic, 5 on + 4 off the line" : "130 km realistic, on the line only",
+    cases: seeds.flatMap((s) => HEADINGS.map(([, heading]) => fromScenario("r", realistic130km({ seed: s, heading, controlsOffLine: off })))),
+  })),
+  { name: "wandering, 7 controls, exact", cases: seeds.map((s) => fromScenario("wandering7", wandering7({ seed: s }))) },
+];
+lines.push(
+  "## Wider check",
+  "",
+  `Seeds ${WIDE_SEEDS[0]}-${WIDE_SEEDS[WIDE_SEEDS.length - 1]} (used by no test and in no development measurement), and the report's own`,
+  `seeds ${SEEDS.join(", ")} again; the realistic strips at each of the three headings pooled. Cells: RMS / max in km.`,
+  "\"spline path\": flightpath held to its spline path",
+  "(`path: \"spline\"`, the default before the arc path's roughness was chosen by restricted",
+  "likelihood). \"worst max ratio\": the largest per-seed ratio of flightpath's max error to",
+  "ling1978's, exact targets.",
+  "",
+  "| seeds | case | flightpath end to end | flightpath exact targets | spline path, exact targets | ling1978 end to end | ling1978 exact targets | tps end to end | noise floor | RMS ratio to ling1978 (end to end) | worst max ratio |",
+  "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |",
+);
+for (const [label, fam] of [WIDE_SEEDS, SEEDS].flatMap((seeds) => wideFamilies(seeds).map((f) => [`${seeds[0]}-${seeds[seeds.length - 1]}`, f] as const))) {
+  const fpCells = fam.cases.map((c) => evaluate(fitOf("flightpath"), c));
+  const lingCells = fam.cases.map((c) => evaluate(fitOf("ling1978"), c));
+  const fp = pool(fpCells), ling = pool(lingCells);
+  const spline = pool(fam.cases.map((c) => evaluate(fitOf("flightpath"), c, { path: "spline", skipLeaveOneOut: true })));
+  const tps = pool(fam.cases.map((c) => evaluate(fitOf("tps"), c)));
+  const worst = Math.max(...fpCells.map((c, i) => c.exactMax / lingCells[i]!.exactMax));
+  const floor = floorOf(fam.cases);
+  lines.push(
+    `| ${label} | ${fam.name} | ${pair(fp.rms, fp.max)} | ${pair(fp.exactRms, fp.exactMax)} | ${pair(spline.exactRms, spline.exactMax)} | ${pair(ling.rms, ling.max)} | ${pair(ling.exactRms, ling.exactMax)} | ${tps.failed ? "fails" : pair(tps.rms, tps.max)} | ${fmt(floor)} | ${(fp.rms / ling.rms).toFixed(3)} | ${worst.toFixed(2)} |`,
+  );
+  process.stderr.write(".");
+}
+lines.push("");
 writeFileSync(new URL("../docs/accuracy.md", import.meta.url), lines.join("\n"));
 process.stderr.write(" docs/accuracy.md written\n");

@@ -37,6 +37,11 @@ export interface ArcStart {
   readonly crab: number;
   readonly freeKappa: boolean;
   readonly freeCrab: boolean;
+  /**
+   * A crab that changes along track, where given: the beam gains slope σ t τ(θ), σ = (S - ref) / half
+   * (slope in map units per unit t, as the spline path's linear crab). Estimated, from `slope`.
+   */
+  readonly linear?: { readonly ref: number; readonly half: number; readonly slope: number };
   /** Roughness weight on θ (dimensionless, per unit knot spacing). */
   readonly smoothing: number;
 }
@@ -56,6 +61,8 @@ export interface ArcFit {
   readonly cy: Float64Array;
   readonly kappa: number;
   readonly crab: number;
+  /** The linear crab's slope (map units per unit t per unit σ), 0 without one. */
+  readonly slope: number;
   readonly rss: number;
   readonly iterations: number;
   readonly condition: number;
@@ -121,7 +128,10 @@ export function refineArcLength(data: ArcData, start: ArcStart): ArcFit | undefi
   const span = K1 - K0, hMean = span / (m - 1);
   const Kt = roughnessMatrix(Float64Array.from(knots, (x) => (x - K0) / hMean));
   const freeK = start.freeKappa ? 1 : 0, freeC = start.freeCrab ? 1 : 0;
-  const np = m + 3 + freeK + freeC;
+  const lin = start.linear, freeL = lin ? 1 : 0;
+  const np = m + 3 + freeK + freeC + freeL;
+  const sig = Float64Array.from(data.S, (S) => (lin ? (S - lin.ref) / lin.half : 0));
+  let slope = lin?.slope ?? 0;
   let theta = Float64Array.from(start.theta);
   let P0x = start.P0[0], P0y = start.P0[1], lambda = start.lambda, kappa = start.kappa, crab = start.crab;
 
@@ -180,22 +190,25 @@ export function refineArcLength(data: ArcData, start: ArcStart): ArcFit | undefi
       }
       const psi = thS - crab, ti = data.t[i]!;
       const nx = -Math.sin(psi), ny = Math.cos(psi);
-      r[2 * i] = P0x + lambda * Ix + kappa * ti * nx - data.X[i]!;
-      r[2 * i + 1] = P0y + lambda * Iy + kappa * ti * ny - data.Y[i]!;
+      // The linear crab's term, slope σ t τ(θ), and its derivative in θ, slope σ t n(θ).
+      const ls = slope * sig[i]! * ti, tcx = Math.cos(thS), tcy = Math.sin(thS);
+      r[2 * i] = P0x + lambda * Ix + kappa * ti * nx + ls * tcx - data.X[i]!;
+      r[2 * i + 1] = P0y + lambda * Iy + kappa * ti * ny + ls * tcy - data.Y[i]!;
       rss += r[2 * i]! ** 2 + r[2 * i + 1]! ** 2;
       if (!jac) continue;
       const rx = 2 * i * np, ry = (2 * i + 1) * np;
       for (let q = 0; q < m; q++) {
         // d n(psi) / d psi = (-cos psi, -sin psi) = (-ny, nx).
-        J[rx + q] = lambda * ix[q]! - kappa * ti * ny * ctlB[i * m + q]!;
-        J[ry + q] = lambda * iy[q]! + kappa * ti * nx * ctlB[i * m + q]!;
+        J[rx + q] = lambda * ix[q]! - (kappa * ti * ny + ls * tcy) * ctlB[i * m + q]!;
+        J[ry + q] = lambda * iy[q]! + (kappa * ti * nx + ls * tcx) * ctlB[i * m + q]!;
       }
       J[rx + m] = 1; J[ry + m] = 0;
       J[rx + m + 1] = 0; J[ry + m + 1] = 1;
       J[rx + m + 2] = Ix; J[ry + m + 2] = Iy;
       let col = m + 3;
       if (freeK) { J[rx + col] = ti * nx; J[ry + col] = ti * ny; col++; }
-      if (freeC) { J[rx + col] = kappa * ti * ny; J[ry + col] = -kappa * ti * nx; }
+      if (freeC) { J[rx + col] = kappa * ti * ny; J[ry + col] = -kappa * ti * nx; col++; }
+      if (freeL) { J[rx + col] = sig[i]! * ti * tcx; J[ry + col] = sig[i]! * ti * tcy; }
     }
     return rss;
   };
@@ -234,24 +247,25 @@ export function refineArcLength(data: ArcData, start: ArcStart): ArcFit | undefi
       if (!f) { damping *= 10; continue; }
       condition = f.condition;
       const step = f.solve(g);
-      const saved = { theta: theta.slice(), P0x, P0y, lambda, kappa, crab };
+      const saved = { theta: theta.slice(), P0x, P0y, lambda, kappa, crab, slope };
       for (let a = 0; a < m; a++) theta[a]! += step[a]!;
       P0x += step[m]!; P0y += step[m + 1]!; lambda += step[m + 2]!;
       let col = m + 3;
       if (freeK) kappa += step[col++]!;
-      if (freeC) crab += step[col]!;
+      if (freeC) crab += step[col++]!;
+      if (freeL) slope += step[col]!;
       const newRss = evaluate(false), newCost = newRss + penalty();
       if (newCost <= cost * (1 + COST_ROUNDING)) {
         accepted = true;
         // Angles in radians, P0 against the strip's span, λ and κ against themselves.
-        const scaleOf = (a: number) => (a < m || (freeC && a === np - 1) ? 1 : a <= m + 1 ? span * Math.abs(lambda) : a === m + 2 ? Math.abs(lambda) : Math.abs(kappa));
+        const scaleOf = (a: number) => (a < m || (freeC && a === np - 1 - freeL) ? 1 : a <= m + 1 ? span * Math.abs(lambda) : a === m + 2 ? Math.abs(lambda) : Math.abs(kappa));
         const small = step.every((v, a) => Math.abs(v) <= STEP_TOLERANCE * scaleOf(a));
         rss = evaluate(true);
         cost = newCost;
         damping = Math.max(damping / 10, 1e-12);
         if (small) return output();
       } else {
-        ({ P0x, P0y, lambda, kappa, crab } = saved);
+        ({ P0x, P0y, lambda, kappa, crab, slope } = saved);
         theta = saved.theta;
         damping *= 10;
       }
@@ -307,6 +321,6 @@ export function refineArcLength(data: ArcData, start: ArcStart): ArcFit | undefi
     cx[4 * nb] = px(nb - 1); cx[4 * nb + 1] = lambda * Math.cos(t1);
     cy[4 * nb] = py(nb - 1); cy[4 * nb + 1] = lambda * Math.sin(t1);
     const edf = effectiveParameters();
-    return { knots: bounds, cx, cy, kappa, crab, rss, iterations: it, condition, edf, logDet, roughness: penalty() / start.smoothing };
+    return { knots: bounds, cx, cy, kappa, crab, slope, rss, iterations: it, condition, edf, logDet, roughness: penalty() / start.smoothing };
   }
 }

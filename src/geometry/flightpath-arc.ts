@@ -22,6 +22,8 @@ export interface ArcSeed {
   readonly crab: number;
   readonly freeK: boolean;
   readonly freeCrab: boolean;
+  /** The spline path's linear crab, where it has one: its b slope per unit S about ref. */
+  readonly linear?: { readonly ref: number; readonly slope: number } | undefined;
   readonly S: Float64Array;
   readonly t: Float64Array;
   readonly X: Float64Array;
@@ -57,19 +59,20 @@ export function arcFromSpline(seed: ArcSeed, smoothing?: number): (ArcFit & { re
     speed += Math.hypot(vx, out[1]!) / hk.length;
   });
   // The roughness weight in map units: the dimensionless grid times the strip's length squared.
-  const length2 = (speed * (knots[m - 1]! - knots[0]!)) ** 2;
+  const length2 = (speed * (knots[m - 1]! - knots[0]!)) ** 2, half = 0.5 * (knots[m - 1]! - knots[0]!);
   const run = (mu: number) => refineArcLength(
     { S: seed.S, t: seed.t, X: seed.X, Y: seed.Y },
     {
       knots: Float64Array.from(hk), theta, P0: [px[0]!, py[0]!], lambda: speed,
       kappa: seed.k, crab: seed.crab, freeKappa: seed.freeK, freeCrab: seed.freeCrab, smoothing: mu * length2,
+      ...(seed.linear ? { linear: { ref: seed.linear.ref, half, slope: seed.linear.slope * half } } : {}),
     },
   );
   if (smoothing !== undefined) return withSmoothing(run(smoothing), smoothing);
   // Restricted (marginal) likelihood with the noise variance profiled out (Wood 2011):
   // (N - p0) log(rss + μ θᵀKθ) + log det(JᵀJ + μK) - rank(K) log μ, p0 the unpenalised count.
   const n = seed.S.length, mh = hk.length, rank = mh - 2;
-  const p0 = mh + 3 + (seed.freeK ? 1 : 0) + (seed.freeCrab ? 1 : 0) - rank;
+  const p0 = mh + 3 + (seed.freeK ? 1 : 0) + (seed.freeCrab ? 1 : 0) + (seed.linear ? 1 : 0) - rank;
   let best: (ArcFit & { smoothing: number }) | undefined, bestScore = Infinity;
   for (const mu of ARC_SMOOTHING_GRID) {
     const f = run(mu);
@@ -82,3 +85,8 @@ export function arcFromSpline(seed: ArcSeed, smoothing?: number): (ArcFit & { re
 }
 
 const withSmoothing = (f: ArcFit | undefined, smoothing: number) => f && { ...f, smoothing };
+
+/** The arc fit's linear crab as the transform takes it (b slope per unit S about ref), if any. */
+export function arcLinear(seed: ArcSeed, fit: ArcFit): { ref: number; slope: number } | undefined {
+  return seed.linear && { ref: seed.linear.ref, slope: fit.slope / (0.5 * (seed.knots[seed.knots.length - 1]! - seed.knots[0]!)) };
+}

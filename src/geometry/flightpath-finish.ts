@@ -1,5 +1,5 @@
-import { arcFromSpline } from "./flightpath-arc";
-import { flightpathTransform, piecewiseCubicTransform } from "./flightpath-map";
+import { arcFromSpline, arcLinear } from "./flightpath-arc";
+import { flightpathTransform, type LinearCrab, piecewiseCubicTransform } from "./flightpath-map";
 import type { FlightpathControlFit, FlightpathOptions, Mode } from "./flightpath";
 import { studentizedResiduals } from "./flightpath-outlier";
 import type { Solution, System } from "./flightpath-system";
@@ -49,6 +49,8 @@ export interface Fitted {
   n: number;
   m: number;
   wind: { wx: number; wy: number; crabAt: Float64Array } | undefined;
+  /** The crab linear in S, as the beam's b: b + slope (S - ref) (map units). */
+  linear?: LinearCrab | undefined;
 }
 
 /**
@@ -69,13 +71,17 @@ export function finish(controls: readonly Control[], options: FlightpathOptions,
   if (sol.factor.condition > ILL_CONDITIONED) warnings.push(`the fit is ill-conditioned (condition number ${sol.factor.condition.toExponential(1)})`);
   const placeholder = { model: "flightpath", k, condition: sol.factor.condition, warnings: [], details: {} };
   const windOut = f.wind && { wx: f.wind.wx, wy: f.wind.wy };
-  const spline = flightpathTransform(knots, px, py, f.a, f.b, placeholder, windOut);
+  const spline = flightpathTransform(knots, px, py, f.a, f.b, placeholder, windOut, f.linear);
   const want = options.path ?? "auto";
   const loo = !options.skipLeaveOneOut && n <= LOO_MAX_CONTROLS;
+  // The arc path knows one crab angle, or one linear in S; a wind's keeps the spline path.
+  const free = mode === "both" || mode === "linear";
+  const seed = { knots, px, py, k, crab, freeK: free || mode === "k", freeCrab: free || mode === "crab", linear: f.linear, S: f.c.S, t: f.c.t, X: f.c.X, Y: f.c.Y };
   const arcFit = !f.wind && (want === "arc" || (want === "auto" && loo && n <= ARC_AUTO_MAX_CONTROLS))
-    ? arcFromSpline({ knots, px, py, k, crab, freeK: mode === "both" || mode === "k", freeCrab: mode === "both" || mode === "crab", S: f.c.S, t: f.c.t, X: f.c.X, Y: f.c.Y }, options.arcSmoothing)
+    ? arcFromSpline(seed, options.arcSmoothing)
     : undefined;
-  const arc = arcFit && piecewiseCubicTransform(arcFit.knots, arcFit.cx, arcFit.cy, arcFit.kappa * Math.cos(arcFit.crab), arcFit.kappa * Math.sin(arcFit.crab), placeholder);
+  const arcLin = arcFit && arcLinear(seed, arcFit);
+  const arc = arcFit && piecewiseCubicTransform(arcFit.knots, arcFit.cx, arcFit.cy, arcFit.kappa * Math.cos(arcFit.crab), arcFit.kappa * Math.sin(arcFit.crab), placeholder, undefined, arcLin);
   const perControlOf = (t: Transform, path: "spline" | "arc"): FlightpathControlFit[] =>
     controls.map((ctl, i) => {
       const p = t.toMap(ctl.S, ctl.t);
@@ -120,7 +126,7 @@ export function finish(controls: readonly Control[], options: FlightpathOptions,
   }
   // Uncertainty of k and crab from the residual variance, where the fit has redundancy to spare.
   let kSd = NaN, crabSd = NaN;
-  if (mode !== "fixed" && mode !== "wind" && dof > 0) {
+  if (mode !== "fixed" && mode !== "wind" && mode !== "linear" && dof > 0) {
     const d = 2 * m + f.sys.q;
     const inv = sol.factor.inverse();
     const sigma2 = sol.rss / dof;
@@ -134,7 +140,9 @@ export function finish(controls: readonly Control[], options: FlightpathOptions,
   }
   const kOut = useArc ? arcFit!.kappa : k;
   const crabOut = useArc ? arcFit!.crab : f.wind ? f.wind.crabAt.reduce((x, y) => x + y, 0) / n : crab;
-  const estimated = mode === "both" || mode === "k" || mode === "wind";
+  const estimated = mode === "both" || mode === "k" || mode === "wind" || mode === "linear";
+  const lin = useArc ? arcLin : f.linear;
+  const crabAtS = (S: number) => Math.atan2(kOut * Math.sin(crabOut) + lin!.slope * (S - lin!.ref), kOut * Math.cos(crabOut));
   const diagnostics = Object.freeze({
     model: "flightpath",
     k: kOut,
@@ -144,7 +152,11 @@ export function finish(controls: readonly Control[], options: FlightpathOptions,
       path: useArc ? "arc" : "spline",
       looRms,
       k: { value: kOut, sd: kSd, source: estimated ? "estimated" : options.k === undefined ? "assumed" : "given" },
-      crab: { radians: crabOut, degrees: (crabOut * 180) / Math.PI, sdDegrees: (crabSd * 180) / Math.PI, source: mode === "both" || mode === "crab" || mode === "wind" ? "estimated" : options.crab === undefined ? "assumed" : "given" },
+      crab: { radians: crabOut, degrees: (crabOut * 180) / Math.PI, sdDegrees: (crabSd * 180) / Math.PI, source: mode === "both" || mode === "crab" || mode === "wind" || mode === "linear" ? "estimated" : options.crab === undefined ? "assumed" : "given" },
+      /** How the crab varies: one angle, a steady wind's (turning with the track), or linear in S. */
+      crabModel: f.wind ? "wind" : lin ? "linear" : "constant",
+      /** The linear crab at the first and last knot (degrees). */
+      linearCrab: lin ? { degreesAtEnds: [crabAtS(knots[0]!), crabAtS(knots[m - 1]!)].map((x) => (x * 180) / Math.PI) } : undefined,
       wind: f.wind ? { ratio: Math.hypot(f.wind.wx, f.wind.wy), towardDegrees: (Math.atan2(f.wind.wy, f.wind.wx) * 180) / Math.PI, crabDegrees: [Math.min(...f.wind.crabAt), Math.max(...f.wind.crabAt)].map((x) => (x * 180) / Math.PI) } : undefined,
       /** Whether the controls had the redundancy to check each against the others. */
       checked: z !== undefined,
@@ -156,7 +168,7 @@ export function finish(controls: readonly Control[], options: FlightpathOptions,
     }),
   });
   if (useArc) {
-    return piecewiseCubicTransform(arcFit!.knots, arcFit!.cx, arcFit!.cy, kOut * Math.cos(crabOut), kOut * Math.sin(crabOut), diagnostics);
+    return piecewiseCubicTransform(arcFit!.knots, arcFit!.cx, arcFit!.cy, kOut * Math.cos(crabOut), kOut * Math.sin(crabOut), diagnostics, undefined, arcLin);
   }
-  return flightpathTransform(knots, px, py, f.a, f.b, diagnostics, windOut);
+  return flightpathTransform(knots, px, py, f.a, f.b, diagnostics, windOut, f.linear);
 }

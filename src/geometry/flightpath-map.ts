@@ -9,6 +9,8 @@ const INVERSE_SAMPLES_PER_INTERVAL = 8;
 const INVERSE_SAMPLES_BEYOND = 32;
 /** Lookup cells per knot interval for finding the interval of S in constant time. */
 const LOOKUP_CELLS_PER_INTERVAL = 8;
+/** Secant steps on the root beyond the sampled extensions (a linear crab; they converge in a few). */
+const END_SECANT_STEPS = 30;
 /** Bisection steps: 2^-80 of a sample step is far below double precision of S. */
 const INVERSE_BISECTIONS = 80;
 
@@ -48,8 +50,15 @@ export function flightpathTransform(
   b: number,
   diagnostics: Diagnostics,
   wind?: Wind,
+  linear?: LinearCrab,
 ): Transform {
-  return piecewiseCubicTransform(knots, splineCoefficients(knots, px), splineCoefficients(knots, py), a, b, diagnostics, wind);
+  return piecewiseCubicTransform(knots, splineCoefficients(knots, px), splineCoefficients(knots, py), a, b, diagnostics, wind, linear);
+}
+
+/** A crab that changes along track: the beam's b is b + slope (S - ref) (a, k cos crab, held). */
+export interface LinearCrab {
+  readonly ref: number;
+  readonly slope: number;
 }
 
 /**
@@ -139,6 +148,7 @@ export function piecewiseCubicTransform(
   b: number,
   diagnostics: Diagnostics,
   wind?: Wind,
+  linear?: LinearCrab,
 ): Transform {
   const m = knots.length;
   const S0 = knots[0]!, S1 = knots[m - 1]!;
@@ -213,8 +223,9 @@ export function piecewiseCubicTransform(
       sy[1] = A * tx + B * ty;
       return;
     }
-    sx[1] = -a * ty + b * tx;
-    sy[1] = a * tx + b * ty;
+    const B = linear ? b + linear.slope * (S - linear.ref) : b;
+    sx[1] = -a * ty + B * tx;
+    sy[1] = a * tx + B * ty;
   }
 
   function toMap(S: number, t: number): MapPoint {
@@ -225,8 +236,9 @@ export function piecewiseCubicTransform(
     const n = Sa.length;
     for (let i = 0; i < n; ) {
       const end = Math.min(n, i + BATCH_CHUNK);
-      // The fast loop knows one fixed crab; a wind's crab turns with the track: point by point.
-      i = wind ? i : mapRun(co, cell, num, Sa, ta, Xa, Ya, i, end);
+      // The fast loop knows one fixed crab; a wind's crab turns with the track, a linear one
+      // along it: point by point.
+      i = wind || linear ? i : mapRun(co, cell, num, Sa, ta, Xa, Ya, i, end);
       if (i === end) continue;
       pathAt(Sa[i]!);
       Xa[i] = sx[0]! + ta[i]! * sx[1]!;
@@ -244,7 +256,8 @@ export function piecewiseCubicTransform(
   };
   const beamT = (X: number, Y: number, S: number) => {
     pathAt(S);
-    return ((X - sx[0]!) * sx[1]! + (Y - sy[0]!) * sy[1]!) / k2;
+    // |beam|² is k² but for a linear crab, whose b changes along track.
+    return ((X - sx[0]!) * sx[1]! + (Y - sy[0]!) * sy[1]!) / (linear ? sx[1]! * sx[1]! + sy[1]! * sy[1]! : k2);
   };
 
   // The bracketing samples do not depend on the target: their S, P(S) and beam direction, once
@@ -290,8 +303,18 @@ export function piecewiseCubicTransform(
       const fa = (X - samples[a + 1]!) * samples[a + 4]! - (Y - samples[a + 3]!) * samples[a + 2]!;
       const fb = (X - samples[b + 1]!) * samples[b + 4]! - (Y - samples[b + 3]!) * samples[b + 2]!;
       if (!(fa !== fb)) continue;
-      const root = Sa - (fa * (Sb - Sa)) / (fb - fa);
+      let root = Sa - (fa * (Sb - Sa)) / (fb - fa);
       if (!(a === 0 ? root < Sa : root > Sa)) continue;
+      // A linear crab keeps turning the beam out there, so the condition is not quite linear: secant steps.
+      for (let it = 0, s1 = Sa, f1 = fa; linear && it < END_SECANT_STEPS; it++) {
+        const f2 = beamCross(X, Y, root);
+        if (f2 === 0 || f2 === f1) break;
+        const next = root - (f2 * (root - s1)) / (f2 - f1);
+        s1 = root;
+        f1 = f2;
+        root = next;
+        if (Math.abs(root - s1) <= 1e-15 * Math.abs(root)) break;
+      }
       const t = beamT(X, Y, root);
       if (Number.isNaN(bestT) || Math.abs(t) < Math.abs(bestT)) { bestS = root; bestT = t; }
     }

@@ -1,5 +1,5 @@
 import { prepareControls, segmentIndex } from "./controls";
-import { finish } from "./flightpath-finish";
+import { finish, LOO_MAX_CONTROLS } from "./flightpath-finish";
 import { type Solution, type System, solveSystem } from "./flightpath-system";
 import { roughnessMatrix, splineAt, splineSecondDerivatives } from "./spline";
 import { type Control, type FitOptions, FitError, type Transform } from "./types";
@@ -23,6 +23,18 @@ const DIRECTION_TOLERANCE = 1e-14;
 export const WIND_MIN_TURN = (20 * Math.PI) / 180;
 /** ... and the controls off the flight line it then needs. */
 const WIND_MIN_OFF_LINE = 3;
+/** A crab linear in S needs this many controls off the flight line ... */
+export const LINEAR_CRAB_MIN_OFF_LINE = 3;
+/** ... spread along track over this fraction of the knots' S span. */
+export const LINEAR_CRAB_MIN_SPREAD = 0.5;
+/**
+ * "auto" takes the crab linear in S only when its leave-one-out RMS is below this fraction of the
+ * constant crab's. Measured on the realistic 5 + 4 strip, seeds 3001-3030 at two headings
+ * (development), exact-target RMS: crab 1 -> 6 deg over the flight, 0.315 km with one crab angle,
+ * 0.248 always linear, 0.263 chosen (44 of 60); steady 3.4 deg, 0.238, 0.247, 0.240 (6 of 60).
+ * At 0.85: 0.289 and 0.250 (15 seeds); at 1.0, 0.262 and 0.241.
+ */
+export const LINEAR_CRAB_LOO_ADVANTAGE = 0.95;
 
 /** flightpath's options. */
 export interface FlightpathOptions extends FitOptions {
@@ -38,10 +50,14 @@ export interface FlightpathOptions extends FitOptions {
    */
   readonly path?: "auto" | "spline" | "arc";
   /**
-   * The crab: "constant", "wind" (a steady wind, so the crab turns with the track), or "auto"
-   * (default): a wind where the line controls turn by WIND_MIN_TURN and enough lie off the line.
+   * The crab: "constant", "wind" (a steady wind, so the crab turns with the track), "linear" (a
+   * crab that changes steadily along track, linear in S, where controls off the line spread along
+   * it: LINEAR_CRAB_MIN_OFF_LINE, LINEAR_CRAB_MIN_SPREAD), or "auto" (default): a wind where the
+   * line controls turn by WIND_MIN_TURN and enough lie off the line; else linear where the controls
+   * constrain it and its leave-one-out error beats the constant crab's (LINEAR_CRAB_LOO_ADVANTAGE);
+   * else constant. Without leave-one-out refits, "auto" never takes the linear crab.
    */
-  readonly crabModel?: "auto" | "constant" | "wind";
+  readonly crabModel?: "auto" | "constant" | "wind" | "linear";
   /** Fix the arc path's heading roughness weight instead of choosing it by restricted likelihood. */
   readonly arcSmoothing?: number;
   /** Skip the leave-one-out refits (used by the refits themselves). */
@@ -58,7 +74,7 @@ export interface FlightpathControlFit {
   readonly leaveOneOut: number;
 }
 
-export type Mode = "both" | "k" | "crab" | "fixed" | "wind";
+export type Mode = "both" | "k" | "crab" | "fixed" | "wind" | "linear";
 
 /**
  * The default model: a smooth flight path P(S) (natural cubic splines, penalised least squares
@@ -94,8 +110,17 @@ export function fitFlightpath(controls: readonly Control[], options: FlightpathO
   let mode: Mode = spread ? (options.k === undefined ? (options.crab === undefined ? "both" : "k") : options.crab === undefined ? "crab" : "fixed") : "fixed";
   // A turning flight in a steady wind crabs by an angle that turns with it: sin c = (W/V) · n(θ).
   // Estimated as a wind when the line controls turn enough and enough controls lie off the line.
-  if (mode === "both" && (options.crabModel ?? "auto") !== "constant" && lineTurn(c, isLine) >= WIND_MIN_TURN && n - c.t.filter((_, i) => isLine(i)).length >= WIND_MIN_OFF_LINE) {
+  const crabModel = options.crabModel ?? "auto";
+  if (mode === "both" && (crabModel === "auto" || crabModel === "wind") && lineTurn(c, isLine) >= WIND_MIN_TURN && n - c.t.filter((_, i) => isLine(i)).length >= WIND_MIN_OFF_LINE) {
     mode = "wind";
+  }
+  // A crab that changes along track (a crosswind that strengthens or veers): its slope is seen
+  // only by controls off the line, and only if they spread along track.
+  const offS = Array.from(c.S).filter((_, i) => !isLine(i));
+  const linearConstrained = offS.length >= LINEAR_CRAB_MIN_OFF_LINE && Math.max(...offS) - Math.min(...offS) >= LINEAR_CRAB_MIN_SPREAD * spanS;
+  if (mode === "both" && crabModel === "linear" && linearConstrained) mode = "linear";
+  if (mode === "both" && crabModel === "auto" && linearConstrained && !options.skipLeaveOneOut && n <= LOO_MAX_CONTROLS) {
+    return chooseCrab(controls, options);
   }
   const k0 = options.k ?? 1, c0 = options.crab ?? 0;
 
@@ -107,7 +132,11 @@ export function fitFlightpath(controls: readonly Control[], options: FlightpathO
   for (let i = 0; i < n; i++) L = Math.max(L, Math.hypot(c.X[i]! - cx, c.Y[i]! - cy));
   const hS = spanS / (m - 1);
   const xs = knots.map((s) => (s - knots[0]!) / hS);
-  const q = mode === "wind" ? 3 : mode === "both" ? 2 : mode === "fixed" ? 0 : 1;
+  const q = mode === "wind" || mode === "linear" ? 3 : mode === "both" ? 2 : mode === "fixed" ? 0 : 1;
+  // The linear crab's along-track coordinate: -1 to 1 over the knots.
+  const sMid = 0.5 * (knots[0]! + knots[m - 1]!), sHalf = 0.5 * spanS;
+  const sigma = Float64Array.from(c.S, (v) => (v - sMid) / sHalf);
+  let bSlope = 0;
   // Per control, the crab of the wind model at its current direction.
   const crabAt = new Float64Array(n);
   let wx = 0, wy = 0;
@@ -167,8 +196,9 @@ export function fitFlightpath(controls: readonly Control[], options: FlightpathO
         sys.dx[i] = cc * nx; sys.dy[i] = cc * ny;
         sys.dx[n + i] = -ty * tx; sys.dy[n + i] = -ty * ty;
         sys.dx[2 * n + i] = tx * tx; sys.dy[2 * n + i] = tx * ty;
-      } else if (mode === "both") {
+      } else if (mode === "both" || mode === "linear") {
         sys.dx[i] = nx; sys.dy[i] = ny; sys.dx[n + i] = tx; sys.dy[n + i] = ty;
+        if (mode === "linear") { sys.dx[2 * n + i] = sigma[i]! * tx; sys.dy[2 * n + i] = sigma[i]! * ty; }
       } else if (mode === "k") {
         sys.dx[i] = Math.cos(c0) * nx + Math.sin(c0) * tx; sys.dy[i] = Math.cos(c0) * ny + Math.sin(c0) * ty;
       } else if (mode === "crab") {
@@ -190,6 +220,7 @@ export function fitFlightpath(controls: readonly Control[], options: FlightpathO
         crabAt[i] = Math.asin(Math.min(1, Math.max(-1, sc)));
       }
     } else if (mode === "both") { a = u[2 * m]!; b = u[2 * m + 1]!; }
+    else if (mode === "linear") { a = u[2 * m]!; b = u[2 * m + 1]!; bSlope = u[2 * m + 2]!; }
     else if (mode === "k") { a = u[2 * m]! * Math.cos(c0); b = u[2 * m]! * Math.sin(c0); }
     else if (mode === "crab") {
       b = u[2 * m]!;
@@ -238,7 +269,39 @@ export function fitFlightpath(controls: readonly Control[], options: FlightpathO
       sol = iterate(mu) ?? sol;
     }
   }
-  return finish(controls, { ...options, crabModel: mode === "wind" ? "wind" : "constant" }, { c, knots, sys, sol, mu, a: a * L, b: b * L, L, cx, cy, mode, n, m, wind: mode === "wind" ? { wx, wy, crabAt } : undefined }, fitFlightpath);
+  return finish(
+    controls,
+    { ...options, crabModel: mode === "wind" ? "wind" : mode === "linear" ? "linear" : "constant" },
+    {
+      c, knots, sys, sol, mu, a: a * L, b: b * L, L, cx, cy, mode, n, m,
+      wind: mode === "wind" ? { wx, wy, crabAt } : undefined,
+      linear: mode === "linear" ? { ref: sMid, slope: (bSlope * L) / sHalf } : undefined,
+    },
+    fitFlightpath,
+  );
+}
+
+/**
+ * "auto" where a crab linear in S is constrained: both fits, each with its leave-one-out errors,
+ * and the linear crab only where those are clearly smaller. The diagnostics say which, and why.
+ */
+function chooseCrab(controls: readonly Control[], options: FlightpathOptions): Transform {
+  const constant = fitFlightpath(controls, { ...options, crabModel: "constant" });
+  let linear: Transform | undefined;
+  try {
+    linear = fitFlightpath(controls, { ...options, crabModel: "linear" });
+  } catch {
+    linear = undefined;
+  }
+  const looOf = (f: Transform | undefined) => {
+    const d = f?.diagnostics.details as { path: "spline" | "arc"; looRms: { spline: number; arc: number } } | undefined;
+    return d ? d.looRms[d.path] : NaN;
+  };
+  const looRms = { constant: looOf(constant), linear: looOf(linear) };
+  const useLinear = linear !== undefined && looRms.linear < LINEAR_CRAB_LOO_ADVANTAGE * looRms.constant;
+  const f = useLinear ? linear! : constant;
+  const details = Object.freeze({ ...f.diagnostics.details, crabChoice: Object.freeze({ chosen: useLinear ? "linear" : "constant", looRms }) });
+  return Object.freeze({ ...f, diagnostics: Object.freeze({ ...f.diagnostics, details }) });
 }
 
 /** The n x m cardinal basis of the spline on knots xs, evaluated at each s. */

@@ -41,6 +41,8 @@ export interface FlightSpec {
   readonly start?: Vec;
   /** Steady wind: the air's velocity over the ground (km/s, the way it blows to), default 0. */
   readonly wind?: Vec;
+  /** The wind at landing, where it changes: linear in time from `wind` at take-off. Default `wind`. */
+  readonly windEnd?: Vec;
   readonly wander?: Wander;
   /** Film S units per km over the ground, default 1. */
   readonly filmScale?: number;
@@ -145,13 +147,18 @@ function buildPhases(ms: readonly Manoeuvre[]): { phases: Phase[]; duration: num
  */
 export function simulateFlight(spec: FlightSpec): Flight {
   const { heading, airspeed: V } = spec;
-  const start = spec.start ?? { X: 0, Y: 0 }, W = spec.wind ?? { X: 0, Y: 0 };
+  const start = spec.start ?? { X: 0, Y: 0 }, W0 = spec.wind ?? { X: 0, Y: 0 }, W1 = spec.windEnd ?? W0;
   const filmScale = spec.filmScale ?? 1, drift = spec.filmDrift ?? 0, k = spec.crossScale ?? 1, maxStep = spec.maxStep ?? DEFAULT_STEP;
-  if (!(V > 0) || !(Math.hypot(W.X, W.Y) < V)) throw new RangeError(`need airspeed > |wind|, got ${V} and (${W.X}, ${W.Y})`);
+  for (const W of [W0, W1]) {
+    // Linear in time, so |wind| < V at both ends keeps it below V throughout.
+    if (!(V > 0) || !(Math.hypot(W.X, W.Y) < V)) throw new RangeError(`need airspeed > |wind|, got ${V} and (${W.X}, ${W.Y})`);
+  }
   if (!(filmScale > 0) || !(drift > -1) || !(k > 0) || !(maxStep > 0)) {
     throw new RangeError(`need filmScale > 0, filmDrift > -1, crossScale > 0, maxStep > 0; got ${filmScale}, ${drift}, ${k}, ${maxStep}`);
   }
   const { phases, duration } = buildPhases(spec.manoeuvres);
+  /** The wind at time T (linear between take-off and landing). */
+  const windAt = (T: number): Vec => ({ X: W0.X + ((W1.X - W0.X) * T) / duration, Y: W0.Y + ((W1.Y - W0.Y) * T) / duration });
   const starts = phases.map((p) => p.t0);
 
   // Wander terms a sin(w T + phi), taken relative to take-off; the amplitudes sum to `amplitude`.
@@ -184,7 +191,7 @@ export function simulateFlight(spec: FlightSpec): Flight {
   const panel = (a: number, b: number, acc: Float64Array) => {
     const h = b - a;
     for (let j = 0; j < 3; j++) {
-      const T = a + GL_X[j]! * h, psi = headingAt(T), w = GL_W[j]! * h;
+      const T = a + GL_X[j]! * h, psi = headingAt(T), w = GL_W[j]! * h, W = windAt(T);
       const vx = V * Math.cos(psi) + W.X, vy = V * Math.sin(psi) + W.Y, speed = Math.hypot(vx, vy);
       acc[0]! += w * vx;
       acc[1]! += w * vy;
@@ -220,7 +227,7 @@ export function simulateFlight(spec: FlightSpec): Flight {
     return acc;
   };
   const groundVelocityAt = (T: number): Vec => {
-    const psi = headingAt(T);
+    const psi = headingAt(T), W = windAt(T);
     return { X: V * Math.cos(psi) + W.X, Y: V * Math.sin(psi) + W.Y };
   };
   const positionAt = (T: number): Vec => {
@@ -247,7 +254,7 @@ export function simulateFlight(spec: FlightSpec): Flight {
     // Offsets of P from the aircraft at T: along the heading g (zero when abeam), to the left r.
     let r = 0;
     const fd = (T: number) => {
-      const a = stateAt(T), psi = headingAt(T), c = Math.cos(psi), s = Math.sin(psi), dx = X - a[0]!, dy = Y - a[1]!;
+      const a = stateAt(T), psi = headingAt(T), c = Math.cos(psi), s = Math.sin(psi), dx = X - a[0]!, dy = Y - a[1]!, W = windAt(T);
       r = dy * c - dx * s; // and g' = -(ground velocity . heading) + psi' r
       return [dx * c + dy * s, -(V + W.X * c + W.Y * s) + turnRateAt(T) * r] as const;
     };
@@ -277,7 +284,7 @@ export function simulateFlight(spec: FlightSpec): Flight {
     spec, duration, sRange: [s0, s1], steps: N - 1,
     headingAt, turnRateAt, positionAt, groundVelocityAt, sAt, timeAt, toMap, toImage,
     crabAt: (T) => {
-      const psi = headingAt(T), c = Math.cos(psi), s = Math.sin(psi);
+      const psi = headingAt(T), c = Math.cos(psi), s = Math.sin(psi), W = windAt(T);
       return Math.atan2(-W.X * s + W.Y * c, V + W.X * c + W.Y * s);
     },
     distanceAt: (T) => stateAt(T)[2]!,

@@ -148,7 +148,8 @@ const turn = (deg: number, radiusKm: number, roll: number): Manoeuvre => ({
 function build(name: string, def: CaseDef, opts: ScenarioOptions): Scenario {
   const { seed = 1, heading = 0, noiseKm = 0, targets: count = 100 } = opts;
   const wind = rotate(def.spec.wind ?? { X: 0, Y: 0 }, heading);
-  const spec: FlightSpec = { ...def.spec, heading, airspeed: CASE_AIRSPEED, wind };
+  const windEnd = def.spec.windEnd && rotate(def.spec.windEnd, heading);
+  const spec: FlightSpec = { ...def.spec, heading, airspeed: CASE_AIRSPEED, wind, ...(windEnd ? { windEnd } : {}) };
   const flight = simulateFlight(spec);
   // Independent streams: controls, control noise and targets do not shift one another.
   const at = def.controlsAt(flight, seededRng(seed, 1));
@@ -227,6 +228,8 @@ export interface RealisticOptions {
   /** Add 4 controls 15 km off the line, alternately left and right, between the line controls. */
   readonly controlsOffLine: boolean;
   readonly crabDeg?: number;
+  /** The crab at landing (deg), where the crosswind changes steadily over the flight; default crabDeg. */
+  readonly crabEndDeg?: number;
   readonly noiseKm?: number;
   readonly targets?: number;
 }
@@ -234,13 +237,15 @@ export interface RealisticOptions {
 /**
  * The case the default model is built for: a 130 km strip, a heading wandering +-3 deg,
  * a steady crosswind that crabs the aircraft by `crabDeg` at take-off (the wind is square to the
- * initial heading, blowing to the left), 5 controls on the line 15-30 km apart (optionally 4
+ * initial heading, blowing to the left; with `crabEndDeg` it changes steadily to give that crab at
+ * landing), 5 controls on the line 15-30 km apart (optionally 4
  * more at +-15 km), targets over the controls' span in a +-25 km swath, 0.1 km picking noise.
  */
 export function realistic130km(opts: RealisticOptions): Scenario {
   const { seed, crabDeg = 3.4, noiseKm = 0.1 } = opts;
   const wind = { X: 0, Y: CASE_AIRSPEED * Math.tan(crabDeg * DEG) };
-  const spec = { manoeuvres: [straightKm(132)], wind, wander: { amplitude: 3 * DEG, periods: [400, 1500] as const, seed } };
+  const windEnd = { X: 0, Y: CASE_AIRSPEED * Math.tan((opts.crabEndDeg ?? crabDeg) * DEG) };
+  const spec = { manoeuvres: [straightKm(132)], wind, windEnd, wander: { amplitude: 3 * DEG, periods: [400, 1500] as const, seed } };
   const controlsAt = (_f: Flight, rng: Rng) => {
     const gaps = Array.from({ length: 4 }, () => rng.uniform(15, 30));
     const S = [rng.uniform(5, 125 - gaps.reduce((a, b) => a + b, 0))];

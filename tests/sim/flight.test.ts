@@ -151,3 +151,23 @@ describe("film, crab and beam", () => {
     expect(scaled.toImage(-5, 30)!.t).toBeCloseTo(2, 12);
   });
 });
+
+describe("simulateFlight: a wind that changes over the flight", () => {
+  it("crabs by each end's wind at take-off and landing, and its truth inverts", () => {
+    const V = 0.1, w0 = { X: 0, Y: 0.002 }, w1 = { X: 0.003, Y: 0.011 };
+    const f = simulateFlight({ heading: 0.3, airspeed: V, wind: w0, windEnd: w1, manoeuvres: [{ kind: "straight", duration: 1000 }] });
+    const crab = (W: { X: number; Y: number }) => Math.atan2(-W.X * Math.sin(0.3) + W.Y * Math.cos(0.3), V + W.X * Math.cos(0.3) + W.Y * Math.sin(0.3));
+    expect(Math.abs(f.crabAt(0) - crab(w0))).toBeLessThan(1e-15);
+    expect(Math.abs(f.crabAt(1000) - crab(w1))).toBeLessThan(1e-15);
+    const mid = { X: (w0.X + w1.X) / 2, Y: (w0.Y + w1.Y) / 2 };
+    expect(Math.abs(f.crabAt(500) - crab(mid))).toBeLessThan(1e-15);
+    // Position: the integral of V h + W(T), the wind's mean over the flight.
+    const p = f.positionAt(1000);
+    expect(Math.hypot(p.X - (1000 * V * Math.cos(0.3) + 1000 * mid.X), p.Y - (1000 * V * Math.sin(0.3) + 1000 * mid.Y))).toBeLessThan(1e-9);
+    for (const [S, t] of [[10, 20], [50, -15], [90, 3]] as const) {
+      const q = f.toMap(S, t), back = f.toImage(q.X, q.Y)!;
+      expect(Math.abs(back.S - S)).toBeLessThan(1e-9);
+      expect(Math.abs(back.t - t)).toBeLessThan(1e-9);
+    }
+  });
+});

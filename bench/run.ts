@@ -59,10 +59,14 @@ loop("plain affine loop", () => {
   }
 });
 const fp = fitFlightpath(sc.controls);
-loop("flightpath toMapInto", () => fp.toMapInto(S, t, X, Y));
+const fpPath = (fp.diagnostics.details as { path: string }).path;
+loop(`flightpath toMapInto (default: ${fpPath} path)`, () => fp.toMapInto(S, t, X, Y));
 const online = sc.controls.filter((c) => Math.abs(c.t) < 1);
 const ling = fitLing1978(online.map((c) => ({ ...c, X: c.X * Math.cos(0.4) + c.Y * Math.sin(0.4), Y: -c.X * Math.sin(0.4) + c.Y * Math.cos(0.4) })));
 loop("ling1978 toMapInto", () => ling.toMapInto(S, t, X, Y));
+
+const fpSpline = fitFlightpath(sc.controls, { path: "spline" });
+loop("flightpath toMapInto (spline path)", () => fpSpline.toMapInto(S, t, X, Y));
 
 const gcps = sc.controls.map((c) => ({ source: [c.S, c.t] as [number, number], destination: [c.X, c.Y] as [number, number] }));
 const M = N;
@@ -92,7 +96,7 @@ for (const n of [10, 100, 1000]) {
 
 const rates = loops.map((l) => ({ name: l.name, med: median(l.ms), best: Math.min(...l.ms), count: l.count }));
 const perS = (count: number, ms: number) => count / (ms / 1000);
-const [affine, flight, , helmert, tps] = rates.map((r) => ({ med: perS(r.count, r.med), best: perS(r.count, r.best) }));
+const [affine, flight, , , helmert, tps] = rates.map((r) => ({ med: perS(r.count, r.med), best: perS(r.count, r.best) }));
 console.log(`${ROUNDS} rounds after ${WARMUP} warm-up runs; median (best)\n`);
 console.log("| what | ms | points/s | vs affine loop |\n| --- | --- | --- | --- |");
 for (const r of rates) {

@@ -104,6 +104,10 @@ const families: { name: string; cases: Case[] }[] = [
   { name: "turn in wind, 0.1 km noise, 4 more off the line", cases: SEEDS.map((s) => fromScenario("turnInWindOffLine", turnInWindOffLine({ seed: s, noiseKm: 0.1 }))) },
   { name: "U-turn, exact", cases: SEEDS.map((s) => fromScenario("uTurn", uTurn({ seed: s }))) },
   { name: "wandering, 7 controls, exact", cases: SEEDS.map((s) => fromScenario("wandering7", wandering7({ seed: s }))) },
+  {
+    name: "130 km realistic, crab 1 -> 6 deg over the flight, 5 on + 4 off the line, heading east",
+    cases: SEEDS.map((s) => fromScenario("r", realistic130km({ seed: s, heading: 0, controlsOffLine: true, crabDeg: 1, crabEndDeg: 6 }))),
+  },
   ...HEADINGS.flatMap(([h, heading]) => [
     { name: `130 km realistic, on the line only, heading ${h}`, cases: SEEDS.map((s) => fromScenario("r", realistic130km({ seed: s, heading, controlsOffLine: false }))) },
     { name: `130 km realistic, 5 on + 4 off the line, heading ${h}`, cases: SEEDS.map((s) => fromScenario("r", realistic130km({ seed: s, heading, controlsOffLine: true }))) },
@@ -115,6 +119,8 @@ const WIDE_SEEDS = Array.from({ length: 30 }, (_, i) => 5001 + i);
 
 const fmt = (x: number) => (Number.isNaN(x) ? "fails" : x === 0 ? "0" : x < 1e-6 ? x.toExponential(0) : x < 0.01 ? x.toExponential(1) : x.toFixed(2));
 const pair = (rms: number, max: number) => (Number.isNaN(rms) ? "fails" : `${fmt(rms)} / ${fmt(max)}`);
+/** The wider check's cells: RMS to the metre, where 0.25 km is a target. */
+const pair3 = (rms: number, max: number) => (Number.isNaN(rms) ? "fails" : `${rms === 0 ? "0" : rms.toFixed(3)} / ${fmt(max)}`);
 const lines: string[] = [
   "# Accuracy",
   "",
@@ -165,6 +171,10 @@ const wideFamilies = (seeds: readonly number[]): { name: string; cases: Case[] }
     name: off ? "130 km realistic, 5 on + 4 off the line" : "130 km realistic, on the line only",
     cases: seeds.flatMap((s) => HEADINGS.map(([, heading]) => fromScenario("r", realistic130km({ seed: s, heading, controlsOffLine: off })))),
   })),
+  {
+    name: "130 km realistic, crab 1 -> 6 deg, 5 on + 4 off the line",
+    cases: seeds.flatMap((s) => HEADINGS.map(([, heading]) => fromScenario("r", realistic130km({ seed: s, heading, controlsOffLine: true, crabDeg: 1, crabEndDeg: 6 })))),
+  },
   { name: "wandering, 7 controls, exact", cases: seeds.map((s) => fromScenario("wandering7", wandering7({ seed: s }))) },
 ];
 lines.push(
@@ -174,7 +184,7 @@ lines.push(
   `seeds ${SEEDS.join(", ")} again; the realistic strips at each of the three headings pooled. Cells: RMS / max in km.`,
   "\"spline path\": flightpath held to its spline path",
   "(`path: \"spline\"`, the default before the arc path's roughness was chosen by restricted",
-  "likelihood). \"worst max ratio\": the largest per-seed ratio of flightpath's max error to",
+  "likelihood), crab as \"auto\" chooses it. \"worst max ratio\": the largest per-seed ratio of flightpath's max error to",
   "ling1978's, exact targets.",
   "",
   "| seeds | case | flightpath end to end | flightpath exact targets | spline path, exact targets | ling1978 end to end | ling1978 exact targets | tps end to end | noise floor | RMS ratio to ling1978 (end to end) | worst max ratio |",
@@ -189,7 +199,7 @@ for (const [label, fam] of [WIDE_SEEDS, SEEDS].flatMap((seeds) => wideFamilies(s
   const worst = Math.max(...fpCells.map((c, i) => c.exactMax / lingCells[i]!.exactMax));
   const floor = floorOf(fam.cases);
   lines.push(
-    `| ${label} | ${fam.name} | ${pair(fp.rms, fp.max)} | ${pair(fp.exactRms, fp.exactMax)} | ${pair(spline.exactRms, spline.exactMax)} | ${pair(ling.rms, ling.max)} | ${pair(ling.exactRms, ling.exactMax)} | ${tps.failed ? "fails" : pair(tps.rms, tps.max)} | ${fmt(floor)} | ${(fp.rms / ling.rms).toFixed(3)} | ${worst.toFixed(2)} |`,
+    `| ${label} | ${fam.name} | ${pair3(fp.rms, fp.max)} | ${pair3(fp.exactRms, fp.exactMax)} | ${pair3(spline.exactRms, spline.exactMax)} | ${pair3(ling.rms, ling.max)} | ${pair3(ling.exactRms, ling.exactMax)} | ${tps.failed ? "fails" : pair3(tps.rms, tps.max)} | ${fmt(floor)} | ${(fp.rms / ling.rms).toFixed(3)} | ${worst.toFixed(2)} |`,
   );
   process.stderr.write(".");
 }

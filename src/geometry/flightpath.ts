@@ -29,12 +29,13 @@ export const LINEAR_CRAB_MIN_OFF_LINE = 3;
 export const LINEAR_CRAB_MIN_SPREAD = 0.5;
 /**
  * "auto" takes the crab linear in S only when its leave-one-out RMS is below this fraction of the
- * constant crab's. Measured on the realistic 5 + 4 strip, seeds 3001-3030 at two headings
- * (development), exact-target RMS: crab 1 -> 6 deg over the flight, 0.315 km with one crab angle,
- * 0.248 always linear, 0.263 chosen (44 of 60); steady 3.4 deg, 0.238, 0.247, 0.240 (6 of 60).
- * At 0.85: 0.289 and 0.250 (15 seeds); at 1.0, 0.262 and 0.241.
+ * constant crab's. Measured on the realistic 5 + 4 strip at two headings (development seeds
+ * 3001-3060), exact-target RMS, one crab angle / always linear / chosen: crab 1 -> 6 deg over the
+ * flight 0.311 / 0.243 / 0.286 km; steady 3.4 deg 0.231 / 0.242 / 0.232 (linear in 3 of 120).
+ * At 0.95 the drifting strips gained more (0.264) and the steady ones lost more (0.230 against
+ * 0.224 on seeds 3031-3060, 12 false picks in 60): with 9 controls leave-one-out is a noisy judge.
  */
-export const LINEAR_CRAB_LOO_ADVANTAGE = 0.95;
+export const LINEAR_CRAB_LOO_ADVANTAGE = 0.8;
 
 /** flightpath's options. */
 export interface FlightpathOptions extends FitOptions {

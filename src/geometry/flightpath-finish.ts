@@ -1,5 +1,5 @@
-import { arcFromSpline } from "./flightpath-arc";
-import { flightpathTransform, piecewiseCubicTransform } from "./flightpath-map";
+import { arcFromSpline, arcLinear } from "./flightpath-arc";
+import { flightpathTransform, type LinearCrab, piecewiseCubicTransform } from "./flightpath-map";
 import type { FlightpathControlFit, FlightpathOptions, Mode } from "./flightpath";
 import { studentizedResiduals } from "./flightpath-outlier";
 import type { Solution, System } from "./flightpath-system";
@@ -8,9 +8,14 @@ import type { Control, Transform } from "./types";
 
 /** Leave-one-out refits only up to this many controls. */
 export const LOO_MAX_CONTROLS = 200;
-/** "auto" takes the arc path only when its leave-one-out RMS is below this fraction of the spline's
- * (measured on seeds 1-100: noisy controls gave ratios down to 0.68, exact ones mostly 0.04-0.6). */
-export const ARC_LOO_ADVANTAGE = 0.6;
+/**
+ * "auto" takes the arc path unless its leave-one-out RMS exceeds the spline's by more than this
+ * factor. With its heading roughness chosen by restricted likelihood the arc path was measured
+ * better than the spline on every simulated family (seeds 2011-2030; realistic 5 + 4 strip:
+ * exact-target RMS 0.218 vs 0.272 km): the guard only catches a flight the arc cannot follow.
+ * (With a fixed small roughness weight it fitted the noise, and this was 0.6 the other way.)
+ */
+export const ARC_LOO_ADVANTAGE = 1.5;
 /** "auto" weighs the arc path only up to this many controls: each costs two leave-one-out sweeps. */
 export const ARC_AUTO_MAX_CONTROLS = 30;
 /** ... and its crab within this (radians) of the spline's, and its k within this fraction. */
@@ -44,6 +49,8 @@ export interface Fitted {
   n: number;
   m: number;
   wind: { wx: number; wy: number; crabAt: Float64Array } | undefined;
+  /** The crab linear in S, as the beam's b: b + slope (S - ref) (map units). */
+  linear?: LinearCrab | undefined;
 }
 
 /**
@@ -64,13 +71,17 @@ export function finish(controls: readonly Control[], options: FlightpathOptions,
   if (sol.factor.condition > ILL_CONDITIONED) warnings.push(`the fit is ill-conditioned (condition number ${sol.factor.condition.toExponential(1)})`);
   const placeholder = { model: "flightpath", k, condition: sol.factor.condition, warnings: [], details: {} };
   const windOut = f.wind && { wx: f.wind.wx, wy: f.wind.wy };
-  const spline = flightpathTransform(knots, px, py, f.a, f.b, placeholder, windOut);
+  const spline = flightpathTransform(knots, px, py, f.a, f.b, placeholder, windOut, f.linear);
   const want = options.path ?? "auto";
   const loo = !options.skipLeaveOneOut && n <= LOO_MAX_CONTROLS;
+  // The arc path knows one crab angle, or one linear in S; a wind's keeps the spline path.
+  const free = mode === "both" || mode === "linear";
+  const seed = { knots, px, py, k, crab, freeK: free || mode === "k", freeCrab: free || mode === "crab", linear: f.linear, S: f.c.S, t: f.c.t, X: f.c.X, Y: f.c.Y };
   const arcFit = !f.wind && (want === "arc" || (want === "auto" && loo && n <= ARC_AUTO_MAX_CONTROLS))
-    ? arcFromSpline({ knots, px, py, k, crab, freeK: mode === "both" || mode === "k", freeCrab: mode === "both" || mode === "crab", S: f.c.S, t: f.c.t, X: f.c.X, Y: f.c.Y })
+    ? arcFromSpline(seed, options.arcSmoothing)
     : undefined;
-  const arc = arcFit && piecewiseCubicTransform(arcFit.knots, arcFit.cx, arcFit.cy, arcFit.kappa * Math.cos(arcFit.crab), arcFit.kappa * Math.sin(arcFit.crab), placeholder);
+  const arcLin = arcFit && arcLinear(seed, arcFit);
+  const arc = arcFit && piecewiseCubicTransform(arcFit.knots, arcFit.cx, arcFit.cy, arcFit.kappa * Math.cos(arcFit.crab), arcFit.kappa * Math.sin(arcFit.crab), placeholder, undefined, arcLin);
   const perControlOf = (t: Transform, path: "spline" | "arc"): FlightpathControlFit[] =>
     controls.map((ctl, i) => {
       const p = t.toMap(ctl.S, ctl.t);
@@ -80,7 +91,7 @@ export function finish(controls: readonly Control[], options: FlightpathOptions,
       else if (loo) {
         try {
           const rest = controls.map((d, j) => (j === i ? { ...d, enabled: false } : d));
-          const q = refit(rest, { ...options, smoothing: f.mu, skipLeaveOneOut: true, path }).toMap(ctl.S, ctl.t);
+          const q = refit(rest, { ...options, smoothing: f.mu, arcSmoothing: arcFit?.smoothing, skipLeaveOneOut: true, path }).toMap(ctl.S, ctl.t);
           leaveOneOut = Math.hypot(q.X - ctl.X, q.Y - ctl.Y);
         } catch {
           leaveOneOut = NaN;
@@ -97,12 +108,12 @@ export function finish(controls: readonly Control[], options: FlightpathOptions,
   };
   const splineControls = perControlOf(spline, "spline");
   const arcControls = arc ? perControlOf(arc, "arc") : undefined;
-  // The arc path must earn its place: a clearly smaller leave-one-out error, and k and crab near
-  // the spline's (on noisy controls it fits the noise, and its crab runs off first).
+  // The arc path keeps its place unless its leave-one-out error is clearly larger, or its k and
+  // crab stray from the spline's (where it cannot follow the flight its crab runs off first).
   const plausible = arcFit !== undefined &&
     Math.abs(arcFit.crab - crab) <= ARC_MAX_CRAB_SHIFT && Math.abs(arcFit.kappa / k - 1) <= ARC_MAX_K_SHIFT;
   const useArc = arc !== undefined && arcControls !== undefined &&
-    (want === "arc" || (plausible && rmsOf(arcControls) < ARC_LOO_ADVANTAGE * rmsOf(splineControls)));
+    (want === "arc" || (plausible && rmsOf(arcControls) <= ARC_LOO_ADVANTAGE * rmsOf(splineControls)));
   const perControl = useArc ? arcControls : splineControls;
   const looRms = { spline: rmsOf(splineControls), arc: arcControls ? rmsOf(arcControls) : NaN };
   const z = studentizedResiduals(f.sys, sol);
@@ -115,7 +126,7 @@ export function finish(controls: readonly Control[], options: FlightpathOptions,
   }
   // Uncertainty of k and crab from the residual variance, where the fit has redundancy to spare.
   let kSd = NaN, crabSd = NaN;
-  if (mode !== "fixed" && mode !== "wind" && dof > 0) {
+  if (mode !== "fixed" && mode !== "wind" && mode !== "linear" && dof > 0) {
     const d = 2 * m + f.sys.q;
     const inv = sol.factor.inverse();
     const sigma2 = sol.rss / dof;
@@ -129,7 +140,9 @@ export function finish(controls: readonly Control[], options: FlightpathOptions,
   }
   const kOut = useArc ? arcFit!.kappa : k;
   const crabOut = useArc ? arcFit!.crab : f.wind ? f.wind.crabAt.reduce((x, y) => x + y, 0) / n : crab;
-  const estimated = mode === "both" || mode === "k" || mode === "wind";
+  const estimated = mode === "both" || mode === "k" || mode === "wind" || mode === "linear";
+  const lin = useArc ? arcLin : f.linear;
+  const crabAtS = (S: number) => Math.atan2(kOut * Math.sin(crabOut) + lin!.slope * (S - lin!.ref), kOut * Math.cos(crabOut));
   const diagnostics = Object.freeze({
     model: "flightpath",
     k: kOut,
@@ -139,18 +152,23 @@ export function finish(controls: readonly Control[], options: FlightpathOptions,
       path: useArc ? "arc" : "spline",
       looRms,
       k: { value: kOut, sd: kSd, source: estimated ? "estimated" : options.k === undefined ? "assumed" : "given" },
-      crab: { radians: crabOut, degrees: (crabOut * 180) / Math.PI, sdDegrees: (crabSd * 180) / Math.PI, source: mode === "both" || mode === "crab" || mode === "wind" ? "estimated" : options.crab === undefined ? "assumed" : "given" },
+      crab: { radians: crabOut, degrees: (crabOut * 180) / Math.PI, sdDegrees: (crabSd * 180) / Math.PI, source: mode === "both" || mode === "crab" || mode === "wind" || mode === "linear" ? "estimated" : options.crab === undefined ? "assumed" : "given" },
+      /** How the crab varies: one angle, a steady wind's (turning with the track), or linear in S. */
+      crabModel: f.wind ? "wind" : lin ? "linear" : "constant",
+      /** The linear crab at the first and last knot (degrees). */
+      linearCrab: lin ? { degreesAtEnds: [crabAtS(knots[0]!), crabAtS(knots[m - 1]!)].map((x) => (x * 180) / Math.PI) } : undefined,
       wind: f.wind ? { ratio: Math.hypot(f.wind.wx, f.wind.wy), towardDegrees: (Math.atan2(f.wind.wy, f.wind.wx) * 180) / Math.PI, crabDegrees: [Math.min(...f.wind.crabAt), Math.max(...f.wind.crabAt)].map((x) => (x * 180) / Math.PI) } : undefined,
       /** Whether the controls had the redundancy to check each against the others. */
       checked: z !== undefined,
       smoothing: f.mu,
+      arcSmoothing: useArc ? arcFit!.smoothing : undefined,
       knots: m,
       redundancy: dof,
       controls: perControl,
     }),
   });
   if (useArc) {
-    return piecewiseCubicTransform(arcFit!.knots, arcFit!.cx, arcFit!.cy, kOut * Math.cos(crabOut), kOut * Math.sin(crabOut), diagnostics);
+    return piecewiseCubicTransform(arcFit!.knots, arcFit!.cx, arcFit!.cy, kOut * Math.cos(crabOut), kOut * Math.sin(crabOut), diagnostics, undefined, arcLin);
   }
-  return flightpathTransform(knots, px, py, f.a, f.b, diagnostics, windOut);
+  return flightpathTransform(knots, px, py, f.a, f.b, diagnostics, windOut, f.linear);
 }

@@ -1,6 +1,6 @@
 import { readFileSync } from "node:fs";
 import type { Page } from "@playwright/test";
-import { expect, test } from "./fixtures";
+import { expect, settled, test } from "./fixtures";
 
 /** The paper's column (6) for the five test points, from the bundled sample. */
 const paper = readFileSync(new URL("../public/samples/ling1978-table1.csv", import.meta.url), "utf8")
@@ -27,6 +27,7 @@ async function drag(page: Page, selector: ReturnType<Page["locator"]>, dx: numbe
 test.beforeEach(async ({ page }) => {
   await page.goto("/");
   await expect(page.locator("#targets-table tbody tr")).toHaveCount(5);
+  await settled(page);
 });
 
 test("the app opens with two panes, the controls on both, and the tables", async ({ page, watched }) => {
@@ -66,6 +67,7 @@ for (const pane of ["map", "strip"]) {
     const controlsBefore = await page.locator("#controls-table tbody").textContent();
     await drag(page, page.getByRole("button", { name: `control C on the ${pane}` }), 0, -40);
     await expect.poll(() => targetRows(page)).not.toEqual(before);
+    await settled(page);
     const after = await targetRows(page);
     // The dragged control moved in the table, in the pane's frame.
     expect(await page.locator("#controls-table tbody").textContent()).not.toBe(controlsBefore);
@@ -215,6 +217,7 @@ test("edits are autosaved: a reload reopens them, Reset to sample (undoable) put
   await page.locator("#model").selectOption("ling1978");
   await drag(page, page.getByRole("button", { name: "control D on the map" }), 0, -30);
   await expect.poll(() => targetRows(page)).not.toEqual(sample);
+  await settled(page);
   const edited = await targetRows(page);
   await page.reload();
   await expect(page.locator("#notice")).toContainText("Reopened your autosaved project");

@@ -26,3 +26,8 @@ export const test = base.extend<{ watched: { errors: string[]; external: string[
 });
 
 export { expect };
+
+/** Wait until the full fit (leave-one-out, in the fit worker) has answered for the current project. */
+export async function settled(page: import("@playwright/test").Page): Promise<void> {
+  await expect(page.locator("#fit-status")).not.toHaveAttribute("aria-busy", "true");
+}

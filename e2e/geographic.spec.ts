@@ -1,5 +1,5 @@
 import type { Page } from "@playwright/test";
-import { expect, test } from "./fixtures";
+import { expect, settled, test } from "./fixtures";
 
 /** A 1x1 grey PNG, served for every tile: tiles come from this test, never the network. */
 const TILE_PNG = Buffer.from("iVBORw0KGgoAAAANSUhEUgAAAAEAAAABCAAAAAA6fptVAAAACklEQVR4nGNoAAAAggCBd81ytgAAAABJRU5ErkJggg==", "base64");
@@ -24,6 +24,7 @@ interface AppWindow { unbend: { history: { current: { controls: { map: [number, 
 test.beforeEach(async ({ page }) => {
   await page.goto("/");
   await expect(page.locator("#targets-table tbody tr")).toHaveCount(5);
+  await settled(page);
 });
 
 test("a planar map with controls is not switched to geographic silently; 'switch and remove them' does it, undoably", async ({ page, watched }) => {

@@ -3,7 +3,7 @@ import { mkdtempSync, readFileSync, writeFileSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
 import type { Page } from "@playwright/test";
-import { expect, test } from "./fixtures";
+import { expect, settled, test } from "./fixtures";
 
 /** The project in the page (read-only), through the history the app exposes for tests. */
 interface PageProject {
@@ -25,6 +25,7 @@ const rows = (page: Page, table: string) => page.locator(`#${table}-table tbody 
 test.beforeEach(async ({ page }) => {
   await page.goto("/");
   await expect(rows(page, "targets")).toHaveCount(5);
+  await settled(page);
 });
 
 test("a control pair by clicking the strip then the map: the map end is predicted first", async ({ page, watched }) => {

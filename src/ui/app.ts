@@ -4,7 +4,8 @@ import type { Pixel } from "../strip";
 import { ComparisonPanel } from "./comparison-panel";
 import { DiagnosticsPanel } from "./diagnostics-panel";
 import { el } from "./dom";
-import { solve, type Outcome, type Solution } from "./fitting";
+import { choicesOf, refitsItself, sameChoices, solve, type FitChoices, type Outcome, type Solution } from "./fitting";
+import type { FitReply, FitRequest } from "./fit-worker";
 import { MapPane, type MapLayerName } from "./map-pane";
 import { MapSetupPanel } from "./map-setup";
 import { ImageUi } from "./open-image";
@@ -324,12 +325,14 @@ export class App {
   /** A drop is a command: it goes on the undo stack, and the fit follows. */
   private drop(id: string, frame: Frame, at: Pixel | MapCoord): void {
     this.pendingDrag = undefined;
+    this.dragging = false;
     this.run(`move ${id} on the ${frame}`, moveControl(id, frame, at));
   }
 
   /** While dragging, refit and redraw live (at most once a frame) without touching the history. */
   private drag(id: string, frame: Frame, at: Pixel | MapCoord): void {
     const first = this.pendingDrag === undefined;
+    this.dragging = true;
     this.pendingDrag = { id, frame, at };
     if (!first) return;
     requestAnimationFrame(() => {
@@ -338,11 +341,24 @@ export class App {
       this.pendingDrag = undefined;
       const started = performance.now();
       const project = moveControl(d.id, d.frame, d.at)(this.history.current);
-      this.show(project, solve(project, true), started);
+      this.show(project, solve(project, true, this.choices), started);
     });
   }
 
-  /** Refit and redraw; a refused fit shows its message and keeps the last good drawing. */
+  /** The last full fit's choices: quick fits made with them are the full fit. */
+  private choices: FitChoices | undefined;
+  /** The fit worker (undefined: not started; null: none, full fits run here). */
+  private fitWorker: Worker | null | undefined;
+  private fitSeq = 0;
+  /** A control is being dragged (between its first move and its drop). */
+  private dragging = false;
+
+  /**
+   * Refit and redraw; a refused fit shows its message and keeps the last good drawing. A model
+   * that refits itself (flightpath) is drawn at once from a quick fit with the last full fit's
+   * choices, and the full fit (leave-one-out, smoothing) runs in the fit worker; its answer
+   * brings the leave-one-out figures, and a refit if its choices changed.
+   */
   private update(): void {
     const project = this.history.current;
     if (project.map.kind === "geographic" && !projectionsLoaded()) {
@@ -356,11 +372,63 @@ export class App {
       this.rebuildMapPane(project);
     }
     const started = performance.now();
-    const outcome = solve(project);
+    const full = !refitsItself(project.model);
+    const outcome = solve(project, !full, this.choices);
     if (outcome.ok) this.lastGood = outcome.solution;
     this.show(project, outcome, started);
-    // Every model refitted, and each again without each control: after an edit, not every frame.
-    if (outcome.ok) this.comparison.render(outcome.solution);
+    if (!full) this.requestFullFit(project);
+    else if (outcome.ok) this.comparison.render(outcome.solution);
+  }
+
+  private requestFullFit(project: Project): void {
+    const seq = ++this.fitSeq;
+    if (this.fitWorker === undefined && typeof Worker !== "undefined") {
+      try {
+        this.fitWorker = new Worker(new URL("./fit-worker.ts", import.meta.url), { type: "module" });
+        this.fitWorker.onmessage = (e: MessageEvent<FitReply>) => this.fullFit(e.data);
+        this.fitWorker.onerror = () => {
+          this.fitWorker?.terminate();
+          this.fitWorker = null;
+          this.requestFullFit(this.history.current);
+        };
+      } catch {
+        this.fitWorker = null;
+      }
+    }
+    if (this.fitWorker) {
+      const request: FitRequest = { seq, project };
+      this.fitWorker.postMessage(request);
+      return;
+    }
+    setTimeout(() => {
+      const out = solve(project);
+      this.fullFit(out.ok ? { seq, ok: true, diagnostics: out.solution.diagnostics } : { seq, ok: false, message: out.message });
+    }, 0);
+  }
+
+  /** The full fit arrived: refit with its choices where they changed, show its diagnostics. */
+  private fullFit(reply: FitReply): void {
+    // A newer edit is on its way; or a drag is on, whose drop asks again.
+    if (reply.seq !== this.fitSeq || this.dragging) return;
+    const project = this.history.current;
+    if (!reply.ok) {
+      this.show(project, { ok: false, message: reply.message });
+      return;
+    }
+    const choices = choicesOf(reply.diagnostics);
+    let outcome = this.lastOutcome;
+    if (!sameChoices(choices, this.choices) || !outcome?.ok || outcome.solution.project !== project) {
+      this.choices = choices;
+      outcome = solve(project, true, choices);
+    }
+    if (!outcome.ok) {
+      this.show(project, outcome);
+      return;
+    }
+    const solution: Solution = { ...outcome.solution, diagnostics: reply.diagnostics, checked: true };
+    this.lastGood = solution;
+    this.show(project, { ok: true, solution });
+    this.comparison.render(solution);
   }
 
   /** Draw a project with its fit, or with the last good fit when this one was refused. */

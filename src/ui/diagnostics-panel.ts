@@ -27,7 +27,9 @@ export class DiagnosticsPanel {
       this.list.replaceChildren(el("li", { role: "alert", class: "unbend-error" }, outcome.message));
       return;
     }
-    const d = outcome.solution.fit.diagnostics;
+    const d = outcome.solution.diagnostics;
+    if (!outcome.solution.checked) this.status.setAttribute("aria-busy", "true");
+    else this.status.removeAttribute("aria-busy");
     const said = describeEstimates(d.details);
     this.status.textContent = said
       ? `Model ${d.model}, condition ${d.condition.toPrecision(3)}. ${said}`

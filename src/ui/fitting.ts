@@ -1,4 +1,4 @@
-import { envelope, fitModel, type Envelope, type FlightpathOptions, type Transform } from "../geometry";
+import { envelope, fitModel, type Diagnostics, type Envelope, type FlightpathOptions, type Transform } from "../geometry";
 import { deriveFrames, targetsST, type Derived, type Project } from "../state";
 import { FAST_POINTS } from "./limits";
 
@@ -8,6 +8,13 @@ export interface Solution {
   /** The project's frames and its controls in S, t and planar X, Y. */
   readonly derived: Derived;
   readonly fit: Transform;
+  /**
+   * What the fit says about itself. While the leave-one-out refits run in the fit worker this is
+   * the quick fit's own (no leave-one-out figures); then the full fit's.
+   */
+  readonly diagnostics: Diagnostics;
+  /** Whether `diagnostics` are the full fit's (leave-one-out included). */
+  readonly checked: boolean;
   /** Each target's planar map position, interleaved X, Y, in project.targets order. */
   readonly targets: Float64Array;
   readonly flags: Uint8Array;
@@ -52,14 +59,44 @@ function targetsOf(project: Project, derived: Omit<Derived, "targetS" | "targetT
 }
 
 /**
- * Fit the project's model and project its targets; a refused fit is a message, not a throw.
- * `live` (while a control is dragged) skips the leave-one-out refits: one fit a frame, the
- * leave-one-out figures come with the drop.
+ * The choices a full flightpath fit makes by refitting (path model, smoothing weights, crab
+ * model). A fit given them and no leave-one-out is the full fit, in about a millisecond.
  */
-export function solve(project: Project, live = false): Outcome {
+export interface FitChoices {
+  readonly path?: "spline" | "arc";
+  readonly smoothing?: number;
+  readonly arcSmoothing?: number;
+  readonly crabModel?: "constant" | "wind" | "linear";
+}
+
+/** The choices in a flightpath fit's diagnostics, or undefined for another model. */
+export function choicesOf(d: Diagnostics): FitChoices | undefined {
+  if (d.model !== "flightpath") return undefined;
+  const x = d.details as { path?: unknown; smoothing?: unknown; arcSmoothing?: unknown; crabModel?: unknown };
+  const num = (v: unknown) => (typeof v === "number" && Number.isFinite(v) ? v : undefined);
+  const path = x.path === "spline" || x.path === "arc" ? x.path : undefined;
+  const crabModel = x.crabModel === "constant" || x.crabModel === "wind" || x.crabModel === "linear" ? x.crabModel : undefined;
+  const smoothing = num(x.smoothing), arcSmoothing = num(x.arcSmoothing);
+  return { ...(path ? { path } : {}), ...(smoothing !== undefined ? { smoothing } : {}), ...(arcSmoothing !== undefined ? { arcSmoothing } : {}), ...(crabModel ? { crabModel } : {}) };
+}
+
+/** The same choices? (Either undefined counts as different.) */
+export const sameChoices = (a: FitChoices | undefined, b: FitChoices | undefined): boolean =>
+  a !== undefined && b !== undefined && a.path === b.path && a.smoothing === b.smoothing && a.arcSmoothing === b.arcSmoothing && a.crabModel === b.crabModel;
+
+/** Which models refit themselves (leave-one-out, smoothing by cross-validation): the ones worth a worker. */
+export const refitsItself = (model: string): boolean => model === "flightpath";
+
+/**
+ * Fit the project's model and project its targets; a refused fit is a message, not a throw.
+ * `live` (while a control is dragged, or before the fit worker has answered) skips the
+ * leave-one-out refits: one fit a frame. With `choices` (from a full fit) the quick fit is the
+ * full fit; without them it chooses quickly (a spline path).
+ */
+export function solve(project: Project, live = false, choices?: FitChoices): Outcome {
   try {
     const frames = deriveFrames(project);
-    const options: FlightpathOptions = { ...(live ? { skipLeaveOneOut: true } : {}), ...(project.k !== undefined ? { k: project.k } : {}) };
+    const options: FlightpathOptions = { ...(live ? { skipLeaveOneOut: true, ...choices } : {}), ...(project.k !== undefined ? { k: project.k } : {}) };
     const fit = fitModel(project.model, frames.controls, options);
     const n = project.targets.length;
     const { S, t, zero, truth } = targetsOf(project, frames);
@@ -72,7 +109,7 @@ export function solve(project: Project, live = false): Outcome {
       fit.toMapInto(S, zero, X, Y);
       feet = interleave(X, Y);
     }
-    return { ok: true, solution: { project, derived, fit, targets, flags, truth, feet, envelope: envelope(fit, derived.controls) } };
+    return { ok: true, solution: { project, derived, fit, diagnostics: fit.diagnostics, checked: !live || !refitsItself(project.model), targets, flags, truth, feet, envelope: envelope(fit, derived.controls) } };
   } catch (e) {
     return { ok: false, message: e instanceof Error ? e.message : String(e) };
   }
@@ -99,7 +136,7 @@ export interface ControlQuality {
  */
 export function controlQuality(solution: Solution): Map<string, ControlQuality> {
   const out = new Map<string, ControlQuality>();
-  const listed = solution.fit.diagnostics.details.controls;
+  const listed = solution.diagnostics.details.controls;
   if (Array.isArray(listed)) {
     for (const c of listed as { id?: unknown; residual?: unknown; leaveOneOut?: unknown }[]) {
       if (typeof c.id === "string" && typeof c.residual === "number") {

@@ -1,6 +1,9 @@
-import { MODELS } from "../geometry";
-import { flightLineProblem, type FlightLine } from "../strip";
-import type { ControlPair, ImageRef, MapSetup, Project, Target } from "./project";
+import * as v from "valibot";
+import { ProjectError, ProjectSchema, ProjectV0Schema, childPath, lineOfPath, parseJsonSafely, type ProjectData, type ProjectV0 } from "../io";
+import { IDENTITY_LINE } from "../strip";
+import type { Project } from "./project";
+
+export { ProjectError };
 
 /** The project file's format name and version: bump the version when Project changes shape. */
 export const PROJECT_FORMAT = "unbend-project";
@@ -11,152 +14,105 @@ export function writeProject(project: Project): string {
   return JSON.stringify({ format: PROJECT_FORMAT, version: PROJECT_VERSION, project }, null, 1);
 }
 
-/** A problem in a project file, with the JSON path of the field ("project.controls[2].map"). */
-export class ProjectError extends Error {
-  constructor(readonly path: string, what: string) {
-    super(`${path}: ${what}`);
-    this.name = "ProjectError";
-  }
+/** The first issue valibot found, as a ProjectError under `root` ("project.controls[1].map[0]: ..."). */
+function issueError(root: string, issues: readonly v.BaseIssue<unknown>[]): ProjectError {
+  const issue = issues[0]!;
+  const path = (issue.path ?? []).reduce<string>((p, item) => childPath(p, item.key as string | number), root);
+  const missing = issue.kind === "schema" && issue.type === "object" && issue.received === "undefined";
+  return new ProjectError(path, missing ? "is missing" : issue.message);
+}
+
+function parse<S extends v.GenericSchema>(schema: S, value: unknown, root: string): v.InferOutput<S> {
+  const r = v.safeParse(schema, value, { abortPipeEarly: true });
+  if (!r.success) throw issueError(root, r.issues);
+  return r.output;
+}
+
+/** An image as the state keeps it: an embedded `data:` URL is shown through `src`. */
+function imageOf<T extends { src?: string | undefined; key?: string | undefined; data?: string | undefined }>(x: T, path: string): Omit<T, "data"> {
+  const { data, ...rest } = x;
+  if (data === undefined) return stripUndefined(rest);
+  if (rest.src !== undefined) throw new ProjectError(`${path}.data`, "give the image as src or as data, not both");
+  return stripUndefined({ ...rest, src: data });
+}
+
+/** Optional members that are absent stay absent (the file round-trips with toEqual). */
+function stripUndefined<T extends object>(o: T): T {
+  return Object.fromEntries(Object.entries(o).filter(([, x]) => x !== undefined)) as T;
+}
+
+function toProject(d: ProjectData): Project {
+  const m = d.map;
+  const map: Project["map"] =
+    m.kind === "planar"
+      ? stripUndefined({ ...m, image: m.image && imageOf(m.image, "project.map.image") })
+      : stripUndefined({ ...m, raster: m.raster && imageOf(m.raster, "project.map.raster") });
+  return stripUndefined({
+    name: d.name,
+    model: d.model,
+    k: d.k,
+    strip: stripUndefined({ image: d.strip.image && imageOf(d.strip.image, "project.strip.image"), line: d.strip.line }),
+    map,
+    controls: d.controls.map((c) => ({ id: c.id, strip: c.strip, map: c.map, enabled: c.enabled })),
+    targets: d.targets.map((t) => stripUndefined({ id: t.id, label: t.label, time: t.time, strip: t.strip, truth: t.truth })),
+  });
+}
+
+/**
+ * Version 0 (the first autosave: strip frame S, t and a planar map, no image) as version 1: the
+ * identity flight line (col = S, row = -t, pixel sizes 1) and a planar map in its km per unit.
+ */
+export function migrateV0(p: ProjectV0): Project {
+  const pixel = (S: number, t: number) => [S, 0 - t] as const; // 0 - t: no -0 for t = 0
+  return {
+    name: "Migrated autosave",
+    model: p.model,
+    strip: { line: IDENTITY_LINE },
+    map: { kind: "planar", kmPerUnit: p.kmPerUnit, units: "unit" },
+    controls: p.controls.map((c) => ({ id: c.id, strip: pixel(c.S, c.t), map: [c.X, c.Y] as const, enabled: c.enabled })),
+    targets: p.targets.map((t) => ({ id: t.id, strip: pixel(t.S, t.t), ...(t.measured ? { truth: [t.measured.X, t.measured.Y] as const } : {}) })),
+  };
 }
 
 type Obj = Record<string, unknown>;
-const isObj = (v: unknown): v is Obj => typeof v === "object" && v !== null && !Array.isArray(v);
+const isObj = (x: unknown): x is Obj => typeof x === "object" && x !== null && !Array.isArray(x);
 
-function obj(v: unknown, path: string): Obj {
-  if (!isObj(v)) throw new ProjectError(path, "should be an object");
-  return v;
-}
-function num(v: unknown, path: string): number {
-  if (typeof v !== "number" || !Number.isFinite(v)) throw new ProjectError(path, "should be a finite number");
-  return v;
-}
-function str(v: unknown, path: string, max = 2000): string {
-  if (typeof v !== "string") throw new ProjectError(path, "should be text");
-  if (v.length > max) throw new ProjectError(path, `is longer than ${max} characters`);
-  return v;
-}
-function bool(v: unknown, path: string): boolean {
-  if (typeof v !== "boolean") throw new ProjectError(path, "should be true or false");
-  return v;
-}
-function pair(v: unknown, path: string): [number, number] {
-  if (!Array.isArray(v) || v.length !== 2) throw new ProjectError(path, "should be a pair of numbers [a, b]");
-  return [num(v[0], `${path}[0]`), num(v[1], `${path}[1]`)];
-}
-function list(v: unknown, path: string): unknown[] {
-  if (!Array.isArray(v)) throw new ProjectError(path, "should be a list");
-  return v;
-}
-
-function image(v: unknown, path: string): ImageRef {
-  const o = obj(v, path);
-  const width = num(o.width, `${path}.width`), height = num(o.height, `${path}.height`);
-  if (!(width > 0 && height > 0)) throw new ProjectError(path, "width and height should be positive");
-  return {
-    name: str(o.name, `${path}.name`),
-    width, height,
-    ...(o.src !== undefined ? { src: str(o.src, `${path}.src`) } : {}),
-    ...(o.key !== undefined ? { key: str(o.key, `${path}.key`) } : {}),
-  };
-}
-
-function line(v: unknown, path: string): FlightLine {
-  const o = obj(v, path);
-  const l: FlightLine = {
-    p0: pair(o.p0, `${path}.p0`), p1: pair(o.p1, `${path}.p1`), mirrored: bool(o.mirrored, `${path}.mirrored`),
-    pixelAlong: num(o.pixelAlong, `${path}.pixelAlong`), pixelAcross: num(o.pixelAcross, `${path}.pixelAcross`),
-  };
-  const problem = flightLineProblem(l);
-  if (problem) throw new ProjectError(path, problem);
-  return l;
-}
-
-function map(v: unknown, path: string): MapSetup {
-  const o = obj(v, path);
-  if (o.kind === "planar") {
-    const kmPerUnit = num(o.kmPerUnit, `${path}.kmPerUnit`);
-    if (!(kmPerUnit > 0)) throw new ProjectError(`${path}.kmPerUnit`, "should be positive");
-    let placed: MapSetup & { kind: "planar" } = { kind: "planar", kmPerUnit, units: str(o.units, `${path}.units`, 64) };
-    if (o.image !== undefined) {
-      const w = list(obj(o.image, `${path}.image`).world, `${path}.image.world`);
-      if (w.length !== 6) throw new ProjectError(`${path}.image.world`, "should be the six numbers of a world file");
-      const world = w.map((x, i) => num(x, `${path}.image.world[${i}]`)) as unknown as readonly [number, number, number, number, number, number];
-      if (world[0] * world[3] - world[1] * world[2] === 0) throw new ProjectError(`${path}.image.world`, "places the image on a line (its determinant is 0)");
-      placed = { ...placed, image: { ...image(o.image, `${path}.image`), world } };
-    }
-    return placed;
-  }
-  if (o.kind === "geographic") {
-    const tiles = obj(o.tiles, `${path}.tiles`);
-    const setup: MapSetup = {
-      kind: "geographic",
-      crs: str(o.crs, `${path}.crs`, 2000),
-      tiles: { url: str(tiles.url, `${path}.tiles.url`), attribution: str(tiles.attribution, `${path}.tiles.attribution`) },
-    };
-    if (o.raster === undefined) return setup;
-    const r = obj(o.raster, `${path}.raster`);
-    const b = list(r.bounds, `${path}.raster.bounds`);
-    if (b.length !== 4) throw new ProjectError(`${path}.raster.bounds`, "should be [west, south, east, north]");
-    const bounds = b.map((x, i) => num(x, `${path}.raster.bounds[${i}]`)) as unknown as readonly [number, number, number, number];
-    if (!(bounds[0] < bounds[2] && bounds[1] < bounds[3])) throw new ProjectError(`${path}.raster.bounds`, "west should be below east and south below north");
-    return { ...setup, raster: { ...image(o.raster, `${path}.raster`), bounds } };
-  }
-  throw new ProjectError(`${path}.kind`, `should be "planar" or "geographic", not ${JSON.stringify(o.kind)}`);
-}
-
-function ids<T extends { id: string }>(items: T[], path: string): T[] {
-  const seen = new Set<string>();
-  items.forEach((x, i) => {
-    if (x.id === "") throw new ProjectError(`${path}[${i}].id`, "is empty");
-    if (seen.has(x.id)) throw new ProjectError(`${path}[${i}].id`, `'${x.id}' is used twice`);
-    seen.add(x.id);
-  });
-  return items;
-}
-
-/** A project from parsed JSON, checked field by field; the first problem is thrown with its path. */
+/**
+ * A project from parsed JSON, checked against the schema; the first problem is thrown with its
+ * JSON path. Version 0 files are migrated; newer versions are refused, saying so.
+ */
 export function readProjectData(data: unknown): Project {
-  const top = obj(data, "file");
-  if (top.format !== PROJECT_FORMAT) throw new ProjectError("format", `should be "${PROJECT_FORMAT}": this is not an unbend project`);
-  if (top.version !== PROJECT_VERSION) throw new ProjectError("version", `is ${JSON.stringify(top.version)}; this app reads version ${PROJECT_VERSION}`);
-  const p = obj(top.project, "project");
-  const model = str(p.model, "project.model", 64);
-  if (!Object.hasOwn(MODELS, model)) throw new ProjectError("project.model", `'${model}' is not a model (${Object.keys(MODELS).join(", ")})`);
-  const strip = obj(p.strip, "project.strip");
-  const controls = ids(list(p.controls, "project.controls").map((v, i): ControlPair => {
-    const at = `project.controls[${i}]`, c = obj(v, at);
-    return { id: str(c.id, `${at}.id`, 64), strip: pair(c.strip, `${at}.strip`), map: pair(c.map, `${at}.map`), enabled: c.enabled === undefined ? true : bool(c.enabled, `${at}.enabled`) };
-  }), "project.controls");
-  const targets = ids(list(p.targets, "project.targets").map((v, i): Target => {
-    const at = `project.targets[${i}]`, t = obj(v, at);
-    return {
-      id: str(t.id, `${at}.id`, 64), strip: pair(t.strip, `${at}.strip`),
-      ...(t.label !== undefined ? { label: str(t.label, `${at}.label`, 200) } : {}),
-      ...(t.time !== undefined ? { time: str(t.time, `${at}.time`, 64) } : {}),
-      ...(t.truth !== undefined ? { truth: pair(t.truth, `${at}.truth`) } : {}),
-    };
-  }), "project.targets");
-  let k: number | undefined;
-  if (p.k !== undefined) {
-    k = num(p.k, "project.k");
-    if (!(k > 0)) throw new ProjectError("project.k", "should be positive");
+  if (!isObj(data)) throw new ProjectError("file", "should be a JSON object (an unbend project file)");
+  if (data.format === undefined && data.version === 1 && isObj(data.project) && "kmPerUnit" in data.project && !("strip" in data.project)) {
+    return migrateV0(parse(ProjectV0Schema, data.project, "project"));
   }
-  return {
-    name: str(p.name, "project.name", 200), model,
-    ...(k !== undefined ? { k } : {}),
-    strip: { line: line(strip.line, "project.strip.line"), ...(strip.image !== undefined ? { image: image(strip.image, "project.strip.image") } : {}) },
-    map: map(p.map, "project.map"),
-    controls, targets,
-  };
+  if (data.format !== PROJECT_FORMAT) {
+    throw new ProjectError("format", data.format === undefined ? "is missing: this is not an unbend project" : `should be "${PROJECT_FORMAT}": this is not an unbend project`);
+  }
+  const version = data.version;
+  if (typeof version !== "number" || !Number.isInteger(version) || version < 0) {
+    throw new ProjectError("version", `should be a whole number, not ${JSON.stringify(version) ?? "missing"}`);
+  }
+  if (version > PROJECT_VERSION) {
+    throw new ProjectError("version", `is ${version}: the file was made by a newer unbend (this one reads versions 0 to ${PROJECT_VERSION}); update unbend to open it`);
+  }
+  if (version === 0) return migrateV0(parse(ProjectV0Schema, data.project, "project"));
+  return toProject(parse(ProjectSchema, data.project, "project"));
 }
 
-/** A project from a file's text; a ProjectError (or "not JSON") names what is wrong and where. */
+/**
+ * A project from a file's text. Refuses, with a ProjectError naming the JSON path and the line:
+ * text that is not JSON, nesting too deep, `__proto__`/`constructor` keys, and anything the
+ * schema does not accept. Nothing partial is ever returned.
+ */
 export function readProject(text: string): Project {
-  let data: unknown;
   try {
-    data = JSON.parse(text);
+    return readProjectData(parseJsonSafely(text));
   } catch (e) {
-    throw new ProjectError("file", `is not JSON (${e instanceof Error ? e.message : String(e)})`);
+    if (!(e instanceof ProjectError) || e.line !== undefined) throw e;
+    // A missing member has no line of its own: name its parent's.
+    let path = e.path, line: number | undefined;
+    while ((line = path === "file" ? 1 : lineOfPath(text, path)) === undefined) path = path.replace(/(\.[^.[]+|\[[^\]]*\])$/, "") || "file";
+    throw new ProjectError(e.path, e.what, line);
   }
-  return readProjectData(data);
 }

@@ -1,0 +1,25 @@
+/** Images carried inside a project file as data: URLs (base64), so one file holds everything. */
+
+/** A scan can be large: 300 MB of base64 is about 225 MB of image. */
+export const MAX_DATA_URL_CHARS = 300 * 1024 * 1024;
+
+const DATA_URL = /^data:image\/(png|jpeg|webp|gif|bmp|tiff|avif|svg\+xml);base64,/;
+const BASE64_TAIL = /^[A-Za-z0-9+/]*={0,2}$/;
+
+/** Why text is not an embedded image (a base64 data: URL of an image type), or undefined when it is. */
+export function dataUrlProblem(text: string): string | undefined {
+  if (text.length > MAX_DATA_URL_CHARS) return `is longer than ${MAX_DATA_URL_CHARS} characters`;
+  const head = DATA_URL.exec(text.slice(0, 64));
+  if (!head) return "should be a data: URL of an image, data:image/png;base64,...";
+  const body = text.slice(head[0].length);
+  if (body.length % 4 !== 0 || !BASE64_TAIL.test(body)) return "is not valid base64 after the data:image/...;base64, prefix";
+  return undefined;
+}
+
+/** Why an image `src` may not be used: relative paths and data: URLs are fine, scripts are not. */
+export function imageSrcProblem(src: string): string | undefined {
+  if (src.startsWith("data:")) return dataUrlProblem(src);
+  if (src.length > 2000) return "is longer than 2000 characters";
+  if (/^[a-z][a-z0-9+.-]*:/i.test(src) && !/^https?:/i.test(src) && !/^blob:/i.test(src)) return `has a scheme unbend does not load images from ('${src.slice(0, 20)}')`;
+  return undefined;
+}

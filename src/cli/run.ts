@@ -1,5 +1,6 @@
 import { DEFAULT_MODEL, FitError, MODELS, fitModel, type Transform } from "../geometry";
 import { InputError, formatCsv, parseCsv, readControls, readPairs } from "../io";
+import { runProject } from "./project-mode";
 
 /** What a run of the command line produced. Nothing reaches stdout unless the run succeeded. */
 export interface CliResult {
@@ -14,17 +15,24 @@ export type ReadText = (path: string) => string;
 export const USAGE = `usage:
   unbend transform --controls C.csv --points P.csv [--model M] [--k K]
   unbend inverse   --controls C.csv --points Q.csv [--model M] [--k K]
-C.csv: id,S,t,X,Y[,enabled]   P.csv: id,S,t   Q.csv: id,X,Y
+  unbend transform --project P.json --points T.csv [--format csv|geojson] [--model M] [--k K]
+  unbend inverse   --project P.json --points Q.csv [--model M] [--k K]
+C.csv: id,S,t,X,Y[,enabled]   P.csv: id,S,t   Q.csv: id,X,Y (geographic map: id,lon,lat or projected id,X,Y)
+T.csv: id,col,row (image pixels); --project prints S,t,X,Y (and lon,lat) or col,row,S,t
 models: ${Object.keys(MODELS).join(", ")} (default ${DEFAULT_MODEL})`;
 
 class UsageError extends Error {}
 
 interface Args {
   command: "transform" | "inverse";
-  controls: string;
+  /** Exactly one of controls and project. */
+  controls?: string;
+  project?: string;
   points: string;
-  model: string;
+  /** Given on the command line; otherwise the default (controls) or the project's. */
+  model?: string;
   k?: number;
+  format: "csv" | "geojson";
 }
 
 function parseArgs(argv: readonly string[]): Args {
@@ -35,7 +43,7 @@ function parseArgs(argv: readonly string[]): Args {
   const opts = new Map<string, string>();
   for (let i = 0; i < rest.length; i++) {
     const flag = rest[i]!;
-    const known = ["--controls", "--points", "--model", "--k"];
+    const known = ["--controls", "--project", "--points", "--model", "--k", "--format"];
     if (!known.includes(flag)) throw new UsageError(`unknown option '${flag}'`);
     const value = rest[i + 1];
     if (value === undefined) throw new UsageError(`${flag} needs a value`);
@@ -43,43 +51,56 @@ function parseArgs(argv: readonly string[]): Args {
     opts.set(flag, value);
     i++;
   }
-  const controls = opts.get("--controls"), points = opts.get("--points");
-  if (controls === undefined) throw new UsageError("--controls is required");
+  const controls = opts.get("--controls"), project = opts.get("--project"), points = opts.get("--points");
+  if (controls !== undefined && project !== undefined) throw new UsageError("give --controls or --project, not both");
+  if (controls === undefined && project === undefined) throw new UsageError("--controls (or --project) is required");
   if (points === undefined) throw new UsageError("--points is required");
-  const model = opts.get("--model") ?? DEFAULT_MODEL;
-  if (!Object.hasOwn(MODELS, model)) throw new UsageError(`unknown model '${model}'`);
+  const model = opts.get("--model");
+  if (model !== undefined && !Object.hasOwn(MODELS, model)) throw new UsageError(`unknown model '${model}'`);
+  const format = opts.get("--format") ?? "csv";
+  if (format !== "csv" && format !== "geojson") throw new UsageError(`--format must be csv or geojson, got '${format}'`);
+  if (format === "geojson" && (project === undefined || command !== "transform")) {
+    throw new UsageError("--format geojson needs transform --project with a geographic map (S, t and X, Y alone have no longitude and latitude)");
+  }
   const kText = opts.get("--k");
   let k: number | undefined;
   if (kText !== undefined) {
     k = Number(kText);
     if (kText.trim() === "" || !Number.isFinite(k) || k <= 0) throw new UsageError(`--k must be a positive number, got '${kText}'`);
   }
-  return { command, controls, points, model, k };
+  return { command, points, format, ...(controls !== undefined ? { controls } : {}), ...(project !== undefined ? { project } : {}), ...(model !== undefined ? { model } : {}), ...(k !== undefined ? { k } : {}) };
 }
 
-function readTable(path: string, read: ReadText) {
-  let text: string;
+function readText(path: string, read: ReadText): string {
   try {
-    text = read(path);
+    return read(path);
   } catch (e) {
     const code = (e as { code?: string }).code;
     throw new InputError(path, 1, code === "ENOENT" ? "no such file" : `cannot read: ${code ?? String(e)}`);
   }
-  return parseCsv(text, path);
 }
+
+const readTable = (path: string, read: ReadText) => parseCsv(readText(path, read), path);
 
 /** Run the command line on argv (without the program name). Pure apart from `read`. */
 export function run(argv: readonly string[], read: ReadText): CliResult {
   try {
     const args = parseArgs(argv);
-    const ctable = readTable(args.controls, read);
+    if (args.project !== undefined) {
+      const projectText = readText(args.project, read);
+      const points = readTable(args.points, read);
+      const stdout = runProject({ command: args.command, projectPath: args.project, projectText, points, format: args.format, ...(args.model !== undefined ? { model: args.model } : {}), ...(args.k !== undefined ? { k: args.k } : {}) });
+      return { code: 0, stdout, stderr: "" };
+    }
+    const controlsPath = args.controls!, model = args.model ?? DEFAULT_MODEL;
+    const ctable = readTable(controlsPath, read);
     const { controls, lines } = readControls(ctable);
     let fit: Transform;
     try {
-      fit = fitModel(args.model, controls, args.k === undefined ? {} : { k: args.k });
+      fit = fitModel(model, controls, args.k === undefined ? {} : { k: args.k });
     } catch (e) {
       if (e instanceof FitError) {
-        throw new InputError(args.controls, e.index === undefined ? ctable.headerLine : lines[e.index]!, e.message);
+        throw new InputError(controlsPath, e.index === undefined ? ctable.headerLine : lines[e.index]!, e.message);
       }
       throw e;
     }
@@ -92,7 +113,7 @@ export function run(argv: readonly string[], read: ReadText): CliResult {
     else fit.toImageInto(pairs.a, pairs.b, outA, outB);
     for (let i = 0; i < n; i++) {
       if (!Number.isFinite(outA[i]!) || !Number.isFinite(outB[i]!)) {
-        throw new InputError(args.points, ptable.rows[i]!.line, `point ${pairs.ids[i]}: ${args.model} gives no finite answer here`);
+        throw new InputError(args.points, ptable.rows[i]!.line, `point ${pairs.ids[i]}: ${model} gives no finite answer here`);
       }
     }
     const header = [...ptable.header, ...(forward ? ["X", "Y"] : ["S", "t"])];

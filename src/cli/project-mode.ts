@@ -1,0 +1,122 @@
+import { FitError, fitModel, samplePath, type Transform } from "../geometry";
+import { InputError, PLANAR_GEOJSON, ProjectError, columnIndex, formatCsv, lineOfPath, parseNumber, projectTargets, writeGeoJson, type CsvTable } from "../io";
+import { deriveFrames, readProject, type Project } from "../state";
+
+/** `--project P.json`: the strip's pixels, the map's own coordinates, the project's model and k. */
+
+export interface ProjectRun {
+  readonly command: "transform" | "inverse";
+  readonly projectPath: string;
+  readonly projectText: string;
+  readonly points: CsvTable;
+  readonly model?: string;
+  readonly k?: number;
+  readonly format: "csv" | "geojson";
+}
+
+/** A project file's problem as the command line reports it: file, line, JSON path, what. */
+function projectInputError(file: string, e: ProjectError): InputError {
+  return new InputError(file, e.line ?? 1, `${e.path}: ${e.what}`);
+}
+
+function load(file: string, text: string): Project {
+  try {
+    return readProject(text);
+  } catch (e) {
+    if (e instanceof ProjectError) throw projectInputError(file, e);
+    throw e;
+  }
+}
+
+/** An Error from a frame (a CRS proj4 refuses) as an InputError on the project's map line. */
+function frames(file: string, text: string, p: Project) {
+  try {
+    return deriveFrames(p);
+  } catch (e) {
+    throw new InputError(file, lineOfPath(text, "project.map") ?? 1, `project.map: ${e instanceof Error ? e.message : String(e)}`);
+  }
+}
+
+/** Ids present, not empty, not repeated. */
+function ids(table: CsvTable, column: number): string[] {
+  const seen = new Map<string, number>();
+  return table.rows.map((r) => {
+    const id = r.fields[column]!.trim();
+    if (id === "") throw new InputError(table.file, r.line, "empty id");
+    const before = seen.get(id);
+    if (before !== undefined) throw new InputError(table.file, r.line, `id '${id}' already used on line ${before}`);
+    seen.set(id, r.line);
+    return id;
+  });
+}
+
+function finiteOrThrow(table: CsvTable, idList: string[], model: string, ...arrays: ArrayLike<number>[]): void {
+  for (let i = 0; i < idList.length; i++) {
+    if (arrays.some((a) => !Number.isFinite(a[i]!))) throw new InputError(table.file, table.rows[i]!.line, `point ${idList[i]}: ${model} gives no finite answer here`);
+  }
+}
+
+/** Run transform or inverse against a project; returns stdout's text or throws an InputError. */
+export function runProject(a: ProjectRun): string {
+  const project = load(a.projectPath, a.projectText);
+  const geographic = project.map.kind === "geographic";
+  if (a.format === "geojson" && !geographic) throw new InputError(a.projectPath, lineOfPath(a.projectText, "project.map.kind") ?? 1, `--format geojson: ${PLANAR_GEOJSON}`);
+  const { strip, map, controls } = frames(a.projectPath, a.projectText, project);
+  const model = a.model ?? project.model, k = a.k ?? project.k;
+  let fit: Transform;
+  try {
+    fit = fitModel(model, controls, k === undefined ? {} : { k });
+  } catch (e) {
+    if (e instanceof FitError) {
+      const path = e.index === undefined ? "project.controls" : `project.controls[${e.index}]`;
+      throw new InputError(a.projectPath, lineOfPath(a.projectText, path) ?? 1, e.message);
+    }
+    throw e;
+  }
+  const t = a.points;
+  if (a.command === "transform") {
+    const [ci, cc, cr] = columnIndex(t, ["id", "col", "row"]) as [number, number, number];
+    const idList = ids(t, ci);
+    const targets = t.rows.map((r, i) => ({
+      id: idList[i]!,
+      strip: [parseNumber(r.fields[cc]!, t.header[cc]!, t.file, r.line), parseNumber(r.fields[cr]!, t.header[cr]!, t.file, r.line)] as const,
+    }));
+    const records = projectTargets(targets, strip, fit, map, geographic);
+    finiteOrThrow(t, idList, model, records.map((r) => r.X), records.map((r) => r.Y), records.map((r) => r.lon ?? 0), records.map((r) => r.lat ?? 0));
+    if (a.format === "geojson") {
+      const enabled = controls.filter((c) => c.enabled !== false);
+      const xy = samplePath(fit, [...new Set([...enabled.map((c) => c.S), ...fit.range])], 0);
+      const path = new Float64Array(xy.length);
+      for (let i = 0; i + 1 < xy.length; i += 2) [path[i], path[i + 1]] = map.fromPlanar(xy[i]!, xy[i + 1]!);
+      const properties = t.rows.map((r) => Object.fromEntries(t.header.map((h, j) => [h, r.fields[j]!])));
+      return writeGeoJson({
+        model, targets: records, targetProperties: properties, path,
+        controls: project.controls.map((c) => ({ id: c.id, enabled: c.enabled, col: c.strip[0], row: c.strip[1], lon: c.map[0], lat: c.map[1] })),
+      }, true);
+    }
+    const header = [...t.header, "S", "t", "X", "Y", ...(geographic ? ["lon", "lat"] : [])];
+    const rows = t.rows.map((r, i) => {
+      const q = records[i]!;
+      return [...r.fields, ...[q.S, q.t, q.X, q.Y, ...(geographic ? [q.lon!, q.lat!] : [])].map(String)];
+    });
+    return formatCsv(header, rows);
+  }
+  // inverse: map coordinates (X, Y; or lon, lat on a geographic map) -> pixels and S, t.
+  const lower = t.header.map((h) => h.toLowerCase());
+  const lonlat = geographic && lower.includes("lon") && lower.includes("lat");
+  const [ci, ca, cb] = columnIndex(t, ["id", ...(lonlat ? ["lon", "lat"] : ["X", "Y"])]) as [number, number, number];
+  const idList = ids(t, ci);
+  const n = t.rows.length;
+  const X = new Float64Array(n), Y = new Float64Array(n), S = new Float64Array(n), T = new Float64Array(n);
+  t.rows.forEach((r, i) => {
+    const u = parseNumber(r.fields[ca]!, t.header[ca]!, t.file, r.line), w = parseNumber(r.fields[cb]!, t.header[cb]!, t.file, r.line);
+    if (lonlat && !(Math.abs(w) <= 90)) throw new InputError(t.file, r.line, `column ${t.header[cb]}: ${w} is not a latitude (-90 to 90)`);
+    [X[i], Y[i]] = lonlat ? map.toPlanar([u, w]) : [u, w];
+  });
+  finiteOrThrow(t, idList, model, X, Y);
+  fit.toImageInto(X, Y, S, T);
+  const pixels = Array.from({ length: n }, (_, i) => strip.toPixel(S[i]!, T[i]!));
+  finiteOrThrow(t, idList, model, S, T, pixels.map((p) => p[0]), pixels.map((p) => p[1]));
+  const header = [...t.header, "col", "row", "S", "t"];
+  return formatCsv(header, t.rows.map((r, i) => [...r.fields, ...[pixels[i]![0], pixels[i]![1], S[i]!, T[i]!].map(String)]));
+}

@@ -1,0 +1,38 @@
+import { formatCsv } from "./csv";
+import type { TargetRecord } from "./records";
+
+/** Options of the targets table. */
+export interface TargetsCsvOptions {
+  /** The model that placed the targets, written on every row. */
+  readonly model: string;
+  /** Write lon, lat (a geographic map). */
+  readonly geographic: boolean;
+  /** An error estimate per target (e.g. km from the leave-one-out spread), in target order. */
+  readonly errors?: readonly number[];
+  /** The error column's name; "error" by default. */
+  readonly errorName?: string;
+}
+
+/** JavaScript's shortest round-trip form; "" for a number that is not there. */
+const num = (x: number | undefined): string => (x === undefined ? "" : String(x));
+
+/**
+ * The targets as CSV: id, label, time, col, row, S, t, X, Y, [lon, lat,] model, extrapolated,
+ * [error]. Full precision, '.' decimals, a header, RFC 4180 quoting where a field needs it, LF.
+ *
+ * @example writeTargetsCsv(records, { model: "flightpath", geographic: false })
+ */
+export function writeTargetsCsv(records: readonly TargetRecord[], options: TargetsCsvOptions): string {
+  const { errors } = options;
+  if (errors !== undefined && errors.length !== records.length) {
+    throw new RangeError(`${errors.length} error estimates for ${records.length} targets`);
+  }
+  const header = ["id", "label", "time", "col", "row", "S", "t", "X", "Y", ...(options.geographic ? ["lon", "lat"] : []), "model", "extrapolated", ...(errors ? [options.errorName ?? "error"] : [])];
+  const rows = records.map((r, i) => [
+    r.id, r.label ?? "", r.time ?? "", num(r.col), num(r.row), num(r.S), num(r.t), num(r.X), num(r.Y),
+    ...(options.geographic ? [num(r.lon), num(r.lat)] : []),
+    options.model, r.extrapolated ? "true" : "false",
+    ...(errors ? [num(errors[i])] : []),
+  ]);
+  return formatCsv(header, rows);
+}

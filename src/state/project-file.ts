@@ -112,7 +112,10 @@ export function readProject(text: string): Project {
     if (!(e instanceof ProjectError) || e.line !== undefined) throw e;
     // A missing member has no line of its own: name its parent's.
     let path = e.path, line: number | undefined;
-    while ((line = path === "file" ? 1 : lineOfPath(text, path)) === undefined) path = path.replace(/(\.[^.[]+|\[[^\]]*\])$/, "") || "file";
+    while ((line = path === "file" ? 1 : lineOfPath(text, path)) === undefined) {
+      const parent = path.replace(/(\.[^.[]+|\[[^\]]*\])$/, "");
+      path = parent === path || parent === "" ? "file" : parent;
+    }
     throw new ProjectError(e.path, e.what, line);
   }
 }

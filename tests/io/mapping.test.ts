@@ -1,0 +1,33 @@
+import { describe, expect, it } from "vitest";
+import { InputError, guessMapping, parseCsv, readMapped } from "../../src/io";
+
+describe("guessMapping", () => {
+  it("recognises common names, pixel x/y versus map X/Y by case", () => {
+    expect(guessMapping(["Name", "x_px", "y_px", "Easting", "Northing"], ["id", "col", "row", "X", "Y"])).toEqual({
+      mapping: { id: "Name", col: "x_px", row: "y_px", X: "Easting", Y: "Northing" }, missing: [],
+    });
+    expect(guessMapping(["label", "x", "y", "Longitude", "LAT"]).mapping).toEqual({ id: "label", col: "x", row: "y", lon: "Longitude", lat: "LAT" });
+    expect(guessMapping(["id", "label", "pixel_x", "pixel_y", "X", "Y"]).mapping).toEqual({ id: "id", label: "label", col: "pixel_x", row: "pixel_y", X: "X", Y: "Y" });
+    expect(guessMapping(["id", "S", "t", "X", "Y", "enabled"]).mapping).toEqual({ id: "id", S: "S", t: "t", X: "X", Y: "Y", enabled: "enabled" });
+  });
+  it("reports which required columns it could not find", () => {
+    expect(guessMapping(["id", "col", "notes"], ["id", "col", "row", "lon", "lat"]).missing).toEqual(["row", "lon", "lat"]);
+  });
+});
+
+describe("readMapped", () => {
+  const table = parseCsv("Name,x_px,y_px,E,N,use\nA,1.5,2,100,200,1\nB,3,4e2,101,201,0\n", "c.csv");
+  const mapping = { id: "Name", col: "x_px", row: "y_px", X: "E", Y: "N", enabled: "use" };
+  it("reads rows through the mapping, numbers parsed, lines kept", () => {
+    expect(readMapped(table, mapping, ["id", "col", "row", "X", "Y"])).toEqual([
+      { line: 2, id: "A", enabled: true, values: { col: 1.5, row: 2, X: 100, Y: 200 } },
+      { line: 3, id: "B", enabled: false, values: { col: 3, row: 400, X: 101, Y: 201 } },
+    ]);
+  });
+  it("is all or nothing: a bad cell anywhere throws, naming file and line", () => {
+    const bad = parseCsv("Name,x_px,y_px\nA,1,2\nB,3,four\n", "t.csv");
+    expect(() => readMapped(bad, { id: "Name", col: "x_px", row: "y_px" }, ["id", "col", "row"])).toThrow(new InputError("t.csv", 3, "column y_px: 'four' is not a number"));
+    expect(() => readMapped(table, { id: "Name" }, ["id", "col"])).toThrow(/^c\.csv:1: no column chosen for col/);
+    expect(() => readMapped(table, { id: "Name", col: "nope" }, ["id"])).toThrow(/^c\.csv:1: column 'nope' \(for col\) is not in the header/);
+  });
+});

@@ -16,6 +16,8 @@ export interface CsvTable {
 }
 
 const BOM = "\ufeff";
+/** No CSV line of coordinates comes near this; a longer one is a wrong or hostile file. */
+export const MAX_CSV_LINE = 1_000_000;
 
 /** Offsets of every "\n" in text, for turning a character offset into a line number. */
 function newlineOffsets(text: string): number[] {
@@ -44,6 +46,11 @@ export function parseCsv(text: string, file: string): CsvTable {
   // One line break everywhere (CRLF, LF, old CR), so offsets turn into the lines an editor shows.
   const body = (text.startsWith(BOM) ? text.slice(BOM.length) : text).replace(/\r\n?/g, "\n");
   const nl = newlineOffsets(body);
+  for (let i = 0, start = 0; i <= nl.length; i++) {
+    const end = nl[i] ?? body.length;
+    if (end - start > MAX_CSV_LINE) throw new InputError(file, i + 1, `line is longer than ${MAX_CSV_LINE} characters (is this a CSV file?)`);
+    start = end + 1;
+  }
   const rows: CsvRow[] = [];
   let failure: InputError | undefined;
   let previous = 0;

@@ -68,6 +68,9 @@ export function readPoints(text: string, file: string): PointsFile {
       const sep = d === "\t" ? "tab" : "comma";
       throw new InputError(file, line, `expected at least 4 ${sep}-separated columns (mapX, mapY, sourceX, sourceY), got ${fields.length}`);
     }
+    if (!headerSeen && points.length === 0 && !/^[+-]?[\d.]/.test(fields[0]!)) {
+      throw new InputError(file, line, `'${fields[0]!.slice(0, 40)}' is neither a number nor the mapX of a .points header (mapX, mapY, sourceX, sourceY, ...)`);
+    }
     const [mapX, mapY, sourceX, sourceY] = NAMES.map((name, c) => parseNumber(fields[c]!, name, file, line)) as [number, number, number, number];
     let enabled = true;
     if (fields.length > 4 && fields[4] !== "") {

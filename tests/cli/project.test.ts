@@ -41,7 +41,8 @@ const geo = file("geo.json", writeProject(geographic));
 const targets = planar.targets.slice(0, 5);
 const T = file("t.csv", "id,col,row,note\n" + targets.map((t, i) => `${t.id},${t.strip[0]},${t.strip[1]},"floe, ${i}"`).join("\n") + "\n");
 
-describe("unbend --project", () => {
+// Each spawn costs about 2 s (npm, then tsx); under a full parallel run the default 30 s is tight.
+describe("unbend --project", { timeout: 120_000 }, () => {
   it("transform: pixels in, the input's columns then S,t,X,Y out (planar map)", () => {
     const r = unbend("transform", "--project", chukchi, "--points", T);
     expect(r.stderr).toBe("");

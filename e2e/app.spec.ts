@@ -65,15 +65,25 @@ for (const pane of ["map", "strip"]) {
     void watched;
     const before = await targetRows(page);
     const controlsBefore = await page.locator("#controls-table tbody").textContent();
+    // Test point 4's label on the map sits at its projection.
+    const label = page.locator("#map-pane .unbend-target-label").filter({ hasText: /^4$/ });
+    const onMap = async () => {
+      const b = (await label.boundingBox())!;
+      return [Math.round(b.x), Math.round(b.y)];
+    };
+    const drawnBefore = await onMap();
     await drag(page, page.getByRole("button", { name: `control C on the ${pane}` }), 0, -40);
     await expect.poll(() => targetRows(page)).not.toEqual(before);
     await settled(page);
     const after = await targetRows(page);
+    // ... and it moved on the map with the numbers in the table.
+    expect(await onMap()).not.toEqual(drawnBefore);
     // The dragged control moved in the table, in the pane's frame.
     expect(await page.locator("#controls-table tbody").textContent()).not.toBe(controlsBefore);
     await page.keyboard.press("Control+z");
     await expect.poll(() => targetRows(page)).toEqual(before);
     expect(await page.locator("#controls-table tbody").textContent()).toBe(controlsBefore);
+    await expect.poll(onMap).toEqual(drawnBefore);
     await page.keyboard.press("Control+Shift+z");
     await expect.poll(() => targetRows(page)).toEqual(after);
   });

@@ -18,6 +18,8 @@ export const LOO_MAX_CONTROLS = 200;
 export const ARC_LOO_ADVANTAGE = 1.5;
 /** "auto" weighs the arc path only up to this many controls: each costs two leave-one-out sweeps. */
 export const ARC_AUTO_MAX_CONTROLS = 30;
+/** The jackknife needs a refit without each enabled control, and at least this many of them. */
+const JACKKNIFE_MIN = 4;
 /** ... and its crab within this (radians) of the spline's, and its k within this fraction. */
 const ARC_MAX_CRAB_SHIFT = (2 * Math.PI) / 180;
 const ARC_MAX_K_SHIFT = 0.05;
@@ -82,6 +84,8 @@ export function finish(controls: readonly Control[], options: FlightpathOptions,
     : undefined;
   const arcLin = arcFit && arcLinear(seed, arcFit);
   const arc = arcFit && piecewiseCubicTransform(arcFit.knots, arcFit.cx, arcFit.cy, arcFit.kappa * Math.cos(arcFit.crab), arcFit.kappa * Math.sin(arcFit.crab), placeholder, undefined, arcLin);
+  // Each leave-one-out refit's k and crab, by path: their spread is the jackknife's uncertainty.
+  const looEstimates: Record<"spline" | "arc", { k: number[]; crab: number[] }> = { spline: { k: [], crab: [] }, arc: { k: [], crab: [] } };
   const perControlOf = (t: Transform, path: "spline" | "arc"): FlightpathControlFit[] =>
     controls.map((ctl, i) => {
       const p = t.toMap(ctl.S, ctl.t);
@@ -91,8 +95,14 @@ export function finish(controls: readonly Control[], options: FlightpathOptions,
       else if (loo) {
         try {
           const rest = controls.map((d, j) => (j === i ? { ...d, enabled: false } : d));
-          const q = refit(rest, { ...options, smoothing: f.mu, arcSmoothing: arcFit?.smoothing, skipLeaveOneOut: true, path }).toMap(ctl.S, ctl.t);
+          const r = refit(rest, { ...options, smoothing: f.mu, arcSmoothing: arcFit?.smoothing, skipLeaveOneOut: true, path });
+          const q = r.toMap(ctl.S, ctl.t);
           leaveOneOut = Math.hypot(q.X - ctl.X, q.Y - ctl.Y);
+          const rc = (r.diagnostics.details.crab as { radians?: unknown } | undefined)?.radians;
+          if (Number.isFinite(r.diagnostics.k) && typeof rc === "number" && Number.isFinite(rc)) {
+            looEstimates[path].k.push(r.diagnostics.k);
+            looEstimates[path].crab.push(rc);
+          }
         } catch {
           leaveOneOut = NaN;
         }
@@ -138,6 +148,20 @@ export function finish(controls: readonly Control[], options: FlightpathOptions,
     } else if (mode === "k") kSd = Math.sqrt(inv[(2 * m) * d + 2 * m]! * sigma2) * L;
     else crabSd = Math.sqrt(inv[(2 * m) * d + 2 * m]! * sigma2) / (k / L);
   }
+  // Where the covariance does not apply (a wind or linear crab, or the arc path, whose parameters
+  // are not the spline system's), the jackknife over the leave-one-out refits: sd^2 = (n-1)/n
+  // sum (theta_i - mean)^2.
+  let sdFrom: "covariance" | "jackknife" | "none" = Number.isFinite(kSd) || Number.isFinite(crabSd) ? "covariance" : "none";
+  const jack = looEstimates[useArc ? "arc" : "spline"];
+  if ((useArc || sdFrom === "none") && mode !== "fixed" && jack.k.length >= JACKKNIFE_MIN && jack.k.length === controls.filter((c) => c.enabled !== false).length) {
+    const sd = (v: number[]) => {
+      const mean = v.reduce((a, b) => a + b, 0) / v.length;
+      return Math.sqrt(((v.length - 1) / v.length) * v.reduce((a, x) => a + (x - mean) ** 2, 0));
+    };
+    kSd = mode === "crab" ? NaN : sd(jack.k);
+    crabSd = mode === "k" ? NaN : sd(jack.crab);
+    sdFrom = "jackknife";
+  }
   const kOut = useArc ? arcFit!.kappa : k;
   const crabOut = useArc ? arcFit!.crab : f.wind ? f.wind.crabAt.reduce((x, y) => x + y, 0) / n : crab;
   const estimated = mode === "both" || mode === "k" || mode === "wind" || mode === "linear";
@@ -151,7 +175,7 @@ export function finish(controls: readonly Control[], options: FlightpathOptions,
     details: Object.freeze({
       path: useArc ? "arc" : "spline",
       looRms,
-      k: { value: kOut, sd: kSd, source: estimated ? "estimated" : options.k === undefined ? "assumed" : "given" },
+      k: { value: kOut, sd: kSd, sdFrom, source: estimated ? "estimated" : options.k === undefined ? "assumed" : "given" },
       crab: { radians: crabOut, degrees: (crabOut * 180) / Math.PI, sdDegrees: (crabSd * 180) / Math.PI, source: mode === "both" || mode === "crab" || mode === "wind" || mode === "linear" ? "estimated" : options.crab === undefined ? "assumed" : "given" },
       /** How the crab varies: one angle, a steady wind's (turning with the track), or linear in S. */
       crabModel: f.wind ? "wind" : lin ? "linear" : "constant",

@@ -5,3 +5,4 @@ export * from "./project-file";
 export * from "./autosave";
 export * from "./map-setup";
 export * from "./image-commands";
+export * from "./raster-bounds";

@@ -1,6 +1,7 @@
 import { centreOf, resolveCrs } from "../crs";
 import type { Command } from "./commands";
 import type { MapSetup, Project } from "./project";
+import { rasterBoundsProblem } from "./raster-bounds";
 
 /**
  * Checks for a map setup as a person types it (DESIGN, "Map frame"): the tile URL, km per unit,
@@ -69,6 +70,8 @@ export function mapSetupProblem(p: Project, next: MapSetup): string | undefined 
     const why = tileUrlProblem(next.tiles.url) ?? crsProblem(next.crs);
     if (why) return why;
     if (next.tiles.attribution.length > TEXT_MAX) return `an attribution of at most ${TEXT_MAX} characters, please`;
+    const bounds = next.raster && rasterBoundsProblem(next.raster.bounds);
+    if (bounds) return bounds.message;
   }
   const { controls, truths } = strandedByKind(p, next);
   if (controls || truths) {

@@ -43,23 +43,20 @@ export const escapeHtml = (text: string): string =>
 
 /**
  * The backdrop of a geographic map: an XYZ tile layer (none for an empty URL) with its
- * attribution, and a raster with known lon/lat bounds over it. The tile URL was checked by
- * mapSetupProblem before it got into the project.
+ * attribution. The tile URL was checked by mapSetupProblem before it got into the project. A
+ * raster with known lon/lat bounds is drawn over it through its pyramid (ImageUi.sync, then
+ * PyramidLayer, which follows web Mercator's rows; L.imageOverlay would not).
  */
 export class GeoBackdrop {
   private tiles: L.TileLayer | undefined;
-  private raster: L.ImageOverlay | undefined;
+  private readonly raster: boolean;
 
   constructor(map: L.Map, setup: GeoSetup) {
     const { url, attribution } = setup.tiles;
     if (url.trim() !== "") {
       this.tiles = L.tileLayer(url.trim(), { attribution: escapeHtml(attribution), maxZoom: GEO_MAX_ZOOM, crossOrigin: false, className: "unbend-tiles" }).addTo(map);
     }
-    const r = setup.raster;
-    if (r?.src) {
-      const [w, s, e, n] = r.bounds;
-      this.raster = L.imageOverlay(r.src, [[s, w], [n, e]], { alt: r.name, className: "unbend-raster", interactive: false }).addTo(map);
-    }
+    this.raster = setup.raster !== undefined;
   }
 
   /** Is anything shown behind the drawing (tiles or a raster)? */

@@ -1,6 +1,7 @@
 import { KNOWN_EPSG } from "../crs";
 import { crsProblem, kmPerUnitProblem, OSM_TILES, projectionInUse, tileUrlProblem, type MapSetup, type Project } from "../state";
 import { el } from "./dom";
+import { RasterFields } from "./raster-fields";
 
 /** What the map setup asks of the app. */
 export interface MapSetupHandlers {
@@ -35,6 +36,7 @@ export class MapSetupPanel {
   private readonly projection = el("span", { id: "map-projection" });
   private readonly problem = el("p", { class: "unbend-error", role: "alert", id: "map-setup-problem" });
   private readonly clearing = el("button", { type: "button", id: "map-switch-clearing", hidden: "" }, "switch and remove them");
+  private readonly rasterFields = new RasterFields((next, label) => this.submit(next, label));
   private readonly planarFields: HTMLElement;
   private readonly geoFields: HTMLElement;
   private project: Project | undefined;
@@ -51,7 +53,8 @@ export class MapSetupPanel {
       el("label", { for: "map-crs" }, "projected CRS"), this.crs, this.crsProblem,
       el("label", {}, this.noTiles, " no tiles"),
       el("label", { for: "tile-url" }, "tile URL"), this.tileUrl,
-      el("label", { for: "tile-attribution" }, "attribution"), this.attribution, this.osm, this.tileProblem);
+      el("label", { for: "tile-attribution" }, "attribution"), this.attribution, this.osm, this.tileProblem,
+      this.rasterFields.element);
     this.element = el("div", { class: "unbend-setup", id: "map-setup" },
       el("span", { role: "radiogroup", "aria-label": "map kind" },
         el("label", {}, this.planarKind, " planar map"), " ", el("label", {}, this.geoKind, " geographic (lon/lat)")),
@@ -156,6 +159,7 @@ export class MapSetupPanel {
     this.projection.textContent = projectionInUse(project);
     if (m === this.shownFor) return;
     this.shownFor = m;
+    this.rasterFields.render(m);
     this.checkKind(m.kind);
     this.showFields(m.kind);
     this.refused = undefined;

@@ -1,11 +1,12 @@
 import L from "leaflet";
 import { fitWorld, imageToMap, type World } from "../crs";
 import { isWorldFileName, parseWorldFile } from "../io";
-import { lineFits, openStripImage, setMap, type Command, type Project } from "../state";
+import { lineFits, MERCATOR_MAX_LAT, openStripImage, RASTER_MAX_LON, rasterBoundsProblem, setMap, type Command, type Project, type RasterBounds } from "../state";
 import { el } from "./dom";
 import { PaneImage } from "./image/pane-image";
 import { PlacementPanel } from "./image/placement-panel";
 import type { Affine } from "./image/pyramid";
+import { boundsPlace } from "./image/raster-place";
 import { ImageStore, newImageKey } from "./image/store";
 import { fitTo } from "./pane";
 
@@ -26,6 +27,21 @@ const ACCEPT_IMAGES = "image/png,image/jpeg,image/webp,image/tiff,.tif,.tiff";
 export function worldPlace(w: World): Affine {
   const [A, D, B, E, C, F] = w;
   return [A, B, C - 0.5 * (A + B), D, E, F - 0.5 * (D + E)];
+}
+
+/** A north-up, east-right world file in degrees as raster bounds (its C, F are pixel (0, 0)'s centre). */
+function worldBounds(w: World, width: number, height: number): [number, number, number, number] {
+  const [A, , , E, C, F] = w;
+  const west = C - A / 2, north = F - E / 2;
+  return [west, north + E * height, west + A * width, north];
+}
+
+/** The view's bounds, kept within one world copy and web Mercator's latitudes. */
+function viewBounds(map: L.Map): RasterBounds {
+  const b = map.getBounds();
+  const lon = (x: number) => Math.max(-RASTER_MAX_LON, Math.min(RASTER_MAX_LON, x));
+  const lat = (y: number) => Math.max(-MERCATOR_MAX_LAT, Math.min(MERCATOR_MAX_LAT, y));
+  return [lon(b.getWest()), lat(b.getSouth()), lon(b.getEast()), lat(b.getNorth())];
 }
 
 const message = (e: unknown) => (e instanceof Error ? e.message : String(e));
@@ -106,7 +122,8 @@ export class ImageUi {
   sync(p: Project): void {
     this.strip.show(p.strip.image, p.strip.image ? STRIP_PLACE : undefined);
     const img = p.map.kind === "planar" ? p.map.image : undefined;
-    this.map.show(img, img ? worldPlace(img.world) : undefined);
+    const raster = p.map.kind === "geographic" ? p.map.raster : undefined;
+    this.map.show(img ?? raster, img ? worldPlace(img.world) : raster && boundsPlace(raster.width, raster.height, raster.bounds));
     this.placement.render();
   }
 
@@ -162,8 +179,7 @@ export class ImageUi {
 
   /** Open a map image (placed to fit the view until it is placed properly), a world file, or both. */
   async openMap(files: File[]): Promise<void> {
-    const p = this.host.project();
-    if (p.map.kind !== "planar") return this.refuse(this.map, "This map is geographic: a scanned map image goes on a planar map. The project is unchanged.");
+    if (this.host.project().map.kind === "geographic") return this.openRaster(files);
     const worldFile = files.find((f) => isWorldFileName(f.name)), file = files.find((f) => !isWorldFileName(f.name));
     if (!file) {
       if (worldFile) await this.openWorldFile(worldFile);
@@ -191,6 +207,42 @@ export class ImageUi {
       this.host.say(`Opened ${file.name} (${pyr.width} x ${pyr.height} pixels) on the map${pyr.note ? `; ${pyr.note}` : ""}. ` +
         (world ? `Placed by ${worldFile!.name}.` : "It is only laid over the view for now: place it by a world file or two known points (Place the map image, below the map)."));
       if (!world) (this.placement.element as HTMLDetailsElement).open = true;
+    } catch (e) {
+      this.store.drop(key);
+      this.refuse(this.map, `${message(e)} The project is unchanged.`);
+    }
+  }
+
+  /**
+   * Open a map image on a geographic map as its raster, with lon/lat bounds from a world file in
+   * degrees dropped with it (no rotation), else the view's: the bounds are then set in the map
+   * setup's fields.
+   */
+  private async openRaster(files: File[]): Promise<void> {
+    const worldFile = files.find((f) => isWorldFileName(f.name)), file = files.find((f) => !isWorldFileName(f.name));
+    if (!file) return this.refuse(this.map, `'${worldFile?.name ?? ""}' is a world file: on a geographic map drop it with its image. The project is unchanged.`);
+    let world: World | undefined;
+    if (worldFile) {
+      try {
+        world = parseWorldFile(await worldFile.text(), worldFile.name);
+      } catch (e) {
+        return this.refuse(this.map, `${message(e)}; the project is unchanged.`);
+      }
+      if (world[1] !== 0 || world[2] !== 0 || !(world[0] > 0) || !(world[3] < 0)) return this.refuse(this.map, `${worldFile.name} rotates or flips the image: a raster on a geographic map is north up, east right (bounds only). The project is unchanged.`);
+    }
+    const key = newImageKey();
+    this.map.follow(key);
+    try {
+      const pyr = await this.store.open(key, file.name, file);
+      const now = this.host.project().map;
+      if (now.kind !== "geographic") throw new Error("the map became planar meanwhile.");
+      const bounds = world ? worldBounds(world, pyr.width, pyr.height) : viewBounds(this.map.map);
+      const why = rasterBoundsProblem(bounds);
+      if (why) throw new Error(`${world ? worldFile!.name : "The view"} gives bounds that cannot be used: ${why.message}.`);
+      this.host.run(`open map raster ${file.name}`, setMap({ ...now, raster: { name: file.name, width: pyr.width, height: pyr.height, key, bounds } }));
+      this.map.follow(undefined);
+      this.host.say(`Opened ${file.name} (${pyr.width} x ${pyr.height} pixels) as the map's raster${pyr.note ? `; ${pyr.note}` : ""}. ` +
+        (world ? `Placed by ${worldFile!.name}.` : "It covers the view for now: set its west, south, east and north bounds below the map."));
     } catch (e) {
       this.store.drop(key);
       this.refuse(this.map, `${message(e)} The project is unchanged.`);

@@ -1,7 +1,7 @@
 import L from "leaflet";
 import type { ImageRef } from "../../state";
 import { el } from "../dom";
-import { PyramidLayer } from "./image-layer";
+import { PyramidLayer, type PaneProjection } from "./image-layer";
 import type { Pyramid } from "./messages";
 import type { Affine } from "./pyramid";
 import { storeKey, type ImageStore } from "./store";
@@ -23,7 +23,11 @@ export class PaneImage {
   /** A problem with the last file opened here, shown until the next one. */
   private problem: string | undefined;
 
+  /** The map's screen: CRS.Simple, or web Mercator on a geographic map. */
+  private readonly projection: PaneProjection;
+
   constructor(readonly map: L.Map, private readonly store: ImageStore, private readonly what: "strip" | "map") {
+    this.projection = map.options.crs === L.CRS.EPSG3857 ? "mercator" : "simple";
     const control = new L.Control({ position: "topright" });
     control.onAdd = () => this.status;
     control.addTo(map);
@@ -73,7 +77,7 @@ export class PaneImage {
     if (entry?.status === "ready" && want) {
       if (!this.shown || this.shown.key !== key || this.shown.place !== want.place || this.shown.pyramid !== entry.pyramid) {
         this.layer?.remove();
-        this.layer = new PyramidLayer(entry.pyramid, want.place);
+        this.layer = new PyramidLayer(entry.pyramid, want.place, this.projection);
         this.layer.addTo(this.map);
         this.shown = { key: key!, place: want.place, pyramid: entry.pyramid };
       }

@@ -136,3 +136,35 @@ test("a world file in degrees dropped with the image places the raster", async (
   const b = (await bounds(page))!;
   [-170, 69, -160, 71].forEach((v, i) => expect(b[i]).toBeCloseTo(v, 9));
 });
+
+test("at a low zoom a tall raster is drawn in web Mercator bands with no seam between them, rows where their latitudes belong", async ({ page, watched }) => {
+  void watched;
+  // 10 x 80, each row a grey of its own (row r = 40 + 2r): rows 0.5 degree apart, 80N down to 40N.
+  const rows = png(10, 80, (_c, r) => [40 + 2 * r, 40 + 2 * r, 40 + 2 * r]);
+  await page.route("**/samples/tall.png", (route) => route.fulfill({ status: 200, contentType: "image/png", body: rows }));
+  await geographic(page, { name: "tall.png", width: 10, height: 80, src: "samples/tall.png", bounds: [-140, 40, -120, 80] });
+  await view(page, 62, -130, 2);
+  // Every screen row down the middle column is opaque (no gap where two bands meet)...
+  await expect.poll(() => page.evaluate(() => {
+    const map = (window as unknown as AppWindow).unbend.mapPane.map;
+    const top = map.latLngToContainerPoint([79.5, -130]).y, bottom = map.latLngToContainerPoint([40.5, -130]).y;
+    const x = map.latLngToContainerPoint([60, -130]).x, box = map.getContainer().getBoundingClientRect();
+    const tiles = [...map.getContainer().querySelectorAll<HTMLCanvasElement>(".unbend-image-layer canvas.leaflet-tile-loaded")];
+    if (!tiles.length) return -1;
+    let gaps = 0;
+    for (let y = Math.ceil(top); y <= bottom; y++) {
+      const X = box.left + x, Y = box.top + y;
+      const c = tiles.find((t) => { const r = t.getBoundingClientRect(); return X >= r.left && X < r.right && Y >= r.top && Y < r.bottom; });
+      if (!c) return -1;
+      const r = c.getBoundingClientRect();
+      const a = c.getContext("2d")!.getImageData(Math.floor(((X - r.left) * c.width) / r.width), Math.floor(((Y - r.top) * c.height) / r.height), 1, 1).data[3]!;
+      if (a !== 255) gaps++;
+    }
+    return gaps;
+  })).toBe(0);
+  // ...and each sampled row's grey is the row of its latitude (the middle of a half-degree row).
+  for (const r of [3, 20, 41, 77]) {
+    const lat = 80 - 0.5 * (r + 0.5), grey = 40 + 2 * r;
+    await expect.poll(async () => (await rasterAt(page, lat, -130))?.slice(0, 3)).toEqual([grey, grey, grey]);
+  }
+});

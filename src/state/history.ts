@@ -6,7 +6,14 @@ export interface Step<T> {
 }
 
 /**
- * An undo/redo stack over immutable snapshots. A command is a pure function of the current
+ * How many steps undo can go back. Snapshots share everything a step did not change, so a step
+ * costs little more than what it changed; 500 covers a long session of drags (issue 5 asks for
+ * at least 200) while keeping a runaway script from holding every state it ever made.
+ */
+export const HISTORY_LIMIT = 500;
+
+/**
+ * An undo/redo stack over immutable snapshots, at most `limit` steps deep (the oldest go first). A command is a pure function of the current
  * state; undo puts back the exact earlier snapshot, so everything computed from it comes back
  * bit for bit.
  */
@@ -15,7 +22,12 @@ export class History<T> {
   private future: Step<T>[] = [];
   private listeners: ((state: T, step: Step<T> | undefined) => void)[] = [];
 
-  constructor(private state: T) {}
+  constructor(
+    private state: T,
+    readonly limit = HISTORY_LIMIT,
+  ) {
+    if (!(limit >= 1) || !Number.isInteger(limit)) throw new RangeError(`a history limit must be a whole number of at least 1, not ${limit}`);
+  }
 
   get current(): T {
     return this.state;
@@ -40,6 +52,7 @@ export class History<T> {
     if (after === this.state) return;
     const step = { label, before: this.state, after };
     this.past.push(step);
+    if (this.past.length > this.limit) this.past.shift();
     this.future = [];
     this.state = after;
     this.emit(step);

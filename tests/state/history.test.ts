@@ -1,5 +1,5 @@
 import { describe, expect, it } from "vitest";
-import { History } from "../../src/state/history";
+import { HISTORY_LIMIT, History } from "../../src/state/history";
 
 describe("History", () => {
   it("undoes and redoes to the exact snapshots, and a new command clears redo", () => {
@@ -37,5 +37,34 @@ describe("History", () => {
     off();
     h.undo();
     expect(seen).toEqual([1, 0, 1]);
+  });
+
+  it("keeps at least 200 steps: 250 edits undo all the way back", () => {
+    expect(HISTORY_LIMIT).toBeGreaterThanOrEqual(200);
+    const h = new History({ n: 0 });
+    const start = h.current;
+    for (let i = 1; i <= 250; i++) h.run(`edit ${i}`, (s) => ({ n: s.n + 1 }));
+    let undone = 0;
+    while (h.canUndo) {
+      h.undo();
+      undone++;
+    }
+    expect(undone).toBe(250);
+    expect(h.current).toBe(start);
+  });
+
+  it("drops the oldest steps beyond its limit, and redo still works after undo", () => {
+    const h = new History({ n: 0 }, 200);
+    for (let i = 1; i <= 250; i++) h.run(`edit ${i}`, (s) => ({ n: s.n + 1 }));
+    let undone = 0;
+    while (h.canUndo) {
+      h.undo();
+      undone++;
+    }
+    expect(undone).toBe(200);
+    expect(h.current.n).toBe(50);
+    for (let i = 0; i < 200; i++) h.redo();
+    expect(h.current.n).toBe(250);
+    expect(() => new History({ n: 0 }, 0)).toThrow(RangeError);
   });
 });

@@ -1,0 +1,120 @@
+import { readFileSync } from "node:fs";
+import { describe, expect, it } from "vitest";
+import { InputError, PLANAR_GEOJSON, guessMapping, parseCsv, readMapped, readPoints } from "../../src/io";
+import { History, readProject, type Project } from "../../src/state";
+import { controlsPoints, ERROR_COLUMN, exportNames, fileStem, projectFile, targetRecords, targetsCsv, targetsGeoJson } from "../../src/ui/exports";
+import { solve, type Solution } from "../../src/ui/fitting";
+import { addControls, controlsFromPoints, isWgs84LonLat, controlsFromRows, replaceProject, requiredFields, targetsFromRows } from "../../src/ui/imports";
+import { readLing1978, readSampleProject } from "../../src/ui/sample";
+import { errorEstimates } from "../../src/ui/tables";
+
+const ling = readLing1978(readFileSync(new URL("../../public/samples/ling1978-table1.csv", import.meta.url), "utf8")).project;
+const chukchi = readSampleProject(readFileSync(new URL("../../public/samples/chukchi/project.json", import.meta.url), "utf8")).project;
+/** Ling's controls put in Alaska on a geographic map (a local projection about them). */
+const geographic: Project = {
+  ...ling,
+  name: "geographic",
+  map: { kind: "geographic", crs: "", tiles: { url: "", attribution: "" } },
+  controls: ling.controls.map((c) => ({ ...c, map: [-150 + 0.03 * c.map[0], 65 + 0.015 * c.map[1]] as const })),
+};
+
+function solved(p: typeof ling): Solution {
+  const o = solve(p);
+  if (!o.ok) throw new Error(o.message);
+  return o.solution;
+}
+
+describe("file names", () => {
+  it("keep letters, digits, . _ -, and make one dash of anything else", () => {
+    expect(fileStem("Ling 1978, Alaska")).toBe("Ling-1978-Alaska");
+    expect(fileStem("../../etc/passwd")).toBe("etc-passwd");
+    expect(fileStem("<img src=x onerror=alert(1)>")).toBe("img-src-x-onerror-alert-1");
+    expect(fileStem("")).toBe("unbend");
+    expect(fileStem("...")).toBe("unbend");
+    expect(fileStem("x".repeat(300))).toHaveLength(64);
+    expect(exportNames({ ...ling, name: "a b" })).toEqual({ csv: "a-b-targets.csv", geojson: "a-b-targets.geojson", points: "a-b-controls.points", project: "a-b.unbend.json" });
+  });
+});
+
+describe("exports", () => {
+  const s = solved(ling);
+
+  it("targets CSV: the fit's numbers in full precision and the table's error estimate in km", () => {
+    const t = parseCsv(targetsCsv(s), "t.csv");
+    expect(t.header.at(-1)).toBe(ERROR_COLUMN);
+    const records = targetRecords(s), errors = errorEstimates(s);
+    expect(t.rows).toHaveLength(5);
+    t.rows.forEach((r, i) => {
+      const f = (name: string) => Number(r.fields[t.header.indexOf(name)]);
+      expect(f("X")).toBe(records[i]!.X);
+      expect(f("X")).toBe(s.targets[2 * i]);
+      expect(f("Y")).toBe(s.targets[2 * i + 1]);
+      expect(f(ERROR_COLUMN)).toBe(errors[i]! * s.derived.map.kmPerUnit);
+    });
+  });
+
+  it("GeoJSON is refused on a planar map with the reason, and written on a geographic one", () => {
+    expect(() => targetsGeoJson(s)).toThrow(PLANAR_GEOJSON);
+    const g = JSON.parse(targetsGeoJson(solved(geographic))) as { features: { geometry: { type: string }; properties: { kind: string } }[] };
+    const kinds = g.features.map((f) => f.properties.kind);
+    expect(kinds.filter((k) => k === "target")).toHaveLength(geographic.targets.length);
+    expect(kinds.filter((k) => k === "control")).toHaveLength(geographic.controls.length);
+    expect(kinds).toContain("flight-path");
+  });
+
+  it(".points and the project file read back to the same controls and project", () => {
+    for (const p of [ling, chukchi, geographic]) {
+      const back = readPoints(controlsPoints(p, solved(p)), "c.points");
+      expect(back.crs !== undefined).toBe(p.map.kind === "geographic");
+      expect(back.points.map((q) => ({ strip: [q.col, q.row], map: [q.mapX, q.mapY], enabled: q.enabled })))
+        .toEqual(p.controls.map((c) => ({ strip: [...c.strip], map: [...c.map], enabled: c.enabled })));
+      expect(readProject(projectFile(p))).toEqual(p);
+    }
+  });
+});
+
+describe("imports", () => {
+  it("a .points file adds controls with new ids, in one undoable step", () => {
+    const file = readPoints("mapX,mapY,sourceX,sourceY,enable\n10,2,5,-1,1\n11,3,6,-2,0\n", "a.points");
+    const got = controlsFromPoints(ling, file, "a.points");
+    expect(got.controls.map((c) => c.id)).toEqual(["P1", "P2"]);
+    expect(got.controls[1]).toEqual({ id: "P2", strip: [6, 2], map: [11, 3], enabled: false });
+    const h = new History(ling);
+    h.run("add", addControls(got.controls));
+    expect(h.current.controls).toHaveLength(7);
+    h.undo();
+    expect(h.current).toBe(ling);
+  });
+
+  it("a geographic map refuses a .points file in another CRS and coordinates that are not lon, lat", () => {
+    const projected = readPoints('#CRS: PROJCS["WGS 84 / UTM zone 3N",GEOGCS["WGS 84"],AUTHORITY["EPSG","32603"]]\nmapX,mapY,sourceX,sourceY\n500000,7000000,1,-1\n', "u.points");
+    // Its datum is WGS 84, but its coordinates are UTM metres.
+    expect(() => controlsFromPoints(geographic, projected, "u.points")).toThrow(InputError);
+    expect(isWgs84LonLat('GEOGCS["WGS 84",DATUM["WGS_1984"],AUTHORITY["EPSG","4326"]]')).toBe(true);
+    expect(isWgs84LonLat("EPSG:4326")).toBe(true);
+    expect(isWgs84LonLat("+proj=longlat +datum=WGS84")).toBe(true);
+    expect(isWgs84LonLat("+proj=utm +zone=3 +datum=WGS84")).toBe(false);
+    const plain = readPoints("mapX,mapY,sourceX,sourceY\n500000,7000000,1,-1\n", "v.points");
+    expect(() => controlsFromPoints(geographic, plain, "v.points")).toThrow(/v.points:2: .*latitude/);
+  });
+
+  it("CSV controls keep their ids where free and rename clashes; targets replace", () => {
+    const table = parseCsv("id,col,row,X,Y\nA,1,2,3,4\nZ,5,6,7,8\n", "c.csv");
+    const required = requiredFields("controls", ling);
+    const rows = readMapped(table, guessMapping(table.header, required).mapping, required);
+    const got = controlsFromRows(ling, rows, "c.csv");
+    expect(got.controls.map((c) => c.id)).toEqual(["A_1", "Z"]);
+    expect(got.renamed).toEqual([["A", "A_1"]]);
+    const t = parseCsv("name,pixel_x,pixel_y,label\nq1,1,2,<b>x</b>\n", "t.csv");
+    const targets = targetsFromRows(readMapped(t, guessMapping(t.header, ["id", "col", "row"]).mapping, ["id", "col", "row"]), "t.csv");
+    expect(targets).toEqual([{ id: "q1", label: "<b>x</b>", strip: [1, 2] }]);
+  });
+
+  it("a project file replaces the project as one step", () => {
+    const h = new History(ling);
+    h.run("open", replaceProject(chukchi));
+    expect(h.current).toBe(chukchi);
+    h.undo();
+    expect(h.current).toBe(ling);
+  });
+});

@@ -2,6 +2,7 @@ import { autosaveKey, mapSetupProblem, setMap, switchMapClearing, stripFrameOf, 
 import { loadProjections, projectionsLoaded, type MapCoord } from "../crs";
 import type { Pixel } from "../strip";
 import { ComparisonPanel } from "./comparison-panel";
+import { DataMenu } from "./data-menu"; // issue 5: exports, imports, the autosave notice
 import { DiagnosticsPanel } from "./diagnostics-panel";
 import { el } from "./dom";
 import { choicesOf, refitsItself, sameChoices, solve, type FitChoices, type Outcome, type Solution } from "./fitting";
@@ -55,6 +56,8 @@ export class App {
   private readonly comparison = new ComparisonPanel();
   private readonly status = el("p", { id: "tool-status", "aria-live": "polite" });
   private readonly shortcuts = shortcutsDialog();
+  /** Issue 5: the Data menu (exports, imports) and the autosave notice. */
+  private readonly data: DataMenu;
   /** The selected controls and targets, by id. */
   private selected = new Set<string>();
   /** Milliseconds per refit-and-redraw, the latest last, at most DRAW_TIMES_KEPT (for the frame budget). */
@@ -124,9 +127,11 @@ export class App {
     };
     this.mapSetup = new MapSetupPanel({ onMap, onSwitchClearing });
     const picker = samples ? this.samplePicker(samples) : "";
+    // Issue 5: the Data menu.
+    this.data = new DataMenu({ project: () => h.current, solution: () => this.lastGood, run: (label, command) => this.run(label, command), say: (text, problem) => this.say(text, problem) });
     root.replaceChildren(
-      el("header", {}, el("h1", {}, "unbend"), picker, this.toolbar.element),
-      this.status,
+      el("header", {}, el("h1", {}, "unbend"), picker, this.toolbar.element, this.data.element),
+      this.status, this.data.notice,
       el("div", { class: "unbend-panes" },
         el("figure", {}, el("figcaption", {}, "Strip: image pixels; S along the flight line, t across (positive left of flight)"), stripBox, this.stripSetup.element),
         el("figure", {}, this.mapCaption, mapBox, this.mapSetup.element)),
@@ -166,7 +171,7 @@ export class App {
       if (this.tools.tool === "select") this.pickTarget(e.latlng);
     });
     h.subscribe(() => this.update());
-    if (storage) h.subscribe((p) => save(storage, key, p));
+    if (storage) h.subscribe((p) => this.data.saved(save(storage, key, p))); // issue 5: a failed save is said
     if (saved instanceof Error) this.diagnostics.setNotice(`The autosaved project could not be used (${saved.message}); opened the sample instead.`);
     else if (saved) this.diagnostics.setNotice("Reopened your autosaved project; Reset to sample puts the sample back.");
     document.addEventListener("keydown", this.onKeyDown);
@@ -445,6 +450,7 @@ export class App {
     this.toolbar.render(project.model, this.tools?.tool ?? "select", this.history.undoLabel, this.history.redoLabel);
     this.stripSetup.render(project);
     this.mapSetup.render(project);
+    this.data.render(project); // issue 5
     this.images.sync(project);
     this.strip.draw(project, solution, this.selected);
     this.mapPane.draw(project, solution, this.selected);

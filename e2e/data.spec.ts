@@ -1,0 +1,209 @@
+import { readFileSync } from "node:fs";
+import type { Page } from "@playwright/test";
+import { parseCsv, readPoints } from "../src/io";
+import { readProject, type Project } from "../src/state";
+import { expect, settled, test } from "./fixtures";
+
+/** Issue 5 in the page: the Data menu's exports and imports, the autosave's notice. */
+
+const XSS_IMG = "<img src=x onerror=window.__xss=1>";
+const XSS_SCRIPT = "<script>window.__xss=1</script>";
+
+/** The targets table as text, one array of cells per row. */
+const targetRows = (page: Page) =>
+  page.locator("#targets-table tbody tr").evaluateAll((rows) => rows.map((r) => Array.from(r.querySelectorAll("td"), (td) => td.textContent ?? "")));
+
+/** The project in the page, as plain data. */
+const current = (page: Page) => page.evaluate(() => JSON.parse(JSON.stringify((window as unknown as { unbend: { history: { current: unknown } } }).unbend.history.current)) as Project);
+
+async function openData(page: Page): Promise<void> {
+  const menu = page.locator("#data-menu");
+  if ((await menu.getAttribute("open")) === null) await menu.locator("summary").click();
+}
+
+/** Click an export and read the file it downloads. */
+async function exported(page: Page, button: string): Promise<{ name: string; text: string }> {
+  await openData(page);
+  const [d] = await Promise.all([page.waitForEvent("download"), page.locator(button).click()]);
+  return { name: d.suggestedFilename(), text: readFileSync((await d.path())!, "utf8") };
+}
+
+/** Give a file to one of the Data menu's file inputs. */
+async function importFile(page: Page, input: string, name: string, text: string, mimeType = "text/plain"): Promise<void> {
+  await openData(page);
+  await page.locator(input).setInputFiles({ name, mimeType, buffer: Buffer.from(text, "utf8") });
+}
+
+const status = (page: Page) => page.locator("#tool-status");
+
+test.beforeEach(async ({ page }) => {
+  await page.goto("/");
+  await expect(page.locator("#targets-table tbody tr")).toHaveCount(5);
+  await settled(page);
+});
+
+test("targets CSV: the table's numbers to the shown precision, and the error estimate column", async ({ page, watched }) => {
+  void watched;
+  const { name, text } = await exported(page, "#export-csv");
+  expect(name).toMatch(/^[A-Za-z0-9._-]+-targets\.csv$/);
+  const csv = parseCsv(text, name);
+  const col = (n: string) => csv.header.indexOf(n);
+  expect(csv.header).toEqual(["id", "label", "time", "col", "row", "S", "t", "X", "Y", "model", "extrapolated", "error_km"]);
+  const rows = await targetRows(page);
+  expect(csv.rows).toHaveLength(rows.length);
+  csv.rows.forEach((r, i) => {
+    const cells = rows[i]!;
+    expect(r.fields[col("id")]).toBe(cells[0]);
+    expect(Number(r.fields[col("X")]).toFixed(3)).toBe(cells[7]);
+    expect(Number(r.fields[col("Y")]).toFixed(3)).toBe(cells[8]);
+    expect(Number(r.fields[col("error_km")]).toFixed(2)).toBe(cells[9]);
+    expect(r.fields[col("model")]).toBe("flightpath");
+  });
+});
+
+test("GeoJSON is not offered on a planar map, saying why and pointing to CSV", async ({ page, watched }) => {
+  void watched;
+  await openData(page);
+  await expect(page.locator("#export-geojson")).toBeDisabled();
+  await expect(page.locator("#export-geojson-why")).toBeVisible();
+  await expect(page.locator("#export-geojson-why")).toContainText("planar map");
+  await expect(page.locator("#export-geojson-why")).toContainText("CSV");
+});
+
+test("controls as .points and the project file read back to the page's controls", async ({ page, watched }) => {
+  void watched;
+  const p = await current(page);
+  const points = await exported(page, "#export-points");
+  expect(points.name).toMatch(/-controls\.points$/);
+  const lines = points.text.trimEnd().split("\n");
+  expect(lines[0]).toBe("mapX,mapY,sourceX,sourceY,enable,dX,dY,residual");
+  expect(lines).toHaveLength(1 + p.controls.length);
+  expect(readPoints(points.text, points.name).points.map((q) => [q.mapX, q.mapY, q.col, q.row]))
+    .toEqual(p.controls.map((c) => [c.map[0], c.map[1], c.strip[0], c.strip[1]]));
+  const file = await exported(page, "#export-project");
+  expect(file.name).toMatch(/^[A-Za-z0-9._-]+\.unbend\.json$/);
+  const back = readProject(file.text);
+  expect(back.controls).toEqual(p.controls);
+  expect(back).toEqual(p);
+});
+
+test("a bad project file changes nothing and says file, line and path", async ({ page, watched }) => {
+  void watched;
+  const before = await current(page);
+  const bad = JSON.stringify({ format: "unbend-project", version: 1, project: { ...before, map: { kind: "planar", kmPerUnit: "lots", units: "u" } } }, null, 1);
+  await importFile(page, "#import-project", "bad.unbend.json", bad, "application/json");
+  await expect(status(page)).toContainText("bad.unbend.json:");
+  await expect(status(page)).toContainText("project.map.kmPerUnit");
+  await expect(status(page)).toHaveClass(/unbend-error/);
+  const line = Number(/bad\.unbend\.json:(\d+):/.exec((await status(page).textContent())!)![1]);
+  expect(bad.split("\n")[line - 1]).toContain("kmPerUnit");
+  expect(await current(page)).toEqual(before);
+  await expect(page.locator("#undo")).toBeDisabled();
+});
+
+test("a good project file replaces the project in one step; Ctrl+Z puts the old one back", async ({ page, watched }) => {
+  void watched;
+  const before = await current(page);
+  const next = { ...before, name: "other", controls: before.controls.slice(0, 4), model: "ling1978" };
+  await importFile(page, "#import-project", "other.unbend.json", JSON.stringify({ format: "unbend-project", version: 1, project: next }), "application/json");
+  await expect(page.locator("#controls-table tbody tr")).toHaveCount(4);
+  await expect(page.locator("#model")).toHaveValue("ling1978");
+  await page.locator("h1").click();
+  await page.keyboard.press("Control+z");
+  await expect(page.locator("#controls-table tbody tr")).toHaveCount(5);
+  expect(await current(page)).toEqual(before);
+});
+
+test("a .points file adds its controls in one step, and Ctrl+Z takes them out", async ({ page, watched }) => {
+  void watched;
+  const text = "mapX,mapY,sourceX,sourceY,enable,dX,dY,residual\n20,1,15,-0.5,1,0,0,0\n30,0.5,22,0.2,0,0,0,0\n";
+  await importFile(page, "#import-controls", "more.points", text);
+  await expect(page.locator("#controls-table tbody tr")).toHaveCount(7);
+  await expect(status(page)).toContainText("Added 2 controls from more.points (P1, P2)");
+  const p = await current(page);
+  expect(p.controls.at(-1)).toEqual({ id: "P2", strip: [22, -0.2], map: [30, 0.5], enabled: false });
+  await page.locator("h1").click();
+  await page.keyboard.press("Control+z");
+  await expect(page.locator("#controls-table tbody tr")).toHaveCount(5);
+  // A malformed file adds nothing.
+  await importFile(page, "#import-controls", "broken.points", "mapX,mapY,sourceX,sourceY\n1,2,3,4\n5,6\n");
+  await expect(status(page)).toContainText("broken.points:3:");
+  await expect(page.locator("#controls-table tbody tr")).toHaveCount(5);
+});
+
+test("a CSV whose columns are not recognised asks for them; Esc cancels, OK reads", async ({ page, watched }) => {
+  void watched;
+  const text = "pt,u,v,east,north\nQ1,12,-0.4,18,0.9\nQ2,25,0.3,35,0.2\n";
+  await importFile(page, "#import-controls", "odd.csv", text, "text/csv");
+  const dialog = page.locator("dialog#map-columns");
+  await expect(dialog).toBeVisible();
+  await expect(dialog).toContainText("no column found for id, col, row");
+  await page.keyboard.press("Escape");
+  await expect(dialog).toHaveCount(0);
+  await expect(status(page)).toContainText("Cancelled");
+  await expect(page.locator("#controls-table tbody tr")).toHaveCount(5);
+  await expect(page.locator("#undo")).toBeDisabled();
+
+  await importFile(page, "#import-controls", "odd.csv", text, "text/csv");
+  await expect(dialog).toBeVisible();
+  await expect(page.locator("#map-column-X")).toHaveValue("3"); // guessed: east
+  await page.locator("#map-column-id").selectOption({ label: "pt" });
+  await page.locator("#map-column-col").selectOption({ label: "u" });
+  await page.locator("#map-column-row").selectOption({ label: "v" });
+  await page.locator("#map-columns-ok").click();
+  await expect(dialog).toHaveCount(0);
+  await expect(page.locator("#controls-table tbody tr")).toHaveCount(7);
+  const p = await current(page);
+  expect(p.controls.slice(-2)).toEqual([
+    { id: "Q1", strip: [12, -0.4], map: [18, 0.9], enabled: true },
+    { id: "Q2", strip: [25, 0.3], map: [35, 0.2], enabled: true },
+  ]);
+});
+
+test("markup in file names, target labels and control ids stays text", async ({ page, watched }) => {
+  void watched;
+  await importFile(page, "#import-targets", `${XSS_IMG}.csv`, `id,col,row,label\n"${XSS_IMG}",10,-2,"${XSS_SCRIPT}"\nq2,20,1,plain\n`, "text/csv");
+  await expect(page.locator("#targets-table tbody tr")).toHaveCount(2);
+  await expect(page.locator("#targets-table tbody tr").first().locator("td").first()).toHaveText(XSS_IMG);
+  await expect(page.locator("#targets-table tbody tr").first().locator("input.unbend-target-label")).toHaveValue(XSS_SCRIPT);
+  await expect(status(page)).toContainText(`${XSS_IMG}.csv`);
+
+  await importFile(page, "#import-controls", `${XSS_IMG}.csv`, `id,col,row,X,Y\n"${XSS_SCRIPT}",14,0.5,21,0.7\n"${XSS_IMG}",24,0.1,33,0.3\n`, "text/csv");
+  await expect(page.locator("#controls-table tbody tr")).toHaveCount(7);
+  await expect(page.locator("#controls-table td.unbend-id").nth(5)).toHaveText(XSS_SCRIPT);
+  await expect(page.locator("#controls-table td.unbend-id").nth(6)).toHaveText(XSS_IMG);
+  await expect(page.getByRole("button", { name: `control ${XSS_IMG} on the map` })).toHaveCount(1);
+
+  // A project named so, and a bad file named so.
+  const p = await current(page);
+  await importFile(page, "#import-project", `${XSS_IMG}.json`, JSON.stringify({ format: "unbend-project", version: 1, project: { ...p, name: XSS_SCRIPT } }), "application/json");
+  await expect(status(page)).toContainText(`Opened ${XSS_IMG}.json`);
+  const file = await exported(page, "#export-project");
+  expect(file.name).toBe("script-window.__xss-1-script.unbend.json");
+  await importFile(page, "#import-project", `${XSS_IMG}.json`, "{\"format\": 1}", "application/json");
+  await expect(status(page)).toContainText(`${XSS_IMG}.json:1: format`);
+
+  await page.waitForTimeout(200); // an onerror would have fired by now
+  expect(await page.evaluate(() => (window as unknown as { __xss?: unknown }).__xss)).toBeUndefined();
+  await expect(page.locator("img[src=x], #app script")).toHaveCount(0);
+});
+
+test("when storage is full the status says so and offers the project file, which keeps the edit", async ({ page, watched }) => {
+  void watched;
+  await page.addInitScript(() => {
+    Storage.prototype.setItem = function () {
+      throw new DOMException("The quota has been exceeded.", "QuotaExceededError");
+    };
+  });
+  await page.reload();
+  await expect(page.locator("#targets-table tbody tr")).toHaveCount(5);
+  await settled(page);
+  await expect(page.locator("#autosave-status")).toBeHidden();
+  await page.locator("#model").selectOption("ling1978");
+  await expect(page.locator("#autosave-status")).toBeVisible();
+  await expect(page.locator("#autosave-status")).toContainText("storage is full");
+  const [d] = await Promise.all([page.waitForEvent("download"), page.locator("#autosave-export").click()]);
+  const back = readProject(readFileSync((await d.path())!, "utf8"));
+  expect(back.model).toBe("ling1978");
+  expect(back).toEqual(await current(page));
+});

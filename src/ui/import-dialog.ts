@@ -1,0 +1,87 @@
+import type { ColumnMapping, Field } from "../io";
+import { el } from "./dom";
+
+/** What each field is, as the column-mapping dialog says it. */
+const MEANING: Readonly<Partial<Record<Field, string>>> = {
+  id: "id (a name per point)",
+  label: "label",
+  time: "time",
+  col: "col (image column, pixels)",
+  row: "row (image row, pixels, down)",
+  X: "X (map east)",
+  Y: "Y (map north)",
+  lon: "lon (degrees east)",
+  lat: "lat (degrees north)",
+  enabled: "enabled",
+};
+
+/**
+ * Ask which of a CSV's columns holds each required field: a modal `<dialog>` with one `<select>`
+ * per field listing the header's columns, the guesses chosen. Resolves to the mapping on OK,
+ * undefined on Cancel or Esc. Column names from the file reach the page as text only.
+ */
+export function chooseColumns(file: string, header: readonly string[], required: readonly Field[], guess: ColumnMapping, missing: readonly Field[]): Promise<ColumnMapping | undefined> {
+  const selects = required.map((field) => {
+    const select = el("select", { id: `map-column-${field}`, name: field, required: "" });
+    select.append(el("option", { value: "" }, "choose a column…"));
+    header.forEach((h, i) => select.append(el("option", { value: String(i) }, h)));
+    const guessed = guess[field];
+    const at = guessed === undefined ? -1 : header.indexOf(guessed);
+    select.value = at === -1 ? "" : String(at);
+    return { field, select };
+  });
+  const problem = el("p", { class: "unbend-error", role: "alert" });
+  const ok = el("button", { type: "submit", id: "map-columns-ok" }, "Read the file");
+  const cancel = el("button", { type: "button", id: "map-columns-cancel" }, "Cancel");
+  const form = el("form", { method: "dialog" },
+    el("h2", { id: "map-columns-title" }, "Which column is which?"),
+    el("p", {}, `${file}: no column found for ${missing.join(", ")}. Choose the column for each field.`),
+    ...selects.map(({ field, select }) => el("p", {}, el("label", { for: select.id }, `${MEANING[field] ?? field} `), select)),
+    problem,
+    el("p", {}, ok, " ", cancel));
+  const dialog = el("dialog", { id: "map-columns", "aria-labelledby": "map-columns-title" }, form);
+  document.body.append(dialog);
+  return new Promise((resolve) => {
+    const finish = (mapping: ColumnMapping | undefined) => {
+      dialog.close();
+      dialog.remove();
+      resolve(mapping);
+    };
+    // The page's own keys (tools, Delete) stay out of the dialog.
+    dialog.addEventListener("keydown", (e) => {
+      if (e.key !== "Escape") e.stopPropagation();
+    });
+    dialog.addEventListener("cancel", (e) => {
+      e.preventDefault();
+      finish(undefined);
+    });
+    cancel.addEventListener("click", () => finish(undefined));
+    form.addEventListener("submit", (e) => {
+      e.preventDefault();
+      const mapping: ColumnMapping = { ...guess };
+      const used = new Map<string, Field>();
+      for (const { field, select } of selects) {
+        if (select.value === "") {
+          problem.textContent = `Choose a column for ${field}.`;
+          select.focus();
+          return;
+        }
+        const before = used.get(select.value);
+        if (before !== undefined) {
+          problem.textContent = `${field} and ${before} cannot both be column ${header[Number(select.value)]}.`;
+          select.focus();
+          return;
+        }
+        used.set(select.value, field);
+        mapping[field] = header[Number(select.value)]!;
+      }
+      // A guessed optional field must not share a column chosen for a required one.
+      for (const f of Object.keys(mapping) as Field[]) {
+        if (!required.includes(f) && [...used.keys()].some((i) => header[Number(i)] === mapping[f])) delete mapping[f];
+      }
+      finish(mapping);
+    });
+    dialog.showModal();
+    (selects.find((s) => s.select.value === "")?.select ?? ok).focus();
+  });
+}

@@ -207,3 +207,39 @@ test("when storage is full the status says so and offers the project file, which
   expect(back.model).toBe("ling1978");
   expect(back).toEqual(await current(page));
 });
+
+test("on a geographic map GeoJSON is offered and holds the targets, the path and the controls", async ({ page, watched }) => {
+  void watched;
+  const p = await current(page);
+  // Table 1's controls placed in Alaska, no tiles (nothing leaves localhost).
+  const geo = {
+    ...p, name: "Alaska lon/lat",
+    map: { kind: "geographic", crs: "", tiles: { url: "", attribution: "" } },
+    controls: p.controls.map((c) => ({ ...c, map: [-150 + 0.03 * c.map[0], 65 + 0.015 * c.map[1]] })),
+    // The sample's true positions are in map units, not lon/lat.
+    targets: p.targets.map(({ truth: _truth, ...t }) => t),
+  };
+  await importFile(page, "#import-project", "alaska.unbend.json", JSON.stringify({ format: "unbend-project", version: 1, project: geo }), "application/json");
+  await expect(page.locator("#map-kind-geographic")).toBeChecked();
+  await settled(page);
+  await openData(page);
+  await expect(page.locator("#export-geojson")).toBeEnabled();
+  await expect(page.locator("#export-geojson-why")).toHaveText("");
+  await page.screenshot({ path: "test-results/data-menu-1280x800.png" });
+  const { name, text } = await exported(page, "#export-geojson");
+  expect(name).toBe("Alaska-lon-lat-targets.geojson");
+  const g = JSON.parse(text) as { type: string; features: { geometry: { type: string; coordinates: number[] }; properties: { kind: string; id?: string } }[] };
+  expect(g.type).toBe("FeatureCollection");
+  const kinds = g.features.map((f) => f.properties.kind);
+  expect(kinds.filter((k) => k === "target")).toHaveLength(5);
+  expect(kinds.filter((k) => k === "control")).toHaveLength(5);
+  expect(kinds.filter((k) => k === "flight-path")).toHaveLength(1);
+  // The targets' lon, lat are the table's to its five decimals.
+  const rows = await targetRows(page);
+  g.features.filter((f) => f.properties.kind === "target").forEach((f, i) => {
+    expect(f.geometry.coordinates[0]!.toFixed(5)).toBe(rows[i]![9]);
+    expect(f.geometry.coordinates[1]!.toFixed(5)).toBe(rows[i]![10]);
+  });
+  const points = await exported(page, "#export-points");
+  expect(points.text.split("\n")[0]).toMatch(/^#CRS: GEOGCS\["WGS 84"/);
+});

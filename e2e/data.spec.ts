@@ -68,6 +68,9 @@ test("GeoJSON is not offered on a planar map, saying why and pointing to CSV", a
   await expect(page.locator("#export-geojson-why")).toBeVisible();
   await expect(page.locator("#export-geojson-why")).toContainText("planar map");
   await expect(page.locator("#export-geojson-why")).toContainText("CSV");
+  await page.locator("#export-csv").focus();
+  await page.keyboard.press("Escape");
+  await expect(page.locator("#data-menu")).not.toHaveAttribute("open");
 });
 
 test("controls as .points and the project file read back to the page's controls", async ({ page, watched }) => {

@@ -7,7 +7,7 @@ export interface TargetsCsvOptions {
   readonly model: string;
   /** Write lon, lat (a geographic map). */
   readonly geographic: boolean;
-  /** An error estimate per target (e.g. km from the leave-one-out spread), in target order. */
+  /** An error estimate per target (e.g. km from the leave-one-out spread), in target order; NaN (not known) is written empty. */
   readonly errors?: readonly number[];
   /** The error column's name; "error" by default. */
   readonly errorName?: string;
@@ -32,7 +32,7 @@ export function writeTargetsCsv(records: readonly TargetRecord[], options: Targe
     r.id, r.label ?? "", r.time ?? "", num(r.col), num(r.row), num(r.S), num(r.t), num(r.X), num(r.Y),
     ...(options.geographic ? [num(r.lon), num(r.lat)] : []),
     options.model, r.extrapolated ? "true" : "false",
-    ...(errors ? [num(errors[i])] : []),
+    ...(errors ? [Number.isFinite(errors[i]) ? num(errors[i]) : ""] : []),
   ]);
   return formatCsv(header, rows);
 }

@@ -63,6 +63,13 @@ export class DataMenu {
         el("li", {}, this.fileButton("import-targets", "Replace the targets (CSV)…", ".csv,.txt,.tsv,text/csv", (f) => this.importTargets(f)))));
     this.element = el("details", { class: "unbend-data", id: "data-menu" }, el("summary", {}, "Data"), menu);
     this.element.addEventListener("toggle", () => this.render(host.project()));
+    // Esc closes the open menu (and goes no further: the tools' Esc is for the panes).
+    this.element.addEventListener("keydown", (e) => {
+      if (e.key !== "Escape" || !this.element.open) return;
+      e.stopPropagation();
+      this.element.open = false;
+      this.element.querySelector("summary")?.focus();
+    });
   }
 
   /** Keep the GeoJSON item's state (and its reason) in step with the map's kind. */

@@ -34,6 +34,9 @@ describe("writeTargetsCsv", () => {
     const records = projectTargets(targets, strip, fit, map, true);
     expect(parseCsv(writeTargetsCsv(records, { model: "m", geographic: true }), "f").header).toEqual(["id", "label", "time", "col", "row", "S", "t", "X", "Y", "lon", "lat", "model", "extrapolated"]);
     expect(() => writeTargetsCsv(records, { model: "m", geographic: true, errors: [1] })).toThrow(RangeError);
+    // An estimate not known (no leave-one-out yet) is an empty field, never "NaN".
+    const unknown = parseCsv(writeTargetsCsv(records, { model: "m", geographic: false, errors: records.map(() => NaN) }), "f");
+    expect(unknown.rows.map((r) => r.fields.at(-1))).toEqual(records.map(() => ""));
   });
   it("round-trips arbitrary doubles and text exactly", () => {
     const double = fc.double({ noNaN: true, noDefaultInfinity: true });

@@ -256,6 +256,10 @@ test("the enable box keeps the keyboard focus across the refit, and Space toggle
   await page.keyboard.press("Space");
   await expect(box).not.toBeChecked();
   await expect(box).toBeFocused();
+  // The full fit's answer rebuilds the rows once more; a Space (keydown, keyup) split across
+  // that rebuild would land on two different boxes, so wait for it, as a person would see it.
+  await settled(page);
+  await expect(box).toBeFocused();
   await page.keyboard.press("Space");
   await expect(box).toBeChecked();
 });

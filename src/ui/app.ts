@@ -6,7 +6,8 @@ import { DataMenu } from "./data-menu"; // issue 5: exports, imports, the autosa
 import { DiagnosticsPanel } from "./diagnostics-panel";
 import { el } from "./dom";
 import { choicesOf, refitsItself, sameChoices, solve, type FitChoices, type Outcome, type Solution } from "./fitting";
-import type { FitReply, FitRequest } from "./fit-worker";
+import { fullFit, type FitReply } from "./full-fit";
+import { LatestWorker } from "./latest-worker";
 import { MapPane, type MapLayerName } from "./map-pane";
 import { MapSetupPanel } from "./map-setup";
 import { ImageUi } from "./open-image";
@@ -352,9 +353,12 @@ export class App {
 
   /** The last full fit's choices: quick fits made with them are the full fit. */
   private choices: FitChoices | undefined;
-  /** The fit worker (undefined: not started; null: none, full fits run here). */
-  private fitWorker: Worker | null | undefined;
-  private fitSeq = 0;
+  /** The full fits, in a worker; only the latest edit's answer is taken. */
+  private readonly fitWorker = new LatestWorker<Project, FitReply>(
+    () => new Worker(new URL("./fit-worker.ts", import.meta.url), { type: "module" }),
+    fullFit,
+    (reply) => this.onFullFit(reply),
+  );
   /** A control is being dragged (between its first move and its drop). */
   private dragging = false;
 
@@ -381,40 +385,14 @@ export class App {
     const outcome = solve(project, !full, this.choices);
     if (outcome.ok) this.lastGood = outcome.solution;
     this.show(project, outcome, started);
-    if (!full) this.requestFullFit(project);
+    if (!full) this.fitWorker.ask(project);
     else if (outcome.ok) this.comparison.render(outcome.solution);
   }
 
-  private requestFullFit(project: Project): void {
-    const seq = ++this.fitSeq;
-    if (this.fitWorker === undefined && typeof Worker !== "undefined") {
-      try {
-        this.fitWorker = new Worker(new URL("./fit-worker.ts", import.meta.url), { type: "module" });
-        this.fitWorker.onmessage = (e: MessageEvent<FitReply>) => this.fullFit(e.data);
-        this.fitWorker.onerror = () => {
-          this.fitWorker?.terminate();
-          this.fitWorker = null;
-          this.requestFullFit(this.history.current);
-        };
-      } catch {
-        this.fitWorker = null;
-      }
-    }
-    if (this.fitWorker) {
-      const request: FitRequest = { seq, project };
-      this.fitWorker.postMessage(request);
-      return;
-    }
-    setTimeout(() => {
-      const out = solve(project);
-      this.fullFit(out.ok ? { seq, ok: true, diagnostics: out.solution.diagnostics } : { seq, ok: false, message: out.message });
-    }, 0);
-  }
-
   /** The full fit arrived: refit with its choices where they changed, show its diagnostics. */
-  private fullFit(reply: FitReply): void {
-    // A newer edit is on its way; or a drag is on, whose drop asks again.
-    if (reply.seq !== this.fitSeq || this.dragging) return;
+  private onFullFit(reply: FitReply): void {
+    // A drag is on: its drop asks again.
+    if (this.dragging) return;
     const project = this.history.current;
     if (!reply.ok) {
       this.show(project, { ok: false, message: reply.message });

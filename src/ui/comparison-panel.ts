@@ -1,5 +1,6 @@
 import { compareModels, type Control, type ErrorSummary, type KnownPoint, type ModelReport } from "../geometry";
-import type { CompareReply, CompareRequest } from "./compare-worker";
+import type { CompareRequest } from "./compare-worker";
+import { LatestWorker } from "./latest-worker";
 import { el } from "./dom";
 import { fixed } from "./format";
 import type { Solution } from "./fitting";
@@ -15,12 +16,12 @@ export class ComparisonPanel {
   readonly element: HTMLElement;
   private readonly body = el("tbody");
   private readonly state = el("p", { id: "comparison-state", "aria-live": "polite" });
-  /** undefined: not started yet; null: none to be had, compute on this thread. */
-  private worker: Worker | null | undefined;
-  /** The latest request; replies to older ones are dropped. */
-  private seq = 0;
+  private readonly worker = new LatestWorker<CompareRequest, readonly ModelReport[]>(
+    () => new Worker(new URL("./compare-worker.ts", import.meta.url), { type: "module" }),
+    ({ controls, known }) => compareModels(controls, known),
+    (reports) => this.show(reports),
+  );
   private kmPerUnit = 1;
-  private last: { controls: readonly Control[]; known: readonly KnownPoint[] } | undefined;
 
   constructor() {
     this.element = el(
@@ -47,36 +48,17 @@ export class ComparisonPanel {
     this.request(derived.controls, known);
   }
 
-  /** Ask the worker (or, where there is none, a later task on this thread) for the comparison. */
+  /** Ask the worker for the comparison; only the latest answer is shown. */
   private request(controls: readonly Control[], known: readonly KnownPoint[]): void {
-    const seq = ++this.seq;
-    this.last = { controls, known };
     this.state.textContent = "Refitting every model…";
     this.element.setAttribute("aria-busy", "true");
-    if (this.worker === undefined && typeof Worker !== "undefined") {
-      try {
-        this.worker = new Worker(new URL("./compare-worker.ts", import.meta.url), { type: "module" });
-        this.worker.onmessage = (e: MessageEvent<CompareReply>) => this.show(e.data);
-        // A worker that cannot start (blocked, or an old browser): compute here instead.
-        this.worker.onerror = () => {
-          this.worker?.terminate();
-          this.worker = null;
-          if (this.last) this.request(this.last.controls, this.last.known);
-        };
-      } catch {
-        this.worker = null;
-      }
-    }
-    const request: CompareRequest = { seq, controls, known };
-    if (this.worker) this.worker.postMessage(request);
-    else setTimeout(() => this.show({ seq, reports: compareModels(controls, known) }), 0);
+    this.worker.ask({ controls, known });
   }
 
-  private show(reply: CompareReply): void {
-    if (reply.seq !== this.seq) return; // a newer edit is on its way
+  private show(reports: readonly ModelReport[]): void {
     this.state.textContent = "";
     this.element.removeAttribute("aria-busy");
-    this.rows(reply.reports);
+    this.rows(reports);
   }
 
   private rows(reports: readonly ModelReport[]): void {

@@ -185,14 +185,8 @@ export class ImageUi {
       if (worldFile) await this.openWorldFile(worldFile);
       return;
     }
-    let world: World | undefined;
-    if (worldFile) {
-      try {
-        world = parseWorldFile(await worldFile.text(), worldFile.name);
-      } catch (e) {
-        return this.refuse(this.map, `${message(e)}; the project is unchanged.`);
-      }
-    }
+    const world = await this.readWorld(worldFile);
+    if (world === null) return;
     const key = newImageKey();
     this.map.follow(key);
     try {
@@ -221,14 +215,10 @@ export class ImageUi {
   private async openRaster(files: File[]): Promise<void> {
     const worldFile = files.find((f) => isWorldFileName(f.name)), file = files.find((f) => !isWorldFileName(f.name));
     if (!file) return this.refuse(this.map, `'${worldFile?.name ?? ""}' is a world file: on a geographic map drop it with its image. The project is unchanged.`);
-    let world: World | undefined;
-    if (worldFile) {
-      try {
-        world = parseWorldFile(await worldFile.text(), worldFile.name);
-      } catch (e) {
-        return this.refuse(this.map, `${message(e)}; the project is unchanged.`);
-      }
-      if (world[1] !== 0 || world[2] !== 0 || !(world[0] > 0) || !(world[3] < 0)) return this.refuse(this.map, `${worldFile.name} rotates or flips the image: a raster on a geographic map is north up, east right (bounds only). The project is unchanged.`);
+    const world = await this.readWorld(worldFile);
+    if (world === null) return;
+    if (world && (world[1] !== 0 || world[2] !== 0 || !(world[0] > 0) || !(world[3] < 0))) {
+      return this.refuse(this.map, `${worldFile!.name} rotates or flips the image: a raster on a geographic map is north up, east right (bounds only). The project is unchanged.`);
     }
     const key = newImageKey();
     this.map.follow(key);
@@ -246,6 +236,17 @@ export class ImageUi {
     } catch (e) {
       this.store.drop(key);
       this.refuse(this.map, `${message(e)} The project is unchanged.`);
+    }
+  }
+
+  /** The world file dropped with an image: undefined when there is none, null when it was refused (and said so). */
+  private async readWorld(worldFile: File | undefined): Promise<World | undefined | null> {
+    if (!worldFile) return undefined;
+    try {
+      return parseWorldFile(await worldFile.text(), worldFile.name);
+    } catch (e) {
+      this.refuse(this.map, `${message(e)}; the project is unchanged.`);
+      return null;
     }
   }
 

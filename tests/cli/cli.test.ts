@@ -1,25 +1,11 @@
-import { spawnSync } from "node:child_process";
-import { mkdtempSync, writeFileSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
 import { describe, expect, it } from "vitest";
+import { root, scratch, unbend } from "./spawn";
 import { table1Tests } from "../fixtures/ling1978";
 
-const root = new URL("../..", import.meta.url).pathname;
 const fixtures = join(root, "tests/fixtures/cli");
-const dir = mkdtempSync(join(tmpdir(), "unbend-cli-"));
-
-/** Spawn the command line exactly as users do. */
-function unbend(...args: string[]) {
-  const r = spawnSync("npm", ["run", "--silent", "unbend", "--", ...args], { cwd: root, encoding: "utf8" });
-  return { code: r.status, stdout: r.stdout, stderr: r.stderr };
-}
-
-function file(name: string, text: string): string {
-  const path = join(dir, name);
-  writeFileSync(path, text);
-  return path;
-}
+const file = scratch("unbend-cli-");
 
 const C = join(fixtures, "table1-controls.csv");
 const P = join(fixtures, "table1-points.csv");
@@ -101,7 +87,7 @@ describe("unbend transform / inverse", () => {
   });
 
   it("refuses a missing file, an unknown model and a bad --k", () => {
-    expect(unbend("transform", "--controls", join(dir, "none.csv"), "--points", P).stderr).toMatch(/none\.csv:1: no such file/);
+    expect(unbend("transform", "--controls", join(tmpdir(), "unbend-no-such-dir", "none.csv"), "--points", P).stderr).toMatch(/none\.csv:1: no such file/);
     const m = unbend("transform", "--controls", C, "--points", P, "--model", "magic");
     expect(m.code).toBe(2);
     expect(m.stderr).toMatch(/^unbend: unknown model 'magic'/);

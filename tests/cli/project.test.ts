@@ -1,25 +1,14 @@
-import { spawnSync } from "node:child_process";
-import { mkdtempSync, readFileSync, writeFileSync } from "node:fs";
-import { tmpdir } from "node:os";
+import { readFileSync } from "node:fs";
 import { join } from "node:path";
 import proj4 from "proj4";
 import { describe, expect, it } from "vitest";
+import { root, scratch, unbend } from "./spawn";
 import { resolveCrs } from "../../src/crs";
 import { readProject, writeProject, type Project } from "../../src/state";
 
-const root = new URL("../..", import.meta.url).pathname;
-const dir = mkdtempSync(join(tmpdir(), "unbend-cli-project-"));
+const file = scratch("unbend-cli-project-");
 const chukchi = join(root, "public/samples/chukchi/project.json");
 
-function unbend(...args: string[]) {
-  const r = spawnSync("npm", ["run", "--silent", "unbend", "--", ...args], { cwd: root, encoding: "utf8" });
-  return { code: r.status, stdout: r.stdout, stderr: r.stderr };
-}
-function file(name: string, text: string): string {
-  const path = join(dir, name);
-  writeFileSync(path, text);
-  return path;
-}
 function parse(stdout: string) {
   const [head, ...rows] = stdout.trimEnd().split("\n");
   const cols = head!.split(",");

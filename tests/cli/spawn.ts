@@ -1,0 +1,23 @@
+import { spawnSync } from "node:child_process";
+import { mkdtempSync, writeFileSync } from "node:fs";
+import { tmpdir } from "node:os";
+import { join } from "node:path";
+
+/** The repository's root, where `npm run unbend` runs. */
+export const root = new URL("../..", import.meta.url).pathname;
+
+/** Spawn the command line exactly as users do. */
+export function unbend(...args: string[]) {
+  const r = spawnSync("npm", ["run", "--silent", "unbend", "--", ...args], { cwd: root, encoding: "utf8" });
+  return { code: r.status, stdout: r.stdout, stderr: r.stderr };
+}
+
+/** A writer of input files into a fresh temporary folder named after `prefix`. */
+export function scratch(prefix: string): (name: string, text: string) => string {
+  const dir = mkdtempSync(join(tmpdir(), prefix));
+  return (name, text) => {
+    const path = join(dir, name);
+    writeFileSync(path, text);
+    return path;
+  };
+}

@@ -14,6 +14,7 @@ import { ImageUi } from "./open-image";
 import { paperTables } from "./paper-tables";
 import type { Sample } from "./sample";
 import { StripSetup } from "./setup-panel";
+import { onShortcut } from "./keys";
 import { shortcutsDialog } from "./shortcuts";
 import { StripPane } from "./strip-pane";
 import { ControlsTable, TargetsTable } from "./tables";
@@ -30,11 +31,6 @@ export interface SampleChoice {
   readonly id: string;
   readonly name: string;
 }
-
-/** Is the keyboard focus in a field that takes text (where letters are typing, not shortcuts)? */
-const typing = (t: EventTarget | null) =>
-  t instanceof HTMLElement && (t.isContentEditable || ["INPUT", "SELECT", "TEXTAREA"].includes(t.tagName)) &&
-  !(t instanceof HTMLInputElement && ["checkbox", "radio", "button"].includes(t.type));
 
 /** The app on one project: two panes, the tools, the tables, diagnostics, comparison. */
 export class App {
@@ -290,43 +286,34 @@ export class App {
   }
 
   private onKey(e: KeyboardEvent): void {
-    if (typing(e.target)) return;
-    const key = e.key.toLowerCase();
-    if (e.ctrlKey || e.metaKey) {
-      if (e.altKey) return;
-      if (key === "z" && !e.shiftKey) this.history.undo();
-      else if ((key === "z" && e.shiftKey) || key === "y") this.history.redo();
-      else return;
-      e.preventDefault();
-      return;
-    }
-    if (e.altKey) return;
-    if (e.key === "?") {
-      this.toggleHelp();
-    } else if (e.key === "Escape") {
-      if (this.shortcuts.open) return; // the dialog closes itself
-      this.images.cancelPick();
-      if (!this.tools.cancel() && this.selected.size) {
+    onShortcut(e, {
+      undo: () => this.history.undo(),
+      redo: () => this.history.redo(),
+      help: () => this.toggleHelp(),
+      cancel: () => {
+        if (this.shortcuts.open) return false; // the dialog closes itself
+        this.images.cancelPick();
+        if (!this.tools.cancel() && this.selected.size) {
+          this.selected = new Set();
+          if (this.lastOutcome) this.draw(this.history.current, this.lastOutcome);
+        }
+        return true;
+      },
+      accept: () => this.tools.acceptPrediction(),
+      deleteSelection: () => {
+        if (!this.selected.size) return false;
+        const ids = [...this.selected], p = this.history.current;
+        const controls = ids.filter((id) => p.controls.some((c) => c.id === id));
+        const targets = ids.filter((id) => p.targets.some((t) => t.id === id));
         this.selected = new Set();
-        if (this.lastOutcome) this.draw(this.history.current, this.lastOutcome);
-      }
-    } else if (e.key === "Enter" && this.tools.acceptPrediction()) {
-      // placed
-    } else if (e.key === "Delete" || e.key === "Backspace") {
-      if (!this.selected.size) return;
-      const ids = [...this.selected], p = this.history.current;
-      const controls = ids.filter((id) => p.controls.some((c) => c.id === id));
-      const targets = ids.filter((id) => p.targets.some((t) => t.id === id));
-      this.selected = new Set();
-      this.run(`delete ${ids.join(", ")}`, remove(controls, targets));
-      this.say(`Deleted ${ids.join(", ")}; Ctrl+Z brings ${ids.length > 1 ? "them" : "it"} back.`);
-    } else {
-      const tool = (Object.keys(TOOLS) as ToolName[]).find((t) => TOOLS[t].key === key);
-      if (!tool || e.shiftKey) return;
-      this.tools.use(tool);
-    }
-    e.preventDefault();
+        this.run(`delete ${ids.join(", ")}`, remove(controls, targets));
+        this.say(`Deleted ${ids.join(", ")}; Ctrl+Z brings ${ids.length > 1 ? "them" : "it"} back.`);
+        return true;
+      },
+      tool: (name) => this.tools.use(name),
+    });
   }
+
 
   /** A drop is a command: it goes on the undo stack, and the fit follows. */
   private drop(id: string, frame: Frame, at: Pixel | MapCoord): void {

@@ -2,7 +2,7 @@ import { readFileSync } from "node:fs";
 import type { Page } from "@playwright/test";
 import { parseCsv, readPoints } from "../src/io";
 import { readProject, type Project } from "../src/state";
-import { expect, settled, test } from "./fixtures";
+import { expect, refuseStorage, settled, test } from "./fixtures";
 
 /** Issue 5 in the page: the Data menu's exports and imports, the autosave's notice. */
 
@@ -193,11 +193,7 @@ test("markup in file names, target labels and control ids stays text", async ({ 
 
 test("when storage is full the status says so and offers the project file, which keeps the edit", async ({ page, watched }) => {
   void watched;
-  await page.addInitScript(() => {
-    Storage.prototype.setItem = function () {
-      throw new DOMException("The quota has been exceeded.", "QuotaExceededError");
-    };
-  });
+  await refuseStorage(page, "all");
   await page.reload();
   await expect(page.locator("#targets-table tbody tr")).toHaveCount(5);
   await settled(page);

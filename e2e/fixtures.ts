@@ -31,3 +31,28 @@ export { expect };
 export async function settled(page: import("@playwright/test").Page): Promise<void> {
   await expect(page.locator("#fit-status")).not.toHaveAttribute("aria-busy", "true");
 }
+
+/** Wait until every autosave write asked for so far (project, session, images) has reached the browser's storage. */
+export async function kept(page: import("@playwright/test").Page): Promise<void> {
+  await page.evaluate(() => (window as unknown as { unbend: { autosave?: { flushed(): Promise<void> } } }).unbend.autosave?.flushed());
+}
+
+/**
+ * Make the browser's storage refuse writes from the next page load on, as a full disk does:
+ * IndexedDB puts of `what` ("all", or only Blobs: "images"), and with "all" localStorage too.
+ */
+export async function refuseStorage(page: import("@playwright/test").Page, what: "all" | "images"): Promise<void> {
+  await page.addInitScript((what) => {
+    const full = () => new DOMException("The quota has been exceeded.", "QuotaExceededError");
+    const put = IDBObjectStore.prototype.put;
+    IDBObjectStore.prototype.put = function (this: IDBObjectStore, value: unknown, key?: IDBValidKey) {
+      if (what === "all" || value instanceof Blob) throw full();
+      return put.call(this, value, key);
+    };
+    if (what === "all") {
+      Storage.prototype.setItem = function () {
+        throw full();
+      };
+    }
+  }, what);
+}

@@ -1,5 +1,5 @@
 import type { Page } from "@playwright/test";
-import { expect, test } from "./fixtures";
+import { expect, kept, refuseStorage, test } from "./fixtures";
 import { greyPng, png, tiff16 } from "./image-files";
 
 type Pane = "strip" | "map";
@@ -177,13 +177,30 @@ test.describe("opening images", () => {
     await expect.poll(() => renderedAt(page, "map", Y, X)).toEqual([200, 0, 200, 255]);
   });
 
-  test("an opened image is not in the browser after a reload: the pane says so", async ({ page, watched }) => {
+  test("an opened image is kept by the browser: after a reload it is drawn again, pixel for pixel", async ({ page, watched }) => {
     void watched;
+    const buf = png(64, 32, (c) => (c < 32 ? [9, 200, 9] : [200, 9, 9]));
+    await page.locator("#open-strip-image").setInputFiles(file("kept.png", "image/png", buf));
+    await expect(page.locator("#tool-status")).toContainText("Opened kept.png");
+    await kept(page);
+    await page.reload();
+    await page.waitForFunction(() => "unbend" in window);
+    await expect.poll(() => renderedAt(page, "strip", -16, 10), { timeout: SAMPLE_TIMEOUT }).toEqual([9, 200, 9, 255]);
+    await expect.poll(() => renderedAt(page, "strip", -16, 50)).toEqual([200, 9, 9, 255]);
+    await expect(page.locator("#strip-pane .unbend-image-status")).toBeHidden();
+    expect(await page.evaluate(() => (window as unknown as { unbend: { history: { current: { strip: { image: { name: string } } } } } }).unbend.history.current.strip.image.name)).toBe("kept.png");
+  });
+
+  test("an image the browser's storage refuses: it is said at once, and after a reload the pane says to open it again", async ({ page, watched }) => {
+    void watched;
+    await refuseStorage(page, "images");
+    await page.reload();
+    await expect(page.locator("#strip-pane .unbend-image-layer canvas").first()).toBeAttached({ timeout: SAMPLE_TIMEOUT });
     await page.locator("#open-strip-image").setInputFiles(file("gone.png", "image/png", png(64, 32, () => [9, 9, 9])));
-    await expect(page.locator("#tool-status")).toContainText("Opened gone.png");
+    await expect(page.locator("#tool-status")).toContainText("gone.png is open, but the browser's storage would not keep it (The quota has been exceeded.)");
+    await kept(page);
     await page.reload();
     await expect(page.locator("#strip-pane .unbend-image-status")).toHaveText("The strip image 'gone.png' is not in this browser any more: open it again.");
-    await page.evaluate(() => window.localStorage.clear());
   });
 });
 

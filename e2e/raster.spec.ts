@@ -1,5 +1,5 @@
 import type { Page } from "@playwright/test";
-import { expect, settled, test } from "./fixtures";
+import { expect, kept, settled, test } from "./fixtures";
 import { png } from "./image-files";
 
 type Rgba = [number, number, number, number];
@@ -106,14 +106,20 @@ test("a bad bound is refused next to its field and the project is unchanged", as
   expect(await projectJson(page)).toBe(before);
 });
 
-test("after a reload an opened raster is not in the browser any more, and says so; a bundled one (src) is fetched and drawn", async ({ page, watched }) => {
+test("after a reload an opened raster is drawn again from the browser's storage; a bundled one (src) is fetched and drawn", async ({ page, watched }) => {
   void watched;
   await geographic(page);
   await page.locator("#open-map-image").setInputFiles({ name: "quarters.png", mimeType: "image/png", buffer: QUARTERS });
   await expect(page.locator("#raster-bounds")).toBeVisible();
+  await kept(page);
   await page.reload();
-  await expect(page.locator("#map-pane .unbend-image-status")).toContainText("The map image 'quarters.png' is not in this browser any more: open it again.");
   await expect(page.locator("#raster-bounds")).toBeVisible();
+  await expect(page.locator("#map-pane .unbend-image-layer canvas").first()).toBeAttached();
+  await expect(page.locator("#map-pane .unbend-image-status")).toBeHidden();
+  // The view came back with it: the raster's north-west quarter is green, its south-east red and blue.
+  const [w, s, e, n] = await page.evaluate(() => (window as unknown as { unbend: { history: { current: { map: { raster: { bounds: number[] } } } } } }).unbend.history.current.map.raster.bounds);
+  await expect.poll(() => rasterAt(page, n! - 0.25 * (n! - s!), w! + 0.25 * (e! - w!))).toEqual(GREEN);
+  await expect.poll(() => rasterAt(page, s! + 0.25 * (n! - s!), e! - 0.25 * (e! - w!))).toEqual(RED_BLUE);
   // A raster with a URL: fetched from the page's origin (answered here) and drawn through the pyramid.
   await page.route("**/samples/test-raster.png", (route) => route.fulfill({ status: 200, contentType: "image/png", body: QUARTERS }));
   await geographic(page, { name: "test-raster.png", width: 40, height: 20, src: "samples/test-raster.png", bounds: [-170, 69, -160, 71] });

@@ -1,31 +1,259 @@
+import * as v from "valibot";
+import { openDatabase, type KeyValueStore } from "../io/idb";
 import type { Project } from "./project";
 import { readProject, writeProject } from "./project-file";
 
-/** Where the project opened from a sample (by the sample's name) is saved in localStorage. */
+/** Where the project opened from a sample (by the sample's name) is saved. */
 export const autosaveKey = (sample: string) => `unbend:project:${sample}`;
 
-/** Read a saved project: undefined when there is none, an Error when there is one that cannot be used. */
-export function loadSaved(storage: Storage, key: string): Project | Error | undefined {
-  let text: string | null;
-  try {
-    text = storage.getItem(key);
-  } catch {
-    return undefined; // storage refused (private mode): start from the sample
+/** The database the autosave keeps projects, sessions and images in; bump VERSION to add stores. */
+const DB_NAME = "unbend";
+const DB_VERSION = 1;
+const STORES = ["projects", "sessions", "images"] as const;
+
+/** A pane's view as Leaflet has it: the centre as [lat, lng] and the zoom. */
+export interface View {
+  readonly centre: readonly [number, number];
+  readonly zoom: number;
+}
+
+/**
+ * What a person had open besides the project: each pane's view (the map's for the kind of map
+ * it was), the tool, the selection, the layers drawn for checking. Restored on reopening.
+ */
+export interface Session {
+  readonly strip?: View;
+  readonly map?: View & { readonly kind: Project["map"]["kind"] };
+  readonly tool?: string;
+  readonly selected?: readonly string[];
+  readonly layers?: Readonly<Record<string, boolean>>;
+}
+
+const finite = v.pipe(v.number(), v.finite());
+const ViewSchema = v.object({ centre: v.tuple([finite, finite]), zoom: finite });
+const SessionSchema = v.object({
+  strip: v.optional(ViewSchema),
+  map: v.optional(v.object({ ...ViewSchema.entries, kind: v.picklist(["planar", "geographic"]) })),
+  tool: v.optional(v.pipe(v.string(), v.maxLength(40))),
+  selected: v.optional(v.pipe(v.array(v.pipe(v.string(), v.maxLength(200))), v.maxLength(100_000))),
+  layers: v.optional(v.record(v.pipe(v.string(), v.maxLength(40)), v.boolean())),
+});
+
+/** A session read back: undefined when it is missing or not of the shape written (it is only a convenience). */
+export function readSession(value: unknown): Session | undefined {
+  const r = v.safeParse(SessionSchema, value);
+  return r.success ? r.output : undefined;
+}
+
+/** What the autosave found for a sample. `project` is an Error when one was saved that cannot be used. */
+export interface Saved {
+  readonly project: Project | Error | undefined;
+  readonly session: Session | undefined;
+}
+
+/** A project saved in IndexedDB: the project file's text, and when it was written. */
+interface ProjectRecord {
+  readonly stamp: number;
+  readonly file: string;
+}
+
+const errorOf = (e: unknown): Error => (e instanceof Error ? e : new Error(String(e)));
+
+/** Runs writes one at a time; a write asked for while one runs replaces any still waiting (the latest wins). */
+class LatestWrite {
+  private busy: Promise<void> | undefined;
+  private next: (() => Promise<void>) | undefined;
+
+  constructor(private readonly outcome: (error: Error | undefined) => void) {}
+
+  write(f: () => Promise<void>): void {
+    this.next = f;
+    this.busy ??= this.pump();
   }
-  if (text === null) return undefined;
-  try {
-    return readProject(text);
-  } catch (e) {
-    return e instanceof Error ? e : new Error(String(e));
+
+  /** Resolves once every write asked for so far has finished (or failed). */
+  async flushed(): Promise<void> {
+    while (this.busy) await this.busy;
+  }
+
+  private async pump(): Promise<void> {
+    for (let f = this.next; f; f = this.next) {
+      this.next = undefined;
+      try {
+        await f();
+        this.outcome(undefined);
+      } catch (e) {
+        this.outcome(errorOf(e));
+      }
+    }
+    this.busy = undefined;
   }
 }
 
-/** Save, quietly giving up when storage refuses (the app works without it); true when saved. */
-export function save(storage: Storage, key: string, project: Project): boolean {
-  try {
-    storage.setItem(key, writeProject(project));
-    return true;
-  } catch {
-    return false;
+/**
+ * The autosave of one sample's project: after every change the project goes to IndexedDB (and,
+ * at once and synchronously, to localStorage as well, so a tab closed mid-write loses nothing;
+ * on opening, the later of the two wins). The session and the images a person opened (the
+ * original files, by the project's image key) go to IndexedDB only. Without IndexedDB the
+ * project is still kept in localStorage; `unavailable` says why images are not.
+ */
+export class Autosave {
+  /** Why IndexedDB could not be used (then images are not kept), or undefined. */
+  readonly unavailable: string | undefined;
+  /** Told after every project save: undefined when it is kept, else the error that stopped it. */
+  onOutcome: (error: Error | undefined) => void = () => undefined;
+  private readonly projectWrites = new LatestWrite((e) => this.onOutcome(e));
+  private readonly sessionWrites = new LatestWrite(() => undefined);
+  private readonly imageWrites = new Set<Promise<unknown>>();
+  private stamp = 0;
+
+  private constructor(
+    readonly key: string,
+    private readonly db: Record<(typeof STORES)[number], KeyValueStore> | undefined,
+    private readonly storage: Storage | undefined,
+    why: string | undefined,
+  ) {
+    this.unavailable = why;
   }
+
+  /** Open the autosave for `key`; never rejects (a refused IndexedDB leaves localStorage). */
+  static async open(key: string, factory: IDBFactory | undefined, storage: Storage | undefined): Promise<Autosave> {
+    try {
+      const db = await openDatabase(factory, DB_NAME, DB_VERSION, STORES);
+      return new Autosave(key, db as Record<(typeof STORES)[number], KeyValueStore>, storage, undefined);
+    } catch (e) {
+      return new Autosave(key, undefined, storage, errorOf(e).message);
+    }
+  }
+
+  /** The saved project (the later of IndexedDB's and localStorage's) and session. */
+  async load(): Promise<Saved> {
+    const local = this.readLocal();
+    let record: ProjectRecord | undefined, session: Session | undefined;
+    if (this.db) {
+      try {
+        record = await this.db.projects.get<ProjectRecord>(this.key);
+        session = readSession(await this.db.sessions.get(this.key));
+      } catch {
+        record = undefined; // unreadable: localStorage's copy, if any, still counts
+      }
+    }
+    const useLocal = local && (!record || !(typeof record.stamp === "number" && record.stamp >= local.stamp));
+    const text = useLocal ? local.file : record && typeof record.file === "string" ? record.file : undefined;
+    this.stamp = Math.max(local?.stamp ?? 0, typeof record?.stamp === "number" ? record.stamp : 0);
+    if (text === undefined) return { project: undefined, session };
+    try {
+      return { project: readProject(text), session };
+    } catch (e) {
+      return { project: errorOf(e), session };
+    }
+  }
+
+  /** localStorage's copy and its stamp (0 for one written before stamps: any IndexedDB copy is newer). */
+  private readLocal(): ProjectRecord | undefined {
+    try {
+      const file = this.storage?.getItem(this.key);
+      if (file === null || file === undefined) return undefined;
+      const stamp = Number(this.storage?.getItem(`${this.key}:stamp`) ?? 0);
+      return { file, stamp: Number.isFinite(stamp) ? stamp : 0 };
+    } catch {
+      return undefined; // storage refused (private mode)
+    }
+  }
+
+  /** Save the project: localStorage now, IndexedDB next (onOutcome hears how IndexedDB's went). */
+  saveProject(project: Project): void {
+    const file = writeProject(project);
+    // Strictly increasing, even when two saves fall in one millisecond or the clock steps back.
+    const stamp = (this.stamp = Math.max(this.stamp + 1, Date.now()));
+    const local = this.writeLocal(file, stamp);
+    const db = this.db;
+    if (!db) {
+      this.onOutcome(local);
+      return;
+    }
+    // Kept when either copy is: localStorage's (newer) then wins on opening.
+    this.projectWrites.write(() => db.projects.put(this.key, { stamp, file } satisfies ProjectRecord).catch((e: unknown) => {
+      if (local) throw e;
+    }));
+  }
+
+  /** Returns the error when localStorage refused the copy (full, or a project too big for it). */
+  private writeLocal(file: string, stamp: number): Error | undefined {
+    if (!this.storage) return new Error("no storage");
+    try {
+      this.storage.setItem(this.key, file);
+      this.storage.setItem(`${this.key}:stamp`, String(stamp));
+      return undefined;
+    } catch (e) {
+      // A stale copy must not win over IndexedDB's newer one on the next opening.
+      try {
+        this.storage.removeItem(this.key);
+        this.storage.removeItem(`${this.key}:stamp`);
+      } catch {
+        // nothing more to do: IndexedDB's copy is the only one
+      }
+      return errorOf(e);
+    }
+  }
+
+  /** Save the session (quietly: it is a convenience, never a reason to warn). */
+  saveSession(session: Session): void {
+    const db = this.db;
+    if (db) this.sessionWrites.write(() => db.sessions.put(this.key, session));
+  }
+
+  /** Keep an image file a person opened, under the project's image key; resolves with the error, if any. */
+  keepImage(imageKey: string, blob: Blob): Promise<Error | undefined> {
+    const db = this.db;
+    if (!db) return Promise.resolve(new Error(this.unavailable ?? "no IndexedDB"));
+    const put = db.images.put(this.imageSlot(imageKey), blob).then(() => undefined, errorOf);
+    this.imageWrites.add(put);
+    void put.then(() => this.imageWrites.delete(put));
+    return put;
+  }
+
+  /** An image kept earlier, or undefined when it is not here (never kept, or storage refused). */
+  async image(imageKey: string): Promise<Blob | undefined> {
+    try {
+      const b = await this.db?.images.get<unknown>(this.imageSlot(imageKey));
+      return b instanceof Blob ? b : undefined;
+    } catch {
+      return undefined;
+    }
+  }
+
+  /** Delete this sample's kept images that `keep` does not name (run on opening, after load). */
+  async forgetImagesBut(keep: ReadonlySet<string>): Promise<number> {
+    if (!this.db) return 0;
+    const prefix = this.imageSlot("");
+    let n = 0;
+    try {
+      for (const slot of await this.db.images.keys()) {
+        if (slot.startsWith(prefix) && !keep.has(slot.slice(prefix.length))) {
+          await this.db.images.delete(slot);
+          n++;
+        }
+      }
+    } catch {
+      // a later opening tries again
+    }
+    return n;
+  }
+
+  /** Resolves once every save asked for so far (projects, sessions, images) has reached IndexedDB (or failed). */
+  async flushed(): Promise<void> {
+    await Promise.all([this.projectWrites.flushed(), this.sessionWrites.flushed(), ...this.imageWrites]);
+  }
+
+  /** Images are kept per sample: two samples' projects never delete each other's images. */
+  private imageSlot(imageKey: string): string {
+    return `${this.key}\u0000${imageKey}`;
+  }
+}
+
+/** The image keys a project names (a person's own images, not bundled ones). */
+export function imageKeysOf(p: Project): Set<string> {
+  const refs = [p.strip.image, p.map.kind === "planar" ? p.map.image : p.map.raster];
+  return new Set(refs.flatMap((r) => (r?.key ? [r.key] : [])));
 }

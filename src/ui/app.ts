@@ -1,4 +1,4 @@
-import { autosaveKey, mapSetupProblem, setMap, switchMapClearing, stripFrameOf, History, loadSaved, moveControl, remove, renameControl, renameProblem, save, setEnabled, setFlightLine, setK, setModel, describeTarget, type Command, type Frame, type Project } from "../state";
+import { mapSetupProblem, setMap, switchMapClearing, stripFrameOf, History, moveControl, remove, renameControl, renameProblem, setEnabled, setFlightLine, setK, setModel, describeTarget, type Autosave, type Command, type Frame, type Project, type Saved } from "../state";
 import { loadProjections, projectionsLoaded, type MapCoord } from "../crs";
 import type { Pixel } from "../strip";
 import { ComparisonPanel } from "./comparison-panel";
@@ -15,6 +15,7 @@ import { paperTables } from "./paper-tables";
 import type { Sample } from "./sample";
 import { StripSetup } from "./setup-panel";
 import { onShortcut } from "./keys";
+import { SessionKeeper } from "./session";
 import { shortcutsDialog } from "./shortcuts";
 import { StripPane } from "./strip-pane";
 import { ControlsTable, TargetsTable } from "./tables";
@@ -30,6 +31,12 @@ const PICK_RADIUS_PX = 8;
 export interface SampleChoice {
   readonly id: string;
   readonly name: string;
+}
+
+/** The autosave the app saves into, and what it found when the page opened. */
+export interface Kept {
+  readonly autosave: Autosave;
+  readonly saved: Saved;
 }
 
 /** The app on one project: two panes, the tools, the tables, diagnostics, comparison. */
@@ -63,21 +70,29 @@ export class App {
   private pendingDrag: { id: string; frame: Frame; at: Pixel | MapCoord } | undefined;
   private readonly onKeyDown = (e: KeyboardEvent) => this.onKey(e);
 
+  /** Issue 5: the views, tool, selection and layers, kept by the autosave. */
+  private readonly session: SessionKeeper | undefined;
+  /** The autosave, when there is one (the browser tests wait on its writes). */
+  readonly autosave: Autosave | undefined;
+
   /**
-   * Opens the sample, or the project autosaved for it in `storage` (a saved project that cannot
-   * be used is reported, and the sample opens instead).
+   * Opens the sample, or the project autosaved for it (`kept`: a saved project that cannot be
+   * used is reported, and the sample opens instead), with the session it was left in.
    */
-  constructor(root: HTMLElement, sample: Sample, storage?: Storage, samples: { choices: readonly SampleChoice[]; current: string; onChoose(id: string): void } | undefined = undefined) {
+  constructor(root: HTMLElement, sample: Sample, kept?: Kept, samples: { choices: readonly SampleChoice[]; current: string; onChoose(id: string): void } | undefined = undefined) {
     const fresh = sample.project;
-    const key = autosaveKey(sample.name);
-    const saved = storage ? loadSaved(storage, key) : undefined;
+    const saved = kept?.saved.project;
     this.history = new History<Project>(saved instanceof Error || saved === undefined ? fresh : saved);
     const h = this.history;
     const start = h.current;
     this.toolbar = new Toolbar({
       onModel: (name) => h.run(`model ${name}`, setModel(name)),
       onTool: (tool) => this.tools.use(tool),
-      onLayer: (name, on) => (name === "strip-frame" ? this.strip.setFrameShown(on) : this.mapPane.setLayer(name, on)),
+      onLayer: (name, on) => {
+        if (name === "strip-frame") this.strip.setFrameShown(on);
+        else this.mapPane.setLayer(name, on);
+        this.session?.capture();
+      },
       onUndo: () => h.undo(),
       onRedo: () => h.redo(),
       onReset: () => h.run("reset to the sample", (p) => (p === fresh ? p : fresh)),
@@ -148,6 +163,7 @@ export class App {
       run: (label, command) => this.run(label, command),
       say: (text, problem) => this.say(text, problem),
       beforePick: () => this.tools.use("select"),
+      keeper: kept?.autosave.unavailable === undefined ? kept?.autosave : undefined,
     }, this.strip.map, this.mapPane.map);
     stripBox.after(this.images.stripBar);
     mapBox.after(this.images.mapBar);
@@ -168,15 +184,40 @@ export class App {
       if (this.tools.tool === "select") this.pickTarget(e.latlng);
     });
     h.subscribe(() => this.update());
-    if (storage) h.subscribe((p) => this.data.saved(save(storage, key, p))); // issue 5: a failed save is said
-    if (saved instanceof Error) this.diagnostics.setNotice(`The autosaved project could not be used (${saved.message}); opened the sample instead.`);
-    else if (saved) this.diagnostics.setNotice("Reopened your autosaved project; Reset to sample puts the sample back.");
+    if (kept) {
+      // Issue 5: every change saved; a save that fails is said, with the project file offered.
+      const autosave = (this.autosave = kept.autosave);
+      autosave.onOutcome = (e) => this.data.saved(e === undefined);
+      h.subscribe((p) => autosave.saveProject(p));
+      this.session = new SessionKeeper({
+        strip: this.strip.map,
+        map: () => this.mapPane.map,
+        project: () => h.current,
+        tool: () => this.tools.tool,
+        useTool: (t) => this.tools.use(t),
+        selected: () => this.selected,
+        select: (ids) => {
+          this.selected = new Set(ids);
+          if (this.lastOutcome) this.draw(h.current, this.lastOutcome);
+        },
+        layers: () => this.toolbar.layerStates(),
+        setLayer: (name, on) => this.toolbar.setLayer(name, on),
+      }, (s) => autosave.saveSession(s));
+      this.session.follow(this.strip.map);
+      this.session.follow(this.mapPane.map);
+    }
+    const notes = [
+      saved instanceof Error ? `The autosaved project could not be used (${saved.message}); opened the sample instead.` : saved ? "Reopened your autosaved project; Reset to sample puts the sample back." : "",
+      kept?.autosave.unavailable ? `This browser's IndexedDB cannot be used (${kept.autosave.unavailable}): the project is kept in localStorage, but opened images are not kept across a reload.` : "",
+    ].filter((n) => n);
+    if (notes.length) this.diagnostics.setNotice(notes.join(" "));
     document.addEventListener("keydown", this.onKeyDown);
     // Fetch proj4 now, so a switch to a geographic map does not wait for it.
     void loadProjections().catch(() => undefined);
     this.toolChanged("select");
     this.say(TOOLS.select.hint);
     this.update();
+    if (kept?.saved.session && saved && !(saved instanceof Error)) this.session?.restore(kept.saved.session);
   }
 
   /** The map pane for a project's map setup, and its caption. */
@@ -205,6 +246,7 @@ export class App {
     for (const [n, on] of layers) this.mapPane.setLayer(n, on);
     this.tools.setMapPane(this.mapPane);
     this.images.attachMap(this.mapPane.map, project);
+    this.session?.follow(this.mapPane.map);
     this.toolChanged(this.tools.tool);
   }
 
@@ -252,6 +294,7 @@ export class App {
       for (const t of Object.keys(TOOLS)) pane.classList.toggle(`unbend-tool-${t}`, t === tool);
     }
     this.toolbar.render(this.history.current.model, tool, this.history.undoLabel, this.history.redoLabel);
+    this.session?.capture();
   }
 
   private toggleHelp(): void {
@@ -421,5 +464,6 @@ export class App {
     this.mapPane.draw(project, solution, this.selected);
     this.controlsTable.render(project, solution, this.selected);
     this.targetsTable.render(solution, this.selected);
+    this.session?.capture();
   }
 }

@@ -1,6 +1,6 @@
 import "./style.css";
 import { loadProjections } from "../crs";
-import { autosaveKey, loadSaved } from "../state";
+import { Autosave, autosaveKey, imageKeysOf } from "../state";
 import { App, type SampleChoice } from "./app";
 import { el } from "./dom";
 import { readLing1978, readSampleProject, type Sample } from "./sample";
@@ -10,6 +10,15 @@ const SAMPLES: readonly (SampleChoice & { url: string; read(text: string): Sampl
   { id: "ling1978", name: "Ling 1978, Alaska", url: "samples/ling1978-table1.csv", read: (t) => readLing1978(t) },
   { id: "chukchi", name: "Synthetic Chukchi strip", url: "samples/chukchi/project.json", read: (t) => readSampleProject(t) },
 ];
+
+/** localStorage, or undefined where merely touching it throws (some privacy settings). */
+function storageOrUndefined(): Storage | undefined {
+  try {
+    return window.localStorage;
+  } catch {
+    return undefined;
+  }
+}
 
 async function start(): Promise<void> {
   const root = document.getElementById("app")!;
@@ -21,9 +30,11 @@ async function start(): Promise<void> {
     if (!res.ok) throw new Error(`${choice.url}: HTTP ${res.status}`);
     const sample = choice.read(await res.text());
     // proj4 loads on demand: before the app when the sample or the project saved for it is geographic.
-    const saved = loadSaved(window.localStorage, autosaveKey(sample.name));
-    if (sample.project.map.kind === "geographic" || (saved && !(saved instanceof Error) && saved.map.kind === "geographic")) await loadProjections();
-    const app = new App(root, sample, window.localStorage, {
+    const autosave = await Autosave.open(autosaveKey(sample.name), window.indexedDB, storageOrUndefined());
+    const saved = await autosave.load();
+    const project = saved.project instanceof Error ? undefined : saved.project;
+    if (sample.project.map.kind === "geographic" || project?.map.kind === "geographic") await loadProjections();
+    const app = new App(root, sample, { autosave, saved }, {
       choices: SAMPLES,
       current: choice.id,
       onChoose: (id) => {
@@ -32,6 +43,8 @@ async function start(): Promise<void> {
         window.location.assign(url);
       },
     });
+    // Images kept for projects no longer open are dropped (not when the saved project was unusable).
+    if (!(saved.project instanceof Error)) void autosave.forgetImagesBut(imageKeysOf(app.history.current));
     // For the browser tests and the console: the project history, read-only by convention.
     (window as unknown as { unbend?: App }).unbend = app;
   } catch (e) {

@@ -7,7 +7,7 @@ import { PaneImage } from "./image/pane-image";
 import { PlacementPanel } from "./image/placement-panel";
 import type { Affine } from "./image/pyramid";
 import { boundsPlace } from "./image/raster-place";
-import { ImageStore, newImageKey } from "./image/store";
+import { ImageStore, newImageKey, type ImageKeeper } from "./image/store";
 import { fitTo } from "./pane";
 
 /** What the image controls ask of the app. */
@@ -17,6 +17,8 @@ export interface ImageHost {
   say(text: string, problem?: boolean): void;
   /** A map point is about to be picked: put the tools in select mode so the click is only a pick. */
   beforePick(): void;
+  /** Keeps opened image files across reloads (the autosave); none: they must be opened again. */
+  readonly keeper?: ImageKeeper | undefined;
 }
 
 /** The strip pane: lng = col, lat = -row. */
@@ -52,7 +54,7 @@ const message = (e: unknown) => (e instanceof Error ? e.message : String(e));
  * change to the project is a command; a file that cannot be used changes nothing and says why.
  */
 export class ImageUi {
-  readonly store = new ImageStore();
+  readonly store: ImageStore;
   readonly strip: PaneImage;
   map: PaneImage;
   readonly stripBar: HTMLElement;
@@ -61,6 +63,7 @@ export class ImageUi {
   private picking: ((X: number, Y: number) => void) | undefined;
 
   constructor(private readonly host: ImageHost, stripMap: L.Map, mapMap: L.Map) {
+    this.store = new ImageStore(host.keeper);
     this.strip = new PaneImage(stripMap, this.store, "strip");
     this.map = new PaneImage(mapMap, this.store, "map");
     this.placement = new PlacementPanel({
@@ -167,6 +170,7 @@ export class ImageUi {
       const ref = { name: file.name, width: pyr.width, height: pyr.height, key };
       const fits = lineFits(before.strip.line, ref);
       this.host.run(`open strip image ${file.name}`, openStripImage(ref));
+      this.keep(key, file);
       this.strip.follow(undefined);
       fitTo(this.strip.map, 0, pyr.width, -pyr.height, 0);
       this.host.say(`Opened ${file.name} (${pyr.width} x ${pyr.height} pixels) on the strip${pyr.note ? `; ${pyr.note}` : ""}. ` +
@@ -196,6 +200,7 @@ export class ImageUi {
       const b = this.map.map.getBounds();
       const placed = world ?? fitWorld(pyr.width, pyr.height, b.getWest(), b.getEast(), b.getSouth(), b.getNorth());
       this.host.run(`open map image ${file.name}`, setMap({ ...now, image: { name: file.name, width: pyr.width, height: pyr.height, key, world: placed } }));
+      this.keep(key, file);
       this.map.follow(undefined);
       this.fitMap(placed, pyr.width, pyr.height);
       this.host.say(`Opened ${file.name} (${pyr.width} x ${pyr.height} pixels) on the map${pyr.note ? `; ${pyr.note}` : ""}. ` +
@@ -230,6 +235,7 @@ export class ImageUi {
       const why = rasterBoundsProblem(bounds);
       if (why) throw new Error(`${world ? worldFile!.name : "The view"} gives bounds that cannot be used: ${why.message}.`);
       this.host.run(`open map raster ${file.name}`, setMap({ ...now, raster: { name: file.name, width: pyr.width, height: pyr.height, key, bounds } }));
+      this.keep(key, file);
       this.map.follow(undefined);
       this.host.say(`Opened ${file.name} (${pyr.width} x ${pyr.height} pixels) as the map's raster${pyr.note ? `; ${pyr.note}` : ""}. ` +
         (world ? `Placed by ${worldFile!.name}.` : "It covers the view for now: set its west, south, east and north bounds below the map."));
@@ -274,6 +280,14 @@ export class ImageUi {
     const c = [[0, 0], [width, 0], [0, height], [width, height]].map(([u, v]) => imageToMap(world, u!, v!));
     const xs = c.map((q) => q[0]), ys = c.map((q) => q[1]);
     fitTo(this.map.map, Math.min(...xs), Math.max(...xs), Math.min(...ys), Math.max(...ys));
+  }
+
+  /** Keep an opened file for the next visit; if the browser will not, say so (the project itself is kept). */
+  private keep(key: string, file: File): void {
+    if (!this.host.keeper) return;
+    void this.store.keep(key, file).then((e) => {
+      if (e) this.host.say(`${file.name} is open, but the browser's storage would not keep it (${e.message}), so after a reload it must be opened again. The points are kept.`, true);
+    });
   }
 
   private refuse(pane: PaneImage, text: string): void {

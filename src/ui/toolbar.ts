@@ -32,6 +32,7 @@ export class Toolbar {
   private readonly undoButton = el("button", { type: "button", id: "undo" }, "Undo");
   private readonly redoButton = el("button", { type: "button", id: "redo" }, "Redo");
   private readonly toolButtons = new Map<ToolName, HTMLButtonElement>();
+  private readonly layerBoxes = new Map<MapLayerName | "strip-frame", HTMLInputElement>();
 
   constructor(handlers: ToolbarHandlers) {
     for (const name of Object.keys(MODELS)) {
@@ -50,6 +51,7 @@ export class Toolbar {
       const box = el("input", { type: "checkbox", id: `show-${name}` });
       box.checked = on;
       box.addEventListener("change", () => handlers.onLayer(name, box.checked));
+      this.layerBoxes.set(name, box);
       layers.append(el("label", {}, box, ` ${text}`));
     }
     this.layers = layers;
@@ -63,6 +65,19 @@ export class Toolbar {
       tools,
       el("label", { for: "model" }, "Model "), this.select,
       this.undoButton, this.redoButton, reset, help);
+  }
+
+  /** Which checking layers are switched on, by name. */
+  layerStates(): Record<string, boolean> {
+    return Object.fromEntries([...this.layerBoxes].map(([n, b]) => [n, b.checked]));
+  }
+
+  /** Switch a checking layer as its box would (unknown names are ignored). */
+  setLayer(name: string, on: boolean): void {
+    const box = this.layerBoxes.get(name as MapLayerName);
+    if (!box || box.checked === on) return;
+    box.checked = on;
+    box.dispatchEvent(new Event("change"));
   }
 
   /** Show the project's model, the tool in use, and what undo and redo would do. */

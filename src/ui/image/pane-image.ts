@@ -53,6 +53,7 @@ export class PaneImage {
     if (same || (!ref && !this.wanted)) return;
     this.wanted = ref && place ? { ref, place } : undefined;
     if (ref?.src && !this.store.get(storeKey(ref))) this.store.openUrl(storeKey(ref), ref.name, ref.src);
+    else if (ref?.key) this.store.openKept(ref.key, ref.name);
     this.render();
   }
 

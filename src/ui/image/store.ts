@@ -14,11 +14,20 @@ export const storeKey = (ref: ImageRef): string => ref.key ?? `src:${ref.src ?? 
 /** A new key for an image a person opens (kept in the project, ImageRef.key). */
 export const newImageKey = (): string => `img-${crypto.randomUUID()}`;
 
+/** Where a person's own images are kept across reloads (the autosave, in IndexedDB). */
+export interface ImageKeeper {
+  keepImage(key: string, blob: Blob): Promise<Error | undefined>;
+  image(key: string): Promise<Blob | undefined>;
+}
+
 /**
- * The images open in this page, decoded into pyramids by one worker and held in memory by key
- * (IndexedDB later). Listeners hear of every change (progress, done, failed).
+ * The images open in this page, decoded into pyramids by one worker and held in memory by key;
+ * the files themselves are kept by the keeper, if any, and read back from it after a reload.
+ * Listeners hear of every change (progress, done, failed).
  */
 export class ImageStore {
+  constructor(private readonly keeper?: ImageKeeper) {}
+
   private worker: Worker | undefined;
   private readonly entries = new Map<string, Entry>();
   private readonly pending = new Map<number, { key: string; resolve(p: Pyramid): void; reject(e: Error): void }>();
@@ -54,6 +63,27 @@ export class ImageStore {
       })
       .then((blob) => this.open(key, name, blob))
       .catch((e: unknown) => this.set(key, { status: "failed", name, message: e instanceof Error ? e.message : String(e) }));
+  }
+
+  /** Keep an opened file across reloads: resolves with the error when it could not be kept. */
+  keep(key: string, blob: Blob): Promise<Error | undefined> {
+    return this.keeper ? this.keeper.keepImage(key, blob) : Promise.resolve(new Error("nothing keeps images here"));
+  }
+
+  /**
+   * Read an image kept earlier and decode it. Not kept (or no keeper): the entry is left empty, and
+   * the pane says the image is not in this browser any more.
+   */
+  openKept(key: string, name: string): void {
+    const keeper = this.keeper;
+    if (!keeper || this.entries.has(key)) return;
+    this.set(key, { status: "loading", name, fraction: 0, stage: "reading it from this browser's storage" });
+    void keeper.image(key).then((blob) => {
+      if (blob) return this.open(key, name, blob).then(() => undefined);
+      this.drop(key);
+      for (const l of this.listeners) l(key);
+      return undefined;
+    }).catch(() => undefined); // a decode failure is in the entry already
   }
 
   private set(key: string, entry: Entry): void {

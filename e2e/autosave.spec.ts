@@ -1,0 +1,99 @@
+import type { Page } from "@playwright/test";
+import { expect, kept, settled, test } from "./fixtures";
+import { png } from "./image-files";
+
+type AppHandle = { unbend: { history: { current: unknown }; strip: { map: L.Map }; mapPane: { map: L.Map } } };
+
+/** The project, and both panes' views, as the page has them now. */
+const state = (page: Page) =>
+  page.evaluate(() => {
+    const app = (window as unknown as AppHandle).unbend;
+    const view = (m: L.Map) => ({ centre: m.getCenter(), zoom: m.getZoom() });
+    return { project: app.history.current, strip: view(app.strip.map), map: view(app.mapPane.map) };
+  });
+
+const setView = (page: Page, pane: "strip" | "map", lat: number, lng: number, zoom: number) =>
+  page.evaluate(({ pane, lat, lng, zoom }) => {
+    const app = (window as unknown as AppHandle).unbend;
+    (pane === "strip" ? app.strip.map : app.mapPane.map).setView([lat, lng], zoom, { animate: false });
+  }, { pane, lat, lng, zoom });
+
+test("an afternoon's work survives a reload: the points, the strip image, both views, the tool, the selection, the layers, the model", async ({ page, watched }) => {
+  void watched;
+  await page.goto("/");
+  await expect(page.locator("#targets-table tbody tr")).toHaveCount(5);
+  await settled(page);
+  // Work: a strip image, a model, a control moved by the keyboard, a target added, one deleted.
+  await page.locator("#open-strip-image").setInputFiles({ name: "film.png", mimeType: "image/png", buffer: png(120, 40, (c) => (c < 60 ? [30, 30, 30] : [230, 230, 230])) });
+  await expect(page.locator("#tool-status")).toContainText("Opened film.png");
+  await page.locator("#model").selectOption("ling1978");
+  await page.locator('#controls-table tbody tr[data-id="B"]').click();
+  await page.keyboard.press("Escape");
+  await page.keyboard.press("t");
+  const strip = page.locator("#strip-pane");
+  const box = (await strip.boundingBox())!;
+  await page.mouse.click(box.x + box.width * 0.4, box.y + box.height * 0.45);
+  await expect(page.locator("#targets-table tbody tr")).toHaveCount(6);
+  await page.keyboard.press("v");
+  await page.locator('#targets-table tbody tr').first().click();
+  await page.keyboard.press("Delete");
+  await expect(page.locator("#targets-table tbody tr")).toHaveCount(5);
+  // The session: the views, two layers switched, a selection, the pair tool.
+  await page.locator('#controls-table tbody tr[data-id="C"]').click(); // selects C and centres both panes on it
+  await setView(page, "strip", -18.5, 77.25, 2);
+  await setView(page, "map", 11.5, 19.75, 3);
+  await page.locator("#show-envelope").check();
+  await page.locator("#show-normals").uncheck();
+  await page.keyboard.press("p");
+  await expect(page.locator("#tool-pair")).toHaveAttribute("aria-pressed", "true");
+  await settled(page);
+  const before = await state(page);
+  await kept(page);
+
+  await page.reload();
+  await page.waitForFunction(() => "unbend" in window);
+  await expect(page.locator("#notice")).toContainText("Reopened your autosaved project");
+  const after = await state(page);
+  expect(after.project).toEqual(before.project);
+  expect(after.strip).toEqual(before.strip);
+  expect(after.map).toEqual(before.map);
+  expect(after.strip).toEqual({ centre: { lat: -18.5, lng: 77.25 }, zoom: 2 });
+  expect(after.map).toEqual({ centre: { lat: 11.5, lng: 19.75 }, zoom: 3 });
+  await expect(page.locator("#model")).toHaveValue("ling1978");
+  await expect(page.locator("#tool-pair")).toHaveAttribute("aria-pressed", "true");
+  await expect(page.locator("#show-envelope")).toBeChecked();
+  await expect(page.locator("#show-normals")).not.toBeChecked();
+  await expect(page.locator("#show-path")).toBeChecked();
+  await expect(page.locator('#controls-table tbody tr[data-id="C"]')).toHaveAttribute("aria-selected", "true");
+  await expect(page.locator('#controls-table tbody tr[data-id="B"]')).toHaveAttribute("aria-selected", "false");
+  await expect(page.locator("#strip-pane .unbend-image-layer canvas").first()).toBeAttached();
+  await expect(page.locator("#strip-pane .unbend-image-status")).toBeHidden();
+  // And the restored page goes on working: undo has nothing from before the reload, new edits are kept.
+  await expect(page.locator("#undo")).toBeDisabled();
+});
+
+test("a session saved for another kind of map keeps the map's own view, and unknown tools and ids are ignored", async ({ page, watched }) => {
+  void watched;
+  await page.goto("/");
+  await expect(page.locator("#targets-table tbody tr")).toHaveCount(5);
+  const fresh = await state(page);
+  // An edit, so there is a project to reopen, then a session that does not fit it.
+  await page.locator("#model").selectOption("ling1978");
+  await kept(page);
+  await page.evaluate(() => new Promise<void>((resolve, reject) => {
+    const req = indexedDB.open("unbend");
+    req.onsuccess = () => {
+      const tx = req.result.transaction("sessions", "readwrite");
+      tx.objectStore("sessions").put({ map: { centre: [70, -150], zoom: 5, kind: "geographic" }, tool: "lasso", selected: ["nope", "A"], layers: { nonsense: true } }, "unbend:project:Ling 1978, Alaska");
+      tx.oncomplete = () => resolve();
+      tx.onerror = () => reject(tx.error);
+    };
+  }));
+  await page.reload();
+  await page.waitForFunction(() => "unbend" in window);
+  await expect(page.locator("#model")).toHaveValue("ling1978");
+  expect((await state(page)).map).toEqual(fresh.map);
+  await expect(page.locator("#tool-select")).toHaveAttribute("aria-pressed", "true");
+  await expect(page.locator('#controls-table tbody tr[data-id="A"]')).toHaveAttribute("aria-selected", "true");
+  await expect(page.locator('#controls-table tbody tr[aria-selected="true"]')).toHaveCount(1);
+});

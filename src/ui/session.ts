@@ -1,0 +1,68 @@
+import type L from "leaflet";
+import type { Project, Session, View } from "../state";
+import { TOOLS, type ToolName } from "./tools";
+
+/** What the session is read from and restored into: the app's panes, tool, selection and layers. */
+export interface SessionParts {
+  readonly strip: L.Map;
+  map(): L.Map;
+  project(): Project;
+  tool(): ToolName;
+  useTool(tool: ToolName): void;
+  selected(): ReadonlySet<string>;
+  select(ids: ReadonlySet<string>): void;
+  layers(): Record<string, boolean>;
+  setLayer(name: string, on: boolean): void;
+}
+
+const viewOf = (m: L.Map): View => {
+  const c = m.getCenter();
+  return { centre: [c.lat, c.lng], zoom: m.getZoom() };
+};
+
+/**
+ * The session as the autosave keeps it: written whenever it changes (a pan or zoom, a tool, the
+ * selection, a layer switched), never twice the same.
+ */
+export class SessionKeeper {
+  private last = "";
+
+  constructor(private readonly parts: SessionParts, private readonly save: (s: Session) => void) {}
+
+  /** Follow a pane's view (the map pane's again each time it is rebuilt). */
+  follow(map: L.Map): void {
+    map.on("moveend", () => this.capture());
+  }
+
+  /** Save the session if it differs from the last one saved. */
+  capture(): void {
+    const p = this.parts;
+    const s: Session = {
+      strip: viewOf(p.strip),
+      map: { ...viewOf(p.map()), kind: p.project().map.kind },
+      tool: p.tool(),
+      selected: [...p.selected()],
+      layers: p.layers(),
+    };
+    const text = JSON.stringify(s);
+    if (text === this.last) return;
+    this.last = text;
+    this.save(s);
+  }
+
+  /**
+   * Put a saved session back: the views (the map's only onto the same kind of map), the layers,
+   * the selection of points the project still has, the tool.
+   */
+  restore(s: Session): void {
+    const p = this.parts, project = p.project();
+    if (s.strip) p.strip.setView(s.strip.centre as [number, number], s.strip.zoom, { animate: false });
+    if (s.map && s.map.kind === project.map.kind) p.map().setView(s.map.centre as [number, number], s.map.zoom, { animate: false });
+    for (const [name, on] of Object.entries(s.layers ?? {})) p.setLayer(name, on);
+    const ids = new Set([...project.controls.map((c) => c.id), ...project.targets.map((t) => t.id)]);
+    const selected = new Set((s.selected ?? []).filter((id) => ids.has(id)));
+    if (selected.size) p.select(selected);
+    if (s.tool && Object.hasOwn(TOOLS, s.tool)) p.useTool(s.tool as ToolName);
+    this.capture();
+  }
+}

@@ -1,0 +1,177 @@
+import { readFileSync } from "node:fs";
+import { IDBFactory } from "fake-indexeddb";
+import { describe, expect, it } from "vitest";
+import { Autosave, autosaveKey, imageKeysOf, moveControl, readSession, writeProject, type Project } from "../../src/state";
+import { readLing1978 } from "../../src/ui/sample";
+
+const project: Project = readLing1978(readFileSync(new URL("../../public/samples/ling1978-table1.csv", import.meta.url), "utf8")).project;
+const KEY = autosaveKey("Ling 1978, Alaska");
+
+/** localStorage in memory; `full` refuses every write as a full browser storage does. */
+class MemoryStorage implements Storage {
+  readonly m = new Map<string, string>();
+  full = false;
+  get length() { return this.m.size; }
+  clear() { this.m.clear(); }
+  getItem(k: string) { return this.m.get(k) ?? null; }
+  key(i: number) { return [...this.m.keys()][i] ?? null; }
+  removeItem(k: string) { this.m.delete(k); }
+  setItem(k: string, v: string) {
+    if (this.full) throw new DOMException("full", "QuotaExceededError");
+    this.m.set(k, v);
+  }
+}
+
+/** A factory whose stores refuse every put, as IndexedDB does when the disk quota is reached. */
+function fullFactory(): IDBFactory {
+  const f = new IDBFactory();
+  const open = f.open.bind(f);
+  f.open = (name: string, version?: number) => {
+    const req = open(name, version);
+    req.addEventListener("success", () => {
+      const db = req.result, tx = db.transaction.bind(db);
+      db.transaction = ((names: string | string[], mode?: IDBTransactionMode) => {
+        const t = tx(names, mode), store = t.objectStore.bind(t);
+        t.objectStore = (n: string) => {
+          const s = store(n);
+          s.put = () => {
+            throw new DOMException("The quota has been exceeded.", "QuotaExceededError");
+          };
+          return s;
+        };
+        return t;
+      }) as typeof db.transaction;
+    });
+    return req;
+  };
+  return f;
+}
+
+const moved = (p: Project, dx: number) => moveControl(p.controls[1]!.id, "map", [p.controls[1]!.map[0] + dx, p.controls[1]!.map[1]])(p);
+
+describe("autosave", () => {
+  it("keeps the latest project and session in IndexedDB and reads them back exactly", async () => {
+    const idb = new IDBFactory(), ls = new MemoryStorage();
+    const a = await Autosave.open(KEY, idb, ls);
+    expect(a.unavailable).toBeUndefined();
+    expect(await a.load()).toEqual({ project: undefined, session: undefined });
+    const outcomes: (Error | undefined)[] = [];
+    a.onOutcome = (e) => outcomes.push(e);
+    // Many saves in a row: each is kept in order, and the last one is what reopens.
+    let p = project;
+    for (let i = 1; i <= 20; i++) a.saveProject((p = moved(p, 0.125 * i)));
+    const session = { strip: { centre: [-12.5, 40] as const, zoom: 2 }, map: { centre: [3, 4] as const, zoom: 1.5, kind: "planar" as const }, tool: "pair", selected: ["B", "T3"], layers: { envelope: true } };
+    a.saveSession(session);
+    await a.flushed();
+    expect(outcomes.length).toBeGreaterThan(0);
+    expect(outcomes.every((e) => e === undefined)).toBe(true);
+    // A new page: only IndexedDB (localStorage cleared) still gives the last project.
+    ls.clear();
+    const b = await (await Autosave.open(KEY, idb, ls)).load();
+    expect(b.project).toEqual(p);
+    expect(b.project).not.toEqual(project);
+    expect(b.session).toEqual(session);
+  });
+
+  it("a tab closed before IndexedDB's write finished loses nothing: localStorage's newer copy wins", async () => {
+    const idb = new IDBFactory(), ls = new MemoryStorage();
+    const a = await Autosave.open(KEY, idb, ls);
+    a.saveProject(moved(project, 1));
+    await a.flushed();
+    const last = moved(project, 2);
+    a.saveProject(last); // no flush: as if the page went away now
+    const b = await (await Autosave.open(KEY, idb, ls)).load();
+    expect(b.project).toEqual(last);
+  });
+
+  it("an older copy in localStorage (an earlier version's autosave, no stamp) does not win over IndexedDB", async () => {
+    const idb = new IDBFactory(), ls = new MemoryStorage();
+    const a = await Autosave.open(KEY, idb, ls);
+    const newer = moved(project, 3);
+    a.saveProject(newer);
+    await a.flushed();
+    ls.m.set(KEY, writeProject(project));
+    ls.m.delete(`${KEY}:stamp`);
+    expect((await (await Autosave.open(KEY, idb, ls)).load()).project).toEqual(newer);
+    // And with IndexedDB empty, that old copy is read (upgrading from localStorage-only saves).
+    expect((await (await Autosave.open(KEY, new IDBFactory(), ls)).load()).project).toEqual(project);
+  });
+
+  it("says when neither copy could be kept, and recovers once storage takes writes again", async () => {
+    const ls = new MemoryStorage();
+    ls.full = true;
+    const a = await Autosave.open(KEY, fullFactory(), ls);
+    const outcomes: (Error | undefined)[] = [];
+    a.onOutcome = (e) => outcomes.push(e);
+    a.saveProject(moved(project, 1));
+    await a.flushed();
+    expect(outcomes.at(-1)?.name).toBe("QuotaExceededError");
+    // IndexedDB full but localStorage taking it: kept, so no warning.
+    ls.full = false;
+    a.saveProject(moved(project, 2));
+    await a.flushed();
+    expect(outcomes.at(-1)).toBeUndefined();
+  });
+
+  it("without IndexedDB keeps the project in localStorage and says why images are not kept", async () => {
+    const ls = new MemoryStorage();
+    const a = await Autosave.open(KEY, undefined, ls);
+    expect(a.unavailable).toMatch(/no IndexedDB/);
+    const outcomes: (Error | undefined)[] = [];
+    a.onOutcome = (e) => outcomes.push(e);
+    a.saveProject(moved(project, 1));
+    expect(outcomes).toEqual([undefined]);
+    expect((await (await Autosave.open(KEY, undefined, ls)).load()).project).toEqual(moved(project, 1));
+    expect(await a.keepImage("img-1", new Blob(["x"]))).toBeInstanceOf(Error);
+    ls.full = true;
+    a.saveProject(moved(project, 2));
+    expect(outcomes.at(-1)?.name).toBe("QuotaExceededError");
+  });
+
+  it("a saved project that cannot be used comes back as an Error; a malformed session as none", async () => {
+    const idb = new IDBFactory(), ls = new MemoryStorage();
+    ls.m.set(KEY, '{"version":1,"project":{"model":"flightpath"}}');
+    const a = await Autosave.open(KEY, idb, ls);
+    a.saveSession({ tool: "pair" });
+    await a.flushed();
+    const r = await a.load();
+    expect(r.project).toBeInstanceOf(Error);
+    expect(r.session).toEqual({ tool: "pair" });
+    expect(readSession({ strip: { centre: [1, "2"], zoom: 1 } })).toBeUndefined();
+    expect(readSession({ map: { centre: [1, 2], zoom: 1, kind: "globe" } })).toBeUndefined();
+    expect(readSession({ selected: "B" })).toBeUndefined();
+    expect(readSession(null)).toBeUndefined();
+    expect(readSession({ strip: { centre: [1, 2], zoom: Infinity } })).toBeUndefined();
+  });
+
+  it("keeps images by key, per sample, and forgets only this sample's images the project no longer names", async () => {
+    const idb = new IDBFactory();
+    const a = await Autosave.open(KEY, idb, undefined), other = await Autosave.open(autosaveKey("Synthetic Chukchi strip"), idb, undefined);
+    const bytes = new Uint8Array([137, 80, 78, 71, 1, 2, 3]);
+    expect(await a.keepImage("img-a", new Blob([bytes], { type: "image/png" }))).toBeUndefined();
+    expect(await a.keepImage("img-old", new Blob(["old"]))).toBeUndefined();
+    expect(await other.keepImage("img-old", new Blob(["theirs"]))).toBeUndefined();
+    const back = await a.image("img-a");
+    expect(back).toBeInstanceOf(Blob);
+    expect(new Uint8Array(await back!.arrayBuffer())).toEqual(bytes);
+    expect(back!.type).toBe("image/png");
+    expect(await a.image("img-missing")).toBeUndefined();
+
+    const p: Project = { ...project, strip: { ...project.strip, image: { name: "a.png", width: 4, height: 2, key: "img-a" } } };
+    expect(imageKeysOf(p)).toEqual(new Set(["img-a"]));
+    expect(await a.forgetImagesBut(imageKeysOf(p))).toBe(1);
+    expect(await a.image("img-old")).toBeUndefined();
+    expect(await a.image("img-a")).toBeInstanceOf(Blob);
+    expect(await (await other.image("img-old"))?.text()).toBe("theirs");
+  });
+
+  it("names the images a project holds: strip, planar map image, geographic raster; not bundled ones", () => {
+    const strip = { name: "s.png", width: 1, height: 1, key: "img-s" };
+    expect(imageKeysOf(project)).toEqual(new Set());
+    expect(imageKeysOf({ ...project, strip: { ...project.strip, image: { name: "x", width: 1, height: 1, src: "samples/x.png" } } })).toEqual(new Set());
+    const planar = { ...project, strip: { ...project.strip, image: strip }, map: { kind: "planar" as const, kmPerUnit: 1, units: "km", image: { name: "m", width: 1, height: 1, key: "img-m", world: [1, 0, 0, -1, 0, 0] as const } } };
+    expect(imageKeysOf(planar)).toEqual(new Set(["img-s", "img-m"]));
+    const geo: Project = { ...project, map: { kind: "geographic", crs: "", tiles: { url: "", attribution: "" }, raster: { name: "r", width: 1, height: 1, key: "img-r", bounds: [0, 0, 1, 1] } } };
+    expect(imageKeysOf(geo)).toEqual(new Set(["img-r"]));
+  });
+});

@@ -8,8 +8,10 @@ import { parseNumber } from "./table";
  */
 
 export const NUMERIC_FIELDS = ["col", "row", "S", "t", "X", "Y", "lon", "lat"] as const;
+/** A target's true map position (planar X, Y or lon, lat), where it is known: a row may leave them empty. */
+export const TRUTH_FIELDS = ["trueX", "trueY", "trueLon", "trueLat"] as const;
 export const TEXT_FIELDS = ["id", "label", "time"] as const;
-export type NumericField = (typeof NUMERIC_FIELDS)[number];
+export type NumericField = (typeof NUMERIC_FIELDS)[number] | (typeof TRUTH_FIELDS)[number];
 export type Field = (typeof TEXT_FIELDS)[number] | NumericField | "enabled";
 
 /** Which column (by its header name) holds each field. */
@@ -29,8 +31,12 @@ const SYNONYMS: Readonly<Record<Field, readonly string[]>> = {
   lon: ["lon", "longitude", "long", "lng", "lon_deg"],
   lat: ["lat", "latitude", "lat_deg"],
   enabled: ["enabled", "enable", "use", "active"],
+  trueX: ["true_X", "truth_X", "X_true", "true X", "trueX"],
+  trueY: ["true_Y", "truth_Y", "Y_true", "true Y", "trueY"],
+  trueLon: ["true_lon", "truth_lon", "lon_true", "true lon", "trueLon"],
+  trueLat: ["true_lat", "truth_lat", "lat_true", "true lat", "trueLat"],
 };
-const ORDER: readonly Field[] = ["id", "label", "time", "col", "row", "S", "t", "X", "Y", "lon", "lat", "enabled"];
+const ORDER: readonly Field[] = ["id", "label", "time", "trueX", "trueY", "trueLon", "trueLat", "col", "row", "S", "t", "X", "Y", "lon", "lat", "enabled"];
 
 /**
  * A guess at the mapping from a header, and which of `required` it could not find. A column is
@@ -105,6 +111,10 @@ export function readMapped(table: CsvTable, mapping: ColumnMapping, required: re
     for (const f of NUMERIC_FIELDS) {
       const c = index[f];
       if (c !== undefined) values[f] = parseNumber(r.fields[c]!, table.header[c]!, file, r.line);
+    }
+    for (const f of TRUTH_FIELDS) {
+      const c = index[f];
+      if (c !== undefined && r.fields[c]!.trim() !== "") values[f] = parseNumber(r.fields[c]!, table.header[c]!, file, r.line);
     }
     let enabled = true;
     const e = get("enabled")?.toLowerCase();

@@ -11,6 +11,11 @@ export interface TargetsCsvOptions {
   readonly errors?: readonly number[];
   /** The error column's name; "error" by default. */
   readonly errorName?: string;
+  /**
+   * Targets' true map positions where known (in target order; undefined: not known, written
+   * empty), as two last columns with these names (true_X, true_Y or true_lon, true_lat).
+   */
+  readonly truth?: { readonly names: readonly [string, string]; readonly values: readonly (readonly [number, number] | undefined)[] };
 }
 
 /** JavaScript's shortest round-trip form; "" for a number that is not there. */
@@ -18,21 +23,25 @@ const num = (x: number | undefined): string => (x === undefined ? "" : String(x)
 
 /**
  * The targets as CSV: id, label, time, col, row, S, t, X, Y, [lon, lat,] model, extrapolated,
- * [error]. Full precision, '.' decimals, a header, RFC 4180 quoting where a field needs it, LF.
+ * [error,] [true position]. Full precision, '.' decimals, a header, RFC 4180 quoting where a field needs it, LF.
  *
  * @example writeTargetsCsv(records, { model: "flightpath", geographic: false })
  */
 export function writeTargetsCsv(records: readonly TargetRecord[], options: TargetsCsvOptions): string {
-  const { errors } = options;
+  const { errors, truth } = options;
   if (errors !== undefined && errors.length !== records.length) {
     throw new RangeError(`${errors.length} error estimates for ${records.length} targets`);
   }
-  const header = ["id", "label", "time", "col", "row", "S", "t", "X", "Y", ...(options.geographic ? ["lon", "lat"] : []), "model", "extrapolated", ...(errors ? [options.errorName ?? "error"] : [])];
+  if (truth !== undefined && truth.values.length !== records.length) {
+    throw new RangeError(`${truth.values.length} true positions for ${records.length} targets`);
+  }
+  const header = ["id", "label", "time", "col", "row", "S", "t", "X", "Y", ...(options.geographic ? ["lon", "lat"] : []), "model", "extrapolated", ...(errors ? [options.errorName ?? "error"] : []), ...(truth ? truth.names : [])];
   const rows = records.map((r, i) => [
     r.id, r.label ?? "", r.time ?? "", num(r.col), num(r.row), num(r.S), num(r.t), num(r.X), num(r.Y),
     ...(options.geographic ? [num(r.lon), num(r.lat)] : []),
     options.model, r.extrapolated ? "true" : "false",
     ...(errors ? [Number.isFinite(errors[i]) ? num(errors[i]) : ""] : []),
+    ...(truth ? [num(truth.values[i]?.[0]), num(truth.values[i]?.[1])] : []),
   ]);
   return formatCsv(header, rows);
 }

@@ -164,6 +164,7 @@ export class App {
       say: (text, problem) => this.say(text, problem),
       beforePick: () => this.tools.use("select"),
       keeper: kept?.autosave.unavailable === undefined ? kept?.autosave : undefined,
+      dropData: (files) => void files.reduce((done, f) => done.then(() => this.data.dropped(f)), Promise.resolve()),
     }, this.strip.map, this.mapPane.map);
     stripBox.after(this.images.stripBar);
     mapBox.after(this.images.mapBar);

@@ -5,8 +5,8 @@ import { el } from "./dom";
 import { download } from "./download";
 import { controlsPoints, exportNames, geoJsonProblem, projectFile, targetsCsv, targetsGeoJson } from "./exports";
 import type { Solution } from "./fitting";
-import { chooseColumns } from "./import-dialog";
-import { addControls, controlsFromPoints, controlsFromRows, replaceProject, requiredFields, targetsFromRows } from "./imports";
+import { askWhatCsvHolds, chooseColumns } from "./import-dialog";
+import { addControls, addTargets, controlsFromPoints, controlsFromRows, joinTargets, replaceProject, requiredFields, targetsFromRows } from "./imports";
 
 /** What the Data menu asks of the app. */
 export interface DataHost {
@@ -60,7 +60,9 @@ export class DataMenu {
       el("ul", {},
         el("li", {}, this.fileButton("import-project", "Open a project file…", ".json,application/json", (f) => this.importProject(f))),
         el("li", {}, this.fileButton("import-controls", "Add controls (.points or CSV)…", ".points,.csv,.txt,.tsv,text/csv", (f) => this.importControls(f))),
-        el("li", {}, this.fileButton("import-targets", "Replace the targets (CSV)…", ".csv,.txt,.tsv,text/csv", (f) => this.importTargets(f)))));
+        el("li", {}, this.fileButton("import-targets-add", "Add targets (CSV)…", ".csv,.txt,.tsv,text/csv", (f) => this.importTargets(f, "add"))),
+        el("li", {}, this.fileButton("import-targets", "Replace the targets (CSV)…", ".csv,.txt,.tsv,text/csv", (f) => this.importTargets(f, "replace")))),
+      el("p", { class: "unbend-hint" }, "Or drop a file anywhere on the page: a project file opens, a .points file adds controls, a CSV asks what it holds."));
     this.element = el("details", { class: "unbend-data", id: "data-menu" }, el("summary", {}, "Data"), menu);
     this.element.addEventListener("toggle", () => this.render(host.project()));
     // Esc closes the open menu (and goes no further: the tools' Esc is for the panes).
@@ -193,13 +195,40 @@ export class DataMenu {
     this.host.say(`Added ${n} control${n === 1 ? "" : "s"} from ${file.name} (${got.controls.map((c) => c.id).join(", ")}); Ctrl+Z takes them out.${renamed}`);
   }
 
-  private async importTargets(file: File): Promise<void> {
+  /** Targets from a CSV, added to the project's (taken ids renamed) or in place of them. */
+  private async importTargets(file: File, mode: "add" | "replace"): Promise<void> {
     const table = parseCsv(await file.text(), file.name);
     const rows = await this.mapped(table, requiredFields("targets", this.host.project()));
     if (!rows) return;
-    const targets = targetsFromRows(rows, file.name);
-    this.host.run(`targets from ${file.name}`, setTargets(targets));
-    this.host.say(`Read ${targets.length} targets from ${file.name} in place of the previous ones; Ctrl+Z puts those back.`);
+    const p = this.host.project(), read = targetsFromRows(p, rows, file.name);
+    const truths = read.filter((t) => t.truth).length;
+    const withTruth = truths ? `, ${truths} with a true position` : "";
+    if (mode === "replace") {
+      this.host.run(`targets from ${file.name}`, setTargets(read));
+      this.host.say(`Read ${read.length} targets from ${file.name}${withTruth} in place of the previous ones; Ctrl+Z puts those back.`);
+      return;
+    }
+    const { targets, renamed } = joinTargets(p, read);
+    this.host.run(`add ${targets.length} targets from ${file.name}`, addTargets(targets));
+    const names = renamed.length ? ` Renamed, as the ids were taken: ${renamed.map(([a, b]) => `${a} to ${b}`).join(", ")}.` : "";
+    this.host.say(`Added ${targets.length} target${targets.length === 1 ? "" : "s"} from ${file.name}${withTruth}; Ctrl+Z takes them out.${names}`);
+  }
+
+  /**
+   * A data file dropped on the page: a project file opens, a `.points` file adds controls, a CSV
+   * asks whether it holds controls or targets. Anything else is refused by name.
+   */
+  async dropped(file: File): Promise<void> {
+    if (/\.json$/i.test(file.name)) return this.read(file, (f) => this.importProject(f));
+    if (/\.points$/i.test(file.name)) return this.read(file, (f) => this.importControls(f));
+    if (!/\.(csv|tsv|txt)$/i.test(file.name)) {
+      this.host.say(`${file.name}: not a file unbend reads here (a project .json, a .points file, a CSV; images go on the strip or the map); nothing changed.`, true);
+      return;
+    }
+    const what = await askWhatCsvHolds(file.name);
+    if (what === undefined) this.host.say(`Cancelled: nothing read from ${file.name}.`);
+    else if (what === "controls") await this.read(file, (f) => this.importControls(f));
+    else await this.read(file, (f) => this.importTargets(f, what === "add targets" ? "add" : "replace"));
   }
 
   /** The table's rows through a guessed mapping, asking for the columns it could not guess; undefined when cancelled. */

@@ -38,7 +38,12 @@ export function targetRecords(solution: Solution): TargetRecord[] {
 export function targetsCsv(solution: Solution): string {
   const km = solution.derived.map.kmPerUnit;
   const errors = Array.from(errorEstimates(solution), (e) => e * km);
-  return writeTargetsCsv(targetRecords(solution), { model: solution.project.model, geographic: isGeographic(solution.project), errors, errorName: ERROR_COLUMN });
+  const { project } = solution, geographic = isGeographic(project);
+  // True positions, where the project has any, as the import reads them back.
+  const truth = project.targets.some((t) => t.truth)
+    ? { names: geographic ? ["true_lon", "true_lat"] as const : ["true_X", "true_Y"] as const, values: project.targets.map((t) => t.truth) }
+    : undefined;
+  return writeTargetsCsv(targetRecords(solution), { model: project.model, geographic, errors, errorName: ERROR_COLUMN, ...(truth ? { truth } : {}) });
 }
 
 /** Why a project's targets cannot be GeoJSON (a planar map), or undefined when they can. */

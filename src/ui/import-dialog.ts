@@ -85,3 +85,55 @@ export function chooseColumns(file: string, header: readonly string[], required:
     (selects.find((s) => s.select.value === "")?.select ?? ok).focus();
   });
 }
+
+/** What a dropped CSV can be read as. */
+export type CsvUse = "controls" | "add targets" | "replace targets";
+
+/**
+ * Ask what a CSV dropped on the page holds: a modal `<dialog>` with three choices (controls
+ * added; targets added; targets in place of the project's). Resolves to the choice, undefined on
+ * Cancel or Esc. The file name reaches the page as text only.
+ */
+export function askWhatCsvHolds(file: string): Promise<CsvUse | undefined> {
+  const choices: readonly [CsvUse, string][] = [
+    ["controls", "control pairs (pixel and map position each), added to the project's"],
+    ["add targets", "targets (pixels), added to the project's"],
+    ["replace targets", "targets (pixels), in place of the project's"],
+  ];
+  const radios = choices.map(([value, text], i) => {
+    const input = el("input", { type: "radio", name: "csv-use", id: `csv-use-${value.replace(" ", "-")}`, value });
+    input.checked = i === 0;
+    return el("p", {}, input, " ", el("label", { for: input.id }, text));
+  });
+  const ok = el("button", { type: "submit", id: "csv-use-ok" }, "Read the file");
+  const cancel = el("button", { type: "button", id: "csv-use-cancel" }, "Cancel");
+  const form = el("form", { method: "dialog" },
+    el("h2", { id: "csv-use-title" }, "What does this file hold?"),
+    el("p", {}, `${file} is a CSV. Read it as:`),
+    ...radios,
+    el("p", {}, ok, " ", cancel));
+  const dialog = el("dialog", { id: "csv-use", "aria-labelledby": "csv-use-title" }, form);
+  document.body.append(dialog);
+  return new Promise((resolve) => {
+    const finish = (use: CsvUse | undefined) => {
+      dialog.close();
+      dialog.remove();
+      resolve(use);
+    };
+    dialog.addEventListener("keydown", (e) => {
+      if (e.key !== "Escape") e.stopPropagation();
+    });
+    dialog.addEventListener("cancel", (e) => {
+      e.preventDefault();
+      finish(undefined);
+    });
+    cancel.addEventListener("click", () => finish(undefined));
+    form.addEventListener("submit", (e) => {
+      e.preventDefault();
+      const chosen = form.querySelector<HTMLInputElement>("input[name=csv-use]:checked");
+      finish((chosen?.value as CsvUse | undefined) ?? undefined);
+    });
+    dialog.showModal();
+    ok.focus();
+  });
+}

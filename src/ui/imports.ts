@@ -79,16 +79,54 @@ export function controlsFromRows(project: Project, rows: readonly MappedRow[], f
   };
 }
 
-/** Targets from a CSV read through a mapping: id, pixel, and label and time where mapped. */
-export function targetsFromRows(rows: readonly MappedRow[], file: string): Target[] {
+/**
+ * Targets from a CSV read through a mapping: id, pixel, and label, time and true position
+ * (true_X, true_Y on a planar map; true_lon, true_lat on a geographic one) where mapped. A
+ * row may leave its true position empty, but not half of it.
+ */
+export function targetsFromRows(project: Project, rows: readonly MappedRow[], file: string): Target[] {
   if (rows.length === 0) throw new InputError(file, 1, "no targets in the file");
-  return rows.map((r) => ({
-    id: r.id!,
-    ...(r.label !== undefined ? { label: r.label } : {}),
-    ...(r.time !== undefined ? { time: r.time } : {}),
-    strip: [r.values.col!, r.values.row!] as const,
-  }));
+  const geo = project.map.kind === "geographic";
+  const [fx, fy] = geo ? ["trueLon", "trueLat"] as const : ["trueX", "trueY"] as const;
+  return rows.map((r) => {
+    const x = r.values[fx], y = r.values[fy];
+    if ((x === undefined) !== (y === undefined)) {
+      throw new InputError(file, r.line, `a true position needs both ${geo ? "true_lon and true_lat" : "true_X and true_Y"}; this row has only ${x === undefined ? fy : fx}`);
+    }
+    if (geo && x !== undefined) checkLonLat(file, r.line, x, y!);
+    return {
+      id: r.id!,
+      ...(r.label !== undefined ? { label: r.label } : {}),
+      ...(r.time !== undefined ? { time: r.time } : {}),
+      strip: [r.values.col!, r.values.row!] as const,
+      ...(x !== undefined ? { truth: [x, y!] as const } : {}),
+    };
+  });
 }
+
+/**
+ * Targets joining those the project has: an id that is taken (by a target or a control) becomes
+ * `<id>_1`, `<id>_2`, ...; with the renames made.
+ */
+export function joinTargets(project: Project, targets: readonly Target[]): { targets: Target[]; renamed: (readonly [string, string])[] } {
+  const taken = new Set([...project.targets.map((t) => t.id), ...project.controls.map((c) => c.id)]);
+  const renamed: (readonly [string, string])[] = [];
+  const out = targets.map((t) => {
+    if (!taken.has(t.id)) {
+      taken.add(t.id);
+      return t;
+    }
+    const id = nextId(taken, `${t.id}_`);
+    taken.add(id);
+    renamed.push([t.id, id]);
+    return { ...t, id };
+  });
+  return { targets: out, renamed };
+}
+
+/** Add several targets in one step (ids already made unique by joinTargets). */
+export const addTargets = (targets: readonly Target[]): Command => (p) =>
+  targets.length === 0 ? p : { ...p, targets: [...p.targets, ...targets] };
 
 /** Add several controls in one step (ids already made unique by the readers above). */
 export const addControls = (controls: readonly ControlPair[]): Command => (p) =>

@@ -19,7 +19,12 @@ export interface ImageHost {
   beforePick(): void;
   /** Keeps opened image files across reloads (the autosave); none: they must be opened again. */
   readonly keeper?: ImageKeeper | undefined;
+  /** Files dropped that are data, not images (a project, .points, CSV), or dropped off the panes. */
+  dropData(files: File[]): void;
 }
+
+/** Files a drop hands to the Data menu rather than to a pane's image. */
+const isDataFile = (f: File) => /\.(json|points|csv|tsv|txt)$/i.test(f.name);
 
 /** The strip pane: lng = col, lat = -row. */
 const STRIP_PLACE: Affine = [1, 0, 0, 0, -1, 0];
@@ -85,12 +90,17 @@ export class ImageUi {
     this.mapBar = el("div", {},
       el("div", { class: "unbend-setup unbend-image-bar" }, this.fileButton("open-map-image", "open map image…", `${ACCEPT_IMAGES},.tfw,.tifw,.jgw,.pgw,.wld`, (fs) => void this.openMap(fs)), el("span", { class: "unbend-hint" }, "or drop an image (and its world file) on the map")),
       this.placement.element);
-    // A file dropped beside the panes would make the browser leave the app to show it.
-    for (const type of ["dragover", "drop"] as const) {
-      window.addEventListener(type, (e) => {
-        if (e.dataTransfer?.types.includes("Files")) e.preventDefault();
-      });
-    }
+    // A file dropped beside the panes would make the browser leave the app to show it: the
+    // Data menu takes it instead (and says what it cannot read).
+    window.addEventListener("dragover", (e) => {
+      if (e.dataTransfer?.types.includes("Files")) e.preventDefault();
+    });
+    window.addEventListener("drop", (e) => {
+      if (!e.dataTransfer?.types.includes("Files")) return;
+      e.preventDefault();
+      const files = [...e.dataTransfer.files];
+      if (files.length) host.dropData(files);
+    });
     this.dropTarget(stripMap.getContainer(), (fs) => void this.openStrip(fs));
   }
 
@@ -153,8 +163,11 @@ export class ImageUi {
       box.classList.remove("unbend-drop");
       if (!has(e)) return;
       e.preventDefault();
+      e.stopPropagation(); // the page's own drop (data files) is for drops off the panes
       const files = [...(e.dataTransfer?.files ?? [])];
-      if (files.length) open(files);
+      const data = files.filter(isDataFile), images = files.filter((f) => !isDataFile(f));
+      if (data.length) this.host.dropData(data);
+      if (images.length) open(images);
     });
   }
 

@@ -4,7 +4,7 @@ import { InputError, PLANAR_GEOJSON, guessMapping, parseCsv, readMapped, readPoi
 import { History, readProject, type Project } from "../../src/state";
 import { controlsPoints, ERROR_COLUMN, exportNames, fileStem, projectFile, targetRecords, targetsCsv, targetsGeoJson } from "../../src/ui/exports";
 import { solve, type Solution } from "../../src/ui/fitting";
-import { addControls, controlsFromPoints, isWgs84LonLat, controlsFromRows, replaceProject, requiredFields, targetsFromRows } from "../../src/ui/imports";
+import { addControls, addTargets, controlsFromPoints, isWgs84LonLat, controlsFromRows, joinTargets, replaceProject, requiredFields, targetsFromRows } from "../../src/ui/imports";
 import { readLing1978, readSampleProject } from "../../src/ui/sample";
 import { errorEstimates } from "../../src/ui/tables";
 
@@ -41,7 +41,7 @@ describe("exports", () => {
 
   it("targets CSV: the fit's numbers in full precision and the table's error estimate in km", () => {
     const t = parseCsv(targetsCsv(s), "t.csv");
-    expect(t.header.at(-1)).toBe(ERROR_COLUMN);
+    expect(t.header.at(-3)).toBe(ERROR_COLUMN); // then the true position, as the sample has one
     const records = targetRecords(s), errors = errorEstimates(s);
     expect(t.rows).toHaveLength(5);
     t.rows.forEach((r, i) => {
@@ -106,8 +106,51 @@ describe("imports", () => {
     expect(got.controls.map((c) => c.id)).toEqual(["A_1", "Z"]);
     expect(got.renamed).toEqual([["A", "A_1"]]);
     const t = parseCsv("name,pixel_x,pixel_y,label\nq1,1,2,<b>x</b>\n", "t.csv");
-    const targets = targetsFromRows(readMapped(t, guessMapping(t.header, ["id", "col", "row"]).mapping, ["id", "col", "row"]), "t.csv");
+    const targets = targetsFromRows(ling, readMapped(t, guessMapping(t.header, ["id", "col", "row"]).mapping, ["id", "col", "row"]), "t.csv");
     expect(targets).toEqual([{ id: "q1", label: "<b>x</b>", strip: [1, 2] }]);
+  });
+
+  it("targets' true positions come in where a CSV has them (planar true_X/Y, geographic true_lon/lat), half of one is refused", () => {
+    const read = (p: Project, text: string) => {
+      const t = parseCsv(text, "t.csv");
+      return targetsFromRows(p, readMapped(t, guessMapping(t.header, ["id", "col", "row"]).mapping, ["id", "col", "row"]), "t.csv");
+    };
+    // X, Y (a model's projections, as an export has them) are not truth; true_X, true_Y are.
+    expect(read(ling, "id,col,row,X,Y,true_X,true_Y\nq1,1,2,9,9,0.1,-0.2\nq2,3,4,9,9,,\n")).toEqual([
+      { id: "q1", strip: [1, 2], truth: [0.1, -0.2] },
+      { id: "q2", strip: [3, 4] },
+    ]);
+    expect(() => read(ling, "id,col,row,true_X,true_Y\nq1,1,2,0.1,\n")).toThrow(/t.csv:2: a true position needs both true_X and true_Y; this row has only trueX/);
+    expect(() => read(ling, "id,col,row,true_X,true_Y\nq1,1,2,abc,1\n")).toThrow(/t.csv:2: .*true_X/);
+    expect(read(geographic, "id,col,row,true_lon,true_lat\nq1,1,2,-150.5,65.25\n")).toEqual([{ id: "q1", strip: [1, 2], truth: [-150.5, 65.25] }]);
+    expect(() => read(geographic, "id,col,row,true_lon,true_lat\nq1,1,2,65.25,-150.5\n")).toThrow(/t.csv:2: -150.5 is not a latitude/);
+    // A planar map does not take lon/lat truth columns as its X, Y.
+    expect(read(ling, "id,col,row,true_lon,true_lat\nq1,1,2,-150.5,65.25\n")).toEqual([{ id: "q1", strip: [1, 2] }]);
+  });
+
+  it("added targets keep their ids where free, and taken ones (a target's or a control's) are renamed", () => {
+    const { targets, renamed } = joinTargets(ling, [
+      { id: "2", strip: [1, 1] }, { id: "new", strip: [2, 2] }, { id: "A", strip: [3, 3] }, { id: "2_1", strip: [4, 4] },
+    ]);
+    expect(targets.map((t) => t.id)).toEqual(["2_1", "new", "A_1", "2_1_1"]);
+    expect(renamed).toEqual([["2", "2_1"], ["A", "A_1"], ["2_1", "2_1_1"]]);
+    const after = addTargets(targets)(ling);
+    expect(after.targets.map((t) => t.id)).toEqual([...ling.targets.map((t) => t.id), "2_1", "new", "A_1", "2_1_1"]);
+    expect(new Set(after.targets.map((t) => t.id)).size).toBe(after.targets.length);
+    expect(addTargets([])(ling)).toBe(ling);
+  });
+
+  it("the targets CSV carries the true positions, and reading it back gives them to full precision", () => {
+    const s = solved(ling);
+    const text = targetsCsv(s);
+    const table = parseCsv(text, "out.csv");
+    expect(table.header.slice(-2)).toEqual(["true_X", "true_Y"]);
+    const back = targetsFromRows(ling, readMapped(table, guessMapping(table.header, ["id", "col", "row"]).mapping, ["id", "col", "row"]), "out.csv");
+    expect(back.map((t) => t.truth)).toEqual(ling.targets.map((t) => t.truth));
+    expect(back.map((t) => t.strip)).toEqual(ling.targets.map((t) => t.strip));
+    // No truth anywhere: no truth columns.
+    const none = { ...ling, targets: ling.targets.map(({ truth: _t, ...t }) => t) };
+    expect(parseCsv(targetsCsv(solved(none)), "f").header).not.toContain("true_X");
   });
 
   it("a project file replaces the project as one step", () => {

@@ -48,7 +48,8 @@ test("targets CSV: the table's numbers to the shown precision, and the error est
   expect(name).toMatch(/^[A-Za-z0-9._-]+-targets\.csv$/);
   const csv = parseCsv(text, name);
   const col = (n: string) => csv.header.indexOf(n);
-  expect(csv.header).toEqual(["id", "label", "time", "col", "row", "S", "t", "X", "Y", "model", "extrapolated", "error_km"]);
+  // The Ling sample's test points have their measured (true) positions: the last two columns.
+  expect(csv.header).toEqual(["id", "label", "time", "col", "row", "S", "t", "X", "Y", "model", "extrapolated", "error_km", "true_X", "true_Y"]);
   const rows = await targetRows(page);
   expect(csv.rows).toHaveLength(rows.length);
   csv.rows.forEach((r, i) => {

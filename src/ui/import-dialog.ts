@@ -47,9 +47,13 @@ export function chooseColumns(file: string, header: readonly string[], required:
       dialog.remove();
       resolve(mapping);
     };
-    // The page's own keys (tools, Delete) stay out of the dialog.
+    // The page's own keys (tools, Delete, Esc's cancel) stay out of the dialog; Esc cancels it.
     dialog.addEventListener("keydown", (e) => {
-      if (e.key !== "Escape") e.stopPropagation();
+      e.stopPropagation();
+      if (e.key === "Escape") {
+        e.preventDefault();
+        finish(undefined);
+      }
     });
     dialog.addEventListener("cancel", (e) => {
       e.preventDefault();
@@ -120,8 +124,13 @@ export function askWhatCsvHolds(file: string): Promise<CsvUse | undefined> {
       dialog.remove();
       resolve(use);
     };
+    // The page's own keys (tools, Delete, Esc's cancel) stay out of the dialog; Esc cancels it.
     dialog.addEventListener("keydown", (e) => {
-      if (e.key !== "Escape") e.stopPropagation();
+      e.stopPropagation();
+      if (e.key === "Escape") {
+        e.preventDefault();
+        finish(undefined);
+      }
     });
     dialog.addEventListener("cancel", (e) => {
       e.preventDefault();

@@ -1,0 +1,100 @@
+import type { Page } from "@playwright/test";
+import type { Project } from "../src/state";
+import { expect, settled, test } from "./fixtures";
+
+const XSS_IMG = "<img src=x onerror=window.__xss=1>";
+
+const current = (page: Page) => page.evaluate(() => (window as unknown as { unbend: { history: { current: Project } } }).unbend.history.current);
+const status = (page: Page) => page.locator("#tool-status");
+
+/** Drop text files on an element (by id; the page's body when none), as a person drags them from the desktop. */
+async function dropFiles(page: Page, files: { name: string; text: string; type?: string }[], on?: string): Promise<void> {
+  await page.evaluate(({ files, on }) => {
+    const dt = new DataTransfer();
+    for (const f of files) dt.items.add(new File([f.text], f.name, { type: f.type ?? "text/plain" }));
+    const target = on ? document.getElementById(on)! : document.body;
+    for (const type of ["dragover", "drop"]) target.dispatchEvent(new DragEvent(type, { dataTransfer: dt, bubbles: true, cancelable: true }));
+  }, { files, on });
+}
+
+test.beforeEach(async ({ page }) => {
+  await page.goto("/");
+  await expect(page.locator("#targets-table tbody tr")).toHaveCount(5);
+  await settled(page);
+});
+
+test("a project file dropped on the page opens as one undoable step", async ({ page, watched }) => {
+  void watched;
+  const p = await current(page);
+  const next = { ...p, name: "dropped", model: "ling1978", controls: p.controls.slice(0, 4) };
+  await dropFiles(page, [{ name: "other.unbend.json", text: JSON.stringify({ format: "unbend-project", version: 1, project: next }), type: "application/json" }]);
+  await expect(status(page)).toContainText("Opened other.unbend.json (4 controls, 5 targets)");
+  await expect(page.locator("#controls-table tbody tr")).toHaveCount(4);
+  await expect(page.locator("#model")).toHaveValue("ling1978");
+  await page.keyboard.press("Control+z");
+  expect(await current(page)).toEqual(p);
+});
+
+test("a .points file dropped on the map pane adds controls rather than opening as an image", async ({ page, watched }) => {
+  void watched;
+  await dropFiles(page, [{ name: "gcps.points", text: "mapX,mapY,sourceX,sourceY,enable\n21,0.7,14,-0.5,1\n33,0.3,24,-0.1,1\n" }], "map-pane");
+  await expect(status(page)).toContainText("Added 2 controls from gcps.points (P1, P2)");
+  await expect(page.locator("#controls-table tbody tr")).toHaveCount(7);
+  await expect(page.locator("#map-pane .unbend-image-status")).toBeHidden();
+});
+
+test("a CSV dropped asks what it holds: targets added with their true positions, ids renamed where taken; Esc cancels", async ({ page, watched }) => {
+  void watched;
+  const before = await current(page);
+  const csv = { name: `${XSS_IMG}.csv`, text: "id,col,row,label,true_X,true_Y\n2,30,-1.5,again,40.5,1.25\nnew,45,2,,,\n", type: "text/csv" };
+  await dropFiles(page, [csv]);
+  const dialog = page.locator("#csv-use");
+  await expect(dialog).toBeVisible();
+  await expect(dialog).toContainText(`${XSS_IMG}.csv is a CSV`);
+  await page.keyboard.press("Escape");
+  await expect(dialog).toHaveCount(0);
+  await expect(status(page)).toContainText("Cancelled: nothing read");
+  expect(await current(page)).toEqual(before);
+
+  await dropFiles(page, [csv]);
+  await page.locator("#csv-use-add-targets").check();
+  await page.locator("#csv-use-ok").click();
+  await expect(status(page)).toContainText("Added 2 targets from");
+  await expect(status(page)).toContainText("1 with a true position");
+  await expect(status(page)).toContainText("Renamed, as the ids were taken: 2 to 2_1");
+  const p = await current(page);
+  expect(p.targets.slice(0, 5)).toEqual(before.targets);
+  expect(p.targets.slice(5)).toEqual([
+    { id: "2_1", label: "again", strip: [30, -1.5], truth: [40.5, 1.25] },
+    { id: "new", strip: [45, 2] },
+  ]);
+  // The true position is used: the new target's error against it is shown.
+  await expect(page.locator('#targets-table tbody tr[data-id="2_1"] td').last()).not.toHaveText("");
+  await page.keyboard.press("Control+z");
+  expect(await current(page)).toEqual(before);
+  expect(await page.evaluate(() => (window as unknown as { __xss?: unknown }).__xss)).toBeUndefined();
+  await expect(page.locator("img[src=x]")).toHaveCount(0);
+});
+
+test("a CSV dropped as targets in place of the project's; a bad one changes nothing and names the line", async ({ page, watched }) => {
+  void watched;
+  const before = await current(page);
+  await dropFiles(page, [{ name: "bad.csv", text: "id,col,row,true_X,true_Y\nq1,1,2,3,\n", type: "text/csv" }]);
+  await page.locator("#csv-use-replace-targets").check();
+  await page.locator("#csv-use-ok").click();
+  await expect(status(page)).toContainText("bad.csv:2: a true position needs both true_X and true_Y");
+  expect(await current(page)).toEqual(before);
+  await dropFiles(page, [{ name: "good.csv", text: "id,col,row\nq1,10,1\nq2,20,-1\n", type: "text/csv" }]);
+  await page.locator("#csv-use-replace-targets").check();
+  await page.locator("#csv-use-ok").click();
+  await expect(status(page)).toContainText("Read 2 targets from good.csv in place of the previous ones");
+  expect((await current(page)).targets.map((t) => t.id)).toEqual(["q1", "q2"]);
+});
+
+test("a file the app does not read, dropped on the page, is refused by name", async ({ page, watched }) => {
+  void watched;
+  const before = await current(page);
+  await dropFiles(page, [{ name: "notes.docx", text: "PK\u0003\u0004" }]);
+  await expect(status(page)).toContainText("notes.docx: not a file unbend reads here");
+  expect(await current(page)).toEqual(before);
+});

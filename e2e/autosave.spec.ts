@@ -97,3 +97,61 @@ test("a session saved for another kind of map keeps the map's own view, and unkn
   await expect(page.locator('#controls-table tbody tr[data-id="A"]')).toHaveAttribute("aria-selected", "true");
   await expect(page.locator('#controls-table tbody tr[aria-selected="true"]')).toHaveCount(1);
 });
+
+test("undo walks back through a mixed sequence of edits (imports and deletions among them), redo forward again", async ({ page, watched }) => {
+  void watched;
+  await page.goto("/");
+  await expect(page.locator("#targets-table tbody tr")).toHaveCount(5);
+  const states = [(await state(page)).project];
+  const step = async (label: string, act: () => Promise<void>) => {
+    await act();
+    await expect.poll(async () => JSON.stringify((await state(page)).project), { message: label }).not.toBe(JSON.stringify(states.at(-1)));
+    states.push((await state(page)).project);
+  };
+  const input = (id: string, name: string, text: string) => page.locator(id).setInputFiles({ name, mimeType: "text/plain", buffer: Buffer.from(text) });
+  await step("model", () => page.locator("#model").selectOption("ling1978"));
+  await step("import controls", async () => {
+    await page.locator("#data-menu summary").click();
+    await input("#import-controls", "more.points", "mapX,mapY,sourceX,sourceY,enable\n21,0.7,14,-0.5,1\n");
+  });
+  await step("disable", () => page.getByLabel("use control B in the fit").uncheck());
+  await step("delete a control", async () => {
+    await page.locator('#controls-table tbody tr[data-id="D"]').click();
+    await page.keyboard.press("Delete");
+  });
+  await step("add targets", () => input("#import-targets-add", "t.csv", "id,col,row\nz1,30,1\nz2,40,-2\n"));
+  await step("delete a target", async () => {
+    await page.locator('#targets-table tbody tr[data-id="z1"]').click();
+    await page.keyboard.press("Delete");
+  });
+  await step("replace the targets", () => input("#import-targets", "r.csv", "id,col,row\nr1,20,0\n"));
+  await step("back to flightpath", () => page.locator("#model").selectOption("flightpath"));
+  expect(states).toHaveLength(9);
+  for (let i = states.length - 2; i >= 0; i--) {
+    await page.locator("#undo").click();
+    await expect.poll(async () => (await state(page)).project).toEqual(states[i]);
+  }
+  await expect(page.locator("#undo")).toBeDisabled();
+  for (let i = 1; i < states.length; i++) {
+    await page.keyboard.press("Control+Shift+z");
+    await expect.poll(async () => (await state(page)).project).toEqual(states[i]);
+  }
+  await expect(page.locator("#redo")).toBeDisabled();
+});
+
+test("a browser without IndexedDB: the notice says images are not kept, and the project is still kept in localStorage", async ({ page, watched }) => {
+  void watched;
+  await page.addInitScript(() => {
+    IDBFactory.prototype.open = () => {
+      throw new DOMException("The operation is insecure.", "SecurityError");
+    };
+  });
+  await page.goto("/");
+  await expect(page.locator("#notice")).toContainText("This browser's IndexedDB cannot be used (The operation is insecure.)");
+  await expect(page.locator("#notice")).toContainText("opened images are not kept across a reload");
+  await page.locator("#model").selectOption("ling1978");
+  await expect(page.locator("#autosave-status")).toBeHidden();
+  await page.reload();
+  await expect(page.locator("#notice")).toContainText("Reopened your autosaved project");
+  await expect(page.locator("#model")).toHaveValue("ling1978");
+});

@@ -103,7 +103,7 @@ test("undo walks back through a mixed sequence of edits (imports and deletions a
   await page.goto("/");
   await expect(page.locator("#targets-table tbody tr")).toHaveCount(5);
   const states = [(await state(page)).project];
-  const step = async (label: string, act: () => Promise<void>) => {
+  const step = async (label: string, act: () => Promise<unknown>) => {
     await act();
     await expect.poll(async () => JSON.stringify((await state(page)).project), { message: label }).not.toBe(JSON.stringify(states.at(-1)));
     states.push((await state(page)).project);

@@ -49,7 +49,7 @@ test("targets CSV: the table's numbers to the shown precision, and the error est
   const csv = parseCsv(text, name);
   const col = (n: string) => csv.header.indexOf(n);
   // The Ling sample's test points have their measured (true) positions: the last two columns.
-  expect(csv.header).toEqual(["id", "label", "time", "col", "row", "S", "t", "X", "Y", "model", "extrapolated", "error_km", "true_X", "true_Y"]);
+  expect(csv.header).toEqual(["id", "label", "strip", "time", "col", "row", "S", "t", "X", "Y", "model", "extrapolated", "error_km", "true_X", "true_Y"]);
   const rows = await targetRows(page);
   expect(csv.rows).toHaveLength(rows.length);
   csv.rows.forEach((r, i) => {
@@ -59,6 +59,7 @@ test("targets CSV: the table's numbers to the shown precision, and the error est
     expect(Number(r.fields[col("Y")]).toFixed(3)).toBe(cells[8]);
     expect(Number(r.fields[col("error_km")]).toFixed(2)).toBe(cells[9]);
     expect(r.fields[col("model")]).toBe("flightpath");
+    expect(r.fields[col("strip")]).toBe("Ling 1978, Alaska"); // no image: the project's name
   });
 });
 

@@ -5,6 +5,8 @@ import type { TargetRecord } from "./records";
 export interface TargetsCsvOptions {
   /** The model that placed the targets, written on every row. */
   readonly model: string;
+  /** The strip the targets were picked on (its image's name), as a `strip` column after `label`. */
+  readonly strip?: string;
   /** Write lon, lat (a geographic map). */
   readonly geographic: boolean;
   /** An error estimate per target (e.g. km from the leave-one-out spread), in target order; NaN (not known) is written empty. */
@@ -22,7 +24,7 @@ export interface TargetsCsvOptions {
 const num = (x: number | undefined): string => (x === undefined ? "" : String(x));
 
 /**
- * The targets as CSV: id, label, time, col, row, S, t, X, Y, [lon, lat,] model, extrapolated,
+ * The targets as CSV: id, label, [strip,] time, col, row, S, t, X, Y, [lon, lat,] model, extrapolated,
  * [error,] [true position]. Full precision, '.' decimals, a header, RFC 4180 quoting where a field needs it, LF.
  *
  * @example writeTargetsCsv(records, { model: "flightpath", geographic: false })
@@ -35,9 +37,10 @@ export function writeTargetsCsv(records: readonly TargetRecord[], options: Targe
   if (truth !== undefined && truth.values.length !== records.length) {
     throw new RangeError(`${truth.values.length} true positions for ${records.length} targets`);
   }
-  const header = ["id", "label", "time", "col", "row", "S", "t", "X", "Y", ...(options.geographic ? ["lon", "lat"] : []), "model", "extrapolated", ...(errors ? [options.errorName ?? "error"] : []), ...(truth ? truth.names : [])];
+  const strip = options.strip === undefined ? [] : [options.strip];
+  const header = ["id", "label", ...(strip.length ? ["strip"] : []), "time", "col", "row", "S", "t", "X", "Y", ...(options.geographic ? ["lon", "lat"] : []), "model", "extrapolated", ...(errors ? [options.errorName ?? "error"] : []), ...(truth ? truth.names : [])];
   const rows = records.map((r, i) => [
-    r.id, r.label ?? "", r.time ?? "", num(r.col), num(r.row), num(r.S), num(r.t), num(r.X), num(r.Y),
+    r.id, r.label ?? "", ...strip, r.time ?? "", num(r.col), num(r.row), num(r.S), num(r.t), num(r.X), num(r.Y),
     ...(options.geographic ? [num(r.lon), num(r.lat)] : []),
     options.model, r.extrapolated ? "true" : "false",
     ...(errors ? [Number.isFinite(errors[i]) ? num(errors[i]) : ""] : []),

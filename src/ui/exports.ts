@@ -43,7 +43,8 @@ export function targetsCsv(solution: Solution): string {
   const truth = project.targets.some((t) => t.truth)
     ? { names: geographic ? ["true_lon", "true_lat"] as const : ["true_X", "true_Y"] as const, values: project.targets.map((t) => t.truth) }
     : undefined;
-  return writeTargetsCsv(targetRecords(solution), { model: project.model, geographic, errors, errorName: ERROR_COLUMN, ...(truth ? { truth } : {}) });
+  const strip = project.strip.image?.name ?? project.name;
+  return writeTargetsCsv(targetRecords(solution), { model: project.model, strip, geographic, errors, errorName: ERROR_COLUMN, ...(truth ? { truth } : {}) });
 }
 
 /** Why a project's targets cannot be GeoJSON (a planar map), or undefined when they can. */

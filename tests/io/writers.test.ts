@@ -29,6 +29,13 @@ describe("writeTargetsCsv", () => {
       expect({ X: records[i]!.X, Y: records[i]!.Y }).toBeNearPoint(table1Tests[i]!.calc, 0.015);
     });
   });
+  it("names the strip on every row when told it, after the label", () => {
+    const records = projectTargets(targets, strip, fit, planarFrame(20 / 12.6), false);
+    const t = parseCsv(writeTargetsCsv(records, { model: "m", geographic: false, strip: "run 7, film 2.tif" }), "f");
+    expect(t.header.slice(0, 4)).toEqual(["id", "label", "strip", "time"]);
+    expect(t.rows.map((r) => r.fields[2])).toEqual(records.map(() => "run 7, film 2.tif"));
+    expect(t.rows.map((r) => Number(r.fields[8]))).toEqual(records.map((r) => r.X));
+  });
   it("adds lon, lat on a geographic map and refuses a mismatched error list", () => {
     const map = projectedFrame(resolveCrs("EPSG:3413") as string);
     const records = projectTargets(targets, strip, fit, map, true);

@@ -19,7 +19,7 @@ import { SessionKeeper } from "./session";
 import { shortcutsDialog } from "./shortcuts";
 import { StripPane } from "./strip-pane";
 import { ControlsTable, TargetsTable } from "./tables";
-import { Toolbar } from "./toolbar";
+import { samplePicker, Toolbar, type SampleChoice } from "./toolbar";
 import { TOOLS, Tools, type ToolName } from "./tools";
 
 /** Draw timings kept for inspection. */
@@ -27,11 +27,7 @@ const DRAW_TIMES_KEPT = 256;
 /** A click on the strip within this many screen pixels of a target selects it. */
 const PICK_RADIUS_PX = 8;
 
-/** A bundled sample the app can open, for the picker. */
-export interface SampleChoice {
-  readonly id: string;
-  readonly name: string;
-}
+export type { SampleChoice };
 
 /** The autosave the app saves into, and what it found when the page opened. */
 export interface Kept {
@@ -138,7 +134,7 @@ export class App {
       this.say(`Now a ${next.kind} map; removed ${n} control${n === 1 ? "" : "s"} and the true positions. Ctrl+Z brings them back.`);
     };
     this.mapSetup = new MapSetupPanel({ onMap, onSwitchClearing });
-    const picker = samples ? this.samplePicker(samples) : "";
+    const picker = samples ? samplePicker(samples) : "";
     // Issue 5: the Data menu.
     this.data = new DataMenu({ project: () => h.current, solution: () => this.lastGood, run: (label, command) => this.run(label, command), say: (text, problem) => this.say(text, problem) });
     root.replaceChildren(
@@ -269,14 +265,6 @@ export class App {
     this.mapPane.map.remove();
   }
 
-  private samplePicker(samples: { choices: readonly SampleChoice[]; current: string; onChoose(id: string): void }): HTMLElement {
-    const select = el("select", { id: "sample", "aria-label": "sample" });
-    for (const c of samples.choices) select.append(el("option", { value: c.id }, c.name));
-    select.value = samples.current;
-    select.addEventListener("change", () => samples.onChoose(select.value));
-    return el("label", { class: "unbend-sample" }, "Sample ", select);
-  }
-
   private lastOutcome: Outcome | undefined;
 
   /** Run a command through the history (undoable, autosaved). */
@@ -312,16 +300,7 @@ export class App {
 
   /** In select mode a click on the strip selects the nearest target within reach, or clears the selection. */
   private pickTarget(at: L.LatLng): void {
-    const m = this.strip.map, p = m.latLngToContainerPoint(at);
-    let best: string | undefined, bestD = PICK_RADIUS_PX;
-    for (const q of this.history.current.targets) {
-      const s = m.latLngToContainerPoint([-q.strip[1], q.strip[0]]);
-      const d = Math.hypot(s.x - p.x, s.y - p.y);
-      if (d <= bestD) {
-        bestD = d;
-        best = q.id;
-      }
-    }
+    const best = this.strip.targetNear(at, this.history.current.targets, PICK_RADIUS_PX);
     if (best) this.select(best, false);
     else if (this.selected.size) {
       this.selected = new Set();

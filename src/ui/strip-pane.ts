@@ -97,6 +97,21 @@ export class StripPane {
     }
   }
 
+  /** The target whose marker is nearest a pane position, within `radius` screen pixels; undefined when none is. */
+  targetNear(at: L.LatLng, targets: Project["targets"], radius: number): string | undefined {
+    const m = this.map, p = m.latLngToContainerPoint(at);
+    let best: string | undefined, bestD = radius;
+    for (const q of targets) {
+      const s = m.latLngToContainerPoint([-q.strip[1], q.strip[0]]);
+      const d = Math.hypot(s.x - p.x, s.y - p.y);
+      if (d <= bestD) {
+        bestD = d;
+        best = q.id;
+      }
+    }
+    return best;
+  }
+
   /** Show or hide the S/t grid, the flight line and the control line. */
   setFrameShown(on: boolean): void {
     if (on) this.frameLayer.addTo(this.map);

@@ -90,3 +90,18 @@ export class Toolbar {
     this.redoButton.title = redo === undefined ? "nothing to redo" : `redo ${redo} (Ctrl+Shift+Z)`;
   }
 }
+
+/** A bundled sample the app can open, for the picker. */
+export interface SampleChoice {
+  readonly id: string;
+  readonly name: string;
+}
+
+/** The sample picker in the header: choosing one opens it (the page reloads on it). */
+export function samplePicker(samples: { choices: readonly SampleChoice[]; current: string; onChoose(id: string): void }): HTMLElement {
+  const select = el("select", { id: "sample", "aria-label": "sample" });
+  for (const c of samples.choices) select.append(el("option", { value: c.id }, c.name));
+  select.value = samples.current;
+  select.addEventListener("change", () => samples.onChoose(select.value));
+  return el("label", { class: "unbend-sample" }, "Sample ", select);
+}

@@ -1,3 +1,4 @@
+import { readFileSync } from "node:fs";
 import type { Page } from "@playwright/test";
 import { expect, kept, settled, test } from "./fixtures";
 import { png } from "./image-files";
@@ -154,4 +155,41 @@ test("a browser without IndexedDB: the notice says images are not kept, and the 
   await page.reload();
   await expect(page.locator("#notice")).toContainText("Reopened your autosaved project");
   await expect(page.locator("#model")).toHaveValue("ling1978");
+});
+
+test("a project file with its images embedded carries the strip image; opened elsewhere, the image is shown and kept there", async ({ page, watched }) => {
+  void watched;
+  await page.goto("/");
+  await expect(page.locator("#targets-table tbody tr")).toHaveCount(5);
+  const buf = png(60, 20, (c) => (c < 30 ? [250, 120, 0] : [0, 120, 250]));
+  await page.locator("#open-strip-image").setInputFiles({ name: "film.png", mimeType: "image/png", buffer: buf });
+  await expect(page.locator("#tool-status")).toContainText("Opened film.png");
+  await kept(page);
+  await page.locator("#data-menu summary").click();
+  const [d] = await Promise.all([page.waitForEvent("download"), page.locator("#export-project-images").click()]);
+  await expect(page.locator("#tool-status")).toContainText("Saved the project with its images");
+  const text = readFileSync((await d.path())!, "utf8");
+  const file = JSON.parse(text) as { project: { strip: { image: { src?: string; key?: string } } } };
+  expect(file.project.strip.image.key).toBeUndefined();
+  expect(file.project.strip.image.src).toBe(`data:image/png;base64,${buf.toString("base64")}`);
+
+  // Elsewhere: a browser with nothing kept (a fresh context) opens the file.
+  const other = await page.context().browser()!.newContext();
+  const there = await other.newPage();
+  await there.goto(page.url());
+  await expect(there.locator("#targets-table tbody tr")).toHaveCount(5);
+  await there.locator("#data-menu summary").click();
+  await there.locator("#import-project").setInputFiles({ name: "moved.unbend.json", mimeType: "application/json", buffer: Buffer.from(text) });
+  await expect(there.locator("#tool-status")).toContainText("Opened moved.unbend.json");
+  await expect(there.locator("#strip-pane .unbend-image-layer canvas").first()).toBeAttached();
+  // Moved into that browser's storage: the project holds a key, and a reload there draws it again.
+  const key = await there.evaluate(() => (window as unknown as { unbend: { history: { current: { strip: { image: { key?: string; src?: string } } } } } }).unbend.history.current.strip.image);
+  expect(key.key).toMatch(/^img-/);
+  expect(key.src).toBeUndefined();
+  await kept(there);
+  await there.reload();
+  await there.waitForFunction(() => "unbend" in window);
+  await expect(there.locator("#strip-pane .unbend-image-layer canvas").first()).toBeAttached();
+  await expect(there.locator("#strip-pane .unbend-image-status")).toBeHidden();
+  await other.close();
 });

@@ -23,3 +23,28 @@ export function imageSrcProblem(src: string): string | undefined {
   if (/^[a-z][a-z0-9+.-]*:/i.test(src) && !/^https?:/i.test(src) && !/^blob:/i.test(src)) return `has a scheme unbend does not load images from ('${src.slice(0, 20)}')`;
   return undefined;
 }
+
+/**
+ * The bytes of an embedded image (a data: URL that dataUrlProblem accepts) and its MIME type,
+ * decoded here rather than fetched (the page's CSP allows no fetch of data: URLs).
+ */
+export function dataUrlBytes(text: string): { type: string; bytes: Uint8Array } {
+  const why = dataUrlProblem(text);
+  if (why) throw new Error(`the embedded image ${why}`);
+  const comma = text.indexOf(",");
+  const type = text.slice(5, text.indexOf(";"));
+  const raw = atob(text.slice(comma + 1));
+  const bytes = new Uint8Array(raw.length);
+  for (let i = 0; i < raw.length; i++) bytes[i] = raw.charCodeAt(i);
+  return { type, bytes };
+}
+
+/** Bytes as base64 between calls of String.fromCharCode: this many at a time (an argument list has limits). */
+const BASE64_CHUNK = 0x8000;
+
+/** An image's bytes as a data: URL (base64), for embedding in a project file. */
+export function toDataUrl(type: string, bytes: Uint8Array): string {
+  let raw = "";
+  for (let i = 0; i < bytes.length; i += BASE64_CHUNK) raw += String.fromCharCode(...bytes.subarray(i, i + BASE64_CHUNK));
+  return `data:${type};base64,${btoa(raw)}`;
+}

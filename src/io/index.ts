@@ -7,7 +7,7 @@ export { parseJsonSafely, childPath, lineAt, tooDeepAt, forbiddenKeyPath, MAX_JS
 export { lineOfPath } from "./json-locate";
 export { ProjectSchema, ProjectV0Schema, type ProjectData, type ProjectV0 } from "./project-schema";
 export { validateTileUrl } from "./tiles";
-export { dataUrlProblem, imageSrcProblem, MAX_DATA_URL_CHARS } from "./data-url";
+export { dataUrlBytes, dataUrlProblem, imageSrcProblem, MAX_DATA_URL_CHARS, toDataUrl } from "./data-url";
 export { projectTargets, type TargetInput, type TargetRecord } from "./records";
 export { writeTargetsCsv, type TargetsCsvOptions } from "./targets-csv";
 export { writeGeoJson, PLANAR_GEOJSON, type ControlRecord, type GeoJsonInput } from "./geojson";

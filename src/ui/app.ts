@@ -136,7 +136,8 @@ export class App {
     this.mapSetup = new MapSetupPanel({ onMap, onSwitchClearing });
     const picker = samples ? samplePicker(samples) : "";
     // Issue 5: the Data menu.
-    this.data = new DataMenu({ project: () => h.current, solution: () => this.lastGood, run: (label, command) => this.run(label, command), say: (text, problem) => this.say(text, problem) });
+    const keeper = kept?.autosave.unavailable === undefined ? kept?.autosave : undefined;
+    this.data = new DataMenu({ project: () => h.current, solution: () => this.lastGood, run: (label, command) => this.run(label, command), say: (text, problem) => this.say(text, problem), keeper });
     root.replaceChildren(
       el("header", {}, el("h1", {}, "unbend"), picker, this.toolbar.element, this.data.element),
       this.status, this.data.notice,
@@ -159,7 +160,7 @@ export class App {
       run: (label, command) => this.run(label, command),
       say: (text, problem) => this.say(text, problem),
       beforePick: () => this.tools.use("select"),
-      keeper: kept?.autosave.unavailable === undefined ? kept?.autosave : undefined,
+      keeper,
       dropData: (files) => void files.reduce((done, f) => done.then(() => this.data.dropped(f)), Promise.resolve()),
     }, this.strip.map, this.mapPane.map);
     stripBox.after(this.images.stripBar);

@@ -2,6 +2,8 @@ import { loadProjections } from "../crs";
 import { InputError, ProjectError, guessMapping, parseCsv, readMapped, readPoints, type CsvTable, type Field } from "../io";
 import { readProject, setTargets, type Command, type Project } from "../state";
 import { el } from "./dom";
+import { embedImages, keepEmbedded } from "./embedded-images";
+import type { ImageKeeper } from "./image/store";
 import { download } from "./download";
 import { controlsPoints, exportNames, geoJsonProblem, projectFile, targetsCsv, targetsGeoJson } from "./exports";
 import type { Solution } from "./fitting";
@@ -15,6 +17,8 @@ export interface DataHost {
   solution(): Solution | undefined;
   run(label: string, command: Command): void;
   say(text: string, problem?: boolean): void;
+  /** Where opened images are kept (to embed them in a project file, and to keep embedded ones). */
+  readonly keeper?: ImageKeeper | undefined;
 }
 
 /** The largest file read (a project with embedded images is the big one). */
@@ -55,7 +59,8 @@ export class DataMenu {
         el("li", {}, button("export-csv", "Targets as CSV (with error estimates)", () => this.exportCsv())),
         el("li", {}, this.geoJsonButton, " ", this.geoJsonWhy),
         el("li", {}, button("export-points", "Controls as QGIS .points", () => this.exportPoints())),
-        el("li", {}, button("export-project", "Project file (.unbend.json)", () => this.exportProject()))),
+        el("li", {}, button("export-project", "Project file (.unbend.json)", () => this.exportProject())),
+        el("li", {}, button("export-project-images", "Project file with its images embedded", () => void this.exportProjectWithImages()))),
       el("h2", {}, "Import"),
       el("ul", {},
         el("li", {}, this.fileButton("import-project", "Open a project file…", ".json,application/json", (f) => this.importProject(f))),
@@ -157,6 +162,15 @@ export class DataMenu {
     this.host.say(`Saved the project to ${name}.`);
   }
 
+  /** The project file with the images kept in this browser inside it (one file to move elsewhere). */
+  private async exportProjectWithImages(): Promise<void> {
+    const p = this.host.project(), name = exportNames(p).project;
+    const { project, missing } = await embedImages(p, this.host.keeper);
+    download(name, projectFile(project), "application/json");
+    const left = missing.length ? ` Not in this browser's storage, so left out (open ${missing.length > 1 ? "them" : "it"} again to include ${missing.length > 1 ? "them" : "it"}): ${missing.join(", ")}.` : "";
+    this.host.say(`Saved the project with its images to ${name}.${left}`, missing.length > 0);
+  }
+
   /** The last good solution, or undefined after saying there is none. */
   private solution(what: string): Solution | undefined {
     const s = this.host.solution();
@@ -171,7 +185,8 @@ export class DataMenu {
 
   private async importProject(file: File): Promise<void> {
     const text = await file.text();
-    const next = readProject(text);
+    // Embedded images go to the browser's storage: the autosave then writes keys, not base64.
+    const next = await keepEmbedded(readProject(text), this.host.keeper);
     // A geographic project draws through proj4, loaded on demand.
     if (next.map.kind === "geographic") await loadProjections();
     this.host.run(`open project ${file.name}`, replaceProject(next));

@@ -1,3 +1,4 @@
+import { dataUrlBytes } from "../../io";
 import type { ImageRef } from "../../state";
 import { ImageRefused, type DecodeReply, type Pyramid } from "./messages";
 
@@ -53,15 +54,23 @@ export class ImageStore {
     });
   }
 
-  /** Fetch a bundled image and decode it; a failure is kept in the entry (and reported to listeners). */
+  /**
+   * Fetch a bundled image (or decode an embedded data: URL, which the page's CSP does not let it
+   * fetch) and decode it; a failure is kept in the entry (and reported to listeners).
+   */
   openUrl(key: string, name: string, url: string): void {
     this.set(key, { status: "loading", name, fraction: 0, stage: `fetching ${name}` });
-    void fetch(new URL(url, document.baseURI))
-      .then((res) => {
+    const blob = url.startsWith("data:")
+      ? Promise.resolve().then(() => {
+        const { type, bytes } = dataUrlBytes(url);
+        return new Blob([bytes as Uint8Array<ArrayBuffer>], { type });
+      })
+      : fetch(new URL(url, document.baseURI)).then((res) => {
         if (!res.ok) throw new ImageRefused(`'${name}' could not be fetched from ${url}: HTTP ${res.status}`);
         return res.blob();
-      })
-      .then((blob) => this.open(key, name, blob))
+      });
+    void blob
+      .then((b) => this.open(key, name, b))
       .catch((e: unknown) => this.set(key, { status: "failed", name, message: e instanceof Error ? e.message : String(e) }));
   }
 

@@ -139,9 +139,10 @@ export class Autosave {
       }
     }
     const useLocal = local && (!record || !(typeof record.stamp === "number" && record.stamp >= local.stamp));
-    const text = useLocal ? local.file : record && typeof record.file === "string" ? record.file : undefined;
+    const text = useLocal ? local.file : record?.file;
     this.stamp = Math.max(local?.stamp ?? 0, typeof record?.stamp === "number" ? record.stamp : 0);
     if (text === undefined) return { project: undefined, session };
+    if (typeof text !== "string") return { project: new Error("the saved record is not a project file"), session };
     try {
       return { project: readProject(text), session };
     } catch (e) {

@@ -137,6 +137,20 @@ describe("autosave", () => {
     const r = await a.load();
     expect(r.project).toBeInstanceOf(Error);
     expect(r.session).toEqual({ tool: "pair" });
+    // A record of the wrong shape in IndexedDB (another program's, a damaged disk) is reported too.
+    const db = await new Promise<IDBDatabase>((resolve) => {
+      const req = idb.open("unbend");
+      req.onsuccess = () => resolve(req.result);
+    });
+    await new Promise<void>((resolve) => {
+      const tx = db.transaction("projects", "readwrite");
+      tx.objectStore("projects").put({ stamp: Date.now() + 1e6, file: { not: "text" } }, KEY);
+      tx.oncomplete = () => resolve();
+    });
+    db.close();
+    const odd = await (await Autosave.open(KEY, idb, ls)).load();
+    expect(odd.project).toBeInstanceOf(Error);
+    expect((odd.project as Error).message).toMatch(/not a project file/);
     expect(readSession({ strip: { centre: [1, "2"], zoom: 1 } })).toBeUndefined();
     expect(readSession({ map: { centre: [1, 2], zoom: 1, kind: "globe" } })).toBeUndefined();
     expect(readSession({ selected: "B" })).toBeUndefined();

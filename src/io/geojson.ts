@@ -31,12 +31,48 @@ export interface GeoJsonInput {
   readonly targetProperties?: readonly Readonly<Record<string, unknown>>[];
 }
 
+/** A longitude in [-180, 180] (RFC 7946 positions); one already there is kept as it is. */
+export function wrapLongitude(lon: number): number {
+  if (lon >= -180 && lon <= 180) return lon;
+  return ((((lon + 180) % 360) + 360) % 360) - 180;
+}
+
+/**
+ * A line of lon, lat positions cut where it crosses the antimeridian (RFC 7946 section 3.1.9):
+ * a step whose longitude changes by more than 180 degrees goes the short way round, so the line
+ * ends at the meridian (at the latitude interpolated there) and the next piece starts on its other side.
+ *
+ * @example splitAtAntimeridian([[179, 70], [-179, 72]]) // [[[179, 70], [180, 71]], [[-180, 71], [-179, 72]]]
+ */
+export function splitAtAntimeridian(line: readonly (readonly [number, number])[]): [number, number][][] {
+  const pieces: [number, number][][] = [];
+  let piece: [number, number][] = [];
+  line.forEach(([lon0, lat], i) => {
+    const lon = wrapLongitude(lon0);
+    const prev = piece.at(-1);
+    if (i > 0 && prev && Math.abs(lon - prev[0]) > 180) {
+      // Eastward over the meridian (e.g. 179 -> -179): the next point is at lon + 360 on the way.
+      const east = lon < prev[0], edge = east ? 180 : -180;
+      const unwrapped = east ? lon + 360 : lon - 360;
+      const f = (edge - prev[0]) / (unwrapped - prev[0]);
+      const latAt = prev[1] + f * (lat - prev[1]);
+      piece.push([edge, latAt]);
+      pieces.push(piece);
+      piece = [[-edge, latAt]];
+    }
+    piece.push([lon, lat]);
+  });
+  if (piece.length) pieces.push(piece);
+  return pieces;
+}
+
 type Feature = { type: "Feature"; geometry: { type: string; coordinates: unknown }; properties: Record<string, unknown> };
 
 /**
  * A FeatureCollection: targets as Points (kind "target", with every frame's coordinates as
- * properties), the flight path as a LineString (kind "flight-path"), the controls as Points
- * (kind "control"). Throws an Error with PLANAR_GEOJSON when `geographic` is false.
+ * properties), the flight path as a LineString (kind "flight-path"; a MultiLineString cut at the
+ * antimeridian where it crosses it), the controls as Points (kind "control"); longitudes in
+ * [-180, 180]. Throws an Error with PLANAR_GEOJSON when `geographic` is false.
  */
 export function writeGeoJson(input: GeoJsonInput, geographic: boolean): string {
   if (!geographic) throw new Error(PLANAR_GEOJSON);
@@ -44,16 +80,18 @@ export function writeGeoJson(input: GeoJsonInput, geographic: boolean): string {
   input.targets.forEach((r, i) => {
     if (r.lon === undefined || r.lat === undefined) throw new Error(`target ${r.id} has no lon, lat`);
     const { lon, lat, ...rest } = r;
-    features.push({ type: "Feature", geometry: { type: "Point", coordinates: [lon, lat] }, properties: { ...input.targetProperties?.[i], kind: "target", ...rest, model: input.model } });
+    features.push({ type: "Feature", geometry: { type: "Point", coordinates: [wrapLongitude(lon), lat] }, properties: { ...input.targetProperties?.[i], kind: "target", ...rest, model: input.model } });
   });
   if (input.path && input.path.length >= 4) {
-    const coordinates: [number, number][] = [];
-    for (let i = 0; i + 1 < input.path.length; i += 2) coordinates.push([input.path[i]!, input.path[i + 1]!]);
-    features.push({ type: "Feature", geometry: { type: "LineString", coordinates }, properties: { kind: "flight-path", model: input.model } });
+    const line: [number, number][] = [];
+    for (let i = 0; i + 1 < input.path.length; i += 2) line.push([input.path[i]!, input.path[i + 1]!]);
+    const pieces = splitAtAntimeridian(line);
+    const geometry = pieces.length === 1 ? { type: "LineString", coordinates: pieces[0] } : { type: "MultiLineString", coordinates: pieces };
+    features.push({ type: "Feature", geometry, properties: { kind: "flight-path", model: input.model } });
   }
   for (const c of input.controls) {
     const { lon, lat, ...rest } = c;
-    features.push({ type: "Feature", geometry: { type: "Point", coordinates: [lon, lat] }, properties: { kind: "control", ...rest } });
+    features.push({ type: "Feature", geometry: { type: "Point", coordinates: [wrapLongitude(lon), lat] }, properties: { kind: "control", ...rest } });
   }
   return JSON.stringify({ type: "FeatureCollection", features }, null, 1) + "\n";
 }

@@ -10,6 +10,6 @@ export { validateTileUrl } from "./tiles";
 export { dataUrlBytes, dataUrlProblem, imageSrcProblem, MAX_DATA_URL_CHARS, toDataUrl } from "./data-url";
 export { projectTargets, type TargetInput, type TargetRecord } from "./records";
 export { writeTargetsCsv, type TargetsCsvOptions } from "./targets-csv";
-export { writeGeoJson, PLANAR_GEOJSON, type ControlRecord, type GeoJsonInput } from "./geojson";
+export { writeGeoJson, PLANAR_GEOJSON, splitAtAntimeridian, wrapLongitude, type ControlRecord, type GeoJsonInput } from "./geojson";
 export { readPoints, writePoints, WGS84_WKT, POINTS_HEADER, type PointsFile, type PointsRow, type PointsControl } from "./points";
 export { guessMapping, readMapped, NUMERIC_FIELDS, type ColumnMapping, type Field, type MappedRow, type NumericField } from "./mapping";

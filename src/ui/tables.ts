@@ -9,12 +9,78 @@ const head = (cols: readonly string[]) => el("thead", {}, el("tr", {}, ...cols.m
 const geographic = (p: Project) => p.map.kind === "geographic";
 const degrees = (x: number | undefined) => fixed(x, 5);
 
+/** Set a cell's text only when it changed, so a selection in an unchanged cell stays. */
+function setText(cell: HTMLElement, text: string): void {
+  if (cell.textContent !== text) cell.textContent = text;
+}
+
+/**
+ * Table rows kept by key. sync() adds and removes rows only when the set of keys changes, and
+ * updates the rest in place, so a redraw (a drag, the fit worker's answer) never replaces the
+ * row or box that has the keyboard focus, nor splits a keypress across two elements.
+ */
+class KeyedRows<T, R extends { readonly row: HTMLTableRowElement }> {
+  private readonly rows = new Map<string, R>();
+
+  constructor(private readonly body: HTMLTableSectionElement, private readonly keyOf: (item: T) => string,
+    private readonly make: (item: T) => R, private readonly update: (r: R, item: T, i: number) => void) {}
+
+  /** The rows for `items`, in their order. */
+  sync(items: readonly T[]): void {
+    const focused = document.activeElement;
+    const seen = new Set<string>(), wanted: R[] = [];
+    items.forEach((item, i) => {
+      // Ids are unique in a valid project; a repeated one still gets a row of its own.
+      let key = this.keyOf(item);
+      while (seen.has(key)) key += "\u0000";
+      seen.add(key);
+      let r = this.rows.get(key);
+      if (!r) this.rows.set(key, (r = this.make(item)));
+      this.update(r, item, i);
+      wanted.push(r);
+    });
+    for (const [key, r] of this.rows) {
+      if (!seen.has(key)) {
+        r.row.remove();
+        this.rows.delete(key);
+      }
+    }
+    // Order with as few moves as it takes: rows already in place stay where they are.
+    let next = this.body.firstElementChild;
+    for (const { row } of wanted) {
+      if (row === next) next = row.nextElementSibling;
+      else this.body.insertBefore(row, next);
+    }
+    // A moved row loses the focus; give it back.
+    if (focused instanceof HTMLElement && focused !== document.activeElement && this.body.contains(focused)) focused.focus();
+  }
+
+  /** Drop every row (the columns changed). */
+  clear(): void {
+    for (const r of this.rows.values()) r.row.remove();
+    this.rows.clear();
+  }
+
+  get(key: string): R | undefined {
+    return this.rows.get(key);
+  }
+}
+
 /** What the controls table asks of the app. */
 export interface ControlsTableHandlers {
   onSelect(id: string, additive: boolean): void;
   onEnable(id: string, enabled: boolean): void;
   /** A new name; returns why it cannot be used, or undefined when it was. */
   onRename(id: string, name: string): string | undefined;
+}
+
+/** One control's row: its text cells (the id first), its enable box, and whether its name is being edited. */
+interface ControlRow {
+  readonly id: string;
+  readonly row: HTMLTableRowElement;
+  readonly cells: readonly HTMLTableCellElement[];
+  readonly box: HTMLInputElement;
+  renaming: boolean;
 }
 
 /**
@@ -27,99 +93,110 @@ export class ControlsTable {
   private readonly body = el("tbody");
   private headRow: HTMLTableSectionElement;
   private geographic: boolean | undefined;
-  private last: { project: Project; solution: Solution | undefined; selected: ReadonlySet<string> } | undefined;
+  private readonly rows: KeyedRows<{ c: ControlPair; texts: readonly string[]; selected: boolean }, ControlRow>;
 
   constructor(private readonly handlers: ControlsTableHandlers) {
     this.headRow = el("thead");
     this.element = el("table", { id: "controls-table" },
       el("caption", {}, "Controls (click a row to centre both panes on it; F2 renames)"), this.headRow, this.body);
+    this.rows = new KeyedRows(this.body, ({ c }) => c.id, ({ c, texts }) => this.makeRow(c.id, texts.length), (r, { c, texts, selected }) => {
+      texts.forEach((text, j) => {
+        if (!(j === 0 && r.renaming)) setText(r.cells[j]!, text);
+      });
+      if (r.box.checked !== c.enabled) r.box.checked = c.enabled;
+      r.row.setAttribute("aria-selected", String(selected));
+    });
   }
 
-  private header(geo: boolean): void {
-    if (this.geographic === geo) return;
+  /** The columns changed: true when they did (the rows are then rebuilt). */
+  private header(geo: boolean): boolean {
+    if (this.geographic === geo) return false;
     this.geographic = geo;
     const cols = ["id", "col", "row", "S", "t", ...(geo ? ["lon", "lat"] : []), "X", "Y", "residual", "leave-one-out", "leave-one-out (km)", "enabled"];
     this.headRow.replaceWith((this.headRow = head(cols)));
+    return true;
   }
 
   render(project: Project, solution: Solution | undefined, selected: ReadonlySet<string> = new Set()): void {
-    this.last = { project, solution, selected };
     const geo = geographic(project);
-    this.header(geo);
+    if (this.header(geo)) this.rows.clear();
     const quality = solution ? controlQuality(solution) : new Map();
     const planar = new Map(solution?.derived.controls.map((c) => [c.id, c]));
     const km = solution?.derived.map.kmPerUnit ?? NaN;
-    // Rows are rebuilt: keep the keyboard focus on the same row or checkbox.
-    const focused = this.body.contains(document.activeElement) ? document.activeElement : null;
-    const focusId = focused?.closest("tr")?.getAttribute("data-id") ?? undefined;
-    const focusBox = focused instanceof HTMLInputElement;
-    this.body.replaceChildren(...project.controls.map((c) => {
+    this.rows.sync(project.controls.map((c) => {
       const q = quality.get(c.id), d = planar.get(c.id);
-      const box = el("input", { type: "checkbox", "aria-label": `use control ${c.id} in the fit` });
-      box.checked = c.enabled;
-      box.addEventListener("click", (e) => e.stopPropagation());
-      box.addEventListener("change", () => this.handlers.onEnable(c.id, box.checked));
       const mapCells = geo
         ? [degrees(c.map[0]), degrees(c.map[1]), coord(d?.X), coord(d?.Y)]
         : [coord(c.map[0]), coord(c.map[1])];
-      const row = el("tr", { tabindex: "0", "data-id": c.id, title: `centre both panes on ${c.id}`, "aria-selected": String(selected.has(c.id)) },
-        el("td", { class: "unbend-id" }, c.id), el("td", {}, fixed(c.strip[0], 1)), el("td", {}, fixed(c.strip[1], 1)),
-        el("td", {}, coord(d?.S)), el("td", {}, coord(d?.t)),
-        ...mapCells.map((v) => el("td", {}, v)),
-        el("td", {}, fixed(q?.residual, 3)), el("td", {}, fixed(q?.leaveOneOut, 3)), el("td", {}, fixed(q ? q.leaveOneOut * km : undefined, 2)),
-        el("td", {}, box));
-      row.addEventListener("click", (e) => this.handlers.onSelect(c.id, e.shiftKey));
-      row.addEventListener("dblclick", () => this.rename(row, c));
-      row.addEventListener("keydown", (e) => {
-        if (e.target !== row) return;
-        if (e.key === "Enter") this.handlers.onSelect(c.id, e.shiftKey);
-        else if (e.key === "F2") {
-          e.preventDefault();
-          this.rename(row, c);
-        }
-      });
-      return row;
+      const texts = [c.id, fixed(c.strip[0], 1), fixed(c.strip[1], 1), coord(d?.S), coord(d?.t), ...mapCells,
+        fixed(q?.residual, 3), fixed(q?.leaveOneOut, 3), fixed(q ? q.leaveOneOut * km : undefined, 2)];
+      return { c, texts, selected: selected.has(c.id) };
     }));
-    if (focusId !== undefined) {
-      const row = Array.from(this.body.rows).find((r) => r.dataset.id === focusId);
-      (focusBox ? row?.querySelector("input") : row)?.focus();
-    }
+  }
+
+  /** A row for control `id` with `n` text cells, then the enable box; its listeners name the control by id. */
+  private makeRow(id: string, n: number): ControlRow {
+    const box = el("input", { type: "checkbox", "aria-label": `use control ${id} in the fit` });
+    box.addEventListener("click", (e) => e.stopPropagation());
+    box.addEventListener("change", () => this.handlers.onEnable(id, box.checked));
+    const cells = Array.from({ length: n }, (_, j) => el("td", j === 0 ? { class: "unbend-id" } : {}));
+    const row = el("tr", { tabindex: "0", "data-id": id, title: `centre both panes on ${id}` }, ...cells, el("td", {}, box));
+    const r: ControlRow = { id, row, cells, box, renaming: false };
+    row.addEventListener("click", (e) => this.handlers.onSelect(id, e.shiftKey));
+    row.addEventListener("dblclick", () => this.rename(r));
+    row.addEventListener("keydown", (e) => {
+      if (e.target !== row) return;
+      if (e.key === "Enter") this.handlers.onSelect(id, e.shiftKey);
+      else if (e.key === "F2") {
+        e.preventDefault();
+        this.rename(r);
+      }
+    });
+    return r;
   }
 
   /** Edit the control's name in place: Enter keeps it, Esc or leaving the field drops it. */
-  rename(row: HTMLTableRowElement, c: ControlPair): void {
-    const cell = row.querySelector<HTMLTableCellElement>(".unbend-id");
-    if (!cell || cell.querySelector("input")) return;
-    const input = el("input", { type: "text", value: c.id, "aria-label": `new name for control ${c.id}`, maxlength: "64", size: "8" });
+  private rename(r: ControlRow): void {
+    const cell = r.cells[0]!;
+    if (r.renaming) return;
+    r.renaming = true;
+    const input = el("input", { type: "text", value: r.id, "aria-label": `new name for control ${r.id}`, maxlength: "64", size: "8" });
     const problem = el("span", { class: "unbend-error", role: "alert" });
     cell.replaceChildren(input, problem);
     input.focus();
     input.select();
     let done = false;
-    const finish = (keep: boolean) => {
+    /** Keep or drop the new name; `refocus` when the keyboard was in the field (Enter, Esc, not a blur). */
+    const finish = (keep: boolean, refocus: boolean) => {
       if (done) return;
+      // Set first: a rename removes this row, and the field's blur then must not finish twice.
+      done = true;
+      const name = input.value.trim();
       if (keep) {
-        const why = this.handlers.onRename(c.id, input.value);
+        const why = this.handlers.onRename(r.id, input.value);
         if (why) {
+          done = false;
           problem.textContent = ` ${why}`;
           return;
         }
       }
-      done = true;
-      if (this.last) this.render(this.last.project, this.last.solution, this.last.selected);
+      r.renaming = false;
+      cell.textContent = r.id;
+      // Renamed, the control's row is the new name's.
+      if (refocus) (r.row.isConnected ? r.row : this.row(name))?.focus();
     };
     input.addEventListener("click", (e) => e.stopPropagation());
     input.addEventListener("keydown", (e) => {
       e.stopPropagation();
-      if (e.key === "Enter") finish(true);
-      else if (e.key === "Escape") finish(false);
+      if (e.key === "Enter") finish(true, true);
+      else if (e.key === "Escape") finish(false, true);
     });
-    input.addEventListener("blur", () => finish(false));
+    input.addEventListener("blur", () => finish(false, false));
   }
 
   /** The row of control `id`, for focus after a selection from a pane. */
   row(id: string): HTMLTableRowElement | undefined {
-    return Array.from(this.body.rows).find((r) => r.dataset.id === id);
+    return this.rows.get(id)?.row;
   }
 }
 
@@ -158,6 +235,27 @@ export function errorEstimates(solution: Solution, limit = Infinity): Float64Arr
   return out;
 }
 
+/** One target's row: its text cells and its label and time fields. */
+interface TargetRow {
+  readonly row: HTMLTableRowElement;
+  readonly cells: readonly HTMLTableCellElement[];
+  readonly label: HTMLInputElement;
+  readonly time: HTMLInputElement;
+}
+
+/** What a target's row shows: the target, its cells' text (id, col, row, S, t, X, Y, ..., error vs truth), and its state. */
+interface TargetView {
+  readonly p: Project["targets"][number];
+  readonly texts: readonly string[];
+  readonly extrapolated: boolean;
+  readonly selected: boolean;
+}
+
+/** A field's value, unless the person is typing in it. */
+function setValue(input: HTMLInputElement, value: string): void {
+  if (input.value !== value && document.activeElement !== input) input.value = value;
+}
+
 /**
  * The targets: id, label and time (editable), strip pixels and S, t, where the fit puts them
  * (X, Y, and lon/lat on a geographic map), a leave-one-out based error estimate, and the error
@@ -169,20 +267,27 @@ export class TargetsTable {
   private readonly caption = el("caption", {}, "Targets projected onto the map");
   private headRow = el("thead");
   private geographic: boolean | undefined;
+  private readonly rows: KeyedRows<TargetView, TargetRow>;
 
   constructor(private readonly handlers: TargetsTableHandlers) {
     this.element = el("table", { id: "targets-table" }, this.caption, this.headRow, this.body);
+    this.rows = new KeyedRows(this.body, ({ p }) => p.id, ({ p, texts }) => this.makeRow(p.id, texts.length), (r, { p, texts, extrapolated, selected }) => {
+      texts.forEach((text, j) => setText(r.cells[j]!, text));
+      setValue(r.label, p.label ?? "");
+      setValue(r.time, p.time ?? "");
+      const title = extrapolated ? EXTRAPOLATED : "";
+      if (r.row.title !== title) r.row.title = title;
+      r.row.setAttribute("aria-selected", String(selected));
+    });
   }
 
-  /** The targets the rows were built for, and the cells that change with the fit. */
-  private built: { targets: Project["targets"]; geo: boolean; line: Project["strip"]["line"] } | undefined;
-  private cells: HTMLTableCellElement[][] = [];
-
-  private header(geo: boolean): void {
-    if (this.geographic === geo) return;
+  /** The columns changed: true when they did (the rows are then rebuilt). */
+  private header(geo: boolean): boolean {
+    if (this.geographic === geo) return false;
     this.geographic = geo;
     const cols = ["id", "label", "time", "col", "row", "S", "t", "X", "Y", ...(geo ? ["lon", "lat"] : []), "error estimate (km)", "true X", "true Y", "error vs truth (km)"];
     this.headRow.replaceWith((this.headRow = head(cols)));
+    return true;
   }
 
   /** Rows from the last good solution: a refused fit leaves the previous numbers standing. */
@@ -190,55 +295,40 @@ export class TargetsTable {
     if (!solution) return;
     const { project, targets, flags, truth, derived } = solution;
     const geo = geographic(project);
-    this.header(geo);
+    if (this.header(geo)) this.rows.clear();
     const km = derived.map.kmPerUnit;
     const estimate = errorEstimates(solution, TARGET_ROWS);
-    const computed = (i: number): string[] => {
+    const n = project.targets.length;
+    setText(this.caption, n > TARGET_ROWS ? `Targets projected onto the map (the first ${TARGET_ROWS} of ${n})` : "Targets projected onto the map");
+    this.rows.sync(project.targets.slice(0, TARGET_ROWS).map((p, i): TargetView => {
       const X = targets[2 * i]!, Y = targets[2 * i + 1]!;
       const tx = truth[2 * i]!, ty = truth[2 * i + 1]!;
       const lonlat = geo ? derived.map.fromPlanar(X, Y) : undefined;
-      return [coord(X), coord(Y), ...(lonlat ? [degrees(lonlat[0]), degrees(lonlat[1])] : []), fixed(estimate[i]! * km, 2),
-        fixed(Math.hypot(X - tx, Y - ty) * km, 2)];
-    };
-    if (this.built?.targets === project.targets && this.built.geo === geo && this.built.line === project.strip.line) {
-      // Same targets, new fit (a drag): rewrite only the computed cells.
-      this.cells.forEach((row, i) => {
-        computed(i).forEach((v, j) => (row[j]!.textContent = v));
-        row[0]!.parentElement!.title = flags[i] ? EXTRAPOLATED : "";
-        row[0]!.parentElement!.setAttribute("aria-selected", String(selected.has(project.targets[i]!.id)));
-      });
-      return;
-    }
-    this.built = { targets: project.targets, geo, line: project.strip.line };
-    this.cells = [];
-    const n = project.targets.length;
-    this.caption.textContent = n > TARGET_ROWS ? `Targets projected onto the map (the first ${TARGET_ROWS} of ${n})` : "Targets projected onto the map";
-    this.body.replaceChildren(...project.targets.slice(0, TARGET_ROWS).map((p, i) => {
-      const [S, t] = [derived.targetS[i]!, derived.targetT[i]!];
-      const text = (name: string, value: string, max: string) => {
-        const input = el("input", { type: "text", value, "aria-label": `${name} of target ${p.id}`, maxlength: max, size: name === "time" ? "10" : "12", class: `unbend-target-${name}` });
-        input.addEventListener("click", (e) => e.stopPropagation());
-        input.addEventListener("keydown", (e) => {
-          e.stopPropagation();
-          if (e.key === "Enter") input.blur();
-        });
-        return input;
-      };
-      const label = text("label", p.label ?? "", "200"), time = text("time", p.time ?? "", "64");
-      const commit = () => this.handlers.onDescribe(p.id, label.value.trim(), time.value.trim());
-      label.addEventListener("change", commit);
-      time.addEventListener("change", commit);
-      const values = computed(i);
-      const computedCells = values.slice(0, -1).map((v) => el("td", {}, v));
-      const truthCells = [el("td", {}, coord(truth[2 * i])), el("td", {}, coord(truth[2 * i + 1])), el("td", {}, values.at(-1)!)];
-      const row = el("tr", { "data-id": p.id, "aria-selected": String(selected.has(p.id)) },
-        el("td", {}, p.id), el("td", {}, label), el("td", {}, time),
-        el("td", {}, fixed(p.strip[0], 1)), el("td", {}, fixed(p.strip[1], 1)), el("td", {}, coord(S)), el("td", {}, coord(t)),
-        ...computedCells, ...truthCells);
-      row.addEventListener("click", (e) => this.handlers.onSelect(p.id, e.shiftKey));
-      if (flags[i]) row.title = EXTRAPOLATED;
-      this.cells.push([...computedCells, truthCells[2]!]);
-      return row;
+      const texts = [p.id, fixed(p.strip[0], 1), fixed(p.strip[1], 1), coord(derived.targetS[i]), coord(derived.targetT[i]),
+        coord(X), coord(Y), ...(lonlat ? [degrees(lonlat[0]), degrees(lonlat[1])] : []), fixed(estimate[i]! * km, 2),
+        coord(tx), coord(ty), fixed(Math.hypot(X - tx, Y - ty) * km, 2)];
+      return { p, texts, extrapolated: Boolean(flags[i]), selected: selected.has(p.id) };
     }));
+  }
+
+  /** A row for target `id`: its id, the label and time fields, then `n - 1` more text cells. */
+  private makeRow(id: string, n: number): TargetRow {
+    const text = (name: string, max: string) => {
+      const input = el("input", { type: "text", value: "", "aria-label": `${name} of target ${id}`, maxlength: max, size: name === "time" ? "10" : "12", class: `unbend-target-${name}` });
+      input.addEventListener("click", (e) => e.stopPropagation());
+      input.addEventListener("keydown", (e) => {
+        e.stopPropagation();
+        if (e.key === "Enter") input.blur();
+      });
+      return input;
+    };
+    const label = text("label", "200"), time = text("time", "64");
+    const commit = () => this.handlers.onDescribe(id, label.value.trim(), time.value.trim());
+    label.addEventListener("change", commit);
+    time.addEventListener("change", commit);
+    const cells = Array.from({ length: n }, () => el("td"));
+    const row = el("tr", { "data-id": id }, cells[0]!, el("td", {}, label), el("td", {}, time), ...cells.slice(1));
+    row.addEventListener("click", (e) => this.handlers.onSelect(id, e.shiftKey));
+    return { row, cells, label, time };
   }
 }

@@ -19,6 +19,14 @@ export function imageToMap(w: World, u: number, v: number): [number, number] {
   return [A * x + B * y + C, D * x + E * y + F];
 }
 
+/**
+ * The map positions of the four corners of a `width` x `height` image: top-left, top-right,
+ * bottom-left, bottom-right (the image positions (0, 0), (width, 0), (0, height), (width, height)).
+ */
+export function imageCorners(w: World, width: number, height: number): [number, number][] {
+  return [imageToMap(w, 0, 0), imageToMap(w, width, 0), imageToMap(w, 0, height), imageToMap(w, width, height)];
+}
+
 /** The image position [u, v] of a map position [X, Y]: the inverse of imageToMap. */
 export function mapToImage(w: World, X: number, Y: number): [number, number] {
   const [A, D, B, E, C, F] = w;

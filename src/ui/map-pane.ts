@@ -1,6 +1,6 @@
 import L from "leaflet";
 import { samplePath } from "../geometry";
-import { circleRing, lonLatInto, wrapNear, type MapCoord, type MapFrame } from "../crs";
+import { circleRing, imageCorners, lonLatInto, wrapNear, type MapCoord, type MapFrame } from "../crs";
 import type { ControlPair, Project } from "../state";
 import { ControlLayer } from "./control-layer";
 import { boxAround, type Box } from "./extent";
@@ -20,16 +20,6 @@ const WORLD_BOX = { x0: -180, x1: 180, y0: -60, y1: 80 } as const;
 const MAX_LAT = 85;
 /** Residual vectors are drawn this fraction of the view's width long for the largest residual (rounded to a nice scale). */
 const RESIDUAL_SHARE = 0.08;
-
-/** The map coordinates of an image's four corners placed by a world file (pixel centres at integer + 0.5). */
-export function imageCorners(w: readonly number[], width: number, height: number): [number, number][] {
-  const [A, D, B, E, C, F] = w as [number, number, number, number, number, number];
-  // The world file's C, F are the centre of pixel (0, 0): its corner is half a pixel up-left.
-  return [[0, 0], [width, 0], [0, height], [width, height]].map(([col, row]) => {
-    const x = col! - 0.5, y = row! - 0.5;
-    return [A * x + B * y + C, D * x + E * y + F] as [number, number];
-  });
-}
 
 /** The Leaflet pane that holds the envelope construction, drawn as SVG so it can be inspected. */
 export const ENVELOPE_PANE = "unbend-envelope";

@@ -1,5 +1,5 @@
 import { describe, expect, it } from "vitest";
-import { fitWorld, imageToMap, mapToImage, similarityWorld, type World } from "../../src/crs";
+import { fitWorld, imageCorners, imageToMap, mapToImage, similarityWorld, type World } from "../../src/crs";
 
 const near = (a: readonly number[], b: readonly number[], tol: number) => a.forEach((v, i) => expect(Math.abs(v - b[i]!), `component ${i}: ${v} vs ${b[i]}`).toBeLessThanOrEqual(tol));
 
@@ -17,6 +17,19 @@ describe("imageToMap / mapToImage", () => {
   it("round-trips with shear and rotation terms", () => {
     const w: World = [0.3, -0.05, 0.12, -0.28, 1000, 2000];
     for (const [u, v] of [[0, 0], [10.5, 3.25], [-7, 900]] as const) near(mapToImage(w, ...imageToMap(w, u, v)), [u, v], 1e-9);
+  });
+});
+
+describe("imageCorners", () => {
+  it("puts the corners half a pixel out from the corner pixels' centres", () => {
+    // 0.1 units a pixel, north up; pixel (0, 0)'s centre at (-15.95, 114.95): the image covers X -16..-15, Y 114.5..115.
+    const corners = imageCorners([0.1, 0, 0, -0.1, -15.95, 114.95], 10, 5);
+    [[-16, 115], [-15, 115], [-16, 114.5], [-15, 114.5]].forEach((c, i) => near(corners[i]!, c, 1e-12));
+  });
+  it("follows a rotated placement to each corner, and back", () => {
+    const w: World = [0.3, -0.05, 0.12, -0.28, 1000, 2000];
+    const corners = imageCorners(w, 640, 480);
+    [[0, 0], [640, 0], [0, 480], [640, 480]].forEach((uv, i) => near(mapToImage(w, ...corners[i]!), uv, 1e-9));
   });
 });
 

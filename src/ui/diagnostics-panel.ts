@@ -1,6 +1,7 @@
 import { el } from "./dom";
-import type { Outcome } from "./fitting";
+import type { Outcome, Solution } from "./fitting";
 import { fixed } from "./format";
+import { planarUnitName, withUnit } from "./units";
 
 /**
  * What the fit says about itself: the model's warnings as sentences, its k and conditioning;
@@ -36,13 +37,23 @@ export class DiagnosticsPanel {
       : `Model ${d.model}: k = ${fixed(d.k, 4)}, condition ${d.condition.toPrecision(3)}.`;
     const warnings = d.warnings.length > 0 ? d.warnings : ["No warnings."];
     const items = warnings.map((w) => el("li", {}, w));
-    const worst = outcome.solution.envelope.circles.reduce<{ id: string; e: number } | undefined>(
-      (w, c) => (w === undefined || Math.abs(c.tangencyError) > Math.abs(w.e) ? { id: c.id, e: c.tangencyError } : w), undefined);
-    if (worst) {
-      items.push(el("li", { id: "tangency" }, `Envelope of circles: the flight path is tangent to every control's circle within ${Math.abs(worst.e).toPrecision(2)} map units (worst: ${worst.id}).`));
-    }
+    const tangency = tangencySentence(outcome.solution);
+    if (tangency) items.push(el("li", { id: "tangency" }, tangency));
     this.list.replaceChildren(...items);
   }
+}
+
+/**
+ * How closely the fitted path touches every control's circle (the envelope of circles), in the
+ * geometry's own unit: the planar map's, or the projected CRS's ("m") on a geographic map.
+ * Undefined when there are no circles.
+ */
+export function tangencySentence(solution: Solution): string | undefined {
+  const worst = solution.envelope.circles.reduce<{ id: string; e: number } | undefined>(
+    (w, c) => (w === undefined || Math.abs(c.tangencyError) > Math.abs(w.e) ? { id: c.id, e: c.tangencyError } : w), undefined);
+  if (!worst) return undefined;
+  const unit = planarUnitName(solution.project.map, solution.derived.map.kmPerUnit);
+  return `Envelope of circles: the flight path is tangent to every control's circle within ${withUnit(Math.abs(worst.e).toPrecision(2), unit)} (worst: ${worst.id}).`;
 }
 
 type Estimate = { value?: unknown; sd?: unknown; degrees?: unknown; sdDegrees?: unknown; source?: unknown };

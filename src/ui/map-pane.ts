@@ -9,6 +9,7 @@ import { GeoBackdrop, geoMap, metresPerPixel } from "./geo-view";
 import { LABEL_LIMIT } from "./limits";
 import { coordinateReadout, fitTo, gridLayer, gridStep, label, ll, simpleMap } from "./pane";
 import { PointsLayer } from "./points-layer";
+import { planarUnitName, withUnit } from "./units";
 
 /** The scale bar's distance from the corner, as a fraction of the box height. */
 const SCALE_INSET = 0.06;
@@ -116,12 +117,6 @@ export class MapPane {
     if (!this.frame) return text;
     const [X, Y] = this.frame.toPlanar([w.lng, w.lat]);
     return Number.isFinite(X) && Number.isFinite(Y) ? `${text}  ·  X ${X.toFixed(0)}, Y ${Y.toFixed(0)}` : text;
-  }
-
-  /** What a planar unit is called on this map, for labels. */
-  private unitName(kmPerUnit: number): string {
-    if (!this.geographic) return "units";
-    return kmPerUnit === 0.001 ? "m" : kmPerUnit === 1 ? "km" : `units of ${kmPerUnit} km`;
   }
 
   /** Map coordinates ([X, Y] planar, [lon, lat] geographic) as a pane position. */
@@ -245,7 +240,7 @@ export class MapPane {
     }
     // The box is in map coordinates (X, Y or lon, lat): placed with latLngOf; top left, as the km scale bar has the bottom right.
     const corner = this.latLngOf([this.box.x0 + (this.box.x1 - this.box.x0) * SCALE_INSET, this.box.y1 - (this.box.y1 - this.box.y0) * SCALE_INSET]);
-    this.residualLayer.addLayer(label(corner, `residuals drawn ${scale.toLocaleString("en")}× (largest ${Number(largest.toPrecision(2))} ${this.unitName(km)})`, "unbend-scale-label unbend-residual-scale"));
+    this.residualLayer.addLayer(label(corner, `residuals drawn ${scale.toLocaleString("en")}× (largest ${withUnit(String(Number(largest.toPrecision(2))), planarUnitName(solution.project.map, km))})`, "unbend-scale-label unbend-residual-scale"));
   }
 
   /** The envelope of circles (Fig. 1b): each control's circle of radius k l_i and its tangency error. */

@@ -6,7 +6,7 @@ export { parseWorldFile, parseWorldNumbers, formatWorldFile, isWorldFileName, WO
 export { parseJsonSafely, childPath, lineAt, tooDeepAt, forbiddenKeyPath, MAX_JSON_DEPTH, MAX_JSON_CHARS } from "./json-guard";
 export { lineOfPath } from "./json-locate";
 export { ProjectSchema, ProjectV0Schema, type ProjectData, type ProjectV0 } from "./project-schema";
-export { validateTileUrl } from "./tiles";
+export { insecureTileProblem, LOCAL_HTTP_HOSTS, validateTileUrl } from "./tiles";
 export { dataUrlProblem, imageSrcProblem, MAX_DATA_URL_CHARS } from "./data-url";
 export { projectTargets, type TargetInput, type TargetRecord } from "./records";
 export { writeTargetsCsv, type TargetsCsvOptions } from "./targets-csv";

@@ -1,4 +1,5 @@
 import { centreOf, resolveCrs } from "../crs";
+import { insecureTileProblem } from "../io";
 import type { Command } from "./commands";
 import type { MapSetup, Project } from "./project";
 import { rasterBoundsProblem } from "./raster-bounds";
@@ -14,8 +15,9 @@ const TEXT_MAX = 2000;
 
 /**
  * Why an XYZ tile URL template cannot be used, or undefined when it can (the empty string is
- * "no tiles"). It must be http(s) and name {z}, {x} and {y}; anything else (javascript:, data:,
- * a file path) is refused, since the browser fetches it for every tile.
+ * "no tiles"). It must be https (or http on localhost / 127.0.0.1, as the page's CSP allows) and
+ * name {z}, {x} and {y}; anything else (javascript:, data:, a file path) is refused, since the
+ * browser fetches it for every tile.
  *
  * @example tileUrlProblem("https://tile.openstreetmap.org/{z}/{x}/{y}.png") // undefined
  */
@@ -33,6 +35,9 @@ export function tileUrlProblem(url: string): string | undefined {
     return `'${u}' is not a URL`;
   }
   if (parsed.protocol !== "https:" && parsed.protocol !== "http:") return `the tile URL must start with https:// or http://, not ${parsed.protocol}`;
+  // The page's CSP takes http:// images from this computer only: say so rather than show nothing.
+  const insecure = insecureTileProblem(u);
+  if (insecure) return insecure;
   if (parsed.username || parsed.password) return "the tile URL must not carry a user name or password";
   return undefined;
 }

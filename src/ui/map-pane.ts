@@ -2,7 +2,9 @@ import L from "leaflet";
 import { samplePath } from "../geometry";
 import { circleRing, imageCorners, lonLatInto, wrapNear, type MapCoord, type MapFrame } from "../crs";
 import type { ControlPair, Project } from "../state";
+import { insecureTileProblem } from "../io";
 import { ControlLayer } from "./control-layer";
+import { el } from "./dom";
 import { boxAround, type Box } from "./extent";
 import { controlQuality, type Solution } from "./fitting";
 import { GeoBackdrop, geoMap, metresPerPixel } from "./geo-view";
@@ -82,7 +84,7 @@ export class MapPane {
     if (project.map.kind === "planar") {
       gridLayer(x0, x1, y0, y1, gridStep(Math.max(x1 - x0, y1 - y0)), "X", "Y").addTo(this.map);
       this.scaleBar(project.map.kmPerUnit).addTo(this.map);
-    } else if (new GeoBackdrop(this.map, project.map).empty) {
+    } else if (new GeoBackdrop(this.map, this.tilesShown(project.map)).empty) {
       // No tiles and no raster: a lon/lat graticule, so the pane is not blank.
       gridLayer(x0, x1, y0, y1, gridStep(Math.max(x1 - x0, y1 - y0)), "lon", "lat").addTo(this.map);
     }
@@ -94,6 +96,20 @@ export class MapPane {
     this.overlay.addTo(this.map);
     const place = { where: "map", at: (c: ControlPair) => this.latLngOf(c.map) };
     this.controls = new ControlLayer(this.map, place, (id, at) => onDrop(id, this.coordAt(at)), onDrag ? (id, at) => onDrag(id, this.coordAt(at)) : undefined, onSelect);
+  }
+
+  /**
+   * The geographic setup as drawn: tiles the page's CSP would block (http:// from another
+   * computer, from a project file) are left out, and a notice on the map says why.
+   */
+  private tilesShown(setup: Extract<Project["map"], { kind: "geographic" }>): Extract<Project["map"], { kind: "geographic" }> {
+    const why = insecureTileProblem(setup.tiles.url);
+    if (!why) return setup;
+    const notice = el("p", { class: "unbend-tile-notice", role: "status" }, `No tiles: ${why}. Change the tile URL below the map.`);
+    const control = new L.Control({ position: "topright" });
+    control.onAdd = () => notice;
+    control.addTo(this.map);
+    return { ...setup, tiles: { url: "", attribution: "" } };
   }
 
   /** A planar map point as a pane position (through the map frame on a geographic map). */

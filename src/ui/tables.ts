@@ -23,22 +23,22 @@ class KeyedRows<T, R extends { readonly row: HTMLTableRowElement }> {
   private readonly rows = new Map<string, R>();
 
   constructor(private readonly body: HTMLTableSectionElement, private readonly keyOf: (item: T) => string,
-    private readonly make: (item: T) => R, private readonly update: (r: R, item: T, i: number) => void) {}
+    private readonly make: (item: T) => R, private readonly update: (r: R, item: T) => void) {}
 
   /** The rows for `items`, in their order. */
   sync(items: readonly T[]): void {
     const focused = document.activeElement;
     const seen = new Set<string>(), wanted: R[] = [];
-    items.forEach((item, i) => {
+    for (const item of items) {
       // Ids are unique in a valid project; a repeated one still gets a row of its own.
       let key = this.keyOf(item);
       while (seen.has(key)) key += "\u0000";
       seen.add(key);
       let r = this.rows.get(key);
       if (!r) this.rows.set(key, (r = this.make(item)));
-      this.update(r, item, i);
+      this.update(r, item);
       wanted.push(r);
-    });
+    }
     for (const [key, r] of this.rows) {
       if (!seen.has(key)) {
         r.row.remove();

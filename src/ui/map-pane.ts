@@ -1,14 +1,17 @@
 import L from "leaflet";
 import { samplePath } from "../geometry";
-import { circleRing, lonLatInto, wrapNear, type MapCoord, type MapFrame } from "../crs";
+import { circleRing, imageCorners, lonLatInto, wrapNear, type MapCoord, type MapFrame } from "../crs";
 import type { ControlPair, Project } from "../state";
+import { insecureTileProblem } from "../io";
 import { ControlLayer } from "./control-layer";
+import { el } from "./dom";
 import { boxAround, type Box } from "./extent";
 import { controlQuality, type Solution } from "./fitting";
 import { GeoBackdrop, geoMap, metresPerPixel } from "./geo-view";
 import { LABEL_LIMIT } from "./limits";
 import { coordinateReadout, fitTo, gridLayer, gridStep, label, ll, simpleMap } from "./pane";
 import { PointsLayer } from "./points-layer";
+import { planarUnitName, withUnit } from "./units";
 
 /** The scale bar's distance from the corner, as a fraction of the box height. */
 const SCALE_INSET = 0.06;
@@ -20,16 +23,6 @@ const WORLD_BOX = { x0: -180, x1: 180, y0: -60, y1: 80 } as const;
 const MAX_LAT = 85;
 /** Residual vectors are drawn this fraction of the view's width long for the largest residual (rounded to a nice scale). */
 const RESIDUAL_SHARE = 0.08;
-
-/** The map coordinates of an image's four corners placed by a world file (pixel centres at integer + 0.5). */
-export function imageCorners(w: readonly number[], width: number, height: number): [number, number][] {
-  const [A, D, B, E, C, F] = w as [number, number, number, number, number, number];
-  // The world file's C, F are the centre of pixel (0, 0): its corner is half a pixel up-left.
-  return [[0, 0], [width, 0], [0, height], [width, height]].map(([col, row]) => {
-    const x = col! - 0.5, y = row! - 0.5;
-    return [A * x + B * y + C, D * x + E * y + F] as [number, number];
-  });
-}
 
 /** The Leaflet pane that holds the envelope construction, drawn as SVG so it can be inspected. */
 export const ENVELOPE_PANE = "unbend-envelope";
@@ -91,7 +84,7 @@ export class MapPane {
     if (project.map.kind === "planar") {
       gridLayer(x0, x1, y0, y1, gridStep(Math.max(x1 - x0, y1 - y0)), "X", "Y").addTo(this.map);
       this.scaleBar(project.map.kmPerUnit).addTo(this.map);
-    } else if (new GeoBackdrop(this.map, project.map).empty) {
+    } else if (new GeoBackdrop(this.map, this.tilesShown(project.map)).empty) {
       // No tiles and no raster: a lon/lat graticule, so the pane is not blank.
       gridLayer(x0, x1, y0, y1, gridStep(Math.max(x1 - x0, y1 - y0)), "lon", "lat").addTo(this.map);
     }
@@ -103,6 +96,20 @@ export class MapPane {
     this.overlay.addTo(this.map);
     const place = { where: "map", at: (c: ControlPair) => this.latLngOf(c.map) };
     this.controls = new ControlLayer(this.map, place, (id, at) => onDrop(id, this.coordAt(at)), onDrag ? (id, at) => onDrag(id, this.coordAt(at)) : undefined, onSelect);
+  }
+
+  /**
+   * The geographic setup as drawn: tiles the page's CSP would block (http:// from another
+   * computer, from a project file) are left out, and a notice on the map says why.
+   */
+  private tilesShown(setup: Extract<Project["map"], { kind: "geographic" }>): Extract<Project["map"], { kind: "geographic" }> {
+    const why = insecureTileProblem(setup.tiles.url);
+    if (!why) return setup;
+    const notice = el("p", { class: "unbend-tile-notice", role: "status" }, `No tiles: ${why}. Change the tile URL below the map.`);
+    const control = new L.Control({ position: "topright" });
+    control.onAdd = () => notice;
+    control.addTo(this.map);
+    return { ...setup, tiles: { url: "", attribution: "" } };
   }
 
   /** A planar map point as a pane position (through the map frame on a geographic map). */
@@ -126,12 +133,6 @@ export class MapPane {
     if (!this.frame) return text;
     const [X, Y] = this.frame.toPlanar([w.lng, w.lat]);
     return Number.isFinite(X) && Number.isFinite(Y) ? `${text}  ·  X ${X.toFixed(0)}, Y ${Y.toFixed(0)}` : text;
-  }
-
-  /** What a planar unit is called on this map, for labels. */
-  private unitName(kmPerUnit: number): string {
-    if (!this.geographic) return "units";
-    return kmPerUnit === 0.001 ? "m" : kmPerUnit === 1 ? "km" : `units of ${kmPerUnit} km`;
   }
 
   /** Map coordinates ([X, Y] planar, [lon, lat] geographic) as a pane position. */
@@ -255,7 +256,7 @@ export class MapPane {
     }
     // The box is in map coordinates (X, Y or lon, lat): placed with latLngOf; top left, as the km scale bar has the bottom right.
     const corner = this.latLngOf([this.box.x0 + (this.box.x1 - this.box.x0) * SCALE_INSET, this.box.y1 - (this.box.y1 - this.box.y0) * SCALE_INSET]);
-    this.residualLayer.addLayer(label(corner, `residuals drawn ${scale.toLocaleString("en")}× (largest ${Number(largest.toPrecision(2))} ${this.unitName(km)})`, "unbend-scale-label unbend-residual-scale"));
+    this.residualLayer.addLayer(label(corner, `residuals drawn ${scale.toLocaleString("en")}× (largest ${withUnit(String(Number(largest.toPrecision(2))), planarUnitName(solution.project.map, km))})`, "unbend-scale-label unbend-residual-scale"));
   }
 
   /** The envelope of circles (Fig. 1b): each control's circle of radius k l_i and its tangency error. */

@@ -1,5 +1,5 @@
 import { centreOf, resolveCrs } from "../crs";
-import { insecureTileProblem } from "../io";
+import { insecureTileProblem, validateTileUrl } from "../io";
 import type { Command } from "./commands";
 import type { MapSetup, Project } from "./project";
 import { rasterBoundsProblem } from "./raster-bounds";
@@ -16,7 +16,8 @@ const TEXT_MAX = 2000;
 /**
  * Why an XYZ tile URL template cannot be used, or undefined when it can (the empty string is
  * "no tiles"). It must be https (or http on localhost / 127.0.0.1, as the page's CSP allows) and
- * name {z}, {x} and {y}; anything else (javascript:, data:, a file path) is refused, since the
+ * name {z}, {x} and {y} (or {-y}), as validateTileUrl checks for project files; anything else
+ * (javascript:, data:, a file path) is refused, since the
  * browser fetches it for every tile.
  *
  * @example tileUrlProblem("https://tile.openstreetmap.org/{z}/{x}/{y}.png") // undefined
@@ -25,19 +26,10 @@ export function tileUrlProblem(url: string): string | undefined {
   const u = url.trim();
   if (u === "") return undefined;
   if (u.length > TEXT_MAX) return `a tile URL of at most ${TEXT_MAX} characters, please`;
-  const missing = ["{z}", "{x}", "{y}"].filter((p) => !u.includes(p));
-  if (missing.length) return `the tile URL must contain ${missing.join(", ")} (an XYZ template such as https://tile.openstreetmap.org/{z}/{x}/{y}.png)`;
-  let parsed: URL;
-  try {
-    // The placeholders (and {s}, {r}) are not valid in a host name: parse with them filled in.
-    parsed = new URL(u.replace(/\{[a-z]+\}/g, "0"));
-  } catch {
-    return `'${u}' is not a URL`;
-  }
-  if (parsed.protocol !== "https:" && parsed.protocol !== "http:") return `the tile URL must start with https:// or http://, not ${parsed.protocol}`;
-  // The page's CSP takes http:// images from this computer only: say so rather than show nothing.
-  const insecure = insecureTileProblem(u);
-  if (insecure) return insecure;
+  // The file format's rule first (scheme, placeholders, a well-formed URL), then what the page can show.
+  const why = validateTileUrl(u) ?? insecureTileProblem(u);
+  if (why) return why;
+  const parsed = new URL(u.replace(/\{[^}]*\}/g, "0"));
   if (parsed.username || parsed.password) return "the tile URL must not carry a user name or password";
   return undefined;
 }

@@ -37,7 +37,7 @@ describe("http:// tiles", () => {
   it("leave the other refusals to the format check", () => {
     expect(insecureTileProblem("not a url {z}{x}{y}")).toBeUndefined();
     expect(insecureTileProblem("")).toBeUndefined();
-    expect(tileUrlProblem("ftp://example.org/{z}/{x}/{y}.png")).toMatch(/https:\/\/ or http:\/\//);
+    expect(tileUrlProblem("ftp://example.org/{z}/{x}/{y}.png")).toMatch(/should start with http:\/\/ or https:\/\//);
   });
   it("in a project file still open (the controls are not lost), so the map can say why they do not show", () => {
     const url = "http://tiles.example.org/{z}/{x}/{y}.png";

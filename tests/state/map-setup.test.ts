@@ -19,11 +19,14 @@ describe("tile URL templates", () => {
   });
 
   it("refuse other schemes, missing placeholders, credentials", () => {
-    expect(tileUrlProblem("javascript:alert(1)//{z}/{x}/{y}")).toMatch(/https:\/\/ or http:\/\//);
-    expect(tileUrlProblem("data:image/png;base64,{z}{x}{y}")).toMatch(/https:\/\/ or http:\/\//);
-    expect(tileUrlProblem("file:///tiles/{z}/{x}/{y}.png")).toMatch(/https:\/\/ or http:\/\//);
+    expect(tileUrlProblem("javascript:alert(1)//{z}/{x}/{y}")).toMatch(/should start with http:\/\/ or https:\/\//);
+    expect(tileUrlProblem("data:image/png;base64,{z}{x}{y}")).toMatch(/should start with http:\/\/ or https:\/\//);
+    expect(tileUrlProblem("file:///tiles/{z}/{x}/{y}.png")).toMatch(/should start with http:\/\/ or https:\/\//);
     expect(tileUrlProblem("https://tile.openstreetmap.org/{z}/{x}.png")).toMatch(/\{y\}/);
-    expect(tileUrlProblem("tile.openstreetmap.org/{z}/{x}/{y}.png")).toMatch(/not a URL/);
+    expect(tileUrlProblem("tile.openstreetmap.org/{z}/{x}/{y}.png")).toMatch(/should start with http:\/\/ or https:\/\//);
+    expect(tileUrlProblem("https://tiles.example.org/{z}/{x}/{y}.png?key={apikey}")).toMatch(/placeholder \{apikey\}/);
+    // TMS rows ({-y}), which Leaflet fills in, are fine as the file format has them.
+    expect(tileUrlProblem("https://tiles.example.org/{z}/{x}/{-y}.png")).toBeUndefined();
     expect(tileUrlProblem("https://me:secret@example.org/{z}/{x}/{y}.png")).toMatch(/password/);
   });
 

@@ -8,7 +8,7 @@ const INVERSE_SAMPLES_PER_INTERVAL = 8;
  * that the path is straight and the root is solved for directly). */
 const INVERSE_SAMPLES_BEYOND = 32;
 /** Lookup cells per knot interval for finding the interval of S in constant time. */
-const LOOKUP_CELLS_PER_INTERVAL = 8;
+const LOOKUP_CELLS_PER_INTERVAL = 64;
 /** Secant steps on the root beyond the sampled extensions (a linear crab; they converge in a few). */
 const END_SECANT_STEPS = 30;
 /** Bisection steps: 2^-80 of a sample step is far below double precision of S. */
@@ -77,60 +77,102 @@ const BATCH_CHUNK = 4096;
 /** Below this squared speed the fast path hands the point to pathAt (underflow, standing path, NaN). */
 const FAST_MIN_SPEED2 = 1e-300;
 
-/** Table offset of the slot of S in the hot loop: a lookup cell and one comparison (see mapRun). */
-function offsetOf(co: Float64Array, cell: Int32Array, lo: number, hi: number, perCell: number, above: number, stride: number, S: number): number {
-  let o: number;
-  if (S >= lo && S < hi) {
-    o = cell[((S - lo) * perCell) | 0]!;
-    if (S >= co[o + 1]!) o += stride;
-  } else o = S >= hi ? above : 0;
-  return o & 0x3fffffff; // Says the offset is small: no overflow checks on o + k where it is used.
-}
-
 /**
  * The hot loop of toMapInto over points [i, n), until the first point the fast path does not
- * take (returned, for pathAt). Module-level, its state in arguments and its numbers in a
- * Float64Array (lo, hi, perCell, above, a, b): nothing captured and nothing to unbox in the loop.
- * co: the evaluation table; cell: per lookup cell over [lo, hi), the table offset of the slot at
- * its left edge (the cell holds at most that slot's end) or of the NaN slot (more knots: pathAt).
- * Two points a step, all loads before the stores: each array is checked once a step, not once a point.
+ * take (returned, for pathAt: speed too small or not finite). Module-level, its state in
+ * arguments: nothing captured, and no keyed loads before the loop (the first calls run them
+ * before feedback exists, and an optimisation made then deopts there, leaving the loop to
+ * slower on-stack replacement). co: the evaluation table; cell: per lookup cell over [lo, hi),
+ * the table offset of the slot at its left edge (the cell holds at most that slot's end) or of
+ * the NaN slot (more knots: pathAt). Four points a step, written out (too big to inline four
+ * times): the arrays' map and length checks are made once a step. Each point's numbers are dead
+ * before the next point's are loaded, so nothing spills. The cubic and its derivative share
+ * u x3 and x2 + u x3; `o & 0x3fffffff` says the offset is small, so o + k has no overflow check.
  */
 function mapRun(
-  co: Float64Array, cell: Int32Array, num: Float64Array, Sa: Float64Array, ta: Float64Array, Xa: Float64Array, Ya: Float64Array, i: number, n: number,
+  co: Float64Array, cell: Int32Array, Sa: Float64Array, ta: Float64Array, Xa: Float64Array, Ya: Float64Array, i: number, n: number,
+  lo: number, hi: number, perCell: number, above: number, a: number, b: number,
 ): number {
-  const lo = num[0]!, hi = num[1]!, perCell = num[2]!, above = num[3]! | 0, a = num[4]!, b = num[5]!;
-  const stride = STRIDE, minSpeed2 = FAST_MIN_SPEED2;
-  for (; i + 1 < n; i += 2) {
-    const S = Sa[i]!, R = Sa[i + 1]!;
-    const o = offsetOf(co, cell, lo, hi, perCell, above, stride, S), p = offsetOf(co, cell, lo, hi, perCell, above, stride, R);
-    const u = S - co[o]!, r = R - co[p]!;
-    const x1 = co[o + 3]!, x2 = co[o + 4]!, x3 = co[o + 5]!, y1 = co[o + 7]!, y2 = co[o + 8]!, y3 = co[o + 9]!;
-    const X1 = co[p + 3]!, X2 = co[p + 4]!, X3 = co[p + 5]!, Y1 = co[p + 7]!, Y2 = co[p + 8]!, Y3 = co[p + 9]!;
-    const vx = x1 + u * (2 * x2 + 3 * u * x3), vy = y1 + u * (2 * y2 + 3 * u * y3);
-    const VX = X1 + r * (2 * X2 + 3 * r * X3), VY = Y1 + r * (2 * Y2 + 3 * r * Y3);
-    const v2 = vx * vx + vy * vy, V2 = VX * VX + VY * VY;
-    if (!(v2 > minSpeed2 && V2 > minSpeed2)) break;
-    const w = ta[i]! / Math.sqrt(v2), W = ta[i + 1]! / Math.sqrt(V2);
-    const xo = co[o + 2]! + u * (x1 + u * (x2 + u * x3)) + w * (b * vx - a * vy);
-    const xp = co[p + 2]! + r * (X1 + r * (X2 + r * X3)) + W * (b * VX - a * VY);
-    const yo = co[o + 6]! + u * (y1 + u * (y2 + u * y3)) + w * (a * vx + b * vy);
-    const yp = co[p + 6]! + r * (Y1 + r * (Y2 + r * Y3)) + W * (a * VX + b * VY);
-    Xa[i] = xo;
-    Xa[i + 1] = xp;
-    Ya[i] = yo;
-    Ya[i + 1] = yp;
+  let S: number, o: number, u: number, x1: number, x2: number, x3: number, y1: number, y2: number, y3: number;
+  let rx: number, ry: number, qx: number, qy: number, vx: number, vy: number, v2: number, w: number;
+  for (; i + 3 < n; i += 4) {
+    S = Sa[i]!;
+    if (S >= lo && S < hi) {
+      o = cell[((S - lo) * perCell) | 0]!;
+      if (S >= co[o + 1]!) o += STRIDE;
+    } else o = S >= hi ? above : 0;
+    o &= 0x3fffffff;
+    u = S - co[o]!;
+    x1 = co[o + 3]!; x2 = co[o + 4]!; x3 = co[o + 5]!; y1 = co[o + 7]!; y2 = co[o + 8]!; y3 = co[o + 9]!;
+    rx = u * x3; ry = u * y3; qx = x2 + rx; qy = y2 + ry;
+    vx = x1 + u * (qx + qx + rx); vy = y1 + u * (qy + qy + ry);
+    v2 = vx * vx + vy * vy;
+    if (!(v2 > FAST_MIN_SPEED2)) return i;
+    w = ta[i]! / Math.sqrt(v2);
+    Xa[i] = co[o + 2]! + u * (x1 + u * qx) + w * (b * vx - a * vy);
+    Ya[i] = co[o + 6]! + u * (y1 + u * qy) + w * (a * vx + b * vy);
+    S = Sa[i + 1]!;
+    if (S >= lo && S < hi) {
+      o = cell[((S - lo) * perCell) | 0]!;
+      if (S >= co[o + 1]!) o += STRIDE;
+    } else o = S >= hi ? above : 0;
+    o &= 0x3fffffff;
+    u = S - co[o]!;
+    x1 = co[o + 3]!; x2 = co[o + 4]!; x3 = co[o + 5]!; y1 = co[o + 7]!; y2 = co[o + 8]!; y3 = co[o + 9]!;
+    rx = u * x3; ry = u * y3; qx = x2 + rx; qy = y2 + ry;
+    vx = x1 + u * (qx + qx + rx); vy = y1 + u * (qy + qy + ry);
+    v2 = vx * vx + vy * vy;
+    if (!(v2 > FAST_MIN_SPEED2)) return i + 1;
+    w = ta[i + 1]! / Math.sqrt(v2);
+    Xa[i + 1] = co[o + 2]! + u * (x1 + u * qx) + w * (b * vx - a * vy);
+    Ya[i + 1] = co[o + 6]! + u * (y1 + u * qy) + w * (a * vx + b * vy);
+    S = Sa[i + 2]!;
+    if (S >= lo && S < hi) {
+      o = cell[((S - lo) * perCell) | 0]!;
+      if (S >= co[o + 1]!) o += STRIDE;
+    } else o = S >= hi ? above : 0;
+    o &= 0x3fffffff;
+    u = S - co[o]!;
+    x1 = co[o + 3]!; x2 = co[o + 4]!; x3 = co[o + 5]!; y1 = co[o + 7]!; y2 = co[o + 8]!; y3 = co[o + 9]!;
+    rx = u * x3; ry = u * y3; qx = x2 + rx; qy = y2 + ry;
+    vx = x1 + u * (qx + qx + rx); vy = y1 + u * (qy + qy + ry);
+    v2 = vx * vx + vy * vy;
+    if (!(v2 > FAST_MIN_SPEED2)) return i + 2;
+    w = ta[i + 2]! / Math.sqrt(v2);
+    Xa[i + 2] = co[o + 2]! + u * (x1 + u * qx) + w * (b * vx - a * vy);
+    Ya[i + 2] = co[o + 6]! + u * (y1 + u * qy) + w * (a * vx + b * vy);
+    S = Sa[i + 3]!;
+    if (S >= lo && S < hi) {
+      o = cell[((S - lo) * perCell) | 0]!;
+      if (S >= co[o + 1]!) o += STRIDE;
+    } else o = S >= hi ? above : 0;
+    o &= 0x3fffffff;
+    u = S - co[o]!;
+    x1 = co[o + 3]!; x2 = co[o + 4]!; x3 = co[o + 5]!; y1 = co[o + 7]!; y2 = co[o + 8]!; y3 = co[o + 9]!;
+    rx = u * x3; ry = u * y3; qx = x2 + rx; qy = y2 + ry;
+    vx = x1 + u * (qx + qx + rx); vy = y1 + u * (qy + qy + ry);
+    v2 = vx * vx + vy * vy;
+    if (!(v2 > FAST_MIN_SPEED2)) return i + 3;
+    w = ta[i + 3]! / Math.sqrt(v2);
+    Xa[i + 3] = co[o + 2]! + u * (x1 + u * qx) + w * (b * vx - a * vy);
+    Ya[i + 3] = co[o + 6]! + u * (y1 + u * qy) + w * (a * vx + b * vy);
   }
-  // The odd point at the end, or a pair with a slow point: one at a time.
   for (; i < n; i++) {
-    const S = Sa[i]!, o = offsetOf(co, cell, lo, hi, perCell, above, stride, S);
-    const u = S - co[o]!;
-    const x1 = co[o + 3]!, x2 = co[o + 4]!, x3 = co[o + 5]!, y1 = co[o + 7]!, y2 = co[o + 8]!, y3 = co[o + 9]!;
-    const vx = x1 + u * (2 * x2 + 3 * u * x3), vy = y1 + u * (2 * y2 + 3 * u * y3);
-    const v2 = vx * vx + vy * vy;
-    if (!(v2 > minSpeed2)) return i;
-    const w = ta[i]! / Math.sqrt(v2);
-    Xa[i] = co[o + 2]! + u * (x1 + u * (x2 + u * x3)) + w * (b * vx - a * vy);
-    Ya[i] = co[o + 6]! + u * (y1 + u * (y2 + u * y3)) + w * (a * vx + b * vy);
+    S = Sa[i]!;
+    if (S >= lo && S < hi) {
+      o = cell[((S - lo) * perCell) | 0]!;
+      if (S >= co[o + 1]!) o += STRIDE;
+    } else o = S >= hi ? above : 0;
+    o &= 0x3fffffff;
+    u = S - co[o]!;
+    x1 = co[o + 3]!; x2 = co[o + 4]!; x3 = co[o + 5]!; y1 = co[o + 7]!; y2 = co[o + 8]!; y3 = co[o + 9]!;
+    rx = u * x3; ry = u * y3; qx = x2 + rx; qy = y2 + ry;
+    vx = x1 + u * (qx + qx + rx); vy = y1 + u * (qy + qy + ry);
+    v2 = vx * vx + vy * vy;
+    if (!(v2 > FAST_MIN_SPEED2)) return i;
+    w = ta[i]! / Math.sqrt(v2);
+    Xa[i] = co[o + 2]! + u * (x1 + u * qx) + w * (b * vx - a * vy);
+    Ya[i] = co[o + 6]! + u * (y1 + u * qy) + w * (a * vx + b * vy);
   }
   return n;
 }
@@ -185,7 +227,6 @@ export function piecewiseCubicTransform(
     const s = slotAt(S0 + (c - 0.01) / perCell);
     cell[c] = STRIDE * (slotAt(S0 + (c + 1.01) / perCell) - s > 1 ? m + 1 : s);
   }
-  const num = Float64Array.of(S0, S1, perCell, STRIDE * m, a, b);
   /** Table offset of the slot of S. */
   const slotOffset = (S: number): number => {
     if (!(S >= S0)) return 0;
@@ -238,7 +279,7 @@ export function piecewiseCubicTransform(
       const end = Math.min(n, i + BATCH_CHUNK);
       // The fast loop knows one fixed crab; a wind's crab turns with the track, a linear one
       // along it: point by point.
-      i = wind || linear ? i : mapRun(co, cell, num, Sa, ta, Xa, Ya, i, end);
+      i = wind || linear ? i : mapRun(co, cell, Sa, ta, Xa, Ya, i, end, S0, S1, perCell, STRIDE * m, a, b);
       if (i === end) continue;
       pathAt(Sa[i]!);
       Xa[i] = sx[0]! + ta[i]! * sx[1]!;

@@ -7,8 +7,15 @@ const INVERSE_SAMPLES_PER_INTERVAL = 8;
 /** Inverse search: samples over each extension beyond the end knots (one S range each side; past
  * that the path is straight and the root is solved for directly). */
 const INVERSE_SAMPLES_BEYOND = 32;
-/** Lookup cells per knot interval for finding the interval of S in constant time. */
-const LOOKUP_CELLS_PER_INTERVAL = 64;
+/**
+ * Lookup cells per knot interval for finding the interval of S in constant time. Only a cell
+ * holding a knot needs the comparison with it, whose branch mispredicts on random S: 32 cells an
+ * interval (not 8) took the bench's loop from 93 to 108 M points/s. At most LOOKUP_CELLS_MAX cells
+ * (a 256 KB table), at least LOOKUP_CELLS_MIN an interval, for long paths.
+ */
+const LOOKUP_CELLS_PER_INTERVAL = 32;
+const LOOKUP_CELLS_MIN = 8;
+const LOOKUP_CELLS_MAX = 1 << 16;
 /** Secant steps on the root beyond the sampled extensions (a linear crab; they converge in a few). */
 const END_SECANT_STEPS = 30;
 /** Bisection steps: 2^-80 of a sample step is far below double precision of S. */
@@ -83,14 +90,15 @@ const FAST_MIN_SPEED2 = 1e-300;
  * arguments: nothing captured, and no keyed loads before the loop (the first calls run them
  * before feedback exists, and an optimisation made then deopts there, leaving the loop to
  * slower on-stack replacement). co: the evaluation table; cell: per lookup cell over [lo, hi),
- * the table offset of the slot at its left edge (the cell holds at most that slot's end) or of
- * the NaN slot (more knots: pathAt). Four points a step, written out (too big to inline four
- * times): the arrays' map and length checks are made once a step. Each point's numbers are dead
- * before the next point's are loaded, so nothing spills. The cubic and its derivative share
- * u x3 and x2 + u x3; `o & 0x3fffffff` says the offset is small, so o + k has no overflow check.
+ * the table offset of the slot at its left edge where no knot falls in the cell, its complement
+ * ~offset where one does (then S is compared with that slot's end), or the NaN slot's where more
+ * do (pathAt). Four points a step, written out (too big to inline four times): the arrays' map
+ * and length checks are made once a step; each point's numbers are dead before the next one's
+ * are loaded. The cubic and its derivative share u x3 and x2 + u x3; `o & 0x3fffffff` says the
+ * offset is small, so o + k has no overflow check.
  */
 function mapRun(
-  co: Float64Array, cell: Int32Array, Sa: Float64Array, ta: Float64Array, Xa: Float64Array, Ya: Float64Array, i: number, n: number,
+  co: readonly number[], cell: Int32Array, Sa: Float64Array, ta: Float64Array, Xa: Float64Array, Ya: Float64Array, i: number, n: number,
   lo: number, hi: number, perCell: number, above: number, a: number, b: number,
 ): number {
   let S: number, o: number, u: number, x1: number, x2: number, x3: number, y1: number, y2: number, y3: number;
@@ -99,7 +107,10 @@ function mapRun(
     S = Sa[i]!;
     if (S >= lo && S < hi) {
       o = cell[((S - lo) * perCell) | 0]!;
-      if (S >= co[o + 1]!) o += STRIDE;
+      if (o < 0) {
+        o = ~o;
+        if (S >= co[o + 1]!) o += STRIDE;
+      }
     } else o = S >= hi ? above : 0;
     o &= 0x3fffffff;
     u = S - co[o]!;
@@ -114,7 +125,10 @@ function mapRun(
     S = Sa[i + 1]!;
     if (S >= lo && S < hi) {
       o = cell[((S - lo) * perCell) | 0]!;
-      if (S >= co[o + 1]!) o += STRIDE;
+      if (o < 0) {
+        o = ~o;
+        if (S >= co[o + 1]!) o += STRIDE;
+      }
     } else o = S >= hi ? above : 0;
     o &= 0x3fffffff;
     u = S - co[o]!;
@@ -129,7 +143,10 @@ function mapRun(
     S = Sa[i + 2]!;
     if (S >= lo && S < hi) {
       o = cell[((S - lo) * perCell) | 0]!;
-      if (S >= co[o + 1]!) o += STRIDE;
+      if (o < 0) {
+        o = ~o;
+        if (S >= co[o + 1]!) o += STRIDE;
+      }
     } else o = S >= hi ? above : 0;
     o &= 0x3fffffff;
     u = S - co[o]!;
@@ -144,7 +161,10 @@ function mapRun(
     S = Sa[i + 3]!;
     if (S >= lo && S < hi) {
       o = cell[((S - lo) * perCell) | 0]!;
-      if (S >= co[o + 1]!) o += STRIDE;
+      if (o < 0) {
+        o = ~o;
+        if (S >= co[o + 1]!) o += STRIDE;
+      }
     } else o = S >= hi ? above : 0;
     o &= 0x3fffffff;
     u = S - co[o]!;
@@ -161,7 +181,10 @@ function mapRun(
     S = Sa[i]!;
     if (S >= lo && S < hi) {
       o = cell[((S - lo) * perCell) | 0]!;
-      if (S >= co[o + 1]!) o += STRIDE;
+      if (o < 0) {
+        o = ~o;
+        if (S >= co[o + 1]!) o += STRIDE;
+      }
     } else o = S >= hi ? above : 0;
     o &= 0x3fffffff;
     u = S - co[o]!;
@@ -220,20 +243,23 @@ export function piecewiseCubicTransform(
   // S is then a lookup and one comparison, not a search. Cells are taken a hundredth of a cell
   // wider each side, so rounding in the cell index never lands past the cell's knot.
   const slotAt = (S: number) => 1 + Math.min(segmentIndex(knots, S), m - 2);
-  const cells = LOOKUP_CELLS_PER_INTERVAL * (m - 1);
+  const cells = (m - 1) * Math.max(LOOKUP_CELLS_MIN, Math.min(LOOKUP_CELLS_PER_INTERVAL, Math.floor(LOOKUP_CELLS_MAX / (m - 1))));
   const perCell = cells / (S1 - S0);
   const cell = new Int32Array(cells + 1);
   for (let c = 0; c <= cells; c++) {
-    const s = slotAt(S0 + (c - 0.01) / perCell);
-    cell[c] = STRIDE * (slotAt(S0 + (c + 1.01) / perCell) - s > 1 ? m + 1 : s);
+    const s = slotAt(S0 + (c - 0.01) / perCell), knotsIn = slotAt(S0 + (c + 1.01) / perCell) - s;
+    cell[c] = knotsIn === 0 ? STRIDE * s : knotsIn === 1 ? ~(STRIDE * s) : STRIDE * (m + 1);
   }
+  // The hot loop's copy of the table as an array of numbers: V8 loads its elements without a typed
+  // array's base-pointer arithmetic (93 -> 106 M points/s on the bench's path, with the rest).
+  const coList = Array.from(co);
   /** Table offset of the slot of S. */
   const slotOffset = (S: number): number => {
     if (!(S >= S0)) return 0;
     if (S >= S1) return STRIDE * m;
     const o = cell[((S - S0) * perCell) | 0]!;
     if (o === STRIDE * (m + 1)) return STRIDE * slotAt(S);
-    return S >= co[o + 1]! ? o + STRIDE : o;
+    return o >= 0 ? o : S >= co[~o + 1]! ? ~o + STRIDE : ~o;
   };
 
   /** P(S) and the offset direction a n + b τ at S into sx/sy: [Px, ox] and [Py, oy]. */
@@ -279,7 +305,7 @@ export function piecewiseCubicTransform(
       const end = Math.min(n, i + BATCH_CHUNK);
       // The fast loop knows one fixed crab; a wind's crab turns with the track, a linear one
       // along it: point by point.
-      i = wind || linear ? i : mapRun(co, cell, Sa, ta, Xa, Ya, i, end, S0, S1, perCell, STRIDE * m, a, b);
+      i = wind || linear ? i : mapRun(coList, cell, Sa, ta, Xa, Ya, i, end, S0, S1, perCell, STRIDE * m, a, b);
       if (i === end) continue;
       pathAt(Sa[i]!);
       Xa[i] = sx[0]! + ta[i]! * sx[1]!;

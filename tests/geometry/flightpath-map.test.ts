@@ -168,6 +168,35 @@ describe("piecewiseCubicTransform: batch against the scalar toMap", () => {
   });
 });
 
+describe("piecewiseCubicTransform: batch against toMap on random input with bad values", () => {
+  it("matches toMap point for point, NaN and infinities at every place in the loop's four-point steps", () => {
+    const rng = seededRng(53, 1);
+    for (let trial = 0; trial < 12; trial++) {
+      const p = randomPath(rng, 2 + 3 * trial);
+      const f = transformOf(p);
+      // Longer than a chunk and not a multiple of four: the loop's tail and chunk ends are taken too.
+      const { S, t } = stripPoints(rng, p.knots, 9001 + trial);
+      const bad = [NaN, Infinity, -Infinity];
+      // Each kind of bad value, in S and in t, at each of the four places of a step.
+      for (let k = 0; k < 48; k++) {
+        const i = 4 * Math.floor(rng.uniform(0, S.length / 4 - 1)) + (k % 4);
+        if (Math.floor(k / 4) % 2) S[i] = bad[Math.floor(k / 8) % 3]!;
+        else t[i] = bad[Math.floor(k / 8) % 3]!;
+      }
+      const { X, Y } = batch(f, S, t);
+      // Non-finite results (from NaN or infinite input) must be the very same value.
+      let worst = 0, mismatched = 0;
+      for (let i = 0; i < S.length; i++) {
+        const q = f.toMap(S[i]!, t[i]!);
+        if (Number.isFinite(q.X) && Number.isFinite(q.Y)) {
+          worst = Math.max(worst, Math.hypot(X[i]! - q.X, Y[i]! - q.Y) / reference(p, S[i]!, t[i]!).scale);
+        } else if (!Object.is(q.X, X[i]) || !Object.is(q.Y, Y[i])) mismatched++;
+      }
+      expect({ worst: worst < 1e-12 ? "< 1e-12" : worst, mismatched }).toEqual({ worst: "< 1e-12", mismatched: 0 });
+    }
+  });
+});
+
 describe("flightpathTransform: the inverse", () => {
   it("toImageInto matches toImage, and round-trips toMap", () => {
     const rng = seededRng(47, 1);

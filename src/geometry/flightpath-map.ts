@@ -10,7 +10,8 @@ const INVERSE_SAMPLES_BEYOND = 32;
 /**
  * Lookup cells per knot interval for finding the interval of S in constant time. Only a cell
  * holding a knot needs the comparison with it, whose branch mispredicts on random S: 32 cells an
- * interval (not 8) took the bench's loop from 93 to 108 M points/s. At most LOOKUP_CELLS_MAX cells
+ * interval (not 8) took the bench's arc path from 91 to 110 M points/s (best of 31, a scratch
+ * harness; the table as an array of numbers in both). At most LOOKUP_CELLS_MAX cells
  * (a 256 KB table), at least LOOKUP_CELLS_MIN an interval, for long paths.
  */
 const LOOKUP_CELLS_PER_INTERVAL = 32;
@@ -251,7 +252,7 @@ export function piecewiseCubicTransform(
     cell[c] = knotsIn === 0 ? STRIDE * s : knotsIn === 1 ? ~(STRIDE * s) : STRIDE * (m + 1);
   }
   // The hot loop's copy of the table as an array of numbers: V8 loads its elements without a typed
-  // array's base-pointer arithmetic (93 -> 106 M points/s on the bench's path, with the rest).
+  // array's base-pointer arithmetic (97 -> 106 M points/s on a 17-knot path, best of 41, scratch A/B).
   const coList = Array.from(co);
   /** Table offset of the slot of S. */
   const slotOffset = (S: number): number => {

@@ -13,6 +13,8 @@ test("the diagnostics and the residual scale name the planar map's unit", async 
   await expect(page.locator("#tangency")).toContainText(/within [0-9.e+-]+ units of 1\/4 inch \(worst: [A-E]\)/);
   await expect(page.locator("#map-pane .unbend-residual-scale")).toContainText(/largest [0-9.e+-]+ units of 1\/4 inch\)/);
   await expect(page.locator("#diagnostics")).not.toContainText("map units");
+  await expect(page.locator("#controls-table thead")).toContainText("residual (1/4 inch)");
+  await expect(page.locator("#controls-table thead")).toContainText("leave-one-out (1/4 inch)");
 });
 
 test("on a geographic map they say metres, the projected CRS's unit", async ({ page, watched }) => {
@@ -33,4 +35,6 @@ test("on a geographic map they say metres, the projected CRS's unit", async ({ p
   await expect(page.locator("#tangency")).toContainText(/within [0-9.e+-]+ m \(worst: [A-E]\)/);
   await expect(page.locator("#map-pane .unbend-residual-scale")).toContainText(/largest [0-9.e+-]+ m\)/);
   await expect(page.locator("#diagnostics")).not.toContainText("map units");
+  await expect(page.locator("#controls-table thead")).toContainText("residual (m)");
+  await expect(page.locator("#controls-table thead")).toContainText("leave-one-out (m)");
 });

@@ -2,6 +2,7 @@ import type { ControlPair, Project } from "../state";
 import { controlQuality, type Solution } from "./fitting";
 import { coord, fixed } from "./format";
 import { TARGET_ROWS } from "./limits";
+import { planarUnitName } from "./units";
 import { el } from "./dom";
 
 const head = (cols: readonly string[]) => el("thead", {}, el("tr", {}, ...cols.map((h) => el("th", { scope: "col" }, h))));
@@ -108,21 +109,26 @@ export class ControlsTable {
     });
   }
 
-  /** The columns changed: true when they did (the rows are then rebuilt). */
-  private header(geo: boolean): boolean {
-    if (this.geographic === geo) return false;
+  /** The residuals' unit in the header, as last drawn. */
+  private unit: string | undefined;
+
+  /** The columns changed: true when they did (the rows are then rebuilt); a new unit only relabels them. */
+  private header(geo: boolean, unit: string): boolean {
+    if (this.geographic === geo && this.unit === unit) return false;
+    const rebuilt = this.geographic !== geo;
     this.geographic = geo;
-    const cols = ["id", "col", "row", "S", "t", ...(geo ? ["lon", "lat"] : []), "X", "Y", "residual", "leave-one-out", "leave-one-out (km)", "enabled"];
+    this.unit = unit;
+    const cols = ["id", "col", "row", "S", "t", ...(geo ? ["lon", "lat"] : []), "X", "Y", `residual (${unit})`, `leave-one-out (${unit})`, "leave-one-out (km)", "enabled"];
     this.headRow.replaceWith((this.headRow = head(cols)));
-    return true;
+    return rebuilt;
   }
 
   render(project: Project, solution: Solution | undefined, selected: ReadonlySet<string> = new Set()): void {
     const geo = geographic(project);
-    if (this.header(geo)) this.rows.clear();
+    const km = solution?.derived.map.kmPerUnit ?? NaN;
+    if (this.header(geo, solution ? planarUnitName(project.map, km) : this.unit ?? "map units")) this.rows.clear();
     const quality = solution ? controlQuality(solution) : new Map();
     const planar = new Map(solution?.derived.controls.map((c) => [c.id, c]));
-    const km = solution?.derived.map.kmPerUnit ?? NaN;
     this.rows.sync(project.controls.map((c) => {
       const q = quality.get(c.id), d = planar.get(c.id);
       const mapCells = geo

@@ -5,6 +5,7 @@ import type { Pixel } from "../strip";
 import type { Solution } from "./fitting";
 import type { MapPane } from "./map-pane";
 import { px, type StripPane } from "./strip-pane";
+import { planarUnitName, withUnit } from "./units";
 
 /** The tools, each with its key. */
 export const TOOLS = {
@@ -245,7 +246,8 @@ export class Tools {
     const k = map / strip;
     const skew = (Math.atan2(Math.abs(Sb - Sa), Math.abs(tb - ta)) * 180) / Math.PI;
     this.host.run(`measure k = ${k.toPrecision(4)}`, setK(k));
-    this.host.say(`k = ${k.toPrecision(4)} map units per strip unit (map ${map.toPrecision(4)} / strip ${strip.toPrecision(4)}), now fixed in the fit.` +
+    const unit = planarUnitName(this.host.project().map, frame.map.kmPerUnit);
+    this.host.say(`k = ${k.toPrecision(4)} (${unit} per strip unit: map ${withUnit(map.toPrecision(4), unit)} / strip ${strip.toPrecision(4)}), now fixed in the fit.` +
       (skew > MEASURE_SKEW_DEG ? ` The strip segment is ${skew.toFixed(0)}° from across-track: along-track distances also carry the film speed, so measure across the track if you can.` : ""),
       skew > MEASURE_SKEW_DEG);
     this.back();

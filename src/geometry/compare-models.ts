@@ -30,8 +30,6 @@ export interface KnownPoint {
   readonly Y: number;
 }
 
-/** Options for the fits inside a comparison: no leave-one-out sweeps of their own. */
-const QUICK: FlightpathOptions = { skipLeaveOneOut: true };
 
 function summary(errors: readonly number[]): ErrorSummary | undefined {
   if (errors.length === 0) return undefined;
@@ -45,10 +43,12 @@ const miss = (f: Transform, p: KnownPoint) => {
 
 /**
  * Every model on the same controls: refused or fitted, its warnings, its leave-one-out errors
- * over the enabled controls and its errors on the known points. The fits inside the
- * leave-one-out skip their own leave-one-out sweeps.
+ * over the enabled controls and its errors on the known points. The fits skip their own
+ * leave-one-out sweeps. `options` go to every fit: a fixed k, and a full flightpath fit's
+ * choices (path, smoothing, crab), so that the comparison's flightpath is the fit the app shows.
  */
-export function compareModels(controls: readonly Control[], known: readonly KnownPoint[], models: readonly string[] = Object.keys(MODELS)): ModelReport[] {
+export function compareModels(controls: readonly Control[], known: readonly KnownPoint[], models: readonly string[] = Object.keys(MODELS), options: FlightpathOptions = {}): ModelReport[] {
+  const QUICK: FlightpathOptions = { ...options, skipLeaveOneOut: true };
   return models.map((model) => {
     let fit: Transform;
     try {

@@ -5,7 +5,7 @@ import { ComparisonPanel } from "./comparison-panel";
 import { DataMenu } from "./data-menu"; // issue 5: exports, imports, the autosave notice
 import { DiagnosticsPanel } from "./diagnostics-panel";
 import { el } from "./dom";
-import { choicesOf, refitsItself, sameChoices, solve, type FitChoices, type Outcome, type Solution } from "./fitting";
+import { choicesOf, fitOptions, refitsItself, sameChoices, solve, type FitChoices, type Outcome, type Solution } from "./fitting";
 import { fullFit, type FitReply } from "./full-fit";
 import { LatestWorker } from "./latest-worker";
 import { MapPane, type MapLayerName } from "./map-pane";
@@ -397,7 +397,7 @@ export class App {
     if (outcome.ok) this.lastGood = outcome.solution;
     this.show(project, outcome, started);
     if (!full) this.fitWorker.ask(project);
-    else if (outcome.ok) this.comparison.render(outcome.solution);
+    else if (outcome.ok) this.comparison.render(outcome.solution, fitOptions(project, undefined));
   }
 
   /** The full fit arrived: refit with its choices where they changed, show its diagnostics. */
@@ -422,7 +422,7 @@ export class App {
     const solution: Solution = { ...outcome.solution, diagnostics: reply.diagnostics, checked: true };
     this.lastGood = solution;
     this.show(project, { ok: true, solution });
-    this.comparison.render(solution);
+    this.comparison.render(solution, fitOptions(project, choices));
   }
 
   /** Draw a project with its fit, or with the last good fit when this one was refused. */

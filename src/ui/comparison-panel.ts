@@ -1,4 +1,4 @@
-import { compareModels, type Control, type ErrorSummary, type KnownPoint, type ModelReport } from "../geometry";
+import { compareModels, type Control, type ErrorSummary, type FlightpathOptions, type KnownPoint, type ModelReport } from "../geometry";
 import type { CompareRequest } from "./compare-worker";
 import { LatestWorker } from "./latest-worker";
 import { el } from "./dom";
@@ -18,7 +18,7 @@ export class ComparisonPanel {
   private readonly state = el("p", { id: "comparison-state", "aria-live": "polite" });
   private readonly worker = new LatestWorker<CompareRequest, readonly ModelReport[]>(
     () => new Worker(new URL("./compare-worker.ts", import.meta.url), { type: "module" }),
-    ({ controls, known }) => compareModels(controls, known),
+    ({ controls, known, options }) => compareModels(controls, known, undefined, options),
     (reports) => this.show(reports),
   );
   private kmPerUnit = 1;
@@ -39,20 +39,23 @@ export class ComparisonPanel {
     );
   }
 
-  /** Every model on the solution's controls and its targets with a truth. */
-  render(solution: Solution): void {
+  /**
+   * Every model on the solution's controls and its targets with a truth, each fitted with
+   * `options` (the project's k; the full flightpath fit's choices, so its row is the fit shown).
+   */
+  render(solution: Solution, options: FlightpathOptions = {}): void {
     const { derived, truth } = solution;
     const known = derived.controls.length === 0 ? [] : Array.from(derived.targetS, (S, i) => ({ S, t: derived.targetT[i]!, X: truth[2 * i]!, Y: truth[2 * i + 1]! }))
       .filter((p) => Number.isFinite(p.X));
     this.kmPerUnit = derived.map.kmPerUnit;
-    this.request(derived.controls, known);
+    this.request(derived.controls, known, options);
   }
 
   /** Ask the worker for the comparison; only the latest answer is shown. */
-  private request(controls: readonly Control[], known: readonly KnownPoint[]): void {
+  private request(controls: readonly Control[], known: readonly KnownPoint[], options: FlightpathOptions): void {
     this.state.textContent = "Refitting every model…";
     this.element.setAttribute("aria-busy", "true");
-    this.worker.ask({ controls, known });
+    this.worker.ask({ controls, known, options });
   }
 
   private show(reports: readonly ModelReport[]): void {

@@ -84,6 +84,12 @@ export function choicesOf(d: Diagnostics): FitChoices | undefined {
 export const sameChoices = (a: FitChoices | undefined, b: FitChoices | undefined): boolean =>
   a !== undefined && b !== undefined && a.path === b.path && a.smoothing === b.smoothing && a.arcSmoothing === b.arcSmoothing && a.crabModel === b.crabModel;
 
+/** The options a project's fits take: its fixed k, if any, and a full fit's choices, if given. */
+export const fitOptions = (project: Project, choices: FitChoices | undefined): FlightpathOptions => ({
+  ...choices,
+  ...(project.k !== undefined ? { k: project.k } : {}),
+});
+
 /** Which models refit themselves (leave-one-out, smoothing by cross-validation): the ones worth a worker. */
 export const refitsItself = (model: string): boolean => model === "flightpath";
 
@@ -96,7 +102,7 @@ export const refitsItself = (model: string): boolean => model === "flightpath";
 export function solve(project: Project, live = false, choices?: FitChoices): Outcome {
   try {
     const frames = deriveFrames(project);
-    const options: FlightpathOptions = { ...(live ? { skipLeaveOneOut: true, ...choices } : {}), ...(project.k !== undefined ? { k: project.k } : {}) };
+    const options: FlightpathOptions = live ? { skipLeaveOneOut: true, ...fitOptions(project, choices) } : fitOptions(project, undefined);
     const fit = fitModel(project.model, frames.controls, options);
     const n = project.targets.length;
     const { S, t, zero, truth } = targetsOf(project, frames);

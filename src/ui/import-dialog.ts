@@ -39,27 +39,7 @@ export function chooseColumns(file: string, header: readonly string[], required:
     ...selects.map(({ field, select }) => el("p", {}, el("label", { for: select.id }, `${MEANING[field] ?? field} `), select)),
     problem,
     el("p", {}, ok, " ", cancel));
-  const dialog = el("dialog", { id: "map-columns", "aria-labelledby": "map-columns-title" }, form);
-  document.body.append(dialog);
-  return new Promise((resolve) => {
-    const finish = (mapping: ColumnMapping | undefined) => {
-      dialog.close();
-      dialog.remove();
-      resolve(mapping);
-    };
-    // The page's own keys (tools, Delete, Esc's cancel) stay out of the dialog; Esc cancels it.
-    dialog.addEventListener("keydown", (e) => {
-      e.stopPropagation();
-      if (e.key === "Escape") {
-        e.preventDefault();
-        finish(undefined);
-      }
-    });
-    dialog.addEventListener("cancel", (e) => {
-      e.preventDefault();
-      finish(undefined);
-    });
-    cancel.addEventListener("click", () => finish(undefined));
+  return runDialog<ColumnMapping>("map-columns", form, cancel, (finish) => {
     form.addEventListener("submit", (e) => {
       e.preventDefault();
       const mapping: ColumnMapping = { ...guess };
@@ -85,8 +65,7 @@ export function chooseColumns(file: string, header: readonly string[], required:
       }
       finish(mapping);
     });
-    dialog.showModal();
-    (selects.find((s) => s.select.value === "")?.select ?? ok).focus();
+    return selects.find((s) => s.select.value === "")?.select ?? ok;
   });
 }
 
@@ -116,13 +95,29 @@ export function askWhatCsvHolds(file: string): Promise<CsvUse | undefined> {
     el("p", {}, `${file} is a CSV. Read it as:`),
     ...radios,
     el("p", {}, ok, " ", cancel));
-  const dialog = el("dialog", { id: "csv-use", "aria-labelledby": "csv-use-title" }, form);
+  return runDialog<CsvUse>("csv-use", form, cancel, (finish) => {
+    form.addEventListener("submit", (e) => {
+      e.preventDefault();
+      const chosen = form.querySelector<HTMLInputElement>("input[name=csv-use]:checked");
+      finish((chosen?.value as CsvUse | undefined) ?? undefined);
+    });
+    return ok;
+  });
+}
+
+/**
+ * Show a modal `<dialog>` (id `id`, titled by `${id}-title`) around `form`: resolves with what
+ * `wire`'s submit handler passes to `finish`, or undefined on Cancel or Esc; the dialog is then
+ * removed. `wire` hooks the form up and returns the element to focus first.
+ */
+function runDialog<T>(id: string, form: HTMLFormElement, cancel: HTMLElement, wire: (finish: (value: T | undefined) => void) => HTMLElement): Promise<T | undefined> {
+  const dialog = el("dialog", { id, "aria-labelledby": `${id}-title` }, form);
   document.body.append(dialog);
   return new Promise((resolve) => {
-    const finish = (use: CsvUse | undefined) => {
+    const finish = (value: T | undefined) => {
       dialog.close();
       dialog.remove();
-      resolve(use);
+      resolve(value);
     };
     // The page's own keys (tools, Delete, Esc's cancel) stay out of the dialog; Esc cancels it.
     dialog.addEventListener("keydown", (e) => {
@@ -137,12 +132,8 @@ export function askWhatCsvHolds(file: string): Promise<CsvUse | undefined> {
       finish(undefined);
     });
     cancel.addEventListener("click", () => finish(undefined));
-    form.addEventListener("submit", (e) => {
-      e.preventDefault();
-      const chosen = form.querySelector<HTMLInputElement>("input[name=csv-use]:checked");
-      finish((chosen?.value as CsvUse | undefined) ?? undefined);
-    });
+    const first = wire(finish);
     dialog.showModal();
-    ok.focus();
+    first.focus();
   });
 }

@@ -71,6 +71,10 @@ export interface ArcFit {
   /** log det(JᵀJ + μK) at the solution, and the roughness θᵀKθ, for a marginal-likelihood choice of μ. */
   readonly logDet: number;
   readonly roughness: number;
+  /** The solution's parameters, to start another refinement from (a neighbouring roughness weight). */
+  readonly theta: Float64Array;
+  readonly P0: readonly [number, number];
+  readonly lambda: number;
 }
 
 /** The cardinal basis of the heading spline at s (m values into out). */
@@ -89,9 +93,26 @@ function basisAt(knots: Float64Array, gammas: Float64Array[], s: number, out: Fl
   }
 }
 
-/** Refine; undefined when a step cannot be solved (the caller keeps its own path). */
-export function refineArcLength(data: ArcData, start: ArcStart): ArcFit | undefined {
-  const { knots } = start;
+/**
+ * What a refinement on given knots and controls needs whatever the start and the roughness weight:
+ * the quadrature nodes with their basis values and the roughness matrix. Built once for a grid
+ * of weights (see refineArcLength's `setup`).
+ */
+export interface ArcSetup {
+  readonly knots: Float64Array;
+  readonly gammas: Float64Array[];
+  readonly bounds: Float64Array;
+  readonly nodeB: Float64Array;
+  readonly nodeW: Float64Array;
+  readonly ctlStep: Int32Array;
+  readonly ctlB: Float64Array;
+  readonly partB: Float64Array;
+  readonly partW: Float64Array;
+  readonly Kt: Float64Array;
+}
+
+/** The setup of refineArcLength for the controls `data` on heading knots `knots`. */
+export function arcSetup(data: ArcData, knots: Float64Array): ArcSetup {
   const m = knots.length, n = data.S.length, Q = ARC_SUBSTEPS;
   const K0 = knots[0]!, K1 = knots[m - 1]!;
   const gammas = Array.from({ length: m }, (_, r) => {
@@ -125,8 +146,20 @@ export function refineArcLength(data: ArcData, start: ArcStart): ArcFit | undefi
       partW[3 * i + g] = GL_W[g]! * h;
     }
   }
-  const span = K1 - K0, hMean = span / (m - 1);
+  const hMean = (K1 - K0) / (m - 1);
   const Kt = roughnessMatrix(Float64Array.from(knots, (x) => (x - K0) / hMean));
+  return { knots, gammas, bounds, nodeB, nodeW, ctlStep, ctlB, partB, partW, Kt };
+}
+
+/**
+ * Refine; undefined when a step cannot be solved (the caller keeps its own path). `setup` must be
+ * arcSetup(data, start.knots), where the caller has it already.
+ */
+export function refineArcLength(data: ArcData, start: ArcStart, setup: ArcSetup = arcSetup(data, start.knots)): ArcFit | undefined {
+  const { knots, gammas, bounds, nodeB, nodeW, ctlStep, ctlB, partB, partW, Kt } = setup;
+  const m = knots.length, n = data.S.length;
+  const K0 = knots[0]!, K1 = knots[m - 1]!, nb = bounds.length;
+  const span = K1 - K0;
   const freeK = start.freeKappa ? 1 : 0, freeC = start.freeCrab ? 1 : 0;
   const lin = start.linear, freeL = lin ? 1 : 0;
   const np = m + 3 + freeK + freeC + freeL;
@@ -321,6 +354,9 @@ export function refineArcLength(data: ArcData, start: ArcStart): ArcFit | undefi
     cx[4 * nb] = px(nb - 1); cx[4 * nb + 1] = lambda * Math.cos(t1);
     cy[4 * nb] = py(nb - 1); cy[4 * nb + 1] = lambda * Math.sin(t1);
     const edf = effectiveParameters();
-    return { knots: bounds, cx, cy, kappa, crab, slope, rss, iterations: it, condition, edf, logDet, roughness: penalty() / start.smoothing };
+    return {
+      knots: bounds, cx, cy, kappa, crab, slope, rss, iterations: it, condition, edf, logDet, roughness: penalty() / start.smoothing,
+      theta: theta.slice(), P0: [P0x, P0y], lambda,
+    };
   }
 }

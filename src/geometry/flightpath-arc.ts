@@ -1,9 +1,16 @@
-import { type ArcFit, refineArcLength } from "./arc-refine";
+import { type ArcFit, arcSetup, refineArcLength } from "./arc-refine";
 import { segmentIndex } from "./controls";
 import { splineAt, splineSecondDerivatives } from "./spline";
 
-/** Heading knots per interval between the knots of the spline path. */
-export const ARC_KNOT_SUBDIVISION = 2;
+/**
+ * Heading knots per interval between the knots of the spline path. The roughness penalty is the
+ * prior; the knots only discretise it, and too few of them stiffen it where the controls are far
+ * apart. Measured (development seeds 9001-9030, exact targets), 2 / 3 / 4 per interval: realistic
+ * 5 + 4 strip RMS 0.230 / 0.227 / 0.226 km; wandering 7, worst per-seed max ratio to ling1978
+ * 0.73 / 0.67 / 0.69; U-turn max 0.85 / 0.75 / 0.80 km. Each knot costs a parameter in every
+ * Gauss-Newton step of every fit and refit: 3.
+ */
+export const ARC_KNOT_SUBDIVISION = 3;
 /**
  * Roughness weights on the heading tried by restricted likelihood: per unit knot spacing, the
  * misfit in units of the strip's length. Measured on the realistic 5 + 4 strip (seeds 2001-2030,
@@ -60,23 +67,31 @@ export function arcFromSpline(seed: ArcSeed, smoothing?: number): (ArcFit & { re
   });
   // The roughness weight in map units: the dimensionless grid times the strip's length squared.
   const length2 = (speed * (knots[m - 1]! - knots[0]!)) ** 2, half = 0.5 * (knots[m - 1]! - knots[0]!);
-  const run = (mu: number) => refineArcLength(
-    { S: seed.S, t: seed.t, X: seed.X, Y: seed.Y },
+  const data = { S: seed.S, t: seed.t, X: seed.X, Y: seed.Y }, hkArr = Float64Array.from(hk);
+  const setup = arcSetup(data, hkArr);
+  /** A refinement at weight mu, from the spline's path or from a neighbouring weight's solution. */
+  const run = (mu: number, from?: ArcFit) => refineArcLength(
+    data,
     {
-      knots: Float64Array.from(hk), theta, P0: [px[0]!, py[0]!], lambda: speed,
-      kappa: seed.k, crab: seed.crab, freeKappa: seed.freeK, freeCrab: seed.freeCrab, smoothing: mu * length2,
-      ...(seed.linear ? { linear: { ref: seed.linear.ref, half, slope: seed.linear.slope * half } } : {}),
+      knots: hkArr, theta: from?.theta ?? theta, P0: from?.P0 ?? [px[0]!, py[0]!], lambda: from?.lambda ?? speed,
+      kappa: from?.kappa ?? seed.k, crab: from?.crab ?? seed.crab, freeKappa: seed.freeK, freeCrab: seed.freeCrab, smoothing: mu * length2,
+      ...(seed.linear ? { linear: { ref: seed.linear.ref, half, slope: from?.slope ?? seed.linear.slope * half } } : {}),
     },
+    setup,
   );
   if (smoothing !== undefined) return withSmoothing(run(smoothing), smoothing);
   // Restricted (marginal) likelihood with the noise variance profiled out (Wood 2011):
   // (N - p0) log(rss + μ θᵀKθ) + log det(JᵀJ + μK) - rank(K) log μ, p0 the unpenalised count.
   const n = seed.S.length, mh = hk.length, rank = mh - 2;
   const p0 = mh + 3 + (seed.freeK ? 1 : 0) + (seed.freeCrab ? 1 : 0) + (seed.linear ? 1 : 0) - rank;
-  let best: (ArcFit & { smoothing: number }) | undefined, bestScore = Infinity;
-  for (const mu of ARC_SMOOTHING_GRID) {
-    const f = run(mu);
+  let best: (ArcFit & { smoothing: number }) | undefined, bestScore = Infinity, prev: ArcFit | undefined;
+  // From the stiffest weight down, each fit started from the last: neighbouring weights' solutions
+  // are close, so each takes a few steps instead of a dozen from the spline.
+  for (let g = ARC_SMOOTHING_GRID.length - 1; g >= 0; g--) {
+    const mu = ARC_SMOOTHING_GRID[g]!;
+    const f = run(mu, prev) ?? (prev ? run(mu) : undefined);
     if (!f || !Number.isFinite(f.logDet)) continue;
+    prev = f;
     const w = mu * length2;
     const score = (2 * n - p0) * Math.log(f.rss + w * f.roughness) + f.logDet - rank * Math.log(w);
     if (score < bestScore) { bestScore = score; best = withSmoothing(f, mu); }

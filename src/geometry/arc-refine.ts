@@ -1,5 +1,5 @@
 import { cholesky } from "./spd";
-import { roughnessMatrix, splineAt, splineSecondDerivatives } from "./spline";
+import { roughnessMatrix, splineSecondDerivatives } from "./spline";
 import { segmentIndex } from "./controls";
 
 /**
@@ -77,19 +77,19 @@ export interface ArcFit {
   readonly lambda: number;
 }
 
-/** The cardinal basis of the heading spline at s (m values into out). */
+/** The cardinal basis of the heading spline at s (m values into out): splineAt's interior form per unit vector. */
 function basisAt(knots: Float64Array, gammas: Float64Array[], s: number, out: Float64Array, o: number): void {
   const m = knots.length;
   const lo = knots[0]!, hi = knots[m - 1]!;
   // Beyond the ends the heading holds its end value: the path runs straight there.
   const sc = Math.min(Math.max(s, lo), hi);
   const j = segmentIndex(knots, sc);
-  const e = new Float64Array(m), tmp = new Float64Array(2);
+  const x0 = knots[j]!, h = knots[j + 1]! - x0;
+  const A = (knots[j + 1]! - sc) / h, B = 1 - A;
+  const cA = ((A * A * A - A) * h * h) / 6, cB = ((B * B * B - B) * h * h) / 6;
   for (let r = 0; r < m; r++) {
-    e.fill(0);
-    e[r] = 1;
-    splineAt(knots, e, gammas[r]!, j, sc, tmp, 0);
-    out[o + r] = tmp[0]!;
+    const g = gammas[r]!;
+    out[o + r] = (r === j ? A : 0) + (r === j + 1 ? B : 0) + (cA * g[j]! + cB * g[j + 1]!);
   }
 }
 
@@ -108,6 +108,8 @@ export interface ArcSetup {
   readonly ctlB: Float64Array;
   readonly partB: Float64Array;
   readonly partW: Float64Array;
+  /** The basis at each sub-step boundary (nb x m), for the output's Hermite pieces. */
+  readonly boundB: Float64Array;
   readonly Kt: Float64Array;
 }
 
@@ -146,9 +148,11 @@ export function arcSetup(data: ArcData, knots: Float64Array): ArcSetup {
       partW[3 * i + g] = GL_W[g]! * h;
     }
   }
+  const boundB = new Float64Array(nb * m);
+  for (let k = 0; k < nb; k++) basisAt(knots, gammas, bounds[k]!, boundB, k * m);
   const hMean = (K1 - K0) / (m - 1);
   const Kt = roughnessMatrix(Float64Array.from(knots, (x) => (x - K0) / hMean));
-  return { knots, gammas, bounds, nodeB, nodeW, ctlStep, ctlB, partB, partW, Kt };
+  return { knots, gammas, bounds, nodeB, nodeW, ctlStep, ctlB, partB, partW, boundB, Kt };
 }
 
 /**
@@ -156,7 +160,7 @@ export function arcSetup(data: ArcData, knots: Float64Array): ArcSetup {
  * arcSetup(data, start.knots), where the caller has it already.
  */
 export function refineArcLength(data: ArcData, start: ArcStart, setup: ArcSetup = arcSetup(data, start.knots)): ArcFit | undefined {
-  const { knots, gammas, bounds, nodeB, nodeW, ctlStep, ctlB, partB, partW, Kt } = setup;
+  const { knots, bounds, nodeB, nodeW, ctlStep, ctlB, partB, partW, boundB, Kt } = setup;
   const m = knots.length, n = data.S.length;
   const K0 = knots[0]!, K1 = knots[m - 1]!, nb = bounds.length;
   const span = K1 - K0;
@@ -176,17 +180,19 @@ export function refineArcLength(data: ArcData, start: ArcStart, setup: ArcSetup 
     for (let r = 0; r < m; r++) v += B[o + r]! * theta[r]!;
     return v;
   };
-  const integrate = () => {
+  const integrate = (jac: boolean) => {
     for (let k = 0; k < nb - 1; k++) {
       let sx = 0, sy = 0;
-      dcx.copyWithin((k + 1) * m, k * m, (k + 1) * m);
-      dcy.copyWithin((k + 1) * m, k * m, (k + 1) * m);
+      if (jac) {
+        dcx.copyWithin((k + 1) * m, k * m, (k + 1) * m);
+        dcy.copyWithin((k + 1) * m, k * m, (k + 1) * m);
+      }
       for (let g = 0; g < 3; g++) {
         const o = (3 * k + g) * m, th = thetaAt(nodeB, o), w = nodeW[3 * k + g]!;
         const cs = Math.cos(th), sn = Math.sin(th);
         sx += w * cs;
         sy += w * sn;
-        for (let r = 0; r < m; r++) {
+        for (let r = 0; jac && r < m; r++) {
           dcx[(k + 1) * m + r]! -= w * sn * nodeB[o + r]!;
           dcy[(k + 1) * m + r]! += w * cs * nodeB[o + r]!;
         }
@@ -199,7 +205,7 @@ export function refineArcLength(data: ArcData, start: ArcStart, setup: ArcSetup 
   const ix = new Float64Array(m), iy = new Float64Array(m);
   /** Residuals (and, with jac, the Jacobian) at the current parameters; returns the RSS. */
   const evaluate = (jac: boolean): number => {
-    integrate();
+    integrate(jac);
     let rss = 0;
     for (let i = 0; i < n; i++) {
       const S = data.S[i]!, k = ctlStep[i]!;
@@ -287,13 +293,14 @@ export function refineArcLength(data: ArcData, start: ArcStart, setup: ArcSetup 
       if (freeK) kappa += step[col++]!;
       if (freeC) crab += step[col++]!;
       if (freeL) slope += step[col]!;
-      const newRss = evaluate(false), newCost = newRss + penalty();
+      // With its Jacobian at once: most steps are taken, and a refused one leaves N and g as they were.
+      const newRss = evaluate(true), newCost = newRss + penalty();
       if (newCost <= cost * (1 + COST_ROUNDING)) {
         accepted = true;
         // Angles in radians, P0 against the strip's span, λ and κ against themselves.
         const scaleOf = (a: number) => (a < m || (freeC && a === np - 1 - freeL) ? 1 : a <= m + 1 ? span * Math.abs(lambda) : a === m + 2 ? Math.abs(lambda) : Math.abs(kappa));
         const small = step.every((v, a) => Math.abs(v) <= STEP_TOLERANCE * scaleOf(a));
-        rss = evaluate(true);
+        rss = newRss;
         cost = newCost;
         damping = Math.max(damping / 10, 1e-12);
         if (small) return output();
@@ -327,18 +334,14 @@ export function refineArcLength(data: ArcData, start: ArcStart, setup: ArcSetup 
   }
 
   function output(): ArcFit {
-    integrate();
+    integrate(false);
     const cx = new Float64Array(4 * (nb + 1)), cy = new Float64Array(4 * (nb + 1));
-    const tmp = new Float64Array(m);
-    const dirAt = (s: number) => {
-      basisAt(knots, gammas, s, tmp, 0);
-      return thetaAt(tmp, 0);
-    };
+    const dirAt = (k: number) => thetaAt(boundB, k * m);
     const px = (k: number) => P0x + lambda * cumX[k]!, py = (k: number) => P0y + lambda * cumY[k]!;
     // Hermite cubics between the bounds, from the exact P and P' = λ (cos θ, sin θ) at each.
     for (let k = 0; k < nb - 1; k++) {
       const h = bounds[k + 1]! - bounds[k]!;
-      const ta = dirAt(bounds[k]!), tb = dirAt(bounds[k + 1]!);
+      const ta = dirAt(k), tb = dirAt(k + 1);
       const fill = (c: Float64Array, p0: number, p1: number, d0: number, d1: number) => {
         const slope = (p1 - p0) / h;
         c[4 * (k + 1)] = p0;
@@ -349,7 +352,7 @@ export function refineArcLength(data: ArcData, start: ArcStart, setup: ArcSetup 
       fill(cx, px(k), px(k + 1), lambda * Math.cos(ta), lambda * Math.cos(tb));
       fill(cy, py(k), py(k + 1), lambda * Math.sin(ta), lambda * Math.sin(tb));
     }
-    const t0 = dirAt(K0), t1 = dirAt(K1);
+    const t0 = dirAt(0), t1 = dirAt(nb - 1);
     cx[0] = px(0); cx[1] = lambda * Math.cos(t0); cy[0] = py(0); cy[1] = lambda * Math.sin(t0);
     cx[4 * nb] = px(nb - 1); cx[4 * nb + 1] = lambda * Math.cos(t1);
     cy[4 * nb] = py(nb - 1); cy[4 * nb + 1] = lambda * Math.sin(t1);

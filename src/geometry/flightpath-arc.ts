@@ -12,6 +12,14 @@ import { splineAt, splineSecondDerivatives } from "./spline";
  */
 export const ARC_KNOT_SUBDIVISION = 3;
 /**
+ * ... but 2 with a crab linear in S: the off-line controls see the beam's angle, heading less crab,
+ * and a crab slope trades against a heading trend the more knots the heading has. Measured on the
+ * exact drifting-crab flight of the tests (crab 1 -> 6 deg): max error 0.07 km at 2 (auto keeps the
+ * spline there, its leave-one-out error clearly smaller); at 3 the arc's leave-one-out drops enough
+ * for auto to take it, and it errs 0.21 km.
+ */
+export const ARC_KNOT_SUBDIVISION_LINEAR_CRAB = 2;
+/**
  * Roughness weights on the heading tried by restricted likelihood: per unit knot spacing, the
  * misfit in units of the strip's length. Measured on the realistic 5 + 4 strip (seeds 2001-2030,
  * exact targets): 0.217 km RMS chosen from this grid (often its top, 0.1: the wander between
@@ -42,12 +50,13 @@ export interface ArcSeed {
  * them, headings, start point and speed read off the spline; the heading's roughness weight
  * `smoothing` as given, else chosen by restricted likelihood. Undefined when it does not converge.
  */
-export function arcFromSpline(seed: ArcSeed, smoothing?: number): (ArcFit & { readonly smoothing: number }) | undefined {
+export function arcFromSpline(seed: ArcSeed, smoothing?: number, subdivision?: number): (ArcFit & { readonly smoothing: number; readonly subdivision: number }) | undefined {
   const { knots, px, py } = seed;
   const m = knots.length;
   const hk: number[] = [];
+  const sub = subdivision ?? (seed.linear ? ARC_KNOT_SUBDIVISION_LINEAR_CRAB : ARC_KNOT_SUBDIVISION);
   for (let j = 0; j < m - 1; j++) {
-    for (let i = 0; i < ARC_KNOT_SUBDIVISION; i++) hk.push(knots[j]! + ((knots[j + 1]! - knots[j]!) * i) / ARC_KNOT_SUBDIVISION);
+    for (let i = 0; i < sub; i++) hk.push(knots[j]! + ((knots[j + 1]! - knots[j]!) * i) / sub);
   }
   hk.push(knots[m - 1]!);
   const gx = splineSecondDerivatives(knots, px), gy = splineSecondDerivatives(knots, py);
@@ -79,12 +88,12 @@ export function arcFromSpline(seed: ArcSeed, smoothing?: number): (ArcFit & { re
     },
     setup,
   );
-  if (smoothing !== undefined) return withSmoothing(run(smoothing), smoothing);
+  if (smoothing !== undefined) return withSmoothing(run(smoothing), smoothing, sub);
   // Restricted (marginal) likelihood with the noise variance profiled out (Wood 2011):
   // (N - p0) log(rss + μ θᵀKθ) + log det(JᵀJ + μK) - rank(K) log μ, p0 the unpenalised count.
   const n = seed.S.length, mh = hk.length, rank = mh - 2;
   const p0 = mh + 3 + (seed.freeK ? 1 : 0) + (seed.freeCrab ? 1 : 0) + (seed.linear ? 1 : 0) - rank;
-  let best: (ArcFit & { smoothing: number }) | undefined, bestScore = Infinity, prev: ArcFit | undefined;
+  let best: (ArcFit & { smoothing: number; subdivision: number }) | undefined, bestScore = Infinity, prev: ArcFit | undefined;
   // From the stiffest weight down, each fit started from the last: neighbouring weights' solutions
   // are close, so each takes a few steps instead of a dozen from the spline.
   for (let g = ARC_SMOOTHING_GRID.length - 1; g >= 0; g--) {
@@ -94,12 +103,12 @@ export function arcFromSpline(seed: ArcSeed, smoothing?: number): (ArcFit & { re
     prev = f;
     const w = mu * length2;
     const score = (2 * n - p0) * Math.log(f.rss + w * f.roughness) + f.logDet - rank * Math.log(w);
-    if (score < bestScore) { bestScore = score; best = withSmoothing(f, mu); }
+    if (score < bestScore) { bestScore = score; best = withSmoothing(f, mu, sub); }
   }
   return best;
 }
 
-const withSmoothing = (f: ArcFit | undefined, smoothing: number) => f && { ...f, smoothing };
+const withSmoothing = (f: ArcFit | undefined, smoothing: number, subdivision: number) => f && { ...f, smoothing, subdivision };
 
 /** The arc fit's linear crab as the transform takes it (b slope per unit S about ref), if any. */
 export function arcLinear(seed: ArcSeed, fit: ArcFit): { ref: number; slope: number } | undefined {

@@ -80,7 +80,7 @@ export function finish(controls: readonly Control[], options: FlightpathOptions,
   const free = mode === "both" || mode === "linear";
   const seed = { knots, px, py, k, crab, freeK: free || mode === "k", freeCrab: free || mode === "crab", linear: f.linear, S: f.c.S, t: f.c.t, X: f.c.X, Y: f.c.Y };
   const arcFit = !f.wind && (want === "arc" || (want === "auto" && loo && n <= ARC_AUTO_MAX_CONTROLS))
-    ? arcFromSpline(seed, options.arcSmoothing)
+    ? arcFromSpline(seed, options.arcSmoothing, options.arcKnotSubdivision)
     : undefined;
   const arcLin = arcFit && arcLinear(seed, arcFit);
   const arc = arcFit && piecewiseCubicTransform(arcFit.knots, arcFit.cx, arcFit.cy, arcFit.kappa * Math.cos(arcFit.crab), arcFit.kappa * Math.sin(arcFit.crab), placeholder, undefined, arcLin);
@@ -95,7 +95,7 @@ export function finish(controls: readonly Control[], options: FlightpathOptions,
       else if (loo) {
         try {
           const rest = controls.map((d, j) => (j === i ? { ...d, enabled: false } : d));
-          const r = refit(rest, { ...options, smoothing: f.mu, arcSmoothing: arcFit?.smoothing, skipLeaveOneOut: true, path });
+          const r = refit(rest, { ...options, smoothing: f.mu, arcSmoothing: arcFit?.smoothing, arcKnotSubdivision: arcFit?.subdivision, skipLeaveOneOut: true, path });
           const q = r.toMap(ctl.S, ctl.t);
           leaveOneOut = Math.hypot(q.X - ctl.X, q.Y - ctl.Y);
           const rc = (r.diagnostics.details.crab as { radians?: unknown } | undefined)?.radians;

@@ -61,6 +61,11 @@ export interface FlightpathOptions extends FitOptions {
   readonly crabModel?: "auto" | "constant" | "wind" | "linear";
   /** Fix the arc path's heading roughness weight instead of choosing it by restricted likelihood. */
   readonly arcSmoothing?: number;
+  /**
+   * Fix the arc path's heading knots per control interval (default ARC_KNOT_SUBDIVISION, or
+   * ARC_KNOT_SUBDIVISION_LINEAR_CRAB with a linear crab): the leave-one-out refits take the full fit's.
+   */
+  readonly arcKnotSubdivision?: number;
   /** Skip the leave-one-out refits (used by the refits themselves). */
   readonly skipLeaveOneOut?: boolean;
 }

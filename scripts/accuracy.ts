@@ -16,11 +16,19 @@ interface Case {
   truth: { X: number; Y: number }[];
   /** The flight's own mapping, where there is one: a perfect model, fed the picks. */
   perfect?: (S: number, t: number) => { X: number; Y: number };
+  /** The true k and crab (radians), where the crab is one steady angle over the targets' span. */
+  truthOffsets?: { k: number; crab: number };
 }
+
+/** A crab that changes by less than this over the span counts as steady (degrees). */
+const STEADY_CRAB_DEG = 0.5;
 
 const fromScenario = (name: string, sc: Scenario): Case => ({
   name, controls: sc.controls, targets: sc.targets, exactTargets: sc.exact.targets, truth: sc.truth,
   perfect: (S, t) => sc.flight.toMap(Math.min(Math.max(S, sc.flight.sRange[0]), sc.flight.sRange[1]), t),
+  truthOffsets: sc.meta.crabDeg.max - sc.meta.crabDeg.min < STEADY_CRAB_DEG
+    ? { k: 1, crab: (((sc.meta.crabDeg.max + sc.meta.crabDeg.min) / 2) * Math.PI) / 180 }
+    : undefined,
 });
 
 function paperParabola(): Case {
@@ -116,6 +124,8 @@ const families: { name: string; cases: Case[] }[] = [
 
 /** Seeds of the wider check: used by no test and in no development measurement. */
 const WIDE_SEEDS = Array.from({ length: 30 }, (_, i) => 5001 + i);
+/** Development seeds: the model's latest choices (heading knots per interval) were measured on these. */
+const DEV_SEEDS = Array.from({ length: 30 }, (_, i) => 9001 + i);
 
 const fmt = (x: number) => (Number.isNaN(x) ? "fails" : x === 0 ? "0" : x < 1e-6 ? x.toExponential(0) : x < 0.01 ? x.toExponential(1) : x.toFixed(2));
 const pair = (rms: number, max: number) => (Number.isNaN(rms) ? "fails" : `${fmt(rms)} / ${fmt(max)}`);
@@ -181,27 +191,52 @@ lines.push(
   "## Wider check",
   "",
   `Seeds ${WIDE_SEEDS[0]}-${WIDE_SEEDS[WIDE_SEEDS.length - 1]} (used by no test and in no development measurement), and the report's own`,
-  `seeds ${SEEDS.join(", ")} again; the realistic strips at each of the three headings pooled. Cells: RMS / max in km.`,
+  `seeds ${SEEDS.join(", ")} again, and the development seeds ${DEV_SEEDS[0]}-${DEV_SEEDS[DEV_SEEDS.length - 1]} (on which the latest choices`,
+  "were measured: not evidence, shown so that the gap between them and the held-out seeds can be seen);",
+  "the realistic strips at each of the three headings pooled. Cells: RMS / max in km.",
   "\"spline path\": flightpath held to its spline path",
   "(`path: \"spline\"`, the default before the arc path's roughness was chosen by restricted",
   "likelihood), crab as \"auto\" chooses it. \"worst max ratio\": the largest per-seed ratio of flightpath's max error to",
   "ling1978's, exact targets.",
   "",
-  "| seeds | case | flightpath end to end | flightpath exact targets | spline path, exact targets | ling1978 end to end | ling1978 exact targets | tps end to end | noise floor | RMS ratio to ling1978 (end to end) | worst max ratio |",
-  "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |",
+  "\"true k and crab\": flightpath's arc path given the simulator's k and (steady) crab instead of estimating them, exact",
+  "targets: what the path alone costs. To meet 0.25 km end to end with the 0.14 km floor, the",
+  "model's own error (exact targets) must be at most sqrt(0.25^2 - 0.14^2) = 0.21 km.",
+  "",
+  "| seeds | case | flightpath end to end | flightpath exact targets | spline path, exact targets | true k and crab, exact targets | ling1978 end to end | ling1978 exact targets | tps end to end | noise floor | RMS ratio to ling1978 (end to end) | worst max ratio |",
+  "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |",
 );
-for (const [label, fam] of [WIDE_SEEDS, SEEDS].flatMap((seeds) => wideFamilies(seeds).map((f) => [`${seeds[0]}-${seeds[seeds.length - 1]}`, f] as const))) {
+/** The held-out 5 + 4 strip's figures, for the note under the table. */
+let heldOut: { e2e: number; exact: number; given: number; floor: number } | undefined;
+for (const [label, fam] of [WIDE_SEEDS, SEEDS, DEV_SEEDS].flatMap((seeds) => wideFamilies(seeds).map((f) => [`${seeds[0]}-${seeds[seeds.length - 1]}`, f] as const))) {
   const fpCells = fam.cases.map((c) => evaluate(fitOf("flightpath"), c));
   const lingCells = fam.cases.map((c) => evaluate(fitOf("ling1978"), c));
   const fp = pool(fpCells), ling = pool(lingCells);
   const spline = pool(fam.cases.map((c) => evaluate(fitOf("flightpath"), c, { path: "spline", skipLeaveOneOut: true })));
   const tps = pool(fam.cases.map((c) => evaluate(fitOf("tps"), c)));
+  const given = fam.cases.every((c) => c.truthOffsets)
+    ? pool(fam.cases.map((c) => evaluate(fitOf("flightpath"), c, { ...c.truthOffsets, path: "arc", skipLeaveOneOut: true })))
+    : undefined;
   const worst = Math.max(...fpCells.map((c, i) => c.exactMax / lingCells[i]!.exactMax));
   const floor = floorOf(fam.cases);
+  if (label.startsWith(String(WIDE_SEEDS[0])) && fam.name === "130 km realistic, 5 on + 4 off the line" && given) {
+    heldOut = { e2e: fp.rms, exact: fp.exactRms, given: given.exactRms, floor };
+  }
   lines.push(
-    `| ${label} | ${fam.name} | ${pair3(fp.rms, fp.max)} | ${pair3(fp.exactRms, fp.exactMax)} | ${pair3(spline.exactRms, spline.exactMax)} | ${pair3(ling.rms, ling.max)} | ${pair3(ling.exactRms, ling.exactMax)} | ${tps.failed ? "fails" : pair3(tps.rms, tps.max)} | ${fmt(floor)} | ${(fp.rms / ling.rms).toFixed(3)} | ${worst.toFixed(2)} |`,
+    `| ${label} | ${fam.name} | ${pair3(fp.rms, fp.max)} | ${pair3(fp.exactRms, fp.exactMax)} | ${pair3(spline.exactRms, spline.exactMax)} | ${given ? pair3(given.exactRms, given.exactMax) : "-"} | ${pair3(ling.rms, ling.max)} | ${pair3(ling.exactRms, ling.exactMax)} | ${tps.failed ? "fails" : pair3(tps.rms, tps.max)} | ${fmt(floor)} | ${(fp.rms / ling.rms).toFixed(3)} | ${worst.toFixed(2)} |`,
   );
   process.stderr.write(".");
+}
+if (heldOut) {
+  const need = Math.sqrt(Math.max(0.25 ** 2 - heldOut.floor ** 2, 0));
+  lines.push(
+    "",
+    `Why the 5 + 4 strip misses 0.25 km end to end on the held-out seeds (${heldOut.e2e.toFixed(3)} km): the targets' own picking`,
+    `noise is ${heldOut.floor.toFixed(2)} km, so the model's own error may be at most ${need.toFixed(3)} km, and it is ${heldOut.exact.toFixed(3)}. Given the true`,
+    `k and crab the same path model gets ${heldOut.given.toFixed(3)} km: most of the gap is the estimate of k and the crab from four`,
+    "controls 15 km off the line, each with 0.1 km of noise on all four coordinates (on development seeds: k within",
+    "0.7 % and the crab within 0.3 deg RMS, which at 25 km range is 0.17 km across and 0.13 km along track).",
+  );
 }
 lines.push("");
 writeFileSync(new URL("../docs/accuracy.md", import.meta.url), lines.join("\n"));

@@ -1,5 +1,5 @@
 import { cholesky } from "./spd";
-import { roughnessMatrix, splineAt, splineSecondDerivatives } from "./spline";
+import { roughnessMatrix, splineSecondDerivatives } from "./spline";
 import { segmentIndex } from "./controls";
 
 /**
@@ -71,27 +71,50 @@ export interface ArcFit {
   /** log det(JᵀJ + μK) at the solution, and the roughness θᵀKθ, for a marginal-likelihood choice of μ. */
   readonly logDet: number;
   readonly roughness: number;
+  /** The solution's parameters, to start another refinement from (a neighbouring roughness weight). */
+  readonly theta: Float64Array;
+  readonly P0: readonly [number, number];
+  readonly lambda: number;
 }
 
-/** The cardinal basis of the heading spline at s (m values into out). */
+/** The cardinal basis of the heading spline at s (m values into out): splineAt's interior form per unit vector. */
 function basisAt(knots: Float64Array, gammas: Float64Array[], s: number, out: Float64Array, o: number): void {
   const m = knots.length;
   const lo = knots[0]!, hi = knots[m - 1]!;
   // Beyond the ends the heading holds its end value: the path runs straight there.
   const sc = Math.min(Math.max(s, lo), hi);
   const j = segmentIndex(knots, sc);
-  const e = new Float64Array(m), tmp = new Float64Array(2);
+  const x0 = knots[j]!, h = knots[j + 1]! - x0;
+  const A = (knots[j + 1]! - sc) / h, B = 1 - A;
+  const cA = ((A * A * A - A) * h * h) / 6, cB = ((B * B * B - B) * h * h) / 6;
   for (let r = 0; r < m; r++) {
-    e.fill(0);
-    e[r] = 1;
-    splineAt(knots, e, gammas[r]!, j, sc, tmp, 0);
-    out[o + r] = tmp[0]!;
+    const g = gammas[r]!;
+    out[o + r] = (r === j ? A : 0) + (r === j + 1 ? B : 0) + (cA * g[j]! + cB * g[j + 1]!);
   }
 }
 
-/** Refine; undefined when a step cannot be solved (the caller keeps its own path). */
-export function refineArcLength(data: ArcData, start: ArcStart): ArcFit | undefined {
-  const { knots } = start;
+/**
+ * What a refinement on given knots and controls needs whatever the start and the roughness weight:
+ * the quadrature nodes with their basis values and the roughness matrix. Built once for a grid
+ * of weights (see refineArcLength's `setup`).
+ */
+export interface ArcSetup {
+  readonly knots: Float64Array;
+  readonly gammas: Float64Array[];
+  readonly bounds: Float64Array;
+  readonly nodeB: Float64Array;
+  readonly nodeW: Float64Array;
+  readonly ctlStep: Int32Array;
+  readonly ctlB: Float64Array;
+  readonly partB: Float64Array;
+  readonly partW: Float64Array;
+  /** The basis at each sub-step boundary (nb x m), for the output's Hermite pieces. */
+  readonly boundB: Float64Array;
+  readonly Kt: Float64Array;
+}
+
+/** The setup of refineArcLength for the controls `data` on heading knots `knots`. */
+export function arcSetup(data: ArcData, knots: Float64Array): ArcSetup {
   const m = knots.length, n = data.S.length, Q = ARC_SUBSTEPS;
   const K0 = knots[0]!, K1 = knots[m - 1]!;
   const gammas = Array.from({ length: m }, (_, r) => {
@@ -125,8 +148,22 @@ export function refineArcLength(data: ArcData, start: ArcStart): ArcFit | undefi
       partW[3 * i + g] = GL_W[g]! * h;
     }
   }
-  const span = K1 - K0, hMean = span / (m - 1);
+  const boundB = new Float64Array(nb * m);
+  for (let k = 0; k < nb; k++) basisAt(knots, gammas, bounds[k]!, boundB, k * m);
+  const hMean = (K1 - K0) / (m - 1);
   const Kt = roughnessMatrix(Float64Array.from(knots, (x) => (x - K0) / hMean));
+  return { knots, gammas, bounds, nodeB, nodeW, ctlStep, ctlB, partB, partW, boundB, Kt };
+}
+
+/**
+ * Refine; undefined when a step cannot be solved (the caller keeps its own path). `setup` must be
+ * arcSetup(data, start.knots), where the caller has it already.
+ */
+export function refineArcLength(data: ArcData, start: ArcStart, setup: ArcSetup = arcSetup(data, start.knots)): ArcFit | undefined {
+  const { knots, bounds, nodeB, nodeW, ctlStep, ctlB, partB, partW, boundB, Kt } = setup;
+  const m = knots.length, n = data.S.length;
+  const K0 = knots[0]!, K1 = knots[m - 1]!, nb = bounds.length;
+  const span = K1 - K0;
   const freeK = start.freeKappa ? 1 : 0, freeC = start.freeCrab ? 1 : 0;
   const lin = start.linear, freeL = lin ? 1 : 0;
   const np = m + 3 + freeK + freeC + freeL;
@@ -143,17 +180,19 @@ export function refineArcLength(data: ArcData, start: ArcStart): ArcFit | undefi
     for (let r = 0; r < m; r++) v += B[o + r]! * theta[r]!;
     return v;
   };
-  const integrate = () => {
+  const integrate = (jac: boolean) => {
     for (let k = 0; k < nb - 1; k++) {
       let sx = 0, sy = 0;
-      dcx.copyWithin((k + 1) * m, k * m, (k + 1) * m);
-      dcy.copyWithin((k + 1) * m, k * m, (k + 1) * m);
+      if (jac) {
+        dcx.copyWithin((k + 1) * m, k * m, (k + 1) * m);
+        dcy.copyWithin((k + 1) * m, k * m, (k + 1) * m);
+      }
       for (let g = 0; g < 3; g++) {
         const o = (3 * k + g) * m, th = thetaAt(nodeB, o), w = nodeW[3 * k + g]!;
         const cs = Math.cos(th), sn = Math.sin(th);
         sx += w * cs;
         sy += w * sn;
-        for (let r = 0; r < m; r++) {
+        for (let r = 0; jac && r < m; r++) {
           dcx[(k + 1) * m + r]! -= w * sn * nodeB[o + r]!;
           dcy[(k + 1) * m + r]! += w * cs * nodeB[o + r]!;
         }
@@ -166,7 +205,7 @@ export function refineArcLength(data: ArcData, start: ArcStart): ArcFit | undefi
   const ix = new Float64Array(m), iy = new Float64Array(m);
   /** Residuals (and, with jac, the Jacobian) at the current parameters; returns the RSS. */
   const evaluate = (jac: boolean): number => {
-    integrate();
+    integrate(jac);
     let rss = 0;
     for (let i = 0; i < n; i++) {
       const S = data.S[i]!, k = ctlStep[i]!;
@@ -254,13 +293,14 @@ export function refineArcLength(data: ArcData, start: ArcStart): ArcFit | undefi
       if (freeK) kappa += step[col++]!;
       if (freeC) crab += step[col++]!;
       if (freeL) slope += step[col]!;
-      const newRss = evaluate(false), newCost = newRss + penalty();
+      // With its Jacobian at once: most steps are taken, and a refused one leaves N and g as they were.
+      const newRss = evaluate(true), newCost = newRss + penalty();
       if (newCost <= cost * (1 + COST_ROUNDING)) {
         accepted = true;
         // Angles in radians, P0 against the strip's span, λ and κ against themselves.
         const scaleOf = (a: number) => (a < m || (freeC && a === np - 1 - freeL) ? 1 : a <= m + 1 ? span * Math.abs(lambda) : a === m + 2 ? Math.abs(lambda) : Math.abs(kappa));
         const small = step.every((v, a) => Math.abs(v) <= STEP_TOLERANCE * scaleOf(a));
-        rss = evaluate(true);
+        rss = newRss;
         cost = newCost;
         damping = Math.max(damping / 10, 1e-12);
         if (small) return output();
@@ -294,18 +334,14 @@ export function refineArcLength(data: ArcData, start: ArcStart): ArcFit | undefi
   }
 
   function output(): ArcFit {
-    integrate();
+    integrate(false);
     const cx = new Float64Array(4 * (nb + 1)), cy = new Float64Array(4 * (nb + 1));
-    const tmp = new Float64Array(m);
-    const dirAt = (s: number) => {
-      basisAt(knots, gammas, s, tmp, 0);
-      return thetaAt(tmp, 0);
-    };
+    const dirAt = (k: number) => thetaAt(boundB, k * m);
     const px = (k: number) => P0x + lambda * cumX[k]!, py = (k: number) => P0y + lambda * cumY[k]!;
     // Hermite cubics between the bounds, from the exact P and P' = λ (cos θ, sin θ) at each.
     for (let k = 0; k < nb - 1; k++) {
       const h = bounds[k + 1]! - bounds[k]!;
-      const ta = dirAt(bounds[k]!), tb = dirAt(bounds[k + 1]!);
+      const ta = dirAt(k), tb = dirAt(k + 1);
       const fill = (c: Float64Array, p0: number, p1: number, d0: number, d1: number) => {
         const slope = (p1 - p0) / h;
         c[4 * (k + 1)] = p0;
@@ -316,11 +352,14 @@ export function refineArcLength(data: ArcData, start: ArcStart): ArcFit | undefi
       fill(cx, px(k), px(k + 1), lambda * Math.cos(ta), lambda * Math.cos(tb));
       fill(cy, py(k), py(k + 1), lambda * Math.sin(ta), lambda * Math.sin(tb));
     }
-    const t0 = dirAt(K0), t1 = dirAt(K1);
+    const t0 = dirAt(0), t1 = dirAt(nb - 1);
     cx[0] = px(0); cx[1] = lambda * Math.cos(t0); cy[0] = py(0); cy[1] = lambda * Math.sin(t0);
     cx[4 * nb] = px(nb - 1); cx[4 * nb + 1] = lambda * Math.cos(t1);
     cy[4 * nb] = py(nb - 1); cy[4 * nb + 1] = lambda * Math.sin(t1);
     const edf = effectiveParameters();
-    return { knots: bounds, cx, cy, kappa, crab, slope, rss, iterations: it, condition, edf, logDet, roughness: penalty() / start.smoothing };
+    return {
+      knots: bounds, cx, cy, kappa, crab, slope, rss, iterations: it, condition, edf, logDet, roughness: penalty() / start.smoothing,
+      theta: theta.slice(), P0: [P0x, P0y], lambda,
+    };
   }
 }

@@ -329,22 +329,29 @@ export function piecewiseCubicTransform(
   };
 
   // The bracketing samples do not depend on the target: their S, P(S) and beam direction, once
-  // (5 numbers a sample: S, Px, ox, Py, oy).
-  const span = S1 - S0, sampleS = [S0 - span];
-  for (let i = 1; i <= INVERSE_SAMPLES_BEYOND; i++) sampleS.push(S0 - span + (span * i) / INVERSE_SAMPLES_BEYOND);
-  for (let j = 0; j < m - 1; j++) {
-    for (let i = 1; i <= INVERSE_SAMPLES_PER_INTERVAL; i++) sampleS.push(knots[j]! + ((knots[j + 1]! - knots[j]!) * i) / INVERSE_SAMPLES_PER_INTERVAL);
-  }
-  for (let i = 1; i <= INVERSE_SAMPLES_BEYOND; i++) sampleS.push(S1 + (span * i) / INVERSE_SAMPLES_BEYOND);
-  const samples = new Float64Array(5 * sampleS.length);
-  sampleS.forEach((S, k) => {
-    pathAt(S);
-    samples.set([S, sx[0]!, sx[1]!, sy[0]!, sy[1]!], 5 * k);
-  });
+  // (5 numbers a sample: S, Px, ox, Py, oy), and only when an inverse is first asked for (the
+  // leave-one-out refits never ask).
+  let table: Float64Array | undefined;
+  const inverseTable = (): Float64Array => {
+    if (table) return table;
+    const span = S1 - S0, sampleS = [S0 - span];
+    for (let i = 1; i <= INVERSE_SAMPLES_BEYOND; i++) sampleS.push(S0 - span + (span * i) / INVERSE_SAMPLES_BEYOND);
+    for (let j = 0; j < m - 1; j++) {
+      for (let i = 1; i <= INVERSE_SAMPLES_PER_INTERVAL; i++) sampleS.push(knots[j]! + ((knots[j + 1]! - knots[j]!) * i) / INVERSE_SAMPLES_PER_INTERVAL);
+    }
+    for (let i = 1; i <= INVERSE_SAMPLES_BEYOND; i++) sampleS.push(S1 + (span * i) / INVERSE_SAMPLES_BEYOND);
+    const built = new Float64Array(5 * sampleS.length);
+    sampleS.forEach((S, k) => {
+      pathAt(S);
+      built.set([S, sx[0]!, sx[1]!, sy[0]!, sy[1]!], 5 * k);
+    });
+    return (table = built);
+  };
 
   const out = new Float64Array(2);
   /** Every root of the along-track condition, bracketed on the samples then bisected; the smallest |t| wins. */
   function invert(X: number, Y: number): void {
+    const samples = inverseTable();
     let bestS = NaN, bestT = NaN;
     let prevS = samples[0]!, prevF = (X - samples[1]!) * samples[4]! - (Y - samples[3]!) * samples[2]!;
     for (let k = 5; k < samples.length; k += 5) {

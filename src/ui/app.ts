@@ -109,8 +109,9 @@ export class App {
       onRename: (id, name) => {
         const why = renameProblem(h.current, id, name);
         if (why) return why;
-        this.run(`rename ${id} to ${name.trim()}`, renameControl(id, name));
+        // The selection follows the name first, so the redraw the rename brings shows it selected.
         if (this.selected.delete(id)) this.selected.add(name.trim());
+        this.run(`rename ${id} to ${name.trim()}`, renameControl(id, name));
         return undefined;
       },
     });

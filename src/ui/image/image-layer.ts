@@ -9,6 +9,11 @@ const TILE = 256;
 const CRISP_ABOVE = 2;
 /** On web Mercator, a band of a tile may put a lat this many screen pixels off its true row (mercatorBands). */
 const MERCATOR_TOLERANCE_PX = 0.25;
+/** Device pixels per CSS pixel drawn at most: a 4x screen is as sharp as anyone reads a scan, and tiles stay at most 1024² pixels. */
+const MAX_PIXEL_RATIO = 4;
+
+/** Device pixels per CSS pixel: tiles are drawn at the screen's own resolution (high-DPI screens sharp). */
+const pixelRatio = (): number => Math.max(1, Math.min(MAX_PIXEL_RATIO, window.devicePixelRatio || 1));
 
 /** How the pane's coordinates (lng, lat) reach the screen: CRS.Simple (linear) or web Mercator (EPSG:3857). */
 export type PaneProjection = "simple" | "mercator";
@@ -35,15 +40,19 @@ export class PyramidLayer extends L.GridLayer {
 
   protected override createTile(coords: L.Coords): HTMLElement {
     const canvas = document.createElement("canvas");
-    canvas.width = canvas.height = TILE;
+    // The backing store at the screen's resolution, the tile TILE CSS pixels wide; drawing is in CSS pixels scaled by r.
+    // Web Mercator's bands clip on whole pixels (no seams): there the ratio is a whole number too.
+    const r = this.projection === "mercator" ? Math.round(pixelRatio()) : pixelRatio();
+    canvas.width = canvas.height = Math.round(TILE * r);
+    canvas.style.width = canvas.style.height = `${TILE}px`;
     const ctx = canvas.getContext("2d");
     if (!ctx) return canvas;
-    if (this.projection === "mercator") this.drawMercator(ctx, coords);
-    else this.drawSimple(ctx, coords);
+    if (this.projection === "mercator") this.drawMercator(ctx, coords, r);
+    else this.drawSimple(ctx, coords, r);
     return canvas;
   }
 
-  /** The level for `screenPerPixel` screen pixels per image pixel, with the smoothing it wants; undefined when none is built. */
+  /** The level for `screenPerPixel` device pixels per image pixel, with the smoothing it wants; undefined when none is built. */
   private level(ctx: CanvasRenderingContext2D, screenPerPixel: number): Level | undefined {
     const levels = this.pyramid.levels;
     const k = builtLevel(chooseLevel(screenPerPixel, levels.length), levels.map((l) => l.chunks.length > 0));
@@ -63,21 +72,21 @@ export class PyramidLayer extends L.GridLayer {
     }
   }
 
-  private drawSimple(ctx: CanvasRenderingContext2D, coords: L.Coords): void {
+  private drawSimple(ctx: CanvasRenderingContext2D, coords: L.Coords, r: number): void {
     // CRS.Simple: at zoom z a pane unit is 2^z screen pixels; screen y runs against lat.
     const s = 2 ** coords.z, x0 = coords.x * TILE, y0 = coords.y * TILE;
     const [a, b, c, d, e, f] = this.place;
-    const level = this.level(ctx, s * Math.sqrt(Math.abs(a * e - b * d)));
+    const level = this.level(ctx, r * s * Math.sqrt(Math.abs(a * e - b * d)));
     if (!level) return;
     const g = level.factor;
     // The tile's box in image positions, to skip the chunks it misses.
     const box = imageBoxOf(this.place, x0 / s, (x0 + TILE) / s, -(y0 + TILE) / s, -y0 / s);
     // Level pixel (p, q) is image position (g p, g q); to tile pixels through the placement.
-    ctx.setTransform(s * g * a, -s * g * d, s * g * b, -s * g * e, s * c - x0, -s * f - y0);
+    ctx.setTransform(r * s * g * a, -r * s * g * d, r * s * g * b, -r * s * g * e, r * (s * c - x0), r * (-s * f - y0));
     this.chunks(ctx, level, box);
   }
 
-  private drawMercator(ctx: CanvasRenderingContext2D, coords: L.Coords): void {
+  private drawMercator(ctx: CanvasRenderingContext2D, coords: L.Coords, r: number): void {
     // Tile coords arrive wrapped to the first world copy; world pixels at this zoom.
     const scale = TILE * 2 ** coords.z, x0 = coords.x * TILE, y0 = coords.y * TILE;
     const [a, b, c, d, e, f] = this.place;
@@ -85,7 +94,7 @@ export class PyramidLayer extends L.GridLayer {
     const latTop = mercatorLat(y0, scale), latBottom = mercatorLat(y0 + TILE, scale);
     const kx = scale / 360;
     // Screen pixels per image pixel from the tile's mean scale (the level is chosen per tile).
-    const level = this.level(ctx, Math.sqrt(Math.abs(kx * (TILE / (latTop - latBottom)) * (a * e - b * d))));
+    const level = this.level(ctx, r * Math.sqrt(Math.abs(kx * (TILE / (latTop - latBottom)) * (a * e - b * d))));
     if (!level) return;
     const g = level.factor;
     for (const { ya, yb } of mercatorBands(y0, TILE, scale, MERCATOR_TOLERANCE_PX)) {
@@ -95,12 +104,12 @@ export class PyramidLayer extends L.GridLayer {
       // In this band: tile x = kx (lng - lng0), tile y = (ya - y0) + ky (lat - latA), ky < 0.
       const ky = (yb - ya) / (latB - latA), top = ya - y0;
       ctx.save();
-      ctx.setTransform(1, 0, 0, 1, 0, 0);
+      ctx.setTransform(r, 0, 0, r, 0, 0);
       ctx.beginPath();
       // Whole-pixel bands (mercatorBands): the clips meet without seams.
       ctx.rect(0, top, TILE, yb - ya);
       ctx.clip();
-      ctx.setTransform(kx * g * a, ky * g * d, kx * g * b, ky * g * e, kx * (c - lng0), top + ky * (f - latA));
+      ctx.setTransform(r * kx * g * a, r * ky * g * d, r * kx * g * b, r * ky * g * e, r * kx * (c - lng0), r * (top + ky * (f - latA)));
       this.chunks(ctx, level, box);
       ctx.restore();
     }

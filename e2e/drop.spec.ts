@@ -98,3 +98,15 @@ test("a file the app does not read, dropped on the page, is refused by name", as
   await expect(status(page)).toContainText("notes.docx: not a file unbend reads here");
   expect(await current(page)).toEqual(before);
 });
+
+test("the Data menu opens fully on screen, whether the header keeps it on the right or wraps it to the left", async ({ page, watched }) => {
+  void watched;
+  for (const width of [1900, 1400, 900]) {
+    await page.setViewportSize({ width, height: 800 });
+    await page.locator("#data-menu summary").click();
+    const box = (await page.locator(".unbend-data-items").boundingBox())!;
+    expect(box.x, `left edge at ${width} px`).toBeGreaterThanOrEqual(0);
+    expect(box.x + box.width, `right edge at ${width} px`).toBeLessThanOrEqual(width);
+    await page.locator("#data-menu summary").click();
+  }
+});

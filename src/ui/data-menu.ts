@@ -69,7 +69,12 @@ export class DataMenu {
         el("li", {}, this.fileButton("import-targets", "Replace the targets (CSV)…", ".csv,.txt,.tsv,text/csv", (f) => this.importTargets(f, "replace")))),
       el("p", { class: "unbend-hint" }, "Or drop a file anywhere on the page: a project file opens, a .points file adds controls, a CSV asks what it holds."));
     this.element = el("details", { class: "unbend-data", id: "data-menu" }, el("summary", {}, "Data"), menu);
-    this.element.addEventListener("toggle", () => this.render(host.project()));
+    this.element.addEventListener("toggle", () => {
+      this.render(host.project());
+      // Hung from the summary's right edge; where the header has wrapped the menu to the left, from its left edge.
+      menu.classList.remove("unbend-data-left");
+      if (this.element.open && menu.getBoundingClientRect().left < 0) menu.classList.add("unbend-data-left");
+    });
     // Esc closes the open menu (and goes no further: the tools' Esc is for the panes).
     this.element.addEventListener("keydown", (e) => {
       if (e.key !== "Escape" || !this.element.open) return;

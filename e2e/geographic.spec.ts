@@ -39,7 +39,7 @@ test("a planar map with controls is not switched to geographic silently; 'switch
   // Bad tile URLs are refused next to the field.
   await page.locator("#tile-url").fill("javascript:alert(1)/{z}/{x}/{y}");
   await page.locator("#tile-url").press("Tab");
-  await expect(page.locator("#tile-url-problem")).toContainText("https:// or http://");
+  await expect(page.locator("#tile-url-problem")).toContainText("should start with http:// or https://");
   await page.locator("#tile-url").fill(tiles.url);
   await page.locator("#tile-url").press("Tab");
   await expect(page.locator("#tile-url-problem")).toHaveText("");

@@ -38,3 +38,29 @@ test("on a geographic map they say metres, the projected CRS's unit", async ({ p
   await expect(page.locator("#controls-table thead")).toContainText("residual (m)");
   await expect(page.locator("#controls-table thead")).toContainText("leave-one-out (m)");
 });
+
+test("a new unit or km per unit redraws the map in place: the same pane and view, the scale bar and readout in the new terms", async ({ page, watched }) => {
+  void watched;
+  // Mark the pane's Leaflet map, and move the view, to see that neither is replaced.
+  await page.evaluate(() => {
+    const app = (window as unknown as { unbend: { mapPane: { map: L.Map & { marked?: boolean } } } }).unbend;
+    app.mapPane.map.marked = true;
+    app.mapPane.map.setView([3.5, 41.25], 4, { animate: false });
+  });
+  await page.locator("#map-units").fill("mile");
+  await page.locator("#map-units").press("Tab");
+  await page.locator("#map-km").fill("1.609344");
+  await page.locator("#map-km").press("Tab");
+  await expect(page.locator("#map-pane .unbend-scale-label:not(.unbend-residual-scale)")).toHaveText("20 km = 12.4 units");
+  await expect(page.locator("#map-pane").locator("..").locator("figcaption")).toContainText("in mile (1 unit = 1.609 km)");
+  const after = await page.evaluate(() => {
+    const m = (window as unknown as { unbend: { mapPane: { map: L.Map & { marked?: boolean } } } }).unbend.mapPane.map;
+    return { marked: m.marked === true, centre: m.getCenter(), zoom: m.getZoom() };
+  });
+  expect(after).toEqual({ marked: true, centre: { lat: 3.5, lng: 41.25 }, zoom: 4 });
+  // One grid, one scale bar: the old ones went.
+  await expect(page.locator("#map-pane .unbend-scale-label:not(.unbend-residual-scale)")).toHaveCount(1);
+  await expect(page.locator("#controls-table thead")).toContainText("residual (mile)");
+  await page.locator("#map-pane").hover({ position: { x: 200, y: 150 } });
+  await expect(page.locator("#map-pane")).toContainText("(mile)");
+});

@@ -221,27 +221,30 @@ export class App {
 
   /** The map pane for a project's map setup, and its caption. */
   private makeMapPane(project: Project): MapPane {
+    this.captionMap(project);
+    this.mapPaneFor = project.map;
+    return new MapPane(this.mapBox, project,
+      (id, at) => this.drop(id, "map", at), (id, at) => this.drag(id, "map", at), (id, additive) => this.select(id, additive));
+  }
+
+  /** The map pane's caption and label, for the project's map setup. */
+  private captionMap(project: Project): void {
     const m = project.map;
     this.mapCaption.textContent = m.kind === "planar"
       ? `Map: X east, Y north, in ${m.units} (1 unit = ${Number(m.kmPerUnit.toPrecision(4))} km)`
       : "Map: lon/lat (the geometry runs in the projected CRS below)";
     this.mapBox.setAttribute("aria-label", m.kind === "planar" ? "map (X east, Y north)" : "map (lon/lat)");
-    this.mapPaneFor = m;
-    return new MapPane(this.mapBox, project,
-      (id, at) => this.drop(id, "map", at), (id, at) => this.drag(id, "map", at), (id, additive) => this.select(id, additive));
   }
 
   /** The map setup the map pane was built for. */
   private mapPaneFor: Project["map"] | undefined;
 
-  /** A new map setup: a new pane (keeping the view and layer toggles within a kind), and no fit of the old one. */
+  /** A new kind of map: a new pane (keeping the layer toggles), and no fit of the old one. */
   private rebuildMapPane(project: Project): void {
     const old = this.mapPane;
-    const view = old.geographic === (project.map.kind === "geographic") ? { centre: old.map.getCenter(), zoom: old.map.getZoom() } : undefined;
     const layers = (["path", "envelope", "normals", "residuals"] as const satisfies readonly MapLayerName[]).map((n) => [n, old.isShown(n)] as const);
     old.map.remove();
     this.mapPane = this.makeMapPane(project);
-    if (view) this.mapPane.map.setView(view.centre, view.zoom, { animate: false });
     for (const [n, on] of layers) this.mapPane.setLayer(n, on);
     this.tools.setMapPane(this.mapPane);
     this.images.attachMap(this.mapPane.map, project);
@@ -390,7 +393,13 @@ export class App {
     if (project.map !== this.mapPaneFor) {
       // A fit in another map setup's coordinates must not stand in for this one's.
       if (this.lastGood?.project.map !== project.map) this.lastGood = undefined;
-      this.rebuildMapPane(project);
+      // Leaflet cannot change a map's CRS: a new kind of map needs a new pane; the same kind changes in place.
+      if (this.mapPaneFor?.kind !== project.map.kind) this.rebuildMapPane(project);
+      else {
+        this.mapPaneFor = project.map;
+        this.captionMap(project);
+        this.mapPane.setBackdrop(project);
+      }
     }
     const started = performance.now();
     const full = !refitsItself(project.model);

@@ -43,7 +43,8 @@ export const escapeHtml = (text: string): string =>
 
 /**
  * The backdrop of a geographic map: an XYZ tile layer (none for an empty URL) with its
- * attribution. The tile URL was checked by mapSetupProblem before it got into the project. A
+ * attribution. A tile URL typed in the map setup is checked by mapSetupProblem; one from a project
+ * file only by the file's schema, so MapPane leaves out tiles the page's CSP would block. A
  * raster with known lon/lat bounds is drawn over it through its pyramid (ImageUi.sync, then
  * PyramidLayer, which follows web Mercator's rows; L.imageOverlay would not).
  */
@@ -51,10 +52,10 @@ export class GeoBackdrop {
   private tiles: L.TileLayer | undefined;
   private readonly raster: boolean;
 
-  constructor(map: L.Map, setup: GeoSetup) {
+  constructor(into: L.Map | L.LayerGroup, setup: GeoSetup) {
     const { url, attribution } = setup.tiles;
     if (url.trim() !== "") {
-      this.tiles = L.tileLayer(url.trim(), { attribution: escapeHtml(attribution), maxZoom: GEO_MAX_ZOOM, crossOrigin: false, className: "unbend-tiles" }).addTo(map);
+      this.tiles = L.tileLayer(url.trim(), { attribution: escapeHtml(attribution), maxZoom: GEO_MAX_ZOOM, crossOrigin: false, className: "unbend-tiles" }).addTo(into);
     }
     this.raster = setup.raster !== undefined;
   }

@@ -24,6 +24,9 @@ const MAX_LAT = 85;
 /** Residual vectors are drawn this fraction of the view's width long for the largest residual (rounded to a nice scale). */
 const RESIDUAL_SHARE = 0.08;
 
+/** The Leaflet pane of the grid: over the tiles and the map image, under everything fitted. */
+const BACKDROP_PANE = "unbend-backdrop";
+
 /** The Leaflet pane that holds the envelope construction, drawn as SVG so it can be inspected. */
 export const ENVELOPE_PANE = "unbend-envelope";
 
@@ -54,7 +57,13 @@ export class MapPane {
   private readonly checkRenderer = L.svg();
   /** Layers a tool draws while it works (a predicted counterpart, a pending control). */
   readonly overlay = L.layerGroup();
-  readonly box: Box;
+  /** The content's extent (controls, true positions, the map image), which the grid covers. */
+  box: Box;
+  /** What the grid, the scale bar and the tiles are drawn in: redrawn when the map setup changes. */
+  private readonly backdrop = L.layerGroup();
+  private tileNotice: L.Control | undefined;
+  /** A planar map's unit name, for the coordinate readout. */
+  private units = "";
   private readonly shown: Record<MapLayerName, boolean> = { path: true, envelope: false, normals: true, residuals: true };
   private last: Solution | undefined;
   /** A geographic map (lon/lat, EPSG:3857) rather than a planar one (L.CRS.Simple). */
@@ -67,27 +76,17 @@ export class MapPane {
     onSelect?: (id: string, additive: boolean) => void) {
     this.geographic = project.map.kind === "geographic";
     this.map = this.geographic ? geoMap(container) : simpleMap(container);
-    const units = project.map.kind === "planar" ? project.map.units : "";
-    coordinateReadout(this.map, (at) => (this.geographic ? this.geoReadout(at) : `X ${at.lng.toFixed(3)}, Y ${at.lat.toFixed(3)}${units ? ` (${units})` : ""}`));
+    coordinateReadout(this.map, (at) => (this.geographic ? this.geoReadout(at) : `X ${at.lng.toFixed(3)}, Y ${at.lat.toFixed(3)}${this.units ? ` (${this.units})` : ""}`));
     this.map.createPane(ENVELOPE_PANE);
+    // The grid under everything drawn for checking, however late it is redrawn.
+    this.map.createPane(BACKDROP_PANE).style.zIndex = "350";
     this.envelopeRenderer = L.svg({ pane: ENVELOPE_PANE });
-    const truth = project.targets.flatMap((p) => (p.truth ? [p.truth] : []));
-    const img = project.map.kind === "planar" ? project.map.image : undefined;
-    const corners = img ? imageCorners(img.world, img.width, img.height) : [];
-    const raster = project.map.kind === "geographic" ? project.map.raster : undefined;
-    if (raster) corners.push([raster.bounds[0], raster.bounds[1]], [raster.bounds[2], raster.bounds[3]]);
-    const content = [...project.controls.map((c) => c.map), ...truth, ...corners];
-    this.box = this.geographic ? geoBox(content) : boxAround(content);
+    this.box = contentBox(project);
     const { x0, x1, y0, y1 } = this.box;
     // A view first: the renderers need one before the first layer.
     fitTo(this.map, x0, x1, y0, y1);
-    if (project.map.kind === "planar") {
-      gridLayer(x0, x1, y0, y1, gridStep(Math.max(x1 - x0, y1 - y0)), "X", "Y").addTo(this.map);
-      this.scaleBar(project.map.kmPerUnit).addTo(this.map);
-    } else if (new GeoBackdrop(this.map, this.tilesShown(project.map)).empty) {
-      // No tiles and no raster: a lon/lat graticule, so the pane is not blank.
-      gridLayer(x0, x1, y0, y1, gridStep(Math.max(x1 - x0, y1 - y0)), "lon", "lat").addTo(this.map);
-    }
+    this.backdrop.addTo(this.map);
+    this.setBackdrop(project);
     // Drawing tolerances follow the zoom: redraw at the new scale.
     if (this.geographic) this.map.on("zoomend", () => this.last && this.drawFitted(this.last));
     this.fitted.addTo(this.map);
@@ -99,6 +98,27 @@ export class MapPane {
   }
 
   /**
+   * Follow a new map setup of the same kind in place (the view stays): the grid over the content,
+   * the scale bar, the tiles and their attribution, the readout's unit. A new kind needs a new
+   * pane (Leaflet cannot change a map's CRS).
+   */
+  setBackdrop(project: Project): void {
+    this.backdrop.clearLayers();
+    this.tileNotice?.remove();
+    this.tileNotice = undefined;
+    this.box = contentBox(project);
+    const { x0, x1, y0, y1 } = this.box, step = gridStep(Math.max(x1 - x0, y1 - y0));
+    if (project.map.kind === "planar") {
+      this.units = project.map.units;
+      this.backdrop.addLayer(gridLayer(x0, x1, y0, y1, step, "X", "Y", BACKDROP_PANE));
+      this.backdrop.addLayer(this.scaleBar(project.map.kmPerUnit));
+    } else if (new GeoBackdrop(this.backdrop, this.tilesShown(project.map)).empty) {
+      // No tiles and no raster: a lon/lat graticule, so the pane is not blank.
+      this.backdrop.addLayer(gridLayer(x0, x1, y0, y1, step, "lon", "lat", BACKDROP_PANE));
+    }
+  }
+
+  /**
    * The geographic setup as drawn: tiles the page's CSP would block (http:// from another
    * computer, from a project file) are left out, and a notice on the map says why.
    */
@@ -106,7 +126,7 @@ export class MapPane {
     const why = insecureTileProblem(setup.tiles.url);
     if (!why) return setup;
     const notice = el("p", { class: "unbend-tile-notice", role: "status" }, `No tiles: ${why}. Change the tile URL below the map.`);
-    const control = new L.Control({ position: "topright" });
+    const control = (this.tileNotice = new L.Control({ position: "topright" }));
     control.onAdd = () => notice;
     control.addTo(this.map);
     return { ...setup, tiles: { url: "", attribution: "" } };
@@ -281,6 +301,17 @@ export class MapPane {
 }
 
 /** The box around lon/lat content (the world when there is none), kept within web Mercator's latitudes. */
+/** The extent of what a map shows: the controls, the true positions, the map image's corners or the raster's bounds. */
+function contentBox(project: Project): Box {
+  const truth = project.targets.flatMap((p) => (p.truth ? [p.truth] : []));
+  const img = project.map.kind === "planar" ? project.map.image : undefined;
+  const corners = img ? imageCorners(img.world, img.width, img.height) : [];
+  const raster = project.map.kind === "geographic" ? project.map.raster : undefined;
+  if (raster) corners.push([raster.bounds[0], raster.bounds[1]], [raster.bounds[2], raster.bounds[3]]);
+  const content = [...project.controls.map((c) => c.map), ...truth, ...corners];
+  return project.map.kind === "geographic" ? geoBox(content) : boxAround(content);
+}
+
 function geoBox(points: readonly (readonly [number, number])[]): Box {
   if (!points.some(([x, y]) => Number.isFinite(x) && Number.isFinite(y))) return WORLD_BOX;
   const b = boxAround(points);

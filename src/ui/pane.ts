@@ -54,12 +54,12 @@ export function gridStep(span: number, lines = 8): number {
 }
 
 /**
- * A grid over [x0, x1] x [y0, y1] with labelled lines every `step`, in the map's canvas renderer.
- * `xName` and `yName` label the axes (e.g. "S" and "t").
+ * A grid over [x0, x1] x [y0, y1] with labelled lines every `step`, in the map's canvas renderer
+ * (of `pane`, if given). `xName` and `yName` label the axes (e.g. "S" and "t").
  */
-export function gridLayer(x0: number, x1: number, y0: number, y1: number, step: number, xName: string, yName: string): L.LayerGroup {
+export function gridLayer(x0: number, x1: number, y0: number, y1: number, step: number, xName: string, yName: string, pane?: string): L.LayerGroup {
   const g = L.layerGroup();
-  const style = { color: "#9aa5b1", weight: 0.6, interactive: false } as const;
+  const style = { color: "#9aa5b1", weight: 0.6, interactive: false, ...(pane ? { pane } : {}) } as const;
   const xs = Math.ceil(x0 / step) * step, ys = Math.ceil(y0 / step) * step;
   for (let x = xs; x <= x1 + 1e-9; x += step) {
     g.addLayer(L.polyline([ll(x, y0), ll(x, y1)], style));

@@ -1,5 +1,5 @@
 import L from "leaflet";
-import { fitWorld, imageToMap, type World } from "../crs";
+import { fitWorld, imageCorners, type World } from "../crs";
 import { isWorldFileName, parseWorldFile } from "../io";
 import { lineFits, MERCATOR_MAX_LAT, openStripImage, RASTER_MAX_LON, rasterBoundsProblem, setMap, type Command, type Project, type RasterBounds } from "../state";
 import { el } from "./dom";
@@ -290,7 +290,7 @@ export class ImageUi {
   }
 
   private fitMap(world: World, width: number, height: number): void {
-    const c = [[0, 0], [width, 0], [0, height], [width, height]].map(([u, v]) => imageToMap(world, u!, v!));
+    const c = imageCorners(world, width, height);
     const xs = c.map((q) => q[0]), ys = c.map((q) => q[1]);
     fitTo(this.map.map, Math.min(...xs), Math.max(...xs), Math.min(...ys), Math.max(...ys));
   }

@@ -129,18 +129,26 @@ export class Autosave {
   /** The saved project (the later of IndexedDB's and localStorage's) and session. */
   async load(): Promise<Saved> {
     const local = this.readLocal();
-    let record: ProjectRecord | undefined, session: Session | undefined;
+    let record: ProjectRecord | undefined, session: Session | undefined, unreadable: Error | undefined;
     if (this.db) {
       try {
         record = await this.db.projects.get<ProjectRecord>(this.key);
+      } catch (e) {
+        // unreadable: localStorage's copy, if any, still counts (it is the newest: a failed write removes it)
+        record = undefined;
+        unreadable = errorOf(e);
+      }
+      try {
         session = readSession(await this.db.sessions.get(this.key));
       } catch {
-        record = undefined; // unreadable: localStorage's copy, if any, still counts
+        session = undefined; // only a convenience
       }
     }
     const useLocal = local && (!record || !(typeof record.stamp === "number" && record.stamp >= local.stamp));
     const text = useLocal ? local.file : record?.file;
     this.stamp = Math.max(local?.stamp ?? 0, typeof record?.stamp === "number" ? record.stamp : 0);
+    // Not "nothing saved": the images the saved project names must not be forgotten.
+    if (text === undefined && unreadable) return { project: new Error(`the saved project could not be read (${unreadable.message})`), session };
     if (text === undefined) return { project: undefined, session };
     if (typeof text !== "string") return { project: new Error("the saved record is not a project file"), session };
     try {

@@ -24,7 +24,11 @@ class MemoryStorage implements Storage {
 
 /** A factory whose stores refuse every put, as IndexedDB does when the disk quota is reached. */
 function fullFactory(): IDBFactory {
-  const f = new IDBFactory();
+  return refusing("put");
+}
+
+/** A factory whose stores (those named in `only`, else all) throw on every call of `method`. */
+function refusing(method: "put" | "get", only?: string, f: IDBFactory = new IDBFactory()): IDBFactory {
   const open = f.open.bind(f);
   f.open = (name: string, version?: number) => {
     const req = open(name, version);
@@ -34,9 +38,11 @@ function fullFactory(): IDBFactory {
         const t = tx(names, mode), store = t.objectStore.bind(t);
         t.objectStore = (n: string) => {
           const s = store(n);
-          s.put = () => {
-            throw new DOMException("The quota has been exceeded.", "QuotaExceededError");
-          };
+          if (only === undefined || only === n) {
+            s[method] = () => {
+              throw new DOMException(method === "put" ? "The quota has been exceeded." : "Internal error.", method === "put" ? "QuotaExceededError" : "UnknownError");
+            };
+          }
           return s;
         };
         return t;
@@ -95,6 +101,20 @@ describe("autosave", () => {
     expect((await (await Autosave.open(KEY, idb, ls)).load()).project).toEqual(newer);
     // And with IndexedDB empty, that old copy is read (upgrading from localStorage-only saves).
     expect((await (await Autosave.open(KEY, new IDBFactory(), ls)).load()).project).toEqual(project);
+  });
+
+  it("a saved project IndexedDB cannot read back is an Error, not 'nothing saved' (so the images it names are not forgotten)", async () => {
+    const idb = new IDBFactory();
+    const a = await Autosave.open(KEY, idb, undefined);
+    a.saveProject(moved(project, 1));
+    a.saveSession({ tool: "pair" });
+    await a.flushed();
+    // Reading the session fails: the project is still read.
+    const s = await (await Autosave.open(KEY, refusing("get", "sessions", idb), undefined)).load();
+    expect(s.project).toEqual(moved(project, 1));
+    // Reading the project fails (and there is no localStorage copy): not the same as none saved.
+    const r = await (await Autosave.open(KEY, refusing("get", "projects", idb), undefined)).load();
+    expect(r.project).toBeInstanceOf(Error);
   });
 
   it("says when neither copy could be kept, and recovers once storage takes writes again", async () => {

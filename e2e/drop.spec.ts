@@ -98,3 +98,16 @@ test("a file the app does not read, dropped on the page, is refused by name", as
   await expect(status(page)).toContainText("notes.docx: not a file unbend reads here");
   expect(await current(page)).toEqual(before);
 });
+
+test("after the map setup changes (the map pane rebuilt), a file dropped on the map is handled once", async ({ page, watched }) => {
+  void watched;
+  await page.evaluate(() => {
+    const app = (window as unknown as { unbend: { run(label: string, c: (p: Project) => Project): void } }).unbend;
+    app.run("units", (p) => (p.map.kind === "planar" ? { ...p, map: { ...p.map, units: "mi" } } : p));
+  });
+  await settled(page);
+  await dropFiles(page, [{ name: "gcps.points", text: "mapX,mapY,sourceX,sourceY,enable\n21,0.7,14,-0.5,1\n33,0.3,24,-0.1,1\n" }], "map-pane");
+  await expect(status(page)).toContainText("Added 2 controls from gcps.points");
+  await settled(page);
+  await expect(page.locator("#controls-table tbody tr")).toHaveCount(7);
+});

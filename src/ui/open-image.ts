@@ -86,6 +86,8 @@ export class ImageUi {
       worldFile: (f) => void this.openWorldFile(f),
     });
     this.hookMap(mapMap);
+    // Once: a rebuilt map pane is a new Leaflet map in the same container (a second listener would open every drop twice).
+    this.dropTarget(mapMap.getContainer(), (fs) => void this.openMap(fs));
     this.stripBar = el("div", { class: "unbend-setup unbend-image-bar" }, this.fileButton("open-strip-image", "open strip image…", ACCEPT_IMAGES, (fs) => void this.openStrip(fs)), el("span", { class: "unbend-hint" }, "or drop a PNG, JPEG, WebP or TIFF on the strip"));
     this.mapBar = el("div", {},
       el("div", { class: "unbend-setup unbend-image-bar" }, this.fileButton("open-map-image", "open map image…", `${ACCEPT_IMAGES},.tfw,.tifw,.jgw,.pgw,.wld`, (fs) => void this.openMap(fs)), el("span", { class: "unbend-hint" }, "or drop an image (and its world file) on the map")),
@@ -104,7 +106,7 @@ export class ImageUi {
     this.dropTarget(stripMap.getContainer(), (fs) => void this.openStrip(fs));
   }
 
-  /** Picking on the map pane, and files dropped on it. */
+  /** Picking on the map pane. */
   private hookMap(mapMap: L.Map): void {
     mapMap.on("click", (e: L.LeafletMouseEvent) => {
       const done = this.picking;
@@ -113,7 +115,6 @@ export class ImageUi {
       mapMap.getContainer().classList.remove("unbend-picking");
       done(e.latlng.lng, e.latlng.lat);
     });
-    this.dropTarget(mapMap.getContainer(), (fs) => void this.openMap(fs));
   }
 
   /** The map pane was rebuilt (a new map setup): show the map image in the new one. */

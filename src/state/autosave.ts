@@ -150,11 +150,42 @@ export class Autosave {
     // Not "nothing saved": the images the saved project names must not be forgotten.
     if (text === undefined && unreadable) return { project: new Error(`the saved project could not be read (${unreadable.message})`), session };
     if (text === undefined) return { project: undefined, session };
-    if (typeof text !== "string") return { project: new Error("the saved record is not a project file"), session };
+    if (typeof text !== "string") {
+      await this.setAsideFile(() => JSON.stringify(text) ?? String(text));
+      return { project: new Error("the saved record is not a project file"), session };
+    }
     try {
       return { project: readProject(text), session };
     } catch (e) {
+      // The sample opens instead, and its first save would overwrite this file: a person's work, kept aside.
+      await this.setAsideFile(() => text);
       return { project: errorOf(e), session };
+    }
+  }
+
+  /** Where a saved project that could not be used is kept aside. */
+  private get asideKey(): string {
+    return `${this.key}:unusable`;
+  }
+
+  private async setAsideFile(text: () => string): Promise<void> {
+    try {
+      const file = text();
+      if (this.db) await this.db.projects.put(this.asideKey, { stamp: Date.now(), file } satisfies ProjectRecord);
+      else this.storage?.setItem(this.asideKey, file);
+    } catch {
+      // nothing more to do: the notice still says the saved project could not be used
+    }
+  }
+
+  /** The text of the last saved project that could not be used (kept aside on opening), if any. */
+  async setAside(): Promise<string | undefined> {
+    try {
+      const r = await this.db?.projects.get<ProjectRecord>(this.asideKey);
+      if (typeof r?.file === "string") return r.file;
+      return this.storage?.getItem(this.asideKey) ?? undefined;
+    } catch {
+      return undefined;
     }
   }
 
@@ -236,10 +267,12 @@ export class Autosave {
   async forgetImagesBut(keep: ReadonlySet<string>): Promise<number> {
     if (!this.db) return 0;
     const prefix = this.imageSlot("");
+    // The images a project kept aside (one that could not be used) names are kept too.
+    const aside = new Set([...((await this.setAside()) ?? "").matchAll(/"key"\s*:\s*"([^"\\]+)"/g)].map((m) => m[1]!));
     let n = 0;
     try {
       for (const slot of await this.db.images.keys()) {
-        if (slot.startsWith(prefix) && !keep.has(slot.slice(prefix.length))) {
+        if (slot.startsWith(prefix) && !keep.has(slot.slice(prefix.length)) && !aside.has(slot.slice(prefix.length))) {
           await this.db.images.delete(slot);
           n++;
         }

@@ -117,6 +117,26 @@ describe("autosave", () => {
     expect(r.project).toBeInstanceOf(Error);
   });
 
+  it("a saved project that cannot be used is set aside, not overwritten by the next save, and its images are not forgotten", async () => {
+    const idb = new IDBFactory(), ls = new MemoryStorage();
+    // As a newer version of the app might have written it: not readable here, but a person's work.
+    const theirs = '{"format":"unbend-project","version":99,"project":{"strip":{"image":{"name":"s.png","key":"img-theirs"}}}}';
+    const a = await Autosave.open(KEY, idb, ls);
+    await a.keepImage("img-theirs", new Blob(["film"]));
+    ls.m.set(KEY, theirs);
+    ls.m.set(`${KEY}:stamp`, String(Date.now()));
+    expect((await a.load()).project).toBeInstanceOf(Error);
+    // The sample opens instead, and the person edits it: the edit is saved...
+    a.saveProject(moved(project, 1));
+    await a.flushed();
+    const b = await Autosave.open(KEY, idb, ls);
+    expect((await b.load()).project).toEqual(moved(project, 1));
+    // ...but the unusable file is still there, and the next opening's clean-up keeps its image.
+    expect(await b.setAside()).toBe(theirs);
+    expect(await b.forgetImagesBut(imageKeysOf(moved(project, 1)))).toBe(0);
+    expect(await b.image("img-theirs")).toBeInstanceOf(Blob);
+  });
+
   it("says when neither copy could be kept, and recovers once storage takes writes again", async () => {
     const ls = new MemoryStorage();
     ls.full = true;

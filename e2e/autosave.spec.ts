@@ -193,3 +193,41 @@ test("a project file with its images embedded carries the strip image; opened el
   await expect(there.locator("#strip-pane .unbend-image-status")).toBeHidden();
   await other.close();
 });
+
+test("a second tab's opening does not forget an image the first tab can still undo back to", async ({ page, watched }) => {
+  void watched;
+  await page.goto("/");
+  await expect(page.locator("#targets-table tbody tr")).toHaveCount(5);
+  await page.locator("#open-strip-image").setInputFiles({ name: "first.png", mimeType: "image/png", buffer: png(60, 20, () => [250, 120, 0]) });
+  await expect(page.locator("#tool-status")).toContainText("Opened first.png");
+  await kept(page);
+  await page.locator("#open-strip-image").setInputFiles({ name: "second.png", mimeType: "image/png", buffer: png(60, 20, () => [0, 120, 250]) });
+  await expect(page.locator("#tool-status")).toContainText("Opened second.png");
+  await kept(page);
+  // Another tab of the same project opens (its opening cleans up the images the project no longer names).
+  const tab = await page.context().newPage();
+  await tab.goto(page.url());
+  await tab.waitForFunction(() => "unbend" in window);
+  await tab.waitForTimeout(1500);
+  await tab.close();
+  // The first tab undoes back to its first image, then reloads: that image is still kept.
+  await page.locator("#undo").click();
+  await expect.poll(() => page.evaluate(() => (window as unknown as { unbend: { history: { current: { strip: { image?: { name: string } } } } } }).unbend.history.current.strip.image?.name)).toBe("first.png");
+  await kept(page);
+  await page.reload();
+  await page.waitForFunction(() => "unbend" in window);
+  await expect(page.locator("#strip-pane .unbend-image-layer canvas").first()).toBeAttached();
+  await expect(page.locator("#strip-pane .unbend-image-status")).toBeHidden();
+  // Alone now, the opening does forget the image no longer named (second.png).
+  const images = () => page.evaluate(() => new Promise<number>((resolve) => {
+    const req = indexedDB.open("unbend");
+    req.onsuccess = () => {
+      const keys = req.result.transaction("images").objectStore("images").getAllKeys();
+      keys.onsuccess = () => {
+        resolve(keys.result.length);
+        req.result.close();
+      };
+    };
+  }));
+  await expect.poll(images).toBe(1);
+});

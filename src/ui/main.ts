@@ -20,6 +20,27 @@ function storageOrUndefined(): Storage | undefined {
   }
 }
 
+/**
+ * Hold a shared lock named `name` while this page is open; resolves with whether this page is the
+ * only one holding it (false when it cannot tell: no Web Locks).
+ */
+async function onlyPageOpen(name: string): Promise<boolean> {
+  const locks = (navigator as Partial<Navigator>).locks;
+  if (!locks) return false;
+  try {
+    await new Promise<void>((granted, refused) => {
+      locks.request(name, { mode: "shared" }, () => {
+        granted();
+        return new Promise<never>(() => undefined); // held until the page goes
+      }).catch(refused);
+    });
+    const { held = [] } = await locks.query();
+    return held.filter((l) => l.name === name).length <= 1;
+  } catch {
+    return false;
+  }
+}
+
 async function start(): Promise<void> {
   const root = document.getElementById("app")!;
   const wanted = new URLSearchParams(window.location.search).get("sample");
@@ -43,8 +64,11 @@ async function start(): Promise<void> {
         window.location.assign(url);
       },
     });
-    // Images kept for projects no longer open are dropped (not when the saved project was unusable).
-    if (!(saved.project instanceof Error)) void autosave.forgetImagesBut(imageKeysOf(app.history.current));
+    // Images kept for projects no longer open are dropped (not when the saved project was unusable,
+    // nor while another tab has this project open: its undo may still need them).
+    void onlyPageOpen(`${autosave.key}:open`).then((alone) => {
+      if (alone && !(saved.project instanceof Error)) void autosave.forgetImagesBut(imageKeysOf(app.history.current));
+    });
     // For the browser tests and the console: the project history, read-only by convention.
     (window as unknown as { unbend?: App }).unbend = app;
   } catch (e) {

@@ -231,3 +231,21 @@ test("a second tab's opening does not forget an image the first tab can still un
   }));
   await expect.poll(images).toBe(1);
 });
+
+test("a tab left open does not overwrite what another tab saved since: it says so and offers the project file", async ({ page, watched }) => {
+  void watched;
+  await page.goto("/");
+  await expect(page.locator("#targets-table tbody tr")).toHaveCount(5);
+  const tab = await page.context().newPage();
+  await tab.goto(page.url());
+  await expect(tab.locator("#targets-table tbody tr")).toHaveCount(5);
+  await tab.locator("#model").selectOption("ling1978");
+  await kept(tab);
+  await tab.close();
+  await page.locator("#model").selectOption("affine");
+  await expect(page.locator("#autosave-status")).toContainText("Another tab saved this project");
+  await expect(page.locator("#autosave-export")).toBeVisible();
+  await kept(page);
+  await page.reload();
+  await expect(page.locator("#model")).toHaveValue("ling1978");
+});

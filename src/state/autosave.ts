@@ -57,6 +57,9 @@ interface ProjectRecord {
   readonly file: string;
 }
 
+/** The autosave's message when another tab has saved the project since this one did. */
+export const OVERTAKEN = "another tab saved this project after this one did, so this tab no longer autosaves (it would overwrite that tab's work)";
+
 const errorOf = (e: unknown): Error => (e instanceof Error ? e : new Error(String(e)));
 
 /** Runs writes one at a time; a write asked for while one runs replaces any still waiting (the latest wins). */
@@ -106,6 +109,8 @@ export class Autosave {
   private readonly sessionWrites = new LatestWrite(() => undefined);
   private readonly imageWrites = new Set<Promise<unknown>>();
   private stamp = 0;
+  /** Set once another tab has saved this project after this one: this one then saves no more. */
+  private overtaken = false;
 
   private constructor(
     readonly key: string,
@@ -203,6 +208,12 @@ export class Autosave {
 
   /** Save the project: localStorage now, IndexedDB next (onOutcome hears how IndexedDB's went). */
   saveProject(project: Project): void {
+    // Another tab saved this project after this one last did: saving now would overwrite its work.
+    if (this.overtaken || this.localStamp() > this.stamp) {
+      this.overtaken = true;
+      this.onOutcome(new Error(OVERTAKEN));
+      return;
+    }
     const file = writeProject(project);
     // Strictly increasing, even when two saves fall in one millisecond or the clock steps back.
     const stamp = (this.stamp = Math.max(this.stamp + 1, Date.now()));
@@ -216,6 +227,16 @@ export class Autosave {
     this.projectWrites.write(() => db.projects.put(this.key, { stamp, file } satisfies ProjectRecord).catch((e: unknown) => {
       if (local) throw e;
     }));
+  }
+
+  /** localStorage's stamp alone (0 when there is none, or storage refuses). */
+  private localStamp(): number {
+    try {
+      const stamp = Number(this.storage?.getItem(`${this.key}:stamp`) ?? 0);
+      return Number.isFinite(stamp) ? stamp : 0;
+    } catch {
+      return 0;
+    }
   }
 
   /** Returns the error when localStorage refused the copy (full, or a project too big for it). */

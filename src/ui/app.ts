@@ -1,4 +1,4 @@
-import { mapSetupProblem, setMap, switchMapClearing, stripFrameOf, History, moveControl, remove, renameControl, renameProblem, setEnabled, setFlightLine, setK, setModel, describeTarget, type Autosave, type Command, type Frame, type Project, type Saved } from "../state";
+import { mapSetupProblem, setMap, switchMapClearing, stripFrameOf, History, moveControl, remove, renameControl, renameProblem, setEnabled, setFlightLine, setK, setModel, describeTarget, OVERTAKEN, type Autosave, type Command, type Frame, type Project, type Saved } from "../state";
 import { loadProjections, projectionsLoaded, type MapCoord } from "../crs";
 import type { Pixel } from "../strip";
 import { ComparisonPanel } from "./comparison-panel";
@@ -185,7 +185,7 @@ export class App {
     if (kept) {
       // Issue 5: every change saved; a save that fails is said, with the project file offered.
       const autosave = (this.autosave = kept.autosave);
-      autosave.onOutcome = (e) => this.data.saved(e === undefined);
+      autosave.onOutcome = (e) => this.data.saved(e === undefined, e?.message === OVERTAKEN);
       h.subscribe((p) => autosave.saveProject(p));
       this.session = new SessionKeeper({
         strip: this.strip.map,

@@ -86,8 +86,8 @@ export class DataMenu {
     this.geoJsonWhy.textContent = why === undefined ? "" : `Not for a planar map: ${why}.`;
   }
 
-  /** The autosave's outcome: a failure says so (once) and offers the project file; a success clears it. */
-  saved(ok: boolean): void {
+  /** The autosave's outcome: a failure (storage refused, or another tab saved since) says so (once) and offers the project file; a success clears it. */
+  saved(ok: boolean, overtaken = false): void {
     if (ok === this.saving) return;
     this.saving = ok;
     if (ok) {
@@ -98,7 +98,9 @@ export class DataMenu {
     const save = el("button", { type: "button", id: "autosave-export" }, "Save the project file");
     save.addEventListener("click", () => this.exportProject());
     this.notice.replaceChildren(
-      "The browser's storage is full or refused, so this project is no longer autosaved. Nothing is lost while the page stays open: ",
+      overtaken
+        ? "Another tab saved this project after this one did, so this tab no longer autosaves it (that would overwrite the other tab's work). Nothing is lost while the page stays open: "
+        : "The browser's storage is full or refused, so this project is no longer autosaved. Nothing is lost while the page stays open: ",
       save, " keeps it (open it again from Data, Open a project file).");
     this.notice.hidden = false;
   }

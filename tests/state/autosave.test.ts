@@ -137,6 +137,25 @@ describe("autosave", () => {
     expect(await b.image("img-theirs")).toBeInstanceOf(Blob);
   });
 
+  it("a tab left open does not overwrite what another tab saved since: it stops autosaving and says why", async () => {
+    const idb = new IDBFactory(), ls = new MemoryStorage();
+    const first = await Autosave.open(KEY, idb, ls), second = await Autosave.open(KEY, idb, ls);
+    await first.load();
+    await second.load();
+    const outcomes: (Error | undefined)[] = [];
+    first.onOutcome = (e) => outcomes.push(e);
+    second.saveProject(moved(project, 2)); // the newer tab's work
+    await second.flushed();
+    first.saveProject(moved(project, 1)); // the older tab, touched again
+    await first.flushed();
+    expect(outcomes.at(-1)?.message).toMatch(/another tab/);
+    expect((await (await Autosave.open(KEY, idb, ls)).load()).project).toEqual(moved(project, 2));
+    // The newer tab goes on saving.
+    second.saveProject(moved(project, 3));
+    await second.flushed();
+    expect((await (await Autosave.open(KEY, idb, ls)).load()).project).toEqual(moved(project, 3));
+  });
+
   it("says when neither copy could be kept, and recovers once storage takes writes again", async () => {
     const ls = new MemoryStorage();
     ls.full = true;

@@ -111,3 +111,21 @@ test("after the map setup changes (the map pane rebuilt), a file dropped on the 
   await settled(page);
   await expect(page.locator("#controls-table tbody tr")).toHaveCount(7);
 });
+
+test("targets read in place of the project's never take a control's id (deleting the target must not delete the control)", async ({ page, watched }) => {
+  void watched;
+  const before = await current(page);
+  const control = before.controls[0]!.id;
+  await dropFiles(page, [{ name: "same.csv", text: `id,col,row\n${control},10,1\nq2,20,-1\n`, type: "text/csv" }]);
+  await page.locator("#csv-use-replace-targets").check();
+  await page.locator("#csv-use-ok").click();
+  await expect(status(page)).toContainText("Read 2 targets from same.csv in place of the previous ones");
+  const ids = (await current(page)).targets.map((t) => t.id);
+  expect(ids).toEqual([`${control}_1`, "q2"]);
+  await expect(status(page)).toContainText(`Renamed, as the ids were taken: ${control} to ${control}_1`);
+  await settled(page);
+  await page.locator(`#targets-table tbody tr[data-id="${control}_1"]`).click();
+  await page.keyboard.press("Delete");
+  await expect(page.locator("#targets-table tbody tr")).toHaveCount(1);
+  expect((await current(page)).controls).toEqual(before.controls);
+});

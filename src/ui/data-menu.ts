@@ -220,14 +220,15 @@ export class DataMenu {
     const p = this.host.project(), read = targetsFromRows(p, rows, file.name);
     const truths = read.filter((t) => t.truth).length;
     const withTruth = truths ? `, ${truths} with a true position` : "";
+    // In place of the targets, but beside the controls: an id a control has is renamed (one id, one point).
+    const { targets, renamed } = joinTargets(mode === "replace" ? { ...p, targets: [] } : p, read);
+    const names = renamed.length ? ` Renamed, as the ids were taken: ${renamed.map(([a, b]) => `${a} to ${b}`).join(", ")}.` : "";
     if (mode === "replace") {
-      this.host.run(`targets from ${file.name}`, setTargets(read));
-      this.host.say(`Read ${read.length} targets from ${file.name}${withTruth} in place of the previous ones; Ctrl+Z puts those back.`);
+      this.host.run(`targets from ${file.name}`, setTargets(targets));
+      this.host.say(`Read ${targets.length} targets from ${file.name}${withTruth} in place of the previous ones; Ctrl+Z puts those back.${names}`);
       return;
     }
-    const { targets, renamed } = joinTargets(p, read);
     this.host.run(`add ${targets.length} targets from ${file.name}`, addTargets(targets));
-    const names = renamed.length ? ` Renamed, as the ids were taken: ${renamed.map(([a, b]) => `${a} to ${b}`).join(", ")}.` : "";
     this.host.say(`Added ${targets.length} target${targets.length === 1 ? "" : "s"} from ${file.name}${withTruth}; Ctrl+Z takes them out.${names}`);
   }
 

@@ -110,3 +110,38 @@ test("the Data menu opens fully on screen, whether the header keeps it on the ri
     await page.locator("#data-menu summary").click();
   }
 });
+
+test("after the map setup changes (the map pane rebuilt, twice), a file dropped on the map is handled once", async ({ page, watched }) => {
+  void watched;
+  // To a geographic map (a new pane) and back by undo (another): each rebuild used to add a drop listener.
+  await page.evaluate(() => {
+    const app = (window as unknown as { unbend: { run(label: string, c: (p: Project) => Project): void } }).unbend;
+    app.run("geographic", (p) => ({ ...p, controls: [], targets: p.targets.map(({ truth: _t, ...t }) => t), map: { kind: "geographic", crs: "", tiles: { url: "", attribution: "" } } }));
+  });
+  await expect(page.locator("#map-pane")).toHaveAttribute("aria-label", "map (lon/lat)");
+  await page.keyboard.press("Control+z");
+  await expect(page.locator("#map-pane")).toHaveAttribute("aria-label", "map (X east, Y north)");
+  await settled(page);
+  await dropFiles(page, [{ name: "gcps.points", text: "mapX,mapY,sourceX,sourceY,enable\n21,0.7,14,-0.5,1\n33,0.3,24,-0.1,1\n" }], "map-pane");
+  await expect(status(page)).toContainText("Added 2 controls from gcps.points");
+  await settled(page);
+  await expect(page.locator("#controls-table tbody tr")).toHaveCount(7);
+});
+
+test("targets read in place of the project's never take a control's id (deleting the target must not delete the control)", async ({ page, watched }) => {
+  void watched;
+  const before = await current(page);
+  const control = before.controls[0]!.id;
+  await dropFiles(page, [{ name: "same.csv", text: `id,col,row\n${control},10,1\nq2,20,-1\n`, type: "text/csv" }]);
+  await page.locator("#csv-use-replace-targets").check();
+  await page.locator("#csv-use-ok").click();
+  await expect(status(page)).toContainText("Read 2 targets from same.csv in place of the previous ones");
+  const ids = (await current(page)).targets.map((t) => t.id);
+  expect(ids).toEqual([`${control}_1`, "q2"]);
+  await expect(status(page)).toContainText(`Renamed, as the ids were taken: ${control} to ${control}_1`);
+  await settled(page);
+  await page.locator(`#targets-table tbody tr[data-id="${control}_1"]`).click();
+  await page.keyboard.press("Delete");
+  await expect(page.locator("#targets-table tbody tr")).toHaveCount(1);
+  expect((await current(page)).controls).toEqual(before.controls);
+});

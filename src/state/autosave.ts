@@ -57,6 +57,9 @@ interface ProjectRecord {
   readonly file: string;
 }
 
+/** The autosave's message when another tab has saved the project since this one did. */
+export const OVERTAKEN = "another tab saved this project after this one did, so this tab no longer autosaves (it would overwrite that tab's work)";
+
 const errorOf = (e: unknown): Error => (e instanceof Error ? e : new Error(String(e)));
 
 /** Runs writes one at a time; a write asked for while one runs replaces any still waiting (the latest wins). */
@@ -106,6 +109,8 @@ export class Autosave {
   private readonly sessionWrites = new LatestWrite(() => undefined);
   private readonly imageWrites = new Set<Promise<unknown>>();
   private stamp = 0;
+  /** Set once another tab has saved this project after this one: this one then saves no more. */
+  private overtaken = false;
 
   private constructor(
     readonly key: string,
@@ -129,24 +134,63 @@ export class Autosave {
   /** The saved project (the later of IndexedDB's and localStorage's) and session. */
   async load(): Promise<Saved> {
     const local = this.readLocal();
-    let record: ProjectRecord | undefined, session: Session | undefined;
+    let record: ProjectRecord | undefined, session: Session | undefined, unreadable: Error | undefined;
     if (this.db) {
       try {
         record = await this.db.projects.get<ProjectRecord>(this.key);
+      } catch (e) {
+        // unreadable: localStorage's copy, if any, still counts (it is the newest: a failed write removes it)
+        record = undefined;
+        unreadable = errorOf(e);
+      }
+      try {
         session = readSession(await this.db.sessions.get(this.key));
       } catch {
-        record = undefined; // unreadable: localStorage's copy, if any, still counts
+        session = undefined; // only a convenience
       }
     }
     const useLocal = local && (!record || !(typeof record.stamp === "number" && record.stamp >= local.stamp));
     const text = useLocal ? local.file : record?.file;
     this.stamp = Math.max(local?.stamp ?? 0, typeof record?.stamp === "number" ? record.stamp : 0);
+    // Not "nothing saved": the images the saved project names must not be forgotten.
+    if (text === undefined && unreadable) return { project: new Error(`the saved project could not be read (${unreadable.message})`), session };
     if (text === undefined) return { project: undefined, session };
-    if (typeof text !== "string") return { project: new Error("the saved record is not a project file"), session };
+    if (typeof text !== "string") {
+      await this.setAsideFile(() => JSON.stringify(text) ?? String(text));
+      return { project: new Error("the saved record is not a project file"), session };
+    }
     try {
       return { project: readProject(text), session };
     } catch (e) {
+      // The sample opens instead, and its first save would overwrite this file: a person's work, kept aside.
+      await this.setAsideFile(() => text);
       return { project: errorOf(e), session };
+    }
+  }
+
+  /** Where a saved project that could not be used is kept aside. */
+  private get asideKey(): string {
+    return `${this.key}:unusable`;
+  }
+
+  private async setAsideFile(text: () => string): Promise<void> {
+    try {
+      const file = text();
+      if (this.db) await this.db.projects.put(this.asideKey, { stamp: Date.now(), file } satisfies ProjectRecord);
+      else this.storage?.setItem(this.asideKey, file);
+    } catch {
+      // nothing more to do: the notice still says the saved project could not be used
+    }
+  }
+
+  /** The text of the last saved project that could not be used (kept aside on opening), if any. */
+  async setAside(): Promise<string | undefined> {
+    try {
+      const r = await this.db?.projects.get<ProjectRecord>(this.asideKey);
+      if (typeof r?.file === "string") return r.file;
+      return this.storage?.getItem(this.asideKey) ?? undefined;
+    } catch {
+      return undefined;
     }
   }
 
@@ -164,6 +208,12 @@ export class Autosave {
 
   /** Save the project: localStorage now, IndexedDB next (onOutcome hears how IndexedDB's went). */
   saveProject(project: Project): void {
+    // Another tab saved this project after this one last did: saving now would overwrite its work.
+    if (this.overtaken || this.localStamp() > this.stamp) {
+      this.overtaken = true;
+      this.onOutcome(new Error(OVERTAKEN));
+      return;
+    }
     const file = writeProject(project);
     // Strictly increasing, even when two saves fall in one millisecond or the clock steps back.
     const stamp = (this.stamp = Math.max(this.stamp + 1, Date.now()));
@@ -177,6 +227,16 @@ export class Autosave {
     this.projectWrites.write(() => db.projects.put(this.key, { stamp, file } satisfies ProjectRecord).catch((e: unknown) => {
       if (local) throw e;
     }));
+  }
+
+  /** localStorage's stamp alone (0 when there is none, or storage refuses). */
+  private localStamp(): number {
+    try {
+      const stamp = Number(this.storage?.getItem(`${this.key}:stamp`) ?? 0);
+      return Number.isFinite(stamp) ? stamp : 0;
+    } catch {
+      return 0;
+    }
   }
 
   /** Returns the error when localStorage refused the copy (full, or a project too big for it). */
@@ -228,10 +288,12 @@ export class Autosave {
   async forgetImagesBut(keep: ReadonlySet<string>): Promise<number> {
     if (!this.db) return 0;
     const prefix = this.imageSlot("");
+    // The images a project kept aside (one that could not be used) names are kept too.
+    const aside = new Set([...((await this.setAside()) ?? "").matchAll(/"key"\s*:\s*"([^"\\]+)"/g)].map((m) => m[1]!));
     let n = 0;
     try {
       for (const slot of await this.db.images.keys()) {
-        if (slot.startsWith(prefix) && !keep.has(slot.slice(prefix.length))) {
+        if (slot.startsWith(prefix) && !keep.has(slot.slice(prefix.length)) && !aside.has(slot.slice(prefix.length))) {
           await this.db.images.delete(slot);
           n++;
         }

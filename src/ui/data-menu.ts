@@ -91,8 +91,8 @@ export class DataMenu {
     this.geoJsonWhy.textContent = why === undefined ? "" : `Not for a planar map: ${why}.`;
   }
 
-  /** The autosave's outcome: a failure says so (once) and offers the project file; a success clears it. */
-  saved(ok: boolean): void {
+  /** The autosave's outcome: a failure (storage refused, or another tab saved since) says so (once) and offers the project file; a success clears it. */
+  saved(ok: boolean, overtaken = false): void {
     if (ok === this.saving) return;
     this.saving = ok;
     if (ok) {
@@ -103,7 +103,9 @@ export class DataMenu {
     const save = el("button", { type: "button", id: "autosave-export" }, "Save the project file");
     save.addEventListener("click", () => this.exportProject());
     this.notice.replaceChildren(
-      "The browser's storage is full or refused, so this project is no longer autosaved. Nothing is lost while the page stays open: ",
+      overtaken
+        ? "Another tab saved this project after this one did, so this tab no longer autosaves it (that would overwrite the other tab's work). Nothing is lost while the page stays open: "
+        : "The browser's storage is full or refused, so this project is no longer autosaved. Nothing is lost while the page stays open: ",
       save, " keeps it (open it again from Data, Open a project file).");
     this.notice.hidden = false;
   }
@@ -223,14 +225,15 @@ export class DataMenu {
     const p = this.host.project(), read = targetsFromRows(p, rows, file.name);
     const truths = read.filter((t) => t.truth).length;
     const withTruth = truths ? `, ${truths} with a true position` : "";
+    // In place of the targets, but beside the controls: an id a control has is renamed (one id, one point).
+    const { targets, renamed } = joinTargets(mode === "replace" ? { ...p, targets: [] } : p, read);
+    const names = renamed.length ? ` Renamed, as the ids were taken: ${renamed.map(([a, b]) => `${a} to ${b}`).join(", ")}.` : "";
     if (mode === "replace") {
-      this.host.run(`targets from ${file.name}`, setTargets(read));
-      this.host.say(`Read ${read.length} targets from ${file.name}${withTruth} in place of the previous ones; Ctrl+Z puts those back.`);
+      this.host.run(`targets from ${file.name}`, setTargets(targets));
+      this.host.say(`Read ${targets.length} targets from ${file.name}${withTruth} in place of the previous ones; Ctrl+Z puts those back.${names}`);
       return;
     }
-    const { targets, renamed } = joinTargets(p, read);
     this.host.run(`add ${targets.length} targets from ${file.name}`, addTargets(targets));
-    const names = renamed.length ? ` Renamed, as the ids were taken: ${renamed.map(([a, b]) => `${a} to ${b}`).join(", ")}.` : "";
     this.host.say(`Added ${targets.length} target${targets.length === 1 ? "" : "s"} from ${file.name}${withTruth}; Ctrl+Z takes them out.${names}`);
   }
 

@@ -24,7 +24,11 @@ class MemoryStorage implements Storage {
 
 /** A factory whose stores refuse every put, as IndexedDB does when the disk quota is reached. */
 function fullFactory(): IDBFactory {
-  const f = new IDBFactory();
+  return refusing("put");
+}
+
+/** A factory whose stores (those named in `only`, else all) throw on every call of `method`. */
+function refusing(method: "put" | "get", only?: string, f: IDBFactory = new IDBFactory()): IDBFactory {
   const open = f.open.bind(f);
   f.open = (name: string, version?: number) => {
     const req = open(name, version);
@@ -34,9 +38,11 @@ function fullFactory(): IDBFactory {
         const t = tx(names, mode), store = t.objectStore.bind(t);
         t.objectStore = (n: string) => {
           const s = store(n);
-          s.put = () => {
-            throw new DOMException("The quota has been exceeded.", "QuotaExceededError");
-          };
+          if (only === undefined || only === n) {
+            s[method] = () => {
+              throw new DOMException(method === "put" ? "The quota has been exceeded." : "Internal error.", method === "put" ? "QuotaExceededError" : "UnknownError");
+            };
+          }
           return s;
         };
         return t;
@@ -95,6 +101,59 @@ describe("autosave", () => {
     expect((await (await Autosave.open(KEY, idb, ls)).load()).project).toEqual(newer);
     // And with IndexedDB empty, that old copy is read (upgrading from localStorage-only saves).
     expect((await (await Autosave.open(KEY, new IDBFactory(), ls)).load()).project).toEqual(project);
+  });
+
+  it("a saved project IndexedDB cannot read back is an Error, not 'nothing saved' (so the images it names are not forgotten)", async () => {
+    const idb = new IDBFactory();
+    const a = await Autosave.open(KEY, idb, undefined);
+    a.saveProject(moved(project, 1));
+    a.saveSession({ tool: "pair" });
+    await a.flushed();
+    // Reading the session fails: the project is still read.
+    const s = await (await Autosave.open(KEY, refusing("get", "sessions", idb), undefined)).load();
+    expect(s.project).toEqual(moved(project, 1));
+    // Reading the project fails (and there is no localStorage copy): not the same as none saved.
+    const r = await (await Autosave.open(KEY, refusing("get", "projects", idb), undefined)).load();
+    expect(r.project).toBeInstanceOf(Error);
+  });
+
+  it("a saved project that cannot be used is set aside, not overwritten by the next save, and its images are not forgotten", async () => {
+    const idb = new IDBFactory(), ls = new MemoryStorage();
+    // As a newer version of the app might have written it: not readable here, but a person's work.
+    const theirs = '{"format":"unbend-project","version":99,"project":{"strip":{"image":{"name":"s.png","key":"img-theirs"}}}}';
+    const a = await Autosave.open(KEY, idb, ls);
+    await a.keepImage("img-theirs", new Blob(["film"]));
+    ls.m.set(KEY, theirs);
+    ls.m.set(`${KEY}:stamp`, String(Date.now()));
+    expect((await a.load()).project).toBeInstanceOf(Error);
+    // The sample opens instead, and the person edits it: the edit is saved...
+    a.saveProject(moved(project, 1));
+    await a.flushed();
+    const b = await Autosave.open(KEY, idb, ls);
+    expect((await b.load()).project).toEqual(moved(project, 1));
+    // ...but the unusable file is still there, and the next opening's clean-up keeps its image.
+    expect(await b.setAside()).toBe(theirs);
+    expect(await b.forgetImagesBut(imageKeysOf(moved(project, 1)))).toBe(0);
+    expect(await b.image("img-theirs")).toBeInstanceOf(Blob);
+  });
+
+  it("a tab left open does not overwrite what another tab saved since: it stops autosaving and says why", async () => {
+    const idb = new IDBFactory(), ls = new MemoryStorage();
+    const first = await Autosave.open(KEY, idb, ls), second = await Autosave.open(KEY, idb, ls);
+    await first.load();
+    await second.load();
+    const outcomes: (Error | undefined)[] = [];
+    first.onOutcome = (e) => outcomes.push(e);
+    second.saveProject(moved(project, 2)); // the newer tab's work
+    await second.flushed();
+    first.saveProject(moved(project, 1)); // the older tab, touched again
+    await first.flushed();
+    expect(outcomes.at(-1)?.message).toMatch(/another tab/);
+    expect((await (await Autosave.open(KEY, idb, ls)).load()).project).toEqual(moved(project, 2));
+    // The newer tab goes on saving.
+    second.saveProject(moved(project, 3));
+    await second.flushed();
+    expect((await (await Autosave.open(KEY, idb, ls)).load()).project).toEqual(moved(project, 3));
   });
 
   it("says when neither copy could be kept, and recovers once storage takes writes again", async () => {

@@ -210,3 +210,19 @@ test("the Synthetic Chukchi sample opens with its controls, floes and their erro
   await page.locator("#sample").selectOption("ling1978");
   await expect(rows(page, "targets")).toHaveCount(5);
 });
+
+test("Enter on a focused button is the button's, even with a prediction waiting on the panes", async ({ page, watched }) => {
+  void watched;
+  await page.locator("#tool-pair").click();
+  await clickPane(page, "map", 0.4, 0.4);
+  await expect(page.locator("#strip-pane .unbend-predicted")).toHaveCount(1);
+  await page.locator("#help").focus();
+  await page.keyboard.press("Enter");
+  await expect(page.getByRole("dialog")).toBeVisible();
+  await expect(rows(page, "controls")).toHaveCount(5);
+  await page.keyboard.press("Escape");
+  // Back on the pane, Enter accepts it.
+  await page.locator("#map-pane").focus();
+  await page.keyboard.press("Enter");
+  await expect(rows(page, "controls")).toHaveCount(6);
+});

@@ -20,8 +20,16 @@ const typing = (t: EventTarget | null) =>
   !(t instanceof HTMLInputElement && ["checkbox", "radio", "button"].includes(t.type));
 
 /**
+ * Is the focus on the page itself or in a pane (where Enter means "accept the prediction")? On a
+ * button, a row, a menu, Enter is theirs.
+ */
+const onPanes = (t: EventTarget | null) =>
+  !(t instanceof HTMLElement) || t === document.body || t === document.documentElement || t.closest(".leaflet-container") !== null;
+
+/**
  * The app's shortcuts (the `?` dialog lists them): Ctrl+Z / Ctrl+Shift+Z / Ctrl+Y, ?, Esc,
- * Enter, Delete / Backspace, one letter per tool. Keys typed into a field are left to the field.
+ * Enter (on the panes), Delete / Backspace, one letter per tool. Keys typed into a field are left
+ * to the field.
  */
 export function onShortcut(e: KeyboardEvent, h: KeyHandlers): void {
   if (typing(e.target)) return;
@@ -39,7 +47,7 @@ export function onShortcut(e: KeyboardEvent, h: KeyHandlers): void {
   else if (e.key === "Escape") {
     if (!h.cancel()) return;
   } else if (e.key === "Enter") {
-    if (!h.accept()) return;
+    if (!onPanes(e.target) || !h.accept()) return;
   } else if (e.key === "Delete" || e.key === "Backspace") {
     if (!h.deleteSelection()) return;
   } else {

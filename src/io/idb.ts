@@ -41,6 +41,8 @@ export async function openDatabase(factory: IDBFactory | undefined, name: string
     req.onblocked = () => reject(new Error("another tab holds an older version of the storage open"));
   });
   const db = await Promise.race([done(req), blocked]);
+  // A newer page wants to upgrade the database: let it (this page's later saves then fail, and say so).
+  db.onversionchange = () => db.close();
   const out: Record<string, KeyValueStore> = {};
   for (const s of stores) out[s] = storeOf(db, s);
   return out;

@@ -233,7 +233,14 @@ test("edits are autosaved: a reload reopens them, Reset to sample (undoable) put
   await expect(page.locator("#notice")).toContainText("Reopened your autosaved project");
   await expect(page.locator("#model")).toHaveValue("ling1978");
   await expect.poll(() => targetRows(page)).toEqual(edited);
+  // It asks first: Cancel (or Esc) keeps the project, OK puts the sample back.
   await page.locator("#reset").click();
+  await expect(page.locator("#reset-confirm")).toContainText("This replaces your project (5 controls, 5 targets)");
+  await page.locator("#reset-confirm-cancel").click();
+  await expect(page.locator("#reset-confirm")).toHaveCount(0);
+  await expect(page.locator("#model")).toHaveValue("ling1978");
+  await page.locator("#reset").click();
+  await page.locator("#reset-confirm-ok").click();
   await expect(page.locator("#model")).toHaveValue("flightpath");
   await expect.poll(() => targetRows(page)).toEqual(sample);
   await page.keyboard.press("Control+z");

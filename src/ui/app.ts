@@ -7,6 +7,7 @@ import { DiagnosticsPanel } from "./diagnostics-panel";
 import { el } from "./dom";
 import { choicesOf, fitOptions, refitsItself, sameChoices, solve, type FitChoices, type Outcome, type Solution } from "./fitting";
 import { fullFit, type FitReply } from "./full-fit";
+import { confirmReplace } from "./import-dialog";
 import { LatestWorker } from "./latest-worker";
 import { MapPane, type MapLayerName } from "./map-pane";
 import { MapSetupPanel } from "./map-setup";
@@ -91,7 +92,7 @@ export class App {
       },
       onUndo: () => h.undo(),
       onRedo: () => h.redo(),
-      onReset: () => h.run("reset to the sample", (p) => (p === fresh ? p : fresh)),
+      onReset: () => void this.resetToSample(fresh),
       onHelp: () => this.toggleHelp(),
     });
     this.stripSetup = new StripSetup({
@@ -289,6 +290,16 @@ export class App {
     }
     this.toolbar.render(this.history.current.model, tool, this.history.undoLabel, this.history.redoLabel);
     this.session?.capture();
+  }
+
+  /** Put the sample back, after asking when that replaces work (undoable, but not past a reload). */
+  private async resetToSample(fresh: Project): Promise<void> {
+    const p = this.history.current;
+    if (p === fresh) return;
+    const asked = `This replaces your project (${p.controls.length} controls, ${p.targets.length} targets) with the sample "${fresh.name}". ` +
+      "Ctrl+Z brings your project back until the page is reloaded; to keep it for good, save the project file first (Data menu).";
+    if (!(await confirmReplace("reset-confirm", "Put the sample back?", asked, "Put the sample back"))) return;
+    this.history.run("reset to the sample", (q) => (q === fresh ? q : fresh));
   }
 
   private toggleHelp(): void {

@@ -106,6 +106,24 @@ export function askWhatCsvHolds(file: string): Promise<CsvUse | undefined> {
 }
 
 /**
+ * Ask before a step that replaces a person's work: a modal `<dialog>` with the question, OK and
+ * Cancel. Resolves true on OK, false on Cancel or Esc. The text reaches the page as text only.
+ */
+export async function confirmReplace(id: string, title: string, text: string, okText: string): Promise<boolean> {
+  const ok = el("button", { type: "submit", id: `${id}-ok` }, okText);
+  const cancel = el("button", { type: "button", id: `${id}-cancel` }, "Cancel");
+  const form = el("form", { method: "dialog" }, el("h2", { id: `${id}-title` }, title), el("p", {}, text), el("p", {}, ok, " ", cancel));
+  const answer = await runDialog<true>(id, form, cancel, (finish) => {
+    form.addEventListener("submit", (e) => {
+      e.preventDefault();
+      finish(true);
+    });
+    return cancel;
+  });
+  return answer === true;
+}
+
+/**
  * Show a modal `<dialog>` (id `id`, titled by `${id}-title`) around `form`: resolves with what
  * `wire`'s submit handler passes to `finish`, or undefined on Cancel or Esc; the dialog is then
  * removed. `wire` hooks the form up and returns the element to focus first.

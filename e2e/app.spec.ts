@@ -1,6 +1,6 @@
 import { readFileSync } from "node:fs";
 import type { Page } from "@playwright/test";
-import { expect, settled, test } from "./fixtures";
+import { expect, openLing, settled, test } from "./fixtures";
 
 /** The paper's column (6) for the five test points, from the bundled sample. */
 const paper = readFileSync(new URL("../public/samples/ling1978-table1.csv", import.meta.url), "utf8")
@@ -24,11 +24,7 @@ async function drag(page: Page, selector: ReturnType<Page["locator"]>, dx: numbe
   await page.mouse.up();
 }
 
-test.beforeEach(async ({ page }) => {
-  await page.goto("/");
-  await expect(page.locator("#targets-table tbody tr")).toHaveCount(5);
-  await settled(page);
-});
+test.beforeEach(({ page }) => openLing(page));
 
 test("the app opens with two panes, the controls on both, and the tables", async ({ page, watched }) => {
   void watched;

@@ -2,7 +2,7 @@ import { readFileSync } from "node:fs";
 import type { Page } from "@playwright/test";
 import { parseCsv, readPoints } from "../src/io";
 import { readProject, type Project } from "../src/state";
-import { expect, refuseStorage, settled, test } from "./fixtures";
+import { expect, openLing, refuseStorage, settled, test } from "./fixtures";
 
 /** Issue 5 in the page: the Data menu's exports and imports, the autosave's notice. */
 
@@ -36,11 +36,7 @@ async function importFile(page: Page, input: string, name: string, text: string,
 
 const status = (page: Page) => page.locator("#tool-status");
 
-test.beforeEach(async ({ page }) => {
-  await page.goto("/");
-  await expect(page.locator("#targets-table tbody tr")).toHaveCount(5);
-  await settled(page);
-});
+test.beforeEach(({ page }) => openLing(page));
 
 test("targets CSV: the table's numbers to the shown precision, and the error estimate column", async ({ page, watched }) => {
   void watched;

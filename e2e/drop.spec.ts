@@ -1,6 +1,6 @@
 import type { Page } from "@playwright/test";
 import type { Project } from "../src/state";
-import { expect, settled, test } from "./fixtures";
+import { expect, openLing, settled, test } from "./fixtures";
 
 const XSS_IMG = "<img src=x onerror=window.__xss=1>";
 
@@ -17,11 +17,7 @@ async function dropFiles(page: Page, files: { name: string; text: string; type?:
   }, { files, on });
 }
 
-test.beforeEach(async ({ page }) => {
-  await page.goto("/");
-  await expect(page.locator("#targets-table tbody tr")).toHaveCount(5);
-  await settled(page);
-});
+test.beforeEach(({ page }) => openLing(page));
 
 test("a project file dropped on the page opens as one undoable step", async ({ page, watched }) => {
   void watched;

@@ -56,3 +56,10 @@ export async function refuseStorage(page: import("@playwright/test").Page, what:
     }
   }, what);
 }
+
+/** Open the Ling 1978 sample and wait until its five test points are projected and the full fit has answered. */
+export async function openLing(page: import("@playwright/test").Page): Promise<void> {
+  await page.goto("/");
+  await expect(page.locator("#targets-table tbody tr")).toHaveCount(5);
+  await settled(page);
+}

@@ -1,5 +1,5 @@
 import type { Page } from "@playwright/test";
-import { expect, settled, test } from "./fixtures";
+import { expect, openLing, test } from "./fixtures";
 
 /** A 1x1 grey PNG, served for every tile: tiles come from this test, never the network. */
 const TILE_PNG = Buffer.from("iVBORw0KGgoAAAANSUhEUgAAAAEAAAABCAAAAAA6fptVAAAACklEQVR4nGNoAAAAggCBd81ytgAAAABJRU5ErkJggg==", "base64");
@@ -21,11 +21,7 @@ const controlHeader = (page: Page) => page.locator("#controls-table thead th").a
 
 interface AppWindow { unbend: { history: { current: { controls: { map: [number, number] }[] }; run(label: string, f: (p: unknown) => unknown): void } } }
 
-test.beforeEach(async ({ page }) => {
-  await page.goto("/");
-  await expect(page.locator("#targets-table tbody tr")).toHaveCount(5);
-  await settled(page);
-});
+test.beforeEach(({ page }) => openLing(page));
 
 test("a planar map with controls is not switched to geographic silently; 'switch and remove them' does it, undoably", async ({ page, watched }) => {
   void watched;

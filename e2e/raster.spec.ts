@@ -1,5 +1,5 @@
 import type { Page } from "@playwright/test";
-import { expect, kept, settled, test } from "./fixtures";
+import { expect, kept, openLing, test } from "./fixtures";
 import { png } from "./image-files";
 
 type Rgba = [number, number, number, number];
@@ -49,11 +49,7 @@ async function setBound(page: Page, name: string, value: string): Promise<void> 
   await page.locator(`#raster-${name}`).press("Tab");
 }
 
-test.beforeEach(async ({ page }) => {
-  await page.goto("/");
-  await expect(page.locator("#targets-table tbody tr")).toHaveCount(5);
-  await settled(page);
-});
+test.beforeEach(({ page }) => openLing(page));
 
 test("a PNG opened on a geographic map becomes its raster, placed by four bounds, each undoable; its pixels land at their lon/lat", async ({ page, watched }) => {
   void watched;

@@ -1,5 +1,5 @@
 import type { Page } from "@playwright/test";
-import { expect, settled, test } from "./fixtures";
+import { expect, openLing, settled, test } from "./fixtures";
 
 /** The app the page exposes for tests: its history and command runner. */
 interface PageApp {
@@ -38,11 +38,7 @@ const controlRow = (id: string) => `#controls-table tbody tr[data-id="${id}"]`;
 const targetRow = (id: string) => `#targets-table tbody tr[data-id="${id}"]`;
 const controlText = (page: Page, id: string) => page.locator(controlRow(id)).textContent();
 
-test.beforeEach(async ({ page }) => {
-  await page.goto("/");
-  await expect(page.locator("#targets-table tbody tr")).toHaveCount(5);
-  await settled(page);
-});
+test.beforeEach(({ page }) => openLing(page));
 
 test("Space on a control's enable box is not lost to the redraws between its keydown and keyup", async ({ page, watched }) => {
   void watched;

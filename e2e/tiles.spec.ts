@@ -1,5 +1,5 @@
 import type { Page } from "@playwright/test";
-import { expect, settled, test } from "./fixtures";
+import { expect, openLing, test } from "./fixtures";
 
 /** A 1x1 grey PNG, served for every tile: tiles come from this test, never the network. */
 const TILE_PNG = Buffer.from("iVBORw0KGgoAAAANSUhEUgAAAAEAAAABCAAAAAA6fptVAAAACklEQVR4nGNoAAAAggCBd81ytgAAAABJRU5ErkJggg==", "base64");
@@ -29,11 +29,7 @@ const geographicWith = (page: Page, url: string) =>
 const loadedTiles = (page: Page) =>
   page.locator("#map-pane .unbend-tiles img.leaflet-tile-loaded").evaluateAll((imgs) => imgs.filter((i) => (i as HTMLImageElement).naturalWidth > 0).length);
 
-test.beforeEach(async ({ page }) => {
-  await page.goto("/");
-  await expect(page.locator("#targets-table tbody tr")).toHaveCount(5);
-  await settled(page);
-});
+test.beforeEach(({ page }) => openLing(page));
 
 for (const host of ["localhost", "127.0.0.1"]) {
   test(`tiles from an http:// server on ${host} at another port show (the CSP allows them)`, async ({ page, watched }) => {

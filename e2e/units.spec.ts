@@ -1,12 +1,8 @@
-import { expect, settled, test } from "./fixtures";
+import { expect, openLing, test } from "./fixtures";
 
 interface AppWindow { unbend: { history: { run(label: string, f: (p: unknown) => unknown): void } } }
 
-test.beforeEach(async ({ page }) => {
-  await page.goto("/");
-  await expect(page.locator("#targets-table tbody tr")).toHaveCount(5);
-  await settled(page);
-});
+test.beforeEach(({ page }) => openLing(page));
 
 test("the diagnostics and the residual scale name the planar map's unit", async ({ page, watched }) => {
   void watched;

@@ -1,0 +1,30 @@
+/** Cases and measures shared by the flightpath suites (split by path and crab model). */
+import type { Control, Transform } from "../../src/geometry";
+import { simulateFlight, type Scenario } from "../../src/sim";
+
+export const DEG = Math.PI / 180;
+export type Details = {
+  k: { value: number; sd: number; source: string };
+  crab: { degrees: number; sdDegrees: number; source: string };
+  controls: { id: string; residual: number; leaveOneOut: number }[];
+};
+export const details = (f: Transform) => f.diagnostics.details as unknown as Details;
+
+/** Errors against the simulator's exact truth over a case's targets. */
+export function errors(f: Transform, sc: Scenario) {
+  const e = sc.targets.map((p, i) => {
+    const q = f.toMap(p.S, p.t);
+    return Math.hypot(q.X - sc.truth[i]!.X, q.Y - sc.truth[i]!.Y);
+  });
+  return { max: Math.max(...e), rms: Math.sqrt(e.reduce((s, x) => s + x * x, 0) / e.length) };
+}
+
+/** A straight flight in a steady crosswind: exact controls on and off the line, exact targets. */
+export function crabbedStraight(heading: number, crabDeg: number) {
+  const V = 0.1;
+  const wind = { X: -Math.sin(heading) * V * Math.tan(crabDeg * DEG), Y: Math.cos(heading) * V * Math.tan(crabDeg * DEG) };
+  const flight = simulateFlight({ heading, airspeed: V, wind, manoeuvres: [{ kind: "straight", duration: 1300 }] });
+  const at = [[5, 0], [30, 0], [55, 0], [80, 0], [110, 0], [20, 15], [45, -15], [70, 15], [95, -15]] as const;
+  const controls: Control[] = at.map(([S, t], i) => ({ id: `C${i}`, S, t, ...flight.toMap(S, t) }));
+  return { flight, controls };
+}

@@ -5,6 +5,7 @@ import { lineFits, MERCATOR_MAX_LAT, openStripImage, RASTER_MAX_LON, rasterBound
 import { el } from "./dom";
 import { PaneImage } from "./image/pane-image";
 import { PlacementPanel } from "./image/placement-panel";
+import type { Pyramid } from "./image/messages";
 import type { Affine } from "./image/pyramid";
 import { boundsPlace } from "./image/raster-place";
 import { ImageStore, newImageKey, type ImageKeeper } from "./image/store";
@@ -176,23 +177,14 @@ export class ImageUi {
   async openStrip(files: File[]): Promise<void> {
     const file = files.find((f) => !isWorldFileName(f.name));
     if (!file) return this.refuse(this.strip, `'${files[0]?.name ?? ""}' is a world file: it places a map image, so drop it on the map.`);
-    const key = newImageKey();
-    this.strip.follow(key);
-    try {
-      const pyr = await this.store.open(key, file.name, file);
-      const before = this.host.project();
+    await this.decodeInto(this.strip, file, (pyr, key) => {
       const ref = { name: file.name, width: pyr.width, height: pyr.height, key };
-      const fits = lineFits(before.strip.line, ref);
+      const fits = lineFits(this.host.project().strip.line, ref);
       this.host.run(`open strip image ${file.name}`, openStripImage(ref));
-      this.keep(key, file);
-      this.strip.follow(undefined);
       fitTo(this.strip.map, 0, pyr.width, -pyr.height, 0);
       this.host.say(`Opened ${file.name} (${pyr.width} x ${pyr.height} pixels) on the strip${pyr.note ? `; ${pyr.note}` : ""}. ` +
         (fits ? "The flight line fits it and stays." : "The flight line did not fit it, so it is now the middle row, left to right: draw the real one with the Flight line tool."));
-    } catch (e) {
-      this.store.drop(key);
-      this.refuse(this.strip, `${message(e)} The project is unchanged.`);
-    }
+    });
   }
 
   /** Open a map image (placed to fit the view until it is placed properly), a world file, or both. */
@@ -205,25 +197,17 @@ export class ImageUi {
     }
     const world = await this.readWorld(worldFile);
     if (world === null) return;
-    const key = newImageKey();
-    this.map.follow(key);
-    try {
-      const pyr = await this.store.open(key, file.name, file);
+    await this.decodeInto(this.map, file, (pyr, key) => {
       const now = this.host.project().map;
       if (now.kind !== "planar") throw new Error("the map became geographic meanwhile");
       const b = this.map.map.getBounds();
       const placed = world ?? fitWorld(pyr.width, pyr.height, b.getWest(), b.getEast(), b.getSouth(), b.getNorth());
       this.host.run(`open map image ${file.name}`, setMap({ ...now, image: { name: file.name, width: pyr.width, height: pyr.height, key, world: placed } }));
-      this.keep(key, file);
-      this.map.follow(undefined);
       this.fitMap(placed, pyr.width, pyr.height);
       this.host.say(`Opened ${file.name} (${pyr.width} x ${pyr.height} pixels) on the map${pyr.note ? `; ${pyr.note}` : ""}. ` +
         (world ? `Placed by ${worldFile!.name}.` : "It is only laid over the view for now: place it by a world file or two known points (Place the map image, below the map)."));
       if (!world) (this.placement.element as HTMLDetailsElement).open = true;
-    } catch (e) {
-      this.store.drop(key);
-      this.refuse(this.map, `${message(e)} The project is unchanged.`);
-    }
+    });
   }
 
   /**
@@ -239,23 +223,33 @@ export class ImageUi {
     if (world && (world[1] !== 0 || world[2] !== 0 || !(world[0] > 0) || !(world[3] < 0))) {
       return this.refuse(this.map, `${worldFile!.name} rotates or flips the image: a raster on a geographic map is north up, east right (bounds only). The project is unchanged.`);
     }
-    const key = newImageKey();
-    this.map.follow(key);
-    try {
-      const pyr = await this.store.open(key, file.name, file);
+    await this.decodeInto(this.map, file, (pyr, key) => {
       const now = this.host.project().map;
       if (now.kind !== "geographic") throw new Error("the map became planar meanwhile.");
       const bounds = world ? worldBounds(world, pyr.width, pyr.height) : viewBounds(this.map.map);
       const why = rasterBoundsProblem(bounds);
       if (why) throw new Error(`${world ? worldFile!.name : "The view"} gives bounds that cannot be used: ${why.message}.`);
       this.host.run(`open map raster ${file.name}`, setMap({ ...now, raster: { name: file.name, width: pyr.width, height: pyr.height, key, bounds } }));
-      this.keep(key, file);
-      this.map.follow(undefined);
       this.host.say(`Opened ${file.name} (${pyr.width} x ${pyr.height} pixels) as the map's raster${pyr.note ? `; ${pyr.note}` : ""}. ` +
         (world ? `Placed by ${worldFile!.name}.` : "It covers the view for now: set its west, south, east and north bounds below the map."));
+    });
+  }
+
+  /**
+   * Decode a file for a pane (its progress shown there) and hand the pyramid and its new key to
+   * `use`, which checks it, runs the command and says so; then keep the file for the next visit.
+   * A file that cannot be decoded or used changes nothing and says why.
+   */
+  private async decodeInto(pane: PaneImage, file: File, use: (pyr: Pyramid, key: string) => void): Promise<void> {
+    const key = newImageKey();
+    pane.follow(key);
+    try {
+      use(await this.store.open(key, file.name, file), key);
+      this.keep(key, file);
+      pane.follow(undefined);
     } catch (e) {
       this.store.drop(key);
-      this.refuse(this.map, `${message(e)} The project is unchanged.`);
+      this.refuse(pane, `${message(e)} The project is unchanged.`);
     }
   }
 

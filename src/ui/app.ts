@@ -466,6 +466,7 @@ export class App {
     this.mapPane.draw(project, solution, this.selected);
     this.controlsTable.render(project, solution, this.selected);
     this.targetsTable.render(solution, this.selected);
-    this.session?.capture();
+    // A drag changes neither the views nor the selection: no session to compare each frame.
+    if (!this.dragging) this.session?.capture();
   }
 }

@@ -4,8 +4,9 @@
  * Run: npm run accuracy
  */
 import { writeFileSync } from "node:fs";
-import { MODELS, fitModel, type Control, type FitFunction, type Transform } from "../src/geometry";
+import { MODELS, type Control, type FitFunction, type Transform } from "../src/geometry";
 import { circle, parabola, realistic130km, sCurve, straight, turnInWind, turnInWindOffLine, uTurn, wandering7, type Scenario } from "../src/sim";
+import { HEADINGS, ling1978Best, offLineFigures, onLineFigures, wanderingFigures } from "./targets";
 
 interface Case {
   name: string;
@@ -39,25 +40,6 @@ function paperParabola(): Case {
     truth.push(p.point(i / 10, (2 * j) / 10));
   }
   return { name: "paper's parabola (units)", controls: p.controls([0, 0.5, 1]), targets, exactTargets: targets, truth };
-}
-
-/**
- * ling1978 at its best: only the controls nearest the flight line (it needs them on one line),
- * in a frame turned so that the flight runs along +X (it needs map x increasing).
- */
-function ling1978Best(controls: readonly Control[]): Transform {
-  const ts = controls.map((c) => Math.abs(c.t));
-  const line = controls.filter((c, i) => ts[i]! <= Math.min(...ts) + 1);
-  const a = line[0]!, b = line[line.length - 1]!;
-  const ang = Math.atan2(b.Y - a.Y, b.X - a.X), cs = Math.cos(ang), sn = Math.sin(ang);
-  const fit = fitModel("ling1978", line.map((c) => ({ ...c, X: c.X * cs + c.Y * sn, Y: -c.X * sn + c.Y * cs })));
-  return {
-    ...fit,
-    toMap(S, t) {
-      const p = fit.toMap(S, t);
-      return { X: p.X * cs - p.Y * sn, Y: p.X * sn + p.Y * cs, extrapolated: p.extrapolated };
-    },
-  };
 }
 
 const models: [string, FitFunction][] = Object.entries(MODELS).map(([n, f]) => [n, n === "ling1978" ? ling1978Best : f]);
@@ -101,7 +83,6 @@ function pool(rs: Cell[]): Cell {
 }
 
 const SEEDS = [101, 102, 103, 104, 105];
-const HEADINGS: [string, number][] = [["east", 0], ["north", Math.PI / 2], ["225 deg", (5 * Math.PI) / 4]];
 const families: { name: string; cases: Case[] }[] = [
   { name: "paper's parabola (units, not km)", cases: [paperParabola()] },
   { name: "straight, exact", cases: SEEDS.map((s) => fromScenario("straight", straight({ seed: s }))) },
@@ -122,7 +103,7 @@ const families: { name: string; cases: Case[] }[] = [
   ]),
 ];
 
-/** Seeds of the wider check: used by no test and in no development measurement. */
+/** Seeds of the wider check and of the targets: in no development measurement. */
 const WIDE_SEEDS = Array.from({ length: 30 }, (_, i) => 5001 + i);
 /** Development seeds: the model's latest choices (heading knots per interval) were measured on these. */
 const DEV_SEEDS = Array.from({ length: 30 }, (_, i) => 9001 + i);
@@ -150,6 +131,39 @@ const lines: string[] = [
   "every model has even with a perfect fit (0.1 km on S and t: about 0.14 km).",
   "",
 ];
+// Issue 3's targets first: the held-out seeds, from the functions the acceptance test asserts on.
+const TAIL_SEEDS = Array.from({ length: 200 }, (_, i) => 8001 + i);
+/** Seeds on which the wandering flight's tails were diagnosed (the tension prior was tried on them, not kept). */
+const DIAGNOSED_SEEDS = Array.from({ length: 200 }, (_, i) => 7001 + i);
+{
+  const off = offLineFigures(WIDE_SEEDS), on = onLineFigures(WIDE_SEEDS), w = wanderingFigures(WIDE_SEEDS), tail = wanderingFigures(TAIL_SEEDS), seen = wanderingFigures(DIAGNOSED_SEEDS);
+  const model = Math.sqrt(off.endToEnd ** 2 - off.floor ** 2);
+  const seedRange = (xs: readonly number[]) => `${xs[0]}-${xs[xs.length - 1]}`;
+  lines.push(
+    "## The targets",
+    "",
+    `Issue 3's targets on the held-out seeds ${seedRange(WIDE_SEEDS)} (no development choice was measured on them), realistic strips at`,
+    "each of three headings (east, north, 225 deg); `tests/geometry/flightpath-targets.test.ts` asserts the same figures",
+    "from the same functions (scripts/targets.ts).",
+    "",
+    "| target | measured | met |",
+    "| --- | --- | --- |",
+    `| 5 on + 4 off the line: RMS <= 0.25 km | ${off.exact.toFixed(3)} km at the targets' exact strip positions (the model's own error); ${off.endToEnd.toFixed(3)} km at the targets as picked, whose own picking noise adds ${off.floor.toFixed(3)} km that no model removes (sqrt(${off.endToEnd.toFixed(3)}^2 - ${off.floor.toFixed(3)}^2) = ${model.toFixed(3)}). ling1978 ${off.ling1978.toFixed(3)}, TPS ${off.tps.toFixed(3)} as picked | ${off.exact <= 0.25 ? "yes, as the model's error" : "no"}; ${off.endToEnd <= 0.25 ? "and as picked" : "not as picked"} |`,
+    `| on the line only: RMS within 1.05 x ling1978's | ${on.map((h) => `${h.heading} ${h.ratio.toFixed(3)}`).join(", ")} (${on.map((h) => h.flightpath.toFixed(3)).join(", ")} km); one seed's ratio at most ${Math.max(...on.map((h) => h.worstSeed)).toFixed(2)} | ${on.every((h) => h.ratio <= 1.05) ? "yes" : "no"}, pooled over the seeds |`,
+    `| wandering, 7 exact controls: max error <= 0.7 x ling1978's | ${w.flightpathMax.toFixed(3)} / ${w.ling1978Max.toFixed(3)} km = ${w.ratio.toFixed(2)}; per seed median ${w.medianSeedRatio.toFixed(2)}, ${w.seedsAbove} of ${w.seeds} above 0.7 (worst ${w.worstSeedRatio.toFixed(2)}, seed ${w.worstSeed}) | ${w.ratio <= 0.7 ? "yes" : "no"}, over the seeds' targets |`,
+    ...([["200 more seeds", TAIL_SEEDS, tail], ["the 200 seeds the tails were diagnosed on", DIAGNOSED_SEEDS, seen]] as const).map(([what, seeds, f]) =>
+      `| the same, ${what} (${seedRange(seeds)}) | ${f.flightpathMax.toFixed(3)} / ${f.ling1978Max.toFixed(3)} km = ${f.ratio.toFixed(2)}; per seed median ${f.medianSeedRatio.toFixed(2)}, ${f.seedsAbove} of ${f.seeds} above 0.7 (worst ${f.worstSeedRatio.toFixed(2)}, seed ${f.worstSeed}) | ${f.ratio <= 0.7 ? "yes" : "no"} |`),
+    "",
+    "Where flightpath's error is largest on the wandering flight it lies at the strip's ends: within the last",
+    "control interval, where the heading is held only by the chord to the end control and the roughness prior.",
+    "A first-derivative (tension) term in that prior, chosen by restricted likelihood, was tried: it helped",
+    "some ends and hurt the median seed, so it was not kept.",
+    "",
+    "## Every model",
+    "",
+  );
+  process.stderr.write(".");
+}
 const names = models.map(([n]) => n);
 lines.push(
   `| case | ${names.join(" | ")} | flightpath, exact targets | noise floor | flightpath LOO RMS |`,
@@ -190,7 +204,7 @@ const wideFamilies = (seeds: readonly number[]): { name: string; cases: Case[] }
 lines.push(
   "## Wider check",
   "",
-  `Seeds ${WIDE_SEEDS[0]}-${WIDE_SEEDS[WIDE_SEEDS.length - 1]} (used by no test and in no development measurement), and the report's own`,
+  `Seeds ${WIDE_SEEDS[0]}-${WIDE_SEEDS[WIDE_SEEDS.length - 1]} (in no development measurement; the targets above, and their test, are measured on them), and the report's own`,
   `seeds ${SEEDS.join(", ")} again, and the development seeds ${DEV_SEEDS[0]}-${DEV_SEEDS[DEV_SEEDS.length - 1]} (on which the latest choices`,
   "were measured: not evidence, shown so that the gap between them and the held-out seeds can be seen);",
   "the realistic strips at each of the three headings pooled. Cells: RMS / max in km.",

@@ -1,0 +1,146 @@
+/**
+ * Issue 3's accuracy targets, measured against the simulator's exact truth: the figures that
+ * docs/accuracy.md reports (npm run accuracy) and tests/geometry/flightpath-targets.test.ts
+ * asserts, from one function each, so the report and the test cannot drift apart.
+ *
+ * - Realistic strips, 5 controls on the line and 4 at +-15 km: flightpath's RMS error.
+ * - Controls on the line only: flightpath's RMS over ling1978's.
+ * - No wind, no noise, 7 controls on a wandering path: flightpath's max error over ling1978's.
+ */
+import { fitModel, type Control, type Transform } from "../src/geometry";
+import { realistic130km, wandering7, type Scenario } from "../src/sim";
+
+type MapFn = (S: number, t: number) => { X: number; Y: number };
+
+/** The three headings (rad) at which every realistic case is flown: east, north, 225 deg. */
+export const HEADINGS: readonly (readonly [string, number])[] = [["east", 0], ["north", Math.PI / 2], ["225 deg", (5 * Math.PI) / 4]];
+
+/**
+ * ling1978 at its best: only the controls nearest the flight line (it needs them on one line),
+ * in a frame turned so that the flight runs along +X (it needs map x increasing).
+ */
+export function ling1978Best(controls: readonly Control[]): Transform {
+  const ts = controls.map((c) => Math.abs(c.t));
+  const line = controls.filter((c, i) => ts[i]! <= Math.min(...ts) + 1);
+  const a = line[0]!, b = line[line.length - 1]!;
+  const ang = Math.atan2(b.Y - a.Y, b.X - a.X), cs = Math.cos(ang), sn = Math.sin(ang);
+  const fit = fitModel("ling1978", line.map((c) => ({ ...c, X: c.X * cs + c.Y * sn, Y: -c.X * sn + c.Y * cs })));
+  return {
+    ...fit,
+    toMap(S, t) {
+      const p = fit.toMap(S, t);
+      return { X: p.X * cs - p.Y * sn, Y: p.X * sn + p.Y * cs, extrapolated: p.extrapolated };
+    },
+  };
+}
+
+/** Sum of squared errors and the largest error of `map` over points against their truth. */
+export function errorSums(map: MapFn, pts: readonly { S: number; t: number }[], truth: readonly { X: number; Y: number }[]) {
+  let ss = 0, max = 0;
+  pts.forEach((p, i) => {
+    const q = map(p.S, p.t);
+    const e2 = (q.X - truth[i]!.X) ** 2 + (q.Y - truth[i]!.Y) ** 2;
+    ss += e2;
+    max = Math.max(max, e2);
+  });
+  return { ss, n: pts.length, max: Math.sqrt(max) };
+}
+
+/** Root mean square of a pool of error sums. */
+const rmsOf = (sums: readonly { ss: number; n: number }[]) => Math.sqrt(sums.reduce((s, x) => s + x.ss, 0) / sums.reduce((s, x) => s + x.n, 0));
+const mapOf = (f: Transform): MapFn => (S, t) => f.toMap(S, t);
+/** The flight's own mapping fed the picks: the error of a perfect model (the targets' own picking noise). */
+const perfectOf = (sc: Scenario): MapFn => (S, t) => sc.flight.toMap(Math.min(Math.max(S, sc.flight.sRange[0]), sc.flight.sRange[1]), t);
+
+/** The 5 + 4 strip at every heading and seed, pooled (km). */
+export interface OffLineFigures {
+  /** flightpath at the targets as picked (with 0.1 km picking noise): what a user gets. */
+  readonly endToEnd: number;
+  /** flightpath at the targets' exact strip positions: the model's own error. */
+  readonly exact: number;
+  /** A perfect model fed the picks: the part of endToEnd no model can remove. */
+  readonly floor: number;
+  readonly ling1978: number;
+  readonly tps: number;
+}
+
+export function offLineFigures(seeds: readonly number[]): OffLineFigures {
+  const e2e = [], exact = [], floor = [], ling = [], tps = [];
+  for (const seed of seeds) {
+    for (const [, heading] of HEADINGS) {
+      const sc = realistic130km({ seed, heading, controlsOffLine: true });
+      const f = mapOf(fitModel("flightpath", sc.controls));
+      e2e.push(errorSums(f, sc.targets, sc.truth));
+      exact.push(errorSums(f, sc.exact.targets, sc.truth));
+      floor.push(errorSums(perfectOf(sc), sc.targets, sc.truth));
+      ling.push(errorSums(mapOf(ling1978Best(sc.controls)), sc.targets, sc.truth));
+      tps.push(errorSums(mapOf(fitModel("tps", sc.controls)), sc.targets, sc.truth));
+    }
+  }
+  return { endToEnd: rmsOf(e2e), exact: rmsOf(exact), floor: rmsOf(floor), ling1978: rmsOf(ling), tps: rmsOf(tps) };
+}
+
+/** Controls on the line only, at one heading: flightpath's RMS over ling1978's, pooled over the seeds. */
+export interface OnLineFigures {
+  readonly heading: string;
+  readonly flightpath: number;
+  readonly ling1978: number;
+  /** flightpath / ling1978, targets as picked. */
+  readonly ratio: number;
+  /** The largest ratio of one seed's RMS errors. */
+  readonly worstSeed: number;
+}
+
+export function onLineFigures(seeds: readonly number[]): OnLineFigures[] {
+  return HEADINGS.map(([name, heading]) => {
+    const ours = [], theirs = [];
+    let worstSeed = 0;
+    for (const seed of seeds) {
+      const sc = realistic130km({ seed, heading, controlsOffLine: false });
+      const a = errorSums(mapOf(fitModel("flightpath", sc.controls)), sc.targets, sc.truth);
+      const b = errorSums(mapOf(ling1978Best(sc.controls)), sc.targets, sc.truth);
+      ours.push(a);
+      theirs.push(b);
+      worstSeed = Math.max(worstSeed, Math.sqrt(a.ss / b.ss));
+    }
+    const flightpath = rmsOf(ours), ling1978 = rmsOf(theirs);
+    return { heading: name, flightpath, ling1978, ratio: flightpath / ling1978, worstSeed };
+  });
+}
+
+/** The wandering flight over the seeds (exact controls, so picked and exact targets are one). */
+export interface WanderingFigures {
+  /** The largest error over every seed's targets. */
+  readonly flightpathMax: number;
+  readonly ling1978Max: number;
+  /** flightpathMax / ling1978Max. */
+  readonly ratio: number;
+  /** Per seed, flightpath's max error over ling1978's: the median, the largest and where, and how many exceed 0.7. */
+  readonly medianSeedRatio: number;
+  readonly worstSeedRatio: number;
+  readonly worstSeed: number;
+  readonly seedsAbove: number;
+  readonly seeds: number;
+}
+
+export function wanderingFigures(seeds: readonly number[], threshold = 0.7): WanderingFigures {
+  let flightpathMax = 0, ling1978Max = 0;
+  const ratios: [number, number][] = [];
+  for (const seed of seeds) {
+    const sc = wandering7({ seed });
+    const a = errorSums(mapOf(fitModel("flightpath", sc.controls)), sc.targets, sc.truth).max;
+    const b = errorSums(mapOf(ling1978Best(sc.controls)), sc.targets, sc.truth).max;
+    flightpathMax = Math.max(flightpathMax, a);
+    ling1978Max = Math.max(ling1978Max, b);
+    ratios.push([a / b, seed]);
+  }
+  ratios.sort((p, q) => p[0] - q[0]);
+  const h = ratios.length >> 1;
+  const worst = ratios[ratios.length - 1]!;
+  return {
+    flightpathMax, ling1978Max, ratio: flightpathMax / ling1978Max,
+    medianSeedRatio: ratios.length % 2 ? ratios[h]![0] : 0.5 * (ratios[h - 1]![0] + ratios[h]![0]),
+    worstSeedRatio: worst[0], worstSeed: worst[1],
+    seedsAbove: ratios.filter(([r]) => r > threshold).length, seeds: ratios.length,
+  };
+}

@@ -1,0 +1,33 @@
+import { describe, expect, it } from "vitest";
+import { offLineFigures, onLineFigures, wanderingFigures } from "../../scripts/targets";
+
+/**
+ * Issue 3's targets, on the seeds the report calls held out (5001-5030: no development choice was
+ * measured on them), against the simulator's exact truth. docs/accuracy.md prints the same figures.
+ */
+const HELD_OUT = Array.from({ length: 30 }, (_, i) => 5001 + i);
+
+describe("flightpath meets its accuracy targets on held-out simulated flights", () => {
+  it("5 controls on the line and 4 at +-15 km: the model's own RMS error at most 0.25 km", () => {
+    const f = offLineFigures(HELD_OUT);
+    // Measured: 0.243 km at the targets' exact positions; 0.282 km as picked, where the picks' own
+    // noise (0.1 km on S and t) adds a floor of 0.14 km that no model can remove.
+    expect(f.exact).toBeLessThanOrEqual(0.25);
+    expect(Math.sqrt(f.endToEnd ** 2 - f.floor ** 2)).toBeLessThanOrEqual(0.25);
+    // And well clear of the rivals the issue names: ling1978 0.92 km, TPS 0.36 km (measured).
+    expect(f.endToEnd).toBeLessThan(0.35 * f.ling1978);
+    expect(f.endToEnd).toBeLessThan(0.85 * f.tps);
+  }, 120_000);
+
+  it("controls on the line only: RMS within 1.05 x ling1978's at every heading", () => {
+    // Measured: 1.005, 1.002 and 0.992 (east, north, 225 deg).
+    for (const h of onLineFigures(HELD_OUT)) expect(h.ratio, h.heading).toBeLessThanOrEqual(1.05);
+  }, 120_000);
+
+  it("7 exact controls on a wandering path in still air: max error at most 0.7 x ling1978's", () => {
+    const w = wanderingFigures(HELD_OUT);
+    // Measured: 0.30 km against 0.64 km (0.47); per seed the median ratio is 0.26.
+    expect(w.ratio).toBeLessThanOrEqual(0.7);
+    expect(w.medianSeedRatio).toBeLessThan(0.35);
+  }, 60_000);
+});

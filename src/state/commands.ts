@@ -52,13 +52,16 @@ export function nextId(taken: Iterable<string>, prefix: string): string {
   for (let i = 1; ; i++) if (!used.has(`${prefix}${i}`)) return `${prefix}${i}`;
 }
 
-/** Add a control pair (its id must be new). */
-export const addControl = (pair: ControlPair): Command => (p) =>
-  p.controls.some((c) => c.id === pair.id) ? p : { ...p, controls: [...p.controls, pair] };
+/** Every id in the project: a control and a target never share one (one id, one point). */
+export const idsOf = (p: Project): string[] => [...p.controls.map((c) => c.id), ...p.targets.map((t) => t.id)];
 
-/** Add a target on the strip (its id must be new). */
+/** Add a control pair (its id must be new to the project). */
+export const addControl = (pair: ControlPair): Command => (p) =>
+  idsOf(p).includes(pair.id) ? p : { ...p, controls: [...p.controls, pair] };
+
+/** Add a target on the strip (its id must be new to the project). */
 export const addTarget = (target: Target): Command => (p) =>
-  p.targets.some((t) => t.id === target.id) ? p : { ...p, targets: [...p.targets, target] };
+  idsOf(p).includes(target.id) ? p : { ...p, targets: [...p.targets, target] };
 
 /** Move target `id` on the strip. */
 export const moveTarget = (id: string, to: Pixel): Command => (p) => {
@@ -80,6 +83,7 @@ export function renameProblem(p: Project, from: string, to: string): string | un
   if (name === "") return "a control needs a name";
   if (name.length > 64) return "a name of at most 64 characters, please";
   if (name !== from && p.controls.some((c) => c.id === name)) return `there is already a control called ${name}`;
+  if (name !== from && p.targets.some((t) => t.id === name)) return `there is already a target called ${name}`;
   return undefined;
 }
 

@@ -1,6 +1,7 @@
 import * as v from "valibot";
 import { ProjectError, ProjectSchema, ProjectV0Schema, childPath, lineOfPath, parseJsonSafely, type ProjectData, type ProjectV0 } from "../io";
 import { IDENTITY_LINE } from "../strip";
+import { nextId } from "./commands";
 import type { Project } from "./project";
 
 export { ProjectError };
@@ -54,7 +55,22 @@ function toProject(d: ProjectData): Project {
     strip: stripUndefined({ image: d.strip.image && imageOf(d.strip.image, "project.strip.image"), line: d.strip.line }),
     map,
     controls: d.controls.map((c) => ({ id: c.id, strip: c.strip, map: c.map, enabled: c.enabled })),
-    targets: d.targets.map((t) => stripUndefined({ id: t.id, label: t.label, time: t.time, strip: t.strip, truth: t.truth })),
+    targets: apartFromControls(d.controls, d.targets).map((t) => stripUndefined({ id: t.id, label: t.label, time: t.time, strip: t.strip, truth: t.truth })),
+  });
+}
+
+/**
+ * Targets whose ids are not a control's: a file that gives a target a control's id (hand-made, or
+ * saved by an unbend whose rename checked only the controls) opens with that target as `<id>_1`,
+ * the rule a targets import follows, so a deletion or a selection never reaches both.
+ */
+function apartFromControls<T extends { id: string }>(controls: readonly { id: string }[], targets: readonly T[]): T[] {
+  const own = new Set(controls.map((c) => c.id)), taken = new Set([...own, ...targets.map((t) => t.id)]);
+  return targets.map((t) => {
+    if (!own.has(t.id)) return t;
+    const id = nextId(taken, `${t.id}_`);
+    taken.add(id);
+    return { ...t, id };
   });
 }
 
@@ -70,7 +86,7 @@ export function migrateV0(p: ProjectV0): Project {
     strip: { line: IDENTITY_LINE },
     map: { kind: "planar", kmPerUnit: p.kmPerUnit, units: "unit" },
     controls: p.controls.map((c) => ({ id: c.id, strip: pixel(c.S, c.t), map: [c.X, c.Y] as const, enabled: c.enabled })),
-    targets: p.targets.map((t) => ({ id: t.id, strip: pixel(t.S, t.t), ...(t.measured ? { truth: [t.measured.X, t.measured.Y] as const } : {}) })),
+    targets: apartFromControls(p.controls, p.targets).map((t) => ({ id: t.id, strip: pixel(t.S, t.t), ...(t.measured ? { truth: [t.measured.X, t.measured.Y] as const } : {}) })),
   };
 }
 

@@ -1,6 +1,6 @@
 import L from "leaflet";
 import type { MapCoord } from "../crs";
-import { addControl, addTarget, nextId, setFlightLine, setK, type Command, type Project } from "../state";
+import { addControl, addTarget, idsOf, nextId, setFlightLine, setK, type Command, type Project } from "../state";
 import type { Pixel } from "../strip";
 import type { Solution } from "./fitting";
 import type { MapPane } from "./map-pane";
@@ -165,7 +165,7 @@ export class Tools {
       this.strip.overlay.addLayer(dot(at, "unbend-pending", "new control on the strip"));
       this.showPrediction("map");
     } else if (this.tool === "target") {
-      const id = nextId(this.host.project().targets.map((q) => q.id), "T");
+      const id = nextId(idsOf(this.host.project()), "T");
       this.host.run(`add target ${id}`, addTarget({ id, strip: p }));
       this.host.added("target", id);
       this.host.say(`Added target ${id}; its map position is in the targets table. Click again for another, Esc to stop.`);
@@ -220,7 +220,7 @@ export class Tools {
 
   private finishPair(strip: Pixel, map: MapCoord): void {
     this.clear();
-    const id = nextId(this.host.project().controls.map((c) => c.id), "C");
+    const id = nextId(idsOf(this.host.project()), "C");
     this.host.run(`add control ${id}`, addControl({ id, strip: [strip[0], strip[1]], map: [map[0], map[1]], enabled: true }));
     this.host.added("control", id);
     this.host.say(`Added control ${id}. Click the next point on either pane, or Esc to stop.`);

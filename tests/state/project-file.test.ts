@@ -11,6 +11,17 @@ describe("project file", () => {
     expect(autosaveKey("Ling 1978, Alaska")).toBe("unbend:project:Ling 1978, Alaska");
   });
 
+  it("opens a file whose target has a control's id with the target renamed, as a targets import does", () => {
+    const d = JSON.parse(writeProject(project));
+    const control = d.project.controls[0].id as string;
+    d.project.targets[1].id = control;
+    d.project.targets[2].id = `${control}_1`;
+    const read = readProject(JSON.stringify(d));
+    expect(read.controls.map((c) => c.id)).toEqual(project.controls.map((c) => c.id));
+    expect(read.targets.map((t) => t.id)).toEqual([project.targets[0]!.id, `${control}_2`, `${control}_1`, ...project.targets.slice(3).map((t) => t.id)]);
+    expect(read.targets[1]!.strip).toEqual(project.targets[1]!.strip);
+  });
+
   it("refuses malformed files with the path of what is wrong", () => {
     const ok = JSON.parse(writeProject(project));
     const bad = (f: (d: typeof ok) => void) => {

@@ -60,3 +60,19 @@ test("a new unit or km per unit redraws the map in place: the same pane and view
   await page.locator("#map-pane").hover({ position: { x: 200, y: 150 } });
   await expect(page.locator("#map-pane")).toContainText("(mile)");
 });
+
+test("on a map in km the controls table gives the leave-one-out once, its rows one cell a column", async ({ page, watched }) => {
+  void watched;
+  const heads = () => page.locator("#controls-table thead th").allTextContents();
+  expect((await heads()).filter((h) => h.startsWith("leave-one-out"))).toEqual(["leave-one-out (1/4 inch)", "leave-one-out (km)"]);
+  await page.locator("#map-units").fill("km");
+  await page.locator("#map-units").press("Tab");
+  await page.locator("#map-km").fill("1");
+  await page.locator("#map-km").press("Tab");
+  await expect(page.locator("#controls-table thead")).toContainText("residual (km)");
+  const cols = await heads();
+  expect(cols.filter((h) => h.startsWith("leave-one-out"))).toEqual(["leave-one-out (km)"]);
+  const row = page.locator("#controls-table tbody tr").first();
+  await expect(row.locator("td")).toHaveCount(cols.length);
+  await expect(row.locator("td").nth(cols.indexOf("leave-one-out (km)"))).toHaveText(/^[0-9]+\.[0-9]{3}$/);
+});

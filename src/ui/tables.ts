@@ -86,7 +86,7 @@ interface ControlRow {
 
 /**
  * The controls: strip pixels and S, t; map X, Y (and lon/lat on a geographic map); the fit's
- * residual and leave-one-out error in map units and km; an enable box. Clicking a row (or Enter
+ * residual and leave-one-out error in map units and, unless those are km, in km; an enable box. Clicking a row (or Enter
  * on it) selects the control and centres both panes on it; F2 or double-click renames it.
  */
 export class ControlsTable {
@@ -109,16 +109,18 @@ export class ControlsTable {
     });
   }
 
-  /** The residuals' unit in the header, as last drawn. */
+  /** The residuals' unit in the header, as last drawn, and whether a km column follows them. */
   private unit: string | undefined;
+  private kmColumn = true;
 
   /** The columns changed: true when they did (the rows are then rebuilt); a new unit only relabels them. */
-  private header(geo: boolean, unit: string): boolean {
-    if (this.geographic === geo && this.unit === unit) return false;
-    const rebuilt = this.geographic !== geo;
+  private header(geo: boolean, unit: string, kmColumn: boolean): boolean {
+    if (this.geographic === geo && this.unit === unit && this.kmColumn === kmColumn) return false;
+    const rebuilt = this.geographic !== geo || this.kmColumn !== kmColumn;
     this.geographic = geo;
     this.unit = unit;
-    const cols = ["id", "col", "row", "S", "t", ...(geo ? ["lon", "lat"] : []), "X", "Y", `residual (${unit})`, `leave-one-out (${unit})`, "leave-one-out (km)", "enabled"];
+    this.kmColumn = kmColumn;
+    const cols = ["id", "col", "row", "S", "t", ...(geo ? ["lon", "lat"] : []), "X", "Y", `residual (${unit})`, `leave-one-out (${unit})`, ...(kmColumn ? ["leave-one-out (km)"] : []), "enabled"];
     this.headRow.replaceWith((this.headRow = head(cols)));
     return rebuilt;
   }
@@ -126,7 +128,10 @@ export class ControlsTable {
   render(project: Project, solution: Solution | undefined, selected: ReadonlySet<string> = new Set()): void {
     const geo = geographic(project);
     const km = solution?.derived.map.kmPerUnit ?? NaN;
-    if (this.header(geo, solution ? planarUnitName(project.map, km) : this.unit ?? "map units")) this.rows.clear();
+    const unit = solution ? planarUnitName(project.map, km) : this.unit ?? "map units";
+    // A map in km needs no second leave-one-out column in km; without a fit the columns stay.
+    const kmColumn = solution ? !(unit === "km" && Math.abs(km - 1) <= 1e-12) : this.kmColumn;
+    if (this.header(geo, unit, kmColumn)) this.rows.clear();
     const quality = solution ? controlQuality(solution) : new Map();
     const planar = new Map(solution?.derived.controls.map((c) => [c.id, c]));
     this.rows.sync(project.controls.map((c) => {
@@ -135,7 +140,7 @@ export class ControlsTable {
         ? [degrees(c.map[0]), degrees(c.map[1]), coord(d?.X), coord(d?.Y)]
         : [coord(c.map[0]), coord(c.map[1])];
       const texts = [c.id, fixed(c.strip[0], 1), fixed(c.strip[1], 1), coord(d?.S), coord(d?.t), ...mapCells,
-        fixed(q?.residual, 3), fixed(q?.leaveOneOut, 3), fixed(q ? q.leaveOneOut * km : undefined, 2)];
+        fixed(q?.residual, 3), fixed(q?.leaveOneOut, 3), ...(kmColumn ? [fixed(q ? q.leaveOneOut * km : undefined, 2)] : [])];
       return { c, texts, selected: selected.has(c.id) };
     }));
   }

@@ -105,6 +105,18 @@ describe("flightpath: diagnostics and refusals", () => {
     expect((fitFlightpath(line.controls, { skipLeaveOneOut: true }).diagnostics.details as { checked: boolean }).checked).toBe(false);
   });
 
+  it("names no control on exact controls, whose residuals are rounding", () => {
+    // Before a floor on the scatter, 6 of these 25 headings warned "Infinity times the scatter".
+    for (let i = 0; i < 25; i++) {
+      const { controls } = crabbedStraight((2 * Math.PI * i) / 25, 3.4);
+      const f = fitFlightpath(controls, { skipLeaveOneOut: true });
+      expect(f.diagnostics.warnings.join(" "), `heading ${i}`).not.toMatch(/disagrees/);
+      // ... and a blunder on them is still named.
+      const bad = controls.map((c, j) => (j === 3 ? { ...c, X: c.X + 0.5 } : c));
+      expect(fitFlightpath(bad, { skipLeaveOneOut: true }).diagnostics.warnings.join(" ")).toMatch(/control C3 disagrees/);
+    }
+  });
+
   it("refuses all controls at one S and a bad k", () => {
     const cs = [{ id: "a", S: 1, t: 0, X: 0, Y: 0 }, { id: "b", S: 1, t: 5, X: 0, Y: 5 }];
     expect(() => fitFlightpath(cs)).toThrow(FitError);

@@ -1,4 +1,5 @@
 import { FitError, fitModel, samplePath, type Transform } from "../geometry";
+import { warningLines } from "./warnings";
 import { InputError, PLANAR_GEOJSON, ProjectError, columnIndex, formatCsv, lineOfPath, parseNumber, projectTargets, writeGeoJson, type CsvTable } from "../io";
 import { deriveFrames, readProject, type Project } from "../state";
 
@@ -56,8 +57,8 @@ function finiteOrThrow(table: CsvTable, idList: string[], model: string, ...arra
   }
 }
 
-/** Run transform or inverse against a project; returns stdout's text or throws an InputError. */
-export function runProject(a: ProjectRun): string {
+/** Run transform or inverse against a project; returns stdout's text and stderr's warnings, or throws an InputError. */
+export function runProject(a: ProjectRun): { stdout: string; stderr: string } {
   const project = load(a.projectPath, a.projectText);
   const geographic = project.map.kind === "geographic";
   if (a.format === "geojson" && !geographic) throw new InputError(a.projectPath, lineOfPath(a.projectText, "project.map.kind") ?? 1, `--format geojson: ${PLANAR_GEOJSON}`);
@@ -83,23 +84,25 @@ export function runProject(a: ProjectRun): string {
     }));
     const records = projectTargets(targets, strip, fit, map, geographic);
     finiteOrThrow(t, idList, model, records.map((r) => r.X), records.map((r) => r.Y), records.map((r) => r.lon ?? 0), records.map((r) => r.lat ?? 0));
+    const stderr = warningLines(fit, idList, records.map((r) => r.extrapolated));
     if (a.format === "geojson") {
       const enabled = controls.filter((c) => c.enabled !== false);
       const xy = samplePath(fit, [...new Set([...enabled.map((c) => c.S), ...fit.range])], 0);
       const path = new Float64Array(xy.length);
       for (let i = 0; i + 1 < xy.length; i += 2) [path[i], path[i + 1]] = map.fromPlanar(xy[i]!, xy[i + 1]!);
       const properties = t.rows.map((r) => Object.fromEntries(t.header.map((h, j) => [h, r.fields[j]!])));
-      return writeGeoJson({
+      const stdout = writeGeoJson({
         model, targets: records, targetProperties: properties, path,
         controls: project.controls.map((c) => ({ id: c.id, enabled: c.enabled, col: c.strip[0], row: c.strip[1], lon: c.map[0], lat: c.map[1] })),
       }, true);
+      return { stdout, stderr };
     }
     const header = [...t.header, "S", "t", "X", "Y", ...(geographic ? ["lon", "lat"] : [])];
     const rows = t.rows.map((r, i) => {
       const q = records[i]!;
       return [...r.fields, ...[q.S, q.t, q.X, q.Y, ...(geographic ? [q.lon!, q.lat!] : [])].map(String)];
     });
-    return formatCsv(header, rows);
+    return { stdout: formatCsv(header, rows), stderr };
   }
   // inverse: map coordinates (X, Y; or lon, lat on a geographic map) -> pixels and S, t.
   const lower = t.header.map((h) => h.toLowerCase());
@@ -114,9 +117,13 @@ export function runProject(a: ProjectRun): string {
     [X[i], Y[i]] = lonlat ? map.toPlanar([u, w]) : [u, w];
   });
   finiteOrThrow(t, idList, model, X, Y);
-  fit.toImageInto(X, Y, S, T);
+  const far = new Uint8Array(n);
+  fit.toImageInto(X, Y, S, T, far);
   const pixels = Array.from({ length: n }, (_, i) => strip.toPixel(S[i]!, T[i]!));
   finiteOrThrow(t, idList, model, S, T, pixels.map((p) => p[0]), pixels.map((p) => p[1]));
   const header = [...t.header, "col", "row", "S", "t"];
-  return formatCsv(header, t.rows.map((r, i) => [...r.fields, ...[pixels[i]![0], pixels[i]![1], S[i]!, T[i]!].map(String)]));
+  return {
+    stdout: formatCsv(header, t.rows.map((r, i) => [...r.fields, ...[pixels[i]![0], pixels[i]![1], S[i]!, T[i]!].map(String)])),
+    stderr: warningLines(fit, idList, far),
+  };
 }

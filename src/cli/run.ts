@@ -1,6 +1,7 @@
 import { DEFAULT_MODEL, FitError, MODELS, fitModel, type Transform } from "../geometry";
 import { InputError, formatCsv, parseCsv, readControls, readPairs } from "../io";
 import { runProject } from "./project-mode";
+import { warningLines } from "./warnings";
 
 /** What a run of the command line produced. Nothing reaches stdout unless the run succeeded. */
 export interface CliResult {
@@ -82,6 +83,7 @@ function readText(path: string, read: ReadText): string {
 
 const readTable = (path: string, read: ReadText) => parseCsv(readText(path, read), path);
 
+
 /** Run the command line on argv (without the program name). Pure apart from `read`. */
 export function run(argv: readonly string[], read: ReadText): CliResult {
   try {
@@ -89,8 +91,7 @@ export function run(argv: readonly string[], read: ReadText): CliResult {
     if (args.project !== undefined) {
       const projectText = readText(args.project, read);
       const points = readTable(args.points, read);
-      const stdout = runProject({ command: args.command, projectPath: args.project, projectText, points, format: args.format, ...(args.model !== undefined ? { model: args.model } : {}), ...(args.k !== undefined ? { k: args.k } : {}) });
-      return { code: 0, stdout, stderr: "" };
+      return { code: 0, ...runProject({ command: args.command, projectPath: args.project, projectText, points, format: args.format, ...(args.model !== undefined ? { model: args.model } : {}), ...(args.k !== undefined ? { k: args.k } : {}) }) };
     }
     const controlsPath = args.controls!, model = args.model ?? DEFAULT_MODEL;
     const ctable = readTable(controlsPath, read);
@@ -108,9 +109,9 @@ export function run(argv: readonly string[], read: ReadText): CliResult {
     const forward = args.command === "transform";
     const pairs = forward ? readPairs(ptable, "S", "t") : readPairs(ptable, "X", "Y");
     const n = pairs.ids.length;
-    const outA = new Float64Array(n), outB = new Float64Array(n);
-    if (forward) fit.toMapInto(pairs.a, pairs.b, outA, outB);
-    else fit.toImageInto(pairs.a, pairs.b, outA, outB);
+    const outA = new Float64Array(n), outB = new Float64Array(n), far = new Uint8Array(n);
+    if (forward) fit.toMapInto(pairs.a, pairs.b, outA, outB, far);
+    else fit.toImageInto(pairs.a, pairs.b, outA, outB, far);
     for (let i = 0; i < n; i++) {
       if (!Number.isFinite(outA[i]!) || !Number.isFinite(outB[i]!)) {
         throw new InputError(args.points, ptable.rows[i]!.line, `point ${pairs.ids[i]}: ${model} gives no finite answer here`);
@@ -118,7 +119,7 @@ export function run(argv: readonly string[], read: ReadText): CliResult {
     }
     const header = [...ptable.header, ...(forward ? ["X", "Y"] : ["S", "t"])];
     const rows = ptable.rows.map((r, i) => [...r.fields, String(outA[i]), String(outB[i])]);
-    return { code: 0, stdout: formatCsv(header, rows), stderr: "" };
+    return { code: 0, stdout: formatCsv(header, rows), stderr: warningLines(fit, pairs.ids, far) };
   } catch (e) {
     if (e instanceof UsageError) return { code: 2, stdout: "", stderr: `unbend: ${e.message}\n${USAGE}\n` };
     if (e instanceof InputError) return { code: 2, stdout: "", stderr: `unbend: ${e.message}\n` };

@@ -38,11 +38,25 @@ describe("flightpath: exact cases", () => {
     }
   });
 
-  it("on the constant-bank circle errs far less than 1 km where ling1978 cannot fit at all", () => {
+  it("follows the constant-bank circle to under a centimetre where ling1978 cannot fit at all", () => {
     const sc = circle({ seed: 3 });
     expect(() => fitLing1978(sc.controls)).toThrow(/does not increase/);
-    // Measured: max 0.085-0.089 km over seeds 1-4 (target swath +-25 km, radius 58 km).
-    expect(errors(fitFlightpath(sc.controls), sc).max).toBeLessThan(0.15);
+    // Measured with the default (arc) path: max 4.2e-7 to 4.6e-7 km over seeds 1-5 (swath +-25 km,
+    // radius 58 km); the spline path alone gave 0.085-0.089 km.
+    expect(errors(fitFlightpath(sc.controls), sc).max).toBeLessThan(1e-5);
+  });
+
+  it("passes within centimetres of exact controls, and fits noisy redundant ones in least squares", () => {
+    // Measured, wandering 7 exact, seeds 1-5: largest residual 0.8e-5 to 2.0e-5 km (the heading's
+    // roughness prior keeps a trace); 130 km 5 + 4 strip with 0.1 km noise: residuals of its order.
+    for (const seed of [11, 12, 13]) {
+      const exact = details(fitFlightpath(wandering7({ seed }).controls)).controls;
+      expect(Math.max(...exact.map((c) => c.residual))).toBeLessThan(1e-4);
+      const noisy = details(fitFlightpath(realistic130km({ seed, heading: 1, controlsOffLine: true, targets: 1 }).controls)).controls;
+      const rms = Math.sqrt(noisy.reduce((a, c) => a + c.residual ** 2, 0) / noisy.length);
+      expect(rms).toBeGreaterThan(0.02);
+      expect(rms).toBeLessThan(0.3);
+    }
   });
 
   it("beats ling1978 on wandering flights without wind or noise (7 controls)", () => {
@@ -155,7 +169,7 @@ describe("flightpath: properties", () => {
     );
   });
 
-  it("inverts to 1e-9 relative over the swath, any heading, U-turns included", () => {
+  it("inverts to 1e-9 relative over the swath, any heading (spline path; the default path and the U-turn: flightpath-default.property.test.ts)", () => {
     fc.assert(
       fc.property(caseArb, fc.double({ min: 0, max: 1, noNaN: true }), fc.double({ min: -25, max: 25, noNaN: true }), ({ seed, heading, off }, u, t) => {
         const sc = realistic130km({ seed, heading, controlsOffLine: off, targets: 1 });

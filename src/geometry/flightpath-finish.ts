@@ -70,7 +70,6 @@ export function finish(controls: readonly Control[], options: FlightpathOptions,
   if (mode === "fixed" && options.k === undefined) {
     warnings.push("k and the crab angle are not constrained: every control lies near one line along the flight. Using k = 1 and no crab; add controls far off the flight line to estimate them.");
   }
-  if (sol.factor.condition > ILL_CONDITIONED) warnings.push(`the fit is ill-conditioned (condition number ${sol.factor.condition.toExponential(1)})`);
   const placeholder = { model: "flightpath", k, condition: sol.factor.condition, warnings: [], details: {} };
   const windOut = f.wind && { wx: f.wind.wx, wy: f.wind.wy };
   const spline = flightpathTransform(knots, px, py, f.a, f.b, placeholder, windOut, f.linear);
@@ -167,10 +166,16 @@ export function finish(controls: readonly Control[], options: FlightpathOptions,
   const estimated = mode === "both" || mode === "k" || mode === "wind" || mode === "linear";
   const lin = useArc ? arcLin : f.linear;
   const crabAtS = (S: number) => Math.atan2(kOut * Math.sin(crabOut) + lin!.slope * (S - lin!.ref), kOut * Math.cos(crabOut));
+  // The condition of the path the fit gives (the arc's own system where it is the arc), said after
+  // "not constrained" and before any control that disagrees.
+  const condition = useArc ? arcFit!.condition : sol.factor.condition;
+  if (condition > ILL_CONDITIONED) {
+    warnings.splice(warnings[0]?.startsWith("k and the crab") ? 1 : 0, 0, `the fit is ill-conditioned (condition number ${condition.toExponential(1)}): small errors in the controls can move the result far`);
+  }
   const diagnostics = Object.freeze({
     model: "flightpath",
     k: kOut,
-    condition: useArc ? arcFit!.condition : sol.factor.condition,
+    condition,
     warnings: Object.freeze(warnings),
     details: Object.freeze({
       path: useArc ? "arc" : "spline",

@@ -131,6 +131,20 @@ describe("flightpath: diagnostics and refusals", () => {
     }
   });
 
+  it("warns when the fit is ill-conditioned: two controls 1e-7 apart along track", () => {
+    const cs = (gap: number) => [0, gap, 20, 40, 60, 30, 50].map((S, i) => {
+      const t = i === 5 ? 10 : i === 6 ? -10 : 0;
+      return { id: `C${i}`, S, t, X: S, Y: 0.001 * S * S + t };
+    });
+    // Measured: condition 5.2e13 at a gap of 1e-7; 1e10 is where the fit warns.
+    const bad = fitFlightpath(cs(1e-7));
+    expect(bad.diagnostics.condition).toBeGreaterThan(1e10);
+    expect(bad.diagnostics.warnings.join(" ")).toMatch(/the fit is ill-conditioned \(condition number [0-9.]+e\+\d+\)/);
+    const good = fitFlightpath(cs(5));
+    expect(good.diagnostics.condition).toBeLessThan(1e10);
+    expect(good.diagnostics.warnings.join(" ")).not.toMatch(/ill-conditioned/);
+  });
+
   it("refuses all controls at one S and a bad k", () => {
     const cs = [{ id: "a", S: 1, t: 0, X: 0, Y: 0 }, { id: "b", S: 1, t: 5, X: 0, Y: 5 }];
     expect(() => fitFlightpath(cs)).toThrow(FitError);

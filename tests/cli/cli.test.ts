@@ -16,7 +16,8 @@ function parse(stdout: string) {
   return rows.map((r) => Object.fromEntries(r.split(",").map((v, i) => [cols[i]!, v])));
 }
 
-describe("unbend transform / inverse", () => {
+// Each test spawns the command line (tsx) several times: on a loaded machine that takes far longer than the default.
+describe("unbend transform / inverse", { timeout: 120_000 }, () => {
   it("reproduces Table 1 column (6) within 0.015 with --model ling1978", () => {
     const r = unbend("transform", "--controls", C, "--points", P, "--model", "ling1978");
     expect(r.stderr).toBe("");

@@ -89,6 +89,22 @@ describe("flightpath: exact cases", () => {
 });
 
 describe("flightpath: diagnostics and refusals", () => {
+  it("gives k and the crab an uncertainty that matches their true errors", () => {
+    // z = (estimate - truth) / sd over 40 strips. Measured on development seeds 9001-9040: RMS z
+    // 0.99 for the crab and 1.36 for k (the jackknife's sd of k a little small); 3 and 4 of 40 beyond 2.
+    const zCrab: number[] = [], zK: number[] = [];
+    for (let seed = 6101; seed <= 6140; seed++) {
+      const d = details(fitFlightpath(realistic130km({ seed, heading: seed, controlsOffLine: true, targets: 1 }).controls));
+      zCrab.push((d.crab.degrees - 3.4) / d.crab.sdDegrees);
+      zK.push((d.k.value - 1) / d.k.sd);
+    }
+    const rms = (v: number[]) => Math.sqrt(v.reduce((a, x) => a + x * x, 0) / v.length);
+    expect(rms(zCrab)).toBeGreaterThan(0.5);
+    expect(rms(zCrab)).toBeLessThan(2);
+    expect(rms(zK)).toBeGreaterThan(0.5);
+    expect(rms(zK)).toBeLessThan(2);
+  });
+
   it("gives each control a leave-one-out error that carries its own blunder", () => {
     const sc = realistic130km({ seed: 41, heading: 2, controlsOffLine: true });
     const good = details(fitFlightpath(sc.controls)).controls;

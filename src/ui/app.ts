@@ -5,10 +5,9 @@ import { ComparisonPanel } from "./comparison-panel";
 import { DataMenu } from "./data-menu"; // issue 5: exports, imports, the autosave notice
 import { DiagnosticsPanel } from "./diagnostics-panel";
 import { el } from "./dom";
-import { choicesOf, fitOptions, refitsItself, sameChoices, solve, type FitChoices, type Outcome, type Solution } from "./fitting";
-import { fullFit, type FitReply } from "./full-fit";
+import { FitLoop } from "./fit-loop";
+import type { Outcome, Solution } from "./fitting";
 import { confirmReplace } from "./import-dialog";
-import { LatestWorker } from "./latest-worker";
 import { MapPane, type MapLayerName } from "./map-pane";
 import { MapSetupPanel } from "./map-setup";
 import { ImageUi } from "./open-image";
@@ -23,8 +22,6 @@ import { ControlsTable, TargetsTable } from "./tables";
 import { samplePicker, Toolbar, type SampleChoice } from "./toolbar";
 import { TOOLS, Tools, type ToolName } from "./tools";
 
-/** Draw timings kept for inspection. */
-const DRAW_TIMES_KEPT = 256;
 /** A click on the strip within this many screen pixels of a target selects it. */
 const PICK_RADIUS_PX = 8;
 
@@ -39,7 +36,6 @@ export interface Kept {
 /** The app on one project: two panes, the tools, the tables, diagnostics, comparison. */
 export class App {
   readonly history: History<Project>;
-  private lastGood: Solution | undefined;
   readonly strip: StripPane;
   /** Rebuilt when the map setup changes (a planar and a geographic map differ in their Leaflet CRS). */
   mapPane: MapPane;
@@ -61,10 +57,14 @@ export class App {
   private readonly data: DataMenu;
   /** The selected controls and targets, by id. */
   private selected = new Set<string>();
-  /** Milliseconds per refit-and-redraw, the latest last, at most DRAW_TIMES_KEPT (for the frame budget). */
-  readonly drawTimes: number[] = [];
-  /** The latest drag position not yet drawn; drawn once per animation frame. */
-  private pendingDrag: { id: string; frame: Frame; at: Pixel | MapCoord } | undefined;
+  /** The quick fits, the worker's full fits and the live drag, each drawn by draw. */
+  private readonly fits = new FitLoop({
+    project: () => this.history.current,
+    draw: (project, outcome, solution) => this.draw(project, outcome, solution),
+    checked: (solution, options) => this.comparison.render(solution, options),
+  });
+  /** Milliseconds per refit-and-redraw, the latest last (for the frame budget). */
+  readonly drawTimes = this.fits.drawTimes;
   private readonly onKeyDown = (e: KeyboardEvent) => this.onKey(e);
 
   /** Issue 5: the views, tool, selection and layers, kept by the autosave. */
@@ -139,7 +139,7 @@ export class App {
     const picker = samples ? samplePicker(samples) : "";
     // Issue 5: the Data menu.
     const keeper = kept?.autosave.unavailable === undefined ? kept?.autosave : undefined;
-    this.data = new DataMenu({ project: () => h.current, solution: () => this.lastGood, run: (label, command) => this.run(label, command), say: (text, problem) => this.say(text, problem), keeper });
+    this.data = new DataMenu({ project: () => h.current, solution: () => this.fits.lastGood, run: (label, command) => this.run(label, command), say: (text, problem) => this.say(text, problem), keeper });
     root.replaceChildren(
       el("header", {}, el("h1", {}, "unbend"), picker, this.toolbar.element, this.data.element),
       this.status, this.data.notice,
@@ -155,7 +155,7 @@ export class App {
       this.shortcuts,
     );
     this.strip = new StripPane(stripBox, start, () => stripFrameOf(h.current),
-      (id, at) => this.drop(id, "strip", at), (id, at) => this.drag(id, "strip", at), (id, additive) => this.select(id, additive));
+      (id, at) => this.drop(id, "strip", at), (id, at) => this.fits.drag(id, "strip", at), (id, additive) => this.select(id, additive));
     this.mapPane = this.makeMapPane(start);
     this.images = new ImageUi({
       project: () => h.current,
@@ -171,13 +171,13 @@ export class App {
     this.images.sync(start);
     this.tools = new Tools({
       project: () => h.current,
-      solution: () => this.lastGood,
+      solution: () => this.fits.lastGood,
       run: (label, command) => this.run(label, command),
       say: (text, problem) => this.say(text, problem),
       toolChanged: (tool) => this.toolChanged(tool),
       added: (_kind, id) => {
         this.selected = new Set([id]);
-        this.draw(h.current, this.lastOutcome ?? { ok: false, message: "" });
+        this.fits.draw(h.current, this.fits.lastOutcome ?? { ok: false, message: "" });
       },
     }, this.strip, this.mapPane);
     this.strip.map.on("click", (e) => {
@@ -198,7 +198,7 @@ export class App {
         selected: () => this.selected,
         select: (ids) => {
           this.selected = new Set(ids);
-          if (this.lastOutcome) this.draw(h.current, this.lastOutcome);
+          this.fits.redraw();
         },
         layers: () => this.toolbar.layerStates(),
         setLayer: (name, on) => this.toolbar.setLayer(name, on),
@@ -225,7 +225,7 @@ export class App {
     this.captionMap(project);
     this.mapPaneFor = project.map;
     return new MapPane(this.mapBox, project,
-      (id, at) => this.drop(id, "map", at), (id, at) => this.drag(id, "map", at), (id, additive) => this.select(id, additive));
+      (id, at) => this.drop(id, "map", at), (id, at) => this.fits.drag(id, "map", at), (id, additive) => this.select(id, additive));
   }
 
   /** The map pane's caption and label, for the project's map setup. */
@@ -271,8 +271,6 @@ export class App {
     this.mapPane.map.remove();
   }
 
-  private lastOutcome: Outcome | undefined;
-
   /** Run a command through the history (undoable, autosaved). */
   run(label: string, command: Command): void {
     this.history.run(label, command);
@@ -311,7 +309,7 @@ export class App {
     if (additive) {
       if (!this.selected.delete(id)) this.selected.add(id);
     } else this.selected = new Set([id]);
-    if (this.lastOutcome) this.draw(this.history.current, this.lastOutcome);
+    this.fits.redraw();
   }
 
   /** In select mode a click on the strip selects the nearest target within reach, or clears the selection. */
@@ -320,7 +318,7 @@ export class App {
     if (best) this.select(best, false);
     else if (this.selected.size) {
       this.selected = new Set();
-      if (this.lastOutcome) this.draw(this.history.current, this.lastOutcome);
+      this.fits.redraw();
     }
   }
 
@@ -334,7 +332,7 @@ export class App {
         this.images.cancelPick();
         if (!this.tools.cancel() && this.selected.size) {
           this.selected = new Set();
-          if (this.lastOutcome) this.draw(this.history.current, this.lastOutcome);
+          this.fits.redraw();
         }
         return true;
       },
@@ -356,54 +354,17 @@ export class App {
 
   /** A drop is a command: it goes on the undo stack, and the fit follows. */
   private drop(id: string, frame: Frame, at: Pixel | MapCoord): void {
-    this.pendingDrag = undefined;
-    this.dragging = false;
+    this.fits.drop();
     this.run(`move ${id} on the ${frame}`, moveControl(id, frame, at));
   }
 
-  /** While dragging, refit and redraw live (at most once a frame) without touching the history. */
-  private drag(id: string, frame: Frame, at: Pixel | MapCoord): void {
-    const first = this.pendingDrag === undefined;
-    this.dragging = true;
-    this.pendingDrag = { id, frame, at };
-    if (!first) return;
-    requestAnimationFrame(() => {
-      const d = this.pendingDrag;
-      if (!d) return; // dropped meanwhile: the command has drawn it
-      this.pendingDrag = undefined;
-      const started = performance.now();
-      const project = moveControl(d.id, d.frame, d.at)(this.history.current);
-      this.show(project, solve(project, true, this.choices), started);
-    });
-  }
-
-  /** The last full fit's choices: quick fits made with them are the full fit. */
-  private choices: FitChoices | undefined;
-  /** The full fits, in a worker; only the latest edit's answer is taken. */
-  private readonly fitWorker = new LatestWorker<Project, FitReply>(
-    () => new Worker(new URL("./fit-worker.ts", import.meta.url), { type: "module" }),
-    fullFit,
-    (reply) => this.onFullFit(reply),
-  );
-  /** A control is being dragged (between its first move and its drop). */
-  private dragging = false;
-
-  /**
-   * Refit and redraw; a refused fit shows its message and keeps the last good drawing. A model
-   * that refits itself (flightpath) is drawn at once from a quick fit with the last full fit's
-   * choices, and the full fit (leave-one-out, smoothing) runs in the fit worker; its answer
-   * brings the leave-one-out figures, and a refit if its choices changed.
-   */
+  /** Follow the project's map setup, then refit and redraw (see FitLoop). */
   private update(): void {
     const project = this.history.current;
-    if (project.map.kind === "geographic" && !projectionsLoaded()) {
-      // However the project became geographic (a file, undo, the console), draw it once proj4 is here.
-      this.needsProjections(project.map, () => this.update());
-      return;
-    }
+    // However the project became geographic (a file, undo, the console), draw it once proj4 is here.
+    if (this.needsProjections(project.map, () => this.update())) return;
     if (project.map !== this.mapPaneFor) {
-      // A fit in another map setup's coordinates must not stand in for this one's.
-      if (this.lastGood?.project.map !== project.map) this.lastGood = undefined;
+      this.fits.newMap(project.map);
       // Leaflet cannot change a map's CRS: a new kind of map needs a new pane; the same kind changes in place.
       if (this.mapPaneFor?.kind !== project.map.kind) this.rebuildMapPane(project);
       else {
@@ -412,50 +373,11 @@ export class App {
         this.mapPane.setBackdrop(project);
       }
     }
-    const started = performance.now();
-    const full = !refitsItself(project.model);
-    const outcome = solve(project, !full, this.choices);
-    if (outcome.ok) this.lastGood = outcome.solution;
-    this.show(project, outcome, started);
-    if (!full) this.fitWorker.ask(project);
-    else if (outcome.ok) this.comparison.render(outcome.solution, fitOptions(project, undefined));
+    this.fits.update(project);
   }
 
-  /** The full fit arrived: refit with its choices where they changed, show its diagnostics. */
-  private onFullFit(reply: FitReply): void {
-    // A drag is on: its drop asks again.
-    if (this.dragging) return;
-    const project = this.history.current;
-    if (!reply.ok) {
-      this.show(project, { ok: false, message: reply.message });
-      return;
-    }
-    const choices = choicesOf(reply.diagnostics);
-    let outcome = this.lastOutcome;
-    if (!sameChoices(choices, this.choices) || !outcome?.ok || outcome.solution.project !== project) {
-      this.choices = choices;
-      outcome = solve(project, true, choices);
-    }
-    if (!outcome.ok) {
-      this.show(project, outcome);
-      return;
-    }
-    const solution: Solution = { ...outcome.solution, diagnostics: reply.diagnostics, checked: true };
-    this.lastGood = solution;
-    this.show(project, { ok: true, solution });
-    this.comparison.render(solution, fitOptions(project, choices));
-  }
-
-  /** Draw a project with its fit, or with the last good fit when this one was refused. */
-  private show(project: Project, outcome: Outcome, started = performance.now()): void {
-    this.draw(project, outcome);
-    this.drawTimes.push(performance.now() - started);
-    if (this.drawTimes.length > DRAW_TIMES_KEPT) this.drawTimes.shift();
-  }
-
-  private draw(project: Project, outcome: Outcome): void {
-    this.lastOutcome = outcome;
-    const solution = outcome.ok ? outcome.solution : this.lastGood;
+  /** Draw a project and its fit (`solution`: the last good one when this fit was refused) everywhere. */
+  private draw(project: Project, outcome: Outcome, solution: Solution | undefined): void {
     this.diagnostics.render(outcome);
     this.toolbar.render(project.model, this.tools?.tool ?? "select", this.history.undoLabel, this.history.redoLabel);
     this.stripSetup.render(project);
@@ -467,6 +389,6 @@ export class App {
     this.controlsTable.render(project, solution, this.selected);
     this.targetsTable.render(solution, this.selected);
     // A drag changes neither the views nor the selection: no session to compare each frame.
-    if (!this.dragging) this.session?.capture();
+    if (!this.fits.dragging) this.session?.capture();
   }
 }

@@ -8,7 +8,8 @@ import { el } from "./dom";
 import { FitLoop } from "./fit-loop";
 import type { Outcome, Solution } from "./fitting";
 import { confirmReplace } from "./import-dialog";
-import { MapPane, type MapLayerName } from "./map-pane";
+import type { MapPane } from "./map-pane";
+import { MapPaneKeeper } from "./map-pane-keeper";
 import { MapSetupPanel } from "./map-setup";
 import { ImageUi } from "./open-image";
 import { paperTables } from "./paper-tables";
@@ -37,11 +38,9 @@ export interface Kept {
 export class App {
   readonly history: History<Project>;
   readonly strip: StripPane;
-  /** Rebuilt when the map setup changes (a planar and a geographic map differ in their Leaflet CRS). */
-  mapPane: MapPane;
+  /** The map pane and its caption, rebuilt on a new kind of map. */
+  private readonly maps: MapPaneKeeper;
   private readonly mapSetup: MapSetupPanel;
-  private readonly mapBox: HTMLElement;
-  private readonly mapCaption = el("figcaption");
   readonly tools: Tools;
   /** The strip and map images: shown, opened, placed. */
   readonly images: ImageUi;
@@ -121,7 +120,7 @@ export class App {
       onDescribe: (id, label, time) => this.run(`describe target ${id}`, describeTarget(id, label, time)),
     });
     const stripBox = el("div", { class: "unbend-pane", id: "strip-pane", "aria-label": "strip (image pixels; S along track, t across, positive left of flight)" });
-    const mapBox = (this.mapBox = el("div", { class: "unbend-pane", id: "map-pane" }));
+    const mapBox = el("div", { class: "unbend-pane", id: "map-pane" }), mapCaption = el("figcaption");
     const onMap = (next: Project["map"], label: string): string | undefined => {
       if (this.needsProjections(next, () => this.mapSetup.retry())) return undefined;
       const why = mapSetupProblem(h.current, next);
@@ -145,7 +144,7 @@ export class App {
       this.status, this.data.notice,
       el("div", { class: "unbend-panes" },
         el("figure", {}, el("figcaption", {}, "Strip: image pixels; S along the flight line, t across (positive left of flight)"), stripBox, this.stripSetup.element),
-        el("figure", {}, this.mapCaption, mapBox, this.mapSetup.element)),
+        el("figure", {}, mapCaption, mapBox, this.mapSetup.element)),
       this.toolbar.layers,
       el("div", { class: "unbend-panels" },
         el("div", {}, this.controlsTable.element, this.targetsTable.element),
@@ -156,7 +155,17 @@ export class App {
     );
     this.strip = new StripPane(stripBox, start, () => stripFrameOf(h.current),
       (id, at) => this.drop(id, "strip", at), (id, at) => this.fits.drag(id, "strip", at), (id, additive) => this.select(id, additive));
-    this.mapPane = this.makeMapPane(start);
+    this.maps = new MapPaneKeeper(mapBox, mapCaption, start, {
+      drop: (id, at) => this.drop(id, "map", at),
+      drag: (id, at) => this.fits.drag(id, "map", at),
+      select: (id, additive) => this.select(id, additive),
+      rebuilt: (pane, project) => {
+        this.tools.setMapPane(pane);
+        this.images.attachMap(pane.map, project);
+        this.session?.follow(pane.map);
+        this.toolChanged(this.tools.tool);
+      },
+    });
     this.images = new ImageUi({
       project: () => h.current,
       run: (label, command) => this.run(label, command),
@@ -220,37 +229,9 @@ export class App {
     if (kept?.saved.session && saved && !(saved instanceof Error)) this.session?.restore(kept.saved.session);
   }
 
-  /** The map pane for a project's map setup, and its caption. */
-  private makeMapPane(project: Project): MapPane {
-    this.captionMap(project);
-    this.mapPaneFor = project.map;
-    return new MapPane(this.mapBox, project,
-      (id, at) => this.drop(id, "map", at), (id, at) => this.fits.drag(id, "map", at), (id, additive) => this.select(id, additive));
-  }
-
-  /** The map pane's caption and label, for the project's map setup. */
-  private captionMap(project: Project): void {
-    const m = project.map;
-    this.mapCaption.textContent = m.kind === "planar"
-      ? `Map: X east, Y north, in ${m.units} (1 unit = ${Number(m.kmPerUnit.toPrecision(4))} km)`
-      : "Map: lon/lat (the geometry runs in the projected CRS below)";
-    this.mapBox.setAttribute("aria-label", m.kind === "planar" ? "map (X east, Y north)" : "map (lon/lat)");
-  }
-
-  /** The map setup the map pane was built for. */
-  private mapPaneFor: Project["map"] | undefined;
-
-  /** A new kind of map: a new pane (keeping the layer toggles), and no fit of the old one. */
-  private rebuildMapPane(project: Project): void {
-    const old = this.mapPane;
-    const layers = (["path", "envelope", "normals", "residuals"] as const satisfies readonly MapLayerName[]).map((n) => [n, old.isShown(n)] as const);
-    old.map.remove();
-    this.mapPane = this.makeMapPane(project);
-    for (const [n, on] of layers) this.mapPane.setLayer(n, on);
-    this.tools.setMapPane(this.mapPane);
-    this.images.attachMap(this.mapPane.map, project);
-    this.session?.follow(this.mapPane.map);
-    this.toolChanged(this.tools.tool);
+  /** The map pane for the current map setup. */
+  get mapPane(): MapPane {
+    return this.maps.pane;
   }
 
   /**
@@ -351,7 +332,6 @@ export class App {
     });
   }
 
-
   /** A drop is a command: it goes on the undo stack, and the fit follows. */
   private drop(id: string, frame: Frame, at: Pixel | MapCoord): void {
     this.fits.drop();
@@ -363,16 +343,7 @@ export class App {
     const project = this.history.current;
     // However the project became geographic (a file, undo, the console), draw it once proj4 is here.
     if (this.needsProjections(project.map, () => this.update())) return;
-    if (project.map !== this.mapPaneFor) {
-      this.fits.newMap(project.map);
-      // Leaflet cannot change a map's CRS: a new kind of map needs a new pane; the same kind changes in place.
-      if (this.mapPaneFor?.kind !== project.map.kind) this.rebuildMapPane(project);
-      else {
-        this.mapPaneFor = project.map;
-        this.captionMap(project);
-        this.mapPane.setBackdrop(project);
-      }
-    }
+    if (this.maps.follow(project)) this.fits.newMap(project.map);
     this.fits.update(project);
   }
 

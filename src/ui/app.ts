@@ -1,5 +1,5 @@
-import { mapSetupProblem, setMap, switchMapClearing, stripFrameOf, History, moveControl, remove, renameControl, renameProblem, setEnabled, setFlightLine, setK, setModel, describeTarget, OVERTAKEN, type Autosave, type Command, type Frame, type Project, type Saved } from "../state";
-import { loadProjections, projectionsLoaded, type MapCoord } from "../crs";
+import { stripFrameOf, History, moveControl, remove, renameControl, renameProblem, setEnabled, setFlightLine, setK, setModel, describeTarget, OVERTAKEN, type Autosave, type Command, type Frame, type Project, type Saved } from "../state";
+import { loadProjections, type MapCoord } from "../crs";
 import type { Pixel } from "../strip";
 import { ComparisonPanel } from "./comparison-panel";
 import { DataMenu } from "./data-menu"; // issue 5: exports, imports, the autosave notice
@@ -11,6 +11,7 @@ import { confirmReplace } from "./import-dialog";
 import type { MapPane } from "./map-pane";
 import { MapPaneKeeper } from "./map-pane-keeper";
 import { MapSetupPanel } from "./map-setup";
+import { mapSetupChanges, needsProjections } from "./map-setup-changes";
 import { ImageUi } from "./open-image";
 import { paperTables } from "./paper-tables";
 import type { Sample } from "./sample";
@@ -121,20 +122,7 @@ export class App {
     });
     const stripBox = el("div", { class: "unbend-pane", id: "strip-pane", "aria-label": "strip (image pixels; S along track, t across, positive left of flight)" });
     const mapBox = el("div", { class: "unbend-pane", id: "map-pane" }), mapCaption = el("figcaption");
-    const onMap = (next: Project["map"], label: string): string | undefined => {
-      if (this.needsProjections(next, () => this.mapSetup.retry())) return undefined;
-      const why = mapSetupProblem(h.current, next);
-      if (why) this.say(why, true);
-      else this.run(label, setMap(next));
-      return why;
-    };
-    const onSwitchClearing = (next: Project["map"], label: string): void => {
-      if (this.needsProjections(next, () => onSwitchClearing(next, label))) return;
-      const n = h.current.controls.length;
-      this.run(label, switchMapClearing(next));
-      this.say(`Now a ${next.kind} map; removed ${n} control${n === 1 ? "" : "s"} and the true positions. Ctrl+Z brings them back.`);
-    };
-    this.mapSetup = new MapSetupPanel({ onMap, onSwitchClearing });
+    this.mapSetup = new MapSetupPanel(mapSetupChanges({ project: () => h.current, run: (label, command) => this.run(label, command), say: (text, problem) => this.say(text, problem) }, () => this.mapSetup.retry()));
     const picker = samples ? samplePicker(samples) : "";
     // Issue 5: the Data menu.
     const keeper = kept?.autosave.unavailable === undefined ? kept?.autosave : undefined;
@@ -234,17 +222,6 @@ export class App {
     return this.maps.pane;
   }
 
-  /**
-   * A geographic map needs proj4, which loads on demand: true when it is not there yet, in which
-   * case it is fetched and `then` runs once it is (or the failure is said).
-   */
-  private needsProjections(next: Project["map"], then: () => void): boolean {
-    if (next.kind !== "geographic" || projectionsLoaded()) return false;
-    this.say("Loading the projection library…");
-    loadProjections().then(then, (e: unknown) => this.say(`The projection library could not be loaded (${e instanceof Error ? e.message : String(e)}); the map is unchanged.`, true));
-    return true;
-  }
-
   /** Remove the panes and listeners (before another project opens in the same page). */
   destroy(): void {
     document.removeEventListener("keydown", this.onKeyDown);
@@ -342,7 +319,7 @@ export class App {
   private update(): void {
     const project = this.history.current;
     // However the project became geographic (a file, undo, the console), draw it once proj4 is here.
-    if (this.needsProjections(project.map, () => this.update())) return;
+    if (needsProjections(project.map, (text, problem) => this.say(text, problem), () => this.update())) return;
     if (this.maps.follow(project)) this.fits.newMap(project.map);
     this.fits.update(project);
   }

@@ -82,6 +82,8 @@ export class App {
     this.history = new History<Project>(saved instanceof Error || saved === undefined ? fresh : saved);
     const h = this.history;
     const start = h.current;
+    // What most parts read, run and say through.
+    const edits = { project: () => h.current, run: (label: string, command: Command) => this.run(label, command), say: (text: string, problem?: boolean) => this.say(text, problem) };
     this.toolbar = new Toolbar({
       onModel: (name) => h.run(`model ${name}`, setModel(name)),
       onTool: (tool) => this.tools.use(tool),
@@ -122,11 +124,11 @@ export class App {
     });
     const stripBox = el("div", { class: "unbend-pane", id: "strip-pane", "aria-label": "strip (image pixels; S along track, t across, positive left of flight)" });
     const mapBox = el("div", { class: "unbend-pane", id: "map-pane" }), mapCaption = el("figcaption");
-    this.mapSetup = new MapSetupPanel(mapSetupChanges({ project: () => h.current, run: (label, command) => this.run(label, command), say: (text, problem) => this.say(text, problem) }, () => this.mapSetup.retry()));
+    this.mapSetup = new MapSetupPanel(mapSetupChanges(edits, () => this.mapSetup.retry()));
     const picker = samples ? samplePicker(samples) : "";
     // Issue 5: the Data menu.
     const keeper = kept?.autosave.unavailable === undefined ? kept?.autosave : undefined;
-    this.data = new DataMenu({ project: () => h.current, solution: () => this.fits.lastGood, run: (label, command) => this.run(label, command), say: (text, problem) => this.say(text, problem), keeper });
+    this.data = new DataMenu({ ...edits, solution: () => this.fits.lastGood, keeper });
     root.replaceChildren(
       el("header", {}, el("h1", {}, "unbend"), picker, this.toolbar.element, this.data.element),
       this.status, this.data.notice,
@@ -155,9 +157,7 @@ export class App {
       },
     });
     this.images = new ImageUi({
-      project: () => h.current,
-      run: (label, command) => this.run(label, command),
-      say: (text, problem) => this.say(text, problem),
+      ...edits,
       beforePick: () => this.tools.use("select"),
       keeper,
       dropData: (files) => void files.reduce((done, f) => done.then(() => this.data.dropped(f)), Promise.resolve()),
@@ -167,10 +167,8 @@ export class App {
     // Start fetching and decoding the images now, in the worker, while the first fit runs.
     this.images.sync(start);
     this.tools = new Tools({
-      project: () => h.current,
+      ...edits,
       solution: () => this.fits.lastGood,
-      run: (label, command) => this.run(label, command),
-      say: (text, problem) => this.say(text, problem),
       toolChanged: (tool) => this.toolChanged(tool),
       added: (_kind, id) => {
         this.selected = new Set([id]);

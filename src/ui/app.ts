@@ -1,16 +1,17 @@
-import { mapSetupProblem, setMap, switchMapClearing, stripFrameOf, History, moveControl, remove, renameControl, renameProblem, setEnabled, setFlightLine, setK, setModel, describeTarget, OVERTAKEN, type Autosave, type Command, type Frame, type Project, type Saved } from "../state";
-import { loadProjections, projectionsLoaded, type MapCoord } from "../crs";
+import { stripFrameOf, History, moveControl, remove, renameControl, renameProblem, setEnabled, setFlightLine, setK, setModel, describeTarget, OVERTAKEN, type Autosave, type Command, type Frame, type Project, type Saved } from "../state";
+import { loadProjections, type MapCoord } from "../crs";
 import type { Pixel } from "../strip";
 import { ComparisonPanel } from "./comparison-panel";
 import { DataMenu } from "./data-menu"; // issue 5: exports, imports, the autosave notice
 import { DiagnosticsPanel } from "./diagnostics-panel";
 import { el } from "./dom";
-import { choicesOf, fitOptions, refitsItself, sameChoices, solve, type FitChoices, type Outcome, type Solution } from "./fitting";
-import { fullFit, type FitReply } from "./full-fit";
+import { FitLoop } from "./fit-loop";
+import type { Outcome, Solution } from "./fitting";
 import { confirmReplace } from "./import-dialog";
-import { LatestWorker } from "./latest-worker";
-import { MapPane, type MapLayerName } from "./map-pane";
+import type { MapPane } from "./map-pane";
+import { MapPaneKeeper } from "./map-pane-keeper";
 import { MapSetupPanel } from "./map-setup";
+import { mapSetupChanges, needsProjections } from "./map-setup-changes";
 import { ImageUi } from "./open-image";
 import { paperTables } from "./paper-tables";
 import type { Sample } from "./sample";
@@ -23,8 +24,6 @@ import { ControlsTable, TargetsTable } from "./tables";
 import { samplePicker, Toolbar, type SampleChoice } from "./toolbar";
 import { TOOLS, Tools, type ToolName } from "./tools";
 
-/** Draw timings kept for inspection. */
-const DRAW_TIMES_KEPT = 256;
 /** A click on the strip within this many screen pixels of a target selects it. */
 const PICK_RADIUS_PX = 8;
 
@@ -39,13 +38,10 @@ export interface Kept {
 /** The app on one project: two panes, the tools, the tables, diagnostics, comparison. */
 export class App {
   readonly history: History<Project>;
-  private lastGood: Solution | undefined;
   readonly strip: StripPane;
-  /** Rebuilt when the map setup changes (a planar and a geographic map differ in their Leaflet CRS). */
-  mapPane: MapPane;
+  /** The map pane and its caption, rebuilt on a new kind of map. */
+  private readonly maps: MapPaneKeeper;
   private readonly mapSetup: MapSetupPanel;
-  private readonly mapBox: HTMLElement;
-  private readonly mapCaption = el("figcaption");
   readonly tools: Tools;
   /** The strip and map images: shown, opened, placed. */
   readonly images: ImageUi;
@@ -61,10 +57,14 @@ export class App {
   private readonly data: DataMenu;
   /** The selected controls and targets, by id. */
   private selected = new Set<string>();
-  /** Milliseconds per refit-and-redraw, the latest last, at most DRAW_TIMES_KEPT (for the frame budget). */
-  readonly drawTimes: number[] = [];
-  /** The latest drag position not yet drawn; drawn once per animation frame. */
-  private pendingDrag: { id: string; frame: Frame; at: Pixel | MapCoord } | undefined;
+  /** The quick fits, the worker's full fits and the live drag, each drawn by draw. */
+  private readonly fits = new FitLoop({
+    project: () => this.history.current,
+    draw: (project, outcome, solution) => this.draw(project, outcome, solution),
+    checked: (solution, options) => this.comparison.render(solution, options),
+  });
+  /** Milliseconds per refit-and-redraw, the latest last (for the frame budget). */
+  readonly drawTimes = this.fits.drawTimes;
   private readonly onKeyDown = (e: KeyboardEvent) => this.onKey(e);
 
   /** Issue 5: the views, tool, selection and layers, kept by the autosave. */
@@ -82,6 +82,8 @@ export class App {
     this.history = new History<Project>(saved instanceof Error || saved === undefined ? fresh : saved);
     const h = this.history;
     const start = h.current;
+    // What most parts read, run and say through.
+    const edits = { project: () => h.current, run: (label: string, command: Command) => this.run(label, command), say: (text: string, problem?: boolean) => this.say(text, problem) };
     this.toolbar = new Toolbar({
       onModel: (name) => h.run(`model ${name}`, setModel(name)),
       onTool: (tool) => this.tools.use(tool),
@@ -121,31 +123,18 @@ export class App {
       onDescribe: (id, label, time) => this.run(`describe target ${id}`, describeTarget(id, label, time)),
     });
     const stripBox = el("div", { class: "unbend-pane", id: "strip-pane", "aria-label": "strip (image pixels; S along track, t across, positive left of flight)" });
-    const mapBox = (this.mapBox = el("div", { class: "unbend-pane", id: "map-pane" }));
-    const onMap = (next: Project["map"], label: string): string | undefined => {
-      if (this.needsProjections(next, () => this.mapSetup.retry())) return undefined;
-      const why = mapSetupProblem(h.current, next);
-      if (why) this.say(why, true);
-      else this.run(label, setMap(next));
-      return why;
-    };
-    const onSwitchClearing = (next: Project["map"], label: string): void => {
-      if (this.needsProjections(next, () => onSwitchClearing(next, label))) return;
-      const n = h.current.controls.length;
-      this.run(label, switchMapClearing(next));
-      this.say(`Now a ${next.kind} map; removed ${n} control${n === 1 ? "" : "s"} and the true positions. Ctrl+Z brings them back.`);
-    };
-    this.mapSetup = new MapSetupPanel({ onMap, onSwitchClearing });
+    const mapBox = el("div", { class: "unbend-pane", id: "map-pane" }), mapCaption = el("figcaption");
+    this.mapSetup = new MapSetupPanel(mapSetupChanges(edits, () => this.mapSetup.retry()));
     const picker = samples ? samplePicker(samples) : "";
     // Issue 5: the Data menu.
     const keeper = kept?.autosave.unavailable === undefined ? kept?.autosave : undefined;
-    this.data = new DataMenu({ project: () => h.current, solution: () => this.lastGood, run: (label, command) => this.run(label, command), say: (text, problem) => this.say(text, problem), keeper });
+    this.data = new DataMenu({ ...edits, solution: () => this.fits.lastGood, keeper });
     root.replaceChildren(
       el("header", {}, el("h1", {}, "unbend"), picker, this.toolbar.element, this.data.element),
       this.status, this.data.notice,
       el("div", { class: "unbend-panes" },
         el("figure", {}, el("figcaption", {}, "Strip: image pixels; S along the flight line, t across (positive left of flight)"), stripBox, this.stripSetup.element),
-        el("figure", {}, this.mapCaption, mapBox, this.mapSetup.element)),
+        el("figure", {}, mapCaption, mapBox, this.mapSetup.element)),
       this.toolbar.layers,
       el("div", { class: "unbend-panels" },
         el("div", {}, this.controlsTable.element, this.targetsTable.element),
@@ -155,12 +144,20 @@ export class App {
       this.shortcuts,
     );
     this.strip = new StripPane(stripBox, start, () => stripFrameOf(h.current),
-      (id, at) => this.drop(id, "strip", at), (id, at) => this.drag(id, "strip", at), (id, additive) => this.select(id, additive));
-    this.mapPane = this.makeMapPane(start);
+      (id, at) => this.drop(id, "strip", at), (id, at) => this.fits.drag(id, "strip", at), (id, additive) => this.select(id, additive));
+    this.maps = new MapPaneKeeper(mapBox, mapCaption, start, {
+      drop: (id, at) => this.drop(id, "map", at),
+      drag: (id, at) => this.fits.drag(id, "map", at),
+      select: (id, additive) => this.select(id, additive),
+      rebuilt: (pane, project) => {
+        this.tools.setMapPane(pane);
+        this.images.attachMap(pane.map, project);
+        this.session?.follow(pane.map);
+        this.toolChanged(this.tools.tool);
+      },
+    });
     this.images = new ImageUi({
-      project: () => h.current,
-      run: (label, command) => this.run(label, command),
-      say: (text, problem) => this.say(text, problem),
+      ...edits,
       beforePick: () => this.tools.use("select"),
       keeper,
       dropData: (files) => void files.reduce((done, f) => done.then(() => this.data.dropped(f)), Promise.resolve()),
@@ -170,14 +167,12 @@ export class App {
     // Start fetching and decoding the images now, in the worker, while the first fit runs.
     this.images.sync(start);
     this.tools = new Tools({
-      project: () => h.current,
-      solution: () => this.lastGood,
-      run: (label, command) => this.run(label, command),
-      say: (text, problem) => this.say(text, problem),
+      ...edits,
+      solution: () => this.fits.lastGood,
       toolChanged: (tool) => this.toolChanged(tool),
       added: (_kind, id) => {
         this.selected = new Set([id]);
-        this.draw(h.current, this.lastOutcome ?? { ok: false, message: "" });
+        this.fits.draw(h.current, this.fits.lastOutcome ?? { ok: false, message: "" });
       },
     }, this.strip, this.mapPane);
     this.strip.map.on("click", (e) => {
@@ -198,7 +193,7 @@ export class App {
         selected: () => this.selected,
         select: (ids) => {
           this.selected = new Set(ids);
-          if (this.lastOutcome) this.draw(h.current, this.lastOutcome);
+          this.fits.redraw();
         },
         layers: () => this.toolbar.layerStates(),
         setLayer: (name, on) => this.toolbar.setLayer(name, on),
@@ -220,48 +215,9 @@ export class App {
     if (kept?.saved.session && saved && !(saved instanceof Error)) this.session?.restore(kept.saved.session);
   }
 
-  /** The map pane for a project's map setup, and its caption. */
-  private makeMapPane(project: Project): MapPane {
-    this.captionMap(project);
-    this.mapPaneFor = project.map;
-    return new MapPane(this.mapBox, project,
-      (id, at) => this.drop(id, "map", at), (id, at) => this.drag(id, "map", at), (id, additive) => this.select(id, additive));
-  }
-
-  /** The map pane's caption and label, for the project's map setup. */
-  private captionMap(project: Project): void {
-    const m = project.map;
-    this.mapCaption.textContent = m.kind === "planar"
-      ? `Map: X east, Y north, in ${m.units} (1 unit = ${Number(m.kmPerUnit.toPrecision(4))} km)`
-      : "Map: lon/lat (the geometry runs in the projected CRS below)";
-    this.mapBox.setAttribute("aria-label", m.kind === "planar" ? "map (X east, Y north)" : "map (lon/lat)");
-  }
-
-  /** The map setup the map pane was built for. */
-  private mapPaneFor: Project["map"] | undefined;
-
-  /** A new kind of map: a new pane (keeping the layer toggles), and no fit of the old one. */
-  private rebuildMapPane(project: Project): void {
-    const old = this.mapPane;
-    const layers = (["path", "envelope", "normals", "residuals"] as const satisfies readonly MapLayerName[]).map((n) => [n, old.isShown(n)] as const);
-    old.map.remove();
-    this.mapPane = this.makeMapPane(project);
-    for (const [n, on] of layers) this.mapPane.setLayer(n, on);
-    this.tools.setMapPane(this.mapPane);
-    this.images.attachMap(this.mapPane.map, project);
-    this.session?.follow(this.mapPane.map);
-    this.toolChanged(this.tools.tool);
-  }
-
-  /**
-   * A geographic map needs proj4, which loads on demand: true when it is not there yet, in which
-   * case it is fetched and `then` runs once it is (or the failure is said).
-   */
-  private needsProjections(next: Project["map"], then: () => void): boolean {
-    if (next.kind !== "geographic" || projectionsLoaded()) return false;
-    this.say("Loading the projection library…");
-    loadProjections().then(then, (e: unknown) => this.say(`The projection library could not be loaded (${e instanceof Error ? e.message : String(e)}); the map is unchanged.`, true));
-    return true;
+  /** The map pane for the current map setup. */
+  get mapPane(): MapPane {
+    return this.maps.pane;
   }
 
   /** Remove the panes and listeners (before another project opens in the same page). */
@@ -270,8 +226,6 @@ export class App {
     this.strip.map.remove();
     this.mapPane.map.remove();
   }
-
-  private lastOutcome: Outcome | undefined;
 
   /** Run a command through the history (undoable, autosaved). */
   run(label: string, command: Command): void {
@@ -311,7 +265,7 @@ export class App {
     if (additive) {
       if (!this.selected.delete(id)) this.selected.add(id);
     } else this.selected = new Set([id]);
-    if (this.lastOutcome) this.draw(this.history.current, this.lastOutcome);
+    this.fits.redraw();
   }
 
   /** In select mode a click on the strip selects the nearest target within reach, or clears the selection. */
@@ -320,7 +274,7 @@ export class App {
     if (best) this.select(best, false);
     else if (this.selected.size) {
       this.selected = new Set();
-      if (this.lastOutcome) this.draw(this.history.current, this.lastOutcome);
+      this.fits.redraw();
     }
   }
 
@@ -334,7 +288,7 @@ export class App {
         this.images.cancelPick();
         if (!this.tools.cancel() && this.selected.size) {
           this.selected = new Set();
-          if (this.lastOutcome) this.draw(this.history.current, this.lastOutcome);
+          this.fits.redraw();
         }
         return true;
       },
@@ -353,109 +307,23 @@ export class App {
     });
   }
 
-
   /** A drop is a command: it goes on the undo stack, and the fit follows. */
   private drop(id: string, frame: Frame, at: Pixel | MapCoord): void {
-    this.pendingDrag = undefined;
-    this.dragging = false;
+    this.fits.drop();
     this.run(`move ${id} on the ${frame}`, moveControl(id, frame, at));
   }
 
-  /** While dragging, refit and redraw live (at most once a frame) without touching the history. */
-  private drag(id: string, frame: Frame, at: Pixel | MapCoord): void {
-    const first = this.pendingDrag === undefined;
-    this.dragging = true;
-    this.pendingDrag = { id, frame, at };
-    if (!first) return;
-    requestAnimationFrame(() => {
-      const d = this.pendingDrag;
-      if (!d) return; // dropped meanwhile: the command has drawn it
-      this.pendingDrag = undefined;
-      const started = performance.now();
-      const project = moveControl(d.id, d.frame, d.at)(this.history.current);
-      this.show(project, solve(project, true, this.choices), started);
-    });
-  }
-
-  /** The last full fit's choices: quick fits made with them are the full fit. */
-  private choices: FitChoices | undefined;
-  /** The full fits, in a worker; only the latest edit's answer is taken. */
-  private readonly fitWorker = new LatestWorker<Project, FitReply>(
-    () => new Worker(new URL("./fit-worker.ts", import.meta.url), { type: "module" }),
-    fullFit,
-    (reply) => this.onFullFit(reply),
-  );
-  /** A control is being dragged (between its first move and its drop). */
-  private dragging = false;
-
-  /**
-   * Refit and redraw; a refused fit shows its message and keeps the last good drawing. A model
-   * that refits itself (flightpath) is drawn at once from a quick fit with the last full fit's
-   * choices, and the full fit (leave-one-out, smoothing) runs in the fit worker; its answer
-   * brings the leave-one-out figures, and a refit if its choices changed.
-   */
+  /** Follow the project's map setup, then refit and redraw (see FitLoop). */
   private update(): void {
     const project = this.history.current;
-    if (project.map.kind === "geographic" && !projectionsLoaded()) {
-      // However the project became geographic (a file, undo, the console), draw it once proj4 is here.
-      this.needsProjections(project.map, () => this.update());
-      return;
-    }
-    if (project.map !== this.mapPaneFor) {
-      // A fit in another map setup's coordinates must not stand in for this one's.
-      if (this.lastGood?.project.map !== project.map) this.lastGood = undefined;
-      // Leaflet cannot change a map's CRS: a new kind of map needs a new pane; the same kind changes in place.
-      if (this.mapPaneFor?.kind !== project.map.kind) this.rebuildMapPane(project);
-      else {
-        this.mapPaneFor = project.map;
-        this.captionMap(project);
-        this.mapPane.setBackdrop(project);
-      }
-    }
-    const started = performance.now();
-    const full = !refitsItself(project.model);
-    const outcome = solve(project, !full, this.choices);
-    if (outcome.ok) this.lastGood = outcome.solution;
-    this.show(project, outcome, started);
-    if (!full) this.fitWorker.ask(project);
-    else if (outcome.ok) this.comparison.render(outcome.solution, fitOptions(project, undefined));
+    // However the project became geographic (a file, undo, the console), draw it once proj4 is here.
+    if (needsProjections(project.map, (text, problem) => this.say(text, problem), () => this.update())) return;
+    if (this.maps.follow(project)) this.fits.newMap(project.map);
+    this.fits.update(project);
   }
 
-  /** The full fit arrived: refit with its choices where they changed, show its diagnostics. */
-  private onFullFit(reply: FitReply): void {
-    // A drag is on: its drop asks again.
-    if (this.dragging) return;
-    const project = this.history.current;
-    if (!reply.ok) {
-      this.show(project, { ok: false, message: reply.message });
-      return;
-    }
-    const choices = choicesOf(reply.diagnostics);
-    let outcome = this.lastOutcome;
-    if (!sameChoices(choices, this.choices) || !outcome?.ok || outcome.solution.project !== project) {
-      this.choices = choices;
-      outcome = solve(project, true, choices);
-    }
-    if (!outcome.ok) {
-      this.show(project, outcome);
-      return;
-    }
-    const solution: Solution = { ...outcome.solution, diagnostics: reply.diagnostics, checked: true };
-    this.lastGood = solution;
-    this.show(project, { ok: true, solution });
-    this.comparison.render(solution, fitOptions(project, choices));
-  }
-
-  /** Draw a project with its fit, or with the last good fit when this one was refused. */
-  private show(project: Project, outcome: Outcome, started = performance.now()): void {
-    this.draw(project, outcome);
-    this.drawTimes.push(performance.now() - started);
-    if (this.drawTimes.length > DRAW_TIMES_KEPT) this.drawTimes.shift();
-  }
-
-  private draw(project: Project, outcome: Outcome): void {
-    this.lastOutcome = outcome;
-    const solution = outcome.ok ? outcome.solution : this.lastGood;
+  /** Draw a project and its fit (`solution`: the last good one when this fit was refused) everywhere. */
+  private draw(project: Project, outcome: Outcome, solution: Solution | undefined): void {
     this.diagnostics.render(outcome);
     this.toolbar.render(project.model, this.tools?.tool ?? "select", this.history.undoLabel, this.history.redoLabel);
     this.stripSetup.render(project);
@@ -467,6 +335,6 @@ export class App {
     this.controlsTable.render(project, solution, this.selected);
     this.targetsTable.render(solution, this.selected);
     // A drag changes neither the views nor the selection: no session to compare each frame.
-    if (!this.dragging) this.session?.capture();
+    if (!this.fits.dragging) this.session?.capture();
   }
 }

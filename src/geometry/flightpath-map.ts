@@ -78,7 +78,7 @@ export interface Wind {
   readonly wy: number;
 }
 
-/** Numbers per slot in the evaluation table: slot start, slot end, x cubic, y cubic. */
+/** Numbers per slot in the evaluation table: slot start, slot end, x cubic, y cubic (mapRun has it as the literal 10). */
 const STRIDE = 10;
 /** Points per call of the hot loop: many calls, so it is compiled as a function, not entered mid-loop. */
 const BATCH_CHUNK = 4096;
@@ -97,11 +97,21 @@ const FAST_MIN_SPEED2 = 1e-300;
  * and length checks are made once a step; each point's numbers are dead before the next one's
  * are loaded. The cubic and its derivative share u x3 and x2 + u x3; `o & 0x3fffffff` says the
  * offset is small, so o + k has no overflow check.
+ *
+ * par holds lo, hi, perCell, a, b and FAST_MIN_SPEED2, and STRIDE (10) is a literal here: as
+ * number arguments the optimised loop checked each one's tag (small integer or heap number) and
+ * unboxed it again at every point, and a module constant was loaded from the module context and
+ * checked at every use (seen in --print-opt-code); read from a Float64Array they are raw doubles
+ * once. Paired A/B in one process (scratch harness, the bench's two paths, 31 rounds of 1M
+ * points, median of the per-round time ratios, 3 runs on this 2-core machine under load 6-14):
+ * arc path 1.04-1.06 x, spline path 1.03-1.07 x. The loads of par before the loop cost no
+ * deopt (--trace-deopt over npm run bench shows none for mapRun).
  */
 function mapRun(
   co: readonly number[], cell: Int32Array, Sa: Float64Array, ta: Float64Array, Xa: Float64Array, Ya: Float64Array, i: number, n: number,
-  lo: number, hi: number, perCell: number, above: number, a: number, b: number,
+  par: Float64Array, above: number,
 ): number {
+  const lo = par[0]!, hi = par[1]!, perCell = par[2]!, a = par[3]!, b = par[4]!, minSpeed2 = par[5]!;
   let S: number, o: number, u: number, x1: number, x2: number, x3: number, y1: number, y2: number, y3: number;
   let rx: number, ry: number, qx: number, qy: number, vx: number, vy: number, v2: number, w: number;
   for (; i + 3 < n; i += 4) {
@@ -110,7 +120,7 @@ function mapRun(
       o = cell[((S - lo) * perCell) | 0]!;
       if (o < 0) {
         o = ~o;
-        if (S >= co[o + 1]!) o += STRIDE;
+        if (S >= co[o + 1]!) o += 10;
       }
     } else o = S >= hi ? above : 0;
     o &= 0x3fffffff;
@@ -119,7 +129,7 @@ function mapRun(
     rx = u * x3; ry = u * y3; qx = x2 + rx; qy = y2 + ry;
     vx = x1 + u * (qx + qx + rx); vy = y1 + u * (qy + qy + ry);
     v2 = vx * vx + vy * vy;
-    if (!(v2 > FAST_MIN_SPEED2)) return i;
+    if (!(v2 > minSpeed2)) return i;
     w = ta[i]! / Math.sqrt(v2);
     Xa[i] = co[o + 2]! + u * (x1 + u * qx) + w * (b * vx - a * vy);
     Ya[i] = co[o + 6]! + u * (y1 + u * qy) + w * (a * vx + b * vy);
@@ -128,7 +138,7 @@ function mapRun(
       o = cell[((S - lo) * perCell) | 0]!;
       if (o < 0) {
         o = ~o;
-        if (S >= co[o + 1]!) o += STRIDE;
+        if (S >= co[o + 1]!) o += 10;
       }
     } else o = S >= hi ? above : 0;
     o &= 0x3fffffff;
@@ -137,7 +147,7 @@ function mapRun(
     rx = u * x3; ry = u * y3; qx = x2 + rx; qy = y2 + ry;
     vx = x1 + u * (qx + qx + rx); vy = y1 + u * (qy + qy + ry);
     v2 = vx * vx + vy * vy;
-    if (!(v2 > FAST_MIN_SPEED2)) return i + 1;
+    if (!(v2 > minSpeed2)) return i + 1;
     w = ta[i + 1]! / Math.sqrt(v2);
     Xa[i + 1] = co[o + 2]! + u * (x1 + u * qx) + w * (b * vx - a * vy);
     Ya[i + 1] = co[o + 6]! + u * (y1 + u * qy) + w * (a * vx + b * vy);
@@ -146,7 +156,7 @@ function mapRun(
       o = cell[((S - lo) * perCell) | 0]!;
       if (o < 0) {
         o = ~o;
-        if (S >= co[o + 1]!) o += STRIDE;
+        if (S >= co[o + 1]!) o += 10;
       }
     } else o = S >= hi ? above : 0;
     o &= 0x3fffffff;
@@ -155,7 +165,7 @@ function mapRun(
     rx = u * x3; ry = u * y3; qx = x2 + rx; qy = y2 + ry;
     vx = x1 + u * (qx + qx + rx); vy = y1 + u * (qy + qy + ry);
     v2 = vx * vx + vy * vy;
-    if (!(v2 > FAST_MIN_SPEED2)) return i + 2;
+    if (!(v2 > minSpeed2)) return i + 2;
     w = ta[i + 2]! / Math.sqrt(v2);
     Xa[i + 2] = co[o + 2]! + u * (x1 + u * qx) + w * (b * vx - a * vy);
     Ya[i + 2] = co[o + 6]! + u * (y1 + u * qy) + w * (a * vx + b * vy);
@@ -164,7 +174,7 @@ function mapRun(
       o = cell[((S - lo) * perCell) | 0]!;
       if (o < 0) {
         o = ~o;
-        if (S >= co[o + 1]!) o += STRIDE;
+        if (S >= co[o + 1]!) o += 10;
       }
     } else o = S >= hi ? above : 0;
     o &= 0x3fffffff;
@@ -173,7 +183,7 @@ function mapRun(
     rx = u * x3; ry = u * y3; qx = x2 + rx; qy = y2 + ry;
     vx = x1 + u * (qx + qx + rx); vy = y1 + u * (qy + qy + ry);
     v2 = vx * vx + vy * vy;
-    if (!(v2 > FAST_MIN_SPEED2)) return i + 3;
+    if (!(v2 > minSpeed2)) return i + 3;
     w = ta[i + 3]! / Math.sqrt(v2);
     Xa[i + 3] = co[o + 2]! + u * (x1 + u * qx) + w * (b * vx - a * vy);
     Ya[i + 3] = co[o + 6]! + u * (y1 + u * qy) + w * (a * vx + b * vy);
@@ -184,7 +194,7 @@ function mapRun(
       o = cell[((S - lo) * perCell) | 0]!;
       if (o < 0) {
         o = ~o;
-        if (S >= co[o + 1]!) o += STRIDE;
+        if (S >= co[o + 1]!) o += 10;
       }
     } else o = S >= hi ? above : 0;
     o &= 0x3fffffff;
@@ -193,7 +203,7 @@ function mapRun(
     rx = u * x3; ry = u * y3; qx = x2 + rx; qy = y2 + ry;
     vx = x1 + u * (qx + qx + rx); vy = y1 + u * (qy + qy + ry);
     v2 = vx * vx + vy * vy;
-    if (!(v2 > FAST_MIN_SPEED2)) return i;
+    if (!(v2 > minSpeed2)) return i;
     w = ta[i]! / Math.sqrt(v2);
     Xa[i] = co[o + 2]! + u * (x1 + u * qx) + w * (b * vx - a * vy);
     Ya[i] = co[o + 6]! + u * (y1 + u * qy) + w * (a * vx + b * vy);
@@ -254,6 +264,7 @@ export function piecewiseCubicTransform(
   // The hot loop's copy of the table as an array of numbers: V8 loads its elements without a typed
   // array's base-pointer arithmetic (97 -> 106 M points/s on a 17-knot path, best of 41, scratch A/B).
   const coList = Array.from(co);
+  const par = Float64Array.of(S0, S1, perCell, a, b, FAST_MIN_SPEED2);
   /** Table offset of the slot of S. */
   const slotOffset = (S: number): number => {
     if (!(S >= S0)) return 0;
@@ -306,7 +317,7 @@ export function piecewiseCubicTransform(
       const end = Math.min(n, i + BATCH_CHUNK);
       // The fast loop knows one fixed crab; a wind's crab turns with the track, a linear one
       // along it: point by point.
-      i = wind || linear ? i : mapRun(coList, cell, Sa, ta, Xa, Ya, i, end, S0, S1, perCell, STRIDE * m, a, b);
+      i = wind || linear ? i : mapRun(coList, cell, Sa, ta, Xa, Ya, i, end, par, STRIDE * m);
       if (i === end) continue;
       pathAt(Sa[i]!);
       Xa[i] = sx[0]! + ta[i]! * sx[1]!;

@@ -5,7 +5,9 @@
  *
  * Every loop is warmed up (so it runs optimised), then timed in ROUNDS rounds that take each
  * loop in turn: a slow spell on the machine falls on all loops of a round, not on one loop.
- * Reported: the median (the figure to quote) and the best of the rounds.
+ * Reported: the median (the figure to quote) and the best of the rounds, and for the ratio to the
+ * affine loop also the median over rounds of each round's own ratio (paired: on a shared machine
+ * a slow spell that falls on one round moves both of its times, so this is the steadier figure).
  */
 import { GeneralGcpTransformer } from "@allmaps/transform";
 import { fitFlightpath, fitLing1978, type Control } from "../src/geometry";
@@ -98,11 +100,13 @@ const rates = loops.map((l) => ({ name: l.name, med: median(l.ms), best: Math.mi
 const perS = (count: number, ms: number) => count / (ms / 1000);
 const [affine, flight, , , helmert, tps] = rates.map((r) => ({ med: perS(r.count, r.med), best: perS(r.count, r.best) }));
 console.log(`${ROUNDS} rounds after ${WARMUP} warm-up runs; median (best)\n`);
-console.log("| what | ms | points/s | vs affine loop |\n| --- | --- | --- | --- |");
-for (const r of rates) {
+console.log("| what | ms | points/s | vs affine loop | paired |\n| --- | --- | --- | --- | --- |");
+rates.forEach((r, k) => {
   const med = perS(r.count, r.med), best = perS(r.count, r.best);
-  console.log(`| ${r.name} | ${r.med.toFixed(1)} (${r.best.toFixed(1)}) | ${(med / 1e6).toFixed(2)} M (${(best / 1e6).toFixed(2)} M) | ${(med / affine!.med).toFixed(3)} (${(best / affine!.best).toFixed(3)}) |`);
-}
+  // Each round's rate over that round's affine rate.
+  const paired = median(loops[k]!.ms.map((ms, round) => perS(r.count, ms) / perS(N, loops[0]!.ms[round]!)));
+  console.log(`| ${r.name} | ${r.med.toFixed(1)} (${r.best.toFixed(1)}) | ${(med / 1e6).toFixed(2)} M (${(best / 1e6).toFixed(2)} M) | ${(med / affine!.med).toFixed(3)} (${(best / affine!.best).toFixed(3)}) | ${paired.toFixed(3)} |`);
+});
 const ratio = (p: number, q: number) => (p / q).toFixed(1);
 console.log(
   `\nflightpath / allmaps helmert: ${ratio(flight!.med, helmert!.med)} x (${ratio(flight!.best, helmert!.best)} x);` +

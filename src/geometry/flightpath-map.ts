@@ -78,43 +78,59 @@ export interface Wind {
   readonly wy: number;
 }
 
-/** Numbers per slot in the evaluation table: slot start, slot end, x cubic, y cubic (mapRun has it as the literal 10). */
+/** Numbers per slot in the evaluation table: slot start, slot end, x cubic, y cubic (mapRun writes it as 10). */
 const STRIDE = 10;
 /** Points per call of the hot loop: many calls, so it is compiled as a function, not entered mid-loop. */
 const BATCH_CHUNK = 4096;
-/** Below this squared speed the fast path hands the point to pathAt (underflow, standing path, NaN). */
-const FAST_MIN_SPEED2 = 1e-300;
 
 /**
  * The hot loop of toMapInto over points [i, n), until the first point the fast path does not
- * take (returned, for pathAt: speed too small or not finite). Module-level, its state in
- * arguments: nothing captured, and no keyed loads before the loop (the first calls run them
- * before feedback exists, and an optimisation made then deopts there, leaving the loop to
- * slower on-stack replacement). co: the evaluation table; cell: per lookup cell over [lo, hi),
- * the table offset of the slot at its left edge where no knot falls in the cell, its complement
- * ~offset where one does (then S is compared with that slot's end), or the NaN slot's where more
- * do (pathAt). Four points a step, written out (too big to inline four times): the arrays' map
- * and length checks are made once a step; each point's numbers are dead before the next one's
- * are loaded. The cubic and its derivative share u x3 and x2 + u x3; `o & 0x3fffffff` says the
- * offset is small, so o + k has no overflow check.
+ * take (returned, for pathAt: squared speed not above 1e-300, so too small or not finite).
+ * Module-level, its state in arguments: nothing captured, and no keyed loads before the loop (the
+ * first calls run them before feedback exists, and an optimisation made then deopts there,
+ * leaving the loop to slower on-stack replacement). co: the evaluation table; cell: per lookup
+ * cell over [lo, hi), the table offset of the slot at its left edge where no knot falls in the
+ * cell, its complement ~offset where one does (then S is compared with that slot's end), or the
+ * NaN slot's where more do (pathAt). Eight points a step, written out (too big to inline): the
+ * arrays' map and length checks and the number arguments' tag checks are made once a step; each
+ * point's numbers are dead before the next one's are loaded. The cubic and its derivative share
+ * u x3 and x2 + u x3; `o & 0x3fffffff` says the offset is small, so o + k has no overflow check.
+ * STRIDE (10) and the speed floor (1e-300) are literals: a module constant is loaded from the
+ * module context and checked at each use.
  *
- * par holds lo, hi, perCell, a, b and FAST_MIN_SPEED2, and STRIDE (10) is a literal here: as
- * number arguments the optimised loop checked each one's tag (small integer or heap number) and
- * unboxed it again at every point, and a module constant was loaded from the module context and
- * checked at every use (seen in --print-opt-code); read from a Float64Array they are raw doubles
- * once. Paired A/B in one process (scratch harness, the bench's two paths, 31 rounds of 1M
- * points, median of the per-round time ratios, 3 runs on this 2-core machine under load 6-14):
- * arc path 1.04-1.06 x, spline path 1.03-1.07 x. The loads of par before the loop cost no
- * deopt (--trace-deopt over npm run bench shows none for mapRun).
+ * What was measured (December 2026, this 2-core AMD EPYC VM shared with other jobs at load
+ * 3-14, so figures move by ±5% between runs; Node 20; the bench's arc (97 knots) and spline
+ * (5 knots) paths; "x" is a time ratio against this loop as it was, 4 points a step):
+ * - npm run bench, five alternating runs each: best rate arc 95-101 M points/s, spline 93-101 M
+ *   before; 90-102 M and 90-105 M at 8 points a step (≈1.01-1.04 x on the best of each run;
+ *   the first pair ran at load 11). Both rows stay near 0.21 x the affine loop, short of 0.25 x.
+ * - Per point about 150 machine instructions (--print-opt-code, between consecutive sqrts):
+ *   14 memory accesses at 3-6 instructions each (bounds check, typed-array data pointer and
+ *   length-tracking bit, spill reloads) are about half of them; the arithmetic is 35 flops.
+ *   Ablations (scratch harness, wrong results, CPU time): the slot fixed (no lookup, its loads
+ *   shared by the step's points) 1.8 x; the lookup kept but the coefficients loaded from a fixed
+ *   slot 1.25 x; no sqrt and division 1.1 x; no knot cells (no mispredicts) 1.03 x.
+ * - Not kept (same harness, paired per-round ratios, median of 21-31 rounds): 1/|v| from a
+ *   per-slot quadratic with a guarded Newton step instead of sqrt and division (residual under
+ *   2^-17, exact to 1e-16) 0.85-0.9 x, from a per-slot constant 1.0 x (timing only: not exact on
+ *   the spline path; the extra loads and flops cost what the divider saves); a per-cell table
+ *   of cubics re-expanded in the cell's own u (no cell lookup or origin load) spline 1.04 x but
+ *   arc 0.91 x (a 200 KB table), with a branch-free knot select 0.86 x; the lookup as a first
+ *   pass into an Int32Array 1.0 x, or software-pipelined a step ahead 1.0 x; Estrin's scheme for
+ *   the cubics 0.97-1.0 x; one object per slot (boxed double fields) 0.85 x; the cell table as
+ *   doubles appended to co 0.86 x, as an array of small integers 0.98-1.0 x; 64 or 128 cells an
+ *   interval 1.0 x; 6 points a step 0.93 x, 12 or 16 within the noise of 8. lo, hi, perCell, a,
+ *   b read from a Float64Array argument measured 1.05 x in the harness but 0.95 x in npm run
+ *   bench: its first optimisation is made before those loads have feedback, deopts at once, and
+ *   the loop then runs as on-stack replacement with tagged locals.
  */
 function mapRun(
   co: readonly number[], cell: Int32Array, Sa: Float64Array, ta: Float64Array, Xa: Float64Array, Ya: Float64Array, i: number, n: number,
-  par: Float64Array, above: number,
+  lo: number, hi: number, perCell: number, above: number, a: number, b: number,
 ): number {
-  const lo = par[0]!, hi = par[1]!, perCell = par[2]!, a = par[3]!, b = par[4]!, minSpeed2 = par[5]!;
   let S: number, o: number, u: number, x1: number, x2: number, x3: number, y1: number, y2: number, y3: number;
   let rx: number, ry: number, qx: number, qy: number, vx: number, vy: number, v2: number, w: number;
-  for (; i + 3 < n; i += 4) {
+  for (; i + 7 < n; i += 8) {
     S = Sa[i]!;
     if (S >= lo && S < hi) {
       o = cell[((S - lo) * perCell) | 0]!;
@@ -129,7 +145,7 @@ function mapRun(
     rx = u * x3; ry = u * y3; qx = x2 + rx; qy = y2 + ry;
     vx = x1 + u * (qx + qx + rx); vy = y1 + u * (qy + qy + ry);
     v2 = vx * vx + vy * vy;
-    if (!(v2 > minSpeed2)) return i;
+    if (!(v2 > 1e-300)) return i;
     w = ta[i]! / Math.sqrt(v2);
     Xa[i] = co[o + 2]! + u * (x1 + u * qx) + w * (b * vx - a * vy);
     Ya[i] = co[o + 6]! + u * (y1 + u * qy) + w * (a * vx + b * vy);
@@ -147,7 +163,7 @@ function mapRun(
     rx = u * x3; ry = u * y3; qx = x2 + rx; qy = y2 + ry;
     vx = x1 + u * (qx + qx + rx); vy = y1 + u * (qy + qy + ry);
     v2 = vx * vx + vy * vy;
-    if (!(v2 > minSpeed2)) return i + 1;
+    if (!(v2 > 1e-300)) return i + 1;
     w = ta[i + 1]! / Math.sqrt(v2);
     Xa[i + 1] = co[o + 2]! + u * (x1 + u * qx) + w * (b * vx - a * vy);
     Ya[i + 1] = co[o + 6]! + u * (y1 + u * qy) + w * (a * vx + b * vy);
@@ -165,7 +181,7 @@ function mapRun(
     rx = u * x3; ry = u * y3; qx = x2 + rx; qy = y2 + ry;
     vx = x1 + u * (qx + qx + rx); vy = y1 + u * (qy + qy + ry);
     v2 = vx * vx + vy * vy;
-    if (!(v2 > minSpeed2)) return i + 2;
+    if (!(v2 > 1e-300)) return i + 2;
     w = ta[i + 2]! / Math.sqrt(v2);
     Xa[i + 2] = co[o + 2]! + u * (x1 + u * qx) + w * (b * vx - a * vy);
     Ya[i + 2] = co[o + 6]! + u * (y1 + u * qy) + w * (a * vx + b * vy);
@@ -183,10 +199,82 @@ function mapRun(
     rx = u * x3; ry = u * y3; qx = x2 + rx; qy = y2 + ry;
     vx = x1 + u * (qx + qx + rx); vy = y1 + u * (qy + qy + ry);
     v2 = vx * vx + vy * vy;
-    if (!(v2 > minSpeed2)) return i + 3;
+    if (!(v2 > 1e-300)) return i + 3;
     w = ta[i + 3]! / Math.sqrt(v2);
     Xa[i + 3] = co[o + 2]! + u * (x1 + u * qx) + w * (b * vx - a * vy);
     Ya[i + 3] = co[o + 6]! + u * (y1 + u * qy) + w * (a * vx + b * vy);
+    S = Sa[i + 4]!;
+    if (S >= lo && S < hi) {
+      o = cell[((S - lo) * perCell) | 0]!;
+      if (o < 0) {
+        o = ~o;
+        if (S >= co[o + 1]!) o += 10;
+      }
+    } else o = S >= hi ? above : 0;
+    o &= 0x3fffffff;
+    u = S - co[o]!;
+    x1 = co[o + 3]!; x2 = co[o + 4]!; x3 = co[o + 5]!; y1 = co[o + 7]!; y2 = co[o + 8]!; y3 = co[o + 9]!;
+    rx = u * x3; ry = u * y3; qx = x2 + rx; qy = y2 + ry;
+    vx = x1 + u * (qx + qx + rx); vy = y1 + u * (qy + qy + ry);
+    v2 = vx * vx + vy * vy;
+    if (!(v2 > 1e-300)) return i + 4;
+    w = ta[i + 4]! / Math.sqrt(v2);
+    Xa[i + 4] = co[o + 2]! + u * (x1 + u * qx) + w * (b * vx - a * vy);
+    Ya[i + 4] = co[o + 6]! + u * (y1 + u * qy) + w * (a * vx + b * vy);
+    S = Sa[i + 5]!;
+    if (S >= lo && S < hi) {
+      o = cell[((S - lo) * perCell) | 0]!;
+      if (o < 0) {
+        o = ~o;
+        if (S >= co[o + 1]!) o += 10;
+      }
+    } else o = S >= hi ? above : 0;
+    o &= 0x3fffffff;
+    u = S - co[o]!;
+    x1 = co[o + 3]!; x2 = co[o + 4]!; x3 = co[o + 5]!; y1 = co[o + 7]!; y2 = co[o + 8]!; y3 = co[o + 9]!;
+    rx = u * x3; ry = u * y3; qx = x2 + rx; qy = y2 + ry;
+    vx = x1 + u * (qx + qx + rx); vy = y1 + u * (qy + qy + ry);
+    v2 = vx * vx + vy * vy;
+    if (!(v2 > 1e-300)) return i + 5;
+    w = ta[i + 5]! / Math.sqrt(v2);
+    Xa[i + 5] = co[o + 2]! + u * (x1 + u * qx) + w * (b * vx - a * vy);
+    Ya[i + 5] = co[o + 6]! + u * (y1 + u * qy) + w * (a * vx + b * vy);
+    S = Sa[i + 6]!;
+    if (S >= lo && S < hi) {
+      o = cell[((S - lo) * perCell) | 0]!;
+      if (o < 0) {
+        o = ~o;
+        if (S >= co[o + 1]!) o += 10;
+      }
+    } else o = S >= hi ? above : 0;
+    o &= 0x3fffffff;
+    u = S - co[o]!;
+    x1 = co[o + 3]!; x2 = co[o + 4]!; x3 = co[o + 5]!; y1 = co[o + 7]!; y2 = co[o + 8]!; y3 = co[o + 9]!;
+    rx = u * x3; ry = u * y3; qx = x2 + rx; qy = y2 + ry;
+    vx = x1 + u * (qx + qx + rx); vy = y1 + u * (qy + qy + ry);
+    v2 = vx * vx + vy * vy;
+    if (!(v2 > 1e-300)) return i + 6;
+    w = ta[i + 6]! / Math.sqrt(v2);
+    Xa[i + 6] = co[o + 2]! + u * (x1 + u * qx) + w * (b * vx - a * vy);
+    Ya[i + 6] = co[o + 6]! + u * (y1 + u * qy) + w * (a * vx + b * vy);
+    S = Sa[i + 7]!;
+    if (S >= lo && S < hi) {
+      o = cell[((S - lo) * perCell) | 0]!;
+      if (o < 0) {
+        o = ~o;
+        if (S >= co[o + 1]!) o += 10;
+      }
+    } else o = S >= hi ? above : 0;
+    o &= 0x3fffffff;
+    u = S - co[o]!;
+    x1 = co[o + 3]!; x2 = co[o + 4]!; x3 = co[o + 5]!; y1 = co[o + 7]!; y2 = co[o + 8]!; y3 = co[o + 9]!;
+    rx = u * x3; ry = u * y3; qx = x2 + rx; qy = y2 + ry;
+    vx = x1 + u * (qx + qx + rx); vy = y1 + u * (qy + qy + ry);
+    v2 = vx * vx + vy * vy;
+    if (!(v2 > 1e-300)) return i + 7;
+    w = ta[i + 7]! / Math.sqrt(v2);
+    Xa[i + 7] = co[o + 2]! + u * (x1 + u * qx) + w * (b * vx - a * vy);
+    Ya[i + 7] = co[o + 6]! + u * (y1 + u * qy) + w * (a * vx + b * vy);
   }
   for (; i < n; i++) {
     S = Sa[i]!;
@@ -203,7 +291,7 @@ function mapRun(
     rx = u * x3; ry = u * y3; qx = x2 + rx; qy = y2 + ry;
     vx = x1 + u * (qx + qx + rx); vy = y1 + u * (qy + qy + ry);
     v2 = vx * vx + vy * vy;
-    if (!(v2 > minSpeed2)) return i;
+    if (!(v2 > 1e-300)) return i;
     w = ta[i]! / Math.sqrt(v2);
     Xa[i] = co[o + 2]! + u * (x1 + u * qx) + w * (b * vx - a * vy);
     Ya[i] = co[o + 6]! + u * (y1 + u * qy) + w * (a * vx + b * vy);
@@ -264,7 +352,6 @@ export function piecewiseCubicTransform(
   // The hot loop's copy of the table as an array of numbers: V8 loads its elements without a typed
   // array's base-pointer arithmetic (97 -> 106 M points/s on a 17-knot path, best of 41, scratch A/B).
   const coList = Array.from(co);
-  const par = Float64Array.of(S0, S1, perCell, a, b, FAST_MIN_SPEED2);
   /** Table offset of the slot of S. */
   const slotOffset = (S: number): number => {
     if (!(S >= S0)) return 0;
@@ -317,7 +404,7 @@ export function piecewiseCubicTransform(
       const end = Math.min(n, i + BATCH_CHUNK);
       // The fast loop knows one fixed crab; a wind's crab turns with the track, a linear one
       // along it: point by point.
-      i = wind || linear ? i : mapRun(coList, cell, Sa, ta, Xa, Ya, i, end, par, STRIDE * m);
+      i = wind || linear ? i : mapRun(coList, cell, Sa, ta, Xa, Ya, i, end, S0, S1, perCell, STRIDE * m, a, b);
       if (i === end) continue;
       pathAt(Sa[i]!);
       Xa[i] = sx[0]! + ta[i]! * sx[1]!;

@@ -169,19 +169,19 @@ describe("piecewiseCubicTransform: batch against the scalar toMap", () => {
 });
 
 describe("piecewiseCubicTransform: batch against toMap on random input with bad values", () => {
-  it("matches toMap point for point, NaN and infinities at every place in the loop's four-point steps", () => {
+  it("matches toMap point for point, NaN and infinities at every place in the loop's eight-point steps", () => {
     const rng = seededRng(53, 1);
     for (let trial = 0; trial < 12; trial++) {
       const p = randomPath(rng, 2 + 3 * trial);
       const f = transformOf(p);
-      // Longer than a chunk and not a multiple of four: the loop's tail and chunk ends are taken too.
+      // Longer than a chunk and not a multiple of eight: the loop's tail and chunk ends are taken too.
       const { S, t } = stripPoints(rng, p.knots, 9001 + trial);
       const bad = [NaN, Infinity, -Infinity];
-      // Each kind of bad value, in S and in t, at each of the four places of a step.
+      // Each kind of bad value, in S and in t, at each of the eight places of a step.
       for (let k = 0; k < 48; k++) {
-        const i = 4 * Math.floor(rng.uniform(0, S.length / 4 - 1)) + (k % 4);
-        if (Math.floor(k / 4) % 2) S[i] = bad[Math.floor(k / 8) % 3]!;
-        else t[i] = bad[Math.floor(k / 8) % 3]!;
+        const i = 8 * Math.floor(rng.uniform(0, S.length / 8 - 1)) + (k % 8);
+        if (Math.floor(k / 8) % 2) S[i] = bad[Math.floor(k / 16) % 3]!;
+        else t[i] = bad[Math.floor(k / 16) % 3]!;
       }
       const { X, Y } = batch(f, S, t);
       // Non-finite results (from NaN or infinite input) must be the very same value.

@@ -99,11 +99,12 @@ const BATCH_CHUNK = 4096;
  * module context and checked at each use.
  *
  * What was measured (December 2026, this 2-core AMD EPYC VM shared with other jobs at load
- * 3-14, so figures move by ±5% between runs; Node 20; the bench's arc (97 knots) and spline
+ * 2-14, so figures move by ±5% between runs; Node 20; the bench's arc (97 knots) and spline
  * (5 knots) paths; "x" is a time ratio against this loop as it was, 4 points a step):
- * - npm run bench, five alternating runs each: best rate arc 95-101 M points/s, spline 93-101 M
- *   before; 90-102 M and 90-105 M at 8 points a step (≈1.01-1.04 x on the best of each run;
- *   the first pair ran at load 11). Both rows stay near 0.21 x the affine loop, short of 0.25 x.
+ * - npm run bench, four alternating runs each at load 1.9-3.7: best rate arc 95-98 M points/s,
+ *   spline 98-99 M before; 99-101 M and 102-103 M at 8 points a step (1.03-1.04 x). Against the
+ *   affine loop (median of runs of the per-round paired ratio) arc 0.215 -> 0.217, spline 0.217
+ *   -> 0.225: short of the 0.25 x target.
  * - Per point about 150 machine instructions (--print-opt-code, between consecutive sqrts):
  *   14 memory accesses at 3-6 instructions each (bounds check, typed-array data pointer and
  *   length-tracking bit, spill reloads) are about half of them; the arithmetic is 35 flops.

@@ -11,7 +11,7 @@
  */
 import { GeneralGcpTransformer } from "@allmaps/transform";
 import { fitFlightpath, fitLing1978, type Control } from "../src/geometry";
-import { realistic130km, seededRng } from "../src/sim";
+import { realistic130km, seededRng, turnInWindOffLine } from "../src/sim";
 
 const N = 1_000_000;
 /** Timed rounds per throughput loop, after WARMUP untimed runs. */
@@ -81,6 +81,15 @@ for (const type of ["helmert", "thinPlateSpline"] as const) {
     }
   }, M);
 }
+
+// The crab models' slower per-point paths, each over the same points moved into its own S range.
+const over = (f: { range: readonly [number, number] }) => Float64Array.from(S, (v) => f.range[0] + ((v - s0) / (s1 - s0)) * (f.range[1] - f.range[0]));
+const windFit = fitFlightpath(turnInWindOffLine({ seed: 7, targets: 1 }).controls, { crabModel: "wind" });
+const Swind = over(windFit);
+loop(`flightpath toMapInto (${(windFit.diagnostics.details as { crabModel: string }).crabModel} crab, 90 deg turn)`, () => windFit.toMapInto(Swind, t, X, Y));
+const linearFit = fitFlightpath(realistic130km({ seed: 7, heading: 0.4, controlsOffLine: true, crabDeg: 1, crabEndDeg: 6, targets: 1 }).controls, { crabModel: "linear" });
+const Slinear = over(linearFit);
+loop(`flightpath toMapInto (${(linearFit.diagnostics.details as { crabModel: string }).crabModel} crab)`, () => linearFit.toMapInto(Slinear, t, X, Y));
 
 for (const l of loops) for (let w = 0; w < WARMUP; w++) l.fn();
 for (let r = 0; r < ROUNDS; r++) for (const l of loops) l.ms.push(time(l.fn));

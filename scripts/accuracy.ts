@@ -6,7 +6,7 @@
 import { writeFileSync } from "node:fs";
 import { MODELS, type Control, type FitFunction, type Transform } from "../src/geometry";
 import { circle, parabola, realistic130km, sCurve, straight, turnInWind, turnInWindOffLine, uTurn, wandering7, type Scenario } from "../src/sim";
-import { HEADINGS, ling1978Best, offLineFigures, onLineFigures, wanderingFigures } from "./targets";
+import { HEADINGS, errorSums, ling1978Best, offLineFigures, onLineFigures, wanderingFigures } from "./targets";
 
 interface Case {
   name: string;
@@ -48,14 +48,8 @@ interface Cell { rms: number; max: number; exactRms: number; exactMax: number; m
 
 /** RMS and max distance from the truth over points mapped by `map`. */
 function errorsOf(map: (S: number, t: number) => { X: number; Y: number }, pts: readonly { S: number; t: number }[], truth: Case["truth"]) {
-  let ss = 0, max = 0;
-  pts.forEach((p, i) => {
-    const q = map(p.S, p.t);
-    const e = Math.hypot(q.X - truth[i]!.X, q.Y - truth[i]!.Y);
-    ss += e * e;
-    max = Math.max(max, e);
-  });
-  return { rms: Math.sqrt(ss / pts.length), max };
+  const e = errorSums(map, pts, truth);
+  return { rms: Math.sqrt(e.ss / e.n), max: e.max };
 }
 
 function evaluate(fit: FitFunction, c: Case, options?: object): Cell {

@@ -211,6 +211,20 @@ test("the Synthetic Chukchi sample opens with its controls, floes and their erro
   await expect(rows(page, "targets")).toHaveCount(5);
 });
 
+test("the end controls' leave-one-out is marked an extrapolation, and the mark moves with the ends", async ({ page, watched }) => {
+  void watched;
+  await page.locator("#sample").selectOption("chukchi");
+  await settled(page);
+  const marked = () => page.locator("#controls-table td.unbend-loo-end").evaluateAll((cs) => cs.map((c) => c.closest("tr")!.dataset.id));
+  // The sample's first and last controls along track, C1 and C9 (S 7.5 and 113), one cell each on a map in km.
+  await expect.poll(marked).toEqual(["C1", "C9"]);
+  await expect(page.locator("#controls-table tr[data-id=C1] td.unbend-loo-end")).toHaveAttribute("title", /an end control: left out, the path is extrapolated/);
+  await expect(page.locator("#controls-table tr[data-id=C5] td[title]")).toHaveCount(0);
+  // Disable C1: C2 is the first control now.
+  await page.locator("#controls-table tr[data-id=C1] input[type=checkbox]").uncheck();
+  await expect.poll(marked).toEqual(["C2", "C9"]);
+});
+
 test("Enter on a focused button is the button's, even with a prediction waiting on the panes", async ({ page, watched }) => {
   void watched;
   await page.locator("#tool-pair").click();

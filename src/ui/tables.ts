@@ -84,6 +84,17 @@ interface ControlRow {
   renaming: boolean;
 }
 
+/** What an end control's leave-one-out cell says on hover. */
+const END_LOO = "an end control: left out, the path is extrapolated to it, so this overstates the error inside the strip";
+
+/** The enabled controls at the least and the greatest S: their leave-one-out is an extrapolation. */
+function endControls(project: Project, planar: ReadonlyMap<string, { S: number }>): Set<string> {
+  const on = project.controls.filter((c) => c.enabled && planar.has(c.id)).map((c) => ({ id: c.id, S: planar.get(c.id)!.S }));
+  if (on.length < 2) return new Set();
+  const lo = Math.min(...on.map((c) => c.S)), hi = Math.max(...on.map((c) => c.S));
+  return new Set(on.filter((c) => c.S === lo || c.S === hi).map((c) => c.id));
+}
+
 /**
  * The controls: strip pixels and S, t; map X, Y (and lon/lat on a geographic map); the fit's
  * residual and leave-one-out error in map units and, unless those are km, in km; an enable box. Clicking a row (or Enter
@@ -94,16 +105,23 @@ export class ControlsTable {
   private readonly body = el("tbody");
   private headRow: HTMLTableSectionElement;
   private geographic: boolean | undefined;
-  private readonly rows: KeyedRows<{ c: ControlPair; texts: readonly string[]; selected: boolean }, ControlRow>;
+  private readonly rows: KeyedRows<{ c: ControlPair; texts: readonly string[]; selected: boolean; looCells: readonly number[]; atEnd: boolean }, ControlRow>;
 
   constructor(private readonly handlers: ControlsTableHandlers) {
     this.headRow = el("thead");
     this.element = el("table", { id: "controls-table" },
-      el("caption", {}, "Controls (click a row to centre both panes on it; F2 renames)"), this.headRow, this.body);
-    this.rows = new KeyedRows(this.body, ({ c }) => c.id, ({ c, texts }) => this.makeRow(c.id, texts.length), (r, { c, texts, selected }) => {
+      el("caption", {}, "Controls (click a row to centre both panes on it; F2 renames; * an end control, whose leave-one-out extrapolates)"), this.headRow, this.body);
+    this.rows = new KeyedRows(this.body, ({ c }) => c.id, ({ c, texts }) => this.makeRow(c.id, texts.length), (r, { c, texts, selected, looCells, atEnd }) => {
       texts.forEach((text, j) => {
         if (!(j === 0 && r.renaming)) setText(r.cells[j]!, text);
       });
+      for (const j of looCells) {
+        const cell = r.cells[j]!;
+        if (cell.classList.contains("unbend-loo-end") !== atEnd) {
+          cell.classList.toggle("unbend-loo-end", atEnd);
+          cell.title = atEnd ? END_LOO : "";
+        }
+      }
       if (r.box.checked !== c.enabled) r.box.checked = c.enabled;
       r.row.setAttribute("aria-selected", String(selected));
     });
@@ -134,6 +152,7 @@ export class ControlsTable {
     if (this.header(geo, unit, kmColumn)) this.rows.clear();
     const quality = solution ? controlQuality(solution) : new Map();
     const planar = new Map(solution?.derived.controls.map((c) => [c.id, c]));
+    const ends = endControls(project, planar);
     this.rows.sync(project.controls.map((c) => {
       const q = quality.get(c.id), d = planar.get(c.id);
       const mapCells = geo
@@ -141,7 +160,8 @@ export class ControlsTable {
         : [coord(c.map[0]), coord(c.map[1])];
       const texts = [c.id, fixed(c.strip[0], 1), fixed(c.strip[1], 1), coord(d?.S), coord(d?.t), ...mapCells,
         fixed(q?.residual, 3), fixed(q?.leaveOneOut, 3), ...(kmColumn ? [fixed(q ? q.leaveOneOut * km : undefined, 2)] : [])];
-      return { c, texts, selected: selected.has(c.id) };
+      const loo = texts.length - (kmColumn ? 2 : 1);
+      return { c, texts, selected: selected.has(c.id), looCells: kmColumn ? [loo, loo + 1] : [loo], atEnd: ends.has(c.id) };
     }));
   }
 

@@ -6,7 +6,7 @@
 import { writeFileSync } from "node:fs";
 import { MODELS, type Control, type FitFunction, type Transform } from "../src/geometry";
 import { circle, parabola, realistic130km, sCurve, straight, turnInWind, turnInWindOffLine, uTurn, wandering7, type Scenario } from "../src/sim";
-import { HEADINGS, errorSums, ling1978Best, offLineFigures, onLineFigures, wanderingFigures } from "./targets";
+import { HEADINGS, errorSums, ling1978Best, offLineFigures, onLineFigures, perfectOf, wanderingFigures } from "./targets";
 
 interface Case {
   name: string;
@@ -26,7 +26,7 @@ const STEADY_CRAB_DEG = 0.5;
 
 const fromScenario = (name: string, sc: Scenario): Case => ({
   name, controls: sc.controls, targets: sc.targets, exactTargets: sc.exact.targets, truth: sc.truth,
-  perfect: (S, t) => sc.flight.toMap(Math.min(Math.max(S, sc.flight.sRange[0]), sc.flight.sRange[1]), t),
+  perfect: perfectOf(sc),
   truthOffsets: sc.meta.crabDeg.max - sc.meta.crabDeg.min < STEADY_CRAB_DEG
     ? { k: 1, crab: (((sc.meta.crabDeg.max + sc.meta.crabDeg.min) / 2) * Math.PI) / 180 }
     : undefined,

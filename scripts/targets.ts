@@ -50,7 +50,7 @@ export function errorSums(map: MapFn, pts: readonly { S: number; t: number }[], 
 const rmsOf = (sums: readonly { ss: number; n: number }[]) => Math.sqrt(sums.reduce((s, x) => s + x.ss, 0) / sums.reduce((s, x) => s + x.n, 0));
 const mapOf = (f: Transform): MapFn => (S, t) => f.toMap(S, t);
 /** The flight's own mapping fed the picks: the error of a perfect model (the targets' own picking noise). */
-const perfectOf = (sc: Scenario): MapFn => (S, t) => sc.flight.toMap(Math.min(Math.max(S, sc.flight.sRange[0]), sc.flight.sRange[1]), t);
+export const perfectOf = (sc: Scenario): MapFn => (S, t) => sc.flight.toMap(Math.min(Math.max(S, sc.flight.sRange[0]), sc.flight.sRange[1]), t);
 
 /** The 5 + 4 strip at every heading and seed, pooled (km). */
 export interface OffLineFigures {

@@ -1,16 +1,25 @@
+import type { Page } from "@playwright/test";
 import { expect, openLing, test } from "./fixtures";
 
 interface AppWindow { unbend: { history: { run(label: string, f: (p: unknown) => unknown): void } } }
 
 test.beforeEach(({ page }) => openLing(page));
 
+/**
+ * The tangency line and the residual scale say `inText` (a regular expression's source) after a
+ * length, the diagnostics never "map units", and the controls table's headings `heading`.
+ */
+async function expectUnitNamed(page: Page, inText: string, heading: string): Promise<void> {
+  await expect(page.locator("#tangency")).toContainText(new RegExp(`within [0-9.e+-]+ ${inText} \\(worst: [A-E]\\)`));
+  await expect(page.locator("#map-pane .unbend-residual-scale")).toContainText(new RegExp(`largest [0-9.e+-]+ ${inText}\\)`));
+  await expect(page.locator("#diagnostics")).not.toContainText("map units");
+  await expect(page.locator("#controls-table thead")).toContainText(`residual (${heading})`);
+  await expect(page.locator("#controls-table thead")).toContainText(`leave-one-out (${heading})`);
+}
+
 test("the diagnostics and the residual scale name the planar map's unit", async ({ page, watched }) => {
   void watched;
-  await expect(page.locator("#tangency")).toContainText(/within [0-9.e+-]+ units of 1\/4 inch \(worst: [A-E]\)/);
-  await expect(page.locator("#map-pane .unbend-residual-scale")).toContainText(/largest [0-9.e+-]+ units of 1\/4 inch\)/);
-  await expect(page.locator("#diagnostics")).not.toContainText("map units");
-  await expect(page.locator("#controls-table thead")).toContainText("residual (1/4 inch)");
-  await expect(page.locator("#controls-table thead")).toContainText("leave-one-out (1/4 inch)");
+  await expectUnitNamed(page, "units of 1\\/4 inch", "1/4 inch");
 });
 
 test("on a geographic map they say metres, the projected CRS's unit", async ({ page, watched }) => {
@@ -28,11 +37,7 @@ test("on a geographic map they say metres, the projected CRS's unit", async ({ p
     });
   });
   await expect(page.locator("#map-pane")).toHaveAttribute("aria-label", "map (lon/lat)");
-  await expect(page.locator("#tangency")).toContainText(/within [0-9.e+-]+ m \(worst: [A-E]\)/);
-  await expect(page.locator("#map-pane .unbend-residual-scale")).toContainText(/largest [0-9.e+-]+ m\)/);
-  await expect(page.locator("#diagnostics")).not.toContainText("map units");
-  await expect(page.locator("#controls-table thead")).toContainText("residual (m)");
-  await expect(page.locator("#controls-table thead")).toContainText("leave-one-out (m)");
+  await expectUnitNamed(page, "m", "m");
 });
 
 test("a new unit or km per unit redraws the map in place: the same pane and view, the scale bar and readout in the new terms", async ({ page, watched }) => {

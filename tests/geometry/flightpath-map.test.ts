@@ -1,5 +1,5 @@
 import { describe, expect, it } from "vitest";
-import { flightpathTransform, piecewiseCubicTransform, splineCoefficients } from "../../src/geometry/flightpath-map";
+import { flightpathTransform, piecewiseCubicTransform, splineCoefficients } from "../../src/geometry/flightpath/map";
 import type { Diagnostics, Transform } from "../../src/geometry/types";
 import { seededRng, type Rng } from "../../src/sim";
 

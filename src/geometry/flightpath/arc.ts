@@ -1,6 +1,6 @@
 import { type ArcFit, arcSetup, refineArcLength } from "./arc-refine";
-import { segmentIndex } from "./controls";
-import { splineAt, splineSecondDerivatives } from "./spline";
+import { segmentIndex } from "../controls";
+import { splineAt, splineSecondDerivatives } from "../spline";
 
 /**
  * Heading knots per interval between the knots of the spline path. The roughness penalty is the

@@ -1,6 +1,6 @@
-import { cholesky } from "./spd";
-import { roughnessMatrix, splineSecondDerivatives } from "./spline";
-import { segmentIndex } from "./controls";
+import { cholesky } from "../spd";
+import { roughnessMatrix, splineSecondDerivatives } from "../spline";
+import { segmentIndex } from "../controls";
 
 /**
  * The arc-length refinement of a flight path. The film is driven by ground speed, so S is

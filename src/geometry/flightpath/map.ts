@@ -1,7 +1,7 @@
-import { segmentIndex } from "./controls";
-import { BATCH_CHUNK, STRIDE, mapRun } from "./flightpath-map-run";
-import { splineAt, splineSecondDerivatives } from "./spline";
-import type { Diagnostics, MapPoint, StripPoint, Transform } from "./types";
+import { segmentIndex } from "../controls";
+import { BATCH_CHUNK, STRIDE, mapRun } from "./map-run";
+import { splineAt, splineSecondDerivatives } from "../spline";
+import type { Diagnostics, MapPoint, StripPoint, Transform } from "../types";
 
 /** Inverse search: samples per knot interval when bracketing the along-track root. */
 const INVERSE_SAMPLES_PER_INTERVAL = 8;

@@ -1,4 +1,4 @@
-import type { Solution, System } from "./flightpath-system";
+import type { Solution, System } from "./system";
 
 /** Leverage above which a control cannot be checked: the fit follows it whatever it says. */
 const MAX_LEVERAGE = 1 - 1e-6;

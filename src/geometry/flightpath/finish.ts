@@ -1,10 +1,10 @@
-import { arcFromSpline, arcLinear } from "./flightpath-arc";
-import { flightpathTransform, type LinearCrab, piecewiseCubicTransform } from "./flightpath-map";
-import type { FlightpathControlFit, FlightpathOptions, Mode } from "./flightpath";
-import { studentizedResiduals } from "./flightpath-outlier";
-import type { Solution, System } from "./flightpath-system";
-import type { prepareControls } from "./controls";
-import type { Control, Transform } from "./types";
+import { arcFromSpline, arcLinear } from "./arc";
+import { flightpathTransform, type LinearCrab, piecewiseCubicTransform } from "./map";
+import type { FlightpathControlFit, FlightpathOptions, Mode } from "./types";
+import { studentizedResiduals } from "./outlier";
+import type { Solution, System } from "./system";
+import type { prepareControls } from "../controls";
+import type { Control, Transform } from "../types";
 
 /** Leave-one-out refits only up to this many controls. */
 export const LOO_MAX_CONTROLS = 200;

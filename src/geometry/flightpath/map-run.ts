@@ -1,6 +1,6 @@
 /**
  * The hot loop of flightpath's toMapInto, on its own: the evaluation table's layout it reads, and
- * what was measured in making it fast (see mapRun). flightpath-map.ts builds the table and calls it.
+ * what was measured in making it fast (see mapRun). map.ts builds the table and calls it.
  */
 
 /** Numbers per slot in the evaluation table: slot start, slot end, x cubic, y cubic (mapRun writes it as 10). */

@@ -1,4 +1,4 @@
-import { cholesky, type SpdFactor } from "./spd";
+import { cholesky, type SpdFactor } from "../spd";
 
 /**
  * The linear step of the flightpath fit, for fixed path directions: penalised least squares for

@@ -1,0 +1,49 @@
+/** flightpath's options and per-control results, shared by the fit's steps. */
+import type { FitOptions } from "../types";
+
+/** flightpath's options. */
+export interface FlightpathOptions extends FitOptions {
+  /** Fix the crab angle (radians, track minus heading) instead of estimating it. */
+  readonly crab?: number;
+  /** Fix the smoothing weight instead of choosing it by cross-validation. */
+  readonly smoothing?: number;
+  /**
+   * The path model: "spline" (cubic splines in map X and Y), "arc" (the heading as a spline and
+   * S as distance flown), or "auto" (default): the arc unless its leave-one-out error is clearly
+   * larger (ARC_LOO_ADVANTAGE) or its k and crab stray from the spline's.
+   * Without leave-one-out refits, "auto" means "spline".
+   */
+  readonly path?: "auto" | "spline" | "arc";
+  /**
+   * The crab: "constant", "wind" (a steady wind, so the crab turns with the track), "linear" (a
+   * crab that changes steadily along track, linear in S, where controls off the line spread along
+   * it: LINEAR_CRAB_MIN_OFF_LINE, LINEAR_CRAB_MIN_SPREAD), or "auto" (default): a wind where the
+   * line controls turn by WIND_MIN_TURN and enough lie off the line; else linear where the controls
+   * constrain it and its leave-one-out error beats the constant crab's (LINEAR_CRAB_LOO_ADVANTAGE);
+   * else constant. Without leave-one-out refits, "auto" never takes the linear crab.
+   */
+  readonly crabModel?: "auto" | "constant" | "wind" | "linear";
+  /** Fix the arc path's heading roughness weight instead of choosing it by restricted likelihood. */
+  readonly arcSmoothing?: number;
+  /**
+   * Fix the arc path's heading knots per control interval (default ARC_KNOT_SUBDIVISION, or
+   * ARC_KNOT_SUBDIVISION_LINEAR_CRAB with a linear crab): the leave-one-out refits take the full fit's.
+   */
+  readonly arcKnotSubdivision?: number;
+  /** Skip the leave-one-out refits (used by the refits themselves). */
+  readonly skipLeaveOneOut?: boolean;
+}
+
+/** Per-control figures of a flightpath fit, in the caller's order. */
+export interface FlightpathControlFit {
+  readonly id: string;
+  readonly enabled: boolean;
+  /** Distance from the control's map position to where the fit puts it (map units). */
+  readonly residual: number;
+  /** The same with the control left out of the fit; NaN where it could not be refitted. */
+  readonly leaveOneOut: number;
+}
+
+/** How the beam offset is parameterised: which of k and the crab are free, and the crab's form. */
+export type Mode = "both" | "k" | "crab" | "fixed" | "wind" | "linear";
+

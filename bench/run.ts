@@ -21,7 +21,10 @@ const WARMUP = 3;
 const FIT_BUDGET_MS = 5000;
 const sc = realistic130km({ seed: 7, heading: 0.4, controlsOffLine: true, targets: 1 });
 const rng = seededRng(2026, 9);
-const S = new Float64Array(N), t = new Float64Array(N), X = new Float64Array(N), Y = new Float64Array(N);
+const S = new Float64Array(N),
+  t = new Float64Array(N),
+  X = new Float64Array(N),
+  Y = new Float64Array(N);
 const [s0, s1] = [Math.min(...sc.controls.map((c) => c.S)), Math.max(...sc.controls.map((c) => c.S))];
 for (let i = 0; i < N; i++) {
   S[i] = rng.uniform(s0, s1);
@@ -29,7 +32,8 @@ for (let i = 0; i < N; i++) {
 }
 
 const median = (xs: readonly number[]) => {
-  const s = [...xs].sort((p, q) => p - q), h = s.length >> 1;
+  const s = [...xs].sort((p, q) => p - q),
+    h = s.length >> 1;
   return s.length % 2 ? s[h]! : 0.5 * (s[h - 1]! + s[h]!);
 };
 const time = (fn: () => void) => {
@@ -43,8 +47,10 @@ const time = (fn: () => void) => {
  * runs while they fit the budget. A run too slow for any after the warm-up is its own figure.
  */
 function timeBoxed(fn: () => void, budgetMs: number, maxRuns: number): number[] {
-  const first = time(fn), ms: number[] = [];
-  for (let spent = first; ms.length < maxRuns && spent + (ms.at(-1) ?? first) <= budgetMs; spent += ms.at(-1)!) ms.push(time(fn));
+  const first = time(fn),
+    ms: number[] = [];
+  for (let spent = first; ms.length < maxRuns && spent + (ms.at(-1) ?? first) <= budgetMs; spent += ms.at(-1)!)
+    ms.push(time(fn));
   return ms.length > 0 ? ms : [first];
 }
 
@@ -55,7 +61,8 @@ const loop = (name: string, fn: () => void, count = N) => loops.push({ name, cou
 const A = [1.1, 0.02, -0.03, 0.98, 5, -7];
 loop("plain affine loop", () => {
   for (let i = 0; i < N; i++) {
-    const s = S[i]!, u = t[i]!;
+    const s = S[i]!,
+      u = t[i]!;
     X[i] = A[0]! * s + A[1]! * u + A[4]!;
     Y[i] = A[2]! * s + A[3]! * u + A[5]!;
   }
@@ -64,32 +71,54 @@ const fp = fitFlightpath(sc.controls);
 const fpPath = (fp.diagnostics.details as { path: string }).path;
 loop(`flightpath toMapInto (default: ${fpPath} path)`, () => fp.toMapInto(S, t, X, Y));
 const online = sc.controls.filter((c) => Math.abs(c.t) < 1);
-const ling = fitLing1978(online.map((c) => ({ ...c, X: c.X * Math.cos(0.4) + c.Y * Math.sin(0.4), Y: -c.X * Math.sin(0.4) + c.Y * Math.cos(0.4) })));
+const ling = fitLing1978(
+  online.map((c) => ({
+    ...c,
+    X: c.X * Math.cos(0.4) + c.Y * Math.sin(0.4),
+    Y: -c.X * Math.sin(0.4) + c.Y * Math.cos(0.4),
+  })),
+);
 loop("ling1978 toMapInto", () => ling.toMapInto(S, t, X, Y));
 
 const fpSpline = fitFlightpath(sc.controls, { path: "spline" });
 loop("flightpath toMapInto (spline path)", () => fpSpline.toMapInto(S, t, X, Y));
 
-const gcps = sc.controls.map((c) => ({ source: [c.S, c.t] as [number, number], destination: [c.X, c.Y] as [number, number] }));
+const gcps = sc.controls.map((c) => ({
+  source: [c.S, c.t] as [number, number],
+  destination: [c.X, c.Y] as [number, number],
+}));
 const M = N;
 for (const type of ["helmert", "thinPlateSpline"] as const) {
   const tr = new GeneralGcpTransformer(gcps, type);
-  loop(`@allmaps/transform ${type} (per point)`, () => {
-    for (let i = 0; i < M; i++) {
-      const p = tr.transformForward([S[i]!, t[i]!]);
-      X[i] = p[0];
-    }
-  }, M);
+  loop(
+    `@allmaps/transform ${type} (per point)`,
+    () => {
+      for (let i = 0; i < M; i++) {
+        const p = tr.transformForward([S[i]!, t[i]!]);
+        X[i] = p[0];
+      }
+    },
+    M,
+  );
 }
 
 // The crab models' slower per-point paths, each over the same points moved into its own S range.
-const over = (f: { range: readonly [number, number] }) => Float64Array.from(S, (v) => f.range[0] + ((v - s0) / (s1 - s0)) * (f.range[1] - f.range[0]));
+const over = (f: { range: readonly [number, number] }) =>
+  Float64Array.from(S, (v) => f.range[0] + ((v - s0) / (s1 - s0)) * (f.range[1] - f.range[0]));
 const windFit = fitFlightpath(turnInWindOffLine({ seed: 7, targets: 1 }).controls, { crabModel: "wind" });
 const Swind = over(windFit);
-loop(`flightpath toMapInto (${(windFit.diagnostics.details as { crabModel: string }).crabModel} crab, 90 deg turn)`, () => windFit.toMapInto(Swind, t, X, Y));
-const linearFit = fitFlightpath(realistic130km({ seed: 7, heading: 0.4, controlsOffLine: true, crabDeg: 1, crabEndDeg: 6, targets: 1 }).controls, { crabModel: "linear" });
+loop(
+  `flightpath toMapInto (${(windFit.diagnostics.details as { crabModel: string }).crabModel} crab, 90 deg turn)`,
+  () => windFit.toMapInto(Swind, t, X, Y),
+);
+const linearFit = fitFlightpath(
+  realistic130km({ seed: 7, heading: 0.4, controlsOffLine: true, crabDeg: 1, crabEndDeg: 6, targets: 1 }).controls,
+  { crabModel: "linear" },
+);
 const Slinear = over(linearFit);
-loop(`flightpath toMapInto (${(linearFit.diagnostics.details as { crabModel: string }).crabModel} crab)`, () => linearFit.toMapInto(Slinear, t, X, Y));
+loop(`flightpath toMapInto (${(linearFit.diagnostics.details as { crabModel: string }).crabModel} crab)`, () =>
+  linearFit.toMapInto(Slinear, t, X, Y),
+);
 
 for (const l of loops) for (let w = 0; w < WARMUP; w++) l.fn();
 for (let r = 0; r < ROUNDS; r++) for (const l of loops) l.ms.push(time(l.fn));
@@ -98,8 +127,9 @@ const fits: [number, number, number][] = [];
 for (const n of [10, 100, 1000]) {
   const span = 10 * n;
   const controls: Control[] = Array.from({ length: n }, (_, i) => {
-    const Sv = (span * (i + 0.5)) / n, tv = i % 3 === 0 ? 0 : i % 3 === 1 ? 15 : -15;
-    return { id: `C${i}`, S: Sv, t: tv, X: Sv + 0.001 * Sv * Sv / span - 0.05 * tv, Y: tv + 0.02 * Sv };
+    const Sv = (span * (i + 0.5)) / n,
+      tv = i % 3 === 0 ? 0 : i % 3 === 1 ? 15 : -15;
+    return { id: `C${i}`, S: Sv, t: tv, X: Sv + (0.001 * Sv * Sv) / span - 0.05 * tv, Y: tv + 0.02 * Sv };
   });
   const ms = timeBoxed(() => fitFlightpath(controls, { skipLeaveOneOut: n > 100 }), FIT_BUDGET_MS, ROUNDS);
   fits.push([n, median(ms), Math.min(...ms)]);
@@ -107,14 +137,20 @@ for (const n of [10, 100, 1000]) {
 
 const rates = loops.map((l) => ({ name: l.name, med: median(l.ms), best: Math.min(...l.ms), count: l.count }));
 const perS = (count: number, ms: number) => count / (ms / 1000);
-const [affine, flight, , , helmert, tps] = rates.map((r) => ({ med: perS(r.count, r.med), best: perS(r.count, r.best) }));
+const [affine, flight, , , helmert, tps] = rates.map((r) => ({
+  med: perS(r.count, r.med),
+  best: perS(r.count, r.best),
+}));
 console.log(`${ROUNDS} rounds after ${WARMUP} warm-up runs; median (best)\n`);
 console.log("| what | ms | points/s | vs affine loop | paired |\n| --- | --- | --- | --- | --- |");
 rates.forEach((r, k) => {
-  const med = perS(r.count, r.med), best = perS(r.count, r.best);
+  const med = perS(r.count, r.med),
+    best = perS(r.count, r.best);
   // Each round's rate over that round's affine rate.
   const paired = median(loops[k]!.ms.map((ms, round) => perS(r.count, ms) / perS(N, loops[0]!.ms[round]!)));
-  console.log(`| ${r.name} | ${r.med.toFixed(1)} (${r.best.toFixed(1)}) | ${(med / 1e6).toFixed(2)} M (${(best / 1e6).toFixed(2)} M) | ${(med / affine!.med).toFixed(3)} (${(best / affine!.best).toFixed(3)}) | ${paired.toFixed(3)} |`);
+  console.log(
+    `| ${r.name} | ${r.med.toFixed(1)} (${r.best.toFixed(1)}) | ${(med / 1e6).toFixed(2)} M (${(best / 1e6).toFixed(2)} M) | ${(med / affine!.med).toFixed(3)} (${(best / affine!.best).toFixed(3)}) | ${paired.toFixed(3)} |`,
+  );
 });
 const ratio = (p: number, q: number) => (p / q).toFixed(1);
 console.log(
@@ -122,4 +158,5 @@ console.log(
     ` / allmaps TPS: ${ratio(flight!.med, tps!.med)} x (${ratio(flight!.best, tps!.best)} x)`,
 );
 console.log("\n| controls | fit (ms) |\n| --- | --- |");
-for (const [n, med, best] of fits) console.log(`| ${n} | ${med.toFixed(1)} (${best.toFixed(1)})${n > 100 ? " (no leave-one-out)" : ""} |`);
+for (const [n, med, best] of fits)
+  console.log(`| ${n} | ${med.toFixed(1)} (${best.toFixed(1)})${n > 100 ? " (no leave-one-out)" : ""} |`);

@@ -11,12 +11,15 @@ const paper = readFileSync(new URL("../public/samples/ling1978-table1.csv", impo
 
 /** The targets table as text, one array of cells per row. */
 const targetRows = (page: Page) =>
-  page.locator("#targets-table tbody tr").evaluateAll((rows) => rows.map((r) => Array.from(r.querySelectorAll("td"), (td) => td.textContent ?? "")));
+  page
+    .locator("#targets-table tbody tr")
+    .evaluateAll((rows) => rows.map((r) => Array.from(r.querySelectorAll("td"), (td) => td.textContent ?? "")));
 
 /** Drag an element by (dx, dy) screen pixels with the mouse, in small steps. */
 async function drag(page: Page, selector: ReturnType<Page["locator"]>, dx: number, dy: number): Promise<void> {
   const box = (await selector.boundingBox())!;
-  const x = box.x + box.width / 2, y = box.y + box.height / 2;
+  const x = box.x + box.width / 2,
+    y = box.y + box.height / 2;
   await page.mouse.move(x, y);
   await page.mouse.down();
   await page.mouse.move(x + dx / 2, y + dy / 2, { steps: 5 });
@@ -57,7 +60,10 @@ test("ling1978 puts the targets where the paper's column (6) does", async ({ pag
 });
 
 for (const pane of ["map", "strip"]) {
-  test(`dragging a control on the ${pane} refits, and Ctrl+Z / Ctrl+Shift+Z undo and redo it exactly`, async ({ page, watched }) => {
+  test(`dragging a control on the ${pane} refits, and Ctrl+Z / Ctrl+Shift+Z undo and redo it exactly`, async ({
+    page,
+    watched,
+  }) => {
     void watched;
     const before = await targetRows(page);
     const controlsBefore = await page.locator("#controls-table tbody").textContent();
@@ -136,7 +142,10 @@ test("a drag refits live before the drop, and only the drop goes on the undo sta
   await expect(page.locator("#undo")).toBeDisabled();
 });
 
-test("a drag that ling1978 refuses shows its message and keeps the last good fit; undo recovers", async ({ page, watched }) => {
+test("a drag that ling1978 refuses shows its message and keeps the last good fit; undo recovers", async ({
+  page,
+  watched,
+}) => {
   void watched;
   await page.locator("#model").selectOption("ling1978");
   await expect(page.locator("#fit-status")).toContainText("ling1978");
@@ -162,22 +171,37 @@ test("disabling a control refits without it, as an undoable command", async ({ p
   await expect(page.getByLabel("use control C in the fit")).toBeChecked();
 });
 
-test("dragging a control with 10,000 targets refits, reprojects and redraws every frame (timings logged, not asserted)", async ({ page, watched }) => {
+test("dragging a control with 10,000 targets refits, reprojects and redraws every frame (timings logged, not asserted)", async ({
+  page,
+  watched,
+}) => {
   void watched;
   await page.evaluate(() => {
-    interface Target { id: string; strip: [number, number] }
-    interface Project { targets: readonly Target[] }
-    const app = (window as unknown as { unbend: { history: { run(label: string, f: (p: Project) => Project): void } } }).unbend;
+    interface Target {
+      id: string;
+      strip: [number, number];
+    }
+    interface Project {
+      targets: readonly Target[];
+    }
+    const app = (window as unknown as { unbend: { history: { run(label: string, f: (p: Project) => Project): void } } })
+      .unbend;
     let seed = 12345;
-    const rand = () => ((seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648);
-    const targets = Array.from({ length: 10_000 }, (_, i) => ({ id: `p${i}`, strip: [60 * rand(), 8 - 16 * rand()] as [number, number] }));
+    const rand = () => (seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648;
+    const targets = Array.from({ length: 10_000 }, (_, i) => ({
+      id: `p${i}`,
+      strip: [60 * rand(), 8 - 16 * rand()] as [number, number],
+    }));
     app.history.run("10,000 targets", (p) => ({ ...p, targets }));
   });
   await expect(page.locator("#targets-table caption")).toContainText("the first 100 of 10000");
   const before = await targetRows(page);
-  const start = await page.evaluate(() => (window as unknown as { unbend: { drawTimes: number[] } }).unbend.drawTimes.length);
+  const start = await page.evaluate(
+    () => (window as unknown as { unbend: { drawTimes: number[] } }).unbend.drawTimes.length,
+  );
   const box = (await page.getByRole("button", { name: "control C on the map" }).boundingBox())!;
-  const x = box.x + box.width / 2, y = box.y + box.height / 2;
+  const x = box.x + box.width / 2,
+    y = box.y + box.height / 2;
   await page.mouse.move(x, y);
   await page.mouse.down();
   for (let i = 1; i <= 60; i++) {
@@ -191,7 +215,9 @@ test("dragging a control with 10,000 targets refits, reprojects and redraws ever
   const drag = times.slice(start + WARM_UP).sort((a, b) => a - b);
   expect(drag.length).toBeGreaterThanOrEqual(40);
   const p95 = drag[Math.floor(0.95 * (drag.length - 1))]!;
-  console.log(`10,000 targets: ${drag.length} redraws, median ${drag[drag.length >> 1]!.toFixed(1)} ms, p95 ${p95.toFixed(1)} ms`);
+  console.log(
+    `10,000 targets: ${drag.length} redraws, median ${drag[drag.length >> 1]!.toFixed(1)} ms, p95 ${p95.toFixed(1)} ms`,
+  );
   // Speed is a measurement, not a pass mark (a loaded CI machine is no benchmark): the numbers
   // logged above are what the README and the notes report. What must hold: the targets moved.
   await expect.poll(() => targetRows(page)).not.toEqual(before);
@@ -217,7 +243,10 @@ test("arrow keys on a focused control marker move it, one undoable step per pres
   expect(await targetRows(page)).toEqual(targetsBefore);
 });
 
-test("edits are autosaved: a reload reopens them, Reset to sample (undoable) puts the sample back", async ({ page, watched }) => {
+test("edits are autosaved: a reload reopens them, Reset to sample (undoable) puts the sample back", async ({
+  page,
+  watched,
+}) => {
   void watched;
   const sample = await targetRows(page);
   await page.locator("#model").selectOption("ling1978");
@@ -245,14 +274,19 @@ test("edits are autosaved: a reload reopens them, Reset to sample (undoable) put
 
 test("a corrupt autosave is reported and the sample opens", async ({ page, watched }) => {
   void watched;
-  await page.evaluate(() => localStorage.setItem("unbend:project:Ling 1978, Alaska", '{"version":1,"project":{"model":"flightpath"}}'));
+  await page.evaluate(() =>
+    localStorage.setItem("unbend:project:Ling 1978, Alaska", '{"version":1,"project":{"model":"flightpath"}}'),
+  );
   await page.reload();
   await expect(page.locator("#notice")).toContainText("could not be used");
   await expect(page.locator("#targets-table tbody tr")).toHaveCount(5);
   await expect(page.locator("#model")).toHaveValue("flightpath");
 });
 
-test("the enable box keeps the keyboard focus across the refit, and Space toggles it back", async ({ page, watched }) => {
+test("the enable box keeps the keyboard focus across the refit, and Space toggles it back", async ({
+  page,
+  watched,
+}) => {
   void watched;
   const box = page.getByLabel("use control B in the fit");
   await box.focus();
@@ -288,7 +322,10 @@ test("the comparison panel lines up every model on the controls, as the paper's 
 test("hovering shows the pointer's coordinates in each pane's own frame", async ({ page, watched }) => {
   void watched;
   // Over control C: on the strip S 30.6, t 0; on the map X 41.7, Y 0.4 (Table 1), to a few pixels.
-  const cases = [["strip", "control C on the strip", /S (-?\d+\.\d{3}), t (-?\d+\.\d{3})$/, 30.6, 0], ["map", "control C on the map", /^X (-?\d+\.\d{3}), Y (-?\d+\.\d{3})/, 41.7, 0.4]] as const;
+  const cases = [
+    ["strip", "control C on the strip", /S (-?\d+\.\d{3}), t (-?\d+\.\d{3})$/, 30.6, 0],
+    ["map", "control C on the map", /^X (-?\d+\.\d{3}), Y (-?\d+\.\d{3})/, 41.7, 0.4],
+  ] as const;
   for (const [pane, name, pattern, x, y] of cases) {
     const box = (await page.getByRole("button", { name }).boundingBox())!;
     await page.mouse.move(box.x + box.width / 2 + 12, box.y + box.height / 2 + 12);

@@ -14,18 +14,30 @@ const state = (page: Page) =>
   });
 
 const setView = (page: Page, pane: "strip" | "map", lat: number, lng: number, zoom: number) =>
-  page.evaluate(({ pane, lat, lng, zoom }) => {
-    const app = (window as unknown as AppHandle).unbend;
-    (pane === "strip" ? app.strip.map : app.mapPane.map).setView([lat, lng], zoom, { animate: false });
-  }, { pane, lat, lng, zoom });
+  page.evaluate(
+    ({ pane, lat, lng, zoom }) => {
+      const app = (window as unknown as AppHandle).unbend;
+      (pane === "strip" ? app.strip.map : app.mapPane.map).setView([lat, lng], zoom, { animate: false });
+    },
+    { pane, lat, lng, zoom },
+  );
 
-test("an afternoon's work survives a reload: the points, the strip image, both views, the tool, the selection, the layers, the model", async ({ page, watched }) => {
+test("an afternoon's work survives a reload: the points, the strip image, both views, the tool, the selection, the layers, the model", async ({
+  page,
+  watched,
+}) => {
   void watched;
   await page.goto("/");
   await expect(page.locator("#targets-table tbody tr")).toHaveCount(5);
   await settled(page);
   // Work: a strip image, a model, a control moved by the keyboard, a target added, one deleted.
-  await page.locator("#open-strip-image").setInputFiles({ name: "film.png", mimeType: "image/png", buffer: png(120, 40, (c) => (c < 60 ? [30, 30, 30] : [230, 230, 230])) });
+  await page
+    .locator("#open-strip-image")
+    .setInputFiles({
+      name: "film.png",
+      mimeType: "image/png",
+      buffer: png(120, 40, (c) => (c < 60 ? [30, 30, 30] : [230, 230, 230])),
+    });
   await expect(page.locator("#tool-status")).toContainText("Opened film.png");
   await page.locator("#model").selectOption("ling1978");
   await page.locator('#controls-table tbody tr[data-id="B"]').click();
@@ -36,7 +48,7 @@ test("an afternoon's work survives a reload: the points, the strip image, both v
   await page.mouse.click(box.x + box.width * 0.4, box.y + box.height * 0.45);
   await expect(page.locator("#targets-table tbody tr")).toHaveCount(6);
   await page.keyboard.press("v");
-  await page.locator('#targets-table tbody tr').first().click();
+  await page.locator("#targets-table tbody tr").first().click();
   await page.keyboard.press("Delete");
   await expect(page.locator("#targets-table tbody tr")).toHaveCount(5);
   // The session: the views, two layers switched, a selection, the pair tool.
@@ -73,7 +85,10 @@ test("an afternoon's work survives a reload: the points, the strip image, both v
   await expect(page.locator("#undo")).toBeDisabled();
 });
 
-test("a session saved for another kind of map keeps the map's own view, and unknown tools and ids are ignored", async ({ page, watched }) => {
+test("a session saved for another kind of map keeps the map's own view, and unknown tools and ids are ignored", async ({
+  page,
+  watched,
+}) => {
   void watched;
   await page.goto("/");
   await expect(page.locator("#targets-table tbody tr")).toHaveCount(5);
@@ -81,15 +96,26 @@ test("a session saved for another kind of map keeps the map's own view, and unkn
   // An edit, so there is a project to reopen, then a session that does not fit it.
   await page.locator("#model").selectOption("ling1978");
   await kept(page);
-  await page.evaluate(() => new Promise<void>((resolve, reject) => {
-    const req = indexedDB.open("unbend");
-    req.onsuccess = () => {
-      const tx = req.result.transaction("sessions", "readwrite");
-      tx.objectStore("sessions").put({ map: { centre: [70, -150], zoom: 5, kind: "geographic" }, tool: "lasso", selected: ["nope", "A"], layers: { nonsense: true } }, "unbend:project:Ling 1978, Alaska");
-      tx.oncomplete = () => resolve();
-      tx.onerror = () => reject(tx.error);
-    };
-  }));
+  await page.evaluate(
+    () =>
+      new Promise<void>((resolve, reject) => {
+        const req = indexedDB.open("unbend");
+        req.onsuccess = () => {
+          const tx = req.result.transaction("sessions", "readwrite");
+          tx.objectStore("sessions").put(
+            {
+              map: { centre: [70, -150], zoom: 5, kind: "geographic" },
+              tool: "lasso",
+              selected: ["nope", "A"],
+              layers: { nonsense: true },
+            },
+            "unbend:project:Ling 1978, Alaska",
+          );
+          tx.oncomplete = () => resolve();
+          tx.onerror = () => reject(tx.error);
+        };
+      }),
+  );
   await page.reload();
   await page.waitForFunction(() => "unbend" in window);
   await expect(page.locator("#model")).toHaveValue("ling1978");
@@ -99,17 +125,23 @@ test("a session saved for another kind of map keeps the map's own view, and unkn
   await expect(page.locator('#controls-table tbody tr[aria-selected="true"]')).toHaveCount(1);
 });
 
-test("undo walks back through a mixed sequence of edits (imports and deletions among them), redo forward again", async ({ page, watched }) => {
+test("undo walks back through a mixed sequence of edits (imports and deletions among them), redo forward again", async ({
+  page,
+  watched,
+}) => {
   void watched;
   await page.goto("/");
   await expect(page.locator("#targets-table tbody tr")).toHaveCount(5);
   const states = [(await state(page)).project];
   const step = async (label: string, act: () => Promise<unknown>) => {
     await act();
-    await expect.poll(async () => JSON.stringify((await state(page)).project), { message: label }).not.toBe(JSON.stringify(states.at(-1)));
+    await expect
+      .poll(async () => JSON.stringify((await state(page)).project), { message: label })
+      .not.toBe(JSON.stringify(states.at(-1)));
     states.push((await state(page)).project);
   };
-  const input = (id: string, name: string, text: string) => page.locator(id).setInputFiles({ name, mimeType: "text/plain", buffer: Buffer.from(text) });
+  const input = (id: string, name: string, text: string) =>
+    page.locator(id).setInputFiles({ name, mimeType: "text/plain", buffer: Buffer.from(text) });
   await step("model", () => page.locator("#model").selectOption("ling1978"));
   await step("import controls", async () => {
     await page.locator("#data-menu summary").click();
@@ -140,7 +172,10 @@ test("undo walks back through a mixed sequence of edits (imports and deletions a
   await expect(page.locator("#redo")).toBeDisabled();
 });
 
-test("a browser without IndexedDB: the notice says images are not kept, and the project is still kept in localStorage", async ({ page, watched }) => {
+test("a browser without IndexedDB: the notice says images are not kept, and the project is still kept in localStorage", async ({
+  page,
+  watched,
+}) => {
   void watched;
   await page.addInitScript(() => {
     IDBFactory.prototype.open = () => {
@@ -148,7 +183,9 @@ test("a browser without IndexedDB: the notice says images are not kept, and the 
     };
   });
   await page.goto("/");
-  await expect(page.locator("#notice")).toContainText("This browser's IndexedDB cannot be used (The operation is insecure.)");
+  await expect(page.locator("#notice")).toContainText(
+    "This browser's IndexedDB cannot be used (The operation is insecure.)",
+  );
   await expect(page.locator("#notice")).toContainText("opened images are not kept across a reload");
   await page.locator("#model").selectOption("ling1978");
   await expect(page.locator("#autosave-status")).toBeHidden();
@@ -157,7 +194,10 @@ test("a browser without IndexedDB: the notice says images are not kept, and the 
   await expect(page.locator("#model")).toHaveValue("ling1978");
 });
 
-test("a project file with its images embedded carries the strip image; opened elsewhere, the image is shown and kept there", async ({ page, watched }) => {
+test("a project file with its images embedded carries the strip image; opened elsewhere, the image is shown and kept there", async ({
+  page,
+  watched,
+}) => {
   void watched;
   await page.goto("/");
   await expect(page.locator("#targets-table tbody tr")).toHaveCount(5);
@@ -179,11 +219,17 @@ test("a project file with its images embedded carries the strip image; opened el
   await there.goto(page.url());
   await expect(there.locator("#targets-table tbody tr")).toHaveCount(5);
   await there.locator("#data-menu summary").click();
-  await there.locator("#import-project").setInputFiles({ name: "moved.unbend.json", mimeType: "application/json", buffer: Buffer.from(text) });
+  await there
+    .locator("#import-project")
+    .setInputFiles({ name: "moved.unbend.json", mimeType: "application/json", buffer: Buffer.from(text) });
   await expect(there.locator("#tool-status")).toContainText("Opened moved.unbend.json");
   await expect(there.locator("#strip-pane .unbend-image-layer canvas").first()).toBeAttached();
   // Moved into that browser's storage: the project holds a key, and a reload there draws it again.
-  const key = await there.evaluate(() => (window as unknown as { unbend: { history: { current: { strip: { image: { key?: string; src?: string } } } } } }).unbend.history.current.strip.image);
+  const key = await there.evaluate(
+    () =>
+      (window as unknown as { unbend: { history: { current: { strip: { image: { key?: string; src?: string } } } } } })
+        .unbend.history.current.strip.image,
+  );
   expect(key.key).toMatch(/^img-/);
   expect(key.src).toBeUndefined();
   await kept(there);
@@ -194,14 +240,21 @@ test("a project file with its images embedded carries the strip image; opened el
   await other.close();
 });
 
-test("a second tab's opening does not forget an image the first tab can still undo back to", async ({ page, watched }) => {
+test("a second tab's opening does not forget an image the first tab can still undo back to", async ({
+  page,
+  watched,
+}) => {
   void watched;
   await page.goto("/");
   await expect(page.locator("#targets-table tbody tr")).toHaveCount(5);
-  await page.locator("#open-strip-image").setInputFiles({ name: "first.png", mimeType: "image/png", buffer: png(60, 20, () => [250, 120, 0]) });
+  await page
+    .locator("#open-strip-image")
+    .setInputFiles({ name: "first.png", mimeType: "image/png", buffer: png(60, 20, () => [250, 120, 0]) });
   await expect(page.locator("#tool-status")).toContainText("Opened first.png");
   await kept(page);
-  await page.locator("#open-strip-image").setInputFiles({ name: "second.png", mimeType: "image/png", buffer: png(60, 20, () => [0, 120, 250]) });
+  await page
+    .locator("#open-strip-image")
+    .setInputFiles({ name: "second.png", mimeType: "image/png", buffer: png(60, 20, () => [0, 120, 250]) });
   await expect(page.locator("#tool-status")).toContainText("Opened second.png");
   await kept(page);
   // Another tab of the same project opens (its opening cleans up the images the project no longer names).
@@ -212,27 +265,42 @@ test("a second tab's opening does not forget an image the first tab can still un
   await tab.close();
   // The first tab undoes back to its first image, then reloads: that image is still kept.
   await page.locator("#undo").click();
-  await expect.poll(() => page.evaluate(() => (window as unknown as { unbend: { history: { current: { strip: { image?: { name: string } } } } } }).unbend.history.current.strip.image?.name)).toBe("first.png");
+  await expect
+    .poll(() =>
+      page.evaluate(
+        () =>
+          (window as unknown as { unbend: { history: { current: { strip: { image?: { name: string } } } } } }).unbend
+            .history.current.strip.image?.name,
+      ),
+    )
+    .toBe("first.png");
   await kept(page);
   await page.reload();
   await page.waitForFunction(() => "unbend" in window);
   await expect(page.locator("#strip-pane .unbend-image-layer canvas").first()).toBeAttached();
   await expect(page.locator("#strip-pane .unbend-image-status")).toBeHidden();
   // Alone now, the opening does forget the image no longer named (second.png).
-  const images = () => page.evaluate(() => new Promise<number>((resolve) => {
-    const req = indexedDB.open("unbend");
-    req.onsuccess = () => {
-      const keys = req.result.transaction("images").objectStore("images").getAllKeys();
-      keys.onsuccess = () => {
-        resolve(keys.result.length);
-        req.result.close();
-      };
-    };
-  }));
+  const images = () =>
+    page.evaluate(
+      () =>
+        new Promise<number>((resolve) => {
+          const req = indexedDB.open("unbend");
+          req.onsuccess = () => {
+            const keys = req.result.transaction("images").objectStore("images").getAllKeys();
+            keys.onsuccess = () => {
+              resolve(keys.result.length);
+              req.result.close();
+            };
+          };
+        }),
+    );
   await expect.poll(images).toBe(1);
 });
 
-test("a tab left open does not overwrite what another tab saved since: it says so and offers the project file", async ({ page, watched }) => {
+test("a tab left open does not overwrite what another tab saved since: it says so and offers the project file", async ({
+  page,
+  watched,
+}) => {
   void watched;
   await page.goto("/");
   await expect(page.locator("#targets-table tbody tr")).toHaveCount(5);

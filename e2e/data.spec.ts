@@ -11,10 +11,18 @@ const XSS_SCRIPT = "<script>window.__xss=1</script>";
 
 /** The targets table as text, one array of cells per row. */
 const targetRows = (page: Page) =>
-  page.locator("#targets-table tbody tr").evaluateAll((rows) => rows.map((r) => Array.from(r.querySelectorAll("td"), (td) => td.textContent ?? "")));
+  page
+    .locator("#targets-table tbody tr")
+    .evaluateAll((rows) => rows.map((r) => Array.from(r.querySelectorAll("td"), (td) => td.textContent ?? "")));
 
 /** The project in the page, as plain data. */
-const current = (page: Page) => page.evaluate(() => JSON.parse(JSON.stringify((window as unknown as { unbend: { history: { current: unknown } } }).unbend.history.current)) as Project);
+const current = (page: Page) =>
+  page.evaluate(
+    () =>
+      JSON.parse(
+        JSON.stringify((window as unknown as { unbend: { history: { current: unknown } } }).unbend.history.current),
+      ) as Project,
+  );
 
 async function openData(page: Page): Promise<void> {
   const menu = page.locator("#data-menu");
@@ -29,7 +37,13 @@ async function exported(page: Page, button: string): Promise<{ name: string; tex
 }
 
 /** Give a file to one of the Data menu's file inputs. */
-async function importFile(page: Page, input: string, name: string, text: string, mimeType = "text/plain"): Promise<void> {
+async function importFile(
+  page: Page,
+  input: string,
+  name: string,
+  text: string,
+  mimeType = "text/plain",
+): Promise<void> {
   await openData(page);
   await page.locator(input).setInputFiles({ name, mimeType, buffer: Buffer.from(text, "utf8") });
 }
@@ -38,14 +52,33 @@ const status = (page: Page) => page.locator("#tool-status");
 
 test.beforeEach(({ page }) => openLing(page));
 
-test("targets CSV: the table's numbers to the shown precision, and the error estimate column", async ({ page, watched }) => {
+test("targets CSV: the table's numbers to the shown precision, and the error estimate column", async ({
+  page,
+  watched,
+}) => {
   void watched;
   const { name, text } = await exported(page, "#export-csv");
   expect(name).toMatch(/^[A-Za-z0-9._-]+-targets\.csv$/);
   const csv = parseCsv(text, name);
   const col = (n: string) => csv.header.indexOf(n);
   // The Ling sample's test points have their measured (true) positions: the last two columns.
-  expect(csv.header).toEqual(["id", "label", "strip", "time", "col", "row", "S", "t", "X", "Y", "model", "extrapolated", "error_km", "true_X", "true_Y"]);
+  expect(csv.header).toEqual([
+    "id",
+    "label",
+    "strip",
+    "time",
+    "col",
+    "row",
+    "S",
+    "t",
+    "X",
+    "Y",
+    "model",
+    "extrapolated",
+    "error_km",
+    "true_X",
+    "true_Y",
+  ]);
   const rows = await targetRows(page);
   expect(csv.rows).toHaveLength(rows.length);
   csv.rows.forEach((r, i) => {
@@ -79,8 +112,9 @@ test("controls as .points and the project file read back to the page's controls"
   const lines = points.text.trimEnd().split("\n");
   expect(lines[0]).toBe("mapX,mapY,sourceX,sourceY,enable,dX,dY,residual");
   expect(lines).toHaveLength(1 + p.controls.length);
-  expect(readPoints(points.text, points.name).points.map((q) => [q.mapX, q.mapY, q.col, q.row]))
-    .toEqual(p.controls.map((c) => [c.map[0], c.map[1], c.strip[0], c.strip[1]]));
+  expect(readPoints(points.text, points.name).points.map((q) => [q.mapX, q.mapY, q.col, q.row])).toEqual(
+    p.controls.map((c) => [c.map[0], c.map[1], c.strip[0], c.strip[1]]),
+  );
   const file = await exported(page, "#export-project");
   expect(file.name).toMatch(/^[A-Za-z0-9._-]+\.unbend\.json$/);
   const back = readProject(file.text);
@@ -91,7 +125,15 @@ test("controls as .points and the project file read back to the page's controls"
 test("a bad project file changes nothing and says file, line and path", async ({ page, watched }) => {
   void watched;
   const before = await current(page);
-  const bad = JSON.stringify({ format: "unbend-project", version: 1, project: { ...before, map: { kind: "planar", kmPerUnit: "lots", units: "u" } } }, null, 1);
+  const bad = JSON.stringify(
+    {
+      format: "unbend-project",
+      version: 1,
+      project: { ...before, map: { kind: "planar", kmPerUnit: "lots", units: "u" } },
+    },
+    null,
+    1,
+  );
   await importFile(page, "#import-project", "bad.unbend.json", bad, "application/json");
   await expect(status(page)).toContainText("bad.unbend.json:");
   await expect(status(page)).toContainText("project.map.kmPerUnit");
@@ -102,11 +144,20 @@ test("a bad project file changes nothing and says file, line and path", async ({
   await expect(page.locator("#undo")).toBeDisabled();
 });
 
-test("a good project file replaces the project in one step; Ctrl+Z puts the old one back", async ({ page, watched }) => {
+test("a good project file replaces the project in one step; Ctrl+Z puts the old one back", async ({
+  page,
+  watched,
+}) => {
   void watched;
   const before = await current(page);
   const next = { ...before, name: "other", controls: before.controls.slice(0, 4), model: "ling1978" };
-  await importFile(page, "#import-project", "other.unbend.json", JSON.stringify({ format: "unbend-project", version: 1, project: next }), "application/json");
+  await importFile(
+    page,
+    "#import-project",
+    "other.unbend.json",
+    JSON.stringify({ format: "unbend-project", version: 1, project: next }),
+    "application/json",
+  );
   await expect(page.locator("#controls-table tbody tr")).toHaveCount(4);
   await expect(page.locator("#model")).toHaveValue("ling1978");
   await page.locator("h1").click();
@@ -163,13 +214,27 @@ test("a CSV whose columns are not recognised asks for them; Esc cancels, OK read
 
 test("markup in file names, target labels and control ids stays text", async ({ page, watched }) => {
   void watched;
-  await importFile(page, "#import-targets", `${XSS_IMG}.csv`, `id,col,row,label\n"${XSS_IMG}",10,-2,"${XSS_SCRIPT}"\nq2,20,1,plain\n`, "text/csv");
+  await importFile(
+    page,
+    "#import-targets",
+    `${XSS_IMG}.csv`,
+    `id,col,row,label\n"${XSS_IMG}",10,-2,"${XSS_SCRIPT}"\nq2,20,1,plain\n`,
+    "text/csv",
+  );
   await expect(page.locator("#targets-table tbody tr")).toHaveCount(2);
   await expect(page.locator("#targets-table tbody tr").first().locator("td").first()).toHaveText(XSS_IMG);
-  await expect(page.locator("#targets-table tbody tr").first().locator("input.unbend-target-label")).toHaveValue(XSS_SCRIPT);
+  await expect(page.locator("#targets-table tbody tr").first().locator("input.unbend-target-label")).toHaveValue(
+    XSS_SCRIPT,
+  );
   await expect(status(page)).toContainText(`${XSS_IMG}.csv`);
 
-  await importFile(page, "#import-controls", `${XSS_IMG}.csv`, `id,col,row,X,Y\n"${XSS_SCRIPT}",14,0.5,21,0.7\n"${XSS_IMG}",24,0.1,33,0.3\n`, "text/csv");
+  await importFile(
+    page,
+    "#import-controls",
+    `${XSS_IMG}.csv`,
+    `id,col,row,X,Y\n"${XSS_SCRIPT}",14,0.5,21,0.7\n"${XSS_IMG}",24,0.1,33,0.3\n`,
+    "text/csv",
+  );
   await expect(page.locator("#controls-table tbody tr")).toHaveCount(7);
   await expect(page.locator("#controls-table td.unbend-id").nth(5)).toHaveText(XSS_SCRIPT);
   await expect(page.locator("#controls-table td.unbend-id").nth(6)).toHaveText(XSS_IMG);
@@ -177,11 +242,17 @@ test("markup in file names, target labels and control ids stays text", async ({ 
 
   // A project named so, and a bad file named so.
   const p = await current(page);
-  await importFile(page, "#import-project", `${XSS_IMG}.json`, JSON.stringify({ format: "unbend-project", version: 1, project: { ...p, name: XSS_SCRIPT } }), "application/json");
+  await importFile(
+    page,
+    "#import-project",
+    `${XSS_IMG}.json`,
+    JSON.stringify({ format: "unbend-project", version: 1, project: { ...p, name: XSS_SCRIPT } }),
+    "application/json",
+  );
   await expect(status(page)).toContainText(`Opened ${XSS_IMG}.json`);
   const file = await exported(page, "#export-project");
   expect(file.name).toBe("script-window.__xss-1-script.unbend.json");
-  await importFile(page, "#import-project", `${XSS_IMG}.json`, "{\"format\": 1}", "application/json");
+  await importFile(page, "#import-project", `${XSS_IMG}.json`, '{"format": 1}', "application/json");
   await expect(status(page)).toContainText(`${XSS_IMG}.json:1: format`);
 
   await page.waitForTimeout(200); // an onerror would have fired by now
@@ -189,7 +260,10 @@ test("markup in file names, target labels and control ids stays text", async ({ 
   await expect(page.locator("img[src=x], #app script")).toHaveCount(0);
 });
 
-test("when storage is full the status says so and offers the project file, which keeps the edit", async ({ page, watched }) => {
+test("when storage is full the status says so and offers the project file, which keeps the edit", async ({
+  page,
+  watched,
+}) => {
   void watched;
   await refuseStorage(page, "all");
   await page.reload();
@@ -205,18 +279,28 @@ test("when storage is full the status says so and offers the project file, which
   expect(back).toEqual(await current(page));
 });
 
-test("on a geographic map GeoJSON is offered and holds the targets, the path and the controls", async ({ page, watched }) => {
+test("on a geographic map GeoJSON is offered and holds the targets, the path and the controls", async ({
+  page,
+  watched,
+}) => {
   void watched;
   const p = await current(page);
   // Table 1's controls placed in Alaska, no tiles (nothing leaves localhost).
   const geo = {
-    ...p, name: "Alaska lon/lat",
+    ...p,
+    name: "Alaska lon/lat",
     map: { kind: "geographic", crs: "", tiles: { url: "", attribution: "" } },
     controls: p.controls.map((c) => ({ ...c, map: [-150 + 0.03 * c.map[0], 65 + 0.015 * c.map[1]] })),
     // The sample's true positions are in map units, not lon/lat.
     targets: p.targets.map(({ truth: _truth, ...t }) => t),
   };
-  await importFile(page, "#import-project", "alaska.unbend.json", JSON.stringify({ format: "unbend-project", version: 1, project: geo }), "application/json");
+  await importFile(
+    page,
+    "#import-project",
+    "alaska.unbend.json",
+    JSON.stringify({ format: "unbend-project", version: 1, project: geo }),
+    "application/json",
+  );
   await expect(page.locator("#map-kind-geographic")).toBeChecked();
   await settled(page);
   await openData(page);
@@ -225,7 +309,10 @@ test("on a geographic map GeoJSON is offered and holds the targets, the path and
   await page.screenshot({ path: "test-results/data-menu-1280x800.png" });
   const { name, text } = await exported(page, "#export-geojson");
   expect(name).toBe("Alaska-lon-lat-targets.geojson");
-  const g = JSON.parse(text) as { type: string; features: { geometry: { type: string; coordinates: number[] }; properties: { kind: string; id?: string } }[] };
+  const g = JSON.parse(text) as {
+    type: string;
+    features: { geometry: { type: string; coordinates: number[] }; properties: { kind: string; id?: string } }[];
+  };
   expect(g.type).toBe("FeatureCollection");
   const kinds = g.features.map((f) => f.properties.kind);
   expect(kinds.filter((k) => k === "target")).toHaveLength(5);
@@ -233,10 +320,12 @@ test("on a geographic map GeoJSON is offered and holds the targets, the path and
   expect(kinds.filter((k) => k === "flight-path")).toHaveLength(1);
   // The targets' lon, lat are the table's to its five decimals.
   const rows = await targetRows(page);
-  g.features.filter((f) => f.properties.kind === "target").forEach((f, i) => {
-    expect(f.geometry.coordinates[0]!.toFixed(5)).toBe(rows[i]![9]);
-    expect(f.geometry.coordinates[1]!.toFixed(5)).toBe(rows[i]![10]);
-  });
+  g.features
+    .filter((f) => f.properties.kind === "target")
+    .forEach((f, i) => {
+      expect(f.geometry.coordinates[0]!.toFixed(5)).toBe(rows[i]![9]);
+      expect(f.geometry.coordinates[1]!.toFixed(5)).toBe(rows[i]![10]);
+    });
   const points = await exported(page, "#export-points");
   expect(points.text.split("\n")[0]).toMatch(/^#CRS: GEOGCS\["WGS 84"/);
 });

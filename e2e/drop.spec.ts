@@ -4,17 +4,26 @@ import { expect, openLing, settled, test } from "./fixtures";
 
 const XSS_IMG = "<img src=x onerror=window.__xss=1>";
 
-const current = (page: Page) => page.evaluate(() => (window as unknown as { unbend: { history: { current: Project } } }).unbend.history.current);
+const current = (page: Page) =>
+  page.evaluate(() => (window as unknown as { unbend: { history: { current: Project } } }).unbend.history.current);
 const status = (page: Page) => page.locator("#tool-status");
 
 /** Drop text files on an element (by id; the page's body when none), as a person drags them from the desktop. */
-async function dropFiles(page: Page, files: { name: string; text: string; type?: string }[], on?: string): Promise<void> {
-  await page.evaluate(({ files, on }) => {
-    const dt = new DataTransfer();
-    for (const f of files) dt.items.add(new File([f.text], f.name, { type: f.type ?? "text/plain" }));
-    const target = on ? document.getElementById(on)! : document.body;
-    for (const type of ["dragover", "drop"]) target.dispatchEvent(new DragEvent(type, { dataTransfer: dt, bubbles: true, cancelable: true }));
-  }, { files, on });
+async function dropFiles(
+  page: Page,
+  files: { name: string; text: string; type?: string }[],
+  on?: string,
+): Promise<void> {
+  await page.evaluate(
+    ({ files, on }) => {
+      const dt = new DataTransfer();
+      for (const f of files) dt.items.add(new File([f.text], f.name, { type: f.type ?? "text/plain" }));
+      const target = on ? document.getElementById(on)! : document.body;
+      for (const type of ["dragover", "drop"])
+        target.dispatchEvent(new DragEvent(type, { dataTransfer: dt, bubbles: true, cancelable: true }));
+    },
+    { files, on },
+  );
 }
 
 test.beforeEach(({ page }) => openLing(page));
@@ -23,7 +32,13 @@ test("a project file dropped on the page opens as one undoable step", async ({ p
   void watched;
   const p = await current(page);
   const next = { ...p, name: "dropped", model: "ling1978", controls: p.controls.slice(0, 4) };
-  await dropFiles(page, [{ name: "other.unbend.json", text: JSON.stringify({ format: "unbend-project", version: 1, project: next }), type: "application/json" }]);
+  await dropFiles(page, [
+    {
+      name: "other.unbend.json",
+      text: JSON.stringify({ format: "unbend-project", version: 1, project: next }),
+      type: "application/json",
+    },
+  ]);
   await expect(status(page)).toContainText("Opened other.unbend.json (4 controls, 5 targets)");
   await expect(page.locator("#controls-table tbody tr")).toHaveCount(4);
   await expect(page.locator("#model")).toHaveValue("ling1978");
@@ -31,18 +46,32 @@ test("a project file dropped on the page opens as one undoable step", async ({ p
   expect(await current(page)).toEqual(p);
 });
 
-test("a .points file dropped on the map pane adds controls rather than opening as an image", async ({ page, watched }) => {
+test("a .points file dropped on the map pane adds controls rather than opening as an image", async ({
+  page,
+  watched,
+}) => {
   void watched;
-  await dropFiles(page, [{ name: "gcps.points", text: "mapX,mapY,sourceX,sourceY,enable\n21,0.7,14,-0.5,1\n33,0.3,24,-0.1,1\n" }], "map-pane");
+  await dropFiles(
+    page,
+    [{ name: "gcps.points", text: "mapX,mapY,sourceX,sourceY,enable\n21,0.7,14,-0.5,1\n33,0.3,24,-0.1,1\n" }],
+    "map-pane",
+  );
   await expect(status(page)).toContainText("Added 2 controls from gcps.points (P1, P2)");
   await expect(page.locator("#controls-table tbody tr")).toHaveCount(7);
   await expect(page.locator("#map-pane .unbend-image-status")).toBeHidden();
 });
 
-test("a CSV dropped asks what it holds: targets added with their true positions, ids renamed where taken; Esc cancels", async ({ page, watched }) => {
+test("a CSV dropped asks what it holds: targets added with their true positions, ids renamed where taken; Esc cancels", async ({
+  page,
+  watched,
+}) => {
   void watched;
   const before = await current(page);
-  const csv = { name: `${XSS_IMG}.csv`, text: "id,col,row,label,true_X,true_Y\n2,30,-1.5,again,40.5,1.25\nnew,45,2,,,\n", type: "text/csv" };
+  const csv = {
+    name: `${XSS_IMG}.csv`,
+    text: "id,col,row,label,true_X,true_Y\n2,30,-1.5,again,40.5,1.25\nnew,45,2,,,\n",
+    type: "text/csv",
+  };
   await dropFiles(page, [csv]);
   const dialog = page.locator("#csv-use");
   await expect(dialog).toBeVisible();
@@ -72,7 +101,10 @@ test("a CSV dropped asks what it holds: targets added with their true positions,
   await expect(page.locator("img[src=x]")).toHaveCount(0);
 });
 
-test("a CSV dropped as targets in place of the project's; a bad one changes nothing and names the line", async ({ page, watched }) => {
+test("a CSV dropped as targets in place of the project's; a bad one changes nothing and names the line", async ({
+  page,
+  watched,
+}) => {
   void watched;
   const before = await current(page);
   await dropFiles(page, [{ name: "bad.csv", text: "id,col,row,true_X,true_Y\nq1,1,2,3,\n", type: "text/csv" }]);
@@ -95,7 +127,10 @@ test("a file the app does not read, dropped on the page, is refused by name", as
   expect(await current(page)).toEqual(before);
 });
 
-test("the Data menu opens fully on screen, whether the header keeps it on the right or wraps it to the left", async ({ page, watched }) => {
+test("the Data menu opens fully on screen, whether the header keeps it on the right or wraps it to the left", async ({
+  page,
+  watched,
+}) => {
   void watched;
   for (const width of [1900, 1400, 900]) {
     await page.setViewportSize({ width, height: 800 });
@@ -107,24 +142,39 @@ test("the Data menu opens fully on screen, whether the header keeps it on the ri
   }
 });
 
-test("after the map setup changes (the map pane rebuilt, twice), a file dropped on the map is handled once", async ({ page, watched }) => {
+test("after the map setup changes (the map pane rebuilt, twice), a file dropped on the map is handled once", async ({
+  page,
+  watched,
+}) => {
   void watched;
   // To a geographic map (a new pane) and back by undo (another): each rebuild used to add a drop listener.
   await page.evaluate(() => {
     const app = (window as unknown as { unbend: { run(label: string, c: (p: Project) => Project): void } }).unbend;
-    app.run("geographic", (p) => ({ ...p, controls: [], targets: p.targets.map(({ truth: _t, ...t }) => t), map: { kind: "geographic", crs: "", tiles: { url: "", attribution: "" } } }));
+    app.run("geographic", (p) => ({
+      ...p,
+      controls: [],
+      targets: p.targets.map(({ truth: _t, ...t }) => t),
+      map: { kind: "geographic", crs: "", tiles: { url: "", attribution: "" } },
+    }));
   });
   await expect(page.locator("#map-pane")).toHaveAttribute("aria-label", "map (lon/lat)");
   await page.keyboard.press("Control+z");
   await expect(page.locator("#map-pane")).toHaveAttribute("aria-label", "map (X east, Y north)");
   await settled(page);
-  await dropFiles(page, [{ name: "gcps.points", text: "mapX,mapY,sourceX,sourceY,enable\n21,0.7,14,-0.5,1\n33,0.3,24,-0.1,1\n" }], "map-pane");
+  await dropFiles(
+    page,
+    [{ name: "gcps.points", text: "mapX,mapY,sourceX,sourceY,enable\n21,0.7,14,-0.5,1\n33,0.3,24,-0.1,1\n" }],
+    "map-pane",
+  );
   await expect(status(page)).toContainText("Added 2 controls from gcps.points");
   await settled(page);
   await expect(page.locator("#controls-table tbody tr")).toHaveCount(7);
 });
 
-test("targets read in place of the project's never take a control's id (deleting the target must not delete the control)", async ({ page, watched }) => {
+test("targets read in place of the project's never take a control's id (deleting the target must not delete the control)", async ({
+  page,
+  watched,
+}) => {
   void watched;
   const before = await current(page);
   const control = before.controls[0]!.id;

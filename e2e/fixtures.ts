@@ -34,7 +34,9 @@ export async function settled(page: import("@playwright/test").Page): Promise<vo
 
 /** Wait until every autosave write asked for so far (project, session, images) has reached the browser's storage. */
 export async function kept(page: import("@playwright/test").Page): Promise<void> {
-  await page.evaluate(() => (window as unknown as { unbend: { autosave?: { flushed(): Promise<void> } } }).unbend.autosave?.flushed());
+  await page.evaluate(() =>
+    (window as unknown as { unbend: { autosave?: { flushed(): Promise<void> } } }).unbend.autosave?.flushed(),
+  );
 }
 
 /**

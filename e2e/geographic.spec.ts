@@ -2,7 +2,10 @@ import type { Page } from "@playwright/test";
 import { expect, openLing, test } from "./fixtures";
 
 /** A 1x1 grey PNG, served for every tile: tiles come from this test, never the network. */
-const TILE_PNG = Buffer.from("iVBORw0KGgoAAAANSUhEUgAAAAEAAAABCAAAAAA6fptVAAAACklEQVR4nGNoAAAAggCBd81ytgAAAABJRU5ErkJggg==", "base64");
+const TILE_PNG = Buffer.from(
+  "iVBORw0KGgoAAAANSUhEUgAAAAEAAAABCAAAAAA6fptVAAAACklEQVR4nGNoAAAAggCBd81ytgAAAABJRU5ErkJggg==",
+  "base64",
+);
 
 /** Tiles at the page's own origin (the CSP allows 'self'), answered by the route below. */
 async function localTiles(page: Page): Promise<{ url: string; served: string[] }> {
@@ -16,14 +19,26 @@ async function localTiles(page: Page): Promise<{ url: string; served: string[] }
 
 /** The controls table as text, one array of cells per row, and its header. */
 const controlRows = (page: Page) =>
-  page.locator("#controls-table tbody tr").evaluateAll((rows) => rows.map((r) => Array.from(r.querySelectorAll("td"), (td) => td.textContent ?? "")));
+  page
+    .locator("#controls-table tbody tr")
+    .evaluateAll((rows) => rows.map((r) => Array.from(r.querySelectorAll("td"), (td) => td.textContent ?? "")));
 const controlHeader = (page: Page) => page.locator("#controls-table thead th").allTextContents();
 
-interface AppWindow { unbend: { history: { current: { controls: { map: [number, number] }[] }; run(label: string, f: (p: unknown) => unknown): void } } }
+interface AppWindow {
+  unbend: {
+    history: {
+      current: { controls: { map: [number, number] }[] };
+      run(label: string, f: (p: unknown) => unknown): void;
+    };
+  };
+}
 
 test.beforeEach(({ page }) => openLing(page));
 
-test("a planar map with controls is not switched to geographic silently; 'switch and remove them' does it, undoably", async ({ page, watched }) => {
+test("a planar map with controls is not switched to geographic silently; 'switch and remove them' does it, undoably", async ({
+  page,
+  watched,
+}) => {
   void watched;
   const tiles = await localTiles(page);
   // The radio goes back to planar at once: click, not check.
@@ -52,15 +67,25 @@ test("a planar map with controls is not switched to geographic silently; 'switch
   await expect(page.locator("#map-kind-planar")).toBeChecked();
 });
 
-test("on a geographic map: the CRS field takes EPSG:3413 and refuses EPSG:4326; control pairs get lon/lat", async ({ page, watched }) => {
+test("on a geographic map: the CRS field takes EPSG:3413 and refuses EPSG:4326; control pairs get lon/lat", async ({
+  page,
+  watched,
+}) => {
   void watched;
   const tiles = await localTiles(page);
   // An empty project on a geographic map centred near the paper's site, then through the panel.
   await page.evaluate((url) => {
     const app = (window as unknown as AppWindow).unbend;
     app.history.run("geographic", (p) => ({
-      ...(p as object), controls: [], targets: [],
-      map: { kind: "geographic", crs: "", tiles: { url, attribution: "© OpenStreetMap contributors" }, raster: undefined },
+      ...(p as object),
+      controls: [],
+      targets: [],
+      map: {
+        kind: "geographic",
+        crs: "",
+        tiles: { url, attribution: "© OpenStreetMap contributors" },
+        raster: undefined,
+      },
     }));
   }, tiles.url);
   await expect(page.locator("#map-pane")).toHaveAttribute("aria-label", "map (lon/lat)");
@@ -77,9 +102,16 @@ test("on a geographic map: the CRS field takes EPSG:3413 and refuses EPSG:4326; 
   await expect(page.locator("#map-pane .leaflet-control-attribution")).toContainText("© OpenStreetMap contributors");
   await expect(page.locator("#map-pane .leaflet-control-scale")).toBeVisible();
   // Zoom the map to the Chukchi coast, then add three control pairs: strip first, then map.
-  await page.evaluate(() => (window as unknown as { unbend: { mapPane: { map: { setView(c: [number, number], z: number, o: object): void } } } }).unbend.mapPane.map.setView([70.5, -163], 7, { animate: false }));
+  await page.evaluate(() =>
+    (
+      window as unknown as {
+        unbend: { mapPane: { map: { setView(c: [number, number], z: number, o: object): void } } };
+      }
+    ).unbend.mapPane.map.setView([70.5, -163], 7, { animate: false }),
+  );
   await page.keyboard.press("p");
-  const strip = (await page.locator("#strip-pane").boundingBox())!, map = (await page.locator("#map-pane").boundingBox())!;
+  const strip = (await page.locator("#strip-pane").boundingBox())!,
+    map = (await page.locator("#map-pane").boundingBox())!;
   for (let i = 0; i < 3; i++) {
     await page.mouse.click(strip.x + strip.width * (0.25 + 0.25 * i), strip.y + strip.height * 0.5);
     await page.mouse.click(map.x + map.width * (0.25 + 0.25 * i), map.y + map.height * (0.5 - 0.05 * i));
@@ -88,9 +120,12 @@ test("on a geographic map: the CRS field takes EPSG:3413 and refuses EPSG:4326; 
   expect(await controlHeader(page)).toEqual(expect.arrayContaining(["lon", "lat", "X", "Y"]));
   const header = await controlHeader(page);
   const rows = await controlRows(page);
-  const given = await page.evaluate(() => (window as unknown as AppWindow).unbend.history.current.controls.map((c) => c.map));
+  const given = await page.evaluate(() =>
+    (window as unknown as AppWindow).unbend.history.current.controls.map((c) => c.map),
+  );
   rows.forEach((cells, i) => {
-    const lon = Number(cells[header.indexOf("lon")]), lat = Number(cells[header.indexOf("lat")]);
+    const lon = Number(cells[header.indexOf("lon")]),
+      lat = Number(cells[header.indexOf("lat")]);
     expect(Math.abs(lon - given[i]![0])).toBeLessThan(1e-5);
     expect(Math.abs(lat - given[i]![1])).toBeLessThan(1e-5);
     // Near the view's centre (70.5 N, 163 W) at zoom 7: within a few degrees.
@@ -106,16 +141,29 @@ test("on a geographic map: the CRS field takes EPSG:3413 and refuses EPSG:4326; 
   await page.screenshot({ path: "test-results/geographic-1280x800.png", fullPage: true });
 });
 
-test("a geographic project in EPSG:3413 without tiles: PROJ's X, Y in the table, a graticule, no tile requests", async ({ page, watched }) => {
+test("a geographic project in EPSG:3413 without tiles: PROJ's X, Y in the table, a graticule, no tile requests", async ({
+  page,
+  watched,
+}) => {
   void watched;
   const tiles = await localTiles(page);
   // cs2cs (PROJ 9.1.1): printf -- "70.2 -163.5\n71.1 -160.25\n70.6 -157\n" | cs2cs -f %.4f EPSG:4326 EPSG:3413
-  const reference = [[-163.5, 70.2, -1903185.5226, 1033345.427], [-160.25, 71.1, -1868066.5045, 881037.3614], [-157, 70.6, -1966602.6332, 794559.0396]] as const;
+  const reference = [
+    [-163.5, 70.2, -1903185.5226, 1033345.427],
+    [-160.25, 71.1, -1868066.5045, 881037.3614],
+    [-157, 70.6, -1966602.6332, 794559.0396],
+  ] as const;
   await page.evaluate((ref) => {
     const app = (window as unknown as AppWindow).unbend;
     app.history.run("geographic", (p) => ({
-      ...(p as object), targets: [],
-      controls: ref.map(([lon, lat], i) => ({ id: `G${i + 1}`, strip: [10 + 20 * i, 0], map: [lon, lat], enabled: true })),
+      ...(p as object),
+      targets: [],
+      controls: ref.map(([lon, lat], i) => ({
+        id: `G${i + 1}`,
+        strip: [10 + 20 * i, 0],
+        map: [lon, lat],
+        enabled: true,
+      })),
       map: { kind: "geographic", crs: "EPSG:3413", tiles: { url: "", attribution: "" } },
     }));
   }, reference);

@@ -15,14 +15,20 @@ function crc32(b: Buffer): number {
   return (c ^ 0xffffffff) >>> 0;
 }
 function chunk(type: string, data: Buffer): Buffer {
-  const len = Buffer.alloc(4), crc = Buffer.alloc(4), body = Buffer.concat([Buffer.from(type, "latin1"), data]);
+  const len = Buffer.alloc(4),
+    crc = Buffer.alloc(4),
+    body = Buffer.concat([Buffer.from(type, "latin1"), data]);
   len.writeUInt32BE(data.length);
   crc.writeUInt32BE(crc32(body));
   return Buffer.concat([len, body, crc]);
 }
 
 /** An RGB PNG: `rgb(col, row)` gives each pixel's [r, g, b]. */
-export function png(width: number, height: number, rgb: (col: number, row: number) => readonly [number, number, number]): Buffer {
+export function png(
+  width: number,
+  height: number,
+  rgb: (col: number, row: number) => readonly [number, number, number],
+): Buffer {
   const raw = Buffer.alloc((width * 3 + 1) * height);
   for (let y = 0, o = 0; y < height; y++) {
     raw[o++] = 0; // filter: none
@@ -38,7 +44,8 @@ export function png(width: number, height: number, rgb: (col: number, row: numbe
 
 /** An 8-bit grey PNG from a row function (fast for large images: one row buffer at a time). */
 export function greyPng(width: number, height: number, row: (y: number, out: Uint8Array) => void): Buffer {
-  const raw = Buffer.alloc((width + 1) * height), line = new Uint8Array(width);
+  const raw = Buffer.alloc((width + 1) * height),
+    line = new Uint8Array(width);
   for (let y = 0; y < height; y++) {
     row(y, line);
     raw.set(line, y * (width + 1) + 1);
@@ -52,7 +59,12 @@ function pngOf(width: number, height: number, colourType: number, raw: Buffer): 
   ihdr.writeUInt32BE(height, 4);
   ihdr.writeUInt8(8, 8);
   ihdr.writeUInt8(colourType, 9);
-  return Buffer.concat([Buffer.from([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]), chunk("IHDR", ihdr), chunk("IDAT", deflateSync(raw, { level: 1 })), chunk("IEND", Buffer.alloc(0))]);
+  return Buffer.concat([
+    Buffer.from([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]),
+    chunk("IHDR", ihdr),
+    chunk("IDAT", deflateSync(raw, { level: 1 })),
+    chunk("IEND", Buffer.alloc(0)),
+  ]);
 }
 
 /**
@@ -60,11 +72,21 @@ function pngOf(width: number, height: number, colourType: number, raw: Buffer): 
  * field from TIFF 6.0 section 2 (header, one IFD of sorted tags, then the pixels).
  */
 export function tiff16(width: number, height: number, value: (col: number, row: number) => number): Buffer {
-  const tags: [number, number, number][] = [ // tag, type (3 SHORT, 4 LONG), value
-    [256, 4, width], [257, 4, height], [258, 3, 16], [259, 3, 1], [262, 3, 1],
-    [273, 4, 0 /* strip offset, set below */], [277, 3, 1], [278, 4, height], [279, 4, width * height * 2], [284, 3, 1],
+  const tags: [number, number, number][] = [
+    // tag, type (3 SHORT, 4 LONG), value
+    [256, 4, width],
+    [257, 4, height],
+    [258, 3, 16],
+    [259, 3, 1],
+    [262, 3, 1],
+    [273, 4, 0 /* strip offset, set below */],
+    [277, 3, 1],
+    [278, 4, height],
+    [279, 4, width * height * 2],
+    [284, 3, 1],
   ];
-  const ifdSize = 2 + tags.length * 12 + 4, dataAt = 8 + ifdSize;
+  const ifdSize = 2 + tags.length * 12 + 4,
+    dataAt = 8 + ifdSize;
   tags[5]![2] = dataAt;
   const b = Buffer.alloc(dataAt + width * height * 2);
   b.write("II", 0, "latin1");
@@ -80,6 +102,7 @@ export function tiff16(width: number, height: number, value: (col: number, row: 
     else b.writeUInt32LE(v, o + 8);
   });
   b.writeUInt32LE(0, 10 + tags.length * 12); // no next IFD
-  for (let y = 0; y < height; y++) for (let x = 0; x < width; x++) b.writeUInt16LE(value(x, y), dataAt + 2 * (y * width + x));
+  for (let y = 0; y < height; y++)
+    for (let x = 0; x < width; x++) b.writeUInt16LE(value(x, y), dataAt + 2 * (y * width + x));
   return b;
 }

@@ -4,45 +4,87 @@ import { png } from "./image-files";
 
 type Rgba = [number, number, number, number];
 interface AppWindow {
-  unbend: { mapPane: { map: L.Map }; history: { current: { map: { raster?: { bounds: number[]; key?: string; src?: string } } }; run(label: string, f: (p: unknown) => unknown): void } };
+  unbend: {
+    mapPane: { map: L.Map };
+    history: {
+      current: { map: { raster?: { bounds: number[]; key?: string; src?: string } } };
+      run(label: string, f: (p: unknown) => unknown): void;
+    };
+  };
 }
 
 /** The raster pixel drawn at (lat, lng) on the map pane, read from the image layer's tile canvas there; null when none covers it. */
 function rasterAt(page: Page, lat: number, lng: number): Promise<Rgba | null> {
-  return page.evaluate(({ lat, lng }) => {
-    const map = (window as unknown as AppWindow).unbend.mapPane.map;
-    const p = map.latLngToContainerPoint([lat, lng]), box = map.getContainer().getBoundingClientRect();
-    const x = box.left + p.x, y = box.top + p.y;
-    for (const c of [...map.getContainer().querySelectorAll<HTMLCanvasElement>(".unbend-image-layer canvas.leaflet-tile-loaded")].reverse()) {
-      const r = c.getBoundingClientRect();
-      if (x < r.left || x >= r.right || y < r.top || y >= r.bottom) continue;
-      const d = c.getContext("2d")!.getImageData(Math.floor(((x - r.left) * c.width) / r.width), Math.floor(((y - r.top) * c.height) / r.height), 1, 1).data;
-      return [d[0]!, d[1]!, d[2]!, d[3]!] as Rgba;
-    }
-    return null;
-  }, { lat, lng });
+  return page.evaluate(
+    ({ lat, lng }) => {
+      const map = (window as unknown as AppWindow).unbend.mapPane.map;
+      const p = map.latLngToContainerPoint([lat, lng]),
+        box = map.getContainer().getBoundingClientRect();
+      const x = box.left + p.x,
+        y = box.top + p.y;
+      for (const c of [
+        ...map.getContainer().querySelectorAll<HTMLCanvasElement>(".unbend-image-layer canvas.leaflet-tile-loaded"),
+      ].reverse()) {
+        const r = c.getBoundingClientRect();
+        if (x < r.left || x >= r.right || y < r.top || y >= r.bottom) continue;
+        const d = c
+          .getContext("2d")!
+          .getImageData(
+            Math.floor(((x - r.left) * c.width) / r.width),
+            Math.floor(((y - r.top) * c.height) / r.height),
+            1,
+            1,
+          ).data;
+        return [d[0]!, d[1]!, d[2]!, d[3]!] as Rgba;
+      }
+      return null;
+    },
+    { lat, lng },
+  );
 }
 
-const projectJson = (page: Page) => page.evaluate(() => JSON.stringify((window as unknown as AppWindow).unbend.history.current));
-const bounds = (page: Page) => page.evaluate(() => (window as unknown as AppWindow).unbend.history.current.map.raster?.bounds);
+const projectJson = (page: Page) =>
+  page.evaluate(() => JSON.stringify((window as unknown as AppWindow).unbend.history.current));
+const bounds = (page: Page) =>
+  page.evaluate(() => (window as unknown as AppWindow).unbend.history.current.map.raster?.bounds);
 
 /** 40 x 20: the top half (rows 0-9) green, the bottom red; the right half (cols 20-39) with blue added. */
 const QUARTERS = png(40, 20, (c, r) => [r < 10 ? 0 : 220, r < 10 ? 200 : 0, c < 20 ? 0 : 200]);
-const GREEN: Rgba = [0, 200, 0, 255], GREEN_BLUE: Rgba = [0, 200, 200, 255], RED: Rgba = [220, 0, 0, 255], RED_BLUE: Rgba = [220, 0, 200, 255];
+const GREEN: Rgba = [0, 200, 0, 255],
+  GREEN_BLUE: Rgba = [0, 200, 200, 255],
+  RED: Rgba = [220, 0, 0, 255],
+  RED_BLUE: Rgba = [220, 0, 200, 255];
 
 /** An empty project on a geographic map with no tiles, viewing 68-72N, 172-158W. */
 async function geographic(page: Page, raster?: object): Promise<void> {
   await page.evaluate((raster) => {
     const app = (window as unknown as AppWindow).unbend;
-    app.history.run("geographic", (p) => ({ ...(p as object), controls: [], targets: [], map: { kind: "geographic", crs: "", tiles: { url: "", attribution: "" }, ...(raster ? { raster } : {}) } }));
+    app.history.run("geographic", (p) => ({
+      ...(p as object),
+      controls: [],
+      targets: [],
+      map: { kind: "geographic", crs: "", tiles: { url: "", attribution: "" }, ...(raster ? { raster } : {}) },
+    }));
   }, raster);
   await expect(page.locator("#map-pane")).toHaveAttribute("aria-label", "map (lon/lat)");
-  await page.evaluate(() => (window as unknown as AppWindow).unbend.mapPane.map.fitBounds([[68, -172], [72, -158]], { animate: false }));
+  await page.evaluate(() =>
+    (window as unknown as AppWindow).unbend.mapPane.map.fitBounds(
+      [
+        [68, -172],
+        [72, -158],
+      ],
+      { animate: false },
+    ),
+  );
 }
 
 /** Centre the map pane at (lat, lng) at `zoom` (no animation). */
 const view = (page: Page, lat: number, lng: number, zoom: number) =>
-  page.evaluate(({ lat, lng, zoom }) => (window as unknown as AppWindow).unbend.mapPane.map.setView([lat, lng], zoom, { animate: false }), { lat, lng, zoom });
+  page.evaluate(
+    ({ lat, lng, zoom }) =>
+      (window as unknown as AppWindow).unbend.mapPane.map.setView([lat, lng], zoom, { animate: false }),
+    { lat, lng, zoom },
+  );
 
 async function setBound(page: Page, name: string, value: string): Promise<void> {
   await page.locator(`#raster-${name}`).fill(value);
@@ -51,11 +93,16 @@ async function setBound(page: Page, name: string, value: string): Promise<void> 
 
 test.beforeEach(({ page }) => openLing(page));
 
-test("a PNG opened on a geographic map becomes its raster, placed by four bounds, each undoable; its pixels land at their lon/lat", async ({ page, watched }) => {
+test("a PNG opened on a geographic map becomes its raster, placed by four bounds, each undoable; its pixels land at their lon/lat", async ({
+  page,
+  watched,
+}) => {
   void watched;
   await geographic(page);
   await expect(page.locator("#raster-bounds")).toBeHidden();
-  await page.locator("#open-map-image").setInputFiles({ name: "quarters.png", mimeType: "image/png", buffer: QUARTERS });
+  await page
+    .locator("#open-map-image")
+    .setInputFiles({ name: "quarters.png", mimeType: "image/png", buffer: QUARTERS });
   await expect(page.locator("#tool-status")).toContainText("Opened quarters.png (40 x 20 pixels) as the map's raster");
   await expect(page.locator("#raster-bounds")).toBeVisible();
   // The view's bounds to start with, in the fields.
@@ -63,7 +110,13 @@ test("a PNG opened on a geographic map becomes its raster, placed by four bounds
   expect(start[0]).toBeLessThanOrEqual(-172);
   expect(start[1]).toBeLessThanOrEqual(68);
   await expect(page.locator("#raster-west")).toHaveValue(String(start[0]));
-  for (const [name, value] of [["west", "-170"], ["south", "69"], ["east", "-160"], ["north", "71"]]) await setBound(page, name!, value!);
+  for (const [name, value] of [
+    ["west", "-170"],
+    ["south", "69"],
+    ["east", "-160"],
+    ["north", "71"],
+  ])
+    await setBound(page, name!, value!);
   expect(await bounds(page)).toEqual([-170, 69, -160, 71]);
   // Zoomed in on 70N, 165W (the raster about 2100 px tall): the middle row (70N) and column (165W) land where they belong,
   // to a few pixels (one affine through the corners would put 70N 1.2% of the raster's height, ~25 px, off).
@@ -88,7 +141,9 @@ test("a PNG opened on a geographic map becomes its raster, placed by four bounds
 test("a bad bound is refused next to its field and the project is unchanged", async ({ page, watched }) => {
   void watched;
   await geographic(page);
-  await page.locator("#open-map-image").setInputFiles({ name: "quarters.png", mimeType: "image/png", buffer: QUARTERS });
+  await page
+    .locator("#open-map-image")
+    .setInputFiles({ name: "quarters.png", mimeType: "image/png", buffer: QUARTERS });
   await expect(page.locator("#raster-bounds")).toBeVisible();
   const before = await projectJson(page);
   await setBound(page, "north", "90");
@@ -102,10 +157,15 @@ test("a bad bound is refused next to its field and the project is unchanged", as
   expect(await projectJson(page)).toBe(before);
 });
 
-test("after a reload an opened raster is drawn again from the browser's storage; a bundled one (src) is fetched and drawn", async ({ page, watched }) => {
+test("after a reload an opened raster is drawn again from the browser's storage; a bundled one (src) is fetched and drawn", async ({
+  page,
+  watched,
+}) => {
   void watched;
   await geographic(page);
-  await page.locator("#open-map-image").setInputFiles({ name: "quarters.png", mimeType: "image/png", buffer: QUARTERS });
+  await page
+    .locator("#open-map-image")
+    .setInputFiles({ name: "quarters.png", mimeType: "image/png", buffer: QUARTERS });
   await expect(page.locator("#raster-bounds")).toBeVisible();
   await kept(page);
   await page.reload();
@@ -113,12 +173,24 @@ test("after a reload an opened raster is drawn again from the browser's storage;
   await expect(page.locator("#map-pane .unbend-image-layer canvas").first()).toBeAttached();
   await expect(page.locator("#map-pane .unbend-image-status")).toBeHidden();
   // The view came back with it: the raster's north-west quarter is green, its south-east red and blue.
-  const [w, s, e, n] = await page.evaluate(() => (window as unknown as { unbend: { history: { current: { map: { raster: { bounds: number[] } } } } } }).unbend.history.current.map.raster.bounds);
+  const [w, s, e, n] = await page.evaluate(
+    () =>
+      (window as unknown as { unbend: { history: { current: { map: { raster: { bounds: number[] } } } } } }).unbend
+        .history.current.map.raster.bounds,
+  );
   await expect.poll(() => rasterAt(page, n! - 0.25 * (n! - s!), w! + 0.25 * (e! - w!))).toEqual(GREEN);
   await expect.poll(() => rasterAt(page, s! + 0.25 * (n! - s!), e! - 0.25 * (e! - w!))).toEqual(RED_BLUE);
   // A raster with a URL: fetched from the page's origin (answered here) and drawn through the pyramid.
-  await page.route("**/samples/test-raster.png", (route) => route.fulfill({ status: 200, contentType: "image/png", body: QUARTERS }));
-  await geographic(page, { name: "test-raster.png", width: 40, height: 20, src: "samples/test-raster.png", bounds: [-170, 69, -160, 71] });
+  await page.route("**/samples/test-raster.png", (route) =>
+    route.fulfill({ status: 200, contentType: "image/png", body: QUARTERS }),
+  );
+  await geographic(page, {
+    name: "test-raster.png",
+    width: 40,
+    height: 20,
+    src: "samples/test-raster.png",
+    bounds: [-170, 69, -160, 71],
+  });
   await expect(page.locator("#map-pane .unbend-image-status")).toBeHidden();
   await view(page, 70.5, -165, 9);
   await expect.poll(() => rasterAt(page, 70.5, -165.3)).toEqual(GREEN);
@@ -139,34 +211,65 @@ test("a world file in degrees dropped with the image places the raster", async (
   [-170, 69, -160, 71].forEach((v, i) => expect(b[i]).toBeCloseTo(v, 9));
 });
 
-test("at a low zoom a tall raster is drawn in web Mercator bands with no seam between them, rows where their latitudes belong", async ({ page, watched }) => {
+test("at a low zoom a tall raster is drawn in web Mercator bands with no seam between them, rows where their latitudes belong", async ({
+  page,
+  watched,
+}) => {
   void watched;
   // 10 x 80, each row a grey of its own (row r = 40 + 2r): rows 0.5 degree apart, 80N down to 40N.
   const rows = png(10, 80, (_c, r) => [40 + 2 * r, 40 + 2 * r, 40 + 2 * r]);
-  await page.route("**/samples/tall.png", (route) => route.fulfill({ status: 200, contentType: "image/png", body: rows }));
-  await geographic(page, { name: "tall.png", width: 10, height: 80, src: "samples/tall.png", bounds: [-140, 40, -120, 80] });
+  await page.route("**/samples/tall.png", (route) =>
+    route.fulfill({ status: 200, contentType: "image/png", body: rows }),
+  );
+  await geographic(page, {
+    name: "tall.png",
+    width: 10,
+    height: 80,
+    src: "samples/tall.png",
+    bounds: [-140, 40, -120, 80],
+  });
   await view(page, 62, -130, 2);
   // Every screen row down the middle column is opaque (no gap where two bands meet)...
-  await expect.poll(() => page.evaluate(() => {
-    const map = (window as unknown as AppWindow).unbend.mapPane.map;
-    const top = map.latLngToContainerPoint([79.5, -130]).y, bottom = map.latLngToContainerPoint([40.5, -130]).y;
-    const x = map.latLngToContainerPoint([60, -130]).x, box = map.getContainer().getBoundingClientRect();
-    const tiles = [...map.getContainer().querySelectorAll<HTMLCanvasElement>(".unbend-image-layer canvas.leaflet-tile-loaded")];
-    if (!tiles.length) return -1;
-    let gaps = 0;
-    for (let y = Math.ceil(top); y <= bottom; y++) {
-      const X = box.left + x, Y = box.top + y;
-      const c = tiles.find((t) => { const r = t.getBoundingClientRect(); return X >= r.left && X < r.right && Y >= r.top && Y < r.bottom; });
-      if (!c) return -1;
-      const r = c.getBoundingClientRect();
-      const a = c.getContext("2d")!.getImageData(Math.floor(((X - r.left) * c.width) / r.width), Math.floor(((Y - r.top) * c.height) / r.height), 1, 1).data[3]!;
-      if (a !== 255) gaps++;
-    }
-    return gaps;
-  })).toBe(0);
+  await expect
+    .poll(() =>
+      page.evaluate(() => {
+        const map = (window as unknown as AppWindow).unbend.mapPane.map;
+        const top = map.latLngToContainerPoint([79.5, -130]).y,
+          bottom = map.latLngToContainerPoint([40.5, -130]).y;
+        const x = map.latLngToContainerPoint([60, -130]).x,
+          box = map.getContainer().getBoundingClientRect();
+        const tiles = [
+          ...map.getContainer().querySelectorAll<HTMLCanvasElement>(".unbend-image-layer canvas.leaflet-tile-loaded"),
+        ];
+        if (!tiles.length) return -1;
+        let gaps = 0;
+        for (let y = Math.ceil(top); y <= bottom; y++) {
+          const X = box.left + x,
+            Y = box.top + y;
+          const c = tiles.find((t) => {
+            const r = t.getBoundingClientRect();
+            return X >= r.left && X < r.right && Y >= r.top && Y < r.bottom;
+          });
+          if (!c) return -1;
+          const r = c.getBoundingClientRect();
+          const a = c
+            .getContext("2d")!
+            .getImageData(
+              Math.floor(((X - r.left) * c.width) / r.width),
+              Math.floor(((Y - r.top) * c.height) / r.height),
+              1,
+              1,
+            ).data[3]!;
+          if (a !== 255) gaps++;
+        }
+        return gaps;
+      }),
+    )
+    .toBe(0);
   // ...and each sampled row's grey is the row of its latitude (the middle of a half-degree row).
   for (const r of [3, 20, 41, 77]) {
-    const lat = 80 - 0.5 * (r + 0.5), grey = 40 + 2 * r;
+    const lat = 80 - 0.5 * (r + 0.5),
+      grey = 40 + 2 * r;
     await expect.poll(async () => (await rasterAt(page, lat, -130))?.slice(0, 3)).toEqual([grey, grey, grey]);
   }
 });

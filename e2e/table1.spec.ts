@@ -6,7 +6,11 @@ const sample = readFileSync(new URL("../public/samples/ling1978-table1.csv", imp
   .filter((l) => l.startsWith("test,"))
   .map((l) => l.split(","));
 
-const parsePair = (s: string) => s.replace(/[()\s]/g, "").split(",").map(Number) as [number, number];
+const parsePair = (s: string) =>
+  s
+    .replace(/[()\s]/g, "")
+    .split(",")
+    .map(Number) as [number, number];
 
 test("the start page computes Table 1 and Table 2 from the geometry", async ({ page, watched }) => {
   void watched;

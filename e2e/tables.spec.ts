@@ -12,27 +12,40 @@ interface PageApp {
  * history, so the page redraws at once and again when the fit worker answers.
  */
 const nudge = (page: Page, id: string, dx: number) =>
-  page.evaluate(({ id, dx }) => {
-    const app = (window as unknown as { unbend: PageApp }).unbend;
-    app.run(`nudge ${id}`, (p) => {
-      const q = p as PageApp["history"]["current"];
-      return { ...q, controls: q.controls.map((c) => (c.id === id ? { ...c, map: [c.map[0] + dx, c.map[1]] } : c)) };
-    });
-  }, { id, dx });
+  page.evaluate(
+    ({ id, dx }) => {
+      const app = (window as unknown as { unbend: PageApp }).unbend;
+      app.run(`nudge ${id}`, (p) => {
+        const q = p as PageApp["history"]["current"];
+        return { ...q, controls: q.controls.map((c) => (c.id === id ? { ...c, map: [c.map[0] + dx, c.map[1]] } : c)) };
+      });
+    },
+    { id, dx },
+  );
 
 const enabledOf = (page: Page, id: string) =>
-  page.evaluate((id) => (window as unknown as { unbend: PageApp }).unbend.history.current.controls.find((c) => c.id === id)!.enabled, id);
+  page.evaluate(
+    (id) =>
+      (window as unknown as { unbend: PageApp }).unbend.history.current.controls.find((c) => c.id === id)!.enabled,
+    id,
+  );
 
 /** Keep a reference to the element a selector finds now, to compare with what it finds later. */
 const remember = (page: Page, key: string, selector: string) =>
-  page.evaluate(({ key, selector }) => {
-    (window as unknown as Record<string, Element | null>)[key] = document.querySelector(selector);
-  }, { key, selector });
+  page.evaluate(
+    ({ key, selector }) => {
+      (window as unknown as Record<string, Element | null>)[key] = document.querySelector(selector);
+    },
+    { key, selector },
+  );
 const stillSame = (page: Page, key: string, selector: string) =>
-  page.evaluate(({ key, selector }) => {
-    const kept = (window as unknown as Record<string, Element | null>)[key];
-    return kept !== null && kept !== undefined && kept.isConnected && kept === document.querySelector(selector);
-  }, { key, selector });
+  page.evaluate(
+    ({ key, selector }) => {
+      const kept = (window as unknown as Record<string, Element | null>)[key];
+      return kept !== null && kept !== undefined && kept.isConnected && kept === document.querySelector(selector);
+    },
+    { key, selector },
+  );
 
 const controlRow = (id: string) => `#controls-table tbody tr[data-id="${id}"]`;
 const targetRow = (id: string) => `#targets-table tbody tr[data-id="${id}"]`;
@@ -40,7 +53,10 @@ const controlText = (page: Page, id: string) => page.locator(controlRow(id)).tex
 
 test.beforeEach(({ page }) => openLing(page));
 
-test("Space on a control's enable box is not lost to the redraws between its keydown and keyup", async ({ page, watched }) => {
+test("Space on a control's enable box is not lost to the redraws between its keydown and keyup", async ({
+  page,
+  watched,
+}) => {
   void watched;
   const box = page.getByLabel("use control D in the fit");
   await expect(box).toBeChecked();
@@ -85,7 +101,9 @@ test("deleting and undoing a control removes and restores only its row, in order
   expect(await stillSame(page, "rowA", controlRow("A"))).toBe(true);
   await page.keyboard.press("Control+z");
   await expect(page.locator("#controls-table tbody tr")).toHaveCount(5);
-  const ids = await page.locator("#controls-table tbody tr").evaluateAll((rows) => rows.map((r) => r.getAttribute("data-id")));
+  const ids = await page
+    .locator("#controls-table tbody tr")
+    .evaluateAll((rows) => rows.map((r) => r.getAttribute("data-id")));
   expect(ids).toEqual(["A", "B", "C", "D", "E"]);
   expect(await stillSame(page, "rowA", controlRow("A"))).toBe(true);
   expect(await stillSame(page, "rowE", controlRow("E"))).toBe(true);
@@ -101,10 +119,22 @@ test("a target's label being typed survives a redraw", async ({ page, watched })
   await expect(label).toBeFocused();
   await expect(label).toHaveValue("floe");
   await label.press("Enter");
-  await expect.poll(() => page.evaluate(() => (window as unknown as { unbend: { history: { current: { targets: { id: string; label?: string }[] } } } }).unbend.history.current.targets.find((t) => t.id === "2")?.label)).toBe("floe");
+  await expect
+    .poll(() =>
+      page.evaluate(
+        () =>
+          (
+            window as unknown as { unbend: { history: { current: { targets: { id: string; label?: string }[] } } } }
+          ).unbend.history.current.targets.find((t) => t.id === "2")?.label,
+      ),
+    )
+    .toBe("floe");
 });
 
-test("a control's name being edited survives a redraw, and Enter leaves the focus on the renamed row", async ({ page, watched }) => {
+test("a control's name being edited survives a redraw, and Enter leaves the focus on the renamed row", async ({
+  page,
+  watched,
+}) => {
   void watched;
   await page.locator(controlRow("B")).focus();
   await page.keyboard.press("F2");

@@ -2,9 +2,14 @@ import type { Page } from "@playwright/test";
 import { expect, openLing, test } from "./fixtures";
 
 /** A 1x1 grey PNG, served for every tile: tiles come from this test, never the network. */
-const TILE_PNG = Buffer.from("iVBORw0KGgoAAAANSUhEUgAAAAEAAAABCAAAAAA6fptVAAAACklEQVR4nGNoAAAAggCBd81ytgAAAABJRU5ErkJggg==", "base64");
+const TILE_PNG = Buffer.from(
+  "iVBORw0KGgoAAAANSUhEUgAAAAEAAAABCAAAAAA6fptVAAAACklEQVR4nGNoAAAAggCBd81ytgAAAABJRU5ErkJggg==",
+  "base64",
+);
 
-interface AppWindow { unbend: { history: { run(label: string, f: (p: unknown) => unknown): void } } }
+interface AppWindow {
+  unbend: { history: { run(label: string, f: (p: unknown) => unknown): void } };
+}
 
 /** Answer every request under /tiles/ (at any host) with the PNG; the URLs asked for. */
 async function serveTiles(page: Page): Promise<string[]> {
@@ -20,19 +25,26 @@ async function serveTiles(page: Page): Promise<string[]> {
 const geographicWith = (page: Page, url: string) =>
   page.evaluate((url) => {
     (window as unknown as AppWindow).unbend.history.run("geographic", (p) => ({
-      ...(p as object), controls: [], targets: [],
+      ...(p as object),
+      controls: [],
+      targets: [],
       map: { kind: "geographic", crs: "", tiles: { url, attribution: "local tiles" } },
     }));
   }, url);
 
 /** Tile images that loaded (the tile layer's container has the class; Leaflet marks each loaded tile). */
 const loadedTiles = (page: Page) =>
-  page.locator("#map-pane .unbend-tiles img.leaflet-tile-loaded").evaluateAll((imgs) => imgs.filter((i) => (i as HTMLImageElement).naturalWidth > 0).length);
+  page
+    .locator("#map-pane .unbend-tiles img.leaflet-tile-loaded")
+    .evaluateAll((imgs) => imgs.filter((i) => (i as HTMLImageElement).naturalWidth > 0).length);
 
 test.beforeEach(({ page }) => openLing(page));
 
 for (const host of ["localhost", "127.0.0.1"]) {
-  test(`tiles from an http:// server on ${host} at another port show (the CSP allows them)`, async ({ page, watched }) => {
+  test(`tiles from an http:// server on ${host} at another port show (the CSP allows them)`, async ({
+    page,
+    watched,
+  }) => {
     void watched;
     const served = await serveTiles(page);
     // Another origin than the page's own ('self'): a different host name or port.
@@ -47,7 +59,10 @@ for (const host of ["localhost", "127.0.0.1"]) {
   });
 }
 
-test("an http:// tile server elsewhere is refused as typed, saying https is needed except on localhost", async ({ page, watched }) => {
+test("an http:// tile server elsewhere is refused as typed, saying https is needed except on localhost", async ({
+  page,
+  watched,
+}) => {
   void watched;
   const served = await serveTiles(page);
   const local = `http://localhost:${new URL(page.url()).port}/tiles/{z}/{x}/{y}.png`;
@@ -59,12 +74,20 @@ test("an http:// tile server elsewhere is refused as typed, saying https is need
   await field.fill("http://tiles.example.org/tiles/{z}/{x}/{y}.png");
   await field.press("Tab");
   const problem = page.locator("#tile-url-problem");
-  await expect(problem).toContainText("tiles over http:// are shown only from this computer (http://localhost or http://127.0.0.1, any port)");
-  await expect(problem).toContainText("blocks images from tiles.example.org over http://, so use its https:// address; nothing changed.");
+  await expect(problem).toContainText(
+    "tiles over http:// are shown only from this computer (http://localhost or http://127.0.0.1, any port)",
+  );
+  await expect(problem).toContainText(
+    "blocks images from tiles.example.org over http://, so use its https:// address; nothing changed.",
+  );
   // Text, not markup.
   expect(await problem.evaluate((e) => e.children.length)).toBe(0);
   // Nothing changed: the project keeps its local tiles.
-  const url = await page.evaluate(() => (window as unknown as { unbend: { history: { current: { map: { tiles?: { url: string } } } } } }).unbend.history.current.map.tiles?.url);
+  const url = await page.evaluate(
+    () =>
+      (window as unknown as { unbend: { history: { current: { map: { tiles?: { url: string } } } } } }).unbend.history
+        .current.map.tiles?.url,
+  );
   expect(url).toBe(local);
   expect(served.some((u) => u.includes("example.org"))).toBe(false);
   // Back to a server on this computer: taken.
@@ -73,7 +96,10 @@ test("an http:// tile server elsewhere is refused as typed, saying https is need
   await expect(problem).toHaveText("");
 });
 
-test("a project whose tiles are http:// from elsewhere opens, and the map says why they are not shown", async ({ page, watched }) => {
+test("a project whose tiles are http:// from elsewhere opens, and the map says why they are not shown", async ({
+  page,
+  watched,
+}) => {
   void watched;
   const served = await serveTiles(page);
   await geographicWith(page, "http://tiles.example.org/tiles/{z}/{x}/{y}.png");

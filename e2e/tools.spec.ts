@@ -12,7 +12,8 @@ interface PageProject {
   strip: { line: { p0: [number, number]; p1: [number, number]; mirrored: boolean } };
   k?: number;
 }
-const project = (page: Page) => page.evaluate(() => (window as unknown as { unbend: { history: { current: PageProject } } }).unbend.history.current);
+const project = (page: Page) =>
+  page.evaluate(() => (window as unknown as { unbend: { history: { current: PageProject } } }).unbend.history.current);
 
 /** Click a pane at a fraction of its width and height. */
 async function clickPane(page: Page, pane: "strip" | "map", fx: number, fy: number): Promise<void> {
@@ -46,7 +47,10 @@ test("a control pair by clicking the strip then the map: the map end is predicte
   await expect(rows(page, "controls")).toHaveCount(5);
 });
 
-test("a control pair from the map first; Enter puts the strip end where the fit predicts it", async ({ page, watched }) => {
+test("a control pair from the map first; Enter puts the strip end where the fit predicts it", async ({
+  page,
+  watched,
+}) => {
   void watched;
   await page.locator("#tool-pair").click();
   await clickPane(page, "map", 0.4, 0.4);
@@ -79,22 +83,45 @@ test("a target added on the strip is projected at once, where the command line p
   const target = (await project(page)).targets.at(-1)!;
   expect(target.id).toBe("T1");
   const cells = await rows(page, "targets").last().locator("td").allTextContents();
-  const X = Number(cells[7]), Y = Number(cells[8]);
+  const X = Number(cells[7]),
+    Y = Number(cells[8]);
   // The same inputs through the command line: Table 1's controls and the target's S, t
   // (the Ling sample's strip pixels are col = S, row = -t).
   const dir = mkdtempSync(join(tmpdir(), "unbend-e2e-"));
-  const table1 = readFileSync("public/samples/ling1978-table1.csv", "utf8").split("\n").filter((l) => l.startsWith("control,"));
-  writeFileSync(join(dir, "controls.csv"), ["role,id,S,t,X,Y", ...table1.map((l) => l.split(",").slice(0, 6).join(","))].join("\n"));
+  const table1 = readFileSync("public/samples/ling1978-table1.csv", "utf8")
+    .split("\n")
+    .filter((l) => l.startsWith("control,"));
+  writeFileSync(
+    join(dir, "controls.csv"),
+    ["role,id,S,t,X,Y", ...table1.map((l) => l.split(",").slice(0, 6).join(","))].join("\n"),
+  );
   writeFileSync(join(dir, "points.csv"), `id,S,t\nT1,${target.strip[0]},${0 - target.strip[1]}\n`);
-  const out = execFileSync("npm", ["run", "--silent", "unbend", "--", "transform", "--controls", join(dir, "controls.csv"), "--points", join(dir, "points.csv")], { encoding: "utf8" });
+  const out = execFileSync(
+    "npm",
+    [
+      "run",
+      "--silent",
+      "unbend",
+      "--",
+      "transform",
+      "--controls",
+      join(dir, "controls.csv"),
+      "--points",
+      join(dir, "points.csv"),
+    ],
+    { encoding: "utf8" },
+  );
   const [header, line] = out.trim().split("\n");
-  const f = line!.split(","), h = header!.split(",");
+  const f = line!.split(","),
+    h = header!.split(",");
   expect(Math.abs(Number(f[h.indexOf("X")]) - X)).toBeLessThan(6e-4);
   expect(Math.abs(Number(f[h.indexOf("Y")]) - Y)).toBeLessThan(6e-4);
   // Label and time are the target's own, kept as typed.
   await page.getByLabel("label of target T1").fill("ship <b>1</b>");
   await page.getByLabel("label of target T1").press("Enter");
-  await expect.poll(async () => ((await project(page)).targets.at(-1) as { label?: string }).label).toBe("ship <b>1</b>");
+  await expect
+    .poll(async () => ((await project(page)).targets.at(-1) as { label?: string }).label)
+    .toBe("ship <b>1</b>");
   await expect(page.locator("#targets-table b")).toHaveCount(0);
 });
 
@@ -107,9 +134,11 @@ test("drawing the flight line lays a new S, t frame; undo puts the old one back"
   await expect(page.locator("#tool-select")).toHaveAttribute("aria-pressed", "true");
   const line = (await project(page)).strip.line;
   expect(line.p0).not.toEqual([0, 0]);
-  await expect.poll(async () => (await rows(page, "controls").first().locator("td").allTextContents())[4]).not.toBe(before[4]);
+  await expect
+    .poll(async () => (await rows(page, "controls").first().locator("td").allTextContents())[4])
+    .not.toBe(before[4]);
   await page.keyboard.press("Control+z");
-  await expect.poll(async () => (await rows(page, "controls").first().locator("td").allTextContents())).toEqual(before);
+  await expect.poll(async () => await rows(page, "controls").first().locator("td").allTextContents()).toEqual(before);
 });
 
 test("mirrored film flips t; a bad pixel size is refused with a message", async ({ page, watched }) => {
@@ -173,7 +202,12 @@ test("? lists the shortcuts; tool keys switch tools and cursors", async ({ page,
   await expect(page.locator("#shortcuts")).toContainText("Delete / Backspace");
   await page.keyboard.press("Escape");
   await expect(page.locator("#shortcuts")).toBeHidden();
-  for (const [key, tool] of [["l", "line"], ["t", "target"], ["k", "measure"], ["v", "select"]] as const) {
+  for (const [key, tool] of [
+    ["l", "line"],
+    ["t", "target"],
+    ["k", "measure"],
+    ["v", "select"],
+  ] as const) {
     await page.keyboard.press(key);
     await expect(page.locator(`#tool-${tool}`)).toHaveAttribute("aria-pressed", "true");
     await expect(page.locator("#map-pane")).toHaveClass(new RegExp(`unbend-tool-${tool}`));
@@ -197,13 +231,18 @@ test("the checking layers come and go: residual vectors, normals", async ({ page
   await expect(page.locator("#map-pane .unbend-tangency-label")).toHaveCount(5);
 });
 
-test("the Synthetic Chukchi sample opens with its controls, floes and their errors against the truth", async ({ page, watched }) => {
+test("the Synthetic Chukchi sample opens with its controls, floes and their errors against the truth", async ({
+  page,
+  watched,
+}) => {
   void watched;
   await page.locator("#sample").selectOption("chukchi");
   await expect(rows(page, "controls")).toHaveCount(9);
   await expect(rows(page, "targets")).toHaveCount(36);
   // Every floe has a truth, so an error in km; the default model keeps them well under 1 km.
-  const errors = await rows(page, "targets").evaluateAll((rs) => rs.map((r) => Number(r.querySelectorAll("td")[12]!.textContent)));
+  const errors = await rows(page, "targets").evaluateAll((rs) =>
+    rs.map((r) => Number(r.querySelectorAll("td")[12]!.textContent)),
+  );
   expect(errors.every((e) => Number.isFinite(e))).toBe(true);
   const rms = Math.sqrt(errors.reduce((s, e) => s + e * e, 0) / errors.length);
   expect(rms).toBeLessThan(0.5);
@@ -211,21 +250,31 @@ test("the Synthetic Chukchi sample opens with its controls, floes and their erro
   await expect(rows(page, "targets")).toHaveCount(5);
 });
 
-test("the end controls' leave-one-out is marked an extrapolation, and the mark moves with the ends", async ({ page, watched }) => {
+test("the end controls' leave-one-out is marked an extrapolation, and the mark moves with the ends", async ({
+  page,
+  watched,
+}) => {
   void watched;
   await page.locator("#sample").selectOption("chukchi");
   await settled(page);
-  const marked = () => page.locator("#controls-table td.unbend-loo-end").evaluateAll((cs) => cs.map((c) => c.closest("tr")!.dataset.id));
+  const marked = () =>
+    page.locator("#controls-table td.unbend-loo-end").evaluateAll((cs) => cs.map((c) => c.closest("tr")!.dataset.id));
   // The sample's first and last controls along track, C1 and C9 (S 7.5 and 113), one cell each on a map in km.
   await expect.poll(marked).toEqual(["C1", "C9"]);
-  await expect(page.locator("#controls-table tr[data-id=C1] td.unbend-loo-end")).toHaveAttribute("title", /an end control: left out, the path is extrapolated/);
+  await expect(page.locator("#controls-table tr[data-id=C1] td.unbend-loo-end")).toHaveAttribute(
+    "title",
+    /an end control: left out, the path is extrapolated/,
+  );
   await expect(page.locator("#controls-table tr[data-id=C5] td[title]")).toHaveCount(0);
   // Disable C1: C2 is the first control now.
   await page.locator("#controls-table tr[data-id=C1] input[type=checkbox]").uncheck();
   await expect.poll(marked).toEqual(["C2", "C9"]);
 });
 
-test("Enter on a focused button is the button's, even with a prediction waiting on the panes", async ({ page, watched }) => {
+test("Enter on a focused button is the button's, even with a prediction waiting on the panes", async ({
+  page,
+  watched,
+}) => {
   void watched;
   await page.locator("#tool-pair").click();
   await clickPane(page, "map", 0.4, 0.4);

@@ -1,7 +1,9 @@
 import type { Page } from "@playwright/test";
 import { expect, openLing, test } from "./fixtures";
 
-interface AppWindow { unbend: { history: { run(label: string, f: (p: unknown) => unknown): void } } }
+interface AppWindow {
+  unbend: { history: { run(label: string, f: (p: unknown) => unknown): void } };
+}
 
 test.beforeEach(({ page }) => openLing(page));
 
@@ -11,7 +13,9 @@ test.beforeEach(({ page }) => openLing(page));
  */
 async function expectUnitNamed(page: Page, inText: string, heading: string): Promise<void> {
   await expect(page.locator("#tangency")).toContainText(new RegExp(`within [0-9.e+-]+ ${inText} \\(worst: [A-E]\\)`));
-  await expect(page.locator("#map-pane .unbend-residual-scale")).toContainText(new RegExp(`largest [0-9.e+-]+ ${inText}\\)`));
+  await expect(page.locator("#map-pane .unbend-residual-scale")).toContainText(
+    new RegExp(`largest [0-9.e+-]+ ${inText}\\)`),
+  );
   await expect(page.locator("#diagnostics")).not.toContainText("map units");
   await expect(page.locator("#controls-table thead")).toContainText(`residual (${heading})`);
   await expect(page.locator("#controls-table thead")).toContainText(`leave-one-out (${heading})`);
@@ -40,7 +44,10 @@ test("on a geographic map they say metres, the projected CRS's unit", async ({ p
   await expectUnitNamed(page, "m", "m");
 });
 
-test("a new unit or km per unit redraws the map in place: the same pane and view, the scale bar and readout in the new terms", async ({ page, watched }) => {
+test("a new unit or km per unit redraws the map in place: the same pane and view, the scale bar and readout in the new terms", async ({
+  page,
+  watched,
+}) => {
   void watched;
   // Mark the pane's Leaflet map, and move the view, to see that neither is replaced.
   await page.evaluate(() => {
@@ -52,8 +59,12 @@ test("a new unit or km per unit redraws the map in place: the same pane and view
   await page.locator("#map-units").press("Tab");
   await page.locator("#map-km").fill("1.609344");
   await page.locator("#map-km").press("Tab");
-  await expect(page.locator("#map-pane .unbend-scale-label:not(.unbend-residual-scale)")).toHaveText("20 km = 12.4 units");
-  await expect(page.locator("#map-pane").locator("..").locator("figcaption")).toContainText("in mile (1 unit = 1.609 km)");
+  await expect(page.locator("#map-pane .unbend-scale-label:not(.unbend-residual-scale)")).toHaveText(
+    "20 km = 12.4 units",
+  );
+  await expect(page.locator("#map-pane").locator("..").locator("figcaption")).toContainText(
+    "in mile (1 unit = 1.609 km)",
+  );
   const after = await page.evaluate(() => {
     const m = (window as unknown as { unbend: { mapPane: { map: L.Map & { marked?: boolean } } } }).unbend.mapPane.map;
     return { marked: m.marked === true, centre: m.getCenter(), zoom: m.getZoom() };
@@ -66,10 +77,16 @@ test("a new unit or km per unit redraws the map in place: the same pane and view
   await expect(page.locator("#map-pane")).toContainText("(mile)");
 });
 
-test("on a map in km the controls table gives the leave-one-out once, its rows one cell a column", async ({ page, watched }) => {
+test("on a map in km the controls table gives the leave-one-out once, its rows one cell a column", async ({
+  page,
+  watched,
+}) => {
   void watched;
   const heads = () => page.locator("#controls-table thead th").allTextContents();
-  expect((await heads()).filter((h) => h.startsWith("leave-one-out"))).toEqual(["leave-one-out (1/4 inch)", "leave-one-out (km)"]);
+  expect((await heads()).filter((h) => h.startsWith("leave-one-out"))).toEqual([
+    "leave-one-out (1/4 inch)",
+    "leave-one-out (km)",
+  ]);
   await page.locator("#map-units").fill("km");
   await page.locator("#map-units").press("Tab");
   await page.locator("#map-km").fill("1");

@@ -5,8 +5,27 @@
  */
 import { writeFileSync } from "node:fs";
 import { MODELS, type Control, type FitFunction, type Transform } from "../src/geometry";
-import { circle, parabola, realistic130km, sCurve, straight, turnInWind, turnInWindOffLine, uTurn, wandering7, type Scenario } from "../src/sim";
-import { HEADINGS, errorSums, ling1978Best, offLineFigures, onLineFigures, perfectOf, wanderingFigures } from "./targets";
+import {
+  circle,
+  parabola,
+  realistic130km,
+  sCurve,
+  straight,
+  turnInWind,
+  turnInWindOffLine,
+  uTurn,
+  wandering7,
+  type Scenario,
+} from "../src/sim";
+import {
+  HEADINGS,
+  errorSums,
+  ling1978Best,
+  offLineFigures,
+  onLineFigures,
+  perfectOf,
+  wanderingFigures,
+} from "./targets";
 
 interface Case {
   name: string;
@@ -25,29 +44,51 @@ interface Case {
 const STEADY_CRAB_DEG = 0.5;
 
 const fromScenario = (name: string, sc: Scenario): Case => ({
-  name, controls: sc.controls, targets: sc.targets, exactTargets: sc.exact.targets, truth: sc.truth,
+  name,
+  controls: sc.controls,
+  targets: sc.targets,
+  exactTargets: sc.exact.targets,
+  truth: sc.truth,
   perfect: perfectOf(sc),
-  truthOffsets: sc.meta.crabDeg.max - sc.meta.crabDeg.min < STEADY_CRAB_DEG
-    ? { k: 1, crab: (((sc.meta.crabDeg.max + sc.meta.crabDeg.min) / 2) * Math.PI) / 180 }
-    : undefined,
+  truthOffsets:
+    sc.meta.crabDeg.max - sc.meta.crabDeg.min < STEADY_CRAB_DEG
+      ? { k: 1, crab: (((sc.meta.crabDeg.max + sc.meta.crabDeg.min) / 2) * Math.PI) / 180 }
+      : undefined,
 });
 
 function paperParabola(): Case {
   const p = parabola(0.1);
-  const targets: { S: number; t: number }[] = [], truth: { X: number; Y: number }[] = [];
-  for (let i = 1; i <= 10; i++) for (let j = 0; j <= 5; j++) {
-    targets.push({ S: p.arcLength(i / 10), t: (2 * j) / 10 });
-    truth.push(p.point(i / 10, (2 * j) / 10));
-  }
+  const targets: { S: number; t: number }[] = [],
+    truth: { X: number; Y: number }[] = [];
+  for (let i = 1; i <= 10; i++)
+    for (let j = 0; j <= 5; j++) {
+      targets.push({ S: p.arcLength(i / 10), t: (2 * j) / 10 });
+      truth.push(p.point(i / 10, (2 * j) / 10));
+    }
   return { name: "paper's parabola (units)", controls: p.controls([0, 0.5, 1]), targets, exactTargets: targets, truth };
 }
 
-const models: [string, FitFunction][] = Object.entries(MODELS).map(([n, f]) => [n, n === "ling1978" ? ling1978Best : f]);
+const models: [string, FitFunction][] = Object.entries(MODELS).map(([n, f]) => [
+  n,
+  n === "ling1978" ? ling1978Best : f,
+]);
 
-interface Cell { rms: number; max: number; exactRms: number; exactMax: number; maxes: number[]; loo?: number; failed?: string }
+interface Cell {
+  rms: number;
+  max: number;
+  exactRms: number;
+  exactMax: number;
+  maxes: number[];
+  loo?: number;
+  failed?: string;
+}
 
 /** RMS and max distance from the truth over points mapped by `map`. */
-function errorsOf(map: (S: number, t: number) => { X: number; Y: number }, pts: readonly { S: number; t: number }[], truth: Case["truth"]) {
+function errorsOf(
+  map: (S: number, t: number) => { X: number; Y: number },
+  pts: readonly { S: number; t: number }[],
+  truth: Case["truth"],
+) {
   const e = errorSums(map, pts, truth);
   return { rms: Math.sqrt(e.ss / e.n), max: e.max };
 }
@@ -57,11 +98,20 @@ function evaluate(fit: FitFunction, c: Case, options?: object): Cell {
   try {
     f = fit(c.controls, options);
   } catch (e) {
-    return { rms: NaN, max: NaN, exactRms: NaN, exactMax: NaN, maxes: [], failed: e instanceof Error ? e.message : String(e) };
+    return {
+      rms: NaN,
+      max: NaN,
+      exactRms: NaN,
+      exactMax: NaN,
+      maxes: [],
+      failed: e instanceof Error ? e.message : String(e),
+    };
   }
   const map = (S: number, t: number) => f.toMap(S, t);
-  const picked = errorsOf(map, c.targets, c.truth), exact = errorsOf(map, c.exactTargets, c.truth);
-  const per = f.model === "flightpath" ? (f.diagnostics.details as { controls: { leaveOneOut: number }[] }).controls : undefined;
+  const picked = errorsOf(map, c.targets, c.truth),
+    exact = errorsOf(map, c.exactTargets, c.truth);
+  const per =
+    f.model === "flightpath" ? (f.diagnostics.details as { controls: { leaveOneOut: number }[] }).controls : undefined;
   const loo = per ? Math.sqrt(per.reduce((s, x) => s + x.leaveOneOut ** 2, 0) / per.length) : undefined;
   return { rms: picked.rms, max: picked.max, exactRms: exact.rms, exactMax: exact.max, maxes: [exact.max], loo };
 }
@@ -70,8 +120,12 @@ function evaluate(fit: FitFunction, c: Case, options?: object): Cell {
 function pool(rs: Cell[]): Cell {
   const q = (f: (r: Cell) => number) => Math.sqrt(rs.reduce((s, r) => s + f(r) ** 2, 0) / rs.length);
   return {
-    rms: q((r) => r.rms), max: Math.max(...rs.map((r) => r.max)), exactRms: q((r) => r.exactRms), exactMax: Math.max(...rs.map((r) => r.exactMax)),
-    maxes: rs.flatMap((r) => r.maxes), loo: rs[0]!.loo === undefined ? undefined : q((r) => r.loo ?? 0),
+    rms: q((r) => r.rms),
+    max: Math.max(...rs.map((r) => r.max)),
+    exactRms: q((r) => r.exactRms),
+    exactMax: Math.max(...rs.map((r) => r.exactMax)),
+    maxes: rs.flatMap((r) => r.maxes),
+    loo: rs[0]!.loo === undefined ? undefined : q((r) => r.loo ?? 0),
     failed: rs.find((r) => r.failed)?.failed,
   };
 }
@@ -82,18 +136,38 @@ const families: { name: string; cases: Case[] }[] = [
   { name: "straight, exact", cases: SEEDS.map((s) => fromScenario("straight", straight({ seed: s }))) },
   { name: "circle (1 deg bank), exact", cases: SEEDS.map((s) => fromScenario("circle", circle({ seed: s }))) },
   { name: "S-curve, exact", cases: SEEDS.map((s) => fromScenario("sCurve", sCurve({ seed: s }))) },
-  { name: "turn in wind, exact, controls on the line", cases: SEEDS.map((s) => fromScenario("turnInWind", turnInWind({ seed: s }))) },
-  { name: "turn in wind, exact, 4 more off the line", cases: SEEDS.map((s) => fromScenario("turnInWindOffLine", turnInWindOffLine({ seed: s }))) },
-  { name: "turn in wind, 0.1 km noise, 4 more off the line", cases: SEEDS.map((s) => fromScenario("turnInWindOffLine", turnInWindOffLine({ seed: s, noiseKm: 0.1 }))) },
+  {
+    name: "turn in wind, exact, controls on the line",
+    cases: SEEDS.map((s) => fromScenario("turnInWind", turnInWind({ seed: s }))),
+  },
+  {
+    name: "turn in wind, exact, 4 more off the line",
+    cases: SEEDS.map((s) => fromScenario("turnInWindOffLine", turnInWindOffLine({ seed: s }))),
+  },
+  {
+    name: "turn in wind, 0.1 km noise, 4 more off the line",
+    cases: SEEDS.map((s) => fromScenario("turnInWindOffLine", turnInWindOffLine({ seed: s, noiseKm: 0.1 }))),
+  },
   { name: "U-turn, exact", cases: SEEDS.map((s) => fromScenario("uTurn", uTurn({ seed: s }))) },
-  { name: "wandering, 7 controls, exact", cases: SEEDS.map((s) => fromScenario("wandering7", wandering7({ seed: s }))) },
+  {
+    name: "wandering, 7 controls, exact",
+    cases: SEEDS.map((s) => fromScenario("wandering7", wandering7({ seed: s }))),
+  },
   {
     name: "130 km realistic, crab 1 -> 6 deg over the flight, 5 on + 4 off the line, heading east",
-    cases: SEEDS.map((s) => fromScenario("r", realistic130km({ seed: s, heading: 0, controlsOffLine: true, crabDeg: 1, crabEndDeg: 6 }))),
+    cases: SEEDS.map((s) =>
+      fromScenario("r", realistic130km({ seed: s, heading: 0, controlsOffLine: true, crabDeg: 1, crabEndDeg: 6 })),
+    ),
   },
   ...HEADINGS.flatMap(([h, heading]) => [
-    { name: `130 km realistic, on the line only, heading ${h}`, cases: SEEDS.map((s) => fromScenario("r", realistic130km({ seed: s, heading, controlsOffLine: false }))) },
-    { name: `130 km realistic, 5 on + 4 off the line, heading ${h}`, cases: SEEDS.map((s) => fromScenario("r", realistic130km({ seed: s, heading, controlsOffLine: true }))) },
+    {
+      name: `130 km realistic, on the line only, heading ${h}`,
+      cases: SEEDS.map((s) => fromScenario("r", realistic130km({ seed: s, heading, controlsOffLine: false }))),
+    },
+    {
+      name: `130 km realistic, 5 on + 4 off the line, heading ${h}`,
+      cases: SEEDS.map((s) => fromScenario("r", realistic130km({ seed: s, heading, controlsOffLine: true }))),
+    },
   ]),
 ];
 
@@ -102,10 +176,20 @@ const WIDE_SEEDS = Array.from({ length: 30 }, (_, i) => 5001 + i);
 /** Development seeds: the model's latest choices (heading knots per interval) were measured on these. */
 const DEV_SEEDS = Array.from({ length: 30 }, (_, i) => 9001 + i);
 
-const fmt = (x: number) => (Number.isNaN(x) ? "fails" : x === 0 ? "0" : x < 1e-6 ? x.toExponential(0) : x < 0.01 ? x.toExponential(1) : x.toFixed(2));
+const fmt = (x: number) =>
+  Number.isNaN(x)
+    ? "fails"
+    : x === 0
+      ? "0"
+      : x < 1e-6
+        ? x.toExponential(0)
+        : x < 0.01
+          ? x.toExponential(1)
+          : x.toFixed(2);
 const pair = (rms: number, max: number) => (Number.isNaN(rms) ? "fails" : `${fmt(rms)} / ${fmt(max)}`);
 /** The wider check's cells: RMS to the metre, where 0.25 km is a target. */
-const pair3 = (rms: number, max: number) => (Number.isNaN(rms) ? "fails" : `${rms === 0 ? "0" : rms.toFixed(3)} / ${fmt(max)}`);
+const pair3 = (rms: number, max: number) =>
+  Number.isNaN(rms) ? "fails" : `${rms === 0 ? "0" : rms.toFixed(3)} / ${fmt(max)}`;
 const lines: string[] = [
   "# Accuracy",
   "",
@@ -115,7 +199,7 @@ const lines: string[] = [
   "parabola in its own units), pooled over seeds " + SEEDS.join(", ") + ". Realistic cases: 130 km strip,",
   "controls 15-30 km apart, swath +-25 km, a 3.4 deg crab at take-off, 0.1 km picking noise on",
   "controls (strip and map) and targets. `ling1978` is given only the controls on the flight line",
-  "and a frame turned so that the flight runs along +X, as the method requires. \"fails\": the",
+  'and a frame turned so that the flight runs along +X, as the method requires. "fails": the',
   "model refused the controls (singular, or the method's own limits) in at least one seed.",
   "",
   "Two figures for flightpath. **End to end** (the model columns): the targets as picked, with the",
@@ -130,7 +214,11 @@ const TAIL_SEEDS = Array.from({ length: 200 }, (_, i) => 8001 + i);
 /** Seeds on which the wandering flight's tails were diagnosed (the tension prior was tried on them, not kept). */
 const DIAGNOSED_SEEDS = Array.from({ length: 200 }, (_, i) => 7001 + i);
 {
-  const off = offLineFigures(WIDE_SEEDS), on = onLineFigures(WIDE_SEEDS), w = wanderingFigures(WIDE_SEEDS), tail = wanderingFigures(TAIL_SEEDS), seen = wanderingFigures(DIAGNOSED_SEEDS);
+  const off = offLineFigures(WIDE_SEEDS),
+    on = onLineFigures(WIDE_SEEDS),
+    w = wanderingFigures(WIDE_SEEDS),
+    tail = wanderingFigures(TAIL_SEEDS),
+    seen = wanderingFigures(DIAGNOSED_SEEDS);
   const model = Math.sqrt(off.endToEnd ** 2 - off.floor ** 2);
   const seedRange = (xs: readonly number[]) => `${xs[0]}-${xs[xs.length - 1]}`;
   lines.push(
@@ -145,8 +233,15 @@ const DIAGNOSED_SEEDS = Array.from({ length: 200 }, (_, i) => 7001 + i);
     `| 5 on + 4 off the line: RMS <= 0.25 km | ${off.exact.toFixed(3)} km at the targets' exact strip positions (the model's own error); ${off.endToEnd.toFixed(3)} km at the targets as picked, whose own picking noise adds ${off.floor.toFixed(3)} km that no model removes (sqrt(${off.endToEnd.toFixed(3)}^2 - ${off.floor.toFixed(3)}^2) = ${model.toFixed(3)}). ling1978 ${off.ling1978.toFixed(3)}, TPS ${off.tps.toFixed(3)} as picked | ${off.exact <= 0.25 ? "yes, as the model's error" : "no"}; ${off.endToEnd <= 0.25 ? "and as picked" : "not as picked"} |`,
     `| on the line only: RMS within 1.05 x ling1978's | ${on.map((h) => `${h.heading} ${h.ratio.toFixed(3)}`).join(", ")} (${on.map((h) => h.flightpath.toFixed(3)).join(", ")} km); one seed's ratio at most ${Math.max(...on.map((h) => h.worstSeed)).toFixed(2)} | ${on.every((h) => h.ratio <= 1.05) ? "yes" : "no"}, pooled over the seeds |`,
     `| wandering, 7 exact controls: max error <= 0.7 x ling1978's | ${w.flightpathMax.toFixed(3)} / ${w.ling1978Max.toFixed(3)} km = ${w.ratio.toFixed(2)}; per seed median ${w.medianSeedRatio.toFixed(2)}, ${w.seedsAbove} of ${w.seeds} above 0.7 (worst ${w.worstSeedRatio.toFixed(2)}, seed ${w.worstSeed}) | ${w.ratio <= 0.7 ? "yes" : "no"}, over the seeds' targets |`,
-    ...([["200 more seeds", TAIL_SEEDS, tail], ["the 200 seeds the tails were diagnosed on", DIAGNOSED_SEEDS, seen]] as const).map(([what, seeds, f]) =>
-      `| the same, ${what} (${seedRange(seeds)}) | ${f.flightpathMax.toFixed(3)} / ${f.ling1978Max.toFixed(3)} km = ${f.ratio.toFixed(2)}; per seed median ${f.medianSeedRatio.toFixed(2)}, ${f.seedsAbove} of ${f.seeds} above 0.7 (worst ${f.worstSeedRatio.toFixed(2)}, seed ${f.worstSeed}) | ${f.ratio <= 0.7 ? "yes" : "no"} |`),
+    ...(
+      [
+        ["200 more seeds", TAIL_SEEDS, tail],
+        ["the 200 seeds the tails were diagnosed on", DIAGNOSED_SEEDS, seen],
+      ] as const
+    ).map(
+      ([what, seeds, f]) =>
+        `| the same, ${what} (${seedRange(seeds)}) | ${f.flightpathMax.toFixed(3)} / ${f.ling1978Max.toFixed(3)} km = ${f.ratio.toFixed(2)}; per seed median ${f.medianSeedRatio.toFixed(2)}, ${f.seedsAbove} of ${f.seeds} above 0.7 (worst ${f.worstSeedRatio.toFixed(2)}, seed ${f.worstSeed}) | ${f.ratio <= 0.7 ? "yes" : "no"} |`,
+    ),
     "",
     "Where flightpath's error is largest on the wandering flight it lies at the strip's ends: within the last",
     "control interval, where the heading is held only by the chord to the end control and the roughness prior.",
@@ -171,7 +266,9 @@ for (const fam of families) {
   const cells = models.map(([, fit]) => pool(fam.cases.map((c) => evaluate(fit, c))));
   const fp = cells[0]!;
   const floor = floorOf(fam.cases);
-  lines.push(`| ${fam.name} | ${cells.map((c) => (c.failed ? "fails" : pair(c.rms, c.max))).join(" | ")} | ${pair(fp.exactRms, fp.exactMax)} | ${Number.isNaN(floor) ? "-" : fmt(floor)} | ${fmt(fp.loo ?? NaN)} |`);
+  lines.push(
+    `| ${fam.name} | ${cells.map((c) => (c.failed ? "fails" : pair(c.rms, c.max))).join(" | ")} | ${pair(fp.exactRms, fp.exactMax)} | ${Number.isNaN(floor) ? "-" : fmt(floor)} | ${fmt(fp.loo ?? NaN)} |`,
+  );
   process.stderr.write(".");
 }
 lines.push(
@@ -187,13 +284,22 @@ const fitOf = (name: string) => models.find(([n]) => n === name)![1];
 const wideFamilies = (seeds: readonly number[]): { name: string; cases: Case[] }[] => [
   ...[false, true].map((off) => ({
     name: off ? "130 km realistic, 5 on + 4 off the line" : "130 km realistic, on the line only",
-    cases: seeds.flatMap((s) => HEADINGS.map(([, heading]) => fromScenario("r", realistic130km({ seed: s, heading, controlsOffLine: off })))),
+    cases: seeds.flatMap((s) =>
+      HEADINGS.map(([, heading]) => fromScenario("r", realistic130km({ seed: s, heading, controlsOffLine: off }))),
+    ),
   })),
   {
     name: "130 km realistic, crab 1 -> 6 deg, 5 on + 4 off the line",
-    cases: seeds.flatMap((s) => HEADINGS.map(([, heading]) => fromScenario("r", realistic130km({ seed: s, heading, controlsOffLine: true, crabDeg: 1, crabEndDeg: 6 })))),
+    cases: seeds.flatMap((s) =>
+      HEADINGS.map(([, heading]) =>
+        fromScenario("r", realistic130km({ seed: s, heading, controlsOffLine: true, crabDeg: 1, crabEndDeg: 6 })),
+      ),
+    ),
   },
-  { name: "wandering, 7 controls, exact", cases: seeds.map((s) => fromScenario("wandering7", wandering7({ seed: s }))) },
+  {
+    name: "wandering, 7 controls, exact",
+    cases: seeds.map((s) => fromScenario("wandering7", wandering7({ seed: s }))),
+  },
 ];
 lines.push(
   "## Wider check",
@@ -202,9 +308,9 @@ lines.push(
   `seeds ${SEEDS.join(", ")} again, and the development seeds ${DEV_SEEDS[0]}-${DEV_SEEDS[DEV_SEEDS.length - 1]} (on which the latest choices`,
   "were measured: not evidence, shown so that the gap between them and the held-out seeds can be seen);",
   "the realistic strips at each of the three headings pooled. Cells: RMS / max in km.",
-  "\"spline path\": flightpath held to its spline path",
-  "(`path: \"spline\"`, the default before the arc path's roughness was chosen by restricted",
-  "likelihood), crab as \"auto\" chooses it. \"worst max ratio\": the largest per-seed ratio of flightpath's max error to",
+  '"spline path": flightpath held to its spline path',
+  '(`path: "spline"`, the default before the arc path\'s roughness was chosen by restricted',
+  'likelihood), crab as "auto" chooses it. "worst max ratio": the largest per-seed ratio of flightpath\'s max error to',
   "ling1978's, exact targets.",
   "",
   "\"true k and crab\": flightpath's arc path given the simulator's k and (steady) crab instead of estimating them, exact",
@@ -216,14 +322,23 @@ lines.push(
 );
 /** The held-out 5 + 4 strip's figures, for the note under the table. */
 let heldOut: { e2e: number; exact: number; given: number; floor: number } | undefined;
-for (const [label, fam] of [WIDE_SEEDS, SEEDS, DEV_SEEDS].flatMap((seeds) => wideFamilies(seeds).map((f) => [`${seeds[0]}-${seeds[seeds.length - 1]}`, f] as const))) {
+for (const [label, fam] of [WIDE_SEEDS, SEEDS, DEV_SEEDS].flatMap((seeds) =>
+  wideFamilies(seeds).map((f) => [`${seeds[0]}-${seeds[seeds.length - 1]}`, f] as const),
+)) {
   const fpCells = fam.cases.map((c) => evaluate(fitOf("flightpath"), c));
   const lingCells = fam.cases.map((c) => evaluate(fitOf("ling1978"), c));
-  const fp = pool(fpCells), ling = pool(lingCells);
-  const spline = pool(fam.cases.map((c) => evaluate(fitOf("flightpath"), c, { path: "spline", skipLeaveOneOut: true })));
+  const fp = pool(fpCells),
+    ling = pool(lingCells);
+  const spline = pool(
+    fam.cases.map((c) => evaluate(fitOf("flightpath"), c, { path: "spline", skipLeaveOneOut: true })),
+  );
   const tps = pool(fam.cases.map((c) => evaluate(fitOf("tps"), c)));
   const given = fam.cases.every((c) => c.truthOffsets)
-    ? pool(fam.cases.map((c) => evaluate(fitOf("flightpath"), c, { ...c.truthOffsets, path: "arc", skipLeaveOneOut: true })))
+    ? pool(
+        fam.cases.map((c) =>
+          evaluate(fitOf("flightpath"), c, { ...c.truthOffsets, path: "arc", skipLeaveOneOut: true }),
+        ),
+      )
     : undefined;
   const worst = Math.max(...fpCells.map((c, i) => c.exactMax / lingCells[i]!.exactMax));
   const floor = floorOf(fam.cases);

@@ -62,12 +62,14 @@ export interface Sample {
 }
 
 /** Rounded to `step` and printed as such (no 0.30000000000000004). */
-const tidy = (x: number, step: number) => Number((Math.round(x / step) * step).toFixed(Math.max(0, Math.ceil(-Math.log10(step)))));
+const tidy = (x: number, step: number) =>
+  Number((Math.round(x / step) * step).toFixed(Math.max(0, Math.ceil(-Math.log10(step)))));
 const deg = (rad: number) => tidy((rad * 180) / Math.PI, 0.01);
 
 /** The map raster's placement: north up, whole km edges, covering the swath's footprint with a margin. */
 function mapPlacement(flight: Flight) {
-  const xs: number[] = [], ys: number[] = [];
+  const xs: number[] = [],
+    ys: number[] = [];
   for (let S = 0; S <= STRIP_WIDTH * PIXEL_KM; S += 0.5) {
     for (const t of [-CHUKCHI_SWATH, 0, CHUKCHI_SWATH]) {
       const p = flight.toMap(S, t);
@@ -75,11 +77,21 @@ function mapPlacement(flight: Flight) {
       ys.push(p.Y);
     }
   }
-  const x0 = Math.floor(Math.min(...xs) - MAP_MARGIN_KM), x1 = Math.ceil(Math.max(...xs) + MAP_MARGIN_KM);
-  const y0 = Math.floor(Math.min(...ys) - MAP_MARGIN_KM), y1 = Math.ceil(Math.max(...ys) + MAP_MARGIN_KM);
-  const width = Math.round((x1 - x0) / MAP_PIXEL_KM), height = Math.round((y1 - y0) / MAP_PIXEL_KM);
+  const x0 = Math.floor(Math.min(...xs) - MAP_MARGIN_KM),
+    x1 = Math.ceil(Math.max(...xs) + MAP_MARGIN_KM);
+  const y0 = Math.floor(Math.min(...ys) - MAP_MARGIN_KM),
+    y1 = Math.ceil(Math.max(...ys) + MAP_MARGIN_KM);
+  const width = Math.round((x1 - x0) / MAP_PIXEL_KM),
+    height = Math.round((y1 - y0) / MAP_PIXEL_KM);
   // (C, F) is the centre of pixel (0, 0), half a pixel in from the top-left corner.
-  const world: World = [MAP_PIXEL_KM, 0, 0, -MAP_PIXEL_KM, tidy(x0 + MAP_PIXEL_KM / 2, MAP_ROUND), tidy(y1 - MAP_PIXEL_KM / 2, MAP_ROUND)];
+  const world: World = [
+    MAP_PIXEL_KM,
+    0,
+    0,
+    -MAP_PIXEL_KM,
+    tidy(x0 + MAP_PIXEL_KM / 2, MAP_ROUND),
+    tidy(y1 - MAP_PIXEL_KM / 2, MAP_ROUND),
+  ];
   return { width, height, world };
 }
 
@@ -100,22 +112,37 @@ export function buildSample(seed = SEED): Sample {
     map: [tidy(l.X + rng.gaussian(NOISE_KM), MAP_ROUND), tidy(l.Y + rng.gaussian(NOISE_KM), MAP_ROUND)] as const,
     enabled: true,
   }));
-  const targets = scene.floes.map((f) => ({ id: f.id, label: `floe ${f.id.slice(1)}`, strip: pixelOf(f.S, f.t), truth: [f.X, f.Y] as const }));
+  const targets = scene.floes.map((f) => ({
+    id: f.id,
+    label: `floe ${f.id.slice(1)}`,
+    strip: pixelOf(f.S, f.t),
+    truth: [f.X, f.Y] as const,
+  }));
   const project: Project = {
     name: "Synthetic Chukchi strip",
     model: "flightpath",
-    strip: { image: { name: "strip.png", width: STRIP_WIDTH, height: STRIP_HEIGHT, src: "samples/chukchi/strip.png" }, line: LINE },
+    strip: {
+      image: { name: "strip.png", width: STRIP_WIDTH, height: STRIP_HEIGHT, src: "samples/chukchi/strip.png" },
+      line: LINE,
+    },
     map: {
       kind: "planar",
       kmPerUnit: 1,
       units: "km",
-      image: { name: "map.png", width: map.width, height: map.height, src: "samples/chukchi/map.png", world: map.world },
+      image: {
+        name: "map.png",
+        width: map.width,
+        height: map.height,
+        src: "samples/chukchi/map.png",
+        world: map.world,
+      },
     },
     controls,
     targets,
   };
   const times = Array.from({ length: 201 }, (_, i) => (flight.duration * i) / 200);
-  const headings = times.map((T) => flight.headingAt(T)), crabs = times.map((T) => flight.crabAt(T));
+  const headings = times.map((T) => flight.headingAt(T)),
+    crabs = times.map((T) => flight.crabAt(T));
   const wind = CHUKCHI_FLIGHT.wind ?? { X: 0, Y: 0 };
   const generated = {
     by: "npm run samples",
@@ -126,7 +153,12 @@ export function buildSample(seed = SEED): Sample {
     controlNoiseKm: NOISE_KM,
     summary: {
       filmKm: tidy(flight.sRange[1] - flight.sRange[0], 0.001),
-      headingDeg: { start: deg(headings[0]!), end: deg(headings[200]!), min: deg(Math.min(...headings)), max: deg(Math.max(...headings)) },
+      headingDeg: {
+        start: deg(headings[0]!),
+        end: deg(headings[200]!),
+        min: deg(Math.min(...headings)),
+        max: deg(Math.max(...headings)),
+      },
       crabDeg: { min: deg(Math.min(...crabs)), max: deg(Math.max(...crabs)) },
       windMs: tidy(1000 * Math.hypot(wind.X, wind.Y), 0.01),
       windFromDeg: tidy(((Math.atan2(-wind.X, -wind.Y) * 180) / Math.PI + 360) % 360, 0.1),
@@ -138,13 +170,19 @@ export function buildSample(seed = SEED): Sample {
 
 /** The strip as the radar saw it: grey levels, row by row (row 0 is t = +25 km, the sea side). */
 export function renderStrip(s: Sample): Uint8Array {
-  const out = new Uint8Array(STRIP_WIDTH * STRIP_HEIGHT), seed = s.scene.spec.seed;
+  const out = new Uint8Array(STRIP_WIDTH * STRIP_HEIGHT),
+    seed = s.scene.spec.seed;
   for (let col = 0; col < STRIP_WIDTH; col++) {
     // toMap is linear in t at fixed S: the pixel centres of a column lie on one beam.
-    const [S] = s.frame.toST(col + 0.5, LINE.p0[1]), p = s.flight.toMap(S, 0), q = s.flight.toMap(S, 1);
-    const dx = q.X - p.X, dy = q.Y - p.Y;
+    const [S] = s.frame.toST(col + 0.5, LINE.p0[1]),
+      p = s.flight.toMap(S, 0),
+      q = s.flight.toMap(S, 1);
+    const dx = q.X - p.X,
+      dy = q.Y - p.Y;
     for (let row = 0; row < STRIP_HEIGHT; row++) {
-      const [, t] = s.frame.toST(col + 0.5, row + 0.5), X = p.X + t * dx, Y = p.Y + t * dy;
+      const [, t] = s.frame.toST(col + 0.5, row + 0.5),
+        X = p.X + t * dx,
+        Y = p.Y + t * dy;
       const speckle = hash2(Math.floor(col / SPECKLE_CELL), Math.floor(row / SPECKLE_CELL), seed + 7);
       out[row * STRIP_WIDTH + col] = radarGrey(s.scene.classify(X, Y), X, Y, t, CHUKCHI_SWATH, speckle, seed);
     }
@@ -163,19 +201,32 @@ export const MAP_PALETTE = [
   [90, 110, 130],
 ] as const;
 const CODE: Record<Surface, number> = { land: 0, fastIce: 1, floe: 2, water: 3 };
-const SHORE = 4, FLOE_EDGE = 5, GRID = 6;
+const SHORE = 4,
+  FLOE_EDGE = 5,
+  GRID = 6;
 
 /** The scene in map coordinates, as palette indices: classes, their edges, a 10 km graticule. */
 export function renderMap(s: Sample): Uint8Array {
-  const { width: w, height: h, world: [A, , , E, C, F] } = s.map;
+  const {
+    width: w,
+    height: h,
+    world: [A, , , E, C, F],
+  } = s.map;
   const cls = new Uint8Array(w * h);
-  for (let row = 0; row < h; row++) for (let col = 0; col < w; col++) cls[row * w + col] = CODE[s.scene.classify(A * col + C, E * row + F)];
+  for (let row = 0; row < h; row++)
+    for (let col = 0; col < w; col++) cls[row * w + col] = CODE[s.scene.classify(A * col + C, E * row + F)];
   const out = cls.slice();
-  const onGrid = (v: number, step: number) => Math.floor((v - step / 2) / GRID_KM) !== Math.floor((v + step / 2) / GRID_KM);
+  const onGrid = (v: number, step: number) =>
+    Math.floor((v - step / 2) / GRID_KM) !== Math.floor((v + step / 2) / GRID_KM);
   for (let row = 0; row < h; row++) {
     for (let col = 0; col < w; col++) {
-      const i = row * w + col, c = cls[i]!;
-      const edge = (col + 1 < w && cls[i + 1] !== c) || (row + 1 < h && cls[i + w] !== c) || (col > 0 && cls[i - 1] !== c) || (row > 0 && cls[i - w] !== c);
+      const i = row * w + col,
+        c = cls[i]!;
+      const edge =
+        (col + 1 < w && cls[i + 1] !== c) ||
+        (row + 1 < h && cls[i + w] !== c) ||
+        (col > 0 && cls[i - 1] !== c) ||
+        (row > 0 && cls[i - w] !== c);
       if (edge && c === CODE.land) out[i] = SHORE;
       else if (edge && c === CODE.floe) out[i] = FLOE_EDGE;
       if (onGrid(A * col + C, A) || onGrid(E * row + F, -E)) out[i] = GRID;
@@ -185,15 +236,24 @@ export function renderMap(s: Sample): Uint8Array {
 }
 
 /** A PNG: 8-bit grey, or 8-bit palette indices when `palette` is given. Rows filtered None, Sub or Up, whichever is smallest. */
-export function encodePng(width: number, height: number, data: Uint8Array, palette?: readonly (readonly number[])[]): Buffer {
-  const raw = Buffer.alloc((width + 1) * height), cand = [0, 1, 2].map(() => Buffer.alloc(width));
+export function encodePng(
+  width: number,
+  height: number,
+  data: Uint8Array,
+  palette?: readonly (readonly number[])[],
+): Buffer {
+  const raw = Buffer.alloc((width + 1) * height),
+    cand = [0, 1, 2].map(() => Buffer.alloc(width));
   for (let y = 0; y < height; y++) {
-    const row = data.subarray(y * width, (y + 1) * width), up = y > 0 ? data.subarray((y - 1) * width, y * width) : undefined;
-    let best = 0, bestCost = Infinity;
+    const row = data.subarray(y * width, (y + 1) * width),
+      up = y > 0 ? data.subarray((y - 1) * width, y * width) : undefined;
+    let best = 0,
+      bestCost = Infinity;
     for (let f = 0; f < (palette ? 1 : 3); f++) {
       let cost = 0;
       for (let x = 0; x < width; x++) {
-        const pred = f === 1 ? (x > 0 ? row[x - 1]! : 0) : f === 2 ? (up?.[x] ?? 0) : 0, v = (row[x]! - pred) & 255;
+        const pred = f === 1 ? (x > 0 ? row[x - 1]! : 0) : f === 2 ? (up?.[x] ?? 0) : 0,
+          v = (row[x]! - pred) & 255;
         cand[f]![x] = v;
         cost += v < 128 ? v : 256 - v;
       }
@@ -203,7 +263,9 @@ export function encodePng(width: number, height: number, data: Uint8Array, palet
     cand[best]!.copy(raw, y * (width + 1) + 1);
   }
   const chunk = (type: string, body: Buffer) => {
-    const len = Buffer.alloc(4), tb = Buffer.concat([Buffer.from(type, "latin1"), body]), crc = Buffer.alloc(4);
+    const len = Buffer.alloc(4),
+      tb = Buffer.concat([Buffer.from(type, "latin1"), body]),
+      crc = Buffer.alloc(4);
     len.writeUInt32BE(body.length);
     crc.writeUInt32BE(crc32(tb));
     return Buffer.concat([len, tb, crc]);
@@ -222,7 +284,8 @@ export function encodePng(width: number, height: number, data: Uint8Array, palet
 }
 
 function main() {
-  const t0 = performance.now(), s = buildSample();
+  const t0 = performance.now(),
+    s = buildSample();
   mkdirSync(OUT_DIR, { recursive: true });
   const files: [string, Buffer | string][] = [
     ["strip.png", encodePng(STRIP_WIDTH, STRIP_HEIGHT, renderStrip(s))],
@@ -234,7 +297,9 @@ function main() {
     writeFileSync(url, body);
     process.stderr.write(`public/samples/chukchi/${name}: ${statSync(url).size} bytes\n`);
   }
-  process.stderr.write(`${s.scene.landmarks.length} controls, ${s.scene.floes.length} targets, ${((performance.now() - t0) / 1000).toFixed(1)} s\n`);
+  process.stderr.write(
+    `${s.scene.landmarks.length} controls, ${s.scene.floes.length} targets, ${((performance.now() - t0) / 1000).toFixed(1)} s\n`,
+  );
 }
 
 if (process.argv[1] !== undefined && import.meta.url === pathToFileURL(process.argv[1]).href) main();

@@ -13,7 +13,11 @@ import { realistic130km, wandering7, type Scenario } from "../src/sim";
 type MapFn = (S: number, t: number) => { X: number; Y: number };
 
 /** The three headings (rad) at which every realistic case is flown: east, north, 225 deg. */
-export const HEADINGS: readonly (readonly [string, number])[] = [["east", 0], ["north", Math.PI / 2], ["225 deg", (5 * Math.PI) / 4]];
+export const HEADINGS: readonly (readonly [string, number])[] = [
+  ["east", 0],
+  ["north", Math.PI / 2],
+  ["225 deg", (5 * Math.PI) / 4],
+];
 
 /**
  * ling1978 at its best: only the controls nearest the flight line (it needs them on one line),
@@ -22,9 +26,15 @@ export const HEADINGS: readonly (readonly [string, number])[] = [["east", 0], ["
 export function ling1978Best(controls: readonly Control[]): Transform {
   const ts = controls.map((c) => Math.abs(c.t));
   const line = controls.filter((c, i) => ts[i]! <= Math.min(...ts) + 1);
-  const a = line[0]!, b = line[line.length - 1]!;
-  const ang = Math.atan2(b.Y - a.Y, b.X - a.X), cs = Math.cos(ang), sn = Math.sin(ang);
-  const fit = fitModel("ling1978", line.map((c) => ({ ...c, X: c.X * cs + c.Y * sn, Y: -c.X * sn + c.Y * cs })));
+  const a = line[0]!,
+    b = line[line.length - 1]!;
+  const ang = Math.atan2(b.Y - a.Y, b.X - a.X),
+    cs = Math.cos(ang),
+    sn = Math.sin(ang);
+  const fit = fitModel(
+    "ling1978",
+    line.map((c) => ({ ...c, X: c.X * cs + c.Y * sn, Y: -c.X * sn + c.Y * cs })),
+  );
   return {
     ...fit,
     toMap(S, t) {
@@ -35,8 +45,13 @@ export function ling1978Best(controls: readonly Control[]): Transform {
 }
 
 /** Sum of squared errors and the largest error of `map` over points against their truth. */
-export function errorSums(map: MapFn, pts: readonly { S: number; t: number }[], truth: readonly { X: number; Y: number }[]) {
-  let ss = 0, max = 0;
+export function errorSums(
+  map: MapFn,
+  pts: readonly { S: number; t: number }[],
+  truth: readonly { X: number; Y: number }[],
+) {
+  let ss = 0,
+    max = 0;
   pts.forEach((p, i) => {
     const q = map(p.S, p.t);
     const e2 = (q.X - truth[i]!.X) ** 2 + (q.Y - truth[i]!.Y) ** 2;
@@ -47,10 +62,17 @@ export function errorSums(map: MapFn, pts: readonly { S: number; t: number }[], 
 }
 
 /** Root mean square of a pool of error sums. */
-const rmsOf = (sums: readonly { ss: number; n: number }[]) => Math.sqrt(sums.reduce((s, x) => s + x.ss, 0) / sums.reduce((s, x) => s + x.n, 0));
-const mapOf = (f: Transform): MapFn => (S, t) => f.toMap(S, t);
+const rmsOf = (sums: readonly { ss: number; n: number }[]) =>
+  Math.sqrt(sums.reduce((s, x) => s + x.ss, 0) / sums.reduce((s, x) => s + x.n, 0));
+const mapOf =
+  (f: Transform): MapFn =>
+  (S, t) =>
+    f.toMap(S, t);
 /** The flight's own mapping fed the picks: the error of a perfect model (the targets' own picking noise). */
-export const perfectOf = (sc: Scenario): MapFn => (S, t) => sc.flight.toMap(Math.min(Math.max(S, sc.flight.sRange[0]), sc.flight.sRange[1]), t);
+export const perfectOf =
+  (sc: Scenario): MapFn =>
+  (S, t) =>
+    sc.flight.toMap(Math.min(Math.max(S, sc.flight.sRange[0]), sc.flight.sRange[1]), t);
 
 /** The 5 + 4 strip at every heading and seed, pooled (km). */
 export interface OffLineFigures {
@@ -65,7 +87,11 @@ export interface OffLineFigures {
 }
 
 export function offLineFigures(seeds: readonly number[]): OffLineFigures {
-  const e2e = [], exact = [], floor = [], ling = [], tps = [];
+  const e2e = [],
+    exact = [],
+    floor = [],
+    ling = [],
+    tps = [];
   for (const seed of seeds) {
     for (const [, heading] of HEADINGS) {
       const sc = realistic130km({ seed, heading, controlsOffLine: true });
@@ -93,7 +119,8 @@ export interface OnLineFigures {
 
 export function onLineFigures(seeds: readonly number[]): OnLineFigures[] {
   return HEADINGS.map(([name, heading]) => {
-    const ours = [], theirs = [];
+    const ours = [],
+      theirs = [];
     let worstSeed = 0;
     for (const seed of seeds) {
       const sc = realistic130km({ seed, heading, controlsOffLine: false });
@@ -103,7 +130,8 @@ export function onLineFigures(seeds: readonly number[]): OnLineFigures[] {
       theirs.push(b);
       worstSeed = Math.max(worstSeed, Math.sqrt(a.ss / b.ss));
     }
-    const flightpath = rmsOf(ours), ling1978 = rmsOf(theirs);
+    const flightpath = rmsOf(ours),
+      ling1978 = rmsOf(theirs);
     return { heading: name, flightpath, ling1978, ratio: flightpath / ling1978, worstSeed };
   });
 }
@@ -124,7 +152,8 @@ export interface WanderingFigures {
 }
 
 export function wanderingFigures(seeds: readonly number[], threshold = 0.7): WanderingFigures {
-  let flightpathMax = 0, ling1978Max = 0;
+  let flightpathMax = 0,
+    ling1978Max = 0;
   const ratios: [number, number][] = [];
   for (const seed of seeds) {
     const sc = wandering7({ seed });
@@ -138,9 +167,13 @@ export function wanderingFigures(seeds: readonly number[], threshold = 0.7): Wan
   const h = ratios.length >> 1;
   const worst = ratios[ratios.length - 1]!;
   return {
-    flightpathMax, ling1978Max, ratio: flightpathMax / ling1978Max,
+    flightpathMax,
+    ling1978Max,
+    ratio: flightpathMax / ling1978Max,
     medianSeedRatio: ratios.length % 2 ? ratios[h]![0] : 0.5 * (ratios[h - 1]![0] + ratios[h]![0]),
-    worstSeedRatio: worst[0], worstSeed: worst[1],
-    seedsAbove: ratios.filter(([r]) => r > threshold).length, seeds: ratios.length,
+    worstSeedRatio: worst[0],
+    worstSeed: worst[1],
+    seedsAbove: ratios.filter(([r]) => r > threshold).length,
+    seeds: ratios.length,
   };
 }

@@ -1,6 +1,17 @@
 import { FitError, fitModel, samplePath, type Transform } from "../geometry";
 import { warningLines } from "./warnings";
-import { InputError, PLANAR_GEOJSON, ProjectError, columnIndex, formatCsv, lineOfPath, parseNumber, projectTargets, writeGeoJson, type CsvTable } from "../io";
+import {
+  InputError,
+  PLANAR_GEOJSON,
+  ProjectError,
+  columnIndex,
+  formatCsv,
+  lineOfPath,
+  parseNumber,
+  projectTargets,
+  writeGeoJson,
+  type CsvTable,
+} from "../io";
 import { deriveFrames, readProject, type Project } from "../state";
 
 /** `--project P.json`: the strip's pixels, the map's own coordinates, the project's model and k. */
@@ -34,7 +45,11 @@ function frames(file: string, text: string, p: Project) {
   try {
     return deriveFrames(p);
   } catch (e) {
-    throw new InputError(file, lineOfPath(text, "project.map") ?? 1, `project.map: ${e instanceof Error ? e.message : String(e)}`);
+    throw new InputError(
+      file,
+      lineOfPath(text, "project.map") ?? 1,
+      `project.map: ${e instanceof Error ? e.message : String(e)}`,
+    );
   }
 }
 
@@ -53,7 +68,8 @@ function ids(table: CsvTable, column: number): string[] {
 
 function finiteOrThrow(table: CsvTable, idList: string[], model: string, ...arrays: ArrayLike<number>[]): void {
   for (let i = 0; i < idList.length; i++) {
-    if (arrays.some((a) => !Number.isFinite(a[i]!))) throw new InputError(table.file, table.rows[i]!.line, `point ${idList[i]}: ${model} gives no finite answer here`);
+    if (arrays.some((a) => !Number.isFinite(a[i]!)))
+      throw new InputError(table.file, table.rows[i]!.line, `point ${idList[i]}: ${model} gives no finite answer here`);
   }
 }
 
@@ -61,9 +77,15 @@ function finiteOrThrow(table: CsvTable, idList: string[], model: string, ...arra
 export function runProject(a: ProjectRun): { stdout: string; stderr: string } {
   const project = load(a.projectPath, a.projectText);
   const geographic = project.map.kind === "geographic";
-  if (a.format === "geojson" && !geographic) throw new InputError(a.projectPath, lineOfPath(a.projectText, "project.map.kind") ?? 1, `--format geojson: ${PLANAR_GEOJSON}`);
+  if (a.format === "geojson" && !geographic)
+    throw new InputError(
+      a.projectPath,
+      lineOfPath(a.projectText, "project.map.kind") ?? 1,
+      `--format geojson: ${PLANAR_GEOJSON}`,
+    );
   const { strip, map, controls } = frames(a.projectPath, a.projectText, project);
-  const model = a.model ?? project.model, k = a.k ?? project.k;
+  const model = a.model ?? project.model,
+    k = a.k ?? project.k;
   let fit: Transform;
   try {
     fit = fitModel(model, controls, k === undefined ? {} : { k });
@@ -80,21 +102,49 @@ export function runProject(a: ProjectRun): { stdout: string; stderr: string } {
     const idList = ids(t, ci);
     const targets = t.rows.map((r, i) => ({
       id: idList[i]!,
-      strip: [parseNumber(r.fields[cc]!, t.header[cc]!, t.file, r.line), parseNumber(r.fields[cr]!, t.header[cr]!, t.file, r.line)] as const,
+      strip: [
+        parseNumber(r.fields[cc]!, t.header[cc]!, t.file, r.line),
+        parseNumber(r.fields[cr]!, t.header[cr]!, t.file, r.line),
+      ] as const,
     }));
     const records = projectTargets(targets, strip, fit, map, geographic);
-    finiteOrThrow(t, idList, model, records.map((r) => r.X), records.map((r) => r.Y), records.map((r) => r.lon ?? 0), records.map((r) => r.lat ?? 0));
-    const stderr = warningLines(fit, idList, records.map((r) => r.extrapolated));
+    finiteOrThrow(
+      t,
+      idList,
+      model,
+      records.map((r) => r.X),
+      records.map((r) => r.Y),
+      records.map((r) => r.lon ?? 0),
+      records.map((r) => r.lat ?? 0),
+    );
+    const stderr = warningLines(
+      fit,
+      idList,
+      records.map((r) => r.extrapolated),
+    );
     if (a.format === "geojson") {
       const enabled = controls.filter((c) => c.enabled !== false);
       const xy = samplePath(fit, [...new Set([...enabled.map((c) => c.S), ...fit.range])], 0);
       const path = new Float64Array(xy.length);
       for (let i = 0; i + 1 < xy.length; i += 2) [path[i], path[i + 1]] = map.fromPlanar(xy[i]!, xy[i + 1]!);
       const properties = t.rows.map((r) => Object.fromEntries(t.header.map((h, j) => [h, r.fields[j]!])));
-      const stdout = writeGeoJson({
-        model, targets: records, targetProperties: properties, path,
-        controls: project.controls.map((c) => ({ id: c.id, enabled: c.enabled, col: c.strip[0], row: c.strip[1], lon: c.map[0], lat: c.map[1] })),
-      }, true);
+      const stdout = writeGeoJson(
+        {
+          model,
+          targets: records,
+          targetProperties: properties,
+          path,
+          controls: project.controls.map((c) => ({
+            id: c.id,
+            enabled: c.enabled,
+            col: c.strip[0],
+            row: c.strip[1],
+            lon: c.map[0],
+            lat: c.map[1],
+          })),
+        },
+        true,
+      );
       return { stdout, stderr };
     }
     const header = [...t.header, "S", "t", "X", "Y", ...(geographic ? ["lon", "lat"] : [])];
@@ -110,20 +160,36 @@ export function runProject(a: ProjectRun): { stdout: string; stderr: string } {
   const [ci, ca, cb] = columnIndex(t, ["id", ...(lonlat ? ["lon", "lat"] : ["X", "Y"])]) as [number, number, number];
   const idList = ids(t, ci);
   const n = t.rows.length;
-  const X = new Float64Array(n), Y = new Float64Array(n), S = new Float64Array(n), T = new Float64Array(n);
+  const X = new Float64Array(n),
+    Y = new Float64Array(n),
+    S = new Float64Array(n),
+    T = new Float64Array(n);
   t.rows.forEach((r, i) => {
-    const u = parseNumber(r.fields[ca]!, t.header[ca]!, t.file, r.line), w = parseNumber(r.fields[cb]!, t.header[cb]!, t.file, r.line);
-    if (lonlat && !(Math.abs(w) <= 90)) throw new InputError(t.file, r.line, `column ${t.header[cb]}: ${w} is not a latitude (-90 to 90)`);
+    const u = parseNumber(r.fields[ca]!, t.header[ca]!, t.file, r.line),
+      w = parseNumber(r.fields[cb]!, t.header[cb]!, t.file, r.line);
+    if (lonlat && !(Math.abs(w) <= 90))
+      throw new InputError(t.file, r.line, `column ${t.header[cb]}: ${w} is not a latitude (-90 to 90)`);
     [X[i], Y[i]] = lonlat ? map.toPlanar([u, w]) : [u, w];
   });
   finiteOrThrow(t, idList, model, X, Y);
   const far = new Uint8Array(n);
   fit.toImageInto(X, Y, S, T, far);
   const pixels = Array.from({ length: n }, (_, i) => strip.toPixel(S[i]!, T[i]!));
-  finiteOrThrow(t, idList, model, S, T, pixels.map((p) => p[0]), pixels.map((p) => p[1]));
+  finiteOrThrow(
+    t,
+    idList,
+    model,
+    S,
+    T,
+    pixels.map((p) => p[0]),
+    pixels.map((p) => p[1]),
+  );
   const header = [...t.header, "col", "row", "S", "t"];
   return {
-    stdout: formatCsv(header, t.rows.map((r, i) => [...r.fields, ...[pixels[i]![0], pixels[i]![1], S[i]!, T[i]!].map(String)])),
+    stdout: formatCsv(
+      header,
+      t.rows.map((r, i) => [...r.fields, ...[pixels[i]![0], pixels[i]![1], S[i]!, T[i]!].map(String)]),
+    ),
     stderr: warningLines(fit, idList, far),
   };
 }

@@ -52,24 +52,38 @@ function parseArgs(argv: readonly string[]): Args {
     opts.set(flag, value);
     i++;
   }
-  const controls = opts.get("--controls"), project = opts.get("--project"), points = opts.get("--points");
+  const controls = opts.get("--controls"),
+    project = opts.get("--project"),
+    points = opts.get("--points");
   if (controls !== undefined && project !== undefined) throw new UsageError("give --controls or --project, not both");
   if (controls === undefined && project === undefined) throw new UsageError("--controls (or --project) is required");
   if (points === undefined) throw new UsageError("--points is required");
   const model = opts.get("--model");
   if (model !== undefined && !Object.hasOwn(MODELS, model)) throw new UsageError(`unknown model '${model}'`);
   const format = opts.get("--format") ?? "csv";
-  if (format !== "csv" && format !== "geojson") throw new UsageError(`--format must be csv or geojson, got '${format}'`);
+  if (format !== "csv" && format !== "geojson")
+    throw new UsageError(`--format must be csv or geojson, got '${format}'`);
   if (format === "geojson" && (project === undefined || command !== "transform")) {
-    throw new UsageError("--format geojson needs transform --project with a geographic map (S, t and X, Y alone have no longitude and latitude)");
+    throw new UsageError(
+      "--format geojson needs transform --project with a geographic map (S, t and X, Y alone have no longitude and latitude)",
+    );
   }
   const kText = opts.get("--k");
   let k: number | undefined;
   if (kText !== undefined) {
     k = Number(kText);
-    if (kText.trim() === "" || !Number.isFinite(k) || k <= 0) throw new UsageError(`--k must be a positive number, got '${kText}'`);
+    if (kText.trim() === "" || !Number.isFinite(k) || k <= 0)
+      throw new UsageError(`--k must be a positive number, got '${kText}'`);
   }
-  return { command, points, format, ...(controls !== undefined ? { controls } : {}), ...(project !== undefined ? { project } : {}), ...(model !== undefined ? { model } : {}), ...(k !== undefined ? { k } : {}) };
+  return {
+    command,
+    points,
+    format,
+    ...(controls !== undefined ? { controls } : {}),
+    ...(project !== undefined ? { project } : {}),
+    ...(model !== undefined ? { model } : {}),
+    ...(k !== undefined ? { k } : {}),
+  };
 }
 
 function readText(path: string, read: ReadText): string {
@@ -83,7 +97,6 @@ function readText(path: string, read: ReadText): string {
 
 const readTable = (path: string, read: ReadText) => parseCsv(readText(path, read), path);
 
-
 /** Run the command line on argv (without the program name). Pure apart from `read`. */
 export function run(argv: readonly string[], read: ReadText): CliResult {
   try {
@@ -91,9 +104,21 @@ export function run(argv: readonly string[], read: ReadText): CliResult {
     if (args.project !== undefined) {
       const projectText = readText(args.project, read);
       const points = readTable(args.points, read);
-      return { code: 0, ...runProject({ command: args.command, projectPath: args.project, projectText, points, format: args.format, ...(args.model !== undefined ? { model: args.model } : {}), ...(args.k !== undefined ? { k: args.k } : {}) }) };
+      return {
+        code: 0,
+        ...runProject({
+          command: args.command,
+          projectPath: args.project,
+          projectText,
+          points,
+          format: args.format,
+          ...(args.model !== undefined ? { model: args.model } : {}),
+          ...(args.k !== undefined ? { k: args.k } : {}),
+        }),
+      };
     }
-    const controlsPath = args.controls!, model = args.model ?? DEFAULT_MODEL;
+    const controlsPath = args.controls!,
+      model = args.model ?? DEFAULT_MODEL;
     const ctable = readTable(controlsPath, read);
     const { controls, lines } = readControls(ctable);
     let fit: Transform;
@@ -109,12 +134,18 @@ export function run(argv: readonly string[], read: ReadText): CliResult {
     const forward = args.command === "transform";
     const pairs = forward ? readPairs(ptable, "S", "t") : readPairs(ptable, "X", "Y");
     const n = pairs.ids.length;
-    const outA = new Float64Array(n), outB = new Float64Array(n), far = new Uint8Array(n);
+    const outA = new Float64Array(n),
+      outB = new Float64Array(n),
+      far = new Uint8Array(n);
     if (forward) fit.toMapInto(pairs.a, pairs.b, outA, outB, far);
     else fit.toImageInto(pairs.a, pairs.b, outA, outB, far);
     for (let i = 0; i < n; i++) {
       if (!Number.isFinite(outA[i]!) || !Number.isFinite(outB[i]!)) {
-        throw new InputError(args.points, ptable.rows[i]!.line, `point ${pairs.ids[i]}: ${model} gives no finite answer here`);
+        throw new InputError(
+          args.points,
+          ptable.rows[i]!.line,
+          `point ${pairs.ids[i]}: ${model} gives no finite answer here`,
+        );
       }
     }
     const header = [...ptable.header, ...(forward ? ["X", "Y"] : ["S", "t"])];

@@ -8,12 +8,19 @@ const NAMED_POINTS = 10;
  * a control that disagrees, k or crab not constrained, ...) and the points that lie beyond the
  * controls, where the model extrapolates. stdout, the contract, is unchanged by them.
  */
-export function warningLines(fit: Transform, ids: readonly string[], extrapolated: ArrayLike<number | boolean>): string {
+export function warningLines(
+  fit: Transform,
+  ids: readonly string[],
+  extrapolated: ArrayLike<number | boolean>,
+): string {
   const far = ids.filter((_, i) => extrapolated[i]);
-  const named = far.slice(0, NAMED_POINTS).join(", ") + (far.length > NAMED_POINTS ? ` and ${far.length - NAMED_POINTS} more` : "");
+  const named =
+    far.slice(0, NAMED_POINTS).join(", ") + (far.length > NAMED_POINTS ? ` and ${far.length - NAMED_POINTS} more` : "");
   const lines = [
     ...fit.diagnostics.warnings,
-    ...(far.length ? [`${far.length} of ${ids.length} points lie beyond the controls (${fit.model} extrapolates there): ${named}`] : []),
+    ...(far.length
+      ? [`${far.length} of ${ids.length} points lie beyond the controls (${fit.model} extrapolates there): ${named}`]
+      : []),
   ];
   return lines.map((w) => `unbend: warning: ${w}\n`).join("");
 }

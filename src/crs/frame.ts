@@ -57,7 +57,8 @@ const KNOWN: Readonly<Record<number, string>> = {
 };
 
 /** The EPSG codes `resolveCrs` understands, for help text. */
-export const KNOWN_EPSG = "EPSG:3413, 3995, 3031, 3976, 3338, 3857, and WGS 84 UTM zones (EPSG:32601-32660 north, 32701-32760 south)";
+export const KNOWN_EPSG =
+  "EPSG:3413, 3995, 3031, 3976, 3338, 3857, and WGS 84 UTM zones (EPSG:32601-32660 north, 32701-32760 south)";
 
 /**
  * A CRS as the user writes it ("EPSG:3413", "epsg:32604", "UTM 4N", or a proj string
@@ -72,7 +73,10 @@ export function resolveCrs(text: string): string | Error {
     if ((code >= 32601 && code <= 32660) || (code >= 32701 && code <= 32760)) {
       return `+proj=utm +zone=${code % 100} ${code > 32700 ? "+south " : ""}+datum=WGS84 +units=m +no_defs`;
     }
-    if (code === 4326) return new Error("EPSG:4326 is lon/lat, not a projected CRS: name a projected one (e.g. EPSG:3413) or leave it empty for a local one");
+    if (code === 4326)
+      return new Error(
+        "EPSG:4326 is lon/lat, not a projected CRS: name a projected one (e.g. EPSG:3413) or leave it empty for a local one",
+      );
     return new Error(`EPSG:${code} is not one this app knows offline (${KNOWN_EPSG}); give its proj string instead`);
   }
   const utm = /^utm\s*(\d{1,2})\s*([ns])$/i.exec(s);
@@ -90,7 +94,9 @@ export function resolveCrs(text: string): string | Error {
     if (/\+proj=longlat\b/.test(s)) return new Error("a longlat proj string is not a projected CRS");
     return s;
   }
-  return new Error(`'${s}' is not a CRS: write EPSG:code (${KNOWN_EPSG}), "UTM 4N", or a proj string starting with +proj=`);
+  return new Error(
+    `'${s}' is not a CRS: write EPSG:code (${KNOWN_EPSG}), "UTM 4N", or a proj string starting with +proj=`,
+  );
 }
 
 /** The local azimuthal equidistant projection about (lon, lat), in metres. */
@@ -129,7 +135,8 @@ export function projectedFrame(definition: string): MapFrame {
 export function centreOf(points: readonly MapCoord[]): [number, number] | undefined {
   if (points.length === 0) return undefined;
   const lon0 = points[0]![0];
-  let lon = 0, lat = 0;
+  let lon = 0,
+    lat = 0;
   for (const [x, y] of points) {
     lon += ((((x - lon0) % 360) + 540) % 360) - 180 + lon0;
     lat += y;

@@ -29,16 +29,26 @@ export const wrapNear = (lon: number, ref: number): number => lon - 360 * Math.r
  * Non-finite inputs give NaN. The interpolation error of a bilinear grid falls as the square of
  * its cell size: a trial grid measures it, and the final grid is sized from that.
  */
-export function lonLatInto(frame: MapFrame, xy: Float64Array, out: Float64Array, lonRef = 0, toleranceM = GRID_TOLERANCE_M): Float64Array {
+export function lonLatInto(
+  frame: MapFrame,
+  xy: Float64Array,
+  out: Float64Array,
+  lonRef = 0,
+  toleranceM = GRID_TOLERANCE_M,
+): Float64Array {
   const n = xy.length >> 1;
   const exact = () => {
     for (let i = 0; i < n; i++) exactInto(frame, xy[2 * i]!, xy[2 * i + 1]!, out, 2 * i, lonRef);
     return out;
   };
   if (n <= EXACT_LIMIT) return exact();
-  let x0 = Infinity, x1 = -Infinity, y0 = Infinity, y1 = -Infinity;
+  let x0 = Infinity,
+    x1 = -Infinity,
+    y0 = Infinity,
+    y1 = -Infinity;
   for (let i = 0; i < n; i++) {
-    const x = xy[2 * i]!, y = xy[2 * i + 1]!;
+    const x = xy[2 * i]!,
+      y = xy[2 * i + 1]!;
     if (!Number.isFinite(x) || !Number.isFinite(y)) continue;
     if (x < x0) x0 = x;
     if (x > x1) x1 = x;
@@ -72,8 +82,12 @@ function exactInto(frame: MapFrame, X: number, Y: number, out: Float64Array, j: 
 
 /** The exact inverse at size x size nodes over the box, and bilinear interpolation between them. */
 function nodes(frame: MapFrame, x0: number, x1: number, y0: number, y1: number, size: number, lonRef: number) {
-  const cells = size - 1, dx = (x1 - x0) / cells, dy = (y1 - y0) / cells;
-  const lon = new Float64Array(size * size), lat = new Float64Array(size * size), tmp = new Float64Array(2);
+  const cells = size - 1,
+    dx = (x1 - x0) / cells,
+    dy = (y1 - y0) / cells;
+  const lon = new Float64Array(size * size),
+    lat = new Float64Array(size * size),
+    tmp = new Float64Array(2);
   for (let r = 0; r < size; r++) {
     for (let c = 0; c < size; c++) {
       exactInto(frame, x0 + c * dx, y0 + r * dy, tmp, 0, lonRef);
@@ -82,28 +96,39 @@ function nodes(frame: MapFrame, x0: number, x1: number, y0: number, y1: number, 
     }
   }
   const into = (X: number, Y: number, out: Float64Array, j: number) => {
-    const u = (X - x0) / dx, v = (Y - y0) / dy;
+    const u = (X - x0) / dx,
+      v = (Y - y0) / dy;
     if (!(u >= 0 && v >= 0 && u <= cells && v <= cells)) {
       out[j] = out[j + 1] = NaN;
       return;
     }
     // The last row and column belong to the cell before them.
-    const c = Math.min(cells - 1, Math.floor(u)), r = Math.min(cells - 1, Math.floor(v));
-    const fu = u - c, fv = v - r, k = r * size + c;
-    const w00 = (1 - fu) * (1 - fv), w10 = fu * (1 - fv), w01 = (1 - fu) * fv, w11 = fu * fv;
+    const c = Math.min(cells - 1, Math.floor(u)),
+      r = Math.min(cells - 1, Math.floor(v));
+    const fu = u - c,
+      fv = v - r,
+      k = r * size + c;
+    const w00 = (1 - fu) * (1 - fv),
+      w10 = fu * (1 - fv),
+      w01 = (1 - fu) * fv,
+      w11 = fu * fv;
     out[j] = w00 * lon[k]! + w10 * lon[k + 1]! + w01 * lon[k + size]! + w11 * lon[k + size + 1]!;
     out[j + 1] = w00 * lat[k]! + w10 * lat[k + 1]! + w01 * lat[k + size]! + w11 * lat[k + size + 1]!;
   };
   /** The largest interpolation error at the cells' centres (where bilinear is worst), in ground metres. */
   const worstErrorM = () => {
     let worst = 0;
-    const exact = new Float64Array(2), approx = new Float64Array(2);
+    const exact = new Float64Array(2),
+      approx = new Float64Array(2);
     for (let r = 0; r < cells; r++) {
       for (let c = 0; c < cells; c++) {
-        const X = x0 + (c + 0.5) * dx, Y = y0 + (r + 0.5) * dy;
+        const X = x0 + (c + 0.5) * dx,
+          Y = y0 + (r + 0.5) * dy;
         exactInto(frame, X, Y, exact, 0, lonRef);
         into(X, Y, approx, 0);
-        const e = M_PER_DEG * Math.hypot((exact[0]! - approx[0]!) * Math.cos((exact[1]! * Math.PI) / 180), exact[1]! - approx[1]!);
+        const e =
+          M_PER_DEG *
+          Math.hypot((exact[0]! - approx[0]!) * Math.cos((exact[1]! * Math.PI) / 180), exact[1]! - approx[1]!);
         // NaN (outside the projection's domain) counts as the worst: the caller falls back to exact.
         worst = Number.isNaN(e) ? Infinity : Math.max(worst, e);
       }
@@ -122,7 +147,14 @@ export const CIRCLE_VERTICES = 72;
  * from its true-scale latitude or centre (EPSG:3413 at 60 N: 4 % larger), so a circle of
  * r × kmPerUnit ground metres would miss the fitted path it should touch.
  */
-export function circleRing(frame: MapFrame, X: number, Y: number, r: number, lonRef = 0, vertices = CIRCLE_VERTICES): [number, number][] {
+export function circleRing(
+  frame: MapFrame,
+  X: number,
+  Y: number,
+  r: number,
+  lonRef = 0,
+  vertices = CIRCLE_VERTICES,
+): [number, number][] {
   const ring: [number, number][] = [];
   const tmp = new Float64Array(2);
   for (let i = 0; i < vertices; i++) {

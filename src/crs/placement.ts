@@ -15,7 +15,8 @@ const SAME_PIXEL = 1e-9;
 /** The map position [X, Y] of an image position [u, v] (continuous, corner origin). */
 export function imageToMap(w: World, u: number, v: number): [number, number] {
   const [A, D, B, E, C, F] = w;
-  const x = u - 0.5, y = v - 0.5;
+  const x = u - 0.5,
+    y = v - 0.5;
   return [A * x + B * y + C, D * x + E * y + F];
 }
 
@@ -31,7 +32,8 @@ export function imageCorners(w: World, width: number, height: number): [number, 
 export function mapToImage(w: World, X: number, Y: number): [number, number] {
   const [A, D, B, E, C, F] = w;
   const det = A * E - B * D;
-  const dx = X - C, dy = Y - F;
+  const dx = X - C,
+    dy = Y - F;
   return [(E * dx - B * dy) / det + 0.5, (A * dy - D * dx) / det + 0.5];
 }
 
@@ -51,12 +53,15 @@ export interface KnownPoint {
  */
 export function similarityWorld(p: KnownPoint, q: KnownPoint): World {
   // Complex numbers: z = u - i v on the image, Z = X + i Y on the map, Z = a z + b.
-  const zr = q.image[0] - p.image[0], zi = -(q.image[1] - p.image[1]);
-  const Zr = q.map[0] - p.map[0], Zi = q.map[1] - p.map[1];
+  const zr = q.image[0] - p.image[0],
+    zi = -(q.image[1] - p.image[1]);
+  const Zr = q.map[0] - p.map[0],
+    Zi = q.map[1] - p.map[1];
   const n = zr * zr + zi * zi;
   if (!(Math.sqrt(n) > SAME_PIXEL)) throw new Error("the two image points are the same pixel: pick two points apart");
   if (Zr === 0 && Zi === 0) throw new Error("the two map points are the same: give each its own X, Y");
-  const ar = (Zr * zr + Zi * zi) / n, ai = (Zi * zr - Zr * zi) / n;
+  const ar = (Zr * zr + Zi * zi) / n,
+    ai = (Zi * zr - Zr * zi) / n;
   // X = ar u + ai v + br, Y = ai u - ar v + bi, fixed by the first point.
   const br = p.map[0] - (ar * p.image[0] + ai * p.image[1]);
   const bi = p.map[1] - (ai * p.image[0] - ar * p.image[1]);
@@ -69,7 +74,8 @@ export function similarityWorld(p: KnownPoint, q: KnownPoint): World {
  */
 export function fitWorld(width: number, height: number, x0: number, x1: number, y0: number, y1: number): World {
   const size = Math.min((x1 - x0) / width, (y1 - y0) / height);
-  const cx = (x0 + x1) / 2, cy = (y0 + y1) / 2;
+  const cx = (x0 + x1) / 2,
+    cy = (y0 + y1) / 2;
   // Pixel (0, 0)'s centre is half a pixel in from the top-left corner of the box it fills.
   return [size, 0, 0, -size, cx - (width / 2 - 0.5) * size, cy + (height / 2 - 0.5) * size];
 }

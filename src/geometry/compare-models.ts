@@ -30,10 +30,13 @@ export interface KnownPoint {
   readonly Y: number;
 }
 
-
 function summary(errors: readonly number[]): ErrorSummary | undefined {
   if (errors.length === 0) return undefined;
-  return { rms: Math.sqrt(errors.reduce((s, e) => s + e * e, 0) / errors.length), max: Math.max(...errors), n: errors.length };
+  return {
+    rms: Math.sqrt(errors.reduce((s, e) => s + e * e, 0) / errors.length),
+    max: Math.max(...errors),
+    n: errors.length,
+  };
 }
 
 const miss = (f: Transform, p: KnownPoint) => {
@@ -47,7 +50,12 @@ const miss = (f: Transform, p: KnownPoint) => {
  * leave-one-out sweeps. `options` go to every fit: a fixed k, and a full flightpath fit's
  * choices (path, smoothing, crab), so that the comparison's flightpath is the fit the app shows.
  */
-export function compareModels(controls: readonly Control[], known: readonly KnownPoint[], models: readonly string[] = Object.keys(MODELS), options: FlightpathOptions = {}): ModelReport[] {
+export function compareModels(
+  controls: readonly Control[],
+  known: readonly KnownPoint[],
+  models: readonly string[] = Object.keys(MODELS),
+  options: FlightpathOptions = {},
+): ModelReport[] {
   const QUICK: FlightpathOptions = { ...options, skipLeaveOneOut: true };
   return models.map((model) => {
     let fit: Transform;

@@ -34,26 +34,40 @@ export function prepareControls(controls: readonly Control[], min = 2, distinctS
   }
   order.sort((a, b) => controls[a]!.S - controls[b]!.S);
   const n = order.length;
-  const S = new Float64Array(n), t = new Float64Array(n), X = new Float64Array(n), Y = new Float64Array(n);
+  const S = new Float64Array(n),
+    t = new Float64Array(n),
+    X = new Float64Array(n),
+    Y = new Float64Array(n);
   order.forEach((src, j) => {
     const c = controls[src]!;
-    S[j] = c.S; t[j] = c.t; X[j] = c.X; Y[j] = c.Y;
+    S[j] = c.S;
+    t[j] = c.t;
+    X[j] = c.X;
+    Y[j] = c.Y;
   });
   let extent = 0;
   for (let j = 0; j < n; j++) extent = Math.max(extent, Math.abs(X[j]! - X[0]!), Math.abs(Y[j]! - Y[0]!));
   // Distances near the subnormal range carry no digits: such points coincide whatever the extent.
   const tol = Math.max(COINCIDENT_REL * extent, TINY_DISTANCE);
   for (let j = 1; j < n; j++) {
-    const a = controls[order[j - 1]!]!, b = controls[order[j]!]!;
+    const a = controls[order[j - 1]!]!,
+      b = controls[order[j]!]!;
     if (distinctS && S[j] === S[j - 1]) {
-      throw new FitError(`${controlName(b, order[j]!)}: S = ${b.S} duplicates ${controlName(a, order[j - 1]!)}`, order[j]);
+      throw new FitError(
+        `${controlName(b, order[j]!)}: S = ${b.S} duplicates ${controlName(a, order[j - 1]!)}`,
+        order[j],
+      );
     }
   }
   for (let j = 0; j < n; j++) {
     for (let i = 0; i < j; i++) {
       if (Math.hypot(X[j]! - X[i]!, Y[j]! - Y[i]!) <= tol) {
-        const a = controls[order[i]!]!, b = controls[order[j]!]!;
-        throw new FitError(`${controlName(b, order[j]!)}: map point coincides with ${controlName(a, order[i]!)}`, order[j]);
+        const a = controls[order[i]!]!,
+          b = controls[order[j]!]!;
+        throw new FitError(
+          `${controlName(b, order[j]!)}: map point coincides with ${controlName(a, order[i]!)}`,
+          order[j],
+        );
       }
     }
   }
@@ -71,7 +85,8 @@ export function mean(a: Float64Array): number {
  * Index of the segment [S[i], S[i+1]] holding s: 0 below the first node, n-2 above the last.
  */
 export function segmentIndex(nodes: Float64Array, s: number): number {
-  let lo = 0, hi = nodes.length - 2;
+  let lo = 0,
+    hi = nodes.length - 2;
   while (lo < hi) {
     const mid = (lo + hi + 1) >> 1;
     if (nodes[mid]! <= s) lo = mid;

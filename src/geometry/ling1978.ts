@@ -52,14 +52,24 @@ export function fitLing1978(controls: readonly Control[], options: Ling1978Optio
   const ns = n - 1;
   // Struct of arrays: the evaluation loop reads numbers, not objects.
   const straight = new Uint8Array(ns);
-  const X0 = new Float64Array(ns), Y0 = new Float64Array(ns);
-  const rA = new Float64Array(ns), rB = new Float64Array(ns);
-  const aA = new Float64Array(ns), aB = new Float64Array(ns), u = new Float64Array(ns);
+  const X0 = new Float64Array(ns),
+    Y0 = new Float64Array(ns);
+  const rA = new Float64Array(ns),
+    rB = new Float64Array(ns);
+  const aA = new Float64Array(ns),
+    aB = new Float64Array(ns),
+    u = new Float64Array(ns);
   const segments: Ling1978Segment[] = [];
   for (let i = 0; i < ns; i++) {
-    const xa = c.X[i]!, ya = c.Y[i]!, xb = c.X[i + 1]!, yb = c.Y[i + 1]!;
-    const ma = m[i]!, mb = m[i + 1]!;
-    const dX = xb - xa, dY = yb - ya, d2 = dX * dX + dY * dY;
+    const xa = c.X[i]!,
+      ya = c.Y[i]!,
+      xb = c.X[i + 1]!,
+      yb = c.Y[i + 1]!;
+    const ma = m[i]!,
+      mb = m[i + 1]!;
+    const dX = xb - xa,
+      dY = yb - ya,
+      d2 = dX * dX + dY * dY;
     const dm = ((mb - ma) * d2) / ((dX + mb * dY) * (dX + ma * dY));
     aA[i] = Math.atan(ma);
     aB[i] = Math.atan(mb);
@@ -73,26 +83,38 @@ export function fitLing1978(controls: readonly Control[], options: Ling1978Optio
       straight[i] = 1;
       seg = { from: c.ids[i]!, to: c.ids[i + 1]!, straight: true, dm, alphaA: aA[i]!, alphaB: aB[i]! };
     } else {
-      X0[i] = x0; Y0[i] = y0;
+      X0[i] = x0;
+      Y0[i] = y0;
       rA[i] = Math.hypot(xa - x0, ya - y0);
       rB[i] = Math.hypot(xb - x0, yb - y0);
       u[i] = aB[i]! > aA[i]! ? 1 : -1;
       seg = {
-        from: c.ids[i]!, to: c.ids[i + 1]!, straight: false, dm,
-        centre: [x0, y0], rA: rA[i]!, rB: rB[i]!, alphaA: aA[i]!, alphaB: aB[i]!,
+        from: c.ids[i]!,
+        to: c.ids[i + 1]!,
+        straight: false,
+        dm,
+        centre: [x0, y0],
+        rA: rA[i]!,
+        rB: rB[i]!,
+        alphaA: aA[i]!,
+        alphaB: aB[i]!,
       };
     }
     segments.push(seg);
   }
-  const S = c.S, Xn = c.X, Yn = c.Y;
-  const S0 = S[0]!, S1 = S[n - 1]!;
+  const S = c.S,
+    Xn = c.X,
+    Yn = c.Y;
+  const S0 = S[0]!,
+    S1 = S[n - 1]!;
 
   /** Eq. (4) or eqs. (5)-(6) for segment i; writes into out[o], out[o+1]. */
   function evalSegment(i: number, Sv: number, tv: number, out: Float64Array, o: number): void {
     const s = (Sv - S[i]!) / (S[i + 1]! - S[i]!);
     const kt = k * (tv - tLine);
     if (straight[i] === 1) {
-      const dX = Xn[i + 1]! - Xn[i]!, dY = Yn[i + 1]! - Yn[i]!;
+      const dX = Xn[i + 1]! - Xn[i]!,
+        dY = Yn[i + 1]! - Yn[i]!;
       const v = kt / Math.hypot(dX, dY);
       out[o] = Xn[i]! + s * dX - v * dY;
       out[o + 1] = Yn[i]! + s * dY + v * dX;
@@ -126,16 +148,22 @@ export function fitLing1978(controls: readonly Control[], options: Ling1978Optio
    */
   function invertSegment(i: number, Xv: number, Yv: number, out: Float64Array): void {
     if (straight[i] === 1) {
-      const dX = Xn[i + 1]! - Xn[i]!, dY = Yn[i + 1]! - Yn[i]!, d2 = dX * dX + dY * dY;
-      const px = Xv - Xn[i]!, py = Yv - Yn[i]!;
+      const dX = Xn[i + 1]! - Xn[i]!,
+        dY = Yn[i + 1]! - Yn[i]!,
+        d2 = dX * dX + dY * dY;
+      const px = Xv - Xn[i]!,
+        py = Yv - Yn[i]!;
       out[0] = (px * dX + py * dY) / d2;
       out[1] = ((py * dX - px * dY) / d2) * Math.sqrt(d2);
       return;
     }
-    const dx = Xv - X0[i]!, dy = Yv - Y0[i]!;
+    const dx = Xv - X0[i]!,
+      dy = Yv - Y0[i]!;
     const rho = Math.hypot(dx, dy);
     const da = aB[i]! - aA[i]!;
-    let bestS = NaN, bestKt = NaN, bestScore = Infinity;
+    let bestS = NaN,
+      bestKt = NaN,
+      bestScore = Infinity;
     // sigma is the sign of (u r_s - kt): u on the near side of the centre, -u beyond it.
     for (const sigma of [u[i]!, -u[i]!]) {
       const as = Math.atan2(sigma * dx, -sigma * dy);
@@ -144,7 +172,11 @@ export function fitLing1978(controls: readonly Control[], options: Ling1978Optio
       const kt = u[i]! * rs - sigma * rho;
       const outside = Math.max(0, -s, s - 1);
       const score = outside * 1e6 + Math.abs(kt) / Math.max(rA[i]!, rB[i]!);
-      if (score < bestScore) { bestScore = score; bestS = s; bestKt = kt; }
+      if (score < bestScore) {
+        bestScore = score;
+        bestS = s;
+        bestKt = kt;
+      }
     }
     out[0] = bestS;
     out[1] = bestKt;
@@ -152,17 +184,26 @@ export function fitLing1978(controls: readonly Control[], options: Ling1978Optio
 
   const inv = new Float64Array(2);
   function toImageAt(Xv: number, Yv: number, out: Float64Array, o: number): boolean {
-    let bestI = 0, bestS = NaN, bestKt = NaN, bestOut = Infinity, bestAbs = Infinity;
+    let bestI = 0,
+      bestS = NaN,
+      bestKt = NaN,
+      bestOut = Infinity,
+      bestAbs = Infinity;
     for (let i = 0; i < ns; i++) {
       invertSegment(i, Xv, Yv, inv);
-      const s = inv[0]!, kt = inv[1]!;
+      const s = inv[0]!,
+        kt = inv[1]!;
       // End segments extend beyond the controls; interior ones only cover [0, 1].
       const lo = i === 0 ? -Infinity : -SEGMENT_S_SLACK;
       const hi = i === ns - 1 ? Infinity : 1 + SEGMENT_S_SLACK;
       const outside = Math.max(0, lo - s, s - hi);
       const abs = Math.abs(kt);
       if (outside < bestOut || (outside === bestOut && abs < bestAbs)) {
-        bestI = i; bestS = s; bestKt = kt; bestOut = outside; bestAbs = abs;
+        bestI = i;
+        bestS = s;
+        bestKt = kt;
+        bestOut = outside;
+        bestAbs = abs;
       }
     }
     const Sv = S[bestI]! + bestS * (S[bestI + 1]! - S[bestI]!);
@@ -194,7 +235,9 @@ export function fitLing1978(controls: readonly Control[], options: Ling1978Optio
       condition: 1,
       warnings: Object.freeze(
         [...new Set(c.t)].length > 1
-          ? [`controls are not on one line parallel to the flight (t from ${Math.min(...c.t)} to ${Math.max(...c.t)}); ling1978 uses their mean t = ${tLine}`]
+          ? [
+              `controls are not on one line parallel to the flight (t from ${Math.min(...c.t)} to ${Math.max(...c.t)}); ling1978 uses their mean t = ${tLine}`,
+            ]
           : [],
       ),
       details: Object.freeze({ tLine, segments, straightSegments: nStraight, slopes: Array.from(m) }),

@@ -18,7 +18,8 @@ export interface ScaleEstimate {
  * k = Σ l L / Σ l², so long segments count for more.
  */
 export function crossTrackScale(lengths: readonly MatchedLength[]): ScaleEstimate {
-  let sll = 0, slL = 0;
+  let sll = 0,
+    slL = 0;
   lengths.forEach((m, i) => {
     if (!(Number.isFinite(m.image) && Number.isFinite(m.map) && m.image > 0 && m.map > 0)) {
       throw new FitError(`segment ${i + 1}: lengths must be positive numbers, got image ${m.image}, map ${m.map}`, i);

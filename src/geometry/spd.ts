@@ -23,7 +23,9 @@ export function cholesky(A: Float64Array, n: number): SpdFactor | undefined {
     scale[i] = 1 / Math.sqrt(d);
   }
   const L = new Float64Array(n * n);
-  let maxPivot = 0, minPivot = Infinity, logDet = 0;
+  let maxPivot = 0,
+    minPivot = Infinity,
+    logDet = 0;
   for (let i = 0; i < n; i++) logDet -= 2 * Math.log(scale[i]!);
   for (let j = 0; j < n; j++) {
     let sum = A[j * n + j]! * scale[j]! * scale[j]!;

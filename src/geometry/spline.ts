@@ -12,12 +12,15 @@ function solveR(x: Float64Array, rhs: Float64Array, gamma: Float64Array): void {
   gamma[m - 1] = 0;
   if (m < 3) return;
   const n = m - 2;
-  const c = new Float64Array(n), d = new Float64Array(n);
+  const c = new Float64Array(n),
+    d = new Float64Array(n);
   for (let i = 0; i < n; i++) {
-    const h0 = x[i + 1]! - x[i]!, h1 = x[i + 2]! - x[i + 1]!;
+    const h0 = x[i + 1]! - x[i]!,
+      h1 = x[i + 2]! - x[i + 1]!;
     // Parabolic runout folds the end γ into its neighbour: the first and last rows gain h/6.
     const diag = (h0 + h1) / 3 + (i === 0 ? h0 / 6 : 0) + (i === n - 1 ? h1 / 6 : 0);
-    const lower = i === 0 ? 0 : h0 / 6, upper = i === n - 1 ? 0 : h1 / 6;
+    const lower = i === 0 ? 0 : h0 / 6,
+      upper = i === n - 1 ? 0 : h1 / 6;
     const denom = diag - (i > 0 ? lower * c[i - 1]! : 0);
     c[i] = upper / denom;
     d[i] = (rhs[i]! - (i > 0 ? lower * d[i - 1]! : 0)) / denom;
@@ -30,7 +33,8 @@ function solveR(x: Float64Array, rhs: Float64Array, gamma: Float64Array): void {
 /** (Qᵀ p)_i for interior knot i + 1: the divided second difference. */
 function qtp(x: Float64Array, p: Float64Array, out: Float64Array): void {
   for (let i = 0; i + 2 < x.length; i++) {
-    const h0 = x[i + 1]! - x[i]!, h1 = x[i + 2]! - x[i + 1]!;
+    const h0 = x[i + 1]! - x[i]!,
+      h1 = x[i + 2]! - x[i + 1]!;
     out[i] = (p[i + 2]! - p[i + 1]!) / h1 - (p[i + 1]! - p[i]!) / h0;
   }
 }
@@ -82,9 +86,22 @@ export function roughnessMatrix(x: Float64Array): Float64Array {
  * Value and first derivative at s of the natural spline (x, p, gamma), written to out[o], out[o+1].
  * `j` is the interval index (0..m-2) holding s; beyond the ends the spline continues as a line.
  */
-export function splineAt(x: Float64Array, p: Float64Array, gamma: Float64Array, j: number, s: number, out: Float64Array, o: number): void {
-  const x0 = x[j]!, x1 = x[j + 1]!, h = x1 - x0;
-  const p0 = p[j]!, p1 = p[j + 1]!, g0 = gamma[j]!, g1 = gamma[j + 1]!;
+export function splineAt(
+  x: Float64Array,
+  p: Float64Array,
+  gamma: Float64Array,
+  j: number,
+  s: number,
+  out: Float64Array,
+  o: number,
+): void {
+  const x0 = x[j]!,
+    x1 = x[j + 1]!,
+    h = x1 - x0;
+  const p0 = p[j]!,
+    p1 = p[j + 1]!,
+    g0 = gamma[j]!,
+    g1 = gamma[j + 1]!;
   const slope = (p1 - p0) / h;
   if (s < x0 && j === 0) {
     const d = slope - (h * (2 * g0 + g1)) / 6;
@@ -98,7 +115,8 @@ export function splineAt(x: Float64Array, p: Float64Array, gamma: Float64Array, 
     out[o + 1] = d;
     return;
   }
-  const A = (x1 - s) / h, B = 1 - A;
+  const A = (x1 - s) / h,
+    B = 1 - A;
   out[o] = A * p0 + B * p1 + ((A * A * A - A) * g0 + (B * B * B - B) * g1) * ((h * h) / 6);
   out[o + 1] = slope - ((3 * A * A - 1) / 6) * h * g0 + ((3 * B * B - 1) / 6) * h * g1;
 }

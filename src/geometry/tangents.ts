@@ -3,8 +3,12 @@
  * (the derivative of the Lagrange form).
  */
 function quadraticSlope(x: Float64Array, y: Float64Array, a: number, j: number): number {
-  const x0 = x[a]!, x1 = x[a + 1]!, x2 = x[a + 2]!;
-  const y0 = y[a]!, y1 = y[a + 1]!, y2 = y[a + 2]!;
+  const x0 = x[a]!,
+    x1 = x[a + 1]!,
+    x2 = x[a + 2]!;
+  const y0 = y[a]!,
+    y1 = y[a + 1]!,
+    y2 = y[a + 2]!;
   const xj = x[j]!;
   const l0 = (2 * xj - x1 - x2) / ((x0 - x1) * (x0 - x2));
   const l1 = (2 * xj - x0 - x2) / ((x1 - x0) * (x1 - x2));

@@ -28,7 +28,8 @@ function newlineOffsets(text: string): number[] {
 
 /** Number of offsets below `pos`. */
 function countBelow(sorted: number[], pos: number): number {
-  let lo = 0, hi = sorted.length;
+  let lo = 0,
+    hi = sorted.length;
   while (lo < hi) {
     const mid = (lo + hi) >> 1;
     if (sorted[mid]! < pos) lo = mid + 1;
@@ -48,7 +49,8 @@ export function parseCsv(text: string, file: string): CsvTable {
   const nl = newlineOffsets(body);
   for (let i = 0, start = 0; i <= nl.length; i++) {
     const end = nl[i] ?? body.length;
-    if (end - start > MAX_CSV_LINE) throw new InputError(file, i + 1, `line is longer than ${MAX_CSV_LINE} characters (is this a CSV file?)`);
+    if (end - start > MAX_CSV_LINE)
+      throw new InputError(file, i + 1, `line is longer than ${MAX_CSV_LINE} characters (is this a CSV file?)`);
     start = end + 1;
   }
   const rows: CsvRow[] = [];

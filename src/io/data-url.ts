@@ -12,7 +12,8 @@ export function dataUrlProblem(text: string): string | undefined {
   const head = DATA_URL.exec(text.slice(0, 64));
   if (!head) return "should be a data: URL of an image, data:image/png;base64,...";
   const body = text.slice(head[0].length);
-  if (body.length % 4 !== 0 || !BASE64_TAIL.test(body)) return "is not valid base64 after the data:image/...;base64, prefix";
+  if (body.length % 4 !== 0 || !BASE64_TAIL.test(body))
+    return "is not valid base64 after the data:image/...;base64, prefix";
   return undefined;
 }
 
@@ -20,7 +21,8 @@ export function dataUrlProblem(text: string): string | undefined {
 export function imageSrcProblem(src: string): string | undefined {
   if (src.startsWith("data:")) return dataUrlProblem(src);
   if (src.length > 2000) return "is longer than 2000 characters";
-  if (/^[a-z][a-z0-9+.-]*:/i.test(src) && !/^https?:/i.test(src) && !/^blob:/i.test(src)) return `has a scheme unbend does not load images from ('${src.slice(0, 20)}')`;
+  if (/^[a-z][a-z0-9+.-]*:/i.test(src) && !/^https?:/i.test(src) && !/^blob:/i.test(src))
+    return `has a scheme unbend does not load images from ('${src.slice(0, 20)}')`;
   return undefined;
 }
 
@@ -45,6 +47,7 @@ const BASE64_CHUNK = 0x8000;
 /** An image's bytes as a data: URL (base64), for embedding in a project file. */
 export function toDataUrl(type: string, bytes: Uint8Array): string {
   let raw = "";
-  for (let i = 0; i < bytes.length; i += BASE64_CHUNK) raw += String.fromCharCode(...bytes.subarray(i, i + BASE64_CHUNK));
+  for (let i = 0; i < bytes.length; i += BASE64_CHUNK)
+    raw += String.fromCharCode(...bytes.subarray(i, i + BASE64_CHUNK));
   return `data:${type};base64,${btoa(raw)}`;
 }

@@ -52,7 +52,8 @@ export function splitAtAntimeridian(line: readonly (readonly [number, number])[]
     const prev = piece.at(-1);
     if (i > 0 && prev && Math.abs(lon - prev[0]) > 180) {
       // Eastward over the meridian (e.g. 179 -> -179): the next point is at lon + 360 on the way.
-      const east = lon < prev[0], edge = east ? 180 : -180;
+      const east = lon < prev[0],
+        edge = east ? 180 : -180;
       const unwrapped = east ? lon + 360 : lon - 360;
       const f = (edge - prev[0]) / (unwrapped - prev[0]);
       const latAt = prev[1] + f * (lat - prev[1]);
@@ -66,7 +67,11 @@ export function splitAtAntimeridian(line: readonly (readonly [number, number])[]
   return pieces;
 }
 
-type Feature = { type: "Feature"; geometry: { type: string; coordinates: unknown }; properties: Record<string, unknown> };
+type Feature = {
+  type: "Feature";
+  geometry: { type: string; coordinates: unknown };
+  properties: Record<string, unknown>;
+};
 
 /**
  * A FeatureCollection: targets as Points (kind "target", with every frame's coordinates as
@@ -80,18 +85,29 @@ export function writeGeoJson(input: GeoJsonInput, geographic: boolean): string {
   input.targets.forEach((r, i) => {
     if (r.lon === undefined || r.lat === undefined) throw new Error(`target ${r.id} has no lon, lat`);
     const { lon, lat, ...rest } = r;
-    features.push({ type: "Feature", geometry: { type: "Point", coordinates: [wrapLongitude(lon), lat] }, properties: { ...input.targetProperties?.[i], kind: "target", ...rest, model: input.model } });
+    features.push({
+      type: "Feature",
+      geometry: { type: "Point", coordinates: [wrapLongitude(lon), lat] },
+      properties: { ...input.targetProperties?.[i], kind: "target", ...rest, model: input.model },
+    });
   });
   if (input.path && input.path.length >= 4) {
     const line: [number, number][] = [];
     for (let i = 0; i + 1 < input.path.length; i += 2) line.push([input.path[i]!, input.path[i + 1]!]);
     const pieces = splitAtAntimeridian(line);
-    const geometry = pieces.length === 1 ? { type: "LineString", coordinates: pieces[0] } : { type: "MultiLineString", coordinates: pieces };
+    const geometry =
+      pieces.length === 1
+        ? { type: "LineString", coordinates: pieces[0] }
+        : { type: "MultiLineString", coordinates: pieces };
     features.push({ type: "Feature", geometry, properties: { kind: "flight-path", model: input.model } });
   }
   for (const c of input.controls) {
     const { lon, lat, ...rest } = c;
-    features.push({ type: "Feature", geometry: { type: "Point", coordinates: [wrapLongitude(lon), lat] }, properties: { kind: "control", ...rest } });
+    features.push({
+      type: "Feature",
+      geometry: { type: "Point", coordinates: [wrapLongitude(lon), lat] },
+      properties: { kind: "control", ...rest },
+    });
   }
   return JSON.stringify({ type: "FeatureCollection", features }, null, 1) + "\n";
 }

@@ -31,7 +31,12 @@ const finished = (tx: IDBTransaction): Promise<void> =>
  * Open (creating or upgrading) database `name` with these object stores. Rejects when the
  * browser refuses IndexedDB (some private modes, a blocked upgrade, no factory at all).
  */
-export async function openDatabase(factory: IDBFactory | undefined, name: string, version: number, stores: readonly string[]): Promise<Record<string, KeyValueStore>> {
+export async function openDatabase(
+  factory: IDBFactory | undefined,
+  name: string,
+  version: number,
+  stores: readonly string[],
+): Promise<Record<string, KeyValueStore>> {
   if (!factory) throw new Error("this browser has no IndexedDB");
   const req = factory.open(name, version);
   req.onupgradeneeded = () => {
@@ -65,6 +70,7 @@ function storeOf(db: IDBDatabase, name: string): KeyValueStore {
     delete: async (key) => {
       await within("readwrite", (s) => s.delete(key));
     },
-    keys: async () => (await within("readonly", (s) => s.getAllKeys())).filter((k): k is string => typeof k === "string"),
+    keys: async () =>
+      (await within("readonly", (s) => s.getAllKeys())).filter((k): k is string => typeof k === "string"),
   };
 }

@@ -2,14 +2,52 @@
 export { InputError, ProjectError } from "./errors";
 export { parseCsv, formatCsv, MAX_CSV_LINE, type CsvTable, type CsvRow } from "./csv";
 export { readControls, readPairs, parseNumber, columnIndex } from "./table";
-export { parseWorldFile, parseWorldNumbers, formatWorldFile, isWorldFileName, WORLD_FILE_EXTENSIONS, type WorldNumbers } from "./world-file";
-export { parseJsonSafely, childPath, lineAt, tooDeepAt, forbiddenKeyPath, MAX_JSON_DEPTH, MAX_JSON_CHARS } from "./json-guard";
+export {
+  parseWorldFile,
+  parseWorldNumbers,
+  formatWorldFile,
+  isWorldFileName,
+  WORLD_FILE_EXTENSIONS,
+  type WorldNumbers,
+} from "./world-file";
+export {
+  parseJsonSafely,
+  childPath,
+  lineAt,
+  tooDeepAt,
+  forbiddenKeyPath,
+  MAX_JSON_DEPTH,
+  MAX_JSON_CHARS,
+} from "./json-guard";
 export { lineOfPath } from "./json-locate";
 export { ProjectSchema, ProjectV0Schema, type ProjectData, type ProjectV0 } from "./project-schema";
 export { insecureTileProblem, LOCAL_HTTP_HOSTS, validateTileUrl } from "./tiles";
 export { dataUrlBytes, dataUrlProblem, imageSrcProblem, MAX_DATA_URL_CHARS, toDataUrl } from "./data-url";
 export { projectTargets, type TargetInput, type TargetRecord } from "./records";
 export { writeTargetsCsv, type TargetsCsvOptions } from "./targets-csv";
-export { writeGeoJson, PLANAR_GEOJSON, splitAtAntimeridian, wrapLongitude, type ControlRecord, type GeoJsonInput } from "./geojson";
-export { readPoints, writePoints, WGS84_WKT, POINTS_HEADER, type PointsFile, type PointsRow, type PointsControl } from "./points";
-export { guessMapping, readMapped, NUMERIC_FIELDS, type ColumnMapping, type Field, type MappedRow, type NumericField } from "./mapping";
+export {
+  writeGeoJson,
+  PLANAR_GEOJSON,
+  splitAtAntimeridian,
+  wrapLongitude,
+  type ControlRecord,
+  type GeoJsonInput,
+} from "./geojson";
+export {
+  readPoints,
+  writePoints,
+  WGS84_WKT,
+  POINTS_HEADER,
+  type PointsFile,
+  type PointsRow,
+  type PointsControl,
+} from "./points";
+export {
+  guessMapping,
+  readMapped,
+  NUMERIC_FIELDS,
+  type ColumnMapping,
+  type Field,
+  type MappedRow,
+  type NumericField,
+} from "./mapping";

@@ -23,11 +23,13 @@ export function lineAt(text: string, offset: number): number {
 
 /** Where nesting first goes deeper than `max`, as a character offset, or -1. Strings are skipped. */
 export function tooDeepAt(text: string, max = MAX_JSON_DEPTH): number {
-  let depth = 0, inString = false;
+  let depth = 0,
+    inString = false;
   for (let i = 0; i < text.length; i++) {
     const c = text.charCodeAt(i);
     if (inString) {
-      if (c === 0x5c) i++; // backslash: skip the escaped character
+      if (c === 0x5c)
+        i++; // backslash: skip the escaped character
       else if (c === 0x22) inString = false;
     } else if (c === 0x22) inString = true;
     else if (c === 0x5b || c === 0x7b) {
@@ -39,7 +41,13 @@ export function tooDeepAt(text: string, max = MAX_JSON_DEPTH): number {
 
 /** Append a key or index to a JSON path the way messages show it. */
 export const childPath = (path: string, key: string | number): string =>
-  typeof key === "number" ? `${path}[${key}]` : /^[A-Za-z_$][\w$]*$/.test(key) ? (path === "" ? key : `${path}.${key}`) : `${path}[${JSON.stringify(key)}]`;
+  typeof key === "number"
+    ? `${path}[${key}]`
+    : /^[A-Za-z_$][\w$]*$/.test(key)
+      ? path === ""
+        ? key
+        : `${path}.${key}`
+      : `${path}[${JSON.stringify(key)}]`;
 
 /** The path of the first forbidden key in a parsed value (an explicit stack: no recursion), or undefined. */
 export function forbiddenKeyPath(value: unknown): string | undefined {
@@ -53,16 +61,19 @@ export function forbiddenKeyPath(value: unknown): string | undefined {
     }
     const keys = Object.keys(v);
     for (const k of keys) if (FORBIDDEN_KEYS.has(k)) return childPath(path, k);
-    for (let i = keys.length - 1; i >= 0; i--) stack.push([(v as Record<string, unknown>)[keys[i]!], childPath(path, keys[i]!)]);
+    for (let i = keys.length - 1; i >= 0; i--)
+      stack.push([(v as Record<string, unknown>)[keys[i]!], childPath(path, keys[i]!)]);
   }
   return undefined;
 }
 
 /** Parse JSON text, or throw a ProjectError ("file" path) saying what is wrong and on which line. */
 export function parseJsonSafely(text: string): unknown {
-  if (text.length > MAX_JSON_CHARS) throw new ProjectError("file", `is larger than ${MAX_JSON_CHARS / 1024 / 1024} MB`, 1);
+  if (text.length > MAX_JSON_CHARS)
+    throw new ProjectError("file", `is larger than ${MAX_JSON_CHARS / 1024 / 1024} MB`, 1);
   const deep = tooDeepAt(text);
-  if (deep !== -1) throw new ProjectError("file", `nests lists or objects deeper than ${MAX_JSON_DEPTH} levels`, lineAt(text, deep));
+  if (deep !== -1)
+    throw new ProjectError("file", `nests lists or objects deeper than ${MAX_JSON_DEPTH} levels`, lineAt(text, deep));
   let data: unknown;
   try {
     data = JSON.parse(text);
@@ -72,6 +83,7 @@ export function parseJsonSafely(text: string): unknown {
     throw new ProjectError("file", `is not JSON (${message})`, at ? lineAt(text, Number(at[1])) : 1);
   }
   const bad = forbiddenKeyPath(data);
-  if (bad !== undefined) throw new ProjectError(bad, "this key is not allowed in a project file (it could alter built-in objects)");
+  if (bad !== undefined)
+    throw new ProjectError(bad, "this key is not allowed in a project file (it could alter built-in objects)");
   return data;
 }

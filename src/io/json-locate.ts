@@ -7,13 +7,22 @@ import { childPath, lineAt } from "./json-guard";
  */
 export function lineOfPath(text: string, target: string): number | undefined {
   if (target === "") return 1;
-  interface Level { readonly path: string; readonly array: boolean; index: number; key?: string }
+  interface Level {
+    readonly path: string;
+    readonly array: boolean;
+    index: number;
+    key?: string;
+  }
   const stack: Level[] = [];
   let expectKey = false;
   const valuePath = (): string | undefined => {
     const top = stack[stack.length - 1];
     if (!top) return "";
-    return top.array ? childPath(top.path, top.index) : top.key === undefined ? undefined : childPath(top.path, top.key);
+    return top.array
+      ? childPath(top.path, top.index)
+      : top.key === undefined
+        ? undefined
+        : childPath(top.path, top.key);
   };
   for (let i = 0; i < text.length; i++) {
     const c = text[i]!;

@@ -22,7 +22,21 @@ const SYNONYMS: Readonly<Record<Field, readonly string[]>> = {
   id: ["id", "name", "label", "point", "pid", "fid"],
   label: ["label", "description", "desc", "note"],
   time: ["time", "datetime", "timestamp", "date"],
-  col: ["col", "column", "x", "px", "pixel_x", "pixelx", "pixel x", "x_px", "x_pixel", "image_x", "img_x", "sourcex", "source_x"],
+  col: [
+    "col",
+    "column",
+    "x",
+    "px",
+    "pixel_x",
+    "pixelx",
+    "pixel x",
+    "x_px",
+    "x_pixel",
+    "image_x",
+    "img_x",
+    "sourcex",
+    "source_x",
+  ],
   row: ["row", "y", "py", "pixel_y", "pixely", "pixel y", "y_px", "y_pixel", "image_y", "img_y", "line"],
   S: ["S", "along", "along_track"],
   t: ["t", "across", "cross_track", "across_track"],
@@ -36,7 +50,24 @@ const SYNONYMS: Readonly<Record<Field, readonly string[]>> = {
   trueLon: ["true_lon", "truth_lon", "lon_true", "true lon", "trueLon"],
   trueLat: ["true_lat", "truth_lat", "lat_true", "true lat", "trueLat"],
 };
-const ORDER: readonly Field[] = ["id", "label", "time", "trueX", "trueY", "trueLon", "trueLat", "col", "row", "S", "t", "X", "Y", "lon", "lat", "enabled"];
+const ORDER: readonly Field[] = [
+  "id",
+  "label",
+  "time",
+  "trueX",
+  "trueY",
+  "trueLon",
+  "trueLat",
+  "col",
+  "row",
+  "S",
+  "t",
+  "X",
+  "Y",
+  "lon",
+  "lat",
+  "enabled",
+];
 
 /**
  * A guess at the mapping from a header, and which of `required` it could not find. A column is
@@ -45,9 +76,13 @@ const ORDER: readonly Field[] = ["id", "label", "time", "trueX", "trueY", "trueL
  * @example guessMapping(["Name", "x_px", "y_px", "Easting", "Northing"], ["id", "col", "row", "X", "Y"])
  * // { mapping: { id: "Name", col: "x_px", row: "y_px", X: "Easting", Y: "Northing" }, missing: [] }
  */
-export function guessMapping(header: readonly string[], required: readonly Field[] = []): { mapping: ColumnMapping; missing: Field[] } {
+export function guessMapping(
+  header: readonly string[],
+  required: readonly Field[] = [],
+): { mapping: ColumnMapping; missing: Field[] } {
   const names = header.map((h) => h.trim());
-  const used = new Set<number>(), mapping: ColumnMapping = {};
+  const used = new Set<number>(),
+    mapping: ColumnMapping = {};
   const pass = (same: (a: string, b: string) => boolean) => {
     for (const field of ORDER) {
       if (mapping[field] !== undefined) continue;
@@ -76,7 +111,8 @@ export interface MappedRow {
   readonly values: Readonly<Partial<Record<NumericField, number>>>;
 }
 
-const TRUE = new Set(["1", "true", "yes"]), FALSE = new Set(["0", "false", "no"]);
+const TRUE = new Set(["1", "true", "yes"]),
+  FALSE = new Set(["0", "false", "no"]);
 
 /**
  * Every row of a table through a mapping: all or nothing. Throws an InputError on the header
@@ -89,12 +125,23 @@ export function readMapped(table: CsvTable, mapping: ColumnMapping, required: re
   for (const field of ORDER) {
     const name = mapping[field];
     if (name === undefined) {
-      if (required.includes(field)) throw new InputError(file, headerLine, `no column chosen for ${field} (the header has: ${table.header.join(", ")})`);
+      if (required.includes(field))
+        throw new InputError(
+          file,
+          headerLine,
+          `no column chosen for ${field} (the header has: ${table.header.join(", ")})`,
+        );
       continue;
     }
     const i = table.header.indexOf(name);
-    if (i === -1) throw new InputError(file, headerLine, `column '${name}' (for ${field}) is not in the header (${table.header.join(", ")})`);
-    if (table.header.indexOf(name, i + 1) !== -1) throw new InputError(file, headerLine, `column '${name}' appears twice in the header`);
+    if (i === -1)
+      throw new InputError(
+        file,
+        headerLine,
+        `column '${name}' (for ${field}) is not in the header (${table.header.join(", ")})`,
+      );
+    if (table.header.indexOf(name, i + 1) !== -1)
+      throw new InputError(file, headerLine, `column '${name}' appears twice in the header`);
     index[field] = i;
   }
   const seen = new Map<string, number>();
@@ -114,15 +161,29 @@ export function readMapped(table: CsvTable, mapping: ColumnMapping, required: re
     }
     for (const f of TRUTH_FIELDS) {
       const c = index[f];
-      if (c !== undefined && r.fields[c]!.trim() !== "") values[f] = parseNumber(r.fields[c]!, table.header[c]!, file, r.line);
+      if (c !== undefined && r.fields[c]!.trim() !== "")
+        values[f] = parseNumber(r.fields[c]!, table.header[c]!, file, r.line);
     }
     let enabled = true;
     const e = get("enabled")?.toLowerCase();
     if (e !== undefined && e !== "") {
       if (FALSE.has(e)) enabled = false;
-      else if (!TRUE.has(e)) throw new InputError(file, r.line, `column ${mapping.enabled}: '${e.slice(0, 40)}' is not one of 1, 0, true, false`);
+      else if (!TRUE.has(e))
+        throw new InputError(
+          file,
+          r.line,
+          `column ${mapping.enabled}: '${e.slice(0, 40)}' is not one of 1, 0, true, false`,
+        );
     }
-    const label = get("label"), time = get("time");
-    return { line: r.line, ...(id !== undefined ? { id } : {}), ...(label ? { label } : {}), ...(time ? { time } : {}), enabled, values };
+    const label = get("label"),
+      time = get("time");
+    return {
+      line: r.line,
+      ...(id !== undefined ? { id } : {}),
+      ...(label ? { label } : {}),
+      ...(time ? { time } : {}),
+      enabled,
+      values,
+    };
   });
 }

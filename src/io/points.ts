@@ -41,37 +41,61 @@ export const MAX_POINTS_LINE = 100_000;
 /** Read a `.points` file; an InputError naming the file and line for anything malformed, nothing partial. */
 export function readPoints(text: string, file: string): PointsFile {
   const lines = (text.startsWith("\ufeff") ? text.slice(1) : text).split(/\r\n?|\n/);
-  let crs: string | undefined, delimiter: string | undefined, headerSeen = false;
+  let crs: string | undefined,
+    delimiter: string | undefined,
+    headerSeen = false;
   const points: PointsRow[] = [];
   lines.forEach((raw, i) => {
-    const line = i + 1, s = raw.trim();
-    if (raw.length > MAX_POINTS_LINE) throw new InputError(file, line, `line is longer than ${MAX_POINTS_LINE} characters`);
+    const line = i + 1,
+      s = raw.trim();
+    if (raw.length > MAX_POINTS_LINE)
+      throw new InputError(file, line, `line is longer than ${MAX_POINTS_LINE} characters`);
     if (s === "") return;
     if (s.startsWith("#")) {
       const m = /^#\s*CRS\s*:(.*)$/i.exec(s);
       if (m) {
-        if (crs !== undefined || points.length > 0 || headerSeen) throw new InputError(file, line, "a #CRS: line must come first, once");
+        if (crs !== undefined || points.length > 0 || headerSeen)
+          throw new InputError(file, line, "a #CRS: line must come first, once");
         crs = m[1]!.trim();
       }
       return;
     }
     const d = delimiter ?? (raw.includes("\t") ? "\t" : raw.includes(",") ? "," : undefined);
-    if (d === undefined) throw new InputError(file, line, "expected comma- or tab-separated columns mapX, mapY, sourceX, sourceY");
+    if (d === undefined)
+      throw new InputError(file, line, "expected comma- or tab-separated columns mapX, mapY, sourceX, sourceY");
     delimiter = d;
     const fields = raw.split(d).map((f) => f.trim());
     if (!headerSeen && points.length === 0 && /^mapx$/i.test(fields[0]!)) {
       headerSeen = true;
-      if (fields.length < 4) throw new InputError(file, line, `the header has ${fields.length} columns; a .points file has at least mapX, mapY, sourceX, sourceY`);
+      if (fields.length < 4)
+        throw new InputError(
+          file,
+          line,
+          `the header has ${fields.length} columns; a .points file has at least mapX, mapY, sourceX, sourceY`,
+        );
       return;
     }
     if (fields.length < 4) {
       const sep = d === "\t" ? "tab" : "comma";
-      throw new InputError(file, line, `expected at least 4 ${sep}-separated columns (mapX, mapY, sourceX, sourceY), got ${fields.length}`);
+      throw new InputError(
+        file,
+        line,
+        `expected at least 4 ${sep}-separated columns (mapX, mapY, sourceX, sourceY), got ${fields.length}`,
+      );
     }
     if (!headerSeen && points.length === 0 && !/^[+-]?[\d.]/.test(fields[0]!)) {
-      throw new InputError(file, line, `'${fields[0]!.slice(0, 40)}' is neither a number nor the mapX of a .points header (mapX, mapY, sourceX, sourceY, ...)`);
+      throw new InputError(
+        file,
+        line,
+        `'${fields[0]!.slice(0, 40)}' is neither a number nor the mapX of a .points header (mapX, mapY, sourceX, sourceY, ...)`,
+      );
     }
-    const [mapX, mapY, sourceX, sourceY] = NAMES.map((name, c) => parseNumber(fields[c]!, name, file, line)) as [number, number, number, number];
+    const [mapX, mapY, sourceX, sourceY] = NAMES.map((name, c) => parseNumber(fields[c]!, name, file, line)) as [
+      number,
+      number,
+      number,
+      number,
+    ];
     let enabled = true;
     if (fields.length > 4 && fields[4] !== "") {
       const e = fields[4]!.toLowerCase();
@@ -81,7 +105,12 @@ export function readPoints(text: string, file: string): PointsFile {
     }
     points.push({ line, mapX, mapY, sourceX, sourceY, enabled, col: sourceX, row: 0 - sourceY });
   });
-  if (points.length === 0) throw new InputError(file, Math.max(1, lines.length - (lines.at(-1) === "" ? 1 : 0)), "no control points in the file");
+  if (points.length === 0)
+    throw new InputError(
+      file,
+      Math.max(1, lines.length - (lines.at(-1) === "" ? 1 : 0)),
+      "no control points in the file",
+    );
   return crs === undefined ? { points } : { crs, points };
 }
 
@@ -109,7 +138,11 @@ export function writePoints(controls: readonly PointsControl[], crs?: string): s
   if (crs !== undefined) out.push(`#CRS: ${crs}`);
   out.push(POINTS_HEADER.join(","));
   for (const c of controls) {
-    out.push([c.mapX, c.mapY, c.col, 0 - c.row, c.enabled ? 1 : 0, c.dX ?? 0, c.dY ?? 0, c.residual ?? 0].map(String).join(","));
+    out.push(
+      [c.mapX, c.mapY, c.col, 0 - c.row, c.enabled ? 1 : 0, c.dX ?? 0, c.dY ?? 0, c.residual ?? 0]
+        .map(String)
+        .join(","),
+    );
   }
   return out.join("\n") + "\n";
 }

@@ -12,7 +12,9 @@ import { validateTileUrl } from "./tiles";
  */
 
 /** Longest text a name, id, label or CRS field may hold. */
-export const MAX_ID = 64, MAX_NAME = 200, MAX_TEXT = 2000;
+export const MAX_ID = 64,
+  MAX_NAME = 200,
+  MAX_TEXT = 2000;
 
 const finite = v.pipe(v.number("should be a finite number"), v.finite("should be a finite number"));
 const positive = v.pipe(finite, v.gtValue(0, "should be positive"));
@@ -54,12 +56,16 @@ const line = v.pipe(
 
 const world = v.pipe(
   numbers(6, "the six numbers of a world file"),
-  problem((w: number[]) => (w[0]! * w[3]! - w[1]! * w[2]! === 0 ? "places the image on a line (its determinant is 0)" : undefined)),
+  problem((w: number[]) =>
+    w[0]! * w[3]! - w[1]! * w[2]! === 0 ? "places the image on a line (its determinant is 0)" : undefined,
+  ),
   v.transform((w) => w as unknown as readonly [number, number, number, number, number, number]),
 );
 const bounds = v.pipe(
   numbers(4, "[west, south, east, north]"),
-  problem((b: number[]) => (b[0]! < b[2]! && b[1]! < b[3]! ? undefined : "west should be below east and south below north")),
+  problem((b: number[]) =>
+    b[0]! < b[2]! && b[1]! < b[3]! ? undefined : "west should be below east and south below north",
+  ),
   v.transform((b) => b as unknown as readonly [number, number, number, number]),
 );
 
@@ -76,7 +82,12 @@ const tileUrl = v.pipe(text(MAX_TEXT), problem(validateTileUrl));
 const map = v.variant(
   "kind",
   [
-    v.object({ kind: v.literal("planar"), kmPerUnit: positive, units: text(MAX_ID), image: v.optional(v.object({ ...imageEntries, world }, "should be an object")) }),
+    v.object({
+      kind: v.literal("planar"),
+      kmPerUnit: positive,
+      units: text(MAX_ID),
+      image: v.optional(v.object({ ...imageEntries, world }, "should be an object")),
+    }),
     v.object({
       kind: v.literal("geographic"),
       crs,
@@ -108,7 +119,13 @@ const control = v.object(
   "should be an object",
 );
 const target = v.object(
-  { id: text(MAX_ID), label: v.optional(text(MAX_NAME)), time: v.optional(text(MAX_ID)), strip: pair, truth: v.optional(pair) },
+  {
+    id: text(MAX_ID),
+    label: v.optional(text(MAX_NAME)),
+    time: v.optional(text(MAX_ID)),
+    strip: pair,
+    truth: v.optional(pair),
+  },
   "should be an object",
 );
 
@@ -144,9 +161,29 @@ export const ProjectV0Schema = v.object(
   {
     model,
     kmPerUnit: positive,
-    controls: v.pipe(v.array(v.object({ id: text(MAX_ID), S: finite, t: finite, X: finite, Y: finite, enabled: v.optional(bool, true) }, "should be an object"), "should be a list"), uniqueIds()),
+    controls: v.pipe(
+      v.array(
+        v.object(
+          { id: text(MAX_ID), S: finite, t: finite, X: finite, Y: finite, enabled: v.optional(bool, true) },
+          "should be an object",
+        ),
+        "should be a list",
+      ),
+      uniqueIds(),
+    ),
     targets: v.pipe(
-      v.array(v.object({ id: text(MAX_ID), S: finite, t: finite, measured: v.optional(v.object({ X: finite, Y: finite }, "should be an object")) }, "should be an object"), "should be a list"),
+      v.array(
+        v.object(
+          {
+            id: text(MAX_ID),
+            S: finite,
+            t: finite,
+            measured: v.optional(v.object({ X: finite, Y: finite }, "should be an object")),
+          },
+          "should be an object",
+        ),
+        "should be a list",
+      ),
       uniqueIds(),
     ),
   },

@@ -33,9 +33,19 @@ export interface TargetRecord {
  * Targets through the strip frame, the fit and the map frame. `geographic`: add lon, lat from
  * the map frame's inverse (a planar map has none).
  */
-export function projectTargets(targets: readonly TargetInput[], strip: StripFrame, fit: Transform, map: MapFrame, geographic: boolean): TargetRecord[] {
+export function projectTargets(
+  targets: readonly TargetInput[],
+  strip: StripFrame,
+  fit: Transform,
+  map: MapFrame,
+  geographic: boolean,
+): TargetRecord[] {
   const n = targets.length;
-  const S = new Float64Array(n), t = new Float64Array(n), X = new Float64Array(n), Y = new Float64Array(n), flags = new Uint8Array(n);
+  const S = new Float64Array(n),
+    t = new Float64Array(n),
+    X = new Float64Array(n),
+    Y = new Float64Array(n),
+    flags = new Uint8Array(n);
   targets.forEach((q, i) => {
     [S[i], t[i]] = strip.toST(q.strip[0], q.strip[1]);
   });
@@ -45,7 +55,13 @@ export function projectTargets(targets: readonly TargetInput[], strip: StripFram
       id: q.id,
       ...(q.label !== undefined ? { label: q.label } : {}),
       ...(q.time !== undefined ? { time: q.time } : {}),
-      col: q.strip[0], row: q.strip[1], S: S[i]!, t: t[i]!, X: X[i]!, Y: Y[i]!, extrapolated: flags[i] === 1,
+      col: q.strip[0],
+      row: q.strip[1],
+      S: S[i]!,
+      t: t[i]!,
+      X: X[i]!,
+      Y: Y[i]!,
+      extrapolated: flags[i] === 1,
     };
     if (!geographic) return base;
     const [lon, lat] = map.fromPlanar(X[i]!, Y[i]!);

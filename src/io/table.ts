@@ -10,7 +10,11 @@ export function parseNumber(raw: string, column: string, file: string, line: num
   const s = raw.trim();
   if (!NUMBER.test(s)) {
     const shown = s.length > 40 ? `${s.slice(0, 40)}…` : s;
-    throw new InputError(file, line, s === "" ? `column ${column} is empty` : `column ${column}: '${shown}' is not a number`);
+    throw new InputError(
+      file,
+      line,
+      s === "" ? `column ${column} is empty` : `column ${column}: '${shown}' is not a number`,
+    );
   }
   return Number(s);
 }
@@ -22,7 +26,11 @@ export function columnIndex(table: CsvTable, names: readonly string[]): number[]
     const want = name.toLowerCase();
     const first = lower.indexOf(want);
     if (first === -1) {
-      throw new InputError(table.file, table.headerLine, `missing column '${name}' (the header has: ${table.header.join(", ")})`);
+      throw new InputError(
+        table.file,
+        table.headerLine,
+        `missing column '${name}' (the header has: ${table.header.join(", ")})`,
+      );
     }
     if (lower.indexOf(want, first + 1) !== -1) {
       throw new InputError(table.file, table.headerLine, `column '${name}' appears twice in the header`);
@@ -42,11 +50,18 @@ function checkIds(table: CsvTable, ids: string[]): void {
   });
 }
 
-const TRUE = new Set(["1", "true", "yes"]), FALSE = new Set(["0", "false", "no"]);
+const TRUE = new Set(["1", "true", "yes"]),
+  FALSE = new Set(["0", "false", "no"]);
 
 /** Controls from a table with columns id, S, t, X, Y (any order, any case) and optional enabled. */
 export function readControls(table: CsvTable): { controls: Control[]; lines: number[] } {
-  const [ci, cs, ct, cx, cy] = columnIndex(table, ["id", "S", "t", "X", "Y"]) as [number, number, number, number, number];
+  const [ci, cs, ct, cx, cy] = columnIndex(table, ["id", "S", "t", "X", "Y"]) as [
+    number,
+    number,
+    number,
+    number,
+    number,
+  ];
   const ce = table.header.findIndex((h) => h.toLowerCase() === "enabled");
   const ids = table.rows.map((r) => r.fields[ci]!.trim());
   checkIds(table, ids);
@@ -69,7 +84,8 @@ export function readPairs(table: CsvTable, a: string, b: string): { ids: string[
   const [ci, ca, cb] = columnIndex(table, ["id", a, b]) as [number, number, number];
   const ids = table.rows.map((r) => r.fields[ci]!.trim());
   checkIds(table, ids);
-  const A = new Float64Array(table.rows.length), B = new Float64Array(table.rows.length);
+  const A = new Float64Array(table.rows.length),
+    B = new Float64Array(table.rows.length);
   table.rows.forEach((r, i) => {
     A[i] = parseNumber(r.fields[ca]!, table.header[ca]!, table.file, r.line);
     B[i] = parseNumber(r.fields[cb]!, table.header[cb]!, table.file, r.line);

@@ -17,7 +17,10 @@ export interface TargetsCsvOptions {
    * Targets' true map positions where known (in target order; undefined: not known, written
    * empty), as two last columns with these names (true_X, true_Y or true_lon, true_lat).
    */
-  readonly truth?: { readonly names: readonly [string, string]; readonly values: readonly (readonly [number, number] | undefined)[] };
+  readonly truth?: {
+    readonly names: readonly [string, string];
+    readonly values: readonly (readonly [number, number] | undefined)[];
+  };
 }
 
 /** JavaScript's shortest round-trip form; "" for a number that is not there. */
@@ -38,11 +41,37 @@ export function writeTargetsCsv(records: readonly TargetRecord[], options: Targe
     throw new RangeError(`${truth.values.length} true positions for ${records.length} targets`);
   }
   const strip = options.strip === undefined ? [] : [options.strip];
-  const header = ["id", "label", ...(strip.length ? ["strip"] : []), "time", "col", "row", "S", "t", "X", "Y", ...(options.geographic ? ["lon", "lat"] : []), "model", "extrapolated", ...(errors ? [options.errorName ?? "error"] : []), ...(truth ? truth.names : [])];
+  const header = [
+    "id",
+    "label",
+    ...(strip.length ? ["strip"] : []),
+    "time",
+    "col",
+    "row",
+    "S",
+    "t",
+    "X",
+    "Y",
+    ...(options.geographic ? ["lon", "lat"] : []),
+    "model",
+    "extrapolated",
+    ...(errors ? [options.errorName ?? "error"] : []),
+    ...(truth ? truth.names : []),
+  ];
   const rows = records.map((r, i) => [
-    r.id, r.label ?? "", ...strip, r.time ?? "", num(r.col), num(r.row), num(r.S), num(r.t), num(r.X), num(r.Y),
+    r.id,
+    r.label ?? "",
+    ...strip,
+    r.time ?? "",
+    num(r.col),
+    num(r.row),
+    num(r.S),
+    num(r.t),
+    num(r.X),
+    num(r.Y),
     ...(options.geographic ? [num(r.lon), num(r.lat)] : []),
-    options.model, r.extrapolated ? "true" : "false",
+    options.model,
+    r.extrapolated ? "true" : "false",
     ...(errors ? [Number.isFinite(errors[i]) ? num(errors[i]) : ""] : []),
     ...(truth ? [num(truth.values[i]?.[0]), num(truth.values[i]?.[1])] : []),
   ]);

@@ -28,8 +28,10 @@ export function insecureTileProblem(url: string): string | undefined {
     return undefined;
   }
   if (parsed.protocol !== "http:" || LOCAL_HTTP_HOSTS.includes(parsed.hostname)) return undefined;
-  return `tiles over http:// are shown only from this computer (http://localhost or http://127.0.0.1, any port); ` +
-    `the page's security policy blocks images from ${parsed.hostname} over http://, so use its https:// address`;
+  return (
+    `tiles over http:// are shown only from this computer (http://localhost or http://127.0.0.1, any port); ` +
+    `the page's security policy blocks images from ${parsed.hostname} over http://, so use its https:// address`
+  );
 }
 
 /**
@@ -47,10 +49,12 @@ export function validateTileUrl(url: string): string | undefined {
   if (!/^https?:\/\//i.test(u)) return `the tile URL should start with http:// or https:// (got '${u.slice(0, 40)}')`;
   const names = [...u.matchAll(/\{([^}]*)\}/g)].map((m) => m[1]!);
   const unknown = names.find((n) => !PLACEHOLDERS.has(n));
-  if (unknown !== undefined) return `the tile URL has a placeholder {${unknown}} that is not one of {z}, {x}, {y}, {-y}, {s}, {r}`;
+  if (unknown !== undefined)
+    return `the tile URL has a placeholder {${unknown}} that is not one of {z}, {x}, {y}, {-y}, {s}, {r}`;
   const missing = ["z", "x"].filter((n) => !names.includes(n));
   if (!names.includes("y") && !names.includes("-y")) missing.push("y");
-  if (missing.length > 0) return `the tile URL lacks ${missing.map((n) => `{${n}}`).join(", ")} (an XYZ template looks like https://host/{z}/{x}/{y}.png)`;
+  if (missing.length > 0)
+    return `the tile URL lacks ${missing.map((n) => `{${n}}`).join(", ")} (an XYZ template looks like https://host/{z}/{x}/{y}.png)`;
   try {
     new URL(u.replace(/\{[^}]*\}/g, "0"));
   } catch {

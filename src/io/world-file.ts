@@ -4,7 +4,14 @@ import { InputError } from "./errors";
 export type WorldNumbers = readonly [number, number, number, number, number, number];
 
 /** What each of the six lines is, for messages. */
-const WORLD_LINES = ["A (X per column)", "D (Y per column)", "B (X per row)", "E (Y per row)", "C (X of pixel 0,0's centre)", "F (Y of pixel 0,0's centre)"] as const;
+const WORLD_LINES = [
+  "A (X per column)",
+  "D (Y per column)",
+  "B (X per row)",
+  "E (Y per row)",
+  "C (X of pixel 0,0's centre)",
+  "F (Y of pixel 0,0's centre)",
+] as const;
 
 /** A plain decimal or exponent number, as world files write them (no thousands separators, no units). */
 const NUMBER = /^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$/;
@@ -21,13 +28,25 @@ export function parseWorldFile(text: string, file: string): WorldNumbers {
   while (lines.length && lines.at(-1)!.trim() === "") lines.pop();
   const values: number[] = [];
   lines.forEach((raw, i) => {
-    const line = i + 1, s = raw.trim();
-    if (i >= 6) throw new InputError(file, line, `a world file has six lines (A, D, B, E, C, F); this one goes on with '${s.slice(0, 40)}'`);
+    const line = i + 1,
+      s = raw.trim();
+    if (i >= 6)
+      throw new InputError(
+        file,
+        line,
+        `a world file has six lines (A, D, B, E, C, F); this one goes on with '${s.slice(0, 40)}'`,
+      );
     if (s === "") throw new InputError(file, line, `is empty; expected ${WORLD_LINES[i]}`);
-    if (!NUMBER.test(s)) throw new InputError(file, line, `'${s.slice(0, 40)}' is not a number; expected ${WORLD_LINES[i]}`);
+    if (!NUMBER.test(s))
+      throw new InputError(file, line, `'${s.slice(0, 40)}' is not a number; expected ${WORLD_LINES[i]}`);
     values.push(Number(s));
   });
-  if (values.length < 6) throw new InputError(file, values.length + 1, `the file ends after ${values.length} number${values.length === 1 ? "" : "s"}; a world file has six (A, D, B, E, C, F)`);
+  if (values.length < 6)
+    throw new InputError(
+      file,
+      values.length + 1,
+      `the file ends after ${values.length} number${values.length === 1 ? "" : "s"}; a world file has six (A, D, B, E, C, F)`,
+    );
   return checkWorld(values as unknown as WorldNumbers, file);
 }
 
@@ -53,4 +72,5 @@ export const formatWorldFile = (w: WorldNumbers): string => w.map((v) => String(
 /** File name endings that are world files. */
 export const WORLD_FILE_EXTENSIONS = [".tfw", ".tifw", ".jgw", ".jpgw", ".pgw", ".pngw", ".wld", ".wpw"] as const;
 
-export const isWorldFileName = (name: string): boolean => WORLD_FILE_EXTENSIONS.some((e) => name.toLowerCase().endsWith(e));
+export const isWorldFileName = (name: string): boolean =>
+  WORLD_FILE_EXTENSIONS.some((e) => name.toLowerCase().endsWith(e));

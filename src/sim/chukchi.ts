@@ -11,7 +11,8 @@ const DEG = Math.PI / 180;
 /** True airspeed (km/s): 360 km/h. */
 const AIRSPEED = 0.1;
 const straight = (km: number) => ({ kind: "straight", duration: km / AIRSPEED }) as const;
-const turn = (deg: number, radiusKm: number, rollTime: number) => ({ kind: "turn", angle: deg * DEG, rate: AIRSPEED / radiusKm, rollTime }) as const;
+const turn = (deg: number, radiusKm: number, rollTime: number) =>
+  ({ kind: "turn", angle: deg * DEG, rate: AIRSPEED / radiusKm, rollTime }) as const;
 
 /**
  * About 129 km: 18 km at heading 30 deg (from east, counterclockwise), a 30 deg left turn at

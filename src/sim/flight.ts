@@ -8,7 +8,10 @@ import { floorIndex, solve } from "./roots";
  */
 
 /** A map vector or point, km (or km/s for a velocity). */
-export interface Vec { readonly X: number; readonly Y: number }
+export interface Vec {
+  readonly X: number;
+  readonly Y: number;
+}
 
 /**
  * One leg of the flight. A turn changes the heading by `angle` (rad, + left) at `rate` (rad/s,
@@ -55,7 +58,11 @@ export interface FlightSpec {
 }
 
 /** An image point with the time `T` (s) at which it was imaged. */
-export interface ImagePoint { readonly S: number; readonly t: number; readonly T: number }
+export interface ImagePoint {
+  readonly S: number;
+  readonly t: number;
+  readonly T: number;
+}
 
 /** An integrated flight: immutable, with exact forward (image -> map) and inverse truth. */
 export interface Flight {
@@ -104,7 +111,8 @@ type Phase = { readonly t0: number; readonly psi0: number; readonly rate0: numbe
 
 function buildPhases(ms: readonly Manoeuvre[]): { phases: Phase[]; duration: number } {
   const phases: Phase[] = [];
-  let t = 0, psi = 0;
+  let t = 0,
+    psi = 0;
   const push = (dur: number, rate0: number, accel: number) => {
     phases.push({ t0: t, psi0: psi, rate0, accel });
     psi += rate0 * dur + 0.5 * accel * dur * dur;
@@ -124,7 +132,8 @@ function buildPhases(ms: readonly Manoeuvre[]): { phases: Phase[]; duration: num
     // The two roll ramps turn rate * roll between them; the hold at full rate does the rest.
     const hold = Math.abs(m.angle) / m.rate - roll;
     // Tolerate rounding in angle / rate when the roll ramps take the whole turn.
-    if (hold < -HOLD_SLACK * roll) throw bad(`${m.angle} rad at ${m.rate} rad/s is too short for ${roll} s roll-in and out`);
+    if (hold < -HOLD_SLACK * roll)
+      throw bad(`${m.angle} rad at ${m.rate} rad/s is too short for ${roll} s roll-in and out`);
     if (roll > 0) push(roll, 0, r / roll);
     if (hold > 0) push(hold, r, 0);
     if (roll > 0) push(roll, r, -r / roll);
@@ -147,22 +156,35 @@ function buildPhases(ms: readonly Manoeuvre[]): { phases: Phase[]; duration: num
  */
 export function simulateFlight(spec: FlightSpec): Flight {
   const { heading, airspeed: V } = spec;
-  const start = spec.start ?? { X: 0, Y: 0 }, W0 = spec.wind ?? { X: 0, Y: 0 }, W1 = spec.windEnd ?? W0;
-  const filmScale = spec.filmScale ?? 1, drift = spec.filmDrift ?? 0, k = spec.crossScale ?? 1, maxStep = spec.maxStep ?? DEFAULT_STEP;
+  const start = spec.start ?? { X: 0, Y: 0 },
+    W0 = spec.wind ?? { X: 0, Y: 0 },
+    W1 = spec.windEnd ?? W0;
+  const filmScale = spec.filmScale ?? 1,
+    drift = spec.filmDrift ?? 0,
+    k = spec.crossScale ?? 1,
+    maxStep = spec.maxStep ?? DEFAULT_STEP;
   for (const W of [W0, W1]) {
     // Linear in time, so |wind| < V at both ends keeps it below V throughout.
-    if (!(V > 0) || !(Math.hypot(W.X, W.Y) < V)) throw new RangeError(`need airspeed > |wind|, got ${V} and (${W.X}, ${W.Y})`);
+    if (!(V > 0) || !(Math.hypot(W.X, W.Y) < V))
+      throw new RangeError(`need airspeed > |wind|, got ${V} and (${W.X}, ${W.Y})`);
   }
   if (!(filmScale > 0) || !(drift > -1) || !(k > 0) || !(maxStep > 0)) {
-    throw new RangeError(`need filmScale > 0, filmDrift > -1, crossScale > 0, maxStep > 0; got ${filmScale}, ${drift}, ${k}, ${maxStep}`);
+    throw new RangeError(
+      `need filmScale > 0, filmDrift > -1, crossScale > 0, maxStep > 0; got ${filmScale}, ${drift}, ${k}, ${maxStep}`,
+    );
   }
   const { phases, duration } = buildPhases(spec.manoeuvres);
   /** The wind at time T (linear between take-off and landing). */
-  const windAt = (T: number): Vec => ({ X: W0.X + ((W1.X - W0.X) * T) / duration, Y: W0.Y + ((W1.Y - W0.Y) * T) / duration });
+  const windAt = (T: number): Vec => ({
+    X: W0.X + ((W1.X - W0.X) * T) / duration,
+    Y: W0.Y + ((W1.Y - W0.Y) * T) / duration,
+  });
   const starts = phases.map((p) => p.t0);
 
   // Wander terms a sin(w T + phi), taken relative to take-off; the amplitudes sum to `amplitude`.
-  const wv = spec.wander, terms = wv ? (wv.terms ?? 3) : 0, rng = seededRng(wv?.seed ?? 0);
+  const wv = spec.wander,
+    terms = wv ? (wv.terms ?? 3) : 0,
+    rng = seededRng(wv?.seed ?? 0);
   if (wv && !(Number.isInteger(terms) && terms >= 1 && wv.periods[0] > 0 && wv.periods[1] >= wv.periods[0])) {
     throw new RangeError(`wander needs terms >= 1 and 0 < periods[0] <= periods[1], got ${terms}, [${wv.periods}]`);
   }
@@ -191,8 +213,13 @@ export function simulateFlight(spec: FlightSpec): Flight {
   const panel = (a: number, b: number, acc: Float64Array) => {
     const h = b - a;
     for (let j = 0; j < 3; j++) {
-      const T = a + GL_X[j]! * h, psi = headingAt(T), w = GL_W[j]! * h, W = windAt(T);
-      const vx = V * Math.cos(psi) + W.X, vy = V * Math.sin(psi) + W.Y, speed = Math.hypot(vx, vy);
+      const T = a + GL_X[j]! * h,
+        psi = headingAt(T),
+        w = GL_W[j]! * h,
+        W = windAt(T);
+      const vx = V * Math.cos(psi) + W.X,
+        vy = V * Math.sin(psi) + W.Y,
+        speed = Math.hypot(vx, vy);
       acc[0]! += w * vx;
       acc[1]! += w * vy;
       acc[2]! += w * speed;
@@ -205,10 +232,14 @@ export function simulateFlight(spec: FlightSpec): Flight {
     const n = Math.max(1, Math.ceil((t1 - p.t0) / maxStep));
     for (let j = 1; j <= n; j++) times.push(j === n ? t1 : p.t0 + (j * (t1 - p.t0)) / n);
   });
-  const N = times.length, tT = Float64Array.from(times);
+  const N = times.length,
+    tT = Float64Array.from(times);
   // Node states, 4 per node: X, Y, ground distance, S. cos and sin of the node headings, once, for the abeam scan.
-  const tab = new Float64Array(4 * N), acc = new Float64Array(4);
-  const tPsi = tT.map(headingAt), tCos = tPsi.map(Math.cos), tSin = tPsi.map(Math.sin);
+  const tab = new Float64Array(4 * N),
+    acc = new Float64Array(4);
+  const tPsi = tT.map(headingAt),
+    tCos = tPsi.map(Math.cos),
+    tSin = tPsi.map(Math.sin);
   tab.set([start.X, start.Y]);
   for (let i = 0; i + 1 < N; i++) {
     acc.set(tab.subarray(4 * i, 4 * i + 4));
@@ -216,7 +247,9 @@ export function simulateFlight(spec: FlightSpec): Flight {
     tab.set(acc, 4 * i + 4);
   }
   const tNorm = Float64Array.from({ length: N }, (_, i) => Math.hypot(tab[4 * i]!, tab[4 * i + 1]!));
-  const s0 = tab[3]!, s1 = tab[4 * N - 1]!, tol = ROOT_TOL * Math.max(1, duration);
+  const s0 = tab[3]!,
+    s1 = tab[4 * N - 1]!,
+    tol = ROOT_TOL * Math.max(1, duration);
 
   // State (X, Y, distance, S) at time T: from the step's start node, one panel (no kink inside).
   const stateAt = (T: number) => {
@@ -227,7 +260,8 @@ export function simulateFlight(spec: FlightSpec): Flight {
     return acc;
   };
   const groundVelocityAt = (T: number): Vec => {
-    const psi = headingAt(T), W = windAt(T);
+    const psi = headingAt(T),
+      W = windAt(T);
     return { X: V * Math.cos(psi) + W.X, Y: V * Math.sin(psi) + W.Y };
   };
   const positionAt = (T: number): Vec => {
@@ -237,7 +271,9 @@ export function simulateFlight(spec: FlightSpec): Flight {
   const sAt = (T: number) => stateAt(T)[3]!;
   const timeAt = (S: number) => {
     if (!(S >= s0 && S <= s1)) throw new RangeError(`S = ${S} lies outside the film [${s0}, ${s1}]`);
-    const i = floorIndex(tab, S, N - 1, 4, 3), lo = tT[i]!, hi = tT[i + 1]!;
+    const i = floorIndex(tab, S, N - 1, 4, 3),
+      lo = tT[i]!,
+      hi = tT[i + 1]!;
     const guess = lo + ((S - tab[4 * i + 3]!) / (tab[4 * i + 7]! - tab[4 * i + 3]!)) * (hi - lo);
     const fd = (T: number) => {
       const v = groundVelocityAt(T);
@@ -246,7 +282,9 @@ export function simulateFlight(spec: FlightSpec): Flight {
     return solve(fd, lo, hi, guess, true, tol);
   };
   const toMap = (S: number, t: number): Vec => {
-    const T = timeAt(S), psi = headingAt(T), a = stateAt(T);
+    const T = timeAt(S),
+      psi = headingAt(T),
+      a = stateAt(T);
     return { X: a[0]! - k * t * Math.sin(psi), Y: a[1]! + k * t * Math.cos(psi) };
   };
   const toImage = (X: number, Y: number): ImagePoint | undefined => {
@@ -254,7 +292,13 @@ export function simulateFlight(spec: FlightSpec): Flight {
     // Offsets of P from the aircraft at T: along the heading g (zero when abeam), to the left r.
     let r = 0;
     const fd = (T: number) => {
-      const a = stateAt(T), psi = headingAt(T), c = Math.cos(psi), s = Math.sin(psi), dx = X - a[0]!, dy = Y - a[1]!, W = windAt(T);
+      const a = stateAt(T),
+        psi = headingAt(T),
+        c = Math.cos(psi),
+        s = Math.sin(psi),
+        dx = X - a[0]!,
+        dy = Y - a[1]!,
+        W = windAt(T);
       r = dy * c - dx * s; // and g' = -(ground velocity . heading) + psi' r
       return [dx * c + dy * s, -(V + W.X * c + W.Y * s) + turnRateAt(T) * r] as const;
     };
@@ -267,13 +311,18 @@ export function simulateFlight(spec: FlightSpec): Flight {
     // g at a node within rounding of 0 is a root there (at a film end it is ~1e-15, of either sign).
     const pNorm = Math.hypot(X, Y);
     const zeroAt = (i: number, g: number) => Math.abs(g) <= ABEAM_ULPS * Number.EPSILON * (pNorm + tNorm[i]!);
-    let gPrev = gAt(0), zPrev = zeroAt(0, gPrev);
+    let gPrev = gAt(0),
+      zPrev = zeroAt(0, gPrev);
     for (let i = 0; i < N; i++) {
       if (zPrev) consider(tT[i]!);
       if (i + 1 === N) break;
-      const gNext = gAt(i + 1), zNext = zeroAt(i + 1, gNext), lo = tT[i]!, hi = tT[i + 1]!;
+      const gNext = gAt(i + 1),
+        zNext = zeroAt(i + 1, gNext),
+        lo = tT[i]!,
+        hi = tT[i + 1]!;
       // A sign change between two nodes that are not roots themselves brackets a root inside.
-      if (!zPrev && !zNext && gPrev * gNext < 0) consider(solve(fd, lo, hi, lo + (gPrev / (gPrev - gNext)) * (hi - lo), gPrev < 0, tol));
+      if (!zPrev && !zNext && gPrev * gNext < 0)
+        consider(solve(fd, lo, hi, lo + (gPrev / (gPrev - gNext)) * (hi - lo), gPrev < 0, tol));
       gPrev = gNext;
       zPrev = zNext;
     }
@@ -281,10 +330,23 @@ export function simulateFlight(spec: FlightSpec): Flight {
   };
 
   return {
-    spec, duration, sRange: [s0, s1], steps: N - 1,
-    headingAt, turnRateAt, positionAt, groundVelocityAt, sAt, timeAt, toMap, toImage,
+    spec,
+    duration,
+    sRange: [s0, s1],
+    steps: N - 1,
+    headingAt,
+    turnRateAt,
+    positionAt,
+    groundVelocityAt,
+    sAt,
+    timeAt,
+    toMap,
+    toImage,
     crabAt: (T) => {
-      const psi = headingAt(T), c = Math.cos(psi), s = Math.sin(psi), W = windAt(T);
+      const psi = headingAt(T),
+        c = Math.cos(psi),
+        s = Math.sin(psi),
+        W = windAt(T);
       return Math.atan2(-W.X * s + W.Y * c, V + W.X * c + W.Y * s);
     },
     distanceAt: (T) => stateAt(T)[2]!,

@@ -32,10 +32,19 @@ export function hash2(i: number, j: number, seed: number): number {
 
 /** Smooth value noise in [-1, 1] on a lattice of spacing `scale` (km). */
 export function valueNoise(x: number, y: number, scale: number, seed: number): number {
-  const u = x / scale, v = y / scale, i = Math.floor(u), j = Math.floor(v);
+  const u = x / scale,
+    v = y / scale,
+    i = Math.floor(u),
+    j = Math.floor(v);
   // Smoothstep weights: no creases at the lattice lines.
-  const fu = u - i, fv = v - j, wu = fu * fu * (3 - 2 * fu), wv = fv * fv * (3 - 2 * fv);
-  const a = hash2(i, j, seed), b = hash2(i + 1, j, seed), c = hash2(i, j + 1, seed), d = hash2(i + 1, j + 1, seed);
+  const fu = u - i,
+    fv = v - j,
+    wu = fu * fu * (3 - 2 * fu),
+    wv = fv * fv * (3 - 2 * fv);
+  const a = hash2(i, j, seed),
+    b = hash2(i + 1, j, seed),
+    c = hash2(i, j + 1, seed),
+    d = hash2(i + 1, j + 1, seed);
   return 2 * (a + (b - a) * wu + (c - a) * wv + (a - b - c + d) * wu * wv) - 1;
 }
 
@@ -43,11 +52,22 @@ export function valueNoise(x: number, y: number, scale: number, seed: number): n
  * Grey level 0-255 of ground point (X, Y) of surface `s`, seen at range t (km, either side) and
  * swath half-width `swath`, with speckle drawn from `speckle` in [0, 1).
  */
-export function radarGrey(s: Surface, X: number, Y: number, t: number, swath: number, speckle: number, seed: number): number {
+export function radarGrey(
+  s: Surface,
+  X: number,
+  Y: number,
+  t: number,
+  swath: number,
+  speckle: number,
+  seed: number,
+): number {
   const look = LOOK[s];
-  const tex = 1 + look.texture * (0.7 * valueNoise(X, Y, look.scale, seed) + 0.3 * valueNoise(X, Y, look.scale / 4, seed + 1));
-  const range = Math.abs(t), gain = 1 - (1 - FAR_RANGE_GAIN) * Math.min(range / swath, 1);
+  const tex =
+    1 + look.texture * (0.7 * valueNoise(X, Y, look.scale, seed) + 0.3 * valueNoise(X, Y, look.scale / 4, seed + 1));
+  const range = Math.abs(t),
+    gain = 1 - (1 - FAR_RANGE_GAIN) * Math.min(range / swath, 1);
   const nadir = range <= NADIR ? 0.05 : range < NADIR + NADIR_RAMP ? 0.05 + 0.95 * ((range - NADIR) / NADIR_RAMP) : 1;
-  const g = look.grey * tex * gain * nadir * SPECKLE[Math.min(Math.floor(speckle * SPECKLE.length), SPECKLE.length - 1)]!;
+  const g =
+    look.grey * tex * gain * nadir * SPECKLE[Math.min(Math.floor(speckle * SPECKLE.length), SPECKLE.length - 1)]!;
   return Math.max(0, Math.min(255, Math.round(g)));
 }

@@ -39,7 +39,10 @@ export function seededRng(seed: number, stream = 0): Rng {
   // Mix the low and high words of both numbers, so every bit of a large seed counts.
   const mix = { a: (seed >>> 0) ^ Math.imul(Math.floor(seed / TWO_POW_32) >>> 0, 0x27d4eb2d) };
   mix.a = splitmix32(mix) ^ (stream >>> 0) ^ Math.imul(Math.floor(stream / TWO_POW_32) >>> 0, 0x165667b1);
-  let s0 = splitmix32(mix), s1 = splitmix32(mix), s2 = splitmix32(mix), s3 = splitmix32(mix);
+  let s0 = splitmix32(mix),
+    s1 = splitmix32(mix),
+    s2 = splitmix32(mix),
+    s3 = splitmix32(mix);
   // xoshiro's one forbidden state; splitmix32 practically never yields it, but guard it.
   if ((s0 | s1 | s2 | s3) === 0) s0 = 1;
 

@@ -5,7 +5,8 @@ export const ROOT_MAX_ITER = 60;
 
 /** Largest i in [0, n - 1] with a[stride i + at] <= x (0 when none): the phase or table step holding x. */
 export function floorIndex(a: ArrayLike<number>, x: number, n: number, stride = 1, at = 0): number {
-  let lo = 0, hi = n;
+  let lo = 0,
+    hi = n;
   while (hi - lo > 1) {
     const mid = (lo + hi) >> 1;
     if (a[stride * mid + at]! <= x) lo = mid;
@@ -23,7 +24,8 @@ export type ValueAndSlope = (T: number) => readonly [number, number];
  * f is not finite, or when ROOT_MAX_ITER steps do not converge: a guess is never returned as a root.
  */
 export function solve(fd: ValueAndSlope, lo: number, hi: number, T: number, rising: boolean, tol: number): number {
-  const lo0 = lo, hi0 = hi;
+  const lo0 = lo,
+    hi0 = hi;
   for (let it = 0; it < ROOT_MAX_ITER; it++) {
     const [v, dv] = fd(T);
     if (v === 0) return T;
@@ -36,5 +38,7 @@ export function solve(fd: ValueAndSlope, lo: number, hi: number, T: number, risi
     if (hi - lo <= tol) return 0.5 * (lo + hi);
     T = next > lo && next < hi ? next : 0.5 * (lo + hi);
   }
-  throw new RangeError(`root finder did not converge in ${ROOT_MAX_ITER} steps in [${lo0}, ${hi0}] (tolerance ${tol}): bracket left [${lo}, ${hi}]`);
+  throw new RangeError(
+    `root finder did not converge in ${ROOT_MAX_ITER} steps in [${lo0}, ${hi0}] (tolerance ${tol}): bracket left [${lo}, ${hi}]`,
+  );
 }

@@ -42,7 +42,13 @@ export const CASE_AIRSPEED = 0.1;
  * Controls at the given strip positions, exact and with picking noise (image noise on S and t,
  * map noise on X and Y). Positions `at` may be on the flight line (t = 0) or anywhere in the swath.
  */
-export function makeControls(flight: Flight, at: readonly { S: number; t: number }[], noise: Noise, rng: Rng, prefix = "C") {
+export function makeControls(
+  flight: Flight,
+  at: readonly { S: number; t: number }[],
+  noise: Noise,
+  rng: Rng,
+  prefix = "C",
+) {
   const exact: Control[] = at.map(({ S, t }, i) => ({ id: `${prefix}${i + 1}`, S, t, ...flight.toMap(S, t) }));
   const controls: Control[] = exact.map((c) => ({
     id: c.id,
@@ -71,7 +77,11 @@ export function makeTargets(
     S: rng.uniform(s0, s1),
     t: rng.uniform(-opts.swath, opts.swath),
   }));
-  const targets = exact.map((p) => ({ id: p.id, S: p.S + rng.gaussian(opts.sigma), t: p.t + rng.gaussian(opts.sigma) }));
+  const targets = exact.map((p) => ({
+    id: p.id,
+    S: p.S + rng.gaussian(opts.sigma),
+    t: p.t + rng.gaussian(opts.sigma),
+  }));
   const truth: TruthPoint[] = exact.map((p) => ({ id: p.id, ...flight.toMap(p.S, p.t) }));
   return { targets, exact, truth };
 }
@@ -132,10 +142,12 @@ const rotate = (v: Vec, a: number): Vec => ({
 const evenly = (a: number, b: number, n: number) => Array.from({ length: n }, (_, i) => a + ((b - a) * i) / (n - 1));
 const onLine = (S: number[], t = 0) => S.map((s) => ({ S: s, t }));
 /** Controls on the line every ~`gap` km, `margin` km in from both ends of the film. */
-const everyKm = (gap: number, margin = 5) => (f: Flight) => {
-  const [a, b] = [f.sRange[0] + margin, f.sRange[1] - margin];
-  return onLine(evenly(a, b, Math.max(2, Math.round((b - a) / gap) + 1)));
-};
+const everyKm =
+  (gap: number, margin = 5) =>
+  (f: Flight) => {
+    const [a, b] = [f.sRange[0] + margin, f.sRange[1] - margin];
+    return onLine(evenly(a, b, Math.max(2, Math.round((b - a) / gap) + 1)));
+  };
 const straightKm = (km: number): Manoeuvre => ({ kind: "straight", duration: km / CASE_AIRSPEED });
 /** Turn by `deg` at the rate that gives radius `radiusKm` in still air, rolling in over `roll` s. */
 const turn = (deg: number, radiusKm: number, roll: number): Manoeuvre => ({
@@ -170,7 +182,14 @@ function build(name: string, def: CaseDef, opts: ScenarioOptions): Scenario {
     wind,
     crabDeg: { min: Math.min(...crabs), max: Math.max(...crabs) },
   };
-  return { controls: cs.controls, targets: ts.targets, truth: ts.truth, meta, exact: { controls: cs.exact, targets: ts.exact }, flight };
+  return {
+    controls: cs.controls,
+    targets: ts.targets,
+    truth: ts.truth,
+    meta,
+    exact: { controls: cs.exact, targets: ts.exact },
+    flight,
+  };
 }
 
 /** 135 km straight and level, still air, controls every 25 km on the line, swath +-25 km. */
@@ -192,14 +211,20 @@ export const sCurve = (opts: ScenarioOptions = {}) => {
 
 /** A 90 deg left turn (radius 40 km) in a 12 m/s wind from the south-south-west: the crab changes sign. */
 export const turnInWind = (opts: ScenarioOptions = {}) => {
-  const spec = { manoeuvres: [straightKm(30), turn(90, 40, 15), straightKm(30)], wind: rotate({ X: 0.012, Y: 0 }, 60 * DEG) };
+  const spec = {
+    manoeuvres: [straightKm(30), turn(90, 40, 15), straightKm(30)],
+    wind: rotate({ X: 0.012, Y: 0 }, 60 * DEG),
+  };
 
   return build("turnInWind", { spec, controlsAt: everyKm(15), swath: 25 }, opts);
 };
 
 /** The same turn in the same wind, plus a control 15 km off the line (alternately left and right) between each pair on it. */
 export const turnInWindOffLine = (opts: ScenarioOptions = {}) => {
-  const spec = { manoeuvres: [straightKm(30), turn(90, 40, 15), straightKm(30)], wind: rotate({ X: 0.012, Y: 0 }, 60 * DEG) };
+  const spec = {
+    manoeuvres: [straightKm(30), turn(90, 40, 15), straightKm(30)],
+    wind: rotate({ X: 0.012, Y: 0 }, 60 * DEG),
+  };
   const controlsAt = (f: Flight) => {
     const line = everyKm(15)(f);
     const off = line.slice(0, -1).map((p, i) => ({ S: (p.S + line[i + 1]!.S) / 2, t: i % 2 === 0 ? 15 : -15 }));
@@ -245,16 +270,32 @@ export function realistic130km(opts: RealisticOptions): Scenario {
   const { seed, crabDeg = 3.4, noiseKm = 0.1 } = opts;
   const wind = { X: 0, Y: CASE_AIRSPEED * Math.tan(crabDeg * DEG) };
   const windEnd = { X: 0, Y: CASE_AIRSPEED * Math.tan((opts.crabEndDeg ?? crabDeg) * DEG) };
-  const spec = { manoeuvres: [straightKm(132)], wind, windEnd, wander: { amplitude: 3 * DEG, periods: [400, 1500] as const, seed } };
+  const spec = {
+    manoeuvres: [straightKm(132)],
+    wind,
+    windEnd,
+    wander: { amplitude: 3 * DEG, periods: [400, 1500] as const, seed },
+  };
   const controlsAt = (_f: Flight, rng: Rng) => {
     const gaps = Array.from({ length: 4 }, () => rng.uniform(15, 30));
     const S = [rng.uniform(5, 125 - gaps.reduce((a, b) => a + b, 0))];
     for (const g of gaps) S.push(S[S.length - 1]! + g);
-    const off = opts.controlsOffLine ? gaps.map((_, i) => ({ S: (S[i]! + S[i + 1]!) / 2, t: i % 2 === 0 ? 15 : -15 })) : [];
+    const off = opts.controlsOffLine
+      ? gaps.map((_, i) => ({ S: (S[i]! + S[i + 1]!) / 2, t: i % 2 === 0 ? 15 : -15 }))
+      : [];
     return [...onLine(S), ...off].sort((a, b) => a.S - b.S);
   };
   return build("realistic130km", { spec, controlsAt, swath: 25 }, { ...opts, noiseKm });
 }
 
 /** Every named case, for samples and reports. */
-export const scenarios = { straight, circle, sCurve, turnInWind, turnInWindOffLine, uTurn, wandering7, realistic130km } as const;
+export const scenarios = {
+  straight,
+  circle,
+  sCurve,
+  turnInWind,
+  turnInWindOffLine,
+  uTurn,
+  wandering7,
+  realistic130km,
+} as const;

@@ -58,7 +58,8 @@ interface ProjectRecord {
 }
 
 /** The autosave's message when another tab has saved the project since this one did. */
-export const OVERTAKEN = "another tab saved this project after this one did, so this tab no longer autosaves (it would overwrite that tab's work)";
+export const OVERTAKEN =
+  "another tab saved this project after this one did, so this tab no longer autosaves (it would overwrite that tab's work)";
 
 const errorOf = (e: unknown): Error => (e instanceof Error ? e : new Error(String(e)));
 
@@ -153,7 +154,8 @@ export class Autosave {
     const text = useLocal ? local.file : record?.file;
     this.stamp = Math.max(local?.stamp ?? 0, typeof record?.stamp === "number" ? record.stamp : 0);
     // Not "nothing saved": the images the saved project names must not be forgotten.
-    if (text === undefined && unreadable) return { project: new Error(`the saved project could not be read (${unreadable.message})`), session };
+    if (text === undefined && unreadable)
+      return { project: new Error(`the saved project could not be read (${unreadable.message})`), session };
     if (text === undefined) return { project: undefined, session };
     if (typeof text !== "string") {
       await this.setAsideFile(() => JSON.stringify(text) ?? String(text));
@@ -224,9 +226,11 @@ export class Autosave {
       return;
     }
     // Kept when either copy is: localStorage's (newer) then wins on opening.
-    this.projectWrites.write(() => db.projects.put(this.key, { stamp, file } satisfies ProjectRecord).catch((e: unknown) => {
-      if (local) throw e;
-    }));
+    this.projectWrites.write(() =>
+      db.projects.put(this.key, { stamp, file } satisfies ProjectRecord).catch((e: unknown) => {
+        if (local) throw e;
+      }),
+    );
   }
 
   /** localStorage's stamp alone (0 when there is none, or storage refuses). */

@@ -29,22 +29,30 @@ function replaceTarget(p: Project, id: string, change: (t: Target) => Target): P
 const samePoint = (a: readonly number[], b: readonly number[]) => a[0] === b[0] && a[1] === b[1];
 
 /** Move control `id` to a pixel on the strip or a map coordinate on the map. */
-export const moveControl = (id: string, frame: Frame, to: Pixel | MapCoord): Command => (p) => {
-  const c = p.controls.find((x) => x.id === id);
-  if (!c || samePoint(frame === "strip" ? c.strip : c.map, to)) return p;
-  return replaceControl(p, id, (x) => (frame === "strip" ? { ...x, strip: [to[0], to[1]] } : { ...x, map: [to[0], to[1]] }));
-};
+export const moveControl =
+  (id: string, frame: Frame, to: Pixel | MapCoord): Command =>
+  (p) => {
+    const c = p.controls.find((x) => x.id === id);
+    if (!c || samePoint(frame === "strip" ? c.strip : c.map, to)) return p;
+    return replaceControl(p, id, (x) =>
+      frame === "strip" ? { ...x, strip: [to[0], to[1]] } : { ...x, map: [to[0], to[1]] },
+    );
+  };
 
 /** Enable or disable control `id` (a disabled control stays, but takes no part in the fit). */
-export const setEnabled = (id: string, enabled: boolean): Command => (p) => {
-  const c = p.controls.find((x) => x.id === id);
-  if (!c || c.enabled === enabled) return p;
-  return replaceControl(p, id, (x) => ({ ...x, enabled }));
-};
+export const setEnabled =
+  (id: string, enabled: boolean): Command =>
+  (p) => {
+    const c = p.controls.find((x) => x.id === id);
+    if (!c || c.enabled === enabled) return p;
+    return replaceControl(p, id, (x) => ({ ...x, enabled }));
+  };
 
 /** Choose the model by its name in MODELS; an unknown name changes nothing. */
-export const setModel = (model: string): Command => (p) =>
-  p.model === model || !Object.hasOwn(MODELS, model) ? p : { ...p, model };
+export const setModel =
+  (model: string): Command =>
+  (p) =>
+    p.model === model || !Object.hasOwn(MODELS, model) ? p : { ...p, model };
 
 /** The next free id with a prefix: C1, C2, ... skipping ids in use. */
 export function nextId(taken: Iterable<string>, prefix: string): string {
@@ -56,26 +64,38 @@ export function nextId(taken: Iterable<string>, prefix: string): string {
 export const idsOf = (p: Project): string[] => [...p.controls.map((c) => c.id), ...p.targets.map((t) => t.id)];
 
 /** Add a control pair (its id must be new to the project). */
-export const addControl = (pair: ControlPair): Command => (p) =>
-  idsOf(p).includes(pair.id) ? p : { ...p, controls: [...p.controls, pair] };
+export const addControl =
+  (pair: ControlPair): Command =>
+  (p) =>
+    idsOf(p).includes(pair.id) ? p : { ...p, controls: [...p.controls, pair] };
 
 /** Add a target on the strip (its id must be new to the project). */
-export const addTarget = (target: Target): Command => (p) =>
-  idsOf(p).includes(target.id) ? p : { ...p, targets: [...p.targets, target] };
+export const addTarget =
+  (target: Target): Command =>
+  (p) =>
+    idsOf(p).includes(target.id) ? p : { ...p, targets: [...p.targets, target] };
 
 /** Move target `id` on the strip. */
-export const moveTarget = (id: string, to: Pixel): Command => (p) => {
-  const t = p.targets.find((x) => x.id === id);
-  if (!t || samePoint(t.strip, to)) return p;
-  return replaceTarget(p, id, (x) => ({ ...x, strip: [to[0], to[1]] }));
-};
+export const moveTarget =
+  (id: string, to: Pixel): Command =>
+  (p) => {
+    const t = p.targets.find((x) => x.id === id);
+    if (!t || samePoint(t.strip, to)) return p;
+    return replaceTarget(p, id, (x) => ({ ...x, strip: [to[0], to[1]] }));
+  };
 
 /** Remove the controls and targets whose ids are listed. */
-export const remove = (controlIds: readonly string[], targetIds: readonly string[]): Command => (p) => {
-  const c = new Set(controlIds), t = new Set(targetIds);
-  const controls = p.controls.filter((x) => !c.has(x.id)), targets = p.targets.filter((x) => !t.has(x.id));
-  return controls.length === p.controls.length && targets.length === p.targets.length ? p : { ...p, controls, targets };
-};
+export const remove =
+  (controlIds: readonly string[], targetIds: readonly string[]): Command =>
+  (p) => {
+    const c = new Set(controlIds),
+      t = new Set(targetIds);
+    const controls = p.controls.filter((x) => !c.has(x.id)),
+      targets = p.targets.filter((x) => !t.has(x.id));
+    return controls.length === p.controls.length && targets.length === p.targets.length
+      ? p
+      : { ...p, controls, targets };
+  };
 
 /** Why a new id cannot be used for a control, or undefined when it can. */
 export function renameProblem(p: Project, from: string, to: string): string | undefined {
@@ -88,40 +108,59 @@ export function renameProblem(p: Project, from: string, to: string): string | un
 }
 
 /** Rename control `from` (a name in use or an empty one changes nothing; see renameProblem). */
-export const renameControl = (from: string, to: string): Command => (p) => {
-  const name = to.trim();
-  if (name === from || renameProblem(p, from, to)) return p;
-  return replaceControl(p, from, (c) => ({ ...c, id: name }));
-};
+export const renameControl =
+  (from: string, to: string): Command =>
+  (p) => {
+    const name = to.trim();
+    if (name === from || renameProblem(p, from, to)) return p;
+    return replaceControl(p, from, (c) => ({ ...c, id: name }));
+  };
 
 /** Set a target's label and time (empty strings clear them). */
-export const describeTarget = (id: string, label: string, time: string): Command => (p) => {
-  const t = p.targets.find((x) => x.id === id);
-  if (!t || ((t.label ?? "") === label && (t.time ?? "") === time)) return p;
-  return replaceTarget(p, id, ({ label: _l, time: _t, ...rest }) => ({ ...rest, ...(label ? { label } : {}), ...(time ? { time } : {}) }));
-};
+export const describeTarget =
+  (id: string, label: string, time: string): Command =>
+  (p) => {
+    const t = p.targets.find((x) => x.id === id);
+    if (!t || ((t.label ?? "") === label && (t.time ?? "") === time)) return p;
+    return replaceTarget(p, id, ({ label: _l, time: _t, ...rest }) => ({
+      ...rest,
+      ...(label ? { label } : {}),
+      ...(time ? { time } : {}),
+    }));
+  };
 
 /** Replace the targets (e.g. from a file of points to project). */
-export const setTargets = (targets: readonly Target[]): Command => (p) => ({ ...p, targets });
+export const setTargets =
+  (targets: readonly Target[]): Command =>
+  (p) => ({ ...p, targets });
 
 /** Change the apparent flight line (points, mirrored film, pixel sizes). Controls keep their pixels. */
-export const setFlightLine = (change: Partial<FlightLine>): Command => (p) => {
-  const line = { ...p.strip.line, ...change };
-  const same = (Object.keys(line) as (keyof FlightLine)[]).every((k) => line[k] === p.strip.line[k]);
-  return same ? p : { ...p, strip: { ...p.strip, line } };
-};
+export const setFlightLine =
+  (change: Partial<FlightLine>): Command =>
+  (p) => {
+    const line = { ...p.strip.line, ...change };
+    const same = (Object.keys(line) as (keyof FlightLine)[]).every((k) => line[k] === p.strip.line[k]);
+    return same ? p : { ...p, strip: { ...p.strip, line } };
+  };
 
 /** Fix k (map units per strip unit) at a measured value, or give it back to the model (undefined). */
-export const setK = (k: number | undefined): Command => (p) => {
-  if (p.k === k) return p;
-  const next = { ...p, k };
-  if (k === undefined) delete next.k;
-  return next;
-};
+export const setK =
+  (k: number | undefined): Command =>
+  (p) => {
+    if (p.k === k) return p;
+    const next = { ...p, k };
+    if (k === undefined) delete next.k;
+    return next;
+  };
 
 /** Replace the map setup (its kind, CRS, tiles or image). Controls keep their map coordinates. */
-export const setMap = (map: MapSetup): Command => (p) => (p.map === map ? p : { ...p, map });
+export const setMap =
+  (map: MapSetup): Command =>
+  (p) =>
+    p.map === map ? p : { ...p, map };
 
 /** Replace the strip image (the flight line and the points stay in pixels). */
-export const setStripImage = (image: Project["strip"]["image"]): Command => (p) =>
-  p.strip.image === image ? p : { ...p, strip: { ...p.strip, ...(image ? { image } : { image: undefined }) } };
+export const setStripImage =
+  (image: Project["strip"]["image"]): Command =>
+  (p) =>
+    p.strip.image === image ? p : { ...p, strip: { ...p.strip, ...(image ? { image } : { image: undefined }) } };

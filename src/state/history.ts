@@ -26,7 +26,8 @@ export class History<T> {
     private state: T,
     readonly limit = HISTORY_LIMIT,
   ) {
-    if (!(limit >= 1) || !Number.isInteger(limit)) throw new RangeError(`a history limit must be a whole number of at least 1, not ${limit}`);
+    if (!(limit >= 1) || !Number.isInteger(limit))
+      throw new RangeError(`a history limit must be a whole number of at least 1, not ${limit}`);
   }
 
   get current(): T {

@@ -8,15 +8,20 @@ export function lineFits(line: FlightLine, image: { width: number; height: numbe
 }
 
 /** The horizontal line through the middle row, left to right: a new strip's first guess. */
-export const middleLine = (line: FlightLine, image: { width: number; height: number }): FlightLine =>
-  ({ ...line, p0: [0, image.height / 2], p1: [image.width, image.height / 2] });
+export const middleLine = (line: FlightLine, image: { width: number; height: number }): FlightLine => ({
+  ...line,
+  p0: [0, image.height / 2],
+  p1: [image.width, image.height / 2],
+});
 
 /**
  * Open a new strip image in the current project: the controls and targets keep their pixels;
  * the flight line too when it lies on the new image, else it becomes the middle row (see
  * lineFits, middleLine; the caller says so).
  */
-export const openStripImage = (image: ImageRef): Command => (p: Project) => {
-  const line = lineFits(p.strip.line, image) ? p.strip.line : middleLine(p.strip.line, image);
-  return { ...p, strip: { ...p.strip, image, line } };
-};
+export const openStripImage =
+  (image: ImageRef): Command =>
+  (p: Project) => {
+    const line = lineFits(p.strip.line, image) ? p.strip.line : middleLine(p.strip.line, image);
+    return { ...p, strip: { ...p.strip, image, line } };
+  };

@@ -37,7 +37,8 @@ export function tileUrlProblem(url: string): string | undefined {
 /** Why a planar map's km per unit cannot be used (it must be a positive finite number). */
 export function kmPerUnitProblem(raw: string): string | undefined {
   const v = Number(raw);
-  if (raw.trim() === "" || !Number.isFinite(v) || !(v > 0)) return `km per map unit must be a positive number, not '${raw}'`;
+  if (raw.trim() === "" || !Number.isFinite(v) || !(v > 0))
+    return `km per map unit must be a positive number, not '${raw}'`;
   return undefined;
 }
 
@@ -72,10 +73,17 @@ export function mapSetupProblem(p: Project, next: MapSetup): string | undefined 
   }
   const { controls, truths } = strandedByKind(p, next);
   if (controls || truths) {
-    const what = [controls ? `${controls} control${controls > 1 ? "s" : ""}` : "", truths ? `${truths} true position${truths > 1 ? "s" : ""}` : ""].filter(Boolean).join(" and ");
+    const what = [
+      controls ? `${controls} control${controls > 1 ? "s" : ""}` : "",
+      truths ? `${truths} true position${truths > 1 ? "s" : ""}` : "",
+    ]
+      .filter(Boolean)
+      .join(" and ");
     const from = p.map.kind === "planar" ? `in ${p.map.units || "map units"}` : "in lon/lat";
-    return `The project has ${what} ${from}: on a ${next.kind} map they would be wrong points, not converted ones. ` +
-      "Remove them first, or use \"switch and remove them\" (Ctrl+Z brings them back).";
+    return (
+      `The project has ${what} ${from}: on a ${next.kind} map they would be wrong points, not converted ones. ` +
+      'Remove them first, or use "switch and remove them" (Ctrl+Z brings them back).'
+    );
   }
   return undefined;
 }
@@ -85,17 +93,20 @@ export function mapSetupProblem(p: Project, next: MapSetup): string | undefined 
  * changes (the targets stay: their strip pixels still hold). Undoable like any command; the
  * person asks for it explicitly after mapSetupProblem has said what would go.
  */
-export const switchMapClearing = (next: MapSetup): Command => (p) => {
-  if (p.map === next) return p;
-  if (p.map.kind === next.kind) return { ...p, map: next };
-  const targets = p.targets.some((t) => t.truth) ? p.targets.map(({ truth: _t, ...rest }) => rest) : p.targets;
-  return { ...p, map: next, controls: [], targets };
-};
+export const switchMapClearing =
+  (next: MapSetup): Command =>
+  (p) => {
+    if (p.map === next) return p;
+    if (p.map.kind === next.kind) return { ...p, map: next };
+    const targets = p.targets.some((t) => t.truth) ? p.targets.map(({ truth: _t, ...rest }) => rest) : p.targets;
+    return { ...p, map: next, controls: [], targets };
+  };
 
 /** Which projection the geometry runs in, in words, for the setup panel and the diagnostics. */
 export function projectionInUse(p: Project): string {
   const m = p.map;
-  if (m.kind === "planar") return `planar: ${m.units || "map units"}, 1 unit = ${Number(m.kmPerUnit.toPrecision(6))} km`;
+  if (m.kind === "planar")
+    return `planar: ${m.units || "map units"}, 1 unit = ${Number(m.kmPerUnit.toPrecision(6))} km`;
   if (m.crs.trim() !== "") {
     const def = resolveCrs(m.crs);
     return def instanceof Error ? `${m.crs.trim()}: ${def.message}` : `${m.crs.trim()} (${def})`;

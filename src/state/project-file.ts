@@ -1,5 +1,14 @@
 import * as v from "valibot";
-import { ProjectError, ProjectSchema, ProjectV0Schema, childPath, lineOfPath, parseJsonSafely, type ProjectData, type ProjectV0 } from "../io";
+import {
+  ProjectError,
+  ProjectSchema,
+  ProjectV0Schema,
+  childPath,
+  lineOfPath,
+  parseJsonSafely,
+  type ProjectData,
+  type ProjectV0,
+} from "../io";
 import { IDENTITY_LINE } from "../strip";
 import { nextId } from "./commands";
 import type { Project } from "./project";
@@ -30,7 +39,10 @@ function parse<S extends v.GenericSchema>(schema: S, value: unknown, root: strin
 }
 
 /** An image as the state keeps it: an embedded `data:` URL is shown through `src`. */
-function imageOf<T extends { src?: string | undefined; key?: string | undefined; data?: string | undefined }>(x: T, path: string): Omit<T, "data"> {
+function imageOf<T extends { src?: string | undefined; key?: string | undefined; data?: string | undefined }>(
+  x: T,
+  path: string,
+): Omit<T, "data"> {
   const { data, ...rest } = x;
   if (data === undefined) return stripUndefined(rest);
   if (rest.src !== undefined) throw new ProjectError(`${path}.data`, "give the image as src or as data, not both");
@@ -52,10 +64,15 @@ function toProject(d: ProjectData): Project {
     name: d.name,
     model: d.model,
     k: d.k,
-    strip: stripUndefined({ image: d.strip.image && imageOf(d.strip.image, "project.strip.image"), line: d.strip.line }),
+    strip: stripUndefined({
+      image: d.strip.image && imageOf(d.strip.image, "project.strip.image"),
+      line: d.strip.line,
+    }),
     map,
     controls: d.controls.map((c) => ({ id: c.id, strip: c.strip, map: c.map, enabled: c.enabled })),
-    targets: apartFromControls(d.controls, d.targets).map((t) => stripUndefined({ id: t.id, label: t.label, time: t.time, strip: t.strip, truth: t.truth })),
+    targets: apartFromControls(d.controls, d.targets).map((t) =>
+      stripUndefined({ id: t.id, label: t.label, time: t.time, strip: t.strip, truth: t.truth }),
+    ),
   });
 }
 
@@ -65,7 +82,8 @@ function toProject(d: ProjectData): Project {
  * the rule a targets import follows, so a deletion or a selection never reaches both.
  */
 function apartFromControls<T extends { id: string }>(controls: readonly { id: string }[], targets: readonly T[]): T[] {
-  const own = new Set(controls.map((c) => c.id)), taken = new Set([...own, ...targets.map((t) => t.id)]);
+  const own = new Set(controls.map((c) => c.id)),
+    taken = new Set([...own, ...targets.map((t) => t.id)]);
   return targets.map((t) => {
     if (!own.has(t.id)) return t;
     const id = nextId(taken, `${t.id}_`);
@@ -85,8 +103,17 @@ export function migrateV0(p: ProjectV0): Project {
     model: p.model,
     strip: { line: IDENTITY_LINE },
     map: { kind: "planar", kmPerUnit: p.kmPerUnit, units: "unit" },
-    controls: p.controls.map((c) => ({ id: c.id, strip: pixel(c.S, c.t), map: [c.X, c.Y] as const, enabled: c.enabled })),
-    targets: apartFromControls(p.controls, p.targets).map((t) => ({ id: t.id, strip: pixel(t.S, t.t), ...(t.measured ? { truth: [t.measured.X, t.measured.Y] as const } : {}) })),
+    controls: p.controls.map((c) => ({
+      id: c.id,
+      strip: pixel(c.S, c.t),
+      map: [c.X, c.Y] as const,
+      enabled: c.enabled,
+    })),
+    targets: apartFromControls(p.controls, p.targets).map((t) => ({
+      id: t.id,
+      strip: pixel(t.S, t.t),
+      ...(t.measured ? { truth: [t.measured.X, t.measured.Y] as const } : {}),
+    })),
   };
 }
 
@@ -99,18 +126,32 @@ const isObj = (x: unknown): x is Obj => typeof x === "object" && x !== null && !
  */
 export function readProjectData(data: unknown): Project {
   if (!isObj(data)) throw new ProjectError("file", "should be a JSON object (an unbend project file)");
-  if (data.format === undefined && data.version === 1 && isObj(data.project) && "kmPerUnit" in data.project && !("strip" in data.project)) {
+  if (
+    data.format === undefined &&
+    data.version === 1 &&
+    isObj(data.project) &&
+    "kmPerUnit" in data.project &&
+    !("strip" in data.project)
+  ) {
     return migrateV0(parse(ProjectV0Schema, data.project, "project"));
   }
   if (data.format !== PROJECT_FORMAT) {
-    throw new ProjectError("format", data.format === undefined ? "is missing: this is not an unbend project" : `should be "${PROJECT_FORMAT}": this is not an unbend project`);
+    throw new ProjectError(
+      "format",
+      data.format === undefined
+        ? "is missing: this is not an unbend project"
+        : `should be "${PROJECT_FORMAT}": this is not an unbend project`,
+    );
   }
   const version = data.version;
   if (typeof version !== "number" || !Number.isInteger(version) || version < 0) {
     throw new ProjectError("version", `should be a whole number, not ${JSON.stringify(version) ?? "missing"}`);
   }
   if (version > PROJECT_VERSION) {
-    throw new ProjectError("version", `is ${version}: the file was made by a newer unbend (this one reads versions 0 to ${PROJECT_VERSION}); update unbend to open it`);
+    throw new ProjectError(
+      "version",
+      `is ${version}: the file was made by a newer unbend (this one reads versions 0 to ${PROJECT_VERSION}); update unbend to open it`,
+    );
   }
   if (version === 0) return migrateV0(parse(ProjectV0Schema, data.project, "project"));
   return toProject(parse(ProjectSchema, data.project, "project"));
@@ -127,7 +168,8 @@ export function readProject(text: string): Project {
   } catch (e) {
     if (!(e instanceof ProjectError) || e.line !== undefined) throw e;
     // A missing member has no line of its own: name its parent's.
-    let path = e.path, line: number | undefined;
+    let path = e.path,
+      line: number | undefined;
     while ((line = path === "file" ? 1 : lineOfPath(text, path)) === undefined) {
       const parent = path.replace(/(\.[^.[]+|\[[^\]]*\])$/, "");
       path = parent === path || parent === "" ? "file" : parent;

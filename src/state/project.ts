@@ -118,7 +118,8 @@ export interface Derived {
 
 /** The frames and the controls, without the targets (cheap: what a drag recomputes). */
 export function deriveFrames(p: Project): Omit<Derived, "targetS" | "targetT"> {
-  const strip = stripFrameOf(p), map = mapFrameOf(p);
+  const strip = stripFrameOf(p),
+    map = mapFrameOf(p);
   const controls = p.controls.map((c): Control => {
     const [S, t] = strip.toST(c.strip[0], c.strip[1]);
     const [X, Y] = map.toPlanar(c.map);
@@ -129,7 +130,9 @@ export function deriveFrames(p: Project): Omit<Derived, "targetS" | "targetT"> {
 
 /** The targets' S and t through a strip frame. */
 export function targetsST(targets: readonly Target[], strip: StripFrame): { S: Float64Array; t: Float64Array } {
-  const n = targets.length, S = new Float64Array(n), t = new Float64Array(n);
+  const n = targets.length,
+    S = new Float64Array(n),
+    t = new Float64Array(n);
   targets.forEach((q, i) => {
     [S[i], t[i]] = strip.toST(q.strip[0], q.strip[1]);
   });

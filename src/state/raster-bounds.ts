@@ -24,9 +24,15 @@ export const RASTER_MAX_LON = 180;
 export function rasterBoundsProblem(b: readonly number[]): { bound: BoundName; message: string } | undefined {
   for (const [i, name] of BOUND_NAMES.entries()) {
     const v = b[i];
-    if (v === undefined || !Number.isFinite(v)) return { bound: name, message: `the ${name} bound must be a finite number of degrees` };
-    const lat = i % 2 === 1, max = lat ? MERCATOR_MAX_LAT : RASTER_MAX_LON;
-    if (Math.abs(v) > max) return { bound: name, message: `the ${name} bound must lie within ±${max}° (${lat ? "web Mercator stops there" : "one copy of the world"}), not ${v}` };
+    if (v === undefined || !Number.isFinite(v))
+      return { bound: name, message: `the ${name} bound must be a finite number of degrees` };
+    const lat = i % 2 === 1,
+      max = lat ? MERCATOR_MAX_LAT : RASTER_MAX_LON;
+    if (Math.abs(v) > max)
+      return {
+        bound: name,
+        message: `the ${name} bound must lie within ±${max}° (${lat ? "web Mercator stops there" : "one copy of the world"}), not ${v}`,
+      };
   }
   const [w, s, e, n] = b as [number, number, number, number];
   if (!(w < e)) return { bound: "east", message: `the east bound (${e}) must be east of the west bound (${w})` };
@@ -38,8 +44,13 @@ export function rasterBoundsProblem(b: readonly number[]): { bound: BoundName; m
  * Set one bound of a geographic map's raster, checked: the new map setup, or the problem (and
  * nothing changes). The caller runs the setup as a command (setMap), so it is undoable.
  */
-export function withBound(map: MapSetup, bound: BoundName, value: number): Extract<MapSetup, { kind: "geographic" }> | { bound: BoundName; message: string } {
-  if (map.kind !== "geographic" || !map.raster) return { bound, message: "there is no map raster to place: open a map image first" };
+export function withBound(
+  map: MapSetup,
+  bound: BoundName,
+  value: number,
+): Extract<MapSetup, { kind: "geographic" }> | { bound: BoundName; message: string } {
+  if (map.kind !== "geographic" || !map.raster)
+    return { bound, message: "there is no map raster to place: open a map image first" };
   const bounds = [...map.raster.bounds] as [number, number, number, number];
   bounds[BOUND_NAMES.indexOf(bound)] = value;
   const why = rasterBoundsProblem(bounds);

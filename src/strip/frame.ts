@@ -45,20 +45,24 @@ export function stripFrame(line: FlightLine): StripFrame {
   // Physical size of one pixel step in col and in row.
   const sx = along ? line.pixelAlong : line.pixelAcross;
   const sy = along ? line.pixelAcross : line.pixelAlong;
-  const ex = (line.p1[0] - x0) * sx, ey = (line.p1[1] - y0) * sy;
+  const ex = (line.p1[0] - x0) * sx,
+    ey = (line.p1[1] - y0) * sy;
   const len = Math.hypot(ex, ey);
   // Unit direction of flight (dx, dy) and the left normal as viewed with row down: (dy, -dx).
-  const dx = ex / len, dy = ey / len;
+  const dx = ex / len,
+    dy = ey / len;
   const sign = line.mirrored ? -1 : 1;
   return {
     line,
     toST(col, row) {
-      const u = (col - x0) * sx, v = (row - y0) * sy;
+      const u = (col - x0) * sx,
+        v = (row - y0) * sy;
       return [u * dx + v * dy, sign * (u * dy - v * dx)];
     },
     toPixel(S, t) {
       const tt = sign * t;
-      const u = S * dx + tt * dy, v = S * dy - tt * dx;
+      const u = S * dx + tt * dy,
+        v = S * dy - tt * dx;
       return [x0 + u / sx, y0 + v / sy];
     },
   };

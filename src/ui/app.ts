@@ -1,4 +1,22 @@
-import { stripFrameOf, History, moveControl, remove, renameControl, renameProblem, setEnabled, setFlightLine, setK, setModel, describeTarget, OVERTAKEN, type Autosave, type Command, type Frame, type Project, type Saved } from "../state";
+import {
+  stripFrameOf,
+  History,
+  moveControl,
+  remove,
+  renameControl,
+  renameProblem,
+  setEnabled,
+  setFlightLine,
+  setK,
+  setModel,
+  describeTarget,
+  OVERTAKEN,
+  type Autosave,
+  type Command,
+  type Frame,
+  type Project,
+  type Saved,
+} from "../state";
 import { loadProjections, type MapCoord } from "../crs";
 import type { Pixel } from "../strip";
 import { ComparisonPanel } from "./comparison-panel";
@@ -76,14 +94,23 @@ export class App {
    * Opens the sample, or the project autosaved for it (`kept`: a saved project that cannot be
    * used is reported, and the sample opens instead), with the session it was left in.
    */
-  constructor(root: HTMLElement, sample: Sample, kept?: Kept, samples: { choices: readonly SampleChoice[]; current: string; onChoose(id: string): void } | undefined = undefined) {
+  constructor(
+    root: HTMLElement,
+    sample: Sample,
+    kept?: Kept,
+    samples: { choices: readonly SampleChoice[]; current: string; onChoose(id: string): void } | undefined = undefined,
+  ) {
     const fresh = sample.project;
     const saved = kept?.saved.project;
     this.history = new History<Project>(saved instanceof Error || saved === undefined ? fresh : saved);
     const h = this.history;
     const start = h.current;
     // What most parts read, run and say through.
-    const edits = { project: () => h.current, run: (label: string, command: Command) => this.run(label, command), say: (text: string, problem?: boolean) => this.say(text, problem) };
+    const edits = {
+      project: () => h.current,
+      run: (label: string, command: Command) => this.run(label, command),
+      say: (text: string, problem?: boolean) => this.say(text, problem),
+    };
     this.toolbar = new Toolbar({
       onModel: (name) => h.run(`model ${name}`, setModel(name)),
       onTool: (tool) => this.tools.use(tool),
@@ -99,7 +126,8 @@ export class App {
     });
     this.stripSetup = new StripSetup({
       onMirrored: (on) => h.run(on ? "mirror the film" : "unmirror the film", setFlightLine({ mirrored: on })),
-      onPixelSizes: (along, across) => h.run("set the pixel sizes", setFlightLine({ pixelAlong: along, pixelAcross: across })),
+      onPixelSizes: (along, across) =>
+        h.run("set the pixel sizes", setFlightLine({ pixelAlong: along, pixelAcross: across })),
       onClearK: () => h.run("let the model estimate k", setK(undefined)),
     });
     this.controlsTable = new ControlsTable({
@@ -122,8 +150,13 @@ export class App {
       onSelect: (id, additive) => this.select(id, additive),
       onDescribe: (id, label, time) => this.run(`describe target ${id}`, describeTarget(id, label, time)),
     });
-    const stripBox = el("div", { class: "unbend-pane", id: "strip-pane", "aria-label": "strip (image pixels; S along track, t across, positive left of flight)" });
-    const mapBox = el("div", { class: "unbend-pane", id: "map-pane" }), mapCaption = el("figcaption");
+    const stripBox = el("div", {
+      class: "unbend-pane",
+      id: "strip-pane",
+      "aria-label": "strip (image pixels; S along track, t across, positive left of flight)",
+    });
+    const mapBox = el("div", { class: "unbend-pane", id: "map-pane" }),
+      mapCaption = el("figcaption");
     this.mapSetup = new MapSetupPanel(mapSetupChanges(edits, () => this.mapSetup.retry()));
     const picker = samples ? samplePicker(samples) : "";
     // Issue 5: the Data menu.
@@ -131,20 +164,39 @@ export class App {
     this.data = new DataMenu({ ...edits, solution: () => this.fits.lastGood, keeper });
     root.replaceChildren(
       el("header", {}, el("h1", {}, "unbend"), picker, this.toolbar.element, this.data.element),
-      this.status, this.data.notice,
-      el("div", { class: "unbend-panes" },
-        el("figure", {}, el("figcaption", {}, "Strip: image pixels; S along the flight line, t across (positive left of flight)"), stripBox, this.stripSetup.element),
-        el("figure", {}, mapCaption, mapBox, this.mapSetup.element)),
+      this.status,
+      this.data.notice,
+      el(
+        "div",
+        { class: "unbend-panes" },
+        el(
+          "figure",
+          {},
+          el("figcaption", {}, "Strip: image pixels; S along the flight line, t across (positive left of flight)"),
+          stripBox,
+          this.stripSetup.element,
+        ),
+        el("figure", {}, mapCaption, mapBox, this.mapSetup.element),
+      ),
       this.toolbar.layers,
-      el("div", { class: "unbend-panels" },
+      el(
+        "div",
+        { class: "unbend-panels" },
         el("div", {}, this.controlsTable.element, this.targetsTable.element),
-        this.diagnostics.element),
+        this.diagnostics.element,
+      ),
       this.comparison.element,
       ...(sample.paper ? [paperTables(sample.paper)] : []),
       this.shortcuts,
     );
-    this.strip = new StripPane(stripBox, start, () => stripFrameOf(h.current),
-      (id, at) => this.drop(id, "strip", at), (id, at) => this.fits.drag(id, "strip", at), (id, additive) => this.select(id, additive));
+    this.strip = new StripPane(
+      stripBox,
+      start,
+      () => stripFrameOf(h.current),
+      (id, at) => this.drop(id, "strip", at),
+      (id, at) => this.fits.drag(id, "strip", at),
+      (id, additive) => this.select(id, additive),
+    );
     this.maps = new MapPaneKeeper(mapBox, mapCaption, start, {
       drop: (id, at) => this.drop(id, "map", at),
       drag: (id, at) => this.fits.drag(id, "map", at),
@@ -156,25 +208,33 @@ export class App {
         this.toolChanged(this.tools.tool);
       },
     });
-    this.images = new ImageUi({
-      ...edits,
-      beforePick: () => this.tools.use("select"),
-      keeper,
-      dropData: (files) => void files.reduce((done, f) => done.then(() => this.data.dropped(f)), Promise.resolve()),
-    }, this.strip.map, this.mapPane.map);
+    this.images = new ImageUi(
+      {
+        ...edits,
+        beforePick: () => this.tools.use("select"),
+        keeper,
+        dropData: (files) => void files.reduce((done, f) => done.then(() => this.data.dropped(f)), Promise.resolve()),
+      },
+      this.strip.map,
+      this.mapPane.map,
+    );
     stripBox.after(this.images.stripBar);
     mapBox.after(this.images.mapBar);
     // Start fetching and decoding the images now, in the worker, while the first fit runs.
     this.images.sync(start);
-    this.tools = new Tools({
-      ...edits,
-      solution: () => this.fits.lastGood,
-      toolChanged: (tool) => this.toolChanged(tool),
-      added: (_kind, id) => {
-        this.selected = new Set([id]);
-        this.fits.draw(h.current, this.fits.lastOutcome ?? { ok: false, message: "" });
+    this.tools = new Tools(
+      {
+        ...edits,
+        solution: () => this.fits.lastGood,
+        toolChanged: (tool) => this.toolChanged(tool),
+        added: (_kind, id) => {
+          this.selected = new Set([id]);
+          this.fits.draw(h.current, this.fits.lastOutcome ?? { ok: false, message: "" });
+        },
       },
-    }, this.strip, this.mapPane);
+      this.strip,
+      this.mapPane,
+    );
     this.strip.map.on("click", (e) => {
       if (this.tools.tool === "select") this.pickTarget(e.latlng);
     });
@@ -184,26 +244,35 @@ export class App {
       const autosave = (this.autosave = kept.autosave);
       autosave.onOutcome = (e) => this.data.saved(e === undefined, e?.message === OVERTAKEN);
       h.subscribe((p) => autosave.saveProject(p));
-      this.session = new SessionKeeper({
-        strip: this.strip.map,
-        map: () => this.mapPane.map,
-        project: () => h.current,
-        tool: () => this.tools.tool,
-        useTool: (t) => this.tools.use(t),
-        selected: () => this.selected,
-        select: (ids) => {
-          this.selected = new Set(ids);
-          this.fits.redraw();
+      this.session = new SessionKeeper(
+        {
+          strip: this.strip.map,
+          map: () => this.mapPane.map,
+          project: () => h.current,
+          tool: () => this.tools.tool,
+          useTool: (t) => this.tools.use(t),
+          selected: () => this.selected,
+          select: (ids) => {
+            this.selected = new Set(ids);
+            this.fits.redraw();
+          },
+          layers: () => this.toolbar.layerStates(),
+          setLayer: (name, on) => this.toolbar.setLayer(name, on),
         },
-        layers: () => this.toolbar.layerStates(),
-        setLayer: (name, on) => this.toolbar.setLayer(name, on),
-      }, (s) => autosave.saveSession(s));
+        (s) => autosave.saveSession(s),
+      );
       this.session.follow(this.strip.map);
       this.session.follow(this.mapPane.map);
     }
     const notes = [
-      saved instanceof Error ? `The autosaved project could not be used (${saved.message}); opened the sample instead.` : saved ? "Reopened your autosaved project; Reset to sample puts the sample back." : "",
-      kept?.autosave.unavailable ? `This browser's IndexedDB cannot be used (${kept.autosave.unavailable}): the project is kept in localStorage, but opened images are not kept across a reload.` : "",
+      saved instanceof Error
+        ? `The autosaved project could not be used (${saved.message}); opened the sample instead.`
+        : saved
+          ? "Reopened your autosaved project; Reset to sample puts the sample back."
+          : "",
+      kept?.autosave.unavailable
+        ? `This browser's IndexedDB cannot be used (${kept.autosave.unavailable}): the project is kept in localStorage, but opened images are not kept across a reload.`
+        : "",
     ].filter((n) => n);
     if (notes.length) this.diagnostics.setNotice(notes.join(" "));
     document.addEventListener("keydown", this.onKeyDown);
@@ -250,7 +319,8 @@ export class App {
   private async resetToSample(fresh: Project): Promise<void> {
     const p = this.history.current;
     if (p === fresh) return;
-    const asked = `This replaces your project (${p.controls.length} controls, ${p.targets.length} targets) with the sample "${fresh.name}". ` +
+    const asked =
+      `This replaces your project (${p.controls.length} controls, ${p.targets.length} targets) with the sample "${fresh.name}". ` +
       "Ctrl+Z brings your project back until the page is reloaded; to keep it for good, save the project file first (Data menu).";
     if (!(await confirmReplace("reset-confirm", "Put the sample back?", asked, "Put the sample back"))) return;
     this.history.run("reset to the sample", (q) => (q === fresh ? q : fresh));
@@ -295,7 +365,8 @@ export class App {
       accept: () => this.tools.acceptPrediction(),
       deleteSelection: () => {
         if (!this.selected.size) return false;
-        const ids = [...this.selected], p = this.history.current;
+        const ids = [...this.selected],
+          p = this.history.current;
         const controls = ids.filter((id) => p.controls.some((c) => c.id === id));
         const targets = ids.filter((id) => p.targets.some((t) => t.id === id));
         this.selected = new Set();
@@ -317,7 +388,14 @@ export class App {
   private update(): void {
     const project = this.history.current;
     // However the project became geographic (a file, undo, the console), draw it once proj4 is here.
-    if (needsProjections(project.map, (text, problem) => this.say(text, problem), () => this.update())) return;
+    if (
+      needsProjections(
+        project.map,
+        (text, problem) => this.say(text, problem),
+        () => this.update(),
+      )
+    )
+      return;
     if (this.maps.follow(project)) this.fits.newMap(project.map);
     this.fits.update(project);
   }

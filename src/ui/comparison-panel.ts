@@ -1,11 +1,19 @@
-import { compareModels, type Control, type ErrorSummary, type FlightpathOptions, type KnownPoint, type ModelReport } from "../geometry";
+import {
+  compareModels,
+  type Control,
+  type ErrorSummary,
+  type FlightpathOptions,
+  type KnownPoint,
+  type ModelReport,
+} from "../geometry";
 import type { CompareRequest } from "./compare-worker";
 import { LatestWorker } from "./latest-worker";
 import { el } from "./dom";
 import { fixed } from "./format";
 import type { Solution } from "./fitting";
 
-const km = (e: ErrorSummary | undefined, kmPerUnit: number) => (e ? `${fixed(e.rms * kmPerUnit, 2)} / ${fixed(e.max * kmPerUnit, 2)}` : "–");
+const km = (e: ErrorSummary | undefined, kmPerUnit: number) =>
+  e ? `${fixed(e.rms * kmPerUnit, 2)} / ${fixed(e.max * kmPerUnit, 2)}` : "–";
 
 /**
  * Every model on the project's controls, like the paper's Table 2: leave-one-out error over the
@@ -32,8 +40,16 @@ export class ComparisonPanel {
       el(
         "table",
         { id: "comparison-table" },
-        el("caption", {}, "RMS / max in km: left-one-out over the enabled controls, and on the targets with a measured map position"),
-        el("thead", {}, el("tr", {}, ...["model", "leave-one-out", "targets", "notes"].map((h) => el("th", { scope: "col" }, h)))),
+        el(
+          "caption",
+          {},
+          "RMS / max in km: left-one-out over the enabled controls, and on the targets with a measured map position",
+        ),
+        el(
+          "thead",
+          {},
+          el("tr", {}, ...["model", "leave-one-out", "targets", "notes"].map((h) => el("th", { scope: "col" }, h))),
+        ),
         this.body,
       ),
     );
@@ -45,8 +61,15 @@ export class ComparisonPanel {
    */
   render(solution: Solution, options: FlightpathOptions = {}): void {
     const { derived, truth } = solution;
-    const known = derived.controls.length === 0 ? [] : Array.from(derived.targetS, (S, i) => ({ S, t: derived.targetT[i]!, X: truth[2 * i]!, Y: truth[2 * i + 1]! }))
-      .filter((p) => Number.isFinite(p.X));
+    const known =
+      derived.controls.length === 0
+        ? []
+        : Array.from(derived.targetS, (S, i) => ({
+            S,
+            t: derived.targetT[i]!,
+            X: truth[2 * i]!,
+            Y: truth[2 * i + 1]!,
+          })).filter((p) => Number.isFinite(p.X));
     this.kmPerUnit = derived.map.kmPerUnit;
     this.request(derived.controls, known, options);
   }

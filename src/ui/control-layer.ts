@@ -5,7 +5,12 @@ import { controlMarker } from "./pane";
 /** Screen pixels an arrow key moves a focused control marker, and with Shift. */
 const KEY_STEP_PX = 1;
 const KEY_STEP_PX_LARGE = 10;
-const ARROWS: Readonly<Record<string, readonly [number, number]>> = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, -1], ArrowDown: [0, 1] };
+const ARROWS: Readonly<Record<string, readonly [number, number]>> = {
+  ArrowLeft: [-1, 0],
+  ArrowRight: [1, 0],
+  ArrowUp: [0, -1],
+  ArrowDown: [0, 1],
+};
 
 /** How a pane places a control, and what it calls itself in a marker's name. */
 export interface Placement {
@@ -40,9 +45,13 @@ export class ControlLayer {
       seen.add(c.id);
       let m = this.markers.get(c.id);
       if (!m) {
-        m = controlMarker(this.place.at(c), `control ${c.id} on the ${this.place.where}`, c.id,
+        m = controlMarker(
+          this.place.at(c),
+          `control ${c.id} on the ${this.place.where}`,
+          c.id,
           (at) => this.onDrop(c.id, at),
-          this.onDrag ? (at) => this.onDrag!(c.id, at) : undefined);
+          this.onDrag ? (at) => this.onDrag!(c.id, at) : undefined,
+        );
         m.on("click", (e: L.LeafletMouseEvent) => this.onClick?.(c.id, e.originalEvent.shiftKey));
         this.markers.set(c.id, m);
         this.group.addLayer(m);

@@ -1,5 +1,14 @@
 import { loadProjections } from "../crs";
-import { InputError, ProjectError, guessMapping, parseCsv, readMapped, readPoints, type CsvTable, type Field } from "../io";
+import {
+  InputError,
+  ProjectError,
+  guessMapping,
+  parseCsv,
+  readMapped,
+  readPoints,
+  type CsvTable,
+  type Field,
+} from "../io";
 import { readProject, setTargets, type Command, type Project } from "../state";
 import { el } from "./dom";
 import { embedImages, keepEmbedded } from "./embedded-images";
@@ -8,7 +17,16 @@ import { download } from "./download";
 import { controlsPoints, exportNames, geoJsonProblem, projectFile, targetsCsv, targetsGeoJson } from "./exports";
 import type { Solution } from "./fitting";
 import { askWhatCsvHolds, chooseColumns } from "./import-dialog";
-import { addControls, addTargets, controlsFromPoints, controlsFromRows, joinTargets, replaceProject, requiredFields, targetsFromRows } from "./imports";
+import {
+  addControls,
+  addTargets,
+  controlsFromPoints,
+  controlsFromRows,
+  joinTargets,
+  replaceProject,
+  requiredFields,
+  targetsFromRows,
+} from "./imports";
 
 /** What the Data menu asks of the app. */
 export interface DataHost {
@@ -53,21 +71,78 @@ export class DataMenu {
       return b;
     };
     this.geoJsonButton = button("export-geojson", "Targets as GeoJSON", () => this.exportGeoJson());
-    const menu = el("div", { class: "unbend-data-items", role: "group", "aria-label": "data" },
+    const menu = el(
+      "div",
+      { class: "unbend-data-items", role: "group", "aria-label": "data" },
       el("h2", {}, "Export"),
-      el("ul", {},
-        el("li", {}, button("export-csv", "Targets as CSV (with error estimates)", () => this.exportCsv())),
+      el(
+        "ul",
+        {},
+        el(
+          "li",
+          {},
+          button("export-csv", "Targets as CSV (with error estimates)", () => this.exportCsv()),
+        ),
         el("li", {}, this.geoJsonButton, " ", this.geoJsonWhy),
-        el("li", {}, button("export-points", "Controls as QGIS .points", () => this.exportPoints())),
-        el("li", {}, button("export-project", "Project file (.unbend.json)", () => this.exportProject())),
-        el("li", {}, button("export-project-images", "Project file with its images embedded", () => void this.exportProjectWithImages()))),
+        el(
+          "li",
+          {},
+          button("export-points", "Controls as QGIS .points", () => this.exportPoints()),
+        ),
+        el(
+          "li",
+          {},
+          button("export-project", "Project file (.unbend.json)", () => this.exportProject()),
+        ),
+        el(
+          "li",
+          {},
+          button(
+            "export-project-images",
+            "Project file with its images embedded",
+            () => void this.exportProjectWithImages(),
+          ),
+        ),
+      ),
       el("h2", {}, "Import"),
-      el("ul", {},
-        el("li", {}, this.fileButton("import-project", "Open a project file…", ".json,application/json", (f) => this.importProject(f))),
-        el("li", {}, this.fileButton("import-controls", "Add controls (.points or CSV)…", ".points,.csv,.txt,.tsv,text/csv", (f) => this.importControls(f))),
-        el("li", {}, this.fileButton("import-targets-add", "Add targets (CSV)…", ".csv,.txt,.tsv,text/csv", (f) => this.importTargets(f, "add"))),
-        el("li", {}, this.fileButton("import-targets", "Replace the targets (CSV)…", ".csv,.txt,.tsv,text/csv", (f) => this.importTargets(f, "replace")))),
-      el("p", { class: "unbend-hint" }, "Or drop a file anywhere on the page: a project file opens, a .points file adds controls, a CSV asks what it holds."));
+      el(
+        "ul",
+        {},
+        el(
+          "li",
+          {},
+          this.fileButton("import-project", "Open a project file…", ".json,application/json", (f) =>
+            this.importProject(f),
+          ),
+        ),
+        el(
+          "li",
+          {},
+          this.fileButton("import-controls", "Add controls (.points or CSV)…", ".points,.csv,.txt,.tsv,text/csv", (f) =>
+            this.importControls(f),
+          ),
+        ),
+        el(
+          "li",
+          {},
+          this.fileButton("import-targets-add", "Add targets (CSV)…", ".csv,.txt,.tsv,text/csv", (f) =>
+            this.importTargets(f, "add"),
+          ),
+        ),
+        el(
+          "li",
+          {},
+          this.fileButton("import-targets", "Replace the targets (CSV)…", ".csv,.txt,.tsv,text/csv", (f) =>
+            this.importTargets(f, "replace"),
+          ),
+        ),
+      ),
+      el(
+        "p",
+        { class: "unbend-hint" },
+        "Or drop a file anywhere on the page: a project file opens, a .points file adds controls, a CSV asks what it holds.",
+      ),
+    );
     this.element = el("details", { class: "unbend-data", id: "data-menu" }, el("summary", {}, "Data"), menu);
     this.element.addEventListener("toggle", () => {
       this.render(host.project());
@@ -106,7 +181,9 @@ export class DataMenu {
       overtaken
         ? "Another tab saved this project after this one did, so this tab no longer autosaves it (that would overwrite the other tab's work). Nothing is lost while the page stays open: "
         : "The browser's storage is full or refused, so this project is no longer autosaved. Nothing is lost while the page stays open: ",
-      save, " keeps it (open it again from Data, Open a project file).");
+      save,
+      " keeps it (open it again from Data, Open a project file).",
+    );
     this.notice.hidden = false;
   }
 
@@ -122,7 +199,10 @@ export class DataMenu {
 
   private async read(file: File, open: (file: File) => Promise<void>): Promise<void> {
     if (file.size > MAX_FILE_BYTES) {
-      this.host.say(`${file.name}: ${Math.round(file.size / 1e6)} MB is more than the ${MAX_FILE_BYTES / 1024 / 1024} MiB this app reads; nothing changed.`, true);
+      this.host.say(
+        `${file.name}: ${Math.round(file.size / 1e6)} MB is more than the ${MAX_FILE_BYTES / 1024 / 1024} MiB this app reads; nothing changed.`,
+        true,
+      );
       return;
     }
     try {
@@ -154,7 +234,8 @@ export class DataMenu {
   }
 
   private exportPoints(): void {
-    const p = this.host.project(), name = exportNames(p).points;
+    const p = this.host.project(),
+      name = exportNames(p).points;
     if (p.controls.length === 0) {
       this.host.say("There are no controls to save.", true);
       return;
@@ -164,17 +245,21 @@ export class DataMenu {
   }
 
   private exportProject(): void {
-    const p = this.host.project(), name = exportNames(p).project;
+    const p = this.host.project(),
+      name = exportNames(p).project;
     download(name, projectFile(p), "application/json");
     this.host.say(`Saved the project to ${name}.`);
   }
 
   /** The project file with the images kept in this browser inside it (one file to move elsewhere). */
   private async exportProjectWithImages(): Promise<void> {
-    const p = this.host.project(), name = exportNames(p).project;
+    const p = this.host.project(),
+      name = exportNames(p).project;
     const { project, missing } = await embedImages(p, this.host.keeper);
     download(name, projectFile(project), "application/json");
-    const left = missing.length ? ` Not in this browser's storage, so left out (open ${missing.length > 1 ? "them" : "it"} again to include ${missing.length > 1 ? "them" : "it"}): ${missing.join(", ")}.` : "";
+    const left = missing.length
+      ? ` Not in this browser's storage, so left out (open ${missing.length > 1 ? "them" : "it"} again to include ${missing.length > 1 ? "them" : "it"}): ${missing.join(", ")}.`
+      : "";
     this.host.say(`Saved the project with its images to ${name}.${left}`, missing.length > 0);
   }
 
@@ -197,11 +282,14 @@ export class DataMenu {
     // A geographic project draws through proj4, loaded on demand.
     if (next.map.kind === "geographic") await loadProjections();
     this.host.run(`open project ${file.name}`, replaceProject(next));
-    this.host.say(`Opened ${file.name} (${next.controls.length} controls, ${next.targets.length} targets); Ctrl+Z puts the previous project back.`);
+    this.host.say(
+      `Opened ${file.name} (${next.controls.length} controls, ${next.targets.length} targets); Ctrl+Z puts the previous project back.`,
+    );
   }
 
   private async importControls(file: File): Promise<void> {
-    const text = await file.text(), p = this.host.project();
+    const text = await file.text(),
+      p = this.host.project();
     const points = /\.points$/i.test(file.name) || /^\s*(#\s*CRS|mapX)/i.test(text);
     let got;
     if (points) got = controlsFromPoints(p, readPoints(text, file.name), file.name);
@@ -213,8 +301,12 @@ export class DataMenu {
     }
     const n = got.controls.length;
     this.host.run(`add ${n} control${n === 1 ? "" : "s"} from ${file.name}`, addControls(got.controls));
-    const renamed = got.renamed.length ? ` Renamed, as the ids were taken: ${got.renamed.map(([a, b]) => `${a} to ${b}`).join(", ")}.` : "";
-    this.host.say(`Added ${n} control${n === 1 ? "" : "s"} from ${file.name} (${got.controls.map((c) => c.id).join(", ")}); Ctrl+Z takes them out.${renamed}`);
+    const renamed = got.renamed.length
+      ? ` Renamed, as the ids were taken: ${got.renamed.map(([a, b]) => `${a} to ${b}`).join(", ")}.`
+      : "";
+    this.host.say(
+      `Added ${n} control${n === 1 ? "" : "s"} from ${file.name} (${got.controls.map((c) => c.id).join(", ")}); Ctrl+Z takes them out.${renamed}`,
+    );
   }
 
   /** Targets from a CSV, added to the project's (taken ids renamed) or in place of them. */
@@ -222,19 +314,26 @@ export class DataMenu {
     const table = parseCsv(await file.text(), file.name);
     const rows = await this.mapped(table, requiredFields("targets", this.host.project()));
     if (!rows) return;
-    const p = this.host.project(), read = targetsFromRows(p, rows, file.name);
+    const p = this.host.project(),
+      read = targetsFromRows(p, rows, file.name);
     const truths = read.filter((t) => t.truth).length;
     const withTruth = truths ? `, ${truths} with a true position` : "";
     // In place of the targets, but beside the controls: an id a control has is renamed (one id, one point).
     const { targets, renamed } = joinTargets(mode === "replace" ? { ...p, targets: [] } : p, read);
-    const names = renamed.length ? ` Renamed, as the ids were taken: ${renamed.map(([a, b]) => `${a} to ${b}`).join(", ")}.` : "";
+    const names = renamed.length
+      ? ` Renamed, as the ids were taken: ${renamed.map(([a, b]) => `${a} to ${b}`).join(", ")}.`
+      : "";
     if (mode === "replace") {
       this.host.run(`targets from ${file.name}`, setTargets(targets));
-      this.host.say(`Read ${targets.length} targets from ${file.name}${withTruth} in place of the previous ones; Ctrl+Z puts those back.${names}`);
+      this.host.say(
+        `Read ${targets.length} targets from ${file.name}${withTruth} in place of the previous ones; Ctrl+Z puts those back.${names}`,
+      );
       return;
     }
     this.host.run(`add ${targets.length} targets from ${file.name}`, addTargets(targets));
-    this.host.say(`Added ${targets.length} target${targets.length === 1 ? "" : "s"} from ${file.name}${withTruth}; Ctrl+Z takes them out.${names}`);
+    this.host.say(
+      `Added ${targets.length} target${targets.length === 1 ? "" : "s"} from ${file.name}${withTruth}; Ctrl+Z takes them out.${names}`,
+    );
   }
 
   /**
@@ -245,7 +344,10 @@ export class DataMenu {
     if (/\.json$/i.test(file.name)) return this.read(file, (f) => this.importProject(f));
     if (/\.points$/i.test(file.name)) return this.read(file, (f) => this.importControls(f));
     if (!/\.(csv|tsv|txt)$/i.test(file.name)) {
-      this.host.say(`${file.name}: not a file unbend reads here (a project .json, a .points file, a CSV; images go on the strip or the map); nothing changed.`, true);
+      this.host.say(
+        `${file.name}: not a file unbend reads here (a project .json, a .points file, a CSV; images go on the strip or the map); nothing changed.`,
+        true,
+      );
       return;
     }
     const what = await askWhatCsvHolds(file.name);

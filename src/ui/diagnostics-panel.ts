@@ -14,7 +14,14 @@ export class DiagnosticsPanel {
   private readonly notice = el("p", { id: "notice" });
 
   constructor() {
-    this.element = el("section", { id: "diagnostics", "aria-live": "polite" }, el("h2", {}, "Diagnostics"), this.status, this.list, this.notice);
+    this.element = el(
+      "section",
+      { id: "diagnostics", "aria-live": "polite" },
+      el("h2", {}, "Diagnostics"),
+      this.status,
+      this.list,
+      this.notice,
+    );
   }
 
   /** A line about the project rather than the fit (e.g. a saved project that could not be used). */
@@ -50,7 +57,9 @@ export class DiagnosticsPanel {
  */
 export function tangencySentence(solution: Solution): string | undefined {
   const worst = solution.envelope.circles.reduce<{ id: string; e: number } | undefined>(
-    (w, c) => (w === undefined || Math.abs(c.tangencyError) > Math.abs(w.e) ? { id: c.id, e: c.tangencyError } : w), undefined);
+    (w, c) => (w === undefined || Math.abs(c.tangencyError) > Math.abs(w.e) ? { id: c.id, e: c.tangencyError } : w),
+    undefined,
+  );
   if (!worst) return undefined;
   const unit = planarUnitName(solution.project.map, solution.derived.map.kmPerUnit);
   return `Envelope of circles: the flight path is tangent to every control's circle within ${withUnit(Math.abs(worst.e).toPrecision(2), unit)} (worst: ${worst.id}).`;
@@ -62,16 +71,23 @@ const num = (v: unknown): number | undefined => (typeof v === "number" && Number
 /** k and the crab angle with their uncertainty and where they came from, and the path model, in words. */
 export function describeEstimates(details: Readonly<Record<string, unknown>>): string {
   const parts: string[] = [];
-  const k = details.k as Estimate | undefined, crab = details.crab as Estimate | undefined;
-  const how = (e: Estimate | undefined) => (e?.source === "estimated" ? "estimated" : e?.source === "given" ? "as given" : "assumed");
-  const kv = num(k?.value), ksd = num(k?.sd);
-  if (kv !== undefined) parts.push(`k ${how(k)}: ${kv.toFixed(4)}${ksd !== undefined ? ` ± ${ksd.toPrecision(2)}` : ""}`);
-  const cd = num(crab?.degrees), csd = num(crab?.sdDegrees);
-  if (cd !== undefined) parts.push(`crab ${how(crab)}: ${cd.toFixed(2)}°${csd !== undefined ? ` ± ${csd.toPrecision(2)}°` : ""}`);
+  const k = details.k as Estimate | undefined,
+    crab = details.crab as Estimate | undefined;
+  const how = (e: Estimate | undefined) =>
+    e?.source === "estimated" ? "estimated" : e?.source === "given" ? "as given" : "assumed";
+  const kv = num(k?.value),
+    ksd = num(k?.sd);
+  if (kv !== undefined)
+    parts.push(`k ${how(k)}: ${kv.toFixed(4)}${ksd !== undefined ? ` ± ${ksd.toPrecision(2)}` : ""}`);
+  const cd = num(crab?.degrees),
+    csd = num(crab?.sdDegrees);
+  if (cd !== undefined)
+    parts.push(`crab ${how(crab)}: ${cd.toFixed(2)}°${csd !== undefined ? ` ± ${csd.toPrecision(2)}°` : ""}`);
   const wind = details.wind as { crabDegrees?: unknown } | undefined;
   if (Array.isArray(wind?.crabDegrees) && wind.crabDegrees.length === 2) {
     const [a, b] = wind.crabDegrees.map(num);
-    if (a !== undefined && b !== undefined) parts.push(`the crab follows a steady wind (${a.toFixed(2)}° to ${b.toFixed(2)}° along the strip)`);
+    if (a !== undefined && b !== undefined)
+      parts.push(`the crab follows a steady wind (${a.toFixed(2)}° to ${b.toFixed(2)}° along the strip)`);
   }
   if (details.path === "arc") parts.push("path: heading spline along the distance flown");
   else if (details.path === "spline") parts.push("path: smoothing spline in S");

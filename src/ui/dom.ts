@@ -11,7 +11,12 @@ export function el<K extends keyof HTMLElementTagNameMap>(
 }
 
 /** A table from a header and rows of text cells. */
-export function table(caption: string, header: readonly string[], rows: readonly (readonly string[])[], id: string): HTMLTableElement {
+export function table(
+  caption: string,
+  header: readonly string[],
+  rows: readonly (readonly string[])[],
+  id: string,
+): HTMLTableElement {
   return el(
     "table",
     { id },

@@ -9,8 +9,10 @@ function imagesOf(p: Project): { ref: ImageRef; put(next: ImageRef): Project }[]
   const s = p.strip.image;
   if (s) out.push({ ref: s, put: (next) => ({ ...p, strip: { ...p.strip, image: next } }) });
   const m = p.map;
-  if (m.kind === "planar" && m.image) out.push({ ref: m.image, put: (next) => ({ ...p, map: { ...m, image: next as typeof m.image & object } }) });
-  if (m.kind === "geographic" && m.raster) out.push({ ref: m.raster, put: (next) => ({ ...p, map: { ...m, raster: next as typeof m.raster & object } }) });
+  if (m.kind === "planar" && m.image)
+    out.push({ ref: m.image, put: (next) => ({ ...p, map: { ...m, image: next as typeof m.image & object } }) });
+  if (m.kind === "geographic" && m.raster)
+    out.push({ ref: m.raster, put: (next) => ({ ...p, map: { ...m, raster: next as typeof m.raster & object } }) });
   return out;
 }
 
@@ -26,7 +28,10 @@ const withSource = <T extends ImageRef>(ref: T, source: { src: string } | { key:
  * A project with the images kept in this browser embedded as data: URLs, so the file carries
  * them; and the names of those that could not be (not in this browser's storage).
  */
-export async function embedImages(p: Project, keeper: ImageKeeper | undefined): Promise<{ project: Project; missing: string[] }> {
+export async function embedImages(
+  p: Project,
+  keeper: ImageKeeper | undefined,
+): Promise<{ project: Project; missing: string[] }> {
   let project = p;
   const missing: string[] = [];
   for (const at of [0, 1]) {
@@ -57,7 +62,8 @@ export async function keepEmbedded(p: Project, keeper: ImageKeeper | undefined):
     if (!slot?.ref.src?.startsWith("data:")) continue;
     const { type, bytes } = dataUrlBytes(slot.ref.src);
     const key = newImageKey();
-    if ((await keeper.keepImage(key, new Blob([bytes as Uint8Array<ArrayBuffer>], { type }))) === undefined) project = slot.put(withSource(slot.ref, { key }));
+    if ((await keeper.keepImage(key, new Blob([bytes as Uint8Array<ArrayBuffer>], { type }))) === undefined)
+      project = slot.put(withSource(slot.ref, { key }));
   }
   return project;
 }

@@ -1,5 +1,13 @@
 import { samplePath } from "../geometry";
-import { PLANAR_GEOJSON, WGS84_WKT, projectTargets, writeGeoJson, writePoints, writeTargetsCsv, type TargetRecord } from "../io";
+import {
+  PLANAR_GEOJSON,
+  WGS84_WKT,
+  projectTargets,
+  writeGeoJson,
+  writePoints,
+  writeTargetsCsv,
+  type TargetRecord,
+} from "../io";
 import { writeProject, type Project } from "../state";
 import { controlQuality, type Solution } from "./fitting";
 import { errorEstimates } from "./tables";
@@ -19,7 +27,12 @@ const MAX_STEM = 64;
  * @example fileStem("Ling 1978, Alaska") // "Ling-1978-Alaska"
  */
 export function fileStem(name: string): string {
-  const s = name.normalize("NFKD").replace(/[^A-Za-z0-9._-]+/g, "-").replace(/^[.-]+|[.-]+$/g, "").slice(0, MAX_STEM).replace(/[.-]+$/, "");
+  const s = name
+    .normalize("NFKD")
+    .replace(/[^A-Za-z0-9._-]+/g, "-")
+    .replace(/^[.-]+|[.-]+$/g, "")
+    .slice(0, MAX_STEM)
+    .replace(/[.-]+$/, "");
   return s === "" ? "unbend" : s;
 }
 
@@ -38,13 +51,24 @@ export function targetRecords(solution: Solution): TargetRecord[] {
 export function targetsCsv(solution: Solution): string {
   const km = solution.derived.map.kmPerUnit;
   const errors = Array.from(errorEstimates(solution), (e) => e * km);
-  const { project } = solution, geographic = isGeographic(project);
+  const { project } = solution,
+    geographic = isGeographic(project);
   // True positions, where the project has any, as the import reads them back.
   const truth = project.targets.some((t) => t.truth)
-    ? { names: geographic ? ["true_lon", "true_lat"] as const : ["true_X", "true_Y"] as const, values: project.targets.map((t) => t.truth) }
+    ? {
+        names: geographic ? (["true_lon", "true_lat"] as const) : (["true_X", "true_Y"] as const),
+        values: project.targets.map((t) => t.truth),
+      }
     : undefined;
   const strip = project.strip.image?.name ?? project.name;
-  return writeTargetsCsv(targetRecords(solution), { model: project.model, strip, geographic, errors, errorName: ERROR_COLUMN, ...(truth ? { truth } : {}) });
+  return writeTargetsCsv(targetRecords(solution), {
+    model: project.model,
+    strip,
+    geographic,
+    errors,
+    errorName: ERROR_COLUMN,
+    ...(truth ? { truth } : {}),
+  });
 }
 
 /** Why a project's targets cannot be GeoJSON (a planar map), or undefined when they can. */
@@ -59,13 +83,26 @@ export function targetsGeoJson(solution: Solution): string {
   const path = new Float64Array(xy.length);
   for (let i = 0; i + 1 < xy.length; i += 2) [path[i], path[i + 1]] = derived.map.fromPlanar(xy[i]!, xy[i + 1]!);
   const quality = controlQuality(solution);
-  return writeGeoJson({
-    model: project.model, targets: targetRecords(solution), path,
-    controls: project.controls.map((c) => {
-      const r = quality.get(c.id)?.residual;
-      return { id: c.id, enabled: c.enabled, col: c.strip[0], row: c.strip[1], lon: c.map[0], lat: c.map[1], ...(r !== undefined && Number.isFinite(r) ? { residual: r } : {}) };
-    }),
-  }, true);
+  return writeGeoJson(
+    {
+      model: project.model,
+      targets: targetRecords(solution),
+      path,
+      controls: project.controls.map((c) => {
+        const r = quality.get(c.id)?.residual;
+        return {
+          id: c.id,
+          enabled: c.enabled,
+          col: c.strip[0],
+          row: c.strip[1],
+          lon: c.map[0],
+          lat: c.map[1],
+          ...(r !== undefined && Number.isFinite(r) ? { residual: r } : {}),
+        };
+      }),
+    },
+    true,
+  );
 }
 
 /**
@@ -77,15 +114,19 @@ export function controlsPoints(project: Project, solution: Solution | undefined)
   const geo = isGeographic(project);
   const fitted = solution && solution.project.controls === project.controls ? solution : undefined;
   const planar = new Map(fitted?.derived.controls.map((c) => [c.id, c]));
-  return writePoints(project.controls.map((c) => {
-    const base = { mapX: c.map[0], mapY: c.map[1], col: c.strip[0], row: c.strip[1], enabled: c.enabled };
-    const d = planar.get(c.id);
-    if (!fitted || !d) return base;
-    const q = fitted.fit.toMap(d.S, d.t);
-    const [x, y] = geo ? fitted.derived.map.fromPlanar(q.X, q.Y) : [q.X, q.Y];
-    const dX = x - c.map[0], dY = y - c.map[1];
-    return Number.isFinite(dX) && Number.isFinite(dY) ? { ...base, dX, dY, residual: Math.hypot(dX, dY) } : base;
-  }), geo ? WGS84_WKT : undefined);
+  return writePoints(
+    project.controls.map((c) => {
+      const base = { mapX: c.map[0], mapY: c.map[1], col: c.strip[0], row: c.strip[1], enabled: c.enabled };
+      const d = planar.get(c.id);
+      if (!fitted || !d) return base;
+      const q = fitted.fit.toMap(d.S, d.t);
+      const [x, y] = geo ? fitted.derived.map.fromPlanar(q.X, q.Y) : [q.X, q.Y];
+      const dX = x - c.map[0],
+        dY = y - c.map[1];
+      return Number.isFinite(dX) && Number.isFinite(dY) ? { ...base, dX, dY, residual: Math.hypot(dX, dY) } : base;
+    }),
+    geo ? WGS84_WKT : undefined,
+  );
 }
 
 /** The project file (`*.unbend.json`). */
@@ -94,5 +135,10 @@ export const projectFile = (project: Project): string => writeProject(project) +
 /** The file names the Data menu gives, from the project's name. */
 export function exportNames(project: Project): { csv: string; geojson: string; points: string; project: string } {
   const stem = fileStem(project.name);
-  return { csv: `${stem}-targets.csv`, geojson: `${stem}-targets.geojson`, points: `${stem}-controls.points`, project: `${stem}.unbend.json` };
+  return {
+    csv: `${stem}-targets.csv`,
+    geojson: `${stem}-targets.geojson`,
+    points: `${stem}-controls.points`,
+    project: `${stem}.unbend.json`,
+  };
 }

@@ -11,10 +11,16 @@ const MARGIN = 0.08;
 
 /** The box around the points (x, y), widened by a margin; a degenerate side gets the other's span. */
 export function boxAround(points: readonly (readonly [number, number])[]): Box {
-  let x0 = Infinity, x1 = -Infinity, y0 = Infinity, y1 = -Infinity;
+  let x0 = Infinity,
+    x1 = -Infinity,
+    y0 = Infinity,
+    y1 = -Infinity;
   for (const [x, y] of points) {
     if (!Number.isFinite(x) || !Number.isFinite(y)) continue;
-    x0 = Math.min(x0, x); x1 = Math.max(x1, x); y0 = Math.min(y0, y); y1 = Math.max(y1, y);
+    x0 = Math.min(x0, x);
+    x1 = Math.max(x1, x);
+    y0 = Math.min(y0, y);
+    y1 = Math.max(y1, y);
   }
   if (x0 > x1) return { x0: -1, x1: 1, y0: -1, y1: 1 };
   // All points on one line: give the box some height so the grid and the fit stay visible.

@@ -2,7 +2,16 @@ import type { FlightpathOptions } from "../geometry";
 import type { MapCoord } from "../crs";
 import { moveControl, type Frame, type Project } from "../state";
 import type { Pixel } from "../strip";
-import { choicesOf, fitOptions, refitsItself, sameChoices, solve, type FitChoices, type Outcome, type Solution } from "./fitting";
+import {
+  choicesOf,
+  fitOptions,
+  refitsItself,
+  sameChoices,
+  solve,
+  type FitChoices,
+  type Outcome,
+  type Solution,
+} from "./fitting";
 import { fullFit, type FitReply } from "./full-fit";
 import { LatestWorker } from "./latest-worker";
 

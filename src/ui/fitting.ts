@@ -1,4 +1,11 @@
-import { envelope, fitModel, type Diagnostics, type Envelope, type FlightpathOptions, type Transform } from "../geometry";
+import {
+  envelope,
+  fitModel,
+  type Diagnostics,
+  type Envelope,
+  type FlightpathOptions,
+  type Transform,
+} from "../geometry";
 import { deriveFrames, targetsST, type Derived, type Project } from "../state";
 import { FAST_POINTS } from "./limits";
 
@@ -26,7 +33,8 @@ export interface Solution {
   readonly envelope: Envelope;
 }
 
-export type Outcome = { readonly ok: true; readonly solution: Solution } | { readonly ok: false; readonly message: string };
+export type Outcome =
+  { readonly ok: true; readonly solution: Solution } | { readonly ok: false; readonly message: string };
 
 /**
  * What does not change while a control is dragged, kept per targets array: the targets' S, t
@@ -44,8 +52,10 @@ function targetsOf(project: Project, derived: Omit<Derived, "targetS" | "targetT
   const c = cache.get(project.targets);
   // A geographic map without a named CRS projects about the controls: truth moves with them.
   const local = project.map.kind === "geographic" && project.map.crs.trim() === "";
-  if (c && c.line === project.strip.line && c.map === project.map && (!local || c.controls === project.controls)) return c.derivedTargets;
-  const n = project.targets.length, truth = new Float64Array(2 * n).fill(NaN);
+  if (c && c.line === project.strip.line && c.map === project.map && (!local || c.controls === project.controls))
+    return c.derivedTargets;
+  const n = project.targets.length,
+    truth = new Float64Array(2 * n).fill(NaN);
   project.targets.forEach((q, i) => {
     if (!q.truth) return;
     const [X, Y] = derived.map.toPlanar(q.truth);
@@ -54,7 +64,12 @@ function targetsOf(project: Project, derived: Omit<Derived, "targetS" | "targetT
   });
   const { S, t } = targetsST(project.targets, derived.strip);
   const d = { S, t, zero: new Float64Array(n), truth };
-  cache.set(project.targets, { line: project.strip.line, map: project.map, controls: project.controls, derivedTargets: d });
+  cache.set(project.targets, {
+    line: project.strip.line,
+    map: project.map,
+    controls: project.controls,
+    derivedTargets: d,
+  });
   return d;
 }
 
@@ -75,14 +90,26 @@ export function choicesOf(d: Diagnostics): FitChoices | undefined {
   const x = d.details as { path?: unknown; smoothing?: unknown; arcSmoothing?: unknown; crabModel?: unknown };
   const num = (v: unknown) => (typeof v === "number" && Number.isFinite(v) ? v : undefined);
   const path = x.path === "spline" || x.path === "arc" ? x.path : undefined;
-  const crabModel = x.crabModel === "constant" || x.crabModel === "wind" || x.crabModel === "linear" ? x.crabModel : undefined;
-  const smoothing = num(x.smoothing), arcSmoothing = num(x.arcSmoothing);
-  return { ...(path ? { path } : {}), ...(smoothing !== undefined ? { smoothing } : {}), ...(arcSmoothing !== undefined ? { arcSmoothing } : {}), ...(crabModel ? { crabModel } : {}) };
+  const crabModel =
+    x.crabModel === "constant" || x.crabModel === "wind" || x.crabModel === "linear" ? x.crabModel : undefined;
+  const smoothing = num(x.smoothing),
+    arcSmoothing = num(x.arcSmoothing);
+  return {
+    ...(path ? { path } : {}),
+    ...(smoothing !== undefined ? { smoothing } : {}),
+    ...(arcSmoothing !== undefined ? { arcSmoothing } : {}),
+    ...(crabModel ? { crabModel } : {}),
+  };
 }
 
 /** The same choices? (Either undefined counts as different.) */
 export const sameChoices = (a: FitChoices | undefined, b: FitChoices | undefined): boolean =>
-  a !== undefined && b !== undefined && a.path === b.path && a.smoothing === b.smoothing && a.arcSmoothing === b.arcSmoothing && a.crabModel === b.crabModel;
+  a !== undefined &&
+  b !== undefined &&
+  a.path === b.path &&
+  a.smoothing === b.smoothing &&
+  a.arcSmoothing === b.arcSmoothing &&
+  a.crabModel === b.crabModel;
 
 /** The options a project's fits take: its fixed k, if any, and a full fit's choices, if given. */
 export const fitOptions = (project: Project, choices: FitChoices | undefined): FlightpathOptions => ({
@@ -102,12 +129,16 @@ export const refitsItself = (model: string): boolean => model === "flightpath";
 export function solve(project: Project, live = false, choices?: FitChoices): Outcome {
   try {
     const frames = deriveFrames(project);
-    const options: FlightpathOptions = live ? { skipLeaveOneOut: true, ...fitOptions(project, choices) } : fitOptions(project, undefined);
+    const options: FlightpathOptions = live
+      ? { skipLeaveOneOut: true, ...fitOptions(project, choices) }
+      : fitOptions(project, undefined);
     const fit = fitModel(project.model, frames.controls, options);
     const n = project.targets.length;
     const { S, t, zero, truth } = targetsOf(project, frames);
     const derived: Derived = { ...frames, targetS: S, targetT: t };
-    const X = new Float64Array(n), Y = new Float64Array(n), flags = new Uint8Array(n);
+    const X = new Float64Array(n),
+      Y = new Float64Array(n),
+      flags = new Uint8Array(n);
     fit.toMapInto(S, t, X, Y, flags);
     const targets = interleave(X, Y);
     let feet: Float64Array | undefined;
@@ -115,7 +146,21 @@ export function solve(project: Project, live = false, choices?: FitChoices): Out
       fit.toMapInto(S, zero, X, Y);
       feet = interleave(X, Y);
     }
-    return { ok: true, solution: { project, derived, fit, diagnostics: fit.diagnostics, checked: !live || !refitsItself(project.model), targets, flags, truth, feet, envelope: envelope(fit, derived.controls) } };
+    return {
+      ok: true,
+      solution: {
+        project,
+        derived,
+        fit,
+        diagnostics: fit.diagnostics,
+        checked: !live || !refitsItself(project.model),
+        targets,
+        flags,
+        truth,
+        feet,
+        envelope: envelope(fit, derived.controls),
+      },
+    };
   } catch (e) {
     return { ok: false, message: e instanceof Error ? e.message : String(e) };
   }

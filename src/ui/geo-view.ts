@@ -55,7 +55,12 @@ export class GeoBackdrop {
   constructor(into: L.Map | L.LayerGroup, setup: GeoSetup) {
     const { url, attribution } = setup.tiles;
     if (url.trim() !== "") {
-      this.tiles = L.tileLayer(url.trim(), { attribution: escapeHtml(attribution), maxZoom: GEO_MAX_ZOOM, crossOrigin: false, className: "unbend-tiles" }).addTo(into);
+      this.tiles = L.tileLayer(url.trim(), {
+        attribution: escapeHtml(attribution),
+        maxZoom: GEO_MAX_ZOOM,
+        crossOrigin: false,
+        className: "unbend-tiles",
+      }).addTo(into);
     }
     this.raster = setup.raster !== undefined;
   }

@@ -20,7 +20,13 @@ const MEANING: Readonly<Partial<Record<Field, string>>> = {
  * per field listing the header's columns, the guesses chosen. Resolves to the mapping on OK,
  * undefined on Cancel or Esc. Column names from the file reach the page as text only.
  */
-export function chooseColumns(file: string, header: readonly string[], required: readonly Field[], guess: ColumnMapping, missing: readonly Field[]): Promise<ColumnMapping | undefined> {
+export function chooseColumns(
+  file: string,
+  header: readonly string[],
+  required: readonly Field[],
+  guess: ColumnMapping,
+  missing: readonly Field[],
+): Promise<ColumnMapping | undefined> {
   const selects = required.map((field) => {
     const select = el("select", { id: `map-column-${field}`, name: field, required: "" });
     select.append(el("option", { value: "" }, "choose a column…"));
@@ -33,12 +39,17 @@ export function chooseColumns(file: string, header: readonly string[], required:
   const problem = el("p", { class: "unbend-error", role: "alert" });
   const ok = el("button", { type: "submit", id: "map-columns-ok" }, "Read the file");
   const cancel = el("button", { type: "button", id: "map-columns-cancel" }, "Cancel");
-  const form = el("form", { method: "dialog" },
+  const form = el(
+    "form",
+    { method: "dialog" },
     el("h2", { id: "map-columns-title" }, "Which column is which?"),
     el("p", {}, `${file}: no column found for ${missing.join(", ")}. Choose the column for each field.`),
-    ...selects.map(({ field, select }) => el("p", {}, el("label", { for: select.id }, `${MEANING[field] ?? field} `), select)),
+    ...selects.map(({ field, select }) =>
+      el("p", {}, el("label", { for: select.id }, `${MEANING[field] ?? field} `), select),
+    ),
     problem,
-    el("p", {}, ok, " ", cancel));
+    el("p", {}, ok, " ", cancel),
+  );
   return runDialog<ColumnMapping>("map-columns", form, cancel, (finish) => {
     form.addEventListener("submit", (e) => {
       e.preventDefault();
@@ -90,11 +101,14 @@ export function askWhatCsvHolds(file: string): Promise<CsvUse | undefined> {
   });
   const ok = el("button", { type: "submit", id: "csv-use-ok" }, "Read the file");
   const cancel = el("button", { type: "button", id: "csv-use-cancel" }, "Cancel");
-  const form = el("form", { method: "dialog" },
+  const form = el(
+    "form",
+    { method: "dialog" },
     el("h2", { id: "csv-use-title" }, "What does this file hold?"),
     el("p", {}, `${file} is a CSV. Read it as:`),
     ...radios,
-    el("p", {}, ok, " ", cancel));
+    el("p", {}, ok, " ", cancel),
+  );
   return runDialog<CsvUse>("csv-use", form, cancel, (finish) => {
     form.addEventListener("submit", (e) => {
       e.preventDefault();
@@ -112,7 +126,13 @@ export function askWhatCsvHolds(file: string): Promise<CsvUse | undefined> {
 export async function confirmReplace(id: string, title: string, text: string, okText: string): Promise<boolean> {
   const ok = el("button", { type: "submit", id: `${id}-ok` }, okText);
   const cancel = el("button", { type: "button", id: `${id}-cancel` }, "Cancel");
-  const form = el("form", { method: "dialog" }, el("h2", { id: `${id}-title` }, title), el("p", {}, text), el("p", {}, ok, " ", cancel));
+  const form = el(
+    "form",
+    { method: "dialog" },
+    el("h2", { id: `${id}-title` }, title),
+    el("p", {}, text),
+    el("p", {}, ok, " ", cancel),
+  );
   const answer = await runDialog<true>(id, form, cancel, (finish) => {
     form.addEventListener("submit", (e) => {
       e.preventDefault();
@@ -128,7 +148,12 @@ export async function confirmReplace(id: string, title: string, text: string, ok
  * `wire`'s submit handler passes to `finish`, or undefined on Cancel or Esc; the dialog is then
  * removed. `wire` hooks the form up and returns the element to focus first.
  */
-function runDialog<T>(id: string, form: HTMLFormElement, cancel: HTMLElement, wire: (finish: (value: T | undefined) => void) => HTMLElement): Promise<T | undefined> {
+function runDialog<T>(
+  id: string,
+  form: HTMLFormElement,
+  cancel: HTMLElement,
+  wire: (finish: (value: T | undefined) => void) => HTMLElement,
+): Promise<T | undefined> {
   const dialog = el("dialog", { id, "aria-labelledby": `${id}-title` }, form);
   document.body.append(dialog);
   return new Promise((resolve) => {

@@ -24,8 +24,10 @@ export function isWgs84LonLat(crs: string): boolean {
 
 /** A longitude and latitude, or the line's InputError. */
 function checkLonLat(file: string, line: number, lon: number, lat: number): void {
-  if (!(Math.abs(lat) <= 90)) throw new InputError(file, line, `${lat} is not a latitude (-90 to 90): a geographic map takes lon, lat`);
-  if (!(Math.abs(lon) <= 360)) throw new InputError(file, line, `${lon} is not a longitude: a geographic map takes lon, lat`);
+  if (!(Math.abs(lat) <= 90))
+    throw new InputError(file, line, `${lat} is not a latitude (-90 to 90): a geographic map takes lon, lat`);
+  if (!(Math.abs(lon) <= 360))
+    throw new InputError(file, line, `${lon} is not a longitude: a geographic map takes lon, lat`);
 }
 
 /** Ids for new controls: a wanted id that is taken (or already given) becomes `<id>_1`, `<id>_2`, ...; none: P1, P2, ... */
@@ -52,12 +54,24 @@ export interface ImportedControls {
 export function controlsFromPoints(project: Project, points: PointsFile, file: string): ImportedControls {
   const geo = project.map.kind === "geographic";
   if (geo && points.crs !== undefined && points.crs !== "" && !isWgs84LonLat(points.crs)) {
-    throw new InputError(file, 1, `the file's CRS is not WGS 84 lon/lat (${points.crs.slice(0, 60)}…): a geographic map reads .points in EPSG:4326; set QGIS's target CRS to EPSG:4326 and save the points again`);
+    throw new InputError(
+      file,
+      1,
+      `the file's CRS is not WGS 84 lon/lat (${points.crs.slice(0, 60)}…): a geographic map reads .points in EPSG:4326; set QGIS's target CRS to EPSG:4326 and save the points again`,
+    );
   }
   if (geo) for (const p of points.points) checkLonLat(file, p.line, p.mapX, p.mapY);
-  const ids = freshIds(project, points.points.map(() => undefined));
+  const ids = freshIds(
+    project,
+    points.points.map(() => undefined),
+  );
   return {
-    controls: points.points.map((p, i) => ({ id: ids[i]!, strip: [p.col, p.row] as const, map: [p.mapX, p.mapY] as const, enabled: p.enabled })),
+    controls: points.points.map((p, i) => ({
+      id: ids[i]!,
+      strip: [p.col, p.row] as const,
+      map: [p.mapX, p.mapY] as const,
+      enabled: p.enabled,
+    })),
     renamed: [],
   };
 }
@@ -68,11 +82,14 @@ export function controlsFromRows(project: Project, rows: readonly MappedRow[], f
   if (rows.length === 0) throw new InputError(file, 1, "no controls in the file");
   const pairs = rows.map((r) => {
     const v = r.values;
-    const map = geo ? [v.lon!, v.lat!] as const : [v.X!, v.Y!] as const;
+    const map = geo ? ([v.lon!, v.lat!] as const) : ([v.X!, v.Y!] as const);
     if (geo) checkLonLat(file, r.line, map[0], map[1]);
     return { wanted: r.id!, strip: [v.col!, v.row!] as const, map, enabled: r.enabled };
   });
-  const ids = freshIds(project, pairs.map((p) => p.wanted));
+  const ids = freshIds(
+    project,
+    pairs.map((p) => p.wanted),
+  );
   return {
     controls: pairs.map((p, i) => ({ id: ids[i]!, strip: p.strip, map: p.map, enabled: p.enabled })),
     renamed: pairs.flatMap((p, i) => (ids[i] !== p.wanted ? [[p.wanted, ids[i]!] as const] : [])),
@@ -87,11 +104,16 @@ export function controlsFromRows(project: Project, rows: readonly MappedRow[], f
 export function targetsFromRows(project: Project, rows: readonly MappedRow[], file: string): Target[] {
   if (rows.length === 0) throw new InputError(file, 1, "no targets in the file");
   const geo = project.map.kind === "geographic";
-  const [fx, fy] = geo ? ["trueLon", "trueLat"] as const : ["trueX", "trueY"] as const;
+  const [fx, fy] = geo ? (["trueLon", "trueLat"] as const) : (["trueX", "trueY"] as const);
   return rows.map((r) => {
-    const x = r.values[fx], y = r.values[fy];
+    const x = r.values[fx],
+      y = r.values[fy];
     if ((x === undefined) !== (y === undefined)) {
-      throw new InputError(file, r.line, `a true position needs both ${geo ? "true_lon and true_lat" : "true_X and true_Y"}; this row has only ${x === undefined ? fy : fx}`);
+      throw new InputError(
+        file,
+        r.line,
+        `a true position needs both ${geo ? "true_lon and true_lat" : "true_X and true_Y"}; this row has only ${x === undefined ? fy : fx}`,
+      );
     }
     if (geo && x !== undefined) checkLonLat(file, r.line, x, y!);
     return {
@@ -108,7 +130,10 @@ export function targetsFromRows(project: Project, rows: readonly MappedRow[], fi
  * Targets joining those the project has: an id that is taken (by a target or a control) becomes
  * `<id>_1`, `<id>_2`, ...; with the renames made.
  */
-export function joinTargets(project: Project, targets: readonly Target[]): { targets: Target[]; renamed: (readonly [string, string])[] } {
+export function joinTargets(
+  project: Project,
+  targets: readonly Target[],
+): { targets: Target[]; renamed: (readonly [string, string])[] } {
   const taken = new Set([...project.targets.map((t) => t.id), ...project.controls.map((c) => c.id)]);
   const renamed: (readonly [string, string])[] = [];
   const out = targets.map((t) => {
@@ -125,12 +150,19 @@ export function joinTargets(project: Project, targets: readonly Target[]): { tar
 }
 
 /** Add several targets in one step (ids already made unique by joinTargets). */
-export const addTargets = (targets: readonly Target[]): Command => (p) =>
-  targets.length === 0 ? p : { ...p, targets: [...p.targets, ...targets] };
+export const addTargets =
+  (targets: readonly Target[]): Command =>
+  (p) =>
+    targets.length === 0 ? p : { ...p, targets: [...p.targets, ...targets] };
 
 /** Add several controls in one step (ids already made unique by the readers above). */
-export const addControls = (controls: readonly ControlPair[]): Command => (p) =>
-  controls.length === 0 ? p : { ...p, controls: [...p.controls, ...controls] };
+export const addControls =
+  (controls: readonly ControlPair[]): Command =>
+  (p) =>
+    controls.length === 0 ? p : { ...p, controls: [...p.controls, ...controls] };
 
 /** Replace the whole project (an opened project file): one undoable step. */
-export const replaceProject = (next: Project): Command => (p) => (p === next ? p : next);
+export const replaceProject =
+  (next: Project): Command =>
+  (p) =>
+    p === next ? p : next;

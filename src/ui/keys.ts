@@ -16,7 +16,8 @@ export interface KeyHandlers {
 
 /** Is the keyboard focus in a field that takes text (where letters are typing, not shortcuts)? */
 const typing = (t: EventTarget | null) =>
-  t instanceof HTMLElement && (t.isContentEditable || ["INPUT", "SELECT", "TEXTAREA"].includes(t.tagName)) &&
+  t instanceof HTMLElement &&
+  (t.isContentEditable || ["INPUT", "SELECT", "TEXTAREA"].includes(t.tagName)) &&
   !(t instanceof HTMLInputElement && ["checkbox", "radio", "button"].includes(t.type));
 
 /**
@@ -24,7 +25,10 @@ const typing = (t: EventTarget | null) =>
  * button, a row, a menu, Enter is theirs.
  */
 const onPanes = (t: EventTarget | null) =>
-  !(t instanceof HTMLElement) || t === document.body || t === document.documentElement || t.closest(".leaflet-container") !== null;
+  !(t instanceof HTMLElement) ||
+  t === document.body ||
+  t === document.documentElement ||
+  t.closest(".leaflet-container") !== null;
 
 /**
  * The app's shortcuts (the `?` dialog lists them): Ctrl+Z / Ctrl+Shift+Z / Ctrl+Y, ?, Esc,

@@ -50,7 +50,10 @@ export class LatestWorker<Req, Rep> {
 }
 
 /** The worker side: answer each request with its sequence number. */
-export function serve<Req, Rep>(scope: { onmessage: ((e: MessageEvent) => unknown) | null; postMessage(m: unknown): void }, answer: (request: Req) => Rep | Promise<Rep>): void {
+export function serve<Req, Rep>(
+  scope: { onmessage: ((e: MessageEvent) => unknown) | null; postMessage(m: unknown): void },
+  answer: (request: Req) => Rep | Promise<Rep>,
+): void {
   scope.onmessage = async (e: MessageEvent<{ seq: number; request: Req }>) => {
     const { seq, request } = e.data;
     scope.postMessage({ seq, reply: await answer(request) });

@@ -8,7 +8,12 @@ import { readLing1978, readSampleProject, type Sample } from "./sample";
 /** The bundled samples: where each is and how it is read. */
 const SAMPLES: readonly (SampleChoice & { url: string; read(text: string): Sample })[] = [
   { id: "ling1978", name: "Ling 1978, Alaska", url: "samples/ling1978-table1.csv", read: (t) => readLing1978(t) },
-  { id: "chukchi", name: "Synthetic Chukchi strip", url: "samples/chukchi/project.json", read: (t) => readSampleProject(t) },
+  {
+    id: "chukchi",
+    name: "Synthetic Chukchi strip",
+    url: "samples/chukchi/project.json",
+    read: (t) => readSampleProject(t),
+  },
 ];
 
 /** localStorage, or undefined where merely touching it throws (some privacy settings). */
@@ -29,10 +34,12 @@ async function onlyPageOpen(name: string): Promise<boolean> {
   if (!locks) return false;
   try {
     await new Promise<void>((granted, refused) => {
-      locks.request(name, { mode: "shared" }, () => {
-        granted();
-        return new Promise<never>(() => undefined); // held until the page goes
-      }).catch(refused);
+      locks
+        .request(name, { mode: "shared" }, () => {
+          granted();
+          return new Promise<never>(() => undefined); // held until the page goes
+        })
+        .catch(refused);
     });
     const { held = [] } = await locks.query();
     return held.filter((l) => l.name === name).length <= 1;
@@ -55,15 +62,20 @@ async function start(): Promise<void> {
     const saved = await autosave.load();
     const project = saved.project instanceof Error ? undefined : saved.project;
     if (sample.project.map.kind === "geographic" || project?.map.kind === "geographic") await loadProjections();
-    const app = new App(root, sample, { autosave, saved }, {
-      choices: SAMPLES,
-      current: choice.id,
-      onChoose: (id) => {
-        const url = new URL(window.location.href);
-        url.searchParams.set("sample", id);
-        window.location.assign(url);
+    const app = new App(
+      root,
+      sample,
+      { autosave, saved },
+      {
+        choices: SAMPLES,
+        current: choice.id,
+        onChoose: (id) => {
+          const url = new URL(window.location.href);
+          url.searchParams.set("sample", id);
+          window.location.assign(url);
+        },
       },
-    });
+    );
     // Images kept for projects no longer open are dropped (not when the saved project was unusable,
     // nor while another tab has this project open: its undo may still need them).
     void onlyPageOpen(`${autosave.key}:open`).then((alone) => {
@@ -72,7 +84,13 @@ async function start(): Promise<void> {
     // For the browser tests and the console: the project history, read-only by convention.
     (window as unknown as { unbend?: App }).unbend = app;
   } catch (e) {
-    root.replaceChildren(el("p", { role: "alert" }, `Could not open the sample "${choice.name}": ${e instanceof Error ? e.message : String(e)}`));
+    root.replaceChildren(
+      el(
+        "p",
+        { role: "alert" },
+        `Could not open the sample "${choice.name}": ${e instanceof Error ? e.message : String(e)}`,
+      ),
+    );
   }
 }
 

@@ -29,7 +29,12 @@ export class MapPaneKeeper {
   private setup: Project["map"];
 
   /** The pane for the project's map setup, in `box` (in the page already: Leaflet sizes the view by it), with its `caption`. */
-  constructor(private readonly box: HTMLElement, private readonly caption: HTMLElement, project: Project, private readonly events: MapPaneEvents) {
+  constructor(
+    private readonly box: HTMLElement,
+    private readonly caption: HTMLElement,
+    project: Project,
+    private readonly events: MapPaneEvents,
+  ) {
     this.setup = project.map;
     this.current = this.build(project);
   }
@@ -56,7 +61,13 @@ export class MapPaneKeeper {
   private build(project: Project): MapPane {
     this.captionFor(project);
     const e = this.events;
-    return new MapPane(this.box, project, (id, at) => e.drop(id, at), (id, at) => e.drag(id, at), (id, additive) => e.select(id, additive));
+    return new MapPane(
+      this.box,
+      project,
+      (id, at) => e.drop(id, at),
+      (id, at) => e.drag(id, at),
+      (id, additive) => e.select(id, additive),
+    );
   }
 
   /** A new pane (keeping the layer toggles), and those working on the old one moved over. */
@@ -72,9 +83,10 @@ export class MapPaneKeeper {
   /** The caption and the pane's label, for the project's map setup. */
   private captionFor(project: Project): void {
     const m = project.map;
-    this.caption.textContent = m.kind === "planar"
-      ? `Map: X east, Y north, in ${m.units} (1 unit = ${Number(m.kmPerUnit.toPrecision(4))} km)`
-      : "Map: lon/lat (the geometry runs in the projected CRS below)";
+    this.caption.textContent =
+      m.kind === "planar"
+        ? `Map: X east, Y north, in ${m.units} (1 unit = ${Number(m.kmPerUnit.toPrecision(4))} km)`
+        : "Map: lon/lat (the geometry runs in the projected CRS below)";
     this.box.setAttribute("aria-label", m.kind === "planar" ? "map (X east, Y north)" : "map (lon/lat)");
   }
 }

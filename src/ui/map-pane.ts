@@ -64,19 +64,32 @@ export class MapPane {
   private tileNotice: L.Control | undefined;
   /** A planar map's unit name, for the coordinate readout. */
   private units = "";
-  private readonly shown: Record<MapLayerName, boolean> = { path: true, envelope: false, normals: true, residuals: true };
+  private readonly shown: Record<MapLayerName, boolean> = {
+    path: true,
+    envelope: false,
+    normals: true,
+    residuals: true,
+  };
   private last: Solution | undefined;
   /** A geographic map (lon/lat, EPSG:3857) rather than a planar one (L.CRS.Simple). */
   readonly geographic: boolean;
   /** The frame the fitted layers were last drawn in (planar X, Y -> map coordinates). */
   private frame: MapFrame | undefined;
 
-  constructor(container: HTMLElement, project: Project,
-    onDrop: (id: string, at: MapCoord) => void, onDrag?: (id: string, at: MapCoord) => void,
-    onSelect?: (id: string, additive: boolean) => void) {
+  constructor(
+    container: HTMLElement,
+    project: Project,
+    onDrop: (id: string, at: MapCoord) => void,
+    onDrag?: (id: string, at: MapCoord) => void,
+    onSelect?: (id: string, additive: boolean) => void,
+  ) {
     this.geographic = project.map.kind === "geographic";
     this.map = this.geographic ? geoMap(container) : simpleMap(container);
-    coordinateReadout(this.map, (at) => (this.geographic ? this.geoReadout(at) : `X ${at.lng.toFixed(3)}, Y ${at.lat.toFixed(3)}${this.units ? ` (${this.units})` : ""}`));
+    coordinateReadout(this.map, (at) =>
+      this.geographic
+        ? this.geoReadout(at)
+        : `X ${at.lng.toFixed(3)}, Y ${at.lat.toFixed(3)}${this.units ? ` (${this.units})` : ""}`,
+    );
     this.map.createPane(ENVELOPE_PANE);
     // The grid under everything drawn for checking, however late it is redrawn.
     this.map.createPane(BACKDROP_PANE).style.zIndex = "350";
@@ -94,7 +107,13 @@ export class MapPane {
     this.residualLayer.addTo(this.map);
     this.overlay.addTo(this.map);
     const place = { where: "map", at: (c: ControlPair) => this.latLngOf(c.map) };
-    this.controls = new ControlLayer(this.map, place, (id, at) => onDrop(id, this.coordAt(at)), onDrag ? (id, at) => onDrag(id, this.coordAt(at)) : undefined, onSelect);
+    this.controls = new ControlLayer(
+      this.map,
+      place,
+      (id, at) => onDrop(id, this.coordAt(at)),
+      onDrag ? (id, at) => onDrag(id, this.coordAt(at)) : undefined,
+      onSelect,
+    );
   }
 
   /**
@@ -107,7 +126,8 @@ export class MapPane {
     this.tileNotice?.remove();
     this.tileNotice = undefined;
     this.box = contentBox(project);
-    const { x0, x1, y0, y1 } = this.box, step = gridStep(Math.max(x1 - x0, y1 - y0));
+    const { x0, x1, y0, y1 } = this.box,
+      step = gridStep(Math.max(x1 - x0, y1 - y0));
     if (project.map.kind === "planar") {
       this.units = project.map.units;
       this.backdrop.addLayer(gridLayer(x0, x1, y0, y1, step, "X", "Y", BACKDROP_PANE));
@@ -122,10 +142,16 @@ export class MapPane {
    * The geographic setup as drawn: tiles the page's CSP would block (http:// from another
    * computer, from a project file) are left out, and a notice on the map says why.
    */
-  private tilesShown(setup: Extract<Project["map"], { kind: "geographic" }>): Extract<Project["map"], { kind: "geographic" }> {
+  private tilesShown(
+    setup: Extract<Project["map"], { kind: "geographic" }>,
+  ): Extract<Project["map"], { kind: "geographic" }> {
     const why = insecureTileProblem(setup.tiles.url);
     if (!why) return setup;
-    const notice = el("p", { class: "unbend-tile-notice", role: "status" }, `No tiles: ${why}. Change the tile URL below the map.`);
+    const notice = el(
+      "p",
+      { class: "unbend-tile-notice", role: "status" },
+      `No tiles: ${why}. Change the tile URL below the map.`,
+    );
     const control = (this.tileNotice = new L.Control({ position: "topright" }));
     control.onAdd = () => notice;
     control.addTo(this.map);
@@ -170,8 +196,11 @@ export class MapPane {
   /** A 20 km bar in the lower right corner, labelled with the map's scale. */
   private scaleBar(kmPerUnit: number): L.LayerGroup {
     const { x1, y0, y1 } = this.box;
-    const km = 20, units = km / kmPerUnit, inset = (y1 - y0) * SCALE_INSET;
-    const a = ll(x1 - inset - units, y0 + inset), b = ll(x1 - inset, y0 + inset);
+    const km = 20,
+      units = km / kmPerUnit,
+      inset = (y1 - y0) * SCALE_INSET;
+    const a = ll(x1 - inset - units, y0 + inset),
+      b = ll(x1 - inset, y0 + inset);
     return L.layerGroup([
       L.polyline([a, b], { color: "#1b1f24", weight: 3, interactive: false }),
       label(a, `${km} km = ${Number(units.toPrecision(3))} units`, "unbend-scale-label"),
@@ -184,9 +213,11 @@ export class MapPane {
   /** True positions as rings, each joined to its projection. */
   private drawTruth(solution: Solution): void {
     const targets = solution.project.targets;
-    if (this.truthIndex?.targets !== targets) this.truthIndex = { targets, index: targets.flatMap((p, i) => (p.truth ? [i] : [])) };
+    if (this.truthIndex?.targets !== targets)
+      this.truthIndex = { targets, index: targets.flatMap((p, i) => (p.truth ? [i] : [])) };
     const withTruth = this.truthIndex.index;
-    const at = new Float64Array(2 * withTruth.length), from = new Float64Array(2 * withTruth.length);
+    const at = new Float64Array(2 * withTruth.length),
+      from = new Float64Array(2 * withTruth.length);
     withTruth.forEach((i, j) => {
       at[2 * j] = solution.truth[2 * i]!;
       at[2 * j + 1] = solution.truth[2 * i + 1]!;
@@ -228,9 +259,26 @@ export class MapPane {
     if (this.shown.path) {
       const tLine = enabled.reduce((s, c) => s + c.t, 0) / Math.max(1, enabled.length);
       const nodes = [...new Set([...enabled.map((c) => c.S), ...fit.range])];
-      this.fitted.addLayer(L.polyline(line(envelope.path), { renderer: this.checkRenderer, color: "#0b6bcb", weight: 2, interactive: false, className: "unbend-path" }));
+      this.fitted.addLayer(
+        L.polyline(line(envelope.path), {
+          renderer: this.checkRenderer,
+          color: "#0b6bcb",
+          weight: 2,
+          interactive: false,
+          className: "unbend-path",
+        }),
+      );
       if (Math.abs(tLine) > 0) {
-        this.fitted.addLayer(L.polyline(line(samplePath(fit, nodes, tLine)), { renderer: this.checkRenderer, color: "#6e7781", weight: 1.5, dashArray: "6 4", interactive: false, className: "unbend-control-line" }));
+        this.fitted.addLayer(
+          L.polyline(line(samplePath(fit, nodes, tLine)), {
+            renderer: this.checkRenderer,
+            color: "#6e7781",
+            weight: 1.5,
+            dashArray: "6 4",
+            interactive: false,
+            className: "unbend-control-line",
+          }),
+        );
       }
     }
     const showNormals = this.shown.normals && solution.feet !== undefined;
@@ -244,7 +292,11 @@ export class MapPane {
     this.drawTruth(solution);
     const targets = solution.project.targets;
     if (targets.length <= LABEL_LIMIT) {
-      targets.forEach((p, i) => this.fitted.addLayer(label(this.toLatLng(solution.targets[2 * i]!, solution.targets[2 * i + 1]!), p.id, "unbend-target-label")));
+      targets.forEach((p, i) =>
+        this.fitted.addLayer(
+          label(this.toLatLng(solution.targets[2 * i]!, solution.targets[2 * i + 1]!), p.id, "unbend-target-label"),
+        ),
+      );
     }
     this.drawResiduals(solution);
     this.drawEnvelope(solution, line);
@@ -266,17 +318,35 @@ export class MapPane {
     const km = solution.derived.map.kmPerUnit;
     // The view's width in planar units: on a geographic map its ground width over the unit's length.
     const width = this.geographic
-      ? this.map.distance(L.latLng(b.getCenter().lat, b.getWest()), L.latLng(b.getCenter().lat, b.getEast())) / (km * 1000)
+      ? this.map.distance(L.latLng(b.getCenter().lat, b.getWest()), L.latLng(b.getCenter().lat, b.getEast())) /
+        (km * 1000)
       : Math.abs(b.getEast() - b.getWest());
     const raw = (RESIDUAL_SHARE * width) / largest;
     const scale = 10 ** Math.floor(Math.log10(raw));
-    const style = { renderer: this.checkRenderer, color: "#cf222e", weight: 2, interactive: false, className: "unbend-residual" };
+    const style = {
+      renderer: this.checkRenderer,
+      color: "#cf222e",
+      weight: 2,
+      interactive: false,
+      className: "unbend-residual",
+    };
     for (const { c, dx, dy } of vectors) {
-      this.residualLayer.addLayer(L.polyline([this.toLatLng(c.X, c.Y), this.toLatLng(c.X + dx * scale, c.Y + dy * scale)], style));
+      this.residualLayer.addLayer(
+        L.polyline([this.toLatLng(c.X, c.Y), this.toLatLng(c.X + dx * scale, c.Y + dy * scale)], style),
+      );
     }
     // The box is in map coordinates (X, Y or lon, lat): placed with latLngOf; top left, as the km scale bar has the bottom right.
-    const corner = this.latLngOf([this.box.x0 + (this.box.x1 - this.box.x0) * SCALE_INSET, this.box.y1 - (this.box.y1 - this.box.y0) * SCALE_INSET]);
-    this.residualLayer.addLayer(label(corner, `residuals drawn ${scale.toLocaleString("en")}× (largest ${withUnit(String(Number(largest.toPrecision(2))), planarUnitName(solution.project.map, km))})`, "unbend-scale-label unbend-residual-scale"));
+    const corner = this.latLngOf([
+      this.box.x0 + (this.box.x1 - this.box.x0) * SCALE_INSET,
+      this.box.y1 - (this.box.y1 - this.box.y0) * SCALE_INSET,
+    ]);
+    this.residualLayer.addLayer(
+      label(
+        corner,
+        `residuals drawn ${scale.toLocaleString("en")}× (largest ${withUnit(String(Number(largest.toPrecision(2))), planarUnitName(solution.project.map, km))})`,
+        "unbend-scale-label unbend-residual-scale",
+      ),
+    );
   }
 
   /** The envelope of circles (Fig. 1b): each control's circle of radius k l_i and its tangency error. */
@@ -286,13 +356,27 @@ export class MapPane {
       this.envelopeLayer.remove();
       return;
     }
-    const style = { renderer: this.envelopeRenderer, color: "#8250df", weight: 1.5, fill: false, interactive: false, className: "unbend-envelope" };
+    const style = {
+      renderer: this.envelopeRenderer,
+      color: "#8250df",
+      weight: 1.5,
+      fill: false,
+      interactive: false,
+      className: "unbend-envelope",
+    };
     this.envelopeLayer.addLayer(L.polyline(line(solution.envelope.path), { ...style, weight: 3, opacity: 0.5 }));
     for (const c of solution.envelope.circles) {
       // On a geographic map the circle is the planar one, drawn as a lon/lat ring (circleRing says why not L.circle).
-      this.envelopeLayer.addLayer(this.geographic && this.frame
-        ? L.polygon(circleRing(this.frame, c.X, c.Y, c.radius, this.map.getCenter().lng).map(([lon, lat]) => L.latLng(lat, lon)), style)
-        : L.circle(this.toLatLng(c.X, c.Y), { ...style, radius: c.radius }));
+      this.envelopeLayer.addLayer(
+        this.geographic && this.frame
+          ? L.polygon(
+              circleRing(this.frame, c.X, c.Y, c.radius, this.map.getCenter().lng).map(([lon, lat]) =>
+                L.latLng(lat, lon),
+              ),
+              style,
+            )
+          : L.circle(this.toLatLng(c.X, c.Y), { ...style, radius: c.radius }),
+      );
       const text = `${c.id}: ${c.tangencyError >= 0 ? "+" : ""}${Number(c.tangencyError.toPrecision(2))}`;
       this.envelopeLayer.addLayer(label(this.toLatLng(c.X + c.radius, c.Y), text, "unbend-tangency-label"));
     }

@@ -16,7 +16,12 @@ export interface MapSetupHost {
 export function needsProjections(next: MapSetup, say: MapSetupHost["say"], then: () => void): boolean {
   if (next.kind !== "geographic" || projectionsLoaded()) return false;
   say("Loading the projection library…");
-  loadProjections().then(then, (e: unknown) => say(`The projection library could not be loaded (${e instanceof Error ? e.message : String(e)}); the map is unchanged.`, true));
+  loadProjections().then(then, (e: unknown) =>
+    say(
+      `The projection library could not be loaded (${e instanceof Error ? e.message : String(e)}); the map is unchanged.`,
+      true,
+    ),
+  );
   return true;
 }
 
@@ -31,7 +36,9 @@ export function mapSetupChanges(host: MapSetupHost, retry: () => void): MapSetup
     if (needsProjections(next, say, () => onSwitchClearing(next, label))) return;
     const n = host.project().controls.length;
     host.run(label, switchMapClearing(next));
-    say(`Now a ${next.kind} map; removed ${n} control${n === 1 ? "" : "s"} and the true positions. Ctrl+Z brings them back.`);
+    say(
+      `Now a ${next.kind} map; removed ${n} control${n === 1 ? "" : "s"} and the true positions. Ctrl+Z brings them back.`,
+    );
   };
   return {
     onMap: (next, label) => {

@@ -1,5 +1,13 @@
 import { KNOWN_EPSG } from "../crs";
-import { crsProblem, kmPerUnitProblem, OSM_TILES, projectionInUse, tileUrlProblem, type MapSetup, type Project } from "../state";
+import {
+  crsProblem,
+  kmPerUnitProblem,
+  OSM_TILES,
+  projectionInUse,
+  tileUrlProblem,
+  type MapSetup,
+  type Project,
+} from "../state";
 import { el } from "./dom";
 import { RasterFields } from "./raster-fields";
 
@@ -21,21 +29,46 @@ export interface MapSetupHandlers {
  */
 export class MapSetupPanel {
   readonly element: HTMLElement;
-  private readonly planarKind = el("input", { type: "radio", name: "map-kind", id: "map-kind-planar", value: "planar" });
-  private readonly geoKind = el("input", { type: "radio", name: "map-kind", id: "map-kind-geographic", value: "geographic" });
+  private readonly planarKind = el("input", {
+    type: "radio",
+    name: "map-kind",
+    id: "map-kind-planar",
+    value: "planar",
+  });
+  private readonly geoKind = el("input", {
+    type: "radio",
+    name: "map-kind",
+    id: "map-kind-geographic",
+    value: "geographic",
+  });
   private readonly units = el("input", { type: "text", id: "map-units", size: "8", maxlength: "64" });
   private readonly km = el("input", { type: "number", id: "map-km", min: "0", step: "any", size: "7" });
   private readonly kmProblem = el("span", { class: "unbend-error", role: "alert", id: "map-km-problem" });
-  private readonly crs = el("input", { type: "text", id: "map-crs", size: "14", placeholder: "empty: local", title: `EPSG:code (${KNOWN_EPSG}), "UTM 4N", or +proj=…` });
+  private readonly crs = el("input", {
+    type: "text",
+    id: "map-crs",
+    size: "14",
+    placeholder: "empty: local",
+    title: `EPSG:code (${KNOWN_EPSG}), "UTM 4N", or +proj=…`,
+  });
   private readonly crsProblem = el("span", { class: "unbend-error", role: "alert", id: "map-crs-problem" });
   private readonly noTiles = el("input", { type: "checkbox", id: "map-no-tiles" });
   private readonly tileUrl = el("input", { type: "url", id: "tile-url", size: "36", value: OSM_TILES.url });
-  private readonly attribution = el("input", { type: "text", id: "tile-attribution", size: "24", value: OSM_TILES.attribution });
+  private readonly attribution = el("input", {
+    type: "text",
+    id: "tile-attribution",
+    size: "24",
+    value: OSM_TILES.attribution,
+  });
   private readonly osm = el("button", { type: "button", id: "tile-osm" }, "OpenStreetMap");
   private readonly tileProblem = el("span", { class: "unbend-error", role: "alert", id: "tile-url-problem" });
   private readonly projection = el("span", { id: "map-projection" });
   private readonly problem = el("p", { class: "unbend-error", role: "alert", id: "map-setup-problem" });
-  private readonly clearing = el("button", { type: "button", id: "map-switch-clearing", hidden: "" }, "switch and remove them");
+  private readonly clearing = el(
+    "button",
+    { type: "button", id: "map-switch-clearing", hidden: "" },
+    "switch and remove them",
+  );
   private readonly rasterFields = new RasterFields((next, label) => this.submit(next, label));
   private readonly planarFields: HTMLElement;
   private readonly geoFields: HTMLElement;
@@ -46,21 +79,46 @@ export class MapSetupPanel {
   private refused: MapSetup | undefined;
 
   constructor(private readonly handlers: MapSetupHandlers) {
-    this.planarFields = el("span", { class: "unbend-setup", id: "map-planar-fields" },
-      el("label", { for: "map-units" }, "unit"), this.units,
-      el("label", { for: "map-km" }, "km per unit"), this.km, this.kmProblem);
-    this.geoFields = el("span", { class: "unbend-setup", id: "map-geo-fields" },
-      el("label", { for: "map-crs" }, "projected CRS"), this.crs, this.crsProblem,
+    this.planarFields = el(
+      "span",
+      { class: "unbend-setup", id: "map-planar-fields" },
+      el("label", { for: "map-units" }, "unit"),
+      this.units,
+      el("label", { for: "map-km" }, "km per unit"),
+      this.km,
+      this.kmProblem,
+    );
+    this.geoFields = el(
+      "span",
+      { class: "unbend-setup", id: "map-geo-fields" },
+      el("label", { for: "map-crs" }, "projected CRS"),
+      this.crs,
+      this.crsProblem,
       el("label", {}, this.noTiles, " no tiles"),
-      el("label", { for: "tile-url" }, "tile URL"), this.tileUrl,
-      el("label", { for: "tile-attribution" }, "attribution"), this.attribution, this.osm, this.tileProblem,
-      this.rasterFields.element);
-    this.element = el("div", { class: "unbend-setup", id: "map-setup" },
-      el("span", { role: "radiogroup", "aria-label": "map kind" },
-        el("label", {}, this.planarKind, " planar map"), " ", el("label", {}, this.geoKind, " geographic (lon/lat)")),
-      this.planarFields, this.geoFields,
+      el("label", { for: "tile-url" }, "tile URL"),
+      this.tileUrl,
+      el("label", { for: "tile-attribution" }, "attribution"),
+      this.attribution,
+      this.osm,
+      this.tileProblem,
+      this.rasterFields.element,
+    );
+    this.element = el(
+      "div",
+      { class: "unbend-setup", id: "map-setup" },
+      el(
+        "span",
+        { role: "radiogroup", "aria-label": "map kind" },
+        el("label", {}, this.planarKind, " planar map"),
+        " ",
+        el("label", {}, this.geoKind, " geographic (lon/lat)"),
+      ),
+      this.planarFields,
+      this.geoFields,
       el("span", {}, "Geometry runs in: ", this.projection),
-      this.problem, this.clearing);
+      this.problem,
+      this.clearing,
+    );
     // The new kind's fields show at once, so that a problem in one of them can be seen and fixed.
     this.planarKind.addEventListener("change", () => {
       this.showFields("planar");
@@ -70,9 +128,11 @@ export class MapSetupPanel {
       this.showFields("geographic");
       this.submit(this.geoDraft(), "use a geographic map");
     });
-    for (const f of [this.units, this.km]) f.addEventListener("change", () => this.submit(this.planarDraft(), "set the map units"));
+    for (const f of [this.units, this.km])
+      f.addEventListener("change", () => this.submit(this.planarDraft(), "set the map units"));
     this.crs.addEventListener("change", () => this.submit(this.geoDraft(), "set the CRS"));
-    for (const f of [this.tileUrl, this.attribution, this.noTiles]) f.addEventListener("change", () => this.submit(this.geoDraft(), "set the tiles"));
+    for (const f of [this.tileUrl, this.attribution, this.noTiles])
+      f.addEventListener("change", () => this.submit(this.geoDraft(), "set the tiles"));
     this.osm.addEventListener("click", () => {
       this.tileUrl.value = OSM_TILES.url;
       this.attribution.value = OSM_TILES.attribution;
@@ -94,7 +154,12 @@ export class MapSetupPanel {
     if (why) return undefined;
     const old = this.project?.map;
     const image = old?.kind === "planar" ? old.image : undefined;
-    return { kind: "planar", kmPerUnit: Number(this.km.value), units: this.units.value.trim() || "map units", ...(image ? { image } : {}) };
+    return {
+      kind: "planar",
+      kmPerUnit: Number(this.km.value),
+      units: this.units.value.trim() || "map units",
+      ...(image ? { image } : {}),
+    };
   }
 
   /** The geographic setup the fields describe, or undefined (with the field's message) when one is bad. */
@@ -110,7 +175,8 @@ export class MapSetupPanel {
     const old = this.project?.map;
     const raster = old?.kind === "geographic" ? old.raster : undefined;
     return {
-      kind: "geographic", crs: this.crs.value.trim(),
+      kind: "geographic",
+      crs: this.crs.value.trim(),
       tiles: { url, attribution: url === "" ? "" : this.attribution.value.trim() },
       ...(raster ? { raster } : {}),
     };

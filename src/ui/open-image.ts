@@ -1,7 +1,17 @@
 import L from "leaflet";
 import { fitWorld, imageCorners, type World } from "../crs";
 import { isWorldFileName, parseWorldFile } from "../io";
-import { lineFits, MERCATOR_MAX_LAT, openStripImage, RASTER_MAX_LON, rasterBoundsProblem, setMap, type Command, type Project, type RasterBounds } from "../state";
+import {
+  lineFits,
+  MERCATOR_MAX_LAT,
+  openStripImage,
+  RASTER_MAX_LON,
+  rasterBoundsProblem,
+  setMap,
+  type Command,
+  type Project,
+  type RasterBounds,
+} from "../state";
 import { el } from "./dom";
 import { PaneImage } from "./image/pane-image";
 import { PlacementPanel } from "./image/placement-panel";
@@ -40,7 +50,8 @@ export function worldPlace(w: World): Affine {
 /** A north-up, east-right world file in degrees as raster bounds (its C, F are pixel (0, 0)'s centre). */
 function worldBounds(w: World, width: number, height: number): [number, number, number, number] {
   const [A, , , E, C, F] = w;
-  const west = C - A / 2, north = F - E / 2;
+  const west = C - A / 2,
+    north = F - E / 2;
   return [west, north + E * height, west + A * width, north];
 }
 
@@ -68,14 +79,20 @@ export class ImageUi {
   private readonly placement: PlacementPanel;
   private picking: ((X: number, Y: number) => void) | undefined;
 
-  constructor(private readonly host: ImageHost, stripMap: L.Map, mapMap: L.Map) {
+  constructor(
+    private readonly host: ImageHost,
+    stripMap: L.Map,
+    mapMap: L.Map,
+  ) {
     this.store = new ImageStore(host.keeper);
     this.strip = new PaneImage(stripMap, this.store, "strip");
     this.map = new PaneImage(mapMap, this.store, "map");
     this.placement = new PlacementPanel({
       current: () => {
         const m = host.project().map;
-        return m.kind === "planar" && m.image ? { world: m.image.world, width: m.image.width, height: m.image.height } : undefined;
+        return m.kind === "planar" && m.image
+          ? { world: m.image.world, width: m.image.width, height: m.image.height }
+          : undefined;
       },
       place: (world, how) => this.place(world, how),
       pick: (n, done) => {
@@ -89,10 +106,28 @@ export class ImageUi {
     this.hookMap(mapMap);
     // Once: a rebuilt map pane is a new Leaflet map in the same container (a second listener would open every drop twice).
     this.dropTarget(mapMap.getContainer(), (fs) => void this.openMap(fs));
-    this.stripBar = el("div", { class: "unbend-setup unbend-image-bar" }, this.fileButton("open-strip-image", "open strip image…", ACCEPT_IMAGES, (fs) => void this.openStrip(fs)), el("span", { class: "unbend-hint" }, "or drop a PNG, JPEG, WebP or TIFF on the strip"));
-    this.mapBar = el("div", {},
-      el("div", { class: "unbend-setup unbend-image-bar" }, this.fileButton("open-map-image", "open map image…", `${ACCEPT_IMAGES},.tfw,.tifw,.jgw,.pgw,.wld`, (fs) => void this.openMap(fs)), el("span", { class: "unbend-hint" }, "or drop an image (and its world file) on the map")),
-      this.placement.element);
+    this.stripBar = el(
+      "div",
+      { class: "unbend-setup unbend-image-bar" },
+      this.fileButton("open-strip-image", "open strip image…", ACCEPT_IMAGES, (fs) => void this.openStrip(fs)),
+      el("span", { class: "unbend-hint" }, "or drop a PNG, JPEG, WebP or TIFF on the strip"),
+    );
+    this.mapBar = el(
+      "div",
+      {},
+      el(
+        "div",
+        { class: "unbend-setup unbend-image-bar" },
+        this.fileButton(
+          "open-map-image",
+          "open map image…",
+          `${ACCEPT_IMAGES},.tfw,.tifw,.jgw,.pgw,.wld`,
+          (fs) => void this.openMap(fs),
+        ),
+        el("span", { class: "unbend-hint" }, "or drop an image (and its world file) on the map"),
+      ),
+      this.placement.element,
+    );
     // A file dropped beside the panes would make the browser leave the app to show it: the
     // Data menu takes it instead (and says what it cannot read).
     window.addEventListener("dragover", (e) => {
@@ -138,7 +173,10 @@ export class ImageUi {
     this.strip.show(p.strip.image, p.strip.image ? STRIP_PLACE : undefined);
     const img = p.map.kind === "planar" ? p.map.image : undefined;
     const raster = p.map.kind === "geographic" ? p.map.raster : undefined;
-    this.map.show(img ?? raster, img ? worldPlace(img.world) : raster && boundsPlace(raster.width, raster.height, raster.bounds));
+    this.map.show(
+      img ?? raster,
+      img ? worldPlace(img.world) : raster && boundsPlace(raster.width, raster.height, raster.bounds),
+    );
     this.placement.render();
   }
 
@@ -167,7 +205,8 @@ export class ImageUi {
       e.preventDefault();
       e.stopPropagation(); // the page's own drop (data files) is for drops off the panes
       const files = [...(e.dataTransfer?.files ?? [])];
-      const data = files.filter(isDataFile), images = files.filter((f) => !isDataFile(f));
+      const data = files.filter(isDataFile),
+        images = files.filter((f) => !isDataFile(f));
       if (data.length) this.host.dropData(data);
       if (images.length) open(images);
     });
@@ -176,21 +215,30 @@ export class ImageUi {
   /** Open a strip image: a command once it has decoded; the flight line reset only if it does not fit. */
   async openStrip(files: File[]): Promise<void> {
     const file = files.find((f) => !isWorldFileName(f.name));
-    if (!file) return this.refuse(this.strip, `'${files[0]?.name ?? ""}' is a world file: it places a map image, so drop it on the map.`);
+    if (!file)
+      return this.refuse(
+        this.strip,
+        `'${files[0]?.name ?? ""}' is a world file: it places a map image, so drop it on the map.`,
+      );
     await this.decodeInto(this.strip, file, (pyr, key) => {
       const ref = { name: file.name, width: pyr.width, height: pyr.height, key };
       const fits = lineFits(this.host.project().strip.line, ref);
       this.host.run(`open strip image ${file.name}`, openStripImage(ref));
       fitTo(this.strip.map, 0, pyr.width, -pyr.height, 0);
-      this.host.say(`Opened ${file.name} (${pyr.width} x ${pyr.height} pixels) on the strip${pyr.note ? `; ${pyr.note}` : ""}. ` +
-        (fits ? "The flight line fits it and stays." : "The flight line did not fit it, so it is now the middle row, left to right: draw the real one with the Flight line tool."));
+      this.host.say(
+        `Opened ${file.name} (${pyr.width} x ${pyr.height} pixels) on the strip${pyr.note ? `; ${pyr.note}` : ""}. ` +
+          (fits
+            ? "The flight line fits it and stays."
+            : "The flight line did not fit it, so it is now the middle row, left to right: draw the real one with the Flight line tool."),
+      );
     });
   }
 
   /** Open a map image (placed to fit the view until it is placed properly), a world file, or both. */
   async openMap(files: File[]): Promise<void> {
     if (this.host.project().map.kind === "geographic") return this.openRaster(files);
-    const worldFile = files.find((f) => isWorldFileName(f.name)), file = files.find((f) => !isWorldFileName(f.name));
+    const worldFile = files.find((f) => isWorldFileName(f.name)),
+      file = files.find((f) => !isWorldFileName(f.name));
     if (!file) {
       if (worldFile) await this.openWorldFile(worldFile);
       return;
@@ -202,10 +250,17 @@ export class ImageUi {
       if (now.kind !== "planar") throw new Error("the map became geographic meanwhile");
       const b = this.map.map.getBounds();
       const placed = world ?? fitWorld(pyr.width, pyr.height, b.getWest(), b.getEast(), b.getSouth(), b.getNorth());
-      this.host.run(`open map image ${file.name}`, setMap({ ...now, image: { name: file.name, width: pyr.width, height: pyr.height, key, world: placed } }));
+      this.host.run(
+        `open map image ${file.name}`,
+        setMap({ ...now, image: { name: file.name, width: pyr.width, height: pyr.height, key, world: placed } }),
+      );
       this.fitMap(placed, pyr.width, pyr.height);
-      this.host.say(`Opened ${file.name} (${pyr.width} x ${pyr.height} pixels) on the map${pyr.note ? `; ${pyr.note}` : ""}. ` +
-        (world ? `Placed by ${worldFile!.name}.` : "It is only laid over the view for now: place it by a world file or two known points (Place the map image, below the map)."));
+      this.host.say(
+        `Opened ${file.name} (${pyr.width} x ${pyr.height} pixels) on the map${pyr.note ? `; ${pyr.note}` : ""}. ` +
+          (world
+            ? `Placed by ${worldFile!.name}.`
+            : "It is only laid over the view for now: place it by a world file or two known points (Place the map image, below the map)."),
+      );
       if (!world) (this.placement.element as HTMLDetailsElement).open = true;
     });
   }
@@ -216,22 +271,38 @@ export class ImageUi {
    * setup's fields.
    */
   private async openRaster(files: File[]): Promise<void> {
-    const worldFile = files.find((f) => isWorldFileName(f.name)), file = files.find((f) => !isWorldFileName(f.name));
-    if (!file) return this.refuse(this.map, `'${worldFile?.name ?? ""}' is a world file: on a geographic map drop it with its image. The project is unchanged.`);
+    const worldFile = files.find((f) => isWorldFileName(f.name)),
+      file = files.find((f) => !isWorldFileName(f.name));
+    if (!file)
+      return this.refuse(
+        this.map,
+        `'${worldFile?.name ?? ""}' is a world file: on a geographic map drop it with its image. The project is unchanged.`,
+      );
     const world = await this.readWorld(worldFile);
     if (world === null) return;
     if (world && (world[1] !== 0 || world[2] !== 0 || !(world[0] > 0) || !(world[3] < 0))) {
-      return this.refuse(this.map, `${worldFile!.name} rotates or flips the image: a raster on a geographic map is north up, east right (bounds only). The project is unchanged.`);
+      return this.refuse(
+        this.map,
+        `${worldFile!.name} rotates or flips the image: a raster on a geographic map is north up, east right (bounds only). The project is unchanged.`,
+      );
     }
     await this.decodeInto(this.map, file, (pyr, key) => {
       const now = this.host.project().map;
       if (now.kind !== "geographic") throw new Error("the map became planar meanwhile.");
       const bounds = world ? worldBounds(world, pyr.width, pyr.height) : viewBounds(this.map.map);
       const why = rasterBoundsProblem(bounds);
-      if (why) throw new Error(`${world ? worldFile!.name : "The view"} gives bounds that cannot be used: ${why.message}.`);
-      this.host.run(`open map raster ${file.name}`, setMap({ ...now, raster: { name: file.name, width: pyr.width, height: pyr.height, key, bounds } }));
-      this.host.say(`Opened ${file.name} (${pyr.width} x ${pyr.height} pixels) as the map's raster${pyr.note ? `; ${pyr.note}` : ""}. ` +
-        (world ? `Placed by ${worldFile!.name}.` : "It covers the view for now: set its west, south, east and north bounds below the map."));
+      if (why)
+        throw new Error(`${world ? worldFile!.name : "The view"} gives bounds that cannot be used: ${why.message}.`);
+      this.host.run(
+        `open map raster ${file.name}`,
+        setMap({ ...now, raster: { name: file.name, width: pyr.width, height: pyr.height, key, bounds } }),
+      );
+      this.host.say(
+        `Opened ${file.name} (${pyr.width} x ${pyr.height} pixels) as the map's raster${pyr.note ? `; ${pyr.note}` : ""}. ` +
+          (world
+            ? `Placed by ${worldFile!.name}.`
+            : "It covers the view for now: set its west, south, east and north bounds below the map."),
+      );
     });
   }
 
@@ -286,7 +357,8 @@ export class ImageUi {
 
   private fitMap(world: World, width: number, height: number): void {
     const c = imageCorners(world, width, height);
-    const xs = c.map((q) => q[0]), ys = c.map((q) => q[1]);
+    const xs = c.map((q) => q[0]),
+      ys = c.map((q) => q[1]);
     fitTo(this.map.map, Math.min(...xs), Math.max(...xs), Math.min(...ys), Math.max(...ys));
   }
 
@@ -294,7 +366,11 @@ export class ImageUi {
   private keep(key: string, file: File): void {
     if (!this.host.keeper) return;
     void this.store.keep(key, file).then((e) => {
-      if (e) this.host.say(`${file.name} is open, but the browser's storage would not keep it (${e.message}), so after a reload it must be opened again. The points are kept.`, true);
+      if (e)
+        this.host.say(
+          `${file.name} is open, but the browser's storage would not keep it (${e.message}), so after a reload it must be opened again. The points are kept.`,
+          true,
+        );
     });
   }
 

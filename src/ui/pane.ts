@@ -57,10 +57,20 @@ export function gridStep(span: number, lines = 8): number {
  * A grid over [x0, x1] x [y0, y1] with labelled lines every `step`, in the map's canvas renderer
  * (of `pane`, if given). `xName` and `yName` label the axes (e.g. "S" and "t").
  */
-export function gridLayer(x0: number, x1: number, y0: number, y1: number, step: number, xName: string, yName: string, pane?: string): L.LayerGroup {
+export function gridLayer(
+  x0: number,
+  x1: number,
+  y0: number,
+  y1: number,
+  step: number,
+  xName: string,
+  yName: string,
+  pane?: string,
+): L.LayerGroup {
   const g = L.layerGroup();
   const style = { color: "#9aa5b1", weight: 0.6, interactive: false, ...(pane ? { pane } : {}) } as const;
-  const xs = Math.ceil(x0 / step) * step, ys = Math.ceil(y0 / step) * step;
+  const xs = Math.ceil(x0 / step) * step,
+    ys = Math.ceil(y0 / step) * step;
   for (let x = xs; x <= x1 + 1e-9; x += step) {
     g.addLayer(L.polyline([ll(x, y0), ll(x, y1)], style));
     g.addLayer(label(ll(x, y0), `${xName} ${round(x)}`, "unbend-grid-label unbend-grid-label-x"));
@@ -89,7 +99,13 @@ export function label(at: L.LatLng, text: string, className: string): L.Marker {
  * A draggable control marker with an accessible name (title, role=button). `onDrop` gets the
  * new position when the drag ends, `onDrag` while it moves.
  */
-export function controlMarker(at: L.LatLng, title: string, text: string, onDrop: (at: L.LatLng) => void, onDrag?: (at: L.LatLng) => void): L.Marker {
+export function controlMarker(
+  at: L.LatLng,
+  title: string,
+  text: string,
+  onDrop: (at: L.LatLng) => void,
+  onDrag?: (at: L.LatLng) => void,
+): L.Marker {
   const span = document.createElement("span");
   span.textContent = text;
   // The title names the button; the letter inside is only what the eye reads.

@@ -59,9 +59,11 @@ export class PointsLayer extends L.Layer {
     const map = this._map as L.Map | undefined;
     const canvas = this.canvas;
     if (!map || !canvas) return;
-    const size = map.getSize(), dpr = window.devicePixelRatio || 1;
+    const size = map.getSize(),
+      dpr = window.devicePixelRatio || 1;
     L.DomUtil.setPosition(canvas, map.containerPointToLayerPoint([0, 0]));
-    const w = Math.round(size.x * dpr), h = Math.round(size.y * dpr);
+    const w = Math.round(size.x * dpr),
+      h = Math.round(size.y * dpr);
     // Resizing reallocates the canvas: only when the map's size changed.
     if (canvas.width !== w || canvas.height !== h) {
       canvas.style.width = `${size.x}px`;
@@ -76,7 +78,8 @@ export class PointsLayer extends L.Layer {
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     const s = map.options.crs!.scale(map.getZoom());
     const o = map.getPixelBounds().min!;
-    let px = (x: number) => x * s - o.x, py = (y: number) => -y * s - o.y;
+    let px = (x: number) => x * s - o.x,
+      py = (y: number) => -y * s - o.y;
     if (map.options.crs === L.CRS.EPSG3857) {
       // Leaflet's spherical Mercator and its transformation (0.5 / pi R), in closed form.
       px = (lon: number) => (lon / 360 + 0.5) * s - o.x;
@@ -87,7 +90,9 @@ export class PointsLayer extends L.Layer {
     } else if (map.options.crs !== L.CRS.Simple) {
       throw new Error("PointsLayer draws on L.CRS.Simple or L.CRS.EPSG3857 maps only");
     }
-    const n = this.xy.length >> 1, from = this.from, xy = this.xy;
+    const n = this.xy.length >> 1,
+      from = this.from,
+      xy = this.xy;
     const many = n > FAST_POINTS;
     if (from && !many) {
       ctx.beginPath();
@@ -103,7 +108,8 @@ export class PointsLayer extends L.Layer {
     if (many) {
       ctx.fillStyle = this.style.color;
       for (let i = 0; i < n; i++) {
-        const x = px(xy[2 * i]!), y = py(xy[2 * i + 1]!);
+        const x = px(xy[2 * i]!),
+          y = py(xy[2 * i + 1]!);
         if (x < -r || y < -r || x > size.x + r || y > size.y + r) continue;
         ctx.fillRect(x - r / 2, y - r / 2, r, r);
       }
@@ -111,7 +117,8 @@ export class PointsLayer extends L.Layer {
     }
     ctx.beginPath();
     for (let i = 0; i < n; i++) {
-      const x = px(xy[2 * i]!), y = py(xy[2 * i + 1]!);
+      const x = px(xy[2 * i]!),
+        y = py(xy[2 * i + 1]!);
       if (x < -r || y < -r || x > size.x + r || y > size.y + r) continue;
       ctx.moveTo(x + r, y);
       ctx.arc(x, y, r, 0, 2 * Math.PI);

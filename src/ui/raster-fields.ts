@@ -20,7 +20,8 @@ export class RasterFields {
       input.addEventListener("change", () => {
         if (!this.map) return;
         // An unparseable entry in a number field reads as "": not a number, refused.
-        const raw = input.value.trim(), next = withBound(this.map, name, raw === "" ? NaN : Number(raw));
+        const raw = input.value.trim(),
+          next = withBound(this.map, name, raw === "" ? NaN : Number(raw));
         for (const b of BOUND_NAMES) this.problems[b].textContent = "";
         if ("bound" in next) {
           this.problems[next.bound].textContent = ` ${next.message}; nothing changed.`;
@@ -32,9 +33,13 @@ export class RasterFields {
     });
     this.inputs = Object.fromEntries(fields.map((f) => [f.name, f.input])) as Record<BoundName, HTMLInputElement>;
     this.problems = Object.fromEntries(fields.map((f) => [f.name, f.problem])) as Record<BoundName, HTMLElement>;
-    this.element = el("span", { class: "unbend-setup", id: "raster-bounds", hidden: "" },
-      el("span", { id: "raster-name" }), " bounds (°)",
-      ...fields.flatMap((f) => [el("label", { for: f.input.id }, f.name), f.input, f.problem]));
+    this.element = el(
+      "span",
+      { class: "unbend-setup", id: "raster-bounds", hidden: "" },
+      el("span", { id: "raster-name" }),
+      " bounds (°)",
+      ...fields.flatMap((f) => [el("label", { for: f.input.id }, f.name), f.input, f.problem]),
+    );
   }
 
   /** Fill the fields from a map setup (hidden when it has no raster). */

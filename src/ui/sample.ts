@@ -19,7 +19,11 @@ export interface Sample {
   readonly name: string;
   readonly project: Project;
   /** The paper's controls and test rows as published (the Ling sample only). */
-  readonly paper?: { readonly controls: readonly Control[]; readonly rows: readonly PaperRow[]; readonly kmPerUnit: number };
+  readonly paper?: {
+    readonly controls: readonly Control[];
+    readonly rows: readonly PaperRow[];
+    readonly kmPerUnit: number;
+  };
 }
 
 /** km per map unit on the paper's map: 20 km = 12.6 units (Table 1 note). */
@@ -41,13 +45,20 @@ export function readLing1978(text: string, file = "ling1978-table1.csv"): Sample
       return raw === "" ? NaN : parseNumber(raw, name, csv.file, r.line);
     };
     return {
-      role: r.fields[col("role")] ?? "", id: r.fields[col("id")] ?? "",
-      S: num("S"), t: num("t"), X: num("X"), Y: num("Y"),
-      paper: [num("calcX"), num("calcY")] as const, lin: [num("linX"), num("linY")] as const,
+      role: r.fields[col("role")] ?? "",
+      id: r.fields[col("id")] ?? "",
+      S: num("S"),
+      t: num("t"),
+      X: num("X"),
+      Y: num("Y"),
+      paper: [num("calcX"), num("calcY")] as const,
+      lin: [num("linX"), num("linY")] as const,
     };
   });
   const tests = rows.filter((r) => r.role === "test");
-  const controls = rows.filter((r) => r.role === "control").map(({ id, S, t, X, Y }): Control => ({ id, S, t, X, Y, enabled: true }));
+  const controls = rows
+    .filter((r) => r.role === "control")
+    .map(({ id, S, t, X, Y }): Control => ({ id, S, t, X, Y, enabled: true }));
   const project: Project = {
     name: LING1978_NAME,
     model: "flightpath",
@@ -60,7 +71,11 @@ export function readLing1978(text: string, file = "ling1978-table1.csv"): Sample
   return {
     name: LING1978_NAME,
     project,
-    paper: { controls, rows: tests.map(({ id, S, t, X, Y, paper, lin }) => ({ id, S, t, X, Y, paper, lin })), kmPerUnit: LING1978_KM_PER_UNIT },
+    paper: {
+      controls,
+      rows: tests.map(({ id, S, t, X, Y, paper, lin }) => ({ id, S, t, X, Y, paper, lin })),
+      kmPerUnit: LING1978_KM_PER_UNIT,
+    },
   };
 }
 

@@ -27,7 +27,10 @@ const viewOf = (m: L.Map): View => {
 export class SessionKeeper {
   private last = "";
 
-  constructor(private readonly parts: SessionParts, private readonly save: (s: Session) => void) {}
+  constructor(
+    private readonly parts: SessionParts,
+    private readonly save: (s: Session) => void,
+  ) {}
 
   /** Follow a pane's view (the map pane's again each time it is rebuilt). */
   follow(map: L.Map): void {
@@ -55,9 +58,11 @@ export class SessionKeeper {
    * the selection of points the project still has, the tool.
    */
   restore(s: Session): void {
-    const p = this.parts, project = p.project();
+    const p = this.parts,
+      project = p.project();
     if (s.strip) p.strip.setView(s.strip.centre as [number, number], s.strip.zoom, { animate: false });
-    if (s.map && s.map.kind === project.map.kind) p.map().setView(s.map.centre as [number, number], s.map.zoom, { animate: false });
+    if (s.map && s.map.kind === project.map.kind)
+      p.map().setView(s.map.centre as [number, number], s.map.zoom, { animate: false });
     for (const [name, on] of Object.entries(s.layers ?? {})) p.setLayer(name, on);
     const ids = new Set([...project.controls.map((c) => c.id), ...project.targets.map((t) => t.id)]);
     const selected = new Set((s.selected ?? []).filter((id) => ids.has(id)));

@@ -25,8 +25,12 @@ export class StripSetup {
   constructor(handlers: StripSetupHandlers) {
     this.mirrored.addEventListener("change", () => handlers.onMirrored(this.mirrored.checked));
     const sizes = () => {
-      const a = Number(this.along.value), c = Number(this.across.value);
-      const bad = [[a, this.along.value, "along"], [c, this.across.value, "across"]].find(([v, raw]) => raw === "" || !Number.isFinite(v) || !((v as number) > 0));
+      const a = Number(this.along.value),
+        c = Number(this.across.value);
+      const bad = [
+        [a, this.along.value, "along"],
+        [c, this.across.value, "across"],
+      ].find(([v, raw]) => raw === "" || !Number.isFinite(v) || !((v as number) > 0));
       if (bad) {
         this.problem.textContent = `The pixel size ${bad[2]} track must be a positive number, not '${bad[1]}'; nothing changed.`;
         return;
@@ -37,11 +41,18 @@ export class StripSetup {
     this.along.addEventListener("change", sizes);
     this.across.addEventListener("change", sizes);
     this.clearK.addEventListener("click", handlers.onClearK);
-    this.element = el("div", { class: "unbend-setup", id: "strip-setup" },
+    this.element = el(
+      "div",
+      { class: "unbend-setup", id: "strip-setup" },
       el("label", {}, this.mirrored, " mirrored film (t flips sign)"),
-      el("label", { for: "pixel-along" }, "pixel size along"), this.along,
-      el("label", { for: "pixel-across" }, "across"), this.across,
-      this.k, this.clearK, this.problem);
+      el("label", { for: "pixel-along" }, "pixel size along"),
+      this.along,
+      el("label", { for: "pixel-across" }, "across"),
+      this.across,
+      this.k,
+      this.clearK,
+      this.problem,
+    );
   }
 
   render(project: Project): void {

@@ -15,10 +15,21 @@ export function shortcutsDialog(): HTMLDialogElement {
     ["?", "this list"],
   ];
   const close = el("button", { type: "button" }, "Close");
-  const dialog = el("dialog", { id: "shortcuts", "aria-labelledby": "shortcuts-title" },
+  const dialog = el(
+    "dialog",
+    { id: "shortcuts", "aria-labelledby": "shortcuts-title" },
     el("h2", { id: "shortcuts-title" }, "Keyboard shortcuts"),
-    el("table", {}, el("tbody", {}, ...rows.map(([k, what]) => el("tr", {}, el("th", { scope: "row" }, el("kbd", {}, k)), el("td", {}, what))))),
-    close);
+    el(
+      "table",
+      {},
+      el(
+        "tbody",
+        {},
+        ...rows.map(([k, what]) => el("tr", {}, el("th", { scope: "row" }, el("kbd", {}, k)), el("td", {}, what))),
+      ),
+    ),
+    close,
+  );
   close.addEventListener("click", () => dialog.close());
   return dialog;
 }

@@ -5,7 +5,8 @@ import { TARGET_ROWS } from "./limits";
 import { planarUnitName } from "./units";
 import { el } from "./dom";
 
-const head = (cols: readonly string[]) => el("thead", {}, el("tr", {}, ...cols.map((h) => el("th", { scope: "col" }, h))));
+const head = (cols: readonly string[]) =>
+  el("thead", {}, el("tr", {}, ...cols.map((h) => el("th", { scope: "col" }, h))));
 
 const geographic = (p: Project) => p.map.kind === "geographic";
 const degrees = (x: number | undefined) => fixed(x, 5);
@@ -23,13 +24,18 @@ function setText(cell: HTMLElement, text: string): void {
 class KeyedRows<T, R extends { readonly row: HTMLTableRowElement }> {
   private readonly rows = new Map<string, R>();
 
-  constructor(private readonly body: HTMLTableSectionElement, private readonly keyOf: (item: T) => string,
-    private readonly make: (item: T) => R, private readonly update: (r: R, item: T) => void) {}
+  constructor(
+    private readonly body: HTMLTableSectionElement,
+    private readonly keyOf: (item: T) => string,
+    private readonly make: (item: T) => R,
+    private readonly update: (r: R, item: T) => void,
+  ) {}
 
   /** The rows for `items`, in their order. */
   sync(items: readonly T[]): void {
     const focused = document.activeElement;
-    const seen = new Set<string>(), wanted: R[] = [];
+    const seen = new Set<string>(),
+      wanted: R[] = [];
     for (const item of items) {
       // Ids are unique in a valid project; a repeated one still gets a row of its own.
       let key = this.keyOf(item);
@@ -53,7 +59,8 @@ class KeyedRows<T, R extends { readonly row: HTMLTableRowElement }> {
       else this.body.insertBefore(row, next);
     }
     // A moved row loses the focus; give it back.
-    if (focused instanceof HTMLElement && focused !== document.activeElement && this.body.contains(focused)) focused.focus();
+    if (focused instanceof HTMLElement && focused !== document.activeElement && this.body.contains(focused))
+      focused.focus();
   }
 
   /** Drop every row (the columns changed). */
@@ -85,13 +92,17 @@ interface ControlRow {
 }
 
 /** What an end control's leave-one-out cell says on hover. */
-const END_LOO = "an end control: left out, the path is extrapolated to it, so this overstates the error inside the strip";
+const END_LOO =
+  "an end control: left out, the path is extrapolated to it, so this overstates the error inside the strip";
 
 /** The enabled controls at the least and the greatest S: their leave-one-out is an extrapolation. */
 function endControls(project: Project, planar: ReadonlyMap<string, { S: number }>): Set<string> {
-  const on = project.controls.filter((c) => c.enabled && planar.has(c.id)).map((c) => ({ id: c.id, S: planar.get(c.id)!.S }));
+  const on = project.controls
+    .filter((c) => c.enabled && planar.has(c.id))
+    .map((c) => ({ id: c.id, S: planar.get(c.id)!.S }));
   if (on.length < 2) return new Set();
-  const lo = Math.min(...on.map((c) => c.S)), hi = Math.max(...on.map((c) => c.S));
+  const lo = Math.min(...on.map((c) => c.S)),
+    hi = Math.max(...on.map((c) => c.S));
   return new Set(on.filter((c) => c.S === lo || c.S === hi).map((c) => c.id));
 }
 
@@ -105,26 +116,43 @@ export class ControlsTable {
   private readonly body = el("tbody");
   private headRow: HTMLTableSectionElement;
   private geographic: boolean | undefined;
-  private readonly rows: KeyedRows<{ c: ControlPair; texts: readonly string[]; selected: boolean; looCells: readonly number[]; atEnd: boolean }, ControlRow>;
+  private readonly rows: KeyedRows<
+    { c: ControlPair; texts: readonly string[]; selected: boolean; looCells: readonly number[]; atEnd: boolean },
+    ControlRow
+  >;
 
   constructor(private readonly handlers: ControlsTableHandlers) {
     this.headRow = el("thead");
-    this.element = el("table", { id: "controls-table" },
-      el("caption", {}, "Controls (click a row to centre both panes on it; F2 renames; * an end control, whose leave-one-out extrapolates)"), this.headRow, this.body);
-    this.rows = new KeyedRows(this.body, ({ c }) => c.id, ({ c, texts }) => this.makeRow(c.id, texts.length), (r, { c, texts, selected, looCells, atEnd }) => {
-      texts.forEach((text, j) => {
-        if (!(j === 0 && r.renaming)) setText(r.cells[j]!, text);
-      });
-      for (const j of looCells) {
-        const cell = r.cells[j]!;
-        if (cell.classList.contains("unbend-loo-end") !== atEnd) {
-          cell.classList.toggle("unbend-loo-end", atEnd);
-          cell.title = atEnd ? END_LOO : "";
+    this.element = el(
+      "table",
+      { id: "controls-table" },
+      el(
+        "caption",
+        {},
+        "Controls (click a row to centre both panes on it; F2 renames; * an end control, whose leave-one-out extrapolates)",
+      ),
+      this.headRow,
+      this.body,
+    );
+    this.rows = new KeyedRows(
+      this.body,
+      ({ c }) => c.id,
+      ({ c, texts }) => this.makeRow(c.id, texts.length),
+      (r, { c, texts, selected, looCells, atEnd }) => {
+        texts.forEach((text, j) => {
+          if (!(j === 0 && r.renaming)) setText(r.cells[j]!, text);
+        });
+        for (const j of looCells) {
+          const cell = r.cells[j]!;
+          if (cell.classList.contains("unbend-loo-end") !== atEnd) {
+            cell.classList.toggle("unbend-loo-end", atEnd);
+            cell.title = atEnd ? END_LOO : "";
+          }
         }
-      }
-      if (r.box.checked !== c.enabled) r.box.checked = c.enabled;
-      r.row.setAttribute("aria-selected", String(selected));
-    });
+        if (r.box.checked !== c.enabled) r.box.checked = c.enabled;
+        r.row.setAttribute("aria-selected", String(selected));
+      },
+    );
   }
 
   /** The residuals' unit in the header, as last drawn, and whether a km column follows them. */
@@ -138,7 +166,20 @@ export class ControlsTable {
     this.geographic = geo;
     this.unit = unit;
     this.kmColumn = kmColumn;
-    const cols = ["id", "col", "row", "S", "t", ...(geo ? ["lon", "lat"] : []), "X", "Y", `residual (${unit})`, `leave-one-out (${unit})`, ...(kmColumn ? ["leave-one-out (km)"] : []), "enabled"];
+    const cols = [
+      "id",
+      "col",
+      "row",
+      "S",
+      "t",
+      ...(geo ? ["lon", "lat"] : []),
+      "X",
+      "Y",
+      `residual (${unit})`,
+      `leave-one-out (${unit})`,
+      ...(kmColumn ? ["leave-one-out (km)"] : []),
+      "enabled",
+    ];
     this.headRow.replaceWith((this.headRow = head(cols)));
     return rebuilt;
   }
@@ -146,23 +187,41 @@ export class ControlsTable {
   render(project: Project, solution: Solution | undefined, selected: ReadonlySet<string> = new Set()): void {
     const geo = geographic(project);
     const km = solution?.derived.map.kmPerUnit ?? NaN;
-    const unit = solution ? planarUnitName(project.map, km) : this.unit ?? "map units";
+    const unit = solution ? planarUnitName(project.map, km) : (this.unit ?? "map units");
     // A map in km needs no second leave-one-out column in km; without a fit the columns stay.
     const kmColumn = solution ? !(unit === "km" && Math.abs(km - 1) <= 1e-12) : this.kmColumn;
     if (this.header(geo, unit, kmColumn)) this.rows.clear();
     const quality = solution ? controlQuality(solution) : new Map();
     const planar = new Map(solution?.derived.controls.map((c) => [c.id, c]));
     const ends = endControls(project, planar);
-    this.rows.sync(project.controls.map((c) => {
-      const q = quality.get(c.id), d = planar.get(c.id);
-      const mapCells = geo
-        ? [degrees(c.map[0]), degrees(c.map[1]), coord(d?.X), coord(d?.Y)]
-        : [coord(c.map[0]), coord(c.map[1])];
-      const texts = [c.id, fixed(c.strip[0], 1), fixed(c.strip[1], 1), coord(d?.S), coord(d?.t), ...mapCells,
-        fixed(q?.residual, 3), fixed(q?.leaveOneOut, 3), ...(kmColumn ? [fixed(q ? q.leaveOneOut * km : undefined, 2)] : [])];
-      const loo = texts.length - (kmColumn ? 2 : 1);
-      return { c, texts, selected: selected.has(c.id), looCells: kmColumn ? [loo, loo + 1] : [loo], atEnd: ends.has(c.id) };
-    }));
+    this.rows.sync(
+      project.controls.map((c) => {
+        const q = quality.get(c.id),
+          d = planar.get(c.id);
+        const mapCells = geo
+          ? [degrees(c.map[0]), degrees(c.map[1]), coord(d?.X), coord(d?.Y)]
+          : [coord(c.map[0]), coord(c.map[1])];
+        const texts = [
+          c.id,
+          fixed(c.strip[0], 1),
+          fixed(c.strip[1], 1),
+          coord(d?.S),
+          coord(d?.t),
+          ...mapCells,
+          fixed(q?.residual, 3),
+          fixed(q?.leaveOneOut, 3),
+          ...(kmColumn ? [fixed(q ? q.leaveOneOut * km : undefined, 2)] : []),
+        ];
+        const loo = texts.length - (kmColumn ? 2 : 1);
+        return {
+          c,
+          texts,
+          selected: selected.has(c.id),
+          looCells: kmColumn ? [loo, loo + 1] : [loo],
+          atEnd: ends.has(c.id),
+        };
+      }),
+    );
   }
 
   /** A row for control `id` with `n` text cells, then the enable box; its listeners name the control by id. */
@@ -171,7 +230,12 @@ export class ControlsTable {
     box.addEventListener("click", (e) => e.stopPropagation());
     box.addEventListener("change", () => this.handlers.onEnable(id, box.checked));
     const cells = Array.from({ length: n }, (_, j) => el("td", j === 0 ? { class: "unbend-id" } : {}));
-    const row = el("tr", { tabindex: "0", "data-id": id, title: `centre both panes on ${id}` }, ...cells, el("td", {}, box));
+    const row = el(
+      "tr",
+      { tabindex: "0", "data-id": id, title: `centre both panes on ${id}` },
+      ...cells,
+      el("td", {}, box),
+    );
     const r: ControlRow = { id, row, cells, box, renaming: false };
     row.addEventListener("click", (e) => this.handlers.onSelect(id, e.shiftKey));
     row.addEventListener("dblclick", () => this.rename(r));
@@ -191,7 +255,13 @@ export class ControlsTable {
     const cell = r.cells[0]!;
     if (r.renaming) return;
     r.renaming = true;
-    const input = el("input", { type: "text", value: r.id, "aria-label": `new name for control ${r.id}`, maxlength: "64", size: "8" });
+    const input = el("input", {
+      type: "text",
+      value: r.id,
+      "aria-label": `new name for control ${r.id}`,
+      maxlength: "64",
+      size: "8",
+    });
     const problem = el("span", { class: "unbend-error", role: "alert" });
     cell.replaceChildren(input, problem);
     input.focus();
@@ -249,7 +319,8 @@ export function errorEstimates(solution: Solution, limit = Infinity): Float64Arr
     .filter((c) => c.enabled !== false && Number.isFinite(quality.get(c.id)?.leaveOneOut))
     .map((c) => ({ S: c.S, e: quality.get(c.id)!.leaveOneOut }))
     .sort((a, b) => a.S - b.S);
-  const S = solution.derived.targetS, out = new Float64Array(Math.min(S.length, limit)).fill(NaN);
+  const S = solution.derived.targetS,
+    out = new Float64Array(Math.min(S.length, limit)).fill(NaN);
   if (nodes.length === 0) return out;
   for (let i = 0; i < out.length; i++) {
     const s = S[i]!;
@@ -258,7 +329,8 @@ export function errorEstimates(solution: Solution, limit = Infinity): Float64Arr
     if (j === 0) out[i] = nodes[0]!.e;
     else if (j === nodes.length) out[i] = nodes[nodes.length - 1]!.e;
     else {
-      const a = nodes[j - 1]!, b = nodes[j]!;
+      const a = nodes[j - 1]!,
+        b = nodes[j]!;
       const u = b.S === a.S ? 0 : (s - a.S) / (b.S - a.S);
       out[i] = a.e + u * (b.e - a.e);
     }
@@ -302,21 +374,41 @@ export class TargetsTable {
 
   constructor(private readonly handlers: TargetsTableHandlers) {
     this.element = el("table", { id: "targets-table" }, this.caption, this.headRow, this.body);
-    this.rows = new KeyedRows(this.body, ({ p }) => p.id, ({ p, texts }) => this.makeRow(p.id, texts.length), (r, { p, texts, extrapolated, selected }) => {
-      texts.forEach((text, j) => setText(r.cells[j]!, text));
-      setValue(r.label, p.label ?? "");
-      setValue(r.time, p.time ?? "");
-      const title = extrapolated ? EXTRAPOLATED : "";
-      if (r.row.title !== title) r.row.title = title;
-      r.row.setAttribute("aria-selected", String(selected));
-    });
+    this.rows = new KeyedRows(
+      this.body,
+      ({ p }) => p.id,
+      ({ p, texts }) => this.makeRow(p.id, texts.length),
+      (r, { p, texts, extrapolated, selected }) => {
+        texts.forEach((text, j) => setText(r.cells[j]!, text));
+        setValue(r.label, p.label ?? "");
+        setValue(r.time, p.time ?? "");
+        const title = extrapolated ? EXTRAPOLATED : "";
+        if (r.row.title !== title) r.row.title = title;
+        r.row.setAttribute("aria-selected", String(selected));
+      },
+    );
   }
 
   /** The columns changed: true when they did (the rows are then rebuilt). */
   private header(geo: boolean): boolean {
     if (this.geographic === geo) return false;
     this.geographic = geo;
-    const cols = ["id", "label", "time", "col", "row", "S", "t", "X", "Y", ...(geo ? ["lon", "lat"] : []), "error estimate (km)", "true X", "true Y", "error vs truth (km)"];
+    const cols = [
+      "id",
+      "label",
+      "time",
+      "col",
+      "row",
+      "S",
+      "t",
+      "X",
+      "Y",
+      ...(geo ? ["lon", "lat"] : []),
+      "error estimate (km)",
+      "true X",
+      "true Y",
+      "error vs truth (km)",
+    ];
     this.headRow.replaceWith((this.headRow = head(cols)));
     return true;
   }
@@ -330,22 +422,49 @@ export class TargetsTable {
     const km = derived.map.kmPerUnit;
     const estimate = errorEstimates(solution, TARGET_ROWS);
     const n = project.targets.length;
-    setText(this.caption, n > TARGET_ROWS ? `Targets projected onto the map (the first ${TARGET_ROWS} of ${n})` : "Targets projected onto the map");
-    this.rows.sync(project.targets.slice(0, TARGET_ROWS).map((p, i): TargetView => {
-      const X = targets[2 * i]!, Y = targets[2 * i + 1]!;
-      const tx = truth[2 * i]!, ty = truth[2 * i + 1]!;
-      const lonlat = geo ? derived.map.fromPlanar(X, Y) : undefined;
-      const texts = [p.id, fixed(p.strip[0], 1), fixed(p.strip[1], 1), coord(derived.targetS[i]), coord(derived.targetT[i]),
-        coord(X), coord(Y), ...(lonlat ? [degrees(lonlat[0]), degrees(lonlat[1])] : []), fixed(estimate[i]! * km, 2),
-        coord(tx), coord(ty), fixed(Math.hypot(X - tx, Y - ty) * km, 2)];
-      return { p, texts, extrapolated: Boolean(flags[i]), selected: selected.has(p.id) };
-    }));
+    setText(
+      this.caption,
+      n > TARGET_ROWS
+        ? `Targets projected onto the map (the first ${TARGET_ROWS} of ${n})`
+        : "Targets projected onto the map",
+    );
+    this.rows.sync(
+      project.targets.slice(0, TARGET_ROWS).map((p, i): TargetView => {
+        const X = targets[2 * i]!,
+          Y = targets[2 * i + 1]!;
+        const tx = truth[2 * i]!,
+          ty = truth[2 * i + 1]!;
+        const lonlat = geo ? derived.map.fromPlanar(X, Y) : undefined;
+        const texts = [
+          p.id,
+          fixed(p.strip[0], 1),
+          fixed(p.strip[1], 1),
+          coord(derived.targetS[i]),
+          coord(derived.targetT[i]),
+          coord(X),
+          coord(Y),
+          ...(lonlat ? [degrees(lonlat[0]), degrees(lonlat[1])] : []),
+          fixed(estimate[i]! * km, 2),
+          coord(tx),
+          coord(ty),
+          fixed(Math.hypot(X - tx, Y - ty) * km, 2),
+        ];
+        return { p, texts, extrapolated: Boolean(flags[i]), selected: selected.has(p.id) };
+      }),
+    );
   }
 
   /** A row for target `id`: its id, the label and time fields, then `n - 1` more text cells. */
   private makeRow(id: string, n: number): TargetRow {
     const text = (name: string, max: string) => {
-      const input = el("input", { type: "text", value: "", "aria-label": `${name} of target ${id}`, maxlength: max, size: name === "time" ? "10" : "12", class: `unbend-target-${name}` });
+      const input = el("input", {
+        type: "text",
+        value: "",
+        "aria-label": `${name} of target ${id}`,
+        maxlength: max,
+        size: name === "time" ? "10" : "12",
+        class: `unbend-target-${name}`,
+      });
       input.addEventListener("click", (e) => e.stopPropagation());
       input.addEventListener("keydown", (e) => {
         e.stopPropagation();
@@ -353,7 +472,8 @@ export class TargetsTable {
       });
       return input;
     };
-    const label = text("label", "200"), time = text("time", "64");
+    const label = text("label", "200"),
+      time = text("time", "64");
     const commit = () => this.handlers.onDescribe(id, label.value.trim(), time.value.trim());
     label.addEventListener("change", commit);
     time.addEventListener("change", commit);

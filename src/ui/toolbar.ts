@@ -41,12 +41,25 @@ export class Toolbar {
     this.select.addEventListener("change", () => handlers.onModel(this.select.value));
     const tools = el("div", { class: "unbend-tools", role: "group", "aria-label": "tools" });
     for (const [name, t] of Object.entries(TOOLS) as [ToolName, (typeof TOOLS)[ToolName]][]) {
-      const b = el("button", { type: "button", id: `tool-${name}`, "aria-pressed": "false", title: `${t.hint} (key ${t.key.toUpperCase()})` }, `${t.name} (${t.key.toUpperCase()})`);
+      const b = el(
+        "button",
+        {
+          type: "button",
+          id: `tool-${name}`,
+          "aria-pressed": "false",
+          title: `${t.hint} (key ${t.key.toUpperCase()})`,
+        },
+        `${t.name} (${t.key.toUpperCase()})`,
+      );
       b.addEventListener("click", () => handlers.onTool(name));
       this.toolButtons.set(name, b);
       tools.append(b);
     }
-    const layers = el("div", { class: "unbend-layers", role: "group", "aria-label": "drawn for checking" }, el("span", {}, "Show:"));
+    const layers = el(
+      "div",
+      { class: "unbend-layers", role: "group", "aria-label": "drawn for checking" },
+      el("span", {}, "Show:"),
+    );
     for (const [name, text, on] of LAYERS) {
       const box = el("input", { type: "checkbox", id: `show-${name}` });
       box.checked = on;
@@ -57,14 +70,29 @@ export class Toolbar {
     this.layers = layers;
     this.undoButton.addEventListener("click", handlers.onUndo);
     this.redoButton.addEventListener("click", handlers.onRedo);
-    const reset = el("button", { type: "button", id: "reset", title: "put the sample's controls and model back (undoable)" }, "Reset to sample");
+    const reset = el(
+      "button",
+      { type: "button", id: "reset", title: "put the sample's controls and model back (undoable)" },
+      "Reset to sample",
+    );
     reset.addEventListener("click", handlers.onReset);
-    const help = el("button", { type: "button", id: "help", title: "keyboard shortcuts (?)", "aria-label": "keyboard shortcuts" }, "?");
+    const help = el(
+      "button",
+      { type: "button", id: "help", title: "keyboard shortcuts (?)", "aria-label": "keyboard shortcuts" },
+      "?",
+    );
     help.addEventListener("click", handlers.onHelp);
-    this.element = el("div", { class: "unbend-toolbar", role: "toolbar", "aria-label": "fit" },
+    this.element = el(
+      "div",
+      { class: "unbend-toolbar", role: "toolbar", "aria-label": "fit" },
       tools,
-      el("label", { for: "model" }, "Model "), this.select,
-      this.undoButton, this.redoButton, reset, help);
+      el("label", { for: "model" }, "Model "),
+      this.select,
+      this.undoButton,
+      this.redoButton,
+      reset,
+      help,
+    );
   }
 
   /** Which checking layers are switched on, by name. */
@@ -98,7 +126,11 @@ export interface SampleChoice {
 }
 
 /** The sample picker in the header: choosing one opens it (the page reloads on it). */
-export function samplePicker(samples: { choices: readonly SampleChoice[]; current: string; onChoose(id: string): void }): HTMLElement {
+export function samplePicker(samples: {
+  choices: readonly SampleChoice[];
+  current: string;
+  onChoose(id: string): void;
+}): HTMLElement {
   const select = el("select", { id: "sample", "aria-label": "sample" });
   for (const c of samples.choices) select.append(el("option", { value: c.id }, c.name));
   select.value = samples.current;

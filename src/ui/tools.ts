@@ -9,11 +9,27 @@ import { planarUnitName, withUnit } from "./units";
 
 /** The tools, each with its key. */
 export const TOOLS = {
-  select: { key: "v", name: "Select and move", hint: "Drag a control to move it; click one to select it (Shift adds); Delete removes the selection." },
-  line: { key: "l", name: "Flight line", hint: "Click the start of the apparent flight line on the strip, then a point further along it in the direction of flight." },
-  pair: { key: "p", name: "Control pair", hint: "Click a point on the strip, then the same point on the map (or the map first). Once a fit exists the counterpart is predicted; Enter puts it there." },
+  select: {
+    key: "v",
+    name: "Select and move",
+    hint: "Drag a control to move it; click one to select it (Shift adds); Delete removes the selection.",
+  },
+  line: {
+    key: "l",
+    name: "Flight line",
+    hint: "Click the start of the apparent flight line on the strip, then a point further along it in the direction of flight.",
+  },
+  pair: {
+    key: "p",
+    name: "Control pair",
+    hint: "Click a point on the strip, then the same point on the map (or the map first). Once a fit exists the counterpart is predicted; Enter puts it there.",
+  },
   target: { key: "t", name: "Target", hint: "Click the strip to add a target; it is projected onto the map at once." },
-  measure: { key: "k", name: "Measure k", hint: "Click both ends of a segment across track on the strip, then the same two points on the map: k is the map length over the strip length." },
+  measure: {
+    key: "k",
+    name: "Measure k",
+    hint: "Click both ends of a segment across track on the strip, then the same two points on the map: k is the map length over the strip length.",
+  },
 } as const;
 export type ToolName = keyof typeof TOOLS;
 
@@ -56,7 +72,11 @@ export class Tools {
   private stripPoints: Pixel[] = [];
   private mapPoints: MapCoord[] = [];
 
-  constructor(private readonly host: ToolHost, private readonly strip: StripPane, private map: MapPane) {
+  constructor(
+    private readonly host: ToolHost,
+    private readonly strip: StripPane,
+    private map: MapPane,
+  ) {
     strip.map.on("click", (e: L.LeafletMouseEvent) => this.stripClick(e.latlng));
     this.setMapPane(map);
   }
@@ -168,13 +188,20 @@ export class Tools {
       const id = nextId(idsOf(this.host.project()), "T");
       this.host.run(`add target ${id}`, addTarget({ id, strip: p }));
       this.host.added("target", id);
-      this.host.say(`Added target ${id}; its map position is in the targets table. Click again for another, Esc to stop.`);
+      this.host.say(
+        `Added target ${id}; its map position is in the targets table. Click again for another, Esc to stop.`,
+      );
     } else if (this.tool === "measure") {
       if (this.stripPoints.length >= 2) return;
       this.stripPoints.push(p);
       this.strip.overlay.addLayer(dot(at, "unbend-pending", "segment end"));
       if (this.stripPoints.length === 2) {
-        this.strip.overlay.addLayer(L.polyline(this.stripPoints.map((q) => px(q[0], q[1])), { color: "#0b6bcb", dashArray: "4 3", interactive: false }));
+        this.strip.overlay.addLayer(
+          L.polyline(
+            this.stripPoints.map((q) => px(q[0], q[1])),
+            { color: "#0b6bcb", dashArray: "4 3", interactive: false },
+          ),
+        );
         this.host.say("Now click the same two points, in the same order, on the map.");
       } else this.host.say("Click the other end of the segment on the strip.");
     }
@@ -201,7 +228,12 @@ export class Tools {
       if (this.mapPoints.length === 2) this.finishMeasure();
       else this.host.say("Click the other end on the map.");
     } else if (this.tool === "line" || this.tool === "target") {
-      this.host.say(this.tool === "line" ? "The flight line is drawn on the strip (left pane)." : "Targets are added on the strip (left pane).", true);
+      this.host.say(
+        this.tool === "line"
+          ? "The flight line is drawn on the strip (left pane)."
+          : "Targets are added on the strip (left pane).",
+        true,
+      );
     }
   }
 
@@ -215,13 +247,18 @@ export class Tools {
     const marker = dot(at, "unbend-predicted", "predicted counterpart", "predicted");
     (on === "map" ? this.map.overlay : this.strip.overlay).addLayer(marker);
     (on === "map" ? this.map.map : this.strip.map).panTo(at, { animate: false });
-    this.host.say(`Now click the same point on the ${on}: the dashed ring is where the fit predicts it (Enter puts it there).`);
+    this.host.say(
+      `Now click the same point on the ${on}: the dashed ring is where the fit predicts it (Enter puts it there).`,
+    );
   }
 
   private finishPair(strip: Pixel, map: MapCoord): void {
     this.clear();
     const id = nextId(idsOf(this.host.project()), "C");
-    this.host.run(`add control ${id}`, addControl({ id, strip: [strip[0], strip[1]], map: [map[0], map[1]], enabled: true }));
+    this.host.run(
+      `add control ${id}`,
+      addControl({ id, strip: [strip[0], strip[1]], map: [map[0], map[1]], enabled: true }),
+    );
     this.host.added("control", id);
     this.host.say(`Added control ${id}. Click the next point on either pane, or Esc to stop.`);
   }
@@ -236,9 +273,12 @@ export class Tools {
       this.host.say("Measuring k needs a usable flight line and map frame first.", true);
       return;
     }
-    const [Sa, ta] = frame.strip.toST(...a), [Sb, tb] = frame.strip.toST(...b);
-    const [Xc, Yc] = frame.map.toPlanar(c), [Xd, Yd] = frame.map.toPlanar(d);
-    const strip = Math.hypot(Sb - Sa, tb - ta), map = Math.hypot(Xd - Xc, Yd - Yc);
+    const [Sa, ta] = frame.strip.toST(...a),
+      [Sb, tb] = frame.strip.toST(...b);
+    const [Xc, Yc] = frame.map.toPlanar(c),
+      [Xd, Yd] = frame.map.toPlanar(d);
+    const strip = Math.hypot(Sb - Sa, tb - ta),
+      map = Math.hypot(Xd - Xc, Yd - Yc);
     if (!(strip > 0) || !(map > 0)) {
       this.host.say("The segment has no length on one of the panes: measure again with two different points.", true);
       return;
@@ -247,9 +287,13 @@ export class Tools {
     const skew = (Math.atan2(Math.abs(Sb - Sa), Math.abs(tb - ta)) * 180) / Math.PI;
     this.host.run(`measure k = ${k.toPrecision(4)}`, setK(k));
     const unit = planarUnitName(this.host.project().map, frame.map.kmPerUnit);
-    this.host.say(`k = ${k.toPrecision(4)} (${unit} per strip unit: map ${withUnit(map.toPrecision(4), unit)} / strip ${strip.toPrecision(4)}), now fixed in the fit.` +
-      (skew > MEASURE_SKEW_DEG ? ` The strip segment is ${skew.toFixed(0)}° from across-track: along-track distances also carry the film speed, so measure across the track if you can.` : ""),
-      skew > MEASURE_SKEW_DEG);
+    this.host.say(
+      `k = ${k.toPrecision(4)} (${unit} per strip unit: map ${withUnit(map.toPrecision(4), unit)} / strip ${strip.toPrecision(4)}), now fixed in the fit.` +
+        (skew > MEASURE_SKEW_DEG
+          ? ` The strip segment is ${skew.toFixed(0)}° from across-track: along-track distances also carry the film speed, so measure across the track if you can.`
+          : ""),
+      skew > MEASURE_SKEW_DEG,
+    );
     this.back();
   }
 }

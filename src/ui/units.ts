@@ -1,7 +1,12 @@
 import type { MapSetup } from "../state";
 
 /** The linear units a projected CRS can have (see kmPerUnitOf in src/crs/frame.ts), by km per unit. */
-const PROJECTED_UNITS: readonly (readonly [number, string])[] = [[0.001, "m"], [1, "km"], [0.0003048, "ft"], [1.2 / 3937, "US ft"]];
+const PROJECTED_UNITS: readonly (readonly [number, string])[] = [
+  [0.001, "m"],
+  [1, "km"],
+  [0.0003048, "ft"],
+  [1.2 / 3937, "US ft"],
+];
 /** km per unit computed two ways (a proj string's +units or +to_meter) agree to this relative error. */
 const SAME_UNIT = 1e-9;
 

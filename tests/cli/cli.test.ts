@@ -49,8 +49,11 @@ describe("unbend transform / inverse", { timeout: 120_000 }, () => {
   });
 
   it("keeps the input's columns, in any order and case, and quoted fields", () => {
-    const c = file("c.csv", "\ufeffx,Y,ID,s,T,note,Enabled\r\n0,0.1,A,0,0,\"first, west\",1\r\n18.5,0,B,13.4,0,,true\r\n41.7,0.4,C,30.6,0,,1\r\n63.2,1.0,D,46.5,0,,1\r\n82.6,1.75,E,60.4,0,,yes\r\n999,999,Z,50,0,,0\r\n");
-    const p = file("p.csv", "t,label,id,S\n3.45,\"ice, floe\",2,40.7\n");
+    const c = file(
+      "c.csv",
+      '\ufeffx,Y,ID,s,T,note,Enabled\r\n0,0.1,A,0,0,"first, west",1\r\n18.5,0,B,13.4,0,,true\r\n41.7,0.4,C,30.6,0,,1\r\n63.2,1.0,D,46.5,0,,1\r\n82.6,1.75,E,60.4,0,,yes\r\n999,999,Z,50,0,,0\r\n',
+    );
+    const p = file("p.csv", 't,label,id,S\n3.45,"ice, floe",2,40.7\n');
     const r = unbend("transform", "--controls", c, "--points", p, "--model", "ling1978");
     expect(r.stderr).toBe("");
     const lines = r.stdout.trimEnd().split("\n");
@@ -64,8 +67,18 @@ describe("unbend transform / inverse", { timeout: 120_000 }, () => {
     ["a semicolon file", "id;S;t;X;Y\nA;0;0;0;0\n", "c.csv:1: the header is ';'-separated", /./],
     ["a short row", "id,S,t,X,Y\nA,0,0,0,0\nB,1,0,1\n", "c.csv:3: expected 5 fields as in the header, got 4", /./],
     ["a duplicated id", "id,S,t,X,Y\nA,0,0,0,0\n\nA,1,0,1,0\n", "c.csv:4: id 'A' already used on line 2", /./],
-    ["duplicate S", "id,S,t,X,Y\nA,0,0,0,0\nB,5,0,1,0\nC,5,0,2,0\n", "c.csv:4: control C: S = 5 duplicates control B", /./],
-    ["map X going back", "id,S,t,X,Y\nA,0,0,0,0\nB,5,0,1,0\nC,9,0,0.5,1\n", "c.csv:4: control C: map X (0.5) does not increase", /flightpath/],
+    [
+      "duplicate S",
+      "id,S,t,X,Y\nA,0,0,0,0\nB,5,0,1,0\nC,5,0,2,0\n",
+      "c.csv:4: control C: S = 5 duplicates control B",
+      /./,
+    ],
+    [
+      "map X going back",
+      "id,S,t,X,Y\nA,0,0,0,0\nB,5,0,1,0\nC,9,0,0.5,1\n",
+      "c.csv:4: control C: map X (0.5) does not increase",
+      /flightpath/,
+    ],
     ["one control", "id,S,t,X,Y\n# only one\nA,0,0,0,0\n", "c.csv:1: need at least 2 enabled controls, got 1", /./],
     ["an unclosed quote", 'id,S,t,X,Y\nA,0,0,0,0\n"B,1,0,1,0\n', "c.csv:3: malformed CSV", /./],
     ["an empty file", "", "c.csv:1: no header row", /./],
@@ -88,11 +101,15 @@ describe("unbend transform / inverse", { timeout: 120_000 }, () => {
   });
 
   it("refuses a missing file, an unknown model and a bad --k", () => {
-    expect(unbend("transform", "--controls", join(tmpdir(), "unbend-no-such-dir", "none.csv"), "--points", P).stderr).toMatch(/none\.csv:1: no such file/);
+    expect(
+      unbend("transform", "--controls", join(tmpdir(), "unbend-no-such-dir", "none.csv"), "--points", P).stderr,
+    ).toMatch(/none\.csv:1: no such file/);
     const m = unbend("transform", "--controls", C, "--points", P, "--model", "magic");
     expect(m.code).toBe(2);
     expect(m.stderr).toMatch(/^unbend: unknown model 'magic'/);
-    expect(unbend("transform", "--controls", C, "--points", P, "--k", "-1").stderr).toMatch(/--k must be a positive number/);
+    expect(unbend("transform", "--controls", C, "--points", P, "--k", "-1").stderr).toMatch(
+      /--k must be a positive number/,
+    );
     expect(unbend("rotate").code).toBe(2);
   });
 
@@ -100,7 +117,9 @@ describe("unbend transform / inverse", { timeout: 120_000 }, () => {
     const r = unbend("transform", "--controls", C, "--points", P);
     expect(r.code).toBe(0);
     // flightpath stays within 0.1 units of the 1978 method on Table 1 (both exact at the controls).
-    parse(r.stdout).forEach((row, i) => expect({ X: Number(row.X), Y: Number(row.Y) }).toBeNearPoint(table1Tests[i]!.calc, 0.1));
+    parse(r.stdout).forEach((row, i) =>
+      expect({ X: Number(row.X), Y: Number(row.Y) }).toBeNearPoint(table1Tests[i]!.calc, 0.1),
+    );
     expect(unbend("transform", "--controls", C, "--points", P, "--model", "helmert").code).toBe(0);
     // Table 1's controls are collinear in the strip: GDAL says "Degenerate system"; so do we, naming the file.
     const tps = unbend("transform", "--controls", C, "--points", P, "--model", "tps");

@@ -19,7 +19,8 @@ const planar = readProject(readFileSync(chukchi, "utf8"));
 /** The Chukchi sample laid on the globe: its km grid as EPSG:3413 metres about 70 N, 166 W. */
 const polar = resolveCrs("EPSG:3413") as string;
 const [x0, y0] = proj4("EPSG:4326", polar, [-166, 70]);
-const toLonLat = ([X, Y]: readonly [number, number]) => proj4(polar, "EPSG:4326", [x0! + X * 1000, y0! + Y * 1000]) as [number, number];
+const toLonLat = ([X, Y]: readonly [number, number]) =>
+  proj4(polar, "EPSG:4326", [x0! + X * 1000, y0! + Y * 1000]) as [number, number];
 const geographic: Project = {
   ...planar,
   map: { kind: "geographic", crs: "EPSG:3413", tiles: { url: "", attribution: "" } },
@@ -28,7 +29,10 @@ const geographic: Project = {
 };
 const geo = file("geo.json", writeProject(geographic));
 const targets = planar.targets.slice(0, 5);
-const T = file("t.csv", "id,col,row,note\n" + targets.map((t, i) => `${t.id},${t.strip[0]},${t.strip[1]},"floe, ${i}"`).join("\n") + "\n");
+const T = file(
+  "t.csv",
+  "id,col,row,note\n" + targets.map((t, i) => `${t.id},${t.strip[0]},${t.strip[1]},"floe, ${i}"`).join("\n") + "\n",
+);
 
 // Each spawn costs about 2 s (npm, then tsx); under a full parallel run the default 30 s is tight.
 describe("unbend --project", { timeout: 120_000 }, () => {
@@ -44,7 +48,9 @@ describe("unbend --project", { timeout: 120_000 }, () => {
     rows.forEach((row, i) => {
       expect(Number(row.S)).toBeCloseTo(targets[i]!.strip[0] * 0.05, 12);
       expect(Number(row.t)).toBeCloseTo((500 - targets[i]!.strip[1]) * 0.05, 12);
-      expect(Math.hypot(Number(row.X) - targets[i]!.truth![0], Number(row.Y) - targets[i]!.truth![1])).toBeLessThan(1.5);
+      expect(Math.hypot(Number(row.X) - targets[i]!.truth![0], Number(row.Y) - targets[i]!.truth![1])).toBeLessThan(
+        1.5,
+      );
     });
   });
 
@@ -85,7 +91,9 @@ describe("unbend --project", { timeout: 120_000 }, () => {
     const r = unbend("transform", "--project", chukchi, "--points", T, "--format", "geojson");
     expect(r.code).toBe(2);
     expect(r.stdout).toBe("");
-    expect(r.stderr).toMatch(/^unbend: .*project\.json:\d+: --format geojson: GeoJSON needs longitude and latitude .* planar map has no geographic reference: export CSV instead\n$/);
+    expect(r.stderr).toMatch(
+      /^unbend: .*project\.json:\d+: --format geojson: GeoJSON needs longitude and latitude .* planar map has no geographic reference: export CSV instead\n$/,
+    );
   });
 
   it("inverse takes X,Y (or lon,lat) back to col,row,S,t", () => {
@@ -109,16 +117,32 @@ describe("unbend --project", { timeout: 120_000 }, () => {
     const P = file("bad.json", text);
     const r = unbend("transform", "--project", P, "--points", T);
     const line = text.split("\n").findIndex((l) => l.includes('"kmPerUnit": -1')) + 1;
-    expect(r).toEqual({ code: 2, stdout: "", stderr: `unbend: ${P}:${line}: project.map.kmPerUnit: should be positive\n` });
+    expect(r).toEqual({
+      code: 2,
+      stdout: "",
+      stderr: `unbend: ${P}:${line}: project.map.kmPerUnit: should be positive\n`,
+    });
   });
 
   it("refuses mixing --controls and --project, geojson without a project, and a bad points file", () => {
-    expect(unbend("transform", "--project", chukchi, "--controls", T, "--points", T).stderr).toMatch(/^unbend: give --controls or --project, not both/);
-    expect(unbend("transform", "--controls", T, "--points", T, "--format", "geojson").stderr).toMatch(/^unbend: --format geojson needs transform --project/);
-    expect(unbend("transform", "--project", chukchi, "--points", T, "--format", "kml").stderr).toMatch(/--format must be csv or geojson/);
+    expect(unbend("transform", "--project", chukchi, "--controls", T, "--points", T).stderr).toMatch(
+      /^unbend: give --controls or --project, not both/,
+    );
+    expect(unbend("transform", "--controls", T, "--points", T, "--format", "geojson").stderr).toMatch(
+      /^unbend: --format geojson needs transform --project/,
+    );
+    expect(unbend("transform", "--project", chukchi, "--points", T, "--format", "kml").stderr).toMatch(
+      /--format must be csv or geojson/,
+    );
     const bad = file("b.csv", "id,col,row\nA,1,2\nB,x,3\n");
-    expect(unbend("transform", "--project", chukchi, "--points", bad)).toEqual({ code: 2, stdout: "", stderr: `unbend: ${bad}:3: column col: 'x' is not a number\n` });
+    expect(unbend("transform", "--project", chukchi, "--points", bad)).toEqual({
+      code: 2,
+      stdout: "",
+      stderr: `unbend: ${bad}:3: column col: 'x' is not a number\n`,
+    });
     const noCol = file("n.csv", "id,S,t\nA,1,2\n");
-    expect(unbend("transform", "--project", chukchi, "--points", noCol).stderr).toMatch(/n\.csv:1: missing column 'col'/);
+    expect(unbend("transform", "--project", chukchi, "--points", noCol).stderr).toMatch(
+      /n\.csv:1: missing column 'col'/,
+    );
   });
 });

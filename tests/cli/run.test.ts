@@ -13,10 +13,18 @@ const read = (path: string) => {
   if (text === undefined) throw Object.assign(new Error("absent"), { code: "ENOENT" });
   return text;
 };
-files.set("spread.csv", ["id,S,t,X,Y", ...spread12.controls.map((c) => [c.id, c.S, c.t, c.X, c.Y].join(","))].join("\n"));
+files.set(
+  "spread.csv",
+  ["id,S,t,X,Y", ...spread12.controls.map((c) => [c.id, c.S, c.t, c.X, c.Y].join(","))].join("\n"),
+);
 files.set("points.csv", ["id,S,t", ...spread12.points.map(([S, t], i) => `P${i + 1},${S},${t}`)].join("\n"));
 
-const rows = (stdout: string) => stdout.trimEnd().split("\n").slice(1).map((r) => r.split(","));
+const rows = (stdout: string) =>
+  stdout
+    .trimEnd()
+    .split("\n")
+    .slice(1)
+    .map((r) => r.split(","));
 
 describe("unbend transform --model M, in process", () => {
   it("runs every model by name on twelve spread controls, the GDAL-checked ones to GDAL's answers", () => {
@@ -27,13 +35,22 @@ describe("unbend transform --model M, in process", () => {
       expect(out, model).toHaveLength(spread12.points.length);
       for (const row of out) expect(row.slice(3).map(Number).every(Number.isFinite), model).toBe(true);
       const gdal = spread12.results[model as keyof typeof spread12.results];
-      if (gdal) out.forEach((row, i) => expect(Math.hypot(Number(row[3]) - gdal.output[i]![0], Number(row[4]) - gdal.output[i]![1]), `${model} ${row[0]}`).toBeLessThan(1e-8));
+      if (gdal)
+        out.forEach((row, i) =>
+          expect(
+            Math.hypot(Number(row[3]) - gdal.output[i]![0], Number(row[4]) - gdal.output[i]![1]),
+            `${model} ${row[0]}`,
+          ).toBeLessThan(1e-8),
+        );
     }
   });
 
   it("says the fit's warnings and the extrapolated points on stderr, a line each", () => {
     // Five controls near one line: flightpath cannot see k or the crab there, and says so.
-    files.set("line.csv", "id,S,t,X,Y\nA,0,0.1,0,0\nB,10,-0.2,10,0.5\nC,20,0.3,20,1.5\nD,30,-0.1,30,3\nE,40,0.2,40,5\n");
+    files.set(
+      "line.csv",
+      "id,S,t,X,Y\nA,0,0.1,0,0\nB,10,-0.2,10,0.5\nC,20,0.3,20,1.5\nD,30,-0.1,30,3\nE,40,0.2,40,5\n",
+    );
     files.set("far.csv", "id,S,t\nin,15,2\nbefore,-30,1\nafter,80,0\n");
     const r = run(["transform", "--controls", "line.csv", "--points", "far.csv"], read);
     expect(r.code).toBe(0);
@@ -41,19 +58,25 @@ describe("unbend transform --model M, in process", () => {
     const lines = r.stderr.trimEnd().split("\n");
     expect(lines.every((l) => l.startsWith("unbend: warning: "))).toBe(true);
     expect(r.stderr).toMatch(/k and the crab angle are not constrained/);
-    expect(r.stderr).toContain("unbend: warning: 2 of 3 points lie beyond the controls (flightpath extrapolates there): before, after\n");
+    expect(r.stderr).toContain(
+      "unbend: warning: 2 of 3 points lie beyond the controls (flightpath extrapolates there): before, after\n",
+    );
     // The inverse says it too, of map points whose strip position lies beyond the controls.
     files.set("map.csv", "id,X,Y\nnear,15,1\nfar,90,12\n");
     const inverse = run(["inverse", "--controls", "line.csv", "--points", "map.csv"], read);
     expect(inverse.code).toBe(0);
-    expect(inverse.stderr).toContain("unbend: warning: 1 of 2 points lie beyond the controls (flightpath extrapolates there): far\n");
+    expect(inverse.stderr).toContain(
+      "unbend: warning: 1 of 2 points lie beyond the controls (flightpath extrapolates there): far\n",
+    );
   });
 
   it("names at most ten extrapolated points, then counts the rest", () => {
     files.set("many.csv", ["id,S,t", ...Array.from({ length: 13 }, (_, i) => `Q${i},${200 + i},0`)].join("\n"));
     const r = run(["transform", "--controls", "spread.csv", "--points", "many.csv", "--model", "helmert"], read);
     expect(r.code).toBe(0);
-    expect(r.stderr).toContain("13 of 13 points lie beyond the controls (helmert extrapolates there): Q0, Q1, Q2, Q3, Q4, Q5, Q6, Q7, Q8, Q9 and 3 more\n");
+    expect(r.stderr).toContain(
+      "13 of 13 points lie beyond the controls (helmert extrapolates there): Q0, Q1, Q2, Q3, Q4, Q5, Q6, Q7, Q8, Q9 and 3 more\n",
+    );
   });
 
   it("keeps stdout empty and says one line when the fit is refused", () => {

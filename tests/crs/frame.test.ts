@@ -15,7 +15,8 @@ describe("map frames", () => {
     const def = resolveCrs("EPSG:3413");
     if (def instanceof Error) throw def;
     const f = projectedFrame(def);
-    const a = 6378137, e2 = 0.00669437999014;
+    const a = 6378137,
+      e2 = 0.00669437999014;
     const phi = (70 * Math.PI) / 180;
     const rho = (a * Math.cos(phi)) / Math.sqrt(1 - e2 * Math.sin(phi) ** 2);
     const [X, Y] = f.toPlanar([-45 + 90, 70]);
@@ -50,7 +51,10 @@ describe("map frames", () => {
   });
 
   it("centres lon/lat points across the antimeridian", () => {
-    const [lon, lat] = centreOf([[179, 60], [-179, 62]])!;
+    const [lon, lat] = centreOf([
+      [179, 60],
+      [-179, 62],
+    ])!;
     expect(Math.abs(Math.abs(lon) - 180)).toBeLessThan(1e-9);
     expect(lat).toBeCloseTo(61, 12);
     expect(centreOf([])).toBeUndefined();

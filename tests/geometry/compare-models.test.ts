@@ -23,7 +23,8 @@ describe("compareModels on the paper's Table 1 (the story of Table 2)", () => {
   });
 
   it("ranks the five-term polynomials far behind the similarity, which is behind ling1978, as Table 2 does", () => {
-    const lin = row("similarity2").targets!.rms, ling = row("ling1978").targets!.rms;
+    const lin = row("similarity2").targets!.rms,
+      ling = row("ling1978").targets!.rms;
     expect(ling).toBeLessThan(lin);
     expect(row("derenyi1974").targets!.rms).toBeGreaterThan(3 * lin);
     expect(row("leberl1972").targets!.rms).toBeGreaterThan(3 * lin);

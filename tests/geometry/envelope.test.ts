@@ -24,7 +24,8 @@ describe("envelope of circles (Fig. 1)", () => {
     }
     // The recovered path is the parabola itself: check its midpoint against y = 0.1 x^2.
     const mid = (env.path.length / 2) & ~1;
-    const x = env.path[mid]!, y = env.path[mid + 1]!;
+    const x = env.path[mid]!,
+      y = env.path[mid + 1]!;
     expect(Math.abs(y - 0.1 * x * x)).toBeLessThan(3e-4);
   });
 
@@ -38,8 +39,16 @@ describe("envelope of circles (Fig. 1)", () => {
 
 describe("crossTrackScale", () => {
   it("is exact for proportional lengths and weighs long segments more", () => {
-    expect(crossTrackScale([{ image: 2, map: 3 }, { image: 4, map: 6 }])).toEqual({ k: 1.5, sd: 0, n: 2 });
-    const e = crossTrackScale([{ image: 1, map: 1.2 }, { image: 10, map: 10 }]);
+    expect(
+      crossTrackScale([
+        { image: 2, map: 3 },
+        { image: 4, map: 6 },
+      ]),
+    ).toEqual({ k: 1.5, sd: 0, n: 2 });
+    const e = crossTrackScale([
+      { image: 1, map: 1.2 },
+      { image: 10, map: 10 },
+    ]);
     expect(e.k).toBeCloseTo((1.2 + 100) / 101, 12);
     expect(e.sd).toBeGreaterThan(0);
     expect(crossTrackScale([{ image: 2, map: 5 }]).sd).toBeNaN();
@@ -54,10 +63,22 @@ describe("crossTrackScale", () => {
 describe("envelope of circles for flightpath, controls anywhere in the swath", () => {
   it("on a straight crabbed flight each circle misses tangency by exactly k |t| (1 - cos crab)", () => {
     // The beam is square to the heading: a control at range t lies k |t| cos(crab) from the track.
-    const heading = 0.6, crab = (3 * Math.PI) / 180, V = 0.1;
+    const heading = 0.6,
+      crab = (3 * Math.PI) / 180,
+      V = 0.1;
     const wind = { X: -Math.sin(heading) * V * Math.tan(crab), Y: Math.cos(heading) * V * Math.tan(crab) };
     const flight = simulateFlight({ heading, airspeed: V, wind, manoeuvres: [{ kind: "straight", duration: 1300 }] });
-    const at = [[5, 0], [30, 0], [55, 0], [80, 0], [110, 0], [20, 15], [45, -15], [70, 15], [95, -20]] as const;
+    const at = [
+      [5, 0],
+      [30, 0],
+      [55, 0],
+      [80, 0],
+      [110, 0],
+      [20, 15],
+      [45, -15],
+      [70, 15],
+      [95, -20],
+    ] as const;
     const controls = at.map(([S, t], i) => ({ id: `C${i}`, S, t, ...flight.toMap(S, t) }));
     const env = envelope(fitFlightpath(controls, { skipLeaveOneOut: true }), controls);
     env.circles.forEach((c, i) => {

@@ -11,8 +11,13 @@ describe("flightpath: the arc-length path", () => {
       const f = fitFlightpath(controls, { path: "arc", skipLeaveOneOut: true });
       expect(details(f).k.value).toBeCloseTo(1, 9);
       expect(Math.abs(details(f).crab.degrees * DEG - flight.crabAt(0))).toBeLessThan(1e-9);
-      for (const [S, t] of [[10, 25], [60, -25], [100, 12]] as const) {
-        const q = f.toMap(S, t), truth = flight.toMap(S, t);
+      for (const [S, t] of [
+        [10, 25],
+        [60, -25],
+        [100, 12],
+      ] as const) {
+        const q = f.toMap(S, t),
+          truth = flight.toMap(S, t);
         expect(Math.hypot(q.X - truth.X, q.Y - truth.Y) / 130).toBeLessThan(1e-9);
       }
     }
@@ -26,7 +31,9 @@ describe("flightpath: the arc-length path", () => {
   });
 
   it("auto picks by leave-one-out: the arc on exact cases, and never much worse than the spline on noisy ones", () => {
-    let arcs = 0, autoMax = 0, splineMax = 0;
+    let arcs = 0,
+      autoMax = 0,
+      splineMax = 0;
     for (const seed of [251, 252, 253, 254, 255, 256]) {
       const sc = wandering7({ seed });
       const auto = fitFlightpath(sc.controls);
@@ -36,7 +43,8 @@ describe("flightpath: the arc-length path", () => {
     }
     expect(arcs).toBeGreaterThanOrEqual(1);
     expect(autoMax).toBeLessThan(splineMax);
-    let autoSq = 0, splineSq = 0;
+    let autoSq = 0,
+      splineSq = 0;
     for (const seed of [201, 202, 203, 204, 205, 206]) {
       const sc = realistic130km({ seed, heading: seed, controlsOffLine: true });
       autoSq += errors(fitFlightpath(sc.controls), sc).rms ** 2;
@@ -47,18 +55,32 @@ describe("flightpath: the arc-length path", () => {
 
   it("is rotation and translation equivariant and inverts to 1e-9", () => {
     fc.assert(
-      fc.property(fc.integer({ min: 1, max: 500 }), fc.double({ min: -3, max: 3, noNaN: true }), fc.double({ min: 0, max: 1, noNaN: true }), fc.double({ min: -25, max: 25, noNaN: true }), (seed, rot, u, t) => {
-        const sc = wandering7({ seed, targets: 1 });
-        const move = (X: number, Y: number) => ({ X: X * Math.cos(rot) - Y * Math.sin(rot) + 40, Y: X * Math.sin(rot) + Y * Math.cos(rot) - 7 });
-        const a = fitFlightpath(sc.controls, { path: "arc", skipLeaveOneOut: true });
-        const b = fitFlightpath(sc.controls.map((c) => ({ ...c, ...move(c.X, c.Y) })), { path: "arc", skipLeaveOneOut: true });
-        const S = a.range[0] + u * (a.range[1] - a.range[0]);
-        const pa = a.toMap(S, t), pb = b.toMap(S, t), want = move(pa.X, pa.Y);
-        expect(Math.hypot(pb.X - want.X, pb.Y - want.Y) / 130).toBeLessThan(1e-9);
-        const back = a.toImage(pa.X, pa.Y);
-        expect(Math.abs(back.S - S) / 130).toBeLessThan(1e-9);
-        expect(Math.abs(back.t - t) / 130).toBeLessThan(1e-9);
-      }),
+      fc.property(
+        fc.integer({ min: 1, max: 500 }),
+        fc.double({ min: -3, max: 3, noNaN: true }),
+        fc.double({ min: 0, max: 1, noNaN: true }),
+        fc.double({ min: -25, max: 25, noNaN: true }),
+        (seed, rot, u, t) => {
+          const sc = wandering7({ seed, targets: 1 });
+          const move = (X: number, Y: number) => ({
+            X: X * Math.cos(rot) - Y * Math.sin(rot) + 40,
+            Y: X * Math.sin(rot) + Y * Math.cos(rot) - 7,
+          });
+          const a = fitFlightpath(sc.controls, { path: "arc", skipLeaveOneOut: true });
+          const b = fitFlightpath(
+            sc.controls.map((c) => ({ ...c, ...move(c.X, c.Y) })),
+            { path: "arc", skipLeaveOneOut: true },
+          );
+          const S = a.range[0] + u * (a.range[1] - a.range[0]);
+          const pa = a.toMap(S, t),
+            pb = b.toMap(S, t),
+            want = move(pa.X, pa.Y);
+          expect(Math.hypot(pb.X - want.X, pb.Y - want.Y) / 130).toBeLessThan(1e-9);
+          const back = a.toImage(pa.X, pa.Y);
+          expect(Math.abs(back.S - S) / 130).toBeLessThan(1e-9);
+          expect(Math.abs(back.t - t) / 130).toBeLessThan(1e-9);
+        },
+      ),
       { numRuns: 30 },
     );
   });
@@ -67,7 +89,8 @@ describe("flightpath: the arc-length path", () => {
 describe("flightpath: the arc path on noisy strips", () => {
   it("auto takes the arc, its heading roughness chosen by restricted likelihood, and beats the spline", () => {
     // Measured on seeds 2001-2030 (development): exact-target RMS 0.217 km (arc) vs 0.27 (spline).
-    let autoSq = 0, splineSq = 0;
+    let autoSq = 0,
+      splineSq = 0;
     for (const seed of [601, 602, 603, 604, 605, 606]) {
       const sc = realistic130km({ seed, heading: seed, controlsOffLine: true });
       const exact = { ...sc, targets: sc.exact.targets };

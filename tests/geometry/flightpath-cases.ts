@@ -22,9 +22,22 @@ export function errors(f: Transform, sc: Scenario) {
 /** A straight flight in a steady crosswind: exact controls on and off the line, exact targets. */
 export function crabbedStraight(heading: number, crabDeg: number) {
   const V = 0.1;
-  const wind = { X: -Math.sin(heading) * V * Math.tan(crabDeg * DEG), Y: Math.cos(heading) * V * Math.tan(crabDeg * DEG) };
+  const wind = {
+    X: -Math.sin(heading) * V * Math.tan(crabDeg * DEG),
+    Y: Math.cos(heading) * V * Math.tan(crabDeg * DEG),
+  };
   const flight = simulateFlight({ heading, airspeed: V, wind, manoeuvres: [{ kind: "straight", duration: 1300 }] });
-  const at = [[5, 0], [30, 0], [55, 0], [80, 0], [110, 0], [20, 15], [45, -15], [70, 15], [95, -15]] as const;
+  const at = [
+    [5, 0],
+    [30, 0],
+    [55, 0],
+    [80, 0],
+    [110, 0],
+    [20, 15],
+    [45, -15],
+    [70, 15],
+    [95, -15],
+  ] as const;
   const controls: Control[] = at.map(([S, t], i) => ({ id: `C${i}`, S, t, ...flight.toMap(S, t) }));
   return { flight, controls };
 }

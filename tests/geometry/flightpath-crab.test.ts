@@ -12,7 +12,8 @@ function turnInWindOffLineCase(seed: number, noiseKm: number, heading: number) {
 describe("flightpath: a crab that turns with the flight (steady wind)", () => {
   it("estimates the wind on a turn and beats one crab angle several times over", () => {
     // Measured on seeds 1-10 (development): RMS 0.21 km with the wind, 1.09 km with one crab; here others.
-    let windSq = 0, constSq = 0;
+    let windSq = 0,
+      constSq = 0;
     for (const seed of [301, 302, 303]) {
       const sc = turnInWindOffLineCase(seed, 0, seed);
       const f = fitFlightpath(sc.controls, { skipLeaveOneOut: true });
@@ -29,17 +30,22 @@ describe("flightpath: a crab that turns with the flight (steady wind)", () => {
 
   it("keeps one crab angle on a straight flight, and the wind model inverts", () => {
     const { controls } = crabbedStraight(0.4, 3);
-    expect((fitFlightpath(controls, { skipLeaveOneOut: true }).diagnostics.details as { wind?: unknown }).wind).toBeUndefined();
+    expect(
+      (fitFlightpath(controls, { skipLeaveOneOut: true }).diagnostics.details as { wind?: unknown }).wind,
+    ).toBeUndefined();
     const sc = turnInWindOffLineCase(7, 0.1, 2);
     const f = fitFlightpath(sc.controls, { skipLeaveOneOut: true });
     for (const p of sc.targets.slice(0, 20)) {
-      const q = f.toMap(p.S, p.t), back = f.toImage(q.X, q.Y);
+      const q = f.toMap(p.S, p.t),
+        back = f.toImage(q.X, q.Y);
       expect(Math.abs(back.S - p.S) / 130).toBeLessThan(1e-9);
       expect(Math.abs(back.t - p.t) / 130).toBeLessThan(1e-9);
     }
     // The batch form takes the same wind.
-    const S = Float64Array.from(sc.targets, (p) => p.S), t = Float64Array.from(sc.targets, (p) => p.t);
-    const X = new Float64Array(S.length), Y = new Float64Array(S.length);
+    const S = Float64Array.from(sc.targets, (p) => p.S),
+      t = Float64Array.from(sc.targets, (p) => p.t);
+    const X = new Float64Array(S.length),
+      Y = new Float64Array(S.length);
     f.toMapInto(S, t, X, Y);
     sc.targets.forEach((p, i) => expect({ X: X[i]!, Y: Y[i]! }).toBeNearPoint(f.toMap(p.S, p.t), 1e-12));
   });
@@ -48,22 +54,47 @@ describe("flightpath: a crab that turns with the flight (steady wind)", () => {
 /** A straight flight whose crosswind strengthens steadily: crab 1 deg at take-off, 6 at landing. */
 function driftingCrab(heading: number) {
   const V = 0.1;
-  const wind = (deg: number) => ({ X: -Math.sin(heading) * V * Math.tan(deg * DEG), Y: Math.cos(heading) * V * Math.tan(deg * DEG) });
-  const flight = simulateFlight({ heading, airspeed: V, wind: wind(1), windEnd: wind(6), manoeuvres: [{ kind: "straight", duration: 1300 }] });
-  const at = [[5, 0], [30, 0], [55, 0], [80, 0], [110, 0], [20, 15], [45, -15], [70, 15], [95, -15]] as const;
+  const wind = (deg: number) => ({
+    X: -Math.sin(heading) * V * Math.tan(deg * DEG),
+    Y: Math.cos(heading) * V * Math.tan(deg * DEG),
+  });
+  const flight = simulateFlight({
+    heading,
+    airspeed: V,
+    wind: wind(1),
+    windEnd: wind(6),
+    manoeuvres: [{ kind: "straight", duration: 1300 }],
+  });
+  const at = [
+    [5, 0],
+    [30, 0],
+    [55, 0],
+    [80, 0],
+    [110, 0],
+    [20, 15],
+    [45, -15],
+    [70, 15],
+    [95, -15],
+  ] as const;
   return { flight, controls: at.map(([S, t], i) => ({ id: `C${i}`, S, t, ...flight.toMap(S, t) })) };
 }
 const maxError = (f: Transform, flight: ReturnType<typeof simulateFlight>) => {
   let max = 0;
-  for (let S = 5; S <= 110; S += 5) for (const t of [-25, 0, 25]) {
-    const p = f.toMap(S, t), q = flight.toMap(S, t);
-    max = Math.max(max, Math.hypot(p.X - q.X, p.Y - q.Y));
-  }
+  for (let S = 5; S <= 110; S += 5)
+    for (const t of [-25, 0, 25]) {
+      const p = f.toMap(S, t),
+        q = flight.toMap(S, t);
+      max = Math.max(max, Math.hypot(p.X - q.X, p.Y - q.Y));
+    }
   return max;
 };
 
 describe("flightpath: a crab linear in S", () => {
-  type CrabDetails = { crabModel: string; linearCrab?: { degreesAtEnds: number[] }; crabChoice?: { chosen: string; looRms: { constant: number; linear: number } } };
+  type CrabDetails = {
+    crabModel: string;
+    linearCrab?: { degreesAtEnds: number[] };
+    crabChoice?: { chosen: string; looRms: { constant: number; linear: number } };
+  };
   it("follows a steadily changing crab on exact controls, and auto chooses it by leave-one-out", () => {
     // Measured: max 0.76 km with one crab angle, 0.071 km linear; crab at the ends within 0.012 deg.
     const { flight, controls } = driftingCrab(0.6);
@@ -79,17 +110,23 @@ describe("flightpath: a crab linear in S", () => {
     expect(auto.crabChoice!.chosen).toBe("linear");
     expect(auto.crabChoice!.looRms.linear).toBeLessThan(auto.crabChoice!.looRms.constant);
     // Without leave-one-out there is nothing to judge by: one crab angle.
-    expect((fitFlightpath(controls, { skipLeaveOneOut: true }).diagnostics.details as CrabDetails).crabModel).toBe("constant");
+    expect((fitFlightpath(controls, { skipLeaveOneOut: true }).diagnostics.details as CrabDetails).crabModel).toBe(
+      "constant",
+    );
     // On the line only nothing constrains it.
     const line = controls.filter((c) => c.t === 0);
-    expect((fitFlightpath(line, { crabModel: "linear" }).diagnostics.details as CrabDetails).crabModel).toBe("constant");
+    expect((fitFlightpath(line, { crabModel: "linear" }).diagnostics.details as CrabDetails).crabModel).toBe(
+      "constant",
+    );
   });
 
   it("inverts to 1e-9 and maps in batch as point by point", () => {
     const { controls } = driftingCrab(-2);
     const f = fitFlightpath(controls, { crabModel: "linear", skipLeaveOneOut: true });
-    const S = Float64Array.of(3, 20, 57.5, 90, 112, -400, 900), t = Float64Array.of(-25, 10, 0, 24, -5, 20, -20);
-    const X = new Float64Array(7), Y = new Float64Array(7);
+    const S = Float64Array.of(3, 20, 57.5, 90, 112, -400, 900),
+      t = Float64Array.of(-25, 10, 0, 24, -5, 20, -20);
+    const X = new Float64Array(7),
+      Y = new Float64Array(7);
     f.toMapInto(S, t, X, Y);
     S.forEach((s, i) => {
       expect({ X: X[i]!, Y: Y[i]! }).toBeNearPoint(f.toMap(s, t[i]!), 1e-12);
@@ -103,7 +140,9 @@ describe("flightpath: a crab linear in S", () => {
     // Measured on seeds 3001-3060 (development): see LINEAR_CRAB_LOO_ADVANTAGE. Here 0.327 vs
     // 0.336 km (linear in 2 of 10: leave-one-out on 9 controls is a cautious judge); on
     // steady-crab strips linear in none of 10.
-    let autoSq = 0, constSq = 0, alarms = 0;
+    let autoSq = 0,
+      constSq = 0,
+      alarms = 0;
     for (const seed of [621, 622, 623, 624, 625, 626, 627, 628, 629, 630]) {
       const sc = realistic130km({ seed, heading: seed, controlsOffLine: true, crabDeg: 1, crabEndDeg: 6 });
       const exact = { ...sc, targets: sc.exact.targets };

@@ -2,7 +2,10 @@ import { describe, expect, it } from "vitest";
 import { fitFlightpath, fitModel } from "../../src/geometry";
 import { turnInWindOffLine, realistic130km } from "../../src/sim/scenarios";
 
-interface KDetails { k: { value: number; sd: number; sdFrom: string }; crab: { sdDegrees: number } }
+interface KDetails {
+  k: { value: number; sd: number; sdFrom: string };
+  crab: { sdDegrees: number };
+}
 
 describe("flightpath: k's uncertainty where the covariance does not apply", () => {
   it("a steady-wind crab gets a jackknife sd that covers the true k (1) about as often as it should", () => {
@@ -22,7 +25,8 @@ describe("flightpath: k's uncertainty where the covariance does not apply", () =
 
   it("a constant crab keeps the covariance estimate", () => {
     const sc = realistic130km({ seed: 711, heading: 0, noiseKm: 0.1, controlsOffLine: true, targets: 0 });
-    const d = fitFlightpath(sc.controls, { path: "spline", crabModel: "constant" }).diagnostics.details as unknown as KDetails;
+    const d = fitFlightpath(sc.controls, { path: "spline", crabModel: "constant" }).diagnostics
+      .details as unknown as KDetails;
     expect(d.k.sdFrom).toBe("covariance");
     expect(d.k.sd).toBeGreaterThan(0);
   });

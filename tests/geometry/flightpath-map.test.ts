@@ -15,20 +15,28 @@ type Path = { knots: Float64Array; cx: Float64Array; cy: Float64Array; a: number
 function reference(p: Path, S: number, t: number) {
   const { knots, cx, cy, a, b } = p;
   const m = knots.length;
-  let slot = 0, base = knots[0]!;
+  let slot = 0,
+    base = knots[0]!;
   if (S >= knots[m - 1]!) [slot, base] = [m, knots[m - 1]!];
   else if (S >= knots[0]!) {
     let j = 0;
     while (j + 1 < m - 1 && knots[j + 1]! <= S) j++;
     [slot, base] = [j + 1, knots[j]!];
   }
-  const u = S - base, c = (q: Float64Array, k: number) => q[4 * slot + k]!;
+  const u = S - base,
+    c = (q: Float64Array, k: number) => q[4 * slot + k]!;
   const Px = c(cx, 0) + c(cx, 1) * u + c(cx, 2) * u * u + c(cx, 3) * u * u * u;
   const Py = c(cy, 0) + c(cy, 1) * u + c(cy, 2) * u * u + c(cy, 3) * u * u * u;
   const vx = c(cx, 1) + 2 * c(cx, 2) * u + 3 * c(cx, 3) * u * u;
   const vy = c(cy, 1) + 2 * c(cy, 2) * u + 3 * c(cy, 3) * u * u;
-  const v = Math.hypot(vx, vy), tx = vx / v, ty = vy / v;
-  return { X: Px + t * (-a * ty + b * tx), Y: Py + t * (a * tx + b * ty), scale: 1 + Math.hypot(Px, Py) + Math.abs(t) * Math.hypot(a, b) };
+  const v = Math.hypot(vx, vy),
+    tx = vx / v,
+    ty = vy / v;
+  return {
+    X: Px + t * (-a * ty + b * tx),
+    Y: Py + t * (a * tx + b * ty),
+    scale: 1 + Math.hypot(Px, Py) + Math.abs(t) * Math.hypot(a, b),
+  };
 }
 
 /** A smooth random flight: sorted knots with uneven gaps, a wandering track, a crab angle. */
@@ -37,23 +45,42 @@ function randomPath(rng: Rng, m: number, tinyGap = 0): Path {
   knots[0] = rng.uniform(-50, 50);
   for (let j = 1; j < m; j++) knots[j] = knots[j - 1]! + (tinyGap && j === 2 ? tinyGap : rng.uniform(0.2, 30));
   const heading = rng.uniform(-Math.PI, Math.PI);
-  const px = new Float64Array(m), py = new Float64Array(m);
+  const px = new Float64Array(m),
+    py = new Float64Array(m);
   for (let j = 0; j < m; j++) {
-    const d = knots[j]! - knots[0]!, h = heading + 0.3 * Math.sin(d / 17);
+    const d = knots[j]! - knots[0]!,
+      h = heading + 0.3 * Math.sin(d / 17);
     px[j] = 1000 + d * Math.cos(h) + rng.uniform(-0.5, 0.5);
     py[j] = -300 + d * Math.sin(h) + rng.uniform(-0.5, 0.5);
   }
-  const k = rng.uniform(0.5, 2), crab = rng.uniform(-0.2, 0.2);
-  return { knots, cx: splineCoefficients(knots, px), cy: splineCoefficients(knots, py), a: k * Math.cos(crab), b: k * Math.sin(crab) };
+  const k = rng.uniform(0.5, 2),
+    crab = rng.uniform(-0.2, 0.2);
+  return {
+    knots,
+    cx: splineCoefficients(knots, px),
+    cy: splineCoefficients(knots, py),
+    a: k * Math.cos(crab),
+    b: k * Math.sin(crab),
+  };
 }
 
 /** Strip points over and beyond the range: uniform, exactly at the knots, far out each side. */
 function stripPoints(rng: Rng, knots: Float64Array, n: number) {
-  const S0 = knots[0]!, S1 = knots[knots.length - 1]!, span = S1 - S0;
-  const S = new Float64Array(n), t = new Float64Array(n);
+  const S0 = knots[0]!,
+    S1 = knots[knots.length - 1]!,
+    span = S1 - S0;
+  const S = new Float64Array(n),
+    t = new Float64Array(n);
   for (let i = 0; i < n; i++) {
     const r = i % 10;
-    S[i] = r === 0 ? knots[i % knots.length]! : r === 1 ? S0 - rng.uniform(0, 1e4) : r === 2 ? S1 + rng.uniform(0, 1e4) : rng.uniform(S0 - 0.5 * span, S1 + 0.5 * span);
+    S[i] =
+      r === 0
+        ? knots[i % knots.length]!
+        : r === 1
+          ? S0 - rng.uniform(0, 1e4)
+          : r === 2
+            ? S1 + rng.uniform(0, 1e4)
+            : rng.uniform(S0 - 0.5 * span, S1 + 0.5 * span);
     t[i] = rng.uniform(-40, 40);
   }
   return { S, t };
@@ -62,7 +89,9 @@ function stripPoints(rng: Rng, knots: Float64Array, n: number) {
 const transformOf = (p: Path) => piecewiseCubicTransform(p.knots, p.cx, p.cy, p.a, p.b, diagnostics);
 
 function batch(f: Transform, S: Float64Array, t: Float64Array) {
-  const X = new Float64Array(S.length), Y = new Float64Array(S.length), flags = new Uint8Array(S.length).fill(7);
+  const X = new Float64Array(S.length),
+    Y = new Float64Array(S.length),
+    flags = new Uint8Array(S.length).fill(7);
   f.toMapInto(S, t, X, Y, flags);
   return { X, Y, flags };
 }
@@ -120,22 +149,37 @@ describe("piecewiseCubicTransform: batch against the scalar toMap", () => {
       S[0] = p.knots[0]!;
       S[1] = p.knots[p.knots.length - 1]!;
       const { X, Y, flags } = batch(f, S, t);
-      let worst = 0, wrongFlags = 0, notFinite = 0;
+      let worst = 0,
+        wrongFlags = 0,
+        notFinite = 0;
       for (let i = 0; i < S.length; i++) {
-        const q = f.toMap(S[i]!, t[i]!), scale = reference(p, S[i]!, t[i]!).scale;
+        const q = f.toMap(S[i]!, t[i]!),
+          scale = reference(p, S[i]!, t[i]!).scale;
         worst = Math.max(worst, Math.hypot(X[i]! - q.X, Y[i]! - q.Y) / scale);
         const outside = S[i]! < p.knots[0]! || S[i]! > p.knots[p.knots.length - 1]!;
         if (flags[i] !== (q.extrapolated ? 1 : 0) || flags[i] !== (outside ? 1 : 0)) wrongFlags++;
         if (!Number.isFinite(X[i]!) || !Number.isFinite(Y[i]!)) notFinite++;
       }
-      expect({ worst: worst < 1e-12 ? "< 1e-12" : worst, wrongFlags, notFinite }).toEqual({ worst: "< 1e-12", wrongFlags: 0, notFinite: 0 });
+      expect({ worst: worst < 1e-12 ? "< 1e-12" : worst, wrongFlags, notFinite }).toEqual({
+        worst: "< 1e-12",
+        wrongFlags: 0,
+        notFinite: 0,
+      });
     }
   });
 
   it("extrapolates as straight lines beyond the end knots", () => {
     const p = randomPath(seededRng(43, 2), 7);
-    const f = transformOf(p), m = p.knots.length;
-    const S = Float64Array.of(p.knots[0]! - 10, p.knots[0]! - 20, p.knots[0]! - 30, p.knots[m - 1]! + 10, p.knots[m - 1]! + 20, p.knots[m - 1]! + 30);
+    const f = transformOf(p),
+      m = p.knots.length;
+    const S = Float64Array.of(
+      p.knots[0]! - 10,
+      p.knots[0]! - 20,
+      p.knots[0]! - 30,
+      p.knots[m - 1]! + 10,
+      p.knots[m - 1]! + 20,
+      p.knots[m - 1]! + 30,
+    );
     const { X, Y } = batch(f, S, new Float64Array(6).fill(5));
     for (const k of [0, 3]) {
       expect(Math.abs(X[k]! - 2 * X[k + 1]! + X[k + 2]!)).toBeLessThan(1e-9);
@@ -149,7 +193,8 @@ describe("piecewiseCubicTransform: batch against the scalar toMap", () => {
     const cx = Float64Array.of(0, 0, 0, 0, 0, 0, 0, 1, 1, 3, 3, 1, 8, 12, 0, 0);
     const cy = new Float64Array(16);
     const f = piecewiseCubicTransform(knots, cx, cy, 1, 0, diagnostics);
-    const S = Float64Array.of(0, 0.5, 0, 1.5, 0), t = Float64Array.of(2, 2, -3, 2, 0);
+    const S = Float64Array.of(0, 0.5, 0, 1.5, 0),
+      t = Float64Array.of(2, 2, -3, 2, 0);
     const { X, Y } = batch(f, S, t);
     for (let i = 0; i < S.length; i++) {
       const q = f.toMap(S[i]!, t[i]!);
@@ -161,7 +206,8 @@ describe("piecewiseCubicTransform: batch against the scalar toMap", () => {
   it("gives NaN for NaN input, as toMap does, and goes on with the next points", () => {
     const p = randomPath(seededRng(43, 3), 5);
     const f = transformOf(p);
-    const S = Float64Array.of(p.knots[1]!, NaN, p.knots[2]!), t = Float64Array.of(1, 1, NaN);
+    const S = Float64Array.of(p.knots[1]!, NaN, p.knots[2]!),
+      t = Float64Array.of(1, 1, NaN);
     const { X, Y } = batch(f, S, t);
     expect([Number.isNaN(X[1]!), Number.isNaN(Y[1]!), Number.isNaN(X[2]!)]).toEqual([true, true, true]);
     expect(X[0]).toBe(f.toMap(S[0]!, 1).X);
@@ -185,7 +231,8 @@ describe("piecewiseCubicTransform: batch against toMap on random input with bad 
       }
       const { X, Y } = batch(f, S, t);
       // Non-finite results (from NaN or infinite input) must be the very same value.
-      let worst = 0, mismatched = 0;
+      let worst = 0,
+        mismatched = 0;
       for (let i = 0; i < S.length; i++) {
         const q = f.toMap(S[i]!, t[i]!);
         if (Number.isFinite(q.X) && Number.isFinite(q.Y)) {
@@ -202,7 +249,9 @@ describe("flightpathTransform: the inverse", () => {
     const rng = seededRng(47, 1);
     for (let trial = 0; trial < 5; trial++) {
       const m = 3 + trial;
-      const knots = new Float64Array(m), px = new Float64Array(m), py = new Float64Array(m);
+      const knots = new Float64Array(m),
+        px = new Float64Array(m),
+        py = new Float64Array(m);
       for (let j = 0; j < m; j++) {
         knots[j] = 20 * j + rng.uniform(0, 5);
         px[j] = knots[j]! + rng.uniform(-1, 1);
@@ -215,7 +264,9 @@ describe("flightpathTransform: the inverse", () => {
         t[i] = rng.uniform(-8, 8);
       }
       const { X, Y } = batch(f, S, t);
-      const S2 = new Float64Array(S.length), t2 = new Float64Array(S.length), flags = new Uint8Array(S.length);
+      const S2 = new Float64Array(S.length),
+        t2 = new Float64Array(S.length),
+        flags = new Uint8Array(S.length);
       f.toImageInto(X, Y, S2, t2, flags);
       for (let i = 0; i < S.length; i++) {
         const q = f.toImage(X[i]!, Y[i]!);

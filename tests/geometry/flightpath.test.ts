@@ -5,7 +5,6 @@ import { circle, realistic130km, turnInWindOffLine, wandering7 } from "../../src
 import { table1Controls, table1Tests } from "../fixtures/ling1978";
 import { crabbedStraight, DEG, details, errors } from "./flightpath-cases";
 
-
 describe("flightpath: exact cases", () => {
   it("is exact (1e-9 relative) on a straight crabbed flight and recovers k and the crab", () => {
     for (const heading of [0, 1, Math.PI / 2, 2.5, -2]) {
@@ -16,8 +15,13 @@ describe("flightpath: exact cases", () => {
       expect(Math.abs(d.k.value - 1)).toBeLessThan(1e-9);
       // The simulator's crab: track minus heading, atan(W/V) for a square crosswind.
       expect(Math.abs(d.crab.degrees * DEG - flight.crabAt(0))).toBeLessThan(1e-9);
-      for (const [S, t] of [[10, 25], [60, -25], [100, 12]] as const) {
-        const q = f.toMap(S, t), truth = flight.toMap(S, t);
+      for (const [S, t] of [
+        [10, 25],
+        [60, -25],
+        [100, 12],
+      ] as const) {
+        const q = f.toMap(S, t),
+          truth = flight.toMap(S, t);
         expect(Math.hypot(q.X - truth.X, q.Y - truth.Y) / 130).toBeLessThan(1e-9);
       }
     }
@@ -31,9 +35,11 @@ describe("flightpath: exact cases", () => {
   });
 
   it("on the paper's Table 1 stays within 0.1 units of ling1978", () => {
-    const f = fitFlightpath(table1Controls), g = fitLing1978(table1Controls);
+    const f = fitFlightpath(table1Controls),
+      g = fitLing1978(table1Controls);
     for (const p of table1Tests) {
-      const a = f.toMap(p.S, p.t), b = g.toMap(p.S, p.t);
+      const a = f.toMap(p.S, p.t),
+        b = g.toMap(p.S, p.t);
       expect(Math.hypot(a.X - b.X, a.Y - b.Y)).toBeLessThan(0.1);
     }
   });
@@ -52,7 +58,9 @@ describe("flightpath: exact cases", () => {
     for (const seed of [11, 12, 13]) {
       const exact = details(fitFlightpath(wandering7({ seed }).controls)).controls;
       expect(Math.max(...exact.map((c) => c.residual))).toBeLessThan(1e-4);
-      const noisy = details(fitFlightpath(realistic130km({ seed, heading: 1, controlsOffLine: true, targets: 1 }).controls)).controls;
+      const noisy = details(
+        fitFlightpath(realistic130km({ seed, heading: 1, controlsOffLine: true, targets: 1 }).controls),
+      ).controls;
       const rms = Math.sqrt(noisy.reduce((a, c) => a + c.residual ** 2, 0) / noisy.length);
       expect(rms).toBeGreaterThan(0.02);
       expect(rms).toBeLessThan(0.3);
@@ -63,7 +71,8 @@ describe("flightpath: exact cases", () => {
     // Measured over seeds 1-3 (development): max-error ratios 0.47, 0.73, 0.12. Here other seeds.
     for (const seed of [5, 6, 7, 8]) {
       const sc = wandering7({ seed });
-      const ours = errors(fitFlightpath(sc.controls), sc), theirs = errors(fitLing1978(sc.controls), sc);
+      const ours = errors(fitFlightpath(sc.controls), sc),
+        theirs = errors(fitLing1978(sc.controls), sc);
       expect(ours.max).toBeLessThan(theirs.max);
     }
   });
@@ -77,10 +86,24 @@ describe("flightpath: exact cases", () => {
       expect(Math.abs(d.crab.degrees - 3.4)).toBeLessThan(1);
       expect(Math.abs(d.k.value - 1)).toBeLessThan(0.03);
       const online = sc.controls.filter((c) => Math.abs(c.t) < 1);
-      const rotated = online.map((c) => ({ ...c, X: c.X * Math.cos(0.7) + c.Y * Math.sin(0.7), Y: -c.X * Math.sin(0.7) + c.Y * Math.cos(0.7) }));
+      const rotated = online.map((c) => ({
+        ...c,
+        X: c.X * Math.cos(0.7) + c.Y * Math.sin(0.7),
+        Y: -c.X * Math.sin(0.7) + c.Y * Math.cos(0.7),
+      }));
       const ling = fitLing1978(rotated);
       const lingErr = errors(
-        { ...ling, toMap: (S: number, t: number) => { const p = ling.toMap(S, t); return { X: p.X * Math.cos(0.7) - p.Y * Math.sin(0.7), Y: p.X * Math.sin(0.7) + p.Y * Math.cos(0.7), extrapolated: p.extrapolated }; } },
+        {
+          ...ling,
+          toMap: (S: number, t: number) => {
+            const p = ling.toMap(S, t);
+            return {
+              X: p.X * Math.cos(0.7) - p.Y * Math.sin(0.7),
+              Y: p.X * Math.sin(0.7) + p.Y * Math.cos(0.7),
+              extrapolated: p.extrapolated,
+            };
+          },
+        },
         sc,
       );
       expect(errors(f, sc).rms).toBeLessThan(0.6 * lingErr.rms);
@@ -92,9 +115,12 @@ describe("flightpath: diagnostics and refusals", () => {
   it("gives k and the crab an uncertainty that matches their true errors", () => {
     // z = (estimate - truth) / sd over 40 strips. Measured on development seeds 9001-9040: RMS z
     // 0.99 for the crab and 1.36 for k (the jackknife's sd of k a little small); 3 and 4 of 40 beyond 2.
-    const zCrab: number[] = [], zK: number[] = [];
+    const zCrab: number[] = [],
+      zK: number[] = [];
     for (let seed = 6101; seed <= 6140; seed++) {
-      const d = details(fitFlightpath(realistic130km({ seed, heading: seed, controlsOffLine: true, targets: 1 }).controls));
+      const d = details(
+        fitFlightpath(realistic130km({ seed, heading: seed, controlsOffLine: true, targets: 1 }).controls),
+      );
       zCrab.push((d.crab.degrees - 3.4) / d.crab.sdDegrees);
       zK.push((d.k.value - 1) / d.k.sd);
     }
@@ -117,22 +143,28 @@ describe("flightpath: diagnostics and refusals", () => {
 
   it("names a control that disagrees with the rest, where the controls have redundancy to tell", () => {
     // Measured on seeds 1000-1079 (development): 2 false alarms in 80, 5 km blunders found 70 in 80.
-    let found = 0, alarms = 0;
+    let found = 0,
+      alarms = 0;
     const seeds = [401, 402, 403, 404, 405, 406, 407, 408, 409, 410];
     for (const seed of seeds) {
       const sc = realistic130km({ seed, heading: seed, controlsOffLine: true, targets: 1 });
       const j = seed % sc.controls.length;
       const bad = sc.controls.map((c, i) => (i === j ? { ...c, Y: c.Y + 5 } : c));
-      const said = (cs: readonly Control[]) => fitFlightpath(cs, { skipLeaveOneOut: true }).diagnostics.warnings.join(" ");
+      const said = (cs: readonly Control[]) =>
+        fitFlightpath(cs, { skipLeaveOneOut: true }).diagnostics.warnings.join(" ");
       if (said(bad).includes(`control ${sc.controls[j]!.id} disagrees`)) found++;
       if (said(sc.controls).includes("disagrees")) alarms++;
-      expect((fitFlightpath(sc.controls, { skipLeaveOneOut: true }).diagnostics.details as { checked: boolean }).checked).toBe(true);
+      expect(
+        (fitFlightpath(sc.controls, { skipLeaveOneOut: true }).diagnostics.details as { checked: boolean }).checked,
+      ).toBe(true);
     }
     expect(found).toBeGreaterThanOrEqual(7);
     expect(alarms).toBeLessThanOrEqual(2);
     // Controls on the line only interpolate: nothing to check one against the others.
     const line = realistic130km({ seed: 411, heading: 1, controlsOffLine: false, targets: 1 });
-    expect((fitFlightpath(line.controls, { skipLeaveOneOut: true }).diagnostics.details as { checked: boolean }).checked).toBe(false);
+    expect(
+      (fitFlightpath(line.controls, { skipLeaveOneOut: true }).diagnostics.details as { checked: boolean }).checked,
+    ).toBe(false);
   });
 
   it("names no control on exact controls, whose residuals are rounding", () => {
@@ -143,15 +175,18 @@ describe("flightpath: diagnostics and refusals", () => {
       expect(f.diagnostics.warnings.join(" "), `heading ${i}`).not.toMatch(/disagrees/);
       // ... and a blunder on them is still named.
       const bad = controls.map((c, j) => (j === 3 ? { ...c, X: c.X + 0.5 } : c));
-      expect(fitFlightpath(bad, { skipLeaveOneOut: true }).diagnostics.warnings.join(" ")).toMatch(/control C3 disagrees/);
+      expect(fitFlightpath(bad, { skipLeaveOneOut: true }).diagnostics.warnings.join(" ")).toMatch(
+        /control C3 disagrees/,
+      );
     }
   });
 
   it("warns when the fit is ill-conditioned: two controls 1e-7 apart along track", () => {
-    const cs = (gap: number) => [0, gap, 20, 40, 60, 30, 50].map((S, i) => {
-      const t = i === 5 ? 10 : i === 6 ? -10 : 0;
-      return { id: `C${i}`, S, t, X: S, Y: 0.001 * S * S + t };
-    });
+    const cs = (gap: number) =>
+      [0, gap, 20, 40, 60, 30, 50].map((S, i) => {
+        const t = i === 5 ? 10 : i === 6 ? -10 : 0;
+        return { id: `C${i}`, S, t, X: S, Y: 0.001 * S * S + t };
+      });
     // Measured: condition 5.2e13 at a gap of 1e-7; 1e10 is where the fit warns.
     const bad = fitFlightpath(cs(1e-7));
     expect(bad.diagnostics.condition).toBeGreaterThan(1e10);
@@ -162,7 +197,10 @@ describe("flightpath: diagnostics and refusals", () => {
   });
 
   it("refuses all controls at one S and a bad k", () => {
-    const cs = [{ id: "a", S: 1, t: 0, X: 0, Y: 0 }, { id: "b", S: 1, t: 5, X: 0, Y: 5 }];
+    const cs = [
+      { id: "a", S: 1, t: 0, X: 0, Y: 0 },
+      { id: "b", S: 1, t: 5, X: 0, Y: 5 },
+    ];
     expect(() => fitFlightpath(cs)).toThrow(FitError);
     expect(() => fitFlightpath(cs)).toThrow(/two or more different S/);
     expect(() => fitFlightpath(table1Controls, { k: -1 })).toThrow(/k must be a positive number/);
@@ -185,30 +223,49 @@ describe("flightpath: properties", () => {
 
   it("rotating and translating a whole case moves every answer with it (1e-9 of the case's scale)", () => {
     fc.assert(
-      fc.property(caseArb, fc.double({ min: -3, max: 3, noNaN: true }), fc.double({ min: -500, max: 500, noNaN: true }), ({ seed, heading, off }, rot, shift) => {
-        const sc = realistic130km({ seed, heading, controlsOffLine: off, targets: 5 });
-        const move = (X: number, Y: number) => ({ X: X * Math.cos(rot) - Y * Math.sin(rot) + shift, Y: X * Math.sin(rot) + Y * Math.cos(rot) - shift });
-        const a = fitFlightpath(sc.controls, { skipLeaveOneOut: true });
-        const b = fitFlightpath(sc.controls.map((c) => ({ ...c, ...move(c.X, c.Y) })), { skipLeaveOneOut: true });
-        for (const p of sc.targets) {
-          const pa = a.toMap(p.S, p.t), pb = b.toMap(p.S, p.t), want = move(pa.X, pa.Y);
-          expect(Math.hypot(pb.X - want.X, pb.Y - want.Y) / 130).toBeLessThan(1e-9);
-        }
-      }),
+      fc.property(
+        caseArb,
+        fc.double({ min: -3, max: 3, noNaN: true }),
+        fc.double({ min: -500, max: 500, noNaN: true }),
+        ({ seed, heading, off }, rot, shift) => {
+          const sc = realistic130km({ seed, heading, controlsOffLine: off, targets: 5 });
+          const move = (X: number, Y: number) => ({
+            X: X * Math.cos(rot) - Y * Math.sin(rot) + shift,
+            Y: X * Math.sin(rot) + Y * Math.cos(rot) - shift,
+          });
+          const a = fitFlightpath(sc.controls, { skipLeaveOneOut: true });
+          const b = fitFlightpath(
+            sc.controls.map((c) => ({ ...c, ...move(c.X, c.Y) })),
+            { skipLeaveOneOut: true },
+          );
+          for (const p of sc.targets) {
+            const pa = a.toMap(p.S, p.t),
+              pb = b.toMap(p.S, p.t),
+              want = move(pa.X, pa.Y);
+            expect(Math.hypot(pb.X - want.X, pb.Y - want.Y) / 130).toBeLessThan(1e-9);
+          }
+        },
+      ),
       { numRuns: 40 },
     );
   });
 
   it("inverts to 1e-9 relative over the swath, any heading (spline path; the default path and the U-turn: flightpath-default.property.test.ts)", () => {
     fc.assert(
-      fc.property(caseArb, fc.double({ min: 0, max: 1, noNaN: true }), fc.double({ min: -25, max: 25, noNaN: true }), ({ seed, heading, off }, u, t) => {
-        const sc = realistic130km({ seed, heading, controlsOffLine: off, targets: 1 });
-        const f = fitFlightpath(sc.controls, { skipLeaveOneOut: true });
-        const S = f.range[0] + u * (f.range[1] - f.range[0]);
-        const p = f.toMap(S, t), q = f.toImage(p.X, p.Y);
-        expect(Math.abs(q.S - S) / 130).toBeLessThan(1e-9);
-        expect(Math.abs(q.t - t) / 130).toBeLessThan(1e-9);
-      }),
+      fc.property(
+        caseArb,
+        fc.double({ min: 0, max: 1, noNaN: true }),
+        fc.double({ min: -25, max: 25, noNaN: true }),
+        ({ seed, heading, off }, u, t) => {
+          const sc = realistic130km({ seed, heading, controlsOffLine: off, targets: 1 });
+          const f = fitFlightpath(sc.controls, { skipLeaveOneOut: true });
+          const S = f.range[0] + u * (f.range[1] - f.range[0]);
+          const p = f.toMap(S, t),
+            q = f.toImage(p.X, p.Y);
+          expect(Math.abs(q.S - S) / 130).toBeLessThan(1e-9);
+          expect(Math.abs(q.t - t) / 130).toBeLessThan(1e-9);
+        },
+      ),
       { numRuns: 60 },
     );
   });
@@ -216,7 +273,15 @@ describe("flightpath: properties", () => {
   it("never yields NaN for valid controls", () => {
     fc.assert(
       fc.property(
-        fc.array(fc.record({ S: fc.double({ min: -100, max: 100, noNaN: true }), t: fc.double({ min: -30, max: 30, noNaN: true }), X: fc.double({ min: -100, max: 100, noNaN: true }), Y: fc.double({ min: -100, max: 100, noNaN: true }) }), { minLength: 2, maxLength: 8 }),
+        fc.array(
+          fc.record({
+            S: fc.double({ min: -100, max: 100, noNaN: true }),
+            t: fc.double({ min: -30, max: 30, noNaN: true }),
+            X: fc.double({ min: -100, max: 100, noNaN: true }),
+            Y: fc.double({ min: -100, max: 100, noNaN: true }),
+          }),
+          { minLength: 2, maxLength: 8 },
+        ),
         fc.double({ min: -150, max: 150, noNaN: true }),
         fc.double({ min: -30, max: 30, noNaN: true }),
         (raw, S, t) => {
@@ -248,10 +313,12 @@ describe("flightpath: inverse beyond the fitted path", () => {
     ];
     expect((fits[2]!.diagnostics.details as { wind?: unknown }).wind).toBeDefined();
     for (const f of fits) {
-      const [S0, S1] = f.range, span = S1 - S0;
+      const [S0, S1] = f.range,
+        span = S1 - S0;
       for (const S of [S0 - 5 * span, S0 - 1.5 * span, S1 + 1.2 * span, S1 + 10 * span]) {
         for (const t of [-25, 0, 25]) {
-          const p = f.toMap(S, t), q = f.toImage(p.X, p.Y);
+          const p = f.toMap(S, t),
+            q = f.toImage(p.X, p.Y);
           expect(q.extrapolated).toBe(true);
           // Relative to the distance from the path's middle: the extension is a straight line.
           const scale = Math.abs(S - 0.5 * (S0 + S1)) + span;
@@ -259,12 +326,14 @@ describe("flightpath: inverse beyond the fitted path", () => {
           expect(Math.abs(q.t - t) / scale).toBeLessThan(1e-9);
         }
       }
-      const X = Float64Array.of(f.toMap(S1 + 3 * span, 10).X), Y = Float64Array.of(f.toMap(S1 + 3 * span, 10).Y);
-      const Sb = new Float64Array(1), tb = new Float64Array(1), flags = new Uint8Array(1);
+      const X = Float64Array.of(f.toMap(S1 + 3 * span, 10).X),
+        Y = Float64Array.of(f.toMap(S1 + 3 * span, 10).Y);
+      const Sb = new Float64Array(1),
+        tb = new Float64Array(1),
+        flags = new Uint8Array(1);
       f.toImageInto(X, Y, Sb, tb, flags);
       expect(flags[0]).toBe(1);
       expect(Math.abs(Sb[0]! - (S1 + 3 * span)) / (4 * span)).toBeLessThan(1e-9);
     }
   });
 });
-

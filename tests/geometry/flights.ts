@@ -17,7 +17,8 @@ const STEP = 0.25;
 
 /** Map position of the path at S (t = 0), by midpoint integration of the heading. */
 export function pathAt(f: SmoothFlight, S: number): [number, number, number] {
-  let x = 0, y = 0;
+  let x = 0,
+    y = 0;
   const n = Math.max(1, Math.ceil(Math.abs(S) / STEP));
   const h = S / n;
   for (let i = 0; i < n; i++) {

@@ -3,8 +3,7 @@ import { describe, expect, it } from "vitest";
 import { fitLing1978, type Control } from "../../src/geometry";
 import { flightControls, smoothFlight } from "./flights";
 
-const extentOf = (cs: Control[]) =>
-  Math.max(...cs.map((c) => Math.hypot(c.X - cs[0]!.X, c.Y - cs[0]!.Y)));
+const extentOf = (cs: Control[]) => Math.max(...cs.map((c) => Math.hypot(c.X - cs[0]!.X, c.Y - cs[0]!.Y)));
 
 describe("ling1978 properties over random smooth flights", () => {
   it("is continuous to 1e-12 relative between circular segments; at a straight one, offsets turn by the chord's angle", () => {
@@ -20,7 +19,8 @@ describe("ling1978 properties over random smooth flights", () => {
           const c = cs[j]!;
           // Just below the node the left segment answers (s = 1), at the node the right one (s = 0).
           const below = c.S - Math.max(Math.abs(c.S), 1) * 2 ** -52;
-          const a = fit.toMap(below, t), b = fit.toMap(c.S, t);
+          const a = fit.toMap(below, t),
+            b = fit.toMap(c.S, t);
           const jump = Math.hypot(a.X - b.X, a.Y - b.Y);
           // Both sides offset the node by kt along their normal: eq. (4) along the tangent alpha,
           // eq. (6) along the chord's normal. The jump is the chord kt * 2 sin(angle / 2).
@@ -55,7 +55,8 @@ describe("ling1978 properties over random smooth flights", () => {
           const seg = (straight.diagnostics.details.segments as { straight: boolean; dm: number }[])[0]!;
           fc.pre(seg.straight);
           const t = tRel * d; // |kt| <= 10 d, where the paper states its bound
-          const p = straight.toMap(s * d, t), q = circle.toMap(s * d, t);
+          const p = straight.toMap(s * d, t),
+            q = circle.toMap(s * d, t);
           const D = Math.hypot(p.X - q.X, p.Y - q.Y);
           const dAB = Math.hypot(cs[1]!.X - cs[0]!.X, cs[1]!.Y - cs[0]!.Y);
           expect(D / dAB).toBeLessThan(Math.abs(seg.dm) * (1 / 8 + Math.abs(t) / (2 * dAB)));
@@ -99,9 +100,11 @@ describe("ling1978 properties over random smooth flights", () => {
         (f, dx, dy, dS, u, t) => {
           const cs = flightControls(f);
           const moved = cs.map((c) => ({ ...c, S: c.S + dS, X: c.X + dx, Y: c.Y + dy }));
-          const a = fitLing1978(cs), b = fitLing1978(moved);
+          const a = fitLing1978(cs),
+            b = fitLing1978(moved);
           const S = a.range[0] + u * (a.range[1] - a.range[0]);
-          const p = a.toMap(S, t), q = b.toMap(S + dS, t);
+          const p = a.toMap(S, t),
+            q = b.toMap(S + dS, t);
           const scale = extentOf(cs) + Math.hypot(dx, dy) + 25;
           expect(Math.hypot(q.X - dx - p.X, q.Y - dy - p.Y) / scale).toBeLessThanOrEqual(1e-9);
           // Away from the ends (where rounding decides), the extrapolation flag moves with S.
@@ -123,7 +126,8 @@ describe("ling1978 properties over random smooth flights", () => {
         { minLength: 2, maxLength: 8 },
       )
       .map((steps) => {
-        let S = 0, X = 0;
+        let S = 0,
+          X = 0;
         return steps.map((s, i) => ({ id: `C${i}`, S: (S += s.dS), t: 0, X: (X += s.dX), Y: s.Y }));
       });
     fc.assert(

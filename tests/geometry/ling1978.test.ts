@@ -45,7 +45,9 @@ describe("ling1978 on the paper's Table 1", () => {
   it("batch form equals the scalar form", () => {
     const S = Float64Array.from(table1Tests, (p) => p.S);
     const t = Float64Array.from(table1Tests, (p) => p.t);
-    const X = new Float64Array(5), Y = new Float64Array(5), flags = new Uint8Array(5).fill(7);
+    const X = new Float64Array(5),
+      Y = new Float64Array(5),
+      flags = new Uint8Array(5).fill(7);
     fit.toMapInto(S, t, X, Y, flags);
     table1Tests.forEach((p, i) => {
       const q = fit.toMap(p.S, p.t);
@@ -63,7 +65,8 @@ describe("similarity2 on the paper's Table 1", () => {
     expect(fit.toMap(p.S, p.t)).toBeNearPoint(p.lin, 0.01);
   });
   it("is exact at the first and last controls and inverts", () => {
-    const a = table1Controls[0]!, e = table1Controls[4]!;
+    const a = table1Controls[0]!,
+      e = table1Controls[4]!;
     expect(fit.toMap(a.S, a.t)).toBeNearPoint(a, 1e-12);
     expect(fit.toMap(e.S, e.t)).toBeNearPoint(e, 1e-12);
     const p = fit.toImage(55.5, 4.25);

@@ -14,7 +14,8 @@ function errorTable() {
   const rows: { x: number; t: number; error: number }[] = [];
   for (let i = 1; i <= 10; i++) {
     for (let j = 0; j <= 5; j++) {
-      const x = i / 10, t = (2 * j) / 10;
+      const x = i / 10,
+        t = (2 * j) / 10;
       const truth = p.point(x, t);
       const q = fit.toMap(p.arcLength(x), t);
       rows.push({ x, t, error: Math.hypot(q.X - truth.X, q.Y - truth.Y) });

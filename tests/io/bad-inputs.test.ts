@@ -1,7 +1,17 @@
 import { readFileSync, readdirSync } from "node:fs";
 import { join } from "node:path";
 import { describe, expect, it } from "vitest";
-import { InputError, MAX_CSV_LINE, MAX_JSON_DEPTH, ProjectError, guessMapping, parseCsv, readControls, readMapped, readPoints } from "../../src/io";
+import {
+  InputError,
+  MAX_CSV_LINE,
+  MAX_JSON_DEPTH,
+  ProjectError,
+  guessMapping,
+  parseCsv,
+  readControls,
+  readMapped,
+  readPoints,
+} from "../../src/io";
 import { readProject } from "../../src/state";
 
 /**
@@ -22,7 +32,13 @@ const readers: Record<Reader, (text: string, file: string) => unknown> = {
   project: (text) => readProject(text),
 };
 const readerOf = (file: string): Reader =>
-  file.startsWith("csv-") ? "controls" : file.startsWith("targets-") ? "targets" : file.endsWith(".points") ? "points" : "project";
+  file.startsWith("csv-")
+    ? "controls"
+    : file.startsWith("targets-")
+      ? "targets"
+      : file.endsWith(".points")
+        ? "points"
+        : "project";
 
 /** file -> [line, what]; a project file's `what` starts with its JSON path. */
 const expected: Record<string, [number, string]> = {
@@ -45,18 +61,33 @@ const expected: Record<string, [number, string]> = {
   "targets-missing-row.csv": [1, "no column chosen for row (the header has: name, x_px, notes)"],
   "targets-text-in-row.csv": [3, "column y_px: 'twenty' is not a number"],
   "targets-duplicate-id.csv": [4, "id 'F1' already used on line 2"],
-  "points-three-columns.points": [3, "expected at least 4 comma-separated columns (mapX, mapY, sourceX, sourceY), got 3"],
-  "points-old-tab-three-columns.points": [2, "expected at least 4 tab-separated columns (mapX, mapY, sourceX, sourceY), got 3"],
+  "points-three-columns.points": [
+    3,
+    "expected at least 4 comma-separated columns (mapX, mapY, sourceX, sourceY), got 3",
+  ],
+  "points-old-tab-three-columns.points": [
+    2,
+    "expected at least 4 tab-separated columns (mapX, mapY, sourceX, sourceY), got 3",
+  ],
   "points-text-in-number.points": [3, "column mapY: 'six' is not a number"],
-  "points-no-header-words.points": [1, "'x' is neither a number nor the mapX of a .points header (mapX, mapY, sourceX, sourceY, ...)"],
+  "points-no-header-words.points": [
+    1,
+    "'x' is neither a number nor the mapX of a .points header (mapX, mapY, sourceX, sourceY, ...)",
+  ],
   "points-semicolon.points": [1, "expected comma- or tab-separated columns mapX, mapY, sourceX, sourceY"],
   "points-crs-late.points": [3, "a #CRS: line must come first, once"],
   "points-empty.points": [2, "no control points in the file"],
   "points-bad-enable.points": [2, "column enable: 'yes' is not 1 or 0"],
-  "points-short-header.points": [1, "the header has 3 columns; a .points file has at least mapX, mapY, sourceX, sourceY"],
+  "points-short-header.points": [
+    1,
+    "the header has 3 columns; a .points file has at least mapX, mapY, sourceX, sourceY",
+  ],
   "project-wrong-format.json": [2, 'format: should be "unbend-project": this is not an unbend project'],
   "project-no-format.json": [1, "format: is missing: this is not an unbend project"],
-  "project-newer-version.json": [3, "version: is 2: the file was made by a newer unbend (this one reads versions 0 to 1); update unbend to open it"],
+  "project-newer-version.json": [
+    3,
+    "version: is 2: the file was made by a newer unbend (this one reads versions 0 to 1); update unbend to open it",
+  ],
   "project-version-text.json": [3, 'version: should be a whole number, not "1"'],
   "project-missing-strip.json": [4, "project.strip: is missing"],
   "project-missing-control-map.json": [41, "project.controls[1].map: is missing"],
@@ -64,18 +95,39 @@ const expected: Record<string, [number, string]> = {
   "project-control-map-text.json": [48, "project.controls[1].map[0]: should be a finite number"],
   "project-pair-of-three.json": [58, "project.targets[0].strip: should be a pair of numbers [a, b]"],
   "project-duplicate-control.json": [42, "project.controls[1].id: 'C1' is used twice"],
-  "project-unknown-model.json": [6, "project.model: 'magic' is not a model (flightpath, ling1978, similarity2, helmert, affine, polynomial1, polynomial2, polynomial3, derenyi1974, leberl1972, tps)"],
+  "project-unknown-model.json": [
+    6,
+    "project.model: 'magic' is not a model (flightpath, ling1978, similarity2, helmert, affine, polynomial1, polynomial2, polynomial3, derenyi1974, leberl1972, tps)",
+  ],
   "project-same-pixel-line.json": [9, "project.strip.line: the flight line's two points are the same pixel"],
   "project-long-name.json": [5, "project.name: is longer than 200 characters"],
-  "project-bad-data-url.json": [26, "project.strip.image.data: should be a data: URL of an image, data:image/png;base64,..."],
-  "project-proto-key.json": [6, "project.__proto__: this key is not allowed in a project file (it could alter built-in objects)"],
-  "project-constructor-key.json": [31, "project.controls[0].constructor: this key is not allowed in a project file (it could alter built-in objects)"],
+  "project-bad-data-url.json": [
+    26,
+    "project.strip.image.data: should be a data: URL of an image, data:image/png;base64,...",
+  ],
+  "project-proto-key.json": [
+    6,
+    "project.__proto__: this key is not allowed in a project file (it could alter built-in objects)",
+  ],
+  "project-constructor-key.json": [
+    31,
+    "project.controls[0].constructor: this key is not allowed in a project file (it could alter built-in objects)",
+  ],
   "project-not-json.json": [27, "file: is not JSON ("],
   "project-top-level-list.json": [1, "file: should be a JSON object (an unbend project file)"],
   "project-v0-text-in-S.json": [9, "project.controls[0].S: should be a finite number"],
-  "map-tile-url-not-http.json": [27, "project.map.tiles.url: the tile URL should start with http:// or https:// (got 'ftp://tiles.example.org/{z}/{x}/{y}.png')"],
-  "map-tile-url-javascript.json": [27, "project.map.tiles.url: the tile URL should start with http:// or https:// (got 'javascript:alert(1)//{z}/{x}/{y}')"],
-  "map-tile-url-no-xyz.json": [27, "project.map.tiles.url: the tile URL lacks {y} (an XYZ template looks like https://host/{z}/{x}/{y}.png)"],
+  "map-tile-url-not-http.json": [
+    27,
+    "project.map.tiles.url: the tile URL should start with http:// or https:// (got 'ftp://tiles.example.org/{z}/{x}/{y}.png')",
+  ],
+  "map-tile-url-javascript.json": [
+    27,
+    "project.map.tiles.url: the tile URL should start with http:// or https:// (got 'javascript:alert(1)//{z}/{x}/{y}')",
+  ],
+  "map-tile-url-no-xyz.json": [
+    27,
+    "project.map.tiles.url: the tile URL lacks {y} (an XYZ template looks like https://host/{z}/{x}/{y}.png)",
+  ],
   "map-unknown-epsg.json": [25, "project.map.crs: EPSG:9999 is not one this app knows offline"],
   "map-malformed-proj.json": [25, "project.map.crs: the proj string could not be read"],
   "map-longlat-crs.json": [25, "project.map.crs: EPSG:4326 is lon/lat, not a projected CRS"],
@@ -94,7 +146,9 @@ function attempt(reader: Reader, text: string, file: string): { returned: unknow
 }
 
 describe("bad-input corpus", () => {
-  const files = readdirSync(dir).filter((f) => f !== "INDEX.md").sort();
+  const files = readdirSync(dir)
+    .filter((f) => f !== "INDEX.md")
+    .sort();
 
   it("has at least 30 files, each with an expectation and a line in INDEX.md", () => {
     expect(files.length).toBeGreaterThanOrEqual(30);
@@ -123,7 +177,9 @@ describe("bad-input corpus", () => {
     for (const reader of ["controls", "targets"] as const) {
       const { returned, error } = attempt(reader, text, "huge.csv");
       expect(returned).toBeUndefined();
-      expect(error).toEqual(new InputError("huge.csv", 3, `line is longer than ${MAX_CSV_LINE} characters (is this a CSV file?)`));
+      expect(error).toEqual(
+        new InputError("huge.csv", 3, `line is longer than ${MAX_CSV_LINE} characters (is this a CSV file?)`),
+      );
     }
     const { returned, error } = attempt("points", `1,2,3,${"4".repeat(10 * 1024 * 1024)}\n`, "huge.points");
     expect(returned).toBeUndefined();
@@ -137,6 +193,8 @@ describe("bad-input corpus", () => {
     expect(error).toEqual(new ProjectError("file", `nests lists or objects deeper than ${MAX_JSON_DEPTH} levels`, 1));
     // Deep but closed, inside a real member; and the bracket inside a string does not count.
     const nested = `{"format": "unbend-project", "version": 1, "project": {"name": "[[[[", "x": ${"[".repeat(100)}${"]".repeat(100)}}}`;
-    expect(attempt("project", nested, "deep.json").error).toEqual(new ProjectError("file", `nests lists or objects deeper than ${MAX_JSON_DEPTH} levels`, 1));
+    expect(attempt("project", nested, "deep.json").error).toEqual(
+      new ProjectError("file", `nests lists or objects deeper than ${MAX_JSON_DEPTH} levels`, 1),
+    );
   });
 });

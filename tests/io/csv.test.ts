@@ -12,33 +12,44 @@ describe("parseCsv", () => {
     ]);
   });
   it("names the file and line of a short row", () => {
-    expect(() => parseCsv("a,b\n1,2\n3\n", "f.csv")).toThrow(new InputError("f.csv", 3, "expected 2 fields as in the header, got 1"));
+    expect(() => parseCsv("a,b\n1,2\n3\n", "f.csv")).toThrow(
+      new InputError("f.csv", 3, "expected 2 fields as in the header, got 1"),
+    );
   });
   it("recognises tab- and semicolon-separated files and says so", () => {
     expect(() => parseCsv("id\tS\n", "f.csv")).toThrow(/tab-separated/);
     expect(() => parseCsv("id;S;t\n", "f.csv")).toThrow(/';'-separated/);
   });
   it("writes what it reads, quoting only where needed", () => {
-    const rows = [["a, b", 'say "hi"', "x\ny"], ["1", "2", "3"]];
+    const rows = [
+      ["a, b", 'say "hi"', "x\ny"],
+      ["1", "2", "3"],
+    ];
     const text = formatCsv(["p", "q", "r"], rows);
     expect(text.split("\n")[0]).toBe("p,q,r");
     expect(parseCsv(text, "f").rows.map((r) => r.fields)).toEqual(rows);
   });
   it("never throws anything but InputError on arbitrary text", () => {
     fc.assert(
-      fc.property(fc.string({ unit: fc.constantFrom("a", "1", ",", '"', "\n", "\r", "#", " ", ";", "\ufeff", "é", "-", ".", "e") , maxLength: 80 }), (text) => {
-        try {
-          const t = parseCsv(text, "f.csv");
+      fc.property(
+        fc.string({
+          unit: fc.constantFrom("a", "1", ",", '"', "\n", "\r", "#", " ", ";", "\ufeff", "é", "-", ".", "e"),
+          maxLength: 80,
+        }),
+        (text) => {
           try {
-            readControls(t);
+            const t = parseCsv(text, "f.csv");
+            try {
+              readControls(t);
+            } catch (e) {
+              expect(e).toBeInstanceOf(InputError);
+            }
           } catch (e) {
             expect(e).toBeInstanceOf(InputError);
+            expect((e as InputError).line).toBeGreaterThanOrEqual(1);
           }
-        } catch (e) {
-          expect(e).toBeInstanceOf(InputError);
-          expect((e as InputError).line).toBeGreaterThanOrEqual(1);
-        }
-      }),
+        },
+      ),
       { numRuns: 2000 },
     );
   });

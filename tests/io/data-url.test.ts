@@ -13,17 +13,26 @@ describe("embedded images", () => {
   });
 
   it("round-trips any bytes, including more than one chunk of them", () => {
-    fc.assert(fc.property(fc.uint8Array({ maxLength: 3000 }), fc.constantFrom("image/png", "image/tiff", "image/svg+xml"), (bytes, type) => {
-      const back = dataUrlBytes(toDataUrl(type, bytes));
-      expect(back.type).toBe(type);
-      expect(back.bytes).toEqual(bytes);
-    }), { numRuns: 50 });
+    fc.assert(
+      fc.property(
+        fc.uint8Array({ maxLength: 3000 }),
+        fc.constantFrom("image/png", "image/tiff", "image/svg+xml"),
+        (bytes, type) => {
+          const back = dataUrlBytes(toDataUrl(type, bytes));
+          expect(back.type).toBe(type);
+          expect(back.bytes).toEqual(bytes);
+        },
+      ),
+      { numRuns: 50 },
+    );
     const big = new Uint8Array(100_000).map((_, i) => (i * 7919) & 255);
     expect(dataUrlBytes(toDataUrl("image/png", big)).bytes).toEqual(big);
   });
 
   it("refuses what is not an embedded image, saying why", () => {
-    expect(() => dataUrlBytes("data:text/html;base64,PHNjcmlwdD4=")).toThrow(/the embedded image should be a data: URL of an image/);
+    expect(() => dataUrlBytes("data:text/html;base64,PHNjcmlwdD4=")).toThrow(
+      /the embedded image should be a data: URL of an image/,
+    );
     expect(() => dataUrlBytes("data:image/png;base64,iVBO*w0KGgo=")).toThrow(/not valid base64/);
     expect(() => dataUrlBytes("https://example.org/a.png")).toThrow(Error);
   });

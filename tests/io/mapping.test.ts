@@ -4,14 +4,39 @@ import { InputError, guessMapping, parseCsv, readMapped } from "../../src/io";
 describe("guessMapping", () => {
   it("recognises common names, pixel x/y versus map X/Y by case", () => {
     expect(guessMapping(["Name", "x_px", "y_px", "Easting", "Northing"], ["id", "col", "row", "X", "Y"])).toEqual({
-      mapping: { id: "Name", col: "x_px", row: "y_px", X: "Easting", Y: "Northing" }, missing: [],
+      mapping: { id: "Name", col: "x_px", row: "y_px", X: "Easting", Y: "Northing" },
+      missing: [],
     });
-    expect(guessMapping(["label", "x", "y", "Longitude", "LAT"]).mapping).toEqual({ id: "label", col: "x", row: "y", lon: "Longitude", lat: "LAT" });
-    expect(guessMapping(["id", "label", "pixel_x", "pixel_y", "X", "Y"]).mapping).toEqual({ id: "id", label: "label", col: "pixel_x", row: "pixel_y", X: "X", Y: "Y" });
-    expect(guessMapping(["id", "S", "t", "X", "Y", "enabled"]).mapping).toEqual({ id: "id", S: "S", t: "t", X: "X", Y: "Y", enabled: "enabled" });
+    expect(guessMapping(["label", "x", "y", "Longitude", "LAT"]).mapping).toEqual({
+      id: "label",
+      col: "x",
+      row: "y",
+      lon: "Longitude",
+      lat: "LAT",
+    });
+    expect(guessMapping(["id", "label", "pixel_x", "pixel_y", "X", "Y"]).mapping).toEqual({
+      id: "id",
+      label: "label",
+      col: "pixel_x",
+      row: "pixel_y",
+      X: "X",
+      Y: "Y",
+    });
+    expect(guessMapping(["id", "S", "t", "X", "Y", "enabled"]).mapping).toEqual({
+      id: "id",
+      S: "S",
+      t: "t",
+      X: "X",
+      Y: "Y",
+      enabled: "enabled",
+    });
   });
   it("reports which required columns it could not find", () => {
-    expect(guessMapping(["id", "col", "notes"], ["id", "col", "row", "lon", "lat"]).missing).toEqual(["row", "lon", "lat"]);
+    expect(guessMapping(["id", "col", "notes"], ["id", "col", "row", "lon", "lat"]).missing).toEqual([
+      "row",
+      "lon",
+      "lat",
+    ]);
   });
 });
 
@@ -26,8 +51,12 @@ describe("readMapped", () => {
   });
   it("is all or nothing: a bad cell anywhere throws, naming file and line", () => {
     const bad = parseCsv("Name,x_px,y_px\nA,1,2\nB,3,four\n", "t.csv");
-    expect(() => readMapped(bad, { id: "Name", col: "x_px", row: "y_px" }, ["id", "col", "row"])).toThrow(new InputError("t.csv", 3, "column y_px: 'four' is not a number"));
+    expect(() => readMapped(bad, { id: "Name", col: "x_px", row: "y_px" }, ["id", "col", "row"])).toThrow(
+      new InputError("t.csv", 3, "column y_px: 'four' is not a number"),
+    );
     expect(() => readMapped(table, { id: "Name" }, ["id", "col"])).toThrow(/^c\.csv:1: no column chosen for col/);
-    expect(() => readMapped(table, { id: "Name", col: "nope" }, ["id"])).toThrow(/^c\.csv:1: column 'nope' \(for col\) is not in the header/);
+    expect(() => readMapped(table, { id: "Name", col: "nope" }, ["id"])).toThrow(
+      /^c\.csv:1: column 'nope' \(for col\) is not in the header/,
+    );
   });
 });

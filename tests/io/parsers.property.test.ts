@@ -12,15 +12,63 @@ function onlyThrows(kind: new (...a: never[]) => Error, f: () => unknown): void 
   }
 }
 
-const csvish = fc.string({ unit: fc.constantFrom("a", "1", "-", ".", "e", ",", "\t", '"', "\n", "\r", "#", " ", "\ufeff", "x", "id", "col", "row", "lon"), maxLength: 120 });
+const csvish = fc.string({
+  unit: fc.constantFrom(
+    "a",
+    "1",
+    "-",
+    ".",
+    "e",
+    ",",
+    "\t",
+    '"',
+    "\n",
+    "\r",
+    "#",
+    " ",
+    "\ufeff",
+    "x",
+    "id",
+    "col",
+    "row",
+    "lon",
+  ),
+  maxLength: 120,
+});
 const jsonish = fc.oneof(
   fc.json({ maxDepth: 6 }),
-  fc.string({ unit: fc.constantFrom("{", "}", "[", "]", '"', ":", ",", "1", "-", "e", "__proto__", "format", "version", "project", "unbend-project", " ", "\\", "null", "true"), maxLength: 100 }),
+  fc.string({
+    unit: fc.constantFrom(
+      "{",
+      "}",
+      "[",
+      "]",
+      '"',
+      ":",
+      ",",
+      "1",
+      "-",
+      "e",
+      "__proto__",
+      "format",
+      "version",
+      "project",
+      "unbend-project",
+      " ",
+      "\\",
+      "null",
+      "true",
+    ),
+    maxLength: 100,
+  }),
 );
 
 describe("parsers on arbitrary text throw only their typed errors", () => {
   it(".points", () => {
-    fc.assert(fc.property(csvish, (text) => onlyThrows(InputError, () => readPoints(text, "f.points"))), { numRuns: 2000 });
+    fc.assert(
+      fc.property(csvish, (text) => onlyThrows(InputError, () => readPoints(text, "f.points"))),
+      { numRuns: 2000 },
+    );
   });
   it("mapped CSV tables", () => {
     fc.assert(
@@ -34,11 +82,26 @@ describe("parsers on arbitrary text throw only their typed errors", () => {
     );
   });
   it("project JSON", () => {
-    fc.assert(fc.property(jsonish, (text) => onlyThrows(ProjectError, () => readProject(text))), { numRuns: 2000 });
+    fc.assert(
+      fc.property(jsonish, (text) => onlyThrows(ProjectError, () => readProject(text))),
+      { numRuns: 2000 },
+    );
   });
   it("project JSON: arbitrary values in a valid file's fields", () => {
     const base = JSON.parse(writeProject(sample()));
-    const paths = [["project", "name"], ["project", "model"], ["project", "k"], ["project", "strip", "line"], ["project", "strip", "line", "p0"], ["project", "map"], ["project", "map", "kind"], ["project", "controls"], ["project", "targets"], ["version"], ["format"]];
+    const paths = [
+      ["project", "name"],
+      ["project", "model"],
+      ["project", "k"],
+      ["project", "strip", "line"],
+      ["project", "strip", "line", "p0"],
+      ["project", "map"],
+      ["project", "map", "kind"],
+      ["project", "controls"],
+      ["project", "targets"],
+      ["version"],
+      ["format"],
+    ];
     fc.assert(
       fc.property(fc.constantFrom(...paths), fc.jsonValue({ maxDepth: 3 }), (path, value) => {
         const d = structuredClone(base);
@@ -54,7 +117,8 @@ describe("parsers on arbitrary text throw only their typed errors", () => {
 
 function sample(over: Partial<Project> = {}): Project {
   return {
-    name: "p", model: "flightpath",
+    name: "p",
+    model: "flightpath",
     strip: { line: { p0: [0, 500], p1: [2500, 500], mirrored: false, pixelAlong: 0.05, pixelAcross: 0.05 } },
     map: { kind: "planar", kmPerUnit: 1, units: "km" },
     controls: [{ id: "A", strip: [1, 2], map: [3, 4], enabled: true }],
@@ -68,15 +132,21 @@ describe("project file round trip", () => {
     const d = fc.double({ noNaN: true, noDefaultInfinity: true }).map((x) => (Object.is(x, -0) ? 0 : x));
     const pos = fc.double({ min: 1e-300, max: 1e300, noNaN: true });
     fc.assert(
-      fc.property(fc.array(fc.tuple(d, d, d, d, fc.boolean()), { maxLength: 8 }), fc.array(fc.tuple(d, d, fc.option(fc.tuple(d, d), { nil: undefined })), { maxLength: 8 }), pos, fc.option(pos, { nil: undefined }), (cs, ts, km, k) => {
-        const p = sample({
-          ...(k !== undefined ? { k } : {}),
-          map: { kind: "planar", kmPerUnit: km, units: "u" },
-          controls: cs.map(([a, b, x, y, enabled], i) => ({ id: `C${i}`, strip: [a, b], map: [x, y], enabled })),
-          targets: ts.map(([a, b, truth], i) => ({ id: `T${i}`, strip: [a, b], ...(truth ? { truth } : {}) })),
-        });
-        expect(readProject(writeProject(p))).toEqual(p);
-      }),
+      fc.property(
+        fc.array(fc.tuple(d, d, d, d, fc.boolean()), { maxLength: 8 }),
+        fc.array(fc.tuple(d, d, fc.option(fc.tuple(d, d), { nil: undefined })), { maxLength: 8 }),
+        pos,
+        fc.option(pos, { nil: undefined }),
+        (cs, ts, km, k) => {
+          const p = sample({
+            ...(k !== undefined ? { k } : {}),
+            map: { kind: "planar", kmPerUnit: km, units: "u" },
+            controls: cs.map(([a, b, x, y, enabled], i) => ({ id: `C${i}`, strip: [a, b], map: [x, y], enabled })),
+            targets: ts.map(([a, b, truth], i) => ({ id: `T${i}`, strip: [a, b], ...(truth ? { truth } : {}) })),
+          });
+          expect(readProject(writeProject(p))).toEqual(p);
+        },
+      ),
       { numRuns: 300 },
     );
   });

@@ -3,7 +3,12 @@ import { dataUrlProblem, imageSrcProblem, validateTileUrl } from "../../src/io";
 
 describe("validateTileUrl", () => {
   it("accepts XYZ templates over http(s), {s}, {r}, TMS {-y}, and no tiles at all", () => {
-    for (const ok of ["", "https://tile.openstreetmap.org/{z}/{x}/{y}.png", "http://{s}.tiles.example/{z}/{x}/{y}{r}.png", "https://example.org/tms/{z}/{x}/{-y}.jpg"]) {
+    for (const ok of [
+      "",
+      "https://tile.openstreetmap.org/{z}/{x}/{y}.png",
+      "http://{s}.tiles.example/{z}/{x}/{y}{r}.png",
+      "https://example.org/tms/{z}/{x}/{-y}.jpg",
+    ]) {
       expect(validateTileUrl(ok)).toBeUndefined();
     }
   });

@@ -9,7 +9,9 @@ import { buildSample, type ProjectFile } from "../../scripts/samples";
 
 const TRUTH = 1e-9; // km
 const dir = new URL("../../public/samples/chukchi/", import.meta.url);
-const file = JSON.parse(readFileSync(new URL("project.json", dir), "utf8")) as ProjectFile & { generated: { flight: FlightSpec; controlNoiseKm: number } };
+const file = JSON.parse(readFileSync(new URL("project.json", dir), "utf8")) as ProjectFile & {
+  generated: { flight: FlightSpec; controlNoiseKm: number };
+};
 const project: Project = file.project;
 // The flight from the file's own spec: the file says which flight made it.
 const flight = simulateFlight(file.generated.flight);
@@ -21,16 +23,22 @@ function readPng(name: string) {
   const buf = readFileSync(new URL(name, dir));
   expect(buf.subarray(0, 8)).toEqual(Buffer.from([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]));
   expect(buf.toString("latin1", 12, 16)).toBe("IHDR");
-  const width = buf.readUInt32BE(16), height = buf.readUInt32BE(20), depth = buf[24], colour = buf[25];
+  const width = buf.readUInt32BE(16),
+    height = buf.readUInt32BE(20),
+    depth = buf[24],
+    colour = buf[25];
   const idat: Buffer[] = [];
-  for (let at = 8; at < buf.length; ) {
-    const len = buf.readUInt32BE(at), type = buf.toString("latin1", at + 4, at + 8);
+  for (let at = 8; at < buf.length;) {
+    const len = buf.readUInt32BE(at),
+      type = buf.toString("latin1", at + 4, at + 8);
     if (type === "IDAT") idat.push(buf.subarray(at + 8, at + 8 + len));
     at += 12 + len;
   }
-  const raw = inflateSync(Buffer.concat(idat)), px = new Uint8Array(width * height);
+  const raw = inflateSync(Buffer.concat(idat)),
+    px = new Uint8Array(width * height);
   for (let y = 0; y < height; y++) {
-    const f = raw[y * (width + 1)]!, src = raw.subarray(y * (width + 1) + 1, (y + 1) * (width + 1));
+    const f = raw[y * (width + 1)]!,
+      src = raw.subarray(y * (width + 1) + 1, (y + 1) * (width + 1));
     if (f > 2) throw new Error(`row ${y}: filter ${f} not read here`);
     for (let x = 0; x < width; x++) {
       const pred = f === 1 ? (x > 0 ? px[y * width + x - 1]! : 0) : f === 2 && y > 0 ? px[(y - 1) * width + x]! : 0;
@@ -40,7 +48,8 @@ function readPng(name: string) {
   return { width, height, depth, colour, px, bytes: buf.length };
 }
 
-const strip = readPng("strip.png"), map = readPng("map.png");
+const strip = readPng("strip.png"),
+  map = readPng("map.png");
 const stOf = (p: readonly [number, number]) => frame.toST(p[0], p[1]);
 const controls: Control[] = project.controls.map((c) => {
   const [S, t] = stOf(c.strip);
@@ -50,7 +59,8 @@ const controls: Control[] = project.controls.map((c) => {
 /** RMS and max distance (km) of the floes' fitted positions from their truth. */
 function floeErrors(fit: Pick<Transform, "toMap">) {
   const e = project.targets.map((q) => {
-    const [S, t] = stOf(q.strip), p = fit.toMap(S, t);
+    const [S, t] = stOf(q.strip),
+      p = fit.toMap(S, t);
     return Math.hypot(p.X - q.truth![0], p.Y - q.truth![1]);
   });
   return { rms: Math.sqrt(e.reduce((s, x) => s + x * x, 0) / e.length), max: Math.max(...e) };
@@ -58,9 +68,16 @@ function floeErrors(fit: Pick<Transform, "toMap">) {
 
 /** ling1978 at its best: the controls on the flight line only, in a frame turned so the flight runs along +X (as scripts/accuracy.ts does). */
 function ling1978Best(cs: readonly Control[]): Pick<Transform, "toMap"> {
-  const line = cs.filter((c) => Math.abs(c.t) <= 3), a = line[0]!, b = line[line.length - 1]!;
-  const ang = Math.atan2(b.Y - a.Y, b.X - a.X), c = Math.cos(ang), s = Math.sin(ang);
-  const fit = fitModel("ling1978", line.map((q) => ({ ...q, X: q.X * c + q.Y * s, Y: -q.X * s + q.Y * c })));
+  const line = cs.filter((c) => Math.abs(c.t) <= 3),
+    a = line[0]!,
+    b = line[line.length - 1]!;
+  const ang = Math.atan2(b.Y - a.Y, b.X - a.X),
+    c = Math.cos(ang),
+    s = Math.sin(ang);
+  const fit = fitModel(
+    "ling1978",
+    line.map((q) => ({ ...q, X: q.X * c + q.Y * s, Y: -q.X * s + q.Y * c })),
+  );
   return {
     toMap(S, t) {
       const p = fit.toMap(S, t);
@@ -83,7 +100,12 @@ describe("the Synthetic Chukchi sample", () => {
   });
 
   it("sizes its images as the PNG headers say: a grey strip, a palette map, 3 MB in all", () => {
-    expect([strip.width, strip.height, strip.depth, strip.colour]).toEqual([project.strip.image!.width, project.strip.image!.height, 8, 0]);
+    expect([strip.width, strip.height, strip.depth, strip.colour]).toEqual([
+      project.strip.image!.width,
+      project.strip.image!.height,
+      8,
+      0,
+    ]);
     const img = project.map.kind === "planar" ? project.map.image! : undefined;
     expect([map.width, map.height, map.depth, map.colour]).toEqual([img!.width, img!.height, 8, 3]);
     const total = ["strip.png", "map.png", "project.json"].reduce((s, n) => s + statSync(new URL(n, dir)).size, 0);
@@ -96,7 +118,8 @@ describe("the Synthetic Chukchi sample", () => {
     expect(p1[1]).toBe(p0[1]);
     expect(p1[0]).toBeGreaterThan(p0[0]);
     const T = Array.from({ length: 101 }, (_, i) => (flight.timeAt(stOf([strip.width, p0[1]])[0]) * i) / 100);
-    const h = T.map((x) => (flight.headingAt(x) * 180) / Math.PI), crab = T.map((x) => (flight.crabAt(x) * 180) / Math.PI);
+    const h = T.map((x) => (flight.headingAt(x) * 180) / Math.PI),
+      crab = T.map((x) => (flight.crabAt(x) * 180) / Math.PI);
     expect(Math.max(...h) - Math.min(...h)).toBeGreaterThan(20);
     expect(Math.max(...h) - Math.min(...h)).toBeLessThan(40);
     expect(Math.min(...crab)).toBeGreaterThan(3);
@@ -105,7 +128,8 @@ describe("the Synthetic Chukchi sample", () => {
 
   it("puts each control's map position within 4 sigma of the exact ground image of its strip pixel", () => {
     const off = project.controls.map((c) => {
-      const [S, t] = stOf(c.strip), p = flight.toMap(S, t);
+      const [S, t] = stOf(c.strip),
+        p = flight.toMap(S, t);
       return [c.map[0] - p.X, c.map[1] - p.Y] as const;
     });
     for (const [dx, dy] of off) {
@@ -121,7 +145,8 @@ describe("the Synthetic Chukchi sample", () => {
   it("spreads 8-10 controls on and off the line, and covers the floes' S range with them", () => {
     expect(controls.length).toBeGreaterThanOrEqual(8);
     expect(controls.length).toBeLessThanOrEqual(10);
-    const near = controls.filter((c) => Math.abs(c.t) <= 3), off = controls.filter((c) => Math.abs(c.t) >= 10 && Math.abs(c.t) <= 20);
+    const near = controls.filter((c) => Math.abs(c.t) <= 3),
+      off = controls.filter((c) => Math.abs(c.t) >= 10 && Math.abs(c.t) <= 20);
     expect(near.length).toBeGreaterThanOrEqual(4);
     expect(off.filter((c) => c.t > 0).length).toBeGreaterThanOrEqual(2);
     expect(off.filter((c) => c.t < 0).length).toBeGreaterThanOrEqual(2);
@@ -146,11 +171,14 @@ describe("the Synthetic Chukchi sample", () => {
     for (const q of project.targets) {
       // Mean grey over 5 x 5 pixels (0.25 km; the smallest floe is 0.6 km across): speckle averages out.
       let g = 0;
-      for (let dr = -2; dr <= 2; dr++) for (let dc = -2; dc <= 2; dc++) g += strip.px[(Math.floor(q.strip[1]) + dr) * strip.width + Math.floor(q.strip[0]) + dc]! / 25;
+      for (let dr = -2; dr <= 2; dr++)
+        for (let dc = -2; dc <= 2; dc++)
+          g += strip.px[(Math.floor(q.strip[1]) + dr) * strip.width + Math.floor(q.strip[0]) + dc]! / 25;
       const [, t] = stOf(q.strip);
       // Bright unless the floe sits in the dark nadir band; open water averages below 50.
       if (Math.abs(t) > 1) expect(g, q.id).toBeGreaterThan(110);
-      const col = Math.round((q.truth![0] - C) / A), row = Math.round((q.truth![1] - F) / E);
+      const col = Math.round((q.truth![0] - C) / A),
+        row = Math.round((q.truth![1] - F) / E);
       expect(col).toBeGreaterThan(10);
       expect(row).toBeGreaterThan(10);
       expect(col).toBeLessThan(map.width - 10);
@@ -159,20 +187,23 @@ describe("the Synthetic Chukchi sample", () => {
       expect([2, 5, 6], q.id).toContain(map.px[row * map.width + col]);
     }
     for (const c of project.controls) {
-      const col = (c.map[0] - C) / A, row = (c.map[1] - F) / E;
+      const col = (c.map[0] - C) / A,
+        row = (c.map[1] - F) / E;
       expect(Math.min(col, row, map.width - col, map.height - row)).toBeGreaterThan(10);
     }
   });
 
   it("regenerates the same file, deterministically", () => {
-    const a = JSON.stringify(buildSample().file, null, 2) + "\n", b = JSON.stringify(buildSample().file, null, 2) + "\n";
+    const a = JSON.stringify(buildSample().file, null, 2) + "\n",
+      b = JSON.stringify(buildSample().file, null, 2) + "\n";
     expect(a).toBe(b);
     // The committed file is what the generator makes now: run `npm run samples` after changing src/sim.
     expect(a).toBe(readFileSync(new URL("project.json", dir), "utf8"));
   });
 
   it("is fitted well by flightpath and much better than by ling1978 (errors against the simulator's truth)", () => {
-    const fp = floeErrors(fitModel("flightpath", controls)), ling = floeErrors(ling1978Best(controls));
+    const fp = floeErrors(fitModel("flightpath", controls)),
+      ling = floeErrors(ling1978Best(controls));
     // Measured: flightpath 0.28 km RMS, 0.61 max; ling1978 (line controls, turned frame) 1.87 RMS, 4.2 max.
     expect(fp.rms).toBeLessThan(0.5);
     expect(fp.max).toBeLessThan(1);

@@ -9,7 +9,8 @@ describe("solve: safeguarded Newton in a bracket", () => {
 
   it("never returns outside [lo, hi], even when rounding puts f's root just past an end", () => {
     // f's root is 1e-15 past hi: the caller's bracket is wrong by rounding, as g is at a film end.
-    const hi = 1, root = hi + 1e-15;
+    const hi = 1,
+      root = hi + 1e-15;
     const T = solve((x) => [x - root, 1], 0, hi, hi, true, 1e-14);
     expect(T).toBeLessThanOrEqual(hi);
     expect(T).toBe(hi);

@@ -21,7 +21,10 @@ import {
 
 const TRUTH = 1e-9; // km
 const DEG = Math.PI / 180;
-const rot = (v: Vec, a: number): Vec => ({ X: v.X * Math.cos(a) - v.Y * Math.sin(a), Y: v.X * Math.sin(a) + v.Y * Math.cos(a) });
+const rot = (v: Vec, a: number): Vec => ({
+  X: v.X * Math.cos(a) - v.Y * Math.sin(a),
+  Y: v.X * Math.sin(a) + v.Y * Math.cos(a),
+});
 
 type Maker = (o: { seed: number; heading: number; noiseKm?: number }) => Scenario;
 const makers: [string, Maker][] = [
@@ -33,7 +36,13 @@ const makers: [string, Maker][] = [
   ["wandering7", wandering7],
   ["realistic130km", (o) => realistic130km({ ...o, controlsOffLine: true })],
 ];
-const plain = (sc: Scenario) => ({ controls: sc.controls, targets: sc.targets, truth: sc.truth, meta: sc.meta, exact: sc.exact });
+const plain = (sc: Scenario) => ({
+  controls: sc.controls,
+  targets: sc.targets,
+  truth: sc.truth,
+  meta: sc.meta,
+  exact: sc.exact,
+});
 
 describe.each(makers)("scenario %s", (_name, make) => {
   const sc = make({ seed: 4, heading: 0.3, noiseKm: 0.1 });
@@ -75,7 +84,9 @@ describe.each(makers)("scenario %s", (_name, make) => {
       turned.truth.forEach((p, i) => expect(p).toBeNearPoint(rot(base.truth[i]!, a), TRUTH));
       turned.exact.controls.forEach((c, i) => {
         expect(c).toBeNearPoint(rot(base.exact.controls[i]!, a), TRUTH);
-        expect(Math.abs(c.S - base.exact.controls[i]!.S) + Math.abs(c.t - base.exact.controls[i]!.t)).toBeLessThan(TRUTH);
+        expect(Math.abs(c.S - base.exact.controls[i]!.S) + Math.abs(c.t - base.exact.controls[i]!.t)).toBeLessThan(
+          TRUTH,
+        );
       });
     };
     check(Math.PI / 2);
@@ -93,7 +104,10 @@ describe("realistic130km", () => {
     expect(line.meta.crabDeg.min).toBeGreaterThan(3);
     expect(line.meta.crabDeg.max).toBeLessThan(4);
     expect(Math.abs(line.flight.crabAt(0) / DEG - 3.4)).toBeLessThan(1e-12);
-    const headings = Array.from({ length: 200 }, (_, i) => line.flight.headingAt((line.flight.duration * i) / 199) / DEG);
+    const headings = Array.from(
+      { length: 200 },
+      (_, i) => line.flight.headingAt((line.flight.duration * i) / 199) / DEG,
+    );
     const spread = Math.max(...headings) - Math.min(...headings);
     expect(spread).toBeGreaterThan(0.5);
     expect(spread).toBeLessThanOrEqual(6);
@@ -166,8 +180,10 @@ describe("the other cases", () => {
   });
 
   it("turnInWindOffLine is turnInWind with a control 15 km off the line between each pair on it", () => {
-    const on = turnInWind({ seed: 4 }), off = turnInWindOffLine({ seed: 4 });
-    const line = off.exact.controls.filter((c) => c.t === 0), across = off.exact.controls.filter((c) => c.t !== 0);
+    const on = turnInWind({ seed: 4 }),
+      off = turnInWindOffLine({ seed: 4 });
+    const line = off.exact.controls.filter((c) => c.t === 0),
+      across = off.exact.controls.filter((c) => c.t !== 0);
     expect(line.map((c) => c.S)).toEqual(on.exact.controls.map((c) => c.S));
     expect(across).toHaveLength(line.length - 1);
     for (const c of across) expect(Math.abs(c.t)).toBe(15);
@@ -175,7 +191,16 @@ describe("the other cases", () => {
   });
 
   it("lists every case by name", () => {
-    expect(Object.keys(scenarios).sort()).toEqual(["circle", "realistic130km", "sCurve", "straight", "turnInWind", "turnInWindOffLine", "uTurn", "wandering7"]);
+    expect(Object.keys(scenarios).sort()).toEqual([
+      "circle",
+      "realistic130km",
+      "sCurve",
+      "straight",
+      "turnInWind",
+      "turnInWindOffLine",
+      "uTurn",
+      "wandering7",
+    ]);
   });
 
   it("makeTargets: changing the noise does not move the targets", () => {

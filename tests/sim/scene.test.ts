@@ -10,11 +10,17 @@ const { flight, scene } = chukchi(SEED);
 
 /** Points `d` km outside an outline's bounding circle, all round it. */
 const ring = (o: Outline, d: number) =>
-  Array.from({ length: 12 }, (_, i) => ({ X: o.cx + (o.radius + d) * Math.cos((i * Math.PI) / 6), Y: o.cy + (o.radius + d) * Math.sin((i * Math.PI) / 6) }));
+  Array.from({ length: 12 }, (_, i) => ({
+    X: o.cx + (o.radius + d) * Math.cos((i * Math.PI) / 6),
+    Y: o.cy + (o.radius + d) * Math.sin((i * Math.PI) / 6),
+  }));
 
 /** The scene as plain data (outlines as arrays), for equality. */
 const plain = (s: Scene) => ({
-  landmarks: s.landmarks.map((l) => ({ ...l, outline: { ...l.outline, xs: [...l.outline.xs], ys: [...l.outline.ys] } })),
+  landmarks: s.landmarks.map((l) => ({
+    ...l,
+    outline: { ...l.outline, xs: [...l.outline.xs], ys: [...l.outline.ys] },
+  })),
   floes: s.floes.map((f) => ({ ...f, outline: { ...f.outline, xs: [...f.outline.xs], ys: [...f.outline.ys] } })),
   lakes: s.lakes.map((o) => [o.cx, o.cy, o.radius]),
 });
@@ -24,7 +30,9 @@ describe("synthetic Chukchi scene", () => {
     const again = chukchi(SEED).scene;
     expect(plain(again)).toEqual(plain(scene));
     for (let i = 0; i < 2000; i++) {
-      const S = (i * 0.0631) % 125, t = ((i * 7.77) % 50) - 25, p = flight.toMap(S, t);
+      const S = (i * 0.0631) % 125,
+        t = ((i * 7.77) % 50) - 25,
+        p = flight.toMap(S, t);
       expect(again.classify(p.X, p.Y)).toBe(scene.classify(p.X, p.Y));
     }
     const other = chukchi(SEED + 1).scene;
@@ -42,7 +50,8 @@ describe("synthetic Chukchi scene", () => {
 
   it("classifies landmarks: islands and the spit's tip are land at sea, lakes are water on land", () => {
     for (const l of scene.landmarks) {
-      const at = scene.classify(l.X, l.Y), around = ring(l.outline, 0.2).map((p) => scene.classify(p.X, p.Y));
+      const at = scene.classify(l.X, l.Y),
+        around = ring(l.outline, 0.2).map((p) => scene.classify(p.X, p.Y));
       if (l.kind === "lake") {
         expect(at, l.id).toBe("water");
         expect(new Set(around), l.id).toEqual(new Set(["land"]));
@@ -62,7 +71,9 @@ describe("synthetic Chukchi scene", () => {
       for (const p of ring(f.outline, 0.2)) expect(scene.classify(p.X, p.Y), f.id).toBe("water");
     }
     for (const S of [10, 40, 70, 100]) {
-      const sea = flight.toMap(S, 40), plain = flight.toMap(S, -40), near = flight.toMap(S, -6.5);
+      const sea = flight.toMap(S, 40),
+        plain = flight.toMap(S, -40),
+        near = flight.toMap(S, -6.5);
       expect(scene.classify(sea.X, sea.Y)).toBe("water");
       expect(scene.seaward(sea.X, sea.Y)).toBeGreaterThan(30);
       expect(scene.seaward(plain.X, plain.Y)).toBeLessThan(-30);
@@ -75,7 +86,8 @@ describe("synthetic Chukchi scene", () => {
     for (let S = 5; S < 125; S += 10) {
       const seen: string[] = [];
       for (let t = -15; t <= 5; t += 0.05) {
-        const p = flight.toMap(S, t), s = scene.classify(p.X, p.Y);
+        const p = flight.toMap(S, t),
+          s = scene.classify(p.X, p.Y);
         if (scene.seaward(p.X, p.Y) > -0.5 && seen[seen.length - 1] !== s) seen.push(s);
       }
       expect(seen.slice(0, 3), `S = ${S}`).toEqual(["land", "fastIce", "water"]);
@@ -83,7 +95,8 @@ describe("synthetic Chukchi scene", () => {
   });
 
   it("refuses landmarks that cannot stand where they are put", () => {
-    const spec = chukchiSceneSpec(SEED), f = simulateFlight(CHUKCHI_FLIGHT);
+    const spec = chukchiSceneSpec(SEED),
+      f = simulateFlight(CHUKCHI_FLIGHT);
     const lakeAtSea = { ...spec, landmarks: [{ id: "L", kind: "lake" as const, S: 50, t: 10, size: 1 }] };
     expect(() => buildScene(f, lakeAtSea)).toThrow(/L \(lake.*must lie on land/);
     const islandAshore = { ...spec, landmarks: [{ id: "I", kind: "island" as const, S: 50, t: -20, size: 0.5 }] };

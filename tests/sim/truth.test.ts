@@ -5,7 +5,10 @@ import { simulateFlight, type FlightSpec, type Vec } from "../../src/sim";
 const V = 0.1; // km/s
 const TRUTH = 1e-9; // km
 
-const rot = (v: Vec, a: number): Vec => ({ X: v.X * Math.cos(a) - v.Y * Math.sin(a), Y: v.X * Math.sin(a) + v.Y * Math.cos(a) });
+const rot = (v: Vec, a: number): Vec => ({
+  X: v.X * Math.cos(a) - v.Y * Math.sin(a),
+  Y: v.X * Math.sin(a) + v.Y * Math.cos(a),
+});
 
 /** Random flights: a straight leg, one turn of up to 115 deg (radius >= 20 km) with roll-in, a straight leg; wind, wander. */
 const flightSpec = (): fc.Arbitrary<FlightSpec> =>
@@ -37,16 +40,21 @@ const flightSpec = (): fc.Arbitrary<FlightSpec> =>
 describe("exact truth: image <-> map", () => {
   it("image -> map -> image returns (S, t) within 1e-9 km", () => {
     fc.assert(
-      fc.property(flightSpec(), fc.double({ min: 0.02, max: 0.98, noNaN: true }), fc.double({ min: -8, max: 8, noNaN: true }), (spec, u, t) => {
-        const f = simulateFlight(spec);
-        const S = f.sRange[0] + u * (f.sRange[1] - f.sRange[0]);
-        const p = f.toMap(S, t);
-        const back = f.toImage(p.X, p.Y);
-        expect(back).toBeDefined();
-        expect(Math.abs(back!.S - S)).toBeLessThan(TRUTH);
-        expect(Math.abs(back!.t - t)).toBeLessThan(TRUTH);
-        expect(Math.abs(back!.T - f.timeAt(S))).toBeLessThan(TRUTH / V);
-      }),
+      fc.property(
+        flightSpec(),
+        fc.double({ min: 0.02, max: 0.98, noNaN: true }),
+        fc.double({ min: -8, max: 8, noNaN: true }),
+        (spec, u, t) => {
+          const f = simulateFlight(spec);
+          const S = f.sRange[0] + u * (f.sRange[1] - f.sRange[0]);
+          const p = f.toMap(S, t);
+          const back = f.toImage(p.X, p.Y);
+          expect(back).toBeDefined();
+          expect(Math.abs(back!.S - S)).toBeLessThan(TRUTH);
+          expect(Math.abs(back!.t - t)).toBeLessThan(TRUTH);
+          expect(Math.abs(back!.T - f.timeAt(S))).toBeLessThan(TRUTH / V);
+        },
+      ),
       { numRuns: 150 },
     );
   });
@@ -56,7 +64,8 @@ describe("exact truth: image <-> map", () => {
     fc.assert(
       fc.property(flightSpec(), fc.boolean(), fc.double({ min: -8, max: 8, noNaN: true }), (spec, last, t) => {
         const f = simulateFlight(spec);
-        const S = f.sRange[last ? 1 : 0], p = f.toMap(S, t);
+        const S = f.sRange[last ? 1 : 0],
+          p = f.toMap(S, t);
         const back = f.toImage(p.X, p.Y);
         expect(back).toBeDefined();
         expect(Math.abs(back!.S - S)).toBeLessThan(TRUTH);
@@ -76,8 +85,13 @@ describe("exact truth: image <-> map", () => {
         fc.double({ min: -2, max: 2, noNaN: true }),
         (spec, u, across, along) => {
           const f = simulateFlight(spec);
-          const T = u * f.duration, c = f.positionAt(T), psi = f.headingAt(T);
-          const P = { X: c.X + along * Math.cos(psi) - across * Math.sin(psi), Y: c.Y + along * Math.sin(psi) + across * Math.cos(psi) };
+          const T = u * f.duration,
+            c = f.positionAt(T),
+            psi = f.headingAt(T);
+          const P = {
+            X: c.X + along * Math.cos(psi) - across * Math.sin(psi),
+            Y: c.Y + along * Math.sin(psi) + across * Math.cos(psi),
+          };
           const img = f.toImage(P.X, P.Y);
           expect(img).toBeDefined();
           expect(f.toMap(img!.S, img!.t)).toBeNearPoint(P, TRUTH);
@@ -92,7 +106,10 @@ describe("exact truth: image <-> map", () => {
       fc.property(
         flightSpec(),
         fc.double({ min: -Math.PI, max: Math.PI, noNaN: true }),
-        fc.array(fc.tuple(fc.double({ min: 0, max: 1, noNaN: true }), fc.double({ min: -25, max: 25, noNaN: true })), { minLength: 1, maxLength: 8 }),
+        fc.array(fc.tuple(fc.double({ min: 0, max: 1, noNaN: true }), fc.double({ min: -25, max: 25, noNaN: true })), {
+          minLength: 1,
+          maxLength: 8,
+        }),
         (spec, angle, pts) => {
           const f = simulateFlight(spec);
           const g = simulateFlight({ ...spec, heading: spec.heading + angle, wind: rot(spec.wind!, angle) });
@@ -112,7 +129,12 @@ describe("exact truth: image <-> map", () => {
     expect(f.toImage(-3, 4)).toBeUndefined();
     expect(f.toImage(11, 4)).toBeUndefined();
     expect(f.toImage(0, 4)).toEqual({ S: 0, t: 4, T: 0 });
-    for (const [X, Y] of [[NaN, 4], [Infinity, 0], [5, -Infinity]] as const) expect(f.toImage(X, Y)).toBeUndefined();
+    for (const [X, Y] of [
+      [NaN, 4],
+      [Infinity, 0],
+      [5, -Infinity],
+    ] as const)
+      expect(f.toImage(X, Y)).toBeUndefined();
     expect(() => f.timeAt(10.5)).toThrow(/S = 10.5 lies outside the film/);
     expect(() => f.positionAt(-1)).toThrow(/T = -1 s lies outside the flight/);
   });
@@ -129,11 +151,17 @@ describe("exact truth: image <-> map", () => {
 
   it("rejects impossible flights with the manoeuvre named", () => {
     const m = [{ kind: "straight" as const, duration: 10 }];
-    expect(() => simulateFlight({ heading: 0, airspeed: V, wind: { X: 0.1, Y: 0 }, manoeuvres: m })).toThrow(/airspeed > \|wind\|/);
+    expect(() => simulateFlight({ heading: 0, airspeed: V, wind: { X: 0.1, Y: 0 }, manoeuvres: m })).toThrow(
+      /airspeed > \|wind\|/,
+    );
     expect(() => simulateFlight({ heading: 0, airspeed: V, manoeuvres: [] })).toThrow(/at least one manoeuvre/);
-    expect(() => simulateFlight({ heading: 0, airspeed: V, manoeuvres: [{ kind: "straight", duration: 0 }] })).toThrow(/manoeuvre 0/);
+    expect(() => simulateFlight({ heading: 0, airspeed: V, manoeuvres: [{ kind: "straight", duration: 0 }] })).toThrow(
+      /manoeuvre 0/,
+    );
     const short = { kind: "turn" as const, angle: 0.01, rate: 0.005, rollTime: 10 };
-    expect(() => simulateFlight({ heading: 0, airspeed: V, manoeuvres: [...m, short] })).toThrow(/manoeuvre 1 \(turn\): .*too short/);
+    expect(() => simulateFlight({ heading: 0, airspeed: V, manoeuvres: [...m, short] })).toThrow(
+      /manoeuvre 1 \(turn\): .*too short/,
+    );
     const wander = { amplitude: 0.05, periods: [300, 100] as const, seed: 1 };
     expect(() => simulateFlight({ heading: 0, airspeed: V, wander, manoeuvres: m })).toThrow(/wander needs/);
     expect(() => simulateFlight({ heading: 0, airspeed: V, crossScale: 0, manoeuvres: m })).toThrow(/crossScale > 0/);

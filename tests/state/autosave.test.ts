@@ -1,21 +1,41 @@
 import { readFileSync } from "node:fs";
 import { IDBFactory } from "fake-indexeddb";
 import { describe, expect, it } from "vitest";
-import { Autosave, autosaveKey, imageKeysOf, moveControl, readSession, writeProject, type Project } from "../../src/state";
+import {
+  Autosave,
+  autosaveKey,
+  imageKeysOf,
+  moveControl,
+  readSession,
+  writeProject,
+  type Project,
+} from "../../src/state";
 import { readLing1978 } from "../../src/ui/sample";
 
-const project: Project = readLing1978(readFileSync(new URL("../../public/samples/ling1978-table1.csv", import.meta.url), "utf8")).project;
+const project: Project = readLing1978(
+  readFileSync(new URL("../../public/samples/ling1978-table1.csv", import.meta.url), "utf8"),
+).project;
 const KEY = autosaveKey("Ling 1978, Alaska");
 
 /** localStorage in memory; `full` refuses every write as a full browser storage does. */
 class MemoryStorage implements Storage {
   readonly m = new Map<string, string>();
   full = false;
-  get length() { return this.m.size; }
-  clear() { this.m.clear(); }
-  getItem(k: string) { return this.m.get(k) ?? null; }
-  key(i: number) { return [...this.m.keys()][i] ?? null; }
-  removeItem(k: string) { this.m.delete(k); }
+  get length() {
+    return this.m.size;
+  }
+  clear() {
+    this.m.clear();
+  }
+  getItem(k: string) {
+    return this.m.get(k) ?? null;
+  }
+  key(i: number) {
+    return [...this.m.keys()][i] ?? null;
+  }
+  removeItem(k: string) {
+    this.m.delete(k);
+  }
   setItem(k: string, v: string) {
     if (this.full) throw new DOMException("full", "QuotaExceededError");
     this.m.set(k, v);
@@ -33,14 +53,19 @@ function refusing(method: "put" | "get", only?: string, f: IDBFactory = new IDBF
   f.open = (name: string, version?: number) => {
     const req = open(name, version);
     req.addEventListener("success", () => {
-      const db = req.result, tx = db.transaction.bind(db);
+      const db = req.result,
+        tx = db.transaction.bind(db);
       db.transaction = ((names: string | string[], mode?: IDBTransactionMode) => {
-        const t = tx(names, mode), store = t.objectStore.bind(t);
+        const t = tx(names, mode),
+          store = t.objectStore.bind(t);
         t.objectStore = (n: string) => {
           const s = store(n);
           if (only === undefined || only === n) {
             s[method] = () => {
-              throw new DOMException(method === "put" ? "The quota has been exceeded." : "Internal error.", method === "put" ? "QuotaExceededError" : "UnknownError");
+              throw new DOMException(
+                method === "put" ? "The quota has been exceeded." : "Internal error.",
+                method === "put" ? "QuotaExceededError" : "UnknownError",
+              );
             };
           }
           return s;
@@ -53,11 +78,13 @@ function refusing(method: "put" | "get", only?: string, f: IDBFactory = new IDBF
   return f;
 }
 
-const moved = (p: Project, dx: number) => moveControl(p.controls[1]!.id, "map", [p.controls[1]!.map[0] + dx, p.controls[1]!.map[1]])(p);
+const moved = (p: Project, dx: number) =>
+  moveControl(p.controls[1]!.id, "map", [p.controls[1]!.map[0] + dx, p.controls[1]!.map[1]])(p);
 
 describe("autosave", () => {
   it("keeps the latest project and session in IndexedDB and reads them back exactly", async () => {
-    const idb = new IDBFactory(), ls = new MemoryStorage();
+    const idb = new IDBFactory(),
+      ls = new MemoryStorage();
     const a = await Autosave.open(KEY, idb, ls);
     expect(a.unavailable).toBeUndefined();
     expect(await a.load()).toEqual({ project: undefined, session: undefined });
@@ -66,7 +93,13 @@ describe("autosave", () => {
     // Many saves in a row: each is kept in order, and the last one is what reopens.
     let p = project;
     for (let i = 1; i <= 20; i++) a.saveProject((p = moved(p, 0.125 * i)));
-    const session = { strip: { centre: [-12.5, 40] as const, zoom: 2 }, map: { centre: [3, 4] as const, zoom: 1.5, kind: "planar" as const }, tool: "pair", selected: ["B", "T3"], layers: { envelope: true } };
+    const session = {
+      strip: { centre: [-12.5, 40] as const, zoom: 2 },
+      map: { centre: [3, 4] as const, zoom: 1.5, kind: "planar" as const },
+      tool: "pair",
+      selected: ["B", "T3"],
+      layers: { envelope: true },
+    };
     a.saveSession(session);
     await a.flushed();
     expect(outcomes.length).toBeGreaterThan(0);
@@ -80,7 +113,8 @@ describe("autosave", () => {
   });
 
   it("a tab closed before IndexedDB's write finished loses nothing: localStorage's newer copy wins", async () => {
-    const idb = new IDBFactory(), ls = new MemoryStorage();
+    const idb = new IDBFactory(),
+      ls = new MemoryStorage();
     const a = await Autosave.open(KEY, idb, ls);
     a.saveProject(moved(project, 1));
     await a.flushed();
@@ -91,7 +125,8 @@ describe("autosave", () => {
   });
 
   it("an older copy in localStorage (an earlier version's autosave, no stamp) does not win over IndexedDB", async () => {
-    const idb = new IDBFactory(), ls = new MemoryStorage();
+    const idb = new IDBFactory(),
+      ls = new MemoryStorage();
     const a = await Autosave.open(KEY, idb, ls);
     const newer = moved(project, 3);
     a.saveProject(newer);
@@ -118,9 +153,11 @@ describe("autosave", () => {
   });
 
   it("a saved project that cannot be used is set aside, not overwritten by the next save, and its images are not forgotten", async () => {
-    const idb = new IDBFactory(), ls = new MemoryStorage();
+    const idb = new IDBFactory(),
+      ls = new MemoryStorage();
     // As a newer version of the app might have written it: not readable here, but a person's work.
-    const theirs = '{"format":"unbend-project","version":99,"project":{"strip":{"image":{"name":"s.png","key":"img-theirs"}}}}';
+    const theirs =
+      '{"format":"unbend-project","version":99,"project":{"strip":{"image":{"name":"s.png","key":"img-theirs"}}}}';
     const a = await Autosave.open(KEY, idb, ls);
     await a.keepImage("img-theirs", new Blob(["film"]));
     ls.m.set(KEY, theirs);
@@ -138,8 +175,10 @@ describe("autosave", () => {
   });
 
   it("a tab left open does not overwrite what another tab saved since: it stops autosaving and says why", async () => {
-    const idb = new IDBFactory(), ls = new MemoryStorage();
-    const first = await Autosave.open(KEY, idb, ls), second = await Autosave.open(KEY, idb, ls);
+    const idb = new IDBFactory(),
+      ls = new MemoryStorage();
+    const first = await Autosave.open(KEY, idb, ls),
+      second = await Autosave.open(KEY, idb, ls);
     await first.load();
     await second.load();
     const outcomes: (Error | undefined)[] = [];
@@ -188,7 +227,8 @@ describe("autosave", () => {
   });
 
   it("a saved project that cannot be used comes back as an Error; a malformed session as none", async () => {
-    const idb = new IDBFactory(), ls = new MemoryStorage();
+    const idb = new IDBFactory(),
+      ls = new MemoryStorage();
     ls.m.set(KEY, '{"version":1,"project":{"model":"flightpath"}}');
     const a = await Autosave.open(KEY, idb, ls);
     a.saveSession({ tool: "pair" });
@@ -219,7 +259,8 @@ describe("autosave", () => {
 
   it("keeps images by key, per sample, and forgets only this sample's images the project no longer names", async () => {
     const idb = new IDBFactory();
-    const a = await Autosave.open(KEY, idb, undefined), other = await Autosave.open(autosaveKey("Synthetic Chukchi strip"), idb, undefined);
+    const a = await Autosave.open(KEY, idb, undefined),
+      other = await Autosave.open(autosaveKey("Synthetic Chukchi strip"), idb, undefined);
     const bytes = new Uint8Array([137, 80, 78, 71, 1, 2, 3]);
     expect(await a.keepImage("img-a", new Blob([bytes], { type: "image/png" }))).toBeUndefined();
     expect(await a.keepImage("img-old", new Blob(["old"]))).toBeUndefined();
@@ -230,7 +271,10 @@ describe("autosave", () => {
     expect(back!.type).toBe("image/png");
     expect(await a.image("img-missing")).toBeUndefined();
 
-    const p: Project = { ...project, strip: { ...project.strip, image: { name: "a.png", width: 4, height: 2, key: "img-a" } } };
+    const p: Project = {
+      ...project,
+      strip: { ...project.strip, image: { name: "a.png", width: 4, height: 2, key: "img-a" } },
+    };
     expect(imageKeysOf(p)).toEqual(new Set(["img-a"]));
     expect(await a.forgetImagesBut(imageKeysOf(p))).toBe(1);
     expect(await a.image("img-old")).toBeUndefined();
@@ -241,10 +285,32 @@ describe("autosave", () => {
   it("names the images a project holds: strip, planar map image, geographic raster; not bundled ones", () => {
     const strip = { name: "s.png", width: 1, height: 1, key: "img-s" };
     expect(imageKeysOf(project)).toEqual(new Set());
-    expect(imageKeysOf({ ...project, strip: { ...project.strip, image: { name: "x", width: 1, height: 1, src: "samples/x.png" } } })).toEqual(new Set());
-    const planar = { ...project, strip: { ...project.strip, image: strip }, map: { kind: "planar" as const, kmPerUnit: 1, units: "km", image: { name: "m", width: 1, height: 1, key: "img-m", world: [1, 0, 0, -1, 0, 0] as const } } };
+    expect(
+      imageKeysOf({
+        ...project,
+        strip: { ...project.strip, image: { name: "x", width: 1, height: 1, src: "samples/x.png" } },
+      }),
+    ).toEqual(new Set());
+    const planar = {
+      ...project,
+      strip: { ...project.strip, image: strip },
+      map: {
+        kind: "planar" as const,
+        kmPerUnit: 1,
+        units: "km",
+        image: { name: "m", width: 1, height: 1, key: "img-m", world: [1, 0, 0, -1, 0, 0] as const },
+      },
+    };
     expect(imageKeysOf(planar)).toEqual(new Set(["img-s", "img-m"]));
-    const geo: Project = { ...project, map: { kind: "geographic", crs: "", tiles: { url: "", attribution: "" }, raster: { name: "r", width: 1, height: 1, key: "img-r", bounds: [0, 0, 1, 1] } } };
+    const geo: Project = {
+      ...project,
+      map: {
+        kind: "geographic",
+        crs: "",
+        tiles: { url: "", attribution: "" },
+        raster: { name: "r", width: 1, height: 1, key: "img-r", bounds: [0, 0, 1, 1] },
+      },
+    };
     expect(imageKeysOf(geo)).toEqual(new Set(["img-r"]));
   });
 });

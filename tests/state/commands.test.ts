@@ -7,7 +7,10 @@ const project: Project = {
   model: "flightpath",
   strip: { line: IDENTITY_LINE },
   map: { kind: "planar", kmPerUnit: 1, units: "km" },
-  controls: [{ id: "C1", strip: [0, 0], map: [0, 0], enabled: true }, { id: "T1", strip: [50, 0], map: [50, 0], enabled: true }],
+  controls: [
+    { id: "C1", strip: [0, 0], map: [0, 0], enabled: true },
+    { id: "T1", strip: [50, 0], map: [50, 0], enabled: true },
+  ],
   targets: [{ id: "C2", strip: [10, 5] }],
 };
 

@@ -2,7 +2,8 @@ import { describe, expect, it } from "vitest";
 import { History, openStripImage, type Project } from "../../src/state";
 
 const base: Project = {
-  name: "p", model: "flightpath",
+  name: "p",
+  model: "flightpath",
   strip: { line: { p0: [10, 500], p1: [2400, 520], mirrored: true, pixelAlong: 0.05, pixelAcross: 0.04 } },
   map: { kind: "planar", kmPerUnit: 1, units: "km" },
   controls: [{ id: "C1", strip: [150, 464], map: [5, 6], enabled: true }],

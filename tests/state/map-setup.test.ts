@@ -1,14 +1,32 @@
 import { readFileSync } from "node:fs";
 import { describe, expect, it } from "vitest";
 import {
-  derive, History, mapSetupProblem, OSM_TILES, projectionInUse, readProject, setMap, switchMapClearing, tileUrlProblem,
-  kmPerUnitProblem, crsProblem, writeProject, type MapSetup, type Project,
+  derive,
+  History,
+  mapSetupProblem,
+  OSM_TILES,
+  projectionInUse,
+  readProject,
+  setMap,
+  switchMapClearing,
+  tileUrlProblem,
+  kmPerUnitProblem,
+  crsProblem,
+  writeProject,
+  type MapSetup,
+  type Project,
 } from "../../src/state";
 import { readLing1978 } from "../../src/ui/sample";
 import { IDENTITY_LINE } from "../../src/strip";
 
-const ling = readLing1978(readFileSync(new URL("../../public/samples/ling1978-table1.csv", import.meta.url), "utf8")).project;
-const geo = (crs: string, url: string = OSM_TILES.url): MapSetup => ({ kind: "geographic", crs, tiles: { url, attribution: OSM_TILES.attribution } });
+const ling = readLing1978(
+  readFileSync(new URL("../../public/samples/ling1978-table1.csv", import.meta.url), "utf8"),
+).project;
+const geo = (crs: string, url: string = OSM_TILES.url): MapSetup => ({
+  kind: "geographic",
+  crs,
+  tiles: { url, attribution: OSM_TILES.attribution },
+});
 
 describe("tile URL templates", () => {
   it("accept http(s) XYZ templates and no tiles", () => {
@@ -23,7 +41,9 @@ describe("tile URL templates", () => {
     expect(tileUrlProblem("data:image/png;base64,{z}{x}{y}")).toMatch(/should start with http:\/\/ or https:\/\//);
     expect(tileUrlProblem("file:///tiles/{z}/{x}/{y}.png")).toMatch(/should start with http:\/\/ or https:\/\//);
     expect(tileUrlProblem("https://tile.openstreetmap.org/{z}/{x}.png")).toMatch(/\{y\}/);
-    expect(tileUrlProblem("tile.openstreetmap.org/{z}/{x}/{y}.png")).toMatch(/should start with http:\/\/ or https:\/\//);
+    expect(tileUrlProblem("tile.openstreetmap.org/{z}/{x}/{y}.png")).toMatch(
+      /should start with http:\/\/ or https:\/\//,
+    );
     expect(tileUrlProblem("https://tiles.example.org/{z}/{x}/{y}.png?key={apikey}")).toMatch(/placeholder \{apikey\}/);
     // TMS rows ({-y}), which Leaflet fills in, are fine as the file format has them.
     expect(tileUrlProblem("https://tiles.example.org/{z}/{x}/{-y}.png")).toBeUndefined();
@@ -74,7 +94,14 @@ describe("map setup rules", () => {
     expect(projectionInUse(ling)).toMatch(/planar: 1\/4 inch, 1 unit = 1.5873\d* km/);
     const p: Project = { ...ling, map: geo("EPSG:3413") };
     expect(projectionInUse(p)).toMatch(/^EPSG:3413 \(\+proj=stere .*\+lat_ts=70 .*\+lon_0=-45/);
-    const local: Project = { ...ling, map: geo(""), controls: [{ id: "A", strip: [0, 0], map: [-160, 70], enabled: true }, { id: "B", strip: [1, 0], map: [-150, 72], enabled: true }] };
+    const local: Project = {
+      ...ling,
+      map: geo(""),
+      controls: [
+        { id: "A", strip: [0, 0], map: [-160, 70], enabled: true },
+        { id: "B", strip: [1, 0], map: [-150, 72], enabled: true },
+      ],
+    };
     expect(projectionInUse(local)).toMatch(/local azimuthal equidistant .*lon -155\.0000, lat 71\.0000/);
   });
 });
@@ -83,12 +110,16 @@ describe("a geographic project in EPSG:3413", () => {
   // cs2cs (PROJ 9.1.1), EPSG:4326 takes lat, lon:
   //   printf -- "70.2 -163.5\n71.1 -160.25\n70.6 -157\n" | cs2cs -f %.4f EPSG:4326 EPSG:3413
   const reference = [
-    { lon: -163.5, lat: 70.2, X: -1903185.5226, Y: 1033345.4270 },
+    { lon: -163.5, lat: 70.2, X: -1903185.5226, Y: 1033345.427 },
     { lon: -160.25, lat: 71.1, X: -1868066.5045, Y: 881037.3614 },
     { lon: -157, lat: 70.6, X: -1966602.6332, Y: 794559.0396 },
   ];
   const project: Project = {
-    name: "geo", model: "flightpath", strip: { line: IDENTITY_LINE }, map: geo("EPSG:3413"), targets: [],
+    name: "geo",
+    model: "flightpath",
+    strip: { line: IDENTITY_LINE },
+    map: geo("EPSG:3413"),
+    targets: [],
     controls: reference.map((r, i) => ({ id: `C${i + 1}`, strip: [i * 100, 0], map: [r.lon, r.lat], enabled: true })),
   };
 

@@ -3,7 +3,9 @@ import { describe, expect, it } from "vitest";
 import { ProjectError, autosaveKey, derive, readProject, writeProject, type Project } from "../../src/state";
 import { readLing1978 } from "../../src/ui/sample";
 
-const project: Project = readLing1978(readFileSync(new URL("../../public/samples/ling1978-table1.csv", import.meta.url), "utf8")).project;
+const project: Project = readLing1978(
+  readFileSync(new URL("../../public/samples/ling1978-table1.csv", import.meta.url), "utf8"),
+).project;
 
 describe("project file", () => {
   it("round-trips a project exactly", () => {
@@ -18,7 +20,12 @@ describe("project file", () => {
     d.project.targets[2].id = `${control}_1`;
     const read = readProject(JSON.stringify(d));
     expect(read.controls.map((c) => c.id)).toEqual(project.controls.map((c) => c.id));
-    expect(read.targets.map((t) => t.id)).toEqual([project.targets[0]!.id, `${control}_2`, `${control}_1`, ...project.targets.slice(3).map((t) => t.id)]);
+    expect(read.targets.map((t) => t.id)).toEqual([
+      project.targets[0]!.id,
+      `${control}_2`,
+      `${control}_1`,
+      ...project.targets.slice(3).map((t) => t.id),
+    ]);
     expect(read.targets[1]!.strip).toEqual(project.targets[1]!.strip);
   });
 
@@ -33,7 +40,9 @@ describe("project file", () => {
     expect(bad((d) => (d.format = "geojson"))).toThrow(/^format: should be "unbend-project"/);
     expect(bad((d) => (d.version = 99))).toThrow(/^version: is 99: the file was made by a newer unbend/);
     expect(bad((d) => (d.project.model = "nope"))).toThrow(/^project.model: 'nope' is not a model/);
-    expect(bad((d) => (d.project.controls[1].map[0] = "18.5"))).toThrow(/^project.controls\[1\].map\[0\]: should be a finite number/);
+    expect(bad((d) => (d.project.controls[1].map[0] = "18.5"))).toThrow(
+      /^project.controls\[1\].map\[0\]: should be a finite number/,
+    );
     expect(bad((d) => (d.project.controls[1].id = "A"))).toThrow(/^project.controls\[1\].id: 'A' is used twice/);
     expect(bad((d) => (d.project.targets[0].truth = [1]))).toThrow(/^project.targets\[0\].truth: should be a pair/);
     expect(bad((d) => (d.project.map.kmPerUnit = 0))).toThrow(/^project.map.kmPerUnit: should be positive/);
@@ -58,17 +67,39 @@ describe("project file", () => {
   });
 
   it("migrates a version 0 autosave: identity flight line (col = S, row = -t), a planar map in its units", () => {
-    const v0 = { version: 1, project: { model: "ling1978", kmPerUnit: 20 / 12.6, controls: [{ id: "A", S: 0, t: 0, X: 0, Y: 0.1, enabled: true }, { id: "B", S: 13.4, t: 2.5, X: 18.5, Y: 0 }], targets: [{ id: "1", S: 4.6, t: 7.8, measured: { X: 5.5, Y: 7.9 } }, { id: "2", S: 1, t: -1 }] } };
+    const v0 = {
+      version: 1,
+      project: {
+        model: "ling1978",
+        kmPerUnit: 20 / 12.6,
+        controls: [
+          { id: "A", S: 0, t: 0, X: 0, Y: 0.1, enabled: true },
+          { id: "B", S: 13.4, t: 2.5, X: 18.5, Y: 0 },
+        ],
+        targets: [
+          { id: "1", S: 4.6, t: 7.8, measured: { X: 5.5, Y: 7.9 } },
+          { id: "2", S: 1, t: -1 },
+        ],
+      },
+    };
     const p = readProject(JSON.stringify(v0));
     expect(p.strip.line).toEqual({ p0: [0, 0], p1: [1, 0], mirrored: false, pixelAlong: 1, pixelAcross: 1 });
     expect(p.map).toEqual({ kind: "planar", kmPerUnit: 20 / 12.6, units: "unit" });
-    expect(p.controls).toEqual([{ id: "A", strip: [0, 0], map: [0, 0.1], enabled: true }, { id: "B", strip: [13.4, -2.5], map: [18.5, 0], enabled: true }]);
-    expect(p.targets).toEqual([{ id: "1", strip: [4.6, -7.8], truth: [5.5, 7.9] }, { id: "2", strip: [1, 1] }]);
+    expect(p.controls).toEqual([
+      { id: "A", strip: [0, 0], map: [0, 0.1], enabled: true },
+      { id: "B", strip: [13.4, -2.5], map: [18.5, 0], enabled: true },
+    ]);
+    expect(p.targets).toEqual([
+      { id: "1", strip: [4.6, -7.8], truth: [5.5, 7.9] },
+      { id: "2", strip: [1, 1] },
+    ]);
     // The migrated frames give back the stored S, t.
     const { controls } = derive(p);
     expect(controls[1]).toMatchObject({ S: 13.4, t: 2.5, X: 18.5, Y: 0 });
     expect(readProject(writeProject(p))).toEqual(p);
-    expect(() => readProject(JSON.stringify({ version: 1, project: { ...v0.project, kmPerUnit: -1 } }))).toThrow(/^project.kmPerUnit: should be positive/);
+    expect(() => readProject(JSON.stringify({ version: 1, project: { ...v0.project, kmPerUnit: -1 } }))).toThrow(
+      /^project.kmPerUnit: should be positive/,
+    );
   });
 
   it("carries embedded images as data: URLs, shown through src", () => {
@@ -78,7 +109,9 @@ describe("project file", () => {
     expect(p.strip.image).toEqual({ name: "s.png", width: 2, height: 1, src: "data:image/png;base64,iVBORw0KGgo=" });
     expect(readProject(writeProject(p))).toEqual(p);
     d.project.strip.image.data = "data:text/html;base64,PGI+";
-    expect(() => readProject(JSON.stringify(d))).toThrow(/^project.strip.image.data: should be a data: URL of an image/);
+    expect(() => readProject(JSON.stringify(d))).toThrow(
+      /^project.strip.image.data: should be a data: URL of an image/,
+    );
     d.project.strip.image = { name: "s.png", width: 2, height: 1, src: "javascript:alert(1)" };
     expect(() => readProject(JSON.stringify(d))).toThrow(/^project.strip.image.src: has a scheme/);
   });

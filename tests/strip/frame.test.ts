@@ -18,7 +18,8 @@ describe("strip frame", () => {
 
   it("mirrored film flips t only", () => {
     const line: FlightLine = { p0: [0, 0], p1: [100, 7], mirrored: false, pixelAlong: 1, pixelAcross: 1 };
-    const a = stripFrame(line).toST(30, -40), b = stripFrame({ ...line, mirrored: true }).toST(30, -40);
+    const a = stripFrame(line).toST(30, -40),
+      b = stripFrame({ ...line, mirrored: true }).toST(30, -40);
     expect(b[0]).toBeCloseTo(a[0], 12);
     expect(b[1]).toBeCloseTo(-a[1], 12);
   });
@@ -41,15 +42,32 @@ describe("strip frame", () => {
 
   it("toPixel inverts toST to 1e-9 for any line, mirroring and pixel sizes (property)", () => {
     const coord = fc.double({ min: -5000, max: 5000, noNaN: true });
-    fc.assert(fc.property(coord, coord, fc.double({ min: 0, max: 2 * Math.PI, noNaN: true }), fc.double({ min: 1, max: 3000, noNaN: true }),
-      fc.boolean(), fc.double({ min: 0.01, max: 10, noNaN: true }), fc.double({ min: 0.01, max: 10, noNaN: true }), coord, coord,
-      (x0, y0, angle, len, mirrored, pa, pc, col, row) => {
-        const f = stripFrame({ p0: [x0, y0], p1: [x0 + len * Math.cos(angle), y0 + len * Math.sin(angle)], mirrored, pixelAlong: pa, pixelAcross: pc });
-        const [S, t] = f.toST(col, row);
-        const [c, r] = f.toPixel(S, t);
-        const scale = 1 + Math.abs(col) + Math.abs(row) + Math.abs(x0) + Math.abs(y0);
-        expect(Math.abs(c - col)).toBeLessThan(1e-9 * scale);
-        expect(Math.abs(r - row)).toBeLessThan(1e-9 * scale);
-      }));
+    fc.assert(
+      fc.property(
+        coord,
+        coord,
+        fc.double({ min: 0, max: 2 * Math.PI, noNaN: true }),
+        fc.double({ min: 1, max: 3000, noNaN: true }),
+        fc.boolean(),
+        fc.double({ min: 0.01, max: 10, noNaN: true }),
+        fc.double({ min: 0.01, max: 10, noNaN: true }),
+        coord,
+        coord,
+        (x0, y0, angle, len, mirrored, pa, pc, col, row) => {
+          const f = stripFrame({
+            p0: [x0, y0],
+            p1: [x0 + len * Math.cos(angle), y0 + len * Math.sin(angle)],
+            mirrored,
+            pixelAlong: pa,
+            pixelAcross: pc,
+          });
+          const [S, t] = f.toST(col, row);
+          const [c, r] = f.toPixel(S, t);
+          const scale = 1 + Math.abs(col) + Math.abs(row) + Math.abs(x0) + Math.abs(y0);
+          expect(Math.abs(c - col)).toBeLessThan(1e-9 * scale);
+          expect(Math.abs(r - row)).toBeLessThan(1e-9 * scale);
+        },
+      ),
+    );
   });
 });

@@ -4,7 +4,9 @@ import { compareModels } from "../../src/geometry";
 import { choicesOf, fitOptions, solve, type Solution } from "../../src/ui/fitting";
 import { readSampleProject } from "../../src/ui/sample";
 
-const chukchi = readSampleProject(readFileSync(new URL("../../public/samples/chukchi/project.json", import.meta.url), "utf8")).project;
+const chukchi = readSampleProject(
+  readFileSync(new URL("../../public/samples/chukchi/project.json", import.meta.url), "utf8"),
+).project;
 
 /** The solution's targets against their truth: RMS and max, in planar units. */
 function truthErrors(s: Solution): { rms: number; max: number } {
@@ -20,8 +22,14 @@ describe("the comparison's flightpath row", () => {
   it("is the fit the app shows: with the full fit's choices its error on the floes equals the targets table's", () => {
     const full = solve(chukchi);
     if (!full.ok) throw new Error(full.message);
-    const s = full.solution, d = s.derived;
-    const known = Array.from(d.targetS, (S, i) => ({ S, t: d.targetT[i]!, X: s.truth[2 * i]!, Y: s.truth[2 * i + 1]! })).filter((p) => Number.isFinite(p.X));
+    const s = full.solution,
+      d = s.derived;
+    const known = Array.from(d.targetS, (S, i) => ({
+      S,
+      t: d.targetT[i]!,
+      X: s.truth[2 * i]!,
+      Y: s.truth[2 * i + 1]!,
+    })).filter((p) => Number.isFinite(p.X));
     expect(known.length).toBe(36);
     const shown = truthErrors(s);
     const [row] = compareModels(d.controls, known, ["flightpath"], fitOptions(chukchi, choicesOf(s.fit.diagnostics)));
@@ -31,7 +39,10 @@ describe("the comparison's flightpath row", () => {
     // The choices are what is used: a smoothing weight a thousand times the chosen one misses the floes by another amount.
     const choices = choicesOf(s.fit.diagnostics)!;
     expect(choices.smoothing).toBeGreaterThan(0);
-    const [flipped] = compareModels(d.controls, known, ["flightpath"], { ...fitOptions(chukchi, choices), smoothing: 1000 * choices.smoothing! });
+    const [flipped] = compareModels(d.controls, known, ["flightpath"], {
+      ...fitOptions(chukchi, choices),
+      smoothing: 1000 * choices.smoothing!,
+    });
     expect(Math.abs(flipped!.targets!.rms - shown.rms)).toBeGreaterThan(1e-4);
   });
 
@@ -39,8 +50,14 @@ describe("the comparison's flightpath row", () => {
     const fixed = { ...chukchi, k: 0.9 };
     const full = solve(fixed);
     if (!full.ok) throw new Error(full.message);
-    const s = full.solution, d = s.derived;
-    const known = Array.from(d.targetS, (S, i) => ({ S, t: d.targetT[i]!, X: s.truth[2 * i]!, Y: s.truth[2 * i + 1]! }));
+    const s = full.solution,
+      d = s.derived;
+    const known = Array.from(d.targetS, (S, i) => ({
+      S,
+      t: d.targetT[i]!,
+      X: s.truth[2 * i]!,
+      Y: s.truth[2 * i + 1]!,
+    }));
     const [withK] = compareModels(d.controls, known, ["flightpath"], fitOptions(fixed, choicesOf(s.fit.diagnostics)));
     expect(withK!.targets!.rms).toBeCloseTo(truthErrors(s).rms, 9);
     // Left to estimate k, the same controls give another fit.

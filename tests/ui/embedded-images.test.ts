@@ -6,7 +6,9 @@ import { embedImages, keepEmbedded } from "../../src/ui/embedded-images";
 import type { ImageKeeper } from "../../src/ui/image/store";
 import { readLing1978 } from "../../src/ui/sample";
 
-const ling = readLing1978(readFileSync(new URL("../../public/samples/ling1978-table1.csv", import.meta.url), "utf8")).project;
+const ling = readLing1978(
+  readFileSync(new URL("../../public/samples/ling1978-table1.csv", import.meta.url), "utf8"),
+).project;
 const PNG = new Uint8Array([137, 80, 78, 71, 13, 10, 26, 10, 1, 2, 3, 250]);
 const TIFF = new Uint8Array([0x49, 0x49, 0x2a, 0x00, 8, 0, 0, 0, 9]);
 
@@ -27,7 +29,12 @@ class MemoryKeeper implements ImageKeeper {
 const planar = (strip: Project["strip"]["image"], map: { key?: string; src?: string }): Project => ({
   ...ling,
   strip: { ...ling.strip, ...(strip ? { image: strip } : {}) },
-  map: { kind: "planar", kmPerUnit: 1, units: "km", image: { name: "map.tif", width: 3, height: 2, world: [1, 0, 0, -1, 0, 0], ...map } },
+  map: {
+    kind: "planar",
+    kmPerUnit: 1,
+    units: "km",
+    image: { name: "map.tif", width: 3, height: 2, world: [1, 0, 0, -1, 0, 0], ...map },
+  },
 });
 
 describe("images carried in project files", () => {
@@ -39,7 +46,12 @@ describe("images carried in project files", () => {
     const { project, missing } = await embedImages(p, keeper);
     expect(missing).toEqual([]);
     const back = readProject(writeProject(project));
-    expect(back.strip.image).toEqual({ name: "strip.png", width: 4, height: 2, src: expect.stringMatching(/^data:image\/png;base64,/) });
+    expect(back.strip.image).toEqual({
+      name: "strip.png",
+      width: 4,
+      height: 2,
+      src: expect.stringMatching(/^data:image\/png;base64,/),
+    });
     expect(dataUrlBytes(back.strip.image!.src!).bytes).toEqual(PNG);
     const m = back.map.kind === "planar" ? back.map.image : undefined;
     expect(m?.world).toEqual([1, 0, 0, -1, 0, 0]);
@@ -50,7 +62,10 @@ describe("images carried in project files", () => {
   });
 
   it("an image not in this browser is named as missing and left as a reference", async () => {
-    const { project, missing } = await embedImages(planar({ name: "gone.png", width: 1, height: 1, key: "img-gone" }, { src: "samples/x.png" }), new MemoryKeeper());
+    const { project, missing } = await embedImages(
+      planar({ name: "gone.png", width: 1, height: 1, key: "img-gone" }, { src: "samples/x.png" }),
+      new MemoryKeeper(),
+    );
     expect(missing).toEqual(["gone.png"]);
     expect(project.strip.image?.key).toBe("img-gone");
     expect(project.map.kind === "planar" && project.map.image?.src).toBe("samples/x.png");
@@ -59,7 +74,12 @@ describe("images carried in project files", () => {
   it("opening a file with embedded images moves them into the browser's storage under new keys, bytes unchanged", async () => {
     const keeper = new MemoryKeeper();
     keeper.blobs.set("img-s", new Blob([PNG], { type: "image/png" }));
-    const file = (await embedImages(planar({ name: "strip.png", width: 4, height: 2, key: "img-s" }, { src: "samples/x.png" }), keeper)).project;
+    const file = (
+      await embedImages(
+        planar({ name: "strip.png", width: 4, height: 2, key: "img-s" }, { src: "samples/x.png" }),
+        keeper,
+      )
+    ).project;
     const fresh = new MemoryKeeper();
     const opened = await keepEmbedded(readProject(writeProject(file)), fresh);
     const key = opened.strip.image?.key;

@@ -6,12 +6,19 @@ import { FitLoop } from "../../src/ui/fit-loop";
 import { solve, type Outcome, type Solution } from "../../src/ui/fitting";
 import { readLing1978 } from "../../src/ui/sample";
 
-const ling = readLing1978(readFileSync(new URL("../../public/samples/ling1978-table1.csv", import.meta.url), "utf8")).project;
+const ling = readLing1978(
+  readFileSync(new URL("../../public/samples/ling1978-table1.csv", import.meta.url), "utf8"),
+).project;
 
 /** Ling's strip and map with the controls of a constant-bank circle: the full fit picks the arc path, a quick fit without its choices the spline. */
 function onCircle(): Project {
   const frame = stripFrameOf(ling);
-  const controls = circle({ seed: 4 }).controls.map((c, i) => ({ id: `C${i}`, strip: frame.toPixel(c.S, c.t), map: [c.X, c.Y] as const, enabled: true }));
+  const controls = circle({ seed: 4 }).controls.map((c, i) => ({
+    id: `C${i}`,
+    strip: frame.toPixel(c.S, c.t),
+    map: [c.X, c.Y] as const,
+    enabled: true,
+  }));
   return { ...ling, controls };
 }
 
@@ -45,7 +52,10 @@ afterEach(() => vi.unstubAllGlobals());
 describe("the fit loop", () => {
   it("draws a quick fit at once, then only the latest edit's full fit, checked", async () => {
     const { host, fits } = loop(ling);
-    const edited = moveControl(ling.controls[0]!.id, "map", [ling.controls[0]!.map[0] + 0.05, ling.controls[0]!.map[1]])(ling);
+    const edited = moveControl(ling.controls[0]!.id, "map", [
+      ling.controls[0]!.map[0] + 0.05,
+      ling.controls[0]!.map[1],
+    ])(ling);
     fits.update(ling);
     host.current = edited;
     fits.update(edited);
@@ -77,7 +87,8 @@ describe("the fit loop", () => {
     fits.update(p);
     await answered();
     expect(pathOf(fits.lastGood)).toBe("arc");
-    const c = p.controls[3]!, n = host.drawn.length;
+    const c = p.controls[3]!,
+      n = host.drawn.length;
     fits.drag(c.id, "map", [c.map[0] + 0.01, c.map[1]]);
     fits.drag(c.id, "map", [c.map[0] + 0.02, c.map[1]]);
     expect(fits.dragging).toBe(true);
@@ -95,7 +106,8 @@ describe("the fit loop", () => {
 
   it("ignores the full fit's answer during a drag, draws no frame after the drop, and asks again on the drop's edit", async () => {
     const { host, fits } = loop(ling);
-    const c = ling.controls[0]!, to = [c.map[0] + 0.05, c.map[1]] as const;
+    const c = ling.controls[0]!,
+      to = [c.map[0] + 0.05, c.map[1]] as const;
     fits.update(ling);
     fits.drag(c.id, "map", to);
     await answered();

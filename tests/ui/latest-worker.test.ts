@@ -4,7 +4,13 @@ import { LatestWorker } from "../../src/ui/latest-worker";
 describe("LatestWorker without a worker (Node has none): answered here, latest only", () => {
   it("delivers only the answer to the latest question", async () => {
     const got: number[] = [];
-    const w = new LatestWorker<number, number>(() => { throw new Error("no worker here"); }, (x) => x * 10, (r) => got.push(r));
+    const w = new LatestWorker<number, number>(
+      () => {
+        throw new Error("no worker here");
+      },
+      (x) => x * 10,
+      (r) => got.push(r),
+    );
     w.ask(1);
     w.ask(2);
     w.ask(3);

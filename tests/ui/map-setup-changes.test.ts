@@ -4,18 +4,24 @@ import { OSM_TILES, type Command, type MapSetup, type Project } from "../../src/
 import { mapSetupChanges } from "../../src/ui/map-setup-changes";
 import { readLing1978 } from "../../src/ui/sample";
 
-const ling = readLing1978(readFileSync(new URL("../../public/samples/ling1978-table1.csv", import.meta.url), "utf8")).project;
+const ling = readLing1978(
+  readFileSync(new URL("../../public/samples/ling1978-table1.csv", import.meta.url), "utf8"),
+).project;
 const geographic: MapSetup = { kind: "geographic", crs: "", tiles: OSM_TILES };
 
 /** The changes on a project of our own, with what they run and say kept (proj4 is loaded in the tests: nothing waits). */
 function changes(project: Project) {
-  const ran: { label: string; after: Project }[] = [], said: { text: string; problem: boolean }[] = [];
+  const ran: { label: string; after: Project }[] = [],
+    said: { text: string; problem: boolean }[] = [];
   let retried = 0;
-  const handlers = mapSetupChanges({
-    project: () => project,
-    run: (label: string, command: Command) => ran.push({ label, after: command(project) }),
-    say: (text, problem = false) => said.push({ text, problem }),
-  }, () => retried++);
+  const handlers = mapSetupChanges(
+    {
+      project: () => project,
+      run: (label: string, command: Command) => ran.push({ label, after: command(project) }),
+      say: (text, problem = false) => said.push({ text, problem }),
+    },
+    () => retried++,
+  );
   return { handlers, ran, said, retried: () => retried };
 }
 
@@ -45,6 +51,11 @@ describe("the map setup panel's changes", () => {
     expect(c.ran).toHaveLength(1);
     expect(c.ran[0]!.after.controls).toEqual([]);
     expect(c.ran[0]!.after.map).toBe(geographic);
-    expect(c.said).toEqual([{ text: "Now a geographic map; removed 5 controls and the true positions. Ctrl+Z brings them back.", problem: false }]);
+    expect(c.said).toEqual([
+      {
+        text: "Now a geographic map; removed 5 controls and the true positions. Ctrl+Z brings them back.",
+        problem: false,
+      },
+    ]);
   });
 });

@@ -44,7 +44,10 @@ describe("solve", () => {
     const out = solve(setModel("ling1978")(project));
     if (!out.ok) throw new Error(out.message);
     paper.rows.forEach((p, i) => {
-      expect({ X: out.solution.targets[2 * i]!, Y: out.solution.targets[2 * i + 1]! }).toBeNearPoint({ X: p.paper[0], Y: p.paper[1] }, 0.014);
+      expect({ X: out.solution.targets[2 * i]!, Y: out.solution.targets[2 * i + 1]! }).toBeNearPoint(
+        { X: p.paper[0], Y: p.paper[1] },
+        0.014,
+      );
     });
   });
 
@@ -86,7 +89,8 @@ describe("solve", () => {
     const est = errorEstimates(fp.solution);
     const c = fp.solution.derived.controls;
     // Test point 1 (S = 4.6) lies between A (S = 0) and B (S = 13.4).
-    const a = q.get("A")!.leaveOneOut, b = q.get("B")!.leaveOneOut;
+    const a = q.get("A")!.leaveOneOut,
+      b = q.get("B")!.leaveOneOut;
     const u = (4.6 - c[0]!.S) / (c[1]!.S - c[0]!.S);
     expect(est[0]).toBeCloseTo(a + u * (b - a), 12);
   });
@@ -102,8 +106,13 @@ describe("solve", () => {
 describe("diagnostics in words", () => {
   it("says k and the crab with their uncertainty, and where they came from", async () => {
     const { describeEstimates } = await import("../../src/ui/diagnostics-panel");
-    expect(describeEstimates({ k: { value: 0.99779, sd: 0.0041, source: "estimated" }, crab: { degrees: 3.541, sdDegrees: 0.21, source: "estimated" }, path: "spline" }))
-      .toBe("k estimated: 0.9978 ± 0.0041; crab estimated: 3.54° ± 0.21°; path: smoothing spline in S.");
+    expect(
+      describeEstimates({
+        k: { value: 0.99779, sd: 0.0041, source: "estimated" },
+        crab: { degrees: 3.541, sdDegrees: 0.21, source: "estimated" },
+        path: "spline",
+      }),
+    ).toBe("k estimated: 0.9978 ± 0.0041; crab estimated: 3.54° ± 0.21°; path: smoothing spline in S.");
     expect(describeEstimates({ k: { value: 1, sd: NaN, source: "assumed" } })).toBe("k assumed: 1.0000.");
     expect(describeEstimates({})).toBe("");
   });

@@ -6,7 +6,9 @@ import { solve, type Solution } from "../../src/ui/fitting";
 import { readLing1978 } from "../../src/ui/sample";
 import { planarUnitName, withUnit } from "../../src/ui/units";
 
-const ling = readLing1978(readFileSync(new URL("../../public/samples/ling1978-table1.csv", import.meta.url), "utf8")).project;
+const ling = readLing1978(
+  readFileSync(new URL("../../public/samples/ling1978-table1.csv", import.meta.url), "utf8"),
+).project;
 const geo = (crs: string): Project["map"] => ({ kind: "geographic", crs, tiles: { url: "", attribution: "" } });
 /** Ling's controls put in Alaska on a geographic map in `crs`. */
 const inAlaska = (crs: string): Project => ({

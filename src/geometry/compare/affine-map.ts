@@ -20,7 +20,8 @@ export interface Affine {
 /** The strip point of (X, Y) under the affine map, written to out[0], out[1] (closed form). */
 export function affineInverseInto(f: Affine, X: number, Y: number, out: Float64Array): void {
   const det = f.a * f.d - f.b * f.c;
-  const x = X - f.X0, y = Y - f.Y0;
+  const x = X - f.X0,
+    y = Y - f.Y0;
   out[0] = f.S0 + (f.d * x - f.b * y) / det;
   out[1] = f.t0 + (f.a * y - f.c * x) / det;
 }
@@ -47,16 +48,23 @@ export const affineK = (f: Affine) => Math.hypot(f.b, f.d);
  * A frozen `Transform` for an affine map, with its closed-form inverse.
  * `diagnostics` must already be complete; `range` is the controls' S range.
  */
-export function affineTransform(model: string, f: Affine, range: readonly [number, number], diagnostics: Diagnostics): Transform {
+export function affineTransform(
+  model: string,
+  f: Affine,
+  range: readonly [number, number],
+  diagnostics: Diagnostics,
+): Transform {
   const { S0, t0, X0, Y0, a, b, c, d } = f;
   const det = a * d - b * c;
   const [lo, hi] = range;
   const toMap = (S: number, t: number): MapPoint => {
-    const s = S - S0, u = t - t0;
+    const s = S - S0,
+      u = t - t0;
     return { X: X0 + a * s + b * u, Y: Y0 + c * s + d * u, extrapolated: S < lo || S > hi };
   };
   const toImage = (X: number, Y: number): StripPoint => {
-    const x = X - X0, y = Y - Y0;
+    const x = X - X0,
+      y = Y - Y0;
     const S = S0 + (d * x - b * y) / det;
     return { S, t: t0 + (a * y - c * x) / det, extrapolated: S < lo || S > hi };
   };
@@ -69,7 +77,9 @@ export function affineTransform(model: string, f: Affine, range: readonly [numbe
     toMapInto(Sa: Float64Array, ta: Float64Array, Xa: Float64Array, Ya: Float64Array, flags?: Uint8Array) {
       checkBatch("toMapInto", ["S", "t", "X", "Y"], Sa, ta, Xa, Ya, flags);
       for (let p = 0; p < Sa.length; p++) {
-        const S = Sa[p]!, s = S - S0, u = ta[p]! - t0;
+        const S = Sa[p]!,
+          s = S - S0,
+          u = ta[p]! - t0;
         Xa[p] = X0 + a * s + b * u;
         Ya[p] = Y0 + c * s + d * u;
         if (flags) flags[p] = S < lo || S > hi ? 1 : 0;
@@ -78,7 +88,8 @@ export function affineTransform(model: string, f: Affine, range: readonly [numbe
     toImageInto(Xa: Float64Array, Ya: Float64Array, Sa: Float64Array, ta: Float64Array, flags?: Uint8Array) {
       checkBatch("toImageInto", ["X", "Y", "S", "t"], Xa, Ya, Sa, ta, flags);
       for (let p = 0; p < Xa.length; p++) {
-        const x = Xa[p]! - X0, y = Ya[p]! - Y0;
+        const x = Xa[p]! - X0,
+          y = Ya[p]! - Y0;
         const S = S0 + (d * x - b * y) / det;
         Sa[p] = S;
         ta[p] = t0 + (a * y - c * x) / det;

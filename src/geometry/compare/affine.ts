@@ -16,8 +16,11 @@ export const COLLINEAR_WHY = "the controls lie on one line in the strip (or near
 export function affineLeastSquares(method: string, c: PreparedControls): { map: Affine; solve: CheckedSolve } {
   const n = c.length;
   const f = frameOf(method, "strip", c.S, c.t);
-  const design = new Float64Array(3 * n), bx = new Float64Array(n), by = new Float64Array(n);
-  let mx = 0, my = 0;
+  const design = new Float64Array(3 * n),
+    bx = new Float64Array(n),
+    by = new Float64Array(n);
+  let mx = 0,
+    my = 0;
   for (let i = 0; i < n; i++) {
     mx += c.X[i]! / n;
     my += c.Y[i]! / n;
@@ -28,10 +31,17 @@ export function affineLeastSquares(method: string, c: PreparedControls): { map: 
     by[i] = c.Y[i]! - my;
   }
   const solve = solveChecked(method, design, n, 3, [bx, by], COLLINEAR_WHY);
-  const [x0, xs, xt] = solve.x[0]!, [y0, ys, yt] = solve.x[1]!;
+  const [x0, xs, xt] = solve.x[0]!,
+    [y0, ys, yt] = solve.x[1]!;
   const map: Affine = {
-    S0: f.cx, t0: f.cy, X0: mx + x0!, Y0: my + y0!,
-    a: xs! / f.scale, b: xt! / f.scale, c: ys! / f.scale, d: yt! / f.scale,
+    S0: f.cx,
+    t0: f.cy,
+    X0: mx + x0!,
+    Y0: my + y0!,
+    a: xs! / f.scale,
+    b: xt! / f.scale,
+    c: ys! / f.scale,
+    d: yt! / f.scale,
   };
   return { map, solve };
 }
@@ -40,13 +50,18 @@ function fitAffineNamed(method: string, controls: readonly Control[]): Transform
   const c = prepareCompare(method, controls, 3, "its 6 parameters");
   const { map, solve } = affineLeastSquares(method, c);
   requireInvertible(method, map, FLAT_WHY);
-  return affineTransform(method, map, sRange(c), Object.freeze({
-    model: method,
-    k: affineK(map),
-    condition: solve.condition,
-    warnings: Object.freeze(solve.warnings),
-    details: Object.freeze({ affine: Object.freeze(map) }),
-  }));
+  return affineTransform(
+    method,
+    map,
+    sRange(c),
+    Object.freeze({
+      model: method,
+      k: affineK(map),
+      condition: solve.condition,
+      warnings: Object.freeze(solve.warnings),
+      details: Object.freeze({ affine: Object.freeze(map) }),
+    }),
+  );
 }
 
 /**
@@ -66,7 +81,8 @@ export function fitPolynomial1(controls: readonly Control[], _options: FitOption
 export function newtonStart(method: string, c: PreparedControls): Affine {
   const { map } = affineLeastSquares(method, c);
   requireInvertible(
-    method, map,
+    method,
+    map,
     "the least-squares affine of the controls has no inverse to start the inverse from: their map positions lie on one line, or the fit folds the strip over itself",
   );
   return map;

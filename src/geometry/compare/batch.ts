@@ -18,7 +18,8 @@ export function checkBatch(
 ): void {
   const n = a.length;
   const short = (name: string, arr: ArrayLike<number>) => {
-    if (arr.length < n) throw new RangeError(`${method}: ${name} has length ${arr.length}, shorter than ${names[0]} (length ${n})`);
+    if (arr.length < n)
+      throw new RangeError(`${method}: ${name} has length ${arr.length}, shorter than ${names[0]} (length ${n})`);
   };
   short(names[1], b);
   short(names[2], p);

@@ -17,7 +17,8 @@ export interface Frame {
 /** The centroid of the points (x[i], y[i]) and their RMS distance from it; never throws. */
 export function spreadOf(x: Float64Array, y: Float64Array): Frame {
   const n = x.length;
-  let cx = 0, cy = 0;
+  let cx = 0,
+    cy = 0;
   for (let i = 0; i < n; i++) {
     cx += x[i]!;
     cy += y[i]!;
@@ -44,7 +45,9 @@ export function coincidentBelow(f: Frame): number {
 export function frameOf(method: string, where: "strip" | "map", x: Float64Array, y: Float64Array): Frame {
   const f = spreadOf(x, y);
   if (!(f.scale > COINCIDENT_REL * Math.hypot(f.cx, f.cy)) || f.scale === 0) {
-    throw new FitError(`${method}: all enabled controls share one ${where} point (to rounding), so there is nothing to fit`);
+    throw new FitError(
+      `${method}: all enabled controls share one ${where} point (to rounding), so there is nothing to fit`,
+    );
   }
   return f;
 }

@@ -18,7 +18,11 @@ export interface LeastSquares {
  * high relative precision even for small singular values. Returns U (m x n, column-major),
  * sigma and V (n x n, column-major), sigma not sorted.
  */
-export function svdJacobi(a: Float64Array, m: number, n: number): { u: Float64Array; sigma: Float64Array; v: Float64Array } {
+export function svdJacobi(
+  a: Float64Array,
+  m: number,
+  n: number,
+): { u: Float64Array; sigma: Float64Array; v: Float64Array } {
   if (a.length !== m * n) throw new RangeError(`matrix has ${a.length} entries, expected ${m} x ${n}`);
   if (m < n) throw new RangeError(`svdJacobi needs m >= n, got ${m} x ${n}`);
   const u = new Float64Array(m * n); // column-major working copy
@@ -29,24 +33,32 @@ export function svdJacobi(a: Float64Array, m: number, n: number): { u: Float64Ar
     let rotated = false;
     for (let p = 0; p < n - 1; p++) {
       for (let q = p + 1; q < n; q++) {
-        let alpha = 0, beta = 0, gamma = 0;
+        let alpha = 0,
+          beta = 0,
+          gamma = 0;
         for (let i = 0; i < m; i++) {
-          const up = u[p * m + i]!, uq = u[q * m + i]!;
-          alpha += up * up; beta += uq * uq; gamma += up * uq;
+          const up = u[p * m + i]!,
+            uq = u[q * m + i]!;
+          alpha += up * up;
+          beta += uq * uq;
+          gamma += up * uq;
         }
         // A zero column is orthogonal to everything; so is a pair already orthogonal to precision.
         if (gamma === 0 || Math.abs(gamma) <= JACOBI_TOL * Math.sqrt(alpha * beta)) continue;
         rotated = true;
         const zeta = (beta - alpha) / (2 * gamma);
         const tan = Math.sign(zeta || 1) / (Math.abs(zeta) + Math.sqrt(1 + zeta * zeta));
-        const c = 1 / Math.sqrt(1 + tan * tan), s = c * tan;
+        const c = 1 / Math.sqrt(1 + tan * tan),
+          s = c * tan;
         for (let i = 0; i < m; i++) {
-          const up = u[p * m + i]!, uq = u[q * m + i]!;
+          const up = u[p * m + i]!,
+            uq = u[q * m + i]!;
           u[p * m + i] = c * up - s * uq;
           u[q * m + i] = s * up + c * uq;
         }
         for (let i = 0; i < n; i++) {
-          const vp = v[p * n + i]!, vq = v[q * n + i]!;
+          const vp = v[p * n + i]!,
+            vq = v[q * n + i]!;
           v[p * n + i] = c * vp - s * vq;
           v[q * n + i] = s * vp + c * vq;
         }
@@ -76,7 +88,8 @@ export function svdJacobi(a: Float64Array, m: number, n: number): { u: Float64Ar
  */
 export function lstsq(a: Float64Array, m: number, n: number, rhs: readonly Float64Array[]): LeastSquares {
   const { u, sigma, v } = svdJacobi(a, m, n);
-  let smax = 0, smin = Infinity;
+  let smax = 0,
+    smin = Infinity;
   for (let j = 0; j < n; j++) {
     smax = Math.max(smax, sigma[j]!);
     smin = Math.min(smin, sigma[j]!);

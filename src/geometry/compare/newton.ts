@@ -27,23 +27,40 @@ const seeds = new Float64Array(3 * NEWTON_SEEDS);
  * extent (or of |S| + |t| when larger), or on a residual below rTol. Writes the root to out;
  * false where the Jacobian vanishes or NEWTON_MAX_ITER is reached.
  */
-function newtonFrom(forward: Forward, extent: number, X: number, Y: number, rTol: number, S: number, t: number, out: Float64Array, w: Float64Array, maxStep: number): boolean {
+function newtonFrom(
+  forward: Forward,
+  extent: number,
+  X: number,
+  Y: number,
+  rTol: number,
+  S: number,
+  t: number,
+  out: Float64Array,
+  w: Float64Array,
+  maxStep: number,
+): boolean {
   forward(S, t, w, true);
   let r = Math.hypot(X - w[0]!, Y - w[1]!);
   for (let it = 0; it < NEWTON_MAX_ITER; it++) {
     if (r <= rTol) return finish(S, t, out);
-    const rx = X - w[0]!, ry = Y - w[1]!;
-    const j11 = w[2]!, j12 = w[3]!, j21 = w[4]!, j22 = w[5]!;
+    const rx = X - w[0]!,
+      ry = Y - w[1]!;
+    const j11 = w[2]!,
+      j12 = w[3]!,
+      j21 = w[4]!,
+      j22 = w[5]!;
     const det = j11 * j22 - j12 * j21;
     if (!(Math.abs(det) > 0) || !Number.isFinite(det)) return false;
-    let dS = (j22 * rx - j12 * ry) / det, dt = (j11 * ry - j21 * rx) / det;
+    let dS = (j22 * rx - j12 * ry) / det,
+      dt = (j11 * ry - j21 * rx) / det;
     const len = Math.abs(dS) + Math.abs(dt) > maxStep ? Math.hypot(dS, dt) : 0;
     if (len > maxStep) {
       dS *= maxStep / len;
       dt *= maxStep / len;
     }
     // A tiny step is rounding: take it and stop.
-    if (Math.abs(dS) + Math.abs(dt) <= NEWTON_REL_TOL * Math.max(extent, Math.abs(S) + Math.abs(t))) return finish(S + dS, t + dt, out);
+    if (Math.abs(dS) + Math.abs(dt) <= NEWTON_REL_TOL * Math.max(extent, Math.abs(S) + Math.abs(t)))
+      return finish(S + dS, t + dt, out);
     for (let h = 0; ; h++) {
       forward(S + dS, t + dt, w, true);
       const r1 = Math.hypot(X - w[0]!, Y - w[1]!);
@@ -83,9 +100,12 @@ export function newtonInverse(
   w: Float64Array,
 ): boolean {
   affineInverseInto(start, X, Y, out);
-  const S0 = out[0]!, t0 = out[1]!;
+  const S0 = out[0]!,
+    t0 = out[1]!;
   const rTol = NEWTON_RESIDUAL_ULPS * Number.EPSILON * Math.max(Math.abs(X), Math.abs(Y));
-  let bestS = NaN, bestT = NaN, bestD = NEWTON_MAX_DRIFT * extent;
+  let bestS = NaN,
+    bestT = NaN,
+    bestD = NEWTON_MAX_DRIFT * extent;
   if (newtonFrom(forward, extent, X, Y, rTol, S0, t0, out, w, Infinity)) {
     const d = Math.hypot(out[0]! - S0, out[1]! - t0);
     if (d <= NEWTON_TRUST * extent) return true;
@@ -98,7 +118,9 @@ export function newtonInverse(
   if (!(Number.isFinite(S0) && Number.isFinite(t0))) return finish(NaN, NaN, out);
   // Fallback: the best seeds on the grid, by residual, kept sorted.
   seeds.fill(Infinity);
-  const h = NEWTON_SEED_SPACING * extent, g = Math.round(NEWTON_MAX_DRIFT / NEWTON_SEED_SPACING), maxStep = NEWTON_MAX_STEP * extent;
+  const h = NEWTON_SEED_SPACING * extent,
+    g = Math.round(NEWTON_MAX_DRIFT / NEWTON_SEED_SPACING),
+    maxStep = NEWTON_MAX_STEP * extent;
   for (let i = -g; i <= g; i++) {
     for (let j = -g; j <= g; j++) {
       if (i * i + j * j > g * g) continue;

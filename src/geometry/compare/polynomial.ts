@@ -12,7 +12,11 @@ import { fullPolynomial } from "./terms";
  * normalised, only the reported condition does). Needs as many controls as terms, spread in 2-D.
  * The inverse is Newton's iteration from the least-squares affine. `k` is ignored.
  */
-export function fitPolynomial(order: 1 | 2 | 3, controls: readonly Control[], method = `polynomial${order}`): Transform {
+export function fitPolynomial(
+  order: 1 | 2 | 3,
+  controls: readonly Control[],
+  method = `polynomial${order}`,
+): Transform {
   const terms = fullPolynomial(order);
   const m = terms.size;
   const c = prepareCompare(method, controls, m, `${m} terms each in X and Y`);
@@ -30,7 +34,8 @@ export function fitPolynomial(order: 1 | 2 | 3, controls: readonly Control[], me
   const g = new Float64Array(3);
   const inv = 1 / f.scale;
   const forward = (S: number, t: number, w: Float64Array, jac: boolean) => {
-    const s = (S - f.cx) * inv, u = (t - f.cy) * inv;
+    const s = (S - f.cx) * inv,
+      u = (t - f.cy) * inv;
     terms.evaluate(coef, 0, s, u, g, jac);
     w[0] = mx + g[0]!;
     w[2] = g[1]! * inv;

@@ -7,7 +7,12 @@ import { type Control, FitError } from "../types";
  * controls is the normal case here. Fails, naming the method and the control, on non-finite
  * numbers, and when fewer than `min` controls are enabled (`need` says what for).
  */
-export function prepareCompare(method: string, controls: readonly Control[], min: number, need: string): PreparedControls {
+export function prepareCompare(
+  method: string,
+  controls: readonly Control[],
+  min: number,
+  need: string,
+): PreparedControls {
   const order: number[] = [];
   controls.forEach((c, i) => {
     for (const key of ["S", "t", "X", "Y"] as const) {
@@ -22,12 +27,21 @@ export function prepareCompare(method: string, controls: readonly Control[], min
   }
   const n = order.length;
   const pick = (key: "S" | "t" | "X" | "Y") => Float64Array.from(order, (i) => controls[i]![key]);
-  return { S: pick("S"), t: pick("t"), X: pick("X"), Y: pick("Y"), ids: order.map((i) => controls[i]!.id), source: order, length: n };
+  return {
+    S: pick("S"),
+    t: pick("t"),
+    X: pick("X"),
+    Y: pick("Y"),
+    ids: order.map((i) => controls[i]!.id),
+    source: order,
+    length: n,
+  };
 }
 
 /** The S range of the prepared controls, for `Transform.range` and the `extrapolated` flag. */
 export function sRange(c: PreparedControls): readonly [number, number] {
-  let lo = Infinity, hi = -Infinity;
+  let lo = Infinity,
+    hi = -Infinity;
   for (let i = 0; i < c.length; i++) {
     lo = Math.min(lo, c.S[i]!);
     hi = Math.max(hi, c.S[i]!);
@@ -46,9 +60,13 @@ export function controlLabel(c: PreparedControls, j: number): string {
  * are taken first (exact for nearby large numbers), so a translated set gives the same dx, dy.
  */
 export function centredMap(c: PreparedControls): { mx: number; my: number; dx: Float64Array; dy: Float64Array } {
-  const n = c.length, x0 = c.X[0]!, y0 = c.Y[0]!;
-  const dx = Float64Array.from(c.X, (v) => v - x0), dy = Float64Array.from(c.Y, (v) => v - y0);
-  let ax = 0, ay = 0;
+  const n = c.length,
+    x0 = c.X[0]!,
+    y0 = c.Y[0]!;
+  const dx = Float64Array.from(c.X, (v) => v - x0),
+    dy = Float64Array.from(c.Y, (v) => v - y0);
+  let ax = 0,
+    ay = 0;
   for (let i = 0; i < n; i++) {
     ax += dx[i]! / n;
     ay += dy[i]! / n;

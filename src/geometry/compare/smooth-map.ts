@@ -28,7 +28,8 @@ export interface SmoothSpec {
 export function smoothTransform(spec: SmoothSpec): Transform {
   const { model, forward, start, extent, range, diagnostics } = spec;
   const [lo, hi] = range;
-  const w = new Float64Array(6), st = new Float64Array(2);
+  const w = new Float64Array(6),
+    st = new Float64Array(2);
   const outside = (S: number) => !(S >= lo && S <= hi);
   return Object.freeze({
     model,

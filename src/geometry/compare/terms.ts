@@ -18,10 +18,15 @@ export interface TermSet {
 }
 
 /** The term set with exponents (ex[k], ey[k]) and weights wt[k] (default 1). */
-export function termSet(ex: readonly number[], ey: readonly number[], wt: readonly number[] = ex.map(() => 1)): TermSet {
+export function termSet(
+  ex: readonly number[],
+  ey: readonly number[],
+  wt: readonly number[] = ex.map(() => 1),
+): TermSet {
   const size = ex.length;
   const degree = Math.max(0, ...ex, ...ey);
-  const px = new Float64Array(degree + 1), py = new Float64Array(degree + 1);
+  const px = new Float64Array(degree + 1),
+    py = new Float64Array(degree + 1);
   const powers = (x: number, y: number) => {
     px[0] = 1;
     py[0] = 1;
@@ -41,9 +46,13 @@ export function termSet(ex: readonly number[], ey: readonly number[], wt: readon
     },
     evaluate(coef: Float64Array, base: number, x: number, y: number, out: Float64Array, grad: boolean) {
       powers(x, y);
-      let v = 0, gx = 0, gy = 0;
+      let v = 0,
+        gx = 0,
+        gy = 0;
       for (let k = 0; k < size; k++) {
-        const i = ex[k]!, j = ey[k]!, ck = coef[base + k]! * wt[k]!;
+        const i = ex[k]!,
+          j = ey[k]!,
+          ck = coef[base + k]! * wt[k]!;
         v += ck * px[i]! * py[j]!;
         if (grad) {
           if (i > 0) gx += ck * i * px[i - 1]! * py[j]!;
@@ -64,7 +73,9 @@ export function termSet(ex: readonly number[], ey: readonly number[], wt: readon
  * on the strip's orientation. The fitted polynomial is the same whatever the weights.
  */
 export function fullPolynomial(order: number): TermSet {
-  const ex: number[] = [], ey: number[] = [], wt: number[] = [];
+  const ex: number[] = [],
+    ey: number[] = [],
+    wt: number[] = [];
   for (let d = 0; d <= order; d++) {
     let binom = 1; // binomial(d, j)
     for (let j = 0; j <= d; j++) {

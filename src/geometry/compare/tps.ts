@@ -32,10 +32,13 @@ export function fitTps(controls: readonly Control[], _options: FitOptions = {}):
   }
   const f = frameOf(method, "strip", c.S, c.t);
   const inv = 1 / f.scale;
-  const s = Float64Array.from(c.S, (v) => (v - f.cx) * inv), u = Float64Array.from(c.t, (v) => (v - f.cy) * inv);
+  const s = Float64Array.from(c.S, (v) => (v - f.cx) * inv),
+    u = Float64Array.from(c.t, (v) => (v - f.cy) * inv);
   // [K P; P^T 0] [w; a] = [v; 0], P = [1 s u]: (n + 3) x (n + 3), symmetric.
   const N = n + 3;
-  const A = new Float64Array(N * N), bx = new Float64Array(N), by = new Float64Array(N);
+  const A = new Float64Array(N * N),
+    bx = new Float64Array(N),
+    by = new Float64Array(N);
   // Interpolate X and Y about their mean, so that large map coordinates keep their digits.
   const { mx, my, dx: vx, dy: vy } = centredMap(c);
   for (let i = 0; i < n; i++) {
@@ -48,14 +51,30 @@ export function fitTps(controls: readonly Control[], _options: FitOptions = {}):
     bx[i] = vx[i]!;
     by[i] = vy[i]!;
   }
-  const r = solveChecked(method, A, N, N, [bx, by], "the controls lie on one line in the strip, so the spline's affine part is undetermined", TPS_ILL_CONDITIONED);
-  const wx = r.x[0]!, wy = r.x[1]!;
+  const r = solveChecked(
+    method,
+    A,
+    N,
+    N,
+    [bx, by],
+    "the controls lie on one line in the strip, so the spline's affine part is undetermined",
+    TPS_ILL_CONDITIONED,
+  );
+  const wx = r.x[0]!,
+    wy = r.x[1]!;
   const forward = (S: number, t: number, w: Float64Array, jac: boolean) => {
-    const x = (S - f.cx) * inv, y = (t - f.cy) * inv;
-    let X = wx[n]! + wx[n + 1]! * x + wx[n + 2]! * y, Y = wy[n]! + wy[n + 1]! * x + wy[n + 2]! * y;
-    let Xs = wx[n + 1]!, Xt = wx[n + 2]!, Ys = wy[n + 1]!, Yt = wy[n + 2]!;
+    const x = (S - f.cx) * inv,
+      y = (t - f.cy) * inv;
+    let X = wx[n]! + wx[n + 1]! * x + wx[n + 2]! * y,
+      Y = wy[n]! + wy[n + 1]! * x + wy[n + 2]! * y;
+    let Xs = wx[n + 1]!,
+      Xt = wx[n + 2]!,
+      Ys = wy[n + 1]!,
+      Yt = wy[n + 2]!;
     for (let i = 0; i < n; i++) {
-      const dx = x - s[i]!, dy = y - u[i]!, r2 = dx * dx + dy * dy;
+      const dx = x - s[i]!,
+        dy = y - u[i]!,
+        r2 = dx * dx + dy * dy;
       if (r2 === 0) continue; // phi and its gradient vanish at the node
       const lg = Math.log(r2);
       const phi = r2 * lg;

@@ -80,13 +80,17 @@ export interface ArcFit {
 /** The cardinal basis of the heading spline at s (m values into out): splineAt's interior form per unit vector. */
 function basisAt(knots: Float64Array, gammas: Float64Array[], s: number, out: Float64Array, o: number): void {
   const m = knots.length;
-  const lo = knots[0]!, hi = knots[m - 1]!;
+  const lo = knots[0]!,
+    hi = knots[m - 1]!;
   // Beyond the ends the heading holds its end value: the path runs straight there.
   const sc = Math.min(Math.max(s, lo), hi);
   const j = segmentIndex(knots, sc);
-  const x0 = knots[j]!, h = knots[j + 1]! - x0;
-  const A = (knots[j + 1]! - sc) / h, B = 1 - A;
-  const cA = ((A * A * A - A) * h * h) / 6, cB = ((B * B * B - B) * h * h) / 6;
+  const x0 = knots[j]!,
+    h = knots[j + 1]! - x0;
+  const A = (knots[j + 1]! - sc) / h,
+    B = 1 - A;
+  const cA = ((A * A * A - A) * h * h) / 6,
+    cB = ((B * B * B - B) * h * h) / 6;
   for (let r = 0; r < m; r++) {
     const g = gammas[r]!;
     out[o + r] = (r === j ? A : 0) + (r === j + 1 ? B : 0) + (cA * g[j]! + cB * g[j + 1]!);
@@ -115,8 +119,11 @@ export interface ArcSetup {
 
 /** The setup of refineArcLength for the controls `data` on heading knots `knots`. */
 export function arcSetup(data: ArcData, knots: Float64Array): ArcSetup {
-  const m = knots.length, n = data.S.length, Q = ARC_SUBSTEPS;
-  const K0 = knots[0]!, K1 = knots[m - 1]!;
+  const m = knots.length,
+    n = data.S.length,
+    Q = ARC_SUBSTEPS;
+  const K0 = knots[0]!,
+    K1 = knots[m - 1]!;
   const gammas = Array.from({ length: m }, (_, r) => {
     const e = new Float64Array(m);
     e[r] = 1;
@@ -125,9 +132,11 @@ export function arcSetup(data: ArcData, knots: Float64Array): ArcSetup {
   // Sub-step boundaries and quadrature nodes with their basis values.
   const nb = (m - 1) * Q + 1;
   const bounds = new Float64Array(nb);
-  for (let j = 0; j < m - 1; j++) for (let q = 0; q < Q; q++) bounds[j * Q + q] = knots[j]! + ((knots[j + 1]! - knots[j]!) * q) / Q;
+  for (let j = 0; j < m - 1; j++)
+    for (let q = 0; q < Q; q++) bounds[j * Q + q] = knots[j]! + ((knots[j + 1]! - knots[j]!) * q) / Q;
   bounds[nb - 1] = K1;
-  const nodeB = new Float64Array((nb - 1) * 3 * m), nodeW = new Float64Array((nb - 1) * 3);
+  const nodeB = new Float64Array((nb - 1) * 3 * m),
+    nodeW = new Float64Array((nb - 1) * 3);
   for (let k = 0; k < nb - 1; k++) {
     const h = bounds[k + 1]! - bounds[k]!;
     for (let g = 0; g < 3; g++) {
@@ -136,7 +145,10 @@ export function arcSetup(data: ArcData, knots: Float64Array): ArcSetup {
     }
   }
   // Per control: the sub-step it ends in, its partial-step nodes, and the basis at its S.
-  const ctlStep = new Int32Array(n), ctlB = new Float64Array(n * m), partB = new Float64Array(n * 3 * m), partW = new Float64Array(n * 3);
+  const ctlStep = new Int32Array(n),
+    ctlB = new Float64Array(n * m),
+    partB = new Float64Array(n * 3 * m),
+    partW = new Float64Array(n * 3);
   for (let i = 0; i < n; i++) {
     const S = Math.min(Math.max(data.S[i]!, K0), K1);
     const k = Math.min(segmentIndex(bounds, S), nb - 2);
@@ -159,22 +171,37 @@ export function arcSetup(data: ArcData, knots: Float64Array): ArcSetup {
  * Refine; undefined when a step cannot be solved (the caller keeps its own path). `setup` must be
  * arcSetup(data, start.knots), where the caller has it already.
  */
-export function refineArcLength(data: ArcData, start: ArcStart, setup: ArcSetup = arcSetup(data, start.knots)): ArcFit | undefined {
+export function refineArcLength(
+  data: ArcData,
+  start: ArcStart,
+  setup: ArcSetup = arcSetup(data, start.knots),
+): ArcFit | undefined {
   const { knots, bounds, nodeB, nodeW, ctlStep, ctlB, partB, partW, boundB, Kt } = setup;
-  const m = knots.length, n = data.S.length;
-  const K0 = knots[0]!, K1 = knots[m - 1]!, nb = bounds.length;
+  const m = knots.length,
+    n = data.S.length;
+  const K0 = knots[0]!,
+    K1 = knots[m - 1]!,
+    nb = bounds.length;
   const span = K1 - K0;
-  const freeK = start.freeKappa ? 1 : 0, freeC = start.freeCrab ? 1 : 0;
-  const lin = start.linear, freeL = lin ? 1 : 0;
+  const freeK = start.freeKappa ? 1 : 0,
+    freeC = start.freeCrab ? 1 : 0;
+  const lin = start.linear,
+    freeL = lin ? 1 : 0;
   const np = m + 3 + freeK + freeC + freeL;
   const sig = Float64Array.from(data.S, (S) => (lin ? (S - lin.ref) / lin.half : 0));
   let slope = lin?.slope ?? 0;
   let theta = Float64Array.from(start.theta);
-  let P0x = start.P0[0], P0y = start.P0[1], lambda = start.lambda, kappa = start.kappa, crab = start.crab;
+  let P0x = start.P0[0],
+    P0y = start.P0[1],
+    lambda = start.lambda,
+    kappa = start.kappa,
+    crab = start.crab;
 
   // Cumulative ∫(cos θ, sin θ) at the bounds, and its θ-Jacobian (m per coordinate).
-  const cumX = new Float64Array(nb), cumY = new Float64Array(nb);
-  const dcx = new Float64Array(nb * m), dcy = new Float64Array(nb * m);
+  const cumX = new Float64Array(nb),
+    cumY = new Float64Array(nb);
+  const dcx = new Float64Array(nb * m),
+    dcy = new Float64Array(nb * m);
   const thetaAt = (B: Float64Array, o: number) => {
     let v = 0;
     for (let r = 0; r < m; r++) v += B[o + r]! * theta[r]!;
@@ -182,14 +209,18 @@ export function refineArcLength(data: ArcData, start: ArcStart, setup: ArcSetup 
   };
   const integrate = (jac: boolean) => {
     for (let k = 0; k < nb - 1; k++) {
-      let sx = 0, sy = 0;
+      let sx = 0,
+        sy = 0;
       if (jac) {
         dcx.copyWithin((k + 1) * m, k * m, (k + 1) * m);
         dcy.copyWithin((k + 1) * m, k * m, (k + 1) * m);
       }
       for (let g = 0; g < 3; g++) {
-        const o = (3 * k + g) * m, th = thetaAt(nodeB, o), w = nodeW[3 * k + g]!;
-        const cs = Math.cos(th), sn = Math.sin(th);
+        const o = (3 * k + g) * m,
+          th = thetaAt(nodeB, o),
+          w = nodeW[3 * k + g]!;
+        const cs = Math.cos(th),
+          sn = Math.sin(th);
         sx += w * cs;
         sy += w * sn;
         for (let r = 0; jac && r < m; r++) {
@@ -201,53 +232,89 @@ export function refineArcLength(data: ArcData, start: ArcStart, setup: ArcSetup 
       cumY[k + 1] = cumY[k]! + sy;
     }
   };
-  const r = new Float64Array(2 * n), J = new Float64Array(2 * n * np);
-  const ix = new Float64Array(m), iy = new Float64Array(m);
+  const r = new Float64Array(2 * n),
+    J = new Float64Array(2 * n * np);
+  const ix = new Float64Array(m),
+    iy = new Float64Array(m);
   /** Residuals (and, with jac, the Jacobian) at the current parameters; returns the RSS. */
   const evaluate = (jac: boolean): number => {
     integrate(jac);
     let rss = 0;
     for (let i = 0; i < n; i++) {
-      const S = data.S[i]!, k = ctlStep[i]!;
+      const S = data.S[i]!,
+        k = ctlStep[i]!;
       // ∫ to the control: whole sub-steps, its own partial step, then straight beyond the ends.
-      let Ix = cumX[k]!, Iy = cumY[k]!;
-      for (let q = 0; q < m; q++) { ix[q] = dcx[k * m + q]!; iy[q] = dcy[k * m + q]!; }
+      let Ix = cumX[k]!,
+        Iy = cumY[k]!;
+      for (let q = 0; q < m; q++) {
+        ix[q] = dcx[k * m + q]!;
+        iy[q] = dcy[k * m + q]!;
+      }
       for (let g = 0; g < 3; g++) {
-        const o = (3 * i + g) * m, th = thetaAt(partB, o), w = partW[3 * i + g]!;
-        const cs = Math.cos(th), sn = Math.sin(th);
+        const o = (3 * i + g) * m,
+          th = thetaAt(partB, o),
+          w = partW[3 * i + g]!;
+        const cs = Math.cos(th),
+          sn = Math.sin(th);
         Ix += w * cs;
         Iy += w * sn;
-        for (let q = 0; q < m; q++) { ix[q]! -= w * sn * partB[o + q]!; iy[q]! += w * cs * partB[o + q]!; }
+        for (let q = 0; q < m; q++) {
+          ix[q]! -= w * sn * partB[o + q]!;
+          iy[q]! += w * cs * partB[o + q]!;
+        }
       }
       const thS = thetaAt(ctlB, i * m);
       const beyond = S > K1 ? S - K1 : S < K0 ? S - K0 : 0;
       if (beyond !== 0) {
-        const cs = Math.cos(thS), sn = Math.sin(thS);
+        const cs = Math.cos(thS),
+          sn = Math.sin(thS);
         Ix += beyond * cs;
         Iy += beyond * sn;
-        for (let q = 0; q < m; q++) { ix[q]! -= beyond * sn * ctlB[i * m + q]!; iy[q]! += beyond * cs * ctlB[i * m + q]!; }
+        for (let q = 0; q < m; q++) {
+          ix[q]! -= beyond * sn * ctlB[i * m + q]!;
+          iy[q]! += beyond * cs * ctlB[i * m + q]!;
+        }
       }
-      const psi = thS - crab, ti = data.t[i]!;
-      const nx = -Math.sin(psi), ny = Math.cos(psi);
+      const psi = thS - crab,
+        ti = data.t[i]!;
+      const nx = -Math.sin(psi),
+        ny = Math.cos(psi);
       // The linear crab's term, slope σ t τ(θ), and its derivative in θ, slope σ t n(θ).
-      const ls = slope * sig[i]! * ti, tcx = Math.cos(thS), tcy = Math.sin(thS);
+      const ls = slope * sig[i]! * ti,
+        tcx = Math.cos(thS),
+        tcy = Math.sin(thS);
       r[2 * i] = P0x + lambda * Ix + kappa * ti * nx + ls * tcx - data.X[i]!;
       r[2 * i + 1] = P0y + lambda * Iy + kappa * ti * ny + ls * tcy - data.Y[i]!;
       rss += r[2 * i]! ** 2 + r[2 * i + 1]! ** 2;
       if (!jac) continue;
-      const rx = 2 * i * np, ry = (2 * i + 1) * np;
+      const rx = 2 * i * np,
+        ry = (2 * i + 1) * np;
       for (let q = 0; q < m; q++) {
         // d n(psi) / d psi = (-cos psi, -sin psi) = (-ny, nx).
         J[rx + q] = lambda * ix[q]! - (kappa * ti * ny + ls * tcy) * ctlB[i * m + q]!;
         J[ry + q] = lambda * iy[q]! + (kappa * ti * nx + ls * tcx) * ctlB[i * m + q]!;
       }
-      J[rx + m] = 1; J[ry + m] = 0;
-      J[rx + m + 1] = 0; J[ry + m + 1] = 1;
-      J[rx + m + 2] = Ix; J[ry + m + 2] = Iy;
+      J[rx + m] = 1;
+      J[ry + m] = 0;
+      J[rx + m + 1] = 0;
+      J[ry + m + 1] = 1;
+      J[rx + m + 2] = Ix;
+      J[ry + m + 2] = Iy;
       let col = m + 3;
-      if (freeK) { J[rx + col] = ti * nx; J[ry + col] = ti * ny; col++; }
-      if (freeC) { J[rx + col] = kappa * ti * ny; J[ry + col] = -kappa * ti * nx; col++; }
-      if (freeL) { J[rx + col] = sig[i]! * ti * tcx; J[ry + col] = sig[i]! * ti * tcy; }
+      if (freeK) {
+        J[rx + col] = ti * nx;
+        J[ry + col] = ti * ny;
+        col++;
+      }
+      if (freeC) {
+        J[rx + col] = kappa * ti * ny;
+        J[ry + col] = -kappa * ti * nx;
+        col++;
+      }
+      if (freeL) {
+        J[rx + col] = sig[i]! * ti * tcx;
+        J[ry + col] = sig[i]! * ti * tcy;
+      }
     }
     return rss;
   };
@@ -260,11 +327,15 @@ export function refineArcLength(data: ArcData, start: ArcStart, setup: ArcSetup 
   let logDet = NaN;
   let rss = evaluate(true);
   let cost = rss + penalty();
-  let damping = 1e-6, it = 0, condition = 1;
+  let damping = 1e-6,
+    it = 0,
+    condition = 1;
   for (; it < MAX_ITERATIONS; it++) {
-    const N = new Float64Array(np * np), g = new Float64Array(np);
+    const N = new Float64Array(np * np),
+      g = new Float64Array(np);
     for (let row = 0; row < 2 * n; row++) {
-      const o = row * np, rv = r[row]!;
+      const o = row * np,
+        rv = r[row]!;
       for (let a = 0; a < np; a++) {
         const ja = J[o + a]!;
         if (ja === 0) continue;
@@ -283,22 +354,35 @@ export function refineArcLength(data: ArcData, start: ArcStart, setup: ArcSetup 
       const D = N.slice();
       for (let a = 0; a < np; a++) D[a * np + a]! *= 1 + damping;
       const f = cholesky(D, np);
-      if (!f) { damping *= 10; continue; }
+      if (!f) {
+        damping *= 10;
+        continue;
+      }
       condition = f.condition;
       const step = f.solve(g);
       const saved = { theta: theta.slice(), P0x, P0y, lambda, kappa, crab, slope };
       for (let a = 0; a < m; a++) theta[a]! += step[a]!;
-      P0x += step[m]!; P0y += step[m + 1]!; lambda += step[m + 2]!;
+      P0x += step[m]!;
+      P0y += step[m + 1]!;
+      lambda += step[m + 2]!;
       let col = m + 3;
       if (freeK) kappa += step[col++]!;
       if (freeC) crab += step[col++]!;
       if (freeL) slope += step[col]!;
       // With its Jacobian at once: most steps are taken, and a refused one leaves N and g as they were.
-      const newRss = evaluate(true), newCost = newRss + penalty();
+      const newRss = evaluate(true),
+        newCost = newRss + penalty();
       if (newCost <= cost * (1 + COST_ROUNDING)) {
         accepted = true;
         // Angles in radians, P0 against the strip's span, λ and κ against themselves.
-        const scaleOf = (a: number) => (a < m || (freeC && a === np - 1 - freeL) ? 1 : a <= m + 1 ? span * Math.abs(lambda) : a === m + 2 ? Math.abs(lambda) : Math.abs(kappa));
+        const scaleOf = (a: number) =>
+          a < m || (freeC && a === np - 1 - freeL)
+            ? 1
+            : a <= m + 1
+              ? span * Math.abs(lambda)
+              : a === m + 2
+                ? Math.abs(lambda)
+                : Math.abs(kappa);
         const small = step.every((v, a) => Math.abs(v) <= STEP_TOLERANCE * scaleOf(a));
         rss = newRss;
         cost = newCost;
@@ -335,13 +419,16 @@ export function refineArcLength(data: ArcData, start: ArcStart, setup: ArcSetup 
 
   function output(): ArcFit {
     integrate(false);
-    const cx = new Float64Array(4 * (nb + 1)), cy = new Float64Array(4 * (nb + 1));
+    const cx = new Float64Array(4 * (nb + 1)),
+      cy = new Float64Array(4 * (nb + 1));
     const dirAt = (k: number) => thetaAt(boundB, k * m);
-    const px = (k: number) => P0x + lambda * cumX[k]!, py = (k: number) => P0y + lambda * cumY[k]!;
+    const px = (k: number) => P0x + lambda * cumX[k]!,
+      py = (k: number) => P0y + lambda * cumY[k]!;
     // Hermite cubics between the bounds, from the exact P and P' = λ (cos θ, sin θ) at each.
     for (let k = 0; k < nb - 1; k++) {
       const h = bounds[k + 1]! - bounds[k]!;
-      const ta = dirAt(k), tb = dirAt(k + 1);
+      const ta = dirAt(k),
+        tb = dirAt(k + 1);
       const fill = (c: Float64Array, p0: number, p1: number, d0: number, d1: number) => {
         const slope = (p1 - p0) / h;
         c[4 * (k + 1)] = p0;
@@ -352,14 +439,33 @@ export function refineArcLength(data: ArcData, start: ArcStart, setup: ArcSetup 
       fill(cx, px(k), px(k + 1), lambda * Math.cos(ta), lambda * Math.cos(tb));
       fill(cy, py(k), py(k + 1), lambda * Math.sin(ta), lambda * Math.sin(tb));
     }
-    const t0 = dirAt(0), t1 = dirAt(nb - 1);
-    cx[0] = px(0); cx[1] = lambda * Math.cos(t0); cy[0] = py(0); cy[1] = lambda * Math.sin(t0);
-    cx[4 * nb] = px(nb - 1); cx[4 * nb + 1] = lambda * Math.cos(t1);
-    cy[4 * nb] = py(nb - 1); cy[4 * nb + 1] = lambda * Math.sin(t1);
+    const t0 = dirAt(0),
+      t1 = dirAt(nb - 1);
+    cx[0] = px(0);
+    cx[1] = lambda * Math.cos(t0);
+    cy[0] = py(0);
+    cy[1] = lambda * Math.sin(t0);
+    cx[4 * nb] = px(nb - 1);
+    cx[4 * nb + 1] = lambda * Math.cos(t1);
+    cy[4 * nb] = py(nb - 1);
+    cy[4 * nb + 1] = lambda * Math.sin(t1);
     const edf = effectiveParameters();
     return {
-      knots: bounds, cx, cy, kappa, crab, slope, rss, iterations: it, condition, edf, logDet, roughness: penalty() / start.smoothing,
-      theta: theta.slice(), P0: [P0x, P0y], lambda,
+      knots: bounds,
+      cx,
+      cy,
+      kappa,
+      crab,
+      slope,
+      rss,
+      iterations: it,
+      condition,
+      edf,
+      logDet,
+      roughness: penalty() / start.smoothing,
+      theta: theta.slice(),
+      P0: [P0x, P0y],
+      lambda,
     };
   }
 }

@@ -50,7 +50,11 @@ export interface ArcSeed {
  * them, headings, start point and speed read off the spline; the heading's roughness weight
  * `smoothing` as given, else chosen by restricted likelihood. Undefined when it does not converge.
  */
-export function arcFromSpline(seed: ArcSeed, smoothing?: number, subdivision?: number): (ArcFit & { readonly smoothing: number; readonly subdivision: number }) | undefined {
+export function arcFromSpline(
+  seed: ArcSeed,
+  smoothing?: number,
+  subdivision?: number,
+): (ArcFit & { readonly smoothing: number; readonly subdivision: number }) | undefined {
   const { knots, px, py } = seed;
   const m = knots.length;
   const hk: number[] = [];
@@ -59,7 +63,8 @@ export function arcFromSpline(seed: ArcSeed, smoothing?: number, subdivision?: n
     for (let i = 0; i < sub; i++) hk.push(knots[j]! + ((knots[j + 1]! - knots[j]!) * i) / sub);
   }
   hk.push(knots[m - 1]!);
-  const gx = splineSecondDerivatives(knots, px), gy = splineSecondDerivatives(knots, py);
+  const gx = splineSecondDerivatives(knots, px),
+    gy = splineSecondDerivatives(knots, py);
   const out = new Float64Array(2);
   const theta = new Float64Array(hk.length);
   let speed = 0;
@@ -75,25 +80,41 @@ export function arcFromSpline(seed: ArcSeed, smoothing?: number, subdivision?: n
     speed += Math.hypot(vx, out[1]!) / hk.length;
   });
   // The roughness weight in map units: the dimensionless grid times the strip's length squared.
-  const length2 = (speed * (knots[m - 1]! - knots[0]!)) ** 2, half = 0.5 * (knots[m - 1]! - knots[0]!);
-  const data = { S: seed.S, t: seed.t, X: seed.X, Y: seed.Y }, hkArr = Float64Array.from(hk);
+  const length2 = (speed * (knots[m - 1]! - knots[0]!)) ** 2,
+    half = 0.5 * (knots[m - 1]! - knots[0]!);
+  const data = { S: seed.S, t: seed.t, X: seed.X, Y: seed.Y },
+    hkArr = Float64Array.from(hk);
   const setup = arcSetup(data, hkArr);
   /** A refinement at weight mu, from the spline's path or from a neighbouring weight's solution. */
-  const run = (mu: number, from?: ArcFit) => refineArcLength(
-    data,
-    {
-      knots: hkArr, theta: from?.theta ?? theta, P0: from?.P0 ?? [px[0]!, py[0]!], lambda: from?.lambda ?? speed,
-      kappa: from?.kappa ?? seed.k, crab: from?.crab ?? seed.crab, freeKappa: seed.freeK, freeCrab: seed.freeCrab, smoothing: mu * length2,
-      ...(seed.linear ? { linear: { ref: seed.linear.ref, half, slope: from?.slope ?? seed.linear.slope * half } } : {}),
-    },
-    setup,
-  );
+  const run = (mu: number, from?: ArcFit) =>
+    refineArcLength(
+      data,
+      {
+        knots: hkArr,
+        theta: from?.theta ?? theta,
+        P0: from?.P0 ?? [px[0]!, py[0]!],
+        lambda: from?.lambda ?? speed,
+        kappa: from?.kappa ?? seed.k,
+        crab: from?.crab ?? seed.crab,
+        freeKappa: seed.freeK,
+        freeCrab: seed.freeCrab,
+        smoothing: mu * length2,
+        ...(seed.linear
+          ? { linear: { ref: seed.linear.ref, half, slope: from?.slope ?? seed.linear.slope * half } }
+          : {}),
+      },
+      setup,
+    );
   if (smoothing !== undefined) return withSmoothing(run(smoothing), smoothing, sub);
   // Restricted (marginal) likelihood with the noise variance profiled out (Wood 2011):
   // (N - p0) log(rss + μ θᵀKθ) + log det(JᵀJ + μK) - rank(K) log μ, p0 the unpenalised count.
-  const n = seed.S.length, mh = hk.length, rank = mh - 2;
+  const n = seed.S.length,
+    mh = hk.length,
+    rank = mh - 2;
   const p0 = mh + 3 + (seed.freeK ? 1 : 0) + (seed.freeCrab ? 1 : 0) + (seed.linear ? 1 : 0) - rank;
-  let best: (ArcFit & { smoothing: number; subdivision: number }) | undefined, bestScore = Infinity, prev: ArcFit | undefined;
+  let best: (ArcFit & { smoothing: number; subdivision: number }) | undefined,
+    bestScore = Infinity,
+    prev: ArcFit | undefined;
   // From the stiffest weight down, each fit started from the last: neighbouring weights' solutions
   // are close, so each takes a few steps instead of a dozen from the spline.
   for (let g = ARC_SMOOTHING_GRID.length - 1; g >= 0; g--) {
@@ -103,14 +124,23 @@ export function arcFromSpline(seed: ArcSeed, smoothing?: number, subdivision?: n
     prev = f;
     const w = mu * length2;
     const score = (2 * n - p0) * Math.log(f.rss + w * f.roughness) + f.logDet - rank * Math.log(w);
-    if (score < bestScore) { bestScore = score; best = withSmoothing(f, mu, sub); }
+    if (score < bestScore) {
+      bestScore = score;
+      best = withSmoothing(f, mu, sub);
+    }
   }
   return best;
 }
 
-const withSmoothing = (f: ArcFit | undefined, smoothing: number, subdivision: number) => f && { ...f, smoothing, subdivision };
+const withSmoothing = (f: ArcFit | undefined, smoothing: number, subdivision: number) =>
+  f && { ...f, smoothing, subdivision };
 
 /** The arc fit's linear crab as the transform takes it (b slope per unit S about ref), if any. */
 export function arcLinear(seed: ArcSeed, fit: ArcFit): { ref: number; slope: number } | undefined {
-  return seed.linear && { ref: seed.linear.ref, slope: fit.slope / (0.5 * (seed.knots[seed.knots.length - 1]! - seed.knots[0]!)) };
+  return (
+    seed.linear && {
+      ref: seed.linear.ref,
+      slope: fit.slope / (0.5 * (seed.knots[seed.knots.length - 1]! - seed.knots[0]!)),
+    }
+  );
 }

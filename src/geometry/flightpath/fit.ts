@@ -67,54 +67,95 @@ export function fitFlightpath(controls: readonly Control[], options: FlightpathO
   if (m < 2) throw new FitError(`flightpath needs controls at two or more different S; all ${n} are at S = ${c.S[0]}`);
   const knots = Float64Array.from(knotList);
   const spanS = knots[m - 1]! - knots[0]!;
-  const tMin = Math.min(...c.t), tMax = Math.max(...c.t);
+  const tMin = Math.min(...c.t),
+    tMax = Math.max(...c.t);
   const spread = tMax - tMin >= ESTIMATE_T_SPREAD * spanS;
-  let mode: Mode = spread ? (options.k === undefined ? (options.crab === undefined ? "both" : "k") : options.crab === undefined ? "crab" : "fixed") : "fixed";
+  let mode: Mode = spread
+    ? options.k === undefined
+      ? options.crab === undefined
+        ? "both"
+        : "k"
+      : options.crab === undefined
+        ? "crab"
+        : "fixed"
+    : "fixed";
   // A turning flight in a steady wind crabs by an angle that turns with it: sin c = (W/V) · n(θ).
   // Estimated as a wind when the line controls turn enough and enough controls lie off the line.
   const crabModel = options.crabModel ?? "auto";
-  if (mode === "both" && (crabModel === "auto" || crabModel === "wind") && lineTurn(c, isLine) >= WIND_MIN_TURN && n - c.t.filter((_, i) => isLine(i)).length >= WIND_MIN_OFF_LINE) {
+  if (
+    mode === "both" &&
+    (crabModel === "auto" || crabModel === "wind") &&
+    lineTurn(c, isLine) >= WIND_MIN_TURN &&
+    n - c.t.filter((_, i) => isLine(i)).length >= WIND_MIN_OFF_LINE
+  ) {
     mode = "wind";
   }
   // A crab that changes along track (a crosswind that strengthens or veers): its slope is seen
   // only by controls off the line, and only if they spread along track.
   const offS = Array.from(c.S).filter((_, i) => !isLine(i));
-  const linearConstrained = offS.length >= LINEAR_CRAB_MIN_OFF_LINE && Math.max(...offS) - Math.min(...offS) >= LINEAR_CRAB_MIN_SPREAD * spanS;
+  const linearConstrained =
+    offS.length >= LINEAR_CRAB_MIN_OFF_LINE && Math.max(...offS) - Math.min(...offS) >= LINEAR_CRAB_MIN_SPREAD * spanS;
   if (mode === "both" && crabModel === "linear" && linearConstrained) mode = "linear";
-  if (mode === "both" && crabModel === "auto" && linearConstrained && !options.skipLeaveOneOut && n <= LOO_MAX_CONTROLS) {
+  if (
+    mode === "both" &&
+    crabModel === "auto" &&
+    linearConstrained &&
+    !options.skipLeaveOneOut &&
+    n <= LOO_MAX_CONTROLS
+  ) {
     return chooseCrab(controls, options);
   }
-  const k0 = options.k ?? 1, c0 = options.crab ?? 0;
+  const k0 = options.k ?? 1,
+    c0 = options.crab ?? 0;
 
   // Normalise: map about its centroid in units of its extent; S in units of the mean knot spacing.
-  let cx = 0, cy = 0;
-  for (let i = 0; i < n; i++) { cx += c.X[i]!; cy += c.Y[i]!; }
-  cx /= n; cy /= n;
+  let cx = 0,
+    cy = 0;
+  for (let i = 0; i < n; i++) {
+    cx += c.X[i]!;
+    cy += c.Y[i]!;
+  }
+  cx /= n;
+  cy /= n;
   let L = 0;
   for (let i = 0; i < n; i++) L = Math.max(L, Math.hypot(c.X[i]! - cx, c.Y[i]! - cy));
   const hS = spanS / (m - 1);
   const xs = knots.map((s) => (s - knots[0]!) / hS);
   const q = mode === "wind" || mode === "linear" ? 3 : mode === "both" ? 2 : mode === "fixed" ? 0 : 1;
   // The linear crab's along-track coordinate: -1 to 1 over the knots.
-  const sMid = 0.5 * (knots[0]! + knots[m - 1]!), sHalf = 0.5 * spanS;
+  const sMid = 0.5 * (knots[0]! + knots[m - 1]!),
+    sHalf = 0.5 * spanS;
   const sigma = Float64Array.from(c.S, (v) => (v - sMid) / sHalf);
   let bSlope = 0;
   // Per control, the crab of the wind model at its current direction.
   const crabAt = new Float64Array(n);
-  let wx = 0, wy = 0;
+  let wx = 0,
+    wy = 0;
   const sys: System = {
-    m, q, W: basisWeights(xs, Float64Array.from(c.S, (v) => (v - knots[0]!) / hS)), t: c.t,
-    X: c.X.map((v) => (v - cx) / L), Y: c.Y.map((v) => (v - cy) / L),
-    dx: new Float64Array(q * n), dy: new Float64Array(q * n), fx: new Float64Array(n), fy: new Float64Array(n),
+    m,
+    q,
+    W: basisWeights(
+      xs,
+      Float64Array.from(c.S, (v) => (v - knots[0]!) / hS),
+    ),
+    t: c.t,
+    X: c.X.map((v) => (v - cx) / L),
+    Y: c.Y.map((v) => (v - cy) / L),
+    dx: new Float64Array(q * n),
+    dy: new Float64Array(q * n),
+    fx: new Float64Array(n),
+    fy: new Float64Array(n),
     K: roughnessMatrix(xs),
   };
   // Offsets in normalised map units per unit t.
-  let a = (k0 * Math.cos(c0)) / L, b = (k0 * Math.sin(c0)) / L;
+  let a = (k0 * Math.cos(c0)) / L,
+    b = (k0 * Math.sin(c0)) / L;
   const theta = new Float64Array(n);
   const scratch = new Float64Array(2);
   const sNorm = Float64Array.from(c.S, (v) => (v - knots[0]!) / hS);
   const directionsFrom = (px: Float64Array, py: Float64Array): number => {
-    const gx = splineSecondDerivatives(xs, px), gy = splineSecondDerivatives(xs, py);
+    const gx = splineSecondDerivatives(xs, px),
+      gy = splineSecondDerivatives(xs, py);
     let change = 0;
     for (let i = 0; i < n; i++) {
       const j = segmentIndex(xs, sNorm[i]!);
@@ -130,18 +171,32 @@ export function fitFlightpath(controls: readonly Control[], options: FlightpathO
   /** Starting path values: the mean map position of the controls at each knot, else the nearest. */
   const knotMeans = (v: Float64Array) =>
     knots.map((k) => {
-      let best = Infinity, sum = 0, count = 0;
+      let best = Infinity,
+        sum = 0,
+        count = 0;
       for (let i = 0; i < n; i++) best = Math.min(best, Math.abs(c.S[i]! - k));
-      for (let i = 0; i < n; i++) if (Math.abs(c.S[i]! - k) === best) { sum += v[i]!; count++; }
+      for (let i = 0; i < n; i++)
+        if (Math.abs(c.S[i]! - k) === best) {
+          sum += v[i]!;
+          count++;
+        }
       return sum / count;
     });
   directionsFrom(knotMeans(sys.X), knotMeans(sys.Y));
   // Prime the directions with k and crab held at their starting values: left free from the
   // raw positions, controls far off the line can pull the iteration to a spurious crab.
-  const primed: System = { ...sys, q: 0, dx: new Float64Array(0), dy: new Float64Array(0), fx: new Float64Array(n), fy: new Float64Array(n) };
+  const primed: System = {
+    ...sys,
+    q: 0,
+    dx: new Float64Array(0),
+    dy: new Float64Array(0),
+    fx: new Float64Array(n),
+    fy: new Float64Array(n),
+  };
   for (let it = 0; it < MAX_DIRECTION_ITERATIONS; it++) {
     for (let i = 0; i < n; i++) {
-      const tx = Math.cos(theta[i]!), ty = Math.sin(theta[i]!);
+      const tx = Math.cos(theta[i]!),
+        ty = Math.sin(theta[i]!);
       primed.fx[i] = -a * ty + b * tx;
       primed.fy[i] = a * tx + b * ty;
     }
@@ -151,23 +206,38 @@ export function fitFlightpath(controls: readonly Control[], options: FlightpathO
 
   const setDirections = () => {
     for (let i = 0; i < n; i++) {
-      const tx = Math.cos(theta[i]!), ty = Math.sin(theta[i]!);
-      const nx = -ty, ny = tx;
+      const tx = Math.cos(theta[i]!),
+        ty = Math.sin(theta[i]!);
+      const nx = -ty,
+        ny = tx;
       if (mode === "wind") {
         const cc = Math.cos(crabAt[i]!);
-        sys.dx[i] = cc * nx; sys.dy[i] = cc * ny;
-        sys.dx[n + i] = -ty * tx; sys.dy[n + i] = -ty * ty;
-        sys.dx[2 * n + i] = tx * tx; sys.dy[2 * n + i] = tx * ty;
+        sys.dx[i] = cc * nx;
+        sys.dy[i] = cc * ny;
+        sys.dx[n + i] = -ty * tx;
+        sys.dy[n + i] = -ty * ty;
+        sys.dx[2 * n + i] = tx * tx;
+        sys.dy[2 * n + i] = tx * ty;
       } else if (mode === "both" || mode === "linear") {
-        sys.dx[i] = nx; sys.dy[i] = ny; sys.dx[n + i] = tx; sys.dy[n + i] = ty;
-        if (mode === "linear") { sys.dx[2 * n + i] = sigma[i]! * tx; sys.dy[2 * n + i] = sigma[i]! * ty; }
+        sys.dx[i] = nx;
+        sys.dy[i] = ny;
+        sys.dx[n + i] = tx;
+        sys.dy[n + i] = ty;
+        if (mode === "linear") {
+          sys.dx[2 * n + i] = sigma[i]! * tx;
+          sys.dy[2 * n + i] = sigma[i]! * ty;
+        }
       } else if (mode === "k") {
-        sys.dx[i] = Math.cos(c0) * nx + Math.sin(c0) * tx; sys.dy[i] = Math.cos(c0) * ny + Math.sin(c0) * ty;
+        sys.dx[i] = Math.cos(c0) * nx + Math.sin(c0) * tx;
+        sys.dy[i] = Math.cos(c0) * ny + Math.sin(c0) * ty;
       } else if (mode === "crab") {
-        sys.dx[i] = tx; sys.dy[i] = ty;
-        sys.fx[i] = a * nx; sys.fy[i] = a * ny;
+        sys.dx[i] = tx;
+        sys.dy[i] = ty;
+        sys.fx[i] = a * nx;
+        sys.fy[i] = a * ny;
       } else {
-        sys.fx[i] = a * nx + b * tx; sys.fy[i] = a * ny + b * ty;
+        sys.fx[i] = a * nx + b * tx;
+        sys.fy[i] = a * ny + b * ty;
       }
     }
   };
@@ -181,10 +251,17 @@ export function fitFlightpath(controls: readonly Control[], options: FlightpathO
         const sc = -wx * Math.sin(theta[i]!) + wy * Math.cos(theta[i]!);
         crabAt[i] = Math.asin(Math.min(1, Math.max(-1, sc)));
       }
-    } else if (mode === "both") { a = u[2 * m]!; b = u[2 * m + 1]!; }
-    else if (mode === "linear") { a = u[2 * m]!; b = u[2 * m + 1]!; bSlope = u[2 * m + 2]!; }
-    else if (mode === "k") { a = u[2 * m]! * Math.cos(c0); b = u[2 * m]! * Math.sin(c0); }
-    else if (mode === "crab") {
+    } else if (mode === "both") {
+      a = u[2 * m]!;
+      b = u[2 * m + 1]!;
+    } else if (mode === "linear") {
+      a = u[2 * m]!;
+      b = u[2 * m + 1]!;
+      bSlope = u[2 * m + 2]!;
+    } else if (mode === "k") {
+      a = u[2 * m]! * Math.cos(c0);
+      b = u[2 * m]! * Math.sin(c0);
+    } else if (mode === "crab") {
       b = u[2 * m]!;
       const kk = k0 / L;
       a = Math.sqrt(Math.max(kk * kk - b * b, 0));
@@ -235,7 +312,19 @@ export function fitFlightpath(controls: readonly Control[], options: FlightpathO
     controls,
     { ...options, crabModel: mode === "wind" ? "wind" : mode === "linear" ? "linear" : "constant" },
     {
-      c, knots, sys, sol, mu, a: a * L, b: b * L, L, cx, cy, mode, n, m,
+      c,
+      knots,
+      sys,
+      sol,
+      mu,
+      a: a * L,
+      b: b * L,
+      L,
+      cx,
+      cy,
+      mode,
+      n,
+      m,
       wind: mode === "wind" ? { wx, wy, crabAt } : undefined,
       linear: mode === "linear" ? { ref: sMid, slope: (bSlope * L) / sHalf } : undefined,
     },
@@ -262,14 +351,20 @@ function chooseCrab(controls: readonly Control[], options: FlightpathOptions): T
   const looRms = { constant: looOf(constant), linear: looOf(linear) };
   const useLinear = linear !== undefined && looRms.linear < LINEAR_CRAB_LOO_ADVANTAGE * looRms.constant;
   const f = useLinear ? linear! : constant;
-  const details = Object.freeze({ ...f.diagnostics.details, crabChoice: Object.freeze({ chosen: useLinear ? "linear" : "constant", looRms }) });
+  const details = Object.freeze({
+    ...f.diagnostics.details,
+    crabChoice: Object.freeze({ chosen: useLinear ? "linear" : "constant", looRms }),
+  });
   return Object.freeze({ ...f, diagnostics: Object.freeze({ ...f.diagnostics, details }) });
 }
 
 /** The n x m cardinal basis of the spline on knots xs, evaluated at each s. */
 function basisWeights(xs: Float64Array, s: Float64Array): Float64Array {
-  const m = xs.length, n = s.length;
-  const W = new Float64Array(n * m), e = new Float64Array(m), out = new Float64Array(2);
+  const m = xs.length,
+    n = s.length;
+  const W = new Float64Array(n * m),
+    e = new Float64Array(m),
+    out = new Float64Array(2);
   for (let j = 0; j < m; j++) {
     e.fill(0);
     e[j] = 1;
@@ -285,9 +380,12 @@ function basisWeights(xs: Float64Array, s: Float64Array): Float64Array {
 /** The turn of the flight line seen by the line controls: the range of their chords' directions. */
 function lineTurn(c: ReturnType<typeof prepareControls>, isLine: (i: number) => boolean): number {
   const idx = Array.from({ length: c.length }, (_, i) => i).filter(isLine);
-  let prev = NaN, lo = Infinity, hi = -Infinity;
+  let prev = NaN,
+    lo = Infinity,
+    hi = -Infinity;
   for (let j = 1; j < idx.length; j++) {
-    const a = idx[j - 1]!, b = idx[j]!;
+    const a = idx[j - 1]!,
+      b = idx[j]!;
     if (c.S[b] === c.S[a]) continue;
     let th = Math.atan2(c.Y[b]! - c.Y[a]!, c.X[b]! - c.X[a]!);
     if (!Number.isNaN(prev)) th += 2 * Math.PI * Math.round((prev - th) / (2 * Math.PI));

@@ -51,8 +51,20 @@ export const BATCH_CHUNK = 4096;
  *   the loop then runs as on-stack replacement with tagged locals.
  */
 export function mapRun(
-  co: readonly number[], cell: Int32Array, Sa: Float64Array, ta: Float64Array, Xa: Float64Array, Ya: Float64Array, i: number, n: number,
-  lo: number, hi: number, perCell: number, above: number, a: number, b: number,
+  co: readonly number[],
+  cell: Int32Array,
+  Sa: Float64Array,
+  ta: Float64Array,
+  Xa: Float64Array,
+  Ya: Float64Array,
+  i: number,
+  n: number,
+  lo: number,
+  hi: number,
+  perCell: number,
+  above: number,
+  a: number,
+  b: number,
 ): number {
   let S: number, o: number, u: number, x1: number, x2: number, x3: number, y1: number, y2: number, y3: number;
   let rx: number, ry: number, qx: number, qy: number, vx: number, vy: number, v2: number, w: number;
@@ -67,9 +79,18 @@ export function mapRun(
     } else o = S >= hi ? above : 0;
     o &= 0x3fffffff;
     u = S - co[o]!;
-    x1 = co[o + 3]!; x2 = co[o + 4]!; x3 = co[o + 5]!; y1 = co[o + 7]!; y2 = co[o + 8]!; y3 = co[o + 9]!;
-    rx = u * x3; ry = u * y3; qx = x2 + rx; qy = y2 + ry;
-    vx = x1 + u * (qx + qx + rx); vy = y1 + u * (qy + qy + ry);
+    x1 = co[o + 3]!;
+    x2 = co[o + 4]!;
+    x3 = co[o + 5]!;
+    y1 = co[o + 7]!;
+    y2 = co[o + 8]!;
+    y3 = co[o + 9]!;
+    rx = u * x3;
+    ry = u * y3;
+    qx = x2 + rx;
+    qy = y2 + ry;
+    vx = x1 + u * (qx + qx + rx);
+    vy = y1 + u * (qy + qy + ry);
     v2 = vx * vx + vy * vy;
     if (!(v2 > 1e-300)) return i;
     w = ta[i]! / Math.sqrt(v2);
@@ -85,9 +106,18 @@ export function mapRun(
     } else o = S >= hi ? above : 0;
     o &= 0x3fffffff;
     u = S - co[o]!;
-    x1 = co[o + 3]!; x2 = co[o + 4]!; x3 = co[o + 5]!; y1 = co[o + 7]!; y2 = co[o + 8]!; y3 = co[o + 9]!;
-    rx = u * x3; ry = u * y3; qx = x2 + rx; qy = y2 + ry;
-    vx = x1 + u * (qx + qx + rx); vy = y1 + u * (qy + qy + ry);
+    x1 = co[o + 3]!;
+    x2 = co[o + 4]!;
+    x3 = co[o + 5]!;
+    y1 = co[o + 7]!;
+    y2 = co[o + 8]!;
+    y3 = co[o + 9]!;
+    rx = u * x3;
+    ry = u * y3;
+    qx = x2 + rx;
+    qy = y2 + ry;
+    vx = x1 + u * (qx + qx + rx);
+    vy = y1 + u * (qy + qy + ry);
     v2 = vx * vx + vy * vy;
     if (!(v2 > 1e-300)) return i + 1;
     w = ta[i + 1]! / Math.sqrt(v2);
@@ -103,9 +133,18 @@ export function mapRun(
     } else o = S >= hi ? above : 0;
     o &= 0x3fffffff;
     u = S - co[o]!;
-    x1 = co[o + 3]!; x2 = co[o + 4]!; x3 = co[o + 5]!; y1 = co[o + 7]!; y2 = co[o + 8]!; y3 = co[o + 9]!;
-    rx = u * x3; ry = u * y3; qx = x2 + rx; qy = y2 + ry;
-    vx = x1 + u * (qx + qx + rx); vy = y1 + u * (qy + qy + ry);
+    x1 = co[o + 3]!;
+    x2 = co[o + 4]!;
+    x3 = co[o + 5]!;
+    y1 = co[o + 7]!;
+    y2 = co[o + 8]!;
+    y3 = co[o + 9]!;
+    rx = u * x3;
+    ry = u * y3;
+    qx = x2 + rx;
+    qy = y2 + ry;
+    vx = x1 + u * (qx + qx + rx);
+    vy = y1 + u * (qy + qy + ry);
     v2 = vx * vx + vy * vy;
     if (!(v2 > 1e-300)) return i + 2;
     w = ta[i + 2]! / Math.sqrt(v2);
@@ -121,9 +160,18 @@ export function mapRun(
     } else o = S >= hi ? above : 0;
     o &= 0x3fffffff;
     u = S - co[o]!;
-    x1 = co[o + 3]!; x2 = co[o + 4]!; x3 = co[o + 5]!; y1 = co[o + 7]!; y2 = co[o + 8]!; y3 = co[o + 9]!;
-    rx = u * x3; ry = u * y3; qx = x2 + rx; qy = y2 + ry;
-    vx = x1 + u * (qx + qx + rx); vy = y1 + u * (qy + qy + ry);
+    x1 = co[o + 3]!;
+    x2 = co[o + 4]!;
+    x3 = co[o + 5]!;
+    y1 = co[o + 7]!;
+    y2 = co[o + 8]!;
+    y3 = co[o + 9]!;
+    rx = u * x3;
+    ry = u * y3;
+    qx = x2 + rx;
+    qy = y2 + ry;
+    vx = x1 + u * (qx + qx + rx);
+    vy = y1 + u * (qy + qy + ry);
     v2 = vx * vx + vy * vy;
     if (!(v2 > 1e-300)) return i + 3;
     w = ta[i + 3]! / Math.sqrt(v2);
@@ -139,9 +187,18 @@ export function mapRun(
     } else o = S >= hi ? above : 0;
     o &= 0x3fffffff;
     u = S - co[o]!;
-    x1 = co[o + 3]!; x2 = co[o + 4]!; x3 = co[o + 5]!; y1 = co[o + 7]!; y2 = co[o + 8]!; y3 = co[o + 9]!;
-    rx = u * x3; ry = u * y3; qx = x2 + rx; qy = y2 + ry;
-    vx = x1 + u * (qx + qx + rx); vy = y1 + u * (qy + qy + ry);
+    x1 = co[o + 3]!;
+    x2 = co[o + 4]!;
+    x3 = co[o + 5]!;
+    y1 = co[o + 7]!;
+    y2 = co[o + 8]!;
+    y3 = co[o + 9]!;
+    rx = u * x3;
+    ry = u * y3;
+    qx = x2 + rx;
+    qy = y2 + ry;
+    vx = x1 + u * (qx + qx + rx);
+    vy = y1 + u * (qy + qy + ry);
     v2 = vx * vx + vy * vy;
     if (!(v2 > 1e-300)) return i + 4;
     w = ta[i + 4]! / Math.sqrt(v2);
@@ -157,9 +214,18 @@ export function mapRun(
     } else o = S >= hi ? above : 0;
     o &= 0x3fffffff;
     u = S - co[o]!;
-    x1 = co[o + 3]!; x2 = co[o + 4]!; x3 = co[o + 5]!; y1 = co[o + 7]!; y2 = co[o + 8]!; y3 = co[o + 9]!;
-    rx = u * x3; ry = u * y3; qx = x2 + rx; qy = y2 + ry;
-    vx = x1 + u * (qx + qx + rx); vy = y1 + u * (qy + qy + ry);
+    x1 = co[o + 3]!;
+    x2 = co[o + 4]!;
+    x3 = co[o + 5]!;
+    y1 = co[o + 7]!;
+    y2 = co[o + 8]!;
+    y3 = co[o + 9]!;
+    rx = u * x3;
+    ry = u * y3;
+    qx = x2 + rx;
+    qy = y2 + ry;
+    vx = x1 + u * (qx + qx + rx);
+    vy = y1 + u * (qy + qy + ry);
     v2 = vx * vx + vy * vy;
     if (!(v2 > 1e-300)) return i + 5;
     w = ta[i + 5]! / Math.sqrt(v2);
@@ -175,9 +241,18 @@ export function mapRun(
     } else o = S >= hi ? above : 0;
     o &= 0x3fffffff;
     u = S - co[o]!;
-    x1 = co[o + 3]!; x2 = co[o + 4]!; x3 = co[o + 5]!; y1 = co[o + 7]!; y2 = co[o + 8]!; y3 = co[o + 9]!;
-    rx = u * x3; ry = u * y3; qx = x2 + rx; qy = y2 + ry;
-    vx = x1 + u * (qx + qx + rx); vy = y1 + u * (qy + qy + ry);
+    x1 = co[o + 3]!;
+    x2 = co[o + 4]!;
+    x3 = co[o + 5]!;
+    y1 = co[o + 7]!;
+    y2 = co[o + 8]!;
+    y3 = co[o + 9]!;
+    rx = u * x3;
+    ry = u * y3;
+    qx = x2 + rx;
+    qy = y2 + ry;
+    vx = x1 + u * (qx + qx + rx);
+    vy = y1 + u * (qy + qy + ry);
     v2 = vx * vx + vy * vy;
     if (!(v2 > 1e-300)) return i + 6;
     w = ta[i + 6]! / Math.sqrt(v2);
@@ -193,9 +268,18 @@ export function mapRun(
     } else o = S >= hi ? above : 0;
     o &= 0x3fffffff;
     u = S - co[o]!;
-    x1 = co[o + 3]!; x2 = co[o + 4]!; x3 = co[o + 5]!; y1 = co[o + 7]!; y2 = co[o + 8]!; y3 = co[o + 9]!;
-    rx = u * x3; ry = u * y3; qx = x2 + rx; qy = y2 + ry;
-    vx = x1 + u * (qx + qx + rx); vy = y1 + u * (qy + qy + ry);
+    x1 = co[o + 3]!;
+    x2 = co[o + 4]!;
+    x3 = co[o + 5]!;
+    y1 = co[o + 7]!;
+    y2 = co[o + 8]!;
+    y3 = co[o + 9]!;
+    rx = u * x3;
+    ry = u * y3;
+    qx = x2 + rx;
+    qy = y2 + ry;
+    vx = x1 + u * (qx + qx + rx);
+    vy = y1 + u * (qy + qy + ry);
     v2 = vx * vx + vy * vy;
     if (!(v2 > 1e-300)) return i + 7;
     w = ta[i + 7]! / Math.sqrt(v2);
@@ -213,9 +297,18 @@ export function mapRun(
     } else o = S >= hi ? above : 0;
     o &= 0x3fffffff;
     u = S - co[o]!;
-    x1 = co[o + 3]!; x2 = co[o + 4]!; x3 = co[o + 5]!; y1 = co[o + 7]!; y2 = co[o + 8]!; y3 = co[o + 9]!;
-    rx = u * x3; ry = u * y3; qx = x2 + rx; qy = y2 + ry;
-    vx = x1 + u * (qx + qx + rx); vy = y1 + u * (qy + qy + ry);
+    x1 = co[o + 3]!;
+    x2 = co[o + 4]!;
+    x3 = co[o + 5]!;
+    y1 = co[o + 7]!;
+    y2 = co[o + 8]!;
+    y3 = co[o + 9]!;
+    rx = u * x3;
+    ry = u * y3;
+    qx = x2 + rx;
+    qy = y2 + ry;
+    vx = x1 + u * (qx + qx + rx);
+    vy = y1 + u * (qy + qy + ry);
     v2 = vx * vx + vy * vy;
     if (!(v2 > 1e-300)) return i;
     w = ta[i]! / Math.sqrt(v2);

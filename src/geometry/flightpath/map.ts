@@ -61,7 +61,16 @@ export function flightpathTransform(
   wind?: Wind,
   linear?: LinearCrab,
 ): Transform {
-  return piecewiseCubicTransform(knots, splineCoefficients(knots, px), splineCoefficients(knots, py), a, b, diagnostics, wind, linear);
+  return piecewiseCubicTransform(
+    knots,
+    splineCoefficients(knots, px),
+    splineCoefficients(knots, py),
+    a,
+    b,
+    diagnostics,
+    wind,
+    linear,
+  );
 }
 
 /** A crab that changes along track: the beam's b is b + slope (S - ref) (a, k cos crab, held). */
@@ -95,10 +104,13 @@ export function piecewiseCubicTransform(
   linear?: LinearCrab,
 ): Transform {
   const m = knots.length;
-  const S0 = knots[0]!, S1 = knots[m - 1]!;
-  const sx = new Float64Array(2), sy = new Float64Array(2);
+  const S0 = knots[0]!,
+    S1 = knots[m - 1]!;
+  const sx = new Float64Array(2),
+    sy = new Float64Array(2);
   // Knot values, for the chord of an interval where the path stands still.
-  const px = new Float64Array(m), py = new Float64Array(m);
+  const px = new Float64Array(m),
+    py = new Float64Array(m);
   // Slot j + 1 starts at knot j (slot m, the line beyond the last knot, at knot m - 1).
   for (let j = 0; j < m; j++) {
     px[j] = cx[4 * (j + 1)]!;
@@ -122,11 +134,13 @@ export function piecewiseCubicTransform(
   // S is then a lookup and one comparison, not a search. Cells are taken a hundredth of a cell
   // wider each side, so rounding in the cell index never lands past the cell's knot.
   const slotAt = (S: number) => 1 + Math.min(segmentIndex(knots, S), m - 2);
-  const cells = (m - 1) * Math.max(LOOKUP_CELLS_MIN, Math.min(LOOKUP_CELLS_PER_INTERVAL, Math.floor(LOOKUP_CELLS_MAX / (m - 1))));
+  const cells =
+    (m - 1) * Math.max(LOOKUP_CELLS_MIN, Math.min(LOOKUP_CELLS_PER_INTERVAL, Math.floor(LOOKUP_CELLS_MAX / (m - 1))));
   const perCell = cells / (S1 - S0);
   const cell = new Int32Array(cells + 1);
   for (let c = 0; c <= cells; c++) {
-    const s = slotAt(S0 + (c - 0.01) / perCell), knotsIn = slotAt(S0 + (c + 1.01) / perCell) - s;
+    const s = slotAt(S0 + (c - 0.01) / perCell),
+      knotsIn = slotAt(S0 + (c + 1.01) / perCell) - s;
     cell[c] = knotsIn === 0 ? STRIDE * s : knotsIn === 1 ? ~(STRIDE * s) : STRIDE * (m + 1);
   }
   // The hot loop's copy of the table as an array of numbers: V8 loads its elements without a typed
@@ -145,11 +159,16 @@ export function piecewiseCubicTransform(
   function pathAt(S: number): void {
     const o = slotOffset(S);
     const u = S - co[o]!;
-    const x1 = co[o + 3]!, x2 = co[o + 4]!, x3 = co[o + 5]!;
-    const y1 = co[o + 7]!, y2 = co[o + 8]!, y3 = co[o + 9]!;
+    const x1 = co[o + 3]!,
+      x2 = co[o + 4]!,
+      x3 = co[o + 5]!;
+    const y1 = co[o + 7]!,
+      y2 = co[o + 8]!,
+      y3 = co[o + 9]!;
     sx[0] = co[o + 2]! + u * (x1 + u * (x2 + u * x3));
     sy[0] = co[o + 6]! + u * (y1 + u * (y2 + u * y3));
-    let vx = x1 + u * (2 * x2 + 3 * u * x3), vy = y1 + u * (2 * y2 + 3 * u * y3);
+    let vx = x1 + u * (2 * x2 + 3 * u * x3),
+      vy = y1 + u * (2 * y2 + 3 * u * y3);
     let v = Math.sqrt(vx * vx + vy * vy);
     // Squares underflow below ~1e-154: hypot (slow, so only here) keeps the direction.
     if (!(v > 1e-150)) v = Math.hypot(vx, vy);
@@ -160,11 +179,13 @@ export function piecewiseCubicTransform(
       vy = py[j + 1]! - py[j]!;
       v = Math.hypot(vx, vy);
     }
-    const tx = vx / v, ty = vy / v;
+    const tx = vx / v,
+      ty = vy / v;
     if (wind) {
       // The crab of a steady wind at this track: sin c = w · n(τ), n = (-ty, tx).
       const sc = Math.min(1, Math.max(-1, -wind.wx * ty + wind.wy * tx));
-      const A = a * Math.sqrt(1 - sc * sc), B = a * sc;
+      const A = a * Math.sqrt(1 - sc * sc),
+        B = a * sc;
       sx[1] = -A * ty + B * tx;
       sy[1] = A * tx + B * ty;
       return;
@@ -180,7 +201,7 @@ export function piecewiseCubicTransform(
   }
   function toMapInto(Sa: Float64Array, ta: Float64Array, Xa: Float64Array, Ya: Float64Array, flags?: Uint8Array): void {
     const n = Sa.length;
-    for (let i = 0; i < n; ) {
+    for (let i = 0; i < n;) {
       const end = Math.min(n, i + BATCH_CHUNK);
       // The fast loop knows one fixed crab; a wind's crab turns with the track, a linear one
       // along it: point by point.
@@ -212,10 +233,12 @@ export function piecewiseCubicTransform(
   let table: Float64Array | undefined;
   const inverseTable = (): Float64Array => {
     if (table) return table;
-    const span = S1 - S0, sampleS = [S0 - span];
+    const span = S1 - S0,
+      sampleS = [S0 - span];
     for (let i = 1; i <= INVERSE_SAMPLES_BEYOND; i++) sampleS.push(S0 - span + (span * i) / INVERSE_SAMPLES_BEYOND);
     for (let j = 0; j < m - 1; j++) {
-      for (let i = 1; i <= INVERSE_SAMPLES_PER_INTERVAL; i++) sampleS.push(knots[j]! + ((knots[j + 1]! - knots[j]!) * i) / INVERSE_SAMPLES_PER_INTERVAL);
+      for (let i = 1; i <= INVERSE_SAMPLES_PER_INTERVAL; i++)
+        sampleS.push(knots[j]! + ((knots[j + 1]! - knots[j]!) * i) / INVERSE_SAMPLES_PER_INTERVAL);
     }
     for (let i = 1; i <= INVERSE_SAMPLES_BEYOND; i++) sampleS.push(S1 + (span * i) / INVERSE_SAMPLES_BEYOND);
     const built = new Float64Array(5 * sampleS.length);
@@ -230,29 +253,44 @@ export function piecewiseCubicTransform(
   /** Every root of the along-track condition, bracketed on the samples then bisected; the smallest |t| wins. */
   function invert(X: number, Y: number): void {
     const samples = inverseTable();
-    let bestS = NaN, bestT = NaN;
-    let prevS = samples[0]!, prevF = (X - samples[1]!) * samples[4]! - (Y - samples[3]!) * samples[2]!;
+    let bestS = NaN,
+      bestT = NaN;
+    let prevS = samples[0]!,
+      prevF = (X - samples[1]!) * samples[4]! - (Y - samples[3]!) * samples[2]!;
     for (let k = 5; k < samples.length; k += 5) {
-      const S = samples[k]!, f = (X - samples[k + 1]!) * samples[k + 4]! - (Y - samples[k + 3]!) * samples[k + 2]!;
-      if (prevF === 0 || (prevF < 0) !== (f < 0)) {
-        let lo = prevS, hi = S, flo = prevF;
+      const S = samples[k]!,
+        f = (X - samples[k + 1]!) * samples[k + 4]! - (Y - samples[k + 3]!) * samples[k + 2]!;
+      if (prevF === 0 || prevF < 0 !== f < 0) {
+        let lo = prevS,
+          hi = S,
+          flo = prevF;
         for (let it = 0; it < INVERSE_BISECTIONS && flo !== 0; it++) {
           const mid = 0.5 * (lo + hi);
           if (mid === lo || mid === hi) break;
           const fm = beamCross(X, Y, mid);
-          if ((fm < 0) === (flo < 0)) { lo = mid; flo = fm; } else hi = mid;
+          if (fm < 0 === flo < 0) {
+            lo = mid;
+            flo = fm;
+          } else hi = mid;
         }
         const root = flo === 0 ? lo : 0.5 * (lo + hi);
         const t = beamT(X, Y, root);
-        if (Number.isNaN(bestT) || Math.abs(t) < Math.abs(bestT)) { bestS = root; bestT = t; }
+        if (Number.isNaN(bestT) || Math.abs(t) < Math.abs(bestT)) {
+          bestS = root;
+          bestT = t;
+        }
       }
       prevS = S;
       prevF = f;
     }
     // Beyond the outermost samples the path runs straight, so the along-track condition is linear
     // in S there: its root, from the two end samples of each side, where it lies past them.
-    for (const [a, b] of [[0, 5], [samples.length - 5, samples.length - 10]] as const) {
-      const Sa = samples[a]!, Sb = samples[b]!;
+    for (const [a, b] of [
+      [0, 5],
+      [samples.length - 5, samples.length - 10],
+    ] as const) {
+      const Sa = samples[a]!,
+        Sb = samples[b]!;
       const fa = (X - samples[a + 1]!) * samples[a + 4]! - (Y - samples[a + 3]!) * samples[a + 2]!;
       const fb = (X - samples[b + 1]!) * samples[b + 4]! - (Y - samples[b + 3]!) * samples[b + 2]!;
       if (!(fa !== fb)) continue;
@@ -269,7 +307,10 @@ export function piecewiseCubicTransform(
         if (Math.abs(root - s1) <= 1e-15 * Math.abs(root)) break;
       }
       const t = beamT(X, Y, root);
-      if (Number.isNaN(bestT) || Math.abs(t) < Math.abs(bestT)) { bestS = root; bestT = t; }
+      if (Number.isNaN(bestT) || Math.abs(t) < Math.abs(bestT)) {
+        bestS = root;
+        bestT = t;
+      }
     }
     out[0] = bestS;
     out[1] = bestT;
@@ -280,7 +321,13 @@ export function piecewiseCubicTransform(
     const S = out[0]!;
     return { S, t: out[1]!, extrapolated: !(S >= S0 && S <= S1) };
   }
-  function toImageInto(Xa: Float64Array, Ya: Float64Array, Sa: Float64Array, ta: Float64Array, flags?: Uint8Array): void {
+  function toImageInto(
+    Xa: Float64Array,
+    Ya: Float64Array,
+    Sa: Float64Array,
+    ta: Float64Array,
+    flags?: Uint8Array,
+  ): void {
     for (let i = 0; i < Xa.length; i++) {
       invert(Xa[i]!, Ya[i]!);
       Sa[i] = out[0]!;
@@ -289,5 +336,13 @@ export function piecewiseCubicTransform(
     }
   }
 
-  return Object.freeze({ model: "flightpath", range: [S0, S1] as const, diagnostics, toMap, toMapInto, toImage, toImageInto });
+  return Object.freeze({
+    model: "flightpath",
+    range: [S0, S1] as const,
+    diagnostics,
+    toMap,
+    toMapInto,
+    toImage,
+    toImageInto,
+  });
 }

@@ -17,7 +17,8 @@ const ROUNDING_SCATTER = 1e-9;
  */
 export function studentizedResiduals(sys: System, sol: Solution): Float64Array | undefined {
   const { m, q, W, t, X, Y, dx, dy, fx, fy } = sys;
-  const n = t.length, d = sol.factor.n;
+  const n = t.length,
+    d = sol.factor.n;
   const inv = sol.factor.inverse();
   const rows = new Float64Array(2 * d);
   const quad = (o: number) => {
@@ -29,11 +30,16 @@ export function studentizedResiduals(sys: System, sol: Solution): Float64Array |
     }
     return v;
   };
-  const scaled = new Float64Array(n), lev = new Float64Array(n);
-  let rss = 0, trace = 0;
+  const scaled = new Float64Array(n),
+    lev = new Float64Array(n);
+  let rss = 0,
+    trace = 0;
   for (let i = 0; i < n; i++) {
     rows.fill(0);
-    let px = 0, py = 0, ox = t[i]! * fx[i]!, oy = t[i]! * fy[i]!;
+    let px = 0,
+      py = 0,
+      ox = t[i]! * fx[i]!,
+      oy = t[i]! * fy[i]!;
     for (let r = 0; r < m; r++) {
       const w = W[i * m + r]!;
       rows[r] = w;
@@ -47,8 +53,10 @@ export function studentizedResiduals(sys: System, sol: Solution): Float64Array |
       ox += sol.u[2 * m + a]! * rows[2 * m + a]!;
       oy += sol.u[2 * m + a]! * rows[d + 2 * m + a]!;
     }
-    const hx = quad(0), hy = quad(d);
-    const rx = px + ox - X[i]!, ry = py + oy - Y[i]!;
+    const hx = quad(0),
+      hy = quad(d);
+    const rx = px + ox - X[i]!,
+      ry = py + oy - Y[i]!;
     rss += rx * rx + ry * ry;
     trace += hx + hy;
     lev[i] = Math.max(hx, hy);

@@ -36,11 +36,15 @@ export interface Solution {
 /** Build and solve the normal equations; undefined when they are singular. */
 export function solveSystem(sys: System, mu: number, withEdf: boolean): Solution | undefined {
   const { m, q, W, t, X, Y, dx, dy, fx, fy, K } = sys;
-  const n = t.length, d = 2 * m + q;
-  const N = new Float64Array(d * d), rhs = new Float64Array(d);
+  const n = t.length,
+    d = 2 * m + q;
+  const N = new Float64Array(d * d),
+    rhs = new Float64Array(d);
   for (let i = 0; i < n; i++) {
-    const ti = t[i]!, row = i * m;
-    const yx = X[i]! - ti * fx[i]!, yy = Y[i]! - ti * fy[i]!;
+    const ti = t[i]!,
+      row = i * m;
+    const yx = X[i]! - ti * fx[i]!,
+      yy = Y[i]! - ti * fy[i]!;
     for (let r = 0; r < m; r++) {
       const wr = W[row + r]!;
       if (wr === 0) continue;
@@ -53,7 +57,9 @@ export function solveSystem(sys: System, mu: number, withEdf: boolean): Solution
       rhs[m + r]! += wr * yy;
     }
     for (let a = 0; a < q; a++) {
-      const ax = ti * dx[a * n + i]!, ay = ti * dy[a * n + i]!, ca = 2 * m + a;
+      const ax = ti * dx[a * n + i]!,
+        ay = ti * dy[a * n + i]!,
+        ca = 2 * m + a;
       for (let r = 0; r < m; r++) {
         const wr = W[row + r]!;
         N[r * d + ca]! += wr * ax;
@@ -78,12 +84,14 @@ export function solveSystem(sys: System, mu: number, withEdf: boolean): Solution
   const u = factor.solve(rhs);
   let rss = 0;
   for (let i = 0; i < n; i++) {
-    let ox = t[i]! * fx[i]!, oy = t[i]! * fy[i]!;
+    let ox = t[i]! * fx[i]!,
+      oy = t[i]! * fy[i]!;
     for (let a = 0; a < q; a++) {
       ox += u[2 * m + a]! * t[i]! * dx[a * n + i]!;
       oy += u[2 * m + a]! * t[i]! * dy[a * n + i]!;
     }
-    let vx = 0, vy = 0;
+    let vx = 0,
+      vy = 0;
     for (let r = 0; r < m; r++) {
       vx += W[i * m + r]! * u[r]!;
       vy += W[i * m + r]! * u[m + r]!;

@@ -46,4 +46,3 @@ export interface FlightpathControlFit {
 
 /** How the beam offset is parameterised: which of k and the crab are free, and the crab's form. */
 export type Mode = "both" | "k" | "crab" | "fixed" | "wind" | "linear";
-

@@ -23,7 +23,10 @@ const scope = self as unknown as WorkerScope;
 
 scope.onmessage = (e) => {
   void open(e.data).catch((err: unknown) => {
-    const message = err instanceof Refused ? err.message : `'${e.data.name}' could not be read: ${err instanceof Error ? err.message : String(err)}`;
+    const message =
+      err instanceof Refused
+        ? err.message
+        : `'${e.data.name}' could not be read: ${err instanceof Error ? err.message : String(err)}`;
     scope.postMessage({ id: e.data.id, type: "error", message });
   });
 };
@@ -33,19 +36,26 @@ async function open({ id, name, blob }: DecodeRequest): Promise<void> {
   say(0, `reading ${name}`);
   const head = new Uint8Array(await blob.slice(0, 16).arrayBuffer());
   const format = sniffFormat(head);
-  if (!format) throw new Refused(`'${name}' is not an image this app opens (PNG, JPEG, WebP or TIFF)${blob.size === 0 ? ": the file is empty" : ""}.`);
+  if (!format)
+    throw new Refused(
+      `'${name}' is not an image this app opens (PNG, JPEG, WebP or TIFF)${blob.size === 0 ? ": the file is empty" : ""}.`,
+    );
   say(0.02, `decoding ${name} (${FORMAT_NAMES[format]})`);
   let full: ImageBitmap, note: string | undefined;
   if (format === "tiff") {
     const { decodeTiff } = await import("./tiff");
-    const tiff = await decodeTiff(await blob.arrayBuffer(), name, MAX_PIXELS, (f) => say(0.02 + f * (DECODE_SHARE - 0.02), `decoding ${name} (TIFF)`));
+    const tiff = await decodeTiff(await blob.arrayBuffer(), name, MAX_PIXELS, (f) =>
+      say(0.02 + f * (DECODE_SHARE - 0.02), `decoding ${name} (TIFF)`),
+    );
     note = tiff.note;
     full = await createImageBitmap(new ImageData(tiff.rgba, tiff.width, tiff.height));
   } else {
     try {
       full = await createImageBitmap(blob);
     } catch {
-      throw new Refused(`'${name}' looks like ${FORMAT_NAMES[format]} but could not be decoded: the file may be damaged or cut short.`);
+      throw new Refused(
+        `'${name}' looks like ${FORMAT_NAMES[format]} but could not be decoded: the file may be damaged or cut short.`,
+      );
     }
     if (full.width * full.height > MAX_PIXELS) {
       full.close();
@@ -53,7 +63,8 @@ async function open({ id, name, blob }: DecodeRequest): Promise<void> {
     }
   }
   // Read the size now: closing a bitmap zeroes it.
-  const width = full.width, height = full.height;
+  const width = full.width,
+    height = full.height;
   const sizes = levelSizes(width, height);
   const total = sizes.reduce((s, z) => s + z.width * z.height, 0);
   // The levels' pixels first: each drawn from the one before at half size (bilinear at exactly
@@ -68,15 +79,26 @@ async function open({ id, name, blob }: DecodeRequest): Promise<void> {
   }
   // Then cut them into chunks, coarsest first: the coarse levels go to the page as a first view
   // while the fine ones (most of the work) are still being cut.
-  const empty = (k: number): Level => ({ factor: 2 ** k, width: sizes[k]!.width, height: sizes[k]!.height, chunks: [] });
-  let levels = sizes.map((_, k) => empty(k)), transfer: Transferable[] = [], done = 0;
+  const empty = (k: number): Level => ({
+    factor: 2 ** k,
+    width: sizes[k]!.width,
+    height: sizes[k]!.height,
+    chunks: [],
+  });
+  let levels = sizes.map((_, k) => empty(k)),
+    transfer: Transferable[] = [],
+    done = 0;
   const post = (complete: boolean) => {
-    scope.postMessage({ id, type: "levels", pyramid: { width, height, levels, complete, ...(note ? { note } : {}) } }, transfer);
+    scope.postMessage(
+      { id, type: "levels", pyramid: { width, height, levels, complete, ...(note ? { note } : {}) } },
+      transfer,
+    );
     levels = sizes.map((_, k) => empty(k));
     transfer = [];
   };
   for (let k = sizes.length - 1; k >= 0; k--) {
-    const size = sizes[k]!, source = sources[k]!;
+    const size = sizes[k]!,
+      source = sources[k]!;
     say(DECODE_SHARE + (1 - DECODE_SHARE) * (done / total), `cutting level ${sizes.length - k} of ${sizes.length}`);
     const chunks: Chunk[] = [];
     for (const r of chunkGrid(size.width, size.height)) {

@@ -31,11 +31,29 @@ export type PaneProjection = "simple" | "mercator";
  * in lat between its own edges, so the error is under MERCATOR_TOLERANCE_PX per band.
  */
 export class PyramidLayer extends L.GridLayer {
-  constructor(private readonly pyramid: Pyramid, private readonly place: Affine, private readonly projection: PaneProjection = "simple") {
+  constructor(
+    private readonly pyramid: Pyramid,
+    private readonly place: Affine,
+    private readonly projection: PaneProjection = "simple",
+  ) {
     const [a, b, c, d, e, f] = place;
-    const corners = [[0, 0], [pyramid.width, 0], [0, pyramid.height], [pyramid.width, pyramid.height]].map(([u, v]) => L.latLng(d * u! + e * v! + f, a * u! + b * v! + c));
+    const corners = [
+      [0, 0],
+      [pyramid.width, 0],
+      [0, pyramid.height],
+      [pyramid.width, pyramid.height],
+    ].map(([u, v]) => L.latLng(d * u! + e * v! + f, a * u! + b * v! + c));
     // Over a tile layer on web Mercator (GridLayer's zIndex is 1).
-    super({ tileSize: TILE, minZoom: -20, maxZoom: 20, bounds: L.latLngBounds(corners), updateWhenZooming: false, keepBuffer: 1, className: "unbend-image-layer", zIndex: 2 });
+    super({
+      tileSize: TILE,
+      minZoom: -20,
+      maxZoom: 20,
+      bounds: L.latLngBounds(corners),
+      updateWhenZooming: false,
+      keepBuffer: 1,
+      className: "unbend-image-layer",
+      zIndex: 2,
+    });
   }
 
   protected override createTile(coords: L.Coords): HTMLElement {
@@ -55,7 +73,10 @@ export class PyramidLayer extends L.GridLayer {
   /** The level for `screenPerPixel` device pixels per image pixel, with the smoothing it wants; undefined when none is built. */
   private level(ctx: CanvasRenderingContext2D, screenPerPixel: number): Level | undefined {
     const levels = this.pyramid.levels;
-    const k = builtLevel(chooseLevel(screenPerPixel, levels.length), levels.map((l) => l.chunks.length > 0));
+    const k = builtLevel(
+      chooseLevel(screenPerPixel, levels.length),
+      levels.map((l) => l.chunks.length > 0),
+    );
     if (k === undefined) return undefined;
     const level = levels[k]!;
     ctx.imageSmoothingEnabled = screenPerPixel * level.factor < CRISP_ABOVE;
@@ -64,7 +85,11 @@ export class PyramidLayer extends L.GridLayer {
   }
 
   /** Draw the chunks of `level` touching an image box (in image positions), through the current transform. */
-  private chunks(ctx: CanvasRenderingContext2D, level: Level, box: { u0: number; u1: number; v0: number; v1: number }): void {
+  private chunks(
+    ctx: CanvasRenderingContext2D,
+    level: Level,
+    box: { u0: number; u1: number; v0: number; v1: number },
+  ): void {
     const g = level.factor;
     for (const i of rectsTouching(level.chunks, box.u0 / g - 1, box.u1 / g + 1, box.v0 / g - 1, box.v1 / g + 1)) {
       const ch = level.chunks[i]!;
@@ -74,7 +99,9 @@ export class PyramidLayer extends L.GridLayer {
 
   private drawSimple(ctx: CanvasRenderingContext2D, coords: L.Coords, r: number): void {
     // CRS.Simple: at zoom z a pane unit is 2^z screen pixels; screen y runs against lat.
-    const s = 2 ** coords.z, x0 = coords.x * TILE, y0 = coords.y * TILE;
+    const s = 2 ** coords.z,
+      x0 = coords.x * TILE,
+      y0 = coords.y * TILE;
     const [a, b, c, d, e, f] = this.place;
     const level = this.level(ctx, r * s * Math.sqrt(Math.abs(a * e - b * d)));
     if (!level) return;
@@ -88,28 +115,41 @@ export class PyramidLayer extends L.GridLayer {
 
   private drawMercator(ctx: CanvasRenderingContext2D, coords: L.Coords, r: number): void {
     // Tile coords arrive wrapped to the first world copy; world pixels at this zoom.
-    const scale = TILE * 2 ** coords.z, x0 = coords.x * TILE, y0 = coords.y * TILE;
+    const scale = TILE * 2 ** coords.z,
+      x0 = coords.x * TILE,
+      y0 = coords.y * TILE;
     const [a, b, c, d, e, f] = this.place;
-    const lng0 = mercatorLng(x0, scale), lng1 = mercatorLng(x0 + TILE, scale);
-    const latTop = mercatorLat(y0, scale), latBottom = mercatorLat(y0 + TILE, scale);
+    const lng0 = mercatorLng(x0, scale),
+      lng1 = mercatorLng(x0 + TILE, scale);
+    const latTop = mercatorLat(y0, scale),
+      latBottom = mercatorLat(y0 + TILE, scale);
     const kx = scale / 360;
     // Screen pixels per image pixel from the tile's mean scale (the level is chosen per tile).
     const level = this.level(ctx, r * Math.sqrt(Math.abs(kx * (TILE / (latTop - latBottom)) * (a * e - b * d))));
     if (!level) return;
     const g = level.factor;
     for (const { ya, yb } of mercatorBands(y0, TILE, scale, MERCATOR_TOLERANCE_PX)) {
-      const latA = mercatorLat(ya, scale), latB = mercatorLat(yb, scale);
+      const latA = mercatorLat(ya, scale),
+        latB = mercatorLat(yb, scale);
       const box = imageBoxOf(this.place, lng0, lng1, latB, latA);
       if (box.u1 <= 0 || box.u0 >= this.pyramid.width || box.v1 <= 0 || box.v0 >= this.pyramid.height) continue;
       // In this band: tile x = kx (lng - lng0), tile y = (ya - y0) + ky (lat - latA), ky < 0.
-      const ky = (yb - ya) / (latB - latA), top = ya - y0;
+      const ky = (yb - ya) / (latB - latA),
+        top = ya - y0;
       ctx.save();
       ctx.setTransform(r, 0, 0, r, 0, 0);
       ctx.beginPath();
       // Whole-pixel bands (mercatorBands): the clips meet without seams.
       ctx.rect(0, top, TILE, yb - ya);
       ctx.clip();
-      ctx.setTransform(r * kx * g * a, r * ky * g * d, r * kx * g * b, r * ky * g * e, r * kx * (c - lng0), r * (top + ky * (f - latA)));
+      ctx.setTransform(
+        r * kx * g * a,
+        r * ky * g * d,
+        r * kx * g * b,
+        r * ky * g * e,
+        r * kx * (c - lng0),
+        r * (top + ky * (f - latA)),
+      );
       this.chunks(ctx, level, box);
       ctx.restore();
     }

@@ -22,7 +22,8 @@ export function mercatorY(lat: number, scale: number): number {
 }
 
 /** The latitude at world pixel y (mercatorY's inverse). */
-export const mercatorLat = (y: number, scale: number): number => (2 * Math.atan(Math.exp((0.5 - y / scale) * 2 * Math.PI)) - Math.PI / 2) / RAD;
+export const mercatorLat = (y: number, scale: number): number =>
+  (2 * Math.atan(Math.exp((0.5 - y / scale) * 2 * Math.PI)) - Math.PI / 2) / RAD;
 
 /**
  * How far (in pixels) a lat-linear drawing between world rows ya and yb strays from Mercator:
@@ -44,7 +45,12 @@ export const MIN_BAND_PX = 4;
  * MIN_BAND_PX: then that cap holds and the error is what it is). The error shrinks with the
  * square of the band height, so the first count comes from the whole tile's error.
  */
-export function mercatorBands(y0: number, height: number, scale: number, tolerancePx: number): { ya: number; yb: number }[] {
+export function mercatorBands(
+  y0: number,
+  height: number,
+  scale: number,
+  tolerancePx: number,
+): { ya: number; yb: number }[] {
   const most = Math.max(1, Math.floor(height / MIN_BAND_PX));
   let n = 1;
   // Halve until every band is within tolerance (the error of the worst band, checked, not assumed).
@@ -65,7 +71,8 @@ export function mercatorBands(y0: number, height: number, scale: number, toleran
  * whole raster), found by sampling `samples` latitudes. Independent of zoom.
  */
 export function wholeRasterError(south: number, north: number, samples = 1000): number {
-  const ys = mercatorY(south, 1), yn = mercatorY(north, 1);
+  const ys = mercatorY(south, 1),
+    yn = mercatorY(north, 1);
   let worst = 0;
   for (let i = 0; i <= samples; i++) {
     const lat = south + ((north - south) * i) / samples;

@@ -19,14 +19,23 @@ export class PaneImage {
   private opening: string | undefined;
   private readonly bar = el("progress", { max: "1", class: "unbend-image-progress" });
   private readonly text = el("span", {});
-  readonly status = el("div", { class: "unbend-image-status", role: "status", "aria-live": "polite" }, this.bar, this.text);
+  readonly status = el(
+    "div",
+    { class: "unbend-image-status", role: "status", "aria-live": "polite" },
+    this.bar,
+    this.text,
+  );
   /** A problem with the last file opened here, shown until the next one. */
   private problem: string | undefined;
 
   /** The map's screen: CRS.Simple, or web Mercator on a geographic map. */
   private readonly projection: PaneProjection;
 
-  constructor(readonly map: L.Map, private readonly store: ImageStore, private readonly what: "strip" | "map") {
+  constructor(
+    readonly map: L.Map,
+    private readonly store: ImageStore,
+    private readonly what: "strip" | "map",
+  ) {
     this.projection = map.options.crs === L.CRS.EPSG3857 ? "mercator" : "simple";
     const control = new L.Control({ position: "topright" });
     control.onAdd = () => this.status;
@@ -49,7 +58,11 @@ export class PaneImage {
 
   /** Show this image placed by `place` (image position -> pane coordinates), or none. */
   show(ref: ImageRef | undefined, place: Affine | undefined): void {
-    const same = ref && this.wanted && storeKey(ref) === storeKey(this.wanted.ref) && place?.every((v, i) => v === this.wanted!.place[i]);
+    const same =
+      ref &&
+      this.wanted &&
+      storeKey(ref) === storeKey(this.wanted.ref) &&
+      place?.every((v, i) => v === this.wanted!.place[i]);
     if (same || (!ref && !this.wanted)) return;
     this.wanted = ref && place ? { ref, place } : undefined;
     if (ref?.src && !this.store.get(storeKey(ref))) this.store.openUrl(storeKey(ref), ref.name, ref.src);
@@ -72,11 +85,17 @@ export class PaneImage {
   }
 
   private render(): void {
-    const want = this.wanted, key = want ? storeKey(want.ref) : undefined;
+    const want = this.wanted,
+      key = want ? storeKey(want.ref) : undefined;
     const entry = key ? this.store.get(key) : undefined;
     // The layer: the wanted image once it is ready.
     if (entry?.status === "ready" && want) {
-      if (!this.shown || this.shown.key !== key || this.shown.place !== want.place || this.shown.pyramid !== entry.pyramid) {
+      if (
+        !this.shown ||
+        this.shown.key !== key ||
+        this.shown.place !== want.place ||
+        this.shown.pyramid !== entry.pyramid
+      ) {
         this.layer?.remove();
         this.layer = new PyramidLayer(entry.pyramid, want.place, this.projection);
         this.layer.addTo(this.map);
@@ -90,13 +109,18 @@ export class PaneImage {
     // The status: a file being opened first, then a problem, then the wanted image's state.
     const opening = this.opening ? this.store.get(this.opening) : undefined;
     const pane = this.what === "strip" ? "strip" : "map";
-    let text = "", fraction: number | undefined, problem = false;
-    if (opening?.status === "loading") [text, fraction] = [`Opening ${opening.name}: ${opening.stage}…`, opening.fraction];
+    let text = "",
+      fraction: number | undefined,
+      problem = false;
+    if (opening?.status === "loading")
+      [text, fraction] = [`Opening ${opening.name}: ${opening.stage}…`, opening.fraction];
     else if (this.problem) [text, problem] = [this.problem, true];
-    else if (want && !entry && want.ref.key) [text, problem] = [`The ${pane} image '${want.ref.name}' is not in this browser any more: open it again.`, true];
+    else if (want && !entry && want.ref.key)
+      [text, problem] = [`The ${pane} image '${want.ref.name}' is not in this browser any more: open it again.`, true];
     else if (entry?.status === "loading") [text, fraction] = [`Loading ${entry.name}: ${entry.stage}…`, entry.fraction];
     else if (entry?.status === "failed") [text, problem] = [entry.message, true];
-    else if (entry?.status === "ready" && entry.refining) [text, fraction] = [`Sharpening ${entry.name}: ${entry.refining.stage}…`, entry.refining.fraction];
+    else if (entry?.status === "ready" && entry.refining)
+      [text, fraction] = [`Sharpening ${entry.name}: ${entry.refining.stage}…`, entry.refining.fraction];
     this.text.textContent = text;
     this.status.hidden = text === "";
     this.status.classList.toggle("unbend-error", problem);

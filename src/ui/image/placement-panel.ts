@@ -15,7 +15,14 @@ export interface PlacementHandlers {
 }
 
 const WORLD_LABELS = ["A", "D", "B", "E", "C", "F"] as const;
-const WORLD_TITLES = ["X per column", "Y per column", "X per row", "Y per row", "X of pixel (0,0)'s centre", "Y of pixel (0,0)'s centre"] as const;
+const WORLD_TITLES = [
+  "X per column",
+  "Y per column",
+  "X per row",
+  "Y per row",
+  "X of pixel (0,0)'s centre",
+  "Y of pixel (0,0)'s centre",
+] as const;
 
 /**
  * Under the map: place the map image by a world file (a .tfw/.jgw/.pgw/.wld file, or its six
@@ -24,12 +31,25 @@ const WORLD_TITLES = ["X per column", "Y per column", "X per row", "Y per row", 
  */
 export class PlacementPanel {
   readonly element: HTMLElement;
-  private readonly fields = WORLD_LABELS.map((l, i) => el("input", { type: "text", inputmode: "decimal", size: "9", id: `world-${l}`, "aria-label": `world file ${l}: ${WORLD_TITLES[i]}` }));
+  private readonly fields = WORLD_LABELS.map((l, i) =>
+    el("input", {
+      type: "text",
+      inputmode: "decimal",
+      size: "9",
+      id: `world-${l}`,
+      "aria-label": `world file ${l}: ${WORLD_TITLES[i]}`,
+    }),
+  );
   private readonly problem = el("span", { class: "unbend-error", role: "alert", id: "placement-problem" });
   private readonly points: { image?: [number, number]; at: HTMLElement; X: HTMLInputElement; Y: HTMLInputElement }[];
 
   constructor(private readonly h: PlacementHandlers) {
-    const worldInput = el("input", { type: "file", id: "open-world-file", accept: ".tfw,.tifw,.jgw,.jpgw,.pgw,.pngw,.wld,.wpw,.txt", class: "unbend-file-input" });
+    const worldInput = el("input", {
+      type: "file",
+      id: "open-world-file",
+      accept: ".tfw,.tifw,.jgw,.jpgw,.pgw,.pngw,.wld,.wpw,.txt",
+      class: "unbend-file-input",
+    });
     worldInput.addEventListener("change", () => {
       const f = worldInput.files?.[0];
       worldInput.value = "";
@@ -39,8 +59,20 @@ export class PlacementPanel {
     placeNumbers.addEventListener("click", () => this.byNumbers());
     this.points = ([1, 2] as const).map((n) => ({
       at: el("span", { id: `known-${n}-pixel` }, "not picked"),
-      X: el("input", { type: "text", inputmode: "decimal", size: "8", id: `known-${n}-X`, "aria-label": `point ${n} map X` }),
-      Y: el("input", { type: "text", inputmode: "decimal", size: "8", id: `known-${n}-Y`, "aria-label": `point ${n} map Y` }),
+      X: el("input", {
+        type: "text",
+        inputmode: "decimal",
+        size: "8",
+        id: `known-${n}-X`,
+        "aria-label": `point ${n} map X`,
+      }),
+      Y: el("input", {
+        type: "text",
+        inputmode: "decimal",
+        size: "8",
+        id: `known-${n}-Y`,
+        "aria-label": `point ${n} map Y`,
+      }),
     }));
     const rows = this.points.map((p, i) => {
       const n = (i + 1) as 1 | 2;
@@ -50,12 +82,22 @@ export class PlacementPanel {
     });
     const placeTwo = el("button", { type: "button", id: "place-by-points" }, "place by two points");
     placeTwo.addEventListener("click", () => this.byPoints());
-    this.element = el("details", { class: "unbend-placement", id: "map-placement" },
+    this.element = el(
+      "details",
+      { class: "unbend-placement", id: "map-placement" },
       el("summary", {}, "Place the map image"),
       el("div", { class: "unbend-setup" }, el("label", { for: "open-world-file" }, "world file "), worldInput),
-      el("div", { class: "unbend-setup" }, ...this.fields.flatMap((f, i) => [el("label", { for: f.id, title: WORLD_TITLES[i]! }, WORLD_LABELS[i]!), f]), placeNumbers),
+      el(
+        "div",
+        { class: "unbend-setup" },
+        ...this.fields.flatMap((f, i) => [el("label", { for: f.id, title: WORLD_TITLES[i]! }, WORLD_LABELS[i]!), f]),
+        placeNumbers,
+      ),
       el("p", { class: "unbend-hint" }, "or two known points: pick each on the image, then type its map X, Y"),
-      ...rows, el("div", { class: "unbend-setup" }, placeTwo), this.problem);
+      ...rows,
+      el("div", { class: "unbend-setup" }, placeTwo),
+      this.problem,
+    );
   }
 
   /** Show the current placement in the six fields (unless one is being typed in). */
@@ -87,7 +129,10 @@ export class PlacementPanel {
 
   private byNumbers(): void {
     try {
-      const w = parseWorldNumbers(this.fields.map((f) => f.value), "the typed world file");
+      const w = parseWorldNumbers(
+        this.fields.map((f) => f.value),
+        "the typed world file",
+      );
       this.say("");
       this.h.place(w, "typed world file");
     } catch (e) {
@@ -106,8 +151,10 @@ export class PlacementPanel {
   private placeByPoints(): void {
     const known = this.points.map((p, i) => {
       if (!p.image) throw new Error(`pick point ${i + 1} on the image first`);
-      const X = Number(p.X.value), Y = Number(p.Y.value);
-      if (p.X.value.trim() === "" || p.Y.value.trim() === "" || !Number.isFinite(X) || !Number.isFinite(Y)) throw new Error(`point ${i + 1} needs its map X and Y as numbers`);
+      const X = Number(p.X.value),
+        Y = Number(p.Y.value);
+      if (p.X.value.trim() === "" || p.Y.value.trim() === "" || !Number.isFinite(X) || !Number.isFinite(Y))
+        throw new Error(`point ${i + 1} needs its map X and Y as numbers`);
       return { image: p.image, map: [X, Y] as const };
     });
     const w = similarityWorld(known[0]!, known[1]!);

@@ -36,7 +36,8 @@ export function levelSizes(width: number, height: number, minSide = LEVEL_MIN_SI
 export function chunkGrid(width: number, height: number, side = CHUNK_SIDE): Rect[] {
   const out: Rect[] = [];
   for (let y = 0; y < height; y += side) {
-    for (let x = 0; x < width; x += side) out.push({ x, y, w: Math.min(side, width - x), h: Math.min(side, height - y) });
+    for (let x = 0; x < width; x += side)
+      out.push({ x, y, w: Math.min(side, width - x), h: Math.min(side, height - y) });
   }
   return out;
 }
@@ -78,12 +79,25 @@ export function rectsTouching(rects: readonly Rect[], x0: number, x1: number, y0
 }
 
 /** The bounding box, in image positions, of a pane-coordinate box under the inverse of an affine map. */
-export function imageBoxOf(t: Affine, lng0: number, lng1: number, lat0: number, lat1: number): { u0: number; u1: number; v0: number; v1: number } {
+export function imageBoxOf(
+  t: Affine,
+  lng0: number,
+  lng1: number,
+  lat0: number,
+  lat1: number,
+): { u0: number; u1: number; v0: number; v1: number } {
   const [a, b, c, d, e, f] = t;
   const det = a * e - b * d;
-  const us: number[] = [], vs: number[] = [];
-  for (const [x, y] of [[lng0, lat0], [lng1, lat0], [lng0, lat1], [lng1, lat1]] as const) {
-    const dx = x - c, dy = y - f;
+  const us: number[] = [],
+    vs: number[] = [];
+  for (const [x, y] of [
+    [lng0, lat0],
+    [lng1, lat0],
+    [lng0, lat1],
+    [lng1, lat1],
+  ] as const) {
+    const dx = x - c,
+      dy = y - f;
     us.push((e * dx - b * dy) / det + 0); // + 0: no -0 corners
     vs.push((a * dy - d * dx) / det + 0);
   }

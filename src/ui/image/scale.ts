@@ -16,7 +16,12 @@ type Numbers = ArrayLike<number>;
  * The values at two fractions (0..1) of the sorted finite values: [lo, hi]. NaN and infinities
  * (no-data in float rasters) are left out. Undefined when there is no finite value.
  */
-export function displayRange(data: Numbers, low = LOW_PERCENTILE, high = HIGH_PERCENTILE, sample = PERCENTILE_SAMPLE): [number, number] | undefined {
+export function displayRange(
+  data: Numbers,
+  low = LOW_PERCENTILE,
+  high = HIGH_PERCENTILE,
+  sample = PERCENTILE_SAMPLE,
+): [number, number] | undefined {
   const stride = Math.max(1, Math.floor(data.length / sample));
   const picked: number[] = [];
   for (let i = 0; i < data.length; i += stride) {
@@ -35,7 +40,8 @@ export function displayRange(data: Numbers, low = LOW_PERCENTILE, high = HIGH_PE
  */
 export function toGrey8(data: Numbers, lo: number, hi: number, invert = false): Uint8ClampedArray {
   const out = new Uint8ClampedArray(data.length);
-  const span = hi - lo, k = span > 0 ? 255 / span : 0;
+  const span = hi - lo,
+    k = span > 0 ? 255 / span : 0;
   for (let i = 0; i < data.length; i++) {
     const v = data[i]!;
     let g = !Number.isFinite(v) ? 0 : span > 0 ? (v - lo) * k : 128;

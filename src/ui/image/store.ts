@@ -6,7 +6,12 @@ import { ImageRefused, type DecodeReply, type Pyramid } from "./messages";
 export type Entry =
   | { readonly status: "loading"; readonly name: string; readonly fraction: number; readonly stage: string }
   /** Showable; while `refining`, the finer levels are still being built. */
-  | { readonly status: "ready"; readonly name: string; readonly pyramid: Pyramid; readonly refining?: { readonly fraction: number; readonly stage: string } }
+  | {
+      readonly status: "ready";
+      readonly name: string;
+      readonly pyramid: Pyramid;
+      readonly refining?: { readonly fraction: number; readonly stage: string };
+    }
   | { readonly status: "failed"; readonly name: string; readonly message: string };
 
 /** The store's key for an image: its own key, or its URL for a bundled sample. */
@@ -62,16 +67,18 @@ export class ImageStore {
     this.set(key, { status: "loading", name, fraction: 0, stage: `fetching ${name}` });
     const blob = url.startsWith("data:")
       ? Promise.resolve().then(() => {
-        const { type, bytes } = dataUrlBytes(url);
-        return new Blob([bytes as Uint8Array<ArrayBuffer>], { type });
-      })
+          const { type, bytes } = dataUrlBytes(url);
+          return new Blob([bytes as Uint8Array<ArrayBuffer>], { type });
+        })
       : fetch(new URL(url, document.baseURI)).then((res) => {
-        if (!res.ok) throw new ImageRefused(`'${name}' could not be fetched from ${url}: HTTP ${res.status}`);
-        return res.blob();
-      });
+          if (!res.ok) throw new ImageRefused(`'${name}' could not be fetched from ${url}: HTTP ${res.status}`);
+          return res.blob();
+        });
     void blob
       .then((b) => this.open(key, name, b))
-      .catch((e: unknown) => this.set(key, { status: "failed", name, message: e instanceof Error ? e.message : String(e) }));
+      .catch((e: unknown) =>
+        this.set(key, { status: "failed", name, message: e instanceof Error ? e.message : String(e) }),
+      );
   }
 
   /** Keep an opened file across reloads: resolves with the error when it could not be kept. */
@@ -87,17 +94,21 @@ export class ImageStore {
     const keeper = this.keeper;
     if (!keeper || this.entries.has(key)) return;
     this.set(key, { status: "loading", name, fraction: 0, stage: "reading it from this browser's storage" });
-    void keeper.image(key).then((blob) => {
-      if (blob) return this.open(key, name, blob).then(() => undefined);
-      this.drop(key);
-      for (const l of this.listeners) l(key);
-      return undefined;
-    }).catch(() => undefined); // a decode failure is in the entry already
+    void keeper
+      .image(key)
+      .then((blob) => {
+        if (blob) return this.open(key, name, blob).then(() => undefined);
+        this.drop(key);
+        for (const l of this.listeners) l(key);
+        return undefined;
+      })
+      .catch(() => undefined); // a decode failure is in the entry already
   }
 
   private set(key: string, entry: Entry): void {
     const old = this.entries.get(key);
-    if (old?.status === "ready" && entry.status !== "ready") for (const l of old.pyramid.levels) for (const c of l.chunks) c.bitmap.close();
+    if (old?.status === "ready" && entry.status !== "ready")
+      for (const l of old.pyramid.levels) for (const c of l.chunks) c.bitmap.close();
     this.entries.set(key, entry);
     for (const l of this.listeners) l(key);
   }
@@ -109,7 +120,8 @@ export class ImageStore {
     worker.onerror = (e) => {
       e.preventDefault();
       // The worker itself failed (it could not start): every open file fails with it.
-      for (const [id, p] of this.pending) this.fail(id, p.key, `the image decoder stopped: ${e.message || "unknown error"}`);
+      for (const [id, p] of this.pending)
+        this.fail(id, p.key, `the image decoder stopped: ${e.message || "unknown error"}`);
       this.worker = undefined;
     };
     this.worker = worker;
@@ -119,7 +131,8 @@ export class ImageStore {
   private reply(r: DecodeReply): void {
     const p = this.pending.get(r.id);
     if (!p) return;
-    const entry = this.entries.get(p.key), name = entry?.name ?? "";
+    const entry = this.entries.get(p.key),
+      name = entry?.name ?? "";
     if (r.type === "error") return this.fail(r.id, p.key, r.message);
     if (r.type === "progress") {
       if (entry?.status === "ready") this.set(p.key, { ...entry, refining: { fraction: r.fraction, stage: r.stage } });
@@ -128,7 +141,9 @@ export class ImageStore {
     }
     // Levels: merged into what came before (the coarse ones first).
     const before = entry?.status === "ready" ? entry.pyramid : undefined;
-    const pyramid = before ? { ...r.pyramid, levels: r.pyramid.levels.map((l, k) => (l.chunks.length ? l : before.levels[k]!)) } : r.pyramid;
+    const pyramid = before
+      ? { ...r.pyramid, levels: r.pyramid.levels.map((l, k) => (l.chunks.length ? l : before.levels[k]!)) }
+      : r.pyramid;
     if (pyramid.complete) this.pending.delete(r.id);
     this.entries.set(p.key, { status: "ready", name, pyramid }); // no close: the chunks live on
     for (const l of this.listeners) l(p.key);

@@ -10,7 +10,9 @@ import { displayRange, toGrey8 } from "./scale";
 /** Rows decoded per step, so that progress can be told on a large scan. */
 const ROWS_PER_STEP = 512;
 /** TIFF PhotometricInterpretation values. */
-const MIN_IS_WHITE = 0, MIN_IS_BLACK = 1, RGB = 2;
+const MIN_IS_WHITE = 0,
+  MIN_IS_BLACK = 1,
+  RGB = 2;
 
 export interface DecodedTiff {
   readonly width: number;
@@ -19,7 +21,12 @@ export interface DecodedTiff {
   readonly note?: string;
 }
 
-export async function decodeTiff(buffer: ArrayBuffer, name: string, maxPixels: number, progress: (fraction: number) => void): Promise<DecodedTiff> {
+export async function decodeTiff(
+  buffer: ArrayBuffer,
+  name: string,
+  maxPixels: number,
+  progress: (fraction: number) => void,
+): Promise<DecodedTiff> {
   let tiff;
   try {
     tiff = await fromArrayBuffer(buffer);
@@ -27,10 +34,15 @@ export async function decodeTiff(buffer: ArrayBuffer, name: string, maxPixels: n
     throw new TiffRefused(`'${name}' is not a readable TIFF: ${e instanceof Error ? e.message : String(e)}`);
   }
   const image = await tiff.getImage(0);
-  const width = image.getWidth(), height = image.getHeight();
+  const width = image.getWidth(),
+    height = image.getHeight();
   if (!(width > 0 && height > 0)) throw new TiffRefused(`'${name}' has no pixels (${width} x ${height}).`);
-  if (width * height > maxPixels) throw new TiffRefused(`'${name}' is ${width} x ${height} pixels: too large to show (at most ${maxPixels / 1e6} million).`);
-  const spp = image.getSamplesPerPixel(), bits = image.getBitsPerSample(0);
+  if (width * height > maxPixels)
+    throw new TiffRefused(
+      `'${name}' is ${width} x ${height} pixels: too large to show (at most ${maxPixels / 1e6} million).`,
+    );
+  const spp = image.getSamplesPerPixel(),
+    bits = image.getBitsPerSample(0);
   const photometric = image.getFileDirectory().getValue("PhotometricInterpretation") as number | undefined;
   const grey = photometric === MIN_IS_WHITE || photometric === MIN_IS_BLACK || (photometric === undefined && spp <= 2);
   const rgba = new Uint8ClampedArray(width * height * 4);
@@ -39,7 +51,9 @@ export async function decodeTiff(buffer: ArrayBuffer, name: string, maxPixels: n
     const values = bits <= 8 ? new Uint8Array(width * height) : new Float64Array(width * height);
     for (let y0 = 0; y0 < height; y0 += ROWS_PER_STEP) {
       const y1 = Math.min(height, y0 + ROWS_PER_STEP);
-      const [band] = (await image.readRasters({ window: [0, y0, width, y1], samples: [0] })) as unknown as [ArrayLike<number>];
+      const [band] = (await image.readRasters({ window: [0, y0, width, y1], samples: [0] })) as unknown as [
+        ArrayLike<number>,
+      ];
       values.set(band, y0 * width);
       progress(y1 / height);
     }

@@ -6,7 +6,14 @@ import { compareMethods, type CompareMethod } from "../../../src/geometry/compar
 const names = Object.keys(compareMethods) as CompareMethod[];
 /** Fewest enabled controls each method accepts. */
 const minimum: Record<CompareMethod, number> = {
-  helmert: 2, affine: 3, polynomial1: 3, polynomial2: 6, polynomial3: 10, derenyi1974: 5, leberl1972: 5, tps: 3,
+  helmert: 2,
+  affine: 3,
+  polynomial1: 3,
+  polynomial2: 6,
+  polynomial3: 10,
+  derenyi1974: 5,
+  leberl1972: 5,
+  tps: 3,
 };
 
 /**
@@ -27,7 +34,9 @@ const controlSet = (min: number) =>
     )
     .map((ps) =>
       ps.map((p, i): Control => ({
-        id: `c${i}`, S: p.S, t: p.t,
+        id: `c${i}`,
+        S: p.S,
+        t: p.t,
         X: 300 + 0.9 * p.S - 0.3 * p.t + 0.002 * p.S * p.S + p.dx / 100,
         Y: -40 + 0.3 * p.S + 0.95 * p.t + p.dy / 100,
       })),
@@ -44,7 +53,8 @@ const angle = fc.double({ min: -Math.PI, max: Math.PI, noNaN: true });
  * see inputs an ulp (6e-14 at X ~ 300) apart, which an ill-conditioned fit amplifies: measured
  * up to 9e-13 on the map (derenyi1974, FC_SEED=101).
  */
-const SMALL_MAP = 1e-11, SMALL_STRIP = 1e-10;
+const SMALL_MAP = 1e-11,
+  SMALL_STRIP = 1e-10;
 /** A round trip that comes back within this (strip units, the strip is 100 long) counts as found. */
 const ROUND_TRIP = 1e-9 * 100;
 
@@ -64,14 +74,18 @@ const gap = (p: { S: number; t: number }, S: number, t: number) => Math.abs(p.S 
 const relGap = (a: number, b: number) => Math.abs(a / b - 1);
 
 describe.each(names)("%s equivariance", (name) => {
-  const fit = compareMethods[name], controls = controlSet(minimum[name]);
+  const fit = compareMethods[name],
+    controls = controlSet(minimum[name]);
 
   it("translating the map controls by up to 1e7 translates toMap's output, to 8 ulps of the offset (+ 1e-11)", () => {
     fc.assert(
       fc.property(controls, bigShift, bigShift, query, (cs, dx, dy, [S, t]) => {
         // Both fits see the same numbers: the moved controls, and those moved back (exact).
         const moved = cs.map((c) => ({ ...c, X: c.X + dx, Y: c.Y + dy }));
-        const a = fitOrSkip(fit, moved.map((c) => ({ ...c, X: c.X - dx, Y: c.Y - dy })));
+        const a = fitOrSkip(
+          fit,
+          moved.map((c) => ({ ...c, X: c.X - dx, Y: c.Y - dy })),
+        );
         const b = fitOrSkip(fit, moved);
         const tol = 8 * Number.EPSILON * (Math.abs(dx) + Math.abs(dy)) + SMALL_MAP;
         const qa = a.toMap(S, t);
@@ -86,15 +100,22 @@ describe.each(names)("%s equivariance", (name) => {
     fc.assert(
       fc.property(controls, bigShift, bigShift, inside, (cs, dx, dy, [S, t]) => {
         const moved = cs.map((c) => ({ ...c, X: c.X + dx, Y: c.Y + dy }));
-        const a = fitOrSkip(fit, moved.map((c) => ({ ...c, X: c.X - dx, Y: c.Y - dy })));
+        const a = fitOrSkip(
+          fit,
+          moved.map((c) => ({ ...c, X: c.X - dx, Y: c.Y - dy })),
+        );
         const b = fitOrSkip(fit, moved);
-        const qa = a.toMap(S, t), pa = a.toImage(qa.X, qa.Y);
+        const qa = a.toMap(S, t),
+          pa = a.toImage(qa.X, qa.Y);
         // Where the untranslated fit round-trips (a fold may send Newton elsewhere), so must this one.
         if (!(gap(pa, S, t) <= ROUND_TRIP)) return;
         const pb = b.toImage(qa.X + dx, qa.Y + dy);
-        expect(gap(pb, pa.S, pa.t)).toBeLessThanOrEqual(64 * Number.EPSILON * (Math.abs(dx) + Math.abs(dy)) + SMALL_STRIP);
+        expect(gap(pb, pa.S, pa.t)).toBeLessThanOrEqual(
+          64 * Number.EPSILON * (Math.abs(dx) + Math.abs(dy)) + SMALL_STRIP,
+        );
         // The flag agrees, except for S at a range end to rounding.
-        if (Math.min(Math.abs(S - b.range[0]), Math.abs(S - b.range[1])) > 1e-6) expect(pb.extrapolated).toBe(pa.extrapolated);
+        if (Math.min(Math.abs(S - b.range[0]), Math.abs(S - b.range[1])) > 1e-6)
+          expect(pb.extrapolated).toBe(pa.extrapolated);
       }),
       { numRuns: 200 },
     );
@@ -104,7 +125,10 @@ describe.each(names)("%s equivariance", (name) => {
     fc.assert(
       fc.property(controls, shift, shift, query, (cs, dS, dt, [S, t]) => {
         const a = fitOrSkip(fit, cs);
-        const b = fitOrSkip(fit, cs.map((c) => ({ ...c, S: c.S + dS, t: c.t + dt })));
+        const b = fitOrSkip(
+          fit,
+          cs.map((c) => ({ ...c, S: c.S + dS, t: c.t + dt })),
+        );
         const tol = 1e-9 * (500 + Math.abs(dS) + Math.abs(dt));
         expect(b.toMap(S + dS, t + dt)).toBeNearPoint(a.toMap(S, t), tol);
         expect(b.range[0]).toBeCloseTo(a.range[0] + dS, 6);
@@ -121,12 +145,19 @@ describe.each(names)("%s equivariance", (name) => {
  * quarter turn changes the fit; their term sets are closed under a half turn (X, Y -> -X, -Y).
  */
 const rotationAngle: Record<CompareMethod, fc.Arbitrary<number>> = {
-  helmert: angle, affine: angle, polynomial1: angle, polynomial2: angle, polynomial3: angle, tps: angle,
-  derenyi1974: fc.constant(Math.PI), leberl1972: fc.constant(Math.PI),
+  helmert: angle,
+  affine: angle,
+  polynomial1: angle,
+  polynomial2: angle,
+  polynomial3: angle,
+  tps: angle,
+  derenyi1974: fc.constant(Math.PI),
+  leberl1972: fc.constant(Math.PI),
 };
 
 describe.each(names)("%s rotation equivariance", (name) => {
-  const fit = compareMethods[name], controls = controlSet(minimum[name]);
+  const fit = compareMethods[name],
+    controls = controlSet(minimum[name]);
   const rot = (p: { X: number; Y: number }, th: number) => ({
     X: Math.cos(th) * p.X - Math.sin(th) * p.Y,
     Y: Math.sin(th) * p.X + Math.cos(th) * p.Y,
@@ -136,8 +167,12 @@ describe.each(names)("%s rotation equivariance", (name) => {
     fc.assert(
       fc.property(controls, rotationAngle[name], inside, (cs, th, [S, t]) => {
         const a = fitOrSkip(fit, cs);
-        const b = fitOrSkip(fit, cs.map((p) => ({ ...p, ...rot(p, th) })));
-        const q = a.toMap(S, t), qr = rot(q, th);
+        const b = fitOrSkip(
+          fit,
+          cs.map((p) => ({ ...p, ...rot(p, th) })),
+        );
+        const q = a.toMap(S, t),
+          qr = rot(q, th);
         expect(b.toMap(S, t)).toBeNearPoint(qr, 1e-9 * 500);
         expect(relGap(b.diagnostics.k, a.diagnostics.k)).toBeLessThan(1e-9);
         const pa = a.toImage(q.X, q.Y);
@@ -153,12 +188,20 @@ describe("the eq. (7) corrections depend on the map's axes", () => {
   it.each(["derenyi1974", "leberl1972"] as const)("%s: a quarter turn of the map controls changes the fit", (name) => {
     const cs: Control[] = [];
     for (let i = 0; i < 8; i++) {
-      const S = 12 * i, t = 20 * Math.sin(1.7 * i);
-      cs.push({ id: `q${i}`, S, t, X: 300 + 0.9 * S - 0.3 * t + 0.002 * S * S, Y: -40 + 0.3 * S + 0.95 * t + 0.001 * t * t });
+      const S = 12 * i,
+        t = 20 * Math.sin(1.7 * i);
+      cs.push({
+        id: `q${i}`,
+        S,
+        t,
+        X: 300 + 0.9 * S - 0.3 * t + 0.002 * S * S,
+        Y: -40 + 0.3 * S + 0.95 * t + 0.001 * t * t,
+      });
     }
     const a = compareMethods[name](cs);
     const b = compareMethods[name](cs.map((p) => ({ ...p, X: -p.Y, Y: p.X })));
-    const q = a.toMap(50, 20), r = b.toMap(50, 20);
+    const q = a.toMap(50, 20),
+      r = b.toMap(50, 20);
     expect(Math.hypot(r.X + q.Y, r.Y - q.X)).toBeGreaterThan(1e-6);
   });
 });

@@ -50,12 +50,16 @@ describe("polynomial1..3 and tps against gdaltransform on 12 spread controls", (
   });
 
   it("the batch form gives the same numbers", () => {
-    const S = Float64Array.from(spread12.points, (p) => p[0]), t = Float64Array.from(spread12.points, (p) => p[1]);
+    const S = Float64Array.from(spread12.points, (p) => p[0]),
+      t = Float64Array.from(spread12.points, (p) => p[1]);
     const n = S.length;
     for (const m of methods) {
-      const X = new Float64Array(n), Y = new Float64Array(n);
+      const X = new Float64Array(n),
+        Y = new Float64Array(n);
       compareMethods[m](spread12.controls).toMapInto(S, t, X, Y);
-      spread12.results[m].output.forEach(([gx, gy], i) => expect({ X: X[i]!, Y: Y[i]! }).toBeNearPoint({ X: gx, Y: gy }, GDAL_TOL));
+      spread12.results[m].output.forEach(([gx, gy], i) =>
+        expect({ X: X[i]!, Y: Y[i]! }).toBeNearPoint({ X: gx, Y: gy }, GDAL_TOL),
+      );
     }
   });
 

@@ -27,22 +27,25 @@ describe("lstsq (one-sided Jacobi SVD)", () => {
   it("satisfies the normal equations A^T (A x - b) = 0 on random tall systems", () => {
     // Entries -10..10 in steps of 0.01: realistic magnitudes, no denormals.
     const entries = (k: number) =>
-      fc.array(fc.integer({ min: -1000, max: 1000 }), { minLength: k, maxLength: k }).map((v) => Float64Array.from(v, (x) => x / 100));
-    const system = fc.integer({ min: 1, max: 6 }).chain((n) =>
-      fc.integer({ min: n, max: n + 8 }).chain((m) =>
-        fc.tuple(
-          fc.constant(m), fc.constant(n),
-          entries(m * n),
-          entries(m),
-        ),
-      ),
-    );
+      fc
+        .array(fc.integer({ min: -1000, max: 1000 }), { minLength: k, maxLength: k })
+        .map((v) => Float64Array.from(v, (x) => x / 100));
+    const system = fc
+      .integer({ min: 1, max: 6 })
+      .chain((n) =>
+        fc
+          .integer({ min: n, max: n + 8 })
+          .chain((m) => fc.tuple(fc.constant(m), fc.constant(n), entries(m * n), entries(m))),
+      );
     fc.assert(
       fc.property(system, ([m, n, a, b]) => {
         const r = lstsq(a, m, n, [b]);
         fc.pre(r.rank === n && r.condition < 1e6);
         const x = r.x[0]!;
-        const res = Array.from({ length: m }, (_, i) => a.slice(i * n, i * n + n).reduce((s, v, j) => s + v * x[j]!, 0) - b[i]!);
+        const res = Array.from(
+          { length: m },
+          (_, i) => a.slice(i * n, i * n + n).reduce((s, v, j) => s + v * x[j]!, 0) - b[i]!,
+        );
         let scale = 0;
         for (const v of a) scale = Math.max(scale, Math.abs(v));
         // Backward-stable: the gradient is rounding-sized (passes at 1e-14; a decade of margin).

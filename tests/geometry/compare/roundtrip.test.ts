@@ -43,10 +43,15 @@ describe.each(names)("%s on 12 spread controls", (name) => {
 
   it("batch forms write what the scalar forms return", () => {
     const n = grid.length;
-    const S = Float64Array.from(grid, (g) => g[0]), t = Float64Array.from(grid, (g) => g[1]);
-    const X = new Float64Array(n), Y = new Float64Array(n), f1 = new Uint8Array(n).fill(7);
+    const S = Float64Array.from(grid, (g) => g[0]),
+      t = Float64Array.from(grid, (g) => g[1]);
+    const X = new Float64Array(n),
+      Y = new Float64Array(n),
+      f1 = new Uint8Array(n).fill(7);
     fit.toMapInto(S, t, X, Y, f1);
-    const S2 = new Float64Array(n), t2 = new Float64Array(n), f2 = new Uint8Array(n).fill(7);
+    const S2 = new Float64Array(n),
+      t2 = new Float64Array(n),
+      f2 = new Uint8Array(n).fill(7);
     fit.toImageInto(X, Y, S2, t2, f2);
     grid.forEach(([s, u], i) => {
       const q = fit.toMap(s, u);
@@ -62,12 +67,24 @@ describe.each(names)("%s on 12 spread controls", (name) => {
 
   it("batch forms refuse an array shorter than the input, naming both lengths", () => {
     const a = (n: number) => new Float64Array(n).fill(10);
-    expect(() => fit.toMapInto(a(4), a(4), a(3), a(4))).toThrow(new RangeError("toMapInto: X has length 3, shorter than S (length 4)"));
-    expect(() => fit.toMapInto(a(4), a(2), a(4), a(4))).toThrow(new RangeError("toMapInto: t has length 2, shorter than S (length 4)"));
-    expect(() => fit.toMapInto(a(4), a(4), a(4), a(4), new Uint8Array(1))).toThrow(/^toMapInto: flags has length 1, shorter than S \(length 4\)$/);
-    const q = fit.toMap(10, 10), X = a(4).fill(q.X), Y = a(4).fill(q.Y);
-    expect(() => fit.toImageInto(X, Y, a(4), a(0))).toThrow(new RangeError("toImageInto: t has length 0, shorter than X (length 4)"));
-    expect(() => fit.toImageInto(X, a(3), a(4), a(4))).toThrow(new RangeError("toImageInto: Y has length 3, shorter than X (length 4)"));
+    expect(() => fit.toMapInto(a(4), a(4), a(3), a(4))).toThrow(
+      new RangeError("toMapInto: X has length 3, shorter than S (length 4)"),
+    );
+    expect(() => fit.toMapInto(a(4), a(2), a(4), a(4))).toThrow(
+      new RangeError("toMapInto: t has length 2, shorter than S (length 4)"),
+    );
+    expect(() => fit.toMapInto(a(4), a(4), a(4), a(4), new Uint8Array(1))).toThrow(
+      /^toMapInto: flags has length 1, shorter than S \(length 4\)$/,
+    );
+    const q = fit.toMap(10, 10),
+      X = a(4).fill(q.X),
+      Y = a(4).fill(q.Y);
+    expect(() => fit.toImageInto(X, Y, a(4), a(0))).toThrow(
+      new RangeError("toImageInto: t has length 0, shorter than X (length 4)"),
+    );
+    expect(() => fit.toImageInto(X, a(3), a(4), a(4))).toThrow(
+      new RangeError("toImageInto: Y has length 3, shorter than X (length 4)"),
+    );
     expect(() => fit.toMapInto(a(4), a(4), a(3), a(4))).toThrow(RangeError);
     // Longer outputs are fine: only the first n are written.
     const S = a(6).fill(-1);
@@ -87,7 +104,8 @@ describe("toImage where the forward map has no inverse nearby", () => {
   it("returns NaN, flagged extrapolated, rather than a wrong point", () => {
     // X = S + 0.3 S^2 folds at S = -5/3, where X = -5/6: nothing maps to X < -5/6.
     const cs = [];
-    for (let S = -2; S <= 2; S++) for (let t = -1; t <= 1; t++) cs.push({ id: `${S},${t}`, S, t, X: S + 0.3 * S * S, Y: t });
+    for (let S = -2; S <= 2; S++)
+      for (let t = -1; t <= 1; t++) cs.push({ id: `${S},${t}`, S, t, X: S + 0.3 * S * S, Y: t });
     const fit = compareMethods.polynomial2(cs);
     expect(fit.toImage(1.3, 0.5).S).toBeCloseTo(1, 12);
     const p = fit.toImage(-2, 0);

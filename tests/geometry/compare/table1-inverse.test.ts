@@ -5,7 +5,9 @@ import { table1Controls, table1Tests } from "../../fixtures/ling1978";
 /** The strip point eq. (7) puts at (X, Y): Newton's start for the eq. (7) corrections. */
 function eq7Start(d: { A: number; B: number; C1: number; C2: number }, X: number, Y: number) {
   // X = C1 + A S - B t, Y = C2 + B S + A t.
-  const x = X - d.C1, y = Y - d.C2, q = d.A * d.A + d.B * d.B;
+  const x = X - d.C1,
+    y = Y - d.C2,
+    q = d.A * d.A + d.B * d.B;
   return { S: (d.A * x + d.B * y) / q, t: (d.A * y - d.B * x) / q };
 }
 
@@ -15,14 +17,16 @@ describe.each(["derenyi1974", "leberl1972"] as const)("%s toImage on Table 1", (
 
   it("round-trips the paper's test points and controls", () => {
     for (const p of [...table1Tests, ...table1Controls]) {
-      const q = fit.toMap(p.S, p.t), b = fit.toImage(q.X, q.Y);
+      const q = fit.toMap(p.S, p.t),
+        b = fit.toImage(q.X, q.Y);
       expect(Math.abs(b.S - p.S) + Math.abs(b.t - p.t)).toBeLessThan(1e-9);
     }
   });
 
   it("round-trips points at t = -10 over S = 30-70, which Newton sent to S = 455-483", () => {
     for (let S = 30; S <= 70; S += 5) {
-      const q = fit.toMap(S, -10), b = fit.toImage(q.X, q.Y);
+      const q = fit.toMap(S, -10),
+        b = fit.toImage(q.X, q.Y);
       expect(Math.abs(b.S - S) + Math.abs(b.t + 10)).toBeLessThan(1e-9);
       expect(b.extrapolated).toBe(q.extrapolated); // beyond E (S = 60.4) both say so
     }
@@ -35,7 +39,9 @@ describe.each(["derenyi1974", "leberl1972"] as const)("%s toImage on Table 1", (
     let same = 0;
     for (let t = -25; t <= 25; t += 2.5) {
       for (let S = -10; S <= 80; S += 5) {
-        const q = fit.toMap(S, t), b = fit.toImage(q.X, q.Y), s0 = eq7Start(eq7, q.X, q.Y);
+        const q = fit.toMap(S, t),
+          b = fit.toImage(q.X, q.Y),
+          s0 = eq7Start(eq7, q.X, q.Y);
         expect(b.S).not.toBeNaN();
         expect(fit.toMap(b.S, b.t)).toBeNearPoint(q, 1e-9);
         expect(Math.hypot(b.S - s0.S, b.t - s0.t)).toBeLessThanOrEqual(Math.hypot(S - s0.S, t - s0.t) + 1e-9);

@@ -4,8 +4,20 @@ import { compareMethods, ILL_CONDITIONED } from "../../../src/geometry/compare";
 import { table1Controls, table1Tests } from "../../fixtures/ling1978";
 
 /** Table 2 columns (2) Derenyi and (3) Leberl, as printed, for test points 1-5. */
-const column2 = [[9.21, 21.63], [70.97, 10.96], [36.10, -16.96], [105.41, 23.27], [116.14, 24.04]] as const;
-const column3 = [[9.21, 28.80], [70.97, 12.48], [36.10, -12.02], [105.41, 30.95], [116.14, 32.19]] as const;
+const column2 = [
+  [9.21, 21.63],
+  [70.97, 10.96],
+  [36.1, -16.96],
+  [105.41, 23.27],
+  [116.14, 24.04],
+] as const;
+const column3 = [
+  [9.21, 28.8],
+  [70.97, 12.48],
+  [36.1, -12.02],
+  [105.41, 30.95],
+  [116.14, 32.19],
+] as const;
 
 const errorVsMeasured = (q: { X: number; Y: number }, i: number) =>
   Math.hypot(q.X - table1Tests[i]!.X, q.Y - table1Tests[i]!.Y);
@@ -70,7 +82,8 @@ describe("derenyi1974 and leberl1972 on Table 1 against the paper's Table 2", ()
 
   it("reproduce Derenyi's Y (column 2) within 0.2; Leberl's X is Derenyi's (both use eq. 8a)", () => {
     table1Tests.forEach((p, i) => {
-      const d = derenyi.toMap(p.S, p.t), l = leberl.toMap(p.S, p.t);
+      const d = derenyi.toMap(p.S, p.t),
+        l = leberl.toMap(p.S, p.t);
       expect(Math.abs(d.Y - column2[i]![1])).toBeLessThan(0.2);
       expect(Math.abs(l.X - d.X)).toBeLessThan(1e-9);
       // X: same sign and size of the paper's departure from the measured X, within 7.1 units.
@@ -91,7 +104,9 @@ describe("derenyi1974 and leberl1972 on Table 1 against the paper's Table 2", ()
     // Measured: derenyi1974 misses B, C, D by (0.36, 0.48), (0.93, 0.55), (0.94, 0.38), i.e. up to
     // 1.08 at C; leberl1972 alike. A and E, the eq. (7) pair, are exact.
     for (const fit of [derenyi, leberl]) {
-      const miss = table1Controls.slice(1, 4).map((c) => Math.hypot(fit.toMap(c.S, c.t).X - c.X, fit.toMap(c.S, c.t).Y - c.Y));
+      const miss = table1Controls
+        .slice(1, 4)
+        .map((c) => Math.hypot(fit.toMap(c.S, c.t).X - c.X, fit.toMap(c.S, c.t).Y - c.Y));
       expect(Math.max(...miss)).toBeGreaterThan(0.9);
       expect(Math.max(...miss)).toBeLessThan(1.2);
     }

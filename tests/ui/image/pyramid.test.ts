@@ -1,11 +1,26 @@
 import { describe, expect, it } from "vitest";
-import { builtLevel, chooseLevel, chunkGrid, imageBoxOf, levelSizes, rectsTouching } from "../../../src/ui/image/pyramid";
+import {
+  builtLevel,
+  chooseLevel,
+  chunkGrid,
+  imageBoxOf,
+  levelSizes,
+  rectsTouching,
+} from "../../../src/ui/image/pyramid";
 import { displayRange, toGrey8 } from "../../../src/ui/image/scale";
 import { sniffFormat } from "../../../src/ui/image/sniff";
 
 describe("pyramid plan", () => {
   it("halves a 20,000 x 4,000 strip down to a tile or so", () => {
-    expect(levelSizes(20000, 4000).map((s) => `${s.width}x${s.height}`)).toEqual(["20000x4000", "10000x2000", "5000x1000", "2500x500", "1250x250", "625x125", "313x63"]);
+    expect(levelSizes(20000, 4000).map((s) => `${s.width}x${s.height}`)).toEqual([
+      "20000x4000",
+      "10000x2000",
+      "5000x1000",
+      "2500x500",
+      "1250x250",
+      "625x125",
+      "313x63",
+    ]);
     expect(levelSizes(300, 200)).toEqual([{ width: 300, height: 200 }]);
   });
   it("cuts a level into chunks that cover it exactly", () => {

@@ -1,6 +1,15 @@
 import fc from "fast-check";
 import { describe, expect, it } from "vitest";
-import { chordError, mercatorBands, mercatorLat, mercatorLng, mercatorX, mercatorY, MIN_BAND_PX, wholeRasterError } from "../../../src/ui/image/mercator";
+import {
+  chordError,
+  mercatorBands,
+  mercatorLat,
+  mercatorLng,
+  mercatorX,
+  mercatorY,
+  MIN_BAND_PX,
+  wholeRasterError,
+} from "../../../src/ui/image/mercator";
 import { imageBoxOf, type Affine } from "../../../src/ui/image/pyramid";
 import { boundsPlace, placeBounds } from "../../../src/ui/image/raster-place";
 
@@ -18,18 +27,31 @@ describe("a raster placed by lon/lat bounds", () => {
     expect(boundsPlace(360, 180, [-180, -90, 180, 90])).toEqual([1, 0, -180, 0, -1, 90]);
   });
   it("round-trips bounds -> placement -> bounds, and image box <- pane box", () => {
-    fc.assert(fc.property(fc.integer({ min: 1, max: 50_000 }), fc.integer({ min: 1, max: 50_000 }),
-      fc.double({ min: -180, max: 179, noNaN: true }), fc.double({ min: 0.001, max: 1, noNaN: true }), fc.double({ min: -85, max: 84, noNaN: true }), fc.double({ min: 0.001, max: 1, noNaN: true }),
-      (w, h, west, fx, south, fy) => {
-        const b = [west, south, west + fx * (180 - west), south + fy * (85 - south)] as [number, number, number, number];
-        const t = boundsPlace(w, h, b);
-        placeBounds(w, h, t).forEach((v, i) => expect(v).toBeCloseTo(b[i]!, 9));
-        const box = imageBoxOf(t, b[0], b[2], b[1], b[3]);
-        expect(box.u0).toBeCloseTo(0, 6);
-        expect(box.u1).toBeCloseTo(w, 6);
-        expect(box.v0).toBeCloseTo(0, 6);
-        expect(box.v1).toBeCloseTo(h, 6);
-      }));
+    fc.assert(
+      fc.property(
+        fc.integer({ min: 1, max: 50_000 }),
+        fc.integer({ min: 1, max: 50_000 }),
+        fc.double({ min: -180, max: 179, noNaN: true }),
+        fc.double({ min: 0.001, max: 1, noNaN: true }),
+        fc.double({ min: -85, max: 84, noNaN: true }),
+        fc.double({ min: 0.001, max: 1, noNaN: true }),
+        (w, h, west, fx, south, fy) => {
+          const b = [west, south, west + fx * (180 - west), south + fy * (85 - south)] as [
+            number,
+            number,
+            number,
+            number,
+          ];
+          const t = boundsPlace(w, h, b);
+          placeBounds(w, h, t).forEach((v, i) => expect(v).toBeCloseTo(b[i]!, 9));
+          const box = imageBoxOf(t, b[0], b[2], b[1], b[3]);
+          expect(box.u0).toBeCloseTo(0, 6);
+          expect(box.u1).toBeCloseTo(w, 6);
+          expect(box.v0).toBeCloseTo(0, 6);
+          expect(box.v1).toBeCloseTo(h, 6);
+        },
+      ),
+    );
   });
 });
 
@@ -39,12 +61,22 @@ describe("web Mercator in world pixels", () => {
     // R ln((1 + sin)/(1 - sin)) / 2, then Transformation(0.5 / (pi R), 0.5, -0.5 / (pi R), 0.5) times 256 2^z).
     const R = 6378137;
     const leaflet = (lat: number, lng: number, z: number) => {
-      const sin = Math.sin((lat * Math.PI) / 180), s = 256 * 2 ** z, k = 0.5 / (Math.PI * R);
-      return { x: s * (k * R * ((lng * Math.PI) / 180) + 0.5), y: s * (-k * (R * Math.log((1 + sin) / (1 - sin))) / 2 + 0.5) };
+      const sin = Math.sin((lat * Math.PI) / 180),
+        s = 256 * 2 ** z,
+        k = 0.5 / (Math.PI * R);
+      return {
+        x: s * (k * R * ((lng * Math.PI) / 180) + 0.5),
+        y: s * ((-k * (R * Math.log((1 + sin) / (1 - sin)))) / 2 + 0.5),
+      };
     };
     for (const z of [0, 3, 11]) {
       const scale = 256 * 2 ** z;
-      for (const [lat, lng] of [[0, 0], [70, -165.5], [-33.9, 18.4], [85, 179.9]] as const) {
+      for (const [lat, lng] of [
+        [0, 0],
+        [70, -165.5],
+        [-33.9, 18.4],
+        [85, 179.9],
+      ] as const) {
         const p = leaflet(lat, lng, z);
         expect(mercatorX(lng, scale)).toBeCloseTo(p.x, 6);
         expect(mercatorY(lat, scale)).toBeCloseTo(p.y, 6);
@@ -65,12 +97,14 @@ describe("web Mercator in world pixels", () => {
     for (const z of [2, 4, 7, 12]) {
       const scale = 256 * 2 ** z;
       for (let ty = 0; ty < 2 ** z; ty += Math.max(1, 2 ** z / 16)) {
-        const y0 = ty * 256, bands = mercatorBands(y0, 256, scale, 0.25);
+        const y0 = ty * 256,
+          bands = mercatorBands(y0, 256, scale, 0.25);
         expect(bands[0]!.ya).toBe(y0);
         expect(bands.at(-1)!.yb).toBe(y0 + 256);
         for (const { ya, yb } of bands) {
           expect(Number.isInteger(ya) && Number.isInteger(yb)).toBe(true);
-          const latA = mercatorLat(ya, scale), latB = mercatorLat(yb, scale);
+          const latA = mercatorLat(ya, scale),
+            latB = mercatorLat(yb, scale);
           let worst = 0;
           for (let i = 0; i <= 64; i++) {
             const lat = latA + ((latB - latA) * i) / 64;

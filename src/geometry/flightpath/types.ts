@@ -1,5 +1,8 @@
 /** flightpath's options and per-control results, shared by the fit's steps. */
+import type { PreparedControls } from "../controls";
 import type { FitOptions } from "../types";
+import type { LinearCrab } from "./map";
+import type { Solution, System } from "./system";
 
 /** flightpath's options. */
 export interface FlightpathOptions extends FitOptions {
@@ -46,3 +49,23 @@ export interface FlightpathControlFit {
 
 /** How the beam offset is parameterised: which of k and the crab are free, and the crab's form. */
 export type Mode = "both" | "k" | "crab" | "fixed" | "wind" | "linear";
+
+/** A solved spline-path fit, in normalised units, handed to finish. */
+export interface Fitted {
+  c: PreparedControls;
+  knots: Float64Array;
+  sys: System;
+  sol: Solution;
+  mu: number;
+  a: number;
+  b: number;
+  L: number;
+  cx: number;
+  cy: number;
+  mode: Mode;
+  n: number;
+  m: number;
+  wind: { wx: number; wy: number; crabAt: Float64Array } | undefined;
+  /** The crab linear in S, as the beam's b: b + slope (S - ref) (map units). */
+  linear?: LinearCrab | undefined;
+}

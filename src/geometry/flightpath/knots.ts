@@ -1,0 +1,28 @@
+/** The spline path's knots: at the S of the controls on the flight line. */
+import type { PreparedControls } from "../controls";
+import { FitError } from "../types";
+
+/** Knots nearer than this fraction of the S span are merged. */
+export const KNOT_GAP_REL = 1e-9;
+/** The smallest S span between knots that the fit accepts. */
+const MIN_SPAN = 1e-100;
+
+/**
+ * Knots at the S of the controls on the line (all controls' S where fewer than two distinct ones
+ * are): controls far across the swath then inform the path in least squares instead of each
+ * pinning a noisy knot of its own. Fails when the knots span no S at all.
+ */
+export function pathKnots(c: PreparedControls, onLine: Uint8Array): Float64Array {
+  let list = [...new Set(Array.from(c.S).filter((_, i) => onLine[i] === 1))];
+  if (list.length < 2) list = [...new Set(c.S)];
+  list.sort((x, y) => x - y);
+  // Knots closer than this share one: a near-zero interval would make the spline's cubic blow up.
+  const minGap = KNOT_GAP_REL * (list[list.length - 1]! - list[0]!);
+  list = list.filter((x, i) => i === 0 || x - list[i - 1]! > minGap);
+  // A span this small is no strip, and its cubic coefficients (1/h^2) would overflow.
+  if (!(list[list.length - 1]! - list[0]! > MIN_SPAN)) list = list.slice(0, 1);
+  if (list.length < 2) {
+    throw new FitError(`flightpath needs controls at two or more different S; all ${c.length} are at S = ${c.S[0]}`);
+  }
+  return Float64Array.from(list);
+}

@@ -1,0 +1,107 @@
+/** What a flightpath fit says of itself: its warnings and its details. */
+import type { PreparedControls } from "../controls";
+import type { LinearCrab } from "./map";
+import { studentizedResiduals } from "./outlier";
+import type { FlightpathControlFit, FlightpathOptions, Fitted } from "./types";
+import type { Uncertainty } from "./uncertainty";
+
+/**
+ * A studentized residual above this marks a control that disagrees with the rest: about 1 false
+ * alarm in 40 clean strips (docs/flightpath-choices.md).
+ */
+export const DISAGREEMENT_Z = 5;
+/** Condition number above which the fit warns. */
+const ILL_CONDITIONED = 1e10;
+
+const NOT_CONSTRAINED =
+  "k and the crab angle are not constrained: every control lies near one line along the flight. Using k = 1 and no crab; add controls far off the flight line to estimate them.";
+
+/** The control that disagrees most with the rest, where one does (z above DISAGREEMENT_Z). */
+function disagreement(c: PreparedControls, z: Float64Array | undefined): string | undefined {
+  if (!z) return undefined;
+  let worst = -1;
+  z.forEach((v, i) => {
+    if (v > (worst < 0 ? -Infinity : z[worst]!)) worst = i;
+  });
+  if (!(worst >= 0 && z[worst]! > DISAGREEMENT_Z)) return undefined;
+  return `control ${c.ids[worst]} disagrees with the rest: its residual is ${z[worst]!.toFixed(1)} times the scatter the other controls show`;
+}
+
+/**
+ * The warnings, in the order a person needs them: k and the crab not constrained, the fit
+ * ill-conditioned (the condition of the path given), a control that disagrees.
+ */
+export function warningsOf(f: Fitted, options: FlightpathOptions, condition: number, z: Float64Array | undefined) {
+  const warnings: string[] = [];
+  if (f.mode === "fixed" && options.k === undefined) warnings.push(NOT_CONSTRAINED);
+  if (condition > ILL_CONDITIONED) {
+    warnings.push(
+      `the fit is ill-conditioned (condition number ${condition.toExponential(1)}): small errors in the controls can move the result far`,
+    );
+  }
+  const disagrees = disagreement(f.c, z);
+  if (disagrees) warnings.push(disagrees);
+  return warnings;
+}
+
+/** The studentized residuals of the spline system (undefined where it has no redundancy to check). */
+export const residualChecks = (f: Fitted) => studentizedResiduals(f.sys, f.sol);
+
+/** What finish settled on, for the details. */
+export interface Settled {
+  readonly useArc: boolean;
+  readonly k: number;
+  readonly crab: number;
+  readonly linear: LinearCrab | undefined;
+  readonly looRms: { readonly spline: number; readonly arc: number };
+  readonly arcSmoothing: number | undefined;
+  readonly sd: Uncertainty;
+  readonly checked: boolean;
+  readonly controls: readonly FlightpathControlFit[];
+}
+
+const deg = (x: number) => (x * 180) / Math.PI;
+
+/** The details of a flightpath fit: path, k and crab with their uncertainty and source, the crab's form, per control figures. */
+export function detailsOf(f: Fitted, options: FlightpathOptions, s: Settled) {
+  const { mode, knots, m, n } = f;
+  const estimated = mode === "both" || mode === "k" || mode === "wind" || mode === "linear";
+  const crabEstimated = mode === "both" || mode === "crab" || mode === "wind" || mode === "linear";
+  const lin = s.linear;
+  const crabAtS = (S: number) =>
+    Math.atan2(s.k * Math.sin(s.crab) + lin!.slope * (S - lin!.ref), s.k * Math.cos(s.crab));
+  return Object.freeze({
+    path: s.useArc ? "arc" : "spline",
+    looRms: s.looRms,
+    k: {
+      value: s.k,
+      sd: s.sd.kSd,
+      sdFrom: s.sd.sdFrom,
+      source: estimated ? "estimated" : options.k === undefined ? "assumed" : "given",
+    },
+    crab: {
+      radians: s.crab,
+      degrees: deg(s.crab),
+      sdDegrees: deg(s.sd.crabSd),
+      source: crabEstimated ? "estimated" : options.crab === undefined ? "assumed" : "given",
+    },
+    /** How the crab varies: one angle, a steady wind's (turning with the track), or linear in S. */
+    crabModel: f.wind ? "wind" : lin ? "linear" : "constant",
+    /** The linear crab at the first and last knot (degrees). */
+    linearCrab: lin ? { degreesAtEnds: [crabAtS(knots[0]!), crabAtS(knots[m - 1]!)].map(deg) } : undefined,
+    wind: f.wind
+      ? {
+          ratio: Math.hypot(f.wind.wx, f.wind.wy),
+          towardDegrees: deg(Math.atan2(f.wind.wy, f.wind.wx)),
+          crabDegrees: [Math.min(...f.wind.crabAt), Math.max(...f.wind.crabAt)].map(deg),
+        }
+      : undefined,
+    /** Whether the controls had the redundancy to check each against the others. */
+    checked: s.checked,
+    smoothing: f.mu,
+    arcSmoothing: s.arcSmoothing,
+    knots: m,
+    redundancy: 2 * n - 2 * m - f.sys.q,
+    controls: s.controls,
+  });
+}

@@ -1,0 +1,30 @@
+/** The controls' roles in a flightpath fit: which lie on the flight line (and carry the path's knots). */
+import type { PreparedControls } from "../controls";
+
+/** Controls within this fraction of the farthest |t| count as on the flight line and carry knots. */
+export const LINE_BAND = 0.2;
+
+/** 1 for each control on the flight line, else 0 (in the prepared, sorted order). */
+export function lineControls(c: PreparedControls): Uint8Array {
+  const tFar = Math.max(...c.t.map(Math.abs));
+  return Uint8Array.from(c.t, (t) => (Math.abs(t) <= LINE_BAND * tFar ? 1 : 0));
+}
+
+/** The turn of the flight line seen by the line controls: the range of their chords' directions. */
+export function lineTurn(c: PreparedControls, onLine: Uint8Array): number {
+  const idx = Array.from({ length: c.length }, (_, i) => i).filter((i) => onLine[i] === 1);
+  let prev = NaN,
+    lo = Infinity,
+    hi = -Infinity;
+  for (let j = 1; j < idx.length; j++) {
+    const a = idx[j - 1]!,
+      b = idx[j]!;
+    if (c.S[b] === c.S[a]) continue;
+    let th = Math.atan2(c.Y[b]! - c.Y[a]!, c.X[b]! - c.X[a]!);
+    if (!Number.isNaN(prev)) th += 2 * Math.PI * Math.round((prev - th) / (2 * Math.PI));
+    prev = th;
+    lo = Math.min(lo, th);
+    hi = Math.max(hi, th);
+  }
+  return hi > lo ? hi - lo : 0;
+}

@@ -1,0 +1,286 @@
+/**
+ * The spline path's fit for fixed smoothing: the path's knot values and the beam's offset
+ * coefficients in normalised units, with the track directions at the controls iterated to a
+ * fixed point around the linear solve (system.ts). One plain state object, changed by the steps.
+ */
+import { type PreparedControls, segmentIndex } from "../controls";
+import { roughnessMatrix, splineAt, splineSecondDerivatives } from "../spline";
+import { type Solution, type System, solveSystem } from "./system";
+import type { FlightpathOptions, Mode } from "./types";
+
+/** Fixed-point iterations on the path directions; they converge in a handful. */
+const MAX_DIRECTION_ITERATIONS = 30;
+const DIRECTION_TOLERANCE = 1e-14;
+
+/** A spline-path fit under way, in normalised units (map about its centroid over its extent L). */
+export interface SplinePath {
+  readonly c: PreparedControls;
+  readonly knots: Float64Array;
+  readonly mode: Mode;
+  /** The knots in units of the mean knot spacing, from 0; the controls' S likewise. */
+  readonly xs: Float64Array;
+  readonly sNorm: Float64Array;
+  readonly cx: number;
+  readonly cy: number;
+  readonly L: number;
+  /** Given (or assumed) k and crab: the offsets that stay fixed where the mode does not estimate them. */
+  readonly k0: number;
+  readonly c0: number;
+  /** The linear crab's along-track coordinate per control: -1 to 1 over the knots; and its centre and half span. */
+  readonly sigma: Float64Array;
+  readonly sMid: number;
+  readonly sHalf: number;
+  readonly sys: System;
+  /** Track direction at each control (radians). */
+  readonly theta: Float64Array;
+  /** The beam's offset per unit t in normalised map units: a across track, b along it. */
+  a: number;
+  b: number;
+  /** The linear crab's slope of b per unit sigma. */
+  bSlope: number;
+  /** A steady wind as a fraction of the airspeed, and the crab it gives at each control. */
+  wx: number;
+  wy: number;
+  readonly crabAt: Float64Array;
+}
+
+/** Offset columns the linear solve estimates, by mode. */
+const OFFSET_COLUMNS: Record<Mode, number> = { wind: 3, linear: 3, both: 2, k: 1, crab: 1, fixed: 0 };
+
+/** The state of a spline-path fit on these knots and mode, its directions not yet set. */
+export function splinePath(c: PreparedControls, knots: Float64Array, mode: Mode, options: FlightpathOptions) {
+  const n = c.length,
+    m = knots.length;
+  const k0 = options.k ?? 1,
+    c0 = options.crab ?? 0;
+  let cx = 0,
+    cy = 0;
+  for (let i = 0; i < n; i++) {
+    cx += c.X[i]!;
+    cy += c.Y[i]!;
+  }
+  cx /= n;
+  cy /= n;
+  let L = 0;
+  for (let i = 0; i < n; i++) L = Math.max(L, Math.hypot(c.X[i]! - cx, c.Y[i]! - cy));
+  const spanS = knots[m - 1]! - knots[0]!,
+    hS = spanS / (m - 1);
+  const xs = knots.map((s) => (s - knots[0]!) / hS);
+  const sNorm = Float64Array.from(c.S, (v) => (v - knots[0]!) / hS);
+  const q = OFFSET_COLUMNS[mode];
+  const sMid = 0.5 * (knots[0]! + knots[m - 1]!),
+    sHalf = 0.5 * spanS;
+  const sys: System = {
+    m,
+    q,
+    W: basisWeights(xs, sNorm),
+    t: c.t,
+    X: c.X.map((v) => (v - cx) / L),
+    Y: c.Y.map((v) => (v - cy) / L),
+    dx: new Float64Array(q * n),
+    dy: new Float64Array(q * n),
+    fx: new Float64Array(n),
+    fy: new Float64Array(n),
+    K: roughnessMatrix(xs),
+  };
+  const state: SplinePath = {
+    c,
+    knots,
+    mode,
+    xs,
+    sNorm,
+    cx,
+    cy,
+    L,
+    k0,
+    c0,
+    sigma: Float64Array.from(c.S, (v) => (v - sMid) / sHalf),
+    sMid,
+    sHalf,
+    sys,
+    theta: new Float64Array(n),
+    a: (k0 * Math.cos(c0)) / L,
+    b: (k0 * Math.sin(c0)) / L,
+    bSlope: 0,
+    wx: 0,
+    wy: 0,
+    crabAt: new Float64Array(n),
+  };
+  return state;
+}
+
+/** The track directions at the controls from the path through knot values px, py; returns the largest change. */
+export function updateDirections(s: SplinePath, px: Float64Array, py: Float64Array): number {
+  const { xs, sNorm, theta } = s;
+  const gx = splineSecondDerivatives(xs, px),
+    gy = splineSecondDerivatives(xs, py);
+  const scratch = new Float64Array(2);
+  let change = 0;
+  for (let i = 0; i < theta.length; i++) {
+    const j = segmentIndex(xs, sNorm[i]!);
+    splineAt(xs, px, gx, j, sNorm[i]!, scratch, 0);
+    const vx = scratch[1]!;
+    splineAt(xs, py, gy, j, sNorm[i]!, scratch, 0);
+    const th = Math.atan2(scratch[1]!, vx);
+    change = Math.max(change, Math.abs(Math.atan2(Math.sin(th - theta[i]!), Math.cos(th - theta[i]!))));
+    theta[i] = th;
+  }
+  return change;
+}
+
+/** Starting path values: the mean map position of the controls at each knot, else the nearest. */
+function knotMeans(s: SplinePath, v: Float64Array): Float64Array {
+  const S = s.c.S,
+    n = S.length;
+  return s.knots.map((k) => {
+    let best = Infinity,
+      sum = 0,
+      count = 0;
+    for (let i = 0; i < n; i++) best = Math.min(best, Math.abs(S[i]! - k));
+    for (let i = 0; i < n; i++) {
+      if (Math.abs(S[i]! - k) === best) {
+        sum += v[i]!;
+        count++;
+      }
+    }
+    return sum / count;
+  });
+}
+
+/**
+ * The first directions: from the controls' positions at the knots, then iterated with k and the
+ * crab held at their starting values (left free from the raw positions, controls far off the
+ * line can pull the iteration to a spurious crab).
+ */
+export function primeDirections(s: SplinePath, mu: number): void {
+  const { sys, theta } = s,
+    n = theta.length,
+    m = sys.m;
+  updateDirections(s, knotMeans(s, sys.X), knotMeans(s, sys.Y));
+  const empty = new Float64Array(0);
+  const primed: System = { ...sys, q: 0, dx: empty, dy: empty, fx: new Float64Array(n), fy: new Float64Array(n) };
+  for (let it = 0; it < MAX_DIRECTION_ITERATIONS; it++) {
+    for (let i = 0; i < n; i++) {
+      const tx = Math.cos(theta[i]!),
+        ty = Math.sin(theta[i]!);
+      primed.fx[i] = -s.a * ty + s.b * tx;
+      primed.fy[i] = s.a * tx + s.b * ty;
+    }
+    const s0 = solveSystem(primed, mu, false);
+    if (!s0 || updateDirections(s, s0.u.subarray(0, m), s0.u.subarray(m, 2 * m)) < DIRECTION_TOLERANCE) break;
+  }
+}
+
+/** The linear system's offset columns (or fixed offsets) at the current directions. */
+export function setDirections(s: SplinePath): void {
+  const { sys, theta, mode, c0, crabAt, sigma } = s,
+    n = theta.length;
+  const { dx, dy, fx, fy } = sys;
+  for (let i = 0; i < n; i++) {
+    const tx = Math.cos(theta[i]!),
+      ty = Math.sin(theta[i]!);
+    const nx = -ty,
+      ny = tx;
+    if (mode === "wind") {
+      const cc = Math.cos(crabAt[i]!);
+      dx[i] = cc * nx;
+      dy[i] = cc * ny;
+      dx[n + i] = -ty * tx;
+      dy[n + i] = -ty * ty;
+      dx[2 * n + i] = tx * tx;
+      dy[2 * n + i] = tx * ty;
+    } else if (mode === "both" || mode === "linear") {
+      dx[i] = nx;
+      dy[i] = ny;
+      dx[n + i] = tx;
+      dy[n + i] = ty;
+      if (mode === "linear") {
+        dx[2 * n + i] = sigma[i]! * tx;
+        dy[2 * n + i] = sigma[i]! * ty;
+      }
+    } else if (mode === "k") {
+      dx[i] = Math.cos(c0) * nx + Math.sin(c0) * tx;
+      dy[i] = Math.cos(c0) * ny + Math.sin(c0) * ty;
+    } else if (mode === "crab") {
+      dx[i] = tx;
+      dy[i] = ty;
+      fx[i] = s.a * nx;
+      fy[i] = s.a * ny;
+    } else {
+      fx[i] = s.a * nx + s.b * tx;
+      fy[i] = s.a * ny + s.b * ty;
+    }
+  }
+}
+
+/** The offsets a solution gives, into the state (a wind's crab at each control with them). */
+export function readOffsets(s: SplinePath, u: Float64Array): void {
+  const m = s.sys.m;
+  switch (s.mode) {
+    case "wind": {
+      s.a = u[2 * m]!;
+      s.b = 0;
+      s.wx = u[2 * m + 1]! / s.a;
+      s.wy = u[2 * m + 2]! / s.a;
+      for (let i = 0; i < s.theta.length; i++) {
+        const sc = -s.wx * Math.sin(s.theta[i]!) + s.wy * Math.cos(s.theta[i]!);
+        s.crabAt[i] = Math.asin(Math.min(1, Math.max(-1, sc)));
+      }
+      break;
+    }
+    case "both":
+      s.a = u[2 * m]!;
+      s.b = u[2 * m + 1]!;
+      break;
+    case "linear":
+      s.a = u[2 * m]!;
+      s.b = u[2 * m + 1]!;
+      s.bSlope = u[2 * m + 2]!;
+      break;
+    case "k":
+      s.a = u[2 * m]! * Math.cos(s.c0);
+      s.b = u[2 * m]! * Math.sin(s.c0);
+      break;
+    case "crab": {
+      s.b = u[2 * m]!;
+      const kk = s.k0 / s.L;
+      s.a = Math.sqrt(Math.max(kk * kk - s.b * s.b, 0));
+      break;
+    }
+    case "fixed":
+      break;
+  }
+}
+
+/** Solve, read the offsets, and set the directions again until they settle; undefined when singular. */
+export function iterateDirections(s: SplinePath, mu: number): Solution | undefined {
+  const m = s.sys.m;
+  let sol: Solution | undefined;
+  for (let it = 0; it < MAX_DIRECTION_ITERATIONS; it++) {
+    setDirections(s);
+    sol = solveSystem(s.sys, mu, false);
+    if (!sol) return undefined;
+    readOffsets(s, sol.u);
+    if (updateDirections(s, sol.u.subarray(0, m), sol.u.subarray(m, 2 * m)) < DIRECTION_TOLERANCE) break;
+  }
+  return sol;
+}
+
+/** The n x m cardinal basis of the spline on knots xs, evaluated at each s. */
+function basisWeights(xs: Float64Array, s: Float64Array): Float64Array {
+  const m = xs.length,
+    n = s.length;
+  const W = new Float64Array(n * m),
+    e = new Float64Array(m),
+    out = new Float64Array(2);
+  for (let j = 0; j < m; j++) {
+    e.fill(0);
+    e[j] = 1;
+    const g = splineSecondDerivatives(xs, e);
+    for (let i = 0; i < n; i++) {
+      splineAt(xs, e, g, segmentIndex(xs, s[i]!), s[i]!, out, 0);
+      W[i * m + j] = out[0]!;
+    }
+  }
+  return W;
+}

@@ -31,13 +31,11 @@ test("an afternoon's work survives a reload: the points, the strip image, both v
   await expect(page.locator("#targets-table tbody tr")).toHaveCount(5);
   await settled(page);
   // Work: a strip image, a model, a control moved by the keyboard, a target added, one deleted.
-  await page
-    .locator("#open-strip-image")
-    .setInputFiles({
-      name: "film.png",
-      mimeType: "image/png",
-      buffer: png(120, 40, (c) => (c < 60 ? [30, 30, 30] : [230, 230, 230])),
-    });
+  await page.locator("#open-strip-image").setInputFiles({
+    name: "film.png",
+    mimeType: "image/png",
+    buffer: png(120, 40, (c) => (c < 60 ? [30, 30, 30] : [230, 230, 230])),
+  });
   await expect(page.locator("#tool-status")).toContainText("Opened film.png");
   await page.locator("#model").selectOption("ling1978");
   await page.locator('#controls-table tbody tr[data-id="B"]').click();

@@ -1,3 +1,4 @@
+/** The app: both panes, the tools, the panels and the Data menu around one project, refitted on every change. */
 import {
   stripFrameOf,
   History,
@@ -19,28 +20,28 @@ import {
 } from "../state";
 import { loadProjections, type MapCoord } from "../crs";
 import type { Pixel } from "../strip";
-import { ComparisonPanel } from "./comparison-panel";
-import { DataMenu } from "./data-menu"; // issue 5: exports, imports, the autosave notice
-import { DiagnosticsPanel } from "./diagnostics-panel";
+import { ComparisonPanel } from "./panels/comparison-panel";
+import { DataMenu } from "./data/data-menu"; // issue 5: exports, imports, the autosave notice
+import { DiagnosticsPanel } from "./panels/diagnostics-panel";
 import { el } from "./dom";
-import { FitLoop } from "./fit-loop";
-import type { Outcome, Solution } from "./fitting";
-import { confirmReplace } from "./import-dialog";
-import type { MapPane } from "./map-pane";
-import { MapPaneKeeper } from "./map-pane-keeper";
-import { MapSetupPanel } from "./map-setup";
-import { mapSetupChanges, needsProjections } from "./map-setup-changes";
-import { ImageUi } from "./open-image";
-import { paperTables } from "./paper-tables";
+import { FitLoop } from "./fit/fit-loop";
+import type { Outcome, Solution } from "./fit/fitting";
+import { confirmReplace } from "./data/import-dialog";
+import type { MapPane } from "./panes/map-pane";
+import { MapPaneKeeper } from "./panes/map-pane-keeper";
+import { MapSetupPanel } from "./setup/map-setup";
+import { mapSetupChanges, needsProjections } from "./setup/map-setup-changes";
+import { ImageUi } from "./image/open-image";
+import { paperTables } from "./panels/paper-tables";
 import type { Sample } from "./sample";
-import { StripSetup } from "./setup-panel";
-import { onShortcut } from "./keys";
+import { StripSetup } from "./setup/setup-panel";
+import { onShortcut } from "./tools/keys";
 import { SessionKeeper } from "./session";
-import { shortcutsDialog } from "./shortcuts";
-import { StripPane } from "./strip-pane";
-import { ControlsTable, TargetsTable } from "./tables";
-import { samplePicker, Toolbar, type SampleChoice } from "./toolbar";
-import { TOOLS, Tools, type ToolName } from "./tools";
+import { shortcutsDialog } from "./tools/shortcuts";
+import { StripPane } from "./panes/strip-pane";
+import { ControlsTable, TargetsTable } from "./panels/tables";
+import { samplePicker, Toolbar, type SampleChoice } from "./tools/toolbar";
+import { TOOLS, Tools, type ToolName } from "./tools/tools";
 
 /** A click on the strip within this many screen pixels of a target selects it. */
 const PICK_RADIUS_PX = 8;

@@ -1,3 +1,4 @@
+/** The page's entry: the bundled samples, the app, and the project it reopens. */
 import "./style.css";
 import { loadProjections } from "../crs";
 import { Autosave, autosaveKey, imageKeysOf } from "../state";

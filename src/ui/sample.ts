@@ -1,3 +1,4 @@
+/** The bundled samples as projects: the Ling 1978 table and the Chukchi scene. */
 import type { Control } from "../geometry";
 import { parseCsv, parseNumber } from "../io";
 import { readProject, type Project } from "../state";

@@ -1,6 +1,7 @@
+/** The session kept beside the project: both views, the tool, the selection, the layers. */
 import type L from "leaflet";
 import type { Project, Session, View } from "../state";
-import { TOOLS, type ToolName } from "./tools";
+import { TOOLS, type ToolName } from "./tools/tools";
 
 /** What the session is read from and restored into: the app's panes, tool, selection and layers. */
 export interface SessionParts {

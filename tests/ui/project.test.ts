@@ -1,9 +1,9 @@
 import { readFileSync } from "node:fs";
 import { describe, expect, it } from "vitest";
-import { controlQuality, solve } from "../../src/ui/fitting";
+import { controlQuality, solve } from "../../src/ui/fit/fitting";
 import { History, moveControl, setEnabled, setModel } from "../../src/state";
 import { readLing1978 } from "../../src/ui/sample";
-import { errorEstimates } from "../../src/ui/tables";
+import { errorEstimates } from "../../src/ui/panels/tables";
 
 const sample = readLing1978(readFileSync(new URL("../../public/samples/ling1978-table1.csv", import.meta.url), "utf8"));
 const project = sample.project;
@@ -105,7 +105,7 @@ describe("solve", () => {
 
 describe("diagnostics in words", () => {
   it("says k and the crab with their uncertainty, and where they came from", async () => {
-    const { describeEstimates } = await import("../../src/ui/diagnostics-panel");
+    const { describeEstimates } = await import("../../src/ui/panels/diagnostics-panel");
     expect(
       describeEstimates({
         k: { value: 0.99779, sd: 0.0041, source: "estimated" },

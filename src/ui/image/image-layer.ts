@@ -1,3 +1,4 @@
+/** A Leaflet layer that draws an image from its pyramid, tile by tile, at any zoom. */
 import L from "leaflet";
 import { mercatorBands, mercatorLat, mercatorLng } from "./mercator";
 import type { Level, Pyramid } from "./messages";

@@ -1,3 +1,4 @@
+/** One pane's image: its pyramid layer, or what stands in its way (decoding, missing, refused). */
 import L from "leaflet";
 import type { ImageRef } from "../../state";
 import { el } from "../dom";

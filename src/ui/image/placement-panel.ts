@@ -1,3 +1,4 @@
+/** The placement of a scanned map: a world file, six numbers, or two known points. */
 import { mapToImage, similarityWorld, type World } from "../../crs";
 import { parseWorldNumbers } from "../../io";
 import { el } from "../dom";

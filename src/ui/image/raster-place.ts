@@ -1,3 +1,4 @@
+/** Where a geographic map's equirectangular raster lies, from its lon/lat bounds. */
 import type { Affine } from "./pyramid";
 
 /**

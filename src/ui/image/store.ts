@@ -1,3 +1,4 @@
+/** The images a person opened: kept files, decoded pyramids, and the decoding worker. */
 import { dataUrlBytes } from "../../io";
 import type { ImageRef } from "../../state";
 import { ImageRefused, type DecodeReply, type Pyramid } from "./messages";

@@ -1,0 +1,145 @@
+/** The files the Data menu writes: targets as CSV and GeoJSON, controls as QGIS .points, the project. */
+import { samplePath } from "../../geometry";
+import {
+  PLANAR_GEOJSON,
+  WGS84_WKT,
+  projectTargets,
+  writeGeoJson,
+  writePoints,
+  writeTargetsCsv,
+  type TargetRecord,
+} from "../../io";
+import { writeProject, type Project } from "../../state";
+import { controlQuality, type Solution } from "../fit/fitting";
+import { errorEstimates } from "../panels/tables";
+
+/**
+ * The files the Data menu writes, as text: the targets (CSV, GeoJSON), the controls (QGIS
+ * `.points`), the project file. No DOM here; `download` turns a text into a file.
+ */
+
+/** The longest file-name stem written (file systems allow 255 bytes; leave room for the suffix). */
+const MAX_STEM = 64;
+
+/**
+ * A file-name stem from a project's name: letters, digits, `.`, `_` and `-` kept, every other
+ * run of characters one `-`, no leading or trailing dots or dashes; "unbend" when nothing is left.
+ *
+ * @example fileStem("Ling 1978, Alaska") // "Ling-1978-Alaska"
+ */
+export function fileStem(name: string): string {
+  const s = name
+    .normalize("NFKD")
+    .replace(/[^A-Za-z0-9._-]+/g, "-")
+    .replace(/^[.-]+|[.-]+$/g, "")
+    .slice(0, MAX_STEM)
+    .replace(/[.-]+$/, "");
+  return s === "" ? "unbend" : s;
+}
+
+/** The error column's name in the targets CSV: the table's "error estimate (km)". */
+export const ERROR_COLUMN = "error_km";
+
+const isGeographic = (p: Project) => p.map.kind === "geographic";
+
+/** The targets through a solution's fit, as the writers take them. */
+export function targetRecords(solution: Solution): TargetRecord[] {
+  const { project, derived, fit } = solution;
+  return projectTargets(project.targets, derived.strip, fit, derived.map, isGeographic(project));
+}
+
+/** The targets CSV, with the table's error estimate (km) as the last column. */
+export function targetsCsv(solution: Solution): string {
+  const km = solution.derived.map.kmPerUnit;
+  const errors = Array.from(errorEstimates(solution), (e) => e * km);
+  const { project } = solution,
+    geographic = isGeographic(project);
+  // True positions, where the project has any, as the import reads them back.
+  const truth = project.targets.some((t) => t.truth)
+    ? {
+        names: geographic ? (["true_lon", "true_lat"] as const) : (["true_X", "true_Y"] as const),
+        values: project.targets.map((t) => t.truth),
+      }
+    : undefined;
+  const strip = project.strip.image?.name ?? project.name;
+  return writeTargetsCsv(targetRecords(solution), {
+    model: project.model,
+    strip,
+    geographic,
+    errors,
+    errorName: ERROR_COLUMN,
+    ...(truth ? { truth } : {}),
+  });
+}
+
+/** Why a project's targets cannot be GeoJSON (a planar map), or undefined when they can. */
+export const geoJsonProblem = (p: Project): string | undefined => (isGeographic(p) ? undefined : PLANAR_GEOJSON);
+
+/** The targets, the fitted flight path and the controls as GeoJSON (a geographic map only: throws PLANAR_GEOJSON otherwise). */
+export function targetsGeoJson(solution: Solution): string {
+  const { project, derived, fit } = solution;
+  if (!isGeographic(project)) throw new Error(PLANAR_GEOJSON);
+  const enabled = derived.controls.filter((c) => c.enabled !== false);
+  const xy = samplePath(fit, [...new Set([...enabled.map((c) => c.S), ...fit.range])], 0);
+  const path = new Float64Array(xy.length);
+  for (let i = 0; i + 1 < xy.length; i += 2) [path[i], path[i + 1]] = derived.map.fromPlanar(xy[i]!, xy[i + 1]!);
+  const quality = controlQuality(solution);
+  return writeGeoJson(
+    {
+      model: project.model,
+      targets: targetRecords(solution),
+      path,
+      controls: project.controls.map((c) => {
+        const r = quality.get(c.id)?.residual;
+        return {
+          id: c.id,
+          enabled: c.enabled,
+          col: c.strip[0],
+          row: c.strip[1],
+          lon: c.map[0],
+          lat: c.map[1],
+          ...(r !== undefined && Number.isFinite(r) ? { residual: r } : {}),
+        };
+      }),
+    },
+    true,
+  );
+}
+
+/**
+ * The controls as a QGIS `.points` file: map coordinates as the project holds them (lon, lat on a
+ * geographic map, with WGS 84's `#CRS:` line; X, Y on a planar map), and, where the solution has
+ * fitted the same controls, the residual (fitted minus given) in those coordinates.
+ */
+export function controlsPoints(project: Project, solution: Solution | undefined): string {
+  const geo = isGeographic(project);
+  const fitted = solution && solution.project.controls === project.controls ? solution : undefined;
+  const planar = new Map(fitted?.derived.controls.map((c) => [c.id, c]));
+  return writePoints(
+    project.controls.map((c) => {
+      const base = { mapX: c.map[0], mapY: c.map[1], col: c.strip[0], row: c.strip[1], enabled: c.enabled };
+      const d = planar.get(c.id);
+      if (!fitted || !d) return base;
+      const q = fitted.fit.toMap(d.S, d.t);
+      const [x, y] = geo ? fitted.derived.map.fromPlanar(q.X, q.Y) : [q.X, q.Y];
+      const dX = x - c.map[0],
+        dY = y - c.map[1];
+      return Number.isFinite(dX) && Number.isFinite(dY) ? { ...base, dX, dY, residual: Math.hypot(dX, dY) } : base;
+    }),
+    geo ? WGS84_WKT : undefined,
+  );
+}
+
+/** The project file (`*.unbend.json`). */
+export const projectFile = (project: Project): string => writeProject(project) + "\n";
+
+/** The file names the Data menu gives, from the project's name. */
+export function exportNames(project: Project): { csv: string; geojson: string; points: string; project: string } {
+  const stem = fileStem(project.name);
+  return {
+    csv: `${stem}-targets.csv`,
+    geojson: `${stem}-targets.geojson`,
+    points: `${stem}-controls.points`,
+    project: `${stem}.unbend.json`,
+  };
+}

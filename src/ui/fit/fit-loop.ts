@@ -1,0 +1,161 @@
+/** The fit loop: the quick fit on every edit, the full fit in a worker, stale answers dropped. */
+import type { FlightpathOptions } from "../../geometry";
+import type { MapCoord } from "../../crs";
+import { moveControl, type Frame, type Project } from "../../state";
+import type { Pixel } from "../../strip";
+import {
+  choicesOf,
+  fitOptions,
+  refitsItself,
+  sameChoices,
+  solve,
+  type FitChoices,
+  type Outcome,
+  type Solution,
+} from "./fitting";
+import { fullFit, type FitReply } from "./full-fit";
+import { LatestWorker } from "./latest-worker";
+
+/** Draw timings kept for inspection. */
+const DRAW_TIMES_KEPT = 256;
+
+/** What the fit loop draws with and reads from. */
+export interface FitLoopHost {
+  /** The project as it stands (a drag frame and the full fit's answer are for it). */
+  project(): Project;
+  /** Draw a project: `outcome` is its fit, `solution` what is drawn (the last good fit when this one was refused). */
+  draw(project: Project, outcome: Outcome, solution: Solution | undefined): void;
+  /** A fit checked in full (leave-one-out figures included), and the options it was made with: the model comparison follows it. */
+  checked(solution: Solution, options: FlightpathOptions): void;
+}
+
+/**
+ * The fits behind every drawing. An edit is drawn at once from a quick fit on this thread; for a
+ * model that refits itself (flightpath) the quick fit takes the last full fit's choices, and the
+ * full fit (leave-one-out, smoothing) runs in the fit worker, where only the latest edit's answer
+ * is taken. That answer brings the leave-one-out figures, and a refit if its choices changed. A
+ * drag refits live, once a frame, with the held choices (so the path model does not flip
+ * mid-drag) and ignores the full fit's answers until its drop, which is an edit and asks again.
+ */
+export class FitLoop {
+  /** Milliseconds per refit-and-redraw, the latest last, at most DRAW_TIMES_KEPT (for the frame budget). */
+  readonly drawTimes: number[] = [];
+  /** The latest fit that was not refused. */
+  private good: Solution | undefined;
+  /** The latest fit drawn, refused or not. */
+  private outcome: Outcome | undefined;
+  /** The last full fit's choices: quick fits made with them are the full fit. */
+  private choices: FitChoices | undefined;
+  /** A control is being dragged (between its first move and its drop). */
+  private dragged = false;
+  /** The latest drag position not yet drawn; drawn once per animation frame. */
+  private pendingDrag: { id: string; frame: Frame; at: Pixel | MapCoord } | undefined;
+  /** The full fits, in a worker; only the latest edit's answer is taken. */
+  private readonly worker = new LatestWorker<Project, FitReply>(
+    () => new Worker(new URL("./fit-worker.ts", import.meta.url), { type: "module" }),
+    fullFit,
+    (reply) => this.onFullFit(reply),
+  );
+
+  constructor(private readonly host: FitLoopHost) {}
+
+  /** The latest fit that was not refused (what the tools predict with and the exports write). */
+  get lastGood(): Solution | undefined {
+    return this.good;
+  }
+
+  /** The latest fit drawn, refused or not; undefined before the first. */
+  get lastOutcome(): Outcome | undefined {
+    return this.outcome;
+  }
+
+  /** Whether a control is being dragged. */
+  get dragging(): boolean {
+    return this.dragged;
+  }
+
+  /** The map setup changed: a fit in another map setup's coordinates must not stand in for this one's. */
+  newMap(map: Project["map"]): void {
+    if (this.good?.project.map !== map) this.good = undefined;
+  }
+
+  /**
+   * Refit and redraw after an edit; a refused fit shows its message and keeps the last good
+   * drawing. A model that refits itself is drawn from a quick fit and sent to the fit worker; any
+   * other is fitted in full here.
+   */
+  update(project: Project): void {
+    const started = performance.now();
+    const full = !refitsItself(project.model);
+    const outcome = solve(project, !full, this.choices);
+    if (outcome.ok) this.good = outcome.solution;
+    this.show(project, outcome, started);
+    if (!full) this.worker.ask(project);
+    else if (outcome.ok) this.host.checked(outcome.solution, fitOptions(project, undefined));
+  }
+
+  /** While dragging, refit and redraw live (at most once a frame) without touching the history. */
+  drag(id: string, frame: Frame, at: Pixel | MapCoord): void {
+    const first = this.pendingDrag === undefined;
+    this.dragged = true;
+    this.pendingDrag = { id, frame, at };
+    if (!first) return;
+    requestAnimationFrame(() => {
+      const d = this.pendingDrag;
+      if (!d) return; // dropped meanwhile: the command has drawn it
+      this.pendingDrag = undefined;
+      const started = performance.now();
+      const project = moveControl(d.id, d.frame, d.at)(this.host.project());
+      this.show(project, solve(project, true, this.choices), started);
+    });
+  }
+
+  /** The drag is over: no frame of it is drawn after this (the drop's command draws it). */
+  drop(): void {
+    this.pendingDrag = undefined;
+    this.dragged = false;
+  }
+
+  /** Draw a project with a fit, or with the last good fit when this one was refused. */
+  draw(project: Project, outcome: Outcome): void {
+    this.outcome = outcome;
+    this.host.draw(project, outcome, outcome.ok ? outcome.solution : this.good);
+  }
+
+  /** Draw the project again with the latest fit, if there is one (the selection changed). */
+  redraw(): void {
+    if (this.outcome) this.draw(this.host.project(), this.outcome);
+  }
+
+  /** The full fit arrived: refit with its choices where they changed, show its diagnostics. */
+  private onFullFit(reply: FitReply): void {
+    // A drag is on: its drop asks again.
+    if (this.dragged) return;
+    const project = this.host.project();
+    if (!reply.ok) {
+      this.show(project, { ok: false, message: reply.message });
+      return;
+    }
+    const choices = choicesOf(reply.diagnostics);
+    let outcome = this.outcome;
+    if (!sameChoices(choices, this.choices) || !outcome?.ok || outcome.solution.project !== project) {
+      this.choices = choices;
+      outcome = solve(project, true, choices);
+    }
+    if (!outcome.ok) {
+      this.show(project, outcome);
+      return;
+    }
+    const solution: Solution = { ...outcome.solution, diagnostics: reply.diagnostics, checked: true };
+    this.good = solution;
+    this.show(project, { ok: true, solution });
+    this.host.checked(solution, fitOptions(project, choices));
+  }
+
+  /** Draw, and keep how long the fit and the drawing took. */
+  private show(project: Project, outcome: Outcome, started = performance.now()): void {
+    this.draw(project, outcome);
+    this.drawTimes.push(performance.now() - started);
+    if (this.drawTimes.length > DRAW_TIMES_KEPT) this.drawTimes.shift();
+  }
+}

@@ -1,0 +1,205 @@
+/** A project's fit and everything drawn from it (paths, targets, errors), computed once per change. */
+import {
+  envelope,
+  fitModel,
+  type Diagnostics,
+  type Envelope,
+  type FlightpathOptions,
+  type Transform,
+} from "../../geometry";
+import { deriveFrames, targetsST, type Derived, type Project } from "../../state";
+import { FAST_POINTS } from "../limits";
+
+/** A project's fit and everything drawn from it, computed once per change. */
+export interface Solution {
+  readonly project: Project;
+  /** The project's frames and its controls in S, t and planar X, Y. */
+  readonly derived: Derived;
+  readonly fit: Transform;
+  /**
+   * What the fit says about itself. While the leave-one-out refits run in the fit worker this is
+   * the quick fit's own (no leave-one-out figures); then the full fit's.
+   */
+  readonly diagnostics: Diagnostics;
+  /** Whether `diagnostics` are the full fit's (leave-one-out included). */
+  readonly checked: boolean;
+  /** Each target's planar map position, interleaved X, Y, in project.targets order. */
+  readonly targets: Float64Array;
+  readonly flags: Uint8Array;
+  /** Each target's true position in the planar frame, interleaved (NaN where it has none). */
+  readonly truth: Float64Array;
+  /** The flight path point (t = 0) at each target's S, interleaved: the foot of its beam. Left out above FAST_POINTS targets, where they are not drawn. */
+  readonly feet: Float64Array | undefined;
+  /** The fitted flight path (t = 0) and the envelope-of-circles construction. */
+  readonly envelope: Envelope;
+}
+
+export type Outcome =
+  { readonly ok: true; readonly solution: Solution } | { readonly ok: false; readonly message: string };
+
+/**
+ * What does not change while a control is dragged, kept per targets array: the targets' S, t
+ * and truth. Keyed by the targets and checked against the frames' inputs.
+ */
+interface Cached {
+  readonly line: Project["strip"]["line"];
+  readonly map: Project["map"];
+  readonly controls: Project["controls"] | undefined;
+  readonly derivedTargets: { S: Float64Array; t: Float64Array; zero: Float64Array; truth: Float64Array };
+}
+const cache = new WeakMap<Project["targets"], Cached>();
+
+function targetsOf(project: Project, derived: Omit<Derived, "targetS" | "targetT">): Cached["derivedTargets"] {
+  const c = cache.get(project.targets);
+  // A geographic map without a named CRS projects about the controls: truth moves with them.
+  const local = project.map.kind === "geographic" && project.map.crs.trim() === "";
+  if (c && c.line === project.strip.line && c.map === project.map && (!local || c.controls === project.controls))
+    return c.derivedTargets;
+  const n = project.targets.length,
+    truth = new Float64Array(2 * n).fill(NaN);
+  project.targets.forEach((q, i) => {
+    if (!q.truth) return;
+    const [X, Y] = derived.map.toPlanar(q.truth);
+    truth[2 * i] = X;
+    truth[2 * i + 1] = Y;
+  });
+  const { S, t } = targetsST(project.targets, derived.strip);
+  const d = { S, t, zero: new Float64Array(n), truth };
+  cache.set(project.targets, {
+    line: project.strip.line,
+    map: project.map,
+    controls: project.controls,
+    derivedTargets: d,
+  });
+  return d;
+}
+
+/**
+ * The choices a full flightpath fit makes by refitting (path model, smoothing weights, crab
+ * model). A fit given them and no leave-one-out is the full fit, in about a millisecond.
+ */
+export interface FitChoices {
+  readonly path?: "spline" | "arc";
+  readonly smoothing?: number;
+  readonly arcSmoothing?: number;
+  readonly crabModel?: "constant" | "wind" | "linear";
+}
+
+/** The choices in a flightpath fit's diagnostics, or undefined for another model. */
+export function choicesOf(d: Diagnostics): FitChoices | undefined {
+  if (d.model !== "flightpath") return undefined;
+  const x = d.details as { path?: unknown; smoothing?: unknown; arcSmoothing?: unknown; crabModel?: unknown };
+  const num = (v: unknown) => (typeof v === "number" && Number.isFinite(v) ? v : undefined);
+  const path = x.path === "spline" || x.path === "arc" ? x.path : undefined;
+  const crabModel =
+    x.crabModel === "constant" || x.crabModel === "wind" || x.crabModel === "linear" ? x.crabModel : undefined;
+  const smoothing = num(x.smoothing),
+    arcSmoothing = num(x.arcSmoothing);
+  return {
+    ...(path ? { path } : {}),
+    ...(smoothing !== undefined ? { smoothing } : {}),
+    ...(arcSmoothing !== undefined ? { arcSmoothing } : {}),
+    ...(crabModel ? { crabModel } : {}),
+  };
+}
+
+/** The same choices? (Either undefined counts as different.) */
+export const sameChoices = (a: FitChoices | undefined, b: FitChoices | undefined): boolean =>
+  a !== undefined &&
+  b !== undefined &&
+  a.path === b.path &&
+  a.smoothing === b.smoothing &&
+  a.arcSmoothing === b.arcSmoothing &&
+  a.crabModel === b.crabModel;
+
+/** The options a project's fits take: its fixed k, if any, and a full fit's choices, if given. */
+export const fitOptions = (project: Project, choices: FitChoices | undefined): FlightpathOptions => ({
+  ...choices,
+  ...(project.k !== undefined ? { k: project.k } : {}),
+});
+
+/** Which models refit themselves (leave-one-out, smoothing by cross-validation): the ones worth a worker. */
+export const refitsItself = (model: string): boolean => model === "flightpath";
+
+/**
+ * Fit the project's model and project its targets; a refused fit is a message, not a throw.
+ * `live` (while a control is dragged, or before the fit worker has answered) skips the
+ * leave-one-out refits: one fit a frame. With `choices` (from a full fit) the quick fit is the
+ * full fit; without them it chooses quickly (a spline path).
+ */
+export function solve(project: Project, live = false, choices?: FitChoices): Outcome {
+  try {
+    const frames = deriveFrames(project);
+    const options: FlightpathOptions = live
+      ? { skipLeaveOneOut: true, ...fitOptions(project, choices) }
+      : fitOptions(project, undefined);
+    const fit = fitModel(project.model, frames.controls, options);
+    const n = project.targets.length;
+    const { S, t, zero, truth } = targetsOf(project, frames);
+    const derived: Derived = { ...frames, targetS: S, targetT: t };
+    const X = new Float64Array(n),
+      Y = new Float64Array(n),
+      flags = new Uint8Array(n);
+    fit.toMapInto(S, t, X, Y, flags);
+    const targets = interleave(X, Y);
+    let feet: Float64Array | undefined;
+    if (n <= FAST_POINTS) {
+      fit.toMapInto(S, zero, X, Y);
+      feet = interleave(X, Y);
+    }
+    return {
+      ok: true,
+      solution: {
+        project,
+        derived,
+        fit,
+        diagnostics: fit.diagnostics,
+        checked: !live || !refitsItself(project.model),
+        targets,
+        flags,
+        truth,
+        feet,
+        envelope: envelope(fit, derived.controls),
+      },
+    };
+  } catch (e) {
+    return { ok: false, message: e instanceof Error ? e.message : String(e) };
+  }
+}
+
+function interleave(X: Float64Array, Y: Float64Array): Float64Array {
+  const out = new Float64Array(2 * X.length);
+  for (let i = 0; i < X.length; i++) {
+    out[2 * i] = X[i]!;
+    out[2 * i + 1] = Y[i]!;
+  }
+  return out;
+}
+
+/** Per-control residual and leave-one-out error (planar map units), where the model reports them. */
+export interface ControlQuality {
+  readonly residual: number;
+  readonly leaveOneOut: number;
+}
+
+/**
+ * The model's own per-control figures (diagnostics.details.controls) where it gives them;
+ * otherwise the residual measured through toMap and no leave-one-out (NaN).
+ */
+export function controlQuality(solution: Solution): Map<string, ControlQuality> {
+  const out = new Map<string, ControlQuality>();
+  const listed = solution.diagnostics.details.controls;
+  if (Array.isArray(listed)) {
+    for (const c of listed as { id?: unknown; residual?: unknown; leaveOneOut?: unknown }[]) {
+      if (typeof c.id === "string" && typeof c.residual === "number") {
+        out.set(c.id, { residual: c.residual, leaveOneOut: typeof c.leaveOneOut === "number" ? c.leaveOneOut : NaN });
+      }
+    }
+  }
+  for (const c of solution.derived.controls) {
+    if (out.has(c.id)) continue;
+    const q = solution.fit.toMap(c.S, c.t);
+    out.set(c.id, { residual: Math.hypot(q.X - c.X, q.Y - c.Y), leaveOneOut: NaN });
+  }
+  return out;
+}

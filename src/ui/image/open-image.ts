@@ -1,0 +1,382 @@
+/** Opening images on the panes: file pickers, drops, decoding, keeping and placing them. */
+import L from "leaflet";
+import { fitWorld, imageCorners, type World } from "../../crs";
+import { isWorldFileName, parseWorldFile } from "../../io";
+import {
+  lineFits,
+  MERCATOR_MAX_LAT,
+  openStripImage,
+  RASTER_MAX_LON,
+  rasterBoundsProblem,
+  setMap,
+  type Command,
+  type Project,
+  type RasterBounds,
+} from "../../state";
+import { el } from "../dom";
+import { PaneImage } from "./pane-image";
+import { PlacementPanel } from "./placement-panel";
+import type { Pyramid } from "./messages";
+import type { Affine } from "./pyramid";
+import { boundsPlace } from "./raster-place";
+import { ImageStore, newImageKey, type ImageKeeper } from "./store";
+import { fitTo } from "../panes/pane";
+
+/** What the image controls ask of the app. */
+export interface ImageHost {
+  project(): Project;
+  run(label: string, command: Command): void;
+  say(text: string, problem?: boolean): void;
+  /** A map point is about to be picked: put the tools in select mode so the click is only a pick. */
+  beforePick(): void;
+  /** Keeps opened image files across reloads (the autosave); none: they must be opened again. */
+  readonly keeper?: ImageKeeper | undefined;
+  /** Files dropped that are data, not images (a project, .points, CSV), or dropped off the panes. */
+  dropData(files: File[]): void;
+}
+
+/** Files a drop hands to the Data menu rather than to a pane's image. */
+const isDataFile = (f: File) => /\.(json|points|csv|tsv|txt)$/i.test(f.name);
+
+/** The strip pane: lng = col, lat = -row. */
+const STRIP_PLACE: Affine = [1, 0, 0, 0, -1, 0];
+const ACCEPT_IMAGES = "image/png,image/jpeg,image/webp,image/tiff,.tif,.tiff";
+
+/** A planar map's image placement as pane coordinates (lng = X, lat = Y) of image positions. */
+export function worldPlace(w: World): Affine {
+  const [A, D, B, E, C, F] = w;
+  return [A, B, C - 0.5 * (A + B), D, E, F - 0.5 * (D + E)];
+}
+
+/** A north-up, east-right world file in degrees as raster bounds (its C, F are pixel (0, 0)'s centre). */
+function worldBounds(w: World, width: number, height: number): [number, number, number, number] {
+  const [A, , , E, C, F] = w;
+  const west = C - A / 2,
+    north = F - E / 2;
+  return [west, north + E * height, west + A * width, north];
+}
+
+/** The view's bounds, kept within one world copy and web Mercator's latitudes. */
+function viewBounds(map: L.Map): RasterBounds {
+  const b = map.getBounds();
+  const lon = (x: number) => Math.max(-RASTER_MAX_LON, Math.min(RASTER_MAX_LON, x));
+  const lat = (y: number) => Math.max(-MERCATOR_MAX_LAT, Math.min(MERCATOR_MAX_LAT, y));
+  return [lon(b.getWest()), lat(b.getSouth()), lon(b.getEast()), lat(b.getNorth())];
+}
+
+const message = (e: unknown) => (e instanceof Error ? e.message : String(e));
+
+/**
+ * The images in both panes: showing the project's strip and map images, opening a person's own
+ * (a button and drag-and-drop on each pane), and placing a map image (PlacementPanel). Every
+ * change to the project is a command; a file that cannot be used changes nothing and says why.
+ */
+export class ImageUi {
+  readonly store: ImageStore;
+  readonly strip: PaneImage;
+  map: PaneImage;
+  readonly stripBar: HTMLElement;
+  readonly mapBar: HTMLElement;
+  private readonly placement: PlacementPanel;
+  private picking: ((X: number, Y: number) => void) | undefined;
+
+  constructor(
+    private readonly host: ImageHost,
+    stripMap: L.Map,
+    mapMap: L.Map,
+  ) {
+    this.store = new ImageStore(host.keeper);
+    this.strip = new PaneImage(stripMap, this.store, "strip");
+    this.map = new PaneImage(mapMap, this.store, "map");
+    this.placement = new PlacementPanel({
+      current: () => {
+        const m = host.project().map;
+        return m.kind === "planar" && m.image
+          ? { world: m.image.world, width: m.image.width, height: m.image.height }
+          : undefined;
+      },
+      place: (world, how) => this.place(world, how),
+      pick: (n, done) => {
+        host.beforePick();
+        this.picking = done;
+        this.map.map.getContainer().classList.add("unbend-picking");
+        host.say(`Click point ${n} on the map image (Esc or another tool cancels).`);
+      },
+      worldFile: (f) => void this.openWorldFile(f),
+    });
+    this.hookMap(mapMap);
+    // Once: a rebuilt map pane is a new Leaflet map in the same container (a second listener would open every drop twice).
+    this.dropTarget(mapMap.getContainer(), (fs) => void this.openMap(fs));
+    this.stripBar = el(
+      "div",
+      { class: "unbend-setup unbend-image-bar" },
+      this.fileButton("open-strip-image", "open strip image…", ACCEPT_IMAGES, (fs) => void this.openStrip(fs)),
+      el("span", { class: "unbend-hint" }, "or drop a PNG, JPEG, WebP or TIFF on the strip"),
+    );
+    this.mapBar = el(
+      "div",
+      {},
+      el(
+        "div",
+        { class: "unbend-setup unbend-image-bar" },
+        this.fileButton(
+          "open-map-image",
+          "open map image…",
+          `${ACCEPT_IMAGES},.tfw,.tifw,.jgw,.pgw,.wld`,
+          (fs) => void this.openMap(fs),
+        ),
+        el("span", { class: "unbend-hint" }, "or drop an image (and its world file) on the map"),
+      ),
+      this.placement.element,
+    );
+    // A file dropped beside the panes would make the browser leave the app to show it: the
+    // Data menu takes it instead (and says what it cannot read).
+    window.addEventListener("dragover", (e) => {
+      if (e.dataTransfer?.types.includes("Files")) e.preventDefault();
+    });
+    window.addEventListener("drop", (e) => {
+      if (!e.dataTransfer?.types.includes("Files")) return;
+      e.preventDefault();
+      const files = [...e.dataTransfer.files];
+      if (files.length) host.dropData(files);
+    });
+    this.dropTarget(stripMap.getContainer(), (fs) => void this.openStrip(fs));
+  }
+
+  /** Picking on the map pane. */
+  private hookMap(mapMap: L.Map): void {
+    mapMap.on("click", (e: L.LeafletMouseEvent) => {
+      const done = this.picking;
+      if (!done) return;
+      this.picking = undefined;
+      mapMap.getContainer().classList.remove("unbend-picking");
+      done(e.latlng.lng, e.latlng.lat);
+    });
+  }
+
+  /** The map pane was rebuilt (a new map setup): show the map image in the new one. */
+  attachMap(mapMap: L.Map, p: Project): void {
+    this.cancelPick();
+    this.map.dispose();
+    this.map = new PaneImage(mapMap, this.store, "map");
+    this.hookMap(mapMap);
+    this.sync(p);
+  }
+
+  /** Stop picking a map point (the tool changed, or Esc). */
+  cancelPick(): void {
+    this.picking = undefined;
+    this.map.map.getContainer().classList.remove("unbend-picking");
+  }
+
+  /** Show the project's images (cheap when nothing changed). */
+  sync(p: Project): void {
+    this.strip.show(p.strip.image, p.strip.image ? STRIP_PLACE : undefined);
+    const img = p.map.kind === "planar" ? p.map.image : undefined;
+    const raster = p.map.kind === "geographic" ? p.map.raster : undefined;
+    this.map.show(
+      img ?? raster,
+      img ? worldPlace(img.world) : raster && boundsPlace(raster.width, raster.height, raster.bounds),
+    );
+    this.placement.render();
+  }
+
+  private fileButton(id: string, text: string, accept: string, open: (files: File[]) => void): HTMLElement {
+    const input = el("input", { type: "file", id, accept, class: "unbend-file-input", multiple: "" });
+    input.addEventListener("change", () => {
+      const files = [...(input.files ?? [])];
+      input.value = "";
+      if (files.length) open(files);
+    });
+    return el("label", { for: id, class: "unbend-file-label" }, text, input);
+  }
+
+  private dropTarget(box: HTMLElement, open: (files: File[]) => void): void {
+    const has = (e: DragEvent) => e.dataTransfer?.types.includes("Files") ?? false;
+    box.addEventListener("dragover", (e) => {
+      if (!has(e)) return;
+      e.preventDefault();
+      e.dataTransfer!.dropEffect = "copy";
+      box.classList.add("unbend-drop");
+    });
+    box.addEventListener("dragleave", () => box.classList.remove("unbend-drop"));
+    box.addEventListener("drop", (e) => {
+      box.classList.remove("unbend-drop");
+      if (!has(e)) return;
+      e.preventDefault();
+      e.stopPropagation(); // the page's own drop (data files) is for drops off the panes
+      const files = [...(e.dataTransfer?.files ?? [])];
+      const data = files.filter(isDataFile),
+        images = files.filter((f) => !isDataFile(f));
+      if (data.length) this.host.dropData(data);
+      if (images.length) open(images);
+    });
+  }
+
+  /** Open a strip image: a command once it has decoded; the flight line reset only if it does not fit. */
+  async openStrip(files: File[]): Promise<void> {
+    const file = files.find((f) => !isWorldFileName(f.name));
+    if (!file)
+      return this.refuse(
+        this.strip,
+        `'${files[0]?.name ?? ""}' is a world file: it places a map image, so drop it on the map.`,
+      );
+    await this.decodeInto(this.strip, file, (pyr, key) => {
+      const ref = { name: file.name, width: pyr.width, height: pyr.height, key };
+      const fits = lineFits(this.host.project().strip.line, ref);
+      this.host.run(`open strip image ${file.name}`, openStripImage(ref));
+      fitTo(this.strip.map, 0, pyr.width, -pyr.height, 0);
+      this.host.say(
+        `Opened ${file.name} (${pyr.width} x ${pyr.height} pixels) on the strip${pyr.note ? `; ${pyr.note}` : ""}. ` +
+          (fits
+            ? "The flight line fits it and stays."
+            : "The flight line did not fit it, so it is now the middle row, left to right: draw the real one with the Flight line tool."),
+      );
+    });
+  }
+
+  /** Open a map image (placed to fit the view until it is placed properly), a world file, or both. */
+  async openMap(files: File[]): Promise<void> {
+    if (this.host.project().map.kind === "geographic") return this.openRaster(files);
+    const worldFile = files.find((f) => isWorldFileName(f.name)),
+      file = files.find((f) => !isWorldFileName(f.name));
+    if (!file) {
+      if (worldFile) await this.openWorldFile(worldFile);
+      return;
+    }
+    const world = await this.readWorld(worldFile);
+    if (world === null) return;
+    await this.decodeInto(this.map, file, (pyr, key) => {
+      const now = this.host.project().map;
+      if (now.kind !== "planar") throw new Error("the map became geographic meanwhile");
+      const b = this.map.map.getBounds();
+      const placed = world ?? fitWorld(pyr.width, pyr.height, b.getWest(), b.getEast(), b.getSouth(), b.getNorth());
+      this.host.run(
+        `open map image ${file.name}`,
+        setMap({ ...now, image: { name: file.name, width: pyr.width, height: pyr.height, key, world: placed } }),
+      );
+      this.fitMap(placed, pyr.width, pyr.height);
+      this.host.say(
+        `Opened ${file.name} (${pyr.width} x ${pyr.height} pixels) on the map${pyr.note ? `; ${pyr.note}` : ""}. ` +
+          (world
+            ? `Placed by ${worldFile!.name}.`
+            : "It is only laid over the view for now: place it by a world file or two known points (Place the map image, below the map)."),
+      );
+      if (!world) (this.placement.element as HTMLDetailsElement).open = true;
+    });
+  }
+
+  /**
+   * Open a map image on a geographic map as its raster, with lon/lat bounds from a world file in
+   * degrees dropped with it (no rotation), else the view's: the bounds are then set in the map
+   * setup's fields.
+   */
+  private async openRaster(files: File[]): Promise<void> {
+    const worldFile = files.find((f) => isWorldFileName(f.name)),
+      file = files.find((f) => !isWorldFileName(f.name));
+    if (!file)
+      return this.refuse(
+        this.map,
+        `'${worldFile?.name ?? ""}' is a world file: on a geographic map drop it with its image. The project is unchanged.`,
+      );
+    const world = await this.readWorld(worldFile);
+    if (world === null) return;
+    if (world && (world[1] !== 0 || world[2] !== 0 || !(world[0] > 0) || !(world[3] < 0))) {
+      return this.refuse(
+        this.map,
+        `${worldFile!.name} rotates or flips the image: a raster on a geographic map is north up, east right (bounds only). The project is unchanged.`,
+      );
+    }
+    await this.decodeInto(this.map, file, (pyr, key) => {
+      const now = this.host.project().map;
+      if (now.kind !== "geographic") throw new Error("the map became planar meanwhile.");
+      const bounds = world ? worldBounds(world, pyr.width, pyr.height) : viewBounds(this.map.map);
+      const why = rasterBoundsProblem(bounds);
+      if (why)
+        throw new Error(`${world ? worldFile!.name : "The view"} gives bounds that cannot be used: ${why.message}.`);
+      this.host.run(
+        `open map raster ${file.name}`,
+        setMap({ ...now, raster: { name: file.name, width: pyr.width, height: pyr.height, key, bounds } }),
+      );
+      this.host.say(
+        `Opened ${file.name} (${pyr.width} x ${pyr.height} pixels) as the map's raster${pyr.note ? `; ${pyr.note}` : ""}. ` +
+          (world
+            ? `Placed by ${worldFile!.name}.`
+            : "It covers the view for now: set its west, south, east and north bounds below the map."),
+      );
+    });
+  }
+
+  /**
+   * Decode a file for a pane (its progress shown there) and hand the pyramid and its new key to
+   * `use`, which checks it, runs the command and says so; then keep the file for the next visit.
+   * A file that cannot be decoded or used changes nothing and says why.
+   */
+  private async decodeInto(pane: PaneImage, file: File, use: (pyr: Pyramid, key: string) => void): Promise<void> {
+    const key = newImageKey();
+    pane.follow(key);
+    try {
+      use(await this.store.open(key, file.name, file), key);
+      this.keep(key, file);
+      pane.follow(undefined);
+    } catch (e) {
+      this.store.drop(key);
+      this.refuse(pane, `${message(e)} The project is unchanged.`);
+    }
+  }
+
+  /** The world file dropped with an image: undefined when there is none, null when it was refused (and said so). */
+  private async readWorld(worldFile: File | undefined): Promise<World | undefined | null> {
+    if (!worldFile) return undefined;
+    try {
+      return parseWorldFile(await worldFile.text(), worldFile.name);
+    } catch (e) {
+      this.refuse(this.map, `${message(e)}; the project is unchanged.`);
+      return null;
+    }
+  }
+
+  private async openWorldFile(f: File): Promise<void> {
+    try {
+      this.place(parseWorldFile(await f.text(), f.name), `world file ${f.name}`);
+    } catch (e) {
+      this.placement.say(`${message(e)}; nothing changed.`);
+      this.host.say(`${message(e)}; nothing changed.`, true);
+    }
+  }
+
+  private place(world: World, how: string): void {
+    const m = this.host.project().map;
+    if (m.kind !== "planar" || !m.image) {
+      this.host.say("Open a map image first: there is nothing to place.", true);
+      return;
+    }
+    this.host.run(`place the map image by ${how}`, setMap({ ...m, image: { ...m.image, world } }));
+    this.fitMap(world, m.image.width, m.image.height);
+    this.host.say(`Placed the map image by ${how}.`);
+  }
+
+  private fitMap(world: World, width: number, height: number): void {
+    const c = imageCorners(world, width, height);
+    const xs = c.map((q) => q[0]),
+      ys = c.map((q) => q[1]);
+    fitTo(this.map.map, Math.min(...xs), Math.max(...xs), Math.min(...ys), Math.max(...ys));
+  }
+
+  /** Keep an opened file for the next visit; if the browser will not, say so (the project itself is kept). */
+  private keep(key: string, file: File): void {
+    if (!this.host.keeper) return;
+    void this.store.keep(key, file).then((e) => {
+      if (e)
+        this.host.say(
+          `${file.name} is open, but the browser's storage would not keep it (${e.message}), so after a reload it must be opened again. The points are kept.`,
+          true,
+        );
+    });
+  }
+
+  private refuse(pane: PaneImage, text: string): void {
+    pane.refuse(text);
+    this.host.say(text, true);
+  }
+}

@@ -1,0 +1,96 @@
+/** The diagnostics panel: the model's warnings, k and crab with their uncertainty, conditioning. */
+import { el } from "../dom";
+import type { Outcome, Solution } from "../fit/fitting";
+import { fixed } from "./format";
+import { planarUnitName, withUnit } from "../setup/units";
+
+/**
+ * What the fit says about itself: the model's warnings as sentences, its k and conditioning;
+ * or, when the model refused the controls, its message (the drawing keeps the last good fit).
+ */
+export class DiagnosticsPanel {
+  readonly element: HTMLElement;
+  private readonly list = el("ul");
+  private readonly status = el("p", { id: "fit-status" });
+  private readonly notice = el("p", { id: "notice" });
+
+  constructor() {
+    this.element = el(
+      "section",
+      { id: "diagnostics", "aria-live": "polite" },
+      el("h2", {}, "Diagnostics"),
+      this.status,
+      this.list,
+      this.notice,
+    );
+  }
+
+  /** A line about the project rather than the fit (e.g. a saved project that could not be used). */
+  setNotice(text: string): void {
+    this.notice.textContent = text;
+  }
+
+  render(outcome: Outcome): void {
+    if (!outcome.ok) {
+      this.status.textContent = "The fit was refused; the panes and tables show the last good fit.";
+      this.list.replaceChildren(el("li", { role: "alert", class: "unbend-error" }, outcome.message));
+      return;
+    }
+    const d = outcome.solution.diagnostics;
+    if (!outcome.solution.checked) this.status.setAttribute("aria-busy", "true");
+    else this.status.removeAttribute("aria-busy");
+    const said = describeEstimates(d.details);
+    this.status.textContent = said
+      ? `Model ${d.model}, condition ${d.condition.toPrecision(3)}. ${said}`
+      : `Model ${d.model}: k = ${fixed(d.k, 4)}, condition ${d.condition.toPrecision(3)}.`;
+    const warnings = d.warnings.length > 0 ? d.warnings : ["No warnings."];
+    const items = warnings.map((w) => el("li", {}, w));
+    const tangency = tangencySentence(outcome.solution);
+    if (tangency) items.push(el("li", { id: "tangency" }, tangency));
+    this.list.replaceChildren(...items);
+  }
+}
+
+/**
+ * How closely the fitted path touches every control's circle (the envelope of circles), in the
+ * geometry's own unit: the planar map's, or the projected CRS's ("m") on a geographic map.
+ * Undefined when there are no circles.
+ */
+export function tangencySentence(solution: Solution): string | undefined {
+  const worst = solution.envelope.circles.reduce<{ id: string; e: number } | undefined>(
+    (w, c) => (w === undefined || Math.abs(c.tangencyError) > Math.abs(w.e) ? { id: c.id, e: c.tangencyError } : w),
+    undefined,
+  );
+  if (!worst) return undefined;
+  const unit = planarUnitName(solution.project.map, solution.derived.map.kmPerUnit);
+  return `Envelope of circles: the flight path is tangent to every control's circle within ${withUnit(Math.abs(worst.e).toPrecision(2), unit)} (worst: ${worst.id}).`;
+}
+
+type Estimate = { value?: unknown; sd?: unknown; degrees?: unknown; sdDegrees?: unknown; source?: unknown };
+const num = (v: unknown): number | undefined => (typeof v === "number" && Number.isFinite(v) ? v : undefined);
+
+/** k and the crab angle with their uncertainty and where they came from, and the path model, in words. */
+export function describeEstimates(details: Readonly<Record<string, unknown>>): string {
+  const parts: string[] = [];
+  const k = details.k as Estimate | undefined,
+    crab = details.crab as Estimate | undefined;
+  const how = (e: Estimate | undefined) =>
+    e?.source === "estimated" ? "estimated" : e?.source === "given" ? "as given" : "assumed";
+  const kv = num(k?.value),
+    ksd = num(k?.sd);
+  if (kv !== undefined)
+    parts.push(`k ${how(k)}: ${kv.toFixed(4)}${ksd !== undefined ? ` ± ${ksd.toPrecision(2)}` : ""}`);
+  const cd = num(crab?.degrees),
+    csd = num(crab?.sdDegrees);
+  if (cd !== undefined)
+    parts.push(`crab ${how(crab)}: ${cd.toFixed(2)}°${csd !== undefined ? ` ± ${csd.toPrecision(2)}°` : ""}`);
+  const wind = details.wind as { crabDegrees?: unknown } | undefined;
+  if (Array.isArray(wind?.crabDegrees) && wind.crabDegrees.length === 2) {
+    const [a, b] = wind.crabDegrees.map(num);
+    if (a !== undefined && b !== undefined)
+      parts.push(`the crab follows a steady wind (${a.toFixed(2)}° to ${b.toFixed(2)}° along the strip)`);
+  }
+  if (details.path === "arc") parts.push("path: heading spline along the distance flown");
+  else if (details.path === "spline") parts.push("path: smoothing spline in S");
+  return parts.length ? `${parts.join("; ")}.` : "";
+}

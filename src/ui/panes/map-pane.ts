@@ -1,0 +1,404 @@
+/** The map pane: the map's frame, its image or tiles, and the fit's layers drawn for checking. */
+import L from "leaflet";
+import { samplePath } from "../../geometry";
+import { circleRing, imageCorners, lonLatInto, wrapNear, type MapCoord, type MapFrame } from "../../crs";
+import type { ControlPair, Project } from "../../state";
+import { insecureTileProblem } from "../../io";
+import { ControlLayer } from "./control-layer";
+import { el } from "../dom";
+import { boxAround, type Box } from "./extent";
+import { controlQuality, type Solution } from "../fit/fitting";
+import { GeoBackdrop, geoMap, metresPerPixel } from "./geo-view";
+import { LABEL_LIMIT } from "../limits";
+import { coordinateReadout, fitTo, gridLayer, gridStep, label, ll, simpleMap } from "./pane";
+import { PointsLayer } from "./points-layer";
+import { planarUnitName, withUnit } from "../setup/units";
+
+/** The scale bar's distance from the corner, as a fraction of the box height. */
+const SCALE_INSET = 0.06;
+/** Points drawn on a geographic map may be this share of a screen pixel off their exact lon/lat (see lonLatInto). */
+const DRAW_TOLERANCE_PX = 0.25;
+/** The view of an empty geographic map: the whole world but the poles' stretched tiles. */
+const WORLD_BOX = { x0: -180, x1: 180, y0: -60, y1: 80 } as const;
+/** Web Mercator stops here: a box is clamped to it. */
+const MAX_LAT = 85;
+/** Residual vectors are drawn this fraction of the view's width long for the largest residual (rounded to a nice scale). */
+const RESIDUAL_SHARE = 0.08;
+
+/** The Leaflet pane of the grid: over the tiles and the map image, under everything fitted. */
+const BACKDROP_PANE = "unbend-backdrop";
+
+/** The Leaflet pane that holds the envelope construction, drawn as SVG so it can be inspected. */
+export const ENVELOPE_PANE = "unbend-envelope";
+
+/** What can be drawn for checking on the map, each toggled. */
+export type MapLayerName = "path" | "envelope" | "normals" | "residuals";
+
+/**
+ * The map: X east, Y north. On a planar map the pane's coordinates are the map's (L.CRS.Simple,
+ * x = X, y = Y). On a geographic map the pane is lon/lat (web Mercator, with tiles or a raster)
+ * and everything fitted is drawn through the map frame's fromPlanar. Shows a grid with the map's scale in km, the controls (draggable), the fitted
+ * flight path and control line, each target's projection with the normal from the path (Fig.
+ * 1b), its true position where known, residual vectors at the controls, and on request the
+ * envelope-of-circles construction with each circle's tangency error.
+ */
+export class MapPane {
+  readonly map: L.Map;
+  readonly controls: ControlLayer;
+  private readonly fitted = L.layerGroup();
+  /** Each target's projection, with the segment from its beam's foot on the flight path. */
+  private readonly projected = new PointsLayer({ color: "#b3261e", radius: 4, segmentColor: "#e8a09a" });
+  private readonly projectedBare = new PointsLayer({ color: "#b3261e", radius: 4 });
+  /** Each target's true position, joined to its projection (the error). */
+  private readonly measured = new PointsLayer({ color: "#57606a", radius: 4, ring: true, segmentColor: "#b3261e" });
+  private readonly envelopeLayer = L.layerGroup();
+  private readonly residualLayer = L.layerGroup();
+  private readonly envelopeRenderer: L.Renderer;
+  /** The few lines drawn for checking (path, control line, residuals) as SVG, so they can be inspected. */
+  private readonly checkRenderer = L.svg();
+  /** Layers a tool draws while it works (a predicted counterpart, a pending control). */
+  readonly overlay = L.layerGroup();
+  /** The content's extent (controls, true positions, the map image), which the grid covers. */
+  box: Box;
+  /** What the grid, the scale bar and the tiles are drawn in: redrawn when the map setup changes. */
+  private readonly backdrop = L.layerGroup();
+  private tileNotice: L.Control | undefined;
+  /** A planar map's unit name, for the coordinate readout. */
+  private units = "";
+  private readonly shown: Record<MapLayerName, boolean> = {
+    path: true,
+    envelope: false,
+    normals: true,
+    residuals: true,
+  };
+  private last: Solution | undefined;
+  /** A geographic map (lon/lat, EPSG:3857) rather than a planar one (L.CRS.Simple). */
+  readonly geographic: boolean;
+  /** The frame the fitted layers were last drawn in (planar X, Y -> map coordinates). */
+  private frame: MapFrame | undefined;
+
+  constructor(
+    container: HTMLElement,
+    project: Project,
+    onDrop: (id: string, at: MapCoord) => void,
+    onDrag?: (id: string, at: MapCoord) => void,
+    onSelect?: (id: string, additive: boolean) => void,
+  ) {
+    this.geographic = project.map.kind === "geographic";
+    this.map = this.geographic ? geoMap(container) : simpleMap(container);
+    coordinateReadout(this.map, (at) =>
+      this.geographic
+        ? this.geoReadout(at)
+        : `X ${at.lng.toFixed(3)}, Y ${at.lat.toFixed(3)}${this.units ? ` (${this.units})` : ""}`,
+    );
+    this.map.createPane(ENVELOPE_PANE);
+    // The grid under everything drawn for checking, however late it is redrawn.
+    this.map.createPane(BACKDROP_PANE).style.zIndex = "350";
+    this.envelopeRenderer = L.svg({ pane: ENVELOPE_PANE });
+    this.box = contentBox(project);
+    const { x0, x1, y0, y1 } = this.box;
+    // A view first: the renderers need one before the first layer.
+    fitTo(this.map, x0, x1, y0, y1);
+    this.backdrop.addTo(this.map);
+    this.setBackdrop(project);
+    // Drawing tolerances follow the zoom: redraw at the new scale.
+    if (this.geographic) this.map.on("zoomend", () => this.last && this.drawFitted(this.last));
+    this.fitted.addTo(this.map);
+    this.measured.addTo(this.map);
+    this.residualLayer.addTo(this.map);
+    this.overlay.addTo(this.map);
+    const place = { where: "map", at: (c: ControlPair) => this.latLngOf(c.map) };
+    this.controls = new ControlLayer(
+      this.map,
+      place,
+      (id, at) => onDrop(id, this.coordAt(at)),
+      onDrag ? (id, at) => onDrag(id, this.coordAt(at)) : undefined,
+      onSelect,
+    );
+  }
+
+  /**
+   * Follow a new map setup of the same kind in place (the view stays): the grid over the content,
+   * the scale bar, the tiles and their attribution, the readout's unit. A new kind needs a new
+   * pane (Leaflet cannot change a map's CRS).
+   */
+  setBackdrop(project: Project): void {
+    this.backdrop.clearLayers();
+    this.tileNotice?.remove();
+    this.tileNotice = undefined;
+    this.box = contentBox(project);
+    const { x0, x1, y0, y1 } = this.box,
+      step = gridStep(Math.max(x1 - x0, y1 - y0));
+    if (project.map.kind === "planar") {
+      this.units = project.map.units;
+      this.backdrop.addLayer(gridLayer(x0, x1, y0, y1, step, "X", "Y", BACKDROP_PANE));
+      this.backdrop.addLayer(this.scaleBar(project.map.kmPerUnit));
+    } else if (new GeoBackdrop(this.backdrop, this.tilesShown(project.map)).empty) {
+      // No tiles and no raster: a lon/lat graticule, so the pane is not blank.
+      this.backdrop.addLayer(gridLayer(x0, x1, y0, y1, step, "lon", "lat", BACKDROP_PANE));
+    }
+  }
+
+  /**
+   * The geographic setup as drawn: tiles the page's CSP would block (http:// from another
+   * computer, from a project file) are left out, and a notice on the map says why.
+   */
+  private tilesShown(
+    setup: Extract<Project["map"], { kind: "geographic" }>,
+  ): Extract<Project["map"], { kind: "geographic" }> {
+    const why = insecureTileProblem(setup.tiles.url);
+    if (!why) return setup;
+    const notice = el(
+      "p",
+      { class: "unbend-tile-notice", role: "status" },
+      `No tiles: ${why}. Change the tile URL below the map.`,
+    );
+    const control = (this.tileNotice = new L.Control({ position: "topright" }));
+    control.onAdd = () => notice;
+    control.addTo(this.map);
+    return { ...setup, tiles: { url: "", attribution: "" } };
+  }
+
+  /** A planar map point as a pane position (through the map frame on a geographic map). */
+  toLatLng(X: number, Y: number): L.LatLng {
+    if (!this.geographic || !this.frame) return ll(X, Y);
+    const [lon, lat] = this.frame.fromPlanar(X, Y);
+    return L.latLng(lat, wrapNear(lon, this.map.getCenter().lng));
+  }
+
+  /** Interleaved planar X, Y as interleaved pane (lng, lat) positions, for the points layers. */
+  private paneXY(xy: Float64Array): Float64Array {
+    if (!this.geographic || !this.frame) return xy;
+    const tolerance = DRAW_TOLERANCE_PX * metresPerPixel(this.map);
+    return lonLatInto(this.frame, xy, new Float64Array(xy.length), this.map.getCenter().lng, tolerance);
+  }
+
+  /** The pointer in lon/lat, and in the projected frame once one is drawn. */
+  private geoReadout(at: L.LatLng): string {
+    const w = at.wrap();
+    const text = `lon ${w.lng.toFixed(5)}, lat ${w.lat.toFixed(5)}`;
+    if (!this.frame) return text;
+    const [X, Y] = this.frame.toPlanar([w.lng, w.lat]);
+    return Number.isFinite(X) && Number.isFinite(Y) ? `${text}  ·  X ${X.toFixed(0)}, Y ${Y.toFixed(0)}` : text;
+  }
+
+  /** Map coordinates ([X, Y] planar, [lon, lat] geographic) as a pane position. */
+  latLngOf(c: MapCoord): L.LatLng {
+    return ll(c[0], c[1]);
+  }
+
+  /** The map coordinates under a pane position (lon wrapped to [-180, 180] on a geographic map). */
+  coordAt(at: L.LatLng): [number, number] {
+    if (!this.geographic) return [at.lng, at.lat];
+    const w = at.wrap();
+    return [w.lng, w.lat];
+  }
+
+  /** A 20 km bar in the lower right corner, labelled with the map's scale. */
+  private scaleBar(kmPerUnit: number): L.LayerGroup {
+    const { x1, y0, y1 } = this.box;
+    const km = 20,
+      units = km / kmPerUnit,
+      inset = (y1 - y0) * SCALE_INSET;
+    const a = ll(x1 - inset - units, y0 + inset),
+      b = ll(x1 - inset, y0 + inset);
+    return L.layerGroup([
+      L.polyline([a, b], { color: "#1b1f24", weight: 3, interactive: false }),
+      label(a, `${km} km = ${Number(units.toPrecision(3))} units`, "unbend-scale-label"),
+    ]);
+  }
+
+  /** The targets with a true position, by index, for the targets last seen. */
+  private truthIndex: { targets: Project["targets"]; index: number[] } | undefined;
+
+  /** True positions as rings, each joined to its projection. */
+  private drawTruth(solution: Solution): void {
+    const targets = solution.project.targets;
+    if (this.truthIndex?.targets !== targets)
+      this.truthIndex = { targets, index: targets.flatMap((p, i) => (p.truth ? [i] : [])) };
+    const withTruth = this.truthIndex.index;
+    const at = new Float64Array(2 * withTruth.length),
+      from = new Float64Array(2 * withTruth.length);
+    withTruth.forEach((i, j) => {
+      at[2 * j] = solution.truth[2 * i]!;
+      at[2 * j + 1] = solution.truth[2 * i + 1]!;
+      from[2 * j] = solution.targets[2 * i]!;
+      from[2 * j + 1] = solution.targets[2 * i + 1]!;
+    });
+    this.measured.setData(this.paneXY(at), this.paneXY(from));
+  }
+
+  /** Show or hide one of the layers drawn for checking. */
+  setLayer(name: MapLayerName, on: boolean): void {
+    this.shown[name] = on;
+    if (this.last) this.drawFitted(this.last);
+  }
+
+  isShown(name: MapLayerName): boolean {
+    return this.shown[name];
+  }
+
+  /** Draw the controls from the project and everything fitted from the solution (the last good one). */
+  draw(project: Project, solution: Solution | undefined, selected?: ReadonlySet<string>): void {
+    this.controls.sync(project.controls, selected);
+    // A fit for another map setup (before a switch of kind) is not drawn here.
+    if (!solution || solution.project.map !== project.map) return;
+    this.last = solution;
+    this.drawFitted(solution);
+  }
+
+  private drawFitted(solution: Solution): void {
+    this.fitted.clearLayers();
+    const { fit, envelope, derived } = solution;
+    this.frame = derived.map;
+    const line = (xy: Float64Array) => {
+      const pts: L.LatLng[] = [];
+      for (let i = 0; i + 1 < xy.length; i += 2) pts.push(this.toLatLng(xy[i]!, xy[i + 1]!));
+      return pts;
+    };
+    const enabled = derived.controls.filter((c) => c.enabled !== false);
+    if (this.shown.path) {
+      const tLine = enabled.reduce((s, c) => s + c.t, 0) / Math.max(1, enabled.length);
+      const nodes = [...new Set([...enabled.map((c) => c.S), ...fit.range])];
+      this.fitted.addLayer(
+        L.polyline(line(envelope.path), {
+          renderer: this.checkRenderer,
+          color: "#0b6bcb",
+          weight: 2,
+          interactive: false,
+          className: "unbend-path",
+        }),
+      );
+      if (Math.abs(tLine) > 0) {
+        this.fitted.addLayer(
+          L.polyline(line(samplePath(fit, nodes, tLine)), {
+            renderer: this.checkRenderer,
+            color: "#6e7781",
+            weight: 1.5,
+            dashArray: "6 4",
+            interactive: false,
+            className: "unbend-control-line",
+          }),
+        );
+      }
+    }
+    const showNormals = this.shown.normals && solution.feet !== undefined;
+    if (showNormals) {
+      this.projectedBare.remove();
+      this.projected.addTo(this.map).setData(this.paneXY(solution.targets), this.paneXY(solution.feet!));
+    } else {
+      this.projected.remove();
+      this.projectedBare.addTo(this.map).setData(this.paneXY(solution.targets));
+    }
+    this.drawTruth(solution);
+    const targets = solution.project.targets;
+    if (targets.length <= LABEL_LIMIT) {
+      targets.forEach((p, i) =>
+        this.fitted.addLayer(
+          label(this.toLatLng(solution.targets[2 * i]!, solution.targets[2 * i + 1]!), p.id, "unbend-target-label"),
+        ),
+      );
+    }
+    this.drawResiduals(solution);
+    this.drawEnvelope(solution, line);
+  }
+
+  /** Residual vectors (fitted minus given) at the enabled controls, scaled to be seen, with the scale written. */
+  private drawResiduals(solution: Solution): void {
+    this.residualLayer.clearLayers();
+    if (!this.shown.residuals) return;
+    const quality = controlQuality(solution);
+    const enabled = solution.derived.controls.filter((c) => c.enabled !== false);
+    const vectors = enabled.map((c) => {
+      const q = solution.fit.toMap(c.S, c.t);
+      return { c, dx: q.X - c.X, dy: q.Y - c.Y };
+    });
+    const largest = Math.max(...vectors.map((v) => Math.hypot(v.dx, v.dy)), 0);
+    if (!(largest > 0) || !quality.size) return;
+    const b = this.map.getBounds();
+    const km = solution.derived.map.kmPerUnit;
+    // The view's width in planar units: on a geographic map its ground width over the unit's length.
+    const width = this.geographic
+      ? this.map.distance(L.latLng(b.getCenter().lat, b.getWest()), L.latLng(b.getCenter().lat, b.getEast())) /
+        (km * 1000)
+      : Math.abs(b.getEast() - b.getWest());
+    const raw = (RESIDUAL_SHARE * width) / largest;
+    const scale = 10 ** Math.floor(Math.log10(raw));
+    const style = {
+      renderer: this.checkRenderer,
+      color: "#cf222e",
+      weight: 2,
+      interactive: false,
+      className: "unbend-residual",
+    };
+    for (const { c, dx, dy } of vectors) {
+      this.residualLayer.addLayer(
+        L.polyline([this.toLatLng(c.X, c.Y), this.toLatLng(c.X + dx * scale, c.Y + dy * scale)], style),
+      );
+    }
+    // The box is in map coordinates (X, Y or lon, lat): placed with latLngOf; top left, as the km scale bar has the bottom right.
+    const corner = this.latLngOf([
+      this.box.x0 + (this.box.x1 - this.box.x0) * SCALE_INSET,
+      this.box.y1 - (this.box.y1 - this.box.y0) * SCALE_INSET,
+    ]);
+    this.residualLayer.addLayer(
+      label(
+        corner,
+        `residuals drawn ${scale.toLocaleString("en")}× (largest ${withUnit(String(Number(largest.toPrecision(2))), planarUnitName(solution.project.map, km))})`,
+        "unbend-scale-label unbend-residual-scale",
+      ),
+    );
+  }
+
+  /** The envelope of circles (Fig. 1b): each control's circle of radius k l_i and its tangency error. */
+  private drawEnvelope(solution: Solution, line: (xy: Float64Array) => L.LatLng[]): void {
+    this.envelopeLayer.clearLayers();
+    if (!this.shown.envelope) {
+      this.envelopeLayer.remove();
+      return;
+    }
+    const style = {
+      renderer: this.envelopeRenderer,
+      color: "#8250df",
+      weight: 1.5,
+      fill: false,
+      interactive: false,
+      className: "unbend-envelope",
+    };
+    this.envelopeLayer.addLayer(L.polyline(line(solution.envelope.path), { ...style, weight: 3, opacity: 0.5 }));
+    for (const c of solution.envelope.circles) {
+      // On a geographic map the circle is the planar one, drawn as a lon/lat ring (circleRing says why not L.circle).
+      this.envelopeLayer.addLayer(
+        this.geographic && this.frame
+          ? L.polygon(
+              circleRing(this.frame, c.X, c.Y, c.radius, this.map.getCenter().lng).map(([lon, lat]) =>
+                L.latLng(lat, lon),
+              ),
+              style,
+            )
+          : L.circle(this.toLatLng(c.X, c.Y), { ...style, radius: c.radius }),
+      );
+      const text = `${c.id}: ${c.tangencyError >= 0 ? "+" : ""}${Number(c.tangencyError.toPrecision(2))}`;
+      this.envelopeLayer.addLayer(label(this.toLatLng(c.X + c.radius, c.Y), text, "unbend-tangency-label"));
+    }
+    this.envelopeLayer.addTo(this.map);
+  }
+}
+
+/** The box around lon/lat content (the world when there is none), kept within web Mercator's latitudes. */
+/** The extent of what a map shows: the controls, the true positions, the map image's corners or the raster's bounds. */
+function contentBox(project: Project): Box {
+  const truth = project.targets.flatMap((p) => (p.truth ? [p.truth] : []));
+  const img = project.map.kind === "planar" ? project.map.image : undefined;
+  const corners = img ? imageCorners(img.world, img.width, img.height) : [];
+  const raster = project.map.kind === "geographic" ? project.map.raster : undefined;
+  if (raster) corners.push([raster.bounds[0], raster.bounds[1]], [raster.bounds[2], raster.bounds[3]]);
+  const content = [...project.controls.map((c) => c.map), ...truth, ...corners];
+  return project.map.kind === "geographic" ? geoBox(content) : boxAround(content);
+}
+
+function geoBox(points: readonly (readonly [number, number])[]): Box {
+  if (!points.some(([x, y]) => Number.isFinite(x) && Number.isFinite(y))) return WORLD_BOX;
+  const b = boxAround(points);
+  return { x0: b.x0, x1: b.x1, y0: Math.max(-MAX_LAT, b.y0), y1: Math.min(MAX_LAT, b.y1) };
+}

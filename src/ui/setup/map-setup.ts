@@ -1,0 +1,250 @@
+/** The map setup under the map pane: kind, units, CRS, tile URL, raster bounds. */
+import { KNOWN_EPSG } from "../../crs";
+import {
+  crsProblem,
+  kmPerUnitProblem,
+  OSM_TILES,
+  projectionInUse,
+  tileUrlProblem,
+  type MapSetup,
+  type Project,
+} from "../../state";
+import { el } from "../dom";
+import { RasterFields } from "./raster-fields";
+
+/** What the map setup asks of the app. */
+export interface MapSetupHandlers {
+  /**
+   * A new map setup, already checked field by field; returns why the project cannot take it
+   * (e.g. controls of the other kind), or undefined when it did.
+   */
+  onMap(next: MapSetup, label: string): string | undefined;
+  /** The person confirmed a change of kind that removes the controls and true positions (undoable). */
+  onSwitchClearing(next: MapSetup, label: string): void;
+}
+
+/**
+ * Under the map: planar (unit name, km per unit) or geographic (the projected CRS, an XYZ tile
+ * URL and its attribution, OpenStreetMap by default, or no tiles), and which projection the
+ * geometry runs in. A bad value is reported next to its field and changes nothing.
+ */
+export class MapSetupPanel {
+  readonly element: HTMLElement;
+  private readonly planarKind = el("input", {
+    type: "radio",
+    name: "map-kind",
+    id: "map-kind-planar",
+    value: "planar",
+  });
+  private readonly geoKind = el("input", {
+    type: "radio",
+    name: "map-kind",
+    id: "map-kind-geographic",
+    value: "geographic",
+  });
+  private readonly units = el("input", { type: "text", id: "map-units", size: "8", maxlength: "64" });
+  private readonly km = el("input", { type: "number", id: "map-km", min: "0", step: "any", size: "7" });
+  private readonly kmProblem = el("span", { class: "unbend-error", role: "alert", id: "map-km-problem" });
+  private readonly crs = el("input", {
+    type: "text",
+    id: "map-crs",
+    size: "14",
+    placeholder: "empty: local",
+    title: `EPSG:code (${KNOWN_EPSG}), "UTM 4N", or +proj=…`,
+  });
+  private readonly crsProblem = el("span", { class: "unbend-error", role: "alert", id: "map-crs-problem" });
+  private readonly noTiles = el("input", { type: "checkbox", id: "map-no-tiles" });
+  private readonly tileUrl = el("input", { type: "url", id: "tile-url", size: "36", value: OSM_TILES.url });
+  private readonly attribution = el("input", {
+    type: "text",
+    id: "tile-attribution",
+    size: "24",
+    value: OSM_TILES.attribution,
+  });
+  private readonly osm = el("button", { type: "button", id: "tile-osm" }, "OpenStreetMap");
+  private readonly tileProblem = el("span", { class: "unbend-error", role: "alert", id: "tile-url-problem" });
+  private readonly projection = el("span", { id: "map-projection" });
+  private readonly problem = el("p", { class: "unbend-error", role: "alert", id: "map-setup-problem" });
+  private readonly clearing = el(
+    "button",
+    { type: "button", id: "map-switch-clearing", hidden: "" },
+    "switch and remove them",
+  );
+  private readonly rasterFields = new RasterFields((next, label) => this.submit(next, label));
+  private readonly planarFields: HTMLElement;
+  private readonly geoFields: HTMLElement;
+  private project: Project | undefined;
+  /** The map setup the fields were last filled from: they are refilled only when it changes. */
+  private shownFor: MapSetup | undefined;
+  /** The change of kind refused for controls in the way, kept for "switch and remove them". */
+  private refused: MapSetup | undefined;
+
+  constructor(private readonly handlers: MapSetupHandlers) {
+    this.planarFields = el(
+      "span",
+      { class: "unbend-setup", id: "map-planar-fields" },
+      el("label", { for: "map-units" }, "unit"),
+      this.units,
+      el("label", { for: "map-km" }, "km per unit"),
+      this.km,
+      this.kmProblem,
+    );
+    this.geoFields = el(
+      "span",
+      { class: "unbend-setup", id: "map-geo-fields" },
+      el("label", { for: "map-crs" }, "projected CRS"),
+      this.crs,
+      this.crsProblem,
+      el("label", {}, this.noTiles, " no tiles"),
+      el("label", { for: "tile-url" }, "tile URL"),
+      this.tileUrl,
+      el("label", { for: "tile-attribution" }, "attribution"),
+      this.attribution,
+      this.osm,
+      this.tileProblem,
+      this.rasterFields.element,
+    );
+    this.element = el(
+      "div",
+      { class: "unbend-setup", id: "map-setup" },
+      el(
+        "span",
+        { role: "radiogroup", "aria-label": "map kind" },
+        el("label", {}, this.planarKind, " planar map"),
+        " ",
+        el("label", {}, this.geoKind, " geographic (lon/lat)"),
+      ),
+      this.planarFields,
+      this.geoFields,
+      el("span", {}, "Geometry runs in: ", this.projection),
+      this.problem,
+      this.clearing,
+    );
+    // The new kind's fields show at once, so that a problem in one of them can be seen and fixed.
+    this.planarKind.addEventListener("change", () => {
+      this.showFields("planar");
+      this.submit(this.planarDraft(), "use a planar map");
+    });
+    this.geoKind.addEventListener("change", () => {
+      this.showFields("geographic");
+      this.submit(this.geoDraft(), "use a geographic map");
+    });
+    for (const f of [this.units, this.km])
+      f.addEventListener("change", () => this.submit(this.planarDraft(), "set the map units"));
+    this.crs.addEventListener("change", () => this.submit(this.geoDraft(), "set the CRS"));
+    for (const f of [this.tileUrl, this.attribution, this.noTiles])
+      f.addEventListener("change", () => this.submit(this.geoDraft(), "set the tiles"));
+    this.osm.addEventListener("click", () => {
+      this.tileUrl.value = OSM_TILES.url;
+      this.attribution.value = OSM_TILES.attribution;
+      this.noTiles.checked = false;
+      this.submit(this.geoDraft(), "use OpenStreetMap tiles");
+    });
+    this.clearing.addEventListener("click", () => {
+      const next = this.refused;
+      if (!next) return;
+      this.refused = undefined;
+      this.handlers.onSwitchClearing(next, `use a ${next.kind} map (removing the controls)`);
+    });
+  }
+
+  /** The planar setup the fields describe, or undefined (with the field's message) when one is bad. */
+  private planarDraft(): MapSetup | undefined {
+    const why = kmPerUnitProblem(this.km.value);
+    this.kmProblem.textContent = why ? ` ${why}; nothing changed.` : "";
+    if (why) return undefined;
+    const old = this.project?.map;
+    const image = old?.kind === "planar" ? old.image : undefined;
+    return {
+      kind: "planar",
+      kmPerUnit: Number(this.km.value),
+      units: this.units.value.trim() || "map units",
+      ...(image ? { image } : {}),
+    };
+  }
+
+  /** The geographic setup the fields describe, or undefined (with the field's message) when one is bad. */
+  private geoDraft(): MapSetup | undefined {
+    const crsWhy = crsProblem(this.crs.value);
+    this.crsProblem.textContent = crsWhy ? ` ${crsWhy}; nothing changed.` : "";
+    const url = this.noTiles.checked ? "" : this.tileUrl.value.trim();
+    const tileWhy = tileUrlProblem(url);
+    this.tileProblem.textContent = tileWhy ? ` ${tileWhy}; nothing changed.` : "";
+    this.tileUrl.disabled = this.noTiles.checked;
+    this.attribution.disabled = this.noTiles.checked;
+    if (crsWhy || tileWhy) return undefined;
+    const old = this.project?.map;
+    const raster = old?.kind === "geographic" ? old.raster : undefined;
+    return {
+      kind: "geographic",
+      crs: this.crs.value.trim(),
+      tiles: { url, attribution: url === "" ? "" : this.attribution.value.trim() },
+      ...(raster ? { raster } : {}),
+    };
+  }
+
+  /** Submit the last change again (after the projection library arrived). */
+  retry(): void {
+    if (this.lastSubmit) this.submit(...this.lastSubmit);
+  }
+
+  private lastSubmit: [MapSetup | undefined, string] | undefined;
+
+  private submit(next: MapSetup | undefined, label: string): void {
+    this.lastSubmit = [next, label];
+    this.refused = undefined;
+    this.clearing.hidden = true;
+    const kind = this.project?.map.kind ?? "planar";
+    if (!next) {
+      this.problem.textContent = "";
+      // Still the old kind: the radio says so; the new kind's fields stay, with their message.
+      this.checkKind(kind);
+      return;
+    }
+    const why = this.handlers.onMap(next, label);
+    this.problem.textContent = why ?? "";
+    if (why && next.kind !== kind) {
+      this.refused = next;
+      this.clearing.hidden = false;
+      this.checkKind(kind);
+    }
+  }
+
+  private checkKind(kind: MapSetup["kind"]): void {
+    this.planarKind.checked = kind === "planar";
+    this.geoKind.checked = kind === "geographic";
+  }
+
+  private showFields(kind: MapSetup["kind"]): void {
+    this.planarFields.hidden = kind !== "planar";
+    this.geoFields.hidden = kind !== "geographic";
+  }
+
+  render(project: Project): void {
+    this.project = project;
+    const m = project.map;
+    this.projection.textContent = projectionInUse(project);
+    if (m === this.shownFor) return;
+    this.shownFor = m;
+    this.rasterFields.render(m);
+    this.checkKind(m.kind);
+    this.showFields(m.kind);
+    this.refused = undefined;
+    this.clearing.hidden = true;
+    for (const p of [this.problem, this.kmProblem, this.crsProblem, this.tileProblem]) p.textContent = "";
+    if (m.kind === "planar") {
+      this.units.value = m.units;
+      this.km.value = String(m.kmPerUnit);
+      return;
+    }
+    this.crs.value = m.crs;
+    this.noTiles.checked = m.tiles.url === "";
+    // No tiles: the URL field keeps what was there, for when they come back.
+    if (m.tiles.url !== "") {
+      this.tileUrl.value = m.tiles.url;
+      this.attribution.value = m.tiles.attribution;
+    }
+    this.tileUrl.disabled = this.noTiles.checked;
+    this.attribution.disabled = this.noTiles.checked;
+  }
+}

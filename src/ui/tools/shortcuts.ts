@@ -1,0 +1,36 @@
+/** The shortcuts dialog that ? opens. */
+import { el } from "../dom";
+import { TOOLS } from "./tools";
+
+/** The keyboard shortcuts, as a dialog that `?` opens and Esc closes. */
+export function shortcutsDialog(): HTMLDialogElement {
+  const rows: [string, string][] = [
+    ...Object.values(TOOLS).map((t): [string, string] => [t.key.toUpperCase(), t.name]),
+    ["Esc", "cancel the half-done step; again: back to Select"],
+    ["Enter", "place a pending control's counterpart where the fit predicts it"],
+    ["Delete / Backspace", "remove the selected controls and targets"],
+    ["Ctrl+Z", "undo"],
+    ["Ctrl+Shift+Z, Ctrl+Y", "redo"],
+    ["Arrow keys (on a focused control)", "move it one screen pixel; with Shift, ten"],
+    ["F2 (on a control's row)", "rename it"],
+    ["?", "this list"],
+  ];
+  const close = el("button", { type: "button" }, "Close");
+  const dialog = el(
+    "dialog",
+    { id: "shortcuts", "aria-labelledby": "shortcuts-title" },
+    el("h2", { id: "shortcuts-title" }, "Keyboard shortcuts"),
+    el(
+      "table",
+      {},
+      el(
+        "tbody",
+        {},
+        ...rows.map(([k, what]) => el("tr", {}, el("th", { scope: "row" }, el("kbd", {}, k)), el("td", {}, what))),
+      ),
+    ),
+    close,
+  );
+  close.addEventListener("click", () => dialog.close());
+  return dialog;
+}

@@ -1,0 +1,300 @@
+/** The tools (select, flight line, control pair, target, measure k) and their steps on the panes. */
+import L from "leaflet";
+import type { MapCoord } from "../../crs";
+import { addControl, addTarget, idsOf, nextId, setFlightLine, setK, type Command, type Project } from "../../state";
+import type { Pixel } from "../../strip";
+import type { Solution } from "../fit/fitting";
+import type { MapPane } from "../panes/map-pane";
+import { px, type StripPane } from "../panes/strip-pane";
+import { planarUnitName, withUnit } from "../setup/units";
+
+/** The tools, each with its key. */
+export const TOOLS = {
+  select: {
+    key: "v",
+    name: "Select and move",
+    hint: "Drag a control to move it; click one to select it (Shift adds); Delete removes the selection.",
+  },
+  line: {
+    key: "l",
+    name: "Flight line",
+    hint: "Click the start of the apparent flight line on the strip, then a point further along it in the direction of flight.",
+  },
+  pair: {
+    key: "p",
+    name: "Control pair",
+    hint: "Click a point on the strip, then the same point on the map (or the map first). Once a fit exists the counterpart is predicted; Enter puts it there.",
+  },
+  target: { key: "t", name: "Target", hint: "Click the strip to add a target; it is projected onto the map at once." },
+  measure: {
+    key: "k",
+    name: "Measure k",
+    hint: "Click both ends of a segment across track on the strip, then the same two points on the map: k is the map length over the strip length.",
+  },
+} as const;
+export type ToolName = keyof typeof TOOLS;
+
+/** A cross-track segment further than this from square to the flight line is reported (degrees). */
+const MEASURE_SKEW_DEG = 30;
+
+/** What the tools ask of the app. */
+export interface ToolHost {
+  project(): Project;
+  /** The last good fit, for predictions. */
+  solution(): Solution | undefined;
+  run(label: string, command: Command): void;
+  /** Tell the person what to do next, or what went wrong. */
+  say(text: string, problem?: boolean): void;
+  /** The tool changed: show it on the buttons and cursors. */
+  toolChanged(tool: ToolName): void;
+  /** A target was added: select it. */
+  added(kind: "control" | "target", id: string): void;
+}
+
+/** A marker for a tool's half-done point (a DOM element, so it can be named and inspected). */
+function dot(at: L.LatLng, className: string, title: string, text = ""): L.Marker {
+  const span = document.createElement("span");
+  span.textContent = text;
+  return L.marker(at, {
+    icon: L.divIcon({ className, html: span, iconSize: [18, 18], iconAnchor: [9, 9] }),
+    interactive: false,
+    keyboard: false,
+    title,
+    alt: title,
+  });
+}
+
+/**
+ * The tool in use and its half-done work (the first point of a flight line, one end of a
+ * control pair, a segment being measured). Each finished action is one command.
+ */
+export class Tools {
+  tool: ToolName = "select";
+  private stripPoints: Pixel[] = [];
+  private mapPoints: MapCoord[] = [];
+
+  constructor(
+    private readonly host: ToolHost,
+    private readonly strip: StripPane,
+    private map: MapPane,
+  ) {
+    strip.map.on("click", (e: L.LeafletMouseEvent) => this.stripClick(e.latlng));
+    this.setMapPane(map);
+  }
+
+  /** Work on a new map pane (rebuilt after a change of map setup); half-done work is dropped. */
+  setMapPane(map: MapPane): void {
+    this.clear();
+    this.map = map;
+    map.map.on("click", (e: L.LeafletMouseEvent) => this.mapClick(e.latlng));
+  }
+
+  /** Switch tool; any half-done work is dropped. */
+  use(tool: ToolName): void {
+    this.clear();
+    this.tool = tool;
+    this.host.toolChanged(tool);
+    this.host.say(TOOLS[tool].hint);
+  }
+
+  /** Back to select after finishing, keeping what was said. */
+  private back(): void {
+    this.clear();
+    this.tool = "select";
+    this.host.toolChanged("select");
+  }
+
+  /** Esc: drop the half-done work, or with none, go back to select. True when something was cancelled. */
+  cancel(): boolean {
+    if (this.stripPoints.length || this.mapPoints.length) {
+      this.clear();
+      this.host.say(`Cancelled. ${TOOLS[this.tool].hint}`);
+      return true;
+    }
+    if (this.tool !== "select") {
+      this.use("select");
+      return true;
+    }
+    return false;
+  }
+
+  /** Enter: place the pending pair's other end at its predicted position. */
+  acceptPrediction(): boolean {
+    if (this.tool !== "pair") return false;
+    const predicted = this.predicted();
+    if (!predicted) return false;
+    if (this.stripPoints.length === 1) this.finishPair(this.stripPoints[0]!, predicted as MapCoord);
+    else this.finishPair(predicted as Pixel, this.mapPoints[0]!);
+    return true;
+  }
+
+  private clear(): void {
+    this.stripPoints = [];
+    this.mapPoints = [];
+    this.strip.overlay.clearLayers();
+    this.map.overlay.clearLayers();
+  }
+
+  /** The predicted other end of a half-placed pair: map coordinates for a strip point, or a pixel for a map point. */
+  predicted(): [number, number] | undefined {
+    const s = this.host.solution();
+    if (!s) return undefined;
+    try {
+      if (this.stripPoints.length === 1) {
+        const [S, t] = s.derived.strip.toST(...this.stripPoints[0]!);
+        const q = s.fit.toMap(S, t);
+        const at = s.derived.map.fromPlanar(q.X, q.Y);
+        return at.every(Number.isFinite) ? at : undefined;
+      }
+      if (this.mapPoints.length === 1) {
+        const [X, Y] = s.derived.map.toPlanar(this.mapPoints[0]!);
+        const q = s.fit.toImage(X, Y);
+        const at = s.derived.strip.toPixel(q.S, q.t);
+        return at.every(Number.isFinite) ? at : undefined;
+      }
+    } catch {
+      return undefined; // a model that cannot predict here: the person places it by eye
+    }
+    return undefined;
+  }
+
+  private stripClick(at: L.LatLng): void {
+    const p: Pixel = [at.lng, 0 - at.lat];
+    if (this.tool === "line") {
+      if (this.stripPoints.length === 0) {
+        this.stripPoints = [p];
+        this.strip.overlay.addLayer(dot(at, "unbend-pending", "flight line start"));
+        this.host.say("Now click a point further along the flight line, in the direction of flight.");
+        return;
+      }
+      const p0 = this.stripPoints[0]!;
+      if (p0[0] === p[0] && p0[1] === p[1]) {
+        this.host.say("The flight line needs two different points: click further along it.", true);
+        return;
+      }
+      this.clear();
+      this.host.run("draw the flight line", setFlightLine({ p0, p1: p }));
+      this.back();
+      this.host.say("Flight line drawn: S runs along it, t across (positive to its left).");
+    } else if (this.tool === "pair") {
+      if (this.mapPoints.length === 1) {
+        this.finishPair(p, this.mapPoints[0]!);
+        return;
+      }
+      this.clear();
+      this.stripPoints = [p];
+      this.strip.overlay.addLayer(dot(at, "unbend-pending", "new control on the strip"));
+      this.showPrediction("map");
+    } else if (this.tool === "target") {
+      const id = nextId(idsOf(this.host.project()), "T");
+      this.host.run(`add target ${id}`, addTarget({ id, strip: p }));
+      this.host.added("target", id);
+      this.host.say(
+        `Added target ${id}; its map position is in the targets table. Click again for another, Esc to stop.`,
+      );
+    } else if (this.tool === "measure") {
+      if (this.stripPoints.length >= 2) return;
+      this.stripPoints.push(p);
+      this.strip.overlay.addLayer(dot(at, "unbend-pending", "segment end"));
+      if (this.stripPoints.length === 2) {
+        this.strip.overlay.addLayer(
+          L.polyline(
+            this.stripPoints.map((q) => px(q[0], q[1])),
+            { color: "#0b6bcb", dashArray: "4 3", interactive: false },
+          ),
+        );
+        this.host.say("Now click the same two points, in the same order, on the map.");
+      } else this.host.say("Click the other end of the segment on the strip.");
+    }
+  }
+
+  private mapClick(at: L.LatLng): void {
+    const c = this.map.coordAt(at);
+    if (this.tool === "pair") {
+      if (this.stripPoints.length === 1) {
+        this.finishPair(this.stripPoints[0]!, c);
+        return;
+      }
+      this.clear();
+      this.mapPoints = [c];
+      this.map.overlay.addLayer(dot(at, "unbend-pending", "new control on the map"));
+      this.showPrediction("strip");
+    } else if (this.tool === "measure") {
+      if (this.stripPoints.length < 2) {
+        this.host.say("Measure on the strip first: click both ends of a segment across track.", true);
+        return;
+      }
+      this.mapPoints.push(c);
+      this.map.overlay.addLayer(dot(at, "unbend-pending", "segment end"));
+      if (this.mapPoints.length === 2) this.finishMeasure();
+      else this.host.say("Click the other end on the map.");
+    } else if (this.tool === "line" || this.tool === "target") {
+      this.host.say(
+        this.tool === "line"
+          ? "The flight line is drawn on the strip (left pane)."
+          : "Targets are added on the strip (left pane).",
+        true,
+      );
+    }
+  }
+
+  private showPrediction(on: "map" | "strip"): void {
+    const q = this.predicted();
+    if (!q) {
+      this.host.say(`Now click the same point on the ${on}.`);
+      return;
+    }
+    const at = on === "map" ? this.map.latLngOf(q as MapCoord) : px(q[0], q[1]);
+    const marker = dot(at, "unbend-predicted", "predicted counterpart", "predicted");
+    (on === "map" ? this.map.overlay : this.strip.overlay).addLayer(marker);
+    (on === "map" ? this.map.map : this.strip.map).panTo(at, { animate: false });
+    this.host.say(
+      `Now click the same point on the ${on}: the dashed ring is where the fit predicts it (Enter puts it there).`,
+    );
+  }
+
+  private finishPair(strip: Pixel, map: MapCoord): void {
+    this.clear();
+    const id = nextId(idsOf(this.host.project()), "C");
+    this.host.run(
+      `add control ${id}`,
+      addControl({ id, strip: [strip[0], strip[1]], map: [map[0], map[1]], enabled: true }),
+    );
+    this.host.added("control", id);
+    this.host.say(`Added control ${id}. Click the next point on either pane, or Esc to stop.`);
+  }
+
+  private finishMeasure(): void {
+    const s = this.host.solution();
+    const [a, b] = this.stripPoints as [Pixel, Pixel];
+    const [c, d] = this.mapPoints as [MapCoord, MapCoord];
+    this.clear();
+    const frame = s?.derived;
+    if (!frame) {
+      this.host.say("Measuring k needs a usable flight line and map frame first.", true);
+      return;
+    }
+    const [Sa, ta] = frame.strip.toST(...a),
+      [Sb, tb] = frame.strip.toST(...b);
+    const [Xc, Yc] = frame.map.toPlanar(c),
+      [Xd, Yd] = frame.map.toPlanar(d);
+    const strip = Math.hypot(Sb - Sa, tb - ta),
+      map = Math.hypot(Xd - Xc, Yd - Yc);
+    if (!(strip > 0) || !(map > 0)) {
+      this.host.say("The segment has no length on one of the panes: measure again with two different points.", true);
+      return;
+    }
+    const k = map / strip;
+    const skew = (Math.atan2(Math.abs(Sb - Sa), Math.abs(tb - ta)) * 180) / Math.PI;
+    this.host.run(`measure k = ${k.toPrecision(4)}`, setK(k));
+    const unit = planarUnitName(this.host.project().map, frame.map.kmPerUnit);
+    this.host.say(
+      `k = ${k.toPrecision(4)} (${unit} per strip unit: map ${withUnit(map.toPrecision(4), unit)} / strip ${strip.toPrecision(4)}), now fixed in the fit.` +
+        (skew > MEASURE_SKEW_DEG
+          ? ` The strip segment is ${skew.toFixed(0)}° from across-track: along-track distances also carry the film speed, so measure across the track if you can.`
+          : ""),
+      skew > MEASURE_SKEW_DEG,
+    );
+    this.back();
+  }
+}

@@ -1,0 +1,223 @@
+import { readFileSync } from "node:fs";
+import { describe, expect, it } from "vitest";
+import { InputError, PLANAR_GEOJSON, guessMapping, parseCsv, readMapped, readPoints } from "../../../src/io";
+import { History, readProject, type Project } from "../../../src/state";
+import {
+  controlsPoints,
+  ERROR_COLUMN,
+  exportNames,
+  fileStem,
+  projectFile,
+  targetRecords,
+  targetsCsv,
+  targetsGeoJson,
+} from "../../../src/ui/data/exports";
+import { solve, type Solution } from "../../../src/ui/fit/fitting";
+import {
+  addControls,
+  addTargets,
+  controlsFromPoints,
+  isWgs84LonLat,
+  controlsFromRows,
+  joinTargets,
+  replaceProject,
+  requiredFields,
+  targetsFromRows,
+} from "../../../src/ui/data/imports";
+import { readLing1978, readSampleProject } from "../../../src/ui/sample";
+import { errorEstimates } from "../../../src/ui/panels/tables";
+
+const ling = readLing1978(
+  readFileSync(new URL("../../../public/samples/ling1978-table1.csv", import.meta.url), "utf8"),
+).project;
+const chukchi = readSampleProject(
+  readFileSync(new URL("../../../public/samples/chukchi/project.json", import.meta.url), "utf8"),
+).project;
+/** Ling's controls put in Alaska on a geographic map (a local projection about them). */
+const geographic: Project = {
+  ...ling,
+  name: "geographic",
+  map: { kind: "geographic", crs: "", tiles: { url: "", attribution: "" } },
+  controls: ling.controls.map((c) => ({ ...c, map: [-150 + 0.03 * c.map[0], 65 + 0.015 * c.map[1]] as const })),
+};
+
+function solved(p: typeof ling): Solution {
+  const o = solve(p);
+  if (!o.ok) throw new Error(o.message);
+  return o.solution;
+}
+
+describe("file names", () => {
+  it("keep letters, digits, . _ -, and make one dash of anything else", () => {
+    expect(fileStem("Ling 1978, Alaska")).toBe("Ling-1978-Alaska");
+    expect(fileStem("../../etc/passwd")).toBe("etc-passwd");
+    expect(fileStem("<img src=x onerror=alert(1)>")).toBe("img-src-x-onerror-alert-1");
+    expect(fileStem("")).toBe("unbend");
+    expect(fileStem("...")).toBe("unbend");
+    expect(fileStem("x".repeat(300))).toHaveLength(64);
+    expect(exportNames({ ...ling, name: "a b" })).toEqual({
+      csv: "a-b-targets.csv",
+      geojson: "a-b-targets.geojson",
+      points: "a-b-controls.points",
+      project: "a-b.unbend.json",
+    });
+  });
+});
+
+describe("exports", () => {
+  const s = solved(ling);
+
+  it("targets CSV: the fit's numbers in full precision and the table's error estimate in km", () => {
+    const t = parseCsv(targetsCsv(s), "t.csv");
+    expect(t.header.at(-3)).toBe(ERROR_COLUMN); // then the true position, as the sample has one
+    const records = targetRecords(s),
+      errors = errorEstimates(s);
+    expect(t.rows).toHaveLength(5);
+    t.rows.forEach((r, i) => {
+      const f = (name: string) => Number(r.fields[t.header.indexOf(name)]);
+      expect(f("X")).toBe(records[i]!.X);
+      expect(f("X")).toBe(s.targets[2 * i]);
+      expect(f("Y")).toBe(s.targets[2 * i + 1]);
+      expect(f(ERROR_COLUMN)).toBe(errors[i]! * s.derived.map.kmPerUnit);
+    });
+  });
+
+  it("GeoJSON is refused on a planar map with the reason, and written on a geographic one", () => {
+    expect(() => targetsGeoJson(s)).toThrow(PLANAR_GEOJSON);
+    const g = JSON.parse(targetsGeoJson(solved(geographic))) as {
+      features: { geometry: { type: string }; properties: { kind: string } }[];
+    };
+    const kinds = g.features.map((f) => f.properties.kind);
+    expect(kinds.filter((k) => k === "target")).toHaveLength(geographic.targets.length);
+    expect(kinds.filter((k) => k === "control")).toHaveLength(geographic.controls.length);
+    expect(kinds).toContain("flight-path");
+  });
+
+  it(".points and the project file read back to the same controls and project", () => {
+    for (const p of [ling, chukchi, geographic]) {
+      const back = readPoints(controlsPoints(p, solved(p)), "c.points");
+      expect(back.crs !== undefined).toBe(p.map.kind === "geographic");
+      expect(back.points.map((q) => ({ strip: [q.col, q.row], map: [q.mapX, q.mapY], enabled: q.enabled }))).toEqual(
+        p.controls.map((c) => ({ strip: [...c.strip], map: [...c.map], enabled: c.enabled })),
+      );
+      expect(readProject(projectFile(p))).toEqual(p);
+    }
+  });
+});
+
+describe("imports", () => {
+  it("a .points file adds controls with new ids, in one undoable step", () => {
+    const file = readPoints("mapX,mapY,sourceX,sourceY,enable\n10,2,5,-1,1\n11,3,6,-2,0\n", "a.points");
+    const got = controlsFromPoints(ling, file, "a.points");
+    expect(got.controls.map((c) => c.id)).toEqual(["P1", "P2"]);
+    expect(got.controls[1]).toEqual({ id: "P2", strip: [6, 2], map: [11, 3], enabled: false });
+    const h = new History(ling);
+    h.run("add", addControls(got.controls));
+    expect(h.current.controls).toHaveLength(7);
+    h.undo();
+    expect(h.current).toBe(ling);
+  });
+
+  it("a geographic map refuses a .points file in another CRS and coordinates that are not lon, lat", () => {
+    const projected = readPoints(
+      '#CRS: PROJCS["WGS 84 / UTM zone 3N",GEOGCS["WGS 84"],AUTHORITY["EPSG","32603"]]\nmapX,mapY,sourceX,sourceY\n500000,7000000,1,-1\n',
+      "u.points",
+    );
+    // Its datum is WGS 84, but its coordinates are UTM metres.
+    expect(() => controlsFromPoints(geographic, projected, "u.points")).toThrow(InputError);
+    expect(isWgs84LonLat('GEOGCS["WGS 84",DATUM["WGS_1984"],AUTHORITY["EPSG","4326"]]')).toBe(true);
+    expect(isWgs84LonLat("EPSG:4326")).toBe(true);
+    expect(isWgs84LonLat("+proj=longlat +datum=WGS84")).toBe(true);
+    expect(isWgs84LonLat("+proj=utm +zone=3 +datum=WGS84")).toBe(false);
+    const plain = readPoints("mapX,mapY,sourceX,sourceY\n500000,7000000,1,-1\n", "v.points");
+    expect(() => controlsFromPoints(geographic, plain, "v.points")).toThrow(/v.points:2: .*latitude/);
+  });
+
+  it("CSV controls keep their ids where free and rename clashes; targets replace", () => {
+    const table = parseCsv("id,col,row,X,Y\nA,1,2,3,4\nZ,5,6,7,8\n", "c.csv");
+    const required = requiredFields("controls", ling);
+    const rows = readMapped(table, guessMapping(table.header, required).mapping, required);
+    const got = controlsFromRows(ling, rows, "c.csv");
+    expect(got.controls.map((c) => c.id)).toEqual(["A_1", "Z"]);
+    expect(got.renamed).toEqual([["A", "A_1"]]);
+    const t = parseCsv("name,pixel_x,pixel_y,label\nq1,1,2,<b>x</b>\n", "t.csv");
+    const targets = targetsFromRows(
+      ling,
+      readMapped(t, guessMapping(t.header, ["id", "col", "row"]).mapping, ["id", "col", "row"]),
+      "t.csv",
+    );
+    expect(targets).toEqual([{ id: "q1", label: "<b>x</b>", strip: [1, 2] }]);
+  });
+
+  it("targets' true positions come in where a CSV has them (planar true_X/Y, geographic true_lon/lat), half of one is refused", () => {
+    const read = (p: Project, text: string) => {
+      const t = parseCsv(text, "t.csv");
+      return targetsFromRows(
+        p,
+        readMapped(t, guessMapping(t.header, ["id", "col", "row"]).mapping, ["id", "col", "row"]),
+        "t.csv",
+      );
+    };
+    // X, Y (a model's projections, as an export has them) are not truth; true_X, true_Y are.
+    expect(read(ling, "id,col,row,X,Y,true_X,true_Y\nq1,1,2,9,9,0.1,-0.2\nq2,3,4,9,9,,\n")).toEqual([
+      { id: "q1", strip: [1, 2], truth: [0.1, -0.2] },
+      { id: "q2", strip: [3, 4] },
+    ]);
+    expect(() => read(ling, "id,col,row,true_X,true_Y\nq1,1,2,0.1,\n")).toThrow(
+      /t.csv:2: a true position needs both true_X and true_Y; this row has only trueX/,
+    );
+    expect(() => read(ling, "id,col,row,true_X,true_Y\nq1,1,2,abc,1\n")).toThrow(/t.csv:2: .*true_X/);
+    expect(read(geographic, "id,col,row,true_lon,true_lat\nq1,1,2,-150.5,65.25\n")).toEqual([
+      { id: "q1", strip: [1, 2], truth: [-150.5, 65.25] },
+    ]);
+    expect(() => read(geographic, "id,col,row,true_lon,true_lat\nq1,1,2,65.25,-150.5\n")).toThrow(
+      /t.csv:2: -150.5 is not a latitude/,
+    );
+    // A planar map does not take lon/lat truth columns as its X, Y.
+    expect(read(ling, "id,col,row,true_lon,true_lat\nq1,1,2,-150.5,65.25\n")).toEqual([{ id: "q1", strip: [1, 2] }]);
+  });
+
+  it("added targets keep their ids where free, and taken ones (a target's or a control's) are renamed", () => {
+    const { targets, renamed } = joinTargets(ling, [
+      { id: "2", strip: [1, 1] },
+      { id: "new", strip: [2, 2] },
+      { id: "A", strip: [3, 3] },
+      { id: "2_1", strip: [4, 4] },
+    ]);
+    expect(targets.map((t) => t.id)).toEqual(["2_1", "new", "A_1", "2_1_1"]);
+    expect(renamed).toEqual([
+      ["2", "2_1"],
+      ["A", "A_1"],
+      ["2_1", "2_1_1"],
+    ]);
+    const after = addTargets(targets)(ling);
+    expect(after.targets.map((t) => t.id)).toEqual([...ling.targets.map((t) => t.id), "2_1", "new", "A_1", "2_1_1"]);
+    expect(new Set(after.targets.map((t) => t.id)).size).toBe(after.targets.length);
+    expect(addTargets([])(ling)).toBe(ling);
+  });
+
+  it("the targets CSV carries the true positions, and reading it back gives them to full precision", () => {
+    const s = solved(ling);
+    const text = targetsCsv(s);
+    const table = parseCsv(text, "out.csv");
+    expect(table.header.slice(-2)).toEqual(["true_X", "true_Y"]);
+    const back = targetsFromRows(
+      ling,
+      readMapped(table, guessMapping(table.header, ["id", "col", "row"]).mapping, ["id", "col", "row"]),
+      "out.csv",
+    );
+    expect(back.map((t) => t.truth)).toEqual(ling.targets.map((t) => t.truth));
+    expect(back.map((t) => t.strip)).toEqual(ling.targets.map((t) => t.strip));
+    // No truth anywhere: no truth columns.
+    const none = { ...ling, targets: ling.targets.map(({ truth: _t, ...t }) => t) };
+    expect(parseCsv(targetsCsv(solved(none)), "f").header).not.toContain("true_X");
+  });
+
+  it("a project file replaces the project as one step", () => {
+    const h = new History(ling);
+    h.run("open", replaceProject(chukchi));
+    expect(h.current).toBe(chukchi);
+    h.undo();
+    expect(h.current).toBe(ling);
+  });
+});

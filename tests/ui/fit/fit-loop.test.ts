@@ -1,0 +1,141 @@
+import { readFileSync } from "node:fs";
+import { afterEach, beforeEach, describe, expect, it, vi } from "vitest";
+import { circle } from "../../../src/sim";
+import { moveControl, stripFrameOf, type Project } from "../../../src/state";
+import { FitLoop } from "../../../src/ui/fit/fit-loop";
+import { solve, type Outcome, type Solution } from "../../../src/ui/fit/fitting";
+import { readLing1978 } from "../../../src/ui/sample";
+
+const ling = readLing1978(
+  readFileSync(new URL("../../../public/samples/ling1978-table1.csv", import.meta.url), "utf8"),
+).project;
+
+/** Ling's strip and map with the controls of a constant-bank circle: the full fit picks the arc path, a quick fit without its choices the spline. */
+function onCircle(): Project {
+  const frame = stripFrameOf(ling);
+  const controls = circle({ seed: 4 }).controls.map((c, i) => ({
+    id: `C${i}`,
+    strip: frame.toPixel(c.S, c.t),
+    map: [c.X, c.Y] as const,
+    enabled: true,
+  }));
+  return { ...ling, controls };
+}
+
+const pathOf = (s: Solution | undefined) => (s?.diagnostics.details as { path?: string } | undefined)?.path;
+
+/** A fit loop on a project of our own, with its drawings, comparisons and animation frames kept. */
+function loop(start: Project) {
+  const drawn: { project: Project; outcome: Outcome; solution: Solution | undefined }[] = [];
+  const checked: Solution[] = [];
+  const host = { current: start, drawn, checked };
+  const fits = new FitLoop({
+    project: () => host.current,
+    draw: (project, outcome, solution) => drawn.push({ project, outcome, solution }),
+    checked: (solution) => checked.push(solution),
+  });
+  return { host, fits };
+}
+
+/** Node has no Worker: the full fit is answered here in a later task, which this waits for. */
+const answered = () => new Promise((r) => setTimeout(r, 0));
+
+let frames: FrameRequestCallback[] = [];
+const nextFrame = () => frames.splice(0).forEach((f) => f(0));
+
+beforeEach(() => {
+  frames = [];
+  vi.stubGlobal("requestAnimationFrame", (f: FrameRequestCallback) => frames.push(f));
+});
+afterEach(() => vi.unstubAllGlobals());
+
+describe("the fit loop", () => {
+  it("draws a quick fit at once, then only the latest edit's full fit, checked", async () => {
+    const { host, fits } = loop(ling);
+    const edited = moveControl(ling.controls[0]!.id, "map", [
+      ling.controls[0]!.map[0] + 0.05,
+      ling.controls[0]!.map[1],
+    ])(ling);
+    fits.update(ling);
+    host.current = edited;
+    fits.update(edited);
+    expect(host.drawn.map((d) => d.solution?.checked)).toEqual([false, false]);
+    await answered();
+    // The first edit's answer is stale: one full fit drawn, for the project as it stands.
+    expect(host.drawn).toHaveLength(3);
+    expect(host.drawn[2]!.project).toBe(edited);
+    expect(host.drawn[2]!.solution?.checked).toBe(true);
+    expect(host.checked).toHaveLength(1);
+    expect(host.checked[0]!.project).toBe(edited);
+    expect(fits.lastGood).toBe(host.checked[0]);
+    expect(fits.drawTimes).toHaveLength(3);
+  });
+
+  it("fits a model that does not refit itself in full here, with no worker answer after it", async () => {
+    const paper = { ...ling, model: "ling1978" };
+    const { host, fits } = loop(paper);
+    fits.update(paper);
+    await answered();
+    expect(host.drawn).toHaveLength(1);
+    expect(host.drawn[0]!.solution?.checked).toBe(true);
+    expect(host.checked).toHaveLength(1);
+  });
+
+  it("refits a drag with the last full fit's choices, once a frame, at the latest position", async () => {
+    const p = onCircle();
+    const { host, fits } = loop(p);
+    fits.update(p);
+    await answered();
+    expect(pathOf(fits.lastGood)).toBe("arc");
+    const c = p.controls[3]!,
+      n = host.drawn.length;
+    fits.drag(c.id, "map", [c.map[0] + 0.01, c.map[1]]);
+    fits.drag(c.id, "map", [c.map[0] + 0.02, c.map[1]]);
+    expect(fits.dragging).toBe(true);
+    nextFrame();
+    expect(host.drawn).toHaveLength(n + 1);
+    const frame = host.drawn[n]!;
+    expect(frame.project.controls[3]!.map).toEqual([c.map[0] + 0.02, c.map[1]]);
+    expect(pathOf(frame.solution)).toBe("arc");
+    // Without the held choices the same quick fit would flip to the spline path mid-drag.
+    const fresh = solve(frame.project, true);
+    expect(fresh.ok && pathOf(fresh.solution)).toBe("spline");
+    // A drag frame is not a full fit: the last good one stays for the tools.
+    expect(fits.lastGood?.project).toBe(p);
+  });
+
+  it("ignores the full fit's answer during a drag, draws no frame after the drop, and asks again on the drop's edit", async () => {
+    const { host, fits } = loop(ling);
+    const c = ling.controls[0]!,
+      to = [c.map[0] + 0.05, c.map[1]] as const;
+    fits.update(ling);
+    fits.drag(c.id, "map", to);
+    await answered();
+    expect(host.drawn).toHaveLength(1);
+    fits.drop();
+    expect(fits.dragging).toBe(false);
+    nextFrame();
+    expect(host.drawn).toHaveLength(1);
+    const dropped = (host.current = moveControl(c.id, "map", to)(ling));
+    fits.update(dropped);
+    await answered();
+    expect(host.drawn).toHaveLength(3);
+    expect(host.drawn[2]!.project).toBe(dropped);
+    expect(host.drawn[2]!.solution?.checked).toBe(true);
+  });
+
+  it("keeps the last good fit on a refusal, and forgets it for another map setup", () => {
+    const { host, fits } = loop(ling);
+    fits.update(ling);
+    const good = fits.lastGood;
+    expect(good).toBeDefined();
+    const refused = { ...ling, model: "no-such-model" };
+    fits.update(refused);
+    expect(host.drawn[1]!.outcome.ok).toBe(false);
+    expect(host.drawn[1]!.solution).toBe(good);
+    fits.newMap(ling.map);
+    expect(fits.lastGood).toBe(good);
+    fits.newMap({ ...ling.map });
+    expect(fits.lastGood).toBeUndefined();
+  });
+});

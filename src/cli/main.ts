@@ -1,5 +1,5 @@
 #!/usr/bin/env node
-/** The unbend command line: `unbend transform|inverse --controls C.csv | --project P.json --points P.csv`. */
+/** The unbend command line: `unbend transform|inverse --controls C.csv | --project P.json --points P.csv`, `unbend --help`, `unbend --version`. */
 import { readFileSync } from "node:fs";
 import { loadProjections } from "../crs";
 import { run } from "./run";

@@ -1,6 +1,7 @@
 import { DEFAULT_MODEL, FitError, MODELS, fitModel, type Transform } from "../geometry";
 import { InputError, formatCsv, parseCsv, readControls, readPairs } from "../io";
 import { runProject } from "./project-mode";
+import { VERSION } from "./version";
 import { warningLines } from "./warnings";
 
 /** What a run of the command line produced. Nothing reaches stdout unless the run succeeded. */
@@ -14,6 +15,8 @@ export interface CliResult {
 export type ReadText = (path: string) => string;
 
 export const USAGE = `usage:
+  unbend --help | -h     this text
+  unbend --version       the version
   unbend transform --controls C.csv --points P.csv [--model M] [--k K]
   unbend inverse   --controls C.csv --points Q.csv [--model M] [--k K]
   unbend transform --project P.json --points T.csv [--format csv|geojson] [--model M] [--k K]
@@ -23,6 +26,10 @@ T.csv: id,col,row (image pixels); --project prints S,t,X,Y (and lon,lat) or col,
 models: ${Object.keys(MODELS).join(", ")} (default ${DEFAULT_MODEL})`;
 
 class UsageError extends Error {}
+
+/** Flags that answer at once, wherever a flag may stand, and make the rest of the line moot. */
+const HELP_FLAGS = ["--help", "-h"];
+const VERSION_FLAG = "--version";
 
 interface Args {
   command: "transform" | "inverse";
@@ -34,6 +41,27 @@ interface Args {
   model?: string;
   k?: number;
   format: "csv" | "geojson";
+}
+
+/** What was asked for: help, the version, or a run. */
+type Request = { kind: "help" } | { kind: "version" } | ({ kind: "run" } & Args);
+
+/** `--help`, `-h` or `--version` as the command or in place of an option (not as an option's value). */
+function informational(argv: readonly string[]): "help" | "version" | undefined {
+  for (let i = 0; i < argv.length; i++) {
+    const a = argv[i]!;
+    if (HELP_FLAGS.includes(a)) return "help";
+    if (a === VERSION_FLAG) return "version";
+    // Past the command, flags and values alternate: skip the value.
+    if (i > 0) i++;
+  }
+  return undefined;
+}
+
+function parseRequest(argv: readonly string[]): Request {
+  const asked = informational(argv);
+  if (asked !== undefined) return { kind: asked };
+  return { kind: "run", ...parseArgs(argv) };
 }
 
 function parseArgs(argv: readonly string[]): Args {
@@ -100,7 +128,9 @@ const readTable = (path: string, read: ReadText) => parseCsv(readText(path, read
 /** Run the command line on argv (without the program name). Pure apart from `read`. */
 export function run(argv: readonly string[], read: ReadText): CliResult {
   try {
-    const args = parseArgs(argv);
+    const args = parseRequest(argv);
+    if (args.kind === "help") return { code: 0, stdout: `${USAGE}\n`, stderr: "" };
+    if (args.kind === "version") return { code: 0, stdout: `${VERSION}\n`, stderr: "" };
     if (args.project !== undefined) {
       const projectText = readText(args.project, read);
       const points = readTable(args.points, read);

@@ -1,3 +1,4 @@
+import { readFileSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
 import { describe, expect, it } from "vitest";
@@ -111,6 +112,17 @@ describe("unbend transform / inverse", { timeout: 120_000 }, () => {
       /--k must be a positive number/,
     );
     expect(unbend("rotate").code).toBe(2);
+  });
+
+  it("--help and -h print the usage on stdout, --version the version, exit 0", () => {
+    for (const flag of ["--help", "-h"]) {
+      const r = unbend(flag);
+      expect(r.code, flag).toBe(0);
+      expect(r.stderr, flag).toBe("");
+      expect(r.stdout, flag).toMatch(/^usage:\n(.*\n)* {2}unbend transform --controls C\.csv --points P\.csv/);
+    }
+    const pkg = JSON.parse(readFileSync(join(root, "package.json"), "utf8")) as { version: string };
+    expect(unbend("--version")).toEqual({ code: 0, stdout: `${pkg.version}\n`, stderr: "" });
   });
 
   it("defaults to flightpath, and runs every comparison method by name", () => {

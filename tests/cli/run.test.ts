@@ -1,5 +1,6 @@
 import { describe, expect, it } from "vitest";
-import { run } from "../../src/cli/run";
+import { readFileSync } from "node:fs";
+import { USAGE, run } from "../../src/cli/run";
 import { MODELS } from "../../src/geometry";
 import { spread12 } from "../fixtures/gdal";
 
@@ -85,5 +86,35 @@ describe("unbend transform --model M, in process", () => {
     expect(r.code).toBe(2);
     expect(r.stdout).toBe("");
     expect(r.stderr).toMatch(/^unbend: collinear\.csv:1: tps: the system is singular[^\n]*\n$/);
+  });
+});
+
+describe("unbend --help, -h, --version, in process", () => {
+  const version = JSON.parse(readFileSync(new URL("../../package.json", import.meta.url), "utf8")).version as string;
+
+  it("prints the usage on stdout and exits 0, as the command or in place of an option", () => {
+    for (const argv of [["--help"], ["-h"], ["transform", "--controls", "spread.csv", "-h"], ["inverse", "--help"]]) {
+      const r = run(argv, read);
+      expect(r, argv.join(" ")).toEqual({ code: 0, stdout: `${USAGE}\n`, stderr: "" });
+    }
+    expect(USAGE).toMatch(/^usage:\n/);
+    expect(USAGE).toContain("unbend transform --controls C.csv --points P.csv");
+  });
+
+  it("prints package.json's version on stdout and exits 0", () => {
+    expect(version).toMatch(/^\d+\.\d+\.\d+/);
+    expect(run(["--version"], read)).toEqual({ code: 0, stdout: `${version}\n`, stderr: "" });
+  });
+
+  it("takes a flag's value as a value: --points -h names a file, not a request for help", () => {
+    const r = run(["transform", "--controls", "spread.csv", "--points", "-h"], read);
+    expect(r).toEqual({ code: 2, stdout: "", stderr: "unbend: -h:1: no such file\n" });
+  });
+
+  it("keeps the usage off stdout when the command line is wrong", () => {
+    const r = run(["rotate"], read);
+    expect(r.code).toBe(2);
+    expect(r.stdout).toBe("");
+    expect(r.stderr).toBe(`unbend: unknown command 'rotate'\n${USAGE}\n`);
   });
 });

@@ -1,7 +1,15 @@
 import { SEGMENT_S_SLACK, STRAIGHT_DM } from "./constants";
-import { mean, prepareControls, segmentIndex } from "./controls";
+import { type PreparedControls, mean, prepareControls, segmentIndex } from "./controls";
 import { nodeSlopes } from "./tangents";
-import { type Control, type FitOptions, FitError, type MapPoint, type StripPoint, type Transform } from "./types";
+import {
+  type Control,
+  type Diagnostics,
+  type FitOptions,
+  FitError,
+  type MapPoint,
+  type StripPoint,
+  type Transform,
+} from "./types";
 
 /** One quasi-circular (eqs. 2-4) or straight (eqs. 5-6) piece between two control nodes. */
 export interface Ling1978Segment {
@@ -24,21 +32,37 @@ export interface Ling1978Options extends FitOptions {
 }
 
 /**
- * Fit the published method of Ling, Rasmussen & Campbell (1978). Controls should lie on one line
- * parallel to the flight (their mean t is taken as the control line); map x must increase
- * strictly along them.
- *
- * @example
- * const f = fitLing1978(controls, { k: 1 });
- * f.toMap(40.7, 3.45); // { X: 55.26.., Y: 4.20.., extrapolated: false }
+ * A fitted ling1978 path, struct of arrays by segment (the evaluation loop reads numbers, not
+ * objects). Segment i runs from node i to node i + 1; a straight one leaves X0..u at 0.
  */
-export function fitLing1978(controls: readonly Control[], options: Ling1978Options = {}): Transform {
-  const k = options.k ?? 1;
-  const straightDm = options.straightDm ?? STRAIGHT_DM;
-  if (!Number.isFinite(k) || k <= 0) throw new FitError(`k must be a positive number, got ${k}`);
-  const c = prepareControls(controls);
-  const n = c.length;
-  for (let j = 1; j < n; j++) {
+interface Ling1978Path {
+  readonly k: number;
+  /** The control line: the mean t of the enabled controls (the paper has t = 0 there). */
+  readonly tLine: number;
+  /** Nodes: the controls sorted by S, with their map positions. */
+  readonly S: Float64Array;
+  readonly X: Float64Array;
+  readonly Y: Float64Array;
+  readonly S0: number;
+  readonly S1: number;
+  /** Number of segments, one less than of nodes. */
+  readonly ns: number;
+  readonly straight: Uint8Array;
+  readonly X0: Float64Array;
+  readonly Y0: Float64Array;
+  readonly rA: Float64Array;
+  readonly rB: Float64Array;
+  readonly aA: Float64Array;
+  readonly aB: Float64Array;
+  readonly u: Float64Array;
+}
+
+/** The segments' arrays as fitSegments fills them, and their report. */
+type SegmentArrays = Pick<Ling1978Path, "straight" | "X0" | "Y0" | "rA" | "rB" | "aA" | "aB" | "u">;
+
+/** y(x) must be a function along the flight: map X increases strictly from control to control. */
+function checkXIncreases(c: PreparedControls): void {
+  for (let j = 1; j < c.length; j++) {
     if (!(c.X[j]! > c.X[j - 1]!)) {
       throw new FitError(
         `control ${c.ids[j]}: map X (${c.X[j]}) does not increase from control ${c.ids[j - 1]} (${c.X[j - 1]}); ` +
@@ -47,18 +71,26 @@ export function fitLing1978(controls: readonly Control[], options: Ling1978Optio
       );
     }
   }
-  const tLine = mean(c.t);
-  const m = nodeSlopes(c.X, c.Y);
-  const ns = n - 1;
-  // Struct of arrays: the evaluation loop reads numbers, not objects.
-  const straight = new Uint8Array(ns);
-  const X0 = new Float64Array(ns),
-    Y0 = new Float64Array(ns);
-  const rA = new Float64Array(ns),
-    rB = new Float64Array(ns);
-  const aA = new Float64Array(ns),
-    aB = new Float64Array(ns),
-    u = new Float64Array(ns);
+}
+
+/** Each segment from the node slopes m: its centre (eq. 2) and radii, or straight (eqs. 5-6). */
+function fitSegments(
+  c: PreparedControls,
+  m: Float64Array,
+  straightDm: number,
+): { arrays: SegmentArrays; segments: Ling1978Segment[] } {
+  const ns = c.length - 1;
+  const arrays: SegmentArrays = {
+    straight: new Uint8Array(ns),
+    X0: new Float64Array(ns),
+    Y0: new Float64Array(ns),
+    rA: new Float64Array(ns),
+    rB: new Float64Array(ns),
+    aA: new Float64Array(ns),
+    aB: new Float64Array(ns),
+    u: new Float64Array(ns),
+  };
+  const { straight, X0, Y0, rA, rB, aA, aB, u } = arrays;
   const segments: Ling1978Segment[] = [];
   for (let i = 0; i < ns; i++) {
     const xa = c.X[i]!,
@@ -73,7 +105,8 @@ export function fitLing1978(controls: readonly Control[], options: Ling1978Optio
     const dm = ((mb - ma) * d2) / ((dX + mb * dY) * (dX + ma * dY));
     aA[i] = Math.atan(ma);
     aB[i] = Math.atan(mb);
-    let seg: Ling1978Segment;
+    const from = c.ids[i]!,
+      to = c.ids[i + 1]!;
     // Near-equal slopes put the centre far away and eq. (4) loses precision: eqs. (5)-(6).
     // Eq. (2): the normals at A and B meet at the centre.
     const x0 = (mb * (ma * ya + xa) - ma * (mb * yb + xb)) / (mb - ma);
@@ -81,170 +114,220 @@ export function fitLing1978(controls: readonly Control[], options: Ling1978Optio
     // Equal (or subnormally different) slopes have no usable centre, whatever the switch says.
     if (!(Math.abs(dm) >= straightDm) || !Number.isFinite(x0) || !Number.isFinite(y0)) {
       straight[i] = 1;
-      seg = { from: c.ids[i]!, to: c.ids[i + 1]!, straight: true, dm, alphaA: aA[i]!, alphaB: aB[i]! };
-    } else {
-      X0[i] = x0;
-      Y0[i] = y0;
-      rA[i] = Math.hypot(xa - x0, ya - y0);
-      rB[i] = Math.hypot(xb - x0, yb - y0);
-      u[i] = aB[i]! > aA[i]! ? 1 : -1;
-      seg = {
-        from: c.ids[i]!,
-        to: c.ids[i + 1]!,
-        straight: false,
-        dm,
-        centre: [x0, y0],
-        rA: rA[i]!,
-        rB: rB[i]!,
-        alphaA: aA[i]!,
-        alphaB: aB[i]!,
-      };
+      segments.push({ from, to, straight: true, dm, alphaA: aA[i]!, alphaB: aB[i]! });
+      continue;
     }
-    segments.push(seg);
+    X0[i] = x0;
+    Y0[i] = y0;
+    rA[i] = Math.hypot(xa - x0, ya - y0);
+    rB[i] = Math.hypot(xb - x0, yb - y0);
+    u[i] = aB[i]! > aA[i]! ? 1 : -1;
+    segments.push({
+      from,
+      to,
+      straight: false,
+      dm,
+      centre: [x0, y0],
+      rA: rA[i]!,
+      rB: rB[i]!,
+      alphaA: aA[i]!,
+      alphaB: aB[i]!,
+    });
   }
-  const S = c.S,
-    Xn = c.X,
-    Yn = c.Y;
-  const S0 = S[0]!,
-    S1 = S[n - 1]!;
+  return { arrays, segments };
+}
 
-  /** Eq. (4) or eqs. (5)-(6) for segment i; writes into out[o], out[o+1]. */
-  function evalSegment(i: number, Sv: number, tv: number, out: Float64Array, o: number): void {
-    const s = (Sv - S[i]!) / (S[i + 1]! - S[i]!);
-    const kt = k * (tv - tLine);
-    if (straight[i] === 1) {
-      const dX = Xn[i + 1]! - Xn[i]!,
-        dY = Yn[i + 1]! - Yn[i]!;
-      const v = kt / Math.hypot(dX, dY);
-      out[o] = Xn[i]! + s * dX - v * dY;
-      out[o + 1] = Yn[i]! + s * dY + v * dX;
-    } else {
-      const rs = (1 - s) * rA[i]! + s * rB[i]!;
-      const as = (1 - s) * aA[i]! + s * aB[i]!;
-      const w = u[i]! * rs - kt;
-      out[o] = X0[i]! + w * Math.sin(as);
-      out[o + 1] = Y0[i]! - w * Math.cos(as);
-    }
+/** Eq. (4) or eqs. (5)-(6) for segment i; writes into out[o], out[o+1]. */
+function evalSegment(p: Ling1978Path, i: number, Sv: number, tv: number, out: Float64Array, o: number): void {
+  const S = p.S,
+    Xn = p.X,
+    Yn = p.Y;
+  const s = (Sv - S[i]!) / (S[i + 1]! - S[i]!);
+  const kt = p.k * (tv - p.tLine);
+  if (p.straight[i] === 1) {
+    const dX = Xn[i + 1]! - Xn[i]!,
+      dY = Yn[i + 1]! - Yn[i]!;
+    const v = kt / Math.hypot(dX, dY);
+    out[o] = Xn[i]! + s * dX - v * dY;
+    out[o + 1] = Yn[i]! + s * dY + v * dX;
+  } else {
+    const rs = (1 - s) * p.rA[i]! + s * p.rB[i]!;
+    const as = (1 - s) * p.aA[i]! + s * p.aB[i]!;
+    const w = p.u[i]! * rs - kt;
+    out[o] = p.X0[i]! + w * Math.sin(as);
+    out[o + 1] = p.Y0[i]! - w * Math.cos(as);
   }
+}
 
-  const scratch = new Float64Array(2);
-  function toMap(Sv: number, tv: number): MapPoint {
-    evalSegment(segmentIndex(S, Sv), Sv, tv, scratch, 0);
-    return { X: scratch[0]!, Y: scratch[1]!, extrapolated: Sv < S0 || Sv > S1 };
+/**
+ * Closed-form inverse on segment i: writes s and k(t - t_line) for each admissible reading.
+ * Returns the best (s, kt) by the rule: s inside [0, 1] first, then the smallest |kt|.
+ */
+function invertSegment(p: Ling1978Path, i: number, Xv: number, Yv: number, out: Float64Array): void {
+  const Xn = p.X,
+    Yn = p.Y;
+  if (p.straight[i] === 1) {
+    const dX = Xn[i + 1]! - Xn[i]!,
+      dY = Yn[i + 1]! - Yn[i]!,
+      d2 = dX * dX + dY * dY;
+    const px = Xv - Xn[i]!,
+      py = Yv - Yn[i]!;
+    out[0] = (px * dX + py * dY) / d2;
+    out[1] = ((py * dX - px * dY) / d2) * Math.sqrt(d2);
+    return;
   }
-  function toMapInto(Sa: Float64Array, ta: Float64Array, Xa: Float64Array, Ya: Float64Array, flags?: Uint8Array) {
-    for (let p = 0; p < Sa.length; p++) {
-      const Sv = Sa[p]!;
-      evalSegment(segmentIndex(S, Sv), Sv, ta[p]!, scratch, 0);
-      Xa[p] = scratch[0]!;
-      Ya[p] = scratch[1]!;
-      if (flags) flags[p] = Sv < S0 || Sv > S1 ? 1 : 0;
+  const aA = p.aA[i]!,
+    rA = p.rA[i]!,
+    rB = p.rB[i]!,
+    u = p.u[i]!;
+  const dx = Xv - p.X0[i]!,
+    dy = Yv - p.Y0[i]!;
+  const rho = Math.hypot(dx, dy);
+  const da = p.aB[i]! - aA;
+  let bestS = NaN,
+    bestKt = NaN,
+    bestScore = Infinity;
+  // sigma is the sign of (u r_s - kt): u on the near side of the centre, -u beyond it.
+  for (const sigma of [u, -u]) {
+    const as = Math.atan2(sigma * dx, -sigma * dy);
+    const s = (as - aA) / da;
+    const rs = (1 - s) * rA + s * rB;
+    const kt = u * rs - sigma * rho;
+    const outside = Math.max(0, -s, s - 1);
+    const score = outside * 1e6 + Math.abs(kt) / Math.max(rA, rB);
+    if (score < bestScore) {
+      bestScore = score;
+      bestS = s;
+      bestKt = kt;
     }
   }
+  out[0] = bestS;
+  out[1] = bestKt;
+}
 
-  /**
-   * Closed-form inverse on segment i: writes s and k(t - t_line) for each admissible reading.
-   * Returns the best (s, kt) by the rule: s inside [0, 1] first, then the smallest |kt|.
-   */
-  function invertSegment(i: number, Xv: number, Yv: number, out: Float64Array): void {
-    if (straight[i] === 1) {
-      const dX = Xn[i + 1]! - Xn[i]!,
-        dY = Yn[i + 1]! - Yn[i]!,
-        d2 = dX * dX + dY * dY;
-      const px = Xv - Xn[i]!,
-        py = Yv - Yn[i]!;
-      out[0] = (px * dX + py * dY) / d2;
-      out[1] = ((py * dX - px * dY) / d2) * Math.sqrt(d2);
-      return;
-    }
-    const dx = Xv - X0[i]!,
-      dy = Yv - Y0[i]!;
-    const rho = Math.hypot(dx, dy);
-    const da = aB[i]! - aA[i]!;
-    let bestS = NaN,
-      bestKt = NaN,
-      bestScore = Infinity;
-    // sigma is the sign of (u r_s - kt): u on the near side of the centre, -u beyond it.
-    for (const sigma of [u[i]!, -u[i]!]) {
-      const as = Math.atan2(sigma * dx, -sigma * dy);
-      const s = (as - aA[i]!) / da;
-      const rs = (1 - s) * rA[i]! + s * rB[i]!;
-      const kt = u[i]! * rs - sigma * rho;
-      const outside = Math.max(0, -s, s - 1);
-      const score = outside * 1e6 + Math.abs(kt) / Math.max(rA[i]!, rB[i]!);
-      if (score < bestScore) {
-        bestScore = score;
-        bestS = s;
-        bestKt = kt;
-      }
-    }
-    out[0] = bestS;
-    out[1] = bestKt;
-  }
+/** Scratch for one segment's inverse: toImageAt runs to completion, so one buffer serves every path. */
+const inv = new Float64Array(2);
 
-  const inv = new Float64Array(2);
-  function toImageAt(Xv: number, Yv: number, out: Float64Array, o: number): boolean {
-    let bestI = 0,
-      bestS = NaN,
-      bestKt = NaN,
-      bestOut = Infinity,
-      bestAbs = Infinity;
-    for (let i = 0; i < ns; i++) {
-      invertSegment(i, Xv, Yv, inv);
-      const s = inv[0]!,
-        kt = inv[1]!;
-      // End segments extend beyond the controls; interior ones only cover [0, 1].
-      const lo = i === 0 ? -Infinity : -SEGMENT_S_SLACK;
-      const hi = i === ns - 1 ? Infinity : 1 + SEGMENT_S_SLACK;
-      const outside = Math.max(0, lo - s, s - hi);
-      const abs = Math.abs(kt);
-      if (outside < bestOut || (outside === bestOut && abs < bestAbs)) {
-        bestI = i;
-        bestS = s;
-        bestKt = kt;
-        bestOut = outside;
-        bestAbs = abs;
-      }
-    }
-    const Sv = S[bestI]! + bestS * (S[bestI + 1]! - S[bestI]!);
-    out[o] = Sv;
-    out[o + 1] = bestKt / k + tLine;
-    return Sv < S0 || Sv > S1;
-  }
-  const back = new Float64Array(2);
-  function toImage(Xv: number, Yv: number): StripPoint {
-    const extrapolated = toImageAt(Xv, Yv, back, 0);
-    return { S: back[0]!, t: back[1]!, extrapolated };
-  }
-  function toImageInto(Xa: Float64Array, Ya: Float64Array, Sa: Float64Array, ta: Float64Array, flags?: Uint8Array) {
-    for (let p = 0; p < Xa.length; p++) {
-      const e = toImageAt(Xa[p]!, Ya[p]!, back, 0);
-      Sa[p] = back[0]!;
-      ta[p] = back[1]!;
-      if (flags) flags[p] = e ? 1 : 0;
+/** The strip point of map point (Xv, Yv): the segment whose reading fits best. Returns whether it extrapolates. */
+function toImageAt(p: Ling1978Path, Xv: number, Yv: number, out: Float64Array, o: number): boolean {
+  const { S, ns } = p;
+  let bestI = 0,
+    bestS = NaN,
+    bestKt = NaN,
+    bestOut = Infinity,
+    bestAbs = Infinity;
+  for (let i = 0; i < ns; i++) {
+    invertSegment(p, i, Xv, Yv, inv);
+    const s = inv[0]!,
+      kt = inv[1]!;
+    // End segments extend beyond the controls; interior ones only cover [0, 1].
+    const lo = i === 0 ? -Infinity : -SEGMENT_S_SLACK;
+    const hi = i === ns - 1 ? Infinity : 1 + SEGMENT_S_SLACK;
+    const outside = Math.max(0, lo - s, s - hi);
+    const abs = Math.abs(kt);
+    if (outside < bestOut || (outside === bestOut && abs < bestAbs)) {
+      bestI = i;
+      bestS = s;
+      bestKt = kt;
+      bestOut = outside;
+      bestAbs = abs;
     }
   }
+  const Sv = S[bestI]! + bestS * (S[bestI + 1]! - S[bestI]!);
+  out[o] = Sv;
+  out[o + 1] = bestKt / p.k + p.tLine;
+  return Sv < p.S0 || Sv > p.S1;
+}
 
-  const nStraight = straight.reduce((a, b) => a + b, 0);
+/** The published method as a Transform over a fitted path. */
+function ling1978Transform(p: Ling1978Path, diagnostics: Diagnostics): Transform {
+  const { S, S0, S1 } = p;
+  const scratch = new Float64Array(2),
+    back = new Float64Array(2);
   return Object.freeze({
     model: "ling1978",
     range: [S0, S1] as const,
-    diagnostics: Object.freeze({
-      model: "ling1978",
-      k,
-      condition: 1,
-      warnings: Object.freeze(
-        [...new Set(c.t)].length > 1
-          ? [
-              `controls are not on one line parallel to the flight (t from ${Math.min(...c.t)} to ${Math.max(...c.t)}); ling1978 uses their mean t = ${tLine}`,
-            ]
-          : [],
-      ),
-      details: Object.freeze({ tLine, segments, straightSegments: nStraight, slopes: Array.from(m) }),
-    }),
-    toMap,
-    toMapInto,
-    toImage,
-    toImageInto,
+    diagnostics,
+    toMap(Sv: number, tv: number): MapPoint {
+      evalSegment(p, segmentIndex(S, Sv), Sv, tv, scratch, 0);
+      return { X: scratch[0]!, Y: scratch[1]!, extrapolated: Sv < S0 || Sv > S1 };
+    },
+    toMapInto(Sa: Float64Array, ta: Float64Array, Xa: Float64Array, Ya: Float64Array, flags?: Uint8Array) {
+      for (let q = 0; q < Sa.length; q++) {
+        const Sv = Sa[q]!;
+        evalSegment(p, segmentIndex(S, Sv), Sv, ta[q]!, scratch, 0);
+        Xa[q] = scratch[0]!;
+        Ya[q] = scratch[1]!;
+        if (flags) flags[q] = Sv < S0 || Sv > S1 ? 1 : 0;
+      }
+    },
+    toImage(Xv: number, Yv: number): StripPoint {
+      const extrapolated = toImageAt(p, Xv, Yv, back, 0);
+      return { S: back[0]!, t: back[1]!, extrapolated };
+    },
+    toImageInto(Xa: Float64Array, Ya: Float64Array, Sa: Float64Array, ta: Float64Array, flags?: Uint8Array) {
+      for (let q = 0; q < Xa.length; q++) {
+        const e = toImageAt(p, Xa[q]!, Ya[q]!, back, 0);
+        Sa[q] = back[0]!;
+        ta[q] = back[1]!;
+        if (flags) flags[q] = e ? 1 : 0;
+      }
+    },
   });
+}
+
+/** What the fit reports: k, the off-line warning, and the segments as the paper describes them. */
+function ling1978Diagnostics(
+  c: PreparedControls,
+  p: Ling1978Path,
+  segments: readonly Ling1978Segment[],
+  m: Float64Array,
+): Diagnostics {
+  const { k, tLine } = p;
+  const nStraight = p.straight.reduce((a, b) => a + b, 0);
+  return Object.freeze({
+    model: "ling1978",
+    k,
+    condition: 1,
+    warnings: Object.freeze(
+      [...new Set(c.t)].length > 1
+        ? [
+            `controls are not on one line parallel to the flight (t from ${Math.min(...c.t)} to ${Math.max(...c.t)}); ling1978 uses their mean t = ${tLine}`,
+          ]
+        : [],
+    ),
+    details: Object.freeze({ tLine, segments, straightSegments: nStraight, slopes: Array.from(m) }),
+  });
+}
+
+/**
+ * Fit the published method of Ling, Rasmussen & Campbell (1978). Controls should lie on one line
+ * parallel to the flight (their mean t is taken as the control line); map x must increase
+ * strictly along them.
+ *
+ * @example
+ * const f = fitLing1978(controls, { k: 1 });
+ * f.toMap(40.7, 3.45); // { X: 55.26.., Y: 4.20.., extrapolated: false }
+ */
+export function fitLing1978(controls: readonly Control[], options: Ling1978Options = {}): Transform {
+  const k = options.k ?? 1;
+  const straightDm = options.straightDm ?? STRAIGHT_DM;
+  if (!Number.isFinite(k) || k <= 0) throw new FitError(`k must be a positive number, got ${k}`);
+  const c = prepareControls(controls);
+  checkXIncreases(c);
+  const m = nodeSlopes(c.X, c.Y);
+  const { arrays, segments } = fitSegments(c, m, straightDm);
+  const n = c.length;
+  const path: Ling1978Path = {
+    k,
+    tLine: mean(c.t),
+    S: c.S,
+    X: c.X,
+    Y: c.Y,
+    S0: c.S[0]!,
+    S1: c.S[n - 1]!,
+    ns: n - 1,
+    ...arrays,
+  };
+  return ling1978Transform(path, ling1978Diagnostics(c, path, segments, m));
 }

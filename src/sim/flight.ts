@@ -142,19 +142,53 @@ function buildPhases(ms: readonly Manoeuvre[]): { phases: Phase[]; duration: num
   return { phases, duration: t };
 }
 
+/** One wander term, a sin(w T + phi), taken relative to take-off. */
+interface WanderTerm {
+  readonly a: number;
+  readonly w: number;
+  readonly phi: number;
+}
+
+/** What moves the aircraft: the spec resolved to numbers, its phases and its wander. Immutable. */
+interface Motion {
+  readonly heading: number;
+  readonly V: number;
+  readonly W0: Vec;
+  readonly W1: Vec;
+  readonly filmScale: number;
+  readonly drift: number;
+  readonly k: number;
+  readonly duration: number;
+  readonly phases: readonly Phase[];
+  /** Each phase's start time, for floorIndex. */
+  readonly starts: readonly number[];
+  readonly wander: readonly WanderTerm[];
+}
+
 /**
- * Integrate a flight. Ground velocity = V (cos psi, sin psi) + W; the film runs at
- * filmScale (1 + filmDrift T / duration) |ground velocity|; the beam is perpendicular to the
- * heading (the fuselage), not to the track. The step grid is aligned with every manoeuvre's
- * phase boundaries, where the turn rate has a kink, so each panel integrates a smooth function.
- *
- * @example
- * const f = simulateFlight({ heading: 0, airspeed: 0.1, wind: { X: 0, Y: 0.006 },
- *   manoeuvres: [{ kind: "straight", duration: 1300 }] });
- * f.crabAt(0);       // atan2(0.006, 0.1) ~ 3.4 deg
- * f.toMap(50, 10);   // the map point imaged 10 km left of the flight at S = 50
+ * An integrated flight: its motion and the node table the integration wrote. `acc` is scratch
+ * (the state at the time stateAt was last asked for), so every reader of it reads it at once.
  */
-export function simulateFlight(spec: FlightSpec): Flight {
+interface FlightState extends Motion {
+  /** Node times (s), N of them, aligned with every phase boundary. */
+  readonly tT: Float64Array;
+  /** Node states, 4 per node: X, Y, ground distance, S. */
+  readonly tab: Float64Array;
+  /** cos and sin of the node headings, for the abeam scan; |position| at each node, for its rounding. */
+  readonly tCos: Float64Array;
+  readonly tSin: Float64Array;
+  readonly tNorm: Float64Array;
+  readonly N: number;
+  /** Film S at take-off and landing. */
+  readonly s0: number;
+  readonly s1: number;
+  /** Root tolerance (s). */
+  readonly tol: number;
+  readonly acc: Float64Array;
+}
+
+/** The spec's numbers with their defaults, checked. */
+function resolveSpec(spec: FlightSpec) {
   const { heading, airspeed: V } = spec;
   const start = spec.start ?? { X: 0, Y: 0 },
     W0 = spec.wind ?? { X: 0, Y: 0 },
@@ -173,182 +207,241 @@ export function simulateFlight(spec: FlightSpec): Flight {
       `need filmScale > 0, filmDrift > -1, crossScale > 0, maxStep > 0; got ${filmScale}, ${drift}, ${k}, ${maxStep}`,
     );
   }
-  const { phases, duration } = buildPhases(spec.manoeuvres);
-  /** The wind at time T (linear between take-off and landing). */
-  const windAt = (T: number): Vec => ({
-    X: W0.X + ((W1.X - W0.X) * T) / duration,
-    Y: W0.Y + ((W1.Y - W0.Y) * T) / duration,
-  });
-  const starts = phases.map((p) => p.t0);
+  return { heading, V, start, W0, W1, filmScale, drift, k, maxStep };
+}
 
-  // Wander terms a sin(w T + phi), taken relative to take-off; the amplitudes sum to `amplitude`.
-  const wv = spec.wander,
-    terms = wv ? (wv.terms ?? 3) : 0,
+/** Wander terms a sin(w T + phi), seeded; the amplitudes sum to `amplitude`. None without a wander. */
+function wanderTerms(wv: Wander | undefined): WanderTerm[] {
+  const terms = wv ? (wv.terms ?? 3) : 0,
     rng = seededRng(wv?.seed ?? 0);
   if (wv && !(Number.isInteger(terms) && terms >= 1 && wv.periods[0] > 0 && wv.periods[1] >= wv.periods[0])) {
     throw new RangeError(`wander needs terms >= 1 and 0 < periods[0] <= periods[1], got ${terms}, [${wv.periods}]`);
   }
   const weights = Array.from({ length: terms }, () => rng.uniform(WANDER_MIN_WEIGHT, 1));
   const total = weights.reduce((a, b) => a + b, 0);
-  const wander = weights.map((u) => {
+  return weights.map((u) => {
     const w = (2 * Math.PI) / rng.uniform(wv!.periods[0], wv!.periods[1]);
     return { a: (wv!.amplitude * u) / total, w, phi: rng.uniform(0, 2 * Math.PI) };
   });
-  const headingAt = (T: number): number => {
-    const p = phases[floorIndex(starts, T, phases.length)]!;
-    const tau = T - p.t0;
-    let psi = heading + p.psi0 + p.rate0 * tau + 0.5 * p.accel * tau * tau;
-    for (const { a, w, phi } of wander) psi += a * (Math.sin(w * T + phi) - Math.sin(phi));
-    return psi;
-  };
-  const turnRateAt = (T: number) => {
-    const p = phases[floorIndex(starts, T, phases.length)]!;
-    let rate = p.rate0 + p.accel * (T - p.t0);
-    for (const { a, w, phi } of wander) rate += a * w * Math.cos(w * T + phi);
-    return rate;
-  };
-  const filmRate = (T: number, speed: number) => filmScale * (1 + (drift * T) / duration) * speed;
+}
 
-  // Integrate X, Y, distance and S over [a, b] (inside one step) and add them into acc.
-  const panel = (a: number, b: number, acc: Float64Array) => {
-    const h = b - a;
-    for (let j = 0; j < 3; j++) {
-      const T = a + GL_X[j]! * h,
-        psi = headingAt(T),
-        w = GL_W[j]! * h,
-        W = windAt(T);
-      const vx = V * Math.cos(psi) + W.X,
-        vy = V * Math.sin(psi) + W.Y,
-        speed = Math.hypot(vx, vy);
-      acc[0]! += w * vx;
-      acc[1]! += w * vy;
-      acc[2]! += w * speed;
-      acc[3]! += w * filmRate(T, speed);
-    }
+/** The wind at time T (linear between take-off and landing). */
+function windAt(m: Motion, T: number): Vec {
+  const { W0, W1, duration } = m;
+  return {
+    X: W0.X + ((W1.X - W0.X) * T) / duration,
+    Y: W0.Y + ((W1.Y - W0.Y) * T) / duration,
   };
+}
+
+function headingAt(m: Motion, T: number): number {
+  const p = m.phases[floorIndex(m.starts, T, m.phases.length)]!;
+  const tau = T - p.t0;
+  let psi = m.heading + p.psi0 + p.rate0 * tau + 0.5 * p.accel * tau * tau;
+  for (const { a, w, phi } of m.wander) psi += a * (Math.sin(w * T + phi) - Math.sin(phi));
+  return psi;
+}
+
+function turnRateAt(m: Motion, T: number): number {
+  const p = m.phases[floorIndex(m.starts, T, m.phases.length)]!;
+  let rate = p.rate0 + p.accel * (T - p.t0);
+  for (const { a, w, phi } of m.wander) rate += a * w * Math.cos(w * T + phi);
+  return rate;
+}
+
+const filmRate = (m: Motion, T: number, speed: number) => m.filmScale * (1 + (m.drift * T) / m.duration) * speed;
+
+/** Integrate X, Y, distance and S over [a, b] (inside one step) and add them into acc. */
+function panel(m: Motion, a: number, b: number, acc: Float64Array): void {
+  const h = b - a,
+    V = m.V;
+  for (let j = 0; j < 3; j++) {
+    const T = a + GL_X[j]! * h,
+      psi = headingAt(m, T),
+      w = GL_W[j]! * h,
+      W = windAt(m, T);
+    const vx = V * Math.cos(psi) + W.X,
+      vy = V * Math.sin(psi) + W.Y,
+      speed = Math.hypot(vx, vy);
+    acc[0]! += w * vx;
+    acc[1]! += w * vy;
+    acc[2]! += w * speed;
+    acc[3]! += w * filmRate(m, T, speed);
+  }
+}
+
+/** Node times: each phase cut into equal steps of at most maxStep, so no panel spans a kink. */
+function stepTimes(m: Motion, maxStep: number): Float64Array {
+  const { phases, duration } = m;
   const times: number[] = [0];
   phases.forEach((p, i) => {
     const t1 = i + 1 < phases.length ? phases[i + 1]!.t0 : duration;
     const n = Math.max(1, Math.ceil((t1 - p.t0) / maxStep));
     for (let j = 1; j <= n; j++) times.push(j === n ? t1 : p.t0 + (j * (t1 - p.t0)) / n);
   });
-  const N = times.length,
-    tT = Float64Array.from(times);
-  // Node states, 4 per node: X, Y, ground distance, S. cos and sin of the node headings, once, for the abeam scan.
+  return Float64Array.from(times);
+}
+
+/** Integrate the motion from `start` over the node times: the flight's state and node table. */
+function integrate(m: Motion, start: Vec, tT: Float64Array): FlightState {
+  const N = tT.length;
   const tab = new Float64Array(4 * N),
     acc = new Float64Array(4);
-  const tPsi = tT.map(headingAt),
+  const tPsi = tT.map((T) => headingAt(m, T)),
     tCos = tPsi.map(Math.cos),
     tSin = tPsi.map(Math.sin);
   tab.set([start.X, start.Y]);
   for (let i = 0; i + 1 < N; i++) {
     acc.set(tab.subarray(4 * i, 4 * i + 4));
-    panel(tT[i]!, tT[i + 1]!, acc);
+    panel(m, tT[i]!, tT[i + 1]!, acc);
     tab.set(acc, 4 * i + 4);
   }
   const tNorm = Float64Array.from({ length: N }, (_, i) => Math.hypot(tab[4 * i]!, tab[4 * i + 1]!));
-  const s0 = tab[3]!,
-    s1 = tab[4 * N - 1]!,
-    tol = ROOT_TOL * Math.max(1, duration);
+  const tol = ROOT_TOL * Math.max(1, m.duration);
+  return { ...m, tT, tab, tCos, tSin, tNorm, N, s0: tab[3]!, s1: tab[4 * N - 1]!, tol, acc };
+}
 
-  // State (X, Y, distance, S) at time T: from the step's start node, one panel (no kink inside).
-  const stateAt = (T: number) => {
-    if (!(T >= 0 && T <= duration)) throw new RangeError(`T = ${T} s lies outside the flight [0, ${duration}]`);
-    const i = floorIndex(tT, T, N - 1);
-    acc.set(tab.subarray(4 * i, 4 * i + 4));
-    if (T > tT[i]!) panel(tT[i]!, T, acc);
-    return acc;
+/** State (X, Y, distance, S) at time T, into f.acc: from the step's start node, one panel (no kink inside). */
+function stateAt(f: FlightState, T: number): Float64Array {
+  const { duration, tT, tab, N, acc } = f;
+  if (!(T >= 0 && T <= duration)) throw new RangeError(`T = ${T} s lies outside the flight [0, ${duration}]`);
+  const i = floorIndex(tT, T, N - 1);
+  acc.set(tab.subarray(4 * i, 4 * i + 4));
+  if (T > tT[i]!) panel(f, tT[i]!, T, acc);
+  return acc;
+}
+
+function groundVelocityAt(m: Motion, T: number): Vec {
+  const psi = headingAt(m, T),
+    W = windAt(m, T);
+  return { X: m.V * Math.cos(psi) + W.X, Y: m.V * Math.sin(psi) + W.Y };
+}
+
+const sAt = (f: FlightState, T: number) => stateAt(f, T)[3]!;
+
+function timeAt(f: FlightState, S: number): number {
+  const { s0, s1, tab, tT, N } = f;
+  if (!(S >= s0 && S <= s1)) throw new RangeError(`S = ${S} lies outside the film [${s0}, ${s1}]`);
+  const i = floorIndex(tab, S, N - 1, 4, 3),
+    lo = tT[i]!,
+    hi = tT[i + 1]!;
+  const guess = lo + ((S - tab[4 * i + 3]!) / (tab[4 * i + 7]! - tab[4 * i + 3]!)) * (hi - lo);
+  const fd = (T: number) => {
+    const v = groundVelocityAt(f, T);
+    return [sAt(f, T) - S, filmRate(f, T, Math.hypot(v.X, v.Y))] as const;
   };
-  const groundVelocityAt = (T: number): Vec => {
-    const psi = headingAt(T),
-      W = windAt(T);
-    return { X: V * Math.cos(psi) + W.X, Y: V * Math.sin(psi) + W.Y };
+  return solve(fd, lo, hi, guess, true, f.tol);
+}
+
+function toMap(f: FlightState, S: number, t: number): Vec {
+  const T = timeAt(f, S),
+    psi = headingAt(f, T),
+    a = stateAt(f, T);
+  return { X: a[0]! - f.k * t * Math.sin(psi), Y: a[1]! + f.k * t * Math.cos(psi) };
+}
+
+/**
+ * P's offsets from the aircraft at T, into out: along the heading g (zero when abeam), its slope
+ * g' = -(ground velocity . heading) + psi' r, and to the left r. Leaves the state at T in f.acc.
+ */
+function abeamAt(f: FlightState, X: number, Y: number, T: number, out: Float64Array): void {
+  const a = stateAt(f, T),
+    psi = headingAt(f, T),
+    c = Math.cos(psi),
+    s = Math.sin(psi),
+    dx = X - a[0]!,
+    dy = Y - a[1]!,
+    W = windAt(f, T);
+  const r = dy * c - dx * s;
+  out[0] = dx * c + dy * s;
+  out[1] = -(f.V + W.X * c + W.Y * s) + turnRateAt(f, T) * r;
+  out[2] = r;
+}
+
+function toImage(f: FlightState, X: number, Y: number): ImagePoint | undefined {
+  if (!(Number.isFinite(X) && Number.isFinite(Y))) return undefined;
+  const { tT, tab, tCos, tSin, tNorm, N, k, tol } = f;
+  const g = new Float64Array(3);
+  const fd = (T: number) => {
+    abeamAt(f, X, Y, T, g);
+    return [g[0]!, g[1]!] as const;
   };
-  const positionAt = (T: number): Vec => {
-    const a = stateAt(T);
-    return { X: a[0]!, Y: a[1]! };
+  let best: ImagePoint | undefined;
+  const consider = (T: number) => {
+    abeamAt(f, X, Y, T, g);
+    const r = g[2]!;
+    if (best === undefined || Math.abs(r / k) < Math.abs(best.t)) best = { S: f.acc[3]!, t: r / k, T };
   };
-  const sAt = (T: number) => stateAt(T)[3]!;
-  const timeAt = (S: number) => {
-    if (!(S >= s0 && S <= s1)) throw new RangeError(`S = ${S} lies outside the film [${s0}, ${s1}]`);
-    const i = floorIndex(tab, S, N - 1, 4, 3),
+  const gAt = (i: number) => (X - tab[4 * i]!) * tCos[i]! + (Y - tab[4 * i + 1]!) * tSin[i]!;
+  // g at a node within rounding of 0 is a root there (at a film end it is ~1e-15, of either sign).
+  const pNorm = Math.hypot(X, Y);
+  const zeroAt = (i: number, g: number) => Math.abs(g) <= ABEAM_ULPS * Number.EPSILON * (pNorm + tNorm[i]!);
+  let gPrev = gAt(0),
+    zPrev = zeroAt(0, gPrev);
+  for (let i = 0; i < N; i++) {
+    if (zPrev) consider(tT[i]!);
+    if (i + 1 === N) break;
+    const gNext = gAt(i + 1),
+      zNext = zeroAt(i + 1, gNext),
       lo = tT[i]!,
       hi = tT[i + 1]!;
-    const guess = lo + ((S - tab[4 * i + 3]!) / (tab[4 * i + 7]! - tab[4 * i + 3]!)) * (hi - lo);
-    const fd = (T: number) => {
-      const v = groundVelocityAt(T);
-      return [sAt(T) - S, filmRate(T, Math.hypot(v.X, v.Y))] as const;
-    };
-    return solve(fd, lo, hi, guess, true, tol);
-  };
-  const toMap = (S: number, t: number): Vec => {
-    const T = timeAt(S),
-      psi = headingAt(T),
-      a = stateAt(T);
-    return { X: a[0]! - k * t * Math.sin(psi), Y: a[1]! + k * t * Math.cos(psi) };
-  };
-  const toImage = (X: number, Y: number): ImagePoint | undefined => {
-    if (!(Number.isFinite(X) && Number.isFinite(Y))) return undefined;
-    // Offsets of P from the aircraft at T: along the heading g (zero when abeam), to the left r.
-    let r = 0;
-    const fd = (T: number) => {
-      const a = stateAt(T),
-        psi = headingAt(T),
-        c = Math.cos(psi),
-        s = Math.sin(psi),
-        dx = X - a[0]!,
-        dy = Y - a[1]!,
-        W = windAt(T);
-      r = dy * c - dx * s; // and g' = -(ground velocity . heading) + psi' r
-      return [dx * c + dy * s, -(V + W.X * c + W.Y * s) + turnRateAt(T) * r] as const;
-    };
-    let best: ImagePoint | undefined;
-    const consider = (T: number) => {
-      fd(T);
-      if (best === undefined || Math.abs(r / k) < Math.abs(best.t)) best = { S: acc[3]!, t: r / k, T };
-    };
-    const gAt = (i: number) => (X - tab[4 * i]!) * tCos[i]! + (Y - tab[4 * i + 1]!) * tSin[i]!;
-    // g at a node within rounding of 0 is a root there (at a film end it is ~1e-15, of either sign).
-    const pNorm = Math.hypot(X, Y);
-    const zeroAt = (i: number, g: number) => Math.abs(g) <= ABEAM_ULPS * Number.EPSILON * (pNorm + tNorm[i]!);
-    let gPrev = gAt(0),
-      zPrev = zeroAt(0, gPrev);
-    for (let i = 0; i < N; i++) {
-      if (zPrev) consider(tT[i]!);
-      if (i + 1 === N) break;
-      const gNext = gAt(i + 1),
-        zNext = zeroAt(i + 1, gNext),
-        lo = tT[i]!,
-        hi = tT[i + 1]!;
-      // A sign change between two nodes that are not roots themselves brackets a root inside.
-      if (!zPrev && !zNext && gPrev * gNext < 0)
-        consider(solve(fd, lo, hi, lo + (gPrev / (gPrev - gNext)) * (hi - lo), gPrev < 0, tol));
-      gPrev = gNext;
-      zPrev = zNext;
-    }
-    return best;
-  };
+    // A sign change between two nodes that are not roots themselves brackets a root inside.
+    if (!zPrev && !zNext && gPrev * gNext < 0)
+      consider(solve(fd, lo, hi, lo + (gPrev / (gPrev - gNext)) * (hi - lo), gPrev < 0, tol));
+    gPrev = gNext;
+    zPrev = zNext;
+  }
+  return best;
+}
 
+function crabAt(m: Motion, T: number): number {
+  const psi = headingAt(m, T),
+    c = Math.cos(psi),
+    s = Math.sin(psi),
+    W = windAt(m, T);
+  return Math.atan2(-W.X * s + W.Y * c, m.V + W.X * c + W.Y * s);
+}
+
+/**
+ * Integrate a flight. Ground velocity = V (cos psi, sin psi) + W; the film runs at
+ * filmScale (1 + filmDrift T / duration) |ground velocity|; the beam is perpendicular to the
+ * heading (the fuselage), not to the track. The step grid is aligned with every manoeuvre's
+ * phase boundaries, where the turn rate has a kink, so each panel integrates a smooth function.
+ *
+ * @example
+ * const f = simulateFlight({ heading: 0, airspeed: 0.1, wind: { X: 0, Y: 0.006 },
+ *   manoeuvres: [{ kind: "straight", duration: 1300 }] });
+ * f.crabAt(0);       // atan2(0.006, 0.1) ~ 3.4 deg
+ * f.toMap(50, 10);   // the map point imaged 10 km left of the flight at S = 50
+ */
+export function simulateFlight(spec: FlightSpec): Flight {
+  const { start, maxStep, ...params } = resolveSpec(spec);
+  const { phases, duration } = buildPhases(spec.manoeuvres);
+  const motion: Motion = {
+    ...params,
+    duration,
+    phases,
+    starts: phases.map((p) => p.t0),
+    wander: wanderTerms(spec.wander),
+  };
+  const f = integrate(motion, start, stepTimes(motion, maxStep));
   return {
     spec,
     duration,
-    sRange: [s0, s1],
-    steps: N - 1,
-    headingAt,
-    turnRateAt,
-    positionAt,
-    groundVelocityAt,
-    sAt,
-    timeAt,
-    toMap,
-    toImage,
-    crabAt: (T) => {
-      const psi = headingAt(T),
-        c = Math.cos(psi),
-        s = Math.sin(psi),
-        W = windAt(T);
-      return Math.atan2(-W.X * s + W.Y * c, V + W.X * c + W.Y * s);
+    sRange: [f.s0, f.s1],
+    steps: f.N - 1,
+    headingAt: (T) => headingAt(f, T),
+    turnRateAt: (T) => turnRateAt(f, T),
+    positionAt: (T) => {
+      const a = stateAt(f, T);
+      return { X: a[0]!, Y: a[1]! };
     },
-    distanceAt: (T) => stateAt(T)[2]!,
+    groundVelocityAt: (T) => groundVelocityAt(f, T),
+    sAt: (T) => sAt(f, T),
+    timeAt: (S) => timeAt(f, S),
+    toMap: (S, t) => toMap(f, S, t),
+    toImage: (X, Y) => toImage(f, X, Y),
+    crabAt: (T) => crabAt(f, T),
+    distanceAt: (T) => stateAt(f, T)[2]!,
   };
 }

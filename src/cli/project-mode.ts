@@ -11,6 +11,7 @@ import {
   projectTargets,
   writeGeoJson,
   type CsvTable,
+  type TargetRecord,
 } from "../io";
 import { deriveFrames, readProject, type Project } from "../state";
 
@@ -73,8 +74,18 @@ function finiteOrThrow(table: CsvTable, idList: string[], model: string, ...arra
   }
 }
 
-/** Run transform or inverse against a project; returns stdout's text and stderr's warnings, or throws an InputError. */
-export function runProject(a: ProjectRun): { stdout: string; stderr: string } {
+/** A project read and fitted: what transform and inverse work from. */
+interface Fitted {
+  readonly run: ProjectRun;
+  readonly project: Project;
+  readonly geographic: boolean;
+  readonly frames: ReturnType<typeof deriveFrames>;
+  readonly model: string;
+  readonly fit: Transform;
+}
+
+/** Read the project, check the format suits its map, derive its frames and fit its controls. */
+function fitProject(a: ProjectRun): Fitted {
   const project = load(a.projectPath, a.projectText);
   const geographic = project.map.kind === "geographic";
   if (a.format === "geojson" && !geographic)
@@ -83,12 +94,12 @@ export function runProject(a: ProjectRun): { stdout: string; stderr: string } {
       lineOfPath(a.projectText, "project.map.kind") ?? 1,
       `--format geojson: ${PLANAR_GEOJSON}`,
     );
-  const { strip, map, controls } = frames(a.projectPath, a.projectText, project);
+  const f = frames(a.projectPath, a.projectText, project);
   const model = a.model ?? project.model,
     k = a.k ?? project.k;
-  let fit: Transform;
   try {
-    fit = fitModel(model, controls, k === undefined ? {} : { k });
+    const fit = fitModel(model, f.controls, k === undefined ? {} : { k });
+    return { run: a, project, geographic, frames: f, model, fit };
   } catch (e) {
     if (e instanceof FitError) {
       const path = e.index === undefined ? "project.controls" : `project.controls[${e.index}]`;
@@ -96,93 +107,120 @@ export function runProject(a: ProjectRun): { stdout: string; stderr: string } {
     }
     throw e;
   }
-  const t = a.points;
-  if (a.command === "transform") {
-    const [ci, cc, cr] = columnIndex(t, ["id", "col", "row"]) as [number, number, number];
-    const idList = ids(t, ci);
-    const targets = t.rows.map((r, i) => ({
-      id: idList[i]!,
-      strip: [
-        parseNumber(r.fields[cc]!, t.header[cc]!, t.file, r.line),
-        parseNumber(r.fields[cr]!, t.header[cr]!, t.file, r.line),
-      ] as const,
-    }));
-    const records = projectTargets(targets, strip, fit, map, geographic);
-    finiteOrThrow(
-      t,
-      idList,
+}
+
+/** The targets (id, col, row) projected onto the map, checked finite. */
+function projectedTargets(p: Fitted): { idList: string[]; records: TargetRecord[] } {
+  const t = p.run.points;
+  const [ci, cc, cr] = columnIndex(t, ["id", "col", "row"]) as [number, number, number];
+  const idList = ids(t, ci);
+  const targets = t.rows.map((r, i) => ({
+    id: idList[i]!,
+    strip: [
+      parseNumber(r.fields[cc]!, t.header[cc]!, t.file, r.line),
+      parseNumber(r.fields[cr]!, t.header[cr]!, t.file, r.line),
+    ] as const,
+  }));
+  const records = projectTargets(targets, p.frames.strip, p.fit, p.frames.map, p.geographic);
+  finiteOrThrow(
+    t,
+    idList,
+    p.model,
+    records.map((r) => r.X),
+    records.map((r) => r.Y),
+    records.map((r) => r.lon ?? 0),
+    records.map((r) => r.lat ?? 0),
+  );
+  return { idList, records };
+}
+
+/** The targets, the flight path through the controls and the controls, as GeoJSON in lon/lat. */
+function geoJsonOut(p: Fitted, records: TargetRecord[]): string {
+  const { fit, model, project } = p;
+  const { map, controls } = p.frames;
+  const t = p.run.points;
+  const enabled = controls.filter((c) => c.enabled !== false);
+  const xy = samplePath(fit, [...new Set([...enabled.map((c) => c.S), ...fit.range])], 0);
+  const path = new Float64Array(xy.length);
+  for (let i = 0; i + 1 < xy.length; i += 2) [path[i], path[i + 1]] = map.fromPlanar(xy[i]!, xy[i + 1]!);
+  const properties = t.rows.map((r) => Object.fromEntries(t.header.map((h, j) => [h, r.fields[j]!])));
+  return writeGeoJson(
+    {
       model,
-      records.map((r) => r.X),
-      records.map((r) => r.Y),
-      records.map((r) => r.lon ?? 0),
-      records.map((r) => r.lat ?? 0),
-    );
-    const stderr = warningLines(
-      fit,
-      idList,
-      records.map((r) => r.extrapolated),
-    );
-    if (a.format === "geojson") {
-      const enabled = controls.filter((c) => c.enabled !== false);
-      const xy = samplePath(fit, [...new Set([...enabled.map((c) => c.S), ...fit.range])], 0);
-      const path = new Float64Array(xy.length);
-      for (let i = 0; i + 1 < xy.length; i += 2) [path[i], path[i + 1]] = map.fromPlanar(xy[i]!, xy[i + 1]!);
-      const properties = t.rows.map((r) => Object.fromEntries(t.header.map((h, j) => [h, r.fields[j]!])));
-      const stdout = writeGeoJson(
-        {
-          model,
-          targets: records,
-          targetProperties: properties,
-          path,
-          controls: project.controls.map((c) => ({
-            id: c.id,
-            enabled: c.enabled,
-            col: c.strip[0],
-            row: c.strip[1],
-            lon: c.map[0],
-            lat: c.map[1],
-          })),
-        },
-        true,
-      );
-      return { stdout, stderr };
-    }
-    const header = [...t.header, "S", "t", "X", "Y", ...(geographic ? ["lon", "lat"] : [])];
-    const rows = t.rows.map((r, i) => {
-      const q = records[i]!;
-      return [...r.fields, ...[q.S, q.t, q.X, q.Y, ...(geographic ? [q.lon!, q.lat!] : [])].map(String)];
-    });
-    return { stdout: formatCsv(header, rows), stderr };
-  }
-  // inverse: map coordinates (X, Y; or lon, lat on a geographic map) -> pixels and S, t.
+      targets: records,
+      targetProperties: properties,
+      path,
+      controls: project.controls.map((c) => ({
+        id: c.id,
+        enabled: c.enabled,
+        col: c.strip[0],
+        row: c.strip[1],
+        lon: c.map[0],
+        lat: c.map[1],
+      })),
+    },
+    true,
+  );
+}
+
+/** transform: pixels (id, col, row) -> S, t, X, Y (and lon, lat on a geographic map), as CSV or GeoJSON. */
+function transform(p: Fitted): { stdout: string; stderr: string } {
+  const t = p.run.points;
+  const { idList, records } = projectedTargets(p);
+  const stderr = warningLines(
+    p.fit,
+    idList,
+    records.map((r) => r.extrapolated),
+  );
+  if (p.run.format === "geojson") return { stdout: geoJsonOut(p, records), stderr };
+  const geographic = p.geographic;
+  const header = [...t.header, "S", "t", "X", "Y", ...(geographic ? ["lon", "lat"] : [])];
+  const rows = t.rows.map((r, i) => {
+    const q = records[i]!;
+    return [...r.fields, ...[q.S, q.t, q.X, q.Y, ...(geographic ? [q.lon!, q.lat!] : [])].map(String)];
+  });
+  return { stdout: formatCsv(header, rows), stderr };
+}
+
+/** The map points (X, Y; or lon, lat on a geographic map) as planar X, Y, checked. */
+function mapPoints(p: Fitted): { idList: string[]; X: Float64Array; Y: Float64Array } {
+  const t = p.run.points;
   const lower = t.header.map((h) => h.toLowerCase());
-  const lonlat = geographic && lower.includes("lon") && lower.includes("lat");
+  const lonlat = p.geographic && lower.includes("lon") && lower.includes("lat");
   const [ci, ca, cb] = columnIndex(t, ["id", ...(lonlat ? ["lon", "lat"] : ["X", "Y"])]) as [number, number, number];
   const idList = ids(t, ci);
   const n = t.rows.length;
   const X = new Float64Array(n),
-    Y = new Float64Array(n),
-    S = new Float64Array(n),
-    T = new Float64Array(n);
+    Y = new Float64Array(n);
   t.rows.forEach((r, i) => {
     const u = parseNumber(r.fields[ca]!, t.header[ca]!, t.file, r.line),
       w = parseNumber(r.fields[cb]!, t.header[cb]!, t.file, r.line);
     if (lonlat && !(Math.abs(w) <= 90))
       throw new InputError(t.file, r.line, `column ${t.header[cb]}: ${w} is not a latitude (-90 to 90)`);
-    [X[i], Y[i]] = lonlat ? map.toPlanar([u, w]) : [u, w];
+    [X[i], Y[i]] = lonlat ? p.frames.map.toPlanar([u, w]) : [u, w];
   });
-  finiteOrThrow(t, idList, model, X, Y);
+  finiteOrThrow(t, idList, p.model, X, Y);
+  return { idList, X, Y };
+}
+
+/** inverse: map coordinates -> pixels and S, t. */
+function inverse(p: Fitted): { stdout: string; stderr: string } {
+  const t = p.run.points;
+  const { idList, X, Y } = mapPoints(p);
+  const n = t.rows.length;
+  const S = new Float64Array(n),
+    T = new Float64Array(n);
   const far = new Uint8Array(n);
-  fit.toImageInto(X, Y, S, T, far);
-  const pixels = Array.from({ length: n }, (_, i) => strip.toPixel(S[i]!, T[i]!));
+  p.fit.toImageInto(X, Y, S, T, far);
+  const pixels = Array.from({ length: n }, (_, i) => p.frames.strip.toPixel(S[i]!, T[i]!));
   finiteOrThrow(
     t,
     idList,
-    model,
+    p.model,
     S,
     T,
-    pixels.map((p) => p[0]),
-    pixels.map((p) => p[1]),
+    pixels.map((q) => q[0]),
+    pixels.map((q) => q[1]),
   );
   const header = [...t.header, "col", "row", "S", "t"];
   return {
@@ -190,6 +228,12 @@ export function runProject(a: ProjectRun): { stdout: string; stderr: string } {
       header,
       t.rows.map((r, i) => [...r.fields, ...[pixels[i]![0], pixels[i]![1], S[i]!, T[i]!].map(String)]),
     ),
-    stderr: warningLines(fit, idList, far),
+    stderr: warningLines(p.fit, idList, far),
   };
+}
+
+/** Run transform or inverse against a project; returns stdout's text and stderr's warnings, or throws an InputError. */
+export function runProject(a: ProjectRun): { stdout: string; stderr: string } {
+  const p = fitProject(a);
+  return a.command === "transform" ? transform(p) : inverse(p);
 }

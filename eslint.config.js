@@ -2,6 +2,50 @@
 import js from "@eslint/js";
 import tseslint from "typescript-eslint";
 import globals from "globals";
+import importX from "eslint-plugin-import-x";
+import { createTypeScriptImportResolver } from "eslint-import-resolver-typescript";
+
+/**
+ * DESIGN.md's layering table ("Layout"): each folder of src/ and the folders it may import. Rows
+ * for folders not written yet stand ready for them. The linter resolves every import to a file
+ * and refuses one that runs against this table, at any depth (src/geometry/compare/x.ts is
+ * src/geometry's).
+ */
+const MAY_IMPORT = {
+  geometry: [],
+  strip: ["geometry"],
+  crs: ["geometry"],
+  sim: ["geometry"],
+  raster: ["geometry", "crs"],
+  tracks: ["geometry"],
+  io: ["geometry", "strip", "crs"],
+  state: ["io", "geometry", "strip", "crs"],
+  ui: ["geometry", "strip", "crs", "sim", "raster", "tracks", "io", "state"],
+  cli: ["geometry", "strip", "crs", "sim", "raster", "tracks", "io", "state"],
+};
+const FOLDERS = Object.keys(MAY_IMPORT);
+
+const layerZones = FOLDERS.map((folder) => {
+  const allowed = MAY_IMPORT[folder];
+  return {
+    target: `./src/${folder}`,
+    from: FOLDERS.filter((f) => f !== folder && !allowed.includes(f)).map((f) => `./src/${f}`),
+    message: `src/${folder} may import ${allowed.length ? allowed.join(", ") : "nothing outside itself"} (DESIGN.md, Layout).`,
+  };
+});
+/** Another folder reaches a folder through its index.ts, its public face; tests may import internals by path. */
+const indexZones = FOLDERS.map((folder) => ({
+  target: FOLDERS.filter((f) => f !== folder).map((f) => `./src/${f}`),
+  from: `./src/${folder}`,
+  except: ["./index.ts"],
+  message: `import src/${folder} through its index.ts.`,
+}));
+/** The app and the command line never reach into the tests, scripts or benchmarks. */
+const outsideZone = {
+  target: "./src",
+  from: ["./tests", "./e2e", "./scripts", "./bench"],
+  message: "src/ stands on its own.",
+};
 
 export default tseslint.config(
   { ignores: ["dist/", "coverage/", "node_modules/", "test-results/", "playwright-report/"] },
@@ -23,11 +67,21 @@ export default tseslint.config(
     },
   },
   {
+    files: ["src/**/*.ts"],
+    plugins: { "import-x": importX },
+    settings: { "import-x/resolver-next": [createTypeScriptImportResolver({ project: "./tsconfig.json" })] },
+    rules: {
+      "import-x/no-restricted-paths": ["error", { zones: [...layerZones, ...indexZones, outsideZone] }],
+      // An import the resolver cannot find would slip past the zones unseen.
+      "import-x/no-unresolved": "error",
+    },
+  },
+  {
     // The geometry stays pure: no Leaflet, no DOM.
     files: ["src/geometry/**/*.ts", "src/sim/**/*.ts"],
     languageOptions: { globals: {} },
     rules: {
-      "no-restricted-imports": ["error", { patterns: ["leaflet", "../ui/*", "../io/*", "../state/*"] }],
+      "no-restricted-imports": ["error", { patterns: ["leaflet"] }],
       "no-restricted-globals": ["error", "document", "window", "navigator"],
     },
   },

@@ -23,6 +23,7 @@ export { lineOfPath } from "./json-locate";
 export { ProjectSchema, ProjectV0Schema, type ProjectData, type ProjectV0 } from "./project-schema";
 export { insecureTileProblem, LOCAL_HTTP_HOSTS, validateTileUrl } from "./tiles";
 export { dataUrlBytes, dataUrlProblem, imageSrcProblem, MAX_DATA_URL_CHARS, toDataUrl } from "./data-url";
+export { openDatabase, type KeyValueStore } from "./idb";
 export { projectTargets, type TargetInput, type TargetRecord } from "./records";
 export { writeTargetsCsv, type TargetsCsvOptions } from "./targets-csv";
 export {

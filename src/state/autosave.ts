@@ -1,5 +1,5 @@
 import * as v from "valibot";
-import { openDatabase, type KeyValueStore } from "../io/idb";
+import { openDatabase, type KeyValueStore } from "../io";
 import type { Project } from "./project";
 import { readProject, writeProject } from "./project-file";
 

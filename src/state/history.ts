@@ -7,8 +7,8 @@ export interface Step<T> {
 
 /**
  * How many steps undo can go back. Snapshots share everything a step did not change, so a step
- * costs little more than what it changed; 500 covers a long session of drags (issue 5 asks for
- * at least 200) while keeping a runaway script from holding every state it ever made.
+ * costs little more than what it changed; 500 covers a long session of drags (at least 200 asked)
+ * while keeping a runaway script from holding every state it ever made.
  */
 export const HISTORY_LIMIT = 500;
 

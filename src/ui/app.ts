@@ -21,7 +21,7 @@ import {
 import { loadProjections, type MapCoord } from "../crs";
 import type { Pixel } from "../strip";
 import { ComparisonPanel } from "./panels/comparison-panel";
-import { DataMenu } from "./data/data-menu"; // issue 5: exports, imports, the autosave notice
+import { DataMenu } from "./data/data-menu";
 import { DiagnosticsPanel } from "./panels/diagnostics-panel";
 import { el } from "./dom";
 import { FitLoop } from "./fit/fit-loop";
@@ -72,7 +72,7 @@ export class App {
   private readonly comparison = new ComparisonPanel();
   private readonly status = el("p", { id: "tool-status", "aria-live": "polite" });
   private readonly shortcuts = shortcutsDialog();
-  /** Issue 5: the Data menu (exports, imports) and the autosave notice. */
+  /** The Data menu (exports, imports) and the autosave notice. */
   private readonly data: DataMenu;
   /** The selected controls and targets, by id. */
   private selected = new Set<string>();
@@ -86,7 +86,7 @@ export class App {
   readonly drawTimes = this.fits.drawTimes;
   private readonly onKeyDown = (e: KeyboardEvent) => this.onKey(e);
 
-  /** Issue 5: the views, tool, selection and layers, kept by the autosave. */
+  /** The views, tool, selection and layers, kept by the autosave. */
   private readonly session: SessionKeeper | undefined;
   /** The autosave, when there is one (the browser tests wait on its writes). */
   readonly autosave: Autosave | undefined;
@@ -160,7 +160,6 @@ export class App {
       mapCaption = el("figcaption");
     this.mapSetup = new MapSetupPanel(mapSetupChanges(edits, () => this.mapSetup.retry()));
     const picker = samples ? samplePicker(samples) : "";
-    // Issue 5: the Data menu.
     const keeper = kept?.autosave.unavailable === undefined ? kept?.autosave : undefined;
     this.data = new DataMenu({ ...edits, solution: () => this.fits.lastGood, keeper });
     root.replaceChildren(
@@ -241,7 +240,7 @@ export class App {
     });
     h.subscribe(() => this.update());
     if (kept) {
-      // Issue 5: every change saved; a save that fails is said, with the project file offered.
+      // Every change saved; a save that fails is said, with the project file offered.
       const autosave = (this.autosave = kept.autosave);
       autosave.onOutcome = (e) => this.data.saved(e === undefined, e?.message === OVERTAKEN);
       h.subscribe((p) => autosave.saveProject(p));
@@ -407,7 +406,7 @@ export class App {
     this.toolbar.render(project.model, this.tools?.tool ?? "select", this.history.undoLabel, this.history.redoLabel);
     this.stripSetup.render(project);
     this.mapSetup.render(project);
-    this.data.render(project); // issue 5
+    this.data.render(project);
     this.images.sync(project);
     this.strip.draw(project, solution, this.selected);
     this.mapPane.draw(project, solution, this.selected);

@@ -2,8 +2,9 @@ import { describe, expect, it } from "vitest";
 import { offLineFigures, onLineFigures, wanderingFigures } from "../../scripts/targets";
 
 /**
- * Issue 3's targets, on the seeds the report calls held out (5001-5030: no development choice was
- * measured on them), against the simulator's exact truth. docs/accuracy.md prints the same figures.
+ * The accuracy targets, on the seeds the report calls held out (5001-5030: no development choice
+ * was measured on them), against the simulator's exact truth. docs/accuracy.md ("The targets")
+ * prints the same figures.
  */
 const HELD_OUT = Array.from({ length: 30 }, (_, i) => 5001 + i);
 
@@ -14,7 +15,7 @@ describe("flightpath meets its accuracy targets on held-out simulated flights", 
     // noise (0.1 km on S and t) adds a floor of 0.14 km that no model can remove.
     expect(f.exact).toBeLessThanOrEqual(0.25);
     expect(Math.sqrt(f.endToEnd ** 2 - f.floor ** 2)).toBeLessThanOrEqual(0.25);
-    // And well clear of the rivals the issue names: ling1978 0.92 km, TPS 0.36 km (measured).
+    // And well clear of the rivals: ling1978 0.92 km, TPS 0.36 km (measured).
     expect(f.endToEnd).toBeLessThan(0.35 * f.ling1978);
     expect(f.endToEnd).toBeLessThan(0.85 * f.tps);
   }, 120_000);

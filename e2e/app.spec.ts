@@ -29,8 +29,7 @@ async function drag(page: Page, selector: ReturnType<Page["locator"]>, dx: numbe
 
 test.beforeEach(({ page }) => openLing(page));
 
-test("the app opens with two panes, the controls on both, and the tables", async ({ page, watched }) => {
-  void watched;
+test("the app opens with two panes, the controls on both, and the tables", async ({ page }) => {
   await expect(page.locator("#strip-pane.leaflet-container")).toBeVisible();
   await expect(page.locator("#map-pane.leaflet-container")).toBeVisible();
   for (const id of ["A", "B", "C", "D", "E"]) {
@@ -46,8 +45,7 @@ test("the app opens with two panes, the controls on both, and the tables", async
   await page.screenshot({ path: "test-results/app-1280x800.png" });
 });
 
-test("ling1978 puts the targets where the paper's column (6) does", async ({ page, watched }) => {
-  void watched;
+test("ling1978 puts the targets where the paper's column (6) does", async ({ page }) => {
   await page.locator("#model").selectOption("ling1978");
   await expect(page.locator("#fit-status")).toContainText("ling1978");
   const rows = await targetRows(page);
@@ -62,9 +60,7 @@ test("ling1978 puts the targets where the paper's column (6) does", async ({ pag
 for (const pane of ["map", "strip"]) {
   test(`dragging a control on the ${pane} refits, and Ctrl+Z / Ctrl+Shift+Z undo and redo it exactly`, async ({
     page,
-    watched,
   }) => {
-    void watched;
     const before = await targetRows(page);
     const controlsBefore = await page.locator("#controls-table tbody").textContent();
     // Test point 4's label on the map sits at its projection.
@@ -91,8 +87,7 @@ for (const pane of ["map", "strip"]) {
   });
 }
 
-test("the envelope-of-circles layer comes and goes with its toggle", async ({ page, watched }) => {
-  void watched;
+test("the envelope-of-circles layer comes and goes with its toggle", async ({ page }) => {
   const layer = page.locator("#map-pane .leaflet-unbend-envelope-pane path.unbend-envelope");
   await expect(layer).toHaveCount(0);
   await page.getByLabel("envelope of circles").check();
@@ -101,8 +96,7 @@ test("the envelope-of-circles layer comes and goes with its toggle", async ({ pa
   await expect(layer).toHaveCount(0);
 });
 
-test("a model that refuses Table 1's controls says why and keeps the last good numbers", async ({ page, watched }) => {
-  void watched;
+test("a model that refuses Table 1's controls says why and keeps the last good numbers", async ({ page }) => {
   const before = await targetRows(page);
   await page.locator("#model").selectOption("tps");
   await expect(page.locator("#diagnostics [role=alert]")).toContainText("tps: the system is singular");
@@ -113,8 +107,7 @@ test("a model that refuses Table 1's controls says why and keeps the last good n
   await expect.poll(() => targetRows(page)).not.toEqual(before);
 });
 
-test("clicking a control's row centres both panes on it", async ({ page, watched }) => {
-  void watched;
+test("clicking a control's row centres both panes on it", async ({ page }) => {
   for (const id of ["A", "E"]) {
     await page.locator(`#controls-table tbody tr[data-id="${id}"] td`).first().click();
     for (const pane of ["strip", "map"]) {
@@ -126,8 +119,7 @@ test("clicking a control's row centres both panes on it", async ({ page, watched
   }
 });
 
-test("a drag refits live before the drop, and only the drop goes on the undo stack", async ({ page, watched }) => {
-  void watched;
+test("a drag refits live before the drop, and only the drop goes on the undo stack", async ({ page }) => {
   const before = await targetRows(page);
   const box = (await page.getByRole("button", { name: "control D on the map" }).boundingBox())!;
   await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
@@ -142,11 +134,7 @@ test("a drag refits live before the drop, and only the drop goes on the undo sta
   await expect(page.locator("#undo")).toBeDisabled();
 });
 
-test("a drag that ling1978 refuses shows its message and keeps the last good fit; undo recovers", async ({
-  page,
-  watched,
-}) => {
-  void watched;
+test("a drag that ling1978 refuses shows its message and keeps the last good fit; undo recovers", async ({ page }) => {
   await page.locator("#model").selectOption("ling1978");
   await expect(page.locator("#fit-status")).toContainText("ling1978");
   const good = await targetRows(page);
@@ -160,8 +148,7 @@ test("a drag that ling1978 refuses shows its message and keeps the last good fit
   expect(await targetRows(page)).toEqual(good);
 });
 
-test("disabling a control refits without it, as an undoable command", async ({ page, watched }) => {
-  void watched;
+test("disabling a control refits without it, as an undoable command", async ({ page }) => {
   const before = await targetRows(page);
   await page.getByLabel("use control C in the fit").uncheck();
   await expect.poll(() => targetRows(page)).not.toEqual(before);
@@ -173,9 +160,7 @@ test("disabling a control refits without it, as an undoable command", async ({ p
 
 test("dragging a control with 10,000 targets refits, reprojects and redraws every frame (timings logged, not asserted)", async ({
   page,
-  watched,
 }) => {
-  void watched;
   await page.evaluate(() => {
     interface Target {
       id: string;
@@ -223,8 +208,7 @@ test("dragging a control with 10,000 targets refits, reprojects and redraws ever
   await expect.poll(() => targetRows(page)).not.toEqual(before);
 });
 
-test("arrow keys on a focused control marker move it, one undoable step per press", async ({ page, watched }) => {
-  void watched;
+test("arrow keys on a focused control marker move it, one undoable step per press", async ({ page }) => {
   const before = await page.locator('#controls-table tbody tr[data-id="D"]').textContent();
   const targetsBefore = await targetRows(page);
   const marker = page.getByRole("button", { name: "control D on the map" });
@@ -245,9 +229,7 @@ test("arrow keys on a focused control marker move it, one undoable step per pres
 
 test("edits are autosaved: a reload reopens them, Reset to sample (undoable) puts the sample back", async ({
   page,
-  watched,
 }) => {
-  void watched;
   const sample = await targetRows(page);
   await page.locator("#model").selectOption("ling1978");
   await drag(page, page.getByRole("button", { name: "control D on the map" }), 0, -30);
@@ -272,8 +254,7 @@ test("edits are autosaved: a reload reopens them, Reset to sample (undoable) put
   await expect.poll(() => targetRows(page)).toEqual(edited);
 });
 
-test("a corrupt autosave is reported and the sample opens", async ({ page, watched }) => {
-  void watched;
+test("a corrupt autosave is reported and the sample opens", async ({ page }) => {
   await page.evaluate(() =>
     localStorage.setItem("unbend:project:Ling 1978, Alaska", '{"version":1,"project":{"model":"flightpath"}}'),
   );
@@ -283,11 +264,7 @@ test("a corrupt autosave is reported and the sample opens", async ({ page, watch
   await expect(page.locator("#model")).toHaveValue("flightpath");
 });
 
-test("the enable box keeps the keyboard focus across the refit, and Space toggles it back", async ({
-  page,
-  watched,
-}) => {
-  void watched;
+test("the enable box keeps the keyboard focus across the refit, and Space toggles it back", async ({ page }) => {
   const box = page.getByLabel("use control B in the fit");
   await box.focus();
   await page.keyboard.press("Space");
@@ -301,8 +278,7 @@ test("the enable box keeps the keyboard focus across the refit, and Space toggle
   await expect(box).toBeChecked();
 });
 
-test("the comparison panel lines up every model on the controls, as the paper's Table 2", async ({ page, watched }) => {
-  void watched;
+test("the comparison panel lines up every model on the controls, as the paper's Table 2", async ({ page }) => {
   await page.goto("/");
   const rows = page.locator("#comparison-table tbody tr");
   await expect(rows).toHaveCount(11);
@@ -319,8 +295,7 @@ test("the comparison panel lines up every model on the controls, as the paper's 
   await expect(page.locator('#comparison-table tr[data-model="flightpath"]')).not.toHaveText(before!);
 });
 
-test("hovering shows the pointer's coordinates in each pane's own frame", async ({ page, watched }) => {
-  void watched;
+test("hovering shows the pointer's coordinates in each pane's own frame", async ({ page }) => {
   // Over control C: on the strip S 30.6, t 0; on the map X 41.7, Y 0.4 (Table 1), to a few pixels.
   const cases = [
     ["strip", "control C on the strip", /S (-?\d+\.\d{3}), t (-?\d+\.\d{3})$/, 30.6, 0],

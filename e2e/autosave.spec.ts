@@ -24,9 +24,7 @@ const setView = (page: Page, pane: "strip" | "map", lat: number, lng: number, zo
 
 test("an afternoon's work survives a reload: the points, the strip image, both views, the tool, the selection, the layers, the model", async ({
   page,
-  watched,
 }) => {
-  void watched;
   await page.goto("/");
   await expect(page.locator("#targets-table tbody tr")).toHaveCount(5);
   await settled(page);
@@ -85,9 +83,7 @@ test("an afternoon's work survives a reload: the points, the strip image, both v
 
 test("a session saved for another kind of map keeps the map's own view, and unknown tools and ids are ignored", async ({
   page,
-  watched,
 }) => {
-  void watched;
   await page.goto("/");
   await expect(page.locator("#targets-table tbody tr")).toHaveCount(5);
   const fresh = await state(page);
@@ -125,9 +121,7 @@ test("a session saved for another kind of map keeps the map's own view, and unkn
 
 test("undo walks back through a mixed sequence of edits (imports and deletions among them), redo forward again", async ({
   page,
-  watched,
 }) => {
-  void watched;
   await page.goto("/");
   await expect(page.locator("#targets-table tbody tr")).toHaveCount(5);
   const states = [(await state(page)).project];
@@ -172,9 +166,7 @@ test("undo walks back through a mixed sequence of edits (imports and deletions a
 
 test("a browser without IndexedDB: the notice says images are not kept, and the project is still kept in localStorage", async ({
   page,
-  watched,
 }) => {
-  void watched;
   await page.addInitScript(() => {
     IDBFactory.prototype.open = () => {
       throw new DOMException("The operation is insecure.", "SecurityError");
@@ -194,9 +186,7 @@ test("a browser without IndexedDB: the notice says images are not kept, and the 
 
 test("a project file with its images embedded carries the strip image; opened elsewhere, the image is shown and kept there", async ({
   page,
-  watched,
 }) => {
-  void watched;
   await page.goto("/");
   await expect(page.locator("#targets-table tbody tr")).toHaveCount(5);
   const buf = png(60, 20, (c) => (c < 30 ? [250, 120, 0] : [0, 120, 250]));
@@ -238,11 +228,7 @@ test("a project file with its images embedded carries the strip image; opened el
   await other.close();
 });
 
-test("a second tab's opening does not forget an image the first tab can still undo back to", async ({
-  page,
-  watched,
-}) => {
-  void watched;
+test("a second tab's opening does not forget an image the first tab can still undo back to", async ({ page }) => {
   await page.goto("/");
   await expect(page.locator("#targets-table tbody tr")).toHaveCount(5);
   await page
@@ -297,9 +283,7 @@ test("a second tab's opening does not forget an image the first tab can still un
 
 test("a tab left open does not overwrite what another tab saved since: it says so and offers the project file", async ({
   page,
-  watched,
 }) => {
-  void watched;
   await page.goto("/");
   await expect(page.locator("#targets-table tbody tr")).toHaveCount(5);
   const tab = await page.context().newPage();

@@ -4,7 +4,7 @@ import { parseCsv, readPoints } from "../src/io";
 import { readProject, type Project } from "../src/state";
 import { expect, openLing, refuseStorage, settled, test } from "./fixtures";
 
-/** Issue 5 in the page: the Data menu's exports and imports, the autosave's notice. */
+/** The Data menu's exports and imports, and the autosave's notice, in the page. */
 
 const XSS_IMG = "<img src=x onerror=window.__xss=1>";
 const XSS_SCRIPT = "<script>window.__xss=1</script>";
@@ -52,11 +52,7 @@ const status = (page: Page) => page.locator("#tool-status");
 
 test.beforeEach(({ page }) => openLing(page));
 
-test("targets CSV: the table's numbers to the shown precision, and the error estimate column", async ({
-  page,
-  watched,
-}) => {
-  void watched;
+test("targets CSV: the table's numbers to the shown precision, and the error estimate column", async ({ page }) => {
   const { name, text } = await exported(page, "#export-csv");
   expect(name).toMatch(/^[A-Za-z0-9._-]+-targets\.csv$/);
   const csv = parseCsv(text, name);
@@ -92,8 +88,7 @@ test("targets CSV: the table's numbers to the shown precision, and the error est
   });
 });
 
-test("GeoJSON is not offered on a planar map, saying why and pointing to CSV", async ({ page, watched }) => {
-  void watched;
+test("GeoJSON is not offered on a planar map, saying why and pointing to CSV", async ({ page }) => {
   await openData(page);
   await expect(page.locator("#export-geojson")).toBeDisabled();
   await expect(page.locator("#export-geojson-why")).toBeVisible();
@@ -104,8 +99,7 @@ test("GeoJSON is not offered on a planar map, saying why and pointing to CSV", a
   await expect(page.locator("#data-menu")).not.toHaveAttribute("open");
 });
 
-test("controls as .points and the project file read back to the page's controls", async ({ page, watched }) => {
-  void watched;
+test("controls as .points and the project file read back to the page's controls", async ({ page }) => {
   const p = await current(page);
   const points = await exported(page, "#export-points");
   expect(points.name).toMatch(/-controls\.points$/);
@@ -122,8 +116,7 @@ test("controls as .points and the project file read back to the page's controls"
   expect(back).toEqual(p);
 });
 
-test("a bad project file changes nothing and says file, line and path", async ({ page, watched }) => {
-  void watched;
+test("a bad project file changes nothing and says file, line and path", async ({ page }) => {
   const before = await current(page);
   const bad = JSON.stringify(
     {
@@ -144,11 +137,7 @@ test("a bad project file changes nothing and says file, line and path", async ({
   await expect(page.locator("#undo")).toBeDisabled();
 });
 
-test("a good project file replaces the project in one step; Ctrl+Z puts the old one back", async ({
-  page,
-  watched,
-}) => {
-  void watched;
+test("a good project file replaces the project in one step; Ctrl+Z puts the old one back", async ({ page }) => {
   const before = await current(page);
   const next = { ...before, name: "other", controls: before.controls.slice(0, 4), model: "ling1978" };
   await importFile(
@@ -166,8 +155,7 @@ test("a good project file replaces the project in one step; Ctrl+Z puts the old 
   expect(await current(page)).toEqual(before);
 });
 
-test("a .points file adds its controls in one step, and Ctrl+Z takes them out", async ({ page, watched }) => {
-  void watched;
+test("a .points file adds its controls in one step, and Ctrl+Z takes them out", async ({ page }) => {
   const text = "mapX,mapY,sourceX,sourceY,enable,dX,dY,residual\n20,1,15,-0.5,1,0,0,0\n30,0.5,22,0.2,0,0,0,0\n";
   await importFile(page, "#import-controls", "more.points", text);
   await expect(page.locator("#controls-table tbody tr")).toHaveCount(7);
@@ -183,8 +171,7 @@ test("a .points file adds its controls in one step, and Ctrl+Z takes them out", 
   await expect(page.locator("#controls-table tbody tr")).toHaveCount(5);
 });
 
-test("a CSV whose columns are not recognised asks for them; Esc cancels, OK reads", async ({ page, watched }) => {
-  void watched;
+test("a CSV whose columns are not recognised asks for them; Esc cancels, OK reads", async ({ page }) => {
   const text = "pt,u,v,east,north\nQ1,12,-0.4,18,0.9\nQ2,25,0.3,35,0.2\n";
   await importFile(page, "#import-controls", "odd.csv", text, "text/csv");
   const dialog = page.locator("dialog#map-columns");
@@ -212,8 +199,7 @@ test("a CSV whose columns are not recognised asks for them; Esc cancels, OK read
   ]);
 });
 
-test("markup in file names, target labels and control ids stays text", async ({ page, watched }) => {
-  void watched;
+test("markup in file names, target labels and control ids stays text", async ({ page }) => {
   await importFile(
     page,
     "#import-targets",
@@ -260,11 +246,7 @@ test("markup in file names, target labels and control ids stays text", async ({ 
   await expect(page.locator("img[src=x], #app script")).toHaveCount(0);
 });
 
-test("when storage is full the status says so and offers the project file, which keeps the edit", async ({
-  page,
-  watched,
-}) => {
-  void watched;
+test("when storage is full the status says so and offers the project file, which keeps the edit", async ({ page }) => {
   await refuseStorage(page, "all");
   await page.reload();
   await expect(page.locator("#targets-table tbody tr")).toHaveCount(5);
@@ -279,11 +261,7 @@ test("when storage is full the status says so and offers the project file, which
   expect(back).toEqual(await current(page));
 });
 
-test("on a geographic map GeoJSON is offered and holds the targets, the path and the controls", async ({
-  page,
-  watched,
-}) => {
-  void watched;
+test("on a geographic map GeoJSON is offered and holds the targets, the path and the controls", async ({ page }) => {
   const p = await current(page);
   // Table 1's controls placed in Alaska, no tiles (nothing leaves localhost).
   const geo = {

@@ -28,8 +28,7 @@ async function dropFiles(
 
 test.beforeEach(({ page }) => openLing(page));
 
-test("a project file dropped on the page opens as one undoable step", async ({ page, watched }) => {
-  void watched;
+test("a project file dropped on the page opens as one undoable step", async ({ page }) => {
   const p = await current(page);
   const next = { ...p, name: "dropped", model: "ling1978", controls: p.controls.slice(0, 4) };
   await dropFiles(page, [
@@ -46,11 +45,7 @@ test("a project file dropped on the page opens as one undoable step", async ({ p
   expect(await current(page)).toEqual(p);
 });
 
-test("a .points file dropped on the map pane adds controls rather than opening as an image", async ({
-  page,
-  watched,
-}) => {
-  void watched;
+test("a .points file dropped on the map pane adds controls rather than opening as an image", async ({ page }) => {
   await dropFiles(
     page,
     [{ name: "gcps.points", text: "mapX,mapY,sourceX,sourceY,enable\n21,0.7,14,-0.5,1\n33,0.3,24,-0.1,1\n" }],
@@ -63,9 +58,7 @@ test("a .points file dropped on the map pane adds controls rather than opening a
 
 test("a CSV dropped asks what it holds: targets added with their true positions, ids renamed where taken; Esc cancels", async ({
   page,
-  watched,
 }) => {
-  void watched;
   const before = await current(page);
   const csv = {
     name: `${XSS_IMG}.csv`,
@@ -103,9 +96,7 @@ test("a CSV dropped asks what it holds: targets added with their true positions,
 
 test("a CSV dropped as targets in place of the project's; a bad one changes nothing and names the line", async ({
   page,
-  watched,
 }) => {
-  void watched;
   const before = await current(page);
   await dropFiles(page, [{ name: "bad.csv", text: "id,col,row,true_X,true_Y\nq1,1,2,3,\n", type: "text/csv" }]);
   await page.locator("#csv-use-replace-targets").check();
@@ -119,8 +110,7 @@ test("a CSV dropped as targets in place of the project's; a bad one changes noth
   expect((await current(page)).targets.map((t) => t.id)).toEqual(["q1", "q2"]);
 });
 
-test("a file the app does not read, dropped on the page, is refused by name", async ({ page, watched }) => {
-  void watched;
+test("a file the app does not read, dropped on the page, is refused by name", async ({ page }) => {
   const before = await current(page);
   await dropFiles(page, [{ name: "notes.docx", text: "PK\u0003\u0004" }]);
   await expect(status(page)).toContainText("notes.docx: not a file unbend reads here");
@@ -129,9 +119,7 @@ test("a file the app does not read, dropped on the page, is refused by name", as
 
 test("the Data menu opens fully on screen, whether the header keeps it on the right or wraps it to the left", async ({
   page,
-  watched,
 }) => {
-  void watched;
   for (const width of [1900, 1400, 900]) {
     await page.setViewportSize({ width, height: 800 });
     await page.locator("#data-menu summary").click();
@@ -144,9 +132,7 @@ test("the Data menu opens fully on screen, whether the header keeps it on the ri
 
 test("after the map setup changes (the map pane rebuilt, twice), a file dropped on the map is handled once", async ({
   page,
-  watched,
 }) => {
-  void watched;
   // To a geographic map (a new pane) and back by undo (another): each rebuild used to add a drop listener.
   await page.evaluate(() => {
     const app = (window as unknown as { unbend: { run(label: string, c: (p: Project) => Project): void } }).unbend;
@@ -173,9 +159,7 @@ test("after the map setup changes (the map pane rebuilt, twice), a file dropped 
 
 test("targets read in place of the project's never take a control's id (deleting the target must not delete the control)", async ({
   page,
-  watched,
 }) => {
-  void watched;
   const before = await current(page);
   const control = before.controls[0]!.id;
   await dropFiles(page, [{ name: "same.csv", text: `id,col,row\n${control},10,1\nq2,20,-1\n`, type: "text/csv" }]);

@@ -1,28 +1,38 @@
 import { test as base, expect } from "@playwright/test";
 
+/** What the page said wrong: console errors and page errors, and requests that left localhost. */
+export interface Watched {
+  readonly errors: string[];
+  readonly external: string[];
+}
+
 /**
- * A page that records console errors, page errors and any request that leaves localhost;
- * each test fails if there were any.
+ * Every test's page records console errors, page errors and any request that leaves localhost,
+ * and the test fails if there were any (an automatic fixture: no test needs to ask for it). A
+ * test that provokes an error on purpose takes `watched`, checks it, and empties `errors`.
  */
-export const test = base.extend<{ watched: { errors: string[]; external: string[] } }>({
-  watched: async ({ page }, use) => {
-    const errors: string[] = [];
-    const external: string[] = [];
-    page.on("console", (m) => {
-      if (m.type() === "error") errors.push(m.text());
-    });
-    page.on("pageerror", (e) => errors.push(e.message));
-    page.on("request", (r) => {
-      const url = new URL(r.url());
-      if (!["127.0.0.1", "localhost", "[::1]"].includes(url.hostname) && !["data:", "blob:"].includes(url.protocol)) {
-        external.push(r.url());
-      }
-    });
-    const watched = { errors, external };
-    await use(watched);
-    expect(errors, "console errors").toEqual([]);
-    expect(external, "requests beyond localhost").toEqual([]);
-  },
+export const test = base.extend<{ watched: Watched }>({
+  watched: [
+    async ({ page }, use) => {
+      const errors: string[] = [];
+      const external: string[] = [];
+      page.on("console", (m) => {
+        if (m.type() === "error") errors.push(m.text());
+      });
+      page.on("pageerror", (e) => errors.push(e.message));
+      page.on("request", (r) => {
+        const url = new URL(r.url());
+        if (!["127.0.0.1", "localhost", "[::1]"].includes(url.hostname) && !["data:", "blob:"].includes(url.protocol)) {
+          external.push(r.url());
+        }
+      });
+      const watched = { errors, external };
+      await use(watched);
+      expect(errors, "console errors").toEqual([]);
+      expect(external, "requests beyond localhost").toEqual([]);
+    },
+    { auto: true },
+  ],
 });
 
 export { expect };

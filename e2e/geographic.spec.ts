@@ -37,9 +37,7 @@ test.beforeEach(({ page }) => openLing(page));
 
 test("a planar map with controls is not switched to geographic silently; 'switch and remove them' does it, undoably", async ({
   page,
-  watched,
 }) => {
-  void watched;
   const tiles = await localTiles(page);
   // The radio goes back to planar at once: click, not check.
   await page.locator("#map-kind-geographic").click();
@@ -69,9 +67,7 @@ test("a planar map with controls is not switched to geographic silently; 'switch
 
 test("on a geographic map: the CRS field takes EPSG:3413 and refuses EPSG:4326; control pairs get lon/lat", async ({
   page,
-  watched,
 }) => {
-  void watched;
   const tiles = await localTiles(page);
   // An empty project on a geographic map centred near the paper's site, then through the panel.
   await page.evaluate((url) => {
@@ -143,9 +139,7 @@ test("on a geographic map: the CRS field takes EPSG:3413 and refuses EPSG:4326; 
 
 test("a geographic project in EPSG:3413 without tiles: PROJ's X, Y in the table, a graticule, no tile requests", async ({
   page,
-  watched,
 }) => {
-  void watched;
   const tiles = await localTiles(page);
   // cs2cs (PROJ 9.1.1): printf -- "70.2 -163.5\n71.1 -160.25\n70.6 -157\n" | cs2cs -f %.4f EPSG:4326 EPSG:3413
   const reference = [

@@ -62,20 +62,14 @@ test.describe("on a high-DPI screen (2 device pixels a CSS pixel)", () => {
   test.use({ deviceScaleFactor: 2 });
   test("image tiles are drawn at the device's resolution: single-pixel columns stay sharp at half a CSS pixel each", async ({
     page,
-    watched,
   }) => {
-    void watched;
     const { widths, jumps } = await stripesDrawn(page);
     expect(widths).toEqual([512]);
     expect(jumps).toBeGreaterThan(100);
   });
 });
 
-test("on a 1x screen the same view shows the next pyramid level (grey: two columns a pixel)", async ({
-  page,
-  watched,
-}) => {
-  void watched;
+test("on a 1x screen the same view shows the next pyramid level (grey: two columns a pixel)", async ({ page }) => {
   const { widths, jumps } = await stripesDrawn(page);
   expect(widths).toEqual([256]);
   expect(jumps).toBe(0);

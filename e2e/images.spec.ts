@@ -47,11 +47,7 @@ const projectJson = (page: Page) =>
 
 const file = (name: string, mimeType: string, buffer: Buffer) => ({ name, mimeType, buffer });
 
-test("the Chukchi sample shows the strip and the map image, the map placed by its world file", async ({
-  page,
-  watched,
-}) => {
-  void watched;
+test("the Chukchi sample shows the strip and the map image, the map placed by its world file", async ({ page }) => {
   await page.goto("/?sample=chukchi");
   await expect(page.locator("#strip-pane .unbend-image-layer canvas").first()).toBeAttached({
     timeout: SAMPLE_TIMEOUT,
@@ -82,9 +78,7 @@ test.describe("opening images", () => {
 
   test("a PNG strip by the file picker shows its pixels; the flight line resets as it does not fit; undo puts the sample's back", async ({
     page,
-    watched,
   }) => {
-    void watched;
     // 400 x 200, red left half, blue right half.
     const buf = png(400, 200, (c) => (c < 200 ? [220, 20, 20] : [20, 20, 220]));
     await page.locator("#open-strip-image").setInputFiles(file("mine.png", "image/png", buf));
@@ -108,8 +102,7 @@ test.describe("opening images", () => {
       .toBe(true);
   });
 
-  test("a PNG dropped on the strip pane opens like a picked one", async ({ page, watched }) => {
-    void watched;
+  test("a PNG dropped on the strip pane opens like a picked one", async ({ page }) => {
     const bytes = [...png(40, 20, () => [0, 200, 90])];
     await page.evaluate((bytes) => {
       const dt = new DataTransfer();
@@ -122,8 +115,7 @@ test.describe("opening images", () => {
     await expect.poll(() => renderedAt(page, "strip", -10, 20)).toEqual([0, 200, 90, 255]);
   });
 
-  test("a 16-bit TIFF strip is scaled to 8 bits by its percentiles", async ({ page, watched }) => {
-    void watched;
+  test("a 16-bit TIFF strip is scaled to 8 bits by its percentiles", async ({ page }) => {
     // 300 x 100: a ramp 1000..4000 across, one hot pixel that the percentiles ignore.
     const buf = tiff16(300, 100, (c, r) => (c === 0 && r === 0 ? 65535 : 1000 + c * 10));
     await page.locator("#open-strip-image").setInputFiles(file("scan.tif", "image/tiff", buf));
@@ -138,8 +130,7 @@ test.describe("opening images", () => {
     expect(a[0]).toBe(a[2]); // grey
   });
 
-  test("bad files give a message naming them and leave the project as it was", async ({ page, watched }) => {
-    void watched;
+  test("bad files give a message naming them and leave the project as it was", async ({ page }) => {
     const before = await projectJson(page);
     const cases = [
       file(
@@ -181,9 +172,7 @@ test.describe("opening images", () => {
 
   test("a map image placed by a world file with rotation puts a known pixel at its map coordinates", async ({
     page,
-    watched,
   }) => {
-    void watched;
     // 200 x 100 white, a green 6 x 6 block centred on pixel centre (150, 30).
     const buf = png(200, 100, (c, r) =>
       Math.abs(c - 150) <= 3 && Math.abs(r - 30) <= 3 ? [0, 160, 0] : [255, 255, 255],
@@ -206,8 +195,7 @@ test.describe("opening images", () => {
     await expect.poll(() => renderedAt(page, "map", Y + w[1]! * 8, X + w[0]! * 8)).toEqual([255, 255, 255, 255]);
   });
 
-  test("a map image placed by two known points", async ({ page, watched }) => {
-    void watched;
+  test("a map image placed by two known points", async ({ page }) => {
     const buf = png(200, 100, (c, r) =>
       Math.abs(c - 50) <= 3 && Math.abs(r - 70) <= 3 ? [200, 0, 200] : [255, 255, 255],
     );
@@ -268,9 +256,7 @@ test.describe("opening images", () => {
 
   test("an opened image is kept by the browser: after a reload it is drawn again, pixel for pixel", async ({
     page,
-    watched,
   }) => {
-    void watched;
     const buf = png(64, 32, (c) => (c < 32 ? [9, 200, 9] : [200, 9, 9]));
     await page.locator("#open-strip-image").setInputFiles(file("kept.png", "image/png", buf));
     await expect(page.locator("#tool-status")).toContainText("Opened kept.png");
@@ -291,9 +277,7 @@ test.describe("opening images", () => {
 
   test("an image the browser's storage refuses: it is said at once, and after a reload the pane says to open it again", async ({
     page,
-    watched,
   }) => {
-    void watched;
     await refuseStorage(page, "images");
     await page.reload();
     await expect(page.locator("#strip-pane .unbend-image-layer canvas").first()).toBeAttached({
@@ -317,11 +301,7 @@ test.describe("opening images", () => {
   });
 });
 
-test("a 20,000 x 4,000 strip opens with progress shown while the page keeps drawing frames", async ({
-  page,
-  watched,
-}) => {
-  void watched;
+test("a 20,000 x 4,000 strip opens with progress shown while the page keeps drawing frames", async ({ page }) => {
   test.setTimeout(120_000);
   await page.goto("/?sample=chukchi");
   await expect(page.locator("#strip-pane .unbend-image-layer canvas").first()).toBeAttached({

@@ -95,9 +95,7 @@ test.beforeEach(({ page }) => openLing(page));
 
 test("a PNG opened on a geographic map becomes its raster, placed by four bounds, each undoable; its pixels land at their lon/lat", async ({
   page,
-  watched,
 }) => {
-  void watched;
   await geographic(page);
   await expect(page.locator("#raster-bounds")).toBeHidden();
   await page
@@ -138,8 +136,7 @@ test("a PNG opened on a geographic map becomes its raster, placed by four bounds
   expect(await bounds(page)).toEqual([-170, 69, start[2], start[3]]);
 });
 
-test("a bad bound is refused next to its field and the project is unchanged", async ({ page, watched }) => {
-  void watched;
+test("a bad bound is refused next to its field and the project is unchanged", async ({ page }) => {
   await geographic(page);
   await page
     .locator("#open-map-image")
@@ -159,9 +156,7 @@ test("a bad bound is refused next to its field and the project is unchanged", as
 
 test("after a reload an opened raster is drawn again from the browser's storage; a bundled one (src) is fetched and drawn", async ({
   page,
-  watched,
 }) => {
-  void watched;
   await geographic(page);
   await page
     .locator("#open-map-image")
@@ -197,8 +192,7 @@ test("after a reload an opened raster is drawn again from the browser's storage;
   await expect.poll(() => rasterAt(page, 70.5, -164.7)).toEqual(GREEN_BLUE);
 });
 
-test("a world file in degrees dropped with the image places the raster", async ({ page, watched }) => {
-  void watched;
+test("a world file in degrees dropped with the image places the raster", async ({ page }) => {
   await geographic(page);
   // 0.25 degree per column, 0.1 per row; pixel (0, 0)'s centre at (-169.875, 70.95): bounds -170, 69, -160, 71.
   const wld = "0.25\n0\n0\n-0.1\n-169.875\n70.95\n";
@@ -213,9 +207,7 @@ test("a world file in degrees dropped with the image places the raster", async (
 
 test("at a low zoom a tall raster is drawn in web Mercator bands with no seam between them, rows where their latitudes belong", async ({
   page,
-  watched,
 }) => {
-  void watched;
   // 10 x 80, each row a grey of its own (row r = 40 + 2r): rows 0.5 degree apart, 80N down to 40N.
   const rows = png(10, 80, (_c, r) => [40 + 2 * r, 40 + 2 * r, 40 + 2 * r]);
   await page.route("**/samples/tall.png", (route) =>

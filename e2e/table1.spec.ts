@@ -12,8 +12,7 @@ const parsePair = (s: string) =>
     .split(",")
     .map(Number) as [number, number];
 
-test("the start page computes Table 1 and Table 2 from the geometry", async ({ page, watched }) => {
-  void watched;
+test("the start page computes Table 1 and Table 2 from the geometry", async ({ page }) => {
   await page.goto("/");
   await expect(page.getByRole("heading", { name: "unbend" })).toBeVisible();
   const rows = page.locator("#table1 tbody tr");

@@ -53,11 +53,7 @@ const controlText = (page: Page, id: string) => page.locator(controlRow(id)).tex
 
 test.beforeEach(({ page }) => openLing(page));
 
-test("Space on a control's enable box is not lost to the redraws between its keydown and keyup", async ({
-  page,
-  watched,
-}) => {
-  void watched;
+test("Space on a control's enable box is not lost to the redraws between its keydown and keyup", async ({ page }) => {
   const box = page.getByLabel("use control D in the fit");
   await expect(box).toBeChecked();
   await box.focus();
@@ -73,8 +69,7 @@ test("Space on a control's enable box is not lost to the redraws between its key
   await expect(box).toBeFocused();
 });
 
-test("a redraw keeps each row element, and the focus on a row or its box", async ({ page, watched }) => {
-  void watched;
+test("a redraw keeps each row element, and the focus on a row or its box", async ({ page }) => {
   await remember(page, "rowD", controlRow("D"));
   await remember(page, "target3", targetRow("3"));
   await page.locator(controlRow("B")).focus();
@@ -91,8 +86,7 @@ test("a redraw keeps each row element, and the focus on a row or its box", async
   await expect(page.locator(controlRow("D"))).toHaveAttribute("aria-selected", "false");
 });
 
-test("deleting and undoing a control removes and restores only its row, in order", async ({ page, watched }) => {
-  void watched;
+test("deleting and undoing a control removes and restores only its row, in order", async ({ page }) => {
   await remember(page, "rowA", controlRow("A"));
   await remember(page, "rowE", controlRow("E"));
   await page.getByRole("button", { name: "control C on the strip" }).click();
@@ -109,8 +103,7 @@ test("deleting and undoing a control removes and restores only its row, in order
   expect(await stillSame(page, "rowE", controlRow("E"))).toBe(true);
 });
 
-test("a target's label being typed survives a redraw", async ({ page, watched }) => {
-  void watched;
+test("a target's label being typed survives a redraw", async ({ page }) => {
   const label = page.getByLabel("label of target 2");
   await label.fill("floe");
   await expect(label).toBeFocused();
@@ -133,9 +126,7 @@ test("a target's label being typed survives a redraw", async ({ page, watched })
 
 test("a control's name being edited survives a redraw, and Enter leaves the focus on the renamed row", async ({
   page,
-  watched,
 }) => {
-  void watched;
   await page.locator(controlRow("B")).focus();
   await page.keyboard.press("F2");
   const input = page.getByLabel("new name for control B");

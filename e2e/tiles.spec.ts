@@ -41,11 +41,7 @@ const loadedTiles = (page: Page) =>
 test.beforeEach(({ page }) => openLing(page));
 
 for (const host of ["localhost", "127.0.0.1"]) {
-  test(`tiles from an http:// server on ${host} at another port show (the CSP allows them)`, async ({
-    page,
-    watched,
-  }) => {
-    void watched;
+  test(`tiles from an http:// server on ${host} at another port show (the CSP allows them)`, async ({ page }) => {
     const served = await serveTiles(page);
     // Another origin than the page's own ('self'): a different host name or port.
     const port = Number(new URL(page.url()).port) + 1;
@@ -61,9 +57,7 @@ for (const host of ["localhost", "127.0.0.1"]) {
 
 test("an http:// tile server elsewhere is refused as typed, saying https is needed except on localhost", async ({
   page,
-  watched,
 }) => {
-  void watched;
   const served = await serveTiles(page);
   const local = `http://localhost:${new URL(page.url()).port}/tiles/{z}/{x}/{y}.png`;
   await geographicWith(page, local);
@@ -98,9 +92,7 @@ test("an http:// tile server elsewhere is refused as typed, saying https is need
 
 test("a project whose tiles are http:// from elsewhere opens, and the map says why they are not shown", async ({
   page,
-  watched,
 }) => {
-  void watched;
   const served = await serveTiles(page);
   await geographicWith(page, "http://tiles.example.org/tiles/{z}/{x}/{y}.png");
   await expect(page.locator("#map-pane")).toHaveAttribute("aria-label", "map (lon/lat)");

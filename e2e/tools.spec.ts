@@ -29,8 +29,7 @@ test.beforeEach(async ({ page }) => {
   await settled(page);
 });
 
-test("a control pair by clicking the strip then the map: the map end is predicted first", async ({ page, watched }) => {
-  void watched;
+test("a control pair by clicking the strip then the map: the map end is predicted first", async ({ page }) => {
   await page.keyboard.press("p");
   await expect(page.locator("#tool-pair")).toHaveAttribute("aria-pressed", "true");
   await expect(page.locator("#strip-pane")).toHaveClass(/unbend-tool-pair/);
@@ -47,11 +46,7 @@ test("a control pair by clicking the strip then the map: the map end is predicte
   await expect(rows(page, "controls")).toHaveCount(5);
 });
 
-test("a control pair from the map first; Enter puts the strip end where the fit predicts it", async ({
-  page,
-  watched,
-}) => {
-  void watched;
+test("a control pair from the map first; Enter puts the strip end where the fit predicts it", async ({ page }) => {
   await page.locator("#tool-pair").click();
   await clickPane(page, "map", 0.4, 0.4);
   await expect(page.locator("#strip-pane .unbend-predicted")).toHaveCount(1);
@@ -62,8 +57,7 @@ test("a control pair from the map first; Enter puts the strip end where the fit 
   expect(Math.abs(Number(cells[7]))).toBeLessThan(0.05);
 });
 
-test("Esc drops a half-placed pair, then leaves the tool", async ({ page, watched }) => {
-  void watched;
+test("Esc drops a half-placed pair, then leaves the tool", async ({ page }) => {
   await page.keyboard.press("p");
   await clickPane(page, "strip", 0.5, 0.3);
   await expect(page.locator("#strip-pane .unbend-pending")).toHaveCount(1);
@@ -75,8 +69,7 @@ test("Esc drops a half-placed pair, then leaves the tool", async ({ page, watche
   await expect(rows(page, "controls")).toHaveCount(5);
 });
 
-test("a target added on the strip is projected at once, where the command line puts it", async ({ page, watched }) => {
-  void watched;
+test("a target added on the strip is projected at once, where the command line puts it", async ({ page }) => {
   await page.keyboard.press("t");
   await clickPane(page, "strip", 0.35, 0.25);
   await expect(rows(page, "targets")).toHaveCount(6);
@@ -125,8 +118,7 @@ test("a target added on the strip is projected at once, where the command line p
   await expect(page.locator("#targets-table b")).toHaveCount(0);
 });
 
-test("drawing the flight line lays a new S, t frame; undo puts the old one back", async ({ page, watched }) => {
-  void watched;
+test("drawing the flight line lays a new S, t frame; undo puts the old one back", async ({ page }) => {
   const before = await rows(page, "controls").first().locator("td").allTextContents();
   await page.keyboard.press("l");
   await clickPane(page, "strip", 0.1, 0.75);
@@ -141,8 +133,7 @@ test("drawing the flight line lays a new S, t frame; undo puts the old one back"
   await expect.poll(async () => await rows(page, "controls").first().locator("td").allTextContents()).toEqual(before);
 });
 
-test("mirrored film flips t; a bad pixel size is refused with a message", async ({ page, watched }) => {
-  void watched;
+test("mirrored film flips t; a bad pixel size is refused with a message", async ({ page }) => {
   const t = async () => Number((await rows(page, "targets").first().locator("td").allTextContents())[6]);
   expect(await t()).toBeCloseTo(7.8, 3);
   await page.getByLabel("mirrored film (t flips sign)").check();
@@ -153,8 +144,7 @@ test("mirrored film flips t; a bad pixel size is refused with a message", async 
   expect((await project(page)).strip.line).toMatchObject({ mirrored: true, pixelAcross: 1 });
 });
 
-test("measuring a segment on both panes fixes k, and the fit uses it", async ({ page, watched }) => {
-  void watched;
+test("measuring a segment on both panes fixes k, and the fit uses it", async ({ page }) => {
   await page.keyboard.press("k");
   await clickPane(page, "strip", 0.5, 0.3);
   await clickPane(page, "strip", 0.5, 0.6);
@@ -168,8 +158,7 @@ test("measuring a segment on both panes fixes k, and the fit uses it", async ({ 
   expect((await project(page)).k).toBeUndefined();
 });
 
-test("selecting a control and pressing Delete removes it; Ctrl+Z brings it back", async ({ page, watched }) => {
-  void watched;
+test("selecting a control and pressing Delete removes it; Ctrl+Z brings it back", async ({ page }) => {
   await page.getByRole("button", { name: "control B on the strip" }).click();
   await expect(page.getByRole("button", { name: "control B on the map" })).toHaveClass(/unbend-selected/);
   await page.keyboard.press("Delete");
@@ -179,8 +168,7 @@ test("selecting a control and pressing Delete removes it; Ctrl+Z brings it back"
   await expect(rows(page, "controls")).toHaveCount(5);
 });
 
-test("F2 renames a control; a name in use is refused in place", async ({ page, watched }) => {
-  void watched;
+test("F2 renames a control; a name in use is refused in place", async ({ page }) => {
   const row = page.locator('#controls-table tbody tr[data-id="B"]');
   await row.focus();
   await page.keyboard.press("F2");
@@ -195,8 +183,7 @@ test("F2 renames a control; a name in use is refused in place", async ({ page, w
   await expect(page.getByRole("button", { name: "control B on the map" })).toBeVisible();
 });
 
-test("? lists the shortcuts; tool keys switch tools and cursors", async ({ page, watched }) => {
-  void watched;
+test("? lists the shortcuts; tool keys switch tools and cursors", async ({ page }) => {
   await page.keyboard.press("?");
   await expect(page.locator("#shortcuts")).toBeVisible();
   await expect(page.locator("#shortcuts")).toContainText("Delete / Backspace");
@@ -218,8 +205,7 @@ test("? lists the shortcuts; tool keys switch tools and cursors", async ({ page,
   expect(cursor).not.toBe("crosshair");
 });
 
-test("the checking layers come and go: residual vectors, normals", async ({ page, watched }) => {
-  void watched;
+test("the checking layers come and go: residual vectors, normals", async ({ page }) => {
   await expect(page.locator("#map-pane .unbend-residual-scale")).toHaveCount(1);
   await page.getByLabel("residual vectors").uncheck();
   await expect(page.locator("#map-pane .unbend-residual-scale")).toHaveCount(0);
@@ -233,9 +219,7 @@ test("the checking layers come and go: residual vectors, normals", async ({ page
 
 test("the Synthetic Chukchi sample opens with its controls, floes and their errors against the truth", async ({
   page,
-  watched,
 }) => {
-  void watched;
   await page.locator("#sample").selectOption("chukchi");
   await expect(rows(page, "controls")).toHaveCount(9);
   await expect(rows(page, "targets")).toHaveCount(36);
@@ -252,9 +236,7 @@ test("the Synthetic Chukchi sample opens with its controls, floes and their erro
 
 test("the end controls' leave-one-out is marked an extrapolation, and the mark moves with the ends", async ({
   page,
-  watched,
 }) => {
-  void watched;
   await page.locator("#sample").selectOption("chukchi");
   await settled(page);
   const marked = () =>
@@ -271,11 +253,7 @@ test("the end controls' leave-one-out is marked an extrapolation, and the mark m
   await expect.poll(marked).toEqual(["C2", "C9"]);
 });
 
-test("Enter on a focused button is the button's, even with a prediction waiting on the panes", async ({
-  page,
-  watched,
-}) => {
-  void watched;
+test("Enter on a focused button is the button's, even with a prediction waiting on the panes", async ({ page }) => {
   await page.locator("#tool-pair").click();
   await clickPane(page, "map", 0.4, 0.4);
   await expect(page.locator("#strip-pane .unbend-predicted")).toHaveCount(1);

@@ -21,13 +21,11 @@ async function expectUnitNamed(page: Page, inText: string, heading: string): Pro
   await expect(page.locator("#controls-table thead")).toContainText(`leave-one-out (${heading})`);
 }
 
-test("the diagnostics and the residual scale name the planar map's unit", async ({ page, watched }) => {
-  void watched;
+test("the diagnostics and the residual scale name the planar map's unit", async ({ page }) => {
   await expectUnitNamed(page, "units of 1\\/4 inch", "1/4 inch");
 });
 
-test("on a geographic map they say metres, the projected CRS's unit", async ({ page, watched }) => {
-  void watched;
+test("on a geographic map they say metres, the projected CRS's unit", async ({ page }) => {
   // The paper's controls placed near its site, on a geographic map without tiles (the default local projection, in metres).
   await page.evaluate(() => {
     (window as unknown as AppWindow).unbend.history.run("geographic", (p) => {
@@ -46,9 +44,7 @@ test("on a geographic map they say metres, the projected CRS's unit", async ({ p
 
 test("a new unit or km per unit redraws the map in place: the same pane and view, the scale bar and readout in the new terms", async ({
   page,
-  watched,
 }) => {
-  void watched;
   // Mark the pane's Leaflet map, and move the view, to see that neither is replaced.
   await page.evaluate(() => {
     const app = (window as unknown as { unbend: { mapPane: { map: L.Map & { marked?: boolean } } } }).unbend;
@@ -77,11 +73,7 @@ test("a new unit or km per unit redraws the map in place: the same pane and view
   await expect(page.locator("#map-pane")).toContainText("(mile)");
 });
 
-test("on a map in km the controls table gives the leave-one-out once, its rows one cell a column", async ({
-  page,
-  watched,
-}) => {
-  void watched;
+test("on a map in km the controls table gives the leave-one-out once, its rows one cell a column", async ({ page }) => {
   const heads = () => page.locator("#controls-table thead th").allTextContents();
   expect((await heads()).filter((h) => h.startsWith("leave-one-out"))).toEqual([
     "leave-one-out (1/4 inch)",

@@ -137,25 +137,38 @@ function fitSegments(
   return { arrays, segments };
 }
 
-/** Eq. (4) or eqs. (5)-(6) for segment i; writes into out[o], out[o+1]. */
-function evalSegment(p: Ling1978Path, i: number, Sv: number, tv: number, out: Float64Array, o: number): void {
-  const S = p.S,
-    Xn = p.X,
-    Yn = p.Y;
-  const s = (Sv - S[i]!) / (S[i + 1]! - S[i]!);
-  const kt = p.k * (tv - p.tLine);
-  if (p.straight[i] === 1) {
-    const dX = Xn[i + 1]! - Xn[i]!,
-      dY = Yn[i + 1]! - Yn[i]!;
-    const v = kt / Math.hypot(dX, dY);
-    out[o] = Xn[i]! + s * dX - v * dY;
-    out[o + 1] = Yn[i]! + s * dY + v * dX;
-  } else {
-    const rs = (1 - s) * p.rA[i]! + s * p.rB[i]!;
-    const as = (1 - s) * p.aA[i]! + s * p.aB[i]!;
-    const w = p.u[i]! * rs - kt;
-    out[o] = p.X0[i]! + w * Math.sin(as);
-    out[o + 1] = p.Y0[i]! - w * Math.cos(as);
+/**
+ * Eq. (4) or eqs. (5)-(6) at each (S, t), into (X, Y), flagging S beyond the controls. The hot
+ * loop: the path's arrays are read into locals once, not per point.
+ */
+function mapInto(
+  p: Ling1978Path,
+  Sa: ArrayLike<number>,
+  ta: ArrayLike<number>,
+  Xa: Float64Array,
+  Ya: Float64Array,
+  flags?: Uint8Array,
+): void {
+  const { S, X: Xn, Y: Yn, straight, X0, Y0, rA, rB, aA, aB, u, k, tLine, S0, S1 } = p;
+  for (let q = 0; q < Sa.length; q++) {
+    const Sv = Sa[q]!,
+      i = segmentIndex(S, Sv);
+    const s = (Sv - S[i]!) / (S[i + 1]! - S[i]!);
+    const kt = k * (ta[q]! - tLine);
+    if (straight[i] === 1) {
+      const dX = Xn[i + 1]! - Xn[i]!,
+        dY = Yn[i + 1]! - Yn[i]!;
+      const v = kt / Math.hypot(dX, dY);
+      Xa[q] = Xn[i]! + s * dX - v * dY;
+      Ya[q] = Yn[i]! + s * dY + v * dX;
+    } else {
+      const rs = (1 - s) * rA[i]! + s * rB[i]!;
+      const as = (1 - s) * aA[i]! + s * aB[i]!;
+      const w = u[i]! * rs - kt;
+      Xa[q] = X0[i]! + w * Math.sin(as);
+      Ya[q] = Y0[i]! - w * Math.cos(as);
+    }
+    if (flags) flags[q] = Sv < S0 || Sv > S1 ? 1 : 0;
   }
 }
 
@@ -241,25 +254,24 @@ function toImageAt(p: Ling1978Path, Xv: number, Yv: number, out: Float64Array, o
 
 /** The published method as a Transform over a fitted path. */
 function ling1978Transform(p: Ling1978Path, diagnostics: Diagnostics): Transform {
-  const { S, S0, S1 } = p;
-  const scratch = new Float64Array(2),
+  const { S0, S1 } = p;
+  // One point through the batch loop: (S, t) in, (X, Y) out.
+  const one = new Float64Array(2),
+    x = new Float64Array(1),
+    y = new Float64Array(1),
     back = new Float64Array(2);
   return Object.freeze({
     model: "ling1978",
     range: [S0, S1] as const,
     diagnostics,
     toMap(Sv: number, tv: number): MapPoint {
-      evalSegment(p, segmentIndex(S, Sv), Sv, tv, scratch, 0);
-      return { X: scratch[0]!, Y: scratch[1]!, extrapolated: Sv < S0 || Sv > S1 };
+      one[0] = Sv;
+      one[1] = tv;
+      mapInto(p, one.subarray(0, 1), one.subarray(1, 2), x, y);
+      return { X: x[0]!, Y: y[0]!, extrapolated: Sv < S0 || Sv > S1 };
     },
     toMapInto(Sa: Float64Array, ta: Float64Array, Xa: Float64Array, Ya: Float64Array, flags?: Uint8Array) {
-      for (let q = 0; q < Sa.length; q++) {
-        const Sv = Sa[q]!;
-        evalSegment(p, segmentIndex(S, Sv), Sv, ta[q]!, scratch, 0);
-        Xa[q] = scratch[0]!;
-        Ya[q] = scratch[1]!;
-        if (flags) flags[q] = Sv < S0 || Sv > S1 ? 1 : 0;
-      }
+      mapInto(p, Sa, ta, Xa, Ya, flags);
     },
     toImage(Xv: number, Yv: number): StripPoint {
       const extrapolated = toImageAt(p, Xv, Yv, back, 0);

@@ -1,5 +1,6 @@
 import { describe, expect, it } from "vitest";
-import { crossTrackScale, envelope, fitFlightpath, fitLing1978 } from "../../src/geometry";
+import { envelope, fitFlightpath, fitLing1978 } from "../../src/geometry";
+import { crossTrackScale } from "../../src/geometry/scale";
 import { parabola, simulateFlight } from "../../src/sim";
 import { table1Controls } from "../fixtures/ling1978";
 

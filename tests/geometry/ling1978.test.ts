@@ -1,5 +1,6 @@
 import { describe, expect, it } from "vitest";
-import { FitError, fitLing1978, fitSimilarity2, STRAIGHT_DM, type Control } from "../../src/geometry";
+import { FitError, fitLing1978, fitSimilarity2, type Control } from "../../src/geometry";
+import { STRAIGHT_DM } from "../../src/geometry/constants";
 import { table1Controls, table1Tests } from "../fixtures/ling1978";
 
 describe("ling1978 on the paper's Table 1", () => {

@@ -59,19 +59,44 @@ export function prepareControls(controls: readonly Control[], min = 2, distinctS
       );
     }
   }
-  for (let j = 0; j < n; j++) {
-    for (let i = 0; i < j; i++) {
-      if (Math.hypot(X[j]! - X[i]!, Y[j]! - Y[i]!) <= tol) {
-        const a = controls[order[i]!]!,
-          b = controls[order[j]!]!;
-        throw new FitError(
-          `${controlName(b, order[j]!)}: map point coincides with ${controlName(a, order[i]!)}`,
-          order[j],
-        );
-      }
-    }
+  const [j, i] = firstCoincident(X, Y, tol);
+  if (j >= 0) {
+    const a = controls[order[i]!]!,
+      b = controls[order[j]!]!;
+    throw new FitError(`${controlName(b, order[j]!)}: map point coincides with ${controlName(a, order[i]!)}`, order[j]);
   }
   return { S, t, X, Y, ids: order.map((i) => controls[i]!.id), source: order, length: n };
+}
+
+/**
+ * The first point j (in order) within tol of an earlier one, and the first such earlier i; [-1, -1]
+ * where none is. Points go into a grid of cells 2 tol wide (from the first point, so the cell
+ * indices stay exact integers), and each is compared only with the earlier points of its own and
+ * the eight neighbouring cells: O(n) for distinct points, not the O(n²) of every pair.
+ */
+function firstCoincident(X: Float64Array, Y: Float64Array, tol: number): [number, number] {
+  const n = X.length,
+    cell = 2 * tol;
+  const grid = new Map<number, number[]>();
+  // Distinct cells may share a key (it is rounded where the indices are large): that only adds comparisons.
+  const key = (gx: number, gy: number) => gx * 94906267 + gy;
+  for (let j = 0; j < n; j++) {
+    const gx = Math.floor((X[j]! - X[0]!) / cell),
+      gy = Math.floor((Y[j]! - Y[0]!) / cell);
+    let hit = -1;
+    for (let dx = -1; dx <= 1; dx++) {
+      for (let dy = -1; dy <= 1; dy++) {
+        for (const i of grid.get(key(gx + dx, gy + dy)) ?? []) {
+          if ((hit < 0 || i < hit) && Math.hypot(X[j]! - X[i]!, Y[j]! - Y[i]!) <= tol) hit = i;
+        }
+      }
+    }
+    if (hit >= 0) return [j, hit];
+    const list = grid.get(key(gx, gy));
+    if (list) list.push(j);
+    else grid.set(key(gx, gy), [j]);
+  }
+  return [-1, -1];
 }
 
 /** Mean of a Float64Array. */

@@ -57,7 +57,24 @@ export function bandedCholesky(band: Float64Array, n: number, b: number): Banded
       L[i * w + i - j] = v / d;
     }
   }
-  const solveInPlace = (x: Float64Array, o = 0) => {
+  return new BandedCholesky(n, b, scale, L, minPivot, maxPivot, logDet);
+}
+
+/** The factor: L of the Jacobi-scaled matrix, lower band row by row as the matrix is stored. */
+class BandedCholesky implements BandedFactor {
+  constructor(
+    readonly n: number,
+    readonly b: number,
+    private readonly scale: Float64Array,
+    private readonly L: Float64Array,
+    readonly minPivot: number,
+    readonly maxPivot: number,
+    readonly logDet: number,
+  ) {}
+
+  solveInPlace(x: Float64Array, o = 0): void {
+    const { n, b, scale, L } = this,
+      w = b + 1;
     for (let i = 0; i < n; i++) {
       let v = x[o + i]! * scale[i]!;
       for (let k = Math.max(0, i - b); k < i; k++) v -= L[i * w + i - k]! * x[o + k]!;
@@ -70,26 +87,26 @@ export function bandedCholesky(band: Float64Array, n: number, b: number): Banded
       x[o + i] = v / L[i * w]!;
     }
     for (let i = 0; i < n; i++) x[o + i]! *= scale[i]!;
-  };
-  const inverseBand = () => {
+  }
+
+  inverseBand(): Float64Array {
+    const { n, b, scale, L } = this,
+      w = b + 1;
     // Σ = L⁻ᵀ L⁻¹ of the scaled matrix: Lᵀ Σ = L⁻¹ is lower triangular with diagonal 1 / l_ii, so
     // for j >= i, Σ_ij = (δ_ij / l_ii - Σ_{k = i+1}^{i+b} L_ki Σ_kj) / l_ii, from the last row up.
     const S = new Float64Array(n * w);
-    const at = (r: number, c: number) => (r >= c ? S[r * w + r - c]! : S[c * w + c - r]!);
     for (let i = n - 1; i >= 0; i--) {
       const lii = L[i * w]!,
         kEnd = Math.min(n - 1, i + b);
       for (let j = kEnd; j >= i; j--) {
         let v = j === i ? 1 / lii : 0;
-        for (let k = i + 1; k <= kEnd; k++) v -= L[k * w + k - i]! * at(k, j);
+        for (let k = i + 1; k <= kEnd; k++) v -= L[k * w + k - i]! * (k >= j ? S[k * w + k - j]! : S[j * w + j - k]!);
         S[j * w + j - i] = v / lii;
       }
     }
     for (let i = 0; i < n; i++) {
-      const k0 = Math.max(0, i - b);
-      for (let k = k0; k <= i; k++) S[i * w + i - k]! *= scale[i]! * scale[k]!;
+      for (let k = Math.max(0, i - b); k <= i; k++) S[i * w + i - k]! *= scale[i]! * scale[k]!;
     }
     return S;
-  };
-  return { n, b, solveInPlace, inverseBand, minPivot, maxPivot, logDet };
+  }
 }

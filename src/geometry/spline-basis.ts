@@ -12,6 +12,8 @@ const DEGREE = 3;
 
 /** The local basis on the knots x. */
 export interface LocalBasis {
+  /** The knots. */
+  readonly x: Float64Array;
   readonly m: number;
   /** How many functions are nonzero on one interval: 4, or m when m < 4. */
   readonly width: number;
@@ -35,6 +37,7 @@ export function localBasis(x: Float64Array): LocalBasis {
 function linearBasis(x: Float64Array): LocalBasis {
   const h = x[1]! - x[0]!;
   return {
+    x,
     m: 2,
     width: 2,
     weights(s, _j, out, o) {
@@ -59,23 +62,26 @@ const SCRATCH = {
   a: new Float64Array(2 * (DEGREE + 1)),
 };
 
-/**
- * The four cubic B-splines nonzero on interval j of the clamped knots, and their derivatives up to
- * the third, at s: ders[4 * r + i] is the r-th derivative of B_{j+i} (Piegl & Tiller, The NURBS
- * Book, algorithm A2.3, with the knot vector's span index j + 3).
- */
-function bsplineDerivatives(x: Float64Array, j: number, s: number, ders: Float64Array): void {
+/** The clamped knot vector on x: x[0] four times, the interior knots, x[m-1] four times. */
+function clampedKnots(x: Float64Array): Float64Array {
   const m = x.length;
-  // The clamped knot vector τ: x[0] four times, the interior knots, x[m-1] four times.
-  const tau = (k: number) => x[Math.min(m - 1, Math.max(0, k - DEGREE))]!;
+  return Float64Array.from({ length: m + 2 * DEGREE }, (_, k) => x[Math.min(m - 1, Math.max(0, k - DEGREE))]!);
+}
+
+/**
+ * The four cubic B-splines nonzero on interval j of the clamped knots tau, and their derivatives
+ * up to `order`, at s: ders[4 * r + i] is the r-th derivative of B_{j+i} (Piegl & Tiller, The
+ * NURBS Book, algorithm A2.3, with the knot vector's span index j + 3).
+ */
+function bsplineDerivatives(tau: Float64Array, j: number, s: number, ders: Float64Array, order: number): void {
   const span = j + DEGREE;
   const p = DEGREE,
     w = p + 1;
   const { ndu, left, right, a } = SCRATCH;
   ndu[0] = 1;
   for (let jj = 1; jj <= p; jj++) {
-    left[jj] = s - tau(span + 1 - jj);
-    right[jj] = tau(span + jj) - s;
+    left[jj] = s - tau[span + 1 - jj]!;
+    right[jj] = tau[span + jj]! - s;
     let saved = 0;
     for (let r = 0; r < jj; r++) {
       ndu[jj * w + r] = right[r + 1]! + left[jj - r]!;
@@ -86,11 +92,12 @@ function bsplineDerivatives(x: Float64Array, j: number, s: number, ders: Float64
     ndu[jj * w + jj] = saved;
   }
   for (let i = 0; i <= p; i++) ders[i] = ndu[i * w + p]!;
+  if (order === 0) return;
   for (let r = 0; r <= p; r++) {
     let s1 = 0,
       s2 = w;
     a[0] = 1;
-    for (let k = 1; k <= p; k++) {
+    for (let k = 1; k <= order; k++) {
       let d = 0;
       const rk = r - k,
         pk = p - k;
@@ -109,11 +116,13 @@ function bsplineDerivatives(x: Float64Array, j: number, s: number, ders: Float64
         d += a[s2 + k]! * ndu[r * w + pk]!;
       }
       ders[4 * k + r] = d;
-      [s1, s2] = [s2, s1];
+      const swap = s1;
+      s1 = s2;
+      s2 = swap;
     }
   }
   let f = p;
-  for (let k = 1; k <= p; k++) {
+  for (let k = 1; k <= order; k++) {
     for (let i = 0; i <= p; i++) ders[4 * k + i]! *= f;
     f *= p - k;
   }
@@ -127,11 +136,12 @@ function bsplineDerivatives(x: Float64Array, j: number, s: number, ders: Float64
 function reducedBSplines(x: Float64Array): LocalBasis {
   const m = x.length,
     width = Math.min(4, m);
-  const ders = new Float64Array(16);
+  const ders = new Float64Array(16),
+    tau = clampedKnots(x);
   // c_0 = Σ_{a<3} head[a] r_a and c_{m+1} = Σ_{a<3} tail[a] r_{m-3+a}.
-  bsplineDerivatives(x, 0, x[0]!, ders);
+  bsplineDerivatives(tau, 0, x[0]!, ders, 3);
   const head = [1, 2, 3].map((i) => -ders[12 + i]! / ders[12]!);
-  bsplineDerivatives(x, m - 2, x[m - 1]!, ders);
+  bsplineDerivatives(tau, m - 2, x[m - 1]!, ders, 3);
   const tail = [0, 1, 2].map((i) => -ders[12 + i]! / ders[15]!);
   const first = (j: number) => Math.min(Math.max(j - 1, 0), m - width);
   /** Fold the unreduced B_j..B_{j+3} (derivative r) into the reduced window from first(j). */
@@ -151,17 +161,18 @@ function reducedBSplines(x: Float64Array): LocalBasis {
   const weights = (s: number, j: number, out: Float64Array, o: number) => {
     const end = s < x[0]! && j === 0 ? x[0]! : s > x[m - 1]! && j === m - 2 ? x[m - 1]! : NaN;
     if (Number.isNaN(end)) {
-      bsplineDerivatives(x, j, s, ders);
+      bsplineDerivatives(tau, j, s, ders, 0);
       return fold(j, 0, out, o);
     }
     // Beyond an end: the value there plus the end slope times the distance.
-    bsplineDerivatives(x, j, end, ders);
+    bsplineDerivatives(tau, j, end, ders, 1);
     const j0 = fold(j, 0, out, o);
     fold(j, 1, slope, 0);
     for (let k = 0; k < width; k++) out[o + k]! += slope[k]! * (s - end);
     return j0;
   };
   return {
+    x,
     m,
     width,
     weights,
@@ -172,9 +183,9 @@ function reducedBSplines(x: Float64Array): LocalBasis {
         g1 = new Float64Array(width);
       for (let j = 0; j + 1 < m; j++) {
         const h = x[j + 1]! - x[j]!;
-        bsplineDerivatives(x, j, x[j]!, ders);
+        bsplineDerivatives(tau, j, x[j]!, ders, 2);
         const j0 = fold(j, 2, g0, 0);
-        bsplineDerivatives(x, j, x[j + 1]!, ders);
+        bsplineDerivatives(tau, j, x[j + 1]!, ders, 2);
         fold(j, 2, g1, 0);
         for (let a = 0; a < width; a++) {
           for (let b = 0; b <= a; b++) {

@@ -6,6 +6,7 @@ import type { Control, Transform } from "../types";
 import { arcFromSpline, arcLinear, type ArcSeed } from "./arc";
 import { type ControlFits, controlFits, LOO_MAX_CONTROLS, looRms, type Refit, type RefitPlan } from "./leave-one-out";
 import { flightpathTransform, piecewiseCubicTransform } from "./map";
+import { refitSplineWithout } from "./refit-spline";
 import { detailsOf, residualChecks, warningsOf } from "./report";
 import type { FlightpathOptions, Fitted } from "./types";
 import { uncertainty } from "./uncertainty";
@@ -54,13 +55,23 @@ function takesArc(want: FlightpathOptions["path"], arcFit: ArcFitted, k: number,
 
 type RmsPair = { spline: number; arc: number };
 
+/** The warm-started spline refits (refit-spline.ts), by the caller's control index. */
+function leanRefit(f: Fitted, options: FlightpathOptions) {
+  const sorted = new Map(f.c.source.map((src, j) => [src, j]));
+  const refitOptions = { ...options, smoothing: f.mu, skipLeaveOneOut: true, path: "spline" as const };
+  return (i: number) => {
+    const r = sorted.get(i);
+    return r === undefined ? undefined : refitSplineWithout(f, r, refitOptions);
+  };
+}
+
 /** `refit` fits again, for the leave-one-out errors. */
 export function finish(controls: readonly Control[], options: FlightpathOptions, f: Fitted, refit: Refit): Transform {
   const { knots, sol, n, mode } = f;
   const { px, py } = splineValues(f);
   const k = Math.hypot(f.a, f.b),
     crab = Math.atan2(f.b, f.a);
-  const candidate = { model: "flightpath", k, condition: sol.factor.condition, warnings: [], details: {} };
+  const candidate = { model: "flightpath", k, condition: sol.condition, warnings: [], details: {} };
   const windOut = f.wind && { wx: f.wind.wx, wy: f.wind.wy };
   const spline = flightpathTransform(knots, px, py, f.a, f.b, candidate, windOut, f.linear);
   const loo = !options.skipLeaveOneOut && n <= LOO_MAX_CONTROLS;
@@ -102,6 +113,7 @@ export function finish(controls: readonly Control[], options: FlightpathOptions,
     smoothing: f.mu,
     arcSmoothing: arcFit?.smoothing,
     arcKnotSubdivision: arcFit?.subdivision,
+    splineRefit: f.sys.kind === "banded" ? leanRefit(f, options) : undefined,
   };
   const splineFits = controlFits(spline, "spline", plan);
   const arcFits = arc ? controlFits(arc, "arc", plan) : undefined;
@@ -112,7 +124,7 @@ export function finish(controls: readonly Control[], options: FlightpathOptions,
   const sd = uncertainty(f, useArc, chosen, controls.filter((c) => c.enabled !== false).length);
   const kOut = useArc ? arcFit.kappa : k;
   const crabOut = useArc ? arcFit.crab : f.wind ? f.wind.crabAt.reduce((x, y) => x + y, 0) / n : crab;
-  const condition = useArc ? arcFit.condition : sol.factor.condition;
+  const condition = useArc ? arcFit.condition : sol.condition;
   const z = residualChecks(f);
   const details = detailsOf(f, options, {
     useArc,

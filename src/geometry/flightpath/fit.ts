@@ -66,6 +66,7 @@ function fitted(s: SplinePath, sol: Solution, mu: number): Fitted {
     n: c.length,
     m: knots.length,
     wind: mode === "wind" ? { wx: s.wx, wy: s.wy, crabAt: s.crabAt } : undefined,
+    theta: s.theta,
     linear: mode === "linear" ? { ref: s.sMid, slope: (s.bSlope * L) / s.sHalf } : undefined,
   };
 }

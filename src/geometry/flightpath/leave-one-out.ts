@@ -1,5 +1,6 @@
 /** Each control's residual and leave-one-out error, by refits without it, and their RMS. */
 import type { Control, Transform } from "../types";
+import type { Prediction } from "./refit-spline";
 import type { FlightpathControlFit, FlightpathOptions } from "./types";
 
 /** Leave-one-out refits only up to this many controls. */
@@ -21,6 +22,11 @@ export interface RefitPlan {
   readonly smoothing: number;
   readonly arcSmoothing: number | undefined;
   readonly arcKnotSubdivision: number | undefined;
+  /**
+   * The spline path's refit without the caller's control i, warm-started from the full fit
+   * (refit-spline.ts); undefined where it cannot be, and then the full refit is made.
+   */
+  readonly splineRefit?: ((i: number) => Prediction | undefined) | undefined;
 }
 
 /** The per-control figures of one candidate path, and each refit's k and crab (the jackknife's). */
@@ -41,13 +47,11 @@ export function controlFits(t: Transform, path: PathKind, plan: RefitPlan): Cont
     if (ctl.enabled === false) leaveOneOut = residual;
     else if (plan.enabled) {
       try {
-        const r = refitWithout(plan, i, path);
-        const q = r.toMap(ctl.S, ctl.t);
-        leaveOneOut = Math.hypot(q.X - ctl.X, q.Y - ctl.Y);
-        const rc = (r.diagnostics.details.crab as { radians?: unknown } | undefined)?.radians;
-        if (Number.isFinite(r.diagnostics.k) && typeof rc === "number" && Number.isFinite(rc)) {
-          k.push(r.diagnostics.k);
-          crab.push(rc);
+        const r = (path === "spline" ? plan.splineRefit?.(i) : undefined) ?? refitWithout(plan, i, path, ctl);
+        leaveOneOut = Math.hypot(r.X - ctl.X, r.Y - ctl.Y);
+        if (Number.isFinite(r.k) && Number.isFinite(r.crab)) {
+          k.push(r.k);
+          crab.push(r.crab);
         }
       } catch {
         leaveOneOut = NaN;
@@ -58,9 +62,10 @@ export function controlFits(t: Transform, path: PathKind, plan: RefitPlan): Cont
   return { list, k, crab };
 }
 
-function refitWithout(plan: RefitPlan, i: number, path: PathKind): Transform {
+/** The full refit without control i: its prediction there, and its k and crab. */
+function refitWithout(plan: RefitPlan, i: number, path: PathKind, ctl: Control): Prediction {
   const rest = plan.controls.map((d, j) => (j === i ? { ...d, enabled: false } : d));
-  return plan.refit(rest, {
+  const r = plan.refit(rest, {
     ...plan.options,
     smoothing: plan.smoothing,
     arcSmoothing: plan.arcSmoothing,
@@ -68,6 +73,9 @@ function refitWithout(plan: RefitPlan, i: number, path: PathKind): Transform {
     skipLeaveOneOut: true,
     path,
   });
+  const q = r.toMap(ctl.S, ctl.t);
+  const rc = (r.diagnostics.details.crab as { radians?: unknown } | undefined)?.radians;
+  return { X: q.X, Y: q.Y, k: r.diagnostics.k, crab: typeof rc === "number" ? rc : NaN };
 }
 
 /**

@@ -16,51 +16,17 @@ const ROUNDING_SCATTER = 1e-9;
  * checked (leverage near 1); undefined where the fit has too little redundancy to say.
  */
 export function studentizedResiduals(sys: System, sol: Solution): Float64Array | undefined {
-  const { m, q, W, t, X, Y, dx, dy, fx, fy } = sys;
-  const n = t.length,
-    d = sol.factor.n;
-  const inv = sol.factor.inverse();
-  const rows = new Float64Array(2 * d);
-  const quad = (o: number) => {
-    let v = 0;
-    for (let a = 0; a < d; a++) {
-      const ra = rows[o + a]!;
-      if (ra === 0) continue;
-      for (let b = 0; b < d; b++) v += ra * inv[a * d + b]! * rows[o + b]!;
-    }
-    return v;
-  };
-  const scaled = new Float64Array(n),
-    lev = new Float64Array(n);
-  let rss = 0,
-    trace = 0;
+  const { X, Y } = sys;
+  const n = X.length,
+    { hxx, hyy } = sol.hat(),
+    { rx, ry, rss } = sol;
+  const scaled = new Float64Array(n);
+  let trace = 0;
   for (let i = 0; i < n; i++) {
-    rows.fill(0);
-    let px = 0,
-      py = 0,
-      ox = t[i]! * fx[i]!,
-      oy = t[i]! * fy[i]!;
-    for (let r = 0; r < m; r++) {
-      const w = W[i * m + r]!;
-      rows[r] = w;
-      rows[d + m + r] = w;
-      px += w * sol.u[r]!;
-      py += w * sol.u[m + r]!;
-    }
-    for (let a = 0; a < q; a++) {
-      rows[2 * m + a] = t[i]! * dx[a * n + i]!;
-      rows[d + 2 * m + a] = t[i]! * dy[a * n + i]!;
-      ox += sol.u[2 * m + a]! * rows[2 * m + a]!;
-      oy += sol.u[2 * m + a]! * rows[d + 2 * m + a]!;
-    }
-    const hx = quad(0),
-      hy = quad(d);
-    const rx = px + ox - X[i]!,
-      ry = py + oy - Y[i]!;
-    rss += rx * rx + ry * ry;
+    const hx = hxx[i]!,
+      hy = hyy[i]!;
     trace += hx + hy;
-    lev[i] = Math.max(hx, hy);
-    scaled[i] = lev[i]! < MAX_LEVERAGE ? (rx * rx) / (1 - hx) + (ry * ry) / (1 - hy) : NaN;
+    scaled[i] = Math.max(hx, hy) < MAX_LEVERAGE ? rx[i]! ** 2 / (1 - hx) + ry[i]! ** 2 / (1 - hy) : NaN;
   }
   const dof = 2 * n - trace;
   if (!(dof > 3)) return undefined;

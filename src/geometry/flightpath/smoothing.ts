@@ -4,8 +4,6 @@ import { type Solution, solveSystem } from "./system";
 
 /** Smoothing weights tried by generalised cross-validation (dimensionless, per unit knot spacing). */
 export const SMOOTHING_GRID = [1e-6, 1e-5, 1e-4, 1e-3, 1e-2, 1e-1, 1, 10] as const;
-/** Cross-validate the smoothing only up to this many knots: the hat trace costs O(knots^3). */
-export const GCV_MAX_KNOTS = 100;
 /** A weight must beat the best so far by this fraction: ties go to the lighter smoothing. */
 const GCV_TIE = 1e-9;
 
@@ -18,12 +16,12 @@ export function chooseSmoothing(s: SplinePath, mu: number, sol: Solution): { mu:
   const { sys } = s,
     n = sys.t.length;
   const redundancy = 2 * n - 2 * sys.m - sys.q;
-  if (!(redundancy > 0 && sys.m <= GCV_MAX_KNOTS)) return { mu, sol };
+  if (!(redundancy > 0)) return { mu, sol };
   setDirections(s);
   let best: { mu: number; score: number } | undefined;
   for (const w of SMOOTHING_GRID) {
-    const trial = solveSystem(sys, w, true);
-    const dof = 2 * n - (trial?.edf ?? 2 * n);
+    const trial = solveSystem(sys, w);
+    const dof = 2 * n - (trial?.edf() ?? 2 * n);
     if (!trial || !(dof > 0)) continue;
     const score = (2 * n * trial.rss) / (dof * dof);
     if (best === undefined || score < best.score * (1 - GCV_TIE)) best = { mu: w, score };

@@ -5,12 +5,25 @@
  */
 import { type PreparedControls, segmentIndex } from "../controls";
 import { roughnessMatrix, splineAt, splineSecondDerivatives } from "../spline";
-import { type Solution, type System, solveSystem } from "./system";
+import { localBasis } from "../spline-basis";
+import { type Solution, type System, type SystemRows, solveSystem } from "./system";
+import type { BandedSystem } from "./system-banded";
+import type { DenseSystem } from "./system-dense";
 import type { FlightpathOptions, Mode } from "./types";
 
 /** Fixed-point iterations on the path directions; they converge in a handful. */
 const MAX_DIRECTION_ITERATIONS = 30;
 const DIRECTION_TOLERANCE = 1e-14;
+/**
+ * Below this change (radians) an iteration that no longer halves the change has met the solve's
+ * rounding (1e-13 at 10,000 controls: docs/performance.md), and stops: 1e-11 rad is 2.5e-10 km at
+ * 25 km range.
+ */
+const DIRECTION_ROUNDING = 1e-11;
+
+/** Whether the direction iteration has settled, given this change and the one before. */
+const settled = (change: number, before: number) =>
+  change < DIRECTION_TOLERANCE || (change < DIRECTION_ROUNDING && change > 0.5 * before);
 
 /** A spline-path fit under way, in normalised units (map about its centroid over its extent L). */
 export interface SplinePath {
@@ -70,10 +83,9 @@ export function splinePath(c: PreparedControls, knots: Float64Array, mode: Mode,
   const q = OFFSET_COLUMNS[mode];
   const sMid = 0.5 * (knots[0]! + knots[m - 1]!),
     sHalf = 0.5 * spanS;
-  const sys: System = {
+  const rows: SystemRows = {
     m,
     q,
-    W: basisWeights(xs, sNorm),
     t: c.t,
     X: c.X.map((v) => (v - cx) / L),
     Y: c.Y.map((v) => (v - cy) / L),
@@ -81,8 +93,8 @@ export function splinePath(c: PreparedControls, knots: Float64Array, mode: Mode,
     dy: new Float64Array(q * n),
     fx: new Float64Array(n),
     fy: new Float64Array(n),
-    K: roughnessMatrix(xs),
   };
+  const sys = options.solver === "dense" ? denseSystem(rows, xs, sNorm) : bandedSystem(rows, xs, sNorm);
   const state: SplinePath = {
     c,
     knots,
@@ -128,20 +140,30 @@ export function updateDirections(s: SplinePath, px: Float64Array, py: Float64Arr
   return change;
 }
 
-/** Starting path values: the mean map position of the controls at each knot, else the nearest. */
+/**
+ * Starting path values: the mean map position of the controls at each knot, else of those
+ * nearest it. One merge of the sorted knots and controls (S sorted): the nearest are at most
+ * the runs of equal S on either side of the knot.
+ */
 function knotMeans(s: SplinePath, v: Float64Array): Float64Array {
   const S = s.c.S,
     n = S.length;
+  let i = 0;
   return s.knots.map((k) => {
-    let best = Infinity,
-      sum = 0,
+    while (i < n && S[i]! < k) i++;
+    // The nearest below (the run ending at i - 1) and at or above (the run from i).
+    const below = i > 0 ? k - S[i - 1]! : Infinity,
+      above = i < n ? S[i]! - k : Infinity;
+    const best = Math.min(below, above);
+    let sum = 0,
       count = 0;
-    for (let i = 0; i < n; i++) best = Math.min(best, Math.abs(S[i]! - k));
-    for (let i = 0; i < n; i++) {
-      if (Math.abs(S[i]! - k) === best) {
-        sum += v[i]!;
-        count++;
-      }
+    for (let j = i - 1; j >= 0 && k - S[j]! === best; j--) {
+      sum += v[j]!;
+      count++;
+    }
+    for (let j = i; j < n && S[j]! - k === best; j++) {
+      sum += v[j]!;
+      count++;
     }
     return sum / count;
   });
@@ -159,15 +181,18 @@ export function primeDirections(s: SplinePath, mu: number): void {
   updateDirections(s, knotMeans(s, sys.X), knotMeans(s, sys.Y));
   const empty = new Float64Array(0);
   const primed: System = { ...sys, q: 0, dx: empty, dy: empty, fx: new Float64Array(n), fy: new Float64Array(n) };
-  for (let it = 0; it < MAX_DIRECTION_ITERATIONS; it++) {
+  for (let it = 0, before = Infinity; it < MAX_DIRECTION_ITERATIONS; it++) {
     for (let i = 0; i < n; i++) {
       const tx = Math.cos(theta[i]!),
         ty = Math.sin(theta[i]!);
       primed.fx[i] = -s.a * ty + s.b * tx;
       primed.fy[i] = s.a * tx + s.b * ty;
     }
-    const s0 = solveSystem(primed, mu, false);
-    if (!s0 || updateDirections(s, s0.u.subarray(0, m), s0.u.subarray(m, 2 * m)) < DIRECTION_TOLERANCE) break;
+    const s0 = solveSystem(primed, mu);
+    if (!s0) break;
+    const change = updateDirections(s, s0.u.subarray(0, m), s0.u.subarray(m, 2 * m));
+    if (settled(change, before)) break;
+    before = change;
   }
 }
 
@@ -256,18 +281,31 @@ export function readOffsets(s: SplinePath, u: Float64Array): void {
 export function iterateDirections(s: SplinePath, mu: number): Solution | undefined {
   const m = s.sys.m;
   let sol: Solution | undefined;
-  for (let it = 0; it < MAX_DIRECTION_ITERATIONS; it++) {
+  for (let it = 0, before = Infinity; it < MAX_DIRECTION_ITERATIONS; it++) {
     setDirections(s);
-    sol = solveSystem(s.sys, mu, false);
+    sol = solveSystem(s.sys, mu);
     if (!sol) return undefined;
     readOffsets(s, sol.u);
-    if (updateDirections(s, sol.u.subarray(0, m), sol.u.subarray(m, 2 * m)) < DIRECTION_TOLERANCE) break;
+    const change = updateDirections(s, sol.u.subarray(0, m), sol.u.subarray(m, 2 * m));
+    if (settled(change, before)) break;
+    before = change;
   }
   return sol;
 }
 
-/** The n x m cardinal basis of the spline on knots xs, evaluated at each s. */
-function basisWeights(xs: Float64Array, s: Float64Array): Float64Array {
+/** The banded system: the local basis's weights at each control. */
+function bandedSystem(rows: SystemRows, xs: Float64Array, sNorm: Float64Array): BandedSystem {
+  const basis = localBasis(xs),
+    n = sNorm.length;
+  const first = new Int32Array(n),
+    weights = new Float64Array(n * basis.width);
+  for (let i = 0; i < n; i++)
+    first[i] = basis.weights(sNorm[i]!, segmentIndex(xs, sNorm[i]!), weights, i * basis.width);
+  return { ...rows, kind: "banded", basis, first, weights, R: basis.roughness() };
+}
+
+/** The dense reference system: the n x m cardinal basis of the spline on knots xs at each control. */
+function denseSystem(rows: SystemRows, xs: Float64Array, s: Float64Array): DenseSystem {
   const m = xs.length,
     n = s.length;
   const W = new Float64Array(n * m),
@@ -282,5 +320,5 @@ function basisWeights(xs: Float64Array, s: Float64Array): Float64Array {
       W[i * m + j] = out[0]!;
     }
   }
-  return W;
+  return { ...rows, kind: "dense", W, K: roughnessMatrix(xs) };
 }

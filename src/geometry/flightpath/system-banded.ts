@@ -1,5 +1,6 @@
-import { bandedCholesky, PIVOT_FLOOR } from "../banded";
+import { type BandedFactor, bandedCholesky, PIVOT_FLOOR } from "../banded";
 import type { LocalBasis } from "../spline-basis";
+import type { HatBlocks, Solution, SystemRows } from "./system";
 
 /**
  * system.ts's linear step in the local basis (spline-basis.ts): the same penalised least squares,
@@ -11,53 +12,20 @@ import type { LocalBasis } from "../spline-basis";
  * in O(n + m). The pivots are those the dense Cholesky of the Jacobi-scaled N would meet in this
  * basis, so the condition estimate and log-determinant mean what spd.ts's do.
  */
-export interface BandedSystem {
+export interface BandedSystem extends SystemRows {
+  readonly kind: "banded";
   readonly basis: LocalBasis;
-  readonly q: number;
   /** Per control, the first basis function nonzero at its S, and the basis.width weights there. */
   readonly first: Int32Array;
   readonly weights: Float64Array;
-  readonly t: Float64Array;
-  readonly X: Float64Array;
-  readonly Y: Float64Array;
-  /** Directions of the β columns, per control: dx[q * n + i], dy[q * n + i]. */
-  readonly dx: Float64Array;
-  readonly dy: Float64Array;
-  /** The fixed offset per unit t, per control. */
-  readonly fx: Float64Array;
-  readonly fy: Float64Array;
   /** The roughness band (basis.roughness()). */
   readonly R: Float64Array;
 }
 
-/** Per control, its 2 x 2 block of the hat matrix: [hxx hxy; hxy hyy]. */
-export interface HatBlocks {
-  readonly hxx: Float64Array;
-  readonly hxy: Float64Array;
-  readonly hyy: Float64Array;
-  /** The β rows of N⁻¹ times the control's x and y rows: S⁻¹ (g - Zᵀφ), x then y (q each, 2q per control). */
-  readonly beta: Float64Array;
-}
-
-/** A solved banded system. */
-export interface BandedSolution {
-  /** [px (knot values, m), py (m), β (q)], as system.ts's Solution. */
-  readonly u: Float64Array;
-  /** The local basis coefficients [cx (m), cy (m)]. */
+/** A solved banded system, with its local basis coefficients. */
+export interface BandedSolution extends Solution {
+  /** [cx (m), cy (m)]. */
   readonly coef: Float64Array;
-  /** Fitted minus observed, per control: rx, ry. */
-  readonly rx: Float64Array;
-  readonly ry: Float64Array;
-  readonly rss: number;
-  /** (max / min pivot)² of the scaled factor, as spd.ts's condition. */
-  readonly condition: number;
-  readonly logDet: number;
-  /** The β block of N⁻¹ (q x q, row-major): the covariance of β per unit noise variance. */
-  readonly betaCovariance: Float64Array;
-  /** The hat matrix's 2 x 2 diagonal blocks. */
-  hat(): HatBlocks;
-  /** Trace of the hat matrix: the effective number of parameters. */
-  edf(): number;
 }
 
 /** Factor the small SPD matrix (q x q, unscaled) in place; its pivots, or undefined when singular. */
@@ -135,24 +103,31 @@ function assemble(sys: BandedSystem) {
   return { A, Cx, Cy, E, rhs };
 }
 
-/** Build and solve the banded normal equations; undefined when they are singular. */
-export function solveBanded(sys: BandedSystem, mu: number): BandedSolution | undefined {
-  const { basis, q, first, weights, t, X, Y, dx, dy, fx, fy, R } = sys;
-  const n = t.length,
-    m = basis.m,
+/** A = ΦᵀΦ + μR factored, Z = A⁻¹ C (m x q, x then y), the Schur complement factored (Jacobi-scaled by sb). */
+interface Factored {
+  readonly fa: BandedFactor;
+  readonly Zx: Float64Array;
+  readonly Zy: Float64Array;
+  readonly S: Float64Array;
+  readonly sb: Float64Array;
+  readonly condition: number;
+}
+
+/** Factor the bordered matrix; undefined when it is singular. */
+function factor(sys: BandedSystem, mu: number, blocks: ReturnType<typeof assemble>): Factored | undefined {
+  const { basis, q, R } = sys;
+  const m = basis.m,
     w = basis.width;
-  const { A, Cx, Cy, E, rhs } = assemble(sys);
+  const { A, Cx, Cy, E } = blocks;
   for (let k = 0; k < m * w; k++) A[k]! += mu * R[k]!;
   const fa = bandedCholesky(A, m, w - 1);
   if (!fa) return undefined;
-  // Z = A⁻¹ C, column by column (x then y), stored m x q.
   const col = new Float64Array(m);
   const Zx = new Float64Array(m * q),
     Zy = new Float64Array(m * q);
-  for (const [C, Z] of [
-    [Cx, Zx],
-    [Cy, Zy],
-  ] as const) {
+  for (let side = 0; side < 2; side++) {
+    const C = side === 0 ? Cx : Cy,
+      Z = side === 0 ? Zx : Zy;
     for (let k = 0; k < q; k++) {
       for (let r = 0; r < m; r++) col[r] = C[r * q + k]!;
       fa.solveInPlace(col);
@@ -176,88 +151,162 @@ export function solveBanded(sys: BandedSystem, mu: number): BandedSolution | und
   const piv = smallCholesky(S, q);
   if (!piv) return undefined;
   let minPivot = fa.minPivot,
-    maxPivot = fa.maxPivot,
-    logDet = 2 * fa.logDet;
+    maxPivot = fa.maxPivot;
   for (let k = 0; k < q; k++) {
     minPivot = Math.min(minPivot, piv[k]!);
     maxPivot = Math.max(maxPivot, piv[k]!);
-    logDet += 2 * Math.log(piv[k]!) - 2 * Math.log(sb[k]!);
   }
-  /** Multiply v (q) by the unscaled S⁻¹ in place. */
-  const sInv = (v: Float64Array) => {
-    for (let k = 0; k < q; k++) v[k]! *= sb[k]!;
-    smallSolve(S, q, v);
-    for (let k = 0; k < q; k++) v[k]! *= sb[k]!;
-  };
-  // Block elimination: path for β = 0, then β from the Schur complement, then the path's share.
+  return { fa, Zx, Zy, S, sb, condition: (maxPivot / minPivot) ** 2 };
+}
+
+/** v (q numbers from o) times the unscaled S⁻¹, in place. */
+function schurSolve(f: Factored, v: Float64Array, o = 0): void {
+  const { S, sb } = f,
+    q = sb.length;
+  const x = o === 0 && v.length === q ? v : v.subarray(o, o + q);
+  for (let k = 0; k < q; k++) x[k]! *= sb[k]!;
+  smallSolve(S, q, x);
+  for (let k = 0; k < q; k++) x[k]! *= sb[k]!;
+}
+
+/** Block elimination: the path for β = 0, then β from the Schur complement, then the path's share of β. */
+function eliminate(sys: BandedSystem, f: Factored, blocks: ReturnType<typeof assemble>) {
+  const { q } = sys,
+    m = sys.basis.m;
+  const { Cx, Cy, rhs } = blocks;
   const coef = rhs.slice(0, 2 * m);
-  fa.solveInPlace(coef, 0);
-  fa.solveInPlace(coef, m);
+  f.fa.solveInPlace(coef, 0);
+  f.fa.solveInPlace(coef, m);
   const beta = rhs.slice(2 * m);
   for (let k = 0; k < q; k++) {
     for (let r = 0; r < m; r++) beta[k]! -= Cx[r * q + k]! * coef[r]! + Cy[r * q + k]! * coef[m + r]!;
   }
-  sInv(beta);
+  schurSolve(f, beta);
   for (let r = 0; r < m; r++) {
     for (let k = 0; k < q; k++) {
-      coef[r]! -= Zx[r * q + k]! * beta[k]!;
-      coef[m + r]! -= Zy[r * q + k]! * beta[k]!;
+      coef[r]! -= f.Zx[r * q + k]! * beta[k]!;
+      coef[m + r]! -= f.Zy[r * q + k]! * beta[k]!;
     }
   }
-  const u = new Float64Array(2 * m + q);
-  basis.knotValues(coef, 0, u);
-  basis.knotValues(coef, m, u.subarray(m));
-  u.set(beta, 2 * m);
-  const rx = new Float64Array(n),
-    ry = new Float64Array(n);
-  let rss = 0;
-  for (let i = 0; i < n; i++) {
-    const j0 = first[i]!,
-      o = i * w,
-      ti = t[i]!;
-    let vx = ti * fx[i]!,
-      vy = ti * fy[i]!;
-    for (let a = 0; a < w; a++) {
-      vx += weights[o + a]! * coef[j0 + a]!;
-      vy += weights[o + a]! * coef[m + j0 + a]!;
-    }
-    for (let k = 0; k < q; k++) {
-      vx += beta[k]! * ti * dx[k * n + i]!;
-      vy += beta[k]! * ti * dy[k * n + i]!;
-    }
-    rx[i] = vx - X[i]!;
-    ry[i] = vy - Y[i]!;
-    rss += rx[i]! ** 2 + ry[i]! ** 2;
+  return { coef, beta };
+}
+
+/** Build and solve the banded normal equations; undefined when they are singular. */
+export function solveBanded(sys: BandedSystem, mu: number): BandedSolution | undefined {
+  const blocks = assemble(sys);
+  const f = factor(sys, mu, blocks);
+  if (!f) return undefined;
+  const { coef, beta } = eliminate(sys, f, blocks);
+  return new BandedSolved(sys, f, coef, beta);
+}
+
+/**
+ * The longest knot interval over the shortest. The local basis stays well-conditioned where knots
+ * nearly coincide, but the path's heading between them does not (it rests on the difference of
+ * two nearby values): the knot values' (cardinal) system, whose pivots the dense solver reports,
+ * is ill-conditioned by this ratio squared, so the banded condition estimate is scaled by it
+ * (docs/performance.md: the two estimates side by side).
+ */
+function spacingRatio(x: Float64Array): number {
+  let lo = Infinity,
+    hi = 0;
+  for (let j = 1; j < x.length; j++) {
+    lo = Math.min(lo, x[j]! - x[j - 1]!);
+    hi = Math.max(hi, x[j]! - x[j - 1]!);
   }
-  const betaCovariance = new Float64Array(q * q);
-  const e = new Float64Array(q);
-  for (let l = 0; l < q; l++) {
-    e.fill(0);
-    e[l] = 1;
-    sInv(e);
-    for (let k = 0; k < q; k++) betaCovariance[k * q + l] = e[k]!;
-  }
-  let hatBlocks: HatBlocks | undefined;
-  const hat = (): HatBlocks => {
-    if (hatBlocks) return hatBlocks;
-    const inv = fa.inverseBand();
-    const hxx = new Float64Array(n),
-      hxy = new Float64Array(n),
-      hyy = new Float64Array(n),
-      hb = new Float64Array(2 * q * n);
-    const vx = new Float64Array(q),
-      vy = new Float64Array(q);
+  return hi / lo;
+}
+
+/** A solved banded system: the path's knot values and residuals now, the hat blocks when asked. */
+class BandedSolved implements BandedSolution {
+  readonly u: Float64Array;
+  readonly rx: Float64Array;
+  readonly ry: Float64Array;
+  readonly rss: number;
+  readonly condition: number;
+  private blocks: HatBlocks | undefined;
+
+  constructor(
+    private readonly sys: BandedSystem,
+    private readonly f: Factored,
+    readonly coef: Float64Array,
+    beta: Float64Array,
+  ) {
+    const { basis, q, first, weights, t, X, Y, dx, dy, fx, fy } = sys;
+    const n = t.length,
+      m = basis.m,
+      w = basis.width;
+    const u = new Float64Array(2 * m + q);
+    basis.knotValues(coef, 0, u);
+    basis.knotValues(coef, m, u.subarray(m));
+    u.set(beta, 2 * m);
+    const rx = new Float64Array(n),
+      ry = new Float64Array(n);
+    let rss = 0;
     for (let i = 0; i < n; i++) {
       const j0 = first[i]!,
         o = i * w,
         ti = t[i]!;
+      let vx = ti * fx[i]!,
+        vy = ti * fy[i]!;
+      for (let a = 0; a < w; a++) {
+        vx += weights[o + a]! * coef[j0 + a]!;
+        vy += weights[o + a]! * coef[m + j0 + a]!;
+      }
+      for (let k = 0; k < q; k++) {
+        vx += beta[k]! * ti * dx[k * n + i]!;
+        vy += beta[k]! * ti * dy[k * n + i]!;
+      }
+      rx[i] = vx - X[i]!;
+      ry[i] = vy - Y[i]!;
+      rss += rx[i]! ** 2 + ry[i]! ** 2;
+    }
+    this.u = u;
+    this.rx = rx;
+    this.ry = ry;
+    this.rss = rss;
+    this.condition = f.condition * spacingRatio(basis.x) ** 2;
+  }
+
+  betaCovariance(): Float64Array {
+    const q = this.sys.q,
+      out = new Float64Array(q * q),
+      e = new Float64Array(q);
+    for (let l = 0; l < q; l++) {
+      e.fill(0);
+      e[l] = 1;
+      schurSolve(this.f, e);
+      for (let k = 0; k < q; k++) out[k * q + l] = e[k]!;
+    }
+    return out;
+  }
+
+  /**
+   * H_ii from the band of A⁻¹ (φᵀA⁻¹φ, the same for x and y) and the border's low-rank share:
+   * with v = g - Zᵀφ, h_xx = φᵀA⁻¹φ + v_xᵀ S⁻¹ v_x, h_xy = v_xᵀ S⁻¹ v_y, and [N⁻¹ a]_β = S⁻¹ v.
+   */
+  hat(): HatBlocks {
+    if (this.blocks) return this.blocks;
+    const { basis, q, first, weights, t, dx, dy } = this.sys,
+      { Zx, Zy } = this.f;
+    const n = t.length,
+      w = basis.width;
+    const inv = this.f.fa.inverseBand();
+    const hxx = new Float64Array(n),
+      hxy = new Float64Array(n),
+      hyy = new Float64Array(n),
+      hb = new Float64Array(2 * q * n);
+    for (let i = 0; i < n; i++) {
+      const j0 = first[i]!,
+        o = i * w,
+        ti = t[i]!,
+        ob = 2 * q * i;
       let h0 = 0;
       for (let a = 0; a < w; a++) {
         const wa = weights[o + a]!;
         h0 += wa * wa * inv[(j0 + a) * w]!;
         for (let b = 0; b < a; b++) h0 += 2 * wa * weights[o + b]! * inv[(j0 + a) * w + a - b]!;
       }
-      // v = g - Zᵀφ: the control's β row less what the path takes of it.
       for (let k = 0; k < q; k++) {
         let zx = 0,
           zy = 0;
@@ -265,46 +314,35 @@ export function solveBanded(sys: BandedSystem, mu: number): BandedSolution | und
           zx += weights[o + a]! * Zx[(j0 + a) * q + k]!;
           zy += weights[o + a]! * Zy[(j0 + a) * q + k]!;
         }
-        vx[k] = ti * dx[k * n + i]! - zx;
-        vy[k] = ti * dy[k * n + i]! - zy;
+        hb[ob + k] = ti * dx[k * n + i]! - zx;
+        hb[ob + q + k] = ti * dy[k * n + i]! - zy;
       }
-      const sx = hb.subarray(2 * q * i, 2 * q * i + q),
-        sy = hb.subarray(2 * q * i + q, 2 * q * (i + 1));
-      sx.set(vx);
-      sy.set(vy);
-      sInv(sx);
-      sInv(sy);
       let xx = 0,
         xy = 0,
         yy = 0;
+      // v_x, v_y, then S⁻¹ v in their place.
+      const vx0 = ob,
+        vy0 = ob + q;
+      const vx = hb.slice(vx0, vx0 + q),
+        vy = hb.slice(vy0, vy0 + q);
+      schurSolve(this.f, hb, vx0);
+      schurSolve(this.f, hb, vy0);
       for (let k = 0; k < q; k++) {
-        xx += vx[k]! * sx[k]!;
-        xy += vx[k]! * sy[k]!;
-        yy += vy[k]! * sy[k]!;
+        xx += vx[k]! * hb[vx0 + k]!;
+        xy += vx[k]! * hb[vy0 + k]!;
+        yy += vy[k]! * hb[vy0 + k]!;
       }
       hxx[i] = h0 + xx;
       hxy[i] = xy;
       hyy[i] = h0 + yy;
     }
-    hatBlocks = { hxx, hxy, hyy, beta: hb };
-    return hatBlocks;
-  };
-  const edf = () => {
-    const h = hat();
+    return (this.blocks = { hxx, hxy, hyy, beta: hb });
+  }
+
+  edf(): number {
+    const h = this.hat();
     let tr = 0;
-    for (let i = 0; i < n; i++) tr += h.hxx[i]! + h.hyy[i]!;
+    for (let i = 0; i < h.hxx.length; i++) tr += h.hxx[i]! + h.hyy[i]!;
     return tr;
-  };
-  return {
-    u,
-    coef,
-    rx,
-    ry,
-    rss,
-    condition: (maxPivot / minPivot) ** 2,
-    logDet,
-    betaCovariance,
-    hat,
-    edf,
-  };
+  }
 }

@@ -1,41 +1,21 @@
-import { cholesky, type SpdFactor } from "../spd";
-
 /**
- * The linear step of the flightpath fit, for fixed path directions: penalised least squares for
- * the path's knot values (x and y) and the offset coefficients β, given per control
- *   X_i = Σ_j W_ij p_j + t_i (fixed_i + Σ_q β_q d_q,i)
- * (W_ij: the spline's cardinal basis at the control's S)
- * and the roughness penalty μ (pxᵀ K px + pyᵀ K py). Everything in normalised units.
+ * system.ts's linear step in the spline's cardinal basis (the path's knot values as unknowns),
+ * with dense normal equations: O(m³). The reference the banded solver is tested against.
  */
-export interface System {
-  readonly m: number;
-  readonly q: number;
-  /** Basis weights, n x m row-major: the path at control i is Σ_j W[i m + j] p_j. */
+import { cholesky } from "../spd";
+import type { HatBlocks, Solution, SystemRows } from "./system";
+
+/** The path at control i is Σ_j W[i m + j] p_j; the roughness pᵀ K p. */
+export interface DenseSystem extends SystemRows {
+  readonly kind: "dense";
+  /** Cardinal basis weights, n x m row-major. */
   readonly W: Float64Array;
-  readonly t: Float64Array;
-  readonly X: Float64Array;
-  readonly Y: Float64Array;
-  /** Directions of the β columns, per control: dx[q * n + i], dy[q * n + i]. */
-  readonly dx: Float64Array;
-  readonly dy: Float64Array;
-  /** The fixed offset per unit t, per control. */
-  readonly fx: Float64Array;
-  readonly fy: Float64Array;
   readonly K: Float64Array;
 }
 
-/** A solved system: unknowns [px(m), py(m), β(q)], its factor, and the fit statistics. */
-export interface Solution {
-  readonly u: Float64Array;
-  readonly factor: SpdFactor;
-  readonly rss: number;
-  /** Trace of the hat matrix: the effective number of parameters. */
-  readonly edf?: number;
-}
-
-/** Build and solve the normal equations; undefined when they are singular. */
-export function solveSystem(sys: System, mu: number, withEdf: boolean): Solution | undefined {
-  const { m, q, W, t, X, Y, dx, dy, fx, fy, K } = sys;
+/** The normal equations without the penalty (G = AᵀA) and their right side. */
+function assemble(sys: DenseSystem) {
+  const { m, q, W, t, X, Y, dx, dy, fx, fy } = sys;
   const n = t.length,
     d = 2 * m + q;
   const N = new Float64Array(d * d),
@@ -71,7 +51,31 @@ export function solveSystem(sys: System, mu: number, withEdf: boolean): Solution
       for (let b = 0; b < q; b++) N[ca * d + 2 * m + b]! += ax * ti * dx[b * n + i]! + ay * ti * dy[b * n + i]!;
     }
   }
-  const G = withEdf ? N.slice() : undefined;
+  return { N, rhs };
+}
+
+/** Control i's design rows a_x, a_y (length 2m + q each). */
+function rowsOf(sys: DenseSystem, i: number, ax: Float64Array, ay: Float64Array): void {
+  const { m, q, W, t, dx, dy } = sys,
+    n = t.length;
+  ax.fill(0);
+  ay.fill(0);
+  for (let r = 0; r < m; r++) {
+    ax[r] = W[i * m + r]!;
+    ay[m + r] = W[i * m + r]!;
+  }
+  for (let k = 0; k < q; k++) {
+    ax[2 * m + k] = t[i]! * dx[k * n + i]!;
+    ay[2 * m + k] = t[i]! * dy[k * n + i]!;
+  }
+}
+
+/** Build and solve the dense normal equations; undefined when they are singular. */
+export function solveDense(sys: DenseSystem, mu: number): Solution | undefined {
+  const { m, q, W, t, X, Y, dx, dy, fx, fy, K } = sys;
+  const n = t.length,
+    d = 2 * m + q;
+  const { N, rhs } = assemble(sys);
   for (let r = 0; r < m; r++) {
     for (let c = 0; c < m; c++) {
       const v = mu * K[r * m + c]!;
@@ -82,26 +86,82 @@ export function solveSystem(sys: System, mu: number, withEdf: boolean): Solution
   const factor = cholesky(N, d);
   if (!factor) return undefined;
   const u = factor.solve(rhs);
+  const rx = new Float64Array(n),
+    ry = new Float64Array(n);
   let rss = 0;
   for (let i = 0; i < n; i++) {
-    let ox = t[i]! * fx[i]!,
-      oy = t[i]! * fy[i]!;
+    let vx = t[i]! * fx[i]!,
+      vy = t[i]! * fy[i]!;
     for (let a = 0; a < q; a++) {
-      ox += u[2 * m + a]! * t[i]! * dx[a * n + i]!;
-      oy += u[2 * m + a]! * t[i]! * dy[a * n + i]!;
+      vx += u[2 * m + a]! * t[i]! * dx[a * n + i]!;
+      vy += u[2 * m + a]! * t[i]! * dy[a * n + i]!;
     }
-    let vx = 0,
-      vy = 0;
     for (let r = 0; r < m; r++) {
       vx += W[i * m + r]! * u[r]!;
       vy += W[i * m + r]! * u[m + r]!;
     }
-    rss += (vx + ox - X[i]!) ** 2 + (vy + oy - Y[i]!) ** 2;
+    rx[i] = vx - X[i]!;
+    ry[i] = vy - Y[i]!;
+    rss += rx[i]! ** 2 + ry[i]! ** 2;
   }
-  if (!G) return { u, factor, rss };
-  // edf = tr(N⁻¹ G), G = AᵀA the data part of N.
-  const inv = factor.inverse();
-  let edf = 0;
-  for (let r = 0; r < d; r++) for (let c = 0; c < d; c++) edf += inv[r * d + c]! * G[c * d + r]!;
-  return { u, factor, rss, edf };
+  let inv: Float64Array | undefined;
+  const inverse = () => (inv ??= factor.inverse());
+  const betaCovariance = () => {
+    const M = inverse(),
+      out = new Float64Array(q * q);
+    for (let k = 0; k < q; k++) for (let l = 0; l < q; l++) out[k * q + l] = M[(2 * m + k) * d + 2 * m + l]!;
+    return out;
+  };
+  let blocks: HatBlocks | undefined;
+  const hat = (): HatBlocks => {
+    if (blocks) return blocks;
+    const M = inverse();
+    const hxx = new Float64Array(n),
+      hxy = new Float64Array(n),
+      hyy = new Float64Array(n),
+      beta = new Float64Array(2 * q * n);
+    const ax = new Float64Array(d),
+      ay = new Float64Array(d),
+      nx = new Float64Array(d),
+      ny = new Float64Array(d);
+    for (let i = 0; i < n; i++) {
+      rowsOf(sys, i, ax, ay);
+      for (let r = 0; r < d; r++) {
+        let vx = 0,
+          vy = 0;
+        for (let c = 0; c < d; c++) {
+          vx += M[r * d + c]! * ax[c]!;
+          vy += M[r * d + c]! * ay[c]!;
+        }
+        nx[r] = vx;
+        ny[r] = vy;
+      }
+      let xx = 0,
+        xy = 0,
+        yy = 0;
+      for (let r = 0; r < d; r++) {
+        xx += ax[r]! * nx[r]!;
+        xy += ax[r]! * ny[r]!;
+        yy += ay[r]! * ny[r]!;
+      }
+      hxx[i] = xx;
+      hxy[i] = xy;
+      hyy[i] = yy;
+      for (let k = 0; k < q; k++) {
+        beta[2 * q * i + k] = nx[2 * m + k]!;
+        beta[2 * q * i + q + k] = ny[2 * m + k]!;
+      }
+    }
+    blocks = { hxx, hxy, hyy, beta };
+    return blocks;
+  };
+  const edf = () => {
+    // tr(N⁻¹ G), G = AᵀA the data part of N.
+    const G = assemble(sys).N,
+      M = inverse();
+    let tr = 0;
+    for (let r = 0; r < d; r++) for (let c = 0; c < d; c++) tr += M[r * d + c]! * G[c * d + r]!;
+    return tr;
+  };
+  return { u, rx, ry, rss, condition: factor.condition, betaCovariance, hat, edf };
 }

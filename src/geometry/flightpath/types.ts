@@ -35,6 +35,12 @@ export interface FlightpathOptions extends FitOptions {
   readonly arcKnotSubdivision?: number;
   /** Skip the leave-one-out refits (used by the refits themselves). */
   readonly skipLeaveOneOut?: boolean;
+  /**
+   * The spline path's linear solver: "banded" (default: a local basis, O(controls)) or "dense"
+   * (the cardinal basis, O(knots³), with leave-one-out by full refits): the reference the banded
+   * one is tested against, for tests and the bench.
+   */
+  readonly solver?: "banded" | "dense";
 }
 
 /** Per-control figures of a flightpath fit, in the caller's order. */
@@ -66,6 +72,8 @@ export interface Fitted {
   n: number;
   m: number;
   wind: { wx: number; wy: number; crabAt: Float64Array } | undefined;
+  /** The track direction at each control (radians), where the directions settled. */
+  theta: Float64Array;
   /** The crab linear in S, as the beam's b: b + slope (S - ref) (map units). */
   linear?: LinearCrab | undefined;
 }

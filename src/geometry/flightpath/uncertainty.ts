@@ -20,10 +20,10 @@ export function covarianceSd(f: Fitted): { kSd: number; crabSd: number } {
   const { sol, L, m, n, mode } = f;
   const dof = 2 * n - 2 * m - f.sys.q;
   if (mode === "fixed" || mode === "wind" || mode === "linear" || !(dof > 0)) return { kSd: NaN, crabSd: NaN };
-  const d = 2 * m + f.sys.q;
-  const inv = sol.factor.inverse();
+  const q = f.sys.q,
+    cov = sol.betaCovariance();
   const sigma2 = sol.rss / dof;
-  const at = (r: number, c: number) => inv[(2 * m + r) * d + 2 * m + c]! * sigma2;
+  const at = (r: number, c: number) => cov[r * q + c]! * sigma2;
   if (mode === "k") return { kSd: Math.sqrt(at(0, 0)) * L, crabSd: NaN };
   if (mode === "crab") return { kSd: NaN, crabSd: Math.sqrt(at(0, 0)) / (Math.hypot(f.a, f.b) / L) };
   const A = f.a / L,

@@ -124,7 +124,7 @@ for (const l of loops) for (let w = 0; w < WARMUP; w++) l.fn();
 for (let r = 0; r < ROUNDS; r++) for (const l of loops) l.ms.push(time(l.fn));
 
 const fits: [number, number, number][] = [];
-for (const n of [10, 100, 1000]) {
+for (const n of [10, 100, 1000, 10_000]) {
   const span = 10 * n;
   const controls: Control[] = Array.from({ length: n }, (_, i) => {
     const Sv = (span * (i + 0.5)) / n,

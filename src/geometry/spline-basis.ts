@@ -158,6 +158,8 @@ function reducedBSplines(x: Float64Array): LocalBasis {
     return j0;
   };
   const slope = new Float64Array(width);
+  let atKnot: Float64Array | undefined;
+  const firstAtKnot = new Int32Array(m);
   const weights = (s: number, j: number, out: Float64Array, o: number) => {
     const end = s < x[0]! && j === 0 ? x[0]! : s > x[m - 1]! && j === m - 2 ? x[m - 1]! : NaN;
     if (Number.isNaN(end)) {
@@ -197,11 +199,15 @@ function reducedBSplines(x: Float64Array): LocalBasis {
       return band;
     },
     knotValues(c, o, out, stride = 1) {
-      const wv = new Float64Array(width);
+      // The basis at the knots, once: row j from atKnot[j], width weights.
+      if (!atKnot) {
+        atKnot = new Float64Array(m * width);
+        for (let j = 0; j < m; j++) firstAtKnot[j] = weights(x[j]!, Math.min(j, m - 2), atKnot, j * width);
+      }
       for (let j = 0; j < m; j++) {
-        const j0 = weights(x[j]!, Math.min(j, m - 2), wv, 0);
+        const j0 = firstAtKnot[j]!;
         let v = 0;
-        for (let k = 0; k < width; k++) v += wv[k]! * c[o + stride * (j0 + k)]!;
+        for (let k = 0; k < width; k++) v += atKnot[j * width + k]! * c[o + stride * (j0 + k)]!;
         out[j] = v;
       }
     },

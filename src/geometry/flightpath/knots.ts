@@ -13,9 +13,14 @@ const MIN_SPAN = 1e-100;
  * pinning a noisy knot of its own. Fails when the knots span no S at all.
  */
 export function pathKnots(c: PreparedControls, onLine: Uint8Array): Float64Array {
-  let list = [...new Set(Array.from(c.S).filter((_, i) => onLine[i] === 1))];
-  if (list.length < 2) list = [...new Set(c.S)];
-  list.sort((x, y) => x - y);
+  // c.S is sorted: the distinct values are those unlike their predecessor.
+  const distinct = (keep: (i: number) => boolean) => {
+    const out: number[] = [];
+    for (let i = 0; i < c.length; i++) if (keep(i) && c.S[i] !== out[out.length - 1]) out.push(c.S[i]!);
+    return out;
+  };
+  let list = distinct((i) => onLine[i] === 1);
+  if (list.length < 2) list = distinct(() => true);
   // Knots closer than this share one: a near-zero interval would make the spline's cubic blow up.
   const minGap = KNOT_GAP_REL * (list[list.length - 1]! - list[0]!);
   list = list.filter((x, i) => i === 0 || x - list[i - 1]! > minGap);

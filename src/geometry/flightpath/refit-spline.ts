@@ -11,7 +11,7 @@ import { splineAt, splineSecondDerivatives } from "../spline";
 import { pathKnots } from "./knots";
 import { offsetMode } from "./offsets";
 import { lineControls } from "./roles";
-import { iterateDirections, type SplinePath, splinePath } from "./spline-path";
+import { iterateDirections, type LocalRows, type SplinePath, splinePath } from "./spline-path";
 import type { FlightpathOptions, Fitted } from "./types";
 
 /** a without its element r, into out (or a new array). */
@@ -34,6 +34,23 @@ function without(c: PreparedControls, r: number): PreparedControls {
   };
 }
 
+const sameKnots = (a: Float64Array, b: Float64Array) => a.length === b.length && a.every((v, j) => v === b[j]);
+
+/** The full fit's local basis and its weights at the other controls, where the knots stay (banded solver only). */
+function localWithout(f: Fitted, r: number): LocalRows | undefined {
+  const sys = f.sys;
+  if (sys.kind !== "banded") return undefined;
+  const w = sys.basis.width,
+    n = f.n;
+  const first = new Int32Array(n - 1),
+    weights = new Float64Array((n - 1) * w);
+  first.set(sys.first.subarray(0, r));
+  first.set(sys.first.subarray(r + 1), r);
+  weights.set(sys.weights.subarray(0, r * w));
+  weights.set(sys.weights.subarray((r + 1) * w), r * w);
+  return { basis: sys.basis, first, weights, R: sys.R };
+}
+
 /**
  * The spline-path fit without the control at sorted index r, with the full fit's smoothing, as
  * refits take it, and its prediction at that control (`options` as finish has them, the crab model settled). Undefined where it
@@ -52,7 +69,7 @@ export function refitSplineWithout(f: Fitted, r: number, options: FlightpathOpti
   }
   const mode = offsetMode(c, onLine, knots, { ...options, skipLeaveOneOut: true });
   if (mode !== f.mode) return undefined;
-  const s = splinePath(c, knots, mode, options);
+  const s = splinePath(c, knots, mode, options, sameKnots(knots, f.knots) ? localWithout(f, r) : undefined);
   dropAt(f.theta, r, s.theta);
   if (mode !== "fixed") {
     s.a = f.a / s.L;

@@ -6,8 +6,11 @@ export const LINE_BAND = 0.2;
 
 /** 1 for each control on the flight line, else 0 (in the prepared, sorted order). */
 export function lineControls(c: PreparedControls): Uint8Array {
-  const tFar = Math.max(...c.t.map(Math.abs));
-  return Uint8Array.from(c.t, (t) => (Math.abs(t) <= LINE_BAND * tFar ? 1 : 0));
+  let tFar = 0;
+  for (let i = 0; i < c.length; i++) tFar = Math.max(tFar, Math.abs(c.t[i]!));
+  const out = new Uint8Array(c.length);
+  for (let i = 0; i < c.length; i++) out[i] = Math.abs(c.t[i]!) <= LINE_BAND * tFar ? 1 : 0;
+  return out;
 }
 
 /** The turn of the flight line seen by the line controls: the range of their chords' directions. */

@@ -33,6 +33,8 @@ export interface SplinePath {
   /** The knots in units of the mean knot spacing, from 0; the controls' S likewise. */
   readonly xs: Float64Array;
   readonly sNorm: Float64Array;
+  /** The knot interval holding each control (segmentIndex). */
+  readonly segment: Int32Array;
   readonly cx: number;
   readonly cy: number;
   readonly L: number;
@@ -61,7 +63,23 @@ export interface SplinePath {
 const OFFSET_COLUMNS: Record<Mode, number> = { wind: 3, linear: 3, both: 2, k: 1, crab: 1, fixed: 0 };
 
 /** The state of a spline-path fit on these knots and mode, its directions not yet set. */
-export function splinePath(c: PreparedControls, knots: Float64Array, mode: Mode, options: FlightpathOptions) {
+/** (v - shift) / unit for each v. */
+function scaled(v: Float64Array, shift: number, unit: number): Float64Array {
+  const out = new Float64Array(v.length);
+  for (let i = 0; i < v.length; i++) out[i] = (v[i]! - shift) / unit;
+  return out;
+}
+
+/** A banded system's basis on these knots and its weights at these controls, where a caller has them already. */
+export type LocalRows = Pick<BandedSystem, "basis" | "first" | "weights" | "R">;
+
+export function splinePath(
+  c: PreparedControls,
+  knots: Float64Array,
+  mode: Mode,
+  options: FlightpathOptions,
+  local?: LocalRows,
+) {
   const n = c.length,
     m = knots.length;
   const k0 = options.k ?? 1,
@@ -78,8 +96,10 @@ export function splinePath(c: PreparedControls, knots: Float64Array, mode: Mode,
   for (let i = 0; i < n; i++) L = Math.max(L, Math.hypot(c.X[i]! - cx, c.Y[i]! - cy));
   const spanS = knots[m - 1]! - knots[0]!,
     hS = spanS / (m - 1);
-  const xs = knots.map((s) => (s - knots[0]!) / hS);
-  const sNorm = Float64Array.from(c.S, (v) => (v - knots[0]!) / hS);
+  const xs = scaled(knots, knots[0]!, hS),
+    sNorm = scaled(c.S, knots[0]!, hS);
+  const segment = new Int32Array(n);
+  for (let i = 0; i < n; i++) segment[i] = segmentIndex(xs, sNorm[i]!);
   const q = OFFSET_COLUMNS[mode];
   const sMid = 0.5 * (knots[0]! + knots[m - 1]!),
     sHalf = 0.5 * spanS;
@@ -87,26 +107,32 @@ export function splinePath(c: PreparedControls, knots: Float64Array, mode: Mode,
     m,
     q,
     t: c.t,
-    X: c.X.map((v) => (v - cx) / L),
-    Y: c.Y.map((v) => (v - cy) / L),
+    X: scaled(c.X, cx, L),
+    Y: scaled(c.Y, cy, L),
     dx: new Float64Array(q * n),
     dy: new Float64Array(q * n),
     fx: new Float64Array(n),
     fy: new Float64Array(n),
   };
-  const sys = options.solver === "dense" ? denseSystem(rows, xs, sNorm) : bandedSystem(rows, xs, sNorm);
+  const sys =
+    options.solver === "dense"
+      ? denseSystem(rows, xs, sNorm)
+      : local
+        ? ({ ...rows, kind: "banded", ...local } as const)
+        : bandedSystem(rows, xs, sNorm, segment);
   const state: SplinePath = {
     c,
     knots,
     mode,
     xs,
     sNorm,
+    segment,
     cx,
     cy,
     L,
     k0,
     c0,
-    sigma: Float64Array.from(c.S, (v) => (v - sMid) / sHalf),
+    sigma: scaled(c.S, sMid, sHalf),
     sMid,
     sHalf,
     sys,
@@ -123,13 +149,13 @@ export function splinePath(c: PreparedControls, knots: Float64Array, mode: Mode,
 
 /** The track directions at the controls from the path through knot values px, py; returns the largest change. */
 export function updateDirections(s: SplinePath, px: Float64Array, py: Float64Array): number {
-  const { xs, sNorm, theta } = s;
+  const { xs, sNorm, theta, segment } = s;
   const gx = splineSecondDerivatives(xs, px),
     gy = splineSecondDerivatives(xs, py);
   const scratch = new Float64Array(2);
   let change = 0;
   for (let i = 0; i < theta.length; i++) {
-    const j = segmentIndex(xs, sNorm[i]!);
+    const j = segment[i]!;
     splineAt(xs, px, gx, j, sNorm[i]!, scratch, 0);
     const vx = scratch[1]!;
     splineAt(xs, py, gy, j, sNorm[i]!, scratch, 0);
@@ -294,13 +320,12 @@ export function iterateDirections(s: SplinePath, mu: number): Solution | undefin
 }
 
 /** The banded system: the local basis's weights at each control. */
-function bandedSystem(rows: SystemRows, xs: Float64Array, sNorm: Float64Array): BandedSystem {
+function bandedSystem(rows: SystemRows, xs: Float64Array, sNorm: Float64Array, segment: Int32Array): BandedSystem {
   const basis = localBasis(xs),
     n = sNorm.length;
   const first = new Int32Array(n),
     weights = new Float64Array(n * basis.width);
-  for (let i = 0; i < n; i++)
-    first[i] = basis.weights(sNorm[i]!, segmentIndex(xs, sNorm[i]!), weights, i * basis.width);
+  for (let i = 0; i < n; i++) first[i] = basis.weights(sNorm[i]!, segment[i]!, weights, i * basis.width);
   return { ...rows, kind: "banded", basis, first, weights, R: basis.roughness() };
 }
 

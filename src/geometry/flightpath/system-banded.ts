@@ -61,14 +61,46 @@ function smallSolve(L: Float64Array, q: number, v: Float64Array): void {
   }
 }
 
-/** The normal equations' blocks: A's band (without the penalty), Cx, Cy (m x q), E (q x q), and the right sides. */
+/** A = ΦᵀΦ + μR, banded: the path's block of the normal equations, the same for x and y. */
+function pathBlock(sys: BandedSystem, mu: number): Float64Array {
+  const { basis, first, weights, R } = sys;
+  const n = first.length,
+    m = basis.m,
+    w = basis.width;
+  const A = new Float64Array(m * w);
+  for (let i = 0; i < n; i++) {
+    const j0 = first[i]!,
+      o = i * w;
+    for (let a = 0; a < w; a++) {
+      const wa = weights[o + a]!,
+        r = j0 + a;
+      for (let b = 0; b <= a; b++) A[r * w + a - b]! += wa * weights[o + b]!;
+    }
+  }
+  for (let k = 0; k < m * w; k++) A[k]! += mu * R[k]!;
+  return A;
+}
+
+/**
+ * A's factor by smoothing weight, for each basis-weights array: A depends on the controls' S and
+ * the weight only, not on the directions, so the direction iteration factors it once.
+ */
+const pathFactors = new WeakMap<Float64Array, Map<number, BandedFactor | undefined>>();
+
+function pathFactor(sys: BandedSystem, mu: number): BandedFactor | undefined {
+  let byMu = pathFactors.get(sys.weights);
+  if (!byMu) pathFactors.set(sys.weights, (byMu = new Map()));
+  if (!byMu.has(mu)) byMu.set(mu, bandedCholesky(pathBlock(sys, mu), sys.basis.m, sys.basis.width - 1));
+  return byMu.get(mu);
+}
+
+/** The border of the normal equations, which the directions set: Cx, Cy (m x q), E (q x q), and the right sides. */
 function assemble(sys: BandedSystem) {
   const { basis, q, first, weights, t, X, Y, dx, dy, fx, fy } = sys;
   const n = t.length,
     m = basis.m,
     w = basis.width;
-  const A = new Float64Array(m * w),
-    Cx = new Float64Array(m * q),
+  const Cx = new Float64Array(m * q),
     Cy = new Float64Array(m * q),
     E = new Float64Array(q * q),
     rhs = new Float64Array(2 * m + q);
@@ -87,7 +119,6 @@ function assemble(sys: BandedSystem) {
     for (let a = 0; a < w; a++) {
       const wa = weights[o + a]!,
         r = j0 + a;
-      for (let b = 0; b <= a; b++) A[r * w + a - b]! += wa * weights[o + b]!;
       rhs[r]! += wa * yx;
       rhs[m + r]! += wa * yy;
       for (let k = 0; k < q; k++) {
@@ -100,7 +131,7 @@ function assemble(sys: BandedSystem) {
       for (let l = 0; l < q; l++) E[k * q + l]! += gx[k]! * gx[l]! + gy[k]! * gy[l]!;
     }
   }
-  return { A, Cx, Cy, E, rhs };
+  return { Cx, Cy, E, rhs };
 }
 
 /** A = ΦᵀΦ + μR factored, Z = A⁻¹ C (m x q, x then y), the Schur complement factored (Jacobi-scaled by sb). */
@@ -115,12 +146,10 @@ interface Factored {
 
 /** Factor the bordered matrix; undefined when it is singular. */
 function factor(sys: BandedSystem, mu: number, blocks: ReturnType<typeof assemble>): Factored | undefined {
-  const { basis, q, R } = sys;
-  const m = basis.m,
-    w = basis.width;
-  const { A, Cx, Cy, E } = blocks;
-  for (let k = 0; k < m * w; k++) A[k]! += mu * R[k]!;
-  const fa = bandedCholesky(A, m, w - 1);
+  const { basis, q } = sys;
+  const m = basis.m;
+  const { Cx, Cy, E } = blocks;
+  const fa = pathFactor(sys, mu);
   if (!fa) return undefined;
   const col = new Float64Array(m);
   const Zx = new Float64Array(m * q),

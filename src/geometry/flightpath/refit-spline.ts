@@ -11,7 +11,13 @@ import { splineAt, splineSecondDerivatives } from "../spline";
 import { pathKnots } from "./knots";
 import { offsetMode } from "./offsets";
 import { lineControls } from "./roles";
-import { iterateDirections, type LocalRows, type SplinePath, splinePath } from "./spline-path";
+import {
+  iterateDirections,
+  type LocalRows,
+  REFIT_DIRECTION_TOLERANCE,
+  type SplinePath,
+  splinePath,
+} from "./spline-path";
 import type { FlightpathOptions, Fitted } from "./types";
 
 /** a without its element r, into out (or a new array). */
@@ -80,7 +86,7 @@ export function refitSplineWithout(f: Fitted, r: number, options: FlightpathOpti
     s.wy = f.wind.wy;
     dropAt(f.wind.crabAt, r, s.crabAt);
   }
-  const sol = iterateDirections(s, f.mu);
+  const sol = iterateDirections(s, f.mu, REFIT_DIRECTION_TOLERANCE);
   return sol && predict(s, sol.u, f.c.S[r]!, f.c.t[r]!);
 }
 

@@ -21,9 +21,15 @@ const DIRECTION_TOLERANCE = 1e-14;
  */
 const DIRECTION_ROUNDING = 1e-11;
 
+/**
+ * A leave-one-out refit's directions settle at this change (radians): its prediction then moves
+ * by under 25 km x 1e-10 = 2.5e-9 km, far below any error it reports, in fewer iterations.
+ */
+export const REFIT_DIRECTION_TOLERANCE = 1e-10;
+
 /** Whether the direction iteration has settled, given this change and the one before. */
-const settled = (change: number, before: number) =>
-  change < DIRECTION_TOLERANCE || (change < DIRECTION_ROUNDING && change > 0.5 * before);
+const settled = (change: number, before: number, tolerance: number) =>
+  change < tolerance || (change < DIRECTION_ROUNDING && change > 0.5 * before);
 
 /** A spline-path fit under way, in normalised units (map about its centroid over its extent L). */
 export interface SplinePath {
@@ -217,7 +223,7 @@ export function primeDirections(s: SplinePath, mu: number): void {
     const s0 = solveSystem(primed, mu);
     if (!s0) break;
     const change = updateDirections(s, s0.u.subarray(0, m), s0.u.subarray(m, 2 * m));
-    if (settled(change, before)) break;
+    if (settled(change, before, DIRECTION_TOLERANCE)) break;
     before = change;
   }
 }
@@ -304,7 +310,7 @@ export function readOffsets(s: SplinePath, u: Float64Array): void {
 }
 
 /** Solve, read the offsets, and set the directions again until they settle; undefined when singular. */
-export function iterateDirections(s: SplinePath, mu: number): Solution | undefined {
+export function iterateDirections(s: SplinePath, mu: number, tolerance = DIRECTION_TOLERANCE): Solution | undefined {
   const m = s.sys.m;
   let sol: Solution | undefined;
   for (let it = 0, before = Infinity; it < MAX_DIRECTION_ITERATIONS; it++) {
@@ -313,7 +319,7 @@ export function iterateDirections(s: SplinePath, mu: number): Solution | undefin
     if (!sol) return undefined;
     readOffsets(s, sol.u);
     const change = updateDirections(s, sol.u.subarray(0, m), sol.u.subarray(m, 2 * m));
-    if (settled(change, before)) break;
+    if (settled(change, before, tolerance)) break;
     before = change;
   }
   return sol;

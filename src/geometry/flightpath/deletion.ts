@@ -1,7 +1,7 @@
 import type { Solution } from "./system";
 
-/** Leverage (1 - det(I - H_ii)) beyond which a control's deletion is not computed: the fit follows it alone. */
-const MAX_DELETION_LEVERAGE = 1 - 1e-9;
+/** det(I - H_ii) below which a control's deletion is not computed: the fit follows that control alone. */
+const MIN_DELETION_DET = 1e-9;
 
 /** Each control's deletion from a linear fit: its leave-one-out error and the offsets β without it. */
 export interface Deletions {
@@ -16,7 +16,9 @@ export interface Deletions {
  * For a fixed design (knots, smoothing weight and path directions held), deleting control i's two
  * rows from the penalised least squares changes its residual e_i (fitted minus observed) to
  * (I - H_ii)⁻¹ e_i and β by S⁻¹ (g - Zᵀφ) (I - H_ii)⁻¹ e_i, with H_ii its 2 x 2 hat block
- * (Sherman-Morrison-Woodbury on the two rows): exact, and O(n) for all controls together.
+ * (Sherman-Morrison-Woodbury on the two rows): exact, and O(n) for all controls together. Not
+ * the fit's leave-one-out, which moves the directions and knots too (docs/performance.md: how far
+ * it is from the refits); kept for that measurement and as the linear step's own deletion.
  */
 export function deletions(sol: Solution, q: number): Deletions {
   const h = sol.hat(),
@@ -29,7 +31,7 @@ export function deletions(sol: Solution, q: number): Deletions {
       b = -h.hxy[i]!,
       d = 1 - h.hyy[i]!;
     const det = a * d - b * b;
-    if (!(det > 1 - MAX_DELETION_LEVERAGE)) {
+    if (!(det > MIN_DELETION_DET)) {
       ex[i] = ey[i] = NaN;
       for (let k = 0; k < q; k++) beta[q * i + k] = NaN;
       continue;

@@ -324,7 +324,9 @@ class BandedSolved implements BandedSolution {
     const hxx = new Float64Array(n),
       hxy = new Float64Array(n),
       hyy = new Float64Array(n),
-      hb = new Float64Array(2 * q * n);
+      hb = new Float64Array(2 * q * n),
+      vx = new Float64Array(q),
+      vy = new Float64Array(q);
     for (let i = 0; i < n; i++) {
       const j0 = first[i]!,
         o = i * w,
@@ -349,11 +351,13 @@ class BandedSolved implements BandedSolution {
       let xx = 0,
         xy = 0,
         yy = 0;
-      // v_x, v_y, then S⁻¹ v in their place.
+      // v_x, v_y kept, then S⁻¹ v in their place.
       const vx0 = ob,
         vy0 = ob + q;
-      const vx = hb.slice(vx0, vx0 + q),
-        vy = hb.slice(vy0, vy0 + q);
+      for (let k = 0; k < q; k++) {
+        vx[k] = hb[vx0 + k]!;
+        vy[k] = hb[vy0 + k]!;
+      }
       schurSolve(this.f, hb, vx0);
       schurSolve(this.f, hb, vy0);
       for (let k = 0; k < q; k++) {

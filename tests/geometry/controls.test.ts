@@ -1,5 +1,6 @@
 import { describe, expect, it } from "vitest";
-import { type Control, FitError, prepareControls } from "../../src/geometry";
+import { type Control, FitError } from "../../src/geometry";
+import { prepareControls } from "../../src/geometry/controls";
 import { seededRng } from "../../src/sim";
 
 /** The first coincidence as the check over every pair names it: the first control (by S) within tol of an earlier one. */

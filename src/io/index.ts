@@ -20,7 +20,7 @@ export {
   MAX_JSON_CHARS,
 } from "./json-guard";
 export { lineOfPath } from "./json-locate";
-export { ProjectSchema, ProjectV0Schema, type ProjectData, type ProjectV0 } from "./project-schema";
+export { MAX_NAME, ProjectSchema, ProjectV0Schema, type ProjectData, type ProjectV0 } from "./project-schema";
 export { insecureTileProblem, LOCAL_HTTP_HOSTS, validateTileUrl } from "./tiles";
 export { dataUrlBytes, dataUrlProblem, imageSrcProblem, MAX_DATA_URL_CHARS, toDataUrl } from "./data-url";
 export { openDatabase, type KeyValueStore } from "./idb";

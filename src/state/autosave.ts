@@ -1,15 +1,8 @@
 import * as v from "valibot";
-import { openDatabase, type KeyValueStore } from "../io";
 import type { Project } from "./project";
+import { putEntry, type ProjectEntry } from "./project-entry";
 import { readProject, writeProject } from "./project-file";
-
-/** Where the project opened from a sample (by the sample's name) is saved. */
-export const autosaveKey = (sample: string) => `unbend:project:${sample}`;
-
-/** The database the autosave keeps projects, sessions and images in; bump VERSION to add stores. */
-const DB_NAME = "unbend";
-const DB_VERSION = 1;
-const STORES = ["projects", "sessions", "images"] as const;
+import { errorOf, openStores, type BrowserStores } from "./stores";
 
 /** A pane's view as Leaflet has it: the centre as [lat, lng] and the zoom. */
 export interface View {
@@ -45,14 +38,14 @@ export function readSession(value: unknown): Session | undefined {
   return r.success ? r.output : undefined;
 }
 
-/** What the autosave found for a sample. `project` is an Error when one was saved that cannot be used. */
+/** What the autosave found for a project. `project` is an Error when one was saved that cannot be used. */
 export interface Saved {
   readonly project: Project | Error | undefined;
   readonly session: Session | undefined;
 }
 
 /** A project saved in IndexedDB: the project file's text, and when it was written. */
-interface ProjectRecord {
+export interface ProjectRecord {
   readonly stamp: number;
   readonly file: string;
 }
@@ -60,8 +53,6 @@ interface ProjectRecord {
 /** The autosave's message when another tab has saved the project since this one did. */
 export const OVERTAKEN =
   "another tab saved this project after this one did, so this tab no longer autosaves (it would overwrite that tab's work)";
-
-const errorOf = (e: unknown): Error => (e instanceof Error ? e : new Error(String(e)));
 
 /** Runs writes one at a time; a write asked for while one runs replaces any still waiting (the latest wins). */
 class LatestWrite {
@@ -94,12 +85,16 @@ class LatestWrite {
   }
 }
 
+/** What a project's list entry keeps besides its name and last change (see ProjectEntry). */
+export type EntryBase = Pick<ProjectEntry, "id" | "created" | "template">;
+
 /**
- * The autosave of one sample's project: after every change the project goes to IndexedDB (and,
- * at once and synchronously, to localStorage as well, so a tab closed mid-write loses nothing;
- * on opening, the later of the two wins). The session and the images a person opened (the
+ * The autosave of one project: after every change the project goes to IndexedDB (and, at once
+ * and synchronously, to localStorage as well, so a tab closed mid-write loses nothing; on
+ * opening, the later of the two wins). The session and the images a person opened (the
  * original files, by the project's image key) go to IndexedDB only. Without IndexedDB the
- * project is still kept in localStorage; `unavailable` says why images are not.
+ * project is still kept in localStorage; `unavailable` says why images are not. With an
+ * `entry`, every save also writes the project's list entry (its name, and when it changed).
  */
 export class Autosave {
   /** Why IndexedDB could not be used (then images are not kept), or undefined. */
@@ -113,23 +108,23 @@ export class Autosave {
   /** Set once another tab has saved this project after this one: this one then saves no more. */
   private overtaken = false;
 
-  private constructor(
+  private readonly db: BrowserStores["db"];
+  private readonly storage: Storage | undefined;
+
+  /** The autosave under `key` in stores already open (see openStores); `entry`: the list entry it keeps up to date. */
+  constructor(
     readonly key: string,
-    private readonly db: Record<(typeof STORES)[number], KeyValueStore> | undefined,
-    private readonly storage: Storage | undefined,
-    why: string | undefined,
+    private readonly stores: BrowserStores,
+    private readonly entry?: EntryBase,
   ) {
-    this.unavailable = why;
+    this.db = stores.db;
+    this.storage = stores.storage;
+    this.unavailable = stores.unavailable;
   }
 
   /** Open the autosave for `key`; never rejects (a refused IndexedDB leaves localStorage). */
   static async open(key: string, factory: IDBFactory | undefined, storage: Storage | undefined): Promise<Autosave> {
-    try {
-      const db = await openDatabase(factory, DB_NAME, DB_VERSION, STORES);
-      return new Autosave(key, db as Record<(typeof STORES)[number], KeyValueStore>, storage, undefined);
-    } catch (e) {
-      return new Autosave(key, undefined, storage, errorOf(e).message);
-    }
+    return new Autosave(key, await openStores(factory, storage));
   }
 
   /** The saved project (the later of IndexedDB's and localStorage's) and session. */
@@ -220,17 +215,21 @@ export class Autosave {
     // Strictly increasing, even when two saves fall in one millisecond or the clock steps back.
     const stamp = (this.stamp = Math.max(this.stamp + 1, Date.now()));
     const local = this.writeLocal(file, stamp);
+    const entry = this.entry && { ...this.entry, name: project.name, modified: stamp };
     const db = this.db;
     if (!db) {
+      if (entry) void putEntry(this.stores, entry).catch(() => undefined); // the list finds the project by its copy too
       this.onOutcome(local);
       return;
     }
     // Kept when either copy is: localStorage's (newer) then wins on opening.
-    this.projectWrites.write(() =>
-      db.projects.put(this.key, { stamp, file } satisfies ProjectRecord).catch((e: unknown) => {
+    this.projectWrites.write(async () => {
+      await db.projects.put(this.key, { stamp, file } satisfies ProjectRecord).catch((e: unknown) => {
         if (local) throw e;
-      }),
-    );
+      });
+      // Quietly: without its entry the list still finds the project by its record (and names it from the file).
+      if (entry) await db.meta.put(entry.id, entry).catch(() => undefined);
+    });
   }
 
   /** localStorage's stamp alone (0 when there is none, or storage refuses). */
@@ -288,7 +287,7 @@ export class Autosave {
     }
   }
 
-  /** Delete this sample's kept images that `keep` does not name (run on opening, after load). */
+  /** Delete this project's kept images that `keep` does not name (run on opening, after load). */
   async forgetImagesBut(keep: ReadonlySet<string>): Promise<number> {
     if (!this.db) return 0;
     const prefix = this.imageSlot("");
@@ -313,11 +312,14 @@ export class Autosave {
     await Promise.all([this.projectWrites.flushed(), this.sessionWrites.flushed(), ...this.imageWrites]);
   }
 
-  /** Images are kept per sample: two samples' projects never delete each other's images. */
+  /** Images are kept per project: two projects never delete each other's images. */
   private imageSlot(imageKey: string): string {
-    return `${this.key}\u0000${imageKey}`;
+    return imageSlot(this.key, imageKey);
   }
 }
+
+/** Where an image a project under `key` names is kept in the images store. */
+export const imageSlot = (key: string, imageKey: string) => `${key}\u0000${imageKey}`;
 
 /** The image keys a project names (a person's own images, not bundled ones). */
 export function imageKeysOf(p: Project): Set<string> {

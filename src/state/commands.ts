@@ -2,6 +2,7 @@ import { MODELS } from "../geometry";
 import type { MapCoord } from "../crs";
 import type { FlightLine, Pixel } from "../strip";
 import type { ControlPair, Frame, MapSetup, Project, Target } from "./project";
+import { projectNameProblem } from "./project-entry";
 
 /**
  * Every edit is a command: a pure function Project -> Project, run through History so that it
@@ -164,3 +165,11 @@ export const setStripImage =
   (image: Project["strip"]["image"]): Command =>
   (p) =>
     p.strip.image === image ? p : { ...p, strip: { ...p.strip, ...(image ? { image } : { image: undefined }) } };
+
+/** Rename the project (trimmed; an empty or overlong name changes nothing: see projectNameProblem). */
+export const renameProject =
+  (name: string): Command =>
+  (p) => {
+    const n = name.trim();
+    return n === p.name || projectNameProblem(n) ? p : { ...p, name: n };
+  };

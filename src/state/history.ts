@@ -3,6 +3,8 @@ export interface Step<T> {
   readonly label: string;
   readonly before: T;
   readonly after: T;
+  /** Steps run with the same `merge` one after another are one step (see History.run). */
+  readonly merge?: string;
 }
 
 /**
@@ -47,16 +49,36 @@ export class History<T> {
     return this.future.at(-1)?.label;
   }
 
-  /** Apply a command; a command that returns the same state is not recorded. */
-  run(label: string, command: (state: T) => T): void {
+  /**
+   * Apply a command; a command that returns the same state is not recorded. With `merge`, a
+   * command run right after another step of the same `merge` (nothing undone in between) joins
+   * it: one undo goes back past both (the model switched several times in a row).
+   */
+  run(label: string, command: (state: T) => T, merge?: string): void {
     const after = command(this.state);
     if (after === this.state) return;
-    const step = { label, before: this.state, after };
+    const last = this.past.at(-1);
+    const joins = merge !== undefined && last?.merge === merge && this.future.length === 0;
+    const step: Step<T> = { label, before: joins ? last.before : this.state, after, ...(merge ? { merge } : {}) };
+    if (joins) this.past.pop();
     this.past.push(step);
     if (this.past.length > this.limit) this.past.shift();
     this.future = [];
     this.state = after;
     this.emit(step);
+  }
+
+  /**
+   * Put `state` in place of the current one without a step, as if it had been there from the
+   * start: only while there is nothing to undo or redo (a sample becoming a person's own copy).
+   * Listeners hear of it with no step.
+   */
+  rebase(state: T): void {
+    if (this.past.length > 0 || this.future.length > 0)
+      throw new Error("a history with steps cannot be rebased: undo would reach a state that never was");
+    if (state === this.state) return;
+    this.state = state;
+    for (const l of this.listeners) l(this.state, undefined);
   }
 
   undo(): void {

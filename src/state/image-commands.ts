@@ -15,13 +15,21 @@ export const middleLine = (line: FlightLine, image: { width: number; height: num
 });
 
 /**
+ * Does the flight line stay when `image` opens on the strip? When it lies on the image, and
+ * something holds it there: an image before, or points placed by it. A project with neither
+ * (a new one) has only a placeholder line.
+ */
+export const keepsLine = (p: Project, image: { width: number; height: number }): boolean =>
+  lineFits(p.strip.line, image) && (p.strip.image !== undefined || p.controls.length > 0 || p.targets.length > 0);
+
+/**
  * Open a new strip image in the current project: the controls and targets keep their pixels;
- * the flight line too when it lies on the new image, else it becomes the middle row (see
- * lineFits, middleLine; the caller says so).
+ * the flight line too when it stays (keepsLine), else it becomes the middle row (see
+ * middleLine; the caller says so).
  */
 export const openStripImage =
   (image: ImageRef): Command =>
   (p: Project) => {
-    const line = lineFits(p.strip.line, image) ? p.strip.line : middleLine(p.strip.line, image);
+    const line = keepsLine(p, image) ? p.strip.line : middleLine(p.strip.line, image);
     return { ...p, strip: { ...p.strip, image, line } };
   };

@@ -6,3 +6,7 @@ export * from "./autosave";
 export * from "./map-setup";
 export * from "./image-commands";
 export * from "./raster-bounds";
+export * from "./stores";
+export * from "./project-entry";
+export * from "./projects";
+export * from "./new-project";

@@ -67,4 +67,47 @@ describe("History", () => {
     expect(h.current.n).toBe(250);
     expect(() => new History({ n: 0 }, 0)).toThrow(RangeError);
   });
+
+  it("steps of one merge run in a row are one step; anything between, or an undo, starts a new one", () => {
+    const h = new History({ model: "flightpath", n: 0 });
+    const s0 = h.current;
+    for (const m of ["ling1978", "affine", "tps"])
+      h.run(`switch the model to ${m}`, (s) => ({ ...s, model: m }), "model");
+    expect(h.current.model).toBe("tps");
+    expect(h.undoLabel).toBe("switch the model to tps");
+    h.undo();
+    expect(h.current).toBe(s0);
+    expect(h.canUndo).toBe(false);
+    h.redo();
+    expect(h.current.model).toBe("tps");
+    // Another step between: two model steps.
+    h.run("add 1", (s) => ({ ...s, n: 1 }));
+    h.run("switch the model to helmert", (s) => ({ ...s, model: "helmert" }), "model");
+    const afterAdd = h.current;
+    h.run("switch the model to affine", (s) => ({ ...s, model: "affine" }), "model");
+    h.undo();
+    expect(h.current.model).toBe("tps");
+    expect(h.current.n).toBe(1);
+    // After an undo a switch does not join the step undone.
+    h.redo();
+    h.undo();
+    h.run("switch the model to polynomial2", (s) => ({ ...s, model: "polynomial2" }), "model");
+    h.undo();
+    expect(h.current).not.toBe(afterAdd);
+    expect(h.current.model).toBe("tps");
+  });
+
+  it("rebases only while there is nothing to undo or redo, telling listeners with no step", () => {
+    const h = new History({ name: "sample" });
+    const heard: (string | undefined)[] = [];
+    h.subscribe((s, step) => heard.push(`${s.name}:${step?.label ?? "-"}`));
+    h.rebase({ name: "copy" });
+    expect(h.current.name).toBe("copy");
+    expect(h.canUndo).toBe(false);
+    h.run("edit", (s) => ({ ...s, name: "copy, edited" }));
+    h.undo();
+    expect(h.current.name).toBe("copy");
+    expect(heard).toEqual(["copy:-", "copy, edited:edit", "copy:edit"]);
+    expect(() => h.rebase({ name: "again" })).toThrow(/cannot be rebased/);
+  });
 });

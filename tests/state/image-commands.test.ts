@@ -1,5 +1,5 @@
 import { describe, expect, it } from "vitest";
-import { History, openStripImage, type Project } from "../../src/state";
+import { emptyProject, History, keepsLine, openStripImage, type Project } from "../../src/state";
 
 const base: Project = {
   name: "p",
@@ -26,5 +26,14 @@ describe("openStripImage", () => {
     h.run("open b.png", openStripImage({ name: "b.png", width: 800, height: 300, key: "k2" }));
     h.undo();
     expect(h.current).toBe(base);
+  });
+  it("in a new project (no image, no points) the placeholder line gives way to the middle row, though it lies on the image", () => {
+    const fresh = emptyProject("mine");
+    const image = { name: "film.png", width: 120, height: 40, key: "k3" };
+    expect(keepsLine(fresh, image)).toBe(false);
+    expect(openStripImage(image)(fresh).strip.line).toMatchObject({ p0: [0, 20], p1: [120, 20] });
+    // Once an image is there, a second one that the line lies on keeps it.
+    const opened = openStripImage(image)(fresh);
+    expect(keepsLine(opened, image)).toBe(true);
   });
 });

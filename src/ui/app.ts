@@ -40,13 +40,16 @@ import { SessionKeeper } from "./session";
 import { shortcutsDialog } from "./tools/shortcuts";
 import { StripPane } from "./panes/strip-pane";
 import { ControlsTable, TargetsTable } from "./panels/tables";
-import { samplePicker, Toolbar, type SampleChoice } from "./tools/toolbar";
+import { Toolbar } from "./tools/toolbar";
 import { TOOLS, Tools, type ToolName } from "./tools/tools";
+import { undoNote } from "./tools/undo-note";
+import { PaneInvites } from "./projects/invite";
+import { ProjectsUi, type ProjectsContext } from "./projects/projects-ui";
 
 /** A click on the strip within this many screen pixels of a target selects it. */
 const PICK_RADIUS_PX = 8;
 
-export type { SampleChoice };
+export type { ProjectsContext };
 
 /** The autosave the app saves into, and what it found when the page opened. */
 export interface Kept {
@@ -90,17 +93,18 @@ export class App {
   private readonly session: SessionKeeper | undefined;
   /** The autosave, when there is one (the browser tests wait on its writes). */
   readonly autosave: Autosave | undefined;
+  /** The person's projects (the bar, the list, a sample made one's own on its first edit). */
+  readonly projects: ProjectsUi | undefined;
+  /** What an empty project's panes ask for. */
+  private readonly invites: PaneInvites;
 
   /**
-   * Opens the sample, or the project autosaved for it (`kept`: a saved project that cannot be
-   * used is reported, and the sample opens instead), with the session it was left in.
+   * Opens the sample (a sample as shipped, or the project a new or saved project falls back
+   * on), or the project autosaved (`kept`: a saved project that cannot be used is reported, and
+   * the sample opens instead), with the session it was left in. `projects`: what the page
+   * opened from the person's list (without it, the sample alone, as in the unit tests).
    */
-  constructor(
-    root: HTMLElement,
-    sample: Sample,
-    kept?: Kept,
-    samples: { choices: readonly SampleChoice[]; current: string; onChoose(id: string): void } | undefined = undefined,
-  ) {
+  constructor(root: HTMLElement, sample: Sample, kept?: Kept, projects?: ProjectsContext) {
     const fresh = sample.project;
     const saved = kept?.saved.project;
     this.history = new History<Project>(saved instanceof Error || saved === undefined ? fresh : saved);
@@ -113,23 +117,24 @@ export class App {
       say: (text: string, problem?: boolean) => this.say(text, problem),
     };
     this.toolbar = new Toolbar({
-      onModel: (name) => h.run(`model ${name}`, setModel(name)),
+      // Switching the model several times in a row is one step.
+      onModel: (name) => this.run(`switch the model to ${name}`, setModel(name), "model"),
       onTool: (tool) => this.tools.use(tool),
       onLayer: (name, on) => {
         if (name === "strip-frame") this.strip.setFrameShown(on);
         else this.mapPane.setLayer(name, on);
         this.session?.capture();
       },
-      onUndo: () => h.undo(),
-      onRedo: () => h.redo(),
+      onUndo: () => this.undo(),
+      onRedo: () => this.redo(),
       onReset: () => void this.resetToSample(fresh),
       onHelp: () => this.toggleHelp(),
     });
     this.stripSetup = new StripSetup({
-      onMirrored: (on) => h.run(on ? "mirror the film" : "unmirror the film", setFlightLine({ mirrored: on })),
+      onMirrored: (on) => this.run(on ? "mirror the film" : "unmirror the film", setFlightLine({ mirrored: on })),
       onPixelSizes: (along, across) =>
-        h.run("set the pixel sizes", setFlightLine({ pixelAlong: along, pixelAcross: across })),
-      onClearK: () => h.run("let the model estimate k", setK(undefined)),
+        this.run("set the pixel sizes", setFlightLine({ pixelAlong: along, pixelAcross: across })),
+      onClearK: () => this.run("let the model estimate k", setK(undefined)),
     });
     this.controlsTable = new ControlsTable({
       onSelect: (id, additive) => {
@@ -137,7 +142,7 @@ export class App {
         this.strip.controls.centre(id);
         this.mapPane.controls.centre(id);
       },
-      onEnable: (id, on) => h.run(`${on ? "enable" : "disable"} ${id}`, setEnabled(id, on)),
+      onEnable: (id, on) => this.run(`${on ? "enable" : "disable"} ${id}`, setEnabled(id, on)),
       onRename: (id, name) => {
         const why = renameProblem(h.current, id, name);
         if (why) return why;
@@ -159,11 +164,25 @@ export class App {
     const mapBox = el("div", { class: "unbend-pane", id: "map-pane" }),
       mapCaption = el("figcaption");
     this.mapSetup = new MapSetupPanel(mapSetupChanges(edits, () => this.mapSetup.retry()));
-    const picker = samples ? samplePicker(samples) : "";
+    // The project's bar and list.
+    this.projects =
+      projects &&
+      new ProjectsUi(
+        { ...edits, history: h, autosave: kept?.autosave, notice: (t) => this.diagnostics.setNotice(t) },
+        projects,
+      );
+    this.toolbar.showReset(projects === undefined || projects.opening.entry.template !== undefined);
     const keeper = kept?.autosave.unavailable === undefined ? kept?.autosave : undefined;
     this.data = new DataMenu({ ...edits, solution: () => this.fits.lastGood, keeper });
     root.replaceChildren(
-      el("header", {}, el("h1", {}, "unbend"), picker, this.toolbar.element, this.data.element),
+      el(
+        "header",
+        {},
+        el("h1", {}, "unbend"),
+        this.projects?.bar.element ?? "",
+        this.toolbar.element,
+        this.data.element,
+      ),
       this.status,
       this.data.notice,
       el(
@@ -188,6 +207,7 @@ export class App {
       this.comparison.element,
       ...(sample.paper ? [paperTables(sample.paper)] : []),
       this.shortcuts,
+      this.projects?.dialog.element ?? "",
     );
     this.strip = new StripPane(
       stripBox,
@@ -220,6 +240,7 @@ export class App {
     );
     stripBox.after(this.images.stripBar);
     mapBox.after(this.images.mapBar);
+    this.invites = new PaneInvites(stripBox, mapBox);
     // Start fetching and decoding the images now, in the worker, while the first fit runs.
     this.images.sync(start);
     this.tools = new Tools(
@@ -259,17 +280,19 @@ export class App {
           layers: () => this.toolbar.layerStates(),
           setLayer: (name, on) => this.toolbar.setLayer(name, on),
         },
-        (s) => autosave.saveSession(s),
+        // A sample as shipped keeps no session until it is the person's.
+        (s) => (this.projects ? this.projects.saveSession(s) : autosave.saveSession(s)),
       );
       this.session.follow(this.strip.map);
       this.session.follow(this.mapPane.map);
     }
     const notes = [
-      saved instanceof Error
-        ? `The autosaved project could not be used (${saved.message}); opened the sample instead.`
-        : saved
-          ? "Reopened your autosaved project; Reset to sample puts the sample back."
-          : "",
+      this.projects?.openingNote(saved) ??
+        (saved instanceof Error
+          ? `The autosaved project could not be used (${saved.message}); opened the sample instead.`
+          : saved
+            ? "Reopened your autosaved project; Reset to sample puts the sample back."
+            : ""),
       kept?.autosave.unavailable
         ? `This browser's IndexedDB cannot be used (${kept.autosave.unavailable}): the project is kept in localStorage, but opened images are not kept across a reload.`
         : "",
@@ -296,9 +319,26 @@ export class App {
     this.mapPane.map.remove();
   }
 
-  /** Run a command through the history (undoable, autosaved). */
-  run(label: string, command: Command): void {
-    this.history.run(label, command);
+  /**
+   * Run a command through the history (undoable, autosaved; `merge`: see History.run). On a
+   * sample as shipped, a command that changes something first makes it the person's copy.
+   */
+  run(label: string, command: Command, merge?: string): void {
+    this.projects?.beforeEdit(command);
+    this.history.run(label, command, merge);
+  }
+
+  /** Undo, saying what was undone. */
+  private undo(): void {
+    const label = this.history.undoLabel;
+    this.history.undo();
+    if (label !== undefined) this.say(undoNote("undo", label));
+  }
+
+  private redo(): void {
+    const label = this.history.redoLabel;
+    this.history.redo();
+    if (label !== undefined) this.say(undoNote("redo", label));
   }
 
   private say(text: string, problem = false): void {
@@ -318,12 +358,18 @@ export class App {
   /** Put the sample back, after asking when that replaces work (undoable, but not past a reload). */
   private async resetToSample(fresh: Project): Promise<void> {
     const p = this.history.current;
-    if (p === fresh) return;
+    // The sample's own parts (a copy of it renamed, or reset before, has them still): nothing to put back.
+    const isSample = (q: Project) =>
+      [...new Set([...Object.keys(fresh), ...Object.keys(q)])].every(
+        (k) => k === "name" || q[k as keyof Project] === fresh[k as keyof Project],
+      );
+    if (isSample(p)) return;
     const asked =
       `This replaces your project (${p.controls.length} controls, ${p.targets.length} targets) with the sample "${fresh.name}". ` +
       "Ctrl+Z brings your project back until the page is reloaded; to keep it for good, save the project file first (Data menu).";
     if (!(await confirmReplace("reset-confirm", "Put the sample back?", asked, "Put the sample back"))) return;
-    this.history.run("reset to the sample", (q) => (q === fresh ? q : fresh));
+    // The person's project keeps its name: it is still theirs, with the sample's contents.
+    this.run("reset to the sample", (q) => (isSample(q) ? q : { ...fresh, name: q.name }));
   }
 
   private toggleHelp(): void {
@@ -350,8 +396,8 @@ export class App {
 
   private onKey(e: KeyboardEvent): void {
     onShortcut(e, {
-      undo: () => this.history.undo(),
-      redo: () => this.history.redo(),
+      undo: () => this.undo(),
+      redo: () => this.redo(),
       help: () => this.toggleHelp(),
       cancel: () => {
         if (this.shortcuts.open) return false; // the dialog closes itself
@@ -407,6 +453,8 @@ export class App {
     this.stripSetup.render(project);
     this.mapSetup.render(project);
     this.data.render(project);
+    this.projects?.render(project);
+    this.invites.render(project);
     this.images.sync(project);
     this.strip.draw(project, solution, this.selected);
     this.mapPane.draw(project, solution, this.selected);

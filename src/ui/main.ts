@@ -1,9 +1,11 @@
-/** The page's entry: the bundled samples, the app, and the project it reopens. */
+/** The page's entry: the person's projects and the bundled samples, the app, and the project it reopens. */
 import "./style.css";
 import { loadProjections } from "../crs";
-import { Autosave, autosaveKey, imageKeysOf } from "../state";
-import { App, type SampleChoice } from "./app";
+import { autosaveKey, emptyProject, imageKeysOf, ProjectShelf, type Project, type Saved } from "../state";
+import { App } from "./app";
 import { el } from "./dom";
+import { hold, holders, openLock, undoLock } from "./projects/locks";
+import { chooseOpening, lastOpened, pageUrl, rememberOpened, type SampleChoice } from "./projects/opening";
 import { readLing1978, readSampleProject, type Sample } from "./sample";
 
 /** The bundled samples: where each is and how it is read. */
@@ -26,73 +28,95 @@ function storageOrUndefined(): Storage | undefined {
   }
 }
 
+async function fetchSample(id: string): Promise<Sample> {
+  const choice = SAMPLES.find((s) => s.id === id) ?? SAMPLES[0]!;
+  const res = await fetch(choice.url);
+  if (!res.ok) throw new Error(`${choice.url}: HTTP ${res.status}`);
+  return choice.read(await res.text());
+}
+
 /**
- * Hold a shared lock named `name` while this page is open; resolves with whether this page is the
- * only one holding it (false when it cannot tell: no Web Locks).
+ * What the app opens on besides the saved project: for a sample as shipped, the sample; for a
+ * project made from a sample, that sample (Reset to sample, the paper's tables on the Ling
+ * sample's); for any other, an empty project of its name (should its save be unusable).
  */
-async function onlyPageOpen(name: string): Promise<boolean> {
-  const locks = (navigator as Partial<Navigator>).locks;
-  if (!locks) return false;
+async function baseOf(template: string | undefined, name: string, own: boolean): Promise<Sample> {
+  if (template === undefined) return { name, project: emptyProject(name) };
   try {
-    await new Promise<void>((granted, refused) => {
-      locks
-        .request(name, { mode: "shared" }, () => {
-          granted();
-          return new Promise<never>(() => undefined); // held until the page goes
-        })
-        .catch(refused);
-    });
-    const { held = [] } = await locks.query();
-    return held.filter((l) => l.name === name).length <= 1;
-  } catch {
-    return false;
+    return await fetchSample(template);
+  } catch (e) {
+    if (!own) throw e;
+    return { name, project: emptyProject(name) }; // the person's project opens all the same
   }
 }
 
 async function start(): Promise<void> {
   const root = document.getElementById("app")!;
-  const wanted = new URLSearchParams(window.location.search).get("sample");
-  const choice = SAMPLES.find((s) => s.id === wanted) ?? SAMPLES[0]!;
-  root.textContent = `Loading the sample "${choice.name}"…`;
+  root.textContent = "Loading…";
+  const params = new URLSearchParams(window.location.search);
+  let what = "the project";
   try {
-    const res = await fetch(choice.url);
-    if (!res.ok) throw new Error(`${choice.url}: HTTP ${res.status}`);
-    const sample = choice.read(await res.text());
-    // proj4 loads on demand: before the app when the sample or the project saved for it is geographic.
-    const autosave = await Autosave.open(autosaveKey(sample.name), window.indexedDB, storageOrUndefined());
-    const saved = await autosave.load();
+    const storage = storageOrUndefined();
+    const shelf = await ProjectShelf.open(window.indexedDB, storage, SAMPLES);
+    // Deletions are final once a page opens, but for those a page can still undo (and the one this address undoes).
+    const deletedId = params.get("deleted") ?? undefined;
+    const held = await holders();
+    // Without Web Locks no page can be told apart: only this address's deletion is spared.
+    const spared = (id: string) =>
+      id === deletedId || (held?.has(undoLock(id)) ?? false) || (held?.has(openLock(autosaveKey(id))) ?? false);
+    await shelf.purge(spared);
+    const list = await shelf.list();
+    const { opening, missing } = chooseOpening(params, list, SAMPLES, lastOpened(storage));
+    const entry = opening.entry;
+    what = opening.kind === "template" ? `the sample "${opening.sample.name}"` : `the project "${entry.name}"`;
+    root.textContent = `Loading ${what}…`;
+    const own = opening.kind === "own";
+    const sample = await baseOf(entry.template, entry.name, own);
+    const autosave = shelf.autosave(entry);
+    const saved: Saved = own ? await autosave.load() : { project: undefined, session: undefined };
     const project = saved.project instanceof Error ? undefined : saved.project;
+    // proj4 loads on demand: before the app when the sample or the saved project is geographic.
     if (sample.project.map.kind === "geographic" || project?.map.kind === "geographic") await loadProjections();
+    // The page's address names what it shows (a reload opens it again); the deletion's undo is the app's now.
+    const deleted = deletedId === undefined ? undefined : await shelf.find(deletedId);
+    if (own) rememberOpened(storage, entry.id);
+    window.history.replaceState(
+      null,
+      "",
+      own ? pageUrl({ project: entry.id }) : pageUrl(params.has("sample") ? { sample: opening.sample.id } : {}),
+    );
     const app = new App(
       root,
-      sample,
+      sample, // the paper's tables come with the Ling sample: on it and the projects made from it only
+
       { autosave, saved },
-      {
-        choices: SAMPLES,
-        current: choice.id,
-        onChoose: (id) => {
-          const url = new URL(window.location.href);
-          url.searchParams.set("sample", id);
-          window.location.assign(url);
-        },
-      },
+      { shelf, opening, samples: SAMPLES, deleted: deleted?.deleted ? deleted : undefined, missing },
     );
-    // Images kept for projects no longer open are dropped (not when the saved project was unusable,
-    // nor while another tab has this project open: its undo may still need them).
-    void onlyPageOpen(`${autosave.key}:open`).then((alone) => {
-      if (alone && !(saved.project instanceof Error)) void autosave.forgetImagesBut(imageKeysOf(app.history.current));
-    });
+    forgetUnnamedImages(app.history.current, saved, own, autosave);
     // For the browser tests and the console: the project history, read-only by convention.
     (window as unknown as { unbend?: App }).unbend = app;
   } catch (e) {
     root.replaceChildren(
-      el(
-        "p",
-        { role: "alert" },
-        `Could not open the sample "${choice.name}": ${e instanceof Error ? e.message : String(e)}`,
-      ),
+      el("p", { role: "alert" }, `Could not open ${what}: ${e instanceof Error ? e.message : String(e)}`),
     );
   }
+}
+
+/**
+ * Images kept for a project that it no longer names are dropped (not when its saved file was
+ * unusable, nor while another tab has it open: its undo may still need them). The lock held
+ * here says the project is open in this page, to other pages' purges and deletions.
+ */
+function forgetUnnamedImages(
+  current: Project,
+  saved: Saved,
+  own: boolean,
+  autosave: { key: string; forgetImagesBut(keep: ReadonlySet<string>): Promise<number> },
+): void {
+  void hold(openLock(autosave.key)).then(async () => {
+    const alone = ((await holders())?.get(openLock(autosave.key)) ?? 2) <= 1;
+    if (own && alone && !(saved.project instanceof Error)) void autosave.forgetImagesBut(imageKeysOf(current));
+  });
 }
 
 void start();

@@ -325,7 +325,7 @@ export class DataMenu {
       ? ` Renamed, as the ids were taken: ${renamed.map(([a, b]) => `${a} to ${b}`).join(", ")}.`
       : "";
     if (mode === "replace") {
-      this.host.run(`targets from ${file.name}`, setTargets(targets));
+      this.host.run(`replace the targets from ${file.name}`, setTargets(targets));
       this.host.say(
         `Read ${targets.length} targets from ${file.name}${withTruth} in place of the previous ones; Ctrl+Z puts those back.${names}`,
       );

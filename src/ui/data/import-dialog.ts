@@ -149,7 +149,7 @@ export async function confirmReplace(id: string, title: string, text: string, ok
  * `wire`'s submit handler passes to `finish`, or undefined on Cancel or Esc; the dialog is then
  * removed. `wire` hooks the form up and returns the element to focus first.
  */
-function runDialog<T>(
+export function runDialog<T>(
   id: string,
   form: HTMLFormElement,
   cancel: HTMLElement,

@@ -3,6 +3,7 @@ import L from "leaflet";
 import { fitWorld, imageCorners, type World } from "../../crs";
 import { isWorldFileName, parseWorldFile } from "../../io";
 import {
+  keepsLine,
   lineFits,
   MERCATOR_MAX_LAT,
   openStripImage,
@@ -223,14 +224,17 @@ export class ImageUi {
       );
     await this.decodeInto(this.strip, file, (pyr, key) => {
       const ref = { name: file.name, width: pyr.width, height: pyr.height, key };
-      const fits = lineFits(this.host.project().strip.line, ref);
+      const fits = keepsLine(this.host.project(), ref),
+        placeholder = !fits && lineFits(this.host.project().strip.line, ref);
       this.host.run(`open strip image ${file.name}`, openStripImage(ref));
       fitTo(this.strip.map, 0, pyr.width, -pyr.height, 0);
       this.host.say(
         `Opened ${file.name} (${pyr.width} x ${pyr.height} pixels) on the strip${pyr.note ? `; ${pyr.note}` : ""}. ` +
           (fits
             ? "The flight line fits it and stays."
-            : "The flight line did not fit it, so it is now the middle row, left to right: draw the real one with the Flight line tool."),
+            : placeholder
+              ? "The flight line is its middle row for now, left to right: draw the real one with the Flight line tool (L)."
+              : "The flight line did not fit it, so it is now the middle row, left to right: draw the real one with the Flight line tool."),
       );
     });
   }

@@ -1,8 +1,9 @@
-/** The shortcuts dialog that ? opens. */
+/** The help dialog that ? opens: getting started, then the keyboard shortcuts. */
 import { el } from "../dom";
+import { gettingStarted } from "./getting-started";
 import { TOOLS } from "./tools";
 
-/** The keyboard shortcuts, as a dialog that `?` opens and Esc closes. */
+/** Getting started and the keyboard shortcuts, as a dialog that `?` opens and Esc closes. */
 export function shortcutsDialog(): HTMLDialogElement {
   const rows: [string, string][] = [
     ...Object.values(TOOLS).map((t): [string, string] => [t.key.toUpperCase(), t.name]),
@@ -13,12 +14,13 @@ export function shortcutsDialog(): HTMLDialogElement {
     ["Ctrl+Shift+Z, Ctrl+Y", "redo"],
     ["Arrow keys (on a focused control)", "move it one screen pixel; with Shift, ten"],
     ["F2 (on a control's row)", "rename it"],
-    ["?", "this list"],
+    ["?", "this help"],
   ];
   const close = el("button", { type: "button" }, "Close");
   const dialog = el(
     "dialog",
-    { id: "shortcuts", "aria-labelledby": "shortcuts-title" },
+    { id: "shortcuts", "aria-label": "help: getting started and keyboard shortcuts" },
+    gettingStarted(),
     el("h2", { id: "shortcuts-title" }, "Keyboard shortcuts"),
     el(
       "table",

@@ -32,6 +32,11 @@ export class Toolbar {
   private readonly select = el("select", { id: "model" });
   private readonly undoButton = el("button", { type: "button", id: "undo" }, "Undo");
   private readonly redoButton = el("button", { type: "button", id: "redo" }, "Redo");
+  private readonly reset = el(
+    "button",
+    { type: "button", id: "reset", title: "put the sample's controls and model back (undoable)" },
+    "Reset to sample",
+  );
   private readonly toolButtons = new Map<ToolName, HTMLButtonElement>();
   private readonly layerBoxes = new Map<MapLayerName | "strip-frame", HTMLInputElement>();
 
@@ -71,15 +76,11 @@ export class Toolbar {
     this.layers = layers;
     this.undoButton.addEventListener("click", handlers.onUndo);
     this.redoButton.addEventListener("click", handlers.onRedo);
-    const reset = el(
-      "button",
-      { type: "button", id: "reset", title: "put the sample's controls and model back (undoable)" },
-      "Reset to sample",
-    );
+    const reset = this.reset;
     reset.addEventListener("click", handlers.onReset);
     const help = el(
       "button",
-      { type: "button", id: "help", title: "keyboard shortcuts (?)", "aria-label": "keyboard shortcuts" },
+      { type: "button", id: "help", title: "getting started and keyboard shortcuts (?)", "aria-label": "help" },
       "?",
     );
     help.addEventListener("click", handlers.onHelp);
@@ -94,6 +95,11 @@ export class Toolbar {
       reset,
       help,
     );
+  }
+
+  /** Offer Reset to sample (only a project made from a sample has one to go back to). */
+  showReset(on: boolean): void {
+    this.reset.hidden = !on;
   }
 
   /** Which checking layers are switched on, by name. */
@@ -118,23 +124,4 @@ export class Toolbar {
     this.redoButton.disabled = redo === undefined;
     this.redoButton.title = redo === undefined ? "nothing to redo" : `redo ${redo} (Ctrl+Shift+Z)`;
   }
-}
-
-/** A bundled sample the app can open, for the picker. */
-export interface SampleChoice {
-  readonly id: string;
-  readonly name: string;
-}
-
-/** The sample picker in the header: choosing one opens it (the page reloads on it). */
-export function samplePicker(samples: {
-  choices: readonly SampleChoice[];
-  current: string;
-  onChoose(id: string): void;
-}): HTMLElement {
-  const select = el("select", { id: "sample", "aria-label": "sample" });
-  for (const c of samples.choices) select.append(el("option", { value: c.id }, c.name));
-  select.value = samples.current;
-  select.addEventListener("change", () => samples.onChoose(select.value));
-  return el("label", { class: "unbend-sample" }, "Sample ", select);
 }

@@ -1,6 +1,6 @@
 import { readFileSync } from "node:fs";
 import type { Page } from "@playwright/test";
-import { expect, kept, settled, test } from "./fixtures";
+import { expect, kept, ownCopy, settled, test } from "./fixtures";
 import { png } from "./image-files";
 
 type AppHandle = { unbend: { history: { current: unknown }; strip: { map: L.Map }; mapPane: { map: L.Map } } };
@@ -90,8 +90,12 @@ test("a session saved for another kind of map keeps the map's own view, and unkn
   // An edit, so there is a project to reopen, then a session that does not fit it.
   await page.locator("#model").selectOption("ling1978");
   await kept(page);
+  // Under the project's own key (the sample made one's own by that edit).
+  const key = await page.evaluate(
+    () => (window as unknown as { unbend: { autosave: { key: string } } }).unbend.autosave.key,
+  );
   await page.evaluate(
-    () =>
+    (key) =>
       new Promise<void>((resolve, reject) => {
         const req = indexedDB.open("unbend");
         req.onsuccess = () => {
@@ -103,12 +107,13 @@ test("a session saved for another kind of map keeps the map's own view, and unkn
               selected: ["nope", "A"],
               layers: { nonsense: true },
             },
-            "unbend:project:Ling 1978, Alaska",
+            key,
           );
           tx.oncomplete = () => resolve();
           tx.onerror = () => reject(tx.error);
         };
       }),
+    key,
   );
   await page.reload();
   await page.waitForFunction(() => "unbend" in window);
@@ -124,6 +129,7 @@ test("undo walks back through a mixed sequence of edits (imports and deletions a
 }) => {
   await page.goto("/");
   await expect(page.locator("#targets-table tbody tr")).toHaveCount(5);
+  await ownCopy(page);
   const states = [(await state(page)).project];
   const step = async (label: string, act: () => Promise<unknown>) => {
     await act();
@@ -286,6 +292,9 @@ test("a tab left open does not overwrite what another tab saved since: it says s
 }) => {
   await page.goto("/");
   await expect(page.locator("#targets-table tbody tr")).toHaveCount(5);
+  // The rule is per project: the sample made one's own here, then opened in the other tab too.
+  await ownCopy(page);
+  await kept(page);
   const tab = await page.context().newPage();
   await tab.goto(page.url());
   await expect(tab.locator("#targets-table tbody tr")).toHaveCount(5);

@@ -2,7 +2,7 @@ import { readFileSync } from "node:fs";
 import type { Page } from "@playwright/test";
 import { parseCsv, readPoints } from "../src/io";
 import { readProject, type Project } from "../src/state";
-import { expect, openLing, refuseStorage, settled, test } from "./fixtures";
+import { expect, openLing, ownCopy, refuseStorage, settled, test } from "./fixtures";
 
 /** The Data menu's exports and imports, and the autosave's notice, in the page. */
 
@@ -138,6 +138,7 @@ test("a bad project file changes nothing and says file, line and path", async ({
 });
 
 test("a good project file replaces the project in one step; Ctrl+Z puts the old one back", async ({ page }) => {
+  await ownCopy(page);
   const before = await current(page);
   const next = { ...before, name: "other", controls: before.controls.slice(0, 4), model: "ling1978" };
   await importFile(

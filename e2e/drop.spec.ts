@@ -1,6 +1,6 @@
 import type { Page } from "@playwright/test";
 import type { Project } from "../src/state";
-import { expect, openLing, settled, test } from "./fixtures";
+import { expect, openLing, ownCopy, settled, test } from "./fixtures";
 
 const XSS_IMG = "<img src=x onerror=window.__xss=1>";
 
@@ -29,6 +29,7 @@ async function dropFiles(
 test.beforeEach(({ page }) => openLing(page));
 
 test("a project file dropped on the page opens as one undoable step", async ({ page }) => {
+  await ownCopy(page);
   const p = await current(page);
   const next = { ...p, name: "dropped", model: "ling1978", controls: p.controls.slice(0, 4) };
   await dropFiles(page, [
@@ -59,6 +60,7 @@ test("a .points file dropped on the map pane adds controls rather than opening a
 test("a CSV dropped asks what it holds: targets added with their true positions, ids renamed where taken; Esc cancels", async ({
   page,
 }) => {
+  await ownCopy(page);
   const before = await current(page);
   const csv = {
     name: `${XSS_IMG}.csv`,

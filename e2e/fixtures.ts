@@ -75,3 +75,12 @@ export async function openLing(page: import("@playwright/test").Page): Promise<v
   await expect(page.locator("#targets-table tbody tr")).toHaveCount(5);
   await settled(page);
 }
+
+/**
+ * Make the sample open in the page one's own copy (Save as my own project), as its first edit
+ * would: from then on undo goes back to the copy, never to the sample as shipped.
+ */
+export async function ownCopy(page: import("@playwright/test").Page): Promise<void> {
+  await page.locator("#project-save-own").click();
+  await expect(page.locator("#project-name")).toHaveValue(/\(copy( \d+)?\)$/);
+}

@@ -40,8 +40,7 @@ async function newProject(page: Page, name: string): Promise<void> {
 /** A row of the Projects list by the project's name. */
 const listed = (page: Page, name: string) =>
   page.locator("#projects-table tbody tr").filter({ has: page.locator("td.unbend-project-name", { hasText: name }) });
-const listedNames = (page: Page) =>
-  page.locator("#projects-table td.unbend-project-name").evaluateAll((cs) => cs.map((c) => c.textContent));
+const names = (page: Page) => page.locator("#projects-table td.unbend-project-name");
 
 async function exported(page: Page, button: string): Promise<{ name: string; text: string }> {
   const menu = page.locator("#data-menu");
@@ -86,7 +85,7 @@ test("a fresh load, New: a named, empty project with its units shown; strip and 
   await expect(status(page)).toContainText("Opened chart.png");
   await expect(page.locator("#map-invite")).toBeHidden();
   // Three controls and a target.
-  await page.keyboard.press("p");
+  await page.locator("#tool-pair").click();
   for (const [sx, mx, my] of [
     [0.2, 0.25, 0.5],
     [0.5, 0.5, 0.45],
@@ -96,8 +95,7 @@ test("a fresh load, New: a named, empty project with its units shown; strip and 
     await clickPane(page, "map", mx, my);
   }
   await expect(rows(page, "controls")).toHaveCount(3);
-  await page.keyboard.press("Escape");
-  await page.keyboard.press("t");
+  await page.locator("#tool-target").click();
   await clickPane(page, "strip", 0.6, 0.4);
   await expect(rows(page, "targets")).toHaveCount(1);
   await settled(page);
@@ -122,7 +120,7 @@ test("a fresh load, New: a named, empty project with its units shown; strip and 
   await expect(page.locator("#strip-pane .unbend-image-layer canvas").first()).toBeAttached();
   await expect(page.locator("#map-pane .unbend-image-layer canvas").first()).toBeAttached();
   await page.locator("#projects-button").click();
-  expect(await listedNames(page)).toEqual(["Beaufort 1974, strip 3 (open)"]);
+  await expect(names(page)).toHaveText(["Beaufort 1974, strip 3 (open)"]);
   // And a fresh load of the page's root opens it too (the project opened last).
   await page.goto("/");
   await ready(page);
@@ -138,9 +136,11 @@ test("the list: rename (undoable), duplicate with its images, delete and its und
   await newProject(page, "Alpha");
   await page.locator("#open-strip-image").setInputFiles({ name: "alpha.png", mimeType: "image/png", buffer: STRIP });
   await expect(status(page)).toContainText("Opened alpha.png");
-  await page.keyboard.press("t");
+  await page.locator("#tool-target").click();
   await clickPane(page, "strip", 0.5, 0.5);
-  await expect(rows(page, "targets")).toHaveCount(1);
+  // No controls, no fit: the target is on the strip (the table lists targets once there is a fit).
+  const targets = async () => (await current(page)).targets.map((t) => t.id);
+  await expect.poll(targets).toEqual(["T1"]);
   // Rename in place: the title follows; undo names what it undid.
   await page.locator("#project-name").fill("Alpha survey");
   await page.locator("#project-name").press("Enter");
@@ -161,20 +161,20 @@ test("the list: rename (undoable), duplicate with its images, delete and its und
   await page.locator("#projects-button").click();
   await listed(page, "Alpha survey").locator("[data-action=duplicate]").click();
   await expect(page.locator("#projects-status")).toHaveText('Duplicated "Alpha survey" as "Alpha survey (copy)".');
-  expect(await listedNames(page)).toEqual(["Alpha survey (copy)", "Alpha survey (open)"]);
+  await expect(names(page)).toHaveText(["Alpha survey (copy)", "Alpha survey (open)"]);
   await listed(page, "Alpha survey (copy)").locator("[data-action=open]").click();
   await expect(page.locator("#project-name")).toHaveValue("Alpha survey (copy)");
   await ready(page);
-  await expect(rows(page, "targets")).toHaveCount(1);
+  await expect.poll(targets).toEqual(["T1"]);
   await expect(page.locator("#strip-pane .unbend-image-layer canvas").first()).toBeAttached();
   // Delete the original (not open here), then Undo: back as it was.
   await page.locator("#projects-button").click();
   await listed(page, "Alpha survey").filter({ hasNotText: "(copy)" }).locator("[data-action=delete]").click();
   await expect(page.locator("#projects-deleted")).toContainText('Deleted "Alpha survey" (until the page is reloaded)');
-  expect(await listedNames(page)).toEqual(["Alpha survey (copy) (open)"]);
+  await expect(names(page)).toHaveText(["Alpha survey (copy) (open)"]);
   await page.locator("#project-undo-delete").click();
   await expect(page.locator("#projects-status")).toHaveText('"Alpha survey" is back.');
-  expect(await listedNames(page)).toHaveLength(2);
+  await expect(names(page)).toHaveCount(2);
   // Deleted again, and the page reloaded: gone for good, no undo offered.
   await listed(page, "Alpha survey").filter({ hasNotText: "(copy)" }).locator("[data-action=delete]").click();
   await expect(page.locator("#project-deleted")).toBeVisible();
@@ -182,7 +182,7 @@ test("the list: rename (undoable), duplicate with its images, delete and its und
   await ready(page);
   await expect(page.locator("#project-deleted")).toBeHidden();
   await page.locator("#projects-button").click();
-  expect(await listedNames(page)).toEqual(["Alpha survey (copy) (open)"]);
+  await expect(names(page)).toHaveText(["Alpha survey (copy) (open)"]);
   // Delete the project open here: the page moves on (to the sample: no other project is left) and offers the undo.
   await listed(page, "Alpha survey (copy)").locator("[data-action=delete]").click();
   await page.waitForURL((u) => !u.searchParams.has("project"));
@@ -193,7 +193,7 @@ test("the list: rename (undoable), duplicate with its images, delete and its und
   await page.waitForURL(/[?&]project=p-/);
   await ready(page);
   await expect(page.locator("#project-name")).toHaveValue("Alpha survey (copy)");
-  await expect(rows(page, "targets")).toHaveCount(1);
+  await expect.poll(targets).toEqual(["T1"]);
   await expect(page.locator("#strip-pane .unbend-image-layer canvas").first()).toBeAttached();
 });
 
@@ -223,7 +223,7 @@ test("a sample is a template: an edit makes it one's own copy, Save as my own do
   await kept(page);
   // The sample again, from the list: as shipped (B enabled), its name its own.
   await page.locator("#projects-button").click();
-  expect(await listedNames(page)).toEqual(["Ling 1978, Alaska (copy) (open)"]);
+  await expect(names(page)).toHaveText(["Ling 1978, Alaska (copy) (open)"]);
   await page.locator('#projects-samples [data-sample="ling1978"]').click();
   await page.waitForURL(/[?&]sample=ling1978/);
   await ready(page);
@@ -310,7 +310,7 @@ test("an autosave from before the list (a sample's slot, as version 1 wrote it) 
   await expect(page.locator("#strip-pane .unbend-image-layer canvas").first()).toBeAttached();
   await expect(page.locator("#project-kind")).toHaveText('Your project, copied from the sample "Ling 1978, Alaska".');
   await page.locator("#projects-button").click();
-  expect(await listedNames(page)).toEqual(["Ling 1978, Alaska (open)"]);
+  await expect(names(page)).toHaveText(["Ling 1978, Alaska (open)"]);
   await expect(listed(page, "Ling 1978, Alaska").locator("td").nth(2)).toHaveText("Ling 1978, Alaska");
   // It goes on saving where it was, and Reset to sample still has the sample to go back to.
   await page.locator("#projects-close").click();
@@ -344,10 +344,10 @@ test("undo names what it undid; switching the model several times in a row is on
   await expect(rows(page, "targets")).toHaveCount(6);
   await page.keyboard.press("Escape");
   await page.keyboard.press("Control+z");
-  await expect(status(page)).toHaveText("Undid: added target T6.");
+  await expect(status(page)).toHaveText("Undid: added target T1.");
   await expect(rows(page, "targets")).toHaveCount(5);
   await page.keyboard.press("Control+Shift+z");
-  await expect(status(page)).toHaveText("Redid: added target T6.");
+  await expect(status(page)).toHaveText("Redid: added target T1.");
   await expect(rows(page, "targets")).toHaveCount(6);
   for (const m of ["ling1978", "affine", "tps", "helmert"]) await page.locator("#model").selectOption(m);
   await expect(page.locator("#undo")).toHaveAttribute("title", "undo switch the model to helmert (Ctrl+Z)");
@@ -356,7 +356,7 @@ test("undo names what it undid; switching the model several times in a row is on
   await expect(page.locator("#model")).toHaveValue("flightpath");
   await expect(rows(page, "targets")).toHaveCount(6);
   await page.locator("#undo").click();
-  await expect(status(page)).toHaveText("Undid: added target T6.");
+  await expect(status(page)).toHaveText("Undid: added target T1.");
   await expect(rows(page, "targets")).toHaveCount(5);
 });
 

@@ -220,7 +220,7 @@ test("the checking layers come and go: residual vectors, normals", async ({ page
 test("the Synthetic Chukchi sample opens with its controls, floes and their errors against the truth", async ({
   page,
 }) => {
-  await page.locator("#sample").selectOption("chukchi");
+  await page.goto("/?sample=chukchi");
   await expect(rows(page, "controls")).toHaveCount(9);
   await expect(rows(page, "targets")).toHaveCount(36);
   // Every floe has a truth, so an error in km; the default model keeps them well under 1 km.
@@ -230,14 +230,15 @@ test("the Synthetic Chukchi sample opens with its controls, floes and their erro
   expect(errors.every((e) => Number.isFinite(e))).toBe(true);
   const rms = Math.sqrt(errors.reduce((s, e) => s + e * e, 0) / errors.length);
   expect(rms).toBeLessThan(0.5);
-  await page.locator("#sample").selectOption("ling1978");
+  await page.goto("/?sample=ling1978");
   await expect(rows(page, "targets")).toHaveCount(5);
 });
 
 test("the end controls' leave-one-out is marked an extrapolation, and the mark moves with the ends", async ({
   page,
 }) => {
-  await page.locator("#sample").selectOption("chukchi");
+  await page.goto("/?sample=chukchi");
+  await expect(rows(page, "controls")).toHaveCount(9);
   await settled(page);
   const marked = () =>
     page.locator("#controls-table td.unbend-loo-end").evaluateAll((cs) => cs.map((c) => c.closest("tr")!.dataset.id));

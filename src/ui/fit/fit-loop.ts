@@ -29,6 +29,12 @@ export interface FitLoopHost {
   checked(solution: Solution, options: FlightpathOptions): void;
 }
 
+/** Is `b` `a` under another name, every other part the same object? */
+function renamedOnly(a: Project, b: Project): boolean {
+  const keys = new Set([...Object.keys(a), ...Object.keys(b)] as (keyof Project)[]);
+  return a.name !== b.name && [...keys].every((k) => k === "name" || a[k] === b[k]);
+}
+
 /**
  * The fits behind every drawing. An edit is drawn at once from a quick fit on this thread; for a
  * model that refits itself (flightpath) the quick fit takes the last full fit's choices, and the
@@ -86,6 +92,13 @@ export class FitLoop {
    */
   update(project: Project): void {
     const started = performance.now();
+    // A rename changes nothing a fit reads: the fit drawn (leave-one-out and all) stands for the renamed project.
+    const last = this.outcome;
+    if (last?.ok && last.solution === this.good && renamedOnly(last.solution.project, project)) {
+      this.good = { ...last.solution, project };
+      this.show(project, { ok: true, solution: this.good }, started);
+      return;
+    }
     const full = !refitsItself(project.model);
     const outcome = solve(project, !full, this.choices);
     if (outcome.ok) this.good = outcome.solution;

@@ -72,10 +72,13 @@ export class ProjectsBar {
     this.view = view;
     if (document.activeElement !== this.name) this.name.value = view.name;
     this.kind.textContent = view.template
-      ? `The sample "${view.template}", as shipped: your first edit makes it a project of your own (the sample never changes).`
+      ? `The sample "${view.template}", as shipped: your first edit makes it your own copy.`
       : view.from
         ? `Your project, copied from the sample "${view.from}".`
         : "";
+    this.kind.title = view.template
+      ? `${this.kind.textContent} The sample itself never changes.`
+      : this.kind.textContent;
     this.saveOwn.hidden = view.template === undefined;
     this.deleted.hidden = view.deleted === undefined;
     this.deletedText.textContent = view.deleted ? `Deleted "${view.deleted.name}" (until the page is reloaded): ` : "";

@@ -79,6 +79,10 @@ export class ProjectsUi {
       remove: (id) => this.remove(id),
       undoRemove: (id) => this.undoRemove(id),
     });
+    // An edit that came some other way than the app's run (the console): the project is the person's from then on.
+    host.history.subscribe((_, step) => {
+      if (step && !this.owned) this.makeOwn();
+    });
     const d = context.deleted && { entry: context.deleted, release: () => undefined as void, wasOpen: true };
     if (d) {
       this.deletions.push(d);
@@ -152,12 +156,14 @@ export class ProjectsUi {
     if (this.owned || o.kind !== "template") return;
     this.forked = true;
     const h = this.host.history;
-    h.rebase(renameProject(o.entry.name)(h.current));
+    // Named as a copy from its first state on, so undo never gives back the sample's name; but an
+    // edit run past beforeEdit (the console) is a step already, and the copy keeps the sample's name.
+    if (!h.canUndo && !h.canRedo) h.rebase(renameProject(o.entry.name)(h.current));
     window.history.replaceState(null, "", pageUrl({ project: o.entry.id }));
     rememberOpened(this.context.shelf.stores.storage, o.entry.id);
     if (this.pendingSession) this.host.autosave?.saveSession(this.pendingSession);
     this.host.notice(
-      `This is now your own project, "${o.entry.name}", listed under Projects; the sample "${o.sample.name}" stays as shipped.`,
+      `This is now your own project, "${h.current.name}", listed under Projects; the sample "${o.sample.name}" stays as shipped.`,
     );
     this.render(h.current);
   }

@@ -138,4 +138,26 @@ describe("the fit loop", () => {
     fits.newMap({ ...ling.map });
     expect(fits.lastGood).toBeUndefined();
   });
+
+  it("a rename refits nothing: the full fit drawn (leave-one-out and all) stands for the renamed project", async () => {
+    const { host, fits } = loop(ling);
+    fits.update(ling);
+    await answered();
+    const full = fits.lastGood!;
+    expect(full.checked).toBe(true);
+    const renamed = (host.current = { ...ling, name: "Ling 1978, Alaska (copy)" });
+    fits.update(renamed);
+    await answered();
+    const after = fits.lastGood!;
+    expect(after.project).toBe(renamed);
+    expect(after.checked).toBe(true);
+    expect(after.fit).toBe(full.fit);
+    expect(after.diagnostics).toBe(full.diagnostics);
+    expect(host.checked).toHaveLength(1);
+    // Anything else changed with the name is a change: refitted.
+    const moved = (host.current = moveControl("B", "map", [18.6, 0])({ ...renamed, name: "other" }));
+    fits.update(moved);
+    expect(fits.lastGood!.fit).not.toBe(full.fit);
+    expect(fits.lastGood!.checked).toBe(false);
+  });
 });

@@ -171,7 +171,9 @@ export class App {
         { ...edits, history: h, autosave: kept?.autosave, notice: (t) => this.diagnostics.setNotice(t) },
         projects,
       );
-    this.toolbar.showReset(projects === undefined || projects.opening.entry.template !== undefined);
+    this.toolbar.showReset(
+      projects === undefined || (projects.opening.entry.template !== undefined && !projects.noTemplate),
+    );
     const keeper = kept?.autosave.unavailable === undefined ? kept?.autosave : undefined;
     this.data = new DataMenu({ ...edits, solution: () => this.fits.lastGood, keeper });
     root.replaceChildren(

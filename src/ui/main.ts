@@ -40,13 +40,13 @@ async function fetchSample(id: string): Promise<Sample> {
  * project made from a sample, that sample (Reset to sample, the paper's tables on the Ling
  * sample's); for any other, an empty project of its name (should its save be unusable).
  */
-async function baseOf(template: string | undefined, name: string, own: boolean): Promise<Sample> {
+async function baseOf(template: string | undefined, name: string, own: boolean): Promise<Sample | undefined> {
   if (template === undefined) return { name, project: emptyProject(name) };
   try {
     return await fetchSample(template);
   } catch (e) {
     if (!own) throw e;
-    return { name, project: emptyProject(name) }; // the person's project opens all the same
+    return undefined; // the person's project opens all the same, with nothing to reset to
   }
 }
 
@@ -71,7 +71,8 @@ async function start(): Promise<void> {
     what = opening.kind === "template" ? `the sample "${opening.sample.name}"` : `the project "${entry.name}"`;
     root.textContent = `Loading ${what}…`;
     const own = opening.kind === "own";
-    const sample = await baseOf(entry.template, entry.name, own);
+    const template = await baseOf(entry.template, entry.name, own);
+    const sample = template ?? { name: entry.name, project: emptyProject(entry.name) };
     const autosave = shelf.autosave(entry);
     const saved: Saved = own ? await autosave.load() : { project: undefined, session: undefined };
     const project = saved.project instanceof Error ? undefined : saved.project;
@@ -90,7 +91,14 @@ async function start(): Promise<void> {
       sample, // the paper's tables come with the Ling sample: on it and the projects made from it only
 
       { autosave, saved },
-      { shelf, opening, samples: SAMPLES, deleted: deleted?.deleted ? deleted : undefined, missing },
+      {
+        shelf,
+        opening,
+        samples: SAMPLES,
+        deleted: deleted?.deleted ? deleted : undefined,
+        missing,
+        noTemplate: template === undefined,
+      },
     );
     forgetUnnamedImages(app.history.current, saved, own, autosave);
     // For the browser tests and the console: the project history, read-only by convention.

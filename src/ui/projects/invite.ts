@@ -15,6 +15,8 @@ const nothingPlaced = (p: Project) => p.controls.length === 0 && p.targets.lengt
 export class PaneInvites {
   private readonly strip = el("div", { class: "unbend-invite", id: "strip-invite", role: "note" });
   private readonly map = el("div", { class: "unbend-invite", id: "map-invite", role: "note" });
+  /** The map setup the map's invitation was written for. */
+  private shownMap: Project["map"] | undefined;
 
   constructor(stripBox: HTMLElement, mapBox: HTMLElement) {
     this.strip.append(
@@ -33,7 +35,8 @@ export class PaneInvites {
     this.strip.hidden = p.strip.image !== undefined || !nothingPlaced(p);
     const m = p.map;
     this.map.hidden = !nothingPlaced(p) || m.kind !== "planar" || m.image !== undefined;
-    if (this.map.hidden || m.kind !== "planar") return;
+    if (this.map.hidden || m.kind !== "planar" || this.shownMap === m) return;
+    this.shownMap = m;
     const units = `${planarUnitName(m, m.kmPerUnit)} (${m.kmPerUnit} km per unit)`;
     this.map.replaceChildren(
       el("strong", {}, "Then the map."),

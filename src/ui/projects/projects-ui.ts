@@ -40,6 +40,8 @@ export interface ProjectsContext {
   readonly deleted?: ProjectEntry | undefined;
   /** A project the address named that this browser does not have. */
   readonly missing?: string | undefined;
+  /** The sample the project was made from could not be fetched: there is nothing to reset to. */
+  readonly noTemplate?: boolean;
 }
 
 /** A new project's name before the person types one. */
@@ -55,6 +57,8 @@ export class ProjectsUi {
   readonly bar: ProjectsBar;
   readonly dialog: ProjectsDialog;
   private forked = false;
+  /** What the bar and title show now (see render). */
+  private shown = "";
   /** The session while the project is still a template: saved once it is the person's. */
   private pendingSession: Session | undefined;
   /** Deletions this page can undo, the latest last, each with its lock (so other pages' purges spare it). */
@@ -141,6 +145,10 @@ export class ProjectsUi {
     const from = this.context.samples.find((s) => s.id === o.entry.template)?.name;
     const template = this.owned ? undefined : o.kind === "template" ? o.sample.name : undefined;
     const deleted = this.deletions.at(-1)?.entry;
+    // Drawn on every frame of a drag: nothing to do unless what it shows changed.
+    const shown = JSON.stringify([p.name, template, from, deleted?.id]);
+    if (shown === this.shown) return;
+    this.shown = shown;
     this.bar.render({
       name: p.name,
       ...(template ? { template } : {}),
@@ -171,8 +179,6 @@ export class ProjectsUi {
   private saveAsOwn(): void {
     this.makeOwn();
     this.host.say(`Saved as your own project "${this.host.history.current.name}": rename it in the Project field.`);
-    this.bar.name.focus();
-    this.bar.name.select();
   }
 
   /** Rename the project open here: an undoable edit (on a sample, it makes it one's own first). */
@@ -229,7 +235,7 @@ export class ProjectsUi {
     }
   }
 
-  /** Is project `id` open in another page? (This page holds its own project's lock.) Undefined: cannot tell. */
+  /** Is project `id` open in another page? (This page holds its own project's lock; without Web Locks: no.) */
   private async openElsewhere(id: string): Promise<boolean> {
     const n = (await holders())?.get(openLock(autosaveKey(id))) ?? 0;
     return n > (this.owned && id === this.id ? 1 : 0);

@@ -49,6 +49,7 @@ async function exported(page: Page, button: string): Promise<{ name: string; tex
   return { name: d.suggestedFilename(), text: readFileSync((await d.path())!, "utf8") };
 }
 
+const XSS = "<img src=x onerror=window.__xss=1>";
 const STRIP = png(120, 40, (c, r) => (c < 60 ? [40, 40, 40] : [200, 200 - r, 200]));
 const MAP = png(80, 60, (c) => (c < 40 ? [20, 90, 160] : [230, 230, 210]));
 
@@ -420,8 +421,35 @@ test("the two-tab rule holds per project: a tab overtaken on one project says so
   await tab.reload();
   await ready(tab);
   await expect(tab.locator("#model")).toHaveValue("tps");
+  // A project open in another tab is neither renamed nor deleted from this one.
+  const row = page.locator(`#projects-table tr[data-id="${new URL(other).searchParams.get("project")}"]`);
+  await page.locator("#projects-button").click();
+  await row.locator("[data-action=rename]").click();
+  await page.locator("#project-rename-field").fill("Renamed from afar");
+  await page.locator("#project-rename-field").press("Enter");
+  await expect(row).toContainText("It is open in another tab: rename it there.");
+  await row.locator("[data-action=delete]").click();
+  await expect(page.locator("#projects-status")).toHaveText(
+    "That project is open in another tab: close it there first, then delete it.",
+  );
+  await expect(names(page)).toHaveCount(2);
   await tab.close();
+  // Closed there: renamed from here, its name (markup and all) shown as text.
+  await page.locator("#projects-close").click();
+  await page.locator("#projects-button").click();
+  await row.locator("[data-action=rename]").click();
+  await page.locator("#project-rename-field").fill(XSS);
+  await page.locator("#project-rename-field").press("Enter");
+  await expect(page.locator("#projects-status")).toHaveText(`Renamed it to "${XSS}".`);
+  await expect(names(page)).toHaveText([XSS, "Shared (open)"]);
+  await expect(page.locator("img[src=x]")).toHaveCount(0);
+  expect(await page.evaluate(() => (window as unknown as { __xss?: unknown }).__xss)).toBeUndefined();
   await page.reload();
   await ready(page);
   await expect(page.locator("#model")).toHaveValue("ling1978");
+  await page.goto(other);
+  await ready(page);
+  await expect(page.locator("#project-name")).toHaveValue(XSS);
+  await expect(page).toHaveTitle(`${XSS} · unbend`);
+  await expect(page.locator("#model")).toHaveValue("tps");
 });

@@ -5,7 +5,7 @@ import { readLing1978 } from "../src/ui/sample";
 import { expect, kept, settled, test } from "./fixtures";
 import { png } from "./image-files";
 
-/** Issue 12 (a person's own projects), with issue 10's undo label and model switch, and issue 14's getting started. */
+/** A person's own projects (the list, New, samples as templates), undo's label and the model switch as one step, getting started. */
 
 const ling = readLing1978(readFileSync("public/samples/ling1978-table1.csv", "utf8")).project;
 
@@ -55,9 +55,7 @@ const MAP = png(80, 60, (c) => (c < 40 ? [20, 90, 160] : [230, 230, 210]));
 
 test("a fresh load, New: a named, empty project with its units shown; strip and map opened into it; exports named after it; a reload reopens it", async ({
   page,
-  watched,
 }) => {
-  void watched;
   await page.goto("/");
   await expect(rows(page, "targets")).toHaveCount(5);
   await newProject(page, "Beaufort 1974, strip 3");
@@ -130,9 +128,7 @@ test("a fresh load, New: a named, empty project with its units shown; strip and 
 
 test("the list: rename (undoable), duplicate with its images, delete and its undo until a reload, delete the open one", async ({
   page,
-  watched,
 }) => {
-  void watched;
   await page.goto("/");
   await newProject(page, "Alpha");
   await page.locator("#open-strip-image").setInputFiles({ name: "alpha.png", mimeType: "image/png", buffer: STRIP });
@@ -200,9 +196,7 @@ test("the list: rename (undoable), duplicate with its images, delete and its und
 
 test("a sample is a template: an edit makes it one's own copy, Save as my own does too, and the sample never changes", async ({
   page,
-  watched,
 }) => {
-  void watched;
   await page.goto("/?sample=ling1978");
   await expect(rows(page, "targets")).toHaveCount(5);
   await expect(page.locator("#project-kind")).toContainText('The sample "Ling 1978, Alaska", as shipped');
@@ -261,9 +255,7 @@ test("a sample is a template: an edit makes it one's own copy, Save as my own do
 
 test("an autosave from before the list (a sample's slot, as version 1 wrote it) opens as the person's project, nothing lost", async ({
   page,
-  watched,
 }) => {
-  void watched;
   const slot = "unbend:project:Ling 1978, Alaska";
   const edited: Project = {
     ...ling,
@@ -335,8 +327,7 @@ test("an autosave from before the list (a sample's slot, as version 1 wrote it) 
   expect(readProject(record).model).toBe("affine");
 });
 
-test("undo names what it undid; switching the model several times in a row is one step", async ({ page, watched }) => {
-  void watched;
+test("undo names what it undid; switching the model several times in a row is one step", async ({ page }) => {
   await page.goto("/");
   await expect(rows(page, "targets")).toHaveCount(5);
   await settled(page);
@@ -363,9 +354,7 @@ test("undo names what it undid; switching the model several times in a row is on
 
 test("? gives getting started (the five steps) with the shortcuts; the paper's tables only on the Ling sample", async ({
   page,
-  watched,
 }) => {
-  void watched;
   await page.goto("/");
   await expect(rows(page, "targets")).toHaveCount(5);
   await expect(page.locator("#paper")).toBeVisible();
@@ -395,9 +384,7 @@ test("? gives getting started (the five steps) with the shortcuts; the paper's t
 
 test("the two-tab rule holds per project: a tab overtaken on one project says so, and another project's tab saves on", async ({
   page,
-  watched,
 }) => {
-  void watched;
   await page.goto("/");
   await newProject(page, "Shared");
   const url = page.url();

@@ -42,7 +42,7 @@ function fromNodes(inv: InverseState, X: Float64Array, Y: Float64Array) {
 /**
  * The error of one step, in units of the span, from a guess off the answer (S, t) by eps of the
  * span along (u, w); NaN where the step leaves it. A table of one cell around the point, its
- * corners all at the guess, lets any first step end the steps.
+ * corners all at the guess with zero gradients, lets any first step end the steps.
  */
 function firstStepError(inv: InverseState, S: number, t: number, u: number, w: number, eps: number): number {
   const { S0, S1, at } = inv.path,
@@ -53,8 +53,8 @@ function firstStepError(inv: InverseState, S: number, t: number, u: number, w: n
   const Sg = S + eps * span * u,
     tg = t + eps * span * w;
   const table = {
-    ...{ x0: X[0]! - 0.5, y0: Y[0]! - 0.5, perUnit: 1, nx: 1, ny: 1, done: 0 },
-    ...{ nodes: [Sg, tg, Sg, tg, Sg, tg, Sg, tg], cells: [Infinity, Infinity, Infinity] },
+    ...{ x0: X[0]! - 0.5, y0: Y[0]! - 0.5, perUnit: 1, nx: 1, ny: 1, done: 0, expand: false },
+    ...{ nodes: [0, 1, 2, 3].flatMap(() => [Sg, tg, 0, 0, 0, 0]), cells: [Infinity, Infinity, Infinity] },
   };
   const So = new Float64Array(1),
     to = new Float64Array(1);
@@ -150,5 +150,38 @@ describe("the inverse's nodes", () => {
         // A third-order step's error falls 1000 x, a second-order one's 100 x.
         expect({ name, speed, third: fall > 400 }).toEqual({ name, speed, third: true });
       }
+  });
+
+  // The bilinear guess errs by the second derivatives times a cell squared; half the corners'
+  // first-order expansions, blended alike, err by as much the other way, so the mean's error is
+  // third order (docs/performance.md). Seen through one step, whose error is the cube of the guess's.
+  it("start from the corners' expansions where they help: one step then leaves far less", () => {
+    const rng = seededRng(97, 4);
+    for (const [name, turn, crab] of kinds.filter(([, , crab]) => crab !== "constant")) {
+      const inv = built(rng, 12, turn, crab);
+      const table = inv.nodes!;
+      const { X, Y } = targets(rng, inv, 2000, 0.2, 0);
+      const oneStep = (expand: boolean) => {
+        const tb = { ...table, expand, done: Infinity, cells: table.cells.map((c, i) => (i % 3 === 2 ? Infinity : c)) };
+        const n = X.length,
+          S = new Float64Array(n).fill(NaN),
+          t = new Float64Array(n).fill(NaN);
+        (crab === "wind" ? nodeRunWind : nodeRun)(tb, inv, inv.path, X, Y, S, t, 0, n, new Int32Array(n));
+        const errors: number[] = [];
+        for (let i = 0; i < n; i++) {
+          if (!(S[i] === S[i])) continue;
+          scanInvert(inv, X[i]!, Y[i]!);
+          errors.push(Math.max(Math.abs(inv.best[0]! - S[i]!), Math.abs(inv.best[1]! - t[i]!)));
+        }
+        errors.sort((a, b) => a - b);
+        return errors[Math.floor(0.9 * errors.length)]!;
+      };
+      const [bilinear, expanded] = [oneStep(false), oneStep(true)];
+      expect({ name, expand: table.expand, better: expanded < bilinear / 100 }).toEqual({
+        name,
+        expand: true,
+        better: true,
+      });
+    }
   });
 });

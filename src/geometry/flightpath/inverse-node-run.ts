@@ -1,6 +1,7 @@
 /**
  * The inverse's fastest way, for points in a cell that vouches (inverse-nodes.ts): (S, t)
- * guessed bilinearly from the exact answers at the cell's corners, then at most two Newton steps
+ * guessed bilinearly from the exact answers at the cell's corners (plus half their first-order
+ * expansions where the table says so: a third-order start), then at most two Newton steps
  * on the forward system F(S, t) = P(S) + t o(S) - X = 0, each with its curvature term
  * (Chebyshev's method, third order), until a step is under the cell's limit for a first step or
  * the table's `done` for a second. The 2x2 system is
@@ -30,7 +31,7 @@ export function nodeRun(
   n: number,
   left: Int32Array,
 ): number {
-  const { x0, y0, perUnit, nx, ny, nodes, cells, done } = tb;
+  const { x0, y0, perUnit, nx, ny, nodes, cells, done, expand } = tb;
   const { coList: co, a, b, slope, ref } = p;
   const { cell, perCell, S0: lo, S1: hi } = st;
   const NX = nx + 1,
@@ -51,21 +52,37 @@ export function nodeRun(
       left[count++] = i;
       continue;
     }
-    const q = 2 * (row * NX + col),
-      r = q + 2 * NX,
+    // NODE (6) numbers a node: S, t, then their gradients in cell units.
+    const q = 6 * (row * NX + col),
+      r = q + 6 * NX,
       fx = gx - col,
-      fy = gy - row;
-    const s00 = nodes[q]!,
-      s10 = nodes[q + 2]!,
-      s01 = nodes[r]!,
-      t00 = nodes[q + 1]!,
-      t10 = nodes[q + 3]!,
-      t01 = nodes[r + 1]!;
-    const Sg = s00 + fx * (s10 - s00) + fy * (s01 - s00 + fx * (nodes[r + 2]! - s01 - s10 + s00)),
-      tg = t00 + fx * (t10 - t00) + fy * (t01 - t00 + fx * (nodes[r + 3]! - t01 - t10 + t00));
+      fy = gy - row,
+      ex = fx - 1,
+      ey = fy - 1;
+    const w00 = (1 - fx) * (1 - fy),
+      w10 = fx * (1 - fy),
+      w01 = (1 - fx) * fy,
+      w11 = fx * fy;
+    // The bilinear guess bounds where the answer may end (the margin); the start adds half the corners' expansions.
+    const Sg = w00 * nodes[q]! + w10 * nodes[q + 6]! + w01 * nodes[r]! + w11 * nodes[r + 6]!,
+      tg = w00 * nodes[q + 1]! + w10 * nodes[q + 7]! + w01 * nodes[r + 1]! + w11 * nodes[r + 7]!;
     let S = Sg,
       t = tg,
       settled = false;
+    if (expand) {
+      S +=
+        0.5 *
+        (w00 * (fx * nodes[q + 2]! + fy * nodes[q + 3]!) +
+          w10 * (ex * nodes[q + 8]! + fy * nodes[q + 9]!) +
+          w01 * (fx * nodes[r + 2]! + ey * nodes[r + 3]!) +
+          w11 * (ex * nodes[r + 8]! + ey * nodes[r + 9]!));
+      t +=
+        0.5 *
+        (w00 * (fx * nodes[q + 4]! + fy * nodes[q + 5]!) +
+          w10 * (ex * nodes[q + 10]! + fy * nodes[q + 11]!) +
+          w01 * (fx * nodes[r + 4]! + ey * nodes[r + 5]!) +
+          w11 * (ex * nodes[r + 10]! + ey * nodes[r + 11]!));
+    }
     for (let pass = 0; pass < 2; pass++) {
       // The slot of S, as mapRun finds it.
       let o: number;
@@ -152,7 +169,7 @@ export function nodeRunWind(
   n: number,
   left: Int32Array,
 ): number {
-  const { x0, y0, perUnit, nx, ny, nodes, cells, done } = tb;
+  const { x0, y0, perUnit, nx, ny, nodes, cells, done, expand } = tb;
   const { coList: co, a, wx, wy } = p;
   const { cell, perCell, S0: lo, S1: hi } = st;
   const NX = nx + 1,
@@ -173,21 +190,37 @@ export function nodeRunWind(
       left[count++] = i;
       continue;
     }
-    const q = 2 * (row * NX + col),
-      r = q + 2 * NX,
+    // NODE (6) numbers a node: S, t, then their gradients in cell units.
+    const q = 6 * (row * NX + col),
+      r = q + 6 * NX,
       fx = gx - col,
-      fy = gy - row;
-    const s00 = nodes[q]!,
-      s10 = nodes[q + 2]!,
-      s01 = nodes[r]!,
-      t00 = nodes[q + 1]!,
-      t10 = nodes[q + 3]!,
-      t01 = nodes[r + 1]!;
-    const Sg = s00 + fx * (s10 - s00) + fy * (s01 - s00 + fx * (nodes[r + 2]! - s01 - s10 + s00)),
-      tg = t00 + fx * (t10 - t00) + fy * (t01 - t00 + fx * (nodes[r + 3]! - t01 - t10 + t00));
+      fy = gy - row,
+      ex = fx - 1,
+      ey = fy - 1;
+    const w00 = (1 - fx) * (1 - fy),
+      w10 = fx * (1 - fy),
+      w01 = (1 - fx) * fy,
+      w11 = fx * fy;
+    // The bilinear guess bounds where the answer may end (the margin); the start adds half the corners' expansions.
+    const Sg = w00 * nodes[q]! + w10 * nodes[q + 6]! + w01 * nodes[r]! + w11 * nodes[r + 6]!,
+      tg = w00 * nodes[q + 1]! + w10 * nodes[q + 7]! + w01 * nodes[r + 1]! + w11 * nodes[r + 7]!;
     let S = Sg,
       t = tg,
       settled = false;
+    if (expand) {
+      S +=
+        0.5 *
+        (w00 * (fx * nodes[q + 2]! + fy * nodes[q + 3]!) +
+          w10 * (ex * nodes[q + 8]! + fy * nodes[q + 9]!) +
+          w01 * (fx * nodes[r + 2]! + ey * nodes[r + 3]!) +
+          w11 * (ex * nodes[r + 8]! + ey * nodes[r + 9]!));
+      t +=
+        0.5 *
+        (w00 * (fx * nodes[q + 4]! + fy * nodes[q + 5]!) +
+          w10 * (ex * nodes[q + 10]! + fy * nodes[q + 11]!) +
+          w01 * (fx * nodes[r + 4]! + ey * nodes[r + 5]!) +
+          w11 * (ex * nodes[r + 10]! + ey * nodes[r + 11]!));
+    }
     for (let pass = 0; pass < 2; pass++) {
       let o: number;
       if (S >= lo && S < hi) {

@@ -12,6 +12,7 @@ import { CELL, FALLING, RISING } from "./inverse-cells";
 import { GEOM, GRID_SLACK, regions, type GridInput } from "./inverse-grid";
 import { nodeRun, nodeRunWind } from "./inverse-node-run";
 import type { RootCells } from "./inverse-root";
+import { pathAt, slotOffset, type PathState } from "./path";
 
 /**
  * How far a point's answer may lie from its guess, in S and in t, at most, as a fraction of a
@@ -41,6 +42,17 @@ const FIRST_STEP_ERROR = 1e-14,
   FIRST_STEP_SAFETY = 8,
   ROUNDING = 1e-15;
 
+/** Numbers per node in NodeTable.nodes. */
+export const NODE = 6;
+/**
+ * The expansions are added where under this share of the vouching cells would settle in one step
+ * from the bilinear guess alone (its error at the cell's centre under the cell's first-step
+ * limit): elsewhere they only cost time (the spline path with a constant crab, docs/performance.md).
+ */
+const EXPAND_BELOW = 0.99;
+/** The step in S of the beam's turn o' by central differences, as a fraction of the S range. */
+const TURN_STEP = 1e-4;
+
 /** What the node loops read: the grid's frame, the nodes, the cells that vouch. */
 export interface NodeTable {
   readonly x0: number;
@@ -48,7 +60,11 @@ export interface NodeTable {
   readonly perUnit: number;
   readonly nx: number;
   readonly ny: number;
-  /** Per node, row by row ((nx + 1) (ny + 1) of them): S, t. An array of numbers: docs/performance.md. */
+  /**
+   * Per node, row by row ((nx + 1) (ny + 1) of them), NODE numbers: S, t and their gradients in
+   * cell units (dS/dx, dS/dy, dt/dx, dt/dy times the cell's side). An array of numbers:
+   * docs/performance.md.
+   */
   readonly nodes: number[];
   /**
    * Per cell, two numbers: the largest |S - guess| and |t - guess| a point may end at (at most
@@ -59,6 +75,8 @@ export interface NodeTable {
   readonly cells: number[];
   /** A step under this ends the steps (NODE_STEP_DONE of the S range). */
   readonly done: number;
+  /** Whether a point's start adds the corners' expansions to the bilinear guess (see EXPAND_BELOW). */
+  expand: boolean;
 }
 
 /** Whether the condition is strictly monotone in S over intervals [ka, kb] for every target of the rectangle. */
@@ -179,27 +197,74 @@ export function buildNodes(
       cells[3 * cell + 1] = tMax;
     }
   }
-  const both = new Float64Array(2 * count);
+  const nodes = new Array<number>(NODE * count).fill(0);
   for (let q = 0; q < count; q++) {
-    both[2 * q] = S[q]!;
-    both[2 * q + 1] = t[q]!;
+    nodes[NODE * q] = S[q]!;
+    nodes[NODE * q + 1] = t[q]!;
   }
   const done = NODE_STEP_DONE * (path.S1 - path.S0);
-  const table = { x0, y0, perUnit, nx, ny, nodes: Array.from(both), cells: Array.from(cells), done };
-  firstStepLimits(inv, table, answer);
+  const table = { x0, y0, perUnit, nx, ny, nodes, cells: Array.from(cells), done, expand: false };
+  // The limits are measured from the plain bilinear guess, where its error is large enough to show the constant.
+  if (firstStepLimits(inv, table, answer) < EXPAND_BELOW) {
+    nodeGradients(path, table);
+    table.expand = true;
+  }
   return table;
+}
+
+/**
+ * Each node's gradient of (S, t) in cell units: the inverse of the forward Jacobian
+ * [P' + t o', o] at its answer, o' by central differences. With them a point's guess is the mean
+ * of the bilinear interpolation and the corners' first-order expansions blended bilinearly, whose
+ * second-order errors cancel (docs/performance.md). Zero where the answer or the Jacobian fails.
+ */
+function nodeGradients(path: PathState, tb: NodeTable): void {
+  const { nodes, perUnit } = tb,
+    d = 1 / perUnit,
+    h = TURN_STEP * (path.S1 - path.S0),
+    co = path.co,
+    at = path.at;
+  for (let q = 0; q < nodes.length; q += NODE) {
+    const S = nodes[q]!,
+      t = nodes[q + 1]!;
+    if (!(S === S && t === t)) continue;
+    const o = slotOffset(path, S),
+      u = S - co[o]!;
+    const vx = co[o + 3]! + u * (2 * co[o + 4]! + 3 * u * co[o + 5]!),
+      vy = co[o + 7]! + u * (2 * co[o + 8]! + 3 * u * co[o + 9]!);
+    pathAt(path, S + h);
+    const ax = at[1]!,
+      ay = at[3]!;
+    pathAt(path, S - h);
+    const ox1 = (ax - at[1]!) / (2 * h),
+      oy1 = (ay - at[3]!) / (2 * h);
+    pathAt(path, S);
+    // Columns: dF/dS = v + t o', dF/dt = o.
+    const fSx = vx + t * ox1,
+      fSy = vy + t * oy1,
+      ftx = at[1]!,
+      fty = at[3]!;
+    const det = fSx * fty - ftx * fSy;
+    if (!(Math.abs(det) > 0)) continue;
+    const w = d / det;
+    nodes[q + 2] = fty * w;
+    nodes[q + 3] = -ftx * w;
+    nodes[q + 4] = -fSy * w;
+    nodes[q + 5] = fSx * w;
+  }
 }
 
 /**
  * Each vouching cell's limit for a first step (NodeTable.cells, third number): its third-order
  * constant measured at the centres of it and its neighbours, where the bilinear guess is the mean
- * of the corners and errs most, against the exact answers there.
+ * of the corners and errs most, against the exact answers there. Returns the share of the vouching
+ * cells whose bilinear guess errs under their limit there (1 where none vouches).
  */
 function firstStepLimits(
   inv: GridInput,
   tb: NodeTable,
   answer: (X: Float64Array, Y: Float64Array, S: Float64Array, t: Float64Array) => void,
-): void {
+): number {
   const { x0, y0, perUnit, nx, ny, nodes, cells, done } = tb;
   const d = 1 / perUnit,
     NX = nx + 1,
@@ -228,16 +293,20 @@ function firstStepLimits(
   );
   // One step each (any first step ends them), from the same guess the loop takes.
   (inv.path.wind ? nodeRunWind : nodeRun)(tb, inv, inv.path, X, Y, S1, t1, 0, n, new Int32Array(n));
-  const constant = new Float64Array(n).fill(Infinity);
+  const constant = new Float64Array(n).fill(Infinity),
+    guessError = new Float64Array(n).fill(Infinity);
   for (let cell = 0; cell < n; cell++) {
-    const q = 2 * ((cell - (cell % nx)) / nx) * NX + 2 * (cell % nx),
-      r = q + 2 * NX;
-    const Sg = 0.25 * (nodes[q]! + nodes[q + 2]! + nodes[r]! + nodes[r + 2]!),
-      tg = 0.25 * (nodes[q + 1]! + nodes[q + 3]! + nodes[r + 1]! + nodes[r + 3]!);
+    const q = NODE * (((cell - (cell % nx)) / nx) * NX + (cell % nx)),
+      r = q + NODE * NX;
+    const Sg = 0.25 * (nodes[q]! + nodes[q + NODE]! + nodes[r]! + nodes[r + NODE]!),
+      tg = 0.25 * (nodes[q + 1]! + nodes[q + NODE + 1]! + nodes[r + 1]! + nodes[r + NODE + 1]!);
     const e0 = Math.max(Math.abs(Sg - S[cell]!), Math.abs(tg - t[cell]!)),
       e1 = Math.max(Math.abs(S1[cell]! - S[cell]!), Math.abs(t1[cell]! - t[cell]!), ROUNDING * range);
     if (cells[3 * cell]! > 0 && e0 > 0 && e1 === e1) constant[cell] = e1 / (e0 * e0 * e0);
+    if (e0 === e0) guessError[cell] = e0;
   }
+  let vouching = 0,
+    oneStep = 0;
   for (let cell = 0; cell < n; cell++) {
     const col = cell % nx,
       row = (cell - col) / nx;
@@ -246,5 +315,10 @@ function firstStepLimits(
       for (let i = Math.max(0, col - 1); i <= Math.min(nx - 1, col + 1); i++) C = Math.max(C, constant[j * nx + i]!);
     const limit = Math.cbrt((FIRST_STEP_ERROR * range) / (FIRST_STEP_SAFETY * C));
     cells[3 * cell + 2] = Math.max(done, Math.min(limit, cells[3 * cell]!));
+    if (cells[3 * cell]! > 0) {
+      vouching++;
+      if (guessError[cell]! <= cells[3 * cell + 2]!) oneStep++;
+    }
   }
+  return vouching > 0 ? oneStep / vouching : 1;
 }

@@ -182,7 +182,28 @@ export class App {
       (id, at) => this.fits.drag(id, "strip", at),
       (id, additive) => this.select(id, additive),
     );
-    this.maps = new MapPaneKeeper(mapBox, mapCaption, start, {
+    this.maps = this.newMaps(mapBox, mapCaption, start);
+    this.images = this.newImages(edits, keeper, stripBox, mapBox);
+    this.invites = new PaneInvites(stripBox, mapBox);
+    // Start fetching and decoding the images now, in the worker, while the first fit runs.
+    this.images.sync(start);
+    this.tools = this.newTools(edits);
+    this.listen();
+    this.autosave = kept?.autosave;
+    this.session = kept && this.newSession(kept);
+    const notes = openingNotes(this.projects, saved, kept);
+    if (notes.length) this.diagnostics.setNotice(notes.join(" "));
+    // Fetch proj4 now, so a switch to a geographic map does not wait for it.
+    void loadProjections().catch(() => undefined);
+    this.toolChanged("select");
+    this.say(TOOLS.select.hint);
+    this.update();
+    if (kept?.saved.session && saved && !(saved instanceof Error)) this.session?.restore(kept.saved.session);
+  }
+
+  /** The map pane's keeper: a pane rebuilt on a new kind of map takes the tools, images, layers and session over. */
+  private newMaps(mapBox: HTMLElement, mapCaption: HTMLElement, start: Project): MapPaneKeeper {
+    return new MapPaneKeeper(mapBox, mapCaption, start, {
       drop: (id, at) => this.drop(id, "map", at),
       drag: (id, at) => this.fits.drag(id, "map", at),
       select: (id, additive) => this.select(id, additive),
@@ -198,7 +219,11 @@ export class App {
         this.toolChanged(this.tools.tool);
       },
     });
-    this.images = new ImageUi(
+  }
+
+  /** The strip and map images, their bars under the panes, the strip's pyramid drawn rectified on the map. */
+  private newImages(edits: Edits, keeper: Autosave | undefined, stripBox: HTMLElement, mapBox: HTMLElement): ImageUi {
+    const images = new ImageUi(
       {
         ...edits,
         beforePick: () => this.tools.use("select"),
@@ -208,14 +233,16 @@ export class App {
       this.strip.map,
       this.mapPane.map,
     );
-    this.images.strip.onShown = (pyramid) => this.mapPane.setStripImage(pyramid);
-    this.mapPane.setStripImage(this.images.strip.pyramid());
-    stripBox.after(this.images.stripBar);
-    mapBox.after(this.images.mapBar);
-    this.invites = new PaneInvites(stripBox, mapBox);
-    // Start fetching and decoding the images now, in the worker, while the first fit runs.
-    this.images.sync(start);
-    this.tools = this.newTools(edits);
+    images.strip.onShown = (pyramid) => this.mapPane.setStripImage(pyramid);
+    this.mapPane.setStripImage(images.strip.pyramid());
+    stripBox.after(images.stripBar);
+    mapBox.after(images.mapBar);
+    return images;
+  }
+
+  /** Clicks on the strip, the history's steps and the page's keys. */
+  private listen(): void {
+    const h = this.history;
     this.strip.map.on("click", (e) => {
       if (this.tools.tool === "select") this.pickTarget(e.latlng);
     });
@@ -225,17 +252,7 @@ export class App {
       this.images.clearProblems();
       this.images.moved(p, step);
     });
-    this.autosave = kept?.autosave;
-    this.session = kept && this.newSession(kept);
-    const notes = openingNotes(this.projects, saved, kept);
-    if (notes.length) this.diagnostics.setNotice(notes.join(" "));
     document.addEventListener("keydown", this.onKeyDown);
-    // Fetch proj4 now, so a switch to a geographic map does not wait for it.
-    void loadProjections().catch(() => undefined);
-    this.toolChanged("select");
-    this.say(TOOLS.select.hint);
-    this.update();
-    if (kept?.saved.session && saved && !(saved instanceof Error)) this.session?.restore(kept.saved.session);
   }
 
   /** The tools (select, pair, target, line, measure), drawing after they add a point. */

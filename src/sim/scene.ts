@@ -206,7 +206,8 @@ function trackSamples(flight: Flight, c: Chord): { tu: number[]; tv: number[] } 
   const tu: number[] = [],
     tv: number[] = [];
   for (let i = 0; i <= TRACK_SAMPLES; i++) {
-    const p = flight.positionAt((flight.duration * i) / TRACK_SAMPLES),
+    // The last sample at the landing itself: duration * n / n can round past it.
+    const p = flight.positionAt(i === TRACK_SAMPLES ? flight.duration : (flight.duration * i) / TRACK_SAMPLES),
       u = toU(c, p.X, p.Y);
     if (i > 0 && !(u > tu[i - 1]!))
       throw new RangeError("the track turns back on its chord; a coastline along it needs v(u) to be a function");

@@ -121,3 +121,14 @@ describe("radar grey levels", () => {
     expect(mean("land", 24)).toBeLessThan(mean("land", 2));
   });
 });
+
+describe("the scene along any flight", () => {
+  it("samples the track up to the landing even where duration * n / n rounds past it", () => {
+    // 1427.7353662744717 * 1000 / 1000 = 1427.735366274472, past the flight's end: positionAt threw.
+    const duration = 1427.7353662744717;
+    expect((duration * 1000) / 1000).toBeGreaterThan(duration);
+    const f = simulateFlight({ ...CHUKCHI_FLIGHT, manoeuvres: [{ kind: "straight", duration }] });
+    expect(f.duration).toBe(duration);
+    expect(buildScene(f, chukchiSceneSpec(SEED)).floes).toHaveLength(36);
+  });
+});

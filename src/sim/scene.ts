@@ -73,6 +73,20 @@ export interface SceneSpec {
   readonly snap?: (S: number, t: number) => readonly [number, number];
 }
 
+/**
+ * The fast-ice edge as a table over the track's chord: the map point of node j is
+ * `origin + u (ex, ey) + v (-ey, ex)` with u = u0 + j step, v = v[j], linear between nodes
+ * (the scene's own edge: seaward of it is open water). The drift field runs along it.
+ */
+export interface EdgeTable {
+  readonly origin: Vec;
+  readonly ex: number;
+  readonly ey: number;
+  readonly u0: number;
+  readonly step: number;
+  readonly v: Float64Array;
+}
+
 /** An immutable scene: its landmarks and floes, and the surface at any map point. */
 export interface Scene {
   readonly spec: SceneSpec;
@@ -84,6 +98,8 @@ export interface Scene {
   classify(X: number, Y: number): Surface;
   /** Seaward distance from the coastline across the track's chord (km, < 0 on land, islands and lakes aside). */
   seaward(X: number, Y: number): number;
+  /** The fast-ice edge's table (a copy). */
+  iceEdge(): EdgeTable;
 }
 
 /** Spacing of the coastline table along the chord (km): its shortest wiggle (~3 km) gets 15 nodes. */
@@ -99,7 +115,7 @@ const MAX_TRIES = 400;
 const TAU = 2 * Math.PI;
 
 /** The ray-crossing test: is (x, y) inside the closed polygon? */
-function inside(o: Outline, x: number, y: number): boolean {
+export function inside(o: Outline, x: number, y: number): boolean {
   const { xs, ys } = o;
   let c = false;
   for (let i = 0, j = xs.length - 1; i < xs.length; j = i++) {
@@ -441,5 +457,13 @@ export function buildScene(flight: Flight, spec: SceneSpec): Scene {
     lakes,
     classify: (X, Y) => classify(ground, cells, X, Y),
     seaward: (X, Y) => seaward(ground, X, Y),
+    iceEdge: () => ({
+      origin: ground.a,
+      ex: ground.ex,
+      ey: ground.ey,
+      u0: ground.u0,
+      step: COAST_STEP,
+      v: ground.iceTab.slice(),
+    }),
   };
 }

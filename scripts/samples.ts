@@ -1,7 +1,7 @@
 /**
  * Regenerates public/samples/chukchi/: the "Synthetic Chukchi strip" sample (strip.png, map.png,
  * project.json) from the flight simulator and the synthetic scene in src/sim. Deterministic in
- * SEED. Run: npm run samples
+ * SEED. Run: npm run samples (which then runs scripts/two-pass-sample.ts)
  */
 import { mkdirSync, statSync, writeFileSync } from "node:fs";
 import { pathToFileURL } from "node:url";
@@ -66,15 +66,17 @@ const tidy = (x: number, step: number) =>
   Number((Math.round(x / step) * step).toFixed(Math.max(0, Math.ceil(-Math.log10(step)))));
 const deg = (rad: number) => tidy((rad * 180) / Math.PI, 0.01);
 
-/** The map raster's placement: north up, whole km edges, covering the swath's footprint with a margin. */
-function mapPlacement(flight: Flight) {
+/** The map raster's placement: north up, whole km edges, covering every flight's swath footprint with a margin. */
+export function mapPlacement(...flights: Flight[]) {
   const xs: number[] = [],
     ys: number[] = [];
-  for (let S = 0; S <= STRIP_WIDTH * PIXEL_KM; S += 0.5) {
-    for (const t of [-CHUKCHI_SWATH, 0, CHUKCHI_SWATH]) {
-      const p = flight.toMap(S, t);
-      xs.push(p.X);
-      ys.push(p.Y);
+  for (const flight of flights) {
+    for (let S = 0; S <= STRIP_WIDTH * PIXEL_KM; S += 0.5) {
+      for (const t of [-CHUKCHI_SWATH, 0, CHUKCHI_SWATH]) {
+        const p = flight.toMap(S, t);
+        xs.push(p.X);
+        ys.push(p.Y);
+      }
     }
   }
   const x0 = Math.floor(Math.min(...xs) - MAP_MARGIN_KM),
@@ -206,7 +208,7 @@ const SHORE = 4,
   GRID = 6;
 
 /** The scene in map coordinates, as palette indices: classes, their edges, a 10 km graticule. */
-export function renderMap(s: Sample): Uint8Array {
+export function renderMap(s: Pick<Sample, "map" | "scene">): Uint8Array {
   const {
     width: w,
     height: h,

@@ -118,7 +118,10 @@ const MAX_ITER = 20;
 const NADIR_CLEAR_KM = 0.5;
 /** A landmark is a control only this far inside the swath's edge (km). */
 const EDGE_MARGIN_KM = 1;
-/** Clear gap (km) kept between a drifted floe and the ground's features and other floes, as the scene's placement keeps. */
+/**
+ * Clear gap (km) kept between a drifted floe and the ground's features, as the scene's placement
+ * keeps; half of it between floes (placed that far apart, they close by seconds of drift).
+ */
 const FLOE_GAP = 0.4;
 /** Points on the ring round a drifted floe checked against the ground. */
 const RING_POINTS = 24;
@@ -177,7 +180,7 @@ function conflict(b: Build, ground: Scene, kept: readonly Floe[], f: Floe, p: 0 
   }
   for (const g of kept) {
     const q = poseOf(b, g, p, at.T);
-    if (Math.hypot(q.X - at.X, q.Y - at.Y) <= r + g.outline.radius + FLOE_GAP)
+    if (Math.hypot(q.X - at.X, q.Y - at.Y) <= r + g.outline.radius + FLOE_GAP / 2)
       return `on pass ${p + 1} it would touch floe ${g.id}`;
   }
   return undefined;

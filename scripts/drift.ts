@@ -1,0 +1,217 @@
+/**
+ * Drift legs measured from two strips against the simulator's exact truth: the figures that
+ * docs/accuracy.md reports ("Drift between two passes", npm run accuracy) and
+ * tests/tracks/drift-accuracy.test.ts asserts, from one function, so that they cannot drift apart.
+ *
+ * Each pass is fitted on its own with the default model (flightpath), its floe sightings are
+ * projected, and src/tracks makes the tracks and legs. A sighting's time is read off the strip's
+ * time marks (linear between them, as a person reads a film); its error estimate is the fit's
+ * leave-one-out error interpolated in S between the controls (the app's targets table's rule),
+ * taken as a 2-D error, so its 1-sigma per coordinate is that over sqrt(2).
+ */
+import { fitFlightpath, type Control, type FlightpathOptions } from "../src/geometry";
+import { LINE_BAND } from "../src/geometry/flightpath/roles";
+import { isoInstant } from "../src/sim/instant";
+import { twoPass, type Pass, type TwoPass } from "../src/sim/two-pass";
+import { pairSpec, type PairOptions } from "../src/sim/two-pass-cases";
+import { buildTracks, type Sighting } from "../src/tracks";
+
+/** One strip as a project holds it: its controls, and its floe picks with their times. */
+export interface PassObservations {
+  readonly id: string;
+  readonly controls: readonly Control[];
+  readonly targets: readonly { readonly floe: string; readonly S: number; readonly t: number; readonly time: string }[];
+}
+
+/** A leg's true displacement (km) and its dt (h). */
+export interface TrueLeg {
+  readonly floe: string;
+  readonly dX: number;
+  readonly dY: number;
+  readonly dtHours: number;
+}
+
+/** A measured leg against its truth. */
+export interface LegError {
+  readonly floe: string;
+  /** Measured minus true displacement (km). */
+  readonly eX: number;
+  readonly eY: number;
+  /** Measured minus true speed (km/day). */
+  readonly speed: number;
+  /** The leg's stated 1-sigma (km, along any direction). */
+  readonly sigmaKm: number;
+}
+
+const HOURS_PER_DAY = 24;
+
+/** T at film S from the strip's time marks, linear between them. */
+export function markedTime(marks: Pass["marks"], S: number): number {
+  let i = 0;
+  while (i < marks.length - 2 && marks[i + 1]!.S < S) i++;
+  const a = marks[i]!,
+    b = marks[i + 1]!;
+  return a.T + ((S - a.S) / (b.S - a.S)) * (b.T - a.T);
+}
+
+/** A simulated pass as a project would hold it: its controls, and its floes at their exact strip positions with marked times. */
+export function observationsOf(p: Pass): PassObservations {
+  return {
+    id: p.spec.id,
+    controls: p.controls.map(({ id, S, t, X, Y }) => ({ id, S, t, X, Y })),
+    targets: p.sightings.map((s) => ({
+      floe: s.floe,
+      S: s.S,
+      t: s.t,
+      time: isoInstant(p.spec.takeoffMs + 1000 * markedTime(p.marks, s.S), p.spec.zoneMinutes),
+    })),
+  };
+}
+
+export const trueLegsOf = (tp: TwoPass): TrueLeg[] =>
+  tp.legs.map((l) => ({ floe: l.floe, dX: l.dX, dY: l.dY, dtHours: l.dtSeconds / 3600 }));
+
+/** The error estimate (km) at each S: the controls' leave-one-out errors, linear in S between them, the end ones beyond. */
+function errorEstimates(controls: readonly Control[], loo: readonly number[], S: readonly number[]): number[] {
+  const nodes = controls.map((c, i) => ({ S: c.S, e: loo[i]! })).filter((n) => Number.isFinite(n.e));
+  nodes.sort((a, b) => a.S - b.S);
+  return S.map((s) => {
+    let j = 0;
+    while (j < nodes.length && nodes[j]!.S < s) j++;
+    if (j === 0) return nodes[0]!.e;
+    if (j === nodes.length) return nodes[j - 1]!.e;
+    const a = nodes[j - 1]!,
+      b = nodes[j]!;
+    return a.e + ((s - a.S) / (b.S - a.S)) * (b.e - a.e);
+  });
+}
+
+/** A pass's sightings: fitted on its own controls (flightpath, `options` its own), projected, with their error estimates. */
+export function sightingsOf(p: PassObservations, options: FlightpathOptions = {}): Sighting[] {
+  const fit = fitFlightpath(p.controls, options);
+  const byId = new Map(fit.diagnostics.details.controls.map((c) => [c.id, c.leaveOneOut]));
+  const loo = p.controls.map((c) => byId.get(c.id) ?? NaN);
+  const sd = errorEstimates(
+    p.controls,
+    loo,
+    p.targets.map((q) => q.S),
+  );
+  return p.targets.map((q, i) => {
+    const m = fit.toMap(q.S, q.t);
+    return { floe: q.floe, strip: p.id, time: q.time, X: m.X, Y: m.Y, sigma: sd[i]! / Math.SQRT2 };
+  });
+}
+
+/** Every leg the sightings make (planar km maps), against its truth. */
+export function legErrors(sightings: readonly Sighting[], truth: readonly TrueLeg[]): LegError[] {
+  const tracks = buildTracks(sightings, { kmPerUnit: 1, fromPlanar: (X, Y) => [X, Y] }, false);
+  const byFloe = new Map(truth.map((l) => [l.floe, l]));
+  const out: LegError[] = [];
+  for (const leg of tracks.tracks.flatMap((t) => t.legs)) {
+    const z = byFloe.get(leg.floe);
+    if (!z) throw new Error(`floe ${leg.floe}: a measured leg with no true one`);
+    const trueSpeed = (Math.hypot(z.dX, z.dY) / z.dtHours) * HOURS_PER_DAY;
+    out.push({
+      floe: leg.floe,
+      eX: leg.dXKm - z.dX,
+      eY: leg.dYKm - z.dY,
+      speed: leg.speedKmPerDay! - trueSpeed,
+      sigmaKm: leg.sigmaKm!,
+    });
+  }
+  if (out.length !== truth.length) throw new Error(`${out.length} legs measured, ${truth.length} true`);
+  return out;
+}
+
+/** The legs of strips as a project holds them, against their truth. */
+export const stripLegErrors = (passes: readonly PassObservations[], truth: readonly TrueLeg[]) =>
+  legErrors(
+    passes.flatMap((p) => sightingsOf(p)),
+    truth,
+  );
+
+/** Legs' errors pooled. */
+export interface DriftFigures {
+  readonly legs: number;
+  /** RMS and largest length of the leg vector's error (km). */
+  readonly rms: number;
+  readonly max: number;
+  /** RMS and largest absolute speed error (km/day). */
+  readonly speedRms: number;
+  readonly speedMax: number;
+  /** RMS of |error| / (sqrt(2) sigma): 1 when the stated sigma is right. */
+  readonly rmsZ: number;
+  /** The share of legs whose error lies within 2.45 sigma (the 2-D 95 % radius). */
+  readonly within95: number;
+}
+
+export function pooled(errors: readonly LegError[]): DriftFigures {
+  const n = errors.length,
+    e2 = errors.map((e) => e.eX ** 2 + e.eY ** 2);
+  const z2 = errors.map((e, i) => e2[i]! / (2 * e.sigmaKm ** 2));
+  return {
+    legs: n,
+    rms: Math.sqrt(e2.reduce((a, b) => a + b, 0) / n),
+    max: Math.sqrt(Math.max(...e2)),
+    speedRms: Math.sqrt(errors.reduce((a, e) => a + e.speed ** 2, 0) / n),
+    speedMax: Math.max(...errors.map((e) => Math.abs(e.speed))),
+    rmsZ: Math.sqrt(z2.reduce((a, b) => a + b, 0) / n),
+    within95: z2.filter((z) => 2 * z <= 2.4477 ** 2).length / n,
+  };
+}
+
+/** Controls on a pass's flight line as flightpath counts them: within LINE_BAND of their S span. */
+export function lineControls(p: Pass): number {
+  const S = p.controls.map((c) => c.S),
+    band = LINE_BAND * (Math.max(...S) - Math.min(...S));
+  return p.controls.filter((c) => Math.abs(c.t) <= band).length;
+}
+
+/** One seeded pair measured: its legs' errors, each pass's line controls, and its positions' squared errors. */
+export interface PairCase {
+  readonly seed: number;
+  readonly errors: readonly LegError[];
+  readonly lineControls: readonly [number, number];
+  /** Sum of squared position errors (km^2) over both passes' sightings, and how many. */
+  readonly positionSS: number;
+  readonly positions: number;
+}
+
+export function pairCase(seed: number, opts: PairOptions = {}, fit: FlightpathOptions = {}): PairCase {
+  const tp = twoPass(pairSpec(seed, opts));
+  const sightings = tp.passes.map((p) => sightingsOf(observationsOf(p), fit));
+  let positionSS = 0,
+    positions = 0;
+  tp.passes.forEach((p, i) =>
+    p.sightings.forEach((s, j) => {
+      positionSS += (sightings[i]![j]!.X - s.X) ** 2 + (sightings[i]![j]!.Y - s.Y) ** 2;
+      positions++;
+    }),
+  );
+  return {
+    seed,
+    errors: legErrors(sightings.flat(), trueLegsOf(tp)),
+    lineControls: [lineControls(tp.passes[0]), lineControls(tp.passes[1])],
+    positionSS,
+    positions,
+  };
+}
+
+/** Pairs' legs pooled, with their positions' RMS (km) and the worst pair. */
+export interface PairFigures extends DriftFigures {
+  readonly pairs: number;
+  readonly positionRms: number;
+  readonly worst: { readonly seed: number; readonly rms: number };
+}
+
+export function pairFigures(cases: readonly PairCase[]): PairFigures {
+  const per = cases.map((c) => ({ seed: c.seed, rms: pooled(c.errors).rms })).sort((a, b) => b.rms - a.rms);
+  const ss = cases.reduce((a, c) => a + c.positionSS, 0),
+    n = cases.reduce((a, c) => a + c.positions, 0);
+  return {
+    ...pooled(cases.flatMap((c) => c.errors)),
+    pairs: cases.length,
+    positionRms: Math.sqrt(ss / n),
+    worst: per[0]!,
+  };
+}

@@ -28,6 +28,7 @@ import {
   type RatioFigures,
   wanderingFigures,
 } from "./targets";
+import { driftSection } from "./drift-report";
 
 interface Case {
   name: string;
@@ -406,5 +407,7 @@ if (heldOut) {
   );
 }
 lines.push("");
+lines.push(...driftSection());
+process.stderr.write(".");
 writeFileSync(new URL("../docs/accuracy.md", import.meta.url), lines.join("\n"));
 process.stderr.write(" docs/accuracy.md written\n");

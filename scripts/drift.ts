@@ -12,6 +12,7 @@
 import { fitFlightpath, type Control, type FlightpathOptions } from "../src/geometry";
 import { LINE_BAND } from "../src/geometry/flightpath/roles";
 import { isoInstant } from "../src/sim/instant";
+import { stripFrame, type FlightLine } from "../src/strip";
 import { twoPass, type Pass, type TwoPass } from "../src/sim/two-pass";
 import { pairSpec, type PairOptions } from "../src/sim/two-pass-cases";
 import { buildTracks, type Sighting } from "../src/tracks";
@@ -65,6 +66,38 @@ export function observationsOf(p: Pass): PassObservations {
       t: s.t,
       time: isoInstant(p.spec.takeoffMs + 1000 * markedTime(p.marks, s.S), p.spec.zoneMinutes),
     })),
+  };
+}
+
+/** A strip of the sample's file (sample.json): its line, controls and floe targets, all by pixel. */
+export interface SampleStrip {
+  readonly id: string;
+  readonly line: FlightLine;
+  readonly controls: readonly {
+    readonly id: string;
+    readonly strip: readonly [number, number];
+    readonly map: readonly [number, number];
+  }[];
+  readonly targets: readonly {
+    readonly floe: string;
+    readonly strip: readonly [number, number];
+    readonly time: string;
+  }[];
+}
+
+/** A strip of the sample's file as a project would hold it: pixels to S and t through its flight line. */
+export function observationsOfStrip(s: SampleStrip): PassObservations {
+  const frame = stripFrame(s.line);
+  return {
+    id: s.id,
+    controls: s.controls.map((c) => {
+      const [S, t] = frame.toST(c.strip[0], c.strip[1]);
+      return { id: c.id, S, t, X: c.map[0], Y: c.map[1] };
+    }),
+    targets: s.targets.map((q) => {
+      const [S, t] = frame.toST(q.strip[0], q.strip[1]);
+      return { floe: q.floe, S, t, time: q.time };
+    }),
   };
 }
 
@@ -160,6 +193,11 @@ export function pooled(errors: readonly LegError[]): DriftFigures {
   };
 }
 
+/** Sum of squared distances (km^2) of the sightings from their truth, in order. */
+export function positionSS(got: readonly Sighting[], truth: readonly { X: number; Y: number }[]): number {
+  return got.reduce((a, s, i) => a + (s.X - truth[i]!.X) ** 2 + (s.Y - truth[i]!.Y) ** 2, 0);
+}
+
 /** Controls on a pass's flight line as flightpath counts them: within LINE_BAND of their S span. */
 export function lineControls(p: Pass): number {
   const S = p.controls.map((c) => c.S),
@@ -167,51 +205,43 @@ export function lineControls(p: Pass): number {
   return p.controls.filter((c) => Math.abs(c.t) <= band).length;
 }
 
-/** One seeded pair measured: its legs' errors, each pass's line controls, and its positions' squared errors. */
+/** One seeded pair measured: its legs' errors, each pass's line controls, and each pass's positions' squared errors. */
 export interface PairCase {
   readonly seed: number;
   readonly errors: readonly LegError[];
   readonly lineControls: readonly [number, number];
-  /** Sum of squared position errors (km^2) over both passes' sightings, and how many. */
-  readonly positionSS: number;
-  readonly positions: number;
+  /** Per pass, the sum of squared position errors (km^2) over its sightings, and how many. */
+  readonly positionSS: readonly [number, number];
+  readonly positions: readonly [number, number];
 }
 
 export function pairCase(seed: number, opts: PairOptions = {}, fit: FlightpathOptions = {}): PairCase {
   const tp = twoPass(pairSpec(seed, opts));
   const sightings = tp.passes.map((p) => sightingsOf(observationsOf(p), fit));
-  let positionSS = 0,
-    positions = 0;
-  tp.passes.forEach((p, i) =>
-    p.sightings.forEach((s, j) => {
-      positionSS += (sightings[i]![j]!.X - s.X) ** 2 + (sightings[i]![j]!.Y - s.Y) ** 2;
-      positions++;
-    }),
-  );
   return {
     seed,
     errors: legErrors(sightings.flat(), trueLegsOf(tp)),
     lineControls: [lineControls(tp.passes[0]), lineControls(tp.passes[1])],
-    positionSS,
-    positions,
+    positionSS: [positionSS(sightings[0]!, tp.passes[0].sightings), positionSS(sightings[1]!, tp.passes[1].sightings)],
+    positions: [tp.passes[0].sightings.length, tp.passes[1].sightings.length],
   };
 }
 
-/** Pairs' legs pooled, with their positions' RMS (km) and the worst pair. */
+/** Pairs' legs pooled, with each pass's positions' RMS (km) and the worst pair. */
 export interface PairFigures extends DriftFigures {
   readonly pairs: number;
-  readonly positionRms: number;
+  readonly positionRms: readonly [number, number];
   readonly worst: { readonly seed: number; readonly rms: number };
 }
 
 export function pairFigures(cases: readonly PairCase[]): PairFigures {
   const per = cases.map((c) => ({ seed: c.seed, rms: pooled(c.errors).rms })).sort((a, b) => b.rms - a.rms);
-  const ss = cases.reduce((a, c) => a + c.positionSS, 0),
-    n = cases.reduce((a, c) => a + c.positions, 0);
+  const rms = (i: 0 | 1) =>
+    Math.sqrt(cases.reduce((a, c) => a + c.positionSS[i], 0) / cases.reduce((a, c) => a + c.positions[i], 0));
   return {
     ...pooled(cases.flatMap((c) => c.errors)),
     pairs: cases.length,
-    positionRms: Math.sqrt(ss / n),
+    positionRms: [rms(0), rms(1)],
     worst: per[0]!,
   };
 }

@@ -4,7 +4,7 @@ import { describe, expect, it } from "vitest";
 import { simulateFlight, type FlightSpec } from "../../src/sim";
 import { stripFrame, type FlightLine } from "../../src/strip";
 import { parseInstant } from "../../src/tracks";
-import { pooled, stripLegErrors, type PassObservations } from "../../scripts/drift";
+import { observationsOfStrip, pooled, stripLegErrors } from "../../scripts/drift";
 import { buildTwoPassSample } from "../../scripts/two-pass-sample";
 
 const dir = new URL("../../public/samples/chukchi-two-pass/", import.meta.url);
@@ -179,20 +179,7 @@ describe("the Chukchi two-pass sample's data", () => {
   });
 
   it("gives the drift back from the strips alone within 0.5 km RMS: each fitted by flightpath, the legs by src/tracks", () => {
-    const passes: PassObservations[] = sample.strips.map((s) => {
-      const frame = stripFrame(s.line);
-      return {
-        id: s.id,
-        controls: s.controls.map((c) => {
-          const [S, t] = frame.toST(c.strip[0], c.strip[1]);
-          return { id: c.id, S, t, X: c.map[0], Y: c.map[1] };
-        }),
-        targets: s.targets.map((q) => {
-          const [S, t] = frame.toST(q.strip[0], q.strip[1]);
-          return { floe: q.floe, S, t, time: q.time };
-        }),
-      };
-    });
+    const passes = sample.strips.map(observationsOfStrip);
     const f = pooled(
       stripLegErrors(
         passes,

@@ -4,3 +4,12 @@ export { parseInstant } from "./time";
 export { writeTracksCsv, tracksCsvHeader } from "./csv";
 export { writeTracksGeoJson, PLANAR_TRACKS_GEOJSON } from "./geojson";
 export { TrackInputError, type Fix, type Leg, type Sighting, type Track, type TrackFrame, type Tracks } from "./types";
+export {
+  predictDrift,
+  PREDICT_NEAR_KM,
+  PREDICT_POWER,
+  PREDICT_RADIUS_KM,
+  type DriftPick,
+  type DriftPrediction,
+} from "./predict";
+export { legErrors, type LegError, type TrueSighting } from "./truth";

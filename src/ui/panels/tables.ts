@@ -10,14 +10,14 @@ import { el } from "../dom";
 import { positionFields } from "./position";
 import { editPosition } from "./position-edit";
 
-const head = (cols: readonly string[]) =>
+export const head = (cols: readonly string[]) =>
   el("thead", {}, el("tr", {}, ...cols.map((h) => el("th", { scope: "col" }, h))));
 
 const geographic = (p: Project) => p.map.kind === "geographic";
 const degrees = (x: number | undefined) => fixed(x, 5);
 
 /** Set a cell's text only when it changed, so a selection in an unchanged cell stays. */
-function setText(cell: HTMLElement, text: string): void {
+export function setText(cell: HTMLElement, text: string): void {
   if (cell.textContent !== text) cell.textContent = text;
 }
 
@@ -25,7 +25,7 @@ function setText(cell: HTMLElement, text: string): void {
  * Shift-click adds a row to the selection: it must not also select the page's text from the
  * last click to this one. Fields in the row keep their own Shift-click (selecting their text).
  */
-function keepTextUnselected(row: HTMLTableRowElement): void {
+export function keepTextUnselected(row: HTMLTableRowElement): void {
   row.addEventListener("mousedown", (e) => {
     if (e.shiftKey && !(e.target instanceof HTMLInputElement)) e.preventDefault();
   });
@@ -52,7 +52,7 @@ function rowKeys(
  * updates the rest in place, so a redraw (a drag, the fit worker's answer) never replaces the
  * row or box that has the keyboard focus, nor splits a keypress across two elements.
  */
-class KeyedRows<T, R extends { readonly row: HTMLTableRowElement }> {
+export class KeyedRows<T, R extends { readonly row: HTMLTableRowElement }> {
   private readonly rows = new Map<string, R>();
 
   constructor(

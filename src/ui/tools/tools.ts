@@ -57,7 +57,7 @@ export interface ToolHost {
 const byKeyboard = (e: L.LeafletMouseEvent) => (e.originalEvent as Event | undefined) instanceof KeyboardEvent;
 
 /** A marker for a tool's half-done point (a DOM element, so it can be named and inspected). */
-function dot(at: L.LatLng, className: string, title: string, text = ""): L.Marker {
+export function dot(at: L.LatLng, className: string, title: string, text = ""): L.Marker {
   const span = document.createElement("span");
   span.textContent = text;
   return L.marker(at, {

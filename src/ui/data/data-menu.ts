@@ -42,6 +42,8 @@ export interface DataHost {
   readonly keeper?: ImageKeeper | undefined;
   /** The strip image as the page decoded it, if it is shown. */
   stripPyramid?(): Pyramid | undefined;
+  /** The tracks' export items (src/ui/tracks/tracks-exports.ts), kept in step by render. */
+  readonly tracks?: { readonly items: readonly HTMLElement[]; render(): void };
 }
 
 /** The largest file read (a project with embedded images is the big one). */
@@ -98,6 +100,7 @@ export class DataMenu {
           {},
           button("export-points", "Controls as QGIS .points", () => this.exportPoints()),
         ),
+        ...(host.tracks?.items ?? []),
         el(
           "li",
           {},
@@ -181,6 +184,7 @@ export class DataMenu {
 
   /** Keep the GeoJSON item's state (and its reason) in step with the map's kind. */
   render(project: Project): void {
+    this.host.tracks?.render();
     const why = geoJsonProblem(project);
     this.geoJsonButton.disabled = why !== undefined;
     this.geoJsonWhy.textContent = why === undefined ? "" : `Not for a planar map: ${why}.`;

@@ -1,0 +1,77 @@
+/** The Data menu's tracks items: the drift legs as CSV and the tracks as GeoJSON, through src/tracks' writers. */
+import { PLANAR_TRACKS_GEOJSON, writeTracksCsv, writeTracksGeoJson, type TrackFrame, type Tracks } from "../../tracks";
+import { el } from "../dom";
+import { download } from "../data/download";
+import { fileStem } from "../data/exports";
+
+/** The tracks shown and what names and says for them. */
+export interface TracksSource {
+  /** The tracks on show and the frame they were measured in, or undefined when there are none. */
+  shown(): { readonly tracks: Tracks; readonly frame: TrackFrame } | undefined;
+  /** The project's name, for the files' names. */
+  name(): string;
+  say(text: string, problem?: boolean): void;
+}
+
+const legsOf = (tracks: Tracks | undefined) => (tracks?.tracks ?? []).reduce((n, t) => n + t.legs.length, 0);
+
+/** The files' names: `<project>-tracks.csv`, `<project>-tracks.geojson`. */
+export const tracksFileNames = (name: string) => {
+  const stem = fileStem(name);
+  return { csv: `${stem}-tracks.csv`, geojson: `${stem}-tracks.geojson` };
+};
+
+/**
+ * "Tracks (CSV)" and "Tracks (GeoJSON)", list items for the Data menu's exports: enabled when
+ * there is at least one leg (and GeoJSON on a geographic map only), each with the reason beside
+ * it when it is not.
+ */
+export class TracksExports {
+  readonly items: readonly HTMLLIElement[];
+  private readonly csv = el("button", { type: "button", id: "export-tracks-csv" }, "Tracks (CSV)");
+  private readonly geojson = el("button", { type: "button", id: "export-tracks-geojson" }, "Tracks (GeoJSON)");
+  private readonly csvWhy = el("span", { id: "export-tracks-csv-why", class: "unbend-hint" });
+  private readonly geojsonWhy = el("span", { id: "export-tracks-geojson-why", class: "unbend-hint" });
+
+  constructor(private readonly source: TracksSource) {
+    this.csv.addEventListener("click", () => this.save("csv"));
+    this.geojson.addEventListener("click", () => this.save("geojson"));
+    this.items = [el("li", {}, this.csv, " ", this.csvWhy), el("li", {}, this.geojson, " ", this.geojsonWhy)];
+    this.render();
+  }
+
+  /** Why a format cannot be written now, as the item says it, or undefined when it can. */
+  private problem(format: "csv" | "geojson"): string | undefined {
+    const shown = this.source.shown();
+    if (legsOf(shown?.tracks) === 0) return "Not now: no drift legs yet (a floe seen on two strips makes one).";
+    if (format === "geojson" && !shown!.tracks.geographic) return `Not for a planar map: ${PLANAR_TRACKS_GEOJSON}.`;
+    return undefined;
+  }
+
+  /** Keep both items' states (and their reasons) in step with the tracks shown. */
+  render(): void {
+    for (const [button, why, format] of [
+      [this.csv, this.csvWhy, "csv"],
+      [this.geojson, this.geojsonWhy, "geojson"],
+    ] as const) {
+      const problem = this.problem(format);
+      button.disabled = problem !== undefined;
+      why.textContent = problem ?? "";
+    }
+  }
+
+  private save(format: "csv" | "geojson"): void {
+    const problem = this.problem(format),
+      shown = this.source.shown();
+    if (problem || !shown) {
+      this.source.say(`The tracks cannot be exported. ${problem ?? "Not now: none shown."}`, true);
+      return;
+    }
+    const name = tracksFileNames(this.source.name())[format];
+    if (format === "csv") download(name, writeTracksCsv(shown.tracks), "text/csv");
+    else download(name, writeTracksGeoJson(shown.tracks, shown.frame), "application/geo+json");
+    const n = legsOf(shown.tracks),
+      floes = shown.tracks.tracks.filter((t) => t.legs.length).length;
+    this.source.say(`Saved ${n} drift leg${n === 1 ? "" : "s"} of ${floes} floe${floes === 1 ? "" : "s"} to ${name}.`);
+  }
+}

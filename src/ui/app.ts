@@ -48,6 +48,7 @@ import { TOOLS, Tools, type ToolName } from "./tools/tools";
 import { undoNote } from "./tools/undo-note";
 import { PaneInvites } from "./projects/invite";
 import { ProjectsUi, type ProjectsContext } from "./projects/projects-ui";
+import { TracksUi } from "./tracks/tracks-ui";
 
 /** A click on the strip within this many screen pixels of a target selects it. */
 const PICK_RADIUS_PX = 8;
@@ -115,6 +116,8 @@ export class App {
   readonly projects: ProjectsUi | undefined;
   /** What an empty project's panes ask for. */
   private readonly invites: PaneInvites;
+  /** The floes' drift: arrows, table, prediction, exports (shown by `tracks.show`, issue 15). */
+  readonly tracks: TracksUi;
 
   /**
    * Opens the sample (a sample as shipped, or the project a new or saved project falls back
@@ -167,7 +170,9 @@ export class App {
       el("figure", {}, mapCaption, mapBox, this.mapSetup.element),
     );
     const keeper = kept?.autosave.unavailable === undefined ? kept?.autosave : undefined;
+    this.tracks = new TracksUi({ ...edits, frame: () => this.fits.lastGood?.derived.map });
     this.data = new DataMenu({
+      tracks: this.tracks.exports,
       ...edits,
       solution: () => this.fits.lastGood,
       keeper,
@@ -183,6 +188,7 @@ export class App {
       (id, additive) => this.select(id, additive),
     );
     this.maps = this.newMaps(mapBox, mapCaption, start);
+    this.tracks.attach(this.mapPane.map, this.strip.map);
     this.images = this.newImages(edits, keeper, stripBox, mapBox);
     this.invites = new PaneInvites(stripBox, mapBox);
     // Start fetching and decoding the images now, in the worker, while the first fit runs.
@@ -212,7 +218,8 @@ export class App {
         this.images.attachMap(pane.map, project);
         // The new pane draws what the old one did: the layers switched on, the rectified strip as set.
         for (const [name, on] of Object.entries(this.toolbar.layerStates()))
-          if (name !== "strip-frame") pane.setLayer(name as MapLayerName, on);
+          if (name !== "strip-frame" && name !== "tracks") pane.setLayer(name as MapLayerName, on);
+        this.tracks.attach(pane.map);
         pane.rectified.setOpacity(this.toolbar.opacityValue());
         pane.setStripImage(this.images.strip.pyramid());
         this.session?.follow(pane.map);
@@ -280,6 +287,7 @@ export class App {
       onTool: (tool) => this.tools.use(tool),
       onLayer: (name, on) => {
         if (name === "strip-frame") this.strip.setFrameShown(on);
+        else if (name === "tracks") this.tracks.setShown(on);
         else this.mapPane.setLayer(name, on);
         this.session?.capture();
       },
@@ -346,7 +354,7 @@ export class App {
       el(
         "div",
         { class: "unbend-panels" },
-        el("div", {}, this.controlsTable.element, this.targetsTable.element),
+        el("div", {}, this.controlsTable.element, this.targetsTable.element, this.tracks.table.element),
         this.diagnostics.element,
       ),
       this.comparison.element,
@@ -488,6 +496,7 @@ export class App {
       help: () => this.toggleHelp(),
       cancel: () => {
         if (this.shortcuts.open) return false; // the dialog closes itself
+        if (this.tracks.cancelPrediction()) return true;
         this.images.cancelPick();
         if (!this.tools.cancel() && this.selected.size) {
           this.selected = new Set();
@@ -495,7 +504,7 @@ export class App {
         }
         return true;
       },
-      accept: () => this.tools.acceptPrediction(),
+      accept: () => this.tools.acceptPrediction() || this.tracks.acceptPrediction(),
       deleteSelection: () => {
         if (!this.selected.size) return false;
         this.delete([...this.selected]);

@@ -5,11 +5,14 @@ import type { MapLayerName } from "../panes/map-pane";
 import { TOOLS, type ToolName } from "./tools";
 import { RECTIFIED_OPACITY } from "../overlay/rectified-layer";
 
+/** The layers the toolbar switches: the map pane's, the strip's frame, the floes' drift arrows. */
+export type LayerName = MapLayerName | "strip-frame" | "tracks";
+
 /** What the toolbar asks of the app. */
 export interface ToolbarHandlers {
   onModel(name: string): void;
   onTool(tool: ToolName): void;
-  onLayer(name: MapLayerName | "strip-frame", on: boolean): void;
+  onLayer(name: LayerName, on: boolean): void;
   /** The rectified strip's opacity, 0 to 1. */
   onOpacity(opacity: number): void;
   onUndo(): void;
@@ -19,13 +22,14 @@ export interface ToolbarHandlers {
 }
 
 /** The layers drawn for checking, with what they are called on the toolbar. */
-const LAYERS: readonly [MapLayerName | "strip-frame", string, boolean][] = [
+const LAYERS: readonly [LayerName, string, boolean][] = [
   ["strip-frame", "S/t grid and lines on the strip", true],
   ["rectified", "rectified strip (R)", true],
   ["path", "flight path and control line", true],
   ["envelope", "envelope of circles", false],
   ["normals", "normals from targets to the path", true],
   ["residuals", "residual vectors", true],
+  ["tracks", "floes' drift arrows", true],
 ];
 
 /** The tools, the model selector, the checking layers, undo and redo. */
@@ -42,7 +46,7 @@ export class Toolbar {
     "Reset to sample",
   );
   private readonly toolButtons = new Map<ToolName, HTMLButtonElement>();
-  private readonly layerBoxes = new Map<MapLayerName | "strip-frame", HTMLInputElement>();
+  private readonly layerBoxes = new Map<LayerName, HTMLInputElement>();
   /** The rectified strip's opacity, in per cent. */
   private readonly opacity = el("input", {
     type: "range",
@@ -138,7 +142,7 @@ export class Toolbar {
 
   /** Switch a checking layer as its box would (unknown names are ignored). */
   setLayer(name: string, on: boolean): void {
-    const box = this.layerBoxes.get(name as MapLayerName);
+    const box = this.layerBoxes.get(name as LayerName);
     if (!box || box.checked === on) return;
     box.checked = on;
     box.dispatchEvent(new Event("change"));

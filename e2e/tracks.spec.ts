@@ -2,8 +2,9 @@
 import { readFileSync } from "node:fs";
 import AxeBuilder from "@axe-core/playwright";
 import type { Page } from "@playwright/test";
-import { planarFrame } from "../src/crs";
-import { buildTracks, predictDrift, writeTracksCsv, type Leg, type Sighting } from "../src/tracks";
+import { loadProjections, planarFrame, projectedFrame, resolveCrs } from "../src/crs";
+import { buildTracks, predictDrift, writeTracksCsv, writeTracksGeoJson, type Leg, type Sighting } from "../src/tracks";
+import { chukchiGeographic } from "../tests/cli/chukchi-globe";
 import { expect, kept, ownCopy, settled, test } from "./fixtures";
 
 /** A sighting as the page's `tracks.show` takes it: with the true position where it is known. */
@@ -18,6 +19,7 @@ type PageApp = {
       selection: string | undefined;
     };
     mapPane: { map: L.Map };
+    strip: { map: L.Map };
   };
 };
 
@@ -279,6 +281,12 @@ test("the arrows are reached from the keyboard: named buttons, the text on focus
   await expect(tipOf(page, "floe F2, leg 1")).toBeVisible();
   await page.keyboard.press("Enter");
   await expect(page.locator('#tracks-table tbody tr[data-leg="F2#1"]')).toHaveAttribute("aria-selected", "true");
+  // The app shows the tracks again on every redraw: the focused head is kept, not rebuilt under the keyboard.
+  await head.evaluate((e) => ((window as unknown as { kept: Element }).kept = e));
+  await show(page);
+  await expect(head).toBeFocused();
+  expect(await head.evaluate((e) => e === (window as unknown as { kept: Element }).kept)).toBe(true);
+  await expect(head).toHaveClass(/unbend-selected/);
   // Zoomed in enough that no head lies within 24 px of a control's 18 px marker: nearer, WCAG 2.2's
   // target-size rule flags the pair, as it does two controls that near (see docs/tracks.md).
   await page.evaluate(() => (window as unknown as PageApp).unbend.mapPane.map.setView([22, 8], 4, { animate: false }));
@@ -314,14 +322,40 @@ test("the prediction: a dashed ring where the nearby drift carries a picked floe
   await page.keyboard.press("Enter");
   await expect(page.locator(ring)).toHaveCount(0);
   await expect(page.locator("#tool-status")).toContainText(`Floe F11 predicted on strip b at X ${wanted.X.toFixed(3)}`);
-  // Esc drops one; far from every tracked floe there is none.
+  // With the other strip's map -> pixel (here a made-up one), the ring is on the strip pane too; Esc drops both.
   await page.evaluate(
-    ({ pick, B }) => (window as unknown as PageApp).unbend.tracks.predict(pick, { strip: "b", time: B }),
+    ({ pick, B }) =>
+      (window as unknown as PageApp).unbend.tracks.predict(pick, {
+        strip: "b",
+        time: B,
+        toPixel: (X: number, Y: number) => [10 * X, 500 - 10 * Y],
+      }),
     { pick, B },
   );
   await expect(page.locator(ring)).toHaveCount(1);
+  const stripRing = "#strip-pane .unbend-predicted";
+  await expect(page.locator(stripRing)).toHaveCount(1);
+  // The strip pane is L.CRS.Simple on image pixels: lat = -row, lng = col.
+  const onStrip = await page.evaluate(
+    ({ col, row }) => {
+      const map = (window as unknown as PageApp).unbend.strip.map;
+      const pane = map.getContainer(),
+        box = pane.getBoundingClientRect(),
+        size = map.getSize(),
+        c = map.getCenter(),
+        s = 2 ** map.getZoom();
+      return {
+        x: box.left + pane.clientLeft + size.x / 2 + (col - c.lng) * s,
+        y: box.top + pane.clientTop + size.y / 2 - (-row - c.lat) * s,
+      };
+    },
+    { col: 10 * wanted.X, row: 500 - 10 * wanted.Y },
+  );
+  expect(near(await centreOf(page, stripRing), onStrip)).toBeLessThanOrEqual(2);
   await page.keyboard.press("Escape");
   await expect(page.locator(ring)).toHaveCount(0);
+  await expect(page.locator(stripRing)).toHaveCount(0);
+  // Far from every tracked floe there is none.
   const none = await page.evaluate(
     ({ B }) =>
       (window as unknown as PageApp).unbend.tracks.predict(
@@ -371,4 +405,85 @@ test("the drift arrows' switch is kept over a reload, like the other layers", as
   await expect(heads).toHaveCount(0);
   await page.locator("#show-tracks").check();
   await expect(heads).toHaveCount(10);
+});
+
+/** Leaflet's web Mercator world pixels at zoom 0 (256 a world), for placing lon/lat on screen independently. */
+const mercator = (lon: number, lat: number) => {
+  const phi = (lat * Math.PI) / 180;
+  return [((lon + 180) / 360) * 256, (0.5 - Math.log(Math.tan(Math.PI / 4 + phi / 2)) / (2 * Math.PI)) * 256] as const;
+};
+
+test("on a geographic map (EPSG:3413): each arrow's head on its sighting's lon/lat in web Mercator, true north, the GeoJSON export", async ({
+  page,
+}) => {
+  await loadProjections();
+  const frame = projectedFrame(resolveCrs("EPSG:3413") as string);
+  const [x0, y0] = frame.toPlanar([-166, 70]);
+  // The planar sightings laid on the globe as the command line's tests lay the sample: km -> metres about 70 N, 166 W.
+  const metres = sightings().map((s) => ({
+    ...s,
+    X: x0 + s.X * 1000,
+    Y: y0 + s.Y * 1000,
+    ...(s.sigma !== undefined ? { sigma: s.sigma * 1000 } : {}),
+    ...(s.truth ? { truth: [x0 + s.truth[0] * 1000, y0 + s.truth[1] * 1000] as [number, number] } : {}),
+  }));
+  await openChukchi(page);
+  await page.evaluate(
+    (p) =>
+      (window as unknown as { unbend: { history: { run(l: string, f: () => unknown): void } } }).unbend.history.run(
+        "globe",
+        () => p,
+      ),
+    chukchiGeographic,
+  );
+  await expect(page.locator("#map-pane")).toHaveAttribute("aria-label", "map (lon/lat)");
+  await settled(page);
+  await page.evaluate((s) => void (window as unknown as PageApp).unbend.tracks.show(s), metres);
+  const tracks = buildTracks(metres, frame, true);
+  const legs = tracks.tracks.flatMap((t) => t.legs);
+  await expect(page.locator("#map-pane .unbend-drift-head")).toHaveCount(legs.length);
+  // Every arrow in view.
+  const ends = legs.flatMap((l) => [l.from, l.to]).map((f) => [f.lat!, f.lon!] as [number, number]);
+  await page.evaluate(
+    (ends) => (window as unknown as PageApp).unbend.mapPane.map.fitBounds(ends, { animate: false, padding: [30, 30] }),
+    ends,
+  );
+  const view = await page.evaluate(() => {
+    const map = (window as unknown as PageApp).unbend.mapPane.map;
+    const pane = map.getContainer(),
+      box = pane.getBoundingClientRect(),
+      c = map.getCenter();
+    return {
+      left: box.left + pane.clientLeft,
+      top: box.top + pane.clientTop,
+      size: map.getSize(),
+      c,
+      z: map.getZoom(),
+    };
+  });
+  const onGlobe = (lon: number, lat: number) => {
+    const [x, y] = mercator(lon, lat),
+      [cx, cy] = mercator(view.c.lng, view.c.lat),
+      s = 2 ** view.z;
+    return { x: view.left + view.size.x / 2 + (x - cx) * s, y: view.top + view.size.y / 2 + (y - cy) * s };
+  };
+  let worst = 0;
+  for (const [i, leg] of legs.entries()) {
+    const tip = await centreOf(page, `#map-pane .unbend-drift-head[data-leg="${legKey(leg)}"]`);
+    worst = Math.max(worst, near(tip, onGlobe(leg.to.lon!, leg.to.lat!)));
+    worst = Math.max(worst, near(await shaftStart(page, i), onGlobe(leg.from.lon!, leg.from.lat!)));
+  }
+  expect(worst).toBeLessThanOrEqual(2);
+  const f2 = legs[2]!;
+  await page.locator('#map-pane .unbend-drift-head[data-leg="F2#1"]').focus();
+  await expect(tipOf(page, "floe F2, leg 1")).toContainText(`toward ${f2.direction!.toFixed(1)}° from true north`);
+  await expect(page.locator("#tracks-table thead th").nth(12)).toHaveText("direction (° from true north)");
+  await page.locator("#data-menu summary").click();
+  await expect(page.locator("#export-tracks-geojson")).toBeEnabled();
+  const [d] = await Promise.all([page.waitForEvent("download"), page.locator("#export-tracks-geojson").click()]);
+  expect(d.suggestedFilename()).toBe("Synthetic-Chukchi-strip-tracks.geojson");
+  // The page's proj4 and Node's may differ in the last bit of a longitude: equal to 12 significant digits.
+  const rounded = (text: string) =>
+    JSON.stringify(JSON.parse(text), (_, v) => (typeof v === "number" ? Number(v.toPrecision(12)) : v));
+  expect(rounded(readFileSync((await d.path())!, "utf8"))).toBe(rounded(writeTracksGeoJson(tracks, frame)));
 });

@@ -16,7 +16,9 @@ const HEAD_BOX_PX = Math.max(24, 2 * HEAD_LENGTH_PX);
 /** One leg's arrow: the shaft (an SVG path), the head (a focusable marker), and the group the hover text is bound to. */
 interface Arrow {
   readonly key: string;
-  readonly leg: Leg;
+  /** The leg as last given, and what its arrow says (kept with the arrow across redraws). */
+  leg: Leg;
+  lines: readonly string[];
   readonly shaft: L.Polyline;
   readonly head: L.Marker;
   /** The head's drawing, rotated to the leg's direction on screen. */
@@ -64,7 +66,9 @@ export class DriftLayer {
   private readonly group = L.layerGroup();
   /** The shafts as SVG, so they can be inspected. */
   private readonly renderer = L.svg();
+  /** The arrows in leg order, kept by legKey across redraws (so a focused head stays focused). */
   private arrows: Arrow[] = [];
+  private readonly byKey = new Map<string, Arrow>();
   private map: L.Map | undefined;
   private shown = true;
   private selected: string | undefined;
@@ -86,15 +90,27 @@ export class DriftLayer {
 
   /** The legs to draw (undefined: none), with their errors against the truth for the hover text. */
   set(tracks: Tracks | undefined, errors: ReadonlyMap<Leg, LegError> = new Map()): void {
-    this.group.clearLayers();
     this.geographic = tracks?.geographic ?? false;
     // A geographic fix always has its lon/lat (buildTracks); one without could not be placed.
     const placeable = (f: Fix) => !this.geographic || (Number.isFinite(f.lon) && Number.isFinite(f.lat));
-    this.arrows = (tracks?.tracks ?? [])
-      .flatMap((t) => t.legs)
-      .filter((leg) => placeable(leg.from) && placeable(leg.to))
-      .map((leg) => this.arrow(leg, errors.get(leg)));
-    for (const a of this.arrows) this.group.addLayer(a.group);
+    const legs = (tracks?.tracks ?? []).flatMap((t) => t.legs).filter((l) => placeable(l.from) && placeable(l.to));
+    const seen = new Set<string>();
+    this.arrows = legs.map((leg) => {
+      const key = legKey(leg);
+      seen.add(key);
+      let a = this.byKey.get(key);
+      if (!a) {
+        this.byKey.set(key, (a = this.arrow(key, leg)));
+        this.group.addLayer(a.group);
+      }
+      this.describe(a, leg, errors.get(leg));
+      return a;
+    });
+    for (const [key, a] of this.byKey) {
+      if (seen.has(key)) continue;
+      this.group.removeLayer(a.group);
+      this.byKey.delete(key);
+    }
     this.place();
     this.select(this.selected);
   }
@@ -133,8 +149,14 @@ export class DriftLayer {
     return this.arrows.find((a) => a.key === key)?.head.getElement();
   }
 
-  private arrow(leg: Leg, error: LegError | undefined): Arrow {
-    const key = legKey(leg);
+  /** What the arrow says for this leg: its name and its hover text. */
+  private describe(a: Arrow, leg: Leg, error: LegError | undefined): void {
+    a.leg = leg;
+    a.lines = legLines(leg, this.geographic, error);
+    a.head.getElement()?.setAttribute("aria-label", legName(leg));
+  }
+
+  private arrow(key: string, leg: Leg): Arrow {
     const shaft = L.polyline([], {
       renderer: this.renderer,
       className: "unbend-drift-shaft",
@@ -153,10 +175,9 @@ export class DriftLayer {
       keyboard: true,
       autoPanOnFocus: false,
     });
-    const name = legName(leg);
     head.on("add", () => {
       const node = head.getElement()!;
-      node.setAttribute("aria-label", name);
+      node.setAttribute("aria-label", legName(a.leg));
       node.dataset.leg = key;
       node.addEventListener("keydown", (e) => {
         if (e.key !== "Enter" || e.ctrlKey || e.metaKey || e.altKey) return;
@@ -165,14 +186,14 @@ export class DriftLayer {
         this.onSelect(key);
       });
     });
-    const lines = legLines(leg, this.geographic, error);
-    const group = L.featureGroup([shaft, head]).bindTooltip(() => tipElement(lines), {
+    const group = L.featureGroup([shaft, head]).bindTooltip(() => tipElement(a.lines), {
       className: "unbend-drift-tip",
       direction: "top",
       offset: [0, -HEAD_LENGTH_PX],
     });
     group.on("click", () => this.onSelect(key));
-    return { key, leg, shaft, head, svg, group };
+    const a: Arrow = { key, leg, lines: [], shaft, head, svg, group };
+    return a;
   }
 
   /** A sighting in the pane's coordinates (longitude within 180° of `lonRef` on a geographic map). */

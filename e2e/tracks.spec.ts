@@ -67,7 +67,7 @@ async function openChukchi(page: Page): Promise<void> {
 }
 
 const show = (page: Page) =>
-  page.evaluate((s) => void (window as unknown as PageApp).unbend.tracks.show(s), sightings());
+  page.evaluate(async (s) => void (await (window as unknown as PageApp).unbend.tracks.show(s)), sightings());
 
 /** A planar map point (L.CRS.Simple: lat = Y, lng = X) on screen: 2^zoom pixels a unit from the view's centre, y down. */
 const onScreen = (page: Page, X: number, Y: number) =>
@@ -438,7 +438,7 @@ test("on a geographic map (EPSG:3413): each arrow's head on its sighting's lon/l
   );
   await expect(page.locator("#map-pane")).toHaveAttribute("aria-label", "map (lon/lat)");
   await settled(page);
-  await page.evaluate((s) => void (window as unknown as PageApp).unbend.tracks.show(s), metres);
+  await page.evaluate(async (s) => void (await (window as unknown as PageApp).unbend.tracks.show(s)), metres);
   const tracks = buildTracks(metres, frame, true);
   const legs = tracks.tracks.flatMap((t) => t.legs);
   await expect(page.locator("#map-pane .unbend-drift-head")).toHaveCount(legs.length);

@@ -354,7 +354,7 @@ export class App {
       el(
         "div",
         { class: "unbend-panels" },
-        el("div", {}, this.controlsTable.element, this.targetsTable.element, this.tracks.table.element),
+        el("div", {}, this.controlsTable.element, this.targetsTable.element, this.tracks.element),
         this.diagnostics.element,
       ),
       this.comparison.element,

@@ -1,19 +1,26 @@
-/** The Data menu's tracks items: the drift legs as CSV and the tracks as GeoJSON, through src/tracks' writers. */
-import { PLANAR_TRACKS_GEOJSON, writeTracksCsv, writeTracksGeoJson, type TrackFrame, type Tracks } from "../../tracks";
+/** The Data menu's tracks items: the drift legs as CSV and the tracks as GeoJSON (written by src/tracks' writers, in the lazy view). */
 import { el } from "../dom";
 import { download } from "../data/download";
 import { fileStem } from "../data/exports";
 
+/** A file of the tracks shown, and how many legs and floes it holds. */
+export interface TracksFile {
+  readonly text: string;
+  readonly type: string;
+  readonly legs: number;
+  readonly floes: number;
+}
+
 /** The tracks shown and what names and says for them. */
 export interface TracksSource {
-  /** The tracks on show and the frame they were measured in, or undefined when there are none. */
-  shown(): { readonly tracks: Tracks; readonly frame: TrackFrame } | undefined;
+  /** How many legs are shown, on which kind of map, and why GeoJSON is refused on a planar one; undefined before any. */
+  state(): { readonly legs: number; readonly geographic: boolean; readonly planarGeoJson: string } | undefined;
+  /** The tracks shown as CSV (writeTracksCsv) or GeoJSON (writeTracksGeoJson). */
+  file(format: "csv" | "geojson"): TracksFile | undefined;
   /** The project's name, for the files' names. */
   name(): string;
   say(text: string, problem?: boolean): void;
 }
-
-const legsOf = (tracks: Tracks | undefined) => (tracks?.tracks ?? []).reduce((n, t) => n + t.legs.length, 0);
 
 /** The files' names: `<project>-tracks.csv`, `<project>-tracks.geojson`. */
 export const tracksFileNames = (name: string) => {
@@ -42,9 +49,9 @@ export class TracksExports {
 
   /** Why a format cannot be written now, as the item says it, or undefined when it can. */
   private problem(format: "csv" | "geojson"): string | undefined {
-    const shown = this.source.shown();
-    if (legsOf(shown?.tracks) === 0) return "Not now: no drift legs yet (a floe seen on two strips makes one).";
-    if (format === "geojson" && !shown!.tracks.geographic) return `Not for a planar map: ${PLANAR_TRACKS_GEOJSON}.`;
+    const state = this.source.state();
+    if (!state || state.legs === 0) return "Not now: no drift legs yet (a floe seen on two strips makes one).";
+    if (format === "geojson" && !state.geographic) return `Not for a planar map: ${state.planarGeoJson}.`;
     return undefined;
   }
 
@@ -62,16 +69,16 @@ export class TracksExports {
 
   private save(format: "csv" | "geojson"): void {
     const problem = this.problem(format),
-      shown = this.source.shown();
-    if (problem || !shown) {
+      file = problem ? undefined : this.source.file(format);
+    if (!file) {
       this.source.say(`The tracks cannot be exported. ${problem ?? "Not now: none shown."}`, true);
       return;
     }
     const name = tracksFileNames(this.source.name())[format];
-    if (format === "csv") download(name, writeTracksCsv(shown.tracks), "text/csv");
-    else download(name, writeTracksGeoJson(shown.tracks, shown.frame), "application/geo+json");
-    const n = legsOf(shown.tracks),
-      floes = shown.tracks.tracks.filter((t) => t.legs.length).length;
-    this.source.say(`Saved ${n} drift leg${n === 1 ? "" : "s"} of ${floes} floe${floes === 1 ? "" : "s"} to ${name}.`);
+    download(name, file.text, file.type);
+    const { legs, floes } = file;
+    this.source.say(
+      `Saved ${legs} drift leg${legs === 1 ? "" : "s"} of ${floes} floe${floes === 1 ? "" : "s"} to ${name}.`,
+    );
   }
 }

@@ -1,22 +1,12 @@
-/** The app's floes and their drift: the arrows on the map, the tracks table, the prediction, the Data menu's tracks items. */
-import L from "leaflet";
-import { planarFrame, wrapNear, type MapFrame } from "../../crs";
+/** The app's floes and their drift: the parts the page has from the start, and the view (arrows, table, prediction) loaded with the first tracks. */
+import type L from "leaflet";
+import type { MapFrame } from "../../crs";
 import type { Project } from "../../state";
-import {
-  buildTracks,
-  legErrors,
-  TrackInputError,
-  type Leg,
-  type LegError,
-  type Sighting,
-  type Tracks,
-} from "../../tracks";
-import { ll } from "../panes/pane";
-import { TracksTable } from "../panels/tracks-table";
-import { DriftLayer } from "./drift-layer";
-import { FloePrediction, type FloePick, type PredictedFloe, type PredictOn } from "./floe-prediction";
+import type { Sighting, Tracks } from "../../tracks";
+import { el } from "../dom";
+import type { FloePick, PredictedFloe, PredictOn } from "./floe-prediction";
 import { TracksExports } from "./tracks-exports";
-import "./tracks.css";
+import type { TracksView } from "./tracks-view";
 
 /** A floe sighting as the project gives it (planar map X, Y of a target with a floe id), and its true position where known. */
 export interface FloeSighting extends Sighting {
@@ -33,126 +23,109 @@ export interface TracksHost {
   say(text: string, problem?: boolean): void;
 }
 
-/** The tracks on show: as built, the frame they were measured in, and each leg's error against the truth. */
-interface Shown {
-  readonly tracks: Tracks;
-  readonly frame: MapFrame;
-  readonly errors: ReadonlyMap<Leg, LegError>;
-}
-
 /**
  * The floes' tracks in the app. `show` takes the project's floe sightings (every strip's targets
  * with a floe id, at their strip's time) and draws their legs as arrows on the map and rows in the
  * tracks table, and enables the tracks exports; `predict` rings where a floe picked on one strip
- * is expected on another. The parts: `table` (placed by the app with the other tables),
- * `exports` (the Data menu's items), and the arrows and rings, drawn on the panes given to `attach`.
+ * is expected on another. The page has `element` (where the app puts the tracks table) and
+ * `exports` (the Data menu's items) from the start; the arithmetic, the arrows and the table are
+ * fetched with the first sightings shown (the first load stays small: README, "bundle").
  */
 export class TracksUi {
-  readonly table: TracksTable;
+  /** Where the tracks table goes, with the other tables. */
+  readonly element = el("div", { class: "unbend-tracks" });
   readonly exports: TracksExports;
-  private readonly layer: DriftLayer;
-  private readonly prediction: FloePrediction;
-  private shown: Shown | undefined;
-  private selected: string | undefined;
-  /** The last refusal said, so a redraw does not say it again. */
-  private refusal = "";
-  private map: L.Map | undefined;
+  private view: TracksView | undefined;
+  private loading: Promise<TracksView> | undefined;
+  /** What the view is to follow once it is here: the panes, the arrows' switch. */
+  private panes: { map: L.Map; strip: L.Map | undefined } | undefined;
+  private arrowsShown = true;
   /** Enter on a prediction: what the app does with it (until floes are a project's, the status line says it). */
   onAccepted: (p: PredictedFloe) => void = (p) =>
     this.host.say(`Floe ${p.floe} predicted on strip ${p.strip} at X ${p.X.toFixed(3)}, Y ${p.Y.toFixed(3)}.`);
 
   constructor(private readonly host: TracksHost) {
-    this.table = new TracksTable((key) => this.select(key));
-    this.layer = new DriftLayer((key) => this.select(key));
     this.exports = new TracksExports({
-      shown: () => this.shown,
+      state: () => this.view?.state,
+      file: (format) => this.view?.file(format),
       name: () => host.project().name,
       say: (text, problem) => host.say(text, problem),
     });
-    this.prediction = new FloePrediction({ say: (t, p) => host.say(t, p), accepted: (p) => this.onAccepted(p) });
   }
 
   /** Draw on this map pane's map (and the strip pane's, for a prediction's ring there); again when the map pane is rebuilt. */
   attach(map: L.Map, strip?: L.Map): void {
-    this.map = map;
-    this.layer.attach(map);
-    this.prediction.attach(map, strip);
-  }
-
-  /**
-   * Show the tracks of these sightings (none: no arrow, the table hidden, the exports disabled),
-   * measured in the host's frame. Sightings the arithmetic refuses are said (once) and nothing
-   * is shown. Returns the tracks shown.
-   */
-  show(sightings: readonly FloeSighting[]): Tracks | undefined {
-    const project = this.host.project(),
-      geographic = project.map.kind === "geographic";
-    const frame = this.host.frame() ?? (geographic ? undefined : planarFrame(project.map.kmPerUnit));
-    this.shown = undefined;
-    if (frame && sightings.length) {
-      try {
-        const tracks = buildTracks(sightings, frame, geographic);
-        const truth = sightings.flatMap((s) =>
-          s.truth ? [{ floe: s.floe, strip: s.strip, X: s.truth[0], Y: s.truth[1] }] : [],
-        );
-        this.shown = { tracks, frame, errors: legErrors(tracks, truth, frame) };
-        this.refusal = "";
-      } catch (e) {
-        if (!(e instanceof TrackInputError)) throw e;
-        if (e.message !== this.refusal) this.host.say(`The floes' tracks cannot be drawn: ${e.message}.`, true);
-        this.refusal = e.message;
-      }
-    }
-    this.layer.set(this.shown?.tracks, this.shown?.errors);
-    this.table.render(this.shown?.tracks, this.shown?.errors ?? new Map(), this.selected);
-    this.exports.render();
-    return this.shown?.tracks;
+    this.panes = { map, strip: strip ?? this.panes?.strip };
+    this.view?.attach(map, this.panes.strip);
   }
 
   /** Show or hide the drift arrows (the toolbar's "tracks" switch). */
   setShown(on: boolean): void {
-    this.layer.setShown(on);
+    this.arrowsShown = on;
+    this.view?.setShown(on);
   }
 
-  /** Select a leg (by legKey): its row and its arrow marked, the map panned to the arrow when it is out of view. */
-  select(key: string | undefined): void {
-    this.selected = key;
-    this.layer.select(key);
-    this.table.render(this.shown?.tracks, this.shown?.errors ?? new Map(), key);
-    const ends = key === undefined ? undefined : this.layer.endsOf(key);
-    if (ends && this.map && !this.map.getBounds().intersects(L.latLngBounds(ends)))
-      this.map.panTo(L.latLngBounds(ends).getCenter(), { animate: false });
+  /**
+   * Show the tracks of these sightings (none: no arrow, the table hidden, the exports disabled),
+   * measured in the host's frame; the first with sightings fetches the view. Sightings the
+   * arithmetic refuses are said (once) and nothing is shown. Resolves to the tracks shown.
+   */
+  async show(sightings: readonly FloeSighting[]): Promise<Tracks | undefined> {
+    if (!this.view && !this.loading && sightings.length === 0) return undefined;
+    let view = this.view;
+    if (!view) {
+      try {
+        view = await this.load();
+      } catch (e) {
+        this.loading = undefined; // the next show tries again
+        this.host.say(`The floes' tracks could not be loaded: ${e instanceof Error ? e.message : String(e)}.`, true);
+        return undefined;
+      }
+    }
+    const tracks = view.show(sightings);
+    this.exports.render();
+    return tracks;
+  }
+
+  /** The view, fetched once, following the panes and the switch set before it came. */
+  private load(): Promise<TracksView> {
+    this.loading ??= import("./tracks-view").then(({ TracksView }) => {
+      const view = new TracksView(this.host, (p) => this.onAccepted(p));
+      if (this.panes) view.attach(this.panes.map, this.panes.strip);
+      view.setShown(this.arrowsShown);
+      this.element.replaceChildren(view.table.element);
+      return (this.view = view);
+    });
+    return this.loading;
   }
 
   /** The leg selected (its legKey), if any. */
   get selection(): string | undefined {
-    return this.selected;
+    return this.view?.selection;
+  }
+
+  /** Select a leg (by legKey): its row and its arrow marked, the map panned to the arrow when it is out of view. */
+  select(key: string | undefined): void {
+    this.view?.select(key);
   }
 
   /**
-   * Predict the floe picked at `pick` on the strip `on` from the legs on show (predictDrift) and
-   * ring it; undefined (and said) when no tracked floe is near. `toPixel` on `on` rings it on the
-   * strip pane too.
+   * Predict the floe picked at `pick` on the strip `on` from the legs on show and ring it;
+   * undefined (and said) when no tracked floe is near. `on.toPixel` rings it on the strip pane too.
    */
   predict(pick: FloePick, on: PredictOn): PredictedFloe | undefined {
-    const shown = this.shown;
-    const legs = (shown?.tracks.tracks ?? []).flatMap((t) => t.legs);
-    const frame = shown?.frame;
-    const toLatLng = (X: number, Y: number) => {
-      if (!frame || !shown.tracks.geographic) return ll(X, Y);
-      const [lon, lat] = frame.fromPlanar(X, Y);
-      return L.latLng(lat, wrapNear(lon, this.map?.getCenter().lng ?? 0));
-    };
-    return this.prediction.show(pick, on, legs, frame?.kmPerUnit ?? 1, toLatLng);
+    if (this.view) return this.view.predict(pick, on);
+    this.host.say(`No floe is tracked yet: no prediction for ${pick.floe}; pick it on strip ${on.strip} by eye.`);
+    return undefined;
   }
 
   /** Enter: take the floe's prediction on show. */
   acceptPrediction(): boolean {
-    return this.prediction.accept();
+    return this.view?.acceptPrediction() ?? false;
   }
 
   /** Esc: drop the floe's prediction on show. */
   cancelPrediction(): boolean {
-    return this.prediction.cancel();
+    return this.view?.cancelPrediction() ?? false;
   }
 }

@@ -1,120 +1,28 @@
 /** The floes' drift on the Chukchi sample: arrows on the map, the tracks table, the prediction, the exports, the layer switch. */
 import { readFileSync } from "node:fs";
 import AxeBuilder from "@axe-core/playwright";
-import type { Page } from "@playwright/test";
-import { loadProjections, planarFrame, projectedFrame, resolveCrs } from "../src/crs";
-import { buildTracks, predictDrift, writeTracksCsv, writeTracksGeoJson, type Leg, type Sighting } from "../src/tracks";
-import { chukchiGeographic } from "../tests/cli/chukchi-globe";
+import { planarFrame } from "../src/crs";
+import { buildTracks, predictDrift, writeTracksCsv } from "../src/tracks";
 import { expect, kept, ownCopy, settled, test } from "./fixtures";
-
-/** A sighting as the page's `tracks.show` takes it: with the true position where it is known. */
-type FloeSighting = Sighting & { truth?: [number, number] };
-
-/** The page's app, as far as these tests use it. */
-type PageApp = {
-  unbend: {
-    tracks: {
-      show(s: FloeSighting[]): unknown;
-      predict(pick: object, on: object): { X: number; Y: number } | undefined;
-      selection: string | undefined;
-    };
-    mapPane: { map: L.Map };
-    strip: { map: L.Map };
-  };
-};
-
-const chukchi = JSON.parse(readFileSync(new URL("../public/samples/chukchi/project.json", import.meta.url), "utf8"))
-  .project as { targets: { id: string; truth: [number, number] }[] };
-
-const A = "2024-03-01T00:00Z",
-  B = "2024-03-02T00:00Z",
-  // 09:00Z on 2 March, written in the zone of a film marked in Moscow time: 33 h after A.
-  C = "2024-03-02T12:00+03:00";
-/** The made-up drift over a day, km: 8 east with a shear across the scene, 2 north. */
-const drift = ([X, Y]: readonly [number, number], days: number): [number, number] => [
-  X + (8 + 0.05 * (Y - 50)) * days,
-  Y + 2 * days,
-];
-/** Where each floe is seen on strip b: its true position there, 0.1 km east and 0.2 km south of it (the leg error is sqrt(0.05) km). */
-const SEEN_OFF: [number, number] = [0.1, -0.2];
-const SIGMA = 0.25;
-
-/** Eight floes of the sample seen on strips a and b, F1 on c too, one floe with markup for a name, one seen once. */
-function sightings(): FloeSighting[] {
-  const out: FloeSighting[] = [];
-  const floes = chukchi.targets.slice(0, 8);
-  for (const { id, truth } of floes) {
-    const b = drift(truth, 1);
-    out.push({ floe: id, strip: "a", time: A, X: truth[0], Y: truth[1], sigma: SIGMA, truth });
-    out.push({ floe: id, strip: "b", time: B, X: b[0] + SEEN_OFF[0], Y: b[1] + SEEN_OFF[1], sigma: SIGMA, truth: b });
-  }
-  const f1 = chukchi.targets[0]!.truth,
-    c = drift(f1, 33 / 24);
-  out.push({ floe: "F1", strip: "c", time: C, X: c[0], Y: c[1], sigma: SIGMA, truth: c });
-  out.push({ floe: "<img src=x onerror=alert(1)>", strip: "a", time: A, X: 30, Y: 60 });
-  out.push({ floe: "<img src=x onerror=alert(1)>", strip: "b", time: B, X: 36, Y: 62 });
-  out.push({ floe: "alone", strip: "a", time: A, X: 40, Y: 40 });
-  return out;
-}
-
-const expectedLegs = (): Leg[] => buildTracks(sightings(), planarFrame(1), false).tracks.flatMap((t) => t.legs);
-const legKey = (leg: Leg) => `${leg.floe}#${leg.index}`;
-
-async function openChukchi(page: Page): Promise<void> {
-  await page.goto("/?sample=chukchi");
-  await expect(page.locator("#targets-table tbody tr").first()).toBeVisible();
-  await settled(page);
-}
-
-const show = (page: Page) =>
-  page.evaluate(async (s) => void (await (window as unknown as PageApp).unbend.tracks.show(s)), sightings());
-
-/** A planar map point (L.CRS.Simple: lat = Y, lng = X) on screen: 2^zoom pixels a unit from the view's centre, y down. */
-const onScreen = (page: Page, X: number, Y: number) =>
-  page.evaluate(
-    ({ X, Y }) => {
-      const map = (window as unknown as PageApp).unbend.mapPane.map;
-      // The pane's content box: inside its border.
-      const pane = map.getContainer(),
-        box = pane.getBoundingClientRect(),
-        size = map.getSize(),
-        c = map.getCenter(),
-        s = 2 ** map.getZoom();
-      const left = box.left + pane.clientLeft,
-        top = box.top + pane.clientTop;
-      return { x: left + size.x / 2 + (X - c.lng) * s, y: top + size.y / 2 - (Y - c.lat) * s };
-    },
-    { X, Y },
-  );
-
-/** Put a planar map point at the map pane's centre (clear of the pane's controls, to hover there). */
-const centreOn = (page: Page, X: number, Y: number) =>
-  page.evaluate(({ X, Y }) => (window as unknown as PageApp).unbend.mapPane.map.panTo([Y, X], { animate: false }), {
-    X,
-    Y,
-  });
-
-/** An element's centre on screen. */
-const centreOf = async (page: Page, selector: string) => {
-  const b = (await page.locator(selector).boundingBox())!;
-  return { x: b.x + b.width / 2, y: b.y + b.height / 2 };
-};
-
-/** Where a leg's shaft starts on screen (its SVG path's first point through the path's screen transform). */
-const shaftStart = (page: Page, i: number) =>
-  page
-    .locator("#map-pane path.unbend-drift-shaft")
-    .nth(i)
-    .evaluate((p: SVGPathElement) => {
-      const at = p.getPointAtLength(0),
-        m = p.getScreenCTM()!;
-      return { x: m.a * at.x + m.c * at.y + m.e, y: m.b * at.x + m.d * at.y + m.f };
-    });
-
-/** The hover text that says `text` (one that closed fades out for a moment beside it). */
-const tipOf = (page: Page, text: string) => page.locator(".leaflet-tooltip.unbend-drift-tip").filter({ hasText: text });
-
-const near = (a: { x: number; y: number }, b: { x: number; y: number }) => Math.hypot(a.x - b.x, a.y - b.y);
+import {
+  A,
+  B,
+  centreOf,
+  centreOn,
+  chukchi,
+  drift,
+  expectedLegs,
+  legKey,
+  near,
+  onScreen,
+  openChukchi,
+  type PageApp,
+  shaftStart,
+  show,
+  SIGMA,
+  sightings,
+  tipOf,
+} from "./tracks-fixtures";
 
 test("an arrow per leg, from the first sighting to the next, within 2 px; the hover text by textContent", async ({
   page,
@@ -405,85 +313,4 @@ test("the drift arrows' switch is kept over a reload, like the other layers", as
   await expect(heads).toHaveCount(0);
   await page.locator("#show-tracks").check();
   await expect(heads).toHaveCount(10);
-});
-
-/** Leaflet's web Mercator world pixels at zoom 0 (256 a world), for placing lon/lat on screen independently. */
-const mercator = (lon: number, lat: number) => {
-  const phi = (lat * Math.PI) / 180;
-  return [((lon + 180) / 360) * 256, (0.5 - Math.log(Math.tan(Math.PI / 4 + phi / 2)) / (2 * Math.PI)) * 256] as const;
-};
-
-test("on a geographic map (EPSG:3413): each arrow's head on its sighting's lon/lat in web Mercator, true north, the GeoJSON export", async ({
-  page,
-}) => {
-  await loadProjections();
-  const frame = projectedFrame(resolveCrs("EPSG:3413") as string);
-  const [x0, y0] = frame.toPlanar([-166, 70]);
-  // The planar sightings laid on the globe as the command line's tests lay the sample: km -> metres about 70 N, 166 W.
-  const metres = sightings().map((s) => ({
-    ...s,
-    X: x0 + s.X * 1000,
-    Y: y0 + s.Y * 1000,
-    ...(s.sigma !== undefined ? { sigma: s.sigma * 1000 } : {}),
-    ...(s.truth ? { truth: [x0 + s.truth[0] * 1000, y0 + s.truth[1] * 1000] as [number, number] } : {}),
-  }));
-  await openChukchi(page);
-  await page.evaluate(
-    (p) =>
-      (window as unknown as { unbend: { history: { run(l: string, f: () => unknown): void } } }).unbend.history.run(
-        "globe",
-        () => p,
-      ),
-    chukchiGeographic,
-  );
-  await expect(page.locator("#map-pane")).toHaveAttribute("aria-label", "map (lon/lat)");
-  await settled(page);
-  await page.evaluate(async (s) => void (await (window as unknown as PageApp).unbend.tracks.show(s)), metres);
-  const tracks = buildTracks(metres, frame, true);
-  const legs = tracks.tracks.flatMap((t) => t.legs);
-  await expect(page.locator("#map-pane .unbend-drift-head")).toHaveCount(legs.length);
-  // Every arrow in view.
-  const ends = legs.flatMap((l) => [l.from, l.to]).map((f) => [f.lat!, f.lon!] as [number, number]);
-  await page.evaluate(
-    (ends) => (window as unknown as PageApp).unbend.mapPane.map.fitBounds(ends, { animate: false, padding: [30, 30] }),
-    ends,
-  );
-  const view = await page.evaluate(() => {
-    const map = (window as unknown as PageApp).unbend.mapPane.map;
-    const pane = map.getContainer(),
-      box = pane.getBoundingClientRect(),
-      c = map.getCenter();
-    return {
-      left: box.left + pane.clientLeft,
-      top: box.top + pane.clientTop,
-      size: map.getSize(),
-      c,
-      z: map.getZoom(),
-    };
-  });
-  const onGlobe = (lon: number, lat: number) => {
-    const [x, y] = mercator(lon, lat),
-      [cx, cy] = mercator(view.c.lng, view.c.lat),
-      s = 2 ** view.z;
-    return { x: view.left + view.size.x / 2 + (x - cx) * s, y: view.top + view.size.y / 2 + (y - cy) * s };
-  };
-  let worst = 0;
-  for (const [i, leg] of legs.entries()) {
-    const tip = await centreOf(page, `#map-pane .unbend-drift-head[data-leg="${legKey(leg)}"]`);
-    worst = Math.max(worst, near(tip, onGlobe(leg.to.lon!, leg.to.lat!)));
-    worst = Math.max(worst, near(await shaftStart(page, i), onGlobe(leg.from.lon!, leg.from.lat!)));
-  }
-  expect(worst).toBeLessThanOrEqual(2);
-  const f2 = legs[2]!;
-  await page.locator('#map-pane .unbend-drift-head[data-leg="F2#1"]').focus();
-  await expect(tipOf(page, "floe F2, leg 1")).toContainText(`toward ${f2.direction!.toFixed(1)}° from true north`);
-  await expect(page.locator("#tracks-table thead th").nth(12)).toHaveText("direction (° from true north)");
-  await page.locator("#data-menu summary").click();
-  await expect(page.locator("#export-tracks-geojson")).toBeEnabled();
-  const [d] = await Promise.all([page.waitForEvent("download"), page.locator("#export-tracks-geojson").click()]);
-  expect(d.suggestedFilename()).toBe("Synthetic-Chukchi-strip-tracks.geojson");
-  // The page's proj4 and Node's may differ in the last bit of a longitude: equal to 12 significant digits.
-  const rounded = (text: string) =>
-    JSON.stringify(JSON.parse(text), (_, v) => (typeof v === "number" ? Number(v.toPrecision(12)) : v));
-  expect(rounded(readFileSync((await d.path())!, "utf8"))).toBe(rounded(writeTracksGeoJson(tracks, frame)));
 });

@@ -33,3 +33,4 @@ export { compareModels, type ModelReport, type ErrorSummary, type KnownPoint } f
 export { MAX_MAGNITUDE, MIN_SPREAD, magnitudeError, scaleMagnitudeProblem } from "./magnitudes";
 export { fixedContradicts, FIXED_CONTRADICTS, FIXED_FLOOR } from "./fixed-caution";
 export { sig, toSpan, withSd, type Caution, type CautionKind } from "./cautions";
+export { parseInstant, zoneOfInstant, formatInstant } from "./time";

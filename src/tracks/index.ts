@@ -1,6 +1,6 @@
 /** Floe sightings across strips -> tracks and drift legs with uncertainty (DESIGN.md, Layout; docs/tracks.md), and their writers. */
 export { buildTracks } from "./tracks";
-export { parseInstant } from "./time";
+export { parseInstant } from "../geometry";
 export { writeTracksCsv, tracksCsvHeader } from "./csv";
 export { writeTracksGeoJson, PLANAR_TRACKS_GEOJSON } from "./geojson";
 export { TrackInputError, type Fix, type Leg, type Sighting, type Track, type TrackFrame, type Tracks } from "./types";

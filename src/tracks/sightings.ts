@@ -1,5 +1,5 @@
 /** Sightings checked, grouped by floe, cleared of repeats and put in time order. */
-import { parseInstant } from "./time";
+import { parseInstant } from "../geometry";
 import { type Fix, type Sighting, type TrackFrame, TrackInputError } from "./types";
 
 /** How a sighting is named in messages: its floe, its strip and its time as written. */

@@ -22,7 +22,19 @@ export {
   MAX_JSON_CHARS,
 } from "./json-guard";
 export { lineOfPath } from "./json-locate";
-export { MAX_NAME, ProjectSchema, ProjectV0Schema, type ProjectData, type ProjectV0 } from "./project-schema";
+export {
+  MAX_ID,
+  MAX_NAME,
+  MAX_MARKS,
+  MAX_STRIPS,
+  ProjectSchema,
+  ProjectV0Schema,
+  ProjectV2Schema,
+  type ProjectData,
+  type ProjectV0,
+  type ProjectV2,
+  type StripData,
+} from "./project-schema";
 export { insecureTileProblem, LOCAL_HTTP_HOSTS, validateTileUrl } from "./tiles";
 export { dataUrlBytes, dataUrlProblem, imageSrcProblem, MAX_DATA_URL_CHARS, toDataUrl } from "./data-url";
 export { openDatabase, type KeyValueStore } from "./idb";

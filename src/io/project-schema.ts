@@ -6,7 +6,7 @@ import { dataUrlProblem, imageSrcProblem } from "./data-url";
 import { validateTileUrl } from "./tiles";
 
 /**
- * The project file, version 1, as a valibot schema (valibot builds plain closures: no eval or
+ * The project file, versions 2 (many strips) and 1 (one), as valibot schemas (valibot builds plain closures: no eval or
  * `new Function`, so it runs under the page's `script-src 'self'`). Every message is written to
  * follow a JSON path: "project.controls[1].map[0]: should be a finite number".
  */
@@ -15,6 +15,8 @@ import { validateTileUrl } from "./tiles";
 export const MAX_ID = 64,
   MAX_NAME = 200,
   MAX_TEXT = 2000;
+/** Strips a project may hold: the paper's authors had ten of one coast; a season's survey a few hundred. */
+export const MAX_STRIPS = 1000;
 
 const finite = v.pipe(v.number("should be a finite number"), v.finite("should be a finite number"));
 const positive = v.pipe(finite, v.gtValue(0, "should be positive"));
@@ -122,6 +124,7 @@ const target = v.object(
   {
     id: text(MAX_ID),
     label: v.optional(text(MAX_NAME)),
+    floe: v.optional(text(MAX_ID)),
     time: v.optional(text(MAX_ID)),
     strip: pair,
     truth: v.optional(pair),
@@ -151,6 +154,73 @@ export const ProjectSchema = v.object(
 
 /** The project as the schema reads it (the state's Project is checked against this type). */
 export type ProjectData = v.InferOutput<typeof ProjectSchema>;
+
+/** Marks a strip's time may hold: one a kilometre of a 1,000 km strip is far more than a film carries. */
+export const MAX_MARKS = 10_000;
+
+/**
+ * A strip's time: `start` and `end` (at the flight line's P0 and P1), or `marks` at chosen S.
+ * Their order and zones are checked with the flight line (strip/clock.ts's stripTimeProblem).
+ */
+const stripTime = v.pipe(
+  v.object(
+    {
+      start: v.optional(text(MAX_ID)),
+      end: v.optional(text(MAX_ID)),
+      marks: v.optional(
+        v.pipe(
+          v.array(v.object({ S: finite, time: text(MAX_ID) }, "should be an object"), "should be a list"),
+          v.maxLength(MAX_MARKS, `should hold at most ${MAX_MARKS} marks`),
+        ),
+      ),
+    },
+    "should be an object",
+  ),
+  problem(
+    (t: { start?: string | undefined; end?: string | undefined; marks?: { S: number; time: string }[] | undefined }) =>
+      t.marks !== undefined
+        ? t.start !== undefined || t.end !== undefined
+          ? "give start and end, or marks, not both"
+          : undefined
+        : t.start === undefined || t.end === undefined
+          ? "should give start and end (or marks at chosen S)"
+          : undefined,
+  ),
+  v.transform((t) => (t.marks !== undefined ? { marks: t.marks } : { start: t.start!, end: t.end! })),
+);
+
+/** A strip of a version 2 file: its id (left out only when it is the one strip), name, model, k, image, line, time and points. */
+const stripEntry = v.object(
+  {
+    id: v.optional(text(MAX_ID)),
+    name: v.optional(text(MAX_NAME)),
+    model,
+    k: v.optional(v.pipe(positive, problem(scaleMagnitudeProblem))),
+    image: v.optional(image),
+    line,
+    time: v.optional(stripTime),
+    controls: v.pipe(v.array(control, "should be a list"), uniqueIds()),
+    targets: v.pipe(v.array(target, "should be a list"), uniqueIds()),
+  },
+  "should be an object",
+);
+
+/** The `project` member of a version 2 file: one map, a list of strips, the current one by id. */
+export const ProjectV2Schema = v.object(
+  {
+    name: text(MAX_NAME),
+    map,
+    current: v.optional(text(MAX_ID)),
+    strips: v.pipe(
+      v.array(stripEntry, "should be a list"),
+      v.minLength(1, "should hold one strip at least"),
+      v.maxLength(MAX_STRIPS, `should hold at most ${MAX_STRIPS} strips`),
+    ),
+  },
+  "should be an object",
+);
+export type ProjectV2 = v.InferOutput<typeof ProjectV2Schema>;
+export type StripData = ProjectV2["strips"][number];
 
 /**
  * Version 0: the autosave the first app slice wrote (no `format` member): the strip frame and a

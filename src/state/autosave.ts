@@ -3,6 +3,7 @@ import type { Project } from "./project";
 import { putEntry, type ProjectEntry } from "./project-entry";
 import { readProject, writeProject } from "./project-file";
 import { errorOf, openStores, type BrowserStores } from "./stores";
+import { stripsOf } from "./strips";
 
 /** A pane's view as Leaflet has it: the centre as [lat, lng] and the zoom. */
 export interface View {
@@ -325,8 +326,8 @@ export class Autosave {
 /** Where an image a project under `key` names is kept in the images store. */
 export const imageSlot = (key: string, imageKey: string) => `${key}\u0000${imageKey}`;
 
-/** The image keys a project names (a person's own images, not bundled ones). */
+/** The image keys a project names (a person's own images, not bundled ones): every strip's and the map's. */
 export function imageKeysOf(p: Project): Set<string> {
-  const refs = [p.strip.image, p.map.kind === "planar" ? p.map.image : p.map.raster];
+  const refs = [...stripsOf(p).map((s) => s.strip.image), p.map.kind === "planar" ? p.map.image : p.map.raster];
   return new Set(refs.flatMap((r) => (r?.key ? [r.key] : [])));
 }

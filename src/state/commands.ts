@@ -2,6 +2,7 @@ import { MODELS } from "../geometry";
 import type { MapCoord } from "../crs";
 import type { FlightLine, Pixel } from "../strip";
 import type { ControlPair, Frame, MapSetup, Project, Target } from "./project";
+import { floeHolder } from "./floes";
 import { projectNameProblem } from "./project-entry";
 
 /**
@@ -61,7 +62,7 @@ export function nextId(taken: Iterable<string>, prefix: string): string {
   for (let i = 1; ; i++) if (!used.has(`${prefix}${i}`)) return `${prefix}${i}`;
 }
 
-/** Every id in the project: a control and a target never share one (one id, one point). */
+/** Every id on the current strip: a control and a target never share one (one id, one point; other strips may reuse it). */
 export const idsOf = (p: Project): string[] => [...p.controls.map((c) => c.id), ...p.targets.map((t) => t.id)];
 
 /** Add a control pair (its id must be new to the project). */
@@ -70,11 +71,13 @@ export const addControl =
   (p) =>
     idsOf(p).includes(pair.id) ? p : { ...p, controls: [...p.controls, pair] };
 
-/** Add a target on the strip (its id must be new to the project). */
+/** Add a target on the strip (its id must be new to the strip, and its floe id, if any, too: see floeProblem). */
 export const addTarget =
   (target: Target): Command =>
   (p) =>
-    idsOf(p).includes(target.id) ? p : { ...p, targets: [...p.targets, target] };
+    idsOf(p).includes(target.id) || (target.floe !== undefined && floeHolder(p, target.floe))
+      ? p
+      : { ...p, targets: [...p.targets, target] };
 
 /** Move target `id` on the strip. */
 export const moveTarget =

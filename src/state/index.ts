@@ -10,3 +10,5 @@ export * from "./stores";
 export * from "./project-entry";
 export * from "./projects";
 export * from "./new-project";
+export * from "./strips";
+export * from "./floes";

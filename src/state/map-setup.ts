@@ -1,7 +1,8 @@
 import { centreOf, resolveCrs } from "../crs";
 import { insecureTileProblem, validateTileUrl } from "../io";
 import type { Command } from "./commands";
-import type { MapSetup, Project } from "./project";
+import { allControls, type MapSetup, type Project } from "./project";
+import { currentIndex, stripsOf, withStrips } from "./strips";
 import { rasterBoundsProblem } from "./raster-bounds";
 
 /**
@@ -49,10 +50,14 @@ export function crsProblem(text: string): string | undefined {
   return r instanceof Error ? r.message : undefined;
 }
 
-/** How many map positions a change of map kind would strand: controls, and targets' true positions. */
+/** How many map positions a change of map kind would strand: controls, and targets' true positions, on every strip. */
 export function strandedByKind(p: Project, next: MapSetup): { controls: number; truths: number } {
   if (p.map.kind === next.kind) return { controls: 0, truths: 0 };
-  return { controls: p.controls.length, truths: p.targets.filter((t) => t.truth).length };
+  const strips = stripsOf(p);
+  return {
+    controls: strips.reduce((n, s) => n + s.controls.length, 0),
+    truths: strips.reduce((n, s) => n + s.targets.filter((t) => t.truth).length, 0),
+  };
 }
 
 /**
@@ -89,17 +94,21 @@ export function mapSetupProblem(p: Project, next: MapSetup): string | undefined 
 }
 
 /**
- * Switch to `next`, removing the controls and clearing the targets' true positions when the kind
- * changes (the targets stay: their strip pixels still hold). Undoable like any command; the
- * person asks for it explicitly after mapSetupProblem has said what would go.
+ * Switch to `next`, removing the controls and clearing the targets' true positions on every strip
+ * when the kind changes (the targets stay: their strip pixels still hold). Undoable like any
+ * command; the person asks for it explicitly after mapSetupProblem has said what would go.
  */
 export const switchMapClearing =
   (next: MapSetup): Command =>
   (p) => {
     if (p.map === next) return p;
     if (p.map.kind === next.kind) return { ...p, map: next };
-    const targets = p.targets.some((t) => t.truth) ? p.targets.map(({ truth: _t, ...rest }) => rest) : p.targets;
-    return { ...p, map: next, controls: [], targets };
+    const strips = stripsOf(p).map((s) => ({
+      ...s,
+      controls: [],
+      targets: s.targets.some((t) => t.truth) ? s.targets.map(({ truth: _t, ...rest }) => rest) : s.targets,
+    }));
+    return withStrips({ ...p, map: next }, strips, currentIndex(p));
   };
 
 /** Which projection the geometry runs in, in words, for the setup panel and the diagnostics. */
@@ -111,7 +120,7 @@ export function projectionInUse(p: Project): string {
     const def = resolveCrs(m.crs);
     return def instanceof Error ? `${m.crs.trim()}: ${def.message}` : `${m.crs.trim()} (${def})`;
   }
-  const c = centreOf(p.controls.map((x) => x.map));
+  const c = centreOf(allControls(p).map((x) => x.map));
   return c
     ? `local azimuthal equidistant centred on the controls' mean, lon ${c[0].toFixed(4)}, lat ${c[1].toFixed(4)} (metres)`
     : "local azimuthal equidistant, centred on the controls once there are some (metres)";

@@ -9,13 +9,16 @@ import {
   type MapCoord,
   type MapFrame,
 } from "../crs";
-import { stripFrame, type FlightLine, type Pixel, type StripFrame } from "../strip";
+import { stripFrame, type FlightLine, type Pixel, type StripFrame, type StripTime } from "../strip";
 
 /**
- * What a person edits, immutable (see History): the strip and its apparent flight line, the
- * map and its frame, the control pairs, the targets, the model. Strip positions are image
- * pixels [col, row]; map positions are the map's own coordinates ([X, Y] on a planar map,
- * [lon, lat] on a geographic one). S, t and the planar X, Y the geometry needs are derived.
+ * What a person edits, immutable (see History): one map and its frame, and one strip or several.
+ * The current strip (the one the strip pane shows, and every command of commands.ts edits) is
+ * at the top level: its apparent flight line, control pairs, targets, model and k; the others
+ * wait in `others`, in the project's order around it (strips.ts moves between them). Strip
+ * positions are image pixels [col, row]; map positions are the map's own coordinates ([X, Y] on
+ * a planar map, [lon, lat] on a geographic one). S, t and the planar X, Y the geometry needs are
+ * derived.
  */
 export interface Project {
   readonly name: string;
@@ -26,7 +29,12 @@ export interface Project {
   readonly map: MapSetup;
   readonly controls: readonly ControlPair[];
   readonly targets: readonly Target[];
+  /** The strips besides the current one: those before it and after it in the project's order. Absent: one strip. */
+  readonly others?: { readonly before: readonly Strip[]; readonly after: readonly Strip[] };
 }
+
+/** One strip whole, as the current one stands at the top level of a Project. */
+export type Strip = Pick<Project, "model" | "k" | "strip" | "controls" | "targets">;
 
 /** An image shown in a pane: where to fetch it (a bundled sample) or a stored blob's key. */
 export interface ImageRef {
@@ -40,9 +48,18 @@ export interface ImageRef {
 }
 
 export interface StripSetup {
+  /**
+   * The strip's id in the project: one strip's may be left out (it is then DEFAULT_STRIP_ID);
+   * with several strips each has its own. Point ids are unique within a strip, not across.
+   */
+  readonly id?: string;
+  /** What a person calls it (the strips list shows the id where there is none). */
+  readonly name?: string;
   /** No image: the pane shows the strip frame only (the Ling sample). */
   readonly image?: ImageRef;
   readonly line: FlightLine;
+  /** When the strip was flown, along S (strip/clock.ts): a target without a time of its own takes its time from this. */
+  readonly time?: StripTime;
 }
 
 /** A scanned map placed in map units: pixel (col, row) -> (X, Y) by a world file's six numbers. */
@@ -80,7 +97,12 @@ export interface ControlPair {
 export interface Target {
   readonly id: string;
   readonly label?: string;
-  /** When it was seen, as written (ISO 8601 or whatever the film says). */
+  /**
+   * The floe (or any moving thing) it is: the same floe id on several strips links the sightings
+   * into a track. Within a strip a floe id names one target at most.
+   */
+  readonly floe?: string;
+  /** When it was seen, as written (ISO 8601 or whatever the film says); none: the strip's time at its S. */
   readonly time?: string;
   readonly strip: Pixel;
   /** Its true (or independently measured) map position, in map coordinates, where known. */
@@ -99,9 +121,15 @@ export type Frame = "strip" | "map";
 /** The strip frame of a project. Throws with the reason when the flight line is unusable. */
 export const stripFrameOf = (p: Project): StripFrame => stripFrame(p.strip.line);
 
+/** Every strip's controls, the current strip's first (then the others in the project's order). */
+export const allControls = (p: Project): ControlPair[] => [
+  ...p.controls,
+  ...[...(p.others?.before ?? []), ...(p.others?.after ?? [])].flatMap((s) => s.controls),
+];
+
 /**
- * The map frame of a project. A geographic map with no CRS named projects about the mean of
- * its controls (about the origin of lon/lat with none yet).
+ * The map frame of a project, one for all its strips. A geographic map with no CRS named
+ * projects about the mean of every strip's controls (about the origin of lon/lat with none yet).
  */
 export function mapFrameOf(p: Project): MapFrame {
   const m = p.map;
@@ -111,7 +139,7 @@ export function mapFrameOf(p: Project): MapFrame {
     if (def instanceof Error) throw def;
     return projectedFrame(def);
   }
-  const [lon, lat] = centreOf(p.controls.map((c) => c.map)) ?? [0, 0];
+  const [lon, lat] = centreOf(allControls(p).map((c) => c.map)) ?? [0, 0];
   return projectedFrame(localAeqd(lon, lat));
 }
 

@@ -109,7 +109,7 @@ const expected: Record<string, [number, string]> = {
   "project-no-format.json": [1, "format: is missing: this is not an unbend project"],
   "project-newer-version.json": [
     3,
-    "version: is 2: the file was made by a newer unbend (this one reads versions 0 to 1); update unbend to open it",
+    "version: is 3: the file was made by a newer unbend (this one reads versions 0 to 2); update unbend to open it",
   ],
   "project-version-text.json": [3, 'version: should be a whole number, not "1"'],
   "project-missing-strip.json": [4, "project.strip: is missing"],

@@ -1,7 +1,8 @@
 import fc from "fast-check";
 import { describe, expect, it } from "vitest";
 import { InputError, ProjectError, guessMapping, parseCsv, readMapped, readPoints } from "../../src/io";
-import { readProject, writeProject, type Project } from "../../src/state";
+import { readFileSync } from "node:fs";
+import { addStrip, readProject, writeProject, type Project } from "../../src/state";
 
 /** Run f; anything thrown must be an instance of `kind`. */
 function onlyThrows(kind: new (...a: never[]) => Error, f: () => unknown): void {
@@ -87,31 +88,64 @@ describe("parsers on arbitrary text throw only their typed errors", () => {
       { numRuns: 2000 },
     );
   });
-  it("project JSON: arbitrary values in a valid file's fields", () => {
-    const base = JSON.parse(writeProject(sample()));
-    const paths = [
-      ["project", "name"],
-      ["project", "model"],
-      ["project", "k"],
-      ["project", "strip", "line"],
-      ["project", "strip", "line", "p0"],
-      ["project", "map"],
-      ["project", "map", "kind"],
-      ["project", "controls"],
-      ["project", "targets"],
-      ["version"],
-      ["format"],
+  it("project JSON: arbitrary values in a valid file's fields (version 2 with two strips, and version 1)", () => {
+    const two = addStrip({
+      ...sample(),
+      strip: { ...sample().strip, time: { start: "2024-03-01T06:00Z", end: "2024-03-01T06:30Z" } },
+    })(sample());
+    const bases: [unknown, (string | number)[][]][] = [
+      [
+        JSON.parse(writeProject(two)),
+        [
+          ["project", "name"],
+          ["project", "current"],
+          ["project", "strips"],
+          ["project", "strips", 0],
+          ["project", "strips", 0, "id"],
+          ["project", "strips", 1, "name"],
+          ["project", "strips", 0, "model"],
+          ["project", "strips", 1, "k"],
+          ["project", "strips", 0, "line"],
+          ["project", "strips", 0, "line", "p0"],
+          ["project", "strips", 1, "time"],
+          ["project", "strips", 1, "time", "start"],
+          ["project", "strips", 1, "time", "marks"],
+          ["project", "map"],
+          ["project", "map", "kind"],
+          ["project", "strips", 0, "controls"],
+          ["project", "strips", 1, "targets"],
+          ["project", "strips", 1, "targets", 0, "floe"],
+          ["version"],
+          ["format"],
+        ],
+      ],
+      [
+        JSON.parse(readFileSync(new URL("../fixtures/projects-v1/everything.json", import.meta.url), "utf8")),
+        [
+          ["project", "name"],
+          ["project", "model"],
+          ["project", "k"],
+          ["project", "strip", "line"],
+          ["project", "strip", "line", "p0"],
+          ["project", "map"],
+          ["project", "map", "kind"],
+          ["project", "controls"],
+          ["project", "targets"],
+          ["version"],
+        ],
+      ],
     ];
-    fc.assert(
-      fc.property(fc.constantFrom(...paths), fc.jsonValue({ maxDepth: 3 }), (path, value) => {
-        const d = structuredClone(base);
-        let o = d;
-        for (const k of path.slice(0, -1)) o = o[k];
-        o[path.at(-1)!] = value;
-        onlyThrows(ProjectError, () => readProject(JSON.stringify(d)));
-      }),
-      { numRuns: 1000 },
-    );
+    for (const [base, paths] of bases)
+      fc.assert(
+        fc.property(fc.constantFrom(...paths), fc.jsonValue({ maxDepth: 3 }), (path, value) => {
+          const d = structuredClone(base) as Record<string | number, unknown>;
+          let o = d;
+          for (const k of path.slice(0, -1)) o = o[k] as Record<string | number, unknown>;
+          o[path.at(-1)!] = value;
+          onlyThrows(ProjectError, () => readProject(JSON.stringify(d)));
+        }),
+        { numRuns: 1000 },
+      );
   });
 });
 

@@ -15,9 +15,9 @@ describe("project file", () => {
 
   it("opens a file whose target has a control's id with the target renamed, as a targets import does", () => {
     const d = JSON.parse(writeProject(project));
-    const control = d.project.controls[0].id as string;
-    d.project.targets[1].id = control;
-    d.project.targets[2].id = `${control}_1`;
+    const control = d.project.strips[0].controls[0].id as string;
+    d.project.strips[0].targets[1].id = control;
+    d.project.strips[0].targets[2].id = `${control}_1`;
     const read = readProject(JSON.stringify(d));
     expect(read.controls.map((c) => c.id)).toEqual(project.controls.map((c) => c.id));
     expect(read.targets.map((t) => t.id)).toEqual([
@@ -39,30 +39,30 @@ describe("project file", () => {
     expect(() => readProject("{")).toThrow(/^file: is not JSON/);
     expect(bad((d) => (d.format = "geojson"))).toThrow(/^format: should be "unbend-project"/);
     expect(bad((d) => (d.version = 99))).toThrow(/^version: is 99: the file was made by a newer unbend/);
-    expect(bad((d) => (d.project.model = "nope"))).toThrow(/^project.model: 'nope' is not a model/);
-    expect(bad((d) => (d.project.controls[1].map[0] = "18.5"))).toThrow(
-      /^project.controls\[1\].map\[0\]: should be a finite number/,
+    expect(bad((d) => (d.project.strips[0].model = "nope"))).toThrow(/^project.strips\[0\].model: 'nope' is not a model/);
+    expect(bad((d) => (d.project.strips[0].controls[1].map[0] = "18.5"))).toThrow(
+      /^project.strips\[0\].controls\[1\].map\[0\]: should be a finite number/,
     );
-    expect(bad((d) => (d.project.controls[1].id = "A"))).toThrow(/^project.controls\[1\].id: 'A' is used twice/);
-    expect(bad((d) => (d.project.targets[0].truth = [1]))).toThrow(/^project.targets\[0\].truth: should be a pair/);
+    expect(bad((d) => (d.project.strips[0].controls[1].id = "A"))).toThrow(/^project.strips\[0\].controls\[1\].id: 'A' is used twice/);
+    expect(bad((d) => (d.project.strips[0].targets[0].truth = [1]))).toThrow(/^project.strips\[0\].targets\[0\].truth: should be a pair/);
     expect(bad((d) => (d.project.map.kmPerUnit = 0))).toThrow(/^project.map.kmPerUnit: should be positive/);
     expect(bad((d) => (d.project.map.kind = "globe"))).toThrow(/^project.map.kind: should be "planar" or "geographic"/);
-    expect(bad((d) => (d.project.strip.line.p1 = d.project.strip.line.p0))).toThrow(/same pixel/);
-    expect(bad((d) => (d.project.strip.line.pixelAlong = -1))).toThrow(/pixel sizes must be positive/);
+    expect(bad((d) => (d.project.strips[0].line.p1 = d.project.strips[0].line.p0))).toThrow(/same pixel/);
+    expect(bad((d) => (d.project.strips[0].line.pixelAlong = -1))).toThrow(/pixel sizes must be positive/);
   });
 
   it("names the line of the field that is wrong, or of its parent when the field is missing", () => {
     const text = writeProject(project);
     const d = JSON.parse(text);
-    d.project.controls[2].map[1] = "x";
+    d.project.strips[0].controls[2].map[1] = "x";
     const bad = JSON.stringify(d, null, 1);
     const e = catchError(() => readProject(bad));
     expect(e).toBeInstanceOf(ProjectError);
-    expect(e.path).toBe("project.controls[2].map[1]");
+    expect(e.path).toBe("project.strips[0].controls[2].map[1]");
     expect(bad.split("\n")[e.line! - 1]).toContain('"x"');
-    delete d.project.controls[2].map;
+    delete d.project.strips[0].controls[2].map;
     const missing = catchError(() => readProject(JSON.stringify(d, null, 1)));
-    expect(missing.message).toBe("project.controls[2].map: is missing");
+    expect(missing.message).toBe("project.strips[0].controls[2].map: is missing");
     expect(JSON.stringify(d, null, 1).split("\n")[missing.line! - 1]).toMatch(/^\s*\{$/);
   });
 
@@ -104,16 +104,16 @@ describe("project file", () => {
 
   it("carries embedded images as data: URLs, shown through src", () => {
     const d = JSON.parse(writeProject(project));
-    d.project.strip.image = { name: "s.png", width: 2, height: 1, data: "data:image/png;base64,iVBORw0KGgo=" };
+    d.project.strips[0].image = { name: "s.png", width: 2, height: 1, data: "data:image/png;base64,iVBORw0KGgo=" };
     const p = readProject(JSON.stringify(d));
     expect(p.strip.image).toEqual({ name: "s.png", width: 2, height: 1, src: "data:image/png;base64,iVBORw0KGgo=" });
     expect(readProject(writeProject(p))).toEqual(p);
-    d.project.strip.image.data = "data:text/html;base64,PGI+";
+    d.project.strips[0].image.data = "data:text/html;base64,PGI+";
     expect(() => readProject(JSON.stringify(d))).toThrow(
-      /^project.strip.image.data: should be a data: URL of an image/,
+      /^project.strips\[0\].image.data: should be a data: URL of an image/,
     );
-    d.project.strip.image = { name: "s.png", width: 2, height: 1, src: "javascript:alert(1)" };
-    expect(() => readProject(JSON.stringify(d))).toThrow(/^project.strip.image.src: has a scheme/);
+    d.project.strips[0].image = { name: "s.png", width: 2, height: 1, src: "javascript:alert(1)" };
+    expect(() => readProject(JSON.stringify(d))).toThrow(/^project.strips\[0\].image.src: has a scheme/);
   });
 });
 

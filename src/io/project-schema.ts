@@ -176,16 +176,25 @@ const stripTime = v.pipe(
     },
     "should be an object",
   ),
-  problem(
-    (t: { start?: string | undefined; end?: string | undefined; marks?: { S: number; time: string }[] | undefined }) =>
-      t.marks !== undefined
-        ? t.start !== undefined || t.end !== undefined
-          ? "give start and end, or marks, not both"
-          : undefined
-        : t.start === undefined || t.end === undefined
-          ? "should give start and end (or marks at chosen S)"
-          : undefined,
-  ),
+  v.rawCheck<{
+    start?: string | undefined;
+    end?: string | undefined;
+    marks?: { S: number; time: string }[] | undefined;
+  }>(({ dataset, addIssue }) => {
+    if (!dataset.typed) return;
+    const t = dataset.value;
+    const at = (key: string): [v.IssuePathItem] => [
+      { type: "object", origin: "value", input: t as Record<string, unknown>, key, value: undefined },
+    ];
+    if (t.marks !== undefined && t.start !== undefined)
+      addIssue({ message: "give start and end, or marks, not both", path: at("start") });
+    else if (t.marks === undefined)
+      for (const key of ["start", "end"] as const)
+        if (t[key] === undefined) {
+          addIssue({ message: "is missing (give start and end, or marks at chosen S)", path: at(key) });
+          break;
+        }
+  }),
   v.transform((t) => (t.marks !== undefined ? { marks: t.marks } : { start: t.start!, end: t.end! })),
 );
 

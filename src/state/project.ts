@@ -121,10 +121,11 @@ export type Frame = "strip" | "map";
 /** The strip frame of a project. Throws with the reason when the flight line is unusable. */
 export const stripFrameOf = (p: Project): StripFrame => stripFrame(p.strip.line);
 
-/** Every strip's controls, the current strip's first (then the others in the project's order). */
+/** Every strip's controls, in the project's order of strips (whichever is current: one frame, bit for bit). */
 export const allControls = (p: Project): ControlPair[] => [
+  ...(p.others?.before ?? []).flatMap((s) => s.controls),
   ...p.controls,
-  ...[...(p.others?.before ?? []), ...(p.others?.after ?? [])].flatMap((s) => s.controls),
+  ...(p.others?.after ?? []).flatMap((s) => s.controls),
 ];
 
 /**

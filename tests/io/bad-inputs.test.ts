@@ -175,6 +175,39 @@ const expected: Record<string, [number, string]> = {
     "project.controls[0].map[0]: 1e+300 is not a longitude (-360 to 360: one turn either way of Greenwich, room for one written unwrapped across 180)",
   ],
   "project-target-truth-lon-400.json": [66, "project.targets[0].truth[0]: -400 is not a longitude (-360 to 360"],
+  "project-v2-strip-id-twice.json": [71, "project.strips[1].id: 'S1' is used twice"],
+  "project-v2-strip-without-id.json": [70, "project.strips[1].id: is missing: with several strips each needs an id"],
+  "project-v2-current-not-a-strip.json": [11, "project.current: 'S9' is not a strip's id (S1, S2)"],
+  "project-v2-no-strips.json": [11, "project.strips: should hold one strip at least"],
+  "project-v2-marks-not-increasing.json": [
+    98,
+    "project.strips[1].time.marks[2].S: should be greater than the mark before's (50): marks run in increasing S",
+  ],
+  "project-v2-marks-time-backwards.json": [
+    95,
+    "project.strips[1].time.marks[1].time: should be later than the mark before's (2024-03-02T06:00Z): the film runs forward in time",
+  ],
+  "project-v2-time-no-zone.json": [
+    31,
+    "project.strips[0].time.end: '2024-03-01 06:20' has no time zone: add Z for UTC or the offset, e.g. 2024-03-01 06:20Z or 2024-03-01 06:20-08:00",
+  ],
+  "project-v2-start-and-marks.json": [102, "project.strips[1].time.start: give start and end, or marks, not both"],
+  "project-v2-end-missing.json": [
+    29,
+    "project.strips[0].time.end: is missing (give start and end, or marks at chosen S)",
+  ],
+  "project-v2-floe-twice.json": [
+    140,
+    "project.strips[1].targets[1].floe: 'F1' is target T1's floe already: a floe is one point on a strip",
+  ],
+  "project-v2-strip-model-unknown.json": [
+    73,
+    "project.strips[1].model: 'magic' is not a model (flightpath, ling1978, similarity2, helmert, affine, polynomial1, polynomial2, polynomial3, derenyi1974, leberl1972, tps)",
+  ],
+  "project-v2-strip-line-same-pixel.json": [
+    74,
+    "project.strips[1].line: the flight line's two points are the same pixel",
+  ],
   "project-duplicate-controls.json": [
     53,
     "project.controls: is given twice (lines 27 and 53): JSON keeps only the last silently, so the file is refused",

@@ -1,7 +1,7 @@
 import * as v from "valibot";
 import type { Project } from "./project";
 import { putEntry, type ProjectEntry } from "./project-entry";
-import { readProject, writeProject } from "./project-file";
+import { readProjectFile, writeProject } from "./project-file";
 import { errorOf, openStores, type BrowserStores } from "./stores";
 import { stripsOf } from "./strips";
 
@@ -47,6 +47,8 @@ export function readSession(value: unknown): Session | undefined {
 export interface Saved {
   readonly project: Project | Error | undefined;
   readonly session: Session | undefined;
+  /** The ids the reader repaired on opening (readProjectFile), a sentence each; absent when none were. */
+  readonly repaired?: readonly string[];
 }
 
 /** A project saved in IndexedDB: the project file's text, and when it was written. */
@@ -162,7 +164,8 @@ export class Autosave {
       return { project: new Error("the saved record is not a project file"), session };
     }
     try {
-      return { project: readProject(text), session };
+      const { project, repaired } = readProjectFile(text);
+      return { project, session, ...(repaired.length ? { repaired } : {}) };
     } catch (e) {
       // The sample opens instead, and its first save would overwrite this file: a person's work, kept aside.
       await this.setAsideFile(() => text);

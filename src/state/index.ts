@@ -12,3 +12,4 @@ export * from "./projects";
 export * from "./new-project";
 export * from "./strips";
 export * from "./floes";
+export * from "./images";

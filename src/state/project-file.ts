@@ -361,5 +361,9 @@ export function readProjectFile(file: string): ReadProject {
   }
 }
 
+/** The notice's words for the repairs made on opening, or "" when there were none. */
+export const repairedNote = (repaired: readonly string[]): string =>
+  repaired.length ? ` Repaired on opening: ${repaired.join("; ")}.` : "";
+
 /** A project from a file's text (readProjectFile without the repairs). */
 export const readProject = (file: string): Project => readProjectFile(file).project;

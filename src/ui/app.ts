@@ -12,6 +12,7 @@ import {
   setModel,
   describeTarget,
   OVERTAKEN,
+  repairedNote,
   type Autosave,
   type Command,
   type Frame,
@@ -198,6 +199,7 @@ export class App {
     this.autosave = kept?.autosave;
     this.session = kept && this.newSession(kept);
     const notes = openingNotes(this.projects, saved, kept);
+    if (kept?.saved.repaired && notes.length) notes[0] += repairedNote(kept.saved.repaired);
     if (notes.length) this.diagnostics.setNotice(notes.join(" "));
     // Fetch proj4 now, so a switch to a geographic map does not wait for it.
     void loadProjections().catch(() => undefined);

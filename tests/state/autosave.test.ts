@@ -12,47 +12,12 @@ import {
 } from "../../src/state";
 import { readLing1978 } from "../../src/ui/sample";
 import { MemoryStorage } from "./fixtures/memory-storage";
+import { fullFactory, refusing } from "./fixtures/refusing";
 
 const project: Project = readLing1978(
   readFileSync(new URL("../../public/samples/ling1978-table1.csv", import.meta.url), "utf8"),
 ).project;
 const KEY = autosaveKey("Ling 1978, Alaska");
-
-/** A factory whose stores refuse every put, as IndexedDB does when the disk quota is reached. */
-function fullFactory(): IDBFactory {
-  return refusing("put");
-}
-
-/** A factory whose stores (those named in `only`, else all) throw on every call of `method`. */
-function refusing(method: "put" | "get", only?: string, f: IDBFactory = new IDBFactory()): IDBFactory {
-  const open = f.open.bind(f);
-  f.open = (name: string, version?: number) => {
-    const req = open(name, version);
-    req.addEventListener("success", () => {
-      const db = req.result,
-        tx = db.transaction.bind(db);
-      db.transaction = ((names: string | string[], mode?: IDBTransactionMode) => {
-        const t = tx(names, mode),
-          store = t.objectStore.bind(t);
-        t.objectStore = (n: string) => {
-          const s = store(n);
-          if (only === undefined || only === n) {
-            s[method] = () => {
-              throw new DOMException(
-                method === "put" ? "The quota has been exceeded." : "Internal error.",
-                method === "put" ? "QuotaExceededError" : "UnknownError",
-              );
-            };
-          }
-          return s;
-        };
-        return t;
-      }) as typeof db.transaction;
-    });
-    return req;
-  };
-  return f;
-}
 
 const moved = (p: Project, dx: number) =>
   moveControl(p.controls[1]!.id, "map", [p.controls[1]!.map[0] + dx, p.controls[1]!.map[1]])(p);

@@ -10,7 +10,15 @@ import {
   type CsvTable,
   type Field,
 } from "../../io";
-import { readProject, setTargets, type Command, type Project } from "../../state";
+import {
+  readProjectFile,
+  repairedNote,
+  setTargets,
+  stripCount,
+  stripsOf,
+  type Command,
+  type Project,
+} from "../../state";
 import { el } from "../dom";
 import { embedImages, keepEmbedded } from "./embedded-images";
 import type { ImageKeeper } from "../image/store";
@@ -44,6 +52,15 @@ export interface DataHost {
   stripPyramid?(): Pyramid | undefined;
   /** The tracks' export items (src/ui/tracks/tracks-exports.ts), kept in step by render. */
   readonly tracks?: { readonly items: readonly HTMLElement[]; render(): void };
+}
+
+/** What an opened project holds, for the notice: its points, and its strips when there are several. */
+function opened(p: Project): string {
+  const points = `${p.controls.length} controls, ${p.targets.length} targets`;
+  const n = stripCount(p);
+  if (n === 1) return points;
+  const all = stripsOf(p).reduce((sum, s) => sum + s.controls.length + s.targets.length, 0);
+  return `${n} strips, ${all} points in all; the strip shown: ${points}`;
 }
 
 /** The largest file read (a project with embedded images is the big one). */
@@ -323,12 +340,13 @@ export class DataMenu {
   private async importProject(file: File): Promise<void> {
     const text = await file.text();
     // Embedded images go to the browser's storage: the autosave then writes keys, not base64.
-    const next = await keepEmbedded(readProject(text), this.host.keeper);
+    const read = readProjectFile(text);
+    const next = await keepEmbedded(read.project, this.host.keeper);
     // A geographic project draws through proj4, loaded on demand.
     if (next.map.kind === "geographic") await loadProjections();
     this.host.run(`open project ${file.name}`, replaceProject(next));
     this.host.say(
-      `Opened ${file.name} (${next.controls.length} controls, ${next.targets.length} targets); Ctrl+Z puts the previous project back.`,
+      `Opened ${file.name} (${opened(next)}); Ctrl+Z puts the previous project back.${repairedNote(read.repaired)}`,
     );
   }
 

@@ -1,21 +1,8 @@
 /** A project file's images embedded as data: URLs, and moved into this browser's storage on opening. */
 import { dataUrlBytes, toDataUrl } from "../../io";
-import type { ImageRef, Project } from "../../state";
+import { imagesOf, type ImageRef, type Project } from "../../state";
 import { sniffFormat } from "../image/sniff";
 import { newImageKey, type ImageKeeper } from "../image/store";
-
-/** A project's images, each with a way to put a changed one back. */
-function imagesOf(p: Project): { ref: ImageRef; put(next: ImageRef): Project }[] {
-  const out: { ref: ImageRef; put(next: ImageRef): Project }[] = [];
-  const s = p.strip.image;
-  if (s) out.push({ ref: s, put: (next) => ({ ...p, strip: { ...p.strip, image: next } }) });
-  const m = p.map;
-  if (m.kind === "planar" && m.image)
-    out.push({ ref: m.image, put: (next) => ({ ...p, map: { ...m, image: next as typeof m.image & object } }) });
-  if (m.kind === "geographic" && m.raster)
-    out.push({ ref: m.raster, put: (next) => ({ ...p, map: { ...m, raster: next as typeof m.raster & object } }) });
-  return out;
-}
 
 /** An image ref (with whatever else it carries: a world file, bounds) with its source swapped: `src` or `key`, never both. */
 const withSource = <T extends ImageRef>(ref: T, source: { src: string } | { key: string }): T => {
@@ -35,7 +22,7 @@ export async function embedImages(
 ): Promise<{ project: Project; missing: string[] }> {
   let project = p;
   const missing: string[] = [];
-  for (const at of [0, 1]) {
+  for (let at = 0; at < imagesOf(p).length; at++) {
     const slot = imagesOf(project)[at];
     if (!slot?.ref.key) continue;
     const blob = await keeper?.image(slot.ref.key);
@@ -58,7 +45,7 @@ export async function embedImages(
 export async function keepEmbedded(p: Project, keeper: ImageKeeper | undefined): Promise<Project> {
   if (!keeper) return p;
   let project = p;
-  for (const at of [0, 1]) {
+  for (let at = 0; at < imagesOf(p).length; at++) {
     const slot = imagesOf(project)[at];
     if (!slot?.ref.src?.startsWith("data:")) continue;
     const { type, bytes } = dataUrlBytes(slot.ref.src);

@@ -1,7 +1,16 @@
 import { readFileSync } from "node:fs";
 import { describe, expect, it } from "vitest";
 import { dataUrlBytes } from "../../../src/io";
-import { readProject, writeProject, type Project } from "../../../src/state";
+import {
+  addStrip,
+  chooseStrip,
+  currentStrip,
+  currentStripId,
+  readProject,
+  stripsOf,
+  writeProject,
+  type Project,
+} from "../../../src/state";
 import { embedImages, keepEmbedded } from "../../../src/ui/data/embedded-images";
 import type { ImageKeeper } from "../../../src/ui/image/store";
 import { readLing1978 } from "../../../src/ui/sample";
@@ -93,5 +102,31 @@ describe("images carried in project files", () => {
     const kept = await keepEmbedded(file, fresh);
     expect(kept.strip.image?.src).toBe(file.strip.image?.src);
     expect(await keepEmbedded(file, undefined)).toBe(file);
+  });
+
+  it("every strip's image goes into the file and back into storage, not only the strip shown", async () => {
+    const keeper = new MemoryKeeper();
+    keeper.blobs.set("img-s", new Blob([PNG], { type: "image/png" }));
+    keeper.blobs.set("img-2", new Blob([TIFF], { type: "image/tiff" }));
+    keeper.blobs.set("img-m", new Blob([TIFF], { type: "image/tiff" }));
+    const first = planar({ name: "strip.png", width: 4, height: 2, key: "img-s" }, { key: "img-m" });
+    const two = addStrip({
+      ...currentStrip(first),
+      strip: { ...first.strip, image: { name: "second.tif", width: 4, height: 2, key: "img-2" } },
+    })(first);
+    const { project, missing } = await embedImages(chooseStrip("S1")(two), keeper);
+    expect(missing).toEqual([]);
+    const back = readProject(writeProject(project));
+    const [a, b] = stripsOf(back).map((s) => s.strip.image!);
+    expect(dataUrlBytes(a!.src!).bytes).toEqual(PNG);
+    expect(dataUrlBytes(b!.src!)).toEqual({ type: "image/tiff", bytes: TIFF });
+    const fresh = new MemoryKeeper();
+    const opened = await keepEmbedded(back, fresh);
+    const keys = stripsOf(opened).map((s) => s.strip.image!.key!);
+    expect(keys.every((k) => /^img-/.test(k))).toBe(true);
+    expect(stripsOf(opened).every((s) => s.strip.image!.src === undefined)).toBe(true);
+    expect(new Uint8Array(await fresh.blobs.get(keys[1]!)!.arrayBuffer())).toEqual(TIFF);
+    expect(fresh.blobs.size).toBe(3);
+    expect(currentStripId(opened)).toBe("S1");
   });
 });

@@ -13,3 +13,4 @@ export * from "./new-project";
 export * from "./strips";
 export * from "./floes";
 export * from "./images";
+export * from "./landmarks";

@@ -97,7 +97,7 @@ function chooseStep(
     throw atPath(
       p.path,
       p.text,
-      "project.controls",
+      p.strip.at("controls"),
       `${p.model} has no inverse over part of the strip: no step can be measured (give --step)`,
     );
   return d;
@@ -110,7 +110,7 @@ export async function geoloc(
 ): Promise<void> {
   if (!existsSync(args.out) || !statSync(args.out).isDirectory())
     throw new InputError(args.out, 1, "--out must name an existing folder");
-  const p = loadProject(args.project, args.model, args.k);
+  const p = loadProject(args.project, args.model, args.k, args.stripId);
   const header = await scanHeader(args.strip, readBytes(args.strip));
   checkScanSize(p, args.strip, header.width, header.height);
   const vrtBands = bands(args.strip, header);
@@ -121,7 +121,7 @@ export async function geoloc(
     throw atPath(
       p.path,
       p.text,
-      "project.controls",
+      p.strip.at("controls"),
       `${p.model} maps part of the strip nowhere finite: no geolocation arrays`,
     );
   const name = basename(args.strip, extname(args.strip));

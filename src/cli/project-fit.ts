@@ -4,13 +4,17 @@
  * (project-mode.ts; kept apart so the two commands can change on their own).
  */
 import { FitError, fitModel, type Transform } from "../geometry";
-import { InputError, ProjectError, lineOfPath } from "../io";
-import { deriveFrames, readProject, type Project } from "../state";
+import { InputError, lineOfPath } from "../io";
+import { deriveFrames, type Project } from "../state";
+import { chooseStripForCli, readProjectForCli, type ChosenStrip } from "./strip-choice";
 
 export interface FittedProject {
   readonly path: string;
   readonly text: string;
+  /** The project with the chosen strip current. */
   readonly project: Project;
+  /** The strip chosen (--strip-id, or the only one), with its members' JSON paths. */
+  readonly strip: ChosenStrip;
   readonly frames: ReturnType<typeof deriveFrames>;
   readonly model: string;
   readonly fit: Transform;
@@ -20,14 +24,15 @@ export interface FittedProject {
 export const atPath = (path: string, text: string, jsonPath: string, what: string): InputError =>
   new InputError(path, lineOfPath(text, jsonPath) ?? 1, what);
 
-export function fitProjectFile(path: string, text: string, model?: string, k?: number): FittedProject {
-  let project: Project;
-  try {
-    project = readProject(text);
-  } catch (e) {
-    if (e instanceof ProjectError) throw new InputError(path, e.line ?? 1, `${e.path}: ${e.what}`);
-    throw e;
-  }
+export function fitProjectFile(
+  path: string,
+  text: string,
+  model?: string,
+  k?: number,
+  stripId?: string,
+): FittedProject {
+  const strip = chooseStripForCli(readProjectForCli(path, text), stripId);
+  const project = strip.project;
   let frames: ReturnType<typeof deriveFrames>;
   try {
     frames = deriveFrames(project);
@@ -38,12 +43,10 @@ export function fitProjectFile(path: string, text: string, model?: string, k?: n
     scale = k ?? project.k;
   try {
     const fit = fitModel(name, frames.controls, scale === undefined ? {} : { k: scale });
-    return { path, text, project, frames, model: name, fit };
+    return { path, text, project, strip, frames, model: name, fit };
   } catch (e) {
-    if (e instanceof FitError) {
-      const at = e.index === undefined ? "project.controls" : `project.controls[${e.index}]`;
-      throw atPath(path, text, at, e.message);
-    }
+    if (e instanceof FitError)
+      throw strip.error(e.index === undefined ? "controls" : `controls[${e.index}]`, e.message);
     throw e;
   }
 }

@@ -3,7 +3,6 @@ import { FitError, fitModel, fixedContradicts, samplePath, type Transform } from
 import {
   InputError,
   PLANAR_GEOJSON,
-  ProjectError,
   columnIndex,
   geoJsonPieces,
   lineOfPath,
@@ -11,7 +10,8 @@ import {
   targetFeature,
   wrapLongitude,
 } from "../io";
-import { deriveFrames, readProject, type Project } from "../state";
+import { deriveFrames, type Project } from "../state";
+import { chooseStripForCli, readProjectForCli } from "./strip-choice";
 import { BATCH_ROWS } from "./batch";
 import { checkControlCount, largeFitNotes } from "./fit-limits";
 import type { ByteSource } from "./files";
@@ -30,20 +30,8 @@ export interface ProjectRun {
   readonly model?: string;
   readonly k?: number;
   readonly format: "csv" | "geojson";
-}
-
-/** A project file's problem as the command line reports it: file, line, JSON path, what. */
-function projectInputError(file: string, e: ProjectError): InputError {
-  return new InputError(file, e.line ?? 1, `${e.path}: ${e.what}`);
-}
-
-function load(file: string, text: string): Project {
-  try {
-    return readProject(text);
-  } catch (e) {
-    if (e instanceof ProjectError) throw projectInputError(file, e);
-    throw e;
-  }
+  /** `--strip-id`: the strip to work on (implied when the project has one). */
+  readonly stripId?: string;
 }
 
 /** An Error from a frame (a CRS that does not hold at the controls) as an InputError on the project's map (or CRS) line. */
@@ -68,9 +56,10 @@ interface Fitted {
   readonly cautions: readonly (string | undefined)[];
 }
 
-/** Read the project, check the format suits its map, derive its frames and fit its controls. */
+/** Read the project, choose its strip, check the format suits its map, derive its frames and fit its controls. */
 function fitProject(a: ProjectRun): Fitted {
-  const project = load(a.projectPath, a.projectText);
+  const strip = chooseStripForCli(readProjectForCli(a.projectPath, a.projectText), a.stripId);
+  const project = strip.project;
   const geographic = project.map.kind === "geographic";
   if (a.format === "geojson" && !geographic)
     throw new InputError(
@@ -81,7 +70,7 @@ function fitProject(a: ProjectRun): Fitted {
   const f = frames(a.projectPath, a.projectText, project);
   const model = a.model ?? project.model,
     k = a.k ?? project.k;
-  const lineOf = (i: number) => lineOfPath(a.projectText, `project.controls[${i}]`) ?? 1;
+  const lineOf = (i: number) => strip.error(`controls[${i}]`, "").line;
   checkControlCount(model, f.controls, a.projectPath, lineOf);
   try {
     const options = k === undefined ? {} : { k };
@@ -91,10 +80,8 @@ function fitProject(a: ProjectRun): Fitted {
     const off = image && offImage(project.controls, image.width, image.height);
     return { run: a, project, geographic, frames: f, model, fit, cautions: [contradicts?.text, off] };
   } catch (e) {
-    if (e instanceof FitError) {
-      const path = e.index === undefined ? "project.controls" : `project.controls[${e.index}]`;
-      throw new InputError(a.projectPath, lineOfPath(a.projectText, path) ?? 1, e.message);
-    }
+    if (e instanceof FitError)
+      throw strip.error(e.index === undefined ? "controls" : `controls[${e.index}]`, e.message);
     throw e;
   }
 }

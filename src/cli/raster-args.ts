@@ -18,11 +18,13 @@ export interface RasterArgs {
   readonly nearest: boolean;
   /** geoloc: strip pixels between geolocation samples. */
   readonly step?: number;
+  /** The project's strip the scan is (needed when the project has several). */
+  readonly stripId?: string;
 }
 
 const VALUE_FLAGS = {
-  rectify: ["--project", "--strip", "--out", "--pixel", "--model", "--k"],
-  geoloc: ["--project", "--strip", "--out", "--step", "--model", "--k"],
+  rectify: ["--project", "--strip", "--out", "--pixel", "--model", "--k", "--strip-id"],
+  geoloc: ["--project", "--strip", "--out", "--step", "--model", "--k", "--strip-id"],
 } as const;
 const SWITCHES = { rectify: ["--nearest"], geoloc: [] as string[] } as const;
 
@@ -73,5 +75,6 @@ export function parseRasterArgs(argv: readonly string[]): RasterArgs {
     ...(k !== undefined ? { k } : {}),
     ...(pixel !== undefined ? { pixel } : {}),
     ...(step !== undefined ? { step } : {}),
+    ...(opts.has("--strip-id") ? { stripId: opts.get("--strip-id")! } : {}),
   };
 }

@@ -15,9 +15,9 @@ export function readBytes(path: string): Uint8Array {
   }
 }
 
-export function loadProject(path: string, model?: string, k?: number): FittedProject {
+export function loadProject(path: string, model?: string, k?: number, stripId?: string): FittedProject {
   const text = new TextDecoder("utf-8").decode(readBytes(path));
-  return fitProjectFile(path, text, model, k);
+  return fitProjectFile(path, text, model, k, stripId);
 }
 
 /** The scan must be the project's strip image: same size (the flight line and controls are its pixels). */
@@ -27,8 +27,8 @@ export function checkScanSize(p: FittedProject, scan: string, width: number, hei
     throw atPath(
       p.path,
       p.text,
-      "project.strip",
-      "project.strip: the project names no strip image, so the scan's size cannot be checked against it",
+      stripObject(p),
+      `${stripObject(p)}: the project names no strip image, so the scan's size cannot be checked against it`,
     );
   if (image.width !== width || image.height !== height)
     throw new InputError(
@@ -37,6 +37,9 @@ export function checkScanSize(p: FittedProject, scan: string, width: number, hei
       `the image is ${width} x ${height} pixels, but the project's strip ('${image.name}') is ${image.width} x ${image.height}`,
     );
 }
+
+/** The JSON path of the chosen strip's image and line: `project.strip` before version 2, `project.strips[i]` since. */
+const stripObject = (p: FittedProject) => (p.strip.file.version >= 2 ? p.strip.at("") : "project.strip");
 
 /** The CRS the project's map frame is in, for GeoKeys and GDAL. */
 export const rasterCrs = (p: FittedProject): RasterCrs =>

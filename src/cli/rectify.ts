@@ -44,7 +44,7 @@ const worldFileOf = (out: string) => out.replace(/\.tiff?$/i, ".tfw");
 function outputGrid(p: FittedProject, args: RasterArgs, width: number, height: number): OutputGrid {
   const grid = rectifiedGrid({ fit: p.fit, frame: p.frames.strip, width, height }, args.pixel);
   if (!grid)
-    throw atPath(p.path, p.text, "project.controls", `${p.model} maps the strip nowhere finite: no output grid`);
+    throw atPath(p.path, p.text, p.strip.at("controls"), `${p.model} maps the strip nowhere finite: no output grid`);
   return grid;
 }
 
@@ -90,7 +90,7 @@ export async function rectify(args: RasterArgs, stderr: (line: string) => void):
   const started = performance.now();
   if (!/\.tiff?$/i.test(args.out)) throw new InputError(args.out, 1, "--out must name a .tif or .tiff file");
   checkFolder(args.out, "--out");
-  const p = loadProject(args.project, args.model, args.k);
+  const p = loadProject(args.project, args.model, args.k, args.stripId);
   const { image, notes } = await readScan(args.strip, readBytes(args.strip));
   checkScanSize(p, args.strip, image.width, image.height);
   const grid = outputGrid(p, args, image.width, image.height);

@@ -15,6 +15,7 @@ import { memorySource, type ByteSource } from "./files";
 import { MAX_CONTROLS_BYTES, MAX_PROJECT_BYTES } from "./limits";
 import { OutBuffer, OutputError, memorySink, type Sink } from "./output";
 import { runProject } from "./project-mode";
+import { TRACKS_OPTIONS, runTracks, type TracksArgs } from "./tracks";
 import { csvWriter, streamPoints, type PointsMode } from "./stream";
 import { oneLine, quoteName } from "./text";
 import { VERSION } from "./version";
@@ -44,13 +45,16 @@ export const USAGE = `usage:
   unbend --version       the version
   unbend transform --controls C.csv --points P.csv [--model M] [--k K]
   unbend inverse   --controls C.csv --points Q.csv [--model M] [--k K]
-  unbend transform --project P.json --points T.csv [--format csv|geojson] [--model M] [--k K]
-  unbend inverse   --project P.json --points Q.csv [--model M] [--k K]
-  unbend rectify   --project P.json --strip SCAN --out OUT.tif [--pixel SIZE] [--model M] [--k K] [--nearest]
-  unbend geoloc    --project P.json --strip SCAN --out DIR [--step N] [--model M] [--k K]
+  unbend transform --project P.json --points T.csv [--strip-id ID] [--format csv|geojson] [--model M] [--k K]
+  unbend inverse   --project P.json --points Q.csv [--strip-id ID] [--model M] [--k K]
+  unbend rectify   --project P.json --strip SCAN --out OUT.tif [--strip-id ID] [--pixel SIZE] [--model M] [--k K] [--nearest]
+  unbend geoloc    --project P.json --strip SCAN --out DIR [--strip-id ID] [--step N] [--model M] [--k K]
+  unbend tracks    --project P.json [--format csv|geojson] [--model M]
 C.csv: id,S,t,X,Y[,enabled]   P.csv: id,S,t   Q.csv: id,X,Y (geographic map: id,lon,lat or projected id,X,Y)
 T.csv: id,col,row (image pixels); --project prints S,t,X,Y (and lon,lat) or col,row,S,t
 SCAN: TIFF, PNG or JPEG, grey or RGB, 8 or 16 bits; SIZE in map units (default the strip's ground pixel)
+--strip-id: the project's strip to use (needed when it has several); tracks: every strip's floes, each strip
+fitted with its own model and k (--model: one model for all), as drift legs
 models: ${Object.keys(MODELS).join(", ")} (default ${DEFAULT_MODEL})`;
 
 /** A command line that cannot be run: said in one line, then the hint. */
@@ -62,7 +66,7 @@ export const HINT = "Try 'unbend --help' for the usage.";
 /** Flags that answer at once, wherever a flag may stand, and make the rest of the line moot. */
 const HELP_FLAGS = ["--help", "-h"];
 const VERSION_FLAG = "--version";
-const OPTIONS = ["--controls", "--project", "--points", "--model", "--k", "--format"];
+const OPTIONS = ["--controls", "--project", "--points", "--model", "--k", "--format", "--strip-id"];
 
 interface Args {
   command: "transform" | "inverse";
@@ -74,10 +78,12 @@ interface Args {
   model?: string;
   k?: number;
   format: "csv" | "geojson";
+  /** `--strip-id`: the project's strip to work on. */
+  stripId?: string;
 }
 
-/** What was asked for: help, the version, or a run. */
-type Request = { kind: "help" } | { kind: "version" } | ({ kind: "run" } & Args);
+/** What was asked for: help, the version, a run of transform or inverse, or the tracks. */
+type Request = { kind: "help" } | { kind: "version" } | ({ kind: "run" } & Args) | ({ kind: "tracks" } & TracksArgs);
 
 /** `--help`, `-h` or `--version` as the command or in place of an option (not as an option's value). */
 function informational(argv: readonly string[]): "help" | "version" | undefined {
@@ -94,17 +100,32 @@ function informational(argv: readonly string[]): "help" | "version" | undefined 
 function parseRequest(argv: readonly string[]): Request {
   const asked = informational(argv);
   if (asked !== undefined) return { kind: asked };
+  if (argv[0] === "tracks") return { kind: "tracks", ...parseTracksArgs(argv.slice(1)) };
   return { kind: "run", ...parseArgs(argv) };
 }
 
+/** tracks --project P.json [--format csv|geojson] [--model M]. */
+function parseTracksArgs(rest: readonly string[]): TracksArgs {
+  const opts = options(rest, TRACKS_OPTIONS);
+  const project = opts.get("--project");
+  if (project === undefined) throw new UsageError("tracks: --project is required");
+  const model = opts.get("--model");
+  if (model !== undefined && !Object.hasOwn(MODELS, model))
+    throw new UsageError(`--model: unknown model '${model}' (${Object.keys(MODELS).join(", ")})`);
+  const format = opts.get("--format") ?? "csv";
+  if (format !== "csv" && format !== "geojson")
+    throw new UsageError(`--format: must be csv or geojson, got '${format}'`);
+  return { project, format, ...(model !== undefined ? { model } : {}) };
+}
+
 /** The flags and their values, each once. */
-function options(rest: readonly string[]): Map<string, string> {
+function options(rest: readonly string[], allowed: readonly string[] = OPTIONS): Map<string, string> {
   const opts = new Map<string, string>();
   for (let i = 0; i < rest.length; i += 2) {
     const flag = rest[i]!;
-    if (!OPTIONS.includes(flag)) {
+    if (!allowed.includes(flag)) {
       const eq = flag.indexOf("=");
-      const joined = eq > 0 && OPTIONS.includes(flag.slice(0, eq));
+      const joined = eq > 0 && allowed.includes(flag.slice(0, eq));
       throw new UsageError(
         joined
           ? `${flag}: unknown option (write '${flag.slice(0, eq)} ${flag.slice(eq + 1)}', with a space)`
@@ -134,8 +155,8 @@ function parseArgs(argv: readonly string[]): Args {
   if (command !== "transform" && command !== "inverse") {
     throw new UsageError(
       command === undefined
-        ? "no command given: transform or inverse"
-        : `unknown command '${command}': transform or inverse`,
+        ? "no command given: transform, inverse, tracks, rectify or geoloc"
+        : `unknown command '${command}': transform, inverse, tracks, rectify or geoloc`,
     );
   }
   const opts = options(rest);
@@ -145,6 +166,9 @@ function parseArgs(argv: readonly string[]): Args {
   if (controls !== undefined && project !== undefined) throw new UsageError("give --controls or --project, not both");
   if (controls === undefined && project === undefined) throw new UsageError("--controls (or --project) is required");
   if (points === undefined) throw new UsageError("--points is required");
+  const stripId = opts.get("--strip-id");
+  if (stripId !== undefined && project === undefined)
+    throw new UsageError("--strip-id: names a strip of a project: give --project (a controls file is one strip)");
   const model = opts.get("--model");
   if (model !== undefined && !Object.hasOwn(MODELS, model))
     throw new UsageError(`--model: unknown model '${model}' (${Object.keys(MODELS).join(", ")})`);
@@ -166,6 +190,7 @@ function parseArgs(argv: readonly string[]): Args {
     ...(project !== undefined ? { project } : {}),
     ...(model !== undefined ? { model } : {}),
     ...(k !== undefined ? { k } : {}),
+    ...(stripId !== undefined ? { stripId } : {}),
   };
 }
 
@@ -241,6 +266,7 @@ function runProjectFile(args: Args & { project: string }, io: CliIo, out: OutBuf
         format: args.format,
         ...(args.model !== undefined ? { model: args.model } : {}),
         ...(args.k !== undefined ? { k: args.k } : {}),
+        ...(args.stripId !== undefined ? { stripId: args.stripId } : {}),
       },
       out,
     );
@@ -267,9 +293,11 @@ export function runWith(argv: readonly string[], io: CliIo): { code: number; std
       return { code: 0, stderr: "" };
     }
     const stderr =
-      args.project !== undefined
-        ? runProjectFile({ ...args, project: args.project }, io, out)
-        : runControls({ ...args, controls: args.controls! }, io, out);
+      args.kind === "tracks"
+        ? runTracks(args, io.readText(args.project, MAX_PROJECT_BYTES, "project files"), out)
+        : args.project !== undefined
+          ? runProjectFile({ ...args, project: args.project }, io, out)
+          : runControls({ ...args, controls: args.controls! }, io, out);
     return { code: 0, stderr };
   } catch (e) {
     if (e instanceof OutputError) {

@@ -14,3 +14,4 @@ export * from "./strips";
 export * from "./floes";
 export * from "./images";
 export * from "./landmarks";
+export * from "./sightings";

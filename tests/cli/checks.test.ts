@@ -89,7 +89,7 @@ describe("longitudes and latitudes in range (item 11)", () => {
     expect(r.code).toBe(2);
     expect(r.stdout).toBe("");
     expect(r.stderr).toMatch(
-      /^unbend: lat\.json:\d+: project\.controls\[2\]\.map\[1\]: 91 is not a latitude \(-90 to 90\)\n$/,
+      /^unbend: lat\.json:\d+: project\.strips\[0\]\.controls\[2\]\.map\[1\]: 91 is not a latitude \(-90 to 90\)\n$/,
     );
   });
 });

@@ -115,7 +115,7 @@ describe("unbend --help, -h, --version, in process", () => {
     const r = run(["rotate"], read);
     expect(r.code).toBe(2);
     expect(r.stdout).toBe("");
-    expect(r.stderr).toBe(`unbend: unknown command 'rotate': transform or inverse\n${HINT}\n`);
+    expect(r.stderr).toBe(`unbend: unknown command 'rotate': transform, inverse, tracks, rectify or geoloc\n${HINT}\n`);
   });
 });
 
@@ -147,7 +147,7 @@ describe("a wrong command line: one line naming the flag, then one hint line", (
       [...go, "--format", "geojson"],
       "--format geojson: needs --project with a geographic map (S, t and X, Y alone have no longitude and latitude)",
     ],
-    ["no command", [], "no command given: transform or inverse"],
+    ["no command", [], "no command given: transform, inverse, tracks, rectify or geoloc"],
     ["a value with a newline", [...go, "--k", "1\n2"], "--k: must be a positive number, got '1\\n2'"],
   ];
   it.each(cases)("%s", (_name, argv, message) => {

@@ -1,0 +1,153 @@
+/**
+ * A project's floe sightings: every target that carries a floe id, on every strip, placed on the
+ * map through its strip's fit and in time by its own time or its strip's (what src/tracks takes;
+ * the command line's `tracks` and the app's tracks table start here).
+ */
+import { FitError, fitModel, parseInstant, type Control, type Transform } from "../geometry";
+import type { MapFrame } from "../crs";
+import { deriveFrames, mapFrameOf, targetsST, type Project } from "./project";
+import { targetTime } from "./floes";
+import { stripIdOf, stripsOf, withStrips } from "./strips";
+
+/** One floe seen on one strip: a src/tracks Sighting, and where it came from. */
+export interface FloeSighting {
+  readonly floe: string;
+  /** The strip's id. */
+  readonly strip: string;
+  /** ISO 8601 with a zone: the target's own, or its strip's at its S. */
+  readonly time: string;
+  /** Planar map position (the map frame's units). */
+  readonly X: number;
+  readonly Y: number;
+  /** 1-sigma per coordinate, map units: the strip's fit's leave-one-out RMS / sqrt 2, where the fit has one. */
+  readonly sigma?: number;
+  /** The target's id, and its place in stripsOf and in its strip's targets. */
+  readonly target: string;
+  readonly stripIndex: number;
+  readonly targetIndex: number;
+  readonly timeFrom: "target" | "strip";
+  /** The time was extrapolated beyond the strip's time marks. */
+  readonly timeExtrapolated: boolean;
+  /** The position lies beyond the strip's controls (the fit extrapolates there). */
+  readonly beyondControls: boolean;
+}
+
+/** A strip fitted for its sightings. */
+export interface StripFit {
+  readonly index: number;
+  readonly id: string;
+  readonly model: string;
+  readonly fit: Transform;
+}
+
+/**
+ * Something on one strip that keeps its sightings from being placed: `member` is the JSON path
+ * within the strip as version 2 has it ("controls[2]", "targets[0].time", "time", "line").
+ */
+export class StripProblem extends Error {
+  override readonly name = "StripProblem";
+  constructor(
+    readonly stripIndex: number,
+    readonly strip: string,
+    readonly member: string,
+    readonly what: string,
+  ) {
+    super(`strip ${strip}: ${member ? `${member}: ` : ""}${what}`);
+  }
+}
+
+/** How a strip is fitted: its project (the strip current), its controls, the model and k to use, its place in stripsOf. */
+export type StripFitter = (
+  strip: Project,
+  controls: readonly Control[],
+  model: string,
+  k: number | undefined,
+  index: number,
+) => Transform;
+
+const defaultFitter: StripFitter = (_p, controls, model, k) => fitModel(model, controls, k === undefined ? {} : { k });
+
+/**
+ * A fit's error estimate for a position, per coordinate: flightpath's leave-one-out RMS (a 2-D
+ * distance) / sqrt 2, where it checked its controls; undefined for other models (docs/projects.md).
+ */
+export function positionSigma(fit: Transform): number | undefined {
+  const d = fit.diagnostics as { model: string; details: { path?: string; looRms?: Record<string, number> } };
+  if (d.model !== "flightpath" || !d.details.path || !d.details.looRms) return undefined;
+  const rms = d.details.looRms[d.details.path];
+  return rms !== undefined && Number.isFinite(rms) && rms > 0 ? rms / Math.SQRT2 : undefined;
+}
+
+/**
+ * Every sighting of the project (strips in order, targets in order), from each strip that has a
+ * target with a floe id: that strip fitted with `model` (else its own) and its own k. One map
+ * frame for all (mapFrameOf: a local projection centred on every strip's controls). Throws
+ * StripProblem for a strip it cannot place (a bad frame, a refused fit, a floe without a time).
+ */
+export function floeSightings(
+  p: Project,
+  options: { readonly model?: string; readonly fit?: StripFitter } = {},
+): { sightings: FloeSighting[]; fits: StripFit[]; frame: MapFrame } {
+  const strips = stripsOf(p);
+  const fitter = options.fit ?? defaultFitter;
+  const sightings: FloeSighting[] = [],
+    fits: StripFit[] = [];
+  const frame = mapFrameOf(p);
+  strips.forEach((s, index) => {
+    const id = stripIdOf(s);
+    const floes = s.targets.flatMap((t, i) => (t.floe !== undefined ? [{ t, i }] : []));
+    if (floes.length === 0) return;
+    const q = withStrips(p, strips, index);
+    let frames: ReturnType<typeof deriveFrames>;
+    try {
+      frames = deriveFrames(q);
+    } catch (e) {
+      // The flight line was checked on reading: what is left is a CRS that does not hold at a control.
+      throw new StripProblem(index, id, "controls", (e as Error).message);
+    }
+    const model = options.model ?? s.model;
+    let fit: Transform;
+    try {
+      fit = fitter(q, frames.controls, model, s.k, index);
+    } catch (e) {
+      if (!(e instanceof FitError)) throw e;
+      throw new StripProblem(index, id, e.index === undefined ? "controls" : `controls[${e.index}]`, e.message);
+    }
+    fits.push({ index, id, model, fit });
+    const sigma = positionSigma(fit);
+    const { S, t } = targetsST(
+      floes.map((f) => f.t),
+      frames.strip,
+    );
+    floes.forEach(({ t: target, i }, j) => {
+      const when = targetTime(s, target, S[j]!);
+      if (when === undefined)
+        throw new StripProblem(
+          index,
+          id,
+          `targets[${i}]`,
+          `floe ${target.floe} has no time: give the target its time, or the strip its start and end (or time marks)`,
+        );
+      if ("problem" in when)
+        throw new StripProblem(index, id, when.member === "time" ? `targets[${i}].time` : "time", when.problem);
+      const instant = parseInstant(when.time);
+      if (instant instanceof Error) throw new StripProblem(index, id, `targets[${i}].time`, instant.message);
+      const at = fit.toMap(S[j]!, t[j]!);
+      sightings.push({
+        floe: target.floe!,
+        strip: id,
+        time: when.time,
+        X: at.X,
+        Y: at.Y,
+        ...(sigma !== undefined ? { sigma } : {}),
+        target: target.id,
+        stripIndex: index,
+        targetIndex: i,
+        timeFrom: when.from,
+        timeExtrapolated: when.extrapolated,
+        beyondControls: at.extrapolated,
+      });
+    });
+  });
+  return { sightings, fits, frame };
+}

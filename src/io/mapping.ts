@@ -10,7 +10,7 @@ import { parseNumber } from "./table";
 export const NUMERIC_FIELDS = ["col", "row", "S", "t", "X", "Y", "lon", "lat"] as const;
 /** A target's true map position (planar X, Y or lon, lat), where it is known: a row may leave them empty. */
 export const TRUTH_FIELDS = ["trueX", "trueY", "trueLon", "trueLat"] as const;
-export const TEXT_FIELDS = ["id", "label", "time"] as const;
+export const TEXT_FIELDS = ["id", "label", "floe", "time"] as const;
 export type NumericField = (typeof NUMERIC_FIELDS)[number] | (typeof TRUTH_FIELDS)[number];
 export type Field = (typeof TEXT_FIELDS)[number] | NumericField | "enabled";
 
@@ -21,6 +21,7 @@ export type ColumnMapping = Partial<Record<Field, string>>;
 const SYNONYMS: Readonly<Record<Field, readonly string[]>> = {
   id: ["id", "name", "label", "point", "pid", "fid"],
   label: ["label", "description", "desc", "note"],
+  floe: ["floe", "floe_id", "floeid", "floe id"],
   time: ["time", "datetime", "timestamp", "date"],
   col: [
     "col",
@@ -53,6 +54,7 @@ const SYNONYMS: Readonly<Record<Field, readonly string[]>> = {
 const ORDER: readonly Field[] = [
   "id",
   "label",
+  "floe",
   "time",
   "trueX",
   "trueY",
@@ -106,6 +108,8 @@ export interface MappedRow {
   readonly line: number;
   readonly id?: string;
   readonly label?: string;
+  /** A target's floe id: within one file (one strip) a floe is on one row at most. */
+  readonly floe?: string;
   readonly time?: string;
   readonly enabled: boolean;
   readonly values: Readonly<Partial<Record<NumericField, number>>>;
@@ -117,7 +121,8 @@ const TRUE = new Set(["1", "true", "yes"]),
 /**
  * Every row of a table through a mapping: all or nothing. Throws an InputError on the header
  * line for a required field with no column (or a column not in the header), and on a row's line
- * for an empty or non-numeric number, an unknown enabled value, or an empty or repeated id.
+ * for an empty or non-numeric number, an unknown enabled value, an empty or repeated id, or a
+ * repeated floe id (a floe is one point on a strip).
  */
 export function readMapped(table: CsvTable, mapping: ColumnMapping, required: readonly Field[]): MappedRow[] {
   const { file, headerLine } = table;
@@ -144,7 +149,8 @@ export function readMapped(table: CsvTable, mapping: ColumnMapping, required: re
       throw new InputError(file, headerLine, `column '${name}' appears twice in the header`);
     index[field] = i;
   }
-  const seen = new Map<string, number>();
+  const seen = new Map<string, number>(),
+    floes = new Map<string, number>();
   return table.rows.map((r): MappedRow => {
     const get = (f: Field) => (index[f] === undefined ? undefined : r.fields[index[f]!]!.trim());
     const id = get("id");
@@ -176,11 +182,23 @@ export function readMapped(table: CsvTable, mapping: ColumnMapping, required: re
         );
     }
     const label = get("label"),
-      time = get("time");
+      time = get("time"),
+      floe = get("floe");
+    if (floe) {
+      const before = floes.get(floe);
+      if (before !== undefined)
+        throw new InputError(
+          file,
+          r.line,
+          `floe '${floe}' is on line ${before} already: a floe is one point on a strip`,
+        );
+      floes.set(floe, r.line);
+    }
     return {
       line: r.line,
       ...(id !== undefined ? { id } : {}),
       ...(label ? { label } : {}),
+      ...(floe ? { floe } : {}),
       ...(time ? { time } : {}),
       enabled,
       values,

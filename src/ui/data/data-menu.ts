@@ -30,6 +30,7 @@ import type { Solution } from "../fit/fitting";
 import { askWhatCsvHolds, chooseColumns } from "./import-dialog";
 import {
   addControls,
+  checkFloesJoin,
   addTargets,
   controlsFromPoints,
   controlsFromRows,
@@ -379,6 +380,7 @@ export class DataMenu {
     if (!rows) return;
     const p = this.host.project(),
       read = targetsFromRows(p, rows, file.name);
+    checkFloesJoin(mode === "replace" ? { ...p, targets: [] } : p, read, rows, file.name);
     const truths = read.filter((t) => t.truth).length;
     const withTruth = truths ? `, ${truths} with a true position` : "";
     // In place of the targets, but beside the controls: an id a control has is renamed (one id, one point).

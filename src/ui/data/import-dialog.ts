@@ -6,6 +6,7 @@ import { el } from "../dom";
 const MEANING: Readonly<Partial<Record<Field, string>>> = {
   id: "id (a name per point)",
   label: "label",
+  floe: "floe id (the same floe on other strips makes a track)",
   time: "time",
   col: "col (image column, pixels)",
   row: "row (image row, pixels, down)",

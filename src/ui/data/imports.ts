@@ -1,6 +1,6 @@
 /** Controls and targets read from files and joined to the project (ids renamed where taken). */
 import { InputError, type Field, type MappedRow, type PointsFile } from "../../io";
-import { nextId, type Command, type ControlPair, type Project, type Target } from "../../state";
+import { floeHolder, nextId, type Command, type ControlPair, type Project, type Target } from "../../state";
 
 /**
  * Controls and targets read from files, checked against the project they join: the map's kind
@@ -120,6 +120,7 @@ export function targetsFromRows(project: Project, rows: readonly MappedRow[], fi
     return {
       id: r.id!,
       ...(r.label !== undefined ? { label: r.label } : {}),
+      ...(r.floe !== undefined ? { floe: r.floe } : {}),
       ...(r.time !== undefined ? { time: r.time } : {}),
       strip: [r.values.col!, r.values.row!] as const,
       ...(x !== undefined ? { truth: [x, y!] as const } : {}),
@@ -148,6 +149,28 @@ export function joinTargets(
     return { ...t, id };
   });
   return { targets: out, renamed };
+}
+
+/**
+ * Targets read from rows may not bring a floe id a target of the strip they join has already (a
+ * floe is one point on a strip; the same floe on another strip is a track, on purpose): the
+ * first such row is refused on its line. `project`: the strip as the targets will join it.
+ */
+export function checkFloesJoin(
+  project: Project,
+  targets: readonly Target[],
+  rows: readonly MappedRow[],
+  file: string,
+): void {
+  targets.forEach((t, i) => {
+    const other = t.floe === undefined ? undefined : floeHolder(project, t.floe);
+    if (other)
+      throw new InputError(
+        file,
+        rows[i]!.line,
+        `floe '${t.floe}' is target ${other.id} on this strip already: a floe is one point on a strip`,
+      );
+  });
 }
 
 /** Add several targets in one step (ids already made unique by joinTargets). */

@@ -16,6 +16,7 @@ import { solve, type Solution } from "../../../src/ui/fit/fitting";
 import {
   addControls,
   addTargets,
+  checkFloesJoin,
   controlsFromPoints,
   isWgs84LonLat,
   controlsFromRows,
@@ -177,6 +178,28 @@ describe("imports", () => {
     );
     // A planar map does not take lon/lat truth columns as its X, Y.
     expect(read(ling, "id,col,row,true_lon,true_lat\nq1,1,2,-150.5,65.25\n")).toEqual([{ id: "q1", strip: [1, 2] }]);
+  });
+
+  it("a targets CSV's floe column: read, one row per floe in a file, and not a floe the strip has already", () => {
+    const rowsOf = (text: string) => {
+      const t = parseCsv(text, "t.csv");
+      return readMapped(t, guessMapping(t.header, ["id", "col", "row"]).mapping, ["id", "col", "row"]);
+    };
+    const rows = rowsOf("id,col,row,floe_id\nq1,1,2,F1\nq2,3,4,\n");
+    const read = targetsFromRows(ling, rows, "t.csv");
+    expect(read).toEqual([
+      { id: "q1", floe: "F1", strip: [1, 2] },
+      { id: "q2", strip: [3, 4] },
+    ]);
+    expect(() => rowsOf("id,col,row,floe\nq1,1,2,F1\nq2,3,4,F1\n")).toThrow(
+      "t.csv:3: floe 'F1' is on line 2 already: a floe is one point on a strip",
+    );
+    // Added to a strip that has F1: refused on the row's line; in place of its targets: fine.
+    const withF1: Project = { ...ling, targets: [{ ...ling.targets[0]!, floe: "F1" }, ...ling.targets.slice(1)] };
+    expect(() => checkFloesJoin(withF1, read, rows, "t.csv")).toThrow(
+      `t.csv:2: floe 'F1' is target ${ling.targets[0]!.id} on this strip already: a floe is one point on a strip`,
+    );
+    expect(() => checkFloesJoin({ ...withF1, targets: [] }, read, rows, "t.csv")).not.toThrow();
   });
 
   it("added targets keep their ids where free, and taken ones (a target's or a control's) are renamed", () => {

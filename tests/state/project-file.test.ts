@@ -39,12 +39,18 @@ describe("project file", () => {
     expect(() => readProject("{")).toThrow(/^file: is not JSON/);
     expect(bad((d) => (d.format = "geojson"))).toThrow(/^format: should be "unbend-project"/);
     expect(bad((d) => (d.version = 99))).toThrow(/^version: is 99: the file was made by a newer unbend/);
-    expect(bad((d) => (d.project.strips[0].model = "nope"))).toThrow(/^project.strips\[0\].model: 'nope' is not a model/);
+    expect(bad((d) => (d.project.strips[0].model = "nope"))).toThrow(
+      /^project.strips\[0\].model: 'nope' is not a model/,
+    );
     expect(bad((d) => (d.project.strips[0].controls[1].map[0] = "18.5"))).toThrow(
       /^project.strips\[0\].controls\[1\].map\[0\]: should be a finite number/,
     );
-    expect(bad((d) => (d.project.strips[0].controls[1].id = "A"))).toThrow(/^project.strips\[0\].controls\[1\].id: 'A' is used twice/);
-    expect(bad((d) => (d.project.strips[0].targets[0].truth = [1]))).toThrow(/^project.strips\[0\].targets\[0\].truth: should be a pair/);
+    expect(bad((d) => (d.project.strips[0].controls[1].id = "A"))).toThrow(
+      /^project.strips\[0\].controls\[1\].id: 'A' is used twice/,
+    );
+    expect(bad((d) => (d.project.strips[0].targets[0].truth = [1]))).toThrow(
+      /^project.strips\[0\].targets\[0\].truth: should be a pair/,
+    );
     expect(bad((d) => (d.project.map.kmPerUnit = 0))).toThrow(/^project.map.kmPerUnit: should be positive/);
     expect(bad((d) => (d.project.map.kind = "globe"))).toThrow(/^project.map.kind: should be "planar" or "geographic"/);
     expect(bad((d) => (d.project.strips[0].line.p1 = d.project.strips[0].line.p0))).toThrow(/same pixel/);

@@ -203,9 +203,14 @@ test("a project file with its images embedded carries the strip image; opened el
   const [d] = await Promise.all([page.waitForEvent("download"), page.locator("#export-project-images").click()]);
   await expect(page.locator("#tool-status")).toContainText("Saved the project with its images");
   const text = readFileSync((await d.path())!, "utf8");
-  const file = JSON.parse(text) as { project: { strip: { image: { src?: string; key?: string } } } };
-  expect(file.project.strip.image.key).toBeUndefined();
-  expect(file.project.strip.image.src).toBe(`data:image/png;base64,${buf.toString("base64")}`);
+  // Version 2: the strip's image is the image of the project's one strip.
+  const file = JSON.parse(text) as {
+    version: number;
+    project: { strips: { image: { src?: string; key?: string } }[] };
+  };
+  expect(file.version).toBe(2);
+  expect(file.project.strips[0]!.image.key).toBeUndefined();
+  expect(file.project.strips[0]!.image.src).toBe(`data:image/png;base64,${buf.toString("base64")}`);
 
   // Elsewhere: a browser with nothing kept (a fresh context) opens the file.
   const other = await page.context().browser()!.newContext();

@@ -5,7 +5,7 @@
  */
 import { fitModel, fixedContradicts } from "../geometry";
 import { InputError, lineOfPath } from "../io";
-import { floeSightings, StripProblem, stripsOf, type FloeSighting, type StripFitter } from "../state";
+import { floeSightings, StripProblem, stripsOf, type ProjectSighting, type StripFitter } from "../state";
 import { PLANAR_TRACKS_GEOJSON, TrackInputError, buildTracks, writeTracksCsv, writeTracksGeoJson } from "../tracks";
 import { memberError, memberPath, readProjectForCli, stripList, type ProjectFile } from "./strip-choice";
 import { offImage } from "./warnings";
@@ -28,7 +28,7 @@ const names = (xs: readonly string[]) =>
   xs.slice(0, NAMED).join(", ") + (xs.length > NAMED ? ` and ${xs.length - NAMED} more` : "");
 
 /** The warnings about the sightings: times and positions extrapolated, floes seen once, strips left out, per strip. */
-function sightingWarnings(file: ProjectFile, sightings: readonly FloeSighting[], once: readonly string[]): string[] {
+function sightingWarnings(file: ProjectFile, sightings: readonly ProjectSighting[], once: readonly string[]): string[] {
   const out: string[] = [];
   stripsOf(file.project).forEach((s, i) => {
     const here = sightings.filter((x) => x.stripIndex === i);

@@ -10,7 +10,7 @@ import { targetTime } from "./floes";
 import { stripIdOf, stripsOf, withStrips } from "./strips";
 
 /** One floe seen on one strip: a src/tracks Sighting, and where it came from. */
-export interface FloeSighting {
+export interface ProjectSighting {
   readonly floe: string;
   /** The strip's id. */
   readonly strip: string;
@@ -87,10 +87,10 @@ export function positionSigma(fit: Transform): number | undefined {
 export function floeSightings(
   p: Project,
   options: { readonly model?: string; readonly fit?: StripFitter } = {},
-): { sightings: FloeSighting[]; fits: StripFit[]; frame: MapFrame } {
+): { sightings: ProjectSighting[]; fits: StripFit[]; frame: MapFrame } {
   const strips = stripsOf(p);
   const fitter = options.fit ?? defaultFitter;
-  const sightings: FloeSighting[] = [],
+  const sightings: ProjectSighting[] = [],
     fits: StripFit[] = [];
   const frame = mapFrameOf(p);
   strips.forEach((s, index) => {

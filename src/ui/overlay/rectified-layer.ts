@@ -3,7 +3,8 @@ import L from "leaflet";
 import type { Level, Pyramid } from "../image/messages";
 import { builtLevel, chooseLevel, rectsTouching } from "../image/pyramid";
 import { meshRoots, meshTriangles, type Quad, type Triangle, type WorldOf } from "./mesh";
-import { drawnBounds, extrapolatedParts, footprint } from "./footprint";
+import { drawnBounds, drawnRanges, extrapolatedParts, footprint } from "./footprint";
+import { GlDrawer } from "./rectified-gl";
 
 /** The triangles' error on screen, in CSS pixels, at most. */
 const TOLERANCE_PX = 0.25;
@@ -44,6 +45,8 @@ export interface RectifiedStats {
   /** The whole drawing, and the mesh's part of it (roots and refinement), in ms. */
   readonly ms: number;
   readonly meshMs: number;
+  /** With `flush` set: the drawing until its pixels are done (one read back), in ms. */
+  readonly flushedMs?: number;
 }
 
 /**
@@ -67,6 +70,11 @@ export class RectifiedLayer extends L.Layer {
     super();
   }
 
+  /** Scratch: "webgl" draws through GlDrawer (?overlay=webgl); `flush` waits for the pixels in the stats. */
+  renderer: "2d" | "webgl" = new URLSearchParams(window.location.search).get("overlay") === "webgl" ? "webgl" : "2d";
+  flush = false;
+  private gl: GlDrawer | undefined;
+
   /** What the hatching means, shown while a strip is drawn. */
   private readonly legend = new L.Control({ position: "bottomleft" });
   private readonly legendText = L.DomUtil.create("div", "unbend-rectified-legend");
@@ -78,6 +86,10 @@ export class RectifiedLayer extends L.Layer {
     this.legend.addTo(map);
     const canvas = L.DomUtil.create("canvas", "leaflet-zoom-hide unbend-rectified");
     canvas.style.opacity = String(this.opacity);
+    if (this.renderer === "webgl") {
+      const gl = canvas.getContext("webgl2", { preserveDrawingBuffer: true, antialias: false });
+      if (gl) this.gl = new GlDrawer(gl);
+    }
     map.getPane(this.paneName)!.appendChild(canvas);
     this.canvas = canvas;
     map.on("moveend zoomend resize viewreset", this.reset, this);
@@ -132,6 +144,10 @@ export class RectifiedLayer extends L.Layer {
   }
 
   private draw(): void {
+    if (this.gl) {
+      this.drawGl(this.gl);
+      return;
+    }
     const map = this._map,
       canvas = this.canvas,
       input = this.input;
@@ -174,7 +190,54 @@ export class RectifiedLayer extends L.Layer {
         this.hatch,
       );
     strokePolygon(ctx, outline);
-    this.stats = { triangles: triangles.length, tolerance, ms: rootsMs + performance.now() - started, meshMs };
+    const ms = rootsMs + performance.now() - started;
+    if (this.flush) ctx.getImageData(0, 0, 1, 1);
+    const flushedMs = this.flush ? rootsMs + performance.now() - started : undefined;
+    this.stats = {
+      triangles: triangles.length,
+      tolerance,
+      ms,
+      meshMs,
+      ...(flushedMs === undefined ? {} : { flushedMs }),
+    };
+  }
+
+  /** The same drawing through WebGL (scratch, for the measurement). */
+  private drawGl(gl: GlDrawer): void {
+    const map = this._map,
+      canvas = this.canvas,
+      input = this.input;
+    if (!map || !canvas) return;
+    const started = performance.now();
+    const r = canvas.width / Math.max(1, map.getSize().x);
+    if (!input) {
+      gl.draw(undefined, [], 1, { x: 0, y: 0 }, r, undefined, []);
+      this.stats = { triangles: 0, tolerance: 0, ms: 0, meshMs: 0 };
+      return;
+    }
+    const scale = map.options.crs!.scale(map.getZoom()) / (map.options.crs === L.CRS.EPSG3857 ? 256 : 1);
+    const origin = map.getPixelOrigin().add(map.containerPointToLayerPoint([0, 0]));
+    const size = map.getSize();
+    const view = { scale, x0: origin.x, y0: origin.y, x1: origin.x + size.x, y1: origin.y + size.y };
+    const outline = footprint(input).map(([x, y]): [number, number] => [x * scale - origin.x, y * scale - origin.y]);
+    const meshStarted = performance.now();
+    const tolerance = this.rough ? DRAG_TOLERANCE_PX : TOLERANCE_PX;
+    const triangles = meshTriangles(input.world, this.roots, view, tolerance);
+    const rootsMs = this.rootsMs,
+      meshMs = rootsMs + performance.now() - meshStarted;
+    this.rootsMs = 0;
+    const cut = { S: input.S, t: input.t, keep: drawnRanges(input), covered: input.covered };
+    gl.draw(input.pyramid, triangles, scale, origin, r, cut, outline);
+    const ms = rootsMs + performance.now() - started;
+    if (this.flush) gl.finish();
+    const flushedMs = this.flush ? rootsMs + performance.now() - started : undefined;
+    this.stats = {
+      triangles: triangles.length,
+      tolerance,
+      ms,
+      meshMs,
+      ...(flushedMs === undefined ? {} : { flushedMs }),
+    };
   }
 
   /** One triangle: clipped (grown by SEAM_PX), the level's chunks drawn through its affine map. */

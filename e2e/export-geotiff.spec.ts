@@ -57,13 +57,9 @@ async function openDialog(page: Page) {
   await page.goto("/?sample=chukchi");
   await expect(page.locator("#targets-table tbody tr")).toHaveCount(36);
   await settled(page);
-  const menu = page.locator("#data-menu");
-  // The item's state is rendered as the menu opens: open it again until the strip has decoded.
-  await expect(async () => {
-    if ((await menu.getAttribute("open")) !== null) await menu.locator("summary").click();
-    await menu.locator("summary").click();
-    await expect(page.locator("#export-geotiff")).toBeEnabled({ timeout: 500 });
-  }).toPass({ timeout: 30_000 });
+  // The item follows the strip's decoding with the menu open.
+  await page.locator("#data-menu summary").click();
+  await expect(page.locator("#export-geotiff")).toBeEnabled({ timeout: 30_000 });
   await page.locator("#export-geotiff").click();
   await expect(page.locator("dialog#export-geotiff")).toBeVisible();
 }
@@ -154,4 +150,41 @@ test("without a strip image the item is disabled and says why", async ({ page })
   await page.locator("#data-menu summary").click();
   await expect(page.locator("#export-geotiff")).toBeDisabled();
   await expect(page.locator("#export-geotiff-why")).toHaveText(/no strip image/);
+});
+
+test("the item follows the project while the menu is open: the strip decoded, a fit gone and back", async ({
+  page,
+}) => {
+  // The strip's file is held back until the menu is open and the fit has settled, so its decoding ends with the menu open.
+  let release = () => {};
+  const held = new Promise<void>((done) => (release = done));
+  await page.route("**/samples/chukchi/strip.png", async (route) => {
+    await held;
+    await route.continue();
+  });
+  await page.goto("/?sample=chukchi");
+  await expect(page.locator("#targets-table tbody tr")).toHaveCount(36);
+  await settled(page);
+  await page.locator("#data-menu summary").click();
+  const item = page.locator("#export-geotiff"),
+    why = page.locator("#export-geotiff-why");
+  await expect(item).toBeDisabled();
+  await expect(why).toHaveText(/not decoded in this page yet/);
+  release();
+  await expect(item).toBeEnabled({ timeout: 30_000 });
+  await expect(why).toHaveText("");
+  // No fit (one control left enabled), then the fit back (undo), the menu open all along.
+  await page.evaluate(() =>
+    (
+      window as unknown as { unbend: { history: { run(l: string, f: (p: unknown) => unknown): void } } }
+    ).unbend.history.run("one control", (p) => {
+      const q = p as { controls: { enabled?: boolean }[] };
+      return { ...q, controls: q.controls.map((c, i) => ({ ...c, enabled: i === 0 })) };
+    }),
+  );
+  await expect(item).toBeDisabled();
+  await expect(why).toHaveText(/Not now/);
+  await page.keyboard.press("Control+z");
+  await expect(item).toBeEnabled();
+  await expect(page.locator("#data-menu")).toHaveAttribute("open", "");
 });

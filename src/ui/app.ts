@@ -242,7 +242,11 @@ export class App {
       this.strip.map,
       this.mapPane.map,
     );
-    images.strip.onShown = (pyramid) => this.mapPane.setStripImage(pyramid);
+    // The strip decoded (or gone): the rectified strip and the GeoTIFF item follow it, with no fit or edit needed.
+    images.strip.onShown = (pyramid) => {
+      this.mapPane.setStripImage(pyramid);
+      this.data.render(this.history.current);
+    };
     this.mapPane.setStripImage(images.strip.pyramid());
     stripBox.after(images.stripBar);
     mapBox.after(images.mapBar);
@@ -579,7 +583,8 @@ export class App {
     const placed = placedOf(outcome);
     this.stripSetup.render(project, placed && planarUnitName(project.map, placed.derived.map.kmPerUnit));
     this.mapSetup.render(project);
-    this.data.render(project);
+    // A drag's frames hold a fit of a project the history has not got yet: the menu follows the drop.
+    if (!this.fits.dragging) this.data.render(project);
     this.projects?.render(project);
     this.invites.render(project);
     this.images.sync(project);

@@ -2,10 +2,10 @@ import { readFileSync } from "node:fs";
 import { encode as encodePng } from "fast-png";
 import jpeg from "jpeg-js";
 import { describe, expect, it } from "vitest";
-import { formatOf, readScan, scanHeader } from "../../src/cli/scan";
+import { formatOf, readScan, scanHeader } from "../../src/raster/scan";
 import { concat, stripBytes, tiffParts, type TiffSpec } from "../../src/raster/tiff-write";
 
-/** Scans made by other encoders (fast-png, jpeg-js) and by the TIFF writer, read back as the command line reads them. */
+/** Scans made by other encoders (fast-png, jpeg-js) and by the TIFF writer, read back as the command line and the app's export read them. */
 const W = 5,
   H = 3;
 const grey8 = Uint8Array.from({ length: W * H }, (_, i) => 10 + 16 * i);
@@ -119,6 +119,10 @@ describe("reading a strip scan", () => {
     });
     await expect(
       readScan("f.tif", tiff({ samples: 1, kind: "float64" }, new Float64Array(W * H) as unknown as Uint16Array)),
-    ).rejects.toThrow(/f\.tif:1: a TIFF of 64-bit float samples/);
+    ).rejects.toMatchObject({
+      name: "ScanRefused",
+      file: "f.tif",
+      message: expect.stringMatching(/^a TIFF of 64-bit float samples: only 8- and 16-bit unsigned are read$/),
+    });
   });
 });

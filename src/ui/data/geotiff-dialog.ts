@@ -50,7 +50,8 @@ export async function exportGeoTiff(solution: Solution, pyramid: Pyramid, say: (
   const km = solution.derived.map.kmPerUnit;
   const unit =
     project.map.kind === "planar" ? project.map.units : km === 1 ? "km" : km === 0.001 ? "m" : "projection units";
-  const bands = looksGrey(pyramid) ? 1 : 3;
+  const bands = looksGrey(pyramid) ? 1 : 3,
+    depth = pyramid.source16 ? 16 : 8;
   const ground = groundPixel(geom);
   const pixel = el("input", {
     type: "number",
@@ -92,14 +93,14 @@ export async function exportGeoTiff(solution: Solution, pyramid: Pyramid, say: (
   );
   const update = () => {
     const v = Number(pixel.value);
-    const s = v > 0 ? exportSize(geom, v, bands) : undefined;
+    const s = v > 0 ? exportSize(geom, v, bands, depth) : undefined;
     problem.textContent = "";
     if (!s) {
       size.textContent = v > 0 ? "The fit maps the strip nowhere finite." : "Give a pixel size above 0.";
       ok.disabled = true;
       return;
     }
-    const kind = bands === 1 ? "grey" : "RGB and alpha";
+    const kind = `${depth}-bit ${bands === 1 ? "grey" : "RGB and alpha"}`;
     size.textContent = `Output: ${s.grid.width} x ${s.grid.height} pixels, ${(s.bytes / MB).toFixed(1)} MB uncompressed (${kind}).`;
     if (s.problem) problem.textContent = `Too large: ${s.problem}; choose a larger pixel.`;
     ok.disabled = s.problem !== undefined;
@@ -139,6 +140,9 @@ export async function exportGeoTiff(solution: Solution, pyramid: Pyramid, say: (
         width: pyramid.width,
         height: pyramid.height,
         chunks: level.chunks.map((c) => ({ x: c.x, y: c.y, w: c.w, h: c.h, bitmap: c.bitmap })),
+        ...(pyramid.source16
+          ? { source16: { blob: pyramid.source16, name: project.strip.image?.name ?? "the strip" } }
+          : {}),
       };
       worker.postMessage(request); // the bitmaps are cloned: the page keeps its own
     });
@@ -158,6 +162,7 @@ export async function exportGeoTiff(solution: Solution, pyramid: Pyramid, say: (
   const g = result.grid;
   say(
     `Saved the rectified strip to ${names.geotiff}${result.world ? ` and its world file ${names.world}` : ""}: ` +
-      `${g.width} x ${g.height} pixels of ${g.pixel} ${unit}, ${(result.blob.size / MB).toFixed(1)} MB.`,
+      `${g.width} x ${g.height} pixels of ${g.pixel} ${unit}, ${result.depth}-bit ${result.bands === 1 ? "grey" : "RGB"}, ` +
+      `${(result.blob.size / MB).toFixed(1)} MB.`,
   );
 }

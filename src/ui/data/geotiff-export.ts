@@ -75,15 +75,16 @@ export function imageFromChunks(
   return { width, height, bands, depth: 8, data };
 }
 
-/** The output an export at `pixel` (default: the ground pixel) would make: its grid, bytes uncompressed, and why it is refused, if it is. */
+/** The output an export at `pixel` (default: the ground pixel) would make from samples of `depth` bits: its grid, bytes uncompressed, and why it is refused, if it is. */
 export function exportSize(
   geom: StripGeometry,
   pixel: number | undefined,
   bands: 1 | 3,
+  depth: 8 | 16,
 ): { grid: OutputGrid; bytes: number; problem?: string } | undefined {
   const grid = rectifiedGrid(geom, pixel);
   if (!grid) return undefined;
-  const spec = outputSamples(bands, 8);
+  const spec = outputSamples(bands, depth);
   const problem = outputSizeProblem(grid, spec);
   return { grid, bytes: outputBytes(grid, spec), ...(problem ? { problem } : {}) };
 }

@@ -11,6 +11,8 @@ export interface GeoTiffRequest {
   readonly width: number;
   readonly height: number;
   readonly chunks: readonly { x: number; y: number; w: number; h: number; bitmap: ImageBitmap }[];
+  /** The strip's file, when its 16-bit samples are to be kept (the chunks have 8), and its name for messages. */
+  readonly source16?: { readonly blob: Blob; readonly name: string };
 }
 
 export type GeoTiffReply =
@@ -21,6 +23,7 @@ export type GeoTiffReply =
       readonly grid: OutputGrid;
       readonly level: number;
       readonly bands: 1 | 3;
+      readonly depth: 8 | 16;
       /** The world file's text, on a planar map. */
       readonly world?: string;
     }

@@ -13,6 +13,10 @@ import { FORMAT_NAMES, sniffFormat } from "./sniff";
 const FIRST_VIEW_LEVEL = 2;
 /** Share of the progress bar for decoding; the rest is building the levels. */
 const DECODE_SHARE = 0.6;
+/** A PNG's bytes up to its IHDR's bit depth (byte 24) and colour type (25). */
+const PNG_HEAD_BYTES = 26;
+/** PNG colour type 3: palette (never 16 bits). */
+const PNG_PALETTE = 3;
 
 interface WorkerScope {
   onmessage: ((e: MessageEvent<DecodeRequest>) => void) | null;
@@ -33,7 +37,7 @@ scope.onmessage = (e) => {
 async function open({ id, name, blob }: DecodeRequest): Promise<void> {
   const say = (fraction: number, stage: string) => scope.postMessage({ id, type: "progress", fraction, stage });
   say(0, `reading ${name}`);
-  const head = new Uint8Array(await blob.slice(0, 16).arrayBuffer());
+  const head = new Uint8Array(await blob.slice(0, PNG_HEAD_BYTES).arrayBuffer());
   const format = sniffFormat(head);
   if (!format)
     throw new Refused(
@@ -45,12 +49,15 @@ async function open({ id, name, blob }: DecodeRequest): Promise<void> {
   if (tooLarge) throw new Refused(tooLarge);
   say(0.02, `decoding ${name} (${FORMAT_NAMES[format]})`);
   let full: ImageBitmap, note: string | undefined;
+  // The browser and the levels keep 8 bits a sample: a 16-bit file goes along for the GeoTIFF export.
+  let sixteen = format === "png" && head[24] === 16 && head[25] !== PNG_PALETTE;
   if (format === "tiff") {
     const { decodeTiff } = await import("./tiff");
     const tiff = await decodeTiff(await blob.arrayBuffer(), name, MAX_PIXELS, (f) =>
       say(0.02 + f * (DECODE_SHARE - 0.02), `decoding ${name} (TIFF)`),
     );
     note = tiff.note;
+    sixteen = tiff.sixteen;
     full = await createImageBitmap(new ImageData(tiff.rgba, tiff.width, tiff.height));
   } else {
     try {
@@ -93,7 +100,11 @@ async function open({ id, name, blob }: DecodeRequest): Promise<void> {
     done = 0;
   const post = (complete: boolean) => {
     scope.postMessage(
-      { id, type: "levels", pyramid: { width, height, levels, complete, ...(note ? { note } : {}) } },
+      {
+        id,
+        type: "levels",
+        pyramid: { width, height, levels, complete, ...(note ? { note } : {}), ...(sixteen ? { source16: blob } : {}) },
+      },
       transfer,
     );
     levels = sizes.map((_, k) => empty(k));

@@ -33,6 +33,11 @@ export interface Pyramid {
   readonly complete: boolean;
   /** How the pixels were brought to 8 bits, when they were (16-bit TIFF). */
   readonly note?: string;
+  /**
+   * The file itself, when its samples have 16 bits (a 16-bit PNG, an unsigned 16-bit grey or RGB
+   * TIFF) that the levels' 8 do not keep: the GeoTIFF export reads them from it.
+   */
+  readonly source16?: Blob;
 }
 
 export type DecodeReply =

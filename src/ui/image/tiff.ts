@@ -19,6 +19,8 @@ export interface DecodedTiff {
   readonly height: number;
   readonly rgba: Uint8ClampedArray<ArrayBuffer>;
   readonly note?: string;
+  /** Its samples are unsigned 16-bit grey or RGB, as the GeoTIFF export keeps them (src/raster/scan.ts reads them). */
+  readonly sixteen: boolean;
 }
 
 export async function decodeTiff(
@@ -88,5 +90,6 @@ export async function decodeTiff(
       rgba[j + 3] = 255;
     }
   }
-  return { width, height, rgba, ...(note ? { note } : {}) };
+  const sixteen = bits === 16 && image.getSampleFormat(0) === 1 && (grey || photometric === RGB);
+  return { width, height, rgba, sixteen, ...(note ? { note } : {}) };
 }

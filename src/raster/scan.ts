@@ -7,7 +7,6 @@
  */
 import { fromArrayBuffer } from "geotiff";
 import { convertIndexedToRgb, decode as decodePng } from "fast-png";
-import jpeg from "jpeg-js";
 import type { RasterImage } from "./image";
 
 /** The largest scan read, in pixels: 40,000 x 10,000, a few GB with its pyramid as 16-bit RGB. */
@@ -145,7 +144,7 @@ export async function readScan(file: string, bytes: Uint8Array): Promise<{ image
   checkSize(file, header.width, header.height);
   try {
     if (header.format === "PNG") return readPng(file, bytes);
-    if (header.format === "JPEG") return readJpeg(file, bytes);
+    if (header.format === "JPEG") return await readJpeg(file, bytes);
     return await readTiff(file, bytes);
   } catch (e) {
     if (e instanceof ScanRefused) throw e;
@@ -201,7 +200,9 @@ function readPng(file: string, bytes: Uint8Array): { image: RasterImage; notes: 
   };
 }
 
-function readJpeg(file: string, bytes: Uint8Array): { image: RasterImage; notes: string[] } {
+async function readJpeg(file: string, bytes: Uint8Array): Promise<{ image: RasterImage; notes: string[] }> {
+  // Loaded when a JPEG comes: jpeg-js is CommonJS, and imported statically it went into the page's first bundle.
+  const { default: jpeg } = await import("jpeg-js");
   const j = jpeg.decode(bytes, {
     useTArray: true,
     formatAsRGBA: false,

@@ -38,9 +38,11 @@ function lookAt(page: Page, i: number, zoom = CLOSE_ZOOM) {
         map.once("moveend", done);
         map.setView(at, zoom, { animate: false });
       });
+      // A copy of the canvas, read as it is on screen, whether WebGL or Canvas 2D drew it.
       const canvas = map.getContainer().querySelector("canvas.unbend-rectified") as HTMLCanvasElement;
       const ratio = canvas.width / canvas.clientWidth,
-        ctx = canvas.getContext("2d")!;
+        ctx = new OffscreenCanvas(canvas.width, canvas.height).getContext("2d")!;
+      ctx.drawImage(canvas, 0, 0);
       const p = map.latLngToContainerPoint(at);
       const red = (dx: number, dy: number) =>
         ctx.getImageData(Math.floor((p.x + dx) * ratio), Math.floor((p.y + dy) * ratio), 1, 1).data[0]!;
@@ -50,14 +52,28 @@ function lookAt(page: Page, i: number, zoom = CLOSE_ZOOM) {
   );
 }
 
-/** The Chukchi sample with its strip replaced by white squares at its targets (the same size, so the frame stays). */
-async function dotsStrip(page: Page) {
+/** The page without WebGL 2 (as a browser without a GPU that no longer falls back to software WebGL): the layer draws by Canvas 2D. */
+async function noWebGl(page: Page) {
+  await page.addInitScript(() => {
+    const get = HTMLCanvasElement.prototype.getContext as (this: HTMLCanvasElement, ...a: unknown[]) => unknown;
+    (HTMLCanvasElement.prototype as unknown as { getContext: unknown }).getContext = function (
+      this: HTMLCanvasElement,
+      type: string,
+      ...rest: unknown[]
+    ) {
+      return type === "webgl2" ? null : get.call(this, type, ...rest);
+    };
+  });
+}
+
+/** The Chukchi sample with its strip replaced by white squares at its targets (the same size, so the frame stays), or all white. */
+async function dotsStrip(page: Page, white = false) {
   await page.goto("/?sample=chukchi");
   await expect(page.locator("#controls-table tbody tr")).toHaveCount(9);
   await settled(page);
   const { width, height, targets } = await stripOf(page);
   const buffer = greyPng(width, height, (y, out) => {
-    out.fill(0);
+    out.fill(white ? 255 : 0);
     for (const [c, r] of targets)
       if (Math.abs(y - r) <= (DOT - 1) / 2)
         for (let x = Math.round(c) - (DOT - 1) / 2; x <= Math.round(c) + (DOT - 1) / 2; x++) out[x] = 255;
@@ -71,20 +87,82 @@ async function dotsStrip(page: Page) {
   return targets.length;
 }
 
-test("the rectified strip puts each target's dot where the fit projects the target, and hatches the extrapolated ends", async ({
-  page,
-}) => {
-  const n = await dotsStrip(page);
-  for (let i = 0; i < n; i += 5) {
-    const { centre, around } = await lookAt(page, i);
-    expect(centre, `target ${i}: its dot under its projection`).toBeGreaterThan(200);
-    for (const a of around) expect(a, `target ${i}: black 16 px from its projection`).toBeLessThan(60);
-  }
-  await expect(page.locator(".unbend-rectified-legend")).toContainText(
-    "hatched: beyond the end controls (extrapolated)",
-  );
-  await expect(page.locator(".unbend-rectified-legend")).toBeVisible();
-});
+const renderer = (page: Page) =>
+  page.evaluate(() => (window as unknown as { unbend: Any }).unbend.mapPane.rectified.stats.renderer as string);
+
+for (const drawer of ["webgl", "2d"] as const)
+  test(`the rectified strip (${drawer}) puts each target's dot where the fit projects the target, and hatches the extrapolated ends`, async ({
+    page,
+  }) => {
+    if (drawer === "2d") await noWebGl(page);
+    const n = await dotsStrip(page);
+    expect(await renderer(page)).toBe(drawer);
+    for (let i = 0; i < n; i += 5) {
+      const { centre, around } = await lookAt(page, i);
+      expect(centre, `target ${i}: its dot under its projection`).toBeGreaterThan(200);
+      for (const a of around) expect(a, `target ${i}: black 16 px from its projection`).toBeLessThan(60);
+    }
+    await expect(page.locator(".unbend-rectified-legend")).toContainText(
+      "hatched: beyond the end controls (extrapolated)",
+    );
+    await expect(page.locator(".unbend-rectified-legend")).toBeVisible();
+  });
+
+/**
+ * Pixels of the rectified canvas left transparent between white ones of a white strip (within 2 px
+ * on both sides, across or down): a seam between triangles.
+ */
+const seams = (page: Page) =>
+  page.evaluate(() => {
+    const map = (window as unknown as { unbend: Any }).unbend.mapPane.map;
+    const canvas = map.getContainer().querySelector("canvas.unbend-rectified") as HTMLCanvasElement;
+    const ctx = new OffscreenCanvas(canvas.width, canvas.height).getContext("2d")!;
+    ctx.drawImage(canvas, 0, 0);
+    const { width: w, height: h, data } = ctx.getImageData(0, 0, canvas.width, canvas.height);
+    // The strip's white within 2 px that way (the outline's band and the hatching's lines are dark).
+    const white = (x: number, y: number, dx: number, dy: number) => {
+      for (let k = 1; k <= 2; k++) {
+        const i = 4 * ((y + k * dy) * w + x + k * dx);
+        if (data[i + 3]! > 0 && data[i]! > 200) return true;
+      }
+      return false;
+    };
+    let holes = 0,
+      drawn = 0;
+    for (let y = 2; y < h - 2; y++)
+      for (let x = 2; x < w - 2; x++) {
+        if (data[4 * (y * w + x) + 3]! > 0) {
+          drawn++;
+          continue;
+        }
+        if ((white(x, y, -1, 0) && white(x, y, 1, 0)) || (white(x, y, 0, -1) && white(x, y, 0, 1))) holes++;
+      }
+    return { holes, drawn };
+  });
+
+for (const drawer of ["webgl", "2d"] as const)
+  test(`no seam shows between the triangles (${drawer}), at rest or in a drag's frames (a white strip, drawn whole)`, async ({
+    page,
+  }) => {
+    if (drawer === "2d") await noWebGl(page);
+    await dotsStrip(page, true);
+    expect(await renderer(page)).toBe(drawer);
+    const c = page.getByRole("button", { name: "control C7 on the map" });
+    const box = (await c.boundingBox())!;
+    // At rest, zoomed in on C7 (the triangles are small there) and as the sample opens.
+    const atRest = await seams(page);
+    expect(atRest.drawn).toBeGreaterThan(10_000);
+    expect(atRest.holes).toBe(0);
+    await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+    await page.mouse.down();
+    for (let k = 1; k <= 6; k++) {
+      await page.mouse.move(box.x + box.width / 2 + 4 * k, box.y + box.height / 2 + 3 * k);
+      await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r(undefined))));
+      const s = await seams(page);
+      expect(s.holes, `drag frame ${k}`).toBe(0);
+    }
+    await page.mouse.up();
+  });
 
 test("the rectified strip follows a dragged control, and the drop draws it exact", async ({ page }) => {
   await dotsStrip(page);

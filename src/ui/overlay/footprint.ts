@@ -77,20 +77,15 @@ const between = (poly: Pt[], [a, b, c]: readonly [number, number, number], lo: n
     (p) => hi - (a * p[0] + b * p[1] + c),
   );
 
-/** The drawn part's S from and to, and t from and to: EXTRAPOLATION_SHARE of the spans beyond the controls (and targets). */
-export function drawnRanges(o: Pick<Outlined, "covered" | "across">): [number, number, number, number] {
-  const [first, last] = o.covered,
+/** The part of the strip drawn, in strip pixels: its rectangle within EXTRAPOLATION_SHARE of the spans beyond the controls (and targets). */
+export function drawnPart(o: Outlined): Pt[] {
+  const { width, height } = o.pyramid,
+    [first, last] = o.covered,
     [low, high] = o.across;
   const alongReach = EXTRAPOLATION_SHARE * (last - first),
     acrossReach = EXTRAPOLATION_SHARE * (high - low);
-  return [first - alongReach, last + alongReach, low - acrossReach, high + acrossReach];
-}
-
-/** The part of the strip drawn, in strip pixels: its rectangle within drawnRanges. */
-export function drawnPart(o: Outlined): Pt[] {
-  const { width, height } = o.pyramid,
-    [S0, S1, t0, t1] = drawnRanges(o);
-  return between(between(rectangle(width, height), o.S, S0, S1), o.t, t0, t1);
+  const along = between(rectangle(width, height), o.S, first - alongReach, last + alongReach);
+  return between(along, o.t, low - acrossReach, high + acrossReach);
 }
 
 /** The drawn part's pixel bounds: [c0, r0, c1, r1], or undefined when nothing of the strip is drawn. */

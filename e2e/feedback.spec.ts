@@ -365,3 +365,60 @@ test.describe("the setup under the panes at 1280 px", () => {
     expect(await partedLabels(page, "#map-setup")).toEqual([]);
   });
 });
+
+test("past 500 targets each is a square of its colour at its projection on the map, and nothing is drawn away from them", async ({
+  page,
+}) => {
+  await openLing(page);
+  await page.evaluate(() => {
+    let seed = 7;
+    const rand = () => (seed = (seed * 1103515245 + 12345) % 2147483648) / 2147483648;
+    const targets = Array.from({ length: 1000 }, (_, i) => ({ id: `q${i}`, strip: [60 * rand(), 8 - 16 * rand()] }));
+    (
+      window as unknown as { unbend: { history: { run(l: string, f: (p: object) => object): void } } }
+    ).unbend.history.run("1,000 targets", (p) => ({ ...p, targets }));
+  });
+  await settled(page);
+  await expect.poll(() => mapPoints(page)).toContain(1000);
+  const got = await page.evaluate(() => {
+    // eslint-disable-next-line @typescript-eslint/no-explicit-any -- the page's own objects
+    const unbend = (window as any).unbend;
+    const pane = unbend.mapPane,
+      map = pane.map as L.Map;
+    const xy = unbend.fits.lastOutcome.solution.targets as Float64Array;
+    const canvas = [...map.getContainer().querySelectorAll("canvas.unbend-points")].find(
+      (c) => (c as HTMLCanvasElement).dataset.points === "1000",
+    ) as HTMLCanvasElement;
+    const ratio = canvas.width / canvas.clientWidth;
+    const { data, width: w, height: h } = canvas.getContext("2d")!.getImageData(0, 0, canvas.width, canvas.height);
+    const at: [number, number][] = [];
+    for (let i = 0; i < xy.length; i += 2) {
+      const p = map.latLngToContainerPoint(pane.toLatLng(xy[i], xy[i + 1]));
+      at.push([p.x * ratio, p.y * ratio]);
+    }
+    const pixel = (x: number, y: number) => Array.from(data.subarray(4 * (y * w + x), 4 * (y * w + x) + 4));
+    let under = 0,
+      off = 0,
+      strays = 0,
+      away = 0;
+    for (const [x, y] of at) {
+      if (x < 1 || y < 1 || x >= w - 1 || y >= h - 1) continue;
+      const [r, g, b, a] = pixel(Math.floor(x), Math.floor(y));
+      if (r === 179 && g === 38 && b === 30 && a === 255) under++;
+      else off++;
+    }
+    // Every fourth pixel farther than 3.5 device pixels from every projection: transparent.
+    const reach = 3.5 * ratio;
+    for (let y = 0; y < h; y += 2)
+      for (let x = 0; x < w; x += 2) {
+        if (at.some(([px, py]) => Math.abs(px - x - 0.5) <= reach && Math.abs(py - y - 0.5) <= reach)) continue;
+        away++;
+        if (pixel(x, y)[3] !== 0) strays++;
+      }
+    return { under, off, strays, away };
+  });
+  expect(got.under).toBeGreaterThan(500);
+  expect(got.off).toBe(0);
+  expect(got.away).toBeGreaterThan(10_000);
+  expect(got.strays).toBe(0);
+});

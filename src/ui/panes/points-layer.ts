@@ -56,6 +56,44 @@ export class PointsLayer extends L.Layer {
     return this;
   }
 
+  /** The canvas's pixels, kept from one redraw to the next (many points are written into them directly). */
+  private pixels: ImageData | undefined;
+  /** The style's colour as one RGBA pixel in the platform's byte order. */
+  private colour: number | undefined;
+
+  /**
+   * Many points as squares of `radius` CSS pixels written into the canvas's pixels and put back in
+   * one call: a fillRect each was most of a drag frame's canvas work with 10,000 targets
+   * (docs/overlay.md, "Drag frames"). The squares sit on whole device pixels (at most half one off).
+   */
+  private squares(
+    ctx: CanvasRenderingContext2D,
+    n: number,
+    x: (i: number) => number,
+    y: (i: number) => number,
+    dpr: number,
+  ): void {
+    const w = ctx.canvas.width,
+      h = ctx.canvas.height;
+    if (this.pixels?.width !== w || this.pixels.height !== h) this.pixels = ctx.createImageData(w, h);
+    this.colour ??= pixelOf(this.style.color);
+    const out = new Uint32Array(this.pixels.data.buffer),
+      side = Math.max(1, Math.round(this.style.radius * dpr)),
+      half = (this.style.radius * dpr) / 2;
+    out.fill(0);
+    for (let i = 0; i < n; i++) {
+      const c0 = Math.round(x(i) * dpr - half),
+        r0 = Math.round(y(i) * dpr - half);
+      // NaN fails both: no square.
+      if (!(c0 > -side && c0 < w && r0 > -side && r0 < h)) continue;
+      const c1 = Math.min(w, c0 + side),
+        from = Math.max(0, c0);
+      for (let row = Math.max(0, r0); row < Math.min(h, r0 + side); row++)
+        out.fill(this.colour, row * w + from, row * w + c1);
+    }
+    ctx.putImageData(this.pixels, 0, 0);
+  }
+
   private redraw(): void {
     const map = this._map as L.Map | undefined;
     const canvas = this.canvas;
@@ -109,13 +147,13 @@ export class PointsLayer extends L.Layer {
     }
     const r = this.style.radius;
     if (many) {
-      ctx.fillStyle = this.style.color;
-      for (let i = 0; i < n; i++) {
-        const x = px(xy[2 * i]!),
-          y = py(xy[2 * i + 1]!);
-        if (x < -r || y < -r || x > size.x + r || y > size.y + r) continue;
-        ctx.fillRect(x - r / 2, y - r / 2, r, r);
-      }
+      this.squares(
+        ctx,
+        n,
+        (i) => px(xy[2 * i]!),
+        (i) => py(xy[2 * i + 1]!),
+        dpr,
+      );
       return;
     }
     ctx.beginPath();
@@ -136,4 +174,14 @@ export class PointsLayer extends L.Layer {
     }
     ctx.stroke();
   }
+}
+
+/** A CSS colour as one opaque RGBA pixel, as a Uint32 in the platform's byte order (ImageData's). */
+function pixelOf(colour: string): number {
+  const ctx = document.createElement("canvas").getContext("2d", { willReadFrequently: true });
+  if (!ctx) return 0;
+  ctx.fillStyle = colour;
+  ctx.fillRect(0, 0, 1, 1);
+  const [r, g, b] = ctx.getImageData(0, 0, 1, 1).data;
+  return new Uint32Array(Uint8Array.of(r!, g!, b!, 255).buffer)[0]!;
 }

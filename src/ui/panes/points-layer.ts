@@ -87,9 +87,11 @@ export class PointsLayer extends L.Layer {
       // NaN fails both: no square.
       if (!(c0 > -side && c0 < w && r0 > -side && r0 < h)) continue;
       const c1 = Math.min(w, c0 + side),
-        from = Math.max(0, c0);
+        from = Math.max(0, c0),
+        colour = this.colour;
+      // A loop, not fill(): a call a row of four pixels cost more than the writes.
       for (let row = Math.max(0, r0); row < Math.min(h, r0 + side); row++)
-        out.fill(this.colour, row * w + from, row * w + c1);
+        for (let k = row * w + from, end = row * w + c1; k < end; k++) out[k] = colour;
     }
     ctx.putImageData(this.pixels, 0, 0);
   }

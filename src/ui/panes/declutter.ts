@@ -52,9 +52,18 @@ export function declutter(map: L.Map): void {
     for (const axis of ["x", "y"]) thin([...box.querySelectorAll<HTMLElement>(`.unbend-grid-label-${axis} span`)]);
     spread([...box.querySelectorAll<HTMLElement>(".unbend-tangency-label span")]);
   };
-  map.on("zoomend layeradd resize", () => {
+  const ask = () => {
     if (asked) return;
     asked = true;
     requestAnimationFrame(run);
+  };
+  map.on("zoomend resize", ask);
+  // Only a label it keeps apart: a drag's frames add paths and residuals, and each run costs a layout.
+  map.on("layeradd", (e: L.LayerEvent) => {
+    const icon = (e.layer.options as L.MarkerOptions | undefined)?.icon as L.DivIcon | undefined;
+    if (LABELS.test(icon?.options.className ?? "")) ask();
   });
 }
+
+/** The labels declutter keeps apart, by their icons' class. */
+const LABELS = /\bunbend-(grid|tangency)-label\b/;

@@ -546,6 +546,9 @@ export class MapPane {
 
 /** A residual drawing scale (a power of ten) in words: "100× their length", "at 1/1,000 of their length". */
 export function residualScale(scale: number): string {
-  if (scale >= 1) return `${Math.round(scale).toLocaleString("en")}× their length`;
-  return `at 1/${Math.round(1 / scale).toLocaleString("en")} of their length`;
+  if (scale >= 1) return `${EN.format(Math.round(scale))}× their length`;
+  return `at 1/${EN.format(Math.round(1 / scale))} of their length`;
 }
+
+/** Numbers with English thousands separators, the format made once (toLocaleString makes one each call, in each drag frame). */
+const EN = new Intl.NumberFormat("en");

@@ -422,3 +422,51 @@ test("past 500 targets each is a square of its colour at its projection on the m
   expect(got.away).toBeGreaterThan(10_000);
   expect(got.strays).toBe(0);
 });
+
+test("the residual vectors follow a drag in place: one per enabled control, starting at its control, and a disabled control's goes", async ({
+  page,
+}) => {
+  await openLing(page);
+  const vectors = page.locator("#map-pane path.unbend-residual");
+  await expect(vectors).toHaveCount(5);
+  /** Each vector's start, and its control's marker centre, in page pixels. */
+  const starts = () =>
+    page.evaluate(() =>
+      Array.from(document.querySelectorAll("#map-pane path.unbend-residual"), (p) => {
+        const path = p as SVGPathElement,
+          m = path.getScreenCTM()!,
+          q = path.getPointAtLength(0);
+        return [m.a * q.x + m.c * q.y + m.e, m.b * q.x + m.d * q.y + m.f];
+      }),
+    );
+  const markers = async () =>
+    Promise.all(
+      ["A", "B", "C", "D", "E"].map(async (id) => {
+        const b = (await page.getByRole("button", { name: `control ${id} on the map` }).boundingBox())!;
+        return [b.x + b.width / 2, b.y + b.height / 2];
+      }),
+    );
+  const near = (a: number[][], b: number[][]) =>
+    a.every((p) => b.some((q) => Math.hypot(p[0]! - q[0]!, p[1]! - q[1]!) < 1.5));
+  expect(near(await starts(), await markers())).toBe(true);
+  const first = await vectors.first().elementHandle();
+  const before = await vectors.first().getAttribute("d");
+  const c = (await page.getByRole("button", { name: "control C on the map" }).boundingBox())!;
+  await page.mouse.move(c.x + c.width / 2, c.y + c.height / 2);
+  await page.mouse.down();
+  for (let k = 1; k <= 5; k++) {
+    await page.mouse.move(c.x + c.width / 2 + 6 * k, c.y + c.height / 2 - 4 * k);
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r(undefined))));
+  }
+  // Mid-drag: the same element, redrawn; still one a control, each at its control.
+  expect(await first!.evaluate((p) => p.isConnected)).toBe(true);
+  expect(await first!.getAttribute("d")).not.toBe(before);
+  await expect(vectors).toHaveCount(5);
+  expect(near(await starts(), await markers())).toBe(true);
+  await page.mouse.up();
+  await settled(page);
+  await page.getByLabel("use control D in the fit").uncheck();
+  await settled(page);
+  await expect(vectors).toHaveCount(4);
+  expect(near(await starts(), await markers())).toBe(true);
+});

@@ -19,6 +19,7 @@ import { planarUnitName, withUnit } from "../setup/units";
 import type { Pyramid } from "../image/messages";
 import { mercatorX, mercatorY } from "../image/mercator";
 import { RectifiedLayer, type RectifiedInput } from "../overlay/rectified-layer";
+import { KeptLayers } from "./kept-layers";
 
 /** The scale bar's distance from the corner, as a fraction of the box height. */
 const SCALE_INSET = 0.06;
@@ -57,7 +58,9 @@ export class MapPane {
   /** Each target's true position, joined to its projection (the error). */
   private readonly measured = new PointsLayer({ color: "#57606a", radius: 4, ring: true, segmentColor: "#b3261e" });
   private readonly envelopeLayer = L.layerGroup();
-  private readonly residualLayer = L.layerGroup();
+  /** The path and the control line, and the residual vectors with their scale: kept from frame to frame. */
+  private readonly lines = new KeptLayers();
+  private readonly residuals = new KeptLayers();
   private readonly envelopeRenderer: L.Renderer;
   /** The few lines drawn for checking (path, control line, residuals) as SVG, so they can be inspected. */
   private readonly checkRenderer = L.svg();
@@ -128,8 +131,9 @@ export class MapPane {
     if (this.geographic) this.map.on("zoomend", () => this.redrawFitted());
     this.rectified.addTo(this.map);
     this.fitted.addTo(this.map);
+    this.lines.group.addTo(this.map);
     this.measured.addTo(this.map);
-    this.residualLayer.addTo(this.map);
+    this.residuals.group.addTo(this.map);
     this.overlay.addTo(this.map);
     const place = { where: "map", at: (c: ControlPair) => this.latLngOf(c.map) };
     this.controls = new ControlLayer(
@@ -383,7 +387,8 @@ export class MapPane {
   private drawReference(old: Solution | undefined): void {
     this.rectified.set(undefined);
     this.fitted.clearLayers();
-    this.residualLayer.clearLayers();
+    this.lines.clear();
+    this.residuals.clear();
     this.envelopeLayer.clearLayers();
     this.envelopeLayer.remove();
     this.projected.remove();
@@ -416,31 +421,29 @@ export class MapPane {
     this.rectified.set(this.rectifiedInput(solution), this.dragging);
     const line = (xy: Float64Array) => this.line(xy);
     const enabled = derived.controls.filter((c) => c.enabled !== false);
+    this.lines.begin();
     if (this.shown.path) {
       const tLine = enabled.reduce((s, c) => s + c.t, 0) / Math.max(1, enabled.length);
       const nodes = [...new Set([...enabled.map((c) => c.S), ...fit.range])];
-      this.fitted.addLayer(
-        L.polyline(line(envelope.path), {
-          renderer: this.checkRenderer,
-          color: "#0b6bcb",
-          weight: 2,
-          interactive: false,
-          className: "unbend-path",
-        }),
-      );
+      this.lines.line("path", line(envelope.path), {
+        renderer: this.checkRenderer,
+        color: "#0b6bcb",
+        weight: 2,
+        interactive: false,
+        className: "unbend-path",
+      });
       if (Math.abs(tLine) > 0) {
-        this.fitted.addLayer(
-          L.polyline(line(samplePath(fit, nodes, tLine)), {
-            renderer: this.checkRenderer,
-            color: "#6e7781",
-            weight: 1.5,
-            dashArray: "6 4",
-            interactive: false,
-            className: "unbend-control-line",
-          }),
-        );
+        this.lines.line("control line", line(samplePath(fit, nodes, tLine)), {
+          renderer: this.checkRenderer,
+          color: "#6e7781",
+          weight: 1.5,
+          dashArray: "6 4",
+          interactive: false,
+          className: "unbend-control-line",
+        });
       }
     }
+    this.lines.done();
     const showNormals = this.shown.normals && solution.feet !== undefined;
     if (showNormals) {
       this.projectedBare.remove();
@@ -464,8 +467,12 @@ export class MapPane {
 
   /** Residual vectors (fitted minus given) at the enabled controls, scaled to be seen, with the scale written. */
   private drawResiduals(solution: Solution): void {
-    this.residualLayer.clearLayers();
-    if (!this.shown.residuals) return;
+    this.residuals.begin();
+    if (this.shown.residuals) this.residualVectors(solution);
+    this.residuals.done();
+  }
+
+  private residualVectors(solution: Solution): void {
     const quality = controlQuality(solution);
     const enabled = solution.derived.controls.filter((c) => c.enabled !== false);
     const vectors = enabled.map((c) => {
@@ -490,22 +497,22 @@ export class MapPane {
       interactive: false,
       className: "unbend-residual",
     };
-    for (const { c, dx, dy } of vectors) {
-      this.residualLayer.addLayer(
-        L.polyline([this.toLatLng(c.X, c.Y), this.toLatLng(c.X + dx * scale, c.Y + dy * scale)], style),
+    for (const { c, dx, dy } of vectors)
+      this.residuals.line(
+        `vector ${c.id}`,
+        [this.toLatLng(c.X, c.Y), this.toLatLng(c.X + dx * scale, c.Y + dy * scale)],
+        style,
       );
-    }
     // The box is in map coordinates (X, Y or lon, lat): placed with latLngOf; top left, as the km scale bar has the bottom right.
     const corner = this.latLngOf([
       this.box.x0 + (this.box.x1 - this.box.x0) * SCALE_INSET,
       this.box.y1 - (this.box.y1 - this.box.y0) * SCALE_INSET,
     ]);
-    this.residualLayer.addLayer(
-      label(
-        corner,
-        `residuals drawn ${residualScale(scale)} (largest ${withUnit(sig(largest), planarUnitName(solution.project.map, km))})`,
-        "unbend-scale-label unbend-residual-scale",
-      ),
+    this.residuals.label(
+      "scale",
+      corner,
+      `residuals drawn ${residualScale(scale)} (largest ${withUnit(sig(largest), planarUnitName(solution.project.map, km))})`,
+      "unbend-scale-label unbend-residual-scale",
     );
   }
 

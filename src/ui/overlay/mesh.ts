@@ -101,15 +101,18 @@ function measure(world: WorldOf, rects: readonly (readonly [number, number, numb
           py = y[k]!;
         const dx = px - onTriangles(cx, i / last, j / last),
           dy = py - onTriangles(cy, i / last, j / last);
-        const d = Math.hypot(dx, dy);
+        // Squared, the root taken once a quad: Math.hypot at each point was the slower (docs/overlay.md).
+        const d = dx * dx + dy * dy;
         // No image at a point: the quad is split (Infinity); at none of them, it is left out (NaN).
-        if (d === d) error = Math.max(error, d);
-        else missing++;
+        if (d === d) {
+          if (d > error) error = d;
+        } else missing++;
         if (px < bx0) bx0 = px;
         if (px > bx1) bx1 = px;
         if (py < by0) by0 = py;
         if (py > by1) by1 = py;
       }
+    error = Math.sqrt(error);
     if (missing) error = missing === per ? NaN : Infinity;
     return { c0, r0, c1, r1, x: cx, y: cy, error, box: [bx0, by0, bx1, by1] as const, depth };
   });

@@ -76,7 +76,7 @@ export class PointsLayer extends L.Layer {
     const w = ctx.canvas.width,
       h = ctx.canvas.height;
     if (this.pixels?.width !== w || this.pixels.height !== h) this.pixels = ctx.createImageData(w, h);
-    this.colour ??= pixelOf(this.style.color);
+    const colour = (this.colour ??= pixelOf(this.style.color));
     const out = new Uint32Array(this.pixels.data.buffer),
       side = Math.max(1, Math.round(this.style.radius * dpr)),
       half = (this.style.radius * dpr) / 2;
@@ -86,12 +86,14 @@ export class PointsLayer extends L.Layer {
         r0 = Math.round(y(i) * dpr - half);
       // NaN fails both: no square.
       if (!(c0 > -side && c0 < w && r0 > -side && r0 < h)) continue;
-      const c1 = Math.min(w, c0 + side),
-        from = Math.max(0, c0),
-        colour = this.colour;
+      const from = c0 < 0 ? 0 : c0,
+        width = (c0 + side > w ? w : c0 + side) - from,
+        last = r0 + side > h ? h : r0 + side;
       // A loop, not fill(): a call a row of four pixels cost more than the writes.
-      for (let row = Math.max(0, r0); row < Math.min(h, r0 + side); row++)
-        for (let k = row * w + from, end = row * w + c1; k < end; k++) out[k] = colour;
+      for (let row = r0 < 0 ? 0 : r0; row < last; row++) {
+        const k0 = row * w + from;
+        for (let k = 0; k < width; k++) out[k0 + k] = colour;
+      }
     }
     ctx.putImageData(this.pixels, 0, 0);
   }

@@ -77,7 +77,7 @@ test("dragging a control over the person's own strip and map images with 10,000 
   const x = box.x + box.width / 2,
     y = box.y + box.height / 2;
   const frames: number[] = [],
-    overlay: { triangles: number; ms: number }[] = [];
+    overlay: { triangles: number; ms: number; renderer: string }[] = [];
   // The frames in which the targets table was rewritten (text or attributes under its body).
   await page.evaluate(() => {
     const w = window as unknown as { tableFrames: number };
@@ -105,8 +105,11 @@ test("dragging a control over the person's own strip and map images with 10,000 
     overlay.push(
       await page.evaluate(
         () =>
-          (window as unknown as { unbend: { mapPane: { rectified: { stats: { triangles: number; ms: number } } } } })
-            .unbend.mapPane.rectified.stats,
+          (
+            window as unknown as {
+              unbend: { mapPane: { rectified: { stats: { triangles: number; ms: number; renderer: string } } } };
+            }
+          ).unbend.mapPane.rectified.stats,
       ),
     );
   }
@@ -129,7 +132,7 @@ test("dragging a control over the person's own strip and map images with 10,000 
     .map((o) => o.ms)
     .sort((a, b) => a - b);
   console.log(
-    `rectified strip on: ${q(overlayMs, 0.5).toFixed(1)} ms median, p95 ${q(overlayMs, 0.95).toFixed(1)} ms of each drag frame, ` +
+    `rectified strip on (${overlay.at(-1)!.renderer}): ${q(overlayMs, 0.5).toFixed(1)} ms median, p95 ${q(overlayMs, 0.95).toFixed(1)} ms of each drag frame, ` +
       `${overlay.at(-1)!.triangles} triangles in the last`,
   );
   const redraws = times.length - start;

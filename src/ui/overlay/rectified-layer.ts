@@ -4,8 +4,6 @@ import type { Pyramid } from "../image/messages";
 import { drawnBounds, extrapolatedParts, footprint } from "./footprint";
 import type { RectifiedDrawer, RectifiedFrame } from "./frame";
 import { meshRoots, meshTriangles, type Quad, type WorldOf } from "./mesh";
-import { Canvas2dDrawer } from "./rectified-2d";
-import { GlDrawer } from "./rectified-gl";
 
 /** The triangles' error on screen, in CSS pixels, at most. */
 const TOLERANCE_PX = 0.25;
@@ -97,26 +95,31 @@ export class RectifiedLayer extends L.Layer {
     return this;
   }
 
-  /** WebGL 2 where the browser gives it (kept through a lost and restored context), else Canvas 2D. */
+  /**
+   * WebGL 2 where the browser gives it (kept through a lost and restored context), else Canvas 2D;
+   * each drawer is fetched when first wanted (a chunk of its own, not in the page's first load),
+   * and the strip drawn once it is here.
+   */
   private drawerFor(canvas: HTMLCanvasElement): void {
     // Kept between frames, for the tests that read the canvas back.
     const gl = canvas.getContext("webgl2", { antialias: false, stencil: true, preserveDrawingBuffer: true });
+    const ctx = gl ? null : canvas.getContext("2d");
+    this.renderer = gl ? "webgl" : ctx ? "2d" : "none";
+    const use = (make: () => RectifiedDrawer) => {
+      if (this.canvas !== canvas) return; // removed meanwhile
+      this.drawer = make();
+      this.draw();
+    };
     if (gl) {
-      this.drawer = new GlDrawer(gl);
-      this.renderer = "webgl";
-      canvas.addEventListener("webglcontextlost", (e) => {
-        e.preventDefault(); // so that it may come back
-        this.drawer = undefined;
+      void import("./rectified-gl").then(({ GlDrawer }) => {
+        use(() => new GlDrawer(gl));
+        canvas.addEventListener("webglcontextlost", (e) => {
+          e.preventDefault(); // so that it may come back
+          this.drawer = undefined;
+        });
+        canvas.addEventListener("webglcontextrestored", () => use(() => new GlDrawer(gl)));
       });
-      canvas.addEventListener("webglcontextrestored", () => {
-        this.drawer = new GlDrawer(gl);
-        this.draw();
-      });
-      return;
-    }
-    const ctx = canvas.getContext("2d");
-    this.drawer = ctx ? new Canvas2dDrawer(ctx) : undefined;
-    this.renderer = ctx ? "2d" : "none";
+    } else if (ctx) void import("./rectified-2d").then(({ Canvas2dDrawer }) => use(() => new Canvas2dDrawer(ctx)));
   }
 
   /** Drawn at DRAG_TOLERANCE_PX rather than TOLERANCE_PX (a drag's frames). */

@@ -1,14 +1,6 @@
 /** Resampling a strip image through a fitted model, and writing GeoTIFFs and GDAL geolocation arrays. */
 export { type RasterImage, imageProblem, maxSample } from "./image";
-export {
-  MAX_SCAN_PIXELS,
-  ScanRefused,
-  formatOf,
-  readScan,
-  scanHeader,
-  type ScanFormat,
-  type ScanHeader,
-} from "./scan";
+export { MAX_SCAN_PIXELS, ScanRefused, formatOf, readScan, scanHeader, type ScanFormat, type ScanHeader } from "./scan";
 export { Pyramid, halve, levelFor } from "./pyramid";
 export { footprint, groundPixel, gridOver, type OutputGrid, type StripGeometry } from "./grid";
 export { CELL, DEFAULT_TOLERANCE } from "./coords";

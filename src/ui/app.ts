@@ -50,6 +50,7 @@ import { undoNote } from "./tools/undo-note";
 import { PaneInvites } from "./projects/invite";
 import { ProjectsUi, type ProjectsContext } from "./projects/projects-ui";
 import { TracksUi } from "./tracks/tracks-ui";
+import { ProjectTracks } from "./tracks/project-tracks";
 
 /** A click on the strip within this many screen pixels of a target selects it. */
 const PICK_RADIUS_PX = 8;
@@ -119,6 +120,8 @@ export class App {
   private readonly invites: PaneInvites;
   /** The floes' drift: arrows, table, prediction, exports (shown by `tracks.show`, issue 15). */
   readonly tracks: TracksUi;
+  /** Every strip's floe sightings, given to `tracks` on each draw. */
+  private readonly floes: ProjectTracks;
 
   /**
    * Opens the sample (a sample as shipped, or the project a new or saved project falls back
@@ -171,7 +174,8 @@ export class App {
       el("figure", {}, mapCaption, mapBox, this.mapSetup.element),
     );
     const keeper = kept?.autosave.unavailable === undefined ? kept?.autosave : undefined;
-    this.tracks = new TracksUi({ ...edits, frame: () => this.fits.lastGood?.derived.map });
+    this.tracks = new TracksUi({ ...edits, frame: () => this.floes.frame ?? this.fits.lastGood?.derived.map });
+    this.floes = new ProjectTracks(this.tracks, edits.say);
     this.data = new DataMenu({
       tracks: this.tracks.exports,
       ...edits,
@@ -598,6 +602,7 @@ export class App {
     // A drag changes neither the views nor the selection: no session to compare each frame. Nor
     // do the panes' zoom limits and framing follow it (the drop, a command, draws once more).
     if (this.fits.dragging) return;
+    void this.floes.draw(project);
     this.strip.followContent(project);
     this.mapPane.followContent(project);
     this.session?.capture();

@@ -7,15 +7,27 @@ import { el } from "./dom";
 import { hold, holders, openLock, undoLock } from "./projects/locks";
 import { chooseOpening, lastOpened, pageUrl, rememberOpened, type SampleChoice } from "./projects/opening";
 import { readLing1978, readSampleProject, type Sample } from "./sample";
+import { readTwoPassSample, TWO_PASS_NAME } from "./two-pass-sample";
 
 /** The bundled samples: where each is and how it is read. */
-const SAMPLES: readonly (SampleChoice & { url: string; read(text: string): Sample })[] = [
+const SAMPLES: readonly (SampleChoice & {
+  url: string;
+  truthUrl?: string;
+  read(text: string, truth?: string): Sample;
+})[] = [
   { id: "ling1978", name: "Ling 1978, Alaska", url: "samples/ling1978-table1.csv", read: (t) => readLing1978(t) },
   {
     id: "chukchi",
     name: "Synthetic Chukchi strip",
     url: "samples/chukchi/project.json",
     read: (t) => readSampleProject(t),
+  },
+  {
+    id: "chukchi-two-pass",
+    name: TWO_PASS_NAME,
+    url: "samples/chukchi-two-pass/sample.json",
+    truthUrl: "samples/chukchi-two-pass/truth.json",
+    read: (t, truth) => readTwoPassSample(t, truth),
   },
 ];
 
@@ -28,11 +40,19 @@ function storageOrUndefined(): Storage | undefined {
   }
 }
 
+async function fetchText(url: string): Promise<string> {
+  const res = await fetch(url);
+  if (!res.ok) throw new Error(`${url}: HTTP ${res.status}`);
+  return res.text();
+}
+
 async function fetchSample(id: string): Promise<Sample> {
   const choice = SAMPLES.find((s) => s.id === id) ?? SAMPLES[0]!;
-  const res = await fetch(choice.url);
-  if (!res.ok) throw new Error(`${choice.url}: HTTP ${res.status}`);
-  return choice.read(await res.text());
+  const [text, truth] = await Promise.all([
+    fetchText(choice.url),
+    choice.truthUrl === undefined ? undefined : fetchText(choice.truthUrl),
+  ]);
+  return choice.read(text, truth);
 }
 
 /**

@@ -1,7 +1,7 @@
 import { readFileSync } from "node:fs";
 import { describe, expect, it, vi } from "vitest";
 import { fitModel } from "../../../src/geometry";
-import { addStrip, chooseStrip, floeSightings, moveControl, setTargetFloe, stripsOf } from "../../../src/state";
+import { addStrip, chooseStrip, floeSightings, moveControl, stripsOf } from "../../../src/state";
 import { ProjectTracks } from "../../../src/ui/tracks/project-tracks";
 import type { FloeSighting } from "../../../src/ui/tracks/tracks-ui";
 import { readTwoPassSample } from "../../../src/ui/two-pass-sample";
@@ -71,7 +71,7 @@ describe("ProjectTracks: the project's floe sightings for app.tracks", () => {
     expect(said[0]).toMatch(/^The floes' tracks: strip S1: /);
     expect(shown).toEqual([]); // nothing was shown before: nothing to clear
     const none = { ...chooseStrip("A")(project), others: undefined };
-    const noFloes = stripsOf(none)[0]!.targets.reduce((p, t) => setTargetFloe(t.id, "")(p), none);
+    const noFloes = { ...none, targets: none.targets.map(({ floe: _f, ...t }) => t) };
     await tracks.draw(noFloes);
     expect(shown).toEqual([]);
   });

@@ -36,8 +36,10 @@ describe("ProjectTracks: the project's floe sightings for app.tracks", () => {
     const want = floeSightings(project).sightings;
     expect(shown).toHaveLength(1);
     expect(shown[0]!.map(({ truth: _t, ...s }) => s)).toEqual(want);
-    const truthOf = (s: FloeSighting) => stripsOf(project)[s.stripIndex]!.targets[s.targetIndex]!.truth;
-    expect(shown[0]!.map((s) => s.truth)).toEqual(shown[0]!.map(truthOf));
+    // Planar km: the truth is truth.json's numbers as they are, the target's.
+    const truthOf = (s: (typeof want)[number]) => stripsOf(project)[s.stripIndex]!.targets[s.targetIndex]!.truth;
+    expect(shown[0]!.map((s) => s.truth)).toEqual(want.map(truthOf));
+    expect(shown[0]!.every((s) => s.truth)).toBe(true);
   });
 
   it("refits only the strip whose controls changed", async () => {

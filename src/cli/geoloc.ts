@@ -155,7 +155,7 @@ export async function geoloc(
     `unbend: geoloc: ${vrtPath}: step ${step} pixels (${arrays.nx} x ${arrays.ny} samples); ` +
       `GDAL's bilinear interpolation between samples misses the model by at most ${error.clear.toPrecision(2)} strip pixel` +
       (error.acrossEnds > error.clear
-        ? `, and by ${error.acrossEnds.toPrecision(2)} across the ends of the controls' range (where ${p.model} turns straight)`
+        ? `, and by ${error.acrossEnds.toPrecision(2)} across the ends of the controls' range`
         : "") +
       "\n",
   );

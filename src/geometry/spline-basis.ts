@@ -1,11 +1,13 @@
 /**
  * A local basis for spline.ts's space: cubic splines on knots x[0] < ... < x[m-1] with parabolic
- * runout (a quadratic first and last piece), linear beyond the ends. Cubic B-splines on the
- * clamped knots, with the two end conditions (third derivative zero on the first and last
+ * runout (a quadratic first and last piece), and spline.ts's run-out beyond the ends. Cubic
+ * B-splines on the clamped knots, with the two end conditions (third derivative zero on the first and last
  * interval) used to eliminate the first and last B-spline: m functions, each nonzero on at most
  * four intervals, so that least squares and the roughness penalty give banded normal equations.
  * The space and ∫P''² are spline.ts's exactly; only the coordinates differ (knot values there).
  */
+
+import { runoutLength, runoutValue } from "./spline";
 
 /** Cubic. */
 const DEGREE = 3;
@@ -19,7 +21,7 @@ export interface LocalBasis {
   readonly width: number;
   /**
    * The `width` functions' values at s from the returned first index, written to out[o..]; j is
-   * the interval holding s (segmentIndex), and beyond the ends the spline continues as a line.
+   * the interval holding s (segmentIndex), and beyond the ends spline.ts's run-out, then a line.
    */
   weights(s: number, j: number, out: Float64Array, o: number): number;
   /** ∫ φ_a'' φ_b'' over [x[0], x[m-1]], banded as banded.ts stores it (half-bandwidth width - 1). */
@@ -157,7 +159,9 @@ function reducedBSplines(x: Float64Array): LocalBasis {
     }
     return j0;
   };
-  const slope = new Float64Array(width);
+  const slope = new Float64Array(width),
+    second = new Float64Array(width),
+    runout = runoutLength(x);
   let atKnot: Float64Array | undefined;
   const firstAtKnot = new Int32Array(m);
   const weights = (s: number, j: number, out: Float64Array, o: number) => {
@@ -166,11 +170,14 @@ function reducedBSplines(x: Float64Array): LocalBasis {
       bsplineDerivatives(tau, j, s, ders, 0);
       return fold(j, 0, out, o);
     }
-    // Beyond an end: the value there plus the end slope times the distance.
-    bsplineDerivatives(tau, j, end, ders, 1);
+    // Beyond an end: the value there, the end slope times the distance, and the run-out of P''.
+    bsplineDerivatives(tau, j, end, ders, 2);
     const j0 = fold(j, 0, out, o);
     fold(j, 1, slope, 0);
-    for (let k = 0; k < width; k++) out[o + k]! += slope[k]! * (s - end);
+    fold(j, 2, second, 0);
+    const u = Math.abs(s - end),
+      r = runoutValue(u, runout);
+    for (let k = 0; k < width; k++) out[o + k]! += slope[k]! * (s - end) + second[k]! * r;
     return j0;
   };
   return {

@@ -2,8 +2,33 @@
  * Cubic splines on knots x[0] < ... < x[m-1] in the values-and-second-derivatives form of
  * Green & Silverman (1994), R γ = Qᵀ p, with parabolic runout (γ_0 = γ_1, γ_{m-1} = γ_{m-2})
  * rather than the natural ends: a natural spline straightens its end intervals, which turns the
- * heading there and throws far-range targets off on any curved flight. Linear beyond the ends.
+ * heading there and throws far-range targets off on any curved flight. Beyond each end a run-out
+ * (RUNOUT_INTERVALS mean knot intervals long) in which P'' falls linearly to zero, then a line: the
+ * spline is C² across its end knots, and a path offset along its normal C¹ (docs/flightpath-choices.md).
  */
+
+/**
+ * The run-out beyond each end, in mean knot intervals: long enough that a geolocation array's
+ * bilinear interpolation follows the bend, short enough that an end curvature poorly held by the
+ * controls carries little past them (docs/flightpath-choices.md).
+ */
+export const RUNOUT_INTERVALS = 1;
+
+/** The run-out's length on knots x: RUNOUT_INTERVALS mean knot intervals. */
+export const runoutLength = (x: Float64Array) => (RUNOUT_INTERVALS * (x[x.length - 1]! - x[0]!)) / (x.length - 1);
+
+/**
+ * The run-out's shapes at u past an end (u >= 0), run-out length d: P'' (over its value at the end
+ * knot) falls linearly from 1 to 0 over d, then stays 0. `runoutSlope` is its integral
+ * (u - u² / 2d, then d / 2), `runoutValue` its double integral (u² / 2 - u³ / 6d, then a line).
+ */
+export function runoutValue(u: number, d: number): number {
+  return u <= d ? u * u * (0.5 - u / (6 * d)) : d * (0.5 * u - d / 6);
+}
+export function runoutSlope(u: number, d: number): number {
+  const v = Math.min(u, d);
+  return v - (v * v) / (2 * d);
+}
 
 /** Solve the tridiagonal system R γ = rhs for the interior second derivatives (Thomas algorithm). */
 function solveR(x: Float64Array, rhs: Float64Array, gamma: Float64Array): void {
@@ -100,7 +125,7 @@ export function roughness(x: Float64Array, p: Float64Array): number {
 
 /**
  * Value and first derivative at s of the natural spline (x, p, gamma), written to out[o], out[o+1].
- * `j` is the interval index (0..m-2) holding s; beyond the ends the spline continues as a line.
+ * `j` is the interval index (0..m-2) holding s; beyond the ends the run-out, then a line.
  */
 export function splineAt(
   x: Float64Array,
@@ -120,15 +145,19 @@ export function splineAt(
     g1 = gamma[j + 1]!;
   const slope = (p1 - p0) / h;
   if (s < x0 && j === 0) {
-    const d = slope - (h * (2 * g0 + g1)) / 6;
-    out[o] = p0 + d * (s - x0);
-    out[o + 1] = d;
+    const d = slope - (h * (2 * g0 + g1)) / 6,
+      u = x0 - s,
+      r = runoutLength(x);
+    out[o] = p0 - d * u + g0 * runoutValue(u, r);
+    out[o + 1] = d - g0 * runoutSlope(u, r);
     return;
   }
   if (s > x1 && j === x.length - 2) {
-    const d = slope + (h * (g0 + 2 * g1)) / 6;
-    out[o] = p1 + d * (s - x1);
-    out[o + 1] = d;
+    const d = slope + (h * (g0 + 2 * g1)) / 6,
+      u = s - x1,
+      r = runoutLength(x);
+    out[o] = p1 + d * u + g1 * runoutValue(u, r);
+    out[o + 1] = d + g1 * runoutSlope(u, r);
     return;
   }
   const A = (x1 - s) / h,

@@ -6,9 +6,9 @@
  * strip frame's own convention, so the samples are taken exactly there (alg/gdalgeoloc.cpp:
  * GDALGeoLoc::Transform; docs/raster.md). Between samples GDAL interpolates bilinearly; the
  * default step is the largest whose interpolation stays within GEOLOC_TOLERANCE strip pixels of
- * the model, measured away from the ends of the controls' S range: there a model that runs
- * straight beyond its end controls (flightpath) has a kink at any range off the line, which no
- * regular array follows, and the miss across it is reported on its own.
+ * the model, measured away from the ends of the controls' S range: there a model that changes
+ * its form (a curvature that stops short at the end controls would kink the map off the line,
+ * which no regular array follows) is measured apart, and the miss across them reported on its own.
  */
 import type { StripGeometry } from "./grid";
 import type { RasterCrs } from "./geokeys";

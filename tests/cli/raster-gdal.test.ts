@@ -19,6 +19,7 @@ import {
 import { runRaster } from "../../src/cli/raster-run";
 import { run } from "../../src/cli/run";
 import { loadProjections } from "../../src/crs";
+import { seededRng } from "../../src/sim";
 import { root } from "./spawn";
 
 /**
@@ -178,6 +179,33 @@ describe("rectify and geoloc, read by GDAL", { timeout: 240_000 }, () => {
         worstForward = Math.max(worstForward, Math.hypot(forward[i]![0] - r.X!, forward[i]![1] - r.Y!) / DOT_PIXEL_KM);
         worstBack = Math.max(worstBack, Math.hypot(back[i]![0] - r.col!, back[i]![1] - r.row!));
       });
+      expect(worstForward).toBeLessThan(0.1);
+      expect(worstBack).toBeLessThan(0.1);
+    });
+
+    it("... and within a step of the ends of the controls' range, where flightpath's curvature runs down to zero", () => {
+      const vrt = join(geo, "dots.vrt");
+      const step = Number(/PIXEL_STEP">(\d+)</.exec(readFileSync(vrt, "utf8"))![1]);
+      // Seeded positions within a step either side of cols 30 and 452 (S = 7.5 and 113 km), across the swath.
+      const rng = seededRng(17, 1);
+      const at = Array.from({ length: 200 }, (_, i) => {
+        const end = i % 2 === 0 ? 30 : 452;
+        return [end + rng.uniform(-step, step), rng.uniform(0, DOT_HEIGHT)] as const;
+      });
+      const points = write("ends.csv", ["id,col,row", ...at.map(([c, r], i) => `E${i},${c},${r}`)].join("\n") + "\n");
+      const rows = transformed(project, points);
+      const forward = gdalTransform(["-geoloc", vrt], at);
+      const back = gdalTransform(
+        ["-geoloc", "-i", vrt],
+        rows.map((r) => [r.X!, r.Y!]),
+      );
+      let worstForward = 0,
+        worstBack = 0;
+      rows.forEach((r, i) => {
+        worstForward = Math.max(worstForward, Math.hypot(forward[i]![0] - r.X!, forward[i]![1] - r.Y!) / DOT_PIXEL_KM);
+        worstBack = Math.max(worstBack, Math.hypot(back[i]![0] - at[i]![0], back[i]![1] - at[i]![1]));
+      });
+      // Straight beyond the end controls, the map had a kink there: 0.41 pixel forward, 0.39 back (measured).
       expect(worstForward).toBeLessThan(0.1);
       expect(worstBack).toBeLessThan(0.1);
     });

@@ -1,6 +1,8 @@
 import { describe, expect, it } from "vitest";
 import { flightpathTransform, piecewiseCubicTransform, splineCoefficients } from "../../src/geometry/flightpath/map";
 import type { Diagnostics, Transform } from "../../src/geometry/types";
+import { segmentIndex } from "../../src/geometry/controls";
+import { splineAt, splineSecondDerivatives } from "../../src/geometry/spline";
 import { seededRng, type Rng } from "../../src/sim";
 
 const diagnostics: Diagnostics<"flightpath"> = { model: "flightpath", k: 1, condition: 1, warnings: [], details: {} };
@@ -274,6 +276,35 @@ describe("flightpathTransform: the inverse", () => {
         expect(Math.abs(q.S - S[i]!)).toBeLessThan(1e-9);
         expect(Math.abs(q.t - t[i]!)).toBeLessThan(1e-9);
       }
+    }
+  });
+});
+
+describe("flightpathTransform: the spline path's run-outs", () => {
+  it("is spline.ts's spline (the fit's) over and beyond the knots, run-outs and lines past them included", () => {
+    const rng = seededRng(47, 1);
+    for (let trial = 0; trial < 20; trial++) {
+      const m = 3 + (trial % 9),
+        p = randomPath(rng, m);
+      // The values at the knots, from the path's own table.
+      const px = Float64Array.from({ length: m }, (_, j) => p.cx[4 * (j + 1)]!),
+        py = Float64Array.from({ length: m }, (_, j) => p.cy[4 * (j + 1)]!);
+      const f = flightpathTransform(p.knots, px, py, 1, 0, diagnostics);
+      const gx = splineSecondDerivatives(p.knots, px),
+        gy = splineSecondDerivatives(p.knots, py),
+        at = new Float64Array(2);
+      const span = p.knots[m - 1]! - p.knots[0]!;
+      let worst = 0;
+      for (let k = 0; k < 400; k++) {
+        const S = rng.uniform(p.knots[0]! - 0.5 * span, p.knots[m - 1]! + 0.5 * span);
+        const j = segmentIndex(p.knots, S);
+        splineAt(p.knots, px, gx, j, S, at, 0);
+        const X = at[0]!;
+        splineAt(p.knots, py, gy, j, S, at, 0);
+        const q = f.toMap(S, 0);
+        worst = Math.max(worst, Math.hypot(q.X - X, q.Y - at[0]!) / (1 + Math.hypot(X, at[0]!)));
+      }
+      expect(worst).toBeLessThan(1e-12);
     }
   });
 });

@@ -26,7 +26,7 @@ describe("the local basis spans spline.ts's parabolic-runout space", () => {
         const w = new Float64Array(B.width),
           out = new Float64Array(2);
         let worst = 0;
-        // Inside, at the knots and beyond both ends (where both continue as lines).
+        // Inside, at the knots and beyond both ends (the run-outs and the lines past them).
         const at = [
           ...x,
           x[0]! - 2,

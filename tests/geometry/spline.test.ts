@@ -1,5 +1,12 @@
 import { describe, expect, it } from "vitest";
-import { roughness, roughnessMatrix, splineAt, splineSecondDerivatives } from "../../src/geometry/spline";
+import {
+  roughness,
+  roughnessMatrix,
+  RUNOUT_INTERVALS,
+  runoutLength,
+  splineAt,
+  splineSecondDerivatives,
+} from "../../src/geometry/spline";
 
 const knots = Float64Array.from([0, 1, 2.5, 3, 5]);
 
@@ -79,5 +86,31 @@ describe("cubic spline with parabolic runout", () => {
       if (q < 0) negative++;
     }
     expect(negative).toBeGreaterThan(0);
+  });
+
+  it("runs out beyond each end: P'' falls linearly to 0 over a mean knot interval, then a line", () => {
+    // The parabola x² / 2 - x: P'' = 1 at the ends. Mean interval 1.25, so the run-outs end at -1.25 and 6.25.
+    const p = knots.map((x) => 0.5 * x * x - x);
+    const g = splineSecondDerivatives(knots, p),
+      out = new Float64Array(2);
+    const at = (s: number) => {
+      splineAt(knots, p, g, s < 0 ? 0 : knots.length - 2, s, out, 0);
+      return [out[0]!, out[1]!] as const;
+    };
+    const second = (s: number, h = 1e-4) => (at(s + h)[1] - at(s - h)[1]) / (2 * h);
+    expect(RUNOUT_INTERVALS * (5 / 4)).toBe(runoutLength(knots));
+    // P'' continuous at the end knots (1 from both sides), halfway down mid run-out, 0 past it.
+    for (const [s, want] of [
+      [5 - 1e-3, 1],
+      [5 + 1e-3, 1 - 1e-3 / 1.25],
+      [5 + 0.625, 0.5],
+      [-0.625, 0.5],
+      [7, 0],
+      [-2, 0],
+    ] as const)
+      expect(second(s)).toBeCloseTo(want, 6);
+    // Past the run-out: the line with the slope gained over it, P'(5) + 1.25 / 2.
+    expect(at(9)[1]).toBeCloseTo(4 + 0.625, 12);
+    expect(at(9)[0] - at(8)[0]).toBeCloseTo(4.625, 12);
   });
 });

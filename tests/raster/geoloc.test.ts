@@ -1,7 +1,7 @@
 import { describe, expect, it } from "vitest";
 import { fitModel } from "../../src/geometry";
 import { loadProjections, resolveCrs } from "../../src/crs";
-import { MAX_STEP, defaultStep, gdalSrs, geolocArrays, geolocVrt, interpolationError } from "../../src/raster/geoloc";
+import { GEOLOC_TOLERANCE, MAX_STEP, defaultStep, gdalSrs, geolocArrays, geolocVrt, interpolationError } from "../../src/raster/geoloc";
 import { stripFrame } from "../../src/strip";
 import { DOT_HEIGHT, DOT_WIDTH, dotStrip } from "./dots";
 
@@ -50,8 +50,9 @@ describe("geolocation arrays", () => {
     const { step, error } = defaultStep(curved);
     expect(error.clear).toBeLessThanOrEqual(0.1);
     expect(interpolationError(curved, step + 1).clear).toBeGreaterThan(0.1);
-    // flightpath runs straight beyond its end controls: a kink off the line, which the arrays round off.
-    expect(error.acrossEnds).toBeGreaterThan(error.clear);
+    // Across the ends of the controls' range too: flightpath's curvature runs down to zero beyond
+    // them, so its map has no kink there (straight beyond them, it had: 0.32 pixel at this step).
+    expect(error.acrossEnds).toBeLessThanOrEqual(GEOLOC_TOLERANCE);
   });
 
   it("writes GDAL's SRS and a VRT with the GEOLOCATION keys, its values escaped", () => {

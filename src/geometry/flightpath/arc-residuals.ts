@@ -108,11 +108,15 @@ export function thetaAt(st: Refinement, B: Float64Array, o: number): number {
   return v;
 }
 
-/** The cumulative integrals at the bounds (and, with jac, their θ-Jacobian), by the quadrature. */
+/**
+ * The cumulative integrals at the bounds from the first knot (and, with jac, their θ-Jacobian), by
+ * the quadrature: forward from it, and back over the run-out before it, so that P0 stays the
+ * path's point at the first knot.
+ */
 export function integrate(st: Refinement, jac: boolean): void {
   const { m, nb, cumX, cumY, dcx, dcy } = st,
-    { nodeB, nodeW } = st.setup;
-  for (let k = 0; k < nb - 1; k++) {
+    { nodeB, nodeW, first } = st.setup;
+  for (let k = first; k < nb - 1; k++) {
     if (jac) {
       dcx.copyWithin((k + 1) * m, k * m, (k + 1) * m);
       dcy.copyWithin((k + 1) * m, k * m, (k + 1) * m);
@@ -120,6 +124,19 @@ export function integrate(st: Refinement, jac: boolean): void {
     addNodes(st, nodeB, nodeW, k, 0, 0, jac, dcx, dcy, (k + 1) * m);
     cumX[k + 1] = cumX[k]! + st.qx;
     cumY[k + 1] = cumY[k]! + st.qy;
+  }
+  for (let k = first - 1; k >= 0; k--) {
+    if (jac) {
+      dcx.fill(0, k * m, (k + 1) * m);
+      dcy.fill(0, k * m, (k + 1) * m);
+    }
+    addNodes(st, nodeB, nodeW, k, 0, 0, jac, dcx, dcy, k * m);
+    for (let q = 0; jac && q < m; q++) {
+      dcx[k * m + q] = dcx[(k + 1) * m + q]! - dcx[k * m + q]!;
+      dcy[k * m + q] = dcy[(k + 1) * m + q]! - dcy[k * m + q]!;
+    }
+    cumX[k] = cumX[k + 1]! - st.qx;
+    cumY[k] = cumY[k + 1]! - st.qy;
   }
 }
 
@@ -162,7 +179,7 @@ function addNodes(
 /** ∫ to control i into st.Ix, st.Iy (θ there into st.thS) and its θ-Jacobian into st.ix, st.iy: whole sub-steps, its own partial step, then straight beyond the ends. */
 function integralTo(st: Refinement, i: number): void {
   const { m, ix, iy } = st,
-    { knots, ctlStep, partB, partW, ctlB } = st.setup;
+    { bounds, ctlStep, partB, partW, ctlB } = st.setup;
   const S = st.data.S[i]!,
     k = ctlStep[i]!;
   for (let q = 0; q < m; q++) {
@@ -173,8 +190,9 @@ function integralTo(st: Refinement, i: number): void {
   let Ix = st.qx,
     Iy = st.qy;
   const thS = (st.thS = thetaAt(st, ctlB, i * m));
-  const K0 = knots[0]!,
-    K1 = knots[m - 1]!;
+  // Past the run-outs the path runs straight.
+  const K0 = bounds[0]!,
+    K1 = bounds[bounds.length - 1]!;
   const beyond = S > K1 ? S - K1 : S < K0 ? S - K0 : 0;
   if (beyond !== 0) {
     const cs = Math.cos(thS),

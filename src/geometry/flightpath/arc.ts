@@ -2,7 +2,7 @@ import { arcFrame, type ArcFrame, frameBeam, frameData, frameS, frameXY, mapFit 
 import { type ArcFit, refineArcLength } from "./arc-refine";
 import { arcSetup } from "./arc-setup";
 import { segmentIndex } from "../controls";
-import { splineAt, splineSecondDerivatives } from "../spline";
+import { runoutLength, splineAt, splineSecondDerivatives } from "../spline";
 
 /**
  * Heading knots per interval between the knots of the spline path. The roughness penalty is the
@@ -120,7 +120,9 @@ function arcInFrame(seed: ArcSeed, smoothing?: number, subdivision?: number): Ar
     half = 0.5 * (knots[m - 1]! - knots[0]!);
   const data = { S: seed.S, t: seed.t, X: seed.X, Y: seed.Y },
     hkArr = Float64Array.from(hk);
-  const setup = arcSetup(data, hkArr);
+  // The heading's run-outs beyond the end knots, as long as the spline path's (spline.ts).
+  const d = runoutLength(knots);
+  const setup = arcSetup(data, hkArr, [d, d]);
   /** A refinement at weight mu, from the spline's path or from a neighbouring weight's solution. */
   const run = (mu: number, from?: ArcFit) =>
     refineArcLength(

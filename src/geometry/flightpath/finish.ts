@@ -73,6 +73,7 @@ export function finish(
   refit: Refit,
 ): Transform<FlightpathDiagnostics> {
   const { knots, sol, n, mode } = f;
+  const range = [knots[0]!, knots[knots.length - 1]!] as const;
   const { px, py } = splineValues(f);
   const k = Math.hypot(f.a, f.b),
     crab = Math.atan2(f.b, f.a);
@@ -116,6 +117,7 @@ export function finish(
       candidate,
       undefined,
       arcLin,
+      range,
     );
   const plan: RefitPlan = {
     controls,
@@ -162,5 +164,5 @@ export function finish(
   if (!useArc) return flightpathTransform(knots, px, py, f.a, f.b, diagnostics, windOut, f.linear);
   const a = kOut * Math.cos(crabOut),
     b = kOut * Math.sin(crabOut);
-  return piecewiseCubicTransform(arcFit.knots, arcFit.cx, arcFit.cy, a, b, diagnostics, undefined, arcLin);
+  return piecewiseCubicTransform(arcFit.knots, arcFit.cx, arcFit.cy, a, b, diagnostics, undefined, arcLin, range);
 }

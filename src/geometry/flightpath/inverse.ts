@@ -313,8 +313,8 @@ export function invertInto(
     }
   }
   if (flags) {
-    const { S0, S1 } = inv.path;
-    for (let i = 0; i < n; i++) flags[i] = Sa[i]! >= S0 && Sa[i]! <= S1 ? 0 : 1;
+    const { lo, hi } = inv.path;
+    for (let i = 0; i < n; i++) flags[i] = Sa[i]! >= lo && Sa[i]! <= hi ? 0 : 1;
   }
 }
 

@@ -3,7 +3,7 @@
  * (its hot loop in map-run.ts), the path's evaluation in path.ts, the inverse in inverse.ts and
  * inverse-grid.ts.
  */
-import { splineAt, splineSecondDerivatives } from "../spline";
+import { runoutLength, runoutSlope, runoutValue, splineAt, splineSecondDerivatives } from "../spline";
 import type { Diagnostics, MapPoint, StripPoint, Transform } from "../types";
 import { invertInto, invertPoint, inverseState, type InverseState } from "./inverse";
 import { BATCH_CHUNK, STRIDE, mapRun } from "./map-run";
@@ -38,7 +38,37 @@ export function splineCoefficients(knots: Float64Array, p: Float64Array): Float6
   return coef;
 }
 
-/** The spline flight path through values px, py at the knots: see piecewiseCubicTransform. */
+/**
+ * The spline through values p on the knots as a table of cubics over knots extended by the run-out
+ * at each end (spline.ts): slot 0 the line before the run-out, slot 1 the run-out before the first
+ * knot, the intervals, the run-out after the last knot, the line beyond it.
+ */
+export function splineTable(knots: Float64Array, p: Float64Array): { knots: Float64Array; coef: Float64Array } {
+  const m = knots.length,
+    inner = splineCoefficients(knots, p),
+    g = splineSecondDerivatives(knots, p),
+    d = runoutLength(knots);
+  const g0 = g[0]!,
+    g1 = g[m - 1]!,
+    s0 = inner[1]!,
+    s1 = inner[4 * m + 1]!;
+  const coef = new Float64Array(4 * (m + 3));
+  // Before: from the run-out's start, where P'' is 0, rising linearly to P'' at the first knot.
+  const a0 = p[0]! - s0 * d + g0 * runoutValue(d, d),
+    b0 = s0 - g0 * runoutSlope(d, d);
+  coef.set([a0, b0, 0, 0, a0, b0, 0, g0 / (6 * d)], 0);
+  coef.set(inner.subarray(4, 4 * m), 8);
+  // After: from the last knot, P'' falling linearly to 0, then the line.
+  coef.set([p[m - 1]!, s1, g1 / 2, -g1 / (6 * d)], 4 * (m + 1));
+  coef.set([p[m - 1]! + s1 * d + g1 * runoutValue(d, d), s1 + g1 * runoutSlope(d, d), 0, 0], 4 * (m + 2));
+  const out = new Float64Array(m + 2);
+  out[0] = knots[0]! - d;
+  out.set(knots, 1);
+  out[m + 1] = knots[m - 1]! + d;
+  return { knots: out, coef };
+}
+
+/** The spline flight path through values px, py at the knots, with its run-outs: see piecewiseCubicTransform. */
 export function flightpathTransform<D extends Diagnostics<"flightpath">>(
   knots: Float64Array,
   px: Float64Array,
@@ -49,16 +79,10 @@ export function flightpathTransform<D extends Diagnostics<"flightpath">>(
   wind?: Wind,
   linear?: LinearCrab,
 ): Transform<D> {
-  return piecewiseCubicTransform(
-    knots,
-    splineCoefficients(knots, px),
-    splineCoefficients(knots, py),
-    a,
-    b,
-    diagnostics,
-    wind,
-    linear,
-  );
+  const x = splineTable(knots, px),
+    y = splineTable(knots, py);
+  const range = [knots[0]!, knots[knots.length - 1]!] as const;
+  return piecewiseCubicTransform(x.knots, x.coef, y.coef, a, b, diagnostics, wind, linear, range);
 }
 
 /** The forward map of a batch: mapRun where the crab is fixed, pathAt point by point where it turns. */
@@ -70,7 +94,7 @@ function mapInto(
   Ya: Float64Array,
   flags?: Uint8Array,
 ): void {
-  const { S0, S1, at } = st;
+  const { S0, S1, lo, hi, at } = st;
   const n = Sa.length;
   for (let i = 0; i < n;) {
     const end = Math.min(n, i + BATCH_CHUNK);
@@ -86,13 +110,14 @@ function mapInto(
     Ya[i] = at[2]! + ta[i]! * at[3]!;
     i++;
   }
-  if (flags) for (let i = 0; i < n; i++) flags[i] = Sa[i]! < S0 || Sa[i]! > S1 ? 1 : 0;
+  if (flags) for (let i = 0; i < n; i++) flags[i] = Sa[i]! < lo || Sa[i]! > hi ? 1 : 0;
 }
 
 /**
  * A flight path given as piecewise cubics (coefficients by slot, as splineCoefficients writes
  * them) as a Transform: a target at P(S) + t (a n + b τ), τ the unit track direction, n its left
  * normal. a = k cos(crab), b = k sin(crab): the beam is square to the heading, not to the track.
+ * `range` is the controls' S range, outside which points are flagged (default: the knots').
  */
 export function piecewiseCubicTransform<D extends Diagnostics<"flightpath">>(
   knots: Float64Array,
@@ -103,9 +128,10 @@ export function piecewiseCubicTransform<D extends Diagnostics<"flightpath">>(
   diagnostics: D,
   wind?: Wind,
   linear?: LinearCrab,
+  range?: readonly [number, number],
 ): Transform<D> {
-  const st = pathState(knots, cx, cy, a, b, wind, linear);
-  const { S0, S1, at } = st;
+  const st = pathState(knots, cx, cy, a, b, wind, linear, range);
+  const { lo: S0, hi: S1, at } = st;
   // The inverse's state, built when first asked for (the leave-one-out refits never ask).
   let inv: InverseState | undefined;
   return Object.freeze({

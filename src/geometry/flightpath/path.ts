@@ -37,8 +37,12 @@ export interface Wind {
 export interface PathState {
   readonly knots: Float64Array;
   readonly m: number;
+  /** The table's first and last knot (the path's run-outs included). */
   readonly S0: number;
   readonly S1: number;
+  /** The S range of the controls, outside which a point is flagged extrapolated. */
+  readonly lo: number;
+  readonly hi: number;
   /**
    * The evaluation table, STRIDE numbers a slot (0 below the first knot, j + 1 interval j, m above
    * the last), then a NaN slot: where the slot's u starts, where the slot ends (the next knot;
@@ -111,6 +115,7 @@ export function pathState(
   b: number,
   wind: Wind | undefined,
   linear: LinearCrab | undefined,
+  range: readonly [number, number] = [knots[0]!, knots[knots.length - 1]!],
 ): PathState {
   const m = knots.length;
   // Slot j + 1 starts at knot j (slot m, the line beyond the last knot, at knot m - 1).
@@ -127,6 +132,8 @@ export function pathState(
     m,
     S0: knots[0]!,
     S1: knots[m - 1]!,
+    lo: range[0],
+    hi: range[1],
     co,
     coList: Array.from(co),
     cell,

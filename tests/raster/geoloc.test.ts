@@ -1,7 +1,15 @@
 import { describe, expect, it } from "vitest";
 import { fitModel } from "../../src/geometry";
 import { loadProjections, resolveCrs } from "../../src/crs";
-import { GEOLOC_TOLERANCE, MAX_STEP, defaultStep, gdalSrs, geolocArrays, geolocVrt, interpolationError } from "../../src/raster/geoloc";
+import {
+  GEOLOC_TOLERANCE,
+  MAX_STEP,
+  defaultStep,
+  gdalSrs,
+  geolocArrays,
+  geolocVrt,
+  interpolationError,
+} from "../../src/raster/geoloc";
 import { stripFrame } from "../../src/strip";
 import { DOT_HEIGHT, DOT_WIDTH, dotStrip } from "./dots";
 

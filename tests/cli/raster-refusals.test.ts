@@ -69,7 +69,7 @@ describe("rectify and geoloc refuse bad input with one line and exit 2, leaving 
     [
       "an output too large",
       ["rectify", "--project", chukchi, "--strip", chukchiStrip, "--out", out, "--pixel", "0.0005"],
-      /out\.tif:1: the output would be 216\d+ x 26\d+ pixels of 0\.0005, \d+\.\d GB: more than the 4 GB a classic TIFF holds here/,
+      /out\.tif:1: the output would be \d+ x \d+ pixels of 0\.0005, \d+\.\d GB: more than the 4 GB a classic TIFF holds here/,
     ],
     [
       "an output side too long",

@@ -19,6 +19,7 @@ import {
 } from "../src/sim";
 import {
   HEADINGS,
+  crabFigures,
   errorSums,
   ling1978Best,
   nearLineFigures,
@@ -247,8 +248,11 @@ const DIAGNOSED_SEEDS = Array.from({ length: 200 }, (_, i) => 7001 + i);
     "",
     "Where flightpath's error is largest on the wandering flight it lies at the strip's ends: within the last",
     "control interval, where the heading is held only by the chord to the end control and the roughness prior.",
-    "A first-derivative (tension) term in that prior, chosen by restricted likelihood, was tried: it helped",
-    "some ends and hurt the median seed, so it was not kept.",
+    'The worst seeds are not the prior\'s: on two of them "auto" takes the spline path where the arc path would',
+    "do several times better, and on the worst of all the true heading bends inside the last interval, which",
+    "neither model can see. Priors that hold the heading's curvature at the ends (a first-derivative term, and",
+    "the run-out's own roughness) trade the median seed for the tails, so they were not kept",
+    '(docs/flightpath-choices.md, "The heading prior at the ends").',
     "",
   );
   process.stderr.write(".");
@@ -257,7 +261,8 @@ const DIAGNOSED_SEEDS = Array.from({ length: 200 }, (_, i) => 7001 + i);
 /** Seeds of the near-line strips: in no development measurement (those were 1-200). */
 const NEAR_LINE_SEEDS = Array.from({ length: 100 }, (_, i) => 11001 + i);
 {
-  const near = nearLineFigures(NEAR_LINE_SEEDS);
+  const near = nearLineFigures(NEAR_LINE_SEEDS),
+    crab = crabFigures(NEAR_LINE_SEEDS);
   const row = (what: string, f: RatioFigures) =>
     `| ${what} | ${f.strips} | ${f.flightpath.toFixed(3)} | ${f.ling1978.toFixed(3)} | ${f.ratio.toFixed(3)} | ${f.mean.toFixed(3)} | ${f.p95.toFixed(2)} | ${f.worst.toFixed(2)} (seed ${f.worstSeed}) |`;
   const met = (f: RatioFigures) =>
@@ -286,7 +291,16 @@ const NEAR_LINE_SEEDS = Array.from({ length: 100 }, (_, i) => 11001 + i);
     "In the wind the aircraft crabs, and a target at range t is displaced along track by about t tan(crab):",
     "controls on the line cannot show it, and neither model sees it. The last row is a model that knows the",
     `flight's track exactly and only not the crab: its pooled ratio ${near.windTrack.ratio.toFixed(3)} is the best any model fed these`,
-    "controls can do, and on some strips ling1978's path errors happen to cancel part of the crab's.",
+    "controls can do, and on some strips ling1978's path errors happen to cancel part of the crab's. That the",
+    "controls cannot show it, measured: flightpath (the arc path, k = 1) given a crab, on the same strips in the",
+    "wind. The controls fit as well at any crab; the targets do not, and with the flight's own crab (at",
+    "mid-strip) the aims would be met many times over:",
+    "",
+    `| crab given | ${crab.crabDeg.map((d) => (Number.isNaN(d) ? "the flight's own" : `${d} deg`)).join(" | ")} |`,
+    `| --- | ${crab.crabDeg.map(() => "---").join(" | ")} |`,
+    `| controls: RMS miss (km) | ${crab.controls.map((x) => x.toFixed(4)).join(" | ")} |`,
+    `| targets: RMS error (km) | ${crab.targets.map((x) => x.toFixed(3)).join(" | ")} |`,
+    `| over ling1978's (${crab.ling1978.toFixed(3)} km) | ${crab.targets.map((x) => (x / crab.ling1978).toFixed(3)).join(" | ")} |`,
     "",
     "The controls' own t: every control here lies exactly on the flight line, and its picked t is noise.",
     "ling1978 takes all its controls on one line (their mean t), which here is exactly right; flightpath",

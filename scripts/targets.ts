@@ -10,7 +10,7 @@
  * And the near-line aims: controls all on the line with ordinary picking noise (nearLine130km),
  * flightpath's RMS over ling1978's, pooled and per strip.
  */
-import { fitModel, type Control, type ModelTransform, type Transform } from "../src/geometry";
+import { fitFlightpath, fitModel, type Control, type ModelTransform, type Transform } from "../src/geometry";
 import { nearLine130km, realistic130km, wandering7, type Scenario } from "../src/sim";
 
 type MapFn = (S: number, t: number) => { X: number; Y: number };
@@ -264,5 +264,53 @@ export function nearLineFigures(seeds: readonly number[]): NearLineFigures {
     wind: nearLineRatios(seeds, { wind: true, exactLine: false }),
     exactLine: nearLineRatios(seeds, { wind: false, exactLine: true }),
     windTrack: nearLineRatios(seeds, { wind: true, exactLine: false, track: true }),
+  };
+}
+
+/** In the wind, what the crab alone costs on the near-line strips: flightpath given a crab, each of CRAB_GIVEN and the flight's own. */
+export interface CrabFigures {
+  /** The crabs given (deg), then NaN for the flight's own at mid-strip. */
+  readonly crabDeg: readonly number[];
+  /** RMS distance (km) from each control to where the fit puts it, pooled, per crab given. */
+  readonly controls: readonly number[];
+  /** RMS error at the targets (km), pooled, per crab given; and ling1978's. */
+  readonly targets: readonly number[];
+  readonly ling1978: number;
+}
+
+/** The crabs (deg) given to flightpath in crabFigures: none, and a steady wind's up to about twice NEAR_LINE_WIND_KMS's. */
+export const CRAB_GIVEN = [-6, -3, 0, 3, 6] as const;
+
+/**
+ * flightpath on the near-line strips in the wind, the arc path with k = 1 and the crab given: the
+ * controls fit equally well whatever the crab (they lie on the line, where the beam's angle does not
+ * move them), while the targets at range do not. With the flight's own crab it shows what the crab costs.
+ */
+export function crabFigures(seeds: readonly number[]): CrabFigures {
+  const n = CRAB_GIVEN.length + 1;
+  const ctl = new Float64Array(n),
+    tgt = new Float64Array(n);
+  let ling = 0,
+    nc = 0,
+    nt = 0;
+  seeds.forEach((seed, i) => {
+    const sc = nearLine130km({ seed, heading: HEADINGS[i % HEADINGS.length]![1], wind: true });
+    const f = sc.flight;
+    const own = f.crabAt(f.timeAt(0.5 * (sc.meta.sRange[0] + sc.meta.sRange[1])));
+    [...CRAB_GIVEN.map((d) => (d * Math.PI) / 180), own].forEach((crab, k) => {
+      const fit = fitFlightpath(sc.controls, { k: 1, crab, path: "arc", skipLeaveOneOut: true });
+      const c = errorSums(mapOf(fit), sc.controls, sc.controls);
+      ctl[k]! += c.ss;
+      tgt[k]! += errorSums(mapOf(fit), sc.targets, sc.truth).ss;
+    });
+    ling += errorSums(mapOf(ling1978Best(sc.controls)), sc.targets, sc.truth).ss;
+    nc += sc.controls.length;
+    nt += sc.targets.length;
+  });
+  return {
+    crabDeg: [...CRAB_GIVEN, NaN],
+    controls: Array.from(ctl, (s) => Math.sqrt(s / nc)),
+    targets: Array.from(tgt, (s) => Math.sqrt(s / nt)),
+    ling1978: Math.sqrt(ling / nt),
   };
 }

@@ -51,6 +51,7 @@ import { PaneInvites } from "./projects/invite";
 import { ProjectsUi, type ProjectsContext } from "./projects/projects-ui";
 import { TracksUi } from "./tracks/tracks-ui";
 import { ProjectTracks } from "./tracks/project-tracks";
+import { StripsPanel } from "./strips/strips-panel";
 
 /** A click on the strip within this many screen pixels of a target selects it. */
 const PICK_RADIUS_PX = 8;
@@ -122,6 +123,8 @@ export class App {
   readonly tracks: TracksUi;
   /** Every strip's floe sightings, given to `tracks` on each draw. */
   private readonly floes: ProjectTracks;
+  /** The strips list: choose, rename, move, delete, add. */
+  private readonly strips: StripsPanel;
 
   /**
    * Opens the sample (a sample as shipped, or the project a new or saved project falls back
@@ -176,6 +179,7 @@ export class App {
     const keeper = kept?.autosave.unavailable === undefined ? kept?.autosave : undefined;
     this.tracks = new TracksUi({ ...edits, frame: () => this.floes.frame ?? this.fits.lastGood?.derived.map });
     this.floes = new ProjectTracks(this.tracks, edits.say);
+    this.strips = new StripsPanel({ ...edits, stripChanged: () => (this.selected = new Set()) });
     this.data = new DataMenu({
       tracks: this.tracks.exports,
       ...edits,
@@ -364,7 +368,7 @@ export class App {
       el(
         "div",
         { class: "unbend-panels" },
-        el("div", {}, this.controlsTable.element, this.targetsTable.element, this.tracks.element),
+        el("div", {}, this.strips.element, this.controlsTable.element, this.targetsTable.element, this.tracks.element),
         this.diagnostics.element,
       ),
       this.comparison.element,
@@ -592,6 +596,7 @@ export class App {
     this.projects?.render(project);
     this.invites.render(project);
     this.images.sync(project);
+    this.strips.render(project);
     this.strip.draw(project, this.selected);
     this.mapPane.dragging = this.fits.dragging;
     this.mapPane.draw(project, current, this.selected, reference);

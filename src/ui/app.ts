@@ -368,9 +368,12 @@ export class App {
       el(
         "div",
         { class: "unbend-panels" },
-        el("div", {}, this.strips.element, this.controlsTable.element, this.targetsTable.element, this.tracks.element),
-        this.diagnostics.element,
+        el("div", {}, this.controlsTable.element, this.targetsTable.element),
+        // Beside the tables, not above them: a row's click scrolls its table into view, not the panes out of it.
+        el("div", {}, this.strips.element, this.diagnostics.element),
       ),
+      // The drift legs' table is wide (both strips, both times, a dozen figures): it takes the page's width.
+      this.tracks.element,
       this.comparison.element,
       ...(sample.paper ? [paperTables(sample.paper)] : []),
       this.shortcuts,

@@ -9,7 +9,13 @@
  * leave-one-out error interpolated in S between the controls (the app's targets table's rule),
  * taken as a 2-D error, so its 1-sigma per coordinate is that over sqrt(2).
  */
-import { fitFlightpath, type Control, type FlightpathOptions } from "../src/geometry";
+import {
+  fitFlightpath,
+  interpolatedErrors,
+  leaveOneOutNodes,
+  type Control,
+  type FlightpathOptions,
+} from "../src/geometry";
 import { LINE_BAND } from "../src/geometry/flightpath/roles";
 import { isoInstant } from "../src/sim/instant";
 import { stripFrame, type FlightLine } from "../src/strip";
@@ -104,29 +110,11 @@ export function observationsOfStrip(s: SampleStrip): PassObservations {
 export const trueLegsOf = (tp: TwoPass): TrueLeg[] =>
   tp.legs.map((l) => ({ floe: l.floe, dX: l.dX, dY: l.dY, dtHours: l.dtSeconds / 3600 }));
 
-/** The error estimate (km) at each S: the controls' leave-one-out errors, linear in S between them, the end ones beyond. */
-function errorEstimates(controls: readonly Control[], loo: readonly number[], S: readonly number[]): number[] {
-  const nodes = controls.map((c, i) => ({ S: c.S, e: loo[i]! })).filter((n) => Number.isFinite(n.e));
-  nodes.sort((a, b) => a.S - b.S);
-  return S.map((s) => {
-    let j = 0;
-    while (j < nodes.length && nodes[j]!.S < s) j++;
-    if (j === 0) return nodes[0]!.e;
-    if (j === nodes.length) return nodes[j - 1]!.e;
-    const a = nodes[j - 1]!,
-      b = nodes[j]!;
-    return a.e + ((s - a.S) / (b.S - a.S)) * (b.e - a.e);
-  });
-}
-
 /** A pass's sightings: fitted on its own controls (flightpath, `options` its own), projected, with their error estimates. */
 export function sightingsOf(p: PassObservations, options: FlightpathOptions = {}): Sighting[] {
   const fit = fitFlightpath(p.controls, options);
-  const byId = new Map(fit.diagnostics.details.controls.map((c) => [c.id, c.leaveOneOut]));
-  const loo = p.controls.map((c) => byId.get(c.id) ?? NaN);
-  const sd = errorEstimates(
-    p.controls,
-    loo,
+  const sd = interpolatedErrors(
+    leaveOneOutNodes(fit.diagnostics, p.controls),
     p.targets.map((q) => q.S),
   );
   return p.targets.map((q, i) => {

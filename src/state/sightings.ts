@@ -3,7 +3,16 @@
  * map through its strip's fit and in time by its own time or its strip's (what src/tracks takes;
  * the command line's `tracks` and the app's tracks table start here).
  */
-import { FitError, fitModel, parseInstant, type Control, type Transform } from "../geometry";
+import {
+  FitError,
+  fitModel,
+  interpolatedErrors,
+  leaveOneOutNodes,
+  parseInstant,
+  type Control,
+  type Transform,
+} from "../geometry";
+
 import type { MapFrame } from "../crs";
 import { deriveFrames, mapFrameOf, targetsST, type Project } from "./project";
 import { targetTime } from "./floes";
@@ -19,7 +28,7 @@ export interface ProjectSighting {
   /** Planar map position (the map frame's units). */
   readonly X: number;
   readonly Y: number;
-  /** 1-sigma per coordinate, map units: the strip's fit's leave-one-out RMS / sqrt 2, where the fit has one. */
+  /** 1-sigma per coordinate, map units: the targets table's error estimate (interpolatedErrors) / sqrt 2, where the fit has one. */
   readonly sigma?: number;
   /** The target's id, and its place in stripsOf and in its strip's targets. */
   readonly target: string;
@@ -68,17 +77,6 @@ export type StripFitter = (
 const defaultFitter: StripFitter = (_p, controls, model, k) => fitModel(model, controls, k === undefined ? {} : { k });
 
 /**
- * A fit's error estimate for a position, per coordinate: flightpath's leave-one-out RMS (a 2-D
- * distance) / sqrt 2, where it checked its controls; undefined for other models (docs/projects.md).
- */
-export function positionSigma(fit: Transform): number | undefined {
-  const d = fit.diagnostics as { model: string; details: { path?: string; looRms?: Record<string, number> } };
-  if (d.model !== "flightpath" || !d.details.path || !d.details.looRms) return undefined;
-  const rms = d.details.looRms[d.details.path];
-  return rms !== undefined && Number.isFinite(rms) && rms > 0 ? rms / Math.SQRT2 : undefined;
-}
-
-/**
  * Every sighting of the project (strips in order, targets in order), from each strip that has a
  * target with a floe id: that strip fitted with `model` (else its own) and its own k. One map
  * frame for all (mapFrameOf: a local projection centred on every strip's controls). Throws
@@ -114,10 +112,17 @@ export function floeSightings(
       throw new StripProblem(index, id, e.index === undefined ? "controls" : `controls[${e.index}]`, e.message);
     }
     fits.push({ index, id, model, fit });
-    const sigma = positionSigma(fit);
     const { S, t } = targetsST(
       floes.map((f) => f.t),
       frames.strip,
+    );
+    // The targets table's estimate (a 2-D error) over sqrt 2: the 1-sigma per coordinate.
+    const errors = interpolatedErrors(
+      leaveOneOutNodes(
+        fit.diagnostics,
+        frames.controls.filter((c) => c.enabled !== false),
+      ),
+      S,
     );
     floes.forEach(({ t: target, i }, j) => {
       const when = targetTime(s, target, S[j]!);
@@ -139,7 +144,7 @@ export function floeSightings(
         time: when.time,
         X: at.X,
         Y: at.Y,
-        ...(sigma !== undefined ? { sigma } : {}),
+        ...(Number.isFinite(errors[j]) && errors[j]! > 0 ? { sigma: errors[j]! / Math.SQRT2 } : {}),
         target: target.id,
         stripIndex: index,
         targetIndex: i,

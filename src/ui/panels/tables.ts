@@ -1,5 +1,6 @@
 /** The controls and targets tables: coordinates, residuals, leave-one-out and error columns, editing. */
 import type { MapCoord } from "../../crs";
+import { interpolatedErrors } from "../../geometry";
 import type { ControlPair, Project } from "../../state";
 import type { Pixel } from "../../strip";
 import { controlQuality, type Placed, type Solution } from "../fit/fitting";
@@ -396,33 +397,13 @@ export interface TargetsTableHandlers {
   onDescribe(id: string, label: string, time: string): void;
 }
 
-/**
- * A rough error for each target from the controls' leave-one-out errors: interpolated in S
- * between the neighbouring enabled controls, the end control's beyond the ends. Planar units.
- */
+/** Each target's error estimate (planar units) from the enabled controls' leave-one-out errors (interpolatedErrors' rule). */
 export function errorEstimates(solution: Solution, limit = Infinity): Float64Array {
   const quality = controlQuality(solution);
   const nodes = solution.derived.controls
-    .filter((c) => c.enabled !== false && Number.isFinite(quality.get(c.id)?.leaveOneOut))
-    .map((c) => ({ S: c.S, e: quality.get(c.id)!.leaveOneOut }))
-    .sort((a, b) => a.S - b.S);
-  const S = solution.derived.targetS,
-    out = new Float64Array(Math.min(S.length, limit)).fill(NaN);
-  if (nodes.length === 0) return out;
-  for (let i = 0; i < out.length; i++) {
-    const s = S[i]!;
-    let j = 0;
-    while (j < nodes.length && nodes[j]!.S < s) j++;
-    if (j === 0) out[i] = nodes[0]!.e;
-    else if (j === nodes.length) out[i] = nodes[nodes.length - 1]!.e;
-    else {
-      const a = nodes[j - 1]!,
-        b = nodes[j]!;
-      const u = b.S === a.S ? 0 : (s - a.S) / (b.S - a.S);
-      out[i] = a.e + u * (b.e - a.e);
-    }
-  }
-  return out;
+    .filter((c) => c.enabled !== false)
+    .map((c) => ({ S: c.S, e: quality.get(c.id)?.leaveOneOut ?? NaN }));
+  return interpolatedErrors(nodes, solution.derived.targetS, limit);
 }
 
 /** One target's row: its text cells and its label and time fields. */

@@ -109,7 +109,10 @@ export class App {
   });
   /** Milliseconds per refit-and-redraw, the latest last (for the frame budget). */
   readonly drawTimes = this.fits.drawTimes;
-  private readonly onKeyDown = (e: KeyboardEvent) => this.onKey(e);
+  /** Aborted by destroy: the page-wide listeners added with its signal go with it. */
+  private readonly ended = new AbortController();
+  /** What follows the history, unsubscribed by destroy. */
+  private readonly following: (() => void)[] = [];
 
   /** The views, tool, selection and layers, kept by the autosave. */
   private readonly session: SessionKeeper | undefined;
@@ -132,7 +135,12 @@ export class App {
    * the sample opens instead), with the session it was left in. `projects`: what the page
    * opened from the person's list (without it, the sample alone, as in the unit tests).
    */
-  constructor(root: HTMLElement, sample: Sample, kept?: Kept, projects?: ProjectsContext) {
+  constructor(
+    private readonly root: HTMLElement,
+    sample: Sample,
+    kept?: Kept,
+    projects?: ProjectsContext,
+  ) {
     const fresh = sample.project;
     const saved = kept?.saved.project;
     this.history = new History<Project>(saved instanceof Error || saved === undefined ? fresh : saved);
@@ -267,13 +275,15 @@ export class App {
     this.strip.map.on("click", (e) => {
       if (this.tools.tool === "select") this.pickTarget(e.latlng);
     });
-    h.subscribe(() => this.update());
+    this.following.push(h.subscribe(() => this.update()));
     // After the redraw: a step that brought an image puts the view from before it back on undo; any step clears a pane's error.
-    h.subscribe((p, step) => {
-      this.images.clearProblems();
-      this.images.moved(p, step);
-    });
-    document.addEventListener("keydown", this.onKeyDown);
+    this.following.push(
+      h.subscribe((p, step) => {
+        this.images.clearProblems();
+        this.images.moved(p, step);
+      }),
+    );
+    document.addEventListener("keydown", (e) => this.onKey(e), { signal: this.ended.signal });
   }
 
   /** The tools (select, pair, target, line, measure), drawing after they add a point. */
@@ -363,7 +373,7 @@ export class App {
       this.status,
       this.data.notice,
       panes,
-      splitter(panes, boxes),
+      splitter(panes, boxes, this.ended.signal),
       this.toolbar.layers,
       el(
         "div",
@@ -387,7 +397,7 @@ export class App {
     const autosave = kept.autosave,
       h = this.history;
     autosave.onOutcome = (e) => this.data.saved(e === undefined, e?.message === OVERTAKEN);
-    h.subscribe((p) => autosave.saveProject(p));
+    this.following.push(h.subscribe((p) => autosave.saveProject(p)));
     const session = new SessionKeeper(
       {
         strip: this.strip.map,
@@ -422,11 +432,25 @@ export class App {
     return this.maps.pane;
   }
 
-  /** Remove the panes and listeners (before another project opens in the same page). */
+  /**
+   * Stop everything the app started (before another project opens in the same page): its workers
+   * (the full fit, the comparison, the image decoder, a GeoTIFF export on its way), its page-wide
+   * listeners and observers (keys, file drops on the window, the splitter's), its following of the
+   * history; then its panes and its part of the page go. Calling it again does nothing.
+   */
   destroy(): void {
-    document.removeEventListener("keydown", this.onKeyDown);
+    if (this.ended.signal.aborted) return;
+    this.ended.abort();
+    for (const unsubscribe of this.following.splice(0)) unsubscribe();
+    this.fits.stop();
+    this.comparison.stop();
+    this.images.stop();
+    this.data.stop();
+    this.projects?.stop();
+    this.shortcuts.close();
     this.strip.map.remove();
     this.mapPane.map.remove();
+    this.root.replaceChildren();
   }
 
   /**
@@ -569,6 +593,8 @@ export class App {
 
   /** Follow the project's map setup, then refit and redraw (see FitLoop). */
   private update(): void {
+    // Destroyed: proj4 arriving late (needsProjections) draws nothing.
+    if (this.ended.signal.aborted) return;
     const project = this.history.current;
     // However the project became geographic (a file, undo, the console), draw it once proj4 is here.
     if (

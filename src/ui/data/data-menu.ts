@@ -90,6 +90,8 @@ export class DataMenu {
   private readonly geoTiffButton: HTMLButtonElement;
   private readonly geoTiffWhy = el("span", { id: "export-geotiff-why", class: "unbend-hint" });
   private saving = true;
+  /** Aborted when the app is destroyed: a GeoTIFF export on its way ends with its worker. */
+  private readonly ended = new AbortController();
 
   constructor(private readonly host: DataHost) {
     const button = (id: string, text: string, act: () => void) => {
@@ -211,6 +213,11 @@ export class DataMenu {
     this.geoTiffWhy.textContent = tiffWhy === undefined ? "" : `Not now: ${tiffWhy}.`;
   }
 
+  /** Stop for good (the app is destroyed): a GeoTIFF export's dialog closes and its worker ends. */
+  stop(): void {
+    this.ended.abort();
+  }
+
   /** The rectified strip as a GeoTIFF, through its dialog and worker. */
   private exportGeoTiff(): void {
     const s = this.host.solution(),
@@ -221,7 +228,7 @@ export class DataMenu {
       return;
     }
     this.element.open = false;
-    void exportGeoTiff(s, pyramid, (t, p) => this.host.say(t, p));
+    void exportGeoTiff(s, pyramid, (t, p) => this.host.say(t, p), this.ended.signal);
   }
 
   /** The autosave's outcome: a failure (storage refused, or another tab saved since) says so (once) and offers the project file; a success clears it. */

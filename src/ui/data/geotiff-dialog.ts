@@ -37,9 +37,14 @@ function looksGrey(pyramid: Pyramid): boolean {
 /**
  * Ask for the pixel size and resampling, show the output's size as the pixel changes, and export
  * in the worker; Cancel (or Esc) during the export ends the worker, and nothing is downloaded.
- * Every text goes in by textContent (el).
+ * `signal`'s abort (the app destroyed) does the same, silently. Every text goes in by textContent (el).
  */
-export async function exportGeoTiff(solution: Solution, pyramid: Pyramid, say: (t: string, p?: boolean) => void) {
+export async function exportGeoTiff(
+  solution: Solution,
+  pyramid: Pyramid,
+  say: (t: string, p?: boolean) => void,
+  signal: AbortSignal,
+) {
   const project = solution.project;
   const geom: StripGeometry = {
     fit: solution.fit,
@@ -147,8 +152,9 @@ export async function exportGeoTiff(solution: Solution, pyramid: Pyramid, say: (
       worker.postMessage(request); // the bitmaps are cloned: the page keeps its own
     });
     return pixel;
-  });
+  }, signal);
   worker?.terminate();
+  if (signal.aborted) return;
   if (!result) {
     say(
       worker

@@ -147,14 +147,15 @@ export async function confirmReplace(id: string, title: string, text: string, ok
 
 /**
  * Show a modal `<dialog>` (id `id`, titled by `${id}-title`) around `form`: resolves with what
- * `wire`'s submit handler passes to `finish`, or undefined on Cancel or Esc; the dialog is then
- * removed. `wire` hooks the form up and returns the element to focus first.
+ * `wire`'s submit handler passes to `finish`, or undefined on Cancel, Esc or `signal`'s abort (the
+ * app destroyed); the dialog is then removed. `wire` hooks the form up and returns the element to focus first.
  */
 export function runDialog<T>(
   id: string,
   form: HTMLFormElement,
   cancel: HTMLElement,
   wire: (finish: (value: T | undefined) => void) => HTMLElement,
+  signal?: AbortSignal,
 ): Promise<T | undefined> {
   const dialog = el("dialog", { id, "aria-labelledby": `${id}-title` }, form);
   document.body.append(dialog);
@@ -177,6 +178,7 @@ export function runDialog<T>(
       finish(undefined);
     });
     cancel.addEventListener("click", () => finish(undefined));
+    signal?.addEventListener("abort", () => finish(undefined), { once: true });
     const first = wire(finish);
     dialog.showModal();
     first.focus();

@@ -129,6 +129,12 @@ export class FitLoop {
     });
   }
 
+  /** Stop for good (the app is destroyed): the fit worker ends, and no drag frame or full fit is drawn after this. */
+  stop(): void {
+    this.worker.stop();
+    this.drop();
+  }
+
   /** The drag is over: no frame of it is drawn after this (the drop's command draws it). */
   drop(): void {
     this.pendingDrag = undefined;

@@ -9,6 +9,8 @@ export class LatestWorker<Req, Rep> {
   private worker: Worker | null | undefined;
   private seq = 0;
   private last: Req | undefined;
+  /** Stopped for good (the app is gone): no question is asked or answered any more. */
+  private stopped = false;
 
   constructor(
     /** Starts the worker: `new Worker(new URL("./x.ts", import.meta.url), { type: "module" })`, written out so the bundler sees it. */
@@ -21,6 +23,7 @@ export class LatestWorker<Req, Rep> {
 
   /** Ask; the reply reaches onReply unless a newer request has been made by then. */
   ask(request: Req): void {
+    if (this.stopped) return;
     const seq = ++this.seq;
     this.last = request;
     if (this.worker === undefined && typeof Worker !== "undefined") {
@@ -44,8 +47,16 @@ export class LatestWorker<Req, Rep> {
       return;
     }
     setTimeout(() => {
-      if (seq === this.seq) this.onReply(this.here(request), request);
+      if (seq === this.seq && !this.stopped) this.onReply(this.here(request), request);
     }, 0);
+  }
+
+  /** End the worker and answer nothing more, now or later (the app is being destroyed). */
+  stop(): void {
+    this.stopped = true;
+    this.cancel();
+    this.worker?.terminate();
+    this.worker = null;
   }
 
   /** Drop the answer to the request in flight, if any: the question no longer stands. */

@@ -93,6 +93,8 @@ export class ImageUi {
   private picking: ((X: number, Y: number) => void) | undefined;
   /** The views before and after each image opened or placed, for undo and redo. */
   private readonly views = new ViewMemory<Project>();
+  /** Ends the page-wide listeners (see stop). */
+  private readonly ended = new AbortController();
 
   constructor(
     private readonly host: ImageHost,
@@ -145,15 +147,24 @@ export class ImageUi {
     );
     // A file dropped beside the panes would make the browser leave the app to show it: the
     // Data menu takes it instead (and says what it cannot read).
-    window.addEventListener("dragover", (e) => {
-      if (e.dataTransfer?.types.includes("Files")) e.preventDefault();
-    });
-    window.addEventListener("drop", (e) => {
-      if (!e.dataTransfer?.types.includes("Files")) return;
-      e.preventDefault();
-      const files = [...e.dataTransfer.files];
-      if (files.length) host.dropData(files);
-    });
+    const { signal } = this.ended;
+    window.addEventListener(
+      "dragover",
+      (e) => {
+        if (e.dataTransfer?.types.includes("Files")) e.preventDefault();
+      },
+      { signal },
+    );
+    window.addEventListener(
+      "drop",
+      (e) => {
+        if (!e.dataTransfer?.types.includes("Files")) return;
+        e.preventDefault();
+        const files = [...e.dataTransfer.files];
+        if (files.length) host.dropData(files);
+      },
+      { signal },
+    );
     this.dropTarget(stripMap.getContainer(), (fs) => void this.openStrip(fs));
   }
 
@@ -175,6 +186,15 @@ export class ImageUi {
     this.map = new PaneImage(mapMap, this.store, "map");
     this.hookMap(mapMap);
     this.sync(p);
+  }
+
+  /** Stop for good (the app is destroyed): the window's drop listeners go, the panes' images, and the decoding worker. */
+  stop(): void {
+    this.ended.abort();
+    this.cancelPick();
+    this.strip.dispose();
+    this.map.dispose();
+    this.store.stop();
   }
 
   /** Stop picking a map point (the tool changed, or Esc). */

@@ -40,6 +40,8 @@ export class ImageStore {
   private readonly pending = new Map<number, { key: string; resolve(p: Pyramid): void; reject(e: Error): void }>();
   private readonly listeners = new Set<(key: string) => void>();
   private nextId = 1;
+  /** Stopped for good (the app is destroyed): no worker starts again, and nothing more is decoded. */
+  private stopped = false;
 
   get(key: string): Entry | undefined {
     return this.entries.get(key);
@@ -52,6 +54,7 @@ export class ImageStore {
 
   /** Decode `blob` under `key`; resolves with the pyramid, or rejects with a message naming the file. */
   open(key: string, name: string, blob: Blob): Promise<Pyramid> {
+    if (this.stopped) return Promise.reject(new ImageRefused(`'${name}' was not decoded: the app was closed`));
     const id = this.nextId++;
     this.set(key, { status: "loading", name, fraction: 0, stage: `reading ${name}` });
     return new Promise<Pyramid>((resolve, reject) => {
@@ -156,6 +159,19 @@ export class ImageStore {
     this.pending.delete(id);
     this.set(key, { status: "failed", name: this.entries.get(key)?.name ?? "", message });
     p?.reject(new ImageRefused(message));
+  }
+
+  /**
+   * Stop for good (the app is destroyed): the decoding worker ends, the images' bitmaps are
+   * closed, and nobody hears of anything more (a fetch or a read still on its way decodes nothing).
+   */
+  stop(): void {
+    this.stopped = true;
+    this.worker?.terminate();
+    this.worker = undefined;
+    this.listeners.clear();
+    this.pending.clear();
+    for (const key of [...this.entries.keys()]) this.drop(key);
   }
 
   /** Forget an image (one that failed, or was never used). */

@@ -75,6 +75,11 @@ export class ComparisonPanel {
     this.request(derived.controls, known, options);
   }
 
+  /** End the comparison's worker for good (the app is destroyed). */
+  stop(): void {
+    this.worker.stop();
+  }
+
   /** Ask the worker for the comparison; only the latest answer is shown. */
   private request(controls: readonly Control[], known: readonly KnownPoint[], options: FlightpathOptions): void {
     this.state.textContent = "Refitting every model…";

@@ -15,9 +15,9 @@ const HEIGHT_VAR = "--unbend-pane-height";
  * A horizontal separator (role=separator, focusable, its value the panes' height in CSS
  * pixels) under `panes`: dragging it or pressing ArrowUp / ArrowDown on it sets the height of
  * `boxes` (the panes), which the panes' maps follow (Framing's ResizeObserver). Until it is
- * moved the panes' height follows the window (style.css).
+ * moved the panes' height follows the window (style.css). `signal` aborted: it stops following them.
  */
-export function splitter(panes: HTMLElement, boxes: readonly HTMLElement[]): HTMLElement {
+export function splitter(panes: HTMLElement, boxes: readonly HTMLElement[], signal: AbortSignal): HTMLElement {
   const bar = el("div", {
     class: "unbend-splitter",
     role: "separator",
@@ -38,6 +38,7 @@ export function splitter(panes: HTMLElement, boxes: readonly HTMLElement[]): HTM
     bar.setAttribute("aria-valuemax", String(Math.max(MIN_PANE_PX, window.innerHeight - WINDOW_MARGIN_PX)));
   });
   for (const b of boxes) shown.observe(b);
+  signal.addEventListener("abort", () => shown.disconnect(), { once: true });
   let drag: { y: number; h: number } | undefined;
   bar.addEventListener("pointerdown", (e) => {
     if (e.button !== 0) return;

@@ -63,6 +63,7 @@ export class ProjectsUi {
   private pendingSession: Session | undefined;
   /** Deletions this page can undo, the latest last, each with its lock (so other pages' purges spare it). */
   private readonly deletions: { entry: ProjectEntry; release(): void; wasOpen: boolean }[] = [];
+  private readonly unsubscribe: () => void;
 
   constructor(
     private readonly host: ProjectsHost,
@@ -84,7 +85,7 @@ export class ProjectsUi {
       undoRemove: (id) => this.undoRemove(id),
     });
     // An edit that came some other way than the app's run (the console): the project is the person's from then on.
-    host.history.subscribe((_, step) => {
+    this.unsubscribe = host.history.subscribe((_, step) => {
       if (step && !this.owned) this.makeOwn();
     });
     const d = context.deleted && { entry: context.deleted, release: () => undefined as void, wasOpen: true };
@@ -92,6 +93,15 @@ export class ProjectsUi {
       this.deletions.push(d);
       void hold(undoLock(d.entry.id)).then((lock) => (d.release = lock.release));
     }
+  }
+
+  /**
+   * Stop for good (the app is destroyed): the history is no longer followed, and the deletions
+   * this page could undo are let go (nothing here can undo them now: the next opening's purge ends them).
+   */
+  stop(): void {
+    this.unsubscribe();
+    for (const d of this.deletions.splice(0)) d.release();
   }
 
   /** Is the project open here the person's (not a sample as shipped)? */

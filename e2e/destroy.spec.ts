@@ -135,9 +135,10 @@ test("destroy ends every worker (a GeoTIFF export's too) and every page-wide lis
   const before = await heldNow(page);
   expect(before.observers).toBeGreaterThan(0);
   expect(Object.keys(before.listeners)).toEqual(expect.arrayContaining(["document keydown", "window drop"]));
-  const closed = running.map((w) => new Promise<void>((done) => w.on("close", () => done())));
+  let closed = 0;
+  for (const w of running) w.on("close", () => closed++);
   await page.evaluate(() => (window as unknown as PageApp).unbend.destroy());
-  await Promise.all(closed);
+  await expect.poll(() => closed, { message: "workers closed" }).toBe(running.length);
   expect(page.workers()).toEqual([]);
   expect(started.length).toBe(running.length);
   // Nothing on the window, the document or an observer is left, and the export's dialog is gone.

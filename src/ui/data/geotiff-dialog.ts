@@ -112,47 +112,53 @@ export async function exportGeoTiff(
   };
   let worker: Worker | undefined;
   const names = exportNames(project);
-  const result = await runDialog<Extract<GeoTiffReply, { type: "done" }>>("export-geotiff", form, cancel, (finish) => {
-    pixel.addEventListener("input", update);
-    update();
-    form.addEventListener("submit", (e) => {
-      e.preventDefault();
-      if (worker || ok.disabled) return;
-      ok.disabled = pixel.disabled = nearest.disabled = true;
-      bar.hidden = false;
-      worker = new Worker(new URL("./geotiff-worker.ts", import.meta.url), { type: "module" });
-      worker.onmessage = (m: MessageEvent<GeoTiffReply>) => {
-        const r = m.data;
-        if (r.type === "progress") {
-          bar.value = r.fraction;
-          stage.textContent = `${r.stage}, ${Math.round(100 * r.fraction)}%`;
-        } else if (r.type === "done") finish(r);
-        else {
-          worker?.terminate();
-          worker = undefined;
-          problem.textContent = `Not exported: ${r.message}.`;
-          bar.hidden = true;
-          stage.textContent = "";
-          pixel.disabled = nearest.disabled = false;
-          update();
-        }
-      };
-      const level = pyramid.levels[0]!;
-      const request: GeoTiffRequest = {
-        project,
-        pixel: Number(pixel.value),
-        nearest: nearest.checked,
-        width: pyramid.width,
-        height: pyramid.height,
-        chunks: level.chunks.map((c) => ({ x: c.x, y: c.y, w: c.w, h: c.h, bitmap: c.bitmap })),
-        ...(pyramid.source16
-          ? { source16: { blob: pyramid.source16, name: project.strip.image?.name ?? "the strip" } }
-          : {}),
-      };
-      worker.postMessage(request); // the bitmaps are cloned: the page keeps its own
-    });
-    return pixel;
-  }, signal);
+  const result = await runDialog<Extract<GeoTiffReply, { type: "done" }>>(
+    "export-geotiff",
+    form,
+    cancel,
+    (finish) => {
+      pixel.addEventListener("input", update);
+      update();
+      form.addEventListener("submit", (e) => {
+        e.preventDefault();
+        if (worker || ok.disabled) return;
+        ok.disabled = pixel.disabled = nearest.disabled = true;
+        bar.hidden = false;
+        worker = new Worker(new URL("./geotiff-worker.ts", import.meta.url), { type: "module" });
+        worker.onmessage = (m: MessageEvent<GeoTiffReply>) => {
+          const r = m.data;
+          if (r.type === "progress") {
+            bar.value = r.fraction;
+            stage.textContent = `${r.stage}, ${Math.round(100 * r.fraction)}%`;
+          } else if (r.type === "done") finish(r);
+          else {
+            worker?.terminate();
+            worker = undefined;
+            problem.textContent = `Not exported: ${r.message}.`;
+            bar.hidden = true;
+            stage.textContent = "";
+            pixel.disabled = nearest.disabled = false;
+            update();
+          }
+        };
+        const level = pyramid.levels[0]!;
+        const request: GeoTiffRequest = {
+          project,
+          pixel: Number(pixel.value),
+          nearest: nearest.checked,
+          width: pyramid.width,
+          height: pyramid.height,
+          chunks: level.chunks.map((c) => ({ x: c.x, y: c.y, w: c.w, h: c.h, bitmap: c.bitmap })),
+          ...(pyramid.source16
+            ? { source16: { blob: pyramid.source16, name: project.strip.image?.name ?? "the strip" } }
+            : {}),
+        };
+        worker.postMessage(request); // the bitmaps are cloned: the page keeps its own
+      });
+      return pixel;
+    },
+    signal,
+  );
   worker?.terminate();
   if (signal.aborted) return;
   if (!result) {

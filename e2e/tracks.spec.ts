@@ -229,7 +229,10 @@ test("the prediction: a dashed ring where the nearby drift carries a picked floe
   await expect(page.locator("#tool-status")).toContainText("Floe F11 on strip b: the dashed ring");
   await page.keyboard.press("Enter");
   await expect(page.locator(ring)).toHaveCount(0);
-  await expect(page.locator("#tool-status")).toContainText(`Floe F11 predicted on strip b at X ${wanted.X.toFixed(3)}`);
+  // The sightings here are made up, their strips none of the project's: nothing is added, and it says so (e2e/two-pass.spec.ts adds one).
+  await expect(page.locator("#tool-status")).toContainText(
+    `Floe F11 predicted on strip b at X ${wanted.X.toFixed(3)}, Y ${wanted.Y.toFixed(3)}, but the project has no strip b: no sighting added.`,
+  );
   // With the other strip's map -> pixel (here a made-up one), the ring is on the strip pane too; Esc drops both.
   await page.evaluate(
     ({ pick, B }) =>

@@ -4,10 +4,14 @@ import { mkdtempSync, readFileSync, writeFileSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
 import type { Page } from "@playwright/test";
+import { chooseStrip, floeSightings, remove, stripById, type Project } from "../src/state";
+import { readTwoPassSample } from "../src/ui/two-pass-sample";
 import { expect, settled, test } from "./fixtures";
 
-const truth = JSON.parse(readFileSync("public/samples/chukchi-two-pass/truth.json", "utf8")) as {
+const truthText = readFileSync("public/samples/chukchi-two-pass/truth.json", "utf8");
+const truth = JSON.parse(truthText) as {
   legs: { floe: string; dXKm: number; dYKm: number; speedKmPerDay: number }[];
+  strips: { id: string; sightings: { floe: string; X: number; Y: number; time: string }[] }[];
 };
 
 async function openTwoPass(page: Page): Promise<void> {
@@ -81,4 +85,67 @@ test("the Data menu's Tracks (CSV) is what `unbend tracks` makes of the Data men
       expect(Math.abs(Number(f) - Number(w)), `row ${i} field ${j}: ${f} vs ${w}`).toBeLessThan(1e-9);
     }),
   );
+});
+
+/** The page's app, as far as the prediction test uses it. */
+type PredictingApp = {
+  unbend: {
+    history: { current: Project };
+    tracks: { predict(pick: object, on: object): { X: number; Y: number } | undefined };
+  };
+};
+
+test("Enter on a floe's prediction adds its sighting on the other strip, one undoable step, said", async ({ page }) => {
+  await openTwoPass(page);
+  const legs = page.locator("#tracks-table tbody tr");
+  const choose = (strip: string) =>
+    page.locator(`#strips-panel button[data-strip="${strip}"][data-action="choose"]`).click();
+  // F5's sighting on strip B deleted: F5 is seen on strip A only.
+  await choose("B");
+  await page.locator('#targets-table tbody tr[data-id="F5"]').focus();
+  await page.keyboard.press("Delete");
+  await choose("A");
+  await expect(legs).toHaveCount(truth.legs.length - 1);
+  // Picked on strip A where the tracks place it (the same sightings as the page's), predicted for the time strip B crossed it.
+  const { project } = readTwoPassSample(readFileSync("public/samples/chukchi-two-pass/sample.json", "utf8"), truthText);
+  const onB = chooseStrip("B")(project);
+  const without = chooseStrip("A")(remove([], ["F5"])(onB));
+  const seenA = floeSightings(without).sightings.find((s) => s.strip === "A" && s.floe === "F5")!;
+  const trueB = truth.strips[1]!.sightings.find((s) => s.floe === "F5")!;
+  const pick = { floe: "F5", strip: "A", time: seenA.time, X: seenA.X, Y: seenA.Y };
+  const predicted = await page.evaluate(
+    ({ pick, time }) => (window as unknown as PredictingApp).unbend.tracks.predict(pick, { strip: "B", time }),
+    { pick, time: trueB.time },
+  );
+  await expect(page.locator("#map-pane .unbend-predicted")).toHaveCount(1);
+  // Enter on the page (not on the strips list's button, whose Enter it would be).
+  await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
+  await page.keyboard.press("Enter");
+  const status = page.locator("#tool-status");
+  await expect(status).toContainText(
+    "Added target T1 on strip Pass B, 17 April 2024: floe F5 where its prediction is (col ",
+  );
+  await expect(page.locator("#map-pane .unbend-predicted")).toHaveCount(0);
+  await expect(legs).toHaveCount(truth.legs.length);
+  await expect(page.locator('#strips-panel button[aria-current="true"]')).toHaveAttribute("data-strip", "A");
+  const after = (await page.evaluate(() =>
+    JSON.parse(JSON.stringify((window as unknown as PredictingApp).unbend.history.current)),
+  )) as Project;
+  const added = stripById(after, "B")!.targets.find((t) => t.floe === "F5")!;
+  expect(added.id).toBe("T1");
+  // Through strip B's fit it is where the ring was (the inverse). Against where F5 truly was on B:
+  // 3.2 km off, measured (F5, by the fast-ice edge, drifts 5.1 km, slower than the floes whose
+  // drift predicts it), nearer all the same than its place on strip A is.
+  const back = floeSightings(after).sightings.find((s) => s.strip === "B" && s.floe === "F5")!;
+  expect(Math.hypot(back.X - predicted!.X, back.Y - predicted!.Y)).toBeLessThan(1e-6);
+  const leg = truth.legs.find((l) => l.floe === "F5")!;
+  expect(Math.hypot(back.X - trueB.X, back.Y - trueB.Y)).toBeLessThan(Math.hypot(leg.dXKm, leg.dYKm));
+  // One step: Ctrl+Z takes it back, and says so.
+  await page.keyboard.press("Control+z");
+  await expect(status).toHaveText("Undid: added target T1 (floe F5) on strip Pass B, 17 April 2024.");
+  await expect(legs).toHaveCount(truth.legs.length - 1);
+  const undone = (await page.evaluate(() =>
+    JSON.parse(JSON.stringify((window as unknown as PredictingApp).unbend.history.current)),
+  )) as Project;
+  expect(stripById(undone, "B")!.targets.some((t) => t.floe === "F5")).toBe(false);
 });

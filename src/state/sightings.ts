@@ -14,7 +14,8 @@ import {
 } from "../geometry";
 
 import type { MapFrame } from "../crs";
-import { deriveFrames, mapFrameOf, targetsST, type Project } from "./project";
+import type { Pixel } from "../strip";
+import { deriveFrames, mapFrameOf, targetsST, type Project, type Strip } from "./project";
 import { targetTime } from "./floes";
 import { stripIdOf, stripsOf, withStrips } from "./strips";
 
@@ -76,6 +77,54 @@ export type StripFitter = (
 
 const defaultFitter: StripFitter = (_p, controls, model, k) => fitModel(model, controls, k === undefined ? {} : { k });
 
+/** Strip `index` of `strips` (p's) with its frames and its fit; throws StripProblem where it cannot be placed. */
+function fitStrip(
+  p: Project,
+  strips: readonly Strip[],
+  index: number,
+  model: string,
+  fitter: StripFitter,
+): { frames: ReturnType<typeof deriveFrames>; fit: Transform } {
+  const s = strips[index]!,
+    id = stripIdOf(s);
+  const q = withStrips(p, strips, index);
+  let frames: ReturnType<typeof deriveFrames>;
+  try {
+    frames = deriveFrames(q);
+  } catch (e) {
+    // The flight line was checked on reading: what is left is a CRS that does not hold at a control.
+    throw new StripProblem(index, id, "controls", (e as Error).message);
+  }
+  try {
+    return { frames, fit: fitter(q, frames.controls, model, s.k, index) };
+  } catch (e) {
+    if (!(e instanceof FitError)) throw e;
+    throw new StripProblem(index, id, e.index === undefined ? "controls" : `controls[${e.index}]`, e.message);
+  }
+}
+
+/**
+ * Where the planar map point (X, Y), in the sightings' frame (mapFrameOf, as floeSightings gives
+ * them), lies on strip `id`: its S and t through that strip's fit's inverse (its own model and
+ * k), and the image pixel there. Undefined for no such strip; throws StripProblem where the strip
+ * cannot be fitted. `beyondControls`: the inverse lands beyond the strip's controls.
+ */
+export function stripPixelAt(
+  p: Project,
+  id: string,
+  X: number,
+  Y: number,
+  fitter: StripFitter = defaultFitter,
+): { pixel: Pixel; S: number; t: number; beyondControls: boolean } | undefined {
+  const strips = stripsOf(p),
+    index = strips.findIndex((s) => stripIdOf(s) === id);
+  if (index < 0) return undefined;
+  const { frames, fit } = fitStrip(p, strips, index, strips[index]!.model, fitter);
+  const at = fit.toImage(X, Y);
+  const [col, row] = frames.strip.toPixel(at.S, at.t);
+  return { pixel: [col, row], S: at.S, t: at.t, beyondControls: at.extrapolated };
+}
+
 /**
  * Every sighting of the project (strips in order, targets in order), from each strip that has a
  * target with a floe id: that strip fitted with `model` (else its own) and its own k. One map
@@ -95,22 +144,8 @@ export function floeSightings(
     const id = stripIdOf(s);
     const floes = s.targets.flatMap((t, i) => (t.floe !== undefined ? [{ t, i }] : []));
     if (floes.length === 0) return;
-    const q = withStrips(p, strips, index);
-    let frames: ReturnType<typeof deriveFrames>;
-    try {
-      frames = deriveFrames(q);
-    } catch (e) {
-      // The flight line was checked on reading: what is left is a CRS that does not hold at a control.
-      throw new StripProblem(index, id, "controls", (e as Error).message);
-    }
     const model = options.model ?? s.model;
-    let fit: Transform;
-    try {
-      fit = fitter(q, frames.controls, model, s.k, index);
-    } catch (e) {
-      if (!(e instanceof FitError)) throw e;
-      throw new StripProblem(index, id, e.index === undefined ? "controls" : `controls[${e.index}]`, e.message);
-    }
+    const { frames, fit } = fitStrip(p, strips, index, model, fitter);
     fits.push({ index, id, model, fit });
     const { S, t } = targetsST(
       floes.map((f) => f.t),

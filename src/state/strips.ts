@@ -3,9 +3,9 @@
  * commands that add, rename, reorder, delete and choose them (undoable like any command).
  */
 import { IDENTITY_LINE } from "../strip";
-import { nextId, type Command } from "./commands";
+import { addTarget, nextId, type Command } from "./commands";
 import { omit } from "./omit";
-import type { Project, Strip } from "./project";
+import type { Project, Strip, Target } from "./project";
 import { MAX_NAME } from "../io";
 
 /** The id of a project's only strip when it has none of its own (every project before version 2). */
@@ -148,3 +148,17 @@ export const chooseStrip =
   (id: string): Command =>
   (p) =>
     onStrip(p, id) ?? p;
+
+/**
+ * Add `target` to strip `id`, current or not (the current strip stays current): a floe's sighting
+ * on the strip of another time. Nothing changes where addTarget would refuse it there (its id
+ * taken, its floe on that strip already) or there is no strip `id`.
+ */
+export const addTargetOn =
+  (id: string, target: Target): Command =>
+  (p) => {
+    const on = onStrip(p, id);
+    if (!on) return p;
+    const added = addTarget(target)(on);
+    return added === on ? p : (onStrip(added, currentStripId(p)) ?? p);
+  };

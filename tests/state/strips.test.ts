@@ -6,6 +6,7 @@ import {
   addControl,
   addStrip,
   addTarget,
+  addTargetOn,
   chooseStrip,
   currentStripId,
   deleteStrip,
@@ -135,6 +136,23 @@ describe("strips", () => {
     expect(linked.targets[0]!.floe).toBe("F1");
     expect(setTargetFloe(first.targets[1]!.id, "F1")(linked)).toBe(linked);
     expect(setTargetFloe(f, "")(linked).targets[0]).toEqual(first.targets[0]);
+  });
+
+  it("addTargetOn adds to a strip that is not current, the current one staying; as addTarget, never a taken id or floe", () => {
+    const first = chooseStrip("S1")(twoStrips());
+    const added = addTargetOn("pass-2", { id: "T9", floe: "F2", strip: [5, 6] })(first);
+    expect(currentStripId(added)).toBe("S1");
+    expect(added.targets).toBe(first.targets);
+    expect(stripById(added, "pass-2")!.targets).toEqual([
+      ...stripById(first, "pass-2")!.targets,
+      { id: "T9", floe: "F2", strip: [5, 6] },
+    ]);
+    expect(addTargetOn("pass-2", { id: "F1", strip: [5, 6] })(first)).toBe(first);
+    expect(addTargetOn("pass-2", { id: "T9", floe: "F1", strip: [5, 6] })(first)).toBe(first);
+    expect(addTargetOn("nowhere", { id: "T9", strip: [5, 6] })(first)).toBe(first);
+    // The first strip's own target ids are free on the other strip.
+    const same = addTargetOn("pass-2", { id: first.targets[1]!.id, strip: [1, 2] })(first);
+    expect(stripById(same, "pass-2")!.targets).toHaveLength(2);
   });
 
   it("rename, reorder and delete strips; the current one stays current, or its neighbour takes over", () => {

@@ -1,9 +1,10 @@
 /** The app's floes and their drift: the parts the page has from the start, and the view (arrows, table, prediction) loaded with the first tracks. */
 import type L from "leaflet";
 import type { MapFrame } from "../../crs";
-import type { Project } from "../../state";
+import type { Command, Project } from "../../state";
 import type { Sighting, Tracks } from "../../tracks";
 import { el } from "../dom";
+import { acceptFloe } from "./accept-floe";
 import type { FloePick, PredictedFloe, PredictOn } from "./floe-prediction";
 import { TracksExports } from "./tracks-exports";
 import type { TracksView } from "./tracks-view";
@@ -16,8 +17,10 @@ export interface FloeSighting extends Sighting {
 
 /** What the tracks ask of the app. */
 export interface TracksHost {
-  /** The project: its name (the files'), its map's kind and km per unit. */
+  /** The project: its name (the files'), its map's kind and km per unit, its strips (a prediction's sighting goes on one). */
   project(): Project;
+  /** Run an edit (one undoable step): Enter on a prediction adds the sighting. */
+  run(label: string, command: Command): void;
   /** The planar frame the sightings' X, Y are in (the fit's map frame), when there is one. */
   frame(): MapFrame | undefined;
   say(text: string, problem?: boolean): void;
@@ -40,9 +43,13 @@ export class TracksUi {
   /** What the view is to follow once it is here: the panes, the arrows' switch. */
   private panes: { map: L.Map; strip: L.Map | undefined } | undefined;
   private arrowsShown = true;
-  /** Enter on a prediction: what the app does with it (until floes are a project's, the status line says it). */
-  onAccepted: (p: PredictedFloe) => void = (p) =>
-    this.host.say(`Floe ${p.floe} predicted on strip ${p.strip} at X ${p.X.toFixed(3)}, Y ${p.Y.toFixed(3)}.`);
+  /** Enter on a prediction: the sighting added there (acceptFloe), one undoable step, and said; or why not. */
+  onAccepted: (p: PredictedFloe) => void = (p) => {
+    const done = acceptFloe(this.host.project(), p);
+    if ("problem" in done) return this.host.say(done.problem, true);
+    this.host.run(done.label, done.command);
+    this.host.say(done.said);
+  };
 
   constructor(private readonly host: TracksHost) {
     this.exports = new TracksExports({

@@ -61,6 +61,7 @@ test("targets CSV: the table's numbers to the shown precision, and the error est
   expect(csv.header).toEqual([
     "id",
     "label",
+    "floe",
     "strip",
     "time",
     "col",

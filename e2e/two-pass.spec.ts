@@ -4,6 +4,7 @@ import { mkdtempSync, readFileSync, writeFileSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
 import type { Page } from "@playwright/test";
+import { parseCsv } from "../src/io";
 import { chooseStrip, floeSightings, remove, stripById, type Project } from "../src/state";
 import { readTwoPassSample } from "../src/ui/two-pass-sample";
 import { expect, settled, test } from "./fixtures";
@@ -148,4 +149,29 @@ test("Enter on a floe's prediction adds its sighting on the other strip, one und
     JSON.parse(JSON.stringify((window as unknown as PredictingApp).unbend.history.current)),
   )) as Project;
   expect(stripById(undone, "B")!.targets.some((t) => t.floe === "F5")).toBe(false);
+});
+
+test("the targets CSV carries the floe ids; read back in place of the targets, every floe and leg is kept", async ({
+  page,
+}) => {
+  await openTwoPass(page);
+  const legs = page.locator("#tracks-table tbody tr");
+  await expect(legs).toHaveCount(truth.legs.length);
+  const current = () =>
+    page.evaluate(() =>
+      JSON.parse(JSON.stringify((window as unknown as PredictingApp).unbend.history.current)),
+    ) as Promise<Project>;
+  const before = (await current()).targets;
+  const text = await download(page, "#export-csv");
+  const table = parseCsv(text, "targets.csv");
+  expect(table.header.slice(0, 3)).toEqual(["id", "label", "floe"]);
+  expect(table.rows.map((r) => r.fields[2])).toEqual(before.map((t) => t.floe ?? ""));
+  await page.locator("#import-targets").setInputFiles({
+    name: "targets.csv",
+    mimeType: "text/csv",
+    buffer: Buffer.from(text, "utf8"),
+  });
+  await expect(page.locator("#tool-status")).toContainText("targets.csv");
+  await expect(legs).toHaveCount(truth.legs.length);
+  expect((await current()).targets).toEqual(before);
 });

@@ -7,6 +7,8 @@ import { wrapLongitude } from "./geojson";
 export interface TargetInput {
   readonly id: string;
   readonly label?: string;
+  /** The floe it is (the same floe on other strips makes a track). */
+  readonly floe?: string;
   readonly time?: string;
   readonly strip: readonly [number, number];
 }
@@ -15,6 +17,7 @@ export interface TargetInput {
 export interface TargetRecord {
   readonly id: string;
   readonly label?: string;
+  readonly floe?: string;
   readonly time?: string;
   readonly col: number;
   readonly row: number;
@@ -55,6 +58,7 @@ export function projectTargets(
     const base = {
       id: q.id,
       ...(q.label !== undefined ? { label: q.label } : {}),
+      ...(q.floe !== undefined ? { floe: q.floe } : {}),
       ...(q.time !== undefined ? { time: q.time } : {}),
       col: q.strip[0],
       row: q.strip[1],

@@ -6,7 +6,7 @@ import type { TargetRecord } from "./records";
 export interface TargetsCsvOptions {
   /** The model that placed the targets, written on every row. */
   readonly model: string;
-  /** The strip the targets were picked on (its image's name), as a `strip` column after `label`. */
+  /** The strip the targets were picked on (its image's name), as a `strip` column after `floe`. */
   readonly strip?: string;
   /** Write lon, lat (a geographic map). */
   readonly geographic: boolean;
@@ -28,7 +28,7 @@ export interface TargetsCsvOptions {
 const num = (x: number | undefined): string => (x === undefined ? "" : String(x));
 
 /**
- * The targets as CSV: id, label, [strip,] time, col, row, S, t, X, Y, [lon, lat,] model, extrapolated,
+ * The targets as CSV: id, label, floe (empty for a target that is no floe), [strip,] time, col, row, S, t, X, Y, [lon, lat,] model, extrapolated,
  * [error,] [true position]. Full precision, '.' decimals, a header, RFC 4180 quoting where a field needs it, LF;
  * longitudes in [-180, 180].
  *
@@ -49,6 +49,7 @@ export function writeTargetsCsv(records: readonly TargetRecord[], options: Targe
   const header = [
     "id",
     "label",
+    "floe",
     ...(strip.length ? ["strip"] : []),
     "time",
     "col",
@@ -66,6 +67,7 @@ export function writeTargetsCsv(records: readonly TargetRecord[], options: Targe
   const rows = records.map((r, i) => [
     r.id,
     r.label ?? "",
+    r.floe ?? "",
     ...strip,
     r.time ?? "",
     num(r.col),

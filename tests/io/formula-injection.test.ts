@@ -43,11 +43,12 @@ describe("every CSV writer neutralises text, keeps numbers", () => {
     expect(t.rows[0]!.fields).toEqual([`'${HOSTILE[0]}`, "-3.25"]);
   });
 
-  it("writeTargetsCsv: ids, labels, the strip's name and times; negative coordinates stay numbers", () => {
+  it("writeTargetsCsv: ids, labels, floe ids, the strip's name and times; negative coordinates stay numbers", () => {
     const fit = fitModel("ling1978", table1Controls);
     const targets = HOSTILE.slice(0, 4).map((h, i) => ({
       id: `${h}#${i}`,
       label: h,
+      floe: HOSTILE[(i + 2) % 4]!,
       time: HOSTILE[(i + 1) % 4]!,
       strip: [10 + i, 5] as const,
     }));
@@ -58,6 +59,7 @@ describe("every CSV writer neutralises text, keeps numbers", () => {
       expect(r.fields[col("id")]).toBe(`'${targets[i]!.id}`);
       expect(r.fields[col("label")]).toBe(`'${targets[i]!.label}`);
       expect(r.fields[col("time")]).toBe(`'${targets[i]!.time}`);
+      expect(r.fields[col("floe")]).toBe(`'${targets[i]!.floe}`);
       expect(r.fields[col("strip")]).toBe("'-strip.tif");
       // row 5 is t = -5 on the identity line: a negative number, written as one.
       expect(r.fields[col("t")]).toBe("-5");

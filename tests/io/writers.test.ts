@@ -24,6 +24,7 @@ const strip = stripFrame(IDENTITY_LINE);
 const targets = table1Tests.map((q, i) => ({
   id: q.id,
   label: i === 0 ? 'floe "big", west' : `p${i}`,
+  ...(i === 1 ? { floe: "F 2" } : {}),
   strip: [q.S, 0 - q.t] as const,
 }));
 
@@ -40,6 +41,7 @@ describe("writeTargetsCsv", () => {
     expect(t.header).toEqual([
       "id",
       "label",
+      "floe",
       "time",
       "col",
       "row",
@@ -51,23 +53,25 @@ describe("writeTargetsCsv", () => {
       "extrapolated",
       "error_km",
     ]);
-    expect(text.split("\n")[1]).toMatch(/^1,"floe ""big"", west",,/);
+    expect(text.split("\n")[1]).toMatch(/^1,"floe ""big"", west",,,/);
     t.rows.forEach((r, i) => {
       expect(r.fields[1]).toBe(targets[i]!.label);
-      expect(Number(r.fields[7])).toBe(records[i]!.X); // full precision: the same double back
-      expect(Number(r.fields[8])).toBe(records[i]!.Y);
-      expect(Number(r.fields[11])).toBe(i / 3);
-      expect(r.fields[9]).toBe("ling1978");
-      expect(r.fields[10]).toBe(String(records[i]!.extrapolated));
+      // The floe id, empty for a target that is none.
+      expect(r.fields[2]).toBe(i === 1 ? "F 2" : "");
+      expect(Number(r.fields[8])).toBe(records[i]!.X); // full precision: the same double back
+      expect(Number(r.fields[9])).toBe(records[i]!.Y);
+      expect(Number(r.fields[12])).toBe(i / 3);
+      expect(r.fields[10]).toBe("ling1978");
+      expect(r.fields[11]).toBe(String(records[i]!.extrapolated));
       expect({ X: records[i]!.X, Y: records[i]!.Y }).toBeNearPoint(table1Tests[i]!.calc, 0.015);
     });
   });
-  it("names the strip on every row when told it, after the label", () => {
+  it("names the strip on every row when told it, after the floe", () => {
     const records = projectTargets(targets, strip, fit, planarFrame(20 / 12.6), false);
     const t = parseCsv(writeTargetsCsv(records, { model: "m", geographic: false, strip: "run 7, film 2.tif" }), "f");
-    expect(t.header.slice(0, 4)).toEqual(["id", "label", "strip", "time"]);
-    expect(t.rows.map((r) => r.fields[2])).toEqual(records.map(() => "run 7, film 2.tif"));
-    expect(t.rows.map((r) => Number(r.fields[8]))).toEqual(records.map((r) => r.X));
+    expect(t.header.slice(0, 5)).toEqual(["id", "label", "floe", "strip", "time"]);
+    expect(t.rows.map((r) => r.fields[3])).toEqual(records.map(() => "run 7, film 2.tif"));
+    expect(t.rows.map((r) => Number(r.fields[9]))).toEqual(records.map((r) => r.X));
   });
   it("adds lon, lat on a geographic map and refuses a mismatched error list", () => {
     const map = projectedFrame(resolveCrs("EPSG:3413") as string);
@@ -75,6 +79,7 @@ describe("writeTargetsCsv", () => {
     expect(parseCsv(writeTargetsCsv(records, { model: "m", geographic: true }), "f").header).toEqual([
       "id",
       "label",
+      "floe",
       "time",
       "col",
       "row",
@@ -100,7 +105,7 @@ describe("writeTargetsCsv", () => {
     const text = fc.string({ unit: fc.constantFrom("a", ",", '"', "\n", " ", "é", "#", "1"), maxLength: 12 });
     fc.assert(
       fc.property(
-        fc.array(fc.record({ label: text, nums: fc.array(double, { minLength: 6, maxLength: 6 }) }), {
+        fc.array(fc.record({ label: text, floe: text, nums: fc.array(double, { minLength: 6, maxLength: 6 }) }), {
           minLength: 1,
           maxLength: 8,
         }),
@@ -108,6 +113,7 @@ describe("writeTargetsCsv", () => {
           const records: TargetRecord[] = rows.map((r, i) => ({
             id: `T${i}`,
             label: r.label,
+            floe: r.floe,
             col: r.nums[0]!,
             row: r.nums[1]!,
             S: r.nums[2]!,
@@ -121,7 +127,8 @@ describe("writeTargetsCsv", () => {
             const q = records[i]!;
             // Of the characters drawn, only a line feed starts a formula (OWASP's list).
             expect(r.fields[1]).toBe(q.label!.startsWith("\n") ? `'${q.label}` : q.label);
-            expect(r.fields.slice(3, 9).map(Number)).toEqual(
+            expect(r.fields[2]).toBe(q.floe!.startsWith("\n") ? `'${q.floe}` : q.floe);
+            expect(r.fields.slice(4, 10).map(Number)).toEqual(
               [q.col, q.row, q.S, q.t, q.X, q.Y].map((x) => (Object.is(x, -0) ? 0 : x)),
             );
           });

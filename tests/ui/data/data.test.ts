@@ -238,6 +238,39 @@ describe("imports", () => {
     expect(parseCsv(targetsCsv(solved(none)), "f").header).not.toContain("true_X");
   });
 
+  it("the targets CSV carries each target's floe id (empty where none); read back, the floes are kept", () => {
+    // Floe ids that need quoting, one that would start a formula, and a target that is no floe.
+    const floes = ['F,1 "big"', "=F2", undefined, "F4", "F5"];
+    const withFloes: Project = {
+      ...ling,
+      targets: ling.targets.map((t, i) => (floes[i] === undefined ? t : { ...t, floe: floes[i] })),
+    };
+    const table = parseCsv(targetsCsv(solved(withFloes)), "out.csv");
+    expect(table.header.slice(0, 3)).toEqual(["id", "label", "floe"]);
+    expect(table.rows.map((r) => r.fields[2])).toEqual(['F,1 "big"', "'=F2", "", "F4", "F5"]);
+    const back = targetsFromRows(
+      withFloes,
+      readMapped(table, guessMapping(table.header, ["id", "col", "row"]).mapping, ["id", "col", "row"]),
+      "out.csv",
+    );
+    // As written: the formula guard's quote stays on the floe it protected, as on a label.
+    expect(back.map((t) => t.floe)).toEqual(['F,1 "big"', "'=F2", undefined, "F4", "F5"]);
+    expect(back.map((t) => t.strip)).toEqual(ling.targets.map((t) => t.strip));
+    expect(back.map((t) => t.truth)).toEqual(ling.targets.map((t) => t.truth));
+  });
+
+  it("a targets CSV written before the floe column (tests/fixtures/targets-csv) still reads, with no floes", () => {
+    const text = readFileSync(new URL("../../fixtures/targets-csv/ling1978-before-floe.csv", import.meta.url), "utf8");
+    const table = parseCsv(text, "old.csv");
+    expect(table.header).not.toContain("floe");
+    const back = targetsFromRows(
+      ling,
+      readMapped(table, guessMapping(table.header, ["id", "col", "row"]).mapping, ["id", "col", "row"]),
+      "old.csv",
+    );
+    expect(back).toEqual(ling.targets);
+  });
+
   it("a project file replaces the project as one step", () => {
     const h = new History(ling);
     h.run("open", replaceProject(chukchi));

@@ -52,8 +52,8 @@ test("ling1978 puts the targets where the paper's column (6) does", async ({ pag
   expect(rows).toHaveLength(5);
   rows.forEach((cells, i) => {
     expect(cells[0]).toBe(paper[i]!.id);
-    expect(Math.abs(Number(cells[7]) - paper[i]!.X)).toBeLessThanOrEqual(0.02);
-    expect(Math.abs(Number(cells[8]) - paper[i]!.Y)).toBeLessThanOrEqual(0.02);
+    expect(Math.abs(Number(cells[8]) - paper[i]!.X)).toBeLessThanOrEqual(0.02);
+    expect(Math.abs(Number(cells[9]) - paper[i]!.Y)).toBeLessThanOrEqual(0.02);
   });
 });
 
@@ -102,8 +102,8 @@ test("a model that refuses Table 1's controls says why and shows no other model'
   await expect(page.locator("#diagnostics [role=alert]")).toContainText("tps: the system is singular");
   // The targets' strip positions stand; where tps would put them, nobody knows.
   const refused = await targetRows(page);
-  expect(refused.map((r) => r.slice(0, 7))).toEqual(before.map((r) => r.slice(0, 7)));
-  for (const cells of refused) expect(cells.slice(7, 9)).toEqual(["–", "–"]);
+  expect(refused.map((r) => r.slice(0, 8))).toEqual(before.map((r) => r.slice(0, 8)));
+  for (const cells of refused) expect(cells.slice(8, 10)).toEqual(["–", "–"]);
   // Choosing a model that works again refits.
   await page.locator("#model").selectOption("ling1978");
   await expect(page.locator("#diagnostics [role=alert]")).toHaveCount(0);
@@ -157,7 +157,7 @@ test("a drag that ling1978 refuses shows its message and places no target; undo 
   await drag(page, page.getByRole("button", { name: "control C on the map" }), -220, 0);
   await expect(page.locator("#diagnostics [role=alert]")).toContainText("control C: map X");
   await expect(page.locator("#diagnostics [role=alert]")).toContainText("use the default model flightpath");
-  for (const cells of await targetRows(page)) expect(cells.slice(7, 9)).toEqual(["–", "–"]);
+  for (const cells of await targetRows(page)) expect(cells.slice(8, 10)).toEqual(["–", "–"]);
   await expect(page.locator("#map-pane path.unbend-path-reference")).toHaveCount(1);
   await page.keyboard.press("Control+z");
   await expect(page.locator("#diagnostics [role=alert]")).toHaveCount(0);

@@ -81,9 +81,9 @@ test("targets CSV: the table's numbers to the shown precision, and the error est
   csv.rows.forEach((r, i) => {
     const cells = rows[i]!;
     expect(r.fields[col("id")]).toBe(cells[0]);
-    expect(Number(r.fields[col("X")]).toFixed(3)).toBe(cells[7]);
-    expect(Number(r.fields[col("Y")]).toFixed(3)).toBe(cells[8]);
-    expect(Number(r.fields[col("error_km")]).toFixed(2)).toBe(cells[9]);
+    expect(Number(r.fields[col("X")]).toFixed(3)).toBe(cells[8]);
+    expect(Number(r.fields[col("Y")]).toFixed(3)).toBe(cells[9]);
+    expect(Number(r.fields[col("error_km")]).toFixed(2)).toBe(cells[10]);
     expect(r.fields[col("model")]).toBe("flightpath");
     expect(r.fields[col("strip")]).toBe("Ling 1978, Alaska"); // no image: the project's name
   });
@@ -303,8 +303,8 @@ test("on a geographic map GeoJSON is offered and holds the targets, the path and
   g.features
     .filter((f) => f.properties.kind === "target")
     .forEach((f, i) => {
-      expect(f.geometry.coordinates[0]!.toFixed(5)).toBe(rows[i]![9]);
-      expect(f.geometry.coordinates[1]!.toFixed(5)).toBe(rows[i]![10]);
+      expect(f.geometry.coordinates[0]!.toFixed(5)).toBe(rows[i]![10]);
+      expect(f.geometry.coordinates[1]!.toFixed(5)).toBe(rows[i]![11]);
     });
   const points = await exported(page, "#export-points");
   expect(points.text.split("\n")[0]).toMatch(/^#CRS: GEOGCS\["WGS 84"/);

@@ -69,8 +69,8 @@ test.describe("deleted points are never drawn", () => {
     expect(rows).toHaveLength(5);
     for (const cells of rows) {
       // id, col, row, S, t stand (no fit needed); X, Y and the error estimate are not this fit's to give.
-      expect(Number(cells[5])).not.toBeNaN();
-      expect(cells.slice(7, 10)).toEqual(["–", "–", "–"]);
+      expect(Number(cells[6])).not.toBeNaN();
+      expect(cells.slice(8, 11)).toEqual(["–", "–", "–"]);
     }
     await expect(page.locator("#targets-table caption")).toContainText("not projected");
     await expect(page.locator("#map-pane .unbend-target-label")).toHaveCount(0);
@@ -181,12 +181,12 @@ test.describe("diagnostics that warn when they should", () => {
     await page.goto("/?sample=chukchi");
     await expect(page.locator("#targets-table tbody tr")).toHaveCount(36);
     await settled(page);
-    expect((await targetCells(page))[0]![7]).not.toBe("–");
+    expect((await targetCells(page))[0]![8]).not.toBe("–");
     await page.locator("#model").selectOption("ling1978");
     await expect(page.locator("#model")).toHaveValue("ling1978");
     await expect(page.locator("#fit-status")).toContainText("The fit was refused");
     await expect(page.locator("#diagnostics li.unbend-error")).toContainText("ling1978 needs y(x)");
-    for (const cells of await targetCells(page)) expect(cells.slice(7, 10)).toEqual(["–", "–", "–"]);
+    for (const cells of await targetCells(page)) expect(cells.slice(8, 11)).toEqual(["–", "–", "–"]);
     const residuals = await page
       .locator("#controls-table tbody tr")
       .evaluateAll((rows) => rows.map((r) => r.querySelectorAll("td")[7]?.textContent));

@@ -76,8 +76,8 @@ test("a target added on the strip is projected at once, where the command line p
   const target = (await project(page)).targets.at(-1)!;
   expect(target.id).toBe("T1");
   const cells = await rows(page, "targets").last().locator("td").allTextContents();
-  const X = Number(cells[7]),
-    Y = Number(cells[8]);
+  const X = Number(cells[8]),
+    Y = Number(cells[9]);
   // The same inputs through the command line: Table 1's controls and the target's S, t
   // (the Ling sample's strip pixels are col = S, row = -t).
   const dir = mkdtempSync(join(tmpdir(), "unbend-e2e-"));
@@ -134,7 +134,7 @@ test("drawing the flight line lays a new S, t frame; undo puts the old one back"
 });
 
 test("mirrored film flips t; a bad pixel size is refused with a message", async ({ page }) => {
-  const t = async () => Number((await rows(page, "targets").first().locator("td").allTextContents())[6]);
+  const t = async () => Number((await rows(page, "targets").first().locator("td").allTextContents())[7]);
   expect(await t()).toBeCloseTo(7.8, 3);
   await page.getByLabel("mirrored film (t flips sign)").check();
   await expect.poll(t).toBeCloseTo(-7.8, 3);
@@ -226,7 +226,7 @@ test("the Synthetic Chukchi sample opens with its controls, floes and their erro
   await expect(rows(page, "targets")).toHaveCount(36);
   // Every floe has a truth, so an error in km; the default model keeps them well under 1 km.
   const errors = await rows(page, "targets").evaluateAll((rs) =>
-    rs.map((r) => Number(r.querySelectorAll("td")[12]!.textContent)),
+    rs.map((r) => Number(r.querySelectorAll("td")[13]!.textContent)),
   );
   expect(errors.every((e) => Number.isFinite(e))).toBe(true);
   const rms = Math.sqrt(errors.reduce((s, e) => s + e * e, 0) / errors.length);

@@ -175,3 +175,45 @@ test("the targets CSV carries the floe ids; read back in place of the targets, e
   await expect(legs).toHaveCount(truth.legs.length);
   expect((await current()).targets).toEqual(before);
 });
+
+test("a floe id typed in the targets table: refused where the strip has it; given, it is predicted on the strip that lacks it, and Enter adds it there", async ({
+  page,
+}) => {
+  await openTwoPass(page);
+  const legs = page.locator("#tracks-table tbody tr");
+  const status = page.locator("#tool-status");
+  const field = (id: string) => page.getByRole("textbox", { name: `floe of target ${id}`, exact: true });
+  const type = async (id: string, floe: string) => {
+    await field(id).fill(floe);
+    await field(id).press("Enter");
+  };
+  await expect(field("F2")).toHaveValue("F2");
+  // One floe, one point on a strip: refused, said, and the field shows the floe the target has.
+  await type("F2", "F1");
+  await expect(status).toContainText("Target F2 keeps its floe id: floe F1 is target F1 on this strip already");
+  await expect(field("F2")).toHaveValue("F2");
+  // F5's sighting on strip B deleted, and its id taken off on strip A: no leg for it.
+  await page.locator('#strips-panel button[data-strip="B"][data-action="choose"]').click();
+  await page.locator('#targets-table tbody tr[data-id="F5"]').focus();
+  await page.keyboard.press("Delete");
+  await page.locator('#strips-panel button[data-strip="A"][data-action="choose"]').click();
+  await type("F5", "");
+  await expect(legs).toHaveCount(truth.legs.length - 1);
+  await expect(page.locator("#map-pane .unbend-predicted")).toHaveCount(0);
+  // Given again on strip A: predicted on strip B, the one strip without it, from the drift of the floes near it.
+  await type("F5", "F5");
+  await expect(page.locator("#map-pane .unbend-predicted")).toHaveCount(1);
+  await expect(status).toContainText("Floe F5 on strip B: the dashed ring");
+  await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
+  await page.keyboard.press("Enter");
+  await expect(status).toContainText("floe F5 where its prediction is");
+  await expect(legs).toHaveCount(truth.legs.length);
+  // Nearer where F5 truly was on strip B than its drift over the day (e2e above: 3.2 km off, 5.1 km drift).
+  const after = (await page.evaluate(() =>
+    JSON.parse(JSON.stringify((window as unknown as PredictingApp).unbend.history.current)),
+  )) as Project;
+  const back = floeSightings(after).sightings.find((s) => s.strip === "B" && s.floe === "F5")!;
+  const trueB = truth.strips[1]!.sightings.find((s) => s.floe === "F5")!;
+  const leg = truth.legs.find((l) => l.floe === "F5")!;
+  expect(Math.hypot(back.X - trueB.X, back.Y - trueB.Y)).toBeLessThan(Math.hypot(leg.dXKm, leg.dYKm));
+});

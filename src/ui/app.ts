@@ -11,6 +11,8 @@ import {
   setK,
   setModel,
   describeTarget,
+  floeProblem,
+  setTargetFloe,
   OVERTAKEN,
   repairedNote,
   type Autosave,
@@ -51,6 +53,7 @@ import { PaneInvites } from "./projects/invite";
 import { ProjectsUi, type ProjectsContext } from "./projects/projects-ui";
 import { TracksUi } from "./tracks/tracks-ui";
 import { ProjectTracks } from "./tracks/project-tracks";
+import { floePickOf } from "./tracks/floe-pick";
 import { StripsPanel } from "./strips/strips-panel";
 
 /** A click on the strip within this many screen pixels of a target selects it. */
@@ -158,6 +161,7 @@ export class App {
     this.targetsTable = new TargetsTable({
       onSelect: (id, additive) => this.select(id, additive),
       onDescribe: (id, label, time) => this.run(`describe target ${id}`, describeTarget(id, label, time)),
+      onFloe: (id, floe) => this.giveFloe(id, floe),
       onDelete: (id) => this.deleteRow(id),
     });
     const stripBox = el("div", {
@@ -460,6 +464,20 @@ export class App {
   run(label: string, command: Command, merge?: string): void {
     this.projects?.beforeEdit(command);
     this.history.run(label, command, merge);
+  }
+
+  /** A floe id typed for a target: given (one undoable step) and predicted on the strip of another time; or refused, and why. */
+  private giveFloe(id: string, floe: string): string | undefined {
+    const why = floeProblem(this.history.current, id, floe);
+    if (why) {
+      this.say(`Target ${id} keeps its floe id: ${why}.`, true);
+      return why;
+    }
+    this.run(`give target ${id} floe ${floe || "none"}`, setTargetFloe(id, floe));
+    const next = floe === "" ? undefined : floePickOf(this.history.current, id);
+    if (next && "problem" in next) this.say(`Target ${id} is floe ${floe}; ${next.problem}.`);
+    else if (next) this.tracks.predict(next.pick, next.on);
+    return undefined;
   }
 
   /** Undo, saying what was undone. */

@@ -395,6 +395,8 @@ export interface TargetsTableHandlers {
   /** Delete on the row: remove the target (with the rest of the selection, when it is selected). */
   onDelete(id: string): void;
   onDescribe(id: string, label: string, time: string): void;
+  /** A floe id typed for target `id` ("" clears it): why it cannot be, or undefined once it is given. */
+  onFloe(id: string, floe: string): string | undefined;
 }
 
 /** Each target's error estimate (planar units) from the enabled controls' leave-one-out errors (interpolatedErrors' rule). */
@@ -406,11 +408,12 @@ export function errorEstimates(solution: Solution, limit = Infinity): Float64Arr
   return interpolatedErrors(nodes, solution.derived.targetS, limit);
 }
 
-/** One target's row: its text cells and its label and time fields. */
+/** One target's row: its text cells and its label, floe and time fields. */
 interface TargetRow {
   readonly row: HTMLTableRowElement;
   readonly cells: readonly HTMLTableCellElement[];
   readonly label: HTMLInputElement;
+  readonly floe: HTMLInputElement;
   readonly time: HTMLInputElement;
 }
 
@@ -428,7 +431,7 @@ function setValue(input: HTMLInputElement, value: string): void {
 }
 
 /**
- * The targets: id, label and time (editable), strip pixels and S, t, where the fit puts them
+ * The targets: id, label, floe id and time (editable), strip pixels and S, t, where the fit puts them
  * (X, Y, and lon/lat on a geographic map), a leave-one-out based error estimate, and the error
  * against the truth where the target has one.
  */
@@ -451,6 +454,8 @@ export class TargetsTable {
       (r, { p, texts, extrapolated, selected }) => {
         texts.forEach((text, j) => setText(r.cells[j]!, text));
         setValue(r.label, p.label ?? "");
+        setValue(r.floe, p.floe ?? "");
+        r.floe.dataset["floe"] = p.floe ?? "";
         setValue(r.time, p.time ?? "");
         const title = extrapolated ? EXTRAPOLATED : "";
         if (r.row.title !== title) r.row.title = title;
@@ -466,6 +471,7 @@ export class TargetsTable {
     const cols = [
       "id",
       "label",
+      "floe",
       "time",
       "col",
       "row",
@@ -533,7 +539,7 @@ export class TargetsTable {
     );
   }
 
-  /** A row for target `id`: its id, the label and time fields, then `n - 1` more text cells. */
+  /** A row for target `id`: its id, the label, floe and time fields, then `n - 1` more text cells. */
   private makeRow(id: string, n: number): TargetRow {
     const text = (name: string, max: string) => {
       const input = el("input", {
@@ -541,7 +547,7 @@ export class TargetsTable {
         value: "",
         "aria-label": `${name} of target ${id}`,
         maxlength: max,
-        size: name === "time" ? "10" : "12",
+        size: name === "time" ? "10" : name === "floe" ? "6" : "12",
         class: `unbend-target-${name}`,
       });
       input.addEventListener("click", (e) => e.stopPropagation());
@@ -552,22 +558,28 @@ export class TargetsTable {
       return input;
     };
     const label = text("label", "200"),
+      floe = text("floe", "64"),
       time = text("time", "64");
     const commit = () => this.handlers.onDescribe(id, label.value.trim(), time.value.trim());
     label.addEventListener("change", commit);
     time.addEventListener("change", commit);
+    floe.addEventListener("change", () => {
+      // Refused: the field shows the floe the target has (the next render puts it back).
+      if (this.handlers.onFloe(id, floe.value.trim()) !== undefined) floe.value = floe.dataset["floe"] ?? "";
+    });
     const cells = Array.from({ length: n }, () => el("td"));
     const row = el(
       "tr",
       { tabindex: "0", "data-id": id },
       cells[0]!,
       el("td", {}, label),
+      el("td", {}, floe),
       el("td", {}, time),
       ...cells.slice(1),
     );
     row.addEventListener("click", (e) => this.handlers.onSelect(id, e.shiftKey));
     rowKeys(row, id, this.handlers);
     keepTextUnselected(row);
-    return { row, cells, label, time };
+    return { row, cells, label, floe, time };
   }
 }

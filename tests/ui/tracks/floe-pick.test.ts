@@ -1,0 +1,34 @@
+import { readFileSync } from "node:fs";
+import { describe, expect, it } from "vitest";
+import { parseInstant } from "../../../src/geometry";
+import { chooseStrip, floeSightings, remove, type Project } from "../../../src/state";
+import { floePickOf } from "../../../src/ui/tracks/floe-pick";
+import { readTwoPassSample } from "../../../src/ui/two-pass-sample";
+
+const dir = "public/samples/chukchi-two-pass/";
+const truthText = readFileSync(dir + "truth.json", "utf8");
+const { project } = readTwoPassSample(readFileSync(dir + "sample.json", "utf8"), truthText);
+const truth = JSON.parse(truthText) as { strips: { sightings: { floe: string; time: string }[] }[] };
+/** The sample with F5's sighting on strip B deleted, strip A current. */
+const withoutB: Project = chooseStrip("A")(remove([], ["F5"])(chooseStrip("B")(project)));
+
+describe("floePickOf: a floe picked on the current strip, and the strip of another time to predict it on", () => {
+  it("picks it where the tracks place it, on the strip that lacks it, at the time that strip crossed its place", () => {
+    const got = floePickOf(withoutB, "F5");
+    if (!got || "problem" in got) throw new Error(`no pick: ${JSON.stringify(got)}`);
+    const seen = floeSightings(withoutB).sightings.find((s) => s.strip === "A" && s.floe === "F5")!;
+    expect(got.pick).toEqual({ floe: "F5", strip: "A", time: seen.time, X: seen.X, Y: seen.Y });
+    expect(got.on.strip).toBe("B");
+    // Strip B's time over F5's place of the day before, not over F5 (5.1 km on): measured 53 s from
+    // the true sighting's, which at 9 km a day moves the prediction by 6 m.
+    const trueB = truth.strips[1]!.sightings.find((s) => s.floe === "F5")!;
+    const gap = Math.abs((parseInstant(got.on.time) as number) - (parseInstant(trueB.time) as number));
+    expect(gap).toBeLessThan(120_000);
+    expect(gap).toBeGreaterThan(0);
+  });
+
+  it("none where every other strip has the floe, nor for a target that is not a floe's", () => {
+    expect(floePickOf(project, "F5")).toBeUndefined();
+    expect(floePickOf(chooseStrip("A")(project), "no such target")).toBeUndefined();
+  });
+});

@@ -1,23 +1,15 @@
 /**
  * The project's floe sightings for the tracks (state's `floeSightings`: every strip through its
  * own fit, as `unbend tracks` fits them), each with its target's truth in the sightings' frame.
- * A strip's fit is kept while its controls, model, k and map are the same objects (the project
- * is immutable), so a draw refits only the strip that changed.
+ * The fits are `fits`' (shared with the strips drawn on the map): a draw refits only the strip
+ * that changed.
  */
 import type { MapFrame } from "../../crs";
-import { fitModel, type Transform } from "../../geometry";
 import { floeSightings, StripProblem, stripsOf, type Project, type StripFitter } from "../../state";
+import { StripFits } from "../fit/strip-fits";
 import type { FloeSighting, TracksUi } from "./tracks-ui";
 
-interface Kept {
-  readonly model: string;
-  readonly k: number | undefined;
-  readonly map: Project["map"];
-  readonly fit: Transform;
-}
-
 export class ProjectTracks {
-  private readonly kept = new WeakMap<object, Kept>();
   /** The frame of the last sightings placed. */
   frame: MapFrame | undefined;
   /** The last problem said, so a redraw does not say it again. */
@@ -28,6 +20,7 @@ export class ProjectTracks {
   constructor(
     private readonly tracks: Pick<TracksUi, "show">,
     private readonly say: (text: string, problem: boolean) => void,
+    private readonly fits = new StripFits(),
   ) {}
 
   /** Show the project's tracks (none, and the problem said once, when a strip's sightings cannot be placed). */
@@ -46,13 +39,7 @@ export class ProjectTracks {
    * placed (a refused fit, a floe without a time).
    */
   sightingsOf(p: Project): { sightings: FloeSighting[] } | { problem: string } {
-    const fit: StripFitter = (q, controls, model, k) => {
-      const was = this.kept.get(q.controls);
-      if (was && was.model === model && was.k === k && was.map === p.map) return was.fit;
-      const made = fitModel(model, controls, k === undefined ? {} : { k });
-      this.kept.set(q.controls, { model, k, map: p.map, fit: made });
-      return made;
-    };
+    const fit: StripFitter = (q, controls, model, k) => this.fits.fit(q.controls, controls, model, k);
     let placed: ReturnType<typeof floeSightings>;
     try {
       placed = floeSightings(p, { fit });

@@ -1,7 +1,7 @@
 import { readFileSync } from "node:fs";
 import { describe, expect, it, vi } from "vitest";
 import { fitModel } from "../../../src/geometry";
-import { addStrip, chooseStrip, floeSightings, moveControl, stripsOf } from "../../../src/state";
+import { addStrip, chooseStrip, floeSightings, moveControl, setFlightLine, stripsOf } from "../../../src/state";
 import { ProjectTracks } from "../../../src/ui/tracks/project-tracks";
 import type { FloeSighting } from "../../../src/ui/tracks/tracks-ui";
 import { readTwoPassSample } from "../../../src/ui/two-pass-sample";
@@ -60,6 +60,18 @@ describe("ProjectTracks: the project's floe sightings for app.tracks", () => {
     expect(onB(after)).toEqual(onB(before));
     expect(after.map(({ truth: _t, ...s }) => s)).toEqual(floeSightings(moved).sightings);
     expect(after.find((x) => x.strip === "A")!.X).not.toBe(before.find((x) => x.strip === "A")!.X);
+  });
+
+  it("refits a strip whose flight line changed, its controls array the same", async () => {
+    const { tracks, shown } = recorded();
+    await tracks.draw(project);
+    // The line tilted on strip A (the controls array kept): every control's and floe's S and t move.
+    const tilted = setFlightLine({ p1: [1250, 300] })(project);
+    expect(tilted.controls).toBe(project.controls);
+    await tracks.draw(tilted);
+    const onA = (s: readonly FloeSighting[]) => s.filter((x) => x.strip === "A").map(({ truth: _t, ...x }) => x);
+    expect(onA(shown[1]!)).toEqual(onA(floeSightings(tilted).sightings));
+    expect(onA(shown[1]!)[0]!.X).not.toBeCloseTo(onA(shown[0]!)[0]!.X, 3);
   });
 
   it("says a strip's problem once and shows nothing; a project without floes leaves others' tracks alone", async () => {

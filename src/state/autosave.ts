@@ -1,4 +1,5 @@
 import * as v from "valibot";
+import { MAX_ID, MAX_STRIPS } from "../io";
 import type { Project } from "./project";
 import { putEntry, type ProjectEntry } from "./project-entry";
 import { readProjectFile, writeProject } from "./project-file";
@@ -13,8 +14,8 @@ export interface View {
 
 /**
  * What a person had open besides the project: each pane's view (the map's for the kind of map
- * it was), the tool, the selection, the layers drawn for checking, the rectified strip's opacity.
- * Restored on reopening.
+ * it was), the tool, the selection, the layers drawn for checking, the rectified strip's opacity,
+ * the strips hidden on the map. Restored on reopening.
  */
 export interface Session {
   readonly strip?: View;
@@ -24,6 +25,8 @@ export interface Session {
   readonly layers?: Readonly<Record<string, boolean>>;
   /** The rectified strip's opacity, 0 to 1. */
   readonly opacity?: number;
+  /** The strips hidden on the map, by id (none: every strip shown). */
+  readonly hiddenStrips?: readonly string[];
 }
 
 const finite = v.pipe(v.number(), v.finite());
@@ -35,6 +38,7 @@ const SessionSchema = v.object({
   selected: v.optional(v.pipe(v.array(v.pipe(v.string(), v.maxLength(200))), v.maxLength(100_000))),
   layers: v.optional(v.record(v.pipe(v.string(), v.maxLength(40)), v.boolean())),
   opacity: v.optional(v.pipe(finite, v.minValue(0), v.maxValue(1))),
+  hiddenStrips: v.optional(v.pipe(v.array(v.pipe(v.string(), v.maxLength(MAX_ID))), v.maxLength(MAX_STRIPS))),
 });
 
 /** A session read back: undefined when it is missing or not of the shape written (it is only a convenience). */

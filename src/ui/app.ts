@@ -55,6 +55,8 @@ import { TracksUi } from "./tracks/tracks-ui";
 import { ProjectTracks } from "./tracks/project-tracks";
 import { floePickOf } from "./tracks/floe-pick";
 import { StripsPanel } from "./strips/strips-panel";
+import { StripFits } from "./fit/strip-fits";
+import { StripsOnMap } from "./overlay/strips-on-map";
 
 /** A click on the strip within this many screen pixels of a target selects it. */
 const PICK_RADIUS_PX = 8;
@@ -131,6 +133,10 @@ export class App {
   private readonly floes: ProjectTracks;
   /** The strips list: choose, rename, move, delete, add. */
   private readonly strips: StripsPanel;
+  /** Every strip's own fit, for the tracks and the strips on the map. */
+  readonly stripFits = new StripFits();
+  /** The strips other than the current one on the map, each strip's colour and switch. */
+  readonly stripsOnMap: StripsOnMap;
 
   /**
    * Opens the sample (a sample as shipped, or the project a new or saved project falls back
@@ -190,7 +196,7 @@ export class App {
     );
     const keeper = kept?.autosave.unavailable === undefined ? kept?.autosave : undefined;
     this.tracks = new TracksUi({ ...edits, frame: () => this.floes.frame ?? this.fits.lastGood?.derived.map });
-    this.floes = new ProjectTracks(this.tracks, edits.say);
+    this.floes = new ProjectTracks(this.tracks, edits.say, this.stripFits);
     this.strips = new StripsPanel({ ...edits, stripChanged: () => (this.selected = new Set()) });
     this.data = new DataMenu({
       tracks: this.tracks.exports,
@@ -211,6 +217,20 @@ export class App {
     this.maps = this.newMaps(mapBox, mapCaption, start);
     this.tracks.attach(this.mapPane.map, this.strip.map);
     this.images = this.newImages(edits, keeper, stripBox, mapBox);
+    this.stripsOnMap = new StripsOnMap(
+      {
+        project: () => h.current,
+        pane: () => this.mapPane,
+        dragging: () => this.fits.dragging,
+        switched: () => {
+          this.fits.redraw();
+          this.session?.capture();
+        },
+      },
+      this.stripFits,
+      this.images.store,
+    );
+    this.toolbar.layers.append(this.stripsOnMap.legend.element);
     this.invites = new PaneInvites(stripBox, mapBox);
     // Start fetching and decoding the images now, in the worker, while the first fit runs.
     this.images.sync(start);
@@ -418,6 +438,8 @@ export class App {
         setLayer: (name, on) => this.toolbar.setLayer(name, on),
         opacity: () => this.toolbar.opacityValue(),
         setOpacity: (o) => this.toolbar.setOpacity(o),
+        hiddenStrips: () => this.stripsOnMap.hiddenStrips(),
+        setHiddenStrips: (ids) => this.stripsOnMap.setHidden(ids),
         keepOnContent: () => {
           this.strip.framing.frameIfOff();
           this.mapPane.framing.frameIfOff();
@@ -452,6 +474,7 @@ export class App {
     this.data.stop();
     this.projects?.stop();
     this.shortcuts.close();
+    this.stripsOnMap.dispose();
     this.strip.map.remove();
     this.mapPane.map.remove();
     this.root.replaceChildren();
@@ -646,6 +669,7 @@ export class App {
     this.strips.render(project);
     this.strip.draw(project, this.selected);
     this.mapPane.dragging = this.fits.dragging;
+    this.mapPane.currentLook = this.stripsOnMap.currentLook(project);
     this.mapPane.draw(project, current, this.selected, reference);
     this.controlsTable.render(project, placedOf(outcome), current, this.selected);
     const dragFrame = this.fits.dragging ? this.dragFrames++ : (this.dragFrames = 0);
@@ -655,6 +679,7 @@ export class App {
     // do the panes' zoom limits and framing follow it (the drop, a command, draws once more).
     if (this.fits.dragging) return;
     void this.floes.draw(project);
+    this.stripsOnMap.draw(project);
     this.strip.followContent(project);
     this.mapPane.followContent(project);
     this.session?.capture();

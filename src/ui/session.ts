@@ -1,4 +1,4 @@
-/** The session kept beside the project: both views, the tool, the selection, the layers and the rectified strip's opacity. */
+/** The session kept beside the project: both views, the tool, the selection, the layers, the rectified strip's opacity and the strips hidden. */
 import type L from "leaflet";
 import type { Project, Session, View } from "../state";
 import { putView } from "./panes/framing";
@@ -18,6 +18,9 @@ export interface SessionParts {
   /** The rectified strip's opacity, 0 to 1. */
   opacity(): number;
   setOpacity(opacity: number): void;
+  /** The strips hidden on the map, by id. */
+  hiddenStrips(): readonly string[];
+  setHiddenStrips(ids: readonly string[]): void;
   /** Frame each pane whose view shows none of its content (a saved view may be far from it). */
   keepOnContent(): void;
 }
@@ -47,7 +50,7 @@ export class SessionKeeper {
   /** Save the session if it differs from the last one saved. */
   capture(): void {
     const p = this.parts;
-    const s: Session = {
+    const s: { -readonly [K in keyof Session]: Session[K] } = {
       strip: viewOf(p.strip),
       map: { ...viewOf(p.map()), kind: p.project().map.kind },
       tool: p.tool(),
@@ -55,6 +58,8 @@ export class SessionKeeper {
       layers: p.layers(),
       opacity: p.opacity(),
     };
+    const hidden = p.hiddenStrips();
+    if (hidden.length) s.hiddenStrips = [...hidden];
     const text = JSON.stringify(s);
     if (text === this.last) return;
     this.last = text;
@@ -76,6 +81,7 @@ export class SessionKeeper {
     p.keepOnContent();
     for (const [name, on] of Object.entries(s.layers ?? {})) p.setLayer(name, on);
     if (s.opacity !== undefined) p.setOpacity(s.opacity);
+    p.setHiddenStrips(s.hiddenStrips ?? []);
     const ids = new Set([...project.controls.map((c) => c.id), ...project.targets.map((t) => t.id)]);
     const selected = new Set((s.selected ?? []).filter((id) => ids.has(id)));
     if (selected.size) p.select(selected);

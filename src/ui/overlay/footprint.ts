@@ -2,7 +2,8 @@
  * The rectified strip's outlines, pure (no DOM): the swath's footprint (the strip's edge mapped
  * through the fit) and the parts beyond the first and last enabled controls, where the fit
  * extrapolates, as polygons in world pixels at zoom 0. S is affine in the strip's pixels, so a
- * part is the strip's rectangle cut by a straight line in pixels, then mapped.
+ * part is the strip's rectangle cut by a straight line in pixels, then mapped. A strip without an
+ * image has no rectangle: its part is the spans' box in S and t alone.
  */
 import type { WorldOf } from "./mesh";
 
@@ -18,8 +19,9 @@ export const EXTRAPOLATION_SHARE = 0.5;
 
 type Pt = readonly [number, number];
 
-interface Outlined {
-  readonly pyramid: { readonly width: number; readonly height: number };
+/** A strip as its outlines need it: its image's size (none: a strip without an image), its fit, its spans. */
+export interface Outlined {
+  readonly pyramid?: { readonly width: number; readonly height: number };
   readonly world: WorldOf;
   readonly S: readonly [number, number, number];
   readonly t: readonly [number, number, number];
@@ -77,15 +79,31 @@ const between = (poly: Pt[], [a, b, c]: readonly [number, number, number], lo: n
     (p) => hi - (a * p[0] + b * p[1] + c),
   );
 
-/** The part of the strip drawn, in strip pixels: its rectangle within EXTRAPOLATION_SHARE of the spans beyond the controls (and targets). */
+/** The strip pixel at (S, t), for S and t affine in the pixels (their steps along a column and a row). */
+function pixelAt(o: Outlined, S: number, t: number): Pt {
+  const [a, b, c] = o.S,
+    [a2, b2, c2] = o.t;
+  const det = a * b2 - b * a2;
+  return [(b2 * (S - c) - b * (t - c2)) / det, (a * (t - c2) - a2 * (S - c)) / det];
+}
+
+/**
+ * The part of the strip drawn, in strip pixels: its rectangle within EXTRAPOLATION_SHARE of the
+ * spans beyond the controls (and targets); without an image, that box in S and t.
+ */
 export function drawnPart(o: Outlined): Pt[] {
-  const { width, height } = o.pyramid,
-    [first, last] = o.covered,
+  const [first, last] = o.covered,
     [low, high] = o.across;
   const alongReach = EXTRAPOLATION_SHARE * (last - first),
     acrossReach = EXTRAPOLATION_SHARE * (high - low);
-  const along = between(rectangle(width, height), o.S, first - alongReach, last + alongReach);
-  return between(along, o.t, low - acrossReach, high + acrossReach);
+  const [S0, S1, t0, t1] = [first - alongReach, last + alongReach, low - acrossReach, high + acrossReach];
+  if (!o.pyramid) {
+    if (!(S1 > S0 && t1 > t0)) return [];
+    const box = [pixelAt(o, S0, t0), pixelAt(o, S1, t0), pixelAt(o, S1, t1), pixelAt(o, S0, t1)];
+    return box.every(([c, r]) => Number.isFinite(c) && Number.isFinite(r)) ? box : [];
+  }
+  const along = between(rectangle(o.pyramid.width, o.pyramid.height), o.S, S0, S1);
+  return between(along, o.t, t0, t1);
 }
 
 /** The drawn part's pixel bounds: [c0, r0, c1, r1], or undefined when nothing of the strip is drawn. */
@@ -98,12 +116,25 @@ export function drawnBounds(o: Outlined): [number, number, number, number] | und
   return box[2] > box[0] && box[3] > box[1] ? box : undefined;
 }
 
-const stepOf = (o: Outlined) => Math.max(o.pyramid.width, o.pyramid.height) / POINTS_PER_LENGTH;
+/** Each edge's pieces, in strip pixels: the longer side of the image (or of the part, without one) over POINTS_PER_LENGTH. */
+function stepOf(o: Outlined, part: readonly Pt[]): number {
+  if (o.pyramid) return Math.max(o.pyramid.width, o.pyramid.height) / POINTS_PER_LENGTH;
+  const cs = part.map((p) => p[0]),
+    rs = part.map((p) => p[1]);
+  return Math.max(Math.max(...cs) - Math.min(...cs), Math.max(...rs) - Math.min(...rs)) / POINTS_PER_LENGTH;
+}
+
+/** Each strip's footprint, kept by its input (the rectified image's clip and the footprint's line are one). */
+const footprints = new WeakMap<Outlined, readonly Pt[]>();
 
 /** The drawn part's edge through the fit, in world pixels at zoom 0. */
-export function footprint(o: Outlined): Pt[] {
-  const part = drawnPart(o);
-  return part.length < 3 ? [] : mapped(o.world, part, stepOf(o));
+export function footprint(o: Outlined): readonly Pt[] {
+  let out = footprints.get(o);
+  if (!out) {
+    const part = drawnPart(o);
+    footprints.set(o, (out = part.length < 3 ? [] : mapped(o.world, part, stepOf(o, part))));
+  }
+  return out;
 }
 
 /** The drawn part's pieces where S is before the first enabled control's or after the last's, in world pixels at zoom 0. */
@@ -114,5 +145,5 @@ export function extrapolatedParts(o: Outlined): Pt[][] {
     part = drawnPart(o);
   return [cut(part, (p) => first - S(p)), cut(part, (p) => S(p) - last)]
     .filter((piece) => piece.length >= 3)
-    .map((piece) => mapped(o.world, piece, stepOf(o)));
+    .map((piece) => mapped(o.world, piece, stepOf(o, part)));
 }

@@ -1,4 +1,4 @@
-/** What one drawing of the rectified strip hands its drawer (WebGL or Canvas 2D): the triangles, the view, the outlines. */
+/** What one drawing of a rectified strip hands its drawer (WebGL or Canvas 2D): the triangles, the view, the outlines. */
 import type { Pyramid } from "../image/messages";
 import type { Triangle } from "./mesh";
 
@@ -17,7 +17,7 @@ export interface RectifiedFrame {
   readonly origin: { readonly x: number; readonly y: number };
   /** Device pixels per CSS pixel. */
   readonly ratio: number;
-  /** The drawn part's outline, and the parts beyond the end controls, in CSS pixels. */
+  /** The drawn part's outline (the image is clipped to it), and the parts beyond the end controls, in CSS pixels. */
   readonly outline: readonly Pt[];
   readonly extrapolated: readonly (readonly Pt[])[];
   /** S at a strip pixel, affine: S = a col + b row + c. */
@@ -28,8 +28,8 @@ export interface RectifiedFrame {
 
 /** Draws frames on one canvas. */
 export interface RectifiedDrawer {
-  /** Clear the canvas (its size set already), then draw the frame if there is one. */
-  draw(frame: RectifiedFrame | undefined): void;
+  /** Clear the canvas (its size set already), then draw the frames (strips), the last on top. */
+  draw(frames: readonly RectifiedFrame[]): void;
   /** Let go of what it holds (textures). */
   dispose(): void;
 }

@@ -2,8 +2,9 @@
  * The rectified strip drawn by Canvas 2D, where WebGL 2 is not to be had (a browser without a GPU
  * that no longer falls back to software WebGL): each triangle clipped (grown by SEAM_PX) and its
  * level's chunks drawn with the canvas transform of its affine map, the whole clipped to the drawn
- * part's outline; the extrapolated parts hatched, the outline stroked. About twice as slow as
- * WebGL here (docs/overlay.md).
+ * part's outline; the extrapolated parts hatched. Several strips are drawn in turn, each within
+ * its own outline (the outlines themselves are the footprints' SVG). About twice as slow as WebGL
+ * here (docs/overlay.md).
  */
 import type { Level, Pyramid } from "../image/messages";
 import { builtLevel, chooseLevel, rectsTouching } from "../image/pyramid";
@@ -15,12 +16,17 @@ export class Canvas2dDrawer implements RectifiedDrawer {
 
   constructor(private readonly ctx: CanvasRenderingContext2D) {}
 
-  draw(f: RectifiedFrame | undefined): void {
+  draw(frames: readonly RectifiedFrame[]): void {
     const ctx = this.ctx;
     ctx.setTransform(1, 0, 0, 1, 0, 0);
     ctx.clearRect(0, 0, ctx.canvas.width, ctx.canvas.height);
-    if (!f) return;
-    const r = f.ratio;
+    for (const f of frames) this.strip(f);
+  }
+
+  /** One strip: its triangles within its outline, its extrapolated parts hatched. */
+  private strip(f: RectifiedFrame): void {
+    const ctx = this.ctx,
+      r = f.ratio;
     // Within the drawn part only (the triangles cover its bounds, wider where the flight line is tilted).
     ctx.save();
     ctx.setTransform(r, 0, 0, r, 0, 0);
@@ -31,7 +37,6 @@ export class Canvas2dDrawer implements RectifiedDrawer {
     ctx.setTransform(r, 0, 0, r, 0, 0);
     this.hatch ??= hatchPattern(ctx);
     for (const part of f.extrapolated) fillPolygon(ctx, part, this.hatch);
-    strokePolygon(ctx, f.outline);
   }
 
   dispose(): void {
@@ -115,12 +120,4 @@ function fillPolygon(ctx: CanvasRenderingContext2D, pts: readonly Pt[], fill: Ca
   polygonPath(ctx, pts);
   ctx.fillStyle = fill;
   ctx.fill();
-}
-
-function strokePolygon(ctx: CanvasRenderingContext2D, pts: readonly Pt[]): void {
-  if (pts.length < 3) return;
-  polygonPath(ctx, pts);
-  ctx.strokeStyle = "#1f2328";
-  ctx.lineWidth = 1.5;
-  ctx.stroke();
 }

@@ -3,8 +3,9 @@
  * pixels extrapolated with them) from the pyramid level its scale wants, batched by the level's chunk it
  * touches, one draw a chunk (the chunks are textures, uploaded once and kept up to
  * MAX_TEXTURE_TEXELS), within the drawn part's outline (a stencil, as Canvas 2D clips to it); a
- * fragment is hatched as extrapolated from its strip pixel's S; the outline is a band of quads. Faster than
- * Canvas 2D here, in software (SwiftShader) too (docs/overlay.md).
+ * fragment is hatched as extrapolated from its strip pixel's S. Several strips are drawn in turn,
+ * each within its own outline (the outlines themselves are the footprints' SVG, footprints.ts).
+ * Faster than Canvas 2D here, in software (SwiftShader) too (docs/overlay.md).
  */
 import type { Pyramid } from "../image/messages";
 import { builtLevel, chooseLevel, rectsTouching } from "../image/pyramid";
@@ -12,8 +13,6 @@ import { CRISP_ABOVE, SEAM_PX, onScreen, type Pt, type RectifiedDrawer, type Rec
 
 /** Texels kept uploaded at most: eight full chunks (2048²), 128 MB of RGBA; the least recently drawn go first. */
 const MAX_TEXTURE_TEXELS = 8 * 2048 * 2048;
-/** The outline's width in CSS pixels (as the Canvas 2D stroke). */
-const OUTLINE_PX = 1.5;
 /**
  * A corner moves SEAM_PX |a + b| / (1 + a.b) for its sides' normals a, b; 1 + a.b is kept above
  * this, so a corner sharper than 29 degrees moves at most 4 SEAM_PX (its sides a little less than
@@ -47,11 +46,12 @@ uniform vec3 u_S;
 uniform vec2 u_covered;
 uniform vec2 u_size;
 uniform float u_ratio;
-uniform bool u_outline;
+uniform bool u_stencil;
 out vec4 colour;
 void main() {
-  if (u_outline) {
-    colour = vec4(0.122, 0.137, 0.157, 1.0);
+  // The outline's fan, into the stencil only (no colour written).
+  if (u_stencil) {
+    colour = vec4(1.0);
     return;
   }
   vec2 p = v_uv / u_factor - u_chunk.xy;
@@ -66,7 +66,7 @@ void main() {
   colour = c;
 }`;
 
-const UNIFORMS = ["u_size", "u_tex", "u_chunk", "u_factor", "u_S", "u_covered", "u_ratio", "u_outline"] as const;
+const UNIFORMS = ["u_size", "u_tex", "u_chunk", "u_factor", "u_S", "u_covered", "u_ratio", "u_stencil"] as const;
 
 /** One draw: the triangles of one level's chunk, at one smoothing. */
 interface Batch {
@@ -92,7 +92,8 @@ export class GlDrawer implements RectifiedDrawer {
   private readonly textures = new Map<ImageBitmap, { texture: WebGLTexture; texels: number; drawn: number }>();
   private texels = 0;
   private frames = 0;
-  private pyramid: Pyramid | undefined;
+  /** The pyramids drawn last: textures of chunks in none of them go when these change. */
+  private pyramids: readonly Pyramid[] = [];
 
   constructor(private readonly gl: WebGL2RenderingContext) {
     const p = gl.createProgram();
@@ -114,53 +115,61 @@ export class GlDrawer implements RectifiedDrawer {
     gl.pixelStorei(gl.UNPACK_PREMULTIPLY_ALPHA_WEBGL, true);
   }
 
-  draw(f: RectifiedFrame | undefined): void {
+  draw(frames: readonly RectifiedFrame[]): void {
     const gl = this.gl;
     this.frames++;
-    if (f?.pyramid !== this.pyramid) {
-      this.dropTextures();
-      this.pyramid = f?.pyramid;
-    }
+    this.follow(frames.map((f) => f.pyramid));
     gl.viewport(0, 0, gl.drawingBufferWidth, gl.drawingBufferHeight);
     gl.clearColor(0, 0, 0, 0);
     gl.clearStencil(0);
     gl.clear(gl.COLOR_BUFFER_BIT | gl.STENCIL_BUFFER_BIT);
-    if (!f || f.outline.length < 3) return;
+    if (!frames.length) return;
     gl.useProgram(this.program);
     const at = this.at;
-    this.clipTo(f.outline);
-    gl.uniform2f(at.u_size, gl.drawingBufferWidth / f.ratio, gl.drawingBufferHeight / f.ratio);
-    gl.uniform3f(at.u_S, ...f.S);
-    gl.uniform2f(at.u_covered, ...f.covered);
-    gl.uniform1f(at.u_ratio, f.ratio);
     gl.uniform1i(at.u_tex, 0);
     gl.activeTexture(gl.TEXTURE0);
-    for (const b of batches(f).values()) {
-      const level = f.pyramid.levels[b.level]!,
-        ch = level.chunks[b.chunk]!;
-      gl.bindTexture(gl.TEXTURE_2D, this.texture(ch.bitmap));
-      const filter = b.crisp ? gl.NEAREST : gl.LINEAR;
-      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, filter);
-      gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, filter);
-      gl.uniform4f(at.u_chunk, ch.x, ch.y, ch.w, ch.h);
-      gl.uniform1f(at.u_factor, level.factor);
-      gl.bufferData(gl.ARRAY_BUFFER, new Float32Array(b.data), gl.STREAM_DRAW);
-      gl.drawArrays(gl.TRIANGLES, 0, b.data.length / FLOATS);
+    for (const f of frames) {
+      if (f.outline.length < 3) continue;
+      gl.clear(gl.STENCIL_BUFFER_BIT);
+      this.clipTo(f.outline);
+      gl.uniform2f(at.u_size, gl.drawingBufferWidth / f.ratio, gl.drawingBufferHeight / f.ratio);
+      gl.uniform3f(at.u_S, ...f.S);
+      gl.uniform2f(at.u_covered, ...f.covered);
+      gl.uniform1f(at.u_ratio, f.ratio);
+      for (const b of batches(f).values()) {
+        const level = f.pyramid.levels[b.level]!,
+          ch = level.chunks[b.chunk]!;
+        gl.bindTexture(gl.TEXTURE_2D, this.texture(ch.bitmap));
+        const filter = b.crisp ? gl.NEAREST : gl.LINEAR;
+        gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, filter);
+        gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, filter);
+        gl.uniform4f(at.u_chunk, ch.x, ch.y, ch.w, ch.h);
+        gl.uniform1f(at.u_factor, level.factor);
+        gl.bufferData(gl.ARRAY_BUFFER, new Float32Array(b.data), gl.STREAM_DRAW);
+        gl.drawArrays(gl.TRIANGLES, 0, b.data.length / FLOATS);
+      }
     }
     this.evict();
     gl.disable(gl.STENCIL_TEST);
-    const band = outlineBand(f.outline);
-    if (band.length) {
-      gl.uniform1i(at.u_outline, 1);
-      gl.bufferData(gl.ARRAY_BUFFER, new Float32Array(band), gl.STREAM_DRAW);
-      gl.drawArrays(gl.TRIANGLES, 0, band.length / FLOATS);
+  }
+
+  /** Other pyramids than last time: the textures of chunks in none of them go (a refined pyramid keeps its coarse chunks'). */
+  private follow(pyramids: readonly Pyramid[]): void {
+    if (pyramids.length === this.pyramids.length && pyramids.every((p, i) => p === this.pyramids[i])) return;
+    this.pyramids = pyramids;
+    const live = new Set(pyramids.flatMap((p) => p.levels.flatMap((l) => l.chunks.map((c) => c.bitmap))));
+    for (const [bitmap, t] of this.textures) {
+      if (live.has(bitmap)) continue;
+      this.gl.deleteTexture(t.texture);
+      this.textures.delete(bitmap);
+      this.texels -= t.texels;
     }
   }
 
   /**
    * Only the drawn part's outline is drawn in from here on (as Canvas 2D clips to it): the polygon
    * into the stencil as a fan whose triangles invert it (even-odd, so any simple polygon), then
-   * the stencil tested. The image's edge is the outline's, under its band.
+   * the stencil tested. The image's edge is the outline's, under its footprint's line.
    */
   private clipTo(outline: readonly Pt[]): void {
     const gl = this.gl,
@@ -171,13 +180,13 @@ export class GlDrawer implements RectifiedDrawer {
     gl.stencilMask(1);
     gl.stencilFunc(gl.ALWAYS, 0, 1);
     gl.stencilOp(gl.KEEP, gl.KEEP, gl.INVERT);
-    gl.uniform1i(this.at.u_outline, 1);
+    gl.uniform1i(this.at.u_stencil, 1);
     gl.bufferData(gl.ARRAY_BUFFER, fan, gl.STREAM_DRAW);
     gl.drawArrays(gl.TRIANGLE_FAN, 0, outline.length);
     gl.colorMask(true, true, true, true);
     gl.stencilFunc(gl.EQUAL, 1, 1);
     gl.stencilOp(gl.KEEP, gl.KEEP, gl.KEEP);
-    gl.uniform1i(this.at.u_outline, 0);
+    gl.uniform1i(this.at.u_stencil, 0);
   }
 
   /** Textures, buffer and program deleted, and the context let go (a browser keeps a few at most). */
@@ -287,28 +296,5 @@ function grownVertices(m: NonNullable<ReturnType<typeof onScreen>>): number[] {
     // (u, v) from (x, y): the inverse of x = A u + C v + E, y = B u + D v + F.
     out.push(x, y, (D * (x - E) - C * (y - F)) / det, (A * (y - F) - B * (x - E)) / det);
   }
-  return out;
-}
-
-/** The closed outline as a band OUTLINE_PX wide: a quad a side, each lengthened by half the width to fill the corners. */
-function outlineBand(pts: readonly Pt[]): number[] {
-  const out: number[] = [],
-    h = OUTLINE_PX / 2;
-  if (pts.length < 3) return out;
-  pts.forEach(([ax, ay], i) => {
-    const [bx, by] = pts[(i + 1) % pts.length]!;
-    const len = Math.hypot(bx - ax, by - ay);
-    if (!(len > 0)) return;
-    const dx = ((bx - ax) / len) * h,
-      dy = ((by - ay) / len) * h;
-    const [x0, y0, x1, y1] = [ax - dx, ay - dy, bx + dx, by + dy];
-    const corner = (x: number, y: number, side: number) => out.push(x - side * dy, y + side * dx, 0, 0);
-    corner(x0, y0, 1);
-    corner(x0, y0, -1);
-    corner(x1, y1, 1);
-    corner(x1, y1, 1);
-    corner(x0, y0, -1);
-    corner(x1, y1, -1);
-  });
   return out;
 }

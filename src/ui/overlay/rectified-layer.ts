@@ -1,8 +1,8 @@
-/** The strip drawn rectified on the map pane: its pyramid through the mesh of the current fit, one canvas over the view. */
+/** Strips drawn rectified on the map pane: each one's pyramid through the mesh of its fit, one canvas over the view. */
 import L from "leaflet";
 import type { Pyramid } from "../image/messages";
 import { drawnBounds, extrapolatedParts, footprint } from "./footprint";
-import type { RectifiedDrawer, RectifiedFrame } from "./frame";
+import type { Pt, RectifiedDrawer, RectifiedFrame } from "./frame";
 import { meshRoots, meshTriangles, type Quad, type WorldOf } from "./mesh";
 
 /** The triangles' error on screen, in CSS pixels, at most. */
@@ -32,6 +32,14 @@ export interface RectifiedInput {
   readonly across: readonly [number, number];
 }
 
+/** One strip drawn: its input, its mesh's roots, and its outlines in world pixels at zoom 0 (the same at every view). */
+interface Drawn {
+  readonly input: RectifiedInput;
+  readonly roots: Quad[];
+  readonly outline: readonly Pt[];
+  readonly extrapolated: Pt[][];
+}
+
 /** Statistics of the last drawing, for tests and the drag log. */
 export interface RectifiedStats {
   readonly triangles: number;
@@ -42,27 +50,34 @@ export interface RectifiedStats {
   readonly meshMs: number;
   /** What drew it: WebGL 2, or Canvas 2D where WebGL 2 is not to be had. */
   readonly renderer: "webgl" | "2d" | "none";
+  /** How many times the layer has drawn (a drag's frames do not redraw the other strips' layer). */
+  readonly draws: number;
 }
 
 /**
- * The rectified strip: one canvas the size of the view, in its own pane under the points and
- * lines, redrawn when the view moves and when the fit changes (a drag's quick fit included). Each
- * triangle of the mesh is drawn through its affine map from the pyramid level that suits its
- * scale, by WebGL 2 (rectified-gl.ts) or, without it, Canvas 2D (rectified-2d.ts). The parts
- * beyond the end controls are hatched, and the swath's outline is drawn.
+ * Rectified strips: one canvas the size of the view, in its own pane under the points and lines,
+ * redrawn when the view moves and when a fit changes (a drag's quick fit included). Each
+ * triangle of a strip's mesh is drawn through its affine map from the pyramid level that suits
+ * its scale, by WebGL 2 (rectified-gl.ts) or, without it, Canvas 2D (rectified-2d.ts); the strips
+ * in the order given, the last on top. The parts beyond the end controls are hatched; the
+ * outlines are the footprints' (footprints.ts).
  */
 export class RectifiedLayer extends L.Layer {
   private canvas: HTMLCanvasElement | undefined;
-  private input: RectifiedInput | undefined;
-  private roots: Quad[] = [];
+  private drawn: Drawn[] = [];
   private opacity = RECTIFIED_OPACITY;
   private drawer: RectifiedDrawer | undefined;
   private renderer: RectifiedStats["renderer"] = "none";
-  stats: RectifiedStats = { triangles: 0, tolerance: 0, ms: 0, meshMs: 0, renderer: "none" };
-  /** When the roots were last measured, and how long they took. */
+  stats: RectifiedStats = { triangles: 0, tolerance: 0, ms: 0, meshMs: 0, renderer: "none", draws: 0 };
+  /** How long the roots of the strips set last took (counted in the next drawing's time). */
   private rootsMs = 0;
+  private draws = 0;
 
-  constructor(private readonly paneName: string) {
+  /** `legend`: this layer says what the hatching means while it draws (one layer of a pane's does). */
+  constructor(
+    private readonly paneName: string,
+    private readonly look: { readonly legend?: boolean; readonly className?: string } = {},
+  ) {
     super();
   }
 
@@ -71,11 +86,13 @@ export class RectifiedLayer extends L.Layer {
   private readonly legendText = L.DomUtil.create("div", "unbend-rectified-legend");
 
   override onAdd(map: L.Map): this {
-    this.legendText.textContent = "Strip rectified by the fit; hatched: beyond the end controls (extrapolated)";
-    this.legendText.hidden = !this.input;
-    this.legend.onAdd = () => this.legendText;
-    this.legend.addTo(map);
-    const canvas = L.DomUtil.create("canvas", "leaflet-zoom-hide unbend-rectified");
+    if (this.look.legend !== false) {
+      this.legendText.textContent = "Strip rectified by the fit; hatched: beyond the end controls (extrapolated)";
+      this.legendText.hidden = !this.drawn.length;
+      this.legend.onAdd = () => this.legendText;
+      this.legend.addTo(map);
+    }
+    const canvas = L.DomUtil.create("canvas", `leaflet-zoom-hide ${this.look.className ?? "unbend-rectified"}`);
     canvas.style.opacity = String(this.opacity);
     map.getPane(this.paneName)!.appendChild(canvas);
     this.canvas = canvas;
@@ -127,15 +144,17 @@ export class RectifiedLayer extends L.Layer {
 
   /** Draw this strip through this fit (undefined: nothing); `rough` for a drag's frames. */
   set(input: RectifiedInput | undefined, rough = false): void {
+    this.setAll(input ? [input] : [], rough);
+  }
+
+  /** Draw these strips, the last on top; a strip given again as the same object keeps its mesh. */
+  setAll(inputs: readonly RectifiedInput[], rough = false): void {
     this.rough = rough;
-    this.legendText.hidden = !input;
-    if (input !== this.input) {
-      this.input = input;
-      const started = performance.now();
-      const box = input && drawnBounds(input);
-      this.roots = input && box ? meshRoots(input.world, ...box) : [];
-      this.rootsMs = performance.now() - started;
-    }
+    this.legendText.hidden = !inputs.length;
+    const started = performance.now();
+    const kept = new Map(this.drawn.map((d) => [d.input, d]));
+    this.drawn = inputs.map((input) => kept.get(input) ?? drawnOf(input));
+    this.rootsMs = performance.now() - started;
     this.draw();
   }
 
@@ -162,13 +181,13 @@ export class RectifiedLayer extends L.Layer {
   private draw(): void {
     const map = this._map,
       canvas = this.canvas,
-      input = this.input,
       drawer = this.drawer;
     if (!map || !canvas || !drawer) return;
+    this.draws++;
     const started = performance.now();
-    if (!input) {
-      drawer.draw(undefined);
-      this.stats = { triangles: 0, tolerance: 0, ms: 0, meshMs: 0, renderer: this.renderer };
+    if (!this.drawn.length) {
+      drawer.draw([]);
+      this.stats = { triangles: 0, tolerance: 0, ms: 0, meshMs: 0, renderer: this.renderer, draws: this.draws };
       return;
     }
     const size = map.getSize();
@@ -176,21 +195,36 @@ export class RectifiedLayer extends L.Layer {
     const scale = map.options.crs!.scale(map.getZoom()) / (map.options.crs === L.CRS.EPSG3857 ? 256 : 1);
     const origin = map.getPixelOrigin().add(map.containerPointToLayerPoint([0, 0]));
     const view = { scale, x0: origin.x, y0: origin.y, x1: origin.x + size.x, y1: origin.y + size.y };
-    const screen = (pts: readonly (readonly [number, number])[]) =>
-      pts.map(([x, y]) => [x * scale - origin.x, y * scale - origin.y] as const);
-    const meshStarted = performance.now();
+    const screen = (pts: readonly Pt[]) => pts.map(([x, y]) => [x * scale - origin.x, y * scale - origin.y] as const);
     const tolerance = this.rough ? DRAG_TOLERANCE_PX : TOLERANCE_PX;
-    const triangles = meshTriangles(input.world, this.roots, view, tolerance);
-    const rootsMs = this.rootsMs,
-      meshMs = rootsMs + performance.now() - meshStarted;
+    const ratio = canvas.width / Math.max(1, size.x);
+    let meshMs = this.rootsMs,
+      triangles = 0;
+    const frames = this.drawn.map((d): RectifiedFrame => {
+      const meshStarted = performance.now();
+      const mesh = meshTriangles(d.input.world, d.roots, view, tolerance);
+      meshMs += performance.now() - meshStarted;
+      triangles += mesh.length;
+      return {
+        ...{ pyramid: d.input.pyramid, triangles: mesh, scale, origin, ratio },
+        ...{ outline: screen(d.outline), extrapolated: d.extrapolated.map(screen) },
+        ...{ S: d.input.S, covered: d.input.covered },
+      };
+    });
+    drawer.draw(frames);
+    const ms = this.rootsMs + performance.now() - started;
     this.rootsMs = 0;
-    const frame: RectifiedFrame = {
-      ...{ pyramid: input.pyramid, triangles, scale, origin, ratio: canvas.width / Math.max(1, size.x) },
-      ...{ outline: screen(footprint(input)), extrapolated: extrapolatedParts(input).map(screen) },
-      ...{ S: input.S, covered: input.covered },
-    };
-    drawer.draw(frame);
-    const ms = rootsMs + performance.now() - started;
-    this.stats = { triangles: triangles.length, tolerance, ms, meshMs, renderer: this.renderer };
+    this.stats = { triangles, tolerance, ms, meshMs, renderer: this.renderer, draws: this.draws };
   }
+}
+
+/** A strip to draw: its mesh's roots over its drawn part, and its outlines. */
+function drawnOf(input: RectifiedInput): Drawn {
+  const box = drawnBounds(input);
+  return {
+    input,
+    roots: box ? meshRoots(input.world, ...box) : [],
+    outline: footprint(input),
+    extrapolated: extrapolatedParts(input),
+  };
 }

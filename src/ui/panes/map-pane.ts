@@ -17,8 +17,11 @@ import { PointsLayer } from "./points-layer";
 import { declutter } from "./declutter";
 import { planarUnitName, withUnit } from "../setup/units";
 import type { Pyramid } from "../image/messages";
-import { mercatorX, mercatorY } from "../image/mercator";
+import { footprint, type Outlined } from "../overlay/footprint";
+import { Footprints } from "../overlay/footprints";
 import { RectifiedLayer, type RectifiedInput } from "../overlay/rectified-layer";
+import { STRIP_PALETTE } from "../overlay/strip-colours";
+import { stripOutlined, type PaneWorld } from "../overlay/strip-input";
 import { KeptLayers } from "./kept-layers";
 
 /** The scale bar's distance from the corner, as a fraction of the box height. */
@@ -28,17 +31,43 @@ const DRAW_TOLERANCE_PX = 0.25;
 /** Residual vectors are drawn this fraction of the view's width long for the largest residual (rounded to a nice scale). */
 const RESIDUAL_SHARE = 0.08;
 
+/** The current strip's footprint before the app gives it a colour (the palette's first). */
+const CURRENT_COLOUR = STRIP_PALETTE[0]!;
+
 /** The Leaflet pane of the grid: over the tiles and the map image, under everything fitted. */
 const BACKDROP_PANE = "unbend-backdrop";
 
 /** The Leaflet pane of the rectified strip: over the tiles and the map image, under the grid and everything fitted. */
 const RECTIFIED_PANE = "unbend-rectified";
+/** The other strips rectified: under the current one's. */
+const OTHERS_PANE = "unbend-rectified-others";
+/** Every strip's footprint: over the rectified strips and the grid, under everything fitted. */
+const FOOTPRINTS_PANE = "unbend-footprints";
 
 /** The Leaflet pane that holds the envelope construction, drawn as SVG so it can be inspected. */
 export const ENVELOPE_PANE = "unbend-envelope";
 
 /** What can be drawn for checking on the map, each toggled. */
 export type MapLayerName = "rectified" | "path" | "envelope" | "normals" | "residuals";
+
+/** A strip drawn on the map: what its outlines take, with its image's pyramid when it has one decoded. */
+export type StripOutlined = Outlined & { readonly pyramid?: Pyramid };
+
+/** A strip other than the current one, as the map draws it: its id, colour, and outlines' input. */
+export interface OtherStrip {
+  readonly id: string;
+  readonly colour: string;
+  readonly outlined: StripOutlined;
+}
+
+/** How the current strip is drawn: its id, its colour, and whether it is shown (the strips' switches). */
+export interface CurrentLook {
+  readonly id: string;
+  readonly colour: string;
+  readonly shown: boolean;
+}
+
+const hasImage = (o: StripOutlined): o is RectifiedInput => o.pyramid !== undefined;
 
 /**
  * The map: X east, Y north. On a planar map the pane's coordinates are the map's (L.CRS.Simple,
@@ -97,6 +126,13 @@ export class MapPane {
   /** The strip drawn through the current fit, and the strip's image (its pyramid) once it is there. */
   readonly rectified = new RectifiedLayer(RECTIFIED_PANE);
   private stripImage: Pyramid | undefined;
+  /** The other strips rectified, each through its own fit (set by the app, not in a drag's frames). */
+  readonly others = new RectifiedLayer(OTHERS_PANE, { legend: false, className: "unbend-rectified-others" });
+  /** Every strip's footprint: the current one's follows each fit, the others' are set with them. */
+  readonly footprints: Footprints;
+  private otherStrips: readonly OtherStrip[] = [];
+  /** The current strip's colour and switch (set by the app before each draw). */
+  currentLook: CurrentLook | undefined;
 
   constructor(
     container: HTMLElement,
@@ -119,6 +155,11 @@ export class MapPane {
     this.map.createPane(BACKDROP_PANE).style.zIndex = "350";
     this.map.createPane(RECTIFIED_PANE).style.zIndex = "340";
     this.map.getPane(RECTIFIED_PANE)!.style.pointerEvents = "none";
+    this.map.createPane(OTHERS_PANE).style.zIndex = "339";
+    this.map.getPane(OTHERS_PANE)!.style.pointerEvents = "none";
+    this.map.createPane(FOOTPRINTS_PANE).style.zIndex = "355";
+    this.map.getPane(FOOTPRINTS_PANE)!.style.pointerEvents = "none";
+    this.footprints = new Footprints(this.map, FOOTPRINTS_PANE);
     this.envelopeRenderer = L.svg({ pane: ENVELOPE_PANE });
     this.box = mapContent(project).box;
     this.framing = new Framing(this.map, this.geographic ? GEO_ZOOM_RANGE : PLANAR_ZOOM_RANGE, "map");
@@ -129,6 +170,7 @@ export class MapPane {
     this.setBackdrop(project);
     // Drawing tolerances follow the zoom: redraw at the new scale.
     if (this.geographic) this.map.on("zoomend", () => this.redrawFitted());
+    this.others.addTo(this.map);
     this.rectified.addTo(this.map);
     this.fitted.addTo(this.map);
     this.lines.group.addTo(this.map);
@@ -286,6 +328,28 @@ export class MapPane {
   setLayer(name: MapLayerName, on: boolean): void {
     this.shown[name] = on;
     this.redrawFitted();
+    if (name === "rectified") this.drawOthers();
+  }
+
+  /** The other strips to draw (each in its colour, the first under the later ones, all under the current one). */
+  setOthers(strips: readonly OtherStrip[]): void {
+    const was = this.otherStrips;
+    const same = (a: OtherStrip, b: OtherStrip | undefined) =>
+      a.id === b?.id && a.colour === b.colour && a.outlined === b.outlined;
+    if (strips.length === was.length && strips.every((s, i) => same(s, was[i]))) return;
+    this.otherStrips = strips;
+    this.drawOthers();
+  }
+
+  private drawOthers(): void {
+    const strips = this.shown.rectified ? this.otherStrips : [];
+    this.others.setAll(strips.map((s) => s.outlined).filter(hasImage));
+    this.footprints.setOthers(strips.map((s) => ({ id: s.id, colour: s.colour, outline: footprint(s.outlined) })));
+  }
+
+  /** The pane's world, for the strips' mappings: planar, or web Mercator with longitudes near the view's. */
+  paneWorld(): PaneWorld {
+    return { geographic: this.geographic, lonRef: this.map.getCenter().lng };
   }
 
   private redrawFitted(): void {
@@ -300,56 +364,27 @@ export class MapPane {
     this.redrawFitted();
   }
 
-  /** The rectified strip through this fit: strip pixels -> S, t -> planar X, Y -> the pane's world pixels at zoom 0. */
-  private rectifiedInput(solution: Solution): RectifiedInput | undefined {
-    const pyramid = this.stripImage;
-    if (!pyramid || !this.shown.rectified) return undefined;
-    const { fit, derived } = solution,
-      strip = derived.strip,
-      frame = derived.map;
-    // S and t are affine in the pixels: their steps along a column and a row.
-    const [S00, t00] = strip.toST(0, 0),
-      [S10, t10] = strip.toST(1, 0),
-      [S01, t01] = strip.toST(0, 1);
-    const [a, b, c] = [S10 - S00, S01 - S00, S00],
-      [a2, b2, c2] = [t10 - t00, t01 - t00, t00];
-    const enabled = derived.controls.filter((q) => q.enabled !== false);
-    if (!enabled.length) return undefined;
-    const geographic = this.geographic,
-      lonRef = this.map.getCenter().lng;
-    const world = (col: Float64Array, row: Float64Array, x: Float64Array, y: Float64Array) => {
-      const n = col.length,
-        S = new Float64Array(n),
-        t = new Float64Array(n);
-      for (let i = 0; i < n; i++) {
-        S[i] = a * col[i]! + b * row[i]! + c;
-        t[i] = a2 * col[i]! + b2 * row[i]! + c2;
-      }
-      fit.toMapInto(S, t, x, y);
-      for (let i = 0; i < n; i++) {
-        if (!geographic) {
-          y[i] = -y[i]!;
-          continue;
-        }
-        const [lon, lat] = frame.fromPlanar(x[i]!, y[i]!);
-        x[i] = mercatorX(wrapNear(lon, lonRef), 256);
-        y[i] = mercatorY(lat, 256);
-      }
-    };
-    // Across: the flight line, the enabled controls and the targets (a loop: there may be very many).
-    let low = 0,
-      high = 0;
-    const across = (t: number) => {
-      if (t < low) low = t;
-      if (t > high) high = t;
-    };
-    enabled.forEach((q) => across(q.t));
-    solution.derived.targetT.forEach(across);
-    const along = enabled.map((q) => q.S);
-    return {
-      ...{ pyramid, world, S: [a, b, c], t: [a2, b2, c2] },
-      ...{ covered: [Math.min(...along), Math.max(...along)], across: [low, high] },
-    } as const;
+  /**
+   * The current strip through this fit (strip pixels -> S, t -> planar X, Y -> the pane's world
+   * pixels at zoom 0), with its image when it is decoded; undefined when it is not drawn.
+   */
+  private currentOutlined(solution: Solution): StripOutlined | undefined {
+    if (!this.shown.rectified || this.currentLook?.shown === false) return undefined;
+    const { fit, derived } = solution;
+    return stripOutlined(
+      { fit, strip: derived.strip, map: derived.map, controls: derived.controls, targetT: derived.targetT },
+      this.paneWorld(),
+      this.stripImage,
+    );
+  }
+
+  /** The current strip's rectified image and footprint (none: undefined). */
+  private drawCurrent(outlined: StripOutlined | undefined): void {
+    this.rectified.set(outlined && hasImage(outlined) ? outlined : undefined, this.dragging);
+    const look = this.currentLook;
+    this.footprints.setCurrent(
+      outlined && { id: look?.id ?? "", colour: look?.colour ?? CURRENT_COLOUR, outline: footprint(outlined) },
+    );
   }
 
   isShown(name: MapLayerName): boolean {
@@ -385,7 +420,7 @@ export class MapPane {
 
   /** The fit refused: nothing placed by a fit stays; the last good path, if any, dashed and labelled. */
   private drawReference(old: Solution | undefined): void {
-    this.rectified.set(undefined);
+    this.drawCurrent(undefined);
     this.fitted.clearLayers();
     this.lines.clear();
     this.residuals.clear();
@@ -418,7 +453,7 @@ export class MapPane {
     this.fitted.clearLayers();
     const { fit, envelope, derived } = solution;
     this.frame = derived.map;
-    this.rectified.set(this.rectifiedInput(solution), this.dragging);
+    this.drawCurrent(this.currentOutlined(solution));
     const line = (xy: Float64Array) => this.line(xy);
     const enabled = derived.controls.filter((c) => c.enabled !== false);
     this.lines.begin();

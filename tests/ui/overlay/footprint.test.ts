@@ -49,6 +49,18 @@ describe("the rectified strip's outlines", () => {
     expect(drawnBounds(strip([400, 500], [-2, 2]))).toBeUndefined();
   });
 
+  it("a strip without an image is drawn as its spans' box in S and t", () => {
+    const { world, S, t, covered, across } = strip([40, 60], [-2, 2]);
+    const o = { world, S, t, covered, across };
+    // S 30..70 and t -4..4: cols 300..700, rows 60..140 (t runs up the rows), whatever the image would have cut.
+    drawnBounds(o)!.forEach((v, i) => expect(v).toBeCloseTo([300, 60, 700, 140][i]!, 9));
+    expect(area(footprint(o))).toBeCloseTo(400 * 80, 6);
+    const far = { ...o, covered: [400, 500] as [number, number] };
+    expect(area(footprint(far))).toBeCloseTo(2000 * 80, 6); // S 350..550, far past where an image would end
+    // One control on the flight line and no target: no box.
+    expect(footprint({ ...o, covered: [50, 50], across: [0, 0] })).toEqual([]);
+  });
+
   it("the extrapolated parts are the drawn part before the first control and after the last", () => {
     const o = strip([40, 60], [-10, 10]);
     const parts = extrapolatedParts(o);

@@ -75,9 +75,9 @@ export class StripsOnMap {
 
   /** The current strip's id, colour and switch, for the map pane's drawing of it. */
   currentLook(p: Project): CurrentLook {
-    const s = stripsOf(p)[currentIndex(p)]!,
-      id = stripIdOf(s);
-    return { id, colour: stripColour(currentIndex(p)), shown: !this.hidden.has(id) };
+    const strips = stripsOf(p),
+      id = stripIdOf(strips[currentIndex(p)]!);
+    return { id, colour: stripColour(currentIndex(p)), shown: !this.hidden.has(id), several: strips.length > 1 };
   }
 
   /** The strips hidden, in the project's order (the session's). */

@@ -65,6 +65,8 @@ export interface CurrentLook {
   readonly id: string;
   readonly colour: string;
   readonly shown: boolean;
+  /** The project has other strips: a strip without an image is outlined too, to tell where it lies among them. */
+  readonly several: boolean;
 }
 
 const hasImage = (o: StripOutlined): o is RectifiedInput => o.pyramid !== undefined;
@@ -369,7 +371,8 @@ export class MapPane {
    * pixels at zoom 0), with its image when it is decoded; undefined when it is not drawn.
    */
   private currentOutlined(solution: Solution): StripOutlined | undefined {
-    if (!this.shown.rectified || this.currentLook?.shown === false) return undefined;
+    const look = this.currentLook;
+    if (!this.shown.rectified || look?.shown === false || (!this.stripImage && !look?.several)) return undefined;
     const { fit, derived } = solution;
     return stripOutlined(
       { fit, strip: derived.strip, map: derived.map, controls: derived.controls, targetT: derived.targetT },

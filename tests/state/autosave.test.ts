@@ -196,6 +196,10 @@ describe("autosave", () => {
     expect(readSession({ selected: "B" })).toBeUndefined();
     expect(readSession(null)).toBeUndefined();
     expect(readSession({ strip: { centre: [1, 2], zoom: Infinity } })).toBeUndefined();
+    // The strips hidden on the map: ids, as a strip's may be (MAX_ID characters).
+    expect(readSession({ hiddenStrips: ["B", "pass 2"] })).toEqual({ hiddenStrips: ["B", "pass 2"] });
+    expect(readSession({ hiddenStrips: "B" })).toBeUndefined();
+    expect(readSession({ hiddenStrips: ["x".repeat(65)] })).toBeUndefined();
   });
 
   it("keeps images by key, per sample, and forgets only this sample's images the project no longer names", async () => {

@@ -138,6 +138,12 @@ test("both strips rectified on the map, each footprint in its colour with its co
   await expect(legend.getByRole("checkbox")).toHaveCount(2);
   await expect(legend.getByRole("checkbox", { name: `${sample.strips[0]!.name} (current)` })).toBeChecked();
   await expect(legend.getByRole("checkbox", { name: sample.strips[1]!.name, exact: true })).toBeChecked();
+  // One slider for every strip's opacity.
+  await page.locator("#rectified-opacity").fill("40");
+  const opacities = await page
+    .locator("#map-pane canvas.unbend-rectified, #map-pane canvas.unbend-rectified-others")
+    .evaluateAll((cs) => cs.map((c) => (c as HTMLElement).style.opacity));
+  expect(opacities).toEqual(["0.4", "0.4"]);
   // WCAG 2.2 AA on the switches' row, the legend in it (the map pane itself fails target-size
   // here at the sample's zoom, controls within 24 px of drift heads: e2e/tracks.spec.ts zooms in for that).
   const axe = await new AxeBuilder({ page })

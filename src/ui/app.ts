@@ -262,7 +262,7 @@ export class App {
         for (const [name, on] of Object.entries(this.toolbar.layerStates()))
           if (name !== "strip-frame" && name !== "tracks") pane.setLayer(name as MapLayerName, on);
         this.tracks.attach(pane.map);
-        pane.rectified.setOpacity(this.toolbar.opacityValue());
+        pane.setOpacity(this.toolbar.opacityValue());
         pane.setStripImage(this.images.strip.pyramid());
         this.session?.follow(pane.map);
         this.toolChanged(this.tools.tool);
@@ -340,7 +340,7 @@ export class App {
         this.session?.capture();
       },
       onOpacity: (o) => {
-        this.mapPane.rectified.setOpacity(o);
+        this.mapPane.setOpacity(o);
         this.session?.capture();
       },
       onUndo: () => this.undo(),

@@ -349,6 +349,12 @@ export class MapPane {
     this.footprints.setOthers(strips.map((s) => ({ id: s.id, colour: s.colour, outline: footprint(s.outlined) })));
   }
 
+  /** Every rectified strip's opacity, 0 to 1 (the slider's). */
+  setOpacity(opacity: number): void {
+    this.rectified.setOpacity(opacity);
+    this.others.setOpacity(opacity);
+  }
+
   /** The pane's world, for the strips' mappings: planar, or web Mercator with longitudes near the view's. */
   paneWorld(): PaneWorld {
     return { geographic: this.geographic, lonRef: this.map.getCenter().lng };

@@ -107,6 +107,22 @@ function cornersByCli(project: string, id: string, width: number, height: number
 const nearest = (vertices: readonly (readonly [number, number])[], [x, y]: readonly [number, number]) =>
   Math.min(...vertices.map(([u, v]) => Math.hypot(u - x, v - y)));
 
+/** Zoomed in on a map point (2^CLOSE_ZOOM screen pixels a km: a pixel is 31 m), how far strip `id`'s footprint's nearest vertex is from it, in screen pixels. */
+const CLOSE_ZOOM = 5;
+async function missAt(page: Page, id: string, at: readonly [number, number]): Promise<number> {
+  await page.evaluate(
+    ([X, Y, zoom]) =>
+      new Promise((done) => {
+        const map = (window as unknown as { unbend: Any }).unbend.mapPane.map;
+        map.once("moveend", done);
+        map.setView([Y, X], zoom, { animate: false });
+      }),
+    [at[0], at[1], CLOSE_ZOOM] as const,
+  );
+  const d = (await drawnFootprints(page)).find((f) => f.strip === id)!;
+  return nearest(d.vertices, (await onScreen(page, [at]))[0]!);
+}
+
 test("both strips rectified on the map, each footprint in its colour with its corners where `unbend transform` puts them", async ({
   page,
 }) => {
@@ -119,9 +135,10 @@ test("both strips rectified on the map, each footprint in its colour with its co
     ["B", STRIP_PALETTE[1], false],
     ["A", STRIP_PALETTE[0], true],
   ]);
+  const cli = new Map(sample.strips.map((s) => [s.id, cornersByCli(file, s.id, s.image.width, s.image.height)]));
   for (const d of drawn) {
     const strip = sample.strips.find((s) => s.id === d.strip)!;
-    const corners = await onScreen(page, cornersByCli(file, strip.id, strip.image.width, strip.image.height));
+    const corners = await onScreen(page, cli.get(strip.id)!);
     // The whole image is drawn (its controls span it, docs/overlay.md): its corners are the footprint's.
     for (const [i, c] of corners.entries())
       expect(nearest(d.vertices, c), `strip ${d.strip} corner ${i}`).toBeLessThan(1);
@@ -133,6 +150,10 @@ test("both strips rectified on the map, each footprint in its colour with its co
     const canvas = d.current ? "unbend-rectified" : "unbend-rectified-others";
     await expect.poll(() => alphaAt(page, canvas, mid), `strip ${d.strip}'s image`).toBeGreaterThan(0);
   }
+  // Closer: each corner within a pixel at 32 pixels a km.
+  for (const d of drawn)
+    for (const [i, c] of cli.get(d.strip!)!.entries())
+      expect(await missAt(page, d.strip!, c), `strip ${d.strip} corner ${i}, close up`).toBeLessThan(1);
   // The legend: a box per strip, its name, the current one marked.
   const legend = page.getByRole("group", { name: "strips on the map" });
   await expect(legend.getByRole("checkbox")).toHaveCount(2);
@@ -249,4 +270,27 @@ test("a drag on the current strip redraws it, and neither refits nor redraws the
   // The drop refits strip A (an edit) for the tracks; B is not refitted.
   await settled(page);
   expect(await page.locator('#map-pane path.unbend-footprint[data-strip="B"]').getAttribute("d")).toBe(pathB);
+});
+
+test("choosing strip B in the strips list draws B as the current strip and A through its own fit, colours kept", async ({
+  page,
+}) => {
+  await openTwoPass(page);
+  const file = await projectFile(page);
+  await page.locator('#strips-panel button[data-strip="B"][data-action="choose"]').click();
+  await settled(page);
+  const legend = page.getByRole("group", { name: "strips on the map" });
+  await expect(legend.getByRole("checkbox", { name: `${sample.strips[1]!.name} (current)` })).toBeChecked();
+  await expect(page.locator('#map-pane path.unbend-footprint-current[data-strip="B"]')).toHaveCount(1);
+  const drawn = await drawnFootprints(page);
+  // A under B now; each keeps its colour (the strip's place in the project, not its being current).
+  expect(drawn.map((d) => [d.strip, d.stroke, d.current])).toEqual([
+    ["A", STRIP_PALETTE[0], false],
+    ["B", STRIP_PALETTE[1], true],
+  ]);
+  for (const d of drawn) {
+    const strip = sample.strips.find((s) => s.id === d.strip)!;
+    for (const [i, c] of cornersByCli(file, strip.id, strip.image.width, strip.image.height).entries())
+      expect(await missAt(page, strip.id, c), `strip ${d.strip} corner ${i}, close up`).toBeLessThan(1);
+  }
 });

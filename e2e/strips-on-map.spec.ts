@@ -288,6 +288,21 @@ test("choosing strip B in the strips list draws B as the current strip and A thr
     ["A", STRIP_PALETTE[0], false],
     ["B", STRIP_PALETTE[1], true],
   ]);
+  // The strips list shows each strip's colour beside its name, the footprint's.
+  for (const d of drawn) {
+    const swatch = page.locator(
+      `#strips-panel button[data-strip="${d.strip}"][data-action="choose"] .unbend-strip-swatch`,
+    );
+    const rgb = await swatch.evaluate((e) => getComputedStyle(e).backgroundColor);
+    const hex =
+      "#" +
+      rgb
+        .match(/\d+/g)!
+        .slice(0, 3)
+        .map((v) => Number(v).toString(16).padStart(2, "0"))
+        .join("");
+    expect(hex.toLowerCase()).toBe(d.stroke!.toLowerCase());
+  }
   for (const d of drawn) {
     const strip = sample.strips.find((s) => s.id === d.strip)!;
     for (const [i, c] of cornersByCli(file, strip.id, strip.image.width, strip.image.height).entries())

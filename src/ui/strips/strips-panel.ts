@@ -18,6 +18,7 @@ import {
   type Project,
 } from "../../state";
 import { el } from "../dom";
+import { stripColour } from "../overlay/strip-colours";
 import "./strips.css";
 
 export interface StripsHost {
@@ -88,6 +89,10 @@ export class StripsPanel {
       return li;
     }
     const choose = button("choose", name, current ? `${name} (current strip)` : `Show strip ${name}`, id);
+    // The colour its footprint and legend box have on the map (decorative: the name says which strip).
+    choose.prepend(
+      el("span", { class: "unbend-strip-swatch", "aria-hidden": "true", style: `background: ${stripColour(i)}` }),
+    );
     if (current) choose.setAttribute("aria-current", "true");
     const up = button("up", "↑", `Move ${name} up`, id),
       down = button("down", "↓", `Move ${name} down`, id),

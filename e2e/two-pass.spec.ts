@@ -217,3 +217,43 @@ test("a floe id typed in the targets table: refused where the strip has it; give
   const leg = truth.legs.find((l) => l.floe === "F5")!;
   expect(Math.hypot(back.X - trueB.X, back.Y - trueB.Y)).toBeLessThan(Math.hypot(leg.dXKm, leg.dYKm));
 });
+
+test("a control picked on strip B where strip A has one is offered A's map position, typed once", async ({ page }) => {
+  await openTwoPass(page);
+  const sample = JSON.parse(readFileSync("public/samples/chukchi-two-pass/sample.json", "utf8")) as {
+    strips: { id: string; controls: { id: string; strip: [number, number]; map: [number, number] }[] }[];
+  };
+  const onA = sample.strips[0]!.controls.find((c) => c.id === "C5")!,
+    onB = sample.strips[1]!.controls.find((c) => c.id === "C5")!;
+  // Strip B's C5 deleted: the coast point is strip A's control alone.
+  await page.locator('#strips-panel button[data-strip="B"][data-action="choose"]').click();
+  await page.locator('#controls-table tbody tr[data-id="C5"]').focus();
+  await page.keyboard.press("Delete");
+  await expect(page.locator("#controls-table tbody tr")).toHaveCount(8);
+  await settled(page);
+  await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
+  await page.keyboard.press("p");
+  // The Delete's row focus scrolled the page: the strip pane back in view.
+  await page.evaluate(() => window.scrollTo(0, 0));
+  // A click a few pixels off where B's C5 was picked (0.1 km a pixel): the fit puts it near A's C5.
+  const at = await page.evaluate(
+    ([col, row]) => {
+      const map = (window as unknown as { unbend: { strip: { map: L.Map } } }).unbend.strip.map;
+      map.setView([-row, col], 1, { animate: false });
+      const p = map.latLngToContainerPoint([-row, col]),
+        box = map.getContainer().getBoundingClientRect();
+      return { x: box.left + p.x, y: box.top + p.y };
+    },
+    [onB.strip[0] + 3, onB.strip[1] - 2] as const,
+  );
+  await page.mouse.click(at.x, at.y);
+  await expect(page.locator("#map-pane .unbend-predicted")).toHaveCount(1);
+  await expect(page.locator("#tool-status")).toContainText("the dashed ring is control C5 of strip Pass A");
+  await page.keyboard.press("Enter");
+  await expect(page.locator("#controls-table tbody tr")).toHaveCount(9);
+  const p = (await page.evaluate(() =>
+    JSON.parse(JSON.stringify((window as unknown as PredictingApp).unbend.history.current)),
+  )) as Project;
+  // The new control's map position is A's, to the last digit: the landmark's, not the fit's guess.
+  expect(p.controls.at(-1)!.map).toEqual(onA.map);
+});

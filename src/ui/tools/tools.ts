@@ -1,7 +1,20 @@
 /** The tools (select, flight line, control pair, target, measure k) and their steps on the panes. */
 import L from "leaflet";
 import type { MapCoord } from "../../crs";
-import { addControl, addTarget, idsOf, nextId, setFlightLine, setK, type Command, type Project } from "../../state";
+import {
+  addControl,
+  addTarget,
+  idsOf,
+  landmarksNear,
+  nextId,
+  setFlightLine,
+  setK,
+  stripById,
+  stripNameOf,
+  type Command,
+  type Landmark,
+  type Project,
+} from "../../state";
 import type { Pixel } from "../../strip";
 import type { Solution } from "../fit/fitting";
 import { putView, viewOf, type PaneView } from "../panes/framing";
@@ -195,6 +208,16 @@ export class Tools {
    * onto the other pane's content (its image, or its points' box).
    */
   predicted(): [number, number] | undefined {
+    return this.prediction()?.at;
+  }
+
+  /**
+   * The prediction and, for a strip point, the landmark it is (another strip's control within
+   * LANDMARK_RADIUS_KM of where the fit puts the point): its map position exactly as typed there,
+   * so a coast point is typed once. A landmark is offered where the fit extrapolates too (a second
+   * strip's first controls cover little of it), not where the fit places the point nowhere.
+   */
+  private prediction(): { at: [number, number]; landmark?: Landmark } | undefined {
     const s = this.host.solution();
     if (!s || s.project !== this.host.project()) return undefined;
     try {
@@ -202,15 +225,19 @@ export class Tools {
         const [S, t] = s.derived.strip.toST(...this.stripPoints[0]!);
         const q = s.fit.toMap(S, t);
         const at = s.derived.map.fromPlanar(q.X, q.Y);
-        const ok = !q.extrapolated && at.every(Number.isFinite) && this.map.framing.onContent(this.map.latLngOf(at));
-        return ok ? at : undefined;
+        if (!at.every(Number.isFinite)) return undefined;
+        const landmark = landmarksNear(s.project, at)[0];
+        if (landmark && this.map.framing.onContent(this.map.latLngOf(landmark.map)))
+          return { at: [landmark.map[0], landmark.map[1]], landmark };
+        const ok = !q.extrapolated && this.map.framing.onContent(this.map.latLngOf(at));
+        return ok ? { at } : undefined;
       }
       if (this.mapPoints.length === 1) {
         const [X, Y] = s.derived.map.toPlanar(this.mapPoints[0]!);
         const q = s.fit.toImage(X, Y);
         const at = s.derived.strip.toPixel(q.S, q.t);
         const ok = !q.extrapolated && at.every(Number.isFinite) && this.strip.framing.onContent(px(at[0], at[1]));
-        return ok ? at : undefined;
+        return ok ? { at } : undefined;
       }
     } catch {
       return undefined; // a model that cannot predict here: the person places it by eye
@@ -300,7 +327,8 @@ export class Tools {
 
   /** Show the predicted other end of a pair on pane `on` (its keyboard cursor put there), and say what comes next. */
   private showPrediction(on: "map" | "strip", keys: boolean): void {
-    const q = this.predicted();
+    const found = this.prediction(),
+      q = found?.at;
     // From the keyboard: how to get to the other pane.
     const go = keys ? ` (${OTHER_PANE_KEY.toUpperCase()} takes the keyboard to the ${on})` : "";
     if (!q) {
@@ -316,10 +344,26 @@ export class Tools {
       this.panned = { map: pane, view: viewOf(pane) };
       pane.panTo(at, { animate: false });
     }
+    if (found?.landmark) return this.host.say(this.landmarkNote(found.landmark, go));
     this.host.say(
       keys
         ? `Now the same point on the ${on}${go}: its cursor is on the dashed ring, where the fit predicts it; Enter puts it there.`
         : `Now click the same point on the ${on}: the dashed ring is where the fit predicts it (Enter puts it there).`,
+    );
+  }
+
+  /** What a landmark offered says: whose control it is, how far from the fit's prediction, and that Enter takes its position. */
+  private landmarkNote(landmark: Landmark, go: string): string {
+    const p = this.host.project();
+    const whose = landmark.from
+      .map((f) => {
+        const strip = stripById(p, f.strip);
+        return `control ${f.control} of strip ${strip ? stripNameOf(strip) : f.strip}`;
+      })
+      .join(", ");
+    return (
+      `Now the same point on the map${go}: the dashed ring is ${whose}, ${landmark.distanceKm.toFixed(2)} km from where ` +
+      `the fit predicts it; Enter gives the new control that map position as typed there, or click elsewhere.`
     );
   }
 

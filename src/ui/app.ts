@@ -28,8 +28,8 @@ import { DataMenu } from "./data/data-menu";
 import { DiagnosticsPanel } from "./panels/diagnostics-panel";
 import { el } from "./dom";
 import { FitLoop } from "./fit/fit-loop";
+import { lazyPart } from "./lazy";
 import { placedOf, type Outcome, type Solution } from "./fit/fitting";
-import { confirmReplace } from "./data/import-dialog";
 import type { MapLayerName, MapPane } from "./panes/map-pane";
 import { fitPanes } from "./panes/framing";
 import { MapPaneKeeper } from "./panes/map-pane-keeper";
@@ -66,6 +66,9 @@ const PICK_RADIUS_PX = 8;
  * the refit and the panes together (docs/performance.md, "Dragging over images"). The drop draws it in full.
  */
 const TARGETS_TABLE_EVERY_DRAG_FRAMES = 6;
+
+/** The confirmation dialog (Reset to sample's), fetched when first asked. */
+const confirmDialogs = lazyPart("confirmation dialog", () => import("./data/import-dialog"));
 
 export type { ProjectsContext };
 
@@ -411,7 +414,6 @@ export class App {
       this.comparison.element,
       ...(sample.paper ? [paperTables(sample.paper)] : []),
       this.shortcuts,
-      this.projects?.dialog.element ?? "",
     );
   }
 
@@ -544,7 +546,8 @@ export class App {
     const asked =
       `This replaces your project (${p.controls.length} controls, ${p.targets.length} targets) with the sample "${fresh.name}". ` +
       "Ctrl+Z brings your project back until the page is reloaded; to keep it for good, save the project file first (Data menu).";
-    if (!(await confirmReplace("reset-confirm", "Put the sample back?", asked, "Put the sample back"))) return;
+    const dialogs = await confirmDialogs((text, problem) => this.say(text, problem));
+    if (!(await dialogs?.confirmReplace("reset-confirm", "Put the sample back?", asked, "Put the sample back"))) return;
     // The person's project keeps its name: it is still theirs, with the sample's contents.
     this.run("reset to the sample", (q) => (isSample(q) ? q : { ...fresh, name: q.name }));
   }

@@ -6,28 +6,41 @@ import { App } from "./app";
 import { el } from "./dom";
 import { hold, holders, openLock, undoLock } from "./projects/locks";
 import { chooseOpening, lastOpened, pageUrl, rememberOpened, type SampleChoice } from "./projects/opening";
-import { readLing1978, readSampleProject, type Sample } from "./sample";
+import type { Sample } from "./sample";
+import { readSampleProject } from "./sample-project";
 import { readTwoPassSample, TWO_PASS_NAME } from "./two-pass-sample";
+
+/** How a sample's file (and its truth, if it has one) is read. */
+type SampleReader = (text: string, truth?: string) => Sample;
 
 /** The bundled samples: where each is and how it is read. */
 const SAMPLES: readonly (SampleChoice & {
   url: string;
   truthUrl?: string;
-  read(text: string, truth?: string): Sample;
+  /** The reader, fetched beside the file where it is not in the first load (the Ling table's CSV parser). */
+  reader(): Promise<SampleReader>;
 })[] = [
-  { id: "ling1978", name: "Ling 1978, Alaska", url: "samples/ling1978-table1.csv", read: (t) => readLing1978(t) },
+  {
+    id: "ling1978",
+    name: "Ling 1978, Alaska",
+    url: "samples/ling1978-table1.csv",
+    reader: async () => {
+      const { readLing1978 } = await import("./sample");
+      return (t) => readLing1978(t);
+    },
+  },
   {
     id: "chukchi",
     name: "Synthetic Chukchi strip",
     url: "samples/chukchi/project.json",
-    read: (t) => readSampleProject(t),
+    reader: () => Promise.resolve((t) => readSampleProject(t)),
   },
   {
     id: "chukchi-two-pass",
     name: TWO_PASS_NAME,
     url: "samples/chukchi-two-pass/sample.json",
     truthUrl: "samples/chukchi-two-pass/truth.json",
-    read: (t, truth) => readTwoPassSample(t, truth),
+    reader: () => Promise.resolve((t, truth) => readTwoPassSample(t, truth)),
   },
 ];
 
@@ -48,11 +61,12 @@ async function fetchText(url: string): Promise<string> {
 
 async function fetchSample(id: string): Promise<Sample> {
   const choice = SAMPLES.find((s) => s.id === id) ?? SAMPLES[0]!;
-  const [text, truth] = await Promise.all([
+  const [text, truth, read] = await Promise.all([
     fetchText(choice.url),
     choice.truthUrl === undefined ? undefined : fetchText(choice.truthUrl),
+    choice.reader(),
   ]);
-  return choice.read(text, truth);
+  return read(text, truth);
 }
 
 /**

@@ -1,7 +1,7 @@
 /** The bundled samples as projects: the Ling 1978 table and the Chukchi scene. */
 import type { Control } from "../geometry";
 import { parseCsv, parseNumber } from "../io";
-import { readProject, type Project } from "../state";
+import type { Project } from "../state";
 import { IDENTITY_LINE } from "../strip";
 
 /** One test row of the paper's Table 1 with its published columns (6) and Table 2 (4). */
@@ -80,8 +80,4 @@ export function readLing1978(text: string, file = "ling1978-table1.csv"): Sample
   };
 }
 
-/** A sample shipped as a project file (the Chukchi strip). */
-export function readSampleProject(text: string): Sample {
-  const project = readProject(text);
-  return { name: project.name, project };
-}
+export { readSampleProject } from "./sample-project";

@@ -14,29 +14,12 @@ import { writeProject, type Project } from "../../state";
 import { controlQuality, type Solution } from "../fit/fitting";
 import { errorEstimates } from "../panels/tables";
 
+export { exportNames, fileStem } from "./file-names";
+
 /**
  * The files the Data menu writes, as text: the targets (CSV, GeoJSON), the controls (QGIS
  * `.points`), the project file. No DOM here; `download` turns a text into a file.
  */
-
-/** The longest file-name stem written (file systems allow 255 bytes; leave room for the suffix). */
-const MAX_STEM = 64;
-
-/**
- * A file-name stem from a project's name: letters, digits, `.`, `_` and `-` kept, every other
- * run of characters one `-`, no leading or trailing dots or dashes; "unbend" when nothing is left.
- *
- * @example fileStem("Ling 1978, Alaska") // "Ling-1978-Alaska"
- */
-export function fileStem(name: string): string {
-  const s = name
-    .normalize("NFKD")
-    .replace(/[^A-Za-z0-9._-]+/g, "-")
-    .replace(/^[.-]+|[.-]+$/g, "")
-    .slice(0, MAX_STEM)
-    .replace(/[.-]+$/, "");
-  return s === "" ? "unbend" : s;
-}
 
 /** The error column's name in the targets CSV: the table's "error estimate (km)". */
 export const ERROR_COLUMN = "error_km";
@@ -72,9 +55,6 @@ export function targetsCsv(solution: Solution): string {
     ...(truth ? { truth } : {}),
   });
 }
-
-/** Why a project's targets cannot be GeoJSON (a planar map), or undefined when they can. */
-export const geoJsonProblem = (p: Project): string | undefined => (isGeographic(p) ? undefined : PLANAR_GEOJSON);
 
 /** The targets, the fitted flight path and the controls as GeoJSON (a geographic map only: throws PLANAR_GEOJSON otherwise). */
 export function targetsGeoJson(solution: Solution): string {
@@ -135,23 +115,3 @@ export function controlsPoints(project: Project, solution: Solution | undefined)
 
 /** The project file (`*.unbend.json`). */
 export const projectFile = (project: Project): string => writeProject(project) + "\n";
-
-/** The file names the Data menu gives, from the project's name. */
-export function exportNames(project: Project): {
-  csv: string;
-  geojson: string;
-  points: string;
-  project: string;
-  geotiff: string;
-  world: string;
-} {
-  const stem = fileStem(project.name);
-  return {
-    csv: `${stem}-targets.csv`,
-    geojson: `${stem}-targets.geojson`,
-    points: `${stem}-controls.points`,
-    project: `${stem}.unbend.json`,
-    geotiff: `${stem}-rectified.tif`,
-    world: `${stem}-rectified.tfw`,
-  };
-}

@@ -1,6 +1,5 @@
 /** The GeoTIFF export's dialog: the pixel size, the output size as it changes, then the worker with progress and Cancel. */
 import { MAX_OUTPUT_BYTES, MAX_OUTPUT_SIDE, groundPixel, type StripGeometry } from "../../raster";
-import type { Project } from "../../state";
 import { el } from "../dom";
 import type { Solution } from "../fit/fitting";
 import type { Pyramid } from "../image/messages";
@@ -11,16 +10,6 @@ import type { GeoTiffReply, GeoTiffRequest } from "./geotiff-messages";
 import { runDialog } from "./import-dialog";
 
 const MB = 1e6;
-
-/** Why the rectified strip cannot be exported now (no fit, a refused fit, no strip image decoded), or undefined. */
-export function geoTiffProblem(project: Project, solution: Solution | undefined, pyramid: Pyramid | undefined) {
-  if (!project.strip.image) return "the project has no strip image: open one on the strip pane first";
-  if (!solution) return "no fit yet: add controls until the model fits";
-  if (solution.project !== project) return "the fit was refused (Diagnostics says what the model needs)";
-  if (!pyramid?.complete || pyramid.width !== project.strip.image.width)
-    return "the strip image is not decoded in this page yet";
-  return undefined;
-}
 
 /** Whether the strip is grey (R = G = B) on its coarsest level: the size shown assumes one sample a pixel, else four. */
 function looksGrey(pyramid: Pyramid): boolean {

@@ -14,10 +14,10 @@ import {
   type Session,
 } from "../../state";
 import { hold, holders, openLock, undoLock } from "./locks";
-import { askNewProject } from "./new-project-dialog";
 import { pageUrl, rememberOpened, type Opening, type SampleChoice } from "./opening";
 import { ProjectsBar } from "./projects-bar";
-import { ProjectsDialog } from "./projects-dialog";
+import type { ProjectsActions, ProjectsDialog } from "./projects-dialog";
+import { lazyPart } from "../lazy";
 import "./projects.css";
 
 /** What the projects ask of the app. */
@@ -47,6 +47,15 @@ export interface ProjectsContext {
 /** A new project's name before the person types one. */
 const UNTITLED = "Untitled project";
 
+/** The Projects list and the New project dialog, fetched when the list is first asked for. */
+const dialogs = lazyPart("projects list", async () => {
+  const [{ ProjectsDialog }, { askNewProject }] = await Promise.all([
+    import("./projects-dialog"),
+    import("./new-project-dialog"),
+  ]);
+  return { ProjectsDialog, askNewProject };
+});
+
 /**
  * The projects in the page. A sample opens as a template: nothing is saved until the first edit
  * that changes something, which first makes it the person's own copy (named "<sample> (copy)",
@@ -55,7 +64,8 @@ const UNTITLED = "Untitled project";
  */
 export class ProjectsUi {
   readonly bar: ProjectsBar;
-  readonly dialog: ProjectsDialog;
+  /** The Projects list, made (and put in the page) when it is first shown. */
+  private dialog: ProjectsDialog | undefined;
   private forked = false;
   /** What the bar and title show now (see render). */
   private shown = "";
@@ -64,6 +74,8 @@ export class ProjectsUi {
   /** Deletions this page can undo, the latest last, each with its lock (so other pages' purges spare it). */
   private readonly deletions: { entry: ProjectEntry; release(): void; wasOpen: boolean }[] = [];
   private readonly unsubscribe: () => void;
+  /** Set by stop: a list fetched after it is not shown. */
+  private stopped = false;
 
   constructor(
     private readonly host: ProjectsHost,
@@ -74,15 +86,6 @@ export class ProjectsUi {
       rename: (name) => this.renameHere(name),
       saveAsOwn: () => this.saveAsOwn(),
       undoRemove: (id) => void this.undoRemove(id),
-    });
-    this.dialog = new ProjectsDialog({
-      open: (id) => void this.go(pageUrl({ project: id })),
-      openSample: (id) => void this.go(pageUrl({ sample: id })),
-      create: () => this.create(),
-      rename: (id, name) => this.rename(id, name),
-      duplicate: (id) => this.duplicate(id),
-      remove: (id) => this.remove(id),
-      undoRemove: (id) => this.undoRemove(id),
     });
     // An edit that came some other way than the app's run (the console): the project is the person's from then on.
     this.unsubscribe = host.history.subscribe((_, step) => {
@@ -97,11 +100,14 @@ export class ProjectsUi {
 
   /**
    * Stop for good (the app is destroyed): the history is no longer followed, and the deletions
-   * this page could undo are let go (nothing here can undo them now: the next opening's purge ends them).
+   * this page could undo are let go (nothing here can undo them now: the next opening's purge ends them);
+   * the list, put in the page when first shown, goes with the app's part of it.
    */
   stop(): void {
+    this.stopped = true;
     this.unsubscribe();
     for (const d of this.deletions.splice(0)) d.release();
+    this.dialog?.element.remove();
   }
 
   /** Is the project open here the person's (not a sample as shipped)? */
@@ -200,7 +206,26 @@ export class ProjectsUi {
   }
 
   private async showList(): Promise<void> {
+    const loaded = await dialogs((text, problem) => this.host.say(text, problem));
+    if (!loaded || this.stopped) return;
+    if (!this.dialog) {
+      this.dialog = new loaded.ProjectsDialog(this.actions());
+      document.body.append(this.dialog.element);
+    }
     this.dialog.show(await this.view());
+  }
+
+  /** What the list's buttons do. */
+  private actions(): ProjectsActions {
+    return {
+      open: (id) => void this.go(pageUrl({ project: id })),
+      openSample: (id) => void this.go(pageUrl({ sample: id })),
+      create: () => this.create(),
+      rename: (id, name) => this.rename(id, name),
+      duplicate: (id) => this.duplicate(id),
+      remove: (id) => this.remove(id),
+      undoRemove: (id) => this.undoRemove(id),
+    };
   }
 
   private async view() {
@@ -217,9 +242,9 @@ export class ProjectsUi {
   }
 
   private async refresh(said?: string): Promise<void> {
-    if (this.dialog.open) this.dialog.render(await this.view());
+    if (this.dialog?.open) this.dialog.render(await this.view());
     if (said !== undefined) {
-      this.dialog.say(said);
+      this.dialog?.say(said);
       this.host.say(said);
     }
     this.render(this.host.history.current);
@@ -235,7 +260,7 @@ export class ProjectsUi {
     const names = new Set((await this.context.shelf.list()).map((e) => e.name));
     let untitled = UNTITLED;
     for (let i = 2; names.has(untitled); i++) untitled = `${UNTITLED} ${i}`;
-    const asked = await askNewProject(untitled);
+    const asked = await (await dialogs((text, problem) => this.host.say(text, problem)))?.askNewProject(untitled);
     if (!asked) return;
     try {
       const entry = await this.context.shelf.create(emptyProject(asked.name, asked.map));
@@ -322,7 +347,7 @@ export class ProjectsUi {
 
   private failed(what: string, e: unknown): void {
     const text = `${what}: ${e instanceof Error ? e.message : String(e)}. Nothing changed.`;
-    this.dialog.say(text);
+    this.dialog?.say(text);
     this.host.say(text, true);
   }
 }

@@ -1,7 +1,7 @@
 /** The Data menu's tracks items: the drift legs as CSV and the tracks as GeoJSON (written by src/tracks' writers, in the lazy view). */
 import { el } from "../dom";
 import { download } from "../data/download";
-import { fileStem } from "../data/exports";
+import { fileStem } from "../data/file-names";
 
 /** A file of the tracks shown, and how many legs and floes it holds. */
 export interface TracksFile {

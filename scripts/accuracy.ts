@@ -4,7 +4,7 @@
  * Run: npm run accuracy
  */
 import { writeFileSync } from "node:fs";
-import { MODELS, type Control, type FitFunction, type ModelTransform } from "../src/geometry";
+import { MODELS, loadComparisons, type Control, type FitFunction, type ModelTransform } from "../src/geometry";
 import {
   circle,
   parabola,
@@ -72,6 +72,7 @@ function paperParabola(): Case {
   return { name: "paper's parabola (units)", controls: p.controls([0, 0.5, 1]), targets, exactTargets: targets, truth };
 }
 
+await loadComparisons();
 const models: [string, FitFunction][] = Object.entries(MODELS).map(([n, f]) => [
   n,
   n === "ling1978" ? ling1978Best : f,

@@ -10,8 +10,18 @@
  * And the near-line aims: controls all on the line with ordinary picking noise (nearLine130km),
  * flightpath's RMS over ling1978's, pooled and per strip.
  */
-import { fitFlightpath, fitModel, type Control, type ModelTransform, type Transform } from "../src/geometry";
+import {
+  fitFlightpath,
+  fitModel,
+  loadComparisons,
+  type Control,
+  type ModelTransform,
+  type Transform,
+} from "../src/geometry";
 import { nearLine130km, realistic130km, wandering7, type Scenario } from "../src/sim";
+
+// tps is fitted below, through the models' names.
+await loadComparisons();
 
 type MapFn = (S: number, t: number) => { X: number; Y: number };
 

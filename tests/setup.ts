@@ -1,9 +1,10 @@
 import { expect } from "vitest";
 import fc from "fast-check";
 import { loadProjections } from "../src/crs";
+import { loadComparisons } from "../src/geometry";
 
-// The app loads proj4 on demand; the tests have it from the start, as the command line does.
-await loadProjections();
+// The app loads proj4 and the comparison methods on demand; the tests have them from the start, as the command line does.
+await Promise.all([loadProjections(), loadComparisons()]);
 
 interface NearPoint {
   X: number;

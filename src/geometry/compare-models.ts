@@ -1,5 +1,5 @@
 import type { FlightpathOptions } from "./flightpath";
-import { MODELS, fitModel } from "./models";
+import { MODELS, comparisonsLoaded, fitModel, isComparison } from "./models";
 import type { Control, Transform } from "./types";
 
 /** Errors summarised: root mean square, largest, and how many went in. */
@@ -56,6 +56,9 @@ export function compareModels(
   models: readonly string[] = Object.keys(MODELS),
   options: FlightpathOptions = {},
 ): ModelReport[] {
+  // Not loaded is the caller's slip, not the controls' fault: said loudly, never reported as a refusal.
+  const missing = models.find((m) => isComparison(m) && !comparisonsLoaded());
+  if (missing) throw new Error(`the comparison method ${missing} is not loaded yet (loadComparisons)`);
   const QUICK: FlightpathOptions = { ...options, skipLeaveOneOut: true };
   return models.map((model) => {
     let fit: Transform;

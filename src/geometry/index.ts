@@ -13,8 +13,12 @@ export {
 } from "./types";
 export {
   MODELS,
+  COMPARISON_METHODS,
   DEFAULT_MODEL,
+  comparisonsLoaded,
   fitModel,
+  isComparison,
+  loadComparisons,
   type FitFunction,
   type ModelDiagnostics,
   type ModelTransform,

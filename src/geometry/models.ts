@@ -1,4 +1,4 @@
-import { type CompareDiagnostics, compareMethods } from "./compare";
+import type { CompareDiagnostics, CompareMethod, compareMethods } from "./compare";
 import { fitFlightpath, type FlightpathDiagnostics } from "./flightpath";
 import { fitLing1978, type Ling1978Diagnostics } from "./ling1978";
 import { fitSimilarity2, type Similarity2Diagnostics } from "./similarity2";
@@ -21,12 +21,50 @@ export type ModelTransform = TransformOf<ModelDiagnostics>;
 /** Fits a model to controls. */
 export type FitFunction = (controls: readonly Control[], options?: FitOptions) => ModelTransform;
 
+/**
+ * The comparison methods' names, in compare/index.ts's order. Their code loads on demand, as
+ * proj4's does: `loadComparisons()` before the first fit of one (the command line, the workers
+ * and the tests load them first; the page when one is chosen), so the page's first load goes
+ * without them (docs/performance.md, "First load").
+ */
+export const COMPARISON_METHODS: readonly CompareMethod[] = Object.freeze([
+  "helmert",
+  "affine",
+  "polynomial1",
+  "polynomial2",
+  "polynomial3",
+  "derenyi1974",
+  "leberl1972",
+  "tps",
+]);
+
+let comparisons: typeof compareMethods | undefined;
+
+/** Fetch the comparison methods' code (once). */
+export async function loadComparisons(): Promise<void> {
+  comparisons ??= (await import("./compare")).compareMethods;
+}
+
+/** Whether the comparison methods can be fitted now. */
+export const comparisonsLoaded = (): boolean => comparisons !== undefined;
+
+/** Is this model's code loaded on demand (a comparison method)? */
+export const isComparison = (name: string): boolean => (COMPARISON_METHODS as readonly string[]).includes(name);
+
+/** A comparison method's fit, through the loaded code: an Error (not a refusal) before loadComparisons. */
+const comparison =
+  (name: CompareMethod): FitFunction =>
+  (controls, options) => {
+    if (!comparisons) throw new Error(`the comparison method ${name} is not loaded yet (loadComparisons)`);
+    return comparisons[name](controls, options);
+  };
+
 /** Every model by its command-line name: the default, the published method, the comparisons. */
 export const MODELS: Readonly<Record<string, FitFunction>> = Object.freeze({
   flightpath: fitFlightpath,
   ling1978: fitLing1978,
   similarity2: fitSimilarity2,
-  ...compareMethods,
+  ...Object.fromEntries(COMPARISON_METHODS.map((name) => [name, comparison(name)])),
 });
 
 /** The model used when none is named. */

@@ -27,6 +27,7 @@ import { ComparisonPanel } from "./panels/comparison-panel";
 import { DataMenu } from "./data/data-menu";
 import { DiagnosticsPanel } from "./panels/diagnostics-panel";
 import { el } from "./dom";
+import { needsComparisons } from "./fit/comparisons";
 import { FitLoop } from "./fit/fit-loop";
 import { lazyPart } from "./lazy";
 import { placedOf, type Outcome, type Solution } from "./fit/fitting";
@@ -644,6 +645,15 @@ export class App {
     if (
       needsProjections(
         project.map,
+        (text, problem) => this.say(text, problem),
+        () => this.update(),
+      )
+    )
+      return;
+    // A comparison method's code comes on demand (docs/performance.md, "First load"): draw once it is here.
+    if (
+      needsComparisons(
+        project,
         (text, problem) => this.say(text, problem),
         () => this.update(),
       )

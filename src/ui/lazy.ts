@@ -6,7 +6,7 @@ export type Say = (text: string, problem?: boolean) => void;
 /** The sentence for a part that could not be fetched (the network gone, the server updated since the page opened). */
 export function loadFailure(what: string, e: unknown): string {
   const why = e instanceof Error ? e.message : String(e);
-  return `The ${what} could not be loaded (${why}); nothing changed. Reload the page to try again.`;
+  return `The ${what} could not be loaded (${why}): reload the page to try again.`;
 }
 
 /**

@@ -1,9 +1,11 @@
 /** The page's entry: the person's projects and the bundled samples, the app, and the project it reopens. */
 import "./style.css";
 import { loadProjections } from "../crs";
+import { loadComparisons } from "../geometry";
 import { autosaveKey, emptyProject, imageKeysOf, ProjectShelf, type Project, type Saved } from "../state";
 import { App } from "./app";
 import { el } from "./dom";
+import { usesComparison } from "./fit/comparisons";
 import { hold, holders, openLock, undoLock } from "./projects/locks";
 import { chooseOpening, lastOpened, pageUrl, rememberOpened, type SampleChoice } from "./projects/opening";
 import type { Sample } from "./sample";
@@ -112,6 +114,8 @@ async function start(): Promise<void> {
     const project = saved.project instanceof Error ? undefined : saved.project;
     // proj4 loads on demand: before the app when the sample or the saved project is geographic.
     if (sample.project.map.kind === "geographic" || project?.map.kind === "geographic") await loadProjections();
+    // So do the comparison methods, when a strip is fitted by one (a failure is the app's to say).
+    if (usesComparison(project ?? sample.project)) await loadComparisons().catch(() => undefined);
     // The page's address names what it shows (a reload opens it again); the deletion's undo is the app's now.
     const deleted = deletedId === undefined ? undefined : await shelf.find(deletedId);
     if (own) rememberOpened(storage, entry.id);

@@ -1,5 +1,6 @@
 /// <reference lib="webworker" />
-import { compareModels, type Control, type FlightpathOptions, type KnownPoint } from "../../geometry";
+import type { Control, FlightpathOptions, KnownPoint } from "../../geometry";
+import { compareAll } from "./compare-all";
 import { serve } from "./latest-worker";
 
 /** A comparison to compute: every model on the controls, each tested on the known points. */
@@ -14,4 +15,4 @@ export interface CompareRequest {
  * Every model refitted, and each again without each control: tens to hundreds of milliseconds,
  * so off the page's thread, where it cannot hold up a frame.
  */
-serve(self, ({ controls, known, options }: CompareRequest) => compareModels(controls, known, undefined, options));
+serve(self, (request: CompareRequest) => compareAll(request));

@@ -15,8 +15,8 @@ export class LatestWorker<Req, Rep> {
   constructor(
     /** Starts the worker: `new Worker(new URL("./x.ts", import.meta.url), { type: "module" })`, written out so the bundler sees it. */
     private readonly start: () => Worker,
-    /** The same answer computed here. */
-    private readonly here: (request: Req) => Rep,
+    /** The same answer computed here (it may need to fetch code first). */
+    private readonly here: (request: Req) => Rep | Promise<Rep>,
     /** The latest request's answer, and that request. */
     private readonly onReply: (reply: Rep, request: Req) => void,
   ) {}
@@ -47,7 +47,10 @@ export class LatestWorker<Req, Rep> {
       return;
     }
     setTimeout(() => {
-      if (seq === this.seq && !this.stopped) this.onReply(this.here(request), request);
+      if (seq !== this.seq || this.stopped) return;
+      void Promise.resolve(this.here(request)).then((reply) => {
+        if (seq === this.seq && !this.stopped) this.onReply(reply, request);
+      });
     }, 0);
   }
 

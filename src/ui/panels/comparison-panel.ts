@@ -1,12 +1,6 @@
 /** Every model on the project's controls side by side, as the paper's Table 2 (in a worker). */
-import {
-  compareModels,
-  type Control,
-  type ErrorSummary,
-  type FlightpathOptions,
-  type KnownPoint,
-  type ModelReport,
-} from "../../geometry";
+import type { Control, ErrorSummary, FlightpathOptions, KnownPoint, ModelReport } from "../../geometry";
+import { compareAll } from "../fit/compare-all";
 import type { CompareRequest } from "../fit/compare-worker";
 import { LatestWorker } from "../fit/latest-worker";
 import { el } from "../dom";
@@ -27,7 +21,7 @@ export class ComparisonPanel {
   private readonly state = el("p", { id: "comparison-state" });
   private readonly worker = new LatestWorker<CompareRequest, readonly ModelReport[]>(
     () => new Worker(new URL("../fit/compare-worker.ts", import.meta.url), { type: "module" }),
-    ({ controls, known, options }) => compareModels(controls, known, undefined, options),
+    (request) => compareAll(request),
     (reports) => this.show(reports),
   );
   private kmPerUnit = 1;

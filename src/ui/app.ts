@@ -44,7 +44,6 @@ import { StripSetup } from "./setup/setup-panel";
 import { planarUnitName } from "./setup/units";
 import { onShortcut } from "./tools/keys";
 import { SessionKeeper } from "./session";
-import { shortcutsDialog } from "./tools/shortcuts";
 import { StripPane } from "./panes/strip-pane";
 import { ControlsTable, TargetsTable } from "./panels/tables";
 import { Toolbar } from "./tools/toolbar";
@@ -70,6 +69,8 @@ const TARGETS_TABLE_EVERY_DRAG_FRAMES = 6;
 
 /** The confirmation dialog (Reset to sample's), fetched when first asked. */
 const confirmDialogs = lazyPart("confirmation dialog", () => import("./data/import-dialog"));
+/** The help dialog (getting started, the keyboard shortcuts), fetched when first opened. */
+const helpDialog = lazyPart("help", () => import("./tools/shortcuts"));
 
 export type { ProjectsContext };
 
@@ -103,7 +104,8 @@ export class App {
   private readonly diagnostics = new DiagnosticsPanel();
   private readonly comparison = new ComparisonPanel();
   private readonly status = el("p", { id: "tool-status", "aria-live": "polite" });
-  private readonly shortcuts = shortcutsDialog();
+  /** The help dialog, made (and put in the page) when it is first opened. */
+  private shortcuts: HTMLDialogElement | undefined;
   /** The Data menu (exports, imports) and the autosave notice. */
   private readonly data: DataMenu;
   /** The selected controls and targets, by id. */
@@ -414,7 +416,6 @@ export class App {
       this.tracks.element,
       this.comparison.element,
       ...(sample.paper ? [paperTables(sample.paper)] : []),
-      this.shortcuts,
     );
   }
 
@@ -476,7 +477,7 @@ export class App {
     this.images.stop();
     this.data.stop();
     this.projects?.stop();
-    this.shortcuts.close();
+    this.shortcuts?.close();
     this.stripsOnMap.dispose();
     this.strip.map.remove();
     this.mapPane.map.remove();
@@ -554,8 +555,12 @@ export class App {
   }
 
   private toggleHelp(): void {
-    if (this.shortcuts.open) this.shortcuts.close();
-    else this.shortcuts.showModal();
+    if (this.shortcuts?.open) return this.shortcuts.close();
+    void helpDialog((text, problem) => this.say(text, problem)).then((help) => {
+      if (!help || this.ended.signal.aborted) return;
+      this.shortcuts ??= this.root.appendChild(help.shortcutsDialog());
+      if (!this.shortcuts.open) this.shortcuts.showModal();
+    });
   }
 
   private select(id: string, additive: boolean): void {
@@ -581,7 +586,7 @@ export class App {
       redo: () => this.redo(),
       help: () => this.toggleHelp(),
       cancel: () => {
-        if (this.shortcuts.open) return false; // the dialog closes itself
+        if (this.shortcuts?.open) return false; // the dialog closes itself
         if (this.tracks.cancelPrediction()) return true;
         this.images.cancelPick();
         if (!this.tools.cancel() && this.selected.size) {

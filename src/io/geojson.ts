@@ -1,13 +1,12 @@
+import { PLANAR_GEOJSON } from "./planar-geojson";
 import type { TargetRecord } from "./records";
+
+export { PLANAR_GEOJSON };
 
 /**
  * GeoJSON (RFC 7946): lon/lat on WGS 84, which only a geographic map has. A planar map (a scan
  * in its own units) has no geographic reference, so it is refused with the reason.
  */
-
-/** Why a planar map cannot be written as GeoJSON (also the command line's message). */
-export const PLANAR_GEOJSON =
-  "GeoJSON needs longitude and latitude (RFC 7946), and a planar map has no geographic reference: export CSV instead";
 
 /** A control as written: its id, whether it took part, and where it is on the map. */
 export interface ControlRecord {

@@ -6,9 +6,20 @@ export default defineConfig({
     target: "es2022",
     sourcemap: true,
     chunkSizeWarningLimit: 600,
-    // papaparse is a UMD file, kept wherever io's index is imported unless it is said to have no side
-    // effects (it has none): so it loads with the CSV readers, on first use (docs/performance.md, "First load").
-    rolldownOptions: { treeshake: { moduleSideEffects: [{ test: /node_modules\/papaparse/, sideEffects: false }] } },
+    // A browser without modulepreload loses only the hint: the entry imports its chunks itself.
+    modulePreload: { polyfill: false },
+    // Modules said to have no side effects are left out wherever none of their exports is used
+    // (docs/performance.md, "First load"): papaparse is a UMD file, kept wherever io's index was
+    // imported; the geometry is pure (DESIGN.md), but a top-level call (a frozen table, a note
+    // built once) would keep a model's module wherever the geometry's index is imported.
+    rolldownOptions: {
+      treeshake: {
+        moduleSideEffects: [
+          { test: /node_modules\/papaparse\//, sideEffects: false },
+          { test: /\/src\/geometry\//, sideEffects: false },
+        ],
+      },
+    },
   },
   // ES workers can split: the TIFF decoder (geotiff) loads only when a TIFF is opened.
   worker: { format: "es" },

@@ -4,7 +4,7 @@
  * Run: npm run accuracy
  */
 import { writeFileSync } from "node:fs";
-import { MODELS, loadComparisons, type Control, type FitFunction, type ModelTransform } from "../src/geometry";
+import { MODELS, loadModels, type Control, type FitFunction, type ModelTransform } from "../src/geometry";
 import {
   circle,
   parabola,
@@ -72,7 +72,7 @@ function paperParabola(): Case {
   return { name: "paper's parabola (units)", controls: p.controls([0, 0.5, 1]), targets, exactTargets: targets, truth };
 }
 
-await loadComparisons();
+await loadModels();
 const models: [string, FitFunction][] = Object.entries(MODELS).map(([n, f]) => [
   n,
   n === "ling1978" ? ling1978Best : f,

@@ -13,15 +13,15 @@
 import {
   fitFlightpath,
   fitModel,
-  loadComparisons,
+  loadModels,
   type Control,
   type ModelTransform,
   type Transform,
 } from "../src/geometry";
 import { nearLine130km, realistic130km, wandering7, type Scenario } from "../src/sim";
 
-// tps is fitted below, through the models' names.
-await loadComparisons();
+// ling1978 and tps are fitted below, through the models' names.
+await loadModels();
 
 type MapFn = (S: number, t: number) => { X: number; Y: number };
 

@@ -1,10 +1,10 @@
 import { expect } from "vitest";
 import fc from "fast-check";
 import { loadProjections } from "../src/crs";
-import { loadComparisons } from "../src/geometry";
+import { loadModels } from "../src/geometry";
 
-// The app loads proj4 and the comparison methods on demand; the tests have them from the start, as the command line does.
-await Promise.all([loadProjections(), loadComparisons()]);
+// The app loads proj4 and the models but the default on demand; the tests have them from the start, as the command line does.
+await Promise.all([loadProjections(), loadModels()]);
 
 interface NearPoint {
   X: number;

@@ -1,5 +1,5 @@
 import type { FlightpathOptions } from "./flightpath";
-import { MODELS, comparisonsLoaded, fitModel, isComparison } from "./models";
+import { MODELS, fitModel, loadsOnDemand, modelsLoaded } from "./models";
 import type { Control, Transform } from "./types";
 
 /** Errors summarised: root mean square, largest, and how many went in. */
@@ -57,8 +57,8 @@ export function compareModels(
   options: FlightpathOptions = {},
 ): ModelReport[] {
   // Not loaded is the caller's slip, not the controls' fault: said loudly, never reported as a refusal.
-  const missing = models.find((m) => isComparison(m) && !comparisonsLoaded());
-  if (missing) throw new Error(`the comparison method ${missing} is not loaded yet (loadComparisons)`);
+  const missing = models.find((m) => loadsOnDemand(m) && !modelsLoaded());
+  if (missing) throw new Error(`the model ${missing} is not loaded yet (loadModels)`);
   const QUICK: FlightpathOptions = { ...options, skipLeaveOneOut: true };
   return models.map((model) => {
     let fit: Transform;

@@ -1,7 +1,8 @@
-import type { CompareDiagnostics, CompareMethod, compareMethods } from "./compare";
+import type { CompareDiagnostics, CompareMethod } from "./compare";
 import { fitFlightpath, type FlightpathDiagnostics } from "./flightpath";
-import { fitLing1978, type Ling1978Diagnostics } from "./ling1978";
-import { fitSimilarity2, type Similarity2Diagnostics } from "./similarity2";
+import type { Ling1978Diagnostics } from "./ling1978";
+import type { onDemandModels } from "./on-demand-models";
+import type { Similarity2Diagnostics } from "./similarity2";
 import { magnitudeError, scaleMagnitudeProblem } from "./magnitudes";
 import { type Control, type Diagnostics, type FitOptions, FitError, type Transform } from "./types";
 
@@ -22,10 +23,8 @@ export type ModelTransform = TransformOf<ModelDiagnostics>;
 export type FitFunction = (controls: readonly Control[], options?: FitOptions) => ModelTransform;
 
 /**
- * The comparison methods' names, in compare/index.ts's order. Their code loads on demand, as
- * proj4's does: `loadComparisons()` before the first fit of one (the command line, the workers
- * and the tests load them first; the page when one is chosen), so the page's first load goes
- * without them (docs/performance.md, "First load").
+ * The comparison methods' names, in compare/index.ts's order (tests/geometry/models-loading.test.ts
+ * holds them to it).
  */
 export const COMPARISON_METHODS: readonly CompareMethod[] = Object.freeze([
   "helmert",
@@ -38,33 +37,39 @@ export const COMPARISON_METHODS: readonly CompareMethod[] = Object.freeze([
   "tps",
 ]);
 
-let comparisons: typeof compareMethods | undefined;
+/**
+ * The models whose code loads on demand, as proj4's does: every one but the default (the
+ * published method, the similarity, the comparison methods). `loadModels()` fetches them before
+ * the first fit of one: the command line, the workers and the tests load them first, the page
+ * when one is chosen, so the page's first load goes without them (docs/performance.md, "First load").
+ */
+export const ON_DEMAND_MODELS: readonly string[] = Object.freeze(["ling1978", "similarity2", ...COMPARISON_METHODS]);
 
-/** Fetch the comparison methods' code (once). */
-export async function loadComparisons(): Promise<void> {
-  comparisons ??= (await import("./compare")).compareMethods;
+let onDemand: typeof onDemandModels | undefined;
+
+/** Fetch the on-demand models' code (once). */
+export async function loadModels(): Promise<void> {
+  onDemand ??= (await import("./on-demand-models")).onDemandModels;
 }
 
-/** Whether the comparison methods can be fitted now. */
-export const comparisonsLoaded = (): boolean => comparisons !== undefined;
+/** Whether the on-demand models can be fitted now. */
+export const modelsLoaded = (): boolean => onDemand !== undefined;
 
-/** Is this model's code loaded on demand (a comparison method)? */
-export const isComparison = (name: string): boolean => (COMPARISON_METHODS as readonly string[]).includes(name);
+/** Is this model's code loaded on demand (every model but the default)? */
+export const loadsOnDemand = (name: string): boolean => ON_DEMAND_MODELS.includes(name);
 
-/** A comparison method's fit, through the loaded code: an Error (not a refusal) before loadComparisons. */
-const comparison =
-  (name: CompareMethod): FitFunction =>
+/** An on-demand model's fit, through the loaded code: an Error (not a refusal) before loadModels. */
+const onDemandFit =
+  (name: keyof typeof onDemandModels): FitFunction =>
   (controls, options) => {
-    if (!comparisons) throw new Error(`the comparison method ${name} is not loaded yet (loadComparisons)`);
-    return comparisons[name](controls, options);
+    if (!onDemand) throw new Error(`the model ${name} is not loaded yet (loadModels)`);
+    return onDemand[name](controls, options);
   };
 
 /** Every model by its command-line name: the default, the published method, the comparisons. */
 export const MODELS: Readonly<Record<string, FitFunction>> = Object.freeze({
   flightpath: fitFlightpath,
-  ling1978: fitLing1978,
-  similarity2: fitSimilarity2,
-  ...Object.fromEntries(COMPARISON_METHODS.map((name) => [name, comparison(name)])),
+  ...Object.fromEntries(ON_DEMAND_MODELS.map((name) => [name, onDemandFit(name as keyof typeof onDemandModels)])),
 });
 
 /** The model used when none is named. */

@@ -27,7 +27,7 @@ import { ComparisonPanel } from "./panels/comparison-panel";
 import { DataMenu } from "./data/data-menu";
 import { DiagnosticsPanel } from "./panels/diagnostics-panel";
 import { el } from "./dom";
-import { needsComparisons } from "./fit/comparisons";
+import { needsModels } from "./fit/models-on-demand";
 import { FitLoop } from "./fit/fit-loop";
 import { lazyPart } from "./lazy";
 import { placedOf, type Outcome, type Solution } from "./fit/fitting";
@@ -38,7 +38,6 @@ import { splitter } from "./panes/splitter";
 import { MapSetupPanel } from "./setup/map-setup";
 import { mapSetupChanges, needsProjections } from "./setup/map-setup-changes";
 import { ImageUi } from "./image/open-image";
-import { paperTables } from "./panels/paper-tables";
 import type { Sample } from "./sample";
 import { StripSetup } from "./setup/setup-panel";
 import { planarUnitName } from "./setup/units";
@@ -69,6 +68,8 @@ const TARGETS_TABLE_EVERY_DRAG_FRAMES = 6;
 
 /** The confirmation dialog (Reset to sample's), fetched when first asked. */
 const confirmDialogs = lazyPart("confirmation dialog", () => import("./data/import-dialog"));
+/** The paper's tables (the Ling sample and its copies), fetched with the published method's code. */
+const paperPart = lazyPart("paper's tables", () => import("./panels/paper-tables"));
 /** The help dialog (getting started, the keyboard shortcuts), fetched when first opened. */
 const helpDialog = lazyPart("help", () => import("./tools/shortcuts"));
 
@@ -415,8 +416,17 @@ export class App {
       // The drift legs' table is wide (both strips, both times, a dozen figures): it takes the page's width.
       this.tracks.element,
       this.comparison.element,
-      ...(sample.paper ? [paperTables(sample.paper)] : []),
+      ...(sample.paper ? [this.paperTables(sample.paper)] : []),
     );
+  }
+
+  /** The paper's tables in their place once fetched (below the rest: nothing moves above them). */
+  private paperTables(paper: NonNullable<Sample["paper"]>): HTMLElement {
+    const place = el("div");
+    void paperPart((text, problem) => this.say(text, problem)).then((tables) => {
+      if (tables && !this.ended.signal.aborted) place.replaceWith(tables.paperTables(paper));
+    });
+    return place;
   }
 
   /** Every change saved (a save that fails is said, with the project file offered), and the session kept. */
@@ -655,9 +665,9 @@ export class App {
       )
     )
       return;
-    // A comparison method's code comes on demand (docs/performance.md, "First load"): draw once it is here.
+    // A model other than the default comes on demand (docs/performance.md, "First load"): draw once it is here.
     if (
-      needsComparisons(
+      needsModels(
         project,
         (text, problem) => this.say(text, problem),
         () => this.update(),

@@ -1,16 +1,16 @@
 /** The page's entry: the person's projects and the bundled samples, the app, and the project it reopens. */
 import "./style.css";
 import { loadProjections } from "../crs";
-import { loadComparisons } from "../geometry";
+import { loadModels } from "../geometry";
 import { autosaveKey, emptyProject, imageKeysOf, ProjectShelf, type Project, type Saved } from "../state";
 import { App } from "./app";
 import { el } from "./dom";
-import { usesComparison } from "./fit/comparisons";
+import { usesOnDemandModel } from "./fit/models-on-demand";
 import { hold, holders, openLock, undoLock } from "./projects/locks";
 import { chooseOpening, lastOpened, pageUrl, rememberOpened, type SampleChoice } from "./projects/opening";
 import type { Sample } from "./sample";
 import { readSampleProject } from "./sample-project";
-import { readTwoPassSample, TWO_PASS_NAME } from "./two-pass-sample";
+import { LING1978_NAME, TWO_PASS_NAME } from "./sample-names";
 
 /** How a sample's file (and its truth, if it has one) is read. */
 type SampleReader = (text: string, truth?: string) => Sample;
@@ -19,12 +19,12 @@ type SampleReader = (text: string, truth?: string) => Sample;
 const SAMPLES: readonly (SampleChoice & {
   url: string;
   truthUrl?: string;
-  /** The reader, fetched beside the file where it is not in the first load (the Ling table's CSV parser). */
+  /** The reader, fetched beside the file where it is not in the first load (the Ling table's CSV parser, the two-pass sample's). */
   reader(): Promise<SampleReader>;
 })[] = [
   {
     id: "ling1978",
-    name: "Ling 1978, Alaska",
+    name: LING1978_NAME,
     url: "samples/ling1978-table1.csv",
     reader: async () => {
       const { readLing1978 } = await import("./sample");
@@ -42,7 +42,10 @@ const SAMPLES: readonly (SampleChoice & {
     name: TWO_PASS_NAME,
     url: "samples/chukchi-two-pass/sample.json",
     truthUrl: "samples/chukchi-two-pass/truth.json",
-    reader: () => Promise.resolve((t, truth) => readTwoPassSample(t, truth)),
+    reader: async () => {
+      const { readTwoPassSample } = await import("./two-pass-sample");
+      return (t, truth) => readTwoPassSample(t, truth);
+    },
   },
 ];
 
@@ -114,8 +117,8 @@ async function start(): Promise<void> {
     const project = saved.project instanceof Error ? undefined : saved.project;
     // proj4 loads on demand: before the app when the sample or the saved project is geographic.
     if (sample.project.map.kind === "geographic" || project?.map.kind === "geographic") await loadProjections();
-    // So do the comparison methods, when a strip is fitted by one (a failure is the app's to say).
-    if (usesComparison(project ?? sample.project)) await loadComparisons().catch(() => undefined);
+    // So do the models but the default, when a strip is fitted by one (a failure is the app's to say).
+    if (usesOnDemandModel(project ?? sample.project)) await loadModels().catch(() => undefined);
     // The page's address names what it shows (a reload opens it again); the deletion's undo is the app's now.
     const deleted = deletedId === undefined ? undefined : await shelf.find(deletedId);
     if (own) rememberOpened(storage, entry.id);

@@ -3,6 +3,7 @@ import type { Control } from "../geometry";
 import { parseCsv, parseNumber } from "../io";
 import type { Project } from "../state";
 import { IDENTITY_LINE } from "../strip";
+import { LING1978_NAME } from "./sample-names";
 
 /** One test row of the paper's Table 1 with its published columns (6) and Table 2 (4). */
 export interface PaperRow {
@@ -30,7 +31,7 @@ export interface Sample {
 /** km per map unit on the paper's map: 20 km = 12.6 units (Table 1 note). */
 export const LING1978_KM_PER_UNIT = 20 / 12.6;
 
-export const LING1978_NAME = "Ling 1978, Alaska";
+export { LING1978_NAME };
 
 /**
  * Parse public/samples/ling1978-table1.csv (role,id,S,t,X,Y,calcX,calcY,linX,linY) into a

@@ -5,9 +5,9 @@
  */
 import { readProjectFileData } from "../state";
 import type { Sample } from "./sample";
+import { TWO_PASS_NAME } from "./sample-names";
 
-/** The sample's name in the list (sample.json's own). */
-export const TWO_PASS_NAME = "Chukchi, two passes";
+export { TWO_PASS_NAME };
 export const TWO_PASS_FORMAT = "unbend-two-pass-sample";
 export const TWO_PASS_TRUTH_FORMAT = "unbend-two-pass-truth";
 

@@ -6,7 +6,7 @@
  * goes back as a Blob. The page ends the worker to cancel.
  */
 import { loadProjections } from "../../crs";
-import { isComparison, loadComparisons } from "../../geometry";
+import { loadsOnDemand, loadModels } from "../../geometry";
 import { readScan, type RasterImage } from "../../raster";
 import { imageFromChunks, rectifiedGeoTiff, streamDeflate } from "./geotiff-export";
 import type { GeoTiffReply, GeoTiffRequest } from "./geotiff-messages";
@@ -21,7 +21,7 @@ scope.onmessage = async (e: MessageEvent<GeoTiffRequest>) => {
   const { project, pixel, nearest, chunks } = e.data;
   try {
     if (project.map.kind === "geographic") await loadProjections();
-    if (isComparison(project.model)) await loadComparisons();
+    if (loadsOnDemand(project.model)) await loadModels();
     const image = await stripImage(e.data);
     for (const c of chunks) c.bitmap.close();
     const out = await rectifiedGeoTiff(project, image, { pixel, nearest }, streamDeflate, (f) =>

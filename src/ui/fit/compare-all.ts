@@ -1,28 +1,21 @@
-/** Every model on the controls, the comparison methods fetched first (in the worker, or here where no worker starts). */
-import {
-  COMPARISON_METHODS,
-  MODELS,
-  compareModels,
-  isComparison,
-  loadComparisons,
-  type ModelReport,
-} from "../../geometry";
+/** Every model on the controls, the models but the default fetched first (in the worker, or here where no worker starts). */
+import { MODELS, ON_DEMAND_MODELS, compareModels, loadModels, loadsOnDemand, type ModelReport } from "../../geometry";
 import { loadFailure } from "../lazy";
 import type { CompareRequest } from "./compare-worker";
 
 /**
- * Every model compared (compareModels). Should the comparison methods' code fail to load, the
- * other models are compared all the same and each comparison method's row says why it is not.
+ * Every model compared (compareModels). Should the on-demand models' code fail to load, the
+ * default is compared all the same and each other model's row says why it is not.
  */
 export async function compareAll({ controls, known, options }: CompareRequest): Promise<ModelReport[]> {
   try {
-    await loadComparisons();
+    await loadModels();
   } catch (e) {
-    const refused = loadFailure("comparison methods", e);
-    const others = Object.keys(MODELS).filter((m) => !isComparison(m));
+    const refused = loadFailure("models", e);
+    const here = Object.keys(MODELS).filter((m) => !loadsOnDemand(m));
     return [
-      ...compareModels(controls, known, others, options),
-      ...COMPARISON_METHODS.map((model) => ({ model, refused, warnings: [], condition: NaN })),
+      ...compareModels(controls, known, here, options),
+      ...ON_DEMAND_MODELS.map((model) => ({ model, refused, warnings: [], condition: NaN })),
     ];
   }
   return compareModels(controls, known, undefined, options);

@@ -1,6 +1,6 @@
 /// <reference lib="webworker" />
 import { loadProjections } from "../../crs";
-import { isComparison, loadComparisons } from "../../geometry";
+import { loadsOnDemand, loadModels } from "../../geometry";
 import type { Project } from "../../state";
 import { fullFit } from "./full-fit";
 import { serve } from "./latest-worker";
@@ -12,6 +12,6 @@ import { serve } from "./latest-worker";
  */
 serve(self, async (project: Project) => {
   if (project.map.kind === "geographic") await loadProjections();
-  if (isComparison(project.model)) await loadComparisons();
+  if (loadsOnDemand(project.model)) await loadModels();
   return fullFit(project);
 });

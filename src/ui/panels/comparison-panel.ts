@@ -1,14 +1,34 @@
 /** Every model on the project's controls side by side, as the paper's Table 2 (in a worker). */
-import type { Control, ErrorSummary, FlightpathOptions, KnownPoint, ModelReport } from "../../geometry";
-import { compareAll } from "../fit/compare-all";
+import {
+  MODELS,
+  type Control,
+  type ErrorSummary,
+  type FlightpathOptions,
+  type KnownPoint,
+  type ModelReport,
+} from "../../geometry";
 import type { CompareRequest } from "../fit/compare-worker";
 import { LatestWorker } from "../fit/latest-worker";
 import { el } from "../dom";
+import { loadFailure } from "../lazy";
 import { fixed } from "./format";
 import type { Solution } from "../fit/fitting";
 
 const km = (e: ErrorSummary | undefined, kmPerUnit: number) =>
   e ? `${fixed(e.rms * kmPerUnit, 2)} / ${fixed(e.max * kmPerUnit, 2)}` : "–";
+
+/**
+ * The comparison on this thread, where no worker starts: its code fetched then (it is the
+ * worker's otherwise); should that fail, every row says why.
+ */
+async function compareHere(request: CompareRequest): Promise<readonly ModelReport[]> {
+  try {
+    return await (await import("../fit/compare-all")).compareAll(request);
+  } catch (e) {
+    const refused = loadFailure("comparison", e);
+    return Object.keys(MODELS).map((model) => ({ model, refused, warnings: [], condition: NaN }));
+  }
+}
 
 /**
  * Every model on the project's controls, like the paper's Table 2: leave-one-out error over the
@@ -21,7 +41,7 @@ export class ComparisonPanel {
   private readonly state = el("p", { id: "comparison-state" });
   private readonly worker = new LatestWorker<CompareRequest, readonly ModelReport[]>(
     () => new Worker(new URL("../fit/compare-worker.ts", import.meta.url), { type: "module" }),
-    (request) => compareAll(request),
+    (request) => compareHere(request),
     (reports) => this.show(reports),
   );
   private kmPerUnit = 1;

@@ -7,7 +7,16 @@ import type { Page } from "@playwright/test";
 import { expect, openLing, settled, test, type Watched } from "./fixtures";
 
 /** The lazy chunks, by the name the build gives them (`<name>-<8-character hash>.js`). */
-const LAZY = ["data-actions", "import-dialog", "projects-dialog", "new-project-dialog", "shortcuts", "compare"];
+const LAZY = [
+  "data-actions",
+  "import-dialog",
+  "projects-dialog",
+  "new-project-dialog",
+  "shortcuts",
+  "on-demand-models",
+  "placement-panel",
+  "two-pass-sample",
+];
 
 const chunk = (name: string) => new RegExp(`/assets/${name}-[\\w-]{8}\\.js$`);
 
@@ -95,30 +104,31 @@ test("the help and the projects list unreachable: each says so, and no dialog is
   onlyTheFailedFetch(watched);
 });
 
-test("the comparison methods unreachable: choosing one says so and refuses its fit; the other models fit on", async ({
+test("the models but the default unreachable: choosing one says so and refuses its fit; the default fits on", async ({
   page,
   watched,
 }) => {
-  await unreachable(page, "compare");
+  await unreachable(page, "on-demand-models");
   await openLing(page);
   await page.locator("#model").selectOption("helmert");
-  await expect(status(page)).toHaveText(
-    /^The comparison methods could not be loaded \(.+\): reload the page to try again\.$/,
-  );
+  await expect(status(page)).toHaveText(/^The models could not be loaded \(.+\): reload the page to try again\.$/);
   await expect(page.locator("#diagnostics [role=alert]")).toContainText("helmert is not loaded");
-  await page.locator("#model").selectOption("ling1978");
+  await page.locator("#model").selectOption("flightpath");
   await settled(page);
   await expect(page.locator("#diagnostics [role=alert]")).toHaveCount(0);
   onlyTheFailedFetch(watched);
 });
 
-test("a comparison method chosen fetches the methods once, and fits", async ({ page }) => {
+test("a model other than the default chosen fetches the models once, and fits; the paper's tables come with the Ling sample", async ({
+  page,
+}) => {
   await openLing(page);
-  expect(named(await fetchedByPage(page), "compare")).toEqual([]);
-  await page.locator("#model").selectOption("helmert");
+  await expect(page.locator("#paper")).toContainText("Table 1");
+  expect(named(await fetchedByPage(page), "on-demand-models")).toEqual([]);
+  await page.locator("#model").selectOption("ling1978");
   await settled(page);
   await expect(page.locator("#diagnostics [role=alert]")).toHaveCount(0);
   await page.locator("#model").selectOption("tps");
   await expect(page.locator("#diagnostics [role=alert]")).toContainText("tps: the system is singular");
-  expect(named(await fetchedByPage(page), "compare")).toHaveLength(1);
+  expect(named(await fetchedByPage(page), "on-demand-models")).toHaveLength(1);
 });

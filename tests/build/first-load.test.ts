@@ -6,11 +6,18 @@ import { root } from "../cli/spawn";
 /** DESIGN.md, Targets: at most 150 KB gzip of JavaScript on first load (kB of 1000 bytes, as Vite reports them). */
 const FIRST_LOAD_GZIP_BYTES = 150_000;
 
-/** What must not be in the first load: each is fetched on first use (docs/performance.md, "First load"). */
+/** What must not be in the first load: each is fetched on first use or beside what needs it (docs/performance.md, "First load"). */
 const LAZY_MODULES: readonly RegExp[] = [
   /node_modules\/papaparse\//,
   /node_modules\/proj4\//,
   /src\/geometry\/compare\//,
+  /src\/geometry\/ling1978\.ts$/,
+  /src\/geometry\/similarity2\.ts$/,
+  /src\/ui\/panels\/paper-tables\.ts$/,
+  /src\/ui\/image\/placement-panel\.ts$/,
+  /src\/ui\/tracks\/accept-floe\.ts$/,
+  /src\/ui\/two-pass-sample\.ts$/,
+  /src\/ui\/sample\.ts$/,
   /src\/ui\/data\/data-actions\.ts$/,
   /src\/ui\/data\/geotiff-dialog\.ts$/,
   /src\/ui\/data\/import-dialog\.ts$/,

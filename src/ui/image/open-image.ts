@@ -17,7 +17,8 @@ import {
 } from "../../state";
 import { el } from "../dom";
 import { PaneImage } from "./pane-image";
-import { PlacementPanel } from "./placement-panel";
+import type { PlacementHandlers, PlacementPanel } from "./placement-panel";
+import { lazyPart } from "../lazy";
 import type { Pyramid } from "./messages";
 import type { Affine } from "./pyramid";
 import { boundsPlace } from "./raster-place";
@@ -45,6 +46,9 @@ const isDataFile = (f: File) => /\.(json|points|csv|tsv|txt)$/i.test(f.name);
 /** The strip pane: lng = col, lat = -row. */
 const STRIP_PLACE: Affine = [1, 0, 0, 0, -1, 0];
 const ACCEPT_IMAGES = "image/png,image/jpeg,image/webp,image/tiff,.tif,.tiff";
+
+/** The placement panel, fetched when a map image is first there to place (docs/performance.md, "First load"). */
+const placementPart = lazyPart("map image's placement panel", () => import("./placement-panel"));
 
 /** A planar map's image placement as pane coordinates (lng = X, lat = Y) of image positions. */
 export function worldPlace(w: World): Affine {
@@ -89,7 +93,12 @@ export class ImageUi {
   map: PaneImage;
   readonly stripBar: HTMLElement;
   readonly mapBar: HTMLElement;
-  private readonly placement: PlacementPanel;
+  /** The placement panel, once a map image has been there to place; `placementSlot` holds its place till then. */
+  private placement: PlacementPanel | undefined;
+  private readonly placementSlot = el("div", { hidden: "" });
+  private readonly placementHandlers: PlacementHandlers;
+  /** Open the panel as soon as it is here (a map image opened without a world file meanwhile). */
+  private placementOpen = false;
   private picking: ((X: number, Y: number) => void) | undefined;
   /** The views before and after each image opened or placed, for undo and redo. */
   private readonly views = new ViewMemory<Project>();
@@ -104,7 +113,7 @@ export class ImageUi {
     this.store = new ImageStore(host.keeper);
     this.strip = new PaneImage(stripMap, this.store, "strip");
     this.map = new PaneImage(mapMap, this.store, "map");
-    this.placement = new PlacementPanel({
+    this.placementHandlers = {
       current: () => {
         const m = host.project().map;
         return m.kind === "planar" && m.image
@@ -119,7 +128,7 @@ export class ImageUi {
         host.say(`Click point ${n} on the map image (Esc or another tool cancels).`);
       },
       worldFile: (f) => void this.openWorldFile(f),
-    });
+    };
     this.hookMap(mapMap);
     // Once: a rebuilt map pane is a new Leaflet map in the same container (a second listener would open every drop twice).
     this.dropTarget(mapMap.getContainer(), (fs) => void this.openMap(fs));
@@ -143,7 +152,7 @@ export class ImageUi {
         ),
         el("span", { class: "unbend-hint" }, "or drop an image (and its world file) on the map"),
       ),
-      this.placement.element,
+      this.placementSlot,
     );
     // A file dropped beside the panes would make the browser leave the app to show it: the
     // Data menu takes it instead (and says what it cannot read).
@@ -212,7 +221,7 @@ export class ImageUi {
       img ?? raster,
       img ? worldPlace(img.world) : raster && boundsPlace(raster.width, raster.height, raster.bounds),
     );
-    this.placement.render();
+    this.renderPlacement();
   }
 
   private fileButton(id: string, text: string, accept: string, open: (files: File[]) => void): HTMLElement {
@@ -301,7 +310,7 @@ export class ImageUi {
             ? `Placed by ${worldFile!.name}.`
             : "It is only laid over the view for now: place it by a world file or two known points (Place the map image, below the map)."),
       );
-      if (!world) (this.placement.element as HTMLDetailsElement).open = true;
+      if (!world) this.openPlacement();
     });
   }
 
@@ -380,11 +389,31 @@ export class ImageUi {
     }
   }
 
+  /** The placement panel drawn; made first (fetched) when there is a map image to place. */
+  private renderPlacement(): void {
+    if (this.placement) return this.placement.render();
+    if (!this.placementHandlers.current()) return;
+    void placementPart((text, problem) => this.host.say(text, problem)).then((part) => {
+      if (!part || this.placement || this.ended.signal.aborted) return;
+      const panel = new part.PlacementPanel(this.placementHandlers);
+      this.placement = panel;
+      this.placementSlot.replaceWith(panel.element);
+      panel.render();
+      if (this.placementOpen) (panel.element as HTMLDetailsElement).open = true;
+    });
+  }
+
+  /** Open the placement panel (now, or when it is here). */
+  private openPlacement(): void {
+    this.placementOpen = true;
+    if (this.placement) (this.placement.element as HTMLDetailsElement).open = true;
+  }
+
   private async openWorldFile(f: File): Promise<void> {
     try {
       this.place(parseWorldFile(await f.text(), f.name), `world file ${f.name}`);
     } catch (e) {
-      this.placement.say(`${message(e)}; nothing changed.`);
+      this.placement?.say(`${message(e)}; nothing changed.`);
       this.host.say(`${message(e)}; nothing changed.`, true);
     }
   }

@@ -4,7 +4,7 @@ import type { MapFrame } from "../../crs";
 import type { Command, Project } from "../../state";
 import type { Sighting, Tracks } from "../../tracks";
 import { el } from "../dom";
-import { acceptFloe } from "./accept-floe";
+import type { acceptFloe } from "./accept-floe";
 import type { FloePick, PredictedFloe, PredictOn } from "./floe-prediction";
 import { TracksExports } from "./tracks-exports";
 import type { TracksView } from "./tracks-view";
@@ -43,9 +43,12 @@ export class TracksUi {
   /** What the view is to follow once it is here: the panes, the arrows' switch. */
   private panes: { map: L.Map; strip: L.Map | undefined } | undefined;
   private arrowsShown = true;
+  /** acceptFloe, fetched with the view (a prediction is the view's: it is here before one is made). */
+  private accept: typeof acceptFloe | undefined;
   /** Enter on a prediction: the sighting added there (acceptFloe), one undoable step, and said; or why not. */
   onAccepted: (p: PredictedFloe) => void = (p) => {
-    const done = acceptFloe(this.host.project(), p);
+    if (!this.accept) return;
+    const done = this.accept(this.host.project(), p);
     if ("problem" in done) return this.host.say(done.problem, true);
     this.host.run(done.label, done.command);
     this.host.say(done.said);
@@ -96,7 +99,8 @@ export class TracksUi {
 
   /** The view, fetched once, following the panes and the switch set before it came. */
   private load(): Promise<TracksView> {
-    this.loading ??= import("./tracks-view").then(({ TracksView }) => {
+    this.loading ??= import("./tracks-view").then(({ TracksView, acceptFloe }) => {
+      this.accept = acceptFloe;
       const view = new TracksView(this.host, (p) => this.onAccepted(p));
       if (this.panes) view.attach(this.panes.map, this.panes.strip);
       view.setShown(this.arrowsShown);

@@ -20,6 +20,9 @@ import type { FloeSighting, TracksHost } from "./tracks-ui";
 import type { TracksFile } from "./tracks-exports";
 import "./tracks.css";
 
+/** What Enter on the view's prediction adds (tracks-ui.ts runs it), fetched with the view. */
+export { acceptFloe } from "./accept-floe";
+
 /** The tracks on show: as built, the frame they were measured in, and each leg's error against the truth. */
 interface Shown {
   readonly tracks: Tracks;

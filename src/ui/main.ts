@@ -27,6 +27,8 @@ const SAMPLES: readonly (SampleChoice & {
     name: LING1978_NAME,
     url: "samples/ling1978-table1.csv",
     reader: async () => {
+      // Its tables (the app's, with the published method) fetched now too, not once the app is up.
+      void import("./panels/paper-tables").catch(() => undefined);
       const { readLing1978 } = await import("./sample");
       return (t) => readLing1978(t);
     },

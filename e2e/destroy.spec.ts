@@ -120,8 +120,6 @@ test("destroy ends every worker (a GeoTIFF export's too) and every page-wide lis
   await page.locator("#geotiff-ok").click();
   await expect(page.locator("#geotiff-progress")).toBeVisible();
   await exporting;
-  let downloads = 0;
-  page.on("download", () => downloads++);
   const running = page.workers();
   expect(running.map((w) => w.url().replace(/.*\/([a-z]+)-worker.*/, "$1")).sort()).toEqual([
     "compare",
@@ -138,6 +136,9 @@ test("destroy ends every worker (a GeoTIFF export's too) and every page-wide lis
   let closed = 0;
   for (const w of running) w.on("close", () => closed++);
   await page.evaluate(() => (window as unknown as PageApp).unbend.destroy());
+  // Counted from here: an export that finished before destroy (a fast machine) downloads, one ended by it does not.
+  let downloads = 0;
+  page.on("download", () => downloads++);
   await expect.poll(() => closed, { message: "workers closed" }).toBe(running.length);
   expect(page.workers()).toEqual([]);
   expect(started.length).toBe(running.length);

@@ -23,30 +23,27 @@ function looksGrey(pyramid: Pyramid): boolean {
   return true;
 }
 
-/**
- * Ask for the pixel size and resampling, show the output's size as the pixel changes, and export
- * in the worker; Cancel (or Esc) during the export ends the worker, and nothing is downloaded.
- * `signal`'s abort (the app destroyed) does the same, silently. Every text goes in by textContent (el).
- */
-export async function exportGeoTiff(
-  solution: Solution,
-  pyramid: Pyramid,
-  say: (t: string, p?: boolean) => void,
-  signal: AbortSignal,
-) {
-  const project = solution.project;
-  const geom: StripGeometry = {
-    fit: solution.fit,
-    frame: solution.derived.strip,
-    width: pyramid.width,
-    height: pyramid.height,
-  };
-  const km = solution.derived.map.kmPerUnit;
-  const unit =
-    project.map.kind === "planar" ? project.map.units : km === 1 ? "km" : km === 0.001 ? "m" : "projection units";
-  const bands = looksGrey(pyramid) ? 1 : 3,
-    depth = pyramid.source16 ? 16 : 8;
-  const ground = groundPixel(geom);
+/** The map's unit as the dialog names it. */
+function unitOf(solution: Solution): string {
+  const map = solution.project.map,
+    km = solution.derived.map.kmPerUnit;
+  return map.kind === "planar" ? map.units : km === 1 ? "km" : km === 0.001 ? "m" : "projection units";
+}
+
+/** The dialog's form and the parts of it the export reads and writes. */
+interface GeoTiffForm {
+  readonly form: HTMLFormElement;
+  readonly pixel: HTMLInputElement;
+  readonly nearest: HTMLInputElement;
+  readonly size: HTMLElement;
+  readonly problem: HTMLElement;
+  readonly bar: HTMLProgressElement;
+  readonly stage: HTMLElement;
+  readonly ok: HTMLButtonElement;
+  readonly cancel: HTMLButtonElement;
+}
+
+function geotiffForm(ground: number, unit: string, planar: boolean): GeoTiffForm {
   const pixel = el("input", {
     type: "number",
     id: "geotiff-pixel",
@@ -79,72 +76,119 @@ export async function exportGeoTiff(
       "p",
       { class: "unbend-hint" },
       `At most ${MAX_OUTPUT_SIDE} pixels a side and ${MAX_OUTPUT_BYTES / 1e9} GB uncompressed, as the command line's rectify. ` +
-        (project.map.kind === "planar" ? "A world file (.tfw) downloads beside it." : ""),
+        (planar ? "A world file (.tfw) downloads beside it." : ""),
     ),
     problem,
     el("p", {}, bar, " ", stage),
     el("p", {}, ok, " ", cancel),
   );
-  const update = () => {
-    const v = Number(pixel.value);
-    const s = v > 0 ? exportSize(geom, v, bands, depth) : undefined;
-    problem.textContent = "";
-    if (!s) {
-      size.textContent = v > 0 ? "The fit maps the strip nowhere finite." : "Give a pixel size above 0.";
-      ok.disabled = true;
-      return;
-    }
-    const kind = `${depth}-bit ${bands === 1 ? "grey" : "RGB and alpha"}`;
-    size.textContent = `Output: ${s.grid.width} x ${s.grid.height} pixels, ${(s.bytes / MB).toFixed(1)} MB uncompressed (${kind}).`;
-    if (s.problem) problem.textContent = `Too large: ${s.problem}; choose a larger pixel.`;
-    ok.disabled = s.problem !== undefined;
+  return { form, pixel, nearest, size, problem, bar, stage, ok, cancel };
+}
+
+/** Show the output's size for the pixel typed, and allow Export only when it can be written. */
+function showSize(f: GeoTiffForm, geom: StripGeometry, bands: 1 | 3, depth: 8 | 16): void {
+  const v = Number(f.pixel.value);
+  const s = v > 0 ? exportSize(geom, v, bands, depth) : undefined;
+  f.problem.textContent = "";
+  if (!s) {
+    f.size.textContent = v > 0 ? "The fit maps the strip nowhere finite." : "Give a pixel size above 0.";
+    f.ok.disabled = true;
+    return;
+  }
+  const kind = `${depth}-bit ${bands === 1 ? "grey" : "RGB and alpha"}`;
+  f.size.textContent = `Output: ${s.grid.width} x ${s.grid.height} pixels, ${(s.bytes / MB).toFixed(1)} MB uncompressed (${kind}).`;
+  if (s.problem) f.problem.textContent = `Too large: ${s.problem}; choose a larger pixel.`;
+  f.ok.disabled = s.problem !== undefined;
+}
+
+/** What the worker is asked: the project, the choices, and the strip's full-resolution chunks. */
+function requestOf(solution: Solution, pyramid: Pyramid, f: GeoTiffForm): GeoTiffRequest {
+  const project = solution.project;
+  const level = pyramid.levels[0]!;
+  return {
+    project,
+    pixel: Number(f.pixel.value),
+    nearest: f.nearest.checked,
+    width: pyramid.width,
+    height: pyramid.height,
+    chunks: level.chunks.map((c) => ({ x: c.x, y: c.y, w: c.w, h: c.h, bitmap: c.bitmap })),
+    ...(pyramid.source16
+      ? { source16: { blob: pyramid.source16, name: project.strip.image?.name ?? "the strip" } }
+      : {}),
   };
+}
+
+/** Download the GeoTIFF (and its world file) and say what was saved. */
+function saveResult(
+  solution: Solution,
+  result: Extract<GeoTiffReply, { type: "done" }>,
+  say: (t: string) => void,
+): void {
+  const names = exportNames(solution.project);
+  download(names.geotiff, result.blob, "image/tiff");
+  if (result.world) download(names.world, result.world, "text/plain");
+  const g = result.grid;
+  say(
+    `Saved the rectified strip to ${names.geotiff}${result.world ? ` and its world file ${names.world}` : ""}: ` +
+      `${g.width} x ${g.height} pixels of ${g.pixel} ${unitOf(solution)}, ${result.depth}-bit ${result.bands === 1 ? "grey" : "RGB"}, ` +
+      `${(result.blob.size / MB).toFixed(1)} MB.`,
+  );
+}
+
+/**
+ * Ask for the pixel size and resampling, show the output's size as the pixel changes, and export
+ * in the worker; Cancel (or Esc) during the export ends the worker, and nothing is downloaded.
+ * `signal`'s abort (the app destroyed) does the same, silently. Every text goes in by textContent (el).
+ */
+export async function exportGeoTiff(
+  solution: Solution,
+  pyramid: Pyramid,
+  say: (t: string, p?: boolean) => void,
+  signal: AbortSignal,
+) {
+  const geom: StripGeometry = {
+    fit: solution.fit,
+    frame: solution.derived.strip,
+    width: pyramid.width,
+    height: pyramid.height,
+  };
+  const bands = looksGrey(pyramid) ? 1 : 3,
+    depth = pyramid.source16 ? 16 : 8;
+  const f = geotiffForm(groundPixel(geom), unitOf(solution), solution.project.map.kind === "planar");
+  const update = () => showSize(f, geom, bands, depth);
   let worker: Worker | undefined;
-  const names = exportNames(project);
   const result = await runDialog<Extract<GeoTiffReply, { type: "done" }>>(
     "export-geotiff",
-    form,
-    cancel,
+    f.form,
+    f.cancel,
     (finish) => {
-      pixel.addEventListener("input", update);
+      f.pixel.addEventListener("input", update);
       update();
-      form.addEventListener("submit", (e) => {
+      f.form.addEventListener("submit", (e) => {
         e.preventDefault();
-        if (worker || ok.disabled) return;
-        ok.disabled = pixel.disabled = nearest.disabled = true;
-        bar.hidden = false;
+        if (worker || f.ok.disabled) return;
+        f.ok.disabled = f.pixel.disabled = f.nearest.disabled = true;
+        f.bar.hidden = false;
         worker = new Worker(new URL("./geotiff-worker.ts", import.meta.url), { type: "module" });
         worker.onmessage = (m: MessageEvent<GeoTiffReply>) => {
           const r = m.data;
           if (r.type === "progress") {
-            bar.value = r.fraction;
-            stage.textContent = `${r.stage}, ${Math.round(100 * r.fraction)}%`;
+            f.bar.value = r.fraction;
+            f.stage.textContent = `${r.stage}, ${Math.round(100 * r.fraction)}%`;
           } else if (r.type === "done") finish(r);
           else {
             worker?.terminate();
             worker = undefined;
-            problem.textContent = `Not exported: ${r.message}.`;
-            bar.hidden = true;
-            stage.textContent = "";
-            pixel.disabled = nearest.disabled = false;
+            f.problem.textContent = `Not exported: ${r.message}.`;
+            f.bar.hidden = true;
+            f.stage.textContent = "";
+            f.pixel.disabled = f.nearest.disabled = false;
             update();
           }
         };
-        const level = pyramid.levels[0]!;
-        const request: GeoTiffRequest = {
-          project,
-          pixel: Number(pixel.value),
-          nearest: nearest.checked,
-          width: pyramid.width,
-          height: pyramid.height,
-          chunks: level.chunks.map((c) => ({ x: c.x, y: c.y, w: c.w, h: c.h, bitmap: c.bitmap })),
-          ...(pyramid.source16
-            ? { source16: { blob: pyramid.source16, name: project.strip.image?.name ?? "the strip" } }
-            : {}),
-        };
-        worker.postMessage(request); // the bitmaps are cloned: the page keeps its own
+        worker.postMessage(requestOf(solution, pyramid, f)); // the bitmaps are cloned: the page keeps its own
       });
-      return pixel;
+      return f.pixel;
     },
     signal,
   );
@@ -158,12 +202,5 @@ export async function exportGeoTiff(
     );
     return;
   }
-  download(names.geotiff, result.blob, "image/tiff");
-  if (result.world) download(names.world, result.world, "text/plain");
-  const g = result.grid;
-  say(
-    `Saved the rectified strip to ${names.geotiff}${result.world ? ` and its world file ${names.world}` : ""}: ` +
-      `${g.width} x ${g.height} pixels of ${g.pixel} ${unit}, ${result.depth}-bit ${result.bands === 1 ? "grey" : "RGB"}, ` +
-      `${(result.blob.size / MB).toFixed(1)} MB.`,
-  );
+  saveResult(solution, result, say);
 }

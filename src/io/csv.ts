@@ -46,13 +46,27 @@ const FORMULA_START = /^[=+\-@\t\r\n\uff1d\uff0b\uff0d\uff20]/;
 /**
  * A field as written: text that a spreadsheet would run as a formula gets a leading `'`, which
  * spreadsheets take as "this is text" and do not show (OWASP's remedy). A plain decimal number
- * is left as it is, so numeric columns stay numbers ("-1.5" is a number, not a formula).
+ * is left as it is, so numeric columns stay numbers ("-1.5" is a number, not a formula). Text that
+ * already starts as a neutralised field does (`'=`) gets one more, so restoreFormula undoes it.
  *
  * @example neutraliseFormula("=HYPERLINK(\"x\")") // "'=HYPERLINK(\"x\")"
  * @example neutraliseFormula("-1.5") // "-1.5"
  */
 export function neutraliseFormula(field: string): string {
-  return FORMULA_START.test(field) && !isDecimal(field.trimEnd()) ? `'${field}` : field;
+  return (FORMULA_START.test(field) && !isDecimal(field.trimEnd())) || GUARDED.test(field) ? `'${field}` : field;
+}
+
+/** A field that starts as a neutralised one does: `'` (one or more) before a formula start. */
+const GUARDED = /^'+[=+\-@\t\r\n\uff1d\uff0b\uff0d\uff20]/;
+
+/**
+ * A text field as it was before neutraliseFormula: the `'` before a formula start taken off, so a
+ * file the app wrote reads back as it was ("'=x" is "=x"; "''=x", written for "'=x", is "'=x").
+ *
+ * @example restoreFormula("'=SUM(A1)") // "=SUM(A1)"
+ */
+export function restoreFormula(field: string): string {
+  return GUARDED.test(field) ? field.slice(1) : field;
 }
 
 /**

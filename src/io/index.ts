@@ -1,6 +1,15 @@
 /** Files in and out: CSV, GeoJSON, QGIS `.points`, the project file's schema; typed errors naming file and line (or JSON path). */
 export { InputError, ProjectError } from "./errors";
-export { parseCsv, formatCsv, csvLine, neutraliseFormula, MAX_CSV_LINE, type CsvTable, type CsvRow } from "./csv";
+export {
+  parseCsv,
+  formatCsv,
+  csvLine,
+  neutraliseFormula,
+  restoreFormula,
+  MAX_CSV_LINE,
+  type CsvTable,
+  type CsvRow,
+} from "./csv";
 export { CsvRows, checkFieldCount, csvHeader } from "./csv-rows";
 export { decodeUtf8, encodingProblem, invalidUtf8At, notUtf8Error, utf8BomLength } from "./encoding";
 export { readControls, readPairs, parseNumber, columnIndex, isDecimal } from "./table";

@@ -1,4 +1,4 @@
-import type { CsvTable } from "./csv";
+import { restoreFormula, type CsvTable } from "./csv";
 import { InputError } from "./errors";
 import { parseNumber } from "./table";
 
@@ -152,7 +152,8 @@ export function readMapped(table: CsvTable, mapping: ColumnMapping, required: re
   const seen = new Map<string, number>(),
     floes = new Map<string, number>();
   return table.rows.map((r): MappedRow => {
-    const get = (f: Field) => (index[f] === undefined ? undefined : r.fields[index[f]!]!.trim());
+    // Text as the app's writers wrote it: a neutralised formula start reads back as it was.
+    const get = (f: Field) => (index[f] === undefined ? undefined : restoreFormula(r.fields[index[f]!]!.trim()));
     const id = get("id");
     if (id !== undefined) {
       if (id === "") throw new InputError(file, r.line, "empty id");

@@ -1,7 +1,16 @@
 import { describe, expect, it } from "vitest";
 import { planarFrame } from "../../src/crs";
 import { fitModel } from "../../src/geometry";
-import { formatCsv, neutraliseFormula, parseCsv, projectTargets, writeTargetsCsv } from "../../src/io";
+import {
+  formatCsv,
+  guessMapping,
+  neutraliseFormula,
+  parseCsv,
+  projectTargets,
+  readMapped,
+  restoreFormula,
+  writeTargetsCsv,
+} from "../../src/io";
 import { IDENTITY_LINE, stripFrame } from "../../src/strip";
 import { table1Controls } from "../fixtures/ling1978";
 
@@ -24,7 +33,14 @@ const HOSTILE = [
 describe("neutraliseFormula", () => {
   it("puts a ' before each of OWASP's formula starts, and leaves other text alone", () => {
     for (const h of HOSTILE) expect(neutraliseFormula(h), JSON.stringify(h)).toBe(`'${h}`);
-    for (const ok of ["floe 1", "a=b", "'=already", " =1+1", "", "F-12", "#3"]) expect(neutraliseFormula(ok)).toBe(ok);
+    for (const ok of ["floe 1", "a=b", "'x", "'", " =1+1", "", "F-12", "#3"]) expect(neutraliseFormula(ok)).toBe(ok);
+    // Text that starts as a neutralised field does gets one more ', so that it reads back as it was.
+    expect(neutraliseFormula("'=already")).toBe("''=already");
+  });
+
+  it("restoreFormula takes off the ' it put before a formula start, and nothing else", () => {
+    for (const h of [...HOSTILE, "'=already", "'-x"]) expect(restoreFormula(neutraliseFormula(h))).toBe(h);
+    for (const keep of ["'x", "'", "it's", "-1.5", "=raw"]) expect(restoreFormula(keep)).toBe(keep);
   });
 
   it("leaves numbers as numbers: a leading - or + in a numeric column is a sign", () => {
@@ -65,5 +81,18 @@ describe("every CSV writer neutralises text, keeps numbers", () => {
       expect(r.fields[col("t")]).toBe("-5");
       expect(Number(r.fields[col("X")])).toBe(records[i]!.X);
     });
+  });
+
+  it("a targets CSV the app wrote reads back with its ids, labels, floe ids and times as they were", () => {
+    const fit = fitModel("ling1978", table1Controls);
+    const texts = ["=F1", "+F2", "-F3", "@F4", "'=F5", "F6", "-7.5"];
+    const targets = texts.map((h, i) => ({ id: h, label: `${h} ice`, floe: h, time: h, strip: [10 + i, 5] as const }));
+    const records = projectTargets(targets, stripFrame(IDENTITY_LINE), fit, planarFrame(1), false);
+    const table = parseCsv(writeTargetsCsv(records, { model: "ling1978", geographic: false }), "targets.csv");
+    const need = ["id", "col", "row"] as const;
+    const rows = readMapped(table, guessMapping(table.header, [...need]).mapping, [...need]);
+    expect(rows.map((r) => [r.id, r.label, r.floe, r.time])).toEqual(
+      targets.map((q) => [q.id, q.label, q.floe, q.time]),
+    );
   });
 });

@@ -253,8 +253,8 @@ describe("imports", () => {
       readMapped(table, guessMapping(table.header, ["id", "col", "row"]).mapping, ["id", "col", "row"]),
       "out.csv",
     );
-    // As written: the formula guard's quote stays on the floe it protected, as on a label.
-    expect(back.map((t) => t.floe)).toEqual(['F,1 "big"', "'=F2", undefined, "F4", "F5"]);
+    // The formula guard's quote is taken off as the file is read: the floe as it was.
+    expect(back.map((t) => t.floe)).toEqual(floes);
     expect(back.map((t) => t.strip)).toEqual(ling.targets.map((t) => t.strip));
     expect(back.map((t) => t.truth)).toEqual(ling.targets.map((t) => t.truth));
   });

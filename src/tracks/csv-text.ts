@@ -5,6 +5,8 @@
  * = + - @, tab, CR, LF, and their full-width forms, which some locales take for them.
  */
 const FORMULA_START = /^[=+\-@\t\r\n\uff1d\uff0b\uff0d\uff20]/;
+/** Text that starts as a neutralised field does gets one more `'`, so that a reader taking one off gets it back. */
+const GUARDED = /^'+[=+\-@\t\r\n\uff1d\uff0b\uff0d\uff20]/;
 /** A plain decimal number (as the CSV readers take them): a leading sign on one is no formula. */
 const DECIMAL = /^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$/;
 /** What needs RFC 4180 quotes: a separator, a quote, a line break, a byte-order mark, spaces at either end (as Papa's unparse). */
@@ -17,7 +19,8 @@ const NEEDS_QUOTES = /[",\r\n\ufeff]|^ | $/;
  * @example csvField('=HYPERLINK("x")') // "\"'=HYPERLINK(\"\"x\"\")\""
  */
 export function csvField(text: string): string {
-  const safe = FORMULA_START.test(text) && !DECIMAL.test(text.trimEnd()) ? `'${text}` : text;
+  const guard = (FORMULA_START.test(text) && !DECIMAL.test(text.trimEnd())) || GUARDED.test(text);
+  const safe = guard ? `'${text}` : text;
   return NEEDS_QUOTES.test(safe) ? `"${safe.replace(/"/g, '""')}"` : safe;
 }
 

@@ -17,7 +17,7 @@ const HOSTILE = [
   "－1",
   "＠1",
 ];
-const PLAIN = ["floe 1", "a=b", "'=already", "F-12", "#3", "", "-1.5", "+2", "-0", "-1e-7", "-.5"];
+const PLAIN = ["floe 1", "a=b", "'x", "F-12", "#3", "", "-1.5", "+2", "-0", "-1e-7", "-.5"];
 
 describe("csvField", () => {
   it("puts a ' before a formula start, keeps plain text and decimal numbers", () => {
@@ -28,6 +28,8 @@ describe("csvField", () => {
     for (const p of PLAIN) expect(csvField(p)).toBe(p);
     expect(csvField("-1.5+A1")).toBe("'-1.5+A1");
     expect(csvField("-Infinity")).toBe("'-Infinity");
+    // Text that starts as a guarded field does gets one more ', so a reader taking one off gets it back.
+    expect(csvField("'=already")).toBe("''=already");
   });
 
   it("quotes separators, quotes, line breaks and edge spaces (RFC 4180)", () => {
@@ -38,7 +40,20 @@ describe("csvField", () => {
   });
 
   it("writes every case as io's formatCsv does (tracks may not import io, so the rule is kept twice)", () => {
-    const more = ["-1.5+A1", "-Infinity", 'a,"b"', " a", "a ", "a\nb", "\ufeffx", '=HYPERLINK("x")', "-1.5 ", "\t"];
+    const more = [
+      "'=already",
+      "''+x",
+      "-1.5+A1",
+      "-Infinity",
+      'a,"b"',
+      " a",
+      "a ",
+      "a\nb",
+      "\ufeffx",
+      '=HYPERLINK("x")',
+      "-1.5 ",
+      "\t",
+    ];
     for (const s of [...HOSTILE, ...PLAIN, ...more]) {
       // Two columns: a one-column row holding "" is a blank line, which Papa leaves out.
       expect(io.formatCsv(["h", "i"], [[s, "x"]]), JSON.stringify(s)).toBe(`h,i\n${csvField(s)},x\n`);

@@ -25,7 +25,7 @@ import { buildTwoPassSample } from "./two-pass-sample";
 export const DRIFT_SEEDS = Array.from({ length: 40 }, (_, i) => 15001 + i);
 /** The target: about sqrt(2) x the single strip's 0.25 km. */
 export const LEG_TARGET_KM = 0.35;
-/** Controls on the first pass's line (flightpath's band): five of the Chukchi landmarks. */
+/** Controls within the old line band of the first pass's line: five of the Chukchi landmarks. */
 export const FULL_LINE = 5;
 
 /** The sample's legs from its own file's contents (as a project holds them), and each strip's floe positions' RMS. */
@@ -55,7 +55,7 @@ export function driftConditions(seeds: readonly number[]): DriftConditions {
   };
 }
 
-/** The pairs whose second strip has `n` controls on its line (flightpath's band); n = 3 takes 3 or fewer. */
+/** The pairs whose second strip has `n` controls within the old line band (scripts/drift.ts); n = 3 takes 3 or fewer. */
 export const secondLine = (cases: readonly PairCase[], n: number) =>
   cases.filter((c) => (n <= 3 ? c.lineControls[1] <= n : c.lineControls[1] === n));
 
@@ -118,7 +118,7 @@ export function driftSection(seeds: readonly number[] = DRIFT_SEEDS): string[] {
       .filter((b) => b.cases.length > 0)
       .map((b) =>
         pairRow(
-          `pairs whose second strip has ${b.n <= 3 ? `${b.n} or fewer` : b.n} controls on its line${b.n === FULL_LINE ? " (as the first)" : ""}`,
+          `pairs whose second strip has ${b.n <= 3 ? `${b.n} or fewer` : b.n} controls within the old line band${b.n === FULL_LINE ? " (as the first)" : ""}`,
           pairFigures(b.cases),
         ),
       ),
@@ -129,18 +129,18 @@ export function driftSection(seeds: readonly number[] = DRIFT_SEEDS): string[] {
     ),
     "",
     ...wrap(
-      `Why. A leg's error is the difference of its two positions' errors, which are nearly independent (each strip's own map picks move the legs' RMS from ${km(all.rms)} to ${km(own.rms)} km), so the legs' RMS is about the root sum of squares of the two strips' position errors: the target holds only where each strip alone is near 0.25 km. Two things keep them from it, both in the per-strip fit, not in the tracks' arithmetic:`,
+      `Why. A leg's error is the difference of its two positions' errors (each strip's own map picks move the legs' RMS from ${km(all.rms)} to ${km(own.rms)} km), so the legs' RMS is about the root sum of squares of the two strips' position errors: the target holds only where each strip alone is near 0.25 km. Two changes to the per-strip fit brought them there, neither in the tracks' arithmetic (docs/flightpath-choices.md, "No line band" and "A steady wind on the arc path"):`,
     ),
     "",
     ...wrap(
-      `- flightpath counts a control as on the flight line (carrying a knot of its path) only within 0.025 of the controls' S span of it (2.6 km here). The scene is laid along the first pass, so ${firstLine ? "every" : "not every"} first strip has all ${FULL_LINE} near-line landmarks on its line; the second flies a km or two beside it, and in ${c.shared.length - byLine[0]!.cases.length} of ${c.shared.length} pairs some of them fall outside its band: fewer knots follow the turns, and the second strip's positions err as the rows above show.`,
+      `- flightpath used to count a control as on the flight line (carrying a knot of its path) only within 0.025 of the controls' S span of it (2.6 km here). The scene is laid along the first pass, so ${firstLine ? "every" : "not every"} first strip has all ${FULL_LINE} near-line landmarks within that band; the second flies a km or two beside it, and in ${c.shared.length - byLine[0]!.cases.length} of ${c.shared.length} pairs some of them fall outside it (the rows above still group the pairs so): its path had fewer knots to follow the turns, and the second strips' positions erred 1.572 km RMS (1.064 km with 4 in the band, 1.727 with 3 or fewer). Now every control informs the path, none sorted by its distance from the line, and the second strips err ${km(all.positionRms[1])} km.`,
     ),
     ...wrap(
-      `- Even with all ${FULL_LINE} on the line, the first strips' positions err ${km(all.positionRms[0])} km RMS, not 0.25: these flights turn by 20-40 deg at radius 80-120 km between controls 15-30 km apart (the single-strip target's strips wander +-3 deg about a straight line). On development seeds the same first strips flown straight gave 0.09 km and in still air 0.45 km; held to a constant crab (the arc path, where "auto" takes the wind crab on the spline path when the line controls turn) they gave 0.29 km against the default's 0.47 there, and ${km(constant.positionRms[0])} against ${km(all.positionRms[0])} here, while the second strips, short of line controls, do ${constant.positionRms[1] < all.positionRms[1] ? "better" : "worse"} with it (${km(constant.positionRms[1])} against ${km(all.positionRms[1])}).`,
+      `- These flights turn by 20-40 deg in a 3-12 m/s wind, so the crab turns with the track. "auto" estimated such a wind on the spline path only (the arc path took one crab angle), and the first strips erred 0.460 km RMS, 0.297 held to a constant crab on the arc path. The arc path now takes the wind's crab too: the first strips err ${km(all.positionRms[0])} km, and held to a constant crab ${km(constant.positionRms[0])}.`,
     ),
     "",
     ...wrap(
-      `The stated sigmas: RMS z ${all.rmsZ.toFixed(2)} over the pairs and ${sample.rmsZ.toFixed(2)} on the sample, below 1: too large where the fit is good, since the leave-one-out errors at the end controls are extrapolations (several km) that the interpolation in S carries inside the strip; ${(100 * (1 - all.within95)).toFixed(0)} % of the pairs' legs lie beyond 2.45 sigma (5 % if right).`,
+      `The stated sigmas: RMS z ${all.rmsZ.toFixed(2)} over the pairs and ${sample.rmsZ.toFixed(2)} on the sample (1 if right; each sigma is the fit's leave-one-out errors interpolated in S, and those at the end controls are extrapolations); ${(100 * (1 - all.within95)).toFixed(0)} % of the pairs' legs lie beyond 2.45 sigma (5 % if right).`,
     ),
     "",
   ];

@@ -16,7 +16,6 @@ import {
   type Control,
   type FlightpathOptions,
 } from "../src/geometry";
-import { LINE_BAND } from "../src/geometry/flightpath/roles";
 import { isoInstant } from "../src/sim/instant";
 import { stripFrame, type FlightLine } from "../src/strip";
 import { twoPass, type Pass, type TwoPass } from "../src/sim/two-pass";
@@ -186,7 +185,13 @@ export function positionSS(got: readonly Sighting[], truth: readonly { X: number
   return got.reduce((a, s, i) => a + (s.X - truth[i]!.X) ** 2 + (s.Y - truth[i]!.Y) ** 2, 0);
 }
 
-/** Controls on a pass's flight line as flightpath counts them: within LINE_BAND of their S span. */
+/**
+ * The band within which flightpath counted a control as on the flight line until it stopped sorting
+ * them (0.025 of the controls' S span): the report still groups the pairs by it, to show what changed.
+ */
+export const LINE_BAND = 0.025;
+
+/** Controls within LINE_BAND of a pass's flight line. */
 export function lineControls(p: Pass): number {
   const S = p.controls.map((c) => c.S),
     band = LINE_BAND * (Math.max(...S) - Math.min(...S));

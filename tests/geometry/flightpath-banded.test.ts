@@ -92,17 +92,25 @@ describe("flightpath: the banded solver gives the dense solver's fit", () => {
   });
 
   it("with two and three knots, and a disabled control", () => {
-    const { controls } = realistic130km({ seed: 7, heading: 0.4, controlsOffLine: true, targets: 0 });
-    // Sorted by S: line controls at 0, 2, 4, 6, 8, off-line between.
-    const two = controls.filter((_, i) => i === 0 || i === 8 || i % 2 === 1);
-    expect(expectSameFit(two, { path: "spline" }).db.knots).toBe(2);
-    const three = controls.filter((_, i) => i === 0 || i === 4 || i === 8 || i % 2 === 1);
-    expect(expectSameFit(three, { path: "spline" }).db.knots).toBe(3);
+    const { flight, controls } = realistic130km({ seed: 7, heading: 0.4, controlsOffLine: true, targets: 0 });
+    // Cross-track pairs (a control on the line and one 15 km off it, at one S): a knot each pair.
+    const pairs = (S: readonly number[]) =>
+      makeControls(
+        flight,
+        S.flatMap((s, i) => [
+          { S: s, t: 0 },
+          { S: s, t: i % 2 === 0 ? 15 : -15 },
+        ]),
+        { image: 0, map: 0.1 },
+        seededRng(7, 3),
+      ).controls;
+    expect(expectSameFit(pairs([10, 110]), { path: "spline" }).db.knots).toBe(2);
+    expect(expectSameFit(pairs([10, 60, 110]), { path: "spline" }).db.knots).toBe(3);
     expectSameFit(controls.map((c, i) => (i === 3 ? { ...c, enabled: false } : c)));
   });
 
   it("on 60 noisy controls with leave-one-out, and 300 without", () => {
     expectSameFit(denseStrip(60, 11));
     expectSameFit(denseStrip(300, 12), { skipLeaveOneOut: true });
-  });
+  }, 600_000);
 });

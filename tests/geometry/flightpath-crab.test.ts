@@ -28,6 +28,26 @@ describe("flightpath: a crab that turns with the flight (steady wind)", () => {
     expect(Math.sqrt(windSq)).toBeLessThan(0.4 * Math.sqrt(constSq));
   });
 
+  it("follows the turn on the arc path, its crab turning with the track (S as distance flown)", () => {
+    // Seeds 311-316, 9 controls on the line and 8 at +-15 km, 200 exact targets each. On the spline
+    // path (the only one the wind had): RMS 0.240 km on exact controls, 0.349 km with 0.1 km of
+    // picking noise; on the arc path with the wind, 0.064 and 0.260 km.
+    for (const [noiseKm, bound] of [
+      [0, 0.1],
+      [0.1, 0.3],
+    ] as const) {
+      let sq = 0;
+      for (const seed of [311, 312, 313, 314, 315, 316]) {
+        const sc = turnInWindOffLineCase(seed, noiseKm, seed);
+        const f = fitFlightpath(sc.controls);
+        const d = f.diagnostics.details;
+        expect([d.path, d.crabModel], `seed ${seed}`).toEqual(["arc", "wind"]);
+        sq += errors(f, { ...sc, targets: sc.exact.targets }).rms ** 2;
+      }
+      expect(Math.sqrt(sq / 6), `noise ${noiseKm} km`).toBeLessThan(bound);
+    }
+  }, 120_000);
+
   it("keeps one crab angle on a straight flight, and the wind model inverts", () => {
     const { controls } = crabbedStraight(0.4, 3);
     expect(fitFlightpath(controls, { skipLeaveOneOut: true }).diagnostics.details.wind).toBeUndefined();

@@ -35,7 +35,8 @@ const cases: [string, () => Scenario, FlightpathOptions, string][] = [
     { path: "spline" },
     "spline",
   ],
-  ["the spline path with a steady wind's crab", () => turnInWindOffLine({ seed: 3 }), {}, "spline"],
+  ["the spline path with a steady wind's crab", () => turnInWindOffLine({ seed: 3 }), { path: "spline" }, "spline"],
+  ["the arc path with a steady wind's crab", () => turnInWindOffLine({ seed: 3 }), {}, "arc"],
   [
     "the arc path with a crab linear in S",
     () => realistic130km({ seed: 202, heading: 2, controlsOffLine: true, crabEndDeg: 6 }),

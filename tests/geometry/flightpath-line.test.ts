@@ -1,15 +1,15 @@
 import { describe, expect, it } from "vitest";
 import { fitFlightpath, type Control } from "../../src/geometry";
 import { ARC_HELD_OFFSETS_MAX_SMOOTHING } from "../../src/geometry/flightpath/arc";
-import { LINE_BAND } from "../../src/geometry/flightpath/roles";
-import { nearLine130km, realistic130km, simulateFlight } from "../../src/sim";
+import { nearLine130km, realistic130km } from "../../src/sim";
+import { LINE_BAND as OLD_LINE_BAND, pairCase } from "../../scripts/drift";
 import { ling1978Best } from "../../scripts/targets";
 import { errors } from "./flightpath-cases";
 
 const lineDetails = (controls: readonly Control[], options = {}) =>
   fitFlightpath(controls, options).diagnostics.details;
 
-describe("flightpath: which controls are on the flight line", () => {
+describe("flightpath: every control informs the path", () => {
   it("gives every control near the line a knot, however small the picking noise makes the farthest |t|", () => {
     // Development seed 5, 7 controls: with the band a fraction of the farthest |t| (itself noise here)
     // 2 of them carried knots, the path ran nearly straight (residuals up to 0.52 km) and erred 3.2 x
@@ -20,33 +20,45 @@ describe("flightpath: which controls are on the flight line", () => {
     expect(errors(f, sc).rms).toBeLessThan(errors(ling1978Best(sc.controls), sc).rms);
   });
 
-  it("draws the band at LINE_BAND of the controls' S span, at any scale", () => {
-    // A straight flight in still air, 5 controls on the line over 100 km and two more near it: one
-    // inside the band (0.9 of it), one outside (1.1 of it). Their t spread stays under ESTIMATE_T_SPREAD
-    // of the span, so k and the crab are held either way.
-    const flight = simulateFlight({ heading: 0.7, airspeed: 0.1, manoeuvres: [{ kind: "straight", duration: 1200 }] });
-    const band = LINE_BAND * 100;
-    const at: [number, number][] = [
-      [5, 0],
-      [30, 0],
-      [55, 0],
-      [80, 0],
-      [105, 0],
-      [17, 0.9 * band],
-      [67, -1.1 * band],
-    ];
-    for (const scale of [1, 1000]) {
-      const controls = at.map(([S, t], i) => {
-        const p = flight.toMap(S, t);
-        return { id: `C${i}`, S: S * scale, t: t * scale, X: p.X * scale, Y: p.Y * scale };
-      });
-      expect(lineDetails(controls, { skipLeaveOneOut: true }).knots, `scale ${scale}`).toBe(6);
+  it("sorts no control into on or off the line: moving one across the old band moves the targets continuously", () => {
+    // Development seeds 1-6, 7 noisy controls on the line; one control's t moved from 0.999 to 1.001 of
+    // the band flightpath used to draw (0.025 of the S span). With the band the control lost its knot
+    // there and the targets 5-25 km out jumped by 1.3-8.3 km; now they move by 0.007-0.019 km
+    // (10 times less than for a move 10 times larger: continuous).
+    for (const seed of [1, 2, 3, 4, 5, 6]) {
+      const sc = nearLine130km({ seed, controls: 7 });
+      const S = sc.controls.map((c) => c.S),
+        band = OLD_LINE_BAND * (Math.max(...S) - Math.min(...S));
+      const [a, b] = [0.999, 1.001].map((r) =>
+        fitFlightpath(sc.controls.map((c, i) => (i === 3 ? { ...c, t: r * band } : c))),
+      );
+      expect(a!.diagnostics.details.knots).toBe(b!.diagnostics.details.knots);
+      const jump = Math.max(
+        ...sc.exact.targets.map((q) => {
+          const p = a!.toMap(q.S, q.t),
+            r = b!.toMap(q.S, q.t);
+          return Math.hypot(p.X - r.X, p.Y - r.Y);
+        }),
+      );
+      expect(jump, `seed ${seed}`).toBeLessThan(0.03);
     }
-  });
+  }, 60_000);
 
-  it("keeps controls 15 km off the line off it: the 5 + 4 strip has its knots at the 5 on the line", () => {
+  it("follows a second pass flown beside the first: every landmark informs its path, near the line or not", () => {
+    // Development pairs 1-12 of the two-pass simulator: the second pass flies a km or two beside the
+    // first, and 0-3 of the five landmarks near its line lay within the old band. With the band its
+    // floes erred up to 3.94 km RMS (pair 3) and the first strips' up to 0.48; now at most 0.36 and 0.27.
+    for (let seed = 1; seed <= 12; seed++) {
+      const c = pairCase(seed);
+      for (const i of [0, 1] as const) {
+        expect(Math.sqrt(c.positionSS[i] / c.positions[i]), `pair ${seed}, strip ${i + 1}`).toBeLessThan(0.4);
+      }
+    }
+  }, 120_000);
+
+  it("gives the 5 + 4 strip a knot at each of its 9 controls", () => {
     const sc = realistic130km({ seed: 9001, heading: 0, controlsOffLine: true, targets: 0 });
-    expect(lineDetails(sc.controls, { skipLeaveOneOut: true }).knots).toBe(5);
+    expect(lineDetails(sc.controls, { skipLeaveOneOut: true }).knots).toBe(9);
   });
 });
 

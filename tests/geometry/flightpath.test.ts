@@ -142,7 +142,8 @@ describe("flightpath: diagnostics and refusals", () => {
   });
 
   it("names a control that disagrees with the rest, where the controls have redundancy to tell", () => {
-    // Measured on seeds 1000-1079 (development): 2 false alarms in 80, 5 km blunders found 70 in 80.
+    // Measured on seeds 1000-1079 (development): no false alarm in 80, 5 km blunders found in 71, 2 km
+    // ones in 45 (with a knot at the line controls only and z from rss less the deleted share: 2, 75, 36).
     let found = 0,
       alarms = 0;
     const seeds = [401, 402, 403, 404, 405, 406, 407, 408, 409, 410];
@@ -156,8 +157,9 @@ describe("flightpath: diagnostics and refusals", () => {
       if (said(sc.controls).includes("disagrees")) alarms++;
       expect(fitFlightpath(sc.controls, { skipLeaveOneOut: true }).diagnostics.details.checked).toBe(true);
     }
+    // Here 8 found and no false alarm (9 and 2 with a knot at the line controls only).
     expect(found).toBeGreaterThanOrEqual(7);
-    expect(alarms).toBeLessThanOrEqual(2);
+    expect(alarms).toBe(0);
     // Controls on the line only interpolate: nothing to check one against the others.
     const line = realistic130km({ seed: 411, heading: 1, controlsOffLine: false, targets: 1 });
     expect(fitFlightpath(line.controls, { skipLeaveOneOut: true }).diagnostics.details.checked).toBe(false);

@@ -2,7 +2,7 @@ import { describe, expect, it } from "vitest";
 import { twoPass } from "../../src/sim/two-pass";
 import { pairSpec } from "../../src/sim/two-pass-cases";
 import { legErrors, observationsOf, pairCase, pairFigures, sightingsOf, trueLegsOf } from "../../scripts/drift";
-import { DRIFT_SEEDS, FULL_LINE } from "../../scripts/drift-report";
+import { DRIFT_SEEDS, FULL_LINE, LEG_TARGET_KM } from "../../scripts/drift-report";
 
 /**
  * Drift legs measured from two strips against the simulator's exact truth, on the pair seeds the
@@ -28,43 +28,44 @@ describe("drift legs from two strips against the simulator's truth, held-out pai
     }
   }, 60_000);
 
-  it("errs as the two strips' positions do: leg RMS 1.48 km, short of the 0.35 km target (docs/accuracy.md says why)", () => {
+  it("meets the 0.35 km target: leg RMS 0.32 km, as the two strips' positions err", () => {
     const f = pairFigures(shared);
-    // Measured: 927 legs, RMS 1.482 km (max 4.92), speed 0.967 km/day RMS (max 4.98); positions 0.456 km
-    // RMS on the first strips, 1.514 on the second. The target (<= 0.35) is not met: see the report.
+    // Measured: 927 legs, RMS 0.322 km (max 1.51), speed 0.259 km/day RMS (max 1.23); positions 0.265 km
+    // RMS on the first strips, 0.277 on the second. With a line band (0.025 of the S span) deciding
+    // which controls carried the path's knots, and the arc path never taken with a wind: 1.482 km.
     expect(f.legs).toBeGreaterThan(800);
-    expect(f.rms).toBeLessThan(1.7);
-    expect(f.speedRms).toBeLessThan(1.1);
-    // Nearly independent errors: the legs' mean square is about the sum of the two strips' (0.88 of it).
+    expect(f.rms).toBeLessThanOrEqual(LEG_TARGET_KM);
+    expect(f.speedRms).toBeLessThan(0.3);
+    // The legs' mean square is 0.70 of the sum of the two strips': their errors share the map picks.
     const sum = f.positionRms[0] ** 2 + f.positionRms[1] ** 2;
-    expect(f.rms ** 2 / sum).toBeGreaterThan(0.7);
+    expect(f.rms ** 2 / sum).toBeGreaterThan(0.6);
     expect(f.rms ** 2 / sum).toBeLessThan(1.1);
   }, 180_000);
 
-  it("loses most where the second strip has fewer controls on its line than the first", () => {
+  it("errs no more where the second strip has fewer controls near its line than the first", () => {
     const full = shared.filter((c) => c.lineControls[0] === FULL_LINE);
     expect(full).toHaveLength(shared.length);
     const few = pairFigures(shared.filter((c) => c.lineControls[1] <= 3)),
       four = pairFigures(shared.filter((c) => c.lineControls[1] === 4));
-    // Measured: 4 on the line, legs 1.098 km RMS (second strips 1.078); 3 or fewer, 1.667 (1.712).
+    // Measured (second strips' positions): 4 within the old band 0.285 km, 3 or fewer 0.252, the first
+    // strips 0.265. With the band deciding the knots: 1.078 and 1.712 km.
     expect(few.pairs + four.pairs).toBeGreaterThan(20);
-    expect(few.positionRms[1]).toBeGreaterThan(1.3 * four.positionRms[1]);
-    expect(four.positionRms[1]).toBeGreaterThan(1.5 * pairFigures(shared).positionRms[0]);
+    for (const g of [few, four]) expect(g.positionRms[1]).toBeLessThan(1.2 * pairFigures(shared).positionRms[0]);
   });
 
-  it("states sigmas that are too large where the fit is good, and about right over all (RMS z 0.88)", () => {
+  it("states sigmas about right (RMS z 0.99)", () => {
     const f = pairFigures(shared);
-    expect(f.rmsZ).toBeGreaterThan(0.6);
-    expect(f.rmsZ).toBeLessThan(1.2);
+    expect(f.rmsZ).toBeGreaterThan(0.7);
+    expect(f.rmsZ).toBeLessThan(1.3);
     expect(f.within95).toBeGreaterThan(0.9);
   });
 
-  it("on the first strips (all five near-line landmarks on the line) errs 0.46 km, 0.30 held to a constant crab", () => {
+  it("on the first strips errs 0.27 km, less than held to a constant crab (0.32): the crab turns with the track", () => {
     const f = pairFigures(shared),
       constant = pairFigures(HELD_OUT.map((s) => pairCase(s, {}, { crabModel: "constant" })));
-    // Measured: 0.456 km RMS with "auto" (which takes the wind crab on the spline path), 0.302 with a constant crab.
-    expect(f.positionRms[0]).toBeLessThan(0.52);
-    expect(constant.positionRms[0]).toBeLessThan(0.35);
-    expect(constant.positionRms[0]).toBeLessThan(0.8 * f.positionRms[0]);
+    // Measured: 0.265 km RMS with "auto" (the arc path with the wind's crab), 0.318 with a constant crab.
+    // Before the arc path took a wind, "auto" gave 0.456 (the spline path) and the constant crab 0.302.
+    expect(f.positionRms[0]).toBeLessThan(0.3);
+    expect(f.positionRms[0]).toBeLessThan(constant.positionRms[0]);
   }, 180_000);
 });

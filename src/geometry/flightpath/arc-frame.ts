@@ -126,6 +126,11 @@ export function mapFit<F extends ArcFit>(f: ArcFrame, fit: F): F {
     slope: mapBeam(f, fit.slope),
     rss: fit.rss * f.mUnit ** 2,
     theta: fit.theta.map((th) => th + f.angle),
+    wind: fit.wind && {
+      crabAt: fit.wind.crabAt,
+      wx: f.cos * fit.wind.wx - f.sin * fit.wind.wy,
+      wy: f.sin * fit.wind.wx + f.cos * fit.wind.wy,
+    },
     P0: [f.ox + f.mUnit * (f.cos * p0x - f.sin * p0y), f.oy + f.mUnit * (f.sin * p0x + f.cos * p0y)],
     lambda: mapBeam(f, fit.lambda),
   };

@@ -1,7 +1,7 @@
 import { cholesky } from "../spd";
 import { roughness } from "../spline";
 import { arcSetup, type ArcData, type ArcSetup, type ArcStart } from "./arc-setup";
-import { evaluate, integrate, newRefinement, thetaAt, type Refinement } from "./arc-residuals";
+import { crabAt, evaluate, integrate, newRefinement, thetaAt, type Refinement } from "./arc-residuals";
 
 /**
  * The arc-length refinement of a flight path. The film is driven by ground speed, so S is
@@ -31,6 +31,11 @@ export interface ArcFit {
   readonly crab: number;
   /** The linear crab's slope (map units per unit t per unit σ), 0 without one. */
   readonly slope: number;
+  /**
+   * The steady wind (a fraction of the airspeed), where one sets the crab, with the crab it gives at
+   * each control (radians); `crab` is then their mean, as the spline path reports it.
+   */
+  readonly wind: { readonly wx: number; readonly wy: number; readonly crabAt: Float64Array } | undefined;
   readonly rss: number;
   readonly iterations: number;
   readonly condition: number;
@@ -83,16 +88,20 @@ function takeStep(st: Refinement, step: Float64Array): void {
   let col = m + 3;
   if (st.freeK) st.kappa += step[col++]!;
   if (st.freeC) st.crab += step[col++]!;
-  if (st.freeL) st.slope += step[col]!;
+  if (st.freeL) st.slope += step[col++]!;
+  if (st.freeW) {
+    st.wx += step[col]!;
+    st.wy += step[col + 1]!;
+  }
 }
 
 /** Whether every component of an accepted step is below STEP_TOLERANCE of its own scale. */
 function stepIsSmall(st: Refinement, step: Float64Array): boolean {
-  const { m, np, freeC, freeL, lambda, kappa } = st,
+  const { m, np, freeC, freeL, freeW, lambda, kappa } = st,
     span = st.setup.knots[m - 1]! - st.setup.knots[0]!;
-  // Angles in radians, P0 against the strip's span, λ and κ against themselves.
+  // Angles in radians (and the wind, a ratio), P0 against the strip's span, λ and κ against themselves.
   const scaleOf = (a: number) =>
-    a < m || (freeC && a === np - 1 - freeL)
+    a < m || (freeC && a === np - 1 - freeL) || a >= np - freeW
       ? 1
       : a <= m + 1
         ? span * Math.abs(lambda)
@@ -119,7 +128,7 @@ function iterate(st: Refinement, N: Float64Array, g: Float64Array): "accepted" |
     st.condition = f.condition;
     const step = f.solve(g);
     const saved = { theta: st.theta.slice(), P0x: st.P0x, P0y: st.P0y, lambda: st.lambda };
-    const offsets = { kappa: st.kappa, crab: st.crab, slope: st.slope };
+    const offsets = { kappa: st.kappa, crab: st.crab, slope: st.slope, wx: st.wx, wy: st.wy };
     takeStep(st, step);
     // With its Jacobian at once: most steps are taken, and a refused one leaves N and g as they were.
     const newRss = evaluate(st, true),
@@ -217,16 +226,29 @@ function pathCubics(st: Refinement): { cx: Float64Array; cy: Float64Array } {
   return { cx, cy };
 }
 
+/** A wind's crab at each control. */
+function windCrabs(st: Refinement): Float64Array {
+  const beam = new Float64Array(4),
+    out = new Float64Array(st.n);
+  for (let i = 0; i < st.n; i++) {
+    crabAt(st, thetaAt(st, st.setup.ctlB, i * st.m), beam);
+    out[i] = beam[0]!;
+  }
+  return out;
+}
+
 function output(st: Refinement): ArcFit {
   const { cx, cy } = pathCubics(st);
   const edf = effectiveParameters(st);
+  const wind = st.freeW ? { wx: st.wx, wy: st.wy, crabAt: windCrabs(st) } : undefined;
   return {
     knots: st.setup.bounds,
     cx,
     cy,
     kappa: st.kappa,
-    crab: st.crab,
+    crab: wind ? wind.crabAt.reduce((a, b) => a + b, 0) / st.n : st.crab,
     slope: st.slope,
+    wind,
     rss: st.rss,
     iterations: st.iterations,
     condition: st.condition,

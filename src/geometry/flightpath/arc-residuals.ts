@@ -4,7 +4,7 @@ import type { ArcData, ArcSetup, ArcStart } from "./arc-setup";
 /**
  * A refinement in progress: its parameters, which of them are free, and the buffers each
  * evaluation fills (the residuals r, their Jacobian J with np columns: θ at the m knots, P0, λ,
- * then κ, c and the linear crab's slope where free).
+ * then κ, c, the linear crab's slope and a steady wind's two components where free).
  */
 export interface Refinement {
   readonly data: ArcData;
@@ -17,6 +17,8 @@ export interface Refinement {
   readonly freeK: number;
   readonly freeC: number;
   readonly freeL: number;
+  /** 2 where a steady wind sets the crab (then freeC is 0), else 0. */
+  readonly freeW: number;
   /** Each control's σ for the linear crab (0 without one). */
   readonly sig: Float64Array;
   theta: Float64Array;
@@ -26,6 +28,9 @@ export interface Refinement {
   kappa: number;
   crab: number;
   slope: number;
+  /** The steady wind (a fraction of the airspeed), where freeW. */
+  wx: number;
+  wy: number;
   /** Cumulative ∫(cos θ, sin θ) at the bounds, and its θ-Jacobian (m per coordinate). */
   readonly cumX: Float64Array;
   readonly cumY: Float64Array;
@@ -58,8 +63,9 @@ export function newRefinement(data: ArcData, start: ArcStart, setup: ArcSetup): 
   const freeK = start.freeKappa ? 1 : 0,
     freeC = start.freeCrab ? 1 : 0;
   const lin = start.linear,
-    freeL = lin ? 1 : 0;
-  const np = m + 3 + freeK + freeC + freeL;
+    freeL = lin ? 1 : 0,
+    freeW = start.wind ? 2 : 0;
+  const np = m + 3 + freeK + (freeW ? 0 : freeC) + freeL + freeW;
   return {
     data,
     start,
@@ -69,8 +75,9 @@ export function newRefinement(data: ArcData, start: ArcStart, setup: ArcSetup): 
     nb,
     np,
     freeK,
-    freeC,
+    freeC: freeW ? 0 : freeC,
     freeL,
+    freeW,
     sig: Float64Array.from(data.S, (S) => (lin ? (S - lin.ref) / lin.half : 0)),
     theta: Float64Array.from(start.theta),
     P0x: start.P0[0],
@@ -79,6 +86,8 @@ export function newRefinement(data: ArcData, start: ArcStart, setup: ArcSetup): 
     kappa: start.kappa,
     crab: start.crab,
     slope: lin?.slope ?? 0,
+    wx: start.wind?.wx ?? 0,
+    wy: start.wind?.wy ?? 0,
     cumX: new Float64Array(nb),
     cumY: new Float64Array(nb),
     dcx: new Float64Array(nb * m),
@@ -208,8 +217,33 @@ function integralTo(st: Refinement, i: number): void {
   st.Iy = Iy;
 }
 
-/** Control i's two rows of the Jacobian, from its integral (st.Ix, st.ix ...) and beam terms. */
-function jacobianRows(st: Refinement, i: number, thS: number, nx: number, ny: number): void {
+/** A cosine of the crab this small is a beam along the track: the wind's derivatives are held finite there. */
+const MIN_COS_CRAB = 1e-12;
+
+/**
+ * The crab at track heading θ (st.crab, or a steady wind's asin(w · n(θ))), into beam: the crab,
+ * dψ/dθ of the beam's angle ψ = θ - c, and dψ/dwx, dψ/dwy (0 without a wind).
+ */
+export function crabAt(st: Refinement, th: number, beam: Float64Array): void {
+  if (!st.freeW) {
+    beam[0] = st.crab;
+    beam[1] = 1;
+    beam[2] = 0;
+    beam[3] = 0;
+    return;
+  }
+  const cs = Math.cos(th),
+    sn = Math.sin(th);
+  const sc = Math.min(1, Math.max(-1, -st.wx * sn + st.wy * cs));
+  const cc = Math.max(Math.sqrt(1 - sc * sc), MIN_COS_CRAB);
+  beam[0] = Math.asin(sc);
+  beam[1] = 1 + (st.wx * cs + st.wy * sn) / cc;
+  beam[2] = sn / cc;
+  beam[3] = -cs / cc;
+}
+
+/** Control i's two rows of the Jacobian, from its integral (st.Ix, st.ix ...) and beam terms (crabAt's). */
+function jacobianRows(st: Refinement, i: number, thS: number, nx: number, ny: number, beam: Float64Array): void {
   const { m, np, J, ix, iy, lambda, kappa } = st,
     ctlB = st.setup.ctlB;
   const ti = st.data.t[i]!,
@@ -218,10 +252,12 @@ function jacobianRows(st: Refinement, i: number, thS: number, nx: number, ny: nu
     tcy = Math.sin(thS);
   const rx = 2 * i * np,
     ry = (2 * i + 1) * np;
+  // The beam κ t n(ψ) moves with θ through ψ = θ - c(θ).
+  const kt = kappa * ti * beam[1]!;
   for (let q = 0; q < m; q++) {
     // d n(psi) / d psi = (-cos psi, -sin psi) = (-ny, nx).
-    J[rx + q] = lambda * ix[q]! - (kappa * ti * ny + ls * tcy) * ctlB[i * m + q]!;
-    J[ry + q] = lambda * iy[q]! + (kappa * ti * nx + ls * tcx) * ctlB[i * m + q]!;
+    J[rx + q] = lambda * ix[q]! - (kt * ny + ls * tcy) * ctlB[i * m + q]!;
+    J[ry + q] = lambda * iy[q]! + (kt * nx + ls * tcx) * ctlB[i * m + q]!;
   }
   J[rx + m] = 1;
   J[ry + m] = 0;
@@ -243,6 +279,14 @@ function jacobianRows(st: Refinement, i: number, thS: number, nx: number, ny: nu
   if (st.freeL) {
     J[rx + col] = st.sig[i]! * ti * tcx;
     J[ry + col] = st.sig[i]! * ti * tcy;
+    col++;
+  }
+  if (st.freeW) {
+    for (let w = 0; w < 2; w++) {
+      const d = kappa * ti * beam[2 + w]!;
+      J[rx + col + w] = -d * ny;
+      J[ry + col + w] = d * nx;
+    }
   }
 }
 
@@ -250,11 +294,13 @@ function jacobianRows(st: Refinement, i: number, thS: number, nx: number, ny: nu
 export function evaluate(st: Refinement, jac: boolean): number {
   integrate(st, jac);
   const { data, r } = st;
+  const beam = new Float64Array(4);
   let rss = 0;
   for (let i = 0; i < st.n; i++) {
     integralTo(st, i);
     const thS = st.thS;
-    const psi = thS - st.crab,
+    crabAt(st, thS, beam);
+    const psi = thS - beam[0]!,
       ti = data.t[i]!;
     const nx = -Math.sin(psi),
       ny = Math.cos(psi);
@@ -265,7 +311,7 @@ export function evaluate(st: Refinement, jac: boolean): number {
     r[2 * i] = st.P0x + st.lambda * st.Ix + st.kappa * ti * nx + ls * tcx - data.X[i]!;
     r[2 * i + 1] = st.P0y + st.lambda * st.Iy + st.kappa * ti * ny + ls * tcy - data.Y[i]!;
     rss += r[2 * i]! ** 2 + r[2 * i + 1]! ** 2;
-    if (jac) jacobianRows(st, i, thS, nx, ny);
+    if (jac) jacobianRows(st, i, thS, nx, ny, beam);
   }
   return rss;
 }

@@ -23,6 +23,11 @@ export interface ArcStart {
    * (slope in map units per unit t, as the spline path's linear crab). Estimated, from `slope`.
    */
   readonly linear?: { readonly ref: number; readonly half: number; readonly slope: number };
+  /**
+   * A steady wind as a fraction of the airspeed, where given: the crab then turns with the track,
+   * sin c = (wx, wy) · n(θ), in place of one angle (`crab` and `freeCrab` unused). Estimated, from here.
+   */
+  readonly wind?: { readonly wx: number; readonly wy: number };
   /** Roughness weight on θ (dimensionless, per unit knot spacing). */
   readonly smoothing: number;
 }

@@ -48,6 +48,8 @@ export interface ArcSeed {
   readonly freeCrab: boolean;
   /** The spline path's linear crab, where it has one: its b slope per unit S about ref. */
   readonly linear?: { readonly ref: number; readonly slope: number } | undefined;
+  /** The spline path's steady wind (a fraction of the airspeed, map axes), where it has one: the crab then turns with the track. */
+  readonly wind?: { readonly wx: number; readonly wy: number } | undefined;
   readonly S: Float64Array;
   readonly t: Float64Array;
   readonly X: Float64Array;
@@ -86,6 +88,11 @@ function frameSeed(f: ArcFrame, seed: ArcSeed): ArcSeed {
     k: frameBeam(f, seed.k),
     // b per unit S: a beam length per unit t (frameBeam), per unit S (sUnit).
     linear: seed.linear && { ref: frameS(f, seed.linear.ref), slope: frameBeam(f, seed.linear.slope) * f.sUnit },
+    // A ratio of speeds: only turned.
+    wind: seed.wind && {
+      wx: f.cos * seed.wind.wx + f.sin * seed.wind.wy,
+      wy: -f.sin * seed.wind.wx + f.cos * seed.wind.wy,
+    },
   };
 }
 
@@ -101,6 +108,7 @@ function arcInFrame(seed: ArcSeed, smoothing?: number, subdivision?: number): Ar
   hk.push(knots[m - 1]!);
   const gx = splineSecondDerivatives(knots, px),
     gy = splineSecondDerivatives(knots, py);
+
   const out = new Float64Array(2);
   const theta = new Float64Array(hk.length);
   let speed = 0;
@@ -140,6 +148,7 @@ function arcInFrame(seed: ArcSeed, smoothing?: number, subdivision?: number): Ar
         ...(seed.linear
           ? { linear: { ref: seed.linear.ref, half, slope: from?.slope ?? seed.linear.slope * half } }
           : {}),
+        ...(seed.wind ? { wind: from?.wind ?? seed.wind } : {}),
       },
       setup,
     );
@@ -149,14 +158,15 @@ function arcInFrame(seed: ArcSeed, smoothing?: number, subdivision?: number): Ar
   const n = seed.S.length,
     mh = hk.length,
     rank = mh - 2;
-  const p0 = mh + 3 + (seed.freeK ? 1 : 0) + (seed.freeCrab ? 1 : 0) + (seed.linear ? 1 : 0) - rank;
+  const offsets = (seed.freeK ? 1 : 0) + (seed.wind ? 2 : seed.freeCrab ? 1 : 0) + (seed.linear ? 1 : 0);
+  const p0 = mh + 3 + offsets - rank;
   let best: ArcPath | undefined,
     bestScore = Infinity,
     prev: ArcFit | undefined;
   // From the stiffest weight down, each fit started from the last: neighbouring weights' solutions
   // are close, so each takes a few steps instead of a dozen from the spline.
   const grid =
-    seed.freeK || seed.freeCrab
+    seed.freeK || seed.freeCrab || seed.wind
       ? ARC_SMOOTHING_GRID
       : ARC_SMOOTHING_GRID.filter((mu) => mu <= ARC_HELD_OFFSETS_MAX_SMOOTHING);
   for (let g = grid.length - 1; g >= 0; g--) {

@@ -34,11 +34,11 @@ function splineValues(f: Fitted) {
   };
 }
 
-/** The arc path seeded from the spline, where it may be taken: none with a wind (its crab turns with the track). */
+/** The arc path seeded from the spline, where it may be taken. */
 function arcCandidate(f: Fitted, options: FlightpathOptions, seed: ArcSeed, loo: boolean): ArcFitted | undefined {
   const want = options.path ?? "auto";
   const tried = want === "arc" || (want === "auto" && loo && f.n <= ARC_AUTO_MAX_CONTROLS);
-  if (f.wind || !tried) return undefined;
+  if (!tried) return undefined;
   return arcFromSpline(seed, options.arcSmoothing, options.arcKnotSubdivision);
 }
 
@@ -76,7 +76,7 @@ export function finish(
   const range = [knots[0]!, knots[knots.length - 1]!] as const;
   const { px, py } = splineValues(f);
   const k = Math.hypot(f.a, f.b),
-    crab = Math.atan2(f.b, f.a);
+    crab = f.wind ? meanOf(f.wind.crabAt) : Math.atan2(f.b, f.a);
   // The candidates' diagnostics: only their toMap is asked for, by the leave-one-out.
   const candidate: Diagnostics<"flightpath"> = {
     model: "flightpath",
@@ -96,9 +96,10 @@ export function finish(
     py,
     k,
     crab,
-    freeK: free || mode === "k",
+    freeK: free || mode === "k" || mode === "wind",
     freeCrab: free || mode === "crab",
     linear: f.linear,
+    wind: windOut,
     S,
     t,
     X,
@@ -106,19 +107,7 @@ export function finish(
   };
   const arcFit = arcCandidate(f, options, arcSeed, loo);
   const arcLin = arcFit && arcLinear(arcSeed, arcFit);
-  const arc =
-    arcFit &&
-    piecewiseCubicTransform(
-      arcFit.knots,
-      arcFit.cx,
-      arcFit.cy,
-      arcFit.kappa * Math.cos(arcFit.crab),
-      arcFit.kappa * Math.sin(arcFit.crab),
-      candidate,
-      undefined,
-      arcLin,
-      range,
-    );
+  const arc = arcFit && arcTransform(arcFit, arcFit.kappa, arcFit.crab, candidate, arcLin, range);
   const plan: RefitPlan = {
     controls,
     options,
@@ -137,7 +126,7 @@ export function finish(
   const chosen = useArc ? arcFits : splineFits;
   const sd = uncertainty(f, useArc, chosen, controls.filter((c) => c.enabled !== false).length);
   const kOut = useArc ? arcFit.kappa : k;
-  const crabOut = useArc ? arcFit.crab : f.wind ? f.wind.crabAt.reduce((x, y) => x + y, 0) / n : crab;
+  const crabOut = useArc ? arcFit.crab : crab;
   const condition = useArc ? arcFit.condition : sol.condition;
   const z = residualChecks(f);
   const settled = {
@@ -145,6 +134,7 @@ export function finish(
     k: kOut,
     crab: crabOut,
     linear: useArc ? arcLin : f.linear,
+    wind: useArc ? arcFit.wind : f.wind,
     looRms: rms,
     arcSmoothing: useArc ? arcFit.smoothing : undefined,
     sd,
@@ -162,7 +152,22 @@ export function finish(
     details,
   });
   if (!useArc) return flightpathTransform(knots, px, py, f.a, f.b, diagnostics, windOut, f.linear);
-  const a = kOut * Math.cos(crabOut),
-    b = kOut * Math.sin(crabOut);
-  return piecewiseCubicTransform(arcFit.knots, arcFit.cx, arcFit.cy, a, b, diagnostics, undefined, arcLin, range);
+  return arcTransform(arcFit, kOut, crabOut, diagnostics, arcLin, range);
+}
+
+const meanOf = (v: Float64Array) => v.reduce((x, y) => x + y, 0) / v.length;
+
+/** The arc path's transform: its beam k at one crab angle, or k with its wind's crab (which turns with the track). */
+function arcTransform<D extends Diagnostics<"flightpath">>(
+  arcFit: ArcFitted,
+  k: number,
+  crab: number,
+  diagnostics: D,
+  linear: ReturnType<typeof arcLinear>,
+  range: readonly [number, number],
+) {
+  const w = arcFit.wind;
+  const a = w ? k : k * Math.cos(crab),
+    b = w ? 0 : k * Math.sin(crab);
+  return piecewiseCubicTransform(arcFit.knots, arcFit.cx, arcFit.cy, a, b, diagnostics, w, linear, range);
 }

@@ -1,10 +1,10 @@
 /** The default model's fit, as named steps: roles, knots, offsets, directions, smoothing, finish. */
-import { prepareControls } from "../controls";
+import { type PreparedControls, prepareControls } from "../controls";
 import { type Control, FitError, type Transform } from "../types";
 import { finish } from "./finish";
 import { pathKnots } from "./knots";
 import { offsetMode } from "./offsets";
-import { lineControls } from "./roles";
+import { pathTurn } from "./roles";
 import { chooseSmoothing, SMOOTHING_GRID } from "./smoothing";
 import { iterateDirections, primeDirections, type SplinePath, splinePath } from "./spline-path";
 import type { Solution } from "./system";
@@ -31,19 +31,31 @@ export function fitFlightpath(
     throw new FitError(`k must be a positive number, got ${options.k}`);
   }
   const c = prepareControls(controls, 2, false);
-  const onLine = lineControls(c);
-  const knots = pathKnots(c, onLine);
-  const mode = offsetMode(c, onLine, knots, options);
+  const knots = pathKnots(c);
+  const mode = offsetMode(c, knots, options, () => firstTurn(c, knots, options));
   if (mode === "choose") return chooseCrab(controls, options);
+  const solved = solveSpline(c, knots, mode, options);
+  if (!solved && mode === "wind") return fitFlightpath(controls, { ...options, crabModel: "constant" });
+  if (!solved) throw new FitError(singularMessage(mode));
+  const crabModel = mode === "wind" ? "wind" : mode === "linear" ? "linear" : "constant";
+  return finish(controls, { ...options, crabModel }, fitted(solved.path, solved.sol, solved.mu), fitFlightpath);
+}
+
+/** The spline path in this mode: directions primed and iterated, the smoothing chosen; undefined where singular. */
+function solveSpline(c: PreparedControls, knots: Float64Array, mode: Mode, options: FlightpathOptions) {
   const path = splinePath(c, knots, mode, options);
   let mu = options.smoothing ?? SMOOTHING_GRID[0];
   primeDirections(path, mu);
   let sol = iterateDirections(path, mu);
-  if (!sol && mode === "wind") return fitFlightpath(controls, { ...options, crabModel: "constant" });
-  if (!sol) throw new FitError(singularMessage(mode));
+  if (!sol) return undefined;
   if (options.smoothing === undefined) ({ mu, sol } = chooseSmoothing(path, mu, sol));
-  const crabModel = mode === "wind" ? "wind" : mode === "linear" ? "linear" : "constant";
-  return finish(controls, { ...options, crabModel }, fitted(path, sol, mu), fitFlightpath);
+  return { path, mu, sol };
+}
+
+/** The turn of a first fit with one crab angle (0 where it is singular): whether "auto" should estimate a wind. */
+function firstTurn(c: PreparedControls, knots: Float64Array, options: FlightpathOptions): number {
+  const solved = solveSpline(c, knots, "both", options);
+  return solved ? pathTurn(solved.path.theta) : 0;
 }
 
 const singularMessage = (mode: Mode) =>

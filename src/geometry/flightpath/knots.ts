@@ -1,4 +1,4 @@
-/** The spline path's knots: at the S of the controls on the flight line. */
+/** The path's knots: at the S of every control. */
 import type { PreparedControls } from "../controls";
 import { FitError } from "../types";
 
@@ -8,19 +8,13 @@ export const KNOT_GAP_REL = 1e-9;
 const MIN_SPAN = 1e-100;
 
 /**
- * Knots at the S of the controls on the line (all controls' S where fewer than two distinct ones
- * are): controls far across the swath then inform the path in least squares instead of each
- * pinning a noisy knot of its own. Fails when the knots span no S at all.
+ * Knots at the S of every control: each informs the path, whatever its distance from the line (the
+ * smoothing, not the knots, decides how closely the path follows it). Fails when the knots span no S.
  */
-export function pathKnots(c: PreparedControls, onLine: Uint8Array): Float64Array {
+export function pathKnots(c: PreparedControls): Float64Array {
   // c.S is sorted: the distinct values are those unlike their predecessor.
-  const distinct = (keep: (i: number) => boolean) => {
-    const out: number[] = [];
-    for (let i = 0; i < c.length; i++) if (keep(i) && c.S[i] !== out[out.length - 1]) out.push(c.S[i]!);
-    return out;
-  };
-  let list = distinct((i) => onLine[i] === 1);
-  if (list.length < 2) list = distinct(() => true);
+  let list: number[] = [];
+  for (let i = 0; i < c.length; i++) if (c.S[i] !== list[list.length - 1]) list.push(c.S[i]!);
   // Knots closer than this share one: a near-zero interval would make the spline's cubic blow up.
   const minGap = KNOT_GAP_REL * (list[list.length - 1]! - list[0]!);
   list = list.filter((x, i) => i === 0 || x - list[i - 1]! > minGap);

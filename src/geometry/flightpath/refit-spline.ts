@@ -10,7 +10,6 @@ import { type PreparedControls, segmentIndex } from "../controls";
 import { splineAt, splineSecondDerivatives } from "../spline";
 import { pathKnots } from "./knots";
 import { offsetMode } from "./offsets";
-import { lineControls } from "./roles";
 import {
   iterateDirections,
   type LocalRows,
@@ -66,14 +65,14 @@ function localWithout(f: Fitted, r: number): LocalRows | undefined {
 export function refitSplineWithout(f: Fitted, r: number, options: FlightpathOptions): Prediction | undefined {
   if (f.n <= 2) return undefined;
   const c = without(f.c, r);
-  const onLine = lineControls(c);
   let knots: Float64Array;
   try {
-    knots = pathKnots(c, onLine);
+    knots = pathKnots(c);
   } catch {
     return undefined;
   }
-  const mode = offsetMode(c, onLine, knots, { ...options, skipLeaveOneOut: true });
+  // options' crab model is settled (never "auto"), so no first fit's turn is asked for.
+  const mode = offsetMode(c, knots, { ...options, skipLeaveOneOut: true });
   if (mode !== f.mode) return undefined;
   // On the full fit's axes, so that its directions and wind start the refit where they are.
   const axes = { ux: f.ux, uy: f.uy };

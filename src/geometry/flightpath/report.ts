@@ -8,10 +8,10 @@ import type { FlightpathControlFit, FlightpathDetails, FlightpathOptions, Fitted
 import type { Uncertainty } from "./uncertainty";
 
 /**
- * A studentized residual above this marks a control that disagrees with the rest: about 1 false
- * alarm in 40 clean strips (docs/flightpath-choices.md).
+ * A studentized residual above this marks a control that disagrees with the rest: no false alarm
+ * in 80 clean 5 + 4 strips, a 5 km blunder found in 71 (docs/flightpath-choices.md).
  */
-export const DISAGREEMENT_Z = 5;
+export const DISAGREEMENT_Z = 4;
 /** Condition number above which the fit warns. */
 const ILL_CONDITIONED = 1e10;
 
@@ -82,6 +82,8 @@ export interface Settled {
   readonly k: number;
   readonly crab: number;
   readonly linear: LinearCrab | undefined;
+  /** The steady wind of the path taken (map axes) and the crab it gives at each control, where one sets the crab. */
+  readonly wind: { readonly wx: number; readonly wy: number; readonly crabAt: Float64Array } | undefined;
   readonly looRms: { readonly spline: number; readonly arc: number };
   readonly arcSmoothing: number | undefined;
   readonly sd: Uncertainty;
@@ -120,14 +122,14 @@ export function detailsOf(
       source: crabEstimated ? "estimated" : options.crab === undefined ? "assumed" : "given",
     },
     /** How the crab varies: one angle, a steady wind's (turning with the track), or linear in S. */
-    crabModel: f.wind ? "wind" : lin ? "linear" : "constant",
+    crabModel: s.wind ? "wind" : lin ? "linear" : "constant",
     /** The linear crab at the first and last knot (degrees). */
     linearCrab: lin ? { degreesAtEnds: [crabAtS(knots[0]!), crabAtS(knots[m - 1]!)].map(deg) } : undefined,
-    wind: f.wind
+    wind: s.wind
       ? {
-          ratio: Math.hypot(f.wind.wx, f.wind.wy),
-          towardDegrees: deg(Math.atan2(f.wind.wy, f.wind.wx)),
-          crabDegrees: [Math.min(...f.wind.crabAt), Math.max(...f.wind.crabAt)].map(deg),
+          ratio: Math.hypot(s.wind.wx, s.wind.wy),
+          towardDegrees: deg(Math.atan2(s.wind.wy, s.wind.wx)),
+          crabDegrees: [Math.min(...s.wind.crabAt), Math.max(...s.wind.crabAt)].map(deg),
         }
       : undefined,
     /** Whether the controls had the redundancy to check each against the others. */

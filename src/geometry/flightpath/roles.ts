@@ -1,33 +1,45 @@
-/** The controls' roles in a flightpath fit: which lie on the flight line (and carry the path's knots). */
+/**
+ * What the controls can say about the beam's offsets, with no control sorted into "on the line" or
+ * "off it": each control informs k and the crab in proportion to its across-track lever t², and every
+ * control informs the path (docs/flightpath-choices.md, "No line band").
+ */
 import type { PreparedControls } from "../controls";
 
-/**
- * Controls within this fraction of the controls' S span of the flight line count as on it and carry
- * knots: far above picking noise, below the controls that inform k and the crab, and half the t
- * spread from which those are estimated (ESTIMATE_T_SPREAD) (docs/flightpath-choices.md).
- */
-export const LINE_BAND = 0.025;
-
-/** 1 for each control on the flight line, else 0 (in the prepared, sorted order). */
-export function lineControls(c: PreparedControls): Uint8Array {
-  // A length of the strip's own: where every control is on the line the farthest |t| is picking noise.
-  const band = LINE_BAND * (c.S[c.length - 1]! - c.S[0]!);
-  const out = new Uint8Array(c.length);
-  for (let i = 0; i < c.length; i++) out[i] = Math.abs(c.t[i]!) <= band ? 1 : 0;
-  return out;
+/** The controls' levers on the offsets: how many inform them, and how far along track they spread. */
+export interface Levers {
+  /**
+   * The t²-weighted count (Σ t²)² / Σ t⁴: the number of controls off the line where some lie at one
+   * distance from it and the rest on it, whatever that distance; 0 where every t is 0.
+   */
+  readonly count: number;
+  /** The t²-weighted standard deviation of S (strip units): where along track the offsets are seen. */
+  readonly sSpread: number;
 }
 
-/** The turn of the flight line seen by the line controls: the range of their chords' directions. */
-export function lineTurn(c: PreparedControls, onLine: Uint8Array): number {
-  const idx = Array.from({ length: c.length }, (_, i) => i).filter((i) => onLine[i] === 1);
+export function levers(c: PreparedControls): Levers {
+  let w = 0,
+    w2 = 0,
+    ws = 0;
+  for (let i = 0; i < c.length; i++) {
+    const q = c.t[i]! * c.t[i]!;
+    w += q;
+    w2 += q * q;
+    ws += q * c.S[i]!;
+  }
+  if (!(w > 0)) return { count: 0, sSpread: 0 };
+  const mean = ws / w;
+  let v = 0;
+  for (let i = 0; i < c.length; i++) v += c.t[i]! * c.t[i]! * (c.S[i]! - mean) ** 2;
+  return { count: (w * w) / w2, sSpread: Math.sqrt(v / w) };
+}
+
+/** The turn of a path seen at the controls: the range of its track directions there (radians, unwrapped in S). */
+export function pathTurn(theta: Float64Array): number {
   let prev = NaN,
     lo = Infinity,
     hi = -Infinity;
-  for (let j = 1; j < idx.length; j++) {
-    const a = idx[j - 1]!,
-      b = idx[j]!;
-    if (c.S[b] === c.S[a]) continue;
-    let th = Math.atan2(c.Y[b]! - c.Y[a]!, c.X[b]! - c.X[a]!);
+  for (let i = 0; i < theta.length; i++) {
+    let th = theta[i]!;
     if (!Number.isNaN(prev)) th += 2 * Math.PI * Math.round((prev - th) / (2 * Math.PI));
     prev = th;
     lo = Math.min(lo, th);

@@ -142,6 +142,8 @@ interface Factored {
   readonly S: Float64Array;
   readonly sb: Float64Array;
   readonly condition: number;
+  /** log det N: A's twice, and the Schur complement's (unscaled). */
+  readonly logDet: number;
 }
 
 /** Factor the bordered matrix; undefined when it is singular. */
@@ -180,12 +182,14 @@ function factor(sys: BandedSystem, mu: number, blocks: ReturnType<typeof assembl
   const piv = smallCholesky(S, q);
   if (!piv) return undefined;
   let minPivot = fa.minPivot,
-    maxPivot = fa.maxPivot;
+    maxPivot = fa.maxPivot,
+    logDet = 2 * fa.logDet;
   for (let k = 0; k < q; k++) {
     minPivot = Math.min(minPivot, piv[k]!);
     maxPivot = Math.max(maxPivot, piv[k]!);
+    logDet += 2 * Math.log(piv[k]! / sb[k]!);
   }
-  return { fa, Zx, Zy, S, sb, condition: (maxPivot / minPivot) ** 2 };
+  return { fa, Zx, Zy, S, sb, condition: (maxPivot / minPivot) ** 2, logDet };
 }
 
 /** v (q numbers from o) times the unscaled S⁻¹, in place. */
@@ -246,6 +250,16 @@ function spacingRatio(x: Float64Array): number {
   return hi / lo;
 }
 
+/** vᵀ B v for the symmetric band B (lower band row by row, width w) and v = c[o..o+m). */
+function bandQuadratic(B: Float64Array, w: number, m: number, c: Float64Array, o: number): number {
+  let s = 0;
+  for (let r = 0; r < m; r++) {
+    s += B[r * w]! * c[o + r]! ** 2;
+    for (let k = 1; k < w && k <= r; k++) s += 2 * B[r * w + k]! * c[o + r]! * c[o + r - k]!;
+  }
+  return s;
+}
+
 /** A solved banded system: the path's knot values and residuals now, the hat blocks when asked. */
 class BandedSolved implements BandedSolution {
   readonly u: Float64Array;
@@ -253,6 +267,8 @@ class BandedSolved implements BandedSolution {
   readonly ry: Float64Array;
   readonly rss: number;
   readonly condition: number;
+  readonly logDet: number;
+  readonly roughness: number;
   private blocks: HatBlocks | undefined;
 
   constructor(
@@ -295,6 +311,8 @@ class BandedSolved implements BandedSolution {
     this.ry = ry;
     this.rss = rss;
     this.condition = f.condition * spacingRatio(basis.x) ** 2;
+    this.logDet = f.logDet;
+    this.roughness = bandQuadratic(sys.R, w, m, coef, 0) + bandQuadratic(sys.R, w, m, coef, m);
   }
 
   betaCovariance(): Float64Array {
@@ -370,6 +388,51 @@ class BandedSolved implements BandedSolution {
       hyy[i] = h0 + yy;
     }
     return (this.blocks = { hxx, hxy, hyy, beta: hb });
+  }
+
+  hatColumns(i: number): Float64Array {
+    const { basis, q, first, weights, t, dx, dy } = this.sys,
+      { fa, Zx, Zy } = this.f;
+    const n = t.length,
+      m = basis.m,
+      w = basis.width;
+    const out = new Float64Array(4 * n);
+    for (let side = 0; side < 2; side++) {
+      // b = control i's design row (x, then y), solved: v = N⁻¹ b by block elimination.
+      const b = new Float64Array(2 * m + q),
+        o = side * m,
+        d = side === 0 ? dx : dy;
+      for (let a = 0; a < w; a++) b[o + first[i]! + a] = weights[i * w + a]!;
+      for (let k = 0; k < q; k++) b[2 * m + k] = t[i]! * d[k * n + i]!;
+      const beta = b.slice(2 * m);
+      for (let k = 0; k < q; k++) {
+        for (let r = 0; r < m; r++) beta[k]! -= Zx[r * q + k]! * b[r]! + Zy[r * q + k]! * b[m + r]!;
+      }
+      schurSolve(this.f, beta);
+      fa.solveInPlace(b, 0);
+      fa.solveInPlace(b, m);
+      for (let r = 0; r < m; r++) {
+        for (let k = 0; k < q; k++) {
+          b[r]! -= Zx[r * q + k]! * beta[k]!;
+          b[m + r]! -= Zy[r * q + k]! * beta[k]!;
+        }
+      }
+      for (let j = 0; j < n; j++) {
+        let vx = 0,
+          vy = 0;
+        for (let a = 0; a < w; a++) {
+          vx += weights[j * w + a]! * b[first[j]! + a]!;
+          vy += weights[j * w + a]! * b[m + first[j]! + a]!;
+        }
+        for (let k = 0; k < q; k++) {
+          vx += beta[k]! * t[j]! * dx[k * n + j]!;
+          vy += beta[k]! * t[j]! * dy[k * n + j]!;
+        }
+        out[4 * j + 2 * side] = vx;
+        out[4 * j + 2 * side + 1] = vy;
+      }
+    }
+    return out;
   }
 
   edf(): number {

@@ -163,5 +163,65 @@ export function solveDense(sys: DenseSystem, mu: number): Solution | undefined {
     for (let r = 0; r < d; r++) for (let c = 0; c < d; c++) tr += M[r * d + c]! * G[c * d + r]!;
     return tr;
   };
-  return { u, rx, ry, rss, condition: factor.condition, betaCovariance, hat, edf };
+  const hatColumns = (i: number) => denseHatColumns(sys, inverse(), i);
+  return {
+    u,
+    rx,
+    ry,
+    rss,
+    condition: factor.condition,
+    betaCovariance,
+    hat,
+    hatColumns,
+    edf,
+    logDet: factor.logDet,
+    roughness: pathRoughness(K, u, m),
+  };
+}
+
+/** The hat matrix's columns of control i's x and y rows (Solution.hatColumns), from N⁻¹ = M. */
+function denseHatColumns(sys: DenseSystem, M: Float64Array, i: number): Float64Array {
+  const n = sys.t.length,
+    d = 2 * sys.m + sys.q;
+  const out = new Float64Array(4 * n);
+  const ax = new Float64Array(d),
+    ay = new Float64Array(d),
+    bx = new Float64Array(d),
+    by = new Float64Array(d);
+  rowsOf(sys, i, ax, ay);
+  const vx = new Float64Array(d),
+    vy = new Float64Array(d);
+  for (let r = 0; r < d; r++) {
+    let sx = 0,
+      sy = 0;
+    for (let c = 0; c < d; c++) {
+      sx += M[r * d + c]! * ax[c]!;
+      sy += M[r * d + c]! * ay[c]!;
+    }
+    vx[r] = sx;
+    vy[r] = sy;
+  }
+  for (let j = 0; j < n; j++) {
+    rowsOf(sys, j, bx, by);
+    let xx = 0,
+      yx = 0,
+      xy = 0,
+      yy = 0;
+    for (let r = 0; r < d; r++) {
+      xx += bx[r]! * vx[r]!;
+      yx += by[r]! * vx[r]!;
+      xy += bx[r]! * vy[r]!;
+      yy += by[r]! * vy[r]!;
+    }
+    out.set([xx, yx, xy, yy], 4 * j);
+  }
+  return out;
+}
+
+/** pxᵀ K px + pyᵀ K py: the path's roughness at knot values u (px then py). */
+function pathRoughness(K: Float64Array, u: Float64Array, m: number): number {
+  let sum = 0;
+  for (let r = 0; r < m; r++)
+    for (let c = 0; c < m; c++) sum += K[r * m + c]! * (u[r]! * u[c]! + u[m + r]! * u[m + c]!);
+  return sum;
 }

@@ -56,6 +56,15 @@ export interface Solution {
   hat(): HatBlocks;
   /** Trace of the hat matrix: the effective number of parameters. */
   edf(): number;
+  /**
+   * The hat matrix's two columns of control i (its x and y rows), per control j:
+   * [H(jx, ix), H(jy, ix), H(jx, iy), H(jy, iy)] from 4j: one solve of the normal equations each.
+   */
+  hatColumns(i: number): Float64Array;
+  /** log det of the penalised normal matrix (up to a constant of the basis), for restricted likelihood. */
+  readonly logDet: number;
+  /** The path's roughness (∫P_x''² + ∫P_y''², the penalty less its weight) at the solution. */
+  readonly roughness: number;
 }
 
 /** Solve the system at smoothing weight mu; undefined when it is singular. */

@@ -19,12 +19,12 @@ export interface FlightpathOptions extends FitOptions {
    */
   readonly path?: "auto" | "spline" | "arc";
   /**
-   * The crab: "constant", "wind" (a steady wind, so the crab turns with the track), "linear" (a
-   * crab that changes steadily along track, linear in S, where controls off the line spread along
-   * it: LINEAR_CRAB_MIN_OFF_LINE, LINEAR_CRAB_MIN_SPREAD), or "auto" (default): a wind where the
-   * line controls turn by WIND_MIN_TURN and enough lie off the line; else linear where the controls
-   * constrain it and its leave-one-out error beats the constant crab's (LINEAR_CRAB_LOO_ADVANTAGE);
-   * else constant. Without leave-one-out refits, "auto" never takes the linear crab.
+   * The crab: "constant", "wind" (a steady wind, so the crab turns with the track, where the
+   * controls' levers allow: MIN_LEVERS), "linear" (a crab that changes steadily along track, linear
+   * in S, where the levers also spread along it: LINEAR_CRAB_MIN_SPREAD), or "auto" (default): a wind
+   * where a first fit's path turns by WIND_MIN_TURN; else linear where the controls constrain it and
+   * its leave-one-out error beats the constant crab's (LINEAR_CRAB_LOO_ADVANTAGE); else constant.
+   * Without leave-one-out refits, "auto" never takes the linear crab.
    */
   readonly crabModel?: "auto" | "constant" | "wind" | "linear";
   /** Fix the arc path's heading roughness weight instead of choosing it by restricted likelihood. */

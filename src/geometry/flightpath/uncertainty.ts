@@ -13,12 +13,15 @@ export interface Uncertainty {
 }
 
 /**
- * From the residual variance and the spline system's covariance, where the fit has redundancy
- * to spare and its k and crab are the system's own unknowns (one crab angle, k or crab free).
+ * From the residual variance and the spline system's covariance (the penalised one's, whose noise
+ * is the residuals over the effective redundancy, where the smoothing decides), where the fit has
+ * redundancy to spare and its k and crab are the system's own unknowns (one crab angle, k or crab free).
  */
 export function covarianceSd(f: Fitted): { kSd: number; crabSd: number } {
   const { sol, L, m, n, mode } = f;
-  const dof = 2 * n - 2 * m - f.sys.q;
+  // Where the roughness, not the count, decides (a knot at every control): its effective parameters.
+  const counted = 2 * n - 2 * m - f.sys.q,
+    dof = counted > 0 ? counted : 2 * n - sol.edf();
   if (mode === "fixed" || mode === "wind" || mode === "linear" || !(dof > 0)) return { kSd: NaN, crabSd: NaN };
   const q = f.sys.q,
     cov = sol.betaCovariance();

@@ -76,6 +76,21 @@ describe("flightpath: the heading's roughness where k and the crab are held", ()
     }
   }, 30_000);
 
+  it("leaves the whole grid where k and the crab are given but controls lie off the line (they see the heading)", () => {
+    // Development seeds 9001-9010 at the three headings, the true k and crab given, the arc path:
+    // exact-target RMS 0.172 km; bounded as on the near-line strips (with a knot at every control, so
+    // 3 heading knots to each of 8 intervals, the bound is 8 times lighter than with 4): 0.196 km.
+    let sq = 0;
+    for (let seed = 9001; seed <= 9010; seed++) {
+      for (const heading of [0, Math.PI / 2, (5 * Math.PI) / 4]) {
+        const sc = realistic130km({ seed, heading, controlsOffLine: true });
+        const f = fitFlightpath(sc.controls, { k: 1, crab: (3.4 * Math.PI) / 180, path: "arc", skipLeaveOneOut: true });
+        sq += errors(f, { ...sc, targets: sc.exact.targets }).rms ** 2;
+      }
+    }
+    expect(Math.sqrt(sq / 30)).toBeLessThan(0.185);
+  }, 60_000);
+
   it("leaves the whole grid to restricted likelihood where k and the crab are estimated (the 5 + 4 strip)", () => {
     // Development seed 9001: there the stiff end (0.1) is chosen, and the off-line controls see the heading.
     const sc = realistic130km({ seed: 9001, heading: 0, controlsOffLine: true, targets: 0 });

@@ -30,10 +30,11 @@ export const ARC_KNOT_SUBDIVISION_LINEAR_CRAB = 2;
  */
 export const ARC_SMOOTHING_GRID = Array.from({ length: 15 }, (_, i) => 10 ** (-8 + i / 2));
 /**
- * ... but none stiffer than this where k and the crab are both held (given, or assumed because the
- * controls all lie near the line): there only the path moves the controls, the likelihood is flat
+ * ... but none stiffer than this where k and the crab are both held (given, or assumed) and the
+ * controls all lie near the line: there only the path moves the controls, the likelihood is flat
  * toward the stiff end and ran to it, assuming away the heading's wander between the controls,
- * which targets at range feel (docs/flightpath-choices.md).
+ * which targets at range feel. Where controls lie off the line they see the heading, and the bound
+ * cost (docs/flightpath-choices.md).
  */
 export const ARC_HELD_OFFSETS_MAX_SMOOTHING = 1e-2;
 
@@ -48,6 +49,8 @@ export interface ArcSeed {
   readonly freeCrab: boolean;
   /** The spline path's linear crab, where it has one: its b slope per unit S about ref. */
   readonly linear?: { readonly ref: number; readonly slope: number } | undefined;
+  /** Whether every control lies near the line (their t spread under ESTIMATE_T_SPREAD of the S span). */
+  readonly nearLine: boolean;
   /** The spline path's steady wind (a fraction of the airspeed, map axes), where it has one: the crab then turns with the track. */
   readonly wind?: { readonly wx: number; readonly wy: number } | undefined;
   readonly S: Float64Array;
@@ -165,10 +168,8 @@ function arcInFrame(seed: ArcSeed, smoothing?: number, subdivision?: number): Ar
     prev: ArcFit | undefined;
   // From the stiffest weight down, each fit started from the last: neighbouring weights' solutions
   // are close, so each takes a few steps instead of a dozen from the spline.
-  const grid =
-    seed.freeK || seed.freeCrab || seed.wind
-      ? ARC_SMOOTHING_GRID
-      : ARC_SMOOTHING_GRID.filter((mu) => mu <= ARC_HELD_OFFSETS_MAX_SMOOTHING);
+  const bounded = seed.nearLine && !(seed.freeK || seed.freeCrab || seed.wind);
+  const grid = bounded ? ARC_SMOOTHING_GRID.filter((mu) => mu <= ARC_HELD_OFFSETS_MAX_SMOOTHING) : ARC_SMOOTHING_GRID;
   for (let g = grid.length - 1; g >= 0; g--) {
     const mu = grid[g]!;
     const f = run(mu, prev) ?? (prev ? run(mu) : undefined);

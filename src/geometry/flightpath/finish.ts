@@ -6,6 +6,7 @@ import type { Control, Diagnostics, Transform } from "../types";
 import { arcFromSpline, arcLinear, type ArcSeed } from "./arc";
 import { type ControlFits, controlFits, LOO_MAX_CONTROLS, looRms, type Refit, type RefitPlan } from "./leave-one-out";
 import { flightpathTransform, piecewiseCubicTransform } from "./map";
+import { nearLine } from "./offsets";
 import { refitSplineWithout } from "./refit-spline";
 import { cautionsOf, detailsOf, residualChecks, warningsOf } from "./report";
 import type { FlightpathDiagnostics, FlightpathOptions, Fitted } from "./types";
@@ -99,6 +100,7 @@ export function finish(
     freeK: free || mode === "k" || mode === "wind",
     freeCrab: free || mode === "crab",
     linear: f.linear,
+    nearLine: nearLine(f.c, knots),
     wind: windOut,
     S,
     t,

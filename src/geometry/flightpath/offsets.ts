@@ -20,6 +20,12 @@ export const MIN_LEVERS = 2.5;
  */
 export const LINEAR_CRAB_MIN_SPREAD = 0.2;
 
+/** Whether the controls' t spread is under ESTIMATE_T_SPREAD of the knots' S span: all near the line. */
+export function nearLine(c: PreparedControls, knots: Float64Array): boolean {
+  const spanS = knots[knots.length - 1]! - knots[0]!;
+  return !(Math.max(...c.t) - Math.min(...c.t) >= ESTIMATE_T_SPREAD * spanS);
+}
+
 /**
  * The offset mode the controls support, or "choose" where a crab linear in S is constrained and
  * "auto" must weigh it against one angle by leave-one-out (chooseCrab). A turning flight in a
@@ -36,8 +42,7 @@ export function offsetMode(
 ): Mode | "choose" {
   const n = c.length,
     spanS = knots[knots.length - 1]! - knots[0]!;
-  const spread = Math.max(...c.t) - Math.min(...c.t) >= ESTIMATE_T_SPREAD * spanS;
-  if (!spread) return "fixed";
+  if (nearLine(c, knots)) return "fixed";
   if (options.k !== undefined) return options.crab === undefined ? "crab" : "fixed";
   if (options.crab !== undefined) return "k";
   const crabModel = options.crabModel ?? "auto";

@@ -1,7 +1,7 @@
 import { describe, expect, it } from "vitest";
 import { fitFlightpath, type Control } from "../../src/geometry";
 import { ARC_HELD_OFFSETS_MAX_SMOOTHING } from "../../src/geometry/flightpath/arc";
-import { nearLine130km, realistic130km } from "../../src/sim";
+import { nearLine130km, realistic130km, sCurve, uTurn, wandering7 } from "../../src/sim";
 import { LINE_BAND as OLD_LINE_BAND, pairCase } from "../../scripts/drift";
 import { ling1978Best } from "../../scripts/targets";
 import { errors } from "./flightpath-cases";
@@ -75,6 +75,21 @@ describe("flightpath: the heading's roughness where k and the crab are held", ()
       expect(errors(f, sc).rms, `seed ${seed}`).toBeLessThan(errors(ling1978Best(sc.controls), sc).rms);
     }
   }, 30_000);
+
+  it("takes the bound itself where the controls show picking noise, and leaves exact controls the light end", () => {
+    // Development seeds 200 and 130 (5 and 7 noisy controls): restricted likelihood chose 3.2e-3 on both
+    // and the targets erred 1.17 and 1.18 x ling1978's; at the bound 1.00 and 0.71. Exact controls on a
+    // wandering path, an S-curve and a U-turn keep the grid's light end (1e-8).
+    for (const seed of [200, 130]) {
+      const sc = nearLine130km({ seed });
+      const f = fitFlightpath(sc.controls);
+      expect(f.diagnostics.details.arcSmoothing, `seed ${seed}`).toBe(ARC_HELD_OFFSETS_MAX_SMOOTHING);
+      expect(errors(f, sc).rms).toBeLessThanOrEqual(1.01 * errors(ling1978Best(sc.controls), sc).rms);
+    }
+    for (const sc of [wandering7({ seed: 7003 }), sCurve({ seed: 1 }), uTurn({ seed: 1 })]) {
+      expect(fitFlightpath(sc.controls).diagnostics.details.arcSmoothing).toBeLessThan(1e-6);
+    }
+  }, 60_000);
 
   it("leaves the whole grid where k and the crab are given but controls lie off the line (they see the heading)", () => {
     // Development seeds 9001-9010 at the three headings, the true k and crab given, the arc path:

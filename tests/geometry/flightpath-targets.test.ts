@@ -34,13 +34,14 @@ describe("flightpath meets its accuracy targets on held-out simulated flights", 
     expect(w.medianSeedRatio).toBeLessThan(0.35);
   }, 60_000);
 
-  it("controls on the line with picking noise, in still air: pooled RMS at most 0.9 x ling1978's, tails within 1.3", () => {
+  it("controls on the line with picking noise, in still air: pooled RMS at most 0.9 x ling1978's, 95th percentile 1.1, largest 1.3", () => {
     // nearLine130km on its held-out seeds 11001-11030 (docs/accuracy.md reports 11001-11100).
-    // Measured: pooled 0.898, per strip mean 0.869, 95th percentile 1.16, largest 1.25 (seed 11012).
+    // Measured: pooled 0.874, per strip mean 0.845, 95th percentile 1.06, largest 1.10 (seed 11024).
+    // Before the heading's roughness took the bound where the controls show noise: 0.898 / 1.16 / 1.25.
     // Before the line band was drawn on the S span, development seeds 1-200 gave 1.126 / 2.04 / 3.43.
     const f = nearLineRatios(NEAR_LINE, { wind: false, exactLine: false });
     expect(f.ratio).toBeLessThanOrEqual(0.9);
-    expect(f.p95).toBeLessThanOrEqual(1.2);
+    expect(f.p95).toBeLessThanOrEqual(1.1);
     expect(f.worst).toBeLessThanOrEqual(1.3);
   }, 120_000);
 

@@ -125,6 +125,7 @@ export function mapFit<F extends ArcFit>(f: ArcFrame, fit: F): F {
     kappa: mapBeam(f, fit.kappa),
     slope: mapBeam(f, fit.slope),
     rss: fit.rss * f.mUnit ** 2,
+    alongRss: fit.alongRss * f.mUnit ** 2,
     theta: fit.theta.map((th) => th + f.angle),
     wind: fit.wind && {
       crabAt: fit.wind.crabAt,

@@ -37,6 +37,8 @@ export interface ArcFit {
    */
   readonly wind: { readonly wx: number; readonly wy: number; readonly crabAt: Float64Array } | undefined;
   readonly rss: number;
+  /** The residuals' sum of squares along the track at each control (the part the heading barely moves). */
+  readonly alongRss: number;
   readonly iterations: number;
   readonly condition: number;
   /** Effective number of parameters at the solution, tr((JᵀJ + μK)⁻¹ JᵀJ), for cross-validation. */
@@ -226,6 +228,16 @@ function pathCubics(st: Refinement): { cx: Float64Array; cy: Float64Array } {
   return { cx, cy };
 }
 
+/** Σ (r_i · τ(θ_i))² over the controls, at the last evaluation. */
+function alongSum(st: Refinement): number {
+  let sum = 0;
+  for (let i = 0; i < st.n; i++) {
+    const th = thetaAt(st, st.setup.ctlB, i * st.m);
+    sum += (st.r[2 * i]! * Math.cos(th) + st.r[2 * i + 1]! * Math.sin(th)) ** 2;
+  }
+  return sum;
+}
+
 /** A wind's crab at each control. */
 function windCrabs(st: Refinement): Float64Array {
   const beam = new Float64Array(4),
@@ -250,6 +262,7 @@ function output(st: Refinement): ArcFit {
     slope: st.slope,
     wind,
     rss: st.rss,
+    alongRss: alongSum(st),
     iterations: st.iterations,
     condition: st.condition,
     edf,

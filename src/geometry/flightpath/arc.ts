@@ -37,6 +37,18 @@ export const ARC_SMOOTHING_GRID = Array.from({ length: 15 }, (_, i) => 10 ** (-8
  * cost (docs/flightpath-choices.md).
  */
 export const ARC_HELD_OFFSETS_MAX_SMOOTHING = 1e-2;
+/**
+ * ... and where there the controls show picking noise (showsNoise), that weight alone: restricted
+ * likelihood's light end is flat with 5-9 noisy controls, and its choice there erred up to 2 x
+ * ling1978 at the targets. Exact controls keep the grid (docs/flightpath-choices.md, "Noise").
+ * Along-track residuals under this fraction of the path's length are no picking noise (12 m on a
+ * 120 km strip; near-line strips with 0.05-0.1 km noise show 3.4e-4 and more, exact ones 2.1e-4 at most) ...
+ */
+const NOISE_ALONG = 1e-4;
+/** ... measured at this weight (on the grid) ... */
+const NOISE_PROBE = 1e-4;
+/** ... and kept to this fraction of their size at the bound (noise 0.93-1.02, a sharp turn's misfit 0.26-0.4). */
+const NOISE_KEPT = 0.8;
 
 /** The spline path a refinement starts from, and what the refinement may change. */
 export interface ArcSeed {
@@ -170,6 +182,7 @@ function arcInFrame(seed: ArcSeed, smoothing?: number, subdivision?: number): Ar
   // are close, so each takes a few steps instead of a dozen from the spline.
   const bounded = seed.nearLine && !(seed.freeK || seed.freeCrab || seed.wind);
   const grid = bounded ? ARC_SMOOTHING_GRID.filter((mu) => mu <= ARC_HELD_OFFSETS_MAX_SMOOTHING) : ARC_SMOOTHING_GRID;
+  const tried: { mu: number; f: ArcFit; score: number }[] = [];
   for (let g = grid.length - 1; g >= 0; g--) {
     const mu = grid[g]!;
     const f = run(mu, prev) ?? (prev ? run(mu) : undefined);
@@ -178,12 +191,37 @@ function arcInFrame(seed: ArcSeed, smoothing?: number, subdivision?: number): Ar
     const w = mu * length2;
     // θᵀKθ >= 0, but round-off takes it below on a heading in K's null space (a circle): log(< 0) is NaN.
     const score = (2 * n - p0) * Math.log(f.rss + w * Math.max(f.roughness, 0)) + f.logDet - rank * Math.log(w);
-    if (score < bestScore) {
-      bestScore = score;
-      best = withSmoothing(f, mu, sub);
+    tried.push({ mu, f, score });
+  }
+  // Where the controls show picking noise, the bound itself: the likelihood cannot tell noise from wander.
+  const floor = bounded && showsNoise(tried, n) ? ARC_HELD_OFFSETS_MAX_SMOOTHING : 0;
+  for (const x of tried) {
+    if (x.mu < floor * (1 - ROUNDING)) continue;
+    if (x.score < bestScore) {
+      bestScore = x.score;
+      best = withSmoothing(x.f, x.mu, sub);
     }
   }
   return best;
+}
+
+/** Grid weights are compared to this relative rounding. */
+const ROUNDING = 1e-9;
+
+/**
+ * Whether the controls show picking noise where k and the crab are held near the line: the along-track
+ * residuals, which the heading barely moves, are at least NOISE_ALONG of the path's length at the
+ * weight NOISE_PROBE, and at least NOISE_KEPT of what they are at the bound (a stiff heading's misfit
+ * on a sharp turn goes when the heading is freed; noise stays). The fits are in the frame (unit length).
+ */
+function showsNoise(tried: readonly { mu: number; f: ArcFit }[], n: number): boolean {
+  const at = (mu: number) => tried.find((x) => Math.abs(x.mu / mu - 1) < ROUNDING)?.f;
+  const bound = at(ARC_HELD_OFFSETS_MAX_SMOOTHING),
+    probe = at(NOISE_PROBE);
+  if (!bound || !probe) return false;
+  const a = Math.sqrt(bound.alongRss / n),
+    b = Math.sqrt(probe.alongRss / n);
+  return b > NOISE_ALONG && b > NOISE_KEPT * a;
 }
 
 const withSmoothing = (f: ArcFit | undefined, smoothing: number, subdivision: number) =>

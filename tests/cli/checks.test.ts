@@ -121,7 +121,7 @@ describe("--k (item 9)", () => {
     expect(r.code).toBe(0);
     const line = r.stderr.split("\n").find((l) => l.includes("contradicts"));
     expect(line).toMatch(
-      /^unbend: warning: k = 100, as given, contradicts the controls: with it their residuals are (\d+)-(\d+) map units \(RMS \d+\), (\d+) times the RMS of 0\.0\d+ that flightpath gets when it is given neither \(k = 0\.99\d+\); warned above 10 times that and 1% of the controls' extent, which a k measured a few percent off stays below: check the value given, or leave it to the model$/,
+      /^unbend: warning: k = 100, as given, contradicts the controls: with it their residuals are (\d+)-(\d+) map units \(RMS \d+\), (\d+) times the RMS of 0\.0\d+ that flightpath gets when it is given neither \(k = (0\.99|1\.00)\d+\); warned above 10 times that and 1% of the controls' extent, which a k measured a few percent off stays below: check the value given, or leave it to the model$/,
     );
     const [, lo, hi, times] = /are (\d+)-(\d+) map units.*, (\d+) times/.exec(line!)!;
     // The issue's figures: 260-1,890 km at k = 100.

@@ -109,17 +109,17 @@ describe("a leave-one-out far above the rest", () => {
     expect(farLeaveOneOut(off, [1, 1, 1, 1, 20, 1, 1, 1])).toBeUndefined();
   });
 
-  it("fires on a fit with one control moved 5 km, not on the same strip without, nor on an exact wandering path", () => {
+  it("stays quiet on a clean strip and an exact wandering path; a control moved 5 km is named as disagreeing", () => {
     // Exact controls on a wandering path: inner leave-one-out errors from 0.001 to 0.62 km, none far above the rest.
     expect(kinds(fitFlightpath(wandering7({ seed: 11 }).controls))).not.toContain("far-leave-one-out");
     const { controls } = realistic130km({ seed: 1001, heading: 0, controlsOffLine: true });
     expect(kinds(fitFlightpath(controls))).not.toContain("far-leave-one-out");
-    // The fifth control moved 5 km east: its leave-one-out 5.2 km, the others' RMS 1.2 km.
+    // The fifth control moved 5 km east is named, as a control that disagrees: its leave-one-out 5.2 km, the
+    // others' RMS 1.8 km (each of their refits keeps it, with its knot), under LOO_FAR times; with a knot
+    // at the line controls only the others' was 1.2 km and this caution named it (on seeds 1001-1020: 4 of
+    // 20 now, 20 before; the disagreement, 20 of 20 either way).
     const moved = controls.map((c, i) => (i === 4 ? { ...c, X: c.X + 5 } : c));
-    const f = fitFlightpath(moved);
-    const far = cautions(f).find((c) => c.kind === "far-leave-one-out");
-    expect(far?.id).toBe(controls[4]!.id);
-    expect(f.diagnostics.warnings).toContain(far?.text);
+    expect(fitFlightpath(moved).diagnostics.warnings.join(" ")).toContain(`control ${controls[4]!.id} disagrees`);
   });
 });
 

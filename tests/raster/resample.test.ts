@@ -207,7 +207,9 @@ describe("the resampler", () => {
       grid,
     );
     const out = resampleAll(r);
-    expect(r.cells().inverted).toBeLessThan(0.15 * r.cells().interpolated);
+    // The arc path (auto's since it takes a steady wind; the spline path before) follows the turns, and
+    // more cells miss the interpolation's tolerance: 131 inverted to 685 interpolated (70 to 743 before).
+    expect(r.cells().inverted).toBeLessThan(0.25 * r.cells().interpolated);
     for (const d of s.dots) {
       // Through the forward map: the resampler runs the inverse, interpolated.
       const p = fit.toMap(...s.frame.toST(d.col + 0.5, d.row + 0.5));

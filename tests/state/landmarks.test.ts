@@ -42,9 +42,15 @@ describe("landmarks", () => {
     const offers = landmarksForPick(p, [c5.strip[0] + 40, c5.strip[1]], fitOf(p));
     expect(offers[0]!.map).toBe(c5.map);
     expect(offers[0]!.from).toEqual([{ strip: "S1", control: "C5" }]);
-    // The distance is the fit's error at C5 without C5: the first strip's leave-one-out error there (0.81 km).
+    // The distance is the fit's error at C5 without C5: B is the first strip's flight without C5, so
+    // the first strip fitted without C5 misses C5 by as much (0.20 km). The first strip's own leave-one-out
+    // error there (0.22 km) holds the full fit's choices (its roughness weights), so it differs a little.
+    const without = { ...chukchi, controls: chukchi.controls.filter((c) => c.id !== "C5") };
+    const d = derive(chukchi).controls.find((c) => c.id === "C5")!;
+    const q = fitOf(without).toMap(d.S, d.t);
+    expect(offers[0]!.distanceKm).toBeCloseTo(Math.hypot(q.X - d.X, q.Y - d.Y), 6);
     const loo = (fitOf(chukchi).diagnostics.details as FlightpathDetails).controls.find((c) => c.id === "C5")!;
-    expect(offers[0]!.distanceKm).toBeCloseTo(loo.leaveOneOut, 6);
+    expect(Math.abs(offers[0]!.distanceKm - loo.leaveOneOut)).toBeLessThan(0.05);
     expect(offers[0]!.distanceKm).toBeLessThan(1);
     // On the first strip, which has C5 (and every control B has): nothing to offer.
     const first = chooseStrip("S1")(p);

@@ -47,9 +47,10 @@ describe("the two-pass sample as a project", () => {
       return (l.dXKm - want.dXKm) ** 2 + (l.dYKm - want.dYKm) ** 2;
     });
     const rms = Math.sqrt(sq.reduce((a, b) => a + b, 0) / sq.length);
-    // Legs 0.40 km RMS on this sample (docs/two-pass.md, "Measured on the sample").
-    expect(rms).toBeGreaterThan(0.3);
-    expect(rms).toBeLessThan(0.5);
+    // Legs 0.28 km RMS on this sample (docs/two-pass.md, "Measured on the sample"; 0.40 before every
+    // control informed the path and the arc path took the wind).
+    expect(rms).toBeGreaterThan(0.2);
+    expect(rms).toBeLessThan(0.35);
   });
 
   it("keeps everything through a project file", () => {

@@ -36,12 +36,14 @@ describe("the comparison's flightpath row", () => {
     expect(row!.targets!.n).toBe(36);
     expect(row!.targets!.rms).toBeCloseTo(shown.rms, 9);
     expect(row!.targets!.max).toBeCloseTo(shown.max, 9);
-    // The choices are what is used: a smoothing weight a thousand times the chosen one misses the floes by another amount.
+    // The choices are what is used: roughness weights a thousand times the chosen ones (the spline path's,
+    // and the arc path's heading, which the sample's fit takes) miss the floes by another amount.
     const choices = choicesOf(s.fit.diagnostics)!;
     expect(choices.smoothing).toBeGreaterThan(0);
     const [flipped] = compareModels(d.controls, known, ["flightpath"], {
       ...fitOptions(chukchi, choices),
       smoothing: 1000 * choices.smoothing!,
+      ...(choices.arcSmoothing !== undefined ? { arcSmoothing: 1000 * choices.arcSmoothing } : {}),
     });
     expect(Math.abs(flipped!.targets!.rms - shown.rms)).toBeGreaterThan(1e-4);
   });

@@ -13,6 +13,7 @@ import {
   fitFlightpath,
   interpolatedErrors,
   leaveOneOutNodes,
+  rangeErrorPerUnit,
   type Control,
   type FlightpathOptions,
 } from "../src/geometry";
@@ -115,6 +116,8 @@ export function sightingsOf(p: PassObservations, options: FlightpathOptions = {}
   const sd = interpolatedErrors(
     leaveOneOutNodes(fit.diagnostics, p.controls),
     p.targets.map((q) => q.S),
+    Infinity,
+    { t: p.targets.map((q) => q.t), perUnit: rangeErrorPerUnit(fit.diagnostics) },
   );
   return p.targets.map((q, i) => {
     const m = fit.toMap(q.S, q.t);

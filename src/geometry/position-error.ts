@@ -1,9 +1,12 @@
 /**
- * A rough error for a projected position from the controls' leave-one-out errors: linear in S
- * between the neighbouring controls that have one, the end control's beyond the ends. One rule for
- * the targets table, its CSV, the floe sightings' 1-sigma (app and command line) and the accuracy
- * report; its calibration against the simulator's truth is in docs/accuracy.md.
+ * A rough error for a projected position: the controls' leave-one-out errors, linear in S between
+ * the neighbouring controls that have one (the end control's beyond the ends), and in quadrature
+ * with it the error that grows with range, |t| times the stated standard deviations of k (across
+ * track) and the crab (along track). One rule for the targets table, its CSV, the floe sightings'
+ * 1-sigma (app and command line) and the accuracy report; its calibration against the simulator's
+ * truth is in docs/accuracy.md.
  */
+import type { ModelDiagnostics } from "./models";
 import type { Diagnostics } from "./types";
 
 /** A control's S and its leave-one-out error (a 2-D distance, map units). */
@@ -12,8 +15,22 @@ export interface ErrorNode {
   readonly e: number;
 }
 
-/** The error estimate (2-D, map units) at each S; NaN everywhere when no node has a finite error. */
-export function interpolatedErrors(nodes: readonly ErrorNode[], S: ArrayLike<number>, limit = Infinity): Float64Array {
+/** The error that grows with range: per unit of |t|, map units per strip unit (0 where the fit states none). */
+export interface RangeError {
+  readonly t: ArrayLike<number>;
+  readonly perUnit: number;
+}
+
+/**
+ * The error estimate (2-D, map units) at each S (and t, with `range`); NaN everywhere when no node
+ * has a finite error.
+ */
+export function interpolatedErrors(
+  nodes: readonly ErrorNode[],
+  S: ArrayLike<number>,
+  limit = Infinity,
+  range?: RangeError,
+): Float64Array {
   const sorted = nodes.filter((n) => Number.isFinite(n.e) && Number.isFinite(n.S)).sort((a, b) => a.S - b.S);
   const out = new Float64Array(Math.min(S.length, limit)).fill(NaN);
   if (sorted.length === 0) return out;
@@ -30,7 +47,25 @@ export function interpolatedErrors(nodes: readonly ErrorNode[], S: ArrayLike<num
       out[i] = a.e + ((s - a.S) / (b.S - a.S)) * (b.e - a.e);
     }
   }
+  if (range && range.perUnit > 0)
+    for (let i = 0; i < out.length; i++) out[i] = Math.hypot(out[i]!, range.t[i]! * range.perUnit);
   return out;
+}
+
+/**
+ * flightpath's error per unit of range: the root sum of squares of k's standard deviation (across
+ * track) and k times the crab's in radians (along track); 0 for other models or where neither is known.
+ * Without it, on held-out pairs of passes the errors at 20 km range were 2.7 times their estimate and
+ * 0.9 times on the line (docs/accuracy.md).
+ */
+export function rangeErrorPerUnit(diagnostics: Diagnostics): number {
+  // Every model's diagnostics are one of ModelDiagnostics; `model` tells them apart.
+  const d = diagnostics as ModelDiagnostics;
+  if (d.model !== "flightpath") return 0;
+  const { k, crab } = d.details;
+  const across = k.sd,
+    along = (Math.abs(k.value) * crab.sdDegrees * Math.PI) / 180;
+  return Math.hypot(Number.isFinite(across) ? across : 0, Number.isFinite(along) ? along : 0);
 }
 
 /** The nodes of a fit's controls (`controls` by id, with their S): flightpath's leave-one-out errors; none for other models. */

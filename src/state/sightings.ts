@@ -8,6 +8,7 @@ import {
   fitModel,
   interpolatedErrors,
   leaveOneOutNodes,
+  rangeErrorPerUnit,
   parseInstant,
   type Control,
   type Transform,
@@ -158,6 +159,8 @@ export function floeSightings(
         frames.controls.filter((c) => c.enabled !== false),
       ),
       S,
+      Infinity,
+      { t, perUnit: rangeErrorPerUnit(fit.diagnostics) },
     );
     floes.forEach(({ t: target, i }, j) => {
       const when = targetTime(s, target, S[j]!);

@@ -1,6 +1,6 @@
 import { readFileSync } from "node:fs";
 import { describe, expect, it } from "vitest";
-import { fitFlightpath, fitModel, interpolatedErrors, leaveOneOutNodes } from "../../src/geometry";
+import { fitFlightpath, fitModel, interpolatedErrors, leaveOneOutNodes, rangeErrorPerUnit } from "../../src/geometry";
 import { twoPass } from "../../src/sim/two-pass";
 import { pairSpec } from "../../src/sim/two-pass-cases";
 import { observationsOf } from "../../scripts/drift";
@@ -24,6 +24,36 @@ describe("interpolatedErrors: the controls' leave-one-out errors, linear in S, t
     expect(Array.from(interpolatedErrors([{ S: 1, e: NaN }], [0, 1]))).toEqual([NaN, NaN]);
   });
 
+  it("adds |t| times the range error in quadrature (3 and 4 make 5)", () => {
+    const nodes = [
+      { S: 0, e: 3 },
+      { S: 10, e: 3 },
+    ];
+    const at = (t: number[], perUnit: number) =>
+      Array.from(interpolatedErrors(nodes, [5, 5, 5], Infinity, { t, perUnit }));
+    expect(at([0, 8, -8], 0.5)).toEqual([3, 5, 5]);
+    expect(at([0, 8, -8], 0)).toEqual([3, 3, 3]);
+  });
+
+  it("takes flightpath's k and crab standard deviations as the range error, and none from another model", () => {
+    const controls = [0, 20, 40, 60, 80, 100].map((S, i) => ({
+      id: `C${i}`,
+      S,
+      t: [0, 15, 0, -15, 0, 15][i]!,
+      X: S + 0.01 * i * i + 0.02 * Math.sin(i),
+      Y: [0, 15, 0, -15, 0, 15][i]! + 0.03 * Math.cos(3 * i),
+    }));
+    const fp = fitFlightpath(controls);
+    const { k, crab } = fp.diagnostics.details;
+    expect(Number.isFinite(k.sd) && Number.isFinite(crab.sdDegrees)).toBe(true);
+    expect(rangeErrorPerUnit(fp.diagnostics)).toBeCloseTo(
+      Math.hypot(k.sd, (k.value * crab.sdDegrees * Math.PI) / 180),
+      12,
+    );
+    expect(rangeErrorPerUnit(fp.diagnostics)).toBeGreaterThan(0);
+    expect(rangeErrorPerUnit(fitModel("affine", controls).diagnostics)).toBe(0);
+  });
+
   it("takes flightpath's leave-one-out errors by control id, and none from another model", () => {
     const controls = [0, 20, 40, 60, 80].map((S, i) => ({
       id: `C${i}`,
@@ -43,10 +73,12 @@ describe("interpolatedErrors: the controls' leave-one-out errors, linear in S, t
 describe("the rule's calibration against the simulator's truth", () => {
   it("on held-out pairs of passes, a floe position's error over its estimate has RMS near 1, 95 % within 2.45 sigma", () => {
     // The 40 held-out pair seeds, both passes (docs/accuracy.md, "Drift between two passes").
-    // Measured: 2608 positions, RMS z 1.04, 94.4 % within 2.45 sigma, median z 0.45 (0.83 if the
-    // errors were Gaussian: small errors are overstated, the tail is not). The strip-wide
-    // leave-one-out RMS the sightings took before gave RMS z 0.62 and 98.8 %: too large.
-    const z2: number[] = [];
+    // Measured: 2608 positions, RMS z 0.86, 94.7 % within 2.45 sigma. The leave-one-out errors
+    // alone, interpolated in S, gave RMS z 1.63 and 84.4 % with a knot at every control (the
+    // error at 20 km range 2.7 times its estimate, 0.9 times on the line); with the old line band
+    // they gave 1.04 and 94.4 %. The strip-wide leave-one-out RMS before that gave 0.62 and 98.8 %.
+    const z2: number[] = [],
+      far: number[] = [];
     for (const seed of DRIFT_SEEDS) {
       for (const p of twoPass(pairSpec(seed)).passes) {
         const o = observationsOf(p);
@@ -54,18 +86,24 @@ describe("the rule's calibration against the simulator's truth", () => {
         const e = interpolatedErrors(
           leaveOneOutNodes(fit.diagnostics, o.controls),
           o.targets.map((q) => q.S),
+          Infinity,
+          { t: o.targets.map((q) => q.t), perUnit: rangeErrorPerUnit(fit.diagnostics) },
         );
         o.targets.forEach((q, i) => {
           const m = fit.toMap(q.S, q.t);
           // z^2 = |error|^2 / (2 sigma^2), sigma = e / sqrt 2 per coordinate.
-          z2.push(((m.X - p.sightings[i]!.X) ** 2 + (m.Y - p.sightings[i]!.Y) ** 2) / e[i]! ** 2);
+          const z = ((m.X - p.sightings[i]!.X) ** 2 + (m.Y - p.sightings[i]!.Y) ** 2) / e[i]! ** 2;
+          z2.push(z);
+          if (Math.abs(q.t) >= 15) far.push(z);
         });
       }
     }
     const rmsZ = Math.sqrt(z2.reduce((a, b) => a + b, 0) / z2.length);
     expect(z2.length).toBeGreaterThan(2000);
-    expect(rmsZ).toBeGreaterThan(0.85);
+    expect(rmsZ).toBeGreaterThan(0.8);
     expect(rmsZ).toBeLessThan(1.25);
+    // Beyond 15 km range: measured 1.02 (2.18 without the range term).
+    expect(Math.sqrt(far.reduce((a, b) => a + b, 0) / far.length)).toBeLessThan(1.25);
     // The 2-D 95 % radius is 2.45 sigma: z^2 <= 2.45^2 / 2.
     const within = z2.filter((z) => z <= 2.4477 ** 2 / 2).length / z2.length;
     expect(within).toBeGreaterThan(0.92);

@@ -38,7 +38,7 @@ describe("docs/projects.md's example", () => {
     expect(Number(f1.direction_deg).toFixed(1)).toBe("59.6");
     expect(Number(f1.dt_h).toFixed(2)).toBe("24.19");
     expect(Number(f1.speed_km_day).toFixed(1)).toBe("10.3");
-    expect(Number(f1.sigma_km).toFixed(2)).toBe("0.21");
+    expect(Number(f1.sigma_km).toFixed(2)).toBe("0.37");
     expect(rows[1]!.split(",")[5]).toBe("2024-03-02T06:27:00-08:00");
   });
 

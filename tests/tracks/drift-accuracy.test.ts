@@ -53,11 +53,16 @@ describe("drift legs from two strips against the simulator's truth, held-out pai
     for (const g of [few, four]) expect(g.positionRms[1]).toBeLessThan(1.2 * pairFigures(shared).positionRms[0]);
   });
 
-  it("states sigmas about right (RMS z 0.99)", () => {
+  it("states sigmas on the safe side: the two positions' errors partly cancel in a leg", () => {
+    // Measured on the 40 pair seeds: RMS z 0.62, 98.8 % within 2.45 sigma; each strip its own map
+    // picks, 0.78 and 96.3 %. Each position's sigma is about right (tests/geometry/position-error:
+    // RMS z 0.86), and a leg's takes the two as independent, but a landmark's one map pick moves
+    // both strips' fits alike. Before the range term the positions' sigmas were too small (RMS z
+    // 1.63) and the legs' looked right (0.97) only because the two errors offset each other.
     const f = pairFigures(shared);
-    expect(f.rmsZ).toBeGreaterThan(0.7);
-    expect(f.rmsZ).toBeLessThan(1.3);
-    expect(f.within95).toBeGreaterThan(0.9);
+    expect(f.rmsZ).toBeGreaterThan(0.5);
+    expect(f.rmsZ).toBeLessThan(1);
+    expect(f.within95).toBeGreaterThan(0.95);
   });
 
   it("on the first strips errs 0.27 km, less than held to a constant crab (0.32): the crab turns with the track", () => {

@@ -1,6 +1,6 @@
 /** The controls and targets tables: coordinates, residuals, leave-one-out and error columns, editing. */
 import type { MapCoord } from "../../crs";
-import { interpolatedErrors } from "../../geometry";
+import { interpolatedErrors, rangeErrorPerUnit } from "../../geometry";
 import type { ControlPair, Project } from "../../state";
 import type { Pixel } from "../../strip";
 import { controlQuality, type Placed, type Solution } from "../fit/fitting";
@@ -399,13 +399,16 @@ export interface TargetsTableHandlers {
   onFloe(id: string, floe: string): string | undefined;
 }
 
-/** Each target's error estimate (planar units) from the enabled controls' leave-one-out errors (interpolatedErrors' rule). */
+/** Each target's error estimate (planar units) from the enabled controls' leave-one-out errors and the fit's range error (interpolatedErrors' rule). */
 export function errorEstimates(solution: Solution, limit = Infinity): Float64Array {
   const quality = controlQuality(solution);
   const nodes = solution.derived.controls
     .filter((c) => c.enabled !== false)
     .map((c) => ({ S: c.S, e: quality.get(c.id)?.leaveOneOut ?? NaN }));
-  return interpolatedErrors(nodes, solution.derived.targetS, limit);
+  return interpolatedErrors(nodes, solution.derived.targetS, limit, {
+    t: solution.derived.targetT,
+    perUnit: rangeErrorPerUnit(solution.diagnostics),
+  });
 }
 
 /** One target's row: its text cells and its label, floe and time fields. */

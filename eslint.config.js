@@ -74,6 +74,9 @@ export default tseslint.config(
       "import-x/no-restricted-paths": ["error", { zones: [...layerZones, ...indexZones, outsideZone] }],
       // An import the resolver cannot find would slip past the zones unseen.
       "import-x/no-unresolved": "error",
+      // Long functions become named steps (issue 11): none over 100 lines but the hot loops written
+      // out straight, each of which says so where it starts.
+      "max-lines-per-function": ["error", { max: 100, skipBlankLines: true, skipComments: true }],
     },
   },
   {

@@ -19,6 +19,7 @@ import type { PathState } from "./path";
  * along n); the indices of the points the table does not settle into `left`, their count
  * returned. STRIDE (10) and the speed floor (1e-300) are literals, as in mapRun.
  */
+// eslint-disable-next-line max-lines-per-function -- a hot loop written out straight (docs/performance.md)
 export function nodeRun(
   tb: NodeTable,
   p: RootPath,
@@ -157,6 +158,7 @@ export function nodeRun(
  * nodeRun for a wind's crab: sin c = w · n, the beam o = a (sin c τ + cos c n), whose turn is the
  * track's times a (w · τ + cos c) / cos c, along (-cos c, sin c) in the frame.
  */
+// eslint-disable-next-line max-lines-per-function -- a hot loop written out straight (docs/performance.md)
 export function nodeRunWind(
   tb: NodeTable,
   p: RootPath,

@@ -29,6 +29,7 @@ import {
  * overlaps the next one's (docs/performance.md). Kinds are literals here (0 leave, 2 scan, 1
  * rising, -1 falling; CELL is 8): a module constant is loaded and checked at each use.
  */
+// eslint-disable-next-line max-lines-per-function -- a hot loop written out straight (docs/performance.md)
 export function rootsRun(
   g: RootCells,
   p: RootPath,
@@ -156,6 +157,7 @@ export function rootsRun(
  * chord's root, the second ending on its curvature term estimated from the two (bracketRoot's
  * first two steps and beamT, to the operation). The rest as rootsRun.
  */
+// eslint-disable-next-line max-lines-per-function -- a hot loop written out straight (docs/performance.md)
 export function rootsRunWind(
   g: RootCells,
   p: RootPath,

@@ -24,6 +24,7 @@ export const BATCH_CHUNK = 4096;
  * module context and checked at each use. Each of these choices was measured against the
  * alternatives that were not kept: docs/performance.md, "The forward loop".
  */
+// eslint-disable-next-line max-lines-per-function -- a hot loop written out straight (docs/performance.md)
 export function mapRun(
   co: readonly number[],
   cell: Int32Array,

@@ -72,9 +72,8 @@ function rowsOf(sys: DenseSystem, i: number, ax: Float64Array, ay: Float64Array)
 
 /** Build and solve the dense normal equations; undefined when they are singular. */
 export function solveDense(sys: DenseSystem, mu: number): Solution | undefined {
-  const { m, q, W, t, X, Y, dx, dy, fx, fy, K } = sys;
-  const n = t.length,
-    d = 2 * m + q;
+  const { m, q, K } = sys;
+  const d = 2 * m + q;
   const { N, rhs } = assemble(sys);
   for (let r = 0; r < m; r++) {
     for (let c = 0; c < m; c++) {
@@ -86,24 +85,7 @@ export function solveDense(sys: DenseSystem, mu: number): Solution | undefined {
   const factor = cholesky(N, d);
   if (!factor) return undefined;
   const u = factor.solve(rhs);
-  const rx = new Float64Array(n),
-    ry = new Float64Array(n);
-  let rss = 0;
-  for (let i = 0; i < n; i++) {
-    let vx = t[i]! * fx[i]!,
-      vy = t[i]! * fy[i]!;
-    for (let a = 0; a < q; a++) {
-      vx += u[2 * m + a]! * t[i]! * dx[a * n + i]!;
-      vy += u[2 * m + a]! * t[i]! * dy[a * n + i]!;
-    }
-    for (let r = 0; r < m; r++) {
-      vx += W[i * m + r]! * u[r]!;
-      vy += W[i * m + r]! * u[m + r]!;
-    }
-    rx[i] = vx - X[i]!;
-    ry[i] = vy - Y[i]!;
-    rss += rx[i]! ** 2 + ry[i]! ** 2;
-  }
+  const { rx, ry, rss } = residualsOf(sys, u);
   let inv: Float64Array | undefined;
   const inverse = () => (inv ??= factor.inverse());
   const betaCovariance = () => {
@@ -113,48 +95,7 @@ export function solveDense(sys: DenseSystem, mu: number): Solution | undefined {
     return out;
   };
   let blocks: HatBlocks | undefined;
-  const hat = (): HatBlocks => {
-    if (blocks) return blocks;
-    const M = inverse();
-    const hxx = new Float64Array(n),
-      hxy = new Float64Array(n),
-      hyy = new Float64Array(n),
-      beta = new Float64Array(2 * q * n);
-    const ax = new Float64Array(d),
-      ay = new Float64Array(d),
-      nx = new Float64Array(d),
-      ny = new Float64Array(d);
-    for (let i = 0; i < n; i++) {
-      rowsOf(sys, i, ax, ay);
-      for (let r = 0; r < d; r++) {
-        let vx = 0,
-          vy = 0;
-        for (let c = 0; c < d; c++) {
-          vx += M[r * d + c]! * ax[c]!;
-          vy += M[r * d + c]! * ay[c]!;
-        }
-        nx[r] = vx;
-        ny[r] = vy;
-      }
-      let xx = 0,
-        xy = 0,
-        yy = 0;
-      for (let r = 0; r < d; r++) {
-        xx += ax[r]! * nx[r]!;
-        xy += ax[r]! * ny[r]!;
-        yy += ay[r]! * ny[r]!;
-      }
-      hxx[i] = xx;
-      hxy[i] = xy;
-      hyy[i] = yy;
-      for (let k = 0; k < q; k++) {
-        beta[2 * q * i + k] = nx[2 * m + k]!;
-        beta[2 * q * i + q + k] = ny[2 * m + k]!;
-      }
-    }
-    blocks = { hxx, hxy, hyy, beta };
-    return blocks;
-  };
+  const hat = (): HatBlocks => (blocks ??= denseHat(sys, inverse()));
   const edf = () => {
     // tr(N⁻¹ G), G = AᵀA the data part of N.
     const G = assemble(sys).N,
@@ -177,6 +118,75 @@ export function solveDense(sys: DenseSystem, mu: number): Solution | undefined {
     logDet: factor.logDet,
     roughness: pathRoughness(K, u, m),
   };
+}
+
+/** The residuals (fitted minus given) at the controls for the solution u, and their sum of squares. */
+function residualsOf(sys: DenseSystem, u: Float64Array): { rx: Float64Array; ry: Float64Array; rss: number } {
+  const { m, q, W, t, X, Y, dx, dy, fx, fy } = sys;
+  const n = t.length;
+  const rx = new Float64Array(n),
+    ry = new Float64Array(n);
+  let rss = 0;
+  for (let i = 0; i < n; i++) {
+    let vx = t[i]! * fx[i]!,
+      vy = t[i]! * fy[i]!;
+    for (let a = 0; a < q; a++) {
+      vx += u[2 * m + a]! * t[i]! * dx[a * n + i]!;
+      vy += u[2 * m + a]! * t[i]! * dy[a * n + i]!;
+    }
+    for (let r = 0; r < m; r++) {
+      vx += W[i * m + r]! * u[r]!;
+      vy += W[i * m + r]! * u[m + r]!;
+    }
+    rx[i] = vx - X[i]!;
+    ry[i] = vy - Y[i]!;
+    rss += rx[i]! ** 2 + ry[i]! ** 2;
+  }
+  return { rx, ry, rss };
+}
+
+/** The hat matrix's diagonal blocks at each control and the crab terms' rows (Solution.hat), from N⁻¹ = M. */
+function denseHat(sys: DenseSystem, M: Float64Array): HatBlocks {
+  const { m, q } = sys;
+  const n = sys.t.length,
+    d = 2 * m + q;
+  const hxx = new Float64Array(n),
+    hxy = new Float64Array(n),
+    hyy = new Float64Array(n),
+    beta = new Float64Array(2 * q * n);
+  const ax = new Float64Array(d),
+    ay = new Float64Array(d),
+    nx = new Float64Array(d),
+    ny = new Float64Array(d);
+  for (let i = 0; i < n; i++) {
+    rowsOf(sys, i, ax, ay);
+    for (let r = 0; r < d; r++) {
+      let vx = 0,
+        vy = 0;
+      for (let c = 0; c < d; c++) {
+        vx += M[r * d + c]! * ax[c]!;
+        vy += M[r * d + c]! * ay[c]!;
+      }
+      nx[r] = vx;
+      ny[r] = vy;
+    }
+    let xx = 0,
+      xy = 0,
+      yy = 0;
+    for (let r = 0; r < d; r++) {
+      xx += ax[r]! * nx[r]!;
+      xy += ax[r]! * ny[r]!;
+      yy += ay[r]! * ny[r]!;
+    }
+    hxx[i] = xx;
+    hxy[i] = xy;
+    hyy[i] = yy;
+    for (let k = 0; k < q; k++) {
+      beta[2 * q * i + k] = nx[2 * m + k]!;
+      beta[2 * q * i + q + k] = ny[2 * m + k]!;
+    }
+  }
+  return { hxx, hxy, hyy, beta };
 }
 
 /** The hat matrix's columns of control i's x and y rows (Solution.hatColumns), from N⁻¹ = M. */

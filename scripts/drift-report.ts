@@ -140,7 +140,7 @@ export function driftSection(seeds: readonly number[] = DRIFT_SEEDS): string[] {
     ),
     "",
     ...wrap(
-      `The stated sigmas: RMS z ${all.rmsZ.toFixed(2)} over the pairs and ${sample.rmsZ.toFixed(2)} on the sample (1 if right; each sigma is the fit's leave-one-out errors interpolated in S, and those at the end controls are extrapolations, with the range error of k and the crab in quadrature); ${(100 * (1 - all.within95)).toFixed(0)} % of the pairs' legs lie beyond 2.45 sigma (5 % if right).`,
+      `The stated sigmas: RMS z ${all.rmsZ.toFixed(2)} over the pairs and ${sample.rmsZ.toFixed(2)} on the sample (1 if right; each sigma is the fit's leave-one-out errors interpolated in S, and those at the end controls are extrapolations, with the range error of k and the crab in quadrature); ${(100 * (1 - all.within95)).toFixed(0)} % of the pairs' legs lie beyond 2.45 sigma (5 % if right). Each position's own sigma is about right (RMS z 0.86 over these pairs' positions, tests/geometry/position-error.test.ts); a leg's takes its two positions as independent, but one map pick of a landmark moves both strips' fits alike and cancels in the leg, so the legs' sigmas are on the safe side (with each strip its own map picks, RMS z ${own.rmsZ.toFixed(2)}).`,
     ),
     "",
   ];

@@ -22,6 +22,15 @@ export const ARC_KNOT_SUBDIVISION = 3;
  */
 export const ARC_KNOT_SUBDIVISION_LINEAR_CRAB = 2;
 /**
+ * ... and at most this many heading knots in all, the subdivision falling (to 1, a knot at each
+ * control) where the controls are many: each fit's Gauss-Newton steps cost the knots' count cubed
+ * and the controls' count, and a knot at every control of every interval put 30 controls at 3.3 s
+ * with leave-one-out (88 heading knots; 0.26 s when only the line controls carried knots; 0.35 s
+ * now). Strips of up to 14 controls keep the full subdivision; the turn in wind's 17 (docs/accuracy.md)
+ * take 2 a control interval, and err a little less (exact, max 0.31 -> 0.29 km).
+ */
+export const ARC_MAX_HEADING_KNOTS = 40;
+/**
  * Roughness weights on the heading tried by restricted likelihood: per unit knot spacing, the
  * misfit in units of the strip's length. Measured on the realistic 5 + 4 strip (seeds 2001-2030,
  * exact targets): 0.217 km RMS chosen from this grid (often its top, 0.1: the wander between
@@ -116,7 +125,15 @@ function arcInFrame(seed: ArcSeed, smoothing?: number, subdivision?: number): Ar
   const { knots, px, py } = seed;
   const m = knots.length;
   const hk: number[] = [];
-  const sub = subdivision ?? (seed.linear ? ARC_KNOT_SUBDIVISION_LINEAR_CRAB : ARC_KNOT_SUBDIVISION);
+  const sub =
+    subdivision ??
+    Math.max(
+      1,
+      Math.min(
+        seed.linear ? ARC_KNOT_SUBDIVISION_LINEAR_CRAB : ARC_KNOT_SUBDIVISION,
+        Math.floor(ARC_MAX_HEADING_KNOTS / (m - 1)),
+      ),
+    );
   for (let j = 0; j < m - 1; j++) {
     for (let i = 0; i < sub; i++) hk.push(knots[j]! + ((knots[j + 1]! - knots[j]!) * i) / sub);
   }
@@ -183,6 +200,7 @@ function arcInFrame(seed: ArcSeed, smoothing?: number, subdivision?: number): Ar
   const bounded = seed.nearLine && !(seed.freeK || seed.freeCrab || seed.wind);
   const grid = bounded ? ARC_SMOOTHING_GRID.filter((mu) => mu <= ARC_HELD_OFFSETS_MAX_SMOOTHING) : ARC_SMOOTHING_GRID;
   const tried: { mu: number; f: ArcFit; score: number }[] = [];
+  let lowest = Infinity;
   for (let g = grid.length - 1; g >= 0; g--) {
     const mu = grid[g]!;
     const f = run(mu, prev) ?? (prev ? run(mu) : undefined);
@@ -192,6 +210,10 @@ function arcInFrame(seed: ArcSeed, smoothing?: number, subdivision?: number): Ar
     // θᵀKθ >= 0, but round-off takes it below on a heading in K's null space (a circle): log(< 0) is NaN.
     const score = (2 * n - p0) * Math.log(f.rss + w * Math.max(f.roughness, 0)) + f.logDet - rank * Math.log(w);
     tried.push({ mu, f, score });
+    lowest = Math.min(lowest, score);
+    // Past the noise probe, a score this far above the lowest ends the descent (lighter weights'
+    // fits are the slow ones, ill-conditioned, and never chosen: docs/flightpath-choices.md).
+    if (mu <= NOISE_PROBE * (1 + ROUNDING) && score > lowest + SCORE_STOP) break;
   }
   // Where the controls show picking noise, the bound itself: the likelihood cannot tell noise from wander.
   const floor = bounded && showsNoise(tried, n) ? ARC_HELD_OFFSETS_MAX_SMOOTHING : 0;
@@ -204,6 +226,13 @@ function arcInFrame(seed: ArcSeed, smoothing?: number, subdivision?: number): Ar
   }
   return best;
 }
+
+/**
+ * How far above the lowest restricted-likelihood score (-2 log likelihood) a weight's may lie before
+ * the descent to lighter weights stops: a likelihood ratio of e^5, about 150. Over the accuracy
+ * cases the score, once this far above its lowest, never came back below it.
+ */
+const SCORE_STOP = 10;
 
 /** Grid weights are compared to this relative rounding. */
 const ROUNDING = 1e-9;

@@ -102,9 +102,9 @@ test("the dialog shows rectify's default pixel and size; Export downloads the Ge
 }) => {
   test.setTimeout(120_000);
   await openDialog(page);
-  // docs/raster.md: the Chukchi ground pixel is 0.0500 km (0.0502 before the run-out beyond the end controls).
+  // docs/raster.md: the Chukchi ground pixel is 0.0499 km (0.0500 before every control informed the path).
   await expect(page.locator("#geotiff-pixel")).toHaveValue(String(cli.resolution[0]));
-  expect(cli.resolution[0]).toBeCloseTo(0.05, 6);
+  expect(cli.resolution[0]).toBeCloseTo(0.0499, 6);
   await expect(page.locator("#geotiff-size")).toContainText(`${cli.width} x ${cli.height} pixels`);
   await expect(page.locator("#geotiff-size")).toContainText(`${((cli.width * cli.height) / 1e6).toFixed(1)} MB`);
   await expect(page.locator("#geotiff-size")).toContainText("8-bit grey");

@@ -130,7 +130,7 @@ test("an edit, then at once another model: the flightpath answer for the edit do
 });
 
 test.describe("diagnostics that warn when they should", () => {
-  test("an off-line control left out leaves the crab unconstrained: a warning, rounded, with what to do on this page", async ({
+  test("three of the four off-line controls left out leave the crab unconstrained: a warning, rounded, with what to do on this page", async ({
     page,
   }) => {
     await page.goto("/?sample=chukchi");
@@ -139,15 +139,18 @@ test.describe("diagnostics that warn when they should", () => {
     // Nine controls, four far off the line: no warning.
     await expect(page.locator("#diagnostics li.unbend-warning")).toHaveCount(0);
     await expect(page.locator("#diagnostics li").first()).toHaveText("No warnings.");
-    await page.getByLabel("use control C2 in the fit").uncheck();
-    await settled(page);
+    // One off-line control left out still holds the crab (3.6° ± 0.8° without C2): three do not.
+    for (const id of ["C2", "C4", "C8"]) {
+      await page.getByLabel(`use control ${id} in the fit`).uncheck();
+      await settled(page);
+    }
     const warning = page.locator("#diagnostics li.unbend-warning").filter({ hasText: "crab angle is not constrained" });
     await expect(warning).toHaveCount(1);
-    // The crab to its uncertainty's figures (3.1° ± 3.5°), and advice naming the page's tool, not a flag.
+    // The crab to its uncertainty's figures (4.1° ± 3.5°), and advice naming the page's tool, not a flag.
     await expect(page.locator("#fit-status")).toContainText(/crab estimated: \d+\.\d° ± \d+\.\d°/);
     await expect(warning.locator(".unbend-advice")).toContainText("Control pair (P)");
     await expect(page.locator("#diagnostics")).not.toContainText("--");
-    await page.getByLabel("use control C2 in the fit").check();
+    for (const id of ["C2", "C4", "C8"]) await page.getByLabel(`use control ${id} in the fit`).check();
     await settled(page);
     await expect(page.locator("#diagnostics li.unbend-warning")).toHaveCount(0);
   });

@@ -52,11 +52,11 @@ test("the two-pass sample: an arrow per leg, the tracks table's errors against t
     expect(Math.abs(error - Math.hypot(dX, dY))).toBeLessThan(0.003);
     errors.push(error);
   }
-  // docs/two-pass.md: legs 0.40 km RMS, 1.06 km at most, on this sample.
+  // docs/two-pass.md: legs 0.28 km RMS, 0.78 km at most, on this sample (0.40 and 1.06 before every control informed the path).
   const rms = Math.sqrt(errors.reduce((a, e) => a + e * e, 0) / errors.length);
-  expect(rms).toBeGreaterThan(0.3);
-  expect(rms).toBeLessThan(0.5);
-  expect(Math.max(...errors)).toBeLessThan(1.2);
+  expect(rms).toBeGreaterThan(0.2);
+  expect(rms).toBeLessThan(0.35);
+  expect(Math.max(...errors)).toBeLessThan(1);
 });
 
 test("the Data menu's Tracks (CSV) is what `unbend tracks` makes of the Data menu's project file", async ({ page }) => {

@@ -184,7 +184,7 @@ function arcInFrame(seed: ArcSeed, smoothing?: number, subdivision?: number): Ar
       },
       setup,
     );
-  if (smoothing !== undefined) return withSmoothing(run(smoothing), smoothing, sub);
+  if (smoothing !== undefined) return withSmoothing(physical(run(smoothing)), smoothing, sub);
   // Restricted (marginal) likelihood with the noise variance profiled out (Wood 2011):
   // (N - p0) log(rss + μ θᵀKθ) + log det(JᵀJ + μK) - rank(K) log μ, p0 the unpenalised count.
   const n = seed.S.length,
@@ -203,7 +203,7 @@ function arcInFrame(seed: ArcSeed, smoothing?: number, subdivision?: number): Ar
   let lowest = Infinity;
   for (let g = grid.length - 1; g >= 0; g--) {
     const mu = grid[g]!;
-    const f = run(mu, prev) ?? (prev ? run(mu) : undefined);
+    const f = physical(run(mu, prev) ?? (prev ? run(mu) : undefined));
     if (!f || !Number.isFinite(f.logDet)) continue;
     prev = f;
     const w = mu * length2;
@@ -252,6 +252,19 @@ function showsNoise(tried: readonly { mu: number; f: ArcFit }[], n: number): boo
     b = Math.sqrt(probe.alongRss / n);
   return b > NOISE_ALONG && b > NOISE_KEPT * a;
 }
+
+/**
+ * A steady wind is at most this fraction of the airspeed (a crab of 30 degrees): SLAR aircraft fly
+ * at 100 m/s and more. Past it the arc path is refused (the spline path serves), and the spline
+ * path's wind gives way to one crab angle (fit.ts): a control dragged 15 km across the Chukchi
+ * sample took the arc path's wind, at the full fit's weights, to the airspeed itself (crab +-90
+ * degrees, k 0.18), then the spline path's (k 0.56), and the rectified strip folded over itself.
+ */
+export const WIND_MAX = 0.5;
+
+/** The fit, unless its wind is past WIND_MAX. */
+const physical = (f: ArcFit | undefined): ArcFit | undefined =>
+  f && (!f.wind || Math.hypot(f.wind.wx, f.wind.wy) <= WIND_MAX) ? f : undefined;
 
 const withSmoothing = (f: ArcFit | undefined, smoothing: number, subdivision: number) =>
   f && { ...f, smoothing, subdivision };

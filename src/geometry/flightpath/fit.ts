@@ -1,6 +1,7 @@
 /** The default model's fit, as named steps: roles, knots, offsets, directions, smoothing, finish. */
 import { type PreparedControls, prepareControls } from "../controls";
 import { type Control, FitError, type Transform } from "../types";
+import { WIND_MAX } from "./arc";
 import { finish } from "./finish";
 import { pathKnots } from "./knots";
 import { offsetMode } from "./offsets";
@@ -35,7 +36,9 @@ export function fitFlightpath(
   const mode = offsetMode(c, knots, options, () => firstTurn(c, knots, options));
   if (mode === "choose") return chooseCrab(controls, options);
   const solved = solveSpline(c, knots, mode, options);
-  if (!solved && mode === "wind") return fitFlightpath(controls, { ...options, crabModel: "constant" });
+  // A wind the solve cannot find, or past the airspeed's WIND_MAX: one crab angle instead.
+  if (mode === "wind" && (!solved || Math.hypot(solved.path.wx, solved.path.wy) > WIND_MAX))
+    return fitFlightpath(controls, { ...options, crabModel: "constant" });
   if (!solved) throw new FitError(singularMessage(mode));
   const crabModel = mode === "wind" ? "wind" : mode === "linear" ? "linear" : "constant";
   return finish(controls, { ...options, crabModel }, fitted(solved.path, solved.sol, solved.mu), fitFlightpath);

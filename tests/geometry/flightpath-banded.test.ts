@@ -109,8 +109,10 @@ describe("flightpath: the banded solver gives the dense solver's fit", () => {
     expectSameFit(controls.map((c, i) => (i === 3 ? { ...c, enabled: false } : c)));
   });
 
-  it("on 60 noisy controls with leave-one-out, and 300 without", () => {
-    expectSameFit(denseStrip(60, 11));
-    expectSameFit(denseStrip(300, 12), { skipLeaveOneOut: true });
+  // With a knot at every control the dense solver's order is twice the controls: 60 with leave-one-out
+  // and 300 without took 33 s here; 40 and 150 take 4 s.
+  it("on 40 noisy controls with leave-one-out, and 150 without", () => {
+    expectSameFit(denseStrip(40, 11));
+    expectSameFit(denseStrip(150, 12), { skipLeaveOneOut: true });
   }, 600_000);
 });

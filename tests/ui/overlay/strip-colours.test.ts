@@ -45,11 +45,22 @@ const seen = (hex: string, m?: readonly (readonly number[])[]) => {
 };
 
 describe("the strips' colours and drawing order", () => {
-  it("the palette is eight distinct colours, repeated past the eighth strip", () => {
+  it("the palette's eight colours, then a colour of its own for each strip past the eighth", () => {
     expect(new Set(STRIP_PALETTE).size).toBe(8);
-    expect(stripColour(0)).toBe(STRIP_PALETTE[0]);
-    expect(stripColour(8)).toBe(STRIP_PALETTE[0]);
-    expect(stripColour(9)).toBe(STRIP_PALETTE[1]);
+    expect(Array.from({ length: 8 }, (_, i) => stripColour(i))).toEqual(STRIP_PALETTE);
+    const sixteen = Array.from({ length: 16 }, (_, i) => stripColour(i));
+    for (const c of sixteen) expect(c).toMatch(/^#[0-9a-f]{6}$/);
+    // Every pair of the first sixteen apart in normal vision (CIE76 delta E by this file's own
+    // conversion; 2.3 is just noticeable).
+    const labs = sixteen.map((c) => seen(c));
+    let least = Infinity;
+    for (let i = 0; i < labs.length; i++)
+      for (let j = i + 1; j < labs.length; j++)
+        least = Math.min(least, Math.hypot(...labs[i]!.map((v, k) => v - labs[j]![k]!)));
+    // Measured 26.4, the palette's own least pair: the later colours lie farther from every other.
+    // Hues a golden angle apart gave 3.1.
+    expect(least).toBeGreaterThan(20);
+    expect(new Set(Array.from({ length: 40 }, (_, i) => stripColour(i))).size).toBe(40);
   });
 
   it("the first strips' colours stay apart for protan, deutan and tritan vision (a simulation of each)", () => {

@@ -160,16 +160,7 @@ function denseHat(sys: DenseSystem, M: Float64Array): HatBlocks {
     ny = new Float64Array(d);
   for (let i = 0; i < n; i++) {
     rowsOf(sys, i, ax, ay);
-    for (let r = 0; r < d; r++) {
-      let vx = 0,
-        vy = 0;
-      for (let c = 0; c < d; c++) {
-        vx += M[r * d + c]! * ax[c]!;
-        vy += M[r * d + c]! * ay[c]!;
-      }
-      nx[r] = vx;
-      ny[r] = vy;
-    }
+    multiplyPair(M, d, ax, ay, nx, ny);
     let xx = 0,
       xy = 0,
       yy = 0;
@@ -189,6 +180,27 @@ function denseHat(sys: DenseSystem, M: Float64Array): HatBlocks {
   return { hxx, hxy, hyy, beta };
 }
 
+/** M (d x d, row-major) times ax and times ay, into outX and outY. */
+function multiplyPair(
+  M: Float64Array,
+  d: number,
+  ax: Float64Array,
+  ay: Float64Array,
+  outX: Float64Array,
+  outY: Float64Array,
+): void {
+  for (let r = 0; r < d; r++) {
+    let sx = 0,
+      sy = 0;
+    for (let c = 0; c < d; c++) {
+      sx += M[r * d + c]! * ax[c]!;
+      sy += M[r * d + c]! * ay[c]!;
+    }
+    outX[r] = sx;
+    outY[r] = sy;
+  }
+}
+
 /** The hat matrix's columns of control i's x and y rows (Solution.hatColumns), from N⁻¹ = M. */
 function denseHatColumns(sys: DenseSystem, M: Float64Array, i: number): Float64Array {
   const n = sys.t.length,
@@ -201,16 +213,7 @@ function denseHatColumns(sys: DenseSystem, M: Float64Array, i: number): Float64A
   rowsOf(sys, i, ax, ay);
   const vx = new Float64Array(d),
     vy = new Float64Array(d);
-  for (let r = 0; r < d; r++) {
-    let sx = 0,
-      sy = 0;
-    for (let c = 0; c < d; c++) {
-      sx += M[r * d + c]! * ax[c]!;
-      sy += M[r * d + c]! * ay[c]!;
-    }
-    vx[r] = sx;
-    vy[r] = sy;
-  }
+  multiplyPair(M, d, ax, ay, vx, vy);
   for (let j = 0; j < n; j++) {
     rowsOf(sys, j, bx, by);
     let xx = 0,

@@ -1,6 +1,6 @@
 import { readFileSync } from "node:fs";
 import type { Page } from "@playwright/test";
-import { expect, openLing, settled, test } from "./fixtures";
+import { cellStarting, expect, openLing, settled, tableRows, test } from "./fixtures";
 
 /** The paper's column (6) for the five test points, from the bundled sample. */
 const paper = readFileSync(new URL("../public/samples/ling1978-table1.csv", import.meta.url), "utf8")
@@ -40,7 +40,7 @@ test("the app opens with two panes, the controls on both, and the tables", async
   await expect(page.locator("#model")).toHaveValue("flightpath");
   await expect(page.locator("#diagnostics li").first()).toContainText(/k and the crab angle are not constrained/i);
   // The default model reports residual and leave-one-out per control.
-  const loo = await page.locator("#controls-table tbody tr").first().locator("td").nth(8).textContent();
+  const loo = cellStarting((await tableRows(page, "controls"))[0]!, "leave-one-out (");
   expect(Number(loo)).toBeGreaterThan(0);
   await page.screenshot({ path: "test-results/app-1280x800.png" });
 });
@@ -48,12 +48,12 @@ test("the app opens with two panes, the controls on both, and the tables", async
 test("ling1978 puts the targets where the paper's column (6) does", async ({ page }) => {
   await page.locator("#model").selectOption("ling1978");
   await expect(page.locator("#fit-status")).toContainText("ling1978");
-  const rows = await targetRows(page);
+  const rows = await tableRows(page, "targets");
   expect(rows).toHaveLength(5);
   rows.forEach((cells, i) => {
-    expect(cells[0]).toBe(paper[i]!.id);
-    expect(Math.abs(Number(cells[8]) - paper[i]!.X)).toBeLessThanOrEqual(0.02);
-    expect(Math.abs(Number(cells[9]) - paper[i]!.Y)).toBeLessThanOrEqual(0.02);
+    expect(cells.id).toBe(paper[i]!.id);
+    expect(Math.abs(Number(cells.X) - paper[i]!.X)).toBeLessThanOrEqual(0.02);
+    expect(Math.abs(Number(cells.Y) - paper[i]!.Y)).toBeLessThanOrEqual(0.02);
   });
 });
 
@@ -98,12 +98,15 @@ test("the envelope-of-circles layer comes and goes with its toggle", async ({ pa
 
 test("a model that refuses Table 1's controls says why and shows no other model's numbers", async ({ page }) => {
   const before = await targetRows(page);
+  const beforeRows = await tableRows(page, "targets");
   await page.locator("#model").selectOption("tps");
   await expect(page.locator("#diagnostics [role=alert]")).toContainText("tps: the system is singular");
   // The targets' strip positions stand; where tps would put them, nobody knows.
-  const refused = await targetRows(page);
-  expect(refused.map((r) => r.slice(0, 8))).toEqual(before.map((r) => r.slice(0, 8)));
-  for (const cells of refused) expect(cells.slice(8, 10)).toEqual(["–", "–"]);
+  const refused = await tableRows(page, "targets");
+  const placed = (rows: Record<string, string>[]) =>
+    rows.map((r) => [r.id, r.label, r.floe, r.time, r.col, r.row, r.S, r.t]);
+  expect(placed(refused)).toEqual(placed(beforeRows));
+  for (const cells of refused) expect([cells.X, cells.Y]).toEqual(["–", "–"]);
   // Choosing a model that works again refits.
   await page.locator("#model").selectOption("ling1978");
   await expect(page.locator("#diagnostics [role=alert]")).toHaveCount(0);
@@ -233,9 +236,9 @@ test("arrow keys on a focused control marker move it, one undoable step per pres
   await page.keyboard.press("Shift+ArrowUp");
   await expect(page.locator('#controls-table tbody tr[data-id="D"]')).not.toHaveText(before!);
   // Moved north on the map: Y grew, X stayed.
-  const cells = await page.locator('#controls-table tbody tr[data-id="D"] td').allTextContents();
-  expect(Number(cells[5])).toBeCloseTo(63.2, 2);
-  expect(Number(cells[6])).toBeGreaterThan(1);
+  const cells = (await tableRows(page, "controls")).find((r) => r.id === "D")!;
+  expect(Number(cells.X)).toBeCloseTo(63.2, 2);
+  expect(Number(cells.Y)).toBeGreaterThan(1);
   expect(await targetRows(page)).not.toEqual(targetsBefore);
   await page.keyboard.press("Control+z");
   await page.keyboard.press("Control+z");

@@ -2,18 +2,12 @@ import { readFileSync } from "node:fs";
 import type { Page } from "@playwright/test";
 import { parseCsv, readPoints } from "../src/io";
 import { readProject, type Project } from "../src/state";
-import { expect, openLing, ownCopy, refuseStorage, settled, test } from "./fixtures";
+import { expect, openLing, ownCopy, refuseStorage, settled, tableRows, test } from "./fixtures";
 
 /** The Data menu's exports and imports, and the autosave's notice, in the page. */
 
 const XSS_IMG = "<img src=x onerror=window.__xss=1>";
 const XSS_SCRIPT = "<script>window.__xss=1</script>";
-
-/** The targets table as text, one array of cells per row. */
-const targetRows = (page: Page) =>
-  page
-    .locator("#targets-table tbody tr")
-    .evaluateAll((rows) => rows.map((r) => Array.from(r.querySelectorAll("td"), (td) => td.textContent ?? "")));
 
 /** The project in the page, as plain data. */
 const current = (page: Page) =>
@@ -76,14 +70,14 @@ test("targets CSV: the table's numbers to the shown precision, and the error est
     "true_X",
     "true_Y",
   ]);
-  const rows = await targetRows(page);
+  const rows = await tableRows(page, "targets");
   expect(csv.rows).toHaveLength(rows.length);
   csv.rows.forEach((r, i) => {
     const cells = rows[i]!;
-    expect(r.fields[col("id")]).toBe(cells[0]);
-    expect(Number(r.fields[col("X")]).toFixed(3)).toBe(cells[8]);
-    expect(Number(r.fields[col("Y")]).toFixed(3)).toBe(cells[9]);
-    expect(Number(r.fields[col("error_km")]).toFixed(2)).toBe(cells[10]);
+    expect(r.fields[col("id")]).toBe(cells.id);
+    expect(Number(r.fields[col("X")]).toFixed(3)).toBe(cells.X);
+    expect(Number(r.fields[col("Y")]).toFixed(3)).toBe(cells.Y);
+    expect(Number(r.fields[col("error_km")]).toFixed(2)).toBe(cells["error estimate (km)"]);
     expect(r.fields[col("model")]).toBe("flightpath");
     expect(r.fields[col("strip")]).toBe("Ling 1978, Alaska"); // no image: the project's name
   });
@@ -299,12 +293,12 @@ test("on a geographic map GeoJSON is offered and holds the targets, the path and
   expect(kinds.filter((k) => k === "control")).toHaveLength(5);
   expect(kinds.filter((k) => k === "flight-path")).toHaveLength(1);
   // The targets' lon, lat are the table's to its five decimals.
-  const rows = await targetRows(page);
+  const rows = await tableRows(page, "targets");
   g.features
     .filter((f) => f.properties.kind === "target")
     .forEach((f, i) => {
-      expect(f.geometry.coordinates[0]!.toFixed(5)).toBe(rows[i]![10]);
-      expect(f.geometry.coordinates[1]!.toFixed(5)).toBe(rows[i]![11]);
+      expect(f.geometry.coordinates[0]!.toFixed(5)).toBe(rows[i]!.lon);
+      expect(f.geometry.coordinates[1]!.toFixed(5)).toBe(rows[i]!.lat);
     });
   const points = await exported(page, "#export-points");
   expect(points.text.split("\n")[0]).toMatch(/^#CRS: GEOGCS\["WGS 84"/);

@@ -1,18 +1,12 @@
 import type { Page } from "@playwright/test";
 import type L from "leaflet";
-import { expect, openLing, settled, test } from "./fixtures";
+import { expect, openLing, settled, tableRows, test } from "./fixtures";
 
 /** How many points each canvas points layer on the map pane holds (projections, true positions). */
 const mapPoints = (page: Page) =>
   page
     .locator("#map-pane canvas.unbend-points")
     .evaluateAll((cs) => cs.map((c) => Number((c as HTMLCanvasElement).dataset.points)));
-
-/** Each target row's cells as text. */
-const targetCells = (page: Page) =>
-  page
-    .locator("#targets-table tbody tr")
-    .evaluateAll((rows) => rows.map((r) => Array.from(r.querySelectorAll("td"), (td) => td.textContent ?? "")));
 
 /** Click a table row on its id cell (not a field in it), with Shift when `add`. */
 const clickRow = (page: Page, table: string, id: string, add: boolean) =>
@@ -65,12 +59,12 @@ test.describe("deleted points are never drawn", () => {
   }) => {
     for (const id of ["A", "B", "C", "D"]) await page.getByLabel(`use control ${id} in the fit`).uncheck();
     await expect(page.locator("#fit-status")).toContainText("The fit was refused");
-    const rows = await targetCells(page);
+    const rows = await tableRows(page, "targets");
     expect(rows).toHaveLength(5);
     for (const cells of rows) {
       // id, col, row, S, t stand (no fit needed); X, Y and the error estimate are not this fit's to give.
-      expect(Number(cells[6])).not.toBeNaN();
-      expect(cells.slice(8, 11)).toEqual(["–", "–", "–"]);
+      expect(Number(cells.S)).not.toBeNaN();
+      expect([cells.X, cells.Y, cells["error estimate (km)"]]).toEqual(["–", "–", "–"]);
     }
     await expect(page.locator("#targets-table caption")).toContainText("not projected");
     await expect(page.locator("#map-pane .unbend-target-label")).toHaveCount(0);
@@ -184,12 +178,13 @@ test.describe("diagnostics that warn when they should", () => {
     await page.goto("/?sample=chukchi");
     await expect(page.locator("#targets-table tbody tr")).toHaveCount(36);
     await settled(page);
-    expect((await targetCells(page))[0]![8]).not.toBe("–");
+    expect((await tableRows(page, "targets"))[0]!.X).not.toBe("–");
     await page.locator("#model").selectOption("ling1978");
     await expect(page.locator("#model")).toHaveValue("ling1978");
     await expect(page.locator("#fit-status")).toContainText("The fit was refused");
     await expect(page.locator("#diagnostics li.unbend-error")).toContainText("ling1978 needs y(x)");
-    for (const cells of await targetCells(page)) expect(cells.slice(8, 11)).toEqual(["–", "–", "–"]);
+    for (const cells of await tableRows(page, "targets"))
+      expect([cells.X, cells.Y, cells["error estimate (km)"]]).toEqual(["–", "–", "–"]);
     const residuals = await page
       .locator("#controls-table tbody tr")
       .evaluateAll((rows) => rows.map((r) => r.querySelectorAll("td")[7]?.textContent));

@@ -84,3 +84,25 @@ export async function ownCopy(page: import("@playwright/test").Page): Promise<vo
   await page.locator("#project-save-own").click();
   await expect(page.locator("#project-name")).toHaveValue(/\(copy( \d+)?\)$/);
 }
+
+/**
+ * Each body row of `#<table>-table` (targets, controls) as its cells' text keyed by its column's
+ * header ("id", "X", "error estimate (km)"): tests read a cell by its column's name, not its place.
+ */
+export async function tableRows(
+  page: import("@playwright/test").Page,
+  table: string,
+): Promise<Record<string, string>[]> {
+  return page.locator(`#${table}-table`).evaluate((t) => {
+    const head = Array.from(t.querySelectorAll("thead th"), (th) => th.textContent ?? "");
+    return Array.from(t.querySelectorAll("tbody tr"), (tr) =>
+      Object.fromEntries(Array.from(tr.querySelectorAll("td"), (td, i) => [head[i] ?? `#${i}`, td.textContent ?? ""])),
+    );
+  });
+}
+
+/** The value of the first column whose header starts with `prefix` ("leave-one-out (" whatever the unit). */
+export function cellStarting(row: Record<string, string>, prefix: string): string | undefined {
+  const key = Object.keys(row).find((k) => k.startsWith(prefix));
+  return key === undefined ? undefined : row[key];
+}

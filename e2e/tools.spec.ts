@@ -3,7 +3,7 @@ import { mkdtempSync, readFileSync, writeFileSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
 import type { Page } from "@playwright/test";
-import { expect, settled, test } from "./fixtures";
+import { cellStarting, expect, settled, tableRows, test } from "./fixtures";
 
 /** The project in the page (read-only), through the history the app exposes for tests. */
 interface PageProject {
@@ -53,8 +53,8 @@ test("a control pair from the map first; Enter puts the strip end where the fit 
   await page.keyboard.press("Enter");
   await expect(rows(page, "controls")).toHaveCount(6);
   // The strip end went exactly where the fit maps the map end back: its residual is ~0.
-  const cells = await rows(page, "controls").last().locator("td").allTextContents();
-  expect(Math.abs(Number(cells[7]))).toBeLessThan(0.05);
+  const cells = (await tableRows(page, "controls")).at(-1)!;
+  expect(Math.abs(Number(cellStarting(cells, "residual (")))).toBeLessThan(0.05);
 });
 
 test("Esc drops a half-placed pair, then leaves the tool", async ({ page }) => {
@@ -75,9 +75,9 @@ test("a target added on the strip is projected at once, where the command line p
   await expect(rows(page, "targets")).toHaveCount(6);
   const target = (await project(page)).targets.at(-1)!;
   expect(target.id).toBe("T1");
-  const cells = await rows(page, "targets").last().locator("td").allTextContents();
-  const X = Number(cells[8]),
-    Y = Number(cells[9]);
+  const cells = (await tableRows(page, "targets")).at(-1)!;
+  const X = Number(cells.X),
+    Y = Number(cells.Y);
   // The same inputs through the command line: Table 1's controls and the target's S, t
   // (the Ling sample's strip pixels are col = S, row = -t).
   const dir = mkdtempSync(join(tmpdir(), "unbend-e2e-"));
@@ -126,9 +126,7 @@ test("drawing the flight line lays a new S, t frame; undo puts the old one back"
   await expect(page.locator("#tool-select")).toHaveAttribute("aria-pressed", "true");
   const line = (await project(page)).strip.line;
   expect(line.p0).not.toEqual([0, 0]);
-  await expect
-    .poll(async () => (await rows(page, "controls").first().locator("td").allTextContents())[4])
-    .not.toBe(before[4]);
+  await expect.poll(async () => (await tableRows(page, "controls"))[0]!.t).not.toBe(before[4]);
   await page.keyboard.press("Control+z");
   await expect.poll(async () => await rows(page, "controls").first().locator("td").allTextContents()).toEqual(before);
 });

@@ -112,7 +112,10 @@ test("the models but the default unreachable: choosing one says so and refuses i
   await openLing(page);
   await page.locator("#model").selectOption("helmert");
   await expect(status(page)).toHaveText(/^The models could not be loaded \(.+\): reload the page to try again\.$/);
-  await expect(page.locator("#diagnostics [role=alert]")).toContainText("helmert is not loaded");
+  await expect(page.locator("#diagnostics [role=alert]")).toContainText(
+    "helmert's code could not be fetched: reload the page to try again, or choose flightpath",
+  );
+  await expect(page.locator("#diagnostics")).not.toContainText("loadModels");
   await page.locator("#model").selectOption("flightpath");
   await settled(page);
   await expect(page.locator("#diagnostics [role=alert]")).toHaveCount(0);

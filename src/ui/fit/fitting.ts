@@ -2,6 +2,8 @@
 import {
   envelope,
   fitModel,
+  loadsOnDemand,
+  modelsLoaded,
   type Envelope,
   type FlightpathOptions,
   type ModelDiagnostics,
@@ -178,7 +180,14 @@ export function solve(project: Project, live = false, choices?: FitChoices): Out
       },
     };
   } catch (e) {
-    return { ok: false, message: e instanceof Error ? e.message : String(e), ...(placed ? { placed } : {}) };
+    // A model fetched on demand whose code did not come (models-on-demand.ts said so): what to do, not the code's message.
+    const message =
+      loadsOnDemand(project.model) && !modelsLoaded()
+        ? `${project.model}'s code could not be fetched: reload the page to try again, or choose flightpath`
+        : e instanceof Error
+          ? e.message
+          : String(e);
+    return { ok: false, message, ...(placed ? { placed } : {}) };
   }
 }
 

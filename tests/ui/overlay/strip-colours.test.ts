@@ -1,5 +1,11 @@
 import { describe, expect, it } from "vitest";
-import { hiddenAmong, STRIP_PALETTE, stripColour, stripsDrawn } from "../../../src/ui/overlay/strip-colours";
+import {
+  hiddenAmong,
+  STRIP_EXTRA,
+  STRIP_PALETTE,
+  stripColour,
+  stripsDrawn,
+} from "../../../src/ui/overlay/strip-colours";
 
 /** sRGB hex to linear RGB. */
 const linear = (hex: string) =>
@@ -45,22 +51,48 @@ const seen = (hex: string, m?: readonly (readonly number[])[]) => {
 };
 
 describe("the strips' colours and drawing order", () => {
-  it("the palette's eight colours, then a colour of its own for each strip past the eighth", () => {
+  it("the palette's eight colours, then 24 more each its own, then the first again", () => {
     expect(new Set(STRIP_PALETTE).size).toBe(8);
-    expect(Array.from({ length: 8 }, (_, i) => stripColour(i))).toEqual(STRIP_PALETTE);
-    const sixteen = Array.from({ length: 16 }, (_, i) => stripColour(i));
-    for (const c of sixteen) expect(c).toMatch(/^#[0-9a-f]{6}$/);
-    // Every pair of the first sixteen apart in normal vision (CIE76 delta E by this file's own
-    // conversion; 2.3 is just noticeable).
-    const labs = sixteen.map((c) => seen(c));
+    const all = Array.from({ length: 32 }, (_, i) => stripColour(i));
+    expect(all.slice(0, 8)).toEqual(STRIP_PALETTE);
+    expect(new Set(all).size).toBe(32);
+    expect(stripColour(32)).toBe(STRIP_PALETTE[0]);
+    // Every pair of the first sixteen apart in normal vision (CIE76 delta E; 2.3 is just noticeable).
+    // Measured 26.4, the palette's own least pair: the later colours lie farther from every other.
+    // Hues a golden angle apart gave 3.1.
+    const labs = all.slice(0, 16).map((c) => seen(c));
     let least = Infinity;
     for (let i = 0; i < labs.length; i++)
       for (let j = i + 1; j < labs.length; j++)
         least = Math.min(least, Math.hypot(...labs[i]!.map((v, k) => v - labs[j]![k]!)));
-    // Measured 26.4, the palette's own least pair: the later colours lie farther from every other.
-    // Hues a golden angle apart gave 3.1.
     expect(least).toBeGreaterThan(20);
-    expect(new Set(Array.from({ length: 40 }, (_, i) => stripColour(i))).size).toBe(40);
+  });
+
+  it("the 24 past the palette are the rule's: each the candidate farthest from every colour before it", () => {
+    const hex = (h: number, s: number, l: number) => {
+      const a = s * Math.min(l, 1 - l);
+      const channel = (n: number) => {
+        const k = (n + h * 12) % 12;
+        return Math.round(255 * (l - a * Math.max(-1, Math.min(k - 3, 9 - k, 1))))
+          .toString(16)
+          .padStart(2, "0");
+      };
+      return `#${channel(0)}${channel(8)}${channel(4)}`;
+    };
+    const candidates = [0.35, 0.5, 0.65].flatMap((l) => Array.from({ length: 36 }, (_, k) => hex(k / 36, 0.7, l)));
+    const taken = [...STRIP_PALETTE];
+    while (taken.length < 32) {
+      const labs = taken.map((c) => seen(c));
+      let best = "",
+        far = -1;
+      for (const c of candidates) {
+        const x = seen(c);
+        const d = Math.min(...labs.map((t) => Math.hypot(x[0]! - t[0]!, x[1]! - t[1]!, x[2]! - t[2]!)));
+        if (d > far) [best, far] = [c, d];
+      }
+      taken.push(best);
+    }
+    expect(STRIP_EXTRA).toEqual(taken.slice(8));
   });
 
   it("the first strips' colours stay apart for protan, deutan and tritan vision (a simulation of each)", () => {

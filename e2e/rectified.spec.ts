@@ -155,11 +155,11 @@ for (const drawer of ["webgl", "2d"] as const)
     expect(atRest.holes).toBe(0);
     await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
     await page.mouse.down();
-    // About 0.6 km a frame, 3.7 km in all: a pick being corrected. Dragged 18 km (4 and 3 px a frame
-    // here), the control bends the arc path at the full fit's weight so tightly that the far range
-    // inside the bend folds over itself, which the drawing shows as it is.
+    // 3 km a frame, 18 km in all: held at the full fit's weights the arc path folded its far range
+    // over itself from the second frame on (holes where the outline crossed itself); the quick fit
+    // now leaves those choices once it strays from the full fit's k and crab (fitting.ts, strayed).
     for (let k = 1; k <= 6; k++) {
-      await page.mouse.move(box.x + box.width / 2 + 0.8 * k, box.y + box.height / 2 + 0.6 * k);
+      await page.mouse.move(box.x + box.width / 2 + 4 * k, box.y + box.height / 2 + 3 * k);
       await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => r(undefined))));
       const s = await seams(page);
       expect(s.holes, `drag frame ${k}`).toBe(0);

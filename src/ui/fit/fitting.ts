@@ -101,6 +101,25 @@ export interface FitChoices {
   readonly smoothing?: number;
   readonly arcSmoothing?: number;
   readonly crabModel?: "constant" | "wind" | "linear";
+  /** The full fit's k and crab (radians): a quick fit with these choices that strays from them is not taken (strayed). */
+  readonly held?: { readonly k: number; readonly crab: number };
+}
+
+/**
+ * A quick fit with the full fit's choices strays when its k moves more than this fraction from the
+ * full fit's, or its crab more than STRAY_CRAB (radians): the choices (fixed weights) no longer
+ * suit the controls, as when one is dragged kilometres. Dragging the Chukchi sample's C7 by 3 km
+ * moved k 6 % at the full fit's weights and 1 % without them; by 6 km the held arc path folded
+ * the far range over itself, and without them k stayed within 4 % and nothing folded.
+ */
+const STRAY_K = 0.05;
+const STRAY_CRAB = (2 * Math.PI) / 180;
+
+/** Whether a quick fit's k or crab strayed from the full fit's (`held`). */
+export function strayed(d: ModelDiagnostics, held: FitChoices["held"]): boolean {
+  if (!held || d.model !== "flightpath") return false;
+  const { k, crab } = d.details;
+  return !(Math.abs(k.value / held.k - 1) <= STRAY_K && Math.abs(crab.radians - held.crab) <= STRAY_CRAB);
 }
 
 /** The choices in a flightpath fit's diagnostics, or undefined for another model. */
@@ -110,11 +129,13 @@ export function choicesOf(d: ModelDiagnostics): FitChoices | undefined {
   const num = (v: number | undefined) => (v !== undefined && Number.isFinite(v) ? v : undefined);
   const smoothing = num(d.details.smoothing),
     arcSmoothing = num(d.details.arcSmoothing);
+  const { k, crab } = d.details;
   return {
     path,
     ...(smoothing !== undefined ? { smoothing } : {}),
     ...(arcSmoothing !== undefined ? { arcSmoothing } : {}),
     crabModel,
+    ...(Number.isFinite(k.value) && Number.isFinite(crab.radians) ? { held: { k: k.value, crab: crab.radians } } : {}),
   };
 }
 
@@ -125,13 +146,22 @@ export const sameChoices = (a: FitChoices | undefined, b: FitChoices | undefined
   a.path === b.path &&
   a.smoothing === b.smoothing &&
   a.arcSmoothing === b.arcSmoothing &&
-  a.crabModel === b.crabModel;
+  a.crabModel === b.crabModel &&
+  // The k and crab a quick fit is judged by (strayed): a strip's own, not the last strip's.
+  a.held?.k === b.held?.k &&
+  a.held?.crab === b.held?.crab;
 
 /** The options a project's fits take: its fixed k, if any, and a full fit's choices, if given. */
-export const fitOptions = (project: Project, choices: FitChoices | undefined): FlightpathOptions => ({
-  ...choices,
-  ...(project.k !== undefined ? { k: project.k } : {}),
-});
+export function fitOptions(project: Project, choices: FitChoices | undefined): FlightpathOptions {
+  const { path, smoothing, arcSmoothing, crabModel } = choices ?? {};
+  return {
+    ...(path !== undefined ? { path } : {}),
+    ...(smoothing !== undefined ? { smoothing } : {}),
+    ...(arcSmoothing !== undefined ? { arcSmoothing } : {}),
+    ...(crabModel !== undefined ? { crabModel } : {}),
+    ...(project.k !== undefined ? { k: project.k } : {}),
+  };
+}
 
 /** Which models refit themselves (leave-one-out, smoothing by cross-validation): the ones worth a worker. */
 export const refitsItself = (model: string): boolean => model === "flightpath";
@@ -152,7 +182,10 @@ export function solve(project: Project, live = false, choices?: FitChoices): Out
     const options: FlightpathOptions = live
       ? { skipLeaveOneOut: true, ...fitOptions(project, choices) }
       : fitOptions(project, undefined);
-    const fit = fitModel(project.model, frames.controls, options);
+    let fit = fitModel(project.model, frames.controls, options);
+    // The held choices no longer suit the controls (one dragged far): the quick fit that chooses afresh.
+    if (live && choices && strayed(fit.diagnostics, choices.held))
+      fit = fitModel(project.model, frames.controls, { skipLeaveOneOut: true, ...fitOptions(project, undefined) });
     const n = project.targets.length;
     const X = new Float64Array(n),
       Y = new Float64Array(n),

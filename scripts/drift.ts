@@ -9,14 +9,7 @@
  * leave-one-out error interpolated in S between the controls (the app's targets table's rule),
  * taken as a 2-D error, so its 1-sigma per coordinate is that over sqrt(2).
  */
-import {
-  fitFlightpath,
-  interpolatedErrors,
-  leaveOneOutNodes,
-  rangeErrorPerUnit,
-  type Control,
-  type FlightpathOptions,
-} from "../src/geometry";
+import { fitFlightpath, fitErrors, type Control, type FlightpathOptions } from "../src/geometry";
 import { isoInstant } from "../src/sim/instant";
 import { stripFrame, type FlightLine } from "../src/strip";
 import { twoPass, type Pass, type TwoPass } from "../src/sim/two-pass";
@@ -113,11 +106,11 @@ export const trueLegsOf = (tp: TwoPass): TrueLeg[] =>
 /** A pass's sightings: fitted on its own controls (flightpath, `options` its own), projected, with their error estimates. */
 export function sightingsOf(p: PassObservations, options: FlightpathOptions = {}): Sighting[] {
   const fit = fitFlightpath(p.controls, options);
-  const sd = interpolatedErrors(
-    leaveOneOutNodes(fit.diagnostics, p.controls),
+  const sd = fitErrors(
+    fit.diagnostics,
+    p.controls,
     p.targets.map((q) => q.S),
-    Infinity,
-    { t: p.targets.map((q) => q.t), perUnit: rangeErrorPerUnit(fit.diagnostics) },
+    p.targets.map((q) => q.t),
   );
   return p.targets.map((q, i) => {
     const m = fit.toMap(q.S, q.t);

@@ -39,4 +39,4 @@ export { MAX_MAGNITUDE, MIN_SPREAD, magnitudeError, scaleMagnitudeProblem } from
 export { fixedContradicts, FIXED_CONTRADICTS, FIXED_FLOOR } from "./fixed-caution";
 export { sig, toSpan, withSd, type Caution, type CautionKind } from "./cautions";
 export { parseInstant, zoneOfInstant, formatInstant } from "./time";
-export { interpolatedErrors, leaveOneOutNodes, rangeErrorPerUnit, type ErrorNode } from "./position-error";
+export { fitErrors, interpolatedErrors, leaveOneOutNodes, rangeErrorPerUnit, type ErrorNode } from "./position-error";

@@ -81,3 +81,18 @@ export function leaveOneOutNodes(
     return s === undefined ? [] : [{ S: s, e: c.leaveOneOut }];
   });
 }
+
+/**
+ * A fit's error estimate (2-D, map units) at each target (S, t): its controls' leave-one-out errors
+ * (by id) and its range error, interpolatedErrors' rule. `controls`: the ones the fit took.
+ */
+export const fitErrors = (
+  diagnostics: Diagnostics,
+  controls: readonly { readonly id: string; readonly S: number }[],
+  S: ArrayLike<number>,
+  t: ArrayLike<number>,
+): Float64Array =>
+  interpolatedErrors(leaveOneOutNodes(diagnostics, controls), S, Infinity, {
+    t,
+    perUnit: rangeErrorPerUnit(diagnostics),
+  });

@@ -3,16 +3,7 @@
  * map through its strip's fit and in time by its own time or its strip's (what src/tracks takes;
  * the command line's `tracks` and the app's tracks table start here).
  */
-import {
-  FitError,
-  fitModel,
-  interpolatedErrors,
-  leaveOneOutNodes,
-  rangeErrorPerUnit,
-  parseInstant,
-  type Control,
-  type Transform,
-} from "../geometry";
+import { FitError, fitModel, fitErrors, parseInstant, type Control, type Transform } from "../geometry";
 
 import type { MapFrame } from "../crs";
 import type { Pixel } from "../strip";
@@ -153,14 +144,11 @@ export function floeSightings(
       frames.strip,
     );
     // The targets table's estimate (a 2-D error) over sqrt 2: the 1-sigma per coordinate.
-    const errors = interpolatedErrors(
-      leaveOneOutNodes(
-        fit.diagnostics,
-        frames.controls.filter((c) => c.enabled !== false),
-      ),
+    const errors = fitErrors(
+      fit.diagnostics,
+      frames.controls.filter((c) => c.enabled !== false),
       S,
-      Infinity,
-      { t, perUnit: rangeErrorPerUnit(fit.diagnostics) },
+      t,
     );
     floes.forEach(({ t: target, i }, j) => {
       const when = targetTime(s, target, S[j]!);

@@ -1,6 +1,13 @@
 import { readFileSync } from "node:fs";
 import { describe, expect, it } from "vitest";
-import { fitFlightpath, fitModel, interpolatedErrors, leaveOneOutNodes, rangeErrorPerUnit } from "../../src/geometry";
+import {
+  fitErrors,
+  fitFlightpath,
+  fitModel,
+  interpolatedErrors,
+  leaveOneOutNodes,
+  rangeErrorPerUnit,
+} from "../../src/geometry";
 import { twoPass } from "../../src/sim/two-pass";
 import { pairSpec } from "../../src/sim/two-pass-cases";
 import { observationsOf } from "../../scripts/drift";
@@ -83,11 +90,11 @@ describe("the rule's calibration against the simulator's truth", () => {
       for (const p of twoPass(pairSpec(seed)).passes) {
         const o = observationsOf(p);
         const fit = fitFlightpath(o.controls);
-        const e = interpolatedErrors(
-          leaveOneOutNodes(fit.diagnostics, o.controls),
+        const e = fitErrors(
+          fit.diagnostics,
+          o.controls,
           o.targets.map((q) => q.S),
-          Infinity,
-          { t: o.targets.map((q) => q.t), perUnit: rangeErrorPerUnit(fit.diagnostics) },
+          o.targets.map((q) => q.t),
         );
         o.targets.forEach((q, i) => {
           const m = fit.toMap(q.S, q.t);

@@ -6,7 +6,8 @@
  * (Chebyshev's method, third order), until a step is under the cell's limit for a first step or
  * the table's `done` for a second. The 2x2 system is
  * solved in the track's frame (τ, n) at S: there o = (B, A) and F_S = |v| τ + t o', with o' and
- * o'' from the track's turn κ = (n · P'') / |v| and its slope. A point whose steps do not settle,
+ * o'' from the track's turn κ = (n · P'') / |v| and its slope (for a wind's crab, in x and y:
+ * nodeRunWind). A point whose steps do not settle,
  * that ends past its margin or off the cubic piece of its last step, is left for the grid's way
  * (inverse-run.ts). One loop per crab model; no call, no allocation (docs/performance.md).
  */
@@ -155,8 +156,10 @@ export function nodeRun(
 }
 
 /**
- * nodeRun for a wind's crab: sin c = w · n, the beam o = a (sin c τ + cos c n), whose turn is the
- * track's times a (w · τ + cos c) / cos c, along (-cos c, sin c) in the frame.
+ * nodeRun for a wind's crab: sin c = w · n, the beam o = a (sin c τ + cos c n). Its steps work in
+ * the track's unnormalised frame (v, v⊥), where |v| sin c = w × v needs no root and the one square
+ * root, |v| cos c, and the divisions by it and by |v|² can run side by side (1.13-1.16 x the
+ * normalised frame's two roots in a row: docs/performance.md).
  */
 // eslint-disable-next-line max-lines-per-function -- a hot loop written out straight (docs/performance.md)
 export function nodeRunWind(
@@ -244,43 +247,55 @@ export function nodeRunWind(
       const vx = cx1 + u * (2 * cx2 + 3 * u * cx3),
         vy = cy1 + u * (2 * cy2 + 3 * u * cy3);
       const ax = 2 * cx2 + 6 * u * cx3,
-        ay = 2 * cy2 + 6 * u * cy3;
+        ay = 2 * cy2 + 6 * u * cy3,
+        jx = 6 * cx3,
+        jy = 6 * cy3;
+      // In the track's unnormalised frame (v, v⊥): s = |v| sin c = w × v, c = |v| cos c, and the beam
+      // o = a (s v + c v⊥) / |v|²; the square root and the two divisions do not wait on each other.
       const v2 = vx * vx + vy * vy,
-        sp = Math.sqrt(v2),
-        qv = 1 / sp,
-        tx = vx * qv,
-        ty = vy * qv;
-      // The crab at this track: sin c = w · n, as pathAt.
-      const sc = wy * tx - wx * ty,
-        cc = Math.sqrt(1 - sc * sc),
-        wt = wx * tx + wy * ty,
-        tn = sc / cc;
-      const Bt = a * sc,
-        An = a * cc;
-      const rx = co[o + 2]! + u * (cx1 + u * (cx2 + u * cx3)) + t * (Bt * tx - An * ty) - X,
-        ry = co[o + 6]! + u * (cy1 + u * (cy2 + u * cy3)) + t * (An * tx + Bt * ty) - Y;
-      const rt = rx * tx + ry * ty,
-        rn = ry * tx - rx * ty;
-      const at = ax * tx + ay * ty,
-        an = ay * tx - ax * ty,
-        k = an * qv,
-        kp = (6 * (cy3 * tx - cx3 * ty) - 2 * k * at) * qv;
-      // o' = g (-1, tan c) with g = a κ (w · τ + cos c); o'' from g' and the frame's turn.
-      const g = a * k * (wt + cc),
-        g1 = a * (wt + cc) * (kp + k * k * tn);
-      const o1t = -g,
-        o1n = g * tn,
-        o2t = -g1 - g * tn * k,
-        o2n = g1 * tn - g * k * (1 + wt / (cc * cc * cc));
-      const al = sp + t * o1t,
-        be = t * o1n,
-        inv = 1 / (al * An - Bt * be);
-      const dS = (An * rt - Bt * rn) * inv,
-        dt = (al * rn - be * rt) * inv;
-      const Ft = (at + t * o2t) * dS * dS + 2 * o1t * dS * dt,
-        Fn = (an + t * o2n) * dS * dS + 2 * o1n * dS * dt;
-      S -= dS + 0.5 * (An * Ft - Bt * Fn) * inv;
-      t -= dt + 0.5 * (al * Fn - be * Ft) * inv;
+        s = wy * vx - wx * vy,
+        c2 = v2 - s * s,
+        c = Math.sqrt(c2),
+        ic2 = 1 / c2,
+        iv2 = 1 / v2;
+      // Their slopes along S (P''' is j, P'''' is 0): of |v|², s and c, once and twice.
+      const w1 = 2 * (vx * ax + vy * ay),
+        w2 = 2 * (ax * ax + ay * ay + vx * jx + vy * jy),
+        s1 = wy * ax - wx * ay,
+        s2 = wy * jx - wx * jy,
+        ic = c * ic2,
+        c1 = (0.5 * w1 - s * s1) * ic,
+        c11 = (0.5 * w2 - s1 * s1 - s * s2 - c1 * c1) * ic;
+      // o = q m with q = a / |v|², m = s v + c v⊥; o' and o'' by the product rule.
+      const q = a * iv2,
+        r1 = w1 * iv2,
+        q1 = -q * r1,
+        q2 = q * (2 * r1 * r1 - w2 * iv2);
+      const mx = s * vx - c * vy,
+        my = s * vy + c * vx,
+        m1x = s1 * vx + s * ax - c1 * vy - c * ay,
+        m1y = s1 * vy + s * ay + c1 * vx + c * ax,
+        m2x = s2 * vx + 2 * (s1 * ax - c1 * ay) + s * jx - c11 * vy - c * jy,
+        m2y = s2 * vy + 2 * (s1 * ay + c1 * ax) + s * jy + c11 * vx + c * jx;
+      const ox = q * mx,
+        oy = q * my,
+        o1x = q1 * mx + q * m1x,
+        o1y = q1 * my + q * m1y,
+        o2x = q2 * mx + 2 * q1 * m1x + q * m2x,
+        o2y = q2 * my + 2 * q1 * m1y + q * m2y;
+      const rx = co[o + 2]! + u * (cx1 + u * (cx2 + u * cx3)) + t * ox - X,
+        ry = co[o + 6]! + u * (cy1 + u * (cy2 + u * cy3)) + t * oy - Y;
+      // The Jacobian [F_S, o] with F_S = v + t o', inverted by Cramer's rule.
+      const fx = vx + t * o1x,
+        fy = vy + t * o1y,
+        inv = 1 / (fx * oy - ox * fy);
+      const dS = (oy * rx - ox * ry) * inv,
+        dt = (fx * ry - fy * rx) * inv;
+      // The curvature term: half of J⁻¹ F''(d, d), F_SS = P'' + t o'', F_St = o'.
+      const hx = (ax + t * o2x) * dS * dS + 2 * o1x * dS * dt,
+        hy = (ay + t * o2y) * dS * dS + 2 * o1y * dS * dt;
+      S -= dS + 0.5 * (oy * hx - ox * hy) * inv;
+      t -= dt + 0.5 * (fx * hy - fy * hx) * inv;
       const limit = pass === 0 ? first : done;
       if (Math.abs(dS) <= limit && Math.abs(dt) <= limit) {
         settled = v2 > 1e-300 && S >= base && S < co[o + 1]!;

@@ -1,6 +1,7 @@
 import { describe, expect, it } from "vitest";
 import { invertInto, scanInvert, type InverseState } from "../../src/geometry/flightpath/inverse";
 import { nodeRun, nodeRunWind } from "../../src/geometry/flightpath/inverse-node-run";
+import { CELL_NUMBERS } from "../../src/geometry/flightpath/inverse-nodes";
 import { pathAt } from "../../src/geometry/flightpath/path";
 import { seededRng, type Rng } from "../../src/sim";
 import { kinds, randomInverse } from "./random-inverse";
@@ -54,7 +55,10 @@ function firstStepError(inv: InverseState, S: number, t: number, u: number, w: n
     tg = t + eps * span * w;
   const table = {
     ...{ x0: X[0]! - 0.5, y0: Y[0]! - 0.5, perUnit: 1, nx: 1, ny: 1, done: 0, expand: false },
-    ...{ nodes: [0, 1, 2, 3].flatMap(() => [Sg, tg, 0, 0, 0, 0]), cells: [Infinity, Infinity, Infinity] },
+    ...{
+      nodes: [0, 1, 2, 3].flatMap(() => [Sg, tg, 0, 0, 0, 0]),
+      cells: [Infinity, Infinity, Infinity, -Infinity, Infinity],
+    },
   };
   const So = new Float64Array(1),
     to = new Float64Array(1);
@@ -162,7 +166,12 @@ describe("the inverse's nodes", () => {
       const table = inv.nodes!;
       const { X, Y } = targets(rng, inv, 2000, 0.2, 0);
       const oneStep = (expand: boolean) => {
-        const tb = { ...table, expand, done: Infinity, cells: table.cells.map((c, i) => (i % 3 === 2 ? Infinity : c)) };
+        const tb = {
+          ...table,
+          expand,
+          done: Infinity,
+          cells: table.cells.map((c, i) => (i % CELL_NUMBERS === 2 ? Infinity : c)),
+        };
         const n = X.length,
           S = new Float64Array(n).fill(NaN),
           t = new Float64Array(n).fill(NaN);

@@ -8,10 +8,11 @@
  * solved in the track's frame (τ, n) at S: there o = (B, A) and F_S = |v| τ + t o', with o' and
  * o'' from the track's turn κ = (n · P'') / |v| and its slope (for a wind's crab, in x and y:
  * nodeRunWind). A point whose steps do not settle,
- * that ends past its margin or off the cubic piece of its last step, is left for the grid's way
+ * that ends outside the cell's S interval, past its margin in t or off the cubic piece of its last
+ * step, is left for the grid's way
  * (inverse-run.ts). One loop per crab model; no call, no allocation (docs/performance.md).
  */
-import type { NodeTable } from "./inverse-nodes";
+import { CELL_NUMBERS, type NodeTable } from "./inverse-nodes";
 import type { RootPath } from "./inverse-root";
 import type { PathState } from "./path";
 
@@ -47,7 +48,7 @@ export function nodeRun(
     const inside = gx >= 0 && gx < nx && gy >= 0 && gy < ny;
     const col = inside ? gx | 0 : 0,
       row = inside ? gy | 0 : 0;
-    const c = 3 * (row * nx + col),
+    const c = CELL_NUMBERS * (row * nx + col),
       margin = inside ? cells[c]! : -1,
       first = inside ? cells[c + 2]! : 0;
     if (!(margin > 0)) {
@@ -65,7 +66,7 @@ export function nodeRun(
       w10 = fx * (1 - fy),
       w01 = (1 - fx) * fy,
       w11 = fx * fy;
-    // The bilinear guess bounds where the answer may end (the margin); the start adds half the corners' expansions.
+    // The bilinear guess bounds where t may end (the margin); the start adds half the corners' expansions.
     const Sg = w00 * nodes[q]! + w10 * nodes[q + 6]! + w01 * nodes[r]! + w11 * nodes[r + 6]!,
       tg = w00 * nodes[q + 1]! + w10 * nodes[q + 7]! + w01 * nodes[r + 1]! + w11 * nodes[r + 7]!;
     let S = Sg,
@@ -188,7 +189,7 @@ export function nodeRunWind(
     const inside = gx >= 0 && gx < nx && gy >= 0 && gy < ny;
     const col = inside ? gx | 0 : 0,
       row = inside ? gy | 0 : 0;
-    const c = 3 * (row * nx + col),
+    const c = CELL_NUMBERS * (row * nx + col),
       margin = inside ? cells[c]! : -1,
       first = inside ? cells[c + 2]! : 0;
     if (!(margin > 0)) {
@@ -206,7 +207,7 @@ export function nodeRunWind(
       w10 = fx * (1 - fy),
       w01 = (1 - fx) * fy,
       w11 = fx * fy;
-    // The bilinear guess bounds where the answer may end (the margin); the start adds half the corners' expansions.
+    // The bilinear guess bounds where t may end (the margin); the start adds half the corners' expansions.
     const Sg = w00 * nodes[q]! + w10 * nodes[q + 6]! + w01 * nodes[r]! + w11 * nodes[r + 6]!,
       tg = w00 * nodes[q + 1]! + w10 * nodes[q + 7]! + w01 * nodes[r + 1]! + w11 * nodes[r + 7]!;
     let S = Sg,
@@ -302,7 +303,12 @@ export function nodeRunWind(
         break;
       }
     }
-    if (!(settled && Math.abs(S - Sg) <= margin && Math.abs(t - tg) <= margin && Math.abs(t) < cells[c + 1]!)) {
+    if (!(
+      settled &&
+      (Math.abs(S - Sg) <= margin || (S >= cells[c + 3]! && S <= cells[c + 4]!)) &&
+      Math.abs(t - tg) <= margin &&
+      Math.abs(t) < cells[c + 1]!
+    )) {
       left[count++] = i;
       continue;
     }

@@ -38,12 +38,14 @@ export const NODE_STEP_DONE = 1e-6;
  * the guess's), times FIRST_STEP_SAFETY, keeps C step³ under FIRST_STEP_ERROR of the S range;
  * errors under ROUNDING of the range measure only rounding.
  */
-const FIRST_STEP_ERROR = 1e-14,
+const FIRST_STEP_ERROR = 1e-12,
   FIRST_STEP_SAFETY = 8,
   ROUNDING = 1e-15;
 
 /** Numbers per node in NodeTable.nodes. */
 export const NODE = 6;
+/** Numbers per cell in NodeTable.cells. */
+export const CELL_NUMBERS = 5;
 /**
  * The expansions are added where under this share of the vouching cells would settle in one step
  * from the bilinear guess alone (its error at the cell's centre under the cell's first-step
@@ -67,10 +69,11 @@ export interface NodeTable {
    */
   readonly nodes: number[];
   /**
-   * Per cell, two numbers: the largest |S - guess| and |t - guess| a point may end at (at most
-   * NODE_MARGIN of a cell), over which the cell vouches, -1 where it does not; the bound under
-   * which |t| must lie (reach, and the other runs' roots: the cell's bound); the limit under
-   * which a first step ends the steps (at least `done`).
+   * Per cell, CELL_NUMBERS numbers: the room the cell's S interval leaves about its corners' S (at
+   * most NODE_MARGIN of a cell), which also bounds |t - guess|, -1 where the cell does not vouch;
+   * the bound under which |t| must lie (reach, and the other runs' roots: the cell's bound); the
+   * limit under which a first step ends the steps (at least `done`); the S interval over which the
+   * cell vouches (its corners' S widened by the room), in which the answer must end.
    */
   readonly cells: number[];
   /** A step under this ends the steps (NODE_STEP_DONE of the S range). */
@@ -168,7 +171,7 @@ export function buildNodes(
   // The beam's part along the normal: a, or a cos(crab) >= a sqrt(1 - w²) for a wind's.
   const beamN = Math.abs(path.a) * Math.sqrt(1 - w * w);
   const slack = GRID_SLACK * d;
-  const cells = new Float64Array(3 * nx * ny).fill(-1);
+  const cells = new Float64Array(CELL_NUMBERS * nx * ny).fill(-1);
   for (let cell = 0; cell < nx * ny; cell++) {
     const at = CELL * cell,
       kind = cellInts[at]!;
@@ -193,8 +196,10 @@ export function buildNodes(
     const xa = x0 + col * d - slack,
       ya = y0 + row * d - slack;
     if (strictlyMonotone(reg.geom, beamN, xa, ya, xa + d + 2 * slack, ya + d + 2 * slack, ka, kb)) {
-      cells[3 * cell] = margin;
-      cells[3 * cell + 1] = tMax;
+      cells[CELL_NUMBERS * cell] = margin;
+      cells[CELL_NUMBERS * cell + 1] = tMax;
+      cells[CELL_NUMBERS * cell + 3] = lo;
+      cells[CELL_NUMBERS * cell + 4] = hi;
     }
   }
   const nodes = new Array<number>(NODE * count).fill(0);
@@ -280,8 +285,8 @@ function firstStepLimits(
   for (let cell = 0; cell < n; cell++) {
     X[cell] = x0 + ((cell % nx) + 0.5) * d;
     Y[cell] = y0 + (Math.floor(cell / nx) + 0.5) * d;
-    cells[3 * cell + 2] = Infinity;
-    wanted[cell] = cells[3 * cell]! > 0 ? 1 : 0;
+    cells[CELL_NUMBERS * cell + 2] = Infinity;
+    wanted[cell] = cells[CELL_NUMBERS * cell]! > 0 ? 1 : 0;
   }
   answerWhere(
     wanted,
@@ -302,7 +307,7 @@ function firstStepLimits(
       tg = 0.25 * (nodes[q + 1]! + nodes[q + NODE + 1]! + nodes[r + 1]! + nodes[r + NODE + 1]!);
     const e0 = Math.max(Math.abs(Sg - S[cell]!), Math.abs(tg - t[cell]!)),
       e1 = Math.max(Math.abs(S1[cell]! - S[cell]!), Math.abs(t1[cell]! - t[cell]!), ROUNDING * range);
-    if (cells[3 * cell]! > 0 && e0 > 0 && e1 === e1) constant[cell] = e1 / (e0 * e0 * e0);
+    if (cells[CELL_NUMBERS * cell]! > 0 && e0 > 0 && e1 === e1) constant[cell] = e1 / (e0 * e0 * e0);
     if (e0 === e0) guessError[cell] = e0;
   }
   let vouching = 0,
@@ -314,10 +319,10 @@ function firstStepLimits(
     for (let j = Math.max(0, row - 1); j <= Math.min(ny - 1, row + 1); j++)
       for (let i = Math.max(0, col - 1); i <= Math.min(nx - 1, col + 1); i++) C = Math.max(C, constant[j * nx + i]!);
     const limit = Math.cbrt((FIRST_STEP_ERROR * range) / (FIRST_STEP_SAFETY * C));
-    cells[3 * cell + 2] = Math.max(done, Math.min(limit, cells[3 * cell]!));
-    if (cells[3 * cell]! > 0) {
+    cells[CELL_NUMBERS * cell + 2] = Math.max(done, Math.min(limit, cells[CELL_NUMBERS * cell]!));
+    if (cells[CELL_NUMBERS * cell]! > 0) {
       vouching++;
-      if (guessError[cell]! <= cells[3 * cell + 2]!) oneStep++;
+      if (guessError[cell]! <= cells[CELL_NUMBERS * cell + 2]!) oneStep++;
     }
   }
   return vouching > 0 ? oneStep / vouching : 1;

@@ -59,9 +59,7 @@ export function nodeRun(
     const q = 6 * (row * NX + col),
       r = q + 6 * NX,
       fx = gx - col,
-      fy = gy - row,
-      ex = fx - 1,
-      ey = fy - 1;
+      fy = gy - row;
     const w00 = (1 - fx) * (1 - fy),
       w10 = fx * (1 - fy),
       w01 = (1 - fx) * fy,
@@ -73,18 +71,17 @@ export function nodeRun(
       t = tg,
       settled = false;
     if (expand) {
+      // Half of Σ w (f - corner) · gradient over the corners: the two corners along x share w fx (1 - fx), those along y w fy (1 - fy).
+      const hx = 0.5 * fx * (1 - fx),
+        hy = 0.5 * fy * (1 - fy),
+        lx = 1 - fx,
+        ly = 1 - fy;
       S +=
-        0.5 *
-        (w00 * (fx * nodes[q + 2]! + fy * nodes[q + 3]!) +
-          w10 * (ex * nodes[q + 8]! + fy * nodes[q + 9]!) +
-          w01 * (fx * nodes[r + 2]! + ey * nodes[r + 3]!) +
-          w11 * (ex * nodes[r + 8]! + ey * nodes[r + 9]!));
+        hx * (ly * (nodes[q + 2]! - nodes[q + 8]!) + fy * (nodes[r + 2]! - nodes[r + 8]!)) +
+        hy * (lx * (nodes[q + 3]! - nodes[r + 3]!) + fx * (nodes[q + 9]! - nodes[r + 9]!));
       t +=
-        0.5 *
-        (w00 * (fx * nodes[q + 4]! + fy * nodes[q + 5]!) +
-          w10 * (ex * nodes[q + 10]! + fy * nodes[q + 11]!) +
-          w01 * (fx * nodes[r + 4]! + ey * nodes[r + 5]!) +
-          w11 * (ex * nodes[r + 10]! + ey * nodes[r + 11]!));
+        hx * (ly * (nodes[q + 4]! - nodes[q + 10]!) + fy * (nodes[r + 4]! - nodes[r + 10]!)) +
+        hy * (lx * (nodes[q + 5]! - nodes[r + 5]!) + fx * (nodes[q + 11]! - nodes[r + 11]!));
     }
     for (let pass = 0; pass < 2; pass++) {
       // The slot of S, as mapRun finds it.
@@ -200,9 +197,7 @@ export function nodeRunWind(
     const q = 6 * (row * NX + col),
       r = q + 6 * NX,
       fx = gx - col,
-      fy = gy - row,
-      ex = fx - 1,
-      ey = fy - 1;
+      fy = gy - row;
     const w00 = (1 - fx) * (1 - fy),
       w10 = fx * (1 - fy),
       w01 = (1 - fx) * fy,
@@ -214,18 +209,17 @@ export function nodeRunWind(
       t = tg,
       settled = false;
     if (expand) {
+      // Half of Σ w (f - corner) · gradient over the corners: the two corners along x share w fx (1 - fx), those along y w fy (1 - fy).
+      const hx = 0.5 * fx * (1 - fx),
+        hy = 0.5 * fy * (1 - fy),
+        lx = 1 - fx,
+        ly = 1 - fy;
       S +=
-        0.5 *
-        (w00 * (fx * nodes[q + 2]! + fy * nodes[q + 3]!) +
-          w10 * (ex * nodes[q + 8]! + fy * nodes[q + 9]!) +
-          w01 * (fx * nodes[r + 2]! + ey * nodes[r + 3]!) +
-          w11 * (ex * nodes[r + 8]! + ey * nodes[r + 9]!));
+        hx * (ly * (nodes[q + 2]! - nodes[q + 8]!) + fy * (nodes[r + 2]! - nodes[r + 8]!)) +
+        hy * (lx * (nodes[q + 3]! - nodes[r + 3]!) + fx * (nodes[q + 9]! - nodes[r + 9]!));
       t +=
-        0.5 *
-        (w00 * (fx * nodes[q + 4]! + fy * nodes[q + 5]!) +
-          w10 * (ex * nodes[q + 10]! + fy * nodes[q + 11]!) +
-          w01 * (fx * nodes[r + 4]! + ey * nodes[r + 5]!) +
-          w11 * (ex * nodes[r + 10]! + ey * nodes[r + 11]!));
+        hx * (ly * (nodes[q + 4]! - nodes[q + 10]!) + fy * (nodes[r + 4]! - nodes[r + 10]!)) +
+        hy * (lx * (nodes[q + 5]! - nodes[r + 5]!) + fx * (nodes[q + 11]! - nodes[r + 11]!));
     }
     for (let pass = 0; pass < 2; pass++) {
       let o: number;

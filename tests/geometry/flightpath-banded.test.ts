@@ -1,17 +1,18 @@
 import { describe, expect, it } from "vitest";
 import { type Control, fitFlightpath, type FlightpathOptions } from "../../src/geometry";
+import { denseSystem } from "../../src/geometry/flightpath/system-dense";
 import { makeControls, realistic130km, seededRng, turnInWindOffLine, wandering7 } from "../../src/sim";
 
 /**
  * The banded solver and its warm-started leave-one-out refits against the dense cardinal-basis
- * solver with full refits (the code before them, kept as `solver: "dense"`): the same fit to 1e-9
+ * solver with full refits (the code before them, kept as `solver: denseSystem`): the same fit to 1e-9
  * of the case's extent, on every size both can run, in every offset mode.
  */
 const REL = 1e-9;
 
 function expectSameFit(controls: readonly Control[], options: FlightpathOptions = {}) {
   const banded = fitFlightpath(controls, options),
-    dense = fitFlightpath(controls, { ...options, solver: "dense" });
+    dense = fitFlightpath(controls, { ...options, solver: denseSystem });
   const db = banded.diagnostics.details,
     dd = dense.diagnostics.details;
   const X = controls.map((c) => c.X),

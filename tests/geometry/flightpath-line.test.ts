@@ -113,3 +113,38 @@ describe("flightpath: the heading's roughness where k and the crab are held", ()
     expect(d.arcSmoothing).toBeGreaterThan(ARC_HELD_OFFSETS_MAX_SMOOTHING);
   });
 });
+
+describe("flightpath: the picked t of controls that all lie on the line", () => {
+  // A control picked on the line has a t that is picking noise. ling1978 takes its controls on one line
+  // (their mean t); flightpath draws them to their mean by how much their spread exceeds the noise
+  // (arc.ts, lineWeightOf). Development seeds 1-40, the simulator's truth at 40 targets each: the
+  // targets' RMS error with the picked t over that with t exactly 0 was 1.040 when each control
+  // was taken at its picked t, and 1.006 drawn to the mean.
+  it("costs the targets at most 2 % over controls given t exactly 0", () => {
+    let picked = 0,
+      exact = 0;
+    for (let seed = 1; seed <= 40; seed++) {
+      const heading = [0, Math.PI / 2, (5 * Math.PI) / 4][(seed - 1) % 3]!;
+      const sc = nearLine130km({ seed, heading });
+      const line = nearLine130km({ seed, heading, exactLine: true });
+      picked += errors(fitFlightpath(sc.controls), sc).rms ** 2;
+      exact += errors(fitFlightpath(line.controls), line).rms ** 2;
+    }
+    expect(Math.sqrt(picked / exact)).toBeLessThan(1.02);
+  }, 120_000);
+
+  it("draws noise-level t to their mean, and keeps a control truly 2 km off the line where it is", () => {
+    const sc = nearLine130km({ seed: 5, controls: 7 });
+    const d = lineDetails(sc.controls);
+    expect(d.path).toBe("arc");
+    expect(d.arcLineWeight).toBeLessThan(0.5);
+    // Control 3 moved to t = 2 km (picked 30 m off), its map point the flight's there.
+    const c = sc.controls[3]!,
+      at = sc.flight.toMap(c.S, 2);
+    const off = sc.controls.map((x, i) => (i === 3 ? { ...x, t: 2.03, X: at.X, Y: at.Y } : x));
+    const f = fitFlightpath(off);
+    const p = f.toMap(c.S, 2.03);
+    expect(Math.hypot(p.X - at.X, p.Y - at.Y)).toBeLessThan(0.2);
+    expect(f.diagnostics.details.arcLineWeight ?? 1).toBeGreaterThan(0.9);
+  }, 30_000);
+});

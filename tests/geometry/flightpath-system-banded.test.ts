@@ -33,7 +33,21 @@ function randomSystems(seed: number, m: number, n: number, q: number) {
       W[i * m + j] = out[0]!;
     }
   }
-  const dense: DenseSystem = { kind: "dense", m, q, W, t, X, Y, dx, dy, fx, fy, K: roughnessMatrix(xs) };
+  const dense: DenseSystem = {
+    kind: "dense",
+    m,
+    q,
+    W,
+    t,
+    X,
+    Y,
+    dx,
+    dy,
+    fx,
+    fy,
+    K: roughnessMatrix(xs),
+    solve: solveDense,
+  };
   const basis = localBasis(xs);
   const first = new Int32Array(n),
     weights = new Float64Array(n * basis.width);

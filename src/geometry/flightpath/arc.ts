@@ -81,7 +81,12 @@ export interface ArcSeed {
 }
 
 /** An arc fit with the roughness weight and knot subdivision it was made with. */
-export type ArcPath = ArcFit & { readonly smoothing: number; readonly subdivision: number };
+export type ArcPath = ArcFit & {
+  readonly smoothing: number;
+  readonly subdivision: number;
+  /** The weight the controls' t were drawn to their mean with (lineWeight), 1 where they were not. */
+  readonly lineWeight: number;
+};
 
 /**
  * The arc-length path seeded from a spline path: heading knots at the spline's knots and between
@@ -90,9 +95,14 @@ export type ArcPath = ArcFit & { readonly smoothing: number; readonly subdivisio
  * Fitted in the path's own frame (see ArcFrame), so that it is the same at any heading, position
  * and scale, and returned in map terms.
  */
-export function arcFromSpline(seed: ArcSeed, smoothing?: number, subdivision?: number): ArcPath | undefined {
+export function arcFromSpline(
+  seed: ArcSeed,
+  smoothing?: number,
+  subdivision?: number,
+  lineWeight?: number,
+): ArcPath | undefined {
   const frame = arcFrame(seed.knots, seed.px, seed.py, seed.X, seed.Y);
-  const fit = arcInFrame(frameSeed(frame, seed), smoothing, subdivision);
+  const fit = arcInFrame(frameSeed(frame, seed), smoothing, subdivision, lineWeight);
   return fit && mapFit(frame, fit);
 }
 
@@ -121,7 +131,7 @@ function frameSeed(f: ArcFrame, seed: ArcSeed): ArcSeed {
 }
 
 /** arcFromSpline in the frame. */
-function arcInFrame(seed: ArcSeed, smoothing?: number, subdivision?: number): ArcPath | undefined {
+function arcInFrame(seed: ArcSeed, smoothing?: number, subdivision?: number, lineWeight = 1): ArcPath | undefined {
   const { knots, px, py } = seed;
   const m = knots.length;
   const hk: number[] = [];
@@ -164,9 +174,9 @@ function arcInFrame(seed: ArcSeed, smoothing?: number, subdivision?: number): Ar
   const d = runoutLength(knots);
   const setup = arcSetup(data, hkArr, [d, d]);
   /** A refinement at weight mu, from the spline's path or from a neighbouring weight's solution. */
-  const run = (mu: number, from?: ArcFit) =>
+  const run = (mu: number, from?: ArcFit, d = data) =>
     refineArcLength(
-      data,
+      d,
       {
         knots: hkArr,
         theta: from?.theta ?? theta,
@@ -184,7 +194,10 @@ function arcInFrame(seed: ArcSeed, smoothing?: number, subdivision?: number): Ar
       },
       setup,
     );
-  if (smoothing !== undefined) return withSmoothing(physical(run(smoothing)), smoothing, sub);
+  if (smoothing !== undefined) {
+    const d = lineWeight < 1 ? { ...data, t: towardMean(data.t, lineWeight) } : data;
+    return withSmoothing(physical(run(smoothing, undefined, d)), smoothing, sub, lineWeight);
+  }
   // Restricted (marginal) likelihood with the noise variance profiled out (Wood 2011):
   // (N - p0) log(rss + μ θᵀKθ) + log det(JᵀJ + μK) - rank(K) log μ, p0 the unpenalised count.
   const n = seed.S.length,
@@ -216,15 +229,49 @@ function arcInFrame(seed: ArcSeed, smoothing?: number, subdivision?: number): Ar
     if (mu <= NOISE_PROBE * (1 + ROUNDING) && score > lowest + SCORE_STOP) break;
   }
   // Where the controls show picking noise, the bound itself: the likelihood cannot tell noise from wander.
-  const floor = bounded && showsNoise(tried, n) ? ARC_HELD_OFFSETS_MAX_SMOOTHING : 0;
+  const noisy = bounded && showsNoise(tried, n),
+    floor = noisy ? ARC_HELD_OFFSETS_MAX_SMOOTHING : 0;
   for (const x of tried) {
     if (x.mu < floor * (1 - ROUNDING)) continue;
     if (x.score < bestScore) {
       bestScore = x.score;
-      best = withSmoothing(x.f, x.mu, sub);
+      best = withSmoothing(x.f, x.mu, sub, 1);
     }
   }
-  return best;
+  // ... and there the picked t, as much noise as offset, drawn to their mean, and the bound fitted again.
+  const w = noisy && best ? lineWeightOf(data.t, best.alongRss, best.kappa) : 1;
+  if (!(best && w < 1)) return best;
+  const again = physical(run(best.smoothing, best, { ...data, t: towardMean(data.t, w) }));
+  return again ? withSmoothing(again, best.smoothing, sub, w) : best;
+}
+
+/**
+ * How far the controls' t keep from their mean where they all lie near the line and show picking
+ * noise (an empirical Bayes weight, as James and Stein's): W = τ² / (τ² + σ²), τ² = max(0, s² - σ²),
+ * s² the t's sample variance and σ² the noise, taken from the along-track residuals (the part the
+ * heading barely moves; n - 2 degrees of freedom for the along-track position and speed) over κ².
+ * A spread no larger than the noise gives W = 0: every control at the controls' mean t, as ling1978
+ * takes them on one line; a control truly off the line by many σ keeps nearly all of its offset.
+ * Near-line strips of seeds 1-200 in still air, flightpath over ling1978, pooled / 95th percentile /
+ * largest: 0.892 / 1.14 / 1.31 with the picked t, 0.858 / 1.05 / 1.15 with this (docs/flightpath-choices.md).
+ */
+function lineWeightOf(t: Float64Array, alongRss: number, kappa: number): number {
+  const n = t.length;
+  if (n < 3 || !(kappa !== 0)) return 1;
+  const sigma2 = alongRss / (n - 2) / (kappa * kappa);
+  let mean = 0;
+  for (const v of t) mean += v / n;
+  let s2 = 0;
+  for (const v of t) s2 += (v - mean) ** 2 / (n - 1);
+  const tau2 = Math.max(0, s2 - sigma2);
+  return sigma2 > 0 ? tau2 / (tau2 + sigma2) : 1;
+}
+
+/** The t drawn to their mean: each keeps the fraction w of its offset from it. */
+function towardMean(t: Float64Array, w: number): Float64Array {
+  let mean = 0;
+  for (const v of t) mean += v / t.length;
+  return t.map((v) => mean + w * (v - mean));
 }
 
 /**
@@ -266,8 +313,8 @@ export const WIND_MAX = 0.5;
 const physical = (f: ArcFit | undefined): ArcFit | undefined =>
   f && (!f.wind || Math.hypot(f.wind.wx, f.wind.wy) <= WIND_MAX) ? f : undefined;
 
-const withSmoothing = (f: ArcFit | undefined, smoothing: number, subdivision: number) =>
-  f && { ...f, smoothing, subdivision };
+const withSmoothing = (f: ArcFit | undefined, smoothing: number, subdivision: number, lineWeight: number) =>
+  f && { ...f, smoothing, subdivision, lineWeight };
 
 /** The arc fit's linear crab as the transform takes it (b slope per unit S about ref), if any. */
 export function arcLinear(seed: ArcSeed, fit: ArcFit): { ref: number; slope: number } | undefined {

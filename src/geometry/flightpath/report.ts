@@ -86,6 +86,7 @@ export interface Settled {
   readonly wind: { readonly wx: number; readonly wy: number; readonly crabAt: Float64Array } | undefined;
   readonly looRms: { readonly spline: number; readonly arc: number };
   readonly arcSmoothing: number | undefined;
+  readonly arcLineWeight: number | undefined;
   readonly sd: Uncertainty;
   readonly checked: boolean;
   readonly controls: readonly FlightpathControlFit[];
@@ -136,6 +137,7 @@ export function detailsOf(
     checked: s.checked,
     smoothing: f.mu,
     arcSmoothing: s.arcSmoothing,
+    arcLineWeight: s.arcLineWeight,
     knots: m,
     redundancy: 2 * n - 2 * m - f.sys.q,
     controls: s.controls,

@@ -4,11 +4,10 @@
  * fixed point around the linear solve (system.ts). One plain state object, changed by the steps.
  */
 import { type PreparedControls, segmentIndex } from "../controls";
-import { roughnessMatrix, splineAt, splineSecondDerivatives } from "../spline";
+import { splineAt, splineSecondDerivatives } from "../spline";
 import { localBasis } from "../spline-basis";
 import { type Solution, type System, type SystemRows, solveSystem } from "./system";
 import type { BandedSystem } from "./system-banded";
-import type { DenseSystem } from "./system-dense";
 import type { FlightpathOptions, Mode } from "./types";
 
 /** Fixed-point iterations on the path directions; they converge in a handful. */
@@ -149,8 +148,8 @@ export function splinePath(
     fy: new Float64Array(n),
   };
   const sys =
-    options.solver === "dense"
-      ? denseSystem(rows, xs, sNorm)
+    options.solver !== undefined && options.solver !== "banded"
+      ? options.solver(rows, xs, sNorm)
       : local
         ? ({ ...rows, kind: "banded", ...local } as const)
         : bandedSystem(rows, xs, sNorm, segment);
@@ -363,23 +362,4 @@ function bandedSystem(rows: SystemRows, xs: Float64Array, sNorm: Float64Array, s
     weights = new Float64Array(n * basis.width);
   for (let i = 0; i < n; i++) first[i] = basis.weights(sNorm[i]!, segment[i]!, weights, i * basis.width);
   return { ...rows, kind: "banded", basis, first, weights, R: basis.roughness() };
-}
-
-/** The dense reference system: the n x m cardinal basis of the spline on knots xs at each control. */
-function denseSystem(rows: SystemRows, xs: Float64Array, s: Float64Array): DenseSystem {
-  const m = xs.length,
-    n = s.length;
-  const W = new Float64Array(n * m),
-    e = new Float64Array(m),
-    out = new Float64Array(2);
-  for (let j = 0; j < m; j++) {
-    e.fill(0);
-    e[j] = 1;
-    const g = splineSecondDerivatives(xs, e);
-    for (let i = 0; i < n; i++) {
-      splineAt(xs, e, g, segmentIndex(xs, s[i]!), s[i]!, out, 0);
-      W[i * m + j] = out[0]!;
-    }
-  }
-  return { ...rows, kind: "dense", W, K: roughnessMatrix(xs) };
 }

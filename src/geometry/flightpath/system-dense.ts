@@ -2,12 +2,16 @@
  * system.ts's linear step in the spline's cardinal basis (the path's knot values as unknowns),
  * with dense normal equations: O(m³). The reference the banded solver is tested against.
  */
+import { segmentIndex } from "../controls";
 import { cholesky } from "../spd";
+import { roughnessMatrix, splineAt, splineSecondDerivatives } from "../spline";
 import type { HatBlocks, Solution, SystemRows } from "./system";
 
 /** The path at control i is Σ_j W[i m + j] p_j; the roughness pᵀ K p. */
 export interface DenseSystem extends SystemRows {
   readonly kind: "dense";
+  /** solveDense, carried by the system so that the default fit's code does not hold it (the first load). */
+  readonly solve: (sys: DenseSystem, mu: number) => Solution | undefined;
   /** Cardinal basis weights, n x m row-major. */
   readonly W: Float64Array;
   readonly K: Float64Array;
@@ -237,4 +241,26 @@ function pathRoughness(K: Float64Array, u: Float64Array, m: number): number {
   for (let r = 0; r < m; r++)
     for (let c = 0; c < m; c++) sum += K[r * m + c]! * (u[r]! * u[c]! + u[m + r]! * u[m + c]!);
   return sum;
+}
+
+/**
+ * The dense reference system: the n x m cardinal basis of the spline on knots xs at each control.
+ * A fit takes it as its solver (FlightpathOptions.solver: denseSystem) in the tests and the bench.
+ */
+export function denseSystem(rows: SystemRows, xs: Float64Array, s: Float64Array): DenseSystem {
+  const m = xs.length,
+    n = s.length;
+  const W = new Float64Array(n * m),
+    e = new Float64Array(m),
+    out = new Float64Array(2);
+  for (let j = 0; j < m; j++) {
+    e.fill(0);
+    e[j] = 1;
+    const g = splineSecondDerivatives(xs, e);
+    for (let i = 0; i < n; i++) {
+      splineAt(xs, e, g, segmentIndex(xs, s[i]!), s[i]!, out, 0);
+      W[i * m + j] = out[0]!;
+    }
+  }
+  return { ...rows, kind: "dense", W, K: roughnessMatrix(xs), solve: solveDense };
 }

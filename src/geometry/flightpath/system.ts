@@ -7,7 +7,7 @@
  * (system-dense.ts, the cardinal basis, O(m³)), kept as the reference the banded one is tested by.
  */
 import { type BandedSystem, solveBanded } from "./system-banded";
-import { type DenseSystem, solveDense } from "./system-dense";
+import type { DenseSystem } from "./system-dense";
 
 /** What both solvers' systems hold: the offsets' columns and the observations. */
 export interface SystemRows {
@@ -69,5 +69,5 @@ export interface Solution {
 
 /** Solve the system at smoothing weight mu; undefined when it is singular. */
 export function solveSystem(sys: System, mu: number): Solution | undefined {
-  return sys.kind === "banded" ? solveBanded(sys, mu) : solveDense(sys, mu);
+  return sys.kind === "banded" ? solveBanded(sys, mu) : sys.solve(sys, mu);
 }

@@ -4,6 +4,10 @@ import type { PreparedControls } from "../controls";
 import type { Diagnostics, FitOptions } from "../types";
 import type { LinearCrab } from "./map";
 import type { Solution, System } from "./system";
+import type { denseSystem } from "./system-dense";
+
+/** A dense reference solver: system-dense.ts's denseSystem. */
+export type DenseSolver = typeof denseSystem;
 
 /** flightpath's options. */
 export interface FlightpathOptions extends FitOptions {
@@ -30,6 +34,11 @@ export interface FlightpathOptions extends FitOptions {
   /** Fix the arc path's heading roughness weight instead of choosing it by restricted likelihood. */
   readonly arcSmoothing?: number;
   /**
+   * With arcSmoothing: draw the controls' t to their mean, each keeping this fraction of its offset
+   * (the full fit's arcLineWeight, for its refits and quick fits); 1 (default) leaves them as picked.
+   */
+  readonly arcLineWeight?: number;
+  /**
    * Fix the arc path's heading knots per control interval (default ARC_KNOT_SUBDIVISION, or
    * ARC_KNOT_SUBDIVISION_LINEAR_CRAB with a linear crab): the leave-one-out refits take the full fit's.
    */
@@ -37,11 +46,12 @@ export interface FlightpathOptions extends FitOptions {
   /** Skip the leave-one-out refits (used by the refits themselves). */
   readonly skipLeaveOneOut?: boolean;
   /**
-   * The spline path's linear solver: "banded" (default: a local basis, O(controls)) or "dense"
-   * (the cardinal basis, O(knots³), with leave-one-out by full refits): the reference the banded
-   * one is tested against, for tests and the bench.
+   * The spline path's linear solver: "banded" (default: a local basis, O(controls)) or
+   * system-dense.ts's denseSystem (the cardinal basis, O(knots³), with leave-one-out by full
+   * refits): the reference the banded one is tested against, passed in by the tests and the bench
+   * so that the app's first load does without it.
    */
-  readonly solver?: "banded" | "dense";
+  readonly solver?: "banded" | DenseSolver;
 }
 
 /** Per-control figures of a flightpath fit, in the caller's order. */
@@ -88,6 +98,11 @@ export interface FlightpathDetails {
   readonly smoothing: number;
   /** The arc path's heading roughness weight, where the arc path was taken. */
   readonly arcSmoothing: number | undefined;
+  /**
+   * Where the arc path was taken, the fraction of their offset from their mean the controls' t kept
+   * in its fit: under 1 where they all lie near the line and show picking noise (arc.ts, lineWeightOf).
+   */
+  readonly arcLineWeight: number | undefined;
   /** How many knots the spline path has. */
   readonly knots: number;
   /** Observations less unknowns of the spline system. */

@@ -42,8 +42,9 @@ function renamedOnly(a: Project, b: Project): boolean {
  * full fit (leave-one-out, smoothing) runs in the fit worker, where only the latest edit's answer
  * is taken. That answer brings the leave-one-out figures, and a refit if its choices changed. A
  * drag refits live, once a frame, with the held choices (so the path model does not flip
- * mid-drag) unless the fit strays from the full fit's k and crab with them (fitting.ts, strayed),
- * and ignores the full fit's answers until its drop, which is an edit and asks again.
+ * mid-drag) unless the fit strays from the full fit's k and crab with them (fitting.ts, strayed):
+ * then the rest of the drag fits without them. It ignores the full fit's answers until its drop,
+ * which is an edit and asks again.
  */
 export class FitLoop {
   /** Milliseconds per refit-and-redraw, the latest last, at most DRAW_TIMES_KEPT (for the frame budget). */
@@ -56,6 +57,11 @@ export class FitLoop {
   private choices: FitChoices | undefined;
   /** A control is being dragged (between its first move and its drop). */
   private dragged = false;
+  /**
+   * This drag's quick fit strayed from the full fit's choices: its later frames fit once, without
+   * them, rather than with them first and then again (2-10 ms a frame on the Chukchi sample).
+   */
+  private strayedDrag = false;
   /** The latest drag position not yet drawn; drawn once per animation frame. */
   private pendingDrag: { id: string; frame: Frame; at: Pixel | MapCoord } | undefined;
   /** The full fits, in a worker; only the latest edit's answer is taken. */
@@ -80,6 +86,11 @@ export class FitLoop {
   /** Whether a control is being dragged. */
   get dragging(): boolean {
     return this.dragged;
+  }
+
+  /** Whether this drag has left the full fit's choices (its quick fit strayed from them). */
+  get leftChoices(): boolean {
+    return this.strayedDrag;
   }
 
   /** The map setup changed: a fit in another map setup's coordinates must not stand in for this one's. */
@@ -126,7 +137,12 @@ export class FitLoop {
       this.pendingDrag = undefined;
       const started = performance.now();
       const project = moveControl(d.id, d.frame, d.at)(this.host.project());
-      this.show(project, solve(project, true, this.choices), started);
+      const choices = this.strayedDrag ? undefined : this.choices;
+      this.show(
+        project,
+        solve(project, true, choices, () => (this.strayedDrag = true)),
+        started,
+      );
     });
   }
 
@@ -140,6 +156,7 @@ export class FitLoop {
   drop(): void {
     this.pendingDrag = undefined;
     this.dragged = false;
+    this.strayedDrag = false;
   }
 
   /** Draw a project with a fit, or with the last good fit when this one was refused. */

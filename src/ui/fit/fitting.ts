@@ -175,9 +175,10 @@ export const refitsItself = (model: string): boolean => model === "flightpath";
  * Fit the project's model and project its targets; a refused fit is a message, not a throw.
  * `live` (while a control is dragged, or before the fit worker has answered) skips the
  * leave-one-out refits: one fit a frame. With `choices` (from a full fit) the quick fit is the
- * full fit; without them it chooses quickly (a spline path).
+ * full fit; without them it chooses quickly (a spline path). `onStray` hears when the quick fit
+ * with the choices strayed from them (strayed) and was made again without them.
  */
-export function solve(project: Project, live = false, choices?: FitChoices): Outcome {
+export function solve(project: Project, live = false, choices?: FitChoices, onStray?: () => void): Outcome {
   let placed: Placed | undefined;
   try {
     const frames = deriveFrames(project);
@@ -189,8 +190,10 @@ export function solve(project: Project, live = false, choices?: FitChoices): Out
       : fitOptions(project, undefined);
     let fit = fitModel(project.model, frames.controls, options);
     // The held choices no longer suit the controls (one dragged far): the quick fit that chooses afresh.
-    if (live && choices && strayed(fit.diagnostics, choices.held))
+    if (live && choices && strayed(fit.diagnostics, choices.held)) {
       fit = fitModel(project.model, frames.controls, { skipLeaveOneOut: true, ...fitOptions(project, undefined) });
+      onStray?.();
+    }
     const n = project.targets.length;
     const X = new Float64Array(n),
       Y = new Float64Array(n),

@@ -1,7 +1,7 @@
 import { readFileSync } from "node:fs";
 import { afterEach, beforeEach, describe, expect, it, vi } from "vitest";
 import { circle } from "../../../src/sim";
-import { moveControl, stripFrameOf, type Project } from "../../../src/state";
+import { moveControl, readProject, stripFrameOf, type Project } from "../../../src/state";
 import { FitLoop } from "../../../src/ui/fit/fit-loop";
 import { solve, type Outcome, type Solution } from "../../../src/ui/fit/fitting";
 import { readLing1978 } from "../../../src/ui/sample";
@@ -105,6 +105,32 @@ describe("the fit loop", () => {
     expect(fresh.ok && pathOf(fresh.solution)).toBe("spline");
     // A drag frame is not a full fit: the last good one stays for the tools.
     expect(fits.lastGood?.project).toBe(p);
+  });
+
+  it("leaves the full fit's choices for the rest of a drag once its quick fit strays from them, and takes them again after the drop", async () => {
+    // The Chukchi sample's C7 dragged 6 km (tests/ui/fit/strayed.test.ts): with the choices k runs 11 % off.
+    const chukchi = readProject(
+      readFileSync(new URL("../../../public/samples/chukchi/project.json", import.meta.url), "utf8"),
+    );
+    const { host, fits } = loop(chukchi);
+    fits.update(chukchi);
+    await answered();
+    const c = chukchi.controls.find((x) => x.id === "C7")!;
+    fits.drag(c.id, "map", [c.map[0] + 0.4, c.map[1] - 0.3]);
+    nextFrame();
+    expect(fits.leftChoices).toBe(false);
+    fits.drag(c.id, "map", [c.map[0] + 4.77, c.map[1] - 3.65]);
+    nextFrame();
+    expect(fits.leftChoices).toBe(true);
+    // Back near where it was, the frame is still the fit without the choices: one fit a frame.
+    fits.drag(c.id, "map", [c.map[0] + 0.4, c.map[1] - 0.3]);
+    nextFrame();
+    const frame = host.drawn[host.drawn.length - 1]!;
+    const fresh = solve(frame.project, true);
+    if (!fresh.ok || !frame.outcome.ok) throw new Error("refused");
+    expect(frame.outcome.solution.diagnostics).toEqual(fresh.solution.diagnostics);
+    fits.drop();
+    expect(fits.leftChoices).toBe(false);
   });
 
   it("ignores the full fit's answer during a drag, draws no frame after the drop, and asks again on the drop's edit", async () => {

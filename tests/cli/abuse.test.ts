@@ -89,7 +89,7 @@ describe("relative paths from the caller's directory", { timeout: 240_000 }, () 
   const args = "transform --controls c.csv --points p.csv --model helmert";
 
   it.each([
-    ["npm run from another directory (INIT_CWD)", `$UNBEND ${args}`],
+    ["npm run from another directory (INIT_CWD)", `npm --prefix ${root} run --silent unbend -- ${args}`],
     ["the bin by its path", `node ${join(root, "bin/unbend.js")} ${args}`],
     ["the bin through a symlink, as npm link makes it", `./unbend ${args}`],
     ["npx", `npx --prefix ${root} --no unbend ${args}`],

@@ -2,7 +2,7 @@ import { readFileSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
 import { describe, expect, it } from "vitest";
-import { root, scratch, unbend } from "./spawn";
+import { npmUnbend, root, scratch, unbend } from "./spawn";
 import { table1Tests } from "../fixtures/ling1978";
 
 const fixtures = join(root, "tests/fixtures/cli");
@@ -140,6 +140,8 @@ describe("unbend transform / inverse", { timeout: 120_000 }, () => {
     }
     const pkg = JSON.parse(readFileSync(join(root, "package.json"), "utf8")) as { version: string };
     expect(unbend("--version")).toEqual({ code: 0, stdout: `${pkg.version}\n`, stderr: "" });
+    // And through npm, as the README runs it.
+    expect(npmUnbend("--version")).toEqual({ code: 0, stdout: `${pkg.version}\n`, stderr: "" });
   });
 
   it("defaults to flightpath, and runs every comparison method by name", () => {

@@ -6,18 +6,28 @@ import { join } from "node:path";
 /** The repository's root, where `npm run unbend` runs. */
 export const root = new URL("../..", import.meta.url).pathname;
 
-/** Spawn the command line exactly as users do. */
+/**
+ * Spawn the command line as `npm run unbend` runs it: `node bin/unbend.js` (package.json's script
+ * and bin), without npm itself in front, which costs 0.35 s a spawn (cli.test.ts 31 -> 25 s).
+ * npmUnbend goes through npm, for the README's own command.
+ */
 export function unbend(...args: string[]) {
+  const r = spawnSync(process.execPath, [`${root}bin/unbend.js`, ...args], { cwd: root, encoding: "utf8" });
+  return { code: r.status, stdout: r.stdout, stderr: r.stderr };
+}
+
+/** Spawn the command line exactly as the README has users do: `npm run --silent unbend -- ...`. */
+export function npmUnbend(...args: string[]) {
   const r = spawnSync("npm", ["run", "--silent", "unbend", "--", ...args], { cwd: root, encoding: "utf8" });
   return { code: r.status, stdout: r.stdout, stderr: r.stderr };
 }
 
-/** Run a bash script (redirections, pipes) with `$UNBEND` the command line as npm runs it, from `cwd`. */
+/** Run a bash script (redirections, pipes) with `$UNBEND` the command line as npm runs it (node bin/unbend.js), from `cwd`. */
 export function bash(script: string, options: { cwd?: string; env?: Record<string, string>; timeout?: number } = {}) {
   const r = spawnSync("bash", ["-c", script], {
     cwd: options.cwd ?? root,
     encoding: "utf8",
-    env: { ...process.env, UNBEND: `npm --prefix ${root} run --silent unbend --`, ...options.env },
+    env: { ...process.env, UNBEND: `${process.execPath} ${root}bin/unbend.js`, ...options.env },
     timeout: options.timeout ?? 110_000,
     maxBuffer: 256 * 1024 * 1024,
   });

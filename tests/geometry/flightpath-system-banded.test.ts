@@ -1,9 +1,8 @@
 import { describe, expect, it } from "vitest";
 import { deletions } from "../../src/geometry/flightpath/deletion";
 import { type BandedSystem, solveBanded } from "../../src/geometry/flightpath/system-banded";
-import { type DenseSystem, solveDense } from "../../src/geometry/flightpath/system-dense";
+import { type DenseSystem, denseSystem, solveDense } from "../../src/geometry/flightpath/system-dense";
 import { localBasis } from "../../src/geometry/spline-basis";
-import { roughnessMatrix, splineAt, splineSecondDerivatives } from "../../src/geometry/spline";
 import { segmentIndex } from "../../src/geometry/controls";
 import { seededRng } from "../../src/sim";
 
@@ -20,34 +19,8 @@ function randomSystems(seed: number, m: number, n: number, q: number) {
     dy = Float64Array.from({ length: q * n }, () => rng.uniform(-1, 1));
   const fx = Float64Array.from(S, () => rng.uniform(-0.2, 0.2)),
     fy = Float64Array.from(S, () => rng.uniform(-0.2, 0.2));
-  // The cardinal basis, column by column: the spline through a unit knot value.
-  const W = new Float64Array(n * m),
-    e = new Float64Array(m),
-    out = new Float64Array(2);
-  for (let j = 0; j < m; j++) {
-    e.fill(0);
-    e[j] = 1;
-    const g = splineSecondDerivatives(xs, e);
-    for (let i = 0; i < n; i++) {
-      splineAt(xs, e, g, segmentIndex(xs, S[i]!), S[i]!, out, 0);
-      W[i * m + j] = out[0]!;
-    }
-  }
-  const dense: DenseSystem = {
-    kind: "dense",
-    m,
-    q,
-    W,
-    t,
-    X,
-    Y,
-    dx,
-    dy,
-    fx,
-    fy,
-    K: roughnessMatrix(xs),
-    solve: solveDense,
-  };
+  // The cardinal basis, column by column (the spline through a unit knot value), as fits take it.
+  const dense = denseSystem({ m, q, t, X, Y, dx, dy, fx, fy }, xs, S);
   const basis = localBasis(xs);
   const first = new Int32Array(n),
     weights = new Float64Array(n * basis.width);

@@ -146,5 +146,27 @@ describe("flightpath: the picked t of controls that all lie on the line", () => 
     const p = f.toMap(c.S, 2.03);
     expect(Math.hypot(p.X - at.X, p.Y - at.Y)).toBeLessThan(0.2);
     expect(f.diagnostics.details.arcLineWeight ?? 1).toBeGreaterThan(0.9);
+    // So does a quick fit with the first fit's choices (a drag's frame): it takes the first fit's
+    // noise and works its weight out from its own t. With the first fit's weight (0) it missed by 1.1 km.
+    expect(d.arcLineNoise).toBeGreaterThan(0);
+    const quick = fitFlightpath(off, {
+      path: "arc",
+      arcSmoothing: d.arcSmoothing!,
+      arcLineNoise: d.arcLineNoise!,
+      skipLeaveOneOut: true,
+    });
+    const q = quick.toMap(c.S, 2.03);
+    expect(Math.hypot(q.X - at.X, q.Y - at.Y)).toBeLessThan(0.2);
+    // And on the controls as they were, the quick fit is the full fit.
+    const same = fitFlightpath(sc.controls, {
+      path: "arc",
+      arcSmoothing: d.arcSmoothing!,
+      arcLineNoise: d.arcLineNoise!,
+      skipLeaveOneOut: true,
+    });
+    const full = fitFlightpath(sc.controls);
+    const a = same.toMap(60, 20),
+      b = full.toMap(60, 20);
+    expect(Math.hypot(a.X - b.X, a.Y - b.Y)).toBeLessThan(1e-9);
   }, 30_000);
 });

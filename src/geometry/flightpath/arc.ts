@@ -84,8 +84,10 @@ export interface ArcSeed {
 export type ArcPath = ArcFit & {
   readonly smoothing: number;
   readonly subdivision: number;
-  /** The weight the controls' t were drawn to their mean with (lineWeight), 1 where they were not. */
+  /** The weight the controls' t were drawn to their mean with (lineWeightOf), 1 where they were not. */
   readonly lineWeight: number;
+  /** The picking noise (σ², in t's units squared) they were drawn against, where they were (lineNoiseOf). */
+  readonly lineNoise: number | undefined;
 };
 
 /**
@@ -99,11 +101,12 @@ export function arcFromSpline(
   seed: ArcSeed,
   smoothing?: number,
   subdivision?: number,
-  lineWeight?: number,
+  lineNoise?: number,
 ): ArcPath | undefined {
-  const frame = arcFrame(seed.knots, seed.px, seed.py, seed.X, seed.Y);
-  const fit = arcInFrame(frameSeed(frame, seed), smoothing, subdivision, lineWeight);
-  return fit && mapFit(frame, fit);
+  const frame = arcFrame(seed.knots, seed.px, seed.py, seed.X, seed.Y),
+    t2 = frame.sUnit * frame.sUnit;
+  const fit = arcInFrame(frameSeed(frame, seed), smoothing, subdivision, lineNoise && lineNoise / t2);
+  return fit && { ...mapFit(frame, fit), lineNoise: fit.lineNoise && fit.lineNoise * t2 };
 }
 
 /** The seed in the frame: knots, path and controls moved, κ and the linear crab's slope rescaled. */
@@ -131,7 +134,7 @@ function frameSeed(f: ArcFrame, seed: ArcSeed): ArcSeed {
 }
 
 /** arcFromSpline in the frame. */
-function arcInFrame(seed: ArcSeed, smoothing?: number, subdivision?: number, lineWeight = 1): ArcPath | undefined {
+function arcInFrame(seed: ArcSeed, smoothing?: number, subdivision?: number, lineNoise?: number): ArcPath | undefined {
   const { knots, px, py } = seed;
   const m = knots.length;
   const hk: number[] = [];
@@ -195,8 +198,10 @@ function arcInFrame(seed: ArcSeed, smoothing?: number, subdivision?: number, lin
       setup,
     );
   if (smoothing !== undefined) {
-    const d = lineWeight < 1 ? { ...data, t: towardMean(data.t, lineWeight) } : data;
-    return withSmoothing(physical(run(smoothing, undefined, d)), smoothing, sub, lineWeight);
+    // The full fit's noise, and this fit's own t: a control moved across the track keeps its offset.
+    const w = lineNoise === undefined ? 1 : lineWeightOf(data.t, lineNoise);
+    const d = w < 1 ? { ...data, t: towardMean(data.t, w) } : data;
+    return withSmoothing(physical(run(smoothing, undefined, d)), smoothing, sub, w, lineNoise);
   }
   // Restricted (marginal) likelihood with the noise variance profiled out (Wood 2011):
   // (N - p0) log(rss + μ θᵀKθ) + log det(JᵀJ + μK) - rank(K) log μ, p0 the unpenalised count.
@@ -235,36 +240,50 @@ function arcInFrame(seed: ArcSeed, smoothing?: number, subdivision?: number, lin
     if (x.mu < floor * (1 - ROUNDING)) continue;
     if (x.score < bestScore) {
       bestScore = x.score;
-      best = withSmoothing(x.f, x.mu, sub, 1);
+      best = withSmoothing(x.f, x.mu, sub, 1, undefined);
     }
   }
   // ... and there the picked t, as much noise as offset, drawn to their mean, and the bound fitted again.
-  const w = noisy && best ? lineWeightOf(data.t, best.alongRss, best.kappa) : 1;
-  if (!(best && w < 1)) return best;
-  const again = physical(run(best.smoothing, best, { ...data, t: towardMean(data.t, w) }));
-  return again ? withSmoothing(again, best.smoothing, sub, w) : best;
+  return noisy && best ? onTheLine(best, data.t, (t) => run(best.smoothing, best, { ...data, t })) : best;
+}
+
+/** The bound's fit again with the controls' t drawn to their mean (lineWeightOf), where they are; else as it was. */
+function onTheLine(best: ArcPath, t: Float64Array, refit: (t: Float64Array) => ArcFit | undefined): ArcPath {
+  const noise = lineNoiseOf(best.alongRss, t.length, best.kappa),
+    w = noise === undefined ? 1 : lineWeightOf(t, noise);
+  const again = w < 1 ? physical(refit(towardMean(t, w))) : undefined;
+  return again ? withSmoothing(again, best.smoothing, best.subdivision, w, noise)! : best;
+}
+
+/**
+ * The picking noise in t's units, σ²: the along-track residuals' mean square (the part the heading
+ * barely moves; n - 2 degrees of freedom for the along-track position and speed), on the ground,
+ * over κ², the ground per unit t. Its t spread is thus judged by what it moves on the ground, as
+ * the map's noise and the strip's alike (on the sim's strips and Chukchi's, S and t have one scale).
+ */
+function lineNoiseOf(alongRss: number, n: number, kappa: number): number | undefined {
+  const sigma2 = n > 2 && kappa !== 0 ? alongRss / (n - 2) / (kappa * kappa) : NaN;
+  return sigma2 > 0 ? sigma2 : undefined;
 }
 
 /**
  * How far the controls' t keep from their mean where they all lie near the line and show picking
  * noise (an empirical Bayes weight, as James and Stein's): W = τ² / (τ² + σ²), τ² = max(0, s² - σ²),
- * s² the t's sample variance and σ² the noise, taken from the along-track residuals (the part the
- * heading barely moves; n - 2 degrees of freedom for the along-track position and speed) over κ².
- * A spread no larger than the noise gives W = 0: every control at the controls' mean t, as ling1978
- * takes them on one line; a control truly off the line by many σ keeps nearly all of its offset.
+ * s² the t's sample variance and σ² the noise (lineNoiseOf). A spread no larger than the noise
+ * gives W = 0: every control at the controls' mean t, as ling1978 takes them on one line; a control
+ * truly off the line by many σ keeps nearly all of its offset.
  * Near-line strips of seeds 1-200 in still air, flightpath over ling1978, pooled / 95th percentile /
  * largest: 0.892 / 1.14 / 1.31 with the picked t, 0.858 / 1.05 / 1.15 with this (docs/flightpath-choices.md).
  */
-function lineWeightOf(t: Float64Array, alongRss: number, kappa: number): number {
+function lineWeightOf(t: Float64Array, sigma2: number): number {
   const n = t.length;
-  if (n < 3 || !(kappa !== 0)) return 1;
-  const sigma2 = alongRss / (n - 2) / (kappa * kappa);
+  if (n < 3 || !(sigma2 > 0)) return 1;
   let mean = 0;
   for (const v of t) mean += v / n;
   let s2 = 0;
   for (const v of t) s2 += (v - mean) ** 2 / (n - 1);
   const tau2 = Math.max(0, s2 - sigma2);
-  return sigma2 > 0 ? tau2 / (tau2 + sigma2) : 1;
+  return tau2 / (tau2 + sigma2);
 }
 
 /** The t drawn to their mean: each keeps the fraction w of its offset from it. */
@@ -313,8 +332,13 @@ export const WIND_MAX = 0.5;
 const physical = (f: ArcFit | undefined): ArcFit | undefined =>
   f && (!f.wind || Math.hypot(f.wind.wx, f.wind.wy) <= WIND_MAX) ? f : undefined;
 
-const withSmoothing = (f: ArcFit | undefined, smoothing: number, subdivision: number, lineWeight: number) =>
-  f && { ...f, smoothing, subdivision, lineWeight };
+const withSmoothing = (
+  f: ArcFit | undefined,
+  smoothing: number,
+  subdivision: number,
+  lineWeight: number,
+  lineNoise: number | undefined,
+) => f && { ...f, smoothing, subdivision, lineWeight, lineNoise };
 
 /** The arc fit's linear crab as the transform takes it (b slope per unit S about ref), if any. */
 export function arcLinear(seed: ArcSeed, fit: ArcFit): { ref: number; slope: number } | undefined {

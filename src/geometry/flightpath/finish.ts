@@ -40,7 +40,7 @@ function arcCandidate(f: Fitted, options: FlightpathOptions, seed: ArcSeed, loo:
   const want = options.path ?? "auto";
   const tried = want === "arc" || (want === "auto" && loo && f.n <= ARC_AUTO_MAX_CONTROLS);
   if (!tried) return undefined;
-  return arcFromSpline(seed, options.arcSmoothing, options.arcKnotSubdivision, options.arcLineWeight);
+  return arcFromSpline(seed, options.arcSmoothing, options.arcKnotSubdivision, options.arcLineNoise);
 }
 
 /**
@@ -117,7 +117,7 @@ export function finish(
     enabled: loo,
     smoothing: f.mu,
     arcSmoothing: arcFit?.smoothing,
-    arcLineWeight: arcFit?.lineWeight,
+    arcLineNoise: arcFit?.lineNoise,
     arcKnotSubdivision: arcFit?.subdivision,
     splineRefit: f.sys.kind === "banded" ? leanRefit(f, options) : undefined,
   };
@@ -141,6 +141,7 @@ export function finish(
     looRms: rms,
     arcSmoothing: useArc ? arcFit.smoothing : undefined,
     arcLineWeight: useArc ? arcFit.lineWeight : undefined,
+    arcLineNoise: useArc ? arcFit.lineNoise : undefined,
     sd,
     checked: z !== undefined,
     controls: chosen.list,

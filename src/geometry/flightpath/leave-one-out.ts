@@ -21,7 +21,7 @@ export interface RefitPlan {
   readonly enabled: boolean;
   readonly smoothing: number;
   readonly arcSmoothing: number | undefined;
-  readonly arcLineWeight: number | undefined;
+  readonly arcLineNoise: number | undefined;
   readonly arcKnotSubdivision: number | undefined;
   /**
    * The spline path's refit without the caller's control i, warm-started from the full fit
@@ -70,7 +70,7 @@ function refitWithout(plan: RefitPlan, i: number, path: PathKind, ctl: Control):
     ...plan.options,
     smoothing: plan.smoothing,
     arcSmoothing: plan.arcSmoothing,
-    arcLineWeight: plan.arcLineWeight,
+    arcLineNoise: plan.arcLineNoise,
     arcKnotSubdivision: plan.arcKnotSubdivision,
     skipLeaveOneOut: true,
     path,

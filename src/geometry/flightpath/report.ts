@@ -87,6 +87,7 @@ export interface Settled {
   readonly looRms: { readonly spline: number; readonly arc: number };
   readonly arcSmoothing: number | undefined;
   readonly arcLineWeight: number | undefined;
+  readonly arcLineNoise: number | undefined;
   readonly sd: Uncertainty;
   readonly checked: boolean;
   readonly controls: readonly FlightpathControlFit[];
@@ -138,6 +139,7 @@ export function detailsOf(
     smoothing: f.mu,
     arcSmoothing: s.arcSmoothing,
     arcLineWeight: s.arcLineWeight,
+    arcLineNoise: s.arcLineNoise,
     knots: m,
     redundancy: 2 * n - 2 * m - f.sys.q,
     controls: s.controls,

@@ -148,7 +148,7 @@ export function splinePath(
     fy: new Float64Array(n),
   };
   const sys =
-    options.solver !== undefined && options.solver !== "banded"
+    typeof options.solver === "function"
       ? options.solver(rows, xs, sNorm)
       : local
         ? ({ ...rows, kind: "banded", ...local } as const)

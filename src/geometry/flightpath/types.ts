@@ -34,10 +34,11 @@ export interface FlightpathOptions extends FitOptions {
   /** Fix the arc path's heading roughness weight instead of choosing it by restricted likelihood. */
   readonly arcSmoothing?: number;
   /**
-   * With arcSmoothing: draw the controls' t to their mean, each keeping this fraction of its offset
-   * (the full fit's arcLineWeight, for its refits and quick fits); 1 (default) leaves them as picked.
+   * With arcSmoothing: the picking noise (σ², t's units squared) against which the controls' t are
+   * drawn to their mean (the full fit's arcLineNoise, for its refits and quick fits; each works its
+   * weight out from its own t). Without it (the default) they are taken as picked.
    */
-  readonly arcLineWeight?: number;
+  readonly arcLineNoise?: number;
   /**
    * Fix the arc path's heading knots per control interval (default ARC_KNOT_SUBDIVISION, or
    * ARC_KNOT_SUBDIVISION_LINEAR_CRAB with a linear crab): the leave-one-out refits take the full fit's.
@@ -103,6 +104,8 @@ export interface FlightpathDetails {
    * in its fit: under 1 where they all lie near the line and show picking noise (arc.ts, lineWeightOf).
    */
   readonly arcLineWeight: number | undefined;
+  /** The picking noise (σ², t's units squared) the t were drawn to their mean against, where they were. */
+  readonly arcLineNoise: number | undefined;
   /** How many knots the spline path has. */
   readonly knots: number;
   /** Observations less unknowns of the spline system. */

@@ -100,7 +100,7 @@ export interface FitChoices {
   readonly path?: "spline" | "arc";
   readonly smoothing?: number;
   readonly arcSmoothing?: number;
-  readonly arcLineWeight?: number;
+  readonly arcLineNoise?: number;
   readonly crabModel?: "constant" | "wind" | "linear";
   /** The full fit's k and crab (radians): a quick fit with these choices that strays from them is not taken (strayed). */
   readonly held?: { readonly k: number; readonly crab: number };
@@ -130,13 +130,13 @@ export function choicesOf(d: ModelDiagnostics): FitChoices | undefined {
   const num = (v: number | undefined) => (v !== undefined && Number.isFinite(v) ? v : undefined);
   const smoothing = num(d.details.smoothing),
     arcSmoothing = num(d.details.arcSmoothing),
-    arcLineWeight = num(d.details.arcLineWeight);
+    arcLineNoise = num(d.details.arcLineNoise);
   const { k, crab } = d.details;
   return {
     path,
     ...(smoothing !== undefined ? { smoothing } : {}),
     ...(arcSmoothing !== undefined ? { arcSmoothing } : {}),
-    ...(arcLineWeight !== undefined ? { arcLineWeight } : {}),
+    ...(arcLineNoise !== undefined ? { arcLineNoise } : {}),
     crabModel,
     ...(Number.isFinite(k.value) && Number.isFinite(crab.radians) ? { held: { k: k.value, crab: crab.radians } } : {}),
   };
@@ -149,7 +149,7 @@ export const sameChoices = (a: FitChoices | undefined, b: FitChoices | undefined
   a.path === b.path &&
   a.smoothing === b.smoothing &&
   a.arcSmoothing === b.arcSmoothing &&
-  a.arcLineWeight === b.arcLineWeight &&
+  a.arcLineNoise === b.arcLineNoise &&
   a.crabModel === b.crabModel &&
   // The k and crab a quick fit is judged by (strayed): a strip's own, not the last strip's.
   a.held?.k === b.held?.k &&
@@ -157,12 +157,12 @@ export const sameChoices = (a: FitChoices | undefined, b: FitChoices | undefined
 
 /** The options a project's fits take: its fixed k, if any, and a full fit's choices, if given. */
 export function fitOptions(project: Project, choices: FitChoices | undefined): FlightpathOptions {
-  const { path, smoothing, arcSmoothing, arcLineWeight, crabModel } = choices ?? {};
+  const { path, smoothing, arcSmoothing, arcLineNoise, crabModel } = choices ?? {};
   return {
     ...(path !== undefined ? { path } : {}),
     ...(smoothing !== undefined ? { smoothing } : {}),
     ...(arcSmoothing !== undefined ? { arcSmoothing } : {}),
-    ...(arcLineWeight !== undefined ? { arcLineWeight } : {}),
+    ...(arcLineNoise !== undefined ? { arcLineNoise } : {}),
     ...(crabModel !== undefined ? { crabModel } : {}),
     ...(project.k !== undefined ? { k: project.k } : {}),
   };

@@ -1,7 +1,7 @@
 import { arcFrame, type ArcFrame, frameBeam, frameData, frameS, frameXY, mapFit } from "./arc-frame";
 import { type ArcFit, refineArcLength } from "./arc-refine";
 import { arcSetup } from "./arc-setup";
-import { segmentIndex } from "../controls";
+import { mean, segmentIndex } from "../controls";
 import { runoutLength, splineAt, splineSecondDerivatives } from "../spline";
 
 /**
@@ -199,9 +199,8 @@ function arcInFrame(seed: ArcSeed, smoothing?: number, subdivision?: number, lin
     );
   if (smoothing !== undefined) {
     // The full fit's noise, and this fit's own t: a control moved across the track keeps its offset.
-    const w = lineNoise === undefined ? 1 : lineWeightOf(data.t, lineNoise);
-    const d = w < 1 ? { ...data, t: towardMean(data.t, w) } : data;
-    return withSmoothing(physical(run(smoothing, undefined, d)), smoothing, sub, w, lineNoise);
+    const { w, t } = drawnToMean(data.t, lineNoise);
+    return withSmoothing(physical(run(smoothing, undefined, { ...data, t })), smoothing, sub, w, lineNoise);
   }
   // Restricted (marginal) likelihood with the noise variance profiled out (Wood 2011):
   // (N - p0) log(rss + μ θᵀKθ) + log det(JᵀJ + μK) - rank(K) log μ, p0 the unpenalised count.
@@ -250,8 +249,8 @@ function arcInFrame(seed: ArcSeed, smoothing?: number, subdivision?: number, lin
 /** The bound's fit again with the controls' t drawn to their mean (lineWeightOf), where they are; else as it was. */
 function onTheLine(best: ArcPath, t: Float64Array, refit: (t: Float64Array) => ArcFit | undefined): ArcPath {
   const noise = lineNoiseOf(best.alongRss, t.length, best.kappa),
-    w = noise === undefined ? 1 : lineWeightOf(t, noise);
-  const again = w < 1 ? physical(refit(towardMean(t, w))) : undefined;
+    { w, t: drawn } = drawnToMean(t, noise);
+  const again = w < 1 ? physical(refit(drawn)) : undefined;
   return again ? withSmoothing(again, best.smoothing, best.subdivision, w, noise)! : best;
 }
 
@@ -273,24 +272,24 @@ function lineNoiseOf(alongRss: number, n: number, kappa: number): number | undef
  * gives W = 0: every control at the controls' mean t, as ling1978 takes them on one line; a control
  * truly off the line by many σ keeps nearly all of its offset.
  * Near-line strips of seeds 1-200 in still air, flightpath over ling1978, pooled / 95th percentile /
- * largest: 0.892 / 1.14 / 1.31 with the picked t, 0.858 / 1.05 / 1.15 with this (docs/flightpath-choices.md).
+ * largest: 0.892 / 1.14 / 1.31 with the picked t, 0.860 / 1.05 / 1.15 with this (docs/flightpath-choices.md).
  */
 function lineWeightOf(t: Float64Array, sigma2: number): number {
   const n = t.length;
   if (n < 3 || !(sigma2 > 0)) return 1;
-  let mean = 0;
-  for (const v of t) mean += v / n;
+  const m = mean(t);
   let s2 = 0;
-  for (const v of t) s2 += (v - mean) ** 2 / (n - 1);
+  for (const v of t) s2 += (v - m) ** 2 / (n - 1);
   const tau2 = Math.max(0, s2 - sigma2);
   return tau2 / (tau2 + sigma2);
 }
 
-/** The t drawn to their mean: each keeps the fraction w of its offset from it. */
-function towardMean(t: Float64Array, w: number): Float64Array {
-  let mean = 0;
-  for (const v of t) mean += v / t.length;
-  return t.map((v) => mean + w * (v - mean));
+/** The t drawn to their mean against the noise σ² (lineWeightOf), each keeping the fraction w of its offset; as they are without it. */
+function drawnToMean(t: Float64Array, sigma2: number | undefined): { w: number; t: Float64Array } {
+  const w = sigma2 === undefined ? 1 : lineWeightOf(t, sigma2);
+  if (!(w < 1)) return { w: 1, t };
+  const m = mean(t);
+  return { w, t: t.map((v) => m + w * (v - m)) };
 }
 
 /**

@@ -41,22 +41,21 @@ function fromNodes(inv: InverseState, X: Float64Array, Y: Float64Array) {
 }
 
 /**
- * The error of one step, in units of the span, from a guess off the answer (S, t) by eps of the
- * span along (u, w); NaN where the step leaves it. A table of one cell around the point, its
- * corners all at the guess with zero gradients, lets any first step end the steps.
+ * The error of one step, in S or t in units of the span, from a guess of S off the answer (S, t)
+ * by eps u of the span (the loops guess S alone); NaN where the step leaves it. A table of one cell
+ * around the point, its corners all at the guess with zero gradients, lets any first step end the steps.
  */
-function firstStepError(inv: InverseState, S: number, t: number, u: number, w: number, eps: number): number {
+function firstStepError(inv: InverseState, S: number, t: number, u: number, eps: number): number {
   const { S0, S1, at } = inv.path,
     span = S1 - S0;
   pathAt(inv.path, S);
   const X = new Float64Array([at[0]! + t * at[1]!]),
     Y = new Float64Array([at[2]! + t * at[3]!]);
-  const Sg = S + eps * span * u,
-    tg = t + eps * span * w;
+  const Sg = S + eps * span * u;
   const table = {
     ...{ x0: X[0]! - 0.5, y0: Y[0]! - 0.5, perUnit: 1, nx: 1, ny: 1, done: 0, expand: false },
     ...{
-      nodes: [0, 1, 2, 3].flatMap(() => [Sg, tg, 0, 0, 0, 0]),
+      nodes: [0, 1, 2, 3].flatMap(() => [Sg, 0, 0]),
       cells: [Infinity, Infinity, Infinity, -Infinity, Infinity],
     },
   };
@@ -74,10 +73,9 @@ function stepErrorFall(rng: Rng, inv: InverseState): number {
   for (let p = 0; p < 100; p++) {
     const S = S0 + rng.uniform(0.05, 0.95) * (S1 - S0),
       t = rng.uniform(-0.2, 0.2) * (S1 - S0),
-      u = rng.uniform(-1, 1),
-      w = rng.uniform(-1, 1);
-    const coarse = firstStepError(inv, S, t, u, w, 1e-2),
-      fine = firstStepError(inv, S, t, u, w, 1e-3);
+      u = rng.uniform(-1, 1);
+    const coarse = firstStepError(inv, S, t, u, 1e-2),
+      fine = firstStepError(inv, S, t, u, 1e-3);
     // Where both steps settle, and above rounding (1e-13 of the span).
     if (coarse === coarse && fine > 1e-13) falls.push(coarse / fine);
   }

@@ -17,8 +17,13 @@ export interface GridInput extends RootPath {
   readonly intervals: number;
 }
 
-/** Cells of the grid over the footprint's bounding box: 32 B each (inverse-cells.ts), 256 KB (docs/performance.md). */
-const GRID_CELLS = 1 << 13;
+/**
+ * Cells of the grid over the footprint's bounding box: 32 B each (inverse-cells.ts), 256 KB; twice
+ * as many for a wind's crab, whose steps cost the most, so that more of its points settle in one
+ * (79% -> 91% on the bench's turn in wind, 1.06 x; the other crabs gain nothing: docs/performance.md).
+ */
+const GRID_CELLS = 1 << 13,
+  GRID_CELLS_WIND = 1 << 14;
 /** The grid covers |t| up to this fraction of the S range, and as far beyond the ends: a strip's swath. */
 const GRID_REACH = 0.5;
 /** Slack on every cell edge, as a fraction of a cell: covers rounding in the build and in a point's cell index. */
@@ -137,7 +142,7 @@ export function frame(inv: GridInput, reg: Regions): Frame | undefined {
       yr = Math.max(yr, q[c + 1]! + r);
     }
   }
-  const d = Math.sqrt(((xr - xl) * (yr - yl)) / GRID_CELLS);
+  const d = Math.sqrt(((xr - xl) * (yr - yl)) / (path.wind ? GRID_CELLS_WIND : GRID_CELLS));
   // A cell must be far above the rounding of the coordinates, or the slack does not cover it.
   if (!(d > 1e-9 * (Math.abs(xl) + Math.abs(yl) + (xr - xl) + (yr - yl)))) return undefined;
   return { x0: xl, y0: yl, perUnit: 1 / d, nx: Math.ceil((xr - xl) / d), ny: Math.ceil((yr - yl) / d) };

@@ -1,7 +1,7 @@
 /**
- * The inverse's table of nodes: the exact answer (S, t) at every corner of the grid's cells, and
+ * The inverse's table of nodes: the exact answer's S at every corner of the grid's cells, and
  * per cell whether a point there may take it as its start (inverse-node-run.ts): a bilinear guess
- * of (S, t), then Newton steps on the 2x2 forward system. A cell vouches for that where its
+ * of S, then steps on the along-beam condition, a function of S alone. A cell vouches for that where its
  * answer is the root of its first run (a monotone cell whose corners' answers lie in that run,
  * within the cell's bound on |t|) and where the along-beam condition is strictly monotone in S
  * over every interval a step may reach, for every target of the cell: then that run has one root
@@ -15,8 +15,7 @@ import type { RootCells } from "./inverse-root";
 import { pathAt, slotOffset, type PathState } from "./path";
 
 /**
- * How far a point's answer may lie from its guess, in S and in t, at most, as a fraction of a
- * cell: far beyond the guess's error (under 0.2 km on 2 km cells: docs/performance.md). A cell's
+ * How far a point's answer may lie from its guess in S, at most, as a fraction of a cell: far beyond the guess's error (under 0.2 km on 2 km cells: docs/performance.md). A cell's
  * own margin is smaller where its run or its bound on |t| leave less room.
  */
 const NODE_MARGIN = 0.25;
@@ -42,8 +41,8 @@ const FIRST_STEP_ERROR = 1e-12,
   FIRST_STEP_SAFETY = 8,
   ROUNDING = 1e-15;
 
-/** Numbers per node in NodeTable.nodes. */
-export const NODE = 6;
+/** Numbers per node in NodeTable.nodes: S and its gradient (the loops' steps are on S alone). */
+export const NODE = 3;
 /** Numbers per cell in NodeTable.cells. */
 export const CELL_NUMBERS = 5;
 /**
@@ -63,14 +62,13 @@ export interface NodeTable {
   readonly nx: number;
   readonly ny: number;
   /**
-   * Per node, row by row ((nx + 1) (ny + 1) of them), NODE numbers: S, t and their gradients in
-   * cell units (dS/dx, dS/dy, dt/dx, dt/dy times the cell's side). An array of numbers:
-   * docs/performance.md.
+   * Per node, row by row ((nx + 1) (ny + 1) of them), NODE numbers: S and its gradient in cell
+   * units (dS/dx, dS/dy times the cell's side). An array of numbers: docs/performance.md.
    */
   readonly nodes: number[];
   /**
    * Per cell, CELL_NUMBERS numbers: the room the cell's S interval leaves about its corners' S (at
-   * most NODE_MARGIN of a cell), which also bounds |t - guess|, -1 where the cell does not vouch;
+   * most NODE_MARGIN of a cell), -1 where the cell does not vouch;
    * the bound under which |t| must lie (reach, and the other runs' roots: the cell's bound); the
    * limit under which a first step ends the steps (at least `done`); the S interval over which the
    * cell vouches (its corners' S widened by the room), in which the answer must end.
@@ -203,27 +201,24 @@ export function buildNodes(
     }
   }
   const nodes = new Array<number>(NODE * count).fill(0);
-  for (let q = 0; q < count; q++) {
-    nodes[NODE * q] = S[q]!;
-    nodes[NODE * q + 1] = t[q]!;
-  }
+  for (let q = 0; q < count; q++) nodes[NODE * q] = S[q]!;
   const done = NODE_STEP_DONE * (path.S1 - path.S0);
   const table = { x0, y0, perUnit, nx, ny, nodes, cells: Array.from(cells), done, expand: false };
   // The limits are measured from the plain bilinear guess, where its error is large enough to show the constant.
   if (firstStepLimits(inv, table, answer) < EXPAND_BELOW) {
-    nodeGradients(path, table);
+    nodeGradients(path, table, t);
     table.expand = true;
   }
   return table;
 }
 
 /**
- * Each node's gradient of (S, t) in cell units: the inverse of the forward Jacobian
- * [P' + t o', o] at its answer, o' by central differences. With them a point's guess is the mean
+ * Each node's gradient of S in cell units (tAt: the nodes' t): the first row of the inverse of the
+ * forward Jacobian [P' + t o', o] at its answer, o' by central differences. With them a point's guess is the mean
  * of the bilinear interpolation and the corners' first-order expansions blended bilinearly, whose
  * second-order errors cancel (docs/performance.md). Zero where the answer or the Jacobian fails.
  */
-function nodeGradients(path: PathState, tb: NodeTable): void {
+function nodeGradients(path: PathState, tb: NodeTable, tAt: Float64Array): void {
   const { nodes, perUnit } = tb,
     d = 1 / perUnit,
     h = TURN_STEP * (path.S1 - path.S0),
@@ -231,7 +226,7 @@ function nodeGradients(path: PathState, tb: NodeTable): void {
     at = path.at;
   for (let q = 0; q < nodes.length; q += NODE) {
     const S = nodes[q]!,
-      t = nodes[q + 1]!;
+      t = tAt[q / NODE]!;
     if (!(S === S && t === t)) continue;
     const o = slotOffset(path, S),
       u = S - co[o]!;
@@ -252,10 +247,8 @@ function nodeGradients(path: PathState, tb: NodeTable): void {
     const det = fSx * fty - ftx * fSy;
     if (!(Math.abs(det) > 0)) continue;
     const w = d / det;
-    nodes[q + 2] = fty * w;
-    nodes[q + 3] = -ftx * w;
-    nodes[q + 4] = -fSy * w;
-    nodes[q + 5] = fSx * w;
+    nodes[q + 1] = fty * w;
+    nodes[q + 2] = -ftx * w;
   }
 }
 
@@ -303,9 +296,9 @@ function firstStepLimits(
   for (let cell = 0; cell < n; cell++) {
     const q = NODE * (((cell - (cell % nx)) / nx) * NX + (cell % nx)),
       r = q + NODE * NX;
-    const Sg = 0.25 * (nodes[q]! + nodes[q + NODE]! + nodes[r]! + nodes[r + NODE]!),
-      tg = 0.25 * (nodes[q + 1]! + nodes[q + NODE + 1]! + nodes[r + 1]! + nodes[r + NODE + 1]!);
-    const e0 = Math.max(Math.abs(Sg - S[cell]!), Math.abs(tg - t[cell]!)),
+    // The loop guesses S alone; its step's error, in S or t, over the cube of the guess's.
+    const Sg = 0.25 * (nodes[q]! + nodes[q + NODE]! + nodes[r]! + nodes[r + NODE]!);
+    const e0 = Math.abs(Sg - S[cell]!),
       e1 = Math.max(Math.abs(S1[cell]! - S[cell]!), Math.abs(t1[cell]! - t[cell]!), ROUNDING * range);
     if (cells[CELL_NUMBERS * cell]! > 0 && e0 > 0 && e1 === e1) constant[cell] = e1 / (e0 * e0 * e0);
     if (e0 === e0) guessError[cell] = e0;

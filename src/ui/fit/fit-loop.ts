@@ -1,7 +1,7 @@
 /** The fit loop: the quick fit on every edit, the full fit in a worker, stale answers dropped. */
 import type { FlightpathOptions } from "../../geometry";
 import type { MapCoord } from "../../crs";
-import { moveControl, type Frame, type Project } from "../../state";
+import { currentStripId, moveControl, type Frame, type Project } from "../../state";
 import type { Pixel } from "../../strip";
 import {
   choicesOf,
@@ -30,6 +30,15 @@ export interface FitLoopHost {
   checked(solution: Solution, options: FlightpathOptions): void;
 }
 
+/** What a full fit's choices were made for: a strip (its id and flight line) on a map setup. */
+interface ChoicesFor {
+  readonly strip: string;
+  readonly line: Project["strip"]["line"];
+  readonly map: Project["map"];
+}
+
+const choicesFor = (p: Project): ChoicesFor => ({ strip: currentStripId(p), line: p.strip.line, map: p.map });
+
 /** Is `b` `a` under another name, every other part the same object? */
 function renamedOnly(a: Project, b: Project): boolean {
   const keys = new Set([...Object.keys(a), ...Object.keys(b)] as (keyof Project)[]);
@@ -38,9 +47,9 @@ function renamedOnly(a: Project, b: Project): boolean {
 
 /**
  * The fits behind every drawing. An edit is drawn at once from a quick fit on this thread; for a
- * model that refits itself (flightpath) the quick fit takes the last full fit's choices, and the
- * full fit (leave-one-out, smoothing) runs in the fit worker, where only the latest edit's answer
- * is taken. That answer brings the leave-one-out figures, and a refit if its choices changed. A
+ * model that refits itself (flightpath) the quick fit takes the last full fit's choices where they
+ * were made for this strip (heldChoices), and the full fit (leave-one-out, smoothing) runs in the
+ * fit worker, where only the latest edit's answer is taken. That answer brings the leave-one-out figures, and a refit if its choices changed. A
  * drag refits live, once a frame, with the held choices (so the path model does not flip
  * mid-drag) unless the fit strays from the full fit's k and crab with them (fitting.ts, strayed):
  * then the rest of the drag fits without them. It ignores the full fit's answers until its drop,
@@ -55,6 +64,8 @@ export class FitLoop {
   private outcome: Outcome | undefined;
   /** The last full fit's choices: quick fits made with them are the full fit. */
   private choices: FitChoices | undefined;
+  /** What `choices` were made for: another strip, flight line or map setup fits without them. */
+  private choicesMadeFor: ChoicesFor | undefined;
   /** A control is being dragged (between its first move and its drop). */
   private dragged = false;
   /**
@@ -113,7 +124,7 @@ export class FitLoop {
       return;
     }
     const full = !refitsItself(project.model);
-    const outcome = solve(project, !full, this.choices);
+    const outcome = solve(project, !full, this.heldChoices(project));
     if (outcome.ok) this.good = outcome.solution;
     this.show(project, outcome, started);
     if (!full) {
@@ -137,7 +148,7 @@ export class FitLoop {
       this.pendingDrag = undefined;
       const started = performance.now();
       const project = moveControl(d.id, d.frame, d.at)(this.host.project());
-      const choices = this.strayedDrag ? undefined : this.choices;
+      const choices = this.strayedDrag ? undefined : this.heldChoices(project);
       this.show(
         project,
         solve(project, true, choices, () => (this.strayedDrag = true)),
@@ -170,6 +181,18 @@ export class FitLoop {
     if (this.outcome) this.draw(this.host.project(), this.outcome);
   }
 
+  /**
+   * The last full fit's choices where they were made for this project's strip, flight line and map
+   * setup: another strip's (a switch, another project opened) say nothing of this one's (its k,
+   * crab, smoothing and picking noise), so its first quick fit chooses afresh, as a first load does.
+   */
+  private heldChoices(project: Project): FitChoices | undefined {
+    const f = this.choicesMadeFor;
+    return f && f.strip === currentStripId(project) && f.line === project.strip.line && f.map === project.map
+      ? this.choices
+      : undefined;
+  }
+
   /** The full fit of `asked` arrived: refit with its choices where they changed, show its diagnostics. */
   private onFullFit(reply: FitReply, asked: Project): void {
     // A drag is on: its drop asks again.
@@ -184,8 +207,9 @@ export class FitLoop {
     }
     const choices = choicesOf(reply.diagnostics);
     let outcome = this.outcome;
-    if (!sameChoices(choices, this.choices) || !outcome?.ok || outcome.solution.project !== project) {
+    if (!sameChoices(choices, this.heldChoices(project)) || !outcome?.ok || outcome.solution.project !== project) {
       this.choices = choices;
+      this.choicesMadeFor = choicesFor(project);
       outcome = solve(project, true, choices);
     }
     if (!outcome.ok) {

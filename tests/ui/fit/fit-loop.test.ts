@@ -1,7 +1,15 @@
 import { readFileSync } from "node:fs";
 import { afterEach, beforeEach, describe, expect, it, vi } from "vitest";
 import { circle } from "../../../src/sim";
-import { moveControl, readProject, stripFrameOf, type Project } from "../../../src/state";
+import {
+  currentStrip,
+  moveControl,
+  onStrip,
+  readProject,
+  stripFrameOf,
+  withStrips,
+  type Project,
+} from "../../../src/state";
 import { FitLoop } from "../../../src/ui/fit/fit-loop";
 import { solve, type Outcome, type Solution } from "../../../src/ui/fit/fitting";
 import { readLing1978 } from "../../../src/ui/sample";
@@ -105,6 +113,39 @@ describe("the fit loop", () => {
     expect(fresh.ok && pathOf(fresh.solution)).toBe("spline");
     // A drag frame is not a full fit: the last good one stays for the tools.
     expect(fits.lastGood?.project).toBe(p);
+  });
+
+  it("fits another strip's first quick fit without this strip's choices, and takes its own once its full fit is in", async () => {
+    // Two strips of the same circle: the full fit of either picks the arc path, a quick fit without its choices the spline.
+    const s1 = currentStrip(onCircle());
+    const both = withStrips(
+      onCircle(),
+      [
+        { ...s1, strip: { ...s1.strip, id: "S1" } },
+        { ...s1, strip: { ...s1.strip, id: "S2" } },
+      ],
+      0,
+    );
+    const { host, fits } = loop(both);
+    fits.update(both);
+    await answered();
+    expect(pathOf(fits.lastGood)).toBe("arc");
+    const second = onStrip(both, "S2")!;
+    host.current = second;
+    fits.update(second);
+    // The first strip's choices would hold the arc path: this quick fit is the second strip's own.
+    const first = host.drawn[host.drawn.length - 1]!;
+    expect(first.project).toBe(second);
+    expect(pathOf(first.solution)).toBe("spline");
+    await answered();
+    expect(pathOf(fits.lastGood)).toBe("arc");
+    expect(fits.lastGood?.project).toBe(second);
+    // Its own choices are held from now on: an edit's quick fit keeps the arc path.
+    const c = second.controls[3]!;
+    const edited = moveControl(c.id, "map", [c.map[0] + 0.01, c.map[1]])(second);
+    host.current = edited;
+    fits.update(edited);
+    expect(pathOf(host.drawn[host.drawn.length - 1]!.solution)).toBe("arc");
   });
 
   it("leaves the full fit's choices for the rest of a drag once its quick fit strays from them, and takes them again after the drop", async () => {

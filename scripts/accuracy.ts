@@ -249,11 +249,13 @@ const DIAGNOSED_SEEDS = Array.from({ length: 200 }, (_, i) => 7001 + i);
     "",
     "Where flightpath's error is largest on the wandering flight it lies at the strip's ends: within the last",
     "control interval, where the heading is held only by the chord to the end control and the roughness prior.",
-    'The worst seeds are not the prior\'s: on two of them "auto" takes the spline path where the arc path would',
-    "do several times better, and on the worst of all the true heading bends inside the last interval, which",
-    "neither model can see. Priors that hold the heading's curvature at the ends (a first-derivative term, and",
-    "the run-out's own roughness) trade the median seed for the tails, so they were not kept",
-    '(docs/flightpath-choices.md, "The heading prior at the ends").',
+    "That prior carries the heading's trend through the last interval, where the wander turns back: the best",
+    "linear predictor of the track from the same seven controls, fitted to 3,000 other flights of this",
+    "simulator (scripts/wander-oracle.ts: it knows the wander's periods and size), errs 0.145 km at most on",
+    "7001-7200 (0.13 x ling1978's, per seed median 0.11, 1 of 200 above 0.7: the heading bending inside the",
+    "last interval) and 0.230 km on 8001-8200 (0.29 x). Priors that hold the heading's curvature at the ends",
+    "(a first-derivative term, the run-out's own roughness, a pull to the mean heading) trade the median seed",
+    'for the tails, so they were not kept (docs/flightpath-choices.md, "The heading prior at the ends").',
     "",
   );
   process.stderr.write(".");

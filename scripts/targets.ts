@@ -23,7 +23,7 @@ import { nearLine130km, realistic130km, wandering7, type Scenario } from "../src
 // ling1978 and tps are fitted below, through the models' names.
 await loadModels();
 
-type MapFn = (S: number, t: number) => { X: number; Y: number };
+export type MapFn = (S: number, t: number) => { X: number; Y: number };
 
 /** The three headings (rad) at which every realistic case is flown: east, north, 225 deg. */
 export const HEADINGS: readonly (readonly [string, number])[] = [

@@ -1,0 +1,122 @@
+/**
+ * What the wandering flight's seven controls can tell of its track, at best: the best linear
+ * predictor of the track (its position and heading along S) from the controls' map positions,
+ * trained by least squares on the simulator's own wander (wandering7 at other seeds), against
+ * flightpath and ling1978 on the seeds of docs/accuracy.md. It knows what no model is told (the
+ * wander's periods and size), so it bounds what a heading prior that matched them could give:
+ * docs/flightpath-choices.md, "The heading prior at the ends". Not part of npm test (a minute or
+ * two): `npx tsx scripts/wander-oracle.ts [first-last seed] [training flights]`.
+ */
+import { fitModel } from "../src/geometry";
+import { wandering7, type Scenario } from "../src/sim";
+import { errorSums, ling1978Best, type MapFn } from "./targets";
+
+/** The track is predicted every GRID_STEP km of S over [GRID_FROM, GRID_TO] (the controls' 5-125 and a margin). */
+const GRID_FROM = 4,
+  GRID_TO = 126,
+  GRID_STEP = 0.25;
+/** Training flights are seeds from here on, far from every seed the reports use. */
+const TRAIN_SEED = 200_000;
+/** The heading by central differences over this step of S (km). */
+const HEADING_STEP = 1e-4;
+
+const grid = Array.from(
+  { length: Math.round((GRID_TO - GRID_FROM) / GRID_STEP) + 1 },
+  (_, j) => GRID_FROM + j * GRID_STEP,
+);
+
+/** The predictor's inputs: 1, then each control's X and Y. */
+const inputs = (sc: Scenario): number[] => [1, ...sc.controls.flatMap((c) => [c.X, c.Y])];
+
+/** The true track on the grid: X, Y and the heading at each S. */
+function track(sc: Scenario): Float64Array {
+  const out = new Float64Array(3 * grid.length);
+  grid.forEach((s, j) => {
+    const p = sc.flight.toMap(s, 0),
+      a = sc.flight.toMap(s - HEADING_STEP, 0),
+      b = sc.flight.toMap(s + HEADING_STEP, 0);
+    out.set([p.X, p.Y, Math.atan2(b.Y - a.Y, b.X - a.X)], 3 * j);
+  });
+  return out;
+}
+
+/** Least squares B (inputs x outputs) over the training flights, by the normal equations and Cholesky. */
+function train(flights: number): { B: Float64Array; D: number; O: number } {
+  const D = 1 + 2 * wandering7({ seed: TRAIN_SEED }).controls.length,
+    O = 3 * grid.length;
+  const A = new Float64Array(D * D),
+    R = new Float64Array(D * O);
+  for (let k = 0; k < flights; k++) {
+    const sc = wandering7({ seed: TRAIN_SEED + k }),
+      x = inputs(sc),
+      y = track(sc);
+    for (let i = 0; i < D; i++) {
+      for (let j = 0; j < D; j++) A[i * D + j]! += x[i]! * x[j]!;
+      for (let o = 0; o < O; o++) R[i * O + o]! += x[i]! * y[o]!;
+    }
+  }
+  const L = new Float64Array(D * D);
+  for (let i = 0; i < D; i++)
+    for (let j = 0; j <= i; j++) {
+      let s = A[i * D + j]!;
+      for (let k = 0; k < j; k++) s -= L[i * D + k]! * L[j * D + k]!;
+      L[i * D + j] = i === j ? Math.sqrt(s) : s / L[j * D + j]!;
+    }
+  const B = new Float64Array(D * O),
+    z = new Float64Array(D);
+  for (let o = 0; o < O; o++) {
+    for (let i = 0; i < D; i++) {
+      let s = R[i * O + o]!;
+      for (let k = 0; k < i; k++) s -= L[i * D + k]! * z[k]!;
+      z[i] = s / L[i * D + i]!;
+    }
+    for (let i = D - 1; i >= 0; i--) {
+      let s = z[i]!;
+      for (let k = i + 1; k < D; k++) s -= L[k * D + i]! * B[k * O + o]!;
+      B[i * O + o] = s / L[i * D + i]!;
+    }
+  }
+  return { B, D, O };
+}
+
+/** The predicted mapping of one flight: the track at S (linear between grid points), t along its left normal. */
+function predicted(model: ReturnType<typeof train>, sc: Scenario): MapFn {
+  const { B, D, O } = model,
+    x = inputs(sc),
+    y = new Float64Array(O);
+  for (let o = 0; o < O; o++) for (let i = 0; i < D; i++) y[o]! += x[i]! * B[i * O + o]!;
+  return (S, t) => {
+    const u = (S - GRID_FROM) / GRID_STEP,
+      j = Math.min(grid.length - 2, Math.max(0, Math.floor(u))),
+      f = u - j;
+    const at = (c: number) => (1 - f) * y[3 * j + c]! + f * y[3 * j + 3 + c]!;
+    const psi = at(2);
+    return { X: at(0) - t * Math.sin(psi), Y: at(1) + t * Math.cos(psi) };
+  };
+}
+
+const median = (x: readonly number[]) => [...x].sort((a, b) => a - b)[x.length >> 1]!;
+
+const [first, last] = (process.argv[2] ?? "7001-7200").split("-").map(Number) as [number, number];
+const model = train(Number(process.argv[3] ?? 3000));
+const rows: { seed: number; oracle: number; flightpath: number; ling1978: number }[] = [];
+for (let seed = first; seed <= last; seed++) {
+  const sc = wandering7({ seed });
+  const fp = fitModel("flightpath", sc.controls),
+    ling = ling1978Best(sc.controls);
+  rows.push({
+    seed,
+    oracle: errorSums(predicted(model, sc), sc.targets, sc.truth).max,
+    flightpath: errorSums((S, t) => fp.toMap(S, t), sc.targets, sc.truth).max,
+    ling1978: errorSums((S, t) => ling.toMap(S, t), sc.targets, sc.truth).max,
+  });
+}
+const worst = (k: "oracle" | "flightpath" | "ling1978") => Math.max(...rows.map((r) => r[k]));
+const ratios = (k: "oracle" | "flightpath") => rows.map((r) => r[k] / r.ling1978);
+console.log(`seeds ${first}-${last}, max error over the seeds' targets (km) and its ratio to ling1978's:`);
+for (const k of ["oracle", "flightpath"] as const)
+  console.log(
+    `${k}: ${worst(k).toFixed(3)} km = ${(worst(k) / worst("ling1978")).toFixed(2)}; per seed median ${median(ratios(k)).toFixed(3)}, ` +
+      `${ratios(k).filter((r) => r > 0.7).length} of ${rows.length} above 0.7, worst ${Math.max(...ratios(k)).toFixed(2)}`,
+  );
+console.log(`ling1978: ${worst("ling1978").toFixed(3)} km`);

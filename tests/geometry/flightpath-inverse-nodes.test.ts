@@ -41,29 +41,62 @@ function fromNodes(inv: InverseState, X: Float64Array, Y: Float64Array) {
 }
 
 /**
+ * The loop on the one point (X, Y) from a guess Sg of S, through a table of one cell around the
+ * point whose corners are all at the guess (zero gradients, no expansion), every test lifted but
+ * the steps' limit: S and t, NaN where the loop leaves the point. A limit of Infinity lets any
+ * first step end the steps.
+ */
+function fromGuess(inv: InverseState, X: number, Y: number, Sg: number, limit: number) {
+  const table = {
+    ...{ x0: X - 0.5, y0: Y - 0.5, perUnit: 1, nx: 1, ny: 1, done: limit, expand: false },
+    ...{ nodes: [0, 1, 2, 3].flatMap(() => [Sg, 0, 0]), cells: [Infinity, Infinity, limit, -Infinity, Infinity] },
+  };
+  const S = new Float64Array(1),
+    t = new Float64Array(1);
+  const run = inv.wx === inv.wx ? nodeRunWind : nodeRun;
+  if (run(table, inv, inv.path, Float64Array.of(X), Float64Array.of(Y), S, t, 0, 1, new Int32Array(1)) > 0)
+    return { S: NaN, t: NaN };
+  return { S: S[0]!, t: t[0]! };
+}
+
+/**
  * The error of one step, in S or t in units of the span, from a guess of S off the answer (S, t)
- * by eps u of the span (the loops guess S alone); NaN where the step leaves it. A table of one cell
- * around the point, its corners all at the guess with zero gradients, lets any first step end the steps.
+ * by eps u of the span (the loops guess S alone); NaN where the step leaves it.
  */
 function firstStepError(inv: InverseState, S: number, t: number, u: number, eps: number): number {
   const { S0, S1, at } = inv.path,
     span = S1 - S0;
   pathAt(inv.path, S);
-  const X = new Float64Array([at[0]! + t * at[1]!]),
-    Y = new Float64Array([at[2]! + t * at[3]!]);
-  const Sg = S + eps * span * u;
-  const table = {
-    ...{ x0: X[0]! - 0.5, y0: Y[0]! - 0.5, perUnit: 1, nx: 1, ny: 1, done: 0, expand: false },
-    ...{
-      nodes: [0, 1, 2, 3].flatMap(() => [Sg, 0, 0]),
-      cells: [Infinity, Infinity, Infinity, -Infinity, Infinity],
-    },
-  };
-  const So = new Float64Array(1),
-    to = new Float64Array(1);
-  const run = inv.wx === inv.wx ? nodeRunWind : nodeRun;
-  if (run(table, inv, inv.path, X, Y, So, to, 0, 1, new Int32Array(1)) > 0) return NaN;
-  return Math.max(Math.abs(So[0]! - S), Math.abs(to[0]! - t)) / span;
+  const q = fromGuess(inv, at[0]! + t * at[1]!, at[2]! + t * at[3]!, S + eps * span * u, Infinity);
+  return Math.max(Math.abs(q.S - S), Math.abs(q.t - t)) / span;
+}
+
+/**
+ * A guess of S from which Chebyshev's step on the target P(S) + t o(S), -d (1 + f'' d / 2f') with
+ * d = f / f', vanishes though the guess is no root (1 + f'' d / 2f' = 0 there), at least 1e-3 of
+ * the span from it: where one step's share of the way to S, taken from guesses ever farther from
+ * it, falls through 0. Undefined where none lies within a fifth of the span.
+ */
+function cancellingGuess(inv: InverseState, S: number, t: number) {
+  const { S0, S1, at } = inv.path,
+    span = S1 - S0;
+  pathAt(inv.path, S);
+  const X = at[0]! + t * at[1]!,
+    Y = at[2]! + t * at[3]!;
+  const share = (Sg: number) => (fromGuess(inv, X, Y, Sg, Infinity).S - Sg) / (S - Sg);
+  for (const side of [-1, 1])
+    for (let k = 1; k < 200; k++) {
+      let near = S + side * k * 1e-3 * span,
+        far = near + side * 1e-3 * span;
+      if (!(share(near) > 0 && share(far) < 0)) continue;
+      for (let it = 0; it < 60; it++) {
+        const mid = 0.5 * (near + far);
+        if (share(mid) > 0) near = mid;
+        else far = mid;
+      }
+      return { X, Y, Sg: near };
+    }
+  return undefined;
 }
 
 /** The median over 100 points of the swath of how much one step's error falls when the guess comes 10 x nearer. */
@@ -189,6 +222,36 @@ describe("the inverse's nodes", () => {
         expand: true,
         better: true,
       });
+    }
+  });
+
+  // Chebyshev's step vanishes at the root and also where its curvature term cancels its Newton
+  // part, away from any root: a small step there says nothing of how near the root is, so the
+  // steps end on the Newton part f / f' under the limit. Real tables have such starts on curves
+  // through a few vouching cells, where the beams draw together (docs/performance.md, "On S alone").
+  it("settle no point from a guess where the step cancels itself away from the root", () => {
+    const rng = seededRng(97, 5);
+    for (const [name, turn, crab] of kinds) {
+      let found = 0,
+        wrong = 0;
+      for (let trial = 0; trial < 4; trial++) {
+        const inv = randomInverse(rng, 12, turn, crab);
+        const { S0, S1, at } = inv.path,
+          span = S1 - S0;
+        for (let p = 0; p < 20; p++) {
+          const S = S0 + rng.uniform(0.1, 0.9) * span,
+            t = rng.uniform(-0.5, 0.5) * span;
+          const g = cancellingGuess(inv, S, t);
+          if (!g) continue;
+          found++;
+          // A limit as a table's done (1e-6 of the span); a point settled must lie on the beam of its S, at its t.
+          const q = fromGuess(inv, g.X, g.Y, g.Sg, 1e-6 * span);
+          pathAt(inv.path, q.S);
+          const miss = Math.hypot(at[0]! + q.t * at[1]! - g.X, at[2]! + q.t * at[3]! - g.Y);
+          if (q.S === q.S && !(miss <= 1e-9 * span)) wrong++;
+        }
+      }
+      expect({ name, found: found > 5, wrong }).toEqual({ name, found: true, wrong: 0 });
     }
   });
 });

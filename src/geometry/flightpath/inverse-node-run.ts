@@ -1,8 +1,8 @@
 /**
  * The inverse's fastest way, for points in a cell that vouches (inverse-nodes.ts): S guessed
  * bilinearly from the exact answers at the cell's corners (plus half their first-order expansions
- * where the table says so: a third-order start), then at most two steps on S alone, until a step is
- * under the cell's limit for a first step or the table's `done` for a second.
+ * where the table says so: a third-order start), then at most two steps on S alone, until a step's
+ * Newton part f / f' is under the cell's limit for a first step or the table's `done` for a second.
  *
  * A point X lies on the beam from P(S) where f(S) = (X - P(S)) × m(S) = 0, m any multiple of the
  * beam o that is cheap to take (no square root where one can be spared). Each step is Chebyshev's
@@ -146,7 +146,8 @@ export function nodeRun(
       S += step;
       t = t0 + step * (t1 + 0.5 * step * t2);
       const limit = pass === 0 ? first : done;
-      if (Math.abs(step) <= limit) {
+      // The Newton part, not the whole step: that also vanishes away from the root, where its curvature term cancels it.
+      if (Math.abs(dS) <= limit) {
         settled = v2 > 1e-300 && S >= base && S < co[o + 1]!;
         break;
       }
@@ -294,7 +295,8 @@ export function nodeRunWind(
       S += step;
       t = t0 + step * (t1 + 0.5 * step * t2);
       const limit = pass === 0 ? first : done;
-      if (Math.abs(step) <= limit) {
+      // The Newton part, not the whole step: that also vanishes away from the root, where its curvature term cancels it.
+      if (Math.abs(dS) <= limit) {
         settled = v2 > 1e-300 && S >= base && S < co[o + 1]!;
         break;
       }

@@ -15,8 +15,9 @@ import type { RootCells } from "./inverse-root";
 import { pathAt, slotOffset, type PathState } from "./path";
 
 /**
- * How far a point's answer may lie from its guess in S, at most, as a fraction of a cell: far beyond the guess's error (under 0.2 km on 2 km cells: docs/performance.md). A cell's
- * own margin is smaller where its run or its bound on |t| leave less room.
+ * How far a point's answer may lie from its guess in S, at most, as a fraction of a cell: far
+ * beyond the guess's error (under 0.2 km on 2 km cells: docs/performance.md). A cell's own margin
+ * is smaller where its run or its bound on |t| leave less room.
  */
 const NODE_MARGIN = 0.25;
 /**

@@ -27,9 +27,10 @@ const NODE_MARGIN = 0.25;
  */
 const CAUSTIC_FRACTION = 0.9;
 /**
- * A Newton step (with its curvature term) under this fraction of the S range ends the steps: its
- * error, third order in the step, is then under 1e-18 of the range times the third-order constant
- * in units of the range (under 1e4 on the bench's 90 degree turn in wind: docs/performance.md).
+ * A step whose Newton part is under this fraction of the S range ends the steps: its error (the
+ * step with its curvature term is third order) is then under 1e-18 of the range times the
+ * third-order constant in units of the range (under 1e4 on the bench's 90 degree turn in wind:
+ * docs/performance.md).
  */
 export const NODE_STEP_DONE = 1e-6;
 /**

@@ -85,6 +85,31 @@ export async function ownCopy(page: import("@playwright/test").Page): Promise<vo
   await expect(page.locator("#project-name")).toHaveValue(/\(copy( \d+)?\)$/);
 }
 
+/** Wait until the page's app is up (`window.unbend`, which the app exposes for tests). */
+export const ready = (page: import("@playwright/test").Page) => page.waitForFunction(() => "unbend" in window);
+
+/** Click a pane at a fraction of its width and height. */
+export async function clickPane(
+  page: import("@playwright/test").Page,
+  pane: "strip" | "map",
+  fx: number,
+  fy: number,
+): Promise<void> {
+  const box = (await page.locator(`#${pane}-pane`).boundingBox())!;
+  await page.mouse.click(box.x + fx * box.width, box.y + fy * box.height);
+}
+
+/** Projects, New project, a name, the map as offered (planar in km), Create: the new project's page. */
+export async function newProject(page: import("@playwright/test").Page, name: string): Promise<void> {
+  await page.locator("#projects-button").click();
+  await page.locator("#project-new").click();
+  await page.locator("#new-project-name").fill(name);
+  await page.locator("#new-project-ok").click();
+  await page.waitForURL(/[?&]project=p-/);
+  await ready(page);
+  await expect(page.locator("#project-name")).toHaveValue(name);
+}
+
 /**
  * Each body row of `#<table>-table` (targets, controls) as its cells' text keyed by its column's
  * header ("id", "X", "error estimate (km)"): tests read a cell by its column's name, not its place.

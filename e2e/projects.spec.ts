@@ -1,11 +1,14 @@
+/**
+ * A person's own projects: New, the list (rename, duplicate, delete), samples as templates, an
+ * autosave from before the list, the two-tab rule per project. Undo's label: undo.spec.ts; getting
+ * started: getting-started.spec.ts.
+ */
 import { readFileSync } from "node:fs";
 import type { Page } from "@playwright/test";
 import { readProject, writeProject, type Project } from "../src/state";
 import { readLing1978 } from "../src/ui/sample";
-import { expect, kept, settled, test } from "./fixtures";
+import { clickPane, expect, kept, newProject, ready, settled, test } from "./fixtures";
 import { png } from "./image-files";
-
-/** A person's own projects (the list, New, samples as templates), undo's label and the model switch as one step, getting started. */
 
 const ling = readLing1978(readFileSync("public/samples/ling1978-table1.csv", "utf8")).project;
 
@@ -18,24 +21,6 @@ const current = (page: Page) =>
         JSON.stringify((window as unknown as { unbend: { history: { current: unknown } } }).unbend.history.current),
       ) as Project,
   );
-const ready = (page: Page) => page.waitForFunction(() => "unbend" in window);
-
-/** Click a pane at a fraction of its width and height. */
-async function clickPane(page: Page, pane: "strip" | "map", fx: number, fy: number): Promise<void> {
-  const box = (await page.locator(`#${pane}-pane`).boundingBox())!;
-  await page.mouse.click(box.x + fx * box.width, box.y + fy * box.height);
-}
-
-/** Projects, New project, a name, the map as offered (planar in km), Create: the new project's page. */
-async function newProject(page: Page, name: string): Promise<void> {
-  await page.locator("#projects-button").click();
-  await page.locator("#project-new").click();
-  await page.locator("#new-project-name").fill(name);
-  await page.locator("#new-project-ok").click();
-  await page.waitForURL(/[?&]project=p-/);
-  await ready(page);
-  await expect(page.locator("#project-name")).toHaveValue(name);
-}
 
 /** A row of the Projects list by the project's name. */
 const listed = (page: Page, name: string) =>
@@ -325,61 +310,6 @@ test("an autosave from before the list (a sample's slot, as version 1 wrote it) 
     slot,
   );
   expect(readProject(record).model).toBe("affine");
-});
-
-test("undo names what it undid; switching the model several times in a row is one step", async ({ page }) => {
-  await page.goto("/");
-  await expect(rows(page, "targets")).toHaveCount(5);
-  await settled(page);
-  await page.keyboard.press("t");
-  await clickPane(page, "strip", 0.4, 0.3);
-  await expect(rows(page, "targets")).toHaveCount(6);
-  await page.keyboard.press("Escape");
-  await page.keyboard.press("Control+z");
-  await expect(status(page)).toHaveText("Undid: added target T1.");
-  await expect(rows(page, "targets")).toHaveCount(5);
-  await page.keyboard.press("Control+Shift+z");
-  await expect(status(page)).toHaveText("Redid: added target T1.");
-  await expect(rows(page, "targets")).toHaveCount(6);
-  for (const m of ["ling1978", "affine", "tps", "helmert"]) await page.locator("#model").selectOption(m);
-  await expect(page.locator("#undo")).toHaveAttribute("title", "undo switch the model to helmert (Ctrl+Z)");
-  await page.locator("#undo").click();
-  await expect(status(page)).toHaveText("Undid: switched the model to helmert.");
-  await expect(page.locator("#model")).toHaveValue("flightpath");
-  await expect(rows(page, "targets")).toHaveCount(6);
-  await page.locator("#undo").click();
-  await expect(status(page)).toHaveText("Undid: added target T1.");
-  await expect(rows(page, "targets")).toHaveCount(5);
-});
-
-test("? gives getting started (the five steps) with the shortcuts; the paper's tables only on the Ling sample", async ({
-  page,
-}) => {
-  await page.goto("/");
-  await expect(rows(page, "targets")).toHaveCount(5);
-  await expect(page.locator("#paper")).toBeVisible();
-  await page.keyboard.press("?");
-  const help = page.getByRole("dialog");
-  await expect(help.locator("#getting-started-title")).toHaveText("Getting started");
-  await expect(help.locator("#getting-started")).toContainText("Projects, New project");
-  const steps = help.locator("#getting-started ol > li");
-  await expect(steps).toHaveCount(5);
-  expect(await steps.locator("strong").allTextContents()).toEqual([
-    "Strip",
-    "Flight line",
-    "Map",
-    "Controls",
-    "Targets",
-  ]);
-  await expect(steps.nth(1)).toContainText("press L");
-  await expect(help.locator("#shortcuts-title")).toHaveText("Keyboard shortcuts");
-  await page.keyboard.press("Escape");
-  await expect(help).toBeHidden();
-  await page.goto("/?sample=chukchi");
-  await expect(rows(page, "targets")).toHaveCount(36);
-  await expect(page.locator("#paper")).toHaveCount(0);
-  await newProject(page, "No tables here");
-  await expect(page.locator("#paper")).toHaveCount(0);
 });
 
 test("the two-tab rule holds per project: a tab overtaken on one project says so, and another project's tab saves on", async ({

@@ -1,0 +1,35 @@
+/** Getting started: ? opens it (the five steps) with the shortcuts; the paper's tables only on the Ling sample. */
+import type { Page } from "@playwright/test";
+import { expect, newProject, test } from "./fixtures";
+
+const rows = (page: Page, table: string) => page.locator(`#${table}-table tbody tr`);
+
+test("? gives getting started (the five steps) with the shortcuts; the paper's tables only on the Ling sample", async ({
+  page,
+}) => {
+  await page.goto("/");
+  await expect(rows(page, "targets")).toHaveCount(5);
+  await expect(page.locator("#paper")).toBeVisible();
+  await page.keyboard.press("?");
+  const help = page.getByRole("dialog");
+  await expect(help.locator("#getting-started-title")).toHaveText("Getting started");
+  await expect(help.locator("#getting-started")).toContainText("Projects, New project");
+  const steps = help.locator("#getting-started ol > li");
+  await expect(steps).toHaveCount(5);
+  expect(await steps.locator("strong").allTextContents()).toEqual([
+    "Strip",
+    "Flight line",
+    "Map",
+    "Controls",
+    "Targets",
+  ]);
+  await expect(steps.nth(1)).toContainText("press L");
+  await expect(help.locator("#shortcuts-title")).toHaveText("Keyboard shortcuts");
+  await page.keyboard.press("Escape");
+  await expect(help).toBeHidden();
+  await page.goto("/?sample=chukchi");
+  await expect(rows(page, "targets")).toHaveCount(36);
+  await expect(page.locator("#paper")).toHaveCount(0);
+  await newProject(page, "No tables here");
+  await expect(page.locator("#paper")).toHaveCount(0);
+});

@@ -1,7 +1,8 @@
 import fc from "fast-check";
 import { describe, expect, it } from "vitest";
 import { memorySource } from "../../src/cli/files";
-import { plainNumber, scanRows, type RowConsumer } from "../../src/cli/rows";
+import { plainNumber } from "../../src/cli/row-scanner";
+import { scanRows, type RowConsumer } from "../../src/cli/rows";
 import { InputError, columnIndex, csvLine, parseCsv, parseNumber, type CsvTable } from "../../src/io";
 
 /**

@@ -1,11 +1,19 @@
-import { seededRng } from "./random";
-import { floorIndex, solve } from "./roots";
-
 /**
- * A SLAR flight integrated from its manoeuvres. Units: km on the map, seconds of time, so
- * airspeed and wind are in km/s (0.1 km/s = 360 km/h) and turn rates in rad/s. Angles are map
- * angles from +X counterclockwise (positive turns are to the left).
+ * A SLAR flight integrated from its manoeuvres (what moves it: motion.ts). Units: km on the map,
+ * seconds of time, so airspeed and wind are in km/s (0.1 km/s = 360 km/h) and turn rates in rad/s.
+ * Angles are map angles from +X counterclockwise (positive turns are to the left).
  */
+import {
+  buildPhases,
+  crabAt,
+  groundVelocityAt,
+  headingAt,
+  turnRateAt,
+  wanderTerms,
+  windAt,
+  type Motion,
+} from "./motion";
+import { floorIndex, solve } from "./roots";
 
 /** A map vector or point, km (or km/s for a velocity). */
 export interface Vec {
@@ -93,77 +101,12 @@ export interface Flight {
 export const DEFAULT_STEP = 1;
 /** Newton stops on a step below this times the flight time (s): 1.5e-12 km at 0.1 km/s over 1500 s, above round-off in T. */
 const ROOT_TOL = 1e-14;
-/** Shorter roll-ins (s) count as instant: the path moves < V rate MIN_ROLL^2 ~ 1e-15 km, and rate / roll cannot overflow. */
-const MIN_ROLL = 1e-6;
 /** g = (P - position) . heading at a node counts as 0 within this many ulps of |P| + |position|: its rounding. */
 const ABEAM_ULPS = 8;
-/** A turn's hold (angle / rate - roll) may round below 0 by this fraction of the roll when the ramps take it all. */
-const HOLD_SLACK = 1e-12;
-/** Wander weights are drawn from [WANDER_MIN_WEIGHT, 1) before scaling to the amplitude: no term is negligible. */
-const WANDER_MIN_WEIGHT = 0.5;
 // Three-point Gauss-Legendre on [0, 1]: exact for polynomials of degree 5. The velocity depends on
 // time only, so integrating the flight is a quadrature (RK4 would reduce to Simpson's rule).
 const GL_X = [0.5 - Math.sqrt(0.15), 0.5, 0.5 + Math.sqrt(0.15)] as const;
 const GL_W = [5 / 18, 8 / 18, 5 / 18] as const;
-
-/** A piece of the manoeuvre heading: psi = psi0 + rate0 tau + accel tau^2 / 2, tau = T - t0. */
-type Phase = { readonly t0: number; readonly psi0: number; readonly rate0: number; readonly accel: number };
-
-function buildPhases(ms: readonly Manoeuvre[]): { phases: Phase[]; duration: number } {
-  const phases: Phase[] = [];
-  let t = 0,
-    psi = 0;
-  const push = (dur: number, rate0: number, accel: number) => {
-    phases.push({ t0: t, psi0: psi, rate0, accel });
-    psi += rate0 * dur + 0.5 * accel * dur * dur;
-    t += dur;
-  };
-  ms.forEach((m, i) => {
-    const bad = (what: string) => new RangeError(`manoeuvre ${i} (${m.kind}): ${what}`);
-    if (m.kind === "straight") {
-      if (!(m.duration > 0)) throw bad(`duration must be > 0, got ${m.duration}`);
-      return push(m.duration, 0, 0);
-    }
-    const r = Math.sign(m.angle) * m.rate;
-    if (!(m.rate > 0) || !((m.rollTime ?? 0) >= 0) || !(r !== 0)) {
-      throw bad(`needs angle != 0, rate > 0, rollTime >= 0; got ${m.angle}, ${m.rate}, ${m.rollTime}`);
-    }
-    const roll = (m.rollTime ?? 0) < MIN_ROLL ? 0 : m.rollTime!;
-    // The two roll ramps turn rate * roll between them; the hold at full rate does the rest.
-    const hold = Math.abs(m.angle) / m.rate - roll;
-    // Tolerate rounding in angle / rate when the roll ramps take the whole turn.
-    if (hold < -HOLD_SLACK * roll)
-      throw bad(`${m.angle} rad at ${m.rate} rad/s is too short for ${roll} s roll-in and out`);
-    if (roll > 0) push(roll, 0, r / roll);
-    if (hold > 0) push(hold, r, 0);
-    if (roll > 0) push(roll, r, -r / roll);
-  });
-  if (phases.length === 0) throw new RangeError("a flight needs at least one manoeuvre");
-  return { phases, duration: t };
-}
-
-/** One wander term, a sin(w T + phi), taken relative to take-off. */
-interface WanderTerm {
-  readonly a: number;
-  readonly w: number;
-  readonly phi: number;
-}
-
-/** What moves the aircraft: the spec resolved to numbers, its phases and its wander. Immutable. */
-interface Motion {
-  readonly heading: number;
-  readonly V: number;
-  readonly W0: Vec;
-  readonly W1: Vec;
-  readonly filmScale: number;
-  readonly drift: number;
-  readonly k: number;
-  readonly duration: number;
-  readonly phases: readonly Phase[];
-  /** Each phase's start time, for floorIndex. */
-  readonly starts: readonly number[];
-  readonly wander: readonly WanderTerm[];
-}
 
 /**
  * An integrated flight: its motion and the node table the integration wrote. `acc` is scratch
@@ -208,45 +151,6 @@ function resolveSpec(spec: FlightSpec) {
     );
   }
   return { heading, V, start, W0, W1, filmScale, drift, k, maxStep };
-}
-
-/** Wander terms a sin(w T + phi), seeded; the amplitudes sum to `amplitude`. None without a wander. */
-function wanderTerms(wv: Wander | undefined): WanderTerm[] {
-  const terms = wv ? (wv.terms ?? 3) : 0,
-    rng = seededRng(wv?.seed ?? 0);
-  if (wv && !(Number.isInteger(terms) && terms >= 1 && wv.periods[0] > 0 && wv.periods[1] >= wv.periods[0])) {
-    throw new RangeError(`wander needs terms >= 1 and 0 < periods[0] <= periods[1], got ${terms}, [${wv.periods}]`);
-  }
-  const weights = Array.from({ length: terms }, () => rng.uniform(WANDER_MIN_WEIGHT, 1));
-  const total = weights.reduce((a, b) => a + b, 0);
-  return weights.map((u) => {
-    const w = (2 * Math.PI) / rng.uniform(wv!.periods[0], wv!.periods[1]);
-    return { a: (wv!.amplitude * u) / total, w, phi: rng.uniform(0, 2 * Math.PI) };
-  });
-}
-
-/** The wind at time T (linear between take-off and landing). */
-function windAt(m: Motion, T: number): Vec {
-  const { W0, W1, duration } = m;
-  return {
-    X: W0.X + ((W1.X - W0.X) * T) / duration,
-    Y: W0.Y + ((W1.Y - W0.Y) * T) / duration,
-  };
-}
-
-function headingAt(m: Motion, T: number): number {
-  const p = m.phases[floorIndex(m.starts, T, m.phases.length)]!;
-  const tau = T - p.t0;
-  let psi = m.heading + p.psi0 + p.rate0 * tau + 0.5 * p.accel * tau * tau;
-  for (const { a, w, phi } of m.wander) psi += a * (Math.sin(w * T + phi) - Math.sin(phi));
-  return psi;
-}
-
-function turnRateAt(m: Motion, T: number): number {
-  const p = m.phases[floorIndex(m.starts, T, m.phases.length)]!;
-  let rate = p.rate0 + p.accel * (T - p.t0);
-  for (const { a, w, phi } of m.wander) rate += a * w * Math.cos(w * T + phi);
-  return rate;
 }
 
 const filmRate = (m: Motion, T: number, speed: number) => m.filmScale * (1 + (m.drift * T) / m.duration) * speed;
@@ -309,12 +213,6 @@ function stateAt(f: FlightState, T: number): Float64Array {
   acc.set(tab.subarray(4 * i, 4 * i + 4));
   if (T > tT[i]!) panel(f, tT[i]!, T, acc);
   return acc;
-}
-
-function groundVelocityAt(m: Motion, T: number): Vec {
-  const psi = headingAt(m, T),
-    W = windAt(m, T);
-  return { X: m.V * Math.cos(psi) + W.X, Y: m.V * Math.sin(psi) + W.Y };
 }
 
 const sAt = (f: FlightState, T: number) => stateAt(f, T)[3]!;
@@ -392,14 +290,6 @@ function toImage(f: FlightState, X: number, Y: number): ImagePoint | undefined {
     zPrev = zNext;
   }
   return best;
-}
-
-function crabAt(m: Motion, T: number): number {
-  const psi = headingAt(m, T),
-    c = Math.cos(psi),
-    s = Math.sin(psi),
-    W = windAt(m, T);
-  return Math.atan2(-W.X * s + W.Y * c, m.V + W.X * c + W.Y * s);
 }
 
 /**

@@ -144,6 +144,17 @@ export function mapFrameOf(p: Project): MapFrame {
   return projectedFrame(localAeqd(lon, lat));
 }
 
+/**
+ * Do two map setups make the same map frame? mapFrameOf reads the kind and the km per unit or the
+ * CRS as written, not the tiles, the images or the unit's name. (A geographic map without a CRS
+ * is centred on the controls: the same setup then, its frame moving with them.)
+ */
+export const sameMapFrame = (a: MapSetup, b: MapSetup): boolean =>
+  a === b ||
+  (a.kind === "planar"
+    ? b.kind === "planar" && a.kmPerUnit === b.kmPerUnit
+    : b.kind === "geographic" && a.crs === b.crs);
+
 /** The frames of a project and its controls as the geometry takes them (S, t; planar X, Y). */
 export interface Derived {
   readonly strip: StripFrame;

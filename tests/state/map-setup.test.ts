@@ -7,6 +7,7 @@ import {
   OSM_TILES,
   projectionInUse,
   readProject,
+  sameMapFrame,
   setMap,
   switchMapClearing,
   tileUrlProblem,
@@ -142,5 +143,29 @@ describe("a geographic project in EPSG:3413", () => {
     expect(derive(h.current).map.definition).toMatch(/stere/);
     h.undo();
     expect(derive(h.current).map.definition).toBe("planar");
+  });
+
+  it("sameMapFrame: setups alike in what mapFrameOf reads make the same planar X, Y; another km per unit or CRS does not", () => {
+    const at = [-163.5, 70.2] as const;
+    const planarOf = (m: MapSetup) => derive({ ...project, map: m, controls: [] }).map.toPlanar(at);
+    const base = { kind: "geographic", crs: "EPSG:3413", tiles: OSM_TILES } as const;
+    const raster = { name: "r.png", width: 10, height: 10, bounds: [-170, 65, -150, 75] as const };
+    const alike: MapSetup[] = [
+      { ...base, tiles: { url: "", attribution: "" } },
+      { ...base, raster },
+    ];
+    for (const m of alike) {
+      expect(sameMapFrame(base, m)).toBe(true);
+      expect(planarOf(m)).toEqual(planarOf(base));
+    }
+    const other = geo("EPSG:3338");
+    expect(sameMapFrame(base, other)).toBe(false);
+    expect(planarOf(other)).not.toEqual(planarOf(base));
+    if (ling.map.kind !== "planar") throw new Error("a planar map expected");
+    const image = { name: "m.png", width: 10, height: 10, world: [1, 0, 0, -1, 0, 10] as const };
+    expect(sameMapFrame(ling.map, { ...ling.map, units: "quarter inch", image })).toBe(true);
+    expect(sameMapFrame(ling.map, { ...ling.map, kmPerUnit: 2 * ling.map.kmPerUnit })).toBe(false);
+    expect(sameMapFrame(ling.map, base)).toBe(false);
+    expect(sameMapFrame(base, ling.map)).toBe(false);
   });
 });

@@ -1,7 +1,7 @@
 /** The fit loop: the quick fit on every edit, the full fit in a worker, stale answers dropped. */
 import type { FlightpathOptions } from "../../geometry";
 import type { MapCoord } from "../../crs";
-import { currentStripId, moveControl, type Frame, type Project } from "../../state";
+import { currentStripId, moveControl, sameMapFrame, stripsOf, stripIdOf, type Frame, type Project } from "../../state";
 import type { Pixel } from "../../strip";
 import {
   choicesOf,
@@ -30,14 +30,12 @@ export interface FitLoopHost {
   checked(solution: Solution, options: FlightpathOptions): void;
 }
 
-/** What a full fit's choices were made for: a strip (its id and flight line) on a map setup. */
-interface ChoicesFor {
-  readonly strip: string;
+/** A strip's last full fit's choices, and the flight line and map setup they were made on. */
+interface Held {
+  readonly choices: FitChoices;
   readonly line: Project["strip"]["line"];
   readonly map: Project["map"];
 }
-
-const choicesFor = (p: Project): ChoicesFor => ({ strip: currentStripId(p), line: p.strip.line, map: p.map });
 
 /** Is `b` `a` under another name, every other part the same object? */
 function renamedOnly(a: Project, b: Project): boolean {
@@ -49,7 +47,8 @@ function renamedOnly(a: Project, b: Project): boolean {
  * The fits behind every drawing. An edit is drawn at once from a quick fit on this thread; for a
  * model that refits itself (flightpath) the quick fit takes the last full fit's choices where they
  * were made for this strip (heldChoices), and the full fit (leave-one-out, smoothing) runs in the
- * fit worker, where only the latest edit's answer is taken. That answer brings the leave-one-out figures, and a refit if its choices changed. A
+ * fit worker, where only the latest edit's answer is taken. That answer brings the leave-one-out
+ * figures, and a refit if its choices changed. A
  * drag refits live, once a frame, with the held choices (so the path model does not flip
  * mid-drag) unless the fit strays from the full fit's k and crab with them (fitting.ts, strayed):
  * then the rest of the drag fits without them. It ignores the full fit's answers until its drop,
@@ -62,10 +61,11 @@ export class FitLoop {
   private good: Solution | undefined;
   /** The latest fit drawn, refused or not. */
   private outcome: Outcome | undefined;
-  /** The last full fit's choices: quick fits made with them are the full fit. */
-  private choices: FitChoices | undefined;
-  /** What `choices` were made for: another strip, flight line or map setup fits without them. */
-  private choicesMadeFor: ChoicesFor | undefined;
+  /**
+   * Each strip's last full fit's choices, by strip id: quick fits made with them are the full fit.
+   * Kept per strip, so a switch to another strip and back keeps them; a deleted strip's go.
+   */
+  private readonly held = new Map<string, Held>();
   /** A control is being dragged (between its first move and its drop). */
   private dragged = false;
   /**
@@ -116,6 +116,7 @@ export class FitLoop {
    */
   update(project: Project): void {
     const started = performance.now();
+    this.forgetGoneStrips(project);
     // A rename changes nothing a fit reads: the fit drawn (leave-one-out and all) stands for the renamed project.
     const last = this.outcome;
     if (last?.ok && last.solution === this.good && renamedOnly(last.solution.project, project)) {
@@ -182,15 +183,22 @@ export class FitLoop {
   }
 
   /**
-   * The last full fit's choices where they were made for this project's strip, flight line and map
-   * setup: another strip's (a switch, another project opened) say nothing of this one's (its k,
-   * crab, smoothing and picking noise), so its first quick fit chooses afresh, as a first load does.
+   * This strip's last full fit's choices where they were made on its flight line and map frame: a
+   * line drawn anew or another map frame (another project opened) says nothing of them, nor does
+   * another strip (its k, crab, smoothing and picking noise), so its first quick fit chooses
+   * afresh, as a first load does. A map setup edit the frame does not read (tiles, a map image,
+   * the unit's name) keeps them (sameMapFrame).
    */
   private heldChoices(project: Project): FitChoices | undefined {
-    const f = this.choicesMadeFor;
-    return f && f.strip === currentStripId(project) && f.line === project.strip.line && f.map === project.map
-      ? this.choices
-      : undefined;
+    const h = this.held.get(currentStripId(project));
+    return h && h.line === project.strip.line && sameMapFrame(h.map, project.map) ? h.choices : undefined;
+  }
+
+  /** A strip deleted is gone with its choices: a new strip given its id chooses afresh. */
+  private forgetGoneStrips(project: Project): void {
+    if (this.held.size === 0) return;
+    const ids = new Set(stripsOf(project).map(stripIdOf));
+    for (const id of this.held.keys()) if (!ids.has(id)) this.held.delete(id);
   }
 
   /** The full fit of `asked` arrived: refit with its choices where they changed, show its diagnostics. */
@@ -208,8 +216,8 @@ export class FitLoop {
     const choices = choicesOf(reply.diagnostics);
     let outcome = this.outcome;
     if (!sameChoices(choices, this.heldChoices(project)) || !outcome?.ok || outcome.solution.project !== project) {
-      this.choices = choices;
-      this.choicesMadeFor = choicesFor(project);
+      if (choices) this.held.set(currentStripId(project), { choices, line: project.strip.line, map: project.map });
+      else this.held.delete(currentStripId(project));
       outcome = solve(project, true, choices);
     }
     if (!outcome.ok) {

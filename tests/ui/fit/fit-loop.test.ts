@@ -2,10 +2,14 @@ import { readFileSync } from "node:fs";
 import { afterEach, beforeEach, describe, expect, it, vi } from "vitest";
 import { circle } from "../../../src/sim";
 import {
+  addStrip,
+  chooseStrip,
   currentStrip,
+  deleteStrip,
   moveControl,
   onStrip,
   readProject,
+  setMap,
   stripFrameOf,
   withStrips,
   type Project,
@@ -146,6 +150,68 @@ describe("the fit loop", () => {
     host.current = edited;
     fits.update(edited);
     expect(pathOf(host.drawn[host.drawn.length - 1]!.solution)).toBe("arc");
+  });
+
+  it("keeps each strip's own choices across a switch to another strip and back", async () => {
+    const s1 = currentStrip(onCircle());
+    const both = withStrips(
+      onCircle(),
+      [
+        { ...s1, strip: { ...s1.strip, id: "S1" } },
+        { ...s1, strip: { ...s1.strip, id: "S2" } },
+      ],
+      0,
+    );
+    const { host, fits } = loop(both);
+    fits.update(both);
+    await answered();
+    const second = (host.current = chooseStrip("S2")(both));
+    fits.update(second);
+    await answered();
+    expect(fits.lastGood?.project).toBe(second);
+    // Back on the first strip (the very snapshot it was fitted in): its quick fit is its full fit's, no spline drawn first.
+    const back = (host.current = chooseStrip("S1")(second));
+    expect(back.strip).toBe(both.strip);
+    fits.update(back);
+    expect(pathOf(host.drawn[host.drawn.length - 1]!.solution)).toBe("arc");
+  });
+
+  it("forgets a deleted strip's choices: a new strip under its id chooses afresh", async () => {
+    const p = onCircle();
+    const { host, fits } = loop(p);
+    fits.update(p);
+    await answered();
+    const two = (host.current = addStrip({ ...currentStrip(p), strip: { ...p.strip, id: "S2" } })(p));
+    expect(two.strip.line).toBe(p.strip.line);
+    fits.update(two);
+    await answered();
+    expect(pathOf(fits.lastGood)).toBe("arc");
+    const one = (host.current = deleteStrip("S2")(two));
+    fits.update(one);
+    await answered();
+    // Another strip S2, on the same (shared placeholder) flight line object, with the same controls.
+    const again = (host.current = addStrip({ ...currentStrip(p), strip: { ...p.strip, id: "S2" } })(one));
+    expect(again.strip.line).toBe(two.strip.line);
+    fits.update(again);
+    expect(pathOf(host.drawn[host.drawn.length - 1]!.solution)).toBe("spline");
+  });
+
+  it("keeps the choices across a map setup edit the map frame does not read, and chooses afresh on one it does", async () => {
+    const p = onCircle();
+    if (p.map.kind !== "planar") throw new Error("a planar map expected");
+    const { host, fits } = loop(p);
+    fits.update(p);
+    await answered();
+    // The unit's name and a scanned map placed under the controls: the same frame, the same fit.
+    const image = { name: "map.png", width: 100, height: 100, world: [1, 0, 0, -1, 0, 100] as const };
+    const relabelled = (host.current = setMap({ ...p.map, units: "quarter inch", image })(p));
+    fits.update(relabelled);
+    expect(pathOf(host.drawn[host.drawn.length - 1]!.solution)).toBe("arc");
+    await answered();
+    // Another km per unit is another frame: its first quick fit chooses afresh.
+    const rescaled = (host.current = setMap({ ...p.map, kmPerUnit: 2 * p.map.kmPerUnit })(relabelled));
+    fits.update(rescaled);
+    expect(pathOf(host.drawn[host.drawn.length - 1]!.solution)).toBe("spline");
   });
 
   it("leaves the full fit's choices for the rest of a drag once its quick fit strays from them, and takes them again after the drop", async () => {

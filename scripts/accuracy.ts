@@ -250,12 +250,12 @@ const DIAGNOSED_SEEDS = Array.from({ length: 200 }, (_, i) => 7001 + i);
     "Where flightpath's error is largest on the wandering flight it lies at the strip's ends: within the last",
     "control interval, where the heading is held only by the chord to the end control and the roughness prior.",
     "That prior carries the heading's trend through the last interval, where the wander turns back: the best",
-    "linear predictor of the track from the same seven controls, fitted to 3,000 other flights of this",
-    "simulator (scripts/wander-oracle.ts: it knows the wander's periods and size), errs 0.145 km at most on",
-    "7001-7200 (0.13 x ling1978's, per seed median 0.11, 1 of 200 above 0.7: the heading bending inside the",
-    "last interval) and 0.230 km on 8001-8200 (0.29 x). Priors that hold the heading's curvature at the ends",
-    "(a first-derivative term, the run-out's own roughness, a pull to the mean heading) trade the median seed",
-    'for the tails, so they were not kept (docs/flightpath-choices.md, "The heading prior at the ends").',
+    "linear predictor of the track from the same seven controls in their chord frame, fitted to 300 other",
+    "flights of this simulator (scripts/wander-oracle.ts: it knows the wander's periods and size), errs 0.278",
+    "km at most on 7081-7100 (0.25 x ling1978's; flightpath 0.80), though its per seed median there, 0.21, is",
+    "worse than flightpath's 0.11. Priors that hold the heading's curvature at the ends (a first-derivative",
+    "term, the run-out's own roughness, a pull to the mean heading) trade the median seed for the tails, so",
+    'they were not kept (docs/flightpath-choices.md, "The heading prior at the ends").',
     "",
   );
   process.stderr.write(".");

@@ -1,11 +1,15 @@
 /**
- * What the wandering flight's seven controls can tell of its track, at best: the best linear
- * predictor of the track (its position and heading along S) from the controls' map positions,
- * trained by least squares on the simulator's own wander (wandering7 at other seeds), against
- * flightpath and ling1978 on the seeds of docs/accuracy.md. It knows what no model is told (the
- * wander's periods and size), so it bounds what a heading prior that matched them could give:
+ * What the wandering flight's seven controls can tell of its track: the best linear predictor of
+ * the track (its position and heading along S) from the controls' map positions, trained by least
+ * squares on the simulator's own wander (wandering7 at other seeds), against flightpath and
+ * ling1978 on the seeds of docs/accuracy.md. It knows what no model is told (the wander's periods
+ * and size): a reference for a heading prior that matched them, not a bound (a model is not
+ * linear in the controls). Each flight is taken in its chord frame (the first control at the
+ * origin, the last on +X), as a model has it: every flight of the simulator takes off at the
+ * origin heading east, which a predictor in the map's frame learns, and so knows the track 5 km
+ * before the first control (`takeoff`, the last argument, keeps that frame for comparison).
  * docs/flightpath-choices.md, "The heading prior at the ends". Not part of npm test (a minute or
- * two): `npx tsx scripts/wander-oracle.ts [first-last seed] [training flights]`.
+ * two): `npx tsx scripts/wander-oracle.ts [first-last seed] [training flights] [chord|takeoff]`.
  */
 import { fitModel } from "../src/geometry";
 import { wandering7, type Scenario } from "../src/sim";
@@ -25,24 +29,61 @@ const grid = Array.from(
   (_, j) => GRID_FROM + j * GRID_STEP,
 );
 
-/** The predictor's inputs: 1, then each control's X and Y. */
-const inputs = (sc: Scenario): number[] => [1, ...sc.controls.flatMap((c) => [c.X, c.Y])];
+/** Where a flight is taken: origin and angle (rad) of its frame in the map's. */
+interface Frame {
+  readonly X: number;
+  readonly Y: number;
+  readonly angle: number;
+}
 
-/** The true track on the grid: X, Y and the heading at each S. */
+/** Which frame the predictor works in (the script's last argument). */
+const BY_TAKEOFF = process.argv[4] === "takeoff";
+
+/** The flight's frame: its chord's (first control at the origin, the last on +X), or the map's itself. */
+function frameOf(sc: Scenario): Frame {
+  const a = sc.controls[0]!,
+    b = sc.controls[sc.controls.length - 1]!;
+  return BY_TAKEOFF ? { X: 0, Y: 0, angle: 0 } : { X: a.X, Y: a.Y, angle: Math.atan2(b.Y - a.Y, b.X - a.X) };
+}
+
+/** A map point in frame f, and back. */
+function into(f: Frame, X: number, Y: number): [number, number] {
+  const c = Math.cos(f.angle),
+    s = Math.sin(f.angle);
+  return [(X - f.X) * c + (Y - f.Y) * s, -(X - f.X) * s + (Y - f.Y) * c];
+}
+function outOf(f: Frame, x: number, y: number): { X: number; Y: number } {
+  const c = Math.cos(f.angle),
+    s = Math.sin(f.angle);
+  return { X: f.X + x * c - y * s, Y: f.Y + x * s + y * c };
+}
+
+/**
+ * The predictor's inputs: 1, then the controls' x and y in the flight's frame, less those the
+ * chord frame makes 0 (the first control's x and y, the last's y).
+ */
+function inputs(sc: Scenario): number[] {
+  const f = frameOf(sc),
+    xy = sc.controls.flatMap((c) => into(f, c.X, c.Y));
+  return [1, ...(BY_TAKEOFF ? xy : [...xy.slice(2, -2), xy[xy.length - 2]!])];
+}
+
+/** The true track on the grid in the flight's frame: x, y and the heading at each S. */
 function track(sc: Scenario): Float64Array {
-  const out = new Float64Array(3 * grid.length);
+  const f = frameOf(sc),
+    out = new Float64Array(3 * grid.length);
   grid.forEach((s, j) => {
     const p = sc.flight.toMap(s, 0),
       a = sc.flight.toMap(s - HEADING_STEP, 0),
       b = sc.flight.toMap(s + HEADING_STEP, 0);
-    out.set([p.X, p.Y, Math.atan2(b.Y - a.Y, b.X - a.X)], 3 * j);
+    out.set([...into(f, p.X, p.Y), Math.atan2(b.Y - a.Y, b.X - a.X) - f.angle], 3 * j);
   });
   return out;
 }
 
 /** Least squares B (inputs x outputs) over the training flights, by the normal equations and Cholesky. */
 function train(flights: number): { B: Float64Array; D: number; O: number } {
-  const D = 1 + 2 * wandering7({ seed: TRAIN_SEED }).controls.length,
+  const D = inputs(wandering7({ seed: TRAIN_SEED })).length,
     O = 3 * grid.length;
   const A = new Float64Array(D * D),
     R = new Float64Array(D * O);
@@ -82,6 +123,7 @@ function train(flights: number): { B: Float64Array; D: number; O: number } {
 /** The predicted mapping of one flight: the track at S (linear between grid points), t along its left normal. */
 function predicted(model: ReturnType<typeof train>, sc: Scenario): MapFn {
   const { B, D, O } = model,
+    frame = frameOf(sc),
     x = inputs(sc),
     y = new Float64Array(O);
   for (let o = 0; o < O; o++) for (let i = 0; i < D; i++) y[o]! += x[i]! * B[i * O + o]!;
@@ -91,11 +133,16 @@ function predicted(model: ReturnType<typeof train>, sc: Scenario): MapFn {
       f = u - j;
     const at = (c: number) => (1 - f) * y[3 * j + c]! + f * y[3 * j + 3 + c]!;
     const psi = at(2);
-    return { X: at(0) - t * Math.sin(psi), Y: at(1) + t * Math.cos(psi) };
+    return outOf(frame, at(0) - t * Math.sin(psi), at(1) + t * Math.cos(psi));
   };
 }
 
-const median = (x: readonly number[]) => [...x].sort((a, b) => a - b)[x.length >> 1]!;
+/** The median, as wanderingFigures (scripts/targets.ts) takes it: the mean of the middle two of an even count. */
+function median(x: readonly number[]): number {
+  const s = [...x].sort((a, b) => a - b),
+    h = s.length >> 1;
+  return s.length % 2 ? s[h]! : 0.5 * (s[h - 1]! + s[h]!);
+}
 
 const [first, last] = (process.argv[2] ?? "7001-7200").split("-").map(Number) as [number, number];
 const model = train(Number(process.argv[3] ?? 3000));
@@ -113,7 +160,10 @@ for (let seed = first; seed <= last; seed++) {
 }
 const worst = (k: "oracle" | "flightpath" | "ling1978") => Math.max(...rows.map((r) => r[k]));
 const ratios = (k: "oracle" | "flightpath") => rows.map((r) => r[k] / r.ling1978);
-console.log(`seeds ${first}-${last}, max error over the seeds' targets (km) and its ratio to ling1978's:`);
+console.log(
+  `seeds ${first}-${last}, the predictor in the ${BY_TAKEOFF ? "map's frame (take-off known)" : "chord frame"}; ` +
+    "max error over the seeds' targets (km) and its ratio to ling1978's:",
+);
 for (const k of ["oracle", "flightpath"] as const)
   console.log(
     `${k}: ${worst(k).toFixed(3)} km = ${(worst(k) / worst("ling1978")).toFixed(2)}; per seed median ${median(ratios(k)).toFixed(3)}, ` +

@@ -34,6 +34,13 @@ function onCircle(): Project {
   return { ...ling, controls };
 }
 
+/** Two strips, S1 current, of the same circle: the full fit of either picks the arc path, a quick fit without its choices the spline. */
+function twoCircleStrips(): Project {
+  const s = currentStrip(onCircle());
+  const strip = (id: string) => ({ ...s, strip: { ...s.strip, id } });
+  return withStrips(onCircle(), [strip("S1"), strip("S2")], 0);
+}
+
 const pathOf = (s: Solution | undefined) => {
   const d = s?.diagnostics;
   return d?.model === "flightpath" ? d.details.path : undefined;
@@ -120,16 +127,7 @@ describe("the fit loop", () => {
   });
 
   it("fits another strip's first quick fit without this strip's choices, and takes its own once its full fit is in", async () => {
-    // Two strips of the same circle: the full fit of either picks the arc path, a quick fit without its choices the spline.
-    const s1 = currentStrip(onCircle());
-    const both = withStrips(
-      onCircle(),
-      [
-        { ...s1, strip: { ...s1.strip, id: "S1" } },
-        { ...s1, strip: { ...s1.strip, id: "S2" } },
-      ],
-      0,
-    );
+    const both = twoCircleStrips();
     const { host, fits } = loop(both);
     fits.update(both);
     await answered();
@@ -153,15 +151,7 @@ describe("the fit loop", () => {
   });
 
   it("keeps each strip's own choices across a switch to another strip and back", async () => {
-    const s1 = currentStrip(onCircle());
-    const both = withStrips(
-      onCircle(),
-      [
-        { ...s1, strip: { ...s1.strip, id: "S1" } },
-        { ...s1, strip: { ...s1.strip, id: "S2" } },
-      ],
-      0,
-    );
+    const both = twoCircleStrips();
     const { host, fits } = loop(both);
     fits.update(both);
     await answered();

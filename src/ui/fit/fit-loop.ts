@@ -104,9 +104,12 @@ export class FitLoop {
     return this.strayedDrag;
   }
 
-  /** The map setup changed: a fit in another map setup's coordinates must not stand in for this one's. */
+  /**
+   * The map setup changed: a fit in another map frame's coordinates must not stand in for this
+   * one's. An edit the frame does not read (tiles, a map image, the unit's name) keeps it (sameMapFrame).
+   */
   newMap(map: Project["map"]): void {
-    if (this.good?.project.map !== map) this.good = undefined;
+    if (this.good && !sameMapFrame(this.good.project.map, map)) this.good = undefined;
   }
 
   /**

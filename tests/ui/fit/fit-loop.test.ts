@@ -250,7 +250,7 @@ describe("the fit loop", () => {
     expect(host.drawn[2]!.solution?.checked).toBe(true);
   });
 
-  it("keeps the last good fit on a refusal, and forgets it for another map setup", () => {
+  it("keeps the last good fit on a refusal and over a map edit the frame does not read, and forgets it for another map frame", () => {
     const { host, fits } = loop(ling);
     fits.update(ling);
     const good = fits.lastGood;
@@ -261,7 +261,11 @@ describe("the fit loop", () => {
     expect(host.drawn[1]!.solution).toBe(good);
     fits.newMap(ling.map);
     expect(fits.lastGood).toBe(good);
-    fits.newMap({ ...ling.map });
+    if (ling.map.kind !== "planar") throw new Error("Ling's map is planar");
+    // Another unit's name: the same coordinates, so the fit still stands (the tools predict with it).
+    fits.newMap({ ...ling.map, units: "quarter inch" });
+    expect(fits.lastGood).toBe(good);
+    fits.newMap({ ...ling.map, kmPerUnit: 2 * ling.map.kmPerUnit });
     expect(fits.lastGood).toBeUndefined();
   });
 

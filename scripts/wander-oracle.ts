@@ -12,6 +12,7 @@
  * two): `npx tsx scripts/wander-oracle.ts [first-last seed] [training flights] [chord|takeoff]`.
  */
 import { fitModel } from "../src/geometry";
+import { cholesky } from "../src/geometry/spd";
 import { wandering7, type Scenario } from "../src/sim";
 import { errorSums, ling1978Best, type MapFn } from "./targets";
 
@@ -81,7 +82,7 @@ function track(sc: Scenario): Float64Array {
   return out;
 }
 
-/** Least squares B (inputs x outputs) over the training flights, by the normal equations and Cholesky. */
+/** Least squares B (inputs x outputs) over the training flights, by the normal equations (spd.ts's Cholesky). */
 function train(flights: number): { B: Float64Array; D: number; O: number } {
   const D = inputs(wandering7({ seed: TRAIN_SEED })).length,
     O = 3 * grid.length;
@@ -96,26 +97,13 @@ function train(flights: number): { B: Float64Array; D: number; O: number } {
       for (let o = 0; o < O; o++) R[i * O + o]! += x[i]! * y[o]!;
     }
   }
-  const L = new Float64Array(D * D);
-  for (let i = 0; i < D; i++)
-    for (let j = 0; j <= i; j++) {
-      let s = A[i * D + j]!;
-      for (let k = 0; k < j; k++) s -= L[i * D + k]! * L[j * D + k]!;
-      L[i * D + j] = i === j ? Math.sqrt(s) : s / L[j * D + j]!;
-    }
+  const f = cholesky(A, D);
+  if (!f) throw new Error("the training flights' normal equations are singular");
   const B = new Float64Array(D * O),
-    z = new Float64Array(D);
+    r = new Float64Array(D);
   for (let o = 0; o < O; o++) {
-    for (let i = 0; i < D; i++) {
-      let s = R[i * O + o]!;
-      for (let k = 0; k < i; k++) s -= L[i * D + k]! * z[k]!;
-      z[i] = s / L[i * D + i]!;
-    }
-    for (let i = D - 1; i >= 0; i--) {
-      let s = z[i]!;
-      for (let k = i + 1; k < D; k++) s -= L[k * D + i]! * B[k * O + o]!;
-      B[i * O + o] = s / L[i * D + i]!;
-    }
+    for (let i = 0; i < D; i++) r[i] = R[i * O + o]!;
+    f.solve(r).forEach((v, i) => (B[i * O + o] = v));
   }
   return { B, D, O };
 }

@@ -48,11 +48,10 @@ function renamedOnly(a: Project, b: Project): boolean {
  * model that refits itself (flightpath) the quick fit takes the last full fit's choices where they
  * were made for this strip (heldChoices), and the full fit (leave-one-out, smoothing) runs in the
  * fit worker, where only the latest edit's answer is taken. That answer brings the leave-one-out
- * figures, and a refit if its choices changed. A
- * drag refits live, once a frame, with the held choices (so the path model does not flip
- * mid-drag) unless the fit strays from the full fit's k and crab with them (fitting.ts, strayed):
- * then the rest of the drag fits without them. It ignores the full fit's answers until its drop,
- * which is an edit and asks again.
+ * figures, and a refit if its choices changed. A drag refits live, once a frame, with the held
+ * choices (so the path model does not flip mid-drag) unless the fit strays from the full fit's k
+ * and crab with them (fitting.ts, strayed): then the rest of the drag fits without them. It
+ * ignores the full fit's answers until its drop, which is an edit and asks again.
  */
 export class FitLoop {
   /** Milliseconds per refit-and-redraw, the latest last, at most DRAW_TIMES_KEPT (for the frame budget). */

@@ -46,6 +46,9 @@ const pathOf = (s: Solution | undefined) => {
   return d?.model === "flightpath" ? d.details.path : undefined;
 };
 
+/** The path model of the latest drawing. */
+const lastPath = (host: { drawn: { solution: Solution | undefined }[] }) => pathOf(host.drawn.at(-1)!.solution);
+
 /** A fit loop on a project of our own, with its drawings, comparisons and animation frames kept. */
 function loop(start: Project) {
   const drawn: { project: Project; outcome: Outcome; solution: Solution | undefined }[] = [];
@@ -147,7 +150,7 @@ describe("the fit loop", () => {
     const edited = moveControl(c.id, "map", [c.map[0] + 0.01, c.map[1]])(second);
     host.current = edited;
     fits.update(edited);
-    expect(pathOf(host.drawn[host.drawn.length - 1]!.solution)).toBe("arc");
+    expect(lastPath(host)).toBe("arc");
   });
 
   it("keeps each strip's own choices across a switch to another strip and back", async () => {
@@ -163,7 +166,7 @@ describe("the fit loop", () => {
     const back = (host.current = chooseStrip("S1")(second));
     expect(back.strip).toBe(both.strip);
     fits.update(back);
-    expect(pathOf(host.drawn[host.drawn.length - 1]!.solution)).toBe("arc");
+    expect(lastPath(host)).toBe("arc");
   });
 
   it("forgets a deleted strip's choices: a new strip under its id chooses afresh", async () => {
@@ -183,7 +186,7 @@ describe("the fit loop", () => {
     const again = (host.current = addStrip({ ...currentStrip(p), strip: { ...p.strip, id: "S2" } })(one));
     expect(again.strip.line).toBe(two.strip.line);
     fits.update(again);
-    expect(pathOf(host.drawn[host.drawn.length - 1]!.solution)).toBe("spline");
+    expect(lastPath(host)).toBe("spline");
   });
 
   it("keeps the choices across a map setup edit the map frame does not read, and chooses afresh on one it does", async () => {
@@ -196,12 +199,12 @@ describe("the fit loop", () => {
     const image = { name: "map.png", width: 100, height: 100, world: [1, 0, 0, -1, 0, 100] as const };
     const relabelled = (host.current = setMap({ ...p.map, units: "quarter inch", image })(p));
     fits.update(relabelled);
-    expect(pathOf(host.drawn[host.drawn.length - 1]!.solution)).toBe("arc");
+    expect(lastPath(host)).toBe("arc");
     await answered();
     // Another km per unit is another frame: its first quick fit chooses afresh.
     const rescaled = (host.current = setMap({ ...p.map, kmPerUnit: 2 * p.map.kmPerUnit })(relabelled));
     fits.update(rescaled);
-    expect(pathOf(host.drawn[host.drawn.length - 1]!.solution)).toBe("spline");
+    expect(lastPath(host)).toBe("spline");
   });
 
   it("leaves the full fit's choices for the rest of a drag once its quick fit strays from them, and takes them again after the drop", async () => {

@@ -3,7 +3,6 @@ import {
   stripFrameOf,
   History,
   moveControl,
-  remove,
   renameControl,
   renameProblem,
   setEnabled,
@@ -11,18 +10,16 @@ import {
   setK,
   setModel,
   describeTarget,
-  floeProblem,
-  setTargetFloe,
   OVERTAKEN,
-  repairedNote,
   type Autosave,
   type Command,
   type Frame,
   type Project,
-  type Saved,
 } from "../state";
 import { loadProjections, type MapCoord } from "../crs";
 import type { Pixel } from "../strip";
+import { deleteIds, giveFloe, placeTyped, resetToSample, step, type Editing, type Edits } from "./edits";
+import { layOut, openingNote, type Kept } from "./page";
 import { ComparisonPanel } from "./panels/comparison-panel";
 import { DataMenu } from "./data/data-menu";
 import { DiagnosticsPanel } from "./panels/diagnostics-panel";
@@ -34,7 +31,6 @@ import { placedOf, type Outcome, type Solution } from "./fit/fitting";
 import type { MapLayerName, MapPane } from "./panes/map-pane";
 import { fitPanes } from "./panes/framing";
 import { MapPaneKeeper } from "./panes/map-pane-keeper";
-import { splitter } from "./panes/splitter";
 import { MapSetupPanel } from "./setup/map-setup";
 import { mapSetupChanges, needsProjections } from "./setup/map-setup-changes";
 import { ImageUi } from "./image/open-image";
@@ -47,12 +43,10 @@ import { StripPane } from "./panes/strip-pane";
 import { ControlsTable, TargetsTable } from "./panels/tables";
 import { Toolbar } from "./tools/toolbar";
 import { TOOLS, Tools, type ToolName } from "./tools/tools";
-import { undoNote } from "./tools/undo-note";
 import { PaneInvites } from "./projects/invite";
 import { ProjectsUi, type ProjectsContext } from "./projects/projects-ui";
 import { TracksUi } from "./tracks/tracks-ui";
 import { ProjectTracks } from "./tracks/project-tracks";
-import { floePickOf } from "./tracks/floe-pick";
 import { StripsPanel } from "./strips/strips-panel";
 import { StripFits } from "./fit/strip-fits";
 import { StripsOnMap } from "./overlay/strips-on-map";
@@ -66,27 +60,10 @@ const PICK_RADIUS_PX = 8;
  */
 const TARGETS_TABLE_EVERY_DRAG_FRAMES = 6;
 
-/** The confirmation dialog (Reset to sample's), fetched when first asked. */
-const confirmDialogs = lazyPart("confirmation dialog", () => import("./data/import-dialog"));
-/** The paper's tables (the Ling sample and its copies), fetched with the published method's code. */
-const paperPart = lazyPart("paper's tables", () => import("./panels/paper-tables"));
 /** The help dialog (getting started, the keyboard shortcuts), fetched when first opened. */
 const helpDialog = lazyPart("help", () => import("./tools/shortcuts"));
 
-export type { ProjectsContext };
-
-/** The autosave the app saves into, and what it found when the page opened. */
-export interface Kept {
-  readonly autosave: Autosave;
-  readonly saved: Saved;
-}
-
-/** What most parts read, run and say through. */
-interface Edits {
-  project(): Project;
-  run(label: string, command: Command): void;
-  say(text: string, problem?: boolean): void;
-}
+export type { ProjectsContext, Kept };
 
 /** The app on one project: two panes, the tools, the tables, diagnostics, comparison. */
 export class App {
@@ -125,6 +102,8 @@ export class App {
   private readonly ended = new AbortController();
   /** What follows the history, unsubscribed by destroy. */
   private readonly following: (() => void)[] = [];
+  /** The history, with what most parts read, run and say through (edits.ts). */
+  private readonly editing: Editing;
 
   /** The views, tool, selection and layers, kept by the autosave. */
   private readonly session: SessionKeeper | undefined;
@@ -168,13 +147,14 @@ export class App {
       run: (label: string, command: Command) => this.run(label, command),
       say: (text: string, problem?: boolean) => this.say(text, problem),
     };
+    this.editing = { ...edits, history: h };
     this.toolbar = this.newToolbar(fresh);
     this.stripSetup = this.newStripSetup();
     this.controlsTable = this.newControlsTable();
     this.targetsTable = new TargetsTable({
       onSelect: (id, additive) => this.select(id, additive),
       onDescribe: (id, label, time) => this.run(`describe target ${id}`, describeTarget(id, label, time)),
-      onFloe: (id, floe) => this.giveFloe(id, floe),
+      onFloe: (id, floe) => giveFloe(this.editing, id, floe, (pick, on) => this.tracks.predict(pick, on)),
       onDelete: (id) => this.deleteRow(id),
     });
     const stripBox = el("div", {
@@ -212,7 +192,7 @@ export class App {
       keeper,
       stripPyramid: () => this.images?.strip.pyramid(),
     });
-    this.layOut(root, panes, sample, [stripBox, mapBox]);
+    this.layOut(root, panes, [stripBox, mapBox], sample.paper);
     this.strip = new StripPane(
       stripBox,
       start,
@@ -245,9 +225,8 @@ export class App {
     this.listen();
     this.autosave = kept?.autosave;
     this.session = kept && this.newSession(kept);
-    const notes = openingNotes(this.projects, saved, kept);
-    if (kept?.saved.repaired && notes.length) notes[0] += repairedNote(kept.saved.repaired);
-    if (notes.length) this.diagnostics.setNotice(notes.join(" "));
+    const note = openingNote(this.projects, kept);
+    if (note) this.diagnostics.setNotice(note);
     // Fetch proj4 now, so a switch to a geographic map does not wait for it.
     void loadProjections().catch(() => undefined);
     this.toolChanged("select");
@@ -352,7 +331,7 @@ export class App {
       },
       onUndo: () => this.undo(),
       onRedo: () => this.redo(),
-      onReset: () => void this.resetToSample(fresh),
+      onReset: () => void resetToSample(this.editing, fresh),
       onHelp: () => this.toggleHelp(),
     });
   }
@@ -377,7 +356,7 @@ export class App {
       },
       onEnable: (id, on) => this.run(`${on ? "enable" : "disable"} ${id}`, setEnabled(id, on)),
       onDelete: (id) => this.deleteRow(id),
-      onPosition: (id, strip, map) => this.placeTyped(id, strip, map),
+      onPosition: (id, strip, map) => placeTyped(this.editing, id, strip, map),
       onRefused: (text) => this.say(text, true),
       onRename: (id, name) => {
         const why = renameProblem(this.history.current, id, name);
@@ -390,43 +369,35 @@ export class App {
     });
   }
 
-  /** The page: header, status, panes and their splitter, layers, tables, diagnostics, comparison. */
-  private layOut(root: HTMLElement, panes: HTMLElement, sample: Sample, boxes: [HTMLElement, HTMLElement]): void {
-    root.replaceChildren(
-      el(
-        "header",
-        {},
-        el("h1", {}, "unbend"),
-        this.projects?.bar.element ?? "",
-        this.toolbar.element,
-        this.data.element,
-      ),
-      this.status,
-      this.data.notice,
-      panes,
-      splitter(panes, boxes, this.ended.signal),
-      this.toolbar.layers,
-      el(
-        "div",
-        { class: "unbend-panels" },
-        el("div", {}, this.controlsTable.element, this.targetsTable.element),
-        // Beside the tables, not above them: a row's click scrolls its table into view, not the panes out of it.
-        el("div", {}, this.strips.element, this.diagnostics.element),
-      ),
-      // The drift legs' table is wide (both strips, both times, a dozen figures): it takes the page's width.
-      this.tracks.element,
-      this.comparison.element,
-      ...(sample.paper ? [this.paperTables(sample.paper)] : []),
+  /** The page (page.ts), each part where it goes. */
+  private layOut(
+    root: HTMLElement,
+    panes: HTMLElement,
+    boxes: [HTMLElement, HTMLElement],
+    paper: Sample["paper"],
+  ): void {
+    layOut(
+      root,
+      {
+        projectsBar: this.projects?.bar.element,
+        toolbar: this.toolbar.element,
+        dataMenu: this.data.element,
+        status: this.status,
+        notice: this.data.notice,
+        panes,
+        boxes: boxes,
+        layers: this.toolbar.layers,
+        controls: this.controlsTable.element,
+        targets: this.targetsTable.element,
+        strips: this.strips.element,
+        diagnostics: this.diagnostics.element,
+        tracks: this.tracks.element,
+        comparison: this.comparison.element,
+      },
+      paper,
+      (text, problem) => this.say(text, problem),
+      this.ended.signal,
     );
-  }
-
-  /** The paper's tables in their place once fetched (below the rest: nothing moves above them). */
-  private paperTables(paper: NonNullable<Sample["paper"]>): HTMLElement {
-    const place = el("div");
-    void paperPart((text, problem) => this.say(text, problem)).then((tables) => {
-      if (tables && !this.ended.signal.aborted) place.replaceWith(tables.paperTables(paper));
-    });
-    return place;
   }
 
   /** Every change saved (a save that fails is said, with the project file offered), and the session kept. */
@@ -503,31 +474,13 @@ export class App {
     this.history.run(label, command, merge);
   }
 
-  /** A floe id typed for a target: given (one undoable step) and predicted on the strip of another time; or refused, and why. */
-  private giveFloe(id: string, floe: string): string | undefined {
-    const why = floeProblem(this.history.current, id, floe);
-    if (why) {
-      this.say(`Target ${id} keeps its floe id: ${why}.`, true);
-      return why;
-    }
-    this.run(`give target ${id} floe ${floe || "none"}`, setTargetFloe(id, floe));
-    const next = floe === "" ? undefined : floePickOf(this.history.current, id);
-    if (next && "problem" in next) this.say(`Target ${id} is floe ${floe}; ${next.problem}.`);
-    else if (next) this.tracks.predict(next.pick, next.on);
-    return undefined;
-  }
-
   /** Undo, saying what was undone. */
   private undo(): void {
-    const label = this.history.undoLabel;
-    this.history.undo();
-    if (label !== undefined) this.say(undoNote("undo", label));
+    step(this.editing, "undo");
   }
 
   private redo(): void {
-    const label = this.history.redoLabel;
-    this.history.redo();
-    if (label !== undefined) this.say(undoNote("redo", label));
+    step(this.editing, "redo");
   }
 
   private say(text: string, problem = false): void {
@@ -544,24 +497,6 @@ export class App {
     }
     this.toolbar.render(this.history.current.model, tool, this.history.undoLabel, this.history.redoLabel);
     this.session?.capture();
-  }
-
-  /** Put the sample back, after asking when that replaces work (undoable, but not past a reload). */
-  private async resetToSample(fresh: Project): Promise<void> {
-    const p = this.history.current;
-    // The sample's own parts (a copy of it renamed, or reset before, has them still): nothing to put back.
-    const isSample = (q: Project) =>
-      [...new Set([...Object.keys(fresh), ...Object.keys(q)])].every(
-        (k) => k === "name" || q[k as keyof Project] === fresh[k as keyof Project],
-      );
-    if (isSample(p)) return;
-    const asked =
-      `This replaces your project (${p.controls.length} controls, ${p.targets.length} targets) with the sample "${fresh.name}". ` +
-      "Ctrl+Z brings your project back until the page is reloaded; to keep it for good, save the project file first (Data menu).";
-    const dialogs = await confirmDialogs((text, problem) => this.say(text, problem));
-    if (!(await dialogs?.confirmReplace("reset-confirm", "Put the sample back?", asked, "Put the sample back"))) return;
-    // The person's project keeps its name: it is still theirs, with the sample's contents.
-    this.run("reset to the sample", (q) => (isSample(q) ? q : { ...fresh, name: q.name }));
   }
 
   private toggleHelp(): void {
@@ -624,25 +559,7 @@ export class App {
 
   /** Remove these controls and targets, one undoable step, and say so. */
   private delete(ids: readonly string[]): void {
-    const p = this.history.current;
-    const controls = ids.filter((id) => p.controls.some((c) => c.id === id));
-    const targets = ids.filter((id) => p.targets.some((t) => t.id === id));
-    for (const id of ids) this.selected.delete(id);
-    this.run(`delete ${ids.join(", ")}`, remove(controls, targets));
-    this.say(`Deleted ${ids.join(", ")}; Ctrl+Z brings ${ids.length > 1 ? "them" : "it"} back.`);
-  }
-
-  /** A control's typed position: its strip and map points move together, one undoable step. */
-  private placeTyped(id: string, strip: Pixel, map: MapCoord): void {
-    const before = this.history.current;
-    this.run(`place ${id} at typed coordinates`, (p) =>
-      moveControl(id, "map", map)(moveControl(id, "strip", strip)(p)),
-    );
-    this.say(
-      this.history.current === before
-        ? `${id} is already there.`
-        : `Placed ${id} at col ${strip[0]}, row ${strip[1]} on the strip and ${map[0]}, ${map[1]} on the map; Ctrl+Z takes it back.`,
-    );
+    deleteIds(this.editing, ids, this.selected);
   }
 
   /** A drop is a command: it goes on the undo stack, and the fit follows. */
@@ -712,23 +629,4 @@ export class App {
     this.mapPane.followContent(project);
     this.session?.capture();
   }
-}
-
-/** What the page says on opening: the project reopened or refused, and storage that cannot be used. */
-function openingNotes(
-  projects: ProjectsUi | undefined,
-  saved: Saved["project"] | undefined,
-  kept: Kept | undefined,
-): string[] {
-  return [
-    projects?.openingNote(saved) ??
-      (saved instanceof Error
-        ? `The autosaved project could not be used (${saved.message}); opened the sample instead.`
-        : saved
-          ? "Reopened your autosaved project; Reset to sample puts the sample back."
-          : ""),
-    kept?.autosave.unavailable
-      ? `This browser's IndexedDB cannot be used (${kept.autosave.unavailable}): the project is kept in localStorage, but opened images are not kept across a reload.`
-      : "",
-  ].filter((n) => n);
 }

@@ -1,0 +1,99 @@
+/** The app's page: where each part goes, the paper's tables fetched into their place, and what the page says on opening. */
+import { repairedNote, type Autosave, type Saved } from "../state";
+import { el } from "./dom";
+import { lazyPart } from "./lazy";
+import { splitter } from "./panes/splitter";
+import type { ProjectsUi } from "./projects/projects-ui";
+import type { Sample } from "./sample";
+
+/** The paper's tables (the Ling sample and its copies), fetched with the published method's code. */
+const paperPart = lazyPart("paper's tables", () => import("./panels/paper-tables"));
+
+/** The parts of the page, each made by its own module. */
+export interface PageParts {
+  readonly projectsBar: HTMLElement | undefined;
+  readonly toolbar: HTMLElement;
+  readonly dataMenu: HTMLElement;
+  readonly status: HTMLElement;
+  readonly notice: HTMLElement;
+  /** The two panes and their boxes, which the splitter between them sizes. */
+  readonly panes: HTMLElement;
+  readonly boxes: [HTMLElement, HTMLElement];
+  readonly layers: HTMLElement;
+  readonly controls: HTMLElement;
+  readonly targets: HTMLElement;
+  readonly strips: HTMLElement;
+  readonly diagnostics: HTMLElement;
+  readonly tracks: HTMLElement;
+  readonly comparison: HTMLElement;
+}
+
+/**
+ * The page: header, status, panes and their splitter, layers, tables, diagnostics, comparison,
+ * and the paper's tables where the sample has them. `ended` ends the splitter's listeners and a
+ * late fetch of the paper's tables.
+ */
+export function layOut(
+  root: HTMLElement,
+  parts: PageParts,
+  paper: Sample["paper"],
+  say: (text: string, problem?: boolean) => void,
+  ended: AbortSignal,
+): void {
+  root.replaceChildren(
+    el("header", {}, el("h1", {}, "unbend"), parts.projectsBar ?? "", parts.toolbar, parts.dataMenu),
+    parts.status,
+    parts.notice,
+    parts.panes,
+    splitter(parts.panes, parts.boxes, ended),
+    parts.layers,
+    el(
+      "div",
+      { class: "unbend-panels" },
+      el("div", {}, parts.controls, parts.targets),
+      // Beside the tables, not above them: a row's click scrolls its table into view, not the panes out of it.
+      el("div", {}, parts.strips, parts.diagnostics),
+    ),
+    // The drift legs' table is wide (both strips, both times, a dozen figures): it takes the page's width.
+    parts.tracks,
+    parts.comparison,
+    ...(paper ? [paperTables(paper, say, ended)] : []),
+  );
+}
+
+/** The paper's tables in their place once fetched (below the rest: nothing moves above them). */
+function paperTables(
+  paper: NonNullable<Sample["paper"]>,
+  say: (text: string, problem?: boolean) => void,
+  ended: AbortSignal,
+): HTMLElement {
+  const place = el("div");
+  void paperPart(say).then((tables) => {
+    if (tables && !ended.aborted) place.replaceWith(tables.paperTables(paper));
+  });
+  return place;
+}
+
+/** The autosave the app saves into, and what it found when the page opened. */
+export interface Kept {
+  readonly autosave: Autosave;
+  readonly saved: Saved;
+}
+
+/** What the page says on opening: the project reopened or refused, and storage that cannot be used. */
+export function openingNote(projects: ProjectsUi | undefined, kept: Kept | undefined): string {
+  const saved = kept?.saved.project;
+  const notes = [
+    projects?.openingNote(saved) ??
+      (saved instanceof Error
+        ? `The autosaved project could not be used (${saved.message}); opened the sample instead.`
+        : saved
+          ? "Reopened your autosaved project; Reset to sample puts the sample back."
+          : ""),
+    kept?.autosave.unavailable
+      ? `This browser's IndexedDB cannot be used (${kept.autosave.unavailable}): the project is kept in localStorage, but opened images are not kept across a reload.`
+      : "",
+  ].filter((n) => n);
+  if (kept?.saved.repaired && notes.length) notes[0] += repairedNote(kept.saved.repaired);
+  return notes.join(" ");
+}

@@ -14,7 +14,7 @@ import { observationsOf } from "../../scripts/drift";
 import { DRIFT_SEEDS } from "../../scripts/drift-report";
 import { chooseStrip, floeSightings, stripIdOf, stripsOf } from "../../src/state";
 import { solve } from "../../src/ui/fit/fitting";
-import { errorEstimates } from "../../src/ui/panels/tables";
+import { errorEstimates } from "../../src/ui/panels/targets-table";
 import { readTwoPassSample } from "../../src/ui/two-pass-sample";
 
 describe("interpolatedErrors: the controls' leave-one-out errors, linear in S, the end ones beyond", () => {

@@ -3,7 +3,7 @@ import { describe, expect, it } from "vitest";
 import { controlQuality, solve } from "../../src/ui/fit/fitting";
 import { History, moveControl, setEnabled, setModel } from "../../src/state";
 import { readLing1978 } from "../../src/ui/sample";
-import { errorEstimates } from "../../src/ui/panels/tables";
+import { errorEstimates } from "../../src/ui/panels/targets-table";
 
 const sample = readLing1978(readFileSync(new URL("../../public/samples/ling1978-table1.csv", import.meta.url), "utf8"));
 const project = sample.project;

@@ -12,7 +12,7 @@ import {
 } from "../../io";
 import { writeProject, type Project } from "../../state";
 import { controlQuality, type Solution } from "../fit/fitting";
-import { errorEstimates } from "../panels/tables";
+import { errorEstimates } from "../panels/targets-table";
 
 export { exportNames, fileStem } from "./file-names";
 

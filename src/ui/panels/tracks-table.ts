@@ -2,7 +2,7 @@
 import type { Leg, LegError, Tracks } from "../../tracks";
 import { el } from "../dom";
 import { legCells, legColumns, legKey } from "../tracks/leg-text";
-import { head, KeyedRows, keepTextUnselected, setText } from "./tables";
+import { head, KeyedRows, keepTextUnselected, setText } from "./table-rows";
 
 /** One leg's row and its text cells. */
 interface LegRow {

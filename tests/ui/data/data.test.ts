@@ -26,7 +26,7 @@ import {
   targetsFromRows,
 } from "../../../src/ui/data/imports";
 import { readLing1978, readSampleProject } from "../../../src/ui/sample";
-import { errorEstimates } from "../../../src/ui/panels/tables";
+import { errorEstimates } from "../../../src/ui/panels/targets-table";
 
 const ling = readLing1978(
   readFileSync(new URL("../../../public/samples/ling1978-table1.csv", import.meta.url), "utf8"),

@@ -1,13 +1,5 @@
 /** The app's edits that say what they did: undo and redo, delete, a typed position, a floe id, the sample put back. */
-import {
-  floeProblem,
-  moveControl,
-  remove,
-  setTargetFloe,
-  type Command,
-  type History,
-  type Project,
-} from "../state";
+import { floeProblem, moveControl, remove, setTargetFloe, type Command, type History, type Project } from "../state";
 import type { MapCoord } from "../crs";
 import type { Pixel } from "../strip";
 import { lazyPart } from "./lazy";

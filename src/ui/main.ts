@@ -1,5 +1,10 @@
 /** The page's entry: the person's projects and the bundled samples, the app, and the project it reopens. */
-import "./style.css";
+// The styles in this order: each file keeps its place in the cascade the page was tested with.
+import "./styles/page.css";
+import "./styles/marks.css";
+import "./styles/controls.css";
+import "./styles/images.css";
+import "./styles/data.css";
 import { loadProjections } from "../crs";
 import { loadModels } from "../geometry";
 import { autosaveKey, emptyProject, imageKeysOf, ProjectShelf, type Project, type Saved } from "../state";

@@ -8,14 +8,14 @@ const WINDOW_MARGIN_PX = 80;
 /** An arrow key moves the splitter this far; with Shift, five times as far. */
 const KEY_STEP_PX = 20;
 const SHIFT_STEPS = 5;
-/** The CSS variable the panes' height is read from (style.css). */
+/** The CSS variable the panes' height is read from (styles/page.css). */
 const HEIGHT_VAR = "--unbend-pane-height";
 
 /**
  * A horizontal separator (role=separator, focusable, its value the panes' height in CSS
  * pixels) under `panes`: dragging it or pressing ArrowUp / ArrowDown on it sets the height of
  * `boxes` (the panes), which the panes' maps follow (Framing's ResizeObserver). Until it is
- * moved the panes' height follows the window (style.css). `signal` aborted: it stops following them.
+ * moved the panes' height follows the window (styles/page.css). `signal` aborted: it stops following them.
  */
 export function splitter(panes: HTMLElement, boxes: readonly HTMLElement[], signal: AbortSignal): HTMLElement {
   const bar = el("div", {

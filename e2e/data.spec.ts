@@ -2,7 +2,7 @@ import { readFileSync } from "node:fs";
 import type { Page } from "@playwright/test";
 import { parseCsv, readPoints } from "../src/io";
 import { readProject, type Project } from "../src/state";
-import { expect, openLing, ownCopy, refuseStorage, settled, tableRows, test } from "./fixtures";
+import { expect, openLing, ownCopy, refuseStorage, settled, status, tableRows, test } from "./fixtures";
 
 /** The Data menu's exports and imports, and the autosave's notice, in the page. */
 
@@ -41,8 +41,6 @@ async function importFile(
   await openData(page);
   await page.locator(input).setInputFiles({ name, mimeType, buffer: Buffer.from(text, "utf8") });
 }
-
-const status = (page: Page) => page.locator("#tool-status");
 
 test.beforeEach(({ page }) => openLing(page));
 

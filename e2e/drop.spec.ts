@@ -1,12 +1,11 @@
 import type { Page } from "@playwright/test";
 import type { Project } from "../src/state";
-import { expect, openLing, ownCopy, settled, test } from "./fixtures";
+import { expect, openLing, ownCopy, settled, status, test } from "./fixtures";
 
 const XSS_IMG = "<img src=x onerror=window.__xss=1>";
 
 const current = (page: Page) =>
   page.evaluate(() => (window as unknown as { unbend: { history: { current: Project } } }).unbend.history.current);
-const status = (page: Page) => page.locator("#tool-status");
 
 /** Drop text files on an element (by id; the page's body when none), as a person drags them from the desktop. */
 async function dropFiles(

@@ -99,6 +99,12 @@ export async function clickPane(
   await page.mouse.click(box.x + fx * box.width, box.y + fy * box.height);
 }
 
+/** The status line under the header, where the app says what it did or refused. */
+export const status = (page: import("@playwright/test").Page) => page.locator("#tool-status");
+
+/** The body rows of a table by its name: "controls", "targets", ... */
+export const rows = (page: import("@playwright/test").Page, table: string) => page.locator(`#${table}-table tbody tr`);
+
 /** Projects, New project, a name, the map as offered (planar in km), Create: the new project's page. */
 export async function newProject(page: import("@playwright/test").Page, name: string): Promise<void> {
   await page.locator("#projects-button").click();

@@ -4,7 +4,7 @@
  * that grow with the window, errors that go and views that come back on undo.
  */
 import type { Page } from "@playwright/test";
-import { expect, kept, openLing, test } from "./fixtures";
+import { clickPane, expect, kept, openLing, status, test } from "./fixtures";
 import { greyPng, png } from "./image-files";
 
 type Pane = "strip" | "map";
@@ -62,11 +62,6 @@ const setView = (page: Page, pane: Pane, lat: number, lng: number, zoom: number)
   );
 
 /** Click a pane at a fraction of its width and height. */
-async function clickPane(page: Page, pane: Pane, fx: number, fy: number): Promise<void> {
-  const box = (await page.locator(`#${pane}-pane`).boundingBox())!;
-  await page.mouse.click(box.x + fx * box.width, box.y + fy * box.height);
-}
-
 /** The project with no controls and no targets: a person's own, before their first pair. */
 const noPoints = (page: Page) =>
   page.evaluate(() =>
@@ -94,8 +89,6 @@ async function openUtmMap(page: Page): Promise<void> {
   await page.locator("#open-map-image").setInputFiles(utmFiles());
   await expect(page.locator("#tool-status")).toContainText("Placed by utm.pgw");
 }
-
-const status = (page: Page) => page.locator("#tool-status");
 
 test.describe("a large strip or map is seen whole", () => {
   test("a 20,000 x 4,000 strip opens whole; zoomed in to a pixel, the fit button and F show it whole again", async ({

@@ -1,8 +1,5 @@
 /** Getting started: ? opens it (the five steps) with the shortcuts; the paper's tables only on the Ling sample. */
-import type { Page } from "@playwright/test";
-import { expect, newProject, test } from "./fixtures";
-
-const rows = (page: Page, table: string) => page.locator(`#${table}-table tbody tr`);
+import { expect, newProject, rows, test } from "./fixtures";
 
 test("? gives getting started (the five steps) with the shortcuts; the paper's tables only on the Ling sample", async ({
   page,

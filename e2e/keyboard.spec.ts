@@ -1,6 +1,6 @@
 /** The person's steps with the keyboard only: a pane's cursor places pairs and targets, rows delete, positions are typed. */
 import type { Locator, Page } from "@playwright/test";
-import { expect, openLing, test } from "./fixtures";
+import { expect, openLing, rows, test } from "./fixtures";
 
 interface PageProject {
   controls: { id: string; strip: [number, number]; map: [number, number] }[];
@@ -12,8 +12,6 @@ const project = (page: Page) =>
       JSON.stringify((window as unknown as { unbend: { history: { current: PageProject } } }).unbend.history.current),
     ),
   ) as Promise<PageProject>;
-
-const rows = (page: Page, table: string) => page.locator(`#${table}-table tbody tr`);
 
 /** Press Tab until the focus is on what `selector` finds (as a person tabbing through the page would). */
 async function tabTo(page: Page, selector: string, most = 200): Promise<void> {

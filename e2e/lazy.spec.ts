@@ -4,7 +4,7 @@
  * network gone) is said on the status line, never a crash, and the page goes on working.
  */
 import type { Page } from "@playwright/test";
-import { expect, openLing, settled, test, type Watched } from "./fixtures";
+import { expect, openLing, settled, status, test, type Watched } from "./fixtures";
 
 /** The lazy chunks, by the name the build gives them (`<name>-<8-character hash>.js`). */
 const LAZY = [
@@ -46,8 +46,6 @@ function onlyTheFailedFetch(watched: Watched): void {
     expect(e).toMatch(/Failed to load resource|Failed to fetch dynamically imported module/);
   watched.errors.length = 0;
 }
-
-const status = (page: Page) => page.locator("#tool-status");
 
 test("the first view fetches none of the lazy parts; the Data menu's actions come with the first export", async ({
   page,

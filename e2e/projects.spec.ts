@@ -7,13 +7,11 @@ import { readFileSync } from "node:fs";
 import type { Page } from "@playwright/test";
 import { readProject, writeProject, type Project } from "../src/state";
 import { readLing1978 } from "../src/ui/sample";
-import { clickPane, expect, kept, newProject, ready, settled, test } from "./fixtures";
+import { clickPane, expect, kept, newProject, ready, rows, settled, status, test } from "./fixtures";
 import { png } from "./image-files";
 
 const ling = readLing1978(readFileSync("public/samples/ling1978-table1.csv", "utf8")).project;
 
-const rows = (page: Page, table: string) => page.locator(`#${table}-table tbody tr`);
-const status = (page: Page) => page.locator("#tool-status");
 const current = (page: Page) =>
   page.evaluate(
     () =>

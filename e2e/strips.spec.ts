@@ -1,12 +1,11 @@
 import { readFileSync } from "node:fs";
 import type { Page } from "@playwright/test";
 import { readProject, stripsOf, type Project } from "../src/state";
-import { expect, kept, openLing, refuseStorage, test } from "./fixtures";
+import { expect, kept, openLing, refuseStorage, status, test } from "./fixtures";
 
 /** A project file of several strips (version 2) through the app: opened, shown, exported and autosaved with nothing lost. */
 
 const example = readFileSync("tests/fixtures/projects-v2/two-strips.json", "utf8");
-const status = (page: Page) => page.locator("#tool-status");
 const current = (page: Page) =>
   page.evaluate(
     () =>

@@ -3,7 +3,7 @@ import { mkdtempSync, readFileSync, writeFileSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
 import type { Page } from "@playwright/test";
-import { cellStarting, expect, settled, tableRows, test } from "./fixtures";
+import { cellStarting, clickPane, expect, rows, settled, tableRows, test } from "./fixtures";
 
 /** The project in the page (read-only), through the history the app exposes for tests. */
 interface PageProject {
@@ -16,12 +16,6 @@ const project = (page: Page) =>
   page.evaluate(() => (window as unknown as { unbend: { history: { current: PageProject } } }).unbend.history.current);
 
 /** Click a pane at a fraction of its width and height. */
-async function clickPane(page: Page, pane: "strip" | "map", fx: number, fy: number): Promise<void> {
-  const box = (await page.locator(`#${pane}-pane`).boundingBox())!;
-  await page.mouse.click(box.x + fx * box.width, box.y + fy * box.height);
-}
-
-const rows = (page: Page, table: string) => page.locator(`#${table}-table tbody tr`);
 
 test.beforeEach(async ({ page }) => {
   await page.goto("/");

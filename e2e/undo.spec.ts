@@ -1,9 +1,5 @@
 /** Undo's label: it names what it undid (and redo what it redid), and switching the model several times in a row is one step. */
-import type { Page } from "@playwright/test";
-import { clickPane, expect, settled, test } from "./fixtures";
-
-const rows = (page: Page, table: string) => page.locator(`#${table}-table tbody tr`);
-const status = (page: Page) => page.locator("#tool-status");
+import { clickPane, expect, rows, settled, status, test } from "./fixtures";
 
 test("undo names what it undid; switching the model several times in a row is one step", async ({ page }) => {
   await page.goto("/");

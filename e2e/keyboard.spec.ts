@@ -189,3 +189,26 @@ test("the flight line from the keyboard: L, Enter at its start, Shift+arrows alo
   expect(line.p1[0]).toBeGreaterThan(line.p0[0]);
   await expect(page.locator("#tool-select")).toHaveAttribute("aria-pressed", "true");
 });
+
+test("after a click the pointer is the cursor: Enter adds nothing at the keyboard cursor's old place", async ({
+  page,
+}) => {
+  const strip = page.locator("#strip-pane");
+  // The keyboard cursor placed somewhere, then the pane left; the target tool on.
+  await tabTo(page, "#strip-pane");
+  for (let i = 0; i < 3; i++) await page.keyboard.press("Shift+ArrowUp");
+  await page.locator("#tool-status").click();
+  await page.keyboard.press("t");
+  const before = (await project(page)).targets.length;
+  // A click on the pane, Enter, a click elsewhere on it (a target there), Enter.
+  const box = (await strip.boundingBox())!;
+  await page.mouse.click(box.x + 0.3 * box.width, box.y + 0.5 * box.height);
+  await page.keyboard.press("Enter");
+  await page.mouse.click(box.x + 0.6 * box.width, box.y + 0.6 * box.height);
+  await expect(page.locator("#tool-status")).not.toContainText("cursor at");
+  await page.keyboard.press("Enter");
+  await page.waitForTimeout(300);
+  const after = (await project(page)).targets;
+  // Each click added a target where it was; neither Enter added one.
+  expect(after.length - before).toBe(2);
+});

@@ -41,6 +41,8 @@ export interface CursorHost {
 export class KeyCursor {
   private at: L.LatLng | undefined;
   private shown = false;
+  /** A pointer is pressed on the pane: the focus it brings is the pointer's, and shows no cursor. */
+  private pressed = false;
   private readonly marker: L.Marker;
   private readonly listening = new AbortController();
 
@@ -60,9 +62,20 @@ export class KeyCursor {
       signal = this.listening.signal;
     box.addEventListener("keydown", (e) => this.onKey(e), { signal });
     // Tab into the pane shows the cursor; a click focuses the pane too, but then the pointer is the cursor.
-    box.addEventListener("focus", () => box.matches(":focus-visible") && this.show(), { signal });
+    // (Chromium counts that focus as :focus-visible when a key was pressed last, so the press is tracked.)
+    box.addEventListener("focus", () => !this.pressed && box.matches(":focus-visible") && this.show(), { signal });
     box.addEventListener("blur", () => this.hide(), { signal });
-    box.addEventListener("pointerdown", () => this.hide(), { signal });
+    box.addEventListener(
+      "pointerdown",
+      () => {
+        this.pressed = true;
+        this.hide();
+      },
+      { signal },
+    );
+    // The press ends wherever the pointer is let go, or at the next key (a release outside the window is not seen).
+    for (const end of ["pointerup", "pointercancel", "keydown"])
+      window.addEventListener(end, () => (this.pressed = false), { signal, capture: true });
   }
 
   /** Is the cursor on show (the pane has the keyboard)? */

@@ -66,7 +66,7 @@ function hostOf(src: string): string {
 /**
  * The backdrop of a geographic map: an XYZ tile layer (none for an empty URL) with its
  * attribution. A tile URL typed in the map setup is checked by mapSetupProblem; one from a project
- * file only by the file's schema, so MapPane leaves out tiles the page's CSP would block. A
+ * file only by the file's schema, so MapBackdrop leaves out tiles the page's CSP would block. A
  * raster with known lon/lat bounds is drawn over it through its pyramid (ImageUi.sync, then
  * PyramidLayer, which follows web Mercator's rows; L.imageOverlay would not).
  */

@@ -1,31 +1,29 @@
-/** Opening images on the panes: file pickers, drops, decoding, keeping and placing them. */
-import L from "leaflet";
-import { fitWorld, imageCorners, type World } from "../../crs";
+/** Opening images on the panes: the open buttons and drops, decoding, keeping the files, and showing the project's images. */
+import type L from "leaflet";
+import { fitWorld, type World } from "../../crs";
 import { isWorldFileName, parseWorldFile } from "../../io";
 import {
   keepsLine,
   lineFits,
-  MERCATOR_MAX_LAT,
   openStripImage,
-  RASTER_MAX_LON,
   rasterBoundsProblem,
   setMap,
   type Command,
   type Project,
-  type RasterBounds,
   type Step,
 } from "../../state";
-import { el } from "../dom";
 import { PaneImage } from "./pane-image";
-import type { PlacementHandlers, PlacementPanel } from "./placement-panel";
-import { lazyPart } from "../lazy";
 import type { Pyramid } from "./messages";
-import type { Affine } from "./pyramid";
 import { boundsPlace } from "./raster-place";
 import { ImageStore, newImageKey, type ImageKeeper } from "./store";
 import { viewOf } from "../panes/framing";
 import { fitTo } from "../panes/pane";
 import { ViewMemory } from "../panes/view-memory";
+import { catchStrayDrops, dropTarget, mapImageBar, stripImageBar } from "./file-intake";
+import { fitImage, STRIP_PLACE, viewBounds, worldBounds, worldPlace } from "./image-place";
+import { MapPlacement } from "./map-placement";
+
+export { worldPlace } from "./image-place";
 
 /** What the image controls ask of the app. */
 export interface ImageHost {
@@ -40,51 +38,11 @@ export interface ImageHost {
   dropData(files: File[]): void;
 }
 
-/** Files a drop hands to the Data menu rather than to a pane's image. */
-const isDataFile = (f: File) => /\.(json|points|csv|tsv|txt)$/i.test(f.name);
-
-/** The strip pane: lng = col, lat = -row. */
-const STRIP_PLACE: Affine = [1, 0, 0, 0, -1, 0];
-const ACCEPT_IMAGES = "image/png,image/jpeg,image/webp,image/tiff,.tif,.tiff";
-
-/** The placement panel, fetched when a map image is first there to place (docs/performance.md, "First load"). */
-const placementPart = lazyPart("map image's placement panel", () => import("./placement-panel"));
-
-/** A planar map's image placement as pane coordinates (lng = X, lat = Y) of image positions. */
-export function worldPlace(w: World): Affine {
-  const [A, D, B, E, C, F] = w;
-  return [A, B, C - 0.5 * (A + B), D, E, F - 0.5 * (D + E)];
-}
-
-/** A north-up, east-right world file in degrees as raster bounds (its C, F are pixel (0, 0)'s centre). */
-function worldBounds(w: World, width: number, height: number): [number, number, number, number] {
-  const [A, , , E, C, F] = w;
-  const west = C - A / 2,
-    north = F - E / 2;
-  return [west, north + E * height, west + A * width, north];
-}
-
-/** Fit a map image placed by `world` to the view. */
-function fitImage(map: L.Map, world: World, width: number, height: number): void {
-  const c = imageCorners(world, width, height);
-  const xs = c.map((q) => q[0]),
-    ys = c.map((q) => q[1]);
-  fitTo(map, Math.min(...xs), Math.max(...xs), Math.min(...ys), Math.max(...ys));
-}
-
-/** The view's bounds, kept within one world copy and web Mercator's latitudes. */
-function viewBounds(map: L.Map): RasterBounds {
-  const b = map.getBounds();
-  const lon = (x: number) => Math.max(-RASTER_MAX_LON, Math.min(RASTER_MAX_LON, x));
-  const lat = (y: number) => Math.max(-MERCATOR_MAX_LAT, Math.min(MERCATOR_MAX_LAT, y));
-  return [lon(b.getWest()), lat(b.getSouth()), lon(b.getEast()), lat(b.getNorth())];
-}
-
 const message = (e: unknown) => (e instanceof Error ? e.message : String(e));
 
 /**
  * The images in both panes: showing the project's strip and map images, opening a person's own
- * (a button and drag-and-drop on each pane), and placing a map image (PlacementPanel). Every
+ * (a button and drag-and-drop on each pane), and placing a map image (MapPlacement). Every
  * change to the project is a command; a file that cannot be used changes nothing and says why.
  */
 export class ImageUi {
@@ -93,13 +51,8 @@ export class ImageUi {
   map: PaneImage;
   readonly stripBar: HTMLElement;
   readonly mapBar: HTMLElement;
-  /** The placement panel, once a map image has been there to place; `placementSlot` holds its place till then. */
-  private placement: PlacementPanel | undefined;
-  private readonly placementSlot = el("div", { hidden: "" });
-  private readonly placementHandlers: PlacementHandlers;
-  /** Open the panel as soon as it is here (a map image opened without a world file meanwhile). */
-  private placementOpen = false;
-  private picking: ((X: number, Y: number) => void) | undefined;
+  /** The map image's placement: its panel, and picking its points on the map. */
+  private readonly placing: MapPlacement;
   /** The views before and after each image opened or placed, for undo and redo. */
   private readonly views = new ViewMemory<Project>();
   /** Ends the page-wide listeners (see stop). */
@@ -113,79 +66,31 @@ export class ImageUi {
     this.store = new ImageStore(host.keeper);
     this.strip = new PaneImage(stripMap, this.store, "strip");
     this.map = new PaneImage(mapMap, this.store, "map");
-    this.placementHandlers = {
-      current: () => {
-        const m = host.project().map;
-        return m.kind === "planar" && m.image
-          ? { world: m.image.world, width: m.image.width, height: m.image.height }
-          : undefined;
-      },
-      place: (world, how) => this.place(world, how),
-      pick: (n, done) => {
-        host.beforePick();
-        this.picking = done;
-        this.map.map.getContainer().classList.add("unbend-picking");
-        host.say(`Click point ${n} on the map image (Esc or another tool cancels).`);
-      },
-      worldFile: (f) => void this.openWorldFile(f),
-    };
-    this.hookMap(mapMap);
+    this.placing = new MapPlacement({
+      project: () => host.project(),
+      say: (text, problem) => host.say(text, problem),
+      beforePick: () => host.beforePick(),
+      map: () => this.map.map,
+      framed: (label, command, frame) => this.framed(this.map, label, command, frame),
+      ended: this.ended.signal,
+    });
+    this.placing.hookMap(mapMap);
     // Once: a rebuilt map pane is a new Leaflet map in the same container (a second listener would open every drop twice).
-    this.dropTarget(mapMap.getContainer(), (fs) => void this.openMap(fs));
-    this.stripBar = el(
-      "div",
-      { class: "unbend-setup unbend-image-bar" },
-      this.fileButton("open-strip-image", "open strip image…", ACCEPT_IMAGES, (fs) => void this.openStrip(fs)),
-      el("span", { class: "unbend-hint" }, "or drop a PNG, JPEG, WebP or TIFF on the strip"),
+    dropTarget(
+      mapMap.getContainer(),
+      (fs) => void this.openMap(fs),
+      (files) => host.dropData(files),
     );
-    this.mapBar = el(
-      "div",
-      {},
-      el(
-        "div",
-        { class: "unbend-setup unbend-image-bar" },
-        this.fileButton(
-          "open-map-image",
-          "open map image…",
-          `${ACCEPT_IMAGES},.tfw,.tifw,.jgw,.pgw,.wld`,
-          (fs) => void this.openMap(fs),
-        ),
-        el("span", { class: "unbend-hint" }, "or drop an image (and its world file) on the map"),
-      ),
-      this.placementSlot,
-    );
+    this.stripBar = stripImageBar((fs) => void this.openStrip(fs));
+    this.mapBar = mapImageBar((fs) => void this.openMap(fs), this.placing.placementSlot);
     // A file dropped beside the panes would make the browser leave the app to show it: the
     // Data menu takes it instead (and says what it cannot read).
-    const { signal } = this.ended;
-    window.addEventListener(
-      "dragover",
-      (e) => {
-        if (e.dataTransfer?.types.includes("Files")) e.preventDefault();
-      },
-      { signal },
+    catchStrayDrops((files) => host.dropData(files), this.ended.signal);
+    dropTarget(
+      stripMap.getContainer(),
+      (fs) => void this.openStrip(fs),
+      (files) => host.dropData(files),
     );
-    window.addEventListener(
-      "drop",
-      (e) => {
-        if (!e.dataTransfer?.types.includes("Files")) return;
-        e.preventDefault();
-        const files = [...e.dataTransfer.files];
-        if (files.length) host.dropData(files);
-      },
-      { signal },
-    );
-    this.dropTarget(stripMap.getContainer(), (fs) => void this.openStrip(fs));
-  }
-
-  /** Picking on the map pane. */
-  private hookMap(mapMap: L.Map): void {
-    mapMap.on("click", (e: L.LeafletMouseEvent) => {
-      const done = this.picking;
-      if (!done) return;
-      this.picking = undefined;
-      mapMap.getContainer().classList.remove("unbend-picking");
-      done(e.latlng.lng, e.latlng.lat);
-    });
   }
 
   /** The map pane was rebuilt (a new map setup): show the map image in the new one. */
@@ -193,7 +98,7 @@ export class ImageUi {
     this.cancelPick();
     this.map.dispose();
     this.map = new PaneImage(mapMap, this.store, "map");
-    this.hookMap(mapMap);
+    this.placing.hookMap(mapMap);
     this.sync(p);
   }
 
@@ -208,8 +113,7 @@ export class ImageUi {
 
   /** Stop picking a map point (the tool changed, or Esc). */
   cancelPick(): void {
-    this.picking = undefined;
-    this.map.map.getContainer().classList.remove("unbend-picking");
+    this.placing.cancelPick();
   }
 
   /** Show the project's images (cheap when nothing changed). */
@@ -221,39 +125,7 @@ export class ImageUi {
       img ?? raster,
       img ? worldPlace(img.world) : raster && boundsPlace(raster.width, raster.height, raster.bounds),
     );
-    this.renderPlacement();
-  }
-
-  private fileButton(id: string, text: string, accept: string, open: (files: File[]) => void): HTMLElement {
-    const input = el("input", { type: "file", id, accept, class: "unbend-file-input", multiple: "" });
-    input.addEventListener("change", () => {
-      const files = [...(input.files ?? [])];
-      input.value = "";
-      if (files.length) open(files);
-    });
-    return el("label", { for: id, class: "unbend-file-label" }, text, input);
-  }
-
-  private dropTarget(box: HTMLElement, open: (files: File[]) => void): void {
-    const has = (e: DragEvent) => e.dataTransfer?.types.includes("Files") ?? false;
-    box.addEventListener("dragover", (e) => {
-      if (!has(e)) return;
-      e.preventDefault();
-      e.dataTransfer!.dropEffect = "copy";
-      box.classList.add("unbend-drop");
-    });
-    box.addEventListener("dragleave", () => box.classList.remove("unbend-drop"));
-    box.addEventListener("drop", (e) => {
-      box.classList.remove("unbend-drop");
-      if (!has(e)) return;
-      e.preventDefault();
-      e.stopPropagation(); // the page's own drop (data files) is for drops off the panes
-      const files = [...(e.dataTransfer?.files ?? [])];
-      const data = files.filter(isDataFile),
-        images = files.filter((f) => !isDataFile(f));
-      if (data.length) this.host.dropData(data);
-      if (images.length) open(images);
-    });
+    this.placing.renderPlacement();
   }
 
   /** Open a strip image: a command once it has decoded; the flight line reset only if it does not fit. */
@@ -288,7 +160,7 @@ export class ImageUi {
     const worldFile = files.find((f) => isWorldFileName(f.name)),
       file = files.find((f) => !isWorldFileName(f.name));
     if (!file) {
-      if (worldFile) await this.openWorldFile(worldFile);
+      if (worldFile) await this.placing.openWorldFile(worldFile);
       return;
     }
     const world = await this.readWorld(worldFile);
@@ -310,7 +182,7 @@ export class ImageUi {
             ? `Placed by ${worldFile!.name}.`
             : "It is only laid over the view for now: place it by a world file or two known points (Place the map image, below the map)."),
       );
-      if (!world) this.openPlacement();
+      if (!world) this.placing.openPlacement();
     });
   }
 
@@ -387,48 +259,6 @@ export class ImageUi {
       this.refuse(this.map, `${message(e)}; the project is unchanged.`);
       return null;
     }
-  }
-
-  /** The placement panel drawn; made first (fetched) when there is a map image to place. */
-  private renderPlacement(): void {
-    if (this.placement) return this.placement.render();
-    if (!this.placementHandlers.current()) return;
-    void placementPart((text, problem) => this.host.say(text, problem)).then((part) => {
-      if (!part || this.placement || this.ended.signal.aborted) return;
-      const panel = new part.PlacementPanel(this.placementHandlers);
-      this.placement = panel;
-      this.placementSlot.replaceWith(panel.element);
-      panel.render();
-      if (this.placementOpen) (panel.element as HTMLDetailsElement).open = true;
-    });
-  }
-
-  /** Open the placement panel (now, or when it is here). */
-  private openPlacement(): void {
-    this.placementOpen = true;
-    if (this.placement) (this.placement.element as HTMLDetailsElement).open = true;
-  }
-
-  private async openWorldFile(f: File): Promise<void> {
-    try {
-      this.place(parseWorldFile(await f.text(), f.name), `world file ${f.name}`);
-    } catch (e) {
-      this.placement?.say(`${message(e)}; nothing changed.`);
-      this.host.say(`${message(e)}; nothing changed.`, true);
-    }
-  }
-
-  private place(world: World, how: string): void {
-    const m = this.host.project().map;
-    if (m.kind !== "planar" || !m.image) {
-      this.host.say("Open a map image first: there is nothing to place.", true);
-      return;
-    }
-    const { width, height } = m.image;
-    this.framed(this.map, `place the map image by ${how}`, setMap({ ...m, image: { ...m.image, world } }), (map) =>
-      fitImage(map, world, width, height),
-    );
-    this.host.say(`Placed the map image by ${how}.`);
   }
 
   /** Run a command that brings an image, then frame it in its pane; undo puts the view before it back, redo the framed one. */

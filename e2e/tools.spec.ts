@@ -136,6 +136,25 @@ test("mirrored film flips t; a bad pixel size is refused with a message", async 
   expect((await project(page)).strip.line).toMatchObject({ mirrored: true, pixelAcross: 1 });
 });
 
+test("a film read mirrored is named in the diagnostics, with what to switch; switched back, the warning goes", async ({
+  page,
+}) => {
+  // The Chukchi strip: controls on both sides of the line, which show the side the film reads.
+  await page.goto("/?sample=chukchi");
+  await expect(rows(page, "controls")).not.toHaveCount(0);
+  const warning = page.locator("#diagnostics li.unbend-warning", { hasText: "the film looks mirrored" });
+  await settled(page);
+  await expect(page.locator("#fit-status")).toContainText("flightpath");
+  await expect(warning).toHaveCount(0);
+  await page.getByLabel("mirrored film (t flips sign)").check();
+  await settled(page);
+  await expect(warning).toContainText("times better with their t reversed");
+  await expect(warning.locator(".unbend-advice")).toContainText('switch "mirrored film" under the strip');
+  await page.getByLabel("mirrored film (t flips sign)").uncheck();
+  await settled(page);
+  await expect(warning).toHaveCount(0);
+});
+
 test("measuring a segment on both panes fixes k, and the fit uses it", async ({ page }) => {
   await page.keyboard.press("k");
   await clickPane(page, "strip", 0.5, 0.3);

@@ -29,9 +29,25 @@ export const SCALE_MISMATCH = 4;
 /** Above this many controls the scale is taken over neighbours in S only (all pairs cost n²). */
 const SCALE_ALL_PAIRS_MAX = 200;
 
+/**
+ * The controls fit the map with their t reversed (a similarity of (S, -t)) to this fraction of the
+ * residual sum of squares of (S, t) or less: the film reads mirrored. Measured (docs/cautions.md):
+ * correct films 1.22 at least over nine families with controls off the line, mirrored ones 0.35
+ * at most but for a U-turn's (0.82) and a turn's with controls at 0.3 of the swath (0.63).
+ */
+export const MIRRORED_RSS = 0.5;
+/** Controls whose t spans less than this fraction of their S range show no side (flightpath's ESTIMATE_T_SPREAD too). */
+const MIRROR_T_SPREAD = 0.05;
+
 /** What a caution is about, for a front end to say what to do about it with its own controls. */
 export type CautionKind =
-  "not-constrained" | "loose-k" | "loose-crab" | "far-leave-one-out" | "scale-mismatch" | "fixed-contradicts";
+  | "not-constrained"
+  | "loose-k"
+  | "loose-crab"
+  | "far-leave-one-out"
+  | "scale-mismatch"
+  | "fixed-contradicts"
+  | "mirrored";
 
 /** A warning: its kind, its sentence, and the control it names, if one. */
 export interface Caution {
@@ -164,5 +180,61 @@ export function scaleMismatch(controls: readonly Control[], k: number): Caution 
   return {
     kind: "scale-mismatch",
     text: `k = ${sig(k, 4)} is assumed, but between the controls the map runs ${sig(scale)} map units per strip unit: the strip's units do not match the map's (a strip in pixels against a map in km?), so targets off the control line land ${sig(Math.max(r, 1 / r))} times too far from it or too near; give k (about ${sig(scale)} if the strip's scale across track is the same as along), or put S and t in the map's units`,
+  };
+}
+
+/** Residual sum of squares of the least-squares similarity taking S + i·side·t to X + i·Y. */
+function similarityRss(on: readonly Control[], side: 1 | -1): number {
+  const n = on.length;
+  let mS = 0,
+    mt = 0,
+    mX = 0,
+    mY = 0;
+  for (const c of on) {
+    mS += c.S / n;
+    mt += (side * c.t) / n;
+    mX += c.X / n;
+    mY += c.Y / n;
+  }
+  let zz = 0,
+    ww = 0,
+    re = 0,
+    im = 0;
+  for (const c of on) {
+    const a = c.S - mS,
+      b = side * c.t - mt,
+      x = c.X - mX,
+      y = c.Y - mY;
+    zz += a * a + b * b;
+    ww += x * x + y * y;
+    // conj(z) w, summed: the similarity's factor is this over zz.
+    re += a * x + b * y;
+    im += a * y - b * x;
+  }
+  return zz > 0 ? Math.max(0, ww - (re * re + im * im) / zz) : ww;
+}
+
+/**
+ * The film read mirrored: the enabled controls' t spreads across the line (MIRROR_T_SPREAD of their S range) and
+ * they fit a similarity far better with t reversed (MIRRORED_RSS), or the fit's own crab (`crabRadians`, where it
+ * has one angle) turned past a right angle, which puts the beam on the other side of the track. Every target off
+ * the line then lands on the wrong side of the path, or the path bends to make up for it.
+ */
+export function mirroredFilm(controls: readonly Control[], crabRadians?: number): Caution | undefined {
+  const on = controls.filter((c) => c.enabled !== false);
+  if (on.length < 3) return undefined;
+  const spread = (xs: number[]) => Math.max(...xs) - Math.min(...xs);
+  if (!(spread(on.map((c) => c.t)) >= MIRROR_T_SPREAD * spread(on.map((c) => c.S)))) return undefined;
+  const direct = similarityRss(on, 1),
+    reversed = similarityRss(on, -1);
+  const byFit = reversed <= MIRRORED_RSS * direct;
+  const byCrab = crabRadians !== undefined && Math.abs(crabRadians) > Math.PI / 2;
+  if (!byFit && !byCrab) return undefined;
+  const why = byFit
+    ? `the controls off the flight line fit the map ${sig(Math.sqrt(direct / Math.max(reversed, Number.MIN_VALUE)))} times better with their t reversed`
+    : `the fit's crab angle is ${sig((crabRadians! * 180) / Math.PI, 3)}°, which turns the beam to the other side of the track`;
+  return {
+    kind: "mirrored",
+    text: `the film looks mirrored: ${why}, so targets off the line are put on the wrong side of the path, or the path bends to make up for it; flip the film's mirroring (t then runs the other way)`,
   };
 }

@@ -4,6 +4,7 @@ import {
   farLeaveOneOut,
   LOO_FAR,
   looseEstimates,
+  mirroredFilm,
   scaleMismatch,
   sig,
   toSpan,
@@ -17,7 +18,7 @@ import {
   type Transform,
 } from "../../src/geometry";
 import type { Ling1978Diagnostics } from "../../src/geometry/ling1978";
-import { realistic130km, seededRng, wandering7 } from "../../src/sim";
+import { nearLine130km, realistic130km, seededRng, turnInWindOffLine, wandering7 } from "../../src/sim";
 import { table1Controls } from "../fixtures/ling1978";
 import { crabbedStraight, details } from "./flightpath-cases";
 
@@ -146,5 +147,45 @@ describe("a scale that does not match the units", () => {
     const onLine = inPixels.map((c) => ({ ...c, t: 0 }));
     expect(kinds(fitFlightpath(onLine))).toEqual(["not-constrained", "scale-mismatch"]);
     expect(kinds(fitFlightpath(table1Controls))).toEqual(["not-constrained"]);
+  });
+});
+
+describe("a mirrored film", () => {
+  // The simulator's strips are as flown: the same controls with t negated are the film read mirrored.
+  const mirror = (cs: readonly Control[]) => cs.map((c) => ({ ...c, t: -c.t }));
+  const strips = [1, 2, 3, 4, 5].flatMap((seed) =>
+    [0, 1.3, 3.9].flatMap((heading) => [
+      realistic130km({ seed, heading, controlsOffLine: true }).controls,
+      turnInWindOffLine({ seed, heading, noiseKm: 0.1 }).controls,
+    ]),
+  );
+
+  it("is named on every mirrored strip with controls off the line, and on none as flown", () => {
+    expect(strips.filter((cs) => mirroredFilm(cs) !== undefined)).toHaveLength(0);
+    expect(strips.filter((cs) => mirroredFilm(mirror(cs))?.kind === "mirrored")).toHaveLength(strips.length);
+  });
+
+  it("says nothing where every control lies near the line, which shows no side", () => {
+    const near = nearLine130km({ seed: 3 }).controls;
+    expect(mirroredFilm(near)).toBeUndefined();
+    expect(mirroredFilm(mirror(near))).toBeUndefined();
+    expect(mirroredFilm(near, Math.PI)?.kind).toBeUndefined();
+  });
+
+  it("is named from a single crab angle turned past a right angle, whatever the similarity shows", () => {
+    const flown = strips[0]!;
+    expect(mirroredFilm(flown, 0.06)).toBeUndefined();
+    expect(mirroredFilm(flown, -3.08)?.text).toMatch(/crab angle is -176°, which turns the beam to the other side/);
+  });
+
+  it("leads flightpath's warnings on a mirrored strip, whose crab the arc path turned to 180 degrees", () => {
+    const f = fitFlightpath(mirror(strips[0]!));
+    const d = details(f);
+    expect(Math.abs(d.crab.degrees)).toBeGreaterThan(170);
+    expect(kinds(f)[0]).toBe("mirrored");
+    expect(f.diagnostics.warnings[0]).toMatch(
+      /^the film looks mirrored: the controls off the flight line fit the map \d+ times better/,
+    );
+    expect(kinds(fitFlightpath(strips[0]!))).not.toContain("mirrored");
   });
 });

@@ -1,5 +1,5 @@
 /** What a flightpath fit says of itself: its warnings and its details. */
-import { farLeaveOneOut, looseEstimates, scaleMismatch, type Caution } from "../cautions";
+import { farLeaveOneOut, looseEstimates, mirroredFilm, scaleMismatch, type Caution } from "../cautions";
 import type { PreparedControls } from "../controls";
 import type { Control } from "../types";
 import type { LinearCrab } from "./map";
@@ -53,6 +53,9 @@ export function cautionsOf(f: Fitted, options: FlightpathOptions, s: Settled, co
   if (far) out.push(far);
   const mismatch = assumed ? scaleMismatch(controls, s.k) : undefined;
   if (mismatch) out.push(mismatch);
+  // One crab angle turned past a right angle is a mirror the fit took in; a wind's crab cannot turn so far.
+  const mirrored = mirroredFilm(controls, crabFree && f.mode !== "wind" ? s.crab : undefined);
+  if (mirrored) out.unshift(mirrored);
   return out;
 }
 

@@ -17,6 +17,8 @@ export function adviceFor(c: Caution): string {
       return `On this page: click ${c.id ?? "the control"}'s row in the controls table to centre both panes on it and drag it where it belongs, or untick its "enabled" box to see the fit without it.`;
     case "fixed-contradicts":
       return `On this page: measure k again with Measure k (K), or choose "let the model estimate k".`;
+    case "mirrored":
+      return `On this page: switch "mirrored film" under the strip (tick it, or untick it if it is ticked); Ctrl+Z takes it back.`;
     case "scale-mismatch":
       return `On this page: give the pixel sizes under the strip in the map's units per pixel (S and t are then in the map's units), ${MEASURE_K}.`;
   }

@@ -40,6 +40,25 @@ test("a control pair by clicking the strip then the map: the map end is predicte
   await expect(rows(page, "controls")).toHaveCount(5);
 });
 
+test("a click on a control's marker with a point-placing tool places a point there; Select still drags it", async ({
+  page,
+}) => {
+  const before = (await project(page)).targets.length;
+  const marker = page.locator("#strip-pane .unbend-control").first();
+  const box = (await marker.boundingBox())!;
+  await page.keyboard.press("t");
+  await page.mouse.click(box.x + box.width / 2, box.y + box.height / 2);
+  await expect.poll(async () => (await project(page)).targets.length).toBe(before + 1);
+  await page.keyboard.press("Escape");
+  await page.keyboard.press("p");
+  await page.mouse.click(box.x + box.width / 2, box.y + box.height / 2);
+  await expect(page.locator("#map-pane .unbend-predicted")).toHaveCount(1);
+  await page.keyboard.press("Escape");
+  await page.keyboard.press("Escape");
+  await expect(page.locator("#tool-select")).toHaveAttribute("aria-pressed", "true");
+  await expect(marker).toHaveCSS("pointer-events", /auto|visiblepainted/i);
+});
+
 test("a control pair from the map first; Enter puts the strip end where the fit predicts it", async ({ page }) => {
   await page.locator("#tool-pair").click();
   await clickPane(page, "map", 0.4, 0.4);

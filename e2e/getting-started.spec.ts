@@ -22,7 +22,16 @@ test("? gives getting started (the five steps) with the shortcuts; the paper's t
   ]);
   await expect(steps.nth(1)).toContainText("press L");
   await expect(help.locator("#shortcuts-title")).toHaveText("Keyboard shortcuts");
+  // It opens at its top, on a small laptop's screen too: the focus it takes is its Close button, first in it.
+  await expect(help.getByRole("button", { name: "Close" })).toBeFocused();
+  await expect(help.locator("#getting-started-title")).toBeInViewport();
   await page.keyboard.press("Escape");
+  await page.setViewportSize({ width: 1024, height: 640 });
+  await page.keyboard.press("?");
+  await expect(help.locator("#getting-started-title")).toBeInViewport();
+  await expect(steps.first()).toBeInViewport();
+  await page.keyboard.press("Escape");
+  await page.setViewportSize({ width: 1280, height: 800 });
   await expect(help).toBeHidden();
   await page.goto("/?sample=chukchi");
   await expect(rows(page, "targets")).toHaveCount(36);

@@ -50,6 +50,8 @@ export function shortcutsDialog(): HTMLDialogElement {
   const dialog = el(
     "dialog",
     { id: "shortcuts", "aria-label": "help: getting started and keyboard shortcuts" },
+    // First, so the focus the dialog opens with (its first button) leaves it scrolled to its top.
+    close,
     gettingStarted(),
     el("h2", { id: "shortcuts-title" }, "Keyboard shortcuts"),
     el(
@@ -61,7 +63,6 @@ export function shortcutsDialog(): HTMLDialogElement {
         ...rows.map(([k, what]) => el("tr", {}, el("th", { scope: "row" }, el("kbd", {}, k)), el("td", {}, what))),
       ),
     ),
-    close,
   );
   close.addEventListener("click", () => dialog.close());
   return dialog;

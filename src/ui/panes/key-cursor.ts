@@ -41,7 +41,7 @@ export interface CursorHost {
 export class KeyCursor {
   private at: L.LatLng | undefined;
   private shown = false;
-  /** A pointer is pressed on the pane: the focus it brings is the pointer's, and shows no cursor. */
+  /** A pointer was just pressed on the pane: the focus it brings is the pointer's, and shows no cursor. */
   private pressed = false;
   private readonly marker: L.Marker;
   private readonly listening = new AbortController();
@@ -70,12 +70,11 @@ export class KeyCursor {
       () => {
         this.pressed = true;
         this.hide();
+        // The focus a press brings comes in the same task as the press; a timer runs after it.
+        setTimeout(() => (this.pressed = false), 0);
       },
       { signal },
     );
-    // The press ends wherever the pointer is let go, or at the next key (a release outside the window is not seen).
-    for (const end of ["pointerup", "pointercancel", "keydown"])
-      window.addEventListener(end, () => (this.pressed = false), { signal, capture: true });
   }
 
   /** Is the cursor on show (the pane has the keyboard)? */

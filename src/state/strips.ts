@@ -76,6 +76,12 @@ export function emptyStrip(id: string, model: string, name?: string): Strip {
   return { model, strip: { id, ...(name ? { name } : {}), line: IDENTITY_LINE }, controls: [], targets: [] };
 }
 
+/** `strip` with the film of the project's current strip: its pixel sizes and mirroring, not its line. */
+function filmOf(strip: Strip, p: Project): Strip {
+  const { pixelAlong, pixelAcross, mirrored } = p.strip.line;
+  return { ...strip, strip: { ...strip.strip, line: { ...strip.strip.line, pixelAlong, pixelAcross, mirrored } } };
+}
+
 /** Why a strip cannot take this name (trimmed; empty clears it), or undefined when it can. */
 export function stripNameProblem(name: string): string | undefined {
   const n = name.trim();
@@ -86,8 +92,10 @@ export function stripNameProblem(name: string): string | undefined {
 
 /**
  * Add a strip after the others and make it current: `strip` as it is (an empty one of the current
- * strip's model when none is given), under its own id when that is free, else the next free S<n>.
- * The points keep their ids (they are per strip); floe ids link on purpose.
+ * strip's model when none is given, with its film as the current strip's: pixel sizes and
+ * mirrored, which another pass of the same radar scanned alike shares), under its own id when
+ * that is free, else the next free S<n>. The points keep their ids (they are per strip); floe ids
+ * link on purpose.
  */
 export const addStrip =
   (strip?: Strip): Command =>
@@ -96,7 +104,7 @@ export const addStrip =
     const taken = strips.map(stripIdOf);
     const own = strip?.strip.id;
     const id = own !== undefined && own !== "" && !taken.includes(own) ? own : nextId(taken, STRIP_ID_PREFIX);
-    const added: Strip = strip ? { ...strip, strip: { ...strip.strip, id } } : emptyStrip(id, p.model);
+    const added: Strip = strip ? { ...strip, strip: { ...strip.strip, id } } : filmOf(emptyStrip(id, p.model), p);
     return withStrips(p, [...strips, added], strips.length);
   };
 

@@ -1,6 +1,7 @@
 // Many strips in one project: the current one edited by every existing command, the strip commands, ids and floes.
 import { readFileSync } from "node:fs";
 import { describe, expect, it } from "vitest";
+import { IDENTITY_LINE } from "../../src/strip";
 import {
   History,
   addControl,
@@ -86,6 +87,17 @@ describe("strips", () => {
     expect(q.model).toBe("ling1978");
     expect(q.k).toBeUndefined();
     expect(q.controls).toEqual([]);
+    // Its film as the current strip's (pixel sizes, mirrored); its line a placeholder the first image replaces.
+    const film = {
+      ...p,
+      strip: { ...p.strip, line: { ...p.strip.line, pixelAlong: 0.05, pixelAcross: 0.04, mirrored: true } },
+    };
+    expect(addStrip()(film).strip.line).toEqual({
+      ...IDENTITY_LINE,
+      pixelAlong: 0.05,
+      pixelAcross: 0.04,
+      mirrored: true,
+    });
     expect(ids(addStrip(emptyStrip("S1", "flightpath"))(q))).toEqual(["S1", "pass-2", "S2", "S3"]);
   });
 

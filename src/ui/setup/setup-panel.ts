@@ -72,7 +72,9 @@ export class StripSetup {
     setText(
       this.caption,
       `Strip: S along the flight line, t across (positive left of flight), in ${
-        pixels ? "image pixels" : `${unit} (${line.pixelAlong} ${perPixel} along, ${line.pixelAcross} across)`
+        pixels
+          ? `image pixels (the pixel sizes below put S and t in ${unit})`
+          : `${unit} (${line.pixelAlong} ${perPixel} along, ${line.pixelAcross} across)`
       }`,
     );
     this.mirrored.checked = line.mirrored;

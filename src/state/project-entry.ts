@@ -92,6 +92,23 @@ export function copyName(name: string, taken: Iterable<string>): string {
   }
 }
 
+/** The longest name kept before a distinct name's " (n)". */
+const MAX_DISTINCT_BASE = MAX_NAME - " (999)".length;
+
+/**
+ * `name` (trimmed), or when a project in `taken` has it "name (2)", "name (3)", ...: the name a
+ * project opened from a file gets, so that two projects in the list never share one.
+ *
+ * @example distinctName("Beaufort", ["Beaufort", "Beaufort (2)"]) // "Beaufort (3)"
+ */
+export function distinctName(name: string, taken: Iterable<string>): string {
+  const used = new Set(taken);
+  const n = name.trim().slice(0, MAX_NAME);
+  if (!used.has(n)) return n;
+  const base = n.slice(0, MAX_DISTINCT_BASE);
+  for (let i = 2; ; i++) if (!used.has(`${base} (${i})`)) return `${base} (${i})`;
+}
+
 /** Why a project cannot have this name, or undefined when it can (the name is taken trimmed). */
 export function projectNameProblem(name: string): string | undefined {
   const n = name.trim();

@@ -95,6 +95,26 @@ export class ProjectShelf {
   }
 
   /**
+   * Make a project of one read from a file (saved at once, under a new id): `keep` first moves
+   * what the file embeds (its images) into the new project's storage, given its autosave. All or
+   * nothing: a project the browser will not take is removed again, and the error says why.
+   */
+  async adopt(
+    project: Project,
+    keep: (autosave: Autosave) => Promise<Project> = async (p) => p,
+  ): Promise<ProjectEntry> {
+    const entry = { id: newProjectId(), created: Date.now() };
+    const autosave = this.autosave(entry);
+    try {
+      await this.save(autosave, await keep(autosave));
+    } catch (e) {
+      await this.erase(entry.id).catch(() => undefined);
+      throw errorOf(e);
+    }
+    return (await this.find(entry.id)) ?? { ...entry, name: project.name, modified: entry.created };
+  }
+
+  /**
    * A copy of project `id` named `name`: its file, its session and its kept images. All or
    * nothing: a copy the browser will not take is removed again, and the error says why.
    */

@@ -5,6 +5,7 @@ import {
   Autosave,
   autosaveKey,
   copyName,
+  distinctName,
   emptyProject,
   moveControl,
   ProjectShelf,
@@ -129,6 +130,44 @@ describe("the project list", () => {
     expect(await s.purge()).toEqual([e.id]);
     expect(await text(await s.autosave(copy).image("img-1"))).toBe("film bytes");
     expect((await s.list()).map((x) => x.id)).toEqual([copy.id]);
+  });
+
+  it("a project opened from a file becomes one of its own, with its images, beside the project open before", async () => {
+    const { s, idb, ls } = await shelf();
+    const mine = await s.create(renameProject("Strip 14 geographic")(moveControl("C1", "map", [9, 9])(ling)));
+    const before = (await s.autosave(mine).load()).project;
+    const read = { ...ling, name: "Strip 12 (1975), Beaufort" };
+    const opened = await s.adopt(read, async (autosave) => {
+      expect(await autosave.keepImage("img-from-file", new Blob(["embedded bytes"]))).toBeUndefined();
+      return withImage(read, "img-from-file");
+    });
+    expect(opened.id).not.toBe(mine.id);
+    expect(opened.name).toBe("Strip 12 (1975), Beaufort");
+    expect(opened.template).toBeUndefined();
+    // Another page of the browser lists both and reads each as it was.
+    const other = await ProjectShelf.open(idb, ls, SAMPLES);
+    expect((await other.list()).map((x) => x.name).sort()).toEqual([
+      "Strip 12 (1975), Beaufort",
+      "Strip 14 geographic",
+    ]);
+    expect((await other.autosave(mine).load()).project).toEqual(before);
+    const saved = other.autosave(opened);
+    expect((await saved.load()).project).toEqual(withImage(read, "img-from-file"));
+    expect(await text(await saved.image("img-from-file"))).toBe("embedded bytes");
+  });
+
+  it("a project from a file that cannot be kept leaves nothing behind: no entry, no image", async () => {
+    const { s, idb } = await shelf();
+    const mine = await s.create(emptyProject("Mine"));
+    await expect(
+      s.adopt(ling, async (autosave) => {
+        await autosave.keepImage("img-half", new Blob(["half"]));
+        throw new DOMException("The quota has been exceeded.", "QuotaExceededError");
+      }),
+    ).rejects.toThrow("quota");
+    expect((await s.list()).map((x) => x.id)).toEqual([mine.id]);
+    const db = await ProjectShelf.open(idb, undefined, SAMPLES);
+    expect(await db.stores.db!.images.keys()).toEqual([]);
   });
 
   it("a deletion is undone until the purge (the next opening); the purge removes everything the project kept", async () => {
@@ -263,6 +302,15 @@ describe("project names", () => {
     expect(copyName("Beaufort", ["Beaufort (copy)", "Beaufort (copy 2)"])).toBe("Beaufort (copy 3)");
     expect(copyName("Beaufort (copy)", ["Beaufort (copy)"])).toBe("Beaufort (copy 2)");
     expect(copyName("x".repeat(200), []).length).toBeLessThanOrEqual(200);
+  });
+  it("a project opened from a file keeps its name where it is free, else takes the next (2), (3)", () => {
+    expect(distinctName("Strip 12 (1975), Beaufort", ["Strip 14 geographic"])).toBe("Strip 12 (1975), Beaufort");
+    expect(distinctName(" Beaufort ", ["Beaufort"])).toBe("Beaufort (2)");
+    expect(distinctName("Beaufort", ["Beaufort", "Beaufort (2)", "Beaufort (3)"])).toBe("Beaufort (4)");
+    const long = "x".repeat(200);
+    const next = distinctName(long, [long]);
+    expect(next).toMatch(/^x+ \(2\)$/);
+    expect(next.length).toBeLessThanOrEqual(200);
   });
   it("a name is trimmed, never empty, at most 200 characters", () => {
     expect(projectNameProblem("  ")).toBe("A project needs a name.");

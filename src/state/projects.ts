@@ -96,17 +96,18 @@ export class ProjectShelf {
 
   /**
    * Make a project of one read from a file (saved at once, under a new id): `keep` first moves
-   * what the file embeds (its images) into the new project's storage, given its autosave. All or
+   * what the file embeds (its images) into the new project's storage, given the project and its
+   * autosave, and returns the project to save. All or
    * nothing: a project the browser will not take is removed again, and the error says why.
    */
   async adopt(
     project: Project,
-    keep: (autosave: Autosave) => Promise<Project> = async (p) => p,
+    keep: (project: Project, autosave: Autosave) => Promise<Project> = (p) => Promise.resolve(p),
   ): Promise<ProjectEntry> {
     const entry = { id: newProjectId(), created: Date.now() };
     const autosave = this.autosave(entry);
     try {
-      await this.save(autosave, await keep(autosave));
+      await this.save(autosave, await keep(project, autosave));
     } catch (e) {
       await this.erase(entry.id).catch(() => undefined);
       throw errorOf(e);

@@ -137,9 +137,9 @@ describe("the project list", () => {
     const mine = await s.create(renameProject("Strip 14 geographic")(moveControl("C1", "map", [9, 9])(ling)));
     const before = (await s.autosave(mine).load()).project;
     const read = { ...ling, name: "Strip 12 (1975), Beaufort" };
-    const opened = await s.adopt(read, async (autosave) => {
+    const opened = await s.adopt(read, async (p, autosave) => {
       expect(await autosave.keepImage("img-from-file", new Blob(["embedded bytes"]))).toBeUndefined();
-      return withImage(read, "img-from-file");
+      return withImage(p, "img-from-file");
     });
     expect(opened.id).not.toBe(mine.id);
     expect(opened.name).toBe("Strip 12 (1975), Beaufort");
@@ -160,7 +160,7 @@ describe("the project list", () => {
     const { s, idb } = await shelf();
     const mine = await s.create(emptyProject("Mine"));
     await expect(
-      s.adopt(ling, async (autosave) => {
+      s.adopt(ling, async (_, autosave) => {
         await autosave.keepImage("img-half", new Blob(["half"]));
         throw new DOMException("The quota has been exceeded.", "QuotaExceededError");
       }),

@@ -177,6 +177,65 @@ test("the list: rename (undoable), duplicate with its images, delete and its und
   await expect(page.locator("#strip-pane .unbend-image-layer canvas").first()).toBeAttached();
 });
 
+test("a project file opens as a project of its own: the open project keeps its edits, after a reload too; a taken name gets (2)", async ({
+  page,
+}) => {
+  await page.goto("/");
+  await newProject(page, "Strip 14 geographic");
+  const mine = new URL(page.url()).searchParams.get("project");
+  await page.locator("#open-strip-image").setInputFiles({ name: "strip14.png", mimeType: "image/png", buffer: STRIP });
+  await expect(status(page)).toContainText("Opened strip14.png");
+  await page.locator("#tool-target").click();
+  await clickPane(page, "strip", 0.5, 0.5);
+  await expect.poll(async () => (await current(page)).targets.map((t) => t.id)).toEqual(["T1"]);
+  const edited = await current(page);
+  await kept(page);
+  // Another project's file, opened from the Data menu: a new project, the page moved to it.
+  const file = {
+    name: "Strip-12-1975-Beaufort.unbend.json",
+    mimeType: "application/json",
+    buffer: Buffer.from(writeProject({ ...ling, name: "Strip 12 (1975), Beaufort" })),
+  };
+  const openFile = async () => {
+    await page.locator("#data-menu summary").click();
+    await page.locator("#import-project").setInputFiles(file);
+  };
+  await openFile();
+  await page.waitForURL((u) => (u.searchParams.get("project") ?? mine) !== mine);
+  await ready(page);
+  const theirs = new URL(page.url()).searchParams.get("project");
+  await expect(page.locator("#project-name")).toHaveValue("Strip 12 (1975), Beaufort");
+  await expect(status(page)).toContainText(
+    'Opened Strip-12-1975-Beaufort.unbend.json (5 controls, 5 targets) as a project of its own, "Strip 12 (1975), Beaufort"; "Strip 14 geographic" is as you left it, under Projects.',
+  );
+  await expect(page.locator("#notice")).toContainText("as a project of its own");
+  await expect(rows(page, "controls")).toHaveCount(5);
+  await expect(page.locator("#undo")).toBeDisabled();
+  // The same file again, from that project: a third project, its name set apart.
+  await openFile();
+  await page.waitForURL((u) => ![mine, theirs].includes(u.searchParams.get("project")));
+  await ready(page);
+  await expect(page.locator("#project-name")).toHaveValue("Strip 12 (1975), Beaufort (2)");
+  // After a reload all three are listed, each as it was.
+  await page.reload();
+  await ready(page);
+  await expect(page.locator("#notice")).toContainText(
+    'Reopened your autosaved project "Strip 12 (1975), Beaufort (2)"',
+  );
+  await page.locator("#projects-button").click();
+  await expect(names(page)).toHaveText([
+    "Strip 12 (1975), Beaufort (2) (open)",
+    "Strip 12 (1975), Beaufort",
+    "Strip 14 geographic",
+  ]);
+  await listed(page, "Strip 14 geographic").locator("[data-action=open]").click();
+  await page.waitForURL((u) => u.searchParams.get("project") === mine);
+  await ready(page);
+  await expect(page.locator("#project-name")).toHaveValue("Strip 14 geographic");
+  expect(await current(page)).toEqual(edited);
+  await expect(page.locator("#strip-pane .unbend-image-layer canvas").first()).toBeAttached();
+});
+
 test("a sample is a template: an edit makes it one's own copy, Save as my own does too, and the sample never changes", async ({
   page,
 }) => {

@@ -186,13 +186,7 @@ export class App {
     this.tracks = new TracksUi({ ...edits, frame: () => this.floes.frame ?? this.fits.lastGood?.derived.map });
     this.floes = new ProjectTracks(this.tracks, edits.say, this.stripFits);
     this.strips = new StripsPanel({ ...edits, stripChanged: () => (this.selected = new Set()) });
-    this.data = new DataMenu({
-      tracks: this.tracks.exports,
-      ...edits,
-      solution: () => this.fits.lastGood,
-      keeper,
-      stripPyramid: () => this.images?.strip.pyramid(),
-    });
+    this.data = this.newData(edits, keeper);
     this.layOut(root, panes, [stripBox, mapBox], sample.paper);
     this.strip = new StripPane(
       stripBox,
@@ -231,9 +225,22 @@ export class App {
     // Fetch proj4 now, so a switch to a geographic map does not wait for it.
     void loadProjections().catch(() => undefined);
     this.toolChanged("select");
-    this.say(TOOLS.select.hint);
+    this.say(this.projects?.opened ?? TOOLS.select.hint);
     this.update();
     if (kept?.saved.session && saved && !(saved instanceof Error)) this.session?.restore(kept.saved.session);
+  }
+
+  /** The Data menu: a project file opened goes to the projects list (a project of its own) where there is one. */
+  private newData(edits: Edits, keeper: Autosave | undefined): DataMenu {
+    const projects = this.projects;
+    return new DataMenu({
+      tracks: this.tracks.exports,
+      ...edits,
+      solution: () => this.fits.lastGood,
+      keeper,
+      ...(projects && { openProject: projects.openFile.bind(projects) }),
+      stripPyramid: () => this.images?.strip.pyramid(),
+    });
   }
 
   /** The map pane's keeper: a pane rebuilt on a new kind of map takes the tools, images, layers and session over. */

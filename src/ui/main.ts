@@ -12,7 +12,14 @@ import { App } from "./app";
 import { el } from "./dom";
 import { usesOnDemandModel } from "./fit/models-on-demand";
 import { hold, holders, openLock, undoLock } from "./projects/locks";
-import { chooseOpening, lastOpened, pageUrl, rememberOpened, type SampleChoice } from "./projects/opening";
+import {
+  chooseOpening,
+  lastOpened,
+  pageUrl,
+  rememberOpened,
+  takeOpenedNote,
+  type SampleChoice,
+} from "./projects/opening";
 import type { Sample } from "./sample";
 import { readSampleProject } from "./sample-project";
 import { LING1978_NAME, TWO_PASS_NAME } from "./sample-names";
@@ -146,6 +153,8 @@ async function start(): Promise<void> {
         deleted: deleted?.deleted ? deleted : undefined,
         missing,
         noTemplate: template === undefined,
+        // The page that opened a project file as this project left what to say of it.
+        opened: own ? takeOpenedNote(entry.id) : undefined,
       },
     );
     forgetUnnamedImages(app.history.current, saved, own, autosave);

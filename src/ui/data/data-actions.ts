@@ -13,11 +13,12 @@ import {
 import { readProjectFile, repairedNote, setTargets, stripCount, stripsOf, type Project } from "../../state";
 import type { Solution } from "../fit/fitting";
 import type { DataHost } from "./data-menu";
+import type { ImageKeeper } from "../image/store";
 import { download } from "./download";
 import { embedImages, keepEmbedded } from "./embedded-images";
 import { controlsPoints, exportNames, projectFile, targetsCsv, targetsGeoJson } from "./exports";
 import { exportGeoTiff } from "./geotiff-dialog";
-import { askWhatCsvHolds, chooseColumns, type CsvUse } from "./import-dialog";
+import { askWhatCsvHolds, chooseColumns, confirmReplace, type CsvUse } from "./import-dialog";
 import { geoJsonProblem, geoTiffProblem } from "./problems";
 import {
   addControls,
@@ -167,16 +168,34 @@ export class DataActions {
     return undefined;
   }
 
+  /**
+   * A project file opens as a project of its own in the person's list (the project open here
+   * stays as it is: see ProjectsUi.openFile). Only where it cannot be kept so (the browser keeps
+   * nothing) is it offered in place of this one, asked first, one undoable step.
+   */
   private async importProject(file: File): Promise<void> {
     const text = await file.text();
-    // Embedded images go to the browser's storage: the autosave then writes keys, not base64.
     const read = readProjectFile(text);
-    const next = await keepEmbedded(read.project, this.host.keeper);
+    const details = opened(read.project),
+      repairs = repairedNote(read.repaired);
+    // Embedded images go to the browser's storage: the autosave then writes keys, not base64.
+    const keep = (p: Project, keeper: ImageKeeper | undefined) => keepEmbedded(p, keeper);
+    if (this.host.openProject) {
+      const why = await this.host.openProject(read.project, file.name, keep, details, repairs);
+      if (why === undefined) return;
+      const here = this.host.project().name;
+      const asked = `${file.name} cannot be kept as a project of its own in this browser (${why}). Open it in place of "${here}"? Ctrl+Z puts "${here}" back until the page is reloaded; Data, Project file saves it first.`;
+      if (!(await confirmReplace("replace-confirm", "Open in place of this project?", asked, "Open in its place"))) {
+        this.host.say(`Cancelled: ${file.name} was not opened; "${here}" is as it was.`);
+        return;
+      }
+    }
+    const next = await keep(read.project, this.host.keeper);
     // A geographic project draws through proj4, loaded on demand.
     if (next.map.kind === "geographic") await loadProjections();
     this.host.run(`open project ${file.name}`, replaceProject(next));
     this.host.say(
-      `Opened ${file.name} (${opened(next)}); Ctrl+Z puts the previous project back.${repairedNote(read.repaired)}`,
+      `Opened ${file.name} (${details}) in place of the project; Ctrl+Z puts the previous project back.${repairs}`,
     );
   }
 

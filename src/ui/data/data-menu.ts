@@ -15,6 +15,17 @@ export interface DataHost {
   solution(): Solution | undefined;
   run(label: string, command: Command): void;
   say(text: string, problem?: boolean): void;
+  /**
+   * Open a project read from a file as a project of its own (src/ui/projects/projects-ui.ts,
+   * openFile; `details`: what it holds, `repairs`: the repairs made in reading it): resolves with why it could not be kept. Without it (no list) the file replaces the project.
+   */
+  openProject?(
+    read: Project,
+    file: string,
+    keep: (project: Project, keeper: ImageKeeper) => Promise<Project>,
+    details: string,
+    repairs: string,
+  ): Promise<string | undefined>;
   /** Where opened images are kept (to embed them in a project file, and to keep embedded ones). */
   readonly keeper?: ImageKeeper | undefined;
   /** The strip image as the page decoded it, if it is shown. */

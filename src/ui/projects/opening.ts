@@ -80,3 +80,35 @@ export function rememberOpened(storage: Storage | undefined, id: string): void {
     // full or refused: the project changed last opens instead
   }
 }
+
+/** Where the page that opened a project file leaves what the next page says about it (this tab only, read once). */
+const openedKey = (id: string) => `unbend:opened:${id}`;
+
+/** The tab's sessionStorage, or undefined where touching it throws. */
+function tabStorage(): Storage | undefined {
+  try {
+    return window.sessionStorage;
+  } catch {
+    return undefined;
+  }
+}
+
+/** Leave the note the page of project `id` says on opening (a file opened as that project). */
+export function leaveOpenedNote(id: string, text: string, storage = tabStorage()): void {
+  try {
+    storage?.setItem(openedKey(id), text);
+  } catch {
+    // refused: the page says it reopened the project
+  }
+}
+
+/** The note left for project `id`, taken (a reload says it no more). */
+export function takeOpenedNote(id: string, storage = tabStorage()): string | undefined {
+  try {
+    const text = storage?.getItem(openedKey(id)) ?? undefined;
+    storage?.removeItem(openedKey(id));
+    return text;
+  } catch {
+    return undefined;
+  }
+}

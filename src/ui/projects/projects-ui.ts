@@ -2,6 +2,7 @@
 import {
   autosaveKey,
   copyName,
+  distinctName,
   emptyProject,
   projectNameProblem,
   renameProject,
@@ -14,7 +15,7 @@ import {
   type Session,
 } from "../../state";
 import { hold, holders, openLock, undoLock } from "./locks";
-import { pageUrl, rememberOpened, type Opening, type SampleChoice } from "./opening";
+import { leaveOpenedNote, pageUrl, rememberOpened, type Opening, type SampleChoice } from "./opening";
 import { ProjectsBar } from "./projects-bar";
 import type { ProjectsActions, ProjectsDialog } from "./projects-dialog";
 import { lazyPart } from "../lazy";
@@ -42,7 +43,12 @@ export interface ProjectsContext {
   readonly missing?: string | undefined;
   /** The sample the project was made from could not be fetched: there is nothing to reset to. */
   readonly noTemplate?: boolean;
+  /** What the page before said of the project file it opened as this project (see openFile). */
+  readonly opened?: string | undefined;
 }
+
+/** A project file's name without its `.unbend.json` or `.json`: the project's name when the file has none. */
+const fileStem = (file: string) => file.replace(/(\.unbend)?\.json$/i, "") || file;
 
 /** A new project's name before the person types one. */
 const UNTITLED = "Untitled project";
@@ -115,6 +121,11 @@ export class ProjectsUi {
     return this.context.opening.kind === "own" || this.forked;
   }
 
+  /** What the page before said of the project file it opened as this project, if it did. */
+  get opened(): string | undefined {
+    return this.context.opened;
+  }
+
   /** The project's id (a template's: the id its copy gets). */
   get id(): string {
     return this.context.opening.entry.id;
@@ -147,6 +158,7 @@ export class ProjectsUi {
     if (saved instanceof Error)
       return `${gone}The autosaved project could not be used (${saved.message}); opened ${fallback} instead, and kept the saved file aside.`;
     if (!saved) return `${gone}"${o.entry.name}" had nothing saved yet: it starts from ${fallback}.`;
+    if (this.context.opened !== undefined) return this.context.opened;
     if (o.created) {
       const m = p.map;
       const map = m.kind === "planar" ? `a planar map in ${m.units} (${m.kmPerUnit} km per unit)` : "a geographic map";
@@ -268,6 +280,41 @@ export class ProjectsUi {
     } catch (e) {
       this.failed(`The new project could not be kept`, e);
     }
+  }
+
+  /**
+   * A project read from a file opens as a project of its own: a new entry in the list, named as
+   * the file names it (or after the file), made distinct from the list's names ("X (2)"); the
+   * project open here stays as it is, and the page moves to the new one. `keep` moves the file's
+   * embedded images into the new project's storage; `details` (what the file held) and `repairs`
+   * (what reading it repaired) are for the next page's note. Resolves with why it could not be kept (nothing changed), else never
+   * before the page moves on.
+   */
+  async openFile(
+    read: Project,
+    file: string,
+    keep: (project: Project, autosave: Autosave) => Promise<Project>,
+    details: string,
+    repairs = "",
+  ): Promise<string | undefined> {
+    const here = this.host.history.current.name;
+    const taken = (await this.context.shelf.list()).map((e) => e.name);
+    // The open project's own name, which its entry may not have caught up with.
+    if (this.owned) taken.push(here);
+    const name = distinctName(projectNameProblem(read.name) ? fileStem(file) : read.name, taken);
+    let entry: ProjectEntry;
+    try {
+      entry = await this.context.shelf.adopt(renameProject(name)(read), keep);
+    } catch (e) {
+      return e instanceof Error ? e.message : String(e);
+    }
+    const o = this.context.opening;
+    const before = this.owned
+      ? `"${here}" is as you left it, under Projects`
+      : `the sample "${o.kind === "template" ? o.sample.name : here}" stays as shipped`;
+    leaveOpenedNote(entry.id, `Opened ${file} (${details}) as a project of its own, "${name}"; ${before}.${repairs}`);
+    await this.go(pageUrl({ project: entry.id }));
+    return undefined;
   }
 
   /** Is project `id` open in another page? (This page holds its own project's lock; without Web Locks: no.) */

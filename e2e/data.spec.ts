@@ -130,9 +130,12 @@ test("a bad project file changes nothing and says file, line and path", async ({
   await expect(page.locator("#undo")).toBeDisabled();
 });
 
-test("a good project file replaces the project in one step; Ctrl+Z puts the old one back", async ({ page }) => {
+test("a good project file opens as a project of its own; the project open before stays as it was", async ({ page }) => {
   await ownCopy(page);
   const before = await current(page);
+  await page.locator("#model").selectOption("ling1978");
+  const edited = { ...before, model: "ling1978" };
+  await expect.poll(() => current(page)).toEqual(edited);
   const next = { ...before, name: "other", controls: before.controls.slice(0, 4), model: "ling1978" };
   await importFile(
     page,
@@ -141,12 +144,24 @@ test("a good project file replaces the project in one step; Ctrl+Z puts the old 
     JSON.stringify({ format: "unbend-project", version: 1, project: next }),
     "application/json",
   );
+  await expect(status(page)).toContainText(
+    'Opened other.unbend.json (4 controls, 5 targets) as a project of its own, "other"; "Ling 1978, Alaska (copy)" is as you left it, under Projects.',
+  );
   await expect(page.locator("#controls-table tbody tr")).toHaveCount(4);
-  await expect(page.locator("#model")).toHaveValue("ling1978");
-  await page.locator("h1").click();
-  await page.keyboard.press("Control+z");
-  await expect(page.locator("#controls-table tbody tr")).toHaveCount(5);
-  expect(await current(page)).toEqual(before);
+  await expect(page.locator("#project-name")).toHaveValue("other");
+  expect(await current(page)).toEqual(next);
+  await expect(page.locator("#undo")).toBeDisabled();
+  // The copy edited before is in the list, edit and all.
+  await page.locator("#projects-button").click();
+  const names = page.locator("#projects-table td.unbend-project-name");
+  await expect(names).toHaveText(["other (open)", "Ling 1978, Alaska (copy)"]);
+  await page
+    .locator("#projects-table tbody tr", { hasText: "Ling 1978, Alaska (copy)" })
+    .locator("[data-action=open]")
+    .click();
+  await expect(page.locator("#project-name")).toHaveValue("Ling 1978, Alaska (copy)");
+  await page.waitForFunction(() => "unbend" in window);
+  expect(await current(page)).toEqual(edited);
 });
 
 test("a .points file adds its controls in one step, and Ctrl+Z takes them out", async ({ page }) => {

@@ -27,8 +27,9 @@ async function dropFiles(
 
 test.beforeEach(({ page }) => openLing(page));
 
-test("a project file dropped on the page opens as one undoable step", async ({ page }) => {
-  await ownCopy(page);
+test("a project file dropped on a sample as shipped opens as a project of its own; the sample is not made one", async ({
+  page,
+}) => {
   const p = await current(page);
   const next = { ...p, name: "dropped", model: "ling1978", controls: p.controls.slice(0, 4) };
   await dropFiles(page, [
@@ -38,11 +39,35 @@ test("a project file dropped on the page opens as one undoable step", async ({ p
       type: "application/json",
     },
   ]);
-  await expect(status(page)).toContainText("Opened other.unbend.json (4 controls, 5 targets)");
+  await expect(status(page)).toContainText(
+    'Opened other.unbend.json (4 controls, 5 targets) as a project of its own, "dropped"; the sample "Ling 1978, Alaska" stays as shipped.',
+  );
+  await expect(page).toHaveURL(/[?&]project=p-/);
   await expect(page.locator("#controls-table tbody tr")).toHaveCount(4);
   await expect(page.locator("#model")).toHaveValue("ling1978");
-  await page.keyboard.press("Control+z");
-  expect(await current(page)).toEqual(p);
+  expect(await current(page)).toEqual(next);
+  // Only the dropped project is the person's: the sample was never edited, so no copy of it is listed.
+  await page.locator("#projects-button").click();
+  await expect(page.locator("#projects-table td.unbend-project-name")).toHaveText(["dropped (open)"]);
+});
+
+test("a project file dropped on a project of one's own opens beside it, under a name of its own", async ({ page }) => {
+  await ownCopy(page);
+  const p = await current(page);
+  await dropFiles(page, [
+    {
+      name: "again.unbend.json",
+      text: JSON.stringify({ format: "unbend-project", version: 1, project: p }),
+      type: "application/json",
+    },
+  ]);
+  await expect(status(page)).toContainText('as a project of its own, "Ling 1978, Alaska (copy) (2)"');
+  expect(await current(page)).toEqual({ ...p, name: "Ling 1978, Alaska (copy) (2)" });
+  await page.locator("#projects-button").click();
+  await expect(page.locator("#projects-table td.unbend-project-name")).toHaveText([
+    "Ling 1978, Alaska (copy) (2) (open)",
+    "Ling 1978, Alaska (copy)",
+  ]);
 });
 
 test("a .points file dropped on the map pane adds controls rather than opening as an image", async ({ page }) => {

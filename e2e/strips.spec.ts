@@ -71,7 +71,11 @@ test("a project of two strips on a full disk: the status says so, and the file i
   await page.reload();
   await expect(page.locator("#targets-table tbody tr")).toHaveCount(5);
   await open(page, "two-strips.json", example);
+  // Nowhere to keep it as a project of its own: offered in place of the sample, asked first.
+  await expect(page.locator("#replace-confirm")).toContainText("cannot be kept as a project of its own");
+  await page.locator("#replace-confirm-ok").click();
   await expect(status(page)).toContainText("Opened two-strips.json (2 strips");
+  await expect(status(page)).toContainText("in place of the project; Ctrl+Z puts the previous project back");
   // An edit on the first strip, through the strips list: it is the project's, not the page's.
   await page.getByRole("button", { name: "Show strip 1 March, morning" }).click();
   await page.locator("#model").selectOption("ling1978");

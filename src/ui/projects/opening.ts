@@ -1,5 +1,5 @@
 /** What the page opens from its address: a project of the person's, or a bundled sample as a template. */
-import { copyName, newProjectId, type ProjectEntry } from "../../state";
+import { copyName, distinctName, newProjectId, projectNameProblem, type ProjectEntry } from "../../state";
 
 /** A bundled sample, as the page offers it. */
 export interface SampleChoice {
@@ -111,4 +111,13 @@ export function takeOpenedNote(id: string, storage = tabStorage()): string | und
   } catch {
     return undefined;
   }
+}
+
+/**
+ * The name a project opened from file `file` gets: the name the file gives it (else the file's
+ * name without `.unbend.json`), set apart from the names `taken` ("X (2)").
+ */
+export function openedName(name: string, file: string, taken: Iterable<string>): string {
+  const stem = file.replace(/(\.unbend)?\.json$/i, "").trim() || file;
+  return distinctName(projectNameProblem(name) ? stem : name, taken);
 }

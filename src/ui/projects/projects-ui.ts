@@ -2,7 +2,6 @@
 import {
   autosaveKey,
   copyName,
-  distinctName,
   emptyProject,
   projectNameProblem,
   renameProject,
@@ -15,7 +14,7 @@ import {
   type Session,
 } from "../../state";
 import { hold, holders, openLock, undoLock } from "./locks";
-import { leaveOpenedNote, pageUrl, rememberOpened, type Opening, type SampleChoice } from "./opening";
+import { leaveOpenedNote, openedName, pageUrl, rememberOpened, type Opening, type SampleChoice } from "./opening";
 import { ProjectsBar } from "./projects-bar";
 import type { ProjectsActions, ProjectsDialog } from "./projects-dialog";
 import { lazyPart } from "../lazy";
@@ -46,9 +45,6 @@ export interface ProjectsContext {
   /** What the page before said of the project file it opened as this project (see openFile). */
   readonly opened?: string | undefined;
 }
-
-/** A project file's name without its `.unbend.json` or `.json`: the project's name when the file has none. */
-const fileStem = (file: string) => file.replace(/(\.unbend)?\.json$/i, "") || file;
 
 /** A new project's name before the person types one. */
 const UNTITLED = "Untitled project";
@@ -301,7 +297,7 @@ export class ProjectsUi {
     const taken = (await this.context.shelf.list()).map((e) => e.name);
     // The open project's own name, which its entry may not have caught up with.
     if (this.owned) taken.push(here);
-    const name = distinctName(projectNameProblem(read.name) ? fileStem(file) : read.name, taken);
+    const name = openedName(read.name, file, taken);
     let entry: ProjectEntry;
     try {
       entry = await this.context.shelf.adopt(renameProject(name)(read), keep);

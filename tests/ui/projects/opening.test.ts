@@ -1,6 +1,7 @@
 import { describe, expect, it } from "vitest";
 import type { ProjectEntry } from "../../../src/state";
-import { chooseOpening, pageUrl } from "../../../src/ui/projects/opening";
+import { chooseOpening, leaveOpenedNote, openedName, pageUrl, takeOpenedNote } from "../../../src/ui/projects/opening";
+import { MemoryStorage } from "../../state/fixtures/memory-storage";
 
 const SAMPLES = [
   { id: "ling1978", name: "Ling 1978, Alaska" },
@@ -58,5 +59,28 @@ describe("what the page opens", () => {
     expect(pageUrl({ project: "Ling 1978, Alaska" }, href)).toBe(
       "http://127.0.0.1:4186/app/?other=1&project=Ling+1978%2C+Alaska",
     );
+  });
+});
+
+describe("a project file opened as a project of its own", () => {
+  it("is named as the file names it, set apart from the list's names; a file without a usable name, after the file", () => {
+    const taken = ["Strip 14 geographic", "Strip 12 (1975), Beaufort"];
+    expect(openedName("Strip 12 (1975), Beaufort", "dl.unbend.json", taken)).toBe("Strip 12 (1975), Beaufort (2)");
+    expect(openedName("Strip 13", "dl.unbend.json", taken)).toBe("Strip 13");
+    expect(openedName("   ", "Strip 14 geographic.unbend.json", taken)).toBe("Strip 14 geographic (2)");
+    expect(openedName("", "beaufort.JSON", [])).toBe("beaufort");
+    expect(openedName("", ".json", [])).toBe(".json");
+  });
+  it("leaves the next page a note for that project, said once: a reload says it no more", () => {
+    const tab = new MemoryStorage();
+    leaveOpenedNote("p-new", "Opened x.unbend.json as a project of its own", tab);
+    expect(takeOpenedNote("p-other", tab)).toBeUndefined();
+    expect(takeOpenedNote("p-new", tab)).toBe("Opened x.unbend.json as a project of its own");
+    expect(takeOpenedNote("p-new", tab)).toBeUndefined();
+    // A tab whose storage refuses: no note, and nothing thrown.
+    tab.full = true;
+    leaveOpenedNote("p-new", "lost", tab);
+    expect(takeOpenedNote("p-new", tab)).toBeUndefined();
+    expect(takeOpenedNote("p-new", undefined)).toBeUndefined();
   });
 });

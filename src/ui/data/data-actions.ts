@@ -55,8 +55,9 @@ function problemText(file: string, e: unknown): string {
 export type FileKind = "project" | CsvUse;
 
 /**
- * What the Data menu's items do: every export, and every import as one undoable command, all or
- * nothing (a file that cannot be used changes nothing and says why).
+ * What the Data menu's items do: every export, a project file opened as a project of its own, and
+ * every other import as one undoable command, all or nothing (a file that cannot be used changes
+ * nothing and says why).
  */
 export class DataActions {
   constructor(

@@ -16,8 +16,9 @@ export interface DataHost {
   run(label: string, command: Command): void;
   say(text: string, problem?: boolean): void;
   /**
-   * Open a project read from a file as a project of its own (src/ui/projects/projects-ui.ts,
-   * openFile; `details`: what it holds, `repairs`: the repairs made in reading it): resolves with why it could not be kept. Without it (no list) the file replaces the project.
+   * Open a project read from a file as a project of its own (ProjectsUi.openFile; `details`: what
+   * it holds, `repairs`: what reading it repaired): resolves with why it could not be kept.
+   * Without it (no projects list: the unit tests' app) the file replaces the project.
    */
   openProject?(
     read: Project,
@@ -37,8 +38,9 @@ export interface DataHost {
 /**
  * The Data menu in the header: exports (targets CSV and GeoJSON, controls as `.points`, the
  * project file) and imports (a project file, controls from `.points` or CSV, targets from CSV,
- * with a column-mapping dialog when the header does not say). Every import is one undoable
- * command, all or nothing: a file that cannot be used changes nothing and says why. Also the
+ * with a column-mapping dialog when the header does not say). A project file opens as a project
+ * of its own; every other import is one undoable command; all or nothing: a file that cannot be
+ * used changes nothing and says why. Also the
  * autosave's notice: when storage refuses, it says so and offers the project file. What the items
  * do (data-actions.ts) is fetched on the first use of one; the menu and its items' states are here.
  */

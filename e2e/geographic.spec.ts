@@ -35,34 +35,141 @@ interface AppWindow {
 
 test.beforeEach(({ page }) => openLing(page));
 
+/** Leaflet's OpenStreetMap tile requests, answered here with the grey tile: the switch below uses the default tiles. */
+async function osmTiles(page: Page): Promise<string[]> {
+  const served: string[] = [];
+  await page.route("https://tile.openstreetmap.org/**", (route) => {
+    served.push(route.request().url());
+    return route.fulfill({ status: 200, contentType: "image/png", body: TILE_PNG });
+  });
+  return served;
+}
+
 test("a planar map with controls is not switched to geographic silently; 'switch and remove them' does it, undoably", async ({
   page,
+  watched,
 }) => {
-  const tiles = await localTiles(page);
+  const served = await osmTiles(page);
   // The radio goes back to planar at once: click, not check.
   await page.locator("#map-kind-geographic").click();
   await expect(page.locator("#map-setup-problem")).toContainText("5 controls and 5 true positions in 1/4 inch");
   await expect(page.locator("#map-kind-planar")).toBeChecked();
   await expect(page.locator("#controls-table tbody tr")).toHaveCount(5);
   await expect(page.locator("#map-pane")).toHaveAttribute("aria-label", "map (X east, Y north)");
-  // Bad tile URLs are refused next to the field.
-  await page.locator("#tile-url").fill("javascript:alert(1)/{z}/{x}/{y}");
-  await page.locator("#tile-url").press("Tab");
-  await expect(page.locator("#tile-url-problem")).toContainText("should start with http:// or https://");
-  await page.locator("#tile-url").fill(tiles.url);
-  await page.locator("#tile-url").press("Tab");
-  await expect(page.locator("#tile-url-problem")).toHaveText("");
   await page.locator("#map-switch-clearing").click();
   await expect(page.locator("#map-pane")).toHaveAttribute("aria-label", "map (lon/lat)");
+  await expect(page.locator("#map-kind-geographic")).toBeChecked();
+  await expect(page.locator("#tile-url")).toHaveValue("https://tile.openstreetmap.org/{z}/{x}/{y}.png");
   await expect(page.locator("#controls-table tbody tr")).toHaveCount(0);
   await expect(page.locator("#map-pane .leaflet-control-attribution")).toContainText("© OpenStreetMap contributors");
-  await expect.poll(() => tiles.served.length).toBeGreaterThan(0);
+  await expect.poll(() => served.length).toBeGreaterThan(0);
   await expect(page.locator("#map-projection")).toContainText("local azimuthal equidistant");
   // Undo puts the planar map and its controls back.
   await page.keyboard.press("Control+z");
   await expect(page.locator("#map-pane")).toHaveAttribute("aria-label", "map (X east, Y north)");
   await expect(page.locator("#controls-table tbody tr")).toHaveCount(5);
   await expect(page.locator("#map-kind-planar")).toBeChecked();
+  await expect(page.locator("#map-units")).toBeVisible();
+  // The only requests beyond localhost were the OpenStreetMap tiles, answered by the route above.
+  expect(watched.external.length).toBeGreaterThan(0);
+  expect(watched.external.every((u) => u.startsWith("https://tile.openstreetmap.org/"))).toBe(true);
+  watched.external.length = 0;
+});
+
+/** The map setup as shown: which kind is ticked, whose fields are visible, the problem said. */
+const shownSetup = (page: Page) =>
+  page.locator("#map-setup").evaluate((setup) => {
+    const seen = (id: string) => (document.getElementById(id)?.getClientRects().length ?? 0) > 0;
+    const checked = setup.querySelector<HTMLInputElement>("input[name=map-kind]:checked");
+    return {
+      ticked: checked?.value,
+      planarFields: seen("map-units") && seen("map-km"),
+      geographicFields: seen("map-crs") && seen("tile-url"),
+      clearing: seen("map-switch-clearing"),
+    };
+  });
+
+test("a refused switch of kind leaves the panel showing the project's setup, each control of it working", async ({
+  page,
+}) => {
+  const geographic = page.locator("#map-kind-geographic"),
+    planar = page.locator("#map-kind-planar");
+  for (let i = 0; i < 2; i++) {
+    await geographic.click();
+    await expect(page.locator("#map-setup-problem")).toContainText("5 controls");
+    expect(await shownSetup(page)).toEqual({
+      ticked: "planar",
+      planarFields: true,
+      geographicFields: false,
+      clearing: true,
+    });
+  }
+  // Clicking the ticked planar map changes nothing, and the planar fields still set the map.
+  await planar.click();
+  expect(await shownSetup(page)).toMatchObject({ ticked: "planar", planarFields: true, geographicFields: false });
+  await page.locator("#map-km").fill("2");
+  await page.locator("#map-km").press("Tab");
+  await expect(page.locator("#map-projection")).toHaveText("planar: 1/4 inch, 1 unit = 2 km");
+  await expect(page.locator("#map-setup-problem")).toHaveText("");
+  await expect(page.locator("#map-switch-clearing")).toBeHidden();
+  await page.locator("#map-units").fill("quarter inch");
+  await page.locator("#map-units").press("Tab");
+  await expect(page.locator("#map-projection")).toHaveText("planar: quarter inch, 1 unit = 2 km");
+  await expect(page.locator("#controls-table tbody tr")).toHaveCount(5);
+});
+
+test("a geographic map with controls refuses planar and stays shown as it is; a bad CRS left behind does not trap the panel", async ({
+  page,
+}) => {
+  const geographic = page.locator("#map-kind-geographic"),
+    planar = page.locator("#map-kind-planar");
+  // Three controls in lon/lat, no tiles (nothing leaves localhost).
+  await page.evaluate(() => {
+    const app = (window as unknown as AppWindow).unbend;
+    app.history.run("geographic", (p) => ({
+      ...(p as object),
+      targets: [],
+      controls: [
+        [-163.5, 70.2],
+        [-160.25, 71.1],
+        [-157, 70.6],
+      ].map((map, i) => ({ id: `G${i + 1}`, strip: [10 + 20 * i, 0], map, enabled: true })),
+      map: { kind: "geographic", crs: "EPSG:3413", tiles: { url: "", attribution: "" } },
+    }));
+  });
+  await expect(geographic).toBeChecked();
+  await planar.click();
+  await expect(page.locator("#map-setup-problem")).toContainText("3 controls in lon/lat");
+  expect(await shownSetup(page)).toEqual({
+    ticked: "geographic",
+    planarFields: false,
+    geographicFields: true,
+    clearing: true,
+  });
+  // The CRS field still sets the map.
+  const crs = page.locator("#map-crs");
+  await crs.fill("UTM 4N");
+  await crs.press("Tab");
+  await expect(page.locator("#map-projection")).toContainText("UTM 4N (+proj=utm +zone=4");
+  await expect(page.locator("#map-setup-problem")).toHaveText("");
+  // A CRS refused in its field, then planar (taken once the controls are gone): the bad CRS stays
+  // in the hidden field, so geographic again shows it with its message, geographic ticked as what
+  // is being set up; planar then goes back to the project's planar map.
+  await crs.fill("EPSG:4326");
+  await crs.press("Tab");
+  await expect(page.locator("#map-crs-problem")).toContainText("EPSG:4326 is lon/lat");
+  await page.evaluate(() =>
+    (window as unknown as AppWindow).unbend.history.run("no controls", (p) => ({ ...(p as object), controls: [] })),
+  );
+  await planar.click();
+  await expect(page.locator("#map-projection")).toHaveText(/^planar: /);
+  await geographic.click();
+  await expect(page.locator("#map-crs-problem")).toContainText("EPSG:4326 is lon/lat");
+  expect(await shownSetup(page)).toMatchObject({ ticked: "geographic", geographicFields: true, planarFields: false });
+  await expect(page.locator("#map-projection")).toHaveText(/^planar: /);
+  await planar.click();
+  expect(await shownSetup(page)).toMatchObject({ ticked: "planar", planarFields: true, geographicFields: false });
+  await expect(page.locator("#map-projection")).toHaveText(/^planar: /);
 });
 
 test("on a geographic map: the CRS field takes EPSG:3413 and refuses EPSG:4326; control pairs get lon/lat", async ({

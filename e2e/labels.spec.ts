@@ -169,8 +169,20 @@ test.describe("the setup under the panes at 1280 px", () => {
     await openLing(page);
     await expect(page.locator("#strip-caption")).toContainText("in image pixels");
     await expect(page.locator("#pixel-unit")).toHaveText("units of 1/4 inch per pixel");
-    await page.locator("#map-kind-geographic").click();
+    // A geographic map without tiles (nothing leaves localhost): its fields show, the tile URL's greyed.
+    await page.evaluate(() =>
+      (
+        window as unknown as { unbend: { history: { run(label: string, f: (p: object) => object): void } } }
+      ).unbend.history.run("geographic", (p) => ({
+        ...p,
+        controls: [],
+        targets: [],
+        map: { kind: "geographic", crs: "", tiles: { url: "", attribution: "" } },
+      })),
+    );
+    await expect(page.locator("#map-kind-geographic")).toBeChecked();
     await expect(page.locator("#tile-url")).toBeVisible();
+    await expect(page.locator("#map-crs")).toBeVisible();
     expect(await partedLabels(page, "#map-setup")).toEqual([]);
   });
 });

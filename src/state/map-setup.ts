@@ -76,6 +76,14 @@ export function mapSetupProblem(p: Project, next: MapSetup): string | undefined 
     const bounds = next.raster && rasterBoundsProblem(next.raster.bounds);
     if (bounds) return bounds.message;
   }
+  return kindSwitchProblem(p, next);
+}
+
+/**
+ * Why the project cannot switch to `next`'s kind as it stands, or undefined when it can: the
+ * controls or true positions it holds in the old kind's coordinates. Needs no projection library.
+ */
+export function kindSwitchProblem(p: Project, next: MapSetup): string | undefined {
   const { controls, truths } = strandedByKind(p, next);
   if (controls || truths) {
     const what = [

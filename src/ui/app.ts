@@ -165,7 +165,7 @@ export class App {
     });
     const mapBox = el("div", { class: "unbend-pane", id: "map-pane" }),
       mapCaption = el("figcaption");
-    this.mapSetup = new MapSetupPanel(mapSetupChanges(edits, () => this.mapSetup.retry()));
+    this.mapSetup = new MapSetupPanel(mapSetupChanges(edits, () => this.mapSetup));
     // The project's bar and list.
     this.projects =
       projects &&

@@ -3,6 +3,7 @@ import { describe, expect, it } from "vitest";
 import {
   derive,
   History,
+  kindSwitchProblem,
   mapSetupProblem,
   OSM_TILES,
   projectionInUse,
@@ -84,6 +85,15 @@ describe("map setup rules", () => {
     // Same kind: a new km per unit is no change of meaning, the controls stay.
     expect(mapSetupProblem(ling, { ...ling.map, kind: "planar", kmPerUnit: 2, units: "1/4 inch" })).toBeUndefined();
     expect(mapSetupProblem(ling, { kind: "planar", kmPerUnit: 0, units: "m" })).toMatch(/positive/);
+  });
+
+  it("the kind-switch rule alone reads only the controls and truths, not the fields (no CRS read)", () => {
+    expect(kindSwitchProblem(ling, geo("EPSG:4326"))).toMatch(
+      /^The project has 5 controls and 5 true positions in 1\/4 inch/,
+    );
+    const noTruths: Project = { ...ling, targets: ling.targets.map(({ truth: _t, ...t }) => t) };
+    expect(kindSwitchProblem(noTruths, geo("EPSG:3413"))).toMatch(/^The project has 5 controls in 1\/4 inch: /);
+    expect(kindSwitchProblem(ling, { ...ling.map, kind: "planar", kmPerUnit: 0, units: "" })).toBeUndefined();
   });
 
   it("switch and remove them is one undoable step that keeps the targets' pixels", () => {

@@ -115,15 +115,8 @@ export class MapSetupPanel {
       this.problem,
       this.clearing,
     );
-    // The new kind's fields show at once, so that a problem in one of them can be seen and fixed.
-    this.planarKind.addEventListener("change", () => {
-      this.showFields("planar");
-      this.submit(this.planarDraft(), "use a planar map");
-    });
-    this.geoKind.addEventListener("change", () => {
-      this.showFields("geographic");
-      this.submit(this.geoDraft(), "use a geographic map");
-    });
+    this.planarKind.addEventListener("change", () => this.choose("planar"));
+    this.geoKind.addEventListener("change", () => this.choose("geographic"));
     for (const f of [this.units, this.km])
       f.addEventListener("change", () => this.submit(this.planarDraft(), "set the map units"));
     this.crs.addEventListener("change", () => this.submit(this.geoDraft(), "set the CRS"));
@@ -178,9 +171,29 @@ export class MapSetupPanel {
     };
   }
 
+  /**
+   * A kind ticked. The project's own kind shows its setup as it is (nothing to change); the other
+   * kind's fields show at once, ticked, so that a problem in one of them can be seen and fixed.
+   */
+  private choose(kind: MapSetup["kind"]): void {
+    if (kind === this.project?.map.kind) {
+      this.showProject();
+      return;
+    }
+    this.showFields(kind);
+    this.submit(kind === "planar" ? this.planarDraft() : this.geoDraft(), `use a ${kind} map`);
+  }
+
   /** Submit the last change again (after the projection library arrived). */
   retry(): void {
     if (this.lastSubmit) this.submit(...this.lastSubmit);
+  }
+
+  /** Show the project's map setup as it is, every field refilled and no message (a change was given up). */
+  showProject(): void {
+    this.lastSubmit = undefined;
+    this.shownFor = undefined;
+    if (this.project) this.render(this.project);
   }
 
   private lastSubmit: [MapSetup | undefined, string] | undefined;
@@ -189,20 +202,21 @@ export class MapSetupPanel {
     this.lastSubmit = [next, label];
     this.refused = undefined;
     this.clearing.hidden = true;
-    const kind = this.project?.map.kind ?? "planar";
+    // A bad field: nothing changed; its fields stay, ticked, with the field's message.
     if (!next) {
       this.problem.textContent = "";
-      // Still the old kind: the radio says so; the new kind's fields stay, with their message.
-      this.checkKind(kind);
       return;
     }
+    const kind = this.project?.map.kind ?? "planar";
     const why = this.handlers.onMap(next, label);
-    this.problem.textContent = why ?? "";
     if (why && next.kind !== kind) {
+      // Refused for the project's controls: the panel shows the project as it is, and offers the
+      // switch that removes them (the refused setup is kept for it).
+      this.showProject();
       this.refused = next;
       this.clearing.hidden = false;
-      this.checkKind(kind);
     }
+    this.problem.textContent = why ?? "";
   }
 
   private checkKind(kind: MapSetup["kind"]): void {

@@ -94,7 +94,7 @@ async function openDialog(page: Page, change?: (page: Page) => Promise<void>) {
   await page.locator("#data-menu summary").click();
   await expect(page.locator("#export-geotiff")).toBeEnabled({ timeout: 30_000 });
   await page.locator("#export-geotiff").click();
-  await expect(page.locator("dialog#export-geotiff")).toBeVisible();
+  await expect(page.locator("dialog#geotiff-dialog")).toBeVisible();
 }
 
 test("the dialog shows rectify's default pixel and size; Export downloads the GeoTIFF rectify writes", async ({
@@ -174,7 +174,7 @@ test("Cancel during the export stops the worker, says so, and downloads nothing"
   await page.locator("#geotiff-ok").click();
   await expect(page.locator("#geotiff-progress")).toBeVisible();
   await page.locator("#geotiff-cancel").click();
-  await expect(page.locator("dialog#export-geotiff")).toHaveCount(0);
+  await expect(page.locator("dialog#geotiff-dialog")).toHaveCount(0);
   await expect(page.locator("#tool-status")).toContainText("Cancelled the GeoTIFF export");
   await page.waitForTimeout(3000);
   expect(downloads).toBe(0);

@@ -62,7 +62,7 @@ function geotiffForm(ground: number, unit: string, planar: boolean): GeoTiffForm
   const form = el(
     "form",
     { method: "dialog" },
-    el("h2", { id: "export-geotiff-title" }, "Rectified strip (GeoTIFF)"),
+    el("h2", { id: "geotiff-dialog-title" }, "Rectified strip (GeoTIFF)"),
     el(
       "p",
       {},
@@ -158,7 +158,7 @@ export async function exportGeoTiff(
   const update = () => showSize(f, geom, bands, depth);
   let worker: Worker | undefined;
   const result = await runDialog<Extract<GeoTiffReply, { type: "done" }>>(
-    "export-geotiff",
+    "geotiff-dialog",
     f.form,
     f.cancel,
     (finish) => {

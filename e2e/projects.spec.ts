@@ -109,6 +109,41 @@ test("a fresh load, New: a named, empty project with its units shown; strip and 
   await expect(page.locator("#project-name")).toHaveValue("Beaufort 1974, strip 3");
 });
 
+test("New, other units typed without their radio: what was typed is made; each label picks its own control", async ({
+  page,
+}) => {
+  await page.goto("/");
+  await expect(rows(page, "targets")).toHaveCount(5);
+  await page.locator("#projects-button").click();
+  await page.locator("#project-new").click();
+  const dialog = page.locator("dialog#new-project");
+  const inKm = dialog.getByRole("radio", { name: "planar, in kilometres" }),
+    inUnits = dialog.getByRole("radio", { name: "planar, in other units" });
+  // The fields by their labels' names: a label naming a radio of the same id leaves them unnamed.
+  const unit = dialog.getByRole("textbox", { name: "unit", exact: true }),
+    km = dialog.getByRole("spinbutton", { name: "km per unit" });
+  await expect(inKm).toBeChecked();
+  // Each label names its own control: the fields' labels focus the fields, not a radio.
+  await dialog.locator("label", { hasText: "km per unit" }).click();
+  await expect(km).toBeFocused();
+  await expect(inUnits).toBeChecked();
+  await dialog.locator("label", { hasText: "planar, in kilometres" }).click();
+  await expect(inKm).toBeChecked();
+  // Typing in the fields, radio untouched, chooses other units.
+  await page.locator("#new-project-name").fill("Nautical miles");
+  await unit.fill("nmi");
+  await km.fill("1.852");
+  await expect(inUnits).toBeChecked();
+  await page.locator("#new-project-ok").click();
+  await page.waitForURL(/[?&]project=p-/);
+  await ready(page);
+  await expect(page.locator("#project-name")).toHaveValue("Nautical miles");
+  await expect(page.locator("#map-units")).toHaveValue("nmi");
+  await expect(page.locator("#map-km")).toHaveValue("1.852");
+  await expect(page.locator("#map-projection")).toHaveText("planar: nmi, 1 unit = 1.852 km");
+  expect((await current(page)).map).toEqual({ kind: "planar", units: "nmi", kmPerUnit: 1.852 });
+});
+
 test("the list: rename (undoable), duplicate with its images, delete and its undo until a reload, delete the open one", async ({
   page,
 }) => {

@@ -1,5 +1,13 @@
 /** The New project dialog: a name, and the map's kind and units (planar in km unless asked otherwise). */
-import { emptyProject, GEOGRAPHIC_MAP, KM_MAP, mapSetupProblem, projectNameProblem, type MapSetup } from "../../state";
+import {
+  emptyProject,
+  GEOGRAPHIC_MAP,
+  KM_MAP,
+  kmPerUnitProblem,
+  mapSetupProblem,
+  projectNameProblem,
+  type MapSetup,
+} from "../../state";
 import { el } from "../dom";
 import { runDialog } from "../data/import-dialog";
 
@@ -9,11 +17,28 @@ export interface NewProject {
   readonly map: MapSetup;
 }
 
-const radio = (value: string, checked: boolean, ...text: (Node | string)[]) => {
-  const input = el("input", { type: "radio", name: "new-project-map", value, id: `new-project-${value}` });
+/** The map's kinds as the dialog offers them: km, other units, geographic. */
+type MapChoice = "km" | "units" | "geographic";
+
+/** A choice of map: its radio's id is apart from the fields' (new-project-units, new-project-km). */
+const radio = (value: MapChoice, checked: boolean, ...text: (Node | string)[]) => {
+  const input = el("input", { type: "radio", name: "new-project-map", value, id: `new-project-map-${value}` });
   input.checked = checked;
-  return el("label", { for: `new-project-${value}` }, input, " ", ...text);
+  return { input, label: el("label", { for: input.id }, input, " ", ...text) };
 };
+
+/**
+ * The map a choice and the other-units fields as typed make, or why they cannot be used.
+ *
+ * @example newProjectMap("units", "nmi", "1.852") // { kind: "planar", units: "nmi", kmPerUnit: 1.852 }
+ */
+export function newProjectMap(choice: string | undefined, units: string, km: string): MapSetup | string {
+  if (choice === "geographic") return GEOGRAPHIC_MAP;
+  if (choice !== "units") return KM_MAP;
+  const map: MapSetup = { kind: "planar", units: units.trim(), kmPerUnit: Number(km) };
+  if (map.units === "") return "Name the map's unit (or choose kilometres).";
+  return kmPerUnitProblem(km) ?? mapSetupProblem(emptyProject("", map), map) ?? map;
+}
 
 /**
  * Ask for a new project's name and map: a planar map in km (the default, said so), a planar map
@@ -29,6 +54,12 @@ export function askNewProject(defaultName: string): Promise<NewProject | undefin
   const km = el("input", { type: "number", id: "new-project-km", step: "any", min: "0", size: "8" });
   km.value = "1";
   const problem = el("p", { id: "new-project-problem", class: "unbend-error", role: "alert" });
+  const inKm = radio("km", true, "planar, in kilometres (1 map unit = 1 km)"),
+    inUnits = radio("units", false, "planar, in other units: "),
+    geographic = radio("geographic", false, "geographic: longitude and latitude over map tiles (OpenStreetMap's)");
+  // Typing in (or going to) the other units' fields chooses them: what is typed is what is made.
+  for (const f of [units, km])
+    for (const type of ["focus", "input"]) f.addEventListener(type, () => (inUnits.input.checked = true));
   const ok = el("button", { type: "submit", id: "new-project-ok" }, "Create the project");
   const cancel = el("button", { type: "button", id: "new-project-cancel" }, "Cancel");
   const form = el(
@@ -40,18 +71,18 @@ export function askNewProject(defaultName: string): Promise<NewProject | undefin
       "fieldset",
       {},
       el("legend", {}, "The map"),
-      el("p", {}, radio("km", true, "planar, in kilometres (1 map unit = 1 km)")),
+      el("p", {}, inKm.label),
       el(
         "p",
         {},
-        radio("units", false, "planar, in other units: "),
+        inUnits.label,
         el("label", { for: "new-project-units" }, "unit "),
         units,
         " ",
         el("label", { for: "new-project-km" }, "km per unit "),
         km,
       ),
-      el("p", {}, radio("geographic", false, "geographic: longitude and latitude over map tiles (OpenStreetMap's)")),
+      el("p", {}, geographic.label),
       el("p", { class: "unbend-hint" }, "The map's kind and units can be changed later, under the map."),
     ),
     el(
@@ -65,15 +96,9 @@ export function askNewProject(defaultName: string): Promise<NewProject | undefin
   const chosen = (): NewProject | string => {
     const why = projectNameProblem(name.value);
     if (why) return why;
-    const kind = form.querySelector<HTMLInputElement>("input[name=new-project-map]:checked")?.value;
-    const map: MapSetup =
-      kind === "geographic"
-        ? GEOGRAPHIC_MAP
-        : kind === "units"
-          ? { kind: "planar", units: units.value.trim(), kmPerUnit: Number(km.value) }
-          : KM_MAP;
-    if (map.kind === "planar" && map.units === "") return "Name the map's unit (or choose kilometres).";
-    return mapSetupProblem(emptyProject(name.value, map), map) ?? { name: name.value.trim(), map };
+    const choice = [inKm, inUnits, geographic].find((r) => r.input.checked)?.input.value;
+    const map = newProjectMap(choice, units.value, km.value);
+    return typeof map === "string" ? map : { name: name.value.trim(), map };
   };
   return runDialog<NewProject>(id, form, cancel, (finish) => {
     form.addEventListener("submit", (e) => {

@@ -174,6 +174,28 @@ test("a film read mirrored is named in the diagnostics, with what to switch; swi
   await expect(warning).toHaveCount(0);
 });
 
+test("pixel sizes in another unit than the map's are named from the fit's k, with the sizes in the map's unit", async ({
+  page,
+}) => {
+  await page.goto("/?sample=chukchi");
+  await expect(rows(page, "controls")).not.toHaveCount(0);
+  await settled(page);
+  const check = page.locator("#pixel-unit-check");
+  await expect(check).toHaveText("");
+  // 50 per pixel, in metres out of habit, on a map in km: the fit's k comes out near 1/1000.
+  for (const id of ["#pixel-along", "#pixel-across"]) {
+    await page.locator(id).fill("50");
+    await page.locator(id).press("Enter");
+  }
+  await settled(page);
+  await expect(check).toContainText("pixel sizes in km make it near 1");
+  await expect(check).toContainText(/In km they would be about 0\.0(49\d?|5|50\d?) along/);
+  await page.keyboard.press("Control+z");
+  await page.keyboard.press("Control+z");
+  await settled(page);
+  await expect(check).toHaveText("");
+});
+
 test("measuring a segment on both panes fixes k, and the fit uses it", async ({ page }) => {
   await page.keyboard.press("k");
   await clickPane(page, "strip", 0.5, 0.3);

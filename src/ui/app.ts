@@ -612,7 +612,11 @@ export class App {
     this.diagnostics.render(outcome, reference);
     this.toolbar.render(project.model, this.tools?.tool ?? "select", this.history.undoLabel, this.history.redoLabel);
     const placed = placedOf(outcome);
-    this.stripSetup.render(project, placed && planarUnitName(project.map, placed.derived.map.kmPerUnit));
+    this.stripSetup.render(
+      project,
+      placed && planarUnitName(project.map, placed.derived.map.kmPerUnit),
+      current?.diagnostics.k,
+    );
     this.mapSetup.render(project);
     // A drag's frames hold a fit of a project the history has not got yet: the menu follows the drop.
     if (!this.fits.dragging) this.data.render(project);

@@ -2,6 +2,13 @@
 import type { Project } from "../../state";
 import { el, field } from "../dom";
 
+/**
+ * A fitted k this many times from 1 (either way) with pixel sizes given: they are in another unit
+ * than the map's, since in its unit k is the film's scale error, a few per cent (cautions.ts's
+ * SCALE_MISMATCH, for k assumed, is the same bound).
+ */
+const PIXEL_UNIT_MISMATCH = 4;
+
 /** Set text only when it changed (this is drawn on every frame of a drag). */
 const setText = (node: HTMLElement, text: string) => {
   if (node.textContent !== text) node.textContent = text;
@@ -26,6 +33,8 @@ export class StripSetup {
   private readonly across = el("input", { type: "number", id: "pixel-across", min: "0", step: "any", size: "7" });
   private readonly problem = el("span", { class: "unbend-error", role: "alert", id: "strip-setup-problem" });
   private readonly k = el("span", { id: "measured-k" });
+  /** A fitted k far from 1 with pixel sizes given: their unit is not the map's. */
+  private readonly unitCheck = el("span", { class: "unbend-note", id: "pixel-unit-check" });
   /** The pixel sizes' unit: the geometry's (the map's), since k is then near 1. */
   private readonly unit = el("span", { id: "pixel-unit" });
   /** The strip pane's heading, naming the unit S and t are in. */
@@ -58,13 +67,17 @@ export class StripSetup {
       field(el("label", { for: "pixel-along" }, "pixel size along"), this.along),
       field(el("label", { for: "pixel-across" }, "across"), this.across, this.unit),
       this.k,
+      this.unitCheck,
       this.clearK,
       this.problem,
     );
   }
 
-  /** `unit`: the map's (the geometry's) unit, which pixel sizes other than 1 are taken in. */
-  render(project: Project, unit = "map units"): void {
+  /**
+   * `unit`: the map's (the geometry's) unit, which pixel sizes other than 1 are taken in; `fittedK`:
+   * the fit's k, when there is a fit.
+   */
+  render(project: Project, unit = "map units", fittedK?: number): void {
     const line = project.strip.line;
     const perPixel = /^[0-9.]/.test(unit) ? `units of ${unit} per pixel` : `${unit} per pixel`;
     setText(this.unit, perPixel);
@@ -82,5 +95,19 @@ export class StripSetup {
     if (document.activeElement !== this.across) this.across.value = String(line.pixelAcross);
     this.k.textContent = project.k === undefined ? "" : `measured k = ${project.k.toPrecision(4)}`;
     this.clearK.hidden = project.k === undefined;
+    setText(this.unitCheck, unitCheck(project, unit, fittedK));
   }
+}
+
+/** What a fitted k far from 1 says of pixel sizes given in another unit than the map's (empty when nothing). */
+function unitCheck(project: Project, unit: string, k: number | undefined): string {
+  const line = project.strip.line;
+  const pixels = line.pixelAlong === 1 && line.pixelAcross === 1;
+  if (pixels || project.k !== undefined || k === undefined || !(k > 0)) return "";
+  if (k < PIXEL_UNIT_MISMATCH && k > 1 / PIXEL_UNIT_MISMATCH) return "";
+  const fig = (v: number) => String(Number(v.toPrecision(3)));
+  return (
+    `The fit's k is ${fig(k)}, where pixel sizes in ${unit} make it near 1: are they in another unit? ` +
+    `In ${unit} they would be about ${fig(line.pixelAlong * k)} along and ${fig(line.pixelAcross * k)} across.`
+  );
 }

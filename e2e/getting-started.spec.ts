@@ -38,4 +38,10 @@ test("? gives getting started (the five steps) with the shortcuts; the paper's t
   await expect(page.locator("#paper")).toHaveCount(0);
   await newProject(page, "No tables here");
   await expect(page.locator("#paper")).toHaveCount(0);
+  // An empty map's grid reads in plain numbers, its line at 0 as 0 (it read "X -5.55112e-17").
+  const gridLabels = page.locator("#map-pane .unbend-grid-label");
+  await expect.poll(async () => (await gridLabels.allTextContents()).length).toBeGreaterThan(0);
+  const texts = await gridLabels.allTextContents();
+  expect(texts.filter((t) => /e-?\d/.test(t))).toEqual([]);
+  expect(texts).toContain("X 0");
 });

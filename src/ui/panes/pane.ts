@@ -1,7 +1,10 @@
 /** What both panes share: the Leaflet map, fitting the view to content, layers by name. */
 import L from "leaflet";
+import { gridLines } from "./grid";
 import "leaflet/dist/leaflet.css";
 import { declutter } from "./declutter";
+
+export { gridLines, gridStep } from "./grid";
 
 /** Padding around the content when a pane fits its bounds, in screen pixels. */
 export const FIT_PADDING_PX = 24;
@@ -57,14 +60,6 @@ export function fitTo(map: L.Map, x0: number, x1: number, y0: number, y1: number
   map.fitBounds(L.latLngBounds(ll(x0, y0), ll(x1, y1)), { padding: [FIT_PADDING_PX, FIT_PADDING_PX], animate: false });
 }
 
-/** A "nice" grid step (1, 2 or 5 times a power of ten) for a span, about `lines` lines across. */
-export function gridStep(span: number, lines = 8): number {
-  const raw = span / lines;
-  const p = 10 ** Math.floor(Math.log10(raw));
-  const m = raw / p;
-  return (m < 1.5 ? 1 : m < 3.5 ? 2 : m < 7.5 ? 5 : 10) * p;
-}
-
 /**
  * A grid over [x0, x1] x [y0, y1] with labelled lines every `step`, in the map's canvas renderer
  * (of `pane`, if given). `xName` and `yName` label the axes (e.g. "S" and "t").
@@ -81,13 +76,11 @@ export function gridLayer(
 ): L.LayerGroup {
   const g = L.layerGroup();
   const style = { color: "#9aa5b1", weight: 0.6, interactive: false, ...(pane ? { pane } : {}) } as const;
-  const xs = Math.ceil(x0 / step) * step,
-    ys = Math.ceil(y0 / step) * step;
-  for (let x = xs; x <= x1 + 1e-9; x += step) {
+  for (const x of gridLines(x0, x1, step)) {
     g.addLayer(L.polyline([ll(x, y0), ll(x, y1)], style));
     g.addLayer(label(ll(x, y0), `${xName} ${round(x)}`, "unbend-grid-label unbend-grid-label-x"));
   }
-  for (let y = ys; y <= y1 + 1e-9; y += step) {
+  for (const y of gridLines(y0, y1, step)) {
     g.addLayer(L.polyline([ll(x0, y), ll(x1, y)], style));
     g.addLayer(label(ll(x0, y), `${yName} ${round(y)}`, "unbend-grid-label unbend-grid-label-y"));
   }

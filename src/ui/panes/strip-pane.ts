@@ -8,7 +8,7 @@ import { boxAround } from "./extent";
 import { Framing, PLANAR_ZOOM_RANGE } from "./framing";
 import { PointsLayer } from "./points-layer";
 import { LABEL_LIMIT } from "../limits";
-import { coordinateReadout, gridStep, label, simpleMap, type Readout } from "./pane";
+import { coordinateReadout, gridLines, gridStep, label, simpleMap, type Readout } from "./pane";
 
 /** A strip pixel [col, row] on the pane: col to the right, row down (lat = -row). */
 export const px = (col: number, row: number): L.LatLng => L.latLng(-row, col);
@@ -133,11 +133,11 @@ export class StripPane {
     };
     const style = { color: "#9aa5b1", weight: 0.6, interactive: false } as const;
     const round = (v: number) => String(Number(v.toPrecision(6)));
-    for (let S = Math.ceil(S0 / step) * step; S <= S1 + 1e-9 * step; S += step) {
+    for (const S of gridLines(S0, S1, step)) {
       this.frameLayer.addLayer(L.polyline([at(S, t0), at(S, t1)], style));
       this.frameLayer.addLayer(label(at(S, t0), `S ${round(S)}`, "unbend-grid-label unbend-grid-label-x"));
     }
-    for (let t = Math.ceil(t0 / step) * step; t <= t1 + 1e-9 * step; t += step) {
+    for (const t of gridLines(t0, t1, step)) {
       this.frameLayer.addLayer(L.polyline([at(S0, t), at(S1, t)], style));
       this.frameLayer.addLayer(label(at(S0, t), `t ${round(t)}`, "unbend-grid-label unbend-grid-label-y"));
     }

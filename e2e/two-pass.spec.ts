@@ -257,3 +257,70 @@ test("a control picked on strip B where strip A has one is offered A's map posit
   // The new control's map position is A's, to the last digit: the landmark's, not the fit's guess.
   expect(p.controls.at(-1)!.map).toEqual(onA.map);
 });
+
+test("a target's time the tracks cannot read: refused at its field, marked; one already held costs that floe's leg alone", async ({
+  page,
+}) => {
+  await openTwoPass(page);
+  const legs = page.locator("#tracks-table tbody tr");
+  const caption = page.locator("#tracks-table caption");
+  const status = page.locator("#tool-status");
+  const field = page.getByRole("textbox", { name: "time of target F5", exact: true });
+  const current = async () =>
+    (await page.evaluate(() =>
+      JSON.parse(JSON.stringify((window as unknown as PredictingApp).unbend.history.current)),
+    )) as Project;
+  await expect(legs).toHaveCount(truth.legs.length);
+  await expect(caption).toContainText(`Drift legs: ${truth.legs.length} of ${truth.legs.length} floes`);
+  const before = await current();
+  const held = before.targets.find((t) => t.id === "F5")!.time!;
+  await expect(field).toHaveValue(held);
+  for (const [typed, why] of [
+    ["2024-04-16 10:23", "'2024-04-16 10:23' has no time zone: add Z for UTC or the offset, e.g. 2024-04-16 10:23Z"],
+    ["12 March 1975", "'12 March 1975' is not an ISO 8601 time with a zone, e.g. 2024-03-01T14:05:00Z"],
+  ] as const) {
+    await field.fill(typed);
+    await field.press("Enter");
+    // Refused at the field, by the target's id: the typed text kept, marked, the form wanted beside it; nothing changed.
+    await expect(status).toContainText(`Target F5 keeps its time ${held}: ${why}`);
+    await expect(status).toHaveClass(/unbend-error/);
+    await expect(field).toHaveAttribute("aria-invalid", "true");
+    await expect(field).toHaveValue(typed);
+    await expect(field).toHaveAccessibleDescription("ISO 8601 with a zone, e.g. 2024-04-16T10:23Z");
+    await expect(legs).toHaveCount(truth.legs.length);
+    expect(await current()).toEqual(before);
+  }
+  // Esc puts the target's own time back, the mark gone.
+  await field.focus();
+  await field.press("Escape");
+  await expect(field).toHaveValue(held);
+  await expect(field).not.toHaveAttribute("aria-invalid");
+  await expect(field).toHaveAccessibleDescription("");
+  // A time that reads is taken (one undoable step), with a zone the field's form.
+  await field.fill("2024-04-16T10:23Z");
+  await field.press("Enter");
+  await expect.poll(async () => (await current()).targets.find((t) => t.id === "F5")!.time).toBe("2024-04-16T10:23Z");
+  await expect(field).not.toHaveAttribute("aria-invalid");
+  await expect(legs).toHaveCount(truth.legs.length);
+  // A project already holding one (as a file or an older save may): F5's leg goes, the other 32 stay, and it is named.
+  await page.evaluate(() =>
+    (
+      window as unknown as { unbend: { history: { run(l: string, f: (p: Project) => Project): void } } }
+    ).unbend.history.run("an old save's time", (p) => ({
+      ...p,
+      targets: p.targets.map((t) => (t.id === "F5" ? { ...t, time: "2024-04-16 10:23" } : t)),
+    })),
+  );
+  await expect(legs).toHaveCount(truth.legs.length - 1);
+  await expect(caption).toContainText(`Drift legs: ${truth.legs.length - 1} of ${truth.legs.length - 1} floes`);
+  const heads = await page.locator("#tracks-table thead th").allTextContents();
+  const floes = await legs.evaluateAll(
+    (trs, col) => trs.map((tr) => tr.querySelectorAll("td, th")[col]?.textContent),
+    heads.indexOf("floe"),
+  );
+  expect(floes).toEqual(truth.legs.map((l) => l.floe).filter((f) => f !== "F5"));
+  await expect(status).toContainText(
+    "The floes' tracks leave out one sighting, and the legs that need it: target F5 (floe F5) on strip Pass A, 16 April 2024: '2024-04-16 10:23' has no time zone",
+  );
+  await expect(status).not.toContainText("targets[");
+});

@@ -82,6 +82,8 @@ export function runTracks(args: TracksArgs, text: string, out: OutBuffer): strin
   let placed: ReturnType<typeof floeSightings>;
   try {
     placed = floeSightings(p, { ...(args.model !== undefined ? { model: args.model } : {}), fit });
+    // A file is refused at its first floe without a readable time, named by its line (the app leaves that floe out).
+    if (placed.unplaced[0]) throw placed.unplaced[0];
   } catch (e) {
     if (e instanceof StripProblem) throw problemLine(file, e);
     throw e;

@@ -2,7 +2,7 @@ import { MODELS } from "../geometry";
 import type { MapCoord } from "../crs";
 import type { FlightLine, Pixel } from "../strip";
 import type { ControlPair, Frame, MapSetup, Project, Target } from "./project";
-import { floeHolder } from "./floes";
+import { floeHolder, targetTimeProblem } from "./floes";
 import { projectNameProblem } from "./project-entry";
 
 /**
@@ -120,12 +120,16 @@ export const renameControl =
     return replaceControl(p, from, (c) => ({ ...c, id: name }));
   };
 
-/** Set a target's label and time (empty strings clear them). */
+/**
+ * Set a target's label and time (empty strings clear them). A new time the tracks cannot read
+ * changes nothing (targetTimeProblem); a time the target has already is kept as it is.
+ */
 export const describeTarget =
   (id: string, label: string, time: string): Command =>
   (p) => {
     const t = p.targets.find((x) => x.id === id);
     if (!t || ((t.label ?? "") === label && (t.time ?? "") === time)) return p;
+    if (time !== (t.time ?? "") && targetTimeProblem(time)) return p;
     return replaceTarget(p, id, ({ label: _l, time: _t, ...rest }) => ({
       ...rest,
       ...(label ? { label } : {}),

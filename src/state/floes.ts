@@ -2,6 +2,7 @@
  * Floes and times on the current strip: a target's floe id (one target per floe on a strip; the
  * same floe on other strips on purpose), the strip's time along S, and each target's time.
  */
+import { parseInstant } from "../geometry";
 import { lineEndS, stripClock, stripTimeProblem, type StripTime, type TimeProblem } from "../strip";
 import { MAX_ID } from "../io";
 import type { Command } from "./commands";
@@ -32,6 +33,18 @@ export const setTargetFloe =
     targets[i] = f ? { ...rest, floe: f } : rest;
     return { ...p, targets };
   };
+
+/**
+ * Why a target cannot take this time (trimmed; empty clears it), or undefined when it can: the
+ * tracks read a target's time as ISO 8601 with a zone (parseInstant), so one they cannot read is
+ * refused where it is typed rather than found missing from the drift legs.
+ */
+export function targetTimeProblem(time: string): string | undefined {
+  const t = time.trim();
+  if (t === "") return undefined;
+  const ms = parseInstant(t);
+  return ms instanceof Error ? ms.message : undefined;
+}
 
 /** Why the current strip cannot take this time (see stripTimeProblem), or undefined when it can. */
 export function timeProblemOf(strip: Pick<Strip, "strip">, time: StripTime): TimeProblem | undefined {

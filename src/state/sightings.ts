@@ -8,7 +8,7 @@ import { FitError, fitModel, fitErrors, parseInstant, type Control, type Transfo
 import type { MapFrame } from "../crs";
 import type { Pixel } from "../strip";
 import { deriveFrames, mapFrameOf, targetsST, type Project, type Strip } from "./project";
-import { targetTime } from "./floes";
+import { targetTime, type TargetTime } from "./floes";
 import { stripIdOf, stripsOf, withStrips } from "./strips";
 
 /** One floe seen on one strip: a src/tracks Sighting, and where it came from. */
@@ -44,7 +44,8 @@ export interface StripFit {
 
 /**
  * Something on one strip that keeps its sightings from being placed: `member` is the JSON path
- * within the strip as version 2 has it ("controls[2]", "targets[0].time", "time", "line").
+ * within the strip as version 2 has it ("controls[2]", "targets[0].time", "time", "line");
+ * `target`, the id of the one target it keeps out, where it is one target's (its time).
  */
 export class StripProblem extends Error {
   override readonly name = "StripProblem";
@@ -53,6 +54,7 @@ export class StripProblem extends Error {
     readonly strip: string,
     readonly member: string,
     readonly what: string,
+    readonly target?: string,
   ) {
     super(`strip ${strip}: ${member ? `${member}: ` : ""}${what}`);
   }
@@ -118,19 +120,47 @@ export function stripPixelAt(
 }
 
 /**
+ * When floe target `target` (the `i`-th of strip `index`, id `id`, at `S` along it) was seen, or
+ * the StripProblem that keeps it out: no time, or one that cannot be read (its own, or its strip's).
+ */
+function sightingTime(
+  s: Strip,
+  index: number,
+  id: string,
+  target: Strip["targets"][number],
+  i: number,
+  S: number,
+): Extract<TargetTime, { time: string }> | StripProblem {
+  const when = targetTime(s, target, S);
+  const problem = (member: string, what: string) => new StripProblem(index, id, member, what, target.id);
+  if (when === undefined)
+    return problem(
+      `targets[${i}]`,
+      `floe ${target.floe} has no time: give the target its time, or the strip its start and end (or time marks)`,
+    );
+  if ("problem" in when) return problem(when.member === "time" ? `targets[${i}].time` : "time", when.problem);
+  const instant = parseInstant(when.time);
+  if (instant instanceof Error) return problem(`targets[${i}].time`, instant.message);
+  return when;
+}
+
+/**
  * Every sighting of the project (strips in order, targets in order), from each strip that has a
  * target with a floe id: that strip fitted with `model` (else its own) and its own k. One map
  * frame for all (mapFrameOf: a local projection centred on every strip's controls). Throws
- * StripProblem for a strip it cannot place (a bad frame, a refused fit, a floe without a time).
+ * StripProblem for a strip it cannot place (a bad frame, a refused fit); a floe target without a
+ * time, or with one that cannot be read, is left out alone, its StripProblem (with `target`) in
+ * `unplaced`, so one bad time costs that floe's legs, not every floe's.
  */
 export function floeSightings(
   p: Project,
   options: { readonly model?: string; readonly fit?: StripFitter } = {},
-): { sightings: ProjectSighting[]; fits: StripFit[]; frame: MapFrame } {
+): { sightings: ProjectSighting[]; fits: StripFit[]; frame: MapFrame; unplaced: StripProblem[] } {
   const strips = stripsOf(p);
   const fitter = options.fit ?? defaultFitter;
   const sightings: ProjectSighting[] = [],
-    fits: StripFit[] = [];
+    fits: StripFit[] = [],
+    unplaced: StripProblem[] = [];
   const frame = mapFrameOf(p);
   strips.forEach((s, index) => {
     const id = stripIdOf(s);
@@ -151,18 +181,8 @@ export function floeSightings(
       t,
     );
     floes.forEach(({ t: target, i }, j) => {
-      const when = targetTime(s, target, S[j]!);
-      if (when === undefined)
-        throw new StripProblem(
-          index,
-          id,
-          `targets[${i}]`,
-          `floe ${target.floe} has no time: give the target its time, or the strip its start and end (or time marks)`,
-        );
-      if ("problem" in when)
-        throw new StripProblem(index, id, when.member === "time" ? `targets[${i}].time` : "time", when.problem);
-      const instant = parseInstant(when.time);
-      if (instant instanceof Error) throw new StripProblem(index, id, `targets[${i}].time`, instant.message);
+      const when = sightingTime(s, index, id, target, i, S[j]!);
+      if (when instanceof StripProblem) return void unplaced.push(when);
       const at = fit.toMap(S[j]!, t[j]!);
       sightings.push({
         floe: target.floe!,
@@ -180,5 +200,5 @@ export function floeSightings(
       });
     });
   });
-  return { sightings, fits, frame };
+  return { sightings, fits, frame, unplaced };
 }

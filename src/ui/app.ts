@@ -9,7 +9,6 @@ import {
   setFlightLine,
   setK,
   setModel,
-  describeTarget,
   OVERTAKEN,
   type Autosave,
   type Command,
@@ -18,7 +17,7 @@ import {
 } from "../state";
 import { loadProjections, type MapCoord } from "../crs";
 import type { Pixel } from "../strip";
-import { deleteIds, giveFloe, placeTyped, resetToSample, step, type Editing, type Edits } from "./edits";
+import { deleteIds, describeTyped, giveFloe, placeTyped, resetToSample, step, type Editing, type Edits } from "./edits";
 import { layOut, openingNote, type Kept } from "./page";
 import { ComparisonPanel } from "./panels/comparison-panel";
 import { DataMenu } from "./data/data-menu";
@@ -154,7 +153,7 @@ export class App {
     this.controlsTable = this.newControlsTable();
     this.targetsTable = new TargetsTable({
       onSelect: (id, additive) => this.select(id, additive),
-      onDescribe: (id, label, time) => this.run(`describe target ${id}`, describeTarget(id, label, time)),
+      onDescribe: (id, label, time) => describeTyped(this.editing, id, label, time),
       onFloe: (id, floe) => giveFloe(this.editing, id, floe, (pick, on) => this.tracks.predict(pick, on)),
       onDelete: (id) => this.deleteRow(id),
     });

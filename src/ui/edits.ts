@@ -1,5 +1,15 @@
-/** The app's edits that say what they did: undo and redo, delete, a typed position, a floe id, the sample put back. */
-import { floeProblem, moveControl, remove, setTargetFloe, type Command, type History, type Project } from "../state";
+/** The app's edits that say what they did: undo and redo, delete, a typed position, a floe id, a target's time, the sample put back. */
+import {
+  describeTarget,
+  floeProblem,
+  moveControl,
+  remove,
+  setTargetFloe,
+  targetTimeProblem,
+  type Command,
+  type History,
+  type Project,
+} from "../state";
 import type { MapCoord } from "../crs";
 import type { Pixel } from "../strip";
 import { lazyPart } from "./lazy";
@@ -70,6 +80,21 @@ export function giveFloe(
   const next = floe === "" ? undefined : floePickOf(e.project(), id);
   if (next && "problem" in next) e.say(`Target ${id} is floe ${floe}; ${next.problem}.`);
   else if (next) predict(next.pick, next.on);
+  return undefined;
+}
+
+/**
+ * A label and time typed for a target: given (one undoable step); or, a new time the tracks
+ * cannot read (targetTimeProblem), refused with nothing changed, and why said (and returned).
+ */
+export function describeTyped(e: Editing, id: string, label: string, time: string): string | undefined {
+  const now = e.project().targets.find((t) => t.id === id)?.time ?? "";
+  const why = time === now ? undefined : targetTimeProblem(time);
+  if (why) {
+    e.say(`Target ${id} keeps its time${now ? ` ${now}` : ""}: ${why}.`, true);
+    return why;
+  }
+  e.run(`describe target ${id}`, describeTarget(id, label, time));
   return undefined;
 }
 

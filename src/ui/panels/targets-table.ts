@@ -14,7 +14,8 @@ export interface TargetsTableHandlers {
   onSelect(id: string, additive: boolean): void;
   /** Delete on the row: remove the target (with the rest of the selection, when it is selected). */
   onDelete(id: string): void;
-  onDescribe(id: string, label: string, time: string): void;
+  /** A label and time typed for target `id`: why the time cannot be (nothing changed), or undefined once they are given. */
+  onDescribe(id: string, label: string, time: string): string | undefined;
   /** A floe id typed for target `id` ("" clears it): why it cannot be, or undefined once it is given. */
   onFloe(id: string, floe: string): string | undefined;
 }
@@ -38,7 +39,16 @@ interface TargetRow {
   readonly label: HTMLInputElement;
   readonly floe: HTMLInputElement;
   readonly time: HTMLInputElement;
+  /** Beside the time field: the form a time is wanted in, while the field holds a refused one. */
+  readonly timeProblem: HTMLSpanElement;
 }
+
+/** What the time field says beside a refused time, and its example (the status line says why in full). */
+const TIME_WANTED = "ISO 8601 with a zone, e.g.",
+  TIME_EXAMPLE = "2024-04-16T10:23Z";
+
+/** Problem messages get ids of their own (aria-describedby); target ids may hold any character. */
+let problemIds = 0;
 
 /** What a target's row shows: the target, its cells' text (id, col, row, S, t, X, Y, ..., error vs truth), and its state. */
 interface TargetView {
@@ -48,9 +58,18 @@ interface TargetView {
   readonly selected: boolean;
 }
 
-/** A field's value, unless the person is typing in it. */
+/** A field's value, unless the person is typing in it or it holds what they typed and was refused. */
 function setValue(input: HTMLInputElement, value: string): void {
-  if (input.value !== value && document.activeElement !== input) input.value = value;
+  if (input.value !== value && document.activeElement !== input && !input.hasAttribute("aria-invalid"))
+    input.value = value;
+}
+
+/** Mark a field as holding a refused value (`why`), its problem beside it; or as good (undefined). */
+function markRefused(input: HTMLInputElement, problem: HTMLElement, why: string | undefined): void {
+  if (why) input.setAttribute("aria-invalid", "true");
+  else input.removeAttribute("aria-invalid");
+  if (why) problem.replaceChildren(`${TIME_WANTED} `, el("span", { class: "unbend-time-example" }, TIME_EXAMPLE));
+  else problem.replaceChildren();
 }
 
 /**
@@ -80,6 +99,7 @@ export class TargetsTable {
         setValue(r.floe, p.floe ?? "");
         r.floe.dataset["floe"] = p.floe ?? "";
         setValue(r.time, p.time ?? "");
+        r.time.dataset["time"] = p.time ?? "";
         const title = extrapolated ? EXTRAPOLATED : "";
         if (r.row.title !== title) r.row.title = title;
         r.row.setAttribute("aria-selected", String(selected));
@@ -183,9 +203,23 @@ export class TargetsTable {
     const label = text("label", "200"),
       floe = text("floe", "64"),
       time = text("time", "64");
-    const commit = () => this.handlers.onDescribe(id, label.value.trim(), time.value.trim());
-    label.addEventListener("change", commit);
-    time.addEventListener("change", commit);
+    const timeProblem = el("span", {
+      class: "unbend-error unbend-time-problem",
+      id: `unbend-time-problem-${++problemIds}`,
+    });
+    time.setAttribute("aria-describedby", timeProblem.id);
+    // A refused time stays in its field, marked, to be put right; the label goes with the time the target has.
+    const heldTime = () => (time.hasAttribute("aria-invalid") ? (time.dataset["time"] ?? "") : time.value.trim());
+    label.addEventListener("change", () => this.handlers.onDescribe(id, label.value.trim(), heldTime()));
+    time.addEventListener("change", () =>
+      markRefused(time, timeProblem, this.handlers.onDescribe(id, label.value.trim(), time.value.trim())),
+    );
+    // Esc in a refused time puts the target's own back.
+    time.addEventListener("keydown", (e) => {
+      if (e.key !== "Escape" || !time.hasAttribute("aria-invalid")) return;
+      markRefused(time, timeProblem, undefined);
+      time.value = time.dataset["time"] ?? "";
+    });
     floe.addEventListener("change", () => {
       // Refused: the field shows the floe the target has (the next render puts it back).
       if (this.handlers.onFloe(id, floe.value.trim()) !== undefined) floe.value = floe.dataset["floe"] ?? "";
@@ -197,12 +231,12 @@ export class TargetsTable {
       cells[0]!,
       el("td", {}, label),
       el("td", {}, floe),
-      el("td", {}, time),
+      el("td", {}, time, timeProblem),
       ...cells.slice(1),
     );
     row.addEventListener("click", (e) => this.handlers.onSelect(id, e.shiftKey));
     rowKeys(row, id, this.handlers);
     keepTextUnselected(row);
-    return { row, cells, label, floe, time };
+    return { row, cells, label, floe, time, timeProblem };
   }
 }

@@ -23,14 +23,16 @@ export type FloePickOutcome = { readonly pick: FloePick; readonly on: PredictOn 
 /** Target `target` of the current strip, with its floe id, predicted on another strip; undefined when no other strip lacks the floe. */
 export function floePickOf(p: Project, target: string): FloePickOutcome | undefined {
   const here = currentStripId(p);
-  let sightings: ReturnType<typeof floeSightings>["sightings"];
+  let placed: ReturnType<typeof floeSightings>;
   try {
-    sightings = floeSightings(p).sightings;
+    placed = floeSightings(p);
   } catch (e) {
     if (!(e instanceof StripProblem)) throw e;
     return { problem: `no prediction: ${e.message}` };
   }
-  const seen = sightings.find((s) => s.strip === here && s.target === target);
+  const seen = placed.sightings.find((s) => s.strip === here && s.target === target);
+  const unplaced = placed.unplaced.find((u) => u.strip === here && u.target === target);
+  if (unplaced) return { problem: `no prediction: its time: ${unplaced.what}` };
   if (!seen) return undefined;
   const pick: FloePick = { floe: seen.floe, strip: here, time: seen.time, X: seen.X, Y: seen.Y };
   const at = parseInstant(seen.time);

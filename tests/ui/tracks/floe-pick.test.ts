@@ -31,4 +31,20 @@ describe("floePickOf: a floe picked on the current strip, and the strip of anoth
     expect(floePickOf(project, "F5")).toBeUndefined();
     expect(floePickOf(chooseStrip("A")(project), "no such target")).toBeUndefined();
   });
+
+  it("a time the tracks cannot read keeps out that target's prediction alone", () => {
+    const timeOf = (id: string, time: string): Project => ({
+      ...withoutB,
+      targets: withoutB.targets.map((t) => (t.id === id ? { ...t, time } : t)),
+    });
+    expect(withoutB.targets.some((t) => t.id === "F6" && t.floe === "F6")).toBe(true);
+    // Another floe's time unreadable (as an older save may hold it): F5 is predicted as before.
+    const other = floePickOf(timeOf("F6", "12 March 1975"), "F5");
+    expect(other && "pick" in other ? other.on : other).toEqual((floePickOf(withoutB, "F5") as { on: unknown }).on);
+    // F5's own: no prediction, and why, in words rather than a member's path.
+    expect(floePickOf(timeOf("F5", "2024-04-16 10:23"), "F5")).toEqual({
+      problem:
+        "no prediction: its time: '2024-04-16 10:23' has no time zone: add Z for UTC or the offset, e.g. 2024-04-16 10:23Z or 2024-04-16 10:23-08:00",
+    });
+  });
 });

@@ -1,7 +1,17 @@
 import { readFileSync } from "node:fs";
 import { describe, expect, it, vi } from "vitest";
 import { fitModel } from "../../../src/geometry";
-import { addStrip, chooseStrip, floeSightings, moveControl, setFlightLine, stripsOf } from "../../../src/state";
+import {
+  addStrip,
+  chooseStrip,
+  floeSightings,
+  moveControl,
+  setFlightLine,
+  stripNameOf,
+  stripsOf,
+  type Project,
+} from "../../../src/state";
+import { buildTracks } from "../../../src/tracks";
 import { ProjectTracks } from "../../../src/ui/tracks/project-tracks";
 import type { FloeSighting } from "../../../src/ui/tracks/tracks-ui";
 import { readTwoPassSample } from "../../../src/ui/two-pass-sample";
@@ -88,5 +98,40 @@ describe("ProjectTracks: the project's floe sightings for app.tracks", () => {
     const noFloes = { ...none, targets: none.targets.map(({ floe: _f, ...t }) => t) };
     await tracks.draw(noFloes);
     expect(shown).toEqual([]);
+  });
+
+  it("leaves out a floe target whose time cannot be read, alone: the other floes' legs stay, and it is named by id and strip", async () => {
+    // As a file or an older save may hold it (the targets table refuses it now): F5 on strip A, the current one.
+    const timeOf = (q: Project, time: string): Project => ({
+      ...q,
+      targets: q.targets.map((t) => (t.id === "F5" ? { ...t, time } : t)),
+    });
+    const all = floeSightings(project);
+    const legsOf = (sightings: typeof all.sightings) =>
+      buildTracks(sightings, all.frame, false).tracks.reduce((n, t) => n + t.legs.length, 0);
+    // truth.json's 33 legs, each floe seen once on each strip.
+    expect(legsOf(all.sightings)).toBe(33);
+    const { tracks, shown, said } = recorded();
+    for (const [time, why] of [
+      ["2024-04-16 10:23", "'2024-04-16 10:23' has no time zone: add Z for UTC or the offset, e.g. 2024-04-16 10:23Z"],
+      ["12 March 1975", "'12 March 1975' is not an ISO 8601 time with a zone, e.g. 2024-03-01T14:05:00Z"],
+    ] as const) {
+      const bad = timeOf(project, time);
+      const placed = floeSightings(bad);
+      expect(placed.unplaced.map((u) => [u.target, u.strip, u.member])).toEqual([["F5", "A", "targets[4].time"]]);
+      // Every sighting but F5's on A: F5's one leg goes, the other 32 stay.
+      expect(placed.sightings).toEqual(all.sightings.filter((s) => !(s.strip === "A" && s.target === "F5")));
+      expect(legsOf(placed.sightings)).toBe(32);
+      await tracks.draw(bad);
+      expect(shown.at(-1)!.map(({ truth: _t, ...s }) => s)).toEqual(placed.sightings);
+      const name = stripNameOf(stripsOf(bad)[0]!);
+      expect(said.at(-1)).toContain(`target F5 (floe F5) on strip ${name}: ${why}`);
+      expect(said.at(-1)).not.toContain("targets[4]");
+    }
+    expect(said).toHaveLength(2);
+    // Put right, every leg is back and nothing more is said.
+    await tracks.draw(project);
+    expect(shown.at(-1)).toHaveLength(all.sightings.length);
+    expect(said).toHaveLength(2);
   });
 });

@@ -144,6 +144,27 @@ test("New, other units typed without their radio: what was typed is made; each l
   expect((await current(page)).map).toEqual({ kind: "planar", units: "nmi", kmPerUnit: 1.852 });
 });
 
+test("a new project's advice in Diagnostics holds while it is empty: it goes with the strip image, and an undo does not bring it back", async ({
+  page,
+}) => {
+  await page.goto("/");
+  await expect(rows(page, "targets")).toHaveCount(5);
+  await newProject(page, "Beaufort 1974, strip 4");
+  const notice = page.locator("#notice");
+  await expect(notice).toContainText('New project "Beaufort 1974, strip 4": empty, with a planar map in km');
+  // The map image alone: still no strip, no point, and the advice (open the strip image first) still holds.
+  await page.locator("#open-map-image").setInputFiles({ name: "chart.png", mimeType: "image/png", buffer: MAP });
+  await expect(status(page)).toContainText("Opened chart.png");
+  await expect(notice).toContainText("Open the strip image first.");
+  await page.locator("#open-strip-image").setInputFiles({ name: "strip4.png", mimeType: "image/png", buffer: STRIP });
+  await expect(status(page)).toContainText("Opened strip4.png");
+  await expect(notice).toHaveText("");
+  // Undone, the project is empty of a strip again, but the advice was read: it stays gone.
+  await page.keyboard.press("Control+z");
+  await expect.poll(async () => (await current(page)).strip.image).toBeUndefined();
+  await expect(notice).toHaveText("");
+});
+
 test("the list: rename (undoable), duplicate with its images, delete and its undo until a reload, delete the open one", async ({
   page,
 }) => {

@@ -2,6 +2,7 @@
 import { DEFAULT_MODEL } from "../geometry";
 import { IDENTITY_LINE } from "../strip";
 import { OSM_TILES, type MapSetup, type Project } from "./project";
+import { stripsOf } from "./strips";
 
 /** A new project's map when nothing else is asked: planar, one unit a kilometre (the page says so). */
 export const KM_MAP: MapSetup = { kind: "planar", kmPerUnit: 1, units: "km" };
@@ -16,3 +17,7 @@ export const GEOGRAPHIC_MAP: MapSetup = { kind: "geographic", crs: "", tiles: OS
 export function emptyProject(name: string, map: MapSetup = KM_MAP): Project {
   return { name, model: DEFAULT_MODEL, strip: { line: IDENTITY_LINE }, map, controls: [], targets: [] };
 }
+
+/** Still as emptyProject made it, whatever its map: no strip image, no controls, no targets, on any strip. */
+export const isEmptyProject = (p: Project): boolean =>
+  stripsOf(p).every((s) => s.strip.image === undefined && s.controls.length === 0 && s.targets.length === 0);

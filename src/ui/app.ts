@@ -220,7 +220,7 @@ export class App {
     this.autosave = kept?.autosave;
     this.session = kept && this.newSession(kept);
     const note = openingNote(this.projects, kept);
-    if (note) this.diagnostics.setNotice(note);
+    if (note) this.diagnostics.setNotice(note, start);
     // Fetch proj4 now, so a switch to a geographic map does not wait for it.
     void loadProjections().catch(() => undefined);
     this.toolChanged("select");
@@ -609,6 +609,7 @@ export class App {
     const current = outcome.ok ? outcome.solution : undefined;
     const reference = outcome.ok ? undefined : solution;
     this.diagnostics.render(outcome, reference);
+    this.diagnostics.follow(project);
     this.toolbar.render(project.model, this.tools?.tool ?? "select", this.history.undoLabel, this.history.redoLabel);
     const placed = placedOf(outcome);
     this.stripSetup.render(

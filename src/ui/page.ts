@@ -3,6 +3,7 @@ import { repairedNote, type Autosave, type Saved } from "../state";
 import { el } from "./dom";
 import { lazyPart } from "./lazy";
 import { splitter } from "./panes/splitter";
+import type { PassingNote } from "./panels/diagnostics-panel";
 import type { ProjectsUi } from "./projects/projects-ui";
 import type { Sample } from "./sample";
 
@@ -80,20 +81,36 @@ export interface Kept {
   readonly saved: Saved;
 }
 
-/** What the page says on opening: the project reopened or refused, and storage that cannot be used. */
-export function openingNote(projects: ProjectsUi | undefined, kept: Kept | undefined): string {
+/**
+ * What the page says on opening: the project reopened or refused, and storage that cannot be
+ * used. A new project's advice is a PassingNote: it goes once it no longer holds, the rest stays.
+ */
+export function openingNote(projects: ProjectsUi | undefined, kept: Kept | undefined): string | PassingNote {
   const saved = kept?.saved.project;
-  const notes = [
+  const opened =
     projects?.openingNote(saved) ??
-      (saved instanceof Error
-        ? `The autosaved project could not be used (${saved.message}); opened the sample instead.`
-        : saved
-          ? "Reopened your autosaved project; Reset to sample puts the sample back."
-          : ""),
-    kept?.autosave.unavailable
-      ? `This browser's IndexedDB cannot be used (${kept.autosave.unavailable}): the project is kept in localStorage, but opened images are not kept across a reload.`
-      : "",
-  ].filter((n) => n);
-  if (kept?.saved.repaired && notes.length) notes[0] += repairedNote(kept.saved.repaired);
-  return notes.join(" ");
+    (saved instanceof Error
+      ? `The autosaved project could not be used (${saved.message}); opened the sample instead.`
+      : saved
+        ? "Reopened your autosaved project; Reset to sample puts the sample back."
+        : "");
+  const storage = kept?.autosave.unavailable
+    ? `This browser's IndexedDB cannot be used (${kept.autosave.unavailable}): the project is kept in localStorage, but opened images are not kept across a reload.`
+    : "";
+  const repaired = kept?.saved.repaired ? repairedNote(kept.saved.repaired).trim() : "";
+  if (typeof opened === "string") {
+    const notes = [opened, storage].filter((n) => n);
+    // The repairs follow the first note as its next sentence.
+    if (repaired && notes.length) notes[0] += ` ${repaired}`;
+    return notes.join(" ");
+  }
+  const lasting = [repaired, storage].filter((n) => n).join(" ");
+  let passing: PassingNote | undefined = opened;
+  return (p) => {
+    const text = passing?.(p);
+    // Gone for good once it no longer holds.
+    if (text === undefined) passing = undefined;
+    const said = [text ?? "", lasting].filter((n) => n).join(" ");
+    return said || undefined;
+  };
 }

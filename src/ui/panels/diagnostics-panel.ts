@@ -4,6 +4,13 @@ import type { Outcome, Solution } from "../fit/fitting";
 import { sig, withSd, type FlightpathDetails } from "../../geometry";
 import { adviceFor, cautionsIn } from "./advice";
 import { planarUnitName, withUnit } from "../setup/units";
+import type { Project } from "../../state";
+
+/**
+ * A notice that holds while the project is as it says (a new project's advice, while it is
+ * empty): its text for the project as it is, or undefined once it no longer holds.
+ */
+export type PassingNote = (p: Project) => string | undefined;
 
 /**
  * What the fit says about itself: the model's warnings as sentences, its k and conditioning;
@@ -14,6 +21,8 @@ export class DiagnosticsPanel {
   private readonly list = el("ul");
   private readonly status = el("p", { id: "fit-status" });
   private readonly notice = el("p", { id: "notice" });
+  /** The notice shown, while it follows the project. */
+  private passing: PassingNote | undefined;
 
   constructor() {
     this.element = el(
@@ -26,9 +35,22 @@ export class DiagnosticsPanel {
     );
   }
 
-  /** A line about the project rather than the fit (e.g. a saved project that could not be used). */
-  setNotice(text: string): void {
-    this.notice.textContent = text;
+  /**
+   * A line about the project rather than the fit (e.g. a saved project that could not be used);
+   * a PassingNote is said for `p` and follows the project (follow) until it no longer holds.
+   */
+  setNotice(text: string | PassingNote, p?: Project): void {
+    this.passing = typeof text === "function" ? text : undefined;
+    this.notice.textContent = typeof text === "function" ? "" : text;
+    if (p) this.follow(p);
+  }
+
+  /** The notice for the project as it is now: a passing one that no longer holds goes, for good (an undo does not bring it back). */
+  follow(p: Project): void {
+    if (!this.passing) return;
+    const text = this.passing(p);
+    if (text === undefined) this.passing = undefined;
+    if (this.notice.textContent !== (text ?? "")) this.notice.textContent = text ?? "";
   }
 
   /** What `outcome` says; `reference`, a refused fit's last good one, drawn dashed on the map. */

@@ -3,6 +3,7 @@ import {
   autosaveKey,
   copyName,
   emptyProject,
+  isEmptyProject,
   projectNameProblem,
   renameProject,
   type Autosave,
@@ -18,6 +19,7 @@ import { leaveOpenedNote, openedName, pageUrl, rememberOpened, type Opening, typ
 import { ProjectsBar } from "./projects-bar";
 import type { ProjectsActions, ProjectsDialog } from "./projects-dialog";
 import { lazyPart } from "../lazy";
+import type { PassingNote } from "../panels/diagnostics-panel";
 import "./projects.css";
 
 /** What the projects ask of the app. */
@@ -141,7 +143,7 @@ export class ProjectsUi {
   }
 
   /** What the page says about the project it opened (`saved`: what the autosave had; an Error: unusable). */
-  openingNote(saved: Project | Error | undefined): string {
+  openingNote(saved: Project | Error | undefined): string | PassingNote {
     const { opening: o, missing } = this.context;
     const p = this.host.history.current;
     const gone =
@@ -155,11 +157,8 @@ export class ProjectsUi {
       return `${gone}The autosaved project could not be used (${saved.message}); opened ${fallback} instead, and kept the saved file aside.`;
     if (!saved) return `${gone}"${o.entry.name}" had nothing saved yet: it starts from ${fallback}.`;
     if (this.context.opened !== undefined) return this.context.opened;
-    if (o.created) {
-      const m = p.map;
-      const map = m.kind === "planar" ? `a planar map in ${m.units} (${m.kmPerUnit} km per unit)` : "a geographic map";
-      return `New project "${p.name}": empty, with ${map}; change the map under it. Open the strip image first.`;
-    }
+    // The new project's advice holds while it is empty: it goes with the strip image, or the first point.
+    if (o.created) return (q) => (isEmptyProject(q) ? newProjectNote(q) : undefined);
     return `${gone}Reopened your autosaved project "${p.name}".${o.entry.template ? " Reset to sample puts the sample back." : ""}`;
   }
 
@@ -393,4 +392,11 @@ export class ProjectsUi {
     this.dialog?.say(text);
     this.host.say(text, true);
   }
+}
+
+/** A new project's advice: what it holds, its map, where to start (while it is empty). */
+function newProjectNote(p: Project): string {
+  const m = p.map;
+  const map = m.kind === "planar" ? `a planar map in ${m.units} (${m.kmPerUnit} km per unit)` : "a geographic map";
+  return `New project "${p.name}": empty, with ${map}; change the map under it. Open the strip image first.`;
 }

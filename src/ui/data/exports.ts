@@ -32,10 +32,13 @@ export function targetRecords(solution: Solution): TargetRecord[] {
   return projectTargets(project.targets, derived.strip, fit, derived.map, isGeographic(project));
 }
 
+/** Each target's error estimate in km, the targets table's. */
+const errorsKm = (solution: Solution): number[] =>
+  Array.from(errorEstimates(solution), (e) => e * solution.derived.map.kmPerUnit);
+
 /** The targets CSV, with the table's error estimate (km) as the last column. */
 export function targetsCsv(solution: Solution): string {
-  const km = solution.derived.map.kmPerUnit;
-  const errors = Array.from(errorEstimates(solution), (e) => e * km);
+  const errors = errorsKm(solution);
   const { project } = solution,
     geographic = isGeographic(project);
   // True positions, where the project has any, as the import reads them back.
@@ -56,7 +59,11 @@ export function targetsCsv(solution: Solution): string {
   });
 }
 
-/** The targets, the fitted flight path and the controls as GeoJSON (a geographic map only: throws PLANAR_GEOJSON otherwise). */
+/**
+ * The targets (each with the table's error estimate in km, as the CSV's ERROR_COLUMN, where it is
+ * finite), the fitted flight path and the controls as GeoJSON (a geographic map only: throws
+ * PLANAR_GEOJSON otherwise).
+ */
 export function targetsGeoJson(solution: Solution): string {
   const { project, derived, fit } = solution;
   if (!isGeographic(project)) throw new Error(PLANAR_GEOJSON);
@@ -69,6 +76,7 @@ export function targetsGeoJson(solution: Solution): string {
     {
       model: project.model,
       targets: targetRecords(solution),
+      targetProperties: errorsKm(solution).map((e) => (Number.isFinite(e) ? { [ERROR_COLUMN]: e } : {})),
       path,
       controls: project.controls.map((c) => {
         const r = quality.get(c.id)?.residual;

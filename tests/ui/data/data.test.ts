@@ -96,6 +96,24 @@ describe("exports", () => {
     expect(kinds).toContain("flight-path");
   });
 
+  it("GeoJSON's targets carry the CSV's error estimate in km, target by target", () => {
+    const g = solved(geographic);
+    const csv = parseCsv(targetsCsv(g), "t.csv");
+    const fromCsv = new Map(
+      csv.rows.map((r) => [r.fields[csv.header.indexOf("id")], Number(r.fields[csv.header.indexOf(ERROR_COLUMN)])]),
+    );
+    const targets = (
+      JSON.parse(targetsGeoJson(g)) as { features: { properties: Record<string, unknown> }[] }
+    ).features.filter((f) => f.properties.kind === "target");
+    expect(targets).toHaveLength(geographic.targets.length);
+    for (const f of targets) {
+      const e = f.properties[ERROR_COLUMN];
+      expect(typeof e).toBe("number");
+      expect(e).toBeGreaterThan(0);
+      expect(e).toBe(fromCsv.get(f.properties.id as string));
+    }
+  });
+
   it(".points and the project file read back to the same controls and project", () => {
     for (const p of [ling, chukchi, geographic]) {
       const back = readPoints(controlsPoints(p, solved(p)), "c.points");

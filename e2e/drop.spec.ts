@@ -95,6 +95,8 @@ test("a CSV dropped asks what it holds: targets added with their true positions,
   const dialog = page.locator("#csv-use");
   await expect(dialog).toBeVisible();
   await expect(dialog).toContainText(`${XSS_IMG}.csv is a CSV`);
+  // Pixels and a true position, no map position: targets, chosen to begin with.
+  await expect(page.locator("#csv-use-add-targets")).toBeChecked();
   await page.keyboard.press("Escape");
   await expect(dialog).toHaveCount(0);
   await expect(status(page)).toContainText("Cancelled: nothing read");

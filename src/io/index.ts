@@ -72,6 +72,7 @@ export {
 } from "./points";
 export {
   guessMapping,
+  holdsControls,
   readMapped,
   NUMERIC_FIELDS,
   type ColumnMapping,

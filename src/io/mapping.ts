@@ -103,6 +103,18 @@ export function guessMapping(
   return { mapping, missing: required.filter((f) => mapping[f] === undefined) };
 }
 
+/**
+ * Does a header look like control pairs (a pixel and a map position each: col, row and X, Y or
+ * lon, lat found by guessMapping) rather than targets (pixels only, perhaps a true position)?
+ *
+ * @example holdsControls(["name", "pixel_x", "pixel_y", "easting", "northing"]) // true
+ * @example holdsControls(["id", "col", "row", "true_X", "true_Y"]) // false
+ */
+export function holdsControls(header: readonly string[]): boolean {
+  const planar = guessMapping(header, ["col", "row", "X", "Y"]).missing.length === 0;
+  return planar || guessMapping(header, ["col", "row", "lon", "lat"]).missing.length === 0;
+}
+
 /** A row read through a mapping: the fields it maps, numbers parsed, with its line. */
 export interface MappedRow {
   readonly line: number;

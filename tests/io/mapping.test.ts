@@ -1,5 +1,5 @@
 import { describe, expect, it } from "vitest";
-import { InputError, guessMapping, parseCsv, readMapped } from "../../src/io";
+import { InputError, guessMapping, holdsControls, parseCsv, readMapped } from "../../src/io";
 
 describe("guessMapping", () => {
   it("recognises common names, pixel x/y versus map X/Y by case", () => {
@@ -58,5 +58,18 @@ describe("readMapped", () => {
     expect(() => readMapped(table, { id: "Name", col: "nope" }, ["id"])).toThrow(
       /^c\.csv:1: column 'nope' \(for col\) is not in the header/,
     );
+  });
+});
+
+describe("what a header holds", () => {
+  it("control pairs where col, row and a map position are all found; targets otherwise", () => {
+    expect(holdsControls(["name", "pixel_x", "pixel_y", "easting", "northing"])).toBe(true);
+    expect(holdsControls(["id", "col", "row", "lon", "lat"])).toBe(true);
+    // Pixels only, or pixels with a true position: targets.
+    expect(holdsControls(["id", "col", "row"])).toBe(false);
+    expect(holdsControls(["id", "col", "row", "label", "true_X", "true_Y"])).toBe(false);
+    expect(holdsControls(["id", "col", "row", "true_lon", "true_lat"])).toBe(false);
+    // A map position without its pixel is no pair either.
+    expect(holdsControls(["id", "X", "Y"])).toBe(false);
   });
 });

@@ -4,6 +4,7 @@ import {
   InputError,
   ProjectError,
   guessMapping,
+  holdsControls,
   parseCsv,
   readMapped,
   readPoints,
@@ -264,7 +265,7 @@ export class DataActions {
       );
       return;
     }
-    const what = await askWhatCsvHolds(file.name);
+    const what = await askWhatCsvHolds(file.name, await likelyUse(file));
     if (what === undefined) this.host.say(`Cancelled: nothing read from ${file.name}.`);
     else await this.open(file, what);
   }
@@ -279,5 +280,19 @@ export class DataActions {
       return undefined;
     }
     return readMapped(table, chosen, required);
+  }
+}
+
+/** The header's bytes read to guess what a dropped CSV holds: a header is one line, short. */
+const HEADER_BYTES = 1 << 16;
+
+/** What a CSV most likely holds, from its header: control pairs when it has map columns, else targets. */
+async function likelyUse(file: File): Promise<CsvUse> {
+  try {
+    const text = await file.slice(0, HEADER_BYTES).text();
+    const line = text.split(/\r?\n/).find((l) => l.trim() !== "" && !l.startsWith("#"));
+    return line !== undefined && !holdsControls(parseCsv(line, file.name).header) ? "add targets" : "controls";
+  } catch {
+    return "controls"; // an unreadable header is for the reading itself to name
   }
 }

@@ -87,18 +87,18 @@ export type CsvUse = "controls" | "add targets" | "replace targets";
 
 /**
  * Ask what a CSV dropped on the page holds: a modal `<dialog>` with three choices (controls
- * added; targets added; targets in place of the project's). Resolves to the choice, undefined on
- * Cancel or Esc. The file name reaches the page as text only.
+ * added; targets added; targets in place of the project's), `likely` chosen to begin with.
+ * Resolves to the choice, undefined on Cancel or Esc. The file name reaches the page as text only.
  */
-export function askWhatCsvHolds(file: string): Promise<CsvUse | undefined> {
+export function askWhatCsvHolds(file: string, likely: CsvUse = "controls"): Promise<CsvUse | undefined> {
   const choices: readonly [CsvUse, string][] = [
     ["controls", "control pairs (pixel and map position each), added to the project's"],
     ["add targets", "targets (pixels), added to the project's"],
     ["replace targets", "targets (pixels), in place of the project's"],
   ];
-  const radios = choices.map(([value, text], i) => {
+  const radios = choices.map(([value, text]) => {
     const input = el("input", { type: "radio", name: "csv-use", id: `csv-use-${value.replace(" ", "-")}`, value });
-    input.checked = i === 0;
+    input.checked = value === likely;
     return el("p", {}, input, " ", el("label", { for: input.id }, text));
   });
   const ok = el("button", { type: "submit", id: "csv-use-ok" }, "Read the file");

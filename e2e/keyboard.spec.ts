@@ -88,6 +88,7 @@ test("a target added at the strip's cursor with Space, then deleted from its row
   for (let i = 0; i < 3; i++) await page.keyboard.press("Shift+ArrowUp");
   await page.keyboard.press(" ");
   await expect(rows(page, "targets")).toHaveCount(6);
+  await expect(page.locator("#tool-status")).toContainText("Enter again for another");
   expect((await project(page)).targets.map((t) => t.id)).toEqual([...before.targets.map((t) => t.id), "T1"]);
   await page.keyboard.press("Escape");
   await tabTo(page, '#targets-table tbody tr[data-id="T1"]');

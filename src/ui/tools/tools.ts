@@ -277,7 +277,7 @@ export class Tools {
       this.host.run(`add target ${id}`, addTarget({ id, strip: p }));
       this.host.added("target", id);
       this.host.say(
-        `Added target ${id}; its map position is in the targets table. Click again for another, Esc to stop.`,
+        `Added target ${id}; its map position is in the targets table. ${keys ? "Enter" : "Click"} again for another, Esc to stop.`,
       );
     } else if (this.tool === "measure") {
       if (this.stripPoints.length >= 2) return;

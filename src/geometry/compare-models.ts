@@ -68,20 +68,27 @@ export function compareModels(
       return { model, refused: e instanceof Error ? e.message : String(e), warnings: [], condition: NaN };
     }
     const loo: number[] = [];
+    let refusedWithout: string | undefined;
     controls.forEach((c, i) => {
       if (c.enabled === false) return;
       try {
         const rest = controls.map((d, j) => (j === i ? { ...d, enabled: false } : d));
         const e = miss(fitModel(model, rest, QUICK), c);
         if (Number.isFinite(e)) loo.push(e);
-      } catch {
+      } catch (e) {
         // Refused without this control: it has no leave-one-out error.
+        refusedWithout ??= e instanceof Error ? e.message : String(e);
       }
     });
     const onTargets = known.map((p) => miss(fit, p)).filter(Number.isFinite);
+    // No leave-one-out at all says why, not only a blank.
+    const noLoo =
+      loo.length === 0 && refusedWithout !== undefined
+        ? [`no leave-one-out error: without any one control the model refuses (${refusedWithout})`]
+        : [];
     return {
       model,
-      warnings: fit.diagnostics.warnings,
+      warnings: [...fit.diagnostics.warnings, ...noLoo],
       condition: fit.diagnostics.condition,
       leaveOneOut: summary(loo),
       targets: summary(onTargets),

@@ -34,5 +34,15 @@ describe("compareModels on the paper's Table 1 (the story of Table 2)", () => {
   it("gives leave-one-out errors over the controls where a model survives losing one", () => {
     expect(row("ling1978").leaveOneOut!.n).toBe(5);
     expect(row("ling1978").leaveOneOut!.rms).toBeGreaterThan(0);
+    expect(row("ling1978").warnings.join(" ")).not.toMatch(/no leave-one-out/);
+  });
+
+  it("says why where no refit survives losing a control: the five-term polynomials on five controls", () => {
+    for (const m of ["derenyi1974", "leberl1972"]) {
+      expect(row(m).leaveOneOut).toBeUndefined();
+      expect(row(m).warnings.join(" ")).toMatch(
+        /no leave-one-out error: without any one control the model refuses \(.+\)/,
+      );
+    }
   });
 });

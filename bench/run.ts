@@ -13,10 +13,20 @@
  * Then the command line's section (bench/cli.ts): spawned runs, wall time and peak memory.
  */
 import { GeneralGcpTransformer } from "@allmaps/transform";
-import { fitFlightpath, fitLing1978, type Control, type FlightpathDiagnostics, type Transform } from "../src/geometry";
+import {
+  fitFlightpath,
+  fitLing1978,
+  loadInverse,
+  type Control,
+  type FlightpathDiagnostics,
+  type Transform,
+} from "../src/geometry";
 import { realistic130km, seededRng, turnInWindOffLine } from "../src/sim";
 import { resampleBench, resampleHeadline, resampleTable } from "./resample";
 import { cliBench } from "./cli";
+
+// The inverse is fetched on demand in the app; here from the start, as the command line has it.
+await loadInverse();
 
 // --cli-only: the command line's section alone (bench/cli.ts); --cli-10m adds its 10 M point case; --no-cli leaves it out.
 if (process.argv.includes("--cli-only")) {

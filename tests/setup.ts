@@ -1,10 +1,11 @@
 import { expect } from "vitest";
 import fc from "fast-check";
 import { loadProjections } from "../src/crs";
-import { loadModels } from "../src/geometry";
+import { loadInverse, loadModels } from "../src/geometry";
 
-// The app loads proj4 and the models but the default on demand; the tests have them from the start, as the command line does.
-await Promise.all([loadProjections(), loadModels()]);
+// The app loads proj4, the models but the default and the default's inverse on demand; the tests have them from the
+// start, as the command line does.
+await Promise.all([loadProjections(), loadModels(), loadInverse()]);
 
 interface NearPoint {
   X: number;

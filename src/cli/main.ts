@@ -1,14 +1,14 @@
 #!/usr/bin/env node
 /** The unbend command line: `unbend transform|inverse --controls C.csv | --project P.json --points P.csv`, `unbend rectify|geoloc --project P.json --strip SCAN --out ...`, `unbend --help`, `unbend --version`. */
 import { loadProjections } from "../crs";
-import { loadModels } from "../geometry";
+import { loadInverse, loadModels } from "../geometry";
 import { callerDirectory, openRegular, readText } from "./files";
 import { MAX_POINTS_BYTES } from "./limits";
 import { stdoutSink, stdoutWasClosed } from "./output";
 import { RASTER_COMMANDS, runRaster } from "./raster-run";
 import { runWith } from "./run";
 
-await Promise.all([loadProjections(), loadModels()]);
+await Promise.all([loadProjections(), loadModels(), loadInverse()]);
 // Relative paths, read and written, are the caller's (npm runs its scripts in the package's root).
 try {
   process.chdir(callerDirectory(process.env, process.cwd()));

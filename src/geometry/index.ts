@@ -28,6 +28,7 @@ export { fitLing1978 } from "./ling1978";
 export { fitSimilarity2 } from "./similarity2";
 export {
   fitFlightpath,
+  loadInverse,
   LOO_MAX_CONTROLS,
   type FlightpathOptions,
   type FlightpathDetails,

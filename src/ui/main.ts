@@ -6,7 +6,7 @@ import "./styles/controls.css";
 import "./styles/images.css";
 import "./styles/data.css";
 import { loadProjections } from "../crs";
-import { loadModels } from "../geometry";
+import { loadInverse, loadModels } from "../geometry";
 import { autosaveKey, emptyProject, imageKeysOf, ProjectShelf, type Project, type Saved } from "../state";
 import { App } from "./app";
 import { el } from "./dom";
@@ -108,6 +108,8 @@ async function start(): Promise<void> {
   root.textContent = "Loading…";
   const params = new URLSearchParams(window.location.search);
   let what = "the project";
+  // The fit's inverse (the tools' predictions, the floes' on other strips), fetched while the projects are read.
+  const inverse = loadInverse().catch(() => undefined);
   try {
     const storage = storageOrUndefined();
     const shelf = await ProjectShelf.open(window.indexedDB, storage, SAMPLES);
@@ -133,6 +135,7 @@ async function start(): Promise<void> {
     if (sample.project.map.kind === "geographic" || project?.map.kind === "geographic") await loadProjections();
     // So do the models but the default, when a strip is fitted by one (a failure is the app's to say).
     if (usesOnDemandModel(project ?? sample.project)) await loadModels().catch(() => undefined);
+    await inverse;
     // The page's address names what it shows (a reload opens it again); the deletion's undo is the app's now.
     const deleted = deletedId === undefined ? undefined : await shelf.find(deletedId);
     if (own) rememberOpened(storage, entry.id);

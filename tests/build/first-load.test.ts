@@ -26,6 +26,7 @@ const LAZY_MODULES: readonly RegExp[] = [
   /src\/ui\/tools\/shortcuts\.ts$/,
   /src\/ui\/tracks\/tracks-view\.ts$/,
   /src\/raster\//,
+  /src\/geometry\/flightpath\/inverse/,
 ];
 
 /** The app built as `npm run build` builds it (vite.config.ts), in memory. */

@@ -5,11 +5,29 @@
  */
 import { runoutLength, runoutSlope, runoutValue, splineAt, splineSecondDerivatives } from "../spline";
 import type { Diagnostics, MapPoint, StripPoint, Transform } from "../types";
-import { invertInto, invertPoint, inverseState, type InverseState } from "./inverse";
+import type { InverseState } from "./inverse";
 import { BATCH_CHUNK, STRIDE, mapRun } from "./map-run";
 import { pathAt, pathState, type LinearCrab, type PathState, type Wind } from "./path";
 
 export type { LinearCrab, Wind } from "./path";
+
+/** The inverse's code (inverse.ts and its loops), fetched by loadInverse: the app's first load leaves it out. */
+let inverseCode: typeof import("./inverse") | undefined;
+
+/**
+ * Fetch the inverse (toImage, toImageInto) before it is first asked for: the app's first load
+ * leaves its code out (docs/performance.md, "First load"); the command line and the tests load
+ * it at their start, as they do the other models.
+ */
+export async function loadInverse(): Promise<void> {
+  inverseCode ??= await import("./inverse");
+}
+
+/** The loaded inverse, or an Error that says it is not (a caller's slip, never the controls' fault). */
+function inverse(): typeof import("./inverse") {
+  if (!inverseCode) throw new Error("flightpath's inverse is not loaded yet (loadInverse)");
+  return inverseCode;
+}
 
 /**
  * Coefficients of the spline through values p on the knots, by slot: slot j + 1 holds interval j
@@ -146,12 +164,14 @@ export function piecewiseCubicTransform<D extends Diagnostics<"flightpath">>(
       mapInto(st, Sa, ta, Xa, Ya, flags);
     },
     toImage(X: number, Y: number): StripPoint {
-      invertPoint((inv ??= inverseState(st)), X, Y);
+      const code = inverse();
+      code.invertPoint((inv ??= code.inverseState(st)), X, Y);
       const S = inv.best[0]!;
       return { S, t: inv.best[1]!, extrapolated: !(S >= S0 && S <= S1) };
     },
     toImageInto(Xa: Float64Array, Ya: Float64Array, Sa: Float64Array, ta: Float64Array, flags?: Uint8Array): void {
-      invertInto((inv ??= inverseState(st)), Xa, Ya, Sa, ta, flags);
+      const code = inverse();
+      code.invertInto((inv ??= code.inverseState(st)), Xa, Ya, Sa, ta, flags);
     },
   });
 }

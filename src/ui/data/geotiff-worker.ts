@@ -6,7 +6,7 @@
  * goes back as a Blob. The page ends the worker to cancel.
  */
 import { loadProjections } from "../../crs";
-import { loadsOnDemand, loadModels } from "../../geometry";
+import { loadInverse, loadsOnDemand, loadModels } from "../../geometry";
 import { readScan, type RasterImage } from "../../raster";
 import { imageFromChunks, rectifiedGeoTiff, streamDeflate } from "./geotiff-export";
 import type { GeoTiffReply, GeoTiffRequest } from "./geotiff-messages";
@@ -22,6 +22,8 @@ scope.onmessage = async (e: MessageEvent<GeoTiffRequest>) => {
   try {
     if (project.map.kind === "geographic") await loadProjections();
     if (loadsOnDemand(project.model)) await loadModels();
+    // The resampler inverts every output pixel's map position through the fit.
+    await loadInverse();
     const image = await stripImage(e.data);
     for (const c of chunks) c.bitmap.close();
     const out = await rectifiedGeoTiff(project, image, { pixel, nearest }, streamDeflate, (f) =>

@@ -198,6 +198,10 @@ test("a CSV whose columns are not recognised asks for them; Esc cancels, OK read
   await page.locator("#map-column-id").selectOption({ label: "pt" });
   await page.locator("#map-column-col").selectOption({ label: "u" });
   await page.locator("#map-column-row").selectOption({ label: "v" });
+  // Beside each choice, what its column holds on the first row.
+  await expect(page.locator("#map-column-X-first")).toHaveText(" first row: 18");
+  await expect(page.locator("#map-column-col-first")).toHaveText(" first row: 12");
+  await expect(page.locator("#map-column-row-first")).toHaveText(" first row: -0.4");
   await page.locator("#map-columns-ok").click();
   await expect(dialog).toHaveCount(0);
   await expect(page.locator("#controls-table tbody tr")).toHaveCount(7);

@@ -274,7 +274,7 @@ export class DataActions {
   private async mapped(table: CsvTable, required: Field[]) {
     const { mapping, missing } = guessMapping(table.header, required);
     if (missing.length === 0) return readMapped(table, mapping, required);
-    const chosen = await chooseColumns(table.file, table.header, required, mapping, missing);
+    const chosen = await chooseColumns(table.file, table.header, required, mapping, missing, table.rows[0]?.fields);
     if (!chosen) {
       this.host.say(`Cancelled: nothing read from ${table.file}.`);
       return undefined;

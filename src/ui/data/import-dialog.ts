@@ -17,10 +17,14 @@ const MEANING: Readonly<Partial<Record<Field, string>>> = {
   enabled: "enabled",
 };
 
+/** A first row's value is shown to this many characters, then an ellipsis. */
+const FIRST_SHOWN = 24;
+
 /**
  * Ask which of a CSV's columns holds each required field: a modal `<dialog>` with one `<select>`
- * per field listing the header's columns, the guesses chosen. Resolves to the mapping on OK,
- * undefined on Cancel or Esc. Column names from the file reach the page as text only.
+ * per field listing the header's columns, the guesses chosen, and beside each what the chosen
+ * column holds on the first row (`first`, the file's first data row). Resolves to the mapping on
+ * OK, undefined on Cancel or Esc. Column names and values from the file reach the page as text only.
  */
 export function chooseColumns(
   file: string,
@@ -28,6 +32,7 @@ export function chooseColumns(
   required: readonly Field[],
   guess: ColumnMapping,
   missing: readonly Field[],
+  first?: readonly string[],
 ): Promise<ColumnMapping | undefined> {
   const selects = required.map((field) => {
     const select = el("select", { id: `map-column-${field}`, name: field, required: "" });
@@ -36,7 +41,15 @@ export function chooseColumns(
     const guessed = guess[field];
     const at = guessed === undefined ? -1 : header.indexOf(guessed);
     select.value = at === -1 ? "" : String(at);
-    return { field, select };
+    const sample = el("span", { class: "unbend-hint", id: `map-column-${field}-first` });
+    const show = () => {
+      const v = select.value === "" ? undefined : first?.[Number(select.value)];
+      sample.textContent =
+        v === undefined ? "" : ` first row: ${v.length > FIRST_SHOWN ? `${v.slice(0, FIRST_SHOWN)}…` : v}`;
+    };
+    select.addEventListener("change", show);
+    show();
+    return { field, select, sample };
   });
   const problem = el("p", { class: "unbend-error", role: "alert" });
   const ok = el("button", { type: "submit", id: "map-columns-ok" }, "Read the file");
@@ -46,8 +59,8 @@ export function chooseColumns(
     { method: "dialog" },
     el("h2", { id: "map-columns-title" }, "Which column is which?"),
     el("p", {}, `${file}: no column found for ${missing.join(", ")}. Choose the column for each field.`),
-    ...selects.map(({ field, select }) =>
-      el("p", {}, el("label", { for: select.id }, `${MEANING[field] ?? field} `), select),
+    ...selects.map(({ field, select, sample }) =>
+      el("p", {}, el("label", { for: select.id }, `${MEANING[field] ?? field} `), select, sample),
     ),
     problem,
     el("p", {}, ok, " ", cancel),

@@ -1,5 +1,5 @@
 import type { Page } from "@playwright/test";
-import { expect, openLing, test } from "./fixtures";
+import { expect, kept, newProject, openLing, test } from "./fixtures";
 
 /** A 1x1 grey PNG, served for every tile: tiles come from this test, never the network. */
 const TILE_PNG = Buffer.from(
@@ -27,7 +27,7 @@ const controlHeader = (page: Page) => page.locator("#controls-table thead th").a
 interface AppWindow {
   unbend: {
     history: {
-      current: { controls: { map: [number, number] }[] };
+      current: { controls: { map: [number, number] }[]; map: object };
       run(label: string, f: (p: unknown) => unknown): void;
     };
   };
@@ -279,4 +279,25 @@ test("a geographic project in EPSG:3413 without tiles: PROJ's X, Y in the table,
   await expect(page.getByRole("button", { name: "control G2 on the map" })).toBeVisible();
   await expect(page.locator("#map-pane .unbend-grid-label").first()).toContainText(/lon|lat/);
   expect(tiles.served).toEqual([]);
+});
+
+test("a page that opens on a geographic map offers planar km 1 to switch to, not an empty field", async ({ page }) => {
+  await newProject(page, "Opens in lon/lat");
+  await page.evaluate(() => {
+    const app = (window as unknown as AppWindow).unbend;
+    app.history.run("geographic", (p) => ({
+      ...(p as object),
+      map: { kind: "geographic", crs: "EPSG:3413", tiles: { url: "", attribution: "" } },
+    }));
+  });
+  await kept(page);
+  await page.reload();
+  await expect(page.locator("#map-kind-geographic")).toBeChecked();
+  await page.locator("#map-kind-planar").click();
+  await expect(page.locator("#map-kind-planar")).toBeChecked();
+  await expect(page.locator("#map-km-problem")).toHaveText("");
+  await expect(page.locator("#map-km")).toHaveValue("1");
+  await expect
+    .poll(() => page.evaluate(() => (window as unknown as AppWindow).unbend.history.current.map))
+    .toMatchObject({ kind: "planar", units: "km", kmPerUnit: 1 });
 });

@@ -2,6 +2,7 @@
 import { KNOWN_EPSG } from "../../crs";
 import {
   crsProblem,
+  KM_MAP,
   kmPerUnitProblem,
   OSM_TILES,
   projectionInUse,
@@ -245,6 +246,11 @@ export class MapSetupPanel {
       this.units.value = m.units;
       this.km.value = String(m.kmPerUnit);
       return;
+    }
+    // The planar fields, should the person switch: a new project's map (KM_MAP) until they were ever filled.
+    if (this.km.value === "" && KM_MAP.kind === "planar") {
+      this.units.value = KM_MAP.units;
+      this.km.value = String(KM_MAP.kmPerUnit);
     }
     this.crs.value = m.crs;
     this.noTiles.checked = m.tiles.url === "";

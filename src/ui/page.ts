@@ -42,7 +42,8 @@ export function layOut(
   ended: AbortSignal,
 ): void {
   root.replaceChildren(
-    el("header", {}, el("h1", {}, "unbend"), parts.projectsBar ?? "", parts.toolbar, parts.dataMenu),
+    // The project and its Data menu on the first row, the tools on the second (styles/page.css).
+    el("header", {}, el("h1", {}, "unbend"), parts.projectsBar ?? "", parts.dataMenu, parts.toolbar),
     parts.status,
     parts.notice,
     parts.panes,
@@ -51,7 +52,8 @@ export function layOut(
     el(
       "div",
       { class: "unbend-panels" },
-      el("div", {}, parts.controls, parts.targets),
+      // The targets scroll in a box of their own, no taller than the window: its sideways scrollbar is in reach.
+      el("div", {}, parts.controls, el("div", { class: "unbend-targets-box" }, parts.targets)),
       // Beside the tables, not above them: a row's click scrolls its table into view, not the panes out of it.
       el("div", {}, parts.strips, parts.diagnostics),
     ),

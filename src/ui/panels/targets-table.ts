@@ -8,6 +8,10 @@ import { el } from "../dom";
 import { degrees, geographic, head, KeyedRows, keepTextUnselected, rowKeys, setText } from "./table-rows";
 
 const EXTRAPOLATED = "extrapolated: outside the controls' S range";
+/** The time fields' width in characters: this at least (a date), and the longest time's, up to the most. */
+const TIME_CHARS = 10;
+/** A time with milliseconds and a UTC offset ("2024-04-16T10:21:52.832-08:00") and a character to spare. */
+const TIME_CHARS_MOST = 30;
 
 /** What the targets table asks of the app. */
 export interface TargetsTableHandlers {
@@ -50,7 +54,7 @@ const TIME_WANTED = "ISO 8601 with a zone, e.g.",
 /** Problem messages get ids of their own (aria-describedby); target ids may hold any character. */
 let problemIds = 0;
 
-/** What a target's row shows: the target, its cells' text (id, col, row, S, t, X, Y, ..., error vs truth), and its state. */
+/** What a target's row shows: the target, its cells' text (id, X, Y, ..., error vs truth, fields left out), and its state. */
 interface TargetView {
   readonly p: Project["targets"][number];
   readonly texts: readonly string[];
@@ -85,6 +89,10 @@ export class TargetsTable {
   private static readonly KEYS = " (Enter on a row selects it, Delete removes it)";
   private headRow = el("thead");
   private geographic: boolean | undefined;
+  /** How many text cells come before the label, floe and time fields (id, X, Y, lon and lat, error estimate). */
+  private lead = 0;
+  /** The time fields' width in characters: every one the same, as wide as the longest time needs. */
+  private timeChars = TIME_CHARS;
   private readonly rows: KeyedRows<TargetView, TargetRow>;
 
   constructor(private readonly handlers: TargetsTableHandlers) {
@@ -92,7 +100,7 @@ export class TargetsTable {
     this.rows = new KeyedRows(
       this.body,
       ({ p }) => p.id,
-      ({ p, texts }) => this.makeRow(p.id, texts.length),
+      ({ p, texts }) => this.makeRow(p.id, texts.length, this.lead),
       (r, { p, texts, extrapolated, selected }) => {
         texts.forEach((text, j) => setText(r.cells[j]!, text));
         setValue(r.label, p.label ?? "");
@@ -100,6 +108,7 @@ export class TargetsTable {
         r.floe.dataset["floe"] = p.floe ?? "";
         setValue(r.time, p.time ?? "");
         r.time.dataset["time"] = p.time ?? "";
+        if (r.time.size !== this.timeChars) r.time.size = this.timeChars;
         const title = extrapolated ? EXTRAPOLATED : "";
         if (r.row.title !== title) r.row.title = title;
         r.row.setAttribute("aria-selected", String(selected));
@@ -111,8 +120,14 @@ export class TargetsTable {
   private header(geo: boolean): boolean {
     if (this.geographic === geo) return false;
     this.geographic = geo;
+    // Where the fit puts a target first, then what the person types, then where it is on the strip:
+    // the id, map position and error estimate are in sight whatever the width (e2e/layout.spec.ts).
     const cols = [
       "id",
+      "X",
+      "Y",
+      ...(geo ? ["lon", "lat"] : []),
+      "error estimate (km)",
       "label",
       "floe",
       "time",
@@ -120,14 +135,11 @@ export class TargetsTable {
       "row",
       "S",
       "t",
-      "X",
-      "Y",
-      ...(geo ? ["lon", "lat"] : []),
-      "error estimate (km)",
       "true X",
       "true Y",
       "error vs truth (km)",
     ];
+    this.lead = cols.indexOf("label");
     this.headRow.replaceWith((this.headRow = head(cols)));
     return true;
   }
@@ -150,6 +162,9 @@ export class TargetsTable {
     const km = frames?.derived.map.kmPerUnit ?? NaN;
     const estimate = fitted ? errorEstimates(fitted, TARGET_ROWS) : undefined;
     const n = project.targets.length;
+    const shown = project.targets.slice(0, TARGET_ROWS);
+    const longest = shown.reduce((most, p) => Math.max(most, p.time?.length ?? 0), 0);
+    this.timeChars = Math.min(TIME_CHARS_MOST, Math.max(TIME_CHARS, longest + 1));
     setText(
       this.caption,
       (fitted ? "Targets projected onto the map" : "Targets (not projected: the fit is refused)") +
@@ -157,7 +172,7 @@ export class TargetsTable {
         TargetsTable.KEYS,
     );
     this.rows.sync(
-      project.targets.slice(0, TARGET_ROWS).map((p, i): TargetView => {
+      shown.map((p, i): TargetView => {
         const X = fitted ? fitted.targets[2 * i]! : NaN,
           Y = fitted ? fitted.targets[2 * i + 1]! : NaN;
         const tx = frames ? frames.truth[2 * i]! : NaN,
@@ -165,14 +180,14 @@ export class TargetsTable {
         const lonlat = geo && fitted ? fitted.derived.map.fromPlanar(X, Y) : undefined;
         const texts = [
           p.id,
-          fixed(p.strip[0], 1),
-          fixed(p.strip[1], 1),
-          coord(frames?.derived.targetS[i]),
-          coord(frames?.derived.targetT[i]),
           coord(X),
           coord(Y),
           ...(geo ? [degrees(lonlat?.[0]), degrees(lonlat?.[1])] : []),
           fixed(estimate ? estimate[i]! * km : NaN, 2),
+          fixed(p.strip[0], 1),
+          fixed(p.strip[1], 1),
+          coord(frames?.derived.targetS[i]),
+          coord(frames?.derived.targetT[i]),
           coord(tx),
           coord(ty),
           fixed(Math.hypot(X - tx, Y - ty) * km, 2),
@@ -182,15 +197,15 @@ export class TargetsTable {
     );
   }
 
-  /** A row for target `id`: its id, the label, floe and time fields, then `n - 1` more text cells. */
-  private makeRow(id: string, n: number): TargetRow {
+  /** A row for target `id`: `lead` text cells (its id first), the label, floe and time fields, then the rest of `n` text cells. */
+  private makeRow(id: string, n: number, lead: number): TargetRow {
     const text = (name: string, max: string) => {
       const input = el("input", {
         type: "text",
         value: "",
         "aria-label": `${name} of target ${id}`,
         maxlength: max,
-        size: name === "time" ? "10" : name === "floe" ? "6" : "12",
+        size: name === "time" ? String(TIME_CHARS) : name === "floe" ? "6" : "12",
         class: `unbend-target-${name}`,
       });
       input.addEventListener("click", (e) => e.stopPropagation());
@@ -228,11 +243,11 @@ export class TargetsTable {
     const row = el(
       "tr",
       { tabindex: "0", "data-id": id },
-      cells[0]!,
+      ...cells.slice(0, lead),
       el("td", {}, label),
       el("td", {}, floe),
       el("td", {}, time, timeProblem),
-      ...cells.slice(1),
+      ...cells.slice(lead),
     );
     row.addEventListener("click", (e) => this.handlers.onSelect(id, e.shiftKey));
     rowKeys(row, id, this.handlers);

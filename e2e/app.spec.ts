@@ -160,7 +160,8 @@ test("a drag that ling1978 refuses shows its message and places no target; undo 
   await drag(page, page.getByRole("button", { name: "control C on the map" }), -220, 0);
   await expect(page.locator("#diagnostics [role=alert]")).toContainText("control C: map X");
   await expect(page.locator("#diagnostics [role=alert]")).toContainText("use the default model flightpath");
-  for (const cells of await targetRows(page)) expect(cells.slice(8, 10)).toEqual(["–", "–"]);
+  // X and Y (the cells after the id): not placed.
+  for (const cells of await targetRows(page)) expect(cells.slice(1, 3)).toEqual(["–", "–"]);
   await expect(page.locator("#map-pane path.unbend-path-reference")).toHaveCount(1);
   await page.keyboard.press("Control+z");
   await expect(page.locator("#diagnostics [role=alert]")).toHaveCount(0);

@@ -44,7 +44,7 @@ test("an afternoon's work survives a reload: the points, the strip image, both v
   await page.mouse.click(box.x + box.width * 0.4, box.y + box.height * 0.45);
   await expect(page.locator("#targets-table tbody tr")).toHaveCount(6);
   await page.keyboard.press("v");
-  await page.locator("#targets-table tbody tr").first().click();
+  await page.locator("#targets-table tbody tr td").first().click(); // its id cell, not a field
   await page.keyboard.press("Delete");
   await expect(page.locator("#targets-table tbody tr")).toHaveCount(5);
   // The session: the views, two layers switched, a selection, the pair tool.
@@ -152,7 +152,7 @@ test("undo walks back through a mixed sequence of edits (imports and deletions a
   });
   await step("add targets", () => input("#import-targets-add", "t.csv", "id,col,row\nz1,30,1\nz2,40,-2\n"));
   await step("delete a target", async () => {
-    await page.locator('#targets-table tbody tr[data-id="z1"]').click();
+    await page.locator('#targets-table tbody tr[data-id="z1"] td').first().click();
     await page.keyboard.press("Delete");
   });
   await step("replace the targets", () => input("#import-targets", "r.csv", "id,col,row\nr1,20,0\n"));

@@ -208,7 +208,7 @@ test("targets read in place of the project's never take a control's id (deleting
   expect(ids).toEqual([`${control}_1`, "q2"]);
   await expect(status(page)).toContainText(`Renamed, as the ids were taken: ${control} to ${control}_1`);
   await settled(page);
-  await page.locator(`#targets-table tbody tr[data-id="${control}_1"]`).click();
+  await page.locator(`#targets-table tbody tr[data-id="${control}_1"] td`).first().click();
   await page.keyboard.press("Delete");
   await expect(page.locator("#targets-table tbody tr")).toHaveCount(1);
   expect((await current(page)).controls).toEqual(before.controls);

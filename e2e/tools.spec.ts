@@ -145,7 +145,7 @@ test("drawing the flight line lays a new S, t frame; undo puts the old one back"
 });
 
 test("mirrored film flips t; a bad pixel size is refused with a message", async ({ page }) => {
-  const t = async () => Number((await rows(page, "targets").first().locator("td").allTextContents())[7]);
+  const t = async () => Number((await tableRows(page, "targets"))[0]!.t);
   expect(await t()).toBeCloseTo(7.8, 3);
   await page.getByLabel("mirrored film (t flips sign)").check();
   await expect.poll(t).toBeCloseTo(-7.8, 3);

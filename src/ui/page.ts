@@ -42,8 +42,7 @@ export function layOut(
   ended: AbortSignal,
 ): void {
   root.replaceChildren(
-    // The project and its Data menu on the first row, the tools on the second (styles/page.css).
-    el("header", {}, el("h1", {}, "unbend"), parts.projectsBar ?? "", parts.dataMenu, parts.toolbar),
+    el("header", {}, el("h1", {}, "unbend"), parts.projectsBar ?? "", parts.toolbar, parts.dataMenu),
     parts.status,
     parts.notice,
     parts.panes,

@@ -116,6 +116,9 @@ export function looseEstimates(s: Spread): Caution[] {
   return out;
 }
 
+/** The range of some numbers, largest less smallest. */
+const span = (xs: readonly number[]) => Math.max(...xs) - Math.min(...xs);
+
 const median = (v: number[]) => {
   const s = [...v].sort((a, b) => a - b),
     h = s.length >> 1;
@@ -133,7 +136,6 @@ export function farLeaveOneOut(controls: readonly Control[], loo: ArrayLike<numb
   if (on.length < LOO_MIN_OTHERS + 1) return undefined;
   const lo = Math.min(...on.map((p) => p.c.S)),
     hi = Math.max(...on.map((p) => p.c.S));
-  const span = (xs: number[]) => Math.max(...xs) - Math.min(...xs);
   const extent = Math.max(span(on.map((p) => p.c.X)), span(on.map((p) => p.c.Y)));
   const total = on.reduce((sum, p) => sum + p.e * p.e, 0);
   let worst: { c: Control; e: number; ratio: number; rms: number } | undefined;
@@ -223,8 +225,7 @@ function similarityRss(on: readonly Control[], side: 1 | -1): number {
 export function mirroredFilm(controls: readonly Control[], crabRadians?: number): Caution | undefined {
   const on = controls.filter((c) => c.enabled !== false);
   if (on.length < 3) return undefined;
-  const spread = (xs: number[]) => Math.max(...xs) - Math.min(...xs);
-  if (!(spread(on.map((c) => c.t)) >= MIRROR_T_SPREAD * spread(on.map((c) => c.S)))) return undefined;
+  if (!(span(on.map((c) => c.t)) >= MIRROR_T_SPREAD * span(on.map((c) => c.S)))) return undefined;
   const direct = similarityRss(on, 1),
     reversed = similarityRss(on, -1);
   const byFit = reversed <= MIRRORED_RSS * direct;

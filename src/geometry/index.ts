@@ -38,6 +38,6 @@ export { envelope, samplePath, type Envelope } from "./envelope";
 export { compareModels, type ModelReport, type ErrorSummary, type KnownPoint } from "./compare-models";
 export { MAX_MAGNITUDE, MIN_SPREAD, magnitudeError, scaleMagnitudeProblem } from "./magnitudes";
 export { fixedContradicts, FIXED_CONTRADICTS, FIXED_FLOOR } from "./fixed-caution";
-export { sig, toSpan, withSd, type Caution, type CautionKind } from "./cautions";
+export { SCALE_MISMATCH, sig, toSpan, withSd, type Caution, type CautionKind } from "./cautions";
 export { parseInstant, zoneOfInstant, formatInstant } from "./time";
 export { fitErrors, interpolatedErrors, leaveOneOutNodes, rangeErrorPerUnit, type ErrorNode } from "./position-error";

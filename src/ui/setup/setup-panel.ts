@@ -1,13 +1,7 @@
 /** The strip setup under the strip pane: mirrored film, pixel sizes. */
+import { SCALE_MISMATCH, sig } from "../../geometry";
 import type { Project } from "../../state";
 import { el, field } from "../dom";
-
-/**
- * A fitted k this many times from 1 (either way) with pixel sizes given: they are in another unit
- * than the map's, since in its unit k is the film's scale error, a few per cent (cautions.ts's
- * SCALE_MISMATCH, for k assumed, is the same bound).
- */
-const PIXEL_UNIT_MISMATCH = 4;
 
 /** Set text only when it changed (this is drawn on every frame of a drag). */
 const setText = (node: HTMLElement, text: string) => {
@@ -104,8 +98,9 @@ function unitCheck(project: Project, unit: string, k: number | undefined): strin
   const line = project.strip.line;
   const pixels = line.pixelAlong === 1 && line.pixelAcross === 1;
   if (pixels || project.k !== undefined || k === undefined || !(k > 0)) return "";
-  if (k < PIXEL_UNIT_MISMATCH && k > 1 / PIXEL_UNIT_MISMATCH) return "";
-  const fig = (v: number) => String(Number(v.toPrecision(3)));
+  // In the map's unit k is the film's scale error, a few per cent: as far from 1 as a unit mismatch (cautions.ts).
+  if (k < SCALE_MISMATCH && k > 1 / SCALE_MISMATCH) return "";
+  const fig = (v: number) => sig(v, 3);
   return (
     `The fit's k is ${fig(k)}, where pixel sizes in ${unit} make it near 1: are they in another unit? ` +
     `In ${unit} they would be about ${fig(line.pixelAlong * k)} along and ${fig(line.pixelAcross * k)} across.`

@@ -144,30 +144,49 @@ function sightingTime(
   return when;
 }
 
+/** How floeSightings treats a strip it cannot place: refuse the project (the command line), or leave the strip out (the app). */
+export type RefusedStrips = "throw" | "leave out";
+
 /**
  * Every sighting of the project (strips in order, targets in order), from each strip that has a
  * target with a floe id: that strip fitted with `model` (else its own) and its own k. One map
- * frame for all (mapFrameOf: a local projection centred on every strip's controls). Throws
- * StripProblem for a strip it cannot place (a bad frame, a refused fit); a floe target without a
- * time, or with one that cannot be read, is left out alone, its StripProblem (with `target`) in
+ * frame for all (mapFrameOf: a local projection centred on every strip's controls). A strip it
+ * cannot place (a bad frame, a refused fit) throws its StripProblem, or with `refused: "leave
+ * out"` is left out alone, its StripProblem (without `target`) in `refused`, so a strip still
+ * being set up costs its own floes' legs, not every strip's. A floe target without a time, or
+ * with one that cannot be read, is left out alone, its StripProblem (with `target`) in
  * `unplaced`, so one bad time costs that floe's legs, not every floe's.
  */
 export function floeSightings(
   p: Project,
-  options: { readonly model?: string; readonly fit?: StripFitter } = {},
-): { sightings: ProjectSighting[]; fits: StripFit[]; frame: MapFrame; unplaced: StripProblem[] } {
+  options: { readonly model?: string; readonly fit?: StripFitter; readonly refused?: RefusedStrips } = {},
+): {
+  sightings: ProjectSighting[];
+  fits: StripFit[];
+  frame: MapFrame;
+  unplaced: StripProblem[];
+  refused: StripProblem[];
+} {
   const strips = stripsOf(p);
   const fitter = options.fit ?? defaultFitter;
   const sightings: ProjectSighting[] = [],
     fits: StripFit[] = [],
-    unplaced: StripProblem[] = [];
+    unplaced: StripProblem[] = [],
+    refused: StripProblem[] = [];
   const frame = mapFrameOf(p);
   strips.forEach((s, index) => {
     const id = stripIdOf(s);
     const floes = s.targets.flatMap((t, i) => (t.floe !== undefined ? [{ t, i }] : []));
     if (floes.length === 0) return;
     const model = options.model ?? s.model;
-    const { frames, fit } = fitStrip(p, strips, index, model, fitter);
+    let placed: ReturnType<typeof fitStrip>;
+    try {
+      placed = fitStrip(p, strips, index, model, fitter);
+    } catch (e) {
+      if (options.refused === "leave out" && e instanceof StripProblem) return void refused.push(e);
+      throw e;
+    }
+    const { frames, fit } = placed;
     fits.push({ index, id, model, fit });
     const { S, t } = targetsST(
       floes.map((f) => f.t),
@@ -200,5 +219,5 @@ export function floeSightings(
       });
     });
   });
-  return { sightings, fits, frame, unplaced };
+  return { sightings, fits, frame, unplaced, refused };
 }

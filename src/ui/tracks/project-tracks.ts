@@ -27,8 +27,8 @@ export class ProjectTracks {
   ) {}
 
   /**
-   * Show the project's tracks (none when a strip's sightings cannot be placed; without the floe
-   * targets whose time cannot be read), the problem said once.
+   * Show the project's tracks (without the strips that cannot be placed and the floe targets
+   * whose time cannot be read), the problem said once.
    */
   draw(p: Project): Promise<unknown> {
     const got = this.sightingsOf(p);
@@ -43,18 +43,11 @@ export class ProjectTracks {
 
   /**
    * The sightings of `p` with their truth, and what keeps any from being placed: a strip's
-   * problem (a refused fit) keeps every one out; a floe target without a readable time, its own.
+   * problem (a refused fit) keeps that strip's out; a floe target without a readable time, its own.
    */
   sightingsOf(p: Project): { sightings: FloeSighting[]; problem?: string } {
     const fit: StripFitter = (q, controls, model, k) => this.fits.fit(q.controls, controls, model, k);
-    let placed: ReturnType<typeof floeSightings>;
-    try {
-      placed = floeSightings(p, { fit });
-    } catch (e) {
-      if (e instanceof StripProblem) return { sightings: [], problem: `The floes' tracks: ${e.message}` };
-      throw e;
-    }
-    const { sightings, frame, unplaced } = placed;
+    const { sightings, frame, unplaced, refused } = floeSightings(p, { fit, refused: "leave out" });
     this.frame = frame;
     const strips = stripsOf(p);
     return {
@@ -62,22 +55,39 @@ export class ProjectTracks {
         const truth = strips[s.stripIndex]?.targets[s.targetIndex]?.truth;
         return truth ? { ...s, truth: frame.toPlanar(truth) } : s;
       }),
-      ...(unplaced.length ? { problem: leftOut(strips, unplaced) } : {}),
+      ...(refused.length || unplaced.length ? { problem: leftOut(strips, refused, unplaced) } : {}),
     };
   }
 }
 
-/** The floe targets left out of the tracks, by target id and strip name, the first few in full. */
-function leftOut(strips: ReturnType<typeof stripsOf>, unplaced: readonly StripProblem[]): string {
-  const named = unplaced.map((u) => {
+/**
+ * The strips and floe targets left out of the tracks, strips first, by strip name and target id,
+ * the first few in full: a strip with every floe sighting on it and why it cannot be placed.
+ */
+function leftOut(
+  strips: ReturnType<typeof stripsOf>,
+  refused: readonly StripProblem[],
+  unplaced: readonly StripProblem[],
+): string {
+  const nameOf = (u: StripProblem) => {
     const strip = strips[u.stripIndex];
-    const floe = strip?.targets.find((t) => t.id === u.target)?.floe;
-    return `target ${u.target} (floe ${floe}) on strip ${strip ? stripNameOf(strip) : u.strip}: ${u.what}`;
+    return strip ? stripNameOf(strip) : u.strip;
+  };
+  const floesOn = (u: StripProblem) => strips[u.stripIndex]?.targets.filter((t) => t.floe !== undefined).length ?? 0;
+  const ofStrips = refused.map((u) => {
+    const n = floesOn(u);
+    return `strip ${nameOf(u)} (${n === 1 ? "its one sighting" : `its ${n} sightings`}): ${u.what}`;
   });
+  const ofTargets = unplaced.map((u) => {
+    const floe = strips[u.stripIndex]?.targets.find((t) => t.id === u.target)?.floe;
+    return `target ${u.target} (floe ${floe}) on strip ${nameOf(u)}: ${u.what}`;
+  });
+  const named = [...ofStrips, ...ofTargets];
+  const count = refused.reduce((n, u) => n + floesOn(u), 0) + unplaced.length;
   const more = named.length - SAID_IN_FULL;
   return (
-    `The floes' tracks leave out ${named.length === 1 ? "one sighting" : `${named.length} sightings`}, ` +
-    `and the legs that need ${named.length === 1 ? "it" : "them"}: ` +
+    `The floes' tracks leave out ${count === 1 ? "one sighting" : `${count} sightings`}, ` +
+    `and the legs that need ${count === 1 ? "it" : "them"}: ` +
     named.slice(0, SAID_IN_FULL).join("; ") +
     (more > 0 ? `; and ${more} more` : "") +
     "."

@@ -84,7 +84,7 @@ describe("ProjectTracks: the project's floe sightings for app.tracks", () => {
     expect(onA(shown[1]!)[0]!.X).not.toBeCloseTo(onA(shown[0]!)[0]!.X, 3);
   });
 
-  it("says a strip's problem once and shows nothing; a project without floes leaves others' tracks alone", async () => {
+  it("says a strip's problem once and shows the other strips'; a project without floes leaves others' tracks alone", async () => {
     const { tracks, shown, said } = recorded();
     // An empty strip with a floe: too few controls to fit.
     const added = addStrip()(project);
@@ -92,12 +92,17 @@ describe("ProjectTracks: the project's floe sightings for app.tracks", () => {
     await tracks.draw(bad);
     await tracks.draw(bad);
     expect(said).toHaveLength(1);
-    expect(said[0]).toMatch(/^The floes' tracks: strip S1: /);
-    expect(shown).toEqual([]); // nothing was shown before: nothing to clear
+    expect(said[0]).toMatch(/^The floes' tracks leave out one sighting, and the legs that need it: strip S1 /);
+    // A's and B's sightings, as they are without the empty strip.
+    expect(shown).toHaveLength(2);
+    expect(shown[0]!.map(({ truth: _t, ...s }) => s)).toEqual(floeSightings(project).sightings);
     const none = { ...chooseStrip("A")(project), others: undefined };
     const noFloes = { ...none, targets: none.targets.map(({ floe: _f, ...t }) => t) };
+    const before = shown.length;
     await tracks.draw(noFloes);
-    expect(shown).toEqual([]);
+    await tracks.draw(noFloes);
+    expect(shown.at(-1)).toEqual([]); // what was shown is cleared once
+    expect(shown).toHaveLength(before + 1);
   });
 
   it("leaves out a floe target whose time cannot be read, alone: the other floes' legs stay, and it is named by id and strip", async () => {

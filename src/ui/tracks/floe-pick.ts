@@ -23,13 +23,10 @@ export type FloePickOutcome = { readonly pick: FloePick; readonly on: PredictOn 
 /** Target `target` of the current strip, with its floe id, predicted on another strip; undefined when no other strip lacks the floe. */
 export function floePickOf(p: Project, target: string): FloePickOutcome | undefined {
   const here = currentStripId(p);
-  let placed: ReturnType<typeof floeSightings>;
-  try {
-    placed = floeSightings(p);
-  } catch (e) {
-    if (!(e instanceof StripProblem)) throw e;
-    return { problem: `no prediction: ${e.message}` };
-  }
+  // Another strip that cannot be placed is only one strip fewer to predict on (see the loop below).
+  const placed = floeSightings(p, { refused: "leave out" });
+  const refused = placed.refused.find((u) => u.strip === here);
+  if (refused) return { problem: `no prediction: ${refused.message}` };
   const seen = placed.sightings.find((s) => s.strip === here && s.target === target);
   const unplaced = placed.unplaced.find((u) => u.strip === here && u.target === target);
   if (unplaced) return { problem: `no prediction: its time: ${unplaced.what}` };

@@ -1,7 +1,7 @@
 import { readFileSync } from "node:fs";
 import { describe, expect, it } from "vitest";
 import { parseInstant } from "../../../src/geometry";
-import { chooseStrip, floeSightings, remove, type Project } from "../../../src/state";
+import { addStrip, chooseStrip, floeSightings, remove, type Project } from "../../../src/state";
 import { floePickOf } from "../../../src/ui/tracks/floe-pick";
 import { readTwoPassSample } from "../../../src/ui/two-pass-sample";
 
@@ -25,6 +25,22 @@ describe("floePickOf: a floe picked on the current strip, and the strip of anoth
     const gap = Math.abs((parseInstant(got.on.time) as number) - (parseInstant(trueB.time) as number));
     expect(gap).toBeLessThan(120_000);
     expect(gap).toBeGreaterThan(0);
+  });
+
+  it("another strip whose fit is refused is one strip fewer to predict on; the current one's, no prediction and why", () => {
+    // A third strip with a floe and no controls (as a strip still being set up is), then A current again.
+    const added = addStrip()(withoutB);
+    const floe = { id: "T1", floe: "F9", strip: [1, 1] as const, time: "2024-04-18T00:00:00Z" };
+    const three = chooseStrip("A")({ ...added, targets: [floe] });
+    const got = floePickOf(three, "F5");
+    expect(got && "pick" in got ? [got.pick, got.on] : got).toEqual([
+      (floePickOf(withoutB, "F5") as { pick: unknown }).pick,
+      (floePickOf(withoutB, "F5") as { on: unknown }).on,
+    ]);
+    const onS1 = chooseStrip("S1")(three);
+    expect(floePickOf(onS1, "T1")).toEqual({
+      problem: "no prediction: strip S1: controls: need at least 2 enabled controls, got 0",
+    });
   });
 
   it("none where every other strip has the floe, nor for a target that is not a floe's", () => {

@@ -50,6 +50,8 @@ export interface ArcFit {
   readonly theta: Float64Array;
   readonly P0: readonly [number, number];
   readonly lambda: number;
+  /** The film's drift e (the ground per unit S is λ (1 + e σ), ArcStart's), 0 where it was not fitted. */
+  readonly drift: number;
 }
 
 const penalty = (st: Refinement) => st.start.smoothing * roughness(st.setup.kt, st.theta);
@@ -94,16 +96,18 @@ function takeStep(st: Refinement, step: Float64Array): void {
   if (st.freeW) {
     st.wx += step[col]!;
     st.wy += step[col + 1]!;
+    col += 2;
   }
+  if (st.freeD) st.drift += step[col]!;
 }
 
 /** Whether every component of an accepted step is below STEP_TOLERANCE of its own scale. */
 function stepIsSmall(st: Refinement, step: Float64Array): boolean {
-  const { m, np, freeC, freeL, freeW, lambda, kappa } = st,
+  const { m, np, freeC, freeL, freeW, freeD, lambda, kappa } = st,
     span = st.setup.knots[m - 1]! - st.setup.knots[0]!;
-  // Angles in radians (and the wind, a ratio), P0 against the strip's span, λ and κ against themselves.
+  // Angles in radians (and the wind and the drift, ratios), P0 against the strip's span, λ and κ against themselves.
   const scaleOf = (a: number) =>
-    a < m || (freeC && a === np - 1 - freeL) || a >= np - freeW
+    a < m || (freeC && a === np - 1 - freeL - freeD) || a >= np - freeW - freeD
       ? 1
       : a <= m + 1
         ? span * Math.abs(lambda)
@@ -130,7 +134,7 @@ function iterate(st: Refinement, N: Float64Array, g: Float64Array): "accepted" |
     st.condition = f.condition;
     const step = f.solve(g);
     const saved = { theta: st.theta.slice(), P0x: st.P0x, P0y: st.P0y, lambda: st.lambda };
-    const offsets = { kappa: st.kappa, crab: st.crab, slope: st.slope, wx: st.wx, wy: st.wy };
+    const offsets = { kappa: st.kappa, crab: st.crab, slope: st.slope, wx: st.wx, wy: st.wy, drift: st.drift };
     takeStep(st, step);
     // With its Jacobian at once: most steps are taken, and a refused one leaves N and g as they were.
     const newRss = evaluate(st, true),
@@ -191,11 +195,14 @@ function effectiveParameters(st: Refinement): number {
   return tr;
 }
 
-/** The refined path as Hermite cubics between the bounds, from the exact P and P' = λ (cos θ, sin θ) at each. */
+/** The refined path as Hermite cubics between the bounds, from the exact P and P' = λ (1 + e σ) (cos θ, sin θ) at each. */
 function pathCubics(st: Refinement): { cx: Float64Array; cy: Float64Array } {
   integrate(st, false);
-  const { m, nb, lambda, P0x, P0y, cumX, cumY } = st,
-    { bounds, boundB } = st.setup;
+  const { m, nb, P0x, P0y, cumX, cumY } = st,
+    { bounds, boundB, mid, half } = st.setup;
+  // The ground per unit S at a bound (beyond the knots the drift runs on, as in the integral).
+  const speedAt = (k: number) => st.lambda * (st.freeD ? 1 + (st.drift * (bounds[k]! - mid)) / half : 1);
+  const lambda = st.lambda;
   const cx = new Float64Array(4 * (nb + 1)),
     cy = new Float64Array(4 * (nb + 1));
   const dirAt = (k: number) => thetaAt(st, boundB, k * m);
@@ -212,19 +219,23 @@ function pathCubics(st: Refinement): { cx: Float64Array; cy: Float64Array } {
       c[4 * (k + 1) + 2] = (3 * slope - 2 * d0 - d1) / h;
       c[4 * (k + 1) + 3] = (d0 + d1 - 2 * slope) / (h * h);
     };
-    fill(cx, px(k), px(k + 1), lambda * Math.cos(ta), lambda * Math.cos(tb));
-    fill(cy, py(k), py(k + 1), lambda * Math.sin(ta), lambda * Math.sin(tb));
+    const va = speedAt(k),
+      vb = speedAt(k + 1);
+    fill(cx, px(k), px(k + 1), va * Math.cos(ta), vb * Math.cos(tb));
+    fill(cy, py(k), py(k + 1), va * Math.sin(ta), vb * Math.sin(tb));
   }
   const t0 = dirAt(0),
-    t1 = dirAt(nb - 1);
+    t1 = dirAt(nb - 1),
+    v0 = speedAt(0),
+    v1 = speedAt(nb - 1);
   cx[0] = px(0);
-  cx[1] = lambda * Math.cos(t0);
+  cx[1] = v0 * Math.cos(t0);
   cy[0] = py(0);
-  cy[1] = lambda * Math.sin(t0);
+  cy[1] = v0 * Math.sin(t0);
   cx[4 * nb] = px(nb - 1);
-  cx[4 * nb + 1] = lambda * Math.cos(t1);
+  cx[4 * nb + 1] = v1 * Math.cos(t1);
   cy[4 * nb] = py(nb - 1);
-  cy[4 * nb + 1] = lambda * Math.sin(t1);
+  cy[4 * nb + 1] = v1 * Math.sin(t1);
   return { cx, cy };
 }
 
@@ -271,5 +282,6 @@ function output(st: Refinement): ArcFit {
     theta: st.theta.slice(),
     P0: [st.P0x, st.P0y],
     lambda: st.lambda,
+    drift: st.drift,
   };
 }

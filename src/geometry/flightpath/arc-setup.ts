@@ -28,6 +28,11 @@ export interface ArcStart {
    * sin c = (wx, wy) · n(θ), in place of one angle (`crab` and `freeCrab` unused). Estimated, from here.
    */
   readonly wind?: { readonly wx: number; readonly wy: number };
+  /**
+   * A film scale that drifts along the strip, where given: the ground per unit S is λ (1 + e σ),
+   * σ = (S - mid) / half over the knots (ArcSetup's). Estimated, from this e.
+   */
+  readonly drift?: number;
   /** Roughness weight on θ (dimensionless, per unit knot spacing). */
   readonly smoothing: number;
 }
@@ -116,10 +121,15 @@ export interface ArcSetup {
   readonly first: number;
   readonly nodeB: Float64Array;
   readonly nodeW: Float64Array;
+  /** σ = (s - mid) / half at each quadrature node, for a drifting film scale (ArcStart's drift). */
+  readonly nodeSig: Float64Array;
+  readonly mid: number;
+  readonly half: number;
   readonly ctlStep: Int32Array;
   readonly ctlB: Float64Array;
   readonly partB: Float64Array;
   readonly partW: Float64Array;
+  readonly partSig: Float64Array;
   /** The basis at each sub-step boundary (nb x m), for the output's Hermite pieces. */
   readonly boundB: Float64Array;
   /** The knots per unit mean spacing, and the roughness matrix on them. */
@@ -160,19 +170,25 @@ export function arcSetup(data: ArcData, knots: Float64Array, runout: readonly [n
   const bounds = subStepBounds(knots, runout[0], runout[1]),
     nb = bounds.length;
   const nodeB = new Float64Array((nb - 1) * 3 * m),
-    nodeW = new Float64Array((nb - 1) * 3);
+    nodeW = new Float64Array((nb - 1) * 3),
+    nodeSig = new Float64Array((nb - 1) * 3);
+  const mid = 0.5 * (K0 + K1),
+    half = 0.5 * (K1 - K0);
   for (let k = 0; k < nb - 1; k++) {
     const h = bounds[k + 1]! - bounds[k]!;
     for (let g = 0; g < 3; g++) {
-      basis(bounds[k]! + GL_X[g]! * h, nodeB, (3 * k + g) * m);
+      const s = bounds[k]! + GL_X[g]! * h;
+      basis(s, nodeB, (3 * k + g) * m);
       nodeW[3 * k + g] = GL_W[g]! * h;
+      nodeSig[3 * k + g] = (s - mid) / half;
     }
   }
   // Per control: the sub-step it ends in, its partial-step nodes, and the basis at its S.
   const ctlStep = new Int32Array(n),
     ctlB = new Float64Array(n * m),
     partB = new Float64Array(n * 3 * m),
-    partW = new Float64Array(n * 3);
+    partW = new Float64Array(n * 3),
+    partSig = new Float64Array(n * 3);
   for (let i = 0; i < n; i++) {
     const S = Math.min(Math.max(data.S[i]!, bounds[0]!), bounds[nb - 1]!);
     const k = Math.min(segmentIndex(bounds, S), nb - 2);
@@ -180,8 +196,10 @@ export function arcSetup(data: ArcData, knots: Float64Array, runout: readonly [n
     basis(data.S[i]!, ctlB, i * m);
     const h = S - bounds[k]!;
     for (let g = 0; g < 3; g++) {
-      basis(bounds[k]! + GL_X[g]! * h, partB, (3 * i + g) * m);
+      const s = bounds[k]! + GL_X[g]! * h;
+      basis(s, partB, (3 * i + g) * m);
       partW[3 * i + g] = GL_W[g]! * h;
+      partSig[3 * i + g] = (s - mid) / half;
     }
   }
   const boundB = new Float64Array(nb * m);
@@ -190,5 +208,24 @@ export function arcSetup(data: ArcData, knots: Float64Array, runout: readonly [n
   const kt = Float64Array.from(knots, (x) => (x - K0) / hMean);
   const Kt = roughnessMatrix(kt);
   const first = runout[0] > 0 ? ARC_SUBSTEPS : 0;
-  return { knots, gammas, ends, bounds, first, nodeB, nodeW, ctlStep, ctlB, partB, partW, boundB, kt, Kt };
+  return {
+    knots,
+    gammas,
+    ends,
+    bounds,
+    first,
+    nodeB,
+    nodeW,
+    nodeSig,
+    mid,
+    half,
+    ctlStep,
+    ctlB,
+    partB,
+    partW,
+    partSig,
+    boundB,
+    kt,
+    Kt,
+  };
 }

@@ -74,6 +74,8 @@ export interface ArcSeed {
   readonly nearLine: boolean;
   /** The spline path's steady wind (a fraction of the airspeed, map axes), where it has one: the crab then turns with the track. */
   readonly wind?: { readonly wx: number; readonly wy: number } | undefined;
+  /** Whether the film scale may drift along the strip (ArcStart's drift, from 0): FlightpathOptions' arcDrift. */
+  readonly drift?: boolean;
   readonly S: Float64Array;
   readonly t: Float64Array;
   readonly X: Float64Array;
@@ -194,6 +196,7 @@ function arcInFrame(seed: ArcSeed, smoothing?: number, subdivision?: number, lin
           ? { linear: { ref: seed.linear.ref, half, slope: from?.slope ?? seed.linear.slope * half } }
           : {}),
         ...(seed.wind ? { wind: from?.wind ?? seed.wind } : {}),
+        ...(seed.drift ? { drift: from?.drift ?? 0 } : {}),
       },
       setup,
     );
@@ -207,7 +210,8 @@ function arcInFrame(seed: ArcSeed, smoothing?: number, subdivision?: number, lin
   const n = seed.S.length,
     mh = hk.length,
     rank = mh - 2;
-  const offsets = (seed.freeK ? 1 : 0) + (seed.wind ? 2 : seed.freeCrab ? 1 : 0) + (seed.linear ? 1 : 0);
+  const offsets =
+    (seed.freeK ? 1 : 0) + (seed.wind ? 2 : seed.freeCrab ? 1 : 0) + (seed.linear ? 1 : 0) + (seed.drift ? 1 : 0);
   const p0 = mh + 3 + offsets - rank;
   let best: ArcPath | undefined,
     bestScore = Infinity,

@@ -40,7 +40,12 @@ function arcCandidate(f: Fitted, options: FlightpathOptions, seed: ArcSeed, loo:
   const want = options.path ?? "auto";
   const tried = want === "arc" || (want === "auto" && loo && f.n <= ARC_AUTO_MAX_CONTROLS);
   if (!tried) return undefined;
-  return arcFromSpline(seed, options.arcSmoothing, options.arcKnotSubdivision, options.arcLineNoise);
+  return arcFromSpline(
+    options.arcDrift ? { ...seed, drift: true } : seed,
+    options.arcSmoothing,
+    options.arcKnotSubdivision,
+    options.arcLineNoise,
+  );
 }
 
 /**
@@ -139,6 +144,7 @@ export function finish(
     linear: useArc ? arcLin : f.linear,
     wind: useArc ? arcFit.wind : f.wind,
     looRms: rms,
+    arcDrift: useArc && options.arcDrift ? arcFit.drift : undefined,
     arcSmoothing: useArc ? arcFit.smoothing : undefined,
     arcLineWeight: useArc ? arcFit.lineWeight : undefined,
     arcLineNoise: useArc ? arcFit.lineNoise : undefined,

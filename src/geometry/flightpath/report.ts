@@ -88,6 +88,7 @@ export interface Settled {
   /** The steady wind of the path taken (map axes) and the crab it gives at each control, where one sets the crab. */
   readonly wind: { readonly wx: number; readonly wy: number; readonly crabAt: Float64Array } | undefined;
   readonly looRms: { readonly spline: number; readonly arc: number };
+  readonly arcDrift: number | undefined;
   readonly arcSmoothing: number | undefined;
   readonly arcLineWeight: number | undefined;
   readonly arcLineNoise: number | undefined;
@@ -114,6 +115,7 @@ export function detailsOf(
   return Object.freeze<FlightpathDetails>({
     path: s.useArc ? "arc" : "spline",
     looRms: s.looRms,
+    arcDrift: s.arcDrift,
     k: {
       value: s.k,
       sd: s.sd.kSd,

@@ -31,6 +31,11 @@ export interface FlightpathOptions extends FitOptions {
    * Without leave-one-out refits, "auto" never takes the linear crab.
    */
   readonly crabModel?: "auto" | "constant" | "wind" | "linear";
+  /**
+   * Let the arc path's film scale drift along the strip (the ground per unit S linear in S). Off by
+   * default, and "auto" never turns it on: docs/flightpath-choices.md, "Film drift".
+   */
+  readonly arcDrift?: boolean;
   /** Fix the arc path's heading roughness weight instead of choosing it by restricted likelihood. */
   readonly arcSmoothing?: number;
   /**
@@ -77,6 +82,8 @@ export interface FlightpathDetails {
   readonly path: "spline" | "arc";
   /** Leave-one-out RMS of each path model (NaN for one not tried, Infinity where a refit failed). */
   readonly looRms: { readonly spline: number; readonly arc: number };
+  /** With arcDrift, the arc path's film drift e (the ground per unit S is λ (1 + e σ), σ from -1 to 1 over the knots). */
+  readonly arcDrift: number | undefined;
   /** k (map units per strip unit) with its standard deviation. */
   readonly k: { readonly value: number; readonly sd: number; readonly sdFrom: SdFrom; readonly source: EstimateSource };
   /** The crab angle (track minus heading; the mean along the strip with a wind) with its standard deviation. */

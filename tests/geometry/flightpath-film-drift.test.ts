@@ -1,0 +1,109 @@
+import { describe, expect, it } from "vitest";
+import { fitFlightpath } from "../../src/geometry";
+import { arcSetup, type ArcData, type ArcStart } from "../../src/geometry/flightpath/arc-setup";
+import { evaluate, newRefinement, type Refinement } from "../../src/geometry/flightpath/arc-residuals";
+import { CASE_AIRSPEED, makeControls, makeTargets, seededRng, simulateFlight } from "../../src/sim";
+import { DEG, details } from "./flightpath-cases";
+
+/** The wandering flight of wandering7 with a film whose scale drifts by `drift` from take-off to landing. */
+function drifting(seed: number, drift: number, wander = true) {
+  const flight = simulateFlight({
+    heading: 0.4,
+    airspeed: CASE_AIRSPEED,
+    filmDrift: drift,
+    manoeuvres: [{ kind: "straight", duration: 132 / CASE_AIRSPEED }],
+    ...(wander ? { wander: { amplitude: 3 * DEG, periods: [500, 1500] as const, seed } } : {}),
+  });
+  const at = Array.from({ length: 7 }, (_, i) => ({ S: 5 + 20 * i, t: 0 }));
+  const cs = makeControls(flight, at, { image: 0, map: 0 }, seededRng(seed, 2));
+  const ts = makeTargets(flight, { count: 100, sRange: [5, 125], swath: 25, sigma: 0 }, seededRng(seed, 3));
+  return { flight, controls: cs.controls, targets: ts.targets, truth: ts.truth };
+}
+
+/** The largest error of a fit over the case's targets. */
+function maxError(f: { toMap(S: number, t: number): { X: number; Y: number } }, sc: ReturnType<typeof drifting>) {
+  return Math.max(
+    ...sc.targets.map((p, i) => {
+      const q = f.toMap(p.S, p.t);
+      return Math.hypot(q.X - sc.truth[i]!.X, q.Y - sc.truth[i]!.Y);
+    }),
+  );
+}
+
+/** Parameter a of the refinement (its Jacobian's column order: θ, P0, λ, κ, c, e), read or set. */
+function param(st: Refinement, a: number, v?: number): number {
+  const m = st.m;
+  const keys = ["P0x", "P0y", "lambda", "kappa", "crab", "drift"] as const;
+  if (a < m) {
+    if (v !== undefined) st.theta[a] = v;
+    return st.theta[a]!;
+  }
+  const key = keys[a - m]!;
+  if (v !== undefined) st[key] = v;
+  return st[key];
+}
+
+describe("flightpath: a film whose scale drifts along the strip", () => {
+  it("the arc refinement's Jacobian with the drift free is the residuals' derivative (central differences)", () => {
+    const n = 6;
+    const data: ArcData = {
+      S: Float64Array.from({ length: n }, (_, i) => -0.1 + 0.24 * i),
+      t: Float64Array.from({ length: n }, (_, i) => (i % 2 ? 0.15 : -0.1)),
+      X: Float64Array.from({ length: n }, (_, i) => 0.25 * i - 0.6),
+      Y: Float64Array.from({ length: n }, (_, i) => 0.03 * Math.sin(i)),
+    };
+    const knots = Float64Array.from([0, 0.25, 0.5, 0.75, 1]);
+    const start: ArcStart = {
+      knots,
+      theta: Float64Array.from([0.02, -0.01, 0.03, 0.01, -0.02]),
+      P0: [-0.55, 0.01],
+      lambda: 1.02,
+      kappa: 0.98,
+      crab: 0.05,
+      freeKappa: true,
+      freeCrab: true,
+      drift: 0.03,
+      smoothing: 1e-4,
+    };
+    // Run-outs, so controls before the first knot and past the last (straight beyond) are in it too.
+    const setup = arcSetup(data, knots, [0.05, 0.05]);
+    const st = newRefinement(data, start, setup);
+    expect(st.freeD).toBe(1);
+    evaluate(st, true);
+    const J = st.J.slice(),
+      np = st.np,
+      h = 1e-6;
+    expect(np).toBe(knots.length + 3 + 3);
+    for (let a = 0; a < np; a++) {
+      const v = param(st, a);
+      param(st, a, v + h);
+      evaluate(st, false);
+      const up = st.r.slice();
+      param(st, a, v - h);
+      evaluate(st, false);
+      const down = st.r.slice();
+      param(st, a, v);
+      for (let row = 0; row < 2 * n; row++) {
+        expect(Math.abs((up[row]! - down[row]!) / (2 * h) - J[row * np + a]!)).toBeLessThan(1e-7);
+      }
+    }
+  });
+
+  it("recovers the simulator's drift on a straight flight, where the arc path held to one scale cannot", () => {
+    const sc = drifting(1, 0.05, false);
+    const f = fitFlightpath(sc.controls, { path: "arc", arcDrift: true, skipLeaveOneOut: true });
+    // The simulator's ground per unit S at the knots' ends, and the drift e that a line through them has.
+    const g = (S: number) => {
+      const d = (s: number) => sc.flight.distanceAt(sc.flight.timeAt(s));
+      return (d(S + 0.01) - d(S - 0.01)) / 0.02;
+    };
+    const truth = (g(125) - g(5)) / (g(125) + g(5));
+    expect(truth).toBeLessThan(-0.02);
+    // Measured: -0.0216702 against the simulator's -0.0216708.
+    expect(Math.abs(details(f).arcDrift! / truth - 1)).toBeLessThan(1e-3);
+    const held = fitFlightpath(sc.controls, { path: "arc", skipLeaveOneOut: true });
+    // Measured: 0.0037 km with the drift, 0.34 km without.
+    expect(maxError(f, sc)).toBeLessThan(0.02);
+    expect(maxError(held, sc)).toBeGreaterThan(10 * maxError(f, sc));
+  });
+});

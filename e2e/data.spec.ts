@@ -2,7 +2,18 @@ import { readFileSync } from "node:fs";
 import type { Page } from "@playwright/test";
 import { parseCsv, readPoints } from "../src/io";
 import { readProject, type Project } from "../src/state";
-import { expect, openLing, ownCopy, refuseStorage, settled, status, tableRows, test } from "./fixtures";
+import {
+  expect,
+  newProject,
+  openLing,
+  ownCopy,
+  refuseStorage,
+  rows,
+  settled,
+  status,
+  tableRows,
+  test,
+} from "./fixtures";
 
 /** The Data menu's exports and imports, and the autosave's notice, in the page. */
 
@@ -90,6 +101,22 @@ test("GeoJSON is not offered on a planar map, saying why and pointing to CSV", a
   await page.locator("#export-csv").focus();
   await page.keyboard.press("Escape");
   await expect(page.locator("#data-menu")).not.toHaveAttribute("open");
+});
+
+test("controls as CSV: read into a new, empty project, they are the same controls, no column asked for", async ({
+  page,
+}) => {
+  const p = await current(page);
+  await settled(page);
+  const csv = await exported(page, "#export-controls-csv");
+  expect(csv.name).toMatch(/^[A-Za-z0-9._-]+-controls\.csv$/);
+  expect(parseCsv(csv.text, csv.name).rows).toHaveLength(p.controls.length);
+  await newProject(page, "controls back");
+  await expect(rows(page, "controls")).toHaveCount(0);
+  await importFile(page, "#import-controls", csv.name, csv.text, "text/csv");
+  await expect(status(page)).toContainText(`Added ${p.controls.length} controls from ${csv.name}`);
+  await expect(page.locator("#map-columns")).toHaveCount(0);
+  expect((await current(page)).controls).toEqual(p.controls);
 });
 
 test("controls as .points and the project file read back to the page's controls", async ({ page }) => {

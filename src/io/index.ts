@@ -49,6 +49,7 @@ export { dataUrlBytes, dataUrlProblem, imageSrcProblem, MAX_DATA_URL_CHARS, toDa
 export { openDatabase, type KeyValueStore } from "./idb";
 export { projectTargets, type TargetInput, type TargetRecord } from "./records";
 export { writeTargetsCsv, type TargetsCsvOptions } from "./targets-csv";
+export { writeControlsCsv, type ControlCsvRecord, type ControlsCsvOptions } from "./controls-csv";
 export {
   writeGeoJson,
   geoJsonPieces,

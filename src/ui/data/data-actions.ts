@@ -17,7 +17,7 @@ import type { DataHost } from "./data-menu";
 import type { ImageKeeper } from "../image/store";
 import { download } from "./download";
 import { embedImages, keepEmbedded } from "./embedded-images";
-import { controlsPoints, exportNames, projectFile, targetsCsv, targetsGeoJson } from "./exports";
+import { controlsCsv, controlsPoints, exportNames, projectFile, targetsCsv, targetsGeoJson } from "./exports";
 import { exportGeoTiff } from "./geotiff-dialog";
 import { askWhatCsvHolds, chooseColumns, confirmReplace, type CsvUse } from "./import-dialog";
 import { geoJsonProblem, geoTiffProblem } from "./problems";
@@ -132,6 +132,17 @@ export class DataActions {
     }
     download(name, controlsPoints(p, this.host.solution()), "text/plain");
     this.host.say(`Saved ${p.controls.length} controls to ${name} (QGIS georeferencer format).`);
+  }
+
+  exportControlsCsv(): void {
+    const p = this.host.project(),
+      name = exportNames(p).controlsCsv;
+    if (p.controls.length === 0) {
+      this.host.say("There are no controls to save.", true);
+      return;
+    }
+    download(name, controlsCsv(p, this.host.solution()), "text/csv");
+    this.host.say(`Saved ${p.controls.length} controls to ${name}.`);
   }
 
   exportProject(): void {

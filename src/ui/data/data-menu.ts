@@ -36,7 +36,7 @@ export interface DataHost {
 }
 
 /**
- * The Data menu in the header: exports (targets CSV and GeoJSON, controls as `.points`, the
+ * The Data menu in the header: exports (targets CSV and GeoJSON, controls as CSV and `.points`, the
  * project file) and imports (a project file, controls from `.points` or CSV, targets from CSV,
  * with a column-mapping dialog when the header does not say). A project file opens as a project
  * of its own; every other import is one undoable command; all or nothing: a file that cannot be
@@ -68,6 +68,12 @@ export class DataMenu {
       b.addEventListener("click", act);
       return b;
     };
+    const item = (id: string, text: string, run: (actions: DataActions) => void | Promise<void>) =>
+      el(
+        "li",
+        {},
+        button(id, text, () => this.act(run)),
+      );
     this.geoJsonButton = button("export-geojson", "Targets as GeoJSON", () => this.act((a) => a.exportGeoJson()));
     this.geoTiffButton = button("export-geotiff", "Rectified strip (GeoTIFF)…", () =>
       this.act((a) => a.exportGeoTiff(() => (this.element.open = false))),
@@ -79,31 +85,20 @@ export class DataMenu {
       el(
         "ul",
         {},
-        el(
-          "li",
-          {},
-          button("export-csv", "Targets as CSV (with error estimates)", () => this.act((a) => a.exportCsv())),
-        ),
+        item("export-csv", "Targets as CSV (with error estimates)", (a) => a.exportCsv()),
         el("li", {}, this.geoJsonButton, " ", this.geoJsonWhy),
         el("li", {}, this.geoTiffButton, " ", this.geoTiffWhy),
+        // The controls' two formats share a line: one more line would take the open menu past a 640 px window.
         el(
           "li",
           {},
+          button("export-controls-csv", "Controls as CSV", () => this.act((a) => a.exportControlsCsv())),
+          " ",
           button("export-points", "Controls as QGIS .points", () => this.act((a) => a.exportPoints())),
         ),
         ...(host.tracks?.items ?? []),
-        el(
-          "li",
-          {},
-          button("export-project", "Project file (.unbend.json)", () => this.act((a) => a.exportProject())),
-        ),
-        el(
-          "li",
-          {},
-          button("export-project-images", "Project file with its images embedded", () =>
-            this.act((a) => a.exportProjectWithImages()),
-          ),
-        ),
+        item("export-project", "Project file (.unbend.json)", (a) => a.exportProject()),
+        item("export-project-images", "Project file with its images embedded", (a) => a.exportProjectWithImages()),
       ),
       el("h2", {}, "Import"),
       el(

@@ -1,28 +1,32 @@
-/** The files the Data menu writes: targets as CSV and GeoJSON, controls as QGIS .points, the project. */
+/** The files the Data menu writes: targets as CSV and GeoJSON, controls as CSV and QGIS .points, the project. */
 import { samplePath } from "../../geometry";
 import {
   PLANAR_GEOJSON,
   WGS84_WKT,
   projectTargets,
+  writeControlsCsv,
   writeGeoJson,
   writePoints,
   writeTargetsCsv,
   wrapLongitude,
   type TargetRecord,
 } from "../../io";
-import { writeProject, type Project } from "../../state";
+import { deriveFrames, writeProject, type Derived, type Project } from "../../state";
 import { controlQuality, type Solution } from "../fit/fitting";
 import { errorEstimates } from "../panels/targets-table";
 
 export { exportNames, fileStem } from "./file-names";
 
 /**
- * The files the Data menu writes, as text: the targets (CSV, GeoJSON), the controls (QGIS
+ * The files the Data menu writes, as text: the targets (CSV, GeoJSON), the controls (CSV, QGIS
  * `.points`), the project file. No DOM here; `download` turns a text into a file.
  */
 
 /** The error column's name in the targets CSV: the table's "error estimate (km)". */
 export const ERROR_COLUMN = "error_km";
+/** The controls CSV's residual and leave-one-out columns: the controls table's, in km. */
+export const RESIDUAL_COLUMN = "residual_km";
+export const LEAVE_ONE_OUT_COLUMN = "leave_one_out_km";
 
 const isGeographic = (p: Project) => p.map.kind === "geographic";
 
@@ -118,6 +122,46 @@ export function controlsPoints(project: Project, solution: Solution | undefined)
       return Number.isFinite(dX) && Number.isFinite(dY) ? { ...base, dX, dY, residual: Math.hypot(dX, dY) } : base;
     }),
     geo ? WGS84_WKT : undefined,
+  );
+}
+
+/**
+ * The controls as CSV, in columns the CSV import reads without asking: id, enabled, col, row, the
+ * strip frame's S, t and the planar X, Y (a geographic map's projected ones, then its lon, lat),
+ * and, where the solution has fitted the same controls, each one's residual and leave-one-out
+ * error in km (empty where the fit has none). Without such a fit the frames are the project's
+ * own, where they can be made (S, t and a geographic map's X, Y are left out where not).
+ */
+export function controlsCsv(project: Project, solution: Solution | undefined): string {
+  const geo = isGeographic(project);
+  const fitted = solution && solution.project.controls === project.controls ? solution : undefined;
+  let frames: Pick<Derived, "controls" | "map"> | undefined = fitted?.derived;
+  if (!frames) {
+    try {
+      frames = deriveFrames(project);
+    } catch {
+      frames = undefined; // a CRS that is not there (yet): the positions as the project holds them
+    }
+  }
+  const planar = new Map(frames?.controls.map((c) => [c.id, c]));
+  const quality = fitted ? controlQuality(fitted) : undefined;
+  const km = frames?.map.kmPerUnit ?? NaN;
+  return writeControlsCsv(
+    project.controls.map((c) => {
+      const d = planar.get(c.id),
+        q = quality?.get(c.id);
+      return {
+        id: c.id,
+        enabled: c.enabled,
+        col: c.strip[0],
+        row: c.strip[1],
+        ...(d ? { S: d.S, t: d.t } : {}),
+        ...(geo ? (d ? { X: d.X, Y: d.Y } : {}) : { X: c.map[0], Y: c.map[1] }),
+        ...(geo ? { lon: c.map[0], lat: c.map[1] } : {}),
+        ...(q ? { residual: q.residual * km, leaveOneOut: q.leaveOneOut * km } : {}),
+      };
+    }),
+    { geographic: geo, residualName: RESIDUAL_COLUMN, leaveOneOutName: LEAVE_ONE_OUT_COLUMN },
   );
 }
 

@@ -24,6 +24,7 @@ export function fileStem(name: string): string {
 export function exportNames(project: Project): {
   csv: string;
   geojson: string;
+  controlsCsv: string;
   points: string;
   project: string;
   geotiff: string;
@@ -33,6 +34,7 @@ export function exportNames(project: Project): {
   return {
     csv: `${stem}-targets.csv`,
     geojson: `${stem}-targets.geojson`,
+    controlsCsv: `${stem}-controls.csv`,
     points: `${stem}-controls.points`,
     project: `${stem}.unbend.json`,
     geotiff: `${stem}-rectified.tif`,

@@ -59,6 +59,7 @@ describe("file names", () => {
     expect(exportNames({ ...ling, name: "a b" })).toEqual({
       csv: "a-b-targets.csv",
       geojson: "a-b-targets.geojson",
+      controlsCsv: "a-b-controls.csv",
       points: "a-b-controls.points",
       project: "a-b.unbend.json",
       geotiff: "a-b-rectified.tif",

@@ -1,5 +1,5 @@
 import Papa from "papaparse";
-import { CsvRows, checkFieldCount, csvHeader, type CsvRow } from "./csv-rows";
+import { CsvRows, csvHeader, type CsvRow } from "./csv-rows";
 import { InputError } from "./errors";
 import { isDecimal } from "./table";
 
@@ -10,6 +10,7 @@ export interface CsvTable {
   readonly file: string;
   readonly header: readonly string[];
   readonly headerLine: number;
+  /** As read: a row's field count is checked (checkFieldCount) by whoever reads its values. */
   readonly rows: readonly CsvRow[];
   /** Lines after the header skipped as `#` comments: a row whose id starts with `#` unquoted is one of them. */
   readonly commentLines: readonly number[];
@@ -19,8 +20,10 @@ const BOM = "\ufeff";
 
 /**
  * Parse comma-separated text (RFC 4180 quoting, BOM, CRLF or LF, `#` comment lines) into a
- * header and rows that remember their line. Every row must have the header's field count.
- * Throws InputError naming the line.
+ * header and rows that remember their line. Throws InputError naming the line for what breaks
+ * the CSV itself (an unclosed quote, an overlong line, no header). The rows are as read: each
+ * reader checks a row's field count (checkFieldCount) as it reads that row's values, so that of
+ * two bad rows the first in the file is the one named.
  */
 export function parseCsv(text: string, file: string): CsvTable {
   const comments: number[] = [];
@@ -32,7 +35,6 @@ export function parseCsv(text: string, file: string): CsvTable {
   const head = rows.shift();
   if (!head) throw new InputError(file, 1, "no header row (the file is empty)");
   const header = csvHeader(head, file);
-  for (const r of rows) checkFieldCount(r, header.length, file);
   const after = head.line + (head.fields.join(",").split("\n").length - 1);
   return { file, header, headerLine: head.line, rows, commentLines: comments.filter((l) => l > after) };
 }

@@ -1,4 +1,5 @@
 import { restoreFormula, type CsvTable } from "./csv";
+import { checkFieldCount } from "./csv-rows";
 import { InputError } from "./errors";
 import { parseNumber } from "./table";
 
@@ -164,6 +165,8 @@ export function readMapped(table: CsvTable, mapping: ColumnMapping, required: re
   const seen = new Map<string, number>(),
     floes = new Map<string, number>();
   return table.rows.map((r): MappedRow => {
+    // One row at a time, its width with its values: of two bad rows, the first in the file is named.
+    checkFieldCount(r, table.header.length, file);
     // Text as the app's writers wrote it: a neutralised formula start reads back as it was.
     const get = (f: Field) => (index[f] === undefined ? undefined : restoreFormula(r.fields[index[f]!]!.trim()));
     const id = get("id");

@@ -1,5 +1,6 @@
 import type { Control } from "../geometry";
 import type { CsvTable } from "./csv";
+import { checkFieldCount, type CsvRow } from "./csv-rows";
 import { InputError } from "./errors";
 
 /** A plain decimal number: no hex, no Infinity, no empty string. */
@@ -42,15 +43,19 @@ export function columnIndex(table: CsvTable, names: readonly string[]): number[]
   });
 }
 
-function checkIds(table: CsvTable, ids: string[]): void {
-  const seen = new Map<string, number>();
-  ids.forEach((id, i) => {
-    const line = table.rows[i]!.line;
-    if (id === "") throw new InputError(table.file, line, "empty id");
-    const before = seen.get(id);
-    if (before !== undefined) throw new InputError(table.file, line, `id '${id}' already used on line ${before}`);
-    seen.set(id, line);
-  });
+/**
+ * A row's id, once the row has the header's field count: not empty and not on a line before it
+ * (`seen`: the ids so far and their lines). Rows are read one at a time, in file order, so the
+ * first bad line is the one named, whatever is wrong with it.
+ */
+function rowId(table: CsvTable, r: CsvRow, ci: number, seen: Map<string, number>): string {
+  checkFieldCount(r, table.header.length, table.file);
+  const id = r.fields[ci]!.trim();
+  if (id === "") throw new InputError(table.file, r.line, "empty id");
+  const before = seen.get(id);
+  if (before !== undefined) throw new InputError(table.file, r.line, `id '${id}' already used on line ${before}`);
+  seen.set(id, r.line);
+  return id;
 }
 
 const TRUE = new Set(["1", "true", "yes"]),
@@ -66,9 +71,9 @@ export function readControls(table: CsvTable): { controls: Control[]; lines: num
     number,
   ];
   const ce = table.header.findIndex((h) => h.toLowerCase() === "enabled");
-  const ids = table.rows.map((r) => r.fields[ci]!.trim());
-  checkIds(table, ids);
-  const controls = table.rows.map((r, i): Control => {
+  const seen = new Map<string, number>();
+  const controls = table.rows.map((r): Control => {
+    const id = rowId(table, r, ci, seen);
     const num = (c: number) => parseNumber(r.fields[c]!, table.header[c]!, table.file, r.line);
     let enabled = true;
     if (ce !== -1) {
@@ -77,7 +82,7 @@ export function readControls(table: CsvTable): { controls: Control[]; lines: num
       else if (FALSE.has(v)) enabled = false;
       else throw new InputError(table.file, r.line, `column enabled: '${v}' is not one of 1, 0, true, false`);
     }
-    return { id: ids[i]!, S: num(cs), t: num(ct), X: num(cx), Y: num(cy), enabled };
+    return { id, S: num(cs), t: num(ct), X: num(cx), Y: num(cy), enabled };
   });
   return { controls, lines: table.rows.map((r) => r.line) };
 }
@@ -85,11 +90,12 @@ export function readControls(table: CsvTable): { controls: Control[]; lines: num
 /** Two numeric columns per row (S, t or X, Y) as flat arrays, with ids checked. */
 export function readPairs(table: CsvTable, a: string, b: string): { ids: string[]; a: Float64Array; b: Float64Array } {
   const [ci, ca, cb] = columnIndex(table, ["id", a, b]) as [number, number, number];
-  const ids = table.rows.map((r) => r.fields[ci]!.trim());
-  checkIds(table, ids);
+  const seen = new Map<string, number>(),
+    ids: string[] = [];
   const A = new Float64Array(table.rows.length),
     B = new Float64Array(table.rows.length);
   table.rows.forEach((r, i) => {
+    ids.push(rowId(table, r, ci, seen));
     A[i] = parseNumber(r.fields[ca]!, table.header[ca]!, table.file, r.line);
     B[i] = parseNumber(r.fields[cb]!, table.header[cb]!, table.file, r.line);
   });

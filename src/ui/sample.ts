@@ -1,6 +1,6 @@
 /** The bundled samples as projects: the Ling 1978 table and the Chukchi scene. */
 import type { Control } from "../geometry";
-import { parseCsv, parseNumber } from "../io";
+import { checkFieldCount, parseCsv, parseNumber } from "../io";
 import type { Project } from "../state";
 import { IDENTITY_LINE } from "../strip";
 import { LING1978_NAME } from "./sample-names";
@@ -42,6 +42,7 @@ export function readLing1978(text: string, file = "ling1978-table1.csv"): Sample
   const csv = parseCsv(text, file);
   const col = (name: string) => csv.header.indexOf(name);
   const rows = csv.rows.map((r) => {
+    checkFieldCount(r, csv.header.length, csv.file);
     const num = (name: string) => {
       const raw = r.fields[col(name)] ?? "";
       return raw === "" ? NaN : parseNumber(raw, name, csv.file, r.line);

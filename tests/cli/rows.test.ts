@@ -3,7 +3,7 @@ import { describe, expect, it } from "vitest";
 import { memorySource } from "../../src/cli/files";
 import { plainNumber } from "../../src/cli/row-scanner";
 import { scanRows, type RowConsumer } from "../../src/cli/rows";
-import { InputError, columnIndex, csvLine, parseCsv, parseNumber, type CsvTable } from "../../src/io";
+import { InputError, checkFieldCount, columnIndex, csvLine, parseCsv, parseNumber, type CsvTable } from "../../src/io";
 
 /**
  * The streamed reader against parseCsv, the whole-text reader the app uses (itself papaparse):
@@ -47,9 +47,9 @@ function streamed(text: string, chunkBytes: number): Read {
 }
 
 /**
- * parseCsv, then what the points reader asks of each row, in line order. (With two bad rows,
- * parseCsv names a broken quote before a short row; the streamed reader names the first bad
- * line: the files here have at most one.)
+ * parseCsv, then what the points reader asks of each row (its field count first), in line order.
+ * (With two bad rows, parseCsv names a broken quote before a short row; the streamed reader names
+ * the first bad line: the files here have at most one.)
  */
 function whole(text: string): Read {
   const t: CsvTable = parseCsv(text, "p.csv");
@@ -58,6 +58,7 @@ function whole(text: string): Read {
     header: t.header,
     comments: [...t.commentLines],
     rows: t.rows.map((r) => {
+      checkFieldCount(r, t.header.length, "p.csv");
       const name = r.fields[id]!.trim();
       if (name === "") throw new InputError("p.csv", r.line, "empty id");
       return {

@@ -1,6 +1,6 @@
 import fc from "fast-check";
 import { describe, expect, it } from "vitest";
-import { InputError, formatCsv, parseCsv, readControls, readPairs } from "../../src/io";
+import { InputError, formatCsv, guessMapping, parseCsv, readControls, readMapped, readPairs } from "../../src/io";
 
 describe("parseCsv", () => {
   it("reads BOM, CRLF, quotes with embedded newlines, comments and blank lines, with true line numbers", () => {
@@ -17,9 +17,30 @@ describe("parseCsv", () => {
     expect(t.commentLines).toEqual([3, 7]);
     expect(parseCsv("id,S\na,1\n", "f.csv").commentLines).toEqual([]);
   });
-  it("names the file and line of a short row", () => {
-    expect(() => parseCsv("a,b\n1,2\n3\n", "f.csv")).toThrow(
-      new InputError("f.csv", 3, "expected 2 fields as in the header, got 1"),
+  it("names the file and line of a short row, as the row is read", () => {
+    const t = parseCsv("id,S,t,X,Y\na,1,2,3,4\nb\n", "f.csv");
+    expect(t.rows.map((r) => r.line)).toEqual([2, 3]);
+    const short = new InputError("f.csv", 3, "expected 5 fields as in the header, got 1");
+    expect(() => readControls(t)).toThrow(short);
+    expect(() => readPairs(t, "S", "t")).toThrow(short);
+    expect(() => readMapped(t, guessMapping(t.header).mapping, ["id", "S", "t"])).toThrow(short);
+  });
+  it("of two bad rows names the first in the file: a bad number on line 3 before a short row on line 4", () => {
+    const text = "id,S,t,X,Y\nA,0,0,0,0\nB,ten,0,1,1\nC,2,0,2\nD,3,0,3,3\n";
+    const t = parseCsv(text, "f.csv");
+    const number = new InputError("f.csv", 3, "column S: 'ten' is not a number");
+    expect(() => readControls(t)).toThrow(number);
+    expect(() => readPairs(t, "S", "t")).toThrow(number);
+    // The app's import: the columns through a mapping.
+    expect(() => readMapped(t, guessMapping(t.header).mapping, ["id", "S", "t", "X", "Y"])).toThrow(number);
+    // The other way round: the short row first is the one named.
+    const swapped = parseCsv("id,S,t,X,Y\nA,0,0,0,0\nB,1,0,1\nC,ten,0,2,2\n", "f.csv");
+    const short = new InputError("f.csv", 3, "expected 5 fields as in the header, got 4");
+    expect(() => readControls(swapped)).toThrow(short);
+    expect(() => readMapped(swapped, guessMapping(swapped.header).mapping, ["id", "S", "t"])).toThrow(short);
+    // An empty id after a bad number: the number's line, the first.
+    expect(() => readControls(parseCsv("id,S,t,X,Y\nA,x,0,0,0\n,1,0,1,1\n", "f.csv"))).toThrow(
+      new InputError("f.csv", 2, "column S: 'x' is not a number"),
     );
   });
   it("recognises tab- and semicolon-separated files and says so", () => {

@@ -301,3 +301,51 @@ test("a page that opens on a geographic map offers planar km 1 to switch to, not
     .poll(() => page.evaluate(() => (window as unknown as AppWindow).unbend.history.current.map))
     .toMatchObject({ kind: "planar", units: "km", kmPerUnit: 1 });
 });
+
+test("a proj string typed while the projection library loads is not marked wrong: a plain note, then checked once it is here", async ({
+  page,
+}) => {
+  // proj4's chunk (`lib-<hash>.js`, fetched on demand) held back until the test lets it through.
+  let release = () => {};
+  const held = new Promise<void>((r) => (release = r));
+  await page.route(/\/assets\/lib-[\w-]{8}\.js$/, async (route) => {
+    await held;
+    await route.continue();
+  });
+  await newProject(page, "CRS while proj4 loads");
+  await page.locator("#map-kind-geographic").click();
+  // No tiles: nothing fetched beyond this page.
+  await page.locator("#map-no-tiles").check();
+  const crs = page.locator("#map-crs"),
+    note = page.locator("#map-crs-note"),
+    problem = page.locator("#map-crs-problem");
+  await crs.fill("+proj=stere +lat_0=90 +lat_ts=70 +lon_0=-45 +datum=nonesuch");
+  await crs.press("Enter");
+  await crs.blur();
+  await expect(note).toHaveText(" the projection library is loading; this CRS is checked once it is here.");
+  await expect(note).toHaveClass("unbend-hint");
+  await expect(problem).toHaveText("");
+  await expect(page.locator("#map-setup-problem")).toHaveText("");
+  await expect(page.locator("body")).not.toContainText("not loaded");
+  expect(await page.evaluate(projectMap)).toMatchObject({ kind: "planar" });
+  // The library arrives: the CRS is checked now, and this one is wrong.
+  release();
+  await expect(problem).toHaveText(
+    " the proj string is not right: +datum=nonesuch is not a datum proj4 knows; nothing changed.",
+  );
+  await expect(note).toHaveText("");
+  // A right one is taken.
+  await crs.fill("+proj=stere +lat_0=90 +lat_ts=70 +lon_0=-45 +datum=WGS84 +units=m +no_defs");
+  await crs.blur();
+  await expect(problem).toHaveText("");
+  await expect(page.locator("#map-projection")).toContainText("+proj=stere +lat_0=90");
+  expect(await page.evaluate(projectMap)).toMatchObject({
+    kind: "geographic",
+    crs: expect.stringContaining("+proj=stere"),
+  });
+});
+
+/** The page's project's map setup (window.unbend.history.current.map). */
+function projectMap(): unknown {
+  return (window as unknown as { unbend: { history: { current: { map: unknown } } } }).unbend.history.current.map;
+}

@@ -15,6 +15,18 @@ export async function loadProjections(): Promise<void> {
 /** Whether projected frames can be made now. */
 export const projectionsLoaded = (): boolean => proj4 !== undefined;
 
+/**
+ * What resolveCrs answers for a proj string that reads right but needs proj4 to be checked to the
+ * end, while proj4 is still loading: no fault of the CRS, which is checked once proj4 is here.
+ * Anything that needs a frame now refuses it as it does any Error.
+ */
+export class ProjectionsLoading extends Error {
+  constructor() {
+    super("the projection library is still loading; the proj string is checked once it is here");
+    this.name = "ProjectionsLoading";
+  }
+}
+
 function projections(): typeof proj4Module {
   if (!proj4) throw new Error("the projection library is not loaded yet (loadProjections)");
   return proj4;
@@ -108,7 +120,7 @@ const built = (definition: string) => new (projections().Proj)(definition) as un
 /**
  * A proj string read strictly (readProjString), then as proj4 builds it: a map projection
  * (not lon/lat, not geocentric X, Y, Z), a datum and an ellipsoid proj4 knows, a linear unit.
- * The string as it is, or an Error naming what is wrong.
+ * The string as it is, or an Error naming what is wrong (ProjectionsLoading: proj4 is not here yet).
  */
 function checkedProjString(s: string): string | Error {
   const params = readProjString(s);
@@ -122,6 +134,7 @@ function checkedProjString(s: string): string | Error {
     );
   if (name === "geocent")
     return new Error("+proj=geocent is Earth-centred X, Y, Z, not a map projection: name a projected CRS");
+  if (!proj4) return new ProjectionsLoading();
   let p: BuiltProjection;
   try {
     p = built(s);

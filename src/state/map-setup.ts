@@ -1,4 +1,4 @@
-import { centreOf, resolveCrs } from "../crs";
+import { ProjectionsLoading, centreOf, resolveCrs } from "../crs";
 import { insecureTileProblem, validateTileUrl } from "../io";
 import type { Command } from "./commands";
 import { allControls, type MapSetup, type Project } from "./project";
@@ -43,11 +43,29 @@ export function kmPerUnitProblem(raw: string): string | undefined {
   return undefined;
 }
 
-/** Why a CRS as written cannot be used (empty is fine: the local projection about the controls). */
-export function crsProblem(text: string): string | undefined {
-  if (text.trim() === "") return undefined;
+/**
+ * A CRS as written: fine (empty is fine too: the local projection about the controls), a problem,
+ * or not to be judged yet: a proj string that reads right, while the projection library that
+ * checks it further is still loading.
+ */
+export type CrsCheck =
+  | { readonly kind: "ok" }
+  | { readonly kind: "bad"; readonly problem: string }
+  | { readonly kind: "loading"; readonly note: string };
+
+/** The CRS field's check (see CrsCheck). */
+export function checkCrs(text: string): CrsCheck {
+  if (text.trim() === "") return { kind: "ok" };
   const r = resolveCrs(text);
-  return r instanceof Error ? r.message : undefined;
+  if (r instanceof ProjectionsLoading)
+    return { kind: "loading", note: "the projection library is loading; this CRS is checked once it is here" };
+  return r instanceof Error ? { kind: "bad", problem: r.message } : { kind: "ok" };
+}
+
+/** Why a CRS as written cannot be used now (while the projection library loads, a proj string cannot, and says so). */
+export function crsProblem(text: string): string | undefined {
+  const c = checkCrs(text);
+  return c.kind === "ok" ? undefined : c.kind === "bad" ? c.problem : c.note;
 }
 
 /** How many map positions a change of map kind would strand: controls, and targets' true positions, on every strip. */
@@ -126,6 +144,7 @@ export function projectionInUse(p: Project): string {
     return `planar: ${m.units || "map units"}, 1 unit = ${Number(m.kmPerUnit.toPrecision(6))} km`;
   if (m.crs.trim() !== "") {
     const def = resolveCrs(m.crs);
+    if (def instanceof ProjectionsLoading) return `${m.crs.trim()} (checked once the projection library has loaded)`;
     return def instanceof Error ? `${m.crs.trim()}: ${def.message}` : `${m.crs.trim()} (${def})`;
   }
   const c = centreOf(allControls(p).map((x) => x.map));

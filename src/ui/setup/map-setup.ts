@@ -1,7 +1,7 @@
 /** The map setup under the map pane: kind, units, CRS, tile URL, raster bounds. */
 import { KNOWN_EPSG } from "../../crs";
 import {
-  crsProblem,
+  checkCrs,
   KM_MAP,
   kmPerUnitProblem,
   OSM_TILES,
@@ -54,6 +54,8 @@ export class MapSetupPanel {
     title: `EPSG:code (${KNOWN_EPSG}), "UTM 4N", or +proj=…`,
   });
   private readonly crsProblem = el("span", { class: "unbend-error", role: "alert", id: "map-crs-problem" });
+  /** Not a problem: the CRS waits for the projection library to be checked (said in plain text, not as an error). */
+  private readonly crsNote = el("span", { class: "unbend-hint", id: "map-crs-note" });
   private readonly noTiles = el("input", { type: "checkbox", id: "map-no-tiles" });
   private readonly tileUrl = el("input", { type: "url", id: "tile-url", size: "36", value: OSM_TILES.url });
   private readonly attribution = el("input", {
@@ -71,7 +73,7 @@ export class MapSetupPanel {
     { type: "button", id: "map-switch-clearing", hidden: "" },
     "switch and remove them",
   );
-  private readonly rasterFields = new RasterFields((next, label) => this.submit(next, label));
+  private readonly rasterFields = new RasterFields((next, label) => this.submit(() => next, label));
   private readonly planarFields: HTMLElement;
   private readonly geoFields: HTMLElement;
   private project: Project | undefined;
@@ -93,6 +95,7 @@ export class MapSetupPanel {
       { class: "unbend-setup", id: "map-geo-fields" },
       field(el("label", { for: "map-crs" }, "projected CRS"), this.crs),
       this.crsProblem,
+      this.crsNote,
       el("label", {}, this.noTiles, " no tiles"),
       field(el("label", { for: "tile-url" }, "tile URL"), this.tileUrl),
       field(el("label", { for: "tile-attribution" }, "attribution"), this.attribution),
@@ -119,15 +122,15 @@ export class MapSetupPanel {
     this.planarKind.addEventListener("change", () => this.choose("planar"));
     this.geoKind.addEventListener("change", () => this.choose("geographic"));
     for (const f of [this.units, this.km])
-      f.addEventListener("change", () => this.submit(this.planarDraft(), "set the map units"));
-    this.crs.addEventListener("change", () => this.submit(this.geoDraft(), "set the CRS"));
+      f.addEventListener("change", () => this.submit(() => this.planarDraft(), "set the map units"));
+    this.crs.addEventListener("change", () => this.submit(() => this.geoDraft(), "set the CRS"));
     for (const f of [this.tileUrl, this.attribution, this.noTiles])
-      f.addEventListener("change", () => this.submit(this.geoDraft(), "set the tiles"));
+      f.addEventListener("change", () => this.submit(() => this.geoDraft(), "set the tiles"));
     this.osm.addEventListener("click", () => {
       this.tileUrl.value = OSM_TILES.url;
       this.attribution.value = OSM_TILES.attribution;
       this.noTiles.checked = false;
-      this.submit(this.geoDraft(), "use OpenStreetMap tiles");
+      this.submit(() => this.geoDraft(), "use OpenStreetMap tiles");
     });
     this.clearing.addEventListener("click", () => {
       const next = this.refused;
@@ -154,8 +157,12 @@ export class MapSetupPanel {
 
   /** The geographic setup the fields describe, or undefined (with the field's message) when one is bad. */
   private geoDraft(): MapSetup | undefined {
-    const crsWhy = crsProblem(this.crs.value);
+    // A proj string while proj4 loads is not marked wrong: the setup waits for proj4 (onMap), and
+    // retry reads the fields again, checking it then.
+    const crs = checkCrs(this.crs.value);
+    const crsWhy = crs.kind === "bad" ? crs.problem : undefined;
     this.crsProblem.textContent = crsWhy ? ` ${crsWhy}; nothing changed.` : "";
+    this.crsNote.textContent = crs.kind === "loading" ? ` ${crs.note}.` : "";
     const url = this.noTiles.checked ? "" : this.tileUrl.value.trim();
     const tileWhy = tileUrlProblem(url);
     this.tileProblem.textContent = tileWhy ? ` ${tileWhy}; nothing changed.` : "";
@@ -182,10 +189,10 @@ export class MapSetupPanel {
       return;
     }
     this.showFields(kind);
-    this.submit(kind === "planar" ? this.planarDraft() : this.geoDraft(), `use a ${kind} map`);
+    this.submit(() => (kind === "planar" ? this.planarDraft() : this.geoDraft()), `use a ${kind} map`);
   }
 
-  /** Submit the last change again (after the projection library arrived). */
+  /** Submit the last change again, its fields read afresh (after the projection library arrived: a proj string is checked now). */
   retry(): void {
     if (this.lastSubmit) this.submit(...this.lastSubmit);
   }
@@ -197,10 +204,12 @@ export class MapSetupPanel {
     if (this.project) this.render(this.project);
   }
 
-  private lastSubmit: [MapSetup | undefined, string] | undefined;
+  private lastSubmit: [() => MapSetup | undefined, string] | undefined;
 
-  private submit(next: MapSetup | undefined, label: string): void {
-    this.lastSubmit = [next, label];
+  /** The setup `draft` reads from the fields (undefined: a field is bad, and says so), given to onMap. */
+  private submit(draft: () => MapSetup | undefined, label: string): void {
+    this.lastSubmit = [draft, label];
+    const next = draft();
     this.refused = undefined;
     this.clearing.hidden = true;
     // A bad field: nothing changed; its fields stay, ticked, with the field's message.
@@ -241,7 +250,7 @@ export class MapSetupPanel {
     this.showFields(m.kind);
     this.refused = undefined;
     this.clearing.hidden = true;
-    for (const p of [this.problem, this.kmProblem, this.crsProblem, this.tileProblem]) p.textContent = "";
+    for (const p of [this.problem, this.kmProblem, this.crsProblem, this.crsNote, this.tileProblem]) p.textContent = "";
     if (m.kind === "planar") {
       this.units.value = m.units;
       this.km.value = String(m.kmPerUnit);

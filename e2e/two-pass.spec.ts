@@ -324,3 +324,41 @@ test("a target's time the tracks cannot read: refused at its field, marked; one 
   );
   await expect(status).not.toContainText("targets[");
 });
+
+test("a floe given its id down at the targets table: the page comes back up to its prediction's ring, on screen with its message", async ({
+  page,
+}) => {
+  await openTwoPass(page);
+  const field = (id: string) => page.getByRole("textbox", { name: `floe of target ${id}`, exact: true });
+  const type = async (id: string, floe: string) => {
+    await field(id).fill(floe);
+    await field(id).press("Enter");
+  };
+  // F5 seen on strip A only, its id taken off there: no leg for it.
+  await page.locator('#strips-panel button[data-strip="B"][data-action="choose"]').click();
+  await page.locator('#targets-table tbody tr[data-id="F5"]').focus();
+  await page.keyboard.press("Delete");
+  await page.locator('#strips-panel button[data-strip="A"][data-action="choose"]').click();
+  await type("F5", "");
+  await expect(page.locator("#tracks-table tbody tr")).toHaveCount(truth.legs.length - 1);
+  // Down at the targets table, the map pane above the window.
+  await field("F5").scrollIntoViewIfNeeded();
+  await page.evaluate(() => window.scrollTo(0, document.documentElement.scrollHeight));
+  const onScreen = (selector: string) =>
+    page.locator(selector).evaluate((e) => {
+      const r = e.getBoundingClientRect();
+      return r.bottom > 0 && r.top < window.innerHeight && r.right > 0 && r.left < window.innerWidth;
+    });
+  expect(await onScreen("#map-pane")).toBe(false);
+  await type("F5", "F5");
+  await expect(page.locator("#tool-status")).toContainText("Floe F5 on strip B: the dashed ring");
+  const ring = "#map-pane .unbend-predicted";
+  await expect(page.locator(ring)).toHaveCount(1);
+  expect(await onScreen(ring)).toBe(true);
+  // Inside the map pane too, not only the window (the map panned to it where it was outside).
+  const [inPane, pane] = [await page.locator(ring).boundingBox(), await page.locator("#map-pane").boundingBox()];
+  expect(inPane!.y).toBeGreaterThanOrEqual(pane!.y);
+  expect(inPane!.y + inPane!.height).toBeLessThanOrEqual(pane!.y + pane!.height);
+  expect(inPane!.x).toBeGreaterThanOrEqual(pane!.x);
+  expect(inPane!.x + inPane!.width).toBeLessThanOrEqual(pane!.x + pane!.width);
+});

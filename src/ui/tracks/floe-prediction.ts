@@ -44,7 +44,8 @@ export interface PredictionHost {
 /**
  * The floe prediction on the panes, as the control pair tool's predicted counterpart: a dashed
  * ring on the map (and on the strip pane, when it shows the other strip), the map panned to it
- * when it is out of view, the status line saying how it was found; Enter takes it, Esc drops it
+ * when it is out of view and the page scrolled to it when it is off screen (the person may be down
+ * at the targets table), the status line saying how it was found; Enter takes it, Esc drops it
  * and puts the view back.
  */
 export class FloePrediction {
@@ -112,6 +113,7 @@ export class FloePrediction {
       this.panned = { map, view: viewOf(map) };
       map.panTo(at, { animate: false });
     }
+    if (map) reveal(map, at);
     const n = drift.legs;
     this.host.say(
       `Floe ${p.floe} on strip ${p.strip}: the dashed ring is where the drift of ${n} tracked leg${n === 1 ? "" : "s"} within ${PREDICT_RADIUS_KM} km carries it ` +
@@ -145,4 +147,16 @@ export class FloePrediction {
     this.mapRing.clearLayers();
     this.stripRing.clearLayers();
   }
+}
+
+/**
+ * The map pane's point `at` (inside the map's bounds) on screen: the pane scrolled into view where
+ * the page is scrolled away from it, and on to the point itself when the pane is taller than the
+ * window. The pane's own box is never scrolled (Leaflet places its layers by it).
+ */
+function reveal(map: L.Map, at: L.LatLng): void {
+  const box = map.getContainer();
+  box.scrollIntoView({ block: "nearest", inline: "nearest" });
+  const y = box.getBoundingClientRect().top + map.latLngToContainerPoint(at).y;
+  if (y < 0 || y > window.innerHeight) window.scrollBy({ top: y - window.innerHeight / 2, behavior: "instant" });
 }

@@ -1,25 +1,11 @@
-import { readFileSync } from "node:fs";
 import { describe, expect, it } from "vitest";
 import { guessMapping, parseCsv, readControls, readMapped } from "../../../src/io";
 import type { Project } from "../../../src/state";
 import { controlsCsv, exportNames, LEAVE_ONE_OUT_COLUMN, RESIDUAL_COLUMN } from "../../../src/ui/data/exports";
 import { controlsFromRows, requiredFields } from "../../../src/ui/data/imports";
 import { controlQuality, solve, type Solution } from "../../../src/ui/fit/fitting";
-import { readLing1978, readSampleProject } from "../../../src/ui/sample";
+import { chukchi, geographic, ling } from "../../fixtures/sample-projects";
 
-const ling = readLing1978(
-  readFileSync(new URL("../../../public/samples/ling1978-table1.csv", import.meta.url), "utf8"),
-).project;
-const chukchi = readSampleProject(
-  readFileSync(new URL("../../../public/samples/chukchi/project.json", import.meta.url), "utf8"),
-).project;
-/** Ling's controls put in Alaska on a geographic map (a local projection about them). */
-const geographic: Project = {
-  ...ling,
-  name: "geographic",
-  map: { kind: "geographic", crs: "", tiles: { url: "", attribution: "" } },
-  controls: ling.controls.map((c) => ({ ...c, map: [-150 + 0.03 * c.map[0], 65 + 0.015 * c.map[1]] as const })),
-};
 /** The Chukchi sample with one control off and ids a CSV must quote (and a spreadsheet must not run). */
 const awkward: Project = {
   ...chukchi,

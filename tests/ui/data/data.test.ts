@@ -25,22 +25,8 @@ import {
   requiredFields,
   targetsFromRows,
 } from "../../../src/ui/data/imports";
-import { readLing1978, readSampleProject } from "../../../src/ui/sample";
+import { chukchi, geographic, ling } from "../../fixtures/sample-projects";
 import { errorEstimates } from "../../../src/ui/panels/targets-table";
-
-const ling = readLing1978(
-  readFileSync(new URL("../../../public/samples/ling1978-table1.csv", import.meta.url), "utf8"),
-).project;
-const chukchi = readSampleProject(
-  readFileSync(new URL("../../../public/samples/chukchi/project.json", import.meta.url), "utf8"),
-).project;
-/** Ling's controls put in Alaska on a geographic map (a local projection about them). */
-const geographic: Project = {
-  ...ling,
-  name: "geographic",
-  map: { kind: "geographic", crs: "", tiles: { url: "", attribution: "" } },
-  controls: ling.controls.map((c) => ({ ...c, map: [-150 + 0.03 * c.map[0], 65 + 0.015 * c.map[1]] as const })),
-};
 
 function solved(p: typeof ling): Solution {
   const o = solve(p);

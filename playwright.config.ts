@@ -2,8 +2,17 @@ import { existsSync } from "node:fs";
 import { chromium, defineConfig, devices } from "@playwright/test";
 
 /**
- * The browser: CHROMIUM_PATH, else Debian's /usr/bin/chromium, else Playwright's own build.
- * None of them: say how to get one instead of failing somewhere deep in a launch.
+ * Debian's headless shell (package chromium-headless-shell) is the same Chromium without the
+ * desktop browser around it. Measured idle here, app.spec + tools.spec took 69 s on it against
+ * 110 s on /usr/bin/chromium, the same 35 tests passing: a page opens in half the time.
+ * The binary itself, not /usr/bin's sh wrapper, so that closing the browser ends its process.
+ */
+const HEADLESS_SHELL = "/usr/lib/chromium/chromium-headless-shell";
+
+/**
+ * The browser: CHROMIUM_PATH, else Debian's headless shell, else Debian's /usr/bin/chromium,
+ * else Playwright's own build. None of them: say how to get one instead of failing somewhere
+ * deep in a launch.
  */
 function chromiumPath(): string | undefined {
   const wanted = process.env.CHROMIUM_PATH;
@@ -11,6 +20,7 @@ function chromiumPath(): string | undefined {
     if (!existsSync(wanted)) throw new Error(`CHROMIUM_PATH=${wanted} does not exist`);
     return wanted;
   }
+  if (existsSync(HEADLESS_SHELL)) return HEADLESS_SHELL;
   if (existsSync("/usr/bin/chromium")) return "/usr/bin/chromium";
   if (existsSync(chromium.executablePath())) return undefined;
   throw new Error(

@@ -2,7 +2,15 @@ import { describe, expect, it } from "vitest";
 import { fitFlightpath } from "../../src/geometry";
 import { arcSetup, type ArcData, type ArcStart } from "../../src/geometry/flightpath/arc-setup";
 import { evaluate, newRefinement, type Refinement } from "../../src/geometry/flightpath/arc-residuals";
-import { CASE_AIRSPEED, makeControls, makeTargets, seededRng, simulateFlight } from "../../src/sim";
+import {
+  CASE_AIRSPEED,
+  makeControls,
+  makeTargets,
+  realistic130km,
+  seededRng,
+  simulateFlight,
+  wandering7,
+} from "../../src/sim";
 import { DEG, details } from "./flightpath-cases";
 
 /** The wandering flight of wandering7 with a film whose scale drifts by `drift` from take-off to landing. */
@@ -106,4 +114,45 @@ describe("flightpath: a film whose scale drifts along the strip", () => {
     expect(maxError(f, sc)).toBeLessThan(0.02);
     expect(maxError(held, sc)).toBeGreaterThan(10 * maxError(f, sc));
   });
+
+  it('"auto" lets the film drift where the controls show it: 2 % over the flight, 7 exact controls', () => {
+    // Measured (seeds 1-8): the drift taken on all 8; the largest error over the targets 0.19-0.91
+    // of "auto"'s held to one scale (arcDrift: false), mean 0.48.
+    const ratios: number[] = [];
+    for (let seed = 1; seed <= 8; seed++) {
+      const sc = drifting(seed, 0.02);
+      const f = fitFlightpath(sc.controls);
+      const held = fitFlightpath(sc.controls, { arcDrift: false });
+      const choice = details(f).driftChoice!;
+      expect(choice.chosen, `seed ${seed}`).toBe("drift");
+      expect(choice.z).toBeGreaterThan(4);
+      expect(details(f).arcDrift).toBe(choice.drift);
+      expect(details(held).driftChoice).toBeUndefined();
+      ratios.push(maxError(f, sc) / maxError(held, sc));
+    }
+    expect(Math.max(...ratios)).toBeLessThan(1);
+    expect(ratios.reduce((a, b) => a + b, 0) / ratios.length).toBeLessThan(0.55);
+  }, 120_000);
+
+  it('"auto" holds one scale where the film keeps it: the wandering flight, and noisy strips 5 + 4', () => {
+    // Measured without the z test (the leave-one-out RMS alone): the drift taken on 34 of 200
+    // wandering flights (seeds 7001-7200) and on seeds 6104 and 6119 here, e 1e-5 or noise.
+    const cases = [
+      ...[7007, 7009, 7010, 7013, 7016, 7019, 7025].map((seed) => wandering7({ seed }).controls),
+      ...[6104, 6119].map(
+        (seed) => realistic130km({ seed, heading: seed, controlsOffLine: true, targets: 1 }).controls,
+      ),
+    ];
+    for (const controls of cases) {
+      const f = fitFlightpath(controls);
+      const held = fitFlightpath(controls, { arcDrift: false });
+      const choice = details(f).driftChoice!;
+      expect(choice.chosen).toBe("held");
+      expect(choice.looRms.drift).toBeLessThan(choice.looRms.held);
+      expect(details(f).arcDrift).toBeUndefined();
+      const p = f.toMap(60, 20),
+        q = held.toMap(60, 20);
+      expect(Math.hypot(p.X - q.X, p.Y - q.Y)).toBe(0);
+    }
+  }, 120_000);
 });

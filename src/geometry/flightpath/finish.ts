@@ -3,9 +3,10 @@
  * diagnostics (k, crab or wind, residual and leave-one-out error per control, warnings).
  */
 import type { Control, Diagnostics, Transform } from "../types";
-import { arcFromSpline, arcLinear, type ArcSeed } from "./arc";
-import { type ControlFits, controlFits, LOO_MAX_CONTROLS, looRms, type Refit, type RefitPlan } from "./leave-one-out";
-import { flightpathTransform, piecewiseCubicTransform } from "./map";
+import { type ArcSeed } from "./arc";
+import { type ArcFitted, type ArcInputs, arcTransform, bestArc, rmsOver } from "./arc-choice";
+import { controlFits, LOO_MAX_CONTROLS, type Refit, type RefitPlan } from "./leave-one-out";
+import { flightpathTransform } from "./map";
 import { nearLine } from "./offsets";
 import { refitSplineWithout } from "./refit-spline";
 import { cautionsOf, detailsOf, residualChecks, warningsOf } from "./report";
@@ -17,14 +18,9 @@ import { uncertainty } from "./uncertainty";
  * factor: the guard only catches a flight the arc cannot follow (docs/flightpath-choices.md).
  */
 export const ARC_LOO_ADVANTAGE = 1.5;
-/** "auto" weighs the arc path only up to this many controls: each costs two leave-one-out sweeps. */
-export const ARC_AUTO_MAX_CONTROLS = 30;
 /** The arc path needs its crab within this (radians) of the spline's, and its k within this fraction. */
 const ARC_MAX_CRAB_SHIFT = (2 * Math.PI) / 180;
 const ARC_MAX_K_SHIFT = 0.05;
-
-/** The arc path as arcFromSpline gives it, with its roughness weight and knot subdivision. */
-type ArcFitted = NonNullable<ReturnType<typeof arcFromSpline>>;
 
 /** The spline path's knot values in map units. */
 function splineValues(f: Fitted) {
@@ -33,19 +29,6 @@ function splineValues(f: Fitted) {
     px: Float64Array.from(sol.u.subarray(0, m), (v, j) => L * (ux * v - uy * sol.u[m + j]!) + cx),
     py: Float64Array.from(sol.u.subarray(m, 2 * m), (v, j) => L * (uy * sol.u[j]! + ux * v) + cy),
   };
-}
-
-/** The arc path seeded from the spline, where it may be taken. */
-function arcCandidate(f: Fitted, options: FlightpathOptions, seed: ArcSeed, loo: boolean): ArcFitted | undefined {
-  const want = options.path ?? "auto";
-  const tried = want === "arc" || (want === "auto" && loo && f.n <= ARC_AUTO_MAX_CONTROLS);
-  if (!tried) return undefined;
-  return arcFromSpline(
-    options.arcDrift ? { ...seed, drift: true } : seed,
-    options.arcSmoothing,
-    options.arcKnotSubdivision,
-    options.arcLineNoise,
-  );
 }
 
 /**
@@ -60,6 +43,36 @@ function takesArc(want: FlightpathOptions["path"], arcFit: ArcFitted, k: number,
 }
 
 type RmsPair = { spline: number; arc: number };
+
+/** The arc path's start: the spline path's knots and values, k and the crab, what of them is free, the controls. */
+function arcSeedOf(
+  f: Fitted,
+  px: Float64Array,
+  py: Float64Array,
+  k: number,
+  crab: number,
+  wind: ArcSeed["wind"],
+): ArcSeed {
+  const { mode, knots } = f;
+  const free = mode === "both" || mode === "linear";
+  const { S, t, X, Y } = f.c;
+  return {
+    knots,
+    px,
+    py,
+    k,
+    crab,
+    freeK: free || mode === "k" || mode === "wind",
+    freeCrab: free || mode === "crab",
+    linear: f.linear,
+    nearLine: nearLine(f.c, knots),
+    wind,
+    S,
+    t,
+    X,
+    Y,
+  };
+}
 
 /** The warm-started spline refits (refit-spline.ts), by the caller's control index. */
 function leanRefit(f: Fitted, options: FlightpathOptions) {
@@ -78,7 +91,7 @@ export function finish(
   f: Fitted,
   refit: Refit,
 ): Transform<FlightpathDiagnostics> {
-  const { knots, sol, n, mode } = f;
+  const { knots, sol, n } = f;
   const range = [knots[0]!, knots[knots.length - 1]!] as const;
   const { px, py } = splineValues(f);
   const k = Math.hypot(f.a, f.b),
@@ -94,42 +107,25 @@ export function finish(
   const windOut = f.wind && { wx: f.wind.wx, wy: f.wind.wy };
   const spline = flightpathTransform(knots, px, py, f.a, f.b, candidate, windOut, f.linear);
   const loo = !options.skipLeaveOneOut && n <= LOO_MAX_CONTROLS;
-  const free = mode === "both" || mode === "linear";
-  const { S, t, X, Y } = f.c;
-  const arcSeed: ArcSeed = {
-    knots,
-    px,
-    py,
-    k,
-    crab,
-    freeK: free || mode === "k" || mode === "wind",
-    freeCrab: free || mode === "crab",
-    linear: f.linear,
-    nearLine: nearLine(f.c, knots),
-    wind: windOut,
-    S,
-    t,
-    X,
-    Y,
-  };
-  const arcFit = arcCandidate(f, options, arcSeed, loo);
-  const arcLin = arcFit && arcLinear(arcSeed, arcFit);
-  const arc = arcFit && arcTransform(arcFit, arcFit.kappa, arcFit.crab, candidate, arcLin, range);
+  const arcSeed = arcSeedOf(f, px, py, k, crab, windOut);
   const plan: RefitPlan = {
     controls,
     options,
     refit,
     enabled: loo,
     smoothing: f.mu,
-    arcSmoothing: arcFit?.smoothing,
-    arcLineNoise: arcFit?.lineNoise,
-    arcKnotSubdivision: arcFit?.subdivision,
+    arcSmoothing: undefined,
+    arcLineNoise: undefined,
+    arcKnotSubdivision: undefined,
     splineRefit: f.sys.kind === "banded" ? leanRefit(f, options) : undefined,
   };
+  const arcs: ArcInputs = { f, controls, options, seed: arcSeed, plan, candidate, range };
   const splineFits = controlFits(spline, "spline", plan);
-  const arcFits = arc ? controlFits(arc, "arc", plan) : undefined;
-  const rmsOf = (fits: ControlFits) => looRms(controls, fits.list, f.c.S[0]!, f.c.S[n - 1]!);
-  const rms = { spline: rmsOf(splineFits), arc: arcFits ? rmsOf(arcFits) : NaN };
+  const { best, driftChoice } = bestArc(arcs);
+  const arcFit = best?.fit,
+    arcLin = best?.lin,
+    arcFits = best?.fits;
+  const rms = { spline: rmsOver(arcs, splineFits), arc: best ? best.rms : NaN };
   const useArc = arcFit !== undefined && arcFits !== undefined && takesArc(options.path, arcFit, k, crab, rms);
   const chosen = useArc ? arcFits : splineFits;
   const sd = uncertainty(f, useArc, chosen, controls.filter((c) => c.enabled !== false).length);
@@ -144,7 +140,8 @@ export function finish(
     linear: useArc ? arcLin : f.linear,
     wind: useArc ? arcFit.wind : f.wind,
     looRms: rms,
-    arcDrift: useArc && options.arcDrift ? arcFit.drift : undefined,
+    arcDrift: useArc && best!.drift ? arcFit.drift : undefined,
+    driftChoice,
     arcSmoothing: useArc ? arcFit.smoothing : undefined,
     arcLineWeight: useArc ? arcFit.lineWeight : undefined,
     arcLineNoise: useArc ? arcFit.lineNoise : undefined,
@@ -167,18 +164,3 @@ export function finish(
 }
 
 const meanOf = (v: Float64Array) => v.reduce((x, y) => x + y, 0) / v.length;
-
-/** The arc path's transform: its beam k at one crab angle, or k with its wind's crab (which turns with the track). */
-function arcTransform<D extends Diagnostics<"flightpath">>(
-  arcFit: ArcFitted,
-  k: number,
-  crab: number,
-  diagnostics: D,
-  linear: ReturnType<typeof arcLinear>,
-  range: readonly [number, number],
-) {
-  const w = arcFit.wind;
-  const a = w ? k : k * Math.cos(crab),
-    b = w ? 0 : k * Math.sin(crab);
-  return piecewiseCubicTransform(arcFit.knots, arcFit.cx, arcFit.cy, a, b, diagnostics, w, linear, range);
-}

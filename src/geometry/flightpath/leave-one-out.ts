@@ -35,12 +35,15 @@ export interface ControlFits {
   readonly list: FlightpathControlFit[];
   readonly k: number[];
   readonly crab: number[];
+  /** Each arc refit's film drift, where it had one (arcDrift). */
+  readonly drift: number[];
 }
 
 /** Residual and leave-one-out error of every control under candidate `t` (path `path`). */
 export function controlFits(t: Transform, path: PathKind, plan: RefitPlan): ControlFits {
   const k: number[] = [],
-    crab: number[] = [];
+    crab: number[] = [],
+    drift: number[] = [];
   const list = plan.controls.map((ctl, i) => {
     const p = t.toMap(ctl.S, ctl.t);
     const residual = Math.hypot(p.X - ctl.X, p.Y - ctl.Y);
@@ -54,13 +57,14 @@ export function controlFits(t: Transform, path: PathKind, plan: RefitPlan): Cont
           k.push(r.k);
           crab.push(r.crab);
         }
+        if (r.drift !== undefined) drift.push(r.drift);
       } catch {
         leaveOneOut = NaN;
       }
     }
     return { id: ctl.id, enabled: ctl.enabled !== false, residual, leaveOneOut };
   });
-  return { list, k, crab };
+  return { list, k, crab, drift };
 }
 
 /** The full refit without control i: its prediction there, and its k and crab. */
@@ -76,7 +80,8 @@ function refitWithout(plan: RefitPlan, i: number, path: PathKind, ctl: Control):
     path,
   });
   const q = r.toMap(ctl.S, ctl.t);
-  return { X: q.X, Y: q.Y, k: r.diagnostics.k, crab: r.diagnostics.details.crab.radians };
+  const d = r.diagnostics.details;
+  return { X: q.X, Y: q.Y, k: r.diagnostics.k, crab: d.crab.radians, drift: d.arcDrift };
 }
 
 /**

@@ -98,6 +98,8 @@ export interface Prediction {
   readonly Y: number;
   readonly k: number;
   readonly crab: number;
+  /** The arc refit's film drift, where it had one. */
+  readonly drift?: number | undefined;
 }
 
 /**

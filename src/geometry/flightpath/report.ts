@@ -89,6 +89,7 @@ export interface Settled {
   readonly wind: { readonly wx: number; readonly wy: number; readonly crabAt: Float64Array } | undefined;
   readonly looRms: { readonly spline: number; readonly arc: number };
   readonly arcDrift: number | undefined;
+  readonly driftChoice: FlightpathDetails["driftChoice"];
   readonly arcSmoothing: number | undefined;
   readonly arcLineWeight: number | undefined;
   readonly arcLineNoise: number | undefined;
@@ -116,6 +117,7 @@ export function detailsOf(
     path: s.useArc ? "arc" : "spline",
     looRms: s.looRms,
     arcDrift: s.arcDrift,
+    ...(s.driftChoice ? { driftChoice: s.driftChoice } : {}),
     k: {
       value: s.k,
       sd: s.sd.kSd,

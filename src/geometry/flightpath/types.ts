@@ -32,8 +32,10 @@ export interface FlightpathOptions extends FitOptions {
    */
   readonly crabModel?: "auto" | "constant" | "wind" | "linear";
   /**
-   * Let the arc path's film scale drift along the strip (the ground per unit S linear in S). Off by
-   * default, and "auto" never turns it on: docs/flightpath-choices.md, "Film drift".
+   * Let the arc path's film scale drift along the strip (the ground per unit S linear in S): true,
+   * always; false, never; unset (the default), "auto" weighs it from DRIFT_MIN_CONTROLS controls and
+   * takes it where its leave-one-out error is clearly smaller (DRIFT_LOO_ADVANTAGE), and path "arc"
+   * holds one scale. docs/flightpath-choices.md, "Film drift".
    */
   readonly arcDrift?: boolean;
   /** Fix the arc path's heading roughness weight instead of choosing it by restricted likelihood. */
@@ -82,8 +84,22 @@ export interface FlightpathDetails {
   readonly path: "spline" | "arc";
   /** Leave-one-out RMS of each path model (NaN for one not tried, Infinity where a refit failed). */
   readonly looRms: { readonly spline: number; readonly arc: number };
-  /** With arcDrift, the arc path's film drift e (the ground per unit S is λ (1 + e σ), σ from -1 to 1 over the knots). */
+  /**
+   * Where the arc path was taken with its film's scale drifting (arcDrift, or "auto" weighing it):
+   * the drift e (the ground per unit S is λ (1 + e σ), σ from -1 to 1 over the knots).
+   */
   readonly arcDrift: number | undefined;
+  /**
+   * Where "auto" weighed a drifting film against one scale (DRIFT_LOO_ADVANTAGE, DRIFT_MIN_Z): which
+   * arc it took, the two arcs' leave-one-out RMS (looRms.arc is the one taken), and the drifting
+   * arc's e with its size in jackknife standard deviations over the same refits.
+   */
+  readonly driftChoice?: {
+    readonly chosen: "drift" | "held";
+    readonly looRms: { readonly held: number; readonly drift: number };
+    readonly drift: number;
+    readonly z: number;
+  };
   /** k (map units per strip unit) with its standard deviation. */
   readonly k: { readonly value: number; readonly sd: number; readonly sdFrom: SdFrom; readonly source: EstimateSource };
   /** The crab angle (track minus heading; the mean along the strip with a wind) with its standard deviation. */

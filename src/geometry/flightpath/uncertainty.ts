@@ -59,7 +59,8 @@ export function uncertainty(f: Fitted, useArc: boolean, jack: ControlFits, enabl
   };
 }
 
-function jackknifeSd(v: readonly number[]): number {
+/** The jackknife's standard deviation of an estimate from its leave-one-out values (NaN for none). */
+export function jackknifeSd(v: readonly number[]): number {
   const mean = v.reduce((a, b) => a + b, 0) / v.length;
   return Math.sqrt(((v.length - 1) / v.length) * v.reduce((a, x) => a + (x - mean) ** 2, 0));
 }

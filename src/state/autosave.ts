@@ -2,7 +2,7 @@ import * as v from "valibot";
 import { MAX_ID, MAX_STRIPS } from "../io";
 import type { Project } from "./project";
 import { putEntry, type ProjectEntry } from "./project-entry";
-import { readProjectFile, writeProject } from "./project-file";
+import { readProjectFileLoading, writeProject } from "./project-file";
 import { errorOf, openStores, type BrowserStores } from "./stores";
 import { stripsOf } from "./strips";
 
@@ -168,7 +168,8 @@ export class Autosave {
       return { project: new Error("the saved record is not a project file"), session };
     }
     try {
-      const { project, repaired } = readProjectFile(text);
+      // A proj string as the map's CRS is read through proj4, which the page loads on demand.
+      const { project, repaired } = await readProjectFileLoading(text);
       return { project, session, ...(repaired.length ? { repaired } : {}) };
     } catch (e) {
       // The sample opens instead, and its first save would overwrite this file: a person's work, kept aside.

@@ -12,7 +12,7 @@ import {
   readEntry,
   type ProjectEntry,
 } from "./project-entry";
-import { readProject } from "./project-file";
+import { readProjectFileLoading } from "./project-file";
 import { errorOf, openStores, storageKeys, type BrowserStores } from "./stores";
 
 /** A bundled sample as the list knows it: its id (the page's ?sample=) and its name (the version 1 slot's id). */
@@ -296,7 +296,7 @@ export class ProjectShelf {
     const text = local && localStamp > stamp ? local : typeof record?.file === "string" ? record.file : local;
     let name = id;
     try {
-      if (typeof text === "string") name = readProject(text).name || id;
+      if (typeof text === "string") name = (await readProjectFileLoading(text)).project.name || id;
     } catch {
       // unusable: the id names it (opening it says why it cannot be used)
     }

@@ -52,3 +52,66 @@ describe("a CRS checked while the projection library loads", () => {
     expect(state.projectionInUse(p)).toBe(`${STERE} (checked once the projection library has loaded)`);
   });
 });
+
+/** A project file on a geographic map in `crs`, read by fresh modules (proj4 not loaded). */
+async function freshReader() {
+  vi.resetModules();
+  const crs = await import("../../src/crs");
+  const file = await import("../../src/state/project-file");
+  const { emptyProject } = await import("../../src/state/new-project");
+  const text = (c: string) =>
+    file.writeProject(emptyProject("Polar", { kind: "geographic", crs: c, tiles: { url: "", attribution: "" } }));
+  return { crs, file, text };
+}
+
+describe("a project file read while the projection library loads", () => {
+  it("a proj string as its CRS: readProjectFileLoading says it waits, loads proj4 and reads the file", async () => {
+    const { crs, file, text } = await freshReader();
+    // The reader that cannot wait puts the CRS off, as before.
+    expect(() => file.readProjectFile(text(STERE))).toThrow(
+      /project\.map\.crs: the projection library is still loading/,
+    );
+    const waiting = vi.fn();
+    const read = await file.readProjectFileLoading(text(STERE), waiting);
+    expect(waiting).toHaveBeenCalledTimes(1);
+    expect(read.project.map).toEqual({ kind: "geographic", crs: STERE, tiles: { url: "", attribution: "" } });
+    expect(crs.projectionsLoaded()).toBe(true);
+  });
+
+  it("checks the CRS to the end once proj4 is here: a bad datum is refused with its line", async () => {
+    const { file, text } = await freshReader();
+    const bad = text("+proj=stere +lat_0=90 +datum=nonesuch");
+    await expect(file.readProjectFileLoading(bad)).rejects.toMatchObject({
+      path: "project.map.crs",
+      what: "the proj string is not right: +datum=nonesuch is not a datum proj4 knows",
+      line: bad.split("\n").findIndex((l) => l.includes('"crs"')) + 1,
+    });
+  });
+
+  it("waits for nothing when the CRS needs no proj4 to be read (EPSG code, none)", async () => {
+    const { crs, file, text } = await freshReader();
+    const waiting = vi.fn();
+    expect((await file.readProjectFileLoading(text("EPSG:3413"), waiting)).project.map).toMatchObject({
+      crs: "EPSG:3413",
+    });
+    expect((await file.readProjectFileLoading(text(""), waiting)).project.name).toBe("Polar");
+    expect(waiting).not.toHaveBeenCalled();
+    expect(crs.projectionsLoaded()).toBe(false);
+  });
+
+  it("proj4 that cannot be loaded: ProjectionsUnavailable, saying why", async () => {
+    vi.doMock("proj4", () => {
+      throw new Error("Failed to fetch dynamically imported module");
+    });
+    try {
+      const { file, text } = await freshReader();
+      const read = file.readProjectFileLoading(text(STERE));
+      await expect(read).rejects.toBeInstanceOf(file.ProjectionsUnavailable);
+      await expect(read).rejects.toThrow(
+        "its map's CRS is a proj string, which is read through the projection library, and the library could not be loaded (",
+      );
+    } finally {
+      vi.doUnmock("proj4");
+    }
+  });
+});

@@ -11,7 +11,7 @@ import {
   type CsvTable,
   type Field,
 } from "../../io";
-import { readProjectFile, repairedNote, setTargets, stripCount, stripsOf, type Project } from "../../state";
+import { readProjectFileLoading, repairedNote, setTargets, stripCount, stripsOf, type Project } from "../../state";
 import type { Solution } from "../fit/fitting";
 import type { DataHost } from "./data-menu";
 import type { ImageKeeper } from "../image/store";
@@ -188,7 +188,10 @@ export class DataActions {
    */
   private async importProject(file: File): Promise<void> {
     const text = await file.text();
-    const read = readProjectFile(text);
+    // A proj string as the map's CRS is read through proj4, which may still be on its way.
+    const read = await readProjectFileLoading(text, () =>
+      this.host.say(`${file.name}: waiting for the projection library, which reads its map's CRS (a proj string)…`),
+    );
     const details = opened(read.project),
       repairs = repairedNote(read.repaired);
     // Embedded images go to the browser's storage: the autosave then writes keys, not base64.

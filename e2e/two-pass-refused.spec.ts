@@ -65,4 +65,7 @@ test("a third strip whose fit is refused: A's and B's legs stay, the status line
   // Given all of B's controls, C fits: each floe's second leg, B to C, is there too.
   await run("give pass C its controls", 9);
   await expect(legs).toHaveCount(2 * truth.legs.length);
+  // Nothing said since: the status line no longer says C is left out.
+  await expect(status).toHaveText("The floes' tracks leave no sighting out now.");
+  await expect(status).not.toHaveClass(/unbend-error/);
 });

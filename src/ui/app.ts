@@ -183,7 +183,11 @@ export class App {
     );
     const keeper = kept?.autosave.unavailable === undefined ? kept?.autosave : undefined;
     this.tracks = new TracksUi({ ...edits, frame: () => this.floes.frame ?? this.fits.lastGood?.derived.map });
-    this.floes = new ProjectTracks(this.tracks, edits.say, this.stripFits);
+    this.floes = new ProjectTracks(
+      this.tracks,
+      { say: edits.say, takeBack: (text, instead) => this.takeBack(text, instead) },
+      this.stripFits,
+    );
     this.strips = new StripsPanel({ ...edits, stripChanged: () => (this.selected = new Set()) });
     this.data = this.newData(edits, keeper);
     this.layOut(root, panes, [stripBox, mapBox], sample.paper);
@@ -495,6 +499,13 @@ export class App {
     this.status.classList.toggle("unbend-error", problem);
     // Something went right: an error left over a pane goes.
     if (!problem) this.images?.clearProblems();
+  }
+
+  /** Put `instead` in place of `text` on the status line if it still says `text` (nothing said since). */
+  private takeBack(text: string, instead: string): void {
+    if (this.status.textContent !== text) return;
+    this.status.textContent = instead;
+    this.status.classList.remove("unbend-error");
   }
 
   private toolChanged(tool: ToolName): void {

@@ -12,6 +12,16 @@ import type { FloeSighting, TracksUi } from "./tracks-ui";
 /** Floe targets left out of the tracks named one by one, up to this many (a status line, not a list). */
 const SAID_IN_FULL = 3;
 
+/** What takes the place of the left-out sightings' problem on the status line once every sighting is placed again. */
+export const NONE_LEFT_OUT = "The floes' tracks leave no sighting out now.";
+
+/** The status line as the tracks say their problems on it. */
+export interface TracksStatus {
+  say(text: string, problem: boolean): void;
+  /** Put `instead` in place of `text`, if the status line still says `text` (nothing said since). */
+  takeBack(text: string, instead: string): void;
+}
+
 export class ProjectTracks {
   /** The frame of the last sightings placed. */
   frame: MapFrame | undefined;
@@ -22,18 +32,20 @@ export class ProjectTracks {
 
   constructor(
     private readonly tracks: Pick<TracksUi, "show">,
-    private readonly say: (text: string, problem: boolean) => void,
+    private readonly status: TracksStatus,
     private readonly fits = new StripFits(),
   ) {}
 
   /**
    * Show the project's tracks (without the strips that cannot be placed and the floe targets
-   * whose time cannot be read), the problem said once.
+   * whose time cannot be read), the problem said once, and taken back from the status line once
+   * it is gone (unless something else was said since).
    */
   draw(p: Project): Promise<unknown> {
     const got = this.sightingsOf(p);
     const problem = got.problem ?? "";
-    if (problem && problem !== this.said) this.say(problem, true);
+    if (problem && problem !== this.said) this.status.say(problem, true);
+    else if (!problem && this.said) this.status.takeBack(this.said, NONE_LEFT_OUT);
     this.said = problem;
     const sightings = got.sightings;
     if (!sightings.length && !this.showing) return Promise.resolve(undefined);

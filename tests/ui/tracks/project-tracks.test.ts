@@ -12,9 +12,10 @@ import {
   type Project,
 } from "../../../src/state";
 import { buildTracks } from "../../../src/tracks";
-import { ProjectTracks } from "../../../src/ui/tracks/project-tracks";
+import { NONE_LEFT_OUT, ProjectTracks } from "../../../src/ui/tracks/project-tracks";
 import type { FloeSighting } from "../../../src/ui/tracks/tracks-ui";
 import { readTwoPassSample } from "../../../src/ui/two-pass-sample";
+import { statusLine } from "./status-line";
 
 // fitModel counted (state's floeSightings and ProjectTracks both call it).
 vi.mock("../../../src/geometry", async (original) => {
@@ -28,15 +29,16 @@ const { project } = readTwoPassSample(
   readFileSync(dir + "truth.json", "utf8"),
 );
 
-/** A ProjectTracks whose shows and sayings are recorded. */
+/** A ProjectTracks whose shows and sayings are recorded, on a status line of its own (`said`: its texts). */
 function recorded() {
   const shown: (readonly FloeSighting[])[] = [],
+    status = statusLine(),
     said: string[] = [];
   const tracks = new ProjectTracks(
     { show: (s) => (shown.push(s), Promise.resolve(undefined)) },
-    (t) => void said.push(t),
+    { say: (t, problem) => (said.push(t), status.say(t, problem)), takeBack: status.takeBack },
   );
-  return { tracks, shown, said };
+  return { tracks, shown, said, status };
 }
 
 describe("ProjectTracks: the project's floe sightings for app.tracks", () => {
@@ -116,7 +118,7 @@ describe("ProjectTracks: the project's floe sightings for app.tracks", () => {
       buildTracks(sightings, all.frame, false).tracks.reduce((n, t) => n + t.legs.length, 0);
     // truth.json's 33 legs, each floe seen once on each strip.
     expect(legsOf(all.sightings)).toBe(33);
-    const { tracks, shown, said } = recorded();
+    const { tracks, shown, said, status } = recorded();
     for (const [time, why] of [
       ["2024-04-16 10:23", "'2024-04-16 10:23' has no time zone: add Z for UTC or the offset, e.g. 2024-04-16 10:23Z"],
       ["12 March 1975", "'12 March 1975' is not an ISO 8601 time with a zone, e.g. 2024-03-01T14:05:00Z"],
@@ -132,11 +134,13 @@ describe("ProjectTracks: the project's floe sightings for app.tracks", () => {
       const name = stripNameOf(stripsOf(bad)[0]!);
       expect(said.at(-1)).toContain(`target F5 (floe F5) on strip ${name}: ${why}`);
       expect(said.at(-1)).not.toContain("targets[4]");
+      expect(status.shows).toEqual({ text: said.at(-1), problem: true });
     }
     expect(said).toHaveLength(2);
-    // Put right, every leg is back and nothing more is said.
+    // Put right, every leg is back, nothing more is said, and the problem leaves the status line.
     await tracks.draw(project);
     expect(shown.at(-1)).toHaveLength(all.sightings.length);
     expect(said).toHaveLength(2);
+    expect(status.shows).toEqual({ text: NONE_LEFT_OUT, problem: false });
   });
 });

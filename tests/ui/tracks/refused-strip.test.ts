@@ -2,9 +2,10 @@ import { readFileSync } from "node:fs";
 import { describe, expect, it } from "vitest";
 import { floeSightings, StripProblem, stripsOf, withStrips, type Project, type Strip } from "../../../src/state";
 import { buildTracks } from "../../../src/tracks";
-import { ProjectTracks } from "../../../src/ui/tracks/project-tracks";
+import { NONE_LEFT_OUT, ProjectTracks } from "../../../src/ui/tracks/project-tracks";
 import type { FloeSighting } from "../../../src/ui/tracks/tracks-ui";
 import { readTwoPassSample } from "../../../src/ui/two-pass-sample";
+import { statusLine } from "./status-line";
 
 const dir = "public/samples/chukchi-two-pass/";
 const { project } = readTwoPassSample(
@@ -67,11 +68,9 @@ describe("a project with one strip whose fit is refused", () => {
 
   it("the app's tracks show A's and B's sightings and say which strip is left out and why", async () => {
     const shown: (readonly FloeSighting[])[] = [],
-      said: [string, boolean][] = [];
-    const tracks = new ProjectTracks(
-      { show: (s) => (shown.push(s), Promise.resolve(undefined)) },
-      (t, problem) => void said.push([t, problem]),
-    );
+      status = statusLine(),
+      said = status.said;
+    const tracks = new ProjectTracks({ show: (s) => (shown.push(s), Promise.resolve(undefined)) }, status);
     const got = tracks.sightingsOf(refused);
     expect(got.sightings.map(({ truth: _t, ...s }) => s)).toEqual(A_B.sightings);
     await tracks.draw(refused);
@@ -85,9 +84,31 @@ describe("a project with one strip whose fit is refused", () => {
         true,
       ],
     ]);
-    // Fitted again, C's sightings are back and nothing more is said.
+    expect(status.shows).toEqual({ text: said[0]![0], problem: true });
+    // Fitted again, C's sightings are back, nothing more is said, and the status line no longer says C is left out.
     await tracks.draw(fitted);
     expect(shown.at(-1)!.filter((s) => s.strip === "C")).toHaveLength(n);
     expect(said).toHaveLength(1);
+    expect(status.shows).toEqual({ text: NONE_LEFT_OUT, problem: false });
+  });
+
+  it("a left-out strip's problem is taken back only while the status line still says it", async () => {
+    const status = statusLine();
+    const tracks = new ProjectTracks({ show: () => Promise.resolve(undefined) }, status);
+    await tracks.draw(refused);
+    const problem = status.shows.text;
+    expect(problem).toMatch(/^The floes' tracks leave out /);
+    // Something else said since: it stays when C fits again.
+    status.say("Moved control B3.", false);
+    await tracks.draw(fitted);
+    expect(status.shows).toEqual({ text: "Moved control B3.", problem: false });
+    // Refused again, the problem is said again (it had gone), and taken back again.
+    await tracks.draw(refused);
+    expect(status.shows).toEqual({ text: problem, problem: true });
+    await tracks.draw(fitted);
+    expect(status.shows).toEqual({ text: NONE_LEFT_OUT, problem: false });
+    // Fitted still: nothing more is said.
+    await tracks.draw(fitted);
+    expect(status.said.map(([t]) => t)).toEqual([problem, "Moved control B3.", problem]);
   });
 });

@@ -279,6 +279,58 @@ test("the prediction: a dashed ring where the nearby drift carries a picked floe
   await expect(page.locator("#tool-status")).toContainText("No floe is tracked within 25 km of far");
 });
 
+test("a prediction's ring on the strip pane out of that pane's view: the pane pans to it, Esc puts the view back; one in view moves nothing", async ({
+  page,
+}) => {
+  await openChukchi(page);
+  await show(page);
+  const f = chukchi.targets[10]!.truth;
+  const pick = { floe: "F11", strip: "a", time: A, X: f[0], Y: f[1] };
+  /** The strip pane's view (L.CRS.Simple on image pixels: lat = -row, lng = col) and its bounds in pixels. */
+  const stripView = () =>
+    page.evaluate(() => {
+      const map = (window as unknown as PageApp).unbend.strip.map;
+      const b = map.getBounds(),
+        c = map.getCenter();
+      return { col: c.lng, row: -c.lat, zoom: map.getZoom(), west: b.getWest(), east: b.getEast() };
+    });
+  /** Predict F11 on strip b with its ring at pixel (col, row) of the strip pane. */
+  const predictAt = (col: number, row: number) =>
+    page.evaluate(
+      ({ pick, B, col, row }) =>
+        void (window as unknown as PageApp).unbend.tracks.predict(pick, {
+          strip: "b",
+          time: B,
+          toPixel: () => [col, row],
+        }),
+      { pick, B, col, row },
+    );
+  const stripRing = page.locator("#strip-pane .unbend-predicted");
+  const before = await stripView();
+  // A pane's width east of the view: out of it.
+  const far = { col: before.east + (before.east - before.west), row: before.row };
+  await predictAt(far.col, far.row);
+  await expect(stripRing).toHaveCount(1);
+  const panned = await stripView();
+  expect(panned.zoom).toBe(before.zoom);
+  expect(Math.abs(panned.col - far.col)).toBeLessThan(1e-6);
+  expect(Math.abs(panned.row - far.row)).toBeLessThan(1e-6);
+  // The ring inside the strip pane's box.
+  const pane = (await page.locator("#strip-pane").boundingBox())!,
+    ring = await centreOf(page, "#strip-pane .unbend-predicted");
+  expect(ring.x).toBeGreaterThan(pane.x);
+  expect(ring.x).toBeLessThan(pane.x + pane.width);
+  expect(ring.y).toBeGreaterThan(pane.y);
+  expect(ring.y).toBeLessThan(pane.y + pane.height);
+  await page.keyboard.press("Escape");
+  await expect(stripRing).toHaveCount(0);
+  expect(await stripView()).toEqual(before);
+  // In view already (a quarter of the way across): the strip pane stays where it is.
+  await predictAt(before.west + (before.east - before.west) / 4, before.row);
+  await expect(stripRing).toHaveCount(1);
+  expect(await stripView()).toEqual(before);
+});
+
 test("the Data menu's tracks items: disabled without legs, the CSV is src/tracks' writer's, GeoJSON refused on a planar map", async ({
   page,
 }) => {

@@ -43,18 +43,19 @@ export interface PredictionHost {
 
 /**
  * The floe prediction on the panes, as the control pair tool's predicted counterpart: a dashed
- * ring on the map (and on the strip pane, when it shows the other strip), the map panned to it
- * when it is out of view and the page scrolled to it when it is off screen (the person may be down
- * at the targets table), the status line saying how it was found; Enter takes it, Esc drops it
- * and puts the view back.
+ * ring on the map (and on the strip pane, when it shows the other strip), each pane panned to its
+ * ring when the ring is out of its view and the page scrolled to the map's when it is off screen
+ * (the person may be down at the targets table), the status line saying how it was found; Enter
+ * takes it, Esc drops it and puts the views back.
  */
 export class FloePrediction {
   private readonly mapRing = L.layerGroup();
   private readonly stripRing = L.layerGroup();
   private pending: PredictedFloe | undefined;
-  /** The view the map had before it was panned to the ring. */
-  private panned: { map: L.Map; view: PaneView } | undefined;
+  /** The views the panes had before they were panned to the rings (the map's, the strip pane's). */
+  private panned: Panned[] = [];
   private map: L.Map | undefined;
+  private strip: L.Map | undefined;
 
   constructor(private readonly host: PredictionHost) {}
 
@@ -62,7 +63,10 @@ export class FloePrediction {
   attach(map: L.Map, strip?: L.Map): void {
     this.map = map;
     this.mapRing.remove().addTo(map);
-    if (strip) this.stripRing.remove().addTo(strip);
+    if (strip) {
+      this.strip = strip;
+      this.stripRing.remove().addTo(strip);
+    }
   }
 
   /** The prediction on show, if any. */
@@ -105,15 +109,14 @@ export class FloePrediction {
     };
     this.pending = p;
     const title = `predicted floe ${p.floe} on strip ${p.strip}`;
-    const at = toLatLng(p.X, p.Y);
+    const at = toLatLng(p.X, p.Y),
+      onStrip = p.pixel && px(p.pixel[0], p.pixel[1]);
     this.mapRing.addLayer(dot(at, "unbend-predicted", title, "predicted"));
-    if (p.pixel) this.stripRing.addLayer(dot(px(p.pixel[0], p.pixel[1]), "unbend-predicted", title, "predicted"));
-    const map = this.map;
-    if (map && !map.getBounds().contains(at)) {
-      this.panned = { map, view: viewOf(map) };
-      map.panTo(at, { animate: false });
-    }
-    if (map) reveal(map, at);
+    if (onStrip) this.stripRing.addLayer(dot(onStrip, "unbend-predicted", title, "predicted"));
+    this.panned = [this.map && panInto(this.map, at), onStrip && this.strip && panInto(this.strip, onStrip)].filter(
+      (v): v is Panned => v !== undefined,
+    );
+    if (this.map) reveal(this.map, at);
     const n = drift.legs;
     this.host.say(
       `Floe ${p.floe} on strip ${p.strip}: the dashed ring is where the drift of ${n} tracked leg${n === 1 ? "" : "s"} within ${PREDICT_RADIUS_KM} km carries it ` +
@@ -136,17 +139,31 @@ export class FloePrediction {
     if (!this.pending) return false;
     const panned = this.panned;
     this.drop();
-    if (panned) putView(panned.map, panned.view);
+    for (const { map, view } of panned) putView(map, view);
     this.host.say("Dropped the floe's prediction.");
     return true;
   }
 
   private drop(): void {
     this.pending = undefined;
-    this.panned = undefined;
+    this.panned = [];
     this.mapRing.clearLayers();
     this.stripRing.clearLayers();
   }
+}
+
+/** A pane panned to a ring, and the view it had before. */
+interface Panned {
+  readonly map: L.Map;
+  readonly view: PaneView;
+}
+
+/** Pan `map` to `at` when `at` is out of its view: the view it had, to put back; undefined when `at` was in view. */
+function panInto(map: L.Map, at: L.LatLng): Panned | undefined {
+  if (map.getBounds().contains(at)) return undefined;
+  const view = viewOf(map);
+  map.panTo(at, { animate: false });
+  return { map, view };
 }
 
 /**

@@ -1,6 +1,6 @@
 import type { Page } from "@playwright/test";
 import type L from "leaflet";
-import { expect, openLing, settled, tableRows, test } from "./fixtures";
+import { cellStarting, expect, openLing, settled, tableRows, test } from "./fixtures";
 
 /** How many points each canvas points layer on the map pane holds (projections, true positions). */
 const mapPoints = (page: Page) =>
@@ -155,7 +155,10 @@ test.describe("diagnostics that warn when they should", () => {
     await openLing(page);
     await page.locator("#model").selectOption("ling1978");
     await expect(page.locator("#fit-status")).toContainText("Model ling1978");
-    await expect(page.locator("#diagnostics li.unbend-warning")).toHaveCount(0);
+    // The paper's method passes through Table 1's controls, all on one line: that is said (e2e below), nothing else.
+    const others = page.locator("#diagnostics li.unbend-warning").filter({ hasNotText: "zero by construction" });
+    await expect(page.locator("#diagnostics li.unbend-warning")).toHaveCount(1);
+    await expect(others).toHaveCount(0);
     // The strip as a person's scan: 50 pixels per quarter inch, so S and t in pixels against a map in quarter inches.
     await page.locator("#pixel-along").fill("50");
     await page.locator("#pixel-along").press("Tab");
@@ -169,7 +172,37 @@ test.describe("diagnostics that warn when they should", () => {
     await page.locator("#pixel-along").press("Tab");
     await page.locator("#pixel-across").fill("1");
     await page.locator("#pixel-across").press("Tab");
-    await expect(page.locator("#diagnostics li.unbend-warning")).toHaveCount(0);
+    await expect(others).toHaveCount(0);
+  });
+
+  test("residuals zero by construction are said so, with where the accuracy is read; a least-squares fit says nothing of it", async ({
+    page,
+  }) => {
+    await openLing(page);
+    const zero = page.locator("#diagnostics li.unbend-warning").filter({ hasText: "zero by construction" });
+    // The default model on Table 1's five controls, all on the line: the path through every one.
+    await expect(zero).toHaveCount(1);
+    await expect(zero).toContainText(
+      "The residuals are zero by construction: the fit has as many free parameters as the controls have coordinates",
+    );
+    await expect(zero).toContainText("the leave-one-out errors (each control against a fit without it) tell it.");
+    await expect(zero.locator(".unbend-advice")).toContainText("leave-one-out error is in the controls table");
+    const rows = await tableRows(page, "controls");
+    expect(rows.map((r) => cellStarting(r, "residual ("))).toEqual(["0.000", "0.000", "0.000", "0.000", "0.000"]);
+    expect(rows.every((r) => Number(cellStarting(r, "leave-one-out (")) > 0.05)).toBe(true);
+    // helmert's four parameters by least squares on five controls: residuals that are the controls' own, and no word.
+    await page.locator("#model").selectOption("helmert");
+    await expect(page.locator("#fit-status")).toContainText("Model helmert");
+    await expect(zero).toHaveCount(0);
+    const helmert = await tableRows(page, "controls");
+    expect(helmert.some((r) => Number(cellStarting(r, "residual (")) > 0.01)).toBe(true);
+    // Two controls, its fewest: through both, and a control more is what checks it.
+    for (const id of ["B", "C", "D"]) await page.getByLabel(`use control ${id} in the fit`).uncheck();
+    await expect(zero).toHaveCount(1);
+    await expect(zero).toContainText("with the fewest controls it takes, the model has as many free parameters");
+    await expect(zero).toContainText("add a control");
+    await page.getByLabel("use control C in the fit").check();
+    await expect(zero).toHaveCount(0);
   });
 
   test("a model the page cannot fit leaves no other model's numbers in the tables, while the menu names it", async ({

@@ -3,7 +3,7 @@
  * to use, a control whose leave-one-out error stands far above the rest, a k that does not
  * match the units the controls are in. Pure: numbers in, sentences out.
  */
-import type { Control } from "./types";
+import type { Control, Interpolation } from "./types";
 
 /**
  * A crab angle's standard deviation above this (degrees) means it is not known: tan 2° moves a
@@ -47,13 +47,35 @@ export type CautionKind =
   | "far-leave-one-out"
   | "scale-mismatch"
   | "fixed-contradicts"
-  | "mirrored";
+  | "mirrored"
+  | "zero-residuals";
 
 /** A warning: its kind, its sentence, and the control it names, if one. */
 export interface Caution {
   readonly kind: CautionKind;
   readonly text: string;
   readonly id?: string;
+}
+
+/**
+ * The residuals of a fit that passes through every control by construction (Diagnostics.interpolates):
+ * zero, however far off a control is, so they say nothing of its accuracy; the leave-one-out
+ * errors do, and at the model's fewest controls there are none until a control is added. For the
+ * front ends that show residuals (the page's controls table), not the command line, which shows none.
+ */
+export function zeroResiduals(how: Interpolation): Caution {
+  const why =
+    how === "fewest"
+      ? "with the fewest controls it takes, the model has as many free parameters as they have coordinates"
+      : "the fit has as many free parameters as the controls have coordinates";
+  const tell =
+    how === "fewest"
+      ? "add a control: then each can be left out, and the leave-one-out errors (each control against a fit without it) tell it"
+      : "the leave-one-out errors (each control against a fit without it) tell it";
+  return {
+    kind: "zero-residuals",
+    text: `the residuals are zero by construction: ${why} and passes through every one, however far off one is, so zero residuals say nothing of the fit's accuracy; ${tell}`,
+  };
 }
 
 /** x to `digits` significant figures, without an exponent or trailing zeros ("0.00042", "28", "3500"). */

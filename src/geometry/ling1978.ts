@@ -332,6 +332,8 @@ function ling1978Diagnostics(
     k,
     condition: 1,
     warnings: Object.freeze([...offLine, ...(mismatch ? [mismatch.text] : [])]),
+    // Every control a node of the path, on the control line: the path passes through them all.
+    ...(tHi === tLo ? { interpolates: c.length === 2 ? ("fewest" as const) : ("every" as const) } : {}),
     notes: Object.freeze([LING1978_AXES]),
     details: Object.freeze({
       tLine,

@@ -59,6 +59,8 @@ export function fitSimilarity2(
       warnings: Object.freeze(
         n > 2 ? [`similarity2 uses only the first and last controls; ${n - 2} others are ignored`] : [],
       ),
+      // Exact at the first and last controls: with only those two, at every one.
+      ...(n === 2 ? { interpolates: "fewest" as const } : {}),
       details: Object.freeze({ A, B, from: c.ids[0]!, to: c.ids[n - 1]! }),
     }),
     toMap,

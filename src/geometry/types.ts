@@ -41,9 +41,19 @@ export interface Diagnostics<M extends string = string, D extends object = objec
    * diagnostics, the command line's stderr): that its result depends on the map's axes.
    */
   readonly notes?: readonly string[];
+  /**
+   * Set where the fit passes through every enabled control by construction, with as many free
+   * parameters as the controls have coordinates, so that its residuals are zero however far off a
+   * control is (cautions.ts, zeroResiduals): "fewest" at the fewest controls the model takes (no
+   * control can be left out to check it), "every" where it passes through them however many there are.
+   */
+  readonly interpolates?: Interpolation;
   /** The model's own details (segments, estimated parameters), typed by the model. */
   readonly details: Readonly<D>;
 }
+
+/** How a fit comes to pass through every control (Diagnostics.interpolates). */
+export type Interpolation = "fewest" | "every";
 
 /**
  * A fitted mapping between the strip frame and the map frame. Immutable: fit once, evaluate

@@ -70,6 +70,8 @@ function fitAffineNamed(
       k: affineK(map),
       condition: solve.condition,
       warnings: Object.freeze(solve.warnings),
+      // Three controls for its three parameters in each of X and Y.
+      ...(solve.exact ? { interpolates: "fewest" as const } : {}),
       details: Object.freeze({ affine: Object.freeze(map) }),
     }),
   );

@@ -62,6 +62,8 @@ export function fitHelmert(controls: readonly Control[], _options: FitOptions = 
       k: affineK(map),
       condition: r.condition,
       warnings: Object.freeze(r.warnings),
+      // Two controls' four coordinates for its four parameters.
+      ...(r.exact ? { interpolates: "fewest" as const } : {}),
       details: Object.freeze({ scale: Math.hypot(A, B), rotation, affine: Object.freeze(map) }),
     }),
   );

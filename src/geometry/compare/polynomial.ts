@@ -59,7 +59,8 @@ export function fitPolynomial<O extends Order>(
     w[5] = g[2]! * inv;
   };
   // Rank is fine here, so the affine (a sub-model) is too; its inverse starts Newton.
-  return fittedSmooth(method, forward, c, f, r, { order, terms: m });
+  // As many controls as terms: the polynomial passes through them all.
+  return fittedSmooth(method, forward, c, f, r, { order, terms: m }, r.exact ? "fewest" : undefined);
 }
 
 /** The full quadratic (6 terms each for X and Y), as `gdaltransform -order 2`. */

@@ -1,4 +1,4 @@
-import type { Diagnostics, MapPoint, StripPoint, Transform } from "../types";
+import type { Diagnostics, Interpolation, MapPoint, StripPoint, Transform } from "../types";
 import type { Affine } from "./affine-map";
 import { checkBatch } from "./batch";
 import { type Forward, newtonInverse } from "./newton";
@@ -67,7 +67,8 @@ export function smoothTransform<D extends Diagnostics>(spec: SmoothSpec<D>): Tra
 /**
  * The Transform of a fitted smooth method: Newton starts from the controls' affine, and k is the
  * cross-track scale of the forward map at the controls' centroid. The details are the method's,
- * with the frame its inputs were normalised in.
+ * with the frame its inputs were normalised in; `interpolates`, where the fit passes through every
+ * control by construction.
  */
 export function fittedSmooth<M extends string, D extends object>(
   method: M,
@@ -76,6 +77,7 @@ export function fittedSmooth<M extends string, D extends object>(
   frame: Frame,
   solved: { readonly condition: number; readonly warnings: readonly string[] },
   details: D,
+  interpolates?: Interpolation,
 ): Transform<Diagnostics<M, D & { readonly frame: Frame }>> {
   const w = new Float64Array(6);
   forward(frame.cx, frame.cy, w, true);
@@ -90,6 +92,7 @@ export function fittedSmooth<M extends string, D extends object>(
       k: Math.hypot(w[3]!, w[5]!),
       condition: solved.condition,
       warnings: Object.freeze([...solved.warnings]),
+      ...(interpolates ? { interpolates } : {}),
       details: Object.freeze({ ...details, frame }),
     }),
   });

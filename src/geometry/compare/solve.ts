@@ -5,6 +5,8 @@ import { type LeastSquares, lstsq } from "./linalg";
 /** A checked solve: the solution and the plain sentences a person should read. */
 export interface CheckedSolve extends LeastSquares {
   readonly warnings: readonly string[];
+  /** As many equations as parameters (and full rank): the solution meets every equation, so the fit passes through every control. */
+  readonly exact: boolean;
 }
 
 /** Format a condition number for a message. */
@@ -39,5 +41,5 @@ export function solveChecked(
             `small errors in the controls can move the result far, above all away from the controls`,
         ]
       : [];
-  return { ...r, warnings };
+  return { ...r, warnings, exact: m === n };
 }

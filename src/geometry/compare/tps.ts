@@ -15,6 +15,9 @@ export interface TpsDetails {
 /** What a tps fit says of itself. */
 export type TpsDiagnostics = Diagnostics<"tps", TpsDetails>;
 
+/** The fewest controls the spline takes: three, for its affine part. */
+const TPS_MIN_CONTROLS = 3;
+
 /** The TPS kernel r^2 log r^2 (0 at r = 0), from r^2; GDAL's choice, same spline as r^2 log r. */
 const kernel = (r2: number) => (r2 > 0 ? r2 * Math.log(r2) : 0);
 
@@ -27,7 +30,7 @@ const kernel = (r2: number) => (r2 > 0 ? r2 * Math.log(r2) : 0);
  */
 export function fitTps(controls: readonly Control[], _options: FitOptions = {}): Transform<TpsDiagnostics> {
   const method = "tps";
-  const c = prepareCompare(method, controls, 3, "the affine part of the spline");
+  const c = prepareCompare(method, controls, TPS_MIN_CONTROLS, "the affine part of the spline");
   const n = c.length;
   for (let j = 0; j < n; j++) {
     for (let i = 0; i < j; i++) {
@@ -104,5 +107,6 @@ export function fitTps(controls: readonly Control[], _options: FitOptions = {}):
     w[4] = Ys * inv;
     w[5] = Yt * inv;
   };
-  return fittedSmooth(method, forward, c, f, r, { controls: n });
+  // Exact at every control, however many; at its fewest (three) the spline is the affine through them.
+  return fittedSmooth(method, forward, c, f, r, { controls: n }, n === TPS_MIN_CONTROLS ? "fewest" : "every");
 }

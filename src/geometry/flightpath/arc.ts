@@ -135,6 +135,16 @@ function frameSeed(f: ArcFrame, seed: ArcSeed): ArcSeed {
   };
 }
 
+/**
+ * The arc path's parameters its roughness leaves free: the heading's line in S (the roughness
+ * matrix's null space, 2), the start point and the speed (3), and the offsets it estimates.
+ */
+export function arcUnpenalised(seed: Pick<ArcSeed, "freeK" | "freeCrab" | "wind" | "linear" | "drift">): number {
+  const offsets =
+    (seed.freeK ? 1 : 0) + (seed.wind ? 2 : seed.freeCrab ? 1 : 0) + (seed.linear ? 1 : 0) + (seed.drift ? 1 : 0);
+  return 5 + offsets;
+}
+
 /** arcFromSpline in the frame. */
 function arcInFrame(seed: ArcSeed, smoothing?: number, subdivision?: number, lineNoise?: number): ArcPath | undefined {
   const { knots, px, py } = seed;
@@ -208,11 +218,8 @@ function arcInFrame(seed: ArcSeed, smoothing?: number, subdivision?: number, lin
   // Restricted (marginal) likelihood with the noise variance profiled out (Wood 2011):
   // (N - p0) log(rss + μ θᵀKθ) + log det(JᵀJ + μK) - rank(K) log μ, p0 the unpenalised count.
   const n = seed.S.length,
-    mh = hk.length,
-    rank = mh - 2;
-  const offsets =
-    (seed.freeK ? 1 : 0) + (seed.wind ? 2 : seed.freeCrab ? 1 : 0) + (seed.linear ? 1 : 0) + (seed.drift ? 1 : 0);
-  const p0 = mh + 3 + offsets - rank;
+    rank = hk.length - 2;
+  const p0 = arcUnpenalised(seed);
   let best: ArcPath | undefined,
     bestScore = Infinity,
     prev: ArcFit | undefined;

@@ -3,13 +3,14 @@
  * diagnostics (k, crab or wind, residual and leave-one-out error per control, warnings).
  */
 import type { Control, Diagnostics, Transform } from "../types";
-import { type ArcSeed } from "./arc";
+import { arcUnpenalised, type ArcSeed } from "./arc";
 import { type ArcFitted, type ArcInputs, arcTransform, bestArc, rmsOver } from "./arc-choice";
 import { controlFits, LOO_MAX_CONTROLS, type Refit, type RefitPlan } from "./leave-one-out";
 import { flightpathTransform } from "./map";
 import { nearLine } from "./offsets";
 import { refitSplineWithout } from "./refit-spline";
-import { cautionsOf, detailsOf, residualChecks, warningsOf } from "./report";
+import { cautionsOf, detailsOf, interpolationOf, residualChecks, warningsOf } from "./report";
+import { UNPENALISED_PATH } from "./smoothing";
 import type { FlightpathDiagnostics, FlightpathOptions, Fitted } from "./types";
 import { uncertainty } from "./uncertainty";
 
@@ -152,11 +153,16 @@ export function finish(
   const cautions = Object.freeze(cautionsOf(f, options, settled, controls));
   const details = detailsOf(f, options, settled, cautions);
   const warnings = Object.freeze(warningsOf(f, cautions, condition, z));
+  const unpenalised = useArc
+    ? arcUnpenalised(best!.drift ? { ...arcSeed, drift: true } : arcSeed)
+    : UNPENALISED_PATH + f.sys.q;
+  const interpolates = interpolationOf(f, useArc, unpenalised, chosen.list);
   const diagnostics: FlightpathDiagnostics = Object.freeze({
     model: "flightpath",
     k: kOut,
     condition,
     warnings,
+    ...(interpolates ? { interpolates } : {}),
     details,
   });
   if (!useArc) return flightpathTransform(knots, px, py, f.a, f.b, diagnostics, windOut, f.linear);

@@ -1,7 +1,8 @@
 /** What a flightpath fit says of itself: its warnings and its details. */
 import { farLeaveOneOut, looseEstimates, mirroredFilm, scaleMismatch, type Caution } from "../cautions";
 import type { PreparedControls } from "../controls";
-import type { Control } from "../types";
+import type { Control, Interpolation } from "../types";
+import { SMOOTHING_GRID } from "./smoothing";
 import type { LinearCrab } from "./map";
 import { studentizedResiduals } from "./outlier";
 import type { FlightpathControlFit, FlightpathDetails, FlightpathOptions, Fitted } from "./types";
@@ -74,6 +75,36 @@ export function warningsOf(f: Fitted, cautions: readonly Caution[], condition: n
   const disagrees = disagreement(f.c, z);
   if (disagrees) warnings.push(disagrees);
   return warnings;
+}
+
+/**
+ * A residual below this fraction of the controls' extent is rounding's, not the fit's: 1e-9 of a
+ * 130 km strip is 0.1 mm, far below any pick.
+ */
+const ROUNDING_RESIDUAL = 1e-9;
+
+/**
+ * Whether the fit passes through every control by construction (Diagnostics.interpolates), with as
+ * many free parameters as the controls have coordinates (2n): the spline path with a knot at every
+ * control, k and the crab held and the lightest smoothing weight, where chooseSmoothing leaves it
+ * ("exact interpolation": 2n unknowns for 2n coordinates); or a path whose parameters its roughness
+ * leaves free (`unpenalised`: the spline's lines and offsets, the arc's) number 2n or more, where the
+ * residuals bear it out (two of those parameters can move the path alike, as a steady wind's along a
+ * straight track does its speed). Residuals that are merely small, from a smoothed fit, are not this.
+ */
+export function interpolationOf(
+  f: Fitted,
+  useArc: boolean,
+  unpenalised: number,
+  controls: readonly FlightpathControlFit[],
+): Interpolation | undefined {
+  const n = f.n;
+  const exact = !useArc && f.sys.q === 0 && f.m === n && f.mu <= SMOOTHING_GRID[0];
+  const span = (v: Float64Array) => Math.max(...v) - Math.min(...v);
+  const extent = Math.max(span(f.c.X), span(f.c.Y));
+  const reached = unpenalised >= 2 * n && controls.every((c) => !c.enabled || c.residual <= ROUNDING_RESIDUAL * extent);
+  if (!exact && !reached) return undefined;
+  return n === 2 ? "fewest" : "every";
 }
 
 /** The studentized residuals of the spline system (undefined where it has no redundancy to check). */

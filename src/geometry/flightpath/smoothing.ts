@@ -10,7 +10,7 @@ export const SMOOTHING_GRID = [1e-6, 1e-5, 1e-4, 1e-3, 1e-2, 1e-1, 1, 10] as con
 /** A weight must beat the best so far by this fraction: ties go to the lighter smoothing. */
 const GCV_TIE = 1e-9;
 /** The roughness ∫P_x''² + ∫P_y''² leaves the lines in x and y unpenalised: 4 of them. */
-const UNPENALISED_PATH = 4;
+export const UNPENALISED_PATH = 4;
 /**
  * Weights tried by restricted likelihood, per unit of the knots' S span (not knot spacing, so that
  * a strip of 300 controls is offered the same stiffness as one of 9): 1e-9 to 100, a decade apart.

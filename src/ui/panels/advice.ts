@@ -1,5 +1,5 @@
 /** What to do about a fit's caution, with the page's own controls (the geometry's sentence says what is wrong). */
-import type { Caution, ModelDiagnostics } from "../../geometry";
+import { zeroResiduals, type Caution, type ModelDiagnostics } from "../../geometry";
 
 const ADD_OFF_LINE = "add controls with Control pair (P) far off the flight line, on both sides of it";
 const MEASURE_K = "or measure k with Measure k (K): two points across track on the strip, then the same two on the map";
@@ -21,10 +21,17 @@ export function adviceFor(c: Caution): string {
       return `On this page: switch "mirrored film" under the strip (tick it, or untick it if it is ticked); Ctrl+Z takes it back.`;
     case "scale-mismatch":
       return `On this page: give the pixel sizes under the strip in the map's units per pixel (S and t are then in the map's units), ${MEASURE_K}.`;
+    case "zero-residuals":
+      return `On this page: each control's leave-one-out error is in the controls table (the default model's) and every model's under "Every model on these controls"; where there is none yet, add a control with Control pair (P).`;
   }
 }
 
-/** The cautions a fit's details carry (flightpath, ling1978; none for the other models). */
+/**
+ * The cautions of a fit for the page: those its details carry (flightpath, ling1978), and, for any
+ * model, residuals zero by construction where it passes through every control (the controls table
+ * shows them; the command line, which does not, leaves this one out).
+ */
 export function cautionsIn(d: ModelDiagnostics): readonly Caution[] {
-  return d.model === "flightpath" || d.model === "ling1978" ? d.details.cautions : [];
+  const own = d.model === "flightpath" || d.model === "ling1978" ? d.details.cautions : [];
+  return d.interpolates ? [...own, zeroResiduals(d.interpolates)] : own;
 }

@@ -78,7 +78,9 @@ export class DiagnosticsPanel {
       : `Model ${d.model}: k = ${sig(d.k, 4)}, condition ${condition}.`;
     const cautions = cautionsIn(d);
     const unit = planarUnitName(outcome.solution.project.map, outcome.solution.derived.map.kmPerUnit);
-    const items = d.warnings.map((w) => {
+    // The warnings, then the page's own cautions (residuals zero by construction), which no warning says.
+    const sentences = [...d.warnings, ...cautions.filter((c) => !d.warnings.includes(c.text)).map((c) => c.text)];
+    const items = sentences.map((w) => {
       const c = cautions.find((x) => x.text === w);
       // The geometry says "map units"; the page names them.
       const named = w.replace(/(\d[\d.,]*(?:e[+-]?\d+)?) map units/g, (_, n: string) => withUnit(n, unit));

@@ -1,4 +1,4 @@
-import { formatCsv } from "./csv";
+import { csvNumber, formatCsv } from "./csv";
 import { wrapLongitude } from "./geojson";
 
 /** A control as the controls CSV writes it: its pixel, its map position, and what the fit says of it where known. */
@@ -30,9 +30,6 @@ export interface ControlsCsvOptions {
   readonly leaveOneOutName?: string;
 }
 
-/** JavaScript's shortest round-trip form; "" for a number that is not there (or not finite). */
-const num = (x: number | undefined): string => (x === undefined || !Number.isFinite(x) ? "" : String(x));
-
 /**
  * The controls as CSV: id, enabled, col, row, [S, t,] [X, Y,] [lon, lat,] residual, leave-one-out (S, t and
  * X, Y where any record has them; a planar map's X, Y are its map position, always there). The
@@ -62,13 +59,13 @@ export function writeControlsCsv(records: readonly ControlCsvRecord[], options: 
   const rows = records.map((r) => [
     r.id,
     r.enabled ? "true" : "false",
-    num(r.col),
-    num(r.row),
-    ...(st ? [num(r.S), num(r.t)] : []),
-    ...(xy ? [num(r.X), num(r.Y)] : []),
-    ...(geo ? [num(r.lon === undefined ? r.lon : wrapLongitude(r.lon)), num(r.lat)] : []),
-    num(r.residual),
-    num(r.leaveOneOut),
+    csvNumber(r.col),
+    csvNumber(r.row),
+    ...(st ? [csvNumber(r.S), csvNumber(r.t)] : []),
+    ...(xy ? [csvNumber(r.X), csvNumber(r.Y)] : []),
+    ...(geo ? [csvNumber(r.lon === undefined ? r.lon : wrapLongitude(r.lon)), csvNumber(r.lat)] : []),
+    csvNumber(r.residual),
+    csvNumber(r.leaveOneOut),
   ]);
   return formatCsv(header, rows);
 }

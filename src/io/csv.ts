@@ -40,6 +40,17 @@ export function parseCsv(text: string, file: string): CsvTable {
 }
 
 /**
+ * A number as the CSV writers write it: JavaScript's shortest round-trip form (full precision,
+ * '.' decimals); "" for one that is missing or not finite. An empty cell is what a spreadsheet,
+ * GDAL's and QGIS's CSV drivers and the import here (readMapped) read as no value; "NaN" and
+ * "Infinity" would be text to a spreadsheet and a bad number to the readers here.
+ *
+ * @example csvNumber(0.1 + 0.2) // "0.30000000000000004"
+ * @example csvNumber(NaN) // ""
+ */
+export const csvNumber = (x: number | undefined): string => (x === undefined || !Number.isFinite(x) ? "" : String(x));
+
+/**
  * What makes a spreadsheet read a cell as a formula, at its start (OWASP, "CSV Injection"):
  * = + - @, tab, CR, LF, and their full-width forms, which some locales take for them.
  */

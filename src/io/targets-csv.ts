@@ -1,4 +1,4 @@
-import { formatCsv } from "./csv";
+import { csvNumber, formatCsv } from "./csv";
 import { wrapLongitude } from "./geojson";
 import type { TargetRecord } from "./records";
 
@@ -24,12 +24,10 @@ export interface TargetsCsvOptions {
   };
 }
 
-/** JavaScript's shortest round-trip form; "" for a number that is not there. */
-const num = (x: number | undefined): string => (x === undefined ? "" : String(x));
-
 /**
  * The targets as CSV: id, label, floe (empty for a target that is no floe), [strip,] time, col, row, S, t, X, Y, [lon, lat,] model, extrapolated,
- * [error,] [true position]. Full precision, '.' decimals, a header, RFC 4180 quoting where a field needs it, LF;
+ * [error,] [true position]. Full precision, '.' decimals (csvNumber: a number that is not finite, such as a
+ * position the fit could not give, is an empty field), a header, RFC 4180 quoting where a field needs it, LF;
  * longitudes in [-180, 180].
  *
  * @example writeTargetsCsv(records, { model: "flightpath", geographic: false })
@@ -70,17 +68,17 @@ export function writeTargetsCsv(records: readonly TargetRecord[], options: Targe
     r.floe ?? "",
     ...strip,
     r.time ?? "",
-    num(r.col),
-    num(r.row),
-    num(r.S),
-    num(r.t),
-    num(r.X),
-    num(r.Y),
-    ...(options.geographic ? [num(lonOf(r.lon)), num(r.lat)] : []),
+    csvNumber(r.col),
+    csvNumber(r.row),
+    csvNumber(r.S),
+    csvNumber(r.t),
+    csvNumber(r.X),
+    csvNumber(r.Y),
+    ...(options.geographic ? [csvNumber(lonOf(r.lon)), csvNumber(r.lat)] : []),
     options.model,
     r.extrapolated ? "true" : "false",
-    ...(errors ? [Number.isFinite(errors[i]) ? num(errors[i]) : ""] : []),
-    ...(truth ? [num(trueX(truth.values[i]?.[0])), num(truth.values[i]?.[1])] : []),
+    ...(errors ? [csvNumber(errors[i])] : []),
+    ...(truth ? [csvNumber(trueX(truth.values[i]?.[0])), csvNumber(truth.values[i]?.[1])] : []),
   ]);
   return formatCsv(header, rows);
 }

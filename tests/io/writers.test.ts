@@ -13,6 +13,7 @@ import {
   geoJsonPieces,
   pathAndControlFeatures,
   targetFeature,
+  writeControlsCsv,
   writePoints,
   writeTargetsCsv,
   type TargetRecord,
@@ -99,6 +100,33 @@ describe("writeTargetsCsv", () => {
       "f",
     );
     expect(unknown.rows.map((r) => r.fields.at(-1))).toEqual(records.map(() => ""));
+  });
+  it("writes a number that is not finite as an empty field, never NaN or Infinity: no value to a spreadsheet, GDAL or the import", () => {
+    const unplaced: TargetRecord = {
+      id: "far",
+      col: 1,
+      row: 2,
+      S: 3,
+      t: 4,
+      X: NaN,
+      Y: Infinity,
+      lon: -Infinity,
+      lat: NaN,
+      extrapolated: true,
+    };
+    const t = parseCsv(writeTargetsCsv([unplaced], { model: "m", geographic: true }), "f");
+    const field = (name: string) => t.rows[0]!.fields[t.header.indexOf(name)];
+    expect(["col", "row", "S", "t"].map(field)).toEqual(["1", "2", "3", "4"]);
+    expect(["X", "Y", "lon", "lat"].map(field)).toEqual(["", "", "", ""]);
+    // The controls CSV writes through the same formatter.
+    const c = parseCsv(
+      writeControlsCsv(
+        [{ id: "C", enabled: true, col: 1, row: 2, X: NaN, Y: -Infinity, lon: Infinity, lat: NaN, residual: NaN }],
+        { geographic: true },
+      ),
+      "c",
+    );
+    expect(c.rows[0]!.fields.slice(2)).toEqual(["1", "2", "", "", "", "", "", ""]);
   });
   it("round-trips arbitrary doubles and text exactly (text that would start a formula gains a leading ')", () => {
     const double = fc.double({ noNaN: true, noDefaultInfinity: true });

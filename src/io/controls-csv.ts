@@ -42,7 +42,7 @@ export interface ControlsCsvOptions {
 export function writeControlsCsv(records: readonly ControlCsvRecord[], options: ControlsCsvOptions): string {
   const geo = options.geographic;
   // Frames are the project's, made for every control or none: columns no control has are left out,
-  // as the import takes an empty number for a mistake.
+  // not written empty (the import refuses an empty number where it needs one, as X, Y on a planar map).
   const st = records.some((r) => r.S !== undefined),
     xy = records.some((r) => r.X !== undefined);
   const header = [

@@ -128,14 +128,18 @@ export interface MappedRow {
   readonly values: Readonly<Partial<Record<NumericField, number>>>;
 }
 
+/** Every field read as a number. */
+const NUMBERS: readonly NumericField[] = [...NUMERIC_FIELDS, ...TRUTH_FIELDS];
+
 const TRUE = new Set(["1", "true", "yes"]),
   FALSE = new Set(["0", "false", "no"]);
 
 /**
  * Every row of a table through a mapping: all or nothing. Throws an InputError on the header
  * line for a required field with no column (or a column not in the header), and on a row's line
- * for an empty or non-numeric number, an unknown enabled value, an empty or repeated id, or a
- * repeated floe id (a floe is one point on a strip).
+ * for a non-numeric number, an empty one in a required field, an unknown enabled value, an empty
+ * or repeated id, or a repeated floe id (a floe is one point on a strip). An empty number in a
+ * field not required (a target's X, Y, a true position not known) is left out of the row's values.
  */
 export function readMapped(table: CsvTable, mapping: ColumnMapping, required: readonly Field[]): MappedRow[] {
   const { file, headerLine } = table;
@@ -177,14 +181,12 @@ export function readMapped(table: CsvTable, mapping: ColumnMapping, required: re
       seen.set(id, r.line);
     }
     const values: Partial<Record<NumericField, number>> = {};
-    for (const f of NUMERIC_FIELDS) {
+    for (const f of NUMBERS) {
       const c = index[f];
-      if (c !== undefined) values[f] = parseNumber(r.fields[c]!, table.header[c]!, file, r.line);
-    }
-    for (const f of TRUTH_FIELDS) {
-      const c = index[f];
-      if (c !== undefined && r.fields[c]!.trim() !== "")
-        values[f] = parseNumber(r.fields[c]!, table.header[c]!, file, r.line);
+      if (c === undefined) continue;
+      // An empty cell is no value (csvNumber writes a position the fit could not give so): an error only where the reading needs it.
+      if (r.fields[c]!.trim() === "" && !required.includes(f)) continue;
+      values[f] = parseNumber(r.fields[c]!, table.header[c]!, file, r.line);
     }
     let enabled = true;
     const e = get("enabled")?.toLowerCase();

@@ -1,5 +1,5 @@
 import { describe, expect, it } from "vitest";
-import { InputError, guessMapping, holdsControls, parseCsv, readMapped } from "../../src/io";
+import { InputError, guessMapping, holdsControls, parseCsv, readMapped, writeTargetsCsv } from "../../src/io";
 
 describe("guessMapping", () => {
   it("recognises common names, pixel x/y versus map X/Y by case", () => {
@@ -58,6 +58,21 @@ describe("readMapped", () => {
     expect(() => readMapped(table, { id: "Name", col: "nope" }, ["id"])).toThrow(
       /^c\.csv:1: column 'nope' \(for col\) is not in the header/,
     );
+  });
+  it("takes an empty number as no value where the reading does not need it, and refuses it where it does", () => {
+    const t = parseCsv("id,col,row,X,Y\nA,1,2,,\n", "t.csv");
+    const mapping = guessMapping(t.header).mapping;
+    expect(readMapped(t, mapping, ["id", "col", "row"])[0]!.values).toEqual({ col: 1, row: 2 });
+    expect(() => readMapped(t, mapping, ["id", "col", "row", "X", "Y"])).toThrow(
+      new InputError("t.csv", 2, "column X is empty"),
+    );
+  });
+  it("reads back the targets CSV's target the fit could not place (its X, Y, lon, lat empty) as a target", () => {
+    const far = { id: "far", col: 5, row: 6, S: 5, t: -6, X: NaN, Y: NaN, lon: NaN, lat: NaN, extrapolated: true };
+    const t = parseCsv(writeTargetsCsv([far], { model: "m", geographic: true }), "out.csv");
+    const required = ["id", "col", "row"] as const;
+    const [row] = readMapped(t, guessMapping(t.header, required).mapping, required);
+    expect(row).toEqual({ line: 2, id: "far", enabled: true, values: { col: 5, row: 6, S: 5, t: -6 } });
   });
 });
 

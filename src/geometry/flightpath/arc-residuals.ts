@@ -92,7 +92,7 @@ export function newRefinement(data: ArcData, start: ArcStart, setup: ArcSetup): 
     freeL,
     freeW,
     freeD,
-    sig: Float64Array.from(data.S, (S) => (lin ? (S - lin.ref) / lin.half : 0)),
+    sig: Float64Array.from(data.S, (S) => (lin ? (S - lin.ref) / setup.half : 0)),
     theta: Float64Array.from(start.theta),
     P0x: start.P0[0],
     P0y: start.P0[1],

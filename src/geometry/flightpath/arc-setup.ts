@@ -20,9 +20,10 @@ export interface ArcStart {
   readonly freeCrab: boolean;
   /**
    * A crab that changes along track, where given: the beam gains slope σ t τ(θ), σ = (S - ref) / half
-   * (slope in map units per unit t, as the spline path's linear crab). Estimated, from `slope`.
+   * over the knots' half span (ArcSetup's half; slope in map units per unit t, as the spline path's
+   * linear crab). Estimated, from `slope`.
    */
-  readonly linear?: { readonly ref: number; readonly half: number; readonly slope: number };
+  readonly linear?: { readonly ref: number; readonly slope: number };
   /**
    * A steady wind as a fraction of the airspeed, where given: the crab then turns with the track,
    * sin c = (wx, wy) · n(θ), in place of one angle (`crab` and `freeCrab` unused). Estimated, from here.
@@ -123,6 +124,7 @@ export interface ArcSetup {
   readonly nodeW: Float64Array;
   /** σ = (s - mid) / half at each quadrature node, for a drifting film scale (ArcStart's drift). */
   readonly nodeSig: Float64Array;
+  /** The knots' mid-point and half span: σ's origin and scale for the film drift; the linear crab's scale. */
   readonly mid: number;
   readonly half: number;
   readonly ctlStep: Int32Array;

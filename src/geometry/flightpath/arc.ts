@@ -181,8 +181,7 @@ function arcInFrame(seed: ArcSeed, smoothing?: number, subdivision?: number, lin
     speed += Math.hypot(vx, out[1]!) / hk.length;
   });
   // The roughness weight in map units: the dimensionless grid times the strip's length squared.
-  const length2 = (speed * (knots[m - 1]! - knots[0]!)) ** 2,
-    half = 0.5 * (knots[m - 1]! - knots[0]!);
+  const length2 = (speed * (knots[m - 1]! - knots[0]!)) ** 2;
   const data = { S: seed.S, t: seed.t, X: seed.X, Y: seed.Y },
     hkArr = Float64Array.from(hk);
   // The heading's run-outs beyond the end knots, as long as the spline path's (spline.ts).
@@ -203,7 +202,7 @@ function arcInFrame(seed: ArcSeed, smoothing?: number, subdivision?: number, lin
         freeCrab: seed.freeCrab,
         smoothing: mu * length2,
         ...(seed.linear
-          ? { linear: { ref: seed.linear.ref, half, slope: from?.slope ?? seed.linear.slope * half } }
+          ? { linear: { ref: seed.linear.ref, slope: from?.slope ?? seed.linear.slope * setup.half } }
           : {}),
         ...(seed.wind ? { wind: from?.wind ?? seed.wind } : {}),
         ...(seed.drift ? { drift: from?.drift ?? 0 } : {}),

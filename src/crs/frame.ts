@@ -18,11 +18,12 @@ export const projectionsLoaded = (): boolean => proj4 !== undefined;
 /**
  * What resolveCrs answers for a proj string that reads right but needs proj4 to be checked to the
  * end, while proj4 is still loading: no fault of the CRS, which is checked once proj4 is here.
- * Anything that needs a frame now refuses it as it does any Error.
+ * Anything that needs a frame now refuses it as it does any Error. Its message is the one wording of
+ * this for a person (the CRS field's note, checkCrs in src/state/map-setup.ts).
  */
 export class ProjectionsLoading extends Error {
   constructor() {
-    super("the projection library is still loading; the proj string is checked once it is here");
+    super("the projection library is loading; this CRS is checked once it is here");
     this.name = "ProjectionsLoading";
   }
 }

@@ -57,8 +57,7 @@ export type CrsCheck =
 export function checkCrs(text: string): CrsCheck {
   if (text.trim() === "") return { kind: "ok" };
   const r = resolveCrs(text);
-  if (r instanceof ProjectionsLoading)
-    return { kind: "loading", note: "the projection library is loading; this CRS is checked once it is here" };
+  if (r instanceof ProjectionsLoading) return { kind: "loading", note: r.message };
   return r instanceof Error ? { kind: "bad", problem: r.message } : { kind: "ok" };
 }
 

@@ -2,7 +2,7 @@
 import type L from "leaflet";
 import type { Project, Session, View } from "../state";
 import { putView } from "./panes/framing";
-import { TOOLS, type ToolName } from "./tools/tools";
+import { TOOLS, type ToolName } from "./tools/tool-list";
 
 /** What the session is read from and restored into: the app's panes, tool, selection and layers. */
 export interface SessionParts {

@@ -1,5 +1,5 @@
 /** The keyboard: tool keys, Esc, undo and redo, deletion, fit to view, the shortcuts dialog. */
-import { TOOLS, type ToolName } from "./tools";
+import { TOOLS, type ToolName } from "./tool-list";
 
 /** The fit-to-view key (no tool has it: V, L, P, T, K are theirs). */
 export const FIT_KEY = "f";

@@ -3,7 +3,7 @@ import { el } from "../dom";
 import { gettingStarted } from "./getting-started";
 import { OTHER_PANE_KEY } from "../panes/key-cursor";
 import { FIT_KEY, RECTIFIED_KEY } from "./keys";
-import { TOOLS } from "./tools";
+import { TOOLS } from "./tool-list";
 
 /** Getting started and the keyboard shortcuts, as a dialog that `?` opens and Esc closes. */
 export function shortcutsDialog(): HTMLDialogElement {

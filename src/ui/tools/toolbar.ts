@@ -2,7 +2,7 @@
 import { DEFAULT_MODEL, MODELS } from "../../geometry";
 import { el } from "../dom";
 import type { MapLayerName } from "../panes/map-pane";
-import { TOOLS, type ToolName } from "./tools";
+import { TOOLS, type ToolName } from "./tool-list";
 import { RECTIFIED_OPACITY } from "../overlay/rectified-layer";
 
 /** The layers the toolbar switches: the map pane's, the strip's frame, the floes' drift arrows. */

@@ -1,56 +1,17 @@
 /** The tools (select, flight line, control pair, target, measure k) and their steps on the panes. */
 import L from "leaflet";
 import type { MapCoord } from "../../crs";
-import {
-  addControl,
-  addTarget,
-  idsOf,
-  landmarksNear,
-  nextId,
-  setFlightLine,
-  setK,
-  stripById,
-  stripNameOf,
-  type Command,
-  type Landmark,
-  type Project,
-} from "../../state";
+import { addControl, addTarget, idsOf, nextId, setFlightLine, setK, type Command, type Project } from "../../state";
 import type { Pixel } from "../../strip";
 import type { Solution } from "../fit/fitting";
 import { putView, viewOf, type PaneView } from "../panes/framing";
 import { KeyCursor, OTHER_PANE_KEY } from "../panes/key-cursor";
 import type { MapPane } from "../panes/map-pane";
 import { px, type StripPane } from "../panes/strip-pane";
-import { planarUnitName, withUnit } from "../setup/units";
-
-/** The tools, each with its key. */
-export const TOOLS = {
-  select: {
-    key: "v",
-    name: "Select and move",
-    hint: "Drag a control to move it; click one to select it (Shift adds); Delete removes the selection.",
-  },
-  line: {
-    key: "l",
-    name: "Flight line",
-    hint: "Click the start of the apparent flight line on the strip, then a point further along it in the direction of flight.",
-  },
-  pair: {
-    key: "p",
-    name: "Control pair",
-    hint: "Click a point on the strip, then the same point on the map (or the map first). Once a fit exists the counterpart is predicted; Enter puts it there.",
-  },
-  target: { key: "t", name: "Target", hint: "Click the strip to add a target; it is projected onto the map at once." },
-  measure: {
-    key: "k",
-    name: "Measure k",
-    hint: "Click both ends of a segment across track on the strip, then the same two points on the map: k is the map length over the strip length.",
-  },
-} as const;
-export type ToolName = keyof typeof TOOLS;
-
-/** A cross-track segment further than this from square to the flight line is reported (degrees). */
-const MEASURE_SKEW_DEG = 30;
+import { dot } from "./dot";
+import { measureK } from "./measure-k";
+import { landmarkNote, predictCounterpart } from "./prediction";
+import { TOOLS, type ToolName } from "./tool-list";
 
 /** What the tools ask of the app. */
 export interface ToolHost {
@@ -68,19 +29,6 @@ export interface ToolHost {
 
 /** Was this pane click a keyboard cursor's (Enter or Space)? */
 const byKeyboard = (e: L.LeafletMouseEvent) => (e.originalEvent as Event | undefined) instanceof KeyboardEvent;
-
-/** A marker for a tool's half-done point (a DOM element, so it can be named and inspected). */
-export function dot(at: L.LatLng, className: string, title: string, text = ""): L.Marker {
-  const span = document.createElement("span");
-  span.textContent = text;
-  return L.marker(at, {
-    icon: L.divIcon({ className, html: span, iconSize: [18, 18], iconAnchor: [9, 9] }),
-    interactive: false,
-    keyboard: false,
-    title,
-    alt: title,
-  });
-}
 
 /**
  * The tool in use and its half-done work (the first point of a flight line, one end of a
@@ -201,48 +149,19 @@ export class Tools {
     this.map.overlay.clearLayers();
   }
 
-  /**
-   * The predicted other end of a half-placed pair: map coordinates for a strip point, or a pixel
-   * for a map point. Only from a fit of the project as it is (not an older one, nor one of other
-   * controls), only where that fit covers the point (within its controls' S range), and only
-   * onto the other pane's content (its image, or its points' box).
-   */
+  /** The predicted other end of a half-placed pair (predictCounterpart), from the fit of the project as it is. */
   predicted(): [number, number] | undefined {
     return this.prediction()?.at;
   }
 
-  /**
-   * The prediction and, for a strip point, the landmark it is (another strip's control within
-   * LANDMARK_RADIUS_KM of where the fit puts the point): its map position exactly as typed there,
-   * so a coast point is typed once. A landmark is offered where the fit extrapolates too (a second
-   * strip's first controls cover little of it), not where the fit places the point nowhere.
-   */
-  private prediction(): { at: [number, number]; landmark?: Landmark } | undefined {
-    const s = this.host.solution();
-    if (!s || s.project !== this.host.project()) return undefined;
-    try {
-      if (this.stripPoints.length === 1) {
-        const [S, t] = s.derived.strip.toST(...this.stripPoints[0]!);
-        const q = s.fit.toMap(S, t);
-        const at = s.derived.map.fromPlanar(q.X, q.Y);
-        if (!at.every(Number.isFinite)) return undefined;
-        const landmark = landmarksNear(s.project, at)[0];
-        if (landmark && this.map.framing.onContent(this.map.latLngOf(landmark.map)))
-          return { at: [landmark.map[0], landmark.map[1]], landmark };
-        const ok = !q.extrapolated && this.map.framing.onContent(this.map.latLngOf(at));
-        return ok ? { at } : undefined;
-      }
-      if (this.mapPoints.length === 1) {
-        const [X, Y] = s.derived.map.toPlanar(this.mapPoints[0]!);
-        const q = s.fit.toImage(X, Y);
-        const at = s.derived.strip.toPixel(q.S, q.t);
-        const ok = !q.extrapolated && at.every(Number.isFinite) && this.strip.framing.onContent(px(at[0], at[1]));
-        return ok ? { at } : undefined;
-      }
-    } catch {
-      return undefined; // a model that cannot predict here: the person places it by eye
-    }
-    return undefined;
+  private prediction() {
+    const end =
+      this.stripPoints.length === 1
+        ? { strip: this.stripPoints[0]! }
+        : this.mapPoints.length === 1
+          ? { map: this.mapPoints[0]! }
+          : undefined;
+    return end && predictCounterpart(this.host.solution(), this.host.project(), end, this.strip, this.map);
   }
 
   private stripClick(at: L.LatLng, keys: boolean): void {
@@ -344,26 +263,11 @@ export class Tools {
       this.panned = { map: pane, view: viewOf(pane) };
       pane.panTo(at, { animate: false });
     }
-    if (found?.landmark) return this.host.say(this.landmarkNote(found.landmark, go));
+    if (found?.landmark) return this.host.say(landmarkNote(this.host.project(), found.landmark, go));
     this.host.say(
       keys
         ? `Now the same point on the ${on}${go}: its cursor is on the dashed ring, where the fit predicts it; Enter puts it there.`
         : `Now click the same point on the ${on}: the dashed ring is where the fit predicts it (Enter puts it there).`,
-    );
-  }
-
-  /** What a landmark offered says: whose control it is, how far from the fit's prediction, and that Enter takes its position. */
-  private landmarkNote(landmark: Landmark, go: string): string {
-    const p = this.host.project();
-    const whose = landmark.from
-      .map((f) => {
-        const strip = stripById(p, f.strip);
-        return `control ${f.control} of strip ${strip ? stripNameOf(strip) : f.strip}`;
-      })
-      .join(", ");
-    return (
-      `Now the same point on the map${go}: the dashed ring is ${whose}, ${landmark.distanceKm.toFixed(2)} km from where ` +
-      `the fit predicts it; Enter gives the new control that map position as typed there, or click elsewhere.`
     );
   }
 
@@ -379,36 +283,16 @@ export class Tools {
   }
 
   private finishMeasure(): void {
-    const s = this.host.solution();
-    const [a, b] = this.stripPoints as [Pixel, Pixel];
-    const [c, d] = this.mapPoints as [MapCoord, MapCoord];
+    const strip = this.stripPoints as [Pixel, Pixel],
+      map = this.mapPoints as [MapCoord, MapCoord];
     this.clear();
-    const frame = s?.derived;
-    if (!frame) {
-      this.host.say("Measuring k needs a usable flight line and map frame first.", true);
+    const m = measureK(this.host.solution()?.derived, this.host.project().map, strip, map);
+    if ("problem" in m) {
+      this.host.say(m.problem, true);
       return;
     }
-    const [Sa, ta] = frame.strip.toST(...a),
-      [Sb, tb] = frame.strip.toST(...b);
-    const [Xc, Yc] = frame.map.toPlanar(c),
-      [Xd, Yd] = frame.map.toPlanar(d);
-    const strip = Math.hypot(Sb - Sa, tb - ta),
-      map = Math.hypot(Xd - Xc, Yd - Yc);
-    if (!(strip > 0) || !(map > 0)) {
-      this.host.say("The segment has no length on one of the panes: measure again with two different points.", true);
-      return;
-    }
-    const k = map / strip;
-    const skew = (Math.atan2(Math.abs(Sb - Sa), Math.abs(tb - ta)) * 180) / Math.PI;
-    this.host.run(`measure k = ${k.toPrecision(4)}`, setK(k));
-    const unit = planarUnitName(this.host.project().map, frame.map.kmPerUnit);
-    this.host.say(
-      `k = ${k.toPrecision(4)} (${unit} per strip unit: map ${withUnit(map.toPrecision(4), unit)} / strip ${strip.toPrecision(4)}), now fixed in the fit.` +
-        (skew > MEASURE_SKEW_DEG
-          ? ` The strip segment is ${skew.toFixed(0)}° from across-track: along-track distances also carry the film speed, so measure across the track if you can.`
-          : ""),
-      skew > MEASURE_SKEW_DEG,
-    );
+    this.host.run(`measure k = ${m.k.toPrecision(4)}`, setK(m.k));
+    this.host.say(m.said, m.skewed);
     this.back();
   }
 }

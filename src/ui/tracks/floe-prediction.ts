@@ -3,7 +3,7 @@ import L from "leaflet";
 import { parseInstant, predictDrift, PREDICT_RADIUS_KM, type DriftPrediction, type Leg } from "../../tracks";
 import { putView, viewOf, type PaneView } from "../panes/framing";
 import { px } from "../panes/strip-pane";
-import { dot } from "../tools/tools";
+import { dot } from "../tools/dot";
 
 /** The floe as it was picked: its id, its strip and that strip's time there, its planar map position. */
 export interface FloePick {

@@ -242,7 +242,7 @@ export class App {
       ...edits,
       solution: () => this.fits.lastGood,
       keeper,
-      ...(projects && { openProject: projects.openFile.bind(projects) }),
+      ...(projects && { openProject: projects.list.openFile.bind(projects.list) }),
       stripPyramid: () => this.images?.strip.pyramid(),
     });
   }

@@ -183,7 +183,7 @@ export class DataActions {
 
   /**
    * A project file opens as a project of its own in the person's list (the project open here
-   * stays as it is: see ProjectsUi.openFile). Only where it cannot be kept so (the browser keeps
+   * stays as it is: see ProjectsList.openFile). Only where it cannot be kept so (the browser keeps
    * nothing) is it offered in place of this one, asked first, one undoable step.
    */
   private async importProject(file: File): Promise<void> {

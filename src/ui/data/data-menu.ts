@@ -16,7 +16,7 @@ export interface DataHost {
   run(label: string, command: Command): void;
   say(text: string, problem?: boolean): void;
   /**
-   * Open a project read from a file as a project of its own (ProjectsUi.openFile; `details`: what
+   * Open a project read from a file as a project of its own (ProjectsList.openFile; `details`: what
    * it holds, `repairs`: what reading it repaired): resolves with why it could not be kept.
    * Without it (no projects list: the unit tests' app) the file replaces the project.
    */

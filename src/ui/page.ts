@@ -2,6 +2,7 @@
 import { repairedNote, type Autosave, type Saved } from "../state";
 import { el } from "./dom";
 import { lazyPart } from "./lazy";
+import type { PaneBoxes } from "./panes/panes";
 import { splitter } from "./panes/splitter";
 import type { PassingNote } from "./panels/diagnostics-panel";
 import type { ProjectsUi } from "./projects/projects-ui";
@@ -10,23 +11,24 @@ import type { Sample } from "./sample";
 /** The paper's tables (the Ling sample and its copies), fetched with the published method's code. */
 const paperPart = lazyPart("paper's tables", () => import("./panels/paper-tables"));
 
-/** The parts of the page, each made by its own module. */
+/** A part of the page that is one element. */
+interface Part {
+  readonly element: HTMLElement;
+}
+
+/** The parts of the page, each made by its own module; layOut puts each one's elements where they go. */
 export interface PageParts {
-  readonly projectsBar: HTMLElement | undefined;
-  readonly toolbar: HTMLElement;
-  readonly dataMenu: HTMLElement;
+  /** The projects' bar, where there is a list of projects. */
+  readonly projects: { readonly bar: Part } | undefined;
+  /** The toolbar, and its layer switches (under the panes). */
+  readonly toolbar: Part & { readonly layers: HTMLElement };
+  /** The Data menu, and the autosave's notice. */
+  readonly data: Part & { readonly notice: HTMLElement };
   readonly status: HTMLElement;
-  readonly notice: HTMLElement;
   /** The two panes and their boxes, which the splitter between them sizes. */
-  readonly panes: HTMLElement;
-  readonly boxes: [HTMLElement, HTMLElement];
-  readonly layers: HTMLElement;
-  readonly controls: HTMLElement;
-  readonly targets: HTMLElement;
-  readonly strips: HTMLElement;
-  readonly diagnostics: HTMLElement;
-  readonly tracks: HTMLElement;
-  readonly comparison: HTMLElement;
+  readonly panes: PaneBoxes;
+  readonly panels: { readonly [K in "controlsTable" | "targetsTable" | "strips" | "diagnostics" | "comparison"]: Part };
+  readonly tracks: Part;
 }
 
 /**
@@ -41,24 +43,37 @@ export function layOut(
   say: (text: string, problem?: boolean) => void,
   ended: AbortSignal,
 ): void {
+  const { panes, panels } = parts;
   root.replaceChildren(
-    el("header", {}, el("h1", {}, "unbend"), parts.projectsBar ?? "", parts.toolbar, parts.dataMenu),
+    el(
+      "header",
+      {},
+      el("h1", {}, "unbend"),
+      parts.projects?.bar.element ?? "",
+      parts.toolbar.element,
+      parts.data.element,
+    ),
     parts.status,
-    parts.notice,
-    parts.panes,
-    splitter(parts.panes, parts.boxes, ended),
-    parts.layers,
+    parts.data.notice,
+    panes.element,
+    splitter(panes.element, [panes.strip, panes.map], ended),
+    parts.toolbar.layers,
     el(
       "div",
       { class: "unbend-panels" },
       // The targets scroll in a box of their own, no taller than the window: its sideways scrollbar is in reach.
-      el("div", {}, parts.controls, el("div", { class: "unbend-targets-box" }, parts.targets)),
+      el(
+        "div",
+        {},
+        panels.controlsTable.element,
+        el("div", { class: "unbend-targets-box" }, panels.targetsTable.element),
+      ),
       // Beside the tables, not above them: a row's click scrolls its table into view, not the panes out of it.
-      el("div", {}, parts.strips, parts.diagnostics),
+      el("div", {}, panels.strips.element, panels.diagnostics.element),
     ),
     // The drift legs' table is wide (both strips, both times, a dozen figures): it takes the page's width.
-    parts.tracks,
-    parts.comparison,
+    parts.tracks.element,
+    panels.comparison.element,
     ...(paper ? [paperTables(paper, say, ended)] : []),
   );
 }

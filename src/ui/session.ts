@@ -2,7 +2,11 @@
 import type L from "leaflet";
 import type { Project, Session, View } from "../state";
 import { putView } from "./panes/framing";
+import type { Panes } from "./panes/panes";
+import type { Selection } from "./selection";
+import type { Toolbar } from "./tools/toolbar";
 import { TOOLS, type ToolName } from "./tools/tool-list";
+import type { Tools } from "./tools/tools";
 
 /** What the session is read from and restored into: the app's panes, tool, selection and layers. */
 export interface SessionParts {
@@ -88,4 +92,48 @@ export class SessionKeeper {
     if (s.tool && Object.hasOwn(TOOLS, s.tool)) p.useTool(s.tool as ToolName);
     this.capture();
   }
+}
+
+/** The app's parts the session is read from and restored into. */
+export interface SessionSources {
+  project(): Project;
+  readonly panes: Panes;
+  readonly tools: Tools;
+  readonly toolbar: Toolbar;
+  readonly selection: Selection;
+  /** Draw the panes and tables again (a selection restored). */
+  redraw(): void;
+}
+
+/** The session of the app's parts, saved through `save`, following both panes' views. */
+export function keepSession(app: SessionSources, save: (s: Session) => void): SessionKeeper {
+  const { panes, tools, toolbar, selection } = app;
+  const session = new SessionKeeper(
+    {
+      strip: panes.strip.map,
+      map: () => panes.mapPane.map,
+      project: () => app.project(),
+      tool: () => tools.tool,
+      useTool: (t) => tools.use(t),
+      selected: () => selection.ids,
+      select: (ids) => {
+        selection.set(ids);
+        app.redraw();
+      },
+      layers: () => toolbar.layerStates(),
+      setLayer: (name, on) => toolbar.setLayer(name, on),
+      opacity: () => toolbar.opacityValue(),
+      setOpacity: (o) => toolbar.setOpacity(o),
+      hiddenStrips: () => panes.stripsOnMap.hiddenStrips(),
+      setHiddenStrips: (ids) => panes.stripsOnMap.setHidden(ids),
+      keepOnContent: () => {
+        panes.strip.framing.frameIfOff();
+        panes.mapPane.framing.frameIfOff();
+      },
+    },
+    save,
+  );
+  session.follow(panes.strip.map);
+  session.follow(panes.mapPane.map);
+  return session;
 }

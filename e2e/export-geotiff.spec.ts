@@ -6,7 +6,7 @@ import type { Page } from "@playwright/test";
 import { encode as encodePng } from "fast-png";
 import { fromArrayBuffer } from "geotiff";
 import proj4 from "proj4";
-import { expect, openLing, settled, test } from "./fixtures";
+import { expect, holdBack, openLing, settled, test } from "./fixtures";
 import { tiff16 } from "./image-files";
 
 /** The Data menu's GeoTIFF export against the command line's rectify on the same project (the Chukchi sample). */
@@ -191,12 +191,7 @@ test("the item follows the project while the menu is open: the strip decoded, a 
   page,
 }) => {
   // The strip's file is held back until the menu is open and the fit has settled, so its decoding ends with the menu open.
-  let release = () => {};
-  const held = new Promise<void>((done) => (release = done));
-  await page.route("**/samples/chukchi/strip.png", async (route) => {
-    await held;
-    await route.continue();
-  });
+  const release = await holdBack(page, "**/samples/chukchi/strip.png");
   await page.goto("/?sample=chukchi");
   await expect(page.locator("#targets-table tbody tr")).toHaveCount(36);
   await settled(page);

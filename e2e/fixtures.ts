@@ -137,3 +137,14 @@ export function cellStarting(row: Record<string, string>, prefix: string): strin
   const key = Object.keys(row).find((k) => k.startsWith(prefix));
   return key === undefined ? undefined : row[key];
 }
+
+/** Hold back the page's requests for `url` until the function this returns lets them through. */
+export async function holdBack(page: import("@playwright/test").Page, url: string | RegExp): Promise<() => void> {
+  let release = () => {};
+  const held = new Promise<void>((done) => (release = done));
+  await page.route(url, async (route) => {
+    await held;
+    await route.continue();
+  });
+  return () => release();
+}

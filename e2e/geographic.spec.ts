@@ -1,5 +1,8 @@
 import type { Page } from "@playwright/test";
-import { expect, kept, newProject, openLing, test } from "./fixtures";
+import { expect, holdBack, kept, newProject, openLing, test } from "./fixtures";
+
+/** proj4's chunk (`lib-<hash>.js`), which the page fetches on demand. */
+const PROJ4_CHUNK = /\/assets\/lib-[\w-]{8}\.js$/;
 
 /** A 1x1 grey PNG, served for every tile: tiles come from this test, never the network. */
 const TILE_PNG = Buffer.from(
@@ -306,12 +309,7 @@ test("a proj string typed while the projection library loads is not marked wrong
   page,
 }) => {
   // proj4's chunk (`lib-<hash>.js`, fetched on demand) held back until the test lets it through.
-  let release = () => {};
-  const held = new Promise<void>((r) => (release = r));
-  await page.route(/\/assets\/lib-[\w-]{8}\.js$/, async (route) => {
-    await held;
-    await route.continue();
-  });
+  const release = await holdBack(page, PROJ4_CHUNK);
   await newProject(page, "CRS while proj4 loads");
   await page.locator("#map-kind-geographic").click();
   // No tiles: nothing fetched beyond this page.
@@ -384,12 +382,7 @@ test("a project file whose CRS is a proj string, opened while the projection lib
   page,
 }) => {
   // proj4's chunk held back until the test lets it through, from the page's start (the app fetches it then).
-  let release = () => {};
-  const held = new Promise<void>((r) => (release = r));
-  await page.route(/\/assets\/lib-[\w-]{8}\.js$/, async (route) => {
-    await held;
-    await route.continue();
-  });
+  const release = await holdBack(page, PROJ4_CHUNK);
   await page.reload();
   await expect(page.locator("#targets-table tbody tr")).toHaveCount(5);
   const before = await page.locator("#project-name").inputValue();

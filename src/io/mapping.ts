@@ -128,9 +128,6 @@ export interface MappedRow {
   readonly values: Readonly<Partial<Record<NumericField, number>>>;
 }
 
-/** Every field read as a number. */
-const NUMBERS: readonly NumericField[] = [...NUMERIC_FIELDS, ...TRUTH_FIELDS];
-
 const TRUE = new Set(["1", "true", "yes"]),
   FALSE = new Set(["0", "false", "no"]);
 
@@ -181,7 +178,9 @@ export function readMapped(table: CsvTable, mapping: ColumnMapping, required: re
       seen.set(id, r.line);
     }
     const values: Partial<Record<NumericField, number>> = {};
-    for (const f of NUMBERS) {
+    // Every field read as a number (the list built here: at the module's top level it is a side
+    // effect the bundler keeps, and with it this module and papaparse in the page's first load).
+    for (const f of [...NUMERIC_FIELDS, ...TRUTH_FIELDS]) {
       const c = index[f];
       if (c === undefined) continue;
       // An empty cell is no value (csvNumber writes a position the fit could not give so): an error only where the reading needs it.

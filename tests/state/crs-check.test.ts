@@ -69,7 +69,7 @@ describe("a project file read while the projection library loads", () => {
     const { crs, file, text } = await freshReader();
     // The reader that cannot wait puts the CRS off, as before.
     expect(() => file.readProjectFile(text(STERE))).toThrow(
-      /project\.map\.crs: the projection library is still loading/,
+      /project\.map\.crs: the projection library is loading/,
     );
     const waiting = vi.fn();
     const read = await file.readProjectFileLoading(text(STERE), waiting);

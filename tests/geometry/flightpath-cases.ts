@@ -1,6 +1,6 @@
 /** Cases and measures shared by the flightpath suites (split by path and crab model). */
 import type { Control, FlightpathDetails, ModelTransform, Transform } from "../../src/geometry";
-import { simulateFlight, type Scenario } from "../../src/sim";
+import { CASE_AIRSPEED, makeControls, makeTargets, seededRng, simulateFlight, type Scenario } from "../../src/sim";
 
 export const DEG = Math.PI / 180;
 
@@ -40,4 +40,19 @@ export function crabbedStraight(heading: number, crabDeg: number) {
   ] as const;
   const controls: Control[] = at.map(([S, t], i) => ({ id: `C${i}`, S, t, ...flight.toMap(S, t) }));
   return { flight, controls };
+}
+
+/** The wandering flight of wandering7 with a film whose scale drifts by `drift` from take-off to landing. */
+export function drifting(seed: number, drift: number, wander = true) {
+  const flight = simulateFlight({
+    heading: 0.4,
+    airspeed: CASE_AIRSPEED,
+    filmDrift: drift,
+    manoeuvres: [{ kind: "straight", duration: 132 / CASE_AIRSPEED }],
+    ...(wander ? { wander: { amplitude: 3 * DEG, periods: [500, 1500] as const, seed } } : {}),
+  });
+  const at = Array.from({ length: 7 }, (_, i) => ({ S: 5 + 20 * i, t: 0 }));
+  const cs = makeControls(flight, at, { image: 0, map: 0 }, seededRng(seed, 2));
+  const ts = makeTargets(flight, { count: 100, sRange: [5, 125], swath: 25, sigma: 0 }, seededRng(seed, 3));
+  return { flight, controls: cs.controls, targets: ts.targets, truth: ts.truth };
 }

@@ -2,31 +2,8 @@ import { describe, expect, it } from "vitest";
 import { fitFlightpath } from "../../src/geometry";
 import { arcSetup, type ArcData, type ArcStart } from "../../src/geometry/flightpath/arc-setup";
 import { evaluate, newRefinement, type Refinement } from "../../src/geometry/flightpath/arc-residuals";
-import {
-  CASE_AIRSPEED,
-  makeControls,
-  makeTargets,
-  realistic130km,
-  seededRng,
-  simulateFlight,
-  wandering7,
-} from "../../src/sim";
-import { DEG, details } from "./flightpath-cases";
-
-/** The wandering flight of wandering7 with a film whose scale drifts by `drift` from take-off to landing. */
-function drifting(seed: number, drift: number, wander = true) {
-  const flight = simulateFlight({
-    heading: 0.4,
-    airspeed: CASE_AIRSPEED,
-    filmDrift: drift,
-    manoeuvres: [{ kind: "straight", duration: 132 / CASE_AIRSPEED }],
-    ...(wander ? { wander: { amplitude: 3 * DEG, periods: [500, 1500] as const, seed } } : {}),
-  });
-  const at = Array.from({ length: 7 }, (_, i) => ({ S: 5 + 20 * i, t: 0 }));
-  const cs = makeControls(flight, at, { image: 0, map: 0 }, seededRng(seed, 2));
-  const ts = makeTargets(flight, { count: 100, sRange: [5, 125], swath: 25, sigma: 0 }, seededRng(seed, 3));
-  return { flight, controls: cs.controls, targets: ts.targets, truth: ts.truth };
-}
+import { realistic130km, wandering7 } from "../../src/sim";
+import { details, drifting } from "./flightpath-cases";
 
 /** The largest error of a fit over the case's targets. */
 function maxError(f: { toMap(S: number, t: number): { X: number; Y: number } }, sc: ReturnType<typeof drifting>) {

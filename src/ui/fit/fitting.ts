@@ -93,14 +93,16 @@ function targetsOf(project: Project, derived: Omit<Derived, "targetS" | "targetT
 }
 
 /**
- * The choices a full flightpath fit makes by refitting (path model, smoothing weights, crab
- * model). A fit given them and no leave-one-out is the full fit, in about a millisecond.
+ * The choices a full flightpath fit makes by refitting (path model, smoothing weights, the film's
+ * drift, crab model). A fit given them and no leave-one-out is the full fit, in about a millisecond.
  */
 export interface FitChoices {
   readonly path?: "spline" | "arc";
   readonly smoothing?: number;
   readonly arcSmoothing?: number;
   readonly arcLineNoise?: number;
+  /** Whether the arc path taken lets its film's scale drift ("auto" weighs it: arc-choice.ts). */
+  readonly arcDrift?: boolean;
   readonly crabModel?: "constant" | "wind" | "linear";
   /** The full fit's k and crab (radians): a quick fit with these choices that strays from them is not taken (strayed). */
   readonly held?: { readonly k: number; readonly crab: number };
@@ -137,6 +139,7 @@ export function choicesOf(d: ModelDiagnostics): FitChoices | undefined {
     ...(smoothing !== undefined ? { smoothing } : {}),
     ...(arcSmoothing !== undefined ? { arcSmoothing } : {}),
     ...(arcLineNoise !== undefined ? { arcLineNoise } : {}),
+    ...(d.details.arcDrift !== undefined ? { arcDrift: true } : {}),
     crabModel,
     ...(Number.isFinite(k.value) && Number.isFinite(crab.radians) ? { held: { k: k.value, crab: crab.radians } } : {}),
   };
@@ -150,6 +153,7 @@ export const sameChoices = (a: FitChoices | undefined, b: FitChoices | undefined
   a.smoothing === b.smoothing &&
   a.arcSmoothing === b.arcSmoothing &&
   a.arcLineNoise === b.arcLineNoise &&
+  a.arcDrift === b.arcDrift &&
   a.crabModel === b.crabModel &&
   // The k and crab a quick fit is judged by (strayed): a strip's own, not the last strip's.
   a.held?.k === b.held?.k &&
@@ -157,12 +161,13 @@ export const sameChoices = (a: FitChoices | undefined, b: FitChoices | undefined
 
 /** The options a project's fits take: its fixed k, if any, and a full fit's choices, if given. */
 export function fitOptions(project: Project, choices: FitChoices | undefined): FlightpathOptions {
-  const { path, smoothing, arcSmoothing, arcLineNoise, crabModel } = choices ?? {};
+  const { path, smoothing, arcSmoothing, arcLineNoise, arcDrift, crabModel } = choices ?? {};
   return {
     ...(path !== undefined ? { path } : {}),
     ...(smoothing !== undefined ? { smoothing } : {}),
     ...(arcSmoothing !== undefined ? { arcSmoothing } : {}),
     ...(arcLineNoise !== undefined ? { arcLineNoise } : {}),
+    ...(arcDrift !== undefined ? { arcDrift } : {}),
     ...(crabModel !== undefined ? { crabModel } : {}),
     ...(project.k !== undefined ? { k: project.k } : {}),
   };

@@ -85,11 +85,22 @@ function scored(a: ArcInputs, drift: boolean): ScoredArc | undefined {
   return { fit, lin, fits, rms: rmsOver(a, fits), drift };
 }
 
+const enabledCount = (a: ArcInputs) => a.controls.filter((c) => c.enabled !== false).length;
+
 /** Whether "auto" weighs a drifting film: neither asked for nor refused, and enough controls to tell. */
 function weighsDrift(a: ArcInputs): boolean {
-  const enabled = a.controls.filter((c) => c.enabled !== false).length;
   const path = a.options.path ?? "auto";
-  return a.options.arcDrift === undefined && path === "auto" && a.plan.enabled && enabled >= DRIFT_MIN_CONTROLS;
+  return a.options.arcDrift === undefined && path === "auto" && a.plan.enabled && enabledCount(a) >= DRIFT_MIN_CONTROLS;
+}
+
+/**
+ * The drift's size in jackknife standard deviations over the drifting arc's refits; NaN unless every
+ * enabled control's refit gave one (a refit that failed, or fell back to the spline, gives none).
+ */
+function driftZ(a: ArcInputs, drifting: ScoredArc): number {
+  const e = drifting.fits.drift;
+  if (e.length !== enabledCount(a)) return NaN;
+  return Math.abs(drifting.fit.drift) / jackknifeSd(e);
 }
 
 /**
@@ -101,7 +112,7 @@ export function bestArc(a: ArcInputs): { best: ScoredArc | undefined; driftChoic
   const held = scored(a, a.options.arcDrift === true);
   const drifting = held && weighsDrift(a) ? scored(a, true) : undefined;
   if (!held || !drifting) return { best: held, driftChoice: undefined };
-  const z = Math.abs(drifting.fit.drift) / jackknifeSd(drifting.fits.drift);
+  const z = driftZ(a, drifting);
   const useDrift = drifting.rms < DRIFT_LOO_ADVANTAGE * held.rms && z >= DRIFT_MIN_Z;
   const driftChoice = Object.freeze({
     chosen: useDrift ? ("drift" as const) : ("held" as const),

@@ -68,9 +68,7 @@ describe("a project file read while the projection library loads", () => {
   it("a proj string as its CRS: readProjectFileLoading says it waits, loads proj4 and reads the file", async () => {
     const { crs, file, text } = await freshReader();
     // The reader that cannot wait puts the CRS off, as before.
-    expect(() => file.readProjectFile(text(STERE))).toThrow(
-      /project\.map\.crs: the projection library is loading/,
-    );
+    expect(() => file.readProjectFile(text(STERE))).toThrow(/project\.map\.crs: the projection library is loading/);
     const waiting = vi.fn();
     const read = await file.readProjectFileLoading(text(STERE), waiting);
     expect(waiting).toHaveBeenCalledTimes(1);

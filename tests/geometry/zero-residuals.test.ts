@@ -13,9 +13,11 @@ import {
   type FlightpathOptions,
   type ModelTransform,
 } from "../../src/geometry";
+import { ARC_SMOOTHING_GRID } from "../../src/geometry/flightpath/arc";
+import { CASE_AIRSPEED, makeControls, seededRng, simulateFlight } from "../../src/sim";
 import { cautionsIn } from "../../src/ui/panels/advice";
 import { table1Controls } from "../fixtures/ling1978";
-import { crabbedStraight, details } from "./flightpath-cases";
+import { crabbedStraight, DEG, details } from "./flightpath-cases";
 
 /** The largest residual over the enabled controls, as a fraction of their extent on the map. */
 function worstResidual(f: ModelTransform, controls: readonly Control[]): number {
@@ -132,6 +134,34 @@ describe("residuals zero by construction", () => {
     const splineLinear = fitFlightpath(offLine, { crabModel: "linear", path: "spline" });
     expect(splineLinear.diagnostics.interpolates).toBeUndefined();
     expect(worstResidual(splineLinear, offLine)).toBeGreaterThan(1e-5);
+  });
+
+  it("flightpath on the arc path at its lightest weight: through every control, the true errors not (7 noisy controls on three lines)", () => {
+    // Measured, seeds 1-20: the arc at weight 1e-8 on seeds 10, 14, 15, 17 and 19, residuals 3e-9 to
+    // 4e-9 of the strip; every other seed's residuals 2e-4 or more (one spline, 3e-6), and unset.
+    let fired = 0;
+    for (let seed = 1; seed <= 20; seed++) {
+      const flight = simulateFlight({
+        heading: 0.4,
+        airspeed: CASE_AIRSPEED,
+        manoeuvres: [{ kind: "straight", duration: 132 / CASE_AIRSPEED }],
+        wander: { amplitude: 3 * DEG, periods: [500, 1500] as const, seed },
+      });
+      const at = Array.from({ length: 7 }, (_, i) => ({ S: 5 + 20 * i, t: [-15, 0, 15][i % 3]! }));
+      const { controls, exact: truth } = makeControls(flight, at, { image: 0.05, map: 0.05 }, seededRng(seed, 2));
+      const f = fitModel("flightpath", controls);
+      if (details(f).arcSmoothing !== ARC_SMOOTHING_GRID[0]) {
+        expect(f.diagnostics.interpolates, `seed ${seed}`).toBeUndefined();
+        continue;
+      }
+      fired++;
+      expect(f.diagnostics.interpolates, `seed ${seed}`).toBe("every");
+      expect(worstResidual(f, controls)).toBeLessThan(1e-7);
+      // The controls' true positions are 0.05 km and more from their picks: the residuals hide that.
+      const off = truth.map((c, i) => Math.hypot(c.X - controls[i]!.X, c.Y - controls[i]!.Y));
+      expect(Math.max(...off)).toBeGreaterThan(0.05);
+    }
+    expect(fired).toBeGreaterThanOrEqual(3);
   });
 
   it("is set on a fit just where its residuals vanish, over every model, control set and flightpath option here", () => {

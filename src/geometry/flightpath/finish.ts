@@ -156,7 +156,7 @@ export function finish(
   const unpenalised = useArc
     ? arcUnpenalised(best!.drift ? { ...arcSeed, drift: true } : arcSeed)
     : UNPENALISED_PATH + f.sys.q;
-  const interpolates = interpolationOf(f, useArc, unpenalised, chosen.list);
+  const interpolates = interpolationOf(f, useArc ? arcFit.smoothing : undefined, unpenalised, chosen.list);
   const diagnostics: FlightpathDiagnostics = Object.freeze({
     model: "flightpath",
     k: kOut,

@@ -2,6 +2,7 @@
 import { farLeaveOneOut, looseEstimates, mirroredFilm, scaleMismatch, type Caution } from "../cautions";
 import type { PreparedControls } from "../controls";
 import type { Control, Interpolation } from "../types";
+import { ARC_SMOOTHING_GRID } from "./arc";
 import { SMOOTHING_GRID } from "./smoothing";
 import type { LinearCrab } from "./map";
 import { studentizedResiduals } from "./outlier";
@@ -82,6 +83,13 @@ export function warningsOf(f: Fitted, cautions: readonly Caution[], condition: n
  * 130 km strip is 0.1 mm, far below any pick.
  */
 const ROUNDING_RESIDUAL = 1e-9;
+/**
+ * ... and below this one the arc path's, at the lightest weight of its grid (ARC_SMOOTHING_GRID):
+ * there its heading knots (three a control interval) outnumber the coordinates and the weight holds
+ * them by almost nothing. Measured by a review on 7 noisy controls on three lines (t = -15, 0, 15):
+ * residuals 2e-9 to 6e-9 of the extent where the true errors were 0.03-0.11 km.
+ */
+const ARC_LIGHT_RESIDUAL = 1e-7;
 
 /**
  * Whether the fit passes through every control by construction (Diagnostics.interpolates), with as
@@ -94,16 +102,19 @@ const ROUNDING_RESIDUAL = 1e-9;
  */
 export function interpolationOf(
   f: Fitted,
-  useArc: boolean,
+  arcSmoothing: number | undefined,
   unpenalised: number,
   controls: readonly FlightpathControlFit[],
 ): Interpolation | undefined {
-  const n = f.n;
+  const n = f.n,
+    useArc = arcSmoothing !== undefined;
   const exact = !useArc && f.sys.q === 0 && f.m === n && f.mu <= SMOOTHING_GRID[0];
   const span = (v: Float64Array) => Math.max(...v) - Math.min(...v);
   const extent = Math.max(span(f.c.X), span(f.c.Y));
-  const reached = unpenalised >= 2 * n && controls.every((c) => !c.enabled || c.residual <= ROUNDING_RESIDUAL * extent);
-  if (!exact && !reached) return undefined;
+  const within = (r: number) => controls.every((c) => !c.enabled || c.residual <= r * extent);
+  const reached = unpenalised >= 2 * n && within(ROUNDING_RESIDUAL);
+  const lightArc = useArc && arcSmoothing <= ARC_SMOOTHING_GRID[0]! && within(ARC_LIGHT_RESIDUAL);
+  if (!exact && !reached && !lightArc) return undefined;
   return n === 2 ? "fewest" : "every";
 }
 

@@ -24,8 +24,11 @@ export function csvField(text: string): string {
   return NEEDS_QUOTES.test(safe) ? `"${safe.replace(/"/g, '""')}"` : safe;
 }
 
-/** A number in JavaScript's shortest round-trip form; "" for one that is not there. */
-export const csvNumber = (x: number | undefined): string => (x === undefined ? "" : String(x));
+/**
+ * A number in JavaScript's shortest round-trip form; "" for one that is not there or not finite, as
+ * io's writers write it (a spreadsheet and GDAL's CSV driver read an empty cell as no value, "NaN" as text).
+ */
+export const csvNumber = (x: number | undefined): string => (x === undefined || !Number.isFinite(x) ? "" : String(x));
 
 /** Rows as CSV text: fields already written, comma-separated, LF line ends, one after the last row. */
 export const csvLines = (rows: readonly (readonly string[])[]): string =>

@@ -1,7 +1,8 @@
 // The tracks' CSV field encoder: OWASP's formula starts neutralised as in io's writers, RFC 4180 quoting.
 import { describe, expect, it } from "vitest";
 import * as io from "../../src/io";
-import { csvField } from "../../src/tracks/csv-text";
+import { csvNumber as ioNumber } from "../../src/io/csv";
+import { csvField, csvNumber } from "../../src/tracks/csv-text";
 
 // OWASP, "CSV Injection" (owasp.org/www-community/attacks/CSV_Injection): = + - @, tab, CR, LF and full-width forms.
 const HOSTILE = [
@@ -58,5 +59,14 @@ describe("csvField", () => {
       // Two columns: a one-column row holding "" is a blank line, which Papa leaves out.
       expect(io.formatCsv(["h", "i"], [[s, "x"]]), JSON.stringify(s)).toBe(`h,i\n${csvField(s)},x\n`);
     }
+  });
+});
+
+describe("csvNumber", () => {
+  it("writes numbers as io's writers do: full precision, and an empty field for one missing or not finite", () => {
+    const values = [1.5, 0.1 + 0.2, -0, 1e-7, -2e21, NaN, Infinity, -Infinity, undefined];
+    expect(values.map(csvNumber)).toEqual(values.map(ioNumber));
+    expect([NaN, Infinity, undefined].map(csvNumber)).toEqual(["", "", ""]);
+    expect(csvNumber(0.1 + 0.2)).toBe("0.30000000000000004");
   });
 });

@@ -14,7 +14,7 @@ import type { Pixel } from "../strip";
 import { deleteIds, resetToSample, step, type Editing, type Edits } from "./edits";
 import { layOut, openingNote, type Kept } from "./page";
 import { DataMenu } from "./data/data-menu";
-import { el } from "./dom";
+import { StatusLine } from "./status-line";
 import { needsModels } from "./fit/models-on-demand";
 import { FitLoop } from "./fit/fit-loop";
 import type { Outcome, Solution } from "./fit/fitting";
@@ -49,7 +49,8 @@ export class App {
   private readonly panels: Panels;
   readonly tools: Tools;
   private readonly toolbar: Toolbar;
-  private readonly status = el("p", { id: "tool-status", "aria-live": "polite" });
+  // Something went right: an error left over a pane goes.
+  private readonly status = new StatusLine(() => this.panes?.images.clearProblems());
   private readonly help: HelpDialog;
   /** The Data menu (exports, imports) and the autosave notice. */
   private readonly data: DataMenu;
@@ -136,7 +137,7 @@ export class App {
     this.tracks = new TracksUi({ ...edits, frame: () => this.floes.frame ?? this.fits.lastGood?.derived.map });
     this.floes = new ProjectTracks(
       this.tracks,
-      { say: edits.say, takeBack: (text, instead) => this.takeBack(text, instead) },
+      { say: edits.say, takeBack: (text, instead) => this.status.takeBack(text, instead) },
       this.stripFits,
     );
     this.data = this.newData(edits, keeper);
@@ -269,8 +270,8 @@ export class App {
 
   /** The page (page.ts), each part where it goes. */
   private layOut(root: HTMLElement, panes: PaneBoxes, paper: Sample["paper"]): void {
-    const { projects, toolbar, data, status, panels, tracks } = this;
-    const parts = { projects, toolbar, data, status, panes, panels, tracks };
+    const { projects, toolbar, data, panels, tracks } = this;
+    const parts = { projects, toolbar, data, status: this.status.element, panes, panels, tracks };
     layOut(root, parts, paper, (text, problem) => this.say(text, problem), this.ended.signal);
   }
 
@@ -338,17 +339,7 @@ export class App {
   }
 
   private say(text: string, problem = false): void {
-    this.status.textContent = text;
-    this.status.classList.toggle("unbend-error", problem);
-    // Something went right: an error left over a pane goes.
-    if (!problem) this.panes?.images.clearProblems();
-  }
-
-  /** Put `instead` in place of `text` on the status line if it still says `text` (nothing said since). */
-  private takeBack(text: string, instead: string): void {
-    if (this.status.textContent !== text) return;
-    this.status.textContent = instead;
-    this.status.classList.remove("unbend-error");
+    this.status.say(text, problem);
   }
 
   private toolChanged(tool: ToolName): void {

@@ -1,6 +1,7 @@
 /** The floes' drift on the Chukchi sample: arrows on the map, the tracks table, the prediction, the exports, the layer switch. */
 import { readFileSync } from "node:fs";
 import AxeBuilder from "@axe-core/playwright";
+import type { Page } from "@playwright/test";
 import { planarFrame } from "../src/crs";
 import { buildTracks, predictDrift, writeTracksCsv } from "../src/tracks";
 import { expect, kept, ownCopy, settled, test } from "./fixtures";
@@ -205,14 +206,18 @@ test("the arrows are reached from the keyboard: named buttons, the text on focus
   expect(bad.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(" ")).join(", ")}`)).toEqual([]);
 });
 
+/** The Chukchi sample open with its tracks shown, and a floe it does not track (F11) picked on strip a where it truly is. */
+async function openWithF11(page: Page) {
+  await openChukchi(page);
+  await show(page);
+  const f = chukchi.targets[10]!.truth;
+  return { f, pick: { floe: "F11", strip: "a", time: A, X: f[0], Y: f[1] } };
+}
+
 test("the prediction: a dashed ring where the nearby drift carries a picked floe; Enter takes it, Esc drops it", async ({
   page,
 }) => {
-  await openChukchi(page);
-  await show(page);
-  // A floe of the sample not tracked, picked on strip a where it truly is.
-  const f = chukchi.targets[10]!.truth;
-  const pick = { floe: "F11", strip: "a", time: A, X: f[0], Y: f[1] };
+  const { f, pick } = await openWithF11(page);
   const predicted = await page.evaluate(
     ({ pick, B }) => (window as unknown as PageApp).unbend.tracks.predict(pick, { strip: "b", time: B }),
     { pick, B },
@@ -282,10 +287,7 @@ test("the prediction: a dashed ring where the nearby drift carries a picked floe
 test("a prediction's ring on the strip pane out of that pane's view: the pane pans to it, Esc puts the view back; one in view moves nothing", async ({
   page,
 }) => {
-  await openChukchi(page);
-  await show(page);
-  const f = chukchi.targets[10]!.truth;
-  const pick = { floe: "F11", strip: "a", time: A, X: f[0], Y: f[1] };
+  const { pick } = await openWithF11(page);
   /** The strip pane's view (L.CRS.Simple on image pixels: lat = -row, lng = col) and its bounds in pixels. */
   const stripView = () =>
     page.evaluate(() => {

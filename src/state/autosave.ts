@@ -2,7 +2,8 @@ import * as v from "valibot";
 import { MAX_ID, MAX_STRIPS } from "../io";
 import type { Project } from "./project";
 import { putEntry, type ProjectEntry } from "./project-entry";
-import { readProjectFileLoading, writeProject } from "./project-file";
+import { writeProject } from "./project-file";
+import { readProjectFileLoading } from "./project-file-text";
 import { errorOf, openStores, type BrowserStores } from "./stores";
 import { stripsOf } from "./strips";
 

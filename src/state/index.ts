@@ -2,6 +2,7 @@ export * from "./project";
 export * from "./commands";
 export * from "./history";
 export * from "./project-file";
+export * from "./project-file-text";
 export * from "./autosave";
 export * from "./map-setup";
 export * from "./image-commands";

@@ -12,7 +12,7 @@ import {
   readEntry,
   type ProjectEntry,
 } from "./project-entry";
-import { readProjectFileLoading } from "./project-file";
+import { readProjectFileLoading } from "./project-file-text";
 import { errorOf, openStores, storageKeys, type BrowserStores } from "./stores";
 
 /** A bundled sample as the list knows it: its id (the page's ?sample=) and its name (the version 1 slot's id). */

@@ -57,7 +57,7 @@ describe("a CRS checked while the projection library loads", () => {
 async function freshReader() {
   vi.resetModules();
   const crs = await import("../../src/crs");
-  const file = await import("../../src/state/project-file");
+  const file = await import("../../src/state");
   const { emptyProject } = await import("../../src/state/new-project");
   const text = (c: string) =>
     file.writeProject(emptyProject("Polar", { kind: "geographic", crs: c, tiles: { url: "", attribution: "" } }));

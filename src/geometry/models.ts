@@ -3,7 +3,8 @@ import { fitFlightpath, type FlightpathDiagnostics } from "./flightpath";
 import type { Ling1978Diagnostics } from "./ling1978";
 import type { onDemandModels } from "./on-demand-models";
 import type { Similarity2Diagnostics } from "./similarity2";
-import { magnitudeError, scaleMagnitudeProblem } from "./magnitudes";
+import { givenProblem } from "./given";
+import { magnitudeError } from "./magnitudes";
 import { type Control, type Diagnostics, type FitOptions, FitError, type Transform } from "./types";
 
 /**
@@ -84,7 +85,7 @@ export function fitModel(name: string, controls: readonly Control[], options: Fi
   if (!fit) throw new FitError(`unknown model '${name}'; choose one of ${Object.keys(MODELS).join(", ")}`);
   const tooBig = magnitudeError(controls);
   if (tooBig) throw tooBig;
-  const kWhy = options.k === undefined ? undefined : scaleMagnitudeProblem(options.k);
-  if (kWhy) throw new FitError(`k = ${kWhy}`);
+  const why = givenProblem(options);
+  if (why) throw new FitError(why);
   return fit(controls, options);
 }

@@ -79,6 +79,11 @@ export interface Transform<D extends Diagnostics = Diagnostics> {
 export interface FitOptions {
   /** Cross-track scale: map units per strip unit. Models that estimate it treat this as fixed. */
   readonly k?: number;
+  /**
+   * The crab angle (radians, track minus heading: + when the track runs left of the heading), fixed
+   * instead of estimated. Only flightpath has a crab; the other models leave it be.
+   */
+  readonly crab?: number;
 }
 
 /** A control set the model cannot use. `index` is the control's position in the input array. */

@@ -11,8 +11,6 @@ export type DenseSolver = typeof denseSystem;
 
 /** flightpath's options. */
 export interface FlightpathOptions extends FitOptions {
-  /** Fix the crab angle (radians, track minus heading) instead of estimating it. */
-  readonly crab?: number;
   /** Fix the smoothing weight instead of choosing it by cross-validation. */
   readonly smoothing?: number;
   /**

@@ -3,7 +3,7 @@
  * sightings through that strip's fit and time, as tracks and drift legs (src/tracks' writers).
  * All is computed before a byte is written, so a refusal leaves stdout empty.
  */
-import { fitModel, fixedContradicts } from "../geometry";
+import { fitModel, fixedContradicts, givenOptions } from "../geometry";
 import { InputError, lineOfPath } from "../io";
 import { floeSightings, StripProblem, stripsOf, type ProjectSighting, type StripFitter } from "../state";
 import { PLANAR_TRACKS_GEOJSON, TrackInputError, buildTracks, writeTracksCsv, writeTracksGeoJson } from "../tracks";
@@ -67,9 +67,9 @@ export function runTracks(args: TracksArgs, text: string, out: OutBuffer): strin
     );
   const notes: string[] = [],
     cautions: string[] = [];
-  const fit: StripFitter = (q, controls, model, k, index) => {
+  const fit: StripFitter = (q, controls, model, given, index) => {
     checkControlCount(model, controls, file.path, (i) => memberError(file, index, `controls[${i}]`, "").line);
-    const options = k === undefined ? {} : { k };
+    const options = givenOptions(given);
     const f = fitModel(model, controls, options);
     const id = q.strip.id ?? "S1";
     const contradicts = fixedContradicts(model, controls, options, f)?.text;

@@ -1,5 +1,5 @@
 import * as v from "valibot";
-import { MODELS, scaleMagnitudeProblem } from "../geometry";
+import { crabProblem, MODELS, scaleMagnitudeProblem } from "../geometry";
 import { resolveCrs } from "../crs";
 import { flightLineProblem } from "../strip";
 import { dataUrlProblem, imageSrcProblem } from "./data-url";
@@ -198,13 +198,14 @@ const stripTime = v.pipe(
   v.transform((t) => (t.marks !== undefined ? { marks: t.marks } : { start: t.start!, end: t.end! })),
 );
 
-/** A strip of a version 2 file: its id (left out only when it is the one strip), name, model, k, image, line, time and points. */
+/** A strip of a version 2 file: its id (left out only when it is the one strip), name, model, k, crab, image, line, time and points. */
 const stripEntry = v.object(
   {
     id: v.optional(text(MAX_ID)),
     name: v.optional(text(MAX_NAME)),
     model,
     k: v.optional(v.pipe(positive, problem(scaleMagnitudeProblem))),
+    crabDegrees: v.optional(v.pipe(finite, problem(crabProblem))),
     image: v.optional(image),
     line,
     time: v.optional(stripTime),

@@ -161,6 +161,16 @@ export const setK =
     return next;
   };
 
+/** Fix the crab angle (degrees, as Project.crabDegrees) from the flight's log, or give it back to the model (undefined). */
+export const setCrab =
+  (crabDegrees: number | undefined): Command =>
+  (p) => {
+    if (p.crabDegrees === crabDegrees) return p;
+    const next = { ...p, crabDegrees };
+    if (crabDegrees === undefined) delete next.crabDegrees;
+    return next;
+  };
+
 /** Replace the map setup (its kind, CRS, tiles or image). Controls keep their map coordinates. */
 export const setMap =
   (map: MapSetup): Command =>

@@ -26,7 +26,7 @@ export { ProjectError };
 export const PROJECT_FORMAT = "unbend-project";
 export const PROJECT_VERSION = 2;
 
-/** A strip as a version 2 file holds it: its id and name, model and k, image, line, time, then its points. */
+/** A strip as a version 2 file holds it: its id and name, model, k and crab, image, line, time, then its points. */
 function stripData(s: Strip) {
   const { id, name, image, line, time } = s.strip;
   return stripUndefined({
@@ -34,6 +34,7 @@ function stripData(s: Strip) {
     name,
     model: s.model,
     k: s.k,
+    crabDegrees: s.crabDegrees,
     image,
     line,
     time,
@@ -215,7 +216,13 @@ function stripOf(d: StripData, i: number, map: MapSetup, several: boolean, repai
     if (why) throw new ProjectError(at(`time.${why.path}`), why.what);
   }
   const where = several ? `on strip ${d.id}, ` : "";
-  return stripUndefined({ model: d.model, k: d.k, strip: setup, ...pointsOf(d, where, repaired) });
+  return stripUndefined({
+    model: d.model,
+    k: d.k,
+    crabDegrees: d.crabDegrees,
+    strip: setup,
+    ...pointsOf(d, where, repaired),
+  });
 }
 
 /** Version 2's project: one map, its strips, the current one. */

@@ -14,7 +14,7 @@ import { stripFrame, type FlightLine, type Pixel, type StripFrame, type StripTim
 /**
  * What a person edits, immutable (see History): one map and its frame, and one strip or several.
  * The current strip (the one the strip pane shows, and every command of commands.ts edits) is
- * at the top level: its apparent flight line, control pairs, targets, model and k; the others
+ * at the top level: its apparent flight line, control pairs, targets, model, k and crab; the others
  * wait in `others`, in the project's order around it (strips.ts moves between them). Strip
  * positions are image pixels [col, row]; map positions are the map's own coordinates ([X, Y] on
  * a planar map, [lon, lat] on a geographic one). S, t and the planar X, Y the geometry needs are
@@ -25,6 +25,11 @@ export interface Project {
   readonly model: string;
   /** A measured cross-track scale (map units per strip unit), fixed in the fit; none: the model's own. */
   readonly k?: number;
+  /**
+   * The crab angle in degrees (track minus heading, + when the track runs left of the heading, as
+   * the fit reports it), given from the flight's log and fixed in the fit; none: the model's own.
+   */
+  readonly crabDegrees?: number;
   readonly strip: StripSetup;
   readonly map: MapSetup;
   readonly controls: readonly ControlPair[];
@@ -34,7 +39,7 @@ export interface Project {
 }
 
 /** One strip whole, as the current one stands at the top level of a Project. */
-export type Strip = Pick<Project, "model" | "k" | "strip" | "controls" | "targets">;
+export type Strip = Pick<Project, "model" | "k" | "crabDegrees" | "strip" | "controls" | "targets">;
 
 /** An image shown in a pane: where to fetch it (a bundled sample) or a stored blob's key. */
 export interface ImageRef {

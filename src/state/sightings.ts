@@ -3,13 +3,22 @@
  * map through its strip's fit and in time by its own time or its strip's (what src/tracks takes;
  * the command line's `tracks` and the app's tracks table start here).
  */
-import { FitError, fitModel, fitErrors, parseInstant, type Control, type Transform } from "../geometry";
+import {
+  FitError,
+  fitModel,
+  fitErrors,
+  givenOptions,
+  parseInstant,
+  type Control,
+  type Given,
+  type Transform,
+} from "../geometry";
 
 import type { MapFrame } from "../crs";
 import type { Pixel } from "../strip";
 import { deriveFrames, mapFrameOf, targetsST, type Project, type Strip } from "./project";
 import { targetTime, type TargetTime } from "./floes";
-import { stripIdOf, stripsOf, withStrips } from "./strips";
+import { givenOf, stripIdOf, stripsOf, withStrips } from "./strips";
 
 /** One floe seen on one strip: a src/tracks Sighting, and where it came from. */
 export interface ProjectSighting {
@@ -60,16 +69,16 @@ export class StripProblem extends Error {
   }
 }
 
-/** How a strip is fitted: its project (the strip current), its controls, the model and k to use, its place in stripsOf. */
+/** How a strip is fitted: its project (the strip current), its controls, the model, the k and crab it gives, its place in stripsOf. */
 export type StripFitter = (
   strip: Project,
   controls: readonly Control[],
   model: string,
-  k: number | undefined,
+  given: Given,
   index: number,
 ) => Transform;
 
-const defaultFitter: StripFitter = (_p, controls, model, k) => fitModel(model, controls, k === undefined ? {} : { k });
+const defaultFitter: StripFitter = (_p, controls, model, given) => fitModel(model, controls, givenOptions(given));
 
 /** Strip `index` of `strips` (p's) with its frames and its fit; throws StripProblem where it cannot be placed. */
 function fitStrip(
@@ -90,7 +99,7 @@ function fitStrip(
     throw new StripProblem(index, id, "controls", (e as Error).message);
   }
   try {
-    return { frames, fit: fitter(q, frames.controls, model, s.k, index) };
+    return { frames, fit: fitter(q, frames.controls, model, givenOf(s), index) };
   } catch (e) {
     if (!(e instanceof FitError)) throw e;
     throw new StripProblem(index, id, e.index === undefined ? "controls" : `controls[${e.index}]`, e.message);

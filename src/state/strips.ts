@@ -2,6 +2,7 @@
  * A project's strips: which is current, their ids and names, a strip seen on its own, and the
  * commands that add, rename, reorder, delete and choose them (undoable like any command).
  */
+import type { Given } from "../geometry";
 import { IDENTITY_LINE } from "../strip";
 import { addTarget, nextId, type Command } from "./commands";
 import { omit } from "./omit";
@@ -17,10 +18,25 @@ export const stripIdOf = (s: Strip): string => s.strip.id ?? DEFAULT_STRIP_ID;
 /** What the strips list shows: the name, or the id where there is none. */
 export const stripNameOf = (s: Strip): string => s.strip.name ?? stripIdOf(s);
 
+/** What a strip (or the current one, a project) fixes of its fit: its measured k and its crab from the log. */
+export function givenOf(s: Pick<Strip, "k" | "crabDegrees">): Given {
+  return {
+    ...(s.k !== undefined ? { k: s.k } : {}),
+    ...(s.crabDegrees !== undefined ? { crabDegrees: s.crabDegrees } : {}),
+  };
+}
+
 /** The current strip, as a Strip. */
 export function currentStrip(p: Project): Strip {
-  const { model, k, strip, controls, targets } = p;
-  return k === undefined ? { model, strip, controls, targets } : { model, k, strip, controls, targets };
+  const { model, k, crabDegrees, strip, controls, targets } = p;
+  return {
+    model,
+    ...(k !== undefined ? { k } : {}),
+    ...(crabDegrees !== undefined ? { crabDegrees } : {}),
+    strip,
+    controls,
+    targets,
+  };
 }
 
 /** Every strip in the project's order, the current one among them. */
@@ -42,11 +58,12 @@ export const stripById = (p: Project, id: string): Strip | undefined => stripsOf
 export function withStrips(p: Project, strips: readonly Strip[], index: number): Project {
   const cur = strips[index];
   if (!cur) throw new RangeError(`no strip ${index} among ${strips.length}`);
-  const rest = omit(omit(p, "others"), "k");
+  const rest = omit(omit(omit(p, "others"), "k"), "crabDegrees");
   const next: Project = {
     ...rest,
     model: cur.model,
     ...(cur.k !== undefined ? { k: cur.k } : {}),
+    ...(cur.crabDegrees !== undefined ? { crabDegrees: cur.crabDegrees } : {}),
     strip: cur.strip,
     controls: cur.controls,
     targets: cur.targets,

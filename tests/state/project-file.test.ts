@@ -10,6 +10,8 @@ const project: Project = readLing1978(
 describe("project file", () => {
   it("round-trips a project exactly", () => {
     expect(readProject(writeProject(project))).toEqual(project);
+    const crabbed = { ...project, crabDegrees: -3.25 };
+    expect(readProject(writeProject(crabbed))).toEqual(crabbed);
     expect(autosaveKey("Ling 1978, Alaska")).toBe("unbend:project:Ling 1978, Alaska");
   });
 
@@ -55,6 +57,12 @@ describe("project file", () => {
     expect(bad((d) => (d.project.map.kind = "globe"))).toThrow(/^project.map.kind: should be "planar" or "geographic"/);
     expect(bad((d) => (d.project.strips[0].line.p1 = d.project.strips[0].line.p0))).toThrow(/same pixel/);
     expect(bad((d) => (d.project.strips[0].line.pixelAlong = -1))).toThrow(/pixel sizes must be positive/);
+    expect(bad((d) => (d.project.strips[0].crabDegrees = 45))).toThrow(
+      /^project.strips\[0\].crabDegrees: 45° is beyond ±30°/,
+    );
+    expect(bad((d) => (d.project.strips[0].crabDegrees = "3"))).toThrow(
+      /^project.strips\[0\].crabDegrees: should be a finite number/,
+    );
   });
 
   it("names the line of the field that is wrong, or of its parent when the field is missing", () => {

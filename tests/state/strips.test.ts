@@ -14,6 +14,7 @@ import {
   derive,
   emptyStrip,
   floeProblem,
+  givenOf,
   mapFrameOf,
   moveControl,
   moveStrip,
@@ -21,6 +22,7 @@ import {
   renameControl,
   renameProblem,
   renameStrip,
+  setCrab,
   setK,
   setModel,
   setStripTime,
@@ -47,6 +49,7 @@ function twoStrips(): Project {
   const second: Strip = {
     model: "ling1978",
     k: 1.5,
+    crabDegrees: -2.5,
     strip: {
       id: "pass-2",
       name: "Second pass",
@@ -237,7 +240,23 @@ describe("strips", () => {
     expect(ids(cleared)).toEqual(ids(p));
   });
 
-  it("many strips round-trip through the file: order, current, names, models, k, times, floes", () => {
+  it("a crab from the log belongs to its strip: set, kept through a change of strip, written, given back", () => {
+    const p = setCrab(4)(chooseStrip("S1")(twoStrips()));
+    expect(p.crabDegrees).toBe(4);
+    expect(givenOf(p)).toEqual({ crabDegrees: 4 });
+    const second = chooseStrip("pass-2")(p);
+    expect(second.crabDegrees).toBe(-2.5);
+    expect(givenOf(second)).toEqual({ k: 1.5, crabDegrees: -2.5 });
+    expect(chooseStrip("S1")(second).crabDegrees).toBe(4);
+    const text = writeProject(p);
+    expect(JSON.parse(text).project.strips.map((s: { crabDegrees?: number }) => s.crabDegrees)).toEqual([4, -2.5]);
+    const cleared = setCrab(undefined)(p);
+    expect("crabDegrees" in cleared).toBe(false);
+    expect(setCrab(4)(p)).toBe(p);
+    expect(JSON.parse(writeProject(cleared)).project.strips[0]).not.toHaveProperty("crabDegrees");
+  });
+
+  it("many strips round-trip through the file: order, current, names, models, k, crab, times, floes", () => {
     const p = renameStrip(
       "S1",
       "First pass",

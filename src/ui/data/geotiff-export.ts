@@ -3,7 +3,7 @@
  * line's rectify (src/raster/rectified.ts), with the strip's pixels read back from the page's
  * decoded chunks and Deflate from the caller (CompressionStream in a browser). No DOM here.
  */
-import { fitModel } from "../../geometry";
+import { fitModel, givenOptions } from "../../geometry";
 import { formatWorldFile } from "../../io";
 import {
   Pyramid,
@@ -117,7 +117,7 @@ export async function rectifiedGeoTiff(
   progress: (fraction: number) => void,
 ): Promise<GeoTiffExport> {
   const frames = deriveFrames(project);
-  const fit = fitModel(project.model, frames.controls, project.k === undefined ? {} : { k: project.k });
+  const fit = fitModel(project.model, frames.controls, givenOptions(project));
   const geom = { fit, frame: frames.strip, width: image.width, height: image.height };
   const grid = rectifiedGrid(geom, opts.pixel);
   if (!grid) throw new Error(`${project.model} maps the strip nowhere finite: no output grid`);

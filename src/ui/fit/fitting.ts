@@ -2,6 +2,7 @@
 import {
   envelope,
   fitModel,
+  givenOptions,
   loadsOnDemand,
   modelsLoaded,
   type Envelope,
@@ -159,7 +160,7 @@ export const sameChoices = (a: FitChoices | undefined, b: FitChoices | undefined
   a.held?.k === b.held?.k &&
   a.held?.crab === b.held?.crab;
 
-/** The options a project's fits take: its fixed k, if any, and a full fit's choices, if given. */
+/** The options a project's fits take: its fixed k and crab, if any, and a full fit's choices, if given. */
 export function fitOptions(project: Project, choices: FitChoices | undefined): FlightpathOptions {
   const { path, smoothing, arcSmoothing, arcLineNoise, arcDrift, crabModel } = choices ?? {};
   return {
@@ -169,7 +170,7 @@ export function fitOptions(project: Project, choices: FitChoices | undefined): F
     ...(arcLineNoise !== undefined ? { arcLineNoise } : {}),
     ...(arcDrift !== undefined ? { arcDrift } : {}),
     ...(crabModel !== undefined ? { crabModel } : {}),
-    ...(project.k !== undefined ? { k: project.k } : {}),
+    ...givenOptions(project),
   };
 }
 

@@ -1,5 +1,5 @@
 /** The full fit as the worker runs it, and its reply as plain data. */
-import { fitModel, type ModelDiagnostics } from "../../geometry";
+import { fitModel, givenOptions, type ModelDiagnostics } from "../../geometry";
 import { deriveFrames, type Project } from "../../state";
 
 /** The full fit's diagnostics (leave-one-out included; choicesOf reads its choices), or its refusal. */
@@ -10,7 +10,7 @@ export type FitReply =
 export function fullFit(project: Project): FitReply {
   try {
     const { controls } = deriveFrames(project);
-    const d = fitModel(project.model, controls, project.k !== undefined ? { k: project.k } : {}).diagnostics;
+    const d = fitModel(project.model, controls, givenOptions(project)).diagnostics;
     // Plain data (the details are frozen objects, arrays and numbers), so it clones to the page.
     return {
       ok: true,

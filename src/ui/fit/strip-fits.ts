@@ -3,11 +3,11 @@
  * drawing has the fit loop's): made once per strip, as `unbend tracks` fits it, and kept while
  * what it reads is the same.
  */
-import { fitModel, type Control, type Transform } from "../../geometry";
+import { fitModel, givenOptions, type Control, type Given, type Transform } from "../../geometry";
 
 interface Kept {
   readonly model: string;
-  readonly k: number | undefined;
+  readonly given: Given;
   /** The controls fitted, in S, t and planar X, Y: a new flight line or map frame moves them without a new controls array. */
   readonly controls: readonly Control[];
   /** The fit, or its refusal (thrown again, not fitted again). */
@@ -38,14 +38,16 @@ export class StripFits {
 
   /**
    * The fit of the strip whose controls array is `key`, through `controls` (its controls in S, t
-   * and planar X, Y) with `model` and `k`: the one kept when all of them are the same, else a new
-   * one. Throws the fit's error (a FitError for a refused control set), kept as the fit would be.
+   * and planar X, Y) with `model` and the k and crab it gives: the one kept when all of them are the
+   * same, else a new one. Throws the fit's error (a FitError for a refused control set), kept as the
+   * fit would be.
    */
-  fit(key: object, controls: readonly Control[], model: string, k: number | undefined): Transform {
+  fit(key: object, controls: readonly Control[], model: string, given: Given): Transform {
     let was = this.kept.get(key);
-    if (!was || was.model !== model || was.k !== k || !sameControls(was.controls, controls)) {
+    const same = was && was.given.k === given.k && was.given.crabDegrees === given.crabDegrees;
+    if (!was || !same || was.model !== model || !sameControls(was.controls, controls)) {
       this.made++;
-      was = { model, k, controls, fit: attempt(() => fitModel(model, controls, k === undefined ? {} : { k })) };
+      was = { model, given, controls, fit: attempt(() => fitModel(model, controls, givenOptions(given))) };
       this.kept.set(key, was);
     }
     if (was.fit instanceof Error) throw was.fit;

@@ -8,6 +8,7 @@ import type { Transform } from "../../geometry";
 import {
   currentIndex,
   deriveFrames,
+  givenOf,
   stripIdOf,
   stripNameOf,
   stripsOf,
@@ -140,7 +141,7 @@ export class StripsOnMap {
     let frames: ReturnType<typeof deriveFrames>, fit: Transform;
     try {
       frames = deriveFrames(withStrips(p, strips, index));
-      fit = this.fits.fit(s.controls, frames.controls, s.model, s.k);
+      fit = this.fits.fit(s.controls, frames.controls, s.model, givenOf(s));
     } catch (e) {
       return { problem: e instanceof Error ? e.message : String(e) };
     }

@@ -58,7 +58,7 @@ export class ProjectTracks {
    * problem (a refused fit) keeps that strip's out; a floe target without a readable time, its own.
    */
   sightingsOf(p: Project): { sightings: FloeSighting[]; problem?: string } {
-    const fit: StripFitter = (q, controls, model, k) => this.fits.fit(q.controls, controls, model, k);
+    const fit: StripFitter = (q, controls, model, given) => this.fits.fit(q.controls, controls, model, given);
     const { sightings, frame, unplaced, refused } = floeSightings(p, { fit, refused: "leave out" });
     this.frame = frame;
     const strips = stripsOf(p);

@@ -11,6 +11,7 @@ interface PageProject {
   targets: { id: string; strip: [number, number] }[];
   strip: { line: { p0: [number, number]; p1: [number, number]; mirrored: boolean } };
   k?: number;
+  crabDegrees?: number;
 }
 const project = (page: Page) =>
   page.evaluate(() => (window as unknown as { unbend: { history: { current: PageProject } } }).unbend.history.current);
@@ -209,6 +210,36 @@ test("measuring a segment on both panes fixes k, and the fit uses it", async ({ 
   await expect(page.locator("#fit-status")).toContainText(`k as given: ${Number(k.toPrecision(4))}`);
   await page.locator("#clear-k").click();
   expect((await project(page)).k).toBeUndefined();
+});
+
+test("a crab from the flight's log: the fit takes it as given; a bad one is refused in place; Ctrl+Z gives it back", async ({
+  page,
+}) => {
+  const crab = page.locator("#crab-given"),
+    problem = page.locator("#strip-setup-problem");
+  await expect(crab).toHaveValue("");
+  await expect(page.locator("#fit-status")).not.toContainText("crab as given");
+  for (const [typed, said] of [
+    ["45", "The crab 45° is beyond ±30°: a crab that large needs a wind over half the airspeed; nothing changed."],
+    ["2,5", "The crab must be a number of degrees, not '2,5'; nothing changed."],
+  ]) {
+    await crab.fill(typed!);
+    await crab.press("Enter");
+    await expect(problem).toHaveText(said!);
+    expect((await project(page)).crabDegrees).toBeUndefined();
+  }
+  await crab.fill("-2.5");
+  await crab.press("Enter");
+  await settled(page);
+  await expect(problem).toHaveText("");
+  expect((await project(page)).crabDegrees).toBe(-2.5);
+  await expect(page.locator("#fit-status")).toContainText("crab as given: -2.50°");
+  await crab.press("Tab");
+  await page.keyboard.press("Control+z");
+  await settled(page);
+  expect((await project(page)).crabDegrees).toBeUndefined();
+  await expect(crab).toHaveValue("");
+  await expect(page.locator("#fit-status")).not.toContainText("crab as given");
 });
 
 test("selecting a control and pressing Delete removes it; Ctrl+Z brings it back", async ({ page }) => {

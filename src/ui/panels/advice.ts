@@ -3,6 +3,7 @@ import { zeroResiduals, type Caution, type ModelDiagnostics } from "../../geomet
 
 const ADD_OFF_LINE = "add controls with Control pair (P) far off the flight line, on both sides of it";
 const MEASURE_K = "or measure k with Measure k (K): two points across track on the strip, then the same two on the map";
+const GIVE_CRAB = `or give the crab from the flight's log in "crab from the log" under the strip`;
 
 /** The page's advice for a caution: which tool, field or row to use. */
 export function adviceFor(c: Caution): string {
@@ -10,7 +11,7 @@ export function adviceFor(c: Caution): string {
     case "not-constrained":
       return `On this page: ${ADD_OFF_LINE}; ${MEASURE_K}.`;
     case "loose-crab":
-      return `On this page: ${ADD_OFF_LINE} and spread along the strip.`;
+      return `On this page: ${ADD_OFF_LINE} and spread along the strip; ${GIVE_CRAB}.`;
     case "loose-k":
       return `On this page: ${ADD_OFF_LINE}; ${MEASURE_K}.`;
     case "far-leave-one-out":

@@ -2,7 +2,7 @@
  * The panels around the panes: the setup under each pane, the controls and targets tables, the
  * strips list, diagnostics and the comparison; made with what their fields and rows do, drawn on each fit.
  */
-import { renameControl, renameProblem, setEnabled, setFlightLine, setK, type Project } from "../../state";
+import { renameControl, renameProblem, setCrab, setEnabled, setFlightLine, setK, type Project } from "../../state";
 import { describeTyped, giveFloe, placeTyped, type Editing } from "../edits";
 import { placedOf, type Outcome, type Solution } from "../fit/fitting";
 import { MapSetupPanel } from "../setup/map-setup";
@@ -60,6 +60,8 @@ export class Panels {
       onPixelSizes: (along, across) =>
         host.run("set the pixel sizes", setFlightLine({ pixelAlong: along, pixelAcross: across })),
       onClearK: () => host.run("let the model estimate k", setK(undefined)),
+      onCrab: (deg) =>
+        host.run(deg === undefined ? "let the model estimate the crab" : `give the crab ${deg}°`, setCrab(deg)),
     });
     this.controlsTable = newControlsTable(host);
     this.targetsTable = new TargetsTable({

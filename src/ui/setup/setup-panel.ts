@@ -1,7 +1,10 @@
-/** The strip setup under the strip pane: mirrored film, pixel sizes. */
-import { SCALE_MISMATCH, sig } from "../../geometry";
+/** The strip setup under the strip pane: mirrored film, pixel sizes, a measured k, a crab from the log. */
+import { crabProblem, SCALE_MISMATCH, sig } from "../../geometry";
 import type { Project } from "../../state";
 import { el, field } from "../dom";
+
+/** A plain decimal as typed: Number() alone would take "0x10" and "1e1". */
+const DECIMAL = /^[-+]?(\d+\.?\d*|\.\d+)$/;
 
 /** Set text only when it changed (this is drawn on every frame of a drag). */
 const setText = (node: HTMLElement, text: string) => {
@@ -13,12 +16,21 @@ export interface StripSetupHandlers {
   onMirrored(on: boolean): void;
   onPixelSizes(along: number, across: number): void;
   onClearK(): void;
+  /** The crab from the flight's log in degrees, or undefined: the model estimates it again. */
+  onCrab(degrees: number | undefined): void;
 }
 
+/** What the crab field's sign means, on the field itself (the fit reports the crab in the same sense). */
+const CRAB_SENSE =
+  "The crab angle from the flight's log, in degrees: track minus heading, + when the track runs left of the " +
+  "heading (a wind from the right). A log's drift angle to starboard is negative here. Empty: the model estimates it. " +
+  "Controls on the flight line cannot show the crab, and in a crosswind far-range targets move along track by " +
+  "range x tan(crab). Only flightpath has a crab.";
+
 /**
- * Under the strip: the mirrored-film switch, pixel sizes along and across track, and a
- * measured k (with a button that gives k back to the model). A bad size is reported next to
- * its field and changes nothing.
+ * Under the strip: the mirrored-film switch, pixel sizes along and across track, a measured k
+ * (with a button that gives k back to the model) and the crab from the flight's log. A bad size
+ * or crab is reported next to its field and changes nothing.
  */
 export class StripSetup {
   readonly element: HTMLElement;
@@ -34,6 +46,16 @@ export class StripSetup {
   /** The strip pane's heading, naming the unit S and t are in. */
   readonly caption = el("figcaption", { id: "strip-caption" });
   private readonly clearK = el("button", { type: "button", id: "clear-k" }, "let the model estimate k");
+  private readonly crab = el("input", {
+    type: "text",
+    inputmode: "decimal",
+    id: "crab-given",
+    size: "6",
+    placeholder: "estimated",
+    title: CRAB_SENSE,
+    "aria-describedby": "crab-sense",
+  });
+  private readonly crabSense = el("span", { class: "unbend-note", id: "crab-sense" }, "° (+ track left of heading)");
 
   constructor(handlers: StripSetupHandlers) {
     this.mirrored.addEventListener("change", () => handlers.onMirrored(this.mirrored.checked));
@@ -54,6 +76,25 @@ export class StripSetup {
     this.along.addEventListener("change", sizes);
     this.across.addEventListener("change", sizes);
     this.clearK.addEventListener("click", handlers.onClearK);
+    this.crab.addEventListener("change", () => {
+      const raw = this.crab.value.trim();
+      if (raw === "") {
+        this.problem.textContent = "";
+        handlers.onCrab(undefined);
+        return;
+      }
+      if (!DECIMAL.test(raw)) {
+        this.problem.textContent = `The crab must be a number of degrees, not '${raw}'; nothing changed.`;
+        return;
+      }
+      const why = crabProblem(Number(raw));
+      if (why) {
+        this.problem.textContent = `The crab ${why}; nothing changed.`;
+        return;
+      }
+      this.problem.textContent = "";
+      handlers.onCrab(Number(raw));
+    });
     this.element = el(
       "div",
       { class: "unbend-setup", id: "strip-setup" },
@@ -63,6 +104,7 @@ export class StripSetup {
       this.k,
       this.unitCheck,
       this.clearK,
+      field(el("label", { for: "crab-given" }, "crab from the log"), this.crab, this.crabSense),
       this.problem,
     );
   }
@@ -89,6 +131,8 @@ export class StripSetup {
     if (document.activeElement !== this.across) this.across.value = String(line.pixelAcross);
     this.k.textContent = project.k === undefined ? "" : `measured k = ${project.k.toPrecision(4)}`;
     this.clearK.hidden = project.k === undefined;
+    if (document.activeElement !== this.crab)
+      this.crab.value = project.crabDegrees === undefined ? "" : String(project.crabDegrees);
     setText(this.unitCheck, unitCheck(project, unit, fittedK));
   }
 }

@@ -110,7 +110,7 @@ export async function geoloc(
 ): Promise<void> {
   if (!existsSync(args.out) || !statSync(args.out).isDirectory())
     throw new InputError(args.out, 1, "--out must name an existing folder");
-  const p = loadProject(args.project, args.model, args.k, args.stripId);
+  const p = loadProject(args.project, args.model, { k: args.k, crabDegrees: args.crab }, args.stripId);
   const header = await scanHeader(args.strip, readBytes(args.strip));
   checkScanSize(p, args.strip, header.width, header.height);
   const vrtBands = bands(args.strip, header);

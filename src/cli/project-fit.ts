@@ -3,9 +3,9 @@
  * contract's one-line errors on the project's file and line, as transform --project reports them
  * (project-mode.ts; kept apart so the two commands can change on their own).
  */
-import { FitError, fitModel, type Transform } from "../geometry";
+import { FitError, fitModel, givenOptions, givenOver, type Given, type Transform } from "../geometry";
 import { InputError, lineOfPath } from "../io";
-import { deriveFrames, type Project } from "../state";
+import { deriveFrames, givenOf, type Project } from "../state";
 import { chooseStripForCli, readProjectForCli, type ChosenStrip } from "./strip-choice";
 
 export interface FittedProject {
@@ -28,7 +28,7 @@ export function fitProjectFile(
   path: string,
   text: string,
   model?: string,
-  k?: number,
+  given: Given = {},
   stripId?: string,
 ): FittedProject {
   const strip = chooseStripForCli(readProjectForCli(path, text), stripId);
@@ -39,10 +39,9 @@ export function fitProjectFile(
   } catch (e) {
     throw atPath(path, text, "project.map", `project.map: ${e instanceof Error ? e.message : String(e)}`);
   }
-  const name = model ?? project.model,
-    scale = k ?? project.k;
+  const name = model ?? project.model;
   try {
-    const fit = fitModel(name, frames.controls, scale === undefined ? {} : { k: scale });
+    const fit = fitModel(name, frames.controls, givenOptions(givenOver(givenOf(project), given)));
     return { path, text, project, strip, frames, model: name, fit };
   } catch (e) {
     if (e instanceof FitError)

@@ -1,5 +1,5 @@
 import { latitudeProblem, longitudeProblem } from "../crs";
-import { FitError, fitModel, fixedContradicts, samplePath, type Transform } from "../geometry";
+import { FitError, fitModel, fixedContradicts, givenOptions, givenOver, samplePath, type Transform } from "../geometry";
 import {
   InputError,
   PLANAR_GEOJSON,
@@ -10,7 +10,7 @@ import {
   targetFeature,
   wrapLongitude,
 } from "../io";
-import { deriveFrames, type Project } from "../state";
+import { deriveFrames, givenOf, type Project } from "../state";
 import { chooseStripForCli, readProjectForCli } from "./strip-choice";
 import { BATCH_ROWS } from "./batch";
 import { checkControlCount, largeFitNotes } from "./fit-limits";
@@ -29,6 +29,8 @@ export interface ProjectRun {
   readonly points: ByteSource;
   readonly model?: string;
   readonly k?: number;
+  /** `--crab` (degrees), over the strip's own. */
+  readonly crab?: number;
   readonly format: "csv" | "geojson";
   /** `--strip-id`: the strip to work on (implied when the project has one). */
   readonly stripId?: string;
@@ -68,12 +70,11 @@ function fitProject(a: ProjectRun): Fitted {
       `--format geojson: ${PLANAR_GEOJSON}`,
     );
   const f = frames(a.projectPath, a.projectText, project);
-  const model = a.model ?? project.model,
-    k = a.k ?? project.k;
+  const model = a.model ?? project.model;
   const lineOf = (i: number) => strip.error(`controls[${i}]`, "").line;
   checkControlCount(model, f.controls, a.projectPath, lineOf);
   try {
-    const options = k === undefined ? {} : { k };
+    const options = givenOptions(givenOver(givenOf(project), { k: a.k, crabDegrees: a.crab }));
     const fit = fitModel(model, f.controls, options);
     const contradicts = fixedContradicts(model, f.controls, options, fit);
     const image = project.strip.image;

@@ -2,7 +2,7 @@
  * The flags of rectify and geoloc: `--flag value` pairs and the lone `--nearest`; a problem is a
  * UsageError, reported as the contract's one line and the usage.
  */
-import { MODELS } from "../geometry";
+import { crabProblem, MODELS } from "../geometry";
 
 export class RasterUsageError extends Error {}
 
@@ -13,6 +13,8 @@ export interface RasterArgs {
   readonly out: string;
   readonly model?: string;
   readonly k?: number;
+  /** `--crab`: the crab angle in degrees, fixed in the fit. */
+  readonly crab?: number;
   /** rectify: output pixel in map units. */
   readonly pixel?: number;
   readonly nearest: boolean;
@@ -23,8 +25,8 @@ export interface RasterArgs {
 }
 
 const VALUE_FLAGS = {
-  rectify: ["--project", "--strip", "--out", "--pixel", "--model", "--k", "--strip-id"],
-  geoloc: ["--project", "--strip", "--out", "--step", "--model", "--k", "--strip-id"],
+  rectify: ["--project", "--strip", "--out", "--pixel", "--model", "--k", "--crab", "--strip-id"],
+  geoloc: ["--project", "--strip", "--out", "--step", "--model", "--k", "--crab", "--strip-id"],
 } as const;
 const SWITCHES = { rectify: ["--nearest"], geoloc: [] as string[] } as const;
 
@@ -33,6 +35,16 @@ function positive(flag: string, text: string | undefined): number | undefined {
   const v = Number(text);
   if (text.trim() === "" || !Number.isFinite(v) || v <= 0)
     throw new RasterUsageError(`${flag} must be a positive number, got '${text}'`);
+  return v;
+}
+
+function crabOf(text: string | undefined): number | undefined {
+  if (text === undefined) return undefined;
+  const v = Number(text);
+  if (text.trim() === "" || !Number.isFinite(v))
+    throw new RasterUsageError(`--crab must be a number of degrees, got '${text}'`);
+  const why = crabProblem(v);
+  if (why) throw new RasterUsageError(`--crab: ${why}`);
   return v;
 }
 
@@ -63,6 +75,7 @@ export function parseRasterArgs(argv: readonly string[]): RasterArgs {
   const k = positive("--k", opts.get("--k")),
     pixel = positive("--pixel", opts.get("--pixel")),
     step = positive("--step", opts.get("--step"));
+  const crab = crabOf(opts.get("--crab"));
   if (step !== undefined && !Number.isInteger(step))
     throw new RasterUsageError(`--step must be a whole number of pixels, got '${opts.get("--step")}'`);
   return {
@@ -73,6 +86,7 @@ export function parseRasterArgs(argv: readonly string[]): RasterArgs {
     nearest,
     ...(model !== undefined ? { model } : {}),
     ...(k !== undefined ? { k } : {}),
+    ...(crab !== undefined ? { crab } : {}),
     ...(pixel !== undefined ? { pixel } : {}),
     ...(step !== undefined ? { step } : {}),
     ...(opts.has("--strip-id") ? { stripId: opts.get("--strip-id")! } : {}),

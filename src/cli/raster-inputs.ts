@@ -1,6 +1,7 @@
 /** What rectify and geoloc start from: the project fitted, the scan read and checked against the project's strip. */
 import { existsSync, readFileSync, statSync } from "node:fs";
 import { dirname } from "node:path";
+import type { Given } from "../geometry";
 import { InputError } from "../io";
 import { rasterCrs as rasterCrsOf, type RasterCrs } from "../raster";
 import { atPath, fitProjectFile, type FittedProject } from "./project-fit";
@@ -15,9 +16,9 @@ export function readBytes(path: string): Uint8Array {
   }
 }
 
-export function loadProject(path: string, model?: string, k?: number, stripId?: string): FittedProject {
+export function loadProject(path: string, model?: string, given: Given = {}, stripId?: string): FittedProject {
   const text = new TextDecoder("utf-8").decode(readBytes(path));
-  return fitProjectFile(path, text, model, k, stripId);
+  return fitProjectFile(path, text, model, given, stripId);
 }
 
 /** The scan must be the project's strip image: same size (the flight line and controls are its pixels). */

@@ -90,7 +90,7 @@ export async function rectify(args: RasterArgs, stderr: (line: string) => void):
   const started = performance.now();
   if (!/\.tiff?$/i.test(args.out)) throw new InputError(args.out, 1, "--out must name a .tif or .tiff file");
   checkFolder(args.out, "--out");
-  const p = loadProject(args.project, args.model, args.k, args.stripId);
+  const p = loadProject(args.project, args.model, { k: args.k, crabDegrees: args.crab }, args.stripId);
   const { image, notes } = await readScan(args.strip, readBytes(args.strip));
   checkScanSize(p, args.strip, image.width, image.height);
   const grid = outputGrid(p, args, image.width, image.height);

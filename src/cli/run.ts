@@ -2,8 +2,10 @@ import {
   DEFAULT_MODEL,
   FitError,
   MODELS,
+  crabProblem,
   fitModel,
   fixedContradicts,
+  givenOptions,
   scaleMagnitudeProblem,
   type Transform,
   type Control,
@@ -43,18 +45,20 @@ export interface CliIo {
 export const USAGE = `usage:
   unbend --help | -h     this text
   unbend --version       the version
-  unbend transform --controls C.csv --points P.csv [--model M] [--k K]
-  unbend inverse   --controls C.csv --points Q.csv [--model M] [--k K]
-  unbend transform --project P.json --points T.csv [--strip-id ID] [--format csv|geojson] [--model M] [--k K]
-  unbend inverse   --project P.json --points Q.csv [--strip-id ID] [--model M] [--k K]
-  unbend rectify   --project P.json --strip SCAN --out OUT.tif [--strip-id ID] [--pixel SIZE] [--model M] [--k K] [--nearest]
-  unbend geoloc    --project P.json --strip SCAN --out DIR [--strip-id ID] [--step N] [--model M] [--k K]
+  unbend transform --controls C.csv --points P.csv [--model M] [--k K] [--crab DEG]
+  unbend inverse   --controls C.csv --points Q.csv [--model M] [--k K] [--crab DEG]
+  unbend transform --project P.json --points T.csv [--strip-id ID] [--format csv|geojson] [--model M] [--k K] [--crab DEG]
+  unbend inverse   --project P.json --points Q.csv [--strip-id ID] [--model M] [--k K] [--crab DEG]
+  unbend rectify   --project P.json --strip SCAN --out OUT.tif [--strip-id ID] [--pixel SIZE] [--model M] [--k K] [--crab DEG] [--nearest]
+  unbend geoloc    --project P.json --strip SCAN --out DIR [--strip-id ID] [--step N] [--model M] [--k K] [--crab DEG]
   unbend tracks    --project P.json [--format csv|geojson] [--model M]
 C.csv: id,S,t,X,Y[,enabled]   P.csv: id,S,t   Q.csv: id,X,Y (geographic map: id,lon,lat or projected id,X,Y)
 T.csv: id,col,row (image pixels); --project prints S,t,X,Y (and lon,lat) or col,row,S,t
 SCAN: TIFF, PNG or JPEG, grey or RGB, 8 or 16 bits; SIZE in map units (default the strip's ground pixel)
 --strip-id: the project's strip to use (needed when it has several); tracks: every strip's floes, each strip
-fitted with its own model and k (--model: one model for all), as drift legs
+fitted with its own model, k and crab (--model: one model for all), as drift legs
+--k, --crab: fixed in the fit instead of estimated (over a project's own). DEG: the crab angle from the flight's
+log, track minus heading in degrees, + when the track runs left of the heading (flightpath only)
 models: ${Object.keys(MODELS).join(", ")} (default ${DEFAULT_MODEL})`;
 
 /** A command line that cannot be run: said in one line, then the hint. */
@@ -66,7 +70,7 @@ export const HINT = "Try 'unbend --help' for the usage.";
 /** Flags that answer at once, wherever a flag may stand, and make the rest of the line moot. */
 const HELP_FLAGS = ["--help", "-h"];
 const VERSION_FLAG = "--version";
-const OPTIONS = ["--controls", "--project", "--points", "--model", "--k", "--format", "--strip-id"];
+const OPTIONS = ["--controls", "--project", "--points", "--model", "--k", "--crab", "--format", "--strip-id"];
 
 interface Args {
   command: "transform" | "inverse";
@@ -77,6 +81,8 @@ interface Args {
   /** Given on the command line; otherwise the default (controls) or the project's. */
   model?: string;
   k?: number;
+  /** `--crab`: the crab angle in degrees (Project.crabDegrees' sense). */
+  crab?: number;
   format: "csv" | "geojson";
   /** `--strip-id`: the project's strip to work on. */
   stripId?: string;
@@ -150,6 +156,15 @@ function parseK(text: string | undefined): number | undefined {
   return k;
 }
 
+function parseCrab(text: string | undefined): number | undefined {
+  if (text === undefined) return undefined;
+  if (!isDecimal(text)) throw new UsageError(`--crab: must be a number of degrees, got '${text}'`);
+  const crab = Number(text);
+  const why = crabProblem(crab);
+  if (why) throw new UsageError(`--crab: ${why}`);
+  return crab;
+}
+
 function parseArgs(argv: readonly string[]): Args {
   const [command, ...rest] = argv;
   if (command !== "transform" && command !== "inverse") {
@@ -181,7 +196,8 @@ function parseArgs(argv: readonly string[]): Args {
     throw new UsageError(
       "--format geojson: needs --project with a geographic map (S, t and X, Y alone have no longitude and latitude)",
     );
-  const k = parseK(opts.get("--k"));
+  const k = parseK(opts.get("--k")),
+    crab = parseCrab(opts.get("--crab"));
   return {
     command,
     points,
@@ -190,6 +206,7 @@ function parseArgs(argv: readonly string[]): Args {
     ...(project !== undefined ? { project } : {}),
     ...(model !== undefined ? { model } : {}),
     ...(k !== undefined ? { k } : {}),
+    ...(crab !== undefined ? { crab } : {}),
     ...(stripId !== undefined ? { stripId } : {}),
   };
 }
@@ -226,9 +243,10 @@ function runControls(args: Args & { controls: string }, io: CliIo, out: OutBuffe
   const ctable = parseCsv(io.readText(args.controls, MAX_CONTROLS_BYTES, "controls files"), args.controls);
   const { controls, lines } = readControls(ctable);
   checkControlCount(model, controls, args.controls, (i) => lines[i]!);
+  const options = givenOptions({ k: args.k, crabDegrees: args.crab });
   let fit: Transform;
   try {
-    fit = fitModel(model, controls, args.k === undefined ? {} : { k: args.k });
+    fit = fitModel(model, controls, options);
   } catch (e) {
     if (e instanceof FitError) {
       throw new InputError(args.controls, e.index === undefined ? ctable.headerLine : lines[e.index]!, e.message);
@@ -239,7 +257,7 @@ function runControls(args: Args & { controls: string }, io: CliIo, out: OutBuffe
   try {
     const mode = pairsMode(fit, model, args.command === "transform", controls);
     const report = streamPoints(points, mode, csvWriter(out));
-    const contradicts = fixedContradicts(model, controls, args.k === undefined ? {} : { k: args.k }, fit);
+    const contradicts = fixedContradicts(model, controls, options, fit);
     const more = [
       commentRows(ctable),
       commentWarning(args.points, report.comments),
@@ -266,6 +284,7 @@ function runProjectFile(args: Args & { project: string }, io: CliIo, out: OutBuf
         format: args.format,
         ...(args.model !== undefined ? { model: args.model } : {}),
         ...(args.k !== undefined ? { k: args.k } : {}),
+        ...(args.crab !== undefined ? { crab: args.crab } : {}),
         ...(args.stripId !== undefined ? { stripId: args.stripId } : {}),
       },
       out,

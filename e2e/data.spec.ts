@@ -249,7 +249,7 @@ test("markup in file names, target labels and control ids stays text", async ({ 
   );
   await expect(page.locator("#targets-table tbody tr")).toHaveCount(2);
   await expect(page.locator("#targets-table tbody tr").first().locator("td").first()).toHaveText(XSS_IMG);
-  await expect(page.locator("#targets-table tbody tr").first().locator("input.unbend-target-label")).toHaveValue(
+  await expect(page.locator("#targets-table tbody tr").first().locator("input.unbend-target-label-field")).toHaveValue(
     XSS_SCRIPT,
   );
   await expect(status(page)).toContainText(`${XSS_IMG}.csv`);

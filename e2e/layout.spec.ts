@@ -87,7 +87,7 @@ test("the targets table scrolls in a box no taller than the window: its sideways
 
 test("two-pass sample: a target's time is shown whole in its field", async ({ page }) => {
   await open(page, "/?sample=chukchi-two-pass", 35);
-  const time = page.locator('#targets-table tr[data-id="F1"] input.unbend-target-time');
+  const time = page.locator('#targets-table tr[data-id="F1"] input.unbend-target-time-field');
   await expect(time).toHaveValue(/^2024-04-16T\d\d:\d\d:\d\d\.\d{3}-08:00$/);
   const { scroll, client } = await time.evaluate((e) => ({ scroll: e.scrollWidth, client: e.clientWidth }));
   expect(scroll).toBeLessThanOrEqual(client);

@@ -124,6 +124,25 @@ test("a target's label being typed survives a redraw", async ({ page }) => {
     .toBe("floe");
 });
 
+test("a target's label reads as ordinary text, as its floe and time do, and a click puts the caret in it", async ({
+  page,
+}) => {
+  const label = page.getByLabel("label of target 2");
+  // The field shared its class with the panes' label markers: grey like a hint, and clicks went through it to the row.
+  await label.fill("floe 1");
+  await label.press("Enter");
+  const colour = (name: string) => page.getByLabel(`${name} of target 2`).evaluate((e) => getComputedStyle(e).color);
+  const hint = await page
+    .locator(".unbend-hint")
+    .first()
+    .evaluate((e) => getComputedStyle(e).color);
+  expect(await colour("label")).toBe(await colour("floe"));
+  expect(await colour("label")).toBe(await colour("time"));
+  expect(await colour("label")).not.toBe(hint);
+  await label.click({ timeout: 5_000 });
+  await expect(label).toBeFocused();
+});
+
 test("a control's name being edited survives a redraw, and Enter leaves the focus on the renamed row", async ({
   page,
 }) => {

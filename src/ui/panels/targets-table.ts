@@ -206,7 +206,8 @@ export class TargetsTable {
         "aria-label": `${name} of target ${id}`,
         maxlength: max,
         size: name === "time" ? String(TIME_CHARS) : name === "floe" ? "6" : "12",
-        class: `unbend-target-${name}`,
+        // Not unbend-target-label: that is the map's and strip's label marker, its grey and pointer-events: none with it.
+        class: `unbend-target-${name}-field`,
       });
       input.addEventListener("click", (e) => e.stopPropagation());
       input.addEventListener("keydown", (e) => {

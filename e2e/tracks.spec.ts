@@ -284,6 +284,46 @@ test("the prediction: a dashed ring where the nearby drift carries a picked floe
   await expect(page.locator("#tool-status")).toContainText("No floe is tracked within 25 km of far");
 });
 
+test("the prediction's 'predicted' reads over a control's marker just below it on the map", async ({ page }) => {
+  const { f, pick } = await openWithF11(page);
+  const wanted = predictDrift({ X: f[0], Y: f[1], ms: Date.parse(A) }, Date.parse(B), expectedLegs(), 1)!;
+  // Control C1 moved to where its marker covers the word: 34 px right of the ring's centre, 6 px lower (a marker
+  // drawn lower on the pane is drawn over those above it).
+  await page.evaluate(
+    ({ X, Y }) => {
+      const app = (
+        window as unknown as { unbend: PageApp["unbend"] & { run(l: string, c: (p: unknown) => unknown): void } }
+      ).unbend;
+      const s = 2 ** app.mapPane.map.getZoom();
+      type Controls = { controls: { id: string; map: [number, number] }[] };
+      app.run("move C1 beside the ring", (p) => ({
+        ...(p as Controls),
+        controls: (p as Controls).controls.map((c) => (c.id === "C1" ? { ...c, map: [X + 34 / s, Y - 6 / s] } : c)),
+      }));
+    },
+    { X: wanted.X, Y: wanted.Y },
+  );
+  await settled(page);
+  await page.evaluate(
+    ({ pick, B }) => void (window as unknown as PageApp).unbend.tracks.predict(pick, { strip: "b", time: B }),
+    { pick, B },
+  );
+  await expect(page.locator("#map-pane .unbend-predicted")).toHaveCount(1);
+  // What is drawn topmost at the word's centre: the word takes pointer events for the look only.
+  const top = await page.locator("#map-pane .unbend-predicted span").evaluate((span: HTMLElement) => {
+    const b = span.getBoundingClientRect(),
+      x = b.left + b.width / 2,
+      y = b.top + b.height / 2;
+    const under = document.elementFromPoint(x, y)?.closest(".unbend-control")?.getAttribute("title");
+    span.style.pointerEvents = "auto";
+    const shown = document.elementFromPoint(x, y) === span;
+    span.style.pointerEvents = "";
+    return { under, shown };
+  });
+  expect(top.under).toBe("control C1 on the map");
+  expect(top.shown).toBe(true);
+});
+
 test("a prediction's ring on the strip pane out of that pane's view: the pane pans to it, Esc puts the view back; one in view moves nothing", async ({
   page,
 }) => {

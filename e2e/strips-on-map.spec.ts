@@ -130,7 +130,7 @@ test("both strips rectified on the map, each footprint in its colour with its co
   const file = await projectFile(page);
   await expect(footprints(page)).toHaveCount(2);
   const drawn = await drawnFootprints(page);
-  // B (the other strip) under A (the current one, marked); each in its palette colour by strip order.
+  // B (the other strip) under A (the current one, marked); each in its palette colour, its id's.
   expect(drawn.map((d) => [d.strip, d.stroke, d.current])).toEqual([
     ["B", STRIP_PALETTE[1], false],
     ["A", STRIP_PALETTE[0], true],
@@ -283,7 +283,7 @@ test("choosing strip B in the strips list draws B as the current strip and A thr
   await expect(legend.getByRole("checkbox", { name: `${sample.strips[1]!.name} (current)` })).toBeChecked();
   await expect(page.locator('#map-pane path.unbend-footprint-current[data-strip="B"]')).toHaveCount(1);
   const drawn = await drawnFootprints(page);
-  // A under B now; each keeps its colour (the strip's place in the project, not its being current).
+  // A under B now; each keeps its colour (its id's, not its being current).
   expect(drawn.map((d) => [d.strip, d.stroke, d.current])).toEqual([
     ["A", STRIP_PALETTE[0], false],
     ["B", STRIP_PALETTE[1], true],

@@ -56,11 +56,22 @@ test("rename: Enter renames, an overlong name is refused, Esc leaves it; undo pu
   expect(await names(page)).toEqual(["Pass A, 16 April 2024", "Pass B, 17 April 2024"]);
 });
 
-test("move down and up, the current strip staying current; undo", async ({ page }) => {
+test("move down and up, the current strip staying current, each strip its colour; undo", async ({ page }) => {
   await expect(action(page, "A", "up")).toBeDisabled();
+  const swatches = () =>
+    Promise.all(
+      ["A", "B"].map((id) =>
+        action(page, id, "choose")
+          .locator(".unbend-strip-swatch")
+          .evaluate((e) => getComputedStyle(e).backgroundColor),
+      ),
+    );
+  const colours = await swatches();
+  expect(colours[0]).not.toBe(colours[1]);
   await action(page, "A", "down").click();
   expect(await names(page)).toEqual(["Pass B, 17 April 2024", "Pass A, 16 April 2024"]);
   await expect(currentName(page)).toHaveText("Pass A, 16 April 2024");
+  expect(await swatches()).toEqual(colours);
   await expect(action(page, "A", "down")).toBeDisabled();
   await undo(page);
   expect(await names(page)).toEqual(["Pass A, 16 April 2024", "Pass B, 17 April 2024"]);

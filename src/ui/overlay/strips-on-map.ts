@@ -22,7 +22,7 @@ import type { StripFits } from "../fit/strip-fits";
 import type { Pyramid } from "../image/messages";
 import { storeKey, type ImageStore } from "../image/store";
 import type { CurrentLook, MapPane, OtherStrip, StripOutlined } from "../panes/map-pane";
-import { hiddenAmong, stripColour, stripsDrawn } from "./strip-colours";
+import { hiddenAmong, stripColours, stripsDrawn } from "./strip-colours";
 import { stripOutlined } from "./strip-input";
 import { StripsLegend, type LegendItem } from "./strips-legend";
 
@@ -76,9 +76,9 @@ export class StripsOnMap {
 
   /** The current strip's id, colour and switch, for the map pane's drawing of it. */
   currentLook(p: Project): CurrentLook {
-    const strips = stripsOf(p),
-      id = stripIdOf(strips[currentIndex(p)]!);
-    return { id, colour: stripColour(currentIndex(p)), shown: !this.hidden.has(id), several: strips.length > 1 };
+    const ids = stripsOf(p).map(stripIdOf),
+      id = ids[currentIndex(p)]!;
+    return { id, colour: stripColours(ids)[currentIndex(p)]!, shown: !this.hidden.has(id), several: ids.length > 1 };
   }
 
   /** The strips hidden, in the project's order (the session's). */
@@ -119,12 +119,14 @@ export class StripsOnMap {
   }
 
   private items(p: Project, problems: ReadonlyMap<string, string>): LegendItem[] {
-    const current = currentIndex(p);
-    return stripsOf(p).map((s, i) => {
+    const current = currentIndex(p),
+      strips = stripsOf(p),
+      colours = stripColours(strips.map(stripIdOf));
+    return strips.map((s, i) => {
       const id = stripIdOf(s),
         problem = problems.get(id);
       return {
-        ...{ id, name: stripNameOf(s), colour: stripColour(i), current: i === current, shown: !this.hidden.has(id) },
+        ...{ id, name: stripNameOf(s), colour: colours[i]!, current: i === current, shown: !this.hidden.has(id) },
         ...(problem !== undefined ? { problem } : {}),
       };
     });

@@ -18,7 +18,7 @@ import {
   type Project,
 } from "../../state";
 import { el } from "../dom";
-import { stripColour } from "../overlay/strip-colours";
+import { stripColours } from "../overlay/strip-colours";
 import "./strips.css";
 
 export interface StripsHost {
@@ -78,11 +78,14 @@ export class StripsPanel {
     const had = document.activeElement;
     if (!this.focus && had instanceof HTMLButtonElement && this.list.contains(had) && had.dataset["strip"])
       this.focus = { strip: had.dataset["strip"], action: had.dataset["action"] as Action };
-    this.list.replaceChildren(...strips.map((s, i) => this.item(s.id, s.name, s.id === current, i, strips.length)));
+    const colours = stripColours(strips.map((s) => s.id));
+    this.list.replaceChildren(
+      ...strips.map((s, i) => this.item(s.id, s.name, colours[i]!, s.id === current, i, strips.length)),
+    );
     this.refocus();
   }
 
-  private item(id: string, name: string, current: boolean, i: number, n: number): HTMLLIElement {
+  private item(id: string, name: string, colour: string, current: boolean, i: number, n: number): HTMLLIElement {
     const li = el("li", current ? { class: "unbend-strip-current" } : {});
     if (this.renaming === id) {
       li.append(this.nameField(id, name));
@@ -90,9 +93,7 @@ export class StripsPanel {
     }
     const choose = button("choose", name, current ? `${name} (current strip)` : `Show strip ${name}`, id);
     // The colour its footprint and legend box have on the map (decorative: the name says which strip).
-    choose.prepend(
-      el("span", { class: "unbend-strip-swatch", "aria-hidden": "true", style: `background: ${stripColour(i)}` }),
-    );
+    choose.prepend(el("span", { class: "unbend-strip-swatch", "aria-hidden": "true", style: `background: ${colour}` }));
     if (current) choose.setAttribute("aria-current", "true");
     const up = button("up", "↑", `Move ${name} up`, id),
       down = button("down", "↓", `Move ${name} down`, id),

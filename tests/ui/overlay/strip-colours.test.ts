@@ -1,9 +1,21 @@
 import { describe, expect, it } from "vitest";
 import {
+  addStrip,
+  deleteStrip,
+  moveStrip,
+  readProject,
+  stripIdOf,
+  stripsOf,
+  writeProject,
+  type Project,
+} from "../../../src/state";
+import { chukchi } from "../../fixtures/sample-projects";
+import {
   hiddenAmong,
+  STRIP_COLOURS,
   STRIP_EXTRA,
   STRIP_PALETTE,
-  stripColour,
+  stripColours,
   stripsDrawn,
 } from "../../../src/ui/overlay/strip-colours";
 
@@ -53,10 +65,12 @@ const seen = (hex: string, m?: readonly (readonly number[])[]) => {
 describe("the strips' colours and drawing order", () => {
   it("the palette's eight colours, then 24 more each its own, then the first again", () => {
     expect(new Set(STRIP_PALETTE).size).toBe(8);
-    const all = Array.from({ length: 32 }, (_, i) => stripColour(i));
+    // Strips S1, S2, ... as new strips are named: the colours in order, 32 of them, then the first again.
+    const all = stripColours(Array.from({ length: 33 }, (_, i) => `S${i + 1}`));
+    expect(all.slice(0, 32)).toEqual(STRIP_COLOURS);
     expect(all.slice(0, 8)).toEqual(STRIP_PALETTE);
     expect(new Set(all).size).toBe(32);
-    expect(stripColour(32)).toBe(STRIP_PALETTE[0]);
+    expect(all[32]).toBe(STRIP_PALETTE[0]);
     // Every pair of the first sixteen apart in normal vision (CIE76 delta E; 2.3 is just noticeable).
     // Measured 26.4, the palette's own least pair: the later colours lie farther from every other.
     // Hues a golden angle apart gave 3.1.
@@ -123,7 +137,7 @@ describe("the strips' colours and drawing order", () => {
       STRIP_PALETTE[2],
       STRIP_PALETTE[1],
     ]);
-    // A colour is the strip's by its place, hidden neighbours or not.
+    // A colour is the strip's, hidden neighbours or not.
     expect(stripsDrawn(ids, 0, new Set(["B"])).map((s) => [s.id, s.colour])).toEqual([
       ["C", STRIP_PALETTE[2]],
       ["A", STRIP_PALETTE[0]],
@@ -132,6 +146,62 @@ describe("the strips' colours and drawing order", () => {
     expect(stripsDrawn(["S1"], 0, new Set())).toEqual([
       { id: "S1", index: 0, colour: STRIP_PALETTE[0], current: true },
     ]);
+  });
+
+  it("a strip keeps its colour when strips are moved, deleted or added: the colour is its id's", () => {
+    const colourOf = (ids: string[]) => new Map(stripsDrawn(ids, 0, new Set()).map((s) => [s.id, s.colour]));
+    const made = colourOf(["S1", "S2", "S3", "S4"]);
+    expect(new Set(made.values()).size).toBe(4);
+    // Moved: S4 first, S1 last.
+    expect(colourOf(["S4", "S2", "S3", "S1"])).toEqual(made);
+    // Deleted: S2 gone, the others as they were.
+    const left = colourOf(["S1", "S3", "S4"]);
+    for (const [id, c] of left) expect(c, id).toBe(made.get(id));
+    // Added after a deletion: S5 takes a colour none of the others has, and moves none of theirs.
+    const added = colourOf(["S1", "S3", "S4", "S5"]);
+    for (const [id, c] of left) expect(added.get(id), id).toBe(c);
+    expect([...left.values()]).not.toContain(added.get("S5"));
+    // The two-pass sample's A and B: blue and vermillion, in either order.
+    expect(stripColours(["A", "B"])).toEqual([STRIP_PALETTE[0], STRIP_PALETTE[1]]);
+    expect(stripColours(["B", "A"])).toEqual([STRIP_PALETTE[1], STRIP_PALETTE[0]]);
+  });
+
+  it("a project's strips have their colours again once saved and opened, moved and deleted as they were", () => {
+    const colourOf = (p: Project) => {
+      const ids = stripsOf(p).map(stripIdOf);
+      return new Map(stripColours(ids).map((c, i) => [ids[i]!, c]));
+    };
+    const four = [addStrip(), addStrip(), addStrip()].reduce((p, c) => c(p), chukchi);
+    const made = colourOf(four);
+    expect([...made.keys()]).toEqual(["S1", "S2", "S3", "S4"]);
+    const edited = deleteStrip("S2")(moveStrip("S4", 0)(four));
+    const reopened = readProject(writeProject(edited));
+    expect(stripsOf(reopened).map(stripIdOf)).toEqual(["S4", "S1", "S3"]);
+    for (const [id, c] of colourOf(reopened)) expect(c, id).toBe(made.get(id));
+  });
+
+  it("ids asking for one colour each get their own, those who asked first keeping theirs, in any order", () => {
+    // A strip added to the sample is S1, which asks for A's blue: A and B keep theirs, S1 takes the next free one.
+    expect(stripColours(["A", "B", "S1"])).toEqual([STRIP_PALETTE[0], STRIP_PALETTE[1], STRIP_PALETTE[2]]);
+    expect(stripColours(["S1", "B", "A"])).toEqual([STRIP_PALETTE[2], STRIP_PALETTE[1], STRIP_PALETTE[0]]);
+    // Any 32 ids: 32 colours, the same whatever their order (seeded shuffles of ids a person might type).
+    let seed = 7;
+    const next = () => (seed = (Math.imul(seed, 1103515245) + 12345) >>> 0) / 2 ** 32;
+    const ids = [
+      ...["pass 1", "pass 2", "north", "south", "a", "B", "S7", "S39", "flight-12", "12"],
+      ...Array.from({ length: 22 }, (_, i) => `run ${String.fromCharCode(97 + i)}`),
+    ];
+    const colours = stripColours(ids);
+    expect(new Set(colours).size).toBe(32);
+    for (let k = 0; k < 20; k++) {
+      const shuffled = [...ids];
+      for (let i = shuffled.length - 1; i > 0; i--) {
+        const j = Math.floor(next() * (i + 1));
+        [shuffled[i], shuffled[j]] = [shuffled[j]!, shuffled[i]!];
+      }
+      const again = stripColours(shuffled);
+      shuffled.forEach((id, i) => expect(again[i], id).toBe(colours[ids.indexOf(id)]));
+    }
   });
 
   it("the hidden strips kept are those the project still has", () => {

@@ -324,6 +324,48 @@ test("the prediction's 'predicted' reads over a control's marker just below it o
   expect(top.shown).toBe(true);
 });
 
+test("a prediction's ring out of the map pane's view (the map panned away): the map pans to it, zoom kept; Esc puts the view back", async ({
+  page,
+}) => {
+  const { f, pick } = await openWithF11(page);
+  const wanted = predictDrift({ X: f[0], Y: f[1], ms: Date.parse(A) }, Date.parse(B), expectedLegs(), 1)!;
+  /** The map pane's view (L.CRS.Simple on planar map units: lat = Y, lng = X). */
+  const mapView = () =>
+    page.evaluate(() => {
+      const map = (window as unknown as PageApp).unbend.mapPane.map;
+      const b = map.getBounds(),
+        c = map.getCenter();
+      return { X: c.lng, Y: c.lat, zoom: map.getZoom(), west: b.getWest(), east: b.getEast() };
+    });
+  // The view moved east until the ring's place is a tenth of a pane's width west of it (the scene still in view).
+  const at = await mapView();
+  const width = at.east - at.west;
+  await page.evaluate(
+    ({ X, Y, zoom }) => (window as unknown as PageApp).unbend.mapPane.map.setView([Y, X], zoom, { animate: false }),
+    { X: wanted.X + 0.6 * width, Y: wanted.Y, zoom: at.zoom },
+  );
+  const before = await mapView();
+  expect(before.west).toBeGreaterThan(wanted.X);
+  await page.evaluate(
+    ({ pick, B }) => void (window as unknown as PageApp).unbend.tracks.predict(pick, { strip: "b", time: B }),
+    { pick, B },
+  );
+  const ring = page.locator("#map-pane .unbend-predicted");
+  await expect(ring).toHaveCount(1);
+  const panned = await mapView();
+  expect(panned.zoom).toBe(before.zoom);
+  // Centred on it to a screen pixel (Leaflet pans by whole pixels; at zoom 0.75 a unit is 1.7 of them).
+  const px = 2 ** panned.zoom;
+  expect(Math.abs(panned.X - wanted.X) * px).toBeLessThanOrEqual(1);
+  expect(Math.abs(panned.Y - wanted.Y) * px).toBeLessThanOrEqual(1);
+  const pane = (await page.locator("#map-pane").boundingBox())!,
+    centre = await centreOf(page, "#map-pane .unbend-predicted");
+  expect(near(centre, { x: pane.x + pane.width / 2, y: pane.y + pane.height / 2 })).toBeLessThanOrEqual(3);
+  await page.keyboard.press("Escape");
+  await expect(ring).toHaveCount(0);
+  expect(await mapView()).toEqual(before);
+});
+
 test("a prediction's ring on the strip pane out of that pane's view: the pane pans to it, Esc puts the view back; one in view moves nothing", async ({
   page,
 }) => {

@@ -17,7 +17,16 @@ export function adviceFor(c: Caution): string {
     case "far-leave-one-out":
       return `On this page: click ${c.id ?? "the control"}'s row in the controls table to centre both panes on it and drag it where it belongs, or untick its "enabled" box to see the fit without it.`;
     case "fixed-contradicts":
-      return `On this page: measure k again with Measure k (K), or choose "let the model estimate k".`;
+      return `On this page: ${[
+        ...(c.text.startsWith("k =")
+          ? [`measure k again with Measure k (K), or choose "let the model estimate k"`]
+          : []),
+        ...(c.text.includes("a crab of")
+          ? [
+              `check the crab's sign and value in "crab from the log" (+ when the track runs left of the heading), or empty it`,
+            ]
+          : []),
+      ].join("; ")}.`;
     case "mirrored":
       return `On this page: switch "mirrored film" under the strip (tick it, or untick it if it is ticked); Ctrl+Z takes it back.`;
     case "scale-mismatch":

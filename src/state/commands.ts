@@ -151,25 +151,22 @@ export const setFlightLine =
     return same ? p : { ...p, strip: { ...p.strip, line } };
   };
 
-/** Fix k (map units per strip unit) at a measured value, or give it back to the model (undefined). */
-export const setK =
-  (k: number | undefined): Command =>
+/** A command that fixes one of what a strip gives its fit (k, the crab) at a value, or gives it back to the model (undefined). */
+const setGiven =
+  (key: "k" | "crabDegrees") =>
+  (value: number | undefined): Command =>
   (p) => {
-    if (p.k === k) return p;
-    const next = { ...p, k };
-    if (k === undefined) delete next.k;
+    if (p[key] === value) return p;
+    const next = { ...p, [key]: value };
+    if (value === undefined) delete next[key];
     return next;
   };
 
+/** Fix k (map units per strip unit) at a measured value, or give it back to the model (undefined). */
+export const setK = setGiven("k");
+
 /** Fix the crab angle (degrees, as Project.crabDegrees) from the flight's log, or give it back to the model (undefined). */
-export const setCrab =
-  (crabDegrees: number | undefined): Command =>
-  (p) => {
-    if (p.crabDegrees === crabDegrees) return p;
-    const next = { ...p, crabDegrees };
-    if (crabDegrees === undefined) delete next.crabDegrees;
-    return next;
-  };
+export const setCrab = setGiven("crabDegrees");
 
 /** Replace the map setup (its kind, CRS, tiles or image). Controls keep their map coordinates. */
 export const setMap =

@@ -286,6 +286,12 @@ export interface CrabFigures {
   /** RMS error at the targets (km), pooled, per crab given; and ling1978's. */
   readonly targets: readonly number[];
   readonly ling1978: number;
+  /**
+   * The default model as a person runs it with the crab from the flight's log (the page's "crab from
+   * the log", `--crab`; everything else its own): RMS error at the targets (km), pooled, given the
+   * flight's own crab at mid-strip and that crab 1 degree off.
+   */
+  readonly logged: { readonly own: number; readonly offByOne: number };
 }
 
 /** The crabs (deg) given to flightpath in crabFigures: none, and a steady wind's up to about twice NEAR_LINE_WIND_KMS's. */
@@ -302,11 +308,17 @@ export function crabFigures(seeds: readonly number[]): CrabFigures {
     tgt = new Float64Array(n);
   let ling = 0,
     nc = 0,
-    nt = 0;
+    nt = 0,
+    logOwn = 0,
+    logOff = 0;
   seeds.forEach((seed, i) => {
     const sc = nearLine130km({ seed, heading: HEADINGS[i % HEADINGS.length]![1], wind: true });
     const f = sc.flight;
     const own = f.crabAt(f.timeAt(0.5 * (sc.meta.sRange[0] + sc.meta.sRange[1])));
+    const logged = (crab: number) =>
+      errorSums(mapOf(fitModel("flightpath", sc.controls, { crab })), sc.targets, sc.truth).ss;
+    logOwn += logged(own);
+    logOff += logged(own + Math.PI / 180);
     [...CRAB_GIVEN.map((d) => (d * Math.PI) / 180), own].forEach((crab, k) => {
       const fit = fitFlightpath(sc.controls, { k: 1, crab, path: "arc", skipLeaveOneOut: true });
       const c = errorSums(mapOf(fit), sc.controls, sc.controls);
@@ -322,5 +334,6 @@ export function crabFigures(seeds: readonly number[]): CrabFigures {
     controls: Array.from(ctl, (s) => Math.sqrt(s / nc)),
     targets: Array.from(tgt, (s) => Math.sqrt(s / nt)),
     ling1978: Math.sqrt(ling / nt),
+    logged: { own: Math.sqrt(logOwn / nt), offByOne: Math.sqrt(logOff / nt) },
   };
 }

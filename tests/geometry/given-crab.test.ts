@@ -70,7 +70,7 @@ describe("controls on the flight line in a steady wind, the crab from the log", 
   };
 
   // Measured on these 12 seeds (npx tsx of the same loop): no crab 0.967 of ling1978's RMS, the
-  // flight's own 0.222, the own crab 1 degree off 0.356. On seeds 11001-11030: 0.971, 0.242, 0.372.
+  // flight's own 0.222, the own crab 1 degree off 0.356. On seeds 11001-11100 (docs/accuracy.md): 0.983, 0.237, 0.391.
   it("the default model given the flight's crab errs at the targets a third of ling1978's or less; without it, as much", () => {
     expect(pooled(() => ({}))).toBeGreaterThan(0.85);
     expect(pooled((own) => ({ crab: own }))).toBeLessThan(0.33);

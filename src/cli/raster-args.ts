@@ -3,6 +3,7 @@
  * UsageError, reported as the contract's one line and the usage.
  */
 import { crabProblem, MODELS } from "../geometry";
+import { isDecimal } from "../io";
 
 export class RasterUsageError extends Error {}
 
@@ -40,9 +41,9 @@ function positive(flag: string, text: string | undefined): number | undefined {
 
 function crabOf(text: string | undefined): number | undefined {
   if (text === undefined) return undefined;
+  // A decimal as the CSV reader takes it, as transform's --crab: Number() would take 0x10 as 16 and " 2 " as 2.
+  if (!isDecimal(text)) throw new RasterUsageError(`--crab must be a number of degrees, got '${text}'`);
   const v = Number(text);
-  if (text.trim() === "" || !Number.isFinite(v))
-    throw new RasterUsageError(`--crab must be a number of degrees, got '${text}'`);
   const why = crabProblem(v);
   if (why) throw new RasterUsageError(`--crab: ${why}`);
   return v;

@@ -119,6 +119,7 @@ describe("rectify and geoloc take --crab", () => {
   });
   it("and refuses the rest", () => {
     expect(() => parseRasterArgs(["rectify", ...base, "--crab", "31"])).toThrow(RasterUsageError);
-    expect(() => parseRasterArgs(["rectify", ...base, "--crab", ""])).toThrow(/--crab must be a number of degrees/);
+    for (const bad of ["", "0x10", " 2", "abc"])
+      expect(() => parseRasterArgs(["rectify", ...base, "--crab", bad])).toThrow(/--crab must be a number of degrees/);
   });
 });

@@ -55,6 +55,8 @@ export interface Caution {
   readonly kind: CautionKind;
   readonly text: string;
   readonly id?: string;
+  /** What of k and the crab the caution is about, where they were given: "fixed-contradicts", those the controls contradict; "not-constrained", the crab held as given. */
+  readonly given?: readonly ("k" | "crab")[];
 }
 
 /**

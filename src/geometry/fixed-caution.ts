@@ -4,9 +4,9 @@
  * with k estimated), and nothing said so. Here the same controls are fitted again with nothing
  * fixed, and the two residual RMS compared.
  */
-import { CRAB_SD_BOUND_DEG, sig, withSd, type Caution } from "./cautions";
-import type { FlightpathDetails, FlightpathOptions } from "./flightpath";
-import { fitModel } from "./models";
+import { sig, withSd, type Caution } from "./cautions";
+import type { FlightpathOptions } from "./flightpath";
+import { fitModel, type ModelTransform } from "./models";
 import type { Control, Transform } from "./types";
 
 /**
@@ -25,30 +25,38 @@ function residuals(fit: Transform, on: readonly Control[]): number[] {
   });
 }
 
-/** A given crab this many of the free fit's standard deviations from the crab the controls show (and CRAB_SD_BOUND_DEG or more) contradicts them. */
+/**
+ * A given crab this far (degrees) from the crab the controls show contradicts them: a log's drift
+ * angle is read to a degree or so, and 2 apart is a log misread, its sign turned, or another strip's.
+ */
+export const CRAB_CONTRADICTS_DEG = 2;
+/** ... and this many of the free fit's standard deviations, where its controls scatter (exact ones give none). */
 export const CRAB_CONTRADICTS_SD = 4;
 
-/**
- * The caution when the free fit (flightpath with nothing given, leave-one-out included, so its crab
- * has a standard deviation) estimated the crab and `crab` (radians) lies far from it: a log's drift
- * angle typed with its sign turned (the fit's crab is + to the left, a log's drift angle + to
- * starboard), or another strip's. The residual test below misses it: on the Chukchi sample the
- * controls show 3.62° ± 0.31°, and given -3° the spline path bends through every control (residuals
- * under 0.001 km).
- */
-function crabAgainst(crab: number, free: Transform): Caution | undefined {
+/** What a free fit says of the crab: whether the controls show it, and where they put it. */
+function shownCrab(free: ModelTransform): { degrees: number; sdDegrees: number } | undefined {
   const d = free.diagnostics;
-  if (d.model !== "flightpath") return undefined;
-  const est = (d.details as FlightpathDetails).crab;
+  if (d.model !== "flightpath" || d.details.crab.source !== "estimated") return undefined;
+  return d.details.crab;
+}
+
+/**
+ * The caution when the controls show the crab (the free fit estimated it) and `crab` (radians) lies
+ * far from it. The residual test below misses it: the spline path can bend through every control
+ * with the crab's sign turned (docs/cautions.md).
+ */
+function crabAgainst(crab: number, shown: { degrees: number; sdDegrees: number }): Caution | undefined {
   const given = (crab * 180) / Math.PI,
-    off = Math.abs(given - est.degrees);
-  if (est.source !== "estimated" || !(off >= Math.max(CRAB_SD_BOUND_DEG, CRAB_CONTRADICTS_SD * est.sdDegrees)))
-    return undefined;
+    off = Math.abs(given - shown.degrees),
+    sd = Number.isFinite(shown.sdDegrees) ? shown.sdDegrees : 0;
+  if (!(off >= Math.max(CRAB_CONTRADICTS_DEG, CRAB_CONTRADICTS_SD * sd))) return undefined;
+  const apart = sd > 0 ? `${sig(off, 2)}° apart, ${sig(off / sd, 2)} standard deviations` : `${sig(off, 2)}° apart`;
   return {
     kind: "fixed-contradicts",
+    given: ["crab"],
     text:
-      `a crab of ${sig(given, 3)}°, as given, contradicts the controls, which show ${withSd(est.degrees, est.sdDegrees, "°")} ` +
-      `when it is left to flightpath (${sig(off, 2)}° apart, ${sig(off / est.sdDegrees, 2)} standard deviations): ` +
+      `a crab of ${sig(given, 3)}°, as given, contradicts the controls, which show ${sd > 0 ? withSd(shown.degrees, sd, "°") : `${sig(shown.degrees, 3)}°`} ` +
+      `when it is left to flightpath (${apart}): ` +
       `check the value given and its sign (+ when the track runs left of the heading; a log's drift angle to starboard is -), or leave it to the model`,
   };
 }
@@ -69,16 +77,16 @@ export function fixedContradicts(
 ): Caution | undefined {
   const { k, crab, ...rest } = options;
   if (k === undefined && crab === undefined) return undefined;
-  let free: Transform;
-  // The free fit's residuals are what is compared, and with a crab given its crab's standard
-  // deviation too (crabAgainst): only then are its leave-one-out refits needed.
-  const freeOptions: FlightpathOptions = crab === undefined ? { ...rest, skipLeaveOneOut: true } : rest;
+  let free: ModelTransform;
+  // The free fit's residuals and crab are what is compared: its leave-one-out refits are not needed.
+  const freeOptions: FlightpathOptions = { ...rest, skipLeaveOneOut: true };
   try {
     free = fitModel(model, controls, freeOptions);
   } catch {
     return undefined;
   }
-  const crabOff = crab === undefined ? undefined : crabAgainst(crab, free);
+  const shown = crab === undefined ? undefined : shownCrab(free);
+  const crabOff = crab !== undefined && shown ? crabAgainst(crab, shown) : undefined;
   if (crabOff) return crabOff;
   const on = controls.filter((c) => c.enabled !== false);
   if (on.length === 0) return undefined;
@@ -88,13 +96,18 @@ export function fixedContradicts(
   const span = (key: "X" | "Y") => Math.max(...on.map((c) => c[key])) - Math.min(...on.map((c) => c[key]));
   const extent = Math.max(span("X"), span("Y"));
   if (!(fixedRms > FIXED_CONTRADICTS * freeRms && fixedRms > FIXED_FLOOR * extent)) return undefined;
-  const given = [
-    ...(k !== undefined ? [`k = ${sig(k, 4)}`] : []),
-    ...(crab !== undefined ? [`a crab of ${sig((crab * 180) / Math.PI, 3)}°`] : []),
-  ].join(" and ");
+  // A crab the controls show and agree with is not at fault: k is.
+  const named: ("k" | "crab")[] = [
+    ...(k !== undefined ? (["k"] as const) : []),
+    ...(crab !== undefined && !(shown && k !== undefined) ? (["crab"] as const) : []),
+  ];
+  const given = named
+    .map((g) => (g === "k" ? `k = ${sig(k!, 4)}` : `a crab of ${sig((crab! * 180) / Math.PI, 3)}°`))
+    .join(" and ");
   const ratio = freeRms > 0 ? `${sig(fixedRms / freeRms)} times` : "far above";
   return {
     kind: "fixed-contradicts",
+    given: named,
     text:
       `${given}, as given, contradicts the controls: with it their residuals are ${sig(Math.min(...fixedRes))}-${sig(Math.max(...fixedRes))} map units (RMS ${sig(fixedRms)}), ` +
       `${ratio} the RMS of ${sig(freeRms)} that ${model} gets when it is given neither (k = ${sig(free.diagnostics.k, 4)}); ` +

@@ -4,29 +4,31 @@ import { zeroResiduals, type Caution, type ModelDiagnostics } from "../../geomet
 const ADD_OFF_LINE = "add controls with Control pair (P) far off the flight line, on both sides of it";
 const MEASURE_K = "or measure k with Measure k (K): two points across track on the strip, then the same two on the map";
 const GIVE_CRAB = `or give the crab from the flight's log in "crab from the log" under the strip`;
+/** The crab's sign in words, with a log's example: the crab field's and its advice's. */
+export const CRAB_SIGN = "+ when the track runs left of the heading: a log's drift 4° to starboard is -4";
 
 /** The page's advice for a caution: which tool, field or row to use. */
 export function adviceFor(c: Caution): string {
   switch (c.kind) {
     case "not-constrained":
-      return `On this page: ${ADD_OFF_LINE}; ${MEASURE_K}.`;
+      return c.given?.includes("crab")
+        ? `On this page: ${ADD_OFF_LINE}; ${MEASURE_K}. The crab is held as given in "crab from the log" (${CRAB_SIGN}).`
+        : `On this page: ${ADD_OFF_LINE}; ${MEASURE_K}; ${GIVE_CRAB}.`;
     case "loose-crab":
       return `On this page: ${ADD_OFF_LINE} and spread along the strip; ${GIVE_CRAB}.`;
     case "loose-k":
       return `On this page: ${ADD_OFF_LINE}; ${MEASURE_K}.`;
     case "far-leave-one-out":
       return `On this page: click ${c.id ?? "the control"}'s row in the controls table to centre both panes on it and drag it where it belongs, or untick its "enabled" box to see the fit without it.`;
-    case "fixed-contradicts":
+    case "fixed-contradicts": {
+      const what = c.given ?? ["k"];
       return `On this page: ${[
-        ...(c.text.startsWith("k =")
-          ? [`measure k again with Measure k (K), or choose "let the model estimate k"`]
-          : []),
-        ...(c.text.includes("a crab of")
-          ? [
-              `check the crab's sign and value in "crab from the log" (+ when the track runs left of the heading), or empty it`,
-            ]
+        ...(what.includes("k") ? [`measure k again with Measure k (K), or choose "let the model estimate k"`] : []),
+        ...(what.includes("crab")
+          ? [`check the crab's sign and value in "crab from the log" (${CRAB_SIGN}), or empty it`]
           : []),
       ].join("; ")}.`;
+    }
     case "mirrored":
       return `On this page: switch "mirrored film" under the strip (tick it, or untick it if it is ticked); Ctrl+Z takes it back.`;
     case "scale-mismatch":

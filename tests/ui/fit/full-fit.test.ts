@@ -27,11 +27,23 @@ describe("fullFit with a crab from the log", () => {
     const reply = fullFit({ ...p, crabDegrees: -3 });
     if (!reply.ok) throw new Error(reply.message);
     const c = cautionsIn(reply.diagnostics).find((x: Caution) => x.kind === "fixed-contradicts");
-    expect(c?.text).toMatch(/^a crab of -3°, as given, contradicts the controls, which show 3\.6\d?° ± 0\.3\d?°/);
+    // Exact controls: no scatter, no standard deviation; 2 deg apart is the bound.
+    expect(c?.text).toMatch(
+      /^a crab of -3°, as given, contradicts the controls, which show 3\.59° when it is left to flightpath \(6\.6° apart\)/,
+    );
     expect(reply.diagnostics.warnings).toContain(c?.text);
     expect(adviceFor(c!)).toContain('"crab from the log"');
     expect(adviceFor(c!)).not.toContain("Measure k");
-    // Its own crab, 3.62 deg, given to two figures: nothing said.
+    // k wrong and the crab right: k alone is named, and the advice is k's.
+    const kWrong = fullFit({ ...p, k: 1.5, crabDegrees: 3.6 });
+    const kc = kWrong.ok
+      ? cautionsIn(kWrong.diagnostics).find((x: Caution) => x.kind === "fixed-contradicts")
+      : undefined;
+    expect(kc?.given).toEqual(["k"]);
+    expect(kc?.text).toMatch(/^k = 1\.5, as given, contradicts the controls/);
+    expect(adviceFor(kc!)).toContain("Measure k");
+    expect(adviceFor(kc!)).not.toContain("crab from the log");
+    // Its own crab, 3.59 deg, given to two figures: nothing said.
     const own = fullFit({ ...p, crabDegrees: 3.6 });
     expect(own.ok && cautionsIn(own.diagnostics).some((x) => x.kind === "fixed-contradicts")).toBe(false);
   });

@@ -212,29 +212,58 @@ test("measuring a segment on both panes fixes k, and the fit uses it", async ({ 
   expect((await project(page)).k).toBeUndefined();
 });
 
-test("a crab from the flight's log: the fit takes it as given; a bad one is refused in place; Ctrl+Z gives it back", async ({
+test("a crab from the flight's log: the fit holds it; a bad one is refused in place; Ctrl+Z, in the field or out, gives it back", async ({
   page,
 }) => {
   const crab = page.locator("#crab-given"),
-    problem = page.locator("#strip-setup-problem");
+    problem = page.locator("#strip-setup-problem"),
+    sense = page.locator("#crab-sense");
   await expect(crab).toHaveValue("");
+  await expect(sense).toHaveText(
+    "° (empty: estimated; + when the track runs left of the heading: a log's drift 4° to starboard is -4)",
+  );
   await expect(page.locator("#fit-status")).not.toContainText("crab as given");
   for (const [typed, said] of [
     ["45", "The crab 45° is beyond ±30°: a crab that large needs a wind over half the airspeed; nothing changed."],
-    ["2,5", "The crab must be a number of degrees, not '2,5'; nothing changed."],
+    ["2,5", "The crab must be a number of degrees (with a decimal point: 4.5, not 4,5), not '2,5'; nothing changed."],
   ]) {
     await crab.fill(typed!);
     await crab.press("Enter");
     await expect(problem).toHaveText(said!);
     expect((await project(page)).crabDegrees).toBeUndefined();
   }
-  await crab.fill("-2.5");
+  // A typographic minus and a degree sign are taken.
+  await crab.fill("\u22122.5°");
   await crab.press("Enter");
   await settled(page);
   await expect(problem).toHaveText("");
   expect((await project(page)).crabDegrees).toBe(-2.5);
+  await expect(crab).toHaveValue("-2.5");
+  await expect(sense).toContainText("° held in the fit");
   await expect(page.locator("#fit-status")).toContainText("crab as given: -2.50°");
+  // Every control of the Ling sample lies on the line: the diagnostics say the crab is held, unchecked.
+  await expect(page.locator("#diagnostics")).toContainText(
+    "Using k = 1 and the crab as given, -2.5°, which these controls cannot check",
+  );
+  await crab.fill("3");
+  await crab.press("Enter");
+  await settled(page);
+  expect((await project(page)).crabDegrees).toBe(3);
+  // Ctrl+Z with the focus still in the field undoes the edit, not the field's text.
+  await page.keyboard.press("Control+z");
+  await settled(page);
+  expect((await project(page)).crabDegrees).toBe(-2.5);
+  await expect(crab).toHaveValue("-2.5");
+  // A model without a crab says it does not use it.
+  await page.locator("#model").selectOption("ling1978");
+  await settled(page);
+  await expect(page.locator("#crab-unused")).toHaveText(
+    "Ling1978 has no crab angle: the crab given (-2.5°) is not used; only flightpath takes one.",
+  );
+  await page.locator("#model").selectOption("flightpath");
   await crab.press("Tab");
+  await page.keyboard.press("Control+z");
+  await page.keyboard.press("Control+z");
   await page.keyboard.press("Control+z");
   await settled(page);
   expect((await project(page)).crabDegrees).toBeUndefined();

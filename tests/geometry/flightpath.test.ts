@@ -32,6 +32,17 @@ describe("flightpath: exact cases", () => {
     const f = fitFlightpath(controls.filter((c) => c.t === 0));
     expect(details(f).k.source).toBe("assumed");
     expect(f.diagnostics.warnings.join(" ")).toMatch(/not constrained/);
+    // Given the crab from the log, only k is unconstrained, and the crab held as given is said.
+    const logged = fitFlightpath(
+      controls.filter((c) => c.t === 0),
+      { crab: (3.4 * Math.PI) / 180 },
+    );
+    const held = details(logged).cautions.find((c) => c.kind === "not-constrained");
+    expect(held?.text).toMatch(
+      /^k is not constrained: .* Using k = 1 and the crab as given, 3\.4°, which these controls cannot check/,
+    );
+    expect(held?.given).toEqual(["crab"]);
+    expect(logged.diagnostics.warnings.join(" ")).not.toMatch(/no crab/);
   });
 
   it("on the paper's Table 1 stays within 0.1 units of ling1978", () => {

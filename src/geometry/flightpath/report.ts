@@ -1,5 +1,5 @@
 /** What a flightpath fit says of itself: its warnings and its details. */
-import { farLeaveOneOut, looseEstimates, mirroredFilm, scaleMismatch, type Caution } from "../cautions";
+import { farLeaveOneOut, looseEstimates, mirroredFilm, scaleMismatch, sig, type Caution } from "../cautions";
 import type { PreparedControls } from "../controls";
 import type { Control, Interpolation } from "../types";
 import { ARC_SMOOTHING_GRID } from "./arc";
@@ -17,8 +17,12 @@ export const DISAGREEMENT_Z = 4;
 /** Condition number above which the fit warns. */
 const ILL_CONDITIONED = 1e10;
 
-const NOT_CONSTRAINED =
-  "k and the crab angle are not constrained: every control lies near one line along the flight. Using k = 1 and no crab; add controls far off the flight line to estimate them.";
+/** Every control near the line: k and the crab are held, at 1 and 0 or the crab given (which these controls cannot check). */
+function notConstrained(options: FlightpathOptions): string {
+  if (options.crab === undefined)
+    return "k and the crab angle are not constrained: every control lies near one line along the flight. Using k = 1 and no crab; add controls far off the flight line to estimate them, or give the crab from the flight's log.";
+  return `k is not constrained: every control lies near one line along the flight. Using k = 1 and the crab as given, ${sig((options.crab * 180) / Math.PI, 3)}°, which these controls cannot check (check its sign: + when the track runs left of the heading); add controls far off the flight line to estimate k.`;
+}
 
 /** The control that disagrees most with the rest, where one does (z above DISAGREEMENT_Z). */
 function disagreement(c: PreparedControls, z: Float64Array | undefined): string | undefined {
@@ -35,7 +39,12 @@ function disagreement(c: PreparedControls, z: Float64Array | undefined): string 
 export function cautionsOf(f: Fitted, options: FlightpathOptions, s: Settled, controls: readonly Control[]): Caution[] {
   const out: Caution[] = [];
   const assumed = f.mode === "fixed" && options.k === undefined;
-  if (assumed) out.push({ kind: "not-constrained", text: NOT_CONSTRAINED });
+  if (assumed)
+    out.push({
+      kind: "not-constrained",
+      text: notConstrained(options),
+      ...(options.crab !== undefined ? { given: ["crab"] as const } : {}),
+    });
   const kFree = f.mode === "both" || f.mode === "k" || f.mode === "wind" || f.mode === "linear";
   const crabFree = f.mode === "both" || f.mode === "crab" || f.mode === "wind" || f.mode === "linear";
   out.push(

@@ -1,10 +1,9 @@
 /** The strip setup under the strip pane: mirrored film, pixel sizes, a measured k, a crab from the log. */
 import { crabProblem, SCALE_MISMATCH, sig } from "../../geometry";
+import { isDecimal } from "../../io";
 import type { Project } from "../../state";
 import { el, field } from "../dom";
-
-/** A plain decimal as typed: Number() alone would take "0x10" and "1e1". */
-const DECIMAL = /^[-+]?(\d+\.?\d*|\.\d+)$/;
+import { CRAB_SIGN } from "../panels/advice";
 
 /** Set text only when it changed (this is drawn on every frame of a drag). */
 const setText = (node: HTMLElement, text: string) => {
@@ -19,6 +18,20 @@ export interface StripSetupHandlers {
   /** The crab from the flight's log in degrees, or undefined: the model estimates it again. */
   onCrab(degrees: number | undefined): void;
 }
+
+/** Beside the crab field: its sign with a log's example, and whether the fit holds it. */
+const CRAB_FREE = `° (empty: estimated; ${CRAB_SIGN})`;
+const CRAB_HELD = `° held in the fit (${CRAB_SIGN})`;
+
+/** Text typed, as a message echoes it: a paste of a page is cut, not read out whole by a screen reader. */
+const shortly = (s: string) => (s.length > 40 ? `${s.slice(0, 40)}…` : s);
+
+/** The crab as typed, made plain: a typographic minus as "-", a trailing degree sign and spaces dropped. */
+const crabTyped = (typed: string) =>
+  typed
+    .trim()
+    .replace(/^\u2212/, "-")
+    .replace(/\s*°$/, "");
 
 /** What the crab field's sign means, on the field itself (the fit reports the crab in the same sense). */
 const CRAB_SENSE =
@@ -48,14 +61,13 @@ export class StripSetup {
   private readonly clearK = el("button", { type: "button", id: "clear-k" }, "let the model estimate k");
   private readonly crab = el("input", {
     type: "text",
-    inputmode: "decimal",
     id: "crab-given",
     size: "6",
     placeholder: "estimated",
     title: CRAB_SENSE,
     "aria-describedby": "crab-sense",
   });
-  private readonly crabSense = el("span", { class: "unbend-note", id: "crab-sense" }, "° (+ track left of heading)");
+  private readonly crabSense = el("span", { class: "unbend-note", id: "crab-sense" });
 
   constructor(handlers: StripSetupHandlers) {
     this.mirrored.addEventListener("change", () => handlers.onMirrored(this.mirrored.checked));
@@ -77,14 +89,17 @@ export class StripSetup {
     this.across.addEventListener("change", sizes);
     this.clearK.addEventListener("click", handlers.onClearK);
     this.crab.addEventListener("change", () => {
-      const raw = this.crab.value.trim();
+      const typed = this.crab.value,
+        raw = crabTyped(typed);
       if (raw === "") {
         this.problem.textContent = "";
+        this.commit();
         handlers.onCrab(undefined);
         return;
       }
-      if (!DECIMAL.test(raw)) {
-        this.problem.textContent = `The crab must be a number of degrees, not '${raw}'; nothing changed.`;
+      if (!isDecimal(raw)) {
+        const comma = /^[-+]?\d*,\d+$/.test(raw) ? " (with a decimal point: 4.5, not 4,5)" : "";
+        this.problem.textContent = `The crab must be a number of degrees${comma}, not '${shortly(typed.trim())}'; nothing changed.`;
         return;
       }
       const why = crabProblem(Number(raw));
@@ -93,6 +108,7 @@ export class StripSetup {
         return;
       }
       this.problem.textContent = "";
+      this.commit();
       handlers.onCrab(Number(raw));
     });
     this.element = el(
@@ -107,6 +123,11 @@ export class StripSetup {
       field(el("label", { for: "crab-given" }, "crab from the log"), this.crab, this.crabSense),
       this.problem,
     );
+  }
+
+  /** The crab field now shows what the project holds (or is about to: its change was taken). */
+  private commit(): void {
+    this.crab.dataset.committed = this.crab.value;
   }
 
   /**
@@ -131,8 +152,12 @@ export class StripSetup {
     if (document.activeElement !== this.across) this.across.value = String(line.pixelAcross);
     this.k.textContent = project.k === undefined ? "" : `measured k = ${project.k.toPrecision(4)}`;
     this.clearK.hidden = project.k === undefined;
-    if (document.activeElement !== this.crab)
+    // A field that shows what the project holds follows it, focused or not (Ctrl+Z there is the app's undo: keys.ts).
+    if (document.activeElement !== this.crab || this.crab.value === this.crab.dataset.committed) {
       this.crab.value = project.crabDegrees === undefined ? "" : String(project.crabDegrees);
+      this.commit();
+    }
+    setText(this.crabSense, project.crabDegrees === undefined ? CRAB_FREE : CRAB_HELD);
     setText(this.unitCheck, unitCheck(project, unit, fittedK));
   }
 }

@@ -31,6 +31,14 @@ const typing = (t: EventTarget | null) =>
   !(t instanceof HTMLInputElement && ["checkbox", "radio", "button"].includes(t.type));
 
 /**
+ * A field whose text is what the project holds (its panel keeps that in data-committed): nothing
+ * typed there to undo, so Ctrl+Z is the app's undo. The strip setup's crab field: the field's own
+ * undo took back its text while the fit kept the crab.
+ */
+const showsProject = (t: EventTarget | null) =>
+  t instanceof HTMLInputElement && t.dataset.committed !== undefined && t.value === t.dataset.committed;
+
+/**
  * Is the focus on the page itself or in a pane (where Enter means "accept the prediction")? On a
  * button, a row, a menu, Enter is theirs.
  */
@@ -46,7 +54,7 @@ const onPanes = (t: EventTarget | null) =>
  * a field are left to the field.
  */
 export function onShortcut(e: KeyboardEvent, h: KeyHandlers): void {
-  if (typing(e.target)) return;
+  if (typing(e.target) && !((e.ctrlKey || e.metaKey) && showsProject(e.target))) return;
   const key = e.key.toLowerCase();
   if (e.ctrlKey || e.metaKey) {
     if (e.altKey) return;

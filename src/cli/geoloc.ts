@@ -141,7 +141,7 @@ export async function geoloc(
     yFile,
     step,
   });
-  for (const w of p.fit.diagnostics.warnings) stderr(`unbend: warning: ${w}\n`);
+  for (const w of [...p.fit.diagnostics.warnings, ...p.cautions]) stderr(`unbend: warning: ${w}\n`);
   const far = extrapolationNote(p, header.width, header.height);
   if (far) stderr(`unbend: note: ${far}\n`);
   const xPath = join(args.out, xFile),

@@ -3,7 +3,16 @@
  * contract's one-line errors on the project's file and line, as transform --project reports them
  * (project-mode.ts; kept apart so the two commands can change on their own).
  */
-import { FitError, fitModel, givenOptions, givenOver, type Given, type Transform } from "../geometry";
+import {
+  crabUnused,
+  FitError,
+  fitModel,
+  fixedContradicts,
+  givenOptions,
+  givenOver,
+  type Given,
+  type Transform,
+} from "../geometry";
 import { InputError, lineOfPath } from "../io";
 import { deriveFrames, givenOf, type Project } from "../state";
 import { chooseStripForCli, readProjectForCli, type ChosenStrip } from "./strip-choice";
@@ -18,6 +27,8 @@ export interface FittedProject {
   readonly frames: ReturnType<typeof deriveFrames>;
   readonly model: string;
   readonly fit: Transform;
+  /** The command line's warnings about what was given: a k or crab the controls contradict, a crab the model has no use for. */
+  readonly cautions: readonly string[];
 }
 
 /** The InputError for a JSON path of the project file (its line where it can be found). */
@@ -41,8 +52,12 @@ export function fitProjectFile(
   }
   const name = model ?? project.model;
   try {
-    const fit = fitModel(name, frames.controls, givenOptions(givenOver(givenOf(project), given)));
-    return { path, text, project, strip, frames, model: name, fit };
+    const options = givenOptions(givenOver(givenOf(project), given));
+    const fit = fitModel(name, frames.controls, options);
+    const cautions = [fixedContradicts(name, frames.controls, options, fit)?.text, crabUnused(name, options)].filter(
+      (w): w is string => w !== undefined,
+    );
+    return { path, text, project, strip, frames, model: name, fit, cautions };
   } catch (e) {
     if (e instanceof FitError)
       throw strip.error(e.index === undefined ? "controls" : `controls[${e.index}]`, e.message);

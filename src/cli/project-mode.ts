@@ -1,5 +1,14 @@
 import { latitudeProblem, longitudeProblem } from "../crs";
-import { FitError, fitModel, fixedContradicts, givenOptions, givenOver, samplePath, type Transform } from "../geometry";
+import {
+  crabUnused,
+  FitError,
+  fitModel,
+  fixedContradicts,
+  givenOptions,
+  givenOver,
+  samplePath,
+  type Transform,
+} from "../geometry";
 import {
   InputError,
   PLANAR_GEOJSON,
@@ -79,7 +88,15 @@ function fitProject(a: ProjectRun): Fitted {
     const contradicts = fixedContradicts(model, f.controls, options, fit);
     const image = project.strip.image;
     const off = image && offImage(project.controls, image.width, image.height);
-    return { run: a, project, geographic, frames: f, model, fit, cautions: [contradicts?.text, off] };
+    return {
+      run: a,
+      project,
+      geographic,
+      frames: f,
+      model,
+      fit,
+      cautions: [contradicts?.text, crabUnused(model, options), off],
+    };
   } catch (e) {
     if (e instanceof FitError)
       throw strip.error(e.index === undefined ? "controls" : `controls[${e.index}]`, e.message);

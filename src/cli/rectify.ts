@@ -99,7 +99,7 @@ export async function rectify(args: RasterArgs, stderr: (line: string) => void):
   const r = resampler(geom, new Pyramid(image), grid, { nearest: args.nearest });
   const spec = tiffSpec(p, r);
   for (const n of notes) stderr(`unbend: note: ${n}\n`);
-  for (const w of p.fit.diagnostics.warnings) stderr(`unbend: warning: ${w}\n`);
+  for (const w of [...p.fit.diagnostics.warnings, ...p.cautions]) stderr(`unbend: warning: ${w}\n`);
   const far = extrapolationNote(p, image.width, image.height);
   if (far) stderr(`unbend: note: ${far}\n`);
   const planar = p.project.map.kind === "planar";

@@ -4,6 +4,7 @@ import {
   MODELS,
   crabProblem,
   fitModel,
+  crabUnused,
   fixedContradicts,
   givenOptions,
   scaleMagnitudeProblem,
@@ -262,6 +263,7 @@ function runControls(args: Args & { controls: string }, io: CliIo, out: OutBuffe
       commentRows(ctable),
       commentWarning(args.points, report.comments),
       contradicts?.text,
+      crabUnused(model, options),
       report.across.warning(model, report.total),
     ];
     return warningLines(fit, report, more, largeFitNotes(model, controls));

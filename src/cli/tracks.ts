@@ -3,7 +3,7 @@
  * sightings through that strip's fit and time, as tracks and drift legs (src/tracks' writers).
  * All is computed before a byte is written, so a refusal leaves stdout empty.
  */
-import { fitModel, fixedContradicts, givenOptions } from "../geometry";
+import { crabUnused, fitModel, fixedContradicts, givenOptions } from "../geometry";
 import { InputError, lineOfPath } from "../io";
 import { floeSightings, StripProblem, stripsOf, type ProjectSighting, type StripFitter } from "../state";
 import { PLANAR_TRACKS_GEOJSON, TrackInputError, buildTracks, writeTracksCsv, writeTracksGeoJson } from "../tracks";
@@ -75,7 +75,7 @@ export function runTracks(args: TracksArgs, text: string, out: OutBuffer): strin
     const contradicts = fixedContradicts(model, controls, options, f)?.text;
     const image = q.strip.image;
     const off = image && offImage(q.controls, image.width, image.height);
-    for (const w of [contradicts, off]) if (w) cautions.push(`strip ${id}: ${w}`);
+    for (const w of [contradicts, crabUnused(model, options), off]) if (w) cautions.push(`strip ${id}: ${w}`);
     notes.push(...largeFitNotes(model, controls).map((n) => `strip ${id}: ${n}`));
     return f;
   };

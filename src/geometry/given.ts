@@ -40,6 +40,15 @@ export function givenOptions(g: Given): FitOptions {
   };
 }
 
+/** The models with a crab: the others leave a crab given be. */
+const HAS_CRAB = new Set(["flightpath"]);
+
+/** A note when a crab is given to a model without one (it is not used), else undefined. */
+export function crabUnused(model: string, options: FitOptions): string | undefined {
+  if (options.crab === undefined || HAS_CRAB.has(model)) return undefined;
+  return `${model} has no crab angle: the crab given (${Math.round(((options.crab * 180) / Math.PI) * 1000) / 1000}°) is not used; only flightpath takes one`;
+}
+
 /** Why the fit's options cannot be taken (k's magnitude, the crab's size), or undefined. */
 export function givenProblem(options: FitOptions): string | undefined {
   const kWhy = options.k === undefined ? undefined : scaleMagnitudeProblem(options.k);

@@ -39,7 +39,7 @@ export { envelope, samplePath, type Envelope } from "./envelope";
 export { compareModels, type ModelReport, type ErrorSummary, type KnownPoint } from "./compare-models";
 export { MAX_MAGNITUDE, MIN_SPREAD, magnitudeError, scaleMagnitudeProblem } from "./magnitudes";
 export { fixedContradicts, FIXED_CONTRADICTS, FIXED_FLOOR } from "./fixed-caution";
-export { CRAB_MAX_DEGREES, crabProblem, givenOptions, givenOver, type Given } from "./given";
+export { CRAB_MAX_DEGREES, crabProblem, crabUnused, givenOptions, givenOver, type Given } from "./given";
 export { SCALE_MISMATCH, sig, toSpan, withSd, zeroResiduals, type Caution, type CautionKind } from "./cautions";
 export { parseInstant, zoneOfInstant, formatInstant } from "./time";
 export { fitErrors, interpolatedErrors, leaveOneOutNodes, rangeErrorPerUnit, type ErrorNode } from "./position-error";

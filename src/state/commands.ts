@@ -1,4 +1,4 @@
-import { MODELS } from "../geometry";
+import { crabProblem, MODELS, scaleMagnitudeProblem } from "../geometry";
 import type { MapCoord } from "../crs";
 import type { FlightLine, Pixel } from "../strip";
 import type { ControlPair, Frame, MapSetup, Project, Target } from "./project";
@@ -156,6 +156,16 @@ const setGiven =
   (key: "k" | "crabDegrees") =>
   (value: number | undefined): Command =>
   (p) => {
+    // The panels check what is typed; a value no file could hold back is refused here too, before it is kept.
+    const why =
+      value === undefined
+        ? undefined
+        : key === "k"
+          ? value > 0
+            ? scaleMagnitudeProblem(value)
+            : "should be positive"
+          : crabProblem(value);
+    if (why !== undefined) throw new RangeError(`${key === "k" ? "k" : "the crab"} ${why}`);
     if (p[key] === value) return p;
     const next = { ...p, [key]: value };
     if (value === undefined) delete next[key];

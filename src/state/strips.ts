@@ -28,15 +28,8 @@ export function givenOf(s: Pick<Strip, "k" | "crabDegrees">): Given {
 
 /** The current strip, as a Strip. */
 export function currentStrip(p: Project): Strip {
-  const { model, k, crabDegrees, strip, controls, targets } = p;
-  return {
-    model,
-    ...(k !== undefined ? { k } : {}),
-    ...(crabDegrees !== undefined ? { crabDegrees } : {}),
-    strip,
-    controls,
-    targets,
-  };
+  const { model, strip, controls, targets } = p;
+  return { model, ...givenOf(p), strip, controls, targets };
 }
 
 /** Every strip in the project's order, the current one among them. */
@@ -62,8 +55,7 @@ export function withStrips(p: Project, strips: readonly Strip[], index: number):
   const next: Project = {
     ...rest,
     model: cur.model,
-    ...(cur.k !== undefined ? { k: cur.k } : {}),
-    ...(cur.crabDegrees !== undefined ? { crabDegrees: cur.crabDegrees } : {}),
+    ...givenOf(cur),
     strip: cur.strip,
     controls: cur.controls,
     targets: cur.targets,

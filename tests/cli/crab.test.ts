@@ -1,7 +1,8 @@
 import { describe, expect, it } from "vitest";
 import { HINT, run } from "../../src/cli/run";
 import { parseRasterArgs, RasterUsageError } from "../../src/cli/raster-args";
-import { fitModel } from "../../src/geometry";
+import { fitModel, type FlightpathDetails } from "../../src/geometry";
+import { fitProjectFile } from "../../src/cli/project-fit";
 import { nearLine130km } from "../../src/sim";
 import { deriveFrames, stripsOf, withStrips, writeProject, type Project } from "../../src/state";
 import { twoPasses } from "./two-passes";
@@ -59,6 +60,15 @@ describe("unbend transform --crab DEG", () => {
     });
   });
 
+  it("with a model without a crab: the same output as without it, and a warning that it is not used", () => {
+    const r = run([...go, "--crab", "3", "--model", "ling1978"], read);
+    expect(r.code).toBe(0);
+    expect(r.stdout).toBe(run([...go, "--model", "ling1978"], read).stdout);
+    expect(r.stderr).toContain(
+      "unbend: warning: ling1978 has no crab angle: the crab given (3°) is not used; only flightpath takes one",
+    );
+  });
+
   it("is in the usage, with its sign", () => {
     const usage = run(["--help"], read).stdout;
     expect(usage).toContain("[--crab DEG]");
@@ -107,6 +117,27 @@ describe("a project strip's crabDegrees, and --crab over it", () => {
     expect(crab.code).toBe(0);
     expect(table(crab.stdout).map((r) => r.floe)).toEqual(table(plain.stdout).map((r) => r.floe));
     expect(crab.stdout).not.toBe(plain.stdout);
+  });
+});
+
+describe("rectify and geoloc: the fit they draw from", () => {
+  const { project } = twoPasses();
+  const text = writeProject(project);
+  it("takes --crab over the strip's own, and warns of a crab the controls contradict or the model has no use for", () => {
+    const own = fitProjectFile("p.json", text, undefined, {}, "B");
+    expect(own.cautions).toEqual([]);
+    const frames = deriveFrames(withStrips(project, stripsOf(project), 1));
+    const shown = fitModel("flightpath", frames.controls).diagnostics.details as FlightpathDetails;
+    // The crab the controls show, turned: the fit holds it, and the command line says so.
+    const turned = fitProjectFile("p.json", text, undefined, { crabDegrees: -shown.crab.degrees }, "B");
+    expect((turned.fit.diagnostics.details as FlightpathDetails).crab.source).toBe("given");
+    // Strip B's controls show -5.91 deg.
+    expect(shown.crab.degrees).toBeLessThan(-1.5);
+    expect(turned.cautions.join(" ")).toMatch(/a crab of 5\.91°, as given, contradicts the controls/);
+    const affine = fitProjectFile("p.json", text, "affine", { crabDegrees: 2 }, "B");
+    expect(affine.cautions).toEqual([
+      "affine has no crab angle: the crab given (2°) is not used; only flightpath takes one",
+    ]);
   });
 });
 

@@ -253,6 +253,9 @@ describe("strips", () => {
     const cleared = setCrab(undefined)(p);
     expect("crabDegrees" in cleared).toBe(false);
     expect(setCrab(4)(p)).toBe(p);
+    // What no file could hold back is refused before it is kept.
+    for (const bad of [Number.NaN, 45, Number.POSITIVE_INFINITY]) expect(() => setCrab(bad)(p)).toThrow(RangeError);
+    for (const bad of [0, -1, Number.NaN]) expect(() => setK(bad)(p)).toThrow(RangeError);
     expect(JSON.parse(writeProject(cleared)).project.strips[0]).not.toHaveProperty("crabDegrees");
   });
 

@@ -72,7 +72,7 @@ export class ComparisonPanel {
 
   /**
    * Every model on the solution's controls and its targets with a truth, each fitted with
-   * `options` (the project's k; the full flightpath fit's choices, so its row is the fit shown).
+   * `options` (the project's k and crab; the full flightpath fit's choices, so its row is the fit shown).
    */
   render(solution: Solution, options: FlightpathOptions = {}): void {
     const { derived, truth } = solution;

@@ -1,7 +1,7 @@
 /** The diagnostics panel: the model's warnings, k and crab with their uncertainty, conditioning. */
 import { el } from "../dom";
 import type { Outcome, Solution } from "../fit/fitting";
-import { sig, withSd, type FlightpathDetails } from "../../geometry";
+import { crabUnused, givenOptions, sig, withSd, type FlightpathDetails } from "../../geometry";
 import { adviceFor, cautionsIn } from "./advice";
 import { planarUnitName, withUnit } from "../setup/units";
 import type { Project } from "../../state";
@@ -91,6 +91,12 @@ export class DiagnosticsPanel {
         ...(c ? [el("span", { class: "unbend-advice" }, ` ${adviceFor(c)}`)] : []),
       );
     });
+    // A crab from the log under a model without one: said, not silently dropped.
+    const unused = crabUnused(d.model, givenOptions(outcome.solution.project));
+    if (unused)
+      items.push(
+        el("li", { class: "unbend-warning", id: "crab-unused" }, `${unused[0]!.toUpperCase()}${unused.slice(1)}.`),
+      );
     if (items.length === 0) items.push(el("li", {}, "No warnings."));
     // What the method is, not what this fit found: after the warnings, set apart.
     for (const note of d.notes ?? []) items.push(el("li", { class: "unbend-note" }, note));

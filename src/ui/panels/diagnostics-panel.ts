@@ -4,6 +4,7 @@ import type { Outcome, Solution } from "../fit/fitting";
 import { crabUnused, givenOptions, sig, withSd, type FlightpathDetails } from "../../geometry";
 import { adviceFor, cautionsIn } from "./advice";
 import { planarUnitName, withUnit } from "../setup/units";
+import { figures } from "../numbers";
 import type { Project } from "../../state";
 
 /**
@@ -118,7 +119,7 @@ export function tangencySentence(solution: Solution): string | undefined {
   );
   if (!worst) return undefined;
   const unit = planarUnitName(solution.project.map, solution.derived.map.kmPerUnit);
-  return `Envelope of circles: the flight path is tangent to every control's circle within ${withUnit(sig(Math.abs(worst.e)), unit)} (worst: ${worst.id}).`;
+  return `Envelope of circles: the flight path is tangent to every control's circle within ${withUnit(figures(Math.abs(worst.e)), unit)} (worst: ${worst.id}).`;
 }
 
 /** The parts of a flightpath fit's details that describeEstimates reads, any of them missing. */

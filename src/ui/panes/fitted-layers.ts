@@ -1,6 +1,6 @@
 /** The fit's layers on the map pane, drawn for checking: path, control line, projections, true positions, residuals, envelope. */
 import L from "leaflet";
-import { samplePath, sig } from "../../geometry";
+import { samplePath } from "../../geometry";
 import { circleRing } from "../../crs";
 import type { Project } from "../../state";
 import type { Box } from "./extent";
@@ -9,6 +9,7 @@ import { LABEL_LIMIT } from "../limits";
 import { label } from "./pane";
 import { PointsLayer } from "./points-layer";
 import { planarUnitName, withUnit } from "../setup/units";
+import { figures } from "../numbers";
 import { KeptLayers } from "./kept-layers";
 import { SCALE_INSET } from "./map-backdrop";
 import type { MapView } from "./map-view";
@@ -209,7 +210,7 @@ export class FittedLayers {
     this.residuals.label(
       "scale",
       corner,
-      `residuals drawn ${residualScale(scale)} (largest ${withUnit(sig(largest), planarUnitName(solution.project.map, km))})`,
+      `residuals drawn ${residualScale(scale)} (largest ${withUnit(figures(largest), planarUnitName(solution.project.map, km))})`,
       "unbend-scale-label unbend-residual-scale",
     );
   }

@@ -124,6 +124,19 @@ test.describe("labels on the panes", () => {
     const text = await page.locator("#map-pane .unbend-residual-scale").textContent();
     expect(text).toMatch(/^residuals drawn at 1\/[\d,]+ of their length \(largest \d+(\.\d+)? km\)$/);
   });
+
+  test("residuals of rounding's size are said to be, and not drawn a trillion times their length", async ({ page }) => {
+    await page.goto("/");
+    await expect(page.locator("#map-pane .unbend-residual-scale")).toContainText("residuals drawn 1,000,000×");
+    await expect(page.locator("#map-pane path.unbend-residual")).toHaveCount(5);
+    // ling1978 passes through the paper's five controls: what is left is rounding (1.4e-13 quarter inches).
+    await page.locator("#model").selectOption("ling1978");
+    await expect(page.locator("#map-pane .unbend-residual-scale")).toHaveText(
+      "residuals zero to rounding, not drawn (largest 1.4e-13 units of 1/4 inch)",
+    );
+    await expect(page.locator("#map-pane path.unbend-residual")).toHaveCount(0);
+    await expect(page.locator("#tangency")).toContainText("tangent to every control's circle to rounding (worst: C,");
+  });
 });
 
 /** Each label (with a `for`) under `root` whose box is not on its line: the label's middle outside the box's height. */

@@ -261,6 +261,30 @@ function interleave(X: Float64Array, Y: Float64Array): Float64Array {
   return out;
 }
 
+/**
+ * A residual or tangency error under this share of the controls' extent is zero to rounding. A
+ * fit that passes through its controls leaves the doubles' 1e-16 times its solve's condition:
+ * measured 1.7e-15 of the extent (ling1978 on the Ling sample); the default model's smoothing
+ * spline leaves a real 3.3e-8 there, and a map is read to 1e-5 of its width at best.
+ */
+const ROUNDING_SHARE = 1e-9;
+
+/** The length (planar map units) under which `solution`'s residuals are zero to rounding: ROUNDING_SHARE of its enabled controls' extent, their box's diagonal. */
+export function roundingFloor(solution: Solution): number {
+  let x0 = Infinity,
+    x1 = -Infinity,
+    y0 = Infinity,
+    y1 = -Infinity;
+  for (const c of solution.derived.controls) {
+    if (c.enabled === false) continue;
+    x0 = Math.min(x0, c.X);
+    x1 = Math.max(x1, c.X);
+    y0 = Math.min(y0, c.Y);
+    y1 = Math.max(y1, c.Y);
+  }
+  return x1 >= x0 ? ROUNDING_SHARE * Math.hypot(x1 - x0, y1 - y0) : 0;
+}
+
 /** Per-control residual and leave-one-out error (planar map units), where the model reports them. */
 export interface ControlQuality {
   readonly residual: number;

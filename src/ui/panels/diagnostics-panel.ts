@@ -1,6 +1,6 @@
 /** The diagnostics panel: the model's warnings, k and crab with their uncertainty, conditioning. */
 import { el } from "../dom";
-import type { Outcome, Solution } from "../fit/fitting";
+import { roundingFloor, type Outcome, type Solution } from "../fit/fitting";
 import { crabUnused, givenOptions, sig, withSd, type FlightpathDetails } from "../../geometry";
 import { adviceFor, cautionsIn } from "./advice";
 import { planarUnitName, withUnit } from "../setup/units";
@@ -110,7 +110,7 @@ export class DiagnosticsPanel {
 /**
  * How closely the fitted path touches every control's circle (the envelope of circles), in the
  * geometry's own unit: the planar map's, or the projected CRS's ("m") on a geographic map.
- * Undefined when there are no circles.
+ * Under the controls' rounding floor (roundingFloor) it is tangent to rounding. Undefined when there are no circles.
  */
 export function tangencySentence(solution: Solution): string | undefined {
   const worst = solution.envelope.circles.reduce<{ id: string; e: number } | undefined>(
@@ -119,7 +119,10 @@ export function tangencySentence(solution: Solution): string | undefined {
   );
   if (!worst) return undefined;
   const unit = planarUnitName(solution.project.map, solution.derived.map.kmPerUnit);
-  return `Envelope of circles: the flight path is tangent to every control's circle within ${withUnit(figures(Math.abs(worst.e)), unit)} (worst: ${worst.id}).`;
+  const error = withUnit(figures(Math.abs(worst.e)), unit);
+  return Math.abs(worst.e) <= roundingFloor(solution)
+    ? `Envelope of circles: the flight path is tangent to every control's circle to rounding (worst: ${worst.id}, ${error}).`
+    : `Envelope of circles: the flight path is tangent to every control's circle within ${error} (worst: ${worst.id}).`;
 }
 
 /** The parts of a flightpath fit's details that describeEstimates reads, any of them missing. */

@@ -4,18 +4,15 @@ import { samplePath } from "../../geometry";
 import { circleRing } from "../../crs";
 import type { Project } from "../../state";
 import type { Box } from "./extent";
-import { controlQuality, type Solution } from "../fit/fitting";
+import { controlQuality, roundingFloor, type Solution } from "../fit/fitting";
 import { LABEL_LIMIT } from "../limits";
 import { label } from "./pane";
 import { PointsLayer } from "./points-layer";
-import { planarUnitName, withUnit } from "../setup/units";
-import { figures } from "../numbers";
+import { planarUnitName } from "../setup/units";
+import { residualDrawing } from "./residual-scale";
 import { KeptLayers } from "./kept-layers";
 import { SCALE_INSET } from "./map-backdrop";
 import type { MapView } from "./map-view";
-
-/** Residual vectors are drawn this fraction of the view's width long for the largest residual (rounded to a nice scale). */
-const RESIDUAL_SHARE = 0.08;
 
 /** The Leaflet pane that holds the envelope construction, drawn as SVG so it can be inspected. */
 export const ENVELOPE_PANE = "unbend-envelope";
@@ -177,8 +174,8 @@ export class FittedLayers {
       const q = solution.fit.toMap(c.S, c.t);
       return { c, dx: q.X - c.X, dy: q.Y - c.Y };
     });
-    const largest = Math.max(...vectors.map((v) => Math.hypot(v.dx, v.dy)), 0);
-    if (!(largest > 0) || !quality.size) return;
+    if (!vectors.length || !quality.size) return;
+    const largest = Math.max(...vectors.map((v) => Math.hypot(v.dx, v.dy)));
     const map = this.view.map;
     const b = map.getBounds();
     const km = solution.derived.map.kmPerUnit;
@@ -186,8 +183,8 @@ export class FittedLayers {
     const width = this.view.geographic
       ? map.distance(L.latLng(b.getCenter().lat, b.getWest()), L.latLng(b.getCenter().lat, b.getEast())) / (km * 1000)
       : Math.abs(b.getEast() - b.getWest());
-    const raw = (RESIDUAL_SHARE * width) / largest;
-    const scale = 10 ** Math.floor(Math.log10(raw));
+    const unit = planarUnitName(solution.project.map, km);
+    const { scale, caption } = residualDrawing(largest, roundingFloor(solution), width, unit);
     const style = {
       renderer: this.checkRenderer,
       color: "#cf222e",
@@ -195,24 +192,20 @@ export class FittedLayers {
       interactive: false,
       className: "unbend-residual",
     };
-    for (const { c, dx, dy } of vectors)
-      this.residuals.line(
-        `vector ${c.id}`,
-        [this.view.toLatLng(c.X, c.Y), this.view.toLatLng(c.X + dx * scale, c.Y + dy * scale)],
-        style,
-      );
+    if (scale !== undefined)
+      for (const { c, dx, dy } of vectors)
+        this.residuals.line(
+          `vector ${c.id}`,
+          [this.view.toLatLng(c.X, c.Y), this.view.toLatLng(c.X + dx * scale, c.Y + dy * scale)],
+          style,
+        );
     // The box is in map coordinates (X, Y or lon, lat): placed with latLngOf; top left, as the km scale bar has the bottom right.
     const box = this.box();
     const corner = this.view.latLngOf([
       box.x0 + (box.x1 - box.x0) * SCALE_INSET,
       box.y1 - (box.y1 - box.y0) * SCALE_INSET,
     ]);
-    this.residuals.label(
-      "scale",
-      corner,
-      `residuals drawn ${residualScale(scale)} (largest ${withUnit(figures(largest), planarUnitName(solution.project.map, km))})`,
-      "unbend-scale-label unbend-residual-scale",
-    );
+    this.residuals.label("scale", corner, caption, "unbend-scale-label unbend-residual-scale");
   }
 
   /** The envelope of circles (Fig. 1b): each control's circle of radius k l_i and its tangency error. */
@@ -248,12 +241,3 @@ export class FittedLayers {
     this.envelopeLayer.addTo(map);
   }
 }
-
-/** A residual drawing scale (a power of ten) in words: "100× their length", "at 1/1,000 of their length". */
-export function residualScale(scale: number): string {
-  if (scale >= 1) return `${EN.format(Math.round(scale))}× their length`;
-  return `at 1/${EN.format(Math.round(1 / scale))} of their length`;
-}
-
-/** Numbers with English thousands separators, the format made once (toLocaleString makes one each call, in each drag frame). */
-const EN = new Intl.NumberFormat("en");

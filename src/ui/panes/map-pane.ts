@@ -26,7 +26,8 @@ import {
   type OtherStrip,
 } from "./strip-layers";
 
-export { ENVELOPE_PANE, residualScale, type MapLayerName } from "./fitted-layers";
+export { ENVELOPE_PANE, type MapLayerName } from "./fitted-layers";
+export { residualScale } from "./residual-scale";
 export type { CurrentLook, OtherStrip, StripOutlined } from "./strip-layers";
 
 /**

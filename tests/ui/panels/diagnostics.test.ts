@@ -20,4 +20,13 @@ describe("the envelope's sentence", () => {
     expect(sentence("flightpath")).toMatch(/within 1\.8e-6 units of 1\/4 inch \(worst: B\)\.$/);
     expect(sentence("ling1978")).not.toMatch(/0\.0000/);
   });
+
+  it("says a tangency error of rounding's size is rounding", () => {
+    // ling1978 passes through the Ling controls: 1.4e-13 of 83 quarter inches' extent (measured).
+    expect(sentence("ling1978")).toBe(
+      "Envelope of circles: the flight path is tangent to every control's circle to rounding (worst: C, 1.4e-13 units of 1/4 inch).",
+    );
+    // The spline path's 1.8e-6 is its smoothing, not rounding: said as it is.
+    expect(sentence("flightpath")).toContain("within 1.8e-6");
+  });
 });

@@ -37,6 +37,10 @@ test("a fresh load, New: a named, empty project with its units shown; strip and 
   await expect(page.locator("#map-km")).toHaveValue("1");
   await expect(page.locator("#paper")).toHaveCount(0);
   await expect(page.locator("#reset")).toBeHidden();
+  // No controls, so no fit: the geometry's refusal, and what to do about it on this page.
+  await expect(page.locator("#diagnostics [role=alert]")).toHaveText(
+    "need at least 2 enabled controls, got 0. On this page: place 2 control pairs with Control pair (P): click a point on the strip, then the same point on the map.",
+  );
   // The strip: a placeholder flight line gives way to the image's middle row (not "fits it and stays").
   await page.locator("#open-strip-image").setInputFiles({ name: "strip3.png", mimeType: "image/png", buffer: STRIP });
   await expect(status(page)).toContainText("Opened strip3.png");

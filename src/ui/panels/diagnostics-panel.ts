@@ -63,10 +63,22 @@ export class DiagnosticsPanel {
         (reference
           ? ` The dotted grey line on the map is the last fit that worked (${reference.project.model}), for reference only.`
           : "");
+      // The geometry's message says what is wrong; the page adds what to do here, where it has a tool for it.
+      const advice = refusalAdvice(outcome.message, outcome.placed?.project);
+      // Followed by advice, the message ends as a sentence.
+      const message = advice && !/[.!?]$/.test(outcome.message) ? `${outcome.message}.` : outcome.message;
+      const text = advice ? `${message} ${advice}` : message;
       // Announced once: every redraw (a drag, the worker's answer) keeps the same alert while its message stands.
       const shown = this.list.firstElementChild;
-      if (!(shown?.getAttribute("role") === "alert" && shown.textContent === outcome.message))
-        this.list.replaceChildren(el("li", { role: "alert", class: "unbend-error" }, outcome.message));
+      if (!(shown?.getAttribute("role") === "alert" && shown.textContent === text))
+        this.list.replaceChildren(
+          el(
+            "li",
+            { role: "alert", class: "unbend-error" },
+            message,
+            ...(advice ? [el("span", { class: "unbend-advice" }, ` ${advice}`)] : []),
+          ),
+        );
       return;
     }
     const d = outcome.solution.diagnostics;
@@ -105,6 +117,29 @@ export class DiagnosticsPanel {
     if (tangency) items.push(el("li", { id: "tangency" }, tangency));
     this.list.replaceChildren(...items);
   }
+}
+
+/** The geometry's refusal for too few controls, for any model: "need at least 2 enabled controls, got 0", "affine: needs at least 3 enabled controls for its 6 parameters, got 1". */
+const TOO_FEW = /\bneeds? at least (\d+) enabled controls\b[^:]*?, got (\d+)/;
+
+/**
+ * What to do on this page about a refused fit, where the page has a tool for it: too few enabled
+ * controls, placed with Control pair (or ticked back in the controls table, where `project` has
+ * controls left out). Undefined for other refusals, whose message says what to change.
+ */
+export function refusalAdvice(message: string, project: Project | undefined): string | undefined {
+  const m = TOO_FEW.exec(message);
+  if (!m) return undefined;
+  const need = Number(m[1]),
+    got = Number(m[2]);
+  const missing = need - got;
+  if (!(missing > 0)) return undefined;
+  const pairs =
+    got === 0 ? `${need} control pairs` : missing === 1 ? "one more control pair" : `${missing} more control pairs`;
+  const off = project?.controls.some((c) => c.enabled === false)
+    ? ` Or tick "enabled" in the controls table for a control left out.`
+    : "";
+  return `On this page: place ${pairs} with Control pair (P): click a point on the strip, then the same point on the map.${off}`;
 }
 
 /**

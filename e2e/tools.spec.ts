@@ -3,7 +3,7 @@ import { mkdtempSync, readFileSync, writeFileSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
 import type { Page } from "@playwright/test";
-import { cellStarting, clickPane, expect, rows, settled, tableRows, test } from "./fixtures";
+import { cellStarting, clickPane, expect, rows, settled, status, tableRows, test } from "./fixtures";
 
 /** The project in the page (read-only), through the history the app exposes for tests. */
 interface PageProject {
@@ -80,6 +80,21 @@ test("Esc drops a half-placed pair, then leaves the tool", async ({ page }) => {
   await expect(page.locator("#tool-pair")).toHaveAttribute("aria-pressed", "true");
   await page.keyboard.press("Escape");
   await expect(page.locator("#tool-select")).toHaveAttribute("aria-pressed", "true");
+  await expect(rows(page, "controls")).toHaveCount(5);
+});
+
+test("another tool chosen with a half-placed pair says the pair was dropped", async ({ page }) => {
+  await page.keyboard.press("p");
+  await clickPane(page, "strip", 0.5, 0.3);
+  await expect(page.locator("#strip-pane .unbend-pending")).toHaveCount(1);
+  await page.keyboard.press("t");
+  await expect(page.locator("#strip-pane .unbend-pending")).toHaveCount(0);
+  await expect(status(page)).toHaveText(
+    "The half-placed control pair was dropped. Click the strip to add a target; it is projected onto the map at once.",
+  );
+  // Nothing half-done: the hint alone.
+  await page.keyboard.press("v");
+  await expect(status(page)).toHaveText(/^Drag a control to move it/);
   await expect(rows(page, "controls")).toHaveCount(5);
 });
 

@@ -100,12 +100,28 @@ export class Tools {
     }
   }
 
-  /** Switch tool; any half-done work is dropped. */
+  /** Switch tool; any half-done work is dropped, and that is said before the new tool's hint. */
   use(tool: ToolName): void {
+    const dropped = this.halfDone();
     this.clear();
     this.tool = tool;
     this.host.toolChanged(tool);
-    this.host.say(TOOLS[tool].hint);
+    this.host.say(dropped ? `${dropped} ${TOOLS[tool].hint}` : TOOLS[tool].hint);
+  }
+
+  /** The half-done work, as a sentence saying it was dropped; undefined when there is none. */
+  private halfDone(): string | undefined {
+    if (!this.stripPoints.length && !this.mapPoints.length) return undefined;
+    switch (this.tool) {
+      case "pair":
+        return "The half-placed control pair was dropped.";
+      case "line":
+        return "The flight line's start was dropped.";
+      case "measure":
+        return "The half-measured segment was dropped.";
+      default:
+        return undefined;
+    }
   }
 
   /** Back to select after finishing, keeping what was said. */

@@ -236,11 +236,9 @@ export function runProject(a: ProjectRun, out: OutBuffer): string {
   const geojson = a.command === "transform" && a.format === "geojson";
   const mode = a.command === "transform" ? transformMode(p) : inverseMode(p);
   const report = streamPoints(a.points, mode, geojson ? geoJsonWriter(p, out) : csvWriter(out));
-  const [contradicts, off] = p.cautions;
   const more = [
     commentWarning(a.points.name, report.comments),
-    contradicts,
-    off,
+    ...p.cautions,
     report.across.warning(p.model, report.total),
   ];
   return warningLines(p.fit, report, more, largeFitNotes(p.model, p.frames.controls));

@@ -108,6 +108,13 @@ describe("a project strip's crabDegrees, and --crab over it", () => {
       expect(Number(row.X)).toBeCloseTo(q.X, 9);
     });
     expect(transform("plain.json", "--crab", "-1")).toEqual(over);
+    // The strip's crab under a model without one: said, beside the fit's other warnings.
+    const affine = run(
+      ["transform", "--project", "crab.json", "--points", "t.csv", "--strip-id", "B", "--model", "affine"],
+      read,
+    );
+    expect(affine.code).toBe(0);
+    expect(affine.stderr).toContain("unbend: warning: affine has no crab angle: the crab given (2°) is not used");
   });
 
   it("tracks fits each strip with its own crab", () => {

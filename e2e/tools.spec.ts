@@ -254,7 +254,9 @@ test("a crab from the flight's log: the fit holds it; a bad one is refused in pl
   await expect(problem).toHaveText("");
   expect((await project(page)).crabDegrees).toBe(-2.5);
   await expect(crab).toHaveValue("-2.5");
-  await expect(sense).toContainText("° held in the fit");
+  await expect(sense).toHaveText(
+    "° (empty: estimated; + when the track runs left of the heading: a log's drift 4° to starboard is -4)",
+  );
   await expect(page.locator("#fit-status")).toContainText("crab as given: -2.50°");
   // Every control of the Ling sample lies on the line: the diagnostics say the crab is held, unchecked.
   await expect(page.locator("#diagnostics")).toContainText(

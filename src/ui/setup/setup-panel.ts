@@ -20,8 +20,12 @@ export interface StripSetupHandlers {
 }
 
 /** Beside the crab field: its sign with a log's example, and whether the fit holds it. */
-const CRAB_FREE = `° (empty: estimated; ${CRAB_SIGN})`;
-const CRAB_HELD = `° held in the fit (${CRAB_SIGN})`;
+/**
+ * One text, whatever the field holds: a text that changed with it moved the row's wrap, and the
+ * strip pane's size with it, after a reload had put back the view (e2e/autosave.spec.ts). The
+ * diagnostics say the crab is held ("crab as given").
+ */
+const CRAB_SENSE_SHORT = `° (empty: estimated; ${CRAB_SIGN})`;
 
 /** Text typed, as a message echoes it: a paste of a page is cut, not read out whole by a screen reader. */
 const shortly = (s: string) => (s.length > 40 ? `${s.slice(0, 40)}…` : s);
@@ -67,7 +71,7 @@ export class StripSetup {
     title: CRAB_SENSE,
     "aria-describedby": "crab-sense",
   });
-  private readonly crabSense = el("span", { class: "unbend-note", id: "crab-sense" });
+  private readonly crabSense = el("span", { class: "unbend-note", id: "crab-sense" }, CRAB_SENSE_SHORT);
 
   constructor(handlers: StripSetupHandlers) {
     this.mirrored.addEventListener("change", () => handlers.onMirrored(this.mirrored.checked));
@@ -157,7 +161,6 @@ export class StripSetup {
       this.crab.value = project.crabDegrees === undefined ? "" : String(project.crabDegrees);
       this.commit();
     }
-    setText(this.crabSense, project.crabDegrees === undefined ? CRAB_FREE : CRAB_HELD);
     setText(this.unitCheck, unitCheck(project, unit, fittedK));
   }
 }

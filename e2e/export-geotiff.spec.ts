@@ -109,7 +109,8 @@ test("the dialog shows rectify's default pixel and size; Export downloads the Ge
   await expect(page.locator("#geotiff-size")).toContainText(`${((cli.width * cli.height) / 1e6).toFixed(1)} MB`);
   await expect(page.locator("#geotiff-size")).toContainText("8-bit grey");
   const [tif, tfw] = await Promise.all([
-    page.waitForEvent("download", { timeout: 90_000 }),
+    // By name: the two downloads may come in either order (the .tfw, a few bytes, first).
+    page.waitForEvent("download", { predicate: (d) => d.suggestedFilename().endsWith(".tif"), timeout: 90_000 }),
     page.waitForEvent("download", { predicate: (d) => d.suggestedFilename().endsWith(".tfw"), timeout: 90_000 }),
     page.locator("#geotiff-ok").click(),
   ]);

@@ -160,15 +160,29 @@ test.describe("the first pairs keep both panes on their content", () => {
     await page.keyboard.press("p");
     await clickPane(page, "strip", 0.5, 0.4);
     await expect(page.locator("#strip-pane .unbend-pending")).toHaveCount(1);
-    await expect(status(page)).toHaveText("Now click the same point on the map.");
+    await expect(status(page)).toHaveText(
+      "Now click the same point on the map. No prediction: there is no fit of these controls yet.",
+    );
     await expect(page.locator(".unbend-predicted")).toHaveCount(0);
     expect(await viewOf(page, "map")).toEqual(map);
     await page.keyboard.press("Escape");
     // The map first: the strip stays.
     await clickPane(page, "map", 0.5, 0.4);
-    await expect(status(page)).toHaveText("Now click the same point on the strip.");
+    await expect(status(page)).toHaveText(
+      "Now click the same point on the strip. No prediction: there is no fit of these controls yet.",
+    );
     await expect(page.locator(".unbend-predicted")).toHaveCount(0);
     expect(await viewOf(page, "strip")).toEqual(strip);
+  });
+
+  test("a strip click beyond the controls predicts nothing, and says why", async ({ page }) => {
+    await page.keyboard.press("p");
+    await clickPane(page, "strip", 0.99, 0.4);
+    await expect(page.locator("#strip-pane .unbend-pending")).toHaveCount(1);
+    await expect(status(page)).toHaveText(
+      "Now click the same point on the map. No prediction: the point lies beyond the controls along the strip, where the fit extrapolates.",
+    );
+    await expect(page.locator(".unbend-predicted")).toHaveCount(0);
   });
 
   test("on the sample's controls with a map of my own in metres, a strip click does not send the map off the image", async ({

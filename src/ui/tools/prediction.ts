@@ -9,6 +9,14 @@ import { px, type StripPane } from "../panes/strip-pane";
 /** A pair's placed end: on the strip (its counterpart is on the map) or on the map. */
 export type PlacedEnd = { readonly strip: Pixel } | { readonly map: MapCoord };
 
+/** A prediction, or why there is none (said on the status line: a missing ring is not a fault). */
+export type Prediction =
+  { at: [number, number]; landmark?: Landmark; why?: undefined } | { at?: undefined; why: string };
+
+const NO_FIT = "there is no fit of these controls yet";
+const BEYOND = "the point lies beyond the controls along the strip, where the fit extrapolates";
+const NOWHERE = "the fit cannot place it";
+
 /**
  * The predicted other end of a half-placed pair: map coordinates for a strip point, or a pixel
  * for a map point. Only from a fit of the project as it is (not an older one, nor one of other
@@ -25,27 +33,28 @@ export function predictCounterpart(
   end: PlacedEnd,
   strip: StripPane,
   map: MapPane,
-): { at: [number, number]; landmark?: Landmark } | undefined {
-  if (!s || s.project !== project) return undefined;
+): Prediction {
+  if (!s || s.project !== project) return { why: NO_FIT };
   try {
     if ("strip" in end) {
       const [S, t] = s.derived.strip.toST(...end.strip);
       const q = s.fit.toMap(S, t);
       const at = s.derived.map.fromPlanar(q.X, q.Y);
-      if (!at.every(Number.isFinite)) return undefined;
+      if (!at.every(Number.isFinite)) return { why: NOWHERE };
       const landmark = landmarksNear(s.project, at)[0];
       if (landmark && map.framing.onContent(map.latLngOf(landmark.map)))
         return { at: [landmark.map[0], landmark.map[1]], landmark };
-      const ok = !q.extrapolated && map.framing.onContent(map.latLngOf(at));
-      return ok ? { at } : undefined;
+      if (q.extrapolated) return { why: BEYOND };
+      return map.framing.onContent(map.latLngOf(at)) ? { at } : { why: "the fit puts it off the map's content" };
     }
     const [X, Y] = s.derived.map.toPlanar(end.map);
     const q = s.fit.toImage(X, Y);
     const at = s.derived.strip.toPixel(q.S, q.t);
-    const ok = !q.extrapolated && at.every(Number.isFinite) && strip.framing.onContent(px(at[0], at[1]));
-    return ok ? { at } : undefined;
+    if (!at.every(Number.isFinite)) return { why: NOWHERE };
+    if (q.extrapolated) return { why: BEYOND };
+    return strip.framing.onContent(px(at[0], at[1])) ? { at } : { why: "the fit puts it off the strip image" };
   } catch {
-    return undefined; // a model that cannot predict here: the person places it by eye
+    return { why: NOWHERE }; // a model that cannot predict here: the person places it by eye
   }
 }
 

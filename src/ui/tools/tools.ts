@@ -267,7 +267,7 @@ export class Tools {
     // From the keyboard: how to get to the other pane.
     const go = keys ? ` (${OTHER_PANE_KEY.toUpperCase()} takes the keyboard to the ${on})` : "";
     if (!q) {
-      this.host.say(`Now click the same point on the ${on}${go}.`);
+      this.host.say(`Now click the same point on the ${on}${go}.${found?.why ? ` No prediction: ${found.why}.` : ""}`);
       return;
     }
     const at = on === "map" ? this.map.latLngOf(q as MapCoord) : px(q[0], q[1]);

@@ -3,19 +3,11 @@
  * contract's one-line errors on the project's file and line, as transform --project reports them
  * (project-mode.ts; kept apart so the two commands can change on their own).
  */
-import {
-  crabUnused,
-  FitError,
-  fitModel,
-  fixedContradicts,
-  givenOptions,
-  givenOver,
-  type Given,
-  type Transform,
-} from "../geometry";
+import { FitError, givenOver, type Given, type Transform } from "../geometry";
 import { InputError, lineOfPath } from "../io";
 import { deriveFrames, givenOf, type Project } from "../state";
 import { chooseStripForCli, readProjectForCli, type ChosenStrip } from "./strip-choice";
+import { fitGiven } from "./given-fit";
 
 export interface FittedProject {
   readonly path: string;
@@ -52,11 +44,7 @@ export function fitProjectFile(
   }
   const name = model ?? project.model;
   try {
-    const options = givenOptions(givenOver(givenOf(project), given));
-    const fit = fitModel(name, frames.controls, options);
-    const cautions = [fixedContradicts(name, frames.controls, options, fit)?.text, crabUnused(name, options)].filter(
-      (w): w is string => w !== undefined,
-    );
+    const { fit, cautions } = fitGiven(name, frames.controls, givenOver(givenOf(project), given));
     return { path, text, project, strip, frames, model: name, fit, cautions };
   } catch (e) {
     if (e instanceof FitError)

@@ -1,14 +1,5 @@
 import { latitudeProblem, longitudeProblem } from "../crs";
-import {
-  crabUnused,
-  FitError,
-  fitModel,
-  fixedContradicts,
-  givenOptions,
-  givenOver,
-  samplePath,
-  type Transform,
-} from "../geometry";
+import { FitError, givenOver, samplePath, type Transform } from "../geometry";
 import {
   InputError,
   PLANAR_GEOJSON,
@@ -21,6 +12,7 @@ import {
 } from "../io";
 import { deriveFrames, givenOf, type Project } from "../state";
 import { chooseStripForCli, readProjectForCli } from "./strip-choice";
+import { fitGiven } from "./given-fit";
 import { BATCH_ROWS } from "./batch";
 import { checkControlCount, largeFitNotes } from "./fit-limits";
 import type { ByteSource } from "./files";
@@ -83,9 +75,7 @@ function fitProject(a: ProjectRun): Fitted {
   const lineOf = (i: number) => strip.error(`controls[${i}]`, "").line;
   checkControlCount(model, f.controls, a.projectPath, lineOf);
   try {
-    const options = givenOptions(givenOver(givenOf(project), { k: a.k, crabDegrees: a.crab }));
-    const fit = fitModel(model, f.controls, options);
-    const contradicts = fixedContradicts(model, f.controls, options, fit);
+    const { fit, cautions } = fitGiven(model, f.controls, givenOver(givenOf(project), { k: a.k, crabDegrees: a.crab }));
     const image = project.strip.image;
     const off = image && offImage(project.controls, image.width, image.height);
     return {
@@ -95,7 +85,7 @@ function fitProject(a: ProjectRun): Fitted {
       frames: f,
       model,
       fit,
-      cautions: [contradicts?.text, crabUnused(model, options), off],
+      cautions: [...cautions, off],
     };
   } catch (e) {
     if (e instanceof FitError)

@@ -3,11 +3,12 @@
  * sightings through that strip's fit and time, as tracks and drift legs (src/tracks' writers).
  * All is computed before a byte is written, so a refusal leaves stdout empty.
  */
-import { crabUnused, fitModel, fixedContradicts, givenOptions } from "../geometry";
+
 import { InputError, lineOfPath } from "../io";
 import { floeSightings, StripProblem, stripsOf, type ProjectSighting, type StripFitter } from "../state";
 import { PLANAR_TRACKS_GEOJSON, TrackInputError, buildTracks, writeTracksCsv, writeTracksGeoJson } from "../tracks";
 import { memberError, memberPath, readProjectForCli, stripList, type ProjectFile } from "./strip-choice";
+import { fitGiven } from "./given-fit";
 import { offImage } from "./warnings";
 import { checkControlCount, largeFitNotes } from "./fit-limits";
 import type { OutBuffer } from "./output";
@@ -69,13 +70,11 @@ export function runTracks(args: TracksArgs, text: string, out: OutBuffer): strin
     cautions: string[] = [];
   const fit: StripFitter = (q, controls, model, given, index) => {
     checkControlCount(model, controls, file.path, (i) => memberError(file, index, `controls[${i}]`, "").line);
-    const options = givenOptions(given);
-    const f = fitModel(model, controls, options);
+    const { fit: f, cautions: said } = fitGiven(model, controls, given);
     const id = q.strip.id ?? "S1";
-    const contradicts = fixedContradicts(model, controls, options, f)?.text;
     const image = q.strip.image;
     const off = image && offImage(q.controls, image.width, image.height);
-    for (const w of [contradicts, crabUnused(model, options), off]) if (w) cautions.push(`strip ${id}: ${w}`);
+    for (const w of [...said, off]) if (w) cautions.push(`strip ${id}: ${w}`);
     notes.push(...largeFitNotes(model, controls).map((n) => `strip ${id}: ${n}`));
     return f;
   };
